@@ -1,0 +1,138 @@
+cmake_minimum_required(VERSION 3.25)
+project(kiwidrive
+  VERSION 0.1.0
+  DESCRIPTION "Model and simulation of the three-omni-wheel (Kiwi) drivetrain"
+  LANGUAGES C)
+
+include(GNUInstallDirs)
+include(GenerateExportHeader)
+include(CMakePackageConfigHelpers)
+
+option(KIWI_DEVELOPER "Developer build: a wide warning set, warnings as errors" OFF)
+option(KIWI_BUILD_TESTS "Build the cmocka test suite" ON)
+option(KIWI_BUILD_CLI "Build the kiwi command-line program" ON)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
+find_library(KIWI_LIBM m)
+
+# Warnings for every target of this project (not for consumers).
+add_library(kiwi_warnings INTERFACE)
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(kiwi_warnings INTERFACE -Wall -Wextra -Wpedantic)
+  if(KIWI_DEVELOPER)
+    target_compile_options(kiwi_warnings INTERFACE
+      -Werror -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Wvla
+      -Wdouble-promotion -Wconversion -Wformat=2 -Wundef -Wcast-qual)
+  endif()
+endif()
+
+set(KIWI_SOURCES
+  src/decimal.c
+  src/kinematics.c
+  src/lti.c
+  src/mass_matrix.c
+  src/model.c
+  src/params.c
+  src/params_load.c
+  src/params_parse.c
+  src/params_table.c
+  src/status.c
+  src/version.c)
+
+set(KIWI_GENERATED_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/include)
+configure_file(include/kiwi/version.h.in ${KIWI_GENERATED_INCLUDE}/kiwi/version.h @ONLY)
+
+# The shared library: only KIWI_EXPORT symbols are visible.
+add_library(kiwi SHARED ${KIWI_SOURCES})
+add_library(kiwi::kiwi ALIAS kiwi)
+generate_export_header(kiwi
+  BASE_NAME KIWI
+  EXPORT_MACRO_NAME KIWI_EXPORT
+  STATIC_DEFINE KIWI_STATIC_DEFINE
+  EXPORT_FILE_NAME ${KIWI_GENERATED_INCLUDE}/kiwi/export.h)
+set_target_properties(kiwi PROPERTIES
+  OUTPUT_NAME kiwidrive
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}
+  C_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON
+  EXPORT_NAME kiwi)
+
+# The static library: the same sources, the export macro empty.
+add_library(kiwi_static STATIC ${KIWI_SOURCES})
+add_library(kiwi::kiwi_static ALIAS kiwi_static)
+target_compile_definitions(kiwi_static PUBLIC KIWI_STATIC_DEFINE)
+set_target_properties(kiwi_static PROPERTIES
+  OUTPUT_NAME kiwidrive
+  C_VISIBILITY_PRESET hidden
+  POSITION_INDEPENDENT_CODE ON
+  EXPORT_NAME kiwi_static)
+
+foreach(target kiwi kiwi_static)
+  target_include_directories(${target}
+    PUBLIC
+      $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+      $<BUILD_INTERFACE:${KIWI_GENERATED_INCLUDE}>
+      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+    PRIVATE src)
+  target_link_libraries(${target} PRIVATE PkgConfig::LAPACKE $<BUILD_INTERFACE:kiwi_warnings>)
+  if(KIWI_LIBM)
+    target_link_libraries(${target} PRIVATE ${KIWI_LIBM})
+  endif()
+endforeach()
+
+if(KIWI_BUILD_CLI)
+  add_subdirectory(src/cli)
+endif()
+
+if(KIWI_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# ---- installation: library, headers, CMake package, pkg-config file ------
+install(TARGETS kiwi kiwi_static EXPORT kiwiTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES include/kiwi.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/kiwi DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  FILES_MATCHING PATTERN "*.h")
+install(FILES ${KIWI_GENERATED_INCLUDE}/kiwi/export.h
+              ${KIWI_GENERATED_INCLUDE}/kiwi/version.h
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kiwi)
+install(DIRECTORY params/ DESTINATION ${CMAKE_INSTALL_DATADIR}/kiwi/params
+  FILES_MATCHING PATTERN "*.csv")
+
+set(KIWI_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/kiwi)
+install(EXPORT kiwiTargets NAMESPACE kiwi:: DESTINATION ${KIWI_CMAKE_DIR})
+configure_package_config_file(cmake/kiwiConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/kiwiConfig.cmake
+  INSTALL_DESTINATION ${KIWI_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/kiwiConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/kiwiConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/kiwiConfigVersion.cmake
+  DESTINATION ${KIWI_CMAKE_DIR})
+
+if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
+  set(KIWI_PC_LIBDIR "${CMAKE_INSTALL_LIBDIR}")
+else()
+  set(KIWI_PC_LIBDIR "\${prefix}/${CMAKE_INSTALL_LIBDIR}")
+endif()
+if(IS_ABSOLUTE "${CMAKE_INSTALL_INCLUDEDIR}")
+  set(KIWI_PC_INCLUDEDIR "${CMAKE_INSTALL_INCLUDEDIR}")
+else()
+  set(KIWI_PC_INCLUDEDIR "\${prefix}/${CMAKE_INSTALL_INCLUDEDIR}")
+endif()
+configure_file(kiwi.pc.in ${CMAKE_CURRENT_BINARY_DIR}/kiwi.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/kiwi.pc
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -1,0 +1,30 @@
+/*
+ * libkiwidrive: models and simulates the drivetrain of a three-omni-wheel
+ * ("Kiwi drive") mobile robot, after Raj & Czmerk.
+ *
+ * The umbrella header: includes every public header. Conventions used by
+ * all of them:
+ *   - every name starts with kiwi_ (functions, types) or KIWI_ (macros);
+ *   - handles are opaque, created by a *_create function and released by the
+ *     matching *_free, which accepts NULL;
+ *   - fallible functions return a kiwi_status (KIWI_OK = 0, errors < 0) and
+ *     take an optional kiwi_error * last, which receives the message;
+ *   - matrices are row-major arrays of double with explicit sizes; outputs
+ *     go into caller-owned buffers;
+ *   - units are SI (m, rad, s, kg, V, A, ohm, H) unless a name says
+ *     otherwise;
+ *   - there is no global mutable state: distinct handles may be used from
+ *     distinct threads freely.
+ */
+#ifndef KIWI_H
+#define KIWI_H
+
+#include "kiwi/export.h"
+#include "kiwi/kinematics.h"
+#include "kiwi/lti.h"
+#include "kiwi/model.h"
+#include "kiwi/params.h"
+#include "kiwi/status.h"
+#include "kiwi/version.h"
+
+#endif /* KIWI_H */

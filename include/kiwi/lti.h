@@ -1,0 +1,123 @@
+/*
+ * libkiwidrive: linear time-invariant systems in state-space form.
+ *
+ *   continuous (ts = 0):   x'(t)     = A x(t) + B u(t),  y(t) = C x(t) + D u(t)
+ *   discrete   (ts > 0):   x[k + 1]  = A x[k] + B u[k],  y[k] = C x[k] + D u[k]
+ *
+ * with n states, m inputs and p outputs; ts is the sampling time in s.
+ * Matrices are row-major: A is n x n (entry (i, j) at A[i * n + j]), B is
+ * n x m, C is p x n and D is p x m. Every state, input and output has a name
+ * and a unit (defaults "x1", "u1", "y1" and ""), used in printed output.
+ *
+ * The Kiwi model (kiwi/model.h) is one such system; a user can build any
+ * other from their own matrices, and every analysis in the library takes a
+ * kiwi_lti.
+ *
+ * Ownership: kiwi_lti_create and kiwi_lti_copy give the caller a handle to
+ * release with kiwi_lti_free(). Strings and arrays returned by accessors
+ * belong to the handle and live until it is freed or the name is set again.
+ *
+ * Thread safety: const functions may run on one handle from several threads
+ * at once; kiwi_lti_set_name needs exclusive access.
+ */
+#ifndef KIWI_LTI_H
+#define KIWI_LTI_H
+
+#include <stddef.h>
+
+#include "kiwi/export.h"
+#include "kiwi/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct kiwi_lti kiwi_lti;
+
+/* Largest n, m or p accepted; keeps every size product far from overflow. */
+#define KIWI_LTI_MAX_DIM 4096u
+
+/* Longest state, input or output name or unit, bytes, NUL excluded. */
+#define KIWI_LTI_MAX_NAME 63u
+
+/* Which matrix of a system. */
+typedef enum kiwi_lti_matrix {
+  KIWI_LTI_A = 0, /* n x n */
+  KIWI_LTI_B = 1, /* n x m */
+  KIWI_LTI_C = 2, /* p x n */
+  KIWI_LTI_D = 3  /* p x m */
+} kiwi_lti_matrix;
+
+/* Which signal vector a name belongs to. */
+typedef enum kiwi_lti_signal {
+  KIWI_LTI_STATE = 0,
+  KIWI_LTI_INPUT = 1,
+  KIWI_LTI_OUTPUT = 2
+} kiwi_lti_signal;
+
+/*
+ * New system with 1 <= n, m, p <= KIWI_LTI_MAX_DIM and sampling time ts
+ * (s; 0 = continuous, > 0 = discrete). A, B and C must not be NULL; D may be
+ * NULL for the zero matrix. The matrices are copied. Non-finite entries are
+ * refused with KIWI_EARG and a message naming the entry, e.g. "A(2,3)"
+ * (1-based).
+ */
+KIWI_EXPORT int kiwi_lti_create(kiwi_lti **out, size_t n, size_t m, size_t p,
+                                double ts, const double *A, const double *B,
+                                const double *C, const double *D,
+                                kiwi_error *err);
+
+/* New system equal to `src`, names included. */
+KIWI_EXPORT int kiwi_lti_copy(kiwi_lti **out, const kiwi_lti *src,
+                              kiwi_error *err);
+
+/* Releases a system. NULL is a no-op. */
+KIWI_EXPORT void kiwi_lti_free(kiwi_lti *sys);
+
+/* Number of states, inputs and outputs; 0 for a NULL handle. */
+KIWI_EXPORT size_t kiwi_lti_states(const kiwi_lti *sys);
+KIWI_EXPORT size_t kiwi_lti_inputs(const kiwi_lti *sys);
+KIWI_EXPORT size_t kiwi_lti_outputs(const kiwi_lti *sys);
+
+/* Sampling time in s: 0 for a continuous system (and a NULL handle). */
+KIWI_EXPORT double kiwi_lti_ts(const kiwi_lti *sys);
+
+/* Rows and columns of matrix `which`; 0 for a NULL handle. */
+KIWI_EXPORT size_t kiwi_lti_rows(const kiwi_lti *sys, kiwi_lti_matrix which);
+KIWI_EXPORT size_t kiwi_lti_cols(const kiwi_lti *sys, kiwi_lti_matrix which);
+
+/*
+ * Read-only view of matrix `which`, row-major, owned by the handle; NULL for
+ * a NULL handle or an invalid `which`.
+ */
+KIWI_EXPORT const double *kiwi_lti_data(const kiwi_lti *sys,
+                                        kiwi_lti_matrix which);
+
+/*
+ * Copies matrix `which` into dst, row-major. `capacity` is the number of
+ * doubles dst holds; less than rows * cols gives KIWI_ESIZE.
+ */
+KIWI_EXPORT int kiwi_lti_get(const kiwi_lti *sys, kiwi_lti_matrix which,
+                             double *dst, size_t capacity, kiwi_error *err);
+
+/* Name and unit of signal `index` of kind `kind`; NULL when out of range. */
+KIWI_EXPORT const char *kiwi_lti_name(const kiwi_lti *sys,
+                                      kiwi_lti_signal kind, size_t index);
+KIWI_EXPORT const char *kiwi_lti_unit(const kiwi_lti *sys,
+                                      kiwi_lti_signal kind, size_t index);
+
+/*
+ * Sets the name and unit of signal `index`. The name must be 1 to
+ * KIWI_LTI_MAX_NAME printable ASCII characters without spaces, commas or
+ * quotes (it becomes a CSV column header and a JSON string); the unit may be
+ * empty or NULL (no unit) and may contain '*', '/', '^' and spaces.
+ */
+KIWI_EXPORT int kiwi_lti_set_name(kiwi_lti *sys, kiwi_lti_signal kind,
+                                  size_t index, const char *name,
+                                  const char *unit, kiwi_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* KIWI_LTI_H */

@@ -1,0 +1,51 @@
+/*
+ * libkiwidrive: the drivetrain model of Raj & Czmerk (MODEL.md sections 3-5,
+ * docs/model.md): the Lagrangian mass matrix, the DC-motor driving blocks
+ * and the 9-state, 3-input, 12-output state-space model.
+ *
+ *   x = (phi_1 phi_2 phi_3 | phi_1' phi_2' phi_3' | i_1 i_2 i_3)
+ *        rad                  rad/s                  A
+ *   u = (u_1 u_2 u_3)                                V
+ *   y = (x | xi' eta' omega)                         ..., m/s, m/s, rad/s
+ *
+ * Thread safety: pure functions of a const kiwi_params.
+ */
+#ifndef KIWI_MODEL_H
+#define KIWI_MODEL_H
+
+#include "kiwi/export.h"
+#include "kiwi/lti.h"
+#include "kiwi/params.h"
+#include "kiwi/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Sizes of the Kiwi model. */
+#define KIWI_MODEL_STATES 9
+#define KIWI_MODEL_INPUTS 3
+#define KIWI_MODEL_OUTPUTS 12
+
+/*
+ * Mass matrix M = T4^T diag(m_r, m_r, m_r R_r^2 / 2) T4 (kg*m^2, 3x3,
+ * row-major): the body's kinetic energy is 1/2 w^T M w for wheel speeds w.
+ * Symmetric positive definite; independent of phi_z.
+ */
+KIWI_EXPORT int kiwi_model_mass_matrix(const kiwi_params *params,
+                                       double M[9], kiwi_error *err);
+
+/*
+ * The continuous state-space model (ts = 0) with named states, inputs and
+ * outputs (and their units). The caller frees *out with kiwi_lti_free().
+ * Fails only with KIWI_ENOMEM, or KIWI_ENUMERIC if the driving-block
+ * inertia matrix cannot be factorised (not possible for valid parameters).
+ */
+KIWI_EXPORT int kiwi_model_create(kiwi_lti **out, const kiwi_params *params,
+                                  kiwi_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* KIWI_MODEL_H */

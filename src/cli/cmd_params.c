@@ -1,0 +1,75 @@
+/*
+ * `kiwi params`: validate a parameter file and print it in SI units.
+ */
+#include <stdio.h>
+
+#include "cli.h"
+
+static const char kiwi_cli_params_usage[] =
+    "Usage: kiwi params [--params FILE] [--format text|json|csv]\n"
+    "\n"
+    "Validates the parameter file FILE (default: the built-in MOGI Ethon)\n"
+    "and prints every parameter in SI units.\n"
+    "\n"
+    "  --params FILE   parameter file (CSV: name,value,unit,description)\n"
+    "  --format F      text (default): an aligned table;\n"
+    "                  json: {\"NAME\": {\"value\": V, \"unit\": U}, ...};\n"
+    "                  csv: a parameter file in SI units, readable by --params\n"
+    "\n"
+    "Exit status: 0 success, 2 bad input or usage.\n";
+
+static void kiwi_cli_params_print(const kiwi_params *params,
+                                  kiwi_cli_format format, const char *source) {
+  FILE *out = stdout;
+  size_t count = kiwi_param_count();
+  if (format == KIWI_FORMAT_JSON) {
+    fputs("{\n", out);
+  } else if (format == KIWI_FORMAT_CSV) {
+    fprintf(out, "name,value,unit,description\n# %s, in SI units\n", source);
+  } else {
+    fprintf(out, "Parameters of %s (SI units):\n", source);
+  }
+  for (size_t i = 0; i < count; ++i) {
+    const char *name = kiwi_param_name(i);
+    double value = 0.0;
+    (void)kiwi_params_get(params, name, &value, NULL);
+    switch (format) {
+    case KIWI_FORMAT_JSON:
+      fprintf(out, "  \"%s\": {\"value\": %.17g, \"unit\": ", name, value);
+      kiwi_cli_json_string(out, kiwi_param_unit(i));
+      fprintf(out, "}%s\n", i + 1 < count ? "," : "");
+      break;
+    case KIWI_FORMAT_CSV:
+      fprintf(out, "%s,%.17g,%s,%s\n", name, value, kiwi_param_unit(i),
+              kiwi_param_description(i));
+      break;
+    case KIWI_FORMAT_TEXT:
+      fprintf(out, "  %-8s %22.15g %-10s %s%s\n", name, value,
+              kiwi_param_unit(i), kiwi_param_description(i),
+              kiwi_param_is_required(i) ? "" : " [optional]");
+      break;
+    }
+  }
+  if (format == KIWI_FORMAT_JSON) {
+    fputs("}\n", out);
+  }
+}
+
+static int kiwi_cli_params_run(const kiwi_cli_options *options) {
+  kiwi_error err = KIWI_ERROR_INIT;
+  kiwi_params *params = NULL;
+  int status = kiwi_cli_load_params(options, &params, &err);
+  if (status != KIWI_OK) {
+    return kiwi_cli_fail(&err, status);
+  }
+  kiwi_cli_params_print(params, options->format,
+                        options->params_path != NULL ? options->params_path
+                                                     : "the built-in MOGI Ethon");
+  kiwi_params_free(params);
+  return kiwi_cli_finish();
+}
+
+const kiwi_cli_command kiwi_cli_params = {
+    "params", "validate a parameter file and print it in SI units",
+    kiwi_cli_params_usage,
+    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON | KIWI_FORMAT_CSV, kiwi_cli_params_run};

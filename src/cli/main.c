@@ -1,0 +1,62 @@
+/*
+ * kiwi: the command-line face of libkiwidrive. `kiwi COMMAND [OPTIONS]`.
+ */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+
+static const kiwi_cli_command *const kiwi_cli_commands[] = {&kiwi_cli_model,
+                                                           &kiwi_cli_params};
+#define KIWI_CLI_COMMAND_COUNT                                                 \
+  (sizeof kiwi_cli_commands / sizeof kiwi_cli_commands[0])
+
+static void kiwi_cli_help(FILE *out) {
+  fprintf(out,
+          "Usage: kiwi COMMAND [OPTIONS]\n"
+          "\n"
+          "Models the drivetrain of a three-omni-wheel (Kiwi drive) robot\n"
+          "(libkiwidrive %s, after Raj & Czmerk).\n"
+          "\n"
+          "Commands:\n",
+          kiwi_version_string());
+  for (size_t k = 0; k < KIWI_CLI_COMMAND_COUNT; ++k) {
+    fprintf(out, "  %-8s %s\n", kiwi_cli_commands[k]->name,
+            kiwi_cli_commands[k]->summary);
+  }
+  fputs("\n"
+        "Every command takes --params FILE (default: the built-in MOGI Ethon)\n"
+        "and --help. 'kiwi --version' prints the version.\n"
+        "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n",
+        out);
+}
+
+int main(int argc, char **argv) {
+  if (argc < 2) {
+    kiwi_cli_help(stderr);
+    return KIWI_EXIT_USAGE;
+  }
+  const char *name = argv[1];
+  if (strcmp(name, "--help") == 0 || strcmp(name, "-h") == 0 ||
+      strcmp(name, "help") == 0) {
+    kiwi_cli_help(stdout);
+    return kiwi_cli_finish();
+  }
+  if (strcmp(name, "--version") == 0) {
+    printf("kiwi (libkiwidrive) %s\n", kiwi_version_string());
+    return kiwi_cli_finish();
+  }
+  for (size_t k = 0; k < KIWI_CLI_COMMAND_COUNT; ++k) {
+    const kiwi_cli_command *command = kiwi_cli_commands[k];
+    if (strcmp(name, command->name) == 0) {
+      kiwi_cli_options options;
+      int status = kiwi_cli_parse(command, argc - 1, argv + 1, &options);
+      if (status >= 0) {
+        return options.help ? kiwi_cli_finish() : status;
+      }
+      return command->run(&options);
+    }
+  }
+  fprintf(stderr, "kiwi: unknown command '%s'\nTry 'kiwi --help'.\n", name);
+  return KIWI_EXIT_USAGE;
+}

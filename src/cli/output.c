@@ -1,0 +1,89 @@
+/*
+ * Printing matrices and strings in the three output formats. Numbers in JSON
+ * and CSV use %.17g, which reads back to the same double.
+ */
+#include <stdio.h>
+
+#include "cli.h"
+
+void kiwi_cli_json_string(FILE *out, const char *text) {
+  fputc('"', out);
+  for (const unsigned char *c = (const unsigned char *)text; *c != '\0'; ++c) {
+    if (*c == '"' || *c == '\\') {
+      fprintf(out, "\\%c", *c);
+    } else if (*c < 0x20) {
+      fprintf(out, "\\u%04x", *c);
+    } else {
+      fputc(*c, out);
+    }
+  }
+  fputc('"', out);
+}
+
+static void kiwi_cli_matrix_json(FILE *out, const double *data, size_t rows,
+                                 size_t cols) {
+  fputc('[', out);
+  for (size_t i = 0; i < rows; ++i) {
+    fputs(i == 0 ? "\n    [" : ",\n    [", out);
+    for (size_t j = 0; j < cols; ++j) {
+      fprintf(out, "%s%.17g", j == 0 ? "" : ", ", data[i * cols + j]);
+    }
+    fputc(']', out);
+  }
+  fputs("\n  ]", out);
+}
+
+static void kiwi_cli_matrix_csv(FILE *out, char label, const double *data,
+                                size_t rows, size_t cols, const kiwi_lti *sys,
+                                kiwi_lti_signal row_kind,
+                                kiwi_lti_signal col_kind) {
+  for (size_t i = 0; i < rows; ++i) {
+    for (size_t j = 0; j < cols; ++j) {
+      fprintf(out, "%c,%zu,%zu,%s,%s,%.17g\n", label, i + 1, j + 1,
+              kiwi_lti_name(sys, row_kind, i), kiwi_lti_name(sys, col_kind, j),
+              data[i * cols + j]);
+    }
+  }
+}
+
+static void kiwi_cli_matrix_text(FILE *out, char label, const double *data,
+                                 size_t rows, size_t cols, const kiwi_lti *sys,
+                                 kiwi_lti_signal row_kind,
+                                 kiwi_lti_signal col_kind) {
+  fprintf(out, "%c (%zu x %zu):\n%-9s", label, rows, cols, "");
+  for (size_t j = 0; j < cols; ++j) {
+    fprintf(out, " %12.12s", kiwi_lti_name(sys, col_kind, j));
+  }
+  fputc('\n', out);
+  for (size_t i = 0; i < rows; ++i) {
+    fprintf(out, "%-9.9s", kiwi_lti_name(sys, row_kind, i));
+    for (size_t j = 0; j < cols; ++j) {
+      double v = data[i * cols + j];
+      if (v == 0.0) {
+        fprintf(out, " %12s", "0");
+      } else {
+        fprintf(out, " %12.5g", v);
+      }
+    }
+    fputc('\n', out);
+  }
+  fputc('\n', out);
+}
+
+void kiwi_cli_print_matrix(FILE *out, kiwi_cli_format format, char label,
+                           const double *data, size_t rows, size_t cols,
+                           const kiwi_lti *sys, kiwi_lti_signal row_kind,
+                           kiwi_lti_signal col_kind) {
+  switch (format) {
+  case KIWI_FORMAT_JSON:
+    kiwi_cli_matrix_json(out, data, rows, cols);
+    break;
+  case KIWI_FORMAT_CSV:
+    kiwi_cli_matrix_csv(out, label, data, rows, cols, sys, row_kind, col_kind);
+    break;
+  case KIWI_FORMAT_TEXT:
+    kiwi_cli_matrix_text(out, label, data, rows, cols, sys, row_kind,
+                         col_kind);
+    break;
+  }
+}

@@ -1,0 +1,30 @@
+/*
+ * Private: filling a caller's kiwi_error.
+ */
+#ifndef KIWI_SRC_ERROR_H
+#define KIWI_SRC_ERROR_H
+
+#include <stddef.h>
+
+#include "kiwi/status.h"
+
+#if defined(__GNUC__)
+#define KIWI__PRINTF(fmt, args) __attribute__((format(printf, fmt, args)))
+#else
+#define KIWI__PRINTF(fmt, args)
+#endif
+
+/*
+ * Records `status` and the formatted message in *err (when err is not NULL)
+ * and returns `status`, so that a failing path reads
+ * `return kiwi__fail(err, KIWI_EARG, "...", ...);`.
+ */
+int kiwi__fail(kiwi_error *err, int status, const char *format, ...)
+    KIWI__PRINTF(3, 4);
+
+/* Copies at most `max` bytes of `text` into dst (capacity `cap`), replacing
+ * bytes that are not printable ASCII by '?', and marks a cut with "...".
+ * For quoting untrusted input in messages. Returns dst. */
+char *kiwi__quote(char *dst, size_t cap, const char *text, size_t length);
+
+#endif /* KIWI_SRC_ERROR_H */

@@ -1,0 +1,82 @@
+/*
+ * Private: the parameter table and the layout of a kiwi_params handle.
+ */
+#ifndef KIWI_SRC_PARAMS_INTERNAL_H
+#define KIWI_SRC_PARAMS_INTERNAL_H
+
+#include <stddef.h>
+
+#include "kiwi/params.h"
+
+/* Index of every parameter in kiwi_params.value and in the table. */
+enum kiwi__param_index {
+  KIWI__P_L = 0,   /* l, m */
+  KIWI__P_BETA,    /* beta, rad */
+  KIWI__P_RADIUS,  /* r, m */
+  KIWI__P_MASS,    /* m_r, kg */
+  KIWI__P_BODY_R,  /* R_r, m */
+  KIWI__P_HEIGHT,  /* h_r, m */
+  KIWI__P_M_WHEEL, /* m_wheel, kg */
+  KIWI__P_G,       /* g, m/s^2 */
+  KIWI__P_IND1,    /* L_1..L_3, H */
+  KIWI__P_RES1 = KIWI__P_IND1 + 3, /* R_1..R_3, ohm */
+  KIWI__P_KT1 = KIWI__P_RES1 + 3,  /* kt_1..kt_3, N*m/A */
+  KIWI__P_KE1 = KIWI__P_KT1 + 3,   /* ke_1..ke_3, V*s/rad */
+  KIWI__P_N1 = KIWI__P_KE1 + 3,    /* n_1 */
+  KIWI__P_N2,                      /* n_2 */
+  KIWI__P_THETA1,                  /* Theta_1..Theta_3, kg*m^2 */
+  KIWI__P_DAMP1 = KIWI__P_THETA1 + 3, /* B_1..B_3, N*m*s/rad */
+  KIWI__P_COUNT = KIWI__P_DAMP1 + 3
+};
+
+struct kiwi_params {
+  double value[KIWI__P_COUNT]; /* SI units, always within bounds */
+};
+
+typedef enum kiwi__bound {
+  KIWI__BOUND_POSITIVE,    /* > 0 */
+  KIWI__BOUND_NONNEGATIVE, /* >= 0 */
+  KIWI__BOUND_HALF_RIGHT   /* strictly between 0 and a right angle */
+} kiwi__bound;
+
+/* A unit a file may give a parameter in. */
+typedef struct kiwi__unit {
+  const char *name; /* as written in the file, e.g. "V/rpm"; NULL ends */
+  double to_si;     /* SI value = file value * to_si */
+  double right;     /* a right angle in this unit (angles only) */
+} kiwi__unit;
+
+typedef struct kiwi__param_def {
+  const char *name;
+  const char *description;
+  int required;
+  kiwi__bound bound;
+  double ethon;           /* built-in value (Table A1), SI */
+  double fallback;        /* value of an optional parameter left out, SI */
+  kiwi__unit units[3];    /* units[0] is the SI unit */
+} kiwi__param_def;
+
+extern const kiwi__param_def kiwi__param_table[KIWI__P_COUNT];
+
+/* Table index of the parameter named by `length` bytes at `name`, or -1. */
+int kiwi__param_find(const char *name, size_t length);
+
+/* Index into the units of parameter `index` of the named unit, or -1. */
+int kiwi__param_unit_find(size_t index, const char *unit, size_t length);
+
+/* Writes the units parameter `index` accepts, e.g. "rad or deg". */
+void kiwi__param_unit_list(size_t index, char *dst, size_t cap);
+
+/*
+ * Checks `value` (given in unit `unit` of parameter `index`) against the
+ * bounds. Returns 0 and stores the SI value in *si when it is valid;
+ * otherwise returns -1 and writes why into why[cap], e.g.
+ * "must be > 0 (got -1.7 ohm)".
+ */
+int kiwi__param_convert(size_t index, int unit, double value, double *si,
+                        char *why, size_t cap);
+
+/* Fills a handle with the defaults of optional parameters, zero elsewhere. */
+void kiwi__params_set_fallbacks(kiwi_params *params);
+
+#endif /* KIWI_SRC_PARAMS_INTERNAL_H */

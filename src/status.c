@@ -1,0 +1,62 @@
+/*
+ * Status codes: their texts, and the one way errors are reported.
+ */
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "error.h"
+
+const char *kiwi_strerror(int status) {
+  switch (status) {
+#define KIWI_STATUS_TEXT_(name, value, text)                                   \
+  case value:                                                                  \
+    return text;
+    KIWI_STATUS_LIST(KIWI_STATUS_TEXT_)
+#undef KIWI_STATUS_TEXT_
+  default:
+    return "unknown status";
+  }
+}
+
+const char *kiwi_status_name(int status) {
+  switch (status) {
+#define KIWI_STATUS_NAME_(name, value, text)                                   \
+  case value:                                                                  \
+    return #name;
+    KIWI_STATUS_LIST(KIWI_STATUS_NAME_)
+#undef KIWI_STATUS_NAME_
+  default:
+    return "KIWI_UNKNOWN";
+  }
+}
+
+int kiwi__fail(kiwi_error *err, int status, const char *format, ...) {
+  if (err != NULL) {
+    va_list args;
+    va_start(args, format);
+    err->status = status;
+    (void)vsnprintf(err->message, sizeof err->message, format, args);
+    va_end(args);
+  }
+  return status;
+}
+
+char *kiwi__quote(char *dst, size_t cap, const char *text, size_t length) {
+  if (cap == 0) {
+    return dst;
+  }
+  size_t room = cap - 1;
+  int cut = length > room;
+  size_t keep = (cut && room >= 3) ? room - 3 : (cut ? room : length);
+  for (size_t i = 0; i < keep; ++i) {
+    unsigned char c = (unsigned char)text[i];
+    dst[i] = (c >= 0x20 && c < 0x7f) ? (char)c : '?';
+  }
+  if (cut && room >= 3) {
+    memcpy(dst + keep, "...", 3);
+    keep += 3;
+  }
+  dst[keep] = '\0';
+  return dst;
+}
