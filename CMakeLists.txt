@@ -123,6 +123,11 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/kiwiConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/kiwiConfigVersion.cmake
   DESTINATION ${KIWI_CMAKE_DIR})
 
+# The .pc file finds its prefix from its own place, so that an install with
+# `cmake --install --prefix` elsewhere works too.
+file(RELATIVE_PATH KIWI_PC_UP "${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig" "${CMAKE_INSTALL_PREFIX}")
+string(REGEX REPLACE "/$" "" KIWI_PC_UP "${KIWI_PC_UP}")
+set(KIWI_PC_PREFIX "\${pcfiledir}/${KIWI_PC_UP}")
 if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
   set(KIWI_PC_LIBDIR "${CMAKE_INSTALL_LIBDIR}")
 else()

@@ -186,9 +186,15 @@ static int kiwi__read_line(kiwi__reader *r, kiwi__span line) {
 
 static int kiwi__check_complete(const kiwi__reader *r) {
   if (!r->header_seen) {
+    if (r->line == 0) {
+      return kiwi__fail(r->err, KIWI_EPARSE,
+                        "%s: empty file: expected the header row "
+                        "'name,value,unit,description'",
+                        r->source);
+    }
     return kiwi__fail(r->err, KIWI_EPARSE,
-                      "%s:%zu: no header row 'name,value,unit,description' "
-                      "(empty file?)",
+                      "%s:%zu: end of file before the header row "
+                      "'name,value,unit,description'",
                       r->source, r->line);
   }
   char missing[KIWI_ERROR_MESSAGE_SIZE / 2];

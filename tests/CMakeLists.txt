@@ -1,1 +1,65 @@
+pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 
+set(KIWI_TEST_TMP ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+file(MAKE_DIRECTORY ${KIWI_TEST_TMP})
+
+# One cmocka program per module, each linked to the shared library as a
+# consumer would (the static one is exercised by the consumer test).
+set(KIWI_UNIT_TESTS
+  test_status
+  test_params
+  test_params_errors
+  test_kinematics
+  test_mass_matrix
+  test_model
+  test_energy
+  test_lti)
+
+foreach(name ${KIWI_UNIT_TESTS})
+  add_executable(${name} ${name}.c)
+  target_link_libraries(${name} PRIVATE kiwi PkgConfig::CMOCKA PkgConfig::LAPACKE
+    kiwi_warnings ${KIWI_LIBM})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/reference)
+  target_compile_definitions(${name} PRIVATE KIWI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME ${name} COMMAND ${name})
+endforeach()
+
+if(KIWI_BUILD_CLI)
+  add_executable(test_cli test_cli.c)
+  target_link_libraries(test_cli PRIVATE PkgConfig::CMOCKA kiwi_warnings ${KIWI_LIBM})
+  target_include_directories(test_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/reference)
+  target_compile_definitions(test_cli PRIVATE
+    KIWI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    KIWI_CLI="$<TARGET_FILE:kiwi_cli>"
+    KIWI_TEST_TMP="${KIWI_TEST_TMP}")
+  add_dependencies(test_cli kiwi_cli)
+  add_test(NAME test_cli COMMAND test_cli)
+endif()
+
+# Every public header compiles on its own as C99 with -pedantic -Werror.
+file(GLOB KIWI_PUBLIC_HEADERS RELATIVE ${PROJECT_SOURCE_DIR}/include
+  ${PROJECT_SOURCE_DIR}/include/*.h ${PROJECT_SOURCE_DIR}/include/kiwi/*.h)
+list(APPEND KIWI_PUBLIC_HEADERS kiwi/version.h kiwi/export.h)
+set(KIWI_HEADERTEST_SOURCES)
+foreach(header ${KIWI_PUBLIC_HEADERS})
+  string(MAKE_C_IDENTIFIER ${header} stem)
+  set(source ${CMAKE_CURRENT_BINARY_DIR}/headertest/${stem}.c)
+  file(WRITE ${source}.in "#include \"${header}\"\n#include \"${header}\"\nint kiwi_headertest_${stem}(void);\nint kiwi_headertest_${stem}(void) { return 0; }\n")
+  configure_file(${source}.in ${source} COPYONLY)
+  list(APPEND KIWI_HEADERTEST_SOURCES ${source})
+endforeach()
+add_library(kiwi_headertest OBJECT ${KIWI_HEADERTEST_SOURCES})
+target_include_directories(kiwi_headertest PRIVATE
+  ${PROJECT_SOURCE_DIR}/include ${KIWI_GENERATED_INCLUDE})
+set_target_properties(kiwi_headertest PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(kiwi_headertest PRIVATE -Wall -Wextra -pedantic -Werror)
+endif()
+
+# The installed package, used by a separate program through CMake and
+# through pkg-config, shared and static.
+add_test(NAME test_consumer
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh
+          ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer
+          ${KIWI_TEST_TMP}/consumer ${CMAKE_C_COMPILER})
+set_tests_properties(test_consumer PROPERTIES TIMEOUT 300)

@@ -1,0 +1,7 @@
+cmake_minimum_required(VERSION 3.25)
+project(kiwi_consumer LANGUAGES C)
+find_package(kiwi 0.1 REQUIRED)
+add_executable(consumer_shared main.c)
+target_link_libraries(consumer_shared PRIVATE kiwi::kiwi)
+add_executable(consumer_static main.c)
+target_link_libraries(consumer_static PRIVATE kiwi::kiwi_static)

@@ -1,0 +1,230 @@
+/*
+ * Parameters: the built-in Ethon set, the shipped files, access by name,
+ * units and bounds on set.
+ */
+#include <stdlib.h>
+
+#include "kiwi.h"
+#include "test_util.h"
+
+#ifndef KIWI_SOURCE_DIR
+#error "KIWI_SOURCE_DIR must name the source tree"
+#endif
+
+static double get(const kiwi_params *p, const char *name) {
+  double value = -1.0;
+  kiwi_error err = KIWI_ERROR_INIT;
+  int status = kiwi_params_get(p, name, &value, &err);
+  if (status != KIWI_OK) {
+    print_error("%s: %s\n", name, err.message);
+  }
+  assert_int_equal(status, KIWI_OK);
+  return value;
+}
+
+static kiwi_params *load(const char *relative) {
+  char path[1024];
+  snprintf(path, sizeof path, "%s/%s", KIWI_SOURCE_DIR, relative);
+  kiwi_params *p = NULL;
+  kiwi_error err = KIWI_ERROR_INIT;
+  int status = kiwi_params_load(&p, path, &err);
+  if (status != KIWI_OK) {
+    print_error("%s\n", err.message);
+  }
+  assert_int_equal(status, KIWI_OK);
+  assert_non_null(p);
+  return p;
+}
+
+/* Table A1, with the unit conversions of MODEL.md section 4. */
+static void ethon_is_table_a1(void **state) {
+  (void)state;
+  kiwi_params *p = NULL;
+  assert_int_equal(kiwi_params_create_ethon(&p, NULL), KIWI_OK);
+  assert_close(get(p, "l"), 0.294, 0);
+  assert_close(get(p, "beta"), 60.0 * M_PI / 180.0, 1e-16);
+  assert_close(get(p, "r"), 0.051, 0);
+  assert_close(get(p, "m_r"), 40.0, 0);
+  assert_close(get(p, "R_r"), 0.270, 0);
+  assert_close(get(p, "h_r"), 0.800, 0);
+  assert_close(get(p, "m_wheel"), 0.238, 0);
+  assert_close(get(p, "g"), 9.81, 0);
+  assert_close(get(p, "n_1"), 0.127, 0);
+  assert_close(get(p, "n_2"), 1.0, 0);
+  const char *wheel[3] = {"1", "2", "3"};
+  for (int i = 0; i < 3; ++i) {
+    char name[16];
+    snprintf(name, sizeof name, "L_%s", wheel[i]);
+    assert_close(get(p, name), 0.000201, 0);
+    snprintf(name, sizeof name, "R_%s", wheel[i]);
+    assert_close(get(p, name), 1.7, 0);
+    snprintf(name, sizeof name, "kt_%s", wheel[i]);
+    assert_close(get(p, name), 0.0222, 0);
+    snprintf(name, sizeof name, "ke_%s", wheel[i]);
+    /* 0.0023 V/rpm = 0.0023 * 60 / (2 pi) V s/rad = 0.021963 V s/rad */
+    assert_close(get(p, name), 0.0023 * 60.0 / (2.0 * M_PI), 1e-15);
+    assert_close(get(p, name), 0.021963, 2e-5);
+    snprintf(name, sizeof name, "Theta_%s", wheel[i]);
+    assert_close(get(p, name), 0.024, 0);
+    snprintf(name, sizeof name, "B_%s", wheel[i]);
+    assert_close(get(p, name), 1.0, 0);
+  }
+  kiwi_params_free(p);
+}
+
+/* params/ethon.csv holds exactly the built-in values. */
+static void ethon_file_equals_builtin(void **state) {
+  (void)state;
+  kiwi_params *file = load("params/ethon.csv");
+  kiwi_params *builtin = NULL;
+  assert_int_equal(kiwi_params_create_ethon(&builtin, NULL), KIWI_OK);
+  for (size_t i = 0; i < kiwi_param_count(); ++i) {
+    const char *name = kiwi_param_name(i);
+    if (get(file, name) != get(builtin, name)) {
+      print_error("%s differs: %.17g vs %.17g\n", name, get(file, name),
+                  get(builtin, name));
+      fail();
+    }
+  }
+  kiwi_params_free(file);
+  kiwi_params_free(builtin);
+}
+
+/* The Robotino file converts motor-side data with Theta = J_m / n. */
+static void robotino_file(void **state) {
+  (void)state;
+  kiwi_params *p = load("params/robotino.csv");
+  double n = get(p, "n_1") * get(p, "n_2");
+  assert_close(n, 1.0 / 16.0, 1e-15);
+  assert_close(get(p, "Theta_2"), 7.1e-6 / n, 1e-12);
+  assert_close(get(p, "B_3"), 2.2e-5 / n, 1e-12);
+  assert_close(get(p, "kt_1"), get(p, "ke_1"), 0);
+  assert_close(get(p, "h_r"), 0.0, 0); /* optional, not given */
+  assert_close(get(p, "m_wheel"), 0.0, 0);
+  kiwi_params_free(p);
+}
+
+/* beta in rad, ke in V*s/rad, n_2 given; and a spreadsheet-style file
+ * (BOM, CRLF, spaces, reordered rows, commas in descriptions). */
+static void other_units_and_layouts(void **state) {
+  (void)state;
+  kiwi_params *p = load("tests/data/asymmetric.csv");
+  assert_close(get(p, "beta"), 0.9, 0);
+  assert_close(get(p, "ke_2"), 0.031, 0);
+  assert_close(get(p, "n_2"), 0.5, 0);
+  assert_close(get(p, "B_3"), 0.0, 0);
+  assert_close(get(p, "g"), 9.81, 0); /* optional: standard gravity */
+  kiwi_params_free(p);
+  p = load("tests/data/spreadsheet.csv");
+  assert_close(get(p, "beta"), 75.0 * M_PI / 180.0, 1e-15);
+  assert_close(get(p, "L_1"), 4e-4, 0);
+  assert_close(get(p, "L_2"), 4e-4, 0);
+  assert_close(get(p, "m_r"), 20.0, 0);
+  assert_close(get(p, "n_1"), 0.1, 0);
+  assert_close(get(p, "ke_3"), 0.003 * 60.0 / (2.0 * M_PI), 1e-15);
+  assert_close(get(p, "n_2"), 1.0, 0); /* optional: default 1 */
+  kiwi_params_free(p);
+}
+
+/* Setting by name: SI values, other units, bounds; refused values leave the
+ * handle as it was. */
+static void set_and_get(void **state) {
+  (void)state;
+  kiwi_params *p = NULL;
+  kiwi_error err = KIWI_ERROR_INIT;
+  assert_int_equal(kiwi_params_create_ethon(&p, NULL), KIWI_OK);
+  assert_int_equal(kiwi_params_set(p, "R_2", 2.5, &err), KIWI_OK);
+  assert_close(get(p, "R_2"), 2.5, 0);
+  assert_close(get(p, "R_1"), 1.7, 0); /* wheels are independent */
+
+  assert_int_equal(kiwi_params_set(p, "R_2", -1.7, &err), KIWI_EPARAM);
+  assert_int_equal(err.status, KIWI_EPARAM);
+  assert_message_has(err.message, "R_2: must be > 0 (got -1.7 ohm)");
+  assert_close(get(p, "R_2"), 2.5, 0);
+
+  assert_int_equal(kiwi_params_set(p, "B_1", 0.0, &err), KIWI_OK);
+  assert_int_equal(kiwi_params_set(p, "B_1", -0.1, &err), KIWI_EPARAM);
+  assert_message_has(err.message, "B_1: must be >= 0");
+  assert_int_equal(kiwi_params_set(p, "L_1", NAN, &err), KIWI_EPARAM);
+  assert_message_has(err.message, "L_1: must be a finite number");
+  assert_int_equal(kiwi_params_set(p, "L_1", INFINITY, &err), KIWI_EPARAM);
+
+  assert_int_equal(kiwi_params_set_with_unit(p, "beta", 45.0, "deg", &err),
+                   KIWI_OK);
+  assert_close(get(p, "beta"), M_PI / 4.0, 1e-16);
+  assert_int_equal(kiwi_params_set_with_unit(p, "beta", 90.0, "deg", &err),
+                   KIWI_EPARAM);
+  assert_message_has(err.message, "beta: must be > 0 and < 90 deg");
+  assert_int_equal(kiwi_params_set(p, "beta", M_PI / 2.0, &err), KIWI_EPARAM);
+  assert_message_has(err.message, "beta: must be > 0 and < 1.5707963267949 rad");
+  assert_int_equal(kiwi_params_set(p, "beta", 0.0, &err), KIWI_EPARAM);
+  assert_close(get(p, "beta"), M_PI / 4.0, 1e-16);
+
+  assert_int_equal(kiwi_params_set_with_unit(p, "ke_1", 0.0023, "V/rpm", &err),
+                   KIWI_OK);
+  assert_close(get(p, "ke_1"), 0.021963382146681610, 1e-15);
+  assert_int_equal(kiwi_params_set_with_unit(p, "ke_1", 1.0, "V/s", &err),
+                   KIWI_EPARAM);
+  assert_message_has(err.message, "unit 'V/s' not accepted (use V*s/rad or V/rpm)");
+  assert_int_equal(kiwi_params_set_with_unit(p, "ke_1", 1.0, NULL, &err),
+                   KIWI_EARG);
+
+  assert_int_equal(kiwi_params_set(p, "R_4", 1.0, &err), KIWI_EPARAM);
+  assert_message_has(err.message, "R_4: unknown parameter");
+  double value = 0.0;
+  assert_int_equal(kiwi_params_get(p, "r ", &value, &err), KIWI_EPARAM);
+  assert_int_equal(kiwi_params_get(p, NULL, &value, &err), KIWI_EARG);
+  assert_int_equal(kiwi_params_get(p, "r", NULL, &err), KIWI_EARG);
+  assert_int_equal(kiwi_params_get(NULL, "r", &value, &err), KIWI_EARG);
+  assert_message_has(err.message, "kiwi_params_get: params is NULL");
+  /* a NULL error record is allowed everywhere */
+  assert_int_equal(kiwi_params_set(p, "R_2", -1.0, NULL), KIWI_EPARAM);
+  kiwi_params_free(p);
+}
+
+static void copy_is_independent(void **state) {
+  (void)state;
+  kiwi_params *p = NULL, *q = NULL;
+  assert_int_equal(kiwi_params_create_ethon(&p, NULL), KIWI_OK);
+  assert_int_equal(kiwi_params_copy(&q, p, NULL), KIWI_OK);
+  assert_int_equal(kiwi_params_set(q, "m_r", 12.0, NULL), KIWI_OK);
+  assert_close(get(p, "m_r"), 40.0, 0);
+  assert_close(get(q, "m_r"), 12.0, 0);
+  kiwi_params_free(q);
+  kiwi_params_free(p);
+  assert_int_equal(kiwi_params_copy(&q, NULL, NULL), KIWI_EARG);
+  assert_null(q);
+  assert_int_equal(kiwi_params_copy(NULL, p, NULL), KIWI_EARG);
+  assert_int_equal(kiwi_params_create_ethon(NULL, NULL), KIWI_EARG);
+  kiwi_params_free(NULL);
+}
+
+static void name_table(void **state) {
+  (void)state;
+  assert_int_equal(kiwi_param_count(), 28);
+  assert_string_equal(kiwi_param_name(0), "l");
+  assert_string_equal(kiwi_param_unit(1), "rad");
+  assert_null(kiwi_param_name(28));
+  assert_null(kiwi_param_unit(28));
+  assert_null(kiwi_param_description(28));
+  assert_int_equal(kiwi_param_is_required(28), 0);
+  int required = 0;
+  for (size_t i = 0; i < kiwi_param_count(); ++i) {
+    required += kiwi_param_is_required(i);
+    assert_non_null(kiwi_param_description(i));
+  }
+  assert_int_equal(required, 24); /* all but h_r, m_wheel, g, n_2 */
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(ethon_is_table_a1),
+      cmocka_unit_test(ethon_file_equals_builtin),
+      cmocka_unit_test(robotino_file),
+      cmocka_unit_test(other_units_and_layouts),
+      cmocka_unit_test(set_and_get),
+      cmocka_unit_test(copy_is_independent),
+      cmocka_unit_test(name_table),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}

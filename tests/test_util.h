@@ -1,0 +1,76 @@
+/*
+ * Helpers shared by the cmocka tests: numerical comparisons that print both
+ * numbers when they fail, and message checks.
+ */
+#ifndef KIWI_TEST_UTIL_H
+#define KIWI_TEST_UTIL_H
+
+#include <float.h>
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+/* |actual - expected| <= tol * max(1, |expected|) (relative, absolute at 0). */
+#define assert_close(actual, expected, tol)                                    \
+  kiwi_test_close((actual), (expected), (tol), #actual, __FILE__, __LINE__)
+
+static inline void kiwi_test_close(double actual, double expected, double tol,
+                                   const char *what, const char *file,
+                                   int line) {
+  double scale = fabs(expected) > 1.0 ? fabs(expected) : 1.0;
+  if (!(fabs(actual - expected) <= tol * scale)) {
+    print_error("%s = %.17g, expected %.17g (tolerance %g relative)\n", what,
+                actual, expected, tol);
+    _fail(file, line);
+  }
+}
+
+/* Entry-wise relative comparison of two arrays of `count` doubles:
+ * |a_k - e_k| <= tol |e_k| + 8 eps max|e|. The second term admits rounding
+ * noise where one side computes an exact zero and the other a numerical one
+ * (an inverse computed by LU, say); it is 1.8e-15 of the largest entry. */
+#define assert_array_close(actual, expected, count, tol)                       \
+  kiwi_test_array_close((actual), (expected), (count), (tol), #actual,         \
+                        __FILE__, __LINE__)
+
+static inline void kiwi_test_array_close(const double *actual,
+                                         const double *expected, size_t count,
+                                         double tol, const char *what,
+                                         const char *file, int line) {
+  double largest = 0.0;
+  for (size_t k = 0; k < count; ++k) {
+    largest = fmax(largest, fabs(expected[k]));
+  }
+  for (size_t k = 0; k < count; ++k) {
+    double error = fabs(actual[k] - expected[k]);
+    if (!(error <= tol * fabs(expected[k]) + 8.0 * DBL_EPSILON * largest)) {
+      print_error("%s[%zu] = %.17g, expected %.17g (relative tolerance %g)\n",
+                  what, k, actual[k], expected[k], tol);
+      _fail(file, line);
+    }
+  }
+}
+
+/* The message contains `needle`. */
+#define assert_message_has(message, needle)                                    \
+  kiwi_test_has((message), (needle), __FILE__, __LINE__)
+
+static inline void kiwi_test_has(const char *message, const char *needle,
+                                 const char *file, int line) {
+  if (message == NULL || strstr(message, needle) == NULL) {
+    print_error("message \"%s\" does not contain \"%s\"\n",
+                message ? message : "(null)", needle);
+    _fail(file, line);
+  }
+}
+
+#endif /* KIWI_TEST_UTIL_H */
