@@ -93,9 +93,18 @@ if(KIWI_BUILD_CLI)
   add_subdirectory(src/cli)
 endif()
 
+option(KIWI_BUILD_EXAMPLES "Build the example programs" ON)
+option(KIWI_BUILD_BENCH "Build the benchmark programs" ON)
+
 if(KIWI_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(KIWI_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(KIWI_BUILD_BENCH)
+  add_subdirectory(bench)
 endif()
 
 # ---- installation: library, headers, CMake package, pkg-config file ------

@@ -1,0 +1,125 @@
+/*
+ * Benchmark of the core: reading a parameter file, building the 9-state
+ * model, and one kinematic conversion. Prints the median time per call over
+ * batches, and the peak resident memory of the process.
+ *
+ *   ./build/bench/bench_model [params/ethon.csv]
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include <kiwi.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/resource.h>
+#include <time.h>
+
+enum { BATCHES = 21 };
+
+static double now(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static int by_value(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+typedef int (*task)(void *context);
+
+/* Median seconds per call of `run`, over BATCHES batches of `calls`. */
+static double median_seconds(task run, void *context, int calls) {
+  double per_call[BATCHES];
+  for (int b = 0; b < BATCHES; ++b) {
+    double start = now();
+    for (int k = 0; k < calls; ++k) {
+      if (run(context) != KIWI_OK) {
+        fprintf(stderr, "bench_model: a call failed\n");
+        exit(1);
+      }
+    }
+    per_call[b] = (now() - start) / calls;
+  }
+  qsort(per_call, BATCHES, sizeof per_call[0], by_value);
+  return per_call[BATCHES / 2];
+}
+
+typedef struct context {
+  const char *path;
+  char *text;
+  size_t length;
+  kiwi_params *params;
+  double sink;
+} context;
+
+static int parse_text(void *c) {
+  context *ctx = c;
+  kiwi_params *p = NULL;
+  int status = kiwi_params_parse(&p, ctx->text, ctx->length, ctx->path, NULL);
+  kiwi_params_free(p);
+  return status;
+}
+
+static int load_file(void *c) {
+  context *ctx = c;
+  kiwi_params *p = NULL;
+  int status = kiwi_params_load(&p, ctx->path, NULL);
+  kiwi_params_free(p);
+  return status;
+}
+
+static int build_model(void *c) {
+  context *ctx = c;
+  kiwi_lti *sys = NULL;
+  int status = kiwi_model_create(&sys, ctx->params, NULL);
+  if (status == KIWI_OK) {
+    ctx->sink += kiwi_lti_data(sys, KIWI_LTI_A)[30];
+  }
+  kiwi_lti_free(sys);
+  return status;
+}
+
+static int wheels_to_body(void *c) {
+  context *ctx = c;
+  double wheels[3] = {ctx->sink, 1.0, -1.0}, body[3];
+  int status = kiwi_wheels_to_body(ctx->params, wheels, body, NULL);
+  ctx->sink = 1e-9 * body[0];
+  return status;
+}
+
+int main(int argc, char **argv) {
+  context ctx = {argc > 1 ? argv[1] : "params/ethon.csv", NULL, 0, NULL, 0.0};
+  FILE *file = fopen(ctx.path, "rb");
+  if (file == NULL) {
+    fprintf(stderr, "bench_model: cannot open %s (run from the source tree "
+                    "or give the file)\n", ctx.path);
+    return 2;
+  }
+  ctx.text = malloc(KIWI_PARAMS_MAX_FILE_SIZE);
+  ctx.length = ctx.text ? fread(ctx.text, 1, KIWI_PARAMS_MAX_FILE_SIZE, file)
+                        : 0;
+  fclose(file);
+  kiwi_error err = KIWI_ERROR_INIT;
+  if (ctx.text == NULL || kiwi_params_load(&ctx.params, ctx.path, &err)) {
+    fprintf(stderr, "bench_model: %s\n", err.message);
+    return 2;
+  }
+  printf("libkiwidrive %s, %s\n", kiwi_version_string(), ctx.path);
+  printf("%-34s %12s\n", "task", "median");
+  printf("%-34s %9.3f us\n", "parse parameter text (memory)",
+         1e6 * median_seconds(parse_text, &ctx, 2000));
+  printf("%-34s %9.3f us\n", "load parameter file (disk)",
+         1e6 * median_seconds(load_file, &ctx, 500));
+  printf("%-34s %9.3f us\n", "build the 9-state model",
+         1e6 * median_seconds(build_model, &ctx, 20000));
+  printf("%-34s %9.3f ns\n", "wheel speeds -> body velocity",
+         1e9 * median_seconds(wheels_to_body, &ctx, 1000000));
+  struct rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  printf("%-34s %9ld KiB\n", "peak resident memory", usage.ru_maxrss);
+  kiwi_params_free(ctx.params);
+  free(ctx.text);
+  return ctx.sink == 12345.678 ? 3 : 0; /* keep the results alive */
+}
