@@ -36,6 +36,7 @@ endif()
 
 set(KIWI_SOURCES
   src/decimal.c
+  src/file_read.c
   src/kinematics.c
   src/lti.c
   src/mass_matrix.c

@@ -1,0 +1,48 @@
+/*
+ * Whole-file reading for the parameter and system readers. Input files are
+ * small by nature; the limit keeps a wrong path (a disk image, /dev/zero)
+ * from exhausting memory.
+ */
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "error.h"
+#include "file_read.h"
+
+int kiwi__read_file(const char *path, size_t limit, const char *what,
+                    char **text, size_t *length, kiwi_error *err) {
+  *text = NULL;
+  *length = 0;
+  FILE *file = fopen(path, "rb");
+  if (file == NULL) {
+    return kiwi__fail(err, KIWI_EIO, "%s: cannot open: %s", path,
+                      strerror(errno));
+  }
+  /* One byte more than the limit tells an over-long file from a full one. */
+  size_t capacity = limit + 1;
+  char *buffer = malloc(capacity);
+  if (buffer == NULL) {
+    fclose(file);
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate %zu bytes", path,
+                      capacity);
+  }
+  size_t got = fread(buffer, 1, capacity, file);
+  int failed = ferror(file);
+  int saved = errno;
+  fclose(file);
+  if (failed) {
+    free(buffer);
+    return kiwi__fail(err, KIWI_EIO, "%s: cannot read: %s", path,
+                      strerror(saved));
+  }
+  if (got > limit) {
+    free(buffer);
+    return kiwi__fail(err, KIWI_EPARSE, "%s: larger than %zu bytes: not a %s",
+                      path, limit, what);
+  }
+  *text = buffer;
+  *length = got;
+  return KIWI_OK;
+}
