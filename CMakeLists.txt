@@ -16,12 +16,17 @@ set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
 set(CMAKE_C_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
 find_library(KIWI_LIBM m)
+# SLICOT (Fortran 77; Debian ships no pkg-config file for it). Its shared
+# library brings libgfortran along by itself.
+find_library(KIWI_SLICOT slicot REQUIRED)
+pkg_check_modules(LAPACK REQUIRED IMPORTED_TARGET lapack)
+
 
 # Warnings for every target of this project (not for consumers).
 add_library(kiwi_warnings INTERFACE)
@@ -35,10 +40,19 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 
 set(KIWI_SOURCES
+  src/analysis_poles.c
+  src/analysis_structure.c
+  src/analysis_zeros.c
+  src/dc_gain.c
   src/decimal.c
+  src/dense.c
+  src/frequency.c
+  src/transfer.c
   src/file_read.c
+  src/json.c
   src/kinematics.c
   src/lti.c
+  src/lti_json.c
   src/mass_matrix.c
   src/model.c
   src/params.c
@@ -84,7 +98,8 @@ foreach(target kiwi kiwi_static)
       $<BUILD_INTERFACE:${KIWI_GENERATED_INCLUDE}>
       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE src)
-  target_link_libraries(${target} PRIVATE PkgConfig::LAPACKE $<BUILD_INTERFACE:kiwi_warnings>)
+  target_link_libraries(${target} PRIVATE ${KIWI_SLICOT} PkgConfig::LAPACKE
+    PkgConfig::LAPACK $<BUILD_INTERFACE:kiwi_warnings>)
   if(KIWI_LIBM)
     target_link_libraries(${target} PRIVATE ${KIWI_LIBM})
   endif()

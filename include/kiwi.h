@@ -19,12 +19,15 @@
 #ifndef KIWI_H
 #define KIWI_H
 
+#include "kiwi/analysis.h"
 #include "kiwi/export.h"
+#include "kiwi/frequency.h"
 #include "kiwi/kinematics.h"
 #include "kiwi/lti.h"
 #include "kiwi/model.h"
 #include "kiwi/params.h"
 #include "kiwi/status.h"
+#include "kiwi/transfer.h"
 #include "kiwi/version.h"
 
 #endif /* KIWI_H */

@@ -383,7 +383,7 @@ static void help_and_version(void **state) {
   run_free(&r);
   r = kiwi("model --help");
   assert_int_equal(r.status, 0);
-  assert_message_has(r.out, "Usage: kiwi model [--params FILE]");
+  assert_message_has(r.out, "Usage: kiwi model [--params FILE | --system FILE.json]");
   run_free(&r);
   r = kiwi("params -h");
   assert_int_equal(r.status, 0);

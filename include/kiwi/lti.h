@@ -116,6 +116,30 @@ KIWI_EXPORT int kiwi_lti_set_name(kiwi_lti *sys, kiwi_lti_signal kind,
                                   size_t index, const char *name,
                                   const char *unit, kiwi_error *err);
 
+/* ---- reading a system from JSON ---------------------------------------- */
+
+/* Largest system file accepted, bytes. */
+#define KIWI_LTI_MAX_JSON_SIZE (64u * 1024u * 1024u)
+
+/*
+ * New system from JSON text: an object with "A", "B", "C" (arrays of rows
+ * of numbers), optionally "D" (absent: zero) and "ts" (s; absent or 0:
+ * continuous), and optionally "states", "inputs", "outputs" and
+ * "state_units", "input_units", "output_units" (arrays of strings). Other
+ * members are ignored, so the output of `kiwi model --format json` reads
+ * back. `source` names the text in messages ("sys.json:3: \"B\": row 2 has 4
+ * entries, row 1 has 3"); NULL gives "<memory>". Malformed JSON, ragged
+ * rows, mismatched sizes, non-numbers and duplicate members give
+ * KIWI_EPARSE.
+ */
+KIWI_EXPORT int kiwi_lti_read_json(kiwi_lti **out, const char *text,
+                                   size_t length, const char *source,
+                                   kiwi_error *err);
+
+/* The same from the file at `path` (at most KIWI_LTI_MAX_JSON_SIZE bytes). */
+KIWI_EXPORT int kiwi_lti_load_json(kiwi_lti **out, const char *path,
+                                   kiwi_error *err);
+
 #ifdef __cplusplus
 }
 #endif

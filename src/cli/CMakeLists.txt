@@ -2,10 +2,13 @@ add_executable(kiwi_cli
   main.c
   options.c
   output.c
+  cmd_analyze.c
+  cmd_frequency.c
   cmd_model.c
-  cmd_params.c)
+  cmd_params.c
+  cmd_transfer.c)
 set_target_properties(kiwi_cli PROPERTIES
   OUTPUT_NAME kiwi
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-target_link_libraries(kiwi_cli PRIVATE kiwi kiwi_warnings)
+target_link_libraries(kiwi_cli PRIVATE kiwi kiwi_warnings ${KIWI_LIBM})
 install(TARGETS kiwi_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

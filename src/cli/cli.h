@@ -18,9 +18,21 @@ typedef enum kiwi_cli_format {
   KIWI_FORMAT_CSV = 4
 } kiwi_cli_format;
 
+/* Groups of options a command accepts. */
+enum {
+  KIWI_OPT_PARAMS = 1, /* --params */
+  KIWI_OPT_SYSTEM = 2, /* --system */
+  KIWI_OPT_FREQ = 4    /* --w, --w-min, --w-max, --points */
+};
+
 typedef struct kiwi_cli_options {
   const char *params_path; /* NULL: the built-in Ethon */
+  const char *system_path; /* NULL: the Kiwi model of params_path */
   kiwi_cli_format format;
+  const char *w_list; /* --w W1,W2,... */
+  double w_min, w_max; /* rad/s; valid when has_range */
+  size_t points;
+  int has_range, has_points;
   int help;
 } kiwi_cli_options;
 
@@ -30,11 +42,18 @@ typedef struct kiwi_cli_command {
   const char *summary;
   const char *usage;  /* printed by `kiwi NAME --help` */
   unsigned formats;   /* the kiwi_cli_format values it accepts */
+  kiwi_cli_format default_format;
+  unsigned options;   /* the KIWI_OPT_* groups it accepts */
   int (*run)(const kiwi_cli_options *options);
 } kiwi_cli_command;
 
 extern const kiwi_cli_command kiwi_cli_model;
 extern const kiwi_cli_command kiwi_cli_params;
+extern const kiwi_cli_command kiwi_cli_analyze;
+extern const kiwi_cli_command kiwi_cli_tf;
+extern const kiwi_cli_command kiwi_cli_zpk;
+extern const kiwi_cli_command kiwi_cli_bode;
+extern const kiwi_cli_command kiwi_cli_nyquist;
 
 /*
  * Reads argv[1..argc-1] of a command into *options. Returns -1 to go on, or
@@ -51,11 +70,34 @@ int kiwi_cli_fail(const kiwi_error *err, int status);
 int kiwi_cli_load_params(const kiwi_cli_options *options, kiwi_params **out,
                          kiwi_error *err);
 
+/* The system named by the options: --system FILE.json, or the Kiwi model
+ * of --params FILE (or of the built-in Ethon). */
+int kiwi_cli_load_system(const kiwi_cli_options *options, kiwi_lti **out,
+                         kiwi_error *err);
+
+/* What the options name, for headings: the file, or the built-in Ethon. */
+const char *kiwi_cli_source(const kiwi_cli_options *options);
+
 /* Ends a command's output: flushes stdout, reporting a write failure. */
 int kiwi_cli_finish(void);
 
 /* JSON string (with quotes) for plain text; escapes what JSON needs. */
 void kiwi_cli_json_string(FILE *out, const char *text);
+
+/* A number in JSON: %.17g, or null when it is not finite. */
+void kiwi_cli_json_number(FILE *out, double value);
+
+/* A JSON array of `count` complex values given as (re, im) pairs:
+ * [[re, im], ...]. */
+void kiwi_cli_json_complex(FILE *out, const double *pairs, size_t count);
+
+/* A JSON array of names of one signal kind. */
+void kiwi_cli_json_names(FILE *out, const kiwi_lti *sys, kiwi_lti_signal kind,
+                         int units);
+
+/* A complex number for people, "-30.5488" or "-1.5 + 2.25i", written into
+ * dst (capacity bytes); returns dst. */
+char *kiwi_cli_text_complex(char *dst, size_t capacity, double re, double im);
 
 /* A row-major matrix in each format; rows/cols label it in text and CSV. */
 void kiwi_cli_print_matrix(FILE *out, kiwi_cli_format format, char label,

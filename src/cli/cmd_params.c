@@ -62,9 +62,7 @@ static int kiwi_cli_params_run(const kiwi_cli_options *options) {
   if (status != KIWI_OK) {
     return kiwi_cli_fail(&err, status);
   }
-  kiwi_cli_params_print(params, options->format,
-                        options->params_path != NULL ? options->params_path
-                                                     : "the built-in MOGI Ethon");
+  kiwi_cli_params_print(params, options->format, kiwi_cli_source(options));
   kiwi_params_free(params);
   return kiwi_cli_finish();
 }
@@ -72,4 +70,5 @@ static int kiwi_cli_params_run(const kiwi_cli_options *options) {
 const kiwi_cli_command kiwi_cli_params = {
     "params", "validate a parameter file and print it in SI units",
     kiwi_cli_params_usage,
-    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON | KIWI_FORMAT_CSV, kiwi_cli_params_run};
+    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON | KIWI_FORMAT_CSV, KIWI_FORMAT_TEXT,
+    KIWI_OPT_PARAMS, kiwi_cli_params_run};

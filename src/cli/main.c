@@ -6,8 +6,9 @@
 
 #include "cli.h"
 
-static const kiwi_cli_command *const kiwi_cli_commands[] = {&kiwi_cli_model,
-                                                           &kiwi_cli_params};
+static const kiwi_cli_command *const kiwi_cli_commands[] = {
+    &kiwi_cli_model, &kiwi_cli_params, &kiwi_cli_analyze, &kiwi_cli_tf,
+    &kiwi_cli_zpk,   &kiwi_cli_bode,   &kiwi_cli_nyquist};
 #define KIWI_CLI_COMMAND_COUNT                                                 \
   (sizeof kiwi_cli_commands / sizeof kiwi_cli_commands[0])
 
@@ -25,8 +26,10 @@ static void kiwi_cli_help(FILE *out) {
             kiwi_cli_commands[k]->summary);
   }
   fputs("\n"
-        "Every command takes --params FILE (default: the built-in MOGI Ethon)\n"
-        "and --help. 'kiwi --version' prints the version.\n"
+        "Every command takes --params FILE (default: the built-in MOGI Ethon);\n"
+        "all but params take --system FILE.json (any state-space system) in\n"
+        "its place. 'kiwi COMMAND --help' explains a command; 'kiwi --version'\n"
+        "prints the version.\n"
         "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n",
         out);
 }

@@ -1,11 +1,41 @@
 /*
- * Options shared by the kiwi commands, and the mapping from library status
- * to exit status.
+ * Options shared by the kiwi commands, read from one table, and the mapping
+ * from library status to exit status.
  */
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
+
+/* Largest --points and --w count accepted. */
+#define KIWI_CLI_MAX_POINTS 1000000u
+
+typedef enum kiwi_cli_kind {
+  KIWI_KIND_PARAMS,
+  KIWI_KIND_SYSTEM,
+  KIWI_KIND_FORMAT,
+  KIWI_KIND_W,
+  KIWI_KIND_W_MIN,
+  KIWI_KIND_W_MAX,
+  KIWI_KIND_POINTS
+} kiwi_cli_kind;
+
+static const struct {
+  const char *name;
+  unsigned group; /* 0: every command */
+  kiwi_cli_kind kind;
+} kiwi_cli_table[] = {
+    {"--params", KIWI_OPT_PARAMS, KIWI_KIND_PARAMS},
+    {"--system", KIWI_OPT_SYSTEM, KIWI_KIND_SYSTEM},
+    {"--format", 0, KIWI_KIND_FORMAT},
+    {"--w", KIWI_OPT_FREQ, KIWI_KIND_W},
+    {"--w-min", KIWI_OPT_FREQ, KIWI_KIND_W_MIN},
+    {"--w-max", KIWI_OPT_FREQ, KIWI_KIND_W_MAX},
+    {"--points", KIWI_OPT_FREQ, KIWI_KIND_POINTS},
+};
+#define KIWI_CLI_TABLE_SIZE (sizeof kiwi_cli_table / sizeof kiwi_cli_table[0])
 
 static const struct {
   const char *name;
@@ -21,25 +51,95 @@ static int kiwi_cli_usage_error(const kiwi_cli_command *command,
   return KIWI_EXIT_USAGE;
 }
 
-static int kiwi_cli_set_format(const kiwi_cli_command *command,
-                               const char *value, kiwi_cli_options *options) {
-  for (size_t k = 0; k < sizeof kiwi_cli_formats / sizeof kiwi_cli_formats[0];
-       ++k) {
-    if (strcmp(value, kiwi_cli_formats[k].name) == 0 &&
-        (command->formats & (unsigned)kiwi_cli_formats[k].format) != 0) {
-      options->format = kiwi_cli_formats[k].format;
-      return -1;
+/* A finite number that fills the whole argument, or -1. */
+static int kiwi_cli_number(const char *text, double *value) {
+  char *end = NULL;
+  *value = strtod(text, &end);
+  return (end != text && *end == '\0' && isfinite(*value)) ? 0 : -1;
+}
+
+static int kiwi_cli_set(const kiwi_cli_command *command, kiwi_cli_kind kind,
+                        const char *name, const char *value,
+                        kiwi_cli_options *options) {
+  double number = 0.0;
+  switch (kind) {
+  case KIWI_KIND_PARAMS:
+  case KIWI_KIND_SYSTEM:
+    if (value[0] == '\0') {
+      return kiwi_cli_usage_error(command, "empty file name for", name);
     }
+    *(kind == KIWI_KIND_PARAMS ? &options->params_path
+                               : &options->system_path) = value;
+    return -1;
+  case KIWI_KIND_FORMAT:
+    for (size_t k = 0; k < 3; ++k) {
+      if (strcmp(value, kiwi_cli_formats[k].name) == 0 &&
+          (command->formats & (unsigned)kiwi_cli_formats[k].format) != 0) {
+        options->format = kiwi_cli_formats[k].format;
+        return -1;
+      }
+    }
+    return kiwi_cli_usage_error(command, "unsupported --format", value);
+  case KIWI_KIND_W:
+    options->w_list = value;
+    return -1;
+  case KIWI_KIND_W_MIN:
+  case KIWI_KIND_W_MAX:
+    if (kiwi_cli_number(value, &number) != 0 || number <= 0.0) {
+      return kiwi_cli_usage_error(
+          command, kind == KIWI_KIND_W_MIN
+                       ? "--w-min needs a frequency > 0 in rad/s, not"
+                       : "--w-max needs a frequency > 0 in rad/s, not",
+          value);
+    }
+    *(kind == KIWI_KIND_W_MIN ? &options->w_min : &options->w_max) = number;
+    return -1;
+  case KIWI_KIND_POINTS:
+    if (kiwi_cli_number(value, &number) != 0 || number < 1.0 ||
+        number > KIWI_CLI_MAX_POINTS || number != floor(number)) {
+      return kiwi_cli_usage_error(command,
+                                  "--points needs a whole number from 1 to "
+                                  "1000000, not",
+                                  value);
+    }
+    options->points = (size_t)number;
+    options->has_points = 1;
+    return -1;
   }
-  return kiwi_cli_usage_error(command, "unsupported --format", value);
+  return -1;
+}
+
+/* Combinations the table cannot express. */
+static int kiwi_cli_check(const kiwi_cli_command *command,
+                          const kiwi_cli_options *options, const int *seen) {
+  if (options->params_path != NULL && options->system_path != NULL) {
+    return kiwi_cli_usage_error(command, "give one of --params and --system, "
+                                         "not both:",
+                                "--system");
+  }
+  int range = seen[KIWI_KIND_W_MIN] || seen[KIWI_KIND_W_MAX];
+  if (options->w_list != NULL && (range || options->has_points)) {
+    return kiwi_cli_usage_error(command,
+                                "--w lists the frequencies; it does not go "
+                                "with",
+                                range ? "--w-min/--w-max" : "--points");
+  }
+  if (seen[KIWI_KIND_W_MIN] != seen[KIWI_KIND_W_MAX]) {
+    return kiwi_cli_usage_error(command, "give both ends of the range:",
+                                seen[KIWI_KIND_W_MIN] ? "--w-max" : "--w-min");
+  }
+  if (range && options->w_min > options->w_max) {
+    return kiwi_cli_usage_error(command, "--w-min is above --w-max:",
+                                "--w-min");
+  }
+  return -1;
 }
 
 int kiwi_cli_parse(const kiwi_cli_command *command, int argc, char **argv,
                    kiwi_cli_options *options) {
-  options->params_path = NULL;
-  options->format = KIWI_FORMAT_TEXT;
-  options->help = 0;
-  int format_seen = 0;
+  memset(options, 0, sizeof *options);
+  options->format = command->default_format;
+  int seen[KIWI_KIND_POINTS + 1] = {0};
   for (int i = 1; i < argc; ++i) {
     const char *arg = argv[i];
     if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
@@ -53,38 +153,36 @@ int kiwi_cli_parse(const kiwi_cli_command *command, int argc, char **argv,
     /* --name=value or --name value */
     const char *equals = strchr(arg, '=');
     size_t length = equals != NULL ? (size_t)(equals - arg) : strlen(arg);
-    const char *value = equals != NULL ? equals + 1 : NULL;
-    int is_params = length == 8 && strncmp(arg, "--params", 8) == 0;
-    int is_format = length == 8 && strncmp(arg, "--format", 8) == 0;
-    if (!is_params && !is_format) {
+    size_t k = 0;
+    while (k < KIWI_CLI_TABLE_SIZE &&
+           !(strlen(kiwi_cli_table[k].name) == length &&
+             strncmp(arg, kiwi_cli_table[k].name, length) == 0 &&
+             (kiwi_cli_table[k].group == 0 ||
+              (command->options & kiwi_cli_table[k].group) != 0))) {
+      ++k;
+    }
+    if (k == KIWI_CLI_TABLE_SIZE) {
       return kiwi_cli_usage_error(command, "unknown option", arg);
     }
+    const char *name = kiwi_cli_table[k].name;
+    const char *value = equals != NULL ? equals + 1 : NULL;
     if (value == NULL) {
       if (i + 1 >= argc) {
         return kiwi_cli_usage_error(command, "missing value after", arg);
       }
       value = argv[++i];
     }
-    if (is_params) {
-      if (options->params_path != NULL) {
-        return kiwi_cli_usage_error(command, "option given twice:", "--params");
-      }
-      if (value[0] == '\0') {
-        return kiwi_cli_usage_error(command, "empty file name for", "--params");
-      }
-      options->params_path = value;
-    } else {
-      if (format_seen) {
-        return kiwi_cli_usage_error(command, "option given twice:", "--format");
-      }
-      format_seen = 1;
-      int status = kiwi_cli_set_format(command, value, options);
-      if (status >= 0) {
-        return status;
-      }
+    if (seen[kiwi_cli_table[k].kind]++) {
+      return kiwi_cli_usage_error(command, "option given twice:", name);
+    }
+    int status = kiwi_cli_set(command, kiwi_cli_table[k].kind, name, value,
+                              options);
+    if (status >= 0) {
+      return status;
     }
   }
-  return -1;
+  options->has_range = seen[KIWI_KIND_W_MIN];
+  return kiwi_cli_check(command, options, seen);
 }
 
 int kiwi_cli_fail(const kiwi_error *err, int status) {
@@ -100,6 +198,28 @@ int kiwi_cli_load_params(const kiwi_cli_options *options, kiwi_params **out,
     return kiwi_params_create_ethon(out, err);
   }
   return kiwi_params_load(out, options->params_path, err);
+}
+
+int kiwi_cli_load_system(const kiwi_cli_options *options, kiwi_lti **out,
+                         kiwi_error *err) {
+  if (options->system_path != NULL) {
+    return kiwi_lti_load_json(out, options->system_path, err);
+  }
+  kiwi_params *params = NULL;
+  int status = kiwi_cli_load_params(options, &params, err);
+  if (status == KIWI_OK) {
+    status = kiwi_model_create(out, params, err);
+  }
+  kiwi_params_free(params);
+  return status;
+}
+
+const char *kiwi_cli_source(const kiwi_cli_options *options) {
+  if (options->system_path != NULL) {
+    return options->system_path;
+  }
+  return options->params_path != NULL ? options->params_path
+                                      : "the built-in MOGI Ethon";
 }
 
 int kiwi_cli_finish(void) {

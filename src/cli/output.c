@@ -2,6 +2,7 @@
  * Printing matrices and strings in the three output formats. Numbers in JSON
  * and CSV use %.17g, which reads back to the same double.
  */
+#include <math.h>
 #include <stdio.h>
 
 #include "cli.h"
@@ -86,4 +87,50 @@ void kiwi_cli_print_matrix(FILE *out, kiwi_cli_format format, char label,
                          col_kind);
     break;
   }
+}
+
+void kiwi_cli_json_number(FILE *out, double value) {
+  if (isfinite(value)) {
+    fprintf(out, "%.17g", value);
+  } else {
+    fputs("null", out);
+  }
+}
+
+void kiwi_cli_json_complex(FILE *out, const double *pairs, size_t count) {
+  fputc('[', out);
+  for (size_t k = 0; k < count; ++k) {
+    fputs(k == 0 ? "[" : ", [", out);
+    kiwi_cli_json_number(out, pairs[2 * k]);
+    fputs(", ", out);
+    kiwi_cli_json_number(out, pairs[2 * k + 1]);
+    fputc(']', out);
+  }
+  fputc(']', out);
+}
+
+void kiwi_cli_json_names(FILE *out, const kiwi_lti *sys, kiwi_lti_signal kind,
+                         int units) {
+  size_t count = kind == KIWI_LTI_STATE
+                     ? kiwi_lti_states(sys)
+                     : (kind == KIWI_LTI_INPUT ? kiwi_lti_inputs(sys)
+                                               : kiwi_lti_outputs(sys));
+  fputc('[', out);
+  for (size_t i = 0; i < count; ++i) {
+    fputs(i == 0 ? "" : ", ", out);
+    kiwi_cli_json_string(out, units ? kiwi_lti_unit(sys, kind, i)
+                                    : kiwi_lti_name(sys, kind, i));
+  }
+  fputc(']', out);
+}
+
+char *kiwi_cli_text_complex(char *dst, size_t capacity, double re,
+                            double im) {
+  if (im == 0.0) {
+    snprintf(dst, capacity, "%.6g", re);
+  } else {
+    snprintf(dst, capacity, "%.6g %c %.6gi", re, im < 0.0 ? '-' : '+',
+             fabs(im));
+  }
+  return dst;
 }

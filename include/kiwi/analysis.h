@@ -1,0 +1,157 @@
+/*
+ * libkiwidrive: structural and modal analysis of any LTI system
+ * (kiwi/lti.h), continuous or discrete: controllability and observability,
+ * poles, invariant zeros, stability, damping, DC gain.
+ *
+ * Rank decisions are made on orthogonal staircase forms (SLICOT AB01ND,
+ * after scaling with TB01ID), never on the rank of [B AB ... A^(n-1)B],
+ * which is numerically meaningless for badly scaled systems: the Kiwi model
+ * is controllable, yet that matrix has numerical rank 3 in double precision.
+ *
+ * Complex numbers are returned as pairs of doubles (re, im) in arrays of
+ * 2 * count doubles. Poles and zeros are sorted by real part, then
+ * imaginary part, ascending; a conjugate pair therefore appears as
+ * (a, -b), (a, +b).
+ *
+ * Thread safety: pure functions of const arguments; every call allocates
+ * its own workspace.
+ */
+#ifndef KIWI_ANALYSIS_H
+#define KIWI_ANALYSIS_H
+
+#include <stddef.h>
+
+#include "kiwi/export.h"
+#include "kiwi/lti.h"
+#include "kiwi/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Tolerances of the analyses. Start from KIWI_ANALYSIS_OPTIONS_INIT or
+ * kiwi_analysis_options_init(); a NULL options pointer means the defaults. */
+typedef struct kiwi_analysis_options {
+  unsigned version; /* KIWI_ANALYSIS_OPTIONS_VERSION */
+  /* Rank tolerance of the staircase forms (controllability, observability,
+   * per-channel minimal realisations): a block whose estimated reciprocal
+   * condition number is below it counts as rank deficient. <= 0: SLICOT's
+   * default n^2 eps. Dimensionless. */
+  double rank_tol;
+  /* 1: scale (A, B, C) with SLICOT TB01ID before rank decisions and zero
+   * computations (default); 0: use the matrices as given. */
+  int balance;
+  /* Relative distance to the stability boundary within which a pole counts
+   * as on it: |Re p| <= boundary_tol * max(1, rho(A)) (continuous) or
+   * ||p| - 1| <= boundary_tol (discrete). <= 0: 1e-9. */
+  double boundary_tol;
+  /* Relative distance within which roots of one channel count as equal:
+   * |r1 - r2| <= cancel_tol * max(1, the channel's largest root magnitude).
+   * Poles and zeros that equal each other cancel (see kiwi/transfer.h).
+   * < 0: sqrt(eps) = 1.49e-8; 0: cancel only exact matches. */
+  double cancel_tol;
+} kiwi_analysis_options;
+
+#define KIWI_ANALYSIS_OPTIONS_VERSION 1u
+#define KIWI_ANALYSIS_OPTIONS_INIT {KIWI_ANALYSIS_OPTIONS_VERSION, 0.0, 1, 0.0, -1.0}
+
+/* Fills *options with the defaults. */
+KIWI_EXPORT void kiwi_analysis_options_init(kiwi_analysis_options *options);
+
+/* ---- controllability and observability --------------------------------- */
+
+/* Controllability matrix [B AB ... A^(n-1)B], n x (n m), row-major; for
+ * display and teaching: do not decide rank on it. capacity in doubles. */
+KIWI_EXPORT int kiwi_ctrb_matrix(const kiwi_lti *sys, double *dst,
+                                 size_t capacity, kiwi_error *err);
+
+/* Observability matrix [C; CA; ...; CA^(n-1)], (n p) x n, row-major. */
+KIWI_EXPORT int kiwi_obsv_matrix(const kiwi_lti *sys, double *dst,
+                                 size_t capacity, kiwi_error *err);
+
+typedef struct kiwi_structure {
+  size_t ctrb_rank;  /* dimension of the controllable subspace */
+  size_t obsv_rank;  /* dimension of the observable subspace (n minus the
+                        unobservable) */
+  int controllable;  /* 1 if ctrb_rank == n */
+  int observable;    /* 1 if obsv_rank == n */
+  int stabilizable;  /* 1 if every uncontrollable mode is stable */
+  int detectable;    /* 1 if every unobservable mode is stable */
+} kiwi_structure;
+
+/* Controllability, observability, stabilizability and detectability from
+ * staircase forms of (A, B) and (A^T, C^T). */
+KIWI_EXPORT int kiwi_lti_structure(const kiwi_lti *sys,
+                                   const kiwi_analysis_options *options,
+                                   kiwi_structure *out, kiwi_error *err);
+
+/* ---- poles, zeros, stability ------------------------------------------ */
+
+/* The n poles (eigenvalues of A, LAPACK dgeev), sorted; `poles` holds
+ * 2 * capacity doubles; capacity must be >= n. 1/s (continuous) or
+ * dimensionless (discrete). */
+KIWI_EXPORT int kiwi_lti_poles(const kiwi_lti *sys, double *poles,
+                               size_t capacity, kiwi_error *err);
+
+/*
+ * The finite invariant zeros: the values s where the system matrix
+ * [A - sI, B; C, D] loses normal rank (SLICOT AB08ND, then LAPACK dggev on
+ * the reduced pencil). Square and non-square systems alike. *count receives
+ * their number (<= n); `zeros` holds 2 * capacity doubles, capacity >= n is
+ * always enough. `normal_rank` (may be NULL) receives the normal rank of the
+ * transfer matrix.
+ */
+KIWI_EXPORT int kiwi_lti_zeros(const kiwi_lti *sys,
+                               const kiwi_analysis_options *options,
+                               double *zeros, size_t capacity, size_t *count,
+                               size_t *normal_rank, kiwi_error *err);
+
+typedef enum kiwi_stability {
+  KIWI_STABLE = 0,   /* every pole strictly inside the stability region */
+  KIWI_MARGINAL = 1, /* none outside; those on the boundary semisimple */
+  KIWI_UNSTABLE = 2  /* a pole outside, or a repeated one on the boundary
+                        with a Jordan block (polynomial growth) */
+} kiwi_stability;
+
+/* Short name: "stable", "marginal", "unstable" (static string). */
+KIWI_EXPORT const char *kiwi_stability_name(kiwi_stability stability);
+
+/*
+ * Stability of the system: the continuous region is Re s < 0, the discrete
+ * one |z| < 1. Poles on the boundary (within options->boundary_tol) are
+ * grouped and each group tested for semisimplicity: its geometric
+ * multiplicity (the nullity of A - lambda I, from an SVD) must equal its
+ * size. *on_boundary (may be NULL) receives the number of boundary poles.
+ */
+KIWI_EXPORT int kiwi_lti_stability(const kiwi_lti *sys,
+                                   const kiwi_analysis_options *options,
+                                   kiwi_stability *out, size_t *on_boundary,
+                                   kiwi_error *err);
+
+/*
+ * Natural frequency wn (rad/s) and damping ratio zeta of each pole, in the
+ * order of kiwi_lti_poles. Discrete poles are mapped by s = ln(z) / ts
+ * first. A pole at s = 0 has wn = 0 and zeta = -1 (the convention of MATLAB
+ * and Octave's damp). Each array holds at least n doubles.
+ */
+KIWI_EXPORT int kiwi_lti_damping(const kiwi_lti *sys, double *wn,
+                                 double *zeta, size_t capacity,
+                                 kiwi_error *err);
+
+/*
+ * DC gain G(0) (continuous) or G(1) (discrete), p x m row-major, from each
+ * channel's minimal zero-pole-gain form (kiwi/transfer.h). A channel with
+ * an uncancelled pole at s = 0 (z = 1) has infinite DC gain: its entry is
+ * +INFINITY or -INFINITY, the sign of G approaching from s -> 0+ (z -> 1+).
+ * `infinite` (may be NULL) receives how many entries are infinite.
+ */
+KIWI_EXPORT int kiwi_lti_dc_gain(const kiwi_lti *sys,
+                                 const kiwi_analysis_options *options,
+                                 double *gain, size_t capacity,
+                                 size_t *infinite, kiwi_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* KIWI_ANALYSIS_H */

@@ -1,0 +1,65 @@
+/*
+ * libkiwidrive: frequency response of every input-output pair of an LTI
+ * system: H(jw) = C (jw I - A)^-1 B + D, or H(e^(jwT)) for a discrete
+ * system with sampling time T. A is scaled (SLICOT TB01ID) and reduced to
+ * Hessenberg form once per call (SLICOT TB05AD); each frequency then costs
+ * one Hessenberg solve, O(n^2 m).
+ *
+ * Layout of every result array: indexed [output][input][frequency], i.e.
+ * entry (i, j) at frequency k is at (i * m + j) * count + k, so each pair's
+ * response is contiguous. Frequencies w are in rad/s, magnitudes in dB
+ * (20 log10 |H|), phases in degrees.
+ *
+ * Thread safety: pure functions of const arguments.
+ */
+#ifndef KIWI_FREQUENCY_H
+#define KIWI_FREQUENCY_H
+
+#include <stddef.h>
+
+#include "kiwi/export.h"
+#include "kiwi/lti.h"
+#include "kiwi/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* count frequencies from w_min to w_max (rad/s, 0 < w_min <= w_max),
+ * equally spaced on a log scale; count >= 1 (count 1 gives w_min). */
+KIWI_EXPORT int kiwi_logspace(double *w, size_t count, double w_min,
+                              double w_max, kiwi_error *err);
+
+/*
+ * The complex response at `count` frequencies w (finite, >= 0, rad/s): real
+ * parts into re, imaginary parts into im, each of capacity >= p m count
+ * doubles. A frequency at a pole of the system (jw or e^(jwT) an eigenvalue
+ * of A, so the response is unbounded there) gives KIWI_ESINGULAR naming it.
+ */
+KIWI_EXPORT int kiwi_freqresp(const kiwi_lti *sys, const double *w,
+                              size_t count, double *re, double *im,
+                              size_t capacity, kiwi_error *err);
+
+/*
+ * Bode form of the same response: magnitude in dB and phase in degrees,
+ * unwrapped along the frequency grid of each pair (a jump of more than 180
+ * degrees between neighbours is taken as a wrap); the first point's phase
+ * is in (-180, 180]. A pair with H = 0 exactly has -INFINITY dB there and
+ * phase 0.
+ */
+KIWI_EXPORT int kiwi_bode(const kiwi_lti *sys, const double *w, size_t count,
+                          double *mag_db, double *phase_deg, size_t capacity,
+                          kiwi_error *err);
+
+/* Bode form of a response already computed by kiwi_freqresp (same layout;
+ * `pairs` = p m). */
+KIWI_EXPORT int kiwi_bode_from_response(const double *re, const double *im,
+                                        size_t pairs, size_t count,
+                                        double *mag_db, double *phase_deg,
+                                        kiwi_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* KIWI_FREQUENCY_H */

@@ -1,0 +1,203 @@
+/*
+ * `kiwi analyze`: controllability, observability, poles, zeros, stability,
+ * damping and DC gain of a system.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "cli.h"
+
+static const char kiwi_cli_analyze_usage[] =
+    "Usage: kiwi analyze [--params FILE | --system FILE.json]\n"
+    "                    [--format text|json]\n"
+    "\n"
+    "Analyses the Kiwi model of FILE (default: the built-in MOGI Ethon) or any\n"
+    "state-space system given as JSON ({\"A\", \"B\", \"C\", \"D\", \"ts\"}, as\n"
+    "'kiwi model --format json' prints it):\n"
+    "  controllability and observability (staircase forms, SLICOT AB01ND),\n"
+    "  stabilizability and detectability, poles, invariant zeros (SLICOT\n"
+    "  AB08ND), stability (stable, marginal or unstable), natural frequency\n"
+    "  and damping of each pole, and the DC gain of every pair.\n"
+    "\n"
+    "  --format F   text (default), or json with the keys \"controllable\",\n"
+    "               \"observable\", \"stabilizable\", \"detectable\" (booleans),\n"
+    "               \"ctrb_rank\", \"obsv_rank\", \"poles\" and \"zeros\" (arrays\n"
+    "               of [re, im]), \"stability\", and also \"order\", \"ts\",\n"
+    "               \"normal_rank\", \"wn\" and \"zeta\" (per pole) and \"dc_gain\"\n"
+    "               ([output][input]; null where the gain is infinite)\n"
+    "\n"
+    "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
+
+typedef struct kiwi_cli_analysis {
+  kiwi_structure structure;
+  kiwi_stability stability;
+  size_t on_boundary, zero_count, normal_rank, infinite;
+  double *poles, *zeros, *wn, *zeta, *dc_gain;
+} kiwi_cli_analysis;
+
+static int kiwi_cli_analyse(const kiwi_lti *sys, kiwi_cli_analysis *a,
+                            kiwi_error *err) {
+  size_t n = kiwi_lti_states(sys), pm = kiwi_lti_outputs(sys) * kiwi_lti_inputs(sys);
+  a->poles = malloc((6 * n + pm) * sizeof(double));
+  if (a->poles == NULL) {
+    err->status = KIWI_ENOMEM;
+    snprintf(err->message, sizeof err->message, "kiwi analyze: out of memory");
+    return KIWI_ENOMEM;
+  }
+  a->zeros = a->poles + 2 * n;
+  a->wn = a->zeros + 2 * n;
+  a->zeta = a->wn + n;
+  a->dc_gain = a->zeta + n;
+  int status = kiwi_lti_structure(sys, NULL, &a->structure, err);
+  if (status == KIWI_OK) {
+    status = kiwi_lti_poles(sys, a->poles, n, err);
+  }
+  if (status == KIWI_OK) {
+    status = kiwi_lti_zeros(sys, NULL, a->zeros, n, &a->zero_count,
+                            &a->normal_rank, err);
+  }
+  if (status == KIWI_OK) {
+    status = kiwi_lti_stability(sys, NULL, &a->stability, &a->on_boundary, err);
+  }
+  if (status == KIWI_OK) {
+    status = kiwi_lti_damping(sys, a->wn, a->zeta, n, err);
+  }
+  if (status == KIWI_OK) {
+    status = kiwi_lti_dc_gain(sys, NULL, a->dc_gain, pm, &a->infinite, err);
+  }
+  return status;
+}
+
+static const char *kiwi_cli_yes(int value) { return value ? "yes" : "no"; }
+static const char *kiwi_cli_bool(int value) { return value ? "true" : "false"; }
+
+static void kiwi_cli_analyze_json(const kiwi_lti *sys,
+                                  const kiwi_cli_analysis *a) {
+  FILE *out = stdout;
+  size_t n = kiwi_lti_states(sys), m = kiwi_lti_inputs(sys),
+         p = kiwi_lti_outputs(sys);
+  const kiwi_structure *s = &a->structure;
+  fprintf(out, "{\n  \"order\": %zu,\n  \"ts\": %.17g,\n", n, kiwi_lti_ts(sys));
+  fprintf(out, "  \"controllable\": %s,\n  \"observable\": %s,\n",
+          kiwi_cli_bool(s->controllable), kiwi_cli_bool(s->observable));
+  fprintf(out, "  \"stabilizable\": %s,\n  \"detectable\": %s,\n",
+          kiwi_cli_bool(s->stabilizable), kiwi_cli_bool(s->detectable));
+  fprintf(out, "  \"ctrb_rank\": %zu,\n  \"obsv_rank\": %zu,\n", s->ctrb_rank,
+          s->obsv_rank);
+  fputs("  \"poles\": ", out);
+  kiwi_cli_json_complex(out, a->poles, n);
+  fputs(",\n  \"zeros\": ", out);
+  kiwi_cli_json_complex(out, a->zeros, a->zero_count);
+  fprintf(out, ",\n  \"stability\": \"%s\",\n  \"normal_rank\": %zu,\n",
+          kiwi_stability_name(a->stability), a->normal_rank);
+  const char *keys[2] = {"wn", "zeta"};
+  const double *values[2] = {a->wn, a->zeta};
+  for (int k = 0; k < 2; ++k) {
+    fprintf(out, "  \"%s\": [", keys[k]);
+    for (size_t i = 0; i < n; ++i) {
+      fputs(i == 0 ? "" : ", ", out);
+      kiwi_cli_json_number(out, values[k][i]);
+    }
+    fputs("],\n", out);
+  }
+  fputs("  \"dc_gain\": [", out);
+  for (size_t i = 0; i < p; ++i) {
+    fputs(i == 0 ? "\n    [" : ",\n    [", out);
+    for (size_t j = 0; j < m; ++j) {
+      fputs(j == 0 ? "" : ", ", out);
+      kiwi_cli_json_number(out, a->dc_gain[i * m + j]);
+    }
+    fputc(']', out);
+  }
+  fputs("\n  ]\n}\n", out);
+}
+
+static void kiwi_cli_analyze_text(const kiwi_lti *sys, const char *source,
+                                  const kiwi_cli_analysis *a) {
+  FILE *out = stdout;
+  size_t n = kiwi_lti_states(sys), m = kiwi_lti_inputs(sys),
+         p = kiwi_lti_outputs(sys);
+  double ts = kiwi_lti_ts(sys);
+  const kiwi_structure *s = &a->structure;
+  fprintf(out, "Analysis of %s: ", source);
+  if (ts > 0.0) {
+    fprintf(out, "discrete (ts = %g s)", ts);
+  } else {
+    fputs("continuous", out);
+  }
+  fprintf(out, ", %zu states, %zu inputs, %zu outputs\n\n", n, m, p);
+  fprintf(out, "Controllable   %-4s (rank %zu of %zu, staircase form)\n",
+          kiwi_cli_yes(s->controllable), s->ctrb_rank, n);
+  fprintf(out, "Observable     %-4s (rank %zu of %zu)\n",
+          kiwi_cli_yes(s->observable), s->obsv_rank, n);
+  fprintf(out, "Stabilizable   %s\nDetectable     %s\n",
+          kiwi_cli_yes(s->stabilizable), kiwi_cli_yes(s->detectable));
+  fprintf(out, "Stability      %s", kiwi_stability_name(a->stability));
+  if (a->on_boundary > 0) {
+    fprintf(out, " (%zu pole%s on the %s)", a->on_boundary,
+            a->on_boundary == 1 ? "" : "s",
+            ts > 0.0 ? "unit circle" : "imaginary axis");
+  }
+  fprintf(out, "\n\nPoles (%zu)%*s%14s %10s\n", n, 28, "", "wn (rad/s)",
+          "zeta");
+  for (size_t k = 0; k < n; ++k) {
+    char text[64];
+    fprintf(out, "  %-36s %14.6g %10.4g\n",
+            kiwi_cli_text_complex(text, sizeof text, a->poles[2 * k],
+                                  a->poles[2 * k + 1]),
+            a->wn[k], a->zeta[k]);
+  }
+  fprintf(out, "\nZeros (%zu)%s\n", a->zero_count, a->zero_count ? "" : ": none");
+  for (size_t k = 0; k < a->zero_count; ++k) {
+    char text[64];
+    fprintf(out, "  %s\n", kiwi_cli_text_complex(text, sizeof text,
+                                                 a->zeros[2 * k],
+                                                 a->zeros[2 * k + 1]));
+  }
+  fprintf(out, "Normal rank of the transfer matrix: %zu\n", a->normal_rank);
+  fprintf(out, "\nDC gain%s\n%-9s", a->infinite ? " (inf: an integrator)" : "",
+          "");
+  for (size_t j = 0; j < m; ++j) {
+    fprintf(out, " %12.12s", kiwi_lti_name(sys, KIWI_LTI_INPUT, j));
+  }
+  fputc('\n', out);
+  for (size_t i = 0; i < p; ++i) {
+    fprintf(out, "%-9.9s", kiwi_lti_name(sys, KIWI_LTI_OUTPUT, i));
+    for (size_t j = 0; j < m; ++j) {
+      fprintf(out, " %12.5g", a->dc_gain[i * m + j]);
+    }
+    fputc('\n', out);
+  }
+}
+
+static int kiwi_cli_analyze_run(const kiwi_cli_options *options) {
+  kiwi_error err = KIWI_ERROR_INIT;
+  kiwi_lti *sys = NULL;
+  int status = kiwi_cli_load_system(options, &sys, &err);
+  if (status != KIWI_OK) {
+    return kiwi_cli_fail(&err, status);
+  }
+  kiwi_cli_analysis a;
+  status = kiwi_cli_analyse(sys, &a, &err);
+  if (status == KIWI_OK) {
+    if (options->format == KIWI_FORMAT_JSON) {
+      kiwi_cli_analyze_json(sys, &a);
+    } else {
+      kiwi_cli_analyze_text(sys, kiwi_cli_source(options), &a);
+    }
+  }
+  if (status != KIWI_ENOMEM) {
+    free(a.poles);
+  }
+  kiwi_lti_free(sys);
+  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+}
+
+const kiwi_cli_command kiwi_cli_analyze = {
+    "analyze",
+    "controllability, observability, poles, zeros, stability, DC gain",
+    kiwi_cli_analyze_usage,
+    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
+    KIWI_FORMAT_TEXT,
+    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM,
+    kiwi_cli_analyze_run};

@@ -1,0 +1,254 @@
+/*
+ * `kiwi bode` and `kiwi nyquist`: the frequency response of every
+ * input-output pair on a given or logarithmic grid.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+
+#define KIWI_CLI_FREQUENCY_USAGE(name, what)                                  \
+  "Usage: kiwi " name " [--params FILE | --system FILE.json]\n"               \
+  "                  [--w W1,W2,... | --w-min A --w-max B] [--points N]\n"    \
+  "                  [--format csv|json]\n"                                   \
+  "\n"                                                                        \
+  "The frequency response H(jw) (H(e^(jwT)) for a discrete system) of every\n" \
+  "input-output pair of the Kiwi model of FILE (default: the built-in MOGI\n" \
+  "Ethon) or of any system given as JSON, " what ".\n"                        \
+  "\n"                                                                        \
+  "  --w LIST         the frequencies, rad/s, separated by commas\n"          \
+  "  --w-min, --w-max a range in rad/s, log-spaced (default: two decades\n"   \
+  "                   around the poles' and zeros' magnitudes, and up to the\n" \
+  "                   Nyquist frequency pi/T for a discrete system)\n"       \
+  "  --points N       points of the range (default 400)\n"                    \
+  "  --format F       csv (default): output,input,w,re,im,mag_db,phase_deg\n"  \
+  "                   one row per pair and frequency; or json:\n"             \
+  "                   {\"w\": [..], \"re\": R, \"im\": I, \"mag_db\": M,\n"      \
+  "                   \"phase_deg\": P}, each indexed [output][input][w],\n"   \
+  "                   with \"outputs\" and \"inputs\" (names)\n"              \
+  "\n"                                                                        \
+  "Magnitudes are in dB, phases in degrees, unwrapped along w. A response\n"  \
+  "that is exactly 0 has mag_db -inf (null in JSON).\n"                       \
+  "Exit status: 0 success, 1 numerical failure, 2 bad input or usage (a\n"   \
+  "frequency at a pole of the system is bad input).\n"
+
+static const char kiwi_cli_bode_usage[] =
+    KIWI_CLI_FREQUENCY_USAGE("bode", "as magnitude and phase (Bode plot)");
+static const char kiwi_cli_nyquist_usage[] = KIWI_CLI_FREQUENCY_USAGE(
+    "nyquist", "as real and imaginary parts (Nyquist plot)");
+
+#define KIWI_CLI_DEFAULT_POINTS 400u
+
+/* The frequencies of --w, or NULL after printing the usage error. */
+static double *kiwi_cli_w_list(const char *list, size_t *count) {
+  size_t n = 1;
+  for (const char *c = list; *c; ++c) {
+    n += *c == ',';
+  }
+  double *w = malloc(n * sizeof(double));
+  if (w == NULL) {
+    fputs("kiwi: out of memory\n", stderr);
+    return NULL;
+  }
+  const char *at = list;
+  for (size_t k = 0; k < n; ++k) {
+    char *end = NULL;
+    w[k] = strtod(at, &end);
+    if (end == at || (*end != ',' && *end != '\0') || !isfinite(w[k]) ||
+        w[k] < 0.0) {
+      fprintf(stderr,
+              "kiwi: --w: entry %zu is not a frequency >= 0 in rad/s: '%.*s'\n",
+              k + 1, (int)strcspn(at, ","), at);
+      free(w);
+      return NULL;
+    }
+    at = end + (*end == ',');
+  }
+  *count = n;
+  return w;
+}
+
+/* Two decades around the magnitudes of the poles and zeros. */
+static int kiwi_cli_auto_range(const kiwi_lti *sys, double *w_min,
+                               double *w_max, kiwi_error *err) {
+  size_t n = kiwi_lti_states(sys);
+  double *roots = malloc(4 * n * sizeof(double));
+  if (roots == NULL) {
+    err->status = KIWI_ENOMEM;
+    snprintf(err->message, sizeof err->message, "out of memory");
+    return KIWI_ENOMEM;
+  }
+  size_t zero_count = 0;
+  int status = kiwi_lti_poles(sys, roots, n, err);
+  if (status == KIWI_OK) {
+    status = kiwi_lti_zeros(sys, NULL, roots + 2 * n, n, &zero_count, NULL, err);
+  }
+  double ts = kiwi_lti_ts(sys), low = INFINITY, high = 0.0;
+  for (size_t k = 0; status == KIWI_OK && k < n + zero_count; ++k) {
+    double re = roots[2 * k], im = roots[2 * k + 1];
+    double magnitude = ts > 0.0 ? hypot(log(hypot(re, im)), atan2(im, re)) / ts
+                                : hypot(re, im);
+    if (isfinite(magnitude) && magnitude > 1e-12) {
+      low = fmin(low, magnitude);
+      high = fmax(high, magnitude);
+    }
+  }
+  free(roots);
+  if (!(high > 0.0)) {
+    low = high = 1.0;
+  }
+  *w_min = pow(10.0, floor(log10(low)) - 1.0);
+  *w_max = pow(10.0, ceil(log10(high)) + 1.0);
+  if (ts > 0.0) {
+    *w_max = fmin(*w_max, 3.14159265358979323846 / ts);
+    *w_min = fmin(*w_min, *w_max / 1000.0);
+  }
+  return status;
+}
+
+typedef struct kiwi_cli_response {
+  size_t count, pairs;
+  double *w, *re, *im, *mag, *phase;
+} kiwi_cli_response;
+
+static int kiwi_cli_respond(const kiwi_lti *sys,
+                            const kiwi_cli_options *options,
+                            kiwi_cli_response *r, kiwi_error *err) {
+  memset(r, 0, sizeof *r);
+  r->pairs = kiwi_lti_outputs(sys) * kiwi_lti_inputs(sys);
+  if (options->w_list != NULL) {
+    r->w = kiwi_cli_w_list(options->w_list, &r->count);
+    if (r->w == NULL) {
+      return KIWI_EARG; /* already reported */
+    }
+  } else {
+    double w_min = options->w_min, w_max = options->w_max;
+    int status = KIWI_OK;
+    if (!options->has_range) {
+      status = kiwi_cli_auto_range(sys, &w_min, &w_max, err);
+    }
+    r->count = options->has_points ? options->points : KIWI_CLI_DEFAULT_POINTS;
+    r->w = status == KIWI_OK ? malloc(r->count * sizeof(double)) : NULL;
+    if (status == KIWI_OK && r->w == NULL) {
+      status = KIWI_ENOMEM;
+    }
+    if (status == KIWI_OK) {
+      status = kiwi_logspace(r->w, r->count, w_min, w_max, err);
+    }
+    if (status != KIWI_OK) {
+      free(r->w);
+      r->w = NULL;
+      return status;
+    }
+  }
+  size_t size = r->pairs * r->count;
+  r->re = malloc(4 * size * sizeof(double));
+  if (r->re == NULL) {
+    snprintf(err->message, sizeof err->message, "out of memory for %zu "
+                                                "frequencies", r->count);
+    return KIWI_ENOMEM;
+  }
+  r->im = r->re + size;
+  r->mag = r->im + size;
+  r->phase = r->mag + size;
+  int status = kiwi_freqresp(sys, r->w, r->count, r->re, r->im, size, err);
+  if (status == KIWI_OK) {
+    status = kiwi_bode_from_response(r->re, r->im, r->pairs, r->count, r->mag,
+                                     r->phase, err);
+  }
+  return status;
+}
+
+static void kiwi_cli_json_cube(FILE *out, const char *key, const double *data,
+                               size_t p, size_t m, size_t count) {
+  fprintf(out, ",\n  \"%s\": [", key);
+  for (size_t i = 0; i < p; ++i) {
+    fputs(i ? ",\n    [" : "\n    [", out);
+    for (size_t j = 0; j < m; ++j) {
+      fputs(j ? ",\n      [" : "\n      [", out);
+      for (size_t k = 0; k < count; ++k) {
+        fputs(k ? ", " : "", out);
+        kiwi_cli_json_number(out, data[(i * m + j) * count + k]);
+      }
+      fputc(']', out);
+    }
+    fputs("\n    ]", out);
+  }
+  fputs("\n  ]", out);
+}
+
+static void kiwi_cli_response_print(const kiwi_lti *sys,
+                                    const kiwi_cli_response *r,
+                                    kiwi_cli_format format) {
+  FILE *out = stdout;
+  size_t p = kiwi_lti_outputs(sys), m = kiwi_lti_inputs(sys);
+  if (format == KIWI_FORMAT_JSON) {
+    fputs("{\n  \"w\": [", out);
+    for (size_t k = 0; k < r->count; ++k) {
+      fprintf(out, "%s%.17g", k ? ", " : "", r->w[k]);
+    }
+    fputs("],\n  \"outputs\": ", out);
+    kiwi_cli_json_names(out, sys, KIWI_LTI_OUTPUT, 0);
+    fputs(",\n  \"inputs\": ", out);
+    kiwi_cli_json_names(out, sys, KIWI_LTI_INPUT, 0);
+    kiwi_cli_json_cube(out, "re", r->re, p, m, r->count);
+    kiwi_cli_json_cube(out, "im", r->im, p, m, r->count);
+    kiwi_cli_json_cube(out, "mag_db", r->mag, p, m, r->count);
+    kiwi_cli_json_cube(out, "phase_deg", r->phase, p, m, r->count);
+    fputs("\n}\n", out);
+    return;
+  }
+  fputs("output,input,w,re,im,mag_db,phase_deg\n", out);
+  for (size_t i = 0; i < p; ++i) {
+    for (size_t j = 0; j < m; ++j) {
+      for (size_t k = 0; k < r->count; ++k) {
+        size_t at = (i * m + j) * r->count + k;
+        fprintf(out, "%s,%s,%.17g,%.17g,%.17g,%.17g,%.17g\n",
+                kiwi_lti_name(sys, KIWI_LTI_OUTPUT, i),
+                kiwi_lti_name(sys, KIWI_LTI_INPUT, j), r->w[k], r->re[at],
+                r->im[at], r->mag[at], r->phase[at]);
+      }
+    }
+  }
+}
+
+static int kiwi_cli_frequency_run(const kiwi_cli_options *options) {
+  kiwi_error err = KIWI_ERROR_INIT;
+  kiwi_lti *sys = NULL;
+  kiwi_cli_response r;
+  memset(&r, 0, sizeof r);
+  int status = kiwi_cli_load_system(options, &sys, &err);
+  if (status == KIWI_OK) {
+    status = kiwi_cli_respond(sys, options, &r, &err);
+  }
+  if (status == KIWI_OK) {
+    kiwi_cli_response_print(sys, &r, options->format);
+  }
+  free(r.w);
+  free(r.re);
+  kiwi_lti_free(sys);
+  if (status == KIWI_EARG && err.message[0] == '\0') {
+    return KIWI_EXIT_USAGE; /* a --w entry, reported already */
+  }
+  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+}
+
+const kiwi_cli_command kiwi_cli_bode = {
+    "bode",
+    "frequency response as magnitude (dB) and phase (deg)",
+    kiwi_cli_bode_usage,
+    KIWI_FORMAT_CSV | KIWI_FORMAT_JSON,
+    KIWI_FORMAT_CSV,
+    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_FREQ,
+    kiwi_cli_frequency_run};
+
+const kiwi_cli_command kiwi_cli_nyquist = {
+    "nyquist",
+    "frequency response as real and imaginary parts",
+    kiwi_cli_nyquist_usage,
+    KIWI_FORMAT_CSV | KIWI_FORMAT_JSON,
+    KIWI_FORMAT_CSV,
+    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_FREQ,
+    kiwi_cli_frequency_run};

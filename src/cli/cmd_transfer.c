@@ -1,0 +1,198 @@
+/*
+ * `kiwi tf` and `kiwi zpk`: every input-output pair as a transfer function
+ * (numerator and denominator, highest power first) or in zero-pole-gain
+ * form, from the library's per-channel minimal realisations.
+ */
+#include <math.h>
+#include <stdio.h>
+
+#include "cli.h"
+
+#define KIWI_CLI_TRANSFER_USAGE(name, what, json)                             \
+  "Usage: kiwi " name " [--params FILE | --system FILE.json]\n"               \
+  "                [--format text|json]\n"                                    \
+  "\n"                                                                        \
+  "Prints every input-output pair of the Kiwi model of FILE (default: the\n"  \
+  "built-in MOGI Ethon) or of any system given as JSON " what ".\n"           \
+  "Each pair is computed on its own minimal realisation (SLICOT TB04CD);\n"   \
+  "pole-zero pairs within a relative 1.5e-8 of each other cancel.\n"          \
+  "\n"                                                                        \
+  "  --format F   text (default), or json: " json "\n"                        \
+  "               indexed [output][input], with \"outputs\", \"inputs\" and "  \
+  "\"ts\"\n"                                                                  \
+  "\n"                                                                        \
+  "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n"
+
+static const char kiwi_cli_tf_usage[] = KIWI_CLI_TRANSFER_USAGE(
+    "tf", "as num(s) / den(s), den monic, highest power first",
+    "{\"tf\": [[{\"num\": [..], \"den\": [..]}, ..], ..]}");
+static const char kiwi_cli_zpk_usage[] = KIWI_CLI_TRANSFER_USAGE(
+    "zpk", "as k prod(s - z) / prod(s - p)",
+    "{\"zpk\": [[{\"zeros\": [[re, im], ..],\n"
+    "               \"poles\": [[re, im], ..], \"gain\": k}, ..], ..]}");
+
+static void kiwi_cli_json_array(FILE *out, const double *values, size_t count) {
+  fputc('[', out);
+  for (size_t k = 0; k < count; ++k) {
+    fputs(k == 0 ? "" : ", ", out);
+    kiwi_cli_json_number(out, values[k]);
+  }
+  fputc(']', out);
+}
+
+static void kiwi_cli_polynomial(FILE *out, const double *c, size_t degree,
+                                char var) {
+  int first = 1;
+  for (size_t k = 0; k <= degree; ++k) {
+    size_t power = degree - k;
+    if (c[k] == 0.0 && !(degree == 0)) {
+      continue;
+    }
+    double magnitude = fabs(c[k]);
+    fputs(first ? (c[k] < 0.0 ? "-" : "") : (c[k] < 0.0 ? " - " : " + "), out);
+    if (magnitude != 1.0 || power == 0) {
+      fprintf(out, "%.6g", magnitude);
+      if (power > 0) {
+        fputc(' ', out);
+      }
+    }
+    if (power == 1) {
+      fputc(var, out);
+    } else if (power > 1) {
+      fprintf(out, "%c^%zu", var, power);
+    }
+    first = 0;
+  }
+}
+
+static void kiwi_cli_roots(FILE *out, const double *pairs, size_t count) {
+  if (count == 0) {
+    fputs("none", out);
+  }
+  for (size_t k = 0; k < count; ++k) {
+    char text[64];
+    fprintf(out, "%s%s", k ? ", " : "",
+            kiwi_cli_text_complex(text, sizeof text, pairs[2 * k],
+                                  pairs[2 * k + 1]));
+  }
+}
+
+static void kiwi_cli_channel(FILE *out, const kiwi_transfer *t, size_t i,
+                             size_t j, int zpk, kiwi_cli_format format,
+                             char var) {
+  if (zpk) {
+    kiwi_zpk_view v;
+    (void)kiwi_transfer_zpk(t, i, j, &v, NULL);
+    if (format == KIWI_FORMAT_JSON) {
+      fputs("{\"zeros\": ", out);
+      kiwi_cli_json_complex(out, v.zeros, v.zero_count);
+      fputs(", \"poles\": ", out);
+      kiwi_cli_json_complex(out, v.poles, v.pole_count);
+      fputs(", \"gain\": ", out);
+      kiwi_cli_json_number(out, v.gain);
+      fputc('}', out);
+    } else {
+      fprintf(out, "  gain  %.10g\n  zeros ", v.gain);
+      kiwi_cli_roots(out, v.zeros, v.zero_count);
+      fputs("\n  poles ", out);
+      kiwi_cli_roots(out, v.poles, v.pole_count);
+      fputc('\n', out);
+    }
+  } else {
+    kiwi_tf_view v;
+    (void)kiwi_transfer_tf(t, i, j, &v, NULL);
+    if (format == KIWI_FORMAT_JSON) {
+      fputs("{\"num\": ", out);
+      kiwi_cli_json_array(out, v.num, v.num_degree + 1);
+      fputs(", \"den\": ", out);
+      kiwi_cli_json_array(out, v.den, v.den_degree + 1);
+      fputc('}', out);
+    } else {
+      fputs("  num  ", out);
+      kiwi_cli_polynomial(out, v.num, v.num_degree, var);
+      fputs("\n  den  ", out);
+      kiwi_cli_polynomial(out, v.den, v.den_degree, var);
+      fputc('\n', out);
+    }
+  }
+}
+
+static void kiwi_cli_transfer_print(const kiwi_lti *sys,
+                                    const kiwi_transfer *t, int zpk,
+                                    kiwi_cli_format format,
+                                    const char *source) {
+  FILE *out = stdout;
+  size_t p = kiwi_transfer_outputs(t), m = kiwi_transfer_inputs(t);
+  double ts = kiwi_transfer_ts(t);
+  char var = ts > 0.0 ? 'z' : 's';
+  if (format == KIWI_FORMAT_JSON) {
+    fprintf(out, "{\n  \"ts\": %.17g,\n  \"outputs\": ", ts);
+    kiwi_cli_json_names(out, sys, KIWI_LTI_OUTPUT, 0);
+    fputs(",\n  \"inputs\": ", out);
+    kiwi_cli_json_names(out, sys, KIWI_LTI_INPUT, 0);
+    fprintf(out, ",\n  \"%s\": [", zpk ? "zpk" : "tf");
+    for (size_t i = 0; i < p; ++i) {
+      fputs(i ? ",\n    [" : "\n    [", out);
+      for (size_t j = 0; j < m; ++j) {
+        fputs(j ? ",\n      " : "\n      ", out);
+        kiwi_cli_channel(out, t, i, j, zpk, format, var);
+      }
+      fputs("\n    ]", out);
+    }
+    fputs("\n  ]\n}\n", out);
+    return;
+  }
+  fprintf(out, "%s of %s (%s):\n",
+          zpk ? "Zero-pole-gain form" : "Transfer functions", source,
+          ts > 0.0 ? "discrete, in z" : "continuous, in s");
+  for (size_t i = 0; i < p; ++i) {
+    for (size_t j = 0; j < m; ++j) {
+      fprintf(out, "\n%s / %s:\n", kiwi_lti_name(sys, KIWI_LTI_OUTPUT, i),
+              kiwi_lti_name(sys, KIWI_LTI_INPUT, j));
+      kiwi_cli_channel(out, t, i, j, zpk, format, var);
+    }
+  }
+}
+
+static int kiwi_cli_transfer_run(const kiwi_cli_options *options, int zpk) {
+  kiwi_error err = KIWI_ERROR_INIT;
+  kiwi_lti *sys = NULL;
+  kiwi_transfer *t = NULL;
+  int status = kiwi_cli_load_system(options, &sys, &err);
+  if (status == KIWI_OK) {
+    status = kiwi_transfer_create(&t, sys, NULL, &err);
+  }
+  if (status == KIWI_OK) {
+    kiwi_cli_transfer_print(sys, t, zpk, options->format,
+                            kiwi_cli_source(options));
+  }
+  kiwi_transfer_free(t);
+  kiwi_lti_free(sys);
+  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+}
+
+static int kiwi_cli_tf_run(const kiwi_cli_options *options) {
+  return kiwi_cli_transfer_run(options, 0);
+}
+
+static int kiwi_cli_zpk_run(const kiwi_cli_options *options) {
+  return kiwi_cli_transfer_run(options, 1);
+}
+
+const kiwi_cli_command kiwi_cli_tf = {
+    "tf",
+    "transfer function num(s) / den(s) of every input-output pair",
+    kiwi_cli_tf_usage,
+    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
+    KIWI_FORMAT_TEXT,
+    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM,
+    kiwi_cli_tf_run};
+
+const kiwi_cli_command kiwi_cli_zpk = {
+    "zpk",
+    "zeros, poles and gain of every input-output pair",
+    kiwi_cli_zpk_usage,
+    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
+    KIWI_FORMAT_TEXT,
+    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM,
+    kiwi_cli_zpk_run};

@@ -1,0 +1,100 @@
+/*
+ * DC gain from each channel's minimal zero-pole-gain form:
+ *   G(s0) = k prod(s0 - z) / prod(s0 - p),   s0 = 0 (continuous), 1 (discrete).
+ * An uncancelled pole at s0 (an integrator) makes the gain infinite; its
+ * sign is that of G(s0 + e) for small e > 0, i.e. of the finite part.
+ */
+#include <math.h>
+#include <stdlib.h>
+
+#include "dense.h"
+#include "error.h"
+#include "kiwi/analysis.h"
+#include "kiwi/transfer.h"
+
+/* (re, im) *= (s0 - r) for each root r; roots within `tol` of s0 are
+ * counted in *at_s0 instead. */
+static void kiwi__product(const double *roots, size_t count, double s0,
+                          double tol, double *re, double *im, size_t *at_s0) {
+  for (size_t k = 0; k < count; ++k) {
+    double fr = s0 - roots[2 * k], fi = -roots[2 * k + 1];
+    if (hypot(fr, fi) <= tol) {
+      ++*at_s0;
+      continue;
+    }
+    double r = *re * fr - *im * fi;
+    *im = *re * fi + *im * fr;
+    *re = r;
+  }
+}
+
+int kiwi_lti_dc_gain(const kiwi_lti *sys, const kiwi_analysis_options *options,
+                     double *gain, size_t capacity, size_t *infinite,
+                     kiwi_error *err) {
+  const char *who = "kiwi_lti_dc_gain";
+  if (kiwi__need_system(sys, who, err) != KIWI_OK) {
+    return KIWI_EARG;
+  }
+  if (gain == NULL) {
+    return kiwi__fail(err, KIWI_EARG, "%s: gain is NULL", who);
+  }
+  size_t p = kiwi_lti_outputs(sys), m = kiwi_lti_inputs(sys),
+         n = kiwi_lti_states(sys);
+  if (capacity < p * m) {
+    return kiwi__fail(err, KIWI_ESIZE, "%s: capacity %zu < p m = %zu", who,
+                      capacity, p * m);
+  }
+  kiwi_analysis_options opt;
+  int status = kiwi__resolve_options(options, &opt, who, err);
+  double *poles = status == KIWI_OK ? malloc(2 * n * sizeof(double)) : NULL;
+  if (status == KIWI_OK && poles == NULL) {
+    status = kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
+  }
+  if (status == KIWI_OK) {
+    status = kiwi_lti_poles(sys, poles, n, err);
+  }
+  double radius = 0.0;
+  for (size_t k = 0; status == KIWI_OK && k < n; ++k) {
+    radius = fmax(radius, hypot(poles[2 * k], poles[2 * k + 1]));
+  }
+  free(poles);
+  kiwi_transfer *t = NULL;
+  if (status == KIWI_OK) {
+    status = kiwi_transfer_create(&t, sys, options, err);
+  }
+  if (status != KIWI_OK) {
+    return status;
+  }
+  int discrete = kiwi_lti_ts(sys) > 0.0;
+  double s0 = discrete ? 1.0 : 0.0;
+  /* the same margin that puts a pole on the stability boundary */
+  double tol = opt.boundary_tol * (discrete ? 1.0 : fmax(1.0, radius));
+  size_t unbounded = 0;
+  for (size_t i = 0; i < p; ++i) {
+    for (size_t j = 0; j < m; ++j) {
+      kiwi_zpk_view v;
+      (void)kiwi_transfer_zpk(t, i, j, &v, NULL);
+      double nr = v.gain, ni = 0.0, dr = 1.0, di = 0.0;
+      size_t zeros_at = 0, poles_at = 0;
+      kiwi__product(v.zeros, v.zero_count, s0, tol, &nr, &ni, &zeros_at);
+      kiwi__product(v.poles, v.pole_count, s0, tol, &dr, &di, &poles_at);
+      /* the imaginary parts vanish: roots come in conjugate pairs */
+      double finite = nr / dr;
+      double value;
+      if (zeros_at > poles_at || v.gain == 0.0) {
+        value = 0.0;
+      } else if (poles_at > zeros_at) {
+        value = finite >= 0.0 ? (double)INFINITY : -(double)INFINITY;
+        ++unbounded;
+      } else {
+        value = finite;
+      }
+      gain[i * m + j] = value;
+    }
+  }
+  kiwi_transfer_free(t);
+  if (infinite != NULL) {
+    *infinite = unbounded;
+  }
+  return KIWI_OK;
+}

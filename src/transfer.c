@@ -1,0 +1,317 @@
+/*
+ * Transfer matrix by the pole-zero method (Varga and Sima, 1981): SLICOT
+ * TB04CD gives every channel's poles, zeros and gain on its own minimal
+ * realisation; near pole-zero pairs are then cancelled, and the polynomials
+ * are expanded from the remaining roots in complex arithmetic (their
+ * imaginary parts cancel because the roots come in conjugate pairs).
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "dense.h"
+#include "error.h"
+#include "kiwi/transfer.h"
+#include "slicot.h"
+
+struct kiwi_transfer {
+  size_t n, p, m; /* channel (i, j) has index i * m + j */
+  double ts;
+  size_t *zero_count, *pole_count;
+  double *gain;
+  double *zeros, *poles; /* 2 n doubles a channel */
+  double *num, *den;     /* n + 1 doubles a channel */
+  double *block;
+};
+
+void kiwi_transfer_free(kiwi_transfer *t) {
+  if (t != NULL) {
+    free(t->zero_count);
+    free(t->block);
+    free(t);
+  }
+}
+
+size_t kiwi_transfer_outputs(const kiwi_transfer *t) { return t ? t->p : 0; }
+size_t kiwi_transfer_inputs(const kiwi_transfer *t) { return t ? t->m : 0; }
+double kiwi_transfer_ts(const kiwi_transfer *t) { return t ? t->ts : 0.0; }
+
+static int kiwi__transfer_alloc(kiwi_transfer **out, size_t n, size_t p,
+                                size_t m, const char *who, kiwi_error *err) {
+  kiwi_transfer *t = calloc(1, sizeof *t);
+  size_t channels = p * m;
+  if (t != NULL) {
+    t->zero_count = malloc(2 * channels * sizeof(size_t));
+    t->block = malloc(channels * (1 + 4 * n + 2 * (n + 1)) * sizeof(double));
+  }
+  if (t == NULL || t->zero_count == NULL || t->block == NULL) {
+    kiwi_transfer_free(t);
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate %zu channels",
+                      who, channels);
+  }
+  t->n = n;
+  t->p = p;
+  t->m = m;
+  t->pole_count = t->zero_count + channels;
+  t->gain = t->block;
+  t->zeros = t->gain + channels;
+  t->poles = t->zeros + channels * 2 * n;
+  t->num = t->poles + channels * 2 * n;
+  t->den = t->num + channels * (n + 1);
+  *out = t;
+  return KIWI_OK;
+}
+
+/*
+ * Cancellation. Eigenvalues are accurate to about eps ||A|| in absolute
+ * terms, and a root of multiplicity k splits by up to eps^(1/k) of that, so
+ * roots of one channel closer than tol * max(1, largest root magnitude) are
+ * indistinguishable. They are grouped (single linkage); in a group holding
+ * both zeros and poles, as many pairs as possible cancel and the surplus
+ * stays, at the mean of its kind. Groups are symmetric about the real axis
+ * because the roots are, so the result keeps conjugate pairs together.
+ */
+static void kiwi__cancel(double *zeros, size_t *nz, double *poles, size_t *np,
+                         double tol, double *work, size_t *group) {
+  size_t total = *nz + *np;
+  size_t *queue = group + total;
+  double scale = 1.0;
+  for (size_t k = 0; k < total; ++k) {
+    const double *r = k < *nz ? zeros + 2 * k : poles + 2 * (k - *nz);
+    scale = fmax(scale, hypot(r[0], r[1]));
+  }
+  double limit = tol * scale;
+  for (size_t k = 0; k < total; ++k) { /* roots side by side in work */
+    const double *r = k < *nz ? zeros + 2 * k : poles + 2 * (k - *nz);
+    work[2 * k] = r[0];
+    work[2 * k + 1] = r[1];
+    group[k] = total; /* unassigned */
+  }
+  size_t kept_zeros = 0, kept_poles = 0;
+  for (size_t seed = 0; seed < total; ++seed) {
+    if (group[seed] != total) {
+      continue;
+    }
+    group[seed] = seed;
+    size_t head = 0, tail = 0;
+    queue[tail++] = seed; /* single linkage, breadth first: O(total^2) */
+    while (head < tail) {
+      size_t a = queue[head++];
+      for (size_t b = 0; b < total; ++b) {
+        if (group[b] == total &&
+            hypot(work[2 * a] - work[2 * b], work[2 * a + 1] - work[2 * b + 1]) <=
+                limit) {
+          group[b] = seed;
+          queue[tail++] = b;
+        }
+      }
+    }
+    size_t count[2] = {0, 0};
+    double mean[2][2] = {{0.0, 0.0}, {0.0, 0.0}};
+    for (size_t k = 0; k < total; ++k) {
+      if (group[k] == seed) {
+        int pole = k >= *nz;
+        ++count[pole];
+        mean[pole][0] += work[2 * k];
+        mean[pole][1] += work[2 * k + 1];
+      }
+    }
+    int mixed = count[0] > 0 && count[1] > 0;
+    for (int pole = 0; pole < 2; ++pole) {
+      size_t keep = mixed ? (count[pole] > count[1 - pole]
+                                 ? count[pole] - count[1 - pole]
+                                 : 0)
+                          : count[pole];
+      double *out = pole ? poles : zeros;
+      size_t *kept = pole ? &kept_poles : &kept_zeros;
+      size_t seen = 0;
+      for (size_t k = 0; k < total && seen < keep; ++k) {
+        if (group[k] == seed && (k >= *nz) == pole) {
+          /* unmixed groups keep their roots as they are */
+          out[2 * *kept] = mixed ? mean[pole][0] / (double)count[pole] : work[2 * k];
+          out[2 * *kept + 1] = mixed ? mean[pole][1] / (double)count[pole] : work[2 * k + 1];
+          ++*kept;
+          ++seen;
+        }
+      }
+    }
+  }
+  *nz = kept_zeros;
+  *np = kept_poles;
+}
+
+/* coefficients of scale * prod (s - r_k), highest power first, real part:
+ * work holds 2 (count + 1) doubles */
+static void kiwi__expand(const double *roots, size_t count, double scale,
+                         double *coefficients, double *work) {
+  work[0] = 1.0;
+  work[1] = 0.0;
+  for (size_t k = 0; k < count; ++k) {
+    double rr = roots[2 * k], ri = roots[2 * k + 1];
+    work[2 * (k + 1)] = 0.0;
+    work[2 * (k + 1) + 1] = 0.0;
+    for (size_t c = k + 1; c >= 1; --c) { /* c_new[c] = c[c] - r c[c-1] */
+      double pr = work[2 * (c - 1)], pi = work[2 * (c - 1) + 1];
+      work[2 * c] -= rr * pr - ri * pi;
+      work[2 * c + 1] -= rr * pi + ri * pr;
+    }
+  }
+  for (size_t c = 0; c <= count; ++c) {
+    coefficients[c] = scale * work[2 * c];
+  }
+}
+
+static int kiwi__tb04cd(kiwi_transfer *t, const kiwi_lti *sys,
+                        const kiwi_analysis_options *opt, const char *who,
+                        kiwi_error *err) {
+  kiwi__colsys cs;
+  int status = kiwi__system_colmajor(sys, 0, &cs, who, err);
+  if (status != KIWI_OK) {
+    return status;
+  }
+  size_t n = cs.n, m = cs.m, p = cs.p, channels = p * m;
+  size_t big = n + (n > p ? n : p) > n * (2 * n + 3) ? n + (n > p ? n : p)
+                                                     : n * (2 * n + 3);
+  kiwi__fint ldwork = (kiwi__fint)(n * (n + p) + big + 64 * n + 1);
+  double *work = malloc(((size_t)ldwork + 4 * channels * n) * sizeof(double));
+  kiwi__fint *ints = malloc((2 * channels + n + 1) * sizeof(kiwi__fint));
+  if (work == NULL || ints == NULL) {
+    free(work);
+    free(ints);
+    kiwi__system_free(&cs);
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
+  }
+  double *zr = work + ldwork, *zi = zr + channels * n, *pr = zi + channels * n,
+         *pi = pr + channels * n;
+  double *gains = t->gain; /* column-major p x m, reordered below */
+  double *gains_cm = malloc(channels * sizeof(double));
+  kiwi__fint fn = (kiwi__fint)n, fm = (kiwi__fint)m, fp = (kiwi__fint)p;
+  kiwi__fint info = 0, *nz = ints, *np = ints + channels, *iwork = np + channels;
+  if (gains_cm == NULL) {
+    status = kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
+  } else {
+    tb04cd_("D", opt->balance ? "S" : "N", &fn, &fm, &fp, &fn, cs.a, &fn, cs.b,
+            &fn, cs.c, &fp, cs.d, &fp, nz, &fp, np, &fp, zr, zi, pr, pi,
+            gains_cm, &fp, &opt->rank_tol, iwork, work, &ldwork, &info, 1, 1);
+    if (info != 0) {
+      status = kiwi__fail(err, KIWI_ENUMERIC,
+                          "%s: SLICOT TB04CD info = %d (the QR algorithm did "
+                          "not converge)",
+                          who, info);
+    }
+  }
+  for (size_t i = 0; status == KIWI_OK && i < p; ++i) {
+    for (size_t j = 0; j < m; ++j) {
+      size_t c = i * m + j, f = j * p + i; /* ours, Fortran's */
+      /* TB04CD leaves GAINS(i,j) unset for a channel of minimal order 0:
+       * such a channel is the static gain D(i,j) */
+      gains[c] = np[f] > 0 ? gains_cm[f] : cs.d[f];
+      t->zero_count[c] = (size_t)nz[f];
+      t->pole_count[c] = (size_t)np[f];
+      for (size_t k = 0; k < n; ++k) {
+        t->zeros[2 * n * c + 2 * k] = k < t->zero_count[c] ? zr[f * n + k] : 0.0;
+        t->zeros[2 * n * c + 2 * k + 1] = k < t->zero_count[c] ? zi[f * n + k] : 0.0;
+        t->poles[2 * n * c + 2 * k] = k < t->pole_count[c] ? pr[f * n + k] : 0.0;
+        t->poles[2 * n * c + 2 * k + 1] = k < t->pole_count[c] ? pi[f * n + k] : 0.0;
+      }
+    }
+  }
+  free(gains_cm);
+  free(work);
+  free(ints);
+  kiwi__system_free(&cs);
+  return status;
+}
+
+int kiwi_transfer_create(kiwi_transfer **out, const kiwi_lti *sys,
+                         const kiwi_analysis_options *options,
+                         kiwi_error *err) {
+  const char *who = "kiwi_transfer_create";
+  if (out == NULL) {
+    return kiwi__fail(err, KIWI_EARG, "%s: out is NULL", who);
+  }
+  *out = NULL;
+  if (kiwi__need_system(sys, who, err) != KIWI_OK) {
+    return KIWI_EARG;
+  }
+  kiwi_analysis_options opt;
+  int status = kiwi__resolve_options(options, &opt, who, err);
+  kiwi_transfer *t = NULL;
+  size_t n = kiwi_lti_states(sys);
+  if (status == KIWI_OK) {
+    status = kiwi__transfer_alloc(&t, n, kiwi_lti_outputs(sys),
+                                  kiwi_lti_inputs(sys), who, err);
+  }
+  if (status == KIWI_OK) {
+    t->ts = kiwi_lti_ts(sys);
+    status = kiwi__tb04cd(t, sys, &opt, who, err);
+  }
+  double *work =
+      status == KIWI_OK ? malloc(4 * (n + 1) * sizeof(double) + 4 * n * sizeof(size_t))
+                        : NULL;
+  if (status == KIWI_OK && work == NULL) {
+    status = kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
+  }
+  for (size_t c = 0; status == KIWI_OK && c < t->p * t->m; ++c) {
+    double *zeros = t->zeros + 2 * n * c, *poles = t->poles + 2 * n * c;
+    if (t->gain[c] == 0.0) { /* the zero channel: no roots at all */
+      t->zero_count[c] = 0;
+      t->pole_count[c] = 0;
+    }
+    kiwi__cancel(zeros, &t->zero_count[c], poles, &t->pole_count[c],
+                 opt.cancel_tol, work, (size_t *)(work + 4 * (n + 1)));
+    kiwi__sort_complex(zeros, t->zero_count[c]);
+    kiwi__sort_complex(poles, t->pole_count[c]);
+    kiwi__expand(zeros, t->zero_count[c], t->gain[c], t->num + (n + 1) * c,
+                 work);
+    kiwi__expand(poles, t->pole_count[c], 1.0, t->den + (n + 1) * c, work);
+  }
+  free(work);
+  if (status != KIWI_OK) {
+    kiwi_transfer_free(t);
+    return status;
+  }
+  *out = t;
+  return KIWI_OK;
+}
+
+static int kiwi__channel(const kiwi_transfer *t, size_t output, size_t input,
+                         const void *view, const char *who, kiwi_error *err) {
+  if (t == NULL || view == NULL) {
+    return kiwi__fail(err, KIWI_EARG, "%s: %s is NULL", who,
+                      t == NULL ? "transfer" : "view");
+  }
+  if (output >= t->p || input >= t->m) {
+    return kiwi__fail(err, KIWI_EARG,
+                      "%s: channel (output %zu, input %zu) outside %zu x %zu",
+                      who, output, input, t->p, t->m);
+  }
+  return KIWI_OK;
+}
+
+int kiwi_transfer_zpk(const kiwi_transfer *t, size_t output, size_t input,
+                      kiwi_zpk_view *view, kiwi_error *err) {
+  int status = kiwi__channel(t, output, input, view, "kiwi_transfer_zpk", err);
+  if (status == KIWI_OK) {
+    size_t c = output * t->m + input;
+    view->zero_count = t->zero_count[c];
+    view->pole_count = t->pole_count[c];
+    view->zeros = t->zeros + 2 * t->n * c;
+    view->poles = t->poles + 2 * t->n * c;
+    view->gain = t->gain[c];
+  }
+  return status;
+}
+
+int kiwi_transfer_tf(const kiwi_transfer *t, size_t output, size_t input,
+                     kiwi_tf_view *view, kiwi_error *err) {
+  int status = kiwi__channel(t, output, input, view, "kiwi_transfer_tf", err);
+  if (status == KIWI_OK) {
+    size_t c = output * t->m + input;
+    view->num_degree = t->zero_count[c];
+    view->den_degree = t->pole_count[c];
+    view->num = t->num + (t->n + 1) * c;
+    view->den = t->den + (t->n + 1) * c;
+  }
+  return status;
+}
