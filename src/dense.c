@@ -59,7 +59,7 @@ int kiwi__resolve_options(const kiwi_analysis_options *given,
     resolved->boundary_tol = 1e-9;
   }
   if (resolved->cancel_tol < 0.0) {
-    resolved->cancel_tol = 1.4901161193847656e-8; /* sqrt(eps) */
+    resolved->cancel_tol = 1e-10;
   }
   return KIWI_OK;
 }

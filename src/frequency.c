@@ -212,7 +212,9 @@ int kiwi_freqresp(const kiwi_lti *sys, const double *w, size_t count,
   for (size_t i = 0; i < s.n; ++i) {
     largest = fmax(largest, hypot(s.diagonal[2 * i], s.diagonal[2 * i + 1]));
   }
-  double tiny = (double)s.n * DBL_EPSILON * largest;
+  /* (jw - lambda) this small is rounding noise of a pole: the response
+   * there is unbounded, and not a number worth passing on */
+  double tiny = 100.0 * (double)s.n * DBL_EPSILON * largest;
   double ts = kiwi_lti_ts(sys);
   const double *D = kiwi_lti_data(sys, KIWI_LTI_D);
   for (size_t k = 0; status == KIWI_OK && k < count; ++k) {

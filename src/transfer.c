@@ -5,6 +5,7 @@
  * are expanded from the remaining roots in complex arithmetic (their
  * imaginary parts cancel because the roots come in conjugate pairs).
  */
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -62,23 +63,58 @@ static int kiwi__transfer_alloc(kiwi_transfer **out, size_t n, size_t p,
   return KIWI_OK;
 }
 
+/* Removes pole-zero pairs with |p - z| <= tol * max(1, |p|), nearest
+ * first: a simple root is accurate to that relative precision. */
+static void kiwi__cancel_pairs(double *zeros, size_t *nz, double *poles,
+                               size_t *np, double tol) {
+  size_t k = 0;
+  while (k < *nz) {
+    size_t best = *np;
+    double best_distance = INFINITY;
+    for (size_t l = 0; l < *np; ++l) {
+      double d = hypot(zeros[2 * k] - poles[2 * l],
+                       zeros[2 * k + 1] - poles[2 * l + 1]);
+      if (d < best_distance) {
+        best_distance = d;
+        best = l;
+      }
+    }
+    if (best < *np &&
+        best_distance <=
+            tol * fmax(1.0, hypot(poles[2 * best], poles[2 * best + 1]))) {
+      memmove(zeros + 2 * k, zeros + 2 * k + 2,
+              2 * (*nz - k - 1) * sizeof(double));
+      memmove(poles + 2 * best, poles + 2 * best + 2,
+              2 * (*np - best - 1) * sizeof(double));
+      --*nz;
+      --*np;
+    } else {
+      ++k;
+    }
+  }
+}
+
 /*
- * Cancellation. Eigenvalues are accurate to about eps ||A|| in absolute
- * terms, and a root of multiplicity k splits by up to eps^(1/k) of that, so
- * roots of one channel closer than tol * max(1, largest root magnitude) are
- * indistinguishable. They are grouped (single linkage); in a group holding
- * both zeros and poles, as many pairs as possible cancel and the surplus
- * stays, at the mean of its kind. Groups are symmetric about the real axis
- * because the roots are, so the result keeps conjugate pairs together.
+ * Multiple roots. A root of multiplicity k is perturbed by about
+ * (eps ||A||)^(1/k): a double zero at 0 next to a double pole there comes
+ * out as +-3e-6i and two poles near 1e-14 for the Kiwi model. Roots closer
+ * than tol * max(1, largest pole magnitude), tol = sqrt(eps), are grouped (single linkage;
+ * the poles set the scale, since a zero can be spuriously huge where the
+ * leading Markov parameter is rounding noise); a group of three or more
+ * roots that holds both kinds is a multiple root: as many pairs as possible
+ * cancel and the surplus stays, at the mean of its kind. Groups of one pole
+ * and one zero are left to kiwi__cancel_pairs, which is strict. Groups are
+ * symmetric about the real axis because the roots are, so conjugate pairs
+ * stay together.
  */
-static void kiwi__cancel(double *zeros, size_t *nz, double *poles, size_t *np,
-                         double tol, double *work, size_t *group) {
+static void kiwi__cancel_multiple(double *zeros, size_t *nz, double *poles,
+                                  size_t *np, double tol, double *work,
+                                  size_t *group) {
   size_t total = *nz + *np;
   size_t *queue = group + total;
   double scale = 1.0;
-  for (size_t k = 0; k < total; ++k) {
-    const double *r = k < *nz ? zeros + 2 * k : poles + 2 * (k - *nz);
-    scale = fmax(scale, hypot(r[0], r[1]));
+  for (size_t k = 0; k < *np; ++k) {
+    scale = fmax(scale, hypot(poles[2 * k], poles[2 * k + 1]));
   }
   double limit = tol * scale;
   for (size_t k = 0; k < total; ++k) { /* roots side by side in work */
@@ -116,9 +152,9 @@ static void kiwi__cancel(double *zeros, size_t *nz, double *poles, size_t *np,
         mean[pole][1] += work[2 * k + 1];
       }
     }
-    int mixed = count[0] > 0 && count[1] > 0;
+    int merge = count[0] > 0 && count[1] > 0 && count[0] + count[1] >= 3;
     for (int pole = 0; pole < 2; ++pole) {
-      size_t keep = mixed ? (count[pole] > count[1 - pole]
+      size_t keep = merge ? (count[pole] > count[1 - pole]
                                  ? count[pole] - count[1 - pole]
                                  : 0)
                           : count[pole];
@@ -127,9 +163,9 @@ static void kiwi__cancel(double *zeros, size_t *nz, double *poles, size_t *np,
       size_t seen = 0;
       for (size_t k = 0; k < total && seen < keep; ++k) {
         if (group[k] == seed && (k >= *nz) == pole) {
-          /* unmixed groups keep their roots as they are */
-          out[2 * *kept] = mixed ? mean[pole][0] / (double)count[pole] : work[2 * k];
-          out[2 * *kept + 1] = mixed ? mean[pole][1] / (double)count[pole] : work[2 * k + 1];
+          out[2 * *kept] = merge ? mean[pole][0] / (double)count[pole] : work[2 * k];
+          out[2 * *kept + 1] =
+              merge ? mean[pole][1] / (double)count[pole] : work[2 * k + 1];
           ++*kept;
           ++seen;
         }
@@ -258,8 +294,13 @@ int kiwi_transfer_create(kiwi_transfer **out, const kiwi_lti *sys,
       t->zero_count[c] = 0;
       t->pole_count[c] = 0;
     }
-    kiwi__cancel(zeros, &t->zero_count[c], poles, &t->pole_count[c],
-                 opt.cancel_tol, work, (size_t *)(work + 4 * (n + 1)));
+    kiwi__cancel_pairs(zeros, &t->zero_count[c], poles, &t->pole_count[c],
+                       opt.cancel_tol);
+    if (opt.cancel_tol > 0.0) { /* 0: exact cancellations only */
+      kiwi__cancel_multiple(zeros, &t->zero_count[c], poles,
+                            &t->pole_count[c], sqrt(DBL_EPSILON), work,
+                            (size_t *)(work + 4 * (n + 1)));
+    }
     kiwi__sort_complex(zeros, t->zero_count[c]);
     kiwi__sort_complex(poles, t->pole_count[c]);
     kiwi__expand(zeros, t->zero_count[c], t->gain[c], t->num + (n + 1) * c,

@@ -13,7 +13,12 @@ set(KIWI_UNIT_TESTS
   test_mass_matrix
   test_model
   test_energy
-  test_lti)
+  test_lti
+  test_structure
+  test_poles
+  test_zeros
+  test_transfer
+  test_frequency)
 
 foreach(name ${KIWI_UNIT_TESTS})
   add_executable(${name} ${name}.c)

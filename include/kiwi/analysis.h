@@ -45,15 +45,19 @@ typedef struct kiwi_analysis_options {
    * as on it: |Re p| <= boundary_tol * max(1, rho(A)) (continuous) or
    * ||p| - 1| <= boundary_tol (discrete). <= 0: 1e-9. */
   double boundary_tol;
-  /* Relative distance within which roots of one channel count as equal:
-   * |r1 - r2| <= cancel_tol * max(1, the channel's largest root magnitude).
-   * Poles and zeros that equal each other cancel (see kiwi/transfer.h).
-   * < 0: sqrt(eps) = 1.49e-8; 0: cancel only exact matches. */
+  /* Relative distance within which a simple pole and zero of one channel
+   * cancel: |p - z| <= cancel_tol * max(1, |p|). < 0: 1e-10 (simple roots
+   * of the systems at hand are accurate to about 1e-12; a genuine pair can
+   * be 1e-8 apart); 0: no cancellation beyond TB04CD's minimal
+   * realisations. Multiple roots that rounding split are merged within
+   * sqrt(eps) of the channel's largest pole whenever cancel_tol != 0 (see
+   * kiwi/transfer.h). */
   double cancel_tol;
 } kiwi_analysis_options;
 
 #define KIWI_ANALYSIS_OPTIONS_VERSION 1u
-#define KIWI_ANALYSIS_OPTIONS_INIT {KIWI_ANALYSIS_OPTIONS_VERSION, 0.0, 1, 0.0, -1.0}
+#define KIWI_ANALYSIS_OPTIONS_INIT                                             \
+  {KIWI_ANALYSIS_OPTIONS_VERSION, 0.0, 1, 0.0, -1.0}
 
 /* Fills *options with the defaults. */
 KIWI_EXPORT void kiwi_analysis_options_init(kiwi_analysis_options *options);

@@ -5,13 +5,14 @@
  * Each channel G_ij (output i, input j) is computed on its own minimal
  * realisation (SLICOT TB04CD: controllable, then observable staircase
  * forms of (A, b_j, c_i), poles and zeros of what remains, and the gain),
- * so that states a channel cannot see never enter it. Roots that rounding
- * left apart although they are one (a double zero at 0 split into
- * +-3e-6i next to two poles at 1e-14, say) are then cancelled: roots closer
- * than options->cancel_tol times the channel's largest root magnitude are
- * grouped, and in a group of poles and zeros as many pairs as possible
- * cancel, the surplus staying at the mean of its kind. The polynomial form
- * is expanded from the remaining roots:
+ * so that states a channel cannot see never enter it. Then pole-zero pairs
+ * that are equal to rounding cancel: a simple pair when |p - z| <=
+ * cancel_tol max(1, |p|) (default 1e-10); and a multiple root that rounding
+ * split (a double zero at 0 that comes out as +-3e-6i next to two poles
+ * near 1e-14, say): three or more roots of both kinds within sqrt(eps)
+ * times the channel's largest pole magnitude cancel as far as they pair up,
+ * the surplus staying at the mean of its kind. The polynomial form is expanded from the roots
+ * that remain:
  *
  *   G_ij(s) = k prod(s - z) / prod(s - p) = num(s) / den(s),
  *

@@ -15,7 +15,8 @@
   "Prints every input-output pair of the Kiwi model of FILE (default: the\n"  \
   "built-in MOGI Ethon) or of any system given as JSON " what ".\n"           \
   "Each pair is computed on its own minimal realisation (SLICOT TB04CD);\n"   \
-  "pole-zero pairs within a relative 1.5e-8 of each other cancel.\n"          \
+  "simple pole-zero pairs within a relative 1e-10 cancel, and so do\n"\
+  "multiple roots that rounding split (see kiwi/transfer.h).\n"          \
   "\n"                                                                        \
   "  --format F   text (default), or json: " json "\n"                        \
   "               indexed [output][input], with \"outputs\", \"inputs\" and "  \

@@ -1,0 +1,190 @@
+/*
+ * Frequency response against Octave's freqresp and closed forms; Bode
+ * magnitude, unwrapped phase, and frequencies at poles.
+ */
+#include <stdlib.h>
+
+#include "golden_analysis.h"
+#include "kiwi.h"
+#include "test_util.h"
+
+#ifndef KIWI_SOURCE_DIR
+#error "KIWI_SOURCE_DIR must name the source tree"
+#endif
+
+static kiwi_lti *kiwi_of(const char *relative) {
+  char path[1024];
+  snprintf(path, sizeof path, "%s/%s", KIWI_SOURCE_DIR, relative);
+  kiwi_params *p = NULL;
+  kiwi_lti *sys = NULL;
+  assert_int_equal(kiwi_params_load(&p, path, NULL), KIWI_OK);
+  assert_int_equal(kiwi_model_create(&sys, p, NULL), KIWI_OK);
+  kiwi_params_free(p);
+  return sys;
+}
+
+/* |H - H_octave| <= tol * (largest |H_octave| of that output at that w):
+ * outputs have their own units (see test_transfer.c). */
+static void compare(const double *re, const double *im, const double *gre,
+                    const double *gim, size_t p, size_t m, size_t count,
+                    double tol, const char *what) {
+  for (size_t i = 0; i < p; ++i) {
+    for (size_t k = 0; k < count; ++k) {
+      double row = 0.0;
+      for (size_t j = 0; j < m; ++j) {
+        size_t at = (i * m + j) * count + k;
+        row = fmax(row, hypot(gre[at], gim[at]));
+      }
+      for (size_t j = 0; j < m; ++j) {
+        size_t at = (i * m + j) * count + k;
+        if (!(hypot(re[at] - gre[at], im[at] - gim[at]) <= tol * row)) {
+          print_error("%s: H(%zu,%zu) at w[%zu] = %.17g%+.17gi, Octave "
+                      "%.17g%+.17gi\n",
+                      what, i, j, k, re[at], im[at], gre[at], gim[at]);
+          fail();
+        }
+      }
+    }
+  }
+}
+
+static void kiwi_matches_octave(void **state) {
+  (void)state;
+  size_t count = sizeof kiwi_w / sizeof kiwi_w[0];
+  double re[216], im[216];
+  for (size_t f = 0; f < sizeof golden_kiwi / sizeof golden_kiwi[0]; ++f) {
+    kiwi_lti *sys = kiwi_of(golden_kiwi[f].file);
+    kiwi_error err = KIWI_ERROR_INIT;
+    assert_int_equal(kiwi_freqresp(sys, kiwi_w, count, re, im, 216, &err),
+                     KIWI_OK);
+    compare(re, im, golden_kiwi[f].re, golden_kiwi[f].im, 12, 3, count, 1e-10,
+            golden_kiwi[f].file);
+    /* M2 has no effect on xi' when the robot is symmetric (the first two
+     * files): that response is rounding noise */
+    for (size_t k = 0; f < 2 && k < count; ++k) {
+      size_t at = (9 * 3 + 1) * count + k;
+      assert_true(hypot(re[at], im[at]) <
+                  1e-12 * hypot(re[at - count], im[at - count]));
+    }
+    kiwi_lti_free(sys);
+  }
+}
+
+static void small_systems_match_octave(void **state) {
+  (void)state;
+  const golden_small *cases[2] = {&golden_tb04cd_continuous,
+                                  &golden_tb04cd_zoh};
+  size_t count = sizeof tb04cd_w / sizeof tb04cd_w[0];
+  double re[20], im[20];
+  for (int c = 0; c < 2; ++c) {
+    kiwi_lti *sys = NULL;
+    assert_int_equal(kiwi_lti_create(&sys, 3, 2, 2, cases[c]->ts, cases[c]->A,
+                                     cases[c]->B, cases[c]->C, cases[c]->D,
+                                     NULL),
+                     KIWI_OK);
+    assert_int_equal(kiwi_freqresp(sys, tb04cd_w, count, re, im, 20, NULL),
+                     KIWI_OK);
+    compare(re, im, cases[c]->re, cases[c]->im, 2, 2, count, 1e-10,
+            c ? "TB04CD example, ZOH" : "TB04CD example");
+    kiwi_lti_free(sys);
+  }
+}
+
+/* 1 / (s + 1)^3 as a chain of three lags: |H| = (1 + w^2)^(-3/2),
+ * phase = -3 atan(w), which passes -180 degrees near w = 1.73: the
+ * unwrapped phase must go on to -270, not jump to +90. */
+static void bode_closed_form(void **state) {
+  (void)state;
+  const double A[9] = {-1, 0, 0, 1, -1, 0, 0, 1, -1};
+  const double B[3] = {1, 0, 0}, C[3] = {0, 0, 1};
+  kiwi_lti *sys = NULL;
+  assert_int_equal(kiwi_lti_create(&sys, 3, 1, 1, 0.0, A, B, C, NULL, NULL),
+                   KIWI_OK);
+  double w[50], mag[50], phase[50];
+  assert_int_equal(kiwi_logspace(w, 50, 0.01, 100.0, NULL), KIWI_OK);
+  assert_close(w[0], 0.01, 0);
+  assert_close(w[49], 100.0, 0);
+  assert_close(w[1] / w[0], w[49] / w[48], 1e-12);
+  assert_int_equal(kiwi_bode(sys, w, 50, mag, phase, 50, NULL), KIWI_OK);
+  for (int k = 0; k < 50; ++k) {
+    assert_close(mag[k], -30.0 * log10(1.0 + w[k] * w[k]), 1e-12);
+    assert_close(phase[k], -3.0 * atan(w[k]) * 180.0 / M_PI, 1e-12);
+  }
+  assert_true(phase[49] < -260.0);
+  kiwi_lti_free(sys);
+}
+
+/* A frequency at a pole, and bad grids. */
+static void poles_and_bad_grids(void **state) {
+  (void)state;
+  kiwi_lti *sys = kiwi_of("params/ethon.csv");
+  double re[36 * 2], im[36 * 2];
+  kiwi_error err = KIWI_ERROR_INIT;
+  const double at_zero[2] = {1.0, 0.0};
+  assert_int_equal(kiwi_freqresp(sys, at_zero, 2, re, im, 72, &err),
+                   KIWI_ESINGULAR);
+  assert_message_has(err.message, "kiwi_freqresp: w = 0 rad/s is "
+                                  "(numerically) a pole of the system");
+  const double negative[1] = {-1.0};
+  assert_int_equal(kiwi_freqresp(sys, negative, 1, re, im, 36, &err),
+                   KIWI_EARG);
+  assert_message_has(err.message, "w[0] = -1: frequencies must be finite and "
+                                  ">= 0 rad/s");
+  const double nan[1] = {NAN};
+  assert_int_equal(kiwi_freqresp(sys, nan, 1, re, im, 36, &err), KIWI_EARG);
+  const double one[1] = {1.0};
+  assert_int_equal(kiwi_freqresp(sys, one, 1, re, im, 35, &err), KIWI_ESIZE);
+  assert_message_has(err.message, "capacity 35 < p m count = 36");
+  assert_int_equal(kiwi_freqresp(sys, one, 0, re, im, 36, &err), KIWI_EARG);
+  assert_int_equal(kiwi_freqresp(sys, one, 1, NULL, im, 36, &err), KIWI_EARG);
+  assert_int_equal(kiwi_bode(sys, one, 1, NULL, im, 36, &err), KIWI_EARG);
+  double w[3];
+  assert_int_equal(kiwi_logspace(w, 3, 0.0, 1.0, &err), KIWI_EARG);
+  assert_message_has(err.message, "need 0 < w_min <= w_max");
+  assert_int_equal(kiwi_logspace(w, 3, 10.0, 1.0, &err), KIWI_EARG);
+  assert_int_equal(kiwi_logspace(w, 0, 1.0, 10.0, &err), KIWI_EARG);
+  assert_int_equal(kiwi_logspace(w, 1, 2.0, 10.0, &err), KIWI_OK);
+  assert_close(w[0], 2.0, 0);
+  kiwi_lti_free(sys);
+  /* a discrete integrator: z = 1 is reached at w = 0 and w = 2 pi / T */
+  const double A[1] = {1.0}, B[1] = {1.0}, C[1] = {1.0};
+  assert_int_equal(kiwi_lti_create(&sys, 1, 1, 1, 0.5, A, B, C, NULL, NULL),
+                   KIWI_OK);
+  const double around[1] = {4.0 * M_PI};
+  assert_int_equal(kiwi_freqresp(sys, around, 1, re, im, 1, &err),
+                   KIWI_ESINGULAR);
+  const double half[1] = {M_PI / 0.5}; /* z = -1: H = 1 / (z - 1) = -0.5 */
+  assert_int_equal(kiwi_freqresp(sys, half, 1, re, im, 1, &err), KIWI_OK);
+  assert_close(re[0], -0.5, 1e-12);
+  assert_close(im[0], 0.0, 1e-12);
+  kiwi_lti_free(sys);
+}
+
+static void bode_of_zero_response(void **state) {
+  (void)state;
+  const double re[3] = {0.0, -1.0, -1.0}, im[3] = {0.0, 0.1, -0.1};
+  double mag[3], phase[3];
+  assert_int_equal(kiwi_bode_from_response(re, im, 1, 3, mag, phase, NULL),
+                   KIWI_OK);
+  assert_true(isinf(mag[0]) && mag[0] < 0);
+  assert_close(phase[0], 0.0, 0);
+  double angle = atan2(0.1, -1.0) * 180.0 / M_PI; /* 174.3 degrees */
+  assert_close(mag[1], 10.0 * log10(1.01), 1e-14);
+  assert_close(phase[1], angle, 1e-12);
+  assert_close(phase[2], 360.0 - angle, 1e-12); /* past 180, not -174.3 */
+  const double first[1] = {-1.0}, zero[1] = {0.0};
+  assert_int_equal(kiwi_bode_from_response(first, zero, 1, 1, mag, phase, NULL),
+                   KIWI_OK);
+  assert_close(phase[0], 180.0, 0); /* the first point is in (-180, 180] */
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(kiwi_matches_octave),
+      cmocka_unit_test(small_systems_match_octave),
+      cmocka_unit_test(bode_closed_form),
+      cmocka_unit_test(poles_and_bad_grids),
+      cmocka_unit_test(bode_of_zero_response),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
