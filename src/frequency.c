@@ -251,9 +251,15 @@ int kiwi_bode_from_response(const double *re, const double *im, size_t pairs,
     for (size_t k = 0; k < count; ++k) {
       size_t at = c * count + k;
       double x = re[at], y = im[at]; /* read first: the output may alias */
-      double magnitude = hypot(x, y);
+      double power = x * x + y * y;
       double raw = atan2(y, x) * (180.0 / KIWI__PI);
-      mag_db[at] = magnitude > 0.0 ? 20.0 * log10(magnitude) : -(double)INFINITY;
+      if (power > 1e-300 && power < 1e300) { /* no overflow or underflow */
+        mag_db[at] = 10.0 * log10(power);
+      } else {
+        double magnitude = hypot(x, y);
+        mag_db[at] = magnitude > 0.0 ? 20.0 * log10(magnitude)
+                                     : -(double)INFINITY;
+      }
       if (k == 0) {
         phase_deg[at] = raw == -180.0 ? 180.0 : raw;
       } else {

@@ -18,7 +18,8 @@ set(KIWI_UNIT_TESTS
   test_poles
   test_zeros
   test_transfer
-  test_frequency)
+  test_frequency
+  test_lti_json)
 
 foreach(name ${KIWI_UNIT_TESTS})
   add_executable(${name} ${name}.c)

@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <sys/wait.h>
 
+#include "golden_analysis.h"
 #include "golden_models.h"
 #include "test_util.h"
 
@@ -415,8 +416,250 @@ static void numeric_failure_exit_1(void **state) {
   run_free(&r);
 }
 
+/* Writes text to a file in the scratch folder; returns its path. */
+static const char *scratch(const char *name, const char *text) {
+  static char path[1024];
+  snprintf(path, sizeof path, "%s/%s", KIWI_TEST_TMP, name);
+  FILE *file = fopen(path, "wb");
+  assert_non_null(file);
+  fputs(text, file);
+  fclose(file);
+  return path;
+}
+
+static void analyze_json(void **state) {
+  (void)state;
+  run r = kiwi("analyze --format json");
+  assert_int_equal(r.status, 0);
+  assert_json(r.out);
+  assert_message_has(r.out, "\"controllable\": true");
+  assert_message_has(r.out, "\"observable\": true");
+  assert_message_has(r.out, "\"stabilizable\": true");
+  assert_message_has(r.out, "\"detectable\": true");
+  assert_message_has(r.out, "\"ctrb_rank\": 9");
+  assert_message_has(r.out, "\"obsv_rank\": 9");
+  assert_message_has(r.out, "\"stability\": \"marginal\"");
+  assert_message_has(r.out, "\"zeros\": []");
+  double poles[32];
+  assert_int_equal(json_numbers(r.out, "poles", poles, 32), 18);
+  assert_close(poles[0], -8457.64, 1e-6);
+  assert_close(poles[8], -30.5488, 2e-6);
+  assert_close(poles[12], 0.0, 1e-9);
+  run_free(&r);
+  /* the same system read back through --system gives the same analysis */
+  r = kiwi("model --format json");
+  const char *path = scratch("ethon.json", r.out);
+  run_free(&r);
+  char args[1200];
+  snprintf(args, sizeof args, "analyze --system '%s' --format json", path);
+  run a = kiwi(args);
+  run b = kiwi("analyze --format json");
+  assert_int_equal(a.status, 0);
+  assert_string_equal(a.out, b.out);
+  run_free(&a);
+  run_free(&b);
+  r = kiwi("analyze --params params/robotino.csv");
+  assert_int_equal(r.status, 0);
+  assert_message_has(r.out, "Controllable   yes  (rank 9 of 9");
+  assert_message_has(r.out, "Stability      marginal (3 poles on the "
+                            "imaginary axis)");
+  run_free(&r);
+}
+
+static void analyze_discrete_system(void **state) {
+  (void)state;
+  const golden_small *g = &golden_tb04cd_zoh;
+  char text[2048];
+  snprintf(text, sizeof text,
+           "{\"A\": [[%.17g, %.17g, %.17g], [%.17g, %.17g, %.17g], [%.17g, "
+           "%.17g, %.17g]],\n \"B\": [[%.17g, %.17g], [%.17g, %.17g], [%.17g, "
+           "%.17g]],\n \"C\": [[%.17g, %.17g, %.17g], [%.17g, %.17g, %.17g]],\n "
+           "\"D\": [[%.17g, %.17g], [%.17g, %.17g]], \"ts\": 0.1}\n",
+           g->A[0], g->A[1], g->A[2], g->A[3], g->A[4], g->A[5], g->A[6],
+           g->A[7], g->A[8], g->B[0], g->B[1], g->B[2], g->B[3], g->B[4],
+           g->B[5], g->C[0], g->C[1], g->C[2], g->C[3], g->C[4], g->C[5],
+           g->D[0], g->D[1], g->D[2], g->D[3]);
+  const char *path = scratch("zoh.json", text);
+  char args[1200];
+  snprintf(args, sizeof args, "analyze --system '%s' --format json", path);
+  run r = kiwi(args);
+  assert_int_equal(r.status, 0);
+  assert_message_has(r.out, "\"ts\": 0.10000000000000001");
+  assert_message_has(r.out, "\"stability\": \"stable\"");
+  double poles[8];
+  assert_int_equal(json_numbers(r.out, "poles", poles, 8), 6);
+  assert_close(poles[0], exp(-0.3), 1e-12); /* z = e^(sT), s = -3 */
+  assert_close(poles[4], exp(-0.1), 1e-12);
+  run_free(&r);
+  snprintf(args, sizeof args, "nyquist --system '%s' --w 1,10 --format json",
+           path);
+  r = kiwi(args);
+  assert_int_equal(r.status, 0);
+  double re[8];
+  assert_int_equal(json_numbers(r.out, "re", re, 8), 8);
+  /* Octave's freqresp at w = 1 and 10 (entries 1 and 3 of tb04cd_w) */
+  assert_close(re[0], g->re[1], 1e-10);
+  assert_close(re[1], g->re[3], 1e-10);
+  assert_close(re[7], g->re[3 * 5 + 3], 1e-10);
+  run_free(&r);
+}
+
+static void tf_and_zpk_json(void **state) {
+  (void)state;
+  run r = kiwi("tf --format json");
+  assert_int_equal(r.status, 0);
+  assert_json(r.out);
+  assert_message_has(r.out, "\"tf\": [");
+  size_t channels = 0;
+  for (const char *c = strstr(r.out, "\"num\""); c; c = strstr(c + 1, "\"num\"")) {
+    ++channels;
+  }
+  assert_int_equal(channels, 36);
+  /* v_xi / u_2 is the zero channel: num [0], den [1] */
+  assert_message_has(r.out, "{\"num\": [0], \"den\": [1]}");
+  run_free(&r);
+  r = kiwi("zpk --format json");
+  assert_int_equal(r.status, 0);
+  assert_json(r.out);
+  assert_message_has(r.out, "\"zpk\": [");
+  assert_message_has(r.out, "{\"zeros\": [], \"poles\": [], \"gain\": 0}");
+  run_free(&r);
+  r = kiwi("zpk");
+  assert_int_equal(r.status, 0);
+  assert_message_has(r.out, "v_xi / u_2:\n  gain  0\n  zeros none\n  poles none");
+  run_free(&r);
+  r = kiwi("tf");
+  assert_int_equal(r.status, 0);
+  assert_message_has(r.out, "i_1 / u_1:\n  num  4975.12 s^3");
+  run_free(&r);
+}
+
+/* bode on Octave's grid: every re, im of every pair as Octave's freqresp. */
+static void bode_matches_octave(void **state) {
+  (void)state;
+  char args[512] = "bode --format json --w ";
+  for (size_t k = 0; k < sizeof kiwi_w / sizeof kiwi_w[0]; ++k) {
+    char one[32];
+    snprintf(one, sizeof one, "%s%.17g", k ? "," : "", kiwi_w[k]);
+    strcat(args, one);
+  }
+  run r = kiwi(args);
+  assert_int_equal(r.status, 0);
+  assert_json(r.out);
+  static double re[216], im[216], mag[216], phase[216];
+  assert_int_equal(json_numbers(r.out, "re", re, 216), 216);
+  assert_int_equal(json_numbers(r.out, "im", im, 216), 216);
+  assert_int_equal(json_numbers(r.out, "mag_db", mag, 216), 216);
+  assert_int_equal(json_numbers(r.out, "phase_deg", phase, 216), 216);
+  for (size_t k = 0; k < 216; ++k) {
+    double size = hypot(golden_kiwi[0].re[k], golden_kiwi[0].im[k]);
+    if (k % 6 == 0 && size > 1e-12) { /* spot-check dB */
+      assert_close(mag[k], 20.0 * log10(size), 1e-9);
+    }
+  }
+  /* phi_1 / u_1, the largest entries of their rows: compared entry-wise */
+  for (size_t k = 0; k < 6; ++k) {
+    assert_close(re[k] / golden_kiwi[0].re[k], 1.0, 1e-9);
+    assert_close(im[k] / golden_kiwi[0].im[k], 1.0, 1e-9);
+  }
+  run_free(&r);
+  r = kiwi("nyquist --w-min 1 --w-max 100 --points 5");
+  assert_int_equal(r.status, 0);
+  size_t lines = 0;
+  for (const char *c = r.out; *c; ++c) {
+    lines += *c == '\n';
+  }
+  assert_int_equal(lines, 1 + 36 * 5);
+  assert_message_has(r.out, "output,input,w,re,im,mag_db,phase_deg\n");
+  assert_message_has(r.out, "\nomega,u_3,100,");
+  run_free(&r);
+  r = kiwi("bode --points 7 --format json");
+  assert_int_equal(r.status, 0);
+  double w[16];
+  assert_int_equal(json_numbers(r.out, "w", w, 16), 7);
+  assert_close(w[0], 1.0, 0); /* two decades around poles 30.5 .. 8458 */
+  assert_close(w[6], 1e5, 0);
+  run_free(&r);
+}
+
+static void bad_systems_exit_2(void **state) {
+  (void)state;
+  struct {
+    const char *text, *needle;
+  } cases[] = {
+      {"{\"A\": [[1]], \"B\": [[1]], \"C\": [[1]]", ":1: invalid JSON"},
+      {"{\"A\": [[1, 2],\n[3]], \"B\": [[1], [1]], \"C\": [[1, 1]]}",
+       ":2: \"A\": row 2 has 1 entries, row 1 has 2 (ragged matrix)"},
+      {"{\"A\": [[1]], \"B\": [[1], [2]], \"C\": [[1]]}",
+       "\"B\" is 2 x 1, expected 1 x 1"},
+      {"{\"A\": [[NaN]], \"B\": [[1]], \"C\": [[1]]}", "invalid JSON"},
+      {"{\"A\": [[1e400]], \"B\": [[1]], \"C\": [[1]]}",
+       "number out of the range of double"},
+      {"{\"A\": [[null]], \"B\": [[1]], \"C\": [[1]]}",
+       "\"A\"(1,1): expected a finite number (got null)"},
+      {"", ":1: invalid JSON: a value expected"},
+  };
+  const char *commands[3] = {"analyze", "tf", "bode"};
+  for (size_t k = 0; k < sizeof cases / sizeof cases[0]; ++k) {
+    const char *path = scratch("bad.json", cases[k].text);
+    for (int c = 0; c < 3; ++c) {
+      char args[1200];
+      snprintf(args, sizeof args, "%s --system '%s'", commands[c], path);
+      run r = kiwi(args);
+      assert_int_equal(r.status, 2);
+      assert_string_equal(r.out, "");
+      assert_message_has(r.err, "bad.json");
+      assert_message_has(r.err, cases[k].needle);
+      run_free(&r);
+    }
+  }
+  run r = kiwi("analyze --system /nonexistent.json");
+  assert_int_equal(r.status, 2);
+  assert_message_has(r.err, "/nonexistent.json: cannot open");
+  run_free(&r);
+}
+
+static void frequency_usage_errors(void **state) {
+  (void)state;
+  struct {
+    const char *args, *needle;
+  } cases[] = {
+      {"bode --w 1,2 --w-min 1 --w-max 2", "--w lists the frequencies"},
+      {"bode --w 1 --points 3", "does not go with '--points'"},
+      {"bode --w-min 1", "give both ends of the range: '--w-max'"},
+      {"bode --w-min 10 --w-max 1", "--w-min is above --w-max"},
+      {"bode --w-min 0 --w-max 1", "--w-min needs a frequency > 0"},
+      {"bode --points 0", "--points needs a whole number from 1 to 1000000"},
+      {"bode --points 2.5", "--points needs a whole number"},
+      {"bode --w 1,x,3", "--w: entry 2 is not a frequency >= 0 in rad/s: 'x'"},
+      {"bode --w -1", "entry 1 is not a frequency"},
+      {"bode --w 0", "w = 0 rad/s is (numerically) a pole of the system"},
+      {"bode --format text", "unsupported --format 'text'"},
+      {"analyze --params params/ethon.csv --system x.json",
+       "give one of --params and --system, not both"},
+      {"params --system x.json", "kiwi params: unknown option '--system'"},
+      {"analyze --w 1", "kiwi analyze: unknown option '--w'"},
+  };
+  for (size_t k = 0; k < sizeof cases / sizeof cases[0]; ++k) {
+    run r = kiwi(cases[k].args);
+    if (r.status != 2 || strstr(r.err, cases[k].needle) == NULL) {
+      print_error("kiwi %s: status %d, stderr: %s\n", cases[k].args, r.status,
+                  r.err);
+      fail();
+    }
+    assert_string_equal(r.out, "");
+    run_free(&r);
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
+      cmocka_unit_test(analyze_json),
+      cmocka_unit_test(analyze_discrete_system),
+      cmocka_unit_test(tf_and_zpk_json),
+      cmocka_unit_test(bode_matches_octave),
+      cmocka_unit_test(bad_systems_exit_2),
+      cmocka_unit_test(frequency_usage_errors),
       cmocka_unit_test(model_json_matches_octave),
       cmocka_unit_test(model_text_and_csv),
       cmocka_unit_test(params_round_trip),

@@ -1,0 +1,190 @@
+/*
+ * Reading systems from JSON (--system files): valid shapes, and every kind
+ * of malformed input refused with the line and what is wrong.
+ */
+#include <stdlib.h>
+
+#include "kiwi.h"
+#include "test_util.h"
+
+static kiwi_lti *read_ok(const char *text) {
+  kiwi_lti *sys = NULL;
+  kiwi_error err = KIWI_ERROR_INIT;
+  int status = kiwi_lti_read_json(&sys, text, strlen(text), "s.json", &err);
+  if (status != KIWI_OK) {
+    print_error("%s\n", err.message);
+  }
+  assert_int_equal(status, KIWI_OK);
+  return sys;
+}
+
+static void expect(const char *text, size_t length, const char *needle) {
+  kiwi_lti *sys = (kiwi_lti *)&sys;
+  kiwi_error err = KIWI_ERROR_INIT;
+  assert_int_equal(kiwi_lti_read_json(&sys, text, length, "s.json", &err),
+                   KIWI_EPARSE);
+  assert_null(sys);
+  assert_message_has(err.message, needle);
+}
+
+static void expect_str(const char *text, const char *needle) {
+  expect(text, strlen(text), needle);
+}
+
+static void minimal_and_full(void **state) {
+  (void)state;
+  kiwi_lti *sys = read_ok("{\"A\": [[-1]], \"B\": [[2]], \"C\": [[3]]}");
+  assert_int_equal(kiwi_lti_states(sys), 1);
+  assert_true(kiwi_lti_data(sys, KIWI_LTI_D)[0] == 0.0);
+  assert_true(kiwi_lti_ts(sys) == 0.0);
+  kiwi_lti_free(sys);
+  sys = read_ok("{\n"
+                "  \"A\": [[0, 1], [-2, -3]],\n"
+                "  \"B\": [[0], [1]],\n"
+                "  \"C\": [[1, 0], [0, 1], [1, 1]],\n"
+                "  \"D\": [[0], [0], [0.5]],\n"
+                "  \"ts\": 0.01,\n"
+                "  \"states\": [\"x\", \"v\"], \"inputs\": [\"force\"],\n"
+                "  \"outputs\": [\"x\", \"v\", \"sum\"],\n"
+                "  \"state_units\": [\"m\", \"m/s\"],\n"
+                "  \"method\": \"zoh\", \"extra\": {\"nested\": [true, null]}\n"
+                "}\n");
+  assert_int_equal(kiwi_lti_states(sys), 2);
+  assert_int_equal(kiwi_lti_inputs(sys), 1);
+  assert_int_equal(kiwi_lti_outputs(sys), 3);
+  assert_true(kiwi_lti_ts(sys) == 0.01);
+  assert_true(kiwi_lti_data(sys, KIWI_LTI_A)[2] == -2.0);
+  assert_true(kiwi_lti_data(sys, KIWI_LTI_D)[2] == 0.5);
+  assert_string_equal(kiwi_lti_name(sys, KIWI_LTI_STATE, 1), "v");
+  assert_string_equal(kiwi_lti_unit(sys, KIWI_LTI_STATE, 1), "m/s");
+  assert_string_equal(kiwi_lti_name(sys, KIWI_LTI_INPUT, 0), "force");
+  assert_string_equal(kiwi_lti_unit(sys, KIWI_LTI_INPUT, 0), "");
+  assert_string_equal(kiwi_lti_name(sys, KIWI_LTI_OUTPUT, 2), "sum");
+  kiwi_lti_free(sys);
+  /* numbers in every JSON form, read exactly */
+  sys = read_ok("{\"A\":[[1]],\"B\":[[1,1,1,1,1]],\"C\":[[1]],"
+                "\"D\":[[-0.5e1,1E-3,0,-0,12.25]]}");
+  const double *D = kiwi_lti_data(sys, KIWI_LTI_D);
+  assert_true(D[0] == -5.0 && D[1] == 0.001 && D[2] == 0.0 && D[4] == 12.25);
+  kiwi_lti_free(sys);
+  sys = read_ok("{\"A\":[[1,2],[3,4]],\"B\":[[1],[0]],\"C\":[[0,1]]}");
+  const double *A = kiwi_lti_data(sys, KIWI_LTI_A);
+  assert_true(A[0] == 1 && A[1] == 2 && A[2] == 3 && A[3] == 4);
+  kiwi_lti_free(sys);
+}
+
+static void malformed_json(void **state) {
+  (void)state;
+  expect_str("", "s.json:1: invalid JSON: a value expected");
+  expect(NULL, 0, "invalid JSON");
+  expect_str("{", "s.json:1: invalid JSON: a member name (a string) expected");
+  expect_str("{\"A\": [[1, 2]", "',' or ']' expected");
+  expect_str("{\"A\": [[1,]]}", "invalid JSON: unexpected value");
+  expect_str("{\"A\": 1} x", "text after the value");
+  expect_str("{\"A\": [[NaN]]}", "unexpected value (near 'NaN]]}')");
+  expect_str("{\"A\": [[Infinity]]}", "unexpected value");
+  expect_str("{\"A\": [[1e999]]}", "number out of the range of double");
+  expect_str("{\"A\": [[01]]}", "',' or ']' expected");
+  expect_str("{\"A\": [[.5]]}", "unexpected value");
+  expect_str("{\"A\": [[1.]]}", "digits expected after '.'");
+  expect_str("{\"A\": [[1e+]]}", "digits expected in the exponent");
+  expect_str("{'A': 1}", "a member name (a string) expected");
+  expect_str("{\"A\" 1}", "':' expected after a member name");
+  expect_str("{\"A\n\": 1}", "control character in a string");
+  expect_str("{\"\\q\": 1}", "bad escape in a string");
+  expect_str("{\"\\u12G4\": 1}", "bad \\u escape");
+  expect_str("{\"A\": \"open", "unterminated string");
+  expect_str("{\"A\": tru}", "unexpected value");
+  expect_str("\n\n  {\"A\": [[1]],\n \"B\": [[1]] \"C\": 1}",
+             "s.json:4: invalid JSON: ',' or '}' expected");
+  const char with_nul[] = "{\"A\": [[1]]}\0";
+  expect(with_nul, sizeof with_nul - 1, "s.json:1: NUL byte");
+  /* hostile nesting does not exhaust the stack */
+  char deep[2001];
+  memset(deep, '[', 2000);
+  deep[2000] = '\0';
+  expect_str(deep, "nested too deeply");
+}
+
+static void wrong_shapes(void **state) {
+  (void)state;
+  expect_str("[1, 2]", "s.json:1: expected an object");
+  expect_str("{\"B\": [[1]], \"C\": [[1]]}", "s.json: member \"A\" is missing");
+  expect_str("{\"A\": [[1]], \"C\": [[1]]}", "member \"B\" is missing");
+  expect_str("{\"A\": [[1]], \"B\": [[1]]}", "member \"C\" is missing");
+  expect_str("{\"A\": [], \"B\": [[1]], \"C\": [[1]]}",
+             "\"A\": expected a non-empty array of rows (got an empty array)");
+  expect_str("{\"A\": 5, \"B\": [[1]], \"C\": [[1]]}",
+             "\"A\": expected a non-empty array of rows (got a number)");
+  expect_str("{\"A\": [[1, 2],\n [3]], \"B\": [[1], [1]], \"C\": [[1, 1]]}",
+             "s.json:2: \"A\": row 2 has 1 entries, row 1 has 2 (ragged "
+             "matrix)");
+  expect_str("{\"A\": [[1, 2]], \"B\": [[1]], \"C\": [[1, 1]]}",
+             "\"A\" is 1 x 2, expected 1 x 1 (A must be square)");
+  expect_str("{\"A\": [[1]], \"B\": [[1], [2]], \"C\": [[1]]}",
+             "\"B\" is 2 x 1, expected 1 x 1 (one row per state)");
+  expect_str("{\"A\": [[1]], \"B\": [[1]], \"C\": [[1, 2]]}",
+             "\"C\" is 1 x 2, expected 1 x 1 (one column per state)");
+  expect_str("{\"A\": [[1]], \"B\": [[1]], \"C\": [[1]], \"D\": [[1, 2]]}",
+             "\"D\" is 1 x 2, expected 1 x 1 (outputs of C by inputs of B)");
+  expect_str("{\"A\": [[1, \"x\"], [0, 1]], \"B\": [[1], [1]], \"C\": [[1, 1]]}",
+             "\"A\"(1,2): expected a finite number (got a string)");
+  expect_str("{\"A\": [[null]], \"B\": [[1]], \"C\": [[1]]}",
+             "\"A\"(1,1): expected a finite number (got null)");
+  expect_str("{\"A\": [[1]], \"B\": [1], \"C\": [[1]]}",
+             "\"B\": row 1: expected a non-empty array of numbers (got a "
+             "number)");
+  expect_str("{\"A\": [[1]], \"B\": [[1]], \"C\": [[1]], \"ts\": -1}",
+             "\"ts\": expected the sampling time in s");
+  expect_str("{\"A\": [[1]], \"B\": [[1]], \"C\": [[1]], \"ts\": \"0.1\"}",
+             "\"ts\": expected the sampling time");
+  expect_str("{\"A\": [[1]], \"B\": [[1]], \"C\": [[1]],\n\"A\": [[2]]}",
+             "s.json:2: member \"A\" given twice (first on line 1)");
+  expect_str("{\"A\": [[1]], \"B\": [[1]], \"C\": [[1]], \"states\": [\"a\", "
+             "\"b\"]}",
+             "\"states\": expected an array of 1 strings");
+  expect_str("{\"A\": [[1]], \"B\": [[1]], \"C\": [[1]], \"inputs\": [\"a b\"]}",
+             "\"inputs\"[1]: kiwi_lti_set_name: name must be");
+  expect_str("{\"A\": [[1]], \"B\": [[1]], \"C\": [[1]], \"inputs\": [\"a\\n\"]}",
+             "\"inputs\"[1]: expected a string of at most 63 plain characters");
+}
+
+static void too_large(void **state) {
+  (void)state;
+  /* a 4097-column row is refused before anything is allocated for it */
+  size_t size = 64 + 4097 * 2;
+  char *text = malloc(size);
+  assert_non_null(text);
+  strcpy(text, "{\"A\": [[");
+  for (int k = 0; k < 4097; ++k) {
+    strcat(text, k ? ",0" : "0");
+  }
+  strcat(text, "]], \"B\": [[1]], \"C\": [[1]]}");
+  expect_str(text, "\"A\": 1 x 4097 is larger than 4096 x 4096");
+  free(text);
+}
+
+static void files(void **state) {
+  (void)state;
+  kiwi_lti *sys = NULL;
+  kiwi_error err = KIWI_ERROR_INIT;
+  assert_int_equal(kiwi_lti_load_json(&sys, "/nonexistent/sys.json", &err),
+                   KIWI_EIO);
+  assert_message_has(err.message, "/nonexistent/sys.json: cannot open");
+  assert_int_equal(kiwi_lti_load_json(NULL, "x", &err), KIWI_EARG);
+  assert_int_equal(kiwi_lti_load_json(&sys, NULL, &err), KIWI_EARG);
+  assert_int_equal(kiwi_lti_read_json(&sys, NULL, 3, NULL, &err), KIWI_EARG);
+  assert_int_equal(kiwi_lti_read_json(&sys, "[", 1, NULL, &err), KIWI_EPARSE);
+  assert_message_has(err.message, "<memory>:1:");
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(minimal_and_full),
+      cmocka_unit_test(malformed_json),
+      cmocka_unit_test(wrong_shapes),
+      cmocka_unit_test(too_large),
+      cmocka_unit_test(files),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
