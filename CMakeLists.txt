@@ -43,9 +43,12 @@ set(KIWI_SOURCES
   src/analysis_poles.c
   src/analysis_structure.c
   src/analysis_zeros.c
+  src/c2d.c
+  src/c2d_matched.c
   src/dc_gain.c
   src/decimal.c
   src/dense.c
+  src/expm.c
   src/frequency.c
   src/transfer.c
   src/file_read.c

@@ -26,6 +26,7 @@
 #include "kiwi/lti.h"
 #include "kiwi/model.h"
 #include "kiwi/params.h"
+#include "kiwi/sampling.h"
 #include "kiwi/status.h"
 #include "kiwi/transfer.h"
 #include "kiwi/version.h"

@@ -10,6 +10,7 @@
 
 #include "error.h"
 #include "kiwi/lti.h"
+#include "lti_internal.h"
 
 #define KIWI__LABEL (KIWI_LTI_MAX_NAME + 1u)
 
@@ -46,15 +47,38 @@ static char *kiwi__label(const kiwi_lti *sys, kiwi_lti_signal kind,
   return sys->labels + slot * KIWI__LABEL;
 }
 
+/* "x1", "u12", ...: written by hand, since snprintf costs more than the
+ * rest of a small discretisation */
 static void kiwi__default_names(kiwi_lti *sys) {
   static const char prefix[3] = {'x', 'u', 'y'};
   for (int kind = 0; kind < 3; ++kind) {
     size_t count = kiwi__signal_count(sys, (kiwi_lti_signal)kind);
     for (size_t i = 0; i < count; ++i) {
-      (void)snprintf(kiwi__label(sys, (kiwi_lti_signal)kind, i, 0),
-                     KIWI__LABEL, "%c%zu", prefix[kind], i + 1);
+      char *name = kiwi__label(sys, (kiwi_lti_signal)kind, i, 0);
+      char digits[24];
+      size_t length = 0;
+      for (size_t v = i + 1; v > 0; v /= 10) {
+        digits[length++] = (char)('0' + v % 10);
+      }
+      name[0] = prefix[kind];
+      for (size_t d = 0; d < length; ++d) {
+        name[1 + d] = digits[length - 1 - d];
+      }
+      name[1 + length] = '\0';
       kiwi__label(sys, (kiwi_lti_signal)kind, i, 1)[0] = '\0';
     }
+  }
+}
+
+void kiwi__lti_copy_names(kiwi_lti *dst, const kiwi_lti *src,
+                          kiwi_lti_signal kind) {
+  size_t count = kiwi__signal_count(dst, kind);
+  if (count != kiwi__signal_count(src, kind)) {
+    return;
+  }
+  for (int unit = 0; unit < 2; ++unit) {
+    memcpy(kiwi__label(dst, kind, 0, unit), kiwi__label(src, kind, 0, unit),
+           count * KIWI__LABEL);
   }
 }
 

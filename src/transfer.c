@@ -63,6 +63,39 @@ static int kiwi__transfer_alloc(kiwi_transfer **out, size_t n, size_t p,
   return KIWI_OK;
 }
 
+/*
+ * Zeros at infinity. Where a channel's leading Markov parameter is rounding
+ * noise, TB04CD returns a zero of enormous magnitude (5e13 for the Ethon's
+ * i_1 / u_2) with a tiny gain. A zero beyond KIWI__INFINITE_ZERO (1e8) times the
+ * channel's largest pole acts only far beyond every mode: it counts as a
+ * zero at infinity, its factor (s - z), constant over any band of interest,
+ * folded into the gain (-z for a real zero, |z|^2 for a conjugate pair).
+ */
+#define KIWI__INFINITE_ZERO 1e8
+
+static void kiwi__drop_infinite_zeros(double *zeros, size_t *nz,
+                                      const double *poles, size_t np,
+                                      double *gain) {
+  double scale = 1.0;
+  for (size_t k = 0; k < np; ++k) {
+    scale = fmax(scale, hypot(poles[2 * k], poles[2 * k + 1]));
+  }
+  size_t kept = 0;
+  for (size_t k = 0; k < *nz; ++k) {
+    double re = zeros[2 * k], im = zeros[2 * k + 1];
+    if (hypot(re, im) > KIWI__INFINITE_ZERO * scale) {
+      /* a pair folds as |z|^2: both members fold as -z each, and
+       * (-z)(-conj z) = |z|^2 is real */
+      *gain *= im == 0.0 ? -re : (im > 0.0 ? re * re + im * im : 1.0);
+      continue;
+    }
+    zeros[2 * kept] = re;
+    zeros[2 * kept + 1] = im;
+    ++kept;
+  }
+  *nz = kept;
+}
+
 /* Removes pole-zero pairs with |p - z| <= tol * max(1, |p|), nearest
  * first: a simple root is accurate to that relative precision. */
 static void kiwi__cancel_pairs(double *zeros, size_t *nz, double *poles,
@@ -294,6 +327,8 @@ int kiwi_transfer_create(kiwi_transfer **out, const kiwi_lti *sys,
       t->zero_count[c] = 0;
       t->pole_count[c] = 0;
     }
+    kiwi__drop_infinite_zeros(zeros, &t->zero_count[c], poles,
+                              t->pole_count[c], &t->gain[c]);
     kiwi__cancel_pairs(zeros, &t->zero_count[c], poles, &t->pole_count[c],
                        opt.cancel_tol);
     if (opt.cancel_tol > 0.0) { /* 0: exact cancellations only */

@@ -5,7 +5,11 @@
  * Each channel G_ij (output i, input j) is computed on its own minimal
  * realisation (SLICOT TB04CD: controllable, then observable staircase
  * forms of (A, b_j, c_i), poles and zeros of what remains, and the gain),
- * so that states a channel cannot see never enter it. Then pole-zero pairs
+ * so that states a channel cannot see never enter it. A zero more than 1e8
+ * times the channel's largest pole is a zero at infinity in all but name
+ * (rounding noise in the leading Markov parameter puts one at 5e13 in the
+ * Ethon's i_1 / u_2): it is dropped and its factor, constant over every
+ * band of interest, folded into the gain. Then pole-zero pairs
  * that are equal to rounding cancel: a simple pair when |p - z| <=
  * cancel_tol max(1, |p|) (default 1e-10); and a multiple root that rounding
  * split (a double zero at 0 that comes out as +-3e-6i next to two poles

@@ -1,0 +1,120 @@
+/*
+ * libkiwidrive: sampled models. Continuous LTI systems to discrete ones
+ * (c2d) by the usual methods, and back (d2c) for the zero-order hold and
+ * Tustin, at any sampling time T > 0 (s). Also the matrix exponential.
+ *
+ * Methods, for x' = A x + B u, y = C x + D u sampled every T seconds:
+ *   zoh       zero-order hold: exp([A B; 0 0] T) = [Ad Bd; 0 I], Cd = C,
+ *             Dd = D. Exact for inputs held between samples. The state is
+ *             the sampled continuous state, so state names are kept.
+ *   foh       first-order (triangle) hold, for inputs linear between
+ *             samples: from exp([A B 0; 0 0 I/T; 0 0 0] T) = [Ad G1 G2; ..],
+ *             Bd = G1 - G2 + Ad G2, Cd = C, Dd = D + C G2 (state x - G2 u).
+ *   tustin    bilinear s = (2/T)(z - 1)/(z + 1): with F = (I - A T/2)^-1,
+ *             Ad = F (I + A T/2), Bd = sqrt(T) F B, Cd = sqrt(T) C F,
+ *             Dd = D + (T/2) C F B (the balanced form MATLAB uses).
+ *   prewarp   Tustin with T/2 replaced by k = tan(w0 T/2)/w0, so that
+ *             H_d(e^(j w0 T)) = H(j w0) exactly; needs 0 < w0 < pi/T.
+ *   matched   matched pole-zero, per input-output pair (see below).
+ *   impulse   impulse invariant: the discrete impulse response is T times
+ *             the continuous one sampled, g[k] = T h(kT) for k >= 1 and
+ *             g[0] = D + T C B: Ad = exp(AT), Bd = T Ad B, Cd = C,
+ *             Dd = D + T C B.
+ *   euler     forward Euler s = (z - 1)/T: Ad = I + A T, Bd = B T.
+ *   backward  backward Euler s = (z - 1)/(T z): with F = (I - A T)^-1,
+ *             Ad = F, Bd = T F B, Cd = C F, Dd = D + T C F B.
+ * Nothing uses A^-1: the Kiwi A is singular (three integrators).
+ *
+ * Matched pole-zero works per channel on the minimal zero-pole-gain forms of
+ * kiwi/transfer.h: each pole p and zero z maps to e^(pT), e^(zT); each of the
+ * (poles - zeros) zeros at infinity maps to z = -1; the gain is matched at
+ * DC (G_d(1) = G(0)) or, when the channel has q more poles than zeros at
+ * s = 0 (q < 0: more zeros), on the rest of it:
+ *   lim_{s->0} s^q G(s) = lim_{z->1} ((z - 1)/T)^q G_d(z).
+ * The channels are realised one by one and stacked, then reduced to a
+ * minimal realisation (SLICOT TB01PD), so the state has no physical names.
+ *
+ * Thread safety: pure functions of const arguments.
+ */
+#ifndef KIWI_SAMPLING_H
+#define KIWI_SAMPLING_H
+
+#include <stddef.h>
+
+#include "kiwi/export.h"
+#include "kiwi/lti.h"
+#include "kiwi/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum kiwi_c2d_method {
+  KIWI_C2D_ZOH = 0,
+  KIWI_C2D_FOH = 1,
+  KIWI_C2D_TUSTIN = 2,
+  KIWI_C2D_PREWARP = 3,
+  KIWI_C2D_MATCHED = 4,
+  KIWI_C2D_IMPULSE = 5,
+  KIWI_C2D_EULER = 6,
+  KIWI_C2D_BACKWARD = 7
+} kiwi_c2d_method;
+
+/* Name of a method ("zoh", "foh", "tustin", "prewarp", "matched",
+ * "impulse", "euler", "backward"), or NULL. Static string. */
+KIWI_EXPORT const char *kiwi_c2d_method_name(kiwi_c2d_method method);
+
+/* The method of that name; KIWI_EARG for an unknown name. */
+KIWI_EXPORT int kiwi_c2d_method_parse(const char *name,
+                                      kiwi_c2d_method *method,
+                                      kiwi_error *err);
+
+typedef struct kiwi_c2d_options {
+  unsigned version;       /* KIWI_C2D_OPTIONS_VERSION */
+  kiwi_c2d_method method; /* default zoh */
+  double prewarp;         /* w0 in rad/s, for KIWI_C2D_PREWARP only */
+} kiwi_c2d_options;
+
+#define KIWI_C2D_OPTIONS_VERSION 1u
+#define KIWI_C2D_OPTIONS_INIT {KIWI_C2D_OPTIONS_VERSION, KIWI_C2D_ZOH, 0.0}
+
+/* Fills *options with the defaults (zoh). */
+KIWI_EXPORT void kiwi_c2d_options_init(kiwi_c2d_options *options);
+
+/*
+ * The discrete system sampling the continuous `sys` every `ts` seconds
+ * (finite, > 0) by options->method (NULL: zoh). Inputs and outputs keep
+ * their names; states keep theirs for zoh, impulse and euler, where the
+ * discrete state is the continuous one. The caller frees *out.
+ * KIWI_EARG for a discrete `sys`, a bad ts or w0; KIWI_ESINGULAR when
+ * I - A T/2 (tustin, prewarp) or I - A T (backward) is singular, i.e. A
+ * has an eigenvalue at 2/T (1/T); KIWI_ENUMERIC when exp(A T) overflows.
+ */
+KIWI_EXPORT int kiwi_c2d(kiwi_lti **out, const kiwi_lti *sys, double ts,
+                         const kiwi_c2d_options *options, kiwi_error *err);
+
+/*
+ * The continuous system whose zoh (method KIWI_C2D_ZOH) or Tustin
+ * (KIWI_C2D_TUSTIN) discretisation is the discrete `sys`, at its sampling
+ * time: the inverse of kiwi_c2d for those methods. zoh takes the principal
+ * matrix logarithm of [Ad Bd; 0 I] (inverse scaling and squaring); it
+ * fails with KIWI_ESINGULAR when Ad has an eigenvalue on the closed
+ * negative real axis (no real logarithm), and Tustin when Ad has one at
+ * z = -1. Other methods give KIWI_EARG.
+ */
+KIWI_EXPORT int kiwi_d2c(kiwi_lti **out, const kiwi_lti *sys,
+                         kiwi_c2d_method method, kiwi_error *err);
+
+/*
+ * exp(A t) for a row-major n x n matrix A (1 <= n <= KIWI_LTI_MAX_DIM),
+ * into E (n x n, may be A itself). Scaling and squaring with Pade
+ * approximants of degree 3 to 13 (Higham 2005).
+ */
+KIWI_EXPORT int kiwi_expm(const double *A, size_t n, double t, double *E,
+                          kiwi_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* KIWI_SAMPLING_H */

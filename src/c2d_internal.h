@@ -1,0 +1,28 @@
+/*
+ * Private: pieces shared by the sampling routines.
+ */
+#ifndef KIWI_SRC_C2D_INTERNAL_H
+#define KIWI_SRC_C2D_INTERNAL_H
+
+#include <stddef.h>
+
+#include "kiwi/lti.h"
+#include "kiwi/status.h"
+
+/* Y = X Z for row-major X (r x k) and Z (k x c); Y distinct from both. */
+void kiwi__matmul(const double *X, const double *Z, double *Y, size_t r,
+                  size_t k, size_t c);
+
+/* The system (Ad, Bd, Cd, Dd) of order n at sampling time ts (0 for a
+ * continuous result), with the input and output names of `from`, and its
+ * state names when keep_states. */
+int kiwi__c2d_finish(kiwi_lti **out, const kiwi_lti *from, size_t n,
+                     double ts, const double *Ad, const double *Bd,
+                     const double *Cd, const double *Dd, int keep_states,
+                     const char *who, kiwi_error *err);
+
+/* Matched pole-zero discretisation (c2d_matched.c). */
+int kiwi__c2d_matched(kiwi_lti **out, const kiwi_lti *sys, double ts,
+                      const char *who, kiwi_error *err);
+
+#endif /* KIWI_SRC_C2D_INTERNAL_H */
