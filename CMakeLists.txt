@@ -45,8 +45,10 @@ set(KIWI_SOURCES
   src/analysis_zeros.c
   src/c2d.c
   src/c2d_matched.c
+  src/d2c.c
   src/dc_gain.c
   src/decimal.c
+  src/discrete_response.c
   src/dense.c
   src/expm.c
   src/frequency.c
@@ -56,6 +58,7 @@ set(KIWI_SOURCES
   src/kinematics.c
   src/lti.c
   src/lti_json.c
+  src/logm.c
   src/mass_matrix.c
   src/model.c
   src/params.c
@@ -63,6 +66,8 @@ set(KIWI_SOURCES
   src/params_parse.c
   src/params_table.c
   src/status.c
+  src/step_plan.c
+  src/stepper.c
   src/version.c)
 
 set(KIWI_GENERATED_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/include)

@@ -328,6 +328,30 @@ int kiwi__expm_block(const double *A, const double *E, const double *N,
                           who, norm);
     }
   }
+  /* M e_j = 0 gives exp(M t) e_j = e_j exactly: keep such columns (the
+   * Kiwi model's integrators) free of the Pade approximant's rounding */
+  for (size_t j = 0; status == KIWI_OK && j < n + r; ++j) {
+    int zero = 1;
+    for (size_t i = 0; zero && i < n; ++i) {
+      zero = (j < n ? A[i * n + j] : (E != NULL ? E[i * r + j - n] : 0.0)) == 0.0;
+    }
+    for (size_t i = 0; zero && j >= n && i < r; ++i) {
+      zero = (N != NULL ? N[i * r + j - n] : 0.0) == 0.0;
+    }
+    if (!zero) {
+      continue;
+    }
+    for (size_t i = 0; i < n; ++i) {
+      if (j < n) {
+        w.m.a[i * n + j] = i == j ? 1.0 : 0.0;
+      } else {
+        w.m.e[i * r + j - n] = 0.0;
+      }
+    }
+    for (size_t i = 0; j >= n && i < r; ++i) {
+      w.m.c[i * r + j - n] = i == j - n ? 1.0 : 0.0;
+    }
+  }
   if (status == KIWI_OK) {
     memcpy(F, w.m.a, n * n * sizeof(double));
     if (G != NULL) {

@@ -3,10 +3,12 @@ add_executable(kiwi_cli
   options.c
   output.c
   cmd_analyze.c
+  cmd_c2d.c
   cmd_frequency.c
   cmd_model.c
   cmd_params.c
-  cmd_transfer.c)
+  cmd_transfer.c
+  print_system.c)
 set_target_properties(kiwi_cli PROPERTIES
   OUTPUT_NAME kiwi
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

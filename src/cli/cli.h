@@ -22,7 +22,8 @@ typedef enum kiwi_cli_format {
 enum {
   KIWI_OPT_PARAMS = 1, /* --params */
   KIWI_OPT_SYSTEM = 2, /* --system */
-  KIWI_OPT_FREQ = 4    /* --w, --w-min, --w-max, --points */
+  KIWI_OPT_FREQ = 4,   /* --w, --w-min, --w-max, --points */
+  KIWI_OPT_C2D = 8     /* --ts, --method, --prewarp */
 };
 
 typedef struct kiwi_cli_options {
@@ -33,6 +34,9 @@ typedef struct kiwi_cli_options {
   double w_min, w_max; /* rad/s; valid when has_range */
   size_t points;
   int has_range, has_points;
+  double ts, prewarp;  /* s, rad/s; valid when has_ts, has_prewarp */
+  const char *method;  /* NULL: zoh */
+  int has_ts, has_prewarp;
   int help;
 } kiwi_cli_options;
 
@@ -54,6 +58,7 @@ extern const kiwi_cli_command kiwi_cli_tf;
 extern const kiwi_cli_command kiwi_cli_zpk;
 extern const kiwi_cli_command kiwi_cli_bode;
 extern const kiwi_cli_command kiwi_cli_nyquist;
+extern const kiwi_cli_command kiwi_cli_c2d;
 
 /*
  * Reads argv[1..argc-1] of a command into *options. Returns -1 to go on, or
@@ -98,6 +103,11 @@ void kiwi_cli_json_names(FILE *out, const kiwi_lti *sys, kiwi_lti_signal kind,
 /* A complex number for people, "-30.5488" or "-1.5 + 2.25i", written into
  * dst (capacity bytes); returns dst. */
 char *kiwi_cli_text_complex(char *dst, size_t capacity, double re, double im);
+
+/* A whole system: A, B, C, D and the names, in each format; `method`
+ * (may be NULL) names how a discrete system was sampled. */
+void kiwi_cli_print_system(const kiwi_lti *sys, kiwi_cli_format format,
+                           const char *source, const char *method);
 
 /* A row-major matrix in each format; rows/cols label it in text and CSV. */
 void kiwi_cli_print_matrix(FILE *out, kiwi_cli_format format, char label,

@@ -19,7 +19,10 @@ typedef enum kiwi_cli_kind {
   KIWI_KIND_W,
   KIWI_KIND_W_MIN,
   KIWI_KIND_W_MAX,
-  KIWI_KIND_POINTS
+  KIWI_KIND_POINTS,
+  KIWI_KIND_TS,
+  KIWI_KIND_METHOD,
+  KIWI_KIND_PREWARP
 } kiwi_cli_kind;
 
 static const struct {
@@ -34,6 +37,9 @@ static const struct {
     {"--w-min", KIWI_OPT_FREQ, KIWI_KIND_W_MIN},
     {"--w-max", KIWI_OPT_FREQ, KIWI_KIND_W_MAX},
     {"--points", KIWI_OPT_FREQ, KIWI_KIND_POINTS},
+    {"--ts", KIWI_OPT_C2D, KIWI_KIND_TS},
+    {"--method", KIWI_OPT_C2D, KIWI_KIND_METHOD},
+    {"--prewarp", KIWI_OPT_C2D, KIWI_KIND_PREWARP},
 };
 #define KIWI_CLI_TABLE_SIZE (sizeof kiwi_cli_table / sizeof kiwi_cli_table[0])
 
@@ -105,6 +111,37 @@ static int kiwi_cli_set(const kiwi_cli_command *command, kiwi_cli_kind kind,
     options->points = (size_t)number;
     options->has_points = 1;
     return -1;
+  case KIWI_KIND_TS:
+  case KIWI_KIND_PREWARP:
+    if (kiwi_cli_number(value, &number) != 0 || number <= 0.0) {
+      return kiwi_cli_usage_error(command,
+                                  kind == KIWI_KIND_TS
+                                      ? "--ts needs a sampling time > 0 in s, "
+                                        "not"
+                                      : "--prewarp needs a frequency > 0 in "
+                                        "rad/s, not",
+                                  value);
+    }
+    if (kind == KIWI_KIND_TS) {
+      options->ts = number;
+      options->has_ts = 1;
+    } else {
+      options->prewarp = number;
+      options->has_prewarp = 1;
+    }
+    return -1;
+  case KIWI_KIND_METHOD: {
+    kiwi_c2d_method method;
+    if (kiwi_c2d_method_parse(value, &method, NULL) != KIWI_OK) {
+      return kiwi_cli_usage_error(command,
+                                  "--method is one of zoh, foh, tustin, "
+                                  "prewarp, matched, impulse, euler, "
+                                  "backward, not",
+                                  value);
+    }
+    options->method = value;
+    return -1;
+  }
   }
   return -1;
 }
@@ -128,6 +165,18 @@ static int kiwi_cli_check(const kiwi_cli_command *command,
     return kiwi_cli_usage_error(command, "give both ends of the range:",
                                 seen[KIWI_KIND_W_MIN] ? "--w-max" : "--w-min");
   }
+  if ((command->options & KIWI_OPT_C2D) && !options->has_ts) {
+    fprintf(stderr, "kiwi %s: --ts is required\nTry 'kiwi %s --help'.\n",
+            command->name, command->name);
+    return KIWI_EXIT_USAGE;
+  }
+  int prewarp = options->method != NULL && strcmp(options->method, "prewarp") == 0;
+  if (prewarp != options->has_prewarp) {
+    return kiwi_cli_usage_error(command,
+                                prewarp ? "--method prewarp needs" : "--prewarp "
+                                "goes with --method prewarp only:",
+                                prewarp ? "--prewarp W0" : "--prewarp");
+  }
   if (range && options->w_min > options->w_max) {
     return kiwi_cli_usage_error(command, "--w-min is above --w-max:",
                                 "--w-min");
@@ -139,7 +188,7 @@ int kiwi_cli_parse(const kiwi_cli_command *command, int argc, char **argv,
                    kiwi_cli_options *options) {
   memset(options, 0, sizeof *options);
   options->format = command->default_format;
-  int seen[KIWI_KIND_POINTS + 1] = {0};
+  int seen[KIWI_KIND_PREWARP + 1] = {0};
   for (int i = 1; i < argc; ++i) {
     const char *arg = argv[i];
     if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {

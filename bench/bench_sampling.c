@@ -1,0 +1,106 @@
+/*
+ * Benchmark of the sampled model: one zoh c2d of the Kiwi model, and the
+ * real-time step of the result, one robot and batched.
+ *
+ *   ./build/bench/bench_sampling [params/ethon.csv] [ts]
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include <kiwi.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+enum { BATCHES = 21 };
+
+static double now(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static int by_value(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+static double median(double *values) {
+  qsort(values, BATCHES, sizeof values[0], by_value);
+  return values[BATCHES / 2];
+}
+
+int main(int argc, char **argv) {
+  const char *path = argc > 1 ? argv[1] : "params/ethon.csv";
+  double ts = argc > 2 ? atof(argv[2]) : 1e-3;
+  kiwi_params *p = NULL;
+  kiwi_lti *sys = NULL, *d = NULL;
+  kiwi_error err = KIWI_ERROR_INIT;
+  if (kiwi_params_load(&p, path, &err) != KIWI_OK ||
+      kiwi_model_create(&sys, p, &err) != KIWI_OK ||
+      kiwi_c2d(&d, sys, ts, NULL, &err) != KIWI_OK) {
+    fprintf(stderr, "bench_sampling: %s\n", err.message);
+    return 2;
+  }
+  printf("libkiwidrive %s, %s, ts = %g s\n", kiwi_version_string(), path, ts);
+  double t[BATCHES];
+  for (int b = 0; b < BATCHES; ++b) {
+    double start = now();
+    for (int k = 0; k < 2000; ++k) {
+      kiwi_lti *x = NULL;
+      (void)kiwi_c2d(&x, sys, ts, NULL, NULL);
+      kiwi_lti_free(x);
+    }
+    t[b] = (now() - start) / 2000;
+  }
+  printf("%-40s %10.2f us\n", "zoh c2d of the Kiwi model", 1e6 * median(t));
+
+  kiwi_stepper *st = NULL;
+  if (kiwi_stepper_create(&st, d, &err) != KIWI_OK) {
+    fprintf(stderr, "bench_sampling: %s\n", err.message);
+    return 2;
+  }
+  double u[3] = {1.0, -0.5, 0.25}, y[12], sink = 0.0;
+  const long steps = 2000000;
+  for (int b = 0; b < BATCHES; ++b) {
+    double start = now();
+    for (long k = 0; k < steps; ++k) {
+      u[0] = (k & 1023) ? u[0] : -u[0]; /* a varying input */
+      kiwi_stepper_step(st, u, y);
+      sink += y[11];
+    }
+    t[b] = (double)steps / (now() - start);
+  }
+  printf("%-40s %10.1f million steps/s\n", "real-time step, one robot",
+         1e-6 * median(t));
+
+  size_t copies = 1024;
+  kiwi_batch *batch = NULL;
+  double *ub = calloc(3 * copies, sizeof(double));
+  double *yb = malloc(12 * copies * sizeof(double));
+  if (ub == NULL || yb == NULL ||
+      kiwi_batch_create(&batch, d, copies, &err) != KIWI_OK) {
+    fprintf(stderr, "bench_sampling: %s\n", err.message);
+    return 2;
+  }
+  for (size_t c = 0; c < 3 * copies; ++c) {
+    ub[c] = (double)(c % 7) - 3.0;
+  }
+  for (int b = 0; b < BATCHES; ++b) {
+    double start = now();
+    for (int k = 0; k < 2000; ++k) {
+      kiwi_batch_step(batch, ub, yb);
+    }
+    t[b] = 2000.0 * (double)copies / (now() - start);
+    sink += yb[5];
+  }
+  printf("%-40s %10.1f million robot-steps/s\n", "batched step, 1024 robots",
+         1e-6 * median(t));
+  kiwi_batch_free(batch);
+  kiwi_stepper_free(st);
+  free(ub);
+  free(yb);
+  kiwi_lti_free(d);
+  kiwi_lti_free(sys);
+  kiwi_params_free(p);
+  return sink == 12345.678 ? 3 : 0;
+}

@@ -1,0 +1,304 @@
+/*
+ * The real-time stepper and the batched one (see kiwi/stepper.h). The step
+ * plan is made at creation; a step only reads it.
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "error.h"
+#include "kiwi/stepper.h"
+#include "step_plan.h"
+
+struct kiwi_stepper {
+  kiwi__plan plan;
+  double *x; /* n */
+  double *z; /* ld: the rows of R w */
+  double *w; /* dense_count: the entries of w = [x; u] a step reads */
+};
+
+int kiwi_stepper_create(kiwi_stepper **out, const kiwi_lti *sys,
+                        kiwi_error *err) {
+  const char *who = "kiwi_stepper_create";
+  if (out == NULL) {
+    return kiwi__fail(err, KIWI_EARG, "%s: out is NULL", who);
+  }
+  *out = NULL;
+  kiwi_stepper *st = calloc(1, sizeof *st);
+  if (st == NULL) {
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate a stepper", who);
+  }
+  int status = kiwi__plan_create(&st->plan, sys, who, err);
+  if (status == KIWI_OK) {
+    st->x = calloc(st->plan.n + st->plan.ld + st->plan.dense_count + 1,
+                   sizeof(double));
+    if (st->x == NULL) {
+      status = kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate a state", who);
+    }
+  }
+  if (status != KIWI_OK) {
+    kiwi_stepper_free(st);
+    return status;
+  }
+  st->z = st->x + st->plan.n;
+  st->w = st->z + st->plan.ld;
+  *out = st;
+  return KIWI_OK;
+}
+
+void kiwi_stepper_free(kiwi_stepper *st) {
+  if (st != NULL) {
+    kiwi__plan_free(&st->plan);
+    free(st->x);
+    free(st);
+  }
+}
+
+void kiwi_stepper_reset(kiwi_stepper *st, const double *x0) {
+  for (size_t i = 0; i < st->plan.n; ++i) {
+    st->x[i] = x0 != NULL ? x0[i] : 0.0;
+  }
+}
+
+static inline double kiwi__w(const double *x, const double *u, size_t n,
+                             size_t j) {
+  return j < n ? x[j] : u[j - n];
+}
+
+/* Four doubles, one row block: GCC and Clang lower the arithmetic to two
+ * SSE2 or one AVX instruction. */
+#if defined(__GNUC__)
+typedef double kiwi__v4 __attribute__((vector_size(32)));
+#define KIWI__VECTOR 1
+#endif
+
+/* On x86-64 with GNU ifuncs, an AVX2 clone is picked at load time where
+ * the CPU has it. ISO C mode keeps multiplies and adds unfused, so every
+ * clone gives the same bits. */
+#if defined(__GNUC__) && defined(__x86_64__) && defined(__linux__) &&       \
+    !defined(__clang__)
+#define KIWI__CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define KIWI__CLONES
+#endif
+
+/*
+ * z = R w, column by column: each w entry is broadcast once and its column
+ * added into the row blocks. With at most four blocks (16 rows: every Kiwi
+ * model) the block count is a constant of the inlined kernel, so all the
+ * sums stay in vector registers.
+ */
+static inline void kiwi__columns(const double *restrict dense, size_t ld,
+                                 const double *restrict w, size_t count,
+                                 double *restrict z, size_t blocks) {
+#if KIWI__VECTOR
+  /* even and odd columns into separate sums: two dependency chains of
+   * half the length, which is what bounds a step this small */
+  kiwi__v4 even[4], odd[4];
+  for (size_t b = 0; b < 4; ++b) {
+    even[b] = (kiwi__v4){0.0, 0.0, 0.0, 0.0};
+    odd[b] = even[b];
+  }
+  size_t c = 0;
+  for (; c + 1 < count; c += 2) {
+    const double *first = dense + c * ld, *second = first + ld;
+    for (size_t b = 0; b < blocks; ++b) {
+      kiwi__v4 p0, p1;
+      memcpy(&p0, first + 4 * b, sizeof p0);
+      memcpy(&p1, second + 4 * b, sizeof p1);
+      even[b] += p0 * w[c];
+      odd[b] += p1 * w[c + 1];
+    }
+  }
+  if (c < count) {
+    const double *last = dense + c * ld;
+    for (size_t b = 0; b < blocks; ++b) {
+      kiwi__v4 p0;
+      memcpy(&p0, last + 4 * b, sizeof p0);
+      even[b] += p0 * w[c];
+    }
+  }
+  for (size_t b = 0; b < blocks; ++b) {
+    kiwi__v4 total = even[b] + odd[b];
+    memcpy(z + 4 * b, &total, sizeof total);
+  }
+#else
+  for (size_t r = 0; r < 4 * blocks; ++r) {
+    double total = 0.0;
+    for (size_t c = 0; c < count; ++c) {
+      total += dense[c * ld + r] * w[c];
+    }
+    z[r] = total;
+  }
+#endif
+}
+
+/* dst[0..count) = src[0..count): fixed 32-byte moves the compiler inlines,
+ * where a variable-length memcpy would be a call */
+static inline void kiwi__copy(double *restrict dst, const double *restrict src,
+                              size_t count) {
+  size_t k = 0;
+  for (; k + 4 <= count; k += 4) {
+    double chunk[4];
+    memcpy(chunk, src + k, sizeof chunk);
+    memcpy(dst + k, chunk, sizeof chunk);
+  }
+  for (; k < count; ++k) {
+    dst[k] = src[k];
+  }
+}
+
+KIWI__CLONES
+void kiwi_stepper_step(kiwi_stepper *st, const double *u, double *y) {
+  const kiwi__plan *pl = &st->plan;
+  size_t n = pl->n, count = pl->dense_count, ld = pl->ld;
+  double *restrict z = st->z;
+  double *restrict gathered = st->w;
+  const double *restrict x = st->x;
+  const size_t *restrict col = pl->dense_col;
+  for (size_t c = 0; c < pl->dense_states; ++c) { /* columns are sorted */
+    gathered[c] = x[col[c]];
+  }
+  for (size_t c = pl->dense_states; c < count; ++c) {
+    gathered[c] = u[col[c] - n];
+  }
+  switch (ld / 4) {
+  case 1:
+    kiwi__columns(pl->dense, ld, gathered, count, z, 1);
+    break;
+  case 2:
+    kiwi__columns(pl->dense, ld, gathered, count, z, 2);
+    break;
+  case 3:
+    kiwi__columns(pl->dense, ld, gathered, count, z, 3);
+    break;
+  case 4:
+    kiwi__columns(pl->dense, ld, gathered, count, z, 4);
+    break;
+  default: /* larger systems: four blocks of rows at a time */
+    for (size_t r = 0; r < ld; r += 16) {
+      size_t blocks = (ld - r) / 4 < 4 ? (ld - r) / 4 : 4;
+      kiwi__columns(pl->dense + r, ld, gathered, count, z + r, blocks);
+    }
+    break;
+  }
+  for (size_t k = 0; k < pl->unit_count; ++k) {
+    z[pl->unit_to[k]] += kiwi__w(x, u, n, pl->unit_from[k]);
+  }
+  if (y != NULL) {
+    if (pl->copies_leading) { /* the Kiwi model: y starts with x */
+      kiwi__copy(y, x, pl->copy_count);
+    } else {
+      for (size_t k = 0; k < pl->copy_count; ++k) {
+        y[pl->copy_out[k]] = x[pl->copy_state[k]];
+      }
+    }
+    for (size_t k = n; k < pl->rows; ++k) {
+      y[pl->row_out[k - n]] = z[k];
+    }
+  }
+  kiwi__copy(st->x, z, n);
+}
+
+void kiwi_stepper_run(kiwi_stepper *st, const double *u, double *y,
+                      size_t steps) {
+  for (size_t k = 0; k < steps; ++k) {
+    kiwi_stepper_step(st, u + k * st->plan.m,
+                      y != NULL ? y + k * st->plan.p : NULL);
+  }
+}
+
+const double *kiwi_stepper_state(const kiwi_stepper *st) { return st->x; }
+size_t kiwi_stepper_states(const kiwi_stepper *st) { return st->plan.n; }
+size_t kiwi_stepper_inputs(const kiwi_stepper *st) { return st->plan.m; }
+size_t kiwi_stepper_outputs(const kiwi_stepper *st) { return st->plan.p; }
+
+struct kiwi_batch {
+  kiwi__plan plan;
+  size_t copies;
+  double *x, *next; /* n x copies each, swapped every step */
+  double *z;        /* (rows - n) x copies: the computed outputs */
+};
+
+int kiwi_batch_create(kiwi_batch **out, const kiwi_lti *sys, size_t copies,
+                      kiwi_error *err) {
+  const char *who = "kiwi_batch_create";
+  if (out == NULL) {
+    return kiwi__fail(err, KIWI_EARG, "%s: out is NULL", who);
+  }
+  *out = NULL;
+  if (copies == 0 || copies > ((size_t)1 << 30)) {
+    return kiwi__fail(err, KIWI_EARG, "%s: copies = %zu: need 1 to 2^30", who,
+                      copies);
+  }
+  kiwi_batch *b = calloc(1, sizeof *b);
+  if (b == NULL) {
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate a batch", who);
+  }
+  int status = kiwi__plan_create(&b->plan, sys, who, err);
+  if (status == KIWI_OK) {
+    size_t n = b->plan.n, rows = b->plan.rows;
+    b->x = calloc((2 * n + rows - n) * copies, sizeof(double));
+    if (b->x == NULL) {
+      status = kiwi__fail(err, KIWI_ENOMEM,
+                          "%s: cannot allocate the states of %zu copies", who,
+                          copies);
+    } else {
+      b->next = b->x + n * copies;
+      b->z = b->next + n * copies;
+      b->copies = copies;
+    }
+  }
+  if (status != KIWI_OK) {
+    kiwi_batch_free(b);
+    return status;
+  }
+  *out = b;
+  return KIWI_OK;
+}
+
+void kiwi_batch_free(kiwi_batch *b) {
+  if (b != NULL) {
+    kiwi__plan_free(&b->plan);
+    free(b->x < b->next ? b->x : b->next);
+    free(b);
+  }
+}
+
+void kiwi_batch_reset(kiwi_batch *b) {
+  memset(b->x, 0, b->plan.n * b->copies * sizeof(double));
+}
+
+void kiwi_batch_step(kiwi_batch *b, const double *u, double *y) {
+  const kiwi__plan *pl = &b->plan;
+  size_t n = pl->n, copies = b->copies;
+  for (size_t r = 0; r < pl->rows; ++r) {
+    double *restrict out = r < n ? b->next + r * copies : b->z + (r - n) * copies;
+    for (size_t c = 0; c < copies; ++c) {
+      out[c] = 0.0;
+    }
+    for (size_t e = pl->csr_start[r]; e < pl->csr_start[r + 1]; ++e) {
+      size_t j = pl->csr_col[e];
+      double v = pl->csr_value[e];
+      const double *restrict w = j < n ? b->x + j * copies : u + (j - n) * copies;
+      for (size_t c = 0; c < copies; ++c) {
+        out[c] += v * w[c];
+      }
+    }
+  }
+  if (y != NULL) {
+    for (size_t k = 0; k < pl->copy_count; ++k) {
+      memcpy(y + pl->copy_out[k] * copies, b->x + pl->copy_state[k] * copies,
+             copies * sizeof(double));
+    }
+    for (size_t r = n; r < pl->rows; ++r) {
+      memcpy(y + pl->row_out[r - n] * copies, b->z + (r - n) * copies,
+             copies * sizeof(double));
+    }
+  }
+  double *swap = b->x;
+  b->x = b->next;
+  b->next = swap;
+}
+
+double *kiwi_batch_state(kiwi_batch *b) { return b->x; }
+size_t kiwi_batch_copies(const kiwi_batch *b) { return b->copies; }
