@@ -5,8 +5,12 @@
  * (the result stays strictly proper when the channel is); the gain is
  * matched at s = 0, z = 1, or, when a pole or zero lies within sqrt(eps) of
  * it, at the first real s = 0.1 k / T (k = 1, 2, ...) clear of them. Each
- * channel is realised in controllable canonical form, the realisations
- * stacked, and the whole reduced to a minimal one by SLICOT TB01PD.
+ * channel is realised in controllable canonical form and the realisations
+ * are stacked side by side. The result is not minimal (its order is the sum
+ * of the channel orders) but keeps every channel exactly as computed: a
+ * minimal realisation (SLICOT TB01PD) mixes the channels' modes, and the
+ * rounding then couples the wheel-angle integrators at z = 1 weakly into
+ * the speed channels, whose response near DC it spoils.
  */
 #include <float.h>
 #include <math.h>
@@ -17,7 +21,6 @@
 #include "dense.h"
 #include "error.h"
 #include "kiwi/transfer.h"
-#include "slicot.h"
 
 /* prod (x - r_k) over complex roots, x real, as (re, im) */
 static void kiwi__prod(const double *roots, size_t count, double x, double *re,
@@ -99,14 +102,10 @@ int kiwi__c2d_matched(kiwi_lti **out, const kiwi_lti *sys, double ts,
          p = kiwi_lti_outputs(sys);
   size_t cap = p * m * n + 1, lc = (m > p ? m : p);
   kiwi__stack s = {0, m, p, NULL, NULL, NULL, NULL, cap, lc};
-  size_t ldwork = cap + 3 * (cap > 3 * lc ? cap : 3 * lc) + 64 * cap;
   double *block = calloc(cap * cap + cap * lc + lc * cap + p * m +
-                             6 * (n + 2) + (n + 1) * 2 + ldwork,
+                             6 * (n + 2) + (n + 1) * 2,
                          sizeof(double));
-  kiwi__fint *iwork = malloc((cap + lc + 1) * sizeof(kiwi__fint));
-  if (block == NULL || iwork == NULL) {
-    free(block);
-    free(iwork);
+  if (block == NULL) {
     kiwi_transfer_free(t);
     return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
   }
@@ -116,7 +115,6 @@ int kiwi__c2d_matched(kiwi_lti **out, const kiwi_lti *sys, double ts,
   s.d = s.c + lc * cap;
   double *zd = s.d + p * m, *pd = zd + 2 * (n + 2), *poly_work = pd + 2 * (n + 2);
   double *num = poly_work + 2 * (n + 2), *den = num + (n + 1);
-  double *dwork = den + (n + 1);
   double tol = sqrt(DBL_EPSILON);
   for (size_t i = 0; status == KIWI_OK && i < p; ++i) {
     for (size_t j = 0; status == KIWI_OK && j < m; ++j) {
@@ -180,29 +178,17 @@ int kiwi__c2d_matched(kiwi_lti **out, const kiwi_lti *sys, double ts,
       kiwi__stack_channel(&s, i, j, num, nzd, den, np);
     }
   }
-  kiwi__fint nr = 0;
-  if (status == KIWI_OK && s.order > 0) {
-    kiwi__fint fn = (kiwi__fint)s.order, fm = (kiwi__fint)m, fp = (kiwi__fint)p;
-    kiwi__fint fcap = (kiwi__fint)cap, flc = (kiwi__fint)lc, info = 0;
-    kiwi__fint fldwork = (kiwi__fint)ldwork;
-    double zero_tol = 0.0;
-    tb01pd_("M", "S", &fn, &fm, &fp, s.a, &fcap, s.b, &fcap, s.c, &flc, &nr,
-            &zero_tol, iwork, dwork, &fldwork, &info, 1, 1);
-    if (info != 0) {
-      status = kiwi__fail(err, KIWI_ENUMERIC, "%s: SLICOT TB01PD info = %d",
-                          who, info);
-    }
-  }
+  size_t nr = s.order;
   if (status == KIWI_OK) {
-    /* the minimal realisation, row-major; order 0 becomes one unreachable
+    /* the stacked realisation, row-major; order 0 becomes one unreachable
      * state at z = 0 so that the system still has a state */
-    size_t order = nr > 0 ? (size_t)nr : 1;
+    size_t order = nr > 0 ? nr : 1;
     double *rm = calloc(order * order + order * m + p * order, sizeof(double));
     if (rm == NULL) {
       status = kiwi__fail(err, KIWI_ENOMEM, "%s: no memory", who);
     } else {
-      for (size_t r = 0; r < (size_t)nr; ++r) {
-        for (size_t c = 0; c < (size_t)nr; ++c) {
+      for (size_t r = 0; r < nr; ++r) {
+        for (size_t c = 0; c < nr; ++c) {
           rm[r * order + c] = s.a[c * cap + r];
         }
         for (size_t c = 0; c < m; ++c) {
@@ -219,7 +205,6 @@ int kiwi__c2d_matched(kiwi_lti **out, const kiwi_lti *sys, double ts,
     }
   }
   free(block);
-  free(iwork);
   kiwi_transfer_free(t);
   return status;
 }

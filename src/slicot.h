@@ -51,15 +51,6 @@ void tb04cd_(const char *jobd, const char *equil, const kiwi__fint *n,
              kiwi__fint *iwork, double *dwork, const kiwi__fint *ldwork,
              kiwi__fint *info, size_t jobd_len, size_t equil_len);
 
-/* Minimal (JOB = 'M') realisation: the controllable and observable part. */
-void tb01pd_(const char *job, const char *equil, const kiwi__fint *n,
-             const kiwi__fint *m, const kiwi__fint *p, double *a,
-             const kiwi__fint *lda, double *b, const kiwi__fint *ldb,
-             double *c, const kiwi__fint *ldc, kiwi__fint *nr,
-             const double *tol, kiwi__fint *iwork, double *dwork,
-             const kiwi__fint *ldwork, kiwi__fint *info, size_t job_len,
-             size_t equil_len);
-
 /* A BLAS routine (not in LAPACKE); complex arguments as (re, im) pairs. */
 
 /* B <- alpha op(A)^-1 B, A triangular. */

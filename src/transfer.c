@@ -292,6 +292,9 @@ static int kiwi__tb04cd(kiwi_transfer *t, const kiwi_lti *sys,
   return status;
 }
 
+static void kiwi__drop_negligible(kiwi_transfer *t, const double *poles,
+                                  size_t n);
+
 int kiwi_transfer_create(kiwi_transfer **out, const kiwi_lti *sys,
                          const kiwi_analysis_options *options,
                          kiwi_error *err) {
@@ -318,7 +321,11 @@ int kiwi_transfer_create(kiwi_transfer **out, const kiwi_lti *sys,
   double *work =
       status == KIWI_OK ? malloc(4 * (n + 1) * sizeof(double) + 4 * n * sizeof(size_t))
                         : NULL;
-  if (status == KIWI_OK && work == NULL) {
+  double *system_poles = status == KIWI_OK ? malloc(2 * n * sizeof(double)) : NULL;
+  if (status == KIWI_OK && system_poles != NULL) {
+    status = kiwi_lti_poles(sys, system_poles, n, err);
+  }
+  if (status == KIWI_OK && (work == NULL || system_poles == NULL)) {
     status = kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
   }
   for (size_t c = 0; status == KIWI_OK && c < t->p * t->m; ++c) {
@@ -338,10 +345,17 @@ int kiwi_transfer_create(kiwi_transfer **out, const kiwi_lti *sys,
     }
     kiwi__sort_complex(zeros, t->zero_count[c]);
     kiwi__sort_complex(poles, t->pole_count[c]);
-    kiwi__expand(zeros, t->zero_count[c], t->gain[c], t->num + (n + 1) * c,
-                 work);
-    kiwi__expand(poles, t->pole_count[c], 1.0, t->den + (n + 1) * c, work);
   }
+  if (status == KIWI_OK) {
+    kiwi__drop_negligible(t, system_poles, n);
+  }
+  for (size_t c = 0; status == KIWI_OK && c < t->p * t->m; ++c) {
+    kiwi__expand(t->zeros + 2 * n * c, t->zero_count[c], t->gain[c],
+                 t->num + (n + 1) * c, work);
+    kiwi__expand(t->poles + 2 * n * c, t->pole_count[c], 1.0,
+                 t->den + (n + 1) * c, work);
+  }
+  free(system_poles);
   free(work);
   if (status != KIWI_OK) {
     kiwi_transfer_free(t);
@@ -349,6 +363,70 @@ int kiwi_transfer_create(kiwi_transfer **out, const kiwi_lti *sys,
   }
   *out = t;
   return KIWI_OK;
+}
+
+/* |k prod(s - z) / prod(s - p)| at the complex point s */
+static double kiwi__zpk_magnitude(const kiwi_transfer *t, size_t c, double sr,
+                                  double si) {
+  double value = fabs(t->gain[c]);
+  const double *z = t->zeros + 2 * t->n * c, *p = t->poles + 2 * t->n * c;
+  for (size_t k = 0; k < t->zero_count[c]; ++k) {
+    value *= hypot(sr - z[2 * k], si - z[2 * k + 1]);
+  }
+  for (size_t k = 0; k < t->pole_count[c]; ++k) {
+    value /= hypot(sr - p[2 * k], si - p[2 * k + 1]);
+  }
+  return value;
+}
+
+/*
+ * Negligible channels. A channel that is zero by structure (the Kiwi
+ * model's v_xi / u_2) stops being exactly zero once sampling has rounded
+ * its symmetric paths differently; TB04CD then keeps it as noise, with
+ * poles, an integrator among them. A channel whose response on the
+ * system's band (eight points from 1e-4 to 10 times the largest pole
+ * magnitude on the imaginary axis, or around the unit circle) stays below
+ * 1e-13 of the largest response of its output row is set to zero.
+ */
+static void kiwi__drop_negligible(kiwi_transfer *t, const double *poles,
+                                  size_t n) {
+  double rho = 1.0;
+  for (size_t k = 0; k < n; ++k) {
+    rho = fmax(rho, hypot(poles[2 * k], poles[2 * k + 1]));
+  }
+  enum { POINTS = 8 };
+  double pr[POINTS], pi[POINTS];
+  for (int k = 0; k < POINTS; ++k) {
+    double f = pow(10.0, -4.0 + 5.0 * k / (POINTS - 1.0)); /* 1e-4 .. 10 */
+    if (t->ts > 0.0) {
+      double angle = 3.14159265358979323846 * fmin(1.0, f / 10.0);
+      pr[k] = cos(angle);
+      pi[k] = sin(angle);
+    } else {
+      pr[k] = 0.0;
+      pi[k] = f * rho;
+    }
+  }
+  for (size_t i = 0; i < t->p; ++i) {
+    double row = 0.0;
+    for (size_t j = 0; j < t->m; ++j) {
+      for (int k = 0; k < POINTS; ++k) {
+        row = fmax(row, kiwi__zpk_magnitude(t, i * t->m + j, pr[k], pi[k]));
+      }
+    }
+    for (size_t j = 0; row > 0.0 && j < t->m; ++j) {
+      size_t c = i * t->m + j;
+      double size = 0.0;
+      for (int k = 0; k < POINTS; ++k) {
+        size = fmax(size, kiwi__zpk_magnitude(t, c, pr[k], pi[k]));
+      }
+      if (size <= 1e-13 * row) {
+        t->gain[c] = 0.0;
+        t->zero_count[c] = 0;
+        t->pole_count[c] = 0;
+      }
+    }
+  }
 }
 
 static int kiwi__channel(const kiwi_transfer *t, size_t output, size_t input,

@@ -19,7 +19,8 @@ set(KIWI_UNIT_TESTS
   test_zeros
   test_transfer
   test_frequency
-  test_lti_json)
+  test_lti_json
+  test_sampling)
 
 foreach(name ${KIWI_UNIT_TESTS})
   add_executable(${name} ${name}.c)

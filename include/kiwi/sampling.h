@@ -26,13 +26,14 @@
  * Nothing uses A^-1: the Kiwi A is singular (three integrators).
  *
  * Matched pole-zero works per channel on the minimal zero-pole-gain forms of
- * kiwi/transfer.h: each pole p and zero z maps to e^(pT), e^(zT); each of the
- * (poles - zeros) zeros at infinity maps to z = -1; the gain is matched at
- * DC (G_d(1) = G(0)) or, when the channel has q more poles than zeros at
- * s = 0 (q < 0: more zeros), on the rest of it:
- *   lim_{s->0} s^q G(s) = lim_{z->1} ((z - 1)/T)^q G_d(z).
- * The channels are realised one by one and stacked, then reduced to a
- * minimal realisation (SLICOT TB01PD), so the state has no physical names.
+ * kiwi/transfer.h, with the rules of GNU Octave's control package: each
+ * pole p and zero z maps to e^(pT), e^(zT); all but one of the zeros at
+ * infinity map to z = -1 (a strictly proper channel stays strictly proper);
+ * the gain is matched at DC (G_d(1) = G(0)) or, when a pole or zero lies
+ * within sqrt(eps) of s = 0, at the first real s = 0.1 k / T (k = 1, 2, ...)
+ * clear of them. The channels are realised one by one (controllable
+ * canonical form) and stacked: the order is the sum of the channel orders,
+ * not minimal, and the state has no physical names.
  *
  * Thread safety: pure functions of const arguments.
  */
