@@ -70,3 +70,11 @@ add_test(NAME test_consumer
           ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer
           ${KIWI_TEST_TMP}/consumer ${CMAKE_C_COMPILER})
 set_tests_properties(test_consumer PROPERTIES TIMEOUT 300)
+
+# The stepper test links the static library with malloc, calloc, realloc
+# and free wrapped, to count the library's allocations during steps.
+add_executable(test_stepper test_stepper.c)
+target_link_libraries(test_stepper PRIVATE kiwi_static PkgConfig::CMOCKA
+  PkgConfig::LAPACKE PkgConfig::LAPACK ${KIWI_SLICOT} kiwi_warnings ${KIWI_LIBM}
+  "-Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free")
+add_test(NAME test_stepper COMMAND test_stepper)

@@ -652,8 +652,75 @@ static void frequency_usage_errors(void **state) {
   }
 }
 
+static void c2d_round_trips(void **state) {
+  (void)state;
+  run r = kiwi("c2d --ts 1e-3 --format json");
+  assert_int_equal(r.status, 0);
+  assert_json(r.out);
+  assert_message_has(r.out, "\"ts\": 0.001,\n  \"method\": \"zoh\"");
+  assert_message_has(r.out, "\"states\": [\"phi_1\"");
+  double A[81];
+  assert_int_equal(json_numbers(r.out, "A", A, 81), 81);
+  assert_true(A[0] == 1.0); /* the wheel angles integrate exactly */
+  const char *path = scratch("zoh.json", r.out);
+  run_free(&r);
+  char args[1200];
+  snprintf(args, sizeof args, "analyze --system '%s' --format json", path);
+  r = kiwi(args);
+  assert_int_equal(r.status, 0);
+  assert_message_has(r.out, "\"stability\": \"marginal\"");
+  assert_message_has(r.out, "\"ctrb_rank\": 9");
+  run_free(&r);
+  /* a discrete system cannot be sampled again */
+  snprintf(args, sizeof args, "c2d --ts 1e-3 --system '%s'", path);
+  r = kiwi(args);
+  assert_int_equal(r.status, 2);
+  assert_message_has(r.err, "the system is already discrete");
+  run_free(&r);
+  const char *methods[] = {"foh", "tustin", "matched", "impulse", "euler",
+                           "backward"};
+  for (size_t k = 0; k < sizeof methods / sizeof methods[0]; ++k) {
+    snprintf(args, sizeof args, "c2d --ts 0.002 --method %s --format json",
+             methods[k]);
+    r = kiwi(args);
+    assert_int_equal(r.status, 0);
+    assert_json(r.out);
+    char key[64];
+    snprintf(key, sizeof key, "\"method\": \"%s\"", methods[k]);
+    assert_message_has(r.out, key);
+    run_free(&r);
+  }
+  r = kiwi("c2d --ts 0.001 --method prewarp --prewarp 50");
+  assert_int_equal(r.status, 0);
+  assert_message_has(r.out, "discrete (ts = 0.001 s, prewarp)");
+  run_free(&r);
+  struct {
+    const char *args, *needle;
+  } bad[] = {
+      {"c2d", "kiwi c2d: --ts is required"},
+      {"c2d --ts 0", "--ts needs a sampling time > 0 in s, not '0'"},
+      {"c2d --ts 1e-3 --method zero", "--method is one of zoh, foh"},
+      {"c2d --ts 1e-3 --method prewarp", "--method prewarp needs"},
+      {"c2d --ts 1e-3 --prewarp 5", "--prewarp goes with --method prewarp"},
+      {"c2d --ts 1e-3 --method prewarp --prewarp 5000",
+       "need 0 < w0 < pi/ts"},
+      {"analyze --ts 1", "kiwi analyze: unknown option '--ts'"},
+  };
+  for (size_t k = 0; k < sizeof bad / sizeof bad[0]; ++k) {
+    r = kiwi(bad[k].args);
+    if (r.status != 2 || strstr(r.err, bad[k].needle) == NULL) {
+      print_error("kiwi %s: status %d, stderr: %s\n", bad[k].args, r.status,
+                  r.err);
+      fail();
+    }
+    assert_string_equal(r.out, "");
+    run_free(&r);
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
+      cmocka_unit_test(c2d_round_trips),
       cmocka_unit_test(analyze_json),
       cmocka_unit_test(analyze_discrete_system),
       cmocka_unit_test(tf_and_zpk_json),

@@ -1,0 +1,296 @@
+/*
+ * The real-time stepper, the batch, and discrete responses: equal to the
+ * defining recursion, to closed forms, and free of allocation in the step
+ * (counted: this test links the static library with malloc wrapped).
+ */
+#include <stdlib.h>
+
+#include "kiwi.h"
+#include "test_util.h"
+
+/* ---- allocation counting (-Wl,--wrap=malloc,...) ---------------------- */
+void *__real_malloc(size_t size);
+void *__real_calloc(size_t count, size_t size);
+void *__real_realloc(void *p, size_t size);
+void __real_free(void *p);
+void *__wrap_malloc(size_t size);
+void *__wrap_calloc(size_t count, size_t size);
+void *__wrap_realloc(void *p, size_t size);
+void __wrap_free(void *p);
+
+static long allocations;
+void *__wrap_malloc(size_t size) {
+  ++allocations;
+  return __real_malloc(size);
+}
+void *__wrap_calloc(size_t count, size_t size) {
+  ++allocations;
+  return __real_calloc(count, size);
+}
+void *__wrap_realloc(void *p, size_t size) {
+  ++allocations;
+  return __real_realloc(p, size);
+}
+void __wrap_free(void *p) {
+  if (p != NULL) {
+    ++allocations;
+  }
+  __real_free(p);
+}
+
+static kiwi_lti *ethon_zoh(double ts) {
+  kiwi_params *p = NULL;
+  kiwi_lti *sys = NULL, *d = NULL;
+  assert_int_equal(kiwi_params_create_ethon(&p, NULL), KIWI_OK);
+  assert_int_equal(kiwi_model_create(&sys, p, NULL), KIWI_OK);
+  assert_int_equal(kiwi_c2d(&d, sys, ts, NULL, NULL), KIWI_OK);
+  kiwi_lti_free(sys);
+  kiwi_params_free(p);
+  return d;
+}
+
+/* y = C x + D u, x = A x + B u, written out naively */
+static void reference_step(const kiwi_lti *sys, double *x, const double *u,
+                           double *y) {
+  size_t n = kiwi_lti_states(sys), m = kiwi_lti_inputs(sys),
+         p = kiwi_lti_outputs(sys);
+  const double *A = kiwi_lti_data(sys, KIWI_LTI_A), *B = kiwi_lti_data(sys, KIWI_LTI_B);
+  const double *C = kiwi_lti_data(sys, KIWI_LTI_C), *D = kiwi_lti_data(sys, KIWI_LTI_D);
+  double next[64];
+  for (size_t i = 0; i < p; ++i) {
+    y[i] = 0.0;
+    for (size_t j = 0; j < n; ++j) y[i] += C[i * n + j] * x[j];
+    for (size_t j = 0; j < m; ++j) y[i] += D[i * m + j] * u[j];
+  }
+  for (size_t i = 0; i < n; ++i) {
+    next[i] = 0.0;
+    for (size_t j = 0; j < n; ++j) next[i] += A[i * n + j] * x[j];
+    for (size_t j = 0; j < m; ++j) next[i] += B[i * m + j] * u[j];
+  }
+  memcpy(x, next, n * sizeof(double));
+}
+
+static void matches_the_recursion(void **state) {
+  (void)state;
+  kiwi_lti *d = ethon_zoh(1e-3);
+  kiwi_stepper *st = NULL;
+  assert_int_equal(kiwi_stepper_create(&st, d, NULL), KIWI_OK);
+  assert_int_equal(kiwi_stepper_states(st), 9);
+  assert_int_equal(kiwi_stepper_inputs(st), 3);
+  assert_int_equal(kiwi_stepper_outputs(st), 12);
+  double x[9] = {0}, y[12], y_ref[12];
+  for (int k = 0; k < 2000; ++k) {
+    double u[3] = {24.0 * sin(0.01 * k), k < 1000 ? 12.0 : -5.0,
+                   6.0 * cos(0.037 * k)};
+    kiwi_stepper_step(st, u, y);
+    reference_step(d, x, u, y_ref);
+    for (int i = 0; i < 12; ++i) {
+      assert_close(y[i], y_ref[i], 1e-12);
+    }
+  }
+  for (int i = 0; i < 9; ++i) {
+    assert_close(kiwi_stepper_state(st)[i], x[i], 1e-12);
+  }
+  /* reset, to zero and to a given state */
+  kiwi_stepper_reset(st, NULL);
+  assert_true(kiwi_stepper_state(st)[4] == 0.0);
+  const double x0[9] = {1, 2, 3, 4, 5, 6, 7, 8, 9};
+  kiwi_stepper_reset(st, x0);
+  const double zero[3] = {0, 0, 0};
+  kiwi_stepper_step(st, zero, y);
+  for (int i = 0; i < 9; ++i) {
+    assert_true(y[i] == x0[i]); /* the first nine outputs copy the state */
+  }
+  kiwi_stepper_step(st, zero, NULL); /* y may be NULL */
+  kiwi_stepper_free(st);
+  kiwi_lti_free(d);
+}
+
+/* A first-order lag x' = -x / tau + u / tau, y = x: its zoh step response
+ * is exactly 1 - e^(-kT / tau) at the sampling instants. */
+static void step_equals_continuous_at_samples(void **state) {
+  (void)state;
+  double tau = 0.05, T = 0.01;
+  const double A[1] = {-1.0 / tau}, B[1] = {1.0 / tau}, C[1] = {1.0};
+  kiwi_lti *sys = NULL, *d = NULL;
+  assert_int_equal(kiwi_lti_create(&sys, 1, 1, 1, 0.0, A, B, C, NULL, NULL),
+                   KIWI_OK);
+  assert_int_equal(kiwi_c2d(&d, sys, T, NULL, NULL), KIWI_OK);
+  double y[50];
+  assert_int_equal(kiwi_dstep(d, 50, y, 50, NULL), KIWI_OK);
+  for (int k = 0; k < 50; ++k) {
+    assert_close(y[k], 1.0 - exp(-k * T / tau), 1e-14);
+  }
+  /* an underdamped oscillator: y(t) = 1 - e^(-t)(cos 2t + sin(2t) / 2) */
+  const double A2[4] = {0, 1, -5, -2}, B2[2] = {0, 5}, C2[2] = {1, 0};
+  kiwi_lti *osc = NULL, *od = NULL;
+  assert_int_equal(kiwi_lti_create(&osc, 2, 1, 1, 0.0, A2, B2, C2, NULL, NULL),
+                   KIWI_OK);
+  assert_int_equal(kiwi_c2d(&od, osc, 0.1, NULL, NULL), KIWI_OK);
+  assert_int_equal(kiwi_dstep(od, 50, y, 50, NULL), KIWI_OK);
+  for (int k = 0; k < 50; ++k) {
+    double t = 0.1 * k;
+    assert_close(y[k], 1.0 - exp(-t) * (cos(2 * t) + sin(2 * t) / 2.0), 1e-13);
+  }
+  kiwi_lti_free(od);
+  kiwi_lti_free(osc);
+  kiwi_lti_free(d);
+  kiwi_lti_free(sys);
+}
+
+/* The Kiwi model: its discrete step from u_1 reaches the steady wheel
+ * speed of 0.013029 rad/s per V; the impulse shows the cross effect. */
+static void kiwi_responses(void **state) {
+  (void)state;
+  kiwi_lti *d = ethon_zoh(1e-3);
+  size_t steps = 1000; /* 1 s: thirty mechanical time constants */
+  double *y = malloc(3 * 12 * steps * sizeof(double));
+  assert_non_null(y);
+  assert_int_equal(kiwi_dstep(d, steps, y, 3 * 12 * steps, NULL), KIWI_OK);
+  /* [input][output][step]: input 0, output 3 (dphi_1), last step */
+  assert_close(y[(0 * 12 + 3) * steps + steps - 1], 0.0130293, 1e-5);
+  assert_close(y[(0 * 12 + 4) * steps + steps - 1], 0.0, 1e-9);
+  assert_close(y[(1 * 12 + 4) * steps + steps - 1], 0.0130293, 1e-5);
+  /* v_xi from u_2 stays 0 all the way */
+  for (size_t k = 0; k < steps; ++k) {
+    assert_true(fabs(y[(1 * 12 + 9) * steps + k]) < 1e-18);
+  }
+  assert_int_equal(kiwi_dimpulse(d, steps, y, 3 * 12 * steps, NULL), KIWI_OK);
+  double main_peak = 0.0, cross_peak = 0.0;
+  for (size_t k = 0; k < steps; ++k) {
+    main_peak = fmax(main_peak, fabs(y[(0 * 12 + 3) * steps + k]));
+    cross_peak = fmax(cross_peak, fabs(y[(0 * 12 + 4) * steps + k]));
+  }
+  /* MODEL.md section 7: the cross effect peaks at about 8 % */
+  assert_close(cross_peak / main_peak, 0.08, 0.15);
+  kiwi_error err = KIWI_ERROR_INIT;
+  assert_int_equal(kiwi_dstep(d, steps, y, 10, &err), KIWI_ESIZE);
+  assert_message_has(err.message, "kiwi_dstep: capacity 10 < m p steps");
+  assert_int_equal(kiwi_dstep(d, 0, y, 10, &err), KIWI_EARG);
+  free(y);
+  kiwi_lti_free(d);
+}
+
+static void dlsim_matches_stepper(void **state) {
+  (void)state;
+  kiwi_lti *d = ethon_zoh(1e-3);
+  double u[300], y[1200], xf[9], y2[12];
+  for (int k = 0; k < 300; ++k) {
+    u[k] = sin(0.1 * k) * (k % 3 + 1);
+  }
+  const double x0[9] = {0.1, 0, 0, 1, 2, 3, 0, 0, 0};
+  assert_int_equal(kiwi_dlsim(d, x0, u, 100, y, xf, NULL), KIWI_OK);
+  kiwi_stepper *st = NULL;
+  assert_int_equal(kiwi_stepper_create(&st, d, NULL), KIWI_OK);
+  kiwi_stepper_reset(st, x0);
+  for (int k = 0; k < 100; ++k) {
+    kiwi_stepper_step(st, u + 3 * k, y2);
+    for (int i = 0; i < 12; ++i) {
+      assert_true(y2[i] == y[12 * k + i]);
+    }
+  }
+  assert_memory_equal(xf, kiwi_stepper_state(st), sizeof xf);
+  kiwi_error err = KIWI_ERROR_INIT;
+  u[7] = NAN;
+  assert_int_equal(kiwi_dlsim(d, NULL, u, 100, y, NULL, &err), KIWI_EARG);
+  assert_message_has(err.message, "kiwi_dlsim: u[2][1] is not finite");
+  kiwi_stepper_free(st);
+  kiwi_lti_free(d);
+}
+
+/* Each copy of a batch is the stepper run alone. */
+static void batch_equals_steppers(void **state) {
+  (void)state;
+  kiwi_lti *d = ethon_zoh(1e-3);
+  enum { COPIES = 7, STEPS = 300 };
+  kiwi_batch *b = NULL;
+  assert_int_equal(kiwi_batch_create(&b, d, COPIES, NULL), KIWI_OK);
+  assert_int_equal(kiwi_batch_copies(b), COPIES);
+  kiwi_stepper *st[COPIES];
+  for (int c = 0; c < COPIES; ++c) {
+    assert_int_equal(kiwi_stepper_create(&st[c], d, NULL), KIWI_OK);
+  }
+  double u[3 * COPIES], y[12 * COPIES], u1[3], y1[12];
+  for (int k = 0; k < STEPS; ++k) {
+    for (int c = 0; c < COPIES; ++c) {
+      for (int j = 0; j < 3; ++j) {
+        u[j * COPIES + c] = sin(0.01 * k * (c + 1) + j);
+      }
+    }
+    kiwi_batch_step(b, u, y);
+    for (int c = 0; c < COPIES; ++c) {
+      for (int j = 0; j < 3; ++j) {
+        u1[j] = u[j * COPIES + c];
+      }
+      kiwi_stepper_step(st[c], u1, y1);
+      for (int i = 0; i < 12; ++i) {
+        assert_close(y[i * COPIES + c], y1[i], 1e-13);
+      }
+    }
+  }
+  kiwi_batch_reset(b);
+  assert_true(kiwi_batch_state(b)[5 * COPIES + 3] == 0.0);
+  for (int c = 0; c < COPIES; ++c) {
+    kiwi_stepper_free(st[c]);
+  }
+  kiwi_batch_free(b);
+  kiwi_lti_free(d);
+}
+
+/* No allocation in kiwi_stepper_step, kiwi_stepper_run, kiwi_batch_step. */
+static void steps_do_not_allocate(void **state) {
+  (void)state;
+  kiwi_lti *d = ethon_zoh(1e-3);
+  kiwi_stepper *st = NULL;
+  kiwi_batch *b = NULL;
+  assert_int_equal(kiwi_stepper_create(&st, d, NULL), KIWI_OK);
+  assert_int_equal(kiwi_batch_create(&b, d, 64, NULL), KIWI_OK);
+  double u[3 * 64] = {1.0, 2.0, 3.0}, y[12 * 64], us[30] = {1.0}, ys[120];
+  long before = allocations;
+  assert_true(before > 0); /* the wrapping works: creation allocated */
+  for (int k = 0; k < 10000; ++k) {
+    kiwi_stepper_step(st, u, y);
+  }
+  kiwi_stepper_run(st, us, ys, 10);
+  kiwi_stepper_reset(st, NULL);
+  for (int k = 0; k < 1000; ++k) {
+    kiwi_batch_step(b, u, y);
+  }
+  assert_int_equal(allocations, before);
+  kiwi_batch_free(b);
+  kiwi_stepper_free(st);
+  kiwi_lti_free(d);
+}
+
+static void bad_arguments(void **state) {
+  (void)state;
+  const double A[1] = {-1}, B[1] = {1}, C[1] = {1};
+  kiwi_lti *sys = NULL;
+  assert_int_equal(kiwi_lti_create(&sys, 1, 1, 1, 0.0, A, B, C, NULL, NULL),
+                   KIWI_OK);
+  kiwi_stepper *st = (kiwi_stepper *)&st;
+  kiwi_error err = KIWI_ERROR_INIT;
+  assert_int_equal(kiwi_stepper_create(&st, sys, &err), KIWI_EARG);
+  assert_null(st);
+  assert_message_has(err.message, "the system is continuous (ts = 0)");
+  kiwi_batch *b = NULL;
+  assert_int_equal(kiwi_batch_create(&b, sys, 0, &err), KIWI_EARG);
+  assert_message_has(err.message, "copies = 0");
+  assert_int_equal(kiwi_stepper_create(&st, NULL, &err), KIWI_EARG);
+  kiwi_stepper_free(NULL);
+  kiwi_batch_free(NULL);
+  kiwi_lti_free(sys);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(matches_the_recursion),
+      cmocka_unit_test(step_equals_continuous_at_samples),
+      cmocka_unit_test(kiwi_responses),
+      cmocka_unit_test(dlsim_matches_stepper),
+      cmocka_unit_test(batch_equals_steppers),
+      cmocka_unit_test(steps_do_not_allocate),
+      cmocka_unit_test(bad_arguments),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
