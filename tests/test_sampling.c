@@ -4,6 +4,7 @@
  */
 #include <stdlib.h>
 
+#include "golden_analysis.h"
 #include "golden_sampling.h"
 #include "kiwi.h"
 #include "test_util.h"
@@ -89,6 +90,24 @@ static void matches_octave(void **state) {
     }
     kiwi_lti_free(d);
   }
+  kiwi_lti_free(sys);
+}
+
+/* SLICOT's TB04CD example system (D = I) at T = 0.1 s: Octave's zoh
+ * (tests/reference/analysis_reference.m). */
+static void slicot_example_zoh(void **state) {
+  (void)state;
+  const golden_small *c = &golden_tb04cd_continuous, *g = &golden_tb04cd_zoh;
+  kiwi_lti *sys = NULL;
+  assert_int_equal(kiwi_lti_create(&sys, 3, 2, 2, 0.0, c->A, c->B, c->C, c->D,
+                                   NULL),
+                   KIWI_OK);
+  kiwi_lti *d = sample(sys, 0.1, KIWI_C2D_ZOH, 0);
+  assert_array_close(kiwi_lti_data(d, KIWI_LTI_A), g->A, 9, 1e-12);
+  assert_array_close(kiwi_lti_data(d, KIWI_LTI_B), g->B, 6, 1e-12);
+  assert_array_close(kiwi_lti_data(d, KIWI_LTI_C), g->C, 6, 1e-12);
+  assert_array_close(kiwi_lti_data(d, KIWI_LTI_D), g->D, 4, 1e-12);
+  kiwi_lti_free(d);
   kiwi_lti_free(sys);
 }
 
@@ -372,6 +391,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(matrix_exponential),
       cmocka_unit_test(matches_octave),
+      cmocka_unit_test(slicot_example_zoh),
       cmocka_unit_test(double_integrator),
       cmocka_unit_test(frequency_properties),
       cmocka_unit_test(matched_matches_octave),
