@@ -124,12 +124,8 @@ int kiwi_lti_stability(const kiwi_lti *sys,
     return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
   }
   int *grouped = (int *)(poles + 2 * n);
-  status = kiwi_lti_poles(sys, poles, n, err);
-  double radius = 0.0;
-  for (size_t k = 0; status == KIWI_OK && k < n; ++k) {
-    radius = fmax(radius, hypot(poles[2 * k], poles[2 * k + 1]));
-  }
-  double tol = discrete ? opt.boundary_tol : opt.boundary_tol * fmax(1.0, radius);
+  double tol = 0.0, radius = 0.0;
+  status = kiwi__boundary_margin(sys, &opt, poles, &tol, &radius, who, err);
   /* eigenvalues of a defective group split by about eps^(1/k): group them
    * generously, the SVD then decides */
   double group_tol = fmax(tol, sqrt(DBL_EPSILON) * fmax(1.0, radius));

@@ -136,25 +136,6 @@ static int kiwi__staircase(double *a, double *b, size_t n, size_t k,
   return status;
 }
 
-/* Spectral radius of A (from its poles), for the boundary margin. */
-static int kiwi__margin(const kiwi_lti *sys, const kiwi_analysis_options *opt,
-                        double *margin, kiwi_error *err) {
-  size_t n = kiwi_lti_states(sys);
-  double *pairs = malloc(2 * n * sizeof(double));
-  if (pairs == NULL) {
-    return kiwi__fail(err, KIWI_ENOMEM, "kiwi_lti_structure: no memory");
-  }
-  int status = kiwi_lti_poles(sys, pairs, n, err);
-  double radius = 0.0;
-  for (size_t k = 0; status == KIWI_OK && k < n; ++k) {
-    radius = fmax(radius, hypot(pairs[2 * k], pairs[2 * k + 1]));
-  }
-  free(pairs);
-  *margin = kiwi_lti_ts(sys) > 0.0 ? opt->boundary_tol
-                                   : opt->boundary_tol * fmax(1.0, radius);
-  return status;
-}
-
 int kiwi_lti_structure(const kiwi_lti *sys,
                        const kiwi_analysis_options *options,
                        kiwi_structure *out, kiwi_error *err) {
@@ -169,7 +150,7 @@ int kiwi_lti_structure(const kiwi_lti *sys,
   int status = kiwi__resolve_options(options, &opt, who, err);
   double margin = 0.0;
   if (status == KIWI_OK) {
-    status = kiwi__margin(sys, &opt, &margin, err);
+    status = kiwi__boundary_margin(sys, &opt, NULL, &margin, NULL, who, err);
   }
   kiwi__colsys cs;
   if (status == KIWI_OK) {

@@ -36,27 +36,6 @@ static void kiwi__prod(const double *roots, size_t count, double x, double *re,
   *im = pi;
 }
 
-/* monic polynomial with the given complex roots, highest power first; the
- * roots come in conjugate pairs, so only real parts are kept */
-static void kiwi__poly(const double *roots, size_t count, double *c,
-                       double *work) {
-  work[0] = 1.0;
-  work[1] = 0.0;
-  for (size_t k = 0; k < count; ++k) {
-    double rr = roots[2 * k], ri = roots[2 * k + 1];
-    work[2 * (k + 1)] = 0.0;
-    work[2 * (k + 1) + 1] = 0.0;
-    for (size_t j = k + 1; j >= 1; --j) {
-      double pr = work[2 * (j - 1)], pi = work[2 * (j - 1) + 1];
-      work[2 * j] -= rr * pr - ri * pi;
-      work[2 * j + 1] -= rr * pi + ri * pr;
-    }
-  }
-  for (size_t j = 0; j <= count; ++j) {
-    c[j] = work[2 * j];
-  }
-}
-
 typedef struct kiwi__stack {
   size_t order, m, p;   /* order: states stacked so far */
   double *a, *b, *c;    /* column-major, leading dimensions cap, cap, lc */
@@ -170,11 +149,8 @@ int kiwi__c2d_matched(kiwi_lti **out, const kiwi_lti *sys, double ts,
       double denom_r = pr * dzr - pi * dzi, denom_i = pr * dzi + pi * dzr;
       double gain = v.gain * (ratio_r * denom_r + ratio_i * denom_i) /
                     (denom_r * denom_r + denom_i * denom_i);
-      kiwi__poly(pd, np, den, poly_work);
-      kiwi__poly(zd, nzd, num, poly_work);
-      for (size_t k = 0; k <= nzd; ++k) {
-        num[k] *= gain;
-      }
+      kiwi__poly_from_roots(pd, np, 1.0, den, poly_work);
+      kiwi__poly_from_roots(zd, nzd, gain, num, poly_work);
       kiwi__stack_channel(&s, i, j, num, nzd, den, np);
     }
   }

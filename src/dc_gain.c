@@ -38,26 +38,18 @@ int kiwi_lti_dc_gain(const kiwi_lti *sys, const kiwi_analysis_options *options,
   if (gain == NULL) {
     return kiwi__fail(err, KIWI_EARG, "%s: gain is NULL", who);
   }
-  size_t p = kiwi_lti_outputs(sys), m = kiwi_lti_inputs(sys),
-         n = kiwi_lti_states(sys);
+  size_t p = kiwi_lti_outputs(sys), m = kiwi_lti_inputs(sys);
   if (capacity < p * m) {
     return kiwi__fail(err, KIWI_ESIZE, "%s: capacity %zu < p m = %zu", who,
                       capacity, p * m);
   }
   kiwi_analysis_options opt;
   int status = kiwi__resolve_options(options, &opt, who, err);
-  double *poles = status == KIWI_OK ? malloc(2 * n * sizeof(double)) : NULL;
-  if (status == KIWI_OK && poles == NULL) {
-    status = kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
-  }
+  /* the same margin that puts a pole on the stability boundary */
+  double tol = 0.0;
   if (status == KIWI_OK) {
-    status = kiwi_lti_poles(sys, poles, n, err);
+    status = kiwi__boundary_margin(sys, &opt, NULL, &tol, NULL, who, err);
   }
-  double radius = 0.0;
-  for (size_t k = 0; status == KIWI_OK && k < n; ++k) {
-    radius = fmax(radius, hypot(poles[2 * k], poles[2 * k + 1]));
-  }
-  free(poles);
   kiwi_transfer *t = NULL;
   if (status == KIWI_OK) {
     status = kiwi_transfer_create(&t, sys, options, err);
@@ -67,8 +59,6 @@ int kiwi_lti_dc_gain(const kiwi_lti *sys, const kiwi_analysis_options *options,
   }
   int discrete = kiwi_lti_ts(sys) > 0.0;
   double s0 = discrete ? 1.0 : 0.0;
-  /* the same margin that puts a pole on the stability boundary */
-  double tol = opt.boundary_tol * (discrete ? 1.0 : fmax(1.0, radius));
   size_t unbounded = 0;
   for (size_t i = 0; i < p; ++i) {
     for (size_t j = 0; j < m; ++j) {

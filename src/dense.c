@@ -153,3 +153,49 @@ int kiwi__eigenvalues(double *a, size_t order, size_t ld, double *pairs,
   }
   return KIWI_OK;
 }
+
+int kiwi__boundary_margin(const kiwi_lti *sys,
+                          const kiwi_analysis_options *opt, double *poles,
+                          double *margin, double *radius, const char *who,
+                          kiwi_error *err) {
+  size_t n = kiwi_lti_states(sys);
+  double *pairs = poles != NULL ? poles : malloc(2 * n * sizeof(double));
+  if (pairs == NULL) {
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
+  }
+  int status = kiwi_lti_poles(sys, pairs, n, err);
+  double rho = 0.0;
+  for (size_t k = 0; status == KIWI_OK && k < n; ++k) {
+    rho = fmax(rho, hypot(pairs[2 * k], pairs[2 * k + 1]));
+  }
+  if (pairs != poles) {
+    free(pairs);
+  }
+  if (status == KIWI_OK) {
+    *margin = kiwi_lti_ts(sys) > 0.0 ? opt->boundary_tol
+                                     : opt->boundary_tol * fmax(1.0, rho);
+    if (radius != NULL) {
+      *radius = rho;
+    }
+  }
+  return status;
+}
+
+void kiwi__poly_from_roots(const double *roots, size_t count, double scale,
+                           double *coefficients, double *work) {
+  work[0] = 1.0;
+  work[1] = 0.0;
+  for (size_t k = 0; k < count; ++k) { /* multiply by (s - r_k) */
+    double rr = roots[2 * k], ri = roots[2 * k + 1];
+    work[2 * (k + 1)] = 0.0;
+    work[2 * (k + 1) + 1] = 0.0;
+    for (size_t c = k + 1; c >= 1; --c) { /* c_new[c] = c[c] - r c[c-1] */
+      double pr = work[2 * (c - 1)], pi = work[2 * (c - 1) + 1];
+      work[2 * c] -= rr * pr - ri * pi;
+      work[2 * c + 1] -= rr * pi + ri * pr;
+    }
+  }
+  for (size_t c = 0; c <= count; ++c) {
+    coefficients[c] = scale * work[2 * c];
+  }
+}

@@ -47,4 +47,23 @@ void kiwi__system_free(kiwi__colsys *sys);
 int kiwi__eigenvalues(double *a, size_t order, size_t ld, double *pairs,
                       const char *who, kiwi_error *err);
 
+/*
+ * The distance from the stability boundary within which a pole counts as
+ * on it (see kiwi_analysis_options.boundary_tol): boundary_tol *
+ * max(1, rho(A)) for a continuous system, boundary_tol for a discrete one.
+ * `poles` (may be NULL) receives the n sorted poles, `radius` (may be NULL)
+ * rho(A).
+ */
+int kiwi__boundary_margin(const kiwi_lti *sys,
+                          const kiwi_analysis_options *opt, double *poles,
+                          double *margin, double *radius, const char *who,
+                          kiwi_error *err);
+
+/* The coefficients of scale * prod (s - r_k) over `count` complex roots
+ * given as (re, im) pairs, highest power first, into count + 1 doubles;
+ * work holds 2 (count + 1) doubles. The roots must come in conjugate pairs:
+ * only the real parts of the coefficients are kept. */
+void kiwi__poly_from_roots(const double *roots, size_t count, double scale,
+                           double *coefficients, double *work);
+
 #endif /* KIWI_SRC_DENSE_H */

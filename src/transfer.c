@@ -209,27 +209,6 @@ static void kiwi__cancel_multiple(double *zeros, size_t *nz, double *poles,
   *np = kept_poles;
 }
 
-/* coefficients of scale * prod (s - r_k), highest power first, real part:
- * work holds 2 (count + 1) doubles */
-static void kiwi__expand(const double *roots, size_t count, double scale,
-                         double *coefficients, double *work) {
-  work[0] = 1.0;
-  work[1] = 0.0;
-  for (size_t k = 0; k < count; ++k) {
-    double rr = roots[2 * k], ri = roots[2 * k + 1];
-    work[2 * (k + 1)] = 0.0;
-    work[2 * (k + 1) + 1] = 0.0;
-    for (size_t c = k + 1; c >= 1; --c) { /* c_new[c] = c[c] - r c[c-1] */
-      double pr = work[2 * (c - 1)], pi = work[2 * (c - 1) + 1];
-      work[2 * c] -= rr * pr - ri * pi;
-      work[2 * c + 1] -= rr * pi + ri * pr;
-    }
-  }
-  for (size_t c = 0; c <= count; ++c) {
-    coefficients[c] = scale * work[2 * c];
-  }
-}
-
 static int kiwi__tb04cd(kiwi_transfer *t, const kiwi_lti *sys,
                         const kiwi_analysis_options *opt, const char *who,
                         kiwi_error *err) {
@@ -350,10 +329,10 @@ int kiwi_transfer_create(kiwi_transfer **out, const kiwi_lti *sys,
     kiwi__drop_negligible(t, system_poles, n);
   }
   for (size_t c = 0; status == KIWI_OK && c < t->p * t->m; ++c) {
-    kiwi__expand(t->zeros + 2 * n * c, t->zero_count[c], t->gain[c],
-                 t->num + (n + 1) * c, work);
-    kiwi__expand(t->poles + 2 * n * c, t->pole_count[c], 1.0,
-                 t->den + (n + 1) * c, work);
+    kiwi__poly_from_roots(t->zeros + 2 * n * c, t->zero_count[c], t->gain[c],
+                          t->num + (n + 1) * c, work);
+    kiwi__poly_from_roots(t->poles + 2 * n * c, t->pole_count[c], 1.0,
+                          t->den + (n + 1) * c, work);
   }
   free(system_poles);
   free(work);
