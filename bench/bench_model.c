@@ -12,39 +12,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/resource.h>
-#include <time.h>
 
-enum { BATCHES = 21 };
-
-static double now(void) {
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-static int by_value(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
-
-typedef int (*task)(void *context);
-
-/* Median seconds per call of `run`, over BATCHES batches of `calls`. */
-static double median_seconds(task run, void *context, int calls) {
-  double per_call[BATCHES];
-  for (int b = 0; b < BATCHES; ++b) {
-    double start = now();
-    for (int k = 0; k < calls; ++k) {
-      if (run(context) != KIWI_OK) {
-        fprintf(stderr, "bench_model: a call failed\n");
-        exit(1);
-      }
-    }
-    per_call[b] = (now() - start) / calls;
-  }
-  qsort(per_call, BATCHES, sizeof per_call[0], by_value);
-  return per_call[BATCHES / 2];
-}
+#include "bench_util.h"
 
 typedef struct context {
   const char *path;
@@ -109,13 +78,13 @@ int main(int argc, char **argv) {
   printf("libkiwidrive %s, %s\n", kiwi_version_string(), ctx.path);
   printf("%-34s %12s\n", "task", "median");
   printf("%-34s %9.3f us\n", "parse parameter text (memory)",
-         1e6 * median_seconds(parse_text, &ctx, 2000));
+         1e6 * kiwi_bench_seconds(parse_text, &ctx, 2000));
   printf("%-34s %9.3f us\n", "load parameter file (disk)",
-         1e6 * median_seconds(load_file, &ctx, 500));
+         1e6 * kiwi_bench_seconds(load_file, &ctx, 500));
   printf("%-34s %9.3f us\n", "build the 9-state model",
-         1e6 * median_seconds(build_model, &ctx, 20000));
+         1e6 * kiwi_bench_seconds(build_model, &ctx, 20000));
   printf("%-34s %9.3f ns\n", "wheel speeds -> body velocity",
-         1e9 * median_seconds(wheels_to_body, &ctx, 1000000));
+         1e9 * kiwi_bench_seconds(wheels_to_body, &ctx, 1000000));
   struct rusage usage;
   getrusage(RUSAGE_SELF, &usage);
   printf("%-34s %9ld KiB\n", "peak resident memory", usage.ru_maxrss);

@@ -9,25 +9,8 @@
 #include <kiwi.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <time.h>
 
-enum { BATCHES = 21 };
-
-static double now(void) {
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-static int by_value(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
-
-static double median(double *values) {
-  qsort(values, BATCHES, sizeof values[0], by_value);
-  return values[BATCHES / 2];
-}
+#include "bench_util.h"
 
 int main(int argc, char **argv) {
   const char *path = argc > 1 ? argv[1] : "params/ethon.csv";
@@ -42,17 +25,17 @@ int main(int argc, char **argv) {
     return 2;
   }
   printf("libkiwidrive %s, %s, ts = %g s\n", kiwi_version_string(), path, ts);
-  double t[BATCHES];
-  for (int b = 0; b < BATCHES; ++b) {
-    double start = now();
+  double t[KIWI_BENCH_BATCHES];
+  for (int b = 0; b < KIWI_BENCH_BATCHES; ++b) {
+    double start = kiwi_bench_now();
     for (int k = 0; k < 2000; ++k) {
       kiwi_lti *x = NULL;
       (void)kiwi_c2d(&x, sys, ts, NULL, NULL);
       kiwi_lti_free(x);
     }
-    t[b] = (now() - start) / 2000;
+    t[b] = (kiwi_bench_now() - start) / 2000;
   }
-  printf("%-40s %10.2f us\n", "zoh c2d of the Kiwi model", 1e6 * median(t));
+  printf("%-40s %10.2f us\n", "zoh c2d of the Kiwi model", 1e6 * kiwi_bench_median(t));
 
   kiwi_stepper *st = NULL;
   if (kiwi_stepper_create(&st, d, &err) != KIWI_OK) {
@@ -61,17 +44,17 @@ int main(int argc, char **argv) {
   }
   double u[3] = {1.0, -0.5, 0.25}, y[12], sink = 0.0;
   const long steps = 2000000;
-  for (int b = 0; b < BATCHES; ++b) {
-    double start = now();
+  for (int b = 0; b < KIWI_BENCH_BATCHES; ++b) {
+    double start = kiwi_bench_now();
     for (long k = 0; k < steps; ++k) {
       u[0] = (k & 1023) ? u[0] : -u[0]; /* a varying input */
       kiwi_stepper_step(st, u, y);
       sink += y[11];
     }
-    t[b] = (double)steps / (now() - start);
+    t[b] = (double)steps / (kiwi_bench_now() - start);
   }
   printf("%-40s %10.1f million steps/s\n", "real-time step, one robot",
-         1e-6 * median(t));
+         1e-6 * kiwi_bench_median(t));
 
   size_t copies = 1024;
   kiwi_batch *batch = NULL;
@@ -85,16 +68,16 @@ int main(int argc, char **argv) {
   for (size_t c = 0; c < 3 * copies; ++c) {
     ub[c] = (double)(c % 7) - 3.0;
   }
-  for (int b = 0; b < BATCHES; ++b) {
-    double start = now();
+  for (int b = 0; b < KIWI_BENCH_BATCHES; ++b) {
+    double start = kiwi_bench_now();
     for (int k = 0; k < 2000; ++k) {
       kiwi_batch_step(batch, ub, yb);
     }
-    t[b] = 2000.0 * (double)copies / (now() - start);
+    t[b] = 2000.0 * (double)copies / (kiwi_bench_now() - start);
     sink += yb[5];
   }
   printf("%-40s %10.1f million robot-steps/s\n", "batched step, 1024 robots",
-         1e-6 * median(t));
+         1e-6 * kiwi_bench_median(t));
   kiwi_batch_free(batch);
   kiwi_stepper_free(st);
   free(ub);
