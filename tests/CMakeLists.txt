@@ -33,7 +33,7 @@ endforeach()
 
 if(KIWI_BUILD_CLI)
   add_executable(test_cli test_cli.c)
-  target_link_libraries(test_cli PRIVATE PkgConfig::CMOCKA kiwi_warnings ${KIWI_LIBM})
+  target_link_libraries(test_cli PRIVATE kiwi PkgConfig::CMOCKA kiwi_warnings ${KIWI_LIBM})
   target_include_directories(test_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/reference)
   target_compile_definitions(test_cli PRIVATE
     KIWI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -74,6 +74,7 @@ set_tests_properties(test_consumer PROPERTIES TIMEOUT 300)
 # The stepper test links the static library with malloc, calloc, realloc
 # and free wrapped, to count the library's allocations during steps.
 add_executable(test_stepper test_stepper.c)
+target_compile_definitions(test_stepper PRIVATE KIWI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(test_stepper PRIVATE kiwi_static PkgConfig::CMOCKA
   PkgConfig::LAPACKE PkgConfig::LAPACK ${KIWI_SLICOT} kiwi_warnings ${KIWI_LIBM}
   "-Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free")

@@ -12,17 +12,6 @@
 #error "KIWI_SOURCE_DIR must name the source tree"
 #endif
 
-static kiwi_lti *kiwi_of(const char *relative) {
-  char path[1024];
-  snprintf(path, sizeof path, "%s/%s", KIWI_SOURCE_DIR, relative);
-  kiwi_params *p = NULL;
-  kiwi_lti *sys = NULL;
-  assert_int_equal(kiwi_params_load(&p, path, NULL), KIWI_OK);
-  assert_int_equal(kiwi_model_create(&sys, p, NULL), KIWI_OK);
-  kiwi_params_free(p);
-  return sys;
-}
-
 /* |H - H_octave| <= tol * (largest |H_octave| of that output at that w):
  * outputs have their own units (see test_transfer.c). */
 static void compare(const double *re, const double *im, const double *gre,
@@ -53,7 +42,7 @@ static void kiwi_matches_octave(void **state) {
   size_t count = sizeof kiwi_w / sizeof kiwi_w[0];
   double re[216], im[216];
   for (size_t f = 0; f < sizeof golden_kiwi / sizeof golden_kiwi[0]; ++f) {
-    kiwi_lti *sys = kiwi_of(golden_kiwi[f].file);
+    kiwi_lti *sys = kiwi_test_model(golden_kiwi[f].file);
     kiwi_error err = KIWI_ERROR_INIT;
     assert_int_equal(kiwi_freqresp(sys, kiwi_w, count, re, im, 216, &err),
                      KIWI_OK);
@@ -117,7 +106,7 @@ static void bode_closed_form(void **state) {
 /* A frequency at a pole, and bad grids. */
 static void poles_and_bad_grids(void **state) {
   (void)state;
-  kiwi_lti *sys = kiwi_of("params/ethon.csv");
+  kiwi_lti *sys = kiwi_test_model("params/ethon.csv");
   double re[36 * 2], im[36 * 2];
   kiwi_error err = KIWI_ERROR_INIT;
   const double at_zero[2] = {1.0, 0.0};

@@ -13,22 +13,6 @@
 #error "KIWI_SOURCE_DIR must name the source tree"
 #endif
 
-static kiwi_lti *model_of(const char *relative) {
-  kiwi_params *p = NULL;
-  kiwi_error err = KIWI_ERROR_INIT;
-  if (relative == NULL) {
-    assert_int_equal(kiwi_params_create_ethon(&p, &err), KIWI_OK);
-  } else {
-    char path[1024];
-    snprintf(path, sizeof path, "%s/%s", KIWI_SOURCE_DIR, relative);
-    assert_int_equal(kiwi_params_load(&p, path, &err), KIWI_OK);
-  }
-  kiwi_lti *sys = NULL;
-  assert_int_equal(kiwi_model_create(&sys, p, &err), KIWI_OK);
-  kiwi_params_free(p);
-  return sys;
-}
-
 static void check_against(const kiwi_lti *sys, const golden_model *g) {
   assert_array_close(kiwi_lti_data(sys, KIWI_LTI_A), g->A, 81, 1e-12);
   assert_array_close(kiwi_lti_data(sys, KIWI_LTI_B), g->B, 27, 1e-12);
@@ -40,11 +24,11 @@ static void check_against(const kiwi_lti *sys, const golden_model *g) {
 static void matches_octave(void **state) {
   (void)state;
   for (size_t k = 0; k < sizeof golden_models / sizeof golden_models[0]; ++k) {
-    kiwi_lti *sys = model_of(golden_models[k].file);
+    kiwi_lti *sys = kiwi_test_model(golden_models[k].file);
     check_against(sys, &golden_models[k]);
     kiwi_lti_free(sys);
   }
-  kiwi_lti *builtin = model_of(NULL);
+  kiwi_lti *builtin = kiwi_test_model(NULL);
   check_against(builtin, &golden_models[0]);
   kiwi_lti_free(builtin);
 }
@@ -75,7 +59,7 @@ static void poles(const kiwi_lti *sys, double out[9][2]) {
  * -8457.62 (1/s); and every file's poles as Octave's eig gives them. */
 static void poles_match(void **state) {
   (void)state;
-  kiwi_lti *sys = model_of(NULL);
+  kiwi_lti *sys = kiwi_test_model(NULL);
   double p[9][2];
   poles(sys, p);
   const double figures[9] = {-8457.64, -8457.64, -8457.62, -38.7615, -30.5488,
@@ -92,7 +76,7 @@ static void poles_match(void **state) {
   }
   kiwi_lti_free(sys);
   for (size_t g = 0; g < sizeof golden_models / sizeof golden_models[0]; ++g) {
-    sys = model_of(golden_models[g].file);
+    sys = kiwi_test_model(golden_models[g].file);
     poles(sys, p);
     for (int k = 0; k < 9; ++k) {
       /* 1e-8 relative to the largest pole: the triple pole at 0 is only
@@ -108,7 +92,7 @@ static void poles_match(void **state) {
 /* Time constants: electrical 0.118 ms, mechanical 25.8 and 32.7 ms. */
 static void time_constants(void **state) {
   (void)state;
-  kiwi_lti *sys = model_of(NULL);
+  kiwi_lti *sys = kiwi_test_model(NULL);
   double p[9][2];
   poles(sys, p);
   assert_close(-1.0 / p[0][0], 0.118e-3, 0.01);
@@ -123,7 +107,7 @@ static void time_constants(void **state) {
  * form kt / (R B + kt ke / n) of one decoupled wheel. */
 static void steady_speed_per_volt(void **state) {
   (void)state;
-  kiwi_lti *sys = model_of(NULL);
+  kiwi_lti *sys = kiwi_test_model(NULL);
   const double *A = kiwi_lti_data(sys, KIWI_LTI_A);
   const double *B = kiwi_lti_data(sys, KIWI_LTI_B);
   double K[36], rhs[6];
@@ -148,7 +132,7 @@ static void steady_speed_per_volt(void **state) {
 /* The blocks of MODEL.md section 5, structurally. */
 static void structure(void **state) {
   (void)state;
-  kiwi_lti *sys = model_of("tests/data/asymmetric.csv");
+  kiwi_lti *sys = kiwi_test_model("tests/data/asymmetric.csv");
   assert_int_equal(kiwi_lti_states(sys), 9);
   assert_int_equal(kiwi_lti_inputs(sys), 3);
   assert_int_equal(kiwi_lti_outputs(sys), 12);
@@ -182,7 +166,7 @@ static void structure(void **state) {
 
 static void names_and_units(void **state) {
   (void)state;
-  kiwi_lti *sys = model_of(NULL);
+  kiwi_lti *sys = kiwi_test_model(NULL);
   static const char *const states[9] = {"phi_1",  "phi_2",  "phi_3",
                                         "dphi_1", "dphi_2", "dphi_3",
                                         "i_1",    "i_2",    "i_3"};

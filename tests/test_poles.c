@@ -28,10 +28,7 @@ static kiwi_stability stability_of(const kiwi_lti *sys, size_t *boundary) {
 
 static void kiwi_model_is_marginal(void **state) {
   (void)state;
-  kiwi_params *p = NULL;
-  kiwi_lti *sys = NULL;
-  assert_int_equal(kiwi_params_create_ethon(&p, NULL), KIWI_OK);
-  assert_int_equal(kiwi_model_create(&sys, p, NULL), KIWI_OK);
+  kiwi_lti *sys = kiwi_test_model(NULL);
   size_t boundary = 0;
   assert_int_equal(stability_of(sys, &boundary), KIWI_MARGINAL);
   assert_int_equal(boundary, 3); /* the three wheel angles */
@@ -50,7 +47,6 @@ static void kiwi_model_is_marginal(void **state) {
     assert_close(wn[k], 0.0, 1e-9);
   }
   kiwi_lti_free(sys);
-  kiwi_params_free(p);
 }
 
 static void continuous_cases(void **state) {

@@ -9,15 +9,6 @@
 #include "kiwi.h"
 #include "test_util.h"
 
-static kiwi_lti *ethon(void) {
-  kiwi_params *p = NULL;
-  kiwi_lti *sys = NULL;
-  assert_int_equal(kiwi_params_create_ethon(&p, NULL), KIWI_OK);
-  assert_int_equal(kiwi_model_create(&sys, p, NULL), KIWI_OK);
-  kiwi_params_free(p);
-  return sys;
-}
-
 static kiwi_lti *sample(const kiwi_lti *sys, double ts, kiwi_c2d_method method,
                         double w0) {
   kiwi_c2d_options o = KIWI_C2D_OPTIONS_INIT;
@@ -73,7 +64,7 @@ static void matrix_exponential(void **state) {
  * the matrices Octave's c2d gives (same state coordinates) to 1e-12. */
 static void matches_octave(void **state) {
   (void)state;
-  kiwi_lti *sys = ethon();
+  kiwi_lti *sys = kiwi_test_model(NULL);
   for (size_t k = 0; k < sizeof golden_ethon_c2d / sizeof golden_ethon_c2d[0];
        ++k) {
     const golden_c2d *g = &golden_ethon_c2d[k];
@@ -151,7 +142,7 @@ static void response_at(const kiwi_lti *sys, double w, double *re, double *im,
  * the DC gain too; on the Kiwi the speeds' DC gain is finite. */
 static void frequency_properties(void **state) {
   (void)state;
-  kiwi_lti *sys = ethon();
+  kiwi_lti *sys = kiwi_test_model(NULL);
   double re_c[36], im_c[36], re_d[36], im_d[36];
   const double w0s[3] = {3.0, 40.0, 1000.0};
   for (int k = 0; k < 3; ++k) {
@@ -217,7 +208,7 @@ static void frequency_properties(void **state) {
 /* Matched pole-zero, channel by channel, against Octave's SISO c2d. */
 static void matched_matches_octave(void **state) {
   (void)state;
-  kiwi_lti *sys = ethon();
+  kiwi_lti *sys = kiwi_test_model(NULL);
   kiwi_lti *d = sample(sys, 1e-3, KIWI_C2D_MATCHED, 0);
   double re[36 * 4], im[36 * 4];
   assert_int_equal(kiwi_freqresp(d, matched_w, 4, re, im, 36 * 4, NULL),
@@ -302,7 +293,7 @@ static void euler_substitutions(void **state) {
 /* d2c inverts zoh and Tustin: d2c(c2d(sys)) = sys. */
 static void d2c_round_trip(void **state) {
   (void)state;
-  kiwi_lti *sys = ethon();
+  kiwi_lti *sys = kiwi_test_model(NULL);
   const double ts[2] = {1e-4, 1e-3};
   const kiwi_c2d_method methods[2] = {KIWI_C2D_ZOH, KIWI_C2D_TUSTIN};
   for (int t = 0; t < 2; ++t) {
@@ -350,7 +341,7 @@ static void d2c_round_trip(void **state) {
 
 static void bad_arguments(void **state) {
   (void)state;
-  kiwi_lti *sys = ethon(), *d = NULL;
+  kiwi_lti *sys = kiwi_test_model(NULL), *d = NULL;
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_c2d_options o;
   kiwi_c2d_options_init(&o);

@@ -39,13 +39,9 @@ void __wrap_free(void *p) {
 }
 
 static kiwi_lti *ethon_zoh(double ts) {
-  kiwi_params *p = NULL;
-  kiwi_lti *sys = NULL, *d = NULL;
-  assert_int_equal(kiwi_params_create_ethon(&p, NULL), KIWI_OK);
-  assert_int_equal(kiwi_model_create(&sys, p, NULL), KIWI_OK);
+  kiwi_lti *sys = kiwi_test_model(NULL), *d = NULL;
   assert_int_equal(kiwi_c2d(&d, sys, ts, NULL, NULL), KIWI_OK);
   kiwi_lti_free(sys);
-  kiwi_params_free(p);
   return d;
 }
 

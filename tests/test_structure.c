@@ -14,17 +14,6 @@
 #error "KIWI_SOURCE_DIR must name the source tree"
 #endif
 
-static kiwi_lti *kiwi_of(const char *relative) {
-  char path[1024];
-  snprintf(path, sizeof path, "%s/%s", KIWI_SOURCE_DIR, relative);
-  kiwi_params *p = NULL;
-  kiwi_lti *sys = NULL;
-  assert_int_equal(kiwi_params_load(&p, path, NULL), KIWI_OK);
-  assert_int_equal(kiwi_model_create(&sys, p, NULL), KIWI_OK);
-  kiwi_params_free(p);
-  return sys;
-}
-
 static kiwi_structure structure_of(const kiwi_lti *sys) {
   kiwi_structure s;
   kiwi_error err = KIWI_ERROR_INIT;
@@ -41,7 +30,7 @@ static kiwi_structure structure_of(const kiwi_lti *sys) {
 static void kiwi_is_controllable_and_observable(void **state) {
   (void)state;
   for (size_t k = 0; k < sizeof golden_kiwi / sizeof golden_kiwi[0]; ++k) {
-    kiwi_lti *sys = kiwi_of(golden_kiwi[k].file);
+    kiwi_lti *sys = kiwi_test_model(golden_kiwi[k].file);
     kiwi_structure s = structure_of(sys);
     assert_int_equal(s.ctrb_rank, 9);
     assert_int_equal(s.obsv_rank, 9);
@@ -58,7 +47,7 @@ static void kiwi_is_controllable_and_observable(void **state) {
  * max(size) eps sigma_max) falls short of 9. */
 static void naive_rank_is_wrong(void **state) {
   (void)state;
-  kiwi_lti *sys = kiwi_of("params/ethon.csv");
+  kiwi_lti *sys = kiwi_test_model("params/ethon.csv");
   double *Q = malloc(9 * 27 * sizeof(double));
   double sigma[9], superb[9];
   assert_non_null(Q);

@@ -17,15 +17,6 @@ static kiwi_lti *small(const golden_small *g) {
   return sys;
 }
 
-static kiwi_lti *ethon(void) {
-  kiwi_params *p = NULL;
-  kiwi_lti *sys = NULL;
-  assert_int_equal(kiwi_params_create_ethon(&p, NULL), KIWI_OK);
-  assert_int_equal(kiwi_model_create(&sys, p, NULL), KIWI_OK);
-  kiwi_params_free(p);
-  return sys;
-}
-
 static kiwi_transfer *transfer_of(const kiwi_lti *sys) {
   kiwi_transfer *t = NULL;
   kiwi_error err = KIWI_ERROR_INIT;
@@ -121,14 +112,8 @@ static void slicot_tb04cd_example(void **state) {
  * carries rounding errors of the row's size in either tool. */
 static void kiwi_tf_by_frequency_response(void **state) {
   (void)state;
-  char path[1024];
   for (size_t f = 0; f < sizeof golden_kiwi / sizeof golden_kiwi[0]; ++f) {
-    snprintf(path, sizeof path, "%s/%s", KIWI_SOURCE_DIR, golden_kiwi[f].file);
-    kiwi_params *p = NULL;
-    kiwi_lti *sys = NULL;
-    assert_int_equal(kiwi_params_load(&p, path, NULL), KIWI_OK);
-    assert_int_equal(kiwi_model_create(&sys, p, NULL), KIWI_OK);
-    kiwi_params_free(p);
+    kiwi_lti *sys = kiwi_test_model(golden_kiwi[f].file);
     kiwi_transfer *t = transfer_of(sys);
     size_t count = sizeof kiwi_w / sizeof kiwi_w[0];
     for (size_t i = 0; i < 12; ++i) {
@@ -165,7 +150,7 @@ static void kiwi_tf_by_frequency_response(void **state) {
  * same way. */
 static void kiwi_paper_checks(void **state) {
   (void)state;
-  kiwi_lti *sys = ethon();
+  kiwi_lti *sys = kiwi_test_model(NULL);
   kiwi_transfer *t = transfer_of(sys);
   kiwi_zpk_view z;
   assert_int_equal(kiwi_transfer_zpk(t, 9, 1, &z, NULL), KIWI_OK);

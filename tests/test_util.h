@@ -15,6 +15,8 @@
 
 #include <cmocka.h>
 
+#include "kiwi.h"
+
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
@@ -71,6 +73,36 @@ static inline void kiwi_test_has(const char *message, const char *needle,
                 message ? message : "(null)", needle);
     _fail(file, line);
   }
+}
+
+/* The Kiwi model of the parameter file at `relative` (a path under the
+ * source tree), or of the built-in Ethon for NULL. Fails the test on any
+ * error. */
+static inline kiwi_lti *kiwi_test_model(const char *relative) {
+  kiwi_params *p = NULL;
+  kiwi_lti *sys = NULL;
+  kiwi_error err = KIWI_ERROR_INIT;
+  int status;
+  if (relative == NULL) {
+    status = kiwi_params_create_ethon(&p, &err);
+  } else {
+    char path[1024];
+#ifdef KIWI_SOURCE_DIR
+    snprintf(path, sizeof path, "%s/%s", KIWI_SOURCE_DIR, relative);
+#else
+    snprintf(path, sizeof path, "%s", relative);
+#endif
+    status = kiwi_params_load(&p, path, &err);
+  }
+  if (status == KIWI_OK) {
+    status = kiwi_model_create(&sys, p, &err);
+  }
+  if (status != KIWI_OK) {
+    print_error("%s\n", err.message);
+  }
+  assert_int_equal(status, KIWI_OK);
+  kiwi_params_free(p);
+  return sys;
 }
 
 #endif /* KIWI_TEST_UTIL_H */

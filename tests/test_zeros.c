@@ -128,16 +128,12 @@ static void siso_companion_forms(void **state) {
  * normal rank 3 (three independent inputs). */
 static void kiwi_has_no_zeros(void **state) {
   (void)state;
-  kiwi_params *p = NULL;
-  kiwi_lti *sys = NULL;
-  assert_int_equal(kiwi_params_create_ethon(&p, NULL), KIWI_OK);
-  assert_int_equal(kiwi_model_create(&sys, p, NULL), KIWI_OK);
+  kiwi_lti *sys = kiwi_test_model(NULL);
   double z[18];
   size_t rank = 0;
   assert_int_equal(zeros_of(sys, z, &rank), 0);
   assert_int_equal(rank, 3);
   kiwi_lti_free(sys);
-  kiwi_params_free(p);
 }
 
 static void bad_arguments(void **state) {

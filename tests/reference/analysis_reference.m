@@ -11,49 +11,7 @@
 
 1;
 pkg load control
-
-function p = read_params(path)
-  fid = fopen(path, 'r');
-  text = fread(fid, Inf, 'char=>char')';
-  fclose(fid);
-  if numel(text) >= 3 && all(double(text(1:3)) == [239 187 191]), text = text(4:end); end
-  lines = strsplit(strrep(text, "\r", ''), "\n");
-  p = struct('n_2', 1); header = false;
-  for k = 1:numel(lines)
-    line = strtrim(lines{k});
-    if isempty(line) || line(1) == '#', continue; end
-    if ~header, header = true; continue; end
-    f = strsplit(line, ',');
-    value = str2double(strtrim(f{2})); unit = strtrim(f{3});
-    if strcmp(unit, 'deg'), value = value * pi / 180; end
-    if strcmp(unit, 'V/rpm'), value = value * 60 / (2 * pi); end
-    p.(strtrim(f{1})) = value;
-  end
-end
-
-function sys = kiwi(p)
-  theta = [p.beta, pi, -p.beta];
-  J = zeros(3);
-  for i = 1:3
-    J(i, :) = -[-sin(theta(i)), cos(theta(i)), p.l] / p.r;
-  end
-  T4 = inv(J);
-  M = T4' * diag([p.m_r, p.m_r, p.m_r * p.R_r^2 / 2]) * T4;
-  n = p.n_1 * p.n_2;
-  L = [p.L_1 p.L_2 p.L_3]; R = [p.R_1 p.R_2 p.R_3];
-  kt = [p.kt_1 p.kt_2 p.kt_3]; ke = [p.ke_1 p.ke_2 p.ke_3];
-  Mt = diag([p.Theta_1 p.Theta_2 p.Theta_3]) + n * M;
-  A = [zeros(3), eye(3), zeros(3);
-       zeros(3), -(Mt \ diag([p.B_1 p.B_2 p.B_3])), Mt \ diag(kt);
-       zeros(3), diag(-ke ./ (n * L)), diag(-R ./ L)];
-  sys = ss(A, [zeros(6, 3); diag(1 ./ L)], [eye(9); zeros(3), T4, zeros(3)], zeros(12, 3));
-end
-
-function write_array(fid, name, X)
-  fprintf(fid, '    .%s = {', name);
-  fprintf(fid, '%.17g, ', X(1:end-1));
-  fprintf(fid, '%.17g},\n', X(end));
-end
+source('tests/reference/kiwi_common.m');
 
 % H as [output][input][frequency], real and imaginary parts
 function write_response(fid, sys, w)
@@ -80,7 +38,7 @@ fprintf(fid, 'typedef struct golden_kiwi_response {\n  const char *file;\n  int 
 fprintf(fid, 'static const golden_kiwi_response golden_kiwi[] = {\n');
 files = {'params/ethon.csv', 'params/robotino.csv', 'tests/data/asymmetric.csv'};
 for k = 1:numel(files)
-  sys = kiwi(read_params(files{k}));
+  sys = kiwi_ss(read_params(files{k}));
   fprintf(fid, '  {\n    .file = "%s",\n    .octave_isctrb = %d, .octave_isobsv = %d,\n', files{k}, isctrb(sys), isobsv(sys));
   write_response(fid, sys, w);
   fprintf(fid, '  },\n');
@@ -97,11 +55,11 @@ sysd = c2d(sysc, 0.1, 'zoh');
 fprintf(fid, 'static const double tb04cd_w[%d] = {', numel(wd)); fprintf(fid, '%.17g, ', wd); fprintf(fid, '};\n\n');
 fprintf(fid, 'typedef struct golden_small {\n  double A[9], B[6], C[6], D[4], ts;\n  double re[%d], im[%d];\n} golden_small;\n\n', 4 * numel(wd), 4 * numel(wd));
 fprintf(fid, 'static const golden_small golden_tb04cd_continuous = {\n');
-write_array(fid, 'A', A'); write_array(fid, 'B', B'); write_array(fid, 'C', C'); write_array(fid, 'D', D');
+write_matrix(fid, 'A', A); write_matrix(fid, 'B', B); write_matrix(fid, 'C', C); write_matrix(fid, 'D', D);
 fprintf(fid, '    .ts = 0,\n');
 write_response(fid, sysc, wd);
 fprintf(fid, '};\n\nstatic const golden_small golden_tb04cd_zoh = {\n');
-write_array(fid, 'A', Ad'); write_array(fid, 'B', Bd'); write_array(fid, 'C', Cd'); write_array(fid, 'D', Dd');
+write_matrix(fid, 'A', Ad); write_matrix(fid, 'B', Bd); write_matrix(fid, 'C', Cd); write_matrix(fid, 'D', Dd);
 fprintf(fid, '    .ts = 0.1,\n');
 write_response(fid, sysd, wd);
 fprintf(fid, '};\n\n');

@@ -1,5 +1,7 @@
-% Shared by the reference scripts: the parameter reader and the Kiwi model
-% as an Octave ss object, built by the route of kiwi_reference.m.
+% Shared by the reference scripts: an independent parameter reader, and
+% the Kiwi model built from MODEL.md by a route of its own: J from the
+% rolling constraint with the frame vectors, T4 as a numerical inverse, the
+% mechanics by a general solve.
 1;
 
 function p = read_params(path)
@@ -21,7 +23,7 @@ function p = read_params(path)
   end
 end
 
-function sys = kiwi_ss(p)
+function [A, B, C, D] = kiwi_matrices(p)
   theta = [p.beta, pi, -p.beta];
   J = zeros(3);
   for i = 1:3
@@ -36,5 +38,24 @@ function sys = kiwi_ss(p)
   A = [zeros(3), eye(3), zeros(3);
        zeros(3), -(Mt \ diag([p.B_1 p.B_2 p.B_3])), Mt \ diag(kt);
        zeros(3), diag(-ke ./ (n * L)), diag(-R ./ L)];
-  sys = ss(A, [zeros(6, 3); diag(1 ./ L)], [eye(9); zeros(3), T4, zeros(3)], zeros(12, 3));
+  B = [zeros(6, 3); diag(1 ./ L)];
+  C = [eye(9); zeros(3), T4, zeros(3)];
+  D = zeros(12, 3);
+end
+
+% the same as an ss object (needs: pkg load control)
+function sys = kiwi_ss(p)
+  [A, B, C, D] = kiwi_matrices(p);
+  sys = ss(A, B, C, D);
+end
+
+% C initialisers: values as they come, and a matrix row by row
+function write_array(fid, name, X)
+  fprintf(fid, '    .%s = {', name);
+  fprintf(fid, '%.17g, ', X(1:end-1));
+  fprintf(fid, '%.17g},\n', X(end));
+end
+
+function write_matrix(fid, name, X)
+  write_array(fid, name, reshape(X', 1, []));
 end

@@ -1,69 +1,16 @@
 % Independent reference for libkiwidrive's model (GNU Octave).
 %
-% Reads parameter files with its own parser, builds A, B, C, D from
-% MODEL.md in a different way from the C library (J from the rolling
-% constraint written with the frame vectors n_i and t_i, T4 as a numerical
-% inverse, the mechanics by a general solve, poles by eig), and writes
-% tests/reference/golden_models.h for the cmocka tests.
+% Reads parameter files with its own parser and builds A, B, C, D from
+% MODEL.md in a different way from the C library (kiwi_common.m: J from the
+% rolling constraint written with the frame vectors n_i and t_i, T4 as a
+% numerical inverse, the mechanics by a general solve; poles by eig), and
+% writes tests/reference/golden_models.h for the cmocka tests.
 %
 % Run from the repository root:  octave --no-gui tests/reference/kiwi_reference.m
 % CI does not run this; the header it wrote is committed.
 
 1;
-
-function p = read_params(path)
-  fid = fopen(path, 'r');
-  if fid < 0, error('cannot open %s', path); end
-  text = fread(fid, Inf, 'char=>char')';
-  fclose(fid);
-  if numel(text) >= 3 && all(double(text(1:3)) == [239 187 191])
-    text = text(4:end);
-  end
-  lines = strsplit(strrep(text, "\r", ''), "\n");
-  p = struct('n_2', 1);
-  header = false;
-  for k = 1:numel(lines)
-    line = strtrim(lines{k});
-    if isempty(line) || line(1) == '#', continue; end
-    if ~header, header = true; continue; end
-    f = strsplit(line, ',');
-    name = strtrim(f{1}); value = str2double(strtrim(f{2})); unit = strtrim(f{3});
-    switch unit
-      case 'deg',   value = value * pi / 180;
-      case 'V/rpm', value = value * 60 / (2 * pi);
-    end
-    p.(name) = value;
-  end
-end
-
-function [A, B, C, D] = kiwi_model(p)
-  theta = [p.beta, pi, -p.beta];
-  J = zeros(3, 3);
-  for i = 1:3
-    t = [-sin(theta(i)), cos(theta(i))];      % rolling direction
-    J(i, :) = -[t, p.l] / p.r;                % phi_i' = -(t.v + l w) / r
-  end
-  T4 = inv(J);
-  M = T4' * diag([p.m_r, p.m_r, p.m_r * p.R_r^2 / 2]) * T4;
-  n = p.n_1 * p.n_2;
-  L = [p.L_1 p.L_2 p.L_3]; R = [p.R_1 p.R_2 p.R_3];
-  kt = [p.kt_1 p.kt_2 p.kt_3]; ke = [p.ke_1 p.ke_2 p.ke_3];
-  Th = [p.Theta_1 p.Theta_2 p.Theta_3]; Bv = [p.B_1 p.B_2 p.B_3];
-  Mt = diag(Th) + n * M;
-  A = [zeros(3), eye(3), zeros(3);
-       zeros(3), -(Mt \ diag(Bv)), Mt \ diag(kt);
-       zeros(3), diag(-ke ./ (n * L)), diag(-R ./ L)];
-  B = [zeros(6, 3); diag(1 ./ L)];
-  C = [eye(9); zeros(3), T4, zeros(3)];
-  D = zeros(12, 3);
-end
-
-function write_array(fid, name, X)
-  X = X';            % row-major
-  fprintf(fid, '    .%s = {', name);
-  fprintf(fid, '%.17g, ', X(1:end-1));
-  fprintf(fid, '%.17g},\n', X(end));
-end
+source('tests/reference/kiwi_common.m');
 
 files = {'params/ethon.csv', 'params/robotino.csv', ...
          'tests/data/asymmetric.csv', 'tests/data/spreadsheet.csv'};
@@ -77,13 +24,13 @@ fprintf(fid, '  double pole_re[9], pole_im[9];\n} golden_model;\n\n');
 fprintf(fid, 'static const golden_model golden_models[] = {\n');
 for k = 1:numel(files)
   p = read_params(files{k});
-  [A, B, C, D] = kiwi_model(p);
+  [A, B, C, D] = kiwi_matrices(p);
   e = eig(A);
   [~, order] = sortrows([real(e), imag(e)]);
   e = e(order);
   fprintf(fid, '  {\n    .file = "%s",\n', files{k});
-  write_array(fid, 'A', A); write_array(fid, 'B', B);
-  write_array(fid, 'C', C); write_array(fid, 'D', D);
+  write_matrix(fid, 'A', A); write_matrix(fid, 'B', B);
+  write_matrix(fid, 'C', C); write_matrix(fid, 'D', D);
   write_array(fid, 'pole_re', real(e)'); write_array(fid, 'pole_im', imag(e)');
   fprintf(fid, '  },\n');
   printf('%s: poles %s\n', files{k}, mat2str(e', 8));
