@@ -2,8 +2,11 @@
  * DC gain from each channel's minimal zero-pole-gain form:
  *   G(s0) = k prod(s0 - z) / prod(s0 - p),   s0 = 0 (continuous), 1 (discrete).
  * An uncancelled pole at s0 (an integrator) makes the gain infinite; its
- * sign is that of G(s0 + e) for small e > 0, i.e. of the finite part.
+ * sign is that of G(s0 + e) for small e > 0, i.e. of the finite part. A
+ * zero within sqrt(eps) rho(A) of s0 (sqrt(eps) for a discrete system)
+ * cancels a pole at s0: rounding cannot tell them apart.
  */
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 
@@ -13,12 +16,18 @@
 #include "kiwi/transfer.h"
 
 /* (re, im) *= (s0 - r) for each root r; roots within `tol` of s0 are
- * counted in *at_s0 instead. */
+ * counted in *at_s0 instead, and so are up to `extra` more within the wider
+ * `pairing` radius (zeros that cancel poles at s0). */
 static void kiwi__product(const double *roots, size_t count, double s0,
-                          double tol, double *re, double *im, size_t *at_s0) {
+                          double tol, double pairing, size_t extra, double *re,
+                          double *im, size_t *at_s0) {
   for (size_t k = 0; k < count; ++k) {
     double fr = s0 - roots[2 * k], fi = -roots[2 * k + 1];
-    if (hypot(fr, fi) <= tol) {
+    double distance = hypot(fr, fi);
+    if (distance <= tol || (extra > 0 && distance <= pairing)) {
+      if (distance > tol) {
+        --extra;
+      }
       ++*at_s0;
       continue;
     }
@@ -46,10 +55,12 @@ int kiwi_lti_dc_gain(const kiwi_lti *sys, const kiwi_analysis_options *options,
   kiwi_analysis_options opt;
   int status = kiwi__resolve_options(options, &opt, who, err);
   /* the same margin that puts a pole on the stability boundary */
-  double tol = 0.0;
+  double tol = 0.0, radius = 0.0;
   if (status == KIWI_OK) {
-    status = kiwi__boundary_margin(sys, &opt, NULL, &tol, NULL, who, err);
+    status = kiwi__boundary_margin(sys, &opt, NULL, &tol, &radius, who, err);
   }
+  double pairing = sqrt(DBL_EPSILON) *
+                   (kiwi_lti_ts(sys) > 0.0 ? 1.0 : fmax(1.0, radius));
   kiwi_transfer *t = NULL;
   if (status == KIWI_OK) {
     status = kiwi_transfer_create(&t, sys, options, err);
@@ -66,8 +77,13 @@ int kiwi_lti_dc_gain(const kiwi_lti *sys, const kiwi_analysis_options *options,
       (void)kiwi_transfer_zpk(t, i, j, &v, NULL);
       double nr = v.gain, ni = 0.0, dr = 1.0, di = 0.0;
       size_t zeros_at = 0, poles_at = 0;
-      kiwi__product(v.zeros, v.zero_count, s0, tol, &nr, &ni, &zeros_at);
-      kiwi__product(v.poles, v.pole_count, s0, tol, &dr, &di, &poles_at);
+      kiwi__product(v.poles, v.pole_count, s0, tol, tol, 0, &dr, &di,
+                    &poles_at);
+      /* a zero within sqrt(eps) rho of s0 is, to rounding, the one that
+       * cancels a pole there (the Euler-sampled phi_2 / u_1 has both at
+       * z = 1, the zero 1e-9 off) */
+      kiwi__product(v.zeros, v.zero_count, s0, tol, pairing, poles_at, &nr,
+                    &ni, &zeros_at);
       /* the imaginary parts vanish: roots come in conjugate pairs */
       double finite = nr / dr;
       double value;

@@ -363,9 +363,11 @@ static double kiwi__zpk_magnitude(const kiwi_transfer *t, size_t c, double sr,
  * model's v_xi / u_2) stops being exactly zero once sampling has rounded
  * its symmetric paths differently; TB04CD then keeps it as noise, with
  * poles, an integrator among them. A channel whose response on the
- * system's band (eight points from 1e-4 to 10 times the largest pole
- * magnitude on the imaginary axis, or around the unit circle) stays below
- * 1e-13 of the largest response of its output row is set to zero.
+ * system's band (eight points from 1e-3 to 10 times the largest pole
+ * magnitude on the imaginary axis, or from pi/1000 to pi around the unit
+ * circle: away from the integrators, where noise poles and zeros fail to
+ * cancel) stays below 1e-13 of the largest response of its output row is
+ * set to zero.
  */
 static void kiwi__drop_negligible(kiwi_transfer *t, const double *poles,
                                   size_t n) {
@@ -376,9 +378,9 @@ static void kiwi__drop_negligible(kiwi_transfer *t, const double *poles,
   enum { POINTS = 8 };
   double pr[POINTS], pi[POINTS];
   for (int k = 0; k < POINTS; ++k) {
-    double f = pow(10.0, -4.0 + 5.0 * k / (POINTS - 1.0)); /* 1e-4 .. 10 */
+    double f = pow(10.0, -3.0 + 4.0 * k / (POINTS - 1.0)); /* 1e-3 .. 10 */
     if (t->ts > 0.0) {
-      double angle = 3.14159265358979323846 * fmin(1.0, f / 10.0);
+      double angle = 3.14159265358979323846 * fmin(1.0, f); /* pi/1000 .. pi */
       pr[k] = cos(angle);
       pi[k] = sin(angle);
     } else {
