@@ -56,6 +56,29 @@ int main(int argc, char **argv) {
   printf("%-40s %10.1f million steps/s\n", "real-time step, one robot",
          1e-6 * kiwi_bench_median(t));
 
+  /* many steps in one call: an input sequence of 1000 steps */
+  enum { RUN = 1000 };
+  double *useq = malloc(RUN * 3 * sizeof(double));
+  double *yseq = malloc(RUN * 12 * sizeof(double));
+  if (useq == NULL || yseq == NULL) {
+    return 2;
+  }
+  for (int k = 0; k < RUN * 3; ++k) {
+    useq[k] = (k % 11) - 5.0;
+  }
+  for (int b = 0; b < KIWI_BENCH_BATCHES; ++b) {
+    double start = kiwi_bench_now();
+    for (int k = 0; k < 2000; ++k) {
+      kiwi_stepper_run(st, useq, yseq, RUN);
+    }
+    t[b] = 2000.0 * RUN / (kiwi_bench_now() - start);
+    sink += yseq[5];
+  }
+  printf("%-40s %10.1f million steps/s\n", "stepper_run, 1000 steps a call",
+         1e-6 * kiwi_bench_median(t));
+  free(useq);
+  free(yseq);
+
   size_t copies = 1024;
   kiwi_batch *batch = NULL;
   double *ub = calloc(3 * copies, sizeof(double));

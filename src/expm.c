@@ -13,10 +13,11 @@
 #include "error.h"
 #include "expm.h"
 
-/* A block upper triangular matrix: a (n x n), e (n x r), c (r x r), all
- * row-major, in one allocation owned elsewhere. */
+/* A block upper triangular matrix [A E; 0 C]: `a` is its top block row
+ * [A E], n x (n + r) row-major (A(i, j) at a[i (n + r) + j], E(i, j) at
+ * a[i (n + r) + n + j]); `c` is C, r x r. One allocation owned elsewhere. */
 typedef struct kiwi__tri {
-  double *a, *e, *c;
+  double *a, *c;
 } kiwi__tri;
 
 typedef struct kiwi__expm_work {
@@ -29,42 +30,42 @@ static size_t kiwi__tri_size(size_t n, size_t r) { return n * n + n * r + r * r;
 
 static void kiwi__tri_bind(kiwi__tri *t, double *at, size_t n, size_t r) {
   t->a = at;
-  t->e = at + n * n;
-  t->c = t->e + n * r;
+  t->c = at + n * (n + r);
 }
 
-/* z = x y (z distinct from x and y) */
+/*
+ * z = x y (z distinct from x and y). The top block row [A E] of each
+ * operand is one n x (n + r) row-major array (see kiwi__tri_bind), so
+ * z_top(i, :) = sum_k x_a(i, k) y_top(k, :) + sum_k x_e(i, k) [0 y_c](k, :)
+ * runs along contiguous rows of n + r entries, which vectorise.
+ */
 static void kiwi__tri_mul(const kiwi__tri *x, const kiwi__tri *y, kiwi__tri *z,
                           size_t n, size_t r) {
+  size_t w = n + r; /* the top block row's width */
   for (size_t i = 0; i < n; ++i) {
-    double *za = z->a + i * n, *ze = z->e + i * r;
-    for (size_t j = 0; j < n; ++j) {
-      za[j] = 0.0;
+    double *restrict zi = z->a + i * w;
+    const double *xi = x->a + i * w;
+    for (size_t j = 0; j < w; ++j) {
+      zi[j] = 0.0;
     }
-    for (size_t j = 0; j < r; ++j) {
-      ze[j] = 0.0;
-    }
-    for (size_t k = 0; k < n; ++k) { /* row i of x.a times y.a and y.e */
-      double xik = x->a[i * n + k];
+    for (size_t k = 0; k < n; ++k) { /* x_a(i, k) times row k of y_top */
+      double xik = xi[k];
       if (xik == 0.0) {
         continue;
       }
-      const double *ya = y->a + k * n, *ye = y->e + k * r;
-      for (size_t j = 0; j < n; ++j) {
-        za[j] += xik * ya[j];
-      }
-      for (size_t j = 0; j < r; ++j) {
-        ze[j] += xik * ye[j];
+      const double *restrict yk = y->a + k * w;
+      for (size_t j = 0; j < w; ++j) {
+        zi[j] += xik * yk[j];
       }
     }
-    for (size_t k = 0; k < r; ++k) { /* + x.e y.c */
-      double xik = x->e[i * r + k];
+    for (size_t k = 0; k < r; ++k) { /* + x_e(i, k) times row k of y_c */
+      double xik = xi[n + k];
       if (xik == 0.0) {
         continue;
       }
-      const double *yc = y->c + k * r;
+      const double *restrict yk = y->c + k * r;
       for (size_t j = 0; j < r; ++j) {
-        ze[j] += xik * yc[j];
+        zi[n + j] += xik * yk[j];
       }
     }
   }
@@ -83,20 +84,22 @@ static void kiwi__tri_mul(const kiwi__tri *x, const kiwi__tri *y, kiwi__tri *z,
 static void kiwi__tri_combine(kiwi__tri *z, size_t n, size_t r, double diag,
                               size_t count, const double *coef,
                               const kiwi__tri *const *x) {
-  size_t sizes[3] = {n * n, n * r, r * r};
-  for (int part = 0; part < 3; ++part) {
-    double *out = part == 0 ? z->a : (part == 1 ? z->e : z->c);
+  size_t sizes[2] = {n * (n + r), r * r};
+  for (int part = 0; part < 2; ++part) {
+    double *restrict out = part == 0 ? z->a : z->c;
     for (size_t idx = 0; idx < sizes[part]; ++idx) {
-      double sum = 0.0;
-      for (size_t k = 0; k < count; ++k) {
-        const double *in = part == 0 ? x[k]->a : (part == 1 ? x[k]->e : x[k]->c);
-        sum += coef[k] * in[idx];
+      out[idx] = 0.0;
+    }
+    for (size_t k = 0; k < count; ++k) { /* out += coef[k] x_k: axpy form */
+      const double *restrict in = part == 0 ? x[k]->a : x[k]->c;
+      double ck = coef[k];
+      for (size_t idx = 0; idx < sizes[part]; ++idx) {
+        out[idx] += ck * in[idx];
       }
-      out[idx] = sum;
     }
   }
   for (size_t i = 0; i < n; ++i) {
-    z->a[i * n + i] += diag;
+    z->a[i * (n + r) + i] += diag;
   }
   for (size_t i = 0; i < r; ++i) {
     z->c[i * r + i] += diag;
@@ -105,17 +108,18 @@ static void kiwi__tri_combine(kiwi__tri *z, size_t n, size_t r, double diag,
 
 static double kiwi__tri_norm1(const kiwi__tri *t, size_t n, size_t r) {
   double best = 0.0;
+  size_t w = n + r;
   for (size_t j = 0; j < n; ++j) { /* columns of [A; 0] */
     double sum = 0.0;
     for (size_t i = 0; i < n; ++i) {
-      sum += fabs(t->a[i * n + j]);
+      sum += fabs(t->a[i * w + j]);
     }
     best = fmax(best, sum);
   }
   for (size_t j = 0; j < r; ++j) { /* columns of [E; N] */
     double sum = 0.0;
     for (size_t i = 0; i < n; ++i) {
-      sum += fabs(t->e[i * r + j]);
+      sum += fabs(t->a[i * w + n + j]);
     }
     for (size_t i = 0; i < r; ++i) {
       sum += fabs(t->c[i * r + j]);
@@ -203,12 +207,9 @@ static int kiwi__pade_solve(kiwi__expm_work *w, const char *who,
   for (size_t i = 0; i < full; ++i) {
     for (size_t j = 0; j < full; ++j) {
       double u = 0.0, v = 0.0;
-      if (i < n && j < n) {
-        u = w->u.a[i * n + j];
-        v = w->v.a[i * n + j];
-      } else if (i < n) {
-        u = w->u.e[i * r + j - n];
-        v = w->v.e[i * r + j - n];
+      if (i < n) { /* the top block row [A E] */
+        u = w->u.a[i * full + j];
+        v = w->v.a[i * full + j];
       } else if (j >= n) {
         u = w->u.c[(i - n) * r + j - n];
         v = w->v.c[(i - n) * r + j - n];
@@ -217,14 +218,12 @@ static int kiwi__pade_solve(kiwi__expm_work *w, const char *who,
       q[i * full + j] = v + u;
     }
   }
-  lapack_int info = LAPACKE_dgesv(LAPACK_COL_MAJOR, (lapack_int)full,
-                                  (lapack_int)full, p, (lapack_int)full, piv,
-                                  q, (lapack_int)full);
+  /* the _work form skips LAPACKE's NaN scan: M t was checked finite */
+  lapack_int info = LAPACKE_dgesv_work(LAPACK_COL_MAJOR, (lapack_int)full,
+                                       (lapack_int)full, p, (lapack_int)full,
+                                       piv, q, (lapack_int)full);
   if (info == 0) {
-    for (size_t i = 0; i < n; ++i) {
-      memcpy(w->m.a + i * n, q + i * full, n * sizeof(double));
-      memcpy(w->m.e + i * r, q + i * full + n, r * sizeof(double));
-    }
+    memcpy(w->m.a, q, n * full * sizeof(double)); /* the top block row */
     for (size_t i = 0; i < r; ++i) {
       memcpy(w->m.c + i * r, q + (n + i) * full + n, r * sizeof(double));
     }
@@ -254,11 +253,13 @@ int kiwi__expm_block(const double *A, const double *E, const double *N,
   for (int k = 0; k < 8; ++k) {
     kiwi__tri_bind(all[k], w.block + (size_t)k * size, n, r);
   }
-  for (size_t k = 0; k < n * n; ++k) {
-    w.m.a[k] = t * A[k];
-  }
-  for (size_t k = 0; k < n * r; ++k) {
-    w.m.e[k] = E != NULL ? t * E[k] : 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    for (size_t j = 0; j < n; ++j) {
+      w.m.a[i * (n + r) + j] = t * A[i * n + j];
+    }
+    for (size_t j = 0; j < r; ++j) {
+      w.m.a[i * (n + r) + n + j] = E != NULL ? t * E[i * r + j] : 0.0;
+    }
   }
   for (size_t k = 0; k < r * r; ++k) {
     w.m.c[k] = N != NULL ? t * N[k] : 0.0;
@@ -342,20 +343,18 @@ int kiwi__expm_block(const double *A, const double *E, const double *N,
       continue;
     }
     for (size_t i = 0; i < n; ++i) {
-      if (j < n) {
-        w.m.a[i * n + j] = i == j ? 1.0 : 0.0;
-      } else {
-        w.m.e[i * r + j - n] = 0.0;
-      }
+      w.m.a[i * (n + r) + j] = i == j ? 1.0 : 0.0;
     }
     for (size_t i = 0; j >= n && i < r; ++i) {
       w.m.c[i * r + j - n] = i == j - n ? 1.0 : 0.0;
     }
   }
   if (status == KIWI_OK) {
-    memcpy(F, w.m.a, n * n * sizeof(double));
-    if (G != NULL) {
-      memcpy(G, w.m.e, n * r * sizeof(double));
+    for (size_t i = 0; i < n; ++i) {
+      memcpy(F + i * n, w.m.a + i * (n + r), n * sizeof(double));
+      if (G != NULL) {
+        memcpy(G + i * r, w.m.a + i * (n + r) + n, r * sizeof(double));
+      }
     }
     if (H != NULL) {
       memcpy(H, w.m.c, r * r * sizeof(double));

@@ -11,9 +11,10 @@
 
 struct kiwi_stepper {
   kiwi__plan plan;
-  double *x; /* n */
-  double *z; /* ld: the rows of R w */
-  double *w; /* dense_count: the entries of w = [x; u] a step reads */
+  double *x; /* ld: the state in the first n, then room for the computed
+                outputs, so that a step writes R w straight into it */
+  double *w; /* dense_count + unit_count: the entries of w = [x; u] a step
+                reads, saved before the step rewrites x */
 };
 
 int kiwi_stepper_create(kiwi_stepper **out, const kiwi_lti *sys,
@@ -29,7 +30,7 @@ int kiwi_stepper_create(kiwi_stepper **out, const kiwi_lti *sys,
   }
   int status = kiwi__plan_create(&st->plan, sys, who, err);
   if (status == KIWI_OK) {
-    st->x = calloc(st->plan.n + st->plan.ld + st->plan.dense_count + 1,
+    st->x = calloc(st->plan.ld + st->plan.dense_count + st->plan.unit_count + 1,
                    sizeof(double));
     if (st->x == NULL) {
       status = kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate a state", who);
@@ -39,8 +40,7 @@ int kiwi_stepper_create(kiwi_stepper **out, const kiwi_lti *sys,
     kiwi_stepper_free(st);
     return status;
   }
-  st->z = st->x + st->plan.n;
-  st->w = st->z + st->plan.ld;
+  st->w = st->x + st->plan.ld;
   *out = st;
   return KIWI_OK;
 }
@@ -57,11 +57,6 @@ void kiwi_stepper_reset(kiwi_stepper *st, const double *x0) {
   for (size_t i = 0; i < st->plan.n; ++i) {
     st->x[i] = x0 != NULL ? x0[i] : 0.0;
   }
-}
-
-static inline double kiwi__w(const double *x, const double *u, size_t n,
-                             size_t j) {
-  return j < n ? x[j] : u[j - n];
 }
 
 /* Four doubles, one row block: GCC and Clang lower the arithmetic to two
@@ -151,38 +146,20 @@ KIWI__CLONES
 void kiwi_stepper_step(kiwi_stepper *st, const double *u, double *y) {
   const kiwi__plan *pl = &st->plan;
   size_t n = pl->n, count = pl->dense_count, ld = pl->ld;
-  double *restrict z = st->z;
+  double *restrict x = st->x;
   double *restrict gathered = st->w;
-  const double *restrict x = st->x;
   const size_t *restrict col = pl->dense_col;
+  /* everything the step reads of the old state, first */
   for (size_t c = 0; c < pl->dense_states; ++c) { /* columns are sorted */
     gathered[c] = x[col[c]];
   }
   for (size_t c = pl->dense_states; c < count; ++c) {
     gathered[c] = u[col[c] - n];
   }
-  switch (ld / 4) {
-  case 1:
-    kiwi__columns(pl->dense, ld, gathered, count, z, 1);
-    break;
-  case 2:
-    kiwi__columns(pl->dense, ld, gathered, count, z, 2);
-    break;
-  case 3:
-    kiwi__columns(pl->dense, ld, gathered, count, z, 3);
-    break;
-  case 4:
-    kiwi__columns(pl->dense, ld, gathered, count, z, 4);
-    break;
-  default: /* larger systems: four blocks of rows at a time */
-    for (size_t r = 0; r < ld; r += 16) {
-      size_t blocks = (ld - r) / 4 < 4 ? (ld - r) / 4 : 4;
-      kiwi__columns(pl->dense + r, ld, gathered, count, z + r, blocks);
-    }
-    break;
-  }
+  double *restrict units = gathered + count; /* read before x is rewritten */
   for (size_t k = 0; k < pl->unit_count; ++k) {
-    z[pl->unit_to[k]] += kiwi__w(x, u, n, pl->unit_from[k]);
+    size_t j = pl->unit_from[k];
+    units[k] = j < n ? x[j] : u[j - n];
   }
   if (y != NULL) {
     if (pl->copies_leading) { /* the Kiwi model: y starts with x */
@@ -192,11 +169,36 @@ void kiwi_stepper_step(kiwi_stepper *st, const double *u, double *y) {
         y[pl->copy_out[k]] = x[pl->copy_state[k]];
       }
     }
+  }
+  /* then R w, straight into the state (and the outputs after it) */
+  switch (ld / 4) {
+  case 1:
+    kiwi__columns(pl->dense, ld, gathered, count, x, 1);
+    break;
+  case 2:
+    kiwi__columns(pl->dense, ld, gathered, count, x, 2);
+    break;
+  case 3:
+    kiwi__columns(pl->dense, ld, gathered, count, x, 3);
+    break;
+  case 4:
+    kiwi__columns(pl->dense, ld, gathered, count, x, 4);
+    break;
+  default: /* larger systems: four blocks of rows at a time */
+    for (size_t r = 0; r < ld; r += 16) {
+      size_t blocks = (ld - r) / 4 < 4 ? (ld - r) / 4 : 4;
+      kiwi__columns(pl->dense + r, ld, gathered, count, x + r, blocks);
+    }
+    break;
+  }
+  for (size_t k = 0; k < pl->unit_count; ++k) {
+    x[pl->unit_to[k]] += units[k];
+  }
+  if (y != NULL) {
     for (size_t k = n; k < pl->rows; ++k) {
-      y[pl->row_out[k - n]] = z[k];
+      y[pl->row_out[k - n]] = x[k];
     }
   }
-  kiwi__copy(st->x, z, n);
 }
 
 void kiwi_stepper_run(kiwi_stepper *st, const double *u, double *y,
