@@ -107,13 +107,7 @@ int kiwi_lti_stability(const kiwi_lti *sys,
                        kiwi_error *err) {
   const char *who = "kiwi_lti_stability";
   kiwi_analysis_options opt;
-  if (kiwi__need_system(sys, who, err) != KIWI_OK) {
-    return KIWI_EARG;
-  }
-  if (out == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "%s: out is NULL", who);
-  }
-  int status = kiwi__resolve_options(options, &opt, who, err);
+  int status = kiwi__analysis_begin(sys, out, "out", options, &opt, who, err);
   if (status != KIWI_OK) {
     return status;
   }

@@ -41,19 +41,16 @@ int kiwi_lti_dc_gain(const kiwi_lti *sys, const kiwi_analysis_options *options,
                      double *gain, size_t capacity, size_t *infinite,
                      kiwi_error *err) {
   const char *who = "kiwi_lti_dc_gain";
-  if (kiwi__need_system(sys, who, err) != KIWI_OK) {
-    return KIWI_EARG;
-  }
-  if (gain == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "%s: gain is NULL", who);
+  kiwi_analysis_options opt;
+  int status = kiwi__analysis_begin(sys, gain, "gain", options, &opt, who, err);
+  if (status != KIWI_OK) {
+    return status;
   }
   size_t p = kiwi_lti_outputs(sys), m = kiwi_lti_inputs(sys);
   if (capacity < p * m) {
     return kiwi__fail(err, KIWI_ESIZE, "%s: capacity %zu < p m = %zu", who,
                       capacity, p * m);
   }
-  kiwi_analysis_options opt;
-  int status = kiwi__resolve_options(options, &opt, who, err);
   /* the same margin that puts a pole on the stability boundary */
   double tol = 0.0, radius = 0.0;
   if (status == KIWI_OK) {

@@ -71,6 +71,19 @@ void kiwi_analysis_options_init(kiwi_analysis_options *options) {
   }
 }
 
+int kiwi__analysis_begin(const kiwi_lti *sys, const void *out,
+                         const char *what, const kiwi_analysis_options *given,
+                         kiwi_analysis_options *opt, const char *who,
+                         kiwi_error *err) {
+  if (sys == NULL) {
+    return kiwi__fail(err, KIWI_EARG, "%s: sys is NULL", who);
+  }
+  if (out == NULL) {
+    return kiwi__fail(err, KIWI_EARG, "%s: %s is NULL", who, what);
+  }
+  return kiwi__resolve_options(given, opt, who, err);
+}
+
 int kiwi__need_system(const kiwi_lti *sys, const char *who, kiwi_error *err) {
   if (sys == NULL) {
     return kiwi__fail(err, KIWI_EARG, "%s: sys is NULL", who);

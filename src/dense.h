@@ -26,6 +26,14 @@ int kiwi__resolve_options(const kiwi_analysis_options *given,
                           kiwi_analysis_options *resolved, const char *who,
                           kiwi_error *err);
 
+/* The common start of an analysis entry point: sys and out (the caller's
+ * result pointer, named `what` in the message) must not be NULL, and the
+ * options are resolved into *opt. */
+int kiwi__analysis_begin(const kiwi_lti *sys, const void *out,
+                         const char *what, const kiwi_analysis_options *given,
+                         kiwi_analysis_options *opt, const char *who,
+                         kiwi_error *err);
+
 /* Checks sys != NULL, for the analysis entry points. */
 int kiwi__need_system(const kiwi_lti *sys, const char *who, kiwi_error *err);
 
