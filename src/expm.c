@@ -13,6 +13,16 @@
 #include "error.h"
 #include "expm.h"
 
+/* On x86-64 Linux with GCC, an AVX2 clone of the products is chosen at load
+ * time where the CPU has it (the products are most of a sampling); ISO C
+ * keeps the arithmetic unfused, so every clone gives the same bits. */
+#if defined(__GNUC__) && defined(__x86_64__) && defined(__linux__) &&       \
+    !defined(__clang__)
+#define KIWI__CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define KIWI__CLONES
+#endif
+
 /* A block upper triangular matrix [A E; 0 C]: `a` is its top block row
  * [A E], n x (n + r) row-major (A(i, j) at a[i (n + r) + j], E(i, j) at
  * a[i (n + r) + n + j]); `c` is C, r x r. One allocation owned elsewhere. */
@@ -39,6 +49,7 @@ static void kiwi__tri_bind(kiwi__tri *t, double *at, size_t n, size_t r) {
  * z_top(i, :) = sum_k x_a(i, k) y_top(k, :) + sum_k x_e(i, k) [0 y_c](k, :)
  * runs along contiguous rows of n + r entries, which vectorise.
  */
+KIWI__CLONES
 static void kiwi__tri_mul(const kiwi__tri *x, const kiwi__tri *y, kiwi__tri *z,
                           size_t n, size_t r) {
   size_t w = n + r; /* the top block row's width */
@@ -81,6 +92,7 @@ static void kiwi__tri_mul(const kiwi__tri *x, const kiwi__tri *y, kiwi__tri *z,
 }
 
 /* z = sum_k coef[k] x_k over the given matrices, plus diag * I */
+KIWI__CLONES
 static void kiwi__tri_combine(kiwi__tri *z, size_t n, size_t r, double diag,
                               size_t count, const double *coef,
                               const kiwi__tri *const *x) {
