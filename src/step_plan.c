@@ -1,7 +1,7 @@
 /*
  * The step plan (see step_plan.h). Exact zeros and ones are structural
- * here: they come from the model's construction (the wheel angles only
- * integrate, nine outputs are states), so comparing with == is the point.
+ * here: they come from the model's construction (nine outputs are states,
+ * the wheel angles never feed back), so comparing with == is the point.
  */
 #include <stdlib.h>
 #include <string.h>
@@ -56,7 +56,7 @@ int kiwi__plan_create(kiwi__plan *plan, const kiwi_lti *sys, const char *who,
          p = kiwi_lti_outputs(sys), w = n + m;
   size_t ld = (n + p + 3) / 4 * 4;
   /* one block: size_t arrays first, then doubles */
-  size_t indices = w + 2 * w + 2 * p + p + (n + p + 1) + (n + p) * w;
+  size_t indices = w + 2 * p + p + (n + p + 1) + (n + p) * w;
   size_t doubles = ld * w + (n + p) * w + w; /* + the gathered w of a step */
   plan->block = malloc(indices * sizeof(size_t) + doubles * sizeof(double));
   if (plan->block == NULL) {
@@ -65,9 +65,7 @@ int kiwi__plan_create(kiwi__plan *plan, const kiwi_lti *sys, const char *who,
   }
   size_t *s = plan->block;
   plan->dense_col = s;
-  plan->unit_from = s + w;
-  plan->unit_to = plan->unit_from + w;
-  plan->copy_out = plan->unit_to + w;
+  plan->copy_out = s + w;
   plan->copy_state = plan->copy_out + p;
   plan->row_out = plan->copy_state + p;
   plan->csr_start = plan->row_out + p;
@@ -90,23 +88,20 @@ int kiwi__plan_create(kiwi__plan *plan, const kiwi_lti *sys, const char *who,
   plan->rows = n + kept;
   plan->ld = (plan->rows + 3) / 4 * 4;
   for (size_t j = 0; j < w; ++j) {
-    size_t nonzero = 0, last = 0;
-    for (size_t r = 0; r < plan->rows; ++r) {
-      if (kiwi__r_entry(sys, plan->row_out, r, j) != 0.0) {
-        ++nonzero;
-        last = r;
-      }
+    int nonzero = 0;
+    for (size_t r = 0; r < plan->rows && !nonzero; ++r) {
+      nonzero = kiwi__r_entry(sys, plan->row_out, r, j) != 0.0;
     }
-    if (nonzero == 0) {
-      continue;
-    }
-    if (nonzero == 1 && kiwi__r_entry(sys, plan->row_out, last, j) == 1.0) {
-      plan->unit_from[plan->unit_count] = j;
-      plan->unit_to[plan->unit_count++] = last;
+    if (!nonzero) {
       continue;
     }
     plan->dense_col[plan->dense_count++] = j;
     plan->dense_states += j < n;
+  }
+  plan->columns_all = plan->dense_count == w;
+  plan->rows_contiguous = 1;
+  for (size_t k = 0; k + n < plan->rows; ++k) {
+    plan->rows_contiguous &= plan->row_out[k] == plan->row_out[0] + k;
   }
   plan->copies_leading = 1;
   for (size_t k = 0; k < plan->copy_count; ++k) {

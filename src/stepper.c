@@ -13,8 +13,8 @@ struct kiwi_stepper {
   kiwi__plan plan;
   double *x; /* ld: the state in the first n, then room for the computed
                 outputs, so that a step writes R w straight into it */
-  double *w; /* dense_count + unit_count: the entries of w = [x; u] a step
-                reads, saved before the step rewrites x */
+  double *w; /* dense_count: the entries of w = [x; u] a step reads,
+                saved before the step rewrites x */
 };
 
 int kiwi_stepper_create(kiwi_stepper **out, const kiwi_lti *sys,
@@ -30,8 +30,7 @@ int kiwi_stepper_create(kiwi_stepper **out, const kiwi_lti *sys,
   }
   int status = kiwi__plan_create(&st->plan, sys, who, err);
   if (status == KIWI_OK) {
-    st->x = calloc(st->plan.ld + st->plan.dense_count + st->plan.unit_count + 1,
-                   sizeof(double));
+    st->x = calloc(st->plan.ld + st->plan.dense_count + 1, sizeof(double));
     if (st->x == NULL) {
       status = kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate a state", who);
     }
@@ -137,8 +136,16 @@ static inline void kiwi__copy(double *restrict dst, const double *restrict src,
     memcpy(chunk, src + k, sizeof chunk);
     memcpy(dst + k, chunk, sizeof chunk);
   }
-  for (; k < count; ++k) {
+  /* at most three left: written out, since a loop here becomes a memcpy
+   * call */
+  if (k < count) {
     dst[k] = src[k];
+  }
+  if (k + 1 < count) {
+    dst[k + 1] = src[k + 1];
+  }
+  if (k + 2 < count) {
+    dst[k + 2] = src[k + 2];
   }
 }
 
@@ -150,16 +157,16 @@ void kiwi_stepper_step(kiwi_stepper *st, const double *u, double *y) {
   double *restrict gathered = st->w;
   const size_t *restrict col = pl->dense_col;
   /* everything the step reads of the old state, first */
-  for (size_t c = 0; c < pl->dense_states; ++c) { /* columns are sorted */
-    gathered[c] = x[col[c]];
-  }
-  for (size_t c = pl->dense_states; c < count; ++c) {
-    gathered[c] = u[col[c] - n];
-  }
-  double *restrict units = gathered + count; /* read before x is rewritten */
-  for (size_t k = 0; k < pl->unit_count; ++k) {
-    size_t j = pl->unit_from[k];
-    units[k] = j < n ? x[j] : u[j - n];
+  if (pl->columns_all) { /* w = [x; u] as it stands (the Kiwi model) */
+    kiwi__copy(gathered, x, n);
+    kiwi__copy(gathered + n, u, pl->m);
+  } else {
+    for (size_t c = 0; c < pl->dense_states; ++c) { /* columns are sorted */
+      gathered[c] = x[col[c]];
+    }
+    for (size_t c = pl->dense_states; c < count; ++c) {
+      gathered[c] = u[col[c] - n];
+    }
   }
   if (y != NULL) {
     if (pl->copies_leading) { /* the Kiwi model: y starts with x */
@@ -191,12 +198,13 @@ void kiwi_stepper_step(kiwi_stepper *st, const double *u, double *y) {
     }
     break;
   }
-  for (size_t k = 0; k < pl->unit_count; ++k) {
-    x[pl->unit_to[k]] += units[k];
-  }
   if (y != NULL) {
-    for (size_t k = n; k < pl->rows; ++k) {
-      y[pl->row_out[k - n]] = x[k];
+    if (pl->rows_contiguous && pl->rows > n) {
+      kiwi__copy(y + pl->row_out[0], x + n, pl->rows - n);
+    } else {
+      for (size_t k = n; k < pl->rows; ++k) {
+        y[pl->row_out[k - n]] = x[k];
+      }
     }
   }
 }

@@ -5,9 +5,8 @@
  *
  * kiwi_stepper_create does all the work once: it analyses [A B; C D] and
  * keeps only what a step needs: outputs that merely copy a state (the Kiwi
- * model's first nine) become copies, exactly zero columns are skipped,
- * unit columns (the wheel angles, which only integrate) become additions,
- * and the rest is a dense column-major block laid out for SIMD. After that,
+ * model's first nine) become copies, exactly zero columns are skipped, and
+ * the rest is a dense column-major block laid out for SIMD. After that,
  * kiwi_stepper_step performs no allocation, no locking, no I/O and no
  * check: it is safe in a real-time loop, and garbage in (NaN, inf) gives
  * garbage out.
