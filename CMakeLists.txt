@@ -25,6 +25,9 @@ find_library(KIWI_LIBM m)
 # SLICOT (Fortran 77; Debian ships no pkg-config file for it). Its shared
 # library brings libgfortran along by itself.
 find_library(KIWI_SLICOT slicot REQUIRED)
+# SUNDIALS (CVODE, serial vectors, dense matrix and solver) by its CMake
+# package, as Debian's libsundials-dev installs it.
+find_package(SUNDIALS REQUIRED)
 pkg_check_modules(LAPACK REQUIRED IMPORTED_TARGET lapack)
 
 
@@ -66,6 +69,8 @@ set(KIWI_SOURCES
   src/params_parse.c
   src/params_table.c
   src/status.c
+  src/responses.c
+  src/simulate.c
   src/step_plan.c
   src/stepper.c
   src/version.c)
@@ -106,7 +111,8 @@ foreach(target kiwi kiwi_static)
       $<BUILD_INTERFACE:${KIWI_GENERATED_INCLUDE}>
       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE src)
-  target_link_libraries(${target} PRIVATE ${KIWI_SLICOT} PkgConfig::LAPACKE
+  target_link_libraries(${target} PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial
+    SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense ${KIWI_SLICOT} PkgConfig::LAPACKE
     PkgConfig::LAPACK $<BUILD_INTERFACE:kiwi_warnings>)
   if(KIWI_LIBM)
     target_link_libraries(${target} PRIVATE ${KIWI_LIBM})

@@ -27,6 +27,7 @@
 #include "kiwi/model.h"
 #include "kiwi/params.h"
 #include "kiwi/sampling.h"
+#include "kiwi/simulate.h"
 #include "kiwi/status.h"
 #include "kiwi/stepper.h"
 #include "kiwi/transfer.h"

@@ -20,7 +20,8 @@ set(KIWI_UNIT_TESTS
   test_transfer
   test_frequency
   test_lti_json
-  test_sampling)
+  test_sampling
+  test_simulate)
 
 foreach(name ${KIWI_UNIT_TESTS})
   add_executable(${name} ${name}.c)

@@ -1,0 +1,109 @@
+/*
+ * libkiwidrive: continuous simulation of an LTI system with SUNDIALS CVODE
+ * (BDF, Newton iteration, dense linear solver with the exact Jacobian A):
+ *     x' = A x + B u(t),  y = C x + D u(t),
+ * with inputs given as constants, tables (held or linearly interpolated
+ * between samples) or a C callback, and output on the caller's time grid.
+ * Input discontinuities (table times, and the jump times a callback
+ * declares) are stopping points: CVODE is stopped and restarted there, so
+ * a jump is never smeared over a step. No SUNDIALS type appears here.
+ *
+ * Thread safety: every call creates and frees its own CVODE context.
+ */
+#ifndef KIWI_SIMULATE_H
+#define KIWI_SIMULATE_H
+
+#include <stddef.h>
+
+#include "kiwi/export.h"
+#include "kiwi/lti.h"
+#include "kiwi/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The input u(t) (m values) at time t (s) into u. Returns 0 on success,
+ * > 0 for a recoverable failure (CVODE retries with a smaller step), < 0
+ * to stop the simulation (KIWI_EARG, "the input callback failed"). */
+typedef int (*kiwi_input_fn)(double t, double *u, void *user_data);
+
+typedef enum kiwi_input_kind {
+  KIWI_INPUT_CONSTANT = 0, /* values: m values, for all t */
+  KIWI_INPUT_HOLD = 1,     /* table held from each time to the next */
+  KIWI_INPUT_LINEAR = 2,   /* table interpolated linearly between times */
+  KIWI_INPUT_CALLBACK = 3  /* callback(t, u, user_data) */
+} kiwi_input_kind;
+
+/*
+ * An input signal. A table is `count` rows: times[k] (s, strictly
+ * increasing) and values[k * m .. k * m + m). Before times[0] the first
+ * row applies, after the last time the last row (held). A held table jumps
+ * at each time and takes the new value there (right-continuous). For a
+ * callback, `breaks` lists the `break_count` times (increasing) where the
+ * input jumps, so that the integrator stops there.
+ */
+typedef struct kiwi_input {
+  kiwi_input_kind kind;
+  const double *values; /* constant: m values; table: count x m */
+  const double *times;  /* table: count times in s */
+  size_t count;         /* table rows */
+  kiwi_input_fn callback;
+  void *user_data;
+  const double *breaks; /* callback: jump times in s, may be NULL */
+  size_t break_count;
+} kiwi_input;
+
+typedef struct kiwi_sim_options {
+  unsigned version; /* KIWI_SIM_OPTIONS_VERSION */
+  double rtol;      /* relative tolerance, > 0; default 1e-9 */
+  double atol;      /* absolute tolerance on every state, > 0; default 1e-12 */
+  long max_steps;   /* CVODE steps between two outputs; default 100000 */
+} kiwi_sim_options;
+
+#define KIWI_SIM_OPTIONS_VERSION 1u
+#define KIWI_SIM_OPTIONS_INIT {KIWI_SIM_OPTIONS_VERSION, 1e-9, 1e-12, 100000}
+
+/* Fills *options with the defaults. */
+KIWI_EXPORT void kiwi_sim_options_init(kiwi_sim_options *options);
+
+/*
+ * Simulates the continuous `sys` from x(t[0]) = x0 (n values; NULL: zero)
+ * and writes y(t[k]) (row k of y, p values) for the `count` times t
+ * (strictly increasing, finite), and the states x(t[k]) into x (count x n,
+ * may be NULL). options NULL: the defaults. CVODE failures give
+ * KIWI_ENUMERIC with CVODE's flag name ("CV_TOO_MUCH_WORK at t = ...").
+ */
+KIWI_EXPORT int kiwi_simulate(const kiwi_lti *sys, const double *x0,
+                              const kiwi_input *input, const double *t,
+                              size_t count, const kiwi_sim_options *options,
+                              double *y, double *x, kiwi_error *err);
+
+/*
+ * Step responses, one input at a time: u_j = 1 from t = 0, the other
+ * inputs 0, x(0) = 0, on the grid t_k = k dt, k = 0 .. round(t_end / dt).
+ * y receives m x p x steps values indexed [input][output][time]; capacity
+ * is its size in doubles; *steps (may be NULL) the number of times.
+ */
+KIWI_EXPORT int kiwi_step_response(const kiwi_lti *sys, double t_end,
+                                   double dt, const kiwi_sim_options *options,
+                                   double *y, size_t capacity, size_t *steps,
+                                   kiwi_error *err);
+
+/*
+ * Impulse responses, the same way: for input j, the free response from
+ * x(0) = B e_j with u = 0, which is the response to u_j = delta(t) exactly
+ * when D = 0 (a D term would add D e_j delta(t) at t = 0, which no sample
+ * can hold: it is left out).
+ */
+KIWI_EXPORT int kiwi_impulse_response(const kiwi_lti *sys, double t_end,
+                                      double dt,
+                                      const kiwi_sim_options *options,
+                                      double *y, size_t capacity,
+                                      size_t *steps, kiwi_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* KIWI_SIMULATE_H */

@@ -1,0 +1,275 @@
+/*
+ * Continuous simulation with CVODE against exact solutions: zoh sampling
+ * is exact for held inputs, foh for inputs linear between samples, and the
+ * impulse response is C e^(At) B.
+ */
+#include <stdlib.h>
+
+#include "kiwi.h"
+#include "test_util.h"
+
+/* the largest |a - b| over the largest |b| of the same output (rows of p
+ * values, `count` rows); an output that is zero but for rounding (below
+ * 1e-9 of the largest of all) is measured against that largest instead */
+static double row_error(const double *a, const double *b, size_t count,
+                        size_t p) {
+  double worst = 0.0, global = 0.0;
+  for (size_t k = 0; k < count * p; ++k) {
+    global = fmax(global, fabs(b[k]));
+  }
+  for (size_t i = 0; i < p; ++i) {
+    double scale = 0.0, error = 0.0;
+    for (size_t k = 0; k < count; ++k) {
+      scale = fmax(scale, fabs(b[k * p + i]));
+      error = fmax(error, fabs(a[k * p + i] - b[k * p + i]));
+    }
+    scale = fmax(scale, 1e-9 * global);
+    if (scale > 0.0) {
+      worst = fmax(worst, error / scale);
+    }
+  }
+  return worst;
+}
+
+/* the same for [input][output][time] blocks */
+static double response_error(const double *a, const double *b, size_t m,
+                             size_t p, size_t count) {
+  double worst = 0.0;
+  for (size_t i = 0; i < p; ++i) {
+    double scale = 0.0, error = 0.0;
+    for (size_t j = 0; j < m; ++j) {
+      for (size_t k = 0; k < count; ++k) {
+        size_t at = (j * p + i) * count + k;
+        scale = fmax(scale, fabs(b[at]));
+        error = fmax(error, fabs(a[at] - b[at]));
+      }
+    }
+    if (scale > 0.0) {
+      worst = fmax(worst, error / scale);
+    }
+  }
+  return worst;
+}
+
+/* Step responses: exact at the samples is the zoh model's discrete step.
+ * Within 1e-6 at the default tolerances, and closer as they shrink. */
+static void step_is_exact(void **state) {
+  (void)state;
+  kiwi_lti *sys = kiwi_test_model(NULL), *d = NULL;
+  size_t count = 501, size = 3 * 12 * count;
+  double *y = malloc(2 * size * sizeof(double)), *exact = y + size;
+  assert_non_null(y);
+  assert_int_equal(kiwi_c2d(&d, sys, 1e-3, NULL, NULL), KIWI_OK);
+  assert_int_equal(kiwi_dstep(d, count, exact, size, NULL), KIWI_OK);
+  size_t steps = 0;
+  assert_int_equal(kiwi_step_response(sys, 0.5, 1e-3, NULL, y, size, &steps,
+                                      NULL),
+                   KIWI_OK);
+  assert_int_equal(steps, count);
+  double default_error = response_error(y, exact, 3, 12, count);
+  assert_true(default_error < 1e-6);
+  double errors[3];
+  const double rtols[3] = {1e-5, 1e-7, 1e-10};
+  for (int k = 0; k < 3; ++k) {
+    kiwi_sim_options o = KIWI_SIM_OPTIONS_INIT;
+    o.rtol = rtols[k];
+    o.atol = rtols[k] * 1e-3;
+    assert_int_equal(kiwi_step_response(sys, 0.5, 1e-3, &o, y, size, NULL,
+                                        NULL),
+                     KIWI_OK);
+    errors[k] = response_error(y, exact, 3, 12, count);
+  }
+  assert_true(errors[1] < errors[0] && errors[2] < errors[1]); /* converges */
+  assert_true(errors[2] < 1e-8);
+  /* the steady wheel speed, 0.013029 rad/s per V */
+  assert_close(exact[(0 * 12 + 3) * count + count - 1], 0.0130293, 1e-5);
+  free(y);
+  kiwi_lti_free(d);
+  kiwi_lti_free(sys);
+}
+
+/* Impulse responses: y(t) = C e^(At) B e_j, by the matrix exponential. */
+static void impulse_is_exact(void **state) {
+  (void)state;
+  kiwi_lti *sys = kiwi_test_model("params/robotino.csv");
+  size_t count = 201, size = 3 * 12 * count;
+  double *y = malloc(2 * size * sizeof(double)), *exact = y + size;
+  assert_non_null(y);
+  assert_int_equal(kiwi_impulse_response(sys, 0.4, 2e-3, NULL, y, size, NULL,
+                                         NULL),
+                   KIWI_OK);
+  const double *A = kiwi_lti_data(sys, KIWI_LTI_A), *B = kiwi_lti_data(sys, KIWI_LTI_B);
+  const double *C = kiwi_lti_data(sys, KIWI_LTI_C);
+  double E[81], EB[27];
+  for (size_t k = 0; k < count; ++k) {
+    assert_int_equal(kiwi_expm(A, 9, 2e-3 * (double)k, E, NULL), KIWI_OK);
+    for (int i = 0; i < 9; ++i) {
+      for (int j = 0; j < 3; ++j) {
+        EB[i * 3 + j] = 0.0;
+        for (int l = 0; l < 9; ++l) {
+          EB[i * 3 + j] += E[i * 9 + l] * B[l * 3 + j];
+        }
+      }
+    }
+    for (size_t j = 0; j < 3; ++j) {
+      for (size_t i = 0; i < 12; ++i) {
+        double v = 0.0;
+        for (size_t l = 0; l < 9; ++l) {
+          v += C[i * 9 + l] * EB[l * 3 + j];
+        }
+        exact[(j * 12 + i) * count + k] = v;
+      }
+    }
+  }
+  assert_true(response_error(y, exact, 3, 12, count) < 1e-6);
+  free(y);
+  kiwi_lti_free(sys);
+}
+
+/* Tables: held values against the zoh model, linear ones against the foh
+ * model, both driven by the same samples: exact at the samples. */
+static void tables_are_exact(void **state) {
+  (void)state;
+  kiwi_lti *sys = kiwi_test_model("tests/data/asymmetric.csv");
+  enum { ROWS = 300 };
+  double T = 2e-3, times[ROWS], values[3 * ROWS], y[12 * ROWS], yd[12 * ROWS];
+  unsigned seed = 5;
+  for (int k = 0; k < ROWS; ++k) {
+    times[k] = k * T;
+    for (int j = 0; j < 3; ++j) {
+      seed = seed * 1103515245u + 12345u;
+      /* u[0] = 0: the foh model's state is x - G2 u, which then starts at
+       * the continuous x(0) = 0 too */
+      values[3 * k + j] = k == 0 ? 0.0 : 24.0 * (((seed >> 8) & 0xffff) / 65536.0 - 0.5);
+    }
+  }
+  const kiwi_input_kind kinds[2] = {KIWI_INPUT_HOLD, KIWI_INPUT_LINEAR};
+  const kiwi_c2d_method methods[2] = {KIWI_C2D_ZOH, KIWI_C2D_FOH};
+  for (int c = 0; c < 2; ++c) {
+    kiwi_input in = {kinds[c], values, times, ROWS, NULL, NULL, NULL, 0};
+    kiwi_error err = KIWI_ERROR_INIT;
+    assert_int_equal(kiwi_simulate(sys, NULL, &in, times, ROWS, NULL, y, NULL,
+                                   &err),
+                     KIWI_OK);
+    kiwi_c2d_options o = KIWI_C2D_OPTIONS_INIT;
+    o.method = methods[c];
+    kiwi_lti *d = NULL;
+    assert_int_equal(kiwi_c2d(&d, sys, T, &o, NULL), KIWI_OK);
+    assert_int_equal(kiwi_dlsim(d, NULL, values, ROWS, yd, NULL, NULL), KIWI_OK);
+    double error = row_error(y, yd, ROWS, 12);
+    if (!(error < 1e-6)) {
+      print_error("%s table: error %g\n", c ? "linear" : "held", error);
+      fail();
+    }
+    kiwi_lti_free(d);
+  }
+  kiwi_lti_free(sys);
+}
+
+/* A callback square wave with its jumps declared equals the held table. */
+static int square(double t, double *u, void *data) {
+  (void)data;
+  /* +12 V on [0, 0.05), -12 V on [0.05, 0.1), ...: counted in whole
+   * intervals, so that it jumps at the declared breaks and nowhere else */
+  long interval = (long)floor(t / 0.05 + 1e-9);
+  double v = interval % 2 == 0 ? 12.0 : -12.0;
+  u[0] = v;
+  u[1] = 0.0;
+  u[2] = -v;
+  return 0;
+}
+
+static void callback_with_breaks(void **state) {
+  (void)state;
+  kiwi_lti *sys = kiwi_test_model(NULL);
+  double breaks[8], t[81], y[12 * 81], y2[12 * 81];
+  for (int k = 0; k < 8; ++k) {
+    breaks[k] = 0.05 * (k + 1);
+  }
+  for (int k = 0; k < 81; ++k) {
+    t[k] = 0.005 * k;
+  }
+  kiwi_input cb = {KIWI_INPUT_CALLBACK, NULL, NULL, 0, square, NULL, breaks, 8};
+  assert_int_equal(kiwi_simulate(sys, NULL, &cb, t, 81, NULL, y, NULL, NULL),
+                   KIWI_OK);
+  double times[9], values[27];
+  for (int k = 0; k < 9; ++k) {
+    times[k] = 0.05 * k;
+    /* the level of each interval, sampled inside it: fmod(0.15, 0.1) rounds
+     * below 0.05, so the jump times themselves are not safe samples */
+    square(times[k] + 0.025, values + 3 * k, NULL);
+  }
+  kiwi_input table = {KIWI_INPUT_HOLD, values, times, 9, NULL, NULL, NULL, 0};
+  assert_int_equal(kiwi_simulate(sys, NULL, &table, t, 81, NULL, y2, NULL, NULL),
+                   KIWI_OK);
+  double difference = row_error(y, y2, 81, 12);
+  if (!(difference < 2e-6)) { /* each within 1e-6 of the exact solution */
+    print_error("callback and table differ by %g\n", difference);
+    fail();
+  }
+  /* (V, 0, -V) drives straight along xi: eta' and omega stay 0 */
+  for (int k = 0; k < 81; ++k) {
+    assert_true(fabs(y[12 * k + 10]) < 1e-12 && fabs(y[12 * k + 11]) < 1e-12);
+  }
+  kiwi_lti_free(sys);
+}
+
+static int broken(double t, double *u, void *data) {
+  (void)data;
+  u[0] = u[1] = u[2] = t > 0.02 ? (double)NAN : 1.0;
+  return 0;
+}
+
+static void failures(void **state) {
+  (void)state;
+  kiwi_lti *sys = kiwi_test_model(NULL), *d = NULL;
+  double t[3] = {0.0, 0.1, 0.2}, y[36], u[3] = {1, 1, 1};
+  kiwi_error err = KIWI_ERROR_INIT;
+  kiwi_input in = {KIWI_INPUT_CONSTANT, u, NULL, 0, NULL, NULL, NULL, 0};
+  kiwi_sim_options o = KIWI_SIM_OPTIONS_INIT;
+  o.max_steps = 3;
+  assert_int_equal(kiwi_simulate(sys, NULL, &in, t, 3, &o, y, NULL, &err),
+                   KIWI_ENUMERIC);
+  assert_message_has(err.message, "kiwi_simulate: CVODE CV_TOO_MUCH_WORK at t");
+  kiwi_input bad = {KIWI_INPUT_CALLBACK, NULL, NULL, 0, broken, NULL, NULL, 0};
+  assert_int_equal(kiwi_simulate(sys, NULL, &bad, t, 3, NULL, y, NULL, &err),
+                   KIWI_EARG);
+  assert_message_has(err.message, "the input callback failed at t = ");
+  assert_message_has(err.message, "a value is not finite");
+  const double unsorted[3] = {0.0, 0.2, 0.1};
+  assert_int_equal(kiwi_simulate(sys, NULL, &in, unsorted, 3, NULL, y, NULL,
+                                 &err),
+                   KIWI_EARG);
+  assert_message_has(err.message, "t[2] = 0.1: output times must be");
+  double times[2] = {0.0, 0.0}, values[6] = {0};
+  kiwi_input table = {KIWI_INPUT_HOLD, values, times, 2, NULL, NULL, NULL, 0};
+  assert_int_equal(kiwi_simulate(sys, NULL, &table, t, 3, NULL, y, NULL, &err),
+                   KIWI_EARG);
+  assert_message_has(err.message, "input row 1: time 0: table times must be");
+  values[4] = INFINITY;
+  times[1] = 1.0;
+  assert_int_equal(kiwi_simulate(sys, NULL, &table, t, 3, NULL, y, NULL, &err),
+                   KIWI_EARG);
+  assert_message_has(err.message, "input row 1: u_2 is not finite");
+  assert_int_equal(kiwi_c2d(&d, sys, 1e-3, NULL, NULL), KIWI_OK);
+  assert_int_equal(kiwi_simulate(d, NULL, &in, t, 3, NULL, y, NULL, &err),
+                   KIWI_EARG);
+  assert_message_has(err.message, "the system is discrete");
+  assert_int_equal(kiwi_step_response(sys, 0.1, 0.0, NULL, y, 36, NULL, &err),
+                   KIWI_EARG);
+  assert_int_equal(kiwi_step_response(sys, 0.1, 0.05, NULL, y, 36, NULL, &err),
+                   KIWI_ESIZE);
+  kiwi_lti_free(d);
+  kiwi_lti_free(sys);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(step_is_exact),
+      cmocka_unit_test(impulse_is_exact),
+      cmocka_unit_test(tables_are_exact),
+      cmocka_unit_test(callback_with_breaks),
+      cmocka_unit_test(failures),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
