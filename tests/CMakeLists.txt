@@ -33,15 +33,19 @@ foreach(name ${KIWI_UNIT_TESTS})
 endforeach()
 
 if(KIWI_BUILD_CLI)
-  add_executable(test_cli test_cli.c)
-  target_link_libraries(test_cli PRIVATE kiwi PkgConfig::CMOCKA kiwi_warnings ${KIWI_LIBM})
-  target_include_directories(test_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/reference)
-  target_compile_definitions(test_cli PRIVATE
-    KIWI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    KIWI_CLI="$<TARGET_FILE:kiwi_cli>"
-    KIWI_TEST_TMP="${KIWI_TEST_TMP}")
-  add_dependencies(test_cli kiwi_cli)
-  add_test(NAME test_cli COMMAND test_cli)
+  foreach(name test_cli test_cli_sim)
+    add_executable(${name} ${name}.c cli_run.c)
+    target_link_libraries(${name} PRIVATE kiwi PkgConfig::CMOCKA kiwi_warnings ${KIWI_LIBM})
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/reference)
+    # each program its own scratch folder, so that ctest -j can run them
+    file(MAKE_DIRECTORY ${KIWI_TEST_TMP}/${name})
+    target_compile_definitions(${name} PRIVATE
+      KIWI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      KIWI_CLI="$<TARGET_FILE:kiwi_cli>"
+      KIWI_TEST_TMP="${KIWI_TEST_TMP}/${name}")
+    add_dependencies(${name} kiwi_cli)
+    add_test(NAME ${name} COMMAND ${name})
+  endforeach()
 endif()
 
 # Every public header compiles on its own as C99 with -pedantic -Werror.

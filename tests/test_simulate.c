@@ -31,25 +31,6 @@ static double row_error(const double *a, const double *b, size_t count,
   return worst;
 }
 
-/* the same for [input][output][time] blocks */
-static double response_error(const double *a, const double *b, size_t m,
-                             size_t p, size_t count) {
-  double worst = 0.0;
-  for (size_t i = 0; i < p; ++i) {
-    double scale = 0.0, error = 0.0;
-    for (size_t j = 0; j < m; ++j) {
-      for (size_t k = 0; k < count; ++k) {
-        size_t at = (j * p + i) * count + k;
-        scale = fmax(scale, fabs(b[at]));
-        error = fmax(error, fabs(a[at] - b[at]));
-      }
-    }
-    if (scale > 0.0) {
-      worst = fmax(worst, error / scale);
-    }
-  }
-  return worst;
-}
 
 /* Step responses: exact at the samples is the zoh model's discrete step.
  * Within 1e-6 at the default tolerances, and closer as they shrink. */
@@ -66,7 +47,7 @@ static void step_is_exact(void **state) {
                                       NULL),
                    KIWI_OK);
   assert_int_equal(steps, count);
-  double default_error = response_error(y, exact, 3, 12, count);
+  double default_error = kiwi_test_response_error(y, exact, 3, 12, count);
   assert_true(default_error < 1e-6);
   double errors[3];
   const double rtols[3] = {1e-5, 1e-7, 1e-10};
@@ -77,7 +58,7 @@ static void step_is_exact(void **state) {
     assert_int_equal(kiwi_step_response(sys, 0.5, 1e-3, &o, y, size, NULL,
                                         NULL),
                      KIWI_OK);
-    errors[k] = response_error(y, exact, 3, 12, count);
+    errors[k] = kiwi_test_response_error(y, exact, 3, 12, count);
   }
   assert_true(errors[1] < errors[0] && errors[2] < errors[1]); /* converges */
   assert_true(errors[2] < 1e-8);
@@ -121,7 +102,7 @@ static void impulse_is_exact(void **state) {
       }
     }
   }
-  assert_true(response_error(y, exact, 3, 12, count) < 1e-6);
+  assert_true(kiwi_test_response_error(y, exact, 3, 12, count) < 1e-6);
   free(y);
   kiwi_lti_free(sys);
 }

@@ -105,4 +105,26 @@ static inline kiwi_lti *kiwi_test_model(const char *relative) {
   return sys;
 }
 
+/* The largest |a - b| over the largest |b| of the same output, for
+ * responses laid out [input][output][time] (m inputs, p outputs, count
+ * times; m = 1 for [output][time]). */
+static inline double kiwi_test_response_error(const double *a, const double *b, size_t m,
+                                               size_t p, size_t count) {
+  double worst = 0.0;
+  for (size_t i = 0; i < p; ++i) {
+    double scale = 0.0, error = 0.0;
+    for (size_t j = 0; j < m; ++j) {
+      for (size_t k = 0; k < count; ++k) {
+        size_t at = (j * p + i) * count + k;
+        scale = fmax(scale, fabs(b[at]));
+        error = fmax(error, fabs(a[at] - b[at]));
+      }
+    }
+    if (scale > 0.0) {
+      worst = fmax(worst, error / scale);
+    }
+  }
+  return worst;
+}
+
 #endif /* KIWI_TEST_UTIL_H */

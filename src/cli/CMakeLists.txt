@@ -7,7 +7,10 @@ add_executable(kiwi_cli
   cmd_frequency.c
   cmd_model.c
   cmd_params.c
+  cmd_response.c
+  cmd_sim.c
   cmd_transfer.c
+  input_table.c
   print_system.c)
 set_target_properties(kiwi_cli PROPERTIES
   OUTPUT_NAME kiwi

@@ -23,7 +23,9 @@ enum {
   KIWI_OPT_PARAMS = 1, /* --params */
   KIWI_OPT_SYSTEM = 2, /* --system */
   KIWI_OPT_FREQ = 4,   /* --w, --w-min, --w-max, --points */
-  KIWI_OPT_C2D = 8     /* --ts, --method, --prewarp */
+  KIWI_OPT_C2D = 8,    /* --ts, --method, --prewarp */
+  KIWI_OPT_SIM = 16,   /* --t-end, --dt, --rtol, --atol */
+  KIWI_OPT_TABLE = 32  /* --input, --hold */
 };
 
 typedef struct kiwi_cli_options {
@@ -37,6 +39,10 @@ typedef struct kiwi_cli_options {
   double ts, prewarp;  /* s, rad/s; valid when has_ts, has_prewarp */
   const char *method;  /* NULL: zoh */
   int has_ts, has_prewarp;
+  double t_end, dt, rtol, atol; /* s, s, -, -; valid when has_* */
+  int has_t_end, has_dt, has_rtol, has_atol;
+  const char *input_path; /* --input */
+  int linear;             /* --hold linear */
   int help;
 } kiwi_cli_options;
 
@@ -59,6 +65,9 @@ extern const kiwi_cli_command kiwi_cli_zpk;
 extern const kiwi_cli_command kiwi_cli_bode;
 extern const kiwi_cli_command kiwi_cli_nyquist;
 extern const kiwi_cli_command kiwi_cli_c2d;
+extern const kiwi_cli_command kiwi_cli_step;
+extern const kiwi_cli_command kiwi_cli_impulse;
+extern const kiwi_cli_command kiwi_cli_sim;
 
 /*
  * Reads argv[1..argc-1] of a command into *options. Returns -1 to go on, or
@@ -67,6 +76,19 @@ extern const kiwi_cli_command kiwi_cli_c2d;
  */
 int kiwi_cli_parse(const kiwi_cli_command *command, int argc, char **argv,
                    kiwi_cli_options *options);
+
+/* A finite number that fills the whole of text into *value: 0, or -1. */
+int kiwi_cli_number(const char *text, double *value);
+
+#if defined(__GNUC__)
+#define KIWI_CLI_PRINTF(fmt, args) __attribute__((format(printf, fmt, args)))
+#else
+#define KIWI_CLI_PRINTF(fmt, args)
+#endif
+
+/* Records status and the formatted message in *err; returns status. */
+int kiwi_cli_error(kiwi_error *err, int status, const char *format, ...)
+    KIWI_CLI_PRINTF(3, 4);
 
 /* Prints "kiwi: MESSAGE" on stderr and returns the exit status for `status`. */
 int kiwi_cli_fail(const kiwi_error *err, int status);
@@ -114,5 +136,15 @@ void kiwi_cli_print_matrix(FILE *out, kiwi_cli_format format, char label,
                            const double *data, size_t rows, size_t cols,
                            const kiwi_lti *sys, kiwi_lti_signal row_kind,
                            kiwi_lti_signal col_kind);
+
+/*
+ * An input table: a CSV file with a header row (t and one name per input)
+ * and rows of `columns` numbers, times strictly increasing. On success
+ * *times (count values, s) and *values (count x (columns - 1), row-major)
+ * are malloc'd for the caller to free. On failure prints
+ * "kiwi: FILE:LINE: what was wrong" and returns the exit status.
+ */
+int kiwi_cli_read_table(const char *path, size_t columns, double **times,
+                        double **values, size_t *count);
 
 #endif /* KIWI_CLI_H */

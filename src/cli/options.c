@@ -3,6 +3,7 @@
  * from library status to exit status.
  */
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -22,7 +23,13 @@ typedef enum kiwi_cli_kind {
   KIWI_KIND_POINTS,
   KIWI_KIND_TS,
   KIWI_KIND_METHOD,
-  KIWI_KIND_PREWARP
+  KIWI_KIND_PREWARP,
+  KIWI_KIND_T_END,
+  KIWI_KIND_DT,
+  KIWI_KIND_RTOL,
+  KIWI_KIND_ATOL,
+  KIWI_KIND_INPUT,
+  KIWI_KIND_HOLD
 } kiwi_cli_kind;
 
 static const struct {
@@ -40,6 +47,12 @@ static const struct {
     {"--ts", KIWI_OPT_C2D, KIWI_KIND_TS},
     {"--method", KIWI_OPT_C2D, KIWI_KIND_METHOD},
     {"--prewarp", KIWI_OPT_C2D, KIWI_KIND_PREWARP},
+    {"--t-end", KIWI_OPT_SIM, KIWI_KIND_T_END},
+    {"--dt", KIWI_OPT_SIM, KIWI_KIND_DT},
+    {"--rtol", KIWI_OPT_SIM, KIWI_KIND_RTOL},
+    {"--atol", KIWI_OPT_SIM, KIWI_KIND_ATOL},
+    {"--input", KIWI_OPT_TABLE, KIWI_KIND_INPUT},
+    {"--hold", KIWI_OPT_TABLE, KIWI_KIND_HOLD},
 };
 #define KIWI_CLI_TABLE_SIZE (sizeof kiwi_cli_table / sizeof kiwi_cli_table[0])
 
@@ -57,8 +70,7 @@ static int kiwi_cli_usage_error(const kiwi_cli_command *command,
   return KIWI_EXIT_USAGE;
 }
 
-/* A finite number that fills the whole argument, or -1. */
-static int kiwi_cli_number(const char *text, double *value) {
+int kiwi_cli_number(const char *text, double *value) {
   char *end = NULL;
   *value = strtod(text, &end);
   return (end != text && *end == '\0' && isfinite(*value)) ? 0 : -1;
@@ -130,6 +142,38 @@ static int kiwi_cli_set(const kiwi_cli_command *command, kiwi_cli_kind kind,
       options->has_prewarp = 1;
     }
     return -1;
+  case KIWI_KIND_T_END:
+  case KIWI_KIND_DT:
+  case KIWI_KIND_RTOL:
+  case KIWI_KIND_ATOL: {
+    static const char *const what[4] = {
+        "--t-end needs a time > 0 in s, not", "--dt needs a time > 0 in s, not",
+        "--rtol needs a tolerance > 0, not", "--atol needs a tolerance > 0, not"};
+    int index = (int)kind - (int)KIWI_KIND_T_END;
+    if (kiwi_cli_number(value, &number) != 0 || number <= 0.0) {
+      return kiwi_cli_usage_error(command, what[index], value);
+    }
+    double *target[4] = {&options->t_end, &options->dt, &options->rtol,
+                         &options->atol};
+    int *flag[4] = {&options->has_t_end, &options->has_dt, &options->has_rtol,
+                    &options->has_atol};
+    *target[index] = number;
+    *flag[index] = 1;
+    return -1;
+  }
+  case KIWI_KIND_INPUT:
+    if (value[0] == '\0') {
+      return kiwi_cli_usage_error(command, "empty file name for", name);
+    }
+    options->input_path = value;
+    return -1;
+  case KIWI_KIND_HOLD:
+    if (strcmp(value, "zoh") != 0 && strcmp(value, "linear") != 0) {
+      return kiwi_cli_usage_error(command, "--hold is zoh or linear, not",
+                                  value);
+    }
+    options->linear = strcmp(value, "linear") == 0;
+    return -1;
   case KIWI_KIND_METHOD: {
     kiwi_c2d_method method;
     if (kiwi_c2d_method_parse(value, &method, NULL) != KIWI_OK) {
@@ -165,6 +209,12 @@ static int kiwi_cli_check(const kiwi_cli_command *command,
     return kiwi_cli_usage_error(command, "give both ends of the range:",
                                 seen[KIWI_KIND_W_MIN] ? "--w-max" : "--w-min");
   }
+  if ((command->options & KIWI_OPT_TABLE) && options->input_path == NULL) {
+    fprintf(stderr, "kiwi %s: --input FILE.csv is required\nTry 'kiwi %s "
+                    "--help'.\n",
+            command->name, command->name);
+    return KIWI_EXIT_USAGE;
+  }
   if ((command->options & KIWI_OPT_C2D) && !options->has_ts) {
     fprintf(stderr, "kiwi %s: --ts is required\nTry 'kiwi %s --help'.\n",
             command->name, command->name);
@@ -188,7 +238,7 @@ int kiwi_cli_parse(const kiwi_cli_command *command, int argc, char **argv,
                    kiwi_cli_options *options) {
   memset(options, 0, sizeof *options);
   options->format = command->default_format;
-  int seen[KIWI_KIND_PREWARP + 1] = {0};
+  int seen[KIWI_KIND_HOLD + 1] = {0};
   for (int i = 1; i < argc; ++i) {
     const char *arg = argv[i];
     if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
@@ -232,6 +282,15 @@ int kiwi_cli_parse(const kiwi_cli_command *command, int argc, char **argv,
   }
   options->has_range = seen[KIWI_KIND_W_MIN];
   return kiwi_cli_check(command, options, seen);
+}
+
+int kiwi_cli_error(kiwi_error *err, int status, const char *format, ...) {
+  va_list args;
+  va_start(args, format);
+  vsnprintf(err->message, sizeof err->message, format, args);
+  va_end(args);
+  err->status = status;
+  return status;
 }
 
 int kiwi_cli_fail(const kiwi_error *err, int status) {

@@ -1,0 +1,231 @@
+/*
+ * `kiwi step` and `kiwi impulse`: the responses of every output to each
+ * input on its own. Continuous systems go through CVODE
+ * (kiwi_step_response); sampled ones through the exact recursion
+ * (kiwi_dstep), on their own grid k ts.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "cli.h"
+
+#define KIWI_CLI_RESPONSE_USAGE(NAME, WHAT)                                    \
+  "Usage: kiwi " NAME " [--t-end T] [--dt DT] [--rtol R] [--atol A]\n"         \
+  "                [--params FILE | --system FILE.json] [--format csv|json]\n" \
+  "\n" WHAT                                                                    \
+  "\n"                                                                         \
+  "  --t-end T   the last time in s (default: 5 time constants of the\n"      \
+  "              slowest decaying pole, or 10 s when every pole is at 0)\n"   \
+  "  --dt DT     the output grid in s (default T/1000); for a sampled\n"      \
+  "              system the grid is its own sampling time\n"                  \
+  "  --rtol R    CVODE's relative tolerance (default 1e-9)\n"                 \
+  "  --atol A    CVODE's absolute tolerance on every state (default 1e-12)\n" \
+  "  --format F  csv (default): columns input,t, then the output names;\n"    \
+  "              json: {\"t\": [..], \"y\": Y, \"inputs\": [..], \"outputs\": "  \
+  "[..]}\n"                                                                    \
+  "              with Y indexed [input][output][time]\n"                      \
+  "\n"                                                                         \
+  "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n"
+
+static const char kiwi_cli_step_usage[] = KIWI_CLI_RESPONSE_USAGE(
+    "step",
+    "Step responses of the Kiwi model of FILE (default: the built-in MOGI\n"
+    "Ethon) or of any system given as JSON: for each input j, u_j = 1 from\n"
+    "t = 0 and the other inputs 0, from x(0) = 0.\n");
+
+static const char kiwi_cli_impulse_usage[] = KIWI_CLI_RESPONSE_USAGE(
+    "impulse",
+    "Impulse responses of the Kiwi model of FILE (default: the built-in MOGI\n"
+    "Ethon) or of any system given as JSON: for each input j, the free\n"
+    "response from x(0) = B e_j, which is the response to u_j = delta(t)\n"
+    "when D = 0 (a D term adds D e_j delta(t) at t = 0, which no sample\n"
+    "holds). A sampled system gets the unit pulse u_j[0] = 1.\n");
+
+/* 5 time constants of the slowest decaying mode, in s; 10 s when no mode
+ * decays or grows. */
+static int kiwi_cli_default_t_end(const kiwi_lti *sys, double *t_end,
+                                  kiwi_error *err) {
+  size_t n = kiwi_lti_states(sys);
+  double ts = kiwi_lti_ts(sys);
+  *t_end = ts > 0.0 ? 100.0 * ts : 10.0;
+  if (n == 0) {
+    return KIWI_OK;
+  }
+  double *poles = malloc(2 * n * sizeof(double));
+  if (poles == NULL) {
+    return kiwi_cli_error(err, KIWI_ENOMEM, "cannot allocate %zu poles", n);
+  }
+  int status = kiwi_lti_poles(sys, poles, 2 * n, err);
+  double fastest = 0.0, slowest = INFINITY;
+  for (size_t k = 0; status == KIWI_OK && k < n; ++k) {
+    double re = poles[2 * k], im = poles[2 * k + 1];
+    /* the rate of the mode in 1/s: -Re s, or -ln|z| / ts */
+    double rate = ts > 0.0 ? fabs(log(hypot(re, im))) / ts : fabs(re);
+    fastest = rate > fastest ? rate : fastest;
+    poles[2 * k] = rate;
+  }
+  for (size_t k = 0; status == KIWI_OK && k < n; ++k) {
+    double rate = poles[2 * k];
+    if (isfinite(rate) && rate > 1e-9 * fastest && rate < slowest) {
+      slowest = rate;
+    }
+  }
+  free(poles);
+  if (status == KIWI_OK && isfinite(slowest) && slowest > 0.0) {
+    *t_end = 5.0 / slowest;
+  }
+  return status;
+}
+
+static void kiwi_cli_print_responses(const kiwi_lti *sys,
+                                     kiwi_cli_format format, const double *y,
+                                     size_t steps, double dt) {
+  size_t m = kiwi_lti_inputs(sys), p = kiwi_lti_outputs(sys);
+  if (format == KIWI_FORMAT_JSON) {
+    fputs("{\n  \"t\": [", stdout);
+    for (size_t k = 0; k < steps; ++k) {
+      fprintf(stdout, "%s%.17g", k == 0 ? "" : ", ", (double)k * dt);
+    }
+    fputs("],\n  \"y\": [", stdout);
+    for (size_t j = 0; j < m; ++j) {
+      fputs(j == 0 ? "\n    [" : ",\n    [", stdout);
+      for (size_t i = 0; i < p; ++i) {
+        fputs(i == 0 ? "\n      [" : ",\n      [", stdout);
+        for (size_t k = 0; k < steps; ++k) {
+          if (k > 0) {
+            fputs(", ", stdout);
+          }
+          kiwi_cli_json_number(stdout, y[(j * p + i) * steps + k]);
+        }
+        fputc(']', stdout);
+      }
+      fputs("\n    ]", stdout);
+    }
+    fputs("\n  ],\n  \"inputs\": ", stdout);
+    kiwi_cli_json_names(stdout, sys, KIWI_LTI_INPUT, 0);
+    fputs(",\n  \"outputs\": ", stdout);
+    kiwi_cli_json_names(stdout, sys, KIWI_LTI_OUTPUT, 0);
+    fputs("\n}\n", stdout);
+    return;
+  }
+  fputs("input,t", stdout);
+  for (size_t i = 0; i < p; ++i) {
+    fprintf(stdout, ",%s", kiwi_lti_name(sys, KIWI_LTI_OUTPUT, i));
+  }
+  fputc('\n', stdout);
+  for (size_t j = 0; j < m; ++j) {
+    for (size_t k = 0; k < steps; ++k) {
+      fprintf(stdout, "%s,%.17g", kiwi_lti_name(sys, KIWI_LTI_INPUT, j),
+              (double)k * dt);
+      for (size_t i = 0; i < p; ++i) {
+        fprintf(stdout, ",%.17g", y[(j * p + i) * steps + k]);
+      }
+      fputc('\n', stdout);
+    }
+  }
+}
+
+/* The sizes of a run: t_end, dt and the number of samples. */
+static int kiwi_cli_response_grid(const kiwi_cli_options *options,
+                                  const kiwi_lti *sys, double *t_end,
+                                  double *dt, size_t *steps, kiwi_error *err) {
+  double ts = kiwi_lti_ts(sys);
+  if (ts > 0.0 && (options->has_dt || options->has_rtol || options->has_atol)) {
+    return kiwi_cli_error(err, KIWI_EARG,
+                          "--dt, --rtol and --atol are for continuous "
+                          "systems; this one is sampled every %g s",
+                          ts);
+  }
+  int status = KIWI_OK;
+  if (options->has_t_end) {
+    *t_end = options->t_end;
+  } else {
+    status = kiwi_cli_default_t_end(sys, t_end, err);
+  }
+  if (status != KIWI_OK) {
+    return status;
+  }
+  *dt = ts > 0.0 ? ts : (options->has_dt ? options->dt : *t_end / 1000.0);
+  if (*dt > *t_end) {
+    return kiwi_cli_error(err, KIWI_EARG,
+                          "--dt %g s is longer than --t-end %g s", *dt,
+                          *t_end);
+  }
+  if (*t_end / *dt > 1e7) {
+    return kiwi_cli_error(err, KIWI_EARG,
+                          "%g s every %g s is more than 1e7 samples", *t_end,
+                          *dt);
+  }
+  double intervals = ts > 0.0 ? floor(*t_end / ts + 1e-9) : round(*t_end / *dt);
+  *steps = (size_t)intervals + 1;
+  return KIWI_OK;
+}
+
+static int kiwi_cli_response_run(const kiwi_cli_options *options,
+                                 int impulse) {
+  kiwi_error err = KIWI_ERROR_INIT;
+  kiwi_lti *sys = NULL;
+  double *y = NULL, t_end = 0.0, dt = 0.0;
+  size_t steps = 0;
+  int status = kiwi_cli_load_system(options, &sys, &err);
+  if (status == KIWI_OK) {
+    status = kiwi_cli_response_grid(options, sys, &t_end, &dt, &steps, &err);
+  }
+  size_t m = sys != NULL ? kiwi_lti_inputs(sys) : 0,
+         p = sys != NULL ? kiwi_lti_outputs(sys) : 0;
+  size_t capacity = m * p * steps;
+  if (status == KIWI_OK && capacity > 0) {
+    y = malloc(capacity * sizeof(double));
+    if (y == NULL) {
+      status = kiwi_cli_error(&err, KIWI_ENOMEM,
+                              "cannot allocate %zu samples", capacity);
+    }
+  }
+  if (status == KIWI_OK && capacity > 0) {
+    if (kiwi_lti_ts(sys) > 0.0) {
+      status = impulse ? kiwi_dimpulse(sys, steps, y, capacity, &err)
+                       : kiwi_dstep(sys, steps, y, capacity, &err);
+    } else {
+      kiwi_sim_options sim = KIWI_SIM_OPTIONS_INIT;
+      sim.rtol = options->has_rtol ? options->rtol : sim.rtol;
+      sim.atol = options->has_atol ? options->atol : sim.atol;
+      status = impulse ? kiwi_impulse_response(sys, t_end, dt, &sim, y,
+                                               capacity, NULL, &err)
+                       : kiwi_step_response(sys, t_end, dt, &sim, y, capacity,
+                                            NULL, &err);
+    }
+  }
+  if (status == KIWI_OK) {
+    kiwi_cli_print_responses(sys, options->format, y, steps, dt);
+  }
+  free(y);
+  kiwi_lti_free(sys);
+  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+}
+
+static int kiwi_cli_step_run(const kiwi_cli_options *options) {
+  return kiwi_cli_response_run(options, 0);
+}
+
+static int kiwi_cli_impulse_run(const kiwi_cli_options *options) {
+  return kiwi_cli_response_run(options, 1);
+}
+
+const kiwi_cli_command kiwi_cli_step = {
+    "step",
+    "step responses, one input at a time (CVODE)",
+    kiwi_cli_step_usage,
+    KIWI_FORMAT_CSV | KIWI_FORMAT_JSON,
+    KIWI_FORMAT_CSV,
+    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_SIM,
+    kiwi_cli_step_run};
+
+const kiwi_cli_command kiwi_cli_impulse = {
+    "impulse",
+    "impulse responses, one input at a time (CVODE)",
+    kiwi_cli_impulse_usage,
+    KIWI_FORMAT_CSV | KIWI_FORMAT_JSON,
+    KIWI_FORMAT_CSV,
+    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_SIM,
+    kiwi_cli_impulse_run};

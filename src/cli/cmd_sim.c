@@ -1,0 +1,160 @@
+/*
+ * `kiwi sim --input FILE.csv`: the outputs of a continuous system driven
+ * by a table of inputs, through CVODE, with the table's times as the
+ * integrator's stopping points.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "cli.h"
+
+static const char kiwi_cli_sim_usage[] =
+    "Usage: kiwi sim --input FILE.csv [--hold zoh|linear] [--t-end T]\n"
+    "                [--dt DT] [--rtol R] [--atol A]\n"
+    "                [--params FILE | --system FILE.json]\n"
+    "\n"
+    "Simulates the Kiwi model of FILE (default: the built-in MOGI Ethon), or\n"
+    "any continuous system given as JSON, from x = 0 at the table's first\n"
+    "time, driven by the inputs in FILE.csv: a header row t,u_1,u_2,u_3 (t\n"
+    "and one column per input; the names are free) and one row per time in\n"
+    "s, strictly increasing. Blank lines and lines starting with # are\n"
+    "skipped.\n"
+    "\n"
+    "  --input F   the input table, required\n"
+    "  --hold H    zoh (default): each row holds until the next time;\n"
+    "              linear: straight lines between the rows\n"
+    "  --t-end T   the last time in s (default: the table's last time); the\n"
+    "              last row holds after it\n"
+    "  --dt DT     the output grid in s from the first time (default: the\n"
+    "              table's own times, and T when it is later)\n"
+    "  --rtol R    CVODE's relative tolerance (default 1e-9)\n"
+    "  --atol A    CVODE's absolute tolerance on every state (default 1e-12)\n"
+    "\n"
+    "Prints CSV: a header row t, then the output names, and a row per time.\n"
+    "Exit status: 0 success, 1 numerical failure, 2 bad input or usage (a bad\n"
+    "table names its line).\n";
+
+/* The output grid: *grid (malloc'd, *count times) from t0 to t_end. */
+static int kiwi_cli_sim_grid(const kiwi_cli_options *options,
+                             const double *times, size_t rows, double t_end,
+                             double **grid, size_t *count, kiwi_error *err) {
+  double t0 = times[0];
+  size_t size = 0;
+  if (options->has_dt) {
+    double steps = floor((t_end - t0) / options->dt + 1e-9);
+    if (steps > 1e7) {
+      return kiwi_cli_error(err, KIWI_EARG,
+                            "--dt %g s from %g s to %g s is more than 1e7 "
+                            "samples",
+                            options->dt, t0, t_end);
+    }
+    size = (size_t)steps + 1;
+  } else {
+    while (size < rows && times[size] <= t_end) {
+      ++size;
+    }
+    size += times[size - 1] < t_end;
+  }
+  double *out = malloc(size * sizeof(double));
+  if (out == NULL) {
+    return kiwi_cli_error(err, KIWI_ENOMEM, "cannot allocate %zu times", size);
+  }
+  for (size_t k = 0; k < size; ++k) {
+    out[k] = options->has_dt ? t0 + (double)k * options->dt
+             : k < rows     ? times[k]
+                            : t_end;
+  }
+  if (!options->has_dt && out[size - 1] > t_end) {
+    out[size - 1] = t_end;
+  }
+  *grid = out;
+  *count = size;
+  return KIWI_OK;
+}
+
+static void kiwi_cli_sim_print(const kiwi_lti *sys, const double *t,
+                               const double *y, size_t count) {
+  size_t p = kiwi_lti_outputs(sys);
+  fputc('t', stdout);
+  for (size_t i = 0; i < p; ++i) {
+    fprintf(stdout, ",%s", kiwi_lti_name(sys, KIWI_LTI_OUTPUT, i));
+  }
+  fputc('\n', stdout);
+  for (size_t k = 0; k < count; ++k) {
+    fprintf(stdout, "%.17g", t[k]);
+    for (size_t i = 0; i < p; ++i) {
+      fprintf(stdout, ",%.17g", y[k * p + i]);
+    }
+    fputc('\n', stdout);
+  }
+}
+
+static int kiwi_cli_sim_run(const kiwi_cli_options *options) {
+  kiwi_error err = KIWI_ERROR_INIT;
+  kiwi_lti *sys = NULL;
+  double *times = NULL, *values = NULL, *grid = NULL, *y = NULL;
+  size_t rows = 0, count = 0;
+  int status = kiwi_cli_load_system(options, &sys, &err);
+  if (status == KIWI_OK && kiwi_lti_ts(sys) != 0.0) {
+    status = kiwi_cli_error(&err, KIWI_EARG,
+                            "the system is sampled every %g s: kiwi sim "
+                            "integrates continuous systems",
+                            kiwi_lti_ts(sys));
+  }
+  if (status != KIWI_OK) {
+    kiwi_lti_free(sys);
+    return kiwi_cli_fail(&err, status);
+  }
+  size_t m = kiwi_lti_inputs(sys), p = kiwi_lti_outputs(sys);
+  int exit_status =
+      kiwi_cli_read_table(options->input_path, m + 1, &times, &values, &rows);
+  if (exit_status != KIWI_EXIT_OK) {
+    kiwi_lti_free(sys);
+    return exit_status;
+  }
+  double t_end = options->has_t_end ? options->t_end : times[rows - 1];
+  if (t_end < times[0]) {
+    status = kiwi_cli_error(&err, KIWI_EARG,
+                            "--t-end %g s is before the table's first time "
+                            "%g s",
+                            t_end, times[0]);
+  }
+  if (status == KIWI_OK) {
+    status = kiwi_cli_sim_grid(options, times, rows, t_end, &grid, &count,
+                               &err);
+  }
+  if (status == KIWI_OK) {
+    y = malloc((count * p > 0 ? count * p : 1) * sizeof(double));
+    if (y == NULL) {
+      status = kiwi_cli_error(&err, KIWI_ENOMEM,
+                              "cannot allocate %zu outputs", count * p);
+    }
+  }
+  if (status == KIWI_OK) {
+    kiwi_input input = {options->linear ? KIWI_INPUT_LINEAR : KIWI_INPUT_HOLD,
+                        values, times, rows, NULL, NULL, NULL, 0};
+    kiwi_sim_options sim = KIWI_SIM_OPTIONS_INIT;
+    sim.rtol = options->has_rtol ? options->rtol : sim.rtol;
+    sim.atol = options->has_atol ? options->atol : sim.atol;
+    status = kiwi_simulate(sys, NULL, &input, grid, count, &sim, y, NULL, &err);
+  }
+  if (status == KIWI_OK) {
+    kiwi_cli_sim_print(sys, grid, y, count);
+  }
+  free(y);
+  free(grid);
+  free(times);
+  free(values);
+  kiwi_lti_free(sys);
+  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+}
+
+const kiwi_cli_command kiwi_cli_sim = {
+    "sim",
+    "simulation driven by a table of inputs (CVODE)",
+    kiwi_cli_sim_usage,
+    KIWI_FORMAT_CSV,
+    KIWI_FORMAT_CSV,
+    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_SIM | KIWI_OPT_TABLE,
+    kiwi_cli_sim_run};
