@@ -70,6 +70,7 @@ set(KIWI_SOURCES
   src/params_table.c
   src/status.c
   src/responses.c
+  src/sim_driver.c
   src/simulate.c
   src/step_plan.c
   src/stepper.c

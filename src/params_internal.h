@@ -26,7 +26,13 @@ enum kiwi__param_index {
   KIWI__P_N2,                      /* n_2 */
   KIWI__P_THETA1,                  /* Theta_1..Theta_3, kg*m^2 */
   KIWI__P_DAMP1 = KIWI__P_THETA1 + 3, /* B_1..B_3, N*m*s/rad */
-  KIWI__P_COUNT = KIWI__P_DAMP1 + 3
+  /* optional, used only by the extended simulator (kiwi/extended.h) */
+  KIWI__P_V_SUPPLY = KIWI__P_DAMP1 + 3, /* V_supply, V (0: no limit) */
+  KIWI__P_TC1,                      /* Tc_1..Tc_3, N*m */
+  KIWI__P_TS1 = KIWI__P_TC1 + 3,    /* Ts_1..Ts_3, N*m (0: no Stribeck) */
+  KIWI__P_W_STRIBECK = KIWI__P_TS1 + 3, /* w_stribeck, rad/s */
+  KIWI__P_W_COULOMB,                /* w_coulomb, rad/s */
+  KIWI__P_COUNT
 };
 
 struct kiwi_params {

@@ -21,6 +21,12 @@
       {prefix "2", text " (wheel 2)", 1, bound, ethon, 0.0, units},           \
       {prefix "3", text " (wheel 3)", 1, bound, ethon, 0.0, units}
 
+/* An optional per-wheel parameter: `value` built in and when left out. */
+#define KIWI__WHEEL_OPTIONAL(prefix, text, bound, value, units)               \
+  {prefix "1", text " (wheel 1)", 0, bound, value, value, units},             \
+      {prefix "2", text " (wheel 2)", 0, bound, value, value, units},         \
+      {prefix "3", text " (wheel 3)", 0, bound, value, value, units}
+
 #define KIWI__SPEED_UNITS                                                      \
   {KIWI__SI("V*s/rad"), {"V/rpm", KIWI__RPM, 0.0}, {NULL, 0.0, 0.0}}
 
@@ -58,6 +64,22 @@ const kiwi__param_def kiwi__param_table[KIWI__P_COUNT] = {
                 KIWI__BOUND_POSITIVE, 0.024, KIWI__ONLY("kg*m^2")),
     KIWI__WHEEL("B_", "resultant viscous loss of the driving block (eq. 29)",
                 KIWI__BOUND_NONNEGATIVE, 1.0, KIWI__ONLY("N*m*s/rad")),
+    /* the extended model's nonlinear effects: off unless given */
+    {"V_supply", "supply voltage, the limit of every motor voltage "
+     "(extended model; 0 = no limit)", 0, KIWI__BOUND_NONNEGATIVE, 0.0, 0.0,
+     KIWI__ONLY("V")},
+    KIWI__WHEEL_OPTIONAL("Tc_", "Coulomb friction torque at the wheel "
+                         "(extended model)", KIWI__BOUND_NONNEGATIVE, 0.0,
+                         KIWI__ONLY("N*m")),
+    KIWI__WHEEL_OPTIONAL("Ts_", "static friction torque at the wheel, the "
+                         "Stribeck peak (extended model; 0 = no Stribeck "
+                         "term)", KIWI__BOUND_NONNEGATIVE, 0.0,
+                         KIWI__ONLY("N*m")),
+    {"w_stribeck", "Stribeck speed of the wheel (extended model)", 0,
+     KIWI__BOUND_POSITIVE, 0.1, 0.1, KIWI__ONLY("rad/s")},
+    {"w_coulomb", "wheel speed over which the Coulomb torque changes sign, "
+     "tanh(w / w_coulomb) (extended model)", 0, KIWI__BOUND_POSITIVE, 0.01,
+     0.01, KIWI__ONLY("rad/s")},
 };
 
 static int kiwi__same(const char *a, const char *b, size_t length) {

@@ -201,19 +201,20 @@ static void copy_is_independent(void **state) {
 
 static void name_table(void **state) {
   (void)state;
-  assert_int_equal(kiwi_param_count(), 28);
+  assert_int_equal(kiwi_param_count(), 37);
   assert_string_equal(kiwi_param_name(0), "l");
   assert_string_equal(kiwi_param_unit(1), "rad");
-  assert_null(kiwi_param_name(28));
-  assert_null(kiwi_param_unit(28));
-  assert_null(kiwi_param_description(28));
-  assert_int_equal(kiwi_param_is_required(28), 0);
+  assert_null(kiwi_param_name(37));
+  assert_null(kiwi_param_unit(37));
+  assert_null(kiwi_param_description(37));
+  assert_int_equal(kiwi_param_is_required(37), 0);
   int required = 0;
   for (size_t i = 0; i < kiwi_param_count(); ++i) {
     required += kiwi_param_is_required(i);
     assert_non_null(kiwi_param_description(i));
   }
-  assert_int_equal(required, 24); /* all but h_r, m_wheel, g, n_2 */
+  assert_int_equal(required, 24); /* all but h_r, m_wheel, g, n_2 and the
+                                    * extended model's nine */
 }
 
 int main(void) {

@@ -1,0 +1,350 @@
+/*
+ * The CVODE driver behind kiwi_simulate and kiwi_simulate_extended: any
+ * plant x' = f(x, u(t)), y = g(x, u(t)) with a Jacobian. The time axis is
+ * cut at every input discontinuity; each piece is integrated from a fresh
+ * start (CVodeReInit) with a stop time at its end, and within a piece the
+ * input is the one that holds on it, so CVODE never sees a jump.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include "error.h"
+#include "sim_driver.h"
+
+typedef struct kiwi__sim {
+  const kiwi__plant *plant;
+  const kiwi_input *input;
+  size_t n, m;
+  double piece_start, piece_end; /* the piece being integrated */
+  size_t row;                    /* table row that holds on the piece */
+  double *u;                     /* m */
+  int callback_status;           /* the last callback failure, or 0 */
+  double callback_time;
+  char cvode_message[256];       /* CVODE's own words, for the error */
+} kiwi__sim;
+
+/* The table row k with times[k] <= t < times[k + 1] (0 before the first
+ * time, count - 1 after the last). */
+static size_t kiwi__row_at(const kiwi_input *in, double t) {
+  size_t lo = 0, hi = in->count; /* times[lo] <= t < times[hi] */
+  if (t < in->times[0]) {
+    return 0;
+  }
+  while (hi - lo > 1) {
+    size_t mid = lo + (hi - lo) / 2;
+    if (in->times[mid] <= t) {
+      lo = mid;
+    } else {
+      hi = mid;
+    }
+  }
+  return lo;
+}
+
+/* u(t) on the current piece (piece = 1) or anywhere, right-continuous
+ * (piece = 0). Returns the callback's status, 0 otherwise. */
+static int kiwi__input(kiwi__sim *s, double t, int piece, double *u) {
+  const kiwi_input *in = s->input;
+  size_t m = s->m;
+  switch (in->kind) {
+  case KIWI_INPUT_CONSTANT:
+    memcpy(u, in->values, m * sizeof(double));
+    return 0;
+  case KIWI_INPUT_HOLD:
+  case KIWI_INPUT_LINEAR: {
+    size_t k = piece ? s->row : kiwi__row_at(in, t);
+    const double *a = in->values + k * m;
+    if (in->kind == KIWI_INPUT_HOLD || k + 1 >= in->count || t <= in->times[0]) {
+      memcpy(u, a, m * sizeof(double));
+      return 0;
+    }
+    double t0 = in->times[k], t1 = in->times[k + 1];
+    double f = (fmin(fmax(t, t0), t1) - t0) / (t1 - t0);
+    for (size_t j = 0; j < m; ++j) {
+      u[j] = a[j] + f * (a[m + j] - a[j]);
+    }
+    return 0;
+  }
+  case KIWI_INPUT_CALLBACK: {
+    /* on a piece that ends at a jump, stay on its left side */
+    double at = (piece && t >= s->piece_end && s->piece_end > s->piece_start)
+                    ? nextafter(s->piece_end, s->piece_start)
+                    : t;
+    int status = in->callback(at, u, in->user_data);
+    for (size_t j = 0; status == 0 && j < m; ++j) {
+      if (!isfinite(u[j])) {
+        status = -2; /* not a number: nothing to retry */
+      }
+    }
+    if (status != 0) {
+      s->callback_status = status;
+      s->callback_time = at;
+    }
+    return status;
+  }
+  }
+  return -1;
+}
+
+static int kiwi__rhs(sunrealtype t, N_Vector x, N_Vector dx, void *data) {
+  kiwi__sim *s = data;
+  int status = kiwi__input(s, t, 1, s->u);
+  if (status != 0) {
+    return status > 0 ? 1 : -1;
+  }
+  s->plant->rhs(s->plant->model, N_VGetArrayPointer(x), s->u,
+                N_VGetArrayPointer(dx));
+  return 0;
+}
+
+static int kiwi__jacobian(sunrealtype t, N_Vector x, N_Vector fx, SUNMatrix J,
+                          void *data, N_Vector t1, N_Vector t2, N_Vector t3) {
+  (void)t, (void)fx, (void)t1, (void)t2, (void)t3;
+  kiwi__sim *s = data;
+  s->plant->jacobian(s->plant->model, N_VGetArrayPointer(x), SM_DATA_D(J),
+                     (size_t)SM_ROWS_D(J));
+  return 0;
+}
+
+/* CVODE's messages go into the error record, not to stderr */
+static void kiwi__cvode_message(int code, const char *module,
+                                const char *function, char *message,
+                                void *data) {
+  (void)code, (void)module, (void)function;
+  kiwi__sim *s = data;
+  (void)snprintf(s->cvode_message, sizeof s->cvode_message, "%s", message);
+}
+
+static int kiwi__check(size_t m, const kiwi_input *in, const double *t,
+                       size_t count, const kiwi_sim_options *opt,
+                       const char *who, kiwi_error *err) {
+  if (in == NULL || t == NULL) {
+    return kiwi__fail(err, KIWI_EARG, "%s: %s is NULL", who,
+                      in == NULL ? "input" : "t");
+  }
+  if (opt->version != KIWI_SIM_OPTIONS_VERSION || !(opt->rtol > 0.0) ||
+      !(opt->atol > 0.0) || !isfinite(opt->rtol) || !isfinite(opt->atol) ||
+      opt->max_steps < 1) {
+    return kiwi__fail(err, KIWI_EARG,
+                      "%s: options: need version %u, finite rtol > 0 and "
+                      "atol > 0, max_steps >= 1 (got version %u, rtol %g, "
+                      "atol %g, max_steps %ld)",
+                      who, KIWI_SIM_OPTIONS_VERSION, opt->version, opt->rtol,
+                      opt->atol, opt->max_steps);
+  }
+  if (count == 0) {
+    return kiwi__fail(err, KIWI_EARG, "%s: no output times", who);
+  }
+  for (size_t k = 0; k < count; ++k) {
+    if (!isfinite(t[k]) || (k > 0 && !(t[k] > t[k - 1]))) {
+      return kiwi__fail(err, KIWI_EARG,
+                        "%s: t[%zu] = %g: output times must be finite and "
+                        "strictly increasing",
+                        who, k, t[k]);
+    }
+  }
+  switch (in->kind) {
+  case KIWI_INPUT_CONSTANT:
+    if (in->values == NULL) {
+      return kiwi__fail(err, KIWI_EARG, "%s: input->values is NULL", who);
+    }
+    for (size_t j = 0; j < m; ++j) {
+      if (!isfinite(in->values[j])) {
+        return kiwi__fail(err, KIWI_EARG, "%s: input value %zu is not finite",
+                          who, j);
+      }
+    }
+    return KIWI_OK;
+  case KIWI_INPUT_HOLD:
+  case KIWI_INPUT_LINEAR:
+    if (in->values == NULL || in->times == NULL || in->count == 0) {
+      return kiwi__fail(err, KIWI_EARG, "%s: an input table needs times, "
+                                        "values and count >= 1", who);
+    }
+    for (size_t k = 0; k < in->count; ++k) {
+      if (!isfinite(in->times[k]) || (k > 0 && !(in->times[k] > in->times[k - 1]))) {
+        return kiwi__fail(err, KIWI_EARG,
+                          "%s: input row %zu: time %g: table times must be "
+                          "finite and strictly increasing",
+                          who, k, in->times[k]);
+      }
+      for (size_t j = 0; j < m; ++j) {
+        if (!isfinite(in->values[k * m + j])) {
+          return kiwi__fail(err, KIWI_EARG,
+                            "%s: input row %zu: u_%zu is not finite", who, k,
+                            j + 1);
+        }
+      }
+    }
+    return KIWI_OK;
+  case KIWI_INPUT_CALLBACK:
+    if (in->callback == NULL) {
+      return kiwi__fail(err, KIWI_EARG, "%s: input->callback is NULL", who);
+    }
+    for (size_t k = 0; k < in->break_count; ++k) {
+      if (in->breaks == NULL || !isfinite(in->breaks[k]) ||
+          (k > 0 && !(in->breaks[k] > in->breaks[k - 1]))) {
+        return kiwi__fail(err, KIWI_EARG,
+                          "%s: input->breaks must be finite and strictly "
+                          "increasing",
+                          who);
+      }
+    }
+    return KIWI_OK;
+  }
+  return kiwi__fail(err, KIWI_EARG, "%s: input->kind = %d is not a kind", who,
+                    (int)in->kind);
+}
+
+/* the next discontinuity after t, or INFINITY */
+static double kiwi__next_break(const kiwi_input *in, double t) {
+  const double *list = in->kind == KIWI_INPUT_CALLBACK ? in->breaks : in->times;
+  size_t count = in->kind == KIWI_INPUT_CALLBACK ? in->break_count
+                 : (in->kind == KIWI_INPUT_CONSTANT ? 0 : in->count);
+  for (size_t k = 0; k < count; ++k) { /* few breaks: a scan is enough */
+    if (list[k] > t) {
+      return list[k];
+    }
+  }
+  return INFINITY;
+}
+
+static int kiwi__cvode_fail(kiwi__sim *s, long flag, double t, const char *who,
+                            kiwi_error *err) {
+  if (s->callback_status != 0) {
+    return kiwi__fail(err, KIWI_EARG,
+                      "%s: the input callback failed at t = %.17g s (%s)", who,
+                      s->callback_time,
+                      s->callback_status == -2 ? "a value is not finite"
+                                               : "it returned an error");
+  }
+  char *name = CVodeGetReturnFlagName(flag);
+  int status = kiwi__fail(err, KIWI_ENUMERIC, "%s: CVODE %s at t = %.17g s: %s",
+                          who, name != NULL ? name : "failure", t,
+                          s->cvode_message);
+  free(name);
+  return status;
+}
+
+int kiwi__simulate_plant(const kiwi__plant *plant, const double *x0,
+                         const kiwi_input *input, const double *t,
+                         size_t count, const kiwi_sim_options *options,
+                         double *y, double *x, const char *who,
+                         kiwi_error *err) {
+  kiwi_sim_options defaults = KIWI_SIM_OPTIONS_INIT;
+  const kiwi_sim_options *opt = options != NULL ? options : &defaults;
+  int status = kiwi__check(plant->m, input, t, count, opt, who, err);
+  if (status != KIWI_OK) {
+    return status;
+  }
+  if (y == NULL) {
+    return kiwi__fail(err, KIWI_EARG, "%s: y is NULL", who);
+  }
+  size_t n = plant->n, m = plant->m, p = plant->p;
+  kiwi__sim s;
+  memset(&s, 0, sizeof s);
+  s.plant = plant;
+  s.input = input;
+  s.n = n;
+  s.m = m;
+  s.u = malloc(2 * m * sizeof(double)); /* the rhs's, then the outputs' */
+  SUNContext ctx = NULL;
+  N_Vector state = NULL;
+  SUNMatrix J = NULL;
+  SUNLinearSolver solver = NULL;
+  void *cvode = NULL;
+  if (s.u == NULL || SUNContext_Create(NULL, &ctx) != 0 ||
+      (state = N_VNew_Serial((sunindextype)n, ctx)) == NULL ||
+      (J = SUNDenseMatrix((sunindextype)n, (sunindextype)n, ctx)) == NULL ||
+      (solver = SUNLinSol_Dense(state, J, ctx)) == NULL ||
+      (cvode = CVodeCreate(CV_BDF, ctx)) == NULL) {
+    status = kiwi__fail(err, KIWI_ENOMEM, "%s: cannot set up CVODE", who);
+  }
+  double *xv = state != NULL ? N_VGetArrayPointer(state) : NULL;
+  for (size_t i = 0; status == KIWI_OK && i < n; ++i) {
+    xv[i] = x0 != NULL ? x0[i] : 0.0;
+    if (!isfinite(xv[i])) {
+      status = kiwi__fail(err, KIWI_EARG, "%s: x0[%zu] is not finite", who, i);
+    }
+  }
+  if (status == KIWI_OK &&
+      (CVodeInit(cvode, kiwi__rhs, t[0], state) != CV_SUCCESS ||
+       CVodeSStolerances(cvode, opt->rtol, opt->atol) != CV_SUCCESS ||
+       CVodeSetUserData(cvode, &s) != CV_SUCCESS ||
+       CVodeSetErrHandlerFn(cvode, kiwi__cvode_message, &s) != CV_SUCCESS ||
+       CVodeSetLinearSolver(cvode, solver, J) != CV_SUCCESS ||
+       CVodeSetJacFn(cvode, kiwi__jacobian) != CV_SUCCESS ||
+       CVodeSetMaxNumSteps(cvode, opt->max_steps) != CV_SUCCESS)) {
+    status = kiwi__fail(err, KIWI_ENUMERIC, "%s: CVODE set-up failed: %s", who,
+                        s.cvode_message);
+  }
+  /* the first output: the initial state */
+  if (status == KIWI_OK) {
+    if (kiwi__input(&s, t[0], 0, s.u) != 0) {
+      status = kiwi__cvode_fail(&s, CV_RHSFUNC_FAIL, t[0], who, err);
+    } else {
+      plant->output(plant->model, xv, s.u, y);
+      if (x != NULL) {
+        memcpy(x, xv, n * sizeof(double));
+      }
+    }
+  }
+  size_t next = 1;
+  double now = t[0];
+  while (status == KIWI_OK && next < count) {
+    /* the piece [now, end]: up to the next discontinuity or the last time */
+    double end = fmin(kiwi__next_break(input, now), t[count - 1]);
+    s.piece_start = now;
+    s.piece_end = end;
+    if (input->kind == KIWI_INPUT_HOLD || input->kind == KIWI_INPUT_LINEAR) {
+      s.row = kiwi__row_at(input, now);
+    }
+    if (now > t[0] && CVodeReInit(cvode, now, state) != CV_SUCCESS) {
+      status = kiwi__fail(err, KIWI_ENUMERIC, "%s: CVodeReInit failed", who);
+      break;
+    }
+    (void)CVodeSetStopTime(cvode, end);
+    while (status == KIWI_OK && next < count && t[next] <= end) {
+      sunrealtype reached = now;
+      int flag = CVode(cvode, t[next], state, &reached, CV_NORMAL);
+      if (flag < 0) {
+        status = kiwi__cvode_fail(&s, flag, reached, who, err);
+        break;
+      }
+      double *u_out = s.u + m;
+      if (kiwi__input(&s, t[next], 0, u_out) != 0) {
+        status = kiwi__cvode_fail(&s, CV_RHSFUNC_FAIL, t[next], who, err);
+        break;
+      }
+      plant->output(plant->model, xv, u_out, y + next * p);
+      if (x != NULL) {
+        memcpy(x + next * n, xv, n * sizeof(double));
+      }
+      now = t[next];
+      ++next;
+    }
+    if (status == KIWI_OK && now < end) { /* on to the discontinuity */
+      sunrealtype reached = now;
+      int flag = CVode(cvode, end, state, &reached, CV_NORMAL);
+      if (flag < 0) {
+        status = kiwi__cvode_fail(&s, flag, reached, who, err);
+      }
+      now = end;
+    }
+  }
+  CVodeFree(&cvode);
+  SUNLinSolFree(solver);
+  SUNMatDestroy(J);
+  N_VDestroy(state);
+  SUNContext_Free(&ctx);
+  free(s.u);
+  return status;
+}

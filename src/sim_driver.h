@@ -1,0 +1,37 @@
+/*
+ * Private: the CVODE driver shared by the linear and the extended
+ * simulators. A plant is x' = rhs(x, u), y = output(x, u) with n states,
+ * m inputs and p outputs, and its Jacobian d rhs / dx.
+ */
+#ifndef KIWI_SRC_SIM_DRIVER_H
+#define KIWI_SRC_SIM_DRIVER_H
+
+#include <stddef.h>
+
+#include "kiwi/simulate.h"
+
+typedef struct kiwi__plant {
+  size_t n, m, p;
+  const void *model;
+  /* dx = f(x, u) */
+  void (*rhs)(const void *model, const double *x, const double *u,
+              double *dx);
+  /* J = df/dx, column-major n x n with leading dimension ld */
+  void (*jacobian)(const void *model, const double *x, double *J, size_t ld);
+  /* y = g(x, u) */
+  void (*output)(const void *model, const double *x, const double *u,
+                 double *y);
+} kiwi__plant;
+
+/*
+ * kiwi_simulate for any plant: checks the input, times and options, then
+ * integrates piece by piece between the input's discontinuities. `who`
+ * names the public function in messages.
+ */
+int kiwi__simulate_plant(const kiwi__plant *plant, const double *x0,
+                         const kiwi_input *input, const double *t,
+                         size_t count, const kiwi_sim_options *options,
+                         double *y, double *x, const char *who,
+                         kiwi_error *err);
+
+#endif /* KIWI_SRC_SIM_DRIVER_H */
