@@ -72,6 +72,7 @@ set(KIWI_SOURCES
   src/responses.c
   src/sim_driver.c
   src/simulate.c
+  src/simulate_extended.c
   src/step_plan.c
   src/stepper.c
   src/version.c)

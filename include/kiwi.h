@@ -28,6 +28,7 @@
 #include "kiwi/params.h"
 #include "kiwi/sampling.h"
 #include "kiwi/simulate.h"
+#include "kiwi/extended.h"
 #include "kiwi/status.h"
 #include "kiwi/stepper.h"
 #include "kiwi/transfer.h"

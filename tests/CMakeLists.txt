@@ -21,7 +21,8 @@ set(KIWI_UNIT_TESTS
   test_frequency
   test_lti_json
   test_sampling
-  test_simulate)
+  test_simulate
+  test_extended)
 
 foreach(name ${KIWI_UNIT_TESTS})
   add_executable(${name} ${name}.c)

@@ -250,6 +250,48 @@ static void sim_default_grid(void **state) {
   run_free(&r);
 }
 
+/* --extended adds the pose: (V, 0, -V) goes straight along x. */
+static void sim_extended_pose(void **state) {
+  (void)state;
+  const char *path = scratch("line.csv", "t,u_1,u_2,u_3\n0,12,0,-12\n");
+  char args[1200];
+  snprintf(args, sizeof args, "sim --input '%s' --extended --t-end 1 --dt 0.5",
+           path);
+  run r = kiwi(args);
+  assert_int_equal(r.status, 0);
+  assert_message_has(r.out, ",v_xi,v_eta,omega,x,y,phi_z\n");
+  char *last = strrchr(r.out, '\n');
+  while (last > r.out && last[-1] != '\n') {
+    --last;
+  }
+  double row[16];
+  char *end = last;
+  for (size_t i = 0; i < 16; ++i) {
+    row[i] = strtod(end + (i > 0), &end);
+  }
+  assert_close(row[0], 1.0, 0);
+  assert_true(row[13] > 5e-3);                     /* x, m */
+  assert_true(fabs(row[14]) < 1e-12 && fabs(row[15]) < 1e-12); /* y, phi_z */
+  run_free(&r);
+  snprintf(args, sizeof args, "sim --input '%s' --saturation", path);
+  r = kiwi(args);
+  assert_int_equal(r.status, 2);
+  assert_message_has(r.err, "saturation needs the parameter V_supply > 0");
+  assert_string_equal(r.out, "");
+  run_free(&r);
+  snprintf(args, sizeof args,
+           "sim --input '%s' --friction --system tests/data/none.json", path);
+  r = kiwi(args);
+  assert_int_equal(r.status, 2);
+  assert_message_has(r.err, "the extended model is the Kiwi robot's");
+  run_free(&r);
+  snprintf(args, sizeof args, "sim --input '%s' --extended=1", path);
+  r = kiwi(args);
+  assert_int_equal(r.status, 2);
+  assert_message_has(r.err, "takes no value: '--extended=1'");
+  run_free(&r);
+}
+
 static void bad_tables_exit_2(void **state) {
   (void)state;
   static const struct {
@@ -330,6 +372,7 @@ int main(void) {
       cmocka_unit_test(sim_zoh_table),
       cmocka_unit_test(sim_linear_table),
       cmocka_unit_test(sim_default_grid),
+      cmocka_unit_test(sim_extended_pose),
       cmocka_unit_test(bad_tables_exit_2),
       cmocka_unit_test(usage_errors_exit_2),
   };

@@ -43,6 +43,7 @@ typedef struct kiwi_cli_options {
   int has_t_end, has_dt, has_rtol, has_atol;
   const char *input_path; /* --input */
   int linear;             /* --hold linear */
+  int extended, saturation, friction; /* --extended, --saturation, ... */
   int help;
 } kiwi_cli_options;
 

@@ -12,6 +12,7 @@
 static const char kiwi_cli_sim_usage[] =
     "Usage: kiwi sim --input FILE.csv [--hold zoh|linear] [--t-end T]\n"
     "                [--dt DT] [--rtol R] [--atol A]\n"
+    "                [--extended] [--saturation] [--friction]\n"
     "                [--params FILE | --system FILE.json]\n"
     "\n"
     "Simulates the Kiwi model of FILE (default: the built-in MOGI Ethon), or\n"
@@ -30,6 +31,12 @@ static const char kiwi_cli_sim_usage[] =
     "              table's own times, and T when it is later)\n"
     "  --rtol R    CVODE's relative tolerance (default 1e-9)\n"
     "  --atol A    CVODE's absolute tolerance on every state (default 1e-12)\n"
+    "  --extended  the extended model of the robot (not of a --system): adds\n"
+    "              the global pose x, y (m) and phi_z (rad) to the outputs\n"
+    "  --saturation  (implies --extended) clip every motor voltage to\n"
+    "              +-V_supply of the parameter file\n"
+    "  --friction  (implies --extended) Coulomb friction Tc_i, with a\n"
+    "              Stribeck peak where Ts_i > 0 (see docs/simulation.md)\n"
     "\n"
     "Prints CSV: a header row t, then the output names, and a row per time.\n"
     "Exit status: 0 success, 1 numerical failure, 2 bad input or usage (a bad\n"
@@ -73,12 +80,16 @@ static int kiwi_cli_sim_grid(const kiwi_cli_options *options,
   return KIWI_OK;
 }
 
-static void kiwi_cli_sim_print(const kiwi_lti *sys, const double *t,
-                               const double *y, size_t count) {
-  size_t p = kiwi_lti_outputs(sys);
+static void kiwi_cli_sim_print(const kiwi_lti *sys, int extended,
+                               const double *t, const double *y,
+                               size_t count) {
+  static const char *const pose[3] = {"x", "y", "phi_z"};
+  size_t linear = kiwi_lti_outputs(sys), p = linear + (extended ? 3 : 0);
   fputc('t', stdout);
   for (size_t i = 0; i < p; ++i) {
-    fprintf(stdout, ",%s", kiwi_lti_name(sys, KIWI_LTI_OUTPUT, i));
+    fprintf(stdout, ",%s",
+            i < linear ? kiwi_lti_name(sys, KIWI_LTI_OUTPUT, i)
+                       : pose[i - linear]);
   }
   fputc('\n', stdout);
   for (size_t k = 0; k < count; ++k) {
@@ -90,12 +101,23 @@ static void kiwi_cli_sim_print(const kiwi_lti *sys, const double *t,
   }
 }
 
+/* The system (for its sizes and names) and, for --extended, the robot. */
+static int kiwi_cli_sim_load(const kiwi_cli_options *options, kiwi_lti **sys,
+                             kiwi_params **params, kiwi_error *err) {
+  if (!options->extended) {
+    return kiwi_cli_load_system(options, sys, err);
+  }
+  int status = kiwi_cli_load_params(options, params, err);
+  return status == KIWI_OK ? kiwi_model_create(sys, *params, err) : status;
+}
+
 static int kiwi_cli_sim_run(const kiwi_cli_options *options) {
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_lti *sys = NULL;
+  kiwi_params *params = NULL;
   double *times = NULL, *values = NULL, *grid = NULL, *y = NULL;
   size_t rows = 0, count = 0;
-  int status = kiwi_cli_load_system(options, &sys, &err);
+  int status = kiwi_cli_sim_load(options, &sys, &params, &err);
   if (status == KIWI_OK && kiwi_lti_ts(sys) != 0.0) {
     status = kiwi_cli_error(&err, KIWI_EARG,
                             "the system is sampled every %g s: kiwi sim "
@@ -104,13 +126,16 @@ static int kiwi_cli_sim_run(const kiwi_cli_options *options) {
   }
   if (status != KIWI_OK) {
     kiwi_lti_free(sys);
+    kiwi_params_free(params);
     return kiwi_cli_fail(&err, status);
   }
-  size_t m = kiwi_lti_inputs(sys), p = kiwi_lti_outputs(sys);
+  size_t m = kiwi_lti_inputs(sys),
+         p = kiwi_lti_outputs(sys) + (options->extended ? 3 : 0);
   int exit_status =
       kiwi_cli_read_table(options->input_path, m + 1, &times, &values, &rows);
   if (exit_status != KIWI_EXIT_OK) {
     kiwi_lti_free(sys);
+    kiwi_params_free(params);
     return exit_status;
   }
   double t_end = options->has_t_end ? options->t_end : times[rows - 1];
@@ -137,16 +162,24 @@ static int kiwi_cli_sim_run(const kiwi_cli_options *options) {
     kiwi_sim_options sim = KIWI_SIM_OPTIONS_INIT;
     sim.rtol = options->has_rtol ? options->rtol : sim.rtol;
     sim.atol = options->has_atol ? options->atol : sim.atol;
-    status = kiwi_simulate(sys, NULL, &input, grid, count, &sim, y, NULL, &err);
+    kiwi_extended_options ext = KIWI_EXTENDED_OPTIONS_INIT;
+    ext.saturation = options->saturation;
+    ext.friction = options->friction;
+    status = options->extended
+                 ? kiwi_simulate_extended(params, &ext, NULL, &input, grid,
+                                          count, &sim, y, NULL, &err)
+                 : kiwi_simulate(sys, NULL, &input, grid, count, &sim, y,
+                                 NULL, &err);
   }
   if (status == KIWI_OK) {
-    kiwi_cli_sim_print(sys, grid, y, count);
+    kiwi_cli_sim_print(sys, options->extended, grid, y, count);
   }
   free(y);
   free(grid);
   free(times);
   free(values);
   kiwi_lti_free(sys);
+  kiwi_params_free(params);
   return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
 }
 

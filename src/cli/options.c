@@ -29,7 +29,11 @@ typedef enum kiwi_cli_kind {
   KIWI_KIND_RTOL,
   KIWI_KIND_ATOL,
   KIWI_KIND_INPUT,
-  KIWI_KIND_HOLD
+  KIWI_KIND_HOLD,
+  /* flags, without a value, from here on */
+  KIWI_KIND_EXTENDED,
+  KIWI_KIND_SATURATION,
+  KIWI_KIND_FRICTION
 } kiwi_cli_kind;
 
 static const struct {
@@ -53,6 +57,9 @@ static const struct {
     {"--atol", KIWI_OPT_SIM, KIWI_KIND_ATOL},
     {"--input", KIWI_OPT_TABLE, KIWI_KIND_INPUT},
     {"--hold", KIWI_OPT_TABLE, KIWI_KIND_HOLD},
+    {"--extended", KIWI_OPT_TABLE, KIWI_KIND_EXTENDED},
+    {"--saturation", KIWI_OPT_TABLE, KIWI_KIND_SATURATION},
+    {"--friction", KIWI_OPT_TABLE, KIWI_KIND_FRICTION},
 };
 #define KIWI_CLI_TABLE_SIZE (sizeof kiwi_cli_table / sizeof kiwi_cli_table[0])
 
@@ -167,6 +174,13 @@ static int kiwi_cli_set(const kiwi_cli_command *command, kiwi_cli_kind kind,
     }
     options->input_path = value;
     return -1;
+  case KIWI_KIND_EXTENDED:
+  case KIWI_KIND_SATURATION:
+  case KIWI_KIND_FRICTION:
+    options->extended = 1;
+    options->saturation |= kind == KIWI_KIND_SATURATION;
+    options->friction |= kind == KIWI_KIND_FRICTION;
+    return -1;
   case KIWI_KIND_HOLD:
     if (strcmp(value, "zoh") != 0 && strcmp(value, "linear") != 0) {
       return kiwi_cli_usage_error(command, "--hold is zoh or linear, not",
@@ -215,6 +229,12 @@ static int kiwi_cli_check(const kiwi_cli_command *command,
             command->name, command->name);
     return KIWI_EXIT_USAGE;
   }
+  if (options->extended && options->system_path != NULL) {
+    return kiwi_cli_usage_error(command,
+                                "the extended model is the Kiwi robot's: "
+                                "give --params, not",
+                                "--system");
+  }
   if ((command->options & KIWI_OPT_C2D) && !options->has_ts) {
     fprintf(stderr, "kiwi %s: --ts is required\nTry 'kiwi %s --help'.\n",
             command->name, command->name);
@@ -238,7 +258,7 @@ int kiwi_cli_parse(const kiwi_cli_command *command, int argc, char **argv,
                    kiwi_cli_options *options) {
   memset(options, 0, sizeof *options);
   options->format = command->default_format;
-  int seen[KIWI_KIND_HOLD + 1] = {0};
+  int seen[KIWI_KIND_FRICTION + 1] = {0};
   for (int i = 1; i < argc; ++i) {
     const char *arg = argv[i];
     if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
@@ -265,7 +285,13 @@ int kiwi_cli_parse(const kiwi_cli_command *command, int argc, char **argv,
     }
     const char *name = kiwi_cli_table[k].name;
     const char *value = equals != NULL ? equals + 1 : NULL;
-    if (value == NULL) {
+    int flag = kiwi_cli_table[k].kind >= KIWI_KIND_EXTENDED;
+    if (flag && value != NULL) {
+      return kiwi_cli_usage_error(command, "takes no value:", arg);
+    }
+    if (flag) {
+      value = "";
+    } else if (value == NULL) {
       if (i + 1 >= argc) {
         return kiwi_cli_usage_error(command, "missing value after", arg);
       }

@@ -1,0 +1,76 @@
+/*
+ * libkiwidrive: the extended (nonlinear) simulation of a Kiwi robot, with
+ * what the paper leaves for later work:
+ *
+ *   - the global pose (x, y, phi_z), integrated through T_robot(phi_z):
+ *         [x' y' phi_z']^T = blkdiag(R_G(phi_z), 1) T4 phi',
+ *     always on: it is where the robot actually goes;
+ *   - saturation: every motor voltage clipped to [-V_supply, V_supply];
+ *   - Coulomb friction at each wheel, smoothed so that CVODE stays
+ *     efficient, with an optional Stribeck peak:
+ *         tau_i(w) = (Tc_i + (Ts_i - Tc_i) exp(-(w / w_stribeck)^2))
+ *                    tanh(w / w_coulomb),
+ *     opposing the wheel speed w = phi_i' beside the viscous B_i phi_i'
+ *     (Ts_i = 0: no Stribeck term, tau_i = Tc_i tanh(w / w_coulomb)).
+ *
+ * The values come from the optional parameters V_supply, Tc_i, Ts_i,
+ * w_stribeck and w_coulomb (kiwi/params.h); each effect is switched on by
+ * the caller. With every effect off the states and outputs are those of
+ * kiwi_simulate on kiwi_model_create's model.
+ *
+ * States: the 9 of the linear model, then x (m), y (m), phi_z (rad).
+ * Outputs: the 12 of the linear model, then x, y, phi_z.
+ *
+ * Thread safety: every call creates and frees its own CVODE context.
+ */
+#ifndef KIWI_EXTENDED_H
+#define KIWI_EXTENDED_H
+
+#include <stddef.h>
+
+#include "kiwi/export.h"
+#include "kiwi/params.h"
+#include "kiwi/simulate.h"
+#include "kiwi/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define KIWI_EXTENDED_STATES 12u
+#define KIWI_EXTENDED_OUTPUTS 15u
+
+typedef struct kiwi_extended_options {
+  unsigned version; /* KIWI_EXTENDED_OPTIONS_VERSION */
+  int saturation;   /* nonzero: clip |u_i| to V_supply (which must be > 0) */
+  int friction;     /* nonzero: Coulomb (and Stribeck) friction */
+} kiwi_extended_options;
+
+#define KIWI_EXTENDED_OPTIONS_VERSION 1u
+#define KIWI_EXTENDED_OPTIONS_INIT {KIWI_EXTENDED_OPTIONS_VERSION, 0, 0}
+
+/* Fills *options with the defaults: every effect off. */
+KIWI_EXPORT void
+kiwi_extended_options_init(kiwi_extended_options *options);
+
+/*
+ * Simulates the robot of `params` from x(t[0]) = x0 (12 values: the 9
+ * linear states, then the pose x, y in m and phi_z in rad; NULL: at rest
+ * at the origin) with the input of kiwi/simulate.h, and writes y(t[k])
+ * (row k of y, 15 values) for the `count` times t, and the states into x
+ * (count x 12, may be NULL). ext NULL: every effect off; sim NULL: the
+ * default tolerances. Saturation asked for with V_supply = 0 is KIWI_EARG.
+ */
+KIWI_EXPORT int kiwi_simulate_extended(const kiwi_params *params,
+                                       const kiwi_extended_options *ext,
+                                       const double *x0,
+                                       const kiwi_input *input,
+                                       const double *t, size_t count,
+                                       const kiwi_sim_options *sim, double *y,
+                                       double *x, kiwi_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* KIWI_EXTENDED_H */
