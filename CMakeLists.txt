@@ -70,6 +70,7 @@ set(KIWI_SOURCES
   src/params_table.c
   src/status.c
   src/responses.c
+  src/cvode_session.c
   src/sim_driver.c
   src/simulate.c
   src/simulate_extended.c

@@ -10,12 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <cvode/cvode.h>
-#include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
-#include <sunmatrix/sunmatrix_dense.h>
-
+#include "cvode_session.h"
 #include "error.h"
 #include "sim_driver.h"
 
@@ -28,7 +23,7 @@ typedef struct kiwi__sim {
   double *u;                     /* m */
   int callback_status;           /* the last callback failure, or 0 */
   double callback_time;
-  char cvode_message[256];       /* CVODE's own words, for the error */
+  kiwi__cvode cvode;
 } kiwi__sim;
 
 /* The table row k with times[k] <= t < times[k + 1] (0 before the first
@@ -112,15 +107,6 @@ static int kiwi__jacobian(sunrealtype t, N_Vector x, N_Vector fx, SUNMatrix J,
   s->plant->jacobian(s->plant->model, N_VGetArrayPointer(x), SM_DATA_D(J),
                      (size_t)SM_ROWS_D(J));
   return 0;
-}
-
-/* CVODE's messages go into the error record, not to stderr */
-static void kiwi__cvode_message(int code, const char *module,
-                                const char *function, char *message,
-                                void *data) {
-  (void)code, (void)module, (void)function;
-  kiwi__sim *s = data;
-  (void)snprintf(s->cvode_message, sizeof s->cvode_message, "%s", message);
 }
 
 static int kiwi__check(size_t m, const kiwi_input *in, const double *t,
@@ -226,12 +212,7 @@ static int kiwi__cvode_fail(kiwi__sim *s, long flag, double t, const char *who,
                       s->callback_status == -2 ? "a value is not finite"
                                                : "it returned an error");
   }
-  char *name = CVodeGetReturnFlagName(flag);
-  int status = kiwi__fail(err, KIWI_ENUMERIC, "%s: CVODE %s at t = %.17g s: %s",
-                          who, name != NULL ? name : "failure", t,
-                          s->cvode_message);
-  free(name);
-  return status;
+  return kiwi__cvode_error(&s->cvode, flag, t, who, err);
 }
 
 int kiwi__simulate_plant(const kiwi__plant *plant, const double *x0,
@@ -255,37 +236,17 @@ int kiwi__simulate_plant(const kiwi__plant *plant, const double *x0,
   s.input = input;
   s.n = n;
   s.m = m;
-  s.u = malloc(2 * m * sizeof(double)); /* the rhs's, then the outputs' */
-  SUNContext ctx = NULL;
-  N_Vector state = NULL;
-  SUNMatrix J = NULL;
-  SUNLinearSolver solver = NULL;
-  void *cvode = NULL;
-  if (s.u == NULL || SUNContext_Create(NULL, &ctx) != 0 ||
-      (state = N_VNew_Serial((sunindextype)n, ctx)) == NULL ||
-      (J = SUNDenseMatrix((sunindextype)n, (sunindextype)n, ctx)) == NULL ||
-      (solver = SUNLinSol_Dense(state, J, ctx)) == NULL ||
-      (cvode = CVodeCreate(CV_BDF, ctx)) == NULL) {
-    status = kiwi__fail(err, KIWI_ENOMEM, "%s: cannot set up CVODE", who);
+  /* the rhs's inputs, then the outputs' (at least one, for m = 0) */
+  s.u = malloc((2 * m + 1) * sizeof(double));
+  if (s.u == NULL) {
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate %zu inputs", who,
+                      m);
   }
+  status = kiwi__cvode_open(&s.cvode, n, kiwi__rhs, kiwi__jacobian, &s, opt,
+                            t[0], x0, who, err);
+  void *cvode = s.cvode.mem;
+  N_Vector state = s.cvode.state;
   double *xv = state != NULL ? N_VGetArrayPointer(state) : NULL;
-  for (size_t i = 0; status == KIWI_OK && i < n; ++i) {
-    xv[i] = x0 != NULL ? x0[i] : 0.0;
-    if (!isfinite(xv[i])) {
-      status = kiwi__fail(err, KIWI_EARG, "%s: x0[%zu] is not finite", who, i);
-    }
-  }
-  if (status == KIWI_OK &&
-      (CVodeInit(cvode, kiwi__rhs, t[0], state) != CV_SUCCESS ||
-       CVodeSStolerances(cvode, opt->rtol, opt->atol) != CV_SUCCESS ||
-       CVodeSetUserData(cvode, &s) != CV_SUCCESS ||
-       CVodeSetErrHandlerFn(cvode, kiwi__cvode_message, &s) != CV_SUCCESS ||
-       CVodeSetLinearSolver(cvode, solver, J) != CV_SUCCESS ||
-       CVodeSetJacFn(cvode, kiwi__jacobian) != CV_SUCCESS ||
-       CVodeSetMaxNumSteps(cvode, opt->max_steps) != CV_SUCCESS)) {
-    status = kiwi__fail(err, KIWI_ENUMERIC, "%s: CVODE set-up failed: %s", who,
-                        s.cvode_message);
-  }
   /* the first output: the initial state */
   if (status == KIWI_OK) {
     if (kiwi__input(&s, t[0], 0, s.u) != 0) {
@@ -340,11 +301,7 @@ int kiwi__simulate_plant(const kiwi__plant *plant, const double *x0,
       now = end;
     }
   }
-  CVodeFree(&cvode);
-  SUNLinSolFree(solver);
-  SUNMatDestroy(J);
-  N_VDestroy(state);
-  SUNContext_Free(&ctx);
+  kiwi__cvode_close(&s.cvode);
   free(s.u);
   return status;
 }

@@ -1,0 +1,46 @@
+/*
+ * Private: one CVODE integrator (BDF, Newton, dense direct solver with a
+ * caller's Jacobian) and its SUNDIALS objects, opened and closed together.
+ * CVODE's own messages are kept for the error record instead of going to
+ * stderr.
+ */
+#ifndef KIWI_SRC_CVODE_SESSION_H
+#define KIWI_SRC_CVODE_SESSION_H
+
+#include <stddef.h>
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include "kiwi/simulate.h"
+
+typedef struct kiwi__cvode {
+  SUNContext ctx;
+  N_Vector state;
+  SUNMatrix J;
+  SUNLinearSolver solver;
+  void *mem;
+  char message[256]; /* CVODE's last message */
+} kiwi__cvode;
+
+/*
+ * Opens an integrator of n states from x(t0) = x0 (n values, NULL: zero)
+ * with the options' tolerances and step limit; rhs and jacobian get
+ * user_data. On failure everything is closed again and *c is zeroed.
+ */
+int kiwi__cvode_open(kiwi__cvode *c, size_t n, CVRhsFn rhs, CVLsJacFn jacobian,
+                     void *user_data, const kiwi_sim_options *options,
+                     double t0, const double *x0, const char *who,
+                     kiwi_error *err);
+
+/* Closes what kiwi__cvode_open opened; a zeroed *c is fine. */
+void kiwi__cvode_close(kiwi__cvode *c);
+
+/* KIWI_ENUMERIC with CVODE's flag name, the time and CVODE's message. */
+int kiwi__cvode_error(const kiwi__cvode *c, long flag, double t,
+                      const char *who, kiwi_error *err);
+
+#endif /* KIWI_SRC_CVODE_SESSION_H */
