@@ -28,6 +28,9 @@ find_library(KIWI_SLICOT slicot REQUIRED)
 # SUNDIALS (CVODE, serial vectors, dense matrix and solver) by its CMake
 # package, as Debian's libsundials-dev installs it.
 find_package(SUNDIALS REQUIRED)
+# kiwi_live's locks (C11 <threads.h>)
+set(THREADS_PREFER_PTHREAD_FLAG ON)
+find_package(Threads REQUIRED)
 pkg_check_modules(LAPACK REQUIRED IMPORTED_TARGET lapack)
 
 
@@ -74,6 +77,7 @@ set(KIWI_SOURCES
   src/sim_driver.c
   src/simulate.c
   src/simulate_extended.c
+  src/live.c
   src/step_plan.c
   src/stepper.c
   src/version.c)
@@ -116,7 +120,7 @@ foreach(target kiwi kiwi_static)
     PRIVATE src)
   target_link_libraries(${target} PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial
     SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense ${KIWI_SLICOT} PkgConfig::LAPACKE
-    PkgConfig::LAPACK $<BUILD_INTERFACE:kiwi_warnings>)
+    PkgConfig::LAPACK Threads::Threads $<BUILD_INTERFACE:kiwi_warnings>)
   if(KIWI_LIBM)
     target_link_libraries(${target} PRIVATE ${KIWI_LIBM})
   endif()

@@ -29,6 +29,7 @@
 #include "kiwi/sampling.h"
 #include "kiwi/simulate.h"
 #include "kiwi/extended.h"
+#include "kiwi/live.h"
 #include "kiwi/status.h"
 #include "kiwi/stepper.h"
 #include "kiwi/transfer.h"

@@ -8,6 +8,7 @@
 
 #include <stddef.h>
 
+#include "kiwi/extended.h"
 #include "kiwi/simulate.h"
 
 typedef struct kiwi__plant {
@@ -32,6 +33,16 @@ int kiwi__simulate_plant(const kiwi__plant *plant, const double *x0,
                          const kiwi_input *input, const double *t,
                          size_t count, const kiwi_sim_options *options,
                          double *y, double *x, const char *who,
+                         kiwi_error *err);
+
+/* The plant of the continuous `sys` (kept by pointer, not copied). */
+void kiwi__lti_plant(kiwi__plant *plant, const kiwi_lti *sys);
+
+/* The plant of the extended model of `params`; its model is malloc'd into
+ * *storage, for the caller to free(). */
+int kiwi__extended_plant(kiwi__plant *plant, void **storage,
+                         const kiwi_params *params,
+                         const kiwi_extended_options *ext, const char *who,
                          kiwi_error *err);
 
 #endif /* KIWI_SRC_SIM_DRIVER_H */

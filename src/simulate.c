@@ -59,6 +59,13 @@ static void kiwi__lti_output(const void *model, const double *x,
                kiwi_lti_outputs(sys), y);
 }
 
+void kiwi__lti_plant(kiwi__plant *plant, const kiwi_lti *sys) {
+  kiwi__plant lti = {kiwi_lti_states(sys), kiwi_lti_inputs(sys),
+                     kiwi_lti_outputs(sys), sys, kiwi__lti_rhs,
+                     kiwi__lti_jacobian, kiwi__lti_output};
+  *plant = lti;
+}
+
 int kiwi_simulate(const kiwi_lti *sys, const double *x0,
                   const kiwi_input *input, const double *t, size_t count,
                   const kiwi_sim_options *options, double *y, double *x,
@@ -71,9 +78,8 @@ int kiwi_simulate(const kiwi_lti *sys, const double *x0,
     return kiwi__fail(err, KIWI_EARG,
                       "%s: the system is discrete: use kiwi_dlsim", who);
   }
-  kiwi__plant plant = {kiwi_lti_states(sys), kiwi_lti_inputs(sys),
-                       kiwi_lti_outputs(sys), sys, kiwi__lti_rhs,
-                       kiwi__lti_jacobian, kiwi__lti_output};
+  kiwi__plant plant;
+  kiwi__lti_plant(&plant, sys);
   return kiwi__simulate_plant(&plant, x0, input, t, count, options, y, x, who,
                               err);
 }

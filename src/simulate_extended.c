@@ -7,6 +7,7 @@
  * A6 = Mt^-1 diag(kt).
  */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "error.h"
@@ -175,26 +176,47 @@ static int kiwi__extended_setup(kiwi__extended *e, const kiwi_params *params,
   return KIWI_OK;
 }
 
+int kiwi__extended_plant(kiwi__plant *plant, void **storage,
+                         const kiwi_params *params,
+                         const kiwi_extended_options *ext, const char *who,
+                         kiwi_error *err) {
+  if (params == NULL) {
+    return kiwi__fail(err, KIWI_EARG, "%s: params is NULL", who);
+  }
+  kiwi__extended *e = malloc(sizeof *e);
+  if (e == NULL) {
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate the model", who);
+  }
+  kiwi_extended_options off = KIWI_EXTENDED_OPTIONS_INIT;
+  int status =
+      kiwi__extended_setup(e, params, ext != NULL ? ext : &off, who, err);
+  if (status != KIWI_OK) {
+    free(e);
+    return status;
+  }
+  kiwi__plant extended = {NE,           NU,
+                          NP,           e,
+                          kiwi__ext_rhs, kiwi__ext_jacobian,
+                          kiwi__ext_output};
+  *plant = extended;
+  *storage = e;
+  return KIWI_OK;
+}
+
 int kiwi_simulate_extended(const kiwi_params *params,
                            const kiwi_extended_options *ext, const double *x0,
                            const kiwi_input *input, const double *t,
                            size_t count, const kiwi_sim_options *sim,
                            double *y, double *x, kiwi_error *err) {
   const char *who = "kiwi_simulate_extended";
-  if (params == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "%s: params is NULL", who);
-  }
-  kiwi_extended_options off = KIWI_EXTENDED_OPTIONS_INIT;
-  kiwi__extended e;
-  int status =
-      kiwi__extended_setup(&e, params, ext != NULL ? ext : &off, who, err);
+  kiwi__plant plant;
+  void *storage = NULL;
+  int status = kiwi__extended_plant(&plant, &storage, params, ext, who, err);
   if (status != KIWI_OK) {
     return status;
   }
-  kiwi__plant plant = {NE,          NU,
-                       NP,          &e,
-                       kiwi__ext_rhs, kiwi__ext_jacobian,
-                       kiwi__ext_output};
-  return kiwi__simulate_plant(&plant, x0, input, t, count, sim, y, x, who,
-                              err);
+  status = kiwi__simulate_plant(&plant, x0, input, t, count, sim, y, x, who,
+                                err);
+  free(storage);
+  return status;
 }

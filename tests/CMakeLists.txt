@@ -22,7 +22,8 @@ set(KIWI_UNIT_TESTS
   test_lti_json
   test_sampling
   test_simulate
-  test_extended)
+  test_extended
+  test_live)
 
 foreach(name ${KIWI_UNIT_TESTS})
   add_executable(${name} ${name}.c)
@@ -32,6 +33,7 @@ foreach(name ${KIWI_UNIT_TESTS})
   target_compile_definitions(${name} PRIVATE KIWI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME ${name} COMMAND ${name})
 endforeach()
+target_link_libraries(test_live PRIVATE Threads::Threads)
 
 if(KIWI_BUILD_CLI)
   foreach(name test_cli test_cli_sim)

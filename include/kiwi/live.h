@@ -1,0 +1,91 @@
+/*
+ * libkiwidrive: a live simulation, the paper's "continuous simulation on
+ * which the user changes the inputs while it runs": one object that a
+ * producer thread feeds with inputs and commands while a consumer thread
+ * advances it and reads its state.
+ *
+ * Concurrency: every function below may be called from any thread at any
+ * time, including while another thread is inside kiwi_live_advance, except
+ * kiwi_live_free, which must come after every other call has returned.
+ * Two kiwi_live_advance calls at once are safe but run one after the
+ * other. Inputs, pause, resume and reset take effect at the start of the
+ * next advance (or of the one under way, if it has not started
+ * integrating); kiwi_live_read returns the state at the end of the last
+ * finished advance, never a half-updated one.
+ *
+ * Internally: CVODE (BDF, dense) integrates continuously across advances;
+ * a new input or a reset restarts it (CVodeReInit) at the current time, so
+ * an input jump is never smeared over a step.
+ */
+#ifndef KIWI_LIVE_H
+#define KIWI_LIVE_H
+
+#include <stddef.h>
+
+#include "kiwi/export.h"
+#include "kiwi/extended.h"
+#include "kiwi/lti.h"
+#include "kiwi/simulate.h"
+#include "kiwi/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct kiwi_live kiwi_live;
+
+/* A live simulation of the continuous `sys` (copied), at rest at t = 0 s
+ * with zero inputs. sim NULL: the default tolerances. */
+KIWI_EXPORT int kiwi_live_create(kiwi_live **out, const kiwi_lti *sys,
+                                 const kiwi_sim_options *sim,
+                                 kiwi_error *err);
+
+/* The same for the extended model of a robot (kiwi/extended.h): 12
+ * states, 3 inputs, 15 outputs (the last three the pose). ext NULL: every
+ * effect off. */
+KIWI_EXPORT int kiwi_live_create_extended(kiwi_live **out,
+                                          const kiwi_params *params,
+                                          const kiwi_extended_options *ext,
+                                          const kiwi_sim_options *sim,
+                                          kiwi_error *err);
+
+KIWI_EXPORT void kiwi_live_free(kiwi_live *live);
+
+/* Sizes: states n, inputs m, outputs p. */
+KIWI_EXPORT size_t kiwi_live_states(const kiwi_live *live);
+KIWI_EXPORT size_t kiwi_live_inputs(const kiwi_live *live);
+KIWI_EXPORT size_t kiwi_live_outputs(const kiwi_live *live);
+
+/* The input from now on: m finite values (V for the Kiwi model). */
+KIWI_EXPORT int kiwi_live_set_input(kiwi_live *live, const double *u,
+                                    size_t m, kiwi_error *err);
+
+/* Advances the simulated time by dt >= 0 s (finite). While paused it
+ * returns at once and the time stays. CVODE failures: KIWI_ENUMERIC with
+ * CVODE's flag name; the simulation then stays at its last good state. */
+KIWI_EXPORT int kiwi_live_advance(kiwi_live *live, double dt,
+                                  kiwi_error *err);
+
+/*
+ * The time (s) and, where the pointers are not NULL, the states (x, at
+ * least n values) and outputs (y, at least p values) at the end of the
+ * last advance. Capacities are in doubles.
+ */
+KIWI_EXPORT int kiwi_live_read(kiwi_live *live, double *t, double *x,
+                               size_t x_capacity, double *y,
+                               size_t y_capacity, kiwi_error *err);
+
+/* Stops the simulated clock: advances do nothing until resumed. */
+KIWI_EXPORT void kiwi_live_pause(kiwi_live *live);
+KIWI_EXPORT void kiwi_live_resume(kiwi_live *live);
+/* Nonzero while paused. */
+KIWI_EXPORT int kiwi_live_paused(kiwi_live *live);
+
+/* Back to rest at t = 0 with zero inputs (the pause state is kept). */
+KIWI_EXPORT void kiwi_live_reset(kiwi_live *live);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* KIWI_LIVE_H */
