@@ -35,11 +35,13 @@ char *slurp(const char *path) {
 }
 
 /* Runs `kiwi ARGS` (ARGS are shell words) from the source directory. */
-run kiwi(const char *args) {
-  char command[4096];
+run kiwi(const char *args) { return kiwi_fed("true", args); }
+
+run kiwi_fed(const char *producer, const char *args) {
+  char command[8192];
   snprintf(command, sizeof command,
-           "cd '%s' && '%s' %s >'%s/out' 2>'%s/err' </dev/null",
-           KIWI_SOURCE_DIR, KIWI_CLI, args, KIWI_TEST_TMP, KIWI_TEST_TMP);
+           "cd '%s' && (%s) | '%s' %s >'%s/out' 2>'%s/err'", KIWI_SOURCE_DIR,
+           producer, KIWI_CLI, args, KIWI_TEST_TMP, KIWI_TEST_TMP);
   int raw = system(command);
   assert_true(raw != -1 && WIFEXITED(raw));
   run r;

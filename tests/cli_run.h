@@ -16,8 +16,11 @@ typedef struct run {
 char *slurp(const char *path);
 
 /* Runs `kiwi ARGS` (ARGS are shell words) from the source directory, with
- * stdin from /dev/null. */
+ * an empty stdin. */
 run kiwi(const char *args);
+
+/* The same with stdin from the shell command `producer` (a pipe). */
+run kiwi_fed(const char *producer, const char *args);
 
 void run_free(run *r);
 

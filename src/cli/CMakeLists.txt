@@ -5,6 +5,7 @@ add_executable(kiwi_cli
   cmd_analyze.c
   cmd_c2d.c
   cmd_frequency.c
+  cmd_live.c
   cmd_model.c
   cmd_params.c
   cmd_response.c
@@ -15,5 +16,5 @@ add_executable(kiwi_cli
 set_target_properties(kiwi_cli PROPERTIES
   OUTPUT_NAME kiwi
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-target_link_libraries(kiwi_cli PRIVATE kiwi kiwi_warnings ${KIWI_LIBM})
+target_link_libraries(kiwi_cli PRIVATE kiwi kiwi_warnings Threads::Threads ${KIWI_LIBM})
 install(TARGETS kiwi_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

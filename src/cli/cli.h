@@ -25,7 +25,9 @@ enum {
   KIWI_OPT_FREQ = 4,   /* --w, --w-min, --w-max, --points */
   KIWI_OPT_C2D = 8,    /* --ts, --method, --prewarp */
   KIWI_OPT_SIM = 16,   /* --t-end, --dt, --rtol, --atol */
-  KIWI_OPT_TABLE = 32  /* --input, --hold */
+  KIWI_OPT_TABLE = 32, /* --input, --hold */
+  KIWI_OPT_EXTENDED = 64, /* --extended, --saturation, --friction */
+  KIWI_OPT_LIVE = 128     /* --speed, --rate */
 };
 
 typedef struct kiwi_cli_options {
@@ -44,6 +46,8 @@ typedef struct kiwi_cli_options {
   const char *input_path; /* --input */
   int linear;             /* --hold linear */
   int extended, saturation, friction; /* --extended, --saturation, ... */
+  double speed, rate; /* -, Hz; valid when has_speed, has_rate */
+  int has_speed, has_rate;
   int help;
 } kiwi_cli_options;
 
@@ -69,6 +73,7 @@ extern const kiwi_cli_command kiwi_cli_c2d;
 extern const kiwi_cli_command kiwi_cli_step;
 extern const kiwi_cli_command kiwi_cli_impulse;
 extern const kiwi_cli_command kiwi_cli_sim;
+extern const kiwi_cli_command kiwi_cli_live;
 
 /*
  * Reads argv[1..argc-1] of a command into *options. Returns -1 to go on, or
@@ -102,6 +107,18 @@ int kiwi_cli_load_params(const kiwi_cli_options *options, kiwi_params **out,
  * of --params FILE (or of the built-in Ethon). */
 int kiwi_cli_load_system(const kiwi_cli_options *options, kiwi_lti **out,
                          kiwi_error *err);
+
+/* For the simulating commands: the system (for sizes and names), and with
+ * --extended the robot's parameters too (*params stays NULL otherwise). */
+int kiwi_cli_load_simulated(const kiwi_cli_options *options, kiwi_lti **sys,
+                            kiwi_params **params, kiwi_error *err);
+
+/* The CSV header "t,<output names>" (and ",x,y,phi_z" when extended);
+ * returns the number of output columns. */
+size_t kiwi_cli_signal_header(FILE *out, const kiwi_lti *sys, int extended);
+
+/* One CSV row: t, then p values, %.17g. */
+void kiwi_cli_signal_row(FILE *out, double t, const double *y, size_t p);
 
 /* What the options name, for headings: the file, or the built-in Ethon. */
 const char *kiwi_cli_source(const kiwi_cli_options *options);

@@ -83,32 +83,10 @@ static int kiwi_cli_sim_grid(const kiwi_cli_options *options,
 static void kiwi_cli_sim_print(const kiwi_lti *sys, int extended,
                                const double *t, const double *y,
                                size_t count) {
-  static const char *const pose[3] = {"x", "y", "phi_z"};
-  size_t linear = kiwi_lti_outputs(sys), p = linear + (extended ? 3 : 0);
-  fputc('t', stdout);
-  for (size_t i = 0; i < p; ++i) {
-    fprintf(stdout, ",%s",
-            i < linear ? kiwi_lti_name(sys, KIWI_LTI_OUTPUT, i)
-                       : pose[i - linear]);
-  }
-  fputc('\n', stdout);
+  size_t p = kiwi_cli_signal_header(stdout, sys, extended);
   for (size_t k = 0; k < count; ++k) {
-    fprintf(stdout, "%.17g", t[k]);
-    for (size_t i = 0; i < p; ++i) {
-      fprintf(stdout, ",%.17g", y[k * p + i]);
-    }
-    fputc('\n', stdout);
+    kiwi_cli_signal_row(stdout, t[k], y + k * p, p);
   }
-}
-
-/* The system (for its sizes and names) and, for --extended, the robot. */
-static int kiwi_cli_sim_load(const kiwi_cli_options *options, kiwi_lti **sys,
-                             kiwi_params **params, kiwi_error *err) {
-  if (!options->extended) {
-    return kiwi_cli_load_system(options, sys, err);
-  }
-  int status = kiwi_cli_load_params(options, params, err);
-  return status == KIWI_OK ? kiwi_model_create(sys, *params, err) : status;
 }
 
 static int kiwi_cli_sim_run(const kiwi_cli_options *options) {
@@ -117,7 +95,7 @@ static int kiwi_cli_sim_run(const kiwi_cli_options *options) {
   kiwi_params *params = NULL;
   double *times = NULL, *values = NULL, *grid = NULL, *y = NULL;
   size_t rows = 0, count = 0;
-  int status = kiwi_cli_sim_load(options, &sys, &params, &err);
+  int status = kiwi_cli_load_simulated(options, &sys, &params, &err);
   if (status == KIWI_OK && kiwi_lti_ts(sys) != 0.0) {
     status = kiwi_cli_error(&err, KIWI_EARG,
                             "the system is sampled every %g s: kiwi sim "
@@ -189,5 +167,6 @@ const kiwi_cli_command kiwi_cli_sim = {
     kiwi_cli_sim_usage,
     KIWI_FORMAT_CSV,
     KIWI_FORMAT_CSV,
-    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_SIM | KIWI_OPT_TABLE,
+    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_SIM | KIWI_OPT_TABLE |
+        KIWI_OPT_EXTENDED,
     kiwi_cli_sim_run};

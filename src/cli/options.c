@@ -30,6 +30,8 @@ typedef enum kiwi_cli_kind {
   KIWI_KIND_ATOL,
   KIWI_KIND_INPUT,
   KIWI_KIND_HOLD,
+  KIWI_KIND_SPEED,
+  KIWI_KIND_RATE,
   /* flags, without a value, from here on */
   KIWI_KIND_EXTENDED,
   KIWI_KIND_SATURATION,
@@ -57,9 +59,11 @@ static const struct {
     {"--atol", KIWI_OPT_SIM, KIWI_KIND_ATOL},
     {"--input", KIWI_OPT_TABLE, KIWI_KIND_INPUT},
     {"--hold", KIWI_OPT_TABLE, KIWI_KIND_HOLD},
-    {"--extended", KIWI_OPT_TABLE, KIWI_KIND_EXTENDED},
-    {"--saturation", KIWI_OPT_TABLE, KIWI_KIND_SATURATION},
-    {"--friction", KIWI_OPT_TABLE, KIWI_KIND_FRICTION},
+    {"--speed", KIWI_OPT_LIVE, KIWI_KIND_SPEED},
+    {"--rate", KIWI_OPT_LIVE, KIWI_KIND_RATE},
+    {"--extended", KIWI_OPT_EXTENDED, KIWI_KIND_EXTENDED},
+    {"--saturation", KIWI_OPT_EXTENDED, KIWI_KIND_SATURATION},
+    {"--friction", KIWI_OPT_EXTENDED, KIWI_KIND_FRICTION},
 };
 #define KIWI_CLI_TABLE_SIZE (sizeof kiwi_cli_table / sizeof kiwi_cli_table[0])
 
@@ -173,6 +177,23 @@ static int kiwi_cli_set(const kiwi_cli_command *command, kiwi_cli_kind kind,
       return kiwi_cli_usage_error(command, "empty file name for", name);
     }
     options->input_path = value;
+    return -1;
+  case KIWI_KIND_SPEED:
+    if (kiwi_cli_number(value, &number) != 0 || number <= 0.0) {
+      return kiwi_cli_usage_error(command, "--speed needs a factor > 0, not",
+                                  value);
+    }
+    options->speed = number;
+    options->has_speed = 1;
+    return -1;
+  case KIWI_KIND_RATE:
+    if (kiwi_cli_number(value, &number) != 0 || number <= 0.0 ||
+        number > 1000.0) {
+      return kiwi_cli_usage_error(
+          command, "--rate needs a rate in Hz, > 0 and <= 1000, not", value);
+    }
+    options->rate = number;
+    options->has_rate = 1;
     return -1;
   case KIWI_KIND_EXTENDED:
   case KIWI_KIND_SATURATION:
@@ -362,4 +383,14 @@ int kiwi_cli_finish(void) {
     return KIWI_EXIT_NUMERIC;
   }
   return KIWI_EXIT_OK;
+}
+
+/* The system (for its sizes and names) and, for --extended, the robot. */
+int kiwi_cli_load_simulated(const kiwi_cli_options *options, kiwi_lti **sys,
+                            kiwi_params **params, kiwi_error *err) {
+  if (!options->extended) {
+    return kiwi_cli_load_system(options, sys, err);
+  }
+  int status = kiwi_cli_load_params(options, params, err);
+  return status == KIWI_OK ? kiwi_model_create(sys, *params, err) : status;
 }

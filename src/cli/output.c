@@ -134,3 +134,24 @@ char *kiwi_cli_text_complex(char *dst, size_t capacity, double re,
   }
   return dst;
 }
+
+size_t kiwi_cli_signal_header(FILE *out, const kiwi_lti *sys, int extended) {
+  static const char *const pose[3] = {"x", "y", "phi_z"};
+  size_t linear = kiwi_lti_outputs(sys), p = linear + (extended ? 3 : 0);
+  fputc('t', out);
+  for (size_t i = 0; i < p; ++i) {
+    fprintf(out, ",%s",
+            i < linear ? kiwi_lti_name(sys, KIWI_LTI_OUTPUT, i)
+                       : pose[i - linear]);
+  }
+  fputc('\n', out);
+  return p;
+}
+
+void kiwi_cli_signal_row(FILE *out, double t, const double *y, size_t p) {
+  fprintf(out, "%.17g", t);
+  for (size_t i = 0; i < p; ++i) {
+    fprintf(out, ",%.17g", y[i]);
+  }
+  fputc('\n', out);
+}

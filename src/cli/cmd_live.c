@@ -1,0 +1,270 @@
+/*
+ * `kiwi live`: a live simulation in step with the wall clock. A reader
+ * thread takes commands from standard input and feeds the kiwi_live
+ * object; the main thread advances it by --speed times the wall time that
+ * passed and prints the outputs --rate times a second. Bad command lines
+ * and a closed stdin leave the run going.
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include <math.h>
+#include <stdatomic.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <threads.h>
+#include <time.h>
+
+#include "cli.h"
+
+static const char kiwi_cli_live_usage[] =
+    "Usage: kiwi live [--speed S] [--rate HZ] [--t-end T] [--rtol R] "
+    "[--atol A]\n"
+    "                 [--extended] [--saturation] [--friction]\n"
+    "                 [--params FILE | --system FILE.json]\n"
+    "\n"
+    "Runs the Kiwi model of FILE (default: the built-in MOGI Ethon), or any\n"
+    "continuous system given as JSON, from rest with zero inputs, in step\n"
+    "with the wall clock, and prints the outputs as CSV (a header row t,\n"
+    "then the output names) HZ times a second. Commands on standard input,\n"
+    "one a line:\n"
+    "\n"
+    "  u U1 U2 U3   the inputs from now on (one number per input, V)\n"
+    "  pause        stop the simulated clock\n"
+    "  resume       start it again\n"
+    "  reset        back to rest at t = 0 with zero inputs\n"
+    "  quit         end the run\n"
+    "\n"
+    "A bad line gets a message on stderr and the run goes on; so does a\n"
+    "closed standard input.\n"
+    "\n"
+    "  --speed S   simulated seconds per wall-clock second (default 1)\n"
+    "  --rate HZ   output lines per wall-clock second (default 10, <= 1000)\n"
+    "  --t-end T   end when the simulated time reaches T s (default: at quit)\n"
+    "  --rtol R    CVODE's relative tolerance (default 1e-9)\n"
+    "  --atol A    CVODE's absolute tolerance (default 1e-12)\n"
+    "  --extended, --saturation, --friction\n"
+    "              the extended model, as in kiwi sim (adds x,y,phi_z)\n"
+    "\n"
+    "Exit status: 0 success, 1 numerical failure, 2 bad usage.\n";
+
+typedef struct kiwi_cli_live_run {
+  kiwi_live *live;
+  size_t m;
+  atomic_int quit;          /* set by the reader: end the run */
+  atomic_int reader_done;   /* the reader has returned */
+} kiwi_cli_live_run;
+
+/* One command line; messages name the line. */
+static void kiwi_cli_live_command(kiwi_cli_live_run *run, char *line,
+                                  long number) {
+  char *save = NULL;
+  char *word = strtok_r(line, " \t\r\n", &save);
+  if (word == NULL || word[0] == '#') {
+    return;
+  }
+  if (strcmp(word, "u") == 0) {
+    double u[64];
+    size_t count = 0;
+    char *value;
+    while ((value = strtok_r(NULL, " \t\r\n", &save)) != NULL) {
+      if (count == run->m || count == 64 ||
+          kiwi_cli_number(value, &u[count]) != 0) {
+        fprintf(stderr,
+                "kiwi live: stdin line %ld: %s: want u and %zu finite "
+                "numbers\n",
+                number, count == run->m ? "too many values" : value, run->m);
+        return;
+      }
+      ++count;
+    }
+    kiwi_error err = KIWI_ERROR_INIT;
+    if (kiwi_live_set_input(run->live, u, count, &err) != KIWI_OK) {
+      fprintf(stderr, "kiwi live: stdin line %ld: %s\n", number, err.message);
+    }
+    return;
+  }
+  static const char *const names[4] = {"pause", "resume", "reset", "quit"};
+  for (int k = 0; k < 4; ++k) {
+    if (strcmp(word, names[k]) == 0) {
+      if (strtok_r(NULL, " \t\r\n", &save) != NULL) {
+        fprintf(stderr, "kiwi live: stdin line %ld: %s takes no value\n",
+                number, word);
+      } else if (k == 0) {
+        kiwi_live_pause(run->live);
+      } else if (k == 1) {
+        kiwi_live_resume(run->live);
+      } else if (k == 2) {
+        kiwi_live_reset(run->live);
+      } else {
+        atomic_store(&run->quit, 1);
+      }
+      return;
+    }
+  }
+  fprintf(stderr,
+          "kiwi live: stdin line %ld: unknown command '%.40s' (want u U1 .. "
+          "U%zu, pause, resume, reset or quit)\n",
+          number, word, run->m);
+}
+
+static int kiwi_cli_live_reader(void *arg) {
+  kiwi_cli_live_run *run = arg;
+  char line[4096];
+  long number = 0;
+  while (!atomic_load(&run->quit) && fgets(line, sizeof line, stdin) != NULL) {
+    ++number;
+    size_t length = strlen(line);
+    if (length == sizeof line - 1 && line[length - 1] != '\n') {
+      int c;
+      while ((c = getchar()) != EOF && c != '\n') {
+      }
+      fprintf(stderr, "kiwi live: stdin line %ld: longer than %zu bytes\n",
+              number, sizeof line - 2);
+      continue;
+    }
+    kiwi_cli_live_command(run, line, number);
+  }
+  if (!atomic_load(&run->quit)) {
+    fputs("kiwi live: standard input closed; running on (--t-end or a "
+          "signal ends it)\n",
+          stderr);
+  }
+  atomic_store(&run->reader_done, 1);
+  return 0;
+}
+
+static double kiwi_cli_now(void) {
+  struct timespec now;
+  clock_gettime(CLOCK_MONOTONIC, &now);
+  return (double)now.tv_sec + 1e-9 * (double)now.tv_nsec;
+}
+
+static void kiwi_cli_sleep_until(double when) {
+  struct timespec at;
+  at.tv_sec = (time_t)floor(when);
+  at.tv_nsec = (long)((when - floor(when)) * 1e9);
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &at, NULL) != 0) {
+  }
+}
+
+/* Advances with the wall clock and prints until quit or --t-end. */
+static int kiwi_cli_live_loop(const kiwi_cli_options *options,
+                              kiwi_cli_live_run *run, double *y, size_t p,
+                              kiwi_error *err) {
+  double speed = options->has_speed ? options->speed : 1.0;
+  double period = 1.0 / (options->has_rate ? options->rate : 10.0);
+  double t = 0.0, last = kiwi_cli_now(), tick = last;
+  int status = kiwi_live_read(run->live, &t, NULL, 0, y, p, err);
+  if (status == KIWI_OK) {
+    kiwi_cli_signal_row(stdout, t, y, p);
+    fflush(stdout);
+  }
+  while (status == KIWI_OK && !atomic_load(&run->quit) &&
+         !(options->has_t_end && t >= options->t_end)) {
+    tick += period;
+    kiwi_cli_sleep_until(tick);
+    double now = kiwi_cli_now(), dt = speed * (now - last);
+    last = now;
+    if (options->has_t_end && !kiwi_live_paused(run->live)) {
+      dt = fmin(dt, options->t_end - t); /* land on --t-end exactly */
+    }
+    status = kiwi_live_advance(run->live, fmax(dt, 0.0), err);
+    if (status == KIWI_OK) {
+      status = kiwi_live_read(run->live, &t, NULL, 0, y, p, err);
+    }
+    if (status == KIWI_OK) {
+      kiwi_cli_signal_row(stdout, t, y, p);
+      if (fflush(stdout) != 0) {
+        break; /* the reader of our output has gone */
+      }
+    }
+  }
+  return status;
+}
+
+static int kiwi_cli_live_create(const kiwi_cli_options *options,
+                                const kiwi_lti *sys,
+                                const kiwi_params *params, kiwi_live **live,
+                                kiwi_error *err) {
+  kiwi_sim_options sim = KIWI_SIM_OPTIONS_INIT;
+  sim.rtol = options->has_rtol ? options->rtol : sim.rtol;
+  sim.atol = options->has_atol ? options->atol : sim.atol;
+  if (options->has_dt) {
+    return kiwi_cli_error(err, KIWI_EARG,
+                          "kiwi live has no --dt: the output comes --rate "
+                          "times a second");
+  }
+  if (!options->extended) {
+    return kiwi_live_create(live, sys, &sim, err);
+  }
+  kiwi_extended_options ext = KIWI_EXTENDED_OPTIONS_INIT;
+  ext.saturation = options->saturation;
+  ext.friction = options->friction;
+  return kiwi_live_create_extended(live, params, &ext, &sim, err);
+}
+
+static int kiwi_cli_live_run_command(const kiwi_cli_options *options) {
+  kiwi_error err = KIWI_ERROR_INIT;
+  kiwi_lti *sys = NULL;
+  kiwi_params *params = NULL;
+  kiwi_cli_live_run run;
+  memset(&run, 0, sizeof run);
+  atomic_init(&run.quit, 0);
+  atomic_init(&run.reader_done, 0);
+  int status = kiwi_cli_load_simulated(options, &sys, &params, &err);
+  if (status == KIWI_OK) {
+    status = kiwi_cli_live_create(options, sys, params, &run.live, &err);
+  }
+  double *y = NULL;
+  size_t p = 0;
+  if (status == KIWI_OK) {
+    run.m = kiwi_live_inputs(run.live);
+    p = kiwi_live_outputs(run.live);
+    y = malloc((p + 1) * sizeof(double));
+    if (y == NULL) {
+      status = kiwi_cli_error(&err, KIWI_ENOMEM, "cannot allocate outputs");
+    }
+  }
+  thrd_t reader;
+  int reading = 0;
+  if (status == KIWI_OK) {
+    (void)kiwi_cli_signal_header(stdout, sys, options->extended);
+    if (thrd_create(&reader, kiwi_cli_live_reader, &run) != thrd_success) {
+      status = kiwi_cli_error(&err, KIWI_ENOMEM,
+                              "cannot start the stdin reader thread");
+    } else {
+      reading = 1;
+    }
+  }
+  if (status == KIWI_OK) {
+    status = kiwi_cli_live_loop(options, &run, y, p, &err);
+  }
+  int exit_status =
+      status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+  if (reading && atomic_load(&run.reader_done)) {
+    thrd_join(reader, NULL);
+    reading = 0;
+  }
+  if (reading) {
+    /* the reader is blocked on stdin: leave it, and the object it uses, to
+     * the process exit */
+    thrd_detach(reader);
+  } else {
+    kiwi_live_free(run.live);
+  }
+  free(y);
+  kiwi_lti_free(sys);
+  kiwi_params_free(params);
+  return exit_status;
+}
+
+const kiwi_cli_command kiwi_cli_live = {
+    "live",
+    "live simulation driven from stdin, in step with the wall clock",
+    kiwi_cli_live_usage,
+    KIWI_FORMAT_CSV,
+    KIWI_FORMAT_CSV,
+    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_SIM | KIWI_OPT_EXTENDED |
+        KIWI_OPT_LIVE,
+    kiwi_cli_live_run_command};

@@ -1,0 +1,124 @@
+/*
+ * `kiwi live` as a user drives it: commands through a pipe while it runs.
+ * The timings leave wide margins (commands 0.5 s apart, checks on which
+ * side of a change a row falls, not on when), so a busy machine does not
+ * make them fail.
+ */
+#include <stdlib.h>
+
+#include "cli_run.h"
+#include "test_util.h"
+
+/* Parses the CSV rows of `kiwi live` into t and the 12 outputs. */
+static size_t rows(const char *text, double *t, double (*y)[12],
+                   size_t capacity) {
+  const char *line = strchr(text, '\n');
+  assert_non_null(line);
+  size_t count = 0;
+  for (++line; *line != '\0' && count < capacity; ++count) {
+    char *end = NULL;
+    t[count] = strtod(line, &end);
+    for (size_t i = 0; i < 12; ++i) {
+      assert_true(*end == ',');
+      y[count][i] = strtod(end + 1, &end);
+    }
+    assert_true(*end == '\n');
+    line = end + 1;
+  }
+  return count;
+}
+
+/* Straight along xi, then a bad line, then a turn on the spot: the course
+ * changes, the run goes on through the bad lines, and quit ends it. */
+static void changes_course(void **state) {
+  (void)state;
+  run r = kiwi_fed("echo 'u 12 0 -12'; sleep 0.6; echo 'steer left'; "
+                   "echo 'u 1 x 3'; echo 'u 12 12 12'; sleep 0.6; echo quit",
+                   "live --rate 20 --t-end 5");
+  assert_int_equal(r.status, 0);
+  assert_true(strncmp(r.out, "t,phi_1,", 8) == 0);
+  static double t[200], y[200][12];
+  size_t count = rows(r.out, t, y, 200);
+  assert_true(count >= 5);
+  assert_true(t[count - 1] < 4.0); /* quit ended it, not --t-end */
+  int straight = 0, turning = 0;
+  for (size_t k = 0; k < count; ++k) {
+    if (y[k][9] > 1e-3 && fabs(y[k][11]) < 1e-12) {
+      ++straight; /* v_xi, no omega */
+    }
+    if (fabs(y[k][11]) > 1e-2 && fabs(y[k][9]) < 1e-3) {
+      ++turning;
+    }
+    assert_true(k == 0 || t[k] >= t[k - 1]);
+  }
+  assert_true(straight > 0 && turning > 0);
+  assert_message_has(r.err, "stdin line 2: unknown command 'steer'");
+  assert_message_has(r.err, "stdin line 3: x: want u and 3 finite numbers");
+  run_free(&r);
+}
+
+/* A closed stdin: the run goes on to --t-end, which it lands on. */
+static void survives_closed_stdin(void **state) {
+  (void)state;
+  run r = kiwi("live --rate 50 --speed 4 --t-end 0.4");
+  assert_int_equal(r.status, 0);
+  static double t[200], y[200][12];
+  size_t count = rows(r.out, t, y, 200);
+  assert_true(count >= 2);
+  assert_close(t[count - 1], 0.4, 1e-12);
+  assert_message_has(r.err, "standard input closed; running on");
+  run_free(&r);
+}
+
+/* pause stops the simulated clock, reset goes back to rest at t = 0. */
+static void pause_and_reset(void **state) {
+  (void)state;
+  run r = kiwi_fed("echo 'u 6 6 6'; sleep 0.3; echo pause; sleep 0.5; "
+                   "echo reset; echo resume; sleep 0.3; echo quit",
+                   "live --rate 20 --t-end 5");
+  assert_int_equal(r.status, 0);
+  static double t[200], y[200][12];
+  size_t count = rows(r.out, t, y, 200);
+  size_t repeats = 0, back = 0;
+  for (size_t k = 1; k < count; ++k) {
+    repeats += t[k] == t[k - 1] && t[k] > 0.0; /* paused */
+    back += t[k] < t[k - 1];                   /* reset */
+  }
+  assert_true(repeats >= 2);
+  assert_int_equal(back, 1);
+  /* after the reset the inputs are zero: at rest */
+  assert_true(y[count - 1][11] == 0.0 && y[count - 1][3] == 0.0);
+  run_free(&r);
+}
+
+static void usage_errors(void **state) {
+  (void)state;
+  static const struct {
+    const char *args, *needle;
+  } bad[] = {
+      {"live --rate 0", "--rate needs a rate in Hz, > 0 and <= 1000, not '0'"},
+      {"live --speed -1", "--speed needs a factor > 0, not '-1'"},
+      {"live --dt 0.1", "kiwi live has no --dt"},
+      {"live --input x.csv", "kiwi live: unknown option '--input'"},
+      {"live --saturation", "saturation needs the parameter V_supply > 0"},
+  };
+  for (size_t k = 0; k < sizeof bad / sizeof bad[0]; ++k) {
+    run r = kiwi(bad[k].args);
+    if (r.status != 2 || strstr(r.err, bad[k].needle) == NULL) {
+      print_error("kiwi %s: status %d, stderr: %s\n", bad[k].args, r.status,
+                  r.err);
+      fail();
+    }
+    run_free(&r);
+  }
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(changes_course),
+      cmocka_unit_test(survives_closed_stdin),
+      cmocka_unit_test(pause_and_reset),
+      cmocka_unit_test(usage_errors),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
