@@ -78,6 +78,7 @@ set(KIWI_SOURCES
   src/simulate.c
   src/simulate_extended.c
   src/live.c
+  src/fleet.c
   src/step_plan.c
   src/stepper.c
   src/version.c)
@@ -119,7 +120,8 @@ foreach(target kiwi kiwi_static)
       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE src)
   target_link_libraries(${target} PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial
-    SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense ${KIWI_SLICOT} PkgConfig::LAPACKE
+    SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixsparse
+    SUNDIALS::sunlinsolklu ${KIWI_SLICOT} PkgConfig::LAPACKE
     PkgConfig::LAPACK Threads::Threads $<BUILD_INTERFACE:kiwi_warnings>)
   if(KIWI_LIBM)
     target_link_libraries(${target} PRIVATE ${KIWI_LIBM})

@@ -30,6 +30,7 @@
 #include "kiwi/simulate.h"
 #include "kiwi/extended.h"
 #include "kiwi/live.h"
+#include "kiwi/fleet.h"
 #include "kiwi/status.h"
 #include "kiwi/stepper.h"
 #include "kiwi/transfer.h"

@@ -26,7 +26,8 @@ void kiwi__cvode_close(kiwi__cvode *c) {
   memset(c, 0, sizeof *c);
 }
 
-int kiwi__cvode_open(kiwi__cvode *c, size_t n, CVRhsFn rhs, CVLsJacFn jacobian,
+int kiwi__cvode_open(kiwi__cvode *c, size_t n, size_t nnz, CVRhsFn rhs,
+                     CVLsJacFn jacobian,
                      void *user_data, const kiwi_sim_options *options,
                      double t0, const double *x0, const char *who,
                      kiwi_error *err) {
@@ -34,8 +35,11 @@ int kiwi__cvode_open(kiwi__cvode *c, size_t n, CVRhsFn rhs, CVLsJacFn jacobian,
   sunindextype size = (sunindextype)n;
   if (SUNContext_Create(NULL, &c->ctx) != 0 ||
       (c->state = N_VNew_Serial(size, c->ctx)) == NULL ||
-      (c->J = SUNDenseMatrix(size, size, c->ctx)) == NULL ||
-      (c->solver = SUNLinSol_Dense(c->state, c->J, c->ctx)) == NULL ||
+      (c->J = nnz > 0 ? SUNSparseMatrix(size, size, (sunindextype)nnz,
+                                        CSR_MAT, c->ctx)
+                      : SUNDenseMatrix(size, size, c->ctx)) == NULL ||
+      (c->solver = nnz > 0 ? SUNLinSol_KLU(c->state, c->J, c->ctx)
+                           : SUNLinSol_Dense(c->state, c->J, c->ctx)) == NULL ||
       (c->mem = CVodeCreate(CV_BDF, c->ctx)) == NULL) {
     kiwi__cvode_close(c);
     return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot set up CVODE", who);

@@ -1,6 +1,6 @@
 /*
- * Private: one CVODE integrator (BDF, Newton, dense direct solver with a
- * caller's Jacobian) and its SUNDIALS objects, opened and closed together.
+ * Private: one CVODE integrator (BDF, Newton, a dense or a sparse (KLU)
+ * direct solver with a caller's Jacobian) and its SUNDIALS objects, opened and closed together.
  * CVODE's own messages are kept for the error record instead of going to
  * stderr.
  */
@@ -13,7 +13,9 @@
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
+#include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <sunmatrix/sunmatrix_sparse.h>
 
 #include "kiwi/simulate.h"
 
@@ -29,9 +31,12 @@ typedef struct kiwi__cvode {
 /*
  * Opens an integrator of n states from x(t0) = x0 (n values, NULL: zero)
  * with the options' tolerances and step limit; rhs and jacobian get
- * user_data. On failure everything is closed again and *c is zeroed.
+ * user_data. nnz = 0: a dense Jacobian and LU; nnz > 0: a CSR Jacobian of
+ * nnz entries and SuiteSparse KLU. On failure everything is closed again
+ * and *c is zeroed.
  */
-int kiwi__cvode_open(kiwi__cvode *c, size_t n, CVRhsFn rhs, CVLsJacFn jacobian,
+int kiwi__cvode_open(kiwi__cvode *c, size_t n, size_t nnz, CVRhsFn rhs,
+                     CVLsJacFn jacobian,
                      void *user_data, const kiwi_sim_options *options,
                      double t0, const double *x0, const char *who,
                      kiwi_error *err);

@@ -90,7 +90,7 @@ static int kiwi__live_open(kiwi_live *live, const kiwi_sim_options *sim,
   live->u_pending = live->u_active + live->m;
   live->x_published = live->u_pending + live->m;
   live->y_published = live->x_published + live->n;
-  return kiwi__cvode_open(&live->cvode, live->n, kiwi__live_rhs,
+  return kiwi__cvode_open(&live->cvode, live->n, 0, kiwi__live_rhs,
                           kiwi__live_jacobian, live, opt, 0.0, NULL, who, err);
 }
 

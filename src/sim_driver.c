@@ -104,8 +104,14 @@ static int kiwi__jacobian(sunrealtype t, N_Vector x, N_Vector fx, SUNMatrix J,
                           void *data, N_Vector t1, N_Vector t2, N_Vector t3) {
   (void)t, (void)fx, (void)t1, (void)t2, (void)t3;
   kiwi__sim *s = data;
-  s->plant->jacobian(s->plant->model, N_VGetArrayPointer(x), SM_DATA_D(J),
-                     (size_t)SM_ROWS_D(J));
+  if (s->plant->nnz > 0) {
+    s->plant->sparse_jacobian(s->plant->model, N_VGetArrayPointer(x),
+                              SM_INDEXPTRS_S(J), SM_INDEXVALS_S(J),
+                              SM_DATA_S(J));
+  } else {
+    s->plant->jacobian(s->plant->model, N_VGetArrayPointer(x), SM_DATA_D(J),
+                       (size_t)SM_ROWS_D(J));
+  }
   return 0;
 }
 
@@ -242,7 +248,7 @@ int kiwi__simulate_plant(const kiwi__plant *plant, const double *x0,
     return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate %zu inputs", who,
                       m);
   }
-  status = kiwi__cvode_open(&s.cvode, n, kiwi__rhs, kiwi__jacobian, &s, opt,
+  status = kiwi__cvode_open(&s.cvode, n, plant->nnz, kiwi__rhs, kiwi__jacobian, &s, opt,
                             t[0], x0, who, err);
   void *cvode = s.cvode.mem;
   N_Vector state = s.cvode.state;

@@ -8,6 +8,8 @@
 
 #include <stddef.h>
 
+#include <sundials/sundials_types.h>
+
 #include "kiwi/extended.h"
 #include "kiwi/simulate.h"
 
@@ -22,6 +24,12 @@ typedef struct kiwi__plant {
   /* y = g(x, u) */
   void (*output)(const void *model, const double *x, const double *u,
                  double *y);
+  /* nnz > 0: the Jacobian is sparse instead, nnz entries in CSR form
+   * (row pointers n + 1, column indices and values nnz), solved by KLU */
+  size_t nnz;
+  void (*sparse_jacobian)(const void *model, const double *x,
+                          sunindextype *rows, sunindextype *columns,
+                          double *values);
 } kiwi__plant;
 
 /*

@@ -62,7 +62,7 @@ static void kiwi__lti_output(const void *model, const double *x,
 void kiwi__lti_plant(kiwi__plant *plant, const kiwi_lti *sys) {
   kiwi__plant lti = {kiwi_lti_states(sys), kiwi_lti_inputs(sys),
                      kiwi_lti_outputs(sys), sys, kiwi__lti_rhs,
-                     kiwi__lti_jacobian, kiwi__lti_output};
+                     kiwi__lti_jacobian, kiwi__lti_output, 0, NULL};
   *plant = lti;
 }
 

@@ -197,7 +197,7 @@ int kiwi__extended_plant(kiwi__plant *plant, void **storage,
   kiwi__plant extended = {NE,           NU,
                           NP,           e,
                           kiwi__ext_rhs, kiwi__ext_jacobian,
-                          kiwi__ext_output};
+                          kiwi__ext_output, 0,           NULL};
   *plant = extended;
   *storage = e;
   return KIWI_OK;

@@ -23,7 +23,8 @@ set(KIWI_UNIT_TESTS
   test_sampling
   test_simulate
   test_extended
-  test_live)
+  test_live
+  test_fleet)
 
 foreach(name ${KIWI_UNIT_TESTS})
   add_executable(${name} ${name}.c)

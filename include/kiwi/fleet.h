@@ -1,0 +1,67 @@
+/*
+ * libkiwidrive: many independent robots, each with its own parameters, in
+ * one CVODE system of 9 N states. Its Jacobian is block diagonal, so it is
+ * given to CVODE as a sparse (CSR) matrix and factored by SuiteSparse KLU:
+ * the cost grows linearly with N, where a dense solver grows as N^3.
+ *
+ * State layout: robot r's 9 states at [9 r, 9 r + 9), its 3 inputs at
+ * [3 r, 3 r + 3) of the input, its 12 outputs at [12 r, 12 r + 12) of each
+ * output row.
+ *
+ * Thread safety: a fleet is read-only after creation; simulations of one
+ * fleet may run on several threads at once.
+ */
+#ifndef KIWI_FLEET_H
+#define KIWI_FLEET_H
+
+#include <stddef.h>
+
+#include "kiwi/export.h"
+#include "kiwi/params.h"
+#include "kiwi/simulate.h"
+#include "kiwi/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct kiwi_fleet kiwi_fleet;
+
+typedef enum kiwi_fleet_solver {
+  KIWI_FLEET_KLU = 0,  /* sparse CSR Jacobian, SuiteSparse KLU (default) */
+  KIWI_FLEET_DENSE = 1 /* dense Jacobian and LU: for comparison, small N */
+} kiwi_fleet_solver;
+
+/* A fleet of `robots` >= 1 robots; params[r] (none NULL) is robot r's. The
+ * parameters are read now and not kept. */
+KIWI_EXPORT int kiwi_fleet_create(kiwi_fleet **out,
+                                  const kiwi_params *const *params,
+                                  size_t robots, kiwi_error *err);
+
+KIWI_EXPORT void kiwi_fleet_free(kiwi_fleet *fleet);
+
+KIWI_EXPORT size_t kiwi_fleet_robots(const kiwi_fleet *fleet);
+
+/* Entries of the fleet's sparse Jacobian: the nonzeros of every robot's A
+ * and the whole diagonal. */
+KIWI_EXPORT size_t kiwi_fleet_nonzeros(const kiwi_fleet *fleet);
+
+/*
+ * Simulates the fleet as kiwi_simulate does one system: from x(t[0]) = x0
+ * (9 N values; NULL: all at rest), input of 3 N values (kiwi/simulate.h),
+ * outputs y (count x 12 N) and states x (count x 9 N, may be NULL) at the
+ * `count` times t. sim NULL: the default tolerances. KIWI_FLEET_DENSE
+ * refuses more than 2000 robots (a 18000 x 18000 matrix is 2.6 GB).
+ */
+KIWI_EXPORT int kiwi_fleet_simulate(const kiwi_fleet *fleet,
+                                    kiwi_fleet_solver solver,
+                                    const double *x0, const kiwi_input *input,
+                                    const double *t, size_t count,
+                                    const kiwi_sim_options *sim, double *y,
+                                    double *x, kiwi_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* KIWI_FLEET_H */

@@ -1,0 +1,131 @@
+/*
+ * Fleets: N robots with their own parameters and inputs in one CVODE
+ * system give, robot by robot, what kiwi_simulate gives each alone, with
+ * KLU and with the dense solver alike.
+ */
+#include <stdlib.h>
+
+#include "kiwi.h"
+#include "test_util.h"
+
+enum { ROBOTS = 3, STEPS = 101 };
+
+static kiwi_params *load(const char *relative) {
+  kiwi_params *p = NULL;
+  char path[1024];
+  snprintf(path, sizeof path, "%s/%s", KIWI_SOURCE_DIR, relative);
+  kiwi_error err = KIWI_ERROR_INIT;
+  if (kiwi_params_load(&p, path, &err) != KIWI_OK) {
+    print_error("%s\n", err.message);
+    fail();
+  }
+  return p;
+}
+
+static void fleet_equals_robots_alone(void **state) {
+  (void)state;
+  kiwi_params *params[ROBOTS] = {load("params/ethon.csv"),
+                                 load("params/robotino.csv"),
+                                 load("tests/data/asymmetric.csv")};
+  kiwi_fleet *fleet = NULL;
+  kiwi_error err = KIWI_ERROR_INIT;
+  assert_int_equal(kiwi_fleet_create(&fleet, (const kiwi_params *const *)params,
+                                     ROBOTS, &err),
+                   KIWI_OK);
+  assert_int_equal(kiwi_fleet_robots(fleet), ROBOTS);
+  size_t nonzeros = 0;
+  /* a table for the whole fleet: robot r's inputs in columns 3r .. 3r+2 */
+  const double times[2] = {0.0, 0.2};
+  double values[2 * 3 * ROBOTS];
+  for (size_t k = 0; k < 2 * 3 * ROBOTS; ++k) {
+    values[k] = 12.0 * sin(1.0 + (double)k);
+  }
+  static double t[STEPS], y[STEPS * 12 * ROBOTS], alone[STEPS * 12],
+      mine[STEPS * 12];
+  for (size_t k = 0; k < STEPS; ++k) {
+    t[k] = 0.005 * (double)k;
+  }
+  for (int solver = 0; solver < 2; ++solver) {
+    kiwi_input in = {KIWI_INPUT_HOLD, values, times, 2, NULL, NULL, NULL, 0};
+    assert_int_equal(kiwi_fleet_simulate(fleet, (kiwi_fleet_solver)solver,
+                                         NULL, &in, t, STEPS, NULL, y, NULL,
+                                         &err),
+                     KIWI_OK);
+    for (size_t r = 0; r < ROBOTS; ++r) {
+      kiwi_lti *sys = NULL;
+      assert_int_equal(kiwi_model_create(&sys, params[r], NULL), KIWI_OK);
+      if (solver == 0) {
+        const double *A = kiwi_lti_data(sys, KIWI_LTI_A);
+        for (size_t k = 0; k < 81; ++k) {
+          nonzeros += A[k] != 0.0 || k % 10 == 0; /* and the diagonal */
+        }
+      }
+      double u[6];
+      memcpy(u, values + 3 * r, 3 * sizeof(double));
+      memcpy(u + 3, values + 3 * ROBOTS + 3 * r, 3 * sizeof(double));
+      kiwi_input own = {KIWI_INPUT_HOLD, u, times, 2, NULL, NULL, NULL, 0};
+      assert_int_equal(kiwi_simulate(sys, NULL, &own, t, STEPS, NULL, alone,
+                                     NULL, &err),
+                       KIWI_OK);
+      for (size_t k = 0; k < STEPS; ++k) {
+        memcpy(mine + 12 * k, y + (k * ROBOTS + r) * 12, 12 * sizeof(double));
+      }
+      assert_true(kiwi_test_response_error(mine, alone, 1, 12, STEPS) < 1e-7);
+      kiwi_lti_free(sys);
+    }
+  }
+  assert_int_equal(kiwi_fleet_nonzeros(fleet), nonzeros);
+  kiwi_fleet_free(fleet);
+  for (size_t r = 0; r < ROBOTS; ++r) {
+    kiwi_params_free(params[r]);
+  }
+}
+
+static void bad_arguments(void **state) {
+  (void)state;
+  kiwi_params *p = NULL;
+  assert_int_equal(kiwi_params_create_ethon(&p, NULL), KIWI_OK);
+  const kiwi_params *two[2] = {p, NULL};
+  kiwi_fleet *fleet = NULL;
+  kiwi_error err = KIWI_ERROR_INIT;
+  assert_int_equal(kiwi_fleet_create(&fleet, two, 2, &err), KIWI_EARG);
+  assert_message_has(err.message, "kiwi_fleet_create: params[1] is NULL");
+  assert_null(fleet);
+  assert_int_equal(kiwi_fleet_create(&fleet, two, 0, &err), KIWI_EARG);
+  assert_message_has(err.message, "robots = 0");
+  assert_int_equal(kiwi_fleet_create(NULL, two, 1, &err), KIWI_EARG);
+  assert_message_has(err.message, "out is NULL");
+  enum { MANY = 2001 };
+  const kiwi_params **many = malloc(MANY * sizeof *many);
+  assert_non_null(many);
+  for (size_t r = 0; r < MANY; ++r) {
+    many[r] = p;
+  }
+  assert_int_equal(kiwi_fleet_create(&fleet, many, MANY, &err), KIWI_OK);
+  free(many);
+  double t[2] = {0, 1}, u[3 * MANY] = {0}, y[2 * 12];
+  kiwi_input in = {KIWI_INPUT_CONSTANT, u, NULL, 0, NULL, NULL, NULL, 0};
+  assert_int_equal(kiwi_fleet_simulate(fleet, KIWI_FLEET_DENSE, NULL, &in, t,
+                                       2, NULL, y, NULL, &err),
+                   KIWI_EARG);
+  assert_message_has(err.message, "2001 robots are too many for the dense");
+  assert_int_equal(kiwi_fleet_simulate(fleet, (kiwi_fleet_solver)5, NULL, &in,
+                                       t, 2, NULL, y, NULL, &err),
+                   KIWI_EARG);
+  assert_message_has(err.message, "solver = 5");
+  assert_int_equal(kiwi_fleet_simulate(NULL, KIWI_FLEET_KLU, NULL, &in, t, 2,
+                                       NULL, y, NULL, &err),
+                   KIWI_EARG);
+  assert_message_has(err.message, "fleet is NULL");
+  kiwi_fleet_free(fleet);
+  kiwi_fleet_free(NULL);
+  kiwi_params_free(p);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(fleet_equals_robots_alone),
+      cmocka_unit_test(bad_arguments),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
