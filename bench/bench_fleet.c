@@ -4,7 +4,7 @@
  * that the peak (getrusage's ru_maxrss) is its own.
  *
  *   bench_fleet            all of N = 1, 10, 100, 1000, 10000 (KLU) and
- *                          N = 1, 10, 100, 300 (dense)
+ *                          N = 1, 10, 100, 300 (dense; about 40 s in all)
  *   bench_fleet N klu|dense   one configuration, one line
  *
  * The run: 1 s of simulated time, every robot a different Ethon variant

@@ -123,6 +123,16 @@ static void step_of_a_users_system(void **state) {
     assert_close(y[k], 0.5 * -expm1(-2.0 * t[k]), 1e-7);
   }
   run_free(&r);
+  /* its impulse response: e^(-2t) */
+  snprintf(args, sizeof args, "impulse --system '%s' --format json", path);
+  r = kiwi(args);
+  assert_int_equal(r.status, 0);
+  assert_int_equal(json_numbers(r.out, "t", t, 1002), 1001);
+  assert_int_equal(json_numbers(r.out, "y", y, 1002), 1001);
+  for (size_t k = 0; k < 1001; ++k) {
+    assert_close(y[k], exp(-2.0 * t[k]), 1e-7);
+  }
+  run_free(&r);
   /* sampled: x[k+1] = x[k]/2 + u, y = x: step 2 (1 - 2^-k) on k ts */
   path = scratch("half.json", "{\"A\": [[0.5]], \"B\": [[1]], \"C\": [[1]], "
                               "\"D\": [[0]], \"ts\": 0.1}");
