@@ -99,7 +99,7 @@ static void pause_resume_reset(void **state) {
 typedef struct shared_run {
   kiwi_live *live;
   atomic_int done;
-  int sets;
+  atomic_int sets;
 } shared_run;
 
 static int producer(void *arg) {
@@ -119,7 +119,7 @@ static int producer(void *arg) {
     if (k == 500) {
       kiwi_live_reset(run->live);
     }
-    ++run->sets;
+    atomic_fetch_add(&run->sets, 1);
     thrd_yield();
   }
   return 0;
@@ -131,12 +131,20 @@ static int producer(void *arg) {
 static void producer_and_consumer(void **state) {
   (void)state;
   kiwi_lti *sys = kiwi_test_model(NULL);
-  shared_run run = {NULL, 0, 0};
+  shared_run run;
+  run.live = NULL;
+  atomic_init(&run.done, 0);
+  atomic_init(&run.sets, 0);
   assert_int_equal(kiwi_live_create(&run.live, sys, NULL, NULL), KIWI_OK);
   thrd_t thread;
   assert_int_equal(thrd_create(&thread, producer, &run), thrd_success);
   double advanced = 0.0;
-  for (int k = 0; k < 2000; ++k) {
+  /* at least 2000 advances, and on until the producer has been through
+   * its reset (set 500) and more: a scheduler may run one thread long
+   * before the other (valgrind runs one at a time) */
+  for (int k = 0; k < 2000 || atomic_load(&run.sets) < 600; ++k) {
+    assert_true(k < 5000000);
+    thrd_yield();
     kiwi_error err = KIWI_ERROR_INIT;
     assert_int_equal(kiwi_live_advance(run.live, 1e-3, &err), KIWI_OK);
     advanced += 1e-3;
@@ -152,7 +160,7 @@ static void producer_and_consumer(void **state) {
   int result = 1;
   assert_int_equal(thrd_join(thread, &result), thrd_success);
   assert_int_equal(result, 0);
-  assert_true(run.sets > 0);
+  assert_true(atomic_load(&run.sets) >= 600);
   kiwi_live_free(run.live);
   kiwi_lti_free(sys);
 }
