@@ -56,6 +56,23 @@ void run_free(run *r) {
   free(r->err);
 }
 
+void assert_exit_2(const char *args, const char *needle) {
+  run r = kiwi(args);
+  if (r.status != 2 || strstr(r.err, needle) == NULL || r.out[0] != '\0') {
+    print_error("kiwi %s: status %d, want 2 and '%s'\nstderr: %s\nstdout: "
+                "%.200s\n",
+                args, r.status, needle, r.err, r.out);
+    fail();
+  }
+  run_free(&r);
+}
+
+void assert_cases_exit_2(const cli_case *cases, size_t count) {
+  for (size_t k = 0; k < count; ++k) {
+    assert_exit_2(cases[k].args, cases[k].needle);
+  }
+}
+
 /* ---- a small strict JSON checker, independent of the program ---------- */
 
 static const char *json_value(const char *s);

@@ -24,6 +24,19 @@ run kiwi_fed(const char *producer, const char *args);
 
 void run_free(run *r);
 
+/* A command line that must fail with exit status 2, and a piece of the
+ * message it must print on stderr. */
+typedef struct cli_case {
+  const char *args, *needle;
+} cli_case;
+
+/* Runs `kiwi ARGS`: exit status 2, the needle on stderr, nothing on
+ * stdout; otherwise fails the test, saying what came instead. */
+void assert_exit_2(const char *args, const char *needle);
+
+/* assert_exit_2 for each of `count` cases. */
+void assert_cases_exit_2(const cli_case *cases, size_t count);
+
 /* Fails the test unless text is exactly one JSON value. */
 void assert_json(const char *text);
 

@@ -170,9 +170,7 @@ static void bad_files_exit_2(void **state) {
 
 static void usage_errors_exit_2(void **state) {
   (void)state;
-  struct {
-    const char *args, *needle;
-  } cases[] = {
+  const cli_case cases[] = {
       {"", "Usage: kiwi COMMAND"},
       {"fly", "kiwi: unknown command 'fly'"},
       {"model --format xml", "kiwi model: unsupported --format 'xml'"},
@@ -183,13 +181,7 @@ static void usage_errors_exit_2(void **state) {
       {"model --speed 2", "kiwi model: unknown option '--speed'"},
       {"params --format text --format json", "option given twice: '--format'"},
   };
-  for (size_t k = 0; k < sizeof cases / sizeof cases[0]; ++k) {
-    run r = kiwi(cases[k].args);
-    assert_int_equal(r.status, 2);
-    assert_string_equal(r.out, "");
-    assert_message_has(r.err, cases[k].needle);
-    run_free(&r);
-  }
+  assert_cases_exit_2(cases, sizeof cases / sizeof cases[0]);
 }
 
 static void help_and_version(void **state) {
@@ -428,9 +420,7 @@ static void bad_systems_exit_2(void **state) {
 
 static void frequency_usage_errors(void **state) {
   (void)state;
-  struct {
-    const char *args, *needle;
-  } cases[] = {
+  const cli_case cases[] = {
       {"bode --w 1,2 --w-min 1 --w-max 2", "--w lists the frequencies"},
       {"bode --w 1 --points 3", "does not go with '--points'"},
       {"bode --w-min 1", "give both ends of the range: '--w-max'"},
@@ -447,16 +437,7 @@ static void frequency_usage_errors(void **state) {
       {"params --system x.json", "kiwi params: unknown option '--system'"},
       {"analyze --w 1", "kiwi analyze: unknown option '--w'"},
   };
-  for (size_t k = 0; k < sizeof cases / sizeof cases[0]; ++k) {
-    run r = kiwi(cases[k].args);
-    if (r.status != 2 || strstr(r.err, cases[k].needle) == NULL) {
-      print_error("kiwi %s: status %d, stderr: %s\n", cases[k].args, r.status,
-                  r.err);
-      fail();
-    }
-    assert_string_equal(r.out, "");
-    run_free(&r);
-  }
+  assert_cases_exit_2(cases, sizeof cases / sizeof cases[0]);
 }
 
 static void c2d_round_trips(void **state) {
@@ -501,9 +482,7 @@ static void c2d_round_trips(void **state) {
   assert_int_equal(r.status, 0);
   assert_message_has(r.out, "discrete (ts = 0.001 s, prewarp)");
   run_free(&r);
-  struct {
-    const char *args, *needle;
-  } bad[] = {
+  const cli_case bad[] = {
       {"c2d", "kiwi c2d: --ts is required"},
       {"c2d --ts 0", "--ts needs a sampling time > 0 in s, not '0'"},
       {"c2d --ts 1e-3 --method zero", "--method is one of zoh, foh"},
@@ -513,16 +492,7 @@ static void c2d_round_trips(void **state) {
        "need 0 < w0 < pi/ts"},
       {"analyze --ts 1", "kiwi analyze: unknown option '--ts'"},
   };
-  for (size_t k = 0; k < sizeof bad / sizeof bad[0]; ++k) {
-    r = kiwi(bad[k].args);
-    if (r.status != 2 || strstr(r.err, bad[k].needle) == NULL) {
-      print_error("kiwi %s: status %d, stderr: %s\n", bad[k].args, r.status,
-                  r.err);
-      fail();
-    }
-    assert_string_equal(r.out, "");
-    run_free(&r);
-  }
+  assert_cases_exit_2(bad, sizeof bad / sizeof bad[0]);
 }
 
 int main(void) {

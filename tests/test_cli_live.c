@@ -93,24 +93,14 @@ static void pause_and_reset(void **state) {
 
 static void usage_errors(void **state) {
   (void)state;
-  static const struct {
-    const char *args, *needle;
-  } bad[] = {
+  static const cli_case bad[] = {
       {"live --rate 0", "--rate needs a rate in Hz, > 0 and <= 1000, not '0'"},
       {"live --speed -1", "--speed needs a factor > 0, not '-1'"},
       {"live --dt 0.1", "kiwi live has no --dt"},
       {"live --input x.csv", "kiwi live: unknown option '--input'"},
       {"live --saturation", "saturation needs the parameter V_supply > 0"},
   };
-  for (size_t k = 0; k < sizeof bad / sizeof bad[0]; ++k) {
-    run r = kiwi(bad[k].args);
-    if (r.status != 2 || strstr(r.err, bad[k].needle) == NULL) {
-      print_error("kiwi %s: status %d, stderr: %s\n", bad[k].args, r.status,
-                  r.err);
-      fail();
-    }
-    run_free(&r);
-  }
+  assert_cases_exit_2(bad, sizeof bad / sizeof bad[0]);
 }
 
 int main(void) {

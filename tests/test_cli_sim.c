@@ -328,13 +328,7 @@ static void bad_tables_exit_2(void **state) {
   for (size_t k = 0; k < sizeof cases / sizeof cases[0]; ++k) {
     const char *path = scratch("bad.csv", cases[k].text);
     snprintf(args, sizeof args, "sim --input '%s'", path);
-    run r = kiwi(args);
-    if (r.status != 2 || strstr(r.err, cases[k].needle) == NULL) {
-      print_error("case %zu: status %d, stderr: %s\n", k, r.status, r.err);
-      fail();
-    }
-    assert_string_equal(r.out, "");
-    run_free(&r);
+    assert_exit_2(args, cases[k].needle);
   }
 }
 
@@ -345,9 +339,7 @@ static void usage_errors_exit_2(void **state) {
   snprintf(sim_before, sizeof sim_before, "sim --input '%s' --t-end 0.1",
            path);
   snprintf(sim_cubic, sizeof sim_cubic, "sim --input '%s' --hold cubic", path);
-  const struct {
-    const char *args, *needle;
-  } bad[] = {
+  const cli_case bad[] = {
       {"sim", "kiwi sim: --input FILE.csv is required"},
       {"sim --input /nonexistent.csv", "/nonexistent.csv: cannot open"},
       {sim_cubic, "--hold is zoh or linear, not 'cubic'"},
@@ -362,16 +354,7 @@ static void usage_errors_exit_2(void **state) {
       {"step --hold zoh", "kiwi step: unknown option '--hold'"},
       {"sim --format json --input x.csv", "unsupported --format 'json'"},
   };
-  for (size_t k = 0; k < sizeof bad / sizeof bad[0]; ++k) {
-    run r = kiwi(bad[k].args);
-    if (r.status != 2 || strstr(r.err, bad[k].needle) == NULL) {
-      print_error("kiwi %s: status %d, stderr: %s\n", bad[k].args, r.status,
-                  r.err);
-      fail();
-    }
-    assert_string_equal(r.out, "");
-    run_free(&r);
-  }
+  assert_cases_exit_2(bad, sizeof bad / sizeof bad[0]);
 }
 
 int main(void) {
