@@ -16,3 +16,19 @@ if(KIWI_BUILD_TESTS)
   set_tests_properties(example_readme PROPERTIES PASS_REGULAR_EXPRESSION
     "A\\(4,4\\) = -[0-9.]+ 1/s")
 endif()
+
+add_executable(example_square_path square_path.c)
+target_link_libraries(example_square_path PRIVATE kiwi::kiwi ${KIWI_LIBM})
+if(KIWI_BUILD_TESTS)
+  add_test(NAME example_square_path COMMAND example_square_path)
+  set_tests_properties(example_square_path PROPERTIES PASS_REGULAR_EXPRESSION
+    "t =  4\\.0 s: x =  0\\.01984 m.*t =  8\\.0 s: x =  0\\.02000 m, y =  0\\.01984 m.*back at the start: yes")
+endif()
+
+add_executable(example_fleet_tolerances fleet_tolerances.c)
+target_link_libraries(example_fleet_tolerances PRIVATE kiwi::kiwi ${KIWI_LIBM})
+if(KIWI_BUILD_TESTS)
+  add_test(NAME example_fleet_tolerances COMMAND example_fleet_tolerances)
+  set_tests_properties(example_fleet_tolerances PROPERTIES PASS_REGULAR_EXPRESSION
+    "50 robots, 1500 Jacobian entries, KLU.*v_xi  from 0\\.00[0-9]+ to 0\\.0[0-9]+ m/s.*drift sideways: yes")
+endif()
