@@ -79,7 +79,7 @@ int main(void) {
     return 1;
   }
   for (int k = 0; k < 6; ++k) {
-    const double *pose = y + k * KIWI_EXTENDED_OUTPUTS + 12;
+    const double *pose = y + (size_t)k * KIWI_EXTENDED_OUTPUTS + 12;
     printf("t = %4.1f s: x = %8.5f m, y = %8.5f m, phi_z = %9.2e rad\n", t[k],
            pose[0], pose[1], pose[2]);
   }
