@@ -32,3 +32,12 @@ if(KIWI_BUILD_TESTS)
   set_tests_properties(example_fleet_tolerances PROPERTIES PASS_REGULAR_EXPRESSION
     "50 robots, 1500 Jacobian entries, KLU.*v_xi  from 0\\.00[0-9]+ to 0\\.0[0-9]+ m/s.*drift sideways: yes")
 endif()
+
+add_executable(example_validation validation.c)
+target_link_libraries(example_validation PRIVATE kiwi::kiwi ${KIWI_LIBM})
+if(KIWI_BUILD_TESTS)
+  add_test(NAME example_validation COMMAND example_validation)
+  set_tests_properties(example_validation PROPERTIES
+    PASS_REGULAR_EXPRESSION "no effect, ok.*equal, ok.*small, ok.*separated, ok"
+    FAIL_REGULAR_EXPRESSION "FAILED")
+endif()
