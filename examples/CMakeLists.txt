@@ -41,3 +41,11 @@ if(KIWI_BUILD_TESTS)
     PASS_REGULAR_EXPRESSION "no effect, ok.*equal, ok.*small, ok.*separated, ok"
     FAIL_REGULAR_EXPRESSION "FAILED")
 endif()
+
+add_executable(example_speed_control speed_control.c)
+target_link_libraries(example_speed_control PRIVATE kiwi::kiwi ${KIWI_LIBM})
+if(KIWI_BUILD_TESTS)
+  add_test(NAME example_speed_control COMMAND example_speed_control)
+  set_tests_properties(example_speed_control PROPERTIES PASS_REGULAR_EXPRESSION
+    "A\\. PI per wheel: +RMS error [0-9.e+-]+ rad/s.*B\\. full-model design: +RMS error [0-9.e+-]+ rad/s.*tracks better: yes")
+endif()
