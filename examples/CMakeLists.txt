@@ -49,3 +49,12 @@ if(KIWI_BUILD_TESTS)
   set_tests_properties(example_speed_control PROPERTIES PASS_REGULAR_EXPRESSION
     "A\\. PI per wheel: +RMS error [0-9.e+-]+ rad/s.*B\\. full-model design: +RMS error [0-9.e+-]+ rad/s.*tracks better: yes")
 endif()
+
+add_executable(example_models models.c)
+target_link_libraries(example_models PRIVATE kiwi::kiwi)
+if(KIWI_BUILD_TESTS)
+  add_test(NAME example_models COMMAND example_models
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(example_models PROPERTIES PASS_REGULAR_EXPRESSION
+    "params/ethon\\.csv: 9 states, 3 inputs, 12 outputs.*-8458.*params/robotino\\.csv: 9 states")
+endif()
