@@ -37,7 +37,7 @@ endforeach()
 target_link_libraries(test_live PRIVATE Threads::Threads)
 
 if(KIWI_BUILD_CLI)
-  foreach(name test_cli test_cli_sim test_cli_live)
+  foreach(name test_cli test_cli_sim test_cli_live test_cli_plot)
     add_executable(${name} ${name}.c cli_run.c)
     target_link_libraries(${name} PRIVATE kiwi PkgConfig::CMOCKA kiwi_warnings ${KIWI_LIBM})
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/reference)

@@ -8,10 +8,12 @@ add_executable(kiwi_cli
   cmd_live.c
   cmd_model.c
   cmd_params.c
+  cmd_plot.c
   cmd_response.c
   cmd_sim.c
   cmd_transfer.c
   input_table.c
+  plot_gnuplot.c
   print_system.c)
 set_target_properties(kiwi_cli PROPERTIES
   OUTPUT_NAME kiwi

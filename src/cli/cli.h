@@ -27,7 +27,8 @@ enum {
   KIWI_OPT_SIM = 16,   /* --t-end, --dt, --rtol, --atol */
   KIWI_OPT_TABLE = 32, /* --input, --hold */
   KIWI_OPT_EXTENDED = 64, /* --extended, --saturation, --friction */
-  KIWI_OPT_LIVE = 128     /* --speed, --rate */
+  KIWI_OPT_LIVE = 128,    /* --speed, --rate */
+  KIWI_OPT_PLOT = 256     /* --kind, --output, --inputs, --outputs */
 };
 
 typedef struct kiwi_cli_options {
@@ -47,6 +48,8 @@ typedef struct kiwi_cli_options {
   int linear;             /* --hold linear */
   int extended, saturation, friction; /* --extended, --saturation, ... */
   double speed, rate; /* -, Hz; valid when has_speed, has_rate */
+  const char *kind, *output_path;   /* --kind, --output */
+  const char *inputs, *outputs;     /* --inputs, --outputs: name lists */
   int has_speed, has_rate;
   int help;
 } kiwi_cli_options;
@@ -74,6 +77,7 @@ extern const kiwi_cli_command kiwi_cli_step;
 extern const kiwi_cli_command kiwi_cli_impulse;
 extern const kiwi_cli_command kiwi_cli_sim;
 extern const kiwi_cli_command kiwi_cli_live;
+extern const kiwi_cli_command kiwi_cli_plot;
 
 /*
  * Reads argv[1..argc-1] of a command into *options. Returns -1 to go on, or
@@ -119,6 +123,19 @@ size_t kiwi_cli_signal_header(FILE *out, const kiwi_lti *sys, int extended);
 
 /* One CSV row: t, then p values, %.17g. */
 void kiwi_cli_signal_row(FILE *out, double t, const double *y, size_t p);
+
+/* Step (impulse = 0) or impulse responses of sys on the grid of the
+ * options (--t-end, --dt; sampled systems on their own): *y is malloc'd,
+ * m x p x *steps values indexed [input][output][time], every *dt s. */
+int kiwi_cli_responses(const kiwi_cli_options *options, const kiwi_lti *sys,
+                       int impulse, double **y, size_t *steps, double *dt,
+                       kiwi_error *err);
+
+/* A pipe to gnuplot writing `path` (.png or .svg), or NULL with *err set
+ * (bad name, gnuplot missing). Close it with kiwi_cli_gnuplot_close, which
+ * checks that gnuplot succeeded and wrote the file. */
+FILE *kiwi_cli_gnuplot_open(const char *path, kiwi_error *err);
+int kiwi_cli_gnuplot_close(FILE *gp, const char *path, kiwi_error *err);
 
 /* What the options name, for headings: the file, or the built-in Ethon. */
 const char *kiwi_cli_source(const kiwi_cli_options *options);

@@ -162,39 +162,51 @@ static int kiwi_cli_response_grid(const kiwi_cli_options *options,
   return KIWI_OK;
 }
 
-static int kiwi_cli_response_run(const kiwi_cli_options *options,
-                                 int impulse) {
-  kiwi_error err = KIWI_ERROR_INIT;
-  kiwi_lti *sys = NULL;
-  double *y = NULL, t_end = 0.0, dt = 0.0;
-  size_t steps = 0;
-  int status = kiwi_cli_load_system(options, &sys, &err);
+int kiwi_cli_responses(const kiwi_cli_options *options, const kiwi_lti *sys,
+                       int impulse, double **out, size_t *steps, double *dt,
+                       kiwi_error *err) {
+  double t_end = 0.0, *y = NULL;
+  *out = NULL;
+  int status = kiwi_cli_response_grid(options, sys, &t_end, dt, steps, err);
+  size_t capacity = kiwi_lti_inputs(sys) * kiwi_lti_outputs(sys) * *steps;
   if (status == KIWI_OK) {
-    status = kiwi_cli_response_grid(options, sys, &t_end, &dt, &steps, &err);
-  }
-  size_t m = sys != NULL ? kiwi_lti_inputs(sys) : 0,
-         p = sys != NULL ? kiwi_lti_outputs(sys) : 0;
-  size_t capacity = m * p * steps;
-  if (status == KIWI_OK && capacity > 0) {
-    y = malloc(capacity * sizeof(double));
+    y = malloc((capacity + 1) * sizeof(double));
     if (y == NULL) {
-      status = kiwi_cli_error(&err, KIWI_ENOMEM,
+      status = kiwi_cli_error(err, KIWI_ENOMEM,
                               "cannot allocate %zu samples", capacity);
     }
   }
   if (status == KIWI_OK && capacity > 0) {
     if (kiwi_lti_ts(sys) > 0.0) {
-      status = impulse ? kiwi_dimpulse(sys, steps, y, capacity, &err)
-                       : kiwi_dstep(sys, steps, y, capacity, &err);
+      status = impulse ? kiwi_dimpulse(sys, *steps, y, capacity, err)
+                       : kiwi_dstep(sys, *steps, y, capacity, err);
     } else {
       kiwi_sim_options sim = KIWI_SIM_OPTIONS_INIT;
       sim.rtol = options->has_rtol ? options->rtol : sim.rtol;
       sim.atol = options->has_atol ? options->atol : sim.atol;
-      status = impulse ? kiwi_impulse_response(sys, t_end, dt, &sim, y,
-                                               capacity, NULL, &err)
-                       : kiwi_step_response(sys, t_end, dt, &sim, y, capacity,
-                                            NULL, &err);
+      status = impulse ? kiwi_impulse_response(sys, t_end, *dt, &sim, y,
+                                               capacity, NULL, err)
+                       : kiwi_step_response(sys, t_end, *dt, &sim, y,
+                                            capacity, NULL, err);
     }
+  }
+  if (status != KIWI_OK) {
+    free(y);
+    return status;
+  }
+  *out = y;
+  return KIWI_OK;
+}
+
+static int kiwi_cli_response_run(const kiwi_cli_options *options,
+                                 int impulse) {
+  kiwi_error err = KIWI_ERROR_INIT;
+  kiwi_lti *sys = NULL;
+  double *y = NULL, dt = 0.0;
+  size_t steps = 0;
+  int status = kiwi_cli_load_system(options, &sys, &err);
+  if (status == KIWI_OK) {
+    status = kiwi_cli_responses(options, sys, impulse, &y, &steps, &dt, &err);
   }
   if (status == KIWI_OK) {
     kiwi_cli_print_responses(sys, options->format, y, steps, dt);

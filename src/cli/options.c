@@ -32,6 +32,10 @@ typedef enum kiwi_cli_kind {
   KIWI_KIND_HOLD,
   KIWI_KIND_SPEED,
   KIWI_KIND_RATE,
+  KIWI_KIND_KIND,
+  KIWI_KIND_OUTPUT,
+  KIWI_KIND_INPUTS,
+  KIWI_KIND_OUTPUTS,
   /* flags, without a value, from here on */
   KIWI_KIND_EXTENDED,
   KIWI_KIND_SATURATION,
@@ -61,6 +65,10 @@ static const struct {
     {"--hold", KIWI_OPT_TABLE, KIWI_KIND_HOLD},
     {"--speed", KIWI_OPT_LIVE, KIWI_KIND_SPEED},
     {"--rate", KIWI_OPT_LIVE, KIWI_KIND_RATE},
+    {"--kind", KIWI_OPT_PLOT, KIWI_KIND_KIND},
+    {"--output", KIWI_OPT_PLOT, KIWI_KIND_OUTPUT},
+    {"--inputs", KIWI_OPT_PLOT, KIWI_KIND_INPUTS},
+    {"--outputs", KIWI_OPT_PLOT, KIWI_KIND_OUTPUTS},
     {"--extended", KIWI_OPT_EXTENDED, KIWI_KIND_EXTENDED},
     {"--saturation", KIWI_OPT_EXTENDED, KIWI_KIND_SATURATION},
     {"--friction", KIWI_OPT_EXTENDED, KIWI_KIND_FRICTION},
@@ -195,6 +203,18 @@ static int kiwi_cli_set(const kiwi_cli_command *command, kiwi_cli_kind kind,
     options->rate = number;
     options->has_rate = 1;
     return -1;
+  case KIWI_KIND_KIND:
+  case KIWI_KIND_OUTPUT:
+  case KIWI_KIND_INPUTS:
+  case KIWI_KIND_OUTPUTS: {
+    if (value[0] == '\0') {
+      return kiwi_cli_usage_error(command, "empty value for", name);
+    }
+    const char **target[4] = {&options->kind, &options->output_path,
+                              &options->inputs, &options->outputs};
+    *target[(int)kind - (int)KIWI_KIND_KIND] = value;
+    return -1;
+  }
   case KIWI_KIND_EXTENDED:
   case KIWI_KIND_SATURATION:
   case KIWI_KIND_FRICTION:
@@ -255,6 +275,13 @@ static int kiwi_cli_check(const kiwi_cli_command *command,
                                 "the extended model is the Kiwi robot's: "
                                 "give --params, not",
                                 "--system");
+  }
+  if ((command->options & KIWI_OPT_PLOT) &&
+      (options->kind == NULL || options->output_path == NULL)) {
+    fprintf(stderr, "kiwi %s: --kind and --output FILE.png|FILE.svg are "
+                    "required\nTry 'kiwi %s --help'.\n",
+            command->name, command->name);
+    return KIWI_EXIT_USAGE;
   }
   if ((command->options & KIWI_OPT_C2D) && !options->has_ts) {
     fprintf(stderr, "kiwi %s: --ts is required\nTry 'kiwi %s --help'.\n",

@@ -1,0 +1,241 @@
+/*
+ * `kiwi plot`: pictures with gnuplot. It computes what it draws with the
+ * same code as the other commands (so a plot and `kiwi step` agree) and
+ * pipes the data to gnuplot inline: step and impulse responses (a line per
+ * input-output pair) and the pole-zero map.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+
+static const char kiwi_cli_plot_usage[] =
+    "Usage: kiwi plot --kind K --output FILE.png|FILE.svg\n"
+    "                 [--inputs u_1,..] [--outputs NAME,..] [--t-end T] "
+    "[--dt DT]\n"
+    "                 [--params FILE | --system FILE.json]\n"
+    "\n"
+    "Draws, with gnuplot (Debian: gnuplot-nox), for the Kiwi model of FILE\n"
+    "(default: the built-in MOGI Ethon) or any system given as JSON:\n"
+    "\n"
+    "  --kind step     step responses (kiwi step), a line per input-output\n"
+    "                  pair\n"
+    "  --kind impulse  impulse responses (kiwi impulse), the same way\n"
+    "  --kind pzmap    poles (x) and invariant zeros (o) in the complex plane\n"
+    "\n"
+    "  --output F      the picture: PNG or SVG by the name's ending\n"
+    "  --inputs L      the inputs to draw, by name (default: all)\n"
+    "  --outputs L     the outputs to draw, by name (default: all)\n"
+    "  --t-end, --dt, --rtol, --atol   as for kiwi step\n"
+    "\n"
+    "Exit status: 0 success, 1 numerical failure, 2 bad input or usage, or\n"
+    "gnuplot missing or failing.\n";
+
+/* Marks in chosen[0..count) the signals of `kind` named in the comma list
+ * (NULL: all). Returns KIWI_OK or a usage error naming the bad entry. */
+static int kiwi_cli_choose(const kiwi_lti *sys, kiwi_lti_signal kind,
+                           const char *list, const char *option, int *chosen,
+                           size_t count, kiwi_error *err) {
+  for (size_t i = 0; i < count; ++i) {
+    chosen[i] = list == NULL;
+  }
+  for (const char *at = list; at != NULL && *at != '\0';) {
+    const char *comma = strchr(at, ',');
+    size_t length = comma != NULL ? (size_t)(comma - at) : strlen(at);
+    size_t i = 0;
+    while (i < count && !(strlen(kiwi_lti_name(sys, kind, i)) == length &&
+                          strncmp(kiwi_lti_name(sys, kind, i), at, length) ==
+                              0)) {
+      ++i;
+    }
+    if (i == count) {
+      return kiwi_cli_error(err, KIWI_EARG,
+                            "%s: no signal named '%.*s' (the names are "
+                            "those of kiwi model)",
+                            option, (int)length, at);
+    }
+    chosen[i] = 1;
+    at = comma != NULL ? comma + 1 : at + length;
+  }
+  return KIWI_OK;
+}
+
+/* The unit of the chosen outputs if they share one, else "SI units". */
+static const char *kiwi_cli_common_unit(const kiwi_lti *sys,
+                                        const int *chosen, size_t p) {
+  const char *unit = NULL;
+  for (size_t i = 0; i < p; ++i) {
+    const char *u = kiwi_lti_unit(sys, KIWI_LTI_OUTPUT, i);
+    if (chosen[i] && u != NULL && u[0] != '\0') {
+      if (unit != NULL && strcmp(unit, u) != 0) {
+        return "SI units";
+      }
+      unit = u;
+    }
+  }
+  return unit != NULL ? unit : "SI units";
+}
+
+static int kiwi_cli_plot_responses(const kiwi_cli_options *options,
+                                   const kiwi_lti *sys, int impulse,
+                                   kiwi_error *err) {
+  size_t m = kiwi_lti_inputs(sys), p = kiwi_lti_outputs(sys), steps = 0;
+  int *chosen = calloc(m + p + 1, sizeof(int));
+  double *y = NULL, dt = 0.0;
+  if (chosen == NULL) {
+    return kiwi_cli_error(err, KIWI_ENOMEM, "cannot allocate");
+  }
+  int status = kiwi_cli_choose(sys, KIWI_LTI_INPUT, options->inputs,
+                               "--inputs", chosen, m, err);
+  if (status == KIWI_OK) {
+    status = kiwi_cli_choose(sys, KIWI_LTI_OUTPUT, options->outputs,
+                             "--outputs", chosen + m, p, err);
+  }
+  size_t pairs = 0;
+  for (size_t j = 0; status == KIWI_OK && j < m; ++j) {
+    for (size_t i = 0; i < p; ++i) {
+      pairs += (size_t)(chosen[j] && chosen[m + i]);
+    }
+  }
+  if (status == KIWI_OK && pairs == 0) {
+    status = kiwi_cli_error(err, KIWI_EARG, "no input-output pair to draw");
+  }
+  if (status == KIWI_OK) {
+    status = kiwi_cli_responses(options, sys, impulse, &y, &steps, &dt, err);
+  }
+  FILE *gp = status == KIWI_OK
+                 ? kiwi_cli_gnuplot_open(options->output_path, err)
+                 : NULL;
+  if (status == KIWI_OK && gp == NULL) {
+    status = err->status;
+  }
+  if (status == KIWI_OK) {
+    fprintf(gp, "set title '%s responses of %s'\nset xlabel 't (s)'\n"
+                "set ylabel 'output (%s)'\n$data << EOD\n",
+            impulse ? "Impulse" : "Step", kiwi_cli_source(options),
+            kiwi_cli_common_unit(sys, chosen + m, p));
+    for (size_t j = 0; j < m; ++j) {
+      for (size_t i = 0; i < p; ++i) {
+        if (!chosen[j] || !chosen[m + i]) {
+          continue;
+        }
+        for (size_t k = 0; k < steps; ++k) {
+          fprintf(gp, "%.10g %.10g\n", (double)k * dt,
+                  y[(j * p + i) * steps + k]);
+        }
+        fputs("\n\n", gp); /* a gnuplot data block per pair */
+      }
+    }
+    fputs("EOD\nplot ", gp);
+    size_t block = 0;
+    for (size_t j = 0; j < m; ++j) {
+      for (size_t i = 0; i < p; ++i) {
+        if (chosen[j] && chosen[m + i]) {
+          fprintf(gp, "%s$data index %zu with lines lw 2 title '%s -> %s'",
+                  block == 0 ? "" : ", ", block,
+                  kiwi_lti_name(sys, KIWI_LTI_INPUT, j),
+                  kiwi_lti_name(sys, KIWI_LTI_OUTPUT, i));
+          ++block;
+        }
+      }
+    }
+    fputc('\n', gp);
+    status = kiwi_cli_gnuplot_close(gp, options->output_path, err);
+  }
+  free(y);
+  free(chosen);
+  return status;
+}
+
+static int kiwi_cli_plot_pzmap(const kiwi_cli_options *options,
+                               const kiwi_lti *sys, kiwi_error *err) {
+  size_t n = kiwi_lti_states(sys), count = 0;
+  double *poles = malloc((4 * n + 2) * sizeof(double)), *zeros = poles + 2 * n;
+  if (poles == NULL) {
+    return kiwi_cli_error(err, KIWI_ENOMEM, "cannot allocate");
+  }
+  int status = kiwi_lti_poles(sys, poles, 2 * n, err);
+  if (status == KIWI_OK) {
+    status = kiwi_lti_zeros(sys, NULL, zeros, n, &count, NULL, err);
+  }
+  FILE *gp = status == KIWI_OK
+                 ? kiwi_cli_gnuplot_open(options->output_path, err)
+                 : NULL;
+  if (status == KIWI_OK && gp == NULL) {
+    status = err->status;
+  }
+  if (status == KIWI_OK) {
+    int discrete = kiwi_lti_ts(sys) > 0.0;
+    /* a square-ish frame even when every root is real: gnuplot cannot
+     * scale a zero-height range */
+    double reach = discrete ? 1.2 : 1.0;
+    for (size_t k = 0; k < n + count; ++k) {
+      const double *root = k < n ? poles + 2 * k : zeros + 2 * (k - n);
+      reach = fmax(reach, fmax(0.1 * fabs(root[0]), 1.2 * fabs(root[1])));
+    }
+    fprintf(gp, "set yrange [%.6g:%.6g]\n", -reach, reach);
+    fprintf(gp, "set title 'Poles and zeros of %s'\n"
+                "set xlabel 'Re %s'\nset ylabel 'Im %s'\n$poles << EOD\n",
+            kiwi_cli_source(options), discrete ? "z" : "s (1/s)",
+            discrete ? "z" : "s (1/s)");
+    for (size_t k = 0; k < n; ++k) {
+      fprintf(gp, "%.10g %.10g\n", poles[2 * k], poles[2 * k + 1]);
+    }
+    fputs("EOD\n$zeros << EOD\n", gp);
+    for (size_t k = 0; k < count; ++k) {
+      fprintf(gp, "%.10g %.10g\n", zeros[2 * k], zeros[2 * k + 1]);
+    }
+    fprintf(gp, "%sEOD\nplot $poles with points pt 2 ps 2 lw 2 title "
+                "'poles (%zu)'",
+            count == 0 ? "NaN NaN\n" : "", n);
+    fprintf(gp, ", $zeros with points pt 6 ps 2 lw 2 title 'zeros (%zu)'",
+            count);
+    if (discrete) {
+      fputs(", [0:2*pi] '+' using (cos($1)):(sin($1)) with lines dt 2 "
+            "title 'unit circle'",
+            gp);
+    }
+    fputc('\n', gp);
+    status = kiwi_cli_gnuplot_close(gp, options->output_path, err);
+  }
+  free(poles);
+  return status;
+}
+
+static int kiwi_cli_plot_run(const kiwi_cli_options *options) {
+  kiwi_error err = KIWI_ERROR_INIT;
+  kiwi_lti *sys = NULL;
+  int step = strcmp(options->kind, "step") == 0,
+      impulse = strcmp(options->kind, "impulse") == 0,
+      pzmap = strcmp(options->kind, "pzmap") == 0;
+  int status = KIWI_OK;
+  if (!step && !impulse && !pzmap) {
+    status = kiwi_cli_error(&err, KIWI_EARG,
+                            "--kind %s: the kinds are step, impulse and "
+                            "pzmap",
+                            options->kind);
+  }
+  if (status == KIWI_OK) {
+    status = kiwi_cli_load_system(options, &sys, &err);
+  }
+  if (status == KIWI_OK) {
+    status = pzmap ? kiwi_cli_plot_pzmap(options, sys, &err)
+                   : kiwi_cli_plot_responses(options, sys, impulse, &err);
+  }
+  kiwi_lti_free(sys);
+  if (status == KIWI_OK) {
+    fprintf(stderr, "kiwi plot: wrote %s\n", options->output_path);
+  }
+  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+}
+
+const kiwi_cli_command kiwi_cli_plot = {
+    "plot",
+    "pictures with gnuplot: step, impulse, pole-zero map",
+    kiwi_cli_plot_usage,
+    KIWI_FORMAT_TEXT,
+    KIWI_FORMAT_TEXT,
+    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_SIM | KIWI_OPT_PLOT,
+    kiwi_cli_plot_run};

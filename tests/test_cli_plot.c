@@ -1,0 +1,107 @@
+/*
+ * `kiwi plot`: each kind writes a valid PNG (its signature and a plausible
+ * size) or SVG, bad requests exit 2 with a clear message, and a machine
+ * without gnuplot gets told how to install it.
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include <stdlib.h>
+#include <sys/wait.h>
+
+#include "cli_run.h"
+#include "test_util.h"
+
+/* The first bytes and the size of a file. */
+static long file_head(const char *path, unsigned char *head, size_t count) {
+  FILE *file = fopen(path, "rb");
+  assert_non_null(file);
+  assert_int_equal(fread(head, 1, count, file), count);
+  fseek(file, 0, SEEK_END);
+  long size = ftell(file);
+  fclose(file);
+  return size;
+}
+
+static void each_kind_writes_a_png(void **state) {
+  (void)state;
+  static const char *const kinds[3] = {
+      "--kind step --inputs u_1 --outputs i_1,i_2,i_3",
+      "--kind impulse --outputs dphi_1,dphi_2,dphi_3 --t-end 0.2",
+      "--kind pzmap"};
+  static const unsigned char png[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a,
+                                       '\n'};
+  for (int k = 0; k < 3; ++k) {
+    char args[512];
+    snprintf(args, sizeof args, "plot %s --output '%s/plot.png'", kinds[k],
+             KIWI_TEST_TMP);
+    remove(KIWI_TEST_TMP "/plot.png");
+    run r = kiwi(args);
+    if (r.status != 0) {
+      print_error("kiwi %s: %d: %s\n", args, r.status, r.err);
+      fail();
+    }
+    assert_message_has(r.err, "kiwi plot: wrote");
+    run_free(&r);
+    unsigned char head[8];
+    long size = file_head(KIWI_TEST_TMP "/plot.png", head, 8);
+    assert_memory_equal(head, png, 8);
+    assert_true(size > 5000); /* axes, labels and lines, not an empty frame */
+  }
+}
+
+static void svg_too(void **state) {
+  (void)state;
+  run r = kiwi("plot --kind step --outputs v_xi,v_eta,omega --output '"
+               KIWI_TEST_TMP "/plot.svg'");
+  assert_int_equal(r.status, 0);
+  run_free(&r);
+  char *text = slurp(KIWI_TEST_TMP "/plot.svg");
+  assert_non_null(strstr(text, "<svg"));
+  assert_non_null(strstr(text, "u_3 -> omega"));
+  assert_non_null(strstr(text, "t (s)"));
+  free(text);
+}
+
+static void bad_requests_exit_2(void **state) {
+  (void)state;
+  static const cli_case cases[] = {
+      {"plot --output x.png", "--kind and --output FILE.png|FILE.svg are "
+                              "required"},
+      {"plot --kind bode --output x.png", "--kind bode: the kinds are step, "
+                                          "impulse and pzmap"},
+      {"plot --kind step --output x.jpg", "--output x.jpg: the name must "
+                                          "end in .png or .svg"},
+      {"plot --kind step --outputs v_xi,speed --output x.png",
+       "--outputs: no signal named 'speed'"},
+      {"plot --kind step --inputs u_4 --output x.png",
+       "--inputs: no signal named 'u_4'"},
+  };
+  assert_cases_exit_2(cases, sizeof cases / sizeof cases[0]);
+}
+
+/* Without gnuplot on PATH: exit 2 and how to install it. */
+static void gnuplot_missing(void **state) {
+  (void)state;
+  char command[2048];
+  snprintf(command, sizeof command,
+           "PATH=/nonexistent '%s' plot --kind pzmap --output '%s/x.png' "
+           "2>'%s/err'",
+           KIWI_CLI, KIWI_TEST_TMP, KIWI_TEST_TMP);
+  int raw = system(command);
+  assert_true(WIFEXITED(raw));
+  assert_int_equal(WEXITSTATUS(raw), 2);
+  char *err = slurp(KIWI_TEST_TMP "/err");
+  assert_message_has(err, "gnuplot is not installed (or not on PATH)");
+  assert_message_has(err, "apt-get install gnuplot-nox");
+  free(err);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(each_kind_writes_a_png),
+      cmocka_unit_test(svg_too),
+      cmocka_unit_test(bad_requests_exit_2),
+      cmocka_unit_test(gnuplot_missing),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
