@@ -23,7 +23,7 @@ kiwi_example(example_square_path square_path.c
 kiwi_example(example_fleet_tolerances fleet_tolerances.c
   "50 robots, 1500 Jacobian entries, KLU.*v_xi  from 0\\.00[0-9]+ to 0\\.0[0-9]+ m/s.*drift sideways: yes")
 kiwi_example(example_validation validation.c
-  "no effect, ok.*equal, ok.*small, ok.*separated, ok")
+  "no effect, ok.*equal, ok.*wheel 2 peaks at [5-9]\\.[0-9] % of wheel 1.*small, ok.*separated, ok")
 kiwi_example(example_speed_control speed_control.c
   "A\\. PI per wheel: +RMS error [0-9.e+-]+ rad/s.*B\\. full-model design: +RMS error [0-9.e+-]+ rad/s.*tracks better: yes")
 kiwi_example(example_models models.c

@@ -3,9 +3,10 @@
  *   1. driving block 2 (the wheel on the eta axis) has no effect on xi';
  *   2. all three driving blocks produce the same rotation omega;
  *   3. one motor drives the others a little through the mechanics: the
- *      peak of wheel 2's speed over wheel 1's under a step on motor 1;
+ *      peak of wheel 2's speed over wheel 1's under an impulse on motor 1
+ *      (MODEL.md: about 8 %; the paper says about 10 %);
  *   4. the electrical time constant is far below the mechanical one.
- * Step responses by CVODE (kiwi_step_response), poles by LAPACK.
+ * Step and impulse responses by CVODE, poles by LAPACK.
  */
 #include <kiwi.h>
 #include <math.h>
@@ -38,7 +39,7 @@ int main(int argc, char **argv) {
   }
   const double t_end = 0.5, dt = 1e-3; /* s */
   size_t steps = 0, capacity = IN * OUT * 501;
-  double *y = malloc(capacity * sizeof(double));
+  double *y = malloc(2 * capacity * sizeof(double)), *h = y + capacity;
   double poles[2 * 9];
   if (status == KIWI_OK && y == NULL) {
     status = KIWI_ENOMEM;
@@ -46,6 +47,10 @@ int main(int argc, char **argv) {
   if (status == KIWI_OK) {
     status = kiwi_step_response(model, t_end, dt, NULL, y, capacity, &steps,
                                 &err);
+  }
+  if (status == KIWI_OK) {
+    status = kiwi_impulse_response(model, t_end, dt, NULL, h, capacity, NULL,
+                                   &err);
   }
   if (status == KIWI_OK) {
     status = kiwi_lti_poles(model, poles, 18, &err);
@@ -68,9 +73,9 @@ int main(int argc, char **argv) {
   printf("2. omega per V from blocks 1, 2, 3: %.6f %.6f %.6f rad/s: %s\n",
          w[0], w[1], w[2], spread < 1e-6 ? "equal, ok" : "FAILED");
   /* 3: the cross effect of motor 1 on wheel 2 */
-  double ratio = peak(y, steps, 0, DPHI_2) / peak(y, steps, 0, DPHI_1);
-  printf("3. cross effect: wheel 2 peaks at %.1f %% of wheel 1 under a step "
-         "on motor 1: %s\n",
+  double ratio = peak(h, steps, 0, DPHI_2) / peak(h, steps, 0, DPHI_1);
+  printf("3. cross effect: wheel 2 peaks at %.1f %% of wheel 1 under an "
+         "impulse on motor 1: %s\n",
          100.0 * ratio, ratio > 0.0 && ratio < 0.5 ? "small, ok" : "FAILED");
   /* 4: electrical against mechanical time constants */
   double fastest = 0.0, slowest = INFINITY;
