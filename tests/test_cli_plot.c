@@ -24,13 +24,15 @@ static long file_head(const char *path, unsigned char *head, size_t count) {
 
 static void each_kind_writes_a_png(void **state) {
   (void)state;
-  static const char *const kinds[3] = {
+  static const char *const kinds[5] = {
       "--kind step --inputs u_1 --outputs i_1,i_2,i_3",
       "--kind impulse --outputs dphi_1,dphi_2,dphi_3 --t-end 0.2",
-      "--kind pzmap"};
+      "--kind pzmap",
+      "--kind bode --inputs u_1 --outputs dphi_1,dphi_2 --points 200",
+      "--kind nyquist --inputs u_2 --outputs v_eta,omega"};
   static const unsigned char png[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a,
                                        '\n'};
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < 5; ++k) {
     char args[512];
     snprintf(args, sizeof args, "plot %s --output '%s/plot.png'", kinds[k],
              KIWI_TEST_TMP);
@@ -67,8 +69,11 @@ static void bad_requests_exit_2(void **state) {
   static const cli_case cases[] = {
       {"plot --output x.png", "--kind and --output FILE.png|FILE.svg are "
                               "required"},
-      {"plot --kind bode --output x.png", "--kind bode: the kinds are step, "
-                                          "impulse and pzmap"},
+      {"plot --kind spectrum --output x.png",
+       "--kind spectrum: the kinds are step, impulse, pzmap, bode and "
+       "nyquist"},
+      {"plot --kind bode --w 1,x --output x.png", "--w: entry 2 is not a "
+                                                  "frequency"},
       {"plot --kind step --output x.jpg", "--output x.jpg: the name must "
                                           "end in .png or .svg"},
       {"plot --kind step --outputs v_xi,speed --output x.png",

@@ -19,3 +19,8 @@ out=docs/figures
   --output $out/fig14_body_velocities_step.png
 # the pole-zero map
 "$kiwi" plot --kind pzmap --output $out/pzmap.png
+# Bode and Nyquist diagrams of motor 1 on its own wheel and on wheel 2
+"$kiwi" plot --kind bode --inputs u_1 --outputs dphi_1,dphi_2 \
+  --output $out/bode_wheels.png
+"$kiwi" plot --kind nyquist --inputs u_1 --outputs dphi_1,dphi_2 \
+  --output $out/nyquist_wheels.png

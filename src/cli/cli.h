@@ -137,6 +137,17 @@ int kiwi_cli_responses(const kiwi_cli_options *options, const kiwi_lti *sys,
 FILE *kiwi_cli_gnuplot_open(const char *path, kiwi_error *err);
 int kiwi_cli_gnuplot_close(FILE *gp, const char *path, kiwi_error *err);
 
+/* A frequency response on the grid of the options (--w, or --w-min,
+ * --w-max, --points, or a range around the poles): each array holds
+ * pairs x count values, [output][input][frequency]; w and re are malloc'd
+ * (im, mag and phase live in re's block). */
+typedef struct kiwi_cli_response {
+  size_t count, pairs;
+  double *w, *re, *im, *mag, *phase; /* rad/s, -, -, dB, deg */
+} kiwi_cli_response;
+int kiwi_cli_respond(const kiwi_lti *sys, const kiwi_cli_options *options,
+                     kiwi_cli_response *r, kiwi_error *err);
+
 /* What the options name, for headings: the file, or the built-in Ethon. */
 const char *kiwi_cli_source(const kiwi_cli_options *options);
 

@@ -108,12 +108,7 @@ static int kiwi_cli_auto_range(const kiwi_lti *sys, double *w_min,
   return status;
 }
 
-typedef struct kiwi_cli_response {
-  size_t count, pairs;
-  double *w, *re, *im, *mag, *phase;
-} kiwi_cli_response;
-
-static int kiwi_cli_respond(const kiwi_lti *sys,
+int kiwi_cli_respond(const kiwi_lti *sys,
                             const kiwi_cli_options *options,
                             kiwi_cli_response *r, kiwi_error *err) {
   memset(r, 0, sizeof *r);

@@ -1,8 +1,8 @@
 /*
  * `kiwi plot`: pictures with gnuplot. It computes what it draws with the
  * same code as the other commands (so a plot and `kiwi step` agree) and
- * pipes the data to gnuplot inline: step and impulse responses (a line per
- * input-output pair) and the pole-zero map.
+ * pipes the data to gnuplot inline: step and impulse responses, Bode and
+ * Nyquist diagrams (a line per input-output pair) and the pole-zero map.
  */
 #include <math.h>
 #include <stdio.h>
@@ -24,11 +24,14 @@ static const char kiwi_cli_plot_usage[] =
     "                  pair\n"
     "  --kind impulse  impulse responses (kiwi impulse), the same way\n"
     "  --kind pzmap    poles (x) and invariant zeros (o) in the complex plane\n"
+    "  --kind bode     magnitude (dB) and phase (deg) over log w (kiwi bode)\n"
+    "  --kind nyquist  Im H against Re H (kiwi nyquist)\n"
     "\n"
     "  --output F      the picture: PNG or SVG by the name's ending\n"
     "  --inputs L      the inputs to draw, by name (default: all)\n"
     "  --outputs L     the outputs to draw, by name (default: all)\n"
     "  --t-end, --dt, --rtol, --atol   as for kiwi step\n"
+    "  --w, --w-min, --w-max, --points as for kiwi bode\n"
     "\n"
     "Exit status: 0 success, 1 numerical failure, 2 bad input or usage, or\n"
     "gnuplot missing or failing.\n";
@@ -78,12 +81,13 @@ static const char *kiwi_cli_common_unit(const kiwi_lti *sys,
   return unit != NULL ? unit : "SI units";
 }
 
-static int kiwi_cli_plot_responses(const kiwi_cli_options *options,
-                                   const kiwi_lti *sys, int impulse,
-                                   kiwi_error *err) {
-  size_t m = kiwi_lti_inputs(sys), p = kiwi_lti_outputs(sys), steps = 0;
+/* The chosen inputs (chosen[0..m)) and outputs (chosen[m..m+p)), malloc'd,
+ * and how many input-output pairs they make (at least one). */
+static int kiwi_cli_plot_pairs(const kiwi_cli_options *options,
+                               const kiwi_lti *sys, int **out,
+                               kiwi_error *err) {
+  size_t m = kiwi_lti_inputs(sys), p = kiwi_lti_outputs(sys), pairs = 0;
   int *chosen = calloc(m + p + 1, sizeof(int));
-  double *y = NULL, dt = 0.0;
   if (chosen == NULL) {
     return kiwi_cli_error(err, KIWI_ENOMEM, "cannot allocate");
   }
@@ -93,7 +97,6 @@ static int kiwi_cli_plot_responses(const kiwi_cli_options *options,
     status = kiwi_cli_choose(sys, KIWI_LTI_OUTPUT, options->outputs,
                              "--outputs", chosen + m, p, err);
   }
-  size_t pairs = 0;
   for (size_t j = 0; status == KIWI_OK && j < m; ++j) {
     for (size_t i = 0; i < p; ++i) {
       pairs += (size_t)(chosen[j] && chosen[m + i]);
@@ -102,6 +105,44 @@ static int kiwi_cli_plot_responses(const kiwi_cli_options *options,
   if (status == KIWI_OK && pairs == 0) {
     status = kiwi_cli_error(err, KIWI_EARG, "no input-output pair to draw");
   }
+  if (status != KIWI_OK) {
+    free(chosen);
+    return status;
+  }
+  *out = chosen;
+  return KIWI_OK;
+}
+
+/* "plot $data index 0 using U title 'u_1 -> y_1', ..." over the chosen
+ * pairs, in the order their data blocks were written (input, then
+ * output). */
+static void kiwi_cli_plot_lines(FILE *gp, const kiwi_lti *sys,
+                                const int *chosen, const char *columns) {
+  size_t m = kiwi_lti_inputs(sys), p = kiwi_lti_outputs(sys), block = 0;
+  fputs("plot ", gp);
+  for (size_t j = 0; j < m; ++j) {
+    for (size_t i = 0; i < p; ++i) {
+      if (chosen[j] && chosen[m + i]) {
+        fprintf(gp,
+                "%s$data index %zu using %s with lines lw 2 title "
+                "'%s -> %s'",
+                block == 0 ? "" : ", ", block, columns,
+                kiwi_lti_name(sys, KIWI_LTI_INPUT, j),
+                kiwi_lti_name(sys, KIWI_LTI_OUTPUT, i));
+        ++block;
+      }
+    }
+  }
+  fputc('\n', gp);
+}
+
+static int kiwi_cli_plot_responses(const kiwi_cli_options *options,
+                                   const kiwi_lti *sys, int impulse,
+                                   kiwi_error *err) {
+  size_t m = kiwi_lti_inputs(sys), p = kiwi_lti_outputs(sys), steps = 0;
+  int *chosen = NULL;
+  double *y = NULL, dt = 0.0;
+  int status = kiwi_cli_plot_pairs(options, sys, &chosen, err);
   if (status == KIWI_OK) {
     status = kiwi_cli_responses(options, sys, impulse, &y, &steps, &dt, err);
   }
@@ -128,23 +169,72 @@ static int kiwi_cli_plot_responses(const kiwi_cli_options *options,
         fputs("\n\n", gp); /* a gnuplot data block per pair */
       }
     }
-    fputs("EOD\nplot ", gp);
-    size_t block = 0;
-    for (size_t j = 0; j < m; ++j) {
-      for (size_t i = 0; i < p; ++i) {
-        if (chosen[j] && chosen[m + i]) {
-          fprintf(gp, "%s$data index %zu with lines lw 2 title '%s -> %s'",
-                  block == 0 ? "" : ", ", block,
-                  kiwi_lti_name(sys, KIWI_LTI_INPUT, j),
-                  kiwi_lti_name(sys, KIWI_LTI_OUTPUT, i));
-          ++block;
-        }
-      }
-    }
-    fputc('\n', gp);
+    fputs("EOD\n", gp);
+    kiwi_cli_plot_lines(gp, sys, chosen, "1:2");
     status = kiwi_cli_gnuplot_close(gp, options->output_path, err);
   }
   free(y);
+  free(chosen);
+  return status;
+}
+
+/* Bode (magnitude and phase over log w) or Nyquist (Im against Re). */
+static int kiwi_cli_plot_frequency(const kiwi_cli_options *options,
+                                   const kiwi_lti *sys, int nyquist,
+                                   kiwi_error *err) {
+  size_t m = kiwi_lti_inputs(sys), p = kiwi_lti_outputs(sys);
+  int *chosen = NULL;
+  kiwi_cli_response r;
+  memset(&r, 0, sizeof r);
+  int status = kiwi_cli_plot_pairs(options, sys, &chosen, err);
+  if (status == KIWI_OK) {
+    status = kiwi_cli_respond(sys, options, &r, err);
+    if (status == KIWI_EARG && err->message[0] == '\0') {
+      status = kiwi_cli_error(err, KIWI_EARG, "bad --w list");
+    }
+  }
+  FILE *gp = status == KIWI_OK
+                 ? kiwi_cli_gnuplot_open(options->output_path, err)
+                 : NULL;
+  if (status == KIWI_OK && gp == NULL) {
+    status = err->status;
+  }
+  if (status == KIWI_OK) {
+    fputs("$data << EOD\n", gp);
+    for (size_t j = 0; j < m; ++j) {
+      for (size_t i = 0; i < p; ++i) {
+        if (!chosen[j] || !chosen[m + i]) {
+          continue;
+        }
+        size_t at = (i * m + j) * r.count;
+        for (size_t k = 0; k < r.count; ++k) {
+          fprintf(gp, "%.10g %.10g %.10g %.10g %.10g\n", r.w[k],
+                  r.mag[at + k], r.phase[at + k], r.re[at + k],
+                  r.im[at + k]);
+        }
+        fputs("\n\n", gp);
+      }
+    }
+    fputs("EOD\n", gp);
+    if (nyquist) {
+      fprintf(gp, "set title 'Nyquist diagram of %s'\nset xlabel 'Re H'\n"
+                  "set ylabel 'Im H'\n",
+              kiwi_cli_source(options));
+      kiwi_cli_plot_lines(gp, sys, chosen, "4:5");
+    } else {
+      fprintf(gp, "set multiplot layout 2,1 title 'Bode diagram of %s'\n"
+                  "set logscale x\nset format x '%%g'\n"
+                  "set ylabel 'magnitude (dB)'\n",
+              kiwi_cli_source(options));
+      kiwi_cli_plot_lines(gp, sys, chosen, "1:2");
+      fputs("set ylabel 'phase (deg)'\nset xlabel 'w (rad/s)'\n", gp);
+      kiwi_cli_plot_lines(gp, sys, chosen, "1:3");
+      fputs("unset multiplot\n", gp);
+    }
+    status = kiwi_cli_gnuplot_close(gp, options->output_path, err);
+  }
+  free(r.w);
+  free(r.re);
   free(chosen);
   return status;
 }
@@ -207,22 +297,28 @@ static int kiwi_cli_plot_pzmap(const kiwi_cli_options *options,
 static int kiwi_cli_plot_run(const kiwi_cli_options *options) {
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_lti *sys = NULL;
-  int step = strcmp(options->kind, "step") == 0,
-      impulse = strcmp(options->kind, "impulse") == 0,
-      pzmap = strcmp(options->kind, "pzmap") == 0;
+  static const char *const kinds[5] = {"step", "impulse", "pzmap", "bode",
+                                        "nyquist"};
+  int kind = 0;
+  while (kind < 5 && strcmp(options->kind, kinds[kind]) != 0) {
+    ++kind;
+  }
   int status = KIWI_OK;
-  if (!step && !impulse && !pzmap) {
+  if (kind == 5) {
     status = kiwi_cli_error(&err, KIWI_EARG,
-                            "--kind %s: the kinds are step, impulse and "
-                            "pzmap",
+                            "--kind %s: the kinds are step, impulse, pzmap, "
+                            "bode and nyquist",
                             options->kind);
   }
   if (status == KIWI_OK) {
     status = kiwi_cli_load_system(options, &sys, &err);
   }
   if (status == KIWI_OK) {
-    status = pzmap ? kiwi_cli_plot_pzmap(options, sys, &err)
-                   : kiwi_cli_plot_responses(options, sys, impulse, &err);
+    status = kind == 2   ? kiwi_cli_plot_pzmap(options, sys, &err)
+             : kind >= 3 ? kiwi_cli_plot_frequency(options, sys, kind == 4,
+                                                   &err)
+                         : kiwi_cli_plot_responses(options, sys, kind == 1,
+                                                   &err);
   }
   kiwi_lti_free(sys);
   if (status == KIWI_OK) {
@@ -233,9 +329,10 @@ static int kiwi_cli_plot_run(const kiwi_cli_options *options) {
 
 const kiwi_cli_command kiwi_cli_plot = {
     "plot",
-    "pictures with gnuplot: step, impulse, pole-zero map",
+    "pictures with gnuplot: step, impulse, bode, nyquist, pole-zero map",
     kiwi_cli_plot_usage,
     KIWI_FORMAT_TEXT,
     KIWI_FORMAT_TEXT,
-    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_SIM | KIWI_OPT_PLOT,
+    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_SIM | KIWI_OPT_FREQ |
+        KIWI_OPT_PLOT,
     kiwi_cli_plot_run};
