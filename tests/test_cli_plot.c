@@ -24,7 +24,8 @@ static long file_head(const char *path, unsigned char *head, size_t count) {
 
 static void each_kind_writes_a_png(void **state) {
   (void)state;
-  static const char *const kinds[5] = {
+  static const char *const kinds[6] = {
+      "--kind path --input docs/figures/drive.csv --t-end 8 --dt 0.05",
       "--kind step --inputs u_1 --outputs i_1,i_2,i_3",
       "--kind impulse --outputs dphi_1,dphi_2,dphi_3 --t-end 0.2",
       "--kind pzmap",
@@ -32,7 +33,7 @@ static void each_kind_writes_a_png(void **state) {
       "--kind nyquist --inputs u_2 --outputs v_eta,omega"};
   static const unsigned char png[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a,
                                        '\n'};
-  for (int k = 0; k < 5; ++k) {
+  for (int k = 0; k < 6; ++k) {
     char args[512];
     snprintf(args, sizeof args, "plot %s --output '%s/plot.png'", kinds[k],
              KIWI_TEST_TMP);
@@ -70,8 +71,11 @@ static void bad_requests_exit_2(void **state) {
       {"plot --output x.png", "--kind and --output FILE.png|FILE.svg are "
                               "required"},
       {"plot --kind spectrum --output x.png",
-       "--kind spectrum: the kinds are step, impulse, pzmap, bode and "
-       "nyquist"},
+       "--kind spectrum: the kinds are step, impulse, pzmap, bode, nyquist "
+       "and path"},
+      {"plot --kind path --output x.png", "--input FILE.csv is required"},
+      {"plot --kind path --system x.json --output x.png",
+       "give --params, not --system"},
       {"plot --kind bode --w 1,x --output x.png", "--w: entry 2 is not a "
                                                   "frequency"},
       {"plot --kind step --output x.jpg", "--output x.jpg: the name must "

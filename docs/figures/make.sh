@@ -24,3 +24,6 @@ out=docs/figures
   --output $out/bode_wheels.png
 "$kiwi" plot --kind nyquist --inputs u_1 --outputs dphi_1,dphi_2 \
   --output $out/nyquist_wheels.png
+# the path in the plane of the extended model, driven by docs/figures/drive.csv
+"$kiwi" plot --kind path --input $out/drive.csv --t-end 8 --dt 0.01 \
+  --output $out/path.png

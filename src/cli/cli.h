@@ -148,6 +148,22 @@ typedef struct kiwi_cli_response {
 int kiwi_cli_respond(const kiwi_lti *sys, const kiwi_cli_options *options,
                      kiwi_cli_response *r, kiwi_error *err);
 
+/* A simulation driven by the --input table, as kiwi sim runs it (with
+ * --extended the pose is in the last 3 of the p outputs). */
+typedef struct kiwi_cli_run {
+  kiwi_lti *sys;       /* for sizes and names */
+  kiwi_params *params; /* with --extended, else NULL */
+  double *t, *y;       /* count times (s); count x p outputs */
+  size_t count, p;
+  kiwi_error err;
+} kiwi_cli_run;
+
+/* Runs it; returns the exit status (messages printed already). Free *run
+ * with kiwi_cli_run_free whatever the status. */
+int kiwi_cli_simulate_table(const kiwi_cli_options *options,
+                            kiwi_cli_run *run);
+void kiwi_cli_run_free(kiwi_cli_run *run);
+
 /* What the options name, for headings: the file, or the built-in Ethon. */
 const char *kiwi_cli_source(const kiwi_cli_options *options);
 

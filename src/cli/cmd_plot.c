@@ -26,6 +26,9 @@ static const char kiwi_cli_plot_usage[] =
     "  --kind pzmap    poles (x) and invariant zeros (o) in the complex plane\n"
     "  --kind bode     magnitude (dB) and phase (deg) over log w (kiwi bode)\n"
     "  --kind nyquist  Im H against Re H (kiwi nyquist)\n"
+    "  --kind path     the robot's path in the plane: the extended model\n"
+    "                  driven by --input FILE.csv (as kiwi sim --extended;\n"
+    "                  --hold, --saturation and --friction too)\n"
     "\n"
     "  --output F      the picture: PNG or SVG by the name's ending\n"
     "  --inputs L      the inputs to draw, by name (default: all)\n"
@@ -294,7 +297,52 @@ static int kiwi_cli_plot_pzmap(const kiwi_cli_options *options,
   return status;
 }
 
+/* The robot's path in the plane: the extended model driven by --input. */
+static int kiwi_cli_plot_path(const kiwi_cli_options *given) {
+  if (given->system_path != NULL) {
+    fputs("kiwi plot: --kind path draws the Kiwi robot's extended model: "
+          "give --params, not --system\n",
+          stderr);
+    return KIWI_EXIT_USAGE;
+  }
+  kiwi_cli_options options = *given;
+  options.extended = 1;
+  kiwi_cli_run run;
+  int exit_status = kiwi_cli_simulate_table(&options, &run);
+  if (exit_status != KIWI_EXIT_OK) {
+    kiwi_cli_run_free(&run);
+    return exit_status;
+  }
+  kiwi_error *err = &run.err;
+  FILE *gp = kiwi_cli_gnuplot_open(options.output_path, err);
+  int status = gp != NULL ? KIWI_OK : err->status;
+  if (status == KIWI_OK) {
+    fprintf(gp, "set title 'Path of %s, driven by %s'\nset size ratio -1\n"
+                "set xlabel 'x (m)'\nset ylabel 'y (m)'\n$data << EOD\n",
+            kiwi_cli_source(&options), options.input_path);
+    for (size_t k = 0; k < run.count; ++k) {
+      const double *pose = run.y + k * run.p + run.p - 3;
+      fprintf(gp, "%.10g %.10g %.10g\n", pose[0], pose[1], run.t[k]);
+    }
+    fputs("EOD\nplot $data using 1:2 with lines lw 2 title 'path', "
+          "$data every ::0::0 using 1:2 with points pt 7 ps 1.5 "
+          "title 'start', $data using 1:2 every ::(|$data|-1) with points "
+          "pt 5 ps 1.5 title 'end'\n",
+          gp);
+    status = kiwi_cli_gnuplot_close(gp, options.output_path, err);
+  }
+  exit_status = status == KIWI_OK ? KIWI_EXIT_OK : kiwi_cli_fail(err, status);
+  if (status == KIWI_OK) {
+    fprintf(stderr, "kiwi plot: wrote %s\n", options.output_path);
+  }
+  kiwi_cli_run_free(&run);
+  return exit_status == KIWI_EXIT_OK ? kiwi_cli_finish() : exit_status;
+}
+
 static int kiwi_cli_plot_run(const kiwi_cli_options *options) {
+  if (strcmp(options->kind, "path") == 0) {
+    return kiwi_cli_plot_path(options);
+  }
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_lti *sys = NULL;
   static const char *const kinds[5] = {"step", "impulse", "pzmap", "bode",
@@ -307,7 +355,7 @@ static int kiwi_cli_plot_run(const kiwi_cli_options *options) {
   if (kind == 5) {
     status = kiwi_cli_error(&err, KIWI_EARG,
                             "--kind %s: the kinds are step, impulse, pzmap, "
-                            "bode and nyquist",
+                            "bode, nyquist and path",
                             options->kind);
   }
   if (status == KIWI_OK) {
@@ -329,10 +377,10 @@ static int kiwi_cli_plot_run(const kiwi_cli_options *options) {
 
 const kiwi_cli_command kiwi_cli_plot = {
     "plot",
-    "pictures with gnuplot: step, impulse, bode, nyquist, pole-zero map",
+    "pictures with gnuplot: step, impulse, bode, nyquist, poles, path",
     kiwi_cli_plot_usage,
     KIWI_FORMAT_TEXT,
     KIWI_FORMAT_TEXT,
     KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_SIM | KIWI_OPT_FREQ |
-        KIWI_OPT_PLOT,
+        KIWI_OPT_PLOT | KIWI_OPT_TABLE | KIWI_OPT_EXTENDED,
     kiwi_cli_plot_run};

@@ -6,6 +6,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "cli.h"
 
@@ -89,49 +90,50 @@ static void kiwi_cli_sim_print(const kiwi_lti *sys, int extended,
   }
 }
 
-static int kiwi_cli_sim_run(const kiwi_cli_options *options) {
-  kiwi_error err = KIWI_ERROR_INIT;
-  kiwi_lti *sys = NULL;
-  kiwi_params *params = NULL;
-  double *times = NULL, *values = NULL, *grid = NULL, *y = NULL;
-  size_t rows = 0, count = 0;
-  int status = kiwi_cli_load_simulated(options, &sys, &params, &err);
-  if (status == KIWI_OK && kiwi_lti_ts(sys) != 0.0) {
-    status = kiwi_cli_error(&err, KIWI_EARG,
+int kiwi_cli_simulate_table(const kiwi_cli_options *options,
+                            kiwi_cli_run *run) {
+  kiwi_error *err = &run->err;
+  double *times = NULL, *values = NULL;
+  size_t rows = 0;
+  memset(run, 0, sizeof *run);
+  if (options->input_path == NULL) {
+    fprintf(stderr, "kiwi: --input FILE.csv is required\n");
+    return KIWI_EXIT_USAGE;
+  }
+  int status = kiwi_cli_load_simulated(options, &run->sys, &run->params, err);
+  if (status == KIWI_OK && kiwi_lti_ts(run->sys) != 0.0) {
+    status = kiwi_cli_error(err, KIWI_EARG,
                             "the system is sampled every %g s: kiwi sim "
                             "integrates continuous systems",
-                            kiwi_lti_ts(sys));
+                            kiwi_lti_ts(run->sys));
   }
   if (status != KIWI_OK) {
-    kiwi_lti_free(sys);
-    kiwi_params_free(params);
-    return kiwi_cli_fail(&err, status);
+    return kiwi_cli_fail(err, status);
   }
-  size_t m = kiwi_lti_inputs(sys),
-         p = kiwi_lti_outputs(sys) + (options->extended ? 3 : 0);
+  size_t m = kiwi_lti_inputs(run->sys);
+  run->p = kiwi_lti_outputs(run->sys) + (options->extended ? 3 : 0);
   int exit_status =
       kiwi_cli_read_table(options->input_path, m + 1, &times, &values, &rows);
   if (exit_status != KIWI_EXIT_OK) {
-    kiwi_lti_free(sys);
-    kiwi_params_free(params);
     return exit_status;
   }
   double t_end = options->has_t_end ? options->t_end : times[rows - 1];
   if (t_end < times[0]) {
-    status = kiwi_cli_error(&err, KIWI_EARG,
+    status = kiwi_cli_error(err, KIWI_EARG,
                             "--t-end %g s is before the table's first time "
                             "%g s",
                             t_end, times[0]);
   }
   if (status == KIWI_OK) {
-    status = kiwi_cli_sim_grid(options, times, rows, t_end, &grid, &count,
-                               &err);
+    status = kiwi_cli_sim_grid(options, times, rows, t_end, &run->t,
+                               &run->count, err);
   }
   if (status == KIWI_OK) {
-    y = malloc((count * p > 0 ? count * p : 1) * sizeof(double));
-    if (y == NULL) {
-      status = kiwi_cli_error(&err, KIWI_ENOMEM,
-                              "cannot allocate %zu outputs", count * p);
+    size_t size = run->count * run->p;
+    run->y = malloc((size > 0 ? size : 1) * sizeof(double));
+    if (run->y == NULL) {
+      status = kiwi_cli_error(err, KIWI_ENOMEM, "cannot allocate %zu outputs",
+                              size);
     }
   }
   if (status == KIWI_OK) {
@@ -144,21 +146,39 @@ static int kiwi_cli_sim_run(const kiwi_cli_options *options) {
     ext.saturation = options->saturation;
     ext.friction = options->friction;
     status = options->extended
-                 ? kiwi_simulate_extended(params, &ext, NULL, &input, grid,
-                                          count, &sim, y, NULL, &err)
-                 : kiwi_simulate(sys, NULL, &input, grid, count, &sim, y,
-                                 NULL, &err);
+                 ? kiwi_simulate_extended(run->params, &ext, NULL, &input,
+                                          run->t, run->count, &sim, run->y,
+                                          NULL, err)
+                 : kiwi_simulate(run->sys, NULL, &input, run->t, run->count,
+                                 &sim, run->y, NULL, err);
   }
-  if (status == KIWI_OK) {
-    kiwi_cli_sim_print(sys, options->extended, grid, y, count);
-  }
-  free(y);
-  free(grid);
   free(times);
   free(values);
-  kiwi_lti_free(sys);
-  kiwi_params_free(params);
-  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+  return status == KIWI_OK ? KIWI_EXIT_OK : kiwi_cli_fail(err, status);
+}
+
+void kiwi_cli_run_free(kiwi_cli_run *run) {
+  free(run->t);
+  free(run->y);
+  kiwi_lti_free(run->sys);
+  kiwi_params_free(run->params);
+  memset(run, 0, sizeof *run);
+}
+
+static int kiwi_cli_sim_run(const kiwi_cli_options *options) {
+  kiwi_cli_run run;
+  if (options->input_path == NULL) {
+    fputs("kiwi sim: --input FILE.csv is required\nTry 'kiwi sim --help'.\n",
+          stderr);
+    return KIWI_EXIT_USAGE;
+  }
+  int exit_status = kiwi_cli_simulate_table(options, &run);
+  if (exit_status == KIWI_EXIT_OK) {
+    kiwi_cli_sim_print(run.sys, options->extended, run.t, run.y, run.count);
+    exit_status = kiwi_cli_finish();
+  }
+  kiwi_cli_run_free(&run);
+  return exit_status;
 }
 
 const kiwi_cli_command kiwi_cli_sim = {

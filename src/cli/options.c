@@ -264,12 +264,6 @@ static int kiwi_cli_check(const kiwi_cli_command *command,
     return kiwi_cli_usage_error(command, "give both ends of the range:",
                                 seen[KIWI_KIND_W_MIN] ? "--w-max" : "--w-min");
   }
-  if ((command->options & KIWI_OPT_TABLE) && options->input_path == NULL) {
-    fprintf(stderr, "kiwi %s: --input FILE.csv is required\nTry 'kiwi %s "
-                    "--help'.\n",
-            command->name, command->name);
-    return KIWI_EXIT_USAGE;
-  }
   if (options->extended && options->system_path != NULL) {
     return kiwi_cli_usage_error(command,
                                 "the extended model is the Kiwi robot's: "
