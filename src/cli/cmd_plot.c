@@ -68,20 +68,27 @@ static int kiwi_cli_choose(const kiwi_lti *sys, kiwi_lti_signal kind,
   return KIWI_OK;
 }
 
-/* The unit of the chosen outputs if they share one, else "SI units". */
-static const char *kiwi_cli_common_unit(const kiwi_lti *sys,
-                                        const int *chosen, size_t p) {
-  const char *unit = NULL;
+/* The distinct units of the chosen outputs, "m/s, rad/s", into dst. */
+static const char *kiwi_cli_units(const kiwi_lti *sys, const int *chosen,
+                                  size_t p, char *dst, size_t capacity) {
+  size_t length = 0;
+  dst[0] = '\0';
   for (size_t i = 0; i < p; ++i) {
     const char *u = kiwi_lti_unit(sys, KIWI_LTI_OUTPUT, i);
-    if (chosen[i] && u != NULL && u[0] != '\0') {
-      if (unit != NULL && strcmp(unit, u) != 0) {
-        return "SI units";
-      }
-      unit = u;
+    if (!chosen[i] || u == NULL || u[0] == '\0') {
+      continue;
+    }
+    int seen = 0;
+    for (size_t k = 0; k < i && !seen; ++k) {
+      const char *v = kiwi_lti_unit(sys, KIWI_LTI_OUTPUT, k);
+      seen = chosen[k] && v != NULL && strcmp(u, v) == 0;
+    }
+    if (!seen && length + strlen(u) + 3 < capacity) {
+      length += (size_t)snprintf(dst + length, capacity - length, "%s%s",
+                                 length == 0 ? "" : ", ", u);
     }
   }
-  return unit != NULL ? unit : "SI units";
+  return length > 0 ? dst : "SI units";
 }
 
 /* The chosen inputs (chosen[0..m)) and outputs (chosen[m..m+p)), malloc'd,
@@ -126,10 +133,11 @@ static void kiwi_cli_plot_lines(FILE *gp, const kiwi_lti *sys,
   for (size_t j = 0; j < m; ++j) {
     for (size_t i = 0; i < p; ++i) {
       if (chosen[j] && chosen[m + i]) {
+        /* colour by output, dashes by input: each pair its own look */
         fprintf(gp,
-                "%s$data index %zu using %s with lines lw 2 title "
-                "'%s -> %s'",
-                block == 0 ? "" : ", ", block, columns,
+                "%s$data index %zu using %s with lines lw 2 lc %zu dt %zu "
+                "title '%s -> %s'",
+                block == 0 ? "" : ", ", block, columns, i % 8 + 1, j % 5 + 1,
                 kiwi_lti_name(sys, KIWI_LTI_INPUT, j),
                 kiwi_lti_name(sys, KIWI_LTI_OUTPUT, i));
         ++block;
@@ -156,10 +164,11 @@ static int kiwi_cli_plot_responses(const kiwi_cli_options *options,
     status = err->status;
   }
   if (status == KIWI_OK) {
+    char units[256];
     fprintf(gp, "set title '%s responses of %s'\nset xlabel 't (s)'\n"
                 "set ylabel 'output (%s)'\n$data << EOD\n",
             impulse ? "Impulse" : "Step", kiwi_cli_source(options),
-            kiwi_cli_common_unit(sys, chosen + m, p));
+            kiwi_cli_units(sys, chosen + m, p, units, sizeof units));
     for (size_t j = 0; j < m; ++j) {
       for (size_t i = 0; i < p; ++i) {
         if (!chosen[j] || !chosen[m + i]) {
