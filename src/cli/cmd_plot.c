@@ -91,6 +91,20 @@ static const char *kiwi_cli_units(const kiwi_lti *sys, const int *chosen,
   return length > 0 ? dst : "SI units";
 }
 
+/* gnuplot for --output once everything before went well (*status OK);
+ * NULL with *status set when it cannot start. */
+static FILE *kiwi_cli_plot_open(const kiwi_cli_options *options, int *status,
+                                kiwi_error *err) {
+  if (*status != KIWI_OK) {
+    return NULL;
+  }
+  FILE *gp = kiwi_cli_gnuplot_open(options->output_path, err);
+  if (gp == NULL) {
+    *status = err->status;
+  }
+  return gp;
+}
+
 /* The chosen inputs (chosen[0..m)) and outputs (chosen[m..m+p)), malloc'd,
  * and how many input-output pairs they make (at least one). */
 static int kiwi_cli_plot_pairs(const kiwi_cli_options *options,
@@ -157,12 +171,7 @@ static int kiwi_cli_plot_responses(const kiwi_cli_options *options,
   if (status == KIWI_OK) {
     status = kiwi_cli_responses(options, sys, impulse, &y, &steps, &dt, err);
   }
-  FILE *gp = status == KIWI_OK
-                 ? kiwi_cli_gnuplot_open(options->output_path, err)
-                 : NULL;
-  if (status == KIWI_OK && gp == NULL) {
-    status = err->status;
-  }
+  FILE *gp = kiwi_cli_plot_open(options, &status, err);
   if (status == KIWI_OK) {
     char units[256];
     fprintf(gp, "set title '%s responses of %s'\nset xlabel 't (s)'\n"
@@ -205,12 +214,7 @@ static int kiwi_cli_plot_frequency(const kiwi_cli_options *options,
       status = kiwi_cli_error(err, KIWI_EARG, "bad --w list");
     }
   }
-  FILE *gp = status == KIWI_OK
-                 ? kiwi_cli_gnuplot_open(options->output_path, err)
-                 : NULL;
-  if (status == KIWI_OK && gp == NULL) {
-    status = err->status;
-  }
+  FILE *gp = kiwi_cli_plot_open(options, &status, err);
   if (status == KIWI_OK) {
     fputs("$data << EOD\n", gp);
     for (size_t j = 0; j < m; ++j) {
@@ -262,12 +266,7 @@ static int kiwi_cli_plot_pzmap(const kiwi_cli_options *options,
   if (status == KIWI_OK) {
     status = kiwi_lti_zeros(sys, NULL, zeros, n, &count, NULL, err);
   }
-  FILE *gp = status == KIWI_OK
-                 ? kiwi_cli_gnuplot_open(options->output_path, err)
-                 : NULL;
-  if (status == KIWI_OK && gp == NULL) {
-    status = err->status;
-  }
+  FILE *gp = kiwi_cli_plot_open(options, &status, err);
   if (status == KIWI_OK) {
     int discrete = kiwi_lti_ts(sys) > 0.0;
     /* a square-ish frame even when every root is real: gnuplot cannot
