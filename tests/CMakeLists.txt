@@ -88,3 +88,8 @@ target_link_libraries(test_stepper PRIVATE kiwi_static PkgConfig::CMOCKA
   PkgConfig::LAPACKE PkgConfig::LAPACK ${KIWI_SLICOT} kiwi_warnings ${KIWI_LIBM}
   "-Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free")
 add_test(NAME test_stepper COMMAND test_stepper)
+
+# Only the kiwi_ API leaves the shared library, and all of it does.
+add_test(NAME test_exports
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.sh $<TARGET_FILE:kiwi>
+          ${PROJECT_SOURCE_DIR}/include)
