@@ -112,6 +112,7 @@ set_target_properties(kiwi_static PROPERTIES
   POSITION_INDEPENDENT_CODE ON
   EXPORT_NAME kiwi_static)
 
+option(KIWI_CLONES "AVX2 clones of the hot loops, chosen at load time (OFF for ThreadSanitizer)" ON)
 foreach(target kiwi kiwi_static)
   target_include_directories(${target}
     PUBLIC
@@ -125,6 +126,9 @@ foreach(target kiwi kiwi_static)
     PkgConfig::LAPACK Threads::Threads $<BUILD_INTERFACE:kiwi_warnings>)
   if(KIWI_LIBM)
     target_link_libraries(${target} PRIVATE ${KIWI_LIBM})
+  endif()
+  if(NOT KIWI_CLONES)
+    target_compile_definitions(${target} PRIVATE KIWI_NO_CLONES)
   endif()
 endforeach()
 

@@ -12,16 +12,9 @@
 
 #include "error.h"
 #include "expm.h"
+#include "clones.h"
 
-/* On x86-64 Linux with GCC, an AVX2 clone of the products is chosen at load
- * time where the CPU has it (the products are most of a sampling); ISO C
- * keeps the arithmetic unfused, so every clone gives the same bits. */
-#if defined(__GNUC__) && defined(__x86_64__) && defined(__linux__) &&       \
-    !defined(__clang__)
-#define KIWI__CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define KIWI__CLONES
-#endif
+/* the products below get AVX2 clones (clones.h) */
 
 /* A block upper triangular matrix [A E; 0 C]: `a` is its top block row
  * [A E], n x (n + r) row-major (A(i, j) at a[i (n + r) + j], E(i, j) at

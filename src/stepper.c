@@ -8,6 +8,7 @@
 #include "error.h"
 #include "kiwi/stepper.h"
 #include "step_plan.h"
+#include "clones.h"
 
 struct kiwi_stepper {
   kiwi__plan plan;
@@ -65,15 +66,7 @@ typedef double kiwi__v4 __attribute__((vector_size(32)));
 #define KIWI__VECTOR 1
 #endif
 
-/* On x86-64 with GNU ifuncs, an AVX2 clone is picked at load time where
- * the CPU has it. ISO C mode keeps multiplies and adds unfused, so every
- * clone gives the same bits. */
-#if defined(__GNUC__) && defined(__x86_64__) && defined(__linux__) &&       \
-    !defined(__clang__)
-#define KIWI__CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define KIWI__CLONES
-#endif
+/* the step gets an AVX2 clone (clones.h) */
 
 /*
  * z = R w, column by column: each w entry is broadcast once and its column

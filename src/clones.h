@@ -1,0 +1,19 @@
+/*
+ * Private: KIWI__CLONES marks a hot function for an AVX2 clone chosen at
+ * load time (GNU ifunc) where the CPU has it, on x86-64 Linux with GCC.
+ * ISO C mode keeps multiplies and adds unfused, so every clone gives the
+ * same bits. -DKIWI_CLONES=OFF (which defines KIWI_NO_CLONES) leaves them
+ * out: ThreadSanitizer cannot load a library whose ifunc resolvers run
+ * before it has started.
+ */
+#ifndef KIWI_SRC_CLONES_H
+#define KIWI_SRC_CLONES_H
+
+#if defined(__GNUC__) && defined(__x86_64__) && defined(__linux__) &&       \
+    !defined(__clang__) && !defined(KIWI_NO_CLONES)
+#define KIWI__CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define KIWI__CLONES
+#endif
+
+#endif /* KIWI_SRC_CLONES_H */
