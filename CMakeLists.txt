@@ -28,7 +28,7 @@ find_library(KIWI_SLICOT slicot REQUIRED)
 # SUNDIALS (CVODE, serial vectors, dense matrix and solver) by its CMake
 # package, as Debian's libsundials-dev installs it.
 find_package(SUNDIALS REQUIRED)
-# kiwi_live's locks (C11 <threads.h>)
+# kiwi_live's locks (POSIX threads)
 set(THREADS_PREFER_PTHREAD_FLAG ON)
 find_package(Threads REQUIRED)
 pkg_check_modules(LAPACK REQUIRED IMPORTED_TARGET lapack)

@@ -7,10 +7,12 @@
  *     which only kiwi_live_advance touches.
  * Lock order: advancing, then shared.
  */
+#define _POSIX_C_SOURCE 200809L
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <threads.h>
+#include <pthread.h>
 
 #include "cvode_session.h"
 #include "error.h"
@@ -18,7 +20,7 @@
 #include "sim_driver.h"
 
 struct kiwi_live {
-  mtx_t shared, advancing;
+  pthread_mutex_t shared, advancing;
   kiwi__plant plant;
   kiwi_lti *sys;   /* the copy an LTI plant points to, or NULL */
   void *storage;   /* an extended plant's model, or NULL */
@@ -58,8 +60,8 @@ void kiwi_live_free(kiwi_live *live) {
     return;
   }
   kiwi__cvode_close(&live->cvode);
-  mtx_destroy(&live->shared);
-  mtx_destroy(&live->advancing);
+  pthread_mutex_destroy(&live->shared);
+  pthread_mutex_destroy(&live->advancing);
   kiwi_lti_free(live->sys);
   free(live->storage);
   free(live->u_active);
@@ -100,12 +102,12 @@ static int kiwi__live_new(kiwi_live **out, const char *who, kiwi_error *err) {
   if (live == NULL) {
     return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate", who);
   }
-  if (mtx_init(&live->shared, mtx_plain) != thrd_success) {
+  if (pthread_mutex_init(&live->shared, NULL) != 0) {
     free(live);
     return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot create a mutex", who);
   }
-  if (mtx_init(&live->advancing, mtx_plain) != thrd_success) {
-    mtx_destroy(&live->shared);
+  if (pthread_mutex_init(&live->advancing, NULL) != 0) {
+    pthread_mutex_destroy(&live->shared);
     free(live);
     return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot create a mutex", who);
   }
@@ -196,10 +198,10 @@ int kiwi_live_set_input(kiwi_live *live, const double *u, size_t m,
       return kiwi__fail(err, KIWI_EARG, "%s: u[%zu] is not finite", who, j);
     }
   }
-  mtx_lock(&live->shared);
+  pthread_mutex_lock(&live->shared);
   memcpy(live->u_pending, u, m * sizeof(double));
   live->input_changed = 1;
-  mtx_unlock(&live->shared);
+  pthread_mutex_unlock(&live->shared);
   return KIWI_OK;
 }
 
@@ -207,15 +209,15 @@ int kiwi_live_set_input(kiwi_live *live, const double *u, size_t m,
  * meanwhile has published the rest state already: keep it. */
 static void kiwi__live_publish(kiwi_live *live) {
   const double *x = N_VGetArrayPointer(live->cvode.state);
-  mtx_lock(&live->shared);
+  pthread_mutex_lock(&live->shared);
   if (live->reset_requested) {
-    mtx_unlock(&live->shared);
+    pthread_mutex_unlock(&live->shared);
     return;
   }
   live->t_published = live->t_now;
   memcpy(live->x_published, x, live->n * sizeof(double));
   live->plant.output(live->plant.model, x, live->u_active, live->y_published);
-  mtx_unlock(&live->shared);
+  pthread_mutex_unlock(&live->shared);
 }
 
 int kiwi_live_advance(kiwi_live *live, double dt, kiwi_error *err) {
@@ -227,9 +229,9 @@ int kiwi_live_advance(kiwi_live *live, double dt, kiwi_error *err) {
     return kiwi__fail(err, KIWI_EARG, "%s: dt = %g s: need a finite dt >= 0",
                       who, dt);
   }
-  mtx_lock(&live->advancing);
+  pthread_mutex_lock(&live->advancing);
   double *x = N_VGetArrayPointer(live->cvode.state);
-  mtx_lock(&live->shared);
+  pthread_mutex_lock(&live->shared);
   int paused = live->paused, restart = live->input_changed;
   if (live->reset_requested) {
     live->t_now = 0.0;
@@ -241,7 +243,7 @@ int kiwi_live_advance(kiwi_live *live, double dt, kiwi_error *err) {
     memcpy(live->u_active, live->u_pending, live->m * sizeof(double));
     live->input_changed = 0;
   }
-  mtx_unlock(&live->shared);
+  pthread_mutex_unlock(&live->shared);
   int status = KIWI_OK;
   if (restart && CVodeReInit(live->cvode.mem, live->t_now, live->cvode.state) !=
                      CV_SUCCESS) {
@@ -257,12 +259,12 @@ int kiwi_live_advance(kiwi_live *live, double dt, kiwi_error *err) {
     if (flag < 0) {
       status = kiwi__cvode_error(&live->cvode, flag, reached, who, err);
       /* the last good state: what is published; restart from it */
-      mtx_lock(&live->shared);
+      pthread_mutex_lock(&live->shared);
       memcpy(x, live->x_published, live->n * sizeof(double));
       live->t_now = live->t_published;
       live->input_changed = 1;
       memcpy(live->u_pending, live->u_active, live->m * sizeof(double));
-      mtx_unlock(&live->shared);
+      pthread_mutex_unlock(&live->shared);
     } else {
       live->t_now = target;
     }
@@ -270,7 +272,7 @@ int kiwi_live_advance(kiwi_live *live, double dt, kiwi_error *err) {
   if (status == KIWI_OK) {
     kiwi__live_publish(live);
   }
-  mtx_unlock(&live->advancing);
+  pthread_mutex_unlock(&live->advancing);
   return status;
 }
 
@@ -287,7 +289,7 @@ int kiwi_live_read(kiwi_live *live, double *t, double *x, size_t x_capacity,
                       "(got %zu and %zu)",
                       who, live->n, live->p, x_capacity, y_capacity);
   }
-  mtx_lock(&live->shared);
+  pthread_mutex_lock(&live->shared);
   if (t != NULL) {
     *t = live->t_published;
   }
@@ -297,15 +299,15 @@ int kiwi_live_read(kiwi_live *live, double *t, double *x, size_t x_capacity,
   if (y != NULL) {
     memcpy(y, live->y_published, live->p * sizeof(double));
   }
-  mtx_unlock(&live->shared);
+  pthread_mutex_unlock(&live->shared);
   return KIWI_OK;
 }
 
 static void kiwi__live_set_paused(kiwi_live *live, int paused) {
   if (live != NULL) {
-    mtx_lock(&live->shared);
+    pthread_mutex_lock(&live->shared);
     live->paused = paused;
-    mtx_unlock(&live->shared);
+    pthread_mutex_unlock(&live->shared);
   }
 }
 
@@ -317,9 +319,9 @@ int kiwi_live_paused(kiwi_live *live) {
   if (live == NULL) {
     return 0;
   }
-  mtx_lock(&live->shared);
+  pthread_mutex_lock(&live->shared);
   int paused = live->paused;
-  mtx_unlock(&live->shared);
+  pthread_mutex_unlock(&live->shared);
   return paused;
 }
 
@@ -327,7 +329,7 @@ void kiwi_live_reset(kiwi_live *live) {
   if (live == NULL) {
     return;
   }
-  mtx_lock(&live->shared);
+  pthread_mutex_lock(&live->shared);
   live->reset_requested = 1;
   memset(live->u_pending, 0, live->m * sizeof(double));
   live->input_changed = 1;
@@ -335,5 +337,5 @@ void kiwi_live_reset(kiwi_live *live) {
   live->t_published = 0.0;
   memset(live->x_published, 0, live->n * sizeof(double));
   memset(live->y_published, 0, live->p * sizeof(double));
-  mtx_unlock(&live->shared);
+  pthread_mutex_unlock(&live->shared);
 }

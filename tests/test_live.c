@@ -3,9 +3,12 @@
  * the same held inputs; pause, resume and reset do what they say; and a
  * producer thread can feed it while a consumer thread advances and reads.
  */
+#define _POSIX_C_SOURCE 200809L
+
 #include <stdatomic.h>
 #include <stdlib.h>
-#include <threads.h>
+#include <pthread.h>
+#include <sched.h>
 
 #include "kiwi.h"
 #include "test_util.h"
@@ -102,7 +105,7 @@ typedef struct shared_run {
   atomic_int sets;
 } shared_run;
 
-static int producer(void *arg) {
+static void *producer(void *arg) {
   shared_run *run = arg;
   double u[3];
   for (int k = 0; !atomic_load(&run->done); ++k) {
@@ -110,7 +113,7 @@ static int producer(void *arg) {
     u[1] = 6.0;
     u[2] = -u[0];
     if (kiwi_live_set_input(run->live, u, 3, NULL) != KIWI_OK) {
-      return 1;
+      return arg; /* non-NULL: failed */
     }
     if (k % 50 == 49) {
       kiwi_live_pause(run->live);
@@ -120,9 +123,9 @@ static int producer(void *arg) {
       kiwi_live_reset(run->live);
     }
     atomic_fetch_add(&run->sets, 1);
-    thrd_yield();
+    sched_yield();
   }
-  return 0;
+  return NULL;
 }
 
 /* A producer thread sets inputs, pauses, resumes and resets while this
@@ -136,15 +139,15 @@ static void producer_and_consumer(void **state) {
   atomic_init(&run.done, 0);
   atomic_init(&run.sets, 0);
   assert_int_equal(kiwi_live_create(&run.live, sys, NULL, NULL), KIWI_OK);
-  thrd_t thread;
-  assert_int_equal(thrd_create(&thread, producer, &run), thrd_success);
+  pthread_t thread;
+  assert_int_equal(pthread_create(&thread, NULL, producer, &run), 0);
   double advanced = 0.0;
   /* at least 2000 advances, and on until the producer has been through
    * its reset (set 500) and more: a scheduler may run one thread long
    * before the other (valgrind runs one at a time) */
   for (int k = 0; k < 2000 || atomic_load(&run.sets) < 600; ++k) {
     assert_true(k < 5000000);
-    thrd_yield();
+    sched_yield();
     kiwi_error err = KIWI_ERROR_INIT;
     assert_int_equal(kiwi_live_advance(run.live, 1e-3, &err), KIWI_OK);
     advanced += 1e-3;
@@ -157,9 +160,9 @@ static void producer_and_consumer(void **state) {
     }
   }
   atomic_store(&run.done, 1);
-  int result = 1;
-  assert_int_equal(thrd_join(thread, &result), thrd_success);
-  assert_int_equal(result, 0);
+  void *result = &run;
+  assert_int_equal(pthread_join(thread, &result), 0);
+  assert_null(result);
   assert_true(atomic_load(&run.sets) >= 600);
   kiwi_live_free(run.live);
   kiwi_lti_free(sys);

@@ -12,7 +12,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <threads.h>
+#include <pthread.h>
 #include <time.h>
 
 #include "cli.h"
@@ -108,7 +108,7 @@ static void kiwi_cli_live_command(kiwi_cli_live_run *run, char *line,
           number, word, run->m);
 }
 
-static int kiwi_cli_live_reader(void *arg) {
+static void *kiwi_cli_live_reader(void *arg) {
   kiwi_cli_live_run *run = arg;
   char line[4096];
   long number = 0;
@@ -131,7 +131,7 @@ static int kiwi_cli_live_reader(void *arg) {
           stderr);
   }
   atomic_store(&run->reader_done, 1);
-  return 0;
+  return NULL;
 }
 
 static double kiwi_cli_now(void) {
@@ -226,11 +226,11 @@ static int kiwi_cli_live_run_command(const kiwi_cli_options *options) {
       status = kiwi_cli_error(&err, KIWI_ENOMEM, "cannot allocate outputs");
     }
   }
-  thrd_t reader;
+  pthread_t reader;
   int reading = 0;
   if (status == KIWI_OK) {
     (void)kiwi_cli_signal_header(stdout, sys, options->extended);
-    if (thrd_create(&reader, kiwi_cli_live_reader, &run) != thrd_success) {
+    if (pthread_create(&reader, NULL, kiwi_cli_live_reader, &run) != 0) {
       status = kiwi_cli_error(&err, KIWI_ENOMEM,
                               "cannot start the stdin reader thread");
     } else {
@@ -243,13 +243,13 @@ static int kiwi_cli_live_run_command(const kiwi_cli_options *options) {
   int exit_status =
       status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
   if (reading && atomic_load(&run.reader_done)) {
-    thrd_join(reader, NULL);
+    pthread_join(reader, NULL);
     reading = 0;
   }
   if (reading) {
     /* the reader is blocked on stdin: leave it, and the object it uses, to
      * the process exit */
-    thrd_detach(reader);
+    pthread_detach(reader);
   } else {
     kiwi_live_free(run.live);
   }
