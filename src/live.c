@@ -73,13 +73,9 @@ static int kiwi__live_open(kiwi_live *live, const kiwi_sim_options *sim,
                            const char *who, kiwi_error *err) {
   kiwi_sim_options defaults = KIWI_SIM_OPTIONS_INIT;
   const kiwi_sim_options *opt = sim != NULL ? sim : &defaults;
-  if (opt->version != KIWI_SIM_OPTIONS_VERSION || !(opt->rtol > 0.0) ||
-      !(opt->atol > 0.0) || !isfinite(opt->rtol) || !isfinite(opt->atol) ||
-      opt->max_steps < 1) {
-    return kiwi__fail(err, KIWI_EARG,
-                      "%s: sim: need version %u, finite rtol > 0 and atol > "
-                      "0, max_steps >= 1",
-                      who, KIWI_SIM_OPTIONS_VERSION);
+  int status = kiwi__check_sim_options(opt, who, err);
+  if (status != KIWI_OK) {
+    return status;
   }
   live->n = live->plant.n;
   live->m = live->plant.m;

@@ -115,13 +115,8 @@ static int kiwi__jacobian(sunrealtype t, N_Vector x, N_Vector fx, SUNMatrix J,
   return 0;
 }
 
-static int kiwi__check(size_t m, const kiwi_input *in, const double *t,
-                       size_t count, const kiwi_sim_options *opt,
-                       const char *who, kiwi_error *err) {
-  if (in == NULL || t == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "%s: %s is NULL", who,
-                      in == NULL ? "input" : "t");
-  }
+int kiwi__check_sim_options(const kiwi_sim_options *opt, const char *who,
+                            kiwi_error *err) {
   if (opt->version != KIWI_SIM_OPTIONS_VERSION || !(opt->rtol > 0.0) ||
       !(opt->atol > 0.0) || !isfinite(opt->rtol) || !isfinite(opt->atol) ||
       opt->max_steps < 1) {
@@ -131,6 +126,20 @@ static int kiwi__check(size_t m, const kiwi_input *in, const double *t,
                       "atol %g, max_steps %ld)",
                       who, KIWI_SIM_OPTIONS_VERSION, opt->version, opt->rtol,
                       opt->atol, opt->max_steps);
+  }
+  return KIWI_OK;
+}
+
+static int kiwi__check(size_t m, const kiwi_input *in, const double *t,
+                       size_t count, const kiwi_sim_options *opt,
+                       const char *who, kiwi_error *err) {
+  if (in == NULL || t == NULL) {
+    return kiwi__fail(err, KIWI_EARG, "%s: %s is NULL", who,
+                      in == NULL ? "input" : "t");
+  }
+  int status = kiwi__check_sim_options(opt, who, err);
+  if (status != KIWI_OK) {
+    return status;
   }
   if (count == 0) {
     return kiwi__fail(err, KIWI_EARG, "%s: no output times", who);

@@ -43,6 +43,11 @@ int kiwi__simulate_plant(const kiwi__plant *plant, const double *x0,
                          double *y, double *x, const char *who,
                          kiwi_error *err);
 
+/* KIWI_OK, or KIWI_EARG naming what is wrong with the tolerances, the
+ * step limit or the version. */
+int kiwi__check_sim_options(const kiwi_sim_options *opt, const char *who,
+                            kiwi_error *err);
+
 /* The plant of the continuous `sys` (kept by pointer, not copied). */
 void kiwi__lti_plant(kiwi__plant *plant, const kiwi_lti *sys);
 
