@@ -34,6 +34,27 @@ find_package(Threads REQUIRED)
 pkg_check_modules(LAPACK REQUIRED IMPORTED_TARGET lapack)
 
 
+# Sanitized builds of everything (library, CLI, tests, examples):
+#   -DKIWI_SANITIZE=address,undefined   memory errors, leaks, UB
+#   -DKIWI_SANITIZE=thread              data races (needs -DKIWI_CLONES=OFF)
+# A finding stops the program (no recovery), so that a test fails on it.
+set(KIWI_SANITIZE "" CACHE STRING
+  "Build with -fsanitize=<list> (address,undefined or thread); empty: none")
+if(KIWI_SANITIZE)
+  if(NOT CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+    message(FATAL_ERROR "KIWI_SANITIZE needs GCC or Clang")
+  endif()
+  add_compile_options(-fsanitize=${KIWI_SANITIZE} -fno-sanitize-recover=all
+    -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${KIWI_SANITIZE})
+endif()
+
+# A command that runs every test program (and every kiwi the CLI tests
+# start) under it, e.g. valgrind:
+#   -DKIWI_TEST_LAUNCHER="valgrind;--leak-check=full;--error-exitcode=1"
+set(KIWI_TEST_LAUNCHER "" CACHE STRING
+  "Command (a CMake list) that runs each test program, e.g. valgrind")
+
 # Warnings for every target of this project (not for consumers).
 add_library(kiwi_warnings INTERFACE)
 if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
@@ -113,6 +134,11 @@ set_target_properties(kiwi_static PROPERTIES
   EXPORT_NAME kiwi_static)
 
 option(KIWI_CLONES "AVX2 clones of the hot loops, chosen at load time (OFF for ThreadSanitizer)" ON)
+if(KIWI_CLONES AND KIWI_SANITIZE MATCHES "thread")
+  # TSan's runtime starts after the ifunc resolvers of target_clones run,
+  # and crashes on them.
+  message(FATAL_ERROR "-DKIWI_SANITIZE=thread needs -DKIWI_CLONES=OFF")
+endif()
 foreach(target kiwi kiwi_static)
   target_include_directories(${target}
     PUBLIC

@@ -6,7 +6,7 @@ function(kiwi_example name source expected)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE kiwi::kiwi ${KIWI_LIBM})
   if(KIWI_BUILD_TESTS)
-    add_test(NAME ${name} COMMAND ${name}
+    add_test(NAME ${name} COMMAND ${KIWI_TEST_LAUNCHER} $<TARGET_FILE:${name}>
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(${name} PROPERTIES
       PASS_REGULAR_EXPRESSION "${expected}"

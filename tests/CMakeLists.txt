@@ -32,11 +32,13 @@ foreach(name ${KIWI_UNIT_TESTS})
     kiwi_warnings ${KIWI_LIBM})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/reference)
   target_compile_definitions(${name} PRIVATE KIWI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_test(NAME ${name} COMMAND ${name})
+  add_test(NAME ${name} COMMAND ${KIWI_TEST_LAUNCHER} $<TARGET_FILE:${name}>)
 endforeach()
 target_link_libraries(test_live PRIVATE Threads::Threads)
 
 if(KIWI_BUILD_CLI)
+  # the CLI tests start kiwi through a shell: the launcher as shell words
+  list(JOIN KIWI_TEST_LAUNCHER " " KIWI_CLI_LAUNCHER)
   foreach(name test_cli test_cli_sim test_cli_live test_cli_plot)
     add_executable(${name} ${name}.c cli_run.c)
     target_link_libraries(${name} PRIVATE kiwi PkgConfig::CMOCKA kiwi_warnings ${KIWI_LIBM})
@@ -46,9 +48,10 @@ if(KIWI_BUILD_CLI)
     target_compile_definitions(${name} PRIVATE
       KIWI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       KIWI_CLI="$<TARGET_FILE:kiwi_cli>"
-      KIWI_TEST_TMP="${KIWI_TEST_TMP}/${name}")
+      KIWI_TEST_TMP="${KIWI_TEST_TMP}/${name}"
+      KIWI_CLI_LAUNCHER="${KIWI_CLI_LAUNCHER}")
     add_dependencies(${name} kiwi_cli)
-    add_test(NAME ${name} COMMAND ${name})
+    add_test(NAME ${name} COMMAND ${KIWI_TEST_LAUNCHER} $<TARGET_FILE:${name}>)
   endforeach()
 endif()
 
@@ -73,12 +76,15 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 
 # The installed package, used by a separate program through CMake and
-# through pkg-config, shared and static.
-add_test(NAME test_consumer
-  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh
-          ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer
-          ${KIWI_TEST_TMP}/consumer ${CMAKE_C_COMPILER})
-set_tests_properties(test_consumer PROPERTIES TIMEOUT 300)
+# through pkg-config, shared and static. (Not in sanitized builds: a plain
+# consumer cannot link a sanitized library.)
+if(NOT KIWI_SANITIZE)
+  add_test(NAME test_consumer
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh
+            ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer
+            ${KIWI_TEST_TMP}/consumer ${CMAKE_C_COMPILER})
+  set_tests_properties(test_consumer PROPERTIES TIMEOUT 300)
+endif()
 
 # The stepper test links the static library with malloc, calloc, realloc
 # and free wrapped, to count the library's allocations during steps.
@@ -87,7 +93,7 @@ target_compile_definitions(test_stepper PRIVATE KIWI_SOURCE_DIR="${PROJECT_SOURC
 target_link_libraries(test_stepper PRIVATE kiwi_static PkgConfig::CMOCKA
   PkgConfig::LAPACKE PkgConfig::LAPACK ${KIWI_SLICOT} kiwi_warnings ${KIWI_LIBM}
   "-Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free")
-add_test(NAME test_stepper COMMAND test_stepper)
+add_test(NAME test_stepper COMMAND ${KIWI_TEST_LAUNCHER} $<TARGET_FILE:test_stepper>)
 
 # Only the kiwi_ API leaves the shared library, and all of it does.
 add_test(NAME test_exports

@@ -13,6 +13,9 @@
 #if !defined(KIWI_SOURCE_DIR) || !defined(KIWI_CLI) || !defined(KIWI_TEST_TMP)
 #error "KIWI_SOURCE_DIR, KIWI_CLI and KIWI_TEST_TMP must be defined"
 #endif
+#ifndef KIWI_CLI_LAUNCHER
+#define KIWI_CLI_LAUNCHER "" /* e.g. "valgrind --error-exitcode=1" */
+#endif
 
 char *slurp(const char *path) {
   FILE *file = fopen(path, "rb");
@@ -40,8 +43,8 @@ run kiwi(const char *args) { return kiwi_fed("true", args); }
 run kiwi_fed(const char *producer, const char *args) {
   char command[8192];
   snprintf(command, sizeof command,
-           "cd '%s' && (%s) | '%s' %s >'%s/out' 2>'%s/err'", KIWI_SOURCE_DIR,
-           producer, KIWI_CLI, args, KIWI_TEST_TMP, KIWI_TEST_TMP);
+           "cd '%s' && (%s) | %s '%s' %s >'%s/out' 2>'%s/err'",
+           KIWI_SOURCE_DIR, producer, KIWI_CLI_LAUNCHER, KIWI_CLI, args, KIWI_TEST_TMP, KIWI_TEST_TMP);
   int raw = system(command);
   assert_true(raw != -1 && WIFEXITED(raw));
   run r;
@@ -50,6 +53,8 @@ run kiwi_fed(const char *producer, const char *args) {
   r.err = slurp(KIWI_TEST_TMP "/err");
   return r;
 }
+
+double kiwi_slowdown(void) { return KIWI_CLI_LAUNCHER[0] == '\0' ? 1.0 : 10.0; }
 
 void run_free(run *r) {
   free(r->out);

@@ -24,6 +24,10 @@ run kiwi_fed(const char *producer, const char *args);
 
 void run_free(run *r);
 
+/* How much slower than plain kiwi runs here: 1, or 10 when a launcher
+ * (valgrind) runs it. Wall-clock waits in tests are multiplied by it. */
+double kiwi_slowdown(void);
+
 /* A command line that must fail with exit status 2, and a piece of the
  * message it must print on stderr. */
 typedef struct cli_case {

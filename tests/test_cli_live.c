@@ -32,15 +32,20 @@ static size_t rows(const char *text, double *t, double (*y)[12],
  * changes, the run goes on through the bad lines, and quit ends it. */
 static void changes_course(void **state) {
   (void)state;
-  run r = kiwi_fed("echo 'u 12 0 -12'; sleep 0.6; echo 'steer left'; "
-                   "echo 'u 1 x 3'; echo 'u 12 12 12'; sleep 0.6; echo quit",
-                   "live --rate 20 --t-end 5");
+  const double s = kiwi_slowdown();
+  char producer[256], args[64];
+  snprintf(producer, sizeof producer,
+           "echo 'u 12 0 -12'; sleep %g; echo 'steer left'; echo 'u 1 x 3'; "
+           "echo 'u 12 12 12'; sleep %g; echo quit",
+           0.6 * s, 0.6 * s);
+  snprintf(args, sizeof args, "live --rate 20 --t-end %g", 5.0 * s);
+  run r = kiwi_fed(producer, args);
   assert_int_equal(r.status, 0);
   assert_true(strncmp(r.out, "t,phi_1,", 8) == 0);
-  static double t[200], y[200][12];
-  size_t count = rows(r.out, t, y, 200);
+  static double t[2000], y[2000][12];
+  size_t count = rows(r.out, t, y, 2000);
   assert_true(count >= 5);
-  assert_true(t[count - 1] < 4.0); /* quit ended it, not --t-end */
+  assert_true(t[count - 1] < 4.0 * s); /* quit ended it, not --t-end */
   int straight = 0, turning = 0;
   for (size_t k = 0; k < count; ++k) {
     if (y[k][9] > 1e-3 && fabs(y[k][11]) < 1e-12) {
@@ -73,12 +78,17 @@ static void survives_closed_stdin(void **state) {
 /* pause stops the simulated clock, reset goes back to rest at t = 0. */
 static void pause_and_reset(void **state) {
   (void)state;
-  run r = kiwi_fed("echo 'u 6 6 6'; sleep 0.3; echo pause; sleep 0.5; "
-                   "echo reset; echo resume; sleep 0.3; echo quit",
-                   "live --rate 20 --t-end 5");
+  const double s = kiwi_slowdown();
+  char producer[256], args[64];
+  snprintf(producer, sizeof producer,
+           "echo 'u 6 6 6'; sleep %g; echo pause; sleep %g; echo reset; "
+           "echo resume; sleep %g; echo quit",
+           0.3 * s, 0.5 * s, 0.3 * s);
+  snprintf(args, sizeof args, "live --rate 20 --t-end %g", 5.0 * s);
+  run r = kiwi_fed(producer, args);
   assert_int_equal(r.status, 0);
-  static double t[200], y[200][12];
-  size_t count = rows(r.out, t, y, 200);
+  static double t[2000], y[2000][12];
+  size_t count = rows(r.out, t, y, 2000);
   size_t repeats = 0, back = 0;
   for (size_t k = 1; k < count; ++k) {
     repeats += t[k] == t[k - 1] && t[k] > 0.0; /* paused */
