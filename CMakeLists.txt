@@ -49,6 +49,16 @@ if(KIWI_SANITIZE)
   add_link_options(-fsanitize=${KIWI_SANITIZE})
 endif()
 
+# libFuzzer harnesses (tests/fuzz), with Clang: coverage instrumentation
+# for everything, and fuzz_<name> programs linked to libFuzzer.
+option(KIWI_FUZZ "Build the libFuzzer harnesses (Clang only)" OFF)
+if(KIWI_FUZZ)
+  if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "KIWI_FUZZ needs Clang (CC=clang)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # A command that runs every test program (and every kiwi the CLI tests
 # start) under it, e.g. valgrind:
 #   -DKIWI_TEST_LAUNCHER="valgrind;--leak-check=full;--error-exitcode=1"

@@ -64,8 +64,8 @@ int main(void) {
     return 1;
   }
   /* outputs at t = 2 s: robot r's v_xi, v_eta, omega at 12 r + 9 .. 11 */
-  double lo[3] = {INFINITY, INFINITY, INFINITY};
-  double hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  double lo[3] = {(double)INFINITY, (double)INFINITY, (double)INFINITY};
+  double hi[3] = {-(double)INFINITY, -(double)INFINITY, -(double)INFINITY};
   for (int r = 0; r < ROBOTS; ++r) {
     const double *v = y + 12 * ROBOTS + 12 * r + 9;
     for (int i = 0; i < 3; ++i) {

@@ -78,7 +78,7 @@ int main(int argc, char **argv) {
          "impulse on motor 1: %s\n",
          100.0 * ratio, ratio > 0.0 && ratio < 0.5 ? "small, ok" : "FAILED");
   /* 4: electrical against mechanical time constants */
-  double fastest = 0.0, slowest = INFINITY;
+  double fastest = 0.0, slowest = (double)INFINITY;
   for (int k = 0; k < 9; ++k) {
     double rate = -poles[2 * k];
     if (rate > 1e-9) {

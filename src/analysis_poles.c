@@ -197,7 +197,7 @@ int kiwi_lti_damping(const kiwi_lti *sys, double *wn, double *zeta,
     if (ts > 0.0) {
       double magnitude = hypot(re, im);
       if (magnitude == 0.0) { /* z = 0: s = -infinity */
-        wn[k] = INFINITY;
+        wn[k] = (double)INFINITY;
         zeta[k] = 1.0;
         continue;
       }

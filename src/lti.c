@@ -211,12 +211,12 @@ static int kiwi__valid_matrix(kiwi_lti_matrix which) {
 }
 
 size_t kiwi_lti_rows(const kiwi_lti *sys, kiwi_lti_matrix which) {
-  return sys && kiwi__valid_matrix(which) ? kiwi__rows(sys->n, sys->p, which)
+  return sys && kiwi__valid_matrix(which) ? kiwi__rows(sys->n, sys->p, (int)which)
                                           : 0;
 }
 
 size_t kiwi_lti_cols(const kiwi_lti *sys, kiwi_lti_matrix which) {
-  return sys && kiwi__valid_matrix(which) ? kiwi__cols(sys->n, sys->m, which)
+  return sys && kiwi__valid_matrix(which) ? kiwi__cols(sys->n, sys->m, (int)which)
                                           : 0;
 }
 

@@ -215,7 +215,7 @@ static double kiwi__next_break(const kiwi_input *in, double t) {
       return list[k];
     }
   }
-  return INFINITY;
+  return (double)INFINITY;
 }
 
 static int kiwi__cvode_fail(kiwi__sim *s, long flag, double t, const char *who,

@@ -103,7 +103,7 @@ static void kiwi__cancel_pairs(double *zeros, size_t *nz, double *poles,
   size_t k = 0;
   while (k < *nz) {
     size_t best = *np;
-    double best_distance = INFINITY;
+    double best_distance = (double)INFINITY;
     for (size_t l = 0; l < *np; ++l) {
       double d = hypot(zeros[2 * k] - poles[2 * l],
                        zeros[2 * k + 1] - poles[2 * l + 1]);

@@ -55,6 +55,8 @@ if(KIWI_BUILD_CLI)
   endforeach()
 endif()
 
+add_subdirectory(fuzz)
+
 # Every public header compiles on its own as C99 with -pedantic -Werror.
 file(GLOB KIWI_PUBLIC_HEADERS RELATIVE ${PROJECT_SOURCE_DIR}/include
   ${PROJECT_SOURCE_DIR}/include/*.h ${PROJECT_SOURCE_DIR}/include/kiwi/*.h)

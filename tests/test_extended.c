@@ -230,7 +230,7 @@ static void bad_arguments(void **state) {
                    KIWI_EARG);
   assert_message_has(err.message, "ext->version is 7");
   double x0[12] = {0};
-  x0[10] = NAN;
+  x0[10] = (double)NAN;
   assert_int_equal(kiwi_simulate_extended(p, NULL, x0, &in, t, 2, NULL, y,
                                           NULL, &err),
                    KIWI_EARG);

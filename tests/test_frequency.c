@@ -119,7 +119,7 @@ static void poles_and_bad_grids(void **state) {
                    KIWI_EARG);
   assert_message_has(err.message, "w[0] = -1: frequencies must be finite and "
                                   ">= 0 rad/s");
-  const double nan[1] = {NAN};
+  const double nan[1] = {(double)NAN};
   assert_int_equal(kiwi_freqresp(sys, nan, 1, re, im, 36, &err), KIWI_EARG);
   const double one[1] = {1.0};
   assert_int_equal(kiwi_freqresp(sys, one, 1, re, im, 35, &err), KIWI_ESIZE);

@@ -189,11 +189,11 @@ static void bad_arguments(void **state) {
   assert_int_equal(kiwi_kinematics_body(p, NULL, &err), KIWI_EARG);
   assert_message_has(err.message, "kiwi_kinematics_body: T4 is NULL");
   assert_int_equal(kiwi_kinematics_global(p, 0.0, NULL, &err), KIWI_EARG);
-  assert_int_equal(kiwi_kinematics_global(p, NAN, M, &err), KIWI_EARG);
+  assert_int_equal(kiwi_kinematics_global(p, (double)NAN, M, &err), KIWI_EARG);
   assert_message_has(err.message, "phi_z is not finite");
   assert_int_equal(kiwi_wheels_to_body(p, NULL, v, &err), KIWI_EARG);
   assert_int_equal(kiwi_body_to_wheels(p, v, NULL, &err), KIWI_EARG);
-  assert_int_equal(kiwi_body_to_global(INFINITY, v, v, &err), KIWI_EARG);
+  assert_int_equal(kiwi_body_to_global((double)INFINITY, v, v, &err), KIWI_EARG);
   assert_int_equal(kiwi_global_to_body(0.0, NULL, v, &err), KIWI_EARG);
   kiwi_params_free(p);
 }

@@ -186,14 +186,14 @@ static void bad_arguments(void **state) {
                    KIWI_EARG);
   assert_message_has(err.message, "kiwi_live_create_extended: params is NULL");
   assert_int_equal(kiwi_live_create(&live, sys, NULL, &err), KIWI_OK);
-  double u[3] = {1, 2, NAN};
+  double u[3] = {1, 2, (double)NAN};
   assert_int_equal(kiwi_live_set_input(live, u, 3, &err), KIWI_EARG);
   assert_message_has(err.message, "u[2] is not finite");
   assert_int_equal(kiwi_live_set_input(live, u, 2, &err), KIWI_ESIZE);
   assert_message_has(err.message, "2 inputs given, the system has 3");
   assert_int_equal(kiwi_live_advance(live, -1.0, &err), KIWI_EARG);
   assert_message_has(err.message, "need a finite dt >= 0");
-  assert_int_equal(kiwi_live_advance(live, INFINITY, &err), KIWI_EARG);
+  assert_int_equal(kiwi_live_advance(live, (double)INFINITY, &err), KIWI_EARG);
   double x[9];
   assert_int_equal(kiwi_live_read(live, NULL, x, 8, NULL, 0, &err),
                    KIWI_ESIZE);

@@ -90,14 +90,14 @@ static void refused_systems(void **state) {
   expect_create(5000, 1, 1, 0.0, A, B, C, NULL, "n (states) = 5000");
   expect_create((size_t)-1, 1, 1, 0.0, A, B, C, NULL, "n (states)");
   expect_create(2, 1, 1, -1.0, A, B, C, NULL, "ts = -1: the sampling time");
-  expect_create(2, 1, 1, NAN, A, B, C, NULL, "ts = nan");
-  expect_create(2, 1, 1, INFINITY, A, B, C, NULL, "ts = inf");
+  expect_create(2, 1, 1, (double)NAN, A, B, C, NULL, "ts = nan");
+  expect_create(2, 1, 1, (double)INFINITY, A, B, C, NULL, "ts = inf");
   expect_create(2, 1, 1, 0.0, NULL, B, C, NULL, "kiwi_lti_create: A is NULL");
   expect_create(2, 1, 1, 0.0, A, NULL, C, NULL, "B is NULL");
   expect_create(2, 1, 1, 0.0, A, B, NULL, NULL, "C is NULL");
-  const double bad_A[4] = {0.0, 1.0, NAN, 0.0};
+  const double bad_A[4] = {0.0, 1.0, (double)NAN, 0.0};
   expect_create(2, 1, 1, 0.0, bad_A, B, C, NULL, "A(2,1) is not finite");
-  const double bad_D[1] = {-INFINITY};
+  const double bad_D[1] = {-(double)INFINITY};
   expect_create(2, 1, 1, 0.0, A, B, C, bad_D, "D(1,1) is not finite");
   assert_int_equal(kiwi_lti_create(NULL, 2, 1, 1, 0.0, A, B, C, NULL, NULL),
                    KIWI_EARG);
@@ -111,8 +111,8 @@ static void refused_names(void **state) {
                    KIWI_OK);
   const char *bad[] = {"", "two words", "a,b", "quo\"te", "back\\slash",
                        "tab\there", "\xc3\xa9t\xc3\xa9",
-                       "a_name_that_is_much_longer_than_sixty_three_characters_"
-                       "in_total_and_then_some"};
+                       ("a_name_that_is_much_longer_than_sixty_three_characters_"
+                        "in_total_and_then_some")};
   for (size_t k = 0; k < sizeof bad / sizeof bad[0]; ++k) {
     assert_int_equal(kiwi_lti_set_name(sys, KIWI_LTI_STATE, 0, bad[k], "", &err),
                      KIWI_EARG);

@@ -145,9 +145,9 @@ static void set_and_get(void **state) {
   assert_int_equal(kiwi_params_set(p, "B_1", 0.0, &err), KIWI_OK);
   assert_int_equal(kiwi_params_set(p, "B_1", -0.1, &err), KIWI_EPARAM);
   assert_message_has(err.message, "B_1: must be >= 0");
-  assert_int_equal(kiwi_params_set(p, "L_1", NAN, &err), KIWI_EPARAM);
+  assert_int_equal(kiwi_params_set(p, "L_1", (double)NAN, &err), KIWI_EPARAM);
   assert_message_has(err.message, "L_1: must be a finite number");
-  assert_int_equal(kiwi_params_set(p, "L_1", INFINITY, &err), KIWI_EPARAM);
+  assert_int_equal(kiwi_params_set(p, "L_1", (double)INFINITY, &err), KIWI_EPARAM);
 
   assert_int_equal(kiwi_params_set_with_unit(p, "beta", 45.0, "deg", &err),
                    KIWI_OK);

@@ -55,7 +55,7 @@ static void matrix_exponential(void **state) {
   const double big[1] = {800.0};
   assert_int_equal(kiwi_expm(big, 1, 1.0, E, &err), KIWI_ENUMERIC);
   assert_message_has(err.message, "overflows");
-  const double bad[1] = {NAN};
+  const double bad[1] = {(double)NAN};
   assert_int_equal(kiwi_expm(bad, 1, 1.0, E, &err), KIWI_EARG);
   assert_int_equal(kiwi_expm(A, 0, 1.0, E, &err), KIWI_EARG);
 }
@@ -347,7 +347,7 @@ static void bad_arguments(void **state) {
   kiwi_c2d_options_init(&o);
   assert_int_equal(kiwi_c2d(&d, sys, 0.0, &o, &err), KIWI_EARG);
   assert_message_has(err.message, "ts = 0: the sampling time");
-  assert_int_equal(kiwi_c2d(&d, sys, NAN, &o, &err), KIWI_EARG);
+  assert_int_equal(kiwi_c2d(&d, sys, (double)NAN, &o, &err), KIWI_EARG);
   o.method = KIWI_C2D_PREWARP;
   o.prewarp = 4000.0; /* beyond pi / T */
   assert_int_equal(kiwi_c2d(&d, sys, 1e-3, &o, &err), KIWI_EARG);

@@ -227,7 +227,7 @@ static void failures(void **state) {
   assert_int_equal(kiwi_simulate(sys, NULL, &table, t, 3, NULL, y, NULL, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "input row 1: time 0: table times must be");
-  values[4] = INFINITY;
+  values[4] = (double)INFINITY;
   times[1] = 1.0;
   assert_int_equal(kiwi_simulate(sys, NULL, &table, t, 3, NULL, y, NULL, &err),
                    KIWI_EARG);

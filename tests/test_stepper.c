@@ -187,7 +187,7 @@ static void dlsim_matches_stepper(void **state) {
   }
   assert_memory_equal(xf, kiwi_stepper_state(st), sizeof xf);
   kiwi_error err = KIWI_ERROR_INIT;
-  u[7] = NAN;
+  u[7] = (double)NAN;
   assert_int_equal(kiwi_dlsim(d, NULL, u, 100, y, NULL, &err), KIWI_EARG);
   assert_message_has(err.message, "kiwi_dlsim: u[2][1] is not finite");
   kiwi_stepper_free(st);

@@ -172,7 +172,7 @@ static void tolerance_is_settable(void **state) {
   assert_int_equal(kiwi_lti_structure(sys, &bad, &s, &err), KIWI_EARG);
   assert_message_has(err.message, "options->version = 99");
   bad = strict;
-  bad.rank_tol = NAN;
+  bad.rank_tol = (double)NAN;
   assert_int_equal(kiwi_lti_structure(sys, &bad, &s, &err), KIWI_EARG);
   assert_message_has(err.message, "options->rank_tol = nan");
   assert_int_equal(kiwi_lti_structure(NULL, NULL, &s, &err), KIWI_EARG);

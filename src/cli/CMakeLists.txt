@@ -13,6 +13,7 @@ add_executable(kiwi_cli
   cmd_sim.c
   cmd_transfer.c
   input_table.c
+  number.c
   plot_gnuplot.c
   print_system.c)
 set_target_properties(kiwi_cli PROPERTIES

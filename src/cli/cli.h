@@ -209,4 +209,10 @@ void kiwi_cli_print_matrix(FILE *out, kiwi_cli_format format, char label,
 int kiwi_cli_read_table(const char *path, size_t columns, double **times,
                         double **values, size_t *count);
 
+/* The same from an open stream (not closed here); `path` names it in
+ * messages. The fuzzer reads tables this way from memory. */
+int kiwi_cli_read_table_stream(FILE *file, const char *path, size_t columns,
+                               double **times, double **values,
+                               size_t *count);
+
 #endif /* KIWI_CLI_H */

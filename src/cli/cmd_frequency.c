@@ -85,7 +85,7 @@ static int kiwi_cli_auto_range(const kiwi_lti *sys, double *w_min,
   if (status == KIWI_OK) {
     status = kiwi_lti_zeros(sys, NULL, roots + 2 * n, n, &zero_count, NULL, err);
   }
-  double ts = kiwi_lti_ts(sys), low = INFINITY, high = 0.0;
+  double ts = kiwi_lti_ts(sys), low = (double)INFINITY, high = 0.0;
   for (size_t k = 0; status == KIWI_OK && k < n + zero_count; ++k) {
     double re = roots[2 * k], im = roots[2 * k + 1];
     double magnitude = ts > 0.0 ? hypot(log(hypot(re, im)), atan2(im, re)) / ts

@@ -57,7 +57,7 @@ static int kiwi_cli_default_t_end(const kiwi_lti *sys, double *t_end,
     return kiwi_cli_error(err, KIWI_ENOMEM, "cannot allocate %zu poles", n);
   }
   int status = kiwi_lti_poles(sys, poles, 2 * n, err);
-  double fastest = 0.0, slowest = INFINITY;
+  double fastest = 0.0, slowest = (double)INFINITY;
   for (size_t k = 0; status == KIWI_OK && k < n; ++k) {
     double re = poles[2 * k], im = poles[2 * k + 1];
     /* the rate of the mode in 1/s: -Re s, or -ln|z| / ts */

@@ -33,7 +33,8 @@ static int kiwi_cli_push(kiwi_cli_doubles *v, double value) {
 }
 
 /* One line (without its end) into *line; returns its length, or -1 at the
- * end of the file, -2 when out of memory. */
+ * end of the file, -2 when out of memory, -3 for a NUL byte (which would
+ * silently cut the line short). */
 static long kiwi_cli_getline(FILE *file, char **line, size_t *capacity) {
   size_t length = 0;
   int c = fgetc(file);
@@ -41,6 +42,9 @@ static long kiwi_cli_getline(FILE *file, char **line, size_t *capacity) {
     return -1;
   }
   for (; c != EOF && c != '\n'; c = fgetc(file)) {
+    if (c == '\0') {
+      return -3;
+    }
     if (length + 1 >= *capacity) {
       size_t grown = *capacity == 0 ? 256 : 2 * *capacity;
       char *bigger = realloc(*line, grown);
@@ -164,6 +168,15 @@ int kiwi_cli_read_table(const char *path, size_t columns, double **times,
     fprintf(stderr, "kiwi: %s: cannot open: %s\n", path, strerror(errno));
     return KIWI_EXIT_USAGE;
   }
+  int status = kiwi_cli_read_table_stream(file, path, columns, times, values,
+                                          count);
+  fclose(file);
+  return status;
+}
+
+int kiwi_cli_read_table_stream(FILE *file, const char *path, size_t columns,
+                               double **times, double **values,
+                               size_t *count) {
   kiwi_cli_doubles t = {NULL, 0, 0}, u = {NULL, 0, 0};
   char *line = NULL;
   size_t capacity = 0;
@@ -183,6 +196,11 @@ int kiwi_cli_read_table(const char *path, size_t columns, double **times,
                                   &previous_line);
     }
   }
+  if (status == KIWI_EXIT_OK && length == -3) {
+    fprintf(stderr, "kiwi: %s:%ld: a NUL byte (is this a text file?)\n",
+            path, number + 1);
+    status = KIWI_EXIT_USAGE;
+  }
   if (status == KIWI_EXIT_OK && length == -2) {
     fprintf(stderr, "kiwi: %s:%ld: out of memory\n", path, number + 1);
     status = KIWI_EXIT_NUMERIC;
@@ -198,7 +216,6 @@ int kiwi_cli_read_table(const char *path, size_t columns, double **times,
     status = KIWI_EXIT_USAGE;
   }
   free(line);
-  fclose(file);
   if (status != KIWI_EXIT_OK) {
     free(t.data);
     free(u.data);

@@ -89,12 +89,6 @@ static int kiwi_cli_usage_error(const kiwi_cli_command *command,
   return KIWI_EXIT_USAGE;
 }
 
-int kiwi_cli_number(const char *text, double *value) {
-  char *end = NULL;
-  *value = strtod(text, &end);
-  return (end != text && *end == '\0' && isfinite(*value)) ? 0 : -1;
-}
-
 static int kiwi_cli_set(const kiwi_cli_command *command, kiwi_cli_kind kind,
                         const char *name, const char *value,
                         kiwi_cli_options *options) {

@@ -1,0 +1,34 @@
+# Fuzz harnesses of the three parsers that read what users write:
+#   params       parameter files (kiwi_params_parse), then the model
+#   lti_json     --system JSON (kiwi_lti_read_json)
+#   input_table  kiwi sim --input tables (the CLI's reader, from memory)
+#
+# Every build replays the saved inputs of corpus/<name>/ (the seeds and
+# every crash ever found) through its harness as a test. With
+# -DKIWI_FUZZ=ON (Clang) the harnesses are also linked to libFuzzer as
+# fuzz_<name>; tests/fuzz/run.sh runs them for a bounded time.
+set(KIWI_FUZZ_CLI ${PROJECT_SOURCE_DIR}/src/cli)
+set(KIWI_FUZZ_HARNESSES params lti_json input_table)
+
+function(kiwi_fuzz_sources target name)
+  target_sources(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${name}.c)
+  if(name STREQUAL "input_table")
+    target_sources(${target} PRIVATE ${KIWI_FUZZ_CLI}/input_table.c
+      ${KIWI_FUZZ_CLI}/number.c)
+    target_include_directories(${target} PRIVATE ${KIWI_FUZZ_CLI})
+  endif()
+  target_link_libraries(${target} PRIVATE kiwi kiwi_warnings ${KIWI_LIBM})
+endfunction()
+
+foreach(name ${KIWI_FUZZ_HARNESSES})
+  add_executable(test_fuzz_${name} replay.c)
+  kiwi_fuzz_sources(test_fuzz_${name} ${name})
+  add_test(NAME test_fuzz_${name}
+    COMMAND ${KIWI_TEST_LAUNCHER} $<TARGET_FILE:test_fuzz_${name}>
+            ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+  if(KIWI_FUZZ)
+    add_executable(fuzz_${name})
+    kiwi_fuzz_sources(fuzz_${name} ${name})
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  endif()
+endforeach()
