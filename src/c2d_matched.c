@@ -131,7 +131,11 @@ int kiwi__c2d_matched(kiwi_lti **out, const kiwi_lti *sys, double ts,
         moved = 0;
         for (size_t k = 0; k < np + nz; ++k) {
           const double *r = k < np ? v.poles + 2 * k : v.zeros + 2 * (k - np);
-          if (hypot(r[0] - wc, r[1]) < tol) {
+          /* in the s-plane (Octave's rule) and in the z-plane, where at
+           * tiny T a root near s = 0 maps to z = 1 within rounding */
+          double zr = exp(r[0] * ts) * cos(r[1] * ts) - exp(wc * ts);
+          double zi = exp(r[0] * ts) * sin(r[1] * ts);
+          if (hypot(r[0] - wc, r[1]) < tol || hypot(zr, zi) < tol) {
             wc += 0.1 / ts;
             moved = 1;
             break;
@@ -149,6 +153,13 @@ int kiwi__c2d_matched(kiwi_lti **out, const kiwi_lti *sys, double ts,
       double denom_r = pr * dzr - pi * dzi, denom_i = pr * dzi + pi * dzr;
       double gain = v.gain * (ratio_r * denom_r + ratio_i * denom_i) /
                     (denom_r * denom_r + denom_i * denom_i);
+      if (!isfinite(gain)) {
+        status = kiwi__fail(err, KIWI_ENUMERIC,
+                            "%s: matched: the gain of channel (%zu,%zu) is "
+                            "not finite at T = %g s",
+                            who, i + 1, j + 1, ts);
+        break;
+      }
       kiwi__poly_from_roots(pd, np, 1.0, den, poly_work);
       kiwi__poly_from_roots(zd, nzd, gain, num, poly_work);
       kiwi__stack_channel(&s, i, j, num, nzd, den, np);

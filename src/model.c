@@ -19,7 +19,12 @@
 
 enum { NX = KIWI_MODEL_STATES, NU = KIWI_MODEL_INPUTS, NY = KIWI_MODEL_OUTPUTS };
 
-/* [A5 A6] = Mt^-1 [-diag(B) diag(kt)], 3 x 6 row-major. */
+/* The smallest reciprocal condition number of Mt accepted: eps / rcond
+ * bounds the relative error of A5 and A6, so 1e-10 keeps 6 digits. */
+#define KIWI__MIN_RCOND 1e-10
+
+/* [A5 A6] = Mt^-1 [-diag(B) diag(kt)], 3 x 6 row-major; KIWI_ESINGULAR
+ * when Mt is too ill-conditioned for that to be accurate. */
 static int kiwi__mechanics(const kiwi_params *params, double A56[18],
                            kiwi_error *err) {
   double M[9];
@@ -39,13 +44,32 @@ static int kiwi__mechanics(const kiwi_params *params, double A56[18],
     A56[6 * i + i] = -v[KIWI__P_DAMP1 + i];
     A56[6 * i + 3 + i] = v[KIWI__P_KT1 + i];
   }
-  lapack_int info = LAPACKE_dposv(LAPACK_ROW_MAJOR, 'U', 3, 6, Mt, 3, A56, 6);
+  /* 1-norm of the symmetric Mt, for its condition number */
+  double norm = 0.0;
+  for (int j = 0; j < 3; ++j) {
+    norm = fmax(norm, fabs(Mt[j]) + fabs(Mt[3 + j]) + fabs(Mt[6 + j]));
+  }
+  double rcond = 0.0;
+  lapack_int info = LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'U', 3, Mt, 3);
+  if (info == 0) {
+    info = LAPACKE_dpocon(LAPACK_ROW_MAJOR, 'U', 3, Mt, 3, norm, &rcond);
+  }
+  if (info != 0 || !(rcond >= KIWI__MIN_RCOND)) {
+    /* Mt grows like 1/beta^2 as beta -> 0 (wheels 1 and 3 on one axis):
+     * the usual cause. A factorisation that fails is the extreme case. */
+    return kiwi__fail(err, KIWI_ESINGULAR,
+                      "kiwi_model_create: the layout is nearly singular: the "
+                      "driving-block inertia Theta + n M has reciprocal "
+                      "condition number %.3g (< %g), so A would lose more "
+                      "than 6 digits (beta = %.17g rad; beta -> 0 is "
+                      "singular)",
+                      info == 0 ? rcond : 0.0, KIWI__MIN_RCOND,
+                      v[KIWI__P_BETA]);
+  }
+  info = LAPACKE_dpotrs(LAPACK_ROW_MAJOR, 'U', 3, 6, Mt, 3, A56, 6);
   if (info != 0) {
     return kiwi__fail(err, KIWI_ENUMERIC,
-                      "kiwi_model_create: the driving-block inertia matrix "
-                      "Theta + n M is not positive definite (LAPACK dposv "
-                      "info = %d)",
-                      (int)info);
+                      "kiwi_model_create: LAPACK dpotrs info = %d", (int)info);
   }
   return KIWI_OK;
 }

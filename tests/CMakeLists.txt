@@ -24,7 +24,8 @@ set(KIWI_UNIT_TESTS
   test_simulate
   test_extended
   test_live
-  test_fleet)
+  test_fleet
+  test_edge_cases)
 
 foreach(name ${KIWI_UNIT_TESTS})
   add_executable(${name} ${name}.c)
