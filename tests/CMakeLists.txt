@@ -25,7 +25,8 @@ set(KIWI_UNIT_TESTS
   test_extended
   test_live
   test_fleet
-  test_edge_cases)
+  test_edge_cases
+  test_threads)
 
 foreach(name ${KIWI_UNIT_TESTS})
   add_executable(${name} ${name}.c)
@@ -36,6 +37,7 @@ foreach(name ${KIWI_UNIT_TESTS})
   add_test(NAME ${name} COMMAND ${KIWI_TEST_LAUNCHER} $<TARGET_FILE:${name}>)
 endforeach()
 target_link_libraries(test_live PRIVATE Threads::Threads)
+target_link_libraries(test_threads PRIVATE Threads::Threads)
 
 if(KIWI_BUILD_CLI)
   # the CLI tests start kiwi through a shell: the launcher as shell words
