@@ -38,8 +38,12 @@ KIWI_EXPORT int kiwi_model_mass_matrix(const kiwi_params *params,
 /*
  * The continuous state-space model (ts = 0) with named states, inputs and
  * outputs (and their units). The caller frees *out with kiwi_lti_free().
- * Fails only with KIWI_ENOMEM, or KIWI_ENUMERIC if the driving-block
- * inertia matrix cannot be factorised (not possible for valid parameters).
+ * Fails with KIWI_ENOMEM; KIWI_ESINGULAR for a nearly singular layout:
+ * the driving-block inertia Theta + n M grows like 1/beta^2 as beta -> 0,
+ * and once its reciprocal condition number is below 1e-10 (beta below
+ * about 1.6e-5 rad for the Ethon) A could not keep 6 digits, so no model
+ * is made; KIWI_ENUMERIC when an entry overflows (L_i near the smallest
+ * double, say). beta near 90 deg is well conditioned and accepted.
  */
 KIWI_EXPORT int kiwi_model_create(kiwi_lti **out, const kiwi_params *params,
                                   kiwi_error *err);
