@@ -1,0 +1,322 @@
+/*
+ * libkiwidrive's side of bench/compare: the tasks that the SciPy and Octave
+ * scripts beside it run the same way, each timed over repeated runs (the
+ * median), with the results written for comparison.
+ *   bench_compare OUT_DIR [REPEATS [BUDGET_S]]      (from the repository root)
+ * Writes OUT_DIR/times.csv (task,median_s,runs) and OUT_DIR/<task>.txt,
+ * one series of numbers per line. The tasks (bench/compare.md):
+ *   model     params/ethon.csv to A, B, C, D
+ *   zoh       c2d at T = 1 ms: Ad, then the Markov parameters Dd, Cd Bd, Cd Ad Bd
+ *   tustin    the same by Tustin
+ *   freqresp  1000 frequencies, logspace(-1, 5) rad/s, all 36 pairs
+ *   step      10 s step responses on a 0.1 ms grid, each input (CVODE)
+ *   dsteps    10^6 steps of the zoh model with u_j = 12 sin(2 pi f_j k T)
+ *   ctrb_obsv controllability and observability of Ethon and Robotino
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "bench_util.h"
+#include "kiwi.h"
+
+enum { FREQS = 1000, STEP_POINTS = 100001, DSTEPS = 1000000, KEEP_EVERY = 1000 };
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+static const double kTs = 1e-3;                      /* s */
+static const double kFrequency[3] = {0.5, 0.8, 1.3}; /* Hz */
+
+static void die(const char *what, const kiwi_error *err) {
+  fprintf(stderr, "bench_compare: %s: %s\n", what, err ? err->message : "");
+  exit(1);
+}
+
+static int by_value(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+/* Runs task(context) at least 3 and at most `repeats` times, stopping once
+ * `budget` seconds have gone by; returns the median time. */
+typedef struct timing {
+  int repeats;
+  double budget; /* s */
+  FILE *times;
+} timing;
+
+static void timed(timing *tm, const char *name, void (*task)(void *),
+                  void *context) {
+  double *seconds = malloc((size_t)tm->repeats * sizeof(double));
+  if (seconds == NULL) {
+    die("out of memory", NULL);
+  }
+  int runs = 0;
+  double spent = 0.0;
+  while (runs < tm->repeats && (runs < 3 || spent < tm->budget)) {
+    double start = kiwi_bench_now();
+    task(context);
+    seconds[runs] = kiwi_bench_now() - start;
+    spent += seconds[runs++];
+  }
+  qsort(seconds, (size_t)runs, sizeof(double), by_value);
+  double median = runs % 2 ? seconds[runs / 2]
+                           : 0.5 * (seconds[runs / 2 - 1] + seconds[runs / 2]);
+  fprintf(tm->times, "%s,%.9g,%d\n", name, median, runs);
+  printf("  %-10s %12.3e s (median of %d)\n", name, median, runs);
+  free(seconds);
+}
+
+static FILE *result_file(const char *dir, const char *task) {
+  char path[4096];
+  snprintf(path, sizeof path, "%s/%s.txt", dir, task);
+  FILE *f = fopen(path, "w");
+  if (f == NULL) {
+    fprintf(stderr, "bench_compare: cannot write %s\n", path);
+    exit(1);
+  }
+  return f;
+}
+
+/* One series: `count` values `stride` apart, on one line. */
+static void series(FILE *f, const double *values, size_t count, size_t stride) {
+  for (size_t k = 0; k < count; ++k) {
+    fprintf(f, k ? " %.17g" : "%.17g", values[k * stride]);
+  }
+  fputc('\n', f);
+}
+
+/* ---- the tasks ---------------------------------------------------------- */
+
+typedef struct work {
+  kiwi_lti *model, *zoh, *tustin;
+  double w[FREQS], *re, *im, *step, *u, *y;
+  kiwi_structure structure[2];
+  kiwi_lti *robots[2];
+} work;
+
+static void task_model(void *context) {
+  work *wk = context;
+  kiwi_params *p = NULL;
+  kiwi_error err = KIWI_ERROR_INIT;
+  kiwi_lti_free(wk->model);
+  wk->model = NULL;
+  if (kiwi_params_load(&p, "params/ethon.csv", &err) != KIWI_OK ||
+      kiwi_model_create(&wk->model, p, &err) != KIWI_OK) {
+    die("model", &err);
+  }
+  kiwi_params_free(p);
+}
+
+static void sample(work *wk, kiwi_lti **out, kiwi_c2d_method method) {
+  kiwi_c2d_options o;
+  kiwi_c2d_options_init(&o);
+  o.method = method;
+  kiwi_error err = KIWI_ERROR_INIT;
+  kiwi_lti_free(*out);
+  *out = NULL;
+  if (kiwi_c2d(out, wk->model, kTs, &o, &err) != KIWI_OK) {
+    die("c2d", &err);
+  }
+}
+static void task_zoh(void *context) {
+  work *wk = context;
+  sample(wk, &wk->zoh, KIWI_C2D_ZOH);
+}
+static void task_tustin(void *context) {
+  work *wk = context;
+  sample(wk, &wk->tustin, KIWI_C2D_TUSTIN);
+}
+
+static void task_freqresp(void *context) {
+  work *wk = context;
+  kiwi_error err = KIWI_ERROR_INIT;
+  if (kiwi_freqresp(wk->model, wk->w, FREQS, wk->re, wk->im, 36 * FREQS,
+                    &err) != KIWI_OK) {
+    die("freqresp", &err);
+  }
+}
+
+static void task_step(void *context) {
+  work *wk = context;
+  kiwi_error err = KIWI_ERROR_INIT;
+  if (kiwi_step_response(wk->model, 10.0, 1e-4, NULL, wk->step,
+                         (size_t)36 * STEP_POINTS, NULL, &err) != KIWI_OK) {
+    die("step", &err);
+  }
+}
+
+static void task_dsteps(void *context) {
+  work *wk = context;
+  kiwi_stepper *st = NULL;
+  kiwi_error err = KIWI_ERROR_INIT;
+  if (kiwi_stepper_create(&st, wk->zoh, &err) != KIWI_OK) {
+    die("stepper", &err);
+  }
+  kiwi_stepper_run(st, wk->u, wk->y, DSTEPS);
+  kiwi_stepper_free(st);
+}
+
+static void task_ctrb_obsv(void *context) {
+  work *wk = context;
+  kiwi_error err = KIWI_ERROR_INIT;
+  for (int k = 0; k < 2; ++k) {
+    if (kiwi_lti_structure(wk->robots[k], NULL, &wk->structure[k], &err) !=
+        KIWI_OK) {
+      die("structure", &err);
+    }
+  }
+}
+
+/* Ad, then Dd, Cd Bd, Cd Ad Bd (12 x 3 each): the Markov parameters, which
+ * do not depend on the realisation the tool chose. */
+static void write_sampled(const char *dir, const char *task, const kiwi_lti *d) {
+  FILE *f = result_file(dir, task);
+  const double *A = kiwi_lti_data(d, KIWI_LTI_A), *B = kiwi_lti_data(d, KIWI_LTI_B);
+  const double *C = kiwi_lti_data(d, KIWI_LTI_C), *D = kiwi_lti_data(d, KIWI_LTI_D);
+  for (size_t i = 0; i < 9; ++i) {
+    series(f, A + 9 * i, 9, 1);
+  }
+  double AB[27] = {0}, CB[36] = {0}, CAB[36] = {0};
+  for (size_t i = 0; i < 9; ++i)
+    for (size_t j = 0; j < 3; ++j)
+      for (size_t k = 0; k < 9; ++k) AB[3 * i + j] += A[9 * i + k] * B[3 * k + j];
+  for (size_t i = 0; i < 12; ++i)
+    for (size_t j = 0; j < 3; ++j)
+      for (size_t k = 0; k < 9; ++k) {
+        CB[3 * i + j] += C[9 * i + k] * B[3 * k + j];
+        CAB[3 * i + j] += C[9 * i + k] * AB[3 * k + j];
+      }
+  for (size_t i = 0; i < 12; ++i) {
+    series(f, D + 3 * i, 3, 1);
+  }
+  for (size_t i = 0; i < 12; ++i) {
+    series(f, CB + 3 * i, 3, 1);
+  }
+  for (size_t i = 0; i < 12; ++i) {
+    series(f, CAB + 3 * i, 3, 1);
+  }
+  fclose(f);
+}
+
+static void write_results(const char *dir, work *wk) {
+  FILE *f = result_file(dir, "model");
+  static const kiwi_lti_matrix which[4] = {KIWI_LTI_A, KIWI_LTI_B, KIWI_LTI_C,
+                                           KIWI_LTI_D};
+  for (size_t w = 0; w < 4; ++w) {
+    size_t rows = kiwi_lti_rows(wk->model, which[w]);
+    size_t cols = kiwi_lti_cols(wk->model, which[w]);
+    for (size_t i = 0; i < rows; ++i) {
+      series(f, kiwi_lti_data(wk->model, which[w]) + i * cols, cols, 1);
+    }
+  }
+  fclose(f);
+  write_sampled(dir, "zoh", wk->zoh);
+  write_sampled(dir, "tustin", wk->tustin);
+  /* per pair (output i, input j): the real parts, then the imaginary */
+  f = result_file(dir, "freqresp");
+  for (size_t pair = 0; pair < 36; ++pair) {
+    series(f, wk->re + pair * FREQS, FREQS, 1);
+    series(f, wk->im + pair * FREQS, FREQS, 1);
+  }
+  fclose(f);
+  /* per input j and output i: every 100th sample (t = 0, 10 ms, ...) */
+  f = result_file(dir, "step");
+  for (size_t j = 0; j < 3; ++j) {
+    for (size_t i = 0; i < 12; ++i) {
+      series(f, wk->step + (j * 12 + i) * STEP_POINTS, STEP_POINTS / 100 + 1, 100);
+    }
+  }
+  fclose(f);
+  /* per output: every 1000th step */
+  f = result_file(dir, "dsteps");
+  for (size_t i = 0; i < 12; ++i) {
+    series(f, wk->y + i, DSTEPS / KEEP_EVERY, 12 * KEEP_EVERY);
+  }
+  fclose(f);
+  /* controllable, observable: Ethon, then Robotino */
+  f = result_file(dir, "ctrb_obsv");
+  for (int k = 0; k < 2; ++k) {
+    fprintf(f, "%d %d\n", wk->structure[k].controllable,
+            wk->structure[k].observable);
+  }
+  fclose(f);
+}
+
+int main(int argc, char **argv) {
+  if (argc < 2) {
+    fprintf(stderr, "usage: bench_compare OUT_DIR [REPEATS [BUDGET_S]]\n");
+    return 2;
+  }
+  const char *dir = argv[1];
+  timing tm = {argc > 2 ? atoi(argv[2]) : 21, argc > 3 ? atof(argv[3]) : 5.0,
+               NULL};
+  if (tm.repeats < 3 || !(tm.budget > 0.0)) {
+    fprintf(stderr, "bench_compare: REPEATS >= 3 and BUDGET_S > 0, please\n");
+    return 2;
+  }
+  char path[4096];
+  snprintf(path, sizeof path, "%s/times.csv", dir);
+  tm.times = fopen(path, "w");
+  if (tm.times == NULL) {
+    fprintf(stderr, "bench_compare: cannot write %s\n", path);
+    return 1;
+  }
+  fprintf(tm.times, "task,median_s,runs\n");
+  printf("libkiwidrive %s\n", kiwi_version_string());
+
+  work wk;
+  memset(&wk, 0, sizeof wk);
+  wk.re = malloc(36 * FREQS * sizeof(double));
+  wk.im = malloc(36 * FREQS * sizeof(double));
+  wk.step = malloc((size_t)36 * STEP_POINTS * sizeof(double));
+  wk.u = malloc((size_t)3 * DSTEPS * sizeof(double));
+  wk.y = malloc((size_t)12 * DSTEPS * sizeof(double));
+  if (!wk.re || !wk.im || !wk.step || !wk.u || !wk.y) {
+    die("out of memory", NULL);
+  }
+  kiwi_error err = KIWI_ERROR_INIT;
+  for (size_t k = 0; k < FREQS; ++k) {
+    wk.w[k] = pow(10.0, -1.0 + 6.0 * (double)k / (FREQS - 1));
+  }
+  for (size_t k = 0; k < DSTEPS; ++k) {
+    for (size_t j = 0; j < 3; ++j) {
+      wk.u[3 * k + j] = 12.0 * sin(2.0 * M_PI * kFrequency[j] * (double)k * kTs);
+    }
+  }
+  const char *robots[2] = {"params/ethon.csv", "params/robotino.csv"};
+  for (int k = 0; k < 2; ++k) {
+    kiwi_params *p = NULL;
+    if (kiwi_params_load(&p, robots[k], &err) != KIWI_OK ||
+        kiwi_model_create(&wk.robots[k], p, &err) != KIWI_OK) {
+      die(robots[k], &err);
+    }
+    kiwi_params_free(p);
+  }
+
+  timed(&tm, "model", task_model, &wk);
+  timed(&tm, "zoh", task_zoh, &wk);
+  timed(&tm, "tustin", task_tustin, &wk);
+  timed(&tm, "freqresp", task_freqresp, &wk);
+  timed(&tm, "step", task_step, &wk);
+  timed(&tm, "dsteps", task_dsteps, &wk);
+  timed(&tm, "ctrb_obsv", task_ctrb_obsv, &wk);
+  fclose(tm.times);
+  write_results(dir, &wk);
+
+  kiwi_lti_free(wk.robots[0]);
+  kiwi_lti_free(wk.robots[1]);
+  kiwi_lti_free(wk.model);
+  kiwi_lti_free(wk.zoh);
+  kiwi_lti_free(wk.tustin);
+  free(wk.re);
+  free(wk.im);
+  free(wk.step);
+  free(wk.u);
+  free(wk.y);
+  return 0;
+}
