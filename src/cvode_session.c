@@ -1,6 +1,7 @@
 /*
  * Opening and closing a CVODE integrator (see cvode_session.h).
  */
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -67,8 +68,45 @@ int kiwi__cvode_open(kiwi__cvode *c, size_t n, size_t nnz, CVRhsFn rhs,
   return KIWI_OK;
 }
 
+int kiwi__cvode_advance(kiwi__cvode *c, double tout, double *reached) {
+  sunrealtype t = *reached;
+  int flag = CVode(c->mem, tout, c->state, &t, CV_NORMAL);
+  *reached = t;
+  if (flag < 0) {
+    return flag;
+  }
+  sunrealtype current = t;
+  (void)CVodeGetCurrentTime(c->mem, &current);
+  /* in CV_NORMAL mode the integrator's own time passes tout (or stops on
+   * it); anything short of that by more than rounding is a stall */
+  if (current < tout - 64.0 * DBL_EPSILON * fmax(fabs(tout), 1.0)) {
+    (void)snprintf(c->message, sizeof c->message,
+                   "the integrator did not advance (step size 0 at t = %.17g "
+                   "s): the derivative, weighted by 1/(rtol |x| + atol), "
+                   "overflows; scale the system or its input, or loosen atol",
+                   (double)current);
+    *reached = current;
+    return KIWI__CV_STALLED;
+  }
+  const double *x = N_VGetArrayPointer(c->state);
+  for (sunindextype k = 0; k < N_VGetLength(c->state); ++k) {
+    if (!isfinite(x[k])) {
+      (void)snprintf(c->message, sizeof c->message,
+                     "state %ld is not finite: the solution overflows",
+                     (long)k + 1);
+      return KIWI__CV_NONFINITE;
+    }
+  }
+  return flag;
+}
+
 int kiwi__cvode_error(const kiwi__cvode *c, long flag, double t,
                       const char *who, kiwi_error *err) {
+  if (flag == KIWI__CV_STALLED || flag == KIWI__CV_NONFINITE) {
+    return kiwi__fail(err, KIWI_ENUMERIC, "%s: CVODE %s at t = %.17g s: %s",
+                      who, flag == KIWI__CV_STALLED ? "stalled" : "overflow", t,
+                      c->message);
+  }
   char *name = CVodeGetReturnFlagName(flag);
   int status = kiwi__fail(err, KIWI_ENUMERIC, "%s: CVODE %s at t = %.17g s: %s",
                           who, name != NULL ? name : "failure", t, c->message);

@@ -44,6 +44,21 @@ int kiwi__cvode_open(kiwi__cvode *c, size_t n, size_t nnz, CVRhsFn rhs,
 /* Closes what kiwi__cvode_open opened; a zeroed *c is fine. */
 void kiwi__cvode_close(kiwi__cvode *c);
 
+/* Flags of kiwi__cvode_advance beyond CVODE's own (all < 0). */
+enum {
+  KIWI__CV_STALLED = -1000,  /* CVODE said success but did not advance */
+  KIWI__CV_NONFINITE = -1001 /* the state it reached is not finite */
+};
+
+/*
+ * CVode(tout, CV_NORMAL) into c->state, with the checks CVODE 6.4 leaves
+ * out: when the weighted derivative overflows (a derivative near 1e300, or
+ * 1/atol near it) its initial step estimate is 0, and it reports success
+ * at tout without having moved (KIWI__CV_STALLED); a solution that
+ * overflows gives KIWI__CV_NONFINITE. *reached gets CVODE's time.
+ */
+int kiwi__cvode_advance(kiwi__cvode *c, double tout, double *reached);
+
 /* KIWI_ENUMERIC with CVODE's flag name, the time and CVODE's message. */
 int kiwi__cvode_error(const kiwi__cvode *c, long flag, double t,
                       const char *who, kiwi_error *err);

@@ -248,10 +248,9 @@ int kiwi_live_advance(kiwi_live *live, double dt, kiwi_error *err) {
   }
   if (status == KIWI_OK && !paused && dt > 0.0) {
     double target = live->t_now + dt;
-    sunrealtype reached = live->t_now;
+    double reached = live->t_now;
     (void)CVodeSetStopTime(live->cvode.mem, target);
-    int flag = CVode(live->cvode.mem, target, live->cvode.state, &reached,
-                     CV_NORMAL);
+    int flag = kiwi__cvode_advance(&live->cvode, target, &reached);
     if (flag < 0) {
       status = kiwi__cvode_error(&live->cvode, flag, reached, who, err);
       /* the last good state: what is published; restart from it */

@@ -289,8 +289,8 @@ int kiwi__simulate_plant(const kiwi__plant *plant, const double *x0,
     }
     (void)CVodeSetStopTime(cvode, end);
     while (status == KIWI_OK && next < count && t[next] <= end) {
-      sunrealtype reached = now;
-      int flag = CVode(cvode, t[next], state, &reached, CV_NORMAL);
+      double reached = now;
+      int flag = kiwi__cvode_advance(&s.cvode, t[next], &reached);
       if (flag < 0) {
         status = kiwi__cvode_fail(&s, flag, reached, who, err);
         break;
@@ -308,8 +308,8 @@ int kiwi__simulate_plant(const kiwi__plant *plant, const double *x0,
       ++next;
     }
     if (status == KIWI_OK && now < end) { /* on to the discontinuity */
-      sunrealtype reached = now;
-      int flag = CVode(cvode, end, state, &reached, CV_NORMAL);
+      double reached = now;
+      int flag = kiwi__cvode_advance(&s.cvode, end, &reached);
       if (flag < 0) {
         status = kiwi__cvode_fail(&s, flag, reached, who, err);
       }

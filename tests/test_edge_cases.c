@@ -6,7 +6,8 @@
  *   - extreme but valid parameters: L = 1e-9 H, a stiffness ratio ~1e8;
  *   - sampling times from 1e-9 s to 1e3 s, by every method;
  *   - NaN or infinity from an input callback;
- *   - CVODE giving up (too much work, repeated error-test failures);
+ *   - CVODE giving up (too much work, a corrector that fails at every
+ *     step size), and a CVODE that stalls without saying so;
  *   - matrix exponentials whose argument or result overflows.
  */
 #include <stdint.h>
@@ -264,9 +265,9 @@ static void non_finite_callback_values(void **state) {
   kiwi_lti_free(sys);
 }
 
-/* CVODE gives up: too much work (a step budget far too small), and error
- * tests that fail at every step size (an input that is noise at every
- * time CVODE asks for: no smoothness to exploit). */
+/* CVODE gives up with too much work: a step budget far too small, and an
+ * input that is noise at every time CVODE asks for (no smoothness to
+ * exploit). */
 static int noise_input(double t, double *u, void *user_data) {
   (void)user_data;
   uint64_t bits;
@@ -294,14 +295,66 @@ static void cvode_gives_up(void **state) {
                    KIWI_ENUMERIC);
   assert_message_has(err.message, "CV_TOO_MUCH_WORK");
 
+  /* noise: the steps shrink without end, until the step budget is spent */
   kiwi_input noise = {KIWI_INPUT_CALLBACK, NULL, NULL, 0, noise_input, NULL,
                       NULL, 0};
   err = (kiwi_error)KIWI_ERROR_INIT;
   int status = kiwi_simulate(sys, NULL, &noise, times, 2, NULL, y, NULL, &err);
   assert_int_equal(status, KIWI_ENUMERIC);
-  assert_true(strstr(err.message, "CV_ERR_FAILURE") != NULL ||
-              strstr(err.message, "CV_TOO_MUCH_WORK") != NULL ||
-              strstr(err.message, "CV_CONV_FAILURE") != NULL);
+  assert_message_has(err.message, "CV_TOO_MUCH_WORK");
+  kiwi_lti_free(sys);
+}
+
+/* A solution that overflows: x' = 1000 x from x(0) = 1 reaches e^500 =
+ * 1.4e217 at 0.5 s (written, right), then passes DBL_MAX near 0.71 s,
+ * where CVODE's corrector fails at every step size: KIWI_ENUMERIC naming
+ * CV_CONV_FAILURE, and the rows before it are the solution. */
+static void overflowing_solution(void **state) {
+  (void)state;
+  const double A[1] = {1000.0}, B[1] = {1.0}, C[1] = {1.0}, zero[1] = {0.0};
+  kiwi_lti *sys = NULL;
+  kiwi_error err = KIWI_ERROR_INIT;
+  assert_int_equal(kiwi_lti_create(&sys, 1, 1, 1, 0.0, A, B, C, NULL, &err),
+                   KIWI_OK);
+  const double times[3] = {0.0, 0.5, 10.0}, x0[1] = {1.0};
+  double y[3] = {0.0, 0.0, -1.0};
+  kiwi_input input = {KIWI_INPUT_CONSTANT, zero, NULL, 0, NULL, NULL, NULL, 0};
+  assert_int_equal(kiwi_simulate(sys, x0, &input, times, 3, NULL, y, NULL, &err),
+                   KIWI_ENUMERIC);
+  assert_message_has(err.message, "CV_CONV_FAILURE");
+  assert_close(y[0], 1.0, 0.0);
+  assert_close(y[1], exp(500.0), 1e-4); /* rtol 1e-9 over 500 e-foldings */
+  assert_true(y[2] == -1.0); /* not reached: left as it was */
+  kiwi_lti_free(sys);
+}
+
+/* An input so large (1e300 V) that the weighted derivative overflows:
+ * CVODE 6.4 then takes a step of 0 and reports success at the end time
+ * with the state untouched. The library catches the stall. The live mode
+ * does too, and keeps its last good state. */
+static void stalled_integrator(void **state) {
+  (void)state;
+  kiwi_lti *sys = kiwi_test_model(NULL);
+  const double huge[3] = {1e300, -1e300, 1e300};
+  const double times[2] = {0.0, 10.0};
+  double y[2 * 12];
+  kiwi_input input = {KIWI_INPUT_CONSTANT, huge, NULL, 0, NULL, NULL, NULL, 0};
+  kiwi_error err = KIWI_ERROR_INIT;
+  assert_int_equal(kiwi_simulate(sys, NULL, &input, times, 2, NULL, y, NULL,
+                                 &err),
+                   KIWI_ENUMERIC);
+  assert_message_has(err.message, "CVODE stalled at t = 0 s");
+
+  kiwi_live *live = NULL;
+  assert_int_equal(kiwi_live_create(&live, sys, NULL, &err), KIWI_OK);
+  assert_int_equal(kiwi_live_set_input(live, huge, 3, &err), KIWI_OK);
+  err = (kiwi_error)KIWI_ERROR_INIT;
+  assert_int_equal(kiwi_live_advance(live, 1.0, &err), KIWI_ENUMERIC);
+  assert_message_has(err.message, "stalled");
+  double t = -1.0, x[9];
+  assert_int_equal(kiwi_live_read(live, &t, x, 9, NULL, 0, &err), KIWI_OK);
+  assert_true(t == 0.0 && x[6] == 0.0);
+  kiwi_live_free(live);
   kiwi_lti_free(sys);
 }
 
@@ -351,6 +404,8 @@ int main(void) {
       cmocka_unit_test(sampling_times_across_twelve_decades),
       cmocka_unit_test(non_finite_callback_values),
       cmocka_unit_test(cvode_gives_up),
+      cmocka_unit_test(overflowing_solution),
+      cmocka_unit_test(stalled_integrator),
       cmocka_unit_test(expm_overflow),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

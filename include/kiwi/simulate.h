@@ -72,7 +72,11 @@ KIWI_EXPORT void kiwi_sim_options_init(kiwi_sim_options *options);
  * and writes y(t[k]) (row k of y, p values) for the `count` times t
  * (strictly increasing, finite), and the states x(t[k]) into x (count x n,
  * may be NULL). options NULL: the defaults. CVODE failures give
- * KIWI_ENUMERIC with CVODE's flag name ("CV_TOO_MUCH_WORK at t = ...").
+ * KIWI_ENUMERIC with CVODE's flag name ("CV_TOO_MUCH_WORK at t = ..."),
+ * and so do a solution that overflows ("overflow") and an integrator that
+ * cannot take a step because the derivative weighted by the tolerances
+ * overflows ("stalled"). On failure the rows for the times before the
+ * failure are written and the rest of y and x are left as they were.
  */
 KIWI_EXPORT int kiwi_simulate(const kiwi_lti *sys, const double *x0,
                               const kiwi_input *input, const double *t,
