@@ -3,7 +3,8 @@
  * or a documented status with a message, never a NaN passed on.
  *   - layouts near the singular beta = 0 (refused) and near 90 deg (not
  *     singular: well conditioned, accepted);
- *   - extreme but valid parameters: L = 1e-9 H, a stiffness ratio ~1e8;
+ *   - extreme but valid parameters: L = 1e-9 H, a stiffness ratio ~1e8,
+ *     Coulomb friction smoothed over only 1e-12 rad/s;
  *   - sampling times from 1e-9 s to 1e3 s, by every method;
  *   - NaN or infinity from an input callback;
  *   - CVODE giving up (too much work, a corrector that fails at every
@@ -165,6 +166,45 @@ static void tiny_inductance(void **state) {
   kiwi_lti_free(nominal);
   kiwi_lti_free(stiff);
   kiwi_params_free(p);
+}
+
+/* Coulomb friction smoothed over w_coulomb: 0.01 rad/s by default, down
+ * to 1e-12 rad/s (a nearly discontinuous torque, a stiff problem near
+ * w = 0). The run stays finite and fast, the wheel the input does not
+ * drive stays held (|dphi_2| tiny), and the driven speed converges as
+ * w_coulomb -> 0. */
+static void nearly_discontinuous_friction(void **state) {
+  (void)state;
+  const double widths[3] = {1e-6, 1e-9, 1e-12}; /* rad/s */
+  double speed[3];
+  for (size_t k = 0; k < 3; ++k) {
+    kiwi_params *p = ethon_with("w_coulomb", widths[k]);
+    kiwi_error err = KIWI_ERROR_INIT;
+    for (int i = 1; i <= 3; ++i) {
+      char name[8];
+      snprintf(name, sizeof name, "Tc_%d", i);
+      assert_int_equal(kiwi_params_set(p, name, 0.1, &err), KIWI_OK);
+    }
+    kiwi_extended_options ext;
+    kiwi_extended_options_init(&ext);
+    ext.friction = 1;
+    const double volts[3] = {12.0, 0.0, -12.0};
+    kiwi_input input = {KIWI_INPUT_CONSTANT, volts, NULL, 0, NULL, NULL, NULL, 0};
+    const double times[3] = {0.0, 0.5, 1.0};
+    double y[3 * 15];
+    assert_int_equal(kiwi_simulate_extended(p, &ext, NULL, &input, times, 3,
+                                            NULL, y, NULL, &err),
+                     KIWI_OK);
+    for (size_t i = 0; i < 45; ++i) {
+      assert_true(isfinite(y[i]));
+    }
+    assert_true(fabs(y[30 + 4]) < 1e-12); /* dphi_2 at 1 s: held */
+    speed[k] = y[30 + 3];                 /* dphi_1 at 1 s, rad/s */
+    assert_true(speed[k] > 0.05);
+    kiwi_params_free(p);
+  }
+  assert_close(speed[2], speed[1], 1e-6);
+  assert_close(speed[1], speed[0], 1e-3);
 }
 
 /* Every method, ts from 1e-9 s to 1e3 s: a finite sampled model that a
@@ -401,6 +441,7 @@ int main(void) {
       cmocka_unit_test(layout_near_zero_is_refused),
       cmocka_unit_test(layout_near_quarter_turn_is_accepted),
       cmocka_unit_test(tiny_inductance),
+      cmocka_unit_test(nearly_discontinuous_friction),
       cmocka_unit_test(sampling_times_across_twelve_decades),
       cmocka_unit_test(non_finite_callback_values),
       cmocka_unit_test(cvode_gives_up),

@@ -23,6 +23,7 @@ for name in params lti_json input_table; do
   if ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
      UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
      "$fuzzer" -max_total_time="$seconds" -max_len=8192 -timeout=10 \
+       -dict="$here/$name.dict" \
        -rss_limit_mb=2048 -print_final_stats=1 \
        -artifact_prefix="$artifacts/" "$work" "$here/corpus/$name" \
        >"$log" 2>&1; then
