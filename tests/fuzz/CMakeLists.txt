@@ -2,18 +2,23 @@
 #   params       parameter files (kiwi_params_parse), then the model
 #   lti_json     --system JSON (kiwi_lti_read_json)
 #   input_table  kiwi sim --input tables (the CLI's reader, from memory)
+#   cli_options  the kiwi program's option parser
 #
 # Every build replays the saved inputs of corpus/<name>/ (the seeds and
 # every crash ever found) through its harness as a test. With
 # -DKIWI_FUZZ=ON (Clang) the harnesses are also linked to libFuzzer as
 # fuzz_<name>; tests/fuzz/run.sh runs them for a bounded time.
 set(KIWI_FUZZ_CLI ${PROJECT_SOURCE_DIR}/src/cli)
-set(KIWI_FUZZ_HARNESSES params lti_json input_table)
+set(KIWI_FUZZ_HARNESSES params lti_json input_table cli_options)
 
 function(kiwi_fuzz_sources target name)
   target_sources(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${name}.c)
   if(name STREQUAL "input_table")
     target_sources(${target} PRIVATE ${KIWI_FUZZ_CLI}/input_table.c
+      ${KIWI_FUZZ_CLI}/number.c)
+    target_include_directories(${target} PRIVATE ${KIWI_FUZZ_CLI})
+  elseif(name STREQUAL "cli_options")
+    target_sources(${target} PRIVATE ${KIWI_FUZZ_CLI}/options.c
       ${KIWI_FUZZ_CLI}/number.c)
     target_include_directories(${target} PRIVATE ${KIWI_FUZZ_CLI})
   endif()

@@ -12,7 +12,7 @@ build=${1:?usage: run.sh BUILD_DIR [SECONDS_EACH]}
 seconds=${2:-60}
 here=$(cd "$(dirname "$0")" && pwd)
 status=0
-for name in params lti_json input_table; do
+for name in params lti_json input_table cli_options; do
   fuzzer="$build/tests/fuzz/fuzz_$name"
   [ -x "$fuzzer" ] || { echo "run.sh: $fuzzer missing (configure with -DKIWI_FUZZ=ON)" >&2; exit 2; }
   work="$build/fuzz-corpus/$name"
