@@ -1,4 +1,4 @@
-# Fuzz harnesses of the three parsers that read what users write:
+# Fuzz harnesses of the four parsers that read what users write:
 #   params       parameter files (kiwi_params_parse), then the model
 #   lti_json     --system JSON (kiwi_lti_read_json)
 #   input_table  kiwi sim --input tables (the CLI's reader, from memory)

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Runs each libFuzzer harness for a bounded time, with ASan and UBSan.
+# Runs each libFuzzer harness (params, lti_json, input_table, cli_options)
+# for a bounded time, with ASan and UBSan.
 #   tests/fuzz/run.sh BUILD_DIR [SECONDS_EACH]      (default 60 s each)
 # BUILD_DIR is a Clang build configured with
 #   -DKIWI_FUZZ=ON -DKIWI_SANITIZE=address,undefined
