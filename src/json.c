@@ -243,8 +243,9 @@ void kiwi__json_free(kiwi__json *value) {
 int kiwi__json_parse(const char *text, size_t length, const char *source,
                      kiwi__json **out, kiwi_error *err) {
   *out = NULL;
-  kiwi__cursor c = {text, text + length, source ? source : "<memory>", 1, 0,
-                    err};
+  /* NULL text (length 0) is an empty text; NULL + 0 is undefined in C */
+  kiwi__cursor c = {text, text != NULL ? text + length : NULL,
+                    source ? source : "<memory>", 1, 0, err};
   if (text != NULL && memchr(text, '\0', length) != NULL) {
     const char *nul = memchr(text, '\0', length);
     size_t line = 1;
