@@ -36,11 +36,6 @@ static void die(const char *what, const kiwi_error *err) {
   exit(1);
 }
 
-static int by_value(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
-
 /* Runs task(context) at least 3 and at most `repeats` times, stopping once
  * `budget` seconds have gone by; returns the median time. */
 typedef struct timing {
@@ -63,7 +58,7 @@ static void timed(timing *tm, const char *name, void (*task)(void *),
     seconds[runs] = kiwi_bench_now() - start;
     spent += seconds[runs++];
   }
-  qsort(seconds, (size_t)runs, sizeof(double), by_value);
+  qsort(seconds, (size_t)runs, sizeof(double), kiwi_bench_by_value);
   double median = runs % 2 ? seconds[runs / 2]
                            : 0.5 * (seconds[runs / 2 - 1] + seconds[runs / 2]);
   fprintf(tm->times, "%s,%.9g,%d\n", name, median, runs);
