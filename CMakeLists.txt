@@ -32,6 +32,8 @@ find_package(SUNDIALS REQUIRED)
 set(THREADS_PREFER_PTHREAD_FLAG ON)
 find_package(Threads REQUIRED)
 pkg_check_modules(LAPACK REQUIRED IMPORTED_TARGET lapack)
+# BLAS itself (dgemm, ztrsm): lapack.pc lists it only for static links
+pkg_check_modules(BLAS REQUIRED IMPORTED_TARGET blas)
 
 
 # Sanitized builds of everything (library, CLI, tests, examples):
@@ -80,6 +82,8 @@ set(KIWI_SOURCES
   src/analysis_poles.c
   src/analysis_structure.c
   src/analysis_zeros.c
+  src/channel.c
+  src/staircase.c
   src/c2d.c
   src/c2d_matched.c
   src/d2c.c
@@ -159,7 +163,7 @@ foreach(target kiwi kiwi_static)
   target_link_libraries(${target} PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial
     SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixsparse
     SUNDIALS::sunlinsolklu ${KIWI_SLICOT} PkgConfig::LAPACKE
-    PkgConfig::LAPACK Threads::Threads $<BUILD_INTERFACE:kiwi_warnings>)
+    PkgConfig::LAPACK PkgConfig::BLAS Threads::Threads $<BUILD_INTERFACE:kiwi_warnings>)
   if(KIWI_LIBM)
     target_link_libraries(${target} PRIVATE ${KIWI_LIBM})
   endif()

@@ -1,20 +1,24 @@
 /*
  * Controllability, observability, stabilizability and detectability.
  *
- * The decisions come from the orthogonal staircase form of (A, B) (SLICOT
- * AB01ND), computed after TB01ID scaling, which is backward stable; the
- * dual pair (A^T, C^T) gives observability. The uncontrollable block that
- * the staircase leaves in the lower right corner of Z^T A Z carries the
+ * The decisions come from the orthogonal staircase form of (A, B)
+ * (staircase.h: backward stable, ranks decided relative to the norms of B
+ * and A), after the states no input reaches have been split off by
+ * structure and the rest scaled with TB01ID; the dual pair (A^T, C^T) gives
+ * observability. The uncontrollable block that the staircase leaves in the
+ * lower right corner of Q^T A Q, with the split-off block, carries the
  * uncontrollable modes; their stability decides stabilizability.
  */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "channel.h"
 #include "dense.h"
 #include "error.h"
 #include "kiwi/analysis.h"
 #include "slicot.h"
+#include "staircase.h"
 
 /* Powers of A applied from the right (ctrb: A^k B) or the left (obsv:
  * C A^k); shared by both matrix builders. */
@@ -91,48 +95,126 @@ static int kiwi__all_stable(const double *pairs, size_t count, int discrete,
   return 1;
 }
 
+/* Stability of the eigenvalues of the leading `order` block of the
+ * column-major matrix a (leading dimension ld; destroyed). */
+static int kiwi__block_stable(double *a, size_t order, size_t ld, int discrete,
+                              double margin, int *stable, const char *who,
+                              kiwi_error *err) {
+  *stable = 1;
+  if (order == 0) {
+    return KIWI_OK;
+  }
+  double *pairs = malloc(2 * order * sizeof(double));
+  if (pairs == NULL) {
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
+  }
+  int status = kiwi__eigenvalues(a, order, ld, pairs, who, err);
+  if (status == KIWI_OK) {
+    *stable = kiwi__all_stable(pairs, order, discrete, margin);
+  }
+  free(pairs);
+  return status;
+}
+
 /*
- * Staircase reduction of the column-major pair (a: n x n, b: n x k, both
- * leading dimension n; destroyed). *rank receives the dimension of the
- * controllable subspace, *stable whether the rest is stable.
+ * The controllable subspace of (A, B), or for `dual` the observable one of
+ * (A, C) as the controllable one of (A^T, C^T). States no input reaches
+ * (no output sees) are split off by structure first: they form an exactly
+ * decoupled block. The rest, its inputs scaled to unit columns (which
+ * changes no subspace) and balanced with TB01ID, goes through the
+ * staircase. *stable: every mode outside the subspace is stable.
  */
-static int kiwi__staircase(double *a, double *b, size_t n, size_t k,
-                           double tol, int discrete, double margin,
-                           size_t *rank, int *stable, const char *who,
-                           kiwi_error *err) {
-  kiwi__fint fn = (kiwi__fint)n, fk = (kiwi__fint)k, one = 1;
-  kiwi__fint ncont = 0, indcon = 0, info = 0;
-  kiwi__fint ldwork = (kiwi__fint)(n > 3 * k ? n : 3 * k) + 64 * fn;
-  double zdummy = 0.0;
-  kiwi__fint *ints = malloc((n + k) * sizeof(kiwi__fint));
-  double *work = malloc(((size_t)ldwork + n) * sizeof(double));
-  double *uncontrollable = malloc(n * n * sizeof(double) + 2 * n * sizeof(double));
+static int kiwi__subspace(const kiwi_lti *sys, const kiwi__paths *paths,
+                          int dual, const kiwi_analysis_options *opt,
+                          double margin, size_t *rank, int *stable,
+                          const char *who, kiwi_error *err) {
+  size_t n = kiwi_lti_states(sys), m = kiwi_lti_inputs(sys),
+         p = kiwi_lti_outputs(sys), k_in = dual ? p : m;
+  const double *A = kiwi_lti_data(sys, KIWI_LTI_A);
+  const double *B = kiwi_lti_data(sys, KIWI_LTI_B);
+  const double *C = kiwi_lti_data(sys, KIWI_LTI_C);
+  const size_t *dist = dual ? paths->to_output : paths->from_input;
+  size_t *order = malloc(n * sizeof(size_t) + 1);
+  double *a = malloc((n * n + n * k_in + n + 1) * sizeof(double));
+  if (order == NULL || a == NULL) {
+    free(order);
+    free(a);
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
+  }
+  double *b = a + n * n, *scale = b + n * k_in;
+  size_t nr = 0, nu = 0; /* reached states first, then the others */
+  for (size_t k = 0; k < n; ++k) {
+    int reached = 0;
+    for (size_t j = 0; j < k_in && !reached; ++j) {
+      reached = dist[j * n + k] != KIWI__NO_PATH;
+    }
+    if (reached) {
+      order[nr++] = k;
+    } else {
+      order[n - 1 - nu++] = k; /* from the end: reversed, which is harmless */
+    }
+  }
+  for (size_t r = 0; r < n; ++r) { /* permuted (and transposed when dual) */
+    for (size_t q = 0; q < n; ++q) {
+      a[q * n + r] = dual ? A[order[q] * n + order[r]] : A[order[r] * n + order[q]];
+    }
+    for (size_t j = 0; j < k_in; ++j) {
+      b[j * n + r] = dual ? C[j * n + order[r]] : B[order[r] * m + j];
+    }
+  }
   int status = KIWI_OK;
-  if (ints == NULL || work == NULL || uncontrollable == NULL) {
-    status = kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
-  } else {
-    ab01nd_("N", &fn, &fk, a, &fn, b, &fn, &ncont, &indcon, ints, &zdummy,
-            &one, work + ldwork, &tol, ints + n, work, &ldwork, &info, 1);
-    if (info != 0) {
-      status = kiwi__fail(err, KIWI_ENUMERIC, "%s: SLICOT AB01ND info = %d",
-                          who, info);
+  int stable_rest = 1, stable_split = 1;
+  size_t nc = 0;
+  if (nr > 0) {
+    /* the reached block in a compact copy: leading dimension nr */
+    double *ar = malloc((nr * nr + nr * k_in) * sizeof(double));
+    if (ar == NULL) {
+      status = kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
+    } else {
+      double *br = ar + nr * nr;
+      for (size_t q = 0; q < nr; ++q) {
+        memcpy(ar + q * nr, a + q * n, nr * sizeof(double));
+      }
+      for (size_t j = 0; j < k_in; ++j) {
+        memcpy(br + j * nr, b + j * n, nr * sizeof(double));
+        double norm = kiwi__frobenius(br + j * nr, nr, 1, nr);
+        for (size_t r = 0; norm > 0.0 && r < nr; ++r) {
+          br[j * nr + r] /= norm;
+        }
+      }
+      if (opt->balance) {
+        kiwi__fint fn = (kiwi__fint)nr, fk = (kiwi__fint)k_in, zero = 0,
+                   one = 1, info = 0;
+        double maxred = 0.0, dummy = 0.0;
+        tb01id_("B", &fn, &fk, &zero, &maxred, ar, &fn, br, &fn, &dummy, &one,
+                scale, &info, 1);
+        if (info != 0) {
+          status = kiwi__fail(err, KIWI_ENUMERIC, "%s: SLICOT TB01ID info = %d",
+                              who, info);
+        }
+      }
+      kiwi__rank_scale rs = {opt->rank_tol, kiwi__frobenius(br, nr, k_in, nr),
+                             kiwi__frobenius(ar, nr, nr, nr)};
+      if (status == KIWI_OK) {
+        status = kiwi__staircase(nr, k_in, 0, ar, nr, br, nr, NULL, 1, &rs,
+                                 &nc, who, err);
+      }
+      if (status == KIWI_OK) {
+        status = kiwi__block_stable(ar + nc * nr + nc, nr - nc, nr,
+                                    kiwi_lti_ts(sys) > 0.0, margin,
+                                    &stable_rest, who, err);
+      }
+      free(ar);
     }
   }
   if (status == KIWI_OK) {
-    size_t nc = (size_t)ncont, nu = n - nc;
-    double *block = uncontrollable, *pairs = uncontrollable + n * n;
-    for (size_t j = 0; j < nu; ++j) {
-      for (size_t i = 0; i < nu; ++i) {
-        block[j * nu + i] = a[(nc + j) * n + nc + i];
-      }
-    }
-    status = kiwi__eigenvalues(block, nu, nu > 0 ? nu : 1, pairs, who, err);
-    *rank = nc;
-    *stable = kiwi__all_stable(pairs, nu, discrete, margin);
+    status = kiwi__block_stable(a + nr * n + nr, nu, n, kiwi_lti_ts(sys) > 0.0,
+                                margin, &stable_split, who, err);
   }
-  free(ints);
-  free(work);
-  free(uncontrollable);
+  free(order);
+  free(a);
+  *rank = nc;
+  *stable = stable_rest && stable_split;
   return status;
 }
 
@@ -146,40 +228,22 @@ int kiwi_lti_structure(const kiwi_lti *sys,
   if (status == KIWI_OK) {
     status = kiwi__boundary_margin(sys, &opt, NULL, &margin, NULL, who, err);
   }
-  kiwi__colsys cs;
+  kiwi__paths paths = {0, 0, 0, NULL, NULL};
   if (status == KIWI_OK) {
-    status = kiwi__system_colmajor(sys, opt.balance, &cs, who, err);
-  }
-  if (status != KIWI_OK) {
-    return status;
-  }
-  size_t n = cs.n, m = cs.m, p = cs.p;
-  int discrete = kiwi_lti_ts(sys) > 0.0;
-  double *dual = malloc((n * n + n * p) * sizeof(double));
-  if (dual == NULL) {
-    kiwi__system_free(&cs);
-    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
-  }
-  /* (A^T, C^T) in column-major: A^T(i, j) = A(j, i) */
-  double *at = dual, *ct = dual + n * n;
-  for (size_t i = 0; i < n; ++i) {
-    for (size_t j = 0; j < n; ++j) {
-      at[j * n + i] = cs.a[i * n + j];
-    }
-    for (size_t r = 0; r < p; ++r) {
-      ct[r * n + i] = cs.c[i * p + r];
-    }
+    status = kiwi__paths_create(&paths, sys, who, err);
   }
   kiwi_structure result;
-  status = kiwi__staircase(cs.a, cs.b, n, m, opt.rank_tol, discrete, margin,
-                           &result.ctrb_rank, &result.stabilizable, who, err);
   if (status == KIWI_OK) {
-    status = kiwi__staircase(at, ct, n, p, opt.rank_tol, discrete, margin,
-                             &result.obsv_rank, &result.detectable, who, err);
+    status = kiwi__subspace(sys, &paths, 0, &opt, margin, &result.ctrb_rank,
+                            &result.stabilizable, who, err);
   }
-  free(dual);
-  kiwi__system_free(&cs);
   if (status == KIWI_OK) {
+    status = kiwi__subspace(sys, &paths, 1, &opt, margin, &result.obsv_rank,
+                            &result.detectable, who, err);
+  }
+  kiwi__paths_free(&paths);
+  if (status == KIWI_OK) {
+    size_t n = kiwi_lti_states(sys);
     result.controllable = result.ctrb_rank == n;
     result.observable = result.obsv_rank == n;
     *out = result;

@@ -1,41 +1,19 @@
 /*
- * DC gain from each channel's minimal zero-pole-gain form:
- *   G(s0) = k prod(s0 - z) / prod(s0 - p),   s0 = 0 (continuous), 1 (discrete).
- * An uncancelled pole at s0 (an integrator) makes the gain infinite; its
- * sign is that of G(s0 + e) for small e > 0, i.e. of the finite part. A
- * zero within sqrt(eps) rho(A) of s0 (sqrt(eps) for a discrete system)
- * cancels a pole at s0: rounding cannot tell them apart.
+ * DC gain, channel by channel from each channel's minimal realisation
+ * (channel.h): a channel with no structural path is D(i,j) exactly; one with
+ * an eigenvalue at s = 0 (z = 1) of its minimal A, decided with the rank
+ * tolerance, is infinite with the sign of G approaching from s -> 0+
+ * (z -> 1+); otherwise D - C A^-1 B (D + C (I - A)^-1 B) by an LU solve.
+ * Root products are never formed, so a multiple integrator split by
+ * rounding cannot turn into a huge finite number.
  */
-#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 
+#include "channel.h"
 #include "dense.h"
 #include "error.h"
 #include "kiwi/analysis.h"
-#include "kiwi/transfer.h"
-
-/* (re, im) *= (s0 - r) for each root r; roots within `tol` of s0 are
- * counted in *at_s0 instead, and so are up to `extra` more within the wider
- * `pairing` radius (zeros that cancel poles at s0). */
-static void kiwi__product(const double *roots, size_t count, double s0,
-                          double tol, double pairing, size_t extra, double *re,
-                          double *im, size_t *at_s0) {
-  for (size_t k = 0; k < count; ++k) {
-    double fr = s0 - roots[2 * k], fi = -roots[2 * k + 1];
-    double distance = hypot(fr, fi);
-    if (distance <= tol || (extra > 0 && distance <= pairing)) {
-      if (distance > tol) {
-        --extra;
-      }
-      ++*at_s0;
-      continue;
-    }
-    double r = *re * fr - *im * fi;
-    *im = *re * fi + *im * fr;
-    *re = r;
-  }
-}
 
 int kiwi_lti_dc_gain(const kiwi_lti *sys, const kiwi_analysis_options *options,
                      double *gain, size_t capacity, size_t *infinite,
@@ -51,53 +29,23 @@ int kiwi_lti_dc_gain(const kiwi_lti *sys, const kiwi_analysis_options *options,
     return kiwi__fail(err, KIWI_ESIZE, "%s: capacity %zu < p m = %zu", who,
                       capacity, p * m);
   }
-  /* the same margin that puts a pole on the stability boundary */
-  double tol = 0.0, radius = 0.0;
-  if (status == KIWI_OK) {
-    status = kiwi__boundary_margin(sys, &opt, NULL, &tol, &radius, who, err);
-  }
-  double pairing = sqrt(DBL_EPSILON) *
-                   (kiwi_lti_ts(sys) > 0.0 ? 1.0 : fmax(1.0, radius));
-  kiwi_transfer *t = NULL;
-  if (status == KIWI_OK) {
-    status = kiwi_transfer_create(&t, sys, options, err);
-  }
-  if (status != KIWI_OK) {
-    return status;
-  }
-  int discrete = kiwi_lti_ts(sys) > 0.0;
-  double s0 = discrete ? 1.0 : 0.0;
+  kiwi__paths paths = {0, 0, 0, NULL, NULL};
+  status = kiwi__paths_create(&paths, sys, who, err);
   size_t unbounded = 0;
-  for (size_t i = 0; i < p; ++i) {
-    for (size_t j = 0; j < m; ++j) {
-      kiwi_zpk_view v;
-      (void)kiwi_transfer_zpk(t, i, j, &v, NULL);
-      double nr = v.gain, ni = 0.0, dr = 1.0, di = 0.0;
-      size_t zeros_at = 0, poles_at = 0;
-      kiwi__product(v.poles, v.pole_count, s0, tol, tol, 0, &dr, &di,
-                    &poles_at);
-      /* a zero within sqrt(eps) rho of s0 is, to rounding, the one that
-       * cancels a pole there (the Euler-sampled phi_2 / u_1 has both at
-       * z = 1, the zero 1e-9 off) */
-      kiwi__product(v.zeros, v.zero_count, s0, tol, pairing, poles_at, &nr,
-                    &ni, &zeros_at);
-      /* the imaginary parts vanish: roots come in conjugate pairs */
-      double finite = nr / dr;
-      double value;
-      if (zeros_at > poles_at || v.gain == 0.0) {
-        value = 0.0;
-      } else if (poles_at > zeros_at) {
-        value = finite >= 0.0 ? (double)INFINITY : -(double)INFINITY;
-        ++unbounded;
-      } else {
-        value = finite;
-      }
-      gain[i * m + j] = value;
+  for (size_t c = 0; status == KIWI_OK && c < p * m; ++c) {
+    kiwi__channel ch;
+    status = kiwi__channel_create(&ch, sys, &paths, c / m, c % m, opt.rank_tol,
+                                  who, err);
+    int is_infinite = 0;
+    if (status == KIWI_OK) {
+      status = kiwi__channel_dc_gain(&ch, &gain[c], &is_infinite, who, err);
     }
+    unbounded += (size_t)is_infinite;
+    kiwi__channel_free(&ch);
   }
-  kiwi_transfer_free(t);
-  if (infinite != NULL) {
+  kiwi__paths_free(&paths);
+  if (status == KIWI_OK && infinite != NULL) {
     *infinite = unbounded;
   }
-  return KIWI_OK;
+  return status;
 }

@@ -44,10 +44,9 @@ int kiwi__resolve_options(const kiwi_analysis_options *given,
                       "(start from KIWI_ANALYSIS_OPTIONS_INIT)",
                       who, given->version, KIWI_ANALYSIS_OPTIONS_VERSION);
   }
-  const double tols[3] = {given->rank_tol, given->boundary_tol,
-                          given->cancel_tol};
-  const char *names[3] = {"rank_tol", "boundary_tol", "cancel_tol"};
-  for (int k = 0; k < 3; ++k) {
+  const double tols[2] = {given->rank_tol, given->boundary_tol};
+  const char *names[2] = {"rank_tol", "boundary_tol"};
+  for (int k = 0; k < 2; ++k) {
     if (!isfinite(tols[k]) || tols[k] >= 1.0) {
       return kiwi__fail(err, KIWI_EARG,
                         "%s: options->%s = %g: must be finite and < 1", who,
@@ -58,8 +57,8 @@ int kiwi__resolve_options(const kiwi_analysis_options *given,
   if (resolved->boundary_tol <= 0.0) {
     resolved->boundary_tol = 1e-9;
   }
-  if (resolved->cancel_tol < 0.0) {
-    resolved->cancel_tol = 1e-10;
+  if (resolved->rank_tol <= 0.0) {
+    resolved->rank_tol = KIWI_RANK_TOL_DEFAULT;
   }
   return KIWI_OK;
 }

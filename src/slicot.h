@@ -51,7 +51,14 @@ void tb04cd_(const char *jobd, const char *equil, const kiwi__fint *n,
              kiwi__fint *iwork, double *dwork, const kiwi__fint *ldwork,
              kiwi__fint *info, size_t jobd_len, size_t equil_len);
 
-/* A BLAS routine (not in LAPACKE); complex arguments as (re, im) pairs. */
+/* BLAS routines (not in LAPACKE); complex arguments as (re, im) pairs. */
+
+/* C <- alpha op(A) op(B) + beta C. */
+void dgemm_(const char *transa, const char *transb, const kiwi__fint *m,
+            const kiwi__fint *n, const kiwi__fint *k, const double *alpha,
+            const double *a, const kiwi__fint *lda, const double *b,
+            const kiwi__fint *ldb, const double *beta, double *c,
+            const kiwi__fint *ldc, size_t transa_len, size_t transb_len);
 
 /* B <- alpha op(A)^-1 B, A triangular. */
 void ztrsm_(const char *side, const char *uplo, const char *transa,

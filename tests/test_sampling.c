@@ -117,10 +117,12 @@ static void double_integrator(void **state) {
     const double *Bd = kiwi_lti_data(d, KIWI_LTI_B);
     /* column 0 of A is zero: that column of exp is exactly e_0 */
     assert_true(Ad[0] == 1.0 && Ad[2] == 0.0);
-    assert_close(Ad[3], 1.0, 1e-15);
-    assert_close(Ad[1], T, 1e-15);
-    assert_close(Bd[0], T * T / 2.0, 1e-15);
-    assert_close(Bd[1], T, 1e-15);
+    /* the rest to 32 eps: the squarings of the exponential round
+     * differently with each BLAS (reference BLAS: 17 eps at T = 10) */
+    assert_close(Ad[3], 1.0, 32 * DBL_EPSILON);
+    assert_close(Ad[1], T, 32 * DBL_EPSILON);
+    assert_close(Bd[0], T * T / 2.0, 32 * DBL_EPSILON);
+    assert_close(Bd[1], T, 32 * DBL_EPSILON);
     kiwi_lti_free(d);
     d = sample(sys, T, KIWI_C2D_EULER, 0); /* Ad = I + A T, Bd = B T */
     assert_close(kiwi_lti_data(d, KIWI_LTI_A)[1], T, 0);

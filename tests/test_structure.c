@@ -161,9 +161,14 @@ static void tolerance_is_settable(void **state) {
   kiwi_structure s;
   assert_int_equal(kiwi_lti_structure(sys, &loose, &s, NULL), KIWI_OK);
   assert_int_equal(s.ctrb_rank, 1);
+  /* the default (1e-10 of ||A||) cannot tell the second mode's 1e-10
+   * from zero; a stricter tolerance can */
   kiwi_analysis_options strict;
   kiwi_analysis_options_init(&strict);
   strict.balance = 0;
+  assert_int_equal(kiwi_lti_structure(sys, &strict, &s, NULL), KIWI_OK);
+  assert_int_equal(s.ctrb_rank, 1);
+  strict.rank_tol = 1e-14;
   assert_int_equal(kiwi_lti_structure(sys, &strict, &s, NULL), KIWI_OK);
   assert_int_equal(s.ctrb_rank, 2);
   kiwi_error err = KIWI_ERROR_INIT;

@@ -29,14 +29,19 @@
 extern "C" {
 #endif
 
+/* The default rank tolerance (see kiwi_analysis_options.rank_tol). */
+#define KIWI_RANK_TOL_DEFAULT 1e-10
+
 /* Tolerances of the analyses. Start from KIWI_ANALYSIS_OPTIONS_INIT or
  * kiwi_analysis_options_init(); a NULL options pointer means the defaults. */
 typedef struct kiwi_analysis_options {
   unsigned version; /* KIWI_ANALYSIS_OPTIONS_VERSION */
   /* Rank tolerance of the staircase forms (controllability, observability,
-   * per-channel minimal realisations): a block whose estimated reciprocal
-   * condition number is below it counts as rank deficient. <= 0: SLICOT's
-   * default n^2 eps. Dimensionless. */
+   * the per-channel minimal realisations, the multiplicity of a pole or
+   * zero at s = 0 or z = 1) and of the zero computations: a singular value
+   * counts as zero when it is at most rank_tol times the Frobenius norm of
+   * the matrix it was taken from (B or C for the first block, A for the
+   * others; see docs/analysis.md). <= 0: KIWI_RANK_TOL_DEFAULT. Dimensionless. */
   double rank_tol;
   /* 1: scale (A, B, C) with SLICOT TB01ID before rank decisions and zero
    * computations (default); 0: use the matrices as given. */
@@ -45,19 +50,10 @@ typedef struct kiwi_analysis_options {
    * as on it: |Re p| <= boundary_tol * max(1, rho(A)) (continuous) or
    * ||p| - 1| <= boundary_tol (discrete). <= 0: 1e-9. */
   double boundary_tol;
-  /* Relative distance within which a simple pole and zero of one channel
-   * cancel: |p - z| <= cancel_tol * max(1, |p|). < 0: 1e-10 (simple roots
-   * of the systems at hand are accurate to about 1e-12; a genuine pair can
-   * be 1e-8 apart); 0: no cancellation beyond TB04CD's minimal
-   * realisations. Multiple roots that rounding split are merged within
-   * sqrt(eps) of the channel's largest pole whenever cancel_tol != 0 (see
-   * kiwi/transfer.h). */
-  double cancel_tol;
 } kiwi_analysis_options;
 
 #define KIWI_ANALYSIS_OPTIONS_VERSION 1u
-#define KIWI_ANALYSIS_OPTIONS_INIT                                             \
-  {KIWI_ANALYSIS_OPTIONS_VERSION, 0.0, 1, 0.0, -1.0}
+#define KIWI_ANALYSIS_OPTIONS_INIT {KIWI_ANALYSIS_OPTIONS_VERSION, 0.0, 1, 0.0}
 
 /* Fills *options with the defaults. */
 KIWI_EXPORT void kiwi_analysis_options_init(kiwi_analysis_options *options);
