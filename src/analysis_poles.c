@@ -32,7 +32,7 @@ int kiwi_lti_poles(const kiwi_lti *sys, double *poles, size_t capacity,
     return kiwi__fail(err, KIWI_ESIZE, "%s: capacity %zu < n = %zu", who,
                       capacity, n);
   }
-  double *a = malloc(n * n * sizeof(double));
+  double *a = malloc((n * n + 1) * sizeof(double));
   if (a == NULL) {
     return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
   }
@@ -113,7 +113,7 @@ int kiwi_lti_stability(const kiwi_lti *sys,
   }
   size_t n = kiwi_lti_states(sys);
   int discrete = kiwi_lti_ts(sys) > 0.0;
-  double *poles = malloc(2 * n * sizeof(double) + n * sizeof(int));
+  double *poles = malloc((2 * n + 1) * sizeof(double) + n * sizeof(int));
   if (poles == NULL) {
     return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
   }
@@ -186,7 +186,7 @@ int kiwi_lti_damping(const kiwi_lti *sys, double *wn, double *zeta,
     return kiwi__fail(err, KIWI_ESIZE, "%s: capacity %zu < n = %zu", who,
                       capacity, n);
   }
-  double *poles = malloc(2 * n * sizeof(double));
+  double *poles = malloc((2 * n + 1) * sizeof(double));
   if (poles == NULL) {
     return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
   }

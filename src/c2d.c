@@ -14,6 +14,8 @@
 #include "kiwi/sampling.h"
 #include "lti_internal.h"
 
+#define KIWI__PI 3.14159265358979323846
+
 static const char *const kiwi__method_names[8] = {
     "zoh", "foh", "tustin", "prewarp", "matched", "impulse", "euler",
     "backward"};
@@ -143,23 +145,8 @@ static int kiwi__resolvent(const double *A, const double *B, size_t n,
   return KIWI_OK;
 }
 
-static int kiwi__check_c2d(const kiwi_lti *sys, double ts,
-                           const kiwi_c2d_options *opt, const char *who,
-                           kiwi_error *err) {
-  if (sys == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "%s: sys is NULL", who);
-  }
-  if (kiwi_lti_ts(sys) != 0.0) {
-    return kiwi__fail(err, KIWI_EARG,
-                      "%s: the system is already discrete (ts = %g s)", who,
-                      kiwi_lti_ts(sys));
-  }
-  if (!isfinite(ts) || ts <= 0.0) {
-    return kiwi__fail(err, KIWI_EARG,
-                      "%s: ts = %g: the sampling time must be a finite "
-                      "number of seconds > 0",
-                      who, ts);
-  }
+int kiwi__check_c2d_options(const kiwi_c2d_options *opt, double ts,
+                            const char *who, kiwi_error *err) {
   if (opt->version != KIWI_C2D_OPTIONS_VERSION) {
     return kiwi__fail(err, KIWI_EARG,
                       "%s: options->version = %u: expected %u (start from "
@@ -172,13 +159,33 @@ static int kiwi__check_c2d(const kiwi_lti *sys, double ts,
   }
   if (opt->method == KIWI_C2D_PREWARP &&
       !(isfinite(opt->prewarp) && opt->prewarp > 0.0 &&
-        opt->prewarp * ts < 3.14159265358979323846)) {
+        opt->prewarp * ts < KIWI__PI)) {
     return kiwi__fail(err, KIWI_EARG,
                       "%s: prewarp frequency w0 = %g rad/s: need 0 < w0 < "
                       "pi/ts = %g rad/s",
-                      who, opt->prewarp, 3.14159265358979323846 / ts);
+                      who, opt->prewarp, KIWI__PI / ts);
   }
   return KIWI_OK;
+}
+
+static int kiwi__check_c2d(const kiwi_lti *sys, double ts,
+                           const kiwi_c2d_options *opt, const char *who,
+                           kiwi_error *err) {
+  if (sys == NULL) {
+    return kiwi__fail(err, KIWI_EARG, "%s: sys is NULL", who);
+  }
+  if (kiwi_lti_ts(sys) != 0.0) {
+    return kiwi__fail(err, KIWI_EARG,
+                      "%s: the system is already discrete (ts = %g s)", who,
+                      kiwi_lti_ts(sys));
+  }
+  if (!isfinite(ts) || ts < KIWI_LTI_MIN_TS) {
+    return kiwi__fail(err, KIWI_EARG,
+                      "%s: ts = %g: the sampling time must be a finite "
+                      "number of seconds >= %g",
+                      who, ts, KIWI_LTI_MIN_TS);
+  }
+  return kiwi__check_c2d_options(opt, ts, who, err);
 }
 
 int kiwi_c2d(kiwi_lti **out, const kiwi_lti *sys, double ts,
@@ -194,11 +201,15 @@ int kiwi_c2d(kiwi_lti **out, const kiwi_lti *sys, double ts,
   if (status != KIWI_OK) {
     return status;
   }
+  size_t n = kiwi_lti_states(sys), m = kiwi_lti_inputs(sys),
+         p = kiwi_lti_outputs(sys);
+  if (n == 0) { /* a static gain: the same D for every method */
+    return kiwi__c2d_finish(out, sys, 0, ts, NULL, NULL, NULL,
+                            kiwi_lti_data(sys, KIWI_LTI_D), 0, who, err);
+  }
   if (opt->method == KIWI_C2D_MATCHED) {
     return kiwi__c2d_matched(out, sys, ts, who, err);
   }
-  size_t n = kiwi_lti_states(sys), m = kiwi_lti_inputs(sys),
-         p = kiwi_lti_outputs(sys);
   const double *A = kiwi_lti_data(sys, KIWI_LTI_A);
   const double *B = kiwi_lti_data(sys, KIWI_LTI_B);
   const double *C = kiwi_lti_data(sys, KIWI_LTI_C);

@@ -7,6 +7,7 @@
 #include <stddef.h>
 
 #include "kiwi/lti.h"
+#include "kiwi/sampling.h"
 #include "kiwi/status.h"
 
 /* Y = X Z for row-major X (r x k) and Z (k x c); Y distinct from both. */
@@ -20,6 +21,11 @@ int kiwi__c2d_finish(kiwi_lti **out, const kiwi_lti *from, size_t n,
                      double ts, const double *Ad, const double *Bd,
                      const double *Cd, const double *Dd, int keep_states,
                      const char *who, kiwi_error *err);
+
+/* KIWI_OK, or KIWI_EARG naming what is wrong with the options (version,
+ * method, a prewarp frequency outside (0, pi/ts)). */
+int kiwi__check_c2d_options(const kiwi_c2d_options *opt, double ts,
+                            const char *who, kiwi_error *err);
 
 /* Matched pole-zero discretisation (c2d_matched.c). */
 int kiwi__c2d_matched(kiwi_lti **out, const kiwi_lti *sys, double ts,

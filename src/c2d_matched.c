@@ -1,39 +1,34 @@
 /*
- * Matched pole-zero discretisation, channel by channel, with the rules of
- * GNU Octave's control package so that results compare: poles and zeros
- * map by z = e^(sT); all but one of the zeros at infinity map to z = -1
- * (the result stays strictly proper when the channel is); the gain is
- * matched at s = 0, z = 1, or, when a pole or zero lies within sqrt(eps) of
- * it, at the first real s = 0.1 k / T (k = 1, 2, ...) clear of them. Each
- * channel is realised in controllable canonical form and the realisations
- * are stacked side by side. The result is not minimal (its order is the sum
- * of the channel orders) but keeps every channel exactly as computed: a
- * minimal realisation (SLICOT TB01PD) mixes the channels' modes, and the
- * rounding then couples the wheel-angle integrators at z = 1 weakly into
- * the speed channels, whose response near DC it spoils.
+ * Matched pole-zero discretisation, channel by channel on each channel's
+ * minimal zero-pole-gain form (channel.h): poles and zeros map by
+ * z = e^(sT); all but one of the zeros at infinity map to z = -1 (the
+ * result stays strictly proper when the channel is); the gain follows
+ * MATLAB's rule: with k = (poles at s = 0) - (zeros at s = 0), counted as
+ * multiplicities with the rank tolerance,
+ *     lim s->0 s^k H(s) = lim z->1 ((z - 1) / T)^k H_d(z),
+ * i.e. the DC gain with the integrators (or differentiators) removed. Each
+ * factor 1 - e^(rT) is formed with expm1, so a tiny T loses no digits, and
+ * nothing iterates. Each channel is realised in controllable canonical
+ * form and the realisations are stacked side by side. The result is not
+ * minimal (its order is the sum of the channel orders) but keeps every
+ * channel exactly as computed: a minimal realisation mixes the channels'
+ * modes, and the rounding then couples the wheel-angle integrators at
+ * z = 1 weakly into the speed channels, whose response near DC it spoils.
  */
-#include <float.h>
+#include <complex.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "c2d_internal.h"
+#include "channel.h"
 #include "dense.h"
 #include "error.h"
-#include "kiwi/transfer.h"
 
-/* prod (x - r_k) over complex roots, x real, as (re, im) */
-static void kiwi__prod(const double *roots, size_t count, double x, double *re,
-                       double *im) {
-  double pr = 1.0, pi = 0.0;
-  for (size_t k = 0; k < count; ++k) {
-    double fr = x - roots[2 * k], fi = -roots[2 * k + 1];
-    double r = pr * fr - pi * fi;
-    pi = pr * fi + pi * fr;
-    pr = r;
-  }
-  *re = pr;
-  *im = pi;
+/* 1 - e^(rT) for the complex root r = (re, im), without cancellation */
+static double complex kiwi__one_minus_exp(double re, double im, double ts) {
+  double a = re * ts, b = im * ts, half = sin(b / 2.0);
+  return CMPLX(-(expm1(a) * cos(b) - 2.0 * half * half), -exp(a) * sin(b));
 }
 
 typedef struct kiwi__stack {
@@ -70,22 +65,95 @@ static void kiwi__stack_channel(kiwi__stack *s, size_t i, size_t j,
   s->order += order;
 }
 
+/* One channel (i, j): its discrete zeros, poles and gain; *order receives
+ * its pole count (0 for a zero channel). */
+static int kiwi__matched_channel(const kiwi_lti *sys, const kiwi__paths *paths,
+                                 size_t i, size_t j, double ts, double *zd,
+                                 size_t *nzd, double *pd, size_t *order,
+                                 double *gain_d, double *roots,
+                                 const char *who, kiwi_error *err) {
+  kiwi__channel ch;
+  size_t n = paths->n;
+  double *zeros = roots, *poles = roots + 2 * n, gain = 0.0;
+  size_t nz = 0;
+  *order = 0;
+  *nzd = 0;
+  int status = kiwi__channel_create(&ch, sys, paths, i, j,
+                                    KIWI_RANK_TOL_DEFAULT, who, err);
+  if (status == KIWI_OK) {
+    size_t zeros_at = 0, poles_at = 0; /* snapped to exactly s = 0 */
+    status = kiwi__channel_zpk(&ch, zeros, &nz, poles, &gain, &zeros_at,
+                               &poles_at, who, err);
+  }
+  size_t np = ch.order;
+  kiwi__channel_free(&ch);
+  *gain_d = gain;
+  if (status != KIWI_OK || gain == 0.0 || np == 0) {
+    return status;
+  }
+  /* lim s^k H(s) over the nonzero roots, times lim ((z-1)/T)^-k over the
+   * mapped ones: k_d = k prod(-z)/prod(-p) T^k prod(1 - pd)/prod(1 - zd) */
+  double complex k = gain;
+  double integrators = 0.0; /* poles minus zeros at s = 0 */
+  for (size_t q = 0; q < np + nz; ++q) {
+    int is_pole = q < np;
+    const double *r = is_pole ? poles + 2 * q : zeros + 2 * (q - np);
+    double *d = is_pole ? pd + 2 * q : zd + 2 * (q - np);
+    double magnitude = exp(r[0] * ts);
+    d[0] = magnitude * cos(r[1] * ts);
+    d[1] = magnitude * sin(r[1] * ts);
+    if (!isfinite(d[0]) || !isfinite(d[1])) {
+      return kiwi__fail(err, KIWI_ENUMERIC,
+                        "%s: matched: e^(sT) overflows for the %s %g%+gi of "
+                        "channel (%zu,%zu)",
+                        who, is_pole ? "pole" : "zero", r[0], r[1], i + 1,
+                        j + 1);
+    }
+    if (r[0] == 0.0 && r[1] == 0.0) { /* at s = 0, exactly (snapped) */
+      d[0] = 1.0;
+      d[1] = 0.0;
+      integrators += is_pole ? 1.0 : -1.0;
+      continue;
+    }
+    double complex factor =
+        kiwi__one_minus_exp(r[0], r[1], ts) / CMPLX(-r[0], -r[1]);
+    k = is_pole ? k * factor : k / factor;
+  }
+  size_t nzm = nz;
+  for (; np > nz && nzm < np - 1; ++nzm) { /* zeros at infinity -> -1 */
+    zd[2 * nzm] = -1.0;
+    zd[2 * nzm + 1] = 0.0;
+    k /= 2.0; /* their factor 1 - (-1) */
+  }
+  k *= pow(ts, integrators);
+  if (!isfinite(creal(k))) {
+    return kiwi__fail(err, KIWI_ENUMERIC,
+                      "%s: matched: the gain of channel (%zu,%zu) is not "
+                      "finite at T = %g s",
+                      who, i + 1, j + 1, ts);
+  }
+  *gain_d = creal(k);
+  *nzd = nzm;
+  *order = np;
+  return KIWI_OK;
+}
+
 int kiwi__c2d_matched(kiwi_lti **out, const kiwi_lti *sys, double ts,
                       const char *who, kiwi_error *err) {
-  kiwi_transfer *t = NULL;
-  int status = kiwi_transfer_create(&t, sys, NULL, err);
+  size_t n = kiwi_lti_states(sys), m = kiwi_lti_inputs(sys),
+         p = kiwi_lti_outputs(sys);
+  kiwi__paths paths = {0, 0, 0, NULL, NULL};
+  int status = kiwi__paths_create(&paths, sys, who, err);
   if (status != KIWI_OK) {
     return status;
   }
-  size_t n = kiwi_lti_states(sys), m = kiwi_lti_inputs(sys),
-         p = kiwi_lti_outputs(sys);
   size_t cap = p * m * n + 1, lc = (m > p ? m : p);
   kiwi__stack s = {0, m, p, NULL, NULL, NULL, NULL, cap, lc};
   double *block = calloc(cap * cap + cap * lc + lc * cap + p * m +
-                             6 * (n + 2) + (n + 1) * 2,
+                             10 * (n + 2) + (n + 1) * 2,
                          sizeof(double));
   if (block == NULL) {
-    kiwi_transfer_free(t);
+    kiwi__paths_free(&paths);
     return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
   }
   s.a = block;
@@ -93,84 +161,28 @@ int kiwi__c2d_matched(kiwi_lti **out, const kiwi_lti *sys, double ts,
   s.c = s.b + cap * lc;
   s.d = s.c + lc * cap;
   double *zd = s.d + p * m, *pd = zd + 2 * (n + 2), *poly_work = pd + 2 * (n + 2);
-  double *num = poly_work + 2 * (n + 2), *den = num + (n + 1);
-  double tol = sqrt(DBL_EPSILON);
+  double *roots = poly_work + 2 * (n + 2), *num = roots + 4 * (n + 2),
+         *den = num + (n + 1);
   for (size_t i = 0; status == KIWI_OK && i < p; ++i) {
     for (size_t j = 0; status == KIWI_OK && j < m; ++j) {
-      kiwi_zpk_view v;
-      (void)kiwi_transfer_zpk(t, i, j, &v, NULL);
-      if (v.gain == 0.0) {
+      size_t np = 0, nzd = 0;
+      double gain = 0.0;
+      status = kiwi__matched_channel(sys, &paths, i, j, ts, zd, &nzd, pd, &np,
+                                     &gain, roots, who, err);
+      if (status != KIWI_OK || gain == 0.0) {
         continue;
-      }
-      size_t np = v.pole_count, nz = v.zero_count;
-      for (size_t k = 0; k < np + nz; ++k) {
-        const double *r = k < np ? v.poles + 2 * k : v.zeros + 2 * (k - np);
-        double *d = k < np ? pd + 2 * k : zd + 2 * (k - np);
-        double magnitude = exp(r[0] * ts);
-        d[0] = magnitude * cos(r[1] * ts);
-        d[1] = magnitude * sin(r[1] * ts);
-        if (!isfinite(d[0]) || !isfinite(d[1])) {
-          status = kiwi__fail(err, KIWI_ENUMERIC,
-                              "%s: matched: e^(sT) overflows for the %s %g%+gi "
-                              "of channel (%zu,%zu)",
-                              who, k < np ? "pole" : "zero", r[0], r[1], i + 1,
-                              j + 1);
-          break;
-        }
-      }
-      if (status != KIWI_OK) {
-        break;
-      }
-      size_t nzd = nz;
-      for (; np > nz && nzd < np - 1; ++nzd) { /* zeros at infinity -> -1 */
-        zd[2 * nzd] = -1.0;
-        zd[2 * nzd + 1] = 0.0;
-      }
-      double wc = 0.0;
-      for (int moved = 1; moved;) { /* clear of poles and zeros */
-        moved = 0;
-        for (size_t k = 0; k < np + nz; ++k) {
-          const double *r = k < np ? v.poles + 2 * k : v.zeros + 2 * (k - np);
-          /* in the s-plane (Octave's rule) and in the z-plane, where at
-           * tiny T a root near s = 0 maps to z = 1 within rounding */
-          double zr = exp(r[0] * ts) * cos(r[1] * ts) - exp(wc * ts);
-          double zi = exp(r[0] * ts) * sin(r[1] * ts);
-          if (hypot(r[0] - wc, r[1]) < tol || hypot(zr, zi) < tol) {
-            wc += 0.1 / ts;
-            moved = 1;
-            break;
-          }
-        }
-      }
-      double wd = exp(wc * ts);
-      double zr, zi, pr, pi, dzr, dzi, dpr, dpi;
-      kiwi__prod(v.zeros, nz, wc, &zr, &zi);
-      kiwi__prod(v.poles, np, wc, &pr, &pi);
-      kiwi__prod(pd, np, wd, &dpr, &dpi);
-      kiwi__prod(zd, nzd, wd, &dzr, &dzi);
-      /* k_d = k (zc / pc) (dp / dz), real by conjugate symmetry */
-      double ratio_r = zr * dpr - zi * dpi, ratio_i = zr * dpi + zi * dpr;
-      double denom_r = pr * dzr - pi * dzi, denom_i = pr * dzi + pi * dzr;
-      double gain = v.gain * (ratio_r * denom_r + ratio_i * denom_i) /
-                    (denom_r * denom_r + denom_i * denom_i);
-      if (!isfinite(gain)) {
-        status = kiwi__fail(err, KIWI_ENUMERIC,
-                            "%s: matched: the gain of channel (%zu,%zu) is "
-                            "not finite at T = %g s",
-                            who, i + 1, j + 1, ts);
-        break;
       }
       kiwi__poly_from_roots(pd, np, 1.0, den, poly_work);
       kiwi__poly_from_roots(zd, nzd, gain, num, poly_work);
       kiwi__stack_channel(&s, i, j, num, nzd, den, np);
     }
   }
+  kiwi__paths_free(&paths);
   size_t nr = s.order;
   if (status == KIWI_OK) {
-    /* the stacked realisation, row-major; order 0 becomes one unreachable
-     * state at z = 0 so that the system still has a state */
-    size_t order = nr > 0 ? nr : 1;
-    double *rm = calloc(order * order + order * m + p * order, sizeof(double));
+    /* the stacked realisation, row-major (order 0: a static gain) */
+    size_t order = nr;
+    double *rm = calloc(order * order + order * m + p * order + 1, sizeof(double));
     if (rm == NULL) {
       status = kiwi__fail(err, KIWI_ENOMEM, "%s: no memory", who);
     } else {
@@ -192,6 +204,5 @@ int kiwi__c2d_matched(kiwi_lti **out, const kiwi_lti *sys, double ts,
     }
   }
   free(block);
-  kiwi_transfer_free(t);
   return status;
 }

@@ -1,10 +1,12 @@
 /*
- * Discrete to continuous: the inverses of the zoh and Tustin samplings.
- *   zoh:    [A B; 0 0] = log([Ad Bd; 0 I]) / T, C = Cd, D = Dd;
- *   tustin: with beta = 2/T and G = (I + Ad)^-1,
- *           A = beta G (Ad - I), B = sqrt(2 beta) G Bd,
- *           C = sqrt(2 beta) Cd G, D = Dd - Cd G Bd,
- *           the exact inverse of the balanced form kiwi_c2d produces.
+ * Discrete to continuous: the inverses of the zoh, Tustin and prewarped
+ * Tustin samplings.
+ *   zoh:     [A B; 0 0] = log([Ad Bd; 0 I]) / T, C = Cd, D = Dd;
+ *   tustin:  with beta = 1/k and G = (I + Ad)^-1,
+ *            A = beta G (Ad - I), B = sqrt(2 beta) G Bd,
+ *            C = sqrt(2 beta) Cd G, D = Dd - Cd G Bd,
+ *            the exact inverse of the balanced form kiwi_c2d produces, for
+ *            k = T/2 (tustin) or k = tan(w0 T/2)/w0 (prewarp).
  */
 #include <lapacke.h>
 #include <math.h>
@@ -56,11 +58,11 @@ static int kiwi__d2c_zoh(kiwi_lti **out, const kiwi_lti *sys, const char *who,
   return status;
 }
 
-static int kiwi__d2c_tustin(kiwi_lti **out, const kiwi_lti *sys,
+static int kiwi__d2c_tustin(kiwi_lti **out, const kiwi_lti *sys, double half,
                             const char *who, kiwi_error *err) {
   size_t n = kiwi_lti_states(sys), m = kiwi_lti_inputs(sys),
          p = kiwi_lti_outputs(sys);
-  double beta = 2.0 / kiwi_lti_ts(sys), root = sqrt(2.0 * beta);
+  double beta = 1.0 / half, root = sqrt(2.0 * beta);
   const double *Ad = kiwi_lti_data(sys, KIWI_LTI_A);
   const double *Bd = kiwi_lti_data(sys, KIWI_LTI_B);
   const double *Cd = kiwi_lti_data(sys, KIWI_LTI_C);
@@ -131,8 +133,8 @@ static int kiwi__d2c_tustin(kiwi_lti **out, const kiwi_lti *sys,
   return status;
 }
 
-int kiwi_d2c(kiwi_lti **out, const kiwi_lti *sys, kiwi_c2d_method method,
-             kiwi_error *err) {
+int kiwi_d2c(kiwi_lti **out, const kiwi_lti *sys,
+             const kiwi_c2d_options *options, kiwi_error *err) {
   const char *who = "kiwi_d2c";
   if (out == NULL) {
     return kiwi__fail(err, KIWI_EARG, "%s: out is NULL", who);
@@ -141,18 +143,34 @@ int kiwi_d2c(kiwi_lti **out, const kiwi_lti *sys, kiwi_c2d_method method,
   if (sys == NULL) {
     return kiwi__fail(err, KIWI_EARG, "%s: sys is NULL", who);
   }
-  if (kiwi_lti_ts(sys) <= 0.0) {
+  double ts = kiwi_lti_ts(sys);
+  if (ts <= 0.0) {
     return kiwi__fail(err, KIWI_EARG, "%s: the system is continuous already",
                       who);
+  }
+  kiwi_c2d_options defaults = KIWI_C2D_OPTIONS_INIT;
+  const kiwi_c2d_options *opt = options != NULL ? options : &defaults;
+  int status = kiwi__check_c2d_options(opt, ts, who, err);
+  if (status != KIWI_OK) {
+    return status;
+  }
+  kiwi_c2d_method method = opt->method;
+  if (method != KIWI_C2D_ZOH && method != KIWI_C2D_TUSTIN &&
+      method != KIWI_C2D_PREWARP) {
+    return kiwi__fail(err, KIWI_EARG,
+                      "%s: method '%s': only zoh, tustin and prewarp have an "
+                      "inverse",
+                      who, kiwi_c2d_method_name(method));
+  }
+  if (kiwi_lti_states(sys) == 0) { /* a static gain: D for every method */
+    return kiwi__c2d_finish(out, sys, 0, 0.0, NULL, NULL, NULL,
+                            kiwi_lti_data(sys, KIWI_LTI_D), 0, who, err);
   }
   if (method == KIWI_C2D_ZOH) {
     return kiwi__d2c_zoh(out, sys, who, err);
   }
-  if (method == KIWI_C2D_TUSTIN) {
-    return kiwi__d2c_tustin(out, sys, who, err);
-  }
-  return kiwi__fail(err, KIWI_EARG,
-                    "%s: method '%s': only zoh and tustin have an inverse",
-                    who, kiwi_c2d_method_name(method) ? kiwi_c2d_method_name(method)
-                                                      : "?");
+  double k = method == KIWI_C2D_TUSTIN
+                 ? ts / 2.0
+                 : tan(opt->prewarp * ts / 2.0) / opt->prewarp;
+  return kiwi__d2c_tustin(out, sys, k, who, err);
 }

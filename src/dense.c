@@ -97,7 +97,7 @@ int kiwi__system_colmajor(const kiwi_lti *sys, int balance, kiwi__colsys *out,
   out->n = n;
   out->m = m;
   out->p = p;
-  out->block = malloc((n * n + n * m + p * n + p * m) * sizeof(double));
+  out->block = malloc((n * n + n * m + p * n + p * m + 1) * sizeof(double));
   if (out->block == NULL) {
     return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
   }
@@ -109,7 +109,7 @@ int kiwi__system_colmajor(const kiwi_lti *sys, int balance, kiwi__colsys *out,
   kiwi__to_colmajor(kiwi_lti_data(sys, KIWI_LTI_B), n, m, out->b, n);
   kiwi__to_colmajor(kiwi_lti_data(sys, KIWI_LTI_C), p, n, out->c, p);
   kiwi__to_colmajor(kiwi_lti_data(sys, KIWI_LTI_D), p, m, out->d, p);
-  if (balance) {
+  if (balance && n > 0) {
     kiwi__fint fn = (kiwi__fint)n, fm = (kiwi__fint)m, fp = (kiwi__fint)p;
     kiwi__fint info = 0;
     double maxred = 0.0; /* TB01ID's default bound on the norm reduction */
@@ -171,7 +171,7 @@ int kiwi__boundary_margin(const kiwi_lti *sys,
                           double *margin, double *radius, const char *who,
                           kiwi_error *err) {
   size_t n = kiwi_lti_states(sys);
-  double *pairs = poles != NULL ? poles : malloc(2 * n * sizeof(double));
+  double *pairs = poles != NULL ? poles : malloc((2 * n + 1) * sizeof(double));
   if (pairs == NULL) {
     return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
   }

@@ -203,6 +203,16 @@ int kiwi_freqresp(const kiwi_lti *sys, const double *w, size_t count,
     return kiwi__fail(err, KIWI_ESIZE, "%s: capacity %zu < p m count = %zu",
                       who, capacity, p * m * count);
   }
+  const double *D = kiwi_lti_data(sys, KIWI_LTI_D);
+  if (kiwi_lti_states(sys) == 0) { /* a static gain */
+    for (size_t c = 0; c < p * m; ++c) {
+      for (size_t k = 0; k < count; ++k) {
+        re[c * count + k] = D[c];
+        im[c * count + k] = 0.0;
+      }
+    }
+    return KIWI_OK;
+  }
   kiwi__schur s = {0, 0, 0, NULL, NULL, NULL, NULL, NULL, NULL, NULL};
   int status = kiwi__schur_init(&s, sys, who, err);
   if (status != KIWI_OK) {
@@ -216,7 +226,6 @@ int kiwi_freqresp(const kiwi_lti *sys, const double *w, size_t count,
    * there is unbounded, and not a number worth passing on */
   double tiny = 100.0 * (double)s.n * DBL_EPSILON * largest;
   double ts = kiwi_lti_ts(sys);
-  const double *D = kiwi_lti_data(sys, KIWI_LTI_D);
   for (size_t k = 0; status == KIWI_OK && k < count; ++k) {
     /* s = jw, or z = e^(jwT) */
     double sr = ts > 0.0 ? cos(w[k] * ts) : 0.0;

@@ -88,6 +88,9 @@ static int kiwi__live_open(kiwi_live *live, const kiwi_sim_options *sim,
   live->u_pending = live->u_active + live->m;
   live->x_published = live->u_pending + live->m;
   live->y_published = live->x_published + live->n;
+  if (live->n == 0) { /* a static gain: time passes, nothing integrates */
+    return KIWI_OK;
+  }
   return kiwi__cvode_open(&live->cvode, live->n, 0, kiwi__live_rhs,
                           kiwi__live_jacobian, live, opt, 0.0, NULL, who, err);
 }
@@ -204,14 +207,17 @@ int kiwi_live_set_input(kiwi_live *live, const double *u, size_t m,
 /* Publishes the integrator's state; `advancing` held. A reset asked for
  * meanwhile has published the rest state already: keep it. */
 static void kiwi__live_publish(kiwi_live *live) {
-  const double *x = N_VGetArrayPointer(live->cvode.state);
+  const double *x =
+      live->n > 0 ? N_VGetArrayPointer(live->cvode.state) : live->x_published;
   pthread_mutex_lock(&live->shared);
   if (live->reset_requested) {
     pthread_mutex_unlock(&live->shared);
     return;
   }
   live->t_published = live->t_now;
-  memcpy(live->x_published, x, live->n * sizeof(double));
+  if (live->n > 0) {
+    memcpy(live->x_published, x, live->n * sizeof(double));
+  }
   live->plant.output(live->plant.model, x, live->u_active, live->y_published);
   pthread_mutex_unlock(&live->shared);
 }
@@ -226,7 +232,8 @@ int kiwi_live_advance(kiwi_live *live, double dt, kiwi_error *err) {
                       who, dt);
   }
   pthread_mutex_lock(&live->advancing);
-  double *x = N_VGetArrayPointer(live->cvode.state);
+  double *x =
+      live->n > 0 ? N_VGetArrayPointer(live->cvode.state) : live->x_published;
   pthread_mutex_lock(&live->shared);
   int paused = live->paused, restart = live->input_changed;
   if (live->reset_requested) {
@@ -241,6 +248,14 @@ int kiwi_live_advance(kiwi_live *live, double dt, kiwi_error *err) {
   }
   pthread_mutex_unlock(&live->shared);
   int status = KIWI_OK;
+  if (live->n == 0) { /* a static gain */
+    if (!paused) {
+      live->t_now += dt;
+    }
+    kiwi__live_publish(live);
+    pthread_mutex_unlock(&live->advancing);
+    return KIWI_OK;
+  }
   if (restart && CVodeReInit(live->cvode.mem, live->t_now, live->cvode.state) !=
                      CV_SUCCESS) {
     status = kiwi__fail(err, KIWI_ENUMERIC, "%s: CVodeReInit failed: %s", who,

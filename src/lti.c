@@ -89,7 +89,7 @@ static int kiwi__lti_alloc(kiwi_lti **out, size_t n, size_t m, size_t p,
   size_t count = n * n + n * m + p * n + p * m;
   size_t labels = 2 * (n + m + p) * KIWI__LABEL;
   if (sys != NULL) {
-    sys->storage = malloc(count * sizeof(double));
+    sys->storage = malloc((count > 0 ? count : 1) * sizeof(double));
     sys->labels = malloc(labels);
   }
   if (sys == NULL || sys->storage == NULL || sys->labels == NULL) {
@@ -123,23 +123,24 @@ int kiwi_lti_create(kiwi_lti **out, size_t n, size_t m, size_t p, double ts,
   const size_t dims[3] = {n, m, p};
   const char *dim_names[3] = {"n (states)", "m (inputs)", "p (outputs)"};
   for (int k = 0; k < 3; ++k) {
-    if (dims[k] < 1 || dims[k] > KIWI_LTI_MAX_DIM) {
-      return kiwi__fail(err, KIWI_EARG, "%s: %s = %zu: must be 1 to %u", who,
-                        dim_names[k], dims[k], KIWI_LTI_MAX_DIM);
+    size_t least = k == 0 ? 0 : 1; /* n = 0: a static gain y = D u */
+    if (dims[k] < least || dims[k] > KIWI_LTI_MAX_DIM) {
+      return kiwi__fail(err, KIWI_EARG, "%s: %s = %zu: must be %zu to %u",
+                        who, dim_names[k], dims[k], least, KIWI_LTI_MAX_DIM);
     }
   }
-  if (!isfinite(ts) || ts < 0.0) {
+  if (!isfinite(ts) || ts < 0.0 || (ts > 0.0 && ts < KIWI_LTI_MIN_TS)) {
     return kiwi__fail(err, KIWI_EARG,
                       "%s: ts = %g: the sampling time must be 0 (continuous) "
-                      "or a finite positive number of seconds",
-                      who, ts);
+                      "or a finite number of seconds >= %g",
+                      who, ts, KIWI_LTI_MIN_TS);
   }
   const double *given[4] = {A, B, C, D};
   static const char names[4] = {'A', 'B', 'C', 'D'};
   for (int k = 0; k < 4; ++k) {
     size_t rows = kiwi__rows(n, p, k), cols = kiwi__cols(n, m, k);
     if (given[k] == NULL) {
-      if (k == KIWI_LTI_D) {
+      if (k == KIWI_LTI_D || rows * cols == 0) {
         continue;
       }
       return kiwi__fail(err, KIWI_EARG, "%s: %c is NULL", who, names[k]);
@@ -159,7 +160,7 @@ int kiwi_lti_create(kiwi_lti **out, size_t n, size_t m, size_t p, double ts,
   }
   for (int k = 0; k < 4; ++k) {
     size_t count = kiwi__rows(n, p, k) * kiwi__cols(n, m, k);
-    if (given[k] != NULL) {
+    if (given[k] != NULL && count > 0) {
       memcpy(sys->matrix[k], given[k], count * sizeof(double));
     } else {
       for (size_t i = 0; i < count; ++i) {

@@ -19,11 +19,14 @@ typedef struct kiwi__matrix {
   double *data; /* row-major */
 } kiwi__matrix;
 
+/* A matrix as an array of rows. `empty` allows no rows ([]) or rows with
+ * no entries ([[], []]): the matrices of a system without states. */
 static int kiwi__read_matrix(const kiwi__json *value, const char *name,
-                             const char *source, kiwi__matrix *out,
+                             int empty, const char *source, kiwi__matrix *out,
                              kiwi_error *err) {
   out->data = NULL;
-  if (value->type != KIWI__JSON_ARRAY || value->count == 0) {
+  out->rows = out->cols = 0;
+  if (value->type != KIWI__JSON_ARRAY || (value->count == 0 && !empty)) {
     return kiwi__fail(err, KIWI_EPARSE,
                       "%s:%zu: \"%s\": expected a non-empty array of rows "
                       "(got %s)",
@@ -35,7 +38,7 @@ static int kiwi__read_matrix(const kiwi__json *value, const char *name,
   size_t rows = value->count, cols = 0;
   for (size_t i = 0; i < rows; ++i) {
     const kiwi__json *row = &value->items[i];
-    if (row->type != KIWI__JSON_ARRAY || row->count == 0) {
+    if (row->type != KIWI__JSON_ARRAY || (row->count == 0 && !empty)) {
       return kiwi__fail(err, KIWI_EPARSE,
                         "%s:%zu: \"%s\": row %zu: expected a non-empty array "
                         "of numbers (got %s)",
@@ -59,7 +62,7 @@ static int kiwi__read_matrix(const kiwi__json *value, const char *name,
                         KIWI_LTI_MAX_DIM, KIWI_LTI_MAX_DIM);
     }
   }
-  out->data = malloc(rows * cols * sizeof(double));
+  out->data = malloc((rows * cols > 0 ? rows * cols : 1) * sizeof(double));
   if (out->data == NULL) {
     return kiwi__fail(err, KIWI_ENOMEM, "%s: \"%s\": out of memory", source,
                       name);
@@ -160,31 +163,59 @@ static int kiwi__lti_from_tree(kiwi_lti **out, const kiwi__json *root,
       }
     }
   }
+  /* A, B and C, or only D for a static gain (no states): then A and B may
+   * be [] and C [] or rows of [] */
   static const char *const names[4] = {"A", "B", "C", "D"};
   const kiwi__json *values[4];
   kiwi__matrix m[4] = {{0, 0, NULL}, {0, 0, NULL}, {0, 0, NULL}, {0, 0, NULL}};
+  for (int k = 0; k < 4; ++k) {
+    values[k] = kiwi__json_member(root, names[k]);
+  }
+  const kiwi__json *a = values[0];
+  int stateless = (a == NULL && values[3] != NULL) ||
+                  (a != NULL && a->type == KIWI__JSON_ARRAY && a->count == 0);
   int status = KIWI_OK;
   for (int k = 0; k < 4 && status == KIWI_OK; ++k) {
-    values[k] = kiwi__json_member(root, names[k]);
     if (values[k] == NULL) {
-      if (k < 3) {
+      if (k == 3 && stateless) {
+        status = kiwi__fail(err, KIWI_EPARSE,
+                            "%s: member \"D\" is missing: a system without "
+                            "states is its D",
+                            source);
+      } else if (k < 3 && !stateless) {
         status = kiwi__fail(err, KIWI_EPARSE, "%s: member \"%s\" is missing",
                             source, names[k]);
       }
       continue;
     }
-    status = kiwi__read_matrix(values[k], names[k], source, &m[k], err);
+    status = kiwi__read_matrix(values[k], names[k], stateless && k < 3, source,
+                               &m[k], err);
   }
-  size_t n = m[0].rows, nu = m[1].cols, ny = m[2].rows;
-  if (status == KIWI_OK) {
+  size_t n = m[0].rows, nu = stateless ? m[3].cols : m[1].cols,
+         ny = stateless ? m[3].rows : m[2].rows;
+  if (status == KIWI_OK && stateless) {
+    /* B: no rows; C: no rows, or ny rows of nothing */
+    if (m[1].rows != 0) {
+      status = kiwi__fail(err, KIWI_EPARSE,
+                          "%s:%zu: \"B\" has %zu rows, expected none (A is "
+                          "empty: no states)",
+                          source, values[1]->line, m[1].rows);
+    } else if (m[2].cols != 0 || (m[2].rows != 0 && m[2].rows != ny)) {
+      status = kiwi__fail(err, KIWI_EPARSE,
+                          "%s:%zu: \"C\" is %zu x %zu, expected %zu x 0 or [] "
+                          "(no states)",
+                          source, values[2]->line, m[2].rows, m[2].cols, ny);
+    }
+  }
+  if (status == KIWI_OK && !stateless) {
     status = kiwi__check_shape(&m[0], "A", n, n, "A must be square",
                                values[0], source, err);
   }
-  if (status == KIWI_OK) {
+  if (status == KIWI_OK && !stateless) {
     status = kiwi__check_shape(&m[1], "B", n, nu, "one row per state",
                                values[1], source, err);
   }
-  if (status == KIWI_OK) {
+  if (status == KIWI_OK && !stateless) {
     status = kiwi__check_shape(&m[2], "C", ny, n, "one column per state",
                                values[2], source, err);
   }
@@ -196,11 +227,12 @@ static int kiwi__lti_from_tree(kiwi_lti **out, const kiwi__json *root,
   double ts = 0.0;
   const kiwi__json *ts_value = kiwi__json_member(root, "ts");
   if (status == KIWI_OK && ts_value != NULL) {
-    if (ts_value->type != KIWI__JSON_NUMBER || ts_value->number < 0.0) {
+    if (ts_value->type != KIWI__JSON_NUMBER || ts_value->number < 0.0 ||
+        (ts_value->number > 0.0 && ts_value->number < KIWI_LTI_MIN_TS)) {
       status = kiwi__fail(err, KIWI_EPARSE,
                           "%s:%zu: \"ts\": expected the sampling time in s, "
-                          "0 (continuous) or > 0",
-                          source, ts_value->line);
+                          "0 (continuous) or >= %g",
+                          source, ts_value->line, KIWI_LTI_MIN_TS);
     } else {
       ts = ts_value->number;
     }

@@ -230,6 +230,35 @@ static int kiwi__cvode_fail(kiwi__sim *s, long flag, double t, const char *who,
   return kiwi__cvode_error(&s->cvode, flag, t, who, err);
 }
 
+/* y(t_k) = g(u(t_k)) for a plant without states. */
+static int kiwi__static_outputs(const kiwi__plant *plant,
+                                const kiwi_input *input, const double *t,
+                                size_t count, double *y, const char *who,
+                                kiwi_error *err) {
+  kiwi__sim s;
+  memset(&s, 0, sizeof s);
+  s.plant = plant;
+  s.input = input;
+  s.m = plant->m;
+  s.u = malloc((plant->m + 1) * sizeof(double));
+  if (s.u == NULL) {
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate %zu inputs", who,
+                      plant->m);
+  }
+  int status = KIWI_OK;
+  for (size_t k = 0; k < count; ++k) {
+    if (kiwi__input(&s, t[k], 0, s.u) != 0) {
+      status = kiwi__fail(err, KIWI_EARG,
+                          "%s: the input callback failed at t = %.17g s", who,
+                          t[k]);
+      break;
+    }
+    plant->output(plant->model, NULL, s.u, y + k * plant->p);
+  }
+  free(s.u);
+  return status;
+}
+
 int kiwi__simulate_plant(const kiwi__plant *plant, const double *x0,
                          const kiwi_input *input, const double *t,
                          size_t count, const kiwi_sim_options *options,
@@ -247,6 +276,9 @@ int kiwi__simulate_plant(const kiwi__plant *plant, const double *x0,
   size_t n = plant->n, m = plant->m, p = plant->p;
   kiwi__sim s;
   memset(&s, 0, sizeof s);
+  if (n == 0) { /* a static gain: nothing to integrate */
+    return kiwi__static_outputs(plant, input, t, count, y, who, err);
+  }
   s.plant = plant;
   s.input = input;
   s.n = n;

@@ -84,14 +84,16 @@ static void expect_create(size_t n, size_t m, size_t p, double ts,
 
 static void refused_systems(void **state) {
   (void)state;
-  expect_create(0, 1, 1, 0.0, A, B, C, NULL, "n (states) = 0: must be 1 to");
-  expect_create(2, 0, 1, 0.0, A, B, C, NULL, "m (inputs) = 0");
+  expect_create(2, 0, 1, 0.0, A, B, C, NULL, "m (inputs) = 0: must be 1 to");
   expect_create(2, 1, 0, 0.0, A, B, C, NULL, "p (outputs) = 0");
   expect_create(5000, 1, 1, 0.0, A, B, C, NULL, "n (states) = 5000");
   expect_create((size_t)-1, 1, 1, 0.0, A, B, C, NULL, "n (states)");
   expect_create(2, 1, 1, -1.0, A, B, C, NULL, "ts = -1: the sampling time");
   expect_create(2, 1, 1, (double)NAN, A, B, C, NULL, "ts = nan");
   expect_create(2, 1, 1, (double)INFINITY, A, B, C, NULL, "ts = inf");
+  /* a subnormal sampling time: ln(z) / ts would overflow */
+  expect_create(2, 1, 1, 1e-320, A, B, C, NULL, "ts = 9.99989e-321");
+  expect_create(2, 1, 1, 1e-301, A, B, C, NULL, ">= 1e-300");
   expect_create(2, 1, 1, 0.0, NULL, B, C, NULL, "kiwi_lti_create: A is NULL");
   expect_create(2, 1, 1, 0.0, A, NULL, C, NULL, "B is NULL");
   expect_create(2, 1, 1, 0.0, A, B, NULL, NULL, "C is NULL");

@@ -112,8 +112,19 @@ static void wrong_shapes(void **state) {
   expect_str("{\"B\": [[1]], \"C\": [[1]]}", "s.json: member \"A\" is missing");
   expect_str("{\"A\": [[1]], \"C\": [[1]]}", "member \"B\" is missing");
   expect_str("{\"A\": [[1]], \"B\": [[1]]}", "member \"C\" is missing");
+  /* no states: only D counts, and B and C must be empty */
   expect_str("{\"A\": [], \"B\": [[1]], \"C\": [[1]]}",
-             "\"A\": expected a non-empty array of rows (got an empty array)");
+             "member \"D\" is missing: a system without states is its D");
+  expect_str("{\"A\": [], \"B\": [[1]], \"C\": [[1]], \"D\": [[1]]}",
+             "\"B\" has 1 rows, expected none (A is empty: no states)");
+  expect_str("{\"A\": [], \"C\": [[1]], \"D\": [[1]]}",
+             "\"C\" is 1 x 1, expected 1 x 0 or [] (no states)");
+  expect_str("{\"C\": [[], []], \"D\": [[1]]}",
+             "\"C\" is 2 x 0, expected 1 x 0 or [] (no states)");
+  expect_str("{\"D\": []}", "\"D\": expected a non-empty array of rows");
+  expect_str("{\"A\": [[1]], \"B\": [[1]], \"C\": [[1]], \"ts\": 1e-320}",
+             "\"ts\": expected the sampling time in s, 0 (continuous) or >= "
+             "1e-300");
   expect_str("{\"A\": 5, \"B\": [[1]], \"C\": [[1]]}",
              "\"A\": expected a non-empty array of rows (got a number)");
   expect_str("{\"A\": [[1, 2],\n [3]], \"B\": [[1], [1]], \"C\": [[1, 1]]}",
@@ -147,6 +158,33 @@ static void wrong_shapes(void **state) {
              "\"inputs\"[1]: kiwi_lti_set_name: name must be");
   expect_str("{\"A\": [[1]], \"B\": [[1]], \"C\": [[1]], \"inputs\": [\"a\\n\"]}",
              "\"inputs\"[1]: expected a string of at most 63 plain characters");
+}
+
+/* A static gain (no states) in every spelling: D alone, or empty A and B
+ * with C empty or p empty rows, as kiwi model --format json writes it. */
+static void static_gains(void **state) {
+  (void)state;
+  const char *texts[3] = {
+      "{\"D\": [[1, 2], [3, 4]]}",
+      "{\"A\": [], \"B\": [], \"C\": [], \"D\": [[1, 2], [3, 4]]}",
+      "{\"A\": [], \"B\": [], \"C\": [[], []], \"D\": [[1, 2], [3, 4]], "
+      "\"ts\": 0.5, \"states\": [], \"inputs\": [\"a\", \"b\"]}"};
+  for (int k = 0; k < 3; ++k) {
+    kiwi_lti *sys = NULL;
+    kiwi_error err = KIWI_ERROR_INIT;
+    int status = kiwi_lti_read_json(&sys, texts[k], strlen(texts[k]), "s.json",
+                                    &err);
+    if (status != KIWI_OK) {
+      print_error("%s: %s\n", texts[k], err.message);
+    }
+    assert_int_equal(status, KIWI_OK);
+    assert_int_equal(kiwi_lti_states(sys), 0);
+    assert_int_equal(kiwi_lti_inputs(sys), 2);
+    assert_int_equal(kiwi_lti_outputs(sys), 2);
+    assert_true(kiwi_lti_data(sys, KIWI_LTI_D)[2] == 3.0);
+    assert_true(kiwi_lti_ts(sys) == (k == 2 ? 0.5 : 0.0));
+    kiwi_lti_free(sys);
+  }
 }
 
 static void too_large(void **state) {
@@ -183,6 +221,7 @@ int main(void) {
       cmocka_unit_test(minimal_and_full),
       cmocka_unit_test(malformed_json),
       cmocka_unit_test(wrong_shapes),
+      cmocka_unit_test(static_gains),
       cmocka_unit_test(too_large),
       cmocka_unit_test(files),
   };

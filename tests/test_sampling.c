@@ -292,17 +292,28 @@ static void euler_substitutions(void **state) {
   kiwi_lti_free(sys);
 }
 
-/* d2c inverts zoh and Tustin: d2c(c2d(sys)) = sys. */
+/* The options of one method (prewarp at w0 = 100 rad/s). */
+static kiwi_c2d_options options_of(kiwi_c2d_method method) {
+  kiwi_c2d_options opt = KIWI_C2D_OPTIONS_INIT;
+  opt.method = method;
+  opt.prewarp = method == KIWI_C2D_PREWARP ? 100.0 : 0.0;
+  return opt;
+}
+
+/* d2c inverts zoh, Tustin and prewarped Tustin: d2c(c2d(sys)) = sys. */
 static void d2c_round_trip(void **state) {
   (void)state;
   kiwi_lti *sys = kiwi_test_model(NULL);
   const double ts[2] = {1e-4, 1e-3};
-  const kiwi_c2d_method methods[2] = {KIWI_C2D_ZOH, KIWI_C2D_TUSTIN};
+  const kiwi_c2d_method methods[3] = {KIWI_C2D_ZOH, KIWI_C2D_TUSTIN,
+                                      KIWI_C2D_PREWARP};
   for (int t = 0; t < 2; ++t) {
-    for (int k = 0; k < 2; ++k) {
-      kiwi_lti *d = sample(sys, ts[t], methods[k], 0), *back = NULL;
+    for (int k = 0; k < 3; ++k) {
+      kiwi_c2d_options opt = options_of(methods[k]);
+      kiwi_lti *d = NULL, *back = NULL;
       kiwi_error err = KIWI_ERROR_INIT;
-      assert_int_equal(kiwi_d2c(&back, d, methods[k], &err), KIWI_OK);
+      assert_int_equal(kiwi_c2d(&d, sys, ts[t], &opt, &err), KIWI_OK);
+      assert_int_equal(kiwi_d2c(&back, d, &opt, &err), KIWI_OK);
       assert_true(kiwi_lti_ts(back) == 0.0);
       const kiwi_lti_matrix which[4] = {KIWI_LTI_A, KIWI_LTI_B, KIWI_LTI_C,
                                         KIWI_LTI_D};
@@ -330,12 +341,20 @@ static void d2c_round_trip(void **state) {
   kiwi_error err = KIWI_ERROR_INIT;
   assert_int_equal(kiwi_lti_create(&odd, 1, 1, 1, 0.1, A, B, C, NULL, NULL),
                    KIWI_OK);
-  assert_int_equal(kiwi_d2c(&back, odd, KIWI_C2D_TUSTIN, &err), KIWI_ESINGULAR);
+  kiwi_c2d_options tustin = options_of(KIWI_C2D_TUSTIN),
+                   zoh = options_of(KIWI_C2D_ZOH), foh = options_of(KIWI_C2D_FOH),
+                   prewarp = options_of(KIWI_C2D_PREWARP);
+  assert_int_equal(kiwi_d2c(&back, odd, &tustin, &err), KIWI_ESINGULAR);
   assert_message_has(err.message, "Ad has an eigenvalue at -1");
-  assert_int_equal(kiwi_d2c(&back, odd, KIWI_C2D_ZOH, &err), KIWI_ESINGULAR);
+  assert_int_equal(kiwi_d2c(&back, odd, &zoh, &err), KIWI_ESINGULAR);
   assert_message_has(err.message, "no real logarithm");
-  assert_int_equal(kiwi_d2c(&back, odd, KIWI_C2D_FOH, &err), KIWI_EARG);
-  assert_int_equal(kiwi_d2c(&back, sys, KIWI_C2D_ZOH, &err), KIWI_EARG);
+  assert_int_equal(kiwi_d2c(&back, odd, NULL, &err), KIWI_ESINGULAR);
+  assert_int_equal(kiwi_d2c(&back, odd, &foh, &err), KIWI_EARG);
+  assert_message_has(err.message, "only zoh, tustin and prewarp");
+  prewarp.prewarp = 40.0; /* above pi / 0.1 s */
+  assert_int_equal(kiwi_d2c(&back, odd, &prewarp, &err), KIWI_EARG);
+  assert_message_has(err.message, "need 0 < w0 < pi/ts");
+  assert_int_equal(kiwi_d2c(&back, sys, &zoh, &err), KIWI_EARG);
   assert_message_has(err.message, "continuous already");
   kiwi_lti_free(odd);
   kiwi_lti_free(sys);

@@ -55,12 +55,18 @@ typedef enum kiwi_lti_signal {
   KIWI_LTI_OUTPUT = 2
 } kiwi_lti_signal;
 
+/* Smallest sampling time accepted, s: below it ln(z) / ts, the damping of
+ * a discrete pole, could overflow a double. */
+#define KIWI_LTI_MIN_TS 1e-300
+
 /*
- * New system with 1 <= n, m, p <= KIWI_LTI_MAX_DIM and sampling time ts
- * (s; 0 = continuous, > 0 = discrete). A, B and C must not be NULL; D may be
- * NULL for the zero matrix. The matrices are copied. Non-finite entries are
- * refused with KIWI_EARG and a message naming the entry, e.g. "A(2,3)"
- * (1-based).
+ * New system with 0 <= n <= KIWI_LTI_MAX_DIM states, 1 <= m, p <=
+ * KIWI_LTI_MAX_DIM and sampling time ts (s; 0 = continuous, or
+ * KIWI_LTI_MIN_TS <= ts = discrete). n = 0 is a static gain y = D u: A, B
+ * and C are then empty and may be NULL. Otherwise A, B and C must not be
+ * NULL; D may be NULL for the zero matrix. The matrices are copied.
+ * Non-finite entries are refused with KIWI_EARG and a message naming the
+ * entry, e.g. "A(2,3)" (1-based).
  */
 KIWI_EXPORT int kiwi_lti_create(kiwi_lti **out, size_t n, size_t m, size_t p,
                                 double ts, const double *A, const double *B,

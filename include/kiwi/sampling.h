@@ -95,16 +95,17 @@ KIWI_EXPORT int kiwi_c2d(kiwi_lti **out, const kiwi_lti *sys, double ts,
                          const kiwi_c2d_options *options, kiwi_error *err);
 
 /*
- * The continuous system whose zoh (method KIWI_C2D_ZOH) or Tustin
- * (KIWI_C2D_TUSTIN) discretisation is the discrete `sys`, at its sampling
- * time: the inverse of kiwi_c2d for those methods. zoh takes the principal
- * matrix logarithm of [Ad Bd; 0 I] (inverse scaling and squaring); it
- * fails with KIWI_ESINGULAR when Ad has an eigenvalue on the closed
- * negative real axis (no real logarithm), and Tustin when Ad has one at
- * z = -1. Other methods give KIWI_EARG.
+ * The continuous system whose sampling by options->method (NULL: zoh) is
+ * the discrete `sys`, at its sampling time: the inverse of kiwi_c2d for
+ * zoh, tustin and prewarp (with the same options->prewarp, so that a
+ * prewarped Tustin is undone exactly). zoh takes the principal matrix
+ * logarithm of [Ad Bd; 0 I] (inverse scaling and squaring); it fails with
+ * KIWI_ESINGULAR when Ad has an eigenvalue on the closed negative real
+ * axis (no real logarithm), and Tustin when Ad has one at z = -1. Other
+ * methods give KIWI_EARG.
  */
 KIWI_EXPORT int kiwi_d2c(kiwi_lti **out, const kiwi_lti *sys,
-                         kiwi_c2d_method method, kiwi_error *err);
+                         const kiwi_c2d_options *options, kiwi_error *err);
 
 /*
  * exp(A t) for a row-major n x n matrix A (1 <= n <= KIWI_LTI_MAX_DIM),

@@ -4,6 +4,7 @@ add_executable(kiwi_cli
   output.c
   cmd_analyze.c
   cmd_c2d.c
+  cmd_d2c.c
   cmd_frequency.c
   cmd_live.c
   cmd_model.c

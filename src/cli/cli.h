@@ -28,7 +28,8 @@ enum {
   KIWI_OPT_TABLE = 32, /* --input, --hold */
   KIWI_OPT_EXTENDED = 64, /* --extended, --saturation, --friction */
   KIWI_OPT_LIVE = 128,    /* --speed, --rate */
-  KIWI_OPT_PLOT = 256     /* --kind, --output, --inputs, --outputs */
+  KIWI_OPT_PLOT = 256,    /* --kind, --output, --inputs, --outputs */
+  KIWI_OPT_D2C = 512      /* --method, --prewarp (no --ts) */
 };
 
 typedef struct kiwi_cli_options {
@@ -73,6 +74,7 @@ extern const kiwi_cli_command kiwi_cli_zpk;
 extern const kiwi_cli_command kiwi_cli_bode;
 extern const kiwi_cli_command kiwi_cli_nyquist;
 extern const kiwi_cli_command kiwi_cli_c2d;
+extern const kiwi_cli_command kiwi_cli_d2c;
 extern const kiwi_cli_command kiwi_cli_step;
 extern const kiwi_cli_command kiwi_cli_impulse;
 extern const kiwi_cli_command kiwi_cli_sim;
@@ -173,7 +175,8 @@ int kiwi_cli_finish(void);
 /* JSON string (with quotes) for plain text; escapes what JSON needs. */
 void kiwi_cli_json_string(FILE *out, const char *text);
 
-/* A number in JSON: %.17g, or null when it is not finite. */
+/* A number in JSON: %.17g; an infinity as the string "inf" or "-inf"
+ * (JSON has none), a NaN as null. */
 void kiwi_cli_json_number(FILE *out, double value);
 
 /* A JSON array of `count` complex values given as (re, im) pairs:

@@ -92,6 +92,8 @@ void kiwi_cli_print_matrix(FILE *out, kiwi_cli_format format, char label,
 void kiwi_cli_json_number(FILE *out, double value) {
   if (isfinite(value)) {
     fprintf(out, "%.17g", value);
+  } else if (isinf(value)) { /* JSON has no infinity: a string keeps the sign */
+    fputs(value > 0.0 ? "\"inf\"" : "\"-inf\"", out);
   } else {
     fputs("null", out);
   }

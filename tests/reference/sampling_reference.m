@@ -41,13 +41,15 @@ end
 fprintf(fid, '};\n\n');
 
 % matched, channel by channel (Octave does SISO only): dphi_1/u_1,
-% v_eta/u_2 and omega/u_3 of the Ethon at 1 ms, and phi_1/u_1 (an
-% integrator: the gain is matched away from s = 0)
+% v_eta/u_2 and omega/u_3 of the Ethon at 1 ms. Not a channel with a root
+% at s = 0: Octave matches such a gain away from s = 0, libkiwidrive by
+% MATLAB's rule (tests/test_numerics.c checks that against MATLAB's
+% documented example).
 w = [1, 10, 100, 1000];
 fprintf(fid, 'static const double matched_w[4] = {1, 10, 100, 1000};\n');
 fprintf(fid, 'typedef struct golden_matched {\n  int output, input;\n  double re[4], im[4];\n} golden_matched;\n\n');
 fprintf(fid, 'static const golden_matched golden_ethon_matched[] = {\n');
-channels = [4 1; 11 2; 12 3; 1 1];
+channels = [4 1; 11 2; 12 3];
 for k = 1:rows(channels)
   g = minreal(zpk(sys(channels(k, 1), channels(k, 2))), 1e-7);
   gd = c2d(g, 1e-3, 'matched');
