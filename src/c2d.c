@@ -3,6 +3,7 @@
  * one (c2d_matched.c). Every method is a few products and at most one
  * exponential or one solve on n x n blocks; none inverts A.
  */
+#include <float.h>
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
@@ -79,6 +80,31 @@ void kiwi__matmul(const double *X, const double *Z, double *Y, size_t r,
       for (size_t j = 0; j < c; ++j) {
         Y[i * c + j] += x * Z[l * c + j];
       }
+    }
+  }
+}
+
+/*
+ * D <- D + s X Z for row-major D (r x c), X (r x k), Z (k x c). An entry
+ * whose result is below the rounding bound of its own sum, 2 (k + 2) eps
+ * (|D| + |s| sum |X| |Z|), is zero to working precision and is set to an
+ * exact 0: the Tustin D of the Ethon's v_xi / u_2, zero by symmetry, would
+ * otherwise be a constant 1e-22 of cancellation noise.
+ */
+void kiwi__add_product(double *D, double s, const double *X, const double *Z,
+                       size_t r, size_t k, size_t c) {
+  for (size_t i = 0; i < r; ++i) {
+    for (size_t j = 0; j < c; ++j) {
+      double sum = 0.0, bound = 0.0;
+      for (size_t l = 0; l < k; ++l) {
+        sum += X[i * k + l] * Z[l * c + j];
+        bound += fabs(X[i * k + l] * Z[l * c + j]);
+      }
+      double value = D[i * c + j] + s * sum;
+      bound = fabs(D[i * c + j]) + fabs(s) * bound;
+      D[i * c + j] =
+          fabs(value) <= 2.0 * ((double)k + 2.0) * DBL_EPSILON * bound ? 0.0
+                                                                       : value;
     }
   }
 }
@@ -237,13 +263,10 @@ int kiwi_c2d(kiwi_lti **out, const kiwi_lti *sys, double ts,
       memcpy(Bd, G, n * m * sizeof(double));
     } else if (status == KIWI_OK) { /* Bd = T Ad B, Dd = D + T C B */
       kiwi__matmul(Ad, B, Bd, n, n, m);
-      kiwi__matmul(C, B, S, p, n, m);
       for (size_t k = 0; k < n * m; ++k) {
         Bd[k] *= ts;
       }
-      for (size_t k = 0; k < p * m; ++k) {
-        Dd[k] += ts * S[k];
-      }
+      kiwi__add_product(Dd, ts, C, B, p, n, m);
     }
     keep_states = 1;
     break;
@@ -275,10 +298,7 @@ int kiwi_c2d(kiwi_lti **out, const kiwi_lti *sys, double ts,
       for (size_t k = 0; k < n * m; ++k) {
         Bd[k] += G[k];
       }
-      kiwi__matmul(C, T2, S, p, n, m);
-      for (size_t k = 0; k < p * m; ++k) {
-        Dd[k] += S[k];
-      }
+      kiwi__add_product(Dd, 1.0, C, T2, p, n, m);
     }
     free(E2);
     break;
@@ -301,10 +321,7 @@ int kiwi_c2d(kiwi_lti **out, const kiwi_lti *sys, double ts,
         Bd[q] = ts * G[q];
       }
       kiwi__matmul(C, S, Cd, p, n, n);
-      kiwi__matmul(C, G, T2, p, n, m);
-      for (size_t q = 0; q < p * m; ++q) {
-        Dd[q] += ts * T2[q];
-      }
+      kiwi__add_product(Dd, ts, C, G, p, n, m);
       break;
     }
     /* Ad = F (I + k A) = 2F - I, Bd = sqrt(2k) F B, Cd = sqrt(2k) C F,
@@ -322,10 +339,7 @@ int kiwi_c2d(kiwi_lti **out, const kiwi_lti *sys, double ts,
     for (size_t q = 0; q < p * n; ++q) {
       Cd[q] *= root;
     }
-    kiwi__matmul(C, G, T2, p, n, m);
-    for (size_t q = 0; q < p * m; ++q) {
-      Dd[q] += k * T2[q];
-    }
+    kiwi__add_product(Dd, k, C, G, p, n, m);
     break;
   }
   case KIWI_C2D_EULER:

@@ -14,6 +14,11 @@
 void kiwi__matmul(const double *X, const double *Z, double *Y, size_t r,
                   size_t k, size_t c);
 
+/* D <- D + s X Z (row-major, r x k by k x c), entries below the rounding
+ * bound of their own sum set to an exact 0. */
+void kiwi__add_product(double *D, double s, const double *X, const double *Z,
+                       size_t r, size_t k, size_t c);
+
 /* The system (Ad, Bd, Cd, Dd) of order n at sampling time ts (0 for a
  * continuous result), with the input and output names of `from`, and its
  * state names when keep_states. */

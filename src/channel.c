@@ -203,15 +203,18 @@ void kiwi__channel_free(kiwi__channel *ch) {
 
 /* ---- evaluation ---------------------------------------------------------- */
 
-int kiwi__channel_eval(const kiwi__channel *ch, double sr, double si,
-                       double *gr, double *gi, const char *who,
-                       kiwi_error *err) {
+/*
+ * The unit response r(sigma) = (c / |c|) (sigma I - A / alpha)^-1 (b / |b|)
+ * at the complex point sigma, by a complex LU solve: with alpha the size
+ * of A's spectrum every entry is of order one, so nothing overflows where
+ * G itself, G(s) = d + (|b| |c| / alpha) r(s / alpha), is near the largest
+ * double. KIWI_ESINGULAR when sigma is a pole to working precision.
+ */
+static int kiwi__unit_response(const kiwi__channel *ch, double alpha,
+                               double sr, double si, double complex *r,
+                               const char *who, kiwi_error *err) {
   size_t n = ch->order;
-  *gr = ch->d;
-  *gi = 0.0;
-  if (n == 0) {
-    return KIWI_OK;
-  }
+  double bn = kiwi__frobenius(ch->b, n, 1, n), cn = kiwi__frobenius(ch->c, 1, n, 1);
   lapack_complex_double *m =
       malloc((n * n + n) * sizeof(lapack_complex_double));
   lapack_int *pivots = malloc(n * sizeof(lapack_int));
@@ -222,31 +225,38 @@ int kiwi__channel_eval(const kiwi__channel *ch, double sr, double si,
   }
   lapack_complex_double *x = m + n * n;
   for (size_t q = 0; q < n; ++q) {
-    for (size_t r = 0; r < n; ++r) {
-      double v = -ch->a[q * n + r];
-      m[q * n + r] = lapack_make_complex_double(v + (r == q ? sr : 0.0),
-                                                r == q ? si : 0.0);
+    for (size_t row = 0; row < n; ++row) {
+      double v = -ch->a[q * n + row] / alpha;
+      m[q * n + row] = lapack_make_complex_double(v + (row == q ? sr : 0.0),
+                                                  row == q ? si : 0.0);
     }
-    x[q] = lapack_make_complex_double(ch->b[q], 0.0);
+    x[q] = lapack_make_complex_double(ch->b[q] / bn, 0.0);
   }
   lapack_int info = LAPACKE_zgesv(LAPACK_COL_MAJOR, (lapack_int)n, 1, m,
                                   (lapack_int)n, pivots, x, (lapack_int)n);
   int status = KIWI_OK;
   if (info > 0) {
     status = kiwi__fail(err, KIWI_ESINGULAR,
-                        "%s: s = %g%+gi is a pole of the channel", who, sr, si);
+                        "%s: s = %g%+gi is a pole of the channel", who,
+                        sr * alpha, si * alpha);
   } else if (info < 0) {
     status = kiwi__fail(err, KIWI_ENUMERIC, "%s: LAPACK zgesv info = %d", who,
                         (int)info);
   } else {
+    *r = 0.0;
     for (size_t k = 0; k < n; ++k) {
-      *gr += ch->c[k] * creal(x[k]);
-      *gi += ch->c[k] * cimag(x[k]);
+      *r += ch->c[k] / cn * x[k];
     }
   }
   free(m);
   free(pivots);
   return status;
+}
+
+/* The size of a channel's dynamics: ||A||_F, or 1 for A = 0. */
+static double kiwi__time_scale(const kiwi__channel *ch) {
+  double alpha = kiwi__frobenius(ch->a, ch->order, ch->order, ch->order);
+  return alpha > 0.0 ? alpha : 1.0;
 }
 
 /* Sets the `count` roots nearest to `at` (on the real axis) to exactly at. */
@@ -332,8 +342,13 @@ int kiwi__channel_zpk(const kiwi__channel *ch, double *zeros, size_t *nz,
   kiwi__keep_smallest(zeros, nz, bound);
   kiwi__snap_roots(poles, n, at_pole, s0);
   kiwi__snap_roots(zeros, *nz, at_zero < *nz ? at_zero : *nz, s0);
-  /* gain = G(s1) prod(s1 - p) / prod(s1 - z), at |s1| = 2 max|root|: every
-   * factor has modulus between rho and 3 rho */
+  /* gain = G(s1) prod(s1 - p) / prod(s1 - z) at s1 = alpha sigma1, with
+   * the unit response r at sigma1 = 2 i rho / alpha (rho the largest root,
+   * so every factor has modulus between rho and 3 rho):
+   *   gain = (|b| |c| / alpha) r R alpha^(np - nz) + d R alpha^(np - nz),
+   * R = prod(sigma1 - p / alpha) / prod(sigma1 - z / alpha); the powers of
+   * alpha and the norms are combined in logarithms, so that only a gain
+   * that is itself beyond double precision overflows */
   double rho = 0.0;
   for (size_t k = 0; k < n; ++k) {
     rho = fmax(rho, hypot(poles[2 * k], poles[2 * k + 1]));
@@ -341,25 +356,28 @@ int kiwi__channel_zpk(const kiwi__channel *ch, double *zeros, size_t *nz,
   for (size_t k = 0; k < *nz; ++k) {
     rho = fmax(rho, hypot(zeros[2 * k], zeros[2 * k + 1]));
   }
-  double si = 2.0 * (rho > 0.0 ? rho : 1.0);
-  double gr = 0.0, gi = 0.0;
-  status = kiwi__channel_eval(ch, 0.0, si, &gr, &gi, who, err);
+  double alpha = rho > 0.0 ? rho : kiwi__time_scale(ch);
+  double complex r = 0.0, ratio = 1.0, sigma1 = CMPLX(0.0, 2.0);
+  status = kiwi__unit_response(ch, alpha, 0.0, 2.0, &r, who, err);
   if (status != KIWI_OK) {
     return status;
   }
-  double complex k = CMPLX(gr, gi), s1 = CMPLX(0.0, si);
-  for (size_t q = 0; q < n; ++q) { /* interleaved: no needless overflow */
-    k *= s1 - CMPLX(poles[2 * q], poles[2 * q + 1]);
+  for (size_t q = 0; q < n; ++q) {
+    ratio *= sigma1 - CMPLX(poles[2 * q] / alpha, poles[2 * q + 1] / alpha);
     if (q < *nz) {
-      k /= s1 - CMPLX(zeros[2 * q], zeros[2 * q + 1]);
+      ratio /= sigma1 - CMPLX(zeros[2 * q] / alpha, zeros[2 * q + 1] / alpha);
     }
   }
-  *gain = creal(k);
-  if (!isfinite(*gain)) {
+  double excess = (double)n - (double)*nz; /* the relative degree */
+  double bn = kiwi__frobenius(ch->b, n, 1, n), cn = kiwi__frobenius(ch->c, 1, n, 1);
+  double scale = exp(log(bn) + log(cn) + (excess - 1.0) * log(alpha));
+  *gain = creal(r * ratio) * scale +
+          (ch->d != 0.0 ? ch->d * creal(ratio) * exp(excess * log(alpha)) : 0.0);
+  if (!isfinite(*gain) || (*gain == 0.0 && creal(r * ratio) != 0.0)) {
     return kiwi__fail(err, KIWI_ENUMERIC,
                       "%s: the gain of a channel is not representable in "
-                      "double precision (poles up to %g)",
-                      who, rho);
+                      "double precision (roots up to %g, |b| %g, |c| %g)",
+                      who, rho, bn, cn);
   }
   if (zeros_at != NULL) {
     *zeros_at = at_zero;
@@ -392,9 +410,13 @@ int kiwi__channel_dc_gain(const kiwi__channel *ch, double *value,
   if (status != KIWI_OK) {
     return status;
   }
-  if (at_pole == 0) {
-    double gi = 0.0;
-    status = kiwi__channel_eval(ch, s0, 0.0, value, &gi, who, err);
+  if (at_pole == 0) { /* d + (|b| |c| / alpha) r(s0 / alpha) */
+    double alpha = kiwi__time_scale(ch);
+    double complex r = 0.0;
+    status = kiwi__unit_response(ch, alpha, s0 / alpha, 0.0, &r, who, err);
+    double bn = kiwi__frobenius(ch->b, n, 1, n),
+           cn = kiwi__frobenius(ch->c, 1, n, 1);
+    *value = ch->d + bn * (cn / alpha) * creal(r);
     if (status == KIWI_OK && !isfinite(*value)) {
       status = kiwi__fail(err, KIWI_ENUMERIC,
                           "%s: a DC gain overflows double precision", who);

@@ -68,19 +68,15 @@ int kiwi__channel_create(kiwi__channel *ch, const kiwi_lti *sys,
                          double tol, const char *who, kiwi_error *err);
 void kiwi__channel_free(kiwi__channel *ch);
 
-/* G(s) at the complex point s = (sr, si) (z for a discrete channel), by a
- * complex LU solve; KIWI_ESINGULAR when s is a pole to working precision. */
-int kiwi__channel_eval(const kiwi__channel *ch, double sr, double si,
-                       double *gr, double *gi, const char *who,
-                       kiwi_error *err);
-
 /*
  * The zero-pole-gain form: G(s) = gain prod(s - z) / prod(s - p), with
  * ch->order poles (eigenvalues of the minimal A, LAPACK dgeev) and *nz
  * zeros (invariant zeros of the minimal realisation, kiwi__zeros_scaled),
  * both sorted (re, im) pairs in arrays of 2 * order doubles; the gain is
  * matched to G at a point of modulus twice the largest root, where every
- * factor is well conditioned. A channel that is zero has gain 0 and no
+ * factor is well conditioned, with time, b and c scaled to unit size
+ * (KIWI_ENUMERIC when the gain itself overflows a double). A channel that
+ * is zero has gain 0 and no
  * roots. *poles_at and *zeros_at (each may be NULL) receive how many poles
  * and zeros lie at s = 0 (z = 1 for a discrete channel), as multiplicities
  * decided with the channel's rank tolerance; those roots are set to

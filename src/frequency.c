@@ -15,6 +15,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "channel.h"
 #include "dense.h"
 #include "error.h"
 #include "kiwi/frequency.h"
@@ -246,6 +247,20 @@ int kiwi_freqresp(const kiwi_lti *sys, const double *w, size_t count,
     }
   }
   free(s.block);
+  /* a channel with no path from its input to its output is D exactly */
+  kiwi__paths paths = {0, 0, 0, NULL, NULL};
+  if (status == KIWI_OK) {
+    status = kiwi__paths_create(&paths, sys, who, err);
+  }
+  for (size_t c = 0; status == KIWI_OK && c < p * m; ++c) {
+    if (!kiwi__paths_connect(&paths, c / m, c % m)) {
+      for (size_t k = 0; k < count; ++k) {
+        re[c * count + k] = D[c];
+        im[c * count + k] = 0.0;
+      }
+    }
+  }
+  kiwi__paths_free(&paths);
   return status;
 }
 

@@ -26,6 +26,7 @@ set(KIWI_UNIT_TESTS
   test_live
   test_fleet
   test_edge_cases
+  test_numerics
   test_threads)
 
 foreach(name ${KIWI_UNIT_TESTS})

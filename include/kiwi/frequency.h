@@ -1,9 +1,11 @@
 /*
  * libkiwidrive: frequency response of every input-output pair of an LTI
  * system: H(jw) = C (jw I - A)^-1 B + D, or H(e^(jwT)) for a discrete
- * system with sampling time T. A is scaled (SLICOT TB01ID) and reduced to
- * Hessenberg form once per call (SLICOT TB05AD); each frequency then costs
- * one Hessenberg solve, O(n^2 m).
+ * system with sampling time T. A is scaled (SLICOT TB01ID) and reduced once
+ * per call to complex Schur form A = Z T Z^H (LAPACK zgees); each frequency
+ * then costs one triangular solve (BLAS ztrsm), O(n^2 m). A pair with no
+ * path from its input to its output in the nonzero pattern of (A, B, C)
+ * is D exactly, whatever the rounding.
  *
  * Layout of every result array: indexed [output][input][frequency], i.e.
  * entry (i, j) at frequency k is at (i * m + j) * count + k, so each pair's
