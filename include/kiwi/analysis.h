@@ -3,10 +3,12 @@
  * (kiwi/lti.h), continuous or discrete: controllability and observability,
  * poles, invariant zeros, stability, damping, DC gain.
  *
- * Rank decisions are made on orthogonal staircase forms (SLICOT AB01ND,
- * after scaling with TB01ID), never on the rank of [B AB ... A^(n-1)B],
- * which is numerically meaningless for badly scaled systems: the Kiwi model
- * is controllable, yet that matrix has numerical rank 3 in double precision.
+ * Rank decisions are made on orthogonal staircase forms (SVDs of their
+ * blocks, after scaling with SLICOT TB01ID; docs/analysis.md), relative to
+ * the matrix each block comes from, never on the rank of [B AB ...
+ * A^(n-1)B], which is numerically meaningless for badly scaled systems: the
+ * Kiwi model is controllable, yet that matrix has numerical rank 3 in
+ * double precision. A system without states (a static gain) is accepted.
  *
  * Complex numbers are returned as pairs of doubles (re, im) in arrays of
  * 2 * count doubles. Poles and zeros are sorted by real part, then
@@ -80,7 +82,8 @@ typedef struct kiwi_structure {
 } kiwi_structure;
 
 /* Controllability, observability, stabilizability and detectability from
- * staircase forms of (A, B) and (A^T, C^T). */
+ * staircase forms of (A, B) and (A^T, C^T), after splitting off the states
+ * no input reaches (no output sees) by structure. */
 KIWI_EXPORT int kiwi_lti_structure(const kiwi_lti *sys,
                                    const kiwi_analysis_options *options,
                                    kiwi_structure *out, kiwi_error *err);
@@ -139,11 +142,14 @@ KIWI_EXPORT int kiwi_lti_damping(const kiwi_lti *sys, double *wn,
                                  kiwi_error *err);
 
 /*
- * DC gain G(0) (continuous) or G(1) (discrete), p x m row-major, from each
- * channel's minimal zero-pole-gain form (kiwi/transfer.h). A channel with
- * an uncancelled pole at s = 0 (z = 1) has infinite DC gain: its entry is
- * +INFINITY or -INFINITY, the sign of G approaching from s -> 0+ (z -> 1+).
- * `infinite` (may be NULL) receives how many entries are infinite.
+ * DC gain G(0) (continuous) or G(1) (discrete), p x m row-major, channel by
+ * channel from each channel's minimal realisation (kiwi/transfer.h): D(i,j)
+ * exactly where no path joins the input to the output; +INFINITY or
+ * -INFINITY, the sign of G approaching from s -> 0+ (z -> 1+), where the
+ * minimal A has an eigenvalue at s = 0 (z = 1) within the rank tolerance;
+ * otherwise D - C A^-1 B (D + C (I - A)^-1 B). `infinite` (may be NULL)
+ * receives how many entries are infinite. KIWI_ENUMERIC when a finite gain
+ * overflows a double.
  */
 KIWI_EXPORT int kiwi_lti_dc_gain(const kiwi_lti *sys,
                                  const kiwi_analysis_options *options,

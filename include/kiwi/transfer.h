@@ -3,26 +3,25 @@
  * input-output pair of an LTI system.
  *
  * Each channel G_ij (output i, input j) is computed on its own minimal
- * realisation (SLICOT TB04CD: controllable, then observable staircase
- * forms of (A, b_j, c_i), poles and zeros of what remains, and the gain),
- * so that states a channel cannot see never enter it. A zero more than 1e8
- * times the channel's largest pole is a zero at infinity in all but name
- * (rounding noise in the leading Markov parameter puts one at 5e13 in the
- * Ethon's i_1 / u_2): it is dropped and its factor, constant over every
- * band of interest, folded into the gain. Then pole-zero pairs
- * that are equal to rounding cancel: a simple pair when |p - z| <=
- * cancel_tol max(1, |p|) (default 1e-10); and a multiple root that rounding
- * split (a double zero at 0 that comes out as +-3e-6i next to two poles
- * near 1e-14, say): three or more roots of both kinds within sqrt(eps)
- * times the channel's largest pole magnitude cancel as far as they pair up,
- * the surplus staying at the mean of its kind. The polynomial form is expanded from the roots
- * that remain:
+ * realisation (docs/analysis.md): the states on a path from u_j to y_i in
+ * the nonzero pattern of (A, B, C) (a channel with none is D(i,j)
+ * exactly), balanced (SLICOT TB01ID) and reduced by orthogonal
+ * controllability and observability staircases whose rank decisions are
+ * relative to the channel's own b, c and A (options->rank_tol). Its poles
+ * are the eigenvalues of that minimal A, its zeros the invariant zeros of
+ * the minimal realisation (SLICOT AB08ND after time and input/output
+ * scaling), its gain matched to G at a point where every factor is well
+ * conditioned. Poles and zeros at s = 0 (z = 1) are counted as
+ * multiplicities and set exactly there. No pole-zero cancellation is done
+ * in polynomial form: what the exact model cancels is not in the minimal
+ * realisation. The polynomial form is expanded from the roots:
  *
  *   G_ij(s) = k prod(s - z) / prod(s - p) = num(s) / den(s),
  *
  * with den monic and both polynomials highest power first. The
  * characteristic polynomial of A is never formed: that route is
- * ill-conditioned for all but small, well-scaled systems.
+ * ill-conditioned for all but small, well-scaled systems. A gain or a
+ * coefficient beyond double precision gives KIWI_ENUMERIC.
  *
  * Ownership: kiwi_transfer_create gives a handle to free with
  * kiwi_transfer_free; the arrays a channel view points to belong to it.

@@ -14,9 +14,10 @@
   "\n"                                                                        \
   "Prints every input-output pair of the Kiwi model of FILE (default: the\n"  \
   "built-in MOGI Ethon) or of any system given as JSON " what ".\n"           \
-  "Each pair is computed on its own minimal realisation (SLICOT TB04CD);\n"   \
-  "simple pole-zero pairs within a relative 1e-10 cancel, and so do\n"\
-  "multiple roots that rounding split (see kiwi/transfer.h).\n"          \
+  "Each pair is computed on its own minimal realisation: the states on a\n"  \
+  "path from its input to its output, reduced by orthogonal staircases\n"    \
+  "(see docs/analysis.md); a pair with no path is exactly its D entry.\n"    \
+  "A coefficient beyond double precision is refused (exit 1).\n"             \
   "\n"                                                                        \
   "  --format F   text (default), or json: " json "\n"                        \
   "               indexed [output][input], with \"outputs\", \"inputs\" and "  \
