@@ -115,6 +115,7 @@ set(KIWI_SOURCES
   src/live.c
   src/fleet.c
   src/step_plan.c
+  src/time_grid.c
   src/stepper.c
   src/version.c)
 

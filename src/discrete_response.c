@@ -8,6 +8,22 @@
 #include "error.h"
 #include "kiwi/stepper.h"
 
+/* KIWI_ENUMERIC when an output or the state of step k (input j) is not
+ * finite: an unstable system's response has left double precision. */
+static int kiwi__check_finite(const double *y, size_t p, const double *x,
+                              size_t n, size_t k, size_t j, const char *who,
+                              kiwi_error *err) {
+  for (size_t i = 0; i < p + n; ++i) {
+    if (!isfinite(i < p ? y[i] : x[i - p])) {
+      return kiwi__fail(err, KIWI_ENUMERIC,
+                        "%s: the response to input %zu overflows at step %zu "
+                        "(the system is unstable)",
+                        who, j + 1, k);
+    }
+  }
+  return KIWI_OK;
+}
+
 /* unit step (pulse = 0) or pulse (pulse = 1) on each input in turn */
 static int kiwi__unit_responses(const kiwi_lti *sys, size_t steps, double *y,
                                 size_t capacity, int pulse, const char *who,
@@ -32,10 +48,12 @@ static int kiwi__unit_responses(const kiwi_lti *sys, size_t steps, double *y,
   for (size_t j = 0; status == KIWI_OK && j < m; ++j) {
     double *out = u + m;
     kiwi_stepper_reset(st, NULL);
-    for (size_t k = 0; k < steps; ++k) {
+    for (size_t k = 0; status == KIWI_OK && k < steps; ++k) {
       u[j] = (!pulse || k == 0) ? 1.0 : 0.0;
       kiwi_stepper_step(st, u, out);
-      for (size_t i = 0; i < p; ++i) {
+      status = kiwi__check_finite(out, p, kiwi_stepper_state(st),
+                                  kiwi_lti_states(sys), k, j, who, err);
+      for (size_t i = 0; status == KIWI_OK && i < p; ++i) {
         y[(j * p + i) * steps + k] = out[i];
       }
     }
@@ -78,10 +96,15 @@ int kiwi_dlsim(const kiwi_lti *sys, const double *x0, const double *u,
   }
   kiwi_stepper *st = NULL;
   int status = kiwi_stepper_create(&st, sys, err);
+  size_t p = kiwi_lti_outputs(sys);
   if (status == KIWI_OK) {
     kiwi_stepper_reset(st, x0);
-    kiwi_stepper_run(st, u, y, steps);
-    for (size_t i = 0; x_final != NULL && i < n; ++i) {
+    for (size_t k = 0; status == KIWI_OK && k < steps; ++k) {
+      kiwi_stepper_step(st, u + k * m, y + k * p);
+      status = kiwi__check_finite(y + k * p, p, kiwi_stepper_state(st), n, k,
+                                  0, who, err);
+    }
+    for (size_t i = 0; status == KIWI_OK && x_final != NULL && i < n; ++i) {
       x_final[i] = kiwi_stepper_state(st)[i];
     }
   }

@@ -17,8 +17,9 @@ static int kiwi__responses(const kiwi_lti *sys, double t_end, double dt,
     return kiwi__fail(err, KIWI_EARG, "%s: %s is NULL", who,
                       sys == NULL ? "sys" : "y");
   }
+  size_t count = kiwi_grid_count(0.0, t_end, dt);
   if (!(isfinite(t_end) && isfinite(dt) && dt > 0.0 && t_end >= dt &&
-        t_end / dt < 1e8)) {
+        count > 0 && count <= 100000001u)) {
     return kiwi__fail(err, KIWI_EARG,
                       "%s: need 0 < dt <= t_end, finite, at most 1e8 steps "
                       "(got t_end = %g s, dt = %g s)",
@@ -26,7 +27,6 @@ static int kiwi__responses(const kiwi_lti *sys, double t_end, double dt,
   }
   size_t n = kiwi_lti_states(sys), m = kiwi_lti_inputs(sys),
          p = kiwi_lti_outputs(sys);
-  size_t count = (size_t)llround(t_end / dt) + 1;
   if (capacity / count < m * p) {
     return kiwi__fail(err, KIWI_ESIZE, "%s: capacity %zu < m p steps = %zu",
                       who, capacity, m * p * count);
@@ -38,7 +38,7 @@ static int kiwi__responses(const kiwi_lti *sys, double t_end, double dt,
   }
   double *out = t + count, *x0 = out + count * p, *u = x0 + n;
   for (size_t k = 0; k < count; ++k) {
-    t[k] = (double)k * dt;
+    t[k] = kiwi_grid_time(0.0, t_end, dt, k);
   }
   const double *B = kiwi_lti_data(sys, KIWI_LTI_B);
   int status = KIWI_OK;

@@ -5,6 +5,7 @@
  * start (CVodeReInit) with a stop time at its end, and within a piece the
  * input is the one that holds on it, so CVODE never sees a jump.
  */
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -205,17 +206,44 @@ static int kiwi__check(size_t m, const kiwi_input *in, const double *t,
                     (int)in->kind);
 }
 
-/* the next discontinuity after t, or INFINITY */
+/*
+ * Two times this close are one event. CVODE refuses a target within
+ * 2 uround max(|t|, |tout|) of its time (CV_TOO_CLOSE), and a decimal grid
+ * puts output times one ulp beside table times (9 x 0.001 is one ulp above
+ * 0.009): such a pair is integrated as the single instant it means.
+ */
+static double kiwi__resolution(double a, double b) {
+  return 8.0 * DBL_EPSILON * fmax(fabs(a), fabs(b));
+}
+
+/* The next discontinuity after t, as one event with anything within
+ * rounding of t (which is then taken to be at t), or INFINITY. Binary
+ * search: tables of millions of rows cost log time a piece. */
 static double kiwi__next_break(const kiwi_input *in, double t) {
   const double *list = in->kind == KIWI_INPUT_CALLBACK ? in->breaks : in->times;
   size_t count = in->kind == KIWI_INPUT_CALLBACK ? in->break_count
                  : (in->kind == KIWI_INPUT_CONSTANT ? 0 : in->count);
-  for (size_t k = 0; k < count; ++k) { /* few breaks: a scan is enough */
-    if (list[k] > t) {
-      return list[k];
+  size_t lo = 0, hi = count; /* the first k with list[k] > t + resolution */
+  while (lo < hi) {
+    size_t mid = lo + (hi - lo) / 2;
+    if (list[mid] - t <= kiwi__resolution(t, list[mid])) {
+      lo = mid + 1;
+    } else {
+      hi = mid;
     }
   }
-  return (double)INFINITY;
+  return lo < count ? list[lo] : (double)INFINITY;
+}
+
+/* The table row that holds on a piece starting at t: a time within
+ * rounding after t counts as t. */
+static size_t kiwi__piece_row(const kiwi_input *in, double t) {
+  size_t k = kiwi__row_at(in, t);
+  while (k + 1 < in->count &&
+         in->times[k + 1] - t <= kiwi__resolution(t, in->times[k + 1])) {
+    ++k;
+  }
+  return k;
 }
 
 static int kiwi__cvode_fail(kiwi__sim *s, long flag, double t, const char *who,
@@ -313,22 +341,32 @@ int kiwi__simulate_plant(const kiwi__plant *plant, const double *x0,
     s.piece_start = now;
     s.piece_end = end;
     if (input->kind == KIWI_INPUT_HOLD || input->kind == KIWI_INPUT_LINEAR) {
-      s.row = kiwi__row_at(input, now);
+      s.row = kiwi__piece_row(input, now);
     }
     if (now > t[0] && CVodeReInit(cvode, now, state) != CV_SUCCESS) {
       status = kiwi__fail(err, KIWI_ENUMERIC, "%s: CVodeReInit failed", who);
       break;
     }
     (void)CVodeSetStopTime(cvode, end);
-    while (status == KIWI_OK && next < count && t[next] <= end) {
-      double reached = now;
-      int flag = kiwi__cvode_advance(&s.cvode, t[next], &reached);
-      if (flag < 0) {
-        status = kiwi__cvode_fail(&s, flag, reached, who, err);
-        break;
+    /* the outputs up to the piece's end; one within rounding of the end
+     * (or of now) is that instant */
+    while (status == KIWI_OK && next < count &&
+           t[next] <= end + kiwi__resolution(end, t[next])) {
+      int at_end = fabs(t[next] - end) <= kiwi__resolution(end, t[next]);
+      double target = at_end ? end : t[next];
+      if (target - now > kiwi__resolution(now, target)) {
+        double reached = now;
+        int flag = kiwi__cvode_advance(&s.cvode, target, &reached);
+        if (flag < 0) {
+          status = kiwi__cvode_fail(&s, flag, reached, who, err);
+          break;
+        }
+        now = target;
       }
       double *u_out = s.u + m;
-      if (kiwi__input(&s, t[next], 0, u_out) != 0) {
+      /* u is right-continuous: an output at a jump sees the new value */
+      if (kiwi__input(&s, at_end ? fmax(end, t[next]) : t[next], 0, u_out) !=
+          0) {
         status = kiwi__cvode_fail(&s, CV_RHSFUNC_FAIL, t[next], who, err);
         break;
       }
@@ -336,17 +374,17 @@ int kiwi__simulate_plant(const kiwi__plant *plant, const double *x0,
       if (x != NULL) {
         memcpy(x + next * n, xv, n * sizeof(double));
       }
-      now = t[next];
       ++next;
     }
-    if (status == KIWI_OK && now < end) { /* on to the discontinuity */
+    if (status == KIWI_OK && end - now > kiwi__resolution(now, end)) {
+      /* on to the discontinuity */
       double reached = now;
       int flag = kiwi__cvode_advance(&s.cvode, end, &reached);
       if (flag < 0) {
         status = kiwi__cvode_fail(&s, flag, reached, who, err);
       }
-      now = end;
     }
+    now = end; /* the state is there, to rounding */
   }
   kiwi__cvode_close(&s.cvode);
   free(s.u);

@@ -22,6 +22,7 @@ set(KIWI_UNIT_TESTS
   test_lti_json
   test_sampling
   test_simulate
+  test_sim_events
   test_extended
   test_live
   test_fleet

@@ -1,12 +1,14 @@
 /*
  * `kiwi plot`: each kind writes a valid PNG (its signature and a plausible
- * size) or SVG, bad requests exit 2 with a clear message, and a machine
- * without gnuplot gets told how to install it.
+ * size) or SVG, bad requests exit 2 with a clear message, a machine
+ * without gnuplot gets told how to install it, and a picture that cannot
+ * be written whole is not reported as written.
  */
 #define _POSIX_C_SOURCE 200809L
 
 #include <stdlib.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "cli_run.h"
 #include "test_util.h"
@@ -105,12 +107,75 @@ static void gnuplot_missing(void **state) {
   free(err);
 }
 
+/* 1 when `name` (a file name) is in the scratch folder: the target or a
+ * temporary file beside it left behind. */
+static int left_in_scratch(const char *prefix) {
+  char command[1024];
+  snprintf(command, sizeof command, "ls -a '%s' | grep -q '%s'",
+           KIWI_TEST_TMP, prefix);
+  int raw = system(command);
+  return WIFEXITED(raw) && WEXITSTATUS(raw) == 0;
+}
+
+/* A disk that fills up: gnuplot runs with a file size limit (and the
+ * signal it would get ignored, so that its writes just fail, as on a full
+ * disk, and it exits 0). kiwi plot exits 1, says so, and leaves neither the
+ * truncated picture nor a temporary file. */
+static void full_disk_writes_nothing(void **state) {
+  (void)state;
+  const char *targets[2] = {"full.png", "full.svg"};
+  const char *limits[2] = {"20", "10"}; /* KiB, below either picture */
+  for (int k = 0; k < 2; ++k) {
+    char command[2048];
+    snprintf(command, sizeof command,
+             "cd '%s' && sh -c \"trap '' XFSZ; ulimit -f %s; exec '%s' plot "
+             "--kind bode --output '%s/%s'\" >'%s/out' 2>'%s/err'",
+             KIWI_SOURCE_DIR, limits[k], KIWI_CLI, KIWI_TEST_TMP, targets[k],
+             KIWI_TEST_TMP, KIWI_TEST_TMP);
+    int raw = system(command);
+    assert_true(WIFEXITED(raw));
+    assert_int_equal(WEXITSTATUS(raw), 1);
+    char *err = slurp(KIWI_TEST_TMP "/err");
+    assert_message_has(err, "could not write");
+    assert_message_has(err, "whole (is the disk full?); nothing written");
+    free(err);
+    assert_false(left_in_scratch(targets[k]));
+  }
+}
+
+/* A target that cannot be written is refused before gnuplot starts: exit
+ * 2, stdout empty (gnuplot falls back to stdout when it cannot open a
+ * file: 60 KB of PNG there before). */
+static void unwritable_targets_exit_2(void **state) {
+  (void)state;
+  (void)system("mkdir -p '" KIWI_TEST_TMP "/folder.png'");
+  static const cli_case cases[] = {
+      {"plot --kind bode --output /nonexistent/x.png",
+       "--output /nonexistent/x.png: the folder /nonexistent does not exist"},
+      {"plot --kind bode --output README.md/x.png",
+       "the folder README.md does not exist (or is not a folder)"},
+      {"plot --kind bode --output '" KIWI_TEST_TMP "/folder.png'",
+       "folder.png: is a folder, not a file"},
+      {"plot --kind bode --output '" KIWI_TEST_TMP "/x.png/'",
+       "the name must end in .png or .svg"},
+  };
+  assert_cases_exit_2(cases, sizeof cases / sizeof cases[0]);
+  if (geteuid() != 0) { /* root writes anywhere */
+    (void)system("mkdir -p '" KIWI_TEST_TMP "/locked' && chmod 555 '"
+                 KIWI_TEST_TMP "/locked'");
+    assert_exit_2("plot --kind bode --output '" KIWI_TEST_TMP "/locked/x.png'",
+                  "cannot write in the folder");
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(each_kind_writes_a_png),
       cmocka_unit_test(svg_too),
       cmocka_unit_test(bad_requests_exit_2),
       cmocka_unit_test(gnuplot_missing),
+      cmocka_unit_test(full_disk_writes_nothing),
+      cmocka_unit_test(unwritable_targets_exit_2),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

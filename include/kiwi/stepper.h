@@ -96,7 +96,9 @@ KIWI_EXPORT size_t kiwi_batch_copies(const kiwi_batch *batch);
  * Step responses of the discrete `sys`, one input at a time: for input j,
  * u_j[k] = 1 for k >= 0, the others 0, from x[0] = 0. y receives
  * m x p x steps values indexed [input][output][step]: y[(j * p + i) *
- * steps + k]; capacity is the number of doubles y holds.
+ * steps + k]; capacity is the number of doubles y holds. An unstable
+ * system whose response leaves double precision gives KIWI_ENUMERIC naming
+ * the step; the steps before it are written, the rest of y is left.
  */
 KIWI_EXPORT int kiwi_dstep(const kiwi_lti *sys, size_t steps, double *y,
                            size_t capacity, kiwi_error *err);
@@ -110,7 +112,8 @@ KIWI_EXPORT int kiwi_dimpulse(const kiwi_lti *sys, size_t steps, double *y,
  * Response to an input sequence: u holds steps x m values (row k is u[k]),
  * x0 the initial state (NULL: zero); y receives steps x p values (row k is
  * y[k]) and x_final (may be NULL) the state x[steps]. Non-finite inputs
- * are refused with KIWI_EARG naming the entry.
+ * are refused with KIWI_EARG naming the entry; a response that overflows
+ * gives KIWI_ENUMERIC naming the step, with the rows before it written.
  */
 KIWI_EXPORT int kiwi_dlsim(const kiwi_lti *sys, const double *x0,
                            const double *u, size_t steps, double *y,

@@ -12,6 +12,10 @@
 
 enum { KIWI_EXIT_OK = 0, KIWI_EXIT_NUMERIC = 1, KIWI_EXIT_USAGE = 2 };
 
+/* A status of the program, not the library: an output file could not be
+ * written (exit 1, like a failed write to stdout). */
+#define KIWI_CLI_EWRITE (-100)
+
 typedef enum kiwi_cli_format {
   KIWI_FORMAT_TEXT = 1,
   KIWI_FORMAT_JSON = 2,
@@ -128,16 +132,34 @@ void kiwi_cli_signal_row(FILE *out, double t, const double *y, size_t p);
 
 /* Step (impulse = 0) or impulse responses of sys on the grid of the
  * options (--t-end, --dt; sampled systems on their own): *y is malloc'd,
- * m x p x *steps values indexed [input][output][time], every *dt s. */
+ * m x p x *steps values indexed [input][output][time], followed by the
+ * *steps times, at which *times points (the one grid rule of kiwi/simulate.h). */
 int kiwi_cli_responses(const kiwi_cli_options *options, const kiwi_lti *sys,
-                       int impulse, double **y, size_t *steps, double *dt,
-                       kiwi_error *err);
+                       int impulse, double **y, size_t *steps,
+                       const double **times, kiwi_error *err);
 
-/* A pipe to gnuplot writing `path` (.png or .svg), or NULL with *err set
- * (bad name, gnuplot missing). Close it with kiwi_cli_gnuplot_close, which
- * checks that gnuplot succeeded and wrote the file. */
-FILE *kiwi_cli_gnuplot_open(const char *path, kiwi_error *err);
-int kiwi_cli_gnuplot_close(FILE *gp, const char *path, kiwi_error *err);
+/* gnuplot writing one picture: a pipe to it, the target, and the
+ * temporary file and log beside the target. */
+typedef struct kiwi_cli_gnuplot {
+  FILE *pipe;
+  const char *target;
+  char *temp, *log;
+  int png;
+} kiwi_cli_gnuplot;
+
+/* Starts gnuplot for `path` (.png or .svg) after checking that the target
+ * can be written (its folder exists and is writable, it is not a folder);
+ * *err set otherwise (bad name, gnuplot missing). */
+int kiwi_cli_gnuplot_open(kiwi_cli_gnuplot *gp, const char *path,
+                          kiwi_error *err);
+
+/* Ends gnuplot; renames its file onto the target only when gnuplot
+ * succeeded, logged no error and the file is whole; KIWI_CLI_EWRITE
+ * otherwise, with nothing left behind. */
+int kiwi_cli_gnuplot_close(kiwi_cli_gnuplot *gp, kiwi_error *err);
+
+/* Ends gnuplot after a failure of the caller's: nothing is written. */
+void kiwi_cli_gnuplot_abandon(kiwi_cli_gnuplot *gp);
 
 /* A frequency response on the grid of the options (--w, or --w-min,
  * --w-max, --points, or a range around the poles): each array holds

@@ -94,15 +94,13 @@ static const char *kiwi_cli_units(const kiwi_lti *sys, const int *chosen,
 /* gnuplot for --output once everything before went well (*status OK);
  * NULL with *status set when it cannot start. */
 static FILE *kiwi_cli_plot_open(const kiwi_cli_options *options, int *status,
-                                kiwi_error *err) {
+                                kiwi_cli_gnuplot *plot, kiwi_error *err) {
+  memset(plot, 0, sizeof *plot);
   if (*status != KIWI_OK) {
     return NULL;
   }
-  FILE *gp = kiwi_cli_gnuplot_open(options->output_path, err);
-  if (gp == NULL) {
-    *status = err->status;
-  }
-  return gp;
+  *status = kiwi_cli_gnuplot_open(plot, options->output_path, err);
+  return plot->pipe;
 }
 
 /* The chosen inputs (chosen[0..m)) and outputs (chosen[m..m+p)), malloc'd,
@@ -166,12 +164,14 @@ static int kiwi_cli_plot_responses(const kiwi_cli_options *options,
                                    kiwi_error *err) {
   size_t m = kiwi_lti_inputs(sys), p = kiwi_lti_outputs(sys), steps = 0;
   int *chosen = NULL;
-  double *y = NULL, dt = 0.0;
+  double *y = NULL;
+  const double *t = NULL;
   int status = kiwi_cli_plot_pairs(options, sys, &chosen, err);
   if (status == KIWI_OK) {
-    status = kiwi_cli_responses(options, sys, impulse, &y, &steps, &dt, err);
+    status = kiwi_cli_responses(options, sys, impulse, &y, &steps, &t, err);
   }
-  FILE *gp = kiwi_cli_plot_open(options, &status, err);
+  kiwi_cli_gnuplot plot;
+  FILE *gp = kiwi_cli_plot_open(options, &status, &plot, err);
   if (status == KIWI_OK) {
     char units[256];
     fprintf(gp, "set title '%s responses of %s'\nset xlabel 't (s)'\n"
@@ -184,7 +184,7 @@ static int kiwi_cli_plot_responses(const kiwi_cli_options *options,
           continue;
         }
         for (size_t k = 0; k < steps; ++k) {
-          fprintf(gp, "%.10g %.10g\n", (double)k * dt,
+          fprintf(gp, "%.10g %.10g\n", t[k],
                   y[(j * p + i) * steps + k]);
         }
         fputs("\n\n", gp); /* a gnuplot data block per pair */
@@ -192,7 +192,7 @@ static int kiwi_cli_plot_responses(const kiwi_cli_options *options,
     }
     fputs("EOD\n", gp);
     kiwi_cli_plot_lines(gp, sys, chosen, "1:2");
-    status = kiwi_cli_gnuplot_close(gp, options->output_path, err);
+    status = kiwi_cli_gnuplot_close(&plot, err);
   }
   free(y);
   free(chosen);
@@ -214,7 +214,8 @@ static int kiwi_cli_plot_frequency(const kiwi_cli_options *options,
       status = kiwi_cli_error(err, KIWI_EARG, "bad --w list");
     }
   }
-  FILE *gp = kiwi_cli_plot_open(options, &status, err);
+  kiwi_cli_gnuplot plot;
+  FILE *gp = kiwi_cli_plot_open(options, &status, &plot, err);
   if (status == KIWI_OK) {
     fputs("$data << EOD\n", gp);
     for (size_t j = 0; j < m; ++j) {
@@ -247,7 +248,7 @@ static int kiwi_cli_plot_frequency(const kiwi_cli_options *options,
       kiwi_cli_plot_lines(gp, sys, chosen, "1:3");
       fputs("unset multiplot\n", gp);
     }
-    status = kiwi_cli_gnuplot_close(gp, options->output_path, err);
+    status = kiwi_cli_gnuplot_close(&plot, err);
   }
   free(r.w);
   free(r.re);
@@ -266,7 +267,8 @@ static int kiwi_cli_plot_pzmap(const kiwi_cli_options *options,
   if (status == KIWI_OK) {
     status = kiwi_lti_zeros(sys, NULL, zeros, n, &count, NULL, err);
   }
-  FILE *gp = kiwi_cli_plot_open(options, &status, err);
+  kiwi_cli_gnuplot plot;
+  FILE *gp = kiwi_cli_plot_open(options, &status, &plot, err);
   if (status == KIWI_OK) {
     int discrete = kiwi_lti_ts(sys) > 0.0;
     /* a square-ish frame even when every root is real: gnuplot cannot
@@ -277,6 +279,9 @@ static int kiwi_cli_plot_pzmap(const kiwi_cli_options *options,
       reach = fmax(reach, fmax(0.1 * fabs(root[0]), 1.2 * fabs(root[1])));
     }
     fprintf(gp, "set yrange [%.6g:%.6g]\n", -reach, reach);
+    if (n + count == 0) { /* a static gain: nothing to scale the x axis by */
+      fprintf(gp, "set xrange [%.6g:%.6g]\n", -reach, reach);
+    }
     fprintf(gp, "set title 'Poles and zeros of %s'\n"
                 "set xlabel 'Re %s'\nset ylabel 'Im %s'\n$poles << EOD\n",
             kiwi_cli_source(options), discrete ? "z" : "s (1/s)",
@@ -284,7 +289,7 @@ static int kiwi_cli_plot_pzmap(const kiwi_cli_options *options,
     for (size_t k = 0; k < n; ++k) {
       fprintf(gp, "%.10g %.10g\n", poles[2 * k], poles[2 * k + 1]);
     }
-    fputs("EOD\n$zeros << EOD\n", gp);
+    fputs(n == 0 ? "NaN NaN\nEOD\n$zeros << EOD\n" : "EOD\n$zeros << EOD\n", gp);
     for (size_t k = 0; k < count; ++k) {
       fprintf(gp, "%.10g %.10g\n", zeros[2 * k], zeros[2 * k + 1]);
     }
@@ -299,7 +304,7 @@ static int kiwi_cli_plot_pzmap(const kiwi_cli_options *options,
             gp);
     }
     fputc('\n', gp);
-    status = kiwi_cli_gnuplot_close(gp, options->output_path, err);
+    status = kiwi_cli_gnuplot_close(&plot, err);
   }
   free(poles);
   return status;
@@ -322,8 +327,9 @@ static int kiwi_cli_plot_path(const kiwi_cli_options *given) {
     return exit_status;
   }
   kiwi_error *err = &run.err;
-  FILE *gp = kiwi_cli_gnuplot_open(options.output_path, err);
-  int status = gp != NULL ? KIWI_OK : err->status;
+  kiwi_cli_gnuplot plot;
+  int status = kiwi_cli_gnuplot_open(&plot, options.output_path, err);
+  FILE *gp = plot.pipe;
   if (status == KIWI_OK) {
     fprintf(gp, "set title 'Path of %s, driven by %s'\nset size ratio -1\n"
                 "set xlabel 'x (m)'\nset ylabel 'y (m)'\n$data << EOD\n",
@@ -337,7 +343,7 @@ static int kiwi_cli_plot_path(const kiwi_cli_options *given) {
           "title 'start', $data using 1:2 every ::(|$data|-1) with points "
           "pt 5 ps 1.5 title 'end'\n",
           gp);
-    status = kiwi_cli_gnuplot_close(gp, options.output_path, err);
+    status = kiwi_cli_gnuplot_close(&plot, err);
   }
   exit_status = status == KIWI_OK ? KIWI_EXIT_OK : kiwi_cli_fail(err, status);
   if (status == KIWI_OK) {

@@ -80,12 +80,12 @@ static int kiwi_cli_default_t_end(const kiwi_lti *sys, double *t_end,
 
 static void kiwi_cli_print_responses(const kiwi_lti *sys,
                                      kiwi_cli_format format, const double *y,
-                                     size_t steps, double dt) {
+                                     size_t steps, const double *t) {
   size_t m = kiwi_lti_inputs(sys), p = kiwi_lti_outputs(sys);
   if (format == KIWI_FORMAT_JSON) {
     fputs("{\n  \"t\": [", stdout);
     for (size_t k = 0; k < steps; ++k) {
-      fprintf(stdout, "%s%.17g", k == 0 ? "" : ", ", (double)k * dt);
+      fprintf(stdout, "%s%.17g", k == 0 ? "" : ", ", t[k]);
     }
     fputs("],\n  \"y\": [", stdout);
     for (size_t j = 0; j < m; ++j) {
@@ -117,7 +117,7 @@ static void kiwi_cli_print_responses(const kiwi_lti *sys,
   for (size_t j = 0; j < m; ++j) {
     for (size_t k = 0; k < steps; ++k) {
       fprintf(stdout, "%s,%.17g", kiwi_lti_name(sys, KIWI_LTI_INPUT, j),
-              (double)k * dt);
+              t[k]);
       for (size_t i = 0; i < p; ++i) {
         fprintf(stdout, ",%.17g", y[(j * p + i) * steps + k]);
       }
@@ -157,24 +157,26 @@ static int kiwi_cli_response_grid(const kiwi_cli_options *options,
                           "%g s every %g s is more than 1e7 samples", *t_end,
                           *dt);
   }
-  double intervals = ts > 0.0 ? floor(*t_end / ts + 1e-9) : round(*t_end / *dt);
-  *steps = (size_t)intervals + 1;
+  *steps = kiwi_grid_count(0.0, *t_end, *dt); /* the one grid rule */
   return KIWI_OK;
 }
 
 int kiwi_cli_responses(const kiwi_cli_options *options, const kiwi_lti *sys,
-                       int impulse, double **out, size_t *steps, double *dt,
-                       kiwi_error *err) {
-  double t_end = 0.0, *y = NULL;
+                       int impulse, double **out, size_t *steps,
+                       const double **times, kiwi_error *err) {
+  double t_end = 0.0, dt = 0.0, *y = NULL;
   *out = NULL;
-  int status = kiwi_cli_response_grid(options, sys, &t_end, dt, steps, err);
+  int status = kiwi_cli_response_grid(options, sys, &t_end, &dt, steps, err);
   size_t capacity = kiwi_lti_inputs(sys) * kiwi_lti_outputs(sys) * *steps;
-  if (status == KIWI_OK) {
-    y = malloc((capacity + 1) * sizeof(double));
+  if (status == KIWI_OK) { /* the responses, then the times */
+    y = malloc((capacity + *steps + 1) * sizeof(double));
     if (y == NULL) {
       status = kiwi_cli_error(err, KIWI_ENOMEM,
                               "cannot allocate %zu samples", capacity);
     }
+  }
+  for (size_t k = 0; status == KIWI_OK && k < *steps; ++k) {
+    y[capacity + k] = kiwi_grid_time(0.0, t_end, dt, k);
   }
   if (status == KIWI_OK && capacity > 0) {
     if (kiwi_lti_ts(sys) > 0.0) {
@@ -184,9 +186,9 @@ int kiwi_cli_responses(const kiwi_cli_options *options, const kiwi_lti *sys,
       kiwi_sim_options sim = KIWI_SIM_OPTIONS_INIT;
       sim.rtol = options->has_rtol ? options->rtol : sim.rtol;
       sim.atol = options->has_atol ? options->atol : sim.atol;
-      status = impulse ? kiwi_impulse_response(sys, t_end, *dt, &sim, y,
+      status = impulse ? kiwi_impulse_response(sys, t_end, dt, &sim, y,
                                                capacity, NULL, err)
-                       : kiwi_step_response(sys, t_end, *dt, &sim, y,
+                       : kiwi_step_response(sys, t_end, dt, &sim, y,
                                             capacity, NULL, err);
     }
   }
@@ -195,6 +197,7 @@ int kiwi_cli_responses(const kiwi_cli_options *options, const kiwi_lti *sys,
     return status;
   }
   *out = y;
+  *times = y + capacity;
   return KIWI_OK;
 }
 
@@ -202,14 +205,15 @@ static int kiwi_cli_response_run(const kiwi_cli_options *options,
                                  int impulse) {
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_lti *sys = NULL;
-  double *y = NULL, dt = 0.0;
+  double *y = NULL;
+  const double *t = NULL;
   size_t steps = 0;
   int status = kiwi_cli_load_system(options, &sys, &err);
   if (status == KIWI_OK) {
-    status = kiwi_cli_responses(options, sys, impulse, &y, &steps, &dt, &err);
+    status = kiwi_cli_responses(options, sys, impulse, &y, &steps, &t, &err);
   }
   if (status == KIWI_OK) {
-    kiwi_cli_print_responses(sys, options->format, y, steps, dt);
+    kiwi_cli_print_responses(sys, options->format, y, steps, t);
   }
   free(y);
   kiwi_lti_free(sys);

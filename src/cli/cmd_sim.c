@@ -50,14 +50,13 @@ static int kiwi_cli_sim_grid(const kiwi_cli_options *options,
   double t0 = times[0];
   size_t size = 0;
   if (options->has_dt) {
-    double steps = floor((t_end - t0) / options->dt + 1e-9);
-    if (steps > 1e7) {
+    size = kiwi_grid_count(t0, t_end, options->dt);
+    if (size == 0 || size > 10000001u) {
       return kiwi_cli_error(err, KIWI_EARG,
                             "--dt %g s from %g s to %g s is more than 1e7 "
                             "samples",
                             options->dt, t0, t_end);
     }
-    size = (size_t)steps + 1;
   } else {
     while (size < rows && times[size] <= t_end) {
       ++size;
@@ -69,7 +68,7 @@ static int kiwi_cli_sim_grid(const kiwi_cli_options *options,
     return kiwi_cli_error(err, KIWI_ENOMEM, "cannot allocate %zu times", size);
   }
   for (size_t k = 0; k < size; ++k) {
-    out[k] = options->has_dt ? t0 + (double)k * options->dt
+    out[k] = options->has_dt ? kiwi_grid_time(t0, t_end, options->dt, k)
              : k < rows     ? times[k]
                             : t_end;
   }

@@ -358,8 +358,10 @@ int kiwi_cli_error(kiwi_error *err, int status, const char *format, ...) {
 int kiwi_cli_fail(const kiwi_error *err, int status) {
   fprintf(stderr, "kiwi: %s\n",
           err->message[0] != '\0' ? err->message : kiwi_strerror(status));
-  return status == KIWI_ENUMERIC || status == KIWI_ENOMEM ? KIWI_EXIT_NUMERIC
-                                                          : KIWI_EXIT_USAGE;
+  return status == KIWI_ENUMERIC || status == KIWI_ENOMEM ||
+                 status == KIWI_CLI_EWRITE
+             ? KIWI_EXIT_NUMERIC
+             : KIWI_EXIT_USAGE;
 }
 
 int kiwi_cli_load_params(const kiwi_cli_options *options, kiwi_params **out,
