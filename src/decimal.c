@@ -15,8 +15,9 @@
 
 #include "decimal.h"
 
-/* Longest number text accepted: ample for %.17g output and padding zeros. */
-#define KIWI__DECIMAL_MAX 128
+/* Numbers up to this length are copied on the stack; longer ones (a 1
+ * followed by 200 zeros is a valid number) on the heap. */
+#define KIWI__DECIMAL_STACK 128
 
 static size_t kiwi__digits(const char *text, size_t length, size_t at) {
   size_t start = at;
@@ -57,11 +58,15 @@ static int kiwi__decimal_grammar(const char *text, size_t length) {
 }
 
 int kiwi__parse_decimal(const char *text, size_t length, double *value) {
-  if (length == 0 || length >= KIWI__DECIMAL_MAX ||
+  if (length == 0 || length == (size_t)-1 ||
       !kiwi__decimal_grammar(text, length)) {
     return -1;
   }
-  char copy[KIWI__DECIMAL_MAX];
+  char small[KIWI__DECIMAL_STACK];
+  char *copy = length < sizeof small ? small : malloc(length + 1);
+  if (copy == NULL) {
+    return -1;
+  }
   memcpy(copy, text, length);
   copy[length] = '\0';
 
@@ -80,7 +85,11 @@ int kiwi__parse_decimal(const char *text, size_t length, double *value) {
     (void)uselocale(previous);
     freelocale(c_numeric);
   }
-  if (end != copy + length || overflow || !isfinite(parsed)) {
+  int whole = end == copy + length;
+  if (copy != small) {
+    free(copy);
+  }
+  if (!whole || overflow || !isfinite(parsed)) {
     return -1;
   }
   *value = parsed;

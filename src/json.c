@@ -14,6 +14,8 @@ typedef struct kiwi__cursor {
   const char *source;
   size_t line;
   int depth;
+  size_t max_items; /* entries of one array or object */
+  size_t budget;    /* bytes the tree may still take */
   kiwi_error *err;
 } kiwi__cursor;
 
@@ -123,21 +125,67 @@ static int kiwi__json_number(kiwi__cursor *c, kiwi__json *out) {
   return KIWI_OK;
 }
 
-/* Appends a zeroed slot to a growing array of values. */
-static kiwi__json *kiwi__json_push(kiwi__json **items, size_t *count,
-                                   size_t *capacity) {
-  if (*count == *capacity) {
-    size_t grown = *capacity ? 2 * *capacity : 8;
-    kiwi__json *bigger = realloc(*items, grown * sizeof **items);
-    if (bigger == NULL) {
-      return NULL;
-    }
-    *items = bigger;
-    *capacity = grown;
+/* Grows *data (count used, *capacity slots of `size` bytes) for one more,
+ * within the cursor's budget. */
+static int kiwi__json_grow(kiwi__cursor *c, void **data, size_t count,
+                           size_t *capacity, size_t size) {
+  if (count < *capacity) {
+    return KIWI_OK;
   }
-  kiwi__json *slot = &(*items)[(*count)++];
-  memset(slot, 0, sizeof *slot);
-  return slot;
+  size_t grown = *capacity ? *capacity + *capacity / 2 + 1 : 4;
+  if ((grown - *capacity) * size > c->budget) {
+    return kiwi__fail(c->err, KIWI_EPARSE,
+                      "%s:%zu: the JSON tree would take more than %d times "
+                      "the text's size (plus 64 KiB): too complex a text",
+                      c->source, c->line, KIWI__JSON_BYTES_PER_BYTE);
+  }
+  void *bigger = realloc(*data, grown * size);
+  if (bigger == NULL) {
+    return kiwi__fail(c->err, KIWI_ENOMEM, "%s: out of memory", c->source);
+  }
+  c->budget -= (grown - *capacity) * size;
+  *data = bigger;
+  *capacity = grown;
+  return KIWI_OK;
+}
+
+/* Appends a zeroed slot to a growing array of values, into *slot. */
+static int kiwi__json_push(kiwi__cursor *c, kiwi__json **items, size_t *count,
+                           size_t *capacity, kiwi__json **slot) {
+  int status = kiwi__json_grow(c, (void **)items, *count, capacity,
+                               sizeof **items);
+  if (status != KIWI_OK) {
+    return status;
+  }
+  *slot = &(*items)[(*count)++];
+  memset(*slot, 0, sizeof **slot);
+  return KIWI_OK;
+}
+
+/* An array that held numbers only meets another kind of value: its numbers
+ * become nodes. */
+static int kiwi__json_unpack(kiwi__cursor *c, kiwi__json *array,
+                             size_t *capacity) {
+  size_t count = array->count, slots = 0;
+  double *numbers = array->numbers;
+  array->items = NULL;
+  array->numbers = NULL;
+  array->count = 0;
+  int status = kiwi__json_grow(c, (void **)&array->items, 0, &slots,
+                               sizeof *array->items);
+  for (size_t k = 0; status == KIWI_OK && k < count; ++k) {
+    kiwi__json *item = NULL;
+    status = kiwi__json_push(c, &array->items, &array->count, &slots, &item);
+    if (status != KIWI_OK) {
+      break;
+    }
+    item->type = KIWI__JSON_NUMBER;
+    item->number = numbers[k];
+    item->line = array->line;
+  }
+  free(numbers);
+  *capacity = slots;
+  return status;
 }
 
 static int kiwi__json_container(kiwi__cursor *c, kiwi__json *out,
@@ -150,6 +198,7 @@ static int kiwi__json_container(kiwi__cursor *c, kiwi__json *out,
   ++c->at;
   kiwi__json_space(c);
   size_t capacity = 0, key_capacity = 0, key_count = 0;
+  int numeric = !object; /* an array of numbers so far */
   if (c->at < c->end && *c->at == close) {
     ++c->at;
     --c->depth;
@@ -157,16 +206,23 @@ static int kiwi__json_container(kiwi__cursor *c, kiwi__json *out,
   }
   for (;;) {
     kiwi__json_space(c);
+    if (out->count == c->max_items) {
+      return kiwi__fail(c->err, KIWI_EPARSE,
+                        "%s:%zu: an %s of more than %zu entries", c->source,
+                        c->line, object ? "object" : "array", c->max_items);
+    }
     if (object) {
       if (c->at >= c->end || *c->at != '"') {
         return kiwi__json_error(c, "a member name (a string) expected");
       }
-      kiwi__json *key = kiwi__json_push(&out->keys, &key_count, &key_capacity);
-      if (key == NULL) {
-        return kiwi__fail(c->err, KIWI_ENOMEM, "%s: out of memory", c->source);
+      kiwi__json *key = NULL;
+      int status = kiwi__json_push(c, &out->keys, &key_count, &key_capacity,
+                                   &key);
+      if (status != KIWI_OK) {
+        return status;
       }
       key->line = c->line;
-      int status = kiwi__json_string(c, key);
+      status = kiwi__json_string(c, key);
       if (status != KIWI_OK) {
         return status;
       }
@@ -177,11 +233,32 @@ static int kiwi__json_container(kiwi__cursor *c, kiwi__json *out,
       ++c->at;
       kiwi__json_space(c);
     }
-    kiwi__json *item = kiwi__json_push(&out->items, &out->count, &capacity);
-    if (item == NULL) {
-      return kiwi__fail(c->err, KIWI_ENOMEM, "%s: out of memory", c->source);
+    int status = KIWI_OK;
+    if (numeric && c->at < c->end &&
+        (*c->at == '-' || (*c->at >= '0' && *c->at <= '9'))) {
+      kiwi__json number;
+      memset(&number, 0, sizeof number);
+      status = kiwi__json_number(c, &number);
+      if (status == KIWI_OK) {
+        status = kiwi__json_grow(c, (void **)&out->numbers, out->count,
+                                 &capacity, sizeof *out->numbers);
+      }
+      if (status == KIWI_OK) {
+        out->numbers[out->count++] = number.number;
+      }
+    } else {
+      if (numeric && out->count > 0) {
+        status = kiwi__json_unpack(c, out, &capacity);
+      }
+      numeric = 0;
+      kiwi__json *item = NULL;
+      if (status == KIWI_OK) {
+        status = kiwi__json_push(c, &out->items, &out->count, &capacity, &item);
+      }
+      if (status == KIWI_OK) {
+        status = kiwi__json_value(c, item);
+      }
     }
-    int status = kiwi__json_value(c, item);
     if (status != KIWI_OK) {
       return status;
     }
@@ -226,11 +303,27 @@ static int kiwi__json_value(kiwi__cursor *c, kiwi__json *out) {
 
 /* Frees what a value owns (not the value itself). */
 static void kiwi__json_clear(kiwi__json *value) {
-  for (size_t k = 0; k < value->count; ++k) {
+  for (size_t k = 0; value->items != NULL && k < value->count; ++k) {
     kiwi__json_clear(&value->items[k]);
   }
   free(value->items);
+  free(value->numbers);
   free(value->keys);
+}
+
+int kiwi__json_element(const kiwi__json *array, size_t k, double *number,
+                       const kiwi__json **item) {
+  if (array->numbers != NULL) {
+    *number = array->numbers[k];
+    *item = NULL;
+    return 1;
+  }
+  *item = &array->items[k];
+  if ((*item)->type == KIWI__JSON_NUMBER) {
+    *number = (*item)->number;
+    return 1;
+  }
+  return 0;
 }
 
 void kiwi__json_free(kiwi__json *value) {
@@ -241,11 +334,15 @@ void kiwi__json_free(kiwi__json *value) {
 }
 
 int kiwi__json_parse(const char *text, size_t length, const char *source,
-                     kiwi__json **out, kiwi_error *err) {
+                     size_t max_items, kiwi__json **out, kiwi_error *err) {
   *out = NULL;
   /* NULL text (length 0) is an empty text; NULL + 0 is undefined in C */
+  size_t budget = length < ((size_t)-1 - 65536) / KIWI__JSON_BYTES_PER_BYTE
+                      ? KIWI__JSON_BYTES_PER_BYTE * length + 65536
+                      : (size_t)-1;
   kiwi__cursor c = {text, text != NULL ? text + length : NULL,
-                    source ? source : "<memory>", 1, 0, err};
+                    source ? source : "<memory>", 1, 0, max_items, budget,
+                    err};
   if (text != NULL && memchr(text, '\0', length) != NULL) {
     const char *nul = memchr(text, '\0', length);
     size_t line = 1;

@@ -1,8 +1,12 @@
 /*
  * Private: a small strict JSON reader (RFC 8259) for --system files. It
  * builds a tree whose strings point into the caller's text (escapes left as
- * written), records the line of every value for messages, and bounds the
- * nesting depth so that hostile input cannot exhaust the stack.
+ * written), records the line of every value for messages, and bounds what
+ * hostile input can take: the nesting depth (the stack), the length of
+ * every array or object (checked while parsing, so that 2 million rows
+ * stop at the first one too many), and the memory of the whole tree, at
+ * most KIWI__JSON_BYTES_PER_BYTE times the text (plus 64 KiB). An array
+ * of numbers keeps them as doubles, 8 bytes a number, not as nodes.
  */
 #ifndef KIWI_SRC_JSON_H
 #define KIWI_SRC_JSON_H
@@ -12,6 +16,9 @@
 #include "kiwi/status.h"
 
 #define KIWI__JSON_MAX_DEPTH 64
+
+/* The tree may take this many bytes per byte of text, plus 64 KiB. */
+#define KIWI__JSON_BYTES_PER_BYTE 16
 
 typedef enum kiwi__json_type {
   KIWI__JSON_NULL,
@@ -32,13 +39,21 @@ struct kiwi__json {
   size_t length;        /* its length in bytes */
   int escaped;          /* the string contains a backslash escape */
   size_t count;         /* elements of an array, members of an object */
-  kiwi__json *items;    /* the elements, or the members' values */
+  kiwi__json *items;    /* the elements, or the members' values; NULL for
+                           an array of numbers only */
+  double *numbers;      /* an array of numbers only: its count values */
   kiwi__json *keys;     /* the members' keys (strings), objects only */
 };
 
-/* Parses `length` bytes as one JSON value; messages start "SOURCE:LINE:". */
+/* Parses `length` bytes as one JSON value; messages start "SOURCE:LINE:".
+ * An array or object of more than max_items entries is refused. */
 int kiwi__json_parse(const char *text, size_t length, const char *source,
-                     kiwi__json **out, kiwi_error *err);
+                     size_t max_items, kiwi__json **out, kiwi_error *err);
+
+/* Element k of an array: *number for a number (returns 1), *item for any
+ * other value (returns 0). k < array->count. */
+int kiwi__json_element(const kiwi__json *array, size_t k, double *number,
+                       const kiwi__json **item);
 
 /* Releases a tree. NULL is a no-op. */
 void kiwi__json_free(kiwi__json *value);

@@ -9,6 +9,7 @@
  */
 #define _POSIX_C_SOURCE 200809L
 
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -28,6 +29,7 @@ struct kiwi_live {
   size_t n, m, p;
   /* guarded by `advancing` */
   double *u_active; /* m, V */
+  double *u_good;   /* m: the input of the last advance that succeeded */
   double t_now;     /* s */
   /* guarded by `shared` */
   double *u_pending; /* m */
@@ -80,12 +82,13 @@ static int kiwi__live_open(kiwi_live *live, const kiwi_sim_options *sim,
   live->n = live->plant.n;
   live->m = live->plant.m;
   live->p = live->plant.p;
-  /* one block: u_active, u_pending, x_published, y_published */
-  live->u_active = calloc(2 * live->m + live->n + live->p + 1, sizeof(double));
+  /* one block: u_active, u_good, u_pending, x_published, y_published */
+  live->u_active = calloc(3 * live->m + live->n + live->p + 1, sizeof(double));
   if (live->u_active == NULL) {
     return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate the state", who);
   }
-  live->u_pending = live->u_active + live->m;
+  live->u_good = live->u_active + live->m;
+  live->u_pending = live->u_good + live->m;
   live->x_published = live->u_pending + live->m;
   live->y_published = live->x_published + live->n;
   if (live->n == 0) { /* a static gain: time passes, nothing integrates */
@@ -188,8 +191,8 @@ int kiwi_live_set_input(kiwi_live *live, const double *u, size_t m,
                       live == NULL ? "live" : "u");
   }
   if (m != live->m) {
-    return kiwi__fail(err, KIWI_ESIZE, "%s: %zu inputs given, the system has "
-                                       "%zu",
+    return kiwi__fail(err, KIWI_ECOUNT, "%s: %zu inputs given, the system has "
+                                        "%zu",
                       who, m, live->m);
   }
   for (size_t j = 0; j < m; ++j) {
@@ -252,6 +255,7 @@ int kiwi_live_advance(kiwi_live *live, double dt, kiwi_error *err) {
     if (!paused) {
       live->t_now += dt;
     }
+    memcpy(live->u_good, live->u_active, live->m * sizeof(double));
     kiwi__live_publish(live);
     pthread_mutex_unlock(&live->advancing);
     return KIWI_OK;
@@ -261,23 +265,38 @@ int kiwi_live_advance(kiwi_live *live, double dt, kiwi_error *err) {
     status = kiwi__fail(err, KIWI_ENUMERIC, "%s: CVodeReInit failed: %s", who,
                         live->cvode.message);
   }
-  if (status == KIWI_OK && !paused && dt > 0.0) {
-    double target = live->t_now + dt;
+  double target = live->t_now + dt;
+  /* an advance below the resolution of the clock (CVODE cannot step over
+   * less than a few ulps of t) or below the shortest time the library
+   * takes (KIWI_LTI_MIN_TS) moves the time, not the state: the change of
+   * the state over it is below rounding */
+  int tiny = dt < KIWI_LTI_MIN_TS ||
+             target - live->t_now <=
+                 8.0 * DBL_EPSILON * fmax(fabs(live->t_now), fabs(target));
+  if (status == KIWI_OK && !paused && dt > 0.0 && tiny) {
+    live->t_now = target;
+  } else if (status == KIWI_OK && !paused && dt > 0.0) {
     double reached = live->t_now;
     (void)CVodeSetStopTime(live->cvode.mem, target);
     int flag = kiwi__cvode_advance(&live->cvode, target, &reached);
     if (flag < 0) {
       status = kiwi__cvode_error(&live->cvode, flag, reached, who, err);
-      /* the last good state: what is published; restart from it */
+      /* back to the last good state (what is published) and the last
+       * input that integrated, unless a newer one is waiting */
       pthread_mutex_lock(&live->shared);
       memcpy(x, live->x_published, live->n * sizeof(double));
       live->t_now = live->t_published;
-      live->input_changed = 1;
-      memcpy(live->u_pending, live->u_active, live->m * sizeof(double));
+      if (!live->input_changed) {
+        memcpy(live->u_pending, live->u_good, live->m * sizeof(double));
+        live->input_changed = 1;
+      }
       pthread_mutex_unlock(&live->shared);
     } else {
       live->t_now = target;
     }
+  }
+  if (status == KIWI_OK) {
+    memcpy(live->u_good, live->u_active, live->m * sizeof(double));
   }
   if (status == KIWI_OK) {
     kiwi__live_publish(live);

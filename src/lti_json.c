@@ -36,6 +36,12 @@ static int kiwi__read_matrix(const kiwi__json *value, const char *name,
                           : kiwi__json_type_name(value->type));
   }
   size_t rows = value->count, cols = 0;
+  if (value->items == NULL && rows > 0) { /* numbers, not rows */
+    return kiwi__fail(err, KIWI_EPARSE,
+                      "%s:%zu: \"%s\": row 1: expected a non-empty array "
+                      "of numbers (got a number)",
+                      source, value->line, name);
+  }
   for (size_t i = 0; i < rows; ++i) {
     const kiwi__json *row = &value->items[i];
     if (row->type != KIWI__JSON_ARRAY || (row->count == 0 && !empty)) {
@@ -69,8 +75,9 @@ static int kiwi__read_matrix(const kiwi__json *value, const char *name,
   }
   for (size_t i = 0; i < rows; ++i) {
     for (size_t j = 0; j < cols; ++j) {
-      const kiwi__json *entry = &value->items[i].items[j];
-      if (entry->type != KIWI__JSON_NUMBER) {
+      const kiwi__json *entry = NULL;
+      if (!kiwi__json_element(&value->items[i], j, &out->data[i * cols + j],
+                              &entry)) {
         free(out->data);
         out->data = NULL;
         return kiwi__fail(err, KIWI_EPARSE,
@@ -79,7 +86,6 @@ static int kiwi__read_matrix(const kiwi__json *value, const char *name,
                           source, entry->line, name, i + 1, j + 1,
                           kiwi__json_type_name(entry->type));
       }
-      out->data[i * cols + j] = entry->number;
     }
   }
   out->rows = rows;
@@ -109,7 +115,8 @@ static int kiwi__read_names(kiwi_lti *sys, const kiwi__json *root,
   if (list == NULL) {
     return KIWI_OK;
   }
-  if (list->type != KIWI__JSON_ARRAY || list->count != count) {
+  if (list->type != KIWI__JSON_ARRAY || list->count != count ||
+      (count > 0 && list->items == NULL)) {
     return kiwi__fail(err, KIWI_EPARSE,
                       "%s:%zu: \"%s\": expected an array of %zu strings", source,
                       list->line, key, count);
@@ -282,7 +289,8 @@ int kiwi_lti_read_json(kiwi_lti **out, const char *text, size_t length,
   }
   source = source != NULL ? source : "<memory>";
   kiwi__json *root = NULL;
-  int status = kiwi__json_parse(text, length, source, &root, err);
+  int status = kiwi__json_parse(text, length, source, KIWI_LTI_MAX_DIM, &root,
+                                err);
   if (status == KIWI_OK) {
     status = kiwi__lti_from_tree(out, root, source, err);
   }

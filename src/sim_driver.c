@@ -246,14 +246,27 @@ static size_t kiwi__piece_row(const kiwi_input *in, double t) {
   return k;
 }
 
+/* KIWI_ESTOPPED for a callback that asked to stop (< 0), KIWI_EARG for one
+ * that gave a value that is not finite (-2 here). */
+static int kiwi__callback_failure(int callback_status, double t,
+                                  const char *who, kiwi_error *err) {
+  if (callback_status == -2) {
+    return kiwi__fail(err, KIWI_EARG,
+                      "%s: the input callback failed at t = %.17g s (a value "
+                      "is not finite)",
+                      who, t);
+  }
+  return kiwi__fail(err, KIWI_ESTOPPED,
+                    "%s: the input callback asked to stop at t = %.17g s (it "
+                    "returned %d)",
+                    who, t, callback_status);
+}
+
 static int kiwi__cvode_fail(kiwi__sim *s, long flag, double t, const char *who,
                             kiwi_error *err) {
   if (s->callback_status != 0) {
-    return kiwi__fail(err, KIWI_EARG,
-                      "%s: the input callback failed at t = %.17g s (%s)", who,
-                      s->callback_time,
-                      s->callback_status == -2 ? "a value is not finite"
-                                               : "it returned an error");
+    return kiwi__callback_failure(s->callback_status, s->callback_time, who,
+                                  err);
   }
   return kiwi__cvode_error(&s->cvode, flag, t, who, err);
 }
@@ -276,9 +289,7 @@ static int kiwi__static_outputs(const kiwi__plant *plant,
   int status = KIWI_OK;
   for (size_t k = 0; k < count; ++k) {
     if (kiwi__input(&s, t[k], 0, s.u) != 0) {
-      status = kiwi__fail(err, KIWI_EARG,
-                          "%s: the input callback failed at t = %.17g s", who,
-                          t[k]);
+      status = kiwi__callback_failure(s.callback_status, t[k], who, err);
       break;
     }
     plant->output(plant->model, NULL, s.u, y + k * plant->p);

@@ -189,7 +189,7 @@ static void bad_arguments(void **state) {
   double u[3] = {1, 2, (double)NAN};
   assert_int_equal(kiwi_live_set_input(live, u, 3, &err), KIWI_EARG);
   assert_message_has(err.message, "u[2] is not finite");
-  assert_int_equal(kiwi_live_set_input(live, u, 2, &err), KIWI_ESIZE);
+  assert_int_equal(kiwi_live_set_input(live, u, 2, &err), KIWI_ECOUNT);
   assert_message_has(err.message, "2 inputs given, the system has 3");
   assert_int_equal(kiwi_live_advance(live, -1.0, &err), KIWI_EARG);
   assert_message_has(err.message, "need a finite dt >= 0");
@@ -208,8 +208,49 @@ static void bad_arguments(void **state) {
   kiwi_lti_free(sys);
 }
 
+/* An input the model cannot integrate (1e308 V) fails that advance only:
+ * the simulation goes back to its last good state and input and goes on.
+ * An advance below the clock's resolution moves the time alone. */
+static void survives_bad_inputs(void **state) {
+  (void)state;
+  kiwi_lti *sys = kiwi_test_model(NULL);
+  kiwi_live *live = NULL;
+  kiwi_error err = KIWI_ERROR_INIT;
+  assert_int_equal(kiwi_live_create(&live, sys, NULL, &err), KIWI_OK);
+  const double good[3] = {1, 0, 0}, huge[3] = {1e308, 0, 0};
+  assert_int_equal(kiwi_live_set_input(live, good, 3, &err), KIWI_OK);
+  assert_int_equal(kiwi_live_advance(live, 0.01, &err), KIWI_OK);
+  double t = 0.0, y[12], before[12];
+  assert_int_equal(kiwi_live_read(live, &t, NULL, 0, before, 12, &err), KIWI_OK);
+  assert_int_equal(kiwi_live_set_input(live, huge, 3, &err), KIWI_OK);
+  assert_int_equal(kiwi_live_advance(live, 0.01, &err), KIWI_ENUMERIC);
+  assert_message_has(err.message, "kiwi_live_advance: CVODE");
+  assert_int_equal(kiwi_live_read(live, &t, NULL, 0, y, 12, &err), KIWI_OK);
+  assert_close(t, 0.01, 0);
+  assert_array_close(y, before, 12, 0.0);
+  /* on with the good input: the same as if 1e308 had never come */
+  int status = kiwi_live_advance(live, 0.01, &err);
+  if (status != KIWI_OK) {
+    print_error("%s\n", err.message);
+  }
+  assert_int_equal(status, KIWI_OK);
+  assert_int_equal(kiwi_live_read(live, &t, NULL, 0, y, 12, &err), KIWI_OK);
+  assert_close(t, 0.02, 1e-15);
+  assert_true(y[3] > before[3] && isfinite(y[3])); /* dphi_1 still rising */
+  /* too small to integrate: the time moves, nothing fails */
+  assert_int_equal(kiwi_live_advance(live, 1e-320, &err), KIWI_OK);
+  kiwi_live_free(live);
+  assert_int_equal(kiwi_live_create(&live, sys, NULL, &err), KIWI_OK);
+  assert_int_equal(kiwi_live_advance(live, 1e-320, &err), KIWI_OK);
+  assert_int_equal(kiwi_live_read(live, &t, NULL, 0, y, 12, &err), KIWI_OK);
+  assert_true(t == 1e-320);
+  kiwi_live_free(live);
+  kiwi_lti_free(sys);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
+      cmocka_unit_test(survives_bad_inputs),
       cmocka_unit_test(chunks_equal_batch),
       cmocka_unit_test(pause_resume_reset),
       cmocka_unit_test(producer_and_consumer),

@@ -160,6 +160,26 @@ static void wrong_shapes(void **state) {
              "\"inputs\"[1]: expected a string of at most 63 plain characters");
 }
 
+/* Valid numbers of any length: 1 and 200 zeros is 1e200. */
+static void long_numbers(void **state) {
+  (void)state;
+  char text[512], digits[202];
+  memset(digits, '0', 201);
+  digits[0] = '1';
+  digits[201] = '\0';
+  snprintf(text, sizeof text, "{\"A\": [[-%s]], \"B\": [[1]], \"C\": [[1]]}",
+           digits);
+  kiwi_lti *sys = NULL;
+  kiwi_error err = KIWI_ERROR_INIT;
+  int status = kiwi_lti_read_json(&sys, text, strlen(text), "s.json", &err);
+  if (status != KIWI_OK) {
+    print_error("%s\n", err.message);
+  }
+  assert_int_equal(status, KIWI_OK);
+  assert_close(kiwi_lti_data(sys, KIWI_LTI_A)[0] / -1e200, 1.0, 1e-15);
+  kiwi_lti_free(sys);
+}
+
 /* A static gain (no states) in every spelling: D alone, or empty A and B
  * with C empty or p empty rows, as kiwi model --format json writes it. */
 static void static_gains(void **state) {
@@ -198,7 +218,50 @@ static void too_large(void **state) {
     strcat(text, k ? ",0" : "0");
   }
   strcat(text, "]], \"B\": [[1]], \"C\": [[1]]}");
-  expect_str(text, "\"A\": 1 x 4097 is larger than 4096 x 4096");
+  expect_str(text, "s.json:1: an array of more than 4096 entries");
+  free(text);
+}
+
+/* 2 million one-element rows (8 MB): refused at the 4097th row while
+ * parsing, not after building a tree of 1.3 GB; and a text whose tree
+ * would take more than 16 times its size is refused by the budget. */
+static void memory_is_bounded(void **state) {
+  (void)state;
+  size_t rows = 2000000, size = 64 + rows * 4;
+  char *text = malloc(size);
+  assert_non_null(text);
+  char *at = text + sprintf(text, "{\"A\": [");
+  for (size_t k = 0; k < rows; ++k) {
+    memcpy(at, k ? ",[1]" : "[1] ", 4);
+    at += 4;
+  }
+  strcpy(at, "], \"B\": [[1]], \"C\": [[1]]}");
+  expect(text, strlen(text), "an array of more than 4096 entries");
+  /* nested empty arrays: 4096 x 300 nodes in 3.7 MB of text */
+  size_t outer = 300, inner = 4096;
+  char *deep = malloc(16 + outer * (inner * 3 + 4));
+  assert_non_null(deep);
+  at = deep;
+  *at++ = '[';
+  for (size_t i = 0; i < outer; ++i) {
+    *at++ = i ? ',' : '[';
+    if (i) {
+      *at++ = '[';
+    }
+    for (size_t k = 0; k < inner; ++k) {
+      memcpy(at, k ? ",[]" : "[] ", 3);
+      at += 3;
+    }
+    *at++ = ']';
+  }
+  *at++ = ']';
+  kiwi_lti *sys = NULL;
+  kiwi_error err = KIWI_ERROR_INIT;
+  assert_int_equal(kiwi_lti_read_json(&sys, deep, (size_t)(at - deep), "d.json",
+                                      &err),
+                   KIWI_EPARSE);
+  assert_message_has(err.message, "times the text's size");
+  free(deep);
   free(text);
 }
 
@@ -221,8 +284,10 @@ int main(void) {
       cmocka_unit_test(minimal_and_full),
       cmocka_unit_test(malformed_json),
       cmocka_unit_test(wrong_shapes),
+      cmocka_unit_test(long_numbers),
       cmocka_unit_test(static_gains),
       cmocka_unit_test(too_large),
+      cmocka_unit_test(memory_is_bounded),
       cmocka_unit_test(files),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -36,6 +36,20 @@ static kiwi_params *load(const char *relative) {
   return p;
 }
 
+/* The whole of a file of the source tree, NUL-terminated; free it. */
+static char *slurp_source(const char *relative) {
+  char path[1024];
+  snprintf(path, sizeof path, "%s/%s", KIWI_SOURCE_DIR, relative);
+  FILE *file = fopen(path, "rb");
+  assert_non_null(file);
+  char *text = calloc(1, 1 << 16);
+  assert_non_null(text);
+  size_t got = fread(text, 1, (1 << 16) - 1, file);
+  fclose(file);
+  text[got] = '\0';
+  return text;
+}
+
 /* Table A1, with the unit conversions of MODEL.md section 4. */
 static void ethon_is_table_a1(void **state) {
   (void)state;
@@ -124,6 +138,35 @@ static void other_units_and_layouts(void **state) {
   assert_close(get(p, "ke_3"), 0.003 * 60.0 / (2.0 * M_PI), 1e-15);
   assert_close(get(p, "n_2"), 1.0, 0); /* optional: default 1 */
   kiwi_params_free(p);
+}
+
+/* A value of any length: 200 digits after the point read as the number
+ * they are (0.0222 then zeros), not "out of range". */
+static void long_values(void **state) {
+  (void)state;
+  char *text = slurp_source("params/ethon.csv");
+  char *at = strstr(text, "kt_1,0.0222,");
+  assert_non_null(at);
+  size_t head = (size_t)(at - text);
+  size_t size = strlen(text) + 256;
+  char *longer = malloc(size);
+  assert_non_null(longer);
+  char zeros[201];
+  memset(zeros, '0', 200);
+  zeros[200] = '\0';
+  snprintf(longer, size, "%.*skt_1,0.0222%s,%s", (int)head, text, zeros,
+           at + strlen("kt_1,0.0222,"));
+  kiwi_params *p = NULL;
+  kiwi_error err = KIWI_ERROR_INIT;
+  int status = kiwi_params_parse(&p, longer, strlen(longer), "long.csv", &err);
+  if (status != KIWI_OK) {
+    print_error("%s\n", err.message);
+  }
+  assert_int_equal(status, KIWI_OK);
+  assert_close(get(p, "kt_1"), 0.0222, 0);
+  kiwi_params_free(p);
+  free(longer);
+  free(text);
 }
 
 /* Setting by name: SI values, other units, bounds; refused values leave the
@@ -223,6 +266,7 @@ int main(void) {
       cmocka_unit_test(ethon_file_equals_builtin),
       cmocka_unit_test(robotino_file),
       cmocka_unit_test(other_units_and_layouts),
+      cmocka_unit_test(long_values),
       cmocka_unit_test(set_and_get),
       cmocka_unit_test(copy_is_independent),
       cmocka_unit_test(name_table),

@@ -201,6 +201,12 @@ static int broken(double t, double *u, void *data) {
   return 0;
 }
 
+static int stopping(double t, double *u, void *data) {
+  (void)data;
+  u[0] = u[1] = u[2] = 1.0;
+  return t > 0.05 ? -3 : 0;
+}
+
 static void failures(void **state) {
   (void)state;
   kiwi_lti *sys = kiwi_test_model(NULL), *d = NULL;
@@ -217,6 +223,12 @@ static void failures(void **state) {
                    KIWI_EARG);
   assert_message_has(err.message, "the input callback failed at t = ");
   assert_message_has(err.message, "a value is not finite");
+  /* a callback that asks to stop is not a bad argument */
+  kiwi_input stop = {KIWI_INPUT_CALLBACK, NULL, NULL, 0, stopping, NULL, NULL, 0};
+  assert_int_equal(kiwi_simulate(sys, NULL, &stop, t, 3, NULL, y, NULL, &err),
+                   KIWI_ESTOPPED);
+  assert_message_has(err.message, "the input callback asked to stop at t = ");
+  assert_message_has(err.message, "(it returned -3)");
   const double unsorted[3] = {0.0, 0.2, 0.1};
   assert_int_equal(kiwi_simulate(sys, NULL, &in, unsorted, 3, NULL, y, NULL,
                                  &err),

@@ -20,6 +20,8 @@ static void status_texts(void **state) {
   assert_int_equal(KIWI_ESINGULAR, -6);
   assert_int_equal(KIWI_ENUMERIC, -7);
   assert_int_equal(KIWI_ESIZE, -8);
+  assert_int_equal(KIWI_ECOUNT, -9);
+  assert_int_equal(KIWI_ESTOPPED, -10);
   for (int s = KIWI_STATUS_LAST_; s <= 0; ++s) {
     assert_string_not_equal(kiwi_strerror(s), "unknown status");
   }

@@ -56,13 +56,19 @@ KIWI_EXPORT size_t kiwi_live_states(const kiwi_live *live);
 KIWI_EXPORT size_t kiwi_live_inputs(const kiwi_live *live);
 KIWI_EXPORT size_t kiwi_live_outputs(const kiwi_live *live);
 
-/* The input from now on: m finite values (V for the Kiwi model). */
+/* The input from now on: m finite values (V for the Kiwi model).
+ * KIWI_ECOUNT when m is not the system's number of inputs. */
 KIWI_EXPORT int kiwi_live_set_input(kiwi_live *live, const double *u,
                                     size_t m, kiwi_error *err);
 
 /* Advances the simulated time by dt >= 0 s (finite). While paused it
- * returns at once and the time stays. CVODE failures: KIWI_ENUMERIC with
- * CVODE's flag name; the simulation then stays at its last good state. */
+ * returns at once and the time stays. An advance below the clock's
+ * resolution (a few ulps of t) or below KIWI_LTI_MIN_TS moves the time and
+ * leaves the state, which could not change by more than rounding. CVODE failures (an input the
+ * model cannot integrate, 1e308 V say): KIWI_ENUMERIC with CVODE's flag
+ * name; the simulation then goes back to its last good state and to the
+ * last input that integrated (unless a newer one was set meanwhile), and
+ * the next advance goes on from there. */
 KIWI_EXPORT int kiwi_live_advance(kiwi_live *live, double dt,
                                   kiwi_error *err);
 

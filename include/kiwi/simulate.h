@@ -25,7 +25,8 @@ extern "C" {
 
 /* The input u(t) (m values) at time t (s) into u. Returns 0 on success,
  * > 0 for a recoverable failure (CVODE retries with a smaller step), < 0
- * to stop the simulation (KIWI_EARG, "the input callback failed"). */
+ * to stop the simulation (KIWI_ESTOPPED, "the input callback asked to
+ * stop"). A value that is not finite gives KIWI_EARG. */
 typedef int (*kiwi_input_fn)(double t, double *u, void *user_data);
 
 typedef enum kiwi_input_kind {

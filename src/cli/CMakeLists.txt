@@ -16,7 +16,10 @@ add_executable(kiwi_cli
   input_table.c
   number.c
   plot_gnuplot.c
-  print_system.c)
+  print_system.c
+  # the library's strict decimal reader, compiled in (its symbol is private)
+  ${PROJECT_SOURCE_DIR}/src/decimal.c)
+target_include_directories(kiwi_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
 set_target_properties(kiwi_cli PROPERTIES
   OUTPUT_NAME kiwi
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

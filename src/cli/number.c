@@ -1,14 +1,14 @@
 /*
- * One number from the command line or a table field: all of the text must
- * be a finite decimal (or C hexadecimal) floating-point number.
+ * One number from the command line, a table field or a live command: all
+ * of the text must be a finite decimal number, read by the library's
+ * strict, locale-independent parser (no hexadecimal, no "inf", no spaces),
+ * as every other reader reads numbers.
  */
-#include <math.h>
-#include <stdlib.h>
+#include <string.h>
 
 #include "cli.h"
+#include "decimal.h"
 
 int kiwi_cli_number(const char *text, double *value) {
-  char *end = NULL;
-  *value = strtod(text, &end);
-  return (end != text && *end == '\0' && isfinite(*value)) ? 0 : -1;
+  return kiwi__parse_decimal(text, strlen(text), value);
 }
