@@ -95,6 +95,7 @@ set(KIWI_SOURCES
   src/frequency.c
   src/transfer.c
   src/file_read.c
+  src/open_regular.c
   src/json.c
   src/kinematics.c
   src/lti.c

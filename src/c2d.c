@@ -27,6 +27,9 @@ const char *kiwi_c2d_method_name(kiwi_c2d_method method) {
 
 int kiwi_c2d_method_parse(const char *name, kiwi_c2d_method *method,
                           kiwi_error *err) {
+  if (method == NULL) {
+    return kiwi__fail(err, KIWI_EARG, "kiwi_c2d_method_parse: method is NULL");
+  }
   for (int k = 0; name != NULL && k < 8; ++k) {
     if (strcmp(name, kiwi__method_names[k]) == 0) {
       *method = (kiwi_c2d_method)k;

@@ -27,4 +27,14 @@ int kiwi__fail(kiwi_error *err, int status, const char *format, ...)
  * For quoting untrusted input in messages. Returns dst. */
 char *kiwi__quote(char *dst, size_t cap, const char *text, size_t length);
 
+/* Room for a file name in messages, bytes: a message (1023 bytes) keeps
+ * "NAME:LINE: PARAMETER: reason" whatever the name. */
+#define KIWI__NAME_ROOM 257
+
+/* A file name for messages into dst (cap >= 8 bytes, KIWI__NAME_ROOM
+ * usually): control bytes (a newline in a path) as '?', and a name longer
+ * than cap - 1 shortened in the middle with "...", so that its ends, the
+ * folder and the file, stay. Returns dst. */
+char *kiwi__display_name(char *dst, size_t cap, const char *name);
+
 #endif /* KIWI_SRC_ERROR_H */

@@ -10,22 +10,28 @@
 
 #include "error.h"
 #include "file_read.h"
+#include "open_regular.h"
 
 int kiwi__read_file(const char *path, size_t limit, const char *what,
                     char **text, size_t *length, kiwi_error *err) {
   *text = NULL;
   *length = 0;
-  FILE *file = fopen(path, "rb");
+  char name[KIWI__NAME_ROOM];
+  const char *shown = kiwi__display_name(name, sizeof name, path);
+  int not_regular = 0;
+  FILE *file = kiwi__open_regular(path, &not_regular);
   if (file == NULL) {
-    return kiwi__fail(err, KIWI_EIO, "%s: cannot open: %s", path,
-                      strerror(errno));
+    return not_regular ? kiwi__fail(err, KIWI_EIO, "%s: %s", shown,
+                                    KIWI__NOT_REGULAR)
+                       : kiwi__fail(err, KIWI_EIO, "%s: cannot open: %s", shown,
+                                    strerror(errno));
   }
   /* One byte more than the limit tells an over-long file from a full one. */
   size_t capacity = limit + 1;
   char *buffer = malloc(capacity);
   if (buffer == NULL) {
     fclose(file);
-    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate %zu bytes", path,
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate %zu bytes", shown,
                       capacity);
   }
   size_t got = fread(buffer, 1, capacity, file);
@@ -34,13 +40,13 @@ int kiwi__read_file(const char *path, size_t limit, const char *what,
   fclose(file);
   if (failed) {
     free(buffer);
-    return kiwi__fail(err, KIWI_EIO, "%s: cannot read: %s", path,
+    return kiwi__fail(err, KIWI_EIO, "%s: cannot read: %s", shown,
                       strerror(saved));
   }
   if (got > limit) {
     free(buffer);
     return kiwi__fail(err, KIWI_EPARSE, "%s: larger than %zu bytes: not a %s",
-                      path, limit, what);
+                      shown, limit, what);
   }
   *text = buffer;
   *length = got;

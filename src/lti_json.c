@@ -287,7 +287,9 @@ int kiwi_lti_read_json(kiwi_lti **out, const char *text, size_t length,
   if (text == NULL && length > 0) {
     return kiwi__fail(err, KIWI_EARG, "kiwi_lti_read_json: text is NULL");
   }
-  source = source != NULL ? source : "<memory>";
+  char name[KIWI__NAME_ROOM];
+  source = kiwi__display_name(name, sizeof name,
+                              source != NULL ? source : "<memory>");
   kiwi__json *root = NULL;
   int status = kiwi__json_parse(text, length, source, KIWI_LTI_MAX_DIM, &root,
                                 err);

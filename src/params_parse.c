@@ -231,7 +231,9 @@ int kiwi_params_parse(kiwi_params **out, const char *text, size_t length,
   }
   kiwi__reader r;
   memset(&r, 0, sizeof r);
-  r.source = source != NULL ? source : "<memory>";
+  char name[KIWI__NAME_ROOM];
+  r.source = kiwi__display_name(name, sizeof name,
+                                source != NULL ? source : "<memory>");
   r.err = err;
   r.params = malloc(sizeof *r.params);
   if (r.params == NULL) {

@@ -2,6 +2,7 @@
  * The real-time stepper and the batched one (see kiwi/stepper.h). The step
  * plan is made at creation; a step only reads it.
  */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -54,7 +55,7 @@ void kiwi_stepper_free(kiwi_stepper *st) {
 }
 
 void kiwi_stepper_reset(kiwi_stepper *st, const double *x0) {
-  for (size_t i = 0; i < st->plan.n; ++i) {
+  for (size_t i = 0; st != NULL && i < st->plan.n; ++i) {
     st->x[i] = x0 != NULL ? x0[i] : 0.0;
   }
 }
@@ -210,15 +211,24 @@ void kiwi_stepper_run(kiwi_stepper *st, const double *u, double *y,
   }
 }
 
-const double *kiwi_stepper_state(const kiwi_stepper *st) { return st->x; }
-size_t kiwi_stepper_states(const kiwi_stepper *st) { return st->plan.n; }
-size_t kiwi_stepper_inputs(const kiwi_stepper *st) { return st->plan.m; }
-size_t kiwi_stepper_outputs(const kiwi_stepper *st) { return st->plan.p; }
+const double *kiwi_stepper_state(const kiwi_stepper *st) {
+  return st != NULL ? st->x : NULL;
+}
+size_t kiwi_stepper_states(const kiwi_stepper *st) {
+  return st != NULL ? st->plan.n : 0;
+}
+size_t kiwi_stepper_inputs(const kiwi_stepper *st) {
+  return st != NULL ? st->plan.m : 0;
+}
+size_t kiwi_stepper_outputs(const kiwi_stepper *st) {
+  return st != NULL ? st->plan.p : 0;
+}
 
 struct kiwi_batch {
   kiwi__plan plan;
   size_t copies;
-  double *x, *next; /* n x copies each, swapped every step */
+  double *x;        /* n x copies: the state, at a fixed place */
+  double *next;     /* n x copies: the new state, copied into x */
   double *z;        /* (rows - n) x copies: the computed outputs */
 };
 
@@ -262,13 +272,15 @@ int kiwi_batch_create(kiwi_batch **out, const kiwi_lti *sys, size_t copies,
 void kiwi_batch_free(kiwi_batch *b) {
   if (b != NULL) {
     kiwi__plan_free(&b->plan);
-    free(b->x < b->next ? b->x : b->next);
+    free(b->x);
     free(b);
   }
 }
 
 void kiwi_batch_reset(kiwi_batch *b) {
-  memset(b->x, 0, b->plan.n * b->copies * sizeof(double));
+  if (b != NULL) {
+    memset(b->x, 0, b->plan.n * b->copies * sizeof(double));
+  }
 }
 
 void kiwi_batch_step(kiwi_batch *b, const double *u, double *y) {
@@ -298,10 +310,56 @@ void kiwi_batch_step(kiwi_batch *b, const double *u, double *y) {
              copies * sizeof(double));
     }
   }
-  double *swap = b->x;
-  b->x = b->next;
-  b->next = swap;
+  /* the state stays where kiwi_batch_state said it is */
+  memcpy(b->x, b->next, n * copies * sizeof(double));
 }
 
-double *kiwi_batch_state(kiwi_batch *b) { return b->x; }
-size_t kiwi_batch_copies(const kiwi_batch *b) { return b->copies; }
+double *kiwi_batch_state(kiwi_batch *b) { return b != NULL ? b->x : NULL; }
+size_t kiwi_batch_copies(const kiwi_batch *b) {
+  return b != NULL ? b->copies : 0;
+}
+
+/* The copy index and the state buffer's capacity, checked. */
+static int kiwi__batch_copy(const kiwi_batch *b, size_t copy, const void *x,
+                            size_t capacity, const char *who,
+                            kiwi_error *err) {
+  if (b == NULL || x == NULL) {
+    return kiwi__fail(err, KIWI_EARG, "%s: %s is NULL", who,
+                      b == NULL ? "batch" : "x");
+  }
+  if (copy >= b->copies) {
+    return kiwi__fail(err, KIWI_EARG, "%s: copy %zu of %zu", who, copy,
+                      b->copies);
+  }
+  if (capacity < b->plan.n) {
+    return kiwi__fail(err, KIWI_ESIZE, "%s: capacity %zu < n = %zu", who,
+                      capacity, b->plan.n);
+  }
+  return KIWI_OK;
+}
+
+int kiwi_batch_get_state(const kiwi_batch *b, size_t copy, double *x,
+                         size_t capacity, kiwi_error *err) {
+  int status = kiwi__batch_copy(b, copy, x, capacity, "kiwi_batch_get_state",
+                                err);
+  for (size_t i = 0; status == KIWI_OK && i < b->plan.n; ++i) {
+    x[i] = b->x[i * b->copies + copy];
+  }
+  return status;
+}
+
+int kiwi_batch_set_state(kiwi_batch *b, size_t copy, const double *x,
+                         size_t count, kiwi_error *err) {
+  int status = kiwi__batch_copy(b, copy, x, count, "kiwi_batch_set_state",
+                                err);
+  for (size_t i = 0; status == KIWI_OK && i < b->plan.n; ++i) {
+    if (!isfinite(x[i])) {
+      return kiwi__fail(err, KIWI_EARG,
+                        "kiwi_batch_set_state: x[%zu] is not finite", i);
+    }
+  }
+  for (size_t i = 0; status == KIWI_OK && i < b->plan.n; ++i) {
+    b->x[i * b->copies + copy] = x[i];
+  }
+  return status;
+}

@@ -95,6 +95,24 @@ static void params_round_trip(void **state) {
   assert_int_equal(r.status, 0);
   assert_message_has(r.out, "Parameters of the built-in MOGI Ethon");
   run_free(&r);
+  /* a path with a newline and a quote: the comment line stays one line,
+   * so the file reads back, and the name is shown escaped */
+  (void)system("cp '" KIWI_SOURCE_DIR "/params/ethon.csv' '" KIWI_TEST_TMP
+               "/odd\nna\"me.csv'");
+  r = kiwi("params --params \"$(printf '" KIWI_TEST_TMP
+           "/odd\\nna\"me.csv')\" --format csv");
+  assert_int_equal(r.status, 0);
+  assert_message_has(r.out, "odd\\x0ana\\x22me.csv, in SI units\n");
+  const char *path = scratch("odd_back.csv", r.out);
+  run_free(&r);
+  char args[1200];
+  snprintf(args, sizeof args, "model --params '%s' --format json", path);
+  a = kiwi(args);
+  b = kiwi("model --format json");
+  assert_int_equal(a.status, 0);
+  assert_string_equal(a.out, b.out);
+  run_free(&a);
+  run_free(&b);
 }
 
 /* A bad file: exit 2, a message naming file, line and parameter, no stdout. */

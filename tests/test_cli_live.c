@@ -58,7 +58,7 @@ static void changes_course(void **state) {
   }
   assert_true(straight > 0 && turning > 0);
   assert_message_has(r.err, "stdin line 2: unknown command 'steer'");
-  assert_message_has(r.err, "stdin line 3: x: want u and 3 finite numbers");
+  assert_message_has(r.err, "stdin line 3: not a finite number: 'x'");
   run_free(&r);
 }
 
@@ -101,11 +101,78 @@ static void pause_and_reset(void **state) {
   run_free(&r);
 }
 
+/* An input the model cannot integrate (1e308 V) is reported with its line
+ * and the run goes on from the state and input before it; NUL bytes,
+ * escape sequences and endless lines are reported, quoted, with their
+ * line numbers, which count newlines only. */
+static void survives_bad_lines(void **state) {
+  (void)state;
+  const double s = kiwi_slowdown();
+  char producer[512], args[64];
+  snprintf(producer, sizeof producer,
+           "echo 'u 1 0 0'; sleep %g; echo 'u 1e308 0 0'; sleep %g; "
+           "printf 'u 1 0 0\\000garbage\\n'; printf 'go\\033[31m\\r\\n'; "
+           "head -c 1100000 /dev/zero | tr '\\000' ' '; echo; "
+           "echo 'u 2 0 0'; sleep %g; echo quit",
+           0.3 * s, 0.3 * s, 0.3 * s);
+  snprintf(args, sizeof args, "live --rate 20 --t-end %g", 5.0 * s);
+  run r = kiwi_fed(producer, args);
+  assert_int_equal(r.status, 0);
+  assert_message_has(r.err, "stdin line 2: the model cannot integrate this "
+                            "input");
+  assert_message_has(r.err, "back to the input before it");
+  assert_message_has(r.err, "stdin line 3: a NUL byte (ignored)");
+  assert_message_has(r.err, "stdin line 4: unknown command 'go\\x1b[31m'");
+  assert_message_has(r.err, "stdin line 5: longer than 1048576 bytes");
+  static double t[2000], y[2000][12];
+  size_t count = rows(r.out, t, y, 2000);
+  for (size_t k = 0; k < count; ++k) {
+    for (size_t i = 0; i < 12; ++i) {
+      assert_true(isfinite(y[k][i]));
+    }
+  }
+  assert_true(y[count - 1][3] > 0.02); /* 2 V at the end: dphi_1 */
+  run_free(&r);
+}
+
+/* More inputs than the three of the Kiwi model: 100, through --system. */
+static void many_inputs(void **state) {
+  (void)state;
+  char json[4096] = "{\"A\": [[-1]], \"B\": [[", *at = json + strlen(json);
+  for (int k = 0; k < 100; ++k) {
+    at += sprintf(at, k ? ", 1" : "1");
+  }
+  strcpy(at, "]], \"C\": [[1]]}");
+  const char *path = scratch("many.json", json);
+  char producer[1024] = "printf 'u", args[1400];
+  at = producer + strlen(producer);
+  for (int k = 0; k < 100; ++k) {
+    at += sprintf(at, " 1");
+  }
+  strcpy(at, "\\n'");
+  snprintf(args, sizeof args, "live --system '%s' --rate 20 --speed 2 --t-end 0.6",
+           path);
+  run r = kiwi_fed(producer, args);
+  assert_int_equal(r.status, 0);
+  const char *last = strrchr(r.out, '\n');
+  assert_non_null(last);
+  while (last > r.out && last[-1] != '\n') {
+    --last;
+  }
+  double t = 0.0, y = 0.0;
+  assert_int_equal(sscanf(last, "%lf,%lf", &t, &y), 2);
+  assert_close(t, 0.6, 1e-12);
+  assert_true(y > 10.0); /* 100 (1 - e^-(t - t_u)) */
+  run_free(&r);
+}
+
 static void usage_errors(void **state) {
   (void)state;
   static const cli_case bad[] = {
       {"live --rate 0", "--rate needs a rate in Hz, > 0 and <= 1000, not '0'"},
-      {"live --speed -1", "--speed needs a factor > 0, not '-1'"},
+      {"live --speed -1", "--speed needs a factor from 1e-6 to 1e6, not '-1'"},
+      {"live --speed 1e-300", "--speed needs a factor from 1e-6 to 1e6"},
+      {"live --speed 1e7", "--speed needs a factor from 1e-6 to 1e6"},
       {"live --dt 0.1", "kiwi live has no --dt"},
       {"live --input x.csv", "kiwi live: unknown option '--input'"},
       {"live --saturation", "saturation needs the parameter V_supply > 0"},
@@ -118,6 +185,8 @@ int main(void) {
       cmocka_unit_test(changes_course),
       cmocka_unit_test(survives_closed_stdin),
       cmocka_unit_test(pause_and_reset),
+      cmocka_unit_test(survives_bad_lines),
+      cmocka_unit_test(many_inputs),
       cmocka_unit_test(usage_errors),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -8,6 +8,7 @@
  */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "cli_run.h"
 #include "test_util.h"
@@ -357,6 +358,96 @@ static void usage_errors_exit_2(void **state) {
   assert_cases_exit_2(bad, sizeof bad / sizeof bad[0]);
 }
 
+/* The last time printed by a CSV of `kiwi sim` / `kiwi step` (its first
+ * column, or the second for step). */
+static double last_time(const char *out, int column) {
+  const char *line = out + strlen(out);
+  while (line > out && line[-1] == '\n') {
+    --line;
+  }
+  while (line > out && line[-1] != '\n') {
+    --line;
+  }
+  if (column == 1) {
+    line = strchr(line, ',') + 1;
+  }
+  return strtod(line, NULL);
+}
+
+/* A step on a decimal table time with outputs on a decimal grid: one ulp
+ * apart (9 x 0.001 > 0.009), which is one event, for every way the
+ * program integrates it. */
+static void decimal_grids(void **state) {
+  (void)state;
+  const char *path = scratch("u.csv", "t,u_1,u_2,u_3\n0,0,0,0\n0.009,12,0,-12\n"
+                                      "0.05,0,0,0\n");
+  static const char *const ways[6] = {
+      "sim --dt 0.001", "sim --dt 0.001 --hold linear", "sim --dt 0.0005",
+      "sim --dt 0.001 --extended", "sim --dt 0.001 --t-end 0.05000000000000001",
+      "plot --kind path --dt 0.001 --output '" KIWI_TEST_TMP "/path.png'"};
+  for (int k = 0; k < 6; ++k) {
+    char args[1200];
+    snprintf(args, sizeof args, "%s --input '%s'", ways[k], path);
+    run r = kiwi(args);
+    if (r.status != 0) {
+      print_error("kiwi %s: %s\n", args, r.err);
+    }
+    assert_int_equal(r.status, 0);
+    run_free(&r);
+  }
+  /* one rule for the end of every grid: the last sample not after t_end,
+   * and t_end itself when a whole number of steps */
+  run r = kiwi("step --t-end 0.0025 --dt 0.001");
+  assert_close(last_time(r.out, 1), 0.002, 0);
+  run_free(&r);
+  r = kiwi("impulse --t-end 0.0014 --dt 0.001");
+  assert_close(last_time(r.out, 1), 0.001, 0);
+  run_free(&r);
+  r = kiwi("step --t-end 0.3 --dt 0.1");
+  assert_true(last_time(r.out, 1) == 0.3);
+  run_free(&r);
+  char args[1200];
+  snprintf(args, sizeof args, "sim --input '%s' --t-end 0.0025 --dt 0.001",
+           path);
+  r = kiwi(args);
+  assert_close(last_time(r.out, 0), 0.002, 0);
+  run_free(&r);
+}
+
+/* Tables read from standard input; tables that are not regular files, an
+ * endless line, escape sequences and CRs in fields, all with their line
+ * and quoted. */
+static void table_sources_and_limits(void **state) {
+  (void)state;
+  run r = kiwi_fed("printf 't,u_1,u_2,u_3\\n0,1,0,0\\n'",
+                   "sim --input - --t-end 0.002 --dt 0.001");
+  assert_int_equal(r.status, 0);
+  assert_message_has(r.out, "0.002,");
+  run_free(&r);
+  (void)system("rm -f '" KIWI_TEST_TMP "/fifo' && mkfifo '" KIWI_TEST_TMP
+               "/fifo'");
+  assert_exit_2("sim --input '" KIWI_TEST_TMP "/fifo'",
+                "fifo: not a regular file (a folder, a FIFO or a device)");
+  assert_exit_2("sim --input tests", "tests: not a regular file");
+  assert_exit_2("model --params '" KIWI_TEST_TMP "/fifo'", "not a regular file");
+  const char *escapes = scratch("escapes.csv",
+                                "t,u_1,u_2,u_3\n0,\033[31m,0,0\n");
+  char args[1200];
+  snprintf(args, sizeof args, "sim --input '%s'", escapes);
+  assert_exit_2(args, "escapes.csv:2: column 2: not a finite number: "
+                      "'\\x1b[31m'");
+  const char *cr = scratch("cr.csv", "t,u_1,u_2,u_3\n0,1,\r2,0\n");
+  snprintf(args, sizeof args, "sim --input '%s'", cr);
+  assert_exit_2(args, "cr.csv:2: column 3: not a finite number: '\\x0d2'");
+  assert_exit_2("sim --input - --system -", "standard input can be one file");
+  r = kiwi_fed("printf 't,u_1,u_2,u_3\\n0,'; head -c 1100000 /dev/zero | tr "
+               "'\\000' 1",
+               "sim --input -");
+  assert_int_equal(r.status, 2);
+  assert_message_has(r.err, "standard input:2: longer than 1048576 bytes");
+  run_free(&r);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(step_json_matches_exact),
@@ -368,6 +459,8 @@ int main(void) {
       cmocka_unit_test(sim_extended_pose),
       cmocka_unit_test(bad_tables_exit_2),
       cmocka_unit_test(usage_errors_exit_2),
+      cmocka_unit_test(decimal_grids),
+      cmocka_unit_test(table_sources_and_limits),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -4,6 +4,7 @@
  * that names the file, the line and the parameter; none crashes.
  */
 #include <stdlib.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "kiwi.h"
@@ -283,10 +284,26 @@ static void missing_file(void **state) {
   assert_null(p);
   assert_message_has(err.message,
                      "/nonexistent/robot.csv: cannot open: No such file");
-  /* a directory opens but does not read */
+  /* a folder, a FIFO (which would block an open until a writer came) or a
+   * device is not a parameter file */
   assert_int_equal(kiwi_params_load(&p, KIWI_SOURCE_DIR "/params", &err),
                    KIWI_EIO);
-  assert_message_has(err.message, "/params: cannot read");
+  assert_message_has(err.message, "/params: not a regular file");
+  char fifo[] = "/tmp/kiwi-fifo-XXXXXX";
+  int fd = mkstemp(fifo);
+  assert_true(fd >= 0);
+  close(fd);
+  remove(fifo);
+  assert_int_equal(mkfifo(fifo, 0600), 0);
+  assert_int_equal(kiwi_params_load(&p, fifo, &err), KIWI_EIO);
+  assert_message_has(err.message, "not a regular file (a folder, a FIFO or a "
+                                  "device)");
+  kiwi_lti *sys = NULL;
+  assert_int_equal(kiwi_lti_load_json(&sys, fifo, &err), KIWI_EIO);
+  assert_message_has(err.message, "not a regular file");
+  remove(fifo);
+  assert_int_equal(kiwi_params_load(&p, "/dev/zero", &err), KIWI_EIO);
+  assert_message_has(err.message, "/dev/zero: not a regular file");
 }
 
 static void oversized_file(void **state) {
@@ -307,6 +324,35 @@ static void oversized_file(void **state) {
   assert_int_equal(kiwi_params_load(&p, path, &err), KIWI_EPARSE);
   assert_message_has(err.message, "larger than 1048576 bytes");
   unlink(path);
+}
+
+/* A file name of 2000 bytes (and one with a newline): the message keeps
+ * ":LINE: NAME: reason" whole, shortening the name in the middle, and
+ * shows no control byte. */
+static void long_names_keep_the_reason(void **state) {
+  (void)state;
+  char name[2001];
+  memset(name, 'd', 2000);
+  memcpy(name, "/start/", 7);
+  memcpy(name + 2000 - 10, "/robot.csv", 10);
+  name[2000] = '\0';
+  const char *text = "name,value,unit,description\nl,0.294,m,\nbeta,60,deg,\n"
+                     "r,0.051,m,\nm_r,40,kg,\nR_r,0.27,m,\nL_1,-1,H,\n";
+  kiwi_params *p = NULL;
+  kiwi_error err = KIWI_ERROR_INIT;
+  assert_int_equal(kiwi_params_parse(&p, text, strlen(text), name, &err),
+                   KIWI_EPARAM);
+  assert_message_has(err.message, "/start/ddd");
+  assert_message_has(err.message, "ddd...ddd");
+  assert_message_has(err.message, "/robot.csv:7: L_1: must be > 0");
+  assert_true(strlen(err.message) < 400);
+  assert_int_equal(kiwi_params_parse(&p, text, strlen(text), "two\nlines.csv",
+                                     &err),
+                   KIWI_EPARAM);
+  assert_message_has(err.message, "two?lines.csv:7: L_1");
+  kiwi_lti *sys = NULL;
+  assert_int_equal(kiwi_lti_read_json(&sys, "[1]", 3, name, &err), KIWI_EPARSE);
+  assert_message_has(err.message, "/robot.csv:1: expected an object");
 }
 
 static void bad_arguments(void **state) {
@@ -334,6 +380,7 @@ int main(void) {
       cmocka_unit_test(missing_header),  cmocka_unit_test(binary_garbage),
       cmocka_unit_test(overlong_line),   cmocka_unit_test(missing_file),
       cmocka_unit_test(oversized_file),  cmocka_unit_test(bad_arguments),
+      cmocka_unit_test(long_names_keep_the_reason),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -233,6 +233,60 @@ static void batch_equals_steppers(void **state) {
   kiwi_lti_free(d);
 }
 
+/* A saved kiwi_batch_state pointer shows every step's state, and writes
+ * through it count (it used to go stale: two buffers swapped); one copy's
+ * state in and out; NULL handles are harmless. */
+static void batch_state_is_stable(void **state) {
+  (void)state;
+  kiwi_lti *d = ethon_zoh(1e-3);
+  enum { COPIES = 3 };
+  kiwi_batch *b = NULL;
+  kiwi_stepper *st = NULL;
+  assert_int_equal(kiwi_batch_create(&b, d, COPIES, NULL), KIWI_OK);
+  assert_int_equal(kiwi_stepper_create(&st, d, NULL), KIWI_OK);
+  double *x = kiwi_batch_state(b);
+  const double x0[9] = {0.1, 0, 0, 1, 2, 3, 0.5, 0, -0.5};
+  for (int i = 0; i < 9; ++i) {
+    x[i * COPIES + 1] = x0[i]; /* copy 1, through the saved pointer */
+  }
+  kiwi_stepper_reset(st, x0);
+  double u[3 * COPIES] = {0}, u1[3] = {0}, got[9];
+  for (int k = 0; k < 5; ++k) {
+    kiwi_batch_step(b, u, NULL);
+    kiwi_stepper_step(st, u1, NULL);
+    assert_true(kiwi_batch_state(b) == x);
+    for (int i = 0; i < 9; ++i) {
+      assert_close(x[i * COPIES + 1], kiwi_stepper_state(st)[i], 1e-14);
+    }
+  }
+  assert_int_equal(kiwi_batch_get_state(b, 1, got, 9, NULL), KIWI_OK);
+  assert_array_close(got, kiwi_stepper_state(st), 9, 1e-14);
+  assert_int_equal(kiwi_batch_set_state(b, 2, x0, 9, NULL), KIWI_OK);
+  assert_true(x[4 * COPIES + 2] == 2.0);
+  kiwi_error err = KIWI_ERROR_INIT;
+  assert_int_equal(kiwi_batch_get_state(b, 3, got, 9, &err), KIWI_EARG);
+  assert_message_has(err.message, "copy 3 of 3");
+  assert_int_equal(kiwi_batch_get_state(b, 0, got, 8, &err), KIWI_ESIZE);
+  const double bad[9] = {0, 0, 0, (double)NAN, 0, 0, 0, 0, 0};
+  assert_int_equal(kiwi_batch_set_state(b, 0, bad, 9, &err), KIWI_EARG);
+  assert_message_has(err.message, "x[3] is not finite");
+  /* NULL handles: accessors and resets return quietly */
+  kiwi_stepper_reset(NULL, NULL);
+  kiwi_batch_reset(NULL);
+  assert_null(kiwi_batch_state(NULL));
+  assert_int_equal(kiwi_batch_copies(NULL), 0);
+  assert_null(kiwi_stepper_state(NULL));
+  assert_int_equal(kiwi_stepper_states(NULL), 0);
+  assert_int_equal(kiwi_stepper_inputs(NULL), 0);
+  assert_int_equal(kiwi_stepper_outputs(NULL), 0);
+  assert_int_equal(kiwi_batch_get_state(NULL, 0, got, 9, &err), KIWI_EARG);
+  assert_int_equal(kiwi_c2d_method_parse("zoh", NULL, &err), KIWI_EARG);
+  assert_message_has(err.message, "method is NULL");
+  kiwi_stepper_free(st);
+  kiwi_batch_free(b);
+  kiwi_lti_free(d);
+}
+
 /* No allocation in kiwi_stepper_step, kiwi_stepper_run, kiwi_batch_step. */
 static void steps_do_not_allocate(void **state) {
   (void)state;
@@ -285,6 +339,7 @@ int main(void) {
       cmocka_unit_test(kiwi_responses),
       cmocka_unit_test(dlsim_matches_stepper),
       cmocka_unit_test(batch_equals_steppers),
+      cmocka_unit_test(batch_state_is_stable),
       cmocka_unit_test(steps_do_not_allocate),
       cmocka_unit_test(bad_arguments),
   };

@@ -41,7 +41,7 @@ KIWI_EXPORT int kiwi_stepper_create(kiwi_stepper **out, const kiwi_lti *sys,
 /* Releases a stepper. NULL is a no-op. */
 KIWI_EXPORT void kiwi_stepper_free(kiwi_stepper *stepper);
 
-/* Sets the state to x0 (n values; NULL: zero). */
+/* Sets the state to x0 (n values; NULL: zero). NULL stepper: no-op. */
 KIWI_EXPORT void kiwi_stepper_reset(kiwi_stepper *stepper, const double *x0);
 
 /*
@@ -56,7 +56,9 @@ KIWI_EXPORT void kiwi_stepper_step(kiwi_stepper *stepper, const double *u,
 KIWI_EXPORT void kiwi_stepper_run(kiwi_stepper *stepper, const double *u,
                                   double *y, size_t steps);
 
-/* The current state x[k] (n values), owned by the stepper. */
+/* The current state x[k] (n values), owned by the stepper; the pointer
+ * stays valid, and shows the state after each step, until the stepper is
+ * freed. NULL for a NULL stepper (and the sizes below 0). */
 KIWI_EXPORT const double *kiwi_stepper_state(const kiwi_stepper *stepper);
 
 /* Sizes of the system stepped. */
@@ -73,7 +75,7 @@ KIWI_EXPORT int kiwi_batch_create(kiwi_batch **out, const kiwi_lti *sys,
 /* Releases a batch. NULL is a no-op. */
 KIWI_EXPORT void kiwi_batch_free(kiwi_batch *batch);
 
-/* Sets every state to zero. */
+/* Sets every state to zero. NULL: no-op. */
 KIWI_EXPORT void kiwi_batch_reset(kiwi_batch *batch);
 
 /*
@@ -84,11 +86,23 @@ KIWI_EXPORT void kiwi_batch_reset(kiwi_batch *batch);
 KIWI_EXPORT void kiwi_batch_step(kiwi_batch *batch, const double *u,
                                  double *y);
 
-/* The states, n x copies values: x[i * copies + c] is state i of copy c. */
+/* The states, n x copies values: x[i * copies + c] is state i of copy c.
+ * The pointer stays valid, and shows the states after each step, until
+ * the batch is freed; writes through it set the states. NULL for NULL. */
 KIWI_EXPORT double *kiwi_batch_state(kiwi_batch *batch);
 
-/* Number of copies. */
+/* Number of copies; 0 for NULL. */
 KIWI_EXPORT size_t kiwi_batch_copies(const kiwi_batch *batch);
+
+/* The state of one copy (n values into x, capacity doubles). */
+KIWI_EXPORT int kiwi_batch_get_state(const kiwi_batch *batch, size_t copy,
+                                     double *x, size_t capacity,
+                                     kiwi_error *err);
+
+/* Sets the state of one copy to x (count >= n values, finite). */
+KIWI_EXPORT int kiwi_batch_set_state(kiwi_batch *batch, size_t copy,
+                                     const double *x, size_t count,
+                                     kiwi_error *err);
 
 /* ---- responses of a discrete system ------------------------------------ */
 

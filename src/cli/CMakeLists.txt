@@ -17,8 +17,11 @@ add_executable(kiwi_cli
   number.c
   plot_gnuplot.c
   print_system.c
-  # the library's strict decimal reader, compiled in (its symbol is private)
-  ${PROJECT_SOURCE_DIR}/src/decimal.c)
+  quote.c
+  # the library's strict decimal reader and regular-file opening, compiled
+  # in (their symbols are private to the library)
+  ${PROJECT_SOURCE_DIR}/src/decimal.c
+  ${PROJECT_SOURCE_DIR}/src/open_regular.c)
 target_include_directories(kiwi_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
 set_target_properties(kiwi_cli PROPERTIES
   OUTPUT_NAME kiwi

@@ -57,6 +57,8 @@ typedef struct kiwi_cli_options {
   const char *inputs, *outputs;     /* --inputs, --outputs: name lists */
   int has_speed, has_rate;
   int help;
+  /* the model's and the input table's names as shown (kiwi_cli_escape) */
+  char source_text[600], input_text[600];
 } kiwi_cli_options;
 
 /* One command: its name, a line of summary, its help text and its body. */
@@ -197,6 +199,17 @@ int kiwi_cli_finish(void);
 /* JSON string (with quotes) for plain text; escapes what JSON needs. */
 void kiwi_cli_json_string(FILE *out, const char *text);
 
+/* Untrusted bytes for a message, in single quotes: printable ASCII as it
+ * is, anything else (control bytes, escape sequences, a CR, a quote or a
+ * backslash) as \xNN, cut with "..." to fit capacity bytes (>= 8). */
+char *kiwi_cli_quote(char *dst, size_t capacity, const char *text,
+                     size_t length);
+
+/* The same without the quotes, for a file name shown in a header, a plot
+ * title or a comment line: nothing in it can end the line, the quoted
+ * gnuplot string or the terminal's state. */
+char *kiwi_cli_escape(char *dst, size_t capacity, const char *text);
+
 /* A number in JSON: %.17g; an infinity as the string "inf" or "-inf"
  * (JSON has none), a NaN as null. */
 void kiwi_cli_json_number(FILE *out, double value);
@@ -224,9 +237,14 @@ void kiwi_cli_print_matrix(FILE *out, kiwi_cli_format format, char label,
                            const kiwi_lti *sys, kiwi_lti_signal row_kind,
                            kiwi_lti_signal col_kind);
 
+/* Limits of an input table: rows, and bytes a line. */
+#define KIWI_CLI_TABLE_MAX_ROWS 10000000u
+#define KIWI_CLI_TABLE_MAX_LINE (1u << 20)
+
 /*
  * An input table: a CSV file with a header row (t and one name per input)
- * and rows of `columns` numbers, times strictly increasing. On success
+ * and rows of `columns` numbers, times strictly increasing; `path` a
+ * regular file, or "-" for standard input. On success
  * *times (count values, s) and *values (count x (columns - 1), row-major)
  * are malloc'd for the caller to free. On failure prints
  * "kiwi: FILE:LINE: what was wrong" and returns the exit status.

@@ -35,10 +35,14 @@ static const char kiwi_cli_live_usage[] =
     "  reset        back to rest at t = 0 with zero inputs\n"
     "  quit         end the run\n"
     "\n"
-    "A bad line gets a message on stderr and the run goes on; so does a\n"
+    "A bad line (not a command, a wrong count or a number that is not\n"
+    "finite, a NUL byte, more than 1 MiB) gets a message on stderr naming\n"
+    "its line and the run goes on; so does an input the model cannot\n"
+    "integrate (the run goes back to the state and input before it), and a\n"
     "closed standard input.\n"
     "\n"
-    "  --speed S   simulated seconds per wall-clock second (default 1)\n"
+    "  --speed S   simulated seconds per wall-clock second, 1e-6 to 1e6\n"
+    "              (default 1)\n"
     "  --rate HZ   output lines per wall-clock second (default 10, <= 1000)\n"
     "  --t-end T   end when the simulated time reaches T s (default: at quit)\n"
     "  --rtol R    CVODE's relative tolerance (default 1e-9)\n"
@@ -48,14 +52,29 @@ static const char kiwi_cli_live_usage[] =
     "\n"
     "Exit status: 0 success, 1 numerical failure, 2 bad usage.\n";
 
+/* Longest command line read, bytes (a u line of 4096 inputs fits). */
+#define KIWI_CLI_LIVE_MAX_LINE (1u << 20)
+
 typedef struct kiwi_cli_live_run {
   kiwi_live *live;
   size_t m;
+  double *u;                /* m values: the reader's */
   atomic_int quit;          /* set by the reader: end the run */
   atomic_int reader_done;   /* the reader has returned */
+  atomic_long input_line;   /* the line of the last input set */
 } kiwi_cli_live_run;
 
-/* One command line; messages name the line. */
+/* Reports a bad line, its bytes quoted. */
+static void kiwi_cli_live_bad(long number, const char *what, const char *text,
+                              size_t length) {
+  char quoted[80];
+  fprintf(stderr, "kiwi live: stdin line %ld: %s%s%s\n", number, what,
+          text != NULL ? " " : "",
+          text != NULL ? kiwi_cli_quote(quoted, sizeof quoted, text, length)
+                       : "");
+}
+
+/* One command line (NUL-terminated, no NUL inside); messages name it. */
 static void kiwi_cli_live_command(kiwi_cli_live_run *run, char *line,
                                   long number) {
   char *save = NULL;
@@ -64,23 +83,28 @@ static void kiwi_cli_live_command(kiwi_cli_live_run *run, char *line,
     return;
   }
   if (strcmp(word, "u") == 0) {
-    double u[64];
     size_t count = 0;
     char *value;
     while ((value = strtok_r(NULL, " \t\r\n", &save)) != NULL) {
-      if (count == run->m || count == 64 ||
-          kiwi_cli_number(value, &u[count]) != 0) {
+      if (count == run->m) {
         fprintf(stderr,
-                "kiwi live: stdin line %ld: %s: want u and %zu finite "
+                "kiwi live: stdin line %ld: too many values: want u and %zu "
                 "numbers\n",
-                number, count == run->m ? "too many values" : value, run->m);
+                number, run->m);
+        return;
+      }
+      if (kiwi_cli_number(value, &run->u[count]) != 0) {
+        kiwi_cli_live_bad(number, "not a finite number:", value,
+                          strlen(value));
         return;
       }
       ++count;
     }
     kiwi_error err = KIWI_ERROR_INIT;
-    if (kiwi_live_set_input(run->live, u, count, &err) != KIWI_OK) {
+    if (kiwi_live_set_input(run->live, run->u, count, &err) != KIWI_OK) {
       fprintf(stderr, "kiwi live: stdin line %ld: %s\n", number, err.message);
+    } else {
+      atomic_store(&run->input_line, number);
     }
     return;
   }
@@ -102,29 +126,74 @@ static void kiwi_cli_live_command(kiwi_cli_live_run *run, char *line,
       return;
     }
   }
+  char quoted[80];
   fprintf(stderr,
-          "kiwi live: stdin line %ld: unknown command '%.40s' (want u U1 .. "
-          "U%zu, pause, resume, reset or quit)\n",
-          number, word, run->m);
+          "kiwi live: stdin line %ld: unknown command %s (want u U1 .. U%zu, "
+          "pause, resume, reset or quit)\n",
+          number, kiwi_cli_quote(quoted, sizeof quoted, word, strlen(word)),
+          run->m);
+}
+
+/* The next line of stdin into *line (grown as needed, at most
+ * KIWI_CLI_LIVE_MAX_LINE bytes kept), its end removed. Returns its length,
+ * -1 at the end of the input, -2 when it was longer than the limit (the
+ * rest is skipped), -3 when it holds a NUL byte, -4 out of memory. A line
+ * ends at '\n' only, so line numbers count what an editor shows. */
+static long kiwi_cli_live_line(char **line, size_t *capacity) {
+  size_t length = 0;
+  int c = getchar(), nul = 0, long_line = 0;
+  if (c == EOF) {
+    return -1;
+  }
+  for (; c != EOF && c != '\n'; c = getchar()) {
+    nul |= c == '\0';
+    if (length + 1 >= KIWI_CLI_LIVE_MAX_LINE) {
+      long_line = 1;
+      continue;
+    }
+    if (length + 1 >= *capacity) {
+      size_t grown = *capacity == 0 ? 256 : 2 * *capacity;
+      char *bigger = realloc(*line, grown);
+      if (bigger == NULL) {
+        return -4;
+      }
+      *line = bigger;
+      *capacity = grown;
+    }
+    (*line)[length++] = (char)c;
+  }
+  if (*line == NULL) {
+    *line = malloc(1);
+    *capacity = 1;
+    if (*line == NULL) {
+      return -4;
+    }
+  }
+  (*line)[length] = '\0';
+  return long_line ? -2 : (nul ? -3 : (long)length);
 }
 
 static void *kiwi_cli_live_reader(void *arg) {
   kiwi_cli_live_run *run = arg;
-  char line[4096];
-  long number = 0;
-  while (!atomic_load(&run->quit) && fgets(line, sizeof line, stdin) != NULL) {
+  char *line = NULL;
+  size_t capacity = 0;
+  long number = 0, length = 0;
+  while (!atomic_load(&run->quit) &&
+         (length = kiwi_cli_live_line(&line, &capacity)) != -1) {
     ++number;
-    size_t length = strlen(line);
-    if (length == sizeof line - 1 && line[length - 1] != '\n') {
-      int c;
-      while ((c = getchar()) != EOF && c != '\n') {
-      }
-      fprintf(stderr, "kiwi live: stdin line %ld: longer than %zu bytes\n",
-              number, sizeof line - 2);
-      continue;
+    if (length == -2) {
+      fprintf(stderr, "kiwi live: stdin line %ld: longer than %u bytes\n",
+              number, KIWI_CLI_LIVE_MAX_LINE);
+    } else if (length == -3) {
+      fprintf(stderr, "kiwi live: stdin line %ld: a NUL byte (ignored)\n",
+              number);
+    } else if (length == -4) {
+      fprintf(stderr, "kiwi live: stdin line %ld: out of memory\n", number);
+    } else {
+      kiwi_cli_live_command(run, line, number);
     }
-    kiwi_cli_live_command(run, line, number);
   }
+  free(line);
   if (!atomic_load(&run->quit)) {
     fputs("kiwi live: standard input closed; running on (--t-end or a "
           "signal ends it)\n",
@@ -170,6 +239,15 @@ static int kiwi_cli_live_loop(const kiwi_cli_options *options,
       dt = fmin(dt, options->t_end - t); /* land on --t-end exactly */
     }
     status = kiwi_live_advance(run->live, fmax(dt, 0.0), err);
+    if (status == KIWI_ENUMERIC) {
+      /* the library went back to the last good state and input: say which
+       * line it was and go on */
+      fprintf(stderr,
+              "kiwi live: stdin line %ld: the model cannot integrate this "
+              "input (%s); back to the input before it\n",
+              atomic_load(&run->input_line), err->message);
+      status = KIWI_OK;
+    }
     if (status == KIWI_OK) {
       status = kiwi_live_read(run->live, &t, NULL, 0, y, p, err);
     }
@@ -212,6 +290,7 @@ static int kiwi_cli_live_run_command(const kiwi_cli_options *options) {
   memset(&run, 0, sizeof run);
   atomic_init(&run.quit, 0);
   atomic_init(&run.reader_done, 0);
+  atomic_init(&run.input_line, 0);
   int status = kiwi_cli_load_simulated(options, &sys, &params, &err);
   if (status == KIWI_OK) {
     status = kiwi_cli_live_create(options, sys, params, &run.live, &err);
@@ -221,7 +300,8 @@ static int kiwi_cli_live_run_command(const kiwi_cli_options *options) {
   if (status == KIWI_OK) {
     run.m = kiwi_live_inputs(run.live);
     p = kiwi_live_outputs(run.live);
-    y = malloc((p + 1) * sizeof(double));
+    y = malloc((p + run.m + 1) * sizeof(double));
+    run.u = y + p;
     if (y == NULL) {
       status = kiwi_cli_error(&err, KIWI_ENOMEM, "cannot allocate outputs");
     }

@@ -333,7 +333,7 @@ static int kiwi_cli_plot_path(const kiwi_cli_options *given) {
   if (status == KIWI_OK) {
     fprintf(gp, "set title 'Path of %s, driven by %s'\nset size ratio -1\n"
                 "set xlabel 'x (m)'\nset ylabel 'y (m)'\n$data << EOD\n",
-            kiwi_cli_source(&options), options.input_path);
+            kiwi_cli_source(&options), options.input_text);
     for (size_t k = 0; k < run.count; ++k) {
       const double *pose = run.y + k * run.p + run.p - 3;
       fprintf(gp, "%.10g %.10g %.10g\n", pose[0], pose[1], run.t[k]);

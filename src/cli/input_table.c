@@ -3,7 +3,10 @@
  *     t,u_1,u_2,u_3
  * then one row per sample time. Blank lines and lines starting with '#'
  * are skipped; CR-LF line ends are accepted. Every refusal names the file
- * and the line, so that a user can go straight to it.
+ * and the line, so that a user can go straight to it, and quotes what it
+ * refuses with its control bytes escaped. A table is a regular file or
+ * standard input ("-"), of at most KIWI_CLI_TABLE_MAX_ROWS rows of at most
+ * KIWI_CLI_TABLE_MAX_LINE bytes; reading is linear in its size.
  */
 #include <errno.h>
 #include <stdio.h>
@@ -11,6 +14,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "open_regular.h"
 
 /* A growing buffer of doubles. */
 typedef struct kiwi_cli_doubles {
@@ -34,16 +38,20 @@ static int kiwi_cli_push(kiwi_cli_doubles *v, double value) {
 
 /* One line (without its end) into *line; returns its length, or -1 at the
  * end of the file, -2 when out of memory, -3 for a NUL byte (which would
- * silently cut the line short). */
+ * silently cut the line short), -4 for a line longer than
+ * KIWI_CLI_TABLE_MAX_LINE. */
 static long kiwi_cli_getline(FILE *file, char **line, size_t *capacity) {
   size_t length = 0;
-  int c = fgetc(file);
+  int c = getc(file);
   if (c == EOF) {
     return -1;
   }
-  for (; c != EOF && c != '\n'; c = fgetc(file)) {
+  for (; c != EOF && c != '\n'; c = getc(file)) {
     if (c == '\0') {
       return -3;
+    }
+    if (length >= KIWI_CLI_TABLE_MAX_LINE) {
+      return -4;
     }
     if (length + 1 >= *capacity) {
       size_t grown = *capacity == 0 ? 256 : 2 * *capacity;
@@ -113,8 +121,10 @@ static int kiwi_cli_table_row(const char *path, long number, char *line,
     char *text = kiwi_cli_trim(field);
     double value = 0.0;
     if (kiwi_cli_number(text, &value) != 0) {
-      fprintf(stderr, "kiwi: %s:%ld: column %zu: not a finite number: '%s'\n",
-              path, number, column + 1, text);
+      char quoted[64];
+      fprintf(stderr, "kiwi: %s:%ld: column %zu: not a finite number: %s\n",
+              path, number, column + 1,
+              kiwi_cli_quote(quoted, sizeof quoted, text, strlen(text)));
       return KIWI_EXIT_USAGE;
     }
     if (column == 0 && times->size > 0 &&
@@ -145,10 +155,12 @@ static int kiwi_cli_table_header(const char *path, long number, char *line,
   }
   const char *first = kiwi_cli_trim(line);
   if (strcmp(first, "t") != 0) {
+    char quoted[64];
     fprintf(stderr,
             "kiwi: %s:%ld: the header row starts with t (the time in s), "
-            "not '%s'\n",
-            path, number, first);
+            "not %s\n",
+            path, number,
+            kiwi_cli_quote(quoted, sizeof quoted, first, strlen(first)));
     return KIWI_EXIT_USAGE;
   }
   if (fields != columns) {
@@ -163,14 +175,20 @@ static int kiwi_cli_table_header(const char *path, long number, char *line,
 
 int kiwi_cli_read_table(const char *path, size_t columns, double **times,
                         double **values, size_t *count) {
-  FILE *file = fopen(path, "r");
+  int stdin_table = strcmp(path, "-") == 0, not_regular = 0;
+  FILE *file = stdin_table ? stdin : kiwi__open_regular(path, &not_regular);
   if (file == NULL) {
-    fprintf(stderr, "kiwi: %s: cannot open: %s\n", path, strerror(errno));
+    fprintf(stderr, "kiwi: %s: %s%s\n", path,
+            not_regular ? KIWI__NOT_REGULAR : "cannot open: ",
+            not_regular ? "" : strerror(errno));
     return KIWI_EXIT_USAGE;
   }
-  int status = kiwi_cli_read_table_stream(file, path, columns, times, values,
-                                          count);
-  fclose(file);
+  int status = kiwi_cli_read_table_stream(
+      file, stdin_table ? "standard input" : path, columns, times, values,
+      count);
+  if (!stdin_table) {
+    fclose(file);
+  }
   return status;
 }
 
@@ -191,6 +209,10 @@ int kiwi_cli_read_table_stream(FILE *file, const char *path, size_t columns,
     if (!header_seen) {
       status = kiwi_cli_table_header(path, number, line, columns);
       header_seen = 1;
+    } else if (t.size == KIWI_CLI_TABLE_MAX_ROWS) {
+      fprintf(stderr, "kiwi: %s:%ld: more than %u rows\n", path, number,
+              KIWI_CLI_TABLE_MAX_ROWS);
+      status = KIWI_EXIT_USAGE;
     } else {
       status = kiwi_cli_table_row(path, number, line, columns, &t, &u,
                                   &previous_line);
@@ -199,6 +221,11 @@ int kiwi_cli_read_table_stream(FILE *file, const char *path, size_t columns,
   if (status == KIWI_EXIT_OK && length == -3) {
     fprintf(stderr, "kiwi: %s:%ld: a NUL byte (is this a text file?)\n",
             path, number + 1);
+    status = KIWI_EXIT_USAGE;
+  }
+  if (status == KIWI_EXIT_OK && length == -4) {
+    fprintf(stderr, "kiwi: %s:%ld: longer than %u bytes\n", path, number + 1,
+            KIWI_CLI_TABLE_MAX_LINE);
     status = KIWI_EXIT_USAGE;
   }
   if (status == KIWI_EXIT_OK && length == -2) {

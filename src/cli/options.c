@@ -181,8 +181,13 @@ static int kiwi_cli_set(const kiwi_cli_command *command, kiwi_cli_kind kind,
     options->input_path = value;
     return -1;
   case KIWI_KIND_SPEED:
-    if (kiwi_cli_number(value, &number) != 0 || number <= 0.0) {
-      return kiwi_cli_usage_error(command, "--speed needs a factor > 0, not",
+    /* beyond these the simulated step per output line is below the clock's
+     * resolution or far above any sampling of the model */
+    if (kiwi_cli_number(value, &number) != 0 || number < 1e-6 ||
+        number > 1e6) {
+      return kiwi_cli_usage_error(command,
+                                  "--speed needs a factor from 1e-6 to 1e6, "
+                                  "not",
                                   value);
     }
     options->speed = number;
@@ -247,6 +252,22 @@ static int kiwi_cli_check(const kiwi_cli_command *command,
                                          "not both:",
                                 "--system");
   }
+  const char *model = options->system_path != NULL ? options->system_path
+                                                   : options->params_path;
+  int model_stdin = model != NULL && strcmp(model, "-") == 0;
+  if (model_stdin && options->input_path != NULL &&
+      strcmp(options->input_path, "-") == 0) {
+    return kiwi_cli_usage_error(command,
+                                "standard input can be one file only, not "
+                                "both the model and",
+                                "--input -");
+  }
+  if (model_stdin && (command->options & KIWI_OPT_LIVE)) {
+    return kiwi_cli_usage_error(command,
+                                "kiwi live reads its commands from standard "
+                                "input; give the model as a file, not",
+                                "-");
+  }
   int range = seen[KIWI_KIND_W_MIN] || seen[KIWI_KIND_W_MAX];
   if (options->w_list != NULL && (range || options->has_points)) {
     return kiwi_cli_usage_error(command,
@@ -288,6 +309,21 @@ static int kiwi_cli_check(const kiwi_cli_command *command,
                                 "--w-min");
   }
   return -1;
+}
+
+/* The names the options show, escaped once (see kiwi_cli_escape). */
+static void kiwi_cli_name_sources(kiwi_cli_options *options) {
+  const char *path = options->system_path != NULL ? options->system_path
+                                                  : options->params_path;
+  const char *shown = path == NULL ? "the built-in MOGI Ethon"
+                      : strcmp(path, "-") == 0 ? "standard input"
+                                               : path;
+  kiwi_cli_escape(options->source_text, sizeof options->source_text, shown);
+  const char *input = options->input_path;
+  kiwi_cli_escape(options->input_text, sizeof options->input_text,
+                  input == NULL ? "" : strcmp(input, "-") == 0
+                                           ? "standard input"
+                                           : input);
 }
 
 int kiwi_cli_parse(const kiwi_cli_command *command, int argc, char **argv,
@@ -343,6 +379,7 @@ int kiwi_cli_parse(const kiwi_cli_command *command, int argc, char **argv,
     }
   }
   options->has_range = seen[KIWI_KIND_W_MIN];
+  kiwi_cli_name_sources(options);
   return kiwi_cli_check(command, options, seen);
 }
 
@@ -364,16 +401,61 @@ int kiwi_cli_fail(const kiwi_error *err, int status) {
              : KIWI_EXIT_USAGE;
 }
 
+/* All of standard input, at most `limit` bytes, malloc'd into *text. */
+static int kiwi_cli_read_stdin(size_t limit, const char *what, char **text,
+                               size_t *length, kiwi_error *err) {
+  *text = malloc(limit + 1);
+  if (*text == NULL) {
+    return kiwi_cli_error(err, KIWI_ENOMEM, "cannot allocate %zu bytes",
+                          limit + 1);
+  }
+  *length = fread(*text, 1, limit + 1, stdin);
+  if (ferror(stdin)) {
+    free(*text);
+    return kiwi_cli_error(err, KIWI_EIO, "standard input: cannot read");
+  }
+  if (*length > limit) {
+    free(*text);
+    return kiwi_cli_error(err, KIWI_EPARSE,
+                          "standard input: larger than %zu bytes: not a %s",
+                          limit, what);
+  }
+  return KIWI_OK;
+}
+
 int kiwi_cli_load_params(const kiwi_cli_options *options, kiwi_params **out,
                          kiwi_error *err) {
   if (options->params_path == NULL) {
     return kiwi_params_create_ethon(out, err);
+  }
+  if (strcmp(options->params_path, "-") == 0) {
+    char *text = NULL;
+    size_t length = 0;
+    int status = kiwi_cli_read_stdin(KIWI_PARAMS_MAX_FILE_SIZE,
+                                     "parameter file", &text, &length, err);
+    if (status == KIWI_OK) {
+      status = kiwi_params_parse(out, text, length, "standard input", err);
+      free(text);
+    }
+    return status;
   }
   return kiwi_params_load(out, options->params_path, err);
 }
 
 int kiwi_cli_load_system(const kiwi_cli_options *options, kiwi_lti **out,
                          kiwi_error *err) {
+  if (options->system_path != NULL &&
+      strcmp(options->system_path, "-") == 0) {
+    char *text = NULL;
+    size_t length = 0;
+    int status = kiwi_cli_read_stdin(KIWI_LTI_MAX_JSON_SIZE, "system file",
+                                     &text, &length, err);
+    if (status == KIWI_OK) {
+      status = kiwi_lti_read_json(out, text, length, "standard input", err);
+      free(text);
+    }
+    return status;
+  }
   if (options->system_path != NULL) {
     return kiwi_lti_load_json(out, options->system_path, err);
   }
@@ -387,12 +469,9 @@ int kiwi_cli_load_system(const kiwi_cli_options *options, kiwi_lti **out,
 }
 
 const char *kiwi_cli_source(const kiwi_cli_options *options) {
-  if (options->system_path != NULL) {
-    return options->system_path;
-  }
-  return options->params_path != NULL ? options->params_path
-                                      : "the built-in MOGI Ethon";
+  return options->source_text;
 }
+
 
 int kiwi_cli_finish(void) {
   if (fflush(stdout) != 0 || ferror(stdout)) {

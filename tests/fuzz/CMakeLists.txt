@@ -15,12 +15,15 @@ function(kiwi_fuzz_sources target name)
   target_sources(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${name}.c)
   if(name STREQUAL "input_table")
     target_sources(${target} PRIVATE ${KIWI_FUZZ_CLI}/input_table.c
-      ${KIWI_FUZZ_CLI}/number.c ${PROJECT_SOURCE_DIR}/src/decimal.c)
+      ${KIWI_FUZZ_CLI}/number.c ${KIWI_FUZZ_CLI}/quote.c
+      ${PROJECT_SOURCE_DIR}/src/decimal.c
+      ${PROJECT_SOURCE_DIR}/src/open_regular.c)
     target_include_directories(${target} PRIVATE ${KIWI_FUZZ_CLI}
       ${PROJECT_SOURCE_DIR}/src)
   elseif(name STREQUAL "cli_options")
     target_sources(${target} PRIVATE ${KIWI_FUZZ_CLI}/options.c
-      ${KIWI_FUZZ_CLI}/number.c ${PROJECT_SOURCE_DIR}/src/decimal.c)
+      ${KIWI_FUZZ_CLI}/number.c ${KIWI_FUZZ_CLI}/quote.c
+      ${PROJECT_SOURCE_DIR}/src/decimal.c)
     target_include_directories(${target} PRIVATE ${KIWI_FUZZ_CLI}
       ${PROJECT_SOURCE_DIR}/src)
   endif()
