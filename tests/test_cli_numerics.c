@@ -194,6 +194,51 @@ static void d2c_command(void **state) {
   assert_exit_2(args, "only zoh, tustin and prewarp have an inverse");
 }
 
+/* The dense O(n^3) commands refuse more than 1000 states up front (a
+ * 3000-state system took five minutes for bode --points 10); printing the
+ * model has no such limit. */
+static void size_limits(void **state) {
+  (void)state;
+  size_t n = 1001, size = 64 + n * (2 * n + 8);
+  char *json = malloc(size), *at = json;
+  assert_non_null(json);
+  at += sprintf(at, "{\"A\": [");
+  for (size_t i = 0; i < n; ++i) {
+    *at++ = i ? ',' : '[';
+    if (i) {
+      *at++ = '[';
+    }
+    for (size_t k = 0; k < n; ++k) {
+      at += sprintf(at, k == 0 ? "%d" : ",%d", k == i ? -1 : 0);
+    }
+    *at++ = ']';
+  }
+  at += sprintf(at, "], \"B\": [");
+  for (size_t i = 0; i < n; ++i) {
+    at += sprintf(at, i ? ",[1]" : "[1]");
+  }
+  at += sprintf(at, "], \"C\": [[");
+  for (size_t i = 0; i < n; ++i) {
+    at += sprintf(at, i ? ",1" : "1");
+  }
+  sprintf(at, "]]}");
+  const char *path = scratch("large.json", json);
+  free(json);
+  static const char *const heavy[6] = {"analyze", "bode", "tf", "step",
+                                       "c2d --ts 0.1", "sim --input x.csv"};
+  for (int k = 0; k < 6; ++k) {
+    char args[1200];
+    snprintf(args, sizeof args, "%s --system '%s'", heavy[k], path);
+    assert_exit_2(args, "1001 states: this command does a dense O(n^3) "
+                        "reduction and takes up to 1000 states");
+  }
+  char args[1200];
+  snprintf(args, sizeof args, "model --system '%s' --format csv", path);
+  run r = kiwi(args);
+  assert_int_equal(r.status, 0);
+  run_free(&r);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(integrators_are_infinite),
@@ -202,6 +247,7 @@ int main(void) {
       cmocka_unit_test(badly_scaled),
       cmocka_unit_test(matched_gain_like_matlab),
       cmocka_unit_test(d2c_command),
+      cmocka_unit_test(size_limits),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -59,6 +59,7 @@ typedef struct kiwi_cli_options {
   int help;
   /* the model's and the input table's names as shown (kiwi_cli_escape) */
   char source_text[600], input_text[600];
+  size_t max_states; /* the command's (kiwi_cli_command.max_states) */
 } kiwi_cli_options;
 
 /* One command: its name, a line of summary, its help text and its body. */
@@ -70,7 +71,16 @@ typedef struct kiwi_cli_command {
   kiwi_cli_format default_format;
   unsigned options;   /* the KIWI_OPT_* groups it accepts */
   int (*run)(const kiwi_cli_options *options);
+  /* 0, or KIWI_CLI_MAX_STATES for a command whose work is a dense O(n^3)
+   * reduction (Schur, Hessenberg, staircases, a dense Jacobian) */
+  size_t max_states;
 } kiwi_cli_command;
+
+/* The most states the O(n^3) commands take: 1000 states cost about 10 s
+ * on one core of a 2024 server with the reference BLAS (analyze, bode),
+ * 3000 about five minutes. Larger systems are refused up front (exit 2);
+ * the library itself takes up to KIWI_LTI_MAX_DIM. */
+#define KIWI_CLI_MAX_STATES 1000u
 
 extern const kiwi_cli_command kiwi_cli_model;
 extern const kiwi_cli_command kiwi_cli_params;

@@ -205,4 +205,5 @@ const kiwi_cli_command kiwi_cli_analyze = {
     KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
     KIWI_FORMAT_TEXT,
     KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM,
-    kiwi_cli_analyze_run};
+    kiwi_cli_analyze_run,
+    KIWI_CLI_MAX_STATES};

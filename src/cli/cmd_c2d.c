@@ -55,4 +55,5 @@ const kiwi_cli_command kiwi_cli_c2d = {
     KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON | KIWI_FORMAT_CSV,
     KIWI_FORMAT_TEXT,
     KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_C2D,
-    kiwi_cli_c2d_run};
+    kiwi_cli_c2d_run,
+    KIWI_CLI_MAX_STATES};

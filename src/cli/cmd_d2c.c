@@ -56,4 +56,5 @@ const kiwi_cli_command kiwi_cli_d2c = {
     KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON | KIWI_FORMAT_CSV,
     KIWI_FORMAT_TEXT,
     KIWI_OPT_SYSTEM | KIWI_OPT_D2C,
-    kiwi_cli_d2c_run};
+    kiwi_cli_d2c_run,
+    KIWI_CLI_MAX_STATES};

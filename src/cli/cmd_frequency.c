@@ -237,7 +237,8 @@ const kiwi_cli_command kiwi_cli_bode = {
     KIWI_FORMAT_CSV | KIWI_FORMAT_JSON,
     KIWI_FORMAT_CSV,
     KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_FREQ,
-    kiwi_cli_frequency_run};
+    kiwi_cli_frequency_run,
+    KIWI_CLI_MAX_STATES};
 
 const kiwi_cli_command kiwi_cli_nyquist = {
     "nyquist",
@@ -246,4 +247,5 @@ const kiwi_cli_command kiwi_cli_nyquist = {
     KIWI_FORMAT_CSV | KIWI_FORMAT_JSON,
     KIWI_FORMAT_CSV,
     KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_FREQ,
-    kiwi_cli_frequency_run};
+    kiwi_cli_frequency_run,
+    KIWI_CLI_MAX_STATES};

@@ -347,4 +347,5 @@ const kiwi_cli_command kiwi_cli_live = {
     KIWI_FORMAT_CSV,
     KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_SIM | KIWI_OPT_EXTENDED |
         KIWI_OPT_LIVE,
-    kiwi_cli_live_run_command};
+    kiwi_cli_live_run_command,
+    KIWI_CLI_MAX_STATES};

@@ -41,4 +41,4 @@ const kiwi_cli_command kiwi_cli_model = {
     "model", "print the state-space matrices A, B, C, D",
     kiwi_cli_model_usage,
     KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON | KIWI_FORMAT_CSV, KIWI_FORMAT_TEXT,
-    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM, kiwi_cli_model_run};
+    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM, kiwi_cli_model_run, 0};

@@ -71,4 +71,4 @@ const kiwi_cli_command kiwi_cli_params = {
     "params", "validate a parameter file and print it in SI units",
     kiwi_cli_params_usage,
     KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON | KIWI_FORMAT_CSV, KIWI_FORMAT_TEXT,
-    KIWI_OPT_PARAMS, kiwi_cli_params_run};
+    KIWI_OPT_PARAMS, kiwi_cli_params_run, 0};

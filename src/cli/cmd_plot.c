@@ -397,4 +397,5 @@ const kiwi_cli_command kiwi_cli_plot = {
     KIWI_FORMAT_TEXT,
     KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_SIM | KIWI_OPT_FREQ |
         KIWI_OPT_PLOT | KIWI_OPT_TABLE | KIWI_OPT_EXTENDED,
-    kiwi_cli_plot_run};
+    kiwi_cli_plot_run,
+    KIWI_CLI_MAX_STATES};

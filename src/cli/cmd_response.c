@@ -235,7 +235,8 @@ const kiwi_cli_command kiwi_cli_step = {
     KIWI_FORMAT_CSV | KIWI_FORMAT_JSON,
     KIWI_FORMAT_CSV,
     KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_SIM,
-    kiwi_cli_step_run};
+    kiwi_cli_step_run,
+    KIWI_CLI_MAX_STATES};
 
 const kiwi_cli_command kiwi_cli_impulse = {
     "impulse",
@@ -244,4 +245,5 @@ const kiwi_cli_command kiwi_cli_impulse = {
     KIWI_FORMAT_CSV | KIWI_FORMAT_JSON,
     KIWI_FORMAT_CSV,
     KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_SIM,
-    kiwi_cli_impulse_run};
+    kiwi_cli_impulse_run,
+    KIWI_CLI_MAX_STATES};

@@ -188,4 +188,5 @@ const kiwi_cli_command kiwi_cli_sim = {
     KIWI_FORMAT_CSV,
     KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_SIM | KIWI_OPT_TABLE |
         KIWI_OPT_EXTENDED,
-    kiwi_cli_sim_run};
+    kiwi_cli_sim_run,
+    KIWI_CLI_MAX_STATES};

@@ -188,7 +188,8 @@ const kiwi_cli_command kiwi_cli_tf = {
     KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
     KIWI_FORMAT_TEXT,
     KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM,
-    kiwi_cli_tf_run};
+    kiwi_cli_tf_run,
+    KIWI_CLI_MAX_STATES};
 
 const kiwi_cli_command kiwi_cli_zpk = {
     "zpk",
@@ -197,4 +198,5 @@ const kiwi_cli_command kiwi_cli_zpk = {
     KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
     KIWI_FORMAT_TEXT,
     KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM,
-    kiwi_cli_zpk_run};
+    kiwi_cli_zpk_run,
+    KIWI_CLI_MAX_STATES};

@@ -379,6 +379,7 @@ int kiwi_cli_parse(const kiwi_cli_command *command, int argc, char **argv,
     }
   }
   options->has_range = seen[KIWI_KIND_W_MIN];
+  options->max_states = command->max_states;
   kiwi_cli_name_sources(options);
   return kiwi_cli_check(command, options, seen);
 }
@@ -442,8 +443,33 @@ int kiwi_cli_load_params(const kiwi_cli_options *options, kiwi_params **out,
   return kiwi_params_load(out, options->params_path, err);
 }
 
+static int kiwi_cli_load_unchecked(const kiwi_cli_options *options,
+                                   kiwi_lti **out, kiwi_error *err);
+
+/* Refuses, for a command with a size limit, a system above it. */
+static int kiwi_cli_check_size(const kiwi_cli_options *options, kiwi_lti **sys,
+                               kiwi_error *err) {
+  size_t n = kiwi_lti_states(*sys);
+  if (options->max_states == 0 || n <= options->max_states) {
+    return KIWI_OK;
+  }
+  kiwi_lti_free(*sys);
+  *sys = NULL;
+  return kiwi_cli_error(err, KIWI_EARG,
+                        "%s: %zu states: this command does a dense O(n^3) "
+                        "reduction and takes up to %zu states (1000 take "
+                        "about 10 s); use the library for larger systems",
+                        options->source_text, n, options->max_states);
+}
+
 int kiwi_cli_load_system(const kiwi_cli_options *options, kiwi_lti **out,
                          kiwi_error *err) {
+  int status = kiwi_cli_load_unchecked(options, out, err);
+  return status == KIWI_OK ? kiwi_cli_check_size(options, out, err) : status;
+}
+
+static int kiwi_cli_load_unchecked(const kiwi_cli_options *options,
+                                   kiwi_lti **out, kiwi_error *err) {
   if (options->system_path != NULL &&
       strcmp(options->system_path, "-") == 0) {
     char *text = NULL;

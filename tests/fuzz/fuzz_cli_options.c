@@ -28,7 +28,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   kiwi_cli_command command = {
       "fuzz", "a command for the fuzzer", "usage: kiwi fuzz [options]\n",
       (unsigned)(data[2] & 7) | KIWI_FORMAT_TEXT, KIWI_FORMAT_TEXT,
-      (unsigned)data[0] | ((unsigned)(data[1] & 1) << 8), no_run};
+      (unsigned)data[0] | ((unsigned)(data[1] & 3) << 8), no_run, 0};
   /* a private, NUL-terminated copy, cut into arguments at each NUL */
   char *text = malloc(size - 3 + 1);
   if (text == NULL) {
