@@ -31,9 +31,16 @@ static void kiwi_cli_help(FILE *out) {
   fputs("\n"
         "Every command takes --params FILE (default: the built-in MOGI Ethon);\n"
         "all but params take --system FILE.json (any state-space system) in\n"
-        "its place. 'kiwi COMMAND --help' explains a command; 'kiwi --version'\n"
-        "prints the version.\n"
-        "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n",
+        "its place; '-' reads either from standard input. 'kiwi COMMAND\n"
+        "--help' explains a command; 'kiwi --version' prints the version.\n"
+        "\n"
+        "Limits: systems of up to 4096 states, inputs and outputs; the commands\n"
+        "that reduce A densely (all but model and params) up to 1000 states\n"
+        "(about 10 s); parameter files up to 1 MiB, --system JSON up to 64 MiB\n"
+        "(4096 entries an array), --input tables up to 1e7 rows of 1 MiB.\n"
+        "Inputs must be regular files or '-'.\n"
+        "Exit status: 0 success, 1 numerical failure or an output that could\n"
+        "not be written, 2 bad input or usage.\n",
         out);
 }
 
