@@ -71,25 +71,22 @@ int kiwi__paths_create(kiwi__paths *paths, const kiwi_lti *sys,
     fstart[l + 1] = fe;
     bstart[l + 1] = be;
   }
-  for (size_t j = 0; j < m; ++j) {
-    size_t *dist = paths->from_input + j * n, tail = 0;
+  /* from each input forward (u_j -> x_k is one step), from each output
+   * backward (x_k -> y_i is none) */
+  for (size_t s = 0; s < m + p; ++s) {
+    int input = s < m;
+    size_t *dist = input ? paths->from_input + s * n
+                         : paths->to_output + (s - m) * n;
+    size_t start = input ? 1 : 0, tail = 0;
     for (size_t k = 0; k < n; ++k) {
-      dist[k] = B[k * m + j] != 0.0 ? 1 : KIWI__NO_PATH;
-      if (dist[k] == 1) {
+      int edge = input ? B[k * m + s] != 0.0 : C[(s - m) * n + k] != 0.0;
+      dist[k] = edge ? start : KIWI__NO_PATH;
+      if (edge) {
         queue[tail++] = k;
       }
     }
-    kiwi__bfs(dist, queue, tail, fstart, fnext);
-  }
-  for (size_t i = 0; i < p; ++i) {
-    size_t *dist = paths->to_output + i * n, tail = 0;
-    for (size_t k = 0; k < n; ++k) {
-      dist[k] = C[i * n + k] != 0.0 ? 0 : KIWI__NO_PATH;
-      if (dist[k] == 0) {
-        queue[tail++] = k;
-      }
-    }
-    kiwi__bfs(dist, queue, tail, bstart, bnext);
+    kiwi__bfs(dist, queue, tail, input ? fstart : bstart,
+              input ? fnext : bnext);
   }
   return KIWI_OK;
 }

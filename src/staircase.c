@@ -120,6 +120,17 @@ int kiwi__staircase(size_t n, size_t m, size_t p, double *a, size_t lda,
   return status;
 }
 
+/* dst (cols x rows, leading dimension ldd) = src^T for the column-major
+ * rows x cols block src (leading dimension lds). */
+static void kiwi__transpose(const double *src, size_t lds, size_t rows,
+                            size_t cols, double *dst, size_t ldd) {
+  for (size_t j = 0; j < cols; ++j) {
+    for (size_t i = 0; i < rows; ++i) {
+      dst[i * ldd + j] = src[j * lds + i];
+    }
+  }
+}
+
 int kiwi__minimal_realisation(size_t n, size_t m, size_t p, double *a,
                               double *b, double *c, double tol, size_t *order,
                               const char *who, kiwi_error *err) {
@@ -138,31 +149,15 @@ int kiwi__minimal_realisation(size_t n, size_t m, size_t p, double *a,
     return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
   }
   double *at = dual, *ct = at + nc * nc, *bt = ct + nc * p;
-  for (size_t i = 0; i < nc; ++i) {
-    for (size_t j = 0; j < nc; ++j) {
-      at[j * nc + i] = a[i * n + j];
-    }
-    for (size_t r = 0; r < p; ++r) {
-      ct[r * nc + i] = c[i * p + r];
-    }
-    for (size_t r = 0; r < m; ++r) {
-      bt[i * m + r] = b[r * n + i];
-    }
-  }
+  kiwi__transpose(a, n, nc, nc, at, nc);
+  kiwi__transpose(c, p, p, nc, ct, nc);
+  kiwi__transpose(b, n, nc, m, bt, m);
   status = kiwi__staircase(nc, p, m, at, nc, ct, nc, bt, m, &obsv, &no, who,
                            err);
-  if (status == KIWI_OK) {
-    for (size_t i = 0; i < no; ++i) {
-      for (size_t j = 0; j < no; ++j) {
-        a[j * n + i] = at[i * nc + j];
-      }
-      for (size_t r = 0; r < m; ++r) {
-        b[r * n + i] = bt[i * m + r];
-      }
-      for (size_t r = 0; r < p; ++r) {
-        c[i * p + r] = ct[r * nc + i];
-      }
-    }
+  if (status == KIWI_OK) { /* back from the dual, its leading part */
+    kiwi__transpose(at, nc, no, no, a, n);
+    kiwi__transpose(bt, m, m, no, b, n);
+    kiwi__transpose(ct, nc, no, p, c, p);
     *order = no;
   }
   free(dual);

@@ -169,13 +169,7 @@ static void long_numbers(void **state) {
   digits[201] = '\0';
   snprintf(text, sizeof text, "{\"A\": [[-%s]], \"B\": [[1]], \"C\": [[1]]}",
            digits);
-  kiwi_lti *sys = NULL;
-  kiwi_error err = KIWI_ERROR_INIT;
-  int status = kiwi_lti_read_json(&sys, text, strlen(text), "s.json", &err);
-  if (status != KIWI_OK) {
-    print_error("%s\n", err.message);
-  }
-  assert_int_equal(status, KIWI_OK);
+  kiwi_lti *sys = read_ok(text);
   assert_close(kiwi_lti_data(sys, KIWI_LTI_A)[0] / -1e200, 1.0, 1e-15);
   kiwi_lti_free(sys);
 }

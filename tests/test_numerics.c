@@ -39,17 +39,6 @@ static kiwi_lti *sampled(const kiwi_lti *sys, double ts,
   return d;
 }
 
-static kiwi_transfer *transfer_of(const kiwi_lti *sys) {
-  kiwi_transfer *t = NULL;
-  kiwi_error err = KIWI_ERROR_INIT;
-  int status = kiwi_transfer_create(&t, sys, NULL, &err);
-  if (status != KIWI_OK) {
-    print_error("%s\n", err.message);
-  }
-  assert_int_equal(status, KIWI_OK);
-  return t;
-}
-
 /* k prod(s - z) / prod(s - p) at the complex point s */
 static void zpk_at(const kiwi_zpk_view *v, double sr, double si, double *re,
                    double *im) {
@@ -96,7 +85,7 @@ static void channel_orders_are_exact(void **state) {
   for (int f = 0; f < 2; ++f) {
     for (int k = 0; k < 4; ++k) {
       kiwi_lti *sys = variant(files[f], k);
-      kiwi_transfer *t = transfer_of(sys);
+      kiwi_transfer *t = kiwi_test_transfer(sys);
       for (size_t c = 0; c < 36; ++c) {
         kiwi_zpk_view v;
         assert_int_equal(kiwi_transfer_zpk(t, c / 3, c % 3, &v, NULL), KIWI_OK);
@@ -138,7 +127,7 @@ static void zpk_reproduces_the_response(void **state) {
       kiwi_lti *sys = variant(files[f], k);
       double ts = kiwi_lti_ts(sys);
       size_t count = ts > 0.0 ? 4 : 6; /* below the Nyquist frequency */
-      kiwi_transfer *t = transfer_of(sys);
+      kiwi_transfer *t = kiwi_test_transfer(sys);
       assert_int_equal(kiwi_freqresp(sys, w, count, re, im, 36 * 6, NULL),
                        KIWI_OK);
       for (size_t c = 0; c < 36; ++c) {
@@ -190,7 +179,7 @@ static void structural_zeros_are_exact(void **state) {
   assert_int_equal(kiwi_lti_dc_gain(sys, NULL, dc, 4, NULL, NULL), KIWI_OK);
   assert_true(dc[1] == 0.0);
   assert_close(dc[0], 1.0, 1e-12);
-  kiwi_transfer *t = transfer_of(sys);
+  kiwi_transfer *t = kiwi_test_transfer(sys);
   kiwi_zpk_view v;
   assert_int_equal(kiwi_transfer_zpk(t, 0, 1, &v, NULL), KIWI_OK);
   assert_true(v.gain == 0.0 && v.pole_count == 0 && v.zero_count == 0);
@@ -351,7 +340,7 @@ static void dc_gain_of_integrators(void **state) {
 
 /* One discrete SISO channel's zero-pole-gain form. */
 static kiwi_zpk_view zpk_of(kiwi_transfer **t, const kiwi_lti *sys) {
-  *t = transfer_of(sys);
+  *t = kiwi_test_transfer(sys);
   kiwi_zpk_view v;
   assert_int_equal(kiwi_transfer_zpk(*t, 0, 0, &v, NULL), KIWI_OK);
   return v;
@@ -420,7 +409,7 @@ static void static_gains(void **state) {
   double dc[4];
   assert_int_equal(kiwi_lti_dc_gain(sys, NULL, dc, 4, NULL, NULL), KIWI_OK);
   assert_array_close(dc, D, 4, 0.0);
-  kiwi_transfer *t = transfer_of(sys);
+  kiwi_transfer *t = kiwi_test_transfer(sys);
   kiwi_tf_view tf;
   assert_int_equal(kiwi_transfer_tf(t, 1, 1, &tf, NULL), KIWI_OK);
   assert_true(tf.num_degree == 0 && tf.den_degree == 0 && tf.num[0] == 6.0);

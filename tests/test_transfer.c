@@ -17,17 +17,6 @@ static kiwi_lti *small(const golden_small *g) {
   return sys;
 }
 
-static kiwi_transfer *transfer_of(const kiwi_lti *sys) {
-  kiwi_transfer *t = NULL;
-  kiwi_error err = KIWI_ERROR_INIT;
-  int status = kiwi_transfer_create(&t, sys, NULL, &err);
-  if (status != KIWI_OK) {
-    print_error("%s\n", err.message);
-  }
-  assert_int_equal(status, KIWI_OK);
-  return t;
-}
-
 /* num(s) / den(s) at the complex point (sr, si). */
 static void evaluate(const kiwi_tf_view *v, double sr, double si, double *re,
                      double *im) {
@@ -56,7 +45,7 @@ static void evaluate(const kiwi_tf_view *v, double sr, double si, double *re,
 static void slicot_tb04cd_example(void **state) {
   (void)state;
   kiwi_lti *sys = small(&golden_tb04cd_continuous);
-  kiwi_transfer *t = transfer_of(sys);
+  kiwi_transfer *t = kiwi_test_transfer(sys);
   struct {
     size_t i, j;
     size_t nz, np;
@@ -114,7 +103,7 @@ static void kiwi_tf_by_frequency_response(void **state) {
   (void)state;
   for (size_t f = 0; f < sizeof golden_kiwi / sizeof golden_kiwi[0]; ++f) {
     kiwi_lti *sys = kiwi_test_model(golden_kiwi[f].file);
-    kiwi_transfer *t = transfer_of(sys);
+    kiwi_transfer *t = kiwi_test_transfer(sys);
     size_t count = sizeof kiwi_w / sizeof kiwi_w[0];
     for (size_t i = 0; i < 12; ++i) {
       for (size_t j = 0; j < 3; ++j) {
@@ -151,7 +140,7 @@ static void kiwi_tf_by_frequency_response(void **state) {
 static void kiwi_paper_checks(void **state) {
   (void)state;
   kiwi_lti *sys = kiwi_test_model(NULL);
-  kiwi_transfer *t = transfer_of(sys);
+  kiwi_transfer *t = kiwi_test_transfer(sys);
   kiwi_zpk_view z;
   assert_int_equal(kiwi_transfer_zpk(t, 9, 1, &z, NULL), KIWI_OK);
   assert_true(z.gain == 0.0);
@@ -198,7 +187,7 @@ static void discrete_transfer(void **state) {
   (void)state;
   const golden_small *g = &golden_tb04cd_zoh;
   kiwi_lti *sys = small(g);
-  kiwi_transfer *t = transfer_of(sys);
+  kiwi_transfer *t = kiwi_test_transfer(sys);
   assert_close(kiwi_transfer_ts(t), 0.1, 0);
   size_t count = sizeof tb04cd_w / sizeof tb04cd_w[0];
   for (size_t i = 0; i < 2; ++i) {
@@ -226,7 +215,7 @@ static void discrete_transfer(void **state) {
 static void bad_arguments(void **state) {
   (void)state;
   kiwi_lti *sys = small(&golden_tb04cd_continuous);
-  kiwi_transfer *t = transfer_of(sys);
+  kiwi_transfer *t = kiwi_test_transfer(sys);
   kiwi_zpk_view z;
   kiwi_tf_view tf;
   kiwi_error err = KIWI_ERROR_INIT;

@@ -105,6 +105,19 @@ static inline kiwi_lti *kiwi_test_model(const char *relative) {
   return sys;
 }
 
+/* The transfer matrix of sys with the default options; fails the test,
+ * printing the message, on any error. */
+static inline kiwi_transfer *kiwi_test_transfer(const kiwi_lti *sys) {
+  kiwi_transfer *t = NULL;
+  kiwi_error err = KIWI_ERROR_INIT;
+  int status = kiwi_transfer_create(&t, sys, NULL, &err);
+  if (status != KIWI_OK) {
+    print_error("%s\n", err.message);
+  }
+  assert_int_equal(status, KIWI_OK);
+  return t;
+}
+
 /* The largest |a - b| over the largest |b| of the same output, for
  * responses laid out [input][output][time] (m inputs, p outputs, count
  * times; m = 1 for [output][time]). */

@@ -18,6 +18,7 @@ add_executable(kiwi_cli
   plot_gnuplot.c
   print_system.c
   quote.c
+  read_line.c
   # the library's strict decimal reader and regular-file opening, compiled
   # in (their symbols are private to the library)
   ${PROJECT_SOURCE_DIR}/src/decimal.c

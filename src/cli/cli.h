@@ -247,6 +247,16 @@ void kiwi_cli_print_matrix(FILE *out, kiwi_cli_format format, char label,
                            const kiwi_lti *sys, kiwi_lti_signal row_kind,
                            kiwi_lti_signal col_kind);
 
+/*
+ * The next line of `file` into *line (grown as needed, *capacity bytes; the
+ * caller frees it), without its '\n' and a '\r' before it. The line is
+ * always read to its end. Returns its length, -1 at the end of the input,
+ * -2 when out of memory, -4 when it is longer than `limit` bytes; *has_nul
+ * says whether it held a NUL byte (which would cut it short in C).
+ */
+long kiwi_cli_read_line(FILE *file, char **line, size_t *capacity,
+                        size_t limit, int *has_nul);
+
 /* Limits of an input table: rows, and bytes a line. */
 #define KIWI_CLI_TABLE_MAX_ROWS 10000000u
 #define KIWI_CLI_TABLE_MAX_LINE (1u << 20)

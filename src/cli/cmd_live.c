@@ -134,60 +134,23 @@ static void kiwi_cli_live_command(kiwi_cli_live_run *run, char *line,
           run->m);
 }
 
-/* The next line of stdin into *line (grown as needed, at most
- * KIWI_CLI_LIVE_MAX_LINE bytes kept), its end removed. Returns its length,
- * -1 at the end of the input, -2 when it was longer than the limit (the
- * rest is skipped), -3 when it holds a NUL byte, -4 out of memory. A line
- * ends at '\n' only, so line numbers count what an editor shows. */
-static long kiwi_cli_live_line(char **line, size_t *capacity) {
-  size_t length = 0;
-  int c = getchar(), nul = 0, long_line = 0;
-  if (c == EOF) {
-    return -1;
-  }
-  for (; c != EOF && c != '\n'; c = getchar()) {
-    nul |= c == '\0';
-    if (length + 1 >= KIWI_CLI_LIVE_MAX_LINE) {
-      long_line = 1;
-      continue;
-    }
-    if (length + 1 >= *capacity) {
-      size_t grown = *capacity == 0 ? 256 : 2 * *capacity;
-      char *bigger = realloc(*line, grown);
-      if (bigger == NULL) {
-        return -4;
-      }
-      *line = bigger;
-      *capacity = grown;
-    }
-    (*line)[length++] = (char)c;
-  }
-  if (*line == NULL) {
-    *line = malloc(1);
-    *capacity = 1;
-    if (*line == NULL) {
-      return -4;
-    }
-  }
-  (*line)[length] = '\0';
-  return long_line ? -2 : (nul ? -3 : (long)length);
-}
-
 static void *kiwi_cli_live_reader(void *arg) {
   kiwi_cli_live_run *run = arg;
   char *line = NULL;
   size_t capacity = 0;
   long number = 0, length = 0;
+  int has_nul = 0;
   while (!atomic_load(&run->quit) &&
-         (length = kiwi_cli_live_line(&line, &capacity)) != -1) {
+         (length = kiwi_cli_read_line(stdin, &line, &capacity,
+                                      KIWI_CLI_LIVE_MAX_LINE, &has_nul)) != -1) {
     ++number;
-    if (length == -2) {
+    if (length == -4) {
       fprintf(stderr, "kiwi live: stdin line %ld: longer than %u bytes\n",
               number, KIWI_CLI_LIVE_MAX_LINE);
-    } else if (length == -3) {
+    } else if (has_nul) {
       fprintf(stderr, "kiwi live: stdin line %ld: a NUL byte (ignored)\n",
               number);
-    } else if (length == -4) {
+    } else if (length == -2) {
       fprintf(stderr, "kiwi live: stdin line %ld: out of memory\n", number);
     } else {
       kiwi_cli_live_command(run, line, number);

@@ -36,48 +36,6 @@ static int kiwi_cli_push(kiwi_cli_doubles *v, double value) {
   return 0;
 }
 
-/* One line (without its end) into *line; returns its length, or -1 at the
- * end of the file, -2 when out of memory, -3 for a NUL byte (which would
- * silently cut the line short), -4 for a line longer than
- * KIWI_CLI_TABLE_MAX_LINE. */
-static long kiwi_cli_getline(FILE *file, char **line, size_t *capacity) {
-  size_t length = 0;
-  int c = getc(file);
-  if (c == EOF) {
-    return -1;
-  }
-  for (; c != EOF && c != '\n'; c = getc(file)) {
-    if (c == '\0') {
-      return -3;
-    }
-    if (length >= KIWI_CLI_TABLE_MAX_LINE) {
-      return -4;
-    }
-    if (length + 1 >= *capacity) {
-      size_t grown = *capacity == 0 ? 256 : 2 * *capacity;
-      char *bigger = realloc(*line, grown);
-      if (bigger == NULL) {
-        return -2;
-      }
-      *line = bigger;
-      *capacity = grown;
-    }
-    (*line)[length++] = (char)c;
-  }
-  if (*line == NULL) { /* an empty last line before any allocation */
-    *line = malloc(1);
-    if (*line == NULL) {
-      return -2;
-    }
-    *capacity = 1;
-  }
-  if (length > 0 && (*line)[length - 1] == '\r') {
-    --length;
-  }
-  (*line)[length] = '\0';
-  return (long)length;
-}
-
 static size_t kiwi_cli_count_fields(const char *line) {
   size_t fields = 1;
   for (; *line != '\0'; ++line) {
@@ -200,8 +158,11 @@ int kiwi_cli_read_table_stream(FILE *file, const char *path, size_t columns,
   size_t capacity = 0;
   long number = 0, previous_line = 0, length = 0;
   int header_seen = 0, status = KIWI_EXIT_OK;
+  int has_nul = 0;
   while (status == KIWI_EXIT_OK &&
-         (length = kiwi_cli_getline(file, &line, &capacity)) >= 0) {
+         (length = kiwi_cli_read_line(file, &line, &capacity,
+                                      KIWI_CLI_TABLE_MAX_LINE, &has_nul)) >= 0 &&
+         !has_nul) {
     ++number;
     if (kiwi_cli_blank(line)) {
       continue;
@@ -218,7 +179,7 @@ int kiwi_cli_read_table_stream(FILE *file, const char *path, size_t columns,
                                   &previous_line);
     }
   }
-  if (status == KIWI_EXIT_OK && length == -3) {
+  if (status == KIWI_EXIT_OK && has_nul) {
     fprintf(stderr, "kiwi: %s:%ld: a NUL byte (is this a text file?)\n",
             path, number + 1);
     status = KIWI_EXIT_USAGE;
