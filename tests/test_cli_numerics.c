@@ -199,7 +199,7 @@ static void d2c_command(void **state) {
  * model has no such limit. */
 static void size_limits(void **state) {
   (void)state;
-  size_t n = 1001, size = 64 + n * (2 * n + 8);
+  size_t n = 1001, size = 64 + n * (2 * n + 16); /* rows, B, C */
   char *json = malloc(size), *at = json;
   assert_non_null(json);
   at += sprintf(at, "{\"A\": [");
