@@ -21,8 +21,8 @@ add_executable(kiwi_cli
   read_line.c
   # the library's strict decimal reader and regular-file opening, compiled
   # in (their symbols are private to the library)
-  ${PROJECT_SOURCE_DIR}/src/decimal.c
-  ${PROJECT_SOURCE_DIR}/src/open_regular.c)
+  ${PROJECT_SOURCE_DIR}/src/base/decimal.c
+  ${PROJECT_SOURCE_DIR}/src/base/open_regular.c)
 target_include_directories(kiwi_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
 set_target_properties(kiwi_cli PROPERTIES
   OUTPUT_NAME kiwi

@@ -14,7 +14,7 @@
 #include <string.h>
 
 #include "cli.h"
-#include "open_regular.h"
+#include "base/open_regular.h"
 
 /* A growing buffer of doubles. */
 typedef struct kiwi_cli_doubles {

@@ -7,7 +7,7 @@
 #include <string.h>
 
 #include "cli.h"
-#include "decimal.h"
+#include "base/decimal.h"
 
 int kiwi_cli_number(const char *text, double *value) {
   return kiwi__parse_decimal(text, strlen(text), value);

@@ -1,0 +1,118 @@
+/*
+ * What the analysis entry points share (see analysis_common.h): options,
+ * opening checks, the column-major copy of a system.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "analysis/analysis_common.h"
+#include "base/error.h"
+#include "numeric/dense.h"
+#include "numeric/slicot.h"
+
+int kiwi__resolve_options(const kiwi_analysis_options *given,
+                          kiwi_analysis_options *resolved, const char *who,
+                          kiwi_error *err) {
+  kiwi_analysis_options defaults = KIWI_ANALYSIS_OPTIONS_INIT;
+  if (given == NULL) {
+    given = &defaults;
+  }
+  if (given->version != KIWI_ANALYSIS_OPTIONS_VERSION) {
+    return kiwi__fail(err, KIWI_EARG,
+                      "%s: options->version = %u: expected %u "
+                      "(start from KIWI_ANALYSIS_OPTIONS_INIT)",
+                      who, given->version, KIWI_ANALYSIS_OPTIONS_VERSION);
+  }
+  const double tols[2] = {given->rank_tol, given->boundary_tol};
+  const char *names[2] = {"rank_tol", "boundary_tol"};
+  for (int k = 0; k < 2; ++k) {
+    if (!isfinite(tols[k]) || tols[k] >= 1.0) {
+      return kiwi__fail(err, KIWI_EARG,
+                        "%s: options->%s = %g: must be finite and < 1", who,
+                        names[k], tols[k]);
+    }
+  }
+  *resolved = *given;
+  if (resolved->boundary_tol <= 0.0) {
+    resolved->boundary_tol = 1e-9;
+  }
+  if (resolved->rank_tol <= 0.0) {
+    resolved->rank_tol = KIWI_RANK_TOL_DEFAULT;
+  }
+  return KIWI_OK;
+}
+
+void kiwi_analysis_options_init(kiwi_analysis_options *options) {
+  if (options != NULL) {
+    kiwi_analysis_options defaults = KIWI_ANALYSIS_OPTIONS_INIT;
+    *options = defaults;
+  }
+}
+
+int kiwi__analysis_begin(const kiwi_lti *sys, const void *out,
+                         const char *what, const kiwi_analysis_options *given,
+                         kiwi_analysis_options *opt, const char *who,
+                         kiwi_error *err) {
+  if (sys == NULL) {
+    return kiwi__fail(err, KIWI_EARG, "%s: sys is NULL", who);
+  }
+  if (out == NULL) {
+    return kiwi__fail(err, KIWI_EARG, "%s: %s is NULL", who, what);
+  }
+  return kiwi__resolve_options(given, opt, who, err);
+}
+
+int kiwi__need_system(const kiwi_lti *sys, const char *who, kiwi_error *err) {
+  if (sys == NULL) {
+    return kiwi__fail(err, KIWI_EARG, "%s: sys is NULL", who);
+  }
+  return KIWI_OK;
+}
+
+int kiwi__system_colmajor(const kiwi_lti *sys, int balance, kiwi__colsys *out,
+                          const char *who, kiwi_error *err) {
+  size_t n = kiwi_lti_states(sys), m = kiwi_lti_inputs(sys),
+         p = kiwi_lti_outputs(sys);
+  out->n = n;
+  out->m = m;
+  out->p = p;
+  out->block = malloc((n * n + n * m + p * n + p * m + 1) * sizeof(double));
+  if (out->block == NULL) {
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
+  }
+  out->a = out->block;
+  out->b = out->a + n * n;
+  out->c = out->b + n * m;
+  out->d = out->c + p * n;
+  kiwi__to_colmajor(kiwi_lti_data(sys, KIWI_LTI_A), n, n, out->a, n);
+  kiwi__to_colmajor(kiwi_lti_data(sys, KIWI_LTI_B), n, m, out->b, n);
+  kiwi__to_colmajor(kiwi_lti_data(sys, KIWI_LTI_C), p, n, out->c, p);
+  kiwi__to_colmajor(kiwi_lti_data(sys, KIWI_LTI_D), p, m, out->d, p);
+  if (balance && n > 0) {
+    kiwi__fint fn = (kiwi__fint)n, fm = (kiwi__fint)m, fp = (kiwi__fint)p;
+    kiwi__fint info = 0;
+    double maxred = 0.0; /* TB01ID's default bound on the norm reduction */
+    double *scale = malloc(n * sizeof(double));
+    if (scale == NULL) {
+      kiwi__system_free(out);
+      return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace",
+                        who);
+    }
+    tb01id_("A", &fn, &fm, &fp, &maxred, out->a, &fn, out->b, &fn, out->c,
+            &fp, scale, &info, 1);
+    free(scale);
+    if (info != 0) {
+      kiwi__system_free(out);
+      return kiwi__fail(err, KIWI_ENUMERIC, "%s: SLICOT TB01ID info = %d",
+                        who, info);
+    }
+  }
+  return KIWI_OK;
+}
+
+void kiwi__system_free(kiwi__colsys *sys) {
+  free(sys->block);
+  sys->block = NULL;
+}
+

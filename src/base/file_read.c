@@ -1,0 +1,54 @@
+/*
+ * Whole-file reading for the parameter and system readers. Input files are
+ * small by nature; the limit keeps a wrong path (a disk image, /dev/zero)
+ * from exhausting memory.
+ */
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "base/error.h"
+#include "base/file_read.h"
+#include "base/open_regular.h"
+
+int kiwi__read_file(const char *path, size_t limit, const char *what,
+                    char **text, size_t *length, kiwi_error *err) {
+  *text = NULL;
+  *length = 0;
+  char name[KIWI__NAME_ROOM];
+  const char *shown = kiwi__display_name(name, sizeof name, path);
+  int not_regular = 0;
+  FILE *file = kiwi__open_regular(path, &not_regular);
+  if (file == NULL) {
+    return not_regular ? kiwi__fail(err, KIWI_EIO, "%s: %s", shown,
+                                    KIWI__NOT_REGULAR)
+                       : kiwi__fail(err, KIWI_EIO, "%s: cannot open: %s", shown,
+                                    strerror(errno));
+  }
+  /* One byte more than the limit tells an over-long file from a full one. */
+  size_t capacity = limit + 1;
+  char *buffer = malloc(capacity);
+  if (buffer == NULL) {
+    fclose(file);
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate %zu bytes", shown,
+                      capacity);
+  }
+  size_t got = fread(buffer, 1, capacity, file);
+  int failed = ferror(file);
+  int saved = errno;
+  fclose(file);
+  if (failed) {
+    free(buffer);
+    return kiwi__fail(err, KIWI_EIO, "%s: cannot read: %s", shown,
+                      strerror(saved));
+  }
+  if (got > limit) {
+    free(buffer);
+    return kiwi__fail(err, KIWI_EPARSE, "%s: larger than %zu bytes: not a %s",
+                      shown, limit, what);
+  }
+  *text = buffer;
+  *length = got;
+  return KIWI_OK;
+}

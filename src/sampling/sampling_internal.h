@@ -1,0 +1,35 @@
+/*
+ * Private: pieces shared by the sampling routines.
+ */
+#ifndef KIWI_SRC_SAMPLING_INTERNAL_H
+#define KIWI_SRC_SAMPLING_INTERNAL_H
+
+#include <stddef.h>
+
+#include "kiwi/lti.h"
+#include "kiwi/sampling.h"
+#include "kiwi/status.h"
+
+/* D <- D + s X Z (row-major, r x k by k x c), entries below the rounding
+ * bound of their own sum set to an exact 0. */
+void kiwi__add_product(double *D, double s, const double *X, const double *Z,
+                       size_t r, size_t k, size_t c);
+
+/* The system (Ad, Bd, Cd, Dd) of order n at sampling time ts (0 for a
+ * continuous result), with the input and output names of `from`, and its
+ * state names when keep_states. */
+int kiwi__c2d_finish(kiwi_lti **out, const kiwi_lti *from, size_t n,
+                     double ts, const double *Ad, const double *Bd,
+                     const double *Cd, const double *Dd, int keep_states,
+                     const char *who, kiwi_error *err);
+
+/* KIWI_OK, or KIWI_EARG naming what is wrong with the options (version,
+ * method, a prewarp frequency outside (0, pi/ts)). */
+int kiwi__check_c2d_options(const kiwi_c2d_options *opt, double ts,
+                            const char *who, kiwi_error *err);
+
+/* Matched pole-zero discretisation (c2d_matched.c). */
+int kiwi__c2d_matched(kiwi_lti **out, const kiwi_lti *sys, double ts,
+                      const char *who, kiwi_error *err);
+
+#endif /* KIWI_SRC_SAMPLING_INTERNAL_H */

@@ -1,0 +1,222 @@
+/*
+ * The extended simulator (kiwi/extended.h): the linear driving blocks plus
+ * input saturation, smoothed Coulomb/Stribeck friction and the global pose,
+ * as a plant for the CVODE driver. The friction torque enters where the
+ * viscous one does, Mt phi'' = Kt i - B phi' - tau(phi'), so its effect on
+ * the accelerations is Mt^-1 tau; Mt^-1 is read off the model's A6 block,
+ * A6 = Mt^-1 diag(kt).
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "base/error.h"
+#include "kiwi/extended.h"
+#include "kiwi/kinematics.h"
+#include "kiwi/model.h"
+#include "params/params_internal.h"
+#include "sim/plant.h"
+
+enum { NX = 9, NU = 3, NY = 12, NE = 12, NP = 15 };
+
+typedef struct kiwi__extended {
+  double A[NX * NX], B[NX * NU], C[NY * NX]; /* the linear model */
+  double T4[9];   /* body velocity (m/s, m/s, rad/s) per wheel speed */
+  double Minv[9]; /* Mt^-1: wheel acceleration per wheel torque, 1/(kg m^2) */
+  double v_limit; /* V; INFINITY: no saturation */
+  int friction;
+  double tc[3], ts[3]; /* N*m */
+  double w_stribeck, w_coulomb; /* rad/s */
+} kiwi__extended;
+
+void kiwi_extended_options_init(kiwi_extended_options *options) {
+  if (options != NULL) {
+    kiwi_extended_options defaults = KIWI_EXTENDED_OPTIONS_INIT;
+    *options = defaults;
+  }
+}
+
+/* The friction torque of wheel i at speed w (rad/s) and its derivative. */
+static double kiwi__friction(const kiwi__extended *e, size_t i, double w,
+                             double *slope) {
+  double h = tanh(w / e->w_coulomb);
+  double dh = (1.0 - h * h) / e->w_coulomb;
+  double g = e->tc[i], dg = 0.0;
+  if (e->ts[i] > 0.0) {
+    double r = w / e->w_stribeck, bump = exp(-r * r);
+    g += (e->ts[i] - e->tc[i]) * bump;
+    dg = (e->ts[i] - e->tc[i]) * bump * (-2.0 * r / e->w_stribeck);
+  }
+  *slope = dg * h + g * dh;
+  return g * h;
+}
+
+static void kiwi__ext_rhs(const void *model, const double *x, const double *u,
+                          double *dx) {
+  const kiwi__extended *e = model;
+  double v[NU], tau[3] = {0.0, 0.0, 0.0}, slope;
+  for (size_t j = 0; j < NU; ++j) {
+    v[j] = fmin(fmax(u[j], -e->v_limit), e->v_limit);
+  }
+  for (size_t i = 0; e->friction && i < 3; ++i) {
+    tau[i] = kiwi__friction(e, i, x[3 + i], &slope);
+  }
+  for (size_t i = 0; i < NX; ++i) {
+    double sum = 0.0;
+    for (size_t j = 0; j < NX; ++j) {
+      sum += e->A[i * NX + j] * x[j];
+    }
+    for (size_t j = 0; j < NU; ++j) {
+      sum += e->B[i * NU + j] * v[j];
+    }
+    dx[i] = sum;
+  }
+  for (size_t i = 0; i < 3; ++i) {
+    for (size_t j = 0; j < 3; ++j) {
+      dx[3 + i] -= e->Minv[3 * i + j] * tau[j];
+    }
+  }
+  double b[3], c = cos(x[11]), s = sin(x[11]);
+  for (size_t i = 0; i < 3; ++i) {
+    b[i] = e->T4[3 * i] * x[3] + e->T4[3 * i + 1] * x[4] +
+           e->T4[3 * i + 2] * x[5];
+  }
+  dx[9] = c * b[0] - s * b[1];
+  dx[10] = s * b[0] + c * b[1];
+  dx[11] = b[2];
+}
+
+static void kiwi__ext_jacobian(const void *model, const double *x, double *J,
+                               size_t ld) {
+  const kiwi__extended *e = model;
+  for (size_t j = 0; j < NE; ++j) {
+    memset(J + j * ld, 0, NE * sizeof(double));
+  }
+  for (size_t i = 0; i < NX; ++i) {
+    for (size_t j = 0; j < NX; ++j) {
+      J[j * ld + i] = e->A[i * NX + j];
+    }
+  }
+  for (size_t j = 0; e->friction && j < 3; ++j) {
+    double slope;
+    (void)kiwi__friction(e, j, x[3 + j], &slope);
+    for (size_t i = 0; i < 3; ++i) {
+      J[(3 + j) * ld + 3 + i] -= e->Minv[3 * i + j] * slope;
+    }
+  }
+  double b[2], c = cos(x[11]), s = sin(x[11]);
+  for (size_t i = 0; i < 2; ++i) {
+    b[i] = e->T4[3 * i] * x[3] + e->T4[3 * i + 1] * x[4] +
+           e->T4[3 * i + 2] * x[5];
+  }
+  for (size_t j = 0; j < 3; ++j) {
+    J[(3 + j) * ld + 9] = c * e->T4[j] - s * e->T4[3 + j];
+    J[(3 + j) * ld + 10] = s * e->T4[j] + c * e->T4[3 + j];
+    J[(3 + j) * ld + 11] = e->T4[6 + j];
+  }
+  J[11 * ld + 9] = -s * b[0] - c * b[1];
+  J[11 * ld + 10] = c * b[0] - s * b[1];
+}
+
+/* The Kiwi model has D = 0: the outputs are C x, then the pose. */
+static void kiwi__ext_output(const void *model, const double *x,
+                             const double *u, double *y) {
+  (void)u;
+  const kiwi__extended *e = model;
+  for (size_t i = 0; i < NY; ++i) {
+    double sum = 0.0;
+    for (size_t j = 0; j < NX; ++j) {
+      sum += e->C[i * NX + j] * x[j];
+    }
+    y[i] = sum;
+  }
+  memcpy(y + NY, x + NX, 3 * sizeof(double));
+}
+
+static int kiwi__extended_setup(kiwi__extended *e, const kiwi_params *params,
+                                const kiwi_extended_options *ext,
+                                const char *who, kiwi_error *err) {
+  const double *v = params->value;
+  if (ext->version != KIWI_EXTENDED_OPTIONS_VERSION) {
+    return kiwi__fail(err, KIWI_EARG,
+                      "%s: ext->version is %u, want "
+                      "KIWI_EXTENDED_OPTIONS_VERSION (%u)",
+                      who, ext->version, KIWI_EXTENDED_OPTIONS_VERSION);
+  }
+  if (ext->saturation && !(v[KIWI__P_V_SUPPLY] > 0.0)) {
+    return kiwi__fail(err, KIWI_EARG,
+                      "%s: saturation needs the parameter V_supply > 0 "
+                      "(it is 0: not given)",
+                      who);
+  }
+  kiwi_lti *sys = NULL;
+  int status = kiwi_model_create(&sys, params, err);
+  if (status == KIWI_OK) {
+    status = kiwi_kinematics_body(params, e->T4, err);
+  }
+  if (status != KIWI_OK) {
+    kiwi_lti_free(sys);
+    return status;
+  }
+  memcpy(e->A, kiwi_lti_data(sys, KIWI_LTI_A), sizeof e->A);
+  memcpy(e->B, kiwi_lti_data(sys, KIWI_LTI_B), sizeof e->B);
+  memcpy(e->C, kiwi_lti_data(sys, KIWI_LTI_C), sizeof e->C);
+  kiwi_lti_free(sys);
+  for (size_t i = 0; i < 3; ++i) {
+    for (size_t j = 0; j < 3; ++j) {
+      e->Minv[3 * i + j] = e->A[(3 + i) * NX + 6 + j] / v[KIWI__P_KT1 + j];
+    }
+    e->tc[i] = v[KIWI__P_TC1 + i];
+    e->ts[i] = v[KIWI__P_TS1 + i];
+  }
+  e->v_limit = ext->saturation ? v[KIWI__P_V_SUPPLY] : (double)INFINITY;
+  e->friction = ext->friction != 0;
+  e->w_stribeck = v[KIWI__P_W_STRIBECK];
+  e->w_coulomb = v[KIWI__P_W_COULOMB];
+  return KIWI_OK;
+}
+
+int kiwi__extended_plant(kiwi__plant *plant, void **storage,
+                         const kiwi_params *params,
+                         const kiwi_extended_options *ext, const char *who,
+                         kiwi_error *err) {
+  if (params == NULL) {
+    return kiwi__fail(err, KIWI_EARG, "%s: params is NULL", who);
+  }
+  kiwi__extended *e = malloc(sizeof *e);
+  if (e == NULL) {
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate the model", who);
+  }
+  kiwi_extended_options off = KIWI_EXTENDED_OPTIONS_INIT;
+  int status =
+      kiwi__extended_setup(e, params, ext != NULL ? ext : &off, who, err);
+  if (status != KIWI_OK) {
+    free(e);
+    return status;
+  }
+  kiwi__plant extended = {NE,           NU,
+                          NP,           e,
+                          kiwi__ext_rhs, kiwi__ext_jacobian,
+                          kiwi__ext_output, 0,           NULL};
+  *plant = extended;
+  *storage = e;
+  return KIWI_OK;
+}
+
+int kiwi_simulate_extended(const kiwi_params *params,
+                           const kiwi_extended_options *ext, const double *x0,
+                           const kiwi_input *input, const double *t,
+                           size_t count, const kiwi_sim_options *sim,
+                           double *y, double *x, kiwi_error *err) {
+  const char *who = "kiwi_simulate_extended";
+  kiwi__plant plant;
+  void *storage = NULL;
+  int status = kiwi__extended_plant(&plant, &storage, params, ext, who, err);
+  if (status != KIWI_OK) {
+    return status;
+  }
+  status = kiwi__simulate_plant(&plant, x0, input, t, count, sim, y, x, who,
+                                err);
+  free(storage);
+  return status;
+}

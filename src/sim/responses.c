@@ -1,0 +1,79 @@
+/*
+ * Step and impulse responses of continuous systems, one input at a time,
+ * on kiwi_simulate.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "base/error.h"
+#include "kiwi/simulate.h"
+
+static int kiwi__responses(const kiwi_lti *sys, double t_end, double dt,
+                           const kiwi_sim_options *options, double *y,
+                           size_t capacity, size_t *steps, int impulse,
+                           const char *who, kiwi_error *err) {
+  if (sys == NULL || y == NULL) {
+    return kiwi__fail(err, KIWI_EARG, "%s: %s is NULL", who,
+                      sys == NULL ? "sys" : "y");
+  }
+  size_t count = kiwi_grid_count(0.0, t_end, dt);
+  if (!(isfinite(t_end) && isfinite(dt) && dt > 0.0 && t_end >= dt &&
+        count > 0 && count <= 100000001u)) {
+    return kiwi__fail(err, KIWI_EARG,
+                      "%s: need 0 < dt <= t_end, finite, at most 1e8 steps "
+                      "(got t_end = %g s, dt = %g s)",
+                      who, t_end, dt);
+  }
+  size_t n = kiwi_lti_states(sys), m = kiwi_lti_inputs(sys),
+         p = kiwi_lti_outputs(sys);
+  if (capacity / count < m * p) {
+    return kiwi__fail(err, KIWI_ESIZE, "%s: capacity %zu < m p steps = %zu",
+                      who, capacity, m * p * count);
+  }
+  double *t = malloc((count + count * p + n + m) * sizeof(double));
+  if (t == NULL) {
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate %zu steps", who,
+                      count);
+  }
+  double *out = t + count, *x0 = out + count * p, *u = x0 + n;
+  for (size_t k = 0; k < count; ++k) {
+    t[k] = kiwi_grid_time(0.0, t_end, dt, k);
+  }
+  const double *B = kiwi_lti_data(sys, KIWI_LTI_B);
+  int status = KIWI_OK;
+  for (size_t j = 0; status == KIWI_OK && j < m; ++j) {
+    for (size_t i = 0; i < m; ++i) {
+      u[i] = (!impulse && i == j) ? 1.0 : 0.0;
+    }
+    for (size_t i = 0; i < n; ++i) {
+      x0[i] = impulse ? B[i * m + j] : 0.0;
+    }
+    kiwi_input in = {KIWI_INPUT_CONSTANT, u, NULL, 0, NULL, NULL, NULL, 0};
+    status = kiwi_simulate(sys, x0, &in, t, count, options, out, NULL, err);
+    for (size_t k = 0; status == KIWI_OK && k < count; ++k) {
+      for (size_t i = 0; i < p; ++i) {
+        y[(j * p + i) * count + k] = out[k * p + i];
+      }
+    }
+  }
+  free(t);
+  if (status == KIWI_OK && steps != NULL) {
+    *steps = count;
+  }
+  return status;
+}
+
+int kiwi_step_response(const kiwi_lti *sys, double t_end, double dt,
+                       const kiwi_sim_options *options, double *y,
+                       size_t capacity, size_t *steps, kiwi_error *err) {
+  return kiwi__responses(sys, t_end, dt, options, y, capacity, steps, 0,
+                         "kiwi_step_response", err);
+}
+
+int kiwi_impulse_response(const kiwi_lti *sys, double t_end, double dt,
+                          const kiwi_sim_options *options, double *y,
+                          size_t capacity, size_t *steps, kiwi_error *err) {
+  return kiwi__responses(sys, t_end, dt, options, y, capacity, steps, 1,
+                         "kiwi_impulse_response", err);
+}

@@ -1,0 +1,85 @@
+/*
+ * kiwi_simulate: the LTI system as a plant for the CVODE driver; its
+ * Jacobian is A, exactly.
+ */
+
+#include "base/error.h"
+#include "kiwi/simulate.h"
+#include "sim/plant.h"
+
+void kiwi_sim_options_init(kiwi_sim_options *options) {
+  if (options != NULL) {
+    kiwi_sim_options defaults = KIWI_SIM_OPTIONS_INIT;
+    *options = defaults;
+  }
+}
+
+/* y = M1 a + M2 b for row-major M1 (rows x na) and M2 (rows x nb) */
+static void kiwi__affine(const double *M1, const double *a, size_t na,
+                         const double *M2, const double *b, size_t nb,
+                         size_t rows, double *y) {
+  for (size_t i = 0; i < rows; ++i) {
+    double sum = 0.0;
+    for (size_t j = 0; j < na; ++j) {
+      sum += M1[i * na + j] * a[j];
+    }
+    for (size_t j = 0; j < nb; ++j) {
+      sum += M2[i * nb + j] * b[j];
+    }
+    y[i] = sum;
+  }
+}
+
+static void kiwi__lti_rhs(const void *model, const double *x, const double *u,
+                          double *dx) {
+  const kiwi_lti *sys = model;
+  kiwi__affine(kiwi_lti_data(sys, KIWI_LTI_A), x, kiwi_lti_states(sys),
+               kiwi_lti_data(sys, KIWI_LTI_B), u, kiwi_lti_inputs(sys),
+               kiwi_lti_states(sys), dx);
+}
+
+static void kiwi__lti_jacobian(const void *model, const double *x, double *J,
+                               size_t ld) {
+  (void)x;
+  const kiwi_lti *sys = model;
+  const double *A = kiwi_lti_data(sys, KIWI_LTI_A);
+  size_t n = kiwi_lti_states(sys);
+  for (size_t i = 0; i < n; ++i) {
+    for (size_t j = 0; j < n; ++j) {
+      J[j * ld + i] = A[i * n + j];
+    }
+  }
+}
+
+static void kiwi__lti_output(const void *model, const double *x,
+                             const double *u, double *y) {
+  const kiwi_lti *sys = model;
+  kiwi__affine(kiwi_lti_data(sys, KIWI_LTI_C), x, kiwi_lti_states(sys),
+               kiwi_lti_data(sys, KIWI_LTI_D), u, kiwi_lti_inputs(sys),
+               kiwi_lti_outputs(sys), y);
+}
+
+void kiwi__lti_plant(kiwi__plant *plant, const kiwi_lti *sys) {
+  kiwi__plant lti = {kiwi_lti_states(sys), kiwi_lti_inputs(sys),
+                     kiwi_lti_outputs(sys), sys, kiwi__lti_rhs,
+                     kiwi__lti_jacobian, kiwi__lti_output, 0, NULL};
+  *plant = lti;
+}
+
+int kiwi_simulate(const kiwi_lti *sys, const double *x0,
+                  const kiwi_input *input, const double *t, size_t count,
+                  const kiwi_sim_options *options, double *y, double *x,
+                  kiwi_error *err) {
+  const char *who = "kiwi_simulate";
+  if (sys == NULL) {
+    return kiwi__fail(err, KIWI_EARG, "%s: sys is NULL", who);
+  }
+  if (kiwi_lti_ts(sys) != 0.0) {
+    return kiwi__fail(err, KIWI_EARG,
+                      "%s: the system is discrete: use kiwi_dlsim", who);
+  }
+  kiwi__plant plant;
+  kiwi__lti_plant(&plant, sys);
+  return kiwi__simulate_plant(&plant, x0, input, t, count, options, y, x, who,
+                              err);
+}
