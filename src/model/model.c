@@ -15,6 +15,7 @@
 #include "base/error.h"
 #include "kiwi/kinematics.h"
 #include "kiwi/model.h"
+#include "model/model_internal.h"
 #include "params/params_internal.h"
 
 enum { NX = KIWI_MODEL_STATES, NU = KIWI_MODEL_INPUTS, NY = KIWI_MODEL_OUTPUTS };
@@ -23,10 +24,11 @@ enum { NX = KIWI_MODEL_STATES, NU = KIWI_MODEL_INPUTS, NY = KIWI_MODEL_OUTPUTS }
  * bounds the relative error of A5 and A6, so 1e-10 keeps 6 digits. */
 #define KIWI__MIN_RCOND 1e-10
 
-/* [A5 A6] = Mt^-1 [-diag(B) diag(kt)], 3 x 6 row-major; KIWI_ESINGULAR
- * when Mt is too ill-conditioned for that to be accurate. */
-static int kiwi__mechanics(const kiwi_params *params, double A56[18],
-                           kiwi_error *err) {
+/* The Cholesky factor of Mt = diag(Theta_i) + n M (row-major, upper);
+ * KIWI_ESINGULAR when Mt is too ill-conditioned for its solves to be
+ * accurate. */
+static int kiwi__factor_inertia(const kiwi_params *params, double Mt[9],
+                                kiwi_error *err) {
   double M[9];
   int status = kiwi_model_mass_matrix(params, M, err);
   if (status != KIWI_OK) {
@@ -34,15 +36,11 @@ static int kiwi__mechanics(const kiwi_params *params, double A56[18],
   }
   const double *v = params->value;
   double n = v[KIWI__P_N1] * v[KIWI__P_N2];
-  double Mt[9];
   for (int k = 0; k < 9; ++k) {
     Mt[k] = n * M[k];
   }
-  memset(A56, 0, 18 * sizeof(double));
   for (int i = 0; i < 3; ++i) {
     Mt[4 * i] += v[KIWI__P_THETA1 + i];
-    A56[6 * i + i] = -v[KIWI__P_DAMP1 + i];
-    A56[6 * i + 3 + i] = v[KIWI__P_KT1 + i];
   }
   /* 1-norm of the symmetric Mt, for its condition number */
   double norm = 0.0;
@@ -66,12 +64,45 @@ static int kiwi__mechanics(const kiwi_params *params, double A56[18],
                       info == 0 ? rcond : 0.0, KIWI__MIN_RCOND,
                       v[KIWI__P_BETA]);
   }
-  info = LAPACKE_dpotrs(LAPACK_ROW_MAJOR, 'U', 3, 6, Mt, 3, A56, 6);
+  return KIWI_OK;
+}
+
+/* X = Mt^-1 X for `columns` right-hand sides (row-major, 3 x columns). */
+static int kiwi__solve_inertia(const kiwi_params *params, double *X,
+                               int columns, kiwi_error *err) {
+  double Mt[9];
+  int status = kiwi__factor_inertia(params, Mt, err);
+  if (status != KIWI_OK) {
+    return status;
+  }
+  lapack_int info = LAPACKE_dpotrs(LAPACK_ROW_MAJOR, 'U', 3, columns, Mt, 3,
+                                   X, columns);
   if (info != 0) {
     return kiwi__fail(err, KIWI_ENUMERIC,
                       "kiwi_model_create: LAPACK dpotrs info = %d", (int)info);
   }
   return KIWI_OK;
+}
+
+/* [A5 A6] = Mt^-1 [-diag(B) diag(kt)], 3 x 6 row-major. */
+static int kiwi__mechanics(const kiwi_params *params, double A56[18],
+                           kiwi_error *err) {
+  const double *v = params->value;
+  memset(A56, 0, 18 * sizeof(double));
+  for (int i = 0; i < 3; ++i) {
+    A56[6 * i + i] = -v[KIWI__P_DAMP1 + i];
+    A56[6 * i + 3 + i] = v[KIWI__P_KT1 + i];
+  }
+  return kiwi__solve_inertia(params, A56, 6, err);
+}
+
+int kiwi__model_inverse_inertia(const kiwi_params *params, double Minv[9],
+                                kiwi_error *err) {
+  memset(Minv, 0, 9 * sizeof(double));
+  for (int i = 0; i < 3; ++i) {
+    Minv[4 * i] = 1.0;
+  }
+  return kiwi__solve_inertia(params, Minv, 3, err);
 }
 
 /* Names and units of every signal: the same for every parameter set. */

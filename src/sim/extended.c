@@ -3,8 +3,8 @@
  * input saturation, smoothed Coulomb/Stribeck friction and the global pose,
  * as a plant for the CVODE driver. The friction torque enters where the
  * viscous one does, Mt phi'' = Kt i - B phi' - tau(phi'), so its effect on
- * the accelerations is Mt^-1 tau; Mt^-1 is read off the model's A6 block,
- * A6 = Mt^-1 diag(kt).
+ * the accelerations is Mt^-1 tau, from the model layer
+ * (kiwi__model_inverse_inertia).
  */
 #include <math.h>
 #include <stdlib.h>
@@ -14,8 +14,9 @@
 #include "kiwi/extended.h"
 #include "kiwi/kinematics.h"
 #include "kiwi/model.h"
+#include "model/model_internal.h"
 #include "params/params_internal.h"
-#include "sim/plant.h"
+#include "sim/extended_plant.h"
 
 enum { NX = 9, NU = 3, NY = 12, NE = 12, NP = 15 };
 
@@ -162,10 +163,11 @@ static int kiwi__extended_setup(kiwi__extended *e, const kiwi_params *params,
   memcpy(e->B, kiwi_lti_data(sys, KIWI_LTI_B), sizeof e->B);
   memcpy(e->C, kiwi_lti_data(sys, KIWI_LTI_C), sizeof e->C);
   kiwi_lti_free(sys);
+  status = kiwi__model_inverse_inertia(params, e->Minv, err);
+  if (status != KIWI_OK) {
+    return status;
+  }
   for (size_t i = 0; i < 3; ++i) {
-    for (size_t j = 0; j < 3; ++j) {
-      e->Minv[3 * i + j] = e->A[(3 + i) * NX + 6 + j] / v[KIWI__P_KT1 + j];
-    }
     e->tc[i] = v[KIWI__P_TC1 + i];
     e->ts[i] = v[KIWI__P_TS1 + i];
   }

@@ -18,7 +18,7 @@
 #include "sim/cvode_session.h"
 #include "base/error.h"
 #include "kiwi/live.h"
-#include "sim/plant.h"
+#include "sim/extended_plant.h"
 
 struct kiwi_live {
   pthread_mutex_t shared, advancing;

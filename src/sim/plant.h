@@ -1,16 +1,17 @@
 /*
- * Private: the CVODE driver shared by the linear and the extended
- * simulators. A plant is x' = rhs(x, u), y = output(x, u) with n states,
- * m inputs and p outputs, and its Jacobian d rhs / dx.
+ * Private: the plant interface of the CVODE driver, and the driver. A plant
+ * is x' = rhs(x, u), y = output(x, u) with n states, m inputs and p
+ * outputs, and its Jacobian d rhs / dx; the linear system, the extended
+ * model (sim/extended_plant.h) and the fleet are plants. No plant is named
+ * here.
  */
-#ifndef KIWI_SRC_SIM_DRIVER_H
-#define KIWI_SRC_SIM_DRIVER_H
+#ifndef KIWI_SRC_SIM_PLANT_H
+#define KIWI_SRC_SIM_PLANT_H
 
 #include <stddef.h>
 
 #include <sundials/sundials_types.h>
 
-#include "kiwi/extended.h"
 #include "kiwi/simulate.h"
 
 typedef struct kiwi__plant {
@@ -51,11 +52,4 @@ int kiwi__check_sim_options(const kiwi_sim_options *opt, const char *who,
 /* The plant of the continuous `sys` (kept by pointer, not copied). */
 void kiwi__lti_plant(kiwi__plant *plant, const kiwi_lti *sys);
 
-/* The plant of the extended model of `params`; its model is malloc'd into
- * *storage, for the caller to free(). */
-int kiwi__extended_plant(kiwi__plant *plant, void **storage,
-                         const kiwi_params *params,
-                         const kiwi_extended_options *ext, const char *who,
-                         kiwi_error *err);
-
-#endif /* KIWI_SRC_SIM_DRIVER_H */
+#endif /* KIWI_SRC_SIM_PLANT_H */

@@ -1,0 +1,19 @@
+/*
+ * Private: what the model layer gives the layers above beyond kiwi/model.h.
+ */
+#ifndef KIWI_SRC_MODEL_INTERNAL_H
+#define KIWI_SRC_MODEL_INTERNAL_H
+
+#include "kiwi/params.h"
+#include "kiwi/status.h"
+
+/*
+ * Mt^-1 = (diag(Theta_i) + n M)^-1, 3 x 3 row-major, 1/(kg m^2): the wheel
+ * accelerations per wheel torque, which the extended model's friction
+ * torques go through. The same factorisation and the same refusal of a
+ * nearly singular layout (KIWI_ESINGULAR) as kiwi_model_create.
+ */
+int kiwi__model_inverse_inertia(const kiwi_params *params, double Minv[9],
+                                kiwi_error *err);
+
+#endif /* KIWI_SRC_MODEL_INTERNAL_H */

@@ -1,0 +1,18 @@
+/*
+ * Private: the extended model (kiwi/extended.h) as a plant of the CVODE
+ * driver (sim/plant.h), for the batch and the live simulators.
+ */
+#ifndef KIWI_SRC_SIM_EXTENDED_PLANT_H
+#define KIWI_SRC_SIM_EXTENDED_PLANT_H
+
+#include "kiwi/extended.h"
+#include "sim/plant.h"
+
+/* The plant of the extended model of `params`; its model is malloc'd into
+ * *storage, for the caller to free(). */
+int kiwi__extended_plant(kiwi__plant *plant, void **storage,
+                         const kiwi_params *params,
+                         const kiwi_extended_options *ext, const char *who,
+                         kiwi_error *err);
+
+#endif /* KIWI_SRC_SIM_EXTENDED_PLANT_H */
