@@ -25,7 +25,7 @@ typedef struct context {
 
 static int freqresp(void *v) {
   context *c = v;
-  int status = kiwi_freqresp(c->sys, c->w, POINTS, c->re, c->im, 36 * POINTS,
+  int status = kiwi_lti_freqresp(c->sys, c->w, POINTS, c->re, c->im, 36 * POINTS,
                              NULL);
   c->sink += c->re[POINTS];
   return status;
@@ -33,7 +33,7 @@ static int freqresp(void *v) {
 
 static int bode(void *v) {
   context *c = v;
-  return kiwi_bode(c->sys, c->w, POINTS, c->re, c->im, 36 * POINTS, NULL);
+  return kiwi_lti_bode(c->sys, c->w, POINTS, c->re, c->im, 36 * POINTS, NULL);
 }
 
 static int structure(void *v) {
@@ -73,7 +73,7 @@ int main(int argc, char **argv) {
   c.re = malloc(2 * 36 * POINTS * sizeof(double));
   if (c.re == NULL || kiwi_params_load(&p, path, &err) != KIWI_OK ||
       kiwi_model_create(&c.sys, p, &err) != KIWI_OK ||
-      kiwi_logspace(c.w, POINTS, 0.1, 1e5, &err) != KIWI_OK) {
+      kiwi_grid_logspace(c.w, POINTS, 0.1, 1e5, &err) != KIWI_OK) {
     fprintf(stderr, "bench_analysis: %s\n", err.message);
     return 2;
   }

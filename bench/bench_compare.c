@@ -114,7 +114,7 @@ static void sample(work *wk, kiwi_lti **out, kiwi_c2d_method method) {
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_lti_free(*out);
   *out = NULL;
-  if (kiwi_c2d(out, wk->model, kTs, &o, &err) != KIWI_OK) {
+  if (kiwi_lti_c2d(out, wk->model, kTs, &o, &err) != KIWI_OK) {
     die("c2d", &err);
   }
 }
@@ -130,7 +130,7 @@ static void task_tustin(void *context) {
 static void task_freqresp(void *context) {
   work *wk = context;
   kiwi_error err = KIWI_ERROR_INIT;
-  if (kiwi_freqresp(wk->model, wk->w, FREQS, wk->re, wk->im, 36 * FREQS,
+  if (kiwi_lti_freqresp(wk->model, wk->w, FREQS, wk->re, wk->im, 36 * FREQS,
                     &err) != KIWI_OK) {
     die("freqresp", &err);
   }
@@ -139,7 +139,7 @@ static void task_freqresp(void *context) {
 static void task_step(void *context) {
   work *wk = context;
   kiwi_error err = KIWI_ERROR_INIT;
-  if (kiwi_step_response(wk->model, 10.0, 1e-4, NULL, wk->step,
+  if (kiwi_lti_step_response(wk->model, 10.0, 1e-4, NULL, wk->step,
                          (size_t)36 * STEP_POINTS, NULL, &err) != KIWI_OK) {
     die("step", &err);
   }

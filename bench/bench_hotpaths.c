@@ -35,14 +35,14 @@ int main(int argc, char **argv) {
     for (long k = 0; k < count; ++k) {
       kiwi_lti_free(d);
       d = NULL;
-      if (kiwi_c2d(&d, sys, 1e-3, NULL, &err) != KIWI_OK) {
+      if (kiwi_lti_c2d(&d, sys, 1e-3, NULL, &err) != KIWI_OK) {
         return fail(&err);
       }
     }
     check = kiwi_lti_data(d, KIWI_LTI_A)[30];
   } else {
     kiwi_stepper *st = NULL;
-    if (kiwi_c2d(&d, sys, 1e-3, NULL, &err) ||
+    if (kiwi_lti_c2d(&d, sys, 1e-3, NULL, &err) ||
         kiwi_stepper_create(&st, d, &err)) {
       return fail(&err);
     }

@@ -53,7 +53,7 @@ static int build_model(void *c) {
 static int wheels_to_body(void *c) {
   context *ctx = c;
   double wheels[3] = {ctx->sink, 1.0, -1.0}, body[3];
-  int status = kiwi_wheels_to_body(ctx->params, wheels, body, NULL);
+  int status = kiwi_kinematics_wheels_to_body(ctx->params, wheels, body, NULL);
   ctx->sink = 1e-9 * body[0];
   return status;
 }

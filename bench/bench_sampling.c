@@ -20,7 +20,7 @@ int main(int argc, char **argv) {
   kiwi_error err = KIWI_ERROR_INIT;
   if (kiwi_params_load(&p, path, &err) != KIWI_OK ||
       kiwi_model_create(&sys, p, &err) != KIWI_OK ||
-      kiwi_c2d(&d, sys, ts, NULL, &err) != KIWI_OK) {
+      kiwi_lti_c2d(&d, sys, ts, NULL, &err) != KIWI_OK) {
     fprintf(stderr, "bench_sampling: %s\n", err.message);
     return 2;
   }
@@ -30,7 +30,7 @@ int main(int argc, char **argv) {
     double start = kiwi_bench_now();
     for (int k = 0; k < 2000; ++k) {
       kiwi_lti *x = NULL;
-      (void)kiwi_c2d(&x, sys, ts, NULL, NULL);
+      (void)kiwi_lti_c2d(&x, sys, ts, NULL, NULL);
       kiwi_lti_free(x);
     }
     t[b] = (kiwi_bench_now() - start) / 2000;

@@ -74,7 +74,7 @@ int main(void) {
     }
   }
   printf("%d robots, %zu Jacobian entries, KLU\n", ROBOTS,
-         kiwi_fleet_nonzeros(fleet));
+         kiwi_fleet_nonzero_count(fleet));
   printf("v_xi  from %.6f to %.6f m/s\n", lo[0], hi[0]);
   printf("v_eta from %.6f to %.6f m/s\n", lo[1], hi[1]);
   printf("omega from %.6f to %.6f rad/s\n", lo[2], hi[2]);

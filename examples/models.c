@@ -25,9 +25,9 @@ static int show(const char *path) {
     kiwi_params_free(robot);
     return 1;
   }
-  size_t n = kiwi_lti_states(model);
+  size_t n = kiwi_lti_state_count(model);
   printf("%s: %zu states, %zu inputs, %zu outputs\npoles (1/s):", path, n,
-         kiwi_lti_inputs(model), kiwi_lti_outputs(model));
+         kiwi_lti_input_count(model), kiwi_lti_output_count(model));
   for (size_t k = 0; k < n; ++k) {
     printf(" %.4g", poles[2 * k]);
     if (poles[2 * k + 1] != 0.0) {

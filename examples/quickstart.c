@@ -22,8 +22,8 @@ int main(int argc, char **argv) {
     kiwi_params_free(robot);
     return 1;
   }
-  printf("%zu states, %zu inputs, %zu outputs\n", kiwi_lti_states(model),
-         kiwi_lti_inputs(model), kiwi_lti_outputs(model));
+  printf("%zu states, %zu inputs, %zu outputs\n", kiwi_lti_state_count(model),
+         kiwi_lti_input_count(model), kiwi_lti_output_count(model));
 
   /* One decoupled wheel at steady state: kt u = (R B + kt ke / n) w. */
   double kt, ke, R, B, n1, n2;
@@ -37,7 +37,7 @@ int main(int argc, char **argv) {
 
   const double wheels[3] = {1.0, 0.0, -1.0}; /* rad/s */
   double body[3];
-  kiwi_wheels_to_body(robot, wheels, body, NULL);
+  kiwi_kinematics_wheels_to_body(robot, wheels, body, NULL);
   printf("wheels (1, 0, -1) rad/s: xi' = %.6f m/s, eta' = %.6f m/s, "
          "omega = %.6f rad/s\n", body[0], body[1], body[2]);
 

@@ -58,7 +58,7 @@ static void reference(const kiwi_params *robot, int k, double w[3]) {
   } else {
     body[1] = 0.005; /* m/s along eta */
   }
-  kiwi_body_to_wheels(robot, body, w, NULL);
+  kiwi_kinematics_body_to_wheels(robot, body, w, NULL);
 }
 
 /* Runs one controller; returns the RMS tracking error, *worst the peak. */
@@ -149,7 +149,7 @@ int main(void) {
     status = kiwi_model_create(&model, robot, &err);
   }
   if (status == KIWI_OK) {
-    status = kiwi_c2d(&sampled, model, 1e-3, NULL, &err);
+    status = kiwi_lti_c2d(&sampled, model, 1e-3, NULL, &err);
   }
   if (status == KIWI_OK) {
     status = kiwi_stepper_create(&stepper, sampled, &err);

@@ -72,7 +72,7 @@ int main(void) {
   kiwi_input input = {KIWI_INPUT_HOLD, volts, times, 5, NULL, NULL, NULL, 0};
   const double t[6] = {0, leg, 2 * leg, 3 * leg, 4 * leg, 5 * leg};
   double y[6 * KIWI_EXTENDED_OUTPUTS];
-  status = kiwi_simulate_extended(robot, NULL, NULL, &input, t, 6, NULL, y,
+  status = kiwi_extended_simulate(robot, NULL, NULL, &input, t, 6, NULL, y,
                                   NULL, &err);
   if (status != KIWI_OK) {
     fprintf(stderr, "square_path: %s\n", err.message);

@@ -45,11 +45,11 @@ int main(int argc, char **argv) {
     status = KIWI_ENOMEM;
   }
   if (status == KIWI_OK) {
-    status = kiwi_step_response(model, t_end, dt, NULL, y, capacity, &steps,
+    status = kiwi_lti_step_response(model, t_end, dt, NULL, y, capacity, &steps,
                                 &err);
   }
   if (status == KIWI_OK) {
-    status = kiwi_impulse_response(model, t_end, dt, NULL, h, capacity, NULL,
+    status = kiwi_lti_impulse_response(model, t_end, dt, NULL, h, capacity, NULL,
                                    &err);
   }
   if (status == KIWI_OK) {
@@ -57,7 +57,7 @@ int main(int argc, char **argv) {
   }
   if (status != KIWI_OK) {
     fprintf(stderr, "validation: %s\n", err.message[0] ? err.message
-                                                       : kiwi_strerror(status));
+                                                       : kiwi_status_text(status));
     return 1;
   }
   /* 1: u_2 on xi', against the effect of u_1 */

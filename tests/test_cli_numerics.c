@@ -184,7 +184,7 @@ static void d2c_command(void **state) {
   run_free(&back);
   run_free(&r);
   const cli_case bad[] = {
-      {"d2c", "kiwi_d2c: the system is continuous already"},
+      {"d2c", "kiwi_lti_d2c: the system is continuous already"},
       {"d2c --ts 0.1", "kiwi d2c: unknown option '--ts'"},
       {"d2c --method foh --system tests/data/none.json", "none.json"},
       {"d2c --method prewarp", "--method prewarp needs"},

@@ -21,7 +21,7 @@ static kiwi_lti *sampled_ethon(double dt, kiwi_c2d_method method) {
   kiwi_c2d_options options = KIWI_C2D_OPTIONS_INIT;
   options.method = method;
   kiwi_error err = KIWI_ERROR_INIT;
-  assert_int_equal(kiwi_c2d(&sampled, sys, dt, &options, &err), KIWI_OK);
+  assert_int_equal(kiwi_lti_c2d(&sampled, sys, dt, &options, &err), KIWI_OK);
   kiwi_lti_free(sys);
   return sampled;
 }
@@ -42,7 +42,7 @@ static void step_json_matches_exact(void **state) {
   assert_message_has(r.out, "\"outputs\": [\"phi_1\"");
   kiwi_lti *zoh = sampled_ethon(0.001, KIWI_C2D_ZOH);
   kiwi_error err = KIWI_ERROR_INIT;
-  assert_int_equal(kiwi_dstep(zoh, STEPS, exact, sizeof exact / sizeof *exact,
+  assert_int_equal(kiwi_lti_dstep(zoh, STEPS, exact, sizeof exact / sizeof *exact,
                               &err),
                    KIWI_OK);
   assert_true(kiwi_test_response_error(y, exact, KIWI_M, KIWI_P, STEPS) < 1e-6);
@@ -92,7 +92,7 @@ static void impulse_csv_matches_exact(void **state) {
     for (size_t i = 0; i < KIWI_N; ++i) {
       x0[i] = B[i * KIWI_M + j];
     }
-    assert_int_equal(kiwi_dlsim(zoh, x0, zeros, STEPS, out, NULL, &err),
+    assert_int_equal(kiwi_lti_dlsim(zoh, x0, zeros, STEPS, out, NULL, &err),
                      KIWI_OK);
     for (size_t k = 0; k < STEPS; ++k) {
       for (size_t i = 0; i < KIWI_P; ++i) {
@@ -212,7 +212,7 @@ static void sim_table_matches_sampled_model(kiwi_c2d_method method,
   assert_close(t[STEPS - 1], 0.3, 1e-15);
   kiwi_lti *sampled = sampled_ethon(dt, method);
   kiwi_error err = KIWI_ERROR_INIT;
-  assert_int_equal(kiwi_dlsim(sampled, NULL, u, STEPS, out, NULL, &err),
+  assert_int_equal(kiwi_lti_dlsim(sampled, NULL, u, STEPS, out, NULL, &err),
                    KIWI_OK);
   for (size_t k = 0; k < STEPS; ++k) {
     for (size_t i = 0; i < KIWI_P; ++i) {

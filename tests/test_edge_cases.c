@@ -139,20 +139,20 @@ static void tiny_inductance(void **state) {
   assert_true(fastest / slowest > 5e7);
 
   kiwi_lti *sampled = NULL;
-  assert_int_equal(kiwi_c2d(&sampled, stiff, 1e-3, NULL, &err), KIWI_OK);
+  assert_int_equal(kiwi_lti_c2d(&sampled, stiff, 1e-3, NULL, &err), KIWI_OK);
   assert_all_finite(sampled);
   kiwi_lti_free(sampled);
 
   /* 2 s of steps on a 0.1 s grid: 21 samples x 12 outputs x 3 inputs */
   static double y_stiff[3 * 12 * 21], y_nominal[3 * 12 * 21];
   size_t steps = 0;
-  assert_int_equal(kiwi_step_response(stiff, 2.0, 0.1, NULL, y_stiff,
+  assert_int_equal(kiwi_lti_step_response(stiff, 2.0, 0.1, NULL, y_stiff,
                                       sizeof y_stiff / sizeof y_stiff[0],
                                       &steps, &err),
                    KIWI_OK);
   assert_int_equal(steps, 21);
   kiwi_lti *nominal = kiwi_test_model(NULL);
-  assert_int_equal(kiwi_step_response(nominal, 2.0, 0.1, NULL, y_nominal,
+  assert_int_equal(kiwi_lti_step_response(nominal, 2.0, 0.1, NULL, y_nominal,
                                       sizeof y_nominal / sizeof y_nominal[0],
                                       NULL, &err),
                    KIWI_OK);
@@ -192,7 +192,7 @@ static void nearly_discontinuous_friction(void **state) {
     kiwi_input input = {KIWI_INPUT_CONSTANT, volts, NULL, 0, NULL, NULL, NULL, 0};
     const double times[3] = {0.0, 0.5, 1.0};
     double y[3 * 15];
-    assert_int_equal(kiwi_simulate_extended(p, &ext, NULL, &input, times, 3,
+    assert_int_equal(kiwi_extended_simulate(p, &ext, NULL, &input, times, 3,
                                             NULL, y, NULL, &err),
                      KIWI_OK);
     for (size_t i = 0; i < 45; ++i) {
@@ -222,7 +222,7 @@ static void sampling_times_across_twelve_decades(void **state) {
       options.prewarp = 0.1 / ts[k]; /* below Nyquist at every ts */
       kiwi_lti *d = NULL;
       kiwi_error err = KIWI_ERROR_INIT;
-      int status = kiwi_c2d(&d, sys, ts[k], &options, &err);
+      int status = kiwi_lti_c2d(&d, sys, ts[k], &options, &err);
       if (status != KIWI_OK) {
         print_error("%s at ts = %g: %s\n",
                     kiwi_c2d_method_name((kiwi_c2d_method)method), ts[k],
@@ -296,7 +296,7 @@ static void non_finite_callback_values(void **state) {
                         NULL, 0};
     kiwi_error err = KIWI_ERROR_INIT;
     memset(y, 0, sizeof y);
-    assert_int_equal(kiwi_simulate(sys, NULL, &input, times, 5, NULL, y, NULL,
+    assert_int_equal(kiwi_lti_simulate(sys, NULL, &input, times, 5, NULL, y, NULL,
                                    &err),
                      KIWI_EARG);
     assert_message_has(err.message, "the input callback failed at t = ");
@@ -330,7 +330,7 @@ static void cvode_gives_up(void **state) {
   const double volts[3] = {12.0, -12.0, 6.0};
   kiwi_input constant = {KIWI_INPUT_CONSTANT, volts, NULL, 0, NULL, NULL, NULL, 0};
   kiwi_error err = KIWI_ERROR_INIT;
-  assert_int_equal(kiwi_simulate(sys, NULL, &constant, times, 2, &o, y, NULL,
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &constant, times, 2, &o, y, NULL,
                                  &err),
                    KIWI_ENUMERIC);
   assert_message_has(err.message, "CV_TOO_MUCH_WORK");
@@ -339,7 +339,7 @@ static void cvode_gives_up(void **state) {
   kiwi_input noise = {KIWI_INPUT_CALLBACK, NULL, NULL, 0, noise_input, NULL,
                       NULL, 0};
   err = (kiwi_error)KIWI_ERROR_INIT;
-  int status = kiwi_simulate(sys, NULL, &noise, times, 2, NULL, y, NULL, &err);
+  int status = kiwi_lti_simulate(sys, NULL, &noise, times, 2, NULL, y, NULL, &err);
   assert_int_equal(status, KIWI_ENUMERIC);
   assert_message_has(err.message, "CV_TOO_MUCH_WORK");
   kiwi_lti_free(sys);
@@ -359,7 +359,7 @@ static void overflowing_solution(void **state) {
   const double times[3] = {0.0, 0.5, 10.0}, x0[1] = {1.0};
   double y[3] = {0.0, 0.0, -1.0};
   kiwi_input input = {KIWI_INPUT_CONSTANT, zero, NULL, 0, NULL, NULL, NULL, 0};
-  assert_int_equal(kiwi_simulate(sys, x0, &input, times, 3, NULL, y, NULL, &err),
+  assert_int_equal(kiwi_lti_simulate(sys, x0, &input, times, 3, NULL, y, NULL, &err),
                    KIWI_ENUMERIC);
   assert_message_has(err.message, "CV_CONV_FAILURE");
   assert_close(y[0], 1.0, 0.0);
@@ -380,7 +380,7 @@ static void stalled_integrator(void **state) {
   double y[2 * 12];
   kiwi_input input = {KIWI_INPUT_CONSTANT, huge, NULL, 0, NULL, NULL, NULL, 0};
   kiwi_error err = KIWI_ERROR_INIT;
-  assert_int_equal(kiwi_simulate(sys, NULL, &input, times, 2, NULL, y, NULL,
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &input, times, 2, NULL, y, NULL,
                                  &err),
                    KIWI_ENUMERIC);
   assert_message_has(err.message, "CVODE stalled at t = 0 s");
@@ -406,22 +406,22 @@ static void expm_overflow(void **state) {
   double E[4];
   kiwi_error err = KIWI_ERROR_INIT;
   const double growing[1] = {1000.0}; /* e^1000 > DBL_MAX */
-  assert_int_equal(kiwi_expm(growing, 1, 1.0, E, &err), KIWI_ENUMERIC);
+  assert_int_equal(kiwi_matrix_expm(growing, 1, 1.0, E, &err), KIWI_ENUMERIC);
   assert_message_has(err.message, "overflow");
 
   const double huge[4] = {1e300, 0.0, 0.0, -1e300}; /* A t = inf */
   err = (kiwi_error)KIWI_ERROR_INIT;
-  assert_int_equal(kiwi_expm(huge, 2, 1e10, E, &err), KIWI_ENUMERIC);
+  assert_int_equal(kiwi_matrix_expm(huge, 2, 1e10, E, &err), KIWI_ENUMERIC);
   assert_message_has(err.message, "overflow");
 
   const double rotation[4] = {0.0, 1e300, -1e300, 0.0}; /* |exp| = 1, but the
                                                            argument is huge */
   err = (kiwi_error)KIWI_ERROR_INIT;
-  int status = kiwi_expm(rotation, 2, 1e10, E, &err);
+  int status = kiwi_matrix_expm(rotation, 2, 1e10, E, &err);
   assert_int_equal(status, KIWI_ENUMERIC);
 
   const double fine[1] = {-1000.0}; /* e^-1000 underflows to 0: fine */
-  assert_int_equal(kiwi_expm(fine, 1, 1.0, E, &err), KIWI_OK);
+  assert_int_equal(kiwi_matrix_expm(fine, 1, 1.0, E, &err), KIWI_OK);
   assert_true(E[0] == 0.0);
 
   /* through c2d: an unstable pole at +800 1/s sampled at 1 s */
@@ -430,7 +430,7 @@ static void expm_overflow(void **state) {
   assert_int_equal(kiwi_lti_create(&sys, 1, 1, 1, 0.0, A, B, C, NULL, &err),
                    KIWI_OK);
   err = (kiwi_error)KIWI_ERROR_INIT;
-  assert_int_equal(kiwi_c2d(&d, sys, 1.0, NULL, &err), KIWI_ENUMERIC);
+  assert_int_equal(kiwi_lti_c2d(&d, sys, 1.0, NULL, &err), KIWI_ENUMERIC);
   assert_null(d);
   assert_message_has(err.message, "overflow");
   kiwi_lti_free(sys);

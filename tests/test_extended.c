@@ -39,10 +39,10 @@ static void off_is_linear(void **state) {
       x[STEPS * 12];
   grid(t, 0.5);
   kiwi_error err = KIWI_ERROR_INIT;
-  assert_int_equal(kiwi_simulate(sys, NULL, &in, t, STEPS, NULL, linear, NULL,
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, t, STEPS, NULL, linear, NULL,
                                  &err),
                    KIWI_OK);
-  assert_int_equal(kiwi_simulate_extended(p, NULL, NULL, &in, t, STEPS, NULL,
+  assert_int_equal(kiwi_extended_simulate(p, NULL, NULL, &in, t, STEPS, NULL,
                                           y, x, &err),
                    KIWI_OK);
   for (size_t k = 0; k < STEPS; ++k) {
@@ -80,7 +80,7 @@ static void straight_line_and_rotation(void **state) {
   for (int c = 0; c < 2; ++c) {
     kiwi_input in = {KIWI_INPUT_CONSTANT, c == 0 ? straight : spin, NULL, 0,
                      NULL, NULL, NULL, 0};
-    assert_int_equal(kiwi_simulate_extended(p, NULL, NULL, &in, t, STEPS,
+    assert_int_equal(kiwi_extended_simulate(p, NULL, NULL, &in, t, STEPS,
                                             NULL, y, x, NULL),
                      KIWI_OK);
     const double *end = y + 15 * (STEPS - 1), *xe = x + 12 * (STEPS - 1);
@@ -109,7 +109,7 @@ static void pose_rotates_with_heading(void **state) {
   grid(t, 1.0);
   const double straight[3] = {12, 0, -12};
   kiwi_input in = {KIWI_INPUT_CONSTANT, straight, NULL, 0, NULL, NULL, NULL, 0};
-  assert_int_equal(kiwi_simulate_extended(p, NULL, x0, &in, t, STEPS, NULL, y,
+  assert_int_equal(kiwi_extended_simulate(p, NULL, x0, &in, t, STEPS, NULL, y,
                                           NULL, NULL),
                    KIWI_OK);
   const double *end = y + 15 * (STEPS - 1);
@@ -129,12 +129,12 @@ static void saturation_clips(void **state) {
   kiwi_extended_options ext = KIWI_EXTENDED_OPTIONS_INIT;
   ext.saturation = 1;
   kiwi_input in = {KIWI_INPUT_CONSTANT, high, NULL, 0, NULL, NULL, NULL, 0};
-  assert_int_equal(kiwi_simulate_extended(p, &ext, NULL, &in, t, STEPS, NULL,
+  assert_int_equal(kiwi_extended_simulate(p, &ext, NULL, &in, t, STEPS, NULL,
                                           y, NULL, NULL),
                    KIWI_OK);
   in.values = low;
   ext.saturation = 0;
-  assert_int_equal(kiwi_simulate_extended(p, &ext, NULL, &in, t, STEPS, NULL,
+  assert_int_equal(kiwi_extended_simulate(p, &ext, NULL, &in, t, STEPS, NULL,
                                           clipped, NULL, NULL),
                    KIWI_OK);
   assert_true(kiwi_test_response_error(y, clipped, 1, 15, STEPS) < 1e-12);
@@ -194,7 +194,7 @@ static void friction_steady_state(void **state) {
       snprintf(name, sizeof name, "Ts_%d", i);
       assert_int_equal(kiwi_params_set(p, name, ts, NULL), KIWI_OK);
     }
-    assert_int_equal(kiwi_simulate_extended(p, &ext, NULL, &in, t, STEPS,
+    assert_int_equal(kiwi_extended_simulate(p, &ext, NULL, &in, t, STEPS,
                                             NULL, y, x, NULL),
                      KIWI_OK);
     double w = steady_speed(p, 12.0, tc, stribeck ? ts : 0.0);
@@ -214,31 +214,31 @@ static void bad_arguments(void **state) {
   double t[2] = {0, 1}, y[30], u[3] = {1, 2, 3};
   kiwi_input in = {KIWI_INPUT_CONSTANT, u, NULL, 0, NULL, NULL, NULL, 0};
   kiwi_error err = KIWI_ERROR_INIT;
-  assert_int_equal(kiwi_simulate_extended(NULL, NULL, NULL, &in, t, 2, NULL,
+  assert_int_equal(kiwi_extended_simulate(NULL, NULL, NULL, &in, t, 2, NULL,
                                           y, NULL, &err),
                    KIWI_EARG);
-  assert_message_has(err.message, "kiwi_simulate_extended: params is NULL");
+  assert_message_has(err.message, "kiwi_extended_simulate: params is NULL");
   kiwi_extended_options ext = KIWI_EXTENDED_OPTIONS_INIT;
   ext.saturation = 1;
-  assert_int_equal(kiwi_simulate_extended(p, &ext, NULL, &in, t, 2, NULL, y,
+  assert_int_equal(kiwi_extended_simulate(p, &ext, NULL, &in, t, 2, NULL, y,
                                           NULL, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "saturation needs the parameter V_supply");
   ext.version = 7;
-  assert_int_equal(kiwi_simulate_extended(p, &ext, NULL, &in, t, 2, NULL, y,
+  assert_int_equal(kiwi_extended_simulate(p, &ext, NULL, &in, t, 2, NULL, y,
                                           NULL, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "ext->version is 7");
   double x0[12] = {0};
   x0[10] = (double)NAN;
-  assert_int_equal(kiwi_simulate_extended(p, NULL, x0, &in, t, 2, NULL, y,
+  assert_int_equal(kiwi_extended_simulate(p, NULL, x0, &in, t, 2, NULL, y,
                                           NULL, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "x0[10] is not finite");
-  assert_int_equal(kiwi_simulate_extended(p, NULL, NULL, &in, t, 2, NULL,
+  assert_int_equal(kiwi_extended_simulate(p, NULL, NULL, &in, t, 2, NULL,
                                           NULL, NULL, &err),
                    KIWI_EARG);
-  assert_message_has(err.message, "kiwi_simulate_extended: y is NULL");
+  assert_message_has(err.message, "kiwi_extended_simulate: y is NULL");
   kiwi_params_free(p);
 }
 

@@ -1,6 +1,6 @@
 /*
  * Fleets: N robots with their own parameters and inputs in one CVODE
- * system give, robot by robot, what kiwi_simulate gives each alone, with
+ * system give, robot by robot, what kiwi_lti_simulate gives each alone, with
  * KLU and with the dense solver alike.
  */
 #include <stdlib.h>
@@ -32,7 +32,7 @@ static void fleet_equals_robots_alone(void **state) {
   assert_int_equal(kiwi_fleet_create(&fleet, (const kiwi_params *const *)params,
                                      ROBOTS, &err),
                    KIWI_OK);
-  assert_int_equal(kiwi_fleet_robots(fleet), ROBOTS);
+  assert_int_equal(kiwi_fleet_robot_count(fleet), ROBOTS);
   size_t nonzeros = 0;
   /* a table for the whole fleet: robot r's inputs in columns 3r .. 3r+2 */
   const double times[2] = {0.0, 0.2};
@@ -64,7 +64,7 @@ static void fleet_equals_robots_alone(void **state) {
       memcpy(u, values + 3 * r, 3 * sizeof(double));
       memcpy(u + 3, values + 3 * ROBOTS + 3 * r, 3 * sizeof(double));
       kiwi_input own = {KIWI_INPUT_HOLD, u, times, 2, NULL, NULL, NULL, 0};
-      assert_int_equal(kiwi_simulate(sys, NULL, &own, t, STEPS, NULL, alone,
+      assert_int_equal(kiwi_lti_simulate(sys, NULL, &own, t, STEPS, NULL, alone,
                                      NULL, &err),
                        KIWI_OK);
       for (size_t k = 0; k < STEPS; ++k) {
@@ -74,7 +74,7 @@ static void fleet_equals_robots_alone(void **state) {
       kiwi_lti_free(sys);
     }
   }
-  assert_int_equal(kiwi_fleet_nonzeros(fleet), nonzeros);
+  assert_int_equal(kiwi_fleet_nonzero_count(fleet), nonzeros);
   kiwi_fleet_free(fleet);
   for (size_t r = 0; r < ROBOTS; ++r) {
     kiwi_params_free(params[r]);

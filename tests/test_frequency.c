@@ -44,7 +44,7 @@ static void kiwi_matches_octave(void **state) {
   for (size_t f = 0; f < sizeof golden_kiwi / sizeof golden_kiwi[0]; ++f) {
     kiwi_lti *sys = kiwi_test_model(golden_kiwi[f].file);
     kiwi_error err = KIWI_ERROR_INIT;
-    assert_int_equal(kiwi_freqresp(sys, kiwi_w, count, re, im, 216, &err),
+    assert_int_equal(kiwi_lti_freqresp(sys, kiwi_w, count, re, im, 216, &err),
                      KIWI_OK);
     compare(re, im, golden_kiwi[f].re, golden_kiwi[f].im, 12, 3, count, 1e-10,
             golden_kiwi[f].file);
@@ -71,7 +71,7 @@ static void small_systems_match_octave(void **state) {
                                      cases[c]->B, cases[c]->C, cases[c]->D,
                                      NULL),
                      KIWI_OK);
-    assert_int_equal(kiwi_freqresp(sys, tb04cd_w, count, re, im, 20, NULL),
+    assert_int_equal(kiwi_lti_freqresp(sys, tb04cd_w, count, re, im, 20, NULL),
                      KIWI_OK);
     compare(re, im, cases[c]->re, cases[c]->im, 2, 2, count, 1e-10,
             c ? "TB04CD example, ZOH" : "TB04CD example");
@@ -90,11 +90,11 @@ static void bode_closed_form(void **state) {
   assert_int_equal(kiwi_lti_create(&sys, 3, 1, 1, 0.0, A, B, C, NULL, NULL),
                    KIWI_OK);
   double w[50], mag[50], phase[50];
-  assert_int_equal(kiwi_logspace(w, 50, 0.01, 100.0, NULL), KIWI_OK);
+  assert_int_equal(kiwi_grid_logspace(w, 50, 0.01, 100.0, NULL), KIWI_OK);
   assert_close(w[0], 0.01, 0);
   assert_close(w[49], 100.0, 0);
   assert_close(w[1] / w[0], w[49] / w[48], 1e-12);
-  assert_int_equal(kiwi_bode(sys, w, 50, mag, phase, 50, NULL), KIWI_OK);
+  assert_int_equal(kiwi_lti_bode(sys, w, 50, mag, phase, 50, NULL), KIWI_OK);
   for (int k = 0; k < 50; ++k) {
     assert_close(mag[k], -30.0 * log10(1.0 + w[k] * w[k]), 1e-12);
     assert_close(phase[k], -3.0 * atan(w[k]) * 180.0 / M_PI, 1e-12);
@@ -110,29 +110,29 @@ static void poles_and_bad_grids(void **state) {
   double re[36 * 2], im[36 * 2];
   kiwi_error err = KIWI_ERROR_INIT;
   const double at_zero[2] = {1.0, 0.0};
-  assert_int_equal(kiwi_freqresp(sys, at_zero, 2, re, im, 72, &err),
+  assert_int_equal(kiwi_lti_freqresp(sys, at_zero, 2, re, im, 72, &err),
                    KIWI_ESINGULAR);
-  assert_message_has(err.message, "kiwi_freqresp: w = 0 rad/s is "
+  assert_message_has(err.message, "kiwi_lti_freqresp: w = 0 rad/s is "
                                   "(numerically) a pole of the system");
   const double negative[1] = {-1.0};
-  assert_int_equal(kiwi_freqresp(sys, negative, 1, re, im, 36, &err),
+  assert_int_equal(kiwi_lti_freqresp(sys, negative, 1, re, im, 36, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "w[0] = -1: frequencies must be finite and "
                                   ">= 0 rad/s");
   const double nan[1] = {(double)NAN};
-  assert_int_equal(kiwi_freqresp(sys, nan, 1, re, im, 36, &err), KIWI_EARG);
+  assert_int_equal(kiwi_lti_freqresp(sys, nan, 1, re, im, 36, &err), KIWI_EARG);
   const double one[1] = {1.0};
-  assert_int_equal(kiwi_freqresp(sys, one, 1, re, im, 35, &err), KIWI_ESIZE);
+  assert_int_equal(kiwi_lti_freqresp(sys, one, 1, re, im, 35, &err), KIWI_ESIZE);
   assert_message_has(err.message, "capacity 35 < p m count = 36");
-  assert_int_equal(kiwi_freqresp(sys, one, 0, re, im, 36, &err), KIWI_EARG);
-  assert_int_equal(kiwi_freqresp(sys, one, 1, NULL, im, 36, &err), KIWI_EARG);
-  assert_int_equal(kiwi_bode(sys, one, 1, NULL, im, 36, &err), KIWI_EARG);
+  assert_int_equal(kiwi_lti_freqresp(sys, one, 0, re, im, 36, &err), KIWI_EARG);
+  assert_int_equal(kiwi_lti_freqresp(sys, one, 1, NULL, im, 36, &err), KIWI_EARG);
+  assert_int_equal(kiwi_lti_bode(sys, one, 1, NULL, im, 36, &err), KIWI_EARG);
   double w[3];
-  assert_int_equal(kiwi_logspace(w, 3, 0.0, 1.0, &err), KIWI_EARG);
+  assert_int_equal(kiwi_grid_logspace(w, 3, 0.0, 1.0, &err), KIWI_EARG);
   assert_message_has(err.message, "need 0 < w_min <= w_max");
-  assert_int_equal(kiwi_logspace(w, 3, 10.0, 1.0, &err), KIWI_EARG);
-  assert_int_equal(kiwi_logspace(w, 0, 1.0, 10.0, &err), KIWI_EARG);
-  assert_int_equal(kiwi_logspace(w, 1, 2.0, 10.0, &err), KIWI_OK);
+  assert_int_equal(kiwi_grid_logspace(w, 3, 10.0, 1.0, &err), KIWI_EARG);
+  assert_int_equal(kiwi_grid_logspace(w, 0, 1.0, 10.0, &err), KIWI_EARG);
+  assert_int_equal(kiwi_grid_logspace(w, 1, 2.0, 10.0, &err), KIWI_OK);
   assert_close(w[0], 2.0, 0);
   kiwi_lti_free(sys);
   /* a discrete integrator: z = 1 is reached at w = 0 and w = 2 pi / T */
@@ -140,10 +140,10 @@ static void poles_and_bad_grids(void **state) {
   assert_int_equal(kiwi_lti_create(&sys, 1, 1, 1, 0.5, A, B, C, NULL, NULL),
                    KIWI_OK);
   const double around[1] = {4.0 * M_PI};
-  assert_int_equal(kiwi_freqresp(sys, around, 1, re, im, 1, &err),
+  assert_int_equal(kiwi_lti_freqresp(sys, around, 1, re, im, 1, &err),
                    KIWI_ESINGULAR);
   const double half[1] = {M_PI / 0.5}; /* z = -1: H = 1 / (z - 1) = -0.5 */
-  assert_int_equal(kiwi_freqresp(sys, half, 1, re, im, 1, &err), KIWI_OK);
+  assert_int_equal(kiwi_lti_freqresp(sys, half, 1, re, im, 1, &err), KIWI_OK);
   assert_close(re[0], -0.5, 1e-12);
   assert_close(im[0], 0.0, 1e-12);
   kiwi_lti_free(sys);
@@ -153,7 +153,7 @@ static void bode_of_zero_response(void **state) {
   (void)state;
   const double re[3] = {0.0, -1.0, -1.0}, im[3] = {0.0, 0.1, -0.1};
   double mag[3], phase[3];
-  assert_int_equal(kiwi_bode_from_response(re, im, 1, 3, mag, phase, NULL),
+  assert_int_equal(kiwi_freqresp_bode(re, im, 1, 3, mag, phase, NULL),
                    KIWI_OK);
   assert_true(isinf(mag[0]) && mag[0] < 0);
   assert_close(phase[0], 0.0, 0);
@@ -162,7 +162,7 @@ static void bode_of_zero_response(void **state) {
   assert_close(phase[1], angle, 1e-12);
   assert_close(phase[2], 360.0 - angle, 1e-12); /* past 180, not -174.3 */
   const double first[1] = {-1.0}, zero[1] = {0.0};
-  assert_int_equal(kiwi_bode_from_response(first, zero, 1, 1, mag, phase, NULL),
+  assert_int_equal(kiwi_freqresp_bode(first, zero, 1, 1, mag, phase, NULL),
                    KIWI_OK);
   assert_close(phase[0], 180.0, 0); /* the first point is in (-180, 180] */
 }

@@ -14,16 +14,16 @@
 #include "test_util.h"
 
 /* Inputs changed at 0.1 s and 0.25 s, advanced in 50 chunks of 10 ms and
- * read after each: the same as kiwi_simulate on the held table. */
+ * read after each: the same as kiwi_lti_simulate on the held table. */
 static void chunks_equal_batch(void **state) {
   (void)state;
   kiwi_lti *sys = kiwi_test_model(NULL);
   kiwi_live *live = NULL;
   kiwi_error err = KIWI_ERROR_INIT;
   assert_int_equal(kiwi_live_create(&live, sys, NULL, &err), KIWI_OK);
-  assert_int_equal(kiwi_live_states(live), 9);
-  assert_int_equal(kiwi_live_inputs(live), 3);
-  assert_int_equal(kiwi_live_outputs(live), 12);
+  assert_int_equal(kiwi_live_state_count(live), 9);
+  assert_int_equal(kiwi_live_input_count(live), 3);
+  assert_int_equal(kiwi_live_output_count(live), 12);
   const double times[3] = {0.0, 0.1, 0.25};
   const double values[9] = {12, 0, -12, 6, 6, 6, -4, 9, 2};
   enum { CHUNKS = 50 };
@@ -49,7 +49,7 @@ static void chunks_equal_batch(void **state) {
   }
   memset(live_y, 0, 12 * sizeof(double));
   kiwi_input in = {KIWI_INPUT_HOLD, values, times, 3, NULL, NULL, NULL, 0};
-  assert_int_equal(kiwi_simulate(sys, NULL, &in, t, CHUNKS + 1, NULL, batch_y,
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, t, CHUNKS + 1, NULL, batch_y,
                                  NULL, &err),
                    KIWI_OK);
   assert_true(kiwi_test_response_error(live_y, batch_y, 1, 12, CHUNKS + 1) <
@@ -66,7 +66,7 @@ static void pause_resume_reset(void **state) {
   kiwi_error err = KIWI_ERROR_INIT;
   assert_int_equal(kiwi_live_create_extended(&live, p, NULL, NULL, &err),
                    KIWI_OK);
-  assert_int_equal(kiwi_live_outputs(live), 15);
+  assert_int_equal(kiwi_live_output_count(live), 15);
   const double straight[3] = {12, 0, -12};
   assert_int_equal(kiwi_live_set_input(live, straight, 3, &err), KIWI_OK);
   assert_int_equal(kiwi_live_advance(live, 0.5, &err), KIWI_OK);

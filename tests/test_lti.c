@@ -16,9 +16,9 @@ static void user_system(void **state) {
   kiwi_error err = KIWI_ERROR_INIT;
   assert_int_equal(kiwi_lti_create(&sys, 2, 1, 1, 0.0, A, B, C, NULL, &err),
                    KIWI_OK);
-  assert_int_equal(kiwi_lti_states(sys), 2);
-  assert_int_equal(kiwi_lti_inputs(sys), 1);
-  assert_int_equal(kiwi_lti_outputs(sys), 1);
+  assert_int_equal(kiwi_lti_state_count(sys), 2);
+  assert_int_equal(kiwi_lti_input_count(sys), 1);
+  assert_int_equal(kiwi_lti_output_count(sys), 1);
   assert_int_equal(kiwi_lti_rows(sys, KIWI_LTI_C), 1);
   assert_int_equal(kiwi_lti_cols(sys, KIWI_LTI_C), 2);
   assert_int_equal(kiwi_lti_rows(sys, KIWI_LTI_B), 2);
@@ -64,7 +64,7 @@ static void discrete_and_copies(void **state) {
   kiwi_lti_free(sys);
   kiwi_lti_free(copy);
   kiwi_lti_free(NULL);
-  assert_int_equal(kiwi_lti_states(NULL), 0);
+  assert_int_equal(kiwi_lti_state_count(NULL), 0);
   assert_true(kiwi_lti_ts(NULL) == 0.0);
   assert_null(kiwi_lti_data(NULL, KIWI_LTI_A));
   assert_int_equal(kiwi_lti_copy(&copy, NULL, NULL), KIWI_EARG);

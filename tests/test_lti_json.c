@@ -34,7 +34,7 @@ static void expect_str(const char *text, const char *needle) {
 static void minimal_and_full(void **state) {
   (void)state;
   kiwi_lti *sys = read_ok("{\"A\": [[-1]], \"B\": [[2]], \"C\": [[3]]}");
-  assert_int_equal(kiwi_lti_states(sys), 1);
+  assert_int_equal(kiwi_lti_state_count(sys), 1);
   assert_true(kiwi_lti_data(sys, KIWI_LTI_D)[0] == 0.0);
   assert_true(kiwi_lti_ts(sys) == 0.0);
   kiwi_lti_free(sys);
@@ -49,9 +49,9 @@ static void minimal_and_full(void **state) {
                 "  \"state_units\": [\"m\", \"m/s\"],\n"
                 "  \"method\": \"zoh\", \"extra\": {\"nested\": [true, null]}\n"
                 "}\n");
-  assert_int_equal(kiwi_lti_states(sys), 2);
-  assert_int_equal(kiwi_lti_inputs(sys), 1);
-  assert_int_equal(kiwi_lti_outputs(sys), 3);
+  assert_int_equal(kiwi_lti_state_count(sys), 2);
+  assert_int_equal(kiwi_lti_input_count(sys), 1);
+  assert_int_equal(kiwi_lti_output_count(sys), 3);
   assert_true(kiwi_lti_ts(sys) == 0.01);
   assert_true(kiwi_lti_data(sys, KIWI_LTI_A)[2] == -2.0);
   assert_true(kiwi_lti_data(sys, KIWI_LTI_D)[2] == 0.5);
@@ -192,9 +192,9 @@ static void static_gains(void **state) {
       print_error("%s: %s\n", texts[k], err.message);
     }
     assert_int_equal(status, KIWI_OK);
-    assert_int_equal(kiwi_lti_states(sys), 0);
-    assert_int_equal(kiwi_lti_inputs(sys), 2);
-    assert_int_equal(kiwi_lti_outputs(sys), 2);
+    assert_int_equal(kiwi_lti_state_count(sys), 0);
+    assert_int_equal(kiwi_lti_input_count(sys), 2);
+    assert_int_equal(kiwi_lti_output_count(sys), 2);
     assert_true(kiwi_lti_data(sys, KIWI_LTI_D)[2] == 3.0);
     assert_true(kiwi_lti_ts(sys) == (k == 2 ? 0.5 : 0.0));
     kiwi_lti_free(sys);

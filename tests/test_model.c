@@ -133,9 +133,9 @@ static void steady_speed_per_volt(void **state) {
 static void structure(void **state) {
   (void)state;
   kiwi_lti *sys = kiwi_test_model("tests/data/asymmetric.csv");
-  assert_int_equal(kiwi_lti_states(sys), 9);
-  assert_int_equal(kiwi_lti_inputs(sys), 3);
-  assert_int_equal(kiwi_lti_outputs(sys), 12);
+  assert_int_equal(kiwi_lti_state_count(sys), 9);
+  assert_int_equal(kiwi_lti_input_count(sys), 3);
+  assert_int_equal(kiwi_lti_output_count(sys), 12);
   assert_true(kiwi_lti_ts(sys) == 0.0);
   const double *A = kiwi_lti_data(sys, KIWI_LTI_A);
   const double *B = kiwi_lti_data(sys, KIWI_LTI_B);

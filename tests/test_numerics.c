@@ -31,7 +31,7 @@ static kiwi_lti *sampled(const kiwi_lti *sys, double ts,
   opt.method = method;
   kiwi_lti *d = NULL;
   kiwi_error err = KIWI_ERROR_INIT;
-  int status = kiwi_c2d(&d, sys, ts, &opt, &err);
+  int status = kiwi_lti_c2d(&d, sys, ts, &opt, &err);
   if (status != KIWI_OK) {
     print_error("%s\n", err.message);
   }
@@ -111,7 +111,7 @@ static void channel_orders_are_exact(void **state) {
 }
 
 /* Every channel's zero-pole-gain form reproduces the frequency response
- * (kiwi_freqresp, an independent Schur-form computation of the whole
+ * (kiwi_lti_freqresp, an independent Schur-form computation of the whole
  * system) to 1e-10 of the channel's own response, plus 1e-12 of its
  * output row: the Schur form is backward stable for the whole system, so
  * its own error is rounding of the row's size, which is what a channel
@@ -128,7 +128,7 @@ static void zpk_reproduces_the_response(void **state) {
       double ts = kiwi_lti_ts(sys);
       size_t count = ts > 0.0 ? 4 : 6; /* below the Nyquist frequency */
       kiwi_transfer *t = kiwi_test_transfer(sys);
-      assert_int_equal(kiwi_freqresp(sys, w, count, re, im, 36 * 6, NULL),
+      assert_int_equal(kiwi_lti_freqresp(sys, w, count, re, im, 36 * 6, NULL),
                        KIWI_OK);
       for (size_t c = 0; c < 36; ++c) {
         kiwi_zpk_view v;
@@ -172,7 +172,7 @@ static void structural_zeros_are_exact(void **state) {
   kiwi_lti *sys = system_of(3, 2, 2, 0.0, A, B, C, NULL);
   const double w[3] = {0.1, 1, 1e9};
   double re[12], im[12], dc[4];
-  assert_int_equal(kiwi_freqresp(sys, w, 3, re, im, 12, NULL), KIWI_OK);
+  assert_int_equal(kiwi_lti_freqresp(sys, w, 3, re, im, 12, NULL), KIWI_OK);
   for (int q = 0; q < 3; ++q) { /* y1 / u2 is entry (0, 1) */
     assert_true(re[3 + q] == 0.0 && im[3 + q] == 0.0);
   }
@@ -416,25 +416,25 @@ static void static_gains(void **state) {
   kiwi_transfer_free(t);
   const double w[2] = {0.0, 100.0};
   double re[8], im[8];
-  assert_int_equal(kiwi_freqresp(sys, w, 2, re, im, 8, NULL), KIWI_OK);
+  assert_int_equal(kiwi_lti_freqresp(sys, w, 2, re, im, 8, NULL), KIWI_OK);
   assert_true(re[2] == 2.0 && re[3] == 2.0 && im[3] == 0.0);
   for (int method = 0; method < 8; ++method) {
     kiwi_c2d_options opt = KIWI_C2D_OPTIONS_INIT;
     opt.method = (kiwi_c2d_method)method;
     opt.prewarp = 1.0;
     kiwi_lti *d = NULL;
-    assert_int_equal(kiwi_c2d(&d, sys, 0.1, &opt, NULL), KIWI_OK);
-    assert_int_equal(kiwi_lti_states(d), 0);
+    assert_int_equal(kiwi_lti_c2d(&d, sys, 0.1, &opt, NULL), KIWI_OK);
+    assert_int_equal(kiwi_lti_state_count(d), 0);
     assert_array_close(kiwi_lti_data(d, KIWI_LTI_D), D, 4, 0.0);
     kiwi_lti *back = NULL;
     if (method == KIWI_C2D_ZOH || method == KIWI_C2D_TUSTIN ||
         method == KIWI_C2D_PREWARP) {
-      assert_int_equal(kiwi_d2c(&back, d, &opt, NULL), KIWI_OK);
+      assert_int_equal(kiwi_lti_d2c(&back, d, &opt, NULL), KIWI_OK);
       assert_array_close(kiwi_lti_data(back, KIWI_LTI_D), D, 4, 0.0);
     }
     double y[2 * 2 * 5];
     size_t steps = 0;
-    assert_int_equal(kiwi_dstep(d, 5, y, sizeof y / sizeof y[0], NULL),
+    assert_int_equal(kiwi_lti_dstep(d, 5, y, sizeof y / sizeof y[0], NULL),
                      KIWI_OK);
     assert_true(y[0] == 1.0 && y[4] == 1.0 && y[5] == 3.0); /* [in][out][k] */
     (void)steps;
@@ -443,7 +443,7 @@ static void static_gains(void **state) {
   }
   double y[2 * 2 * 3];
   size_t steps = 0;
-  assert_int_equal(kiwi_step_response(sys, 1.0, 0.5, NULL, y, 12, &steps, NULL),
+  assert_int_equal(kiwi_lti_step_response(sys, 1.0, 0.5, NULL, y, 12, &steps, NULL),
                    KIWI_OK);
   assert_int_equal(steps, 3);
   assert_true(y[0] == 1.0 && y[2] == 1.0 && y[3] == 3.0 && y[6] == 2.0);
@@ -451,7 +451,7 @@ static void static_gains(void **state) {
   kiwi_input in = {KIWI_INPUT_CONSTANT, u, NULL, 0, NULL, NULL, NULL, 0};
   const double times[2] = {0.0, 1.0};
   double out[4];
-  assert_int_equal(kiwi_simulate(sys, NULL, &in, times, 2, NULL, out, NULL, NULL),
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, times, 2, NULL, out, NULL, NULL),
                    KIWI_OK);
   assert_true(out[0] == -1.0 && out[1] == -3.0 && out[3] == -3.0);
   kiwi_lti_free(sys);

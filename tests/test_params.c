@@ -92,8 +92,8 @@ static void ethon_file_equals_builtin(void **state) {
   kiwi_params *file = load("params/ethon.csv");
   kiwi_params *builtin = NULL;
   assert_int_equal(kiwi_params_create_ethon(&builtin, NULL), KIWI_OK);
-  for (size_t i = 0; i < kiwi_param_count(); ++i) {
-    const char *name = kiwi_param_name(i);
+  for (size_t i = 0; i < kiwi_params_count(); ++i) {
+    const char *name = kiwi_params_name(i);
     if (get(file, name) != get(builtin, name)) {
       print_error("%s differs: %.17g vs %.17g\n", name, get(file, name),
                   get(builtin, name));
@@ -244,17 +244,17 @@ static void copy_is_independent(void **state) {
 
 static void name_table(void **state) {
   (void)state;
-  assert_int_equal(kiwi_param_count(), 37);
-  assert_string_equal(kiwi_param_name(0), "l");
-  assert_string_equal(kiwi_param_unit(1), "rad");
-  assert_null(kiwi_param_name(37));
-  assert_null(kiwi_param_unit(37));
-  assert_null(kiwi_param_description(37));
-  assert_int_equal(kiwi_param_is_required(37), 0);
+  assert_int_equal(kiwi_params_count(), 37);
+  assert_string_equal(kiwi_params_name(0), "l");
+  assert_string_equal(kiwi_params_unit(1), "rad");
+  assert_null(kiwi_params_name(37));
+  assert_null(kiwi_params_unit(37));
+  assert_null(kiwi_params_description(37));
+  assert_int_equal(kiwi_params_required(37), 0);
   int required = 0;
-  for (size_t i = 0; i < kiwi_param_count(); ++i) {
-    required += kiwi_param_is_required(i);
-    assert_non_null(kiwi_param_description(i));
+  for (size_t i = 0; i < kiwi_params_count(); ++i) {
+    required += kiwi_params_required(i);
+    assert_non_null(kiwi_params_description(i));
   }
   assert_int_equal(required, 24); /* all but h_r, m_wheel, g, n_2 and the
                                     * extended model's nine */

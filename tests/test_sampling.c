@@ -16,7 +16,7 @@ static kiwi_lti *sample(const kiwi_lti *sys, double ts, kiwi_c2d_method method,
   o.prewarp = w0;
   kiwi_lti *d = NULL;
   kiwi_error err = KIWI_ERROR_INIT;
-  int status = kiwi_c2d(&d, sys, ts, &o, &err);
+  int status = kiwi_lti_c2d(&d, sys, ts, &o, &err);
   if (status != KIWI_OK) {
     print_error("%s\n", err.message);
   }
@@ -28,36 +28,36 @@ static kiwi_lti *sample(const kiwi_lti *sys, double ts, kiwi_c2d_method method,
 static void matrix_exponential(void **state) {
   (void)state;
   double E[9];
-  assert_int_equal(kiwi_expm(expm_m1, 2, 1.0, E, NULL), KIWI_OK);
+  assert_int_equal(kiwi_matrix_expm(expm_m1, 2, 1.0, E, NULL), KIWI_OK);
   assert_array_close(E, octave_expm_m1, 4, 1e-12);
-  assert_int_equal(kiwi_expm(expm_m2, 3, 1.0, E, NULL), KIWI_OK);
+  assert_int_equal(kiwi_matrix_expm(expm_m2, 3, 1.0, E, NULL), KIWI_OK);
   assert_array_close(E, octave_expm_m2, 9, 1e-12);
   /* rotation: exp([0 w; -w 0] t) */
   const double R[4] = {0.0, 2.0, -2.0, 0.0};
   for (double t = 0.1; t < 100.0; t *= 7.0) {
-    assert_int_equal(kiwi_expm(R, 2, t, E, NULL), KIWI_OK);
+    assert_int_equal(kiwi_matrix_expm(R, 2, t, E, NULL), KIWI_OK);
     assert_close(E[0], cos(2.0 * t), 1e-13);
     assert_close(E[1], sin(2.0 * t), 1e-13);
     assert_close(E[2], -sin(2.0 * t), 1e-13);
   }
   /* nilpotent: exp([0 1; 0 0] t) = [1 t; 0 1], exactly */
   const double J[4] = {0.0, 1.0, 0.0, 0.0};
-  assert_int_equal(kiwi_expm(J, 2, 3.5, E, NULL), KIWI_OK);
+  assert_int_equal(kiwi_matrix_expm(J, 2, 3.5, E, NULL), KIWI_OK);
   assert_true(E[0] == 1.0 && E[1] == 3.5 && E[2] == 0.0 && E[3] == 1.0);
   /* in place, and errors */
   double A[1] = {-2.0};
-  assert_int_equal(kiwi_expm(A, 1, 0.5, A, NULL), KIWI_OK);
+  assert_int_equal(kiwi_matrix_expm(A, 1, 0.5, A, NULL), KIWI_OK);
   assert_close(A[0], exp(-1.0), 1e-15);
   kiwi_error err = KIWI_ERROR_INIT;
   const double huge[1] = {1e300};
-  assert_int_equal(kiwi_expm(huge, 1, 1e10, E, &err), KIWI_ENUMERIC);
-  assert_message_has(err.message, "kiwi_expm:");
+  assert_int_equal(kiwi_matrix_expm(huge, 1, 1e10, E, &err), KIWI_ENUMERIC);
+  assert_message_has(err.message, "kiwi_matrix_expm:");
   const double big[1] = {800.0};
-  assert_int_equal(kiwi_expm(big, 1, 1.0, E, &err), KIWI_ENUMERIC);
+  assert_int_equal(kiwi_matrix_expm(big, 1, 1.0, E, &err), KIWI_ENUMERIC);
   assert_message_has(err.message, "overflows");
   const double bad[1] = {(double)NAN};
-  assert_int_equal(kiwi_expm(bad, 1, 1.0, E, &err), KIWI_EARG);
-  assert_int_equal(kiwi_expm(A, 0, 1.0, E, &err), KIWI_EARG);
+  assert_int_equal(kiwi_matrix_expm(bad, 1, 1.0, E, &err), KIWI_EARG);
+  assert_int_equal(kiwi_matrix_expm(A, 0, 1.0, E, &err), KIWI_EARG);
 }
 
 /* zoh of the Ethon at 0.1 ms to 1 s, foh, tustin and prewarp at 1 ms:
@@ -136,7 +136,7 @@ static void double_integrator(void **state) {
 /* H_d(e^(j w T)) of a sampled system, from its frequency response */
 static void response_at(const kiwi_lti *sys, double w, double *re, double *im,
                         size_t count) {
-  assert_int_equal(kiwi_freqresp(sys, &w, 1, re, im, count, NULL), KIWI_OK);
+  assert_int_equal(kiwi_lti_freqresp(sys, &w, 1, re, im, count, NULL), KIWI_OK);
 }
 
 /* Prewarp: exact at w0. Tustin: exact at 0 (the DC gain), and the
@@ -213,7 +213,7 @@ static void matched_matches_octave(void **state) {
   kiwi_lti *sys = kiwi_test_model(NULL);
   kiwi_lti *d = sample(sys, 1e-3, KIWI_C2D_MATCHED, 0);
   double re[36 * 4], im[36 * 4];
-  assert_int_equal(kiwi_freqresp(d, matched_w, 4, re, im, 36 * 4, NULL),
+  assert_int_equal(kiwi_lti_freqresp(d, matched_w, 4, re, im, 36 * 4, NULL),
                    KIWI_OK);
   for (size_t k = 0; k < sizeof golden_ethon_matched / sizeof golden_ethon_matched[0];
        ++k) {
@@ -231,7 +231,7 @@ static void matched_matches_octave(void **state) {
     }
   }
   /* minimal: no more states than the 36 channels need, fewer than their sum */
-  assert_true(kiwi_lti_states(d) < 36 * 5);
+  assert_true(kiwi_lti_state_count(d) < 36 * 5);
   kiwi_lti_free(d);
   kiwi_lti_free(sys);
 }
@@ -246,7 +246,7 @@ static void impulse_invariant(void **state) {
                    KIWI_OK);
   kiwi_lti *d = sample(sys, 0.1, KIWI_C2D_IMPULSE, 0);
   double g[11];
-  assert_int_equal(kiwi_dimpulse(d, 11, g, 11, NULL), KIWI_OK);
+  assert_int_equal(kiwi_lti_dimpulse(d, 11, g, 11, NULL), KIWI_OK);
   assert_close(g[0], 0.0, 1e-15); /* h(0) = C B = 0 */
   for (int k = 1; k <= 10; ++k) {
     double t = 0.1 * k;
@@ -312,8 +312,8 @@ static void d2c_round_trip(void **state) {
       kiwi_c2d_options opt = options_of(methods[k]);
       kiwi_lti *d = NULL, *back = NULL;
       kiwi_error err = KIWI_ERROR_INIT;
-      assert_int_equal(kiwi_c2d(&d, sys, ts[t], &opt, &err), KIWI_OK);
-      assert_int_equal(kiwi_d2c(&back, d, &opt, &err), KIWI_OK);
+      assert_int_equal(kiwi_lti_c2d(&d, sys, ts[t], &opt, &err), KIWI_OK);
+      assert_int_equal(kiwi_lti_d2c(&back, d, &opt, &err), KIWI_OK);
       assert_true(kiwi_lti_ts(back) == 0.0);
       const kiwi_lti_matrix which[4] = {KIWI_LTI_A, KIWI_LTI_B, KIWI_LTI_C,
                                         KIWI_LTI_D};
@@ -344,17 +344,17 @@ static void d2c_round_trip(void **state) {
   kiwi_c2d_options tustin = options_of(KIWI_C2D_TUSTIN),
                    zoh = options_of(KIWI_C2D_ZOH), foh = options_of(KIWI_C2D_FOH),
                    prewarp = options_of(KIWI_C2D_PREWARP);
-  assert_int_equal(kiwi_d2c(&back, odd, &tustin, &err), KIWI_ESINGULAR);
+  assert_int_equal(kiwi_lti_d2c(&back, odd, &tustin, &err), KIWI_ESINGULAR);
   assert_message_has(err.message, "Ad has an eigenvalue at -1");
-  assert_int_equal(kiwi_d2c(&back, odd, &zoh, &err), KIWI_ESINGULAR);
+  assert_int_equal(kiwi_lti_d2c(&back, odd, &zoh, &err), KIWI_ESINGULAR);
   assert_message_has(err.message, "no real logarithm");
-  assert_int_equal(kiwi_d2c(&back, odd, NULL, &err), KIWI_ESINGULAR);
-  assert_int_equal(kiwi_d2c(&back, odd, &foh, &err), KIWI_EARG);
+  assert_int_equal(kiwi_lti_d2c(&back, odd, NULL, &err), KIWI_ESINGULAR);
+  assert_int_equal(kiwi_lti_d2c(&back, odd, &foh, &err), KIWI_EARG);
   assert_message_has(err.message, "only zoh, tustin and prewarp");
   prewarp.prewarp = 40.0; /* above pi / 0.1 s */
-  assert_int_equal(kiwi_d2c(&back, odd, &prewarp, &err), KIWI_EARG);
+  assert_int_equal(kiwi_lti_d2c(&back, odd, &prewarp, &err), KIWI_EARG);
   assert_message_has(err.message, "need 0 < w0 < pi/ts");
-  assert_int_equal(kiwi_d2c(&back, sys, &zoh, &err), KIWI_EARG);
+  assert_int_equal(kiwi_lti_d2c(&back, sys, &zoh, &err), KIWI_EARG);
   assert_message_has(err.message, "continuous already");
   kiwi_lti_free(odd);
   kiwi_lti_free(sys);
@@ -366,19 +366,19 @@ static void bad_arguments(void **state) {
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_c2d_options o;
   kiwi_c2d_options_init(&o);
-  assert_int_equal(kiwi_c2d(&d, sys, 0.0, &o, &err), KIWI_EARG);
+  assert_int_equal(kiwi_lti_c2d(&d, sys, 0.0, &o, &err), KIWI_EARG);
   assert_message_has(err.message, "ts = 0: the sampling time");
-  assert_int_equal(kiwi_c2d(&d, sys, (double)NAN, &o, &err), KIWI_EARG);
+  assert_int_equal(kiwi_lti_c2d(&d, sys, (double)NAN, &o, &err), KIWI_EARG);
   o.method = KIWI_C2D_PREWARP;
   o.prewarp = 4000.0; /* beyond pi / T */
-  assert_int_equal(kiwi_c2d(&d, sys, 1e-3, &o, &err), KIWI_EARG);
+  assert_int_equal(kiwi_lti_c2d(&d, sys, 1e-3, &o, &err), KIWI_EARG);
   assert_message_has(err.message, "need 0 < w0 < pi/ts");
   o.method = (kiwi_c2d_method)42;
-  assert_int_equal(kiwi_c2d(&d, sys, 1e-3, &o, &err), KIWI_EARG);
+  assert_int_equal(kiwi_lti_c2d(&d, sys, 1e-3, &o, &err), KIWI_EARG);
   o.version = 7;
-  assert_int_equal(kiwi_c2d(&d, sys, 1e-3, &o, &err), KIWI_EARG);
+  assert_int_equal(kiwi_lti_c2d(&d, sys, 1e-3, &o, &err), KIWI_EARG);
   kiwi_lti *disc = sample(sys, 1e-3, KIWI_C2D_ZOH, 0);
-  assert_int_equal(kiwi_c2d(&d, disc, 1e-3, NULL, &err), KIWI_EARG);
+  assert_int_equal(kiwi_lti_c2d(&d, disc, 1e-3, NULL, &err), KIWI_EARG);
   assert_message_has(err.message, "already discrete");
   /* Tustin of a system with an eigenvalue at 2/T */
   const double A[1] = {2000.0}, B[1] = {1.0}, C[1] = {1.0};
@@ -387,12 +387,12 @@ static void bad_arguments(void **state) {
                    KIWI_OK);
   kiwi_c2d_options t = KIWI_C2D_OPTIONS_INIT;
   t.method = KIWI_C2D_TUSTIN;
-  assert_int_equal(kiwi_c2d(&d, bad, 1e-3, &t, &err), KIWI_ESINGULAR);
+  assert_int_equal(kiwi_lti_c2d(&d, bad, 1e-3, &t, &err), KIWI_ESINGULAR);
   assert_message_has(err.message, "A has an eigenvalue at 2000");
   kiwi_c2d_method m;
   assert_int_equal(kiwi_c2d_method_parse("zero-order", &m, &err), KIWI_EARG);
   assert_message_has(err.message, "unknown discretisation method 'zero-order'");
-  assert_null(kiwi_c2d_method_name((kiwi_c2d_method)9));
+  assert_string_equal(kiwi_c2d_method_name((kiwi_c2d_method)9), "unknown");
   assert_string_equal(kiwi_c2d_method_name(KIWI_C2D_BACKWARD), "backward");
   kiwi_lti_free(bad);
   kiwi_lti_free(disc);

@@ -17,7 +17,7 @@ static unsigned long long next_random(unsigned long long *s) {
 }
 
 /* The exact solution on the 1 ms grid for an input held over whole
- * milliseconds: the zoh model at T = 1 ms, stepped (kiwi_c2d's zoh is the
+ * milliseconds: the zoh model at T = 1 ms, stepped (kiwi_lti_c2d's zoh is the
  * matrix exponential, accurate to 1e-12 here). */
 typedef struct exact {
   size_t n, m, p;
@@ -26,8 +26,8 @@ typedef struct exact {
 
 static exact exact_of(const kiwi_lti *sys) {
   kiwi_lti *d = NULL;
-  assert_int_equal(kiwi_c2d(&d, sys, 1e-3, NULL, NULL), KIWI_OK);
-  exact e = {kiwi_lti_states(d), kiwi_lti_inputs(d), kiwi_lti_outputs(d),
+  assert_int_equal(kiwi_lti_c2d(&d, sys, 1e-3, NULL, NULL), KIWI_OK);
+  exact e = {kiwi_lti_state_count(d), kiwi_lti_input_count(d), kiwi_lti_output_count(d),
              NULL, NULL, NULL, NULL, NULL};
   size_t n = e.n, m = e.m, p = e.p;
   e.ad = malloc((n * n + n * m + p * n + 2 * n) * sizeof(double));
@@ -97,7 +97,7 @@ static void random_decimal_tables(void **state) {
     }
     kiwi_input in = {KIWI_INPUT_HOLD, values, times, rows, NULL, NULL, NULL, 0};
     kiwi_error err = KIWI_ERROR_INIT;
-    int status = kiwi_simulate(sys, NULL, &in, t, SPAN + 1, NULL, y, NULL, &err);
+    int status = kiwi_lti_simulate(sys, NULL, &in, t, SPAN + 1, NULL, y, NULL, &err);
     if (status != KIWI_OK) {
       print_error("trial %d: %s\n", trial, err.message);
     }
@@ -142,7 +142,7 @@ static void every_millisecond(void **state) {
       kiwi_input in = {linear ? KIWI_INPUT_LINEAR : KIWI_INPUT_HOLD, values,
                        times, 3, NULL, NULL, NULL, 0};
       kiwi_error err = KIWI_ERROR_INIT;
-      int status = kiwi_simulate(sys, NULL, &in, t, 1001, NULL, y, NULL, &err);
+      int status = kiwi_lti_simulate(sys, NULL, &in, t, 1001, NULL, y, NULL, &err);
       if (status != KIWI_OK) {
         print_error("step at %d ms: %s\n", k, err.message);
       }
@@ -153,10 +153,10 @@ static void every_millisecond(void **state) {
   const double close[3] = {1.0, nextafter(1.0, 2.0), 2.0};
   const double times[2] = {0.0, 1.0}, values[6] = {0, 0, 0, 1, 1, 1};
   kiwi_input in = {KIWI_INPUT_HOLD, values, times, 2, NULL, NULL, NULL, 0};
-  assert_int_equal(kiwi_simulate(sys, NULL, &in, close, 3, NULL, y, NULL, NULL),
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, close, 3, NULL, y, NULL, NULL),
                    KIWI_OK);
   const double after[3] = {0.0, 0.5, nextafter(1.0, 2.0)};
-  assert_int_equal(kiwi_simulate(sys, NULL, &in, after, 3, NULL, y, NULL, NULL),
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, after, 3, NULL, y, NULL, NULL),
                    KIWI_OK);
   kiwi_lti_free(sys);
 }

@@ -40,10 +40,10 @@ static void step_is_exact(void **state) {
   size_t count = 501, size = 3 * 12 * count;
   double *y = malloc(2 * size * sizeof(double)), *exact = y + size;
   assert_non_null(y);
-  assert_int_equal(kiwi_c2d(&d, sys, 1e-3, NULL, NULL), KIWI_OK);
-  assert_int_equal(kiwi_dstep(d, count, exact, size, NULL), KIWI_OK);
+  assert_int_equal(kiwi_lti_c2d(&d, sys, 1e-3, NULL, NULL), KIWI_OK);
+  assert_int_equal(kiwi_lti_dstep(d, count, exact, size, NULL), KIWI_OK);
   size_t steps = 0;
-  assert_int_equal(kiwi_step_response(sys, 0.5, 1e-3, NULL, y, size, &steps,
+  assert_int_equal(kiwi_lti_step_response(sys, 0.5, 1e-3, NULL, y, size, &steps,
                                       NULL),
                    KIWI_OK);
   assert_int_equal(steps, count);
@@ -55,7 +55,7 @@ static void step_is_exact(void **state) {
     kiwi_sim_options o = KIWI_SIM_OPTIONS_INIT;
     o.rtol = rtols[k];
     o.atol = rtols[k] * 1e-3;
-    assert_int_equal(kiwi_step_response(sys, 0.5, 1e-3, &o, y, size, NULL,
+    assert_int_equal(kiwi_lti_step_response(sys, 0.5, 1e-3, &o, y, size, NULL,
                                         NULL),
                      KIWI_OK);
     errors[k] = kiwi_test_response_error(y, exact, 3, 12, count);
@@ -76,14 +76,14 @@ static void impulse_is_exact(void **state) {
   size_t count = 201, size = 3 * 12 * count;
   double *y = malloc(2 * size * sizeof(double)), *exact = y + size;
   assert_non_null(y);
-  assert_int_equal(kiwi_impulse_response(sys, 0.4, 2e-3, NULL, y, size, NULL,
+  assert_int_equal(kiwi_lti_impulse_response(sys, 0.4, 2e-3, NULL, y, size, NULL,
                                          NULL),
                    KIWI_OK);
   const double *A = kiwi_lti_data(sys, KIWI_LTI_A), *B = kiwi_lti_data(sys, KIWI_LTI_B);
   const double *C = kiwi_lti_data(sys, KIWI_LTI_C);
   double E[81], EB[27];
   for (size_t k = 0; k < count; ++k) {
-    assert_int_equal(kiwi_expm(A, 9, 2e-3 * (double)k, E, NULL), KIWI_OK);
+    assert_int_equal(kiwi_matrix_expm(A, 9, 2e-3 * (double)k, E, NULL), KIWI_OK);
     for (int i = 0; i < 9; ++i) {
       for (int j = 0; j < 3; ++j) {
         EB[i * 3 + j] = 0.0;
@@ -129,14 +129,14 @@ static void tables_are_exact(void **state) {
   for (int c = 0; c < 2; ++c) {
     kiwi_input in = {kinds[c], values, times, ROWS, NULL, NULL, NULL, 0};
     kiwi_error err = KIWI_ERROR_INIT;
-    assert_int_equal(kiwi_simulate(sys, NULL, &in, times, ROWS, NULL, y, NULL,
+    assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, times, ROWS, NULL, y, NULL,
                                    &err),
                      KIWI_OK);
     kiwi_c2d_options o = KIWI_C2D_OPTIONS_INIT;
     o.method = methods[c];
     kiwi_lti *d = NULL;
-    assert_int_equal(kiwi_c2d(&d, sys, T, &o, NULL), KIWI_OK);
-    assert_int_equal(kiwi_dlsim(d, NULL, values, ROWS, yd, NULL, NULL), KIWI_OK);
+    assert_int_equal(kiwi_lti_c2d(&d, sys, T, &o, NULL), KIWI_OK);
+    assert_int_equal(kiwi_lti_dlsim(d, NULL, values, ROWS, yd, NULL, NULL), KIWI_OK);
     double error = row_error(y, yd, ROWS, 12);
     if (!(error < 1e-6)) {
       print_error("%s table: error %g\n", c ? "linear" : "held", error);
@@ -171,7 +171,7 @@ static void callback_with_breaks(void **state) {
     t[k] = 0.005 * k;
   }
   kiwi_input cb = {KIWI_INPUT_CALLBACK, NULL, NULL, 0, square, NULL, breaks, 8};
-  assert_int_equal(kiwi_simulate(sys, NULL, &cb, t, 81, NULL, y, NULL, NULL),
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &cb, t, 81, NULL, y, NULL, NULL),
                    KIWI_OK);
   double times[9], values[27];
   for (int k = 0; k < 9; ++k) {
@@ -181,7 +181,7 @@ static void callback_with_breaks(void **state) {
     square(times[k] + 0.025, values + 3 * k, NULL);
   }
   kiwi_input table = {KIWI_INPUT_HOLD, values, times, 9, NULL, NULL, NULL, 0};
-  assert_int_equal(kiwi_simulate(sys, NULL, &table, t, 81, NULL, y2, NULL, NULL),
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &table, t, 81, NULL, y2, NULL, NULL),
                    KIWI_OK);
   double difference = row_error(y, y2, 81, 12);
   if (!(difference < 2e-6)) { /* each within 1e-6 of the exact solution */
@@ -215,42 +215,42 @@ static void failures(void **state) {
   kiwi_input in = {KIWI_INPUT_CONSTANT, u, NULL, 0, NULL, NULL, NULL, 0};
   kiwi_sim_options o = KIWI_SIM_OPTIONS_INIT;
   o.max_steps = 3;
-  assert_int_equal(kiwi_simulate(sys, NULL, &in, t, 3, &o, y, NULL, &err),
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, t, 3, &o, y, NULL, &err),
                    KIWI_ENUMERIC);
-  assert_message_has(err.message, "kiwi_simulate: CVODE CV_TOO_MUCH_WORK at t");
+  assert_message_has(err.message, "kiwi_lti_simulate: CVODE CV_TOO_MUCH_WORK at t");
   kiwi_input bad = {KIWI_INPUT_CALLBACK, NULL, NULL, 0, broken, NULL, NULL, 0};
-  assert_int_equal(kiwi_simulate(sys, NULL, &bad, t, 3, NULL, y, NULL, &err),
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &bad, t, 3, NULL, y, NULL, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "the input callback failed at t = ");
   assert_message_has(err.message, "a value is not finite");
   /* a callback that asks to stop is not a bad argument */
   kiwi_input stop = {KIWI_INPUT_CALLBACK, NULL, NULL, 0, stopping, NULL, NULL, 0};
-  assert_int_equal(kiwi_simulate(sys, NULL, &stop, t, 3, NULL, y, NULL, &err),
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &stop, t, 3, NULL, y, NULL, &err),
                    KIWI_ESTOPPED);
   assert_message_has(err.message, "the input callback asked to stop at t = ");
   assert_message_has(err.message, "(it returned -3)");
   const double unsorted[3] = {0.0, 0.2, 0.1};
-  assert_int_equal(kiwi_simulate(sys, NULL, &in, unsorted, 3, NULL, y, NULL,
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, unsorted, 3, NULL, y, NULL,
                                  &err),
                    KIWI_EARG);
   assert_message_has(err.message, "t[2] = 0.1: output times must be");
   double times[2] = {0.0, 0.0}, values[6] = {0};
   kiwi_input table = {KIWI_INPUT_HOLD, values, times, 2, NULL, NULL, NULL, 0};
-  assert_int_equal(kiwi_simulate(sys, NULL, &table, t, 3, NULL, y, NULL, &err),
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &table, t, 3, NULL, y, NULL, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "input row 1: time 0: table times must be");
   values[4] = (double)INFINITY;
   times[1] = 1.0;
-  assert_int_equal(kiwi_simulate(sys, NULL, &table, t, 3, NULL, y, NULL, &err),
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &table, t, 3, NULL, y, NULL, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "input row 1: u_2 is not finite");
-  assert_int_equal(kiwi_c2d(&d, sys, 1e-3, NULL, NULL), KIWI_OK);
-  assert_int_equal(kiwi_simulate(d, NULL, &in, t, 3, NULL, y, NULL, &err),
+  assert_int_equal(kiwi_lti_c2d(&d, sys, 1e-3, NULL, NULL), KIWI_OK);
+  assert_int_equal(kiwi_lti_simulate(d, NULL, &in, t, 3, NULL, y, NULL, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "the system is discrete");
-  assert_int_equal(kiwi_step_response(sys, 0.1, 0.0, NULL, y, 36, NULL, &err),
+  assert_int_equal(kiwi_lti_step_response(sys, 0.1, 0.0, NULL, y, 36, NULL, &err),
                    KIWI_EARG);
-  assert_int_equal(kiwi_step_response(sys, 0.1, 0.05, NULL, y, 36, NULL, &err),
+  assert_int_equal(kiwi_lti_step_response(sys, 0.1, 0.05, NULL, y, 36, NULL, &err),
                    KIWI_ESIZE);
   kiwi_lti_free(d);
   kiwi_lti_free(sys);

@@ -6,9 +6,9 @@
 
 static void status_texts(void **state) {
   (void)state;
-  assert_string_equal(kiwi_strerror(KIWI_OK), "success");
-  assert_string_equal(kiwi_strerror(KIWI_EPARAM), "invalid parameter");
-  assert_string_equal(kiwi_strerror(12345), "unknown status");
+  assert_string_equal(kiwi_status_text(KIWI_OK), "success");
+  assert_string_equal(kiwi_status_text(KIWI_EPARAM), "invalid parameter");
+  assert_string_equal(kiwi_status_text(12345), "unknown status");
   assert_string_equal(kiwi_status_name(KIWI_ESIZE), "KIWI_ESIZE");
   assert_string_equal(kiwi_status_name(-999), "KIWI_UNKNOWN");
   /* the pinned values */
@@ -23,7 +23,7 @@ static void status_texts(void **state) {
   assert_int_equal(KIWI_ECOUNT, -9);
   assert_int_equal(KIWI_ESTOPPED, -10);
   for (int s = KIWI_STATUS_LAST_; s <= 0; ++s) {
-    assert_string_not_equal(kiwi_strerror(s), "unknown status");
+    assert_string_not_equal(kiwi_status_text(s), "unknown status");
   }
 }
 

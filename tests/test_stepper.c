@@ -40,7 +40,7 @@ void __wrap_free(void *p) {
 
 static kiwi_lti *ethon_zoh(double ts) {
   kiwi_lti *sys = kiwi_test_model(NULL), *d = NULL;
-  assert_int_equal(kiwi_c2d(&d, sys, ts, NULL, NULL), KIWI_OK);
+  assert_int_equal(kiwi_lti_c2d(&d, sys, ts, NULL, NULL), KIWI_OK);
   kiwi_lti_free(sys);
   return d;
 }
@@ -48,8 +48,8 @@ static kiwi_lti *ethon_zoh(double ts) {
 /* y = C x + D u, x = A x + B u, written out naively */
 static void reference_step(const kiwi_lti *sys, double *x, const double *u,
                            double *y) {
-  size_t n = kiwi_lti_states(sys), m = kiwi_lti_inputs(sys),
-         p = kiwi_lti_outputs(sys);
+  size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys),
+         p = kiwi_lti_output_count(sys);
   const double *A = kiwi_lti_data(sys, KIWI_LTI_A), *B = kiwi_lti_data(sys, KIWI_LTI_B);
   const double *C = kiwi_lti_data(sys, KIWI_LTI_C), *D = kiwi_lti_data(sys, KIWI_LTI_D);
   double next[64];
@@ -71,9 +71,9 @@ static void matches_the_recursion(void **state) {
   kiwi_lti *d = ethon_zoh(1e-3);
   kiwi_stepper *st = NULL;
   assert_int_equal(kiwi_stepper_create(&st, d, NULL), KIWI_OK);
-  assert_int_equal(kiwi_stepper_states(st), 9);
-  assert_int_equal(kiwi_stepper_inputs(st), 3);
-  assert_int_equal(kiwi_stepper_outputs(st), 12);
+  assert_int_equal(kiwi_stepper_state_count(st), 9);
+  assert_int_equal(kiwi_stepper_input_count(st), 3);
+  assert_int_equal(kiwi_stepper_output_count(st), 12);
   double x[9] = {0}, y[12], y_ref[12];
   for (int k = 0; k < 2000; ++k) {
     double u[3] = {24.0 * sin(0.01 * k), k < 1000 ? 12.0 : -5.0,
@@ -111,9 +111,9 @@ static void step_equals_continuous_at_samples(void **state) {
   kiwi_lti *sys = NULL, *d = NULL;
   assert_int_equal(kiwi_lti_create(&sys, 1, 1, 1, 0.0, A, B, C, NULL, NULL),
                    KIWI_OK);
-  assert_int_equal(kiwi_c2d(&d, sys, T, NULL, NULL), KIWI_OK);
+  assert_int_equal(kiwi_lti_c2d(&d, sys, T, NULL, NULL), KIWI_OK);
   double y[50];
-  assert_int_equal(kiwi_dstep(d, 50, y, 50, NULL), KIWI_OK);
+  assert_int_equal(kiwi_lti_dstep(d, 50, y, 50, NULL), KIWI_OK);
   for (int k = 0; k < 50; ++k) {
     assert_close(y[k], 1.0 - exp(-k * T / tau), 1e-14);
   }
@@ -122,8 +122,8 @@ static void step_equals_continuous_at_samples(void **state) {
   kiwi_lti *osc = NULL, *od = NULL;
   assert_int_equal(kiwi_lti_create(&osc, 2, 1, 1, 0.0, A2, B2, C2, NULL, NULL),
                    KIWI_OK);
-  assert_int_equal(kiwi_c2d(&od, osc, 0.1, NULL, NULL), KIWI_OK);
-  assert_int_equal(kiwi_dstep(od, 50, y, 50, NULL), KIWI_OK);
+  assert_int_equal(kiwi_lti_c2d(&od, osc, 0.1, NULL, NULL), KIWI_OK);
+  assert_int_equal(kiwi_lti_dstep(od, 50, y, 50, NULL), KIWI_OK);
   for (int k = 0; k < 50; ++k) {
     double t = 0.1 * k;
     assert_close(y[k], 1.0 - exp(-t) * (cos(2 * t) + sin(2 * t) / 2.0), 1e-13);
@@ -142,7 +142,7 @@ static void kiwi_responses(void **state) {
   size_t steps = 1000; /* 1 s: thirty mechanical time constants */
   double *y = malloc(3 * 12 * steps * sizeof(double));
   assert_non_null(y);
-  assert_int_equal(kiwi_dstep(d, steps, y, 3 * 12 * steps, NULL), KIWI_OK);
+  assert_int_equal(kiwi_lti_dstep(d, steps, y, 3 * 12 * steps, NULL), KIWI_OK);
   /* [input][output][step]: input 0, output 3 (dphi_1), last step */
   assert_close(y[(0 * 12 + 3) * steps + steps - 1], 0.0130293, 1e-5);
   assert_close(y[(0 * 12 + 4) * steps + steps - 1], 0.0, 1e-9);
@@ -151,7 +151,7 @@ static void kiwi_responses(void **state) {
   for (size_t k = 0; k < steps; ++k) {
     assert_true(fabs(y[(1 * 12 + 9) * steps + k]) < 1e-18);
   }
-  assert_int_equal(kiwi_dimpulse(d, steps, y, 3 * 12 * steps, NULL), KIWI_OK);
+  assert_int_equal(kiwi_lti_dimpulse(d, steps, y, 3 * 12 * steps, NULL), KIWI_OK);
   double main_peak = 0.0, cross_peak = 0.0;
   for (size_t k = 0; k < steps; ++k) {
     main_peak = fmax(main_peak, fabs(y[(0 * 12 + 3) * steps + k]));
@@ -160,9 +160,9 @@ static void kiwi_responses(void **state) {
   /* MODEL.md section 7: the cross effect peaks at about 8 % */
   assert_close(cross_peak / main_peak, 0.08, 0.15);
   kiwi_error err = KIWI_ERROR_INIT;
-  assert_int_equal(kiwi_dstep(d, steps, y, 10, &err), KIWI_ESIZE);
-  assert_message_has(err.message, "kiwi_dstep: capacity 10 < m p steps");
-  assert_int_equal(kiwi_dstep(d, 0, y, 10, &err), KIWI_EARG);
+  assert_int_equal(kiwi_lti_dstep(d, steps, y, 10, &err), KIWI_ESIZE);
+  assert_message_has(err.message, "kiwi_lti_dstep: capacity 10 < m p steps");
+  assert_int_equal(kiwi_lti_dstep(d, 0, y, 10, &err), KIWI_EARG);
   free(y);
   kiwi_lti_free(d);
 }
@@ -175,7 +175,7 @@ static void dlsim_matches_stepper(void **state) {
     u[k] = sin(0.1 * k) * (k % 3 + 1);
   }
   const double x0[9] = {0.1, 0, 0, 1, 2, 3, 0, 0, 0};
-  assert_int_equal(kiwi_dlsim(d, x0, u, 100, y, xf, NULL), KIWI_OK);
+  assert_int_equal(kiwi_lti_dlsim(d, x0, u, 100, y, xf, NULL), KIWI_OK);
   kiwi_stepper *st = NULL;
   assert_int_equal(kiwi_stepper_create(&st, d, NULL), KIWI_OK);
   kiwi_stepper_reset(st, x0);
@@ -188,8 +188,8 @@ static void dlsim_matches_stepper(void **state) {
   assert_memory_equal(xf, kiwi_stepper_state(st), sizeof xf);
   kiwi_error err = KIWI_ERROR_INIT;
   u[7] = (double)NAN;
-  assert_int_equal(kiwi_dlsim(d, NULL, u, 100, y, NULL, &err), KIWI_EARG);
-  assert_message_has(err.message, "kiwi_dlsim: u[2][1] is not finite");
+  assert_int_equal(kiwi_lti_dlsim(d, NULL, u, 100, y, NULL, &err), KIWI_EARG);
+  assert_message_has(err.message, "kiwi_lti_dlsim: u[2][1] is not finite");
   kiwi_stepper_free(st);
   kiwi_lti_free(d);
 }
@@ -201,7 +201,7 @@ static void batch_equals_steppers(void **state) {
   enum { COPIES = 7, STEPS = 300 };
   kiwi_batch *b = NULL;
   assert_int_equal(kiwi_batch_create(&b, d, COPIES, NULL), KIWI_OK);
-  assert_int_equal(kiwi_batch_copies(b), COPIES);
+  assert_int_equal(kiwi_batch_copy_count(b), COPIES);
   kiwi_stepper *st[COPIES];
   for (int c = 0; c < COPIES; ++c) {
     assert_int_equal(kiwi_stepper_create(&st[c], d, NULL), KIWI_OK);
@@ -274,11 +274,11 @@ static void batch_state_is_stable(void **state) {
   kiwi_stepper_reset(NULL, NULL);
   kiwi_batch_reset(NULL);
   assert_null(kiwi_batch_state(NULL));
-  assert_int_equal(kiwi_batch_copies(NULL), 0);
+  assert_int_equal(kiwi_batch_copy_count(NULL), 0);
   assert_null(kiwi_stepper_state(NULL));
-  assert_int_equal(kiwi_stepper_states(NULL), 0);
-  assert_int_equal(kiwi_stepper_inputs(NULL), 0);
-  assert_int_equal(kiwi_stepper_outputs(NULL), 0);
+  assert_int_equal(kiwi_stepper_state_count(NULL), 0);
+  assert_int_equal(kiwi_stepper_input_count(NULL), 0);
+  assert_int_equal(kiwi_stepper_output_count(NULL), 0);
   assert_int_equal(kiwi_batch_get_state(NULL, 0, got, 9, &err), KIWI_EARG);
   assert_int_equal(kiwi_c2d_method_parse("zoh", NULL, &err), KIWI_EARG);
   assert_message_has(err.message, "method is NULL");

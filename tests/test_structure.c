@@ -51,7 +51,7 @@ static void naive_rank_is_wrong(void **state) {
   double *Q = malloc(9 * 27 * sizeof(double));
   double sigma[9], superb[9];
   assert_non_null(Q);
-  assert_int_equal(kiwi_ctrb_matrix(sys, Q, 9 * 27, NULL), KIWI_OK);
+  assert_int_equal(kiwi_lti_ctrb_matrix(sys, Q, 9 * 27, NULL), KIWI_OK);
   /* block 0 is B, block 1 is AB: spot-check the layout */
   const double *A = kiwi_lti_data(sys, KIWI_LTI_A);
   const double *B = kiwi_lti_data(sys, KIWI_LTI_B);
@@ -81,15 +81,15 @@ static void obsv_matrix_layout(void **state) {
   assert_int_equal(kiwi_lti_create(&sys, 2, 1, 1, 0.0, A, B, C, NULL, NULL),
                    KIWI_OK);
   double O[4], Q[4];
-  assert_int_equal(kiwi_obsv_matrix(sys, O, 4, NULL), KIWI_OK);
+  assert_int_equal(kiwi_lti_obsv_matrix(sys, O, 4, NULL), KIWI_OK);
   const double expected_O[4] = {1, 1, 4, 6}; /* [C; CA] */
   assert_memory_equal(O, expected_O, sizeof O);
-  assert_int_equal(kiwi_ctrb_matrix(sys, Q, 4, NULL), KIWI_OK);
+  assert_int_equal(kiwi_lti_ctrb_matrix(sys, Q, 4, NULL), KIWI_OK);
   const double expected_Q[4] = {1, 1, 0, 3}; /* [B AB] */
   assert_memory_equal(Q, expected_Q, sizeof Q);
   kiwi_error err = KIWI_ERROR_INIT;
-  assert_int_equal(kiwi_ctrb_matrix(sys, Q, 3, &err), KIWI_ESIZE);
-  assert_message_has(err.message, "kiwi_ctrb_matrix: capacity 3 < 4");
+  assert_int_equal(kiwi_lti_ctrb_matrix(sys, Q, 3, &err), KIWI_ESIZE);
+  assert_message_has(err.message, "kiwi_lti_ctrb_matrix: capacity 3 < 4");
   kiwi_lti_free(sys);
 }
 

@@ -54,19 +54,19 @@ static int work(int robot, results *r) {
   }
   double w[8];
   if (status == KIWI_OK) {
-    status = kiwi_logspace(w, 8, 0.1, 1e4, &err);
+    status = kiwi_grid_logspace(w, 8, 0.1, 1e4, &err);
   }
   if (status == KIWI_OK) {
-    status = kiwi_bode(sys, w, 8, r->magnitude, r->phase, 36 * 8, &err);
+    status = kiwi_lti_bode(sys, w, 8, r->magnitude, r->phase, 36 * 8, &err);
   }
   kiwi_c2d_options options;
   kiwi_c2d_options_init(&options);
   if (status == KIWI_OK) {
-    status = kiwi_c2d(&zoh, sys, 1e-3, &options, &err);
+    status = kiwi_lti_c2d(&zoh, sys, 1e-3, &options, &err);
   }
   options.method = KIWI_C2D_TUSTIN;
   if (status == KIWI_OK) {
-    status = kiwi_c2d(&tustin, sys, 1e-3, &options, &err);
+    status = kiwi_lti_c2d(&tustin, sys, 1e-3, &options, &err);
   }
   if (status == KIWI_OK) {
     memcpy(r->sampled, kiwi_lti_data(zoh, KIWI_LTI_A), sizeof r->sampled);
@@ -81,7 +81,7 @@ static int work(int robot, results *r) {
     const double volts[3] = {12.0, 0.0, -12.0};
     const double t[SAMPLES] = {0.0, 0.05, 0.1, 0.2, 0.3, 0.5};
     kiwi_input input = {KIWI_INPUT_CONSTANT, volts, NULL, 0, NULL, NULL, NULL, 0};
-    status = kiwi_simulate(sys, NULL, &input, t, SAMPLES, NULL, r->simulated,
+    status = kiwi_lti_simulate(sys, NULL, &input, t, SAMPLES, NULL, r->simulated,
                            NULL, &err);
   }
   if (status != KIWI_OK) {
@@ -152,7 +152,7 @@ static void *shared_reader(void *arg) {
   kiwi_error err = KIWI_ERROR_INIT;
   int status = kiwi_lti_poles(sys, poles, 9, &err);
   if (status == KIWI_OK) {
-    status = kiwi_c2d(&zoh, sys, 1e-3, NULL, &err);
+    status = kiwi_lti_c2d(&zoh, sys, 1e-3, NULL, &err);
   }
   if (status == KIWI_OK) {
     status = kiwi_stepper_create(&stepper, zoh, &err);

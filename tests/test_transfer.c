@@ -79,8 +79,8 @@ static void slicot_tb04cd_example(void **state) {
   assert_int_equal(kiwi_transfer_zpk(t, 1, 1, &z, NULL), KIWI_OK);
   assert_close(z.zeros[0], (-5.0 - sqrt(5.0)) / 2.0, 1e-12);
   assert_close(z.zeros[2], (-5.0 + sqrt(5.0)) / 2.0, 1e-12);
-  assert_int_equal(kiwi_transfer_outputs(t), 2);
-  assert_int_equal(kiwi_transfer_inputs(t), 2);
+  assert_int_equal(kiwi_transfer_output_count(t), 2);
+  assert_int_equal(kiwi_transfer_input_count(t), 2);
   /* DC gain, by hand: G(0) = [7/6 1/2; 1/6 5/2] */
   double g[4];
   size_t infinite = 9;

@@ -11,7 +11,7 @@
 static size_t zeros_of(const kiwi_lti *sys, double *zeros, size_t *rank) {
   size_t count = 99;
   kiwi_error err = KIWI_ERROR_INIT;
-  int status = kiwi_lti_zeros(sys, NULL, zeros, kiwi_lti_states(sys), &count,
+  int status = kiwi_lti_zeros(sys, NULL, zeros, kiwi_lti_state_count(sys), &count,
                               rank, &err);
   if (status != KIWI_OK) {
     print_error("%s\n", err.message);

@@ -64,11 +64,11 @@ KIWI_EXPORT void kiwi_analysis_options_init(kiwi_analysis_options *options);
 
 /* Controllability matrix [B AB ... A^(n-1)B], n x (n m), row-major; for
  * display and teaching: do not decide rank on it. capacity in doubles. */
-KIWI_EXPORT int kiwi_ctrb_matrix(const kiwi_lti *sys, double *dst,
+KIWI_EXPORT int kiwi_lti_ctrb_matrix(const kiwi_lti *sys, double *dst,
                                  size_t capacity, kiwi_error *err);
 
 /* Observability matrix [C; CA; ...; CA^(n-1)], (n p) x n, row-major. */
-KIWI_EXPORT int kiwi_obsv_matrix(const kiwi_lti *sys, double *dst,
+KIWI_EXPORT int kiwi_lti_obsv_matrix(const kiwi_lti *sys, double *dst,
                                  size_t capacity, kiwi_error *err);
 
 typedef struct kiwi_structure {

@@ -16,7 +16,7 @@
  * The values come from the optional parameters V_supply, Tc_i, Ts_i,
  * w_stribeck and w_coulomb (kiwi/params.h); each effect is switched on by
  * the caller. With every effect off the states and outputs are those of
- * kiwi_simulate on kiwi_model_create's model.
+ * kiwi_lti_simulate on kiwi_model_create's model.
  *
  * States: the 9 of the linear model, then x (m), y (m), phi_z (rad).
  * Outputs: the 12 of the linear model, then x, y, phi_z.
@@ -61,7 +61,7 @@ kiwi_extended_options_init(kiwi_extended_options *options);
  * (count x 12, may be NULL). ext NULL: every effect off; sim NULL: the
  * default tolerances. Saturation asked for with V_supply = 0 is KIWI_EARG.
  */
-KIWI_EXPORT int kiwi_simulate_extended(const kiwi_params *params,
+KIWI_EXPORT int kiwi_extended_simulate(const kiwi_params *params,
                                        const kiwi_extended_options *ext,
                                        const double *x0,
                                        const kiwi_input *input,

@@ -40,14 +40,14 @@ KIWI_EXPORT int kiwi_fleet_create(kiwi_fleet **out,
 
 KIWI_EXPORT void kiwi_fleet_free(kiwi_fleet *fleet);
 
-KIWI_EXPORT size_t kiwi_fleet_robots(const kiwi_fleet *fleet);
+KIWI_EXPORT size_t kiwi_fleet_robot_count(const kiwi_fleet *fleet);
 
 /* Entries of the fleet's sparse Jacobian: the nonzeros of every robot's A
  * and the whole diagonal. */
-KIWI_EXPORT size_t kiwi_fleet_nonzeros(const kiwi_fleet *fleet);
+KIWI_EXPORT size_t kiwi_fleet_nonzero_count(const kiwi_fleet *fleet);
 
 /*
- * Simulates the fleet as kiwi_simulate does one system: from x(t[0]) = x0
+ * Simulates the fleet as kiwi_lti_simulate does one system: from x(t[0]) = x0
  * (9 N values; NULL: all at rest), input of 3 N values (kiwi/simulate.h),
  * outputs y (count x 12 N) and states x (count x 9 N, may be NULL) at the
  * `count` times t. sim NULL: the default tolerances. KIWI_FLEET_DENSE

@@ -29,7 +29,7 @@ extern "C" {
 
 /* count frequencies from w_min to w_max (rad/s, 0 < w_min <= w_max),
  * equally spaced on a log scale; count >= 1 (count 1 gives w_min). */
-KIWI_EXPORT int kiwi_logspace(double *w, size_t count, double w_min,
+KIWI_EXPORT int kiwi_grid_logspace(double *w, size_t count, double w_min,
                               double w_max, kiwi_error *err);
 
 /*
@@ -38,7 +38,7 @@ KIWI_EXPORT int kiwi_logspace(double *w, size_t count, double w_min,
  * doubles. A frequency at a pole of the system (jw or e^(jwT) an eigenvalue
  * of A, so the response is unbounded there) gives KIWI_ESINGULAR naming it.
  */
-KIWI_EXPORT int kiwi_freqresp(const kiwi_lti *sys, const double *w,
+KIWI_EXPORT int kiwi_lti_freqresp(const kiwi_lti *sys, const double *w,
                               size_t count, double *re, double *im,
                               size_t capacity, kiwi_error *err);
 
@@ -49,13 +49,13 @@ KIWI_EXPORT int kiwi_freqresp(const kiwi_lti *sys, const double *w,
  * is in (-180, 180]. A pair with H = 0 exactly has -INFINITY dB there and
  * phase 0.
  */
-KIWI_EXPORT int kiwi_bode(const kiwi_lti *sys, const double *w, size_t count,
+KIWI_EXPORT int kiwi_lti_bode(const kiwi_lti *sys, const double *w, size_t count,
                           double *mag_db, double *phase_deg, size_t capacity,
                           kiwi_error *err);
 
-/* Bode form of a response already computed by kiwi_freqresp (same layout;
+/* Bode form of a response already computed by kiwi_lti_freqresp (same layout;
  * `pairs` = p m). */
-KIWI_EXPORT int kiwi_bode_from_response(const double *re, const double *im,
+KIWI_EXPORT int kiwi_freqresp_bode(const double *re, const double *im,
                                         size_t pairs, size_t count,
                                         double *mag_db, double *phase_deg,
                                         kiwi_error *err);

@@ -50,12 +50,12 @@ KIWI_EXPORT int kiwi_kinematics_global(const kiwi_params *params,
                                        kiwi_error *err);
 
 /* b = T4 w: body velocity (m/s, m/s, rad/s) from wheel speeds (rad/s). */
-KIWI_EXPORT int kiwi_wheels_to_body(const kiwi_params *params,
+KIWI_EXPORT int kiwi_kinematics_wheels_to_body(const kiwi_params *params,
                                     const double wheels[3], double body[3],
                                     kiwi_error *err);
 
 /* w = J b: wheel speeds (rad/s) from body velocity (m/s, m/s, rad/s). */
-KIWI_EXPORT int kiwi_body_to_wheels(const kiwi_params *params,
+KIWI_EXPORT int kiwi_kinematics_body_to_wheels(const kiwi_params *params,
                                     const double body[3], double wheels[3],
                                     kiwi_error *err);
 
@@ -63,11 +63,11 @@ KIWI_EXPORT int kiwi_body_to_wheels(const kiwi_params *params,
  * g = blkdiag(R_G(phi_z), 1) b: global velocity from body velocity, phi_z
  * in rad. `body` and `global` may be the same array.
  */
-KIWI_EXPORT int kiwi_body_to_global(double phi_z, const double body[3],
+KIWI_EXPORT int kiwi_kinematics_body_to_global(double phi_z, const double body[3],
                                     double global[3], kiwi_error *err);
 
-/* The inverse of kiwi_body_to_global. The arrays may be the same. */
-KIWI_EXPORT int kiwi_global_to_body(double phi_z, const double global[3],
+/* The inverse of kiwi_kinematics_body_to_global. The arrays may be the same. */
+KIWI_EXPORT int kiwi_kinematics_global_to_body(double phi_z, const double global[3],
                                     double body[3], kiwi_error *err);
 
 #ifdef __cplusplus

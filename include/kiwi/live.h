@@ -52,9 +52,9 @@ KIWI_EXPORT int kiwi_live_create_extended(kiwi_live **out,
 KIWI_EXPORT void kiwi_live_free(kiwi_live *live);
 
 /* Sizes: states n, inputs m, outputs p. */
-KIWI_EXPORT size_t kiwi_live_states(const kiwi_live *live);
-KIWI_EXPORT size_t kiwi_live_inputs(const kiwi_live *live);
-KIWI_EXPORT size_t kiwi_live_outputs(const kiwi_live *live);
+KIWI_EXPORT size_t kiwi_live_state_count(const kiwi_live *live);
+KIWI_EXPORT size_t kiwi_live_input_count(const kiwi_live *live);
+KIWI_EXPORT size_t kiwi_live_output_count(const kiwi_live *live);
 
 /* The input from now on: m finite values (V for the Kiwi model).
  * KIWI_ECOUNT when m is not the system's number of inputs. */

@@ -81,9 +81,9 @@ KIWI_EXPORT int kiwi_lti_copy(kiwi_lti **out, const kiwi_lti *src,
 KIWI_EXPORT void kiwi_lti_free(kiwi_lti *sys);
 
 /* Number of states, inputs and outputs; 0 for a NULL handle. */
-KIWI_EXPORT size_t kiwi_lti_states(const kiwi_lti *sys);
-KIWI_EXPORT size_t kiwi_lti_inputs(const kiwi_lti *sys);
-KIWI_EXPORT size_t kiwi_lti_outputs(const kiwi_lti *sys);
+KIWI_EXPORT size_t kiwi_lti_state_count(const kiwi_lti *sys);
+KIWI_EXPORT size_t kiwi_lti_input_count(const kiwi_lti *sys);
+KIWI_EXPORT size_t kiwi_lti_output_count(const kiwi_lti *sys);
 
 /* Sampling time in s: 0 for a continuous system (and a NULL handle). */
 KIWI_EXPORT double kiwi_lti_ts(const kiwi_lti *sys);

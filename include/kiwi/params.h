@@ -94,19 +94,19 @@ KIWI_EXPORT int kiwi_params_set_with_unit(kiwi_params *params,
                                           const char *unit, kiwi_error *err);
 
 /* Number of parameters a handle holds (the rows of the table). */
-KIWI_EXPORT size_t kiwi_param_count(void);
+KIWI_EXPORT size_t kiwi_params_count(void);
 
-/* Name of parameter `index` (0 <= index < kiwi_param_count()), or NULL. */
-KIWI_EXPORT const char *kiwi_param_name(size_t index);
+/* Name of parameter `index` (0 <= index < kiwi_params_count()), or NULL. */
+KIWI_EXPORT const char *kiwi_params_name(size_t index);
 
 /* SI unit of parameter `index`, as written in files ("ohm"), or NULL. */
-KIWI_EXPORT const char *kiwi_param_unit(size_t index);
+KIWI_EXPORT const char *kiwi_params_unit(size_t index);
 
 /* One-line meaning of parameter `index`, or NULL. */
-KIWI_EXPORT const char *kiwi_param_description(size_t index);
+KIWI_EXPORT const char *kiwi_params_description(size_t index);
 
 /* 1 if parameter `index` must appear in every file, 0 if optional. */
-KIWI_EXPORT int kiwi_param_is_required(size_t index);
+KIWI_EXPORT int kiwi_params_required(size_t index);
 
 #ifdef __cplusplus
 }

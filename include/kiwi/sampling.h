@@ -62,7 +62,8 @@ typedef enum kiwi_c2d_method {
 } kiwi_c2d_method;
 
 /* Name of a method ("zoh", "foh", "tustin", "prewarp", "matched",
- * "impulse", "euler", "backward"), or NULL. Static string. */
+ * "impulse", "euler", "backward"), or "unknown" (as kiwi_stability_name
+ * and kiwi_status_name). Static string, never NULL. */
 KIWI_EXPORT const char *kiwi_c2d_method_name(kiwi_c2d_method method);
 
 /* The method of that name; KIWI_EARG for an unknown name. */
@@ -91,12 +92,12 @@ KIWI_EXPORT void kiwi_c2d_options_init(kiwi_c2d_options *options);
  * I - A T/2 (tustin, prewarp) or I - A T (backward) is singular, i.e. A
  * has an eigenvalue at 2/T (1/T); KIWI_ENUMERIC when exp(A T) overflows.
  */
-KIWI_EXPORT int kiwi_c2d(kiwi_lti **out, const kiwi_lti *sys, double ts,
+KIWI_EXPORT int kiwi_lti_c2d(kiwi_lti **out, const kiwi_lti *sys, double ts,
                          const kiwi_c2d_options *options, kiwi_error *err);
 
 /*
  * The continuous system whose sampling by options->method (NULL: zoh) is
- * the discrete `sys`, at its sampling time: the inverse of kiwi_c2d for
+ * the discrete `sys`, at its sampling time: the inverse of kiwi_lti_c2d for
  * zoh, tustin and prewarp (with the same options->prewarp, so that a
  * prewarped Tustin is undone exactly). zoh takes the principal matrix
  * logarithm of [Ad Bd; 0 I] (inverse scaling and squaring); it fails with
@@ -104,7 +105,7 @@ KIWI_EXPORT int kiwi_c2d(kiwi_lti **out, const kiwi_lti *sys, double ts,
  * axis (no real logarithm), and Tustin when Ad has one at z = -1. Other
  * methods give KIWI_EARG.
  */
-KIWI_EXPORT int kiwi_d2c(kiwi_lti **out, const kiwi_lti *sys,
+KIWI_EXPORT int kiwi_lti_d2c(kiwi_lti **out, const kiwi_lti *sys,
                          const kiwi_c2d_options *options, kiwi_error *err);
 
 /*
@@ -112,7 +113,7 @@ KIWI_EXPORT int kiwi_d2c(kiwi_lti **out, const kiwi_lti *sys,
  * into E (n x n, may be A itself). Scaling and squaring with Pade
  * approximants of degree 3 to 13 (Higham 2005).
  */
-KIWI_EXPORT int kiwi_expm(const double *A, size_t n, double t, double *E,
+KIWI_EXPORT int kiwi_matrix_expm(const double *A, size_t n, double t, double *E,
                           kiwi_error *err);
 
 #ifdef __cplusplus

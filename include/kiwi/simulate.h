@@ -79,7 +79,7 @@ KIWI_EXPORT void kiwi_sim_options_init(kiwi_sim_options *options);
  * overflows ("stalled"). On failure the rows for the times before the
  * failure are written and the rest of y and x are left as they were.
  */
-KIWI_EXPORT int kiwi_simulate(const kiwi_lti *sys, const double *x0,
+KIWI_EXPORT int kiwi_lti_simulate(const kiwi_lti *sys, const double *x0,
                               const kiwi_input *input, const double *t,
                               size_t count, const kiwi_sim_options *options,
                               double *y, double *x, kiwi_error *err);
@@ -104,7 +104,7 @@ KIWI_EXPORT double kiwi_grid_time(double t0, double t_end, double dt,
  * y receives m x p x steps values indexed [input][output][time]; capacity
  * is its size in doubles; *steps (may be NULL) the number of times.
  */
-KIWI_EXPORT int kiwi_step_response(const kiwi_lti *sys, double t_end,
+KIWI_EXPORT int kiwi_lti_step_response(const kiwi_lti *sys, double t_end,
                                    double dt, const kiwi_sim_options *options,
                                    double *y, size_t capacity, size_t *steps,
                                    kiwi_error *err);
@@ -115,7 +115,7 @@ KIWI_EXPORT int kiwi_step_response(const kiwi_lti *sys, double t_end,
  * when D = 0 (a D term would add D e_j delta(t) at t = 0, which no sample
  * can hold: it is left out).
  */
-KIWI_EXPORT int kiwi_impulse_response(const kiwi_lti *sys, double t_end,
+KIWI_EXPORT int kiwi_lti_impulse_response(const kiwi_lti *sys, double t_end,
                                       double dt,
                                       const kiwi_sim_options *options,
                                       double *y, size_t capacity,

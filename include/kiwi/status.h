@@ -25,7 +25,7 @@ extern "C" {
 
 /*
  * The status list, once: X(name, value, description). It yields the enum
- * below and the text of kiwi_strerror().
+ * below and the text of kiwi_status_text().
  */
 #define KIWI_STATUS_LIST(X)                                                    \
   X(KIWI_OK, 0, "success")                                                     \
@@ -63,7 +63,7 @@ typedef struct kiwi_error {
  * Short English text for a status code ("invalid parameter"). Never NULL:
  * an unknown code gives "unknown status". The string is static.
  */
-KIWI_EXPORT const char *kiwi_strerror(int status);
+KIWI_EXPORT const char *kiwi_status_text(int status);
 
 /*
  * Symbolic name of a status code ("KIWI_EPARAM"), or "KIWI_UNKNOWN".

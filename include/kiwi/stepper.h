@@ -62,9 +62,9 @@ KIWI_EXPORT void kiwi_stepper_run(kiwi_stepper *stepper, const double *u,
 KIWI_EXPORT const double *kiwi_stepper_state(const kiwi_stepper *stepper);
 
 /* Sizes of the system stepped. */
-KIWI_EXPORT size_t kiwi_stepper_states(const kiwi_stepper *stepper);
-KIWI_EXPORT size_t kiwi_stepper_inputs(const kiwi_stepper *stepper);
-KIWI_EXPORT size_t kiwi_stepper_outputs(const kiwi_stepper *stepper);
+KIWI_EXPORT size_t kiwi_stepper_state_count(const kiwi_stepper *stepper);
+KIWI_EXPORT size_t kiwi_stepper_input_count(const kiwi_stepper *stepper);
+KIWI_EXPORT size_t kiwi_stepper_output_count(const kiwi_stepper *stepper);
 
 typedef struct kiwi_batch kiwi_batch;
 
@@ -92,7 +92,7 @@ KIWI_EXPORT void kiwi_batch_step(kiwi_batch *batch, const double *u,
 KIWI_EXPORT double *kiwi_batch_state(kiwi_batch *batch);
 
 /* Number of copies; 0 for NULL. */
-KIWI_EXPORT size_t kiwi_batch_copies(const kiwi_batch *batch);
+KIWI_EXPORT size_t kiwi_batch_copy_count(const kiwi_batch *batch);
 
 /* The state of one copy (n values into x, capacity doubles). */
 KIWI_EXPORT int kiwi_batch_get_state(const kiwi_batch *batch, size_t copy,
@@ -114,12 +114,12 @@ KIWI_EXPORT int kiwi_batch_set_state(kiwi_batch *batch, size_t copy,
  * system whose response leaves double precision gives KIWI_ENUMERIC naming
  * the step; the steps before it are written, the rest of y is left.
  */
-KIWI_EXPORT int kiwi_dstep(const kiwi_lti *sys, size_t steps, double *y,
+KIWI_EXPORT int kiwi_lti_dstep(const kiwi_lti *sys, size_t steps, double *y,
                            size_t capacity, kiwi_error *err);
 
 /* Impulse responses, the same way, to the unit pulse u_j[0] = 1, u_j[k] = 0
  * for k > 0 (a Kronecker delta: no 1/T scaling). */
-KIWI_EXPORT int kiwi_dimpulse(const kiwi_lti *sys, size_t steps, double *y,
+KIWI_EXPORT int kiwi_lti_dimpulse(const kiwi_lti *sys, size_t steps, double *y,
                               size_t capacity, kiwi_error *err);
 
 /*
@@ -129,7 +129,7 @@ KIWI_EXPORT int kiwi_dimpulse(const kiwi_lti *sys, size_t steps, double *y,
  * are refused with KIWI_EARG naming the entry; a response that overflows
  * gives KIWI_ENUMERIC naming the step, with the rows before it written.
  */
-KIWI_EXPORT int kiwi_dlsim(const kiwi_lti *sys, const double *x0,
+KIWI_EXPORT int kiwi_lti_dlsim(const kiwi_lti *sys, const double *x0,
                            const double *u, size_t steps, double *y,
                            double *x_final, kiwi_error *err);
 

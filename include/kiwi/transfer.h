@@ -69,8 +69,8 @@ KIWI_EXPORT int kiwi_transfer_create(kiwi_transfer **out, const kiwi_lti *sys,
 KIWI_EXPORT void kiwi_transfer_free(kiwi_transfer *transfer);
 
 /* Outputs and inputs of the system it came from; 0 for NULL. */
-KIWI_EXPORT size_t kiwi_transfer_outputs(const kiwi_transfer *transfer);
-KIWI_EXPORT size_t kiwi_transfer_inputs(const kiwi_transfer *transfer);
+KIWI_EXPORT size_t kiwi_transfer_output_count(const kiwi_transfer *transfer);
+KIWI_EXPORT size_t kiwi_transfer_input_count(const kiwi_transfer *transfer);
 
 /* Sampling time of the system it came from, s (0 = continuous). */
 KIWI_EXPORT double kiwi_transfer_ts(const kiwi_transfer *transfer);

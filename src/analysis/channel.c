@@ -35,8 +35,8 @@ static void kiwi__bfs(size_t *dist, size_t *queue, size_t tail,
 
 int kiwi__paths_create(kiwi__paths *paths, const kiwi_lti *sys,
                        const char *who, kiwi_error *err) {
-  size_t n = kiwi_lti_states(sys), m = kiwi_lti_inputs(sys),
-         p = kiwi_lti_outputs(sys);
+  size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys),
+         p = kiwi_lti_output_count(sys);
   const double *A = kiwi_lti_data(sys, KIWI_LTI_A);
   const double *B = kiwi_lti_data(sys, KIWI_LTI_B);
   const double *C = kiwi_lti_data(sys, KIWI_LTI_C);

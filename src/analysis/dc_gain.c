@@ -25,7 +25,7 @@ int kiwi_lti_dc_gain(const kiwi_lti *sys, const kiwi_analysis_options *options,
   if (status != KIWI_OK) {
     return status;
   }
-  size_t p = kiwi_lti_outputs(sys), m = kiwi_lti_inputs(sys);
+  size_t p = kiwi_lti_output_count(sys), m = kiwi_lti_input_count(sys);
   if (capacity < p * m) {
     return kiwi__fail(err, KIWI_ESIZE, "%s: capacity %zu < p m = %zu", who,
                       capacity, p * m);

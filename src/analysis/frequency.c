@@ -24,15 +24,15 @@
 
 #define KIWI__PI 3.14159265358979323846
 
-int kiwi_logspace(double *w, size_t count, double w_min, double w_max,
+int kiwi_grid_logspace(double *w, size_t count, double w_min, double w_max,
                   kiwi_error *err) {
   if (w == NULL || count == 0) {
-    return kiwi__fail(err, KIWI_EARG, "kiwi_logspace: %s",
+    return kiwi__fail(err, KIWI_EARG, "kiwi_grid_logspace: %s",
                       w == NULL ? "w is NULL" : "count is 0");
   }
   if (!(isfinite(w_min) && isfinite(w_max) && w_min > 0.0 && w_max >= w_min)) {
     return kiwi__fail(err, KIWI_EARG,
-                      "kiwi_logspace: need 0 < w_min <= w_max, finite (got "
+                      "kiwi_grid_logspace: need 0 < w_min <= w_max, finite (got "
                       "%g and %g rad/s)",
                       w_min, w_max);
   }
@@ -189,9 +189,9 @@ static int kiwi__schur_eval(kiwi__schur *s, double sr, double si,
   return KIWI_OK;
 }
 
-int kiwi_freqresp(const kiwi_lti *sys, const double *w, size_t count,
+int kiwi_lti_freqresp(const kiwi_lti *sys, const double *w, size_t count,
                   double *re, double *im, size_t capacity, kiwi_error *err) {
-  const char *who = "kiwi_freqresp";
+  const char *who = "kiwi_lti_freqresp";
   if (kiwi__need_system(sys, who, err) != KIWI_OK ||
       kiwi__check_grid(w, count, who, err) != KIWI_OK) {
     return KIWI_EARG;
@@ -200,13 +200,13 @@ int kiwi_freqresp(const kiwi_lti *sys, const double *w, size_t count,
     return kiwi__fail(err, KIWI_EARG, "%s: %s is NULL", who,
                       re == NULL ? "re" : "im");
   }
-  size_t m = kiwi_lti_inputs(sys), p = kiwi_lti_outputs(sys);
+  size_t m = kiwi_lti_input_count(sys), p = kiwi_lti_output_count(sys);
   if (capacity / count < p * m) {
     return kiwi__fail(err, KIWI_ESIZE, "%s: capacity %zu < p m count = %zu",
                       who, capacity, p * m * count);
   }
   const double *D = kiwi_lti_data(sys, KIWI_LTI_D);
-  if (kiwi_lti_states(sys) == 0) { /* a static gain */
+  if (kiwi_lti_state_count(sys) == 0) { /* a static gain */
     for (size_t c = 0; c < p * m; ++c) {
       for (size_t k = 0; k < count; ++k) {
         re[c * count + k] = D[c];
@@ -265,11 +265,11 @@ int kiwi_freqresp(const kiwi_lti *sys, const double *w, size_t count,
   return status;
 }
 
-int kiwi_bode_from_response(const double *re, const double *im, size_t pairs,
+int kiwi_freqresp_bode(const double *re, const double *im, size_t pairs,
                             size_t count, double *mag_db, double *phase_deg,
                             kiwi_error *err) {
   if (re == NULL || im == NULL || mag_db == NULL || phase_deg == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "kiwi_bode_from_response: NULL array");
+    return kiwi__fail(err, KIWI_EARG, "kiwi_freqresp_bode: NULL array");
   }
   for (size_t c = 0; c < pairs; ++c) {
     double previous_raw = 0.0;
@@ -298,20 +298,20 @@ int kiwi_bode_from_response(const double *re, const double *im, size_t pairs,
   return KIWI_OK;
 }
 
-int kiwi_bode(const kiwi_lti *sys, const double *w, size_t count,
+int kiwi_lti_bode(const kiwi_lti *sys, const double *w, size_t count,
               double *mag_db, double *phase_deg, size_t capacity,
               kiwi_error *err) {
   if (mag_db == NULL || phase_deg == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "kiwi_bode: %s is NULL",
+    return kiwi__fail(err, KIWI_EARG, "kiwi_lti_bode: %s is NULL",
                       mag_db == NULL ? "mag_db" : "phase_deg");
   }
   /* the response goes straight into the output arrays, then is converted in
    * place, pair by pair, point by point */
-  int status = kiwi_freqresp(sys, w, count, mag_db, phase_deg, capacity, err);
+  int status = kiwi_lti_freqresp(sys, w, count, mag_db, phase_deg, capacity, err);
   if (status != KIWI_OK) {
     return status;
   }
-  size_t pairs = kiwi_lti_outputs(sys) * kiwi_lti_inputs(sys);
-  return kiwi_bode_from_response(mag_db, phase_deg, pairs, count, mag_db,
+  size_t pairs = kiwi_lti_output_count(sys) * kiwi_lti_input_count(sys);
+  return kiwi_freqresp_bode(mag_db, phase_deg, pairs, count, mag_db,
                                  phase_deg, err);
 }

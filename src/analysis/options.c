@@ -72,8 +72,8 @@ int kiwi__need_system(const kiwi_lti *sys, const char *who, kiwi_error *err) {
 
 int kiwi__system_colmajor(const kiwi_lti *sys, int balance, kiwi__colsys *out,
                           const char *who, kiwi_error *err) {
-  size_t n = kiwi_lti_states(sys), m = kiwi_lti_inputs(sys),
-         p = kiwi_lti_outputs(sys);
+  size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys),
+         p = kiwi_lti_output_count(sys);
   out->n = n;
   out->m = m;
   out->p = p;

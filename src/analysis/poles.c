@@ -25,7 +25,7 @@ int kiwi_lti_poles(const kiwi_lti *sys, double *poles, size_t capacity,
   if (kiwi__need_system(sys, who, err) != KIWI_OK) {
     return KIWI_EARG;
   }
-  size_t n = kiwi_lti_states(sys);
+  size_t n = kiwi_lti_state_count(sys);
   if (poles == NULL) {
     return kiwi__fail(err, KIWI_EARG, "%s: poles is NULL", who);
   }
@@ -47,7 +47,7 @@ int kiwi__boundary_margin(const kiwi_lti *sys,
                           const kiwi_analysis_options *opt, double *poles,
                           double *margin, double *radius, const char *who,
                           kiwi_error *err) {
-  size_t n = kiwi_lti_states(sys);
+  size_t n = kiwi_lti_state_count(sys);
   double *pairs = poles != NULL ? poles : malloc((2 * n + 1) * sizeof(double));
   if (pairs == NULL) {
     return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
@@ -140,7 +140,7 @@ int kiwi_lti_stability(const kiwi_lti *sys,
   if (status != KIWI_OK) {
     return status;
   }
-  size_t n = kiwi_lti_states(sys);
+  size_t n = kiwi_lti_state_count(sys);
   int discrete = kiwi_lti_ts(sys) > 0.0;
   double *poles = malloc((2 * n + 1) * sizeof(double) + n * sizeof(int));
   if (poles == NULL) {
@@ -210,7 +210,7 @@ int kiwi_lti_damping(const kiwi_lti *sys, double *wn, double *zeta,
     return kiwi__fail(err, KIWI_EARG, "%s: %s is NULL", who,
                       wn == NULL ? "wn" : "zeta");
   }
-  size_t n = kiwi_lti_states(sys);
+  size_t n = kiwi_lti_state_count(sys);
   if (capacity < n) {
     return kiwi__fail(err, KIWI_ESIZE, "%s: capacity %zu < n = %zu", who,
                       capacity, n);

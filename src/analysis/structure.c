@@ -31,8 +31,8 @@ static int kiwi__krylov(const kiwi_lti *sys, int observe, double *dst,
   if (dst == NULL) {
     return kiwi__fail(err, KIWI_EARG, "%s: dst is NULL", who);
   }
-  size_t n = kiwi_lti_states(sys);
-  size_t k = observe ? kiwi_lti_outputs(sys) : kiwi_lti_inputs(sys);
+  size_t n = kiwi_lti_state_count(sys);
+  size_t k = observe ? kiwi_lti_output_count(sys) : kiwi_lti_input_count(sys);
   if (capacity < n * n * k) {
     return kiwi__fail(err, KIWI_ESIZE, "%s: capacity %zu < %zu", who, capacity,
                       n * n * k);
@@ -73,14 +73,14 @@ static int kiwi__krylov(const kiwi_lti *sys, int observe, double *dst,
   return KIWI_OK;
 }
 
-int kiwi_ctrb_matrix(const kiwi_lti *sys, double *dst, size_t capacity,
+int kiwi_lti_ctrb_matrix(const kiwi_lti *sys, double *dst, size_t capacity,
                      kiwi_error *err) {
-  return kiwi__krylov(sys, 0, dst, capacity, "kiwi_ctrb_matrix", err);
+  return kiwi__krylov(sys, 0, dst, capacity, "kiwi_lti_ctrb_matrix", err);
 }
 
-int kiwi_obsv_matrix(const kiwi_lti *sys, double *dst, size_t capacity,
+int kiwi_lti_obsv_matrix(const kiwi_lti *sys, double *dst, size_t capacity,
                      kiwi_error *err) {
-  return kiwi__krylov(sys, 1, dst, capacity, "kiwi_obsv_matrix", err);
+  return kiwi__krylov(sys, 1, dst, capacity, "kiwi_lti_obsv_matrix", err);
 }
 
 /* 1 if every eigenvalue is strictly inside the stability region, with the
@@ -129,8 +129,8 @@ static int kiwi__subspace(const kiwi_lti *sys, const kiwi__paths *paths,
                           int dual, const kiwi_analysis_options *opt,
                           double margin, size_t *rank, int *stable,
                           const char *who, kiwi_error *err) {
-  size_t n = kiwi_lti_states(sys), m = kiwi_lti_inputs(sys),
-         p = kiwi_lti_outputs(sys), k_in = dual ? p : m;
+  size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys),
+         p = kiwi_lti_output_count(sys), k_in = dual ? p : m;
   const double *A = kiwi_lti_data(sys, KIWI_LTI_A);
   const double *B = kiwi_lti_data(sys, KIWI_LTI_B);
   const double *C = kiwi_lti_data(sys, KIWI_LTI_C);
@@ -244,7 +244,7 @@ int kiwi_lti_structure(const kiwi_lti *sys,
   }
   kiwi__paths_free(&paths);
   if (status == KIWI_OK) {
-    size_t n = kiwi_lti_states(sys);
+    size_t n = kiwi_lti_state_count(sys);
     result.controllable = result.ctrb_rank == n;
     result.observable = result.obsv_rank == n;
     *out = result;

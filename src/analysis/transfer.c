@@ -33,8 +33,8 @@ void kiwi_transfer_free(kiwi_transfer *t) {
   }
 }
 
-size_t kiwi_transfer_outputs(const kiwi_transfer *t) { return t ? t->p : 0; }
-size_t kiwi_transfer_inputs(const kiwi_transfer *t) { return t ? t->m : 0; }
+size_t kiwi_transfer_output_count(const kiwi_transfer *t) { return t ? t->p : 0; }
+size_t kiwi_transfer_input_count(const kiwi_transfer *t) { return t ? t->m : 0; }
 double kiwi_transfer_ts(const kiwi_transfer *t) { return t ? t->ts : 0.0; }
 
 static int kiwi__transfer_alloc(kiwi_transfer **out, size_t n, size_t p,
@@ -77,8 +77,8 @@ int kiwi_transfer_create(kiwi_transfer **out, const kiwi_lti *sys,
   kiwi_analysis_options opt;
   int status = kiwi__resolve_options(options, &opt, who, err);
   kiwi_transfer *t = NULL;
-  size_t n = kiwi_lti_states(sys), p = kiwi_lti_outputs(sys),
-         m = kiwi_lti_inputs(sys);
+  size_t n = kiwi_lti_state_count(sys), p = kiwi_lti_output_count(sys),
+         m = kiwi_lti_input_count(sys);
   if (status == KIWI_OK) {
     status = kiwi__transfer_alloc(&t, n, p, m, who, err);
   }

@@ -7,7 +7,7 @@
 
 #include "base/error.h"
 
-const char *kiwi_strerror(int status) {
+const char *kiwi_status_text(int status) {
   switch (status) {
 #define KIWI_STATUS_TEXT_(name, value, text)                                   \
   case value:                                                                  \

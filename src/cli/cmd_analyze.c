@@ -42,7 +42,7 @@ typedef struct kiwi_cli_analysis {
 
 static int kiwi_cli_analyse(const kiwi_lti *sys, kiwi_cli_analysis *a,
                             kiwi_error *err) {
-  size_t n = kiwi_lti_states(sys), pm = kiwi_lti_outputs(sys) * kiwi_lti_inputs(sys);
+  size_t n = kiwi_lti_state_count(sys), pm = kiwi_lti_output_count(sys) * kiwi_lti_input_count(sys);
   a->poles = malloc((6 * n + pm) * sizeof(double));
   if (a->poles == NULL) {
     err->status = KIWI_ENOMEM;
@@ -79,8 +79,8 @@ static const char *kiwi_cli_bool(int value) { return value ? "true" : "false"; }
 static void kiwi_cli_analyze_json(const kiwi_lti *sys,
                                   const kiwi_cli_analysis *a) {
   FILE *out = stdout;
-  size_t n = kiwi_lti_states(sys), m = kiwi_lti_inputs(sys),
-         p = kiwi_lti_outputs(sys);
+  size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys),
+         p = kiwi_lti_output_count(sys);
   const kiwi_structure *s = &a->structure;
   fprintf(out, "{\n  \"order\": %zu,\n  \"ts\": %.17g,\n", n, kiwi_lti_ts(sys));
   fprintf(out, "  \"controllable\": %s,\n  \"observable\": %s,\n",
@@ -120,8 +120,8 @@ static void kiwi_cli_analyze_json(const kiwi_lti *sys,
 static void kiwi_cli_analyze_text(const kiwi_lti *sys, const char *source,
                                   const kiwi_cli_analysis *a) {
   FILE *out = stdout;
-  size_t n = kiwi_lti_states(sys), m = kiwi_lti_inputs(sys),
-         p = kiwi_lti_outputs(sys);
+  size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys),
+         p = kiwi_lti_output_count(sys);
   double ts = kiwi_lti_ts(sys);
   const kiwi_structure *s = &a->structure;
   fprintf(out, "Analysis of %s: ", source);

@@ -37,7 +37,7 @@ static int kiwi_cli_c2d_run(const kiwi_cli_options *options) {
     status = kiwi_cli_load_system(options, &sys, &err);
   }
   if (status == KIWI_OK) {
-    status = kiwi_c2d(&sampled, sys, options->ts, &c2d, &err);
+    status = kiwi_lti_c2d(&sampled, sys, options->ts, &c2d, &err);
   }
   if (status == KIWI_OK) {
     kiwi_cli_print_system(sampled, options->format, kiwi_cli_source(options),

@@ -38,7 +38,7 @@ static int kiwi_cli_d2c_run(const kiwi_cli_options *options) {
     status = kiwi_cli_load_system(options, &sys, &err);
   }
   if (status == KIWI_OK) {
-    status = kiwi_d2c(&continuous, sys, &d2c, &err);
+    status = kiwi_lti_d2c(&continuous, sys, &d2c, &err);
   }
   if (status == KIWI_OK) {
     kiwi_cli_print_system(continuous, options->format, kiwi_cli_source(options),

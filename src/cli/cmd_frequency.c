@@ -73,7 +73,7 @@ static double *kiwi_cli_w_list(const char *list, size_t *count) {
 /* Two decades around the magnitudes of the poles and zeros. */
 static int kiwi_cli_auto_range(const kiwi_lti *sys, double *w_min,
                                double *w_max, kiwi_error *err) {
-  size_t n = kiwi_lti_states(sys);
+  size_t n = kiwi_lti_state_count(sys);
   double *roots = malloc(4 * n * sizeof(double));
   if (roots == NULL) {
     err->status = KIWI_ENOMEM;
@@ -112,7 +112,7 @@ int kiwi_cli_respond(const kiwi_lti *sys,
                             const kiwi_cli_options *options,
                             kiwi_cli_response *r, kiwi_error *err) {
   memset(r, 0, sizeof *r);
-  r->pairs = kiwi_lti_outputs(sys) * kiwi_lti_inputs(sys);
+  r->pairs = kiwi_lti_output_count(sys) * kiwi_lti_input_count(sys);
   if (options->w_list != NULL) {
     r->w = kiwi_cli_w_list(options->w_list, &r->count);
     if (r->w == NULL) {
@@ -130,7 +130,7 @@ int kiwi_cli_respond(const kiwi_lti *sys,
       status = KIWI_ENOMEM;
     }
     if (status == KIWI_OK) {
-      status = kiwi_logspace(r->w, r->count, w_min, w_max, err);
+      status = kiwi_grid_logspace(r->w, r->count, w_min, w_max, err);
     }
     if (status != KIWI_OK) {
       free(r->w);
@@ -148,9 +148,9 @@ int kiwi_cli_respond(const kiwi_lti *sys,
   r->im = r->re + size;
   r->mag = r->im + size;
   r->phase = r->mag + size;
-  int status = kiwi_freqresp(sys, r->w, r->count, r->re, r->im, size, err);
+  int status = kiwi_lti_freqresp(sys, r->w, r->count, r->re, r->im, size, err);
   if (status == KIWI_OK) {
-    status = kiwi_bode_from_response(r->re, r->im, r->pairs, r->count, r->mag,
+    status = kiwi_freqresp_bode(r->re, r->im, r->pairs, r->count, r->mag,
                                      r->phase, err);
   }
   return status;
@@ -178,7 +178,7 @@ static void kiwi_cli_response_print(const kiwi_lti *sys,
                                     const kiwi_cli_response *r,
                                     kiwi_cli_format format) {
   FILE *out = stdout;
-  size_t p = kiwi_lti_outputs(sys), m = kiwi_lti_inputs(sys);
+  size_t p = kiwi_lti_output_count(sys), m = kiwi_lti_input_count(sys);
   if (format == KIWI_FORMAT_JSON) {
     fputs("{\n  \"w\": [", out);
     for (size_t k = 0; k < r->count; ++k) {

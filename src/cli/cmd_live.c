@@ -261,8 +261,8 @@ static int kiwi_cli_live_run_command(const kiwi_cli_options *options) {
   double *y = NULL;
   size_t p = 0;
   if (status == KIWI_OK) {
-    run.m = kiwi_live_inputs(run.live);
-    p = kiwi_live_outputs(run.live);
+    run.m = kiwi_live_input_count(run.live);
+    p = kiwi_live_output_count(run.live);
     y = malloc((p + run.m + 1) * sizeof(double));
     run.u = y + p;
     if (y == NULL) {

@@ -21,7 +21,7 @@ static const char kiwi_cli_params_usage[] =
 static void kiwi_cli_params_print(const kiwi_params *params,
                                   kiwi_cli_format format, const char *source) {
   FILE *out = stdout;
-  size_t count = kiwi_param_count();
+  size_t count = kiwi_params_count();
   if (format == KIWI_FORMAT_JSON) {
     fputs("{\n", out);
   } else if (format == KIWI_FORMAT_CSV) {
@@ -30,23 +30,23 @@ static void kiwi_cli_params_print(const kiwi_params *params,
     fprintf(out, "Parameters of %s (SI units):\n", source);
   }
   for (size_t i = 0; i < count; ++i) {
-    const char *name = kiwi_param_name(i);
+    const char *name = kiwi_params_name(i);
     double value = 0.0;
     (void)kiwi_params_get(params, name, &value, NULL);
     switch (format) {
     case KIWI_FORMAT_JSON:
       fprintf(out, "  \"%s\": {\"value\": %.17g, \"unit\": ", name, value);
-      kiwi_cli_json_string(out, kiwi_param_unit(i));
+      kiwi_cli_json_string(out, kiwi_params_unit(i));
       fprintf(out, "}%s\n", i + 1 < count ? "," : "");
       break;
     case KIWI_FORMAT_CSV:
-      fprintf(out, "%s,%.17g,%s,%s\n", name, value, kiwi_param_unit(i),
-              kiwi_param_description(i));
+      fprintf(out, "%s,%.17g,%s,%s\n", name, value, kiwi_params_unit(i),
+              kiwi_params_description(i));
       break;
     case KIWI_FORMAT_TEXT:
       fprintf(out, "  %-8s %22.15g %-10s %s%s\n", name, value,
-              kiwi_param_unit(i), kiwi_param_description(i),
-              kiwi_param_is_required(i) ? "" : " [optional]");
+              kiwi_params_unit(i), kiwi_params_description(i),
+              kiwi_params_required(i) ? "" : " [optional]");
       break;
     }
   }

@@ -108,7 +108,7 @@ static FILE *kiwi_cli_plot_open(const kiwi_cli_options *options, int *status,
 static int kiwi_cli_plot_pairs(const kiwi_cli_options *options,
                                const kiwi_lti *sys, int **out,
                                kiwi_error *err) {
-  size_t m = kiwi_lti_inputs(sys), p = kiwi_lti_outputs(sys), pairs = 0;
+  size_t m = kiwi_lti_input_count(sys), p = kiwi_lti_output_count(sys), pairs = 0;
   int *chosen = calloc(m + p + 1, sizeof(int));
   if (chosen == NULL) {
     return kiwi_cli_error(err, KIWI_ENOMEM, "cannot allocate");
@@ -140,7 +140,7 @@ static int kiwi_cli_plot_pairs(const kiwi_cli_options *options,
  * output). */
 static void kiwi_cli_plot_lines(FILE *gp, const kiwi_lti *sys,
                                 const int *chosen, const char *columns) {
-  size_t m = kiwi_lti_inputs(sys), p = kiwi_lti_outputs(sys), block = 0;
+  size_t m = kiwi_lti_input_count(sys), p = kiwi_lti_output_count(sys), block = 0;
   fputs("plot ", gp);
   for (size_t j = 0; j < m; ++j) {
     for (size_t i = 0; i < p; ++i) {
@@ -162,7 +162,7 @@ static void kiwi_cli_plot_lines(FILE *gp, const kiwi_lti *sys,
 static int kiwi_cli_plot_responses(const kiwi_cli_options *options,
                                    const kiwi_lti *sys, int impulse,
                                    kiwi_error *err) {
-  size_t m = kiwi_lti_inputs(sys), p = kiwi_lti_outputs(sys), steps = 0;
+  size_t m = kiwi_lti_input_count(sys), p = kiwi_lti_output_count(sys), steps = 0;
   int *chosen = NULL;
   double *y = NULL;
   const double *t = NULL;
@@ -203,7 +203,7 @@ static int kiwi_cli_plot_responses(const kiwi_cli_options *options,
 static int kiwi_cli_plot_frequency(const kiwi_cli_options *options,
                                    const kiwi_lti *sys, int nyquist,
                                    kiwi_error *err) {
-  size_t m = kiwi_lti_inputs(sys), p = kiwi_lti_outputs(sys);
+  size_t m = kiwi_lti_input_count(sys), p = kiwi_lti_output_count(sys);
   int *chosen = NULL;
   kiwi_cli_response r;
   memset(&r, 0, sizeof r);
@@ -258,7 +258,7 @@ static int kiwi_cli_plot_frequency(const kiwi_cli_options *options,
 
 static int kiwi_cli_plot_pzmap(const kiwi_cli_options *options,
                                const kiwi_lti *sys, kiwi_error *err) {
-  size_t n = kiwi_lti_states(sys), count = 0;
+  size_t n = kiwi_lti_state_count(sys), count = 0;
   double *poles = malloc((4 * n + 2) * sizeof(double)), *zeros = poles + 2 * n;
   if (poles == NULL) {
     return kiwi_cli_error(err, KIWI_ENOMEM, "cannot allocate");

@@ -1,8 +1,8 @@
 /*
  * `kiwi step` and `kiwi impulse`: the responses of every output to each
  * input on its own. Continuous systems go through CVODE
- * (kiwi_step_response); sampled ones through the exact recursion
- * (kiwi_dstep), on their own grid k ts.
+ * (kiwi_lti_step_response); sampled ones through the exact recursion
+ * (kiwi_lti_dstep), on their own grid k ts.
  */
 #include <math.h>
 #include <stdio.h>
@@ -46,7 +46,7 @@ static const char kiwi_cli_impulse_usage[] = KIWI_CLI_RESPONSE_USAGE(
  * decays or grows. */
 static int kiwi_cli_default_t_end(const kiwi_lti *sys, double *t_end,
                                   kiwi_error *err) {
-  size_t n = kiwi_lti_states(sys);
+  size_t n = kiwi_lti_state_count(sys);
   double ts = kiwi_lti_ts(sys);
   *t_end = ts > 0.0 ? 100.0 * ts : 10.0;
   if (n == 0) {
@@ -81,7 +81,7 @@ static int kiwi_cli_default_t_end(const kiwi_lti *sys, double *t_end,
 static void kiwi_cli_print_responses(const kiwi_lti *sys,
                                      kiwi_cli_format format, const double *y,
                                      size_t steps, const double *t) {
-  size_t m = kiwi_lti_inputs(sys), p = kiwi_lti_outputs(sys);
+  size_t m = kiwi_lti_input_count(sys), p = kiwi_lti_output_count(sys);
   if (format == KIWI_FORMAT_JSON) {
     fputs("{\n  \"t\": [", stdout);
     for (size_t k = 0; k < steps; ++k) {
@@ -167,7 +167,7 @@ int kiwi_cli_responses(const kiwi_cli_options *options, const kiwi_lti *sys,
   double t_end = 0.0, dt = 0.0, *y = NULL;
   *out = NULL;
   int status = kiwi_cli_response_grid(options, sys, &t_end, &dt, steps, err);
-  size_t capacity = kiwi_lti_inputs(sys) * kiwi_lti_outputs(sys) * *steps;
+  size_t capacity = kiwi_lti_input_count(sys) * kiwi_lti_output_count(sys) * *steps;
   if (status == KIWI_OK) { /* the responses, then the times */
     y = malloc((capacity + *steps + 1) * sizeof(double));
     if (y == NULL) {
@@ -180,15 +180,15 @@ int kiwi_cli_responses(const kiwi_cli_options *options, const kiwi_lti *sys,
   }
   if (status == KIWI_OK && capacity > 0) {
     if (kiwi_lti_ts(sys) > 0.0) {
-      status = impulse ? kiwi_dimpulse(sys, *steps, y, capacity, err)
-                       : kiwi_dstep(sys, *steps, y, capacity, err);
+      status = impulse ? kiwi_lti_dimpulse(sys, *steps, y, capacity, err)
+                       : kiwi_lti_dstep(sys, *steps, y, capacity, err);
     } else {
       kiwi_sim_options sim = KIWI_SIM_OPTIONS_INIT;
       sim.rtol = options->has_rtol ? options->rtol : sim.rtol;
       sim.atol = options->has_atol ? options->atol : sim.atol;
-      status = impulse ? kiwi_impulse_response(sys, t_end, dt, &sim, y,
+      status = impulse ? kiwi_lti_impulse_response(sys, t_end, dt, &sim, y,
                                                capacity, NULL, err)
-                       : kiwi_step_response(sys, t_end, dt, &sim, y,
+                       : kiwi_lti_step_response(sys, t_end, dt, &sim, y,
                                             capacity, NULL, err);
     }
   }

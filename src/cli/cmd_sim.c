@@ -109,8 +109,8 @@ int kiwi_cli_simulate_table(const kiwi_cli_options *options,
   if (status != KIWI_OK) {
     return kiwi_cli_fail(err, status);
   }
-  size_t m = kiwi_lti_inputs(run->sys);
-  run->p = kiwi_lti_outputs(run->sys) + (options->extended ? 3 : 0);
+  size_t m = kiwi_lti_input_count(run->sys);
+  run->p = kiwi_lti_output_count(run->sys) + (options->extended ? 3 : 0);
   int exit_status =
       kiwi_cli_read_table(options->input_path, m + 1, &times, &values, &rows);
   if (exit_status != KIWI_EXIT_OK) {
@@ -145,10 +145,10 @@ int kiwi_cli_simulate_table(const kiwi_cli_options *options,
     ext.saturation = options->saturation;
     ext.friction = options->friction;
     status = options->extended
-                 ? kiwi_simulate_extended(run->params, &ext, NULL, &input,
+                 ? kiwi_extended_simulate(run->params, &ext, NULL, &input,
                                           run->t, run->count, &sim, run->y,
                                           NULL, err)
-                 : kiwi_simulate(run->sys, NULL, &input, run->t, run->count,
+                 : kiwi_lti_simulate(run->sys, NULL, &input, run->t, run->count,
                                  &sim, run->y, NULL, err);
   }
   free(times);

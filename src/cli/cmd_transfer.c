@@ -124,7 +124,7 @@ static void kiwi_cli_transfer_print(const kiwi_lti *sys,
                                     kiwi_cli_format format,
                                     const char *source) {
   FILE *out = stdout;
-  size_t p = kiwi_transfer_outputs(t), m = kiwi_transfer_inputs(t);
+  size_t p = kiwi_transfer_output_count(t), m = kiwi_transfer_input_count(t);
   double ts = kiwi_transfer_ts(t);
   char var = ts > 0.0 ? 'z' : 's';
   if (format == KIWI_FORMAT_JSON) {

@@ -395,7 +395,7 @@ int kiwi_cli_error(kiwi_error *err, int status, const char *format, ...) {
 
 int kiwi_cli_fail(const kiwi_error *err, int status) {
   fprintf(stderr, "kiwi: %s\n",
-          err->message[0] != '\0' ? err->message : kiwi_strerror(status));
+          err->message[0] != '\0' ? err->message : kiwi_status_text(status));
   return status == KIWI_ENUMERIC || status == KIWI_ENOMEM ||
                  status == KIWI_CLI_EWRITE
              ? KIWI_EXIT_NUMERIC
@@ -449,7 +449,7 @@ static int kiwi_cli_load_unchecked(const kiwi_cli_options *options,
 /* Refuses, for a command with a size limit, a system above it. */
 static int kiwi_cli_check_size(const kiwi_cli_options *options, kiwi_lti **sys,
                                kiwi_error *err) {
-  size_t n = kiwi_lti_states(*sys);
+  size_t n = kiwi_lti_state_count(*sys);
   if (options->max_states == 0 || n <= options->max_states) {
     return KIWI_OK;
   }

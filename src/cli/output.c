@@ -114,9 +114,9 @@ void kiwi_cli_json_complex(FILE *out, const double *pairs, size_t count) {
 void kiwi_cli_json_names(FILE *out, const kiwi_lti *sys, kiwi_lti_signal kind,
                          int units) {
   size_t count = kind == KIWI_LTI_STATE
-                     ? kiwi_lti_states(sys)
-                     : (kind == KIWI_LTI_INPUT ? kiwi_lti_inputs(sys)
-                                               : kiwi_lti_outputs(sys));
+                     ? kiwi_lti_state_count(sys)
+                     : (kind == KIWI_LTI_INPUT ? kiwi_lti_input_count(sys)
+                                               : kiwi_lti_output_count(sys));
   fputc('[', out);
   for (size_t i = 0; i < count; ++i) {
     fputs(i == 0 ? "" : ", ", out);
@@ -139,7 +139,7 @@ char *kiwi_cli_text_complex(char *dst, size_t capacity, double re,
 
 size_t kiwi_cli_signal_header(FILE *out, const kiwi_lti *sys, int extended) {
   static const char *const pose[3] = {"x", "y", "phi_z"};
-  size_t linear = kiwi_lti_outputs(sys), p = linear + (extended ? 3 : 0);
+  size_t linear = kiwi_lti_output_count(sys), p = linear + (extended ? 3 : 0);
   fputc('t', out);
   for (size_t i = 0; i < p; ++i) {
     fprintf(out, ",%s",

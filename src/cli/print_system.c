@@ -13,8 +13,8 @@ void kiwi_cli_print_system(const kiwi_lti *sys, kiwi_cli_format format,
                                           KIWI_LTI_OUTPUT, KIWI_LTI_OUTPUT};
   static const kiwi_lti_signal cols[4] = {KIWI_LTI_STATE, KIWI_LTI_INPUT,
                                           KIWI_LTI_STATE, KIWI_LTI_INPUT};
-  size_t counts[3] = {kiwi_lti_states(sys), kiwi_lti_inputs(sys),
-                      kiwi_lti_outputs(sys)};
+  size_t counts[3] = {kiwi_lti_state_count(sys), kiwi_lti_input_count(sys),
+                      kiwi_lti_output_count(sys)};
   FILE *out = stdout;
   if (format == KIWI_FORMAT_JSON) {
     fputs("{\n", out);

@@ -32,7 +32,7 @@ static int kiwi__unit_responses(const kiwi_lti *sys, size_t steps, double *y,
     return kiwi__fail(err, KIWI_EARG, "%s: %s is NULL", who,
                       sys == NULL ? "sys" : "y");
   }
-  size_t m = kiwi_lti_inputs(sys), p = kiwi_lti_outputs(sys);
+  size_t m = kiwi_lti_input_count(sys), p = kiwi_lti_output_count(sys);
   if (steps == 0 || steps > ((size_t)1 << 40) / (m * p)) {
     return kiwi__fail(err, KIWI_EARG, "%s: steps = %zu: need 1 to 2^40/(m p)",
                       who, steps);
@@ -52,7 +52,7 @@ static int kiwi__unit_responses(const kiwi_lti *sys, size_t steps, double *y,
       u[j] = (!pulse || k == 0) ? 1.0 : 0.0;
       kiwi_stepper_step(st, u, out);
       status = kiwi__check_finite(out, p, kiwi_stepper_state(st),
-                                  kiwi_lti_states(sys), k, j, who, err);
+                                  kiwi_lti_state_count(sys), k, j, who, err);
       for (size_t i = 0; status == KIWI_OK && i < p; ++i) {
         y[(j * p + i) * steps + k] = out[i];
       }
@@ -64,25 +64,25 @@ static int kiwi__unit_responses(const kiwi_lti *sys, size_t steps, double *y,
   return status;
 }
 
-int kiwi_dstep(const kiwi_lti *sys, size_t steps, double *y, size_t capacity,
+int kiwi_lti_dstep(const kiwi_lti *sys, size_t steps, double *y, size_t capacity,
                kiwi_error *err) {
-  return kiwi__unit_responses(sys, steps, y, capacity, 0, "kiwi_dstep", err);
+  return kiwi__unit_responses(sys, steps, y, capacity, 0, "kiwi_lti_dstep", err);
 }
 
-int kiwi_dimpulse(const kiwi_lti *sys, size_t steps, double *y,
+int kiwi_lti_dimpulse(const kiwi_lti *sys, size_t steps, double *y,
                   size_t capacity, kiwi_error *err) {
-  return kiwi__unit_responses(sys, steps, y, capacity, 1, "kiwi_dimpulse",
+  return kiwi__unit_responses(sys, steps, y, capacity, 1, "kiwi_lti_dimpulse",
                               err);
 }
 
-int kiwi_dlsim(const kiwi_lti *sys, const double *x0, const double *u,
+int kiwi_lti_dlsim(const kiwi_lti *sys, const double *x0, const double *u,
                size_t steps, double *y, double *x_final, kiwi_error *err) {
-  const char *who = "kiwi_dlsim";
+  const char *who = "kiwi_lti_dlsim";
   if (sys == NULL || u == NULL || y == NULL) {
     return kiwi__fail(err, KIWI_EARG, "%s: %s is NULL", who,
                       sys == NULL ? "sys" : (u == NULL ? "u" : "y"));
   }
-  size_t m = kiwi_lti_inputs(sys), n = kiwi_lti_states(sys);
+  size_t m = kiwi_lti_input_count(sys), n = kiwi_lti_state_count(sys);
   for (size_t k = 0; k < steps * m; ++k) {
     if (!isfinite(u[k])) {
       return kiwi__fail(err, KIWI_EARG, "%s: u[%zu][%zu] is not finite", who,
@@ -96,7 +96,7 @@ int kiwi_dlsim(const kiwi_lti *sys, const double *x0, const double *u,
   }
   kiwi_stepper *st = NULL;
   int status = kiwi_stepper_create(&st, sys, err);
-  size_t p = kiwi_lti_outputs(sys);
+  size_t p = kiwi_lti_output_count(sys);
   if (status == KIWI_OK) {
     kiwi_stepper_reset(st, x0);
     for (size_t k = 0; status == KIWI_OK && k < steps; ++k) {

@@ -12,7 +12,7 @@
 /* entry (row r, column j) of R: rows < n from [A B], the others from [C D] */
 static double kiwi__r_entry(const kiwi_lti *sys, const size_t *row_out,
                             size_t r, size_t j) {
-  size_t n = kiwi_lti_states(sys), m = kiwi_lti_inputs(sys);
+  size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys);
   if (r < n) {
     return j < n ? kiwi_lti_data(sys, KIWI_LTI_A)[r * n + j]
                  : kiwi_lti_data(sys, KIWI_LTI_B)[r * m + j - n];
@@ -24,7 +24,7 @@ static double kiwi__r_entry(const kiwi_lti *sys, const size_t *row_out,
 
 /* the state an output row copies, or n when it does more */
 static size_t kiwi__copied_state(const kiwi_lti *sys, size_t o) {
-  size_t n = kiwi_lti_states(sys), m = kiwi_lti_inputs(sys);
+  size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys);
   const double *C = kiwi_lti_data(sys, KIWI_LTI_C) + o * n;
   const double *D = kiwi_lti_data(sys, KIWI_LTI_D) + o * m;
   size_t found = n, nonzero = 0;
@@ -49,11 +49,11 @@ int kiwi__plan_create(kiwi__plan *plan, const kiwi_lti *sys, const char *who,
   if (kiwi_lti_ts(sys) <= 0.0) {
     return kiwi__fail(err, KIWI_EARG,
                       "%s: the system is continuous (ts = 0): discretise it "
-                      "first (kiwi_c2d)",
+                      "first (kiwi_lti_c2d)",
                       who);
   }
-  size_t n = kiwi_lti_states(sys), m = kiwi_lti_inputs(sys),
-         p = kiwi_lti_outputs(sys), w = n + m;
+  size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys),
+         p = kiwi_lti_output_count(sys), w = n + m;
   size_t ld = (n + p + 3) / 4 * 4;
   /* one block: size_t arrays first, then doubles */
   size_t indices = w + 2 * p + p + (n + p + 1) + (n + p) * w;

@@ -214,13 +214,13 @@ void kiwi_stepper_run(kiwi_stepper *st, const double *u, double *y,
 const double *kiwi_stepper_state(const kiwi_stepper *st) {
   return st != NULL ? st->x : NULL;
 }
-size_t kiwi_stepper_states(const kiwi_stepper *st) {
+size_t kiwi_stepper_state_count(const kiwi_stepper *st) {
   return st != NULL ? st->plan.n : 0;
 }
-size_t kiwi_stepper_inputs(const kiwi_stepper *st) {
+size_t kiwi_stepper_input_count(const kiwi_stepper *st) {
   return st != NULL ? st->plan.m : 0;
 }
-size_t kiwi_stepper_outputs(const kiwi_stepper *st) {
+size_t kiwi_stepper_output_count(const kiwi_stepper *st) {
   return st != NULL ? st->plan.p : 0;
 }
 
@@ -315,7 +315,7 @@ void kiwi_batch_step(kiwi_batch *b, const double *u, double *y) {
 }
 
 double *kiwi_batch_state(kiwi_batch *b) { return b != NULL ? b->x : NULL; }
-size_t kiwi_batch_copies(const kiwi_batch *b) {
+size_t kiwi_batch_copy_count(const kiwi_batch *b) {
   return b != NULL ? b->copies : 0;
 }
 

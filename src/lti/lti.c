@@ -202,9 +202,9 @@ void kiwi_lti_free(kiwi_lti *sys) {
   }
 }
 
-size_t kiwi_lti_states(const kiwi_lti *sys) { return sys ? sys->n : 0; }
-size_t kiwi_lti_inputs(const kiwi_lti *sys) { return sys ? sys->m : 0; }
-size_t kiwi_lti_outputs(const kiwi_lti *sys) { return sys ? sys->p : 0; }
+size_t kiwi_lti_state_count(const kiwi_lti *sys) { return sys ? sys->n : 0; }
+size_t kiwi_lti_input_count(const kiwi_lti *sys) { return sys ? sys->m : 0; }
+size_t kiwi_lti_output_count(const kiwi_lti *sys) { return sys ? sys->p : 0; }
 double kiwi_lti_ts(const kiwi_lti *sys) { return sys ? sys->ts : 0.0; }
 
 static int kiwi__valid_matrix(kiwi_lti_matrix which) {

@@ -99,9 +99,9 @@ static void kiwi__apply(const double M[9], const double x[3], double y[3]) {
   }
 }
 
-int kiwi_wheels_to_body(const kiwi_params *params, const double wheels[3],
+int kiwi_kinematics_wheels_to_body(const kiwi_params *params, const double wheels[3],
                         double body[3], kiwi_error *err) {
-  const char *who = "kiwi_wheels_to_body";
+  const char *who = "kiwi_kinematics_wheels_to_body";
   if (kiwi__need(wheels, who, "wheels", err) ||
       kiwi__need(body, who, "body", err)) {
     return KIWI_EARG;
@@ -114,9 +114,9 @@ int kiwi_wheels_to_body(const kiwi_params *params, const double wheels[3],
   return status;
 }
 
-int kiwi_body_to_wheels(const kiwi_params *params, const double body[3],
+int kiwi_kinematics_body_to_wheels(const kiwi_params *params, const double body[3],
                         double wheels[3], kiwi_error *err) {
-  const char *who = "kiwi_body_to_wheels";
+  const char *who = "kiwi_kinematics_body_to_wheels";
   if (kiwi__need(body, who, "body", err) ||
       kiwi__need(wheels, who, "wheels", err)) {
     return KIWI_EARG;
@@ -147,12 +147,12 @@ static int kiwi__rotate(double angle, const double v[3], double out[3],
   return KIWI_OK;
 }
 
-int kiwi_body_to_global(double phi_z, const double body[3], double global[3],
+int kiwi_kinematics_body_to_global(double phi_z, const double body[3], double global[3],
                         kiwi_error *err) {
-  return kiwi__rotate(phi_z, body, global, "kiwi_body_to_global", err);
+  return kiwi__rotate(phi_z, body, global, "kiwi_kinematics_body_to_global", err);
 }
 
-int kiwi_global_to_body(double phi_z, const double global[3], double body[3],
+int kiwi_kinematics_global_to_body(double phi_z, const double global[3], double body[3],
                         kiwi_error *err) {
-  return kiwi__rotate(-phi_z, global, body, "kiwi_global_to_body", err);
+  return kiwi__rotate(-phi_z, global, body, "kiwi_kinematics_global_to_body", err);
 }

@@ -162,21 +162,21 @@ void kiwi__params_set_fallbacks(kiwi_params *params) {
   }
 }
 
-size_t kiwi_param_count(void) { return KIWI__P_COUNT; }
+size_t kiwi_params_count(void) { return KIWI__P_COUNT; }
 
-const char *kiwi_param_name(size_t index) {
+const char *kiwi_params_name(size_t index) {
   return index < KIWI__P_COUNT ? kiwi__param_table[index].name : NULL;
 }
 
-const char *kiwi_param_unit(size_t index) {
+const char *kiwi_params_unit(size_t index) {
   return index < KIWI__P_COUNT ? kiwi__param_table[index].units[0].name
                                : NULL;
 }
 
-const char *kiwi_param_description(size_t index) {
+const char *kiwi_params_description(size_t index) {
   return index < KIWI__P_COUNT ? kiwi__param_table[index].description : NULL;
 }
 
-int kiwi_param_is_required(size_t index) {
+int kiwi_params_required(size_t index) {
   return index < KIWI__P_COUNT ? kiwi__param_table[index].required : 0;
 }

@@ -23,7 +23,7 @@ static const char *const kiwi__method_names[8] = {
     "backward"};
 
 const char *kiwi_c2d_method_name(kiwi_c2d_method method) {
-  return (unsigned)method < 8 ? kiwi__method_names[method] : NULL;
+  return (unsigned)method < 8 ? kiwi__method_names[method] : "unknown";
 }
 
 int kiwi_c2d_method_parse(const char *name, kiwi_c2d_method *method,
@@ -50,25 +50,25 @@ void kiwi_c2d_options_init(kiwi_c2d_options *options) {
   }
 }
 
-int kiwi_expm(const double *A, size_t n, double t, double *E,
+int kiwi_matrix_expm(const double *A, size_t n, double t, double *E,
               kiwi_error *err) {
   if (A == NULL || E == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "kiwi_expm: %s is NULL",
+    return kiwi__fail(err, KIWI_EARG, "kiwi_matrix_expm: %s is NULL",
                       A == NULL ? "A" : "E");
   }
   if (n < 1 || n > KIWI_LTI_MAX_DIM || !isfinite(t)) {
     return kiwi__fail(err, KIWI_EARG,
-                      "kiwi_expm: need 1 <= n <= %u and a finite t (got n = "
+                      "kiwi_matrix_expm: need 1 <= n <= %u and a finite t (got n = "
                       "%zu, t = %g)",
                       KIWI_LTI_MAX_DIM, n, t);
   }
   for (size_t k = 0; k < n * n; ++k) {
     if (!isfinite(A[k])) {
-      return kiwi__fail(err, KIWI_EARG, "kiwi_expm: A(%zu,%zu) is not finite",
+      return kiwi__fail(err, KIWI_EARG, "kiwi_matrix_expm: A(%zu,%zu) is not finite",
                         k / n + 1, k % n + 1);
     }
   }
-  return kiwi__expm_block(A, NULL, NULL, n, 0, t, E, NULL, NULL, "kiwi_expm",
+  return kiwi__expm_block(A, NULL, NULL, n, 0, t, E, NULL, NULL, "kiwi_matrix_expm",
                           err);
 }
 
@@ -105,8 +105,8 @@ int kiwi__c2d_finish(kiwi_lti **out, const kiwi_lti *from, size_t n,
                      const char *who, kiwi_error *err) {
   kiwi_error inner = KIWI_ERROR_INIT;
   kiwi_lti *sys = NULL;
-  int status = kiwi_lti_create(&sys, n, kiwi_lti_inputs(from),
-                               kiwi_lti_outputs(from), ts, Ad, Bd, Cd, Dd,
+  int status = kiwi_lti_create(&sys, n, kiwi_lti_input_count(from),
+                               kiwi_lti_output_count(from), ts, Ad, Bd, Cd, Dd,
                                &inner);
   if (status != KIWI_OK) { /* only non-finite results can get here */
     return kiwi__fail(err, status == KIWI_EARG ? KIWI_ENUMERIC : status,
@@ -167,7 +167,7 @@ int kiwi__check_c2d_options(const kiwi_c2d_options *opt, double ts,
                       "KIWI_C2D_OPTIONS_INIT)",
                       who, opt->version, KIWI_C2D_OPTIONS_VERSION);
   }
-  if (kiwi_c2d_method_name(opt->method) == NULL) {
+  if ((unsigned)opt->method >= 8) {
     return kiwi__fail(err, KIWI_EARG, "%s: options->method = %d is not a "
                                       "method", who, (int)opt->method);
   }
@@ -202,9 +202,9 @@ static int kiwi__check_c2d(const kiwi_lti *sys, double ts,
   return kiwi__check_c2d_options(opt, ts, who, err);
 }
 
-int kiwi_c2d(kiwi_lti **out, const kiwi_lti *sys, double ts,
+int kiwi_lti_c2d(kiwi_lti **out, const kiwi_lti *sys, double ts,
              const kiwi_c2d_options *options, kiwi_error *err) {
-  const char *who = "kiwi_c2d";
+  const char *who = "kiwi_lti_c2d";
   if (out == NULL) {
     return kiwi__fail(err, KIWI_EARG, "%s: out is NULL", who);
   }
@@ -215,8 +215,8 @@ int kiwi_c2d(kiwi_lti **out, const kiwi_lti *sys, double ts,
   if (status != KIWI_OK) {
     return status;
   }
-  size_t n = kiwi_lti_states(sys), m = kiwi_lti_inputs(sys),
-         p = kiwi_lti_outputs(sys);
+  size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys),
+         p = kiwi_lti_output_count(sys);
   if (n == 0) { /* a static gain: the same D for every method */
     return kiwi__c2d_finish(out, sys, 0, ts, NULL, NULL, NULL,
                             kiwi_lti_data(sys, KIWI_LTI_D), 0, who, err);

@@ -141,8 +141,8 @@ static int kiwi__matched_channel(const kiwi_lti *sys, const kiwi__paths *paths,
 
 int kiwi__c2d_matched(kiwi_lti **out, const kiwi_lti *sys, double ts,
                       const char *who, kiwi_error *err) {
-  size_t n = kiwi_lti_states(sys), m = kiwi_lti_inputs(sys),
-         p = kiwi_lti_outputs(sys);
+  size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys),
+         p = kiwi_lti_output_count(sys);
   kiwi__paths paths = {0, 0, 0, NULL, NULL};
   int status = kiwi__paths_create(&paths, sys, who, err);
   if (status != KIWI_OK) {

@@ -5,7 +5,7 @@
  *   tustin:  with beta = 1/k and G = (I + Ad)^-1,
  *            A = beta G (Ad - I), B = sqrt(2 beta) G Bd,
  *            C = sqrt(2 beta) Cd G, D = Dd - Cd G Bd,
- *            the exact inverse of the balanced form kiwi_c2d produces, for
+ *            the exact inverse of the balanced form kiwi_lti_c2d produces, for
  *            k = T/2 (tustin) or k = tan(w0 T/2)/w0 (prewarp).
  */
 #include <lapacke.h>
@@ -21,7 +21,7 @@
 
 static int kiwi__d2c_zoh(kiwi_lti **out, const kiwi_lti *sys, const char *who,
                          kiwi_error *err) {
-  size_t n = kiwi_lti_states(sys), m = kiwi_lti_inputs(sys), full = n + m;
+  size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys), full = n + m;
   double ts = kiwi_lti_ts(sys);
   const double *Ad = kiwi_lti_data(sys, KIWI_LTI_A);
   const double *Bd = kiwi_lti_data(sys, KIWI_LTI_B);
@@ -61,8 +61,8 @@ static int kiwi__d2c_zoh(kiwi_lti **out, const kiwi_lti *sys, const char *who,
 
 static int kiwi__d2c_tustin(kiwi_lti **out, const kiwi_lti *sys, double half,
                             const char *who, kiwi_error *err) {
-  size_t n = kiwi_lti_states(sys), m = kiwi_lti_inputs(sys),
-         p = kiwi_lti_outputs(sys);
+  size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys),
+         p = kiwi_lti_output_count(sys);
   double beta = 1.0 / half, root = sqrt(2.0 * beta);
   const double *Ad = kiwi_lti_data(sys, KIWI_LTI_A);
   const double *Bd = kiwi_lti_data(sys, KIWI_LTI_B);
@@ -134,9 +134,9 @@ static int kiwi__d2c_tustin(kiwi_lti **out, const kiwi_lti *sys, double half,
   return status;
 }
 
-int kiwi_d2c(kiwi_lti **out, const kiwi_lti *sys,
+int kiwi_lti_d2c(kiwi_lti **out, const kiwi_lti *sys,
              const kiwi_c2d_options *options, kiwi_error *err) {
-  const char *who = "kiwi_d2c";
+  const char *who = "kiwi_lti_d2c";
   if (out == NULL) {
     return kiwi__fail(err, KIWI_EARG, "%s: out is NULL", who);
   }
@@ -163,7 +163,7 @@ int kiwi_d2c(kiwi_lti **out, const kiwi_lti *sys,
                       "inverse",
                       who, kiwi_c2d_method_name(method));
   }
-  if (kiwi_lti_states(sys) == 0) { /* a static gain: D for every method */
+  if (kiwi_lti_state_count(sys) == 0) { /* a static gain: D for every method */
     return kiwi__c2d_finish(out, sys, 0, 0.0, NULL, NULL, NULL,
                             kiwi_lti_data(sys, KIWI_LTI_D), 0, who, err);
   }

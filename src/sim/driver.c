@@ -1,5 +1,5 @@
 /*
- * The CVODE driver behind kiwi_simulate and kiwi_simulate_extended: any
+ * The CVODE driver behind kiwi_lti_simulate and kiwi_extended_simulate: any
  * plant x' = f(x, u(t)), y = g(x, u(t)) with a Jacobian. The time axis is
  * cut at every input discontinuity; each piece is integrated from a fresh
  * start (CVodeReInit) with a stop time at its end, and within a piece the

@@ -205,12 +205,12 @@ int kiwi__extended_plant(kiwi__plant *plant, void **storage,
   return KIWI_OK;
 }
 
-int kiwi_simulate_extended(const kiwi_params *params,
+int kiwi_extended_simulate(const kiwi_params *params,
                            const kiwi_extended_options *ext, const double *x0,
                            const kiwi_input *input, const double *t,
                            size_t count, const kiwi_sim_options *sim,
                            double *y, double *x, kiwi_error *err) {
-  const char *who = "kiwi_simulate_extended";
+  const char *who = "kiwi_extended_simulate";
   kiwi__plant plant;
   void *storage = NULL;
   int status = kiwi__extended_plant(&plant, &storage, params, ext, who, err);

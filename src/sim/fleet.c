@@ -32,11 +32,11 @@ void kiwi_fleet_free(kiwi_fleet *fleet) {
   }
 }
 
-size_t kiwi_fleet_robots(const kiwi_fleet *fleet) {
+size_t kiwi_fleet_robot_count(const kiwi_fleet *fleet) {
   return fleet != NULL ? fleet->robots : 0;
 }
 
-size_t kiwi_fleet_nonzeros(const kiwi_fleet *fleet) {
+size_t kiwi_fleet_nonzero_count(const kiwi_fleet *fleet) {
   return fleet != NULL ? fleet->nnz : 0;
 }
 

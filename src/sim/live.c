@@ -173,13 +173,13 @@ int kiwi_live_create_extended(kiwi_live **out, const kiwi_params *params,
   return KIWI_OK;
 }
 
-size_t kiwi_live_states(const kiwi_live *live) {
+size_t kiwi_live_state_count(const kiwi_live *live) {
   return live != NULL ? live->n : 0;
 }
-size_t kiwi_live_inputs(const kiwi_live *live) {
+size_t kiwi_live_input_count(const kiwi_live *live) {
   return live != NULL ? live->m : 0;
 }
-size_t kiwi_live_outputs(const kiwi_live *live) {
+size_t kiwi_live_output_count(const kiwi_live *live) {
   return live != NULL ? live->p : 0;
 }
 

@@ -34,7 +34,7 @@ typedef struct kiwi__plant {
 } kiwi__plant;
 
 /*
- * kiwi_simulate for any plant: checks the input, times and options, then
+ * kiwi_lti_simulate for any plant: checks the input, times and options, then
  * integrates piece by piece between the input's discontinuities. `who`
  * names the public function in messages.
  */

@@ -1,6 +1,6 @@
 /*
  * Step and impulse responses of continuous systems, one input at a time,
- * on kiwi_simulate.
+ * on kiwi_lti_simulate.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -25,8 +25,8 @@ static int kiwi__responses(const kiwi_lti *sys, double t_end, double dt,
                       "(got t_end = %g s, dt = %g s)",
                       who, t_end, dt);
   }
-  size_t n = kiwi_lti_states(sys), m = kiwi_lti_inputs(sys),
-         p = kiwi_lti_outputs(sys);
+  size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys),
+         p = kiwi_lti_output_count(sys);
   if (capacity / count < m * p) {
     return kiwi__fail(err, KIWI_ESIZE, "%s: capacity %zu < m p steps = %zu",
                       who, capacity, m * p * count);
@@ -50,7 +50,7 @@ static int kiwi__responses(const kiwi_lti *sys, double t_end, double dt,
       x0[i] = impulse ? B[i * m + j] : 0.0;
     }
     kiwi_input in = {KIWI_INPUT_CONSTANT, u, NULL, 0, NULL, NULL, NULL, 0};
-    status = kiwi_simulate(sys, x0, &in, t, count, options, out, NULL, err);
+    status = kiwi_lti_simulate(sys, x0, &in, t, count, options, out, NULL, err);
     for (size_t k = 0; status == KIWI_OK && k < count; ++k) {
       for (size_t i = 0; i < p; ++i) {
         y[(j * p + i) * count + k] = out[k * p + i];
@@ -64,16 +64,16 @@ static int kiwi__responses(const kiwi_lti *sys, double t_end, double dt,
   return status;
 }
 
-int kiwi_step_response(const kiwi_lti *sys, double t_end, double dt,
+int kiwi_lti_step_response(const kiwi_lti *sys, double t_end, double dt,
                        const kiwi_sim_options *options, double *y,
                        size_t capacity, size_t *steps, kiwi_error *err) {
   return kiwi__responses(sys, t_end, dt, options, y, capacity, steps, 0,
-                         "kiwi_step_response", err);
+                         "kiwi_lti_step_response", err);
 }
 
-int kiwi_impulse_response(const kiwi_lti *sys, double t_end, double dt,
+int kiwi_lti_impulse_response(const kiwi_lti *sys, double t_end, double dt,
                           const kiwi_sim_options *options, double *y,
                           size_t capacity, size_t *steps, kiwi_error *err) {
   return kiwi__responses(sys, t_end, dt, options, y, capacity, steps, 1,
-                         "kiwi_impulse_response", err);
+                         "kiwi_lti_impulse_response", err);
 }

@@ -1,5 +1,5 @@
 /*
- * kiwi_simulate: the LTI system as a plant for the CVODE driver; its
+ * kiwi_lti_simulate: the LTI system as a plant for the CVODE driver; its
  * Jacobian is A, exactly.
  */
 
@@ -33,9 +33,9 @@ static void kiwi__affine(const double *M1, const double *a, size_t na,
 static void kiwi__lti_rhs(const void *model, const double *x, const double *u,
                           double *dx) {
   const kiwi_lti *sys = model;
-  kiwi__affine(kiwi_lti_data(sys, KIWI_LTI_A), x, kiwi_lti_states(sys),
-               kiwi_lti_data(sys, KIWI_LTI_B), u, kiwi_lti_inputs(sys),
-               kiwi_lti_states(sys), dx);
+  kiwi__affine(kiwi_lti_data(sys, KIWI_LTI_A), x, kiwi_lti_state_count(sys),
+               kiwi_lti_data(sys, KIWI_LTI_B), u, kiwi_lti_input_count(sys),
+               kiwi_lti_state_count(sys), dx);
 }
 
 static void kiwi__lti_jacobian(const void *model, const double *x, double *J,
@@ -43,7 +43,7 @@ static void kiwi__lti_jacobian(const void *model, const double *x, double *J,
   (void)x;
   const kiwi_lti *sys = model;
   const double *A = kiwi_lti_data(sys, KIWI_LTI_A);
-  size_t n = kiwi_lti_states(sys);
+  size_t n = kiwi_lti_state_count(sys);
   for (size_t i = 0; i < n; ++i) {
     for (size_t j = 0; j < n; ++j) {
       J[j * ld + i] = A[i * n + j];
@@ -54,29 +54,29 @@ static void kiwi__lti_jacobian(const void *model, const double *x, double *J,
 static void kiwi__lti_output(const void *model, const double *x,
                              const double *u, double *y) {
   const kiwi_lti *sys = model;
-  kiwi__affine(kiwi_lti_data(sys, KIWI_LTI_C), x, kiwi_lti_states(sys),
-               kiwi_lti_data(sys, KIWI_LTI_D), u, kiwi_lti_inputs(sys),
-               kiwi_lti_outputs(sys), y);
+  kiwi__affine(kiwi_lti_data(sys, KIWI_LTI_C), x, kiwi_lti_state_count(sys),
+               kiwi_lti_data(sys, KIWI_LTI_D), u, kiwi_lti_input_count(sys),
+               kiwi_lti_output_count(sys), y);
 }
 
 void kiwi__lti_plant(kiwi__plant *plant, const kiwi_lti *sys) {
-  kiwi__plant lti = {kiwi_lti_states(sys), kiwi_lti_inputs(sys),
-                     kiwi_lti_outputs(sys), sys, kiwi__lti_rhs,
+  kiwi__plant lti = {kiwi_lti_state_count(sys), kiwi_lti_input_count(sys),
+                     kiwi_lti_output_count(sys), sys, kiwi__lti_rhs,
                      kiwi__lti_jacobian, kiwi__lti_output, 0, NULL};
   *plant = lti;
 }
 
-int kiwi_simulate(const kiwi_lti *sys, const double *x0,
+int kiwi_lti_simulate(const kiwi_lti *sys, const double *x0,
                   const kiwi_input *input, const double *t, size_t count,
                   const kiwi_sim_options *options, double *y, double *x,
                   kiwi_error *err) {
-  const char *who = "kiwi_simulate";
+  const char *who = "kiwi_lti_simulate";
   if (sys == NULL) {
     return kiwi__fail(err, KIWI_EARG, "%s: sys is NULL", who);
   }
   if (kiwi_lti_ts(sys) != 0.0) {
     return kiwi__fail(err, KIWI_EARG,
-                      "%s: the system is discrete: use kiwi_dlsim", who);
+                      "%s: the system is discrete: use kiwi_lti_dlsim", who);
   }
   kiwi__plant plant;
   kiwi__lti_plant(&plant, sys);

@@ -14,7 +14,7 @@ int main(void) {
   /* B(7,1) = 1 / L_1 = 1 / 0.000201 H */
   double b = kiwi_lti_data(model, KIWI_LTI_B)[6 * 3 + 0];
   printf("libkiwidrive %s: %zu states, 1/L_1 = %.6f 1/H\n",
-         kiwi_version_string(), kiwi_lti_states(model), b);
+         kiwi_version_string(), kiwi_lti_state_count(model), b);
   kiwi_lti_free(model);
   kiwi_params_free(params);
   return kiwi_version_number() == KIWI_VERSION_NUMBER && b > 4975.12 &&

@@ -21,8 +21,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     }
     return 0;
   }
-  size_t n = kiwi_lti_states(sys), m = kiwi_lti_inputs(sys),
-         p = kiwi_lti_outputs(sys);
+  size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys),
+         p = kiwi_lti_output_count(sys);
   if (kiwi_lti_rows(sys, KIWI_LTI_B) != n || kiwi_lti_cols(sys, KIWI_LTI_B) != m ||
       kiwi_lti_rows(sys, KIWI_LTI_C) != p || kiwi_lti_cols(sys, KIWI_LTI_D) != m) {
     abort();

@@ -26,7 +26,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   kiwi_lti *model = NULL;
   status = kiwi_model_create(&model, params, &err);
   if (status == KIWI_OK) {
-    if (kiwi_lti_states(model) != 9) {
+    if (kiwi_lti_state_count(model) != 9) {
       abort();
     }
     /* every entry of a model that was accepted is finite */
