@@ -81,6 +81,7 @@ endif()
 set(KIWI_SOURCES
   # one folder a layer, each including only from the layers below it
   # (.ci/layers checks it): base < numeric < lti < params < model < analysis < sampling < discrete < sim < cli
+  src/base/buffer.c
   src/base/decimal.c
   src/base/file_read.c
   src/base/json.c

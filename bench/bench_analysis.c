@@ -38,7 +38,7 @@ static int bode(void *v) {
 
 static int structure(void *v) {
   context *c = v;
-  kiwi_structure s;
+  kiwi_structure s = KIWI_STRUCTURE_INIT;
   int status = kiwi_lti_structure(c->sys, NULL, &s, NULL);
   c->sink += (double)s.ctrb_rank;
   return status;

@@ -109,7 +109,7 @@ static void task_model(void *context) {
 
 static void sample(work *wk, kiwi_lti **out, kiwi_c2d_method method) {
   kiwi_c2d_options o;
-  kiwi_c2d_options_init(&o);
+  kiwi_c2d_options_init(&o, KIWI_C2D_OPTIONS_VERSION);
   o.method = method;
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_lti_free(*out);
@@ -160,6 +160,7 @@ static void task_ctrb_obsv(void *context) {
   work *wk = context;
   kiwi_error err = KIWI_ERROR_INIT;
   for (int k = 0; k < 2; ++k) {
+    wk->structure[k].version = KIWI_STRUCTURE_VERSION;
     if (kiwi_lti_structure(wk->robots[k], NULL, &wk->structure[k], &err) !=
         KIWI_OK) {
       die("structure", &err);

@@ -92,7 +92,7 @@ static void impulse_csv_matches_exact(void **state) {
     for (size_t i = 0; i < KIWI_N; ++i) {
       x0[i] = B[i * KIWI_M + j];
     }
-    assert_int_equal(kiwi_lti_dlsim(zoh, x0, zeros, STEPS, out, NULL, &err),
+    assert_int_equal(kiwi_lti_dlsim(zoh, x0, zeros, STEPS, out, sizeof out / sizeof *out, NULL, 0, &err),
                      KIWI_OK);
     for (size_t k = 0; k < STEPS; ++k) {
       for (size_t i = 0; i < KIWI_P; ++i) {
@@ -212,7 +212,7 @@ static void sim_table_matches_sampled_model(kiwi_c2d_method method,
   assert_close(t[STEPS - 1], 0.3, 1e-15);
   kiwi_lti *sampled = sampled_ethon(dt, method);
   kiwi_error err = KIWI_ERROR_INIT;
-  assert_int_equal(kiwi_lti_dlsim(sampled, NULL, u, STEPS, out, NULL, &err),
+  assert_int_equal(kiwi_lti_dlsim(sampled, NULL, u, STEPS, out, sizeof out / sizeof *out, NULL, 0, &err),
                    KIWI_OK);
   for (size_t k = 0; k < STEPS; ++k) {
     for (size_t i = 0; i < KIWI_P; ++i) {

@@ -186,14 +186,13 @@ static void nearly_discontinuous_friction(void **state) {
       assert_int_equal(kiwi_params_set(p, name, 0.1, &err), KIWI_OK);
     }
     kiwi_extended_options ext;
-    kiwi_extended_options_init(&ext);
+    kiwi_extended_options_init(&ext, KIWI_EXTENDED_OPTIONS_VERSION);
     ext.friction = 1;
     const double volts[3] = {12.0, 0.0, -12.0};
-    kiwi_input input = {KIWI_INPUT_CONSTANT, volts, NULL, 0, NULL, NULL, NULL, 0};
+    kiwi_input input = {KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, volts, NULL, 0, NULL, NULL, NULL, 0};
     const double times[3] = {0.0, 0.5, 1.0};
     double y[3 * 15];
-    assert_int_equal(kiwi_extended_simulate(p, &ext, NULL, &input, times, 3,
-                                            NULL, y, NULL, &err),
+    assert_int_equal(kiwi_extended_simulate(p, &ext, NULL, &input, times, 3, NULL, y, sizeof y / sizeof *y, NULL, 0, &err),
                      KIWI_OK);
     for (size_t i = 0; i < 45; ++i) {
       assert_true(isfinite(y[i]));
@@ -217,7 +216,7 @@ static void sampling_times_across_twelve_decades(void **state) {
   for (int method = KIWI_C2D_ZOH; method <= KIWI_C2D_BACKWARD; ++method) {
     for (size_t k = 0; k < sizeof ts / sizeof ts[0]; ++k) {
       kiwi_c2d_options options;
-      kiwi_c2d_options_init(&options);
+      kiwi_c2d_options_init(&options, KIWI_C2D_OPTIONS_VERSION);
       options.method = (kiwi_c2d_method)method;
       options.prewarp = 0.1 / ts[k]; /* below Nyquist at every ts */
       kiwi_lti *d = NULL;
@@ -292,12 +291,11 @@ static void non_finite_callback_values(void **state) {
   static double y[5 * 12];
   for (size_t v = 0; v < 3; ++v) {
     poisoned p = {0.3, v, values[v]};
-    kiwi_input input = {KIWI_INPUT_CALLBACK, NULL, NULL, 0, poisoned_input, &p,
+    kiwi_input input = {KIWI_INPUT_VERSION, KIWI_INPUT_CALLBACK, NULL, NULL, 0, poisoned_input, &p,
                         NULL, 0};
     kiwi_error err = KIWI_ERROR_INIT;
     memset(y, 0, sizeof y);
-    assert_int_equal(kiwi_lti_simulate(sys, NULL, &input, times, 5, NULL, y, NULL,
-                                   &err),
+    assert_int_equal(kiwi_lti_simulate(sys, NULL, &input, times, 5, NULL, y, sizeof y / sizeof *y, NULL, 0, &err),
                      KIWI_EARG);
     assert_message_has(err.message, "the input callback failed at t = ");
     assert_message_has(err.message, "a value is not finite");
@@ -325,21 +323,20 @@ static void cvode_gives_up(void **state) {
   const double times[2] = {0.0, 10.0};
   double y[2 * 12];
   kiwi_sim_options o;
-  kiwi_sim_options_init(&o);
+  kiwi_sim_options_init(&o, KIWI_SIM_OPTIONS_VERSION);
   o.max_steps = 5;
   const double volts[3] = {12.0, -12.0, 6.0};
-  kiwi_input constant = {KIWI_INPUT_CONSTANT, volts, NULL, 0, NULL, NULL, NULL, 0};
+  kiwi_input constant = {KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, volts, NULL, 0, NULL, NULL, NULL, 0};
   kiwi_error err = KIWI_ERROR_INIT;
-  assert_int_equal(kiwi_lti_simulate(sys, NULL, &constant, times, 2, &o, y, NULL,
-                                 &err),
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &constant, times, 2, &o, y, sizeof y / sizeof *y, NULL, 0, &err),
                    KIWI_ENUMERIC);
   assert_message_has(err.message, "CV_TOO_MUCH_WORK");
 
   /* noise: the steps shrink without end, until the step budget is spent */
-  kiwi_input noise = {KIWI_INPUT_CALLBACK, NULL, NULL, 0, noise_input, NULL,
+  kiwi_input noise = {KIWI_INPUT_VERSION, KIWI_INPUT_CALLBACK, NULL, NULL, 0, noise_input, NULL,
                       NULL, 0};
   err = (kiwi_error)KIWI_ERROR_INIT;
-  int status = kiwi_lti_simulate(sys, NULL, &noise, times, 2, NULL, y, NULL, &err);
+  int status = kiwi_lti_simulate(sys, NULL, &noise, times, 2, NULL, y, sizeof y / sizeof *y, NULL, 0, &err);
   assert_int_equal(status, KIWI_ENUMERIC);
   assert_message_has(err.message, "CV_TOO_MUCH_WORK");
   kiwi_lti_free(sys);
@@ -358,8 +355,8 @@ static void overflowing_solution(void **state) {
                    KIWI_OK);
   const double times[3] = {0.0, 0.5, 10.0}, x0[1] = {1.0};
   double y[3] = {0.0, 0.0, -1.0};
-  kiwi_input input = {KIWI_INPUT_CONSTANT, zero, NULL, 0, NULL, NULL, NULL, 0};
-  assert_int_equal(kiwi_lti_simulate(sys, x0, &input, times, 3, NULL, y, NULL, &err),
+  kiwi_input input = {KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, zero, NULL, 0, NULL, NULL, NULL, 0};
+  assert_int_equal(kiwi_lti_simulate(sys, x0, &input, times, 3, NULL, y, sizeof y / sizeof *y, NULL, 0, &err),
                    KIWI_ENUMERIC);
   assert_message_has(err.message, "CV_CONV_FAILURE");
   assert_close(y[0], 1.0, 0.0);
@@ -378,10 +375,9 @@ static void stalled_integrator(void **state) {
   const double huge[3] = {1e300, -1e300, 1e300};
   const double times[2] = {0.0, 10.0};
   double y[2 * 12];
-  kiwi_input input = {KIWI_INPUT_CONSTANT, huge, NULL, 0, NULL, NULL, NULL, 0};
+  kiwi_input input = {KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, huge, NULL, 0, NULL, NULL, NULL, 0};
   kiwi_error err = KIWI_ERROR_INIT;
-  assert_int_equal(kiwi_lti_simulate(sys, NULL, &input, times, 2, NULL, y, NULL,
-                                 &err),
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &input, times, 2, NULL, y, sizeof y / sizeof *y, NULL, 0, &err),
                    KIWI_ENUMERIC);
   assert_message_has(err.message, "CVODE stalled at t = 0 s");
 

@@ -123,7 +123,13 @@ static void poles_and_bad_grids(void **state) {
   assert_int_equal(kiwi_lti_freqresp(sys, nan, 1, re, im, 36, &err), KIWI_EARG);
   const double one[1] = {1.0};
   assert_int_equal(kiwi_lti_freqresp(sys, one, 1, re, im, 35, &err), KIWI_ESIZE);
-  assert_message_has(err.message, "capacity 35 < p m count = 36");
+  assert_message_has(err.message,
+                     "kiwi_lti_freqresp: re holds 35 doubles, 36 needed");
+  assert_int_equal(kiwi_lti_freqresp(sys, one, 1, NULL, NULL, 0, &err), 36);
+  assert_int_equal(kiwi_lti_bode(sys, one, 1, NULL, NULL, 0, &err), 36);
+  assert_int_equal(kiwi_lti_bode(sys, one, 1, re, NULL, 36, &err), KIWI_EARG);
+  assert_message_has(err.message,
+                     "kiwi_lti_bode: phase_deg is NULL with capacity 36");
   assert_int_equal(kiwi_lti_freqresp(sys, one, 0, re, im, 36, &err), KIWI_EARG);
   assert_int_equal(kiwi_lti_freqresp(sys, one, 1, NULL, im, 36, &err), KIWI_EARG);
   assert_int_equal(kiwi_lti_bode(sys, one, 1, NULL, im, 36, &err), KIWI_EARG);
@@ -153,7 +159,7 @@ static void bode_of_zero_response(void **state) {
   (void)state;
   const double re[3] = {0.0, -1.0, -1.0}, im[3] = {0.0, 0.1, -0.1};
   double mag[3], phase[3];
-  assert_int_equal(kiwi_freqresp_bode(re, im, 1, 3, mag, phase, NULL),
+  assert_int_equal(kiwi_freqresp_bode(re, im, 1, 3, mag, phase, 3, NULL),
                    KIWI_OK);
   assert_true(isinf(mag[0]) && mag[0] < 0);
   assert_close(phase[0], 0.0, 0);
@@ -162,7 +168,7 @@ static void bode_of_zero_response(void **state) {
   assert_close(phase[1], angle, 1e-12);
   assert_close(phase[2], 360.0 - angle, 1e-12); /* past 180, not -174.3 */
   const double first[1] = {-1.0}, zero[1] = {0.0};
-  assert_int_equal(kiwi_freqresp_bode(first, zero, 1, 1, mag, phase, NULL),
+  assert_int_equal(kiwi_freqresp_bode(first, zero, 1, 1, mag, phase, 3, NULL),
                    KIWI_OK);
   assert_close(phase[0], 180.0, 0); /* the first point is in (-180, 180] */
 }

@@ -28,7 +28,10 @@ static void user_system(void **state) {
   assert_int_equal(kiwi_lti_get(sys, KIWI_LTI_A, out, 4, &err), KIWI_OK);
   assert_memory_equal(out, A, sizeof A);
   assert_int_equal(kiwi_lti_get(sys, KIWI_LTI_A, out, 3, &err), KIWI_ESIZE);
-  assert_message_has(err.message, "capacity 3 < 4 entries of matrix A");
+  assert_message_has(err.message, "kiwi_lti_get: dst holds 3 doubles, 4 needed");
+  assert_int_equal(kiwi_lti_get(sys, KIWI_LTI_A, NULL, 0, &err), 4); /* size */
+  assert_int_equal(kiwi_lti_get(sys, KIWI_LTI_A, NULL, 4, &err), KIWI_EARG);
+  assert_message_has(err.message, "dst is NULL with capacity 4");
   assert_int_equal(kiwi_lti_get(sys, (kiwi_lti_matrix)7, out, 4, &err),
                    KIWI_EARG);
   assert_null(kiwi_lti_data(sys, (kiwi_lti_matrix)7));

@@ -181,8 +181,8 @@ static void static_gains(void **state) {
   const char *texts[3] = {
       "{\"D\": [[1, 2], [3, 4]]}",
       "{\"A\": [], \"B\": [], \"C\": [], \"D\": [[1, 2], [3, 4]]}",
-      "{\"A\": [], \"B\": [], \"C\": [[], []], \"D\": [[1, 2], [3, 4]], "
-      "\"ts\": 0.5, \"states\": [], \"inputs\": [\"a\", \"b\"]}"};
+      ("{\"A\": [], \"B\": [], \"C\": [[], []], \"D\": [[1, 2], [3, 4]], "
+       "\"ts\": 0.5, \"states\": [], \"inputs\": [\"a\", \"b\"]}")};
   for (int k = 0; k < 3; ++k) {
     kiwi_lti *sys = NULL;
     kiwi_error err = KIWI_ERROR_INIT;

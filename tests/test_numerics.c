@@ -203,7 +203,7 @@ static int random_integer(unsigned long long *s, int lo, int hi) {
 }
 
 static kiwi_structure structure_of(const kiwi_lti *sys) {
-  kiwi_structure s;
+  kiwi_structure s = KIWI_STRUCTURE_INIT;
   assert_int_equal(kiwi_lti_structure(sys, NULL, &s, NULL), KIWI_OK);
   return s;
 }
@@ -228,7 +228,7 @@ static void duplicated_systems(void **state) {
     kiwi_lti *one = system_of(5, 1, 1, 0.0, A1, b1, b1, NULL);
     kiwi_analysis_options strict = KIWI_ANALYSIS_OPTIONS_INIT;
     strict.rank_tol = 1e-14;
-    kiwi_structure s1;
+    kiwi_structure s1 = KIWI_STRUCTURE_INIT;
     assert_int_equal(kiwi_lti_structure(one, &strict, &s1, NULL), KIWI_OK);
     kiwi_lti_free(one);
     if (s1.ctrb_rank < 5) {
@@ -448,10 +448,10 @@ static void static_gains(void **state) {
   assert_int_equal(steps, 3);
   assert_true(y[0] == 1.0 && y[2] == 1.0 && y[3] == 3.0 && y[6] == 2.0);
   const double u[2] = {1.0, -1.0};
-  kiwi_input in = {KIWI_INPUT_CONSTANT, u, NULL, 0, NULL, NULL, NULL, 0};
+  kiwi_input in = {KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, u, NULL, 0, NULL, NULL, NULL, 0};
   const double times[2] = {0.0, 1.0};
   double out[4];
-  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, times, 2, NULL, out, NULL, NULL),
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, times, 2, NULL, out, sizeof out / sizeof *out, NULL, 0, NULL),
                    KIWI_OK);
   assert_true(out[0] == -1.0 && out[1] == -3.0 && out[3] == -3.0);
   kiwi_lti_free(sys);

@@ -148,7 +148,10 @@ static void bad_arguments(void **state) {
   double poles[2], wn[1], zeta[1];
   kiwi_error err = KIWI_ERROR_INIT;
   assert_int_equal(kiwi_lti_poles(sys, poles, 0, &err), KIWI_ESIZE);
-  assert_message_has(err.message, "kiwi_lti_poles: capacity 0 < n = 1");
+  assert_message_has(err.message,
+                     "kiwi_lti_poles: poles holds 0 complex values, 1 needed");
+  assert_int_equal(kiwi_lti_poles(sys, NULL, 0, &err), 1); /* size query */
+  assert_int_equal(kiwi_lti_damping(sys, NULL, NULL, 0, &err), 1);
   assert_int_equal(kiwi_lti_poles(NULL, poles, 1, &err), KIWI_EARG);
   assert_int_equal(kiwi_lti_poles(sys, NULL, 1, &err), KIWI_EARG);
   assert_int_equal(kiwi_lti_damping(sys, NULL, zeta, 1, &err), KIWI_EARG);

@@ -365,7 +365,7 @@ static void bad_arguments(void **state) {
   kiwi_lti *sys = kiwi_test_model(NULL), *d = NULL;
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_c2d_options o;
-  kiwi_c2d_options_init(&o);
+  kiwi_c2d_options_init(&o, KIWI_C2D_OPTIONS_VERSION);
   assert_int_equal(kiwi_lti_c2d(&d, sys, 0.0, &o, &err), KIWI_EARG);
   assert_message_has(err.message, "ts = 0: the sampling time");
   assert_int_equal(kiwi_lti_c2d(&d, sys, (double)NAN, &o, &err), KIWI_EARG);

@@ -95,9 +95,9 @@ static void random_decimal_tables(void **state) {
     for (int k = 0; k <= SPAN; ++k) {
       t[k] = kiwi_grid_time(0.0, 0.06, 0.001, (size_t)k);
     }
-    kiwi_input in = {KIWI_INPUT_HOLD, values, times, rows, NULL, NULL, NULL, 0};
+    kiwi_input in = {KIWI_INPUT_VERSION, KIWI_INPUT_HOLD, values, times, rows, NULL, NULL, NULL, 0};
     kiwi_error err = KIWI_ERROR_INIT;
-    int status = kiwi_lti_simulate(sys, NULL, &in, t, SPAN + 1, NULL, y, NULL, &err);
+    int status = kiwi_lti_simulate(sys, NULL, &in, t, SPAN + 1, NULL, y, sizeof y / sizeof *y, NULL, 0, &err);
     if (status != KIWI_OK) {
       print_error("trial %d: %s\n", trial, err.message);
     }
@@ -139,10 +139,11 @@ static void every_millisecond(void **state) {
     const double times[3] = {0.0, (double)k / 1000.0, 1.0};
     const double values[9] = {0, 0, 0, 12, 0, -12, 0, 0, 0};
     for (int linear = 0; linear < 2; ++linear) {
-      kiwi_input in = {linear ? KIWI_INPUT_LINEAR : KIWI_INPUT_HOLD, values,
+      kiwi_input in = {KIWI_INPUT_VERSION,
+                       linear ? KIWI_INPUT_LINEAR : KIWI_INPUT_HOLD, values,
                        times, 3, NULL, NULL, NULL, 0};
       kiwi_error err = KIWI_ERROR_INIT;
-      int status = kiwi_lti_simulate(sys, NULL, &in, t, 1001, NULL, y, NULL, &err);
+      int status = kiwi_lti_simulate(sys, NULL, &in, t, 1001, NULL, y, sizeof y / sizeof *y, NULL, 0, &err);
       if (status != KIWI_OK) {
         print_error("step at %d ms: %s\n", k, err.message);
       }
@@ -152,11 +153,11 @@ static void every_millisecond(void **state) {
   /* output times one ulp apart, around a break */
   const double close[3] = {1.0, nextafter(1.0, 2.0), 2.0};
   const double times[2] = {0.0, 1.0}, values[6] = {0, 0, 0, 1, 1, 1};
-  kiwi_input in = {KIWI_INPUT_HOLD, values, times, 2, NULL, NULL, NULL, 0};
-  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, close, 3, NULL, y, NULL, NULL),
+  kiwi_input in = {KIWI_INPUT_VERSION, KIWI_INPUT_HOLD, values, times, 2, NULL, NULL, NULL, 0};
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, close, 3, NULL, y, sizeof y / sizeof *y, NULL, 0, NULL),
                    KIWI_OK);
   const double after[3] = {0.0, 0.5, nextafter(1.0, 2.0)};
-  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, after, 3, NULL, y, NULL, NULL),
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, after, 3, NULL, y, sizeof y / sizeof *y, NULL, 0, NULL),
                    KIWI_OK);
   kiwi_lti_free(sys);
 }

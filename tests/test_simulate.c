@@ -127,16 +127,16 @@ static void tables_are_exact(void **state) {
   const kiwi_input_kind kinds[2] = {KIWI_INPUT_HOLD, KIWI_INPUT_LINEAR};
   const kiwi_c2d_method methods[2] = {KIWI_C2D_ZOH, KIWI_C2D_FOH};
   for (int c = 0; c < 2; ++c) {
-    kiwi_input in = {kinds[c], values, times, ROWS, NULL, NULL, NULL, 0};
+    kiwi_input in = {KIWI_INPUT_VERSION, kinds[c], values, times, ROWS,
+                     NULL, NULL, NULL, 0};
     kiwi_error err = KIWI_ERROR_INIT;
-    assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, times, ROWS, NULL, y, NULL,
-                                   &err),
+    assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, times, ROWS, NULL, y, sizeof y / sizeof *y, NULL, 0, &err),
                      KIWI_OK);
     kiwi_c2d_options o = KIWI_C2D_OPTIONS_INIT;
     o.method = methods[c];
     kiwi_lti *d = NULL;
     assert_int_equal(kiwi_lti_c2d(&d, sys, T, &o, NULL), KIWI_OK);
-    assert_int_equal(kiwi_lti_dlsim(d, NULL, values, ROWS, yd, NULL, NULL), KIWI_OK);
+    assert_int_equal(kiwi_lti_dlsim(d, NULL, values, ROWS, yd, sizeof yd / sizeof *yd, NULL, 0, NULL), KIWI_OK);
     double error = row_error(y, yd, ROWS, 12);
     if (!(error < 1e-6)) {
       print_error("%s table: error %g\n", c ? "linear" : "held", error);
@@ -170,8 +170,8 @@ static void callback_with_breaks(void **state) {
   for (int k = 0; k < 81; ++k) {
     t[k] = 0.005 * k;
   }
-  kiwi_input cb = {KIWI_INPUT_CALLBACK, NULL, NULL, 0, square, NULL, breaks, 8};
-  assert_int_equal(kiwi_lti_simulate(sys, NULL, &cb, t, 81, NULL, y, NULL, NULL),
+  kiwi_input cb = {KIWI_INPUT_VERSION, KIWI_INPUT_CALLBACK, NULL, NULL, 0, square, NULL, breaks, 8};
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &cb, t, 81, NULL, y, sizeof y / sizeof *y, NULL, 0, NULL),
                    KIWI_OK);
   double times[9], values[27];
   for (int k = 0; k < 9; ++k) {
@@ -180,8 +180,8 @@ static void callback_with_breaks(void **state) {
      * below 0.05, so the jump times themselves are not safe samples */
     square(times[k] + 0.025, values + 3 * k, NULL);
   }
-  kiwi_input table = {KIWI_INPUT_HOLD, values, times, 9, NULL, NULL, NULL, 0};
-  assert_int_equal(kiwi_lti_simulate(sys, NULL, &table, t, 81, NULL, y2, NULL, NULL),
+  kiwi_input table = {KIWI_INPUT_VERSION, KIWI_INPUT_HOLD, values, times, 9, NULL, NULL, NULL, 0};
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &table, t, 81, NULL, y2, sizeof y2 / sizeof *y2, NULL, 0, NULL),
                    KIWI_OK);
   double difference = row_error(y, y2, 81, 12);
   if (!(difference < 2e-6)) { /* each within 1e-6 of the exact solution */
@@ -212,40 +212,39 @@ static void failures(void **state) {
   kiwi_lti *sys = kiwi_test_model(NULL), *d = NULL;
   double t[3] = {0.0, 0.1, 0.2}, y[36], u[3] = {1, 1, 1};
   kiwi_error err = KIWI_ERROR_INIT;
-  kiwi_input in = {KIWI_INPUT_CONSTANT, u, NULL, 0, NULL, NULL, NULL, 0};
+  kiwi_input in = {KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, u, NULL, 0, NULL, NULL, NULL, 0};
   kiwi_sim_options o = KIWI_SIM_OPTIONS_INIT;
   o.max_steps = 3;
-  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, t, 3, &o, y, NULL, &err),
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, t, 3, &o, y, sizeof y / sizeof *y, NULL, 0, &err),
                    KIWI_ENUMERIC);
   assert_message_has(err.message, "kiwi_lti_simulate: CVODE CV_TOO_MUCH_WORK at t");
-  kiwi_input bad = {KIWI_INPUT_CALLBACK, NULL, NULL, 0, broken, NULL, NULL, 0};
-  assert_int_equal(kiwi_lti_simulate(sys, NULL, &bad, t, 3, NULL, y, NULL, &err),
+  kiwi_input bad = {KIWI_INPUT_VERSION, KIWI_INPUT_CALLBACK, NULL, NULL, 0, broken, NULL, NULL, 0};
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &bad, t, 3, NULL, y, sizeof y / sizeof *y, NULL, 0, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "the input callback failed at t = ");
   assert_message_has(err.message, "a value is not finite");
   /* a callback that asks to stop is not a bad argument */
-  kiwi_input stop = {KIWI_INPUT_CALLBACK, NULL, NULL, 0, stopping, NULL, NULL, 0};
-  assert_int_equal(kiwi_lti_simulate(sys, NULL, &stop, t, 3, NULL, y, NULL, &err),
+  kiwi_input stop = {KIWI_INPUT_VERSION, KIWI_INPUT_CALLBACK, NULL, NULL, 0, stopping, NULL, NULL, 0};
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &stop, t, 3, NULL, y, sizeof y / sizeof *y, NULL, 0, &err),
                    KIWI_ESTOPPED);
   assert_message_has(err.message, "the input callback asked to stop at t = ");
   assert_message_has(err.message, "(it returned -3)");
   const double unsorted[3] = {0.0, 0.2, 0.1};
-  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, unsorted, 3, NULL, y, NULL,
-                                 &err),
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, unsorted, 3, NULL, y, sizeof y / sizeof *y, NULL, 0, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "t[2] = 0.1: output times must be");
   double times[2] = {0.0, 0.0}, values[6] = {0};
-  kiwi_input table = {KIWI_INPUT_HOLD, values, times, 2, NULL, NULL, NULL, 0};
-  assert_int_equal(kiwi_lti_simulate(sys, NULL, &table, t, 3, NULL, y, NULL, &err),
+  kiwi_input table = {KIWI_INPUT_VERSION, KIWI_INPUT_HOLD, values, times, 2, NULL, NULL, NULL, 0};
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &table, t, 3, NULL, y, sizeof y / sizeof *y, NULL, 0, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "input row 1: time 0: table times must be");
   values[4] = (double)INFINITY;
   times[1] = 1.0;
-  assert_int_equal(kiwi_lti_simulate(sys, NULL, &table, t, 3, NULL, y, NULL, &err),
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &table, t, 3, NULL, y, sizeof y / sizeof *y, NULL, 0, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "input row 1: u_2 is not finite");
   assert_int_equal(kiwi_lti_c2d(&d, sys, 1e-3, NULL, NULL), KIWI_OK);
-  assert_int_equal(kiwi_lti_simulate(d, NULL, &in, t, 3, NULL, y, NULL, &err),
+  assert_int_equal(kiwi_lti_simulate(d, NULL, &in, t, 3, NULL, y, sizeof y / sizeof *y, NULL, 0, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "the system is discrete");
   assert_int_equal(kiwi_lti_step_response(sys, 0.1, 0.0, NULL, y, 36, NULL, &err),

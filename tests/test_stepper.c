@@ -161,7 +161,9 @@ static void kiwi_responses(void **state) {
   assert_close(cross_peak / main_peak, 0.08, 0.15);
   kiwi_error err = KIWI_ERROR_INIT;
   assert_int_equal(kiwi_lti_dstep(d, steps, y, 10, &err), KIWI_ESIZE);
-  assert_message_has(err.message, "kiwi_lti_dstep: capacity 10 < m p steps");
+  assert_message_has(err.message, "kiwi_lti_dstep: y holds 10 doubles");
+  assert_int_equal(kiwi_lti_dstep(d, steps, NULL, 0, &err),
+                   (int)(3 * 12 * steps)); /* size query */
   assert_int_equal(kiwi_lti_dstep(d, 0, y, 10, &err), KIWI_EARG);
   free(y);
   kiwi_lti_free(d);
@@ -175,7 +177,7 @@ static void dlsim_matches_stepper(void **state) {
     u[k] = sin(0.1 * k) * (k % 3 + 1);
   }
   const double x0[9] = {0.1, 0, 0, 1, 2, 3, 0, 0, 0};
-  assert_int_equal(kiwi_lti_dlsim(d, x0, u, 100, y, xf, NULL), KIWI_OK);
+  assert_int_equal(kiwi_lti_dlsim(d, x0, u, 100, y, sizeof y / sizeof *y, xf, sizeof xf / sizeof *xf, NULL), KIWI_OK);
   kiwi_stepper *st = NULL;
   assert_int_equal(kiwi_stepper_create(&st, d, NULL), KIWI_OK);
   kiwi_stepper_reset(st, x0);
@@ -188,7 +190,7 @@ static void dlsim_matches_stepper(void **state) {
   assert_memory_equal(xf, kiwi_stepper_state(st), sizeof xf);
   kiwi_error err = KIWI_ERROR_INIT;
   u[7] = (double)NAN;
-  assert_int_equal(kiwi_lti_dlsim(d, NULL, u, 100, y, NULL, &err), KIWI_EARG);
+  assert_int_equal(kiwi_lti_dlsim(d, NULL, u, 100, y, sizeof y / sizeof *y, NULL, 0, &err), KIWI_EARG);
   assert_message_has(err.message, "kiwi_lti_dlsim: u[2][1] is not finite");
   kiwi_stepper_free(st);
   kiwi_lti_free(d);

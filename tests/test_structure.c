@@ -15,7 +15,7 @@
 #endif
 
 static kiwi_structure structure_of(const kiwi_lti *sys) {
-  kiwi_structure s;
+  kiwi_structure s = KIWI_STRUCTURE_INIT;
   kiwi_error err = KIWI_ERROR_INIT;
   int status = kiwi_lti_structure(sys, NULL, &s, &err);
   if (status != KIWI_OK) {
@@ -89,7 +89,10 @@ static void obsv_matrix_layout(void **state) {
   assert_memory_equal(Q, expected_Q, sizeof Q);
   kiwi_error err = KIWI_ERROR_INIT;
   assert_int_equal(kiwi_lti_ctrb_matrix(sys, Q, 3, &err), KIWI_ESIZE);
-  assert_message_has(err.message, "kiwi_lti_ctrb_matrix: capacity 3 < 4");
+  assert_message_has(err.message,
+                     "kiwi_lti_ctrb_matrix: dst holds 3 doubles, 4 needed");
+  assert_int_equal(kiwi_lti_ctrb_matrix(sys, NULL, 0, &err), 4);
+  assert_int_equal(kiwi_lti_obsv_matrix(sys, NULL, 0, &err), 4);
   kiwi_lti_free(sys);
 }
 
@@ -158,13 +161,13 @@ static void tolerance_is_settable(void **state) {
   kiwi_analysis_options loose = KIWI_ANALYSIS_OPTIONS_INIT;
   loose.rank_tol = 1e-6;
   loose.balance = 0;
-  kiwi_structure s;
+  kiwi_structure s = KIWI_STRUCTURE_INIT;
   assert_int_equal(kiwi_lti_structure(sys, &loose, &s, NULL), KIWI_OK);
   assert_int_equal(s.ctrb_rank, 1);
   /* the default (1e-10 of ||A||) cannot tell the second mode's 1e-10
    * from zero; a stricter tolerance can */
   kiwi_analysis_options strict;
-  kiwi_analysis_options_init(&strict);
+  kiwi_analysis_options_init(&strict, KIWI_ANALYSIS_OPTIONS_VERSION);
   strict.balance = 0;
   assert_int_equal(kiwi_lti_structure(sys, &strict, &s, NULL), KIWI_OK);
   assert_int_equal(s.ctrb_rank, 1);
@@ -175,7 +178,7 @@ static void tolerance_is_settable(void **state) {
   kiwi_analysis_options bad = KIWI_ANALYSIS_OPTIONS_INIT;
   bad.version = 99;
   assert_int_equal(kiwi_lti_structure(sys, &bad, &s, &err), KIWI_EARG);
-  assert_message_has(err.message, "options->version = 99");
+  assert_message_has(err.message, "kiwi_analysis_options version 99");
   bad = strict;
   bad.rank_tol = (double)NAN;
   assert_int_equal(kiwi_lti_structure(sys, &bad, &s, &err), KIWI_EARG);

@@ -37,7 +37,7 @@ static int work(int robot, results *r) {
   if (status == KIWI_OK) {
     status = kiwi_model_create(&sys, params, &err);
   }
-  kiwi_structure structure;
+  kiwi_structure structure = KIWI_STRUCTURE_INIT;
   if (status == KIWI_OK) {
     status = kiwi_lti_structure(sys, NULL, &structure, &err);
     r->controllable = structure.controllable;
@@ -60,7 +60,7 @@ static int work(int robot, results *r) {
     status = kiwi_lti_bode(sys, w, 8, r->magnitude, r->phase, 36 * 8, &err);
   }
   kiwi_c2d_options options;
-  kiwi_c2d_options_init(&options);
+  kiwi_c2d_options_init(&options, KIWI_C2D_OPTIONS_VERSION);
   if (status == KIWI_OK) {
     status = kiwi_lti_c2d(&zoh, sys, 1e-3, &options, &err);
   }
@@ -80,9 +80,8 @@ static int work(int robot, results *r) {
     }
     const double volts[3] = {12.0, 0.0, -12.0};
     const double t[SAMPLES] = {0.0, 0.05, 0.1, 0.2, 0.3, 0.5};
-    kiwi_input input = {KIWI_INPUT_CONSTANT, volts, NULL, 0, NULL, NULL, NULL, 0};
-    status = kiwi_lti_simulate(sys, NULL, &input, t, SAMPLES, NULL, r->simulated,
-                           NULL, &err);
+    kiwi_input input = {KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, volts, NULL, 0, NULL, NULL, NULL, 0};
+    status = kiwi_lti_simulate(sys, NULL, &input, t, SAMPLES, NULL, r->simulated, sizeof r->simulated / sizeof *r->simulated, NULL, 0, &err);
   }
   if (status != KIWI_OK) {
     print_error("robot %d: %s\n", robot, err.message);

@@ -148,11 +148,16 @@ static void bad_arguments(void **state) {
   kiwi_error err = KIWI_ERROR_INIT;
   assert_int_equal(kiwi_lti_zeros(sys, NULL, z, 1, &count, NULL, &err),
                    KIWI_ESIZE);
-  assert_message_has(err.message, "kiwi_lti_zeros: 2 zeros, capacity 1");
+  assert_message_has(err.message,
+                     "kiwi_lti_zeros: zeros holds 1 complex values, 2 needed");
   assert_int_equal(kiwi_lti_zeros(sys, NULL, NULL, 1, &count, NULL, &err),
                    KIWI_EARG);
-  assert_int_equal(kiwi_lti_zeros(sys, NULL, z, 1, NULL, NULL, &err),
-                   KIWI_EARG);
+  assert_message_has(err.message, "zeros is NULL with capacity 1");
+  /* the size query computes them and returns their number */
+  count = 0;
+  assert_int_equal(kiwi_lti_zeros(sys, NULL, NULL, 0, &count, NULL, &err), 2);
+  assert_int_equal(count, 2);
+  assert_int_equal(kiwi_lti_zeros(sys, NULL, NULL, 0, NULL, NULL, &err), 2);
   assert_int_equal(kiwi_lti_zeros(NULL, NULL, z, 1, &count, NULL, &err),
                    KIWI_EARG);
   kiwi_lti_free(sys);

@@ -57,21 +57,30 @@ typedef struct kiwi_analysis_options {
 #define KIWI_ANALYSIS_OPTIONS_VERSION 1u
 #define KIWI_ANALYSIS_OPTIONS_INIT {KIWI_ANALYSIS_OPTIONS_VERSION, 0.0, 1, 0.0}
 
-/* Fills *options with the defaults. */
-KIWI_EXPORT void kiwi_analysis_options_init(kiwi_analysis_options *options);
+/* Fills *options with the defaults of that version of the struct (1 to
+ * KIWI_ANALYSIS_OPTIONS_VERSION; pass KIWI_ANALYSIS_OPTIONS_VERSION).
+ * KIWI_EARG for NULL or an unknown version. Every function taking the
+ * options accepts any version from 1 to the library's. */
+KIWI_EXPORT int kiwi_analysis_options_init(kiwi_analysis_options *options,
+                                           unsigned version);
 
 /* ---- controllability and observability --------------------------------- */
 
 /* Controllability matrix [B AB ... A^(n-1)B], n x (n m), row-major; for
- * display and teaching: do not decide rank on it. capacity in doubles. */
+ * display and teaching: do not decide rank on it. capacity in doubles;
+ * dst NULL with capacity 0 returns n n m (a size query). */
 KIWI_EXPORT int kiwi_lti_ctrb_matrix(const kiwi_lti *sys, double *dst,
                                  size_t capacity, kiwi_error *err);
 
-/* Observability matrix [C; CA; ...; CA^(n-1)], (n p) x n, row-major. */
+/* Observability matrix [C; CA; ...; CA^(n-1)], (n p) x n, row-major;
+ * capacity in doubles, the size query returns n p n. */
 KIWI_EXPORT int kiwi_lti_obsv_matrix(const kiwi_lti *sys, double *dst,
                                  size_t capacity, kiwi_error *err);
 
 typedef struct kiwi_structure {
+  unsigned version;  /* KIWI_STRUCTURE_VERSION: set by the caller (the
+                        _INIT macro), so a newer library fills only the
+                        fields this struct has */
   size_t ctrb_rank;  /* dimension of the controllable subspace */
   size_t obsv_rank;  /* dimension of the observable subspace (n minus the
                         unobservable) */
@@ -81,27 +90,34 @@ typedef struct kiwi_structure {
   int detectable;    /* 1 if every unobservable mode is stable */
 } kiwi_structure;
 
+#define KIWI_STRUCTURE_VERSION 1u
+#define KIWI_STRUCTURE_INIT {KIWI_STRUCTURE_VERSION, 0, 0, 0, 0, 0, 0}
+
 /* Controllability, observability, stabilizability and detectability from
  * staircase forms of (A, B) and (A^T, C^T), after splitting off the states
- * no input reaches (no output sees) by structure. */
+ * no input reaches (no output sees) by structure. out->version must be 1
+ * to KIWI_STRUCTURE_VERSION (KIWI_STRUCTURE_INIT sets it); it is kept. */
 KIWI_EXPORT int kiwi_lti_structure(const kiwi_lti *sys,
                                    const kiwi_analysis_options *options,
                                    kiwi_structure *out, kiwi_error *err);
 
 /* ---- poles, zeros, stability ------------------------------------------ */
 
-/* The n poles (eigenvalues of A, LAPACK dgeev), sorted; `poles` holds
- * 2 * capacity doubles; capacity must be >= n. 1/s (continuous) or
- * dimensionless (discrete). */
+/* The n poles (eigenvalues of A, LAPACK dgeev), sorted, as (re, im)
+ * pairs; capacity counts complex values (poles holds 2 capacity doubles)
+ * and must be >= n; poles NULL with capacity 0 returns n. 1/s
+ * (continuous) or dimensionless (discrete). */
 KIWI_EXPORT int kiwi_lti_poles(const kiwi_lti *sys, double *poles,
                                size_t capacity, kiwi_error *err);
 
 /*
  * The finite invariant zeros: the values s where the system matrix
  * [A - sI, B; C, D] loses normal rank (SLICOT AB08ND, then LAPACK dggev on
- * the reduced pencil). Square and non-square systems alike. *count receives
- * their number (<= n); `zeros` holds 2 * capacity doubles, capacity >= n is
- * always enough. `normal_rank` (may be NULL) receives the normal rank of the
+ * the reduced pencil). Square and non-square systems alike, as (re, im)
+ * pairs. *count (may be NULL) receives their number (<= n); capacity counts
+ * complex values (zeros holds 2 capacity doubles), n is always enough;
+ * zeros NULL with capacity 0 computes them and returns their number (a
+ * size query). `normal_rank` (may be NULL) receives the normal rank of the
  * transfer matrix.
  */
 KIWI_EXPORT int kiwi_lti_zeros(const kiwi_lti *sys,
@@ -135,7 +151,8 @@ KIWI_EXPORT int kiwi_lti_stability(const kiwi_lti *sys,
  * Natural frequency wn (rad/s) and damping ratio zeta of each pole, in the
  * order of kiwi_lti_poles. Discrete poles are mapped by s = ln(z) / ts
  * first. A pole at s = 0 has wn = 0 and zeta = -1 (the convention of MATLAB
- * and Octave's damp). Each array holds at least n doubles.
+ * and Octave's damp). capacity counts doubles of each array, >= n; both
+ * NULL with capacity 0 returns n.
  */
 KIWI_EXPORT int kiwi_lti_damping(const kiwi_lti *sys, double *wn,
                                  double *zeta, size_t capacity,
@@ -147,7 +164,8 @@ KIWI_EXPORT int kiwi_lti_damping(const kiwi_lti *sys, double *wn,
  * exactly where no path joins the input to the output; +INFINITY or
  * -INFINITY, the sign of G approaching from s -> 0+ (z -> 1+), where the
  * minimal A has an eigenvalue at s = 0 (z = 1) within the rank tolerance;
- * otherwise D - C A^-1 B (D + C (I - A)^-1 B). `infinite` (may be NULL)
+ * otherwise D - C A^-1 B (D + C (I - A)^-1 B). capacity in doubles, >= p m
+ * (gain NULL with capacity 0 returns p m). `infinite` (may be NULL)
  * receives how many entries are infinite. KIWI_ENUMERIC when a finite gain
  * overflows a double.
  */

@@ -49,25 +49,26 @@ typedef struct kiwi_extended_options {
 #define KIWI_EXTENDED_OPTIONS_VERSION 1u
 #define KIWI_EXTENDED_OPTIONS_INIT {KIWI_EXTENDED_OPTIONS_VERSION, 0, 0}
 
-/* Fills *options with the defaults: every effect off. */
-KIWI_EXPORT void
-kiwi_extended_options_init(kiwi_extended_options *options);
+/* Fills *options with the defaults, every effect off, of that version of
+ * the struct (1 to KIWI_EXTENDED_OPTIONS_VERSION). KIWI_EARG for NULL or
+ * an unknown version. */
+KIWI_EXPORT int kiwi_extended_options_init(kiwi_extended_options *options,
+                                           unsigned version);
 
 /*
  * Simulates the robot of `params` from x(t[0]) = x0 (12 values: the 9
  * linear states, then the pose x, y in m and phi_z in rad; NULL: at rest
  * at the origin) with the input of kiwi/simulate.h, and writes y(t[k])
  * (row k of y, 15 values) for the `count` times t, and the states into x
- * (count x 12, may be NULL). ext NULL: every effect off; sim NULL: the
+ * (count x 12, may be NULL); y_capacity and x_capacity count doubles, y
+ * NULL with y_capacity 0 returns count x 15 (a size query). ext NULL: every effect off; sim NULL: the
  * default tolerances. Saturation asked for with V_supply = 0 is KIWI_EARG.
  */
-KIWI_EXPORT int kiwi_extended_simulate(const kiwi_params *params,
-                                       const kiwi_extended_options *ext,
-                                       const double *x0,
-                                       const kiwi_input *input,
-                                       const double *t, size_t count,
-                                       const kiwi_sim_options *sim, double *y,
-                                       double *x, kiwi_error *err);
+KIWI_EXPORT int kiwi_extended_simulate(
+    const kiwi_params *params, const kiwi_extended_options *ext,
+    const double *x0, const kiwi_input *input, const double *t, size_t count,
+    const kiwi_sim_options *sim, double *y, size_t y_capacity, double *x,
+    size_t x_capacity, kiwi_error *err);
 
 #ifdef __cplusplus
 }

@@ -32,6 +32,19 @@ typedef enum kiwi_fleet_solver {
   KIWI_FLEET_DENSE = 1 /* dense Jacobian and LU: for comparison, small N */
 } kiwi_fleet_solver;
 
+typedef struct kiwi_fleet_options {
+  unsigned version;         /* KIWI_FLEET_OPTIONS_VERSION */
+  kiwi_fleet_solver solver; /* default KIWI_FLEET_KLU */
+} kiwi_fleet_options;
+
+#define KIWI_FLEET_OPTIONS_VERSION 1u
+#define KIWI_FLEET_OPTIONS_INIT {KIWI_FLEET_OPTIONS_VERSION, KIWI_FLEET_KLU}
+
+/* Fills *options with the defaults of that version of the struct (1 to
+ * KIWI_FLEET_OPTIONS_VERSION). KIWI_EARG for NULL or an unknown version. */
+KIWI_EXPORT int kiwi_fleet_options_init(kiwi_fleet_options *options,
+                                        unsigned version);
+
 /* A fleet of `robots` >= 1 robots; params[r] (none NULL) is robot r's. The
  * parameters are read now and not kept. */
 KIWI_EXPORT int kiwi_fleet_create(kiwi_fleet **out,
@@ -50,15 +63,18 @@ KIWI_EXPORT size_t kiwi_fleet_nonzero_count(const kiwi_fleet *fleet);
  * Simulates the fleet as kiwi_lti_simulate does one system: from x(t[0]) = x0
  * (9 N values; NULL: all at rest), input of 3 N values (kiwi/simulate.h),
  * outputs y (count x 12 N) and states x (count x 9 N, may be NULL) at the
- * `count` times t. sim NULL: the default tolerances. KIWI_FLEET_DENSE
- * refuses more than 2000 robots (a 18000 x 18000 matrix is 2.6 GB).
+ * `count` times t; y_capacity and x_capacity count doubles, y NULL with
+ * y_capacity 0 returns count x 12 N (a size query). options NULL: KLU;
+ * sim NULL: the default tolerances. KIWI_FLEET_DENSE refuses more than
+ * 2000 robots (a 18000 x 18000 matrix is 2.6 GB).
  */
 KIWI_EXPORT int kiwi_fleet_simulate(const kiwi_fleet *fleet,
-                                    kiwi_fleet_solver solver,
+                                    const kiwi_fleet_options *options,
                                     const double *x0, const kiwi_input *input,
                                     const double *t, size_t count,
                                     const kiwi_sim_options *sim, double *y,
-                                    double *x, kiwi_error *err);
+                                    size_t y_capacity, double *x,
+                                    size_t x_capacity, kiwi_error *err);
 
 #ifdef __cplusplus
 }

@@ -35,7 +35,8 @@ KIWI_EXPORT int kiwi_grid_logspace(double *w, size_t count, double w_min,
 /*
  * The complex response at `count` frequencies w (finite, >= 0, rad/s): real
  * parts into re, imaginary parts into im, each of capacity >= p m count
- * doubles. A frequency at a pole of the system (jw or e^(jwT) an eigenvalue
+ * doubles (re and im NULL with capacity 0: returns p m count, a size
+ * query). A frequency at a pole of the system (jw or e^(jwT) an eigenvalue
  * of A, so the response is unbounded there) gives KIWI_ESINGULAR naming it.
  */
 KIWI_EXPORT int kiwi_lti_freqresp(const kiwi_lti *sys, const double *w,
@@ -53,12 +54,13 @@ KIWI_EXPORT int kiwi_lti_bode(const kiwi_lti *sys, const double *w, size_t count
                           double *mag_db, double *phase_deg, size_t capacity,
                           kiwi_error *err);
 
-/* Bode form of a response already computed by kiwi_lti_freqresp (same layout;
- * `pairs` = p m). */
+/* Bode form of a response already computed by kiwi_lti_freqresp (same
+ * layout; `pairs` = p m): mag_db and phase_deg hold capacity >= pairs
+ * count doubles each and may be re and im themselves (in place). */
 KIWI_EXPORT int kiwi_freqresp_bode(const double *re, const double *im,
-                                        size_t pairs, size_t count,
-                                        double *mag_db, double *phase_deg,
-                                        kiwi_error *err);
+                                   size_t pairs, size_t count, double *mag_db,
+                                   double *phase_deg, size_t capacity,
+                                   kiwi_error *err);
 
 #ifdef __cplusplus
 }

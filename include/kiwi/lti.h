@@ -101,7 +101,8 @@ KIWI_EXPORT const double *kiwi_lti_data(const kiwi_lti *sys,
 
 /*
  * Copies matrix `which` into dst, row-major. `capacity` is the number of
- * doubles dst holds; less than rows * cols gives KIWI_ESIZE.
+ * doubles dst holds; less than rows * cols gives KIWI_ESIZE; dst NULL with
+ * capacity 0 returns rows * cols (a size query).
  */
 KIWI_EXPORT int kiwi_lti_get(const kiwi_lti *sys, kiwi_lti_matrix which,
                              double *dst, size_t capacity, kiwi_error *err);

@@ -80,8 +80,10 @@ typedef struct kiwi_c2d_options {
 #define KIWI_C2D_OPTIONS_VERSION 1u
 #define KIWI_C2D_OPTIONS_INIT {KIWI_C2D_OPTIONS_VERSION, KIWI_C2D_ZOH, 0.0}
 
-/* Fills *options with the defaults (zoh). */
-KIWI_EXPORT void kiwi_c2d_options_init(kiwi_c2d_options *options);
+/* Fills *options with the defaults (zoh) of that version of the struct (1
+ * to KIWI_C2D_OPTIONS_VERSION). KIWI_EARG for NULL or an unknown version. */
+KIWI_EXPORT int kiwi_c2d_options_init(kiwi_c2d_options *options,
+                                      unsigned version);
 
 /*
  * The discrete system sampling the continuous `sys` every `ts` seconds

@@ -45,6 +45,7 @@ typedef enum kiwi_input_kind {
  * input jumps, so that the integrator stops there.
  */
 typedef struct kiwi_input {
+  unsigned version;     /* KIWI_INPUT_VERSION */
   kiwi_input_kind kind;
   const double *values; /* constant: m values; table: count x m */
   const double *times;  /* table: count times in s */
@@ -54,6 +55,15 @@ typedef struct kiwi_input {
   const double *breaks; /* callback: jump times in s, may be NULL */
   size_t break_count;
 } kiwi_input;
+
+#define KIWI_INPUT_VERSION 1u
+/* An empty input (constant, no values): set kind and the fields it uses. */
+#define KIWI_INPUT_INIT                                                        \
+  {KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, NULL, NULL, 0, NULL, NULL, NULL, 0}
+
+/* Fills *input with KIWI_INPUT_INIT for that version of the struct (1 to
+ * KIWI_INPUT_VERSION). KIWI_EARG for NULL or an unknown version. */
+KIWI_EXPORT int kiwi_input_init(kiwi_input *input, unsigned version);
 
 typedef struct kiwi_sim_options {
   unsigned version; /* KIWI_SIM_OPTIONS_VERSION */
@@ -65,14 +75,18 @@ typedef struct kiwi_sim_options {
 #define KIWI_SIM_OPTIONS_VERSION 1u
 #define KIWI_SIM_OPTIONS_INIT {KIWI_SIM_OPTIONS_VERSION, 1e-9, 1e-12, 100000}
 
-/* Fills *options with the defaults. */
-KIWI_EXPORT void kiwi_sim_options_init(kiwi_sim_options *options);
+/* Fills *options with the defaults of that version of the struct (1 to
+ * KIWI_SIM_OPTIONS_VERSION). KIWI_EARG for NULL or an unknown version. */
+KIWI_EXPORT int kiwi_sim_options_init(kiwi_sim_options *options,
+                                      unsigned version);
 
 /*
  * Simulates the continuous `sys` from x(t[0]) = x0 (n values; NULL: zero)
  * and writes y(t[k]) (row k of y, p values) for the `count` times t
  * (strictly increasing, finite), and the states x(t[k]) into x (count x n,
- * may be NULL). options NULL: the defaults. CVODE failures give
+ * may be NULL). y_capacity and x_capacity count doubles: at least count p
+ * and count n; y NULL with y_capacity 0 returns count p (a size query).
+ * options NULL: the defaults. CVODE failures give
  * KIWI_ENUMERIC with CVODE's flag name ("CV_TOO_MUCH_WORK at t = ..."),
  * and so do a solution that overflows ("overflow") and an integrator that
  * cannot take a step because the derivative weighted by the tolerances
@@ -80,9 +94,11 @@ KIWI_EXPORT void kiwi_sim_options_init(kiwi_sim_options *options);
  * failure are written and the rest of y and x are left as they were.
  */
 KIWI_EXPORT int kiwi_lti_simulate(const kiwi_lti *sys, const double *x0,
-                              const kiwi_input *input, const double *t,
-                              size_t count, const kiwi_sim_options *options,
-                              double *y, double *x, kiwi_error *err);
+                                  const kiwi_input *input, const double *t,
+                                  size_t count,
+                                  const kiwi_sim_options *options, double *y,
+                                  size_t y_capacity, double *x,
+                                  size_t x_capacity, kiwi_error *err);
 
 /*
  * The grid rule of every response and simulation command: the samples
@@ -102,7 +118,9 @@ KIWI_EXPORT double kiwi_grid_time(double t0, double t_end, double dt,
  * Step responses, one input at a time: u_j = 1 from t = 0, the other
  * inputs 0, x(0) = 0, on the grid of kiwi_grid_count(0, t_end, dt).
  * y receives m x p x steps values indexed [input][output][time]; capacity
- * is its size in doubles; *steps (may be NULL) the number of times.
+ * is its size in doubles; *steps (may be NULL) the number of times, also
+ * when y is too small. y NULL with capacity 0 returns m p steps (a size
+ * query).
  */
 KIWI_EXPORT int kiwi_lti_step_response(const kiwi_lti *sys, double t_end,
                                    double dt, const kiwi_sim_options *options,

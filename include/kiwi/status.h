@@ -5,6 +5,16 @@
  * negative KIWI_E* value on failure. The values are pinned: once released,
  * a code keeps its number forever and new codes are only appended.
  *
+ * Output buffers belong to the caller and come with their capacity: in
+ * doubles for real data, in complex values (an (re, im) pair of doubles)
+ * for complex data, as each function states. A required output buffer
+ * passed as NULL with capacity 0 is a size query, as with snprintf: the
+ * call checks its other arguments, writes nothing and returns the capacity
+ * it needs (>= 0; KIWI_ESIZE if that exceeds INT_MAX). Optional outputs
+ * (documented "may be NULL") are skipped when NULL. The real-time calls of
+ * kiwi/stepper.h (step, run, batch step) take fixed-size arrays and check
+ * nothing, by design.
+ *
  * Functions that can fail also take a `kiwi_error *err` as their last
  * argument. It may be NULL. When it is not NULL and the call fails, the
  * library fills it with the status and a message that says what was wrong

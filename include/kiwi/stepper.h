@@ -94,7 +94,8 @@ KIWI_EXPORT double *kiwi_batch_state(kiwi_batch *batch);
 /* Number of copies; 0 for NULL. */
 KIWI_EXPORT size_t kiwi_batch_copy_count(const kiwi_batch *batch);
 
-/* The state of one copy (n values into x, capacity doubles). */
+/* The state of one copy (n values into x, capacity doubles; x NULL with
+ * capacity 0 returns n). */
 KIWI_EXPORT int kiwi_batch_get_state(const kiwi_batch *batch, size_t copy,
                                      double *x, size_t capacity,
                                      kiwi_error *err);
@@ -110,7 +111,8 @@ KIWI_EXPORT int kiwi_batch_set_state(kiwi_batch *batch, size_t copy,
  * Step responses of the discrete `sys`, one input at a time: for input j,
  * u_j[k] = 1 for k >= 0, the others 0, from x[0] = 0. y receives
  * m x p x steps values indexed [input][output][step]: y[(j * p + i) *
- * steps + k]; capacity is the number of doubles y holds. An unstable
+ * steps + k]; capacity is the number of doubles y holds (y NULL with
+ * capacity 0 returns m p steps, a size query). An unstable
  * system whose response leaves double precision gives KIWI_ENUMERIC naming
  * the step; the steps before it are written, the rest of y is left.
  */
@@ -125,13 +127,16 @@ KIWI_EXPORT int kiwi_lti_dimpulse(const kiwi_lti *sys, size_t steps, double *y,
 /*
  * Response to an input sequence: u holds steps x m values (row k is u[k]),
  * x0 the initial state (NULL: zero); y receives steps x p values (row k is
- * y[k]) and x_final (may be NULL) the state x[steps]. Non-finite inputs
- * are refused with KIWI_EARG naming the entry; a response that overflows
- * gives KIWI_ENUMERIC naming the step, with the rows before it written.
+ * y[k]; y_capacity doubles, y NULL with y_capacity 0 returns steps p, a
+ * size query) and x_final (may be NULL; x_capacity >= n doubles) the state
+ * x[steps]. Non-finite inputs are refused with KIWI_EARG naming the entry;
+ * a response that overflows gives KIWI_ENUMERIC naming the step, with the
+ * rows before it written.
  */
 KIWI_EXPORT int kiwi_lti_dlsim(const kiwi_lti *sys, const double *x0,
-                           const double *u, size_t steps, double *y,
-                           double *x_final, kiwi_error *err);
+                               const double *u, size_t steps, double *y,
+                               size_t y_capacity, double *x_final,
+                               size_t x_capacity, kiwi_error *err);
 
 #ifdef __cplusplus
 }

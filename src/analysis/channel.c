@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "analysis/channel.h"
+#include "numeric/complex_value.h"
 #include "numeric/dense.h"
 #include "base/error.h"
 #include "numeric/slicot.h"
@@ -354,15 +355,15 @@ int kiwi__channel_zpk(const kiwi__channel *ch, double *zeros, size_t *nz,
     rho = fmax(rho, hypot(zeros[2 * k], zeros[2 * k + 1]));
   }
   double alpha = rho > 0.0 ? rho : kiwi__time_scale(ch);
-  double complex r = 0.0, ratio = 1.0, sigma1 = CMPLX(0.0, 2.0);
+  double complex r = 0.0, ratio = 1.0, sigma1 = kiwi__complex(0.0, 2.0);
   status = kiwi__unit_response(ch, alpha, 0.0, 2.0, &r, who, err);
   if (status != KIWI_OK) {
     return status;
   }
   for (size_t q = 0; q < n; ++q) {
-    ratio *= sigma1 - CMPLX(poles[2 * q] / alpha, poles[2 * q + 1] / alpha);
+    ratio *= sigma1 - kiwi__complex(poles[2 * q] / alpha, poles[2 * q + 1] / alpha);
     if (q < *nz) {
-      ratio /= sigma1 - CMPLX(zeros[2 * q] / alpha, zeros[2 * q + 1] / alpha);
+      ratio /= sigma1 - kiwi__complex(zeros[2 * q] / alpha, zeros[2 * q + 1] / alpha);
     }
   }
   double excess = (double)n - (double)*nz; /* the relative degree */

@@ -13,6 +13,7 @@
 #include "analysis/channel.h"
 #include "analysis/analysis_common.h"
 #include "numeric/dense.h"
+#include "base/buffer.h"
 #include "base/error.h"
 #include "kiwi/analysis.h"
 
@@ -21,14 +22,21 @@ int kiwi_lti_dc_gain(const kiwi_lti *sys, const kiwi_analysis_options *options,
                      kiwi_error *err) {
   const char *who = "kiwi_lti_dc_gain";
   kiwi_analysis_options opt;
-  int status = kiwi__analysis_begin(sys, gain, "gain", options, &opt, who, err);
+  if (kiwi__need_system(sys, who, err) != KIWI_OK) {
+    return KIWI_EARG;
+  }
+  size_t p = kiwi_lti_output_count(sys), m = kiwi_lti_input_count(sys);
+  int status = kiwi__resolve_options(options, &opt, who, err);
   if (status != KIWI_OK) {
     return status;
   }
-  size_t p = kiwi_lti_output_count(sys), m = kiwi_lti_input_count(sys);
-  if (capacity < p * m) {
-    return kiwi__fail(err, KIWI_ESIZE, "%s: capacity %zu < p m = %zu", who,
-                      capacity, p * m);
+  if (KIWI__IS_SIZE_QUERY(gain, capacity)) {
+    return kiwi__size_answer(p * m, 0, who, err);
+  }
+  status = kiwi__check_buffer(gain, capacity, p * m, "gain", "doubles", who,
+                              err);
+  if (status != KIWI_OK) {
+    return status;
   }
   kiwi__paths paths = {0, 0, 0, NULL, NULL};
   status = kiwi__paths_create(&paths, sys, who, err);

@@ -18,6 +18,7 @@
 #include "analysis/channel.h"
 #include "analysis/analysis_common.h"
 #include "numeric/dense.h"
+#include "base/buffer.h"
 #include "base/error.h"
 #include "kiwi/frequency.h"
 #include "numeric/slicot.h"
@@ -189,21 +190,30 @@ static int kiwi__schur_eval(kiwi__schur *s, double sr, double si,
   return KIWI_OK;
 }
 
-int kiwi_lti_freqresp(const kiwi_lti *sys, const double *w, size_t count,
-                  double *re, double *im, size_t capacity, kiwi_error *err) {
-  const char *who = "kiwi_lti_freqresp";
+/* kiwi_lti_freqresp, with the function and buffers named as the caller's
+ * caller knows them (kiwi_lti_bode's mag_db and phase_deg) */
+static int kiwi__freqresp(const kiwi_lti *sys, const double *w, size_t count,
+                          double *re, double *im, size_t capacity,
+                          const char *re_name, const char *im_name,
+                          const char *who, kiwi_error *err) {
   if (kiwi__need_system(sys, who, err) != KIWI_OK ||
       kiwi__check_grid(w, count, who, err) != KIWI_OK) {
     return KIWI_EARG;
   }
-  if (re == NULL || im == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "%s: %s is NULL", who,
-                      re == NULL ? "re" : "im");
-  }
   size_t m = kiwi_lti_input_count(sys), p = kiwi_lti_output_count(sys);
-  if (capacity / count < p * m) {
-    return kiwi__fail(err, KIWI_ESIZE, "%s: capacity %zu < p m count = %zu",
-                      who, capacity, p * m * count);
+  int overflow = 0;
+  size_t needed = kiwi__size_mul(p * m, count, &overflow);
+  if (re == NULL && KIWI__IS_SIZE_QUERY(im, capacity)) {
+    return kiwi__size_answer(needed, overflow, who, err);
+  }
+  int checked = kiwi__check_buffer(re, capacity, needed, re_name, "doubles",
+                                   who, err);
+  if (checked == KIWI_OK) {
+    checked = kiwi__check_buffer(im, capacity, needed, im_name, "doubles", who,
+                                 err);
+  }
+  if (checked != KIWI_OK) {
+    return checked;
   }
   const double *D = kiwi_lti_data(sys, KIWI_LTI_D);
   if (kiwi_lti_state_count(sys) == 0) { /* a static gain */
@@ -265,11 +275,34 @@ int kiwi_lti_freqresp(const kiwi_lti *sys, const double *w, size_t count,
   return status;
 }
 
+int kiwi_lti_freqresp(const kiwi_lti *sys, const double *w, size_t count,
+                      double *re, double *im, size_t capacity,
+                      kiwi_error *err) {
+  return kiwi__freqresp(sys, w, count, re, im, capacity, "re", "im",
+                        "kiwi_lti_freqresp", err);
+}
+
 int kiwi_freqresp_bode(const double *re, const double *im, size_t pairs,
-                            size_t count, double *mag_db, double *phase_deg,
-                            kiwi_error *err) {
-  if (re == NULL || im == NULL || mag_db == NULL || phase_deg == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "kiwi_freqresp_bode: NULL array");
+                       size_t count, double *mag_db, double *phase_deg,
+                       size_t capacity, kiwi_error *err) {
+  const char *who = "kiwi_freqresp_bode";
+  int overflow = 0;
+  size_t needed = kiwi__size_mul(pairs, count, &overflow);
+  if (mag_db == NULL && KIWI__IS_SIZE_QUERY(phase_deg, capacity)) {
+    return kiwi__size_answer(needed, overflow, who, err);
+  }
+  if (re == NULL || im == NULL) {
+    return kiwi__fail(err, KIWI_EARG, "%s: %s is NULL", who,
+                      re == NULL ? "re" : "im");
+  }
+  int checked = kiwi__check_buffer(mag_db, capacity, needed, "mag_db",
+                                   "doubles", who, err);
+  if (checked == KIWI_OK) {
+    checked = kiwi__check_buffer(phase_deg, capacity, needed, "phase_deg",
+                                 "doubles", who, err);
+  }
+  if (checked != KIWI_OK) {
+    return checked;
   }
   for (size_t c = 0; c < pairs; ++c) {
     double previous_raw = 0.0;
@@ -301,17 +334,14 @@ int kiwi_freqresp_bode(const double *re, const double *im, size_t pairs,
 int kiwi_lti_bode(const kiwi_lti *sys, const double *w, size_t count,
               double *mag_db, double *phase_deg, size_t capacity,
               kiwi_error *err) {
-  if (mag_db == NULL || phase_deg == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "kiwi_lti_bode: %s is NULL",
-                      mag_db == NULL ? "mag_db" : "phase_deg");
-  }
   /* the response goes straight into the output arrays, then is converted in
    * place, pair by pair, point by point */
-  int status = kiwi_lti_freqresp(sys, w, count, mag_db, phase_deg, capacity, err);
+  int status = kiwi__freqresp(sys, w, count, mag_db, phase_deg, capacity,
+                              "mag_db", "phase_deg", "kiwi_lti_bode", err);
   if (status != KIWI_OK) {
     return status;
   }
   size_t pairs = kiwi_lti_output_count(sys) * kiwi_lti_input_count(sys);
   return kiwi_freqresp_bode(mag_db, phase_deg, pairs, count, mag_db,
-                                 phase_deg, err);
+                            phase_deg, capacity, err);
 }

@@ -18,11 +18,11 @@ int kiwi__resolve_options(const kiwi_analysis_options *given,
   if (given == NULL) {
     given = &defaults;
   }
-  if (given->version != KIWI_ANALYSIS_OPTIONS_VERSION) {
-    return kiwi__fail(err, KIWI_EARG,
-                      "%s: options->version = %u: expected %u "
-                      "(start from KIWI_ANALYSIS_OPTIONS_INIT)",
-                      who, given->version, KIWI_ANALYSIS_OPTIONS_VERSION);
+  int status = kiwi__check_version(given->version,
+                                   KIWI_ANALYSIS_OPTIONS_VERSION,
+                                   "kiwi_analysis_options", who, err);
+  if (status != KIWI_OK) {
+    return status;
   }
   const double tols[2] = {given->rank_tol, given->boundary_tol};
   const char *names[2] = {"rank_tol", "boundary_tol"};
@@ -43,11 +43,20 @@ int kiwi__resolve_options(const kiwi_analysis_options *given,
   return KIWI_OK;
 }
 
-void kiwi_analysis_options_init(kiwi_analysis_options *options) {
-  if (options != NULL) {
+int kiwi_analysis_options_init(kiwi_analysis_options *options,
+                               unsigned version) {
+  const char *who = "kiwi_analysis_options_init";
+  if (options == NULL) {
+    return kiwi__fail(NULL, KIWI_EARG, "%s: options is NULL", who);
+  }
+  int status = kiwi__check_version(version, KIWI_ANALYSIS_OPTIONS_VERSION,
+                                   "kiwi_analysis_options", who, NULL);
+  if (status == KIWI_OK) { /* the fields of version 1 */
     kiwi_analysis_options defaults = KIWI_ANALYSIS_OPTIONS_INIT;
     *options = defaults;
+    options->version = version;
   }
+  return status;
 }
 
 int kiwi__analysis_begin(const kiwi_lti *sys, const void *out,

@@ -16,6 +16,7 @@
 
 #include "analysis/analysis_common.h"
 #include "numeric/dense.h"
+#include "base/buffer.h"
 #include "base/error.h"
 #include "kiwi/analysis.h"
 
@@ -26,12 +27,13 @@ int kiwi_lti_poles(const kiwi_lti *sys, double *poles, size_t capacity,
     return KIWI_EARG;
   }
   size_t n = kiwi_lti_state_count(sys);
-  if (poles == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "%s: poles is NULL", who);
+  if (KIWI__IS_SIZE_QUERY(poles, capacity)) {
+    return kiwi__size_answer(n, 0, who, err);
   }
-  if (capacity < n) {
-    return kiwi__fail(err, KIWI_ESIZE, "%s: capacity %zu < n = %zu", who,
-                      capacity, n);
+  int checked = kiwi__check_buffer(poles, capacity, n, "poles",
+                                   "complex values", who, err);
+  if (checked != KIWI_OK) {
+    return checked;
   }
   double *a = malloc((n * n + 1) * sizeof(double));
   if (a == NULL) {
@@ -206,14 +208,17 @@ int kiwi_lti_damping(const kiwi_lti *sys, double *wn, double *zeta,
   if (kiwi__need_system(sys, who, err) != KIWI_OK) {
     return KIWI_EARG;
   }
-  if (wn == NULL || zeta == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "%s: %s is NULL", who,
-                      wn == NULL ? "wn" : "zeta");
-  }
   size_t n = kiwi_lti_state_count(sys);
-  if (capacity < n) {
-    return kiwi__fail(err, KIWI_ESIZE, "%s: capacity %zu < n = %zu", who,
-                      capacity, n);
+  if (wn == NULL && KIWI__IS_SIZE_QUERY(zeta, capacity)) {
+    return kiwi__size_answer(n, 0, who, err);
+  }
+  int checked = kiwi__check_buffer(wn, capacity, n, "wn", "doubles", who, err);
+  if (checked == KIWI_OK) {
+    checked = kiwi__check_buffer(zeta, capacity, n, "zeta", "doubles", who,
+                                 err);
+  }
+  if (checked != KIWI_OK) {
+    return checked;
   }
   double *poles = malloc((2 * n + 1) * sizeof(double));
   if (poles == NULL) {

@@ -16,6 +16,7 @@
 #include "analysis/channel.h"
 #include "analysis/analysis_common.h"
 #include "numeric/dense.h"
+#include "base/buffer.h"
 #include "base/error.h"
 #include "kiwi/analysis.h"
 #include "numeric/slicot.h"
@@ -28,14 +29,15 @@ static int kiwi__krylov(const kiwi_lti *sys, int observe, double *dst,
   if (kiwi__need_system(sys, who, err) != KIWI_OK) {
     return KIWI_EARG;
   }
-  if (dst == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "%s: dst is NULL", who);
-  }
   size_t n = kiwi_lti_state_count(sys);
   size_t k = observe ? kiwi_lti_output_count(sys) : kiwi_lti_input_count(sys);
-  if (capacity < n * n * k) {
-    return kiwi__fail(err, KIWI_ESIZE, "%s: capacity %zu < %zu", who, capacity,
-                      n * n * k);
+  if (KIWI__IS_SIZE_QUERY(dst, capacity)) {
+    return kiwi__size_answer(n * n * k, 0, who, err);
+  }
+  int checked =
+      kiwi__check_buffer(dst, capacity, n * n * k, "dst", "doubles", who, err);
+  if (checked != KIWI_OK) {
+    return checked;
   }
   const double *A = kiwi_lti_data(sys, KIWI_LTI_A);
   const double *first = kiwi_lti_data(sys, observe ? KIWI_LTI_C : KIWI_LTI_B);
@@ -225,6 +227,10 @@ int kiwi_lti_structure(const kiwi_lti *sys,
   const char *who = "kiwi_lti_structure";
   kiwi_analysis_options opt;
   int status = kiwi__analysis_begin(sys, out, "out", options, &opt, who, err);
+  if (status == KIWI_OK) {
+    status = kiwi__check_version(out->version, KIWI_STRUCTURE_VERSION,
+                                 "kiwi_structure", who, err);
+  }
   double margin = 0.0;
   if (status == KIWI_OK) {
     status = kiwi__boundary_margin(sys, &opt, NULL, &margin, NULL, who, err);
@@ -233,8 +239,9 @@ int kiwi_lti_structure(const kiwi_lti *sys,
   if (status == KIWI_OK) {
     status = kiwi__paths_create(&paths, sys, who, err);
   }
-  kiwi_structure result;
+  kiwi_structure result = KIWI_STRUCTURE_INIT;
   if (status == KIWI_OK) {
+    result.version = out->version;
     status = kiwi__subspace(sys, &paths, 0, &opt, margin, &result.ctrb_rank,
                             &result.stabilizable, who, err);
   }

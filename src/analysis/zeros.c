@@ -21,6 +21,7 @@
 #include "analysis/channel.h"
 #include "analysis/analysis_common.h"
 #include "numeric/dense.h"
+#include "base/buffer.h"
 #include "base/error.h"
 #include "kiwi/analysis.h"
 #include "numeric/slicot.h"
@@ -183,9 +184,9 @@ int kiwi_lti_zeros(const kiwi_lti *sys, const kiwi_analysis_options *options,
   if (kiwi__need_system(sys, who, err) != KIWI_OK) {
     return KIWI_EARG;
   }
-  if (count == NULL || (zeros == NULL && capacity > 0)) {
-    return kiwi__fail(err, KIWI_EARG, "%s: %s is NULL", who,
-                      count == NULL ? "count" : "zeros");
+  if (zeros == NULL && capacity > 0) {
+    return kiwi__check_buffer(zeros, capacity, 0, "zeros", "complex values",
+                              who, err);
   }
   int status = kiwi__resolve_options(options, &opt, who, err);
   kiwi__colsys cs;
@@ -204,20 +205,25 @@ int kiwi_lti_zeros(const kiwi_lti *sys, const kiwi_analysis_options *options,
                                 opt.rank_tol, opt.balance, found, &finite,
                                 &rank, 0.0, NULL, who, err);
   }
-  if (status == KIWI_OK && finite > capacity) {
-    status = kiwi__fail(err, KIWI_ESIZE, "%s: %zu zeros, capacity %zu", who,
-                        finite, capacity);
+  int query = KIWI__IS_SIZE_QUERY(zeros, capacity);
+  if (status == KIWI_OK && !query && finite > capacity) {
+    status = kiwi__fail(err, KIWI_ESIZE,
+                        "%s: zeros holds %zu complex values, %zu needed", who,
+                        capacity, finite);
   }
   if (status == KIWI_OK) {
-    if (finite > 0) {
+    if (finite > 0 && !query) {
       memcpy(zeros, found, 2 * finite * sizeof(double));
     }
-    *count = finite;
+    if (count != NULL) {
+      *count = finite;
+    }
     if (normal_rank != NULL) {
       *normal_rank = rank;
     }
   }
   free(found);
   kiwi__system_free(&cs);
-  return status;
+  return status == KIWI_OK && query ? kiwi__size_answer(finite, 0, who, err)
+                                    : status;
 }

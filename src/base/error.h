@@ -27,6 +27,15 @@ int kiwi__fail(kiwi_error *err, int status, const char *format, ...)
  * For quoting untrusted input in messages. Returns dst. */
 char *kiwi__quote(char *dst, size_t cap, const char *text, size_t length);
 
+/*
+ * The one version check of every struct a caller fills (options, inputs,
+ * output records): `given` must be a version this library knows, 1 to
+ * `current`, so that a struct written against an older header keeps
+ * working. KIWI_EARG otherwise, naming the struct ("kiwi_c2d_options").
+ */
+int kiwi__check_version(unsigned given, unsigned current, const char *what,
+                        const char *who, kiwi_error *err);
+
 /* Room for a file name in messages, bytes: a message (1023 bytes) keeps
  * "NAME:LINE: PARAMETER: reason" whatever the name. */
 #define KIWI__NAME_ROOM 257

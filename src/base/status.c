@@ -81,3 +81,14 @@ char *kiwi__display_name(char *dst, size_t cap, const char *name) {
   dst[at] = '\0';
   return dst;
 }
+
+int kiwi__check_version(unsigned given, unsigned current, const char *what,
+                        const char *who, kiwi_error *err) {
+  if (given >= 1 && given <= current) {
+    return KIWI_OK;
+  }
+  return kiwi__fail(err, KIWI_EARG,
+                    "%s: %s version %u: this library knows versions 1 to %u "
+                    "(start from the _INIT macro or the _init function)",
+                    who, what, given, current);
+}

@@ -53,6 +53,7 @@ static int kiwi_cli_analyse(const kiwi_lti *sys, kiwi_cli_analysis *a,
   a->wn = a->zeros + 2 * n;
   a->zeta = a->wn + n;
   a->dc_gain = a->zeta + n;
+  a->structure.version = KIWI_STRUCTURE_VERSION;
   int status = kiwi_lti_structure(sys, NULL, &a->structure, err);
   if (status == KIWI_OK) {
     status = kiwi_lti_poles(sys, a->poles, n, err);

@@ -151,7 +151,7 @@ int kiwi_cli_respond(const kiwi_lti *sys,
   int status = kiwi_lti_freqresp(sys, r->w, r->count, r->re, r->im, size, err);
   if (status == KIWI_OK) {
     status = kiwi_freqresp_bode(r->re, r->im, r->pairs, r->count, r->mag,
-                                     r->phase, err);
+                                r->phase, size, err);
   }
   return status;
 }

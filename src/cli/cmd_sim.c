@@ -136,7 +136,8 @@ int kiwi_cli_simulate_table(const kiwi_cli_options *options,
     }
   }
   if (status == KIWI_OK) {
-    kiwi_input input = {options->linear ? KIWI_INPUT_LINEAR : KIWI_INPUT_HOLD,
+    kiwi_input input = {KIWI_INPUT_VERSION,
+                        options->linear ? KIWI_INPUT_LINEAR : KIWI_INPUT_HOLD,
                         values, times, rows, NULL, NULL, NULL, 0};
     kiwi_sim_options sim = KIWI_SIM_OPTIONS_INIT;
     sim.rtol = options->has_rtol ? options->rtol : sim.rtol;
@@ -145,11 +146,8 @@ int kiwi_cli_simulate_table(const kiwi_cli_options *options,
     ext.saturation = options->saturation;
     ext.friction = options->friction;
     status = options->extended
-                 ? kiwi_extended_simulate(run->params, &ext, NULL, &input,
-                                          run->t, run->count, &sim, run->y,
-                                          NULL, err)
-                 : kiwi_lti_simulate(run->sys, NULL, &input, run->t, run->count,
-                                 &sim, run->y, NULL, err);
+                 ? kiwi_extended_simulate(run->params, &ext, NULL, &input, run->t, run->count, &sim, run->y, run->count * run->p, NULL, 0, err)
+                 : kiwi_lti_simulate(run->sys, NULL, &input, run->t, run->count, &sim, run->y, run->count * run->p, NULL, 0, err);
   }
   free(times);
   free(values);

@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "base/buffer.h"
 #include "base/error.h"
 #include "kiwi/stepper.h"
 
@@ -28,18 +29,21 @@ static int kiwi__check_finite(const double *y, size_t p, const double *x,
 static int kiwi__unit_responses(const kiwi_lti *sys, size_t steps, double *y,
                                 size_t capacity, int pulse, const char *who,
                                 kiwi_error *err) {
-  if (sys == NULL || y == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "%s: %s is NULL", who,
-                      sys == NULL ? "sys" : "y");
+  if (sys == NULL) {
+    return kiwi__fail(err, KIWI_EARG, "%s: sys is NULL", who);
   }
   size_t m = kiwi_lti_input_count(sys), p = kiwi_lti_output_count(sys);
-  if (steps == 0 || steps > ((size_t)1 << 40) / (m * p)) {
+  if (steps == 0 || (m * p > 0 && steps > ((size_t)1 << 40) / (m * p))) {
     return kiwi__fail(err, KIWI_EARG, "%s: steps = %zu: need 1 to 2^40/(m p)",
                       who, steps);
   }
-  if (capacity < m * p * steps) {
-    return kiwi__fail(err, KIWI_ESIZE, "%s: capacity %zu < m p steps = %zu",
-                      who, capacity, m * p * steps);
+  if (KIWI__IS_SIZE_QUERY(y, capacity)) {
+    return kiwi__size_answer(m * p * steps, 0, who, err);
+  }
+  int checked = kiwi__check_buffer(y, capacity, m * p * steps, "y",
+                                   "doubles", who, err);
+  if (checked != KIWI_OK) {
+    return checked;
   }
   kiwi_stepper *st = NULL;
   double *u = calloc(m + p, sizeof(double));
@@ -76,13 +80,38 @@ int kiwi_lti_dimpulse(const kiwi_lti *sys, size_t steps, double *y,
 }
 
 int kiwi_lti_dlsim(const kiwi_lti *sys, const double *x0, const double *u,
-               size_t steps, double *y, double *x_final, kiwi_error *err) {
+                   size_t steps, double *y, size_t y_capacity,
+                   double *x_final, size_t x_capacity, kiwi_error *err) {
   const char *who = "kiwi_lti_dlsim";
-  if (sys == NULL || u == NULL || y == NULL) {
+  if (sys == NULL || u == NULL) {
     return kiwi__fail(err, KIWI_EARG, "%s: %s is NULL", who,
-                      sys == NULL ? "sys" : (u == NULL ? "u" : "y"));
+                      sys == NULL ? "sys" : "u");
+  }
+  if (kiwi_lti_ts(sys) == 0.0) {
+    return kiwi__fail(err, KIWI_EARG,
+                      "%s: the system is continuous: use kiwi_lti_simulate",
+                      who);
   }
   size_t m = kiwi_lti_input_count(sys), n = kiwi_lti_state_count(sys);
+  int overflow = 0;
+  size_t y_needed = kiwi__size_mul(steps, kiwi_lti_output_count(sys), &overflow);
+  kiwi__size_mul(steps, m, &overflow);
+  if (KIWI__IS_SIZE_QUERY(y, y_capacity)) {
+    return kiwi__size_answer(y_needed, overflow, who, err);
+  }
+  if (overflow) {
+    return kiwi__fail(err, KIWI_ESIZE, "%s: %zu steps overflow a size", who,
+                      steps);
+  }
+  int checked =
+      kiwi__check_buffer(y, y_capacity, y_needed, "y", "doubles", who, err);
+  if (checked == KIWI_OK && x_final != NULL) {
+    checked = kiwi__check_buffer(x_final, x_capacity, n, "x_final", "doubles",
+                                 who, err);
+  }
+  if (checked != KIWI_OK) {
+    return checked;
+  }
   for (size_t k = 0; k < steps * m; ++k) {
     if (!isfinite(u[k])) {
       return kiwi__fail(err, KIWI_EARG, "%s: u[%zu][%zu] is not finite", who,

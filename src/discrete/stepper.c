@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/buffer.h"
 #include "base/error.h"
 #include "kiwi/stepper.h"
 #include "discrete/step_plan.h"
@@ -323,23 +324,21 @@ size_t kiwi_batch_copy_count(const kiwi_batch *b) {
 static int kiwi__batch_copy(const kiwi_batch *b, size_t copy, const void *x,
                             size_t capacity, const char *who,
                             kiwi_error *err) {
-  if (b == NULL || x == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "%s: %s is NULL", who,
-                      b == NULL ? "batch" : "x");
+  if (b == NULL) {
+    return kiwi__fail(err, KIWI_EARG, "%s: batch is NULL", who);
   }
   if (copy >= b->copies) {
     return kiwi__fail(err, KIWI_EARG, "%s: copy %zu of %zu", who, copy,
                       b->copies);
   }
-  if (capacity < b->plan.n) {
-    return kiwi__fail(err, KIWI_ESIZE, "%s: capacity %zu < n = %zu", who,
-                      capacity, b->plan.n);
-  }
-  return KIWI_OK;
+  return kiwi__check_buffer(x, capacity, b->plan.n, "x", "doubles", who, err);
 }
 
 int kiwi_batch_get_state(const kiwi_batch *b, size_t copy, double *x,
                          size_t capacity, kiwi_error *err) {
+  if (b != NULL && copy < b->copies && KIWI__IS_SIZE_QUERY(x, capacity)) {
+    return kiwi__size_answer(b->plan.n, 0, "kiwi_batch_get_state", err);
+  }
   int status = kiwi__batch_copy(b, copy, x, capacity, "kiwi_batch_get_state",
                                 err);
   for (size_t i = 0; status == KIWI_OK && i < b->plan.n; ++i) {

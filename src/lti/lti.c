@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/buffer.h"
 #include "base/error.h"
 #include "kiwi/lti.h"
 #include "lti/lti_internal.h"
@@ -228,19 +229,21 @@ const double *kiwi_lti_data(const kiwi_lti *sys, kiwi_lti_matrix which) {
 int kiwi_lti_get(const kiwi_lti *sys, kiwi_lti_matrix which, double *dst,
                  size_t capacity, kiwi_error *err) {
   const char *who = "kiwi_lti_get";
-  if (sys == NULL || dst == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "%s: %s is NULL", who,
-                      sys == NULL ? "sys" : "dst");
+  if (sys == NULL) {
+    return kiwi__fail(err, KIWI_EARG, "%s: sys is NULL", who);
   }
   if (!kiwi__valid_matrix(which)) {
     return kiwi__fail(err, KIWI_EARG, "%s: which = %d is not a matrix", who,
                       (int)which);
   }
   size_t count = kiwi_lti_rows(sys, which) * kiwi_lti_cols(sys, which);
-  if (capacity < count) {
-    return kiwi__fail(err, KIWI_ESIZE,
-                      "%s: capacity %zu < %zu entries of matrix %c", who,
-                      capacity, count, "ABCD"[which]);
+  if (KIWI__IS_SIZE_QUERY(dst, capacity)) {
+    return kiwi__size_answer(count, 0, who, err);
+  }
+  int checked =
+      kiwi__check_buffer(dst, capacity, count, "dst", "doubles", who, err);
+  if (checked != KIWI_OK) {
+    return checked;
   }
   memcpy(dst, sys->matrix[which], count * sizeof(double));
   return KIWI_OK;

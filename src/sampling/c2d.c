@@ -43,11 +43,19 @@ int kiwi_c2d_method_parse(const char *name, kiwi_c2d_method *method,
                     name != NULL ? name : "(null)");
 }
 
-void kiwi_c2d_options_init(kiwi_c2d_options *options) {
-  if (options != NULL) {
+int kiwi_c2d_options_init(kiwi_c2d_options *options, unsigned version) {
+  const char *who = "kiwi_c2d_options_init";
+  if (options == NULL) {
+    return kiwi__fail(NULL, KIWI_EARG, "%s: options is NULL", who);
+  }
+  int status = kiwi__check_version(version, KIWI_C2D_OPTIONS_VERSION,
+                                   "kiwi_c2d_options", who, NULL);
+  if (status == KIWI_OK) { /* the fields of version 1 */
     kiwi_c2d_options defaults = KIWI_C2D_OPTIONS_INIT;
     *options = defaults;
+    options->version = version;
   }
+  return status;
 }
 
 int kiwi_matrix_expm(const double *A, size_t n, double t, double *E,
@@ -161,11 +169,10 @@ static int kiwi__resolvent(const double *A, const double *B, size_t n,
 
 int kiwi__check_c2d_options(const kiwi_c2d_options *opt, double ts,
                             const char *who, kiwi_error *err) {
-  if (opt->version != KIWI_C2D_OPTIONS_VERSION) {
-    return kiwi__fail(err, KIWI_EARG,
-                      "%s: options->version = %u: expected %u (start from "
-                      "KIWI_C2D_OPTIONS_INIT)",
-                      who, opt->version, KIWI_C2D_OPTIONS_VERSION);
+  int status = kiwi__check_version(opt->version, KIWI_C2D_OPTIONS_VERSION,
+                                   "kiwi_c2d_options", who, err);
+  if (status != KIWI_OK) {
+    return status;
   }
   if ((unsigned)opt->method >= 8) {
     return kiwi__fail(err, KIWI_EARG, "%s: options->method = %d is not a "

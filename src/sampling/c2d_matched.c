@@ -23,13 +23,14 @@
 #include "sampling/sampling_internal.h"
 #include "analysis/channel.h"
 #include "kiwi/analysis.h"
+#include "numeric/complex_value.h"
 #include "numeric/dense.h"
 #include "base/error.h"
 
 /* 1 - e^(rT) for the complex root r = (re, im), without cancellation */
 static double complex kiwi__one_minus_exp(double re, double im, double ts) {
   double a = re * ts, b = im * ts, half = sin(b / 2.0);
-  return CMPLX(-(expm1(a) * cos(b) - 2.0 * half * half), -exp(a) * sin(b));
+  return kiwi__complex(-(expm1(a) * cos(b) - 2.0 * half * half), -exp(a) * sin(b));
 }
 
 typedef struct kiwi__stack {
@@ -117,7 +118,7 @@ static int kiwi__matched_channel(const kiwi_lti *sys, const kiwi__paths *paths,
       continue;
     }
     double complex factor =
-        kiwi__one_minus_exp(r[0], r[1], ts) / CMPLX(-r[0], -r[1]);
+        kiwi__one_minus_exp(r[0], r[1], ts) / kiwi__complex(-r[0], -r[1]);
     k = is_pole ? k * factor : k / factor;
   }
   size_t nzm = nz;

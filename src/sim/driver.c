@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "sim/cvode_session.h"
+#include "base/buffer.h"
 #include "base/error.h"
 #include "sim/plant.h"
 
@@ -118,15 +119,17 @@ static int kiwi__jacobian(sunrealtype t, N_Vector x, N_Vector fx, SUNMatrix J,
 
 int kiwi__check_sim_options(const kiwi_sim_options *opt, const char *who,
                             kiwi_error *err) {
-  if (opt->version != KIWI_SIM_OPTIONS_VERSION || !(opt->rtol > 0.0) ||
-      !(opt->atol > 0.0) || !isfinite(opt->rtol) || !isfinite(opt->atol) ||
-      opt->max_steps < 1) {
+  int status = kiwi__check_version(opt->version, KIWI_SIM_OPTIONS_VERSION,
+                                   "kiwi_sim_options", who, err);
+  if (status != KIWI_OK) {
+    return status;
+  }
+  if (!(opt->rtol > 0.0) || !(opt->atol > 0.0) || !isfinite(opt->rtol) ||
+      !isfinite(opt->atol) || opt->max_steps < 1) {
     return kiwi__fail(err, KIWI_EARG,
-                      "%s: options: need version %u, finite rtol > 0 and "
-                      "atol > 0, max_steps >= 1 (got version %u, rtol %g, "
-                      "atol %g, max_steps %ld)",
-                      who, KIWI_SIM_OPTIONS_VERSION, opt->version, opt->rtol,
-                      opt->atol, opt->max_steps);
+                      "%s: options: need finite rtol > 0 and atol > 0, "
+                      "max_steps >= 1 (got rtol %g, atol %g, max_steps %ld)",
+                      who, opt->rtol, opt->atol, opt->max_steps);
   }
   return KIWI_OK;
 }
@@ -138,7 +141,11 @@ static int kiwi__check(size_t m, const kiwi_input *in, const double *t,
     return kiwi__fail(err, KIWI_EARG, "%s: %s is NULL", who,
                       in == NULL ? "input" : "t");
   }
-  int status = kiwi__check_sim_options(opt, who, err);
+  int status = kiwi__check_version(in->version, KIWI_INPUT_VERSION,
+                                   "kiwi_input", who, err);
+  if (status == KIWI_OK) {
+    status = kiwi__check_sim_options(opt, who, err);
+  }
   if (status != KIWI_OK) {
     return status;
   }
@@ -301,18 +308,30 @@ static int kiwi__static_outputs(const kiwi__plant *plant,
 int kiwi__simulate_plant(const kiwi__plant *plant, const double *x0,
                          const kiwi_input *input, const double *t,
                          size_t count, const kiwi_sim_options *options,
-                         double *y, double *x, const char *who,
-                         kiwi_error *err) {
+                         double *y, size_t y_capacity, double *x,
+                         size_t x_capacity, const char *who, kiwi_error *err) {
   kiwi_sim_options defaults = KIWI_SIM_OPTIONS_INIT;
   const kiwi_sim_options *opt = options != NULL ? options : &defaults;
   int status = kiwi__check(plant->m, input, t, count, opt, who, err);
   if (status != KIWI_OK) {
     return status;
   }
-  if (y == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "%s: y is NULL", who);
-  }
   size_t n = plant->n, m = plant->m, p = plant->p;
+  int overflow = 0;
+  size_t y_needed = kiwi__size_mul(count, p, &overflow);
+  size_t x_needed = kiwi__size_mul(count, n, &overflow);
+  if (KIWI__IS_SIZE_QUERY(y, y_capacity)) {
+    return kiwi__size_answer(y_needed, overflow, who, err);
+  }
+  status = kiwi__check_buffer(y, y_capacity, y_needed, "y", "doubles", who,
+                              err);
+  if (status == KIWI_OK && x != NULL) {
+    status = kiwi__check_buffer(x, x_capacity, x_needed, "x", "doubles", who,
+                                err);
+  }
+  if (status != KIWI_OK) {
+    return status;
+  }
   kiwi__sim s;
   memset(&s, 0, sizeof s);
   if (n == 0) { /* a static gain: nothing to integrate */

@@ -30,11 +30,20 @@ typedef struct kiwi__extended {
   double w_stribeck, w_coulomb; /* rad/s */
 } kiwi__extended;
 
-void kiwi_extended_options_init(kiwi_extended_options *options) {
-  if (options != NULL) {
+int kiwi_extended_options_init(kiwi_extended_options *options,
+                               unsigned version) {
+  const char *who = "kiwi_extended_options_init";
+  if (options == NULL) {
+    return kiwi__fail(NULL, KIWI_EARG, "%s: options is NULL", who);
+  }
+  int status = kiwi__check_version(version, KIWI_EXTENDED_OPTIONS_VERSION,
+                                   "kiwi_extended_options", who, NULL);
+  if (status == KIWI_OK) { /* the fields of version 1 */
     kiwi_extended_options defaults = KIWI_EXTENDED_OPTIONS_INIT;
     *options = defaults;
+    options->version = version;
   }
+  return status;
 }
 
 /* The friction torque of wheel i at speed w (rad/s) and its derivative. */
@@ -138,11 +147,11 @@ static int kiwi__extended_setup(kiwi__extended *e, const kiwi_params *params,
                                 const kiwi_extended_options *ext,
                                 const char *who, kiwi_error *err) {
   const double *v = params->value;
-  if (ext->version != KIWI_EXTENDED_OPTIONS_VERSION) {
-    return kiwi__fail(err, KIWI_EARG,
-                      "%s: ext->version is %u, want "
-                      "KIWI_EXTENDED_OPTIONS_VERSION (%u)",
-                      who, ext->version, KIWI_EXTENDED_OPTIONS_VERSION);
+  int checked = kiwi__check_version(ext->version,
+                                    KIWI_EXTENDED_OPTIONS_VERSION,
+                                    "kiwi_extended_options", who, err);
+  if (checked != KIWI_OK) {
+    return checked;
   }
   if (ext->saturation && !(v[KIWI__P_V_SUPPLY] > 0.0)) {
     return kiwi__fail(err, KIWI_EARG,
@@ -209,7 +218,8 @@ int kiwi_extended_simulate(const kiwi_params *params,
                            const kiwi_extended_options *ext, const double *x0,
                            const kiwi_input *input, const double *t,
                            size_t count, const kiwi_sim_options *sim,
-                           double *y, double *x, kiwi_error *err) {
+                           double *y, size_t y_capacity, double *x,
+                           size_t x_capacity, kiwi_error *err) {
   const char *who = "kiwi_extended_simulate";
   kiwi__plant plant;
   void *storage = NULL;
@@ -217,8 +227,8 @@ int kiwi_extended_simulate(const kiwi_params *params,
   if (status != KIWI_OK) {
     return status;
   }
-  status = kiwi__simulate_plant(&plant, x0, input, t, count, sim, y, x, who,
-                                err);
+  status = kiwi__simulate_plant(&plant, x0, input, t, count, sim, y,
+                                y_capacity, x, x_capacity, who, err);
   free(storage);
   return status;
 }

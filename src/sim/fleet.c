@@ -209,15 +209,39 @@ static void kiwi__fleet_output(const void *model, const double *x,
   }
 }
 
-int kiwi_fleet_simulate(const kiwi_fleet *fleet, kiwi_fleet_solver solver,
-                        const double *x0, const kiwi_input *input,
-                        const double *t, size_t count,
-                        const kiwi_sim_options *sim, double *y, double *x,
+int kiwi_fleet_options_init(kiwi_fleet_options *options, unsigned version) {
+  const char *who = "kiwi_fleet_options_init";
+  if (options == NULL) {
+    return kiwi__fail(NULL, KIWI_EARG, "%s: options is NULL", who);
+  }
+  int status = kiwi__check_version(version, KIWI_FLEET_OPTIONS_VERSION,
+                                   "kiwi_fleet_options", who, NULL);
+  if (status == KIWI_OK) { /* the fields of version 1 */
+    kiwi_fleet_options defaults = KIWI_FLEET_OPTIONS_INIT;
+    *options = defaults;
+    options->version = version;
+  }
+  return status;
+}
+
+int kiwi_fleet_simulate(const kiwi_fleet *fleet,
+                        const kiwi_fleet_options *options, const double *x0,
+                        const kiwi_input *input, const double *t, size_t count,
+                        const kiwi_sim_options *sim, double *y,
+                        size_t y_capacity, double *x, size_t x_capacity,
                         kiwi_error *err) {
   const char *who = "kiwi_fleet_simulate";
   if (fleet == NULL) {
     return kiwi__fail(err, KIWI_EARG, "%s: fleet is NULL", who);
   }
+  kiwi_fleet_options defaults = KIWI_FLEET_OPTIONS_INIT;
+  const kiwi_fleet_options *opt = options != NULL ? options : &defaults;
+  int status = kiwi__check_version(opt->version, KIWI_FLEET_OPTIONS_VERSION,
+                                   "kiwi_fleet_options", who, err);
+  if (status != KIWI_OK) {
+    return status;
+  }
+  kiwi_fleet_solver solver = opt->solver;
   if (solver != KIWI_FLEET_KLU && solver != KIWI_FLEET_DENSE) {
     return kiwi__fail(err, KIWI_EARG,
                       "%s: solver = %d: KIWI_FLEET_KLU or KIWI_FLEET_DENSE",
@@ -239,6 +263,6 @@ int kiwi_fleet_simulate(const kiwi_fleet *fleet, kiwi_fleet_solver solver,
                        kiwi__fleet_output,
                        sparse ? fleet->nnz : 0,
                        sparse ? kiwi__fleet_sparse_jacobian : NULL};
-  return kiwi__simulate_plant(&plant, x0, input, t, count, sim, y, x, who,
-                              err);
+  return kiwi__simulate_plant(&plant, x0, input, t, count, sim, y, y_capacity,
+                              x, x_capacity, who, err);
 }

@@ -41,8 +41,8 @@ typedef struct kiwi__plant {
 int kiwi__simulate_plant(const kiwi__plant *plant, const double *x0,
                          const kiwi_input *input, const double *t,
                          size_t count, const kiwi_sim_options *options,
-                         double *y, double *x, const char *who,
-                         kiwi_error *err);
+                         double *y, size_t y_capacity, double *x,
+                         size_t x_capacity, const char *who, kiwi_error *err);
 
 /* KIWI_OK, or KIWI_EARG naming what is wrong with the tolerances, the
  * step limit or the version. */

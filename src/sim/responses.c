@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/buffer.h"
 #include "base/error.h"
 #include "kiwi/simulate.h"
 
@@ -13,9 +14,8 @@ static int kiwi__responses(const kiwi_lti *sys, double t_end, double dt,
                            const kiwi_sim_options *options, double *y,
                            size_t capacity, size_t *steps, int impulse,
                            const char *who, kiwi_error *err) {
-  if (sys == NULL || y == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "%s: %s is NULL", who,
-                      sys == NULL ? "sys" : "y");
+  if (sys == NULL) {
+    return kiwi__fail(err, KIWI_EARG, "%s: sys is NULL", who);
   }
   size_t count = kiwi_grid_count(0.0, t_end, dt);
   if (!(isfinite(t_end) && isfinite(dt) && dt > 0.0 && t_end >= dt &&
@@ -27,9 +27,16 @@ static int kiwi__responses(const kiwi_lti *sys, double t_end, double dt,
   }
   size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys),
          p = kiwi_lti_output_count(sys);
-  if (capacity / count < m * p) {
-    return kiwi__fail(err, KIWI_ESIZE, "%s: capacity %zu < m p steps = %zu",
-                      who, capacity, m * p * count);
+  if (steps != NULL) {
+    *steps = count;
+  }
+  if (KIWI__IS_SIZE_QUERY(y, capacity)) {
+    return kiwi__size_answer(m * p * count, 0, who, err);
+  }
+  int checked = kiwi__check_buffer(y, capacity, m * p * count, "y", "doubles",
+                                   who, err);
+  if (checked != KIWI_OK) {
+    return checked;
   }
   double *t = malloc((count + count * p + n + m) * sizeof(double));
   if (t == NULL) {
@@ -49,8 +56,9 @@ static int kiwi__responses(const kiwi_lti *sys, double t_end, double dt,
     for (size_t i = 0; i < n; ++i) {
       x0[i] = impulse ? B[i * m + j] : 0.0;
     }
-    kiwi_input in = {KIWI_INPUT_CONSTANT, u, NULL, 0, NULL, NULL, NULL, 0};
-    status = kiwi_lti_simulate(sys, x0, &in, t, count, options, out, NULL, err);
+    kiwi_input in = {KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, u, NULL, 0, NULL, NULL, NULL, 0};
+    status = kiwi_lti_simulate(sys, x0, &in, t, count, options, out,
+                               count * p, NULL, 0, err);
     for (size_t k = 0; status == KIWI_OK && k < count; ++k) {
       for (size_t i = 0; i < p; ++i) {
         y[(j * p + i) * count + k] = out[k * p + i];

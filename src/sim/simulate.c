@@ -7,11 +7,34 @@
 #include "kiwi/simulate.h"
 #include "sim/plant.h"
 
-void kiwi_sim_options_init(kiwi_sim_options *options) {
-  if (options != NULL) {
+int kiwi_sim_options_init(kiwi_sim_options *options, unsigned version) {
+  const char *who = "kiwi_sim_options_init";
+  if (options == NULL) {
+    return kiwi__fail(NULL, KIWI_EARG, "%s: options is NULL", who);
+  }
+  int status = kiwi__check_version(version, KIWI_SIM_OPTIONS_VERSION,
+                                   "kiwi_sim_options", who, NULL);
+  if (status == KIWI_OK) { /* the fields of version 1 */
     kiwi_sim_options defaults = KIWI_SIM_OPTIONS_INIT;
     *options = defaults;
+    options->version = version;
   }
+  return status;
+}
+
+int kiwi_input_init(kiwi_input *input, unsigned version) {
+  const char *who = "kiwi_input_init";
+  if (input == NULL) {
+    return kiwi__fail(NULL, KIWI_EARG, "%s: input is NULL", who);
+  }
+  int status = kiwi__check_version(version, KIWI_INPUT_VERSION, "kiwi_input",
+                                   who, NULL);
+  if (status == KIWI_OK) {
+    kiwi_input empty = KIWI_INPUT_INIT;
+    *input = empty;
+    input->version = version;
+  }
+  return status;
 }
 
 /* y = M1 a + M2 b for row-major M1 (rows x na) and M2 (rows x nb) */
@@ -67,9 +90,10 @@ void kiwi__lti_plant(kiwi__plant *plant, const kiwi_lti *sys) {
 }
 
 int kiwi_lti_simulate(const kiwi_lti *sys, const double *x0,
-                  const kiwi_input *input, const double *t, size_t count,
-                  const kiwi_sim_options *options, double *y, double *x,
-                  kiwi_error *err) {
+                      const kiwi_input *input, const double *t, size_t count,
+                      const kiwi_sim_options *options, double *y,
+                      size_t y_capacity, double *x, size_t x_capacity,
+                      kiwi_error *err) {
   const char *who = "kiwi_lti_simulate";
   if (sys == NULL) {
     return kiwi__fail(err, KIWI_EARG, "%s: sys is NULL", who);
@@ -80,6 +104,6 @@ int kiwi_lti_simulate(const kiwi_lti *sys, const double *x0,
   }
   kiwi__plant plant;
   kiwi__lti_plant(&plant, sys);
-  return kiwi__simulate_plant(&plant, x0, input, t, count, options, y, x, who,
-                              err);
+  return kiwi__simulate_plant(&plant, x0, input, t, count, options, y,
+                              y_capacity, x, x_capacity, who, err);
 }
