@@ -94,6 +94,7 @@ set(KIWI_SOURCES
   src/numeric/staircase.c
   src/lti/lti.c
   src/lti/lti_json.c
+  src/lti/lti_json_write.c
   src/params/params.c
   src/params/params_load.c
   src/params/params_parse.c

@@ -463,7 +463,8 @@ static void c2d_round_trips(void **state) {
   run r = kiwi("c2d --ts 1e-3 --format json");
   assert_int_equal(r.status, 0);
   assert_json(r.out);
-  assert_message_has(r.out, "\"ts\": 0.001,\n  \"method\": \"zoh\"");
+  assert_message_has(r.out, "\"ts\": 0.001,\n");
+  assert_message_has(r.out, ",\n  \"method\": \"zoh\"\n}\n");
   assert_message_has(r.out, "\"states\": [\"phi_1\"");
   double A[81];
   assert_int_equal(json_numbers(r.out, "A", A, 81), 81);

@@ -101,6 +101,28 @@ static void pause_and_reset(void **state) {
   run_free(&r);
 }
 
+/* x sets the state: at rest with the wheels turned to 1, 2, 3 rad, the
+ * rows after it show those angles; a short x line is reported. */
+static void sets_the_state(void **state) {
+  (void)state;
+  const double s = kiwi_slowdown();
+  char producer[256], args[64];
+  snprintf(producer, sizeof producer,
+           "echo 'x 1 2'; echo 'x 1 2 3 0 0 0 0 0 0'; sleep %g; echo quit",
+           0.5 * s);
+  snprintf(args, sizeof args, "live --rate 20 --t-end %g", 5.0 * s);
+  run r = kiwi_fed(producer, args);
+  assert_int_equal(r.status, 0);
+  static double t[2000], y[2000][12];
+  size_t count = rows(r.out, t, y, 2000);
+  assert_true(count >= 2);
+  assert_true(y[count - 1][0] == 1.0 && y[count - 1][1] == 2.0 &&
+              y[count - 1][2] == 3.0 && y[count - 1][3] == 0.0);
+  assert_message_has(r.err, "stdin line 1: kiwi_live_set_state: 2 values "
+                            "for 9 states");
+  run_free(&r);
+}
+
 /* An input the model cannot integrate (1e308 V) is reported with its line
  * and the run goes on from the state and input before it; NUL bytes,
  * escape sequences and endless lines are reported, quoted, with their
@@ -185,6 +207,7 @@ int main(void) {
       cmocka_unit_test(changes_course),
       cmocka_unit_test(survives_closed_stdin),
       cmocka_unit_test(pause_and_reset),
+      cmocka_unit_test(sets_the_state),
       cmocka_unit_test(survives_bad_lines),
       cmocka_unit_test(many_inputs),
       cmocka_unit_test(usage_errors),

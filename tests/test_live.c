@@ -167,6 +167,71 @@ static void producer_and_consumer(void **state) {
   kiwi_lti_free(sys);
 }
 
+/* The extended model started anywhere on the floor: a state and pose set
+ * while running is what readers see at once, and the run from it equals
+ * kiwi_extended_simulate from that initial state. */
+static void starts_from_a_set_state(void **state) {
+  (void)state;
+  kiwi_params *p = NULL;
+  kiwi_error err = KIWI_ERROR_INIT;
+  assert_int_equal(kiwi_params_create_ethon(&p, &err), KIWI_OK);
+  kiwi_live *live = NULL;
+  assert_int_equal(kiwi_live_create_extended(&live, p, NULL, NULL, &err),
+                   KIWI_OK);
+  const double u[3] = {6, -3, 2};
+  double x0[12] = {0.1, 0.2, 0.3, 1, -2, 3, 0.1, -0.2, 0.05, 0, 0, 0};
+  x0[KIWI_EXTENDED_STATE_X] = 1.5;
+  x0[KIWI_EXTENDED_STATE_Y] = -2.0;
+  x0[KIWI_EXTENDED_STATE_PHI_Z] = 1.0;
+  assert_int_equal(kiwi_live_advance(live, 0.05, &err), KIWI_OK); /* moves */
+  assert_int_equal(kiwi_live_set_input(live, u, 3, &err), KIWI_OK);
+  assert_int_equal(kiwi_live_set_state(live, x0, 12, &err), KIWI_OK);
+  double t = -1, x[12], y[15];
+  assert_int_equal(kiwi_live_read(live, &t, x, 12, y, 15, &err), KIWI_OK);
+  assert_memory_equal(x, x0, sizeof x0);
+  assert_true(y[KIWI_EXTENDED_OUTPUT_X] == 1.5);
+  assert_true(y[KIWI_EXTENDED_OUTPUT_PHI_Z] == 1.0);
+  enum { CHUNKS = 20 };
+  static double times[CHUNKS + 1], live_y[(CHUNKS + 1) * 15],
+      batch_y[(CHUNKS + 1) * 15];
+  double t0 = t;
+  for (size_t k = 0; k <= CHUNKS; ++k) {
+    if (k > 0) {
+      assert_int_equal(kiwi_live_advance(live, 0.01, &err), KIWI_OK);
+    }
+    assert_int_equal(kiwi_live_read(live, &times[k], NULL, 0,
+                                    live_y + 15 * k, 15, &err),
+                     KIWI_OK);
+    assert_close(times[k] - t0, 0.01 * (double)k, 1e-12);
+    times[k] = 0.01 * (double)k;
+  }
+  kiwi_input in = KIWI_INPUT_INIT;
+  in.values = u;
+  assert_int_equal(kiwi_extended_simulate(p, NULL, x0, &in, times, CHUNKS + 1,
+                                          NULL, batch_y, 15 * (CHUNKS + 1),
+                                          NULL, 0, &err),
+                   KIWI_OK);
+  assert_true(kiwi_test_response_error(live_y, batch_y, 1, 15, CHUNKS + 1) <
+              1e-7);
+  /* a reset forgets a state set before it */
+  assert_int_equal(kiwi_live_set_state(live, x0, 12, &err), KIWI_OK);
+  kiwi_live_reset(live);
+  assert_int_equal(kiwi_live_advance(live, 0.0, &err), KIWI_OK);
+  assert_int_equal(kiwi_live_read(live, &t, x, 12, NULL, 0, &err), KIWI_OK);
+  assert_true(t == 0.0 && x[KIWI_EXTENDED_STATE_X] == 0.0);
+  /* bad states */
+  assert_int_equal(kiwi_live_set_state(live, x0, 9, &err), KIWI_ECOUNT);
+  assert_message_has(err.message,
+                     "kiwi_live_set_state: 9 values for 12 states");
+  x0[10] = (double)NAN;
+  assert_int_equal(kiwi_live_set_state(live, x0, 12, &err), KIWI_EARG);
+  assert_message_has(err.message, "x[10] is not finite");
+  assert_int_equal(kiwi_live_set_state(NULL, x0, 12, &err), KIWI_EARG);
+  assert_int_equal(kiwi_live_set_state(live, NULL, 12, &err), KIWI_EARG);
+  kiwi_live_free(live);
+  kiwi_params_free(p);
+}
+
 static void bad_arguments(void **state) {
   (void)state;
   kiwi_lti *sys = kiwi_test_model(NULL);
@@ -253,6 +318,7 @@ int main(void) {
       cmocka_unit_test(chunks_equal_batch),
       cmocka_unit_test(pause_resume_reset),
       cmocka_unit_test(producer_and_consumer),
+      cmocka_unit_test(starts_from_a_set_state),
       cmocka_unit_test(bad_arguments),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

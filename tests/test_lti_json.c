@@ -273,6 +273,65 @@ static void files(void **state) {
   assert_message_has(err.message, "<memory>:1:");
 }
 
+/* kiwi_lti_write_json: the model and a static gain read back bit for bit
+ * with their names; the size query, a short buffer. */
+static void write_json_round_trip(void **state) {
+  (void)state;
+  kiwi_lti *model = kiwi_test_model(NULL), *gain = NULL;
+  const double D[2] = {0.1, -3e-300};
+  assert_int_equal(kiwi_lti_create(&gain, 0, 2, 1, 0.5, NULL, NULL, NULL, D,
+                                   NULL),
+                   KIWI_OK);
+  kiwi_lti *systems[2] = {model, gain};
+  for (int which = 0; which < 2; ++which) {
+    kiwi_lti *sys = systems[which];
+    kiwi_error err = KIWI_ERROR_INIT;
+    int needed = kiwi_lti_write_json(sys, NULL, 0, NULL, &err);
+    assert_true(needed > 10);
+    char *text = malloc((size_t)needed);
+    assert_non_null(text);
+    size_t length = 0;
+    assert_int_equal(kiwi_lti_write_json(sys, text, (size_t)needed, &length,
+                                         &err),
+                     KIWI_OK);
+    assert_int_equal(length + 1, (size_t)needed);
+    assert_int_equal(strlen(text), length);
+    kiwi_lti *back = NULL;
+    assert_int_equal(kiwi_lti_read_json(&back, text, length, "w.json", &err),
+                     KIWI_OK);
+    for (int k = 0; k < 4; ++k) {
+      kiwi_lti_matrix m = (kiwi_lti_matrix)k;
+      size_t count = kiwi_lti_rows(sys, m) * kiwi_lti_cols(sys, m);
+      assert_int_equal(kiwi_lti_rows(back, m), kiwi_lti_rows(sys, m));
+      assert_int_equal(kiwi_lti_cols(back, m), kiwi_lti_cols(sys, m));
+      if (count > 0) {
+        assert_memory_equal(kiwi_lti_data(back, m), kiwi_lti_data(sys, m),
+                            count * sizeof(double));
+      }
+    }
+    assert_true(kiwi_lti_ts(back) == kiwi_lti_ts(sys));
+    size_t p = kiwi_lti_output_count(sys);
+    assert_string_equal(kiwi_lti_name(back, KIWI_LTI_OUTPUT, p - 1),
+                        kiwi_lti_name(sys, KIWI_LTI_OUTPUT, p - 1));
+    assert_string_equal(kiwi_lti_unit(back, KIWI_LTI_OUTPUT, p - 1),
+                        kiwi_lti_unit(sys, KIWI_LTI_OUTPUT, p - 1));
+    /* too small: KIWI_ESIZE with the need, what fits terminated */
+    assert_int_equal(kiwi_lti_write_json(sys, text, 8, NULL, &err),
+                     KIWI_ESIZE);
+    assert_int_equal(strlen(text), 7);
+    char expected[96];
+    snprintf(expected, sizeof expected,
+             "kiwi_lti_write_json: text holds 8 bytes, %d needed", needed);
+    assert_message_has(err.message, expected);
+    assert_int_equal(kiwi_lti_write_json(sys, NULL, 5, NULL, &err), KIWI_EARG);
+    kiwi_lti_free(back);
+    free(text);
+  }
+  assert_int_equal(kiwi_lti_write_json(NULL, NULL, 0, NULL, NULL), KIWI_EARG);
+  kiwi_lti_free(gain);
+  kiwi_lti_free(model);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(minimal_and_full),
@@ -280,6 +339,7 @@ int main(void) {
       cmocka_unit_test(wrong_shapes),
       cmocka_unit_test(long_numbers),
       cmocka_unit_test(static_gains),
+      cmocka_unit_test(write_json_round_trip),
       cmocka_unit_test(too_large),
       cmocka_unit_test(memory_is_bounded),
       cmocka_unit_test(files),

@@ -184,6 +184,40 @@ static void names_and_units(void **state) {
   assert_string_equal(kiwi_lti_name(sys, KIWI_LTI_OUTPUT, 11), "omega");
   assert_string_equal(kiwi_lti_unit(sys, KIWI_LTI_OUTPUT, 11), "rad/s");
   assert_string_equal(kiwi_lti_unit(sys, KIWI_LTI_OUTPUT, 9), "m/s");
+  /* the named indices of kiwi/model.h and the lookup by name agree */
+  size_t k = 99;
+  kiwi_error err = KIWI_ERROR_INIT;
+  for (size_t i = 0; i < 9; ++i) {
+    assert_int_equal(kiwi_lti_index(sys, KIWI_LTI_STATE, states[i], &k, &err),
+                     KIWI_OK);
+    assert_int_equal(k, i);
+    assert_int_equal(kiwi_lti_index(sys, KIWI_LTI_OUTPUT, states[i], &k, &err),
+                     KIWI_OK);
+    assert_int_equal(k, i);
+  }
+  assert_int_equal(KIWI_MODEL_STATE_I_3, 8);
+  assert_int_equal(KIWI_MODEL_OUTPUT_DPHI_2, 4);
+  assert_int_equal(kiwi_lti_index(sys, KIWI_LTI_OUTPUT, "v_xi", &k, &err),
+                   KIWI_OK);
+  assert_int_equal(k, KIWI_MODEL_OUTPUT_V_XI);
+  assert_int_equal(kiwi_lti_index(sys, KIWI_LTI_OUTPUT, "v_eta", &k, &err),
+                   KIWI_OK);
+  assert_int_equal(k, KIWI_MODEL_OUTPUT_V_ETA);
+  assert_int_equal(kiwi_lti_index(sys, KIWI_LTI_OUTPUT, "omega", &k, &err),
+                   KIWI_OK);
+  assert_int_equal(k, KIWI_MODEL_OUTPUT_OMEGA);
+  assert_int_equal(kiwi_lti_index(sys, KIWI_LTI_INPUT, "u_2", &k, &err),
+                   KIWI_OK);
+  assert_int_equal(k, KIWI_MODEL_INPUT_U_2);
+  assert_int_equal(kiwi_lti_index(sys, KIWI_LTI_STATE, "v_xi", &k, &err),
+                   KIWI_EARG);
+  assert_message_has(err.message,
+                     "kiwi_lti_index: no state is named \"v_xi\" (of 9)");
+  assert_int_equal(kiwi_lti_index(sys, (kiwi_lti_signal)3, "v_xi", &k, &err),
+                   KIWI_EARG);
+  assert_int_equal(kiwi_lti_index(sys, KIWI_LTI_STATE, NULL, &k, &err),
+                   KIWI_EARG);
+  assert_message_has(err.message, "name is NULL");
   kiwi_lti_free(sys);
 }
 

@@ -102,6 +102,50 @@ static void matches_the_recursion(void **state) {
   kiwi_lti_free(d);
 }
 
+/* kiwi_stepper_output reads y = C x + D u of the current state, equal to
+ * what the next step writes and to the naive C x + D u, without moving the
+ * state; on zoh (D = 0) and Tustin (D != 0, no output a copy) models. */
+static void output_without_a_step(void **state) {
+  (void)state;
+  kiwi_lti *sys = kiwi_test_model(NULL);
+  kiwi_c2d_options tustin;
+  assert_int_equal(kiwi_c2d_options_init(&tustin, KIWI_C2D_OPTIONS_VERSION),
+                   KIWI_OK);
+  tustin.method = KIWI_C2D_TUSTIN;
+  kiwi_lti *models[2] = {ethon_zoh(1e-3), NULL};
+  assert_int_equal(kiwi_lti_c2d(&models[1], sys, 1e-3, &tustin, NULL),
+                   KIWI_OK);
+  for (int which = 0; which < 2; ++which) {
+    kiwi_stepper *st = NULL;
+    assert_int_equal(kiwi_stepper_create(&st, models[which], NULL), KIWI_OK);
+    double x[9] = {0}, y_ref[12], y_read[12], y_step[12], scratch[9];
+    for (int k = 0; k < 200; ++k) {
+      double u[3] = {10.0 * sin(0.05 * k), 3.0, -2.0 * cos(0.02 * k)};
+      long before = allocations;
+      kiwi_stepper_output(st, u, y_read);
+      assert_int_equal(allocations, before);
+      memcpy(scratch, x, sizeof x);
+      reference_step(models[which], scratch, u, y_ref); /* y of x, u */
+      kiwi_stepper_step(st, u, y_step);
+      for (int i = 0; i < 12; ++i) {
+        assert_close(y_read[i], y_ref[i], 1e-12);
+        assert_close(y_read[i], y_step[i], 1e-12);
+      }
+      memcpy(x, scratch, sizeof x);
+    }
+    if (which == 0) { /* D = 0: u may be NULL */
+      double y_null[12];
+      kiwi_stepper_output(st, NULL, y_null);
+      const double zero[3] = {0, 0, 0};
+      kiwi_stepper_output(st, zero, y_read);
+      assert_memory_equal(y_null, y_read, sizeof y_read);
+    }
+    kiwi_stepper_free(st);
+    kiwi_lti_free(models[which]);
+  }
+  kiwi_lti_free(sys);
+}
+
 /* A first-order lag x' = -x / tau + u / tau, y = x: its zoh step response
  * is exactly 1 - e^(-kT / tau) at the sampling instants. */
 static void step_equals_continuous_at_samples(void **state) {
@@ -340,6 +384,7 @@ int main(void) {
       cmocka_unit_test(step_equals_continuous_at_samples),
       cmocka_unit_test(kiwi_responses),
       cmocka_unit_test(dlsim_matches_stepper),
+      cmocka_unit_test(output_without_a_step),
       cmocka_unit_test(batch_equals_steppers),
       cmocka_unit_test(batch_state_is_stable),
       cmocka_unit_test(steps_do_not_allocate),

@@ -40,6 +40,17 @@ extern "C" {
 #define KIWI_EXTENDED_STATES 12u
 #define KIWI_EXTENDED_OUTPUTS 15u
 
+/* The pose after the model's states and outputs (kiwi/model.h names the
+ * first 9 and 12). */
+typedef enum kiwi_extended_index {
+  KIWI_EXTENDED_STATE_X = 9,      /* global x, m */
+  KIWI_EXTENDED_STATE_Y = 10,     /* global y, m */
+  KIWI_EXTENDED_STATE_PHI_Z = 11, /* heading, rad */
+  KIWI_EXTENDED_OUTPUT_X = 12,
+  KIWI_EXTENDED_OUTPUT_Y = 13,
+  KIWI_EXTENDED_OUTPUT_PHI_Z = 14
+} kiwi_extended_index;
+
 typedef struct kiwi_extended_options {
   unsigned version; /* KIWI_EXTENDED_OPTIONS_VERSION */
   int saturation;   /* nonzero: clip |u_i| to V_supply (which must be > 0) */

@@ -87,6 +87,16 @@ KIWI_EXPORT void kiwi_live_resume(kiwi_live *live);
 /* Nonzero while paused. */
 KIWI_EXPORT int kiwi_live_paused(kiwi_live *live);
 
+/*
+ * The state from now on, at the current time: n finite values (for the
+ * extended model the 9 drivetrain states, then the pose x, y in m and
+ * phi_z in rad: a start anywhere on the floor). Readers see it, and the
+ * outputs it gives, at once; the next advance integrates from it.
+ * KIWI_ECOUNT when n is not the number of states.
+ */
+KIWI_EXPORT int kiwi_live_set_state(kiwi_live *live, const double *x,
+                                    size_t n, kiwi_error *err);
+
 /* Back to rest at t = 0 with zero inputs (the pause state is kept). */
 KIWI_EXPORT void kiwi_live_reset(kiwi_live *live);
 

@@ -107,11 +107,22 @@ KIWI_EXPORT const double *kiwi_lti_data(const kiwi_lti *sys,
 KIWI_EXPORT int kiwi_lti_get(const kiwi_lti *sys, kiwi_lti_matrix which,
                              double *dst, size_t capacity, kiwi_error *err);
 
-/* Name and unit of signal `index` of kind `kind`; NULL when out of range. */
+/* Name and unit of signal `index` of kind `kind`; NULL when out of range.
+ * Unnamed signals are "x1", "u1", "y1", ... (1-based) with unit "". */
 KIWI_EXPORT const char *kiwi_lti_name(const kiwi_lti *sys,
                                       kiwi_lti_signal kind, size_t index);
 KIWI_EXPORT const char *kiwi_lti_unit(const kiwi_lti *sys,
                                       kiwi_lti_signal kind, size_t index);
+
+/*
+ * The index of the signal of kind `kind` named `name` (exactly, as
+ * kiwi_lti_name gives it) into *index: kiwi_lti_index(sys, KIWI_LTI_OUTPUT,
+ * "v_xi", &k, err) gives 9 on the Kiwi model. KIWI_EARG naming the kind
+ * and the name when there is none.
+ */
+KIWI_EXPORT int kiwi_lti_index(const kiwi_lti *sys, kiwi_lti_signal kind,
+                               const char *name, size_t *index,
+                               kiwi_error *err);
 
 /*
  * Sets the name and unit of signal `index`. The name must be 1 to
@@ -146,6 +157,20 @@ KIWI_EXPORT int kiwi_lti_read_json(kiwi_lti **out, const char *text,
 /* The same from the file at `path` (at most KIWI_LTI_MAX_JSON_SIZE bytes). */
 KIWI_EXPORT int kiwi_lti_load_json(kiwi_lti **out, const char *path,
                                    kiwi_error *err);
+
+/*
+ * The system as JSON text, the document kiwi_lti_read_json reads back (the
+ * same as `kiwi model --format json` prints): "A", "B", "C", "D" as arrays
+ * of rows, "ts", the names and the units; numbers as %.17g, which read back
+ * to the same doubles. text receives the document and a terminating NUL;
+ * capacity counts bytes; *length (may be NULL) the bytes written without
+ * the NUL. text NULL with capacity 0 returns the capacity needed, NUL
+ * included (a size query); a smaller buffer gives KIWI_ESIZE with the
+ * need, and what fits, terminated.
+ */
+KIWI_EXPORT int kiwi_lti_write_json(const kiwi_lti *sys, char *text,
+                                    size_t capacity, size_t *length,
+                                    kiwi_error *err);
 
 #ifdef __cplusplus
 }

@@ -27,6 +27,42 @@ extern "C" {
 #define KIWI_MODEL_INPUTS 3
 #define KIWI_MODEL_OUTPUTS 12
 
+/* Indices of the model's states (into x) and outputs (into y), so that
+ * code says y[KIWI_MODEL_OUTPUT_V_XI] instead of y[9]. kiwi_lti_index
+ * finds the same by name ("v_xi") on any system. */
+typedef enum kiwi_model_state {
+  KIWI_MODEL_STATE_PHI_1 = 0,  /* wheel angles, rad */
+  KIWI_MODEL_STATE_PHI_2 = 1,
+  KIWI_MODEL_STATE_PHI_3 = 2,
+  KIWI_MODEL_STATE_DPHI_1 = 3, /* wheel speeds, rad/s */
+  KIWI_MODEL_STATE_DPHI_2 = 4,
+  KIWI_MODEL_STATE_DPHI_3 = 5,
+  KIWI_MODEL_STATE_I_1 = 6,    /* motor currents, A */
+  KIWI_MODEL_STATE_I_2 = 7,
+  KIWI_MODEL_STATE_I_3 = 8
+} kiwi_model_state;
+
+typedef enum kiwi_model_input {
+  KIWI_MODEL_INPUT_U_1 = 0, /* motor voltages, V */
+  KIWI_MODEL_INPUT_U_2 = 1,
+  KIWI_MODEL_INPUT_U_3 = 2
+} kiwi_model_input;
+
+typedef enum kiwi_model_output {
+  KIWI_MODEL_OUTPUT_PHI_1 = 0, /* the nine states, in their order */
+  KIWI_MODEL_OUTPUT_PHI_2 = 1,
+  KIWI_MODEL_OUTPUT_PHI_3 = 2,
+  KIWI_MODEL_OUTPUT_DPHI_1 = 3,
+  KIWI_MODEL_OUTPUT_DPHI_2 = 4,
+  KIWI_MODEL_OUTPUT_DPHI_3 = 5,
+  KIWI_MODEL_OUTPUT_I_1 = 6,
+  KIWI_MODEL_OUTPUT_I_2 = 7,
+  KIWI_MODEL_OUTPUT_I_3 = 8,
+  KIWI_MODEL_OUTPUT_V_XI = 9,   /* body-frame velocity along xi, m/s */
+  KIWI_MODEL_OUTPUT_V_ETA = 10, /* body-frame velocity along eta, m/s */
+  KIWI_MODEL_OUTPUT_OMEGA = 11  /* yaw rate, rad/s */
+} kiwi_model_output;
+
 /*
  * Mass matrix M = T4^T diag(m_r, m_r, m_r R_r^2 / 2) T4 (kg*m^2, 3x3,
  * row-major): the body's kinetic energy is 1/2 w^T M w for wheel speeds w.

@@ -51,6 +51,17 @@ KIWI_EXPORT void kiwi_stepper_reset(kiwi_stepper *stepper, const double *x0);
 KIWI_EXPORT void kiwi_stepper_step(kiwi_stepper *stepper, const double *u,
                                    double *y);
 
+/*
+ * The output of the current state, y = C x + D u (p values into y), without
+ * a step: what a controller reads before choosing u (with D = 0, u may be
+ * NULL, taken as zero). Feeding back kiwi_stepper_step's y instead would
+ * be the output of the previous state, a sample late. No allocation, no
+ * checks; the y the next kiwi_stepper_step(stepper, u, y) writes, to
+ * rounding (the step sums in SIMD order).
+ */
+KIWI_EXPORT void kiwi_stepper_output(const kiwi_stepper *stepper,
+                                     const double *u, double *y);
+
 /* `steps` steps in a row: u holds steps x m values (row k is u[k]), y
  * steps x p (row k is y[k]; y may be NULL). No allocation. */
 KIWI_EXPORT void kiwi_stepper_run(kiwi_stepper *stepper, const double *u,

@@ -238,8 +238,9 @@ char *kiwi_cli_text_complex(char *dst, size_t capacity, double re, double im);
 
 /* A whole system: A, B, C, D and the names, in each format; `method`
  * (may be NULL) names how a discrete system was sampled. */
-void kiwi_cli_print_system(const kiwi_lti *sys, kiwi_cli_format format,
-                           const char *source, const char *method);
+int kiwi_cli_print_system(const kiwi_lti *sys, kiwi_cli_format format,
+                          const char *source, const char *method,
+                          kiwi_error *err);
 
 /* A row-major matrix in each format; rows/cols label it in text and CSV. */
 void kiwi_cli_print_matrix(FILE *out, kiwi_cli_format format, char label,

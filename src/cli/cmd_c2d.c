@@ -40,8 +40,9 @@ static int kiwi_cli_c2d_run(const kiwi_cli_options *options) {
     status = kiwi_lti_c2d(&sampled, sys, options->ts, &c2d, &err);
   }
   if (status == KIWI_OK) {
-    kiwi_cli_print_system(sampled, options->format, kiwi_cli_source(options),
-                          kiwi_c2d_method_name(c2d.method));
+    status = kiwi_cli_print_system(sampled, options->format,
+                                   kiwi_cli_source(options),
+                                   kiwi_c2d_method_name(c2d.method), &err);
   }
   kiwi_lti_free(sampled);
   kiwi_lti_free(sys);

@@ -41,8 +41,8 @@ static int kiwi_cli_d2c_run(const kiwi_cli_options *options) {
     status = kiwi_lti_d2c(&continuous, sys, &d2c, &err);
   }
   if (status == KIWI_OK) {
-    kiwi_cli_print_system(continuous, options->format, kiwi_cli_source(options),
-                          NULL);
+    status = kiwi_cli_print_system(continuous, options->format,
+                                   kiwi_cli_source(options), NULL, &err);
   }
   kiwi_lti_free(continuous);
   kiwi_lti_free(sys);

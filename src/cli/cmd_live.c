@@ -30,6 +30,9 @@ static const char kiwi_cli_live_usage[] =
     "one a line:\n"
     "\n"
     "  u U1 U2 U3   the inputs from now on (one number per input, V)\n"
+    "  x X1 ... Xn  the state from now on, at the current time (one number\n"
+    "               per state; with --extended the last three are the pose\n"
+    "               x, y in m and phi_z in rad)\n"
     "  pause        stop the simulated clock\n"
     "  resume       start it again\n"
     "  reset        back to rest at t = 0 with zero inputs\n"
@@ -57,8 +60,9 @@ static const char kiwi_cli_live_usage[] =
 
 typedef struct kiwi_cli_live_run {
   kiwi_live *live;
-  size_t m;
+  size_t m, n;
   double *u;                /* m values: the reader's */
+  double *x;                /* n values: the reader's */
   atomic_int quit;          /* set by the reader: end the run */
   atomic_int reader_done;   /* the reader has returned */
   atomic_long input_line;   /* the line of the last input set */
@@ -82,18 +86,20 @@ static void kiwi_cli_live_command(kiwi_cli_live_run *run, char *line,
   if (word == NULL || word[0] == '#') {
     return;
   }
-  if (strcmp(word, "u") == 0) {
-    size_t count = 0;
+  int is_input = strcmp(word, "u") == 0;
+  if (is_input || strcmp(word, "x") == 0) {
+    double *values = is_input ? run->u : run->x;
+    size_t want = is_input ? run->m : run->n, count = 0;
     char *value;
     while ((value = strtok_r(NULL, " \t\r\n", &save)) != NULL) {
-      if (count == run->m) {
+      if (count == want) {
         fprintf(stderr,
-                "kiwi live: stdin line %ld: too many values: want u and %zu "
+                "kiwi live: stdin line %ld: too many values: want %s and %zu "
                 "numbers\n",
-                number, run->m);
+                number, word, want);
         return;
       }
-      if (kiwi_cli_number(value, &run->u[count]) != 0) {
+      if (kiwi_cli_number(value, &values[count]) != 0) {
         kiwi_cli_live_bad(number, "not a finite number:", value,
                           strlen(value));
         return;
@@ -101,9 +107,11 @@ static void kiwi_cli_live_command(kiwi_cli_live_run *run, char *line,
       ++count;
     }
     kiwi_error err = KIWI_ERROR_INIT;
-    if (kiwi_live_set_input(run->live, run->u, count, &err) != KIWI_OK) {
+    int status = is_input ? kiwi_live_set_input(run->live, values, count, &err)
+                          : kiwi_live_set_state(run->live, values, count, &err);
+    if (status != KIWI_OK) {
       fprintf(stderr, "kiwi live: stdin line %ld: %s\n", number, err.message);
-    } else {
+    } else if (is_input) {
       atomic_store(&run->input_line, number);
     }
     return;
@@ -262,9 +270,11 @@ static int kiwi_cli_live_run_command(const kiwi_cli_options *options) {
   size_t p = 0;
   if (status == KIWI_OK) {
     run.m = kiwi_live_input_count(run.live);
+    run.n = kiwi_live_state_count(run.live);
     p = kiwi_live_output_count(run.live);
-    y = malloc((p + run.m + 1) * sizeof(double));
+    y = malloc((p + run.m + run.n + 1) * sizeof(double));
     run.u = y + p;
+    run.x = run.u + run.m;
     if (y == NULL) {
       status = kiwi_cli_error(&err, KIWI_ENOMEM, "cannot allocate outputs");
     }

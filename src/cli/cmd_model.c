@@ -32,9 +32,10 @@ static int kiwi_cli_model_run(const kiwi_cli_options *options) {
   if (status != KIWI_OK) {
     return kiwi_cli_fail(&err, status);
   }
-  kiwi_cli_print_system(sys, options->format, kiwi_cli_source(options), NULL);
+  status = kiwi_cli_print_system(sys, options->format,
+                                 kiwi_cli_source(options), NULL, &err);
   kiwi_lti_free(sys);
-  return kiwi_cli_finish();
+  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
 }
 
 const kiwi_cli_command kiwi_cli_model = {

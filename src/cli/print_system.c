@@ -3,11 +3,48 @@
  * output formats.
  */
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
 #include "cli.h"
 
-void kiwi_cli_print_system(const kiwi_lti *sys, kiwi_cli_format format,
-                           const char *source, const char *method) {
+/* The library's JSON document, with the sampling method added as one more
+ * member when there is one. KIWI_ENOMEM when no buffer could be had. */
+static int kiwi_cli_print_json(FILE *out, const kiwi_lti *sys,
+                               const char *method, kiwi_error *err) {
+  int needed = kiwi_lti_write_json(sys, NULL, 0, NULL, err);
+  if (needed < 0) {
+    return needed;
+  }
+  char *text = malloc((size_t)needed);
+  if (text == NULL) {
+    return kiwi_cli_error(err, KIWI_ENOMEM,
+                          "cannot allocate %d bytes of JSON", needed);
+  }
+  size_t length = 0;
+  int status = kiwi_lti_write_json(sys, text, (size_t)needed, &length, err);
+  if (status != KIWI_OK) {
+    free(text);
+    return status;
+  }
+  /* the document ends "\n}\n": the method goes before the brace */
+  size_t body = length >= 3 ? length - 3 : length;
+  fwrite(text, 1, body, out);
+  if (method != NULL) {
+    fputs(",\n  \"method\": ", out);
+    kiwi_cli_json_string(out, method);
+  }
+  fputs(text + body, out);
+  free(text);
+  return KIWI_OK;
+}
+
+int kiwi_cli_print_system(const kiwi_lti *sys, kiwi_cli_format format,
+                          const char *source, const char *method,
+                          kiwi_error *err) {
+  if (format == KIWI_FORMAT_JSON) {
+    return kiwi_cli_print_json(stdout, sys, method, err);
+  }
   double ts = kiwi_lti_ts(sys);
   static const kiwi_lti_signal rows[4] = {KIWI_LTI_STATE, KIWI_LTI_STATE,
                                           KIWI_LTI_OUTPUT, KIWI_LTI_OUTPUT};
@@ -16,9 +53,7 @@ void kiwi_cli_print_system(const kiwi_lti *sys, kiwi_cli_format format,
   size_t counts[3] = {kiwi_lti_state_count(sys), kiwi_lti_input_count(sys),
                       kiwi_lti_output_count(sys)};
   FILE *out = stdout;
-  if (format == KIWI_FORMAT_JSON) {
-    fputs("{\n", out);
-  } else if (format == KIWI_FORMAT_CSV) {
+  if (format == KIWI_FORMAT_CSV) {
     fputs("matrix,row,col,row_name,col_name,value\n", out);
   } else {
     fprintf(out, "State-space model of %s: ", source);
@@ -33,32 +68,11 @@ void kiwi_cli_print_system(const kiwi_lti *sys, kiwi_cli_format format,
   }
   for (int k = 0; k < 4; ++k) {
     kiwi_lti_matrix which = (kiwi_lti_matrix)k;
-    if (format == KIWI_FORMAT_JSON) {
-      fprintf(out, "  \"%c\": ", "ABCD"[k]);
-    }
     kiwi_cli_print_matrix(out, format, "ABCD"[k], kiwi_lti_data(sys, which),
                           kiwi_lti_rows(sys, which), kiwi_lti_cols(sys, which),
                           sys, rows[k], cols[k]);
-    if (format == KIWI_FORMAT_JSON) {
-      fputs(",\n", out);
-    }
   }
-  if (format == KIWI_FORMAT_JSON) {
-    static const char *const keys[2][3] = {
-        {"states", "inputs", "outputs"},
-        {"state_units", "input_units", "output_units"}};
-    fprintf(out, "  \"ts\": %.17g", kiwi_lti_ts(sys));
-    if (method != NULL) {
-      fprintf(out, ",\n  \"method\": \"%s\"", method);
-    }
-    for (int units = 0; units < 2; ++units) {
-      for (int kind = 0; kind < 3; ++kind) {
-        fprintf(out, ",\n  \"%s\": ", keys[units][kind]);
-        kiwi_cli_json_names(out, sys, (kiwi_lti_signal)kind, units);
-      }
-    }
-    fputs("\n}\n", out);
-  } else if (format == KIWI_FORMAT_TEXT) {
+  if (format == KIWI_FORMAT_TEXT) {
     static const char *const kinds[3] = {"States", "Inputs", "Outputs"};
     for (int kind = 0; kind < 3; ++kind) {
       fprintf(out, "%-8s", kinds[kind]);
@@ -70,5 +84,5 @@ void kiwi_cli_print_system(const kiwi_lti *sys, kiwi_cli_format format,
       fputc('\n', out);
     }
   }
+  return KIWI_OK;
 }
-

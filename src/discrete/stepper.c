@@ -204,6 +204,25 @@ void kiwi_stepper_step(kiwi_stepper *st, const double *u, double *y) {
   }
 }
 
+void kiwi_stepper_output(const kiwi_stepper *st, const double *u, double *y) {
+  const kiwi__plan *pl = &st->plan;
+  const double *x = st->x;
+  for (size_t k = 0; k < pl->copy_count; ++k) {
+    y[pl->copy_out[k]] = x[pl->copy_state[k]];
+  }
+  /* the output rows of R against w = [x; u], row by row: a read, so the
+   * scratch w of the step is not touched */
+  for (size_t r = pl->n; r < pl->rows; ++r) {
+    double sum = 0.0;
+    for (size_t c = 0; c < pl->dense_count; ++c) {
+      size_t at = pl->dense_col[c];
+      double w = at < pl->n ? x[at] : (u != NULL ? u[at - pl->n] : 0.0);
+      sum += pl->dense[c * pl->ld + r] * w;
+    }
+    y[pl->row_out[r - pl->n]] = sum;
+  }
+}
+
 void kiwi_stepper_run(kiwi_stepper *st, const double *u, double *y,
                       size_t steps) {
   for (size_t k = 0; k < steps; ++k) {

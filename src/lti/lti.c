@@ -267,6 +267,32 @@ const char *kiwi_lti_unit(const kiwi_lti *sys, kiwi_lti_signal kind,
                                               : NULL;
 }
 
+int kiwi_lti_index(const kiwi_lti *sys, kiwi_lti_signal kind,
+                   const char *name, size_t *index, kiwi_error *err) {
+  const char *who = "kiwi_lti_index";
+  static const char *const kinds[3] = {"state", "input", "output"};
+  if (sys == NULL || name == NULL || index == NULL) {
+    return kiwi__fail(err, KIWI_EARG, "%s: %s is NULL", who,
+                      sys == NULL ? "sys" : (name == NULL ? "name" : "index"));
+  }
+  if ((unsigned)kind > (unsigned)KIWI_LTI_OUTPUT) {
+    return kiwi__fail(err, KIWI_EARG, "%s: kind = %d is not a signal kind",
+                      who, (int)kind);
+  }
+  size_t count = kiwi__signal_count(sys, kind);
+  for (size_t k = 0; k < count; ++k) {
+    if (strcmp(kiwi__label(sys, kind, k, 0), name) == 0) {
+      *index = k;
+      return KIWI_OK;
+    }
+  }
+  char quoted[96];
+  return kiwi__fail(err, KIWI_EARG, "%s: no %s is named \"%s\" (of %zu)", who,
+                    kinds[kind], kiwi__quote(quoted, sizeof quoted, name,
+                                             strlen(name)),
+                    count);
+}
+
 /* 1 if every byte of text is allowed: printable ASCII, none of `banned`. */
 static int kiwi__clean(const char *text, const char *banned) {
   for (const char *c = text; *c != '\0'; ++c) {

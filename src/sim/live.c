@@ -33,7 +33,8 @@ struct kiwi_live {
   double t_now;     /* s */
   /* guarded by `shared` */
   double *u_pending; /* m */
-  int input_changed, reset_requested, paused;
+  double *x_pending; /* n: a state set by kiwi_live_set_state */
+  int input_changed, reset_requested, state_requested, paused;
   double t_published;
   double *x_published, *y_published; /* n, p */
 };
@@ -82,8 +83,10 @@ static int kiwi__live_open(kiwi_live *live, const kiwi_sim_options *sim,
   live->n = live->plant.n;
   live->m = live->plant.m;
   live->p = live->plant.p;
-  /* one block: u_active, u_good, u_pending, x_published, y_published */
-  live->u_active = calloc(3 * live->m + live->n + live->p + 1, sizeof(double));
+  /* one block: u_active, u_good, u_pending, x_published, y_published,
+   * x_pending */
+  live->u_active =
+      calloc(3 * live->m + 2 * live->n + live->p + 1, sizeof(double));
   if (live->u_active == NULL) {
     return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate the state", who);
   }
@@ -91,6 +94,7 @@ static int kiwi__live_open(kiwi_live *live, const kiwi_sim_options *sim,
   live->u_pending = live->u_good + live->m;
   live->x_published = live->u_pending + live->m;
   live->y_published = live->x_published + live->n;
+  live->x_pending = live->y_published + live->p;
   if (live->n == 0) { /* a static gain: time passes, nothing integrates */
     return KIWI_OK;
   }
@@ -207,13 +211,13 @@ int kiwi_live_set_input(kiwi_live *live, const double *u, size_t m,
   return KIWI_OK;
 }
 
-/* Publishes the integrator's state; `advancing` held. A reset asked for
- * meanwhile has published the rest state already: keep it. */
+/* Publishes the integrator's state; `advancing` held. A reset or a state
+ * set meanwhile has published its state already: keep it. */
 static void kiwi__live_publish(kiwi_live *live) {
   const double *x =
       live->n > 0 ? N_VGetArrayPointer(live->cvode.state) : live->x_published;
   pthread_mutex_lock(&live->shared);
-  if (live->reset_requested) {
+  if (live->reset_requested || live->state_requested) {
     pthread_mutex_unlock(&live->shared);
     return;
   }
@@ -243,6 +247,11 @@ int kiwi_live_advance(kiwi_live *live, double dt, kiwi_error *err) {
     live->t_now = 0.0;
     memset(x, 0, live->n * sizeof(double));
     live->reset_requested = 0;
+    restart = 1;
+  }
+  if (live->state_requested) {
+    memcpy(x, live->x_pending, live->n * sizeof(double));
+    live->state_requested = 0;
     restart = 1;
   }
   if (live->input_changed) {
@@ -354,12 +363,43 @@ int kiwi_live_paused(kiwi_live *live) {
   return paused;
 }
 
+int kiwi_live_set_state(kiwi_live *live, const double *x, size_t n,
+                        kiwi_error *err) {
+  const char *who = "kiwi_live_set_state";
+  if (live == NULL || (x == NULL && n > 0)) {
+    return kiwi__fail(err, KIWI_EARG, "%s: %s is NULL", who,
+                      live == NULL ? "live" : "x");
+  }
+  if (n != live->n) {
+    return kiwi__fail(err, KIWI_ECOUNT, "%s: %zu values for %zu states", who,
+                      n, live->n);
+  }
+  for (size_t i = 0; i < n; ++i) {
+    if (!isfinite(x[i])) {
+      return kiwi__fail(err, KIWI_EARG, "%s: x[%zu] is not finite", who, i);
+    }
+  }
+  pthread_mutex_lock(&live->shared);
+  if (n > 0) {
+    memcpy(live->x_pending, x, n * sizeof(double));
+    live->state_requested = 1;
+    /* readers see the new state at once, with the outputs it gives under
+     * the input that will be integrated from it */
+    memcpy(live->x_published, x, n * sizeof(double));
+    live->plant.output(live->plant.model, x, live->u_pending,
+                       live->y_published);
+  }
+  pthread_mutex_unlock(&live->shared);
+  return KIWI_OK;
+}
+
 void kiwi_live_reset(kiwi_live *live) {
   if (live == NULL) {
     return;
   }
   pthread_mutex_lock(&live->shared);
   live->reset_requested = 1;
+  live->state_requested = 0;
   memset(live->u_pending, 0, live->m * sizeof(double));
   live->input_changed = 1;
   /* at rest at once for readers: x = 0, u = 0 give y = 0 */
