@@ -105,6 +105,7 @@ set(KIWI_SOURCES
   src/analysis/channel.c
   src/analysis/dc_gain.c
   src/analysis/frequency.c
+  src/analysis/frequency_range.c
   src/analysis/options.c
   src/analysis/poles.c
   src/analysis/structure.c
@@ -121,6 +122,7 @@ set(KIWI_SOURCES
   src/sim/extended.c
   src/sim/fleet.c
   src/sim/live.c
+  src/sim/plant_cvode.c
   src/sim/responses.c
   src/sim/simulate.c
   src/sim/time_grid.c)

@@ -173,8 +173,40 @@ static void bode_of_zero_response(void **state) {
   assert_close(phase[0], 180.0, 0); /* the first point is in (-180, 180] */
 }
 
+/* The automatic range: a decade either side of the roots' natural
+ * frequencies, capped at pi / T for a discrete system. */
+static void automatic_range(void **state) {
+  (void)state;
+  const double a[1] = {-5.0}, b[1] = {5.0}, c[1] = {1.0}, d[1] = {2.0};
+  kiwi_lti *lag = NULL, *gain = NULL, *sampled = NULL;
+  assert_int_equal(kiwi_lti_create(&lag, 1, 1, 1, 0.0, a, b, c, NULL, NULL),
+                   KIWI_OK);
+  double lo = 0, hi = 0;
+  assert_int_equal(kiwi_lti_frequency_range(lag, &lo, &hi, NULL), KIWI_OK);
+  assert_close(lo, 0.1, 1e-15);
+  assert_close(hi, 100.0, 1e-13);
+  assert_int_equal(kiwi_lti_c2d(&sampled, lag, 0.1, NULL, NULL), KIWI_OK);
+  assert_int_equal(kiwi_lti_frequency_range(sampled, &lo, &hi, NULL),
+                   KIWI_OK);
+  assert_close(hi, M_PI / 0.1, 1e-13); /* the Nyquist frequency */
+  assert_close(lo, M_PI / 100.0, 1e-13);
+  assert_int_equal(kiwi_lti_create(&gain, 0, 1, 1, 0.0, NULL, NULL, NULL, d,
+                                   NULL),
+                   KIWI_OK);
+  assert_int_equal(kiwi_lti_frequency_range(gain, &lo, &hi, NULL), KIWI_OK);
+  assert_close(lo, 0.1, 1e-15);
+  assert_close(hi, 10.0, 1e-14);
+  kiwi_error err = KIWI_ERROR_INIT;
+  assert_int_equal(kiwi_lti_frequency_range(gain, NULL, &hi, &err), KIWI_EARG);
+  assert_message_has(err.message, "kiwi_lti_frequency_range: w_min is NULL");
+  kiwi_lti_free(gain);
+  kiwi_lti_free(sampled);
+  kiwi_lti_free(lag);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
+      cmocka_unit_test(automatic_range),
       cmocka_unit_test(kiwi_matches_octave),
       cmocka_unit_test(small_systems_match_octave),
       cmocka_unit_test(bode_closed_form),

@@ -33,6 +33,16 @@ KIWI_EXPORT int kiwi_grid_logspace(double *w, size_t count, double w_min,
                               double w_max, kiwi_error *err);
 
 /*
+ * The frequency range Bode and Nyquist plots use when none is given
+ * (rad/s): from the decade below the slowest pole or zero to the decade
+ * above the fastest (natural frequencies |s|, or |ln z| / ts for a
+ * discrete system), 0.1 to 10 rad/s when there are none; for a discrete
+ * system at most the Nyquist frequency pi / ts, and at least three decades.
+ */
+KIWI_EXPORT int kiwi_lti_frequency_range(const kiwi_lti *sys, double *w_min,
+                                         double *w_max, kiwi_error *err);
+
+/*
  * The complex response at `count` frequencies w (finite, >= 0, rad/s): real
  * parts into re, imaginary parts into im, each of capacity >= p m count
  * doubles (re and im NULL with capacity 0: returns p m count, a size

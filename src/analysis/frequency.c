@@ -19,11 +19,11 @@
 #include "analysis/analysis_common.h"
 #include "numeric/dense.h"
 #include "base/buffer.h"
+#include "base/constants.h"
 #include "base/error.h"
 #include "kiwi/frequency.h"
 #include "numeric/slicot.h"
 
-#define KIWI__PI 3.14159265358979323846
 
 int kiwi_grid_logspace(double *w, size_t count, double w_min, double w_max,
                   kiwi_error *err) {

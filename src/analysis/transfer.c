@@ -67,10 +67,7 @@ int kiwi_transfer_create(kiwi_transfer **out, const kiwi_lti *sys,
                          const kiwi_analysis_options *options,
                          kiwi_error *err) {
   const char *who = "kiwi_transfer_create";
-  if (out == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "%s: out is NULL", who);
-  }
-  *out = NULL;
+  KIWI__BEGIN_CREATE(out, who, err);
   if (kiwi__need_system(sys, who, err) != KIWI_OK) {
     return KIWI_EARG;
   }

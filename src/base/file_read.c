@@ -52,3 +52,20 @@ int kiwi__read_file(const char *path, size_t limit, const char *what,
   *length = got;
   return KIWI_OK;
 }
+
+int kiwi__load_file(void *out, const char *path, size_t limit,
+                    const char *what, kiwi__parse_fn parse, const char *who,
+                    kiwi_error *err) {
+  if (out == NULL || path == NULL) {
+    return kiwi__fail(err, KIWI_EARG, "%s: %s is NULL", who,
+                      out == NULL ? "out" : "path");
+  }
+  char *text = NULL;
+  size_t length = 0;
+  int status = kiwi__read_file(path, limit, what, &text, &length, err);
+  if (status == KIWI_OK) {
+    status = parse(out, text, length, path, err);
+  }
+  free(text);
+  return status;
+}

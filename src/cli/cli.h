@@ -107,6 +107,8 @@ int kiwi_cli_parse(const kiwi_cli_command *command, int argc, char **argv,
 
 /* A finite number that fills the whole of text into *value: 0, or -1. */
 int kiwi_cli_number(const char *text, double *value);
+/* The same for the `length` bytes at text (a field of a list). */
+int kiwi_cli_decimal(const char *text, size_t length, double *value);
 
 #if defined(__GNUC__)
 #define KIWI_CLI_PRINTF(fmt, args) __attribute__((format(printf, fmt, args)))
@@ -241,6 +243,12 @@ char *kiwi_cli_text_complex(char *dst, size_t capacity, double re, double im);
 int kiwi_cli_print_system(const kiwi_lti *sys, kiwi_cli_format format,
                           const char *source, const char *method,
                           kiwi_error *err);
+
+/* The text table of a row-major matrix: a header of the column signals'
+ * names, then a row per row signal (%12.5g; 0 as "0", infinities "inf"). */
+void kiwi_cli_matrix_table(FILE *out, const double *data, size_t rows,
+                           size_t cols, const kiwi_lti *sys,
+                           kiwi_lti_signal row_kind, kiwi_lti_signal col_kind);
 
 /* A row-major matrix in each format; rows/cols label it in text and CSV. */
 void kiwi_cli_print_matrix(FILE *out, kiwi_cli_format format, char label,

@@ -106,16 +106,10 @@ static void kiwi_cli_analyze_json(const kiwi_lti *sys,
     }
     fputs("],\n", out);
   }
-  fputs("  \"dc_gain\": [", out);
-  for (size_t i = 0; i < p; ++i) {
-    fputs(i == 0 ? "\n    [" : ",\n    [", out);
-    for (size_t j = 0; j < m; ++j) {
-      fputs(j == 0 ? "" : ", ", out);
-      kiwi_cli_json_number(out, a->dc_gain[i * m + j]);
-    }
-    fputc(']', out);
-  }
-  fputs("\n  ]\n}\n", out);
+  fputs("  \"dc_gain\": ", out);
+  kiwi_cli_print_matrix(out, KIWI_FORMAT_JSON, 'G', a->dc_gain, p, m, sys,
+                        KIWI_LTI_OUTPUT, KIWI_LTI_INPUT);
+  fputs("\n}\n", out);
 }
 
 static void kiwi_cli_analyze_text(const kiwi_lti *sys, const char *source,
@@ -161,19 +155,9 @@ static void kiwi_cli_analyze_text(const kiwi_lti *sys, const char *source,
                                                  a->zeros[2 * k + 1]));
   }
   fprintf(out, "Normal rank of the transfer matrix: %zu\n", a->normal_rank);
-  fprintf(out, "\nDC gain%s\n%-9s", a->infinite ? " (inf: an integrator)" : "",
-          "");
-  for (size_t j = 0; j < m; ++j) {
-    fprintf(out, " %12.12s", kiwi_lti_name(sys, KIWI_LTI_INPUT, j));
-  }
-  fputc('\n', out);
-  for (size_t i = 0; i < p; ++i) {
-    fprintf(out, "%-9.9s", kiwi_lti_name(sys, KIWI_LTI_OUTPUT, i));
-    for (size_t j = 0; j < m; ++j) {
-      fprintf(out, " %12.5g", a->dc_gain[i * m + j]);
-    }
-    fputc('\n', out);
-  }
+  fprintf(out, "\nDC gain%s\n", a->infinite ? " (inf: an integrator)" : "");
+  kiwi_cli_matrix_table(out, a->dc_gain, p, m, sys, KIWI_LTI_OUTPUT,
+                        KIWI_LTI_INPUT);
 }
 
 static int kiwi_cli_analyze_run(const kiwi_cli_options *options) {

@@ -54,9 +54,9 @@ static double *kiwi_cli_w_list(const char *list, size_t *count) {
   }
   const char *at = list;
   for (size_t k = 0; k < n; ++k) {
-    char *end = NULL;
-    w[k] = strtod(at, &end);
-    if (end == at || (*end != ',' && *end != '\0') || !isfinite(w[k]) ||
+    size_t length = strcspn(at, ",");
+    const char *end = at + length;
+    if (kiwi_cli_decimal(at, length, &w[k]) != 0 || !isfinite(w[k]) ||
         w[k] < 0.0) {
       fprintf(stderr,
               "kiwi: --w: entry %zu is not a frequency >= 0 in rad/s: '%.*s'\n",
@@ -68,44 +68,6 @@ static double *kiwi_cli_w_list(const char *list, size_t *count) {
   }
   *count = n;
   return w;
-}
-
-/* Two decades around the magnitudes of the poles and zeros. */
-static int kiwi_cli_auto_range(const kiwi_lti *sys, double *w_min,
-                               double *w_max, kiwi_error *err) {
-  size_t n = kiwi_lti_state_count(sys);
-  double *roots = malloc(4 * n * sizeof(double));
-  if (roots == NULL) {
-    err->status = KIWI_ENOMEM;
-    snprintf(err->message, sizeof err->message, "out of memory");
-    return KIWI_ENOMEM;
-  }
-  size_t zero_count = 0;
-  int status = kiwi_lti_poles(sys, roots, n, err);
-  if (status == KIWI_OK) {
-    status = kiwi_lti_zeros(sys, NULL, roots + 2 * n, n, &zero_count, NULL, err);
-  }
-  double ts = kiwi_lti_ts(sys), low = (double)INFINITY, high = 0.0;
-  for (size_t k = 0; status == KIWI_OK && k < n + zero_count; ++k) {
-    double re = roots[2 * k], im = roots[2 * k + 1];
-    double magnitude = ts > 0.0 ? hypot(log(hypot(re, im)), atan2(im, re)) / ts
-                                : hypot(re, im);
-    if (isfinite(magnitude) && magnitude > 1e-12) {
-      low = fmin(low, magnitude);
-      high = fmax(high, magnitude);
-    }
-  }
-  free(roots);
-  if (!(high > 0.0)) {
-    low = high = 1.0;
-  }
-  *w_min = pow(10.0, floor(log10(low)) - 1.0);
-  *w_max = pow(10.0, ceil(log10(high)) + 1.0);
-  if (ts > 0.0) {
-    *w_max = fmin(*w_max, 3.14159265358979323846 / ts);
-    *w_min = fmin(*w_min, *w_max / 1000.0);
-  }
-  return status;
 }
 
 int kiwi_cli_respond(const kiwi_lti *sys,
@@ -122,7 +84,7 @@ int kiwi_cli_respond(const kiwi_lti *sys,
     double w_min = options->w_min, w_max = options->w_max;
     int status = KIWI_OK;
     if (!options->has_range) {
-      status = kiwi_cli_auto_range(sys, &w_min, &w_max, err);
+      status = kiwi_lti_frequency_range(sys, &w_min, &w_max, err);
     }
     r->count = options->has_points ? options->points : KIWI_CLI_DEFAULT_POINTS;
     r->w = status == KIWI_OK ? malloc(r->count * sizeof(double)) : NULL;

@@ -12,3 +12,7 @@
 int kiwi_cli_number(const char *text, double *value) {
   return kiwi__parse_decimal(text, strlen(text), value);
 }
+
+int kiwi_cli_decimal(const char *text, size_t length, double *value) {
+  return kiwi__parse_decimal(text, length, value);
+}

@@ -27,7 +27,8 @@ static void kiwi_cli_matrix_json(FILE *out, const double *data, size_t rows,
   for (size_t i = 0; i < rows; ++i) {
     fputs(i == 0 ? "\n    [" : ",\n    [", out);
     for (size_t j = 0; j < cols; ++j) {
-      fprintf(out, "%s%.17g", j == 0 ? "" : ", ", data[i * cols + j]);
+      fputs(j == 0 ? "" : ", ", out);
+      kiwi_cli_json_number(out, data[i * cols + j]);
     }
     fputc(']', out);
   }
@@ -47,11 +48,11 @@ static void kiwi_cli_matrix_csv(FILE *out, char label, const double *data,
   }
 }
 
-static void kiwi_cli_matrix_text(FILE *out, char label, const double *data,
-                                 size_t rows, size_t cols, const kiwi_lti *sys,
-                                 kiwi_lti_signal row_kind,
-                                 kiwi_lti_signal col_kind) {
-  fprintf(out, "%c (%zu x %zu):\n%-9s", label, rows, cols, "");
+void kiwi_cli_matrix_table(FILE *out, const double *data, size_t rows,
+                           size_t cols, const kiwi_lti *sys,
+                           kiwi_lti_signal row_kind,
+                           kiwi_lti_signal col_kind) {
+  fprintf(out, "%-9s", "");
   for (size_t j = 0; j < cols; ++j) {
     fprintf(out, " %12.12s", kiwi_lti_name(sys, col_kind, j));
   }
@@ -68,6 +69,14 @@ static void kiwi_cli_matrix_text(FILE *out, char label, const double *data,
     }
     fputc('\n', out);
   }
+}
+
+static void kiwi_cli_matrix_text(FILE *out, char label, const double *data,
+                                 size_t rows, size_t cols, const kiwi_lti *sys,
+                                 kiwi_lti_signal row_kind,
+                                 kiwi_lti_signal col_kind) {
+  fprintf(out, "%c (%zu x %zu):\n", label, rows, cols);
+  kiwi_cli_matrix_table(out, data, rows, cols, sys, row_kind, col_kind);
   fputc('\n', out);
 }
 

@@ -23,10 +23,7 @@ struct kiwi_stepper {
 int kiwi_stepper_create(kiwi_stepper **out, const kiwi_lti *sys,
                         kiwi_error *err) {
   const char *who = "kiwi_stepper_create";
-  if (out == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "%s: out is NULL", who);
-  }
-  *out = NULL;
+  KIWI__BEGIN_CREATE(out, who, err);
   kiwi_stepper *st = calloc(1, sizeof *st);
   if (st == NULL) {
     return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate a stepper", who);
@@ -255,10 +252,7 @@ struct kiwi_batch {
 int kiwi_batch_create(kiwi_batch **out, const kiwi_lti *sys, size_t copies,
                       kiwi_error *err) {
   const char *who = "kiwi_batch_create";
-  if (out == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "%s: out is NULL", who);
-  }
-  *out = NULL;
+  KIWI__BEGIN_CREATE(out, who, err);
   if (copies == 0 || copies > ((size_t)1 << 30)) {
     return kiwi__fail(err, KIWI_EARG, "%s: copies = %zu: need 1 to 2^30", who,
                       copies);

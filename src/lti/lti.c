@@ -117,10 +117,7 @@ int kiwi_lti_create(kiwi_lti **out, size_t n, size_t m, size_t p, double ts,
                     const double *A, const double *B, const double *C,
                     const double *D, kiwi_error *err) {
   const char *who = "kiwi_lti_create";
-  if (out == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "%s: out is NULL", who);
-  }
-  *out = NULL;
+  KIWI__BEGIN_CREATE(out, who, err);
   const size_t dims[3] = {n, m, p};
   const char *dim_names[3] = {"n (states)", "m (inputs)", "p (outputs)"};
   for (int k = 0; k < 3; ++k) {
@@ -174,13 +171,8 @@ int kiwi_lti_create(kiwi_lti **out, size_t n, size_t m, size_t p, double ts,
 }
 
 int kiwi_lti_copy(kiwi_lti **out, const kiwi_lti *src, kiwi_error *err) {
-  if (out == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "kiwi_lti_copy: out is NULL");
-  }
-  *out = NULL;
-  if (src == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "kiwi_lti_copy: src is NULL");
-  }
+  KIWI__BEGIN_CREATE(out, "kiwi_lti_copy", err);
+  KIWI__REQUIRE(src, "kiwi_lti_copy", err);
   kiwi_lti *sys = NULL;
   int status = kiwi__lti_alloc(&sys, src->n, src->m, src->p, src->ts,
                                "kiwi_lti_copy", err);
@@ -229,9 +221,7 @@ const double *kiwi_lti_data(const kiwi_lti *sys, kiwi_lti_matrix which) {
 int kiwi_lti_get(const kiwi_lti *sys, kiwi_lti_matrix which, double *dst,
                  size_t capacity, kiwi_error *err) {
   const char *who = "kiwi_lti_get";
-  if (sys == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "%s: sys is NULL", who);
-  }
+  KIWI__REQUIRE(sys, who, err);
   if (!kiwi__valid_matrix(which)) {
     return kiwi__fail(err, KIWI_EARG, "%s: which = %d is not a matrix", who,
                       (int)which);

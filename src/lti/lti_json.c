@@ -280,10 +280,7 @@ static int kiwi__lti_from_tree(kiwi_lti **out, const kiwi__json *root,
 
 int kiwi_lti_read_json(kiwi_lti **out, const char *text, size_t length,
                        const char *source, kiwi_error *err) {
-  if (out == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "kiwi_lti_read_json: out is NULL");
-  }
-  *out = NULL;
+  KIWI__BEGIN_CREATE(out, "kiwi_lti_read_json", err);
   if (text == NULL && length > 0) {
     return kiwi__fail(err, KIWI_EARG, "kiwi_lti_read_json: text is NULL");
   }
@@ -300,21 +297,15 @@ int kiwi_lti_read_json(kiwi_lti **out, const char *text, size_t length,
   return status;
 }
 
+static int kiwi__lti_read_into(void *out, const char *text, size_t length,
+                               const char *source, kiwi_error *err) {
+  return kiwi_lti_read_json((kiwi_lti **)out, text, length, source, err);
+}
+
 int kiwi_lti_load_json(kiwi_lti **out, const char *path, kiwi_error *err) {
-  if (out == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "kiwi_lti_load_json: out is NULL");
+  if (out != NULL) {
+    *out = NULL;
   }
-  *out = NULL;
-  if (path == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "kiwi_lti_load_json: path is NULL");
-  }
-  char *text = NULL;
-  size_t length = 0;
-  int status = kiwi__read_file(path, KIWI_LTI_MAX_JSON_SIZE, "system file",
-                               &text, &length, err);
-  if (status == KIWI_OK) {
-    status = kiwi_lti_read_json(out, text, length, path, err);
-  }
-  free(text);
-  return status;
+  return kiwi__load_file(out, path, KIWI_LTI_MAX_JSON_SIZE, "system file",
+                         kiwi__lti_read_into, "kiwi_lti_load_json", err);
 }

@@ -153,13 +153,8 @@ static int kiwi__check_finite(const double *matrix, size_t rows, size_t cols,
 
 int kiwi_model_create(kiwi_lti **out, const kiwi_params *params,
                       kiwi_error *err) {
-  if (out == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "kiwi_model_create: out is NULL");
-  }
-  *out = NULL;
-  if (params == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "kiwi_model_create: params is NULL");
-  }
+  KIWI__BEGIN_CREATE(out, "kiwi_model_create", err);
+  KIWI__REQUIRE(params, "kiwi_model_create", err);
   double A56[18], T4[9];
   int status = kiwi__mechanics(params, A56, err);
   if (status == KIWI_OK) {

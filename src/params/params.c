@@ -18,9 +18,7 @@ static int kiwi__params_alloc(kiwi_params **out, const char *who,
 }
 
 int kiwi_params_create_ethon(kiwi_params **out, kiwi_error *err) {
-  if (out == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "kiwi_params_create_ethon: out is NULL");
-  }
+  KIWI__REQUIRE(out, "kiwi_params_create_ethon", err);
   int status = kiwi__params_alloc(out, "kiwi_params_create_ethon", err);
   if (status == KIWI_OK) {
     for (int i = 0; i < KIWI__P_COUNT; ++i) {
@@ -32,13 +30,8 @@ int kiwi_params_create_ethon(kiwi_params **out, kiwi_error *err) {
 
 int kiwi_params_copy(kiwi_params **out, const kiwi_params *src,
                      kiwi_error *err) {
-  if (out == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "kiwi_params_copy: out is NULL");
-  }
-  *out = NULL;
-  if (src == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "kiwi_params_copy: src is NULL");
-  }
+  KIWI__BEGIN_CREATE(out, "kiwi_params_copy", err);
+  KIWI__REQUIRE(src, "kiwi_params_copy", err);
   int status = kiwi__params_alloc(out, "kiwi_params_copy", err);
   if (status == KIWI_OK) {
     **out = *src;
@@ -51,12 +44,8 @@ void kiwi_params_free(kiwi_params *params) { free(params); }
 /* Index of `name` for the API functions, or a failure recorded in err. */
 static int kiwi__params_lookup(const void *params, const char *name,
                                const char *who, kiwi_error *err) {
-  if (params == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "%s: params is NULL", who);
-  }
-  if (name == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "%s: name is NULL", who);
-  }
+  KIWI__REQUIRE(params, who, err);
+  KIWI__REQUIRE(name, who, err);
   int index = kiwi__param_find(name, strlen(name));
   if (index < 0) {
     char quoted[80];
@@ -72,9 +61,7 @@ int kiwi_params_get(const kiwi_params *params, const char *name, double *value,
   if (index < 0) {
     return index;
   }
-  if (value == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "kiwi_params_get: value is NULL");
-  }
+  KIWI__REQUIRE(value, "kiwi_params_get", err);
   *value = params->value[index];
   return KIWI_OK;
 }

@@ -222,10 +222,7 @@ static int kiwi__check_complete(const kiwi__reader *r) {
 
 int kiwi_params_parse(kiwi_params **out, const char *text, size_t length,
                       const char *source, kiwi_error *err) {
-  if (out == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "kiwi_params_parse: out is NULL");
-  }
-  *out = NULL;
+  KIWI__BEGIN_CREATE(out, "kiwi_params_parse", err);
   if (text == NULL && length > 0) {
     return kiwi__fail(err, KIWI_EARG, "kiwi_params_parse: text is NULL");
   }

@@ -6,9 +6,9 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "base/constants.h"
 #include "params/params_internal.h"
 
-#define KIWI__PI 3.14159265358979323846
 /* Conversions to SI. */
 #define KIWI__DEG (KIWI__PI / 180.0)           /* rad per deg */
 #define KIWI__RPM (60.0 / (2.0 * KIWI__PI))    /* (V*s/rad) per (V/rpm) */

@@ -11,12 +11,12 @@
 
 #include "numeric/dense.h"
 #include "sampling/sampling_internal.h"
+#include "base/constants.h"
 #include "base/error.h"
 #include "numeric/expm.h"
 #include "kiwi/sampling.h"
 #include "lti/lti_internal.h"
 
-#define KIWI__PI 3.14159265358979323846
 
 static const char *const kiwi__method_names[8] = {
     "zoh", "foh", "tustin", "prewarp", "matched", "impulse", "euler",
@@ -28,9 +28,7 @@ const char *kiwi_c2d_method_name(kiwi_c2d_method method) {
 
 int kiwi_c2d_method_parse(const char *name, kiwi_c2d_method *method,
                           kiwi_error *err) {
-  if (method == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "kiwi_c2d_method_parse: method is NULL");
-  }
+  KIWI__REQUIRE(method, "kiwi_c2d_method_parse", err);
   for (int k = 0; name != NULL && k < 8; ++k) {
     if (strcmp(name, kiwi__method_names[k]) == 0) {
       *method = (kiwi_c2d_method)k;
@@ -192,9 +190,7 @@ int kiwi__check_c2d_options(const kiwi_c2d_options *opt, double ts,
 static int kiwi__check_c2d(const kiwi_lti *sys, double ts,
                            const kiwi_c2d_options *opt, const char *who,
                            kiwi_error *err) {
-  if (sys == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "%s: sys is NULL", who);
-  }
+  KIWI__REQUIRE(sys, who, err);
   if (kiwi_lti_ts(sys) != 0.0) {
     return kiwi__fail(err, KIWI_EARG,
                       "%s: the system is already discrete (ts = %g s)", who,
@@ -212,10 +208,7 @@ static int kiwi__check_c2d(const kiwi_lti *sys, double ts,
 int kiwi_lti_c2d(kiwi_lti **out, const kiwi_lti *sys, double ts,
              const kiwi_c2d_options *options, kiwi_error *err) {
   const char *who = "kiwi_lti_c2d";
-  if (out == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "%s: out is NULL", who);
-  }
-  *out = NULL;
+  KIWI__BEGIN_CREATE(out, who, err);
   kiwi_c2d_options defaults = KIWI_C2D_OPTIONS_INIT;
   const kiwi_c2d_options *opt = options != NULL ? options : &defaults;
   int status = kiwi__check_c2d(sys, ts, opt, who, err);

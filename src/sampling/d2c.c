@@ -137,13 +137,8 @@ static int kiwi__d2c_tustin(kiwi_lti **out, const kiwi_lti *sys, double half,
 int kiwi_lti_d2c(kiwi_lti **out, const kiwi_lti *sys,
              const kiwi_c2d_options *options, kiwi_error *err) {
   const char *who = "kiwi_lti_d2c";
-  if (out == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "%s: out is NULL", who);
-  }
-  *out = NULL;
-  if (sys == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "%s: sys is NULL", who);
-  }
+  KIWI__BEGIN_CREATE(out, who, err);
+  KIWI__REQUIRE(sys, who, err);
   double ts = kiwi_lti_ts(sys);
   if (ts <= 0.0) {
     return kiwi__fail(err, KIWI_EARG, "%s: the system is continuous already",

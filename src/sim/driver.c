@@ -26,6 +26,7 @@ typedef struct kiwi__sim {
   int callback_status;           /* the last callback failure, or 0 */
   double callback_time;
   kiwi__cvode cvode;
+  kiwi__plant_binding binding; /* CVODE's user data */
 } kiwi__sim;
 
 /* The table row k with times[k] <= t < times[k + 1] (0 before the first
@@ -91,30 +92,11 @@ static int kiwi__input(kiwi__sim *s, double t, int piece, double *u) {
   return -1;
 }
 
-static int kiwi__rhs(sunrealtype t, N_Vector x, N_Vector dx, void *data) {
-  kiwi__sim *s = data;
-  int status = kiwi__input(s, t, 1, s->u);
-  if (status != 0) {
-    return status > 0 ? 1 : -1;
-  }
-  s->plant->rhs(s->plant->model, N_VGetArrayPointer(x), s->u,
-                N_VGetArrayPointer(dx));
-  return 0;
-}
-
-static int kiwi__jacobian(sunrealtype t, N_Vector x, N_Vector fx, SUNMatrix J,
-                          void *data, N_Vector t1, N_Vector t2, N_Vector t3) {
-  (void)t, (void)fx, (void)t1, (void)t2, (void)t3;
-  kiwi__sim *s = data;
-  if (s->plant->nnz > 0) {
-    s->plant->sparse_jacobian(s->plant->model, N_VGetArrayPointer(x),
-                              SM_INDEXPTRS_S(J), SM_INDEXVALS_S(J),
-                              SM_DATA_S(J));
-  } else {
-    s->plant->jacobian(s->plant->model, N_VGetArrayPointer(x), SM_DATA_D(J),
-                       (size_t)SM_ROWS_D(J));
-  }
-  return 0;
+/* The binding's input: u on the current piece, a callback's failure as
+ * CVODE's recoverable (> 0) or fatal (< 0) rhs status. */
+static int kiwi__piece_input(void *context, double t, double *u) {
+  int status = kiwi__input(context, t, 1, u);
+  return status == 0 ? 0 : (status > 0 ? 1 : -1);
 }
 
 int kiwi__check_sim_options(const kiwi_sim_options *opt, const char *who,
@@ -347,8 +329,11 @@ int kiwi__simulate_plant(const kiwi__plant *plant, const double *x0,
     return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate %zu inputs", who,
                       m);
   }
-  status = kiwi__cvode_open(&s.cvode, n, plant->nnz, kiwi__rhs, kiwi__jacobian, &s, opt,
-                            t[0], x0, who, err);
+  kiwi__plant_binding binding = {plant, s.u, kiwi__piece_input, &s};
+  s.binding = binding;
+  status = kiwi__cvode_open(&s.cvode, n, plant->nnz, kiwi__plant_rhs,
+                            kiwi__plant_jacobian, &s.binding, opt, t[0], x0,
+                            who, err);
   void *cvode = s.cvode.mem;
   N_Vector state = s.cvode.state;
   double *xv = state != NULL ? N_VGetArrayPointer(state) : NULL;

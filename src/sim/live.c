@@ -26,6 +26,7 @@ struct kiwi_live {
   kiwi_lti *sys;   /* the copy an LTI plant points to, or NULL */
   void *storage;   /* an extended plant's model, or NULL */
   kiwi__cvode cvode;
+  kiwi__plant_binding binding; /* CVODE's user data: u_active as it stands */
   size_t n, m, p;
   /* guarded by `advancing` */
   double *u_active; /* m, V */
@@ -38,25 +39,6 @@ struct kiwi_live {
   double t_published;
   double *x_published, *y_published; /* n, p */
 };
-
-static int kiwi__live_rhs(sunrealtype t, N_Vector x, N_Vector dx,
-                          void *data) {
-  (void)t;
-  kiwi_live *live = data;
-  live->plant.rhs(live->plant.model, N_VGetArrayPointer(x), live->u_active,
-                  N_VGetArrayPointer(dx));
-  return 0;
-}
-
-static int kiwi__live_jacobian(sunrealtype t, N_Vector x, N_Vector fx,
-                               SUNMatrix J, void *data, N_Vector t1,
-                               N_Vector t2, N_Vector t3) {
-  (void)t, (void)fx, (void)t1, (void)t2, (void)t3;
-  kiwi_live *live = data;
-  live->plant.jacobian(live->plant.model, N_VGetArrayPointer(x), SM_DATA_D(J),
-                       (size_t)SM_ROWS_D(J));
-  return 0;
-}
 
 void kiwi_live_free(kiwi_live *live) {
   if (live == NULL) {
@@ -98,8 +80,11 @@ static int kiwi__live_open(kiwi_live *live, const kiwi_sim_options *sim,
   if (live->n == 0) { /* a static gain: time passes, nothing integrates */
     return KIWI_OK;
   }
-  return kiwi__cvode_open(&live->cvode, live->n, 0, kiwi__live_rhs,
-                          kiwi__live_jacobian, live, opt, 0.0, NULL, who, err);
+  kiwi__plant_binding binding = {&live->plant, live->u_active, NULL, NULL};
+  live->binding = binding;
+  return kiwi__cvode_open(&live->cvode, live->n, 0, kiwi__plant_rhs,
+                          kiwi__plant_jacobian, &live->binding, opt, 0.0, NULL,
+                          who, err);
 }
 
 /* A zeroed object with its locks; *out is the caller's, already checked. */
@@ -124,13 +109,8 @@ static int kiwi__live_new(kiwi_live **out, const char *who, kiwi_error *err) {
 int kiwi_live_create(kiwi_live **out, const kiwi_lti *sys,
                      const kiwi_sim_options *sim, kiwi_error *err) {
   const char *who = "kiwi_live_create";
-  if (out == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "%s: out is NULL", who);
-  }
-  *out = NULL;
-  if (sys == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "%s: sys is NULL", who);
-  }
+  KIWI__BEGIN_CREATE(out, who, err);
+  KIWI__REQUIRE(sys, who, err);
   if (kiwi_lti_ts(sys) != 0.0) {
     return kiwi__fail(err, KIWI_EARG,
                       "%s: the system is discrete: use kiwi_stepper", who);
@@ -156,10 +136,7 @@ int kiwi_live_create_extended(kiwi_live **out, const kiwi_params *params,
                               const kiwi_extended_options *ext,
                               const kiwi_sim_options *sim, kiwi_error *err) {
   const char *who = "kiwi_live_create_extended";
-  if (out == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "%s: out is NULL", who);
-  }
-  *out = NULL;
+  KIWI__BEGIN_CREATE(out, who, err);
   kiwi_live *live = NULL;
   int status = kiwi__live_new(&live, who, err);
   if (status == KIWI_OK) {
@@ -231,9 +208,7 @@ static void kiwi__live_publish(kiwi_live *live) {
 
 int kiwi_live_advance(kiwi_live *live, double dt, kiwi_error *err) {
   const char *who = "kiwi_live_advance";
-  if (live == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "%s: live is NULL", who);
-  }
+  KIWI__REQUIRE(live, who, err);
   if (!(dt >= 0.0) || !isfinite(dt)) {
     return kiwi__fail(err, KIWI_EARG, "%s: dt = %g s: need a finite dt >= 0",
                       who, dt);
@@ -317,9 +292,7 @@ int kiwi_live_advance(kiwi_live *live, double dt, kiwi_error *err) {
 int kiwi_live_read(kiwi_live *live, double *t, double *x, size_t x_capacity,
                    double *y, size_t y_capacity, kiwi_error *err) {
   const char *who = "kiwi_live_read";
-  if (live == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "%s: live is NULL", who);
-  }
+  KIWI__REQUIRE(live, who, err);
   if ((x != NULL && x_capacity < live->n) ||
       (y != NULL && y_capacity < live->p)) {
     return kiwi__fail(err, KIWI_ESIZE,

@@ -10,6 +10,8 @@
 
 #include <stddef.h>
 
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_matrix.h>
 #include <sundials/sundials_types.h>
 
 #include "kiwi/simulate.h"
@@ -32,6 +34,24 @@ typedef struct kiwi__plant {
                           sunindextype *rows, sunindextype *columns,
                           double *values);
 } kiwi__plant;
+
+/*
+ * The one pair of CVODE callbacks for every plant (sim/plant_cvode.c):
+ * user_data is a kiwi__plant_binding, whose `input` (NULL: u as it
+ * stands) fills u at time t before the rhs reads it. The driver binds its
+ * input schedule, the live simulation its active input.
+ */
+typedef struct kiwi__plant_binding {
+  const kiwi__plant *plant;
+  double *u; /* m values, what the rhs uses */
+  /* u(t) into u: 0, or a CVODE rhs status (> 0 recoverable, < 0 fatal) */
+  int (*input)(void *context, double t, double *u);
+  void *context;
+} kiwi__plant_binding;
+
+int kiwi__plant_rhs(sunrealtype t, N_Vector x, N_Vector dx, void *data);
+int kiwi__plant_jacobian(sunrealtype t, N_Vector x, N_Vector fx, SUNMatrix J,
+                         void *data, N_Vector t1, N_Vector t2, N_Vector t3);
 
 /*
  * kiwi_lti_simulate for any plant: checks the input, times and options, then
