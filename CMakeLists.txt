@@ -113,6 +113,7 @@ set(KIWI_SOURCES
   src/analysis/zeros.c
   src/sampling/c2d.c
   src/sampling/c2d_matched.c
+  src/sampling/c2d_methods.c
   src/sampling/d2c.c
   src/discrete/responses.c
   src/discrete/step_plan.c

@@ -43,7 +43,7 @@ typedef struct kiwi_cli_options {
   const char *w_list; /* --w W1,W2,... */
   double w_min, w_max; /* rad/s; valid when has_range */
   size_t points;
-  int has_range, has_points;
+  int has_range, has_points, has_w_min, has_w_max;
   double ts, prewarp;  /* s, rad/s; valid when has_ts, has_prewarp */
   const char *method;  /* NULL: zoh */
   int has_ts, has_prewarp;

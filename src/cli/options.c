@@ -4,6 +4,7 @@
  */
 #include <math.h>
 #include <stdarg.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,75 +14,6 @@
 /* Largest --points and --w count accepted. */
 #define KIWI_CLI_MAX_POINTS 1000000u
 
-typedef enum kiwi_cli_kind {
-  KIWI_KIND_PARAMS,
-  KIWI_KIND_SYSTEM,
-  KIWI_KIND_FORMAT,
-  KIWI_KIND_W,
-  KIWI_KIND_W_MIN,
-  KIWI_KIND_W_MAX,
-  KIWI_KIND_POINTS,
-  KIWI_KIND_TS,
-  KIWI_KIND_METHOD,
-  KIWI_KIND_PREWARP,
-  KIWI_KIND_T_END,
-  KIWI_KIND_DT,
-  KIWI_KIND_RTOL,
-  KIWI_KIND_ATOL,
-  KIWI_KIND_INPUT,
-  KIWI_KIND_HOLD,
-  KIWI_KIND_SPEED,
-  KIWI_KIND_RATE,
-  KIWI_KIND_KIND,
-  KIWI_KIND_OUTPUT,
-  KIWI_KIND_INPUTS,
-  KIWI_KIND_OUTPUTS,
-  /* flags, without a value, from here on */
-  KIWI_KIND_EXTENDED,
-  KIWI_KIND_SATURATION,
-  KIWI_KIND_FRICTION
-} kiwi_cli_kind;
-
-static const struct {
-  const char *name;
-  unsigned group; /* 0: every command */
-  kiwi_cli_kind kind;
-} kiwi_cli_table[] = {
-    {"--params", KIWI_OPT_PARAMS, KIWI_KIND_PARAMS},
-    {"--system", KIWI_OPT_SYSTEM, KIWI_KIND_SYSTEM},
-    {"--format", 0, KIWI_KIND_FORMAT},
-    {"--w", KIWI_OPT_FREQ, KIWI_KIND_W},
-    {"--w-min", KIWI_OPT_FREQ, KIWI_KIND_W_MIN},
-    {"--w-max", KIWI_OPT_FREQ, KIWI_KIND_W_MAX},
-    {"--points", KIWI_OPT_FREQ, KIWI_KIND_POINTS},
-    {"--ts", KIWI_OPT_C2D, KIWI_KIND_TS},
-    {"--method", KIWI_OPT_C2D | KIWI_OPT_D2C, KIWI_KIND_METHOD},
-    {"--prewarp", KIWI_OPT_C2D | KIWI_OPT_D2C, KIWI_KIND_PREWARP},
-    {"--t-end", KIWI_OPT_SIM, KIWI_KIND_T_END},
-    {"--dt", KIWI_OPT_SIM, KIWI_KIND_DT},
-    {"--rtol", KIWI_OPT_SIM, KIWI_KIND_RTOL},
-    {"--atol", KIWI_OPT_SIM, KIWI_KIND_ATOL},
-    {"--input", KIWI_OPT_TABLE, KIWI_KIND_INPUT},
-    {"--hold", KIWI_OPT_TABLE, KIWI_KIND_HOLD},
-    {"--speed", KIWI_OPT_LIVE, KIWI_KIND_SPEED},
-    {"--rate", KIWI_OPT_LIVE, KIWI_KIND_RATE},
-    {"--kind", KIWI_OPT_PLOT, KIWI_KIND_KIND},
-    {"--output", KIWI_OPT_PLOT, KIWI_KIND_OUTPUT},
-    {"--inputs", KIWI_OPT_PLOT, KIWI_KIND_INPUTS},
-    {"--outputs", KIWI_OPT_PLOT, KIWI_KIND_OUTPUTS},
-    {"--extended", KIWI_OPT_EXTENDED, KIWI_KIND_EXTENDED},
-    {"--saturation", KIWI_OPT_EXTENDED, KIWI_KIND_SATURATION},
-    {"--friction", KIWI_OPT_EXTENDED, KIWI_KIND_FRICTION},
-};
-#define KIWI_CLI_TABLE_SIZE (sizeof kiwi_cli_table / sizeof kiwi_cli_table[0])
-
-static const struct {
-  const char *name;
-  kiwi_cli_format format;
-} kiwi_cli_formats[] = {{"text", KIWI_FORMAT_TEXT},
-                        {"json", KIWI_FORMAT_JSON},
-                        {"csv", KIWI_FORMAT_CSV}};
-
 static int kiwi_cli_usage_error(const kiwi_cli_command *command,
                                 const char *what, const char *arg) {
   fprintf(stderr, "kiwi %s: %s '%s'\nTry 'kiwi %s --help'.\n", command->name,
@@ -89,164 +21,184 @@ static int kiwi_cli_usage_error(const kiwi_cli_command *command,
   return KIWI_EXIT_USAGE;
 }
 
-static int kiwi_cli_set(const kiwi_cli_command *command, kiwi_cli_kind kind,
-                        const char *name, const char *value,
-                        kiwi_cli_options *options) {
-  double number = 0.0;
-  switch (kind) {
-  case KIWI_KIND_PARAMS:
-  case KIWI_KIND_SYSTEM:
-    if (value[0] == '\0') {
-      return kiwi_cli_usage_error(command, "empty file name for", name);
+/* How an option's value is read and where it goes. */
+typedef enum kiwi_cli_value {
+  KIWI_VALUE_TEXT,   /* a non-empty string (a file name, a list) */
+  KIWI_VALUE_NUMBER, /* a finite decimal in [lo, hi] (lo excluded: open) */
+  KIWI_VALUE_COUNT,  /* a whole number in [lo, hi], into a size_t */
+  KIWI_VALUE_FLAG,   /* no value: the int is set to 1 */
+  KIWI_VALUE_CHOICE  /* checked by the entry's `choose` */
+} kiwi_cli_value;
+
+#define KIWI_NO_FLAG ((size_t)-1)
+#define KIWI_AT(field) offsetof(kiwi_cli_options, field)
+
+typedef struct kiwi_cli_entry {
+  const char *name;
+  unsigned group; /* KIWI_OPT_*; 0: every command */
+  kiwi_cli_value value;
+  size_t field;  /* where the value goes */
+  size_t has;    /* its has_ flag, or KIWI_NO_FLAG */
+  double lo, hi; /* NUMBER and COUNT bounds */
+  int open;      /* NUMBER: lo itself is refused */
+  const char *need; /* the usage error, before the value */
+  /* CHOICE: 0 with options set, or -1 for the usage error */
+  int (*choose)(const kiwi_cli_command *command, const char *value,
+                kiwi_cli_options *options);
+} kiwi_cli_entry;
+
+static int kiwi_cli_choose_format(const kiwi_cli_command *command,
+                                  const char *value,
+                                  kiwi_cli_options *options) {
+  static const struct {
+    const char *name;
+    kiwi_cli_format format;
+  } formats[] = {{"text", KIWI_FORMAT_TEXT},
+                 {"json", KIWI_FORMAT_JSON},
+                 {"csv", KIWI_FORMAT_CSV}};
+  for (size_t k = 0; k < 3; ++k) {
+    if (strcmp(value, formats[k].name) == 0 &&
+        (command->formats & (unsigned)formats[k].format) != 0) {
+      options->format = formats[k].format;
+      return 0;
     }
-    *(kind == KIWI_KIND_PARAMS ? &options->params_path
-                               : &options->system_path) = value;
-    return -1;
-  case KIWI_KIND_FORMAT:
-    for (size_t k = 0; k < 3; ++k) {
-      if (strcmp(value, kiwi_cli_formats[k].name) == 0 &&
-          (command->formats & (unsigned)kiwi_cli_formats[k].format) != 0) {
-        options->format = kiwi_cli_formats[k].format;
-        return -1;
-      }
-    }
-    return kiwi_cli_usage_error(command, "unsupported --format", value);
-  case KIWI_KIND_W:
-    options->w_list = value;
-    return -1;
-  case KIWI_KIND_W_MIN:
-  case KIWI_KIND_W_MAX:
-    if (kiwi_cli_number(value, &number) != 0 || number <= 0.0) {
-      return kiwi_cli_usage_error(
-          command, kind == KIWI_KIND_W_MIN
-                       ? "--w-min needs a frequency > 0 in rad/s, not"
-                       : "--w-max needs a frequency > 0 in rad/s, not",
-          value);
-    }
-    *(kind == KIWI_KIND_W_MIN ? &options->w_min : &options->w_max) = number;
-    return -1;
-  case KIWI_KIND_POINTS:
-    if (kiwi_cli_number(value, &number) != 0 || number < 1.0 ||
-        number > KIWI_CLI_MAX_POINTS || number != floor(number)) {
-      return kiwi_cli_usage_error(command,
-                                  "--points needs a whole number from 1 to "
-                                  "1000000, not",
-                                  value);
-    }
-    options->points = (size_t)number;
-    options->has_points = 1;
-    return -1;
-  case KIWI_KIND_TS:
-  case KIWI_KIND_PREWARP:
-    if (kiwi_cli_number(value, &number) != 0 || number <= 0.0) {
-      return kiwi_cli_usage_error(command,
-                                  kind == KIWI_KIND_TS
-                                      ? "--ts needs a sampling time > 0 in s, "
-                                        "not"
-                                      : "--prewarp needs a frequency > 0 in "
-                                        "rad/s, not",
-                                  value);
-    }
-    if (kind == KIWI_KIND_TS) {
-      options->ts = number;
-      options->has_ts = 1;
-    } else {
-      options->prewarp = number;
-      options->has_prewarp = 1;
-    }
-    return -1;
-  case KIWI_KIND_T_END:
-  case KIWI_KIND_DT:
-  case KIWI_KIND_RTOL:
-  case KIWI_KIND_ATOL: {
-    static const char *const what[4] = {
-        "--t-end needs a time > 0 in s, not", "--dt needs a time > 0 in s, not",
-        "--rtol needs a tolerance > 0, not", "--atol needs a tolerance > 0, not"};
-    int index = (int)kind - (int)KIWI_KIND_T_END;
-    if (kiwi_cli_number(value, &number) != 0 || number <= 0.0) {
-      return kiwi_cli_usage_error(command, what[index], value);
-    }
-    double *target[4] = {&options->t_end, &options->dt, &options->rtol,
-                         &options->atol};
-    int *flag[4] = {&options->has_t_end, &options->has_dt, &options->has_rtol,
-                    &options->has_atol};
-    *target[index] = number;
-    *flag[index] = 1;
+  }
+  return -1;
+}
+
+static int kiwi_cli_choose_hold(const kiwi_cli_command *command,
+                                const char *value, kiwi_cli_options *options) {
+  (void)command;
+  if (strcmp(value, "zoh") != 0 && strcmp(value, "linear") != 0) {
     return -1;
   }
-  case KIWI_KIND_INPUT:
-    if (value[0] == '\0') {
-      return kiwi_cli_usage_error(command, "empty file name for", name);
-    }
-    options->input_path = value;
+  options->linear = strcmp(value, "linear") == 0;
+  return 0;
+}
+
+static int kiwi_cli_choose_method(const kiwi_cli_command *command,
+                                  const char *value,
+                                  kiwi_cli_options *options) {
+  (void)command;
+  kiwi_c2d_method method;
+  if (kiwi_c2d_method_parse(value, &method, NULL) != KIWI_OK) {
     return -1;
-  case KIWI_KIND_SPEED:
+  }
+  options->method = value;
+  return 0;
+}
+
+#define KIWI_TEXT(name, group, field, need)                                   \
+  {name, group, KIWI_VALUE_TEXT, KIWI_AT(field), KIWI_NO_FLAG, 0, 0, 0, need, \
+   NULL}
+#define KIWI_NUMBER(name, group, field, lo, hi, open, need)                    \
+  {name, group, KIWI_VALUE_NUMBER, KIWI_AT(field), KIWI_AT(has_##field), lo,   \
+   hi, open, need, NULL}
+#define KIWI_FLAG(name, field)                                                 \
+  {name, KIWI_OPT_EXTENDED, KIWI_VALUE_FLAG, KIWI_AT(field), KIWI_NO_FLAG, 0,  \
+   0, 0, NULL, NULL}
+#define KIWI_CHOICE(name, group, choose, need)                                 \
+  {name, group, KIWI_VALUE_CHOICE, 0, KIWI_NO_FLAG, 0, 0, 0, need, choose}
+
+static const kiwi_cli_entry kiwi_cli_table[] = {
+    KIWI_TEXT("--params", KIWI_OPT_PARAMS, params_path,
+              "empty file name for"),
+    KIWI_TEXT("--system", KIWI_OPT_SYSTEM, system_path,
+              "empty file name for"),
+    KIWI_CHOICE("--format", 0, kiwi_cli_choose_format, "unsupported --format"),
+    KIWI_TEXT("--w", KIWI_OPT_FREQ, w_list, "empty value for"),
+    KIWI_NUMBER("--w-min", KIWI_OPT_FREQ, w_min, 0.0, INFINITY, 1,
+                "--w-min needs a frequency > 0 in rad/s, not"),
+    KIWI_NUMBER("--w-max", KIWI_OPT_FREQ, w_max, 0.0, INFINITY, 1,
+                "--w-max needs a frequency > 0 in rad/s, not"),
+    {"--points", KIWI_OPT_FREQ, KIWI_VALUE_COUNT, KIWI_AT(points),
+     KIWI_AT(has_points), 1.0, KIWI_CLI_MAX_POINTS, 0,
+     "--points needs a whole number from 1 to 1000000, not", NULL},
+    KIWI_NUMBER("--ts", KIWI_OPT_C2D, ts, 0.0, INFINITY, 1,
+                "--ts needs a sampling time > 0 in s, not"),
+    KIWI_CHOICE("--method", KIWI_OPT_C2D | KIWI_OPT_D2C,
+                kiwi_cli_choose_method,
+                "--method is one of zoh, foh, tustin, prewarp, matched, "
+                "impulse, euler, backward, not"),
+    KIWI_NUMBER("--prewarp", KIWI_OPT_C2D | KIWI_OPT_D2C, prewarp, 0.0,
+                INFINITY, 1, "--prewarp needs a frequency > 0 in rad/s, not"),
+    KIWI_NUMBER("--t-end", KIWI_OPT_SIM, t_end, 0.0, INFINITY, 1,
+                "--t-end needs a time > 0 in s, not"),
+    KIWI_NUMBER("--dt", KIWI_OPT_SIM, dt, 0.0, INFINITY, 1,
+                "--dt needs a time > 0 in s, not"),
+    KIWI_NUMBER("--rtol", KIWI_OPT_SIM, rtol, 0.0, INFINITY, 1,
+                "--rtol needs a tolerance > 0, not"),
+    KIWI_NUMBER("--atol", KIWI_OPT_SIM, atol, 0.0, INFINITY, 1,
+                "--atol needs a tolerance > 0, not"),
+    KIWI_TEXT("--input", KIWI_OPT_TABLE, input_path, "empty file name for"),
+    KIWI_CHOICE("--hold", KIWI_OPT_TABLE, kiwi_cli_choose_hold,
+                "--hold is zoh or linear, not"),
     /* beyond these the simulated step per output line is below the clock's
      * resolution or far above any sampling of the model */
-    if (kiwi_cli_number(value, &number) != 0 || number < 1e-6 ||
-        number > 1e6) {
-      return kiwi_cli_usage_error(command,
-                                  "--speed needs a factor from 1e-6 to 1e6, "
-                                  "not",
-                                  value);
-    }
-    options->speed = number;
-    options->has_speed = 1;
-    return -1;
-  case KIWI_KIND_RATE:
-    if (kiwi_cli_number(value, &number) != 0 || number <= 0.0 ||
-        number > 1000.0) {
-      return kiwi_cli_usage_error(
-          command, "--rate needs a rate in Hz, > 0 and <= 1000, not", value);
-    }
-    options->rate = number;
-    options->has_rate = 1;
-    return -1;
-  case KIWI_KIND_KIND:
-  case KIWI_KIND_OUTPUT:
-  case KIWI_KIND_INPUTS:
-  case KIWI_KIND_OUTPUTS: {
+    KIWI_NUMBER("--speed", KIWI_OPT_LIVE, speed, 1e-6, 1e6, 0,
+                "--speed needs a factor from 1e-6 to 1e6, not"),
+    KIWI_NUMBER("--rate", KIWI_OPT_LIVE, rate, 0.0, 1000.0, 1,
+                "--rate needs a rate in Hz, > 0 and <= 1000, not"),
+    KIWI_TEXT("--kind", KIWI_OPT_PLOT, kind, "empty value for"),
+    KIWI_TEXT("--output", KIWI_OPT_PLOT, output_path, "empty value for"),
+    KIWI_TEXT("--inputs", KIWI_OPT_PLOT, inputs, "empty value for"),
+    KIWI_TEXT("--outputs", KIWI_OPT_PLOT, outputs, "empty value for"),
+    KIWI_FLAG("--extended", extended),
+    KIWI_FLAG("--saturation", saturation),
+    KIWI_FLAG("--friction", friction),
+};
+#define KIWI_CLI_TABLE_SIZE (sizeof kiwi_cli_table / sizeof kiwi_cli_table[0])
+
+/* Reads the value of option `e` into *options: -1 to go on, or the exit
+ * status of a usage error. */
+static int kiwi_cli_set(const kiwi_cli_command *command,
+                        const kiwi_cli_entry *e, const char *value,
+                        kiwi_cli_options *options) {
+  char *base = (char *)options;
+  double number = 0.0;
+  switch (e->value) {
+  case KIWI_VALUE_TEXT:
     if (value[0] == '\0') {
-      return kiwi_cli_usage_error(command, "empty value for", name);
+      return kiwi_cli_usage_error(command, e->need, e->name);
     }
-    const char **target[4] = {&options->kind, &options->output_path,
-                              &options->inputs, &options->outputs};
-    *target[(int)kind - (int)KIWI_KIND_KIND] = value;
-    return -1;
+    memcpy(base + e->field, &value, sizeof value);
+    break;
+  case KIWI_VALUE_NUMBER:
+  case KIWI_VALUE_COUNT:
+    if (kiwi_cli_number(value, &number) != 0 || number < e->lo ||
+        (e->open && number == e->lo) || number > e->hi ||
+        (e->value == KIWI_VALUE_COUNT && number != floor(number))) {
+      return kiwi_cli_usage_error(command, e->need, value);
+    }
+    if (e->value == KIWI_VALUE_COUNT) {
+      size_t count = (size_t)number;
+      memcpy(base + e->field, &count, sizeof count);
+    } else {
+      memcpy(base + e->field, &number, sizeof number);
+    }
+    break;
+  case KIWI_VALUE_FLAG: {
+    const int one = 1;
+    memcpy(base + e->field, &one, sizeof one);
+    options->extended = 1; /* every flag is an effect of the extended model */
+    break;
   }
-  case KIWI_KIND_EXTENDED:
-  case KIWI_KIND_SATURATION:
-  case KIWI_KIND_FRICTION:
-    options->extended = 1;
-    options->saturation |= kind == KIWI_KIND_SATURATION;
-    options->friction |= kind == KIWI_KIND_FRICTION;
-    return -1;
-  case KIWI_KIND_HOLD:
-    if (strcmp(value, "zoh") != 0 && strcmp(value, "linear") != 0) {
-      return kiwi_cli_usage_error(command, "--hold is zoh or linear, not",
-                                  value);
+  case KIWI_VALUE_CHOICE:
+    if (e->choose(command, value, options) != 0) {
+      return kiwi_cli_usage_error(command, e->need, value);
     }
-    options->linear = strcmp(value, "linear") == 0;
-    return -1;
-  case KIWI_KIND_METHOD: {
-    kiwi_c2d_method method;
-    if (kiwi_c2d_method_parse(value, &method, NULL) != KIWI_OK) {
-      return kiwi_cli_usage_error(command,
-                                  "--method is one of zoh, foh, tustin, "
-                                  "prewarp, matched, impulse, euler, "
-                                  "backward, not",
-                                  value);
-    }
-    options->method = value;
-    return -1;
+    break;
   }
+  if (e->has != KIWI_NO_FLAG) {
+    const int one = 1;
+    memcpy(base + e->has, &one, sizeof one);
   }
   return -1;
 }
 
 /* Combinations the table cannot express. */
 static int kiwi_cli_check(const kiwi_cli_command *command,
-                          const kiwi_cli_options *options, const int *seen) {
+                          const kiwi_cli_options *options) {
   if (options->params_path != NULL && options->system_path != NULL) {
     return kiwi_cli_usage_error(command, "give one of --params and --system, "
                                          "not both:",
@@ -268,16 +220,16 @@ static int kiwi_cli_check(const kiwi_cli_command *command,
                                 "input; give the model as a file, not",
                                 "-");
   }
-  int range = seen[KIWI_KIND_W_MIN] || seen[KIWI_KIND_W_MAX];
+  int range = options->has_w_min || options->has_w_max;
   if (options->w_list != NULL && (range || options->has_points)) {
     return kiwi_cli_usage_error(command,
                                 "--w lists the frequencies; it does not go "
                                 "with",
                                 range ? "--w-min/--w-max" : "--points");
   }
-  if (seen[KIWI_KIND_W_MIN] != seen[KIWI_KIND_W_MAX]) {
+  if (options->has_w_min != options->has_w_max) {
     return kiwi_cli_usage_error(command, "give both ends of the range:",
-                                seen[KIWI_KIND_W_MIN] ? "--w-max" : "--w-min");
+                                options->has_w_min ? "--w-max" : "--w-min");
   }
   if (options->extended && options->system_path != NULL) {
     return kiwi_cli_usage_error(command,
@@ -330,7 +282,7 @@ int kiwi_cli_parse(const kiwi_cli_command *command, int argc, char **argv,
                    kiwi_cli_options *options) {
   memset(options, 0, sizeof *options);
   options->format = command->default_format;
-  int seen[KIWI_KIND_FRICTION + 1] = {0};
+  int seen[KIWI_CLI_TABLE_SIZE] = {0};
   for (int i = 1; i < argc; ++i) {
     const char *arg = argv[i];
     if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
@@ -357,7 +309,7 @@ int kiwi_cli_parse(const kiwi_cli_command *command, int argc, char **argv,
     }
     const char *name = kiwi_cli_table[k].name;
     const char *value = equals != NULL ? equals + 1 : NULL;
-    int flag = kiwi_cli_table[k].kind >= KIWI_KIND_EXTENDED;
+    int flag = kiwi_cli_table[k].value == KIWI_VALUE_FLAG;
     if (flag && value != NULL) {
       return kiwi_cli_usage_error(command, "takes no value:", arg);
     }
@@ -369,19 +321,18 @@ int kiwi_cli_parse(const kiwi_cli_command *command, int argc, char **argv,
       }
       value = argv[++i];
     }
-    if (seen[kiwi_cli_table[k].kind]++) {
+    if (seen[k]++) {
       return kiwi_cli_usage_error(command, "option given twice:", name);
     }
-    int status = kiwi_cli_set(command, kiwi_cli_table[k].kind, name, value,
-                              options);
+    int status = kiwi_cli_set(command, &kiwi_cli_table[k], value, options);
     if (status >= 0) {
       return status;
     }
   }
-  options->has_range = seen[KIWI_KIND_W_MIN];
+  options->has_range = options->has_w_min;
   options->max_states = command->max_states;
   kiwi_cli_name_sources(options);
-  return kiwi_cli_check(command, options, seen);
+  return kiwi_cli_check(command, options);
 }
 
 int kiwi_cli_error(kiwi_error *err, int status, const char *format, ...) {

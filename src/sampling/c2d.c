@@ -1,7 +1,7 @@
 /*
- * Continuous to discrete: the methods of kiwi/sampling.h but the matched
- * one (c2d_matched.c). Every method is a few products and at most one
- * exponential or one solve on n x n blocks; none inverts A.
+ * Continuous to discrete: the method names, the options, the checks and
+ * kiwi_lti_c2d, which hands the matrices to the method's function
+ * (c2d_methods.c, or c2d_matched.c for the matched method).
  */
 #include <float.h>
 #include <lapacke.h>
@@ -125,46 +125,6 @@ int kiwi__c2d_finish(kiwi_lti **out, const kiwi_lti *from, size_t n,
   return KIWI_OK;
 }
 
-/* F = (I - k A)^-1 applied to the right-hand sides [I | B] (LAPACK dgesv):
- * returns F (n x n) and F B (n x m). KIWI_ESINGULAR when I - k A is. */
-static int kiwi__resolvent(const double *A, const double *B, size_t n,
-                           size_t m, double k, double *F, double *FB,
-                           const char *who, kiwi_error *err) {
-  double *lhs = malloc((n * n + n * (n + m)) * sizeof(double));
-  lapack_int *piv = malloc(n * sizeof(lapack_int));
-  if (lhs == NULL || piv == NULL) {
-    free(lhs);
-    free(piv);
-    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
-  }
-  double *rhs = lhs + n * n;
-  for (size_t i = 0; i < n; ++i) {
-    for (size_t j = 0; j < n; ++j) {
-      lhs[i * n + j] = (i == j ? 1.0 : 0.0) - k * A[i * n + j];
-      rhs[i * (n + m) + j] = i == j ? 1.0 : 0.0;
-    }
-    for (size_t j = 0; j < m; ++j) {
-      rhs[i * (n + m) + n + j] = B[i * m + j];
-    }
-  }
-  lapack_int info = LAPACKE_dgesv(LAPACK_ROW_MAJOR, (lapack_int)n,
-                                  (lapack_int)(n + m), lhs, (lapack_int)n, piv,
-                                  rhs, (lapack_int)(n + m));
-  for (size_t i = 0; info == 0 && i < n; ++i) {
-    memcpy(F + i * n, rhs + i * (n + m), n * sizeof(double));
-    memcpy(FB + i * m, rhs + i * (n + m) + n, m * sizeof(double));
-  }
-  free(lhs);
-  free(piv);
-  if (info != 0) {
-    return kiwi__fail(err, KIWI_ESINGULAR,
-                      "%s: I - %g A is singular: A has an eigenvalue at %g "
-                      "(LAPACK dgesv info = %d)",
-                      who, k, 1.0 / k, (int)info);
-  }
-  return KIWI_OK;
-}
-
 int kiwi__check_c2d_options(const kiwi_c2d_options *opt, double ts,
                             const char *who, kiwi_error *err) {
   int status = kiwi__check_version(opt->version, KIWI_C2D_OPTIONS_VERSION,
@@ -224,129 +184,23 @@ int kiwi_lti_c2d(kiwi_lti **out, const kiwi_lti *sys, double ts,
   if (opt->method == KIWI_C2D_MATCHED) {
     return kiwi__c2d_matched(out, sys, ts, who, err);
   }
-  const double *A = kiwi_lti_data(sys, KIWI_LTI_A);
-  const double *B = kiwi_lti_data(sys, KIWI_LTI_B);
-  const double *C = kiwi_lti_data(sys, KIWI_LTI_C);
-  const double *D = kiwi_lti_data(sys, KIWI_LTI_D);
-  /* Ad, Bd, Cd, Dd, then scratch: G (n x m), S (n x n, n x 2m or p x m),
-   * N (2m x 2m), T2 (n x m or p x m) */
-  size_t s_size = n * n > 2 * n * m ? n * n : 2 * n * m;
-  s_size = s_size > p * m ? s_size : p * m;
-  size_t t_size = (n > p ? n : p) * m;
-  double *work = malloc((n * n + n * m + p * n + p * m + n * m + s_size +
-                         4 * m * m + t_size) * sizeof(double));
+  double *work = malloc((n * n + n * m + p * n + p * m) * sizeof(double));
   if (work == NULL) {
     return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
   }
-  double *Ad = work, *Bd = Ad + n * n, *Cd = Bd + n * m, *Dd = Cd + p * n;
-  double *G = Dd + p * m, *S = G + n * m, *N = S + s_size, *T2 = N + 4 * m * m;
-  memcpy(Cd, C, p * n * sizeof(double));
-  memcpy(Dd, D, p * m * sizeof(double));
-  int keep_states = 0;
-  switch (opt->method) {
-  case KIWI_C2D_ZOH:
-  case KIWI_C2D_IMPULSE:
-    status = kiwi__expm_block(A, B, NULL, n, m, ts, Ad, G, NULL, who, err);
-    if (status == KIWI_OK && opt->method == KIWI_C2D_ZOH) {
-      memcpy(Bd, G, n * m * sizeof(double));
-    } else if (status == KIWI_OK) { /* Bd = T Ad B, Dd = D + T C B */
-      kiwi__matmul(Ad, B, Bd, n, n, m);
-      for (size_t k = 0; k < n * m; ++k) {
-        Bd[k] *= ts;
-      }
-      kiwi__add_product(Dd, ts, C, B, p, n, m);
-    }
-    keep_states = 1;
-    break;
-  case KIWI_C2D_FOH: {
-    /* exp([A B 0; 0 0 I/T; 0 0 0] T): E = [B 0], N = [0 I/T; 0 0] */
-    double *E = S; /* n x 2m */
-    for (size_t i = 0; i < n; ++i) {
-      for (size_t j = 0; j < 2 * m; ++j) {
-        E[i * 2 * m + j] = j < m ? B[i * m + j] : 0.0;
-      }
-    }
-    for (size_t i = 0; i < 2 * m; ++i) {
-      for (size_t j = 0; j < 2 * m; ++j) {
-        N[i * 2 * m + j] = (i < m && j == i + m) ? 1.0 / ts : 0.0;
-      }
-    }
-    double *E2 = malloc(n * 2 * m * sizeof(double));
-    status = E2 == NULL ? kiwi__fail(err, KIWI_ENOMEM, "%s: no memory", who)
-                        : kiwi__expm_block(A, E, N, n, 2 * m, ts, Ad, E2, NULL,
-                                           who, err);
-    if (status == KIWI_OK) { /* G1 = E2(:, 0:m), G2 = E2(:, m:2m) */
-      for (size_t i = 0; i < n; ++i) {
-        for (size_t j = 0; j < m; ++j) {
-          G[i * m + j] = E2[i * 2 * m + j] - E2[i * 2 * m + m + j]; /* G1 - G2 */
-          T2[i * m + j] = E2[i * 2 * m + m + j];                    /* G2 */
-        }
-      }
-      kiwi__matmul(Ad, T2, Bd, n, n, m);
-      for (size_t k = 0; k < n * m; ++k) {
-        Bd[k] += G[k];
-      }
-      kiwi__add_product(Dd, 1.0, C, T2, p, n, m);
-    }
-    free(E2);
-    break;
-  }
-  case KIWI_C2D_TUSTIN:
-  case KIWI_C2D_PREWARP:
-  case KIWI_C2D_BACKWARD: {
-    double w0 = opt->prewarp;
-    double k = opt->method == KIWI_C2D_TUSTIN
-                   ? ts / 2.0
-                   : (opt->method == KIWI_C2D_PREWARP ? tan(w0 * ts / 2.0) / w0
-                                                      : ts);
-    status = kiwi__resolvent(A, B, n, m, k, S, G, who, err); /* S = F, G = F B */
-    if (status != KIWI_OK) {
-      break;
-    }
-    if (opt->method == KIWI_C2D_BACKWARD) { /* Ad = F, Bd = T F B, Cd = C F */
-      memcpy(Ad, S, n * n * sizeof(double));
-      for (size_t q = 0; q < n * m; ++q) {
-        Bd[q] = ts * G[q];
-      }
-      kiwi__matmul(C, S, Cd, p, n, n);
-      kiwi__add_product(Dd, ts, C, G, p, n, m);
-      break;
-    }
-    /* Ad = F (I + k A) = 2F - I, Bd = sqrt(2k) F B, Cd = sqrt(2k) C F,
-     * Dd = D + k C F B */
-    double root = sqrt(2.0 * k);
-    for (size_t i = 0; i < n; ++i) {
-      for (size_t j = 0; j < n; ++j) {
-        Ad[i * n + j] = 2.0 * S[i * n + j] - (i == j ? 1.0 : 0.0);
-      }
-    }
-    for (size_t q = 0; q < n * m; ++q) {
-      Bd[q] = root * G[q];
-    }
-    kiwi__matmul(C, S, Cd, p, n, n);
-    for (size_t q = 0; q < p * n; ++q) {
-      Cd[q] *= root;
-    }
-    kiwi__add_product(Dd, k, C, G, p, n, m);
-    break;
-  }
-  case KIWI_C2D_EULER:
-    for (size_t i = 0; i < n; ++i) {
-      for (size_t j = 0; j < n; ++j) {
-        Ad[i * n + j] = (i == j ? 1.0 : 0.0) + ts * A[i * n + j];
-      }
-    }
-    for (size_t q = 0; q < n * m; ++q) {
-      Bd[q] = ts * B[q];
-    }
-    keep_states = 1;
-    break;
-  case KIWI_C2D_MATCHED:
-    break; /* handled above */
-  }
+  kiwi__c2d_job job = {kiwi_lti_data(sys, KIWI_LTI_A),
+                       kiwi_lti_data(sys, KIWI_LTI_B),
+                       kiwi_lti_data(sys, KIWI_LTI_C),
+                       kiwi_lti_data(sys, KIWI_LTI_D),
+                       n, m, p, ts, opt->prewarp, opt->method,
+                       work, work + n * n, work + n * n + n * m,
+                       work + n * n + n * m + p * n, 0, who, err};
+  memcpy(job.Cd, job.C, p * n * sizeof(double));
+  memcpy(job.Dd, job.D, p * m * sizeof(double));
+  status = kiwi__c2d_method_table[opt->method](&job);
   if (status == KIWI_OK) {
-    status = kiwi__c2d_finish(out, sys, n, ts, Ad, Bd, Cd, Dd, keep_states,
-                              who, err);
+    status = kiwi__c2d_finish(out, sys, n, ts, job.Ad, job.Bd, job.Cd, job.Dd,
+                              job.keep_states, who, err);
   }
   free(work);
   return status;

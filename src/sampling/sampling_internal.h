@@ -28,6 +28,26 @@ int kiwi__c2d_finish(kiwi_lti **out, const kiwi_lti *from, size_t n,
 int kiwi__check_c2d_options(const kiwi_c2d_options *opt, double ts,
                             const char *who, kiwi_error *err);
 
+/* One state-space sampling: the continuous matrices, the discrete ones to
+ * fill (Cd and Dd start as C and D) and whether the states keep their
+ * meaning (and names). */
+typedef struct kiwi__c2d_job {
+  const double *A, *B, *C, *D;
+  size_t n, m, p;
+  double ts, prewarp; /* s, rad/s */
+  kiwi_c2d_method method;
+  double *Ad, *Bd, *Cd, *Dd;
+  int keep_states;
+  const char *who;
+  kiwi_error *err;
+} kiwi__c2d_job;
+
+typedef int kiwi__c2d_method_fn(kiwi__c2d_job *job);
+
+/* The methods of c2d_methods.c, indexed by kiwi_c2d_method (NULL: the
+ * matched method, below). */
+extern kiwi__c2d_method_fn *const kiwi__c2d_method_table[8];
+
 /* Matched pole-zero discretisation (c2d_matched.c). */
 int kiwi__c2d_matched(kiwi_lti **out, const kiwi_lti *sys, double ts,
                       const char *who, kiwi_error *err);
