@@ -25,8 +25,8 @@ typedef struct context {
 
 static int freqresp(void *v) {
   context *c = v;
-  int status = kiwi_lti_freqresp(c->sys, c->w, POINTS, c->re, c->im, 36 * POINTS,
-                             NULL);
+  int status =
+      kiwi_lti_freqresp(c->sys, c->w, POINTS, c->re, c->im, 36 * POINTS, NULL);
   c->sink += c->re[POINTS];
   return status;
 }

@@ -6,12 +6,11 @@
  * Writes OUT_DIR/times.csv (task,median_s,runs) and OUT_DIR/<task>.txt,
  * one series of numbers per line. The tasks (bench/compare.md):
  *   model     params/ethon.csv to A, B, C, D
- *   zoh       c2d at T = 1 ms: Ad, then the Markov parameters Dd, Cd Bd, Cd Ad Bd
- *   tustin    the same by Tustin
- *   freqresp  1000 frequencies, logspace(-1, 5) rad/s, all 36 pairs
- *   step      10 s step responses on a 0.1 ms grid, each input (CVODE)
- *   dsteps    10^6 steps of the zoh model with u_j = 12 sin(2 pi f_j k T)
- *   ctrb_obsv controllability and observability of Ethon and Robotino
+ *   zoh       c2d at T = 1 ms: Ad, then the Markov parameters Dd, Cd Bd, Cd Ad
+ * Bd tustin    the same by Tustin freqresp  1000 frequencies, logspace(-1, 5)
+ * rad/s, all 36 pairs step      10 s step responses on a 0.1 ms grid, each
+ * input (CVODE) dsteps    10^6 steps of the zoh model with u_j = 12 sin(2 pi
+ * f_j k T) ctrb_obsv controllability and observability of Ethon and Robotino
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -23,7 +22,12 @@
 #include "bench_util.h"
 #include "kiwi.h"
 
-enum { FREQS = 1000, STEP_POINTS = 100001, DSTEPS = 1000000, KEEP_EVERY = 1000 };
+enum {
+  FREQS = 1000,
+  STEP_POINTS = 100001,
+  DSTEPS = 1000000,
+  KEEP_EVERY = 1000
+};
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
@@ -131,7 +135,7 @@ static void task_freqresp(void *context) {
   work *wk = context;
   kiwi_error err = KIWI_ERROR_INIT;
   if (kiwi_lti_freqresp(wk->model, wk->w, FREQS, wk->re, wk->im, 36 * FREQS,
-                    &err) != KIWI_OK) {
+                        &err) != KIWI_OK) {
     die("freqresp", &err);
   }
 }
@@ -140,7 +144,7 @@ static void task_step(void *context) {
   work *wk = context;
   kiwi_error err = KIWI_ERROR_INIT;
   if (kiwi_lti_step_response(wk->model, 10.0, 1e-4, NULL, wk->step,
-                         (size_t)36 * STEP_POINTS, NULL, &err) != KIWI_OK) {
+                             (size_t)36 * STEP_POINTS, NULL, &err) != KIWI_OK) {
     die("step", &err);
   }
 }
@@ -170,17 +174,21 @@ static void task_ctrb_obsv(void *context) {
 
 /* Ad, then Dd, Cd Bd, Cd Ad Bd (12 x 3 each): the Markov parameters, which
  * do not depend on the realisation the tool chose. */
-static void write_sampled(const char *dir, const char *task, const kiwi_lti *d) {
+static void write_sampled(const char *dir, const char *task,
+                          const kiwi_lti *d) {
   FILE *f = result_file(dir, task);
-  const double *A = kiwi_lti_data(d, KIWI_LTI_A), *B = kiwi_lti_data(d, KIWI_LTI_B);
-  const double *C = kiwi_lti_data(d, KIWI_LTI_C), *D = kiwi_lti_data(d, KIWI_LTI_D);
+  const double *A = kiwi_lti_data(d, KIWI_LTI_A),
+               *B = kiwi_lti_data(d, KIWI_LTI_B);
+  const double *C = kiwi_lti_data(d, KIWI_LTI_C),
+               *D = kiwi_lti_data(d, KIWI_LTI_D);
   for (size_t i = 0; i < 9; ++i) {
     series(f, A + 9 * i, 9, 1);
   }
   double AB[27] = {0}, CB[36] = {0}, CAB[36] = {0};
   for (size_t i = 0; i < 9; ++i)
     for (size_t j = 0; j < 3; ++j)
-      for (size_t k = 0; k < 9; ++k) AB[3 * i + j] += A[9 * i + k] * B[3 * k + j];
+      for (size_t k = 0; k < 9; ++k)
+        AB[3 * i + j] += A[9 * i + k] * B[3 * k + j];
   for (size_t i = 0; i < 12; ++i)
     for (size_t j = 0; j < 3; ++j)
       for (size_t k = 0; k < 9; ++k) {
@@ -224,7 +232,8 @@ static void write_results(const char *dir, work *wk) {
   f = result_file(dir, "step");
   for (size_t j = 0; j < 3; ++j) {
     for (size_t i = 0; i < 12; ++i) {
-      series(f, wk->step + (j * 12 + i) * STEP_POINTS, STEP_POINTS / 100 + 1, 100);
+      series(f, wk->step + (j * 12 + i) * STEP_POINTS, STEP_POINTS / 100 + 1,
+             100);
     }
   }
   fclose(f);
@@ -281,7 +290,8 @@ int main(int argc, char **argv) {
   }
   for (size_t k = 0; k < DSTEPS; ++k) {
     for (size_t j = 0; j < 3; ++j) {
-      wk.u[3 * k + j] = 12.0 * sin(2.0 * M_PI * kFrequency[j] * (double)k * kTs);
+      wk.u[3 * k + j] =
+          12.0 * sin(2.0 * M_PI * kFrequency[j] * (double)k * kTs);
     }
   }
   const char *robots[2] = {"params/ethon.csv", "params/robotino.csv"};

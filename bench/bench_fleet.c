@@ -32,7 +32,8 @@ static int kiwi_bench_one(size_t robots, kiwi_fleet_solver solver) {
   kiwi_error err = KIWI_ERROR_INIT;
   for (size_t r = 0; r < robots; ++r) {
     if (kiwi_params_create_ethon(&params[r], &err) != KIWI_OK ||
-        kiwi_params_set(params[r], "R_1", 1.5 + 0.4 * (double)r / (double)robots,
+        kiwi_params_set(params[r], "R_1",
+                        1.5 + 0.4 * (double)r / (double)robots,
                         &err) != KIWI_OK) {
       fprintf(stderr, "%s\n", err.message);
       return 1;
@@ -54,8 +55,19 @@ static int kiwi_bench_one(size_t robots, kiwi_fleet_solver solver) {
   for (int k = 0; k < 11; ++k) {
     t[k] = 0.1 * k;
   }
-  kiwi_input in = {KIWI_INPUT_VERSION, KIWI_INPUT_HOLD, values, times, 2, NULL, NULL, NULL, 0};
-  if (kiwi_fleet_simulate(fleet, &(kiwi_fleet_options){KIWI_FLEET_OPTIONS_VERSION, solver}, NULL, &in, t, 11, NULL, y, 11 * 12 * robots, NULL, 0, &err) != KIWI_OK) {
+  kiwi_input in = {KIWI_INPUT_VERSION,
+                   KIWI_INPUT_HOLD,
+                   values,
+                   times,
+                   2,
+                   NULL,
+                   NULL,
+                   NULL,
+                   0};
+  if (kiwi_fleet_simulate(
+          fleet, &(kiwi_fleet_options){KIWI_FLEET_OPTIONS_VERSION, solver},
+          NULL, &in, t, 11, NULL, y, 11 * 12 * robots, NULL, 0,
+          &err) != KIWI_OK) {
     fprintf(stderr, "%s\n", err.message);
     return 1;
   }
@@ -86,9 +98,9 @@ int main(int argc, char **argv) {
   }
   static const struct {
     const char *robots, *solver;
-  } runs[] = {{"1", "klu"},     {"10", "klu"},   {"100", "klu"},
-              {"1000", "klu"},  {"10000", "klu"}, {"1", "dense"},
-              {"10", "dense"},  {"100", "dense"}, {"300", "dense"}};
+  } runs[] = {{"1", "klu"},    {"10", "klu"},    {"100", "klu"},
+              {"1000", "klu"}, {"10000", "klu"}, {"1", "dense"},
+              {"10", "dense"}, {"100", "dense"}, {"300", "dense"}};
   for (size_t k = 0; k < sizeof runs / sizeof runs[0]; ++k) {
     char command[4096];
     snprintf(command, sizeof command, "'%s' %s %s", argv[0], runs[k].robots,

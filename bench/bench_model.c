@@ -62,13 +62,15 @@ int main(int argc, char **argv) {
   context ctx = {argc > 1 ? argv[1] : "params/ethon.csv", NULL, 0, NULL, 0.0};
   FILE *file = fopen(ctx.path, "rb");
   if (file == NULL) {
-    fprintf(stderr, "bench_model: cannot open %s (run from the source tree "
-                    "or give the file)\n", ctx.path);
+    fprintf(stderr,
+            "bench_model: cannot open %s (run from the source tree "
+            "or give the file)\n",
+            ctx.path);
     return 2;
   }
   ctx.text = malloc(KIWI_PARAMS_MAX_FILE_SIZE);
-  ctx.length = ctx.text ? fread(ctx.text, 1, KIWI_PARAMS_MAX_FILE_SIZE, file)
-                        : 0;
+  ctx.length =
+      ctx.text ? fread(ctx.text, 1, KIWI_PARAMS_MAX_FILE_SIZE, file) : 0;
   fclose(file);
   kiwi_error err = KIWI_ERROR_INIT;
   if (ctx.text == NULL || kiwi_params_load(&ctx.params, ctx.path, &err)) {

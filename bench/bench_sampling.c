@@ -35,7 +35,8 @@ int main(int argc, char **argv) {
     }
     t[b] = (kiwi_bench_now() - start) / 2000;
   }
-  printf("%-40s %10.2f us\n", "zoh c2d of the Kiwi model", 1e6 * kiwi_bench_median(t));
+  printf("%-40s %10.2f us\n", "zoh c2d of the Kiwi model",
+         1e6 * kiwi_bench_median(t));
 
   kiwi_stepper *st = NULL;
   if (kiwi_stepper_create(&st, d, &err) != KIWI_OK) {

@@ -6,7 +6,7 @@ SciPy user does them (scipy.signal, scipy.linalg, numpy).
 
 Run from the repository root. Writes OUT_DIR/times.csv and OUT_DIR/<task>.txt
 in the layout of bench_compare.c. The Kiwi model is built from the parameter
-file by its own reader and MODEL.md's formulas, as in tests/reference.
+file by its own reader and docs/model.md's formulas, as in tests/reference.
 """
 import math
 import os

@@ -1,7 +1,7 @@
 /*
  * Quick start: build the Ethon model and print how fast each wheel turns
- * at steady state per volt on its own motor (MODEL.md: 0.013029 rad/s/V),
- * then what body velocity the wheel speeds (1, 0, -1) rad/s give.
+ * at steady state per volt on its own motor (docs/model.md section 7: 0.013029
+ * rad/s/V), then what body velocity the wheel speeds (1, 0, -1) rad/s give.
  *
  * The README's ten-line example, with error handling.
  */
@@ -33,13 +33,15 @@ int main(int argc, char **argv) {
   kiwi_params_get(robot, "B_1", &B, NULL);
   kiwi_params_get(robot, "n_1", &n1, NULL);
   kiwi_params_get(robot, "n_2", &n2, NULL);
-  printf("steady wheel speed: %.6f rad/s per V\n", kt / (R * B + kt * ke / (n1 * n2)));
+  printf("steady wheel speed: %.6f rad/s per V\n",
+         kt / (R * B + kt * ke / (n1 * n2)));
 
   const double wheels[3] = {1.0, 0.0, -1.0}; /* rad/s */
   double body[3];
   kiwi_kinematics_wheels_to_body(robot, wheels, body, NULL);
   printf("wheels (1, 0, -1) rad/s: xi' = %.6f m/s, eta' = %.6f m/s, "
-         "omega = %.6f rad/s\n", body[0], body[1], body[2]);
+         "omega = %.6f rad/s\n",
+         body[0], body[1], body[2]);
 
   kiwi_lti_free(model);
   kiwi_params_free(robot);

@@ -162,8 +162,8 @@ int main(void) {
     fprintf(stderr, "speed_control: %s\n", err.message);
     return 1;
   }
-  printf("wheel time constant %.1f ms, closed loop %.1f ms\n",
-         1e3 * pl.tau[0], 1e3 * pl.tau[0] / 4.0);
+  printf("wheel time constant %.1f ms, closed loop %.1f ms\n", 1e3 * pl.tau[0],
+         1e3 * pl.tau[0] / 4.0);
   double worst_a, worst_b;
   double rms_a = run(stepper, robot, &pl, 0, &worst_a);
   double rms_b = run(stepper, robot, &pl, 1, &worst_b);

@@ -56,8 +56,8 @@ int main(void) {
     G[i] = gain[(9 + i / 3) * 3 + i % 3];
   }
   const double speed = 0.005, leg = 4.0; /* m/s, s */
-  const double legs[4][3] = {{speed, 0, 0}, {0, speed, 0}, {-speed, 0, 0},
-                             {0, -speed, 0}};
+  const double legs[4][3] = {
+      {speed, 0, 0}, {0, speed, 0}, {-speed, 0, 0}, {0, -speed, 0}};
   double times[5], volts[5 * 3] = {0};
   for (int k = 0; k < 4; ++k) {
     times[k] = leg * k;
@@ -69,10 +69,19 @@ int main(void) {
   times[4] = 4 * leg; /* then stop: zero volts */
   printf("leg 1 voltages: %.4f %.4f %.4f V\n", volts[0], volts[1], volts[2]);
 
-  kiwi_input input = {KIWI_INPUT_VERSION, KIWI_INPUT_HOLD, volts, times, 5, NULL, NULL, NULL, 0};
+  kiwi_input input = {KIWI_INPUT_VERSION,
+                      KIWI_INPUT_HOLD,
+                      volts,
+                      times,
+                      5,
+                      NULL,
+                      NULL,
+                      NULL,
+                      0};
   const double t[6] = {0, leg, 2 * leg, 3 * leg, 4 * leg, 5 * leg};
   double y[6 * KIWI_EXTENDED_OUTPUTS];
-  status = kiwi_extended_simulate(robot, NULL, NULL, &input, t, 6, NULL, y, sizeof y / sizeof *y, NULL, 0, &err);
+  status = kiwi_extended_simulate(robot, NULL, NULL, &input, t, 6, NULL, y,
+                                  sizeof y / sizeof *y, NULL, 0, &err);
   if (status != KIWI_OK) {
     fprintf(stderr, "square_path: %s\n", err.message);
     return 1;

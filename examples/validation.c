@@ -4,7 +4,7 @@
  *   2. all three driving blocks produce the same rotation omega;
  *   3. one motor drives the others a little through the mechanics: the
  *      peak of wheel 2's speed over wheel 1's under an impulse on motor 1
- *      (MODEL.md: about 8 %; the paper says about 10 %);
+ *      (docs/model.md section 7: about 8 %; the paper says about 10 %);
  *   4. the electrical time constant is far below the mechanical one.
  * Step and impulse responses by CVODE, poles by LAPACK.
  */
@@ -19,7 +19,8 @@ enum { IN = 3, OUT = 12, V_XI = 9, OMEGA = 11, DPHI_1 = 3, DPHI_2 = 4 };
 static double peak(const double *y, size_t steps, int j, int output) {
   double largest = 0.0;
   for (size_t k = 0; k < steps; ++k) {
-    largest = fmax(largest, fabs(y[((size_t)j * OUT + (size_t)output) * steps + k]));
+    largest =
+        fmax(largest, fabs(y[((size_t)j * OUT + (size_t)output) * steps + k]));
   }
   return largest;
 }
@@ -46,18 +47,18 @@ int main(int argc, char **argv) {
   }
   if (status == KIWI_OK) {
     status = kiwi_lti_step_response(model, t_end, dt, NULL, y, capacity, &steps,
-                                &err);
+                                    &err);
   }
   if (status == KIWI_OK) {
-    status = kiwi_lti_impulse_response(model, t_end, dt, NULL, h, capacity, NULL,
-                                   &err);
+    status = kiwi_lti_impulse_response(model, t_end, dt, NULL, h, capacity,
+                                       NULL, &err);
   }
   if (status == KIWI_OK) {
     status = kiwi_lti_poles(model, poles, 18, &err);
   }
   if (status != KIWI_OK) {
-    fprintf(stderr, "validation: %s\n", err.message[0] ? err.message
-                                                       : kiwi_status_text(status));
+    fprintf(stderr, "validation: %s\n",
+            err.message[0] ? err.message : kiwi_status_text(status));
     return 1;
   }
   /* 1: u_2 on xi', against the effect of u_1 */
@@ -70,8 +71,8 @@ int main(int argc, char **argv) {
     w[j] = final(y, steps, j, OMEGA);
   }
   double spread = fmax(fabs(w[0] - w[1]), fabs(w[0] - w[2])) / fabs(w[0]);
-  printf("2. omega per V from blocks 1, 2, 3: %.6f %.6f %.6f rad/s: %s\n",
-         w[0], w[1], w[2], spread < 1e-6 ? "equal, ok" : "FAILED");
+  printf("2. omega per V from blocks 1, 2, 3: %.6f %.6f %.6f rad/s: %s\n", w[0],
+         w[1], w[2], spread < 1e-6 ? "equal, ok" : "FAILED");
   /* 3: the cross effect of motor 1 on wheel 2 */
   double ratio = peak(h, steps, 0, DPHI_2) / peak(h, steps, 0, DPHI_1);
   printf("3. cross effect: wheel 2 peaks at %.1f %% of wheel 1 under an "

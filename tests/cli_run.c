@@ -43,8 +43,9 @@ run kiwi(const char *args) { return kiwi_fed("true", args); }
 run kiwi_fed(const char *producer, const char *args) {
   char command[8192];
   snprintf(command, sizeof command,
-           "cd '%s' && (%s) | %s '%s' %s >'%s/out' 2>'%s/err'",
-           KIWI_SOURCE_DIR, producer, KIWI_CLI_LAUNCHER, KIWI_CLI, args, KIWI_TEST_TMP, KIWI_TEST_TMP);
+           "cd '%s' && (%s) | %s '%s' %s >'%s/out' 2>'%s/err'", KIWI_SOURCE_DIR,
+           producer, KIWI_CLI_LAUNCHER, KIWI_CLI, args, KIWI_TEST_TMP,
+           KIWI_TEST_TMP);
   int raw = system(command);
   assert_true(raw != -1 && WIFEXITED(raw));
   run r;
@@ -115,20 +116,26 @@ static const char *json_number(const char *s) {
   if (*s == '0') {
     ++s;
   } else if (*s >= '1' && *s <= '9') {
-    while (*s >= '0' && *s <= '9') ++s;
+    while (*s >= '0' && *s <= '9')
+      ++s;
   } else {
     return NULL;
   }
   if (*s == '.') {
     ++s;
-    if (!(*s >= '0' && *s <= '9')) return NULL;
-    while (*s >= '0' && *s <= '9') ++s;
+    if (!(*s >= '0' && *s <= '9'))
+      return NULL;
+    while (*s >= '0' && *s <= '9')
+      ++s;
   }
   if (*s == 'e' || *s == 'E') {
     ++s;
-    if (*s == '+' || *s == '-') ++s;
-    if (!(*s >= '0' && *s <= '9')) return NULL;
-    while (*s >= '0' && *s <= '9') ++s;
+    if (*s == '+' || *s == '-')
+      ++s;
+    if (!(*s >= '0' && *s <= '9'))
+      return NULL;
+    while (*s >= '0' && *s <= '9')
+      ++s;
   }
   return s > start ? s : NULL;
 }
@@ -141,16 +148,21 @@ static const char *json_sequence(const char *s, char close, int keyed) {
   for (;;) {
     if (keyed) {
       s = json_string(s);
-      if (s == NULL) return NULL;
+      if (s == NULL)
+        return NULL;
       s = json_space(s);
-      if (*s != ':') return NULL;
+      if (*s != ':')
+        return NULL;
       s = json_space(s + 1);
     }
     s = json_value(s);
-    if (s == NULL) return NULL;
+    if (s == NULL)
+      return NULL;
     s = json_space(s);
-    if (*s == close) return s + 1;
-    if (*s != ',') return NULL;
+    if (*s == close)
+      return s + 1;
+    if (*s != ',')
+      return NULL;
     s = json_space(s + 1);
   }
 }
@@ -158,13 +170,20 @@ static const char *json_sequence(const char *s, char close, int keyed) {
 static const char *json_value(const char *s) {
   s = json_space(s);
   switch (*s) {
-  case '{': return json_sequence(s, '}', 1);
-  case '[': return json_sequence(s, ']', 0);
-  case '"': return json_string(s);
-  case 't': return strncmp(s, "true", 4) == 0 ? s + 4 : NULL;
-  case 'f': return strncmp(s, "false", 5) == 0 ? s + 5 : NULL;
-  case 'n': return strncmp(s, "null", 4) == 0 ? s + 4 : NULL;
-  default: return json_number(s);
+  case '{':
+    return json_sequence(s, '}', 1);
+  case '[':
+    return json_sequence(s, ']', 0);
+  case '"':
+    return json_string(s);
+  case 't':
+    return strncmp(s, "true", 4) == 0 ? s + 4 : NULL;
+  case 'f':
+    return strncmp(s, "false", 5) == 0 ? s + 5 : NULL;
+  case 'n':
+    return strncmp(s, "null", 4) == 0 ? s + 4 : NULL;
+  default:
+    return json_number(s);
   }
 }
 
@@ -178,7 +197,7 @@ void assert_json(const char *text) {
 
 /* The numbers of the array under "key", in order. Returns their count. */
 size_t json_numbers(const char *text, const char *key, double *out,
-                           size_t capacity) {
+                    size_t capacity) {
   char quoted[64];
   snprintf(quoted, sizeof quoted, "\"%s\":", key);
   const char *s = strstr(text, quoted);
@@ -218,4 +237,3 @@ const char *scratch(const char *name, const char *text) {
   fclose(file);
   return path;
 }
-

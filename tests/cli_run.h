@@ -7,9 +7,9 @@
 #include <stddef.h>
 
 typedef struct run {
-  int status;   /* exit status */
-  char *out;    /* stdout, NUL-terminated */
-  char *err;    /* stderr */
+  int status; /* exit status */
+  char *out;  /* stdout, NUL-terminated */
+  char *err;  /* stderr */
 } run;
 
 /* The whole of a file, NUL-terminated; the caller frees it. */

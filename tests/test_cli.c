@@ -169,8 +169,9 @@ static void bad_files_exit_2(void **state) {
     expect_bad_file(text, strlen(text), edits[k].needle);
   }
   expect_bad_file("", 0, "bad.csv: empty file");
-  expect_bad_file("\x7f" "ELF\x02\x01\x01\0\0\0\0\0\0\0\0\0\x03\0>\0", 20,
-                  "bad.csv:1: NUL byte in the line");
+  expect_bad_file("\x7f"
+                  "ELF\x02\x01\x01\0\0\0\0\0\0\0\0\0\x03\0>\0",
+                  20, "bad.csv:1: NUL byte in the line");
   /* a line longer than 64 KiB */
   memcpy(text, "name,value,unit,description\nl,0.294,m,", 39);
   memset(text + 39, 'x', 70000);
@@ -212,7 +213,8 @@ static void help_and_version(void **state) {
   run_free(&r);
   r = kiwi("model --help");
   assert_int_equal(r.status, 0);
-  assert_message_has(r.out, "Usage: kiwi model [--params FILE | --system FILE.json]");
+  assert_message_has(r.out,
+                     "Usage: kiwi model [--params FILE | --system FILE.json]");
   run_free(&r);
   r = kiwi("params -h");
   assert_int_equal(r.status, 0);
@@ -287,15 +289,16 @@ static void analyze_discrete_system(void **state) {
   (void)state;
   const golden_small *g = &golden_tb04cd_zoh;
   char text[2048];
-  snprintf(text, sizeof text,
-           "{\"A\": [[%.17g, %.17g, %.17g], [%.17g, %.17g, %.17g], [%.17g, "
-           "%.17g, %.17g]],\n \"B\": [[%.17g, %.17g], [%.17g, %.17g], [%.17g, "
-           "%.17g]],\n \"C\": [[%.17g, %.17g, %.17g], [%.17g, %.17g, %.17g]],\n "
-           "\"D\": [[%.17g, %.17g], [%.17g, %.17g]], \"ts\": 0.1}\n",
-           g->A[0], g->A[1], g->A[2], g->A[3], g->A[4], g->A[5], g->A[6],
-           g->A[7], g->A[8], g->B[0], g->B[1], g->B[2], g->B[3], g->B[4],
-           g->B[5], g->C[0], g->C[1], g->C[2], g->C[3], g->C[4], g->C[5],
-           g->D[0], g->D[1], g->D[2], g->D[3]);
+  snprintf(
+      text, sizeof text,
+      "{\"A\": [[%.17g, %.17g, %.17g], [%.17g, %.17g, %.17g], [%.17g, "
+      "%.17g, %.17g]],\n \"B\": [[%.17g, %.17g], [%.17g, %.17g], [%.17g, "
+      "%.17g]],\n \"C\": [[%.17g, %.17g, %.17g], [%.17g, %.17g, %.17g]],\n "
+      "\"D\": [[%.17g, %.17g], [%.17g, %.17g]], \"ts\": 0.1}\n",
+      g->A[0], g->A[1], g->A[2], g->A[3], g->A[4], g->A[5], g->A[6], g->A[7],
+      g->A[8], g->B[0], g->B[1], g->B[2], g->B[3], g->B[4], g->B[5], g->C[0],
+      g->C[1], g->C[2], g->C[3], g->C[4], g->C[5], g->D[0], g->D[1], g->D[2],
+      g->D[3]);
   const char *path = scratch("zoh.json", text);
   char args[1200];
   snprintf(args, sizeof args, "analyze --system '%s' --format json", path);
@@ -328,7 +331,8 @@ static void tf_and_zpk_json(void **state) {
   assert_json(r.out);
   assert_message_has(r.out, "\"tf\": [");
   size_t channels = 0;
-  for (const char *c = strstr(r.out, "\"num\""); c; c = strstr(c + 1, "\"num\"")) {
+  for (const char *c = strstr(r.out, "\"num\""); c;
+       c = strstr(c + 1, "\"num\"")) {
     ++channels;
   }
   assert_int_equal(channels, 36);
@@ -343,7 +347,8 @@ static void tf_and_zpk_json(void **state) {
   run_free(&r);
   r = kiwi("zpk");
   assert_int_equal(r.status, 0);
-  assert_message_has(r.out, "v_xi / u_2:\n  gain  0\n  zeros none\n  poles none");
+  assert_message_has(r.out,
+                     "v_xi / u_2:\n  gain  0\n  zeros none\n  poles none");
   run_free(&r);
   r = kiwi("tf");
   assert_int_equal(r.status, 0);
@@ -484,8 +489,8 @@ static void c2d_round_trips(void **state) {
   assert_int_equal(r.status, 2);
   assert_message_has(r.err, "the system is already discrete");
   run_free(&r);
-  const char *methods[] = {"foh", "tustin", "matched", "impulse", "euler",
-                           "backward"};
+  const char *methods[] = {"foh",     "tustin", "matched",
+                           "impulse", "euler",  "backward"};
   for (size_t k = 0; k < sizeof methods / sizeof methods[0]; ++k) {
     snprintf(args, sizeof args, "c2d --ts 0.002 --method %s --format json",
              methods[k]);
@@ -507,8 +512,7 @@ static void c2d_round_trips(void **state) {
       {"c2d --ts 1e-3 --method zero", "--method is one of zoh, foh"},
       {"c2d --ts 1e-3 --method prewarp", "--method prewarp needs"},
       {"c2d --ts 1e-3 --prewarp 5", "--prewarp goes with --method prewarp"},
-      {"c2d --ts 1e-3 --method prewarp --prewarp 5000",
-       "need 0 < w0 < pi/ts"},
+      {"c2d --ts 1e-3 --method prewarp --prewarp 5000", "need 0 < w0 < pi/ts"},
       {"analyze --ts 1", "kiwi analyze: unknown option '--ts'"},
   };
   assert_cases_exit_2(bad, sizeof bad / sizeof bad[0]);

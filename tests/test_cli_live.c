@@ -172,8 +172,8 @@ static void many_inputs(void **state) {
     at += sprintf(at, " 1");
   }
   strcpy(at, "\\n'");
-  snprintf(args, sizeof args, "live --system '%s' --rate 20 --speed 2 --t-end 0.6",
-           path);
+  snprintf(args, sizeof args,
+           "live --system '%s' --rate 20 --speed 2 --t-end 0.6", path);
   run r = kiwi_fed(producer, args);
   assert_int_equal(r.status, 0);
   const char *last = strrchr(r.out, '\n');

@@ -64,9 +64,14 @@ static void duplicated_system_rank(void **state) {
 static void static_gain_everywhere(void **state) {
   (void)state;
   const char *gain = "{\"D\": [[3]]}";
-  const char *commands[9] = {"model --format json", "analyze", "tf", "zpk",
-                             "bode --points 3", "nyquist --points 3",
-                             "c2d --ts 0.1", "step --t-end 1",
+  const char *commands[9] = {"model --format json",
+                             "analyze",
+                             "tf",
+                             "zpk",
+                             "bode --points 3",
+                             "nyquist --points 3",
+                             "c2d --ts 0.1",
+                             "step --t-end 1",
                              "impulse --t-end 1"};
   for (int k = 0; k < 9; ++k) {
     run r = on_system(commands[k], gain);
@@ -224,8 +229,8 @@ static void size_limits(void **state) {
   sprintf(at, "]]}");
   const char *path = scratch("large.json", json);
   free(json);
-  static const char *const heavy[6] = {"analyze", "bode", "tf", "step",
-                                       "c2d --ts 0.1", "sim --input x.csv"};
+  static const char *const heavy[6] = {
+      "analyze", "bode", "tf", "step", "c2d --ts 0.1", "sim --input x.csv"};
   for (int k = 0; k < 6; ++k) {
     char args[1200];
     snprintf(args, sizeof args, "%s --system '%s'", heavy[k], path);

@@ -33,8 +33,8 @@ static void each_kind_writes_a_png(void **state) {
       "--kind pzmap",
       "--kind bode --inputs u_1 --outputs dphi_1,dphi_2 --points 200",
       "--kind nyquist --inputs u_2 --outputs v_eta,omega"};
-  static const unsigned char png[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a,
-                                       '\n'};
+  static const unsigned char png[8] = {0x89, 'P',  'N',  'G',
+                                       '\r', '\n', 0x1a, '\n'};
   for (int k = 0; k < 6; ++k) {
     char args[512];
     snprintf(args, sizeof args, "plot %s --output '%s/plot.png'", kinds[k],
@@ -56,8 +56,9 @@ static void each_kind_writes_a_png(void **state) {
 
 static void svg_too(void **state) {
   (void)state;
-  run r = kiwi("plot --kind step --outputs v_xi,v_eta,omega --output '"
-               KIWI_TEST_TMP "/plot.svg'");
+  run r = kiwi(
+      "plot --kind step --outputs v_xi,v_eta,omega --output '" KIWI_TEST_TMP
+      "/plot.svg'");
   assert_int_equal(r.status, 0);
   run_free(&r);
   char *text = slurp(KIWI_TEST_TMP "/plot.svg");
@@ -111,8 +112,8 @@ static void gnuplot_missing(void **state) {
  * temporary file beside it left behind. */
 static int left_in_scratch(const char *prefix) {
   char command[1024];
-  snprintf(command, sizeof command, "ls -a '%s' | grep -q '%s'",
-           KIWI_TEST_TMP, prefix);
+  snprintf(command, sizeof command, "ls -a '%s' | grep -q '%s'", KIWI_TEST_TMP,
+           prefix);
   int raw = system(command);
   return WIFEXITED(raw) && WEXITSTATUS(raw) == 0;
 }
@@ -161,8 +162,8 @@ static void unwritable_targets_exit_2(void **state) {
   };
   assert_cases_exit_2(cases, sizeof cases / sizeof cases[0]);
   if (geteuid() != 0) { /* root writes anywhere */
-    (void)system("mkdir -p '" KIWI_TEST_TMP "/locked' && chmod 555 '"
-                 KIWI_TEST_TMP "/locked'");
+    (void)system("mkdir -p '" KIWI_TEST_TMP
+                 "/locked' && chmod 555 '" KIWI_TEST_TMP "/locked'");
     assert_exit_2("plot --kind bode --output '" KIWI_TEST_TMP "/locked/x.png'",
                   "cannot write in the folder");
   }

@@ -42,9 +42,9 @@ static void step_json_matches_exact(void **state) {
   assert_message_has(r.out, "\"outputs\": [\"phi_1\"");
   kiwi_lti *zoh = sampled_ethon(0.001, KIWI_C2D_ZOH);
   kiwi_error err = KIWI_ERROR_INIT;
-  assert_int_equal(kiwi_lti_dstep(zoh, STEPS, exact, sizeof exact / sizeof *exact,
-                              &err),
-                   KIWI_OK);
+  assert_int_equal(
+      kiwi_lti_dstep(zoh, STEPS, exact, sizeof exact / sizeof *exact, &err),
+      KIWI_OK);
   assert_true(kiwi_test_response_error(y, exact, KIWI_M, KIWI_P, STEPS) < 1e-6);
   kiwi_lti_free(zoh);
   run_free(&r);
@@ -92,7 +92,8 @@ static void impulse_csv_matches_exact(void **state) {
     for (size_t i = 0; i < KIWI_N; ++i) {
       x0[i] = B[i * KIWI_M + j];
     }
-    assert_int_equal(kiwi_lti_dlsim(zoh, x0, zeros, STEPS, out, sizeof out / sizeof *out, NULL, 0, &err),
+    assert_int_equal(kiwi_lti_dlsim(zoh, x0, zeros, STEPS, out,
+                                    sizeof out / sizeof *out, NULL, 0, &err),
                      KIWI_OK);
     for (size_t k = 0; k < STEPS; ++k) {
       for (size_t i = 0; i < KIWI_P; ++i) {
@@ -196,9 +197,9 @@ static void sim_table_matches_sampled_model(kiwi_c2d_method method,
     u[k * KIWI_M + 1] = row == 0 ? 0.0 : (row / 8) % 2 == 0 ? 6.0 : -3.0;
     u[k * KIWI_M + 2] = row == 0 ? 0.0 : -5.0 + 100.0 * s;
     if (k < ROWS) {
-      length += (size_t)sprintf(table + length, "%.17g,%.17g,%.17g,%.17g\r\n",
-                                s, u[k * KIWI_M], u[k * KIWI_M + 1],
-                                u[k * KIWI_M + 2]);
+      length +=
+          (size_t)sprintf(table + length, "%.17g,%.17g,%.17g,%.17g\r\n", s,
+                          u[k * KIWI_M], u[k * KIWI_M + 1], u[k * KIWI_M + 2]);
     }
   }
   const char *path = scratch("drive.csv", table);
@@ -212,7 +213,8 @@ static void sim_table_matches_sampled_model(kiwi_c2d_method method,
   assert_close(t[STEPS - 1], 0.3, 1e-15);
   kiwi_lti *sampled = sampled_ethon(dt, method);
   kiwi_error err = KIWI_ERROR_INIT;
-  assert_int_equal(kiwi_lti_dlsim(sampled, NULL, u, STEPS, out, sizeof out / sizeof *out, NULL, 0, &err),
+  assert_int_equal(kiwi_lti_dlsim(sampled, NULL, u, STEPS, out,
+                                  sizeof out / sizeof *out, NULL, 0, &err),
                    KIWI_OK);
   for (size_t k = 0; k < STEPS; ++k) {
     for (size_t i = 0; i < KIWI_P; ++i) {
@@ -281,7 +283,7 @@ static void sim_extended_pose(void **state) {
     row[i] = strtod(end + (i > 0), &end);
   }
   assert_close(row[0], 1.0, 0);
-  assert_true(row[13] > 5e-3);                     /* x, m */
+  assert_true(row[13] > 5e-3);                                 /* x, m */
   assert_true(fabs(row[14]) < 1e-12 && fabs(row[15]) < 1e-12); /* y, phi_z */
   run_free(&r);
   snprintf(args, sizeof args, "sim --input '%s' --saturation", path);
@@ -337,8 +339,7 @@ static void usage_errors_exit_2(void **state) {
   (void)state;
   const char *path = scratch("ok.csv", "t,u_1,u_2,u_3\n0.5,1,2,3\n1,0,0,0\n");
   char sim_before[1200], sim_cubic[1200];
-  snprintf(sim_before, sizeof sim_before, "sim --input '%s' --t-end 0.1",
-           path);
+  snprintf(sim_before, sizeof sim_before, "sim --input '%s' --t-end 0.1", path);
   snprintf(sim_cubic, sizeof sim_cubic, "sim --input '%s' --hold cubic", path);
   const cli_case bad[] = {
       {"sim", "kiwi sim: --input FILE.csv is required"},
@@ -382,8 +383,11 @@ static void decimal_grids(void **state) {
   const char *path = scratch("u.csv", "t,u_1,u_2,u_3\n0,0,0,0\n0.009,12,0,-12\n"
                                       "0.05,0,0,0\n");
   static const char *const ways[6] = {
-      "sim --dt 0.001", "sim --dt 0.001 --hold linear", "sim --dt 0.0005",
-      "sim --dt 0.001 --extended", "sim --dt 0.001 --t-end 0.05000000000000001",
+      "sim --dt 0.001",
+      "sim --dt 0.001 --hold linear",
+      "sim --dt 0.0005",
+      "sim --dt 0.001 --extended",
+      "sim --dt 0.001 --t-end 0.05000000000000001",
       "plot --kind path --dt 0.001 --output '" KIWI_TEST_TMP "/path.png'"};
   for (int k = 0; k < 6; ++k) {
     char args[1200];
@@ -429,9 +433,10 @@ static void table_sources_and_limits(void **state) {
   assert_exit_2("sim --input '" KIWI_TEST_TMP "/fifo'",
                 "fifo: not a regular file (a folder, a FIFO or a device)");
   assert_exit_2("sim --input tests", "tests: not a regular file");
-  assert_exit_2("model --params '" KIWI_TEST_TMP "/fifo'", "not a regular file");
-  const char *escapes = scratch("escapes.csv",
-                                "t,u_1,u_2,u_3\n0,\033[31m,0,0\n");
+  assert_exit_2("model --params '" KIWI_TEST_TMP "/fifo'",
+                "not a regular file");
+  const char *escapes =
+      scratch("escapes.csv", "t,u_1,u_2,u_3\n0,\033[31m,0,0\n");
   char args[1200];
   snprintf(args, sizeof args, "sim --input '%s'", escapes);
   assert_exit_2(args, "escapes.csv:2: column 2: not a finite number: "

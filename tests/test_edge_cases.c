@@ -79,7 +79,7 @@ static double max_difference(const kiwi_lti *a, const kiwi_lti *b,
   return difference / largest;
 }
 
-/* beta -> 90 deg is not singular (det J = 2 l / r^3 there); MODEL.md still
+/* beta -> 90 deg is not singular (det J = 2 l / r^3 there); docs/model.md still
  * keeps beta < 90 deg. Up to 1e-15 rad from it the model is finite and
  * continuous: it differs from the one at 1e-6 rad by O(1e-6). */
 static void layout_near_quarter_turn_is_accepted(void **state) {
@@ -147,14 +147,14 @@ static void tiny_inductance(void **state) {
   static double y_stiff[3 * 12 * 21], y_nominal[3 * 12 * 21];
   size_t steps = 0;
   assert_int_equal(kiwi_lti_step_response(stiff, 2.0, 0.1, NULL, y_stiff,
-                                      sizeof y_stiff / sizeof y_stiff[0],
-                                      &steps, &err),
+                                          sizeof y_stiff / sizeof y_stiff[0],
+                                          &steps, &err),
                    KIWI_OK);
   assert_int_equal(steps, 21);
   kiwi_lti *nominal = kiwi_test_model(NULL);
-  assert_int_equal(kiwi_lti_step_response(nominal, 2.0, 0.1, NULL, y_nominal,
-                                      sizeof y_nominal / sizeof y_nominal[0],
-                                      NULL, &err),
+  assert_int_equal(kiwi_lti_step_response(
+                       nominal, 2.0, 0.1, NULL, y_nominal,
+                       sizeof y_nominal / sizeof y_nominal[0], NULL, &err),
                    KIWI_OK);
   for (size_t j = 0; j < 3; ++j) {
     for (size_t i = 3; i < 6; ++i) { /* dphi: settled by t = 2 s */
@@ -189,10 +189,20 @@ static void nearly_discontinuous_friction(void **state) {
     kiwi_extended_options_init(&ext, KIWI_EXTENDED_OPTIONS_VERSION);
     ext.friction = 1;
     const double volts[3] = {12.0, 0.0, -12.0};
-    kiwi_input input = {KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, volts, NULL, 0, NULL, NULL, NULL, 0};
+    kiwi_input input = {KIWI_INPUT_VERSION,
+                        KIWI_INPUT_CONSTANT,
+                        volts,
+                        NULL,
+                        0,
+                        NULL,
+                        NULL,
+                        NULL,
+                        0};
     const double times[3] = {0.0, 0.5, 1.0};
     double y[3 * 15];
-    assert_int_equal(kiwi_extended_simulate(p, &ext, NULL, &input, times, 3, NULL, y, sizeof y / sizeof *y, NULL, 0, &err),
+    assert_int_equal(kiwi_extended_simulate(p, &ext, NULL, &input, times, 3,
+                                            NULL, y, sizeof y / sizeof *y, NULL,
+                                            0, &err),
                      KIWI_OK);
     for (size_t i = 0; i < 45; ++i) {
       assert_true(isfinite(y[i]));
@@ -291,11 +301,19 @@ static void non_finite_callback_values(void **state) {
   static double y[5 * 12];
   for (size_t v = 0; v < 3; ++v) {
     poisoned p = {0.3, v, values[v]};
-    kiwi_input input = {KIWI_INPUT_VERSION, KIWI_INPUT_CALLBACK, NULL, NULL, 0, poisoned_input, &p,
-                        NULL, 0};
+    kiwi_input input = {KIWI_INPUT_VERSION,
+                        KIWI_INPUT_CALLBACK,
+                        NULL,
+                        NULL,
+                        0,
+                        poisoned_input,
+                        &p,
+                        NULL,
+                        0};
     kiwi_error err = KIWI_ERROR_INIT;
     memset(y, 0, sizeof y);
-    assert_int_equal(kiwi_lti_simulate(sys, NULL, &input, times, 5, NULL, y, sizeof y / sizeof *y, NULL, 0, &err),
+    assert_int_equal(kiwi_lti_simulate(sys, NULL, &input, times, 5, NULL, y,
+                                       sizeof y / sizeof *y, NULL, 0, &err),
                      KIWI_EARG);
     assert_message_has(err.message, "the input callback failed at t = ");
     assert_message_has(err.message, "a value is not finite");
@@ -326,17 +344,34 @@ static void cvode_gives_up(void **state) {
   kiwi_sim_options_init(&o, KIWI_SIM_OPTIONS_VERSION);
   o.max_steps = 5;
   const double volts[3] = {12.0, -12.0, 6.0};
-  kiwi_input constant = {KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, volts, NULL, 0, NULL, NULL, NULL, 0};
+  kiwi_input constant = {KIWI_INPUT_VERSION,
+                         KIWI_INPUT_CONSTANT,
+                         volts,
+                         NULL,
+                         0,
+                         NULL,
+                         NULL,
+                         NULL,
+                         0};
   kiwi_error err = KIWI_ERROR_INIT;
-  assert_int_equal(kiwi_lti_simulate(sys, NULL, &constant, times, 2, &o, y, sizeof y / sizeof *y, NULL, 0, &err),
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &constant, times, 2, &o, y,
+                                     sizeof y / sizeof *y, NULL, 0, &err),
                    KIWI_ENUMERIC);
   assert_message_has(err.message, "CV_TOO_MUCH_WORK");
 
   /* noise: the steps shrink without end, until the step budget is spent */
-  kiwi_input noise = {KIWI_INPUT_VERSION, KIWI_INPUT_CALLBACK, NULL, NULL, 0, noise_input, NULL,
-                      NULL, 0};
+  kiwi_input noise = {KIWI_INPUT_VERSION,
+                      KIWI_INPUT_CALLBACK,
+                      NULL,
+                      NULL,
+                      0,
+                      noise_input,
+                      NULL,
+                      NULL,
+                      0};
   err = (kiwi_error)KIWI_ERROR_INIT;
-  int status = kiwi_lti_simulate(sys, NULL, &noise, times, 2, NULL, y, sizeof y / sizeof *y, NULL, 0, &err);
+  int status = kiwi_lti_simulate(sys, NULL, &noise, times, 2, NULL, y,
+                                 sizeof y / sizeof *y, NULL, 0, &err);
   assert_int_equal(status, KIWI_ENUMERIC);
   assert_message_has(err.message, "CV_TOO_MUCH_WORK");
   kiwi_lti_free(sys);
@@ -355,13 +390,22 @@ static void overflowing_solution(void **state) {
                    KIWI_OK);
   const double times[3] = {0.0, 0.5, 10.0}, x0[1] = {1.0};
   double y[3] = {0.0, 0.0, -1.0};
-  kiwi_input input = {KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, zero, NULL, 0, NULL, NULL, NULL, 0};
-  assert_int_equal(kiwi_lti_simulate(sys, x0, &input, times, 3, NULL, y, sizeof y / sizeof *y, NULL, 0, &err),
+  kiwi_input input = {KIWI_INPUT_VERSION,
+                      KIWI_INPUT_CONSTANT,
+                      zero,
+                      NULL,
+                      0,
+                      NULL,
+                      NULL,
+                      NULL,
+                      0};
+  assert_int_equal(kiwi_lti_simulate(sys, x0, &input, times, 3, NULL, y,
+                                     sizeof y / sizeof *y, NULL, 0, &err),
                    KIWI_ENUMERIC);
   assert_message_has(err.message, "CV_CONV_FAILURE");
   assert_close(y[0], 1.0, 0.0);
   assert_close(y[1], exp(500.0), 1e-4); /* rtol 1e-9 over 500 e-foldings */
-  assert_true(y[2] == -1.0); /* not reached: left as it was */
+  assert_true(y[2] == -1.0);            /* not reached: left as it was */
   kiwi_lti_free(sys);
 }
 
@@ -375,9 +419,18 @@ static void stalled_integrator(void **state) {
   const double huge[3] = {1e300, -1e300, 1e300};
   const double times[2] = {0.0, 10.0};
   double y[2 * 12];
-  kiwi_input input = {KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, huge, NULL, 0, NULL, NULL, NULL, 0};
+  kiwi_input input = {KIWI_INPUT_VERSION,
+                      KIWI_INPUT_CONSTANT,
+                      huge,
+                      NULL,
+                      0,
+                      NULL,
+                      NULL,
+                      NULL,
+                      0};
   kiwi_error err = KIWI_ERROR_INIT;
-  assert_int_equal(kiwi_lti_simulate(sys, NULL, &input, times, 2, NULL, y, sizeof y / sizeof *y, NULL, 0, &err),
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &input, times, 2, NULL, y,
+                                     sizeof y / sizeof *y, NULL, 0, &err),
                    KIWI_ENUMERIC);
   assert_message_has(err.message, "CVODE stalled at t = 0 s");
 

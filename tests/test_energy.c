@@ -1,5 +1,5 @@
 /*
- * Energy balance of MODEL.md section 4. With
+ * Energy balance of docs/model.md section 4. With
  *   E = 1/2 sum L_i i_i^2 + 1/2 phi'^T (Theta / n + M) phi'
  * the model must give
  *   dE/dt = sum u_i i_i - sum R_i i_i^2 - phi'^T (B / n) phi'
@@ -21,7 +21,7 @@
 typedef struct robot {
   kiwi_params *params;
   kiwi_lti *sys;
-  double Q[81];                     /* E = 1/2 x^T Q x */
+  double Q[81]; /* E = 1/2 x^T Q x */
   double R[3], Bv[3], kt[3], ke[3], n;
 } robot;
 
@@ -179,9 +179,8 @@ static void balance_along_trajectory(void **state) {
         next[i] += h * B[3 * i + j] * u[j];
       }
     }
-    assert_int_equal(LAPACKE_dgetrs(LAPACK_ROW_MAJOR, 'N', 9, 1, lu, 9,
-                                    pivots, next, 1),
-                     0);
+    assert_int_equal(
+        LAPACKE_dgetrs(LAPACK_ROW_MAJOR, 'N', 9, 1, lu, 9, pivots, next, 1), 0);
     double mid[9];
     for (int i = 0; i < 9; ++i) {
       mid[i] = 0.5 * (x[i] + next[i]);

@@ -25,23 +25,33 @@ static void grid(double *t, double t_end) {
 
 /* A drive with jumps in every input: held rows every 0.1 s. */
 static const double drive_times[4] = {0.0, 0.1, 0.2, 0.3};
-static const double drive_values[12] = {12, 0,  -12, 5,  5, 5,
-                                        -3, 8,  1,   0,  0, 0};
+static const double drive_values[12] = {12, 0, -12, 5, 5, 5, -3, 8, 1, 0, 0, 0};
 
 static void off_is_linear(void **state) {
   (void)state;
   kiwi_params *p = ethon();
   kiwi_lti *sys = NULL;
   assert_int_equal(kiwi_model_create(&sys, p, NULL), KIWI_OK);
-  kiwi_input in = {KIWI_INPUT_VERSION, KIWI_INPUT_HOLD, drive_values, drive_times, 4,
-                   NULL,            NULL,         NULL,        0};
+  kiwi_input in = {KIWI_INPUT_VERSION,
+                   KIWI_INPUT_HOLD,
+                   drive_values,
+                   drive_times,
+                   4,
+                   NULL,
+                   NULL,
+                   NULL,
+                   0};
   static double t[STEPS], y[STEPS * 15], linear[STEPS * 12], ext[STEPS * 12],
       x[STEPS * 12];
   grid(t, 0.5);
   kiwi_error err = KIWI_ERROR_INIT;
-  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, t, STEPS, NULL, linear, sizeof linear / sizeof *linear, NULL, 0, &err),
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, t, STEPS, NULL, linear,
+                                     sizeof linear / sizeof *linear, NULL, 0,
+                                     &err),
                    KIWI_OK);
-  assert_int_equal(kiwi_extended_simulate(p, NULL, NULL, &in, t, STEPS, NULL, y, sizeof y / sizeof *y, x, sizeof x / sizeof *x, &err),
+  assert_int_equal(kiwi_extended_simulate(p, NULL, NULL, &in, t, STEPS, NULL, y,
+                                          sizeof y / sizeof *y, x,
+                                          sizeof x / sizeof *x, &err),
                    KIWI_OK);
   for (size_t k = 0; k < STEPS; ++k) {
     memcpy(ext + 12 * k, y + 15 * k, 12 * sizeof(double));
@@ -76,9 +86,18 @@ static void straight_line_and_rotation(void **state) {
   grid(t, 1.0);
   const double straight[3] = {12, 0, -12}, spin[3] = {12, 12, 12};
   for (int c = 0; c < 2; ++c) {
-    kiwi_input in = {KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, c == 0 ? straight : spin, NULL, 0,
-                     NULL, NULL, NULL, 0};
-    assert_int_equal(kiwi_extended_simulate(p, NULL, NULL, &in, t, STEPS, NULL, y, sizeof y / sizeof *y, x, sizeof x / sizeof *x, NULL),
+    kiwi_input in = {KIWI_INPUT_VERSION,
+                     KIWI_INPUT_CONSTANT,
+                     c == 0 ? straight : spin,
+                     NULL,
+                     0,
+                     NULL,
+                     NULL,
+                     NULL,
+                     0};
+    assert_int_equal(kiwi_extended_simulate(p, NULL, NULL, &in, t, STEPS, NULL,
+                                            y, sizeof y / sizeof *y, x,
+                                            sizeof x / sizeof *x, NULL),
                      KIWI_OK);
     const double *end = y + 15 * (STEPS - 1), *xe = x + 12 * (STEPS - 1);
     double along = T4[0] * xe[0] + T4[1] * xe[1] + T4[2] * xe[2];
@@ -105,8 +124,17 @@ static void pose_rotates_with_heading(void **state) {
   x0[9] = 1.0;              /* start at (1, 0) */
   grid(t, 1.0);
   const double straight[3] = {12, 0, -12};
-  kiwi_input in = {KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, straight, NULL, 0, NULL, NULL, NULL, 0};
-  assert_int_equal(kiwi_extended_simulate(p, NULL, x0, &in, t, STEPS, NULL, y, sizeof y / sizeof *y, NULL, 0, NULL),
+  kiwi_input in = {KIWI_INPUT_VERSION,
+                   KIWI_INPUT_CONSTANT,
+                   straight,
+                   NULL,
+                   0,
+                   NULL,
+                   NULL,
+                   NULL,
+                   0};
+  assert_int_equal(kiwi_extended_simulate(p, NULL, x0, &in, t, STEPS, NULL, y,
+                                          sizeof y / sizeof *y, NULL, 0, NULL),
                    KIWI_OK);
   const double *end = y + 15 * (STEPS - 1);
   assert_true(end[13] > 5e-3);
@@ -124,13 +152,24 @@ static void saturation_clips(void **state) {
   const double high[3] = {24, -3, -100}, low[3] = {6, -3, -6};
   kiwi_extended_options ext = KIWI_EXTENDED_OPTIONS_INIT;
   ext.saturation = 1;
-  kiwi_input in = {KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, high, NULL, 0, NULL, NULL, NULL, 0};
-  assert_int_equal(kiwi_extended_simulate(p, &ext, NULL, &in, t, STEPS, NULL, y, sizeof y / sizeof *y, NULL, 0, NULL),
+  kiwi_input in = {KIWI_INPUT_VERSION,
+                   KIWI_INPUT_CONSTANT,
+                   high,
+                   NULL,
+                   0,
+                   NULL,
+                   NULL,
+                   NULL,
+                   0};
+  assert_int_equal(kiwi_extended_simulate(p, &ext, NULL, &in, t, STEPS, NULL, y,
+                                          sizeof y / sizeof *y, NULL, 0, NULL),
                    KIWI_OK);
   in.values = low;
   ext.saturation = 0;
-  assert_int_equal(kiwi_extended_simulate(p, &ext, NULL, &in, t, STEPS, NULL, clipped, sizeof clipped / sizeof *clipped, NULL, 0, NULL),
-                   KIWI_OK);
+  assert_int_equal(
+      kiwi_extended_simulate(p, &ext, NULL, &in, t, STEPS, NULL, clipped,
+                             sizeof clipped / sizeof *clipped, NULL, 0, NULL),
+      KIWI_OK);
   assert_true(kiwi_test_response_error(y, clipped, 1, 15, STEPS) < 1e-12);
   kiwi_params_free(p);
 }
@@ -156,8 +195,8 @@ static double steady_speed(const kiwi_params *p, double V, double tc,
   double lo = 0.0, hi = kt * V / (R * B); /* the speed without back EMF */
   for (int k = 0; k < 200; ++k) {
     double w = 0.5 * (lo + hi);
-    double excess = kt * (V - ke * w / n1) / R - B * w -
-                    friction_torque(w, tc, ts, ws, wc);
+    double excess =
+        kt * (V - ke * w / n1) / R - B * w - friction_torque(w, tc, ts, ws, wc);
     if (excess > 0.0) {
       lo = w;
     } else {
@@ -181,14 +220,17 @@ static void friction_steady_state(void **state) {
   const double V[3] = {12, 12, 12};
   kiwi_extended_options ext = KIWI_EXTENDED_OPTIONS_INIT;
   ext.friction = 1;
-  kiwi_input in = {KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, V, NULL, 0, NULL, NULL, NULL, 0};
+  kiwi_input in = {
+      KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, V, NULL, 0, NULL, NULL, NULL, 0};
   for (int stribeck = 0; stribeck < 2; ++stribeck) {
     for (int i = 1; stribeck && i <= 3; ++i) {
       char name[8];
       snprintf(name, sizeof name, "Ts_%d", i);
       assert_int_equal(kiwi_params_set(p, name, ts, NULL), KIWI_OK);
     }
-    assert_int_equal(kiwi_extended_simulate(p, &ext, NULL, &in, t, STEPS, NULL, y, sizeof y / sizeof *y, x, sizeof x / sizeof *x, NULL),
+    assert_int_equal(kiwi_extended_simulate(p, &ext, NULL, &in, t, STEPS, NULL,
+                                            y, sizeof y / sizeof *y, x,
+                                            sizeof x / sizeof *x, NULL),
                      KIWI_OK);
     double w = steady_speed(p, 12.0, tc, stribeck ? ts : 0.0);
     const double *xe = x + 12 * (STEPS - 1);
@@ -205,36 +247,43 @@ static void bad_arguments(void **state) {
   (void)state;
   kiwi_params *p = ethon();
   double t[2] = {0, 1}, y[30], u[3] = {1, 2, 3};
-  kiwi_input in = {KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, u, NULL, 0, NULL, NULL, NULL, 0};
+  kiwi_input in = {
+      KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, u, NULL, 0, NULL, NULL, NULL, 0};
   kiwi_error err = KIWI_ERROR_INIT;
-  assert_int_equal(kiwi_extended_simulate(NULL, NULL, NULL, &in, t, 2, NULL, y, sizeof y / sizeof *y, NULL, 0, &err),
+  assert_int_equal(kiwi_extended_simulate(NULL, NULL, NULL, &in, t, 2, NULL, y,
+                                          sizeof y / sizeof *y, NULL, 0, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "kiwi_extended_simulate: params is NULL");
   kiwi_extended_options ext = KIWI_EXTENDED_OPTIONS_INIT;
   ext.saturation = 1;
-  assert_int_equal(kiwi_extended_simulate(p, &ext, NULL, &in, t, 2, NULL, y, sizeof y / sizeof *y, NULL, 0, &err),
+  assert_int_equal(kiwi_extended_simulate(p, &ext, NULL, &in, t, 2, NULL, y,
+                                          sizeof y / sizeof *y, NULL, 0, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "saturation needs the parameter V_supply");
   ext.version = 7;
-  assert_int_equal(kiwi_extended_simulate(p, &ext, NULL, &in, t, 2, NULL, y, sizeof y / sizeof *y, NULL, 0, &err),
+  assert_int_equal(kiwi_extended_simulate(p, &ext, NULL, &in, t, 2, NULL, y,
+                                          sizeof y / sizeof *y, NULL, 0, &err),
                    KIWI_EARG);
-  assert_message_has(err.message, "kiwi_extended_options version 7: this library knows versions 1 to");
+  assert_message_has(
+      err.message,
+      "kiwi_extended_options version 7: this library knows versions 1 to");
   double x0[12] = {0};
   x0[10] = (double)NAN;
-  assert_int_equal(kiwi_extended_simulate(p, NULL, x0, &in, t, 2, NULL, y, sizeof y / sizeof *y, NULL, 0, &err),
+  assert_int_equal(kiwi_extended_simulate(p, NULL, x0, &in, t, 2, NULL, y,
+                                          sizeof y / sizeof *y, NULL, 0, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "x0[10] is not finite");
   /* y NULL with capacity 0 asks for the size: 2 times x 15 outputs */
-  assert_int_equal(kiwi_extended_simulate(p, NULL, NULL, &in, t, 2, NULL,
-                                          NULL, 0, NULL, 0, &err),
+  assert_int_equal(kiwi_extended_simulate(p, NULL, NULL, &in, t, 2, NULL, NULL,
+                                          0, NULL, 0, &err),
                    30);
-  assert_int_equal(kiwi_extended_simulate(p, NULL, NULL, &in, t, 2, NULL,
-                                          NULL, 30, NULL, 0, &err),
+  assert_int_equal(kiwi_extended_simulate(p, NULL, NULL, &in, t, 2, NULL, NULL,
+                                          30, NULL, 0, &err),
                    KIWI_EARG);
   assert_message_has(err.message,
                      "kiwi_extended_simulate: y is NULL with capacity 30");
-  assert_int_equal(kiwi_extended_simulate(p, NULL, NULL, &in, t, 2, NULL, y,
-                                          29, NULL, 0, &err),
+  assert_int_equal(kiwi_extended_simulate(p, NULL, NULL, &in, t, 2, NULL, y, 29,
+                                          NULL, 0, &err),
                    KIWI_ESIZE);
   assert_message_has(err.message, "y holds 29 doubles, 30 needed");
   kiwi_params_free(p);

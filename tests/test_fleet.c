@@ -46,9 +46,22 @@ static void fleet_equals_robots_alone(void **state) {
     t[k] = 0.005 * (double)k;
   }
   for (int solver = 0; solver < 2; ++solver) {
-    kiwi_input in = {KIWI_INPUT_VERSION, KIWI_INPUT_HOLD, values, times, 2, NULL, NULL, NULL, 0};
-    assert_int_equal(kiwi_fleet_simulate(fleet, &(kiwi_fleet_options){KIWI_FLEET_OPTIONS_VERSION, (kiwi_fleet_solver)solver}, NULL, &in, t, STEPS, NULL, y, sizeof y / sizeof *y, NULL, 0, &err),
-                     KIWI_OK);
+    kiwi_input in = {KIWI_INPUT_VERSION,
+                     KIWI_INPUT_HOLD,
+                     values,
+                     times,
+                     2,
+                     NULL,
+                     NULL,
+                     NULL,
+                     0};
+    assert_int_equal(
+        kiwi_fleet_simulate(fleet,
+                            &(kiwi_fleet_options){KIWI_FLEET_OPTIONS_VERSION,
+                                                  (kiwi_fleet_solver)solver},
+                            NULL, &in, t, STEPS, NULL, y, sizeof y / sizeof *y,
+                            NULL, 0, &err),
+        KIWI_OK);
     for (size_t r = 0; r < ROBOTS; ++r) {
       kiwi_lti *sys = NULL;
       assert_int_equal(kiwi_model_create(&sys, params[r], NULL), KIWI_OK);
@@ -61,8 +74,18 @@ static void fleet_equals_robots_alone(void **state) {
       double u[6];
       memcpy(u, values + 3 * r, 3 * sizeof(double));
       memcpy(u + 3, values + 3 * ROBOTS + 3 * r, 3 * sizeof(double));
-      kiwi_input own = {KIWI_INPUT_VERSION, KIWI_INPUT_HOLD, u, times, 2, NULL, NULL, NULL, 0};
-      assert_int_equal(kiwi_lti_simulate(sys, NULL, &own, t, STEPS, NULL, alone, sizeof alone / sizeof *alone, NULL, 0, &err),
+      kiwi_input own = {KIWI_INPUT_VERSION,
+                        KIWI_INPUT_HOLD,
+                        u,
+                        times,
+                        2,
+                        NULL,
+                        NULL,
+                        NULL,
+                        0};
+      assert_int_equal(kiwi_lti_simulate(sys, NULL, &own, t, STEPS, NULL, alone,
+                                         sizeof alone / sizeof *alone, NULL, 0,
+                                         &err),
                        KIWI_OK);
       for (size_t k = 0; k < STEPS; ++k) {
         memcpy(mine + 12 * k, y + (k * ROBOTS + r) * 12, 12 * sizeof(double));
@@ -101,14 +124,25 @@ static void bad_arguments(void **state) {
   assert_int_equal(kiwi_fleet_create(&fleet, many, MANY, &err), KIWI_OK);
   free(many);
   double t[2] = {0, 1}, u[3 * MANY] = {0}, y[2 * 12];
-  kiwi_input in = {KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, u, NULL, 0, NULL, NULL, NULL, 0};
-  assert_int_equal(kiwi_fleet_simulate(fleet, &(kiwi_fleet_options){KIWI_FLEET_OPTIONS_VERSION, KIWI_FLEET_DENSE}, NULL, &in, t, 2, NULL, y, sizeof y / sizeof *y, NULL, 0, &err),
-                   KIWI_EARG);
+  kiwi_input in = {
+      KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, u, NULL, 0, NULL, NULL, NULL, 0};
+  assert_int_equal(
+      kiwi_fleet_simulate(
+          fleet,
+          &(kiwi_fleet_options){KIWI_FLEET_OPTIONS_VERSION, KIWI_FLEET_DENSE},
+          NULL, &in, t, 2, NULL, y, sizeof y / sizeof *y, NULL, 0, &err),
+      KIWI_EARG);
   assert_message_has(err.message, "2001 robots are too many for the dense");
-  assert_int_equal(kiwi_fleet_simulate(fleet, &(kiwi_fleet_options){KIWI_FLEET_OPTIONS_VERSION, (kiwi_fleet_solver)5}, NULL, &in, t, 2, NULL, y, sizeof y / sizeof *y, NULL, 0, &err),
-                   KIWI_EARG);
+  assert_int_equal(
+      kiwi_fleet_simulate(fleet,
+                          &(kiwi_fleet_options){KIWI_FLEET_OPTIONS_VERSION,
+                                                (kiwi_fleet_solver)5},
+                          NULL, &in, t, 2, NULL, y, sizeof y / sizeof *y, NULL,
+                          0, &err),
+      KIWI_EARG);
   assert_message_has(err.message, "solver = 5");
-  assert_int_equal(kiwi_fleet_simulate(NULL, NULL, NULL, &in, t, 2, NULL, y, sizeof y / sizeof *y, NULL, 0, &err),
+  assert_int_equal(kiwi_fleet_simulate(NULL, NULL, NULL, &in, t, 2, NULL, y,
+                                       sizeof y / sizeof *y, NULL, 0, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "fleet is NULL");
   kiwi_fleet_free(fleet);

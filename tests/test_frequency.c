@@ -122,7 +122,8 @@ static void poles_and_bad_grids(void **state) {
   const double nan[1] = {(double)NAN};
   assert_int_equal(kiwi_lti_freqresp(sys, nan, 1, re, im, 36, &err), KIWI_EARG);
   const double one[1] = {1.0};
-  assert_int_equal(kiwi_lti_freqresp(sys, one, 1, re, im, 35, &err), KIWI_ESIZE);
+  assert_int_equal(kiwi_lti_freqresp(sys, one, 1, re, im, 35, &err),
+                   KIWI_ESIZE);
   assert_message_has(err.message,
                      "kiwi_lti_freqresp: re holds 35 doubles, 36 needed");
   assert_int_equal(kiwi_lti_freqresp(sys, one, 1, NULL, NULL, 0, &err), 36);
@@ -131,7 +132,8 @@ static void poles_and_bad_grids(void **state) {
   assert_message_has(err.message,
                      "kiwi_lti_bode: phase_deg is NULL with capacity 36");
   assert_int_equal(kiwi_lti_freqresp(sys, one, 0, re, im, 36, &err), KIWI_EARG);
-  assert_int_equal(kiwi_lti_freqresp(sys, one, 1, NULL, im, 36, &err), KIWI_EARG);
+  assert_int_equal(kiwi_lti_freqresp(sys, one, 1, NULL, im, 36, &err),
+                   KIWI_EARG);
   assert_int_equal(kiwi_lti_bode(sys, one, 1, NULL, im, 36, &err), KIWI_EARG);
   double w[3];
   assert_int_equal(kiwi_grid_logspace(w, 3, 0.0, 1.0, &err), KIWI_EARG);
@@ -186,13 +188,11 @@ static void automatic_range(void **state) {
   assert_close(lo, 0.1, 1e-15);
   assert_close(hi, 100.0, 1e-13);
   assert_int_equal(kiwi_lti_c2d(&sampled, lag, 0.1, NULL, NULL), KIWI_OK);
-  assert_int_equal(kiwi_lti_frequency_range(sampled, &lo, &hi, NULL),
-                   KIWI_OK);
+  assert_int_equal(kiwi_lti_frequency_range(sampled, &lo, &hi, NULL), KIWI_OK);
   assert_close(hi, M_PI / 0.1, 1e-13); /* the Nyquist frequency */
   assert_close(lo, M_PI / 100.0, 1e-13);
-  assert_int_equal(kiwi_lti_create(&gain, 0, 1, 1, 0.0, NULL, NULL, NULL, d,
-                                   NULL),
-                   KIWI_OK);
+  assert_int_equal(
+      kiwi_lti_create(&gain, 0, 1, 1, 0.0, NULL, NULL, NULL, d, NULL), KIWI_OK);
   assert_int_equal(kiwi_lti_frequency_range(gain, &lo, &hi, NULL), KIWI_OK);
   assert_close(lo, 0.1, 1e-15);
   assert_close(hi, 10.0, 1e-14);

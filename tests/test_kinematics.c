@@ -1,6 +1,6 @@
 /*
- * Kinematics: J T4 = I, the closed forms of MODEL.md section 2, the paper's
- * qualitative checks, and the global frame.
+ * Kinematics: J T4 = I, the closed forms of docs/model.md section 2, the
+ * paper's qualitative checks, and the global frame.
  */
 #include "kiwi.h"
 #include "test_util.h"
@@ -68,17 +68,22 @@ static void jacobian_is_rolling_constraint(void **state) {
   kiwi_params_free(p);
 }
 
-/* The closed forms of MODEL.md section 2 at beta = 60 deg (Ethon). */
+/* The closed forms of docs/model.md section 2 at beta = 60 deg (Ethon). */
 static void closed_forms(void **state) {
   (void)state;
   kiwi_params *p = with_beta(60.0);
   double T4[9];
   assert_int_equal(kiwi_kinematics_body(p, T4, NULL), KIWI_OK);
   double r = 0.051, l = 0.294, s = sqrt(3.0) / 2.0, c = 0.5;
-  const double expected[9] = {
-      r / (2 * s),          0.0,                         -r / (2 * s),
-      -r / (2 * (1 + c)),   r / (1 + c),                 -r / (2 * (1 + c)),
-      -r / (2 * l * (1 + c)), -r * c / (l * (1 + c)), -r / (2 * l * (1 + c))};
+  const double expected[9] = {r / (2 * s),
+                              0.0,
+                              -r / (2 * s),
+                              -r / (2 * (1 + c)),
+                              r / (1 + c),
+                              -r / (2 * (1 + c)),
+                              -r / (2 * l * (1 + c)),
+                              -r * c / (l * (1 + c)),
+                              -r / (2 * l * (1 + c))};
   for (int e = 0; e < 9; ++e) {
     assert_close(T4[e], expected[e], 1e-15);
   }
@@ -107,13 +112,15 @@ static void paper_checks(void **state) {
   /* equal speeds on all wheels: pure rotation */
   const double same[3] = {2.0, 2.0, 2.0};
   double body[3];
-  assert_int_equal(kiwi_kinematics_wheels_to_body(p, same, body, NULL), KIWI_OK);
+  assert_int_equal(kiwi_kinematics_wheels_to_body(p, same, body, NULL),
+                   KIWI_OK);
   assert_close(body[0], 0.0, 1e-16);
   assert_close(body[1], 0.0, 1e-16);
   assert_close(body[2], 3.0 * 2.0 * w, 1e-15);
   /* (w, 0, -w): straight along xi */
   const double straight[3] = {1.0, 0.0, -1.0};
-  assert_int_equal(kiwi_kinematics_wheels_to_body(p, straight, body, NULL), KIWI_OK);
+  assert_int_equal(kiwi_kinematics_wheels_to_body(p, straight, body, NULL),
+                   KIWI_OK);
   assert_close(body[0], 0.051 / sqrt(3.0) * 2.0 / 1.0, 1e-15);
   assert_close(body[1], 0.0, 1e-16);
   assert_close(body[2], 0.0, 1e-16);
@@ -125,8 +132,10 @@ static void conversions_round_trip(void **state) {
   kiwi_params *p = with_beta(37.0);
   const double body[3] = {0.4, -0.25, 1.3};
   double wheels[3], back[3];
-  assert_int_equal(kiwi_kinematics_body_to_wheels(p, body, wheels, NULL), KIWI_OK);
-  assert_int_equal(kiwi_kinematics_wheels_to_body(p, wheels, back, NULL), KIWI_OK);
+  assert_int_equal(kiwi_kinematics_body_to_wheels(p, body, wheels, NULL),
+                   KIWI_OK);
+  assert_int_equal(kiwi_kinematics_wheels_to_body(p, wheels, back, NULL),
+                   KIWI_OK);
   for (int i = 0; i < 3; ++i) {
     assert_close(back[i], body[i], 1e-14);
   }
@@ -157,14 +166,17 @@ static void global_frame(void **state) {
     }
     const double wheels[3] = {1.0, -2.0, 0.5};
     double body[3], global[3], via_T[3], back[3];
-    assert_int_equal(kiwi_kinematics_wheels_to_body(p, wheels, body, NULL), KIWI_OK);
-    assert_int_equal(kiwi_kinematics_body_to_global(a, body, global, NULL), KIWI_OK);
+    assert_int_equal(kiwi_kinematics_wheels_to_body(p, wheels, body, NULL),
+                     KIWI_OK);
+    assert_int_equal(kiwi_kinematics_body_to_global(a, body, global, NULL),
+                     KIWI_OK);
     for (int i = 0; i < 3; ++i) {
       via_T[i] = T[3 * i] * wheels[0] + T[3 * i + 1] * wheels[1] +
                  T[3 * i + 2] * wheels[2];
       assert_close(global[i], via_T[i], 1e-15);
     }
-    assert_int_equal(kiwi_kinematics_global_to_body(a, global, back, NULL), KIWI_OK);
+    assert_int_equal(kiwi_kinematics_global_to_body(a, global, back, NULL),
+                     KIWI_OK);
     for (int i = 0; i < 3; ++i) {
       assert_close(back[i], body[i], 1e-15);
     }
@@ -172,7 +184,8 @@ static void global_frame(void **state) {
   /* a quarter turn maps xi onto y */
   const double xi[3] = {1.0, 0.0, 0.5};
   double g[3];
-  assert_int_equal(kiwi_kinematics_body_to_global(M_PI / 2.0, xi, g, NULL), KIWI_OK);
+  assert_int_equal(kiwi_kinematics_body_to_global(M_PI / 2.0, xi, g, NULL),
+                   KIWI_OK);
   assert_close(g[0], 0.0, 1e-16);
   assert_close(g[1], 1.0, 1e-16);
   assert_close(g[2], 0.5, 0);
@@ -193,8 +206,10 @@ static void bad_arguments(void **state) {
   assert_message_has(err.message, "phi_z is not finite");
   assert_int_equal(kiwi_kinematics_wheels_to_body(p, NULL, v, &err), KIWI_EARG);
   assert_int_equal(kiwi_kinematics_body_to_wheels(p, v, NULL, &err), KIWI_EARG);
-  assert_int_equal(kiwi_kinematics_body_to_global((double)INFINITY, v, v, &err), KIWI_EARG);
-  assert_int_equal(kiwi_kinematics_global_to_body(0.0, NULL, v, &err), KIWI_EARG);
+  assert_int_equal(kiwi_kinematics_body_to_global((double)INFINITY, v, v, &err),
+                   KIWI_EARG);
+  assert_int_equal(kiwi_kinematics_global_to_body(0.0, NULL, v, &err),
+                   KIWI_EARG);
   kiwi_params_free(p);
 }
 

@@ -33,23 +33,31 @@ static void chunks_equal_batch(void **state) {
   assert_int_equal(kiwi_live_set_input(live, values, 3, &err), KIWI_OK);
   for (size_t k = 1; k <= CHUNKS; ++k) {
     if (k == 11) {
-      assert_int_equal(kiwi_live_set_input(live, values + 3, 3, &err),
-                       KIWI_OK);
+      assert_int_equal(kiwi_live_set_input(live, values + 3, 3, &err), KIWI_OK);
     }
     if (k == 26) {
-      assert_int_equal(kiwi_live_set_input(live, values + 6, 3, &err),
-                       KIWI_OK);
+      assert_int_equal(kiwi_live_set_input(live, values + 6, 3, &err), KIWI_OK);
     }
     assert_int_equal(kiwi_live_advance(live, 0.01, &err), KIWI_OK);
-    assert_int_equal(kiwi_live_read(live, &t[k], NULL, 0, live_y + 12 * k,
-                                    12, &err),
-                     KIWI_OK);
+    assert_int_equal(
+        kiwi_live_read(live, &t[k], NULL, 0, live_y + 12 * k, 12, &err),
+        KIWI_OK);
     assert_close(t[k], 0.01 * (double)k, 1e-13);
     t[k] = 0.01 * (double)k; /* the batch wants the exact grid */
   }
   memset(live_y, 0, 12 * sizeof(double));
-  kiwi_input in = {KIWI_INPUT_VERSION, KIWI_INPUT_HOLD, values, times, 3, NULL, NULL, NULL, 0};
-  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, t, CHUNKS + 1, NULL, batch_y, sizeof batch_y / sizeof *batch_y, NULL, 0, &err),
+  kiwi_input in = {KIWI_INPUT_VERSION,
+                   KIWI_INPUT_HOLD,
+                   values,
+                   times,
+                   3,
+                   NULL,
+                   NULL,
+                   NULL,
+                   0};
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, t, CHUNKS + 1, NULL,
+                                     batch_y, sizeof batch_y / sizeof *batch_y,
+                                     NULL, 0, &err),
                    KIWI_OK);
   assert_true(kiwi_test_response_error(live_y, batch_y, 1, 12, CHUNKS + 1) <
               1e-7);
@@ -199,9 +207,9 @@ static void starts_from_a_set_state(void **state) {
     if (k > 0) {
       assert_int_equal(kiwi_live_advance(live, 0.01, &err), KIWI_OK);
     }
-    assert_int_equal(kiwi_live_read(live, &times[k], NULL, 0,
-                                    live_y + 15 * k, 15, &err),
-                     KIWI_OK);
+    assert_int_equal(
+        kiwi_live_read(live, &times[k], NULL, 0, live_y + 15 * k, 15, &err),
+        KIWI_OK);
     assert_close(times[k] - t0, 0.01 * (double)k, 1e-12);
     times[k] = 0.01 * (double)k;
   }
@@ -259,8 +267,7 @@ static void bad_arguments(void **state) {
   assert_message_has(err.message, "need a finite dt >= 0");
   assert_int_equal(kiwi_live_advance(live, (double)INFINITY, &err), KIWI_EARG);
   double x[9];
-  assert_int_equal(kiwi_live_read(live, NULL, x, 8, NULL, 0, &err),
-                   KIWI_ESIZE);
+  assert_int_equal(kiwi_live_read(live, NULL, x, 8, NULL, 0, &err), KIWI_ESIZE);
   assert_message_has(err.message, "need x_capacity >= 9");
   assert_int_equal(kiwi_live_read(NULL, NULL, NULL, 0, NULL, 0, &err),
                    KIWI_EARG);
@@ -285,7 +292,8 @@ static void survives_bad_inputs(void **state) {
   assert_int_equal(kiwi_live_set_input(live, good, 3, &err), KIWI_OK);
   assert_int_equal(kiwi_live_advance(live, 0.01, &err), KIWI_OK);
   double t = 0.0, y[12], before[12];
-  assert_int_equal(kiwi_live_read(live, &t, NULL, 0, before, 12, &err), KIWI_OK);
+  assert_int_equal(kiwi_live_read(live, &t, NULL, 0, before, 12, &err),
+                   KIWI_OK);
   assert_int_equal(kiwi_live_set_input(live, huge, 3, &err), KIWI_OK);
   assert_int_equal(kiwi_live_advance(live, 0.01, &err), KIWI_ENUMERIC);
   assert_message_has(err.message, "kiwi_live_advance: CVODE");

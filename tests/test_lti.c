@@ -28,7 +28,8 @@ static void user_system(void **state) {
   assert_int_equal(kiwi_lti_get(sys, KIWI_LTI_A, out, 4, &err), KIWI_OK);
   assert_memory_equal(out, A, sizeof A);
   assert_int_equal(kiwi_lti_get(sys, KIWI_LTI_A, out, 3, &err), KIWI_ESIZE);
-  assert_message_has(err.message, "kiwi_lti_get: dst holds 3 doubles, 4 needed");
+  assert_message_has(err.message,
+                     "kiwi_lti_get: dst holds 3 doubles, 4 needed");
   assert_int_equal(kiwi_lti_get(sys, KIWI_LTI_A, NULL, 0, &err), 4); /* size */
   assert_int_equal(kiwi_lti_get(sys, KIWI_LTI_A, NULL, 4, &err), KIWI_EARG);
   assert_message_has(err.message, "dst is NULL with capacity 4");
@@ -52,9 +53,9 @@ static void discrete_and_copies(void **state) {
   const double D[1] = {0.5};
   assert_int_equal(kiwi_lti_create(&sys, 2, 1, 1, 0.01, A, B, C, D, NULL),
                    KIWI_OK);
-  assert_int_equal(kiwi_lti_set_name(sys, KIWI_LTI_STATE, 0, "position", "m",
-                                     NULL),
-                   KIWI_OK);
+  assert_int_equal(
+      kiwi_lti_set_name(sys, KIWI_LTI_STATE, 0, "position", "m", NULL),
+      KIWI_OK);
   assert_int_equal(kiwi_lti_copy(&copy, sys, NULL), KIWI_OK);
   assert_int_equal(kiwi_lti_set_name(sys, KIWI_LTI_STATE, 0, "x", NULL, NULL),
                    KIWI_OK);
@@ -114,13 +115,19 @@ static void refused_names(void **state) {
   kiwi_error err = KIWI_ERROR_INIT;
   assert_int_equal(kiwi_lti_create(&sys, 2, 1, 1, 0.0, A, B, C, NULL, NULL),
                    KIWI_OK);
-  const char *bad[] = {"", "two words", "a,b", "quo\"te", "back\\slash",
-                       "tab\there", "\xc3\xa9t\xc3\xa9",
-                       ("a_name_that_is_much_longer_than_sixty_three_characters_"
-                        "in_total_and_then_some")};
+  const char *bad[] = {
+      "",
+      "two words",
+      "a,b",
+      "quo\"te",
+      "back\\slash",
+      "tab\there",
+      "\xc3\xa9t\xc3\xa9",
+      ("a_name_that_is_much_longer_than_sixty_three_characters_"
+       "in_total_and_then_some")};
   for (size_t k = 0; k < sizeof bad / sizeof bad[0]; ++k) {
-    assert_int_equal(kiwi_lti_set_name(sys, KIWI_LTI_STATE, 0, bad[k], "", &err),
-                     KIWI_EARG);
+    assert_int_equal(
+        kiwi_lti_set_name(sys, KIWI_LTI_STATE, 0, bad[k], "", &err), KIWI_EARG);
     assert_message_has(err.message, "kiwi_lti_set_name: name must be");
   }
   assert_int_equal(kiwi_lti_set_name(sys, KIWI_LTI_STATE, 0, "ok", "m,s", &err),
@@ -135,9 +142,9 @@ static void refused_names(void **state) {
                    KIWI_EARG);
   /* the names were left as they were */
   assert_string_equal(kiwi_lti_name(sys, KIWI_LTI_STATE, 0), "x1");
-  assert_int_equal(kiwi_lti_set_name(sys, KIWI_LTI_OUTPUT, 0, "y", "N*m/s^2",
-                                     &err),
-                   KIWI_OK);
+  assert_int_equal(
+      kiwi_lti_set_name(sys, KIWI_LTI_OUTPUT, 0, "y", "N*m/s^2", &err),
+      KIWI_OK);
   assert_string_equal(kiwi_lti_unit(sys, KIWI_LTI_OUTPUT, 0), "N*m/s^2");
   kiwi_lti_free(sys);
 }

@@ -138,8 +138,9 @@ static void wrong_shapes(void **state) {
              "\"C\" is 1 x 2, expected 1 x 1 (one column per state)");
   expect_str("{\"A\": [[1]], \"B\": [[1]], \"C\": [[1]], \"D\": [[1, 2]]}",
              "\"D\" is 1 x 2, expected 1 x 1 (outputs of C by inputs of B)");
-  expect_str("{\"A\": [[1, \"x\"], [0, 1]], \"B\": [[1], [1]], \"C\": [[1, 1]]}",
-             "\"A\"(1,2): expected a finite number (got a string)");
+  expect_str(
+      "{\"A\": [[1, \"x\"], [0, 1]], \"B\": [[1], [1]], \"C\": [[1, 1]]}",
+      "\"A\"(1,2): expected a finite number (got a string)");
   expect_str("{\"A\": [[null]], \"B\": [[1]], \"C\": [[1]]}",
              "\"A\"(1,1): expected a finite number (got null)");
   expect_str("{\"A\": [[1]], \"B\": [1], \"C\": [[1]]}",
@@ -154,10 +155,12 @@ static void wrong_shapes(void **state) {
   expect_str("{\"A\": [[1]], \"B\": [[1]], \"C\": [[1]], \"states\": [\"a\", "
              "\"b\"]}",
              "\"states\": expected an array of 1 strings");
-  expect_str("{\"A\": [[1]], \"B\": [[1]], \"C\": [[1]], \"inputs\": [\"a b\"]}",
-             "\"inputs\"[1]: kiwi_lti_set_name: name must be");
-  expect_str("{\"A\": [[1]], \"B\": [[1]], \"C\": [[1]], \"inputs\": [\"a\\n\"]}",
-             "\"inputs\"[1]: expected a string of at most 63 plain characters");
+  expect_str(
+      "{\"A\": [[1]], \"B\": [[1]], \"C\": [[1]], \"inputs\": [\"a b\"]}",
+      "\"inputs\"[1]: kiwi_lti_set_name: name must be");
+  expect_str(
+      "{\"A\": [[1]], \"B\": [[1]], \"C\": [[1]], \"inputs\": [\"a\\n\"]}",
+      "\"inputs\"[1]: expected a string of at most 63 plain characters");
 }
 
 /* Valid numbers of any length: 1 and 200 zeros is 1e200. */
@@ -186,8 +189,8 @@ static void static_gains(void **state) {
   for (int k = 0; k < 3; ++k) {
     kiwi_lti *sys = NULL;
     kiwi_error err = KIWI_ERROR_INIT;
-    int status = kiwi_lti_read_json(&sys, texts[k], strlen(texts[k]), "s.json",
-                                    &err);
+    int status =
+        kiwi_lti_read_json(&sys, texts[k], strlen(texts[k]), "s.json", &err);
     if (status != KIWI_OK) {
       print_error("%s: %s\n", texts[k], err.message);
     }
@@ -251,9 +254,9 @@ static void memory_is_bounded(void **state) {
   *at++ = ']';
   kiwi_lti *sys = NULL;
   kiwi_error err = KIWI_ERROR_INIT;
-  assert_int_equal(kiwi_lti_read_json(&sys, deep, (size_t)(at - deep), "d.json",
-                                      &err),
-                   KIWI_EPARSE);
+  assert_int_equal(
+      kiwi_lti_read_json(&sys, deep, (size_t)(at - deep), "d.json", &err),
+      KIWI_EPARSE);
   assert_message_has(err.message, "times the text's size");
   free(deep);
   free(text);
@@ -279,9 +282,8 @@ static void write_json_round_trip(void **state) {
   (void)state;
   kiwi_lti *model = kiwi_test_model(NULL), *gain = NULL;
   const double D[2] = {0.1, -3e-300};
-  assert_int_equal(kiwi_lti_create(&gain, 0, 2, 1, 0.5, NULL, NULL, NULL, D,
-                                   NULL),
-                   KIWI_OK);
+  assert_int_equal(
+      kiwi_lti_create(&gain, 0, 2, 1, 0.5, NULL, NULL, NULL, D, NULL), KIWI_OK);
   kiwi_lti *systems[2] = {model, gain};
   for (int which = 0; which < 2; ++which) {
     kiwi_lti *sys = systems[which];
@@ -291,9 +293,8 @@ static void write_json_round_trip(void **state) {
     char *text = malloc((size_t)needed);
     assert_non_null(text);
     size_t length = 0;
-    assert_int_equal(kiwi_lti_write_json(sys, text, (size_t)needed, &length,
-                                         &err),
-                     KIWI_OK);
+    assert_int_equal(
+        kiwi_lti_write_json(sys, text, (size_t)needed, &length, &err), KIWI_OK);
     assert_int_equal(length + 1, (size_t)needed);
     assert_int_equal(strlen(text), length);
     kiwi_lti *back = NULL;
@@ -316,8 +317,7 @@ static void write_json_round_trip(void **state) {
     assert_string_equal(kiwi_lti_unit(back, KIWI_LTI_OUTPUT, p - 1),
                         kiwi_lti_unit(sys, KIWI_LTI_OUTPUT, p - 1));
     /* too small: KIWI_ESIZE with the need, what fits terminated */
-    assert_int_equal(kiwi_lti_write_json(sys, text, 8, NULL, &err),
-                     KIWI_ESIZE);
+    assert_int_equal(kiwi_lti_write_json(sys, text, 8, NULL, &err), KIWI_ESIZE);
     assert_int_equal(strlen(text), 7);
     char expected[96];
     snprintf(expected, sizeof expected,

@@ -85,8 +85,8 @@ static void energy_in_any_heading(void **state) {
       g[i] = T[3 * i] * w[0] + T[3 * i + 1] * w[1] + T[3 * i + 2] * w[2];
     }
     double m = 40.0, R = 0.270;
-    double kinetic = 0.5 * m * (g[0] * g[0] + g[1] * g[1]) +
-                     0.25 * m * R * R * g[2] * g[2];
+    double kinetic =
+        0.5 * m * (g[0] * g[0] + g[1] * g[1]) + 0.25 * m * R * R * g[2] * g[2];
     assert_close(quadratic, kinetic, 1e-14);
   }
   kiwi_params_free(p);

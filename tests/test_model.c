@@ -1,6 +1,6 @@
 /*
  * The 9-state model against GNU Octave (tests/reference/kiwi_reference.m),
- * against the figures of MODEL.md section 7, and its structure.
+ * against the figures of docs/model.md section 7, and its structure.
  */
 #include <lapacke.h>
 #include <stdlib.h>
@@ -55,7 +55,7 @@ static void poles(const kiwi_lti *sys, double out[9][2]) {
   qsort(out, 9, sizeof out[0], by_real_then_imag);
 }
 
-/* MODEL.md section 7: 0 (x3), -30.5488 (x2), -38.7615, -8457.64 (x2),
+/* docs/model.md section 7: 0 (x3), -30.5488 (x2), -38.7615, -8457.64 (x2),
  * -8457.62 (1/s); and every file's poles as Octave's eig gives them. */
 static void poles_match(void **state) {
   (void)state;
@@ -64,11 +64,11 @@ static void poles_match(void **state) {
   poles(sys, p);
   const double figures[9] = {-8457.64, -8457.64, -8457.62, -38.7615, -30.5488,
                              -30.5488, 0.0,      0.0,      0.0};
-  const double digits[9] = {0.005, 0.005, 0.005, 5e-5, 5e-5, 5e-5,
-                            1e-9,  1e-9,  1e-9};
+  const double digits[9] = {0.005, 0.005, 0.005, 5e-5, 5e-5,
+                            5e-5,  1e-9,  1e-9,  1e-9};
   for (int k = 0; k < 9; ++k) {
     if (!(fabs(p[k][0] - figures[k]) <= digits[k])) {
-      print_error("pole %d = %.10g, MODEL.md says %g\n", k, p[k][0],
+      print_error("pole %d = %.10g, docs/model.md says %g\n", k, p[k][0],
                   figures[k]);
       fail();
     }
@@ -103,8 +103,8 @@ static void time_constants(void **state) {
 }
 
 /* Steady wheel speed per volt, from A x + B u = 0 restricted to the speed
- * and current states: 0.013029 rad/s/V (MODEL.md section 7), and the closed
- * form kt / (R B + kt ke / n) of one decoupled wheel. */
+ * and current states: 0.013029 rad/s/V (docs/model.md section 7), and the
+ * closed form kt / (R B + kt ke / n) of one decoupled wheel. */
 static void steady_speed_per_volt(void **state) {
   (void)state;
   kiwi_lti *sys = kiwi_test_model(NULL);
@@ -129,7 +129,7 @@ static void steady_speed_per_volt(void **state) {
   kiwi_lti_free(sys);
 }
 
-/* The blocks of MODEL.md section 5, structurally. */
+/* The blocks of docs/model.md section 5, structurally. */
 static void structure(void **state) {
   (void)state;
   kiwi_lti *sys = kiwi_test_model("tests/data/asymmetric.csv");
@@ -170,8 +170,8 @@ static void names_and_units(void **state) {
   static const char *const states[9] = {"phi_1",  "phi_2",  "phi_3",
                                         "dphi_1", "dphi_2", "dphi_3",
                                         "i_1",    "i_2",    "i_3"};
-  static const char *const units[9] = {"rad",   "rad",   "rad", "rad/s", "rad/s",
-                                       "rad/s", "A",     "A",   "A"};
+  static const char *const units[9] = {"rad",   "rad", "rad", "rad/s", "rad/s",
+                                       "rad/s", "A",   "A",   "A"};
   for (size_t i = 0; i < 9; ++i) {
     assert_string_equal(kiwi_lti_name(sys, KIWI_LTI_STATE, i), states[i]);
     assert_string_equal(kiwi_lti_unit(sys, KIWI_LTI_STATE, i), units[i]);

@@ -374,7 +374,8 @@ static void matched_gain_rule(void **state) {
   v = zpk_of(&t, gd);
   assert_int_equal(v.zero_count, 1);
   assert_close(v.zeros[0], 1.0, 1e-12);
-  assert_close(v.gain, (1.0 - exp(-0.1)) * (1.0 - exp(-0.2)) / (2.0 * T), 1e-12);
+  assert_close(v.gain, (1.0 - exp(-0.1)) * (1.0 - exp(-0.2)) / (2.0 * T),
+               1e-12);
   kiwi_transfer_free(t);
   kiwi_lti_free(gd);
   kiwi_lti_free(g);
@@ -443,15 +444,18 @@ static void static_gains(void **state) {
   }
   double y[2 * 2 * 3];
   size_t steps = 0;
-  assert_int_equal(kiwi_lti_step_response(sys, 1.0, 0.5, NULL, y, 12, &steps, NULL),
-                   KIWI_OK);
+  assert_int_equal(
+      kiwi_lti_step_response(sys, 1.0, 0.5, NULL, y, 12, &steps, NULL),
+      KIWI_OK);
   assert_int_equal(steps, 3);
   assert_true(y[0] == 1.0 && y[2] == 1.0 && y[3] == 3.0 && y[6] == 2.0);
   const double u[2] = {1.0, -1.0};
-  kiwi_input in = {KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, u, NULL, 0, NULL, NULL, NULL, 0};
+  kiwi_input in = {
+      KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, u, NULL, 0, NULL, NULL, NULL, 0};
   const double times[2] = {0.0, 1.0};
   double out[4];
-  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, times, 2, NULL, out, sizeof out / sizeof *out, NULL, 0, NULL),
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, times, 2, NULL, out,
+                                     sizeof out / sizeof *out, NULL, 0, NULL),
                    KIWI_OK);
   assert_true(out[0] == -1.0 && out[1] == -3.0 && out[3] == -3.0);
   kiwi_lti_free(sys);

@@ -50,7 +50,7 @@ static char *slurp_source(const char *relative) {
   return text;
 }
 
-/* Table A1, with the unit conversions of MODEL.md section 4. */
+/* Table A1, with the unit conversions of docs/model.md section 4. */
 static void ethon_is_table_a1(void **state) {
   (void)state;
   kiwi_params *p = NULL;
@@ -190,7 +190,8 @@ static void set_and_get(void **state) {
   assert_message_has(err.message, "B_1: must be >= 0");
   assert_int_equal(kiwi_params_set(p, "L_1", (double)NAN, &err), KIWI_EPARAM);
   assert_message_has(err.message, "L_1: must be a finite number");
-  assert_int_equal(kiwi_params_set(p, "L_1", (double)INFINITY, &err), KIWI_EPARAM);
+  assert_int_equal(kiwi_params_set(p, "L_1", (double)INFINITY, &err),
+                   KIWI_EPARAM);
 
   assert_int_equal(kiwi_params_set_with_unit(p, "beta", 45.0, "deg", &err),
                    KIWI_OK);
@@ -199,7 +200,8 @@ static void set_and_get(void **state) {
                    KIWI_EPARAM);
   assert_message_has(err.message, "beta: must be > 0 and < 90 deg");
   assert_int_equal(kiwi_params_set(p, "beta", M_PI / 2.0, &err), KIWI_EPARAM);
-  assert_message_has(err.message, "beta: must be > 0 and < 1.5707963267949 rad");
+  assert_message_has(err.message,
+                     "beta: must be > 0 and < 1.5707963267949 rad");
   assert_int_equal(kiwi_params_set(p, "beta", 0.0, &err), KIWI_EPARAM);
   assert_close(get(p, "beta"), M_PI / 4.0, 1e-16);
 
@@ -208,7 +210,8 @@ static void set_and_get(void **state) {
   assert_close(get(p, "ke_1"), 0.021963382146681610, 1e-15);
   assert_int_equal(kiwi_params_set_with_unit(p, "ke_1", 1.0, "V/s", &err),
                    KIWI_EPARAM);
-  assert_message_has(err.message, "unit 'V/s' not accepted (use V*s/rad or V/rpm)");
+  assert_message_has(err.message,
+                     "unit 'V/s' not accepted (use V*s/rad or V/rpm)");
   assert_int_equal(kiwi_params_set_with_unit(p, "ke_1", 1.0, NULL, &err),
                    KIWI_EARG);
 
@@ -257,7 +260,7 @@ static void name_table(void **state) {
     assert_non_null(kiwi_params_description(i));
   }
   assert_int_equal(required, 24); /* all but h_r, m_wheel, g, n_2 and the
-                                    * extended model's nine */
+                                   * extended model's nine */
 }
 
 int main(void) {

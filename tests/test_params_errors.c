@@ -15,15 +15,30 @@
 #endif
 
 /* A valid file: header on line 1, parameter k (0-based) on line k + 2. */
-static const char *const rows[] = {
-    "l,0.294,m,",          "beta,60,deg,",       "r,0.051,m,",
-    "m_r,40,kg,",          "R_r,0.270,m,",       "L_1,0.000201,H,",
-    "L_2,0.000201,H,",     "L_3,0.000201,H,",    "R_1,1.7,ohm,",
-    "R_2,1.7,ohm,",        "R_3,1.7,ohm,",       "kt_1,0.0222,N*m/A,",
-    "kt_2,0.0222,N*m/A,",  "kt_3,0.0222,N*m/A,", "ke_1,0.0023,V/rpm,",
-    "ke_2,0.0023,V/rpm,",  "ke_3,0.0023,V/rpm,", "n_1,0.127,1,",
-    "Theta_1,0.024,kg*m^2,", "Theta_2,0.024,kg*m^2,", "Theta_3,0.024,kg*m^2,",
-    "B_1,1,N*m*s/rad,",    "B_2,1,N*m*s/rad,",   "B_3,1,N*m*s/rad,"};
+static const char *const rows[] = {"l,0.294,m,",
+                                   "beta,60,deg,",
+                                   "r,0.051,m,",
+                                   "m_r,40,kg,",
+                                   "R_r,0.270,m,",
+                                   "L_1,0.000201,H,",
+                                   "L_2,0.000201,H,",
+                                   "L_3,0.000201,H,",
+                                   "R_1,1.7,ohm,",
+                                   "R_2,1.7,ohm,",
+                                   "R_3,1.7,ohm,",
+                                   "kt_1,0.0222,N*m/A,",
+                                   "kt_2,0.0222,N*m/A,",
+                                   "kt_3,0.0222,N*m/A,",
+                                   "ke_1,0.0023,V/rpm,",
+                                   "ke_2,0.0023,V/rpm,",
+                                   "ke_3,0.0023,V/rpm,",
+                                   "n_1,0.127,1,",
+                                   "Theta_1,0.024,kg*m^2,",
+                                   "Theta_2,0.024,kg*m^2,",
+                                   "Theta_3,0.024,kg*m^2,",
+                                   "B_1,1,N*m*s/rad,",
+                                   "B_2,1,N*m*s/rad,",
+                                   "B_3,1,N*m*s/rad,"};
 enum { ROWS = sizeof rows / sizeof rows[0], R_2_LINE = 11 };
 
 /* The valid file with row `replace` (0-based) replaced by `with` (NULL:
@@ -123,8 +138,9 @@ static void bad_unit(void **state) {
              "x.csv:11: R_2: unit '' not accepted (use ohm)");
   expect_row(1, "beta,60,degree,", NULL, KIWI_EPARAM,
              "x.csv:3: beta: unit 'degree' not accepted (use rad or deg)");
-  expect_row(14, "ke_1,0.0023,V/RPM,", NULL, KIWI_EPARAM,
-             "x.csv:16: ke_1: unit 'V/RPM' not accepted (use V*s/rad or V/rpm)");
+  expect_row(
+      14, "ke_1,0.0023,V/RPM,", NULL, KIWI_EPARAM,
+      "x.csv:16: ke_1: unit 'V/RPM' not accepted (use V*s/rad or V/rpm)");
 }
 
 static void empty_value(void **state) {
@@ -145,9 +161,9 @@ static void too_few_fields(void **state) {
 static void not_a_number(void **state) {
   (void)state;
   static const char *const values[] = {
-      "nan", "NaN", "inf", "-inf", "infinity", "1e999", "-1e400", "0x1p3",
-      "1.7x", "1.7 2", "1,7", "abc", "+", "-", ".", "e5", "1e", "1e+",
-      "--1", "1..7", "\"1.7\"", "1.7\t#"};
+      "nan",  "NaN",   "inf", "-inf", "infinity", "1e999", "-1e400", "0x1p3",
+      "1.7x", "1.7 2", "1,7", "abc",  "+",        "-",     ".",      "e5",
+      "1e",   "1e+",   "--1", "1..7", "\"1.7\"",  "1.7\t#"};
   for (size_t k = 0; k < sizeof values / sizeof values[0]; ++k) {
     char row[64];
     snprintf(row, sizeof row, "R_2,%s,ohm,", values[k]);
@@ -207,13 +223,13 @@ static void singular_beta(void **state) {
 static void empty_file(void **state) {
   (void)state;
   expect_str("", KIWI_EPARSE,
-         "x.csv: empty file: expected the header row "
-         "'name,value,unit,description'");
+             "x.csv: empty file: expected the header row "
+             "'name,value,unit,description'");
   expect(NULL, 0, KIWI_EPARSE, "x.csv: empty file");
   expect_str("\n\n# only a comment\n", KIWI_EPARSE,
-         "x.csv:3: end of file before the header row");
+             "x.csv:3: end of file before the header row");
   expect_str("name,value,unit,description\n", KIWI_EPARAM,
-         "required parameters are missing");
+             "required parameters are missing");
 }
 
 static void missing_header(void **state) {
@@ -226,9 +242,9 @@ static void missing_header(void **state) {
   free(text);
   expect_str("name,value,unit\n", KIWI_EPARSE, "x.csv:1: expected the header");
   expect_str("name,value,unit,description,extra\n", KIWI_EPARSE,
-         "x.csv:1: expected the header");
+             "x.csv:1: expected the header");
   expect_str("value,name,unit,description\n", KIWI_EPARSE,
-         "x.csv:1: expected the header");
+             "x.csv:1: expected the header");
 }
 
 static void binary_garbage(void **state) {
@@ -248,8 +264,8 @@ static void binary_garbage(void **state) {
   free(text);
   /* no NUL: control bytes and high bytes are quoted printably */
   expect_str("\x01\x02\xff\xfe garbage,\x7f\n", KIWI_EPARSE,
-         "expected the header row 'name,value,unit,description' (got '???? "
-         "garbage,?')");
+             "expected the header row 'name,value,unit,description' (got '???? "
+             "garbage,?')");
   expect_row(9, "\x80\x81\x82,1,ohm,", NULL, KIWI_EPARAM,
              "x.csv:11: ???: unknown parameter");
 }
@@ -346,9 +362,9 @@ static void long_names_keep_the_reason(void **state) {
   assert_message_has(err.message, "ddd...ddd");
   assert_message_has(err.message, "/robot.csv:7: L_1: must be > 0");
   assert_true(strlen(err.message) < 400);
-  assert_int_equal(kiwi_params_parse(&p, text, strlen(text), "two\nlines.csv",
-                                     &err),
-                   KIWI_EPARAM);
+  assert_int_equal(
+      kiwi_params_parse(&p, text, strlen(text), "two\nlines.csv", &err),
+      KIWI_EPARAM);
   assert_message_has(err.message, "two?lines.csv:7: L_1");
   kiwi_lti *sys = NULL;
   assert_int_equal(kiwi_lti_read_json(&sys, "[1]", 3, name, &err), KIWI_EPARSE);
@@ -371,15 +387,24 @@ static void bad_arguments(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(valid_base_file), cmocka_unit_test(missing_name),
-      cmocka_unit_test(several_missing), cmocka_unit_test(duplicated_name),
-      cmocka_unit_test(unknown_name),    cmocka_unit_test(bad_unit),
-      cmocka_unit_test(empty_value),     cmocka_unit_test(too_few_fields),
-      cmocka_unit_test(not_a_number),    cmocka_unit_test(out_of_bounds),
-      cmocka_unit_test(singular_beta),   cmocka_unit_test(empty_file),
-      cmocka_unit_test(missing_header),  cmocka_unit_test(binary_garbage),
-      cmocka_unit_test(overlong_line),   cmocka_unit_test(missing_file),
-      cmocka_unit_test(oversized_file),  cmocka_unit_test(bad_arguments),
+      cmocka_unit_test(valid_base_file),
+      cmocka_unit_test(missing_name),
+      cmocka_unit_test(several_missing),
+      cmocka_unit_test(duplicated_name),
+      cmocka_unit_test(unknown_name),
+      cmocka_unit_test(bad_unit),
+      cmocka_unit_test(empty_value),
+      cmocka_unit_test(too_few_fields),
+      cmocka_unit_test(not_a_number),
+      cmocka_unit_test(out_of_bounds),
+      cmocka_unit_test(singular_beta),
+      cmocka_unit_test(empty_file),
+      cmocka_unit_test(missing_header),
+      cmocka_unit_test(binary_garbage),
+      cmocka_unit_test(overlong_line),
+      cmocka_unit_test(missing_file),
+      cmocka_unit_test(oversized_file),
+      cmocka_unit_test(bad_arguments),
       cmocka_unit_test(long_names_keep_the_reason),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -1,6 +1,6 @@
 /*
  * Poles, stability and damping, on systems whose answers are known in
- * closed form, and on the Kiwi model (MODEL.md section 7).
+ * closed form, and on the Kiwi model (docs/model.md section 7).
  */
 #include "kiwi.h"
 #include "test_util.h"
@@ -98,8 +98,8 @@ static void continuous_cases(void **state) {
   kiwi_lti_free(sys);
 
   /* unstable: an undamped oscillator repeated with coupling (Jordan pair) */
-  const double resonance[16] = {0, 1, 1, 0, -1, 0, 0, 1,
-                                0, 0, 0, 1, 0, 0, -1, 0};
+  const double resonance[16] = {0, 1, 1, 0, -1, 0, 0,  1,
+                                0, 0, 0, 1, 0,  0, -1, 0};
   sys = system_of(4, resonance, 0.0);
   assert_int_equal(stability_of(sys, &boundary), KIWI_UNSTABLE);
   assert_int_equal(boundary, 4);

@@ -90,9 +90,9 @@ static void slicot_example_zoh(void **state) {
   (void)state;
   const golden_small *c = &golden_tb04cd_continuous, *g = &golden_tb04cd_zoh;
   kiwi_lti *sys = NULL;
-  assert_int_equal(kiwi_lti_create(&sys, 3, 2, 2, 0.0, c->A, c->B, c->C, c->D,
-                                   NULL),
-                   KIWI_OK);
+  assert_int_equal(
+      kiwi_lti_create(&sys, 3, 2, 2, 0.0, c->A, c->B, c->C, c->D, NULL),
+      KIWI_OK);
   kiwi_lti *d = sample(sys, 0.1, KIWI_C2D_ZOH, 0);
   assert_array_close(kiwi_lti_data(d, KIWI_LTI_A), g->A, 9, 1e-12);
   assert_array_close(kiwi_lti_data(d, KIWI_LTI_B), g->B, 6, 1e-12);
@@ -167,8 +167,8 @@ static void frequency_properties(void **state) {
    * one to 1e-6 of the output's largest entry. (Not at 1e-4: where a
    * channel's DC gain is 0, as for i_2 / u_1, the slope there differs by
    * method; matched sets its gain at s = 100 for such a channel.) */
-  const kiwi_c2d_method keep[6] = {KIWI_C2D_ZOH,     KIWI_C2D_FOH,
-                                   KIWI_C2D_TUSTIN,  KIWI_C2D_MATCHED,
+  const kiwi_c2d_method keep[6] = {KIWI_C2D_ZOH,      KIWI_C2D_FOH,
+                                   KIWI_C2D_TUSTIN,   KIWI_C2D_MATCHED,
                                    KIWI_C2D_BACKWARD, KIWI_C2D_EULER};
   double slow = 1e-7;
   response_at(sys, slow, re_c, im_c, 36);
@@ -182,8 +182,8 @@ static void frequency_properties(void **state) {
       }
       if (!(hypot(re_d[c] - re_c[c], im_d[c] - im_c[c]) <= 1e-6 * row)) {
         print_error("%s: pair %d at w = 1e-7: %g%+gi, continuous %g%+gi\n",
-                    kiwi_c2d_method_name(keep[k]), c, re_d[c], im_d[c],
-                    re_c[c], im_c[c]);
+                    kiwi_c2d_method_name(keep[k]), c, re_d[c], im_d[c], re_c[c],
+                    im_c[c]);
         fail();
       }
     }
@@ -215,8 +215,8 @@ static void matched_matches_octave(void **state) {
   double re[36 * 4], im[36 * 4];
   assert_int_equal(kiwi_lti_freqresp(d, matched_w, 4, re, im, 36 * 4, NULL),
                    KIWI_OK);
-  for (size_t k = 0; k < sizeof golden_ethon_matched / sizeof golden_ethon_matched[0];
-       ++k) {
+  for (size_t k = 0;
+       k < sizeof golden_ethon_matched / sizeof golden_ethon_matched[0]; ++k) {
     const golden_matched *g = &golden_ethon_matched[k];
     for (int f = 0; f < 4; ++f) {
       size_t at = ((size_t)g->output * 3 + (size_t)g->input) * 4 + (size_t)f;
@@ -267,7 +267,8 @@ static void euler_substitutions(void **state) {
                    KIWI_OK);
   double T = 0.05;
   for (int backward = 0; backward < 2; ++backward) {
-    kiwi_lti *d = sample(sys, T, backward ? KIWI_C2D_BACKWARD : KIWI_C2D_EULER, 0);
+    kiwi_lti *d =
+        sample(sys, T, backward ? KIWI_C2D_BACKWARD : KIWI_C2D_EULER, 0);
     for (double w = 0.5; w < 50.0; w *= 3.0) {
       double re, im;
       response_at(d, w, &re, &im, 1);
@@ -282,7 +283,8 @@ static void euler_substitutions(void **state) {
         si = zi / T;
       }
       /* G(s) = 1 / (s^2 + 4 s + 3) */
-      double dr = sr * sr - si * si + 4.0 * sr + 3.0, di = 2.0 * sr * si + 4.0 * si;
+      double dr = sr * sr - si * si + 4.0 * sr + 3.0,
+             di = 2.0 * sr * si + 4.0 * si;
       double mag = dr * dr + di * di;
       assert_close(re, dr / mag, 1e-12);
       assert_close(im, -di / mag, 1e-12);
@@ -342,7 +344,8 @@ static void d2c_round_trip(void **state) {
   assert_int_equal(kiwi_lti_create(&odd, 1, 1, 1, 0.1, A, B, C, NULL, NULL),
                    KIWI_OK);
   kiwi_c2d_options tustin = options_of(KIWI_C2D_TUSTIN),
-                   zoh = options_of(KIWI_C2D_ZOH), foh = options_of(KIWI_C2D_FOH),
+                   zoh = options_of(KIWI_C2D_ZOH),
+                   foh = options_of(KIWI_C2D_FOH),
                    prewarp = options_of(KIWI_C2D_PREWARP);
   assert_int_equal(kiwi_lti_d2c(&back, odd, &tustin, &err), KIWI_ESINGULAR);
   assert_message_has(err.message, "Ad has an eigenvalue at -1");

@@ -27,8 +27,14 @@ typedef struct exact {
 static exact exact_of(const kiwi_lti *sys) {
   kiwi_lti *d = NULL;
   assert_int_equal(kiwi_lti_c2d(&d, sys, 1e-3, NULL, NULL), KIWI_OK);
-  exact e = {kiwi_lti_state_count(d), kiwi_lti_input_count(d), kiwi_lti_output_count(d),
-             NULL, NULL, NULL, NULL, NULL};
+  exact e = {kiwi_lti_state_count(d),
+             kiwi_lti_input_count(d),
+             kiwi_lti_output_count(d),
+             NULL,
+             NULL,
+             NULL,
+             NULL,
+             NULL};
   size_t n = e.n, m = e.m, p = e.p;
   e.ad = malloc((n * n + n * m + p * n + 2 * n) * sizeof(double));
   assert_non_null(e.ad);
@@ -70,7 +76,8 @@ static void random_decimal_tables(void **state) {
   unsigned long long seed = 0x9E3779B97F4A7C15ULL;
   enum { ROWS = 6, SPAN = 60 }; /* ms */
   double times[ROWS], values[ROWS * 3], t[SPAN + 1], y[(SPAN + 1) * 12];
-  double scale[12] = {1e-3, 1e-3, 1e-3, 0.2, 0.2, 0.2, 3, 3, 3, 5e-3, 5e-3, 5e-3};
+  double scale[12] = {1e-3, 1e-3, 1e-3, 0.2,  0.2,  0.2,
+                      3,    3,    3,    5e-3, 5e-3, 5e-3};
   for (int trial = 0; trial < 1000; ++trial) {
     int ms[ROWS];
     ms[0] = 0;
@@ -95,9 +102,18 @@ static void random_decimal_tables(void **state) {
     for (int k = 0; k <= SPAN; ++k) {
       t[k] = kiwi_grid_time(0.0, 0.06, 0.001, (size_t)k);
     }
-    kiwi_input in = {KIWI_INPUT_VERSION, KIWI_INPUT_HOLD, values, times, rows, NULL, NULL, NULL, 0};
+    kiwi_input in = {KIWI_INPUT_VERSION,
+                     KIWI_INPUT_HOLD,
+                     values,
+                     times,
+                     rows,
+                     NULL,
+                     NULL,
+                     NULL,
+                     0};
     kiwi_error err = KIWI_ERROR_INIT;
-    int status = kiwi_lti_simulate(sys, NULL, &in, t, SPAN + 1, NULL, y, sizeof y / sizeof *y, NULL, 0, &err);
+    int status = kiwi_lti_simulate(sys, NULL, &in, t, SPAN + 1, NULL, y,
+                                   sizeof y / sizeof *y, NULL, 0, &err);
     if (status != KIWI_OK) {
       print_error("trial %d: %s\n", trial, err.message);
     }
@@ -140,10 +156,17 @@ static void every_millisecond(void **state) {
     const double values[9] = {0, 0, 0, 12, 0, -12, 0, 0, 0};
     for (int linear = 0; linear < 2; ++linear) {
       kiwi_input in = {KIWI_INPUT_VERSION,
-                       linear ? KIWI_INPUT_LINEAR : KIWI_INPUT_HOLD, values,
-                       times, 3, NULL, NULL, NULL, 0};
+                       linear ? KIWI_INPUT_LINEAR : KIWI_INPUT_HOLD,
+                       values,
+                       times,
+                       3,
+                       NULL,
+                       NULL,
+                       NULL,
+                       0};
       kiwi_error err = KIWI_ERROR_INIT;
-      int status = kiwi_lti_simulate(sys, NULL, &in, t, 1001, NULL, y, sizeof y / sizeof *y, NULL, 0, &err);
+      int status = kiwi_lti_simulate(sys, NULL, &in, t, 1001, NULL, y,
+                                     sizeof y / sizeof *y, NULL, 0, &err);
       if (status != KIWI_OK) {
         print_error("step at %d ms: %s\n", k, err.message);
       }
@@ -153,11 +176,21 @@ static void every_millisecond(void **state) {
   /* output times one ulp apart, around a break */
   const double close[3] = {1.0, nextafter(1.0, 2.0), 2.0};
   const double times[2] = {0.0, 1.0}, values[6] = {0, 0, 0, 1, 1, 1};
-  kiwi_input in = {KIWI_INPUT_VERSION, KIWI_INPUT_HOLD, values, times, 2, NULL, NULL, NULL, 0};
-  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, close, 3, NULL, y, sizeof y / sizeof *y, NULL, 0, NULL),
+  kiwi_input in = {KIWI_INPUT_VERSION,
+                   KIWI_INPUT_HOLD,
+                   values,
+                   times,
+                   2,
+                   NULL,
+                   NULL,
+                   NULL,
+                   0};
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, close, 3, NULL, y,
+                                     sizeof y / sizeof *y, NULL, 0, NULL),
                    KIWI_OK);
   const double after[3] = {0.0, 0.5, nextafter(1.0, 2.0)};
-  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, after, 3, NULL, y, sizeof y / sizeof *y, NULL, 0, NULL),
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, after, 3, NULL, y,
+                                     sizeof y / sizeof *y, NULL, 0, NULL),
                    KIWI_OK);
   kiwi_lti_free(sys);
 }

@@ -31,7 +31,6 @@ static double row_error(const double *a, const double *b, size_t count,
   return worst;
 }
 
-
 /* Step responses: exact at the samples is the zoh model's discrete step.
  * Within 1e-6 at the default tolerances, and closer as they shrink. */
 static void step_is_exact(void **state) {
@@ -43,9 +42,9 @@ static void step_is_exact(void **state) {
   assert_int_equal(kiwi_lti_c2d(&d, sys, 1e-3, NULL, NULL), KIWI_OK);
   assert_int_equal(kiwi_lti_dstep(d, count, exact, size, NULL), KIWI_OK);
   size_t steps = 0;
-  assert_int_equal(kiwi_lti_step_response(sys, 0.5, 1e-3, NULL, y, size, &steps,
-                                      NULL),
-                   KIWI_OK);
+  assert_int_equal(
+      kiwi_lti_step_response(sys, 0.5, 1e-3, NULL, y, size, &steps, NULL),
+      KIWI_OK);
   assert_int_equal(steps, count);
   double default_error = kiwi_test_response_error(y, exact, 3, 12, count);
   assert_true(default_error < 1e-6);
@@ -55,9 +54,9 @@ static void step_is_exact(void **state) {
     kiwi_sim_options o = KIWI_SIM_OPTIONS_INIT;
     o.rtol = rtols[k];
     o.atol = rtols[k] * 1e-3;
-    assert_int_equal(kiwi_lti_step_response(sys, 0.5, 1e-3, &o, y, size, NULL,
-                                        NULL),
-                     KIWI_OK);
+    assert_int_equal(
+        kiwi_lti_step_response(sys, 0.5, 1e-3, &o, y, size, NULL, NULL),
+        KIWI_OK);
     errors[k] = kiwi_test_response_error(y, exact, 3, 12, count);
   }
   assert_true(errors[1] < errors[0] && errors[2] < errors[1]); /* converges */
@@ -76,14 +75,16 @@ static void impulse_is_exact(void **state) {
   size_t count = 201, size = 3 * 12 * count;
   double *y = malloc(2 * size * sizeof(double)), *exact = y + size;
   assert_non_null(y);
-  assert_int_equal(kiwi_lti_impulse_response(sys, 0.4, 2e-3, NULL, y, size, NULL,
-                                         NULL),
-                   KIWI_OK);
-  const double *A = kiwi_lti_data(sys, KIWI_LTI_A), *B = kiwi_lti_data(sys, KIWI_LTI_B);
+  assert_int_equal(
+      kiwi_lti_impulse_response(sys, 0.4, 2e-3, NULL, y, size, NULL, NULL),
+      KIWI_OK);
+  const double *A = kiwi_lti_data(sys, KIWI_LTI_A),
+               *B = kiwi_lti_data(sys, KIWI_LTI_B);
   const double *C = kiwi_lti_data(sys, KIWI_LTI_C);
   double E[81], EB[27];
   for (size_t k = 0; k < count; ++k) {
-    assert_int_equal(kiwi_matrix_expm(A, 9, 2e-3 * (double)k, E, NULL), KIWI_OK);
+    assert_int_equal(kiwi_matrix_expm(A, 9, 2e-3 * (double)k, E, NULL),
+                     KIWI_OK);
     for (int i = 0; i < 9; ++i) {
       for (int j = 0; j < 3; ++j) {
         EB[i * 3 + j] = 0.0;
@@ -121,22 +122,26 @@ static void tables_are_exact(void **state) {
       seed = seed * 1103515245u + 12345u;
       /* u[0] = 0: the foh model's state is x - G2 u, which then starts at
        * the continuous x(0) = 0 too */
-      values[3 * k + j] = k == 0 ? 0.0 : 24.0 * (((seed >> 8) & 0xffff) / 65536.0 - 0.5);
+      values[3 * k + j] =
+          k == 0 ? 0.0 : 24.0 * (((seed >> 8) & 0xffff) / 65536.0 - 0.5);
     }
   }
   const kiwi_input_kind kinds[2] = {KIWI_INPUT_HOLD, KIWI_INPUT_LINEAR};
   const kiwi_c2d_method methods[2] = {KIWI_C2D_ZOH, KIWI_C2D_FOH};
   for (int c = 0; c < 2; ++c) {
-    kiwi_input in = {KIWI_INPUT_VERSION, kinds[c], values, times, ROWS,
-                     NULL, NULL, NULL, 0};
+    kiwi_input in = {
+        KIWI_INPUT_VERSION, kinds[c], values, times, ROWS, NULL, NULL, NULL, 0};
     kiwi_error err = KIWI_ERROR_INIT;
-    assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, times, ROWS, NULL, y, sizeof y / sizeof *y, NULL, 0, &err),
+    assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, times, ROWS, NULL, y,
+                                       sizeof y / sizeof *y, NULL, 0, &err),
                      KIWI_OK);
     kiwi_c2d_options o = KIWI_C2D_OPTIONS_INIT;
     o.method = methods[c];
     kiwi_lti *d = NULL;
     assert_int_equal(kiwi_lti_c2d(&d, sys, T, &o, NULL), KIWI_OK);
-    assert_int_equal(kiwi_lti_dlsim(d, NULL, values, ROWS, yd, sizeof yd / sizeof *yd, NULL, 0, NULL), KIWI_OK);
+    assert_int_equal(kiwi_lti_dlsim(d, NULL, values, ROWS, yd,
+                                    sizeof yd / sizeof *yd, NULL, 0, NULL),
+                     KIWI_OK);
     double error = row_error(y, yd, ROWS, 12);
     if (!(error < 1e-6)) {
       print_error("%s table: error %g\n", c ? "linear" : "held", error);
@@ -170,8 +175,17 @@ static void callback_with_breaks(void **state) {
   for (int k = 0; k < 81; ++k) {
     t[k] = 0.005 * k;
   }
-  kiwi_input cb = {KIWI_INPUT_VERSION, KIWI_INPUT_CALLBACK, NULL, NULL, 0, square, NULL, breaks, 8};
-  assert_int_equal(kiwi_lti_simulate(sys, NULL, &cb, t, 81, NULL, y, sizeof y / sizeof *y, NULL, 0, NULL),
+  kiwi_input cb = {KIWI_INPUT_VERSION,
+                   KIWI_INPUT_CALLBACK,
+                   NULL,
+                   NULL,
+                   0,
+                   square,
+                   NULL,
+                   breaks,
+                   8};
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &cb, t, 81, NULL, y,
+                                     sizeof y / sizeof *y, NULL, 0, NULL),
                    KIWI_OK);
   double times[9], values[27];
   for (int k = 0; k < 9; ++k) {
@@ -180,8 +194,17 @@ static void callback_with_breaks(void **state) {
      * below 0.05, so the jump times themselves are not safe samples */
     square(times[k] + 0.025, values + 3 * k, NULL);
   }
-  kiwi_input table = {KIWI_INPUT_VERSION, KIWI_INPUT_HOLD, values, times, 9, NULL, NULL, NULL, 0};
-  assert_int_equal(kiwi_lti_simulate(sys, NULL, &table, t, 81, NULL, y2, sizeof y2 / sizeof *y2, NULL, 0, NULL),
+  kiwi_input table = {KIWI_INPUT_VERSION,
+                      KIWI_INPUT_HOLD,
+                      values,
+                      times,
+                      9,
+                      NULL,
+                      NULL,
+                      NULL,
+                      0};
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &table, t, 81, NULL, y2,
+                                     sizeof y2 / sizeof *y2, NULL, 0, NULL),
                    KIWI_OK);
   double difference = row_error(y, y2, 81, 12);
   if (!(difference < 2e-6)) { /* each within 1e-6 of the exact solution */
@@ -212,45 +235,80 @@ static void failures(void **state) {
   kiwi_lti *sys = kiwi_test_model(NULL), *d = NULL;
   double t[3] = {0.0, 0.1, 0.2}, y[36], u[3] = {1, 1, 1};
   kiwi_error err = KIWI_ERROR_INIT;
-  kiwi_input in = {KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, u, NULL, 0, NULL, NULL, NULL, 0};
+  kiwi_input in = {
+      KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, u, NULL, 0, NULL, NULL, NULL, 0};
   kiwi_sim_options o = KIWI_SIM_OPTIONS_INIT;
   o.max_steps = 3;
-  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, t, 3, &o, y, sizeof y / sizeof *y, NULL, 0, &err),
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, t, 3, &o, y,
+                                     sizeof y / sizeof *y, NULL, 0, &err),
                    KIWI_ENUMERIC);
-  assert_message_has(err.message, "kiwi_lti_simulate: CVODE CV_TOO_MUCH_WORK at t");
-  kiwi_input bad = {KIWI_INPUT_VERSION, KIWI_INPUT_CALLBACK, NULL, NULL, 0, broken, NULL, NULL, 0};
-  assert_int_equal(kiwi_lti_simulate(sys, NULL, &bad, t, 3, NULL, y, sizeof y / sizeof *y, NULL, 0, &err),
+  assert_message_has(err.message,
+                     "kiwi_lti_simulate: CVODE CV_TOO_MUCH_WORK at t");
+  kiwi_input bad = {KIWI_INPUT_VERSION,
+                    KIWI_INPUT_CALLBACK,
+                    NULL,
+                    NULL,
+                    0,
+                    broken,
+                    NULL,
+                    NULL,
+                    0};
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &bad, t, 3, NULL, y,
+                                     sizeof y / sizeof *y, NULL, 0, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "the input callback failed at t = ");
   assert_message_has(err.message, "a value is not finite");
   /* a callback that asks to stop is not a bad argument */
-  kiwi_input stop = {KIWI_INPUT_VERSION, KIWI_INPUT_CALLBACK, NULL, NULL, 0, stopping, NULL, NULL, 0};
-  assert_int_equal(kiwi_lti_simulate(sys, NULL, &stop, t, 3, NULL, y, sizeof y / sizeof *y, NULL, 0, &err),
+  kiwi_input stop = {KIWI_INPUT_VERSION,
+                     KIWI_INPUT_CALLBACK,
+                     NULL,
+                     NULL,
+                     0,
+                     stopping,
+                     NULL,
+                     NULL,
+                     0};
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &stop, t, 3, NULL, y,
+                                     sizeof y / sizeof *y, NULL, 0, &err),
                    KIWI_ESTOPPED);
   assert_message_has(err.message, "the input callback asked to stop at t = ");
   assert_message_has(err.message, "(it returned -3)");
   const double unsorted[3] = {0.0, 0.2, 0.1};
-  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, unsorted, 3, NULL, y, sizeof y / sizeof *y, NULL, 0, &err),
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, unsorted, 3, NULL, y,
+                                     sizeof y / sizeof *y, NULL, 0, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "t[2] = 0.1: output times must be");
   double times[2] = {0.0, 0.0}, values[6] = {0};
-  kiwi_input table = {KIWI_INPUT_VERSION, KIWI_INPUT_HOLD, values, times, 2, NULL, NULL, NULL, 0};
-  assert_int_equal(kiwi_lti_simulate(sys, NULL, &table, t, 3, NULL, y, sizeof y / sizeof *y, NULL, 0, &err),
+  kiwi_input table = {KIWI_INPUT_VERSION,
+                      KIWI_INPUT_HOLD,
+                      values,
+                      times,
+                      2,
+                      NULL,
+                      NULL,
+                      NULL,
+                      0};
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &table, t, 3, NULL, y,
+                                     sizeof y / sizeof *y, NULL, 0, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "input row 1: time 0: table times must be");
   values[4] = (double)INFINITY;
   times[1] = 1.0;
-  assert_int_equal(kiwi_lti_simulate(sys, NULL, &table, t, 3, NULL, y, sizeof y / sizeof *y, NULL, 0, &err),
+  assert_int_equal(kiwi_lti_simulate(sys, NULL, &table, t, 3, NULL, y,
+                                     sizeof y / sizeof *y, NULL, 0, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "input row 1: u_2 is not finite");
   assert_int_equal(kiwi_lti_c2d(&d, sys, 1e-3, NULL, NULL), KIWI_OK);
-  assert_int_equal(kiwi_lti_simulate(d, NULL, &in, t, 3, NULL, y, sizeof y / sizeof *y, NULL, 0, &err),
+  assert_int_equal(kiwi_lti_simulate(d, NULL, &in, t, 3, NULL, y,
+                                     sizeof y / sizeof *y, NULL, 0, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "the system is discrete");
-  assert_int_equal(kiwi_lti_step_response(sys, 0.1, 0.0, NULL, y, 36, NULL, &err),
-                   KIWI_EARG);
-  assert_int_equal(kiwi_lti_step_response(sys, 0.1, 0.05, NULL, y, 36, NULL, &err),
-                   KIWI_ESIZE);
+  assert_int_equal(
+      kiwi_lti_step_response(sys, 0.1, 0.0, NULL, y, 36, NULL, &err),
+      KIWI_EARG);
+  assert_int_equal(
+      kiwi_lti_step_response(sys, 0.1, 0.05, NULL, y, 36, NULL, &err),
+      KIWI_ESIZE);
   kiwi_lti_free(d);
   kiwi_lti_free(sys);
 }

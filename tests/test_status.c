@@ -69,13 +69,13 @@ static void struct_versions(void **state) {
   double y[24];
   kiwi_input_init(&in, KIWI_INPUT_VERSION);
   in.values = u;
-  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, t, 2, NULL, y, 24, NULL,
-                                     0, &err),
-                   KIWI_OK);
+  assert_int_equal(
+      kiwi_lti_simulate(sys, NULL, &in, t, 2, NULL, y, 24, NULL, 0, &err),
+      KIWI_OK);
   in.version = 2;
-  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, t, 2, NULL, y, 24, NULL,
-                                     0, &err),
-                   KIWI_EARG);
+  assert_int_equal(
+      kiwi_lti_simulate(sys, NULL, &in, t, 2, NULL, y, 24, NULL, 0, &err),
+      KIWI_EARG);
   assert_message_has(err.message, "kiwi_input version 2");
   kiwi_lti_free(sys);
 }
@@ -89,12 +89,12 @@ static void size_queries(void **state) {
   const double u[3] = {1, 1, 1}, t[4] = {0.0, 0.01, 0.02, 0.03};
   kiwi_input in = KIWI_INPUT_INIT;
   in.values = u;
-  assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, t, 4, NULL, NULL, 0,
-                                     NULL, 0, &err),
-                   4 * 12);
-  assert_int_equal(kiwi_lti_step_response(sys, 0.1, 0.01, NULL, NULL, 0,
-                                          NULL, &err),
-                   3 * 12 * 11);
+  assert_int_equal(
+      kiwi_lti_simulate(sys, NULL, &in, t, 4, NULL, NULL, 0, NULL, 0, &err),
+      4 * 12);
+  assert_int_equal(
+      kiwi_lti_step_response(sys, 0.1, 0.01, NULL, NULL, 0, NULL, &err),
+      3 * 12 * 11);
   assert_int_equal(kiwi_lti_dc_gain(sys, NULL, NULL, 0, NULL, &err), 36);
   kiwi_lti *d = NULL;
   assert_int_equal(kiwi_lti_c2d(&d, sys, 0.001, NULL, &err), KIWI_OK);
@@ -119,8 +119,8 @@ static void size_queries(void **state) {
   const kiwi_params *one[1] = {p};
   kiwi_fleet *fleet = NULL;
   assert_int_equal(kiwi_fleet_create(&fleet, one, 1, &err), KIWI_OK);
-  assert_int_equal(kiwi_fleet_simulate(fleet, NULL, NULL, &in, t, 4, NULL,
-                                       NULL, 0, NULL, 0, &err),
+  assert_int_equal(kiwi_fleet_simulate(fleet, NULL, NULL, &in, t, 4, NULL, NULL,
+                                       0, NULL, 0, &err),
                    4 * 12);
   kiwi_fleet_free(fleet);
   kiwi_params_free(p);

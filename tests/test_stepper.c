@@ -50,18 +50,24 @@ static void reference_step(const kiwi_lti *sys, double *x, const double *u,
                            double *y) {
   size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys),
          p = kiwi_lti_output_count(sys);
-  const double *A = kiwi_lti_data(sys, KIWI_LTI_A), *B = kiwi_lti_data(sys, KIWI_LTI_B);
-  const double *C = kiwi_lti_data(sys, KIWI_LTI_C), *D = kiwi_lti_data(sys, KIWI_LTI_D);
+  const double *A = kiwi_lti_data(sys, KIWI_LTI_A),
+               *B = kiwi_lti_data(sys, KIWI_LTI_B);
+  const double *C = kiwi_lti_data(sys, KIWI_LTI_C),
+               *D = kiwi_lti_data(sys, KIWI_LTI_D);
   double next[64];
   for (size_t i = 0; i < p; ++i) {
     y[i] = 0.0;
-    for (size_t j = 0; j < n; ++j) y[i] += C[i * n + j] * x[j];
-    for (size_t j = 0; j < m; ++j) y[i] += D[i * m + j] * u[j];
+    for (size_t j = 0; j < n; ++j)
+      y[i] += C[i * n + j] * x[j];
+    for (size_t j = 0; j < m; ++j)
+      y[i] += D[i * m + j] * u[j];
   }
   for (size_t i = 0; i < n; ++i) {
     next[i] = 0.0;
-    for (size_t j = 0; j < n; ++j) next[i] += A[i * n + j] * x[j];
-    for (size_t j = 0; j < m; ++j) next[i] += B[i * m + j] * u[j];
+    for (size_t j = 0; j < n; ++j)
+      next[i] += A[i * n + j] * x[j];
+    for (size_t j = 0; j < m; ++j)
+      next[i] += B[i * m + j] * u[j];
   }
   memcpy(x, next, n * sizeof(double));
 }
@@ -113,8 +119,7 @@ static void output_without_a_step(void **state) {
                    KIWI_OK);
   tustin.method = KIWI_C2D_TUSTIN;
   kiwi_lti *models[2] = {ethon_zoh(1e-3), NULL};
-  assert_int_equal(kiwi_lti_c2d(&models[1], sys, 1e-3, &tustin, NULL),
-                   KIWI_OK);
+  assert_int_equal(kiwi_lti_c2d(&models[1], sys, 1e-3, &tustin, NULL), KIWI_OK);
   for (int which = 0; which < 2; ++which) {
     kiwi_stepper *st = NULL;
     assert_int_equal(kiwi_stepper_create(&st, models[which], NULL), KIWI_OK);
@@ -195,13 +200,14 @@ static void kiwi_responses(void **state) {
   for (size_t k = 0; k < steps; ++k) {
     assert_true(fabs(y[(1 * 12 + 9) * steps + k]) < 1e-18);
   }
-  assert_int_equal(kiwi_lti_dimpulse(d, steps, y, 3 * 12 * steps, NULL), KIWI_OK);
+  assert_int_equal(kiwi_lti_dimpulse(d, steps, y, 3 * 12 * steps, NULL),
+                   KIWI_OK);
   double main_peak = 0.0, cross_peak = 0.0;
   for (size_t k = 0; k < steps; ++k) {
     main_peak = fmax(main_peak, fabs(y[(0 * 12 + 3) * steps + k]));
     cross_peak = fmax(cross_peak, fabs(y[(0 * 12 + 4) * steps + k]));
   }
-  /* MODEL.md section 7: the cross effect peaks at about 8 % */
+  /* docs/model.md section 7: the cross effect peaks at about 8 % */
   assert_close(cross_peak / main_peak, 0.08, 0.15);
   kiwi_error err = KIWI_ERROR_INIT;
   assert_int_equal(kiwi_lti_dstep(d, steps, y, 10, &err), KIWI_ESIZE);
@@ -221,7 +227,9 @@ static void dlsim_matches_stepper(void **state) {
     u[k] = sin(0.1 * k) * (k % 3 + 1);
   }
   const double x0[9] = {0.1, 0, 0, 1, 2, 3, 0, 0, 0};
-  assert_int_equal(kiwi_lti_dlsim(d, x0, u, 100, y, sizeof y / sizeof *y, xf, sizeof xf / sizeof *xf, NULL), KIWI_OK);
+  assert_int_equal(kiwi_lti_dlsim(d, x0, u, 100, y, sizeof y / sizeof *y, xf,
+                                  sizeof xf / sizeof *xf, NULL),
+                   KIWI_OK);
   kiwi_stepper *st = NULL;
   assert_int_equal(kiwi_stepper_create(&st, d, NULL), KIWI_OK);
   kiwi_stepper_reset(st, x0);
@@ -234,7 +242,9 @@ static void dlsim_matches_stepper(void **state) {
   assert_memory_equal(xf, kiwi_stepper_state(st), sizeof xf);
   kiwi_error err = KIWI_ERROR_INIT;
   u[7] = (double)NAN;
-  assert_int_equal(kiwi_lti_dlsim(d, NULL, u, 100, y, sizeof y / sizeof *y, NULL, 0, &err), KIWI_EARG);
+  assert_int_equal(
+      kiwi_lti_dlsim(d, NULL, u, 100, y, sizeof y / sizeof *y, NULL, 0, &err),
+      KIWI_EARG);
   assert_message_has(err.message, "kiwi_lti_dlsim: u[2][1] is not finite");
   kiwi_stepper_free(st);
   kiwi_lti_free(d);

@@ -135,7 +135,7 @@ static void deficient_systems(void **state) {
 /* SLICOT's AB08ND example: Octave's isctrb and isobsv agree with ours. */
 static void ab08nd_example_matches_octave(void **state) {
   (void)state;
-  const double A[36] = {1, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 3, 0, 0, 0,
+  const double A[36] = {1, 0, 0, 0,  0, 0, 0, 1, 0, 0, 0,  0, 0, 0, 3, 0, 0, 0,
                         0, 0, 0, -4, 0, 0, 0, 0, 0, 0, -1, 0, 0, 0, 0, 0, 0, 3};
   const double B[12] = {0, -1, -1, 0, 1, -1, 0, 0, 0, 1, -1, -1};
   const double C[18] = {1, 0, 0, 1, 0, 0, 0, 1, 0, 1, 0, 1, 0, 0, 1, 0, 0, 1};

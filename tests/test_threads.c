@@ -80,8 +80,18 @@ static int work(int robot, results *r) {
     }
     const double volts[3] = {12.0, 0.0, -12.0};
     const double t[SAMPLES] = {0.0, 0.05, 0.1, 0.2, 0.3, 0.5};
-    kiwi_input input = {KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, volts, NULL, 0, NULL, NULL, NULL, 0};
-    status = kiwi_lti_simulate(sys, NULL, &input, t, SAMPLES, NULL, r->simulated, sizeof r->simulated / sizeof *r->simulated, NULL, 0, &err);
+    kiwi_input input = {KIWI_INPUT_VERSION,
+                        KIWI_INPUT_CONSTANT,
+                        volts,
+                        NULL,
+                        0,
+                        NULL,
+                        NULL,
+                        NULL,
+                        0};
+    status = kiwi_lti_simulate(
+        sys, NULL, &input, t, SAMPLES, NULL, r->simulated,
+        sizeof r->simulated / sizeof *r->simulated, NULL, 0, &err);
   }
   if (status != KIWI_OK) {
     print_error("robot %d: %s\n", robot, err.message);
@@ -128,9 +138,8 @@ static void threads_agree_with_one_thread(void **state) {
   worker workers[THREADS];
   for (int k = 0; k < THREADS; ++k) {
     workers[k] = (worker){.robot = k, .expected = &expected[k]};
-    assert_int_equal(pthread_create(&workers[k].thread, NULL, run_worker,
-                                    &workers[k]),
-                     0);
+    assert_int_equal(
+        pthread_create(&workers[k].thread, NULL, run_worker, &workers[k]), 0);
   }
   for (int k = 0; k < THREADS; ++k) {
     assert_int_equal(pthread_join(workers[k].thread, NULL), 0);

@@ -11,9 +11,9 @@
 
 static kiwi_lti *small(const golden_small *g) {
   kiwi_lti *sys = NULL;
-  assert_int_equal(kiwi_lti_create(&sys, 3, 2, 2, g->ts, g->A, g->B, g->C,
-                                   g->D, NULL),
-                   KIWI_OK);
+  assert_int_equal(
+      kiwi_lti_create(&sys, 3, 2, 2, g->ts, g->A, g->B, g->C, g->D, NULL),
+      KIWI_OK);
   return sys;
 }
 
@@ -56,9 +56,8 @@ static void slicot_tb04cd_example(void **state) {
                    {1, 1, 2, 2, {1, 5, 5}, {1, 3, 2}}};
   for (int c = 0; c < 4; ++c) {
     kiwi_tf_view tf;
-    assert_int_equal(kiwi_transfer_tf(t, expected[c].i, expected[c].j, &tf,
-                                      NULL),
-                     KIWI_OK);
+    assert_int_equal(
+        kiwi_transfer_tf(t, expected[c].i, expected[c].j, &tf, NULL), KIWI_OK);
     assert_int_equal(tf.num_degree, expected[c].nz);
     assert_int_equal(tf.den_degree, expected[c].np);
     for (size_t k = 0; k <= tf.num_degree; ++k) {
@@ -114,11 +113,13 @@ static void kiwi_tf_by_frequency_response(void **state) {
           double row = 0.0;
           for (size_t l = 0; l < 3; ++l) {
             size_t other = (i * 3 + l) * count + k;
-            row = fmax(row, hypot(golden_kiwi[f].re[other], golden_kiwi[f].im[other]));
+            row = fmax(
+                row, hypot(golden_kiwi[f].re[other], golden_kiwi[f].im[other]));
           }
           double re, im;
           evaluate(&tf, 0.0, kiwi_w[k], &re, &im);
-          double error = hypot(re - golden_kiwi[f].re[at], im - golden_kiwi[f].im[at]);
+          double error =
+              hypot(re - golden_kiwi[f].re[at], im - golden_kiwi[f].im[at]);
           if (!(error <= 1e-10 * row)) {
             print_error("%s: channel (%zu,%zu) at w = %g: %.17g%+.17gi, "
                         "Octave %.17g%+.17gi\n",
@@ -161,7 +162,8 @@ static void kiwi_paper_checks(void **state) {
    * and an integrator from each voltage to its wheel angle */
   double g[36];
   size_t infinite = 0;
-  assert_int_equal(kiwi_lti_dc_gain(sys, NULL, g, 36, &infinite, NULL), KIWI_OK);
+  assert_int_equal(kiwi_lti_dc_gain(sys, NULL, g, 36, &infinite, NULL),
+                   KIWI_OK);
   double ke = 0.0023 * 60.0 / (2.0 * M_PI);
   double speed = 0.0222 / (1.7 + 0.0222 * ke / 0.127);
   for (int i = 0; i < 3; ++i) {

@@ -121,8 +121,9 @@ static inline kiwi_transfer *kiwi_test_transfer(const kiwi_lti *sys) {
 /* The largest |a - b| over the largest |b| of the same output, for
  * responses laid out [input][output][time] (m inputs, p outputs, count
  * times; m = 1 for [output][time]). */
-static inline double kiwi_test_response_error(const double *a, const double *b, size_t m,
-                                               size_t p, size_t count) {
+static inline double kiwi_test_response_error(const double *a, const double *b,
+                                              size_t m, size_t p,
+                                              size_t count) {
   double worst = 0.0;
   for (size_t i = 0; i < p; ++i) {
     double scale = 0.0, error = 0.0;

@@ -11,8 +11,8 @@
 static size_t zeros_of(const kiwi_lti *sys, double *zeros, size_t *rank) {
   size_t count = 99;
   kiwi_error err = KIWI_ERROR_INIT;
-  int status = kiwi_lti_zeros(sys, NULL, zeros, kiwi_lti_state_count(sys), &count,
-                              rank, &err);
+  int status = kiwi_lti_zeros(sys, NULL, zeros, kiwi_lti_state_count(sys),
+                              &count, rank, &err);
   if (status != KIWI_OK) {
     print_error("%s\n", err.message);
   }
@@ -26,7 +26,7 @@ static size_t zeros_of(const kiwi_lti *sys, double *zeros, size_t *rank) {
  * has the same zeros. */
 static void slicot_ab08nd_example(void **state) {
   (void)state;
-  const double A[36] = {1, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 3, 0, 0, 0,
+  const double A[36] = {1, 0, 0, 0,  0, 0, 0, 1, 0, 0, 0,  0, 0, 0, 3, 0, 0, 0,
                         0, 0, 0, -4, 0, 0, 0, 0, 0, 0, -1, 0, 0, 0, 0, 0, 0, 3};
   const double B[12] = {0, -1, -1, 0, 1, -1, 0, 0, 0, 1, -1, -1};
   const double C[18] = {1, 0, 0, 1, 0, 0, 0, 1, 0, 1, 0, 1, 0, 0, 1, 0, 0, 1};
@@ -70,16 +70,16 @@ static void square_with_invertible_d(void **state) {
   (void)state;
   const golden_small *g = &golden_tb04cd_continuous;
   kiwi_lti *sys = NULL;
-  assert_int_equal(kiwi_lti_create(&sys, 3, 2, 2, 0.0, g->A, g->B, g->C, g->D,
-                                   NULL),
-                   KIWI_OK);
+  assert_int_equal(
+      kiwi_lti_create(&sys, 3, 2, 2, 0.0, g->A, g->B, g->C, g->D, NULL),
+      KIWI_OK);
   double z[6];
   assert_int_equal(zeros_of(sys, z, NULL), 3);
   double M[9], wr[3], wi[3];
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) {
-      M[3 * i + j] = g->A[3 * i + j] - (g->B[2 * i] * g->C[j] +
-                                        g->B[2 * i + 1] * g->C[3 + j]);
+      M[3 * i + j] = g->A[3 * i + j] -
+                     (g->B[2 * i] * g->C[j] + g->B[2 * i + 1] * g->C[3 + j]);
     }
   }
   assert_int_equal(LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'N', 3, M, 3, wr, wi,

@@ -43,7 +43,8 @@ typedef struct kiwi_analysis_options {
    * zero at s = 0 or z = 1) and of the zero computations: a singular value
    * counts as zero when it is at most rank_tol times the Frobenius norm of
    * the matrix it was taken from (B or C for the first block, A for the
-   * others; see docs/analysis.md). <= 0: KIWI_RANK_TOL_DEFAULT. Dimensionless. */
+   * others; see docs/analysis.md). <= 0: KIWI_RANK_TOL_DEFAULT. Dimensionless.
+   */
   double rank_tol;
   /* 1: scale (A, B, C) with SLICOT TB01ID before rank decisions and zero
    * computations (default); 0: use the matrices as given. */
@@ -55,7 +56,8 @@ typedef struct kiwi_analysis_options {
 } kiwi_analysis_options;
 
 #define KIWI_ANALYSIS_OPTIONS_VERSION 1u
-#define KIWI_ANALYSIS_OPTIONS_INIT {KIWI_ANALYSIS_OPTIONS_VERSION, 0.0, 1, 0.0}
+#define KIWI_ANALYSIS_OPTIONS_INIT                                             \
+  { KIWI_ANALYSIS_OPTIONS_VERSION, 0.0, 1, 0.0 }
 
 /* Fills *options with the defaults of that version of the struct (1 to
  * KIWI_ANALYSIS_OPTIONS_VERSION; pass KIWI_ANALYSIS_OPTIONS_VERSION).
@@ -70,28 +72,29 @@ KIWI_EXPORT int kiwi_analysis_options_init(kiwi_analysis_options *options,
  * display and teaching: do not decide rank on it. capacity in doubles;
  * dst NULL with capacity 0 returns n n m (a size query). */
 KIWI_EXPORT int kiwi_lti_ctrb_matrix(const kiwi_lti *sys, double *dst,
-                                 size_t capacity, kiwi_error *err);
+                                     size_t capacity, kiwi_error *err);
 
 /* Observability matrix [C; CA; ...; CA^(n-1)], (n p) x n, row-major;
  * capacity in doubles, the size query returns n p n. */
 KIWI_EXPORT int kiwi_lti_obsv_matrix(const kiwi_lti *sys, double *dst,
-                                 size_t capacity, kiwi_error *err);
+                                     size_t capacity, kiwi_error *err);
 
 typedef struct kiwi_structure {
-  unsigned version;  /* KIWI_STRUCTURE_VERSION: set by the caller (the
-                        _INIT macro), so a newer library fills only the
-                        fields this struct has */
-  size_t ctrb_rank;  /* dimension of the controllable subspace */
-  size_t obsv_rank;  /* dimension of the observable subspace (n minus the
-                        unobservable) */
-  int controllable;  /* 1 if ctrb_rank == n */
-  int observable;    /* 1 if obsv_rank == n */
-  int stabilizable;  /* 1 if every uncontrollable mode is stable */
-  int detectable;    /* 1 if every unobservable mode is stable */
+  unsigned version; /* KIWI_STRUCTURE_VERSION: set by the caller (the
+                       _INIT macro), so a newer library fills only the
+                       fields this struct has */
+  size_t ctrb_rank; /* dimension of the controllable subspace */
+  size_t obsv_rank; /* dimension of the observable subspace (n minus the
+                       unobservable) */
+  int controllable; /* 1 if ctrb_rank == n */
+  int observable;   /* 1 if obsv_rank == n */
+  int stabilizable; /* 1 if every uncontrollable mode is stable */
+  int detectable;   /* 1 if every unobservable mode is stable */
 } kiwi_structure;
 
 #define KIWI_STRUCTURE_VERSION 1u
-#define KIWI_STRUCTURE_INIT {KIWI_STRUCTURE_VERSION, 0, 0, 0, 0, 0, 0}
+#define KIWI_STRUCTURE_INIT                                                    \
+  { KIWI_STRUCTURE_VERSION, 0, 0, 0, 0, 0, 0 }
 
 /* Controllability, observability, stabilizability and detectability from
  * staircase forms of (A, B) and (A^T, C^T), after splitting off the states
@@ -154,9 +157,8 @@ KIWI_EXPORT int kiwi_lti_stability(const kiwi_lti *sys,
  * and Octave's damp). capacity counts doubles of each array, >= n; both
  * NULL with capacity 0 returns n.
  */
-KIWI_EXPORT int kiwi_lti_damping(const kiwi_lti *sys, double *wn,
-                                 double *zeta, size_t capacity,
-                                 kiwi_error *err);
+KIWI_EXPORT int kiwi_lti_damping(const kiwi_lti *sys, double *wn, double *zeta,
+                                 size_t capacity, kiwi_error *err);
 
 /*
  * DC gain G(0) (continuous) or G(1) (discrete), p x m row-major, channel by

@@ -58,7 +58,8 @@ typedef struct kiwi_extended_options {
 } kiwi_extended_options;
 
 #define KIWI_EXTENDED_OPTIONS_VERSION 1u
-#define KIWI_EXTENDED_OPTIONS_INIT {KIWI_EXTENDED_OPTIONS_VERSION, 0, 0}
+#define KIWI_EXTENDED_OPTIONS_INIT                                             \
+  { KIWI_EXTENDED_OPTIONS_VERSION, 0, 0 }
 
 /* Fills *options with the defaults, every effect off, of that version of
  * the struct (1 to KIWI_EXTENDED_OPTIONS_VERSION). KIWI_EARG for NULL or
@@ -72,8 +73,9 @@ KIWI_EXPORT int kiwi_extended_options_init(kiwi_extended_options *options,
  * at the origin) with the input of kiwi/simulate.h, and writes y(t[k])
  * (row k of y, 15 values) for the `count` times t, and the states into x
  * (count x 12, may be NULL); y_capacity and x_capacity count doubles, y
- * NULL with y_capacity 0 returns count x 15 (a size query). ext NULL: every effect off; sim NULL: the
- * default tolerances. Saturation asked for with V_supply = 0 is KIWI_EARG.
+ * NULL with y_capacity 0 returns count x 15 (a size query). ext NULL: every
+ * effect off; sim NULL: the default tolerances. Saturation asked for with
+ * V_supply = 0 is KIWI_EARG.
  */
 KIWI_EXPORT int kiwi_extended_simulate(
     const kiwi_params *params, const kiwi_extended_options *ext,

@@ -38,7 +38,8 @@ typedef struct kiwi_fleet_options {
 } kiwi_fleet_options;
 
 #define KIWI_FLEET_OPTIONS_VERSION 1u
-#define KIWI_FLEET_OPTIONS_INIT {KIWI_FLEET_OPTIONS_VERSION, KIWI_FLEET_KLU}
+#define KIWI_FLEET_OPTIONS_INIT                                                \
+  { KIWI_FLEET_OPTIONS_VERSION, KIWI_FLEET_KLU }
 
 /* Fills *options with the defaults of that version of the struct (1 to
  * KIWI_FLEET_OPTIONS_VERSION). KIWI_EARG for NULL or an unknown version. */

@@ -30,7 +30,7 @@ extern "C" {
 /* count frequencies from w_min to w_max (rad/s, 0 < w_min <= w_max),
  * equally spaced on a log scale; count >= 1 (count 1 gives w_min). */
 KIWI_EXPORT int kiwi_grid_logspace(double *w, size_t count, double w_min,
-                              double w_max, kiwi_error *err);
+                                   double w_max, kiwi_error *err);
 
 /*
  * The frequency range Bode and Nyquist plots use when none is given
@@ -50,8 +50,8 @@ KIWI_EXPORT int kiwi_lti_frequency_range(const kiwi_lti *sys, double *w_min,
  * of A, so the response is unbounded there) gives KIWI_ESINGULAR naming it.
  */
 KIWI_EXPORT int kiwi_lti_freqresp(const kiwi_lti *sys, const double *w,
-                              size_t count, double *re, double *im,
-                              size_t capacity, kiwi_error *err);
+                                  size_t count, double *re, double *im,
+                                  size_t capacity, kiwi_error *err);
 
 /*
  * Bode form of the same response: magnitude in dB and phase in degrees,
@@ -60,9 +60,9 @@ KIWI_EXPORT int kiwi_lti_freqresp(const kiwi_lti *sys, const double *w,
  * is in (-180, 180]. A pair with H = 0 exactly has -INFINITY dB there and
  * phase 0.
  */
-KIWI_EXPORT int kiwi_lti_bode(const kiwi_lti *sys, const double *w, size_t count,
-                          double *mag_db, double *phase_deg, size_t capacity,
-                          kiwi_error *err);
+KIWI_EXPORT int kiwi_lti_bode(const kiwi_lti *sys, const double *w,
+                              size_t count, double *mag_db, double *phase_deg,
+                              size_t capacity, kiwi_error *err);
 
 /* Bode form of a response already computed by kiwi_lti_freqresp (same
  * layout; `pairs` = p m): mag_db and phase_deg hold capacity >= pairs

@@ -1,6 +1,6 @@
 /*
  * libkiwidrive: kinematics of the three-wheel omnidirectional drive
- * (MODEL.md section 2, docs/model.md).
+ * (docs/model.md section 2).
  *
  * Frames: F4 = robot frame {S; xi, eta, zeta}, origin at the centre of mass,
  * zeta up; F5 = global frame {O; x, y, z}; phi_z (rad) is the angle from x
@@ -37,38 +37,41 @@ extern "C" {
 #endif
 
 /* J (1/m in columns 1-2, dimensionless in column 3): w = J b. */
-KIWI_EXPORT int kiwi_kinematics_jacobian(const kiwi_params *params,
-                                         double J[9], kiwi_error *err);
+KIWI_EXPORT int kiwi_kinematics_jacobian(const kiwi_params *params, double J[9],
+                                         kiwi_error *err);
 
 /* T4 = J^-1 in closed form (m in rows 1-2, dimensionless in row 3). */
-KIWI_EXPORT int kiwi_kinematics_body(const kiwi_params *params,
-                                     double T4[9], kiwi_error *err);
+KIWI_EXPORT int kiwi_kinematics_body(const kiwi_params *params, double T4[9],
+                                     kiwi_error *err);
 
 /* T_robot(phi_z) of paper eq. 16; phi_z in rad. */
-KIWI_EXPORT int kiwi_kinematics_global(const kiwi_params *params,
-                                       double phi_z, double T[9],
-                                       kiwi_error *err);
+KIWI_EXPORT int kiwi_kinematics_global(const kiwi_params *params, double phi_z,
+                                       double T[9], kiwi_error *err);
 
 /* b = T4 w: body velocity (m/s, m/s, rad/s) from wheel speeds (rad/s). */
 KIWI_EXPORT int kiwi_kinematics_wheels_to_body(const kiwi_params *params,
-                                    const double wheels[3], double body[3],
-                                    kiwi_error *err);
+                                               const double wheels[3],
+                                               double body[3], kiwi_error *err);
 
 /* w = J b: wheel speeds (rad/s) from body velocity (m/s, m/s, rad/s). */
 KIWI_EXPORT int kiwi_kinematics_body_to_wheels(const kiwi_params *params,
-                                    const double body[3], double wheels[3],
-                                    kiwi_error *err);
+                                               const double body[3],
+                                               double wheels[3],
+                                               kiwi_error *err);
 
 /*
  * g = blkdiag(R_G(phi_z), 1) b: global velocity from body velocity, phi_z
  * in rad. `body` and `global` may be the same array.
  */
-KIWI_EXPORT int kiwi_kinematics_body_to_global(double phi_z, const double body[3],
-                                    double global[3], kiwi_error *err);
+KIWI_EXPORT int kiwi_kinematics_body_to_global(double phi_z,
+                                               const double body[3],
+                                               double global[3],
+                                               kiwi_error *err);
 
 /* The inverse of kiwi_kinematics_body_to_global. The arrays may be the same. */
-KIWI_EXPORT int kiwi_kinematics_global_to_body(double phi_z, const double global[3],
-                                    double body[3], kiwi_error *err);
+KIWI_EXPORT int kiwi_kinematics_global_to_body(double phi_z,
+                                               const double global[3],
+                                               double body[3], kiwi_error *err);
 
 #ifdef __cplusplus
 }

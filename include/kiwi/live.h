@@ -37,8 +37,7 @@ typedef struct kiwi_live kiwi_live;
 /* A live simulation of the continuous `sys` (copied), at rest at t = 0 s
  * with zero inputs. sim NULL: the default tolerances. */
 KIWI_EXPORT int kiwi_live_create(kiwi_live **out, const kiwi_lti *sys,
-                                 const kiwi_sim_options *sim,
-                                 kiwi_error *err);
+                                 const kiwi_sim_options *sim, kiwi_error *err);
 
 /* The same for the extended model of a robot (kiwi/extended.h): 12
  * states, 3 inputs, 15 outputs (the last three the pose). ext NULL: every
@@ -58,19 +57,18 @@ KIWI_EXPORT size_t kiwi_live_output_count(const kiwi_live *live);
 
 /* The input from now on: m finite values (V for the Kiwi model).
  * KIWI_ECOUNT when m is not the system's number of inputs. */
-KIWI_EXPORT int kiwi_live_set_input(kiwi_live *live, const double *u,
-                                    size_t m, kiwi_error *err);
+KIWI_EXPORT int kiwi_live_set_input(kiwi_live *live, const double *u, size_t m,
+                                    kiwi_error *err);
 
 /* Advances the simulated time by dt >= 0 s (finite). While paused it
  * returns at once and the time stays. An advance below the clock's
  * resolution (a few ulps of t) or below KIWI_LTI_MIN_TS moves the time and
- * leaves the state, which could not change by more than rounding. CVODE failures (an input the
- * model cannot integrate, 1e308 V say): KIWI_ENUMERIC with CVODE's flag
- * name; the simulation then goes back to its last good state and to the
- * last input that integrated (unless a newer one was set meanwhile), and
- * the next advance goes on from there. */
-KIWI_EXPORT int kiwi_live_advance(kiwi_live *live, double dt,
-                                  kiwi_error *err);
+ * leaves the state, which could not change by more than rounding. CVODE
+ * failures (an input the model cannot integrate, 1e308 V say): KIWI_ENUMERIC
+ * with CVODE's flag name; the simulation then goes back to its last good state
+ * and to the last input that integrated (unless a newer one was set meanwhile),
+ * and the next advance goes on from there. */
+KIWI_EXPORT int kiwi_live_advance(kiwi_live *live, double dt, kiwi_error *err);
 
 /*
  * The time (s) and, where the pointers are not NULL, the states (x, at
@@ -78,8 +76,8 @@ KIWI_EXPORT int kiwi_live_advance(kiwi_live *live, double dt,
  * last advance. Capacities are in doubles.
  */
 KIWI_EXPORT int kiwi_live_read(kiwi_live *live, double *t, double *x,
-                               size_t x_capacity, double *y,
-                               size_t y_capacity, kiwi_error *err);
+                               size_t x_capacity, double *y, size_t y_capacity,
+                               kiwi_error *err);
 
 /* Stops the simulated clock: advances do nothing until resumed. */
 KIWI_EXPORT void kiwi_live_pause(kiwi_live *live);
@@ -94,8 +92,8 @@ KIWI_EXPORT int kiwi_live_paused(kiwi_live *live);
  * outputs it gives, at once; the next advance integrates from it.
  * KIWI_ECOUNT when n is not the number of states.
  */
-KIWI_EXPORT int kiwi_live_set_state(kiwi_live *live, const double *x,
-                                    size_t n, kiwi_error *err);
+KIWI_EXPORT int kiwi_live_set_state(kiwi_live *live, const double *x, size_t n,
+                                    kiwi_error *err);
 
 /* Back to rest at t = 0 with zero inputs (the pause state is kept). */
 KIWI_EXPORT void kiwi_live_reset(kiwi_live *live);

@@ -109,10 +109,10 @@ KIWI_EXPORT int kiwi_lti_get(const kiwi_lti *sys, kiwi_lti_matrix which,
 
 /* Name and unit of signal `index` of kind `kind`; NULL when out of range.
  * Unnamed signals are "x1", "u1", "y1", ... (1-based) with unit "". */
-KIWI_EXPORT const char *kiwi_lti_name(const kiwi_lti *sys,
-                                      kiwi_lti_signal kind, size_t index);
-KIWI_EXPORT const char *kiwi_lti_unit(const kiwi_lti *sys,
-                                      kiwi_lti_signal kind, size_t index);
+KIWI_EXPORT const char *kiwi_lti_name(const kiwi_lti *sys, kiwi_lti_signal kind,
+                                      size_t index);
+KIWI_EXPORT const char *kiwi_lti_unit(const kiwi_lti *sys, kiwi_lti_signal kind,
+                                      size_t index);
 
 /*
  * The index of the signal of kind `kind` named `name` (exactly, as

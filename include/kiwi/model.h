@@ -1,6 +1,6 @@
 /*
- * libkiwidrive: the drivetrain model of Raj & Czmerk (MODEL.md sections 3-5,
- * docs/model.md): the Lagrangian mass matrix, the DC-motor driving blocks
+ * libkiwidrive: the drivetrain model of Raj & Czmerk (docs/model.md
+ * sections 3-5): the Lagrangian mass matrix, the DC-motor driving blocks
  * and the 9-state, 3-input, 12-output state-space model.
  *
  *   x = (phi_1 phi_2 phi_3 | phi_1' phi_2' phi_3' | i_1 i_2 i_3)
@@ -31,13 +31,13 @@ extern "C" {
  * code says y[KIWI_MODEL_OUTPUT_V_XI] instead of y[9]. kiwi_lti_index
  * finds the same by name ("v_xi") on any system. */
 typedef enum kiwi_model_state {
-  KIWI_MODEL_STATE_PHI_1 = 0,  /* wheel angles, rad */
+  KIWI_MODEL_STATE_PHI_1 = 0, /* wheel angles, rad */
   KIWI_MODEL_STATE_PHI_2 = 1,
   KIWI_MODEL_STATE_PHI_3 = 2,
   KIWI_MODEL_STATE_DPHI_1 = 3, /* wheel speeds, rad/s */
   KIWI_MODEL_STATE_DPHI_2 = 4,
   KIWI_MODEL_STATE_DPHI_3 = 5,
-  KIWI_MODEL_STATE_I_1 = 6,    /* motor currents, A */
+  KIWI_MODEL_STATE_I_1 = 6, /* motor currents, A */
   KIWI_MODEL_STATE_I_2 = 7,
   KIWI_MODEL_STATE_I_3 = 8
 } kiwi_model_state;
@@ -68,8 +68,8 @@ typedef enum kiwi_model_output {
  * row-major): the body's kinetic energy is 1/2 w^T M w for wheel speeds w.
  * Symmetric positive definite; independent of phi_z.
  */
-KIWI_EXPORT int kiwi_model_mass_matrix(const kiwi_params *params,
-                                       double M[9], kiwi_error *err);
+KIWI_EXPORT int kiwi_model_mass_matrix(const kiwi_params *params, double M[9],
+                                       kiwi_error *err);
 
 /*
  * The continuous state-space model (ts = 0) with named states, inputs and

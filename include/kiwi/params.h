@@ -1,5 +1,5 @@
 /*
- * libkiwidrive: robot parameters (MODEL.md section 6, docs/model.md).
+ * libkiwidrive: robot parameters (docs/model.md section 6).
  *
  * A kiwi_params handle holds one robot's parameters in SI units (lengths in
  * m, angles in rad, masses in kg, inductance in H, resistance in ohm,
@@ -89,9 +89,9 @@ KIWI_EXPORT int kiwi_params_set(kiwi_params *params, const char *name,
  * Sets parameter `name` to `value` given in `unit`, one of the units a
  * parameter file accepts for it ("deg", "V/rpm", ...).
  */
-KIWI_EXPORT int kiwi_params_set_with_unit(kiwi_params *params,
-                                          const char *name, double value,
-                                          const char *unit, kiwi_error *err);
+KIWI_EXPORT int kiwi_params_set_with_unit(kiwi_params *params, const char *name,
+                                          double value, const char *unit,
+                                          kiwi_error *err);
 
 /* Number of parameters a handle holds (the rows of the table). */
 KIWI_EXPORT size_t kiwi_params_count(void);

@@ -67,8 +67,7 @@ typedef enum kiwi_c2d_method {
 KIWI_EXPORT const char *kiwi_c2d_method_name(kiwi_c2d_method method);
 
 /* The method of that name; KIWI_EARG for an unknown name. */
-KIWI_EXPORT int kiwi_c2d_method_parse(const char *name,
-                                      kiwi_c2d_method *method,
+KIWI_EXPORT int kiwi_c2d_method_parse(const char *name, kiwi_c2d_method *method,
                                       kiwi_error *err);
 
 typedef struct kiwi_c2d_options {
@@ -78,7 +77,8 @@ typedef struct kiwi_c2d_options {
 } kiwi_c2d_options;
 
 #define KIWI_C2D_OPTIONS_VERSION 1u
-#define KIWI_C2D_OPTIONS_INIT {KIWI_C2D_OPTIONS_VERSION, KIWI_C2D_ZOH, 0.0}
+#define KIWI_C2D_OPTIONS_INIT                                                  \
+  { KIWI_C2D_OPTIONS_VERSION, KIWI_C2D_ZOH, 0.0 }
 
 /* Fills *options with the defaults (zoh) of that version of the struct (1
  * to KIWI_C2D_OPTIONS_VERSION). KIWI_EARG for NULL or an unknown version. */
@@ -95,7 +95,7 @@ KIWI_EXPORT int kiwi_c2d_options_init(kiwi_c2d_options *options,
  * has an eigenvalue at 2/T (1/T); KIWI_ENUMERIC when exp(A T) overflows.
  */
 KIWI_EXPORT int kiwi_lti_c2d(kiwi_lti **out, const kiwi_lti *sys, double ts,
-                         const kiwi_c2d_options *options, kiwi_error *err);
+                             const kiwi_c2d_options *options, kiwi_error *err);
 
 /*
  * The continuous system whose sampling by options->method (NULL: zoh) is
@@ -108,7 +108,7 @@ KIWI_EXPORT int kiwi_lti_c2d(kiwi_lti **out, const kiwi_lti *sys, double ts,
  * methods give KIWI_EARG.
  */
 KIWI_EXPORT int kiwi_lti_d2c(kiwi_lti **out, const kiwi_lti *sys,
-                         const kiwi_c2d_options *options, kiwi_error *err);
+                             const kiwi_c2d_options *options, kiwi_error *err);
 
 /*
  * exp(A t) for a row-major n x n matrix A (1 <= n <= KIWI_LTI_MAX_DIM),
@@ -116,7 +116,7 @@ KIWI_EXPORT int kiwi_lti_d2c(kiwi_lti **out, const kiwi_lti *sys,
  * approximants of degree 3 to 13 (Higham 2005).
  */
 KIWI_EXPORT int kiwi_matrix_expm(const double *A, size_t n, double t, double *E,
-                          kiwi_error *err);
+                                 kiwi_error *err);
 
 #ifdef __cplusplus
 }

@@ -45,7 +45,7 @@ typedef enum kiwi_input_kind {
  * input jumps, so that the integrator stops there.
  */
 typedef struct kiwi_input {
-  unsigned version;     /* KIWI_INPUT_VERSION */
+  unsigned version; /* KIWI_INPUT_VERSION */
   kiwi_input_kind kind;
   const double *values; /* constant: m values; table: count x m */
   const double *times;  /* table: count times in s */
@@ -59,7 +59,10 @@ typedef struct kiwi_input {
 #define KIWI_INPUT_VERSION 1u
 /* An empty input (constant, no values): set kind and the fields it uses. */
 #define KIWI_INPUT_INIT                                                        \
-  {KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, NULL, NULL, 0, NULL, NULL, NULL, 0}
+  {                                                                            \
+    KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, NULL, NULL, 0, NULL, NULL, NULL,  \
+        0                                                                      \
+  }
 
 /* Fills *input with KIWI_INPUT_INIT for that version of the struct (1 to
  * KIWI_INPUT_VERSION). KIWI_EARG for NULL or an unknown version. */
@@ -73,7 +76,8 @@ typedef struct kiwi_sim_options {
 } kiwi_sim_options;
 
 #define KIWI_SIM_OPTIONS_VERSION 1u
-#define KIWI_SIM_OPTIONS_INIT {KIWI_SIM_OPTIONS_VERSION, 1e-9, 1e-12, 100000}
+#define KIWI_SIM_OPTIONS_INIT                                                  \
+  { KIWI_SIM_OPTIONS_VERSION, 1e-9, 1e-12, 100000 }
 
 /* Fills *options with the defaults of that version of the struct (1 to
  * KIWI_SIM_OPTIONS_VERSION). KIWI_EARG for NULL or an unknown version. */
@@ -95,9 +99,8 @@ KIWI_EXPORT int kiwi_sim_options_init(kiwi_sim_options *options,
  */
 KIWI_EXPORT int kiwi_lti_simulate(const kiwi_lti *sys, const double *x0,
                                   const kiwi_input *input, const double *t,
-                                  size_t count,
-                                  const kiwi_sim_options *options, double *y,
-                                  size_t y_capacity, double *x,
+                                  size_t count, const kiwi_sim_options *options,
+                                  double *y, size_t y_capacity, double *x,
                                   size_t x_capacity, kiwi_error *err);
 
 /*
@@ -111,8 +114,7 @@ KIWI_EXPORT int kiwi_lti_simulate(const kiwi_lti *sys, const double *x0,
  * rounding).
  */
 KIWI_EXPORT size_t kiwi_grid_count(double t0, double t_end, double dt);
-KIWI_EXPORT double kiwi_grid_time(double t0, double t_end, double dt,
-                                  size_t k);
+KIWI_EXPORT double kiwi_grid_time(double t0, double t_end, double dt, size_t k);
 
 /*
  * Step responses, one input at a time: u_j = 1 from t = 0, the other
@@ -123,9 +125,10 @@ KIWI_EXPORT double kiwi_grid_time(double t0, double t_end, double dt,
  * query).
  */
 KIWI_EXPORT int kiwi_lti_step_response(const kiwi_lti *sys, double t_end,
-                                   double dt, const kiwi_sim_options *options,
-                                   double *y, size_t capacity, size_t *steps,
-                                   kiwi_error *err);
+                                       double dt,
+                                       const kiwi_sim_options *options,
+                                       double *y, size_t capacity,
+                                       size_t *steps, kiwi_error *err);
 
 /*
  * Impulse responses, the same way: for input j, the free response from
@@ -134,10 +137,10 @@ KIWI_EXPORT int kiwi_lti_step_response(const kiwi_lti *sys, double t_end,
  * can hold: it is left out).
  */
 KIWI_EXPORT int kiwi_lti_impulse_response(const kiwi_lti *sys, double t_end,
-                                      double dt,
-                                      const kiwi_sim_options *options,
-                                      double *y, size_t capacity,
-                                      size_t *steps, kiwi_error *err);
+                                          double dt,
+                                          const kiwi_sim_options *options,
+                                          double *y, size_t capacity,
+                                          size_t *steps, kiwi_error *err);
 
 #ifdef __cplusplus
 }

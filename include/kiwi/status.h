@@ -46,15 +46,15 @@ extern "C" {
   X(KIWI_EPARAM, -5, "invalid parameter")                                      \
   X(KIWI_ESINGULAR, -6, "singular configuration")                              \
   X(KIWI_ENUMERIC, -7, "numerical failure")                                    \
-  X(KIWI_ESIZE, -8, "output buffer too small")                                \
-  X(KIWI_ECOUNT, -9, "wrong number of values")                                \
+  X(KIWI_ESIZE, -8, "output buffer too small")                                 \
+  X(KIWI_ECOUNT, -9, "wrong number of values")                                 \
   X(KIWI_ESTOPPED, -10, "stopped by a callback")
 
 typedef enum kiwi_status {
 #define KIWI_STATUS_ENUM_(name, value, text) name = value,
   KIWI_STATUS_LIST(KIWI_STATUS_ENUM_)
 #undef KIWI_STATUS_ENUM_
-  KIWI_STATUS_LAST_ = -10 /* the most negative code in use */
+      KIWI_STATUS_LAST_ = -10 /* the most negative code in use */
 } kiwi_status;
 
 /* Capacity of kiwi_error.message in bytes, terminating NUL included. */
@@ -67,7 +67,10 @@ typedef struct kiwi_error {
 } kiwi_error;
 
 /* A zero-initialised error: status KIWI_OK, empty message. */
-#define KIWI_ERROR_INIT {0, {0}}
+#define KIWI_ERROR_INIT                                                        \
+  {                                                                            \
+    0, { 0 }                                                                   \
+  }
 
 /*
  * Short English text for a status code ("invalid parameter"). Never NULL:

@@ -94,8 +94,7 @@ KIWI_EXPORT void kiwi_batch_reset(kiwi_batch *batch);
  * the input j of copy c; y (may be NULL) receives p x copies values laid
  * out the same way. No allocation, no checks.
  */
-KIWI_EXPORT void kiwi_batch_step(kiwi_batch *batch, const double *u,
-                                 double *y);
+KIWI_EXPORT void kiwi_batch_step(kiwi_batch *batch, const double *u, double *y);
 
 /* The states, n x copies values: x[i * copies + c] is state i of copy c.
  * The pointer stays valid, and shows the states after each step, until
@@ -128,12 +127,12 @@ KIWI_EXPORT int kiwi_batch_set_state(kiwi_batch *batch, size_t copy,
  * the step; the steps before it are written, the rest of y is left.
  */
 KIWI_EXPORT int kiwi_lti_dstep(const kiwi_lti *sys, size_t steps, double *y,
-                           size_t capacity, kiwi_error *err);
+                               size_t capacity, kiwi_error *err);
 
 /* Impulse responses, the same way, to the unit pulse u_j[0] = 1, u_j[k] = 0
  * for k > 0 (a Kronecker delta: no 1/T scaling). */
 KIWI_EXPORT int kiwi_lti_dimpulse(const kiwi_lti *sys, size_t steps, double *y,
-                              size_t capacity, kiwi_error *err);
+                                  size_t capacity, kiwi_error *err);
 
 /*
  * Response to an input sequence: u holds steps x m values (row k is u[k]),

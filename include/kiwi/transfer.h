@@ -54,8 +54,8 @@ typedef struct kiwi_zpk_view {
 
 /* Polynomial form of one channel, highest power first. */
 typedef struct kiwi_tf_view {
-  size_t num_degree;  /* num has num_degree + 1 coefficients */
-  size_t den_degree;  /* den has den_degree + 1 coefficients, den[0] = 1 */
+  size_t num_degree; /* num has num_degree + 1 coefficients */
+  size_t den_degree; /* den has den_degree + 1 coefficients, den[0] = 1 */
   const double *num;
   const double *den;
 } kiwi_tf_view;
@@ -76,9 +76,9 @@ KIWI_EXPORT size_t kiwi_transfer_input_count(const kiwi_transfer *transfer);
 KIWI_EXPORT double kiwi_transfer_ts(const kiwi_transfer *transfer);
 
 /* The zero-pole-gain form of channel (output, input). */
-KIWI_EXPORT int kiwi_transfer_zpk(const kiwi_transfer *transfer,
-                                  size_t output, size_t input,
-                                  kiwi_zpk_view *view, kiwi_error *err);
+KIWI_EXPORT int kiwi_transfer_zpk(const kiwi_transfer *transfer, size_t output,
+                                  size_t input, kiwi_zpk_view *view,
+                                  kiwi_error *err);
 
 /* The polynomial form of channel (output, input). */
 KIWI_EXPORT int kiwi_transfer_tf(const kiwi_transfer *transfer, size_t output,

@@ -21,8 +21,8 @@ int kiwi__resolve_options(const kiwi_analysis_options *given,
 /* The common start of an analysis entry point: sys and out (the caller's
  * result pointer, named `what` in the message) must not be NULL, and the
  * options are resolved into *opt. */
-int kiwi__analysis_begin(const kiwi_lti *sys, const void *out,
-                         const char *what, const kiwi_analysis_options *given,
+int kiwi__analysis_begin(const kiwi_lti *sys, const void *out, const char *what,
+                         const kiwi_analysis_options *given,
                          kiwi_analysis_options *opt, const char *who,
                          kiwi_error *err);
 
@@ -48,9 +48,8 @@ void kiwi__system_free(kiwi__colsys *sys);
  * `poles` (may be NULL) receives the n sorted poles, `radius` (may be NULL)
  * rho(A).
  */
-int kiwi__boundary_margin(const kiwi_lti *sys,
-                          const kiwi_analysis_options *opt, double *poles,
-                          double *margin, double *radius, const char *who,
-                          kiwi_error *err);
+int kiwi__boundary_margin(const kiwi_lti *sys, const kiwi_analysis_options *opt,
+                          double *poles, double *margin, double *radius,
+                          const char *who, kiwi_error *err);
 
 #endif /* KIWI_SRC_ANALYSIS_COMMON_H */

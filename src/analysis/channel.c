@@ -34,8 +34,8 @@ static void kiwi__bfs(size_t *dist, size_t *queue, size_t tail,
   }
 }
 
-int kiwi__paths_create(kiwi__paths *paths, const kiwi_lti *sys,
-                       const char *who, kiwi_error *err) {
+int kiwi__paths_create(kiwi__paths *paths, const kiwi_lti *sys, const char *who,
+                       kiwi_error *err) {
   size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys),
          p = kiwi_lti_output_count(sys);
   const double *A = kiwi_lti_data(sys, KIWI_LTI_A);
@@ -48,8 +48,8 @@ int kiwi__paths_create(kiwi__paths *paths, const kiwi_lti *sys,
   paths->n = n;
   paths->m = m;
   paths->p = p;
-  paths->from_input = malloc(((m + p) * n + 2 * nonzeros + 2 * (n + 1) + n) *
-                             sizeof(size_t));
+  paths->from_input =
+      malloc(((m + p) * n + 2 * nonzeros + 2 * (n + 1) + n) * sizeof(size_t));
   if (paths->from_input == NULL) {
     return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
   }
@@ -76,8 +76,8 @@ int kiwi__paths_create(kiwi__paths *paths, const kiwi_lti *sys,
    * backward (x_k -> y_i is none) */
   for (size_t s = 0; s < m + p; ++s) {
     int input = s < m;
-    size_t *dist = input ? paths->from_input + s * n
-                         : paths->to_output + (s - m) * n;
+    size_t *dist =
+        input ? paths->from_input + s * n : paths->to_output + (s - m) * n;
     size_t start = input ? 1 : 0, tail = 0;
     for (size_t k = 0; k < n; ++k) {
       int edge = input ? B[k * m + s] != 0.0 : C[(s - m) * n + k] != 0.0;
@@ -137,7 +137,8 @@ int kiwi__channel_create(kiwi__channel *ch, const kiwi_lti *sys,
   ch->tol = tol;
   ch->d = kiwi_lti_data(sys, KIWI_LTI_D)[i * m + j];
   ch->relative_degree = kiwi__paths_relative_degree(paths, sys, i, j);
-  const size_t *from = paths->from_input + j * n, *to = paths->to_output + i * n;
+  const size_t *from = paths->from_input + j * n,
+               *to = paths->to_output + i * n;
   size_t ns = 0;
   for (size_t k = 0; k < n; ++k) {
     ns += from[k] != KIWI__NO_PATH && to[k] != KIWI__NO_PATH;
@@ -168,16 +169,16 @@ int kiwi__channel_create(kiwi__channel *ch, const kiwi_lti *sys,
   }
   kiwi__fint fn = (kiwi__fint)ns, one = 1, info = 0;
   double maxred = 0.0; /* TB01ID's default */
-  tb01id_("A", &fn, &one, &one, &maxred, a, &fn, b, &fn, c, &one, scale,
-          &info, 1);
+  tb01id_("A", &fn, &one, &one, &maxred, a, &fn, b, &fn, c, &one, scale, &info,
+          1);
   if (info != 0) {
     return kiwi__fail(err, KIWI_ENUMERIC, "%s: SLICOT TB01ID info = %d", who,
                       info);
   }
   ch->a_norm = kiwi__frobenius(a, ns, ns, ns);
   size_t order = 0;
-  int status = kiwi__minimal_realisation(ns, 1, 1, a, b, c, tol, &order, who,
-                                         err);
+  int status =
+      kiwi__minimal_realisation(ns, 1, 1, a, b, c, tol, &order, who, err);
   if (status != KIWI_OK) {
     return status;
   }
@@ -208,11 +209,12 @@ void kiwi__channel_free(kiwi__channel *ch) {
  * G itself, G(s) = d + (|b| |c| / alpha) r(s / alpha), is near the largest
  * double. KIWI_ESINGULAR when sigma is a pole to working precision.
  */
-static int kiwi__unit_response(const kiwi__channel *ch, double alpha,
-                               double sr, double si, double complex *r,
-                               const char *who, kiwi_error *err) {
+static int kiwi__unit_response(const kiwi__channel *ch, double alpha, double sr,
+                               double si, double complex *r, const char *who,
+                               kiwi_error *err) {
   size_t n = ch->order;
-  double bn = kiwi__frobenius(ch->b, n, 1, n), cn = kiwi__frobenius(ch->c, 1, n, 1);
+  double bn = kiwi__frobenius(ch->b, n, 1, n),
+         cn = kiwi__frobenius(ch->c, 1, n, 1);
   lapack_complex_double *m =
       malloc((n * n + n) * sizeof(lapack_complex_double));
   lapack_int *pivots = malloc(n * sizeof(lapack_int));
@@ -326,7 +328,9 @@ int kiwi__channel_zpk(const kiwi__channel *ch, double *zeros, size_t *nz,
   size_t at_pole = 0, at_zero = 0;
   if (status == KIWI_OK) {
     memcpy(copy, ch->a, n * n * sizeof(double));
-    status = kiwi__eigen_multiplicity(copy, n, s0, ch->tol * kiwi__frobenius(ch->a, n, n, n), &at_pole, who, err);
+    status = kiwi__eigen_multiplicity(copy, n, s0,
+                                      ch->tol * kiwi__frobenius(ch->a, n, n, n),
+                                      &at_pole, who, err);
   }
   free(copy);
   if (status == KIWI_OK) {
@@ -361,16 +365,20 @@ int kiwi__channel_zpk(const kiwi__channel *ch, double *zeros, size_t *nz,
     return status;
   }
   for (size_t q = 0; q < n; ++q) {
-    ratio *= sigma1 - kiwi__complex(poles[2 * q] / alpha, poles[2 * q + 1] / alpha);
+    ratio *=
+        sigma1 - kiwi__complex(poles[2 * q] / alpha, poles[2 * q + 1] / alpha);
     if (q < *nz) {
-      ratio /= sigma1 - kiwi__complex(zeros[2 * q] / alpha, zeros[2 * q + 1] / alpha);
+      ratio /= sigma1 -
+               kiwi__complex(zeros[2 * q] / alpha, zeros[2 * q + 1] / alpha);
     }
   }
   double excess = (double)n - (double)*nz; /* the relative degree */
-  double bn = kiwi__frobenius(ch->b, n, 1, n), cn = kiwi__frobenius(ch->c, 1, n, 1);
+  double bn = kiwi__frobenius(ch->b, n, 1, n),
+         cn = kiwi__frobenius(ch->c, 1, n, 1);
   double scale = exp(log(bn) + log(cn) + (excess - 1.0) * log(alpha));
-  *gain = creal(r * ratio) * scale +
-          (ch->d != 0.0 ? ch->d * creal(ratio) * exp(excess * log(alpha)) : 0.0);
+  *gain =
+      creal(r * ratio) * scale +
+      (ch->d != 0.0 ? ch->d * creal(ratio) * exp(excess * log(alpha)) : 0.0);
   if (!isfinite(*gain) || (*gain == 0.0 && creal(r * ratio) != 0.0)) {
     return kiwi__fail(err, KIWI_ENUMERIC,
                       "%s: the gain of a channel is not representable in "
@@ -386,8 +394,8 @@ int kiwi__channel_zpk(const kiwi__channel *ch, double *zeros, size_t *nz,
   return KIWI_OK;
 }
 
-int kiwi__channel_dc_gain(const kiwi__channel *ch, double *value,
-                          int *infinite, const char *who, kiwi_error *err) {
+int kiwi__channel_dc_gain(const kiwi__channel *ch, double *value, int *infinite,
+                          const char *who, kiwi_error *err) {
   size_t n = ch->order;
   double s0 = ch->ts > 0.0 ? 1.0 : 0.0;
   *infinite = 0;
@@ -429,8 +437,8 @@ int kiwi__channel_dc_gain(const kiwi__channel *ch, double *value,
   }
   double *zeros = roots, *poles = roots + 2 * n, gain = 0.0;
   size_t nz = 0;
-  status = kiwi__channel_zpk(ch, zeros, &nz, poles, &gain, NULL, NULL, who,
-                             err);
+  status =
+      kiwi__channel_zpk(ch, zeros, &nz, poles, &gain, NULL, NULL, who, err);
   double sign = gain >= 0.0 ? 1.0 : -1.0;
   for (size_t k = 0; status == KIWI_OK && k < n; ++k) {
     if (poles[2 * k + 1] == 0.0 && poles[2 * k] != s0) {

@@ -33,8 +33,8 @@ typedef struct kiwi__paths {
   size_t *to_output;  /* p x n: x_k -> y_i, 0 when C(i,k) != 0 */
 } kiwi__paths;
 
-int kiwi__paths_create(kiwi__paths *paths, const kiwi_lti *sys,
-                       const char *who, kiwi_error *err);
+int kiwi__paths_create(kiwi__paths *paths, const kiwi_lti *sys, const char *who,
+                       kiwi_error *err);
 void kiwi__paths_free(kiwi__paths *paths);
 
 /* The structural lower bound on the relative degree of G_ij: 0 when
@@ -49,13 +49,13 @@ int kiwi__paths_connect(const kiwi__paths *paths, size_t i, size_t j);
 
 /* A channel G_ij = c (sI - A)^-1 b + d on its minimal realisation. */
 typedef struct kiwi__channel {
-  size_t order;            /* states of the minimal realisation */
-  size_t relative_degree;  /* structural lower bound; KIWI__NO_PATH: G = 0 */
-  double *a, *b, *c;       /* column-major, order x order, order, order */
+  size_t order;           /* states of the minimal realisation */
+  size_t relative_degree; /* structural lower bound; KIWI__NO_PATH: G = 0 */
+  double *a, *b, *c;      /* column-major, order x order, order, order */
   double d;
-  double ts;               /* s, 0 = continuous */
-  double tol;              /* the rank tolerance it was reduced with */
-  double a_norm;           /* ||A||_F of the balanced structural part */
+  double ts;     /* s, 0 = continuous */
+  double tol;    /* the rank tolerance it was reduced with */
+  double a_norm; /* ||A||_F of the balanced structural part */
   double *block;
 } kiwi__channel;
 
@@ -93,8 +93,8 @@ int kiwi__channel_zpk(const kiwi__channel *ch, double *zeros, size_t *nz,
  * d - c A^-1 b (d + c (I - A)^-1 b) by an LU solve. KIWI_ENUMERIC when a
  * finite gain overflows a double.
  */
-int kiwi__channel_dc_gain(const kiwi__channel *ch, double *value,
-                          int *infinite, const char *who, kiwi_error *err);
+int kiwi__channel_dc_gain(const kiwi__channel *ch, double *value, int *infinite,
+                          const char *who, kiwi_error *err);
 
 /*
  * Invariant zeros of the column-major (a: n x n, b: n x m, c: p x n, d: p x
@@ -110,7 +110,7 @@ int kiwi__channel_dc_gain(const kiwi__channel *ch, double *value,
 int kiwi__zeros_scaled(size_t n, size_t m, size_t p, const double *a,
                        const double *b, const double *c, const double *d,
                        double tol, int balance, double *zeros, size_t *count,
-                       size_t *rank, double shift, size_t *at,
-                       const char *who, kiwi_error *err);
+                       size_t *rank, double shift, size_t *at, const char *who,
+                       kiwi_error *err);
 
 #endif /* KIWI_SRC_CHANNEL_H */

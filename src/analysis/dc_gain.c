@@ -33,8 +33,8 @@ int kiwi_lti_dc_gain(const kiwi_lti *sys, const kiwi_analysis_options *options,
   if (KIWI__IS_SIZE_QUERY(gain, capacity)) {
     return kiwi__size_answer(p * m, 0, who, err);
   }
-  status = kiwi__check_buffer(gain, capacity, p * m, "gain", "doubles", who,
-                              err);
+  status =
+      kiwi__check_buffer(gain, capacity, p * m, "gain", "doubles", who, err);
   if (status != KIWI_OK) {
     return status;
   }

@@ -24,22 +24,24 @@
 #include "kiwi/frequency.h"
 #include "numeric/slicot.h"
 
-
 int kiwi_grid_logspace(double *w, size_t count, double w_min, double w_max,
-                  kiwi_error *err) {
+                       kiwi_error *err) {
   if (w == NULL || count == 0) {
     return kiwi__fail(err, KIWI_EARG, "kiwi_grid_logspace: %s",
                       w == NULL ? "w is NULL" : "count is 0");
   }
   if (!(isfinite(w_min) && isfinite(w_max) && w_min > 0.0 && w_max >= w_min)) {
-    return kiwi__fail(err, KIWI_EARG,
-                      "kiwi_grid_logspace: need 0 < w_min <= w_max, finite (got "
-                      "%g and %g rad/s)",
-                      w_min, w_max);
+    return kiwi__fail(
+        err, KIWI_EARG,
+        "kiwi_grid_logspace: need 0 < w_min <= w_max, finite (got "
+        "%g and %g rad/s)",
+        w_min, w_max);
   }
   double a = log10(w_min), b = log10(w_max);
   for (size_t k = 0; k < count; ++k) {
-    w[k] = count == 1 ? w_min : pow(10.0, a + (b - a) * (double)k / (double)(count - 1));
+    w[k] = count == 1
+               ? w_min
+               : pow(10.0, a + (b - a) * (double)k / (double)(count - 1));
   }
   w[0] = w_min;
   if (count > 1) {
@@ -91,7 +93,8 @@ static int kiwi__schur_init(kiwi__schur *s, const kiwi_lti *sys,
   s->m = m;
   s->p = p;
   s->block = malloc(2 * (2 * n * n + 2 * n * m + p * n + p * m + n + 66 * n) *
-                        sizeof(double) + n * sizeof(double));
+                        sizeof(double) +
+                    n * sizeof(double));
   if (s->block == NULL) {
     kiwi__system_free(&cs);
     return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
@@ -109,11 +112,10 @@ static int kiwi__schur_init(kiwi__schur *s, const kiwi_lti *sys,
     s->t[2 * k + 1] = 0.0;
   }
   /* (re, im) pairs of doubles have the layout of LAPACK's complex type */
-  info = LAPACKE_zgees_work(LAPACK_COL_MAJOR, 'V', 'N', NULL, fn,
-                            (lapack_complex_double *)s->t, fn, &sdim,
-                            (lapack_complex_double *)s->diagonal,
-                            (lapack_complex_double *)z, fn,
-                            (lapack_complex_double *)work, lwork, rwork, &bwork);
+  info = LAPACKE_zgees_work(
+      LAPACK_COL_MAJOR, 'V', 'N', NULL, fn, (lapack_complex_double *)s->t, fn,
+      &sdim, (lapack_complex_double *)s->diagonal, (lapack_complex_double *)z,
+      fn, (lapack_complex_double *)work, lwork, rwork, &bwork);
   if (info != 0) {
     kiwi__system_free(&cs);
     free(s->block);
@@ -152,8 +154,7 @@ static int kiwi__schur_init(kiwi__schur *s, const kiwi_lti *sys,
 
 /* G = Ct (sI - T)^-1 Bt at the complex point (sr, si); KIWI_ESINGULAR when
  * it is (numerically) an eigenvalue. */
-static int kiwi__schur_eval(kiwi__schur *s, double sr, double si,
-                            double tiny) {
+static int kiwi__schur_eval(kiwi__schur *s, double sr, double si, double tiny) {
   size_t n = s->n;
   for (size_t i = 0; i < n; ++i) {
     double dr = sr - s->diagonal[2 * i], di = si - s->diagonal[2 * i + 1];
@@ -206,11 +207,11 @@ static int kiwi__freqresp(const kiwi_lti *sys, const double *w, size_t count,
   if (re == NULL && KIWI__IS_SIZE_QUERY(im, capacity)) {
     return kiwi__size_answer(needed, overflow, who, err);
   }
-  int checked = kiwi__check_buffer(re, capacity, needed, re_name, "doubles",
-                                   who, err);
+  int checked =
+      kiwi__check_buffer(re, capacity, needed, re_name, "doubles", who, err);
   if (checked == KIWI_OK) {
-    checked = kiwi__check_buffer(im, capacity, needed, im_name, "doubles", who,
-                                 err);
+    checked =
+        kiwi__check_buffer(im, capacity, needed, im_name, "doubles", who, err);
   }
   if (checked != KIWI_OK) {
     return checked;
@@ -315,8 +316,8 @@ int kiwi_freqresp_bode(const double *re, const double *im, size_t pairs,
         mag_db[at] = 10.0 * log10(power);
       } else {
         double magnitude = hypot(x, y);
-        mag_db[at] = magnitude > 0.0 ? 20.0 * log10(magnitude)
-                                     : -(double)INFINITY;
+        mag_db[at] =
+            magnitude > 0.0 ? 20.0 * log10(magnitude) : -(double)INFINITY;
       }
       if (k == 0) {
         phase_deg[at] = raw == -180.0 ? 180.0 : raw;
@@ -332,8 +333,8 @@ int kiwi_freqresp_bode(const double *re, const double *im, size_t pairs,
 }
 
 int kiwi_lti_bode(const kiwi_lti *sys, const double *w, size_t count,
-              double *mag_db, double *phase_deg, size_t capacity,
-              kiwi_error *err) {
+                  double *mag_db, double *phase_deg, size_t capacity,
+                  kiwi_error *err) {
   /* the response goes straight into the output arrays, then is converted in
    * place, pair by pair, point by point */
   int status = kiwi__freqresp(sys, w, count, mag_db, phase_deg, capacity,
@@ -342,6 +343,6 @@ int kiwi_lti_bode(const kiwi_lti *sys, const double *w, size_t count,
     return status;
   }
   size_t pairs = kiwi_lti_output_count(sys) * kiwi_lti_input_count(sys);
-  return kiwi_freqresp_bode(mag_db, phase_deg, pairs, count, mag_db,
-                            phase_deg, capacity, err);
+  return kiwi_freqresp_bode(mag_db, phase_deg, pairs, count, mag_db, phase_deg,
+                            capacity, err);
 }

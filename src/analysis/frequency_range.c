@@ -11,8 +11,8 @@
 #include "base/error.h"
 #include "kiwi/frequency.h"
 
-int kiwi_lti_frequency_range(const kiwi_lti *sys, double *w_min,
-                             double *w_max, kiwi_error *err) {
+int kiwi_lti_frequency_range(const kiwi_lti *sys, double *w_min, double *w_max,
+                             kiwi_error *err) {
   const char *who = "kiwi_lti_frequency_range";
   if (kiwi__need_system(sys, who, err) != KIWI_OK) {
     return KIWI_EARG;
@@ -28,8 +28,8 @@ int kiwi_lti_frequency_range(const kiwi_lti *sys, double *w_min,
   size_t zero_count = 0;
   int status = n > 0 ? kiwi_lti_poles(sys, roots, n, err) : KIWI_OK;
   if (status == KIWI_OK && n > 0) {
-    status = kiwi_lti_zeros(sys, NULL, roots + 2 * n, n, &zero_count, NULL,
-                            err);
+    status =
+        kiwi_lti_zeros(sys, NULL, roots + 2 * n, n, &zero_count, NULL, err);
   }
   /* the natural frequency of each root, rad/s: |s|, or |ln z| / T */
   double ts = kiwi_lti_ts(sys), low = (double)INFINITY, high = 0.0;

@@ -18,9 +18,9 @@ int kiwi__resolve_options(const kiwi_analysis_options *given,
   if (given == NULL) {
     given = &defaults;
   }
-  int status = kiwi__check_version(given->version,
-                                   KIWI_ANALYSIS_OPTIONS_VERSION,
-                                   "kiwi_analysis_options", who, err);
+  int status =
+      kiwi__check_version(given->version, KIWI_ANALYSIS_OPTIONS_VERSION,
+                          "kiwi_analysis_options", who, err);
   if (status != KIWI_OK) {
     return status;
   }
@@ -59,8 +59,8 @@ int kiwi_analysis_options_init(kiwi_analysis_options *options,
   return status;
 }
 
-int kiwi__analysis_begin(const kiwi_lti *sys, const void *out,
-                         const char *what, const kiwi_analysis_options *given,
+int kiwi__analysis_begin(const kiwi_lti *sys, const void *out, const char *what,
+                         const kiwi_analysis_options *given,
                          kiwi_analysis_options *opt, const char *who,
                          kiwi_error *err) {
   if (sys == NULL) {
@@ -105,16 +105,15 @@ int kiwi__system_colmajor(const kiwi_lti *sys, int balance, kiwi__colsys *out,
     double *scale = malloc(n * sizeof(double));
     if (scale == NULL) {
       kiwi__system_free(out);
-      return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace",
-                        who);
+      return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
     }
-    tb01id_("A", &fn, &fm, &fp, &maxred, out->a, &fn, out->b, &fn, out->c,
-            &fp, scale, &info, 1);
+    tb01id_("A", &fn, &fm, &fp, &maxred, out->a, &fn, out->b, &fn, out->c, &fp,
+            scale, &info, 1);
     free(scale);
     if (info != 0) {
       kiwi__system_free(out);
-      return kiwi__fail(err, KIWI_ENUMERIC, "%s: SLICOT TB01ID info = %d",
-                        who, info);
+      return kiwi__fail(err, KIWI_ENUMERIC, "%s: SLICOT TB01ID info = %d", who,
+                        info);
     }
   }
   return KIWI_OK;
@@ -124,4 +123,3 @@ void kiwi__system_free(kiwi__colsys *sys) {
   free(sys->block);
   sys->block = NULL;
 }
-

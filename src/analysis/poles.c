@@ -45,10 +45,9 @@ int kiwi_lti_poles(const kiwi_lti *sys, double *poles, size_t capacity,
   return status;
 }
 
-int kiwi__boundary_margin(const kiwi_lti *sys,
-                          const kiwi_analysis_options *opt, double *poles,
-                          double *margin, double *radius, const char *who,
-                          kiwi_error *err) {
+int kiwi__boundary_margin(const kiwi_lti *sys, const kiwi_analysis_options *opt,
+                          double *poles, double *margin, double *radius,
+                          const char *who, kiwi_error *err) {
   size_t n = kiwi_lti_state_count(sys);
   double *pairs = poles != NULL ? poles : malloc((2 * n + 1) * sizeof(double));
   if (pairs == NULL) {
@@ -71,7 +70,6 @@ int kiwi__boundary_margin(const kiwi_lti *sys,
   }
   return status;
 }
-
 
 const char *kiwi_stability_name(kiwi_stability stability) {
   switch (stability) {
@@ -111,10 +109,9 @@ static int kiwi__nullity(const double *A, size_t n, double re, double im,
       M[(n + i) * size + i] = -im;
     }
   }
-  lapack_int info = LAPACKE_dgesvd(LAPACK_ROW_MAJOR, 'N', 'N',
-                                   (lapack_int)size, (lapack_int)size, M,
-                                   (lapack_int)size, sigma, NULL, 1, NULL, 1,
-                                   superb);
+  lapack_int info = LAPACKE_dgesvd(LAPACK_ROW_MAJOR, 'N', 'N', (lapack_int)size,
+                                   (lapack_int)size, M, (lapack_int)size, sigma,
+                                   NULL, 1, NULL, 1, superb);
   if (info != 0) {
     free(work);
     return kiwi__fail(err, KIWI_ENUMERIC,
@@ -157,8 +154,8 @@ int kiwi_lti_stability(const kiwi_lti *sys,
   kiwi_stability verdict = KIWI_STABLE;
   size_t boundary = 0;
   for (size_t k = 0; status == KIWI_OK && k < n; ++k) {
-    double distance = discrete ? hypot(poles[2 * k], poles[2 * k + 1]) - 1.0
-                               : poles[2 * k];
+    double distance =
+        discrete ? hypot(poles[2 * k], poles[2 * k + 1]) - 1.0 : poles[2 * k];
     grouped[k] = fabs(distance) <= tol ? 0 : -1; /* 0: boundary, ungrouped */
     if (distance > tol) {
       verdict = KIWI_UNSTABLE;
@@ -172,9 +169,9 @@ int kiwi_lti_stability(const kiwi_lti *sys,
     size_t size = 0;
     double sum_re = 0.0, sum_im = 0.0;
     for (size_t l = k; l < n; ++l) {
-      if (grouped[l] == 0 && hypot(poles[2 * l] - poles[2 * k],
-                                   poles[2 * l + 1] - poles[2 * k + 1]) <=
-                                 group_tol) {
+      if (grouped[l] == 0 &&
+          hypot(poles[2 * l] - poles[2 * k],
+                poles[2 * l + 1] - poles[2 * k + 1]) <= group_tol) {
         grouped[l] = 1;
         ++size;
         sum_re += poles[2 * l];
@@ -182,8 +179,9 @@ int kiwi_lti_stability(const kiwi_lti *sys,
       }
     }
     size_t nullity = 0;
-    status = kiwi__nullity(kiwi_lti_data(sys, KIWI_LTI_A), n, sum_re / (double)size,
-                           sum_im / (double)size, &nullity, err);
+    status =
+        kiwi__nullity(kiwi_lti_data(sys, KIWI_LTI_A), n, sum_re / (double)size,
+                      sum_im / (double)size, &nullity, err);
     if (status == KIWI_OK) {
       if (nullity < size) {
         verdict = KIWI_UNSTABLE;
@@ -214,8 +212,8 @@ int kiwi_lti_damping(const kiwi_lti *sys, double *wn, double *zeta,
   }
   int checked = kiwi__check_buffer(wn, capacity, n, "wn", "doubles", who, err);
   if (checked == KIWI_OK) {
-    checked = kiwi__check_buffer(zeta, capacity, n, "zeta", "doubles", who,
-                                 err);
+    checked =
+        kiwi__check_buffer(zeta, capacity, n, "zeta", "doubles", who, err);
   }
   if (checked != KIWI_OK) {
     return checked;

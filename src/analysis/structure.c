@@ -48,7 +48,8 @@ static int kiwi__krylov(const kiwi_lti *sys, int observe, double *dst,
         double value;
         if (block == 0) {
           value = observe ? first[r * n + c] : first[r * k + c];
-        } else if (observe) { /* (C A^b)(r, c) = sum_l (C A^(b-1))(r, l) A(l, c) */
+        } else if (observe) { /* (C A^b)(r, c) = sum_l (C A^(b-1))(r, l) A(l, c)
+                               */
           value = 0.0;
           for (size_t l = 0; l < n; ++l) {
             value += dst[((block - 1) * k + r) * cols + l] * A[l * n + c];
@@ -76,12 +77,12 @@ static int kiwi__krylov(const kiwi_lti *sys, int observe, double *dst,
 }
 
 int kiwi_lti_ctrb_matrix(const kiwi_lti *sys, double *dst, size_t capacity,
-                     kiwi_error *err) {
+                         kiwi_error *err) {
   return kiwi__krylov(sys, 0, dst, capacity, "kiwi_lti_ctrb_matrix", err);
 }
 
 int kiwi_lti_obsv_matrix(const kiwi_lti *sys, double *dst, size_t capacity,
-                     kiwi_error *err) {
+                         kiwi_error *err) {
   return kiwi__krylov(sys, 1, dst, capacity, "kiwi_lti_obsv_matrix", err);
 }
 
@@ -159,7 +160,8 @@ static int kiwi__subspace(const kiwi_lti *sys, const kiwi__paths *paths,
   }
   for (size_t r = 0; r < n; ++r) { /* permuted (and transposed when dual) */
     for (size_t q = 0; q < n; ++q) {
-      a[q * n + r] = dual ? A[order[q] * n + order[r]] : A[order[r] * n + order[q]];
+      a[q * n + r] =
+          dual ? A[order[q] * n + order[r]] : A[order[r] * n + order[q]];
     }
     for (size_t j = 0; j < k_in; ++j) {
       b[j * n + r] = dual ? C[j * n + order[r]] : B[order[r] * m + j];
@@ -172,7 +174,8 @@ static int kiwi__subspace(const kiwi_lti *sys, const kiwi__paths *paths,
     /* the reached block in a compact copy: leading dimension nr */
     double *ar = malloc((nr * nr + nr * k_in) * sizeof(double));
     if (ar == NULL) {
-      status = kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
+      status =
+          kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
     } else {
       double *br = ar + nr * nr;
       for (size_t q = 0; q < nr; ++q) {
@@ -199,8 +202,8 @@ static int kiwi__subspace(const kiwi_lti *sys, const kiwi__paths *paths,
       kiwi__rank_scale rs = {opt->rank_tol, kiwi__frobenius(br, nr, k_in, nr),
                              kiwi__frobenius(ar, nr, nr, nr)};
       if (status == KIWI_OK) {
-        status = kiwi__staircase(nr, k_in, 0, ar, nr, br, nr, NULL, 1, &rs,
-                                 &nc, who, err);
+        status = kiwi__staircase(nr, k_in, 0, ar, nr, br, nr, NULL, 1, &rs, &nc,
+                                 who, err);
       }
       if (status == KIWI_OK) {
         status = kiwi__block_stable(ar + nc * nr + nc, nr - nc, nr,

@@ -33,8 +33,12 @@ void kiwi_transfer_free(kiwi_transfer *t) {
   }
 }
 
-size_t kiwi_transfer_output_count(const kiwi_transfer *t) { return t ? t->p : 0; }
-size_t kiwi_transfer_input_count(const kiwi_transfer *t) { return t ? t->m : 0; }
+size_t kiwi_transfer_output_count(const kiwi_transfer *t) {
+  return t ? t->p : 0;
+}
+size_t kiwi_transfer_input_count(const kiwi_transfer *t) {
+  return t ? t->m : 0;
+}
 double kiwi_transfer_ts(const kiwi_transfer *t) { return t ? t->ts : 0.0; }
 
 static int kiwi__transfer_alloc(kiwi_transfer **out, size_t n, size_t p,
@@ -47,8 +51,8 @@ static int kiwi__transfer_alloc(kiwi_transfer **out, size_t n, size_t p,
   }
   if (t == NULL || t->zero_count == NULL || t->block == NULL) {
     kiwi_transfer_free(t);
-    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate %zu channels",
-                      who, channels);
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate %zu channels", who,
+                      channels);
   }
   t->n = n;
   t->p = p;
@@ -84,7 +88,8 @@ int kiwi_transfer_create(kiwi_transfer **out, const kiwi_lti *sys,
     t->ts = kiwi_lti_ts(sys);
     status = kiwi__paths_create(&paths, sys, who, err);
   }
-  double *work = status == KIWI_OK ? malloc(2 * (n + 1) * sizeof(double)) : NULL;
+  double *work =
+      status == KIWI_OK ? malloc(2 * (n + 1) * sizeof(double)) : NULL;
   if (status == KIWI_OK && work == NULL) {
     status = kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
   }
@@ -136,8 +141,9 @@ int kiwi_transfer_create(kiwi_transfer **out, const kiwi_lti *sys,
   return KIWI_OK;
 }
 
-static int kiwi__check_channel(const kiwi_transfer *t, size_t output, size_t input,
-                         const void *view, const char *who, kiwi_error *err) {
+static int kiwi__check_channel(const kiwi_transfer *t, size_t output,
+                               size_t input, const void *view, const char *who,
+                               kiwi_error *err) {
   if (t == NULL || view == NULL) {
     return kiwi__fail(err, KIWI_EARG, "%s: %s is NULL", who,
                       t == NULL ? "transfer" : "view");
@@ -152,7 +158,8 @@ static int kiwi__check_channel(const kiwi_transfer *t, size_t output, size_t inp
 
 int kiwi_transfer_zpk(const kiwi_transfer *t, size_t output, size_t input,
                       kiwi_zpk_view *view, kiwi_error *err) {
-  int status = kiwi__check_channel(t, output, input, view, "kiwi_transfer_zpk", err);
+  int status =
+      kiwi__check_channel(t, output, input, view, "kiwi_transfer_zpk", err);
   if (status == KIWI_OK) {
     size_t c = output * t->m + input;
     view->zero_count = t->zero_count[c];
@@ -166,7 +173,8 @@ int kiwi_transfer_zpk(const kiwi_transfer *t, size_t output, size_t input,
 
 int kiwi_transfer_tf(const kiwi_transfer *t, size_t output, size_t input,
                      kiwi_tf_view *view, kiwi_error *err) {
-  int status = kiwi__check_channel(t, output, input, view, "kiwi_transfer_tf", err);
+  int status =
+      kiwi__check_channel(t, output, input, view, "kiwi_transfer_tf", err);
   if (status == KIWI_OK) {
     size_t c = output * t->m + input;
     view->num_degree = t->zero_count[c];

@@ -46,9 +46,9 @@ static int kiwi__pencil_multiplicity(const double *af, size_t ldaf,
     memcpy(x + q * nu, af + q * ldaf, nu * sizeof(double));
     memcpy(lu + q * nu, bf + q * ldbf, nu * sizeof(double));
   }
-  lapack_int info = LAPACKE_dgesv(LAPACK_COL_MAJOR, (lapack_int)nu,
-                                  (lapack_int)nu, lu, (lapack_int)nu, pivots,
-                                  x, (lapack_int)nu);
+  lapack_int info =
+      LAPACKE_dgesv(LAPACK_COL_MAJOR, (lapack_int)nu, (lapack_int)nu, lu,
+                    (lapack_int)nu, pivots, x, (lapack_int)nu);
   int status = KIWI_OK;
   *at = 0;
   if (info == 0) { /* the pencil comes from a system of unit scale */
@@ -63,8 +63,8 @@ static int kiwi__pencil_multiplicity(const double *af, size_t ldaf,
 int kiwi__zeros_scaled(size_t n, size_t m, size_t p, const double *a,
                        const double *b, const double *c, const double *d,
                        double tol, int balance, double *zeros, size_t *count,
-                       size_t *rank, double shift, size_t *at,
-                       const char *who, kiwi_error *err) {
+                       size_t *rank, double shift, size_t *at, const char *who,
+                       kiwi_error *err) {
   *count = 0;
   if (at != NULL) {
     *at = 0;
@@ -124,21 +124,21 @@ int kiwi__zeros_scaled(size_t n, size_t m, size_t p, const double *a,
   kiwi__fint nu = 0, frank = 0, dinfz = 0, nkror = 0, nkrol = 0, info = 0;
   kiwi__fint *infz = ints, *kronr = infz + n, *kronl = kronr + n + 1,
              *iwork = kronl + n + 1;
-  ab08nd_(balance ? "S" : "N", &fn, &fm, &fp, as, &lda, bs, &lda, cs, &ldc,
-          ds, &ldc, &nu, &frank, &dinfz, &nkror, &nkrol, infz, kronr, kronl,
-          af, &fldaf, bf, &fldbf, &tol, iwork, dwork, &ldwork, &info, 1);
+  ab08nd_(balance ? "S" : "N", &fn, &fm, &fp, as, &lda, bs, &lda, cs, &ldc, ds,
+          &ldc, &nu, &frank, &dinfz, &nkror, &nkrol, infz, kronr, kronl, af,
+          &fldaf, bf, &fldbf, &tol, iwork, dwork, &ldwork, &info, 1);
   int status = KIWI_OK;
   if (info != 0) {
-    status = kiwi__fail(err, KIWI_ENUMERIC, "%s: SLICOT AB08ND info = %d",
-                        who, info);
+    status = kiwi__fail(err, KIWI_ENUMERIC, "%s: SLICOT AB08ND info = %d", who,
+                        info);
   } else if (nu > 0 && at != NULL) {
     status = kiwi__pencil_multiplicity(af, ldaf, bf, ldbf, (size_t)nu,
                                        shift / alpha, tol, at, who, err);
   }
   if (status == KIWI_OK && nu > 0) {
-    lapack_int linfo = LAPACKE_dggev(LAPACK_COL_MAJOR, 'N', 'N', nu, af,
-                                     fldaf, bf, fldbf, alphar, alphai, beta,
-                                     NULL, 1, NULL, 1);
+    lapack_int linfo =
+        LAPACKE_dggev(LAPACK_COL_MAJOR, 'N', 'N', nu, af, fldaf, bf, fldbf,
+                      alphar, alphai, beta, NULL, 1, NULL, 1);
     if (linfo != 0) {
       status = kiwi__fail(err, KIWI_ENUMERIC,
                           "%s: the QZ algorithm (LAPACK dggev) did not "

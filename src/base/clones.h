@@ -9,7 +9,7 @@
 #ifndef KIWI_SRC_CLONES_H
 #define KIWI_SRC_CLONES_H
 
-#if defined(__GNUC__) && defined(__x86_64__) && defined(__linux__) &&       \
+#if defined(__GNUC__) && defined(__x86_64__) && defined(__linux__) &&          \
     !defined(__clang__) && !defined(KIWI_NO_CLONES)
 #define KIWI__CLONES __attribute__((target_clones("avx2", "default")))
 #else

@@ -41,21 +41,21 @@ int kiwi__check_version(unsigned given, unsigned current, const char *what,
  * and *out NULL from here on, so that every failure after it leaves the
  * caller's handle NULL. Returns from the enclosing function.
  */
-#define KIWI__BEGIN_CREATE(out, who, err)                                    \
-  do {                                                                       \
-    if ((out) == NULL) {                                                     \
-      return kiwi__fail((err), KIWI_EARG, "%s: out is NULL", (who));         \
-    }                                                                        \
-    *(out) = NULL;                                                           \
+#define KIWI__BEGIN_CREATE(out, who, err)                                      \
+  do {                                                                         \
+    if ((out) == NULL) {                                                       \
+      return kiwi__fail((err), KIWI_EARG, "%s: out is NULL", (who));           \
+    }                                                                          \
+    *(out) = NULL;                                                             \
   } while (0)
 
 /* KIWI_EARG "WHO: ARG is NULL" when the pointer argument `arg` is NULL.
  * Returns from the enclosing function. */
-#define KIWI__REQUIRE(arg, who, err)                                         \
-  do {                                                                       \
-    if ((arg) == NULL) {                                                     \
-      return kiwi__fail((err), KIWI_EARG, "%s: %s is NULL", (who), #arg);    \
-    }                                                                        \
+#define KIWI__REQUIRE(arg, who, err)                                           \
+  do {                                                                         \
+    if ((arg) == NULL) {                                                       \
+      return kiwi__fail((err), KIWI_EARG, "%s: %s is NULL", (who), #arg);      \
+    }                                                                          \
   } while (0)
 
 /* Room for a file name in messages, bytes: a message (1023 bytes) keeps

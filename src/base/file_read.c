@@ -21,10 +21,10 @@ int kiwi__read_file(const char *path, size_t limit, const char *what,
   int not_regular = 0;
   FILE *file = kiwi__open_regular(path, &not_regular);
   if (file == NULL) {
-    return not_regular ? kiwi__fail(err, KIWI_EIO, "%s: %s", shown,
-                                    KIWI__NOT_REGULAR)
-                       : kiwi__fail(err, KIWI_EIO, "%s: cannot open: %s", shown,
-                                    strerror(errno));
+    return not_regular
+               ? kiwi__fail(err, KIWI_EIO, "%s: %s", shown, KIWI__NOT_REGULAR)
+               : kiwi__fail(err, KIWI_EIO, "%s: cannot open: %s", shown,
+                            strerror(errno));
   }
   /* One byte more than the limit tells an over-long file from a full one. */
   size_t capacity = limit + 1;
@@ -53,9 +53,8 @@ int kiwi__read_file(const char *path, size_t limit, const char *what,
   return KIWI_OK;
 }
 
-int kiwi__load_file(void *out, const char *path, size_t limit,
-                    const char *what, kiwi__parse_fn parse, const char *who,
-                    kiwi_error *err) {
+int kiwi__load_file(void *out, const char *path, size_t limit, const char *what,
+                    kiwi__parse_fn parse, const char *who, kiwi_error *err) {
   if (out == NULL || path == NULL) {
     return kiwi__fail(err, KIWI_EARG, "%s: %s is NULL", who,
                       out == NULL ? "out" : "path");

@@ -28,8 +28,7 @@ typedef int (*kiwi__parse_fn)(void *out, const char *text, size_t length,
  * the file with kiwi__read_file and hands it to `parse` with the path as
  * the source. The caller has set its handle to NULL.
  */
-int kiwi__load_file(void *out, const char *path, size_t limit,
-                    const char *what, kiwi__parse_fn parse, const char *who,
-                    kiwi_error *err);
+int kiwi__load_file(void *out, const char *path, size_t limit, const char *what,
+                    kiwi__parse_fn parse, const char *who, kiwi_error *err);
 
 #endif /* KIWI_SRC_FILE_READ_H */

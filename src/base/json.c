@@ -25,18 +25,20 @@ static int kiwi__json_error(kiwi__cursor *c, const char *what) {
   char near[24];
   size_t left = (size_t)(c->end - c->at);
   if (left == 0) {
-    return kiwi__fail(c->err, KIWI_EPARSE, "%s:%zu: invalid JSON: %s (at the "
-                                           "end of the text)",
+    return kiwi__fail(c->err, KIWI_EPARSE,
+                      "%s:%zu: invalid JSON: %s (at the "
+                      "end of the text)",
                       c->source, c->line, what);
   }
-  return kiwi__fail(c->err, KIWI_EPARSE,
-                    "%s:%zu: invalid JSON: %s (near '%s')", c->source, c->line,
-                    what, kiwi__quote(near, sizeof near, c->at, left < 16 ? left : 16));
+  return kiwi__fail(
+      c->err, KIWI_EPARSE, "%s:%zu: invalid JSON: %s (near '%s')", c->source,
+      c->line, what,
+      kiwi__quote(near, sizeof near, c->at, left < 16 ? left : 16));
 }
 
 static void kiwi__json_space(kiwi__cursor *c) {
-  while (c->at < c->end &&
-         (*c->at == ' ' || *c->at == '\t' || *c->at == '\r' || *c->at == '\n')) {
+  while (c->at < c->end && (*c->at == ' ' || *c->at == '\t' || *c->at == '\r' ||
+                            *c->at == '\n')) {
     c->line += *c->at == '\n';
     ++c->at;
   }
@@ -98,7 +100,8 @@ static int kiwi__json_number(kiwi__cursor *c, kiwi__json *out) {
   if (p < c->end && *p == '0') {
     ++p;
   } else if (p < c->end && *p >= '1' && *p <= '9') {
-    while (p < c->end && *p >= '0' && *p <= '9') ++p;
+    while (p < c->end && *p >= '0' && *p <= '9')
+      ++p;
   } else {
     return kiwi__json_error(c, "unexpected value");
   }
@@ -107,15 +110,18 @@ static int kiwi__json_number(kiwi__cursor *c, kiwi__json *out) {
     if (!(p < c->end && *p >= '0' && *p <= '9')) {
       return kiwi__json_error(c, "digits expected after '.'");
     }
-    while (p < c->end && *p >= '0' && *p <= '9') ++p;
+    while (p < c->end && *p >= '0' && *p <= '9')
+      ++p;
   }
   if (p < c->end && (*p == 'e' || *p == 'E')) {
     ++p;
-    if (p < c->end && (*p == '+' || *p == '-')) ++p;
+    if (p < c->end && (*p == '+' || *p == '-'))
+      ++p;
     if (!(p < c->end && *p >= '0' && *p <= '9')) {
       return kiwi__json_error(c, "digits expected in the exponent");
     }
-    while (p < c->end && *p >= '0' && *p <= '9') ++p;
+    while (p < c->end && *p >= '0' && *p <= '9')
+      ++p;
   }
   if (kiwi__parse_decimal(start, (size_t)(p - start), &out->number) != 0) {
     return kiwi__json_error(c, "number out of the range of double");
@@ -152,8 +158,8 @@ static int kiwi__json_grow(kiwi__cursor *c, void **data, size_t count,
 /* Appends a zeroed slot to a growing array of values, into *slot. */
 static int kiwi__json_push(kiwi__cursor *c, kiwi__json **items, size_t *count,
                            size_t *capacity, kiwi__json **slot) {
-  int status = kiwi__json_grow(c, (void **)items, *count, capacity,
-                               sizeof **items);
+  int status =
+      kiwi__json_grow(c, (void **)items, *count, capacity, sizeof **items);
   if (status != KIWI_OK) {
     return status;
   }
@@ -188,8 +194,7 @@ static int kiwi__json_unpack(kiwi__cursor *c, kiwi__json *array,
   return status;
 }
 
-static int kiwi__json_container(kiwi__cursor *c, kiwi__json *out,
-                                int object) {
+static int kiwi__json_container(kiwi__cursor *c, kiwi__json *out, int object) {
   char close = object ? '}' : ']';
   out->type = object ? KIWI__JSON_OBJECT : KIWI__JSON_ARRAY;
   if (++c->depth > KIWI__JSON_MAX_DEPTH) {
@@ -216,8 +221,8 @@ static int kiwi__json_container(kiwi__cursor *c, kiwi__json *out,
         return kiwi__json_error(c, "a member name (a string) expected");
       }
       kiwi__json *key = NULL;
-      int status = kiwi__json_push(c, &out->keys, &key_count, &key_capacity,
-                                   &key);
+      int status =
+          kiwi__json_push(c, &out->keys, &key_count, &key_capacity, &key);
       if (status != KIWI_OK) {
         return status;
       }
@@ -340,8 +345,13 @@ int kiwi__json_parse(const char *text, size_t length, const char *source,
   size_t budget = length < ((size_t)-1 - 65536) / KIWI__JSON_BYTES_PER_BYTE
                       ? KIWI__JSON_BYTES_PER_BYTE * length + 65536
                       : (size_t)-1;
-  kiwi__cursor c = {text, text != NULL ? text + length : NULL,
-                    source ? source : "<memory>", 1, 0, max_items, budget,
+  kiwi__cursor c = {text,
+                    text != NULL ? text + length : NULL,
+                    source ? source : "<memory>",
+                    1,
+                    0,
+                    max_items,
+                    budget,
                     err};
   if (text != NULL && memchr(text, '\0', length) != NULL) {
     const char *nul = memchr(text, '\0', length);
@@ -372,12 +382,12 @@ int kiwi__json_parse(const char *text, size_t length, const char *source,
   return KIWI_OK;
 }
 
-const kiwi__json *kiwi__json_member(const kiwi__json *object,
-                                    const char *key) {
+const kiwi__json *kiwi__json_member(const kiwi__json *object, const char *key) {
   size_t n = strlen(key);
   for (size_t k = 0; object->type == KIWI__JSON_OBJECT && k < object->count;
        ++k) {
-    if (object->keys[k].length == n && memcmp(object->keys[k].text, key, n) == 0) {
+    if (object->keys[k].length == n &&
+        memcmp(object->keys[k].text, key, n) == 0) {
       return &object->items[k];
     }
   }
@@ -385,7 +395,7 @@ const kiwi__json *kiwi__json_member(const kiwi__json *object,
 }
 
 const char *kiwi__json_type_name(kiwi__json_type type) {
-  static const char *const names[] = {"null",   "false",   "true",    "a number",
-                                      "a string", "an array", "an object"};
+  static const char *const names[] = {
+      "null", "false", "true", "a number", "a string", "an array", "an object"};
   return names[type];
 }

@@ -33,16 +33,16 @@ typedef enum kiwi__json_type {
 typedef struct kiwi__json kiwi__json;
 struct kiwi__json {
   kiwi__json_type type;
-  size_t line;          /* 1-based line where the value starts */
-  double number;        /* KIWI__JSON_NUMBER, finite */
-  const char *text;     /* KIWI__JSON_STRING: between the quotes, raw */
-  size_t length;        /* its length in bytes */
-  int escaped;          /* the string contains a backslash escape */
-  size_t count;         /* elements of an array, members of an object */
-  kiwi__json *items;    /* the elements, or the members' values; NULL for
-                           an array of numbers only */
-  double *numbers;      /* an array of numbers only: its count values */
-  kiwi__json *keys;     /* the members' keys (strings), objects only */
+  size_t line;       /* 1-based line where the value starts */
+  double number;     /* KIWI__JSON_NUMBER, finite */
+  const char *text;  /* KIWI__JSON_STRING: between the quotes, raw */
+  size_t length;     /* its length in bytes */
+  int escaped;       /* the string contains a backslash escape */
+  size_t count;      /* elements of an array, members of an object */
+  kiwi__json *items; /* the elements, or the members' values; NULL for
+                        an array of numbers only */
+  double *numbers;   /* an array of numbers only: its count values */
+  kiwi__json *keys;  /* the members' keys (strings), objects only */
 };
 
 /* Parses `length` bytes as one JSON value; messages start "SOURCE:LINE:".

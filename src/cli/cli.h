@@ -24,12 +24,12 @@ typedef enum kiwi_cli_format {
 
 /* Groups of options a command accepts. */
 enum {
-  KIWI_OPT_PARAMS = 1, /* --params */
-  KIWI_OPT_SYSTEM = 2, /* --system */
-  KIWI_OPT_FREQ = 4,   /* --w, --w-min, --w-max, --points */
-  KIWI_OPT_C2D = 8,    /* --ts, --method, --prewarp */
-  KIWI_OPT_SIM = 16,   /* --t-end, --dt, --rtol, --atol */
-  KIWI_OPT_TABLE = 32, /* --input, --hold */
+  KIWI_OPT_PARAMS = 1,    /* --params */
+  KIWI_OPT_SYSTEM = 2,    /* --system */
+  KIWI_OPT_FREQ = 4,      /* --w, --w-min, --w-max, --points */
+  KIWI_OPT_C2D = 8,       /* --ts, --method, --prewarp */
+  KIWI_OPT_SIM = 16,      /* --t-end, --dt, --rtol, --atol */
+  KIWI_OPT_TABLE = 32,    /* --input, --hold */
   KIWI_OPT_EXTENDED = 64, /* --extended, --saturation, --friction */
   KIWI_OPT_LIVE = 128,    /* --speed, --rate */
   KIWI_OPT_PLOT = 256,    /* --kind, --output, --inputs, --outputs */
@@ -40,21 +40,21 @@ typedef struct kiwi_cli_options {
   const char *params_path; /* NULL: the built-in Ethon */
   const char *system_path; /* NULL: the Kiwi model of params_path */
   kiwi_cli_format format;
-  const char *w_list; /* --w W1,W2,... */
+  const char *w_list;  /* --w W1,W2,... */
   double w_min, w_max; /* rad/s; valid when has_range */
   size_t points;
   int has_range, has_points, has_w_min, has_w_max;
-  double ts, prewarp;  /* s, rad/s; valid when has_ts, has_prewarp */
-  const char *method;  /* NULL: zoh */
+  double ts, prewarp; /* s, rad/s; valid when has_ts, has_prewarp */
+  const char *method; /* NULL: zoh */
   int has_ts, has_prewarp;
   double t_end, dt, rtol, atol; /* s, s, -, -; valid when has_* */
   int has_t_end, has_dt, has_rtol, has_atol;
-  const char *input_path; /* --input */
-  int linear;             /* --hold linear */
+  const char *input_path;             /* --input */
+  int linear;                         /* --hold linear */
   int extended, saturation, friction; /* --extended, --saturation, ... */
-  double speed, rate; /* -, Hz; valid when has_speed, has_rate */
-  const char *kind, *output_path;   /* --kind, --output */
-  const char *inputs, *outputs;     /* --inputs, --outputs: name lists */
+  double speed, rate;             /* -, Hz; valid when has_speed, has_rate */
+  const char *kind, *output_path; /* --kind, --output */
+  const char *inputs, *outputs;   /* --inputs, --outputs: name lists */
   int has_speed, has_rate;
   int help;
   /* the model's and the input table's names as shown (kiwi_cli_escape) */
@@ -66,10 +66,10 @@ typedef struct kiwi_cli_options {
 typedef struct kiwi_cli_command {
   const char *name;
   const char *summary;
-  const char *usage;  /* printed by `kiwi NAME --help` */
-  unsigned formats;   /* the kiwi_cli_format values it accepts */
+  const char *usage; /* printed by `kiwi NAME --help` */
+  unsigned formats;  /* the kiwi_cli_format values it accepts */
   kiwi_cli_format default_format;
-  unsigned options;   /* the KIWI_OPT_* groups it accepts */
+  unsigned options; /* the KIWI_OPT_* groups it accepts */
   int (*run)(const kiwi_cli_options *options);
   /* 0, or KIWI_CLI_MAX_STATES for a command whose work is a dense O(n^3)
    * reduction (Schur, Hessenberg, staircases, a dense Jacobian) */
@@ -147,7 +147,8 @@ void kiwi_cli_signal_row(FILE *out, double t, const double *y, size_t p);
 /* Step (impulse = 0) or impulse responses of sys on the grid of the
  * options (--t-end, --dt; sampled systems on their own): *y is malloc'd,
  * m x p x *steps values indexed [input][output][time], followed by the
- * *steps times, at which *times points (the one grid rule of kiwi/simulate.h). */
+ * *steps times, at which *times points (the one grid rule of kiwi/simulate.h).
+ */
 int kiwi_cli_responses(const kiwi_cli_options *options, const kiwi_lti *sys,
                        int impulse, double **y, size_t *steps,
                        const double **times, kiwi_error *err);
@@ -198,8 +199,7 @@ typedef struct kiwi_cli_run {
 
 /* Runs it; returns the exit status (messages printed already). Free *run
  * with kiwi_cli_run_free whatever the status. */
-int kiwi_cli_simulate_table(const kiwi_cli_options *options,
-                            kiwi_cli_run *run);
+int kiwi_cli_simulate_table(const kiwi_cli_options *options, kiwi_cli_run *run);
 void kiwi_cli_run_free(kiwi_cli_run *run);
 
 /* What the options name, for headings: the file, or the built-in Ethon. */
@@ -263,8 +263,8 @@ void kiwi_cli_print_matrix(FILE *out, kiwi_cli_format format, char label,
  * -2 when out of memory, -4 when it is longer than `limit` bytes; *has_nul
  * says whether it held a NUL byte (which would cut it short in C).
  */
-long kiwi_cli_read_line(FILE *file, char **line, size_t *capacity,
-                        size_t limit, int *has_nul);
+long kiwi_cli_read_line(FILE *file, char **line, size_t *capacity, size_t limit,
+                        int *has_nul);
 
 /* Limits of an input table: rows, and bytes a line. */
 #define KIWI_CLI_TABLE_MAX_ROWS 10000000u
@@ -284,7 +284,6 @@ int kiwi_cli_read_table(const char *path, size_t columns, double **times,
 /* The same from an open stream (not closed here); `path` names it in
  * messages. The fuzzer reads tables this way from memory. */
 int kiwi_cli_read_table_stream(FILE *file, const char *path, size_t columns,
-                               double **times, double **values,
-                               size_t *count);
+                               double **times, double **values, size_t *count);
 
 #endif /* KIWI_CLI_H */

@@ -11,8 +11,10 @@ static const char kiwi_cli_analyze_usage[] =
     "Usage: kiwi analyze [--params FILE | --system FILE.json]\n"
     "                    [--format text|json]\n"
     "\n"
-    "Analyses the Kiwi model of FILE (default: the built-in MOGI Ethon) or any\n"
-    "state-space system given as JSON ({\"A\", \"B\", \"C\", \"D\", \"ts\"}, as\n"
+    "Analyses the Kiwi model of FILE (default: the built-in MOGI Ethon) or "
+    "any\n"
+    "state-space system given as JSON ({\"A\", \"B\", \"C\", \"D\", \"ts\"}, "
+    "as\n"
     "'kiwi model --format json' prints it):\n"
     "  controllability and observability (orthogonal staircase forms),\n"
     "  stabilizability and detectability, poles, invariant zeros (SLICOT\n"
@@ -22,10 +24,13 @@ static const char kiwi_cli_analyze_usage[] =
     "  static gain.\n"
     "\n"
     "  --format F   text (default), or json with the keys \"controllable\",\n"
-    "               \"observable\", \"stabilizable\", \"detectable\" (booleans),\n"
-    "               \"ctrb_rank\", \"obsv_rank\", \"poles\" and \"zeros\" (arrays\n"
+    "               \"observable\", \"stabilizable\", \"detectable\" "
+    "(booleans),\n"
+    "               \"ctrb_rank\", \"obsv_rank\", \"poles\" and \"zeros\" "
+    "(arrays\n"
     "               of [re, im]), \"stability\", and also \"order\", \"ts\",\n"
-    "               \"normal_rank\", \"wn\" and \"zeta\" (per pole) and \"dc_gain\"\n"
+    "               \"normal_rank\", \"wn\" and \"zeta\" (per pole) and "
+    "\"dc_gain\"\n"
     "               ([output][input]). An infinite value (the DC gain through\n"
     "               an integrator, wn of a discrete pole at z = 0) is the\n"
     "               string \"inf\" or \"-inf\": JSON has no infinity, and the\n"
@@ -42,7 +47,8 @@ typedef struct kiwi_cli_analysis {
 
 static int kiwi_cli_analyse(const kiwi_lti *sys, kiwi_cli_analysis *a,
                             kiwi_error *err) {
-  size_t n = kiwi_lti_state_count(sys), pm = kiwi_lti_output_count(sys) * kiwi_lti_input_count(sys);
+  size_t n = kiwi_lti_state_count(sys),
+         pm = kiwi_lti_output_count(sys) * kiwi_lti_input_count(sys);
   a->poles = malloc((6 * n + pm) * sizeof(double));
   if (a->poles == NULL) {
     err->status = KIWI_ENOMEM;
@@ -147,12 +153,13 @@ static void kiwi_cli_analyze_text(const kiwi_lti *sys, const char *source,
                                   a->poles[2 * k + 1]),
             a->wn[k], a->zeta[k]);
   }
-  fprintf(out, "\nZeros (%zu)%s\n", a->zero_count, a->zero_count ? "" : ": none");
+  fprintf(out, "\nZeros (%zu)%s\n", a->zero_count,
+          a->zero_count ? "" : ": none");
   for (size_t k = 0; k < a->zero_count; ++k) {
     char text[64];
-    fprintf(out, "  %s\n", kiwi_cli_text_complex(text, sizeof text,
-                                                 a->zeros[2 * k],
-                                                 a->zeros[2 * k + 1]));
+    fprintf(out, "  %s\n",
+            kiwi_cli_text_complex(text, sizeof text, a->zeros[2 * k],
+                                  a->zeros[2 * k + 1]));
   }
   fprintf(out, "Normal rank of the transfer matrix: %zu\n", a->normal_rank);
   fprintf(out, "\nDC gain%s\n", a->infinite ? " (inf: an integrator)" : "");

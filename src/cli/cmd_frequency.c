@@ -9,29 +9,30 @@
 
 #include "cli.h"
 
-#define KIWI_CLI_FREQUENCY_USAGE(name, what)                                  \
-  "Usage: kiwi " name " [--params FILE | --system FILE.json]\n"               \
-  "                  [--w W1,W2,... | --w-min A --w-max B] [--points N]\n"    \
-  "                  [--format csv|json]\n"                                   \
-  "\n"                                                                        \
+#define KIWI_CLI_FREQUENCY_USAGE(name, what)                                   \
+  "Usage: kiwi " name " [--params FILE | --system FILE.json]\n"                \
+  "                  [--w W1,W2,... | --w-min A --w-max B] [--points N]\n"     \
+  "                  [--format csv|json]\n"                                    \
+  "\n"                                                                         \
   "The frequency response H(jw) (H(e^(jwT)) for a discrete system) of every\n" \
-  "input-output pair of the Kiwi model of FILE (default: the built-in MOGI\n" \
-  "Ethon) or of any system given as JSON, " what ".\n"                        \
-  "\n"                                                                        \
-  "  --w LIST         the frequencies, rad/s, separated by commas\n"          \
-  "  --w-min, --w-max a range in rad/s, log-spaced (default: two decades\n"   \
-  "                   around the poles' and zeros' magnitudes, and up to the\n" \
-  "                   Nyquist frequency pi/T for a discrete system)\n"       \
-  "  --points N       points of the range (default 400)\n"                    \
+  "input-output pair of the Kiwi model of FILE (default: the built-in MOGI\n"  \
+  "Ethon) or of any system given as JSON, " what ".\n"                         \
+  "\n"                                                                         \
+  "  --w LIST         the frequencies, rad/s, separated by commas\n"           \
+  "  --w-min, --w-max a range in rad/s, log-spaced (default: two decades\n"    \
+  "                   around the poles' and zeros' magnitudes, and up to "     \
+  "the\n"                                                                      \
+  "                   Nyquist frequency pi/T for a discrete system)\n"         \
+  "  --points N       points of the range (default 400)\n"                     \
   "  --format F       csv (default): output,input,w,re,im,mag_db,phase_deg\n"  \
-  "                   one row per pair and frequency; or json:\n"             \
-  "                   {\"w\": [..], \"re\": R, \"im\": I, \"mag_db\": M,\n"      \
+  "                   one row per pair and frequency; or json:\n"              \
+  "                   {\"w\": [..], \"re\": R, \"im\": I, \"mag_db\": M,\n"    \
   "                   \"phase_deg\": P}, each indexed [output][input][w],\n"   \
-  "                   with \"outputs\" and \"inputs\" (names)\n"              \
-  "\n"                                                                        \
-  "Magnitudes are in dB, phases in degrees, unwrapped along w. A response\n"  \
-  "that is exactly 0 has mag_db -inf (null in JSON).\n"                       \
-  "Exit status: 0 success, 1 numerical failure, 2 bad input or usage (a\n"   \
+  "                   with \"outputs\" and \"inputs\" (names)\n"               \
+  "\n"                                                                         \
+  "Magnitudes are in dB, phases in degrees, unwrapped along w. A response\n"   \
+  "that is exactly 0 has mag_db -inf (null in JSON).\n"                        \
+  "Exit status: 0 success, 1 numerical failure, 2 bad input or usage (a\n"     \
   "frequency at a pole of the system is bad input).\n"
 
 static const char kiwi_cli_bode_usage[] =
@@ -70,9 +71,8 @@ static double *kiwi_cli_w_list(const char *list, size_t *count) {
   return w;
 }
 
-int kiwi_cli_respond(const kiwi_lti *sys,
-                            const kiwi_cli_options *options,
-                            kiwi_cli_response *r, kiwi_error *err) {
+int kiwi_cli_respond(const kiwi_lti *sys, const kiwi_cli_options *options,
+                     kiwi_cli_response *r, kiwi_error *err) {
   memset(r, 0, sizeof *r);
   r->pairs = kiwi_lti_output_count(sys) * kiwi_lti_input_count(sys);
   if (options->w_list != NULL) {
@@ -103,8 +103,10 @@ int kiwi_cli_respond(const kiwi_lti *sys,
   size_t size = r->pairs * r->count;
   r->re = malloc(4 * size * sizeof(double));
   if (r->re == NULL) {
-    snprintf(err->message, sizeof err->message, "out of memory for %zu "
-                                                "frequencies", r->count);
+    snprintf(err->message, sizeof err->message,
+             "out of memory for %zu "
+             "frequencies",
+             r->count);
     return KIWI_ENOMEM;
   }
   r->im = r->re + size;

@@ -61,11 +61,11 @@ static const char kiwi_cli_live_usage[] =
 typedef struct kiwi_cli_live_run {
   kiwi_live *live;
   size_t m, n;
-  double *u;                /* m values: the reader's */
-  double *x;                /* n values: the reader's */
-  atomic_int quit;          /* set by the reader: end the run */
-  atomic_int reader_done;   /* the reader has returned */
-  atomic_long input_line;   /* the line of the last input set */
+  double *u;              /* m values: the reader's */
+  double *x;              /* n values: the reader's */
+  atomic_int quit;        /* set by the reader: end the run */
+  atomic_int reader_done; /* the reader has returned */
+  atomic_long input_line; /* the line of the last input set */
 } kiwi_cli_live_run;
 
 /* Reports a bad line, its bytes quoted. */
@@ -100,8 +100,7 @@ static void kiwi_cli_live_command(kiwi_cli_live_run *run, char *line,
         return;
       }
       if (kiwi_cli_number(value, &values[count]) != 0) {
-        kiwi_cli_live_bad(number, "not a finite number:", value,
-                          strlen(value));
+        kiwi_cli_live_bad(number, "not a finite number:", value, strlen(value));
         return;
       }
       ++count;
@@ -150,7 +149,8 @@ static void *kiwi_cli_live_reader(void *arg) {
   int has_nul = 0;
   while (!atomic_load(&run->quit) &&
          (length = kiwi_cli_read_line(stdin, &line, &capacity,
-                                      KIWI_CLI_LIVE_MAX_LINE, &has_nul)) != -1) {
+                                      KIWI_CLI_LIVE_MAX_LINE, &has_nul)) !=
+             -1) {
     ++number;
     if (length == -4) {
       fprintf(stderr, "kiwi live: stdin line %ld: longer than %u bytes\n",
@@ -233,9 +233,8 @@ static int kiwi_cli_live_loop(const kiwi_cli_options *options,
 }
 
 static int kiwi_cli_live_create(const kiwi_cli_options *options,
-                                const kiwi_lti *sys,
-                                const kiwi_params *params, kiwi_live **live,
-                                kiwi_error *err) {
+                                const kiwi_lti *sys, const kiwi_params *params,
+                                kiwi_live **live, kiwi_error *err) {
   kiwi_sim_options sim = KIWI_SIM_OPTIONS_INIT;
   sim.rtol = options->has_rtol ? options->rtol : sim.rtol;
   sim.atol = options->has_atol ? options->atol : sim.atol;

@@ -16,12 +16,16 @@ static const char kiwi_cli_model_usage[] =
     "and omega in rad/s, in the robot frame).\n"
     "\n"
     "  --params FILE   parameter file (CSV: name,value,unit,description)\n"
-    "  --system FILE   any state-space system as JSON (the json format below):\n"
+    "  --system FILE   any state-space system as JSON (the json format "
+    "below):\n"
     "                  printed as read, e.g. to check or normalise it\n"
     "  --format F      text (default): labelled matrices;\n"
-    "                  json: {\"A\", \"B\", \"C\", \"D\" (arrays of rows), \"ts\",\n"
-    "                  \"states\", \"inputs\", \"outputs\" (names) and their units};\n"
-    "                  csv: one row per entry: matrix,row,col,row_name,col_name,value\n"
+    "                  json: {\"A\", \"B\", \"C\", \"D\" (arrays of rows), "
+    "\"ts\",\n"
+    "                  \"states\", \"inputs\", \"outputs\" (names) and their "
+    "units};\n"
+    "                  csv: one row per entry: "
+    "matrix,row,col,row_name,col_name,value\n"
     "\n"
     "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
 
@@ -32,14 +36,18 @@ static int kiwi_cli_model_run(const kiwi_cli_options *options) {
   if (status != KIWI_OK) {
     return kiwi_cli_fail(&err, status);
   }
-  status = kiwi_cli_print_system(sys, options->format,
-                                 kiwi_cli_source(options), NULL, &err);
+  status = kiwi_cli_print_system(sys, options->format, kiwi_cli_source(options),
+                                 NULL, &err);
   kiwi_lti_free(sys);
   return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
 }
 
 const kiwi_cli_command kiwi_cli_model = {
-    "model", "print the state-space matrices A, B, C, D",
+    "model",
+    "print the state-space matrices A, B, C, D",
     kiwi_cli_model_usage,
-    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON | KIWI_FORMAT_CSV, KIWI_FORMAT_TEXT,
-    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM, kiwi_cli_model_run, 0};
+    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON | KIWI_FORMAT_CSV,
+    KIWI_FORMAT_TEXT,
+    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM,
+    kiwi_cli_model_run,
+    0};

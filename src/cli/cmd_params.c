@@ -14,7 +14,8 @@ static const char kiwi_cli_params_usage[] =
     "  --params FILE   parameter file (CSV: name,value,unit,description)\n"
     "  --format F      text (default): an aligned table;\n"
     "                  json: {\"NAME\": {\"value\": V, \"unit\": U}, ...};\n"
-    "                  csv: a parameter file in SI units, readable by --params\n"
+    "                  csv: a parameter file in SI units, readable by "
+    "--params\n"
     "\n"
     "Exit status: 0 success, 2 bad input or usage.\n";
 
@@ -68,7 +69,11 @@ static int kiwi_cli_params_run(const kiwi_cli_options *options) {
 }
 
 const kiwi_cli_command kiwi_cli_params = {
-    "params", "validate a parameter file and print it in SI units",
+    "params",
+    "validate a parameter file and print it in SI units",
     kiwi_cli_params_usage,
-    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON | KIWI_FORMAT_CSV, KIWI_FORMAT_TEXT,
-    KIWI_OPT_PARAMS, kiwi_cli_params_run, 0};
+    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON | KIWI_FORMAT_CSV,
+    KIWI_FORMAT_TEXT,
+    KIWI_OPT_PARAMS,
+    kiwi_cli_params_run,
+    0};

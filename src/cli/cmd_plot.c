@@ -51,9 +51,9 @@ static int kiwi_cli_choose(const kiwi_lti *sys, kiwi_lti_signal kind,
     const char *comma = strchr(at, ',');
     size_t length = comma != NULL ? (size_t)(comma - at) : strlen(at);
     size_t i = 0;
-    while (i < count && !(strlen(kiwi_lti_name(sys, kind, i)) == length &&
-                          strncmp(kiwi_lti_name(sys, kind, i), at, length) ==
-                              0)) {
+    while (i < count &&
+           !(strlen(kiwi_lti_name(sys, kind, i)) == length &&
+             strncmp(kiwi_lti_name(sys, kind, i), at, length) == 0)) {
       ++i;
     }
     if (i == count) {
@@ -108,13 +108,14 @@ static FILE *kiwi_cli_plot_open(const kiwi_cli_options *options, int *status,
 static int kiwi_cli_plot_pairs(const kiwi_cli_options *options,
                                const kiwi_lti *sys, int **out,
                                kiwi_error *err) {
-  size_t m = kiwi_lti_input_count(sys), p = kiwi_lti_output_count(sys), pairs = 0;
+  size_t m = kiwi_lti_input_count(sys), p = kiwi_lti_output_count(sys),
+         pairs = 0;
   int *chosen = calloc(m + p + 1, sizeof(int));
   if (chosen == NULL) {
     return kiwi_cli_error(err, KIWI_ENOMEM, "cannot allocate");
   }
-  int status = kiwi_cli_choose(sys, KIWI_LTI_INPUT, options->inputs,
-                               "--inputs", chosen, m, err);
+  int status = kiwi_cli_choose(sys, KIWI_LTI_INPUT, options->inputs, "--inputs",
+                               chosen, m, err);
   if (status == KIWI_OK) {
     status = kiwi_cli_choose(sys, KIWI_LTI_OUTPUT, options->outputs,
                              "--outputs", chosen + m, p, err);
@@ -140,7 +141,8 @@ static int kiwi_cli_plot_pairs(const kiwi_cli_options *options,
  * output). */
 static void kiwi_cli_plot_lines(FILE *gp, const kiwi_lti *sys,
                                 const int *chosen, const char *columns) {
-  size_t m = kiwi_lti_input_count(sys), p = kiwi_lti_output_count(sys), block = 0;
+  size_t m = kiwi_lti_input_count(sys), p = kiwi_lti_output_count(sys),
+         block = 0;
   fputs("plot ", gp);
   for (size_t j = 0; j < m; ++j) {
     for (size_t i = 0; i < p; ++i) {
@@ -162,7 +164,8 @@ static void kiwi_cli_plot_lines(FILE *gp, const kiwi_lti *sys,
 static int kiwi_cli_plot_responses(const kiwi_cli_options *options,
                                    const kiwi_lti *sys, int impulse,
                                    kiwi_error *err) {
-  size_t m = kiwi_lti_input_count(sys), p = kiwi_lti_output_count(sys), steps = 0;
+  size_t m = kiwi_lti_input_count(sys), p = kiwi_lti_output_count(sys),
+         steps = 0;
   int *chosen = NULL;
   double *y = NULL;
   const double *t = NULL;
@@ -174,8 +177,9 @@ static int kiwi_cli_plot_responses(const kiwi_cli_options *options,
   FILE *gp = kiwi_cli_plot_open(options, &status, &plot, err);
   if (status == KIWI_OK) {
     char units[256];
-    fprintf(gp, "set title '%s responses of %s'\nset xlabel 't (s)'\n"
-                "set ylabel 'output (%s)'\n$data << EOD\n",
+    fprintf(gp,
+            "set title '%s responses of %s'\nset xlabel 't (s)'\n"
+            "set ylabel 'output (%s)'\n$data << EOD\n",
             impulse ? "Impulse" : "Step", kiwi_cli_source(options),
             kiwi_cli_units(sys, chosen + m, p, units, sizeof units));
     for (size_t j = 0; j < m; ++j) {
@@ -184,8 +188,7 @@ static int kiwi_cli_plot_responses(const kiwi_cli_options *options,
           continue;
         }
         for (size_t k = 0; k < steps; ++k) {
-          fprintf(gp, "%.10g %.10g\n", t[k],
-                  y[(j * p + i) * steps + k]);
+          fprintf(gp, "%.10g %.10g\n", t[k], y[(j * p + i) * steps + k]);
         }
         fputs("\n\n", gp); /* a gnuplot data block per pair */
       }
@@ -225,23 +228,24 @@ static int kiwi_cli_plot_frequency(const kiwi_cli_options *options,
         }
         size_t at = (i * m + j) * r.count;
         for (size_t k = 0; k < r.count; ++k) {
-          fprintf(gp, "%.10g %.10g %.10g %.10g %.10g\n", r.w[k],
-                  r.mag[at + k], r.phase[at + k], r.re[at + k],
-                  r.im[at + k]);
+          fprintf(gp, "%.10g %.10g %.10g %.10g %.10g\n", r.w[k], r.mag[at + k],
+                  r.phase[at + k], r.re[at + k], r.im[at + k]);
         }
         fputs("\n\n", gp);
       }
     }
     fputs("EOD\n", gp);
     if (nyquist) {
-      fprintf(gp, "set title 'Nyquist diagram of %s'\nset xlabel 'Re H'\n"
-                  "set ylabel 'Im H'\n",
+      fprintf(gp,
+              "set title 'Nyquist diagram of %s'\nset xlabel 'Re H'\n"
+              "set ylabel 'Im H'\n",
               kiwi_cli_source(options));
       kiwi_cli_plot_lines(gp, sys, chosen, "4:5");
     } else {
-      fprintf(gp, "set multiplot layout 2,1 title 'Bode diagram of %s'\n"
-                  "set logscale x\nset format x '%%g'\n"
-                  "set ylabel 'magnitude (dB)'\n",
+      fprintf(gp,
+              "set multiplot layout 2,1 title 'Bode diagram of %s'\n"
+              "set logscale x\nset format x '%%g'\n"
+              "set ylabel 'magnitude (dB)'\n",
               kiwi_cli_source(options));
       kiwi_cli_plot_lines(gp, sys, chosen, "1:2");
       fputs("set ylabel 'phase (deg)'\nset xlabel 'w (rad/s)'\n", gp);
@@ -282,19 +286,22 @@ static int kiwi_cli_plot_pzmap(const kiwi_cli_options *options,
     if (n + count == 0) { /* a static gain: nothing to scale the x axis by */
       fprintf(gp, "set xrange [%.6g:%.6g]\n", -reach, reach);
     }
-    fprintf(gp, "set title 'Poles and zeros of %s'\n"
-                "set xlabel 'Re %s'\nset ylabel 'Im %s'\n$poles << EOD\n",
+    fprintf(gp,
+            "set title 'Poles and zeros of %s'\n"
+            "set xlabel 'Re %s'\nset ylabel 'Im %s'\n$poles << EOD\n",
             kiwi_cli_source(options), discrete ? "z" : "s (1/s)",
             discrete ? "z" : "s (1/s)");
     for (size_t k = 0; k < n; ++k) {
       fprintf(gp, "%.10g %.10g\n", poles[2 * k], poles[2 * k + 1]);
     }
-    fputs(n == 0 ? "NaN NaN\nEOD\n$zeros << EOD\n" : "EOD\n$zeros << EOD\n", gp);
+    fputs(n == 0 ? "NaN NaN\nEOD\n$zeros << EOD\n" : "EOD\n$zeros << EOD\n",
+          gp);
     for (size_t k = 0; k < count; ++k) {
       fprintf(gp, "%.10g %.10g\n", zeros[2 * k], zeros[2 * k + 1]);
     }
-    fprintf(gp, "%sEOD\nplot $poles with points pt 2 ps 2 lw 2 title "
-                "'poles (%zu)'",
+    fprintf(gp,
+            "%sEOD\nplot $poles with points pt 2 ps 2 lw 2 title "
+            "'poles (%zu)'",
             count == 0 ? "NaN NaN\n" : "", n);
     fprintf(gp, ", $zeros with points pt 6 ps 2 lw 2 title 'zeros (%zu)'",
             count);
@@ -331,8 +338,9 @@ static int kiwi_cli_plot_path(const kiwi_cli_options *given) {
   int status = kiwi_cli_gnuplot_open(&plot, options.output_path, err);
   FILE *gp = plot.pipe;
   if (status == KIWI_OK) {
-    fprintf(gp, "set title 'Path of %s, driven by %s'\nset size ratio -1\n"
-                "set xlabel 'x (m)'\nset ylabel 'y (m)'\n$data << EOD\n",
+    fprintf(gp,
+            "set title 'Path of %s, driven by %s'\nset size ratio -1\n"
+            "set xlabel 'x (m)'\nset ylabel 'y (m)'\n$data << EOD\n",
             kiwi_cli_source(&options), options.input_text);
     for (size_t k = 0; k < run.count; ++k) {
       const double *pose = run.y + k * run.p + run.p - 3;
@@ -360,7 +368,7 @@ static int kiwi_cli_plot_run(const kiwi_cli_options *options) {
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_lti *sys = NULL;
   static const char *const kinds[5] = {"step", "impulse", "pzmap", "bode",
-                                        "nyquist"};
+                                       "nyquist"};
   int kind = 0;
   while (kind < 5 && strcmp(options->kind, kinds[kind]) != 0) {
     ++kind;
@@ -376,11 +384,10 @@ static int kiwi_cli_plot_run(const kiwi_cli_options *options) {
     status = kiwi_cli_load_system(options, &sys, &err);
   }
   if (status == KIWI_OK) {
-    status = kind == 2   ? kiwi_cli_plot_pzmap(options, sys, &err)
-             : kind >= 3 ? kiwi_cli_plot_frequency(options, sys, kind == 4,
-                                                   &err)
-                         : kiwi_cli_plot_responses(options, sys, kind == 1,
-                                                   &err);
+    status = kind == 2 ? kiwi_cli_plot_pzmap(options, sys, &err)
+             : kind >= 3
+                 ? kiwi_cli_plot_frequency(options, sys, kind == 4, &err)
+                 : kiwi_cli_plot_responses(options, sys, kind == 1, &err);
   }
   kiwi_lti_free(sys);
   if (status == KIWI_OK) {

@@ -13,18 +13,18 @@
 #define KIWI_CLI_RESPONSE_USAGE(NAME, WHAT)                                    \
   "Usage: kiwi " NAME " [--t-end T] [--dt DT] [--rtol R] [--atol A]\n"         \
   "                [--params FILE | --system FILE.json] [--format csv|json]\n" \
-  "\n" WHAT                                                                    \
-  "\n"                                                                         \
-  "  --t-end T   the last time in s (default: 5 time constants of the\n"      \
-  "              slowest decaying pole, or 10 s when every pole is at 0)\n"   \
-  "  --dt DT     the output grid in s (default T/1000); for a sampled\n"      \
-  "              system the grid is its own sampling time\n"                  \
-  "  --rtol R    CVODE's relative tolerance (default 1e-9)\n"                 \
-  "  --atol A    CVODE's absolute tolerance on every state (default 1e-12)\n" \
-  "  --format F  csv (default): columns input,t, then the output names;\n"    \
-  "              json: {\"t\": [..], \"y\": Y, \"inputs\": [..], \"outputs\": "  \
+  "\n" WHAT "\n"                                                               \
+  "  --t-end T   the last time in s (default: 5 time constants of the\n"       \
+  "              slowest decaying pole, or 10 s when every pole is at 0)\n"    \
+  "  --dt DT     the output grid in s (default T/1000); for a sampled\n"       \
+  "              system the grid is its own sampling time\n"                   \
+  "  --rtol R    CVODE's relative tolerance (default 1e-9)\n"                  \
+  "  --atol A    CVODE's absolute tolerance on every state (default 1e-12)\n"  \
+  "  --format F  csv (default): columns input,t, then the output names;\n"     \
+  "              json: {\"t\": [..], \"y\": Y, \"inputs\": [..], "             \
+  "\"outputs\": "                                                              \
   "[..]}\n"                                                                    \
-  "              with Y indexed [input][output][time]\n"                      \
+  "              with Y indexed [input][output][time]\n"                       \
   "\n"                                                                         \
   "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n"
 
@@ -116,8 +116,7 @@ static void kiwi_cli_print_responses(const kiwi_lti *sys,
   fputc('\n', stdout);
   for (size_t j = 0; j < m; ++j) {
     for (size_t k = 0; k < steps; ++k) {
-      fprintf(stdout, "%s,%.17g", kiwi_lti_name(sys, KIWI_LTI_INPUT, j),
-              t[k]);
+      fprintf(stdout, "%s,%.17g", kiwi_lti_name(sys, KIWI_LTI_INPUT, j), t[k]);
       for (size_t i = 0; i < p; ++i) {
         fprintf(stdout, ",%.17g", y[(j * p + i) * steps + k]);
       }
@@ -149,8 +148,7 @@ static int kiwi_cli_response_grid(const kiwi_cli_options *options,
   *dt = ts > 0.0 ? ts : (options->has_dt ? options->dt : *t_end / 1000.0);
   if (*dt > *t_end) {
     return kiwi_cli_error(err, KIWI_EARG,
-                          "--dt %g s is longer than --t-end %g s", *dt,
-                          *t_end);
+                          "--dt %g s is longer than --t-end %g s", *dt, *t_end);
   }
   if (*t_end / *dt > 1e7) {
     return kiwi_cli_error(err, KIWI_EARG,
@@ -167,12 +165,13 @@ int kiwi_cli_responses(const kiwi_cli_options *options, const kiwi_lti *sys,
   double t_end = 0.0, dt = 0.0, *y = NULL;
   *out = NULL;
   int status = kiwi_cli_response_grid(options, sys, &t_end, &dt, steps, err);
-  size_t capacity = kiwi_lti_input_count(sys) * kiwi_lti_output_count(sys) * *steps;
+  size_t capacity =
+      kiwi_lti_input_count(sys) * kiwi_lti_output_count(sys) * *steps;
   if (status == KIWI_OK) { /* the responses, then the times */
     y = malloc((capacity + *steps + 1) * sizeof(double));
     if (y == NULL) {
-      status = kiwi_cli_error(err, KIWI_ENOMEM,
-                              "cannot allocate %zu samples", capacity);
+      status = kiwi_cli_error(err, KIWI_ENOMEM, "cannot allocate %zu samples",
+                              capacity);
     }
   }
   for (size_t k = 0; status == KIWI_OK && k < *steps; ++k) {
@@ -187,9 +186,9 @@ int kiwi_cli_responses(const kiwi_cli_options *options, const kiwi_lti *sys,
       sim.rtol = options->has_rtol ? options->rtol : sim.rtol;
       sim.atol = options->has_atol ? options->atol : sim.atol;
       status = impulse ? kiwi_lti_impulse_response(sys, t_end, dt, &sim, y,
-                                               capacity, NULL, err)
+                                                   capacity, NULL, err)
                        : kiwi_lti_step_response(sys, t_end, dt, &sim, y,
-                                            capacity, NULL, err);
+                                                capacity, NULL, err);
     }
   }
   if (status != KIWI_OK) {
@@ -201,8 +200,7 @@ int kiwi_cli_responses(const kiwi_cli_options *options, const kiwi_lti *sys,
   return KIWI_OK;
 }
 
-static int kiwi_cli_response_run(const kiwi_cli_options *options,
-                                 int impulse) {
+static int kiwi_cli_response_run(const kiwi_cli_options *options, int impulse) {
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_lti *sys = NULL;
   double *y = NULL;

@@ -69,8 +69,8 @@ static int kiwi_cli_sim_grid(const kiwi_cli_options *options,
   }
   for (size_t k = 0; k < size; ++k) {
     out[k] = options->has_dt ? kiwi_grid_time(t0, t_end, options->dt, k)
-             : k < rows     ? times[k]
-                            : t_end;
+             : k < rows      ? times[k]
+                             : t_end;
   }
   if (!options->has_dt && out[size - 1] > t_end) {
     out[size - 1] = t_end;
@@ -81,8 +81,7 @@ static int kiwi_cli_sim_grid(const kiwi_cli_options *options,
 }
 
 static void kiwi_cli_sim_print(const kiwi_lti *sys, int extended,
-                               const double *t, const double *y,
-                               size_t count) {
+                               const double *t, const double *y, size_t count) {
   size_t p = kiwi_cli_signal_header(stdout, sys, extended);
   for (size_t k = 0; k < count; ++k) {
     kiwi_cli_signal_row(stdout, t[k], y + k * p, p);
@@ -131,14 +130,20 @@ int kiwi_cli_simulate_table(const kiwi_cli_options *options,
     size_t size = run->count * run->p;
     run->y = malloc((size > 0 ? size : 1) * sizeof(double));
     if (run->y == NULL) {
-      status = kiwi_cli_error(err, KIWI_ENOMEM, "cannot allocate %zu outputs",
-                              size);
+      status =
+          kiwi_cli_error(err, KIWI_ENOMEM, "cannot allocate %zu outputs", size);
     }
   }
   if (status == KIWI_OK) {
     kiwi_input input = {KIWI_INPUT_VERSION,
                         options->linear ? KIWI_INPUT_LINEAR : KIWI_INPUT_HOLD,
-                        values, times, rows, NULL, NULL, NULL, 0};
+                        values,
+                        times,
+                        rows,
+                        NULL,
+                        NULL,
+                        NULL,
+                        0};
     kiwi_sim_options sim = KIWI_SIM_OPTIONS_INIT;
     sim.rtol = options->has_rtol ? options->rtol : sim.rtol;
     sim.atol = options->has_atol ? options->atol : sim.atol;
@@ -146,8 +151,12 @@ int kiwi_cli_simulate_table(const kiwi_cli_options *options,
     ext.saturation = options->saturation;
     ext.friction = options->friction;
     status = options->extended
-                 ? kiwi_extended_simulate(run->params, &ext, NULL, &input, run->t, run->count, &sim, run->y, run->count * run->p, NULL, 0, err)
-                 : kiwi_lti_simulate(run->sys, NULL, &input, run->t, run->count, &sim, run->y, run->count * run->p, NULL, 0, err);
+                 ? kiwi_extended_simulate(run->params, &ext, NULL, &input,
+                                          run->t, run->count, &sim, run->y,
+                                          run->count * run->p, NULL, 0, err)
+                 : kiwi_lti_simulate(run->sys, NULL, &input, run->t, run->count,
+                                     &sim, run->y, run->count * run->p, NULL, 0,
+                                     err);
   }
   free(times);
   free(values);

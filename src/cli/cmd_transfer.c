@@ -8,21 +8,21 @@
 
 #include "cli.h"
 
-#define KIWI_CLI_TRANSFER_USAGE(name, what, json)                             \
-  "Usage: kiwi " name " [--params FILE | --system FILE.json]\n"               \
-  "                [--format text|json]\n"                                    \
-  "\n"                                                                        \
-  "Prints every input-output pair of the Kiwi model of FILE (default: the\n"  \
-  "built-in MOGI Ethon) or of any system given as JSON " what ".\n"           \
-  "Each pair is computed on its own minimal realisation: the states on a\n"  \
-  "path from its input to its output, reduced by orthogonal staircases\n"    \
-  "(see docs/analysis.md); a pair with no path is exactly its D entry.\n"    \
-  "A coefficient beyond double precision is refused (exit 1).\n"             \
-  "\n"                                                                        \
-  "  --format F   text (default), or json: " json "\n"                        \
+#define KIWI_CLI_TRANSFER_USAGE(name, what, json)                              \
+  "Usage: kiwi " name " [--params FILE | --system FILE.json]\n"                \
+  "                [--format text|json]\n"                                     \
+  "\n"                                                                         \
+  "Prints every input-output pair of the Kiwi model of FILE (default: the\n"   \
+  "built-in MOGI Ethon) or of any system given as JSON " what ".\n"            \
+  "Each pair is computed on its own minimal realisation: the states on a\n"    \
+  "path from its input to its output, reduced by orthogonal staircases\n"      \
+  "(see docs/analysis.md); a pair with no path is exactly its D entry.\n"      \
+  "A coefficient beyond double precision is refused (exit 1).\n"               \
+  "\n"                                                                         \
+  "  --format F   text (default), or json: " json "\n"                         \
   "               indexed [output][input], with \"outputs\", \"inputs\" and "  \
-  "\"ts\"\n"                                                                  \
-  "\n"                                                                        \
+  "\"ts\"\n"                                                                   \
+  "\n"                                                                         \
   "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n"
 
 static const char kiwi_cli_tf_usage[] = KIWI_CLI_TRANSFER_USAGE(
@@ -119,9 +119,8 @@ static void kiwi_cli_channel(FILE *out, const kiwi_transfer *t, size_t i,
   }
 }
 
-static void kiwi_cli_transfer_print(const kiwi_lti *sys,
-                                    const kiwi_transfer *t, int zpk,
-                                    kiwi_cli_format format,
+static void kiwi_cli_transfer_print(const kiwi_lti *sys, const kiwi_transfer *t,
+                                    int zpk, kiwi_cli_format format,
                                     const char *source) {
   FILE *out = stdout;
   size_t p = kiwi_transfer_output_count(t), m = kiwi_transfer_input_count(t);

@@ -53,7 +53,8 @@ static int kiwi_cli_blank(const char *line) {
 static char *kiwi_cli_trim(char *field) {
   field += strspn(field, " \t");
   size_t length = strlen(field);
-  while (length > 0 && (field[length - 1] == ' ' || field[length - 1] == '\t')) {
+  while (length > 0 &&
+         (field[length - 1] == ' ' || field[length - 1] == '\t')) {
     field[--length] = '\0';
   }
   return field;
@@ -141,9 +142,9 @@ int kiwi_cli_read_table(const char *path, size_t columns, double **times,
             not_regular ? "" : strerror(errno));
     return KIWI_EXIT_USAGE;
   }
-  int status = kiwi_cli_read_table_stream(
-      file, stdin_table ? "standard input" : path, columns, times, values,
-      count);
+  int status =
+      kiwi_cli_read_table_stream(file, stdin_table ? "standard input" : path,
+                                 columns, times, values, count);
   if (!stdin_table) {
     fclose(file);
   }
@@ -151,8 +152,7 @@ int kiwi_cli_read_table(const char *path, size_t columns, double **times,
 }
 
 int kiwi_cli_read_table_stream(FILE *file, const char *path, size_t columns,
-                               double **times, double **values,
-                               size_t *count) {
+                               double **times, double **values, size_t *count) {
   kiwi_cli_doubles t = {NULL, 0, 0}, u = {NULL, 0, 0};
   char *line = NULL;
   size_t capacity = 0;
@@ -161,7 +161,8 @@ int kiwi_cli_read_table_stream(FILE *file, const char *path, size_t columns,
   int has_nul = 0;
   while (status == KIWI_EXIT_OK &&
          (length = kiwi_cli_read_line(file, &line, &capacity,
-                                      KIWI_CLI_TABLE_MAX_LINE, &has_nul)) >= 0 &&
+                                      KIWI_CLI_TABLE_MAX_LINE, &has_nul)) >=
+             0 &&
          !has_nul) {
     ++number;
     if (kiwi_cli_blank(line)) {
@@ -180,8 +181,8 @@ int kiwi_cli_read_table_stream(FILE *file, const char *path, size_t columns,
     }
   }
   if (status == KIWI_EXIT_OK && has_nul) {
-    fprintf(stderr, "kiwi: %s:%ld: a NUL byte (is this a text file?)\n",
-            path, number + 1);
+    fprintf(stderr, "kiwi: %s:%ld: a NUL byte (is this a text file?)\n", path,
+            number + 1);
     status = KIWI_EXIT_USAGE;
   }
   if (status == KIWI_EXIT_OK && length == -4) {
@@ -198,8 +199,9 @@ int kiwi_cli_read_table_stream(FILE *file, const char *path, size_t columns,
     status = KIWI_EXIT_USAGE;
   }
   if (status == KIWI_EXIT_OK && t.size == 0) {
-    fprintf(stderr, "kiwi: %s:%ld: no data rows (want a header t,u_1,... "
-                    "and at least one row)\n",
+    fprintf(stderr,
+            "kiwi: %s:%ld: no data rows (want a header t,u_1,... "
+            "and at least one row)\n",
             path, number);
     status = KIWI_EXIT_USAGE;
   }

@@ -9,9 +9,8 @@
 static const kiwi_cli_command *const kiwi_cli_commands[] = {
     &kiwi_cli_model, &kiwi_cli_params, &kiwi_cli_analyze, &kiwi_cli_tf,
     &kiwi_cli_zpk,   &kiwi_cli_bode,   &kiwi_cli_nyquist, &kiwi_cli_c2d,
-    &kiwi_cli_d2c,
-    &kiwi_cli_step,  &kiwi_cli_impulse, &kiwi_cli_sim, &kiwi_cli_live,
-    &kiwi_cli_plot};
+    &kiwi_cli_d2c,   &kiwi_cli_step,   &kiwi_cli_impulse, &kiwi_cli_sim,
+    &kiwi_cli_live,  &kiwi_cli_plot};
 #define KIWI_CLI_COMMAND_COUNT                                                 \
   (sizeof kiwi_cli_commands / sizeof kiwi_cli_commands[0])
 
@@ -28,20 +27,21 @@ static void kiwi_cli_help(FILE *out) {
     fprintf(out, "  %-8s %s\n", kiwi_cli_commands[k]->name,
             kiwi_cli_commands[k]->summary);
   }
-  fputs("\n"
-        "Every command takes --params FILE (default: the built-in MOGI Ethon);\n"
-        "all but params take --system FILE.json (any state-space system) in\n"
-        "its place; '-' reads either from standard input. 'kiwi COMMAND\n"
-        "--help' explains a command; 'kiwi --version' prints the version.\n"
-        "\n"
-        "Limits: systems of up to 4096 states, inputs and outputs; the commands\n"
-        "that reduce A densely (all but model and params) up to 1000 states\n"
-        "(about 10 s); parameter files up to 1 MiB, --system JSON up to 64 MiB\n"
-        "(4096 entries an array), --input tables up to 1e7 rows of 1 MiB.\n"
-        "Inputs must be regular files or '-'.\n"
-        "Exit status: 0 success, 1 numerical failure or an output that could\n"
-        "not be written, 2 bad input or usage.\n",
-        out);
+  fputs(
+      "\n"
+      "Every command takes --params FILE (default: the built-in MOGI Ethon);\n"
+      "all but params take --system FILE.json (any state-space system) in\n"
+      "its place; '-' reads either from standard input. 'kiwi COMMAND\n"
+      "--help' explains a command; 'kiwi --version' prints the version.\n"
+      "\n"
+      "Limits: systems of up to 4096 states, inputs and outputs; the commands\n"
+      "that reduce A densely (all but model and params) up to 1000 states\n"
+      "(about 10 s); parameter files up to 1 MiB, --system JSON up to 64 MiB\n"
+      "(4096 entries an array), --input tables up to 1e7 rows of 1 MiB.\n"
+      "Inputs must be regular files or '-'.\n"
+      "Exit status: 0 success, 1 numerical failure or an output that could\n"
+      "not be written, 2 bad input or usage.\n",
+      out);
 }
 
 int main(int argc, char **argv) {

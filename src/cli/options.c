@@ -37,10 +37,10 @@ typedef struct kiwi_cli_entry {
   const char *name;
   unsigned group; /* KIWI_OPT_*; 0: every command */
   kiwi_cli_value value;
-  size_t field;  /* where the value goes */
-  size_t has;    /* its has_ flag, or KIWI_NO_FLAG */
-  double lo, hi; /* NUMBER and COUNT bounds */
-  int open;      /* NUMBER: lo itself is refused */
+  size_t field;     /* where the value goes */
+  size_t has;       /* its has_ flag, or KIWI_NO_FLAG */
+  double lo, hi;    /* NUMBER and COUNT bounds */
+  int open;         /* NUMBER: lo itself is refused */
   const char *need; /* the usage error, before the value */
   /* CHOICE: 0 with options set, or -1 for the usage error */
   int (*choose)(const kiwi_cli_command *command, const char *value,
@@ -88,23 +88,27 @@ static int kiwi_cli_choose_method(const kiwi_cli_command *command,
   return 0;
 }
 
-#define KIWI_TEXT(name, group, field, need)                                   \
-  {name, group, KIWI_VALUE_TEXT, KIWI_AT(field), KIWI_NO_FLAG, 0, 0, 0, need, \
-   NULL}
+#define KIWI_TEXT(name, group, field, need)                                    \
+  {                                                                            \
+    name, group, KIWI_VALUE_TEXT, KIWI_AT(field), KIWI_NO_FLAG, 0, 0, 0, need, \
+        NULL                                                                   \
+  }
 #define KIWI_NUMBER(name, group, field, lo, hi, open, need)                    \
-  {name, group, KIWI_VALUE_NUMBER, KIWI_AT(field), KIWI_AT(has_##field), lo,   \
-   hi, open, need, NULL}
+  {                                                                            \
+    name, group, KIWI_VALUE_NUMBER, KIWI_AT(field), KIWI_AT(has_##field), lo,  \
+        hi, open, need, NULL                                                   \
+  }
 #define KIWI_FLAG(name, field)                                                 \
-  {name, KIWI_OPT_EXTENDED, KIWI_VALUE_FLAG, KIWI_AT(field), KIWI_NO_FLAG, 0,  \
-   0, 0, NULL, NULL}
+  {                                                                            \
+    name, KIWI_OPT_EXTENDED, KIWI_VALUE_FLAG, KIWI_AT(field), KIWI_NO_FLAG, 0, \
+        0, 0, NULL, NULL                                                       \
+  }
 #define KIWI_CHOICE(name, group, choose, need)                                 \
-  {name, group, KIWI_VALUE_CHOICE, 0, KIWI_NO_FLAG, 0, 0, 0, need, choose}
+  { name, group, KIWI_VALUE_CHOICE, 0, KIWI_NO_FLAG, 0, 0, 0, need, choose }
 
 static const kiwi_cli_entry kiwi_cli_table[] = {
-    KIWI_TEXT("--params", KIWI_OPT_PARAMS, params_path,
-              "empty file name for"),
-    KIWI_TEXT("--system", KIWI_OPT_SYSTEM, system_path,
-              "empty file name for"),
+    KIWI_TEXT("--params", KIWI_OPT_PARAMS, params_path, "empty file name for"),
+    KIWI_TEXT("--system", KIWI_OPT_SYSTEM, system_path, "empty file name for"),
     KIWI_CHOICE("--format", 0, kiwi_cli_choose_format, "unsupported --format"),
     KIWI_TEXT("--w", KIWI_OPT_FREQ, w_list, "empty value for"),
     KIWI_NUMBER("--w-min", KIWI_OPT_FREQ, w_min, 0.0, INFINITY, 1,
@@ -116,8 +120,7 @@ static const kiwi_cli_entry kiwi_cli_table[] = {
      "--points needs a whole number from 1 to 1000000, not", NULL},
     KIWI_NUMBER("--ts", KIWI_OPT_C2D, ts, 0.0, INFINITY, 1,
                 "--ts needs a sampling time > 0 in s, not"),
-    KIWI_CHOICE("--method", KIWI_OPT_C2D | KIWI_OPT_D2C,
-                kiwi_cli_choose_method,
+    KIWI_CHOICE("--method", KIWI_OPT_C2D | KIWI_OPT_D2C, kiwi_cli_choose_method,
                 "--method is one of zoh, foh, tustin, prewarp, matched, "
                 "impulse, euler, backward, not"),
     KIWI_NUMBER("--prewarp", KIWI_OPT_C2D | KIWI_OPT_D2C, prewarp, 0.0,
@@ -200,8 +203,9 @@ static int kiwi_cli_set(const kiwi_cli_command *command,
 static int kiwi_cli_check(const kiwi_cli_command *command,
                           const kiwi_cli_options *options) {
   if (options->params_path != NULL && options->system_path != NULL) {
-    return kiwi_cli_usage_error(command, "give one of --params and --system, "
-                                         "not both:",
+    return kiwi_cli_usage_error(command,
+                                "give one of --params and --system, "
+                                "not both:",
                                 "--system");
   }
   const char *model = options->system_path != NULL ? options->system_path
@@ -239,8 +243,9 @@ static int kiwi_cli_check(const kiwi_cli_command *command,
   }
   if ((command->options & KIWI_OPT_PLOT) &&
       (options->kind == NULL || options->output_path == NULL)) {
-    fprintf(stderr, "kiwi %s: --kind and --output FILE.png|FILE.svg are "
-                    "required\nTry 'kiwi %s --help'.\n",
+    fprintf(stderr,
+            "kiwi %s: --kind and --output FILE.png|FILE.svg are "
+            "required\nTry 'kiwi %s --help'.\n",
             command->name, command->name);
     return KIWI_EXIT_USAGE;
   }
@@ -249,16 +254,18 @@ static int kiwi_cli_check(const kiwi_cli_command *command,
             command->name, command->name);
     return KIWI_EXIT_USAGE;
   }
-  int prewarp = options->method != NULL && strcmp(options->method, "prewarp") == 0;
+  int prewarp =
+      options->method != NULL && strcmp(options->method, "prewarp") == 0;
   if (prewarp != options->has_prewarp) {
     return kiwi_cli_usage_error(command,
-                                prewarp ? "--method prewarp needs" : "--prewarp "
-                                "goes with --method prewarp only:",
+                                prewarp ? "--method prewarp needs"
+                                        : "--prewarp "
+                                          "goes with --method prewarp only:",
                                 prewarp ? "--prewarp W0" : "--prewarp");
   }
   if (range && options->w_min > options->w_max) {
-    return kiwi_cli_usage_error(command, "--w-min is above --w-max:",
-                                "--w-min");
+    return kiwi_cli_usage_error(command,
+                                "--w-min is above --w-max:", "--w-min");
   }
   return -1;
 }
@@ -267,15 +274,15 @@ static int kiwi_cli_check(const kiwi_cli_command *command,
 static void kiwi_cli_name_sources(kiwi_cli_options *options) {
   const char *path = options->system_path != NULL ? options->system_path
                                                   : options->params_path;
-  const char *shown = path == NULL ? "the built-in MOGI Ethon"
+  const char *shown = path == NULL             ? "the built-in MOGI Ethon"
                       : strcmp(path, "-") == 0 ? "standard input"
                                                : path;
   kiwi_cli_escape(options->source_text, sizeof options->source_text, shown);
   const char *input = options->input_path;
   kiwi_cli_escape(options->input_text, sizeof options->input_text,
-                  input == NULL ? "" : strcmp(input, "-") == 0
-                                           ? "standard input"
-                                           : input);
+                  input == NULL             ? ""
+                  : strcmp(input, "-") == 0 ? "standard input"
+                                            : input);
 }
 
 int kiwi_cli_parse(const kiwi_cli_command *command, int argc, char **argv,
@@ -421,8 +428,7 @@ int kiwi_cli_load_system(const kiwi_cli_options *options, kiwi_lti **out,
 
 static int kiwi_cli_load_unchecked(const kiwi_cli_options *options,
                                    kiwi_lti **out, kiwi_error *err) {
-  if (options->system_path != NULL &&
-      strcmp(options->system_path, "-") == 0) {
+  if (options->system_path != NULL && strcmp(options->system_path, "-") == 0) {
     char *text = NULL;
     size_t length = 0;
     int status = kiwi_cli_read_stdin(KIWI_LTI_MAX_JSON_SIZE, "system file",
@@ -448,7 +454,6 @@ static int kiwi_cli_load_unchecked(const kiwi_cli_options *options,
 const char *kiwi_cli_source(const kiwi_cli_options *options) {
   return options->source_text;
 }
-
 
 int kiwi_cli_finish(void) {
   if (fflush(stdout) != 0 || ferror(stdout)) {

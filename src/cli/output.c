@@ -50,8 +50,7 @@ static void kiwi_cli_matrix_csv(FILE *out, char label, const double *data,
 
 void kiwi_cli_matrix_table(FILE *out, const double *data, size_t rows,
                            size_t cols, const kiwi_lti *sys,
-                           kiwi_lti_signal row_kind,
-                           kiwi_lti_signal col_kind) {
+                           kiwi_lti_signal row_kind, kiwi_lti_signal col_kind) {
   fprintf(out, "%-9s", "");
   for (size_t j = 0; j < cols; ++j) {
     fprintf(out, " %12.12s", kiwi_lti_name(sys, col_kind, j));
@@ -92,8 +91,7 @@ void kiwi_cli_print_matrix(FILE *out, kiwi_cli_format format, char label,
     kiwi_cli_matrix_csv(out, label, data, rows, cols, sys, row_kind, col_kind);
     break;
   case KIWI_FORMAT_TEXT:
-    kiwi_cli_matrix_text(out, label, data, rows, cols, sys, row_kind,
-                         col_kind);
+    kiwi_cli_matrix_text(out, label, data, rows, cols, sys, row_kind, col_kind);
     break;
   }
 }
@@ -135,8 +133,7 @@ void kiwi_cli_json_names(FILE *out, const kiwi_lti *sys, kiwi_lti_signal kind,
   fputc(']', out);
 }
 
-char *kiwi_cli_text_complex(char *dst, size_t capacity, double re,
-                            double im) {
+char *kiwi_cli_text_complex(char *dst, size_t capacity, double re, double im) {
   if (im == 0.0) {
     snprintf(dst, capacity, "%.6g", re);
   } else {

@@ -53,8 +53,10 @@ static int kiwi_cli_check_target(const char *path, kiwi_error *err) {
   struct stat info;
   if (path[strlen(path) - 1] == '/' ||
       (stat(path, &info) == 0 && S_ISDIR(info.st_mode))) {
-    return kiwi_cli_error(err, KIWI_EARG, "--output %s: is a folder, not a "
-                                          "file", path);
+    return kiwi_cli_error(err, KIWI_EARG,
+                          "--output %s: is a folder, not a "
+                          "file",
+                          path);
   }
   const char *slash = strrchr(path, '/');
   char *dir = slash == NULL ? NULL : malloc((size_t)(slash - path) + 2);
@@ -72,8 +74,7 @@ static int kiwi_cli_check_target(const char *path, kiwi_error *err) {
     status = kiwi_cli_error(err, KIWI_EARG,
                             "--output %s: the folder %s does not exist (or is "
                             "not a folder)",
-                            path,
-                            folder);
+                            path, folder);
   } else if (access(folder, W_OK) != 0) {
     status = kiwi_cli_error(err, KIWI_EARG,
                             "--output %s: cannot write in the folder %s (%s)",
@@ -101,9 +102,8 @@ int kiwi_cli_gnuplot_open(kiwi_cli_gnuplot *gp, const char *path,
   gp->target = path;
   gp->png = kiwi_cli_ends_with(path, ".png");
   if (!gp->png && !kiwi_cli_ends_with(path, ".svg")) {
-    return kiwi_cli_error(err, KIWI_EARG,
-                          "--output %s: the name must end in .png or .svg",
-                          path);
+    return kiwi_cli_error(
+        err, KIWI_EARG, "--output %s: the name must end in .png or .svg", path);
   }
   if (strpbrk(path, "'\"\\\n\r") != NULL) {
     return kiwi_cli_error(err, KIWI_EARG,
@@ -125,8 +125,10 @@ int kiwi_cli_gnuplot_open(kiwi_cli_gnuplot *gp, const char *path,
   char *command = gp->log != NULL ? malloc(strlen(gp->log) + 64) : NULL;
   if (command == NULL) {
     kiwi_cli_gnuplot_discard(gp);
-    return kiwi_cli_error(err, KIWI_EIO, "--output %s: cannot create a file "
-                                         "beside it", path);
+    return kiwi_cli_error(err, KIWI_EIO,
+                          "--output %s: cannot create a file "
+                          "beside it",
+                          path);
   }
   sprintf(command, "gnuplot >/dev/null 2>'%s'", gp->log);
   gp->pipe = popen(command, "w");
@@ -160,7 +162,7 @@ static int kiwi_cli_log_error(const char *log, char *line, size_t capacity) {
 /* 1 when the file is a whole PNG (ends with its IEND chunk) or SVG (ends
  * with </svg> and white space). */
 static int kiwi_cli_whole(const char *path, int png) {
-  static const unsigned char iend[12] = {0, 0, 0, 0, 'I', 'E',
+  static const unsigned char iend[12] = {0,   0,   0,    0,    'I',  'E',
                                          'N', 'D', 0xAE, 0x42, 0x60, 0x82};
   FILE *file = fopen(path, "rb");
   unsigned char tail[64];
@@ -193,11 +195,10 @@ int kiwi_cli_gnuplot_close(kiwi_cli_gnuplot *gp, kiwi_error *err) {
   int status = KIWI_OK;
   if (raw == -1 || !WIFEXITED(raw) || WEXITSTATUS(raw) != 0) {
     int logged = kiwi_cli_log_error(gp->log, line, sizeof line);
-    status = kiwi_cli_error(err, KIWI_CLI_EWRITE,
-                            "gnuplot failed on %s (exit status %d)%s%s",
-                            gp->target,
-                            raw != -1 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1,
-                            logged ? ": " : "", logged ? line : "");
+    status = kiwi_cli_error(
+        err, KIWI_CLI_EWRITE, "gnuplot failed on %s (exit status %d)%s%s",
+        gp->target, raw != -1 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1,
+        logged ? ": " : "", logged ? line : "");
   } else if (kiwi_cli_log_error(gp->log, line, sizeof line)) {
     status = kiwi_cli_error(err, KIWI_CLI_EWRITE, "gnuplot on %s: %s",
                             gp->target, line);

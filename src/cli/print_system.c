@@ -18,8 +18,8 @@ static int kiwi_cli_print_json(FILE *out, const kiwi_lti *sys,
   }
   char *text = malloc((size_t)needed);
   if (text == NULL) {
-    return kiwi_cli_error(err, KIWI_ENOMEM,
-                          "cannot allocate %d bytes of JSON", needed);
+    return kiwi_cli_error(err, KIWI_ENOMEM, "cannot allocate %d bytes of JSON",
+                          needed);
   }
   size_t length = 0;
   int status = kiwi_lti_write_json(sys, text, (size_t)needed, &length, err);

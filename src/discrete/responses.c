@@ -40,8 +40,8 @@ static int kiwi__unit_responses(const kiwi_lti *sys, size_t steps, double *y,
   if (KIWI__IS_SIZE_QUERY(y, capacity)) {
     return kiwi__size_answer(m * p * steps, 0, who, err);
   }
-  int checked = kiwi__check_buffer(y, capacity, m * p * steps, "y",
-                                   "doubles", who, err);
+  int checked =
+      kiwi__check_buffer(y, capacity, m * p * steps, "y", "doubles", who, err);
   if (checked != KIWI_OK) {
     return checked;
   }
@@ -68,20 +68,21 @@ static int kiwi__unit_responses(const kiwi_lti *sys, size_t steps, double *y,
   return status;
 }
 
-int kiwi_lti_dstep(const kiwi_lti *sys, size_t steps, double *y, size_t capacity,
-               kiwi_error *err) {
-  return kiwi__unit_responses(sys, steps, y, capacity, 0, "kiwi_lti_dstep", err);
+int kiwi_lti_dstep(const kiwi_lti *sys, size_t steps, double *y,
+                   size_t capacity, kiwi_error *err) {
+  return kiwi__unit_responses(sys, steps, y, capacity, 0, "kiwi_lti_dstep",
+                              err);
 }
 
 int kiwi_lti_dimpulse(const kiwi_lti *sys, size_t steps, double *y,
-                  size_t capacity, kiwi_error *err) {
+                      size_t capacity, kiwi_error *err) {
   return kiwi__unit_responses(sys, steps, y, capacity, 1, "kiwi_lti_dimpulse",
                               err);
 }
 
 int kiwi_lti_dlsim(const kiwi_lti *sys, const double *x0, const double *u,
-                   size_t steps, double *y, size_t y_capacity,
-                   double *x_final, size_t x_capacity, kiwi_error *err) {
+                   size_t steps, double *y, size_t y_capacity, double *x_final,
+                   size_t x_capacity, kiwi_error *err) {
   const char *who = "kiwi_lti_dlsim";
   if (sys == NULL || u == NULL) {
     return kiwi__fail(err, KIWI_EARG, "%s: %s is NULL", who,
@@ -94,7 +95,8 @@ int kiwi_lti_dlsim(const kiwi_lti *sys, const double *x0, const double *u,
   }
   size_t m = kiwi_lti_input_count(sys), n = kiwi_lti_state_count(sys);
   int overflow = 0;
-  size_t y_needed = kiwi__size_mul(steps, kiwi_lti_output_count(sys), &overflow);
+  size_t y_needed =
+      kiwi__size_mul(steps, kiwi_lti_output_count(sys), &overflow);
   kiwi__size_mul(steps, m, &overflow);
   if (KIWI__IS_SIZE_QUERY(y, y_capacity)) {
     return kiwi__size_answer(y_needed, overflow, who, err);
@@ -130,8 +132,8 @@ int kiwi_lti_dlsim(const kiwi_lti *sys, const double *x0, const double *u,
     kiwi_stepper_reset(st, x0);
     for (size_t k = 0; status == KIWI_OK && k < steps; ++k) {
       kiwi_stepper_step(st, u + k * m, y + k * p);
-      status = kiwi__check_finite(y + k * p, p, kiwi_stepper_state(st), n, k,
-                                  0, who, err);
+      status = kiwi__check_finite(y + k * p, p, kiwi_stepper_state(st), n, k, 0,
+                                  who, err);
     }
     for (size_t i = 0; status == KIWI_OK && x_final != NULL && i < n; ++i) {
       x_final[i] = kiwi_stepper_state(st)[i];

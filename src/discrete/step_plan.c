@@ -110,9 +110,9 @@ int kiwi__plan_create(kiwi__plan *plan, const kiwi_lti *sys, const char *who,
   for (size_t c = 0; c < plan->dense_count; ++c) {
     for (size_t r = 0; r < plan->ld; ++r) {
       plan->dense[c * plan->ld + r] =
-          r < plan->rows ? kiwi__r_entry(sys, plan->row_out, r,
-                                         plan->dense_col[c])
-                         : 0.0;
+          r < plan->rows
+              ? kiwi__r_entry(sys, plan->row_out, r, plan->dense_col[c])
+              : 0.0;
     }
   }
   size_t at = 0;

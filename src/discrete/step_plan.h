@@ -21,18 +21,18 @@
  */
 typedef struct kiwi__plan {
   size_t n, m, p;
-  size_t rows;       /* n + outputs that are not copies */
-  size_t ld;         /* rows rounded up to a multiple of 4 */
+  size_t rows; /* n + outputs that are not copies */
+  size_t ld;   /* rows rounded up to a multiple of 4 */
   size_t dense_count, copy_count;
   size_t dense_states; /* the first dense columns that read x (the rest u) */
   int copies_leading;  /* copies are y[k] = x[k], k < copy_count */
   int rows_contiguous; /* row_out[k] = row_out[0] + k: one block of y */
   int columns_all;     /* no column skipped: dense_col[c] = c */
-  size_t *dense_col; /* column of w of each dense column */
-  double *dense;     /* ld x dense_count, column-major, zero padded:
-                        entry (r, c) at c * ld + r */
+  size_t *dense_col;   /* column of w of each dense column */
+  double *dense;       /* ld x dense_count, column-major, zero padded:
+                          entry (r, c) at c * ld + r */
   size_t *copy_out, *copy_state; /* y[copy_out] = x[copy_state] */
-  size_t *row_out;   /* output index of row n + k of R */
+  size_t *row_out;               /* output index of row n + k of R */
   size_t *csr_start; /* rows + 1 offsets into csr_col and csr_value */
   size_t *csr_col;
   double *csr_value;

@@ -244,9 +244,9 @@ size_t kiwi_stepper_output_count(const kiwi_stepper *st) {
 struct kiwi_batch {
   kiwi__plan plan;
   size_t copies;
-  double *x;        /* n x copies: the state, at a fixed place */
-  double *next;     /* n x copies: the new state, copied into x */
-  double *z;        /* (rows - n) x copies: the computed outputs */
+  double *x;    /* n x copies: the state, at a fixed place */
+  double *next; /* n x copies: the new state, copied into x */
+  double *z;    /* (rows - n) x copies: the computed outputs */
 };
 
 int kiwi_batch_create(kiwi_batch **out, const kiwi_lti *sys, size_t copies,
@@ -301,14 +301,16 @@ void kiwi_batch_step(kiwi_batch *b, const double *u, double *y) {
   const kiwi__plan *pl = &b->plan;
   size_t n = pl->n, copies = b->copies;
   for (size_t r = 0; r < pl->rows; ++r) {
-    double *restrict out = r < n ? b->next + r * copies : b->z + (r - n) * copies;
+    double *restrict out =
+        r < n ? b->next + r * copies : b->z + (r - n) * copies;
     for (size_t c = 0; c < copies; ++c) {
       out[c] = 0.0;
     }
     for (size_t e = pl->csr_start[r]; e < pl->csr_start[r + 1]; ++e) {
       size_t j = pl->csr_col[e];
       double v = pl->csr_value[e];
-      const double *restrict w = j < n ? b->x + j * copies : u + (j - n) * copies;
+      const double *restrict w =
+          j < n ? b->x + j * copies : u + (j - n) * copies;
       for (size_t c = 0; c < copies; ++c) {
         out[c] += v * w[c];
       }
@@ -335,8 +337,7 @@ size_t kiwi_batch_copy_count(const kiwi_batch *b) {
 
 /* The copy index and the state buffer's capacity, checked. */
 static int kiwi__batch_copy(const kiwi_batch *b, size_t copy, const void *x,
-                            size_t capacity, const char *who,
-                            kiwi_error *err) {
+                            size_t capacity, const char *who, kiwi_error *err) {
   if (b == NULL) {
     return kiwi__fail(err, KIWI_EARG, "%s: batch is NULL", who);
   }
@@ -352,8 +353,8 @@ int kiwi_batch_get_state(const kiwi_batch *b, size_t copy, double *x,
   if (b != NULL && copy < b->copies && KIWI__IS_SIZE_QUERY(x, capacity)) {
     return kiwi__size_answer(b->plan.n, 0, "kiwi_batch_get_state", err);
   }
-  int status = kiwi__batch_copy(b, copy, x, capacity, "kiwi_batch_get_state",
-                                err);
+  int status =
+      kiwi__batch_copy(b, copy, x, capacity, "kiwi_batch_get_state", err);
   for (size_t i = 0; status == KIWI_OK && i < b->plan.n; ++i) {
     x[i] = b->x[i * b->copies + copy];
   }
@@ -362,8 +363,7 @@ int kiwi_batch_get_state(const kiwi_batch *b, size_t copy, double *x,
 
 int kiwi_batch_set_state(kiwi_batch *b, size_t copy, const double *x,
                          size_t count, kiwi_error *err) {
-  int status = kiwi__batch_copy(b, copy, x, count, "kiwi_batch_set_state",
-                                err);
+  int status = kiwi__batch_copy(b, copy, x, count, "kiwi_batch_set_state", err);
   for (size_t i = 0; status == KIWI_OK && i < b->plan.n; ++i) {
     if (!isfinite(x[i])) {
       return kiwi__fail(err, KIWI_EARG,

@@ -17,10 +17,10 @@
 
 struct kiwi_lti {
   size_t n, m, p;
-  double ts;            /* s; 0 = continuous */
-  double *matrix[4];    /* A, B, C, D, row-major, inside `storage` */
+  double ts;         /* s; 0 = continuous */
+  double *matrix[4]; /* A, B, C, D, row-major, inside `storage` */
   double *storage;
-  char *labels;         /* (n + m + p) names, then as many units */
+  char *labels; /* (n + m + p) names, then as many units */
 };
 
 static size_t kiwi__rows(size_t n, size_t p, int which) {
@@ -32,8 +32,9 @@ static size_t kiwi__cols(size_t n, size_t m, int which) {
 }
 
 static size_t kiwi__signal_offset(const kiwi_lti *sys, kiwi_lti_signal kind) {
-  return kind == KIWI_LTI_STATE ? 0 : (kind == KIWI_LTI_INPUT ? sys->n
-                                                               : sys->n + sys->m);
+  return kind == KIWI_LTI_STATE
+             ? 0
+             : (kind == KIWI_LTI_INPUT ? sys->n : sys->n + sys->m);
 }
 
 static size_t kiwi__signal_count(const kiwi_lti *sys, kiwi_lti_signal kind) {
@@ -96,8 +97,8 @@ static int kiwi__lti_alloc(kiwi_lti **out, size_t n, size_t m, size_t p,
   if (sys == NULL || sys->storage == NULL || sys->labels == NULL) {
     kiwi_lti_free(sys);
     return kiwi__fail(err, KIWI_ENOMEM,
-                      "%s: cannot allocate a %zu x %zu x %zu system", who, n,
-                      m, p);
+                      "%s: cannot allocate a %zu x %zu x %zu system", who, n, m,
+                      p);
   }
   sys->n = n;
   sys->m = m;
@@ -123,8 +124,8 @@ int kiwi_lti_create(kiwi_lti **out, size_t n, size_t m, size_t p, double ts,
   for (int k = 0; k < 3; ++k) {
     size_t least = k == 0 ? 0 : 1; /* n = 0: a static gain y = D u */
     if (dims[k] < least || dims[k] > KIWI_LTI_MAX_DIM) {
-      return kiwi__fail(err, KIWI_EARG, "%s: %s = %zu: must be %zu to %u",
-                        who, dim_names[k], dims[k], least, KIWI_LTI_MAX_DIM);
+      return kiwi__fail(err, KIWI_EARG, "%s: %s = %zu: must be %zu to %u", who,
+                        dim_names[k], dims[k], least, KIWI_LTI_MAX_DIM);
     }
   }
   if (!isfinite(ts) || ts < 0.0 || (ts > 0.0 && ts < KIWI_LTI_MIN_TS)) {
@@ -205,13 +206,15 @@ static int kiwi__valid_matrix(kiwi_lti_matrix which) {
 }
 
 size_t kiwi_lti_rows(const kiwi_lti *sys, kiwi_lti_matrix which) {
-  return sys && kiwi__valid_matrix(which) ? kiwi__rows(sys->n, sys->p, (int)which)
-                                          : 0;
+  return sys && kiwi__valid_matrix(which)
+             ? kiwi__rows(sys->n, sys->p, (int)which)
+             : 0;
 }
 
 size_t kiwi_lti_cols(const kiwi_lti *sys, kiwi_lti_matrix which) {
-  return sys && kiwi__valid_matrix(which) ? kiwi__cols(sys->n, sys->m, (int)which)
-                                          : 0;
+  return sys && kiwi__valid_matrix(which)
+             ? kiwi__cols(sys->n, sys->m, (int)which)
+             : 0;
 }
 
 const double *kiwi_lti_data(const kiwi_lti *sys, kiwi_lti_matrix which) {
@@ -257,8 +260,8 @@ const char *kiwi_lti_unit(const kiwi_lti *sys, kiwi_lti_signal kind,
                                               : NULL;
 }
 
-int kiwi_lti_index(const kiwi_lti *sys, kiwi_lti_signal kind,
-                   const char *name, size_t *index, kiwi_error *err) {
+int kiwi_lti_index(const kiwi_lti *sys, kiwi_lti_signal kind, const char *name,
+                   size_t *index, kiwi_error *err) {
   const char *who = "kiwi_lti_index";
   static const char *const kinds[3] = {"state", "input", "output"};
   if (sys == NULL || name == NULL || index == NULL) {
@@ -266,8 +269,8 @@ int kiwi_lti_index(const kiwi_lti *sys, kiwi_lti_signal kind,
                       sys == NULL ? "sys" : (name == NULL ? "name" : "index"));
   }
   if ((unsigned)kind > (unsigned)KIWI_LTI_OUTPUT) {
-    return kiwi__fail(err, KIWI_EARG, "%s: kind = %d is not a signal kind",
-                      who, (int)kind);
+    return kiwi__fail(err, KIWI_EARG, "%s: kind = %d is not a signal kind", who,
+                      (int)kind);
   }
   size_t count = kiwi__signal_count(sys, kind);
   for (size_t k = 0; k < count; ++k) {
@@ -277,10 +280,9 @@ int kiwi_lti_index(const kiwi_lti *sys, kiwi_lti_signal kind,
     }
   }
   char quoted[96];
-  return kiwi__fail(err, KIWI_EARG, "%s: no %s is named \"%s\" (of %zu)", who,
-                    kinds[kind], kiwi__quote(quoted, sizeof quoted, name,
-                                             strlen(name)),
-                    count);
+  return kiwi__fail(
+      err, KIWI_EARG, "%s: no %s is named \"%s\" (of %zu)", who, kinds[kind],
+      kiwi__quote(quoted, sizeof quoted, name, strlen(name)), count);
 }
 
 /* 1 if every byte of text is allowed: printable ASCII, none of `banned`. */

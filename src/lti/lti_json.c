@@ -64,8 +64,8 @@ static int kiwi__read_matrix(const kiwi__json *value, const char *name,
     if (rows > KIWI_LTI_MAX_DIM || cols > KIWI_LTI_MAX_DIM) {
       return kiwi__fail(err, KIWI_EPARSE,
                         "%s:%zu: \"%s\": %zu x %zu is larger than %u x %u",
-                        source, value->line, name, rows, cols,
-                        KIWI_LTI_MAX_DIM, KIWI_LTI_MAX_DIM);
+                        source, value->line, name, rows, cols, KIWI_LTI_MAX_DIM,
+                        KIWI_LTI_MAX_DIM);
     }
   }
   out->data = malloc((rows * cols > 0 ? rows * cols : 1) * sizeof(double));
@@ -108,9 +108,8 @@ static int kiwi__check_shape(const kiwi__matrix *m, const char *name,
 
 /* Optional names or units of one signal kind. */
 static int kiwi__read_names(kiwi_lti *sys, const kiwi__json *root,
-                            const char *key, kiwi_lti_signal kind,
-                            size_t count, int units, const char *source,
-                            kiwi_error *err) {
+                            const char *key, kiwi_lti_signal kind, size_t count,
+                            int units, const char *source, kiwi_error *err) {
   const kiwi__json *list = kiwi__json_member(root, key);
   if (list == NULL) {
     return KIWI_OK;
@@ -118,8 +117,8 @@ static int kiwi__read_names(kiwi_lti *sys, const kiwi__json *root,
   if (list->type != KIWI__JSON_ARRAY || list->count != count ||
       (count > 0 && list->items == NULL)) {
     return kiwi__fail(err, KIWI_EPARSE,
-                      "%s:%zu: \"%s\": expected an array of %zu strings", source,
-                      list->line, key, count);
+                      "%s:%zu: \"%s\": expected an array of %zu strings",
+                      source, list->line, key, count);
   }
   for (size_t k = 0; k < count; ++k) {
     const kiwi__json *item = &list->items[k];
@@ -135,10 +134,11 @@ static int kiwi__read_names(kiwi_lti *sys, const kiwi__json *root,
     text[item->length] = '\0';
     /* the handle's own strings are replaced: copy the one that stays */
     char kept[KIWI_LTI_MAX_NAME + 1];
-    strcpy(kept, units ? kiwi_lti_name(sys, kind, k) : kiwi_lti_unit(sys, kind, k));
+    strcpy(kept,
+           units ? kiwi_lti_name(sys, kind, k) : kiwi_lti_unit(sys, kind, k));
     kiwi_error inner = KIWI_ERROR_INIT;
-    if (kiwi_lti_set_name(sys, kind, k, units ? kept : text, units ? text : kept,
-                          &inner) != KIWI_OK) {
+    if (kiwi_lti_set_name(sys, kind, k, units ? kept : text,
+                          units ? text : kept, &inner) != KIWI_OK) {
       return kiwi__fail(err, KIWI_EPARSE, "%s:%zu: \"%s\"[%zu]: %s", source,
                         item->line, key, k + 1, inner.message);
     }
@@ -157,8 +157,8 @@ static int kiwi__lti_from_tree(kiwi_lti **out, const kiwi__json *root,
   for (size_t k = 0; k < root->count; ++k) {
     for (size_t l = 0; l < k; ++l) {
       if (root->keys[k].length == root->keys[l].length &&
-          memcmp(root->keys[k].text, root->keys[l].text, root->keys[k].length) ==
-              0) {
+          memcmp(root->keys[k].text, root->keys[l].text,
+                 root->keys[k].length) == 0) {
         char quoted[40];
         return kiwi__fail(err, KIWI_EPARSE,
                           "%s:%zu: member \"%s\" given twice (first on line "
@@ -215,8 +215,8 @@ static int kiwi__lti_from_tree(kiwi_lti **out, const kiwi__json *root,
     }
   }
   if (status == KIWI_OK && !stateless) {
-    status = kiwi__check_shape(&m[0], "A", n, n, "A must be square",
-                               values[0], source, err);
+    status = kiwi__check_shape(&m[0], "A", n, n, "A must be square", values[0],
+                               source, err);
   }
   if (status == KIWI_OK && !stateless) {
     status = kiwi__check_shape(&m[1], "B", n, nu, "one row per state",
@@ -227,9 +227,9 @@ static int kiwi__lti_from_tree(kiwi_lti **out, const kiwi__json *root,
                                values[2], source, err);
   }
   if (status == KIWI_OK && values[3] != NULL) {
-    status = kiwi__check_shape(&m[3], "D", ny, nu,
-                               "outputs of C by inputs of B", values[3],
-                               source, err);
+    status =
+        kiwi__check_shape(&m[3], "D", ny, nu, "outputs of C by inputs of B",
+                          values[3], source, err);
   }
   double ts = 0.0;
   const kiwi__json *ts_value = kiwi__json_member(root, "ts");
@@ -258,13 +258,12 @@ static int kiwi__lti_from_tree(kiwi_lti **out, const kiwi__json *root,
                                            "output_units"};
   const size_t counts[3] = {n, nu, ny};
   for (int kind = 0; kind < 3 && status == KIWI_OK; ++kind) {
-    status = kiwi__read_names(sys, root, name_keys[kind],
-                              (kiwi_lti_signal)kind, counts[kind], 0, source,
-                              err);
+    status = kiwi__read_names(sys, root, name_keys[kind], (kiwi_lti_signal)kind,
+                              counts[kind], 0, source, err);
     if (status == KIWI_OK) {
-      status = kiwi__read_names(sys, root, unit_keys[kind],
-                                (kiwi_lti_signal)kind, counts[kind], 1, source,
-                                err);
+      status =
+          kiwi__read_names(sys, root, unit_keys[kind], (kiwi_lti_signal)kind,
+                           counts[kind], 1, source, err);
     }
   }
   for (int k = 0; k < 4; ++k) {
@@ -288,8 +287,8 @@ int kiwi_lti_read_json(kiwi_lti **out, const char *text, size_t length,
   source = kiwi__display_name(name, sizeof name,
                               source != NULL ? source : "<memory>");
   kiwi__json *root = NULL;
-  int status = kiwi__json_parse(text, length, source, KIWI_LTI_MAX_DIM, &root,
-                                err);
+  int status =
+      kiwi__json_parse(text, length, source, KIWI_LTI_MAX_DIM, &root, err);
   if (status == KIWI_OK) {
     status = kiwi__lti_from_tree(out, root, source, err);
   }

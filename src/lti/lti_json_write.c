@@ -41,8 +41,7 @@ static void kiwi__put(kiwi__text *t, const char *format, ...) {
 
 static void kiwi__put_string(kiwi__text *t, const char *text) {
   kiwi__put(t, "\"");
-  for (const unsigned char *c = (const unsigned char *)text; *c != '\0';
-       ++c) {
+  for (const unsigned char *c = (const unsigned char *)text; *c != '\0'; ++c) {
     if (*c == '"' || *c == '\\') {
       kiwi__put(t, "\\%c", *c);
     } else if (*c < 0x20) {

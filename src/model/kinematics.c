@@ -1,5 +1,5 @@
 /*
- * Kinematics of the Kiwi drive (MODEL.md section 2). Rolling without slip
+ * Kinematics of the Kiwi drive (docs/model.md section 2). Rolling without slip
  * along the rolling direction t_i = (-sin theta_i, cos theta_i), free
  * rollers along the shaft, and a positive wheel speed moving the wheel
  * centre along -t_i give
@@ -68,8 +68,8 @@ int kiwi_kinematics_body(const kiwi_params *params, double T4[9],
   return KIWI_OK;
 }
 
-int kiwi_kinematics_global(const kiwi_params *params, double phi_z,
-                           double T[9], kiwi_error *err) {
+int kiwi_kinematics_global(const kiwi_params *params, double phi_z, double T[9],
+                           kiwi_error *err) {
   const char *who = "kiwi_kinematics_global";
   if (kiwi__need(T, who, "T", err)) {
     return KIWI_EARG;
@@ -99,8 +99,9 @@ static void kiwi__apply(const double M[9], const double x[3], double y[3]) {
   }
 }
 
-int kiwi_kinematics_wheels_to_body(const kiwi_params *params, const double wheels[3],
-                        double body[3], kiwi_error *err) {
+int kiwi_kinematics_wheels_to_body(const kiwi_params *params,
+                                   const double wheels[3], double body[3],
+                                   kiwi_error *err) {
   const char *who = "kiwi_kinematics_wheels_to_body";
   if (kiwi__need(wheels, who, "wheels", err) ||
       kiwi__need(body, who, "body", err)) {
@@ -114,8 +115,9 @@ int kiwi_kinematics_wheels_to_body(const kiwi_params *params, const double wheel
   return status;
 }
 
-int kiwi_kinematics_body_to_wheels(const kiwi_params *params, const double body[3],
-                        double wheels[3], kiwi_error *err) {
+int kiwi_kinematics_body_to_wheels(const kiwi_params *params,
+                                   const double body[3], double wheels[3],
+                                   kiwi_error *err) {
   const char *who = "kiwi_kinematics_body_to_wheels";
   if (kiwi__need(body, who, "body", err) ||
       kiwi__need(wheels, who, "wheels", err)) {
@@ -147,12 +149,14 @@ static int kiwi__rotate(double angle, const double v[3], double out[3],
   return KIWI_OK;
 }
 
-int kiwi_kinematics_body_to_global(double phi_z, const double body[3], double global[3],
-                        kiwi_error *err) {
-  return kiwi__rotate(phi_z, body, global, "kiwi_kinematics_body_to_global", err);
+int kiwi_kinematics_body_to_global(double phi_z, const double body[3],
+                                   double global[3], kiwi_error *err) {
+  return kiwi__rotate(phi_z, body, global, "kiwi_kinematics_body_to_global",
+                      err);
 }
 
-int kiwi_kinematics_global_to_body(double phi_z, const double global[3], double body[3],
-                        kiwi_error *err) {
-  return kiwi__rotate(-phi_z, global, body, "kiwi_kinematics_global_to_body", err);
+int kiwi_kinematics_global_to_body(double phi_z, const double global[3],
+                                   double body[3], kiwi_error *err) {
+  return kiwi__rotate(-phi_z, global, body, "kiwi_kinematics_global_to_body",
+                      err);
 }

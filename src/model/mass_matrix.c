@@ -1,5 +1,5 @@
 /*
- * The Lagrangian mass matrix (MODEL.md section 3, paper eqs. 21-24). Only
+ * The Lagrangian mass matrix (docs/model.md section 3, paper eqs. 21-24). Only
  * the body's kinetic energy enters; on a flat floor it is
  *     T = 1/2 m_r (x'^2 + y'^2) + 1/4 m_r R_r^2 phi_z'^2,
  * which a rotation about z does not change, so with b = T4 w

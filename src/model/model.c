@@ -1,5 +1,5 @@
 /*
- * The 9-state model (MODEL.md sections 4-5, paper eqs. 28-37). Per wheel,
+ * The 9-state model (docs/model.md sections 4-5, paper eqs. 28-37). Per wheel,
  * with n = n_1 n_2 (wheel speed / motor speed):
  *     L_i i_i' = u_i - R_i i_i - (ke_i / n) phi_i'
  *     (Theta I + n M) phi'' = Kt i - B phi'
@@ -18,7 +18,11 @@
 #include "model/model_internal.h"
 #include "params/params_internal.h"
 
-enum { NX = KIWI_MODEL_STATES, NU = KIWI_MODEL_INPUTS, NY = KIWI_MODEL_OUTPUTS };
+enum {
+  NX = KIWI_MODEL_STATES,
+  NU = KIWI_MODEL_INPUTS,
+  NY = KIWI_MODEL_OUTPUTS
+};
 
 /* The smallest reciprocal condition number of Mt accepted: eps / rcond
  * bounds the relative error of A5 and A6, so 1e-10 keeps 6 digits. */
@@ -75,8 +79,8 @@ static int kiwi__solve_inertia(const kiwi_params *params, double *X,
   if (status != KIWI_OK) {
     return status;
   }
-  lapack_int info = LAPACKE_dpotrs(LAPACK_ROW_MAJOR, 'U', 3, columns, Mt, 3,
-                                   X, columns);
+  lapack_int info =
+      LAPACKE_dpotrs(LAPACK_ROW_MAJOR, 'U', 3, columns, Mt, 3, X, columns);
   if (info != 0) {
     return kiwi__fail(err, KIWI_ENUMERIC,
                       "kiwi_model_create: LAPACK dpotrs info = %d", (int)info);
@@ -125,8 +129,8 @@ static int kiwi__name_signals(kiwi_lti *sys, kiwi_error *err) {
     } else {
       int i = row - NX;
       (void)snprintf(name, sizeof name, "u_%d", i + 1);
-      status = kiwi_lti_set_name(sys, KIWI_LTI_INPUT, (size_t)i, name, "V",
-                                 err);
+      status =
+          kiwi_lti_set_name(sys, KIWI_LTI_INPUT, (size_t)i, name, "V", err);
       if (status == KIWI_OK) {
         status = kiwi_lti_set_name(sys, KIWI_LTI_OUTPUT, (size_t)(NX + i),
                                    body[i], body_units[i], err);

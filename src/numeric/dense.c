@@ -40,9 +40,8 @@ int kiwi__eigenvalues(double *a, size_t order, size_t ld, double *pairs,
     return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
   }
   double *wi = wr + order;
-  lapack_int info = LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N',
-                                  (lapack_int)order, a, (lapack_int)ld, wr, wi,
-                                  NULL, 1, NULL, 1);
+  lapack_int info = LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', (lapack_int)order,
+                                  a, (lapack_int)ld, wr, wi, NULL, 1, NULL, 1);
   if (info == 0) {
     for (size_t k = 0; k < order; ++k) {
       pairs[2 * k] = wr[k];

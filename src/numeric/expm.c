@@ -29,7 +29,9 @@ typedef struct kiwi__expm_work {
   double *block;
 } kiwi__expm_work;
 
-static size_t kiwi__tri_size(size_t n, size_t r) { return n * n + n * r + r * r; }
+static size_t kiwi__tri_size(size_t n, size_t r) {
+  return n * n + n * r + r * r;
+}
 
 static void kiwi__tri_bind(kiwi__tri *t, double *at, size_t n, size_t r) {
   t->a = at;
@@ -139,26 +141,35 @@ static const double kiwi__b3[] = {120.0, 60.0, 12.0, 1.0};
 static const double kiwi__b5[] = {30240.0, 15120.0, 3360.0, 420.0, 30.0, 1.0};
 static const double kiwi__b7[] = {17297280.0, 8648640.0, 1995840.0, 277200.0,
                                   25200.0,    1512.0,    56.0,      1.0};
-static const double kiwi__b9[] = {17643225600.0, 8821612800.0, 2075673600.0,
-                                  302702400.0,   30270240.0,   2162160.0,
-                                  110880.0,      3960.0,       90.0,
-                                  1.0};
-static const double kiwi__b13[] = {
-    64764752532480000.0, 32382376266240000.0, 7771770303897600.0,
-    1187353796428800.0,  129060195264000.0,   10559470521600.0,
-    670442572800.0,      33522128640.0,       1323241920.0,
-    40840800.0,          960960.0,            16380.0,
-    182.0,               1.0};
+static const double kiwi__b9[] = {
+    17643225600.0, 8821612800.0, 2075673600.0, 302702400.0, 30270240.0,
+    2162160.0,     110880.0,     3960.0,       90.0,        1.0};
+static const double kiwi__b13[] = {64764752532480000.0,
+                                   32382376266240000.0,
+                                   7771770303897600.0,
+                                   1187353796428800.0,
+                                   129060195264000.0,
+                                   10559470521600.0,
+                                   670442572800.0,
+                                   33522128640.0,
+                                   1323241920.0,
+                                   40840800.0,
+                                   960960.0,
+                                   16380.0,
+                                   182.0,
+                                   1.0};
 /* theta_m: the largest 1-norm for which degree m is accurate to eps */
-static const double kiwi__theta[5] = {1.495585217958292e-2, 2.539398330063230e-1,
-                                      9.504178996162932e-1, 2.097847961257068e0,
-                                      5.371920351148152e0};
+static const double kiwi__theta[5] = {
+    1.495585217958292e-2, 2.539398330063230e-1, 9.504178996162932e-1,
+    2.097847961257068e0, 5.371920351148152e0};
 
 /* U and V of the Pade approximant of degree m <= 9 (powers up to m - 1) */
 static void kiwi__pade_low(kiwi__expm_work *w, int m) {
   size_t n = w->n, r = w->r;
-  const double *b = m == 3 ? kiwi__b3 : m == 5 ? kiwi__b5 : m == 7 ? kiwi__b7
-                                                                    : kiwi__b9;
+  const double *b = m == 3   ? kiwi__b3
+                    : m == 5 ? kiwi__b5
+                    : m == 7 ? kiwi__b7
+                             : kiwi__b9;
   const kiwi__tri *powers[4] = {&w->m2, &w->m4, &w->m6, &w->tmp2};
   int terms = (m - 1) / 2; /* even powers M^2 .. M^(m-1) */
   double odd[4], even[4];
@@ -203,7 +214,8 @@ static void kiwi__pade13(kiwi__expm_work *w) {
 static int kiwi__pade_solve(kiwi__expm_work *w, const char *who,
                             kiwi_error *err) {
   size_t n = w->n, r = w->r, full = n + r;
-  double *p = malloc(2 * full * full * sizeof(double) + full * sizeof(lapack_int));
+  double *p =
+      malloc(2 * full * full * sizeof(double) + full * sizeof(lapack_int));
   if (p == NULL) {
     return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
   }
@@ -224,9 +236,9 @@ static int kiwi__pade_solve(kiwi__expm_work *w, const char *who,
     }
   }
   /* the _work form skips LAPACKE's NaN scan: M t was checked finite */
-  lapack_int info = LAPACKE_dgesv_work(LAPACK_COL_MAJOR, (lapack_int)full,
-                                       (lapack_int)full, p, (lapack_int)full,
-                                       piv, q, (lapack_int)full);
+  lapack_int info =
+      LAPACKE_dgesv_work(LAPACK_COL_MAJOR, (lapack_int)full, (lapack_int)full,
+                         p, (lapack_int)full, piv, q, (lapack_int)full);
   if (info == 0) {
     memcpy(w->m.a, q, n * full * sizeof(double)); /* the top block row */
     for (size_t i = 0; i < r; ++i) {
@@ -299,8 +311,8 @@ int kiwi__expm_block(const double *A, const double *E, const double *N,
         double scale = ldexp(1.0, -squarings);
         double s2 = scale * scale;
         for (size_t k = 0; k < size; ++k) {
-          w.block[k] *= scale;          /* M */
-          w.block[size + k] *= s2;      /* M^2 */
+          w.block[k] *= scale;     /* M */
+          w.block[size + k] *= s2; /* M^2 */
         }
       }
     }
@@ -339,7 +351,8 @@ int kiwi__expm_block(const double *A, const double *E, const double *N,
   for (size_t j = 0; status == KIWI_OK && j < n + r; ++j) {
     int zero = 1;
     for (size_t i = 0; zero && i < n; ++i) {
-      zero = (j < n ? A[i * n + j] : (E != NULL ? E[i * r + j - n] : 0.0)) == 0.0;
+      zero =
+          (j < n ? A[i * n + j] : (E != NULL ? E[i * r + j - n] : 0.0)) == 0.0;
     }
     for (size_t i = 0; zero && j >= n && i < r; ++i) {
       zero = (N != NULL ? N[i * r + j - n] : 0.0) == 0.0;

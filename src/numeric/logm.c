@@ -42,8 +42,9 @@ static int kiwi__inverse(const double *X, size_t n, double *Y, double *work,
 int kiwi__logm(const double *M, size_t n, double *L, const char *who,
                kiwi_error *err) {
   size_t nn = n * n;
-  double *block = malloc((7 * nn + 4 * n + 2 * KIWI__LOG_NODES * KIWI__LOG_NODES) *
-                         sizeof(double));
+  double *block =
+      malloc((7 * nn + 4 * n + 2 * KIWI__LOG_NODES * KIWI__LOG_NODES) *
+             sizeof(double));
   lapack_int *piv = malloc(n * sizeof(lapack_int));
   if (block == NULL || piv == NULL) {
     free(block);
@@ -55,12 +56,13 @@ int kiwi__logm(const double *M, size_t n, double *L, const char *who,
   int status = KIWI_OK;
   /* no real logarithm with an eigenvalue on (-inf, 0] */
   memcpy(X, M, nn * sizeof(double));
-  if (LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'N', (lapack_int)n, X,
-                    (lapack_int)n, wr, wi, NULL, 1, NULL, 1) != 0) {
+  if (LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'N', (lapack_int)n, X, (lapack_int)n,
+                    wr, wi, NULL, 1, NULL, 1) != 0) {
     status = kiwi__fail(err, KIWI_ENUMERIC, "%s: LAPACK dgeev failed", who);
   }
   for (size_t k = 0; status == KIWI_OK && k < n; ++k) {
-    if (wr[k] <= 0.0 && fabs(wi[k]) <= 64.0 * DBL_EPSILON * fmax(1.0, fabs(wr[k]))) {
+    if (wr[k] <= 0.0 &&
+        fabs(wi[k]) <= 64.0 * DBL_EPSILON * fmax(1.0, fabs(wr[k]))) {
       status = kiwi__fail(err, KIWI_ESINGULAR,
                           "%s: the matrix has the eigenvalue %g on the "
                           "non-positive real axis: it has no real logarithm",

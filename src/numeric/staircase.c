@@ -28,10 +28,9 @@ static int kiwi__block_svd(const double *block, size_t rows, size_t cols,
   for (size_t j = 0; j < cols; ++j) {
     memcpy(copy + j * rows, block + j * ld, rows * sizeof(double));
   }
-  lapack_int info = LAPACKE_dgesvd(LAPACK_COL_MAJOR, 'S', 'N',
-                                   (lapack_int)rows, (lapack_int)cols, copy,
-                                   (lapack_int)rows, s, u, (lapack_int)rows,
-                                   NULL, 1, superb);
+  lapack_int info = LAPACKE_dgesvd(LAPACK_COL_MAJOR, 'S', 'N', (lapack_int)rows,
+                                   (lapack_int)cols, copy, (lapack_int)rows, s,
+                                   u, (lapack_int)rows, NULL, 1, superb);
   if (info != 0) {
     return kiwi__fail(err, KIWI_ENUMERIC,
                       "%s: the SVD of a staircase block (LAPACK dgesvd) did "
@@ -50,8 +49,8 @@ int kiwi__staircase(size_t n, size_t m, size_t p, double *a, size_t lda,
     return KIWI_OK;
   }
   size_t widest = m > n ? m : n;
-  double *work = malloc((n * widest + n * widest + 2 * widest + n) *
-                        sizeof(double));
+  double *work =
+      malloc((n * widest + n * widest + 2 * widest + n) * sizeof(double));
   if (work == NULL) {
     return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
   }
@@ -63,8 +62,8 @@ int kiwi__staircase(size_t n, size_t m, size_t p, double *a, size_t lda,
     size_t rows = n - k;
     double *block = k == 0 ? b : a + first_col * lda + k;
     size_t ld = k == 0 ? ldb : lda;
-    status = kiwi__block_svd(block, rows, cols, ld, copy, s, u, superb, who,
-                             err);
+    status =
+        kiwi__block_svd(block, rows, cols, ld, copy, s, u, superb, who, err);
     if (status != KIWI_OK) {
       break;
     }
@@ -84,21 +83,21 @@ int kiwi__staircase(size_t n, size_t m, size_t p, double *a, size_t lda,
                               a + first_col * lda + k, (lapack_int)lda);
       }
       if (info == 0 && k == 0) {
-        info = LAPACKE_dormqr(LAPACK_COL_MAJOR, 'L', 'T', fr, (lapack_int)m,
-                              fk, u, fr, tau, b, (lapack_int)ldb);
+        info = LAPACKE_dormqr(LAPACK_COL_MAJOR, 'L', 'T', fr, (lapack_int)m, fk,
+                              u, fr, tau, b, (lapack_int)ldb);
       }
       if (info == 0) {
-        info = LAPACKE_dormqr(LAPACK_COL_MAJOR, 'R', 'N', (lapack_int)n, fr,
-                              fk, u, fr, tau, a + k * lda, (lapack_int)lda);
+        info = LAPACKE_dormqr(LAPACK_COL_MAJOR, 'R', 'N', (lapack_int)n, fr, fk,
+                              u, fr, tau, a + k * lda, (lapack_int)lda);
       }
       if (info == 0 && p > 0) {
-        info = LAPACKE_dormqr(LAPACK_COL_MAJOR, 'R', 'N', (lapack_int)p, fr,
-                              fk, u, fr, tau, c + k * ldc, (lapack_int)ldc);
+        info = LAPACKE_dormqr(LAPACK_COL_MAJOR, 'R', 'N', (lapack_int)p, fr, fk,
+                              u, fr, tau, c + k * ldc, (lapack_int)ldc);
       }
       if (info != 0) {
-        status = kiwi__fail(err, KIWI_ENUMERIC,
-                            "%s: LAPACK dgeqrf/dormqr info = %d", who,
-                            (int)info);
+        status =
+            kiwi__fail(err, KIWI_ENUMERIC, "%s: LAPACK dgeqrf/dormqr info = %d",
+                       who, (int)info);
         break;
       }
     }
@@ -152,8 +151,8 @@ int kiwi__minimal_realisation(size_t n, size_t m, size_t p, double *a,
   kiwi__transpose(a, n, nc, nc, at, nc);
   kiwi__transpose(c, p, p, nc, ct, nc);
   kiwi__transpose(b, n, nc, m, bt, m);
-  status = kiwi__staircase(nc, p, m, at, nc, ct, nc, bt, m, &obsv, &no, who,
-                           err);
+  status =
+      kiwi__staircase(nc, p, m, at, nc, ct, nc, bt, m, &obsv, &no, who, err);
   if (status == KIWI_OK) { /* back from the dual, its leading part */
     kiwi__transpose(at, nc, no, no, a, n);
     kiwi__transpose(bt, m, m, no, b, n);
@@ -197,10 +196,9 @@ int kiwi__eigen_multiplicity(double *a, size_t n, double shift,
   size_t size = n, found = 0;
   while (size > 0) {
     memcpy(copy, a, size * size * sizeof(double));
-    lapack_int info = LAPACKE_dgesvd(LAPACK_COL_MAJOR, 'N', 'A',
-                                     (lapack_int)size, (lapack_int)size, copy,
-                                     (lapack_int)size, s, NULL, 1, vt,
-                                     (lapack_int)size, superb);
+    lapack_int info = LAPACKE_dgesvd(
+        LAPACK_COL_MAJOR, 'N', 'A', (lapack_int)size, (lapack_int)size, copy,
+        (lapack_int)size, s, NULL, 1, vt, (lapack_int)size, superb);
     if (info != 0) {
       status = kiwi__fail(err, KIWI_ENUMERIC,
                           "%s: the SVD (LAPACK dgesvd) did not converge "

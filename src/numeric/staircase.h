@@ -75,8 +75,7 @@ double kiwi__frobenius(const double *a, size_t rows, size_t cols, size_t ld);
  * computed eigenvalues of a Jordan block split by eps^(1/k).
  */
 int kiwi__eigen_multiplicity(double *a, size_t n, double shift,
-                             double threshold,
-                             size_t *multiplicity, const char *who,
-                             kiwi_error *err);
+                             double threshold, size_t *multiplicity,
+                             const char *who, kiwi_error *err);
 
 #endif /* KIWI_SRC_STAIRCASE_H */

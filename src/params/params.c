@@ -67,8 +67,8 @@ int kiwi_params_get(const kiwi_params *params, const char *name, double *value,
 }
 
 /* Shared by both setters: unit 0 is SI. */
-static int kiwi__params_set(kiwi_params *params, const char *name,
-                            double value, const char *unit, const char *who,
+static int kiwi__params_set(kiwi_params *params, const char *name, double value,
+                            const char *unit, const char *who,
                             kiwi_error *err) {
   int index = kiwi__params_lookup(params, name, who, err);
   if (index < 0) {
@@ -102,8 +102,7 @@ int kiwi_params_set(kiwi_params *params, const char *name, double value,
 }
 
 int kiwi_params_set_with_unit(kiwi_params *params, const char *name,
-                              double value, const char *unit,
-                              kiwi_error *err) {
+                              double value, const char *unit, kiwi_error *err) {
   if (unit == NULL) {
     return kiwi__fail(err, KIWI_EARG,
                       "kiwi_params_set_with_unit: unit is NULL");

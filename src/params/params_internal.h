@@ -10,28 +10,28 @@
 
 /* Index of every parameter in kiwi_params.value and in the table. */
 enum kiwi__param_index {
-  KIWI__P_L = 0,   /* l, m */
-  KIWI__P_BETA,    /* beta, rad */
-  KIWI__P_RADIUS,  /* r, m */
-  KIWI__P_MASS,    /* m_r, kg */
-  KIWI__P_BODY_R,  /* R_r, m */
-  KIWI__P_HEIGHT,  /* h_r, m */
-  KIWI__P_M_WHEEL, /* m_wheel, kg */
-  KIWI__P_G,       /* g, m/s^2 */
-  KIWI__P_IND1,    /* L_1..L_3, H */
-  KIWI__P_RES1 = KIWI__P_IND1 + 3, /* R_1..R_3, ohm */
-  KIWI__P_KT1 = KIWI__P_RES1 + 3,  /* kt_1..kt_3, N*m/A */
-  KIWI__P_KE1 = KIWI__P_KT1 + 3,   /* ke_1..ke_3, V*s/rad */
-  KIWI__P_N1 = KIWI__P_KE1 + 3,    /* n_1 */
-  KIWI__P_N2,                      /* n_2 */
-  KIWI__P_THETA1,                  /* Theta_1..Theta_3, kg*m^2 */
+  KIWI__P_L = 0,                      /* l, m */
+  KIWI__P_BETA,                       /* beta, rad */
+  KIWI__P_RADIUS,                     /* r, m */
+  KIWI__P_MASS,                       /* m_r, kg */
+  KIWI__P_BODY_R,                     /* R_r, m */
+  KIWI__P_HEIGHT,                     /* h_r, m */
+  KIWI__P_M_WHEEL,                    /* m_wheel, kg */
+  KIWI__P_G,                          /* g, m/s^2 */
+  KIWI__P_IND1,                       /* L_1..L_3, H */
+  KIWI__P_RES1 = KIWI__P_IND1 + 3,    /* R_1..R_3, ohm */
+  KIWI__P_KT1 = KIWI__P_RES1 + 3,     /* kt_1..kt_3, N*m/A */
+  KIWI__P_KE1 = KIWI__P_KT1 + 3,      /* ke_1..ke_3, V*s/rad */
+  KIWI__P_N1 = KIWI__P_KE1 + 3,       /* n_1 */
+  KIWI__P_N2,                         /* n_2 */
+  KIWI__P_THETA1,                     /* Theta_1..Theta_3, kg*m^2 */
   KIWI__P_DAMP1 = KIWI__P_THETA1 + 3, /* B_1..B_3, N*m*s/rad */
   /* optional, used only by the extended simulator (kiwi/extended.h) */
   KIWI__P_V_SUPPLY = KIWI__P_DAMP1 + 3, /* V_supply, V (0: no limit) */
-  KIWI__P_TC1,                      /* Tc_1..Tc_3, N*m */
-  KIWI__P_TS1 = KIWI__P_TC1 + 3,    /* Ts_1..Ts_3, N*m (0: no Stribeck) */
+  KIWI__P_TC1,                          /* Tc_1..Tc_3, N*m */
+  KIWI__P_TS1 = KIWI__P_TC1 + 3,        /* Ts_1..Ts_3, N*m (0: no Stribeck) */
   KIWI__P_W_STRIBECK = KIWI__P_TS1 + 3, /* w_stribeck, rad/s */
-  KIWI__P_W_COULOMB,                /* w_coulomb, rad/s */
+  KIWI__P_W_COULOMB,                    /* w_coulomb, rad/s */
   KIWI__P_COUNT
 };
 
@@ -57,9 +57,9 @@ typedef struct kiwi__param_def {
   const char *description;
   int required;
   kiwi__bound bound;
-  double ethon;           /* built-in value (Table A1), SI */
-  double fallback;        /* value of an optional parameter left out, SI */
-  kiwi__unit units[3];    /* units[0] is the SI unit */
+  double ethon;        /* built-in value (Table A1), SI */
+  double fallback;     /* value of an optional parameter left out, SI */
+  kiwi__unit units[3]; /* units[0] is the SI unit */
 } kiwi__param_def;
 
 extern const kiwi__param_def kiwi__param_table[KIWI__P_COUNT];

@@ -16,7 +16,6 @@ int kiwi_params_load(kiwi_params **out, const char *path, kiwi_error *err) {
   if (out != NULL) {
     *out = NULL;
   }
-  return kiwi__load_file(out, path, KIWI_PARAMS_MAX_FILE_SIZE,
-                         "parameter file", kiwi__params_parse_into,
-                         "kiwi_params_load", err);
+  return kiwi__load_file(out, path, KIWI_PARAMS_MAX_FILE_SIZE, "parameter file",
+                         kiwi__params_parse_into, "kiwi_params_load", err);
 }

@@ -1,6 +1,6 @@
 /*
- * Reading parameter files (MODEL.md section 6). The reader works on bytes in
- * memory, one line at a time, and stops at the first problem with a message
+ * Reading parameter files (docs/model.md section 6). The reader works on bytes
+ * in memory, one line at a time, and stops at the first problem with a message
  * "SOURCE:LINE: NAME: what is wrong". It never trusts the input: lines are
  * bounded, NUL bytes are refused, and quoted input is made printable.
  */
@@ -19,8 +19,8 @@ typedef struct kiwi__span {
 
 typedef struct kiwi__reader {
   const char *source;
-  size_t line;                        /* 1-based number of the current line */
-  size_t given_on[KIWI__P_COUNT];     /* line of each parameter, 0 = absent */
+  size_t line;                    /* 1-based number of the current line */
+  size_t given_on[KIWI__P_COUNT]; /* line of each parameter, 0 = absent */
   int header_seen;
   kiwi_params *params;
   kiwi_error *err;
@@ -129,8 +129,8 @@ static int kiwi__read_row(kiwi__reader *r, kiwi__span line) {
                       r->line, pname, r->given_on[index]);
   }
   if (value.length == 0) {
-    return kiwi__fail(r->err, KIWI_EPARSE, "%s:%zu: %s: empty value",
-                      r->source, r->line, pname);
+    return kiwi__fail(r->err, KIWI_EPARSE, "%s:%zu: %s: empty value", r->source,
+                      r->line, pname);
   }
   double number = 0.0;
   if (kiwi__parse_decimal(value.at, value.length, &number) != 0) {
@@ -153,8 +153,8 @@ static int kiwi__read_row(kiwi__reader *r, kiwi__span line) {
   double si = 0.0;
   if (kiwi__param_convert((size_t)index, u, number, &si, why, sizeof why) !=
       0) {
-    return kiwi__fail(r->err, KIWI_EPARAM, "%s:%zu: %s: %s", r->source,
-                      r->line, pname, why);
+    return kiwi__fail(r->err, KIWI_EPARAM, "%s:%zu: %s: %s", r->source, r->line,
+                      pname, why);
   }
   r->params->value[index] = si;
   r->given_on[index] = r->line;
@@ -163,9 +163,8 @@ static int kiwi__read_row(kiwi__reader *r, kiwi__span line) {
 
 static int kiwi__read_line(kiwi__reader *r, kiwi__span line) {
   if (line.length > KIWI_PARAMS_MAX_LINE) {
-    return kiwi__fail(r->err, KIWI_EPARSE,
-                      "%s:%zu: line longer than %u bytes", r->source, r->line,
-                      KIWI_PARAMS_MAX_LINE);
+    return kiwi__fail(r->err, KIWI_EPARSE, "%s:%zu: line longer than %u bytes",
+                      r->source, r->line, KIWI_PARAMS_MAX_LINE);
   }
   if (memchr(line.at, '\0', line.length) != NULL) {
     return kiwi__fail(r->err, KIWI_EPARSE,
@@ -234,8 +233,8 @@ int kiwi_params_parse(kiwi_params **out, const char *text, size_t length,
   r.err = err;
   r.params = malloc(sizeof *r.params);
   if (r.params == NULL) {
-    return kiwi__fail(err, KIWI_ENOMEM,
-                      "%s: cannot allocate a parameter set", r.source);
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate a parameter set",
+                      r.source);
   }
   kiwi__params_set_fallbacks(r.params);
 

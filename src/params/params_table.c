@@ -1,6 +1,6 @@
 /*
- * The parameter table of MODEL.md section 6: names, units accepted in files,
- * physical bounds and the built-in MOGI Ethon values (paper Table A1).
+ * The parameter table of docs/model.md section 6: names, units accepted in
+ * files, physical bounds and the built-in MOGI Ethon values (paper Table A1).
  */
 #include <math.h>
 #include <stdio.h>
@@ -10,44 +10,54 @@
 #include "params/params_internal.h"
 
 /* Conversions to SI. */
-#define KIWI__DEG (KIWI__PI / 180.0)           /* rad per deg */
-#define KIWI__RPM (60.0 / (2.0 * KIWI__PI))    /* (V*s/rad) per (V/rpm) */
+#define KIWI__DEG (KIWI__PI / 180.0)        /* rad per deg */
+#define KIWI__RPM (60.0 / (2.0 * KIWI__PI)) /* (V*s/rad) per (V/rpm) */
 
-#define KIWI__SI(u) {(u), 1.0, 0.0}
-#define KIWI__ONLY(u) {KIWI__SI(u), {NULL, 0.0, 0.0}, {NULL, 0.0, 0.0}}
+#define KIWI__SI(u)                                                            \
+  { (u), 1.0, 0.0 }
+#define KIWI__ONLY(u)                                                          \
+  {                                                                            \
+    KIWI__SI(u), {NULL, 0.0, 0.0}, { NULL, 0.0, 0.0 }                          \
+  }
 
-#define KIWI__WHEEL(prefix, text, bound, ethon, units)                        \
-  {prefix "1", text " (wheel 1)", 1, bound, ethon, 0.0, units},               \
-      {prefix "2", text " (wheel 2)", 1, bound, ethon, 0.0, units},           \
-      {prefix "3", text " (wheel 3)", 1, bound, ethon, 0.0, units}
+#define KIWI__WHEEL(prefix, text, bound, ethon, units)                         \
+  {prefix "1", text " (wheel 1)", 1, bound, ethon, 0.0, units},                \
+      {prefix "2", text " (wheel 2)", 1, bound, ethon, 0.0, units}, {          \
+    prefix "3", text " (wheel 3)", 1, bound, ethon, 0.0, units                 \
+  }
 
 /* An optional per-wheel parameter: `value` built in and when left out. */
-#define KIWI__WHEEL_OPTIONAL(prefix, text, bound, value, units)               \
-  {prefix "1", text " (wheel 1)", 0, bound, value, value, units},             \
-      {prefix "2", text " (wheel 2)", 0, bound, value, value, units},         \
-      {prefix "3", text " (wheel 3)", 0, bound, value, value, units}
+#define KIWI__WHEEL_OPTIONAL(prefix, text, bound, value, units)                \
+  {prefix "1", text " (wheel 1)", 0, bound, value, value, units},              \
+      {prefix "2", text " (wheel 2)", 0, bound, value, value, units}, {        \
+    prefix "3", text " (wheel 3)", 0, bound, value, value, units               \
+  }
 
 #define KIWI__SPEED_UNITS                                                      \
-  {KIWI__SI("V*s/rad"), {"V/rpm", KIWI__RPM, 0.0}, {NULL, 0.0, 0.0}}
+  {                                                                            \
+    KIWI__SI("V*s/rad"), {"V/rpm", KIWI__RPM, 0.0}, { NULL, 0.0, 0.0 }         \
+  }
 
 const kiwi__param_def kiwi__param_table[KIWI__P_COUNT] = {
     {"l", "pitch-circle radius of the wheels", 1, KIWI__BOUND_POSITIVE, 0.294,
      0.0, KIWI__ONLY("m")},
-    {"beta", "half angle between the wheel shafts 1 and 3", 1,
-     KIWI__BOUND_HALF_RIGHT, 60.0 * KIWI__DEG, 0.0,
+    {"beta",
+     "half angle between the wheel shafts 1 and 3",
+     1,
+     KIWI__BOUND_HALF_RIGHT,
+     60.0 * KIWI__DEG,
+     0.0,
      {{"rad", 1.0, KIWI__PI / 2.0}, {"deg", KIWI__DEG, 90.0}, {NULL, 0, 0}}},
-    {"r", "wheel radius", 1, KIWI__BOUND_POSITIVE, 0.051, 0.0,
-     KIWI__ONLY("m")},
-    {"m_r", "robot mass", 1, KIWI__BOUND_POSITIVE, 40.0, 0.0,
-     KIWI__ONLY("kg")},
+    {"r", "wheel radius", 1, KIWI__BOUND_POSITIVE, 0.051, 0.0, KIWI__ONLY("m")},
+    {"m_r", "robot mass", 1, KIWI__BOUND_POSITIVE, 40.0, 0.0, KIWI__ONLY("kg")},
     {"R_r", "robot radius (body inertia m_r R_r^2 / 2)", 1,
      KIWI__BOUND_POSITIVE, 0.270, 0.0, KIWI__ONLY("m")},
     {"h_r", "robot height (informational; 0 = not given)", 0,
      KIWI__BOUND_NONNEGATIVE, 0.800, 0.0, KIWI__ONLY("m")},
     {"m_wheel", "wheel mass (informational; 0 = not given)", 0,
      KIWI__BOUND_NONNEGATIVE, 0.238, 0.0, KIWI__ONLY("kg")},
-    {"g", "gravitational acceleration (informational)", 0,
-     KIWI__BOUND_POSITIVE, 9.81, 9.81, KIWI__ONLY("m/s^2")},
+    {"g", "gravitational acceleration (informational)", 0, KIWI__BOUND_POSITIVE,
+     9.81, 9.81, KIWI__ONLY("m/s^2")},
     KIWI__WHEEL("L_", "motor inductance", KIWI__BOUND_POSITIVE, 0.000201,
                 KIWI__ONLY("H")),
     KIWI__WHEEL("R_", "motor resistance", KIWI__BOUND_POSITIVE, 1.7,
@@ -65,21 +75,25 @@ const kiwi__param_def kiwi__param_table[KIWI__P_COUNT] = {
     KIWI__WHEEL("B_", "resultant viscous loss of the driving block (eq. 29)",
                 KIWI__BOUND_NONNEGATIVE, 1.0, KIWI__ONLY("N*m*s/rad")),
     /* the extended model's nonlinear effects: off unless given */
-    {"V_supply", "supply voltage, the limit of every motor voltage "
-     "(extended model; 0 = no limit)", 0, KIWI__BOUND_NONNEGATIVE, 0.0, 0.0,
-     KIWI__ONLY("V")},
-    KIWI__WHEEL_OPTIONAL("Tc_", "Coulomb friction torque at the wheel "
-                         "(extended model)", KIWI__BOUND_NONNEGATIVE, 0.0,
-                         KIWI__ONLY("N*m")),
-    KIWI__WHEEL_OPTIONAL("Ts_", "static friction torque at the wheel, the "
+    {"V_supply",
+     "supply voltage, the limit of every motor voltage "
+     "(extended model; 0 = no limit)",
+     0, KIWI__BOUND_NONNEGATIVE, 0.0, 0.0, KIWI__ONLY("V")},
+    KIWI__WHEEL_OPTIONAL("Tc_",
+                         "Coulomb friction torque at the wheel "
+                         "(extended model)",
+                         KIWI__BOUND_NONNEGATIVE, 0.0, KIWI__ONLY("N*m")),
+    KIWI__WHEEL_OPTIONAL("Ts_",
+                         "static friction torque at the wheel, the "
                          "Stribeck peak (extended model; 0 = no Stribeck "
-                         "term)", KIWI__BOUND_NONNEGATIVE, 0.0,
-                         KIWI__ONLY("N*m")),
+                         "term)",
+                         KIWI__BOUND_NONNEGATIVE, 0.0, KIWI__ONLY("N*m")),
     {"w_stribeck", "Stribeck speed of the wheel (extended model)", 0,
      KIWI__BOUND_POSITIVE, 0.1, 0.1, KIWI__ONLY("rad/s")},
-    {"w_coulomb", "wheel speed over which the Coulomb torque changes sign, "
-     "tanh(w / w_coulomb) (extended model)", 0, KIWI__BOUND_POSITIVE, 0.01,
-     0.01, KIWI__ONLY("rad/s")},
+    {"w_coulomb",
+     "wheel speed over which the Coulomb torque changes sign, "
+     "tanh(w / w_coulomb) (extended model)",
+     0, KIWI__BOUND_POSITIVE, 0.01, 0.01, KIWI__ONLY("rad/s")},
 };
 
 static int kiwi__same(const char *a, const char *b, size_t length) {
@@ -148,8 +162,10 @@ int kiwi__param_convert(size_t index, int unit, double value, double *si,
   }
   double converted = value * u->to_si;
   if (!isfinite(converted) || (converted == 0.0 && value != 0.0)) {
-    (void)snprintf(why, cap, "out of the range of double in SI units (got "
-                             "%.15g %s)", value, u->name);
+    (void)snprintf(why, cap,
+                   "out of the range of double in SI units (got "
+                   "%.15g %s)",
+                   value, u->name);
     return -1;
   }
   *si = converted;
@@ -169,8 +185,7 @@ const char *kiwi_params_name(size_t index) {
 }
 
 const char *kiwi_params_unit(size_t index) {
-  return index < KIWI__P_COUNT ? kiwi__param_table[index].units[0].name
-                               : NULL;
+  return index < KIWI__P_COUNT ? kiwi__param_table[index].units[0].name : NULL;
 }
 
 const char *kiwi_params_description(size_t index) {

@@ -17,10 +17,9 @@
 #include "kiwi/sampling.h"
 #include "lti/lti_internal.h"
 
-
 static const char *const kiwi__method_names[8] = {
-    "zoh", "foh", "tustin", "prewarp", "matched", "impulse", "euler",
-    "backward"};
+    "zoh",     "foh",     "tustin", "prewarp",
+    "matched", "impulse", "euler",  "backward"};
 
 const char *kiwi_c2d_method_name(kiwi_c2d_method method) {
   return (unsigned)method < 8 ? kiwi__method_names[method] : "unknown";
@@ -57,25 +56,27 @@ int kiwi_c2d_options_init(kiwi_c2d_options *options, unsigned version) {
 }
 
 int kiwi_matrix_expm(const double *A, size_t n, double t, double *E,
-              kiwi_error *err) {
+                     kiwi_error *err) {
   if (A == NULL || E == NULL) {
     return kiwi__fail(err, KIWI_EARG, "kiwi_matrix_expm: %s is NULL",
                       A == NULL ? "A" : "E");
   }
   if (n < 1 || n > KIWI_LTI_MAX_DIM || !isfinite(t)) {
-    return kiwi__fail(err, KIWI_EARG,
-                      "kiwi_matrix_expm: need 1 <= n <= %u and a finite t (got n = "
-                      "%zu, t = %g)",
-                      KIWI_LTI_MAX_DIM, n, t);
+    return kiwi__fail(
+        err, KIWI_EARG,
+        "kiwi_matrix_expm: need 1 <= n <= %u and a finite t (got n = "
+        "%zu, t = %g)",
+        KIWI_LTI_MAX_DIM, n, t);
   }
   for (size_t k = 0; k < n * n; ++k) {
     if (!isfinite(A[k])) {
-      return kiwi__fail(err, KIWI_EARG, "kiwi_matrix_expm: A(%zu,%zu) is not finite",
-                        k / n + 1, k % n + 1);
+      return kiwi__fail(err, KIWI_EARG,
+                        "kiwi_matrix_expm: A(%zu,%zu) is not finite", k / n + 1,
+                        k % n + 1);
     }
   }
-  return kiwi__expm_block(A, NULL, NULL, n, 0, t, E, NULL, NULL, "kiwi_matrix_expm",
-                          err);
+  return kiwi__expm_block(A, NULL, NULL, n, 0, t, E, NULL, NULL,
+                          "kiwi_matrix_expm", err);
 }
 
 /*
@@ -105,15 +106,15 @@ void kiwi__add_product(double *D, double s, const double *X, const double *Z,
 
 /* The discrete system (Ad, Bd, Cd, Dd) at ts, names copied from `from`
  * (states only when keep_states). */
-int kiwi__c2d_finish(kiwi_lti **out, const kiwi_lti *from, size_t n,
-                     double ts, const double *Ad, const double *Bd,
-                     const double *Cd, const double *Dd, int keep_states,
-                     const char *who, kiwi_error *err) {
+int kiwi__c2d_finish(kiwi_lti **out, const kiwi_lti *from, size_t n, double ts,
+                     const double *Ad, const double *Bd, const double *Cd,
+                     const double *Dd, int keep_states, const char *who,
+                     kiwi_error *err) {
   kiwi_error inner = KIWI_ERROR_INIT;
   kiwi_lti *sys = NULL;
-  int status = kiwi_lti_create(&sys, n, kiwi_lti_input_count(from),
-                               kiwi_lti_output_count(from), ts, Ad, Bd, Cd, Dd,
-                               &inner);
+  int status =
+      kiwi_lti_create(&sys, n, kiwi_lti_input_count(from),
+                      kiwi_lti_output_count(from), ts, Ad, Bd, Cd, Dd, &inner);
   if (status != KIWI_OK) { /* only non-finite results can get here */
     return kiwi__fail(err, status == KIWI_EARG ? KIWI_ENUMERIC : status,
                       "%s: %s", who, inner.message);
@@ -133,8 +134,10 @@ int kiwi__check_c2d_options(const kiwi_c2d_options *opt, double ts,
     return status;
   }
   if ((unsigned)opt->method >= 8) {
-    return kiwi__fail(err, KIWI_EARG, "%s: options->method = %d is not a "
-                                      "method", who, (int)opt->method);
+    return kiwi__fail(err, KIWI_EARG,
+                      "%s: options->method = %d is not a "
+                      "method",
+                      who, (int)opt->method);
   }
   if (opt->method == KIWI_C2D_PREWARP &&
       !(isfinite(opt->prewarp) && opt->prewarp > 0.0 &&
@@ -166,7 +169,7 @@ static int kiwi__check_c2d(const kiwi_lti *sys, double ts,
 }
 
 int kiwi_lti_c2d(kiwi_lti **out, const kiwi_lti *sys, double ts,
-             const kiwi_c2d_options *options, kiwi_error *err) {
+                 const kiwi_c2d_options *options, kiwi_error *err) {
   const char *who = "kiwi_lti_c2d";
   KIWI__BEGIN_CREATE(out, who, err);
   kiwi_c2d_options defaults = KIWI_C2D_OPTIONS_INIT;
@@ -192,9 +195,19 @@ int kiwi_lti_c2d(kiwi_lti **out, const kiwi_lti *sys, double ts,
                        kiwi_lti_data(sys, KIWI_LTI_B),
                        kiwi_lti_data(sys, KIWI_LTI_C),
                        kiwi_lti_data(sys, KIWI_LTI_D),
-                       n, m, p, ts, opt->prewarp, opt->method,
-                       work, work + n * n, work + n * n + n * m,
-                       work + n * n + n * m + p * n, 0, who, err};
+                       n,
+                       m,
+                       p,
+                       ts,
+                       opt->prewarp,
+                       opt->method,
+                       work,
+                       work + n * n,
+                       work + n * n + n * m,
+                       work + n * n + n * m + p * n,
+                       0,
+                       who,
+                       err};
   memcpy(job.Cd, job.C, p * n * sizeof(double));
   memcpy(job.Dd, job.D, p * m * sizeof(double));
   status = kiwi__c2d_method_table[opt->method](&job);

@@ -30,13 +30,14 @@
 /* 1 - e^(rT) for the complex root r = (re, im), without cancellation */
 static double complex kiwi__one_minus_exp(double re, double im, double ts) {
   double a = re * ts, b = im * ts, half = sin(b / 2.0);
-  return kiwi__complex(-(expm1(a) * cos(b) - 2.0 * half * half), -exp(a) * sin(b));
+  return kiwi__complex(-(expm1(a) * cos(b) - 2.0 * half * half),
+                       -exp(a) * sin(b));
 }
 
 typedef struct kiwi__stack {
-  size_t order, m, p;   /* order: states stacked so far */
-  double *a, *b, *c;    /* column-major, leading dimensions cap, cap, lc */
-  double *d;            /* p x m row-major */
+  size_t order, m, p; /* order: states stacked so far */
+  double *a, *b, *c;  /* column-major, leading dimensions cap, cap, lc */
+  double *d;          /* p x m row-major */
   size_t cap, lc;
 } kiwi__stack;
 
@@ -72,8 +73,8 @@ static void kiwi__stack_channel(kiwi__stack *s, size_t i, size_t j,
 static int kiwi__matched_channel(const kiwi_lti *sys, const kiwi__paths *paths,
                                  size_t i, size_t j, double ts, double *zd,
                                  size_t *nzd, double *pd, size_t *order,
-                                 double *gain_d, double *roots,
-                                 const char *who, kiwi_error *err) {
+                                 double *gain_d, double *roots, const char *who,
+                                 kiwi_error *err) {
   kiwi__channel ch;
   size_t n = paths->n;
   double *zeros = roots, *poles = roots + 2 * n, gain = 0.0;
@@ -162,7 +163,8 @@ int kiwi__c2d_matched(kiwi_lti **out, const kiwi_lti *sys, double ts,
   s.b = s.a + cap * cap;
   s.c = s.b + cap * lc;
   s.d = s.c + lc * cap;
-  double *zd = s.d + p * m, *pd = zd + 2 * (n + 2), *poly_work = pd + 2 * (n + 2);
+  double *zd = s.d + p * m, *pd = zd + 2 * (n + 2),
+         *poly_work = pd + 2 * (n + 2);
   double *roots = poly_work + 2 * (n + 2), *num = roots + 4 * (n + 2),
          *den = num + (n + 1);
   for (size_t i = 0; status == KIWI_OK && i < p; ++i) {
@@ -184,7 +186,8 @@ int kiwi__c2d_matched(kiwi_lti **out, const kiwi_lti *sys, double ts,
   if (status == KIWI_OK) {
     /* the stacked realisation, row-major (order 0: a static gain) */
     size_t order = nr;
-    double *rm = calloc(order * order + order * m + p * order + 1, sizeof(double));
+    double *rm =
+        calloc(order * order + order * m + p * order + 1, sizeof(double));
     if (rm == NULL) {
       status = kiwi__fail(err, KIWI_ENOMEM, "%s: no memory", who);
     } else {
@@ -199,9 +202,9 @@ int kiwi__c2d_matched(kiwi_lti **out, const kiwi_lti *sys, double ts,
           rm[order * order + order * m + c * order + r] = s.c[r * lc + c];
         }
       }
-      status = kiwi__c2d_finish(out, sys, order, ts, rm, rm + order * order,
-                                rm + order * order + order * m, s.d, 0, who,
-                                err);
+      status =
+          kiwi__c2d_finish(out, sys, order, ts, rm, rm + order * order,
+                           rm + order * order + order * m, s.d, 0, who, err);
       free(rm);
     }
   }

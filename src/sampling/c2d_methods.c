@@ -106,9 +106,9 @@ static int kiwi__resolvent(const kiwi__c2d_job *j, double k, double *F,
       rhs[r * (n + m) + n + c] = j->B[r * m + c];
     }
   }
-  lapack_int info = LAPACKE_dgesv(LAPACK_ROW_MAJOR, (lapack_int)n,
-                                  (lapack_int)(n + m), lhs, (lapack_int)n, piv,
-                                  rhs, (lapack_int)(n + m));
+  lapack_int info =
+      LAPACKE_dgesv(LAPACK_ROW_MAJOR, (lapack_int)n, (lapack_int)(n + m), lhs,
+                    (lapack_int)n, piv, rhs, (lapack_int)(n + m));
   for (size_t r = 0; info == 0 && r < n; ++r) {
     memcpy(F + r * n, rhs + r * (n + m), n * sizeof(double));
     memcpy(FB + r * m, rhs + r * (n + m) + n, m * sizeof(double));

@@ -21,7 +21,8 @@
 
 static int kiwi__d2c_zoh(kiwi_lti **out, const kiwi_lti *sys, const char *who,
                          kiwi_error *err) {
-  size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys), full = n + m;
+  size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys),
+         full = n + m;
   double ts = kiwi_lti_ts(sys);
   const double *Ad = kiwi_lti_data(sys, KIWI_LTI_A);
   const double *Bd = kiwi_lti_data(sys, KIWI_LTI_B);
@@ -51,9 +52,9 @@ static int kiwi__d2c_zoh(kiwi_lti **out, const kiwi_lti *sys, const char *who,
         B[i * m + j] = L[i * full + n + j] / ts;
       }
     }
-    status = kiwi__c2d_finish(out, sys, n, 0.0, A, B,
-                              kiwi_lti_data(sys, KIWI_LTI_C),
-                              kiwi_lti_data(sys, KIWI_LTI_D), 1, who, err);
+    status =
+        kiwi__c2d_finish(out, sys, n, 0.0, A, B, kiwi_lti_data(sys, KIWI_LTI_C),
+                         kiwi_lti_data(sys, KIWI_LTI_D), 1, who, err);
   }
   free(M);
   return status;
@@ -70,8 +71,9 @@ static int kiwi__d2c_tustin(kiwi_lti **out, const kiwi_lti *sys, double half,
   const double *Dd = kiwi_lti_data(sys, KIWI_LTI_D);
   /* G [Ad - I | Bd | I] by one solve with (I + Ad) */
   size_t cols = 2 * n + m;
-  double *work = malloc((n * n + n * cols + n * n + n * m + p * n + p * m +
-                         p * m) * sizeof(double));
+  double *work =
+      malloc((n * n + n * cols + n * n + n * m + p * n + p * m + p * m) *
+             sizeof(double));
   lapack_int *piv = malloc(n * sizeof(lapack_int));
   if (work == NULL || piv == NULL) {
     free(work);
@@ -91,9 +93,9 @@ static int kiwi__d2c_tustin(kiwi_lti **out, const kiwi_lti *sys, double half,
       rhs[i * cols + n + j] = Bd[i * m + j];
     }
   }
-  lapack_int info = LAPACKE_dgesv(LAPACK_ROW_MAJOR, (lapack_int)n,
-                                  (lapack_int)cols, lhs, (lapack_int)n, piv,
-                                  rhs, (lapack_int)cols);
+  lapack_int info =
+      LAPACKE_dgesv(LAPACK_ROW_MAJOR, (lapack_int)n, (lapack_int)cols, lhs,
+                    (lapack_int)n, piv, rhs, (lapack_int)cols);
   int status = KIWI_OK;
   if (info != 0) {
     status = kiwi__fail(err, KIWI_ESINGULAR,
@@ -102,7 +104,8 @@ static int kiwi__d2c_tustin(kiwi_lti **out, const kiwi_lti *sys, double half,
                         "info = %d)",
                         who, (int)info);
   } else {
-    double *G = malloc(n * n * sizeof(double)), *GB = malloc(n * m * sizeof(double));
+    double *G = malloc(n * n * sizeof(double)),
+           *GB = malloc(n * m * sizeof(double));
     if (G == NULL || GB == NULL) {
       status = kiwi__fail(err, KIWI_ENOMEM, "%s: no memory", who);
     } else {
@@ -135,7 +138,7 @@ static int kiwi__d2c_tustin(kiwi_lti **out, const kiwi_lti *sys, double half,
 }
 
 int kiwi_lti_d2c(kiwi_lti **out, const kiwi_lti *sys,
-             const kiwi_c2d_options *options, kiwi_error *err) {
+                 const kiwi_c2d_options *options, kiwi_error *err) {
   const char *who = "kiwi_lti_d2c";
   KIWI__BEGIN_CREATE(out, who, err);
   KIWI__REQUIRE(sys, who, err);

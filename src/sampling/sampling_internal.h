@@ -18,10 +18,10 @@ void kiwi__add_product(double *D, double s, const double *X, const double *Z,
 /* The system (Ad, Bd, Cd, Dd) of order n at sampling time ts (0 for a
  * continuous result), with the input and output names of `from`, and its
  * state names when keep_states. */
-int kiwi__c2d_finish(kiwi_lti **out, const kiwi_lti *from, size_t n,
-                     double ts, const double *Ad, const double *Bd,
-                     const double *Cd, const double *Dd, int keep_states,
-                     const char *who, kiwi_error *err);
+int kiwi__c2d_finish(kiwi_lti **out, const kiwi_lti *from, size_t n, double ts,
+                     const double *Ad, const double *Bd, const double *Cd,
+                     const double *Dd, int keep_states, const char *who,
+                     kiwi_error *err);
 
 /* KIWI_OK, or KIWI_EARG naming what is wrong with the options (version,
  * method, a prewarp frequency outside (0, pi/ts)). */

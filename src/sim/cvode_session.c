@@ -28,16 +28,15 @@ void kiwi__cvode_close(kiwi__cvode *c) {
 }
 
 int kiwi__cvode_open(kiwi__cvode *c, size_t n, size_t nnz, CVRhsFn rhs,
-                     CVLsJacFn jacobian,
-                     void *user_data, const kiwi_sim_options *options,
-                     double t0, const double *x0, const char *who,
-                     kiwi_error *err) {
+                     CVLsJacFn jacobian, void *user_data,
+                     const kiwi_sim_options *options, double t0,
+                     const double *x0, const char *who, kiwi_error *err) {
   memset(c, 0, sizeof *c);
   sunindextype size = (sunindextype)n;
   if (SUNContext_Create(NULL, &c->ctx) != 0 ||
       (c->state = N_VNew_Serial(size, c->ctx)) == NULL ||
-      (c->J = nnz > 0 ? SUNSparseMatrix(size, size, (sunindextype)nnz,
-                                        CSR_MAT, c->ctx)
+      (c->J = nnz > 0 ? SUNSparseMatrix(size, size, (sunindextype)nnz, CSR_MAT,
+                                        c->ctx)
                       : SUNDenseMatrix(size, size, c->ctx)) == NULL ||
       (c->solver = nnz > 0 ? SUNLinSol_KLU(c->state, c->J, c->ctx)
                            : SUNLinSol_Dense(c->state, c->J, c->ctx)) == NULL ||

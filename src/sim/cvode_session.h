@@ -1,8 +1,8 @@
 /*
  * Private: one CVODE integrator (BDF, Newton, a dense or a sparse (KLU)
- * direct solver with a caller's Jacobian) and its SUNDIALS objects, opened and closed together.
- * CVODE's own messages are kept for the error record instead of going to
- * stderr.
+ * direct solver with a caller's Jacobian) and its SUNDIALS objects, opened and
+ * closed together. CVODE's own messages are kept for the error record instead
+ * of going to stderr.
  */
 #ifndef KIWI_SRC_CVODE_SESSION_H
 #define KIWI_SRC_CVODE_SESSION_H
@@ -36,10 +36,9 @@ typedef struct kiwi__cvode {
  * and *c is zeroed.
  */
 int kiwi__cvode_open(kiwi__cvode *c, size_t n, size_t nnz, CVRhsFn rhs,
-                     CVLsJacFn jacobian,
-                     void *user_data, const kiwi_sim_options *options,
-                     double t0, const double *x0, const char *who,
-                     kiwi_error *err);
+                     CVLsJacFn jacobian, void *user_data,
+                     const kiwi_sim_options *options, double t0,
+                     const double *x0, const char *who, kiwi_error *err);
 
 /* Closes what kiwi__cvode_open opened; a zeroed *c is fine. */
 void kiwi__cvode_close(kiwi__cvode *c);

@@ -60,7 +60,8 @@ static int kiwi__input(kiwi__sim *s, double t, int piece, double *u) {
   case KIWI_INPUT_LINEAR: {
     size_t k = piece ? s->row : kiwi__row_at(in, t);
     const double *a = in->values + k * m;
-    if (in->kind == KIWI_INPUT_HOLD || k + 1 >= in->count || t <= in->times[0]) {
+    if (in->kind == KIWI_INPUT_HOLD || k + 1 >= in->count ||
+        t <= in->times[0]) {
       memcpy(u, a, m * sizeof(double));
       return 0;
     }
@@ -157,11 +158,14 @@ static int kiwi__check(size_t m, const kiwi_input *in, const double *t,
   case KIWI_INPUT_HOLD:
   case KIWI_INPUT_LINEAR:
     if (in->values == NULL || in->times == NULL || in->count == 0) {
-      return kiwi__fail(err, KIWI_EARG, "%s: an input table needs times, "
-                                        "values and count >= 1", who);
+      return kiwi__fail(err, KIWI_EARG,
+                        "%s: an input table needs times, "
+                        "values and count >= 1",
+                        who);
     }
     for (size_t k = 0; k < in->count; ++k) {
-      if (!isfinite(in->times[k]) || (k > 0 && !(in->times[k] > in->times[k - 1]))) {
+      if (!isfinite(in->times[k]) ||
+          (k > 0 && !(in->times[k] > in->times[k - 1]))) {
         return kiwi__fail(err, KIWI_EARG,
                           "%s: input row %zu: time %g: table times must be "
                           "finite and strictly increasing",
@@ -210,8 +214,9 @@ static double kiwi__resolution(double a, double b) {
  * search: tables of millions of rows cost log time a piece. */
 static double kiwi__next_break(const kiwi_input *in, double t) {
   const double *list = in->kind == KIWI_INPUT_CALLBACK ? in->breaks : in->times;
-  size_t count = in->kind == KIWI_INPUT_CALLBACK ? in->break_count
-                 : (in->kind == KIWI_INPUT_CONSTANT ? 0 : in->count);
+  size_t count = in->kind == KIWI_INPUT_CALLBACK
+                     ? in->break_count
+                     : (in->kind == KIWI_INPUT_CONSTANT ? 0 : in->count);
   size_t lo = 0, hi = count; /* the first k with list[k] > t + resolution */
   while (lo < hi) {
     size_t mid = lo + (hi - lo) / 2;
@@ -288,10 +293,10 @@ static int kiwi__static_outputs(const kiwi__plant *plant,
 }
 
 int kiwi__simulate_plant(const kiwi__plant *plant, const double *x0,
-                         const kiwi_input *input, const double *t,
-                         size_t count, const kiwi_sim_options *options,
-                         double *y, size_t y_capacity, double *x,
-                         size_t x_capacity, const char *who, kiwi_error *err) {
+                         const kiwi_input *input, const double *t, size_t count,
+                         const kiwi_sim_options *options, double *y,
+                         size_t y_capacity, double *x, size_t x_capacity,
+                         const char *who, kiwi_error *err) {
   kiwi_sim_options defaults = KIWI_SIM_OPTIONS_INIT;
   const kiwi_sim_options *opt = options != NULL ? options : &defaults;
   int status = kiwi__check(plant->m, input, t, count, opt, who, err);
@@ -305,11 +310,11 @@ int kiwi__simulate_plant(const kiwi__plant *plant, const double *x0,
   if (KIWI__IS_SIZE_QUERY(y, y_capacity)) {
     return kiwi__size_answer(y_needed, overflow, who, err);
   }
-  status = kiwi__check_buffer(y, y_capacity, y_needed, "y", "doubles", who,
-                              err);
+  status =
+      kiwi__check_buffer(y, y_capacity, y_needed, "y", "doubles", who, err);
   if (status == KIWI_OK && x != NULL) {
-    status = kiwi__check_buffer(x, x_capacity, x_needed, "x", "doubles", who,
-                                err);
+    status =
+        kiwi__check_buffer(x, x_capacity, x_needed, "x", "doubles", who, err);
   }
   if (status != KIWI_OK) {
     return status;

@@ -26,7 +26,7 @@ typedef struct kiwi__extended {
   double Minv[9]; /* Mt^-1: wheel acceleration per wheel torque, 1/(kg m^2) */
   double v_limit; /* V; INFINITY: no saturation */
   int friction;
-  double tc[3], ts[3]; /* N*m */
+  double tc[3], ts[3];          /* N*m */
   double w_stribeck, w_coulomb; /* rad/s */
 } kiwi__extended;
 
@@ -88,8 +88,8 @@ static void kiwi__ext_rhs(const void *model, const double *x, const double *u,
   }
   double b[3], c = cos(x[11]), s = sin(x[11]);
   for (size_t i = 0; i < 3; ++i) {
-    b[i] = e->T4[3 * i] * x[3] + e->T4[3 * i + 1] * x[4] +
-           e->T4[3 * i + 2] * x[5];
+    b[i] =
+        e->T4[3 * i] * x[3] + e->T4[3 * i + 1] * x[4] + e->T4[3 * i + 2] * x[5];
   }
   dx[9] = c * b[0] - s * b[1];
   dx[10] = s * b[0] + c * b[1];
@@ -116,8 +116,8 @@ static void kiwi__ext_jacobian(const void *model, const double *x, double *J,
   }
   double b[2], c = cos(x[11]), s = sin(x[11]);
   for (size_t i = 0; i < 2; ++i) {
-    b[i] = e->T4[3 * i] * x[3] + e->T4[3 * i + 1] * x[4] +
-           e->T4[3 * i + 2] * x[5];
+    b[i] =
+        e->T4[3 * i] * x[3] + e->T4[3 * i + 1] * x[4] + e->T4[3 * i + 2] * x[5];
   }
   for (size_t j = 0; j < 3; ++j) {
     J[(3 + j) * ld + 9] = c * e->T4[j] - s * e->T4[3 + j];
@@ -147,8 +147,7 @@ static int kiwi__extended_setup(kiwi__extended *e, const kiwi_params *params,
                                 const kiwi_extended_options *ext,
                                 const char *who, kiwi_error *err) {
   const double *v = params->value;
-  int checked = kiwi__check_version(ext->version,
-                                    KIWI_EXTENDED_OPTIONS_VERSION,
+  int checked = kiwi__check_version(ext->version, KIWI_EXTENDED_OPTIONS_VERSION,
                                     "kiwi_extended_options", who, err);
   if (checked != KIWI_OK) {
     return checked;
@@ -205,10 +204,9 @@ int kiwi__extended_plant(kiwi__plant *plant, void **storage,
     free(e);
     return status;
   }
-  kiwi__plant extended = {NE,           NU,
-                          NP,           e,
-                          kiwi__ext_rhs, kiwi__ext_jacobian,
-                          kiwi__ext_output, 0,           NULL};
+  kiwi__plant extended = {
+      NE, NU,  NP, e, kiwi__ext_rhs, kiwi__ext_jacobian, kiwi__ext_output,
+      0,  NULL};
   *plant = extended;
   *storage = e;
   return KIWI_OK;
@@ -217,9 +215,9 @@ int kiwi__extended_plant(kiwi__plant *plant, void **storage,
 int kiwi_extended_simulate(const kiwi_params *params,
                            const kiwi_extended_options *ext, const double *x0,
                            const kiwi_input *input, const double *t,
-                           size_t count, const kiwi_sim_options *sim,
-                           double *y, size_t y_capacity, double *x,
-                           size_t x_capacity, kiwi_error *err) {
+                           size_t count, const kiwi_sim_options *sim, double *y,
+                           size_t y_capacity, double *x, size_t x_capacity,
+                           kiwi_error *err) {
   const char *who = "kiwi_extended_simulate";
   kiwi__plant plant;
   void *storage = NULL;
@@ -227,8 +225,8 @@ int kiwi_extended_simulate(const kiwi_params *params,
   if (status != KIWI_OK) {
     return status;
   }
-  status = kiwi__simulate_plant(&plant, x0, input, t, count, sim, y,
-                                y_capacity, x, x_capacity, who, err);
+  status = kiwi__simulate_plant(&plant, x0, input, t, count, sim, y, y_capacity,
+                                x, x_capacity, who, err);
   free(storage);
   return status;
 }

@@ -119,8 +119,8 @@ int kiwi_fleet_create(kiwi_fleet **out, const kiwi_params *const *params,
                       robots);
   }
   kiwi_fleet *fleet = calloc(1, sizeof *fleet);
-  double *blocks = malloc(robots * (NX * NX + NX * NU + NY * NX) *
-                          sizeof(double));
+  double *blocks =
+      malloc(robots * (NX * NX + NX * NU + NY * NX) * sizeof(double));
   if (fleet == NULL || blocks == NULL) {
     free(fleet);
     free(blocks);
@@ -146,15 +146,15 @@ int kiwi_fleet_create(kiwi_fleet **out, const kiwi_params *const *params,
   return KIWI_OK;
 }
 
-static void kiwi__fleet_rhs(const void *model, const double *x,
-                            const double *u, double *dx) {
+static void kiwi__fleet_rhs(const void *model, const double *x, const double *u,
+                            double *dx) {
   const kiwi_fleet *f = model;
   for (size_t r = 0; r < f->robots; ++r) {
     const double *A = f->A + r * NX * NX, *B = f->B + r * NX * NU;
     const double *xr = x + r * NX, *ur = u + r * NU;
     for (size_t i = 0; i < NX; ++i) {
-      double sum = B[i * NU] * ur[0] + B[i * NU + 1] * ur[1] +
-                   B[i * NU + 2] * ur[2];
+      double sum =
+          B[i * NU] * ur[0] + B[i * NU + 1] * ur[1] + B[i * NU + 2] * ur[2];
       for (size_t j = 0; j < NX; ++j) {
         sum += A[i * NX + j] * xr[j];
       }
@@ -183,8 +183,7 @@ static void kiwi__fleet_dense_jacobian(const void *model, const double *x,
 
 static void kiwi__fleet_sparse_jacobian(const void *model, const double *x,
                                         sunindextype *rows,
-                                        sunindextype *columns,
-                                        double *values) {
+                                        sunindextype *columns, double *values) {
   (void)x;
   const kiwi_fleet *f = model;
   memcpy(rows, f->rows, (NX * f->robots + 1) * sizeof(sunindextype));

@@ -23,8 +23,8 @@
 struct kiwi_live {
   pthread_mutex_t shared, advancing;
   kiwi__plant plant;
-  kiwi_lti *sys;   /* the copy an LTI plant points to, or NULL */
-  void *storage;   /* an extended plant's model, or NULL */
+  kiwi_lti *sys; /* the copy an LTI plant points to, or NULL */
+  void *storage; /* an extended plant's model, or NULL */
   kiwi__cvode cvode;
   kiwi__plant_binding binding; /* CVODE's user data: u_active as it stands */
   size_t n, m, p;
@@ -172,8 +172,9 @@ int kiwi_live_set_input(kiwi_live *live, const double *u, size_t m,
                       live == NULL ? "live" : "u");
   }
   if (m != live->m) {
-    return kiwi__fail(err, KIWI_ECOUNT, "%s: %zu inputs given, the system has "
-                                        "%zu",
+    return kiwi__fail(err, KIWI_ECOUNT,
+                      "%s: %zu inputs given, the system has "
+                      "%zu",
                       who, m, live->m);
   }
   for (size_t j = 0; j < m; ++j) {
@@ -344,8 +345,8 @@ int kiwi_live_set_state(kiwi_live *live, const double *x, size_t n,
                       live == NULL ? "live" : "x");
   }
   if (n != live->n) {
-    return kiwi__fail(err, KIWI_ECOUNT, "%s: %zu values for %zu states", who,
-                      n, live->n);
+    return kiwi__fail(err, KIWI_ECOUNT, "%s: %zu values for %zu states", who, n,
+                      live->n);
   }
   for (size_t i = 0; i < n; ++i) {
     if (!isfinite(x[i])) {

@@ -20,8 +20,7 @@ typedef struct kiwi__plant {
   size_t n, m, p;
   const void *model;
   /* dx = f(x, u) */
-  void (*rhs)(const void *model, const double *x, const double *u,
-              double *dx);
+  void (*rhs)(const void *model, const double *x, const double *u, double *dx);
   /* J = df/dx, column-major n x n with leading dimension ld */
   void (*jacobian)(const void *model, const double *x, double *J, size_t ld);
   /* y = g(x, u) */
@@ -59,10 +58,10 @@ int kiwi__plant_jacobian(sunrealtype t, N_Vector x, N_Vector fx, SUNMatrix J,
  * names the public function in messages.
  */
 int kiwi__simulate_plant(const kiwi__plant *plant, const double *x0,
-                         const kiwi_input *input, const double *t,
-                         size_t count, const kiwi_sim_options *options,
-                         double *y, size_t y_capacity, double *x,
-                         size_t x_capacity, const char *who, kiwi_error *err);
+                         const kiwi_input *input, const double *t, size_t count,
+                         const kiwi_sim_options *options, double *y,
+                         size_t y_capacity, double *x, size_t x_capacity,
+                         const char *who, kiwi_error *err);
 
 /* KIWI_OK, or KIWI_EARG naming what is wrong with the tolerances, the
  * step limit or the version. */

@@ -33,8 +33,8 @@ static int kiwi__responses(const kiwi_lti *sys, double t_end, double dt,
   if (KIWI__IS_SIZE_QUERY(y, capacity)) {
     return kiwi__size_answer(m * p * count, 0, who, err);
   }
-  int checked = kiwi__check_buffer(y, capacity, m * p * count, "y", "doubles",
-                                   who, err);
+  int checked =
+      kiwi__check_buffer(y, capacity, m * p * count, "y", "doubles", who, err);
   if (checked != KIWI_OK) {
     return checked;
   }
@@ -56,9 +56,17 @@ static int kiwi__responses(const kiwi_lti *sys, double t_end, double dt,
     for (size_t i = 0; i < n; ++i) {
       x0[i] = impulse ? B[i * m + j] : 0.0;
     }
-    kiwi_input in = {KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, u, NULL, 0, NULL, NULL, NULL, 0};
-    status = kiwi_lti_simulate(sys, x0, &in, t, count, options, out,
-                               count * p, NULL, 0, err);
+    kiwi_input in = {KIWI_INPUT_VERSION,
+                     KIWI_INPUT_CONSTANT,
+                     u,
+                     NULL,
+                     0,
+                     NULL,
+                     NULL,
+                     NULL,
+                     0};
+    status = kiwi_lti_simulate(sys, x0, &in, t, count, options, out, count * p,
+                               NULL, 0, err);
     for (size_t k = 0; status == KIWI_OK && k < count; ++k) {
       for (size_t i = 0; i < p; ++i) {
         y[(j * p + i) * count + k] = out[k * p + i];
@@ -73,15 +81,15 @@ static int kiwi__responses(const kiwi_lti *sys, double t_end, double dt,
 }
 
 int kiwi_lti_step_response(const kiwi_lti *sys, double t_end, double dt,
-                       const kiwi_sim_options *options, double *y,
-                       size_t capacity, size_t *steps, kiwi_error *err) {
+                           const kiwi_sim_options *options, double *y,
+                           size_t capacity, size_t *steps, kiwi_error *err) {
   return kiwi__responses(sys, t_end, dt, options, y, capacity, steps, 0,
                          "kiwi_lti_step_response", err);
 }
 
 int kiwi_lti_impulse_response(const kiwi_lti *sys, double t_end, double dt,
-                          const kiwi_sim_options *options, double *y,
-                          size_t capacity, size_t *steps, kiwi_error *err) {
+                              const kiwi_sim_options *options, double *y,
+                              size_t capacity, size_t *steps, kiwi_error *err) {
   return kiwi__responses(sys, t_end, dt, options, y, capacity, steps, 1,
                          "kiwi_lti_impulse_response", err);
 }

@@ -27,8 +27,8 @@ int kiwi_input_init(kiwi_input *input, unsigned version) {
   if (input == NULL) {
     return kiwi__fail(NULL, KIWI_EARG, "%s: input is NULL", who);
   }
-  int status = kiwi__check_version(version, KIWI_INPUT_VERSION, "kiwi_input",
-                                   who, NULL);
+  int status =
+      kiwi__check_version(version, KIWI_INPUT_VERSION, "kiwi_input", who, NULL);
   if (status == KIWI_OK) {
     kiwi_input empty = KIWI_INPUT_INIT;
     *input = empty;
@@ -83,9 +83,15 @@ static void kiwi__lti_output(const void *model, const double *x,
 }
 
 void kiwi__lti_plant(kiwi__plant *plant, const kiwi_lti *sys) {
-  kiwi__plant lti = {kiwi_lti_state_count(sys), kiwi_lti_input_count(sys),
-                     kiwi_lti_output_count(sys), sys, kiwi__lti_rhs,
-                     kiwi__lti_jacobian, kiwi__lti_output, 0, NULL};
+  kiwi__plant lti = {kiwi_lti_state_count(sys),
+                     kiwi_lti_input_count(sys),
+                     kiwi_lti_output_count(sys),
+                     sys,
+                     kiwi__lti_rhs,
+                     kiwi__lti_jacobian,
+                     kiwi__lti_output,
+                     0,
+                     NULL};
   *plant = lti;
 }
 

@@ -25,10 +25,15 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   if (size < 3) {
     return 0;
   }
-  kiwi_cli_command command = {
-      "fuzz", "a command for the fuzzer", "usage: kiwi fuzz [options]\n",
-      (unsigned)(data[2] & 7) | KIWI_FORMAT_TEXT, KIWI_FORMAT_TEXT,
-      (unsigned)data[0] | ((unsigned)(data[1] & 3) << 8), no_run, 0};
+  kiwi_cli_command command = {"fuzz",
+                              "a command for the fuzzer",
+                              "usage: kiwi fuzz [options]\n",
+                              (unsigned)(data[2] & 7) | KIWI_FORMAT_TEXT,
+                              KIWI_FORMAT_TEXT,
+                              (unsigned)data[0] |
+                                  ((unsigned)(data[1] & 3) << 8),
+                              no_run,
+                              0};
   /* a private, NUL-terminated copy, cut into arguments at each NUL */
   char *text = malloc(size - 3 + 1);
   if (text == NULL) {
@@ -39,7 +44,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   char *argv[MAX_ARGS + 2];
   int argc = 0;
   argv[argc++] = (char *)"fuzz";
-  for (size_t at = 0; at < size - 3 && argc < MAX_ARGS; at += strlen(text + at) + 1) {
+  for (size_t at = 0; at < size - 3 && argc < MAX_ARGS;
+       at += strlen(text + at) + 1) {
     argv[argc++] = text + at;
   }
   argv[argc] = NULL;

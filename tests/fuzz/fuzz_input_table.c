@@ -33,7 +33,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
       abort();
     }
     for (size_t k = 0; k < count; ++k) {
-      if (!(times[k] - times[k] == 0.0) || (k > 0 && !(times[k] > times[k - 1]))) {
+      if (!(times[k] - times[k] == 0.0) ||
+          (k > 0 && !(times[k] > times[k - 1]))) {
         abort();
       }
       for (size_t j = 0; j + 1 < columns; ++j) {

@@ -13,8 +13,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   kiwi_lti *sys = NULL;
   kiwi_error err = KIWI_ERROR_INIT;
-  int status = kiwi_lti_read_json(&sys, (const char *)data, size, "fuzz",
-                                  &err);
+  int status = kiwi_lti_read_json(&sys, (const char *)data, size, "fuzz", &err);
   if (status != KIWI_OK) {
     if (sys != NULL || err.status != status || err.message[0] == '\0') {
       abort();
@@ -23,8 +22,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   }
   size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys),
          p = kiwi_lti_output_count(sys);
-  if (kiwi_lti_rows(sys, KIWI_LTI_B) != n || kiwi_lti_cols(sys, KIWI_LTI_B) != m ||
-      kiwi_lti_rows(sys, KIWI_LTI_C) != p || kiwi_lti_cols(sys, KIWI_LTI_D) != m) {
+  if (kiwi_lti_rows(sys, KIWI_LTI_B) != n ||
+      kiwi_lti_cols(sys, KIWI_LTI_B) != m ||
+      kiwi_lti_rows(sys, KIWI_LTI_C) != p ||
+      kiwi_lti_cols(sys, KIWI_LTI_D) != m) {
     abort();
   }
   const double *a = kiwi_lti_data(sys, KIWI_LTI_A);
@@ -39,8 +40,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     }
   }
   kiwi_lti *copy = NULL;
-  if (kiwi_lti_copy(&copy, sys, &err) != KIWI_OK &&
-      err.status != KIWI_ENOMEM) {
+  if (kiwi_lti_copy(&copy, sys, &err) != KIWI_OK && err.status != KIWI_ENOMEM) {
     abort();
   }
   kiwi_lti_free(copy);

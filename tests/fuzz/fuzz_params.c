@@ -14,8 +14,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   kiwi_params *params = NULL;
   kiwi_error err = KIWI_ERROR_INIT;
-  int status = kiwi_params_parse(&params, (const char *)data, size, "fuzz",
-                                 &err);
+  int status =
+      kiwi_params_parse(&params, (const char *)data, size, "fuzz", &err);
   if (status != KIWI_OK) {
     /* a refusal always says what was wrong */
     if (params != NULL || err.status != status || err.message[0] == '\0') {
@@ -30,12 +30,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
       abort();
     }
     /* every entry of a model that was accepted is finite */
-    static const kiwi_lti_matrix which[] = {KIWI_LTI_A, KIWI_LTI_B,
-                                            KIWI_LTI_C, KIWI_LTI_D};
+    static const kiwi_lti_matrix which[] = {KIWI_LTI_A, KIWI_LTI_B, KIWI_LTI_C,
+                                            KIWI_LTI_D};
     for (size_t w = 0; w < 4; ++w) {
       const double *m = kiwi_lti_data(model, which[w]);
-      size_t count = kiwi_lti_rows(model, which[w]) *
-                     kiwi_lti_cols(model, which[w]);
+      size_t count =
+          kiwi_lti_rows(model, which[w]) * kiwi_lti_cols(model, which[w]);
       for (size_t k = 0; k < count; ++k) {
         if (!(m[k] - m[k] == 0.0)) {
           abort();

@@ -22,7 +22,8 @@ static int replay_file(const char *path) {
   }
   size_t capacity = 4096, size = 0, got;
   uint8_t *data = malloc(capacity);
-  while (data != NULL && (got = fread(data + size, 1, capacity - size, file)) > 0) {
+  while (data != NULL &&
+         (got = fread(data + size, 1, capacity - size, file)) > 0) {
     size += got;
     if (size == capacity) {
       uint8_t *bigger = realloc(data, 2 * capacity);

@@ -1,5 +1,5 @@
 % Shared by the reference scripts: an independent parameter reader, and
-% the Kiwi model built from MODEL.md by a route of its own: J from the
+% the Kiwi model built from docs/model.md by a route of its own: J from the
 % rolling constraint with the frame vectors, T4 as a numerical inverse, the
 % mechanics by a general solve.
 1;

@@ -1,7 +1,7 @@
 % Independent reference for libkiwidrive's model (GNU Octave).
 %
 % Reads parameter files with its own parser and builds A, B, C, D from
-% MODEL.md in a different way from the C library (kiwi_common.m: J from the
+% docs/model.md in a different way from the C library (kiwi_common.m: J from the
 % rolling constraint written with the frame vectors n_i and t_i, T4 as a
 % numerical inverse, the mechanics by a general solve; poles by eig), and
 % writes tests/reference/golden_models.h for the cmocka tests.
