@@ -2,6 +2,7 @@
  * Options shared by the kiwi commands, read from one table, and the mapping
  * from library status to exit status.
  */
+#include <float.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -111,27 +112,27 @@ static const kiwi_cli_entry kiwi_cli_table[] = {
     KIWI_TEXT("--system", KIWI_OPT_SYSTEM, system_path, "empty file name for"),
     KIWI_CHOICE("--format", 0, kiwi_cli_choose_format, "unsupported --format"),
     KIWI_TEXT("--w", KIWI_OPT_FREQ, w_list, "empty value for"),
-    KIWI_NUMBER("--w-min", KIWI_OPT_FREQ, w_min, 0.0, INFINITY, 1,
+    KIWI_NUMBER("--w-min", KIWI_OPT_FREQ, w_min, 0.0, DBL_MAX, 1,
                 "--w-min needs a frequency > 0 in rad/s, not"),
-    KIWI_NUMBER("--w-max", KIWI_OPT_FREQ, w_max, 0.0, INFINITY, 1,
+    KIWI_NUMBER("--w-max", KIWI_OPT_FREQ, w_max, 0.0, DBL_MAX, 1,
                 "--w-max needs a frequency > 0 in rad/s, not"),
     {"--points", KIWI_OPT_FREQ, KIWI_VALUE_COUNT, KIWI_AT(points),
      KIWI_AT(has_points), 1.0, KIWI_CLI_MAX_POINTS, 0,
      "--points needs a whole number from 1 to 1000000, not", NULL},
-    KIWI_NUMBER("--ts", KIWI_OPT_C2D, ts, 0.0, INFINITY, 1,
+    KIWI_NUMBER("--ts", KIWI_OPT_C2D, ts, 0.0, DBL_MAX, 1,
                 "--ts needs a sampling time > 0 in s, not"),
     KIWI_CHOICE("--method", KIWI_OPT_C2D | KIWI_OPT_D2C, kiwi_cli_choose_method,
                 "--method is one of zoh, foh, tustin, prewarp, matched, "
                 "impulse, euler, backward, not"),
-    KIWI_NUMBER("--prewarp", KIWI_OPT_C2D | KIWI_OPT_D2C, prewarp, 0.0,
-                INFINITY, 1, "--prewarp needs a frequency > 0 in rad/s, not"),
-    KIWI_NUMBER("--t-end", KIWI_OPT_SIM, t_end, 0.0, INFINITY, 1,
+    KIWI_NUMBER("--prewarp", KIWI_OPT_C2D | KIWI_OPT_D2C, prewarp, 0.0, DBL_MAX,
+                1, "--prewarp needs a frequency > 0 in rad/s, not"),
+    KIWI_NUMBER("--t-end", KIWI_OPT_SIM, t_end, 0.0, DBL_MAX, 1,
                 "--t-end needs a time > 0 in s, not"),
-    KIWI_NUMBER("--dt", KIWI_OPT_SIM, dt, 0.0, INFINITY, 1,
+    KIWI_NUMBER("--dt", KIWI_OPT_SIM, dt, 0.0, DBL_MAX, 1,
                 "--dt needs a time > 0 in s, not"),
-    KIWI_NUMBER("--rtol", KIWI_OPT_SIM, rtol, 0.0, INFINITY, 1,
+    KIWI_NUMBER("--rtol", KIWI_OPT_SIM, rtol, 0.0, DBL_MAX, 1,
                 "--rtol needs a tolerance > 0, not"),
-    KIWI_NUMBER("--atol", KIWI_OPT_SIM, atol, 0.0, INFINITY, 1,
+    KIWI_NUMBER("--atol", KIWI_OPT_SIM, atol, 0.0, DBL_MAX, 1,
                 "--atol needs a tolerance > 0, not"),
     KIWI_TEXT("--input", KIWI_OPT_TABLE, input_path, "empty file name for"),
     KIWI_CHOICE("--hold", KIWI_OPT_TABLE, kiwi_cli_choose_hold,
