@@ -201,10 +201,15 @@ if(KIWI_BUILD_BENCH)
 endif()
 
 # ---- installation: library, headers, CMake package, pkg-config file ------
-install(TARGETS kiwi kiwi_static EXPORT kiwiTargets
+# Two export sets: the shared library's, whose headers and link interface
+# expose no dependency (a consumer needs no SUNDIALS or LAPACK development
+# files), and the static library's, which carries them all.
+install(TARGETS kiwi EXPORT kiwiTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS kiwi_static EXPORT kiwiStaticTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES include/kiwi.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY include/kiwi DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
   FILES_MATCHING PATTERN "*.h")
@@ -216,6 +221,7 @@ install(DIRECTORY params/ DESTINATION ${CMAKE_INSTALL_DATADIR}/kiwi/params
 
 set(KIWI_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/kiwi)
 install(EXPORT kiwiTargets NAMESPACE kiwi:: DESTINATION ${KIWI_CMAKE_DIR})
+install(EXPORT kiwiStaticTargets NAMESPACE kiwi:: DESTINATION ${KIWI_CMAKE_DIR})
 configure_package_config_file(cmake/kiwiConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/kiwiConfig.cmake
   INSTALL_DESTINATION ${KIWI_CMAKE_DIR})

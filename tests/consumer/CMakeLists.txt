@@ -1,7 +1,20 @@
 cmake_minimum_required(VERSION 3.25)
 project(kiwi_consumer LANGUAGES C)
-find_package(kiwi 0.1 REQUIRED)
+# KIWI_CONSUMER_SHARED_ONLY: the shared library alone, configured with the
+# dependencies' packages hidden (run.sh), as on a machine that has the
+# library but none of SUNDIALS', LAPACK's or SLICOT's development files
+option(KIWI_CONSUMER_SHARED_ONLY "Build the shared-library consumer only" OFF)
+if(KIWI_CONSUMER_SHARED_ONLY)
+  find_package(kiwi 0.1 REQUIRED)
+  if(TARGET kiwi::kiwi_static)
+    message(FATAL_ERROR "kiwi::kiwi_static without its dependencies")
+  endif()
+else()
+  find_package(kiwi 0.1 REQUIRED COMPONENTS static)
+endif()
 add_executable(consumer_shared main.c)
 target_link_libraries(consumer_shared PRIVATE kiwi::kiwi)
-add_executable(consumer_static main.c)
-target_link_libraries(consumer_static PRIVATE kiwi::kiwi_static)
+if(NOT KIWI_CONSUMER_SHARED_ONLY)
+  add_executable(consumer_static main.c)
+  target_link_libraries(consumer_static PRIVATE kiwi::kiwi_static)
+endif()

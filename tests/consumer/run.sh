@@ -1,6 +1,16 @@
 #!/bin/sh
 # Installs the build into a scratch prefix, then builds tests/consumer/main.c
 # against it the two ways a user would: find_package(kiwi) with CMake, and
+# CMake, the shared library alone, with SUNDIALS, PkgConfig (so LAPACK,
+# BLAS) and Threads hidden: its package must not need them
+cmake -S "$source" -B "$scratch/cmake-shared" -DCMAKE_PREFIX_PATH="$prefix" \
+      -DCMAKE_C_COMPILER="$cc" -DKIWI_CONSUMER_SHARED_ONLY=ON \
+      -DCMAKE_DISABLE_FIND_PACKAGE_SUNDIALS=ON \
+      -DCMAKE_DISABLE_FIND_PACKAGE_PkgConfig=ON \
+      -DCMAKE_DISABLE_FIND_PACKAGE_Threads=ON >/dev/null
+cmake --build "$scratch/cmake-shared" >/dev/null
+LD_LIBRARY_PATH=$libdir "$scratch/cmake-shared/consumer_shared"
+
 # pkg-config kiwi; shared and static each; and runs every program.
 # Usage: run.sh BUILD_DIR CONSUMER_SOURCE_DIR SCRATCH_DIR C_COMPILER
 set -eu
@@ -34,4 +44,4 @@ LD_LIBRARY_PATH=$libdir "$scratch/pc_shared"
 "$cc" -std=c11 -o "$scratch/pc_static" "$source/main.c" -DKIWI_STATIC_DEFINE \
       $(pkg-config --cflags kiwi) "$libdir/libkiwidrive.a" $(pkg-config --static --libs-only-l kiwi | sed 's/-lkiwidrive//')
 "$scratch/pc_static"
-echo "consumer: CMake and pkg-config, shared and static: OK"
+echo "consumer: CMake (shared without the dependencies' packages too) and pkg-config, shared and static: OK"
