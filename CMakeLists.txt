@@ -102,19 +102,20 @@ set(KIWI_SOURCES
   src/model/kinematics.c
   src/model/mass_matrix.c
   src/model/model.c
+  src/analysis/analysis.c
   src/analysis/channel.c
   src/analysis/dc_gain.c
   src/analysis/frequency.c
   src/analysis/frequency_range.c
-  src/analysis/options.c
   src/analysis/poles.c
   src/analysis/structure.c
   src/analysis/transfer.c
   src/analysis/zeros.c
-  src/sampling/c2d.c
+  src/sampling/assemble.c
   src/sampling/c2d_matched.c
   src/sampling/c2d_methods.c
   src/sampling/d2c.c
+  src/sampling/sampling.c
   src/discrete/responses.c
   src/discrete/step_plan.c
   src/discrete/stepper.c
@@ -134,10 +135,22 @@ configure_file(include/kiwi/version.h.in ${KIWI_GENERATED_INCLUDE}/kiwi/version.
 # The shared library: only KIWI_EXPORT symbols are visible.
 add_library(kiwi SHARED ${KIWI_SOURCES})
 add_library(kiwi::kiwi ALIAS kiwi)
+# KIWI_BEGIN_DECLS / KIWI_END_DECLS: C linkage for C++ callers, one macro
+# pair instead of an extern "C" block in every header
+set(KIWI_DECLS_MACROS [=[
+#ifdef __cplusplus
+#define KIWI_BEGIN_DECLS extern "C" {
+#define KIWI_END_DECLS }
+#else
+#define KIWI_BEGIN_DECLS
+#define KIWI_END_DECLS
+#endif
+]=])
 generate_export_header(kiwi
   BASE_NAME KIWI
   EXPORT_MACRO_NAME KIWI_EXPORT
   STATIC_DEFINE KIWI_STATIC_DEFINE
+  CUSTOM_CONTENT_FROM_VARIABLE KIWI_DECLS_MACROS
   EXPORT_FILE_NAME ${KIWI_GENERATED_INCLUDE}/kiwi/export.h)
 set_target_properties(kiwi PROPERTIES
   OUTPUT_NAME kiwidrive

@@ -27,9 +27,7 @@
 #include "kiwi/lti.h"
 #include "kiwi/status.h"
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+KIWI_BEGIN_DECLS
 
 /* The default rank tolerance (see kiwi_analysis_options.rank_tol). */
 #define KIWI_RANK_TOL_DEFAULT 1e-10
@@ -176,8 +174,6 @@ KIWI_EXPORT int kiwi_lti_dc_gain(const kiwi_lti *sys,
                                  double *gain, size_t capacity,
                                  size_t *infinite, kiwi_error *err);
 
-#ifdef __cplusplus
-}
-#endif
+KIWI_END_DECLS
 
 #endif /* KIWI_ANALYSIS_H */

@@ -33,9 +33,7 @@
 #include "kiwi/simulate.h"
 #include "kiwi/status.h"
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+KIWI_BEGIN_DECLS
 
 #define KIWI_EXTENDED_STATES 12u
 #define KIWI_EXTENDED_OUTPUTS 15u
@@ -83,8 +81,6 @@ KIWI_EXPORT int kiwi_extended_simulate(
     const kiwi_sim_options *sim, double *y, size_t y_capacity, double *x,
     size_t x_capacity, kiwi_error *err);
 
-#ifdef __cplusplus
-}
-#endif
+KIWI_END_DECLS
 
 #endif /* KIWI_EXTENDED_H */

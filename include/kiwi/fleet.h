@@ -21,9 +21,7 @@
 #include "kiwi/simulate.h"
 #include "kiwi/status.h"
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+KIWI_BEGIN_DECLS
 
 typedef struct kiwi_fleet kiwi_fleet;
 
@@ -77,8 +75,6 @@ KIWI_EXPORT int kiwi_fleet_simulate(const kiwi_fleet *fleet,
                                     size_t y_capacity, double *x,
                                     size_t x_capacity, kiwi_error *err);
 
-#ifdef __cplusplus
-}
-#endif
+KIWI_END_DECLS
 
 #endif /* KIWI_FLEET_H */

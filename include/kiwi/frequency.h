@@ -23,9 +23,7 @@
 #include "kiwi/lti.h"
 #include "kiwi/status.h"
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+KIWI_BEGIN_DECLS
 
 /* count frequencies from w_min to w_max (rad/s, 0 < w_min <= w_max),
  * equally spaced on a log scale; count >= 1 (count 1 gives w_min). */
@@ -72,8 +70,6 @@ KIWI_EXPORT int kiwi_freqresp_bode(const double *re, const double *im,
                                    double *phase_deg, size_t capacity,
                                    kiwi_error *err);
 
-#ifdef __cplusplus
-}
-#endif
+KIWI_END_DECLS
 
 #endif /* KIWI_FREQUENCY_H */

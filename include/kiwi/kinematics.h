@@ -32,9 +32,7 @@
 #include "kiwi/params.h"
 #include "kiwi/status.h"
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+KIWI_BEGIN_DECLS
 
 /* J (1/m in columns 1-2, dimensionless in column 3): w = J b. */
 KIWI_EXPORT int kiwi_kinematics_jacobian(const kiwi_params *params, double J[9],
@@ -73,8 +71,6 @@ KIWI_EXPORT int kiwi_kinematics_global_to_body(double phi_z,
                                                const double global[3],
                                                double body[3], kiwi_error *err);
 
-#ifdef __cplusplus
-}
-#endif
+KIWI_END_DECLS
 
 #endif /* KIWI_KINEMATICS_H */

@@ -28,9 +28,7 @@
 #include "kiwi/simulate.h"
 #include "kiwi/status.h"
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+KIWI_BEGIN_DECLS
 
 typedef struct kiwi_live kiwi_live;
 
@@ -98,8 +96,6 @@ KIWI_EXPORT int kiwi_live_set_state(kiwi_live *live, const double *x, size_t n,
 /* Back to rest at t = 0 with zero inputs (the pause state is kept). */
 KIWI_EXPORT void kiwi_live_reset(kiwi_live *live);
 
-#ifdef __cplusplus
-}
-#endif
+KIWI_END_DECLS
 
 #endif /* KIWI_LIVE_H */

@@ -28,9 +28,7 @@
 #include "kiwi/export.h"
 #include "kiwi/status.h"
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+KIWI_BEGIN_DECLS
 
 typedef struct kiwi_lti kiwi_lti;
 
@@ -172,8 +170,6 @@ KIWI_EXPORT int kiwi_lti_write_json(const kiwi_lti *sys, char *text,
                                     size_t capacity, size_t *length,
                                     kiwi_error *err);
 
-#ifdef __cplusplus
-}
-#endif
+KIWI_END_DECLS
 
 #endif /* KIWI_LTI_H */

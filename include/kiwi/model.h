@@ -18,9 +18,7 @@
 #include "kiwi/params.h"
 #include "kiwi/status.h"
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+KIWI_BEGIN_DECLS
 
 /* Sizes of the Kiwi model. */
 #define KIWI_MODEL_STATES 9
@@ -84,8 +82,6 @@ KIWI_EXPORT int kiwi_model_mass_matrix(const kiwi_params *params, double M[9],
 KIWI_EXPORT int kiwi_model_create(kiwi_lti **out, const kiwi_params *params,
                                   kiwi_error *err);
 
-#ifdef __cplusplus
-}
-#endif
+KIWI_END_DECLS
 
 #endif /* KIWI_MODEL_H */

@@ -32,9 +32,7 @@
 #include "kiwi/export.h"
 #include "kiwi/status.h"
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+KIWI_BEGIN_DECLS
 
 typedef struct kiwi_params kiwi_params;
 
@@ -108,8 +106,6 @@ KIWI_EXPORT const char *kiwi_params_description(size_t index);
 /* 1 if parameter `index` must appear in every file, 0 if optional. */
 KIWI_EXPORT int kiwi_params_required(size_t index);
 
-#ifdef __cplusplus
-}
-#endif
+KIWI_END_DECLS
 
 #endif /* KIWI_PARAMS_H */

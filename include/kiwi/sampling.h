@@ -46,9 +46,7 @@
 #include "kiwi/lti.h"
 #include "kiwi/status.h"
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+KIWI_BEGIN_DECLS
 
 typedef enum kiwi_c2d_method {
   KIWI_C2D_ZOH = 0,
@@ -118,8 +116,6 @@ KIWI_EXPORT int kiwi_lti_d2c(kiwi_lti **out, const kiwi_lti *sys,
 KIWI_EXPORT int kiwi_matrix_expm(const double *A, size_t n, double t, double *E,
                                  kiwi_error *err);
 
-#ifdef __cplusplus
-}
-#endif
+KIWI_END_DECLS
 
 #endif /* KIWI_SAMPLING_H */

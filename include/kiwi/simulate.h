@@ -19,9 +19,7 @@
 #include "kiwi/lti.h"
 #include "kiwi/status.h"
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+KIWI_BEGIN_DECLS
 
 /* The input u(t) (m values) at time t (s) into u. Returns 0 on success,
  * > 0 for a recoverable failure (CVODE retries with a smaller step), < 0
@@ -142,8 +140,6 @@ KIWI_EXPORT int kiwi_lti_impulse_response(const kiwi_lti *sys, double t_end,
                                           double *y, size_t capacity,
                                           size_t *steps, kiwi_error *err);
 
-#ifdef __cplusplus
-}
-#endif
+KIWI_END_DECLS
 
 #endif /* KIWI_SIMULATE_H */

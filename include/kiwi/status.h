@@ -29,9 +29,7 @@
 
 #include "kiwi/export.h"
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+KIWI_BEGIN_DECLS
 
 /*
  * The status list, once: X(name, value, description). It yields the enum
@@ -84,8 +82,6 @@ KIWI_EXPORT const char *kiwi_status_text(int status);
  */
 KIWI_EXPORT const char *kiwi_status_name(int status);
 
-#ifdef __cplusplus
-}
-#endif
+KIWI_END_DECLS
 
 #endif /* KIWI_STATUS_H */

@@ -27,9 +27,7 @@
 #include "kiwi/lti.h"
 #include "kiwi/status.h"
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+KIWI_BEGIN_DECLS
 
 typedef struct kiwi_stepper kiwi_stepper;
 
@@ -148,8 +146,6 @@ KIWI_EXPORT int kiwi_lti_dlsim(const kiwi_lti *sys, const double *x0,
                                size_t y_capacity, double *x_final,
                                size_t x_capacity, kiwi_error *err);
 
-#ifdef __cplusplus
-}
-#endif
+KIWI_END_DECLS
 
 #endif /* KIWI_STEPPER_H */

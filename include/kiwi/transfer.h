@@ -37,9 +37,7 @@
 #include "kiwi/lti.h"
 #include "kiwi/status.h"
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+KIWI_BEGIN_DECLS
 
 typedef struct kiwi_transfer kiwi_transfer;
 
@@ -85,8 +83,6 @@ KIWI_EXPORT int kiwi_transfer_tf(const kiwi_transfer *transfer, size_t output,
                                  size_t input, kiwi_tf_view *view,
                                  kiwi_error *err);
 
-#ifdef __cplusplus
-}
-#endif
+KIWI_END_DECLS
 
 #endif /* KIWI_TRANSFER_H */

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "base/error.h"
+#include "kiwi/status.h"
 
 const char *kiwi_status_text(int status) {
   switch (status) {

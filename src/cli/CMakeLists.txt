@@ -1,5 +1,5 @@
 add_executable(kiwi_cli
-  main.c
+  kiwi.c
   options.c
   output.c
   cmd_analyze.c

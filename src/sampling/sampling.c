@@ -1,7 +1,7 @@
 /*
- * Continuous to discrete: the method names, the options, the checks and
- * kiwi_lti_c2d, which hands the matrices to the method's function
- * (c2d_methods.c, or c2d_matched.c for the matched method).
+ * The API of kiwi/sampling.h: the method names, the options, the checks,
+ * kiwi_lti_c2d (which hands the matrices to the method's function
+ * in c2d_methods.c, or to c2d_matched.c) and kiwi_matrix_expm.
  */
 #include <float.h>
 #include <lapacke.h>
@@ -77,53 +77,6 @@ int kiwi_matrix_expm(const double *A, size_t n, double t, double *E,
   }
   return kiwi__expm_block(A, NULL, NULL, n, 0, t, E, NULL, NULL,
                           "kiwi_matrix_expm", err);
-}
-
-/*
- * D <- D + s X Z for row-major D (r x c), X (r x k), Z (k x c). An entry
- * whose result is below the rounding bound of its own sum, 2 (k + 2) eps
- * (|D| + |s| sum |X| |Z|), is zero to working precision and is set to an
- * exact 0: the Tustin D of the Ethon's v_xi / u_2, zero by symmetry, would
- * otherwise be a constant 1e-22 of cancellation noise.
- */
-void kiwi__add_product(double *D, double s, const double *X, const double *Z,
-                       size_t r, size_t k, size_t c) {
-  for (size_t i = 0; i < r; ++i) {
-    for (size_t j = 0; j < c; ++j) {
-      double sum = 0.0, bound = 0.0;
-      for (size_t l = 0; l < k; ++l) {
-        sum += X[i * k + l] * Z[l * c + j];
-        bound += fabs(X[i * k + l] * Z[l * c + j]);
-      }
-      double value = D[i * c + j] + s * sum;
-      bound = fabs(D[i * c + j]) + fabs(s) * bound;
-      D[i * c + j] =
-          fabs(value) <= 2.0 * ((double)k + 2.0) * DBL_EPSILON * bound ? 0.0
-                                                                       : value;
-    }
-  }
-}
-
-/* The discrete system (Ad, Bd, Cd, Dd) at ts, names copied from `from`
- * (states only when keep_states). */
-int kiwi__c2d_finish(kiwi_lti **out, const kiwi_lti *from, size_t n, double ts,
-                     const double *Ad, const double *Bd, const double *Cd,
-                     const double *Dd, int keep_states, const char *who,
-                     kiwi_error *err) {
-  kiwi_error inner = KIWI_ERROR_INIT;
-  kiwi_lti *sys = NULL;
-  int status =
-      kiwi_lti_create(&sys, n, kiwi_lti_input_count(from),
-                      kiwi_lti_output_count(from), ts, Ad, Bd, Cd, Dd, &inner);
-  if (status != KIWI_OK) { /* only non-finite results can get here */
-    return kiwi__fail(err, status == KIWI_EARG ? KIWI_ENUMERIC : status,
-                      "%s: %s", who, inner.message);
-  }
-  for (int kind = keep_states ? 0 : 1; kind < 3; ++kind) {
-    kiwi__lti_copy_names(sys, from, (kiwi_lti_signal)kind);
-  }
-  *out = sys;
-  return KIWI_OK;
 }
 
 int kiwi__check_c2d_options(const kiwi_c2d_options *opt, double ts,

@@ -1,6 +1,7 @@
 /*
- * What the analysis entry points share (see analysis_common.h): options,
- * opening checks, the column-major copy of a system.
+ * The analyses' shared options and checks (analysis_common.h), and
+ * kiwi_analysis_options_init: options, opening checks, the column-major
+ * copy of a system.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -10,6 +11,7 @@
 #include "base/error.h"
 #include "numeric/dense.h"
 #include "numeric/slicot.h"
+#include "kiwi/analysis.h"
 
 int kiwi__resolve_options(const kiwi_analysis_options *given,
                           kiwi_analysis_options *resolved, const char *who,

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "kiwi.h"
 
 static const kiwi_cli_command *const kiwi_cli_commands[] = {
     &kiwi_cli_model, &kiwi_cli_params, &kiwi_cli_analyze, &kiwi_cli_tf,
