@@ -55,15 +55,7 @@ static int kiwi_bench_one(size_t robots, kiwi_fleet_solver solver) {
   for (int k = 0; k < 11; ++k) {
     t[k] = 0.1 * k;
   }
-  kiwi_input in = {KIWI_INPUT_VERSION,
-                   KIWI_INPUT_HOLD,
-                   values,
-                   times,
-                   2,
-                   NULL,
-                   NULL,
-                   NULL,
-                   0};
+  kiwi_input in = kiwi_input_table(KIWI_INPUT_HOLD, times, values, 2);
   if (kiwi_fleet_simulate(
           fleet, &(kiwi_fleet_options){KIWI_FLEET_OPTIONS_VERSION, solver},
           NULL, &in, t, 11, NULL, y, 11 * 12 * robots, NULL, 0,

@@ -54,8 +54,7 @@ int main(void) {
   for (int r = 0; r < ROBOTS; ++r) {
     u[3 * r] = 12.0, u[3 * r + 1] = 0.0, u[3 * r + 2] = -12.0;
   }
-  kiwi_input input = {
-      KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, u, NULL, 0, NULL, NULL, NULL, 0};
+  kiwi_input input = kiwi_input_constant(u);
   if (status == KIWI_OK) {
     status = kiwi_fleet_simulate(fleet, NULL, NULL, &input, t, 2, NULL, y,
                                  sizeof y / sizeof *y, NULL, 0, &err);

@@ -69,15 +69,7 @@ int main(void) {
   times[4] = 4 * leg; /* then stop: zero volts */
   printf("leg 1 voltages: %.4f %.4f %.4f V\n", volts[0], volts[1], volts[2]);
 
-  kiwi_input input = {KIWI_INPUT_VERSION,
-                      KIWI_INPUT_HOLD,
-                      volts,
-                      times,
-                      5,
-                      NULL,
-                      NULL,
-                      NULL,
-                      0};
+  kiwi_input input = kiwi_input_table(KIWI_INPUT_HOLD, times, volts, 5);
   const double t[6] = {0, leg, 2 * leg, 3 * leg, 4 * leg, 5 * leg};
   double y[6 * KIWI_EXTENDED_OUTPUTS];
   status = kiwi_extended_simulate(robot, NULL, NULL, &input, t, 6, NULL, y,

@@ -189,15 +189,7 @@ static void nearly_discontinuous_friction(void **state) {
     kiwi_extended_options_init(&ext, KIWI_EXTENDED_OPTIONS_VERSION);
     ext.friction = 1;
     const double volts[3] = {12.0, 0.0, -12.0};
-    kiwi_input input = {KIWI_INPUT_VERSION,
-                        KIWI_INPUT_CONSTANT,
-                        volts,
-                        NULL,
-                        0,
-                        NULL,
-                        NULL,
-                        NULL,
-                        0};
+    kiwi_input input = kiwi_input_constant(volts);
     const double times[3] = {0.0, 0.5, 1.0};
     double y[3 * 15];
     assert_int_equal(kiwi_extended_simulate(p, &ext, NULL, &input, times, 3,
@@ -301,15 +293,7 @@ static void non_finite_callback_values(void **state) {
   static double y[5 * 12];
   for (size_t v = 0; v < 3; ++v) {
     poisoned p = {0.3, v, values[v]};
-    kiwi_input input = {KIWI_INPUT_VERSION,
-                        KIWI_INPUT_CALLBACK,
-                        NULL,
-                        NULL,
-                        0,
-                        poisoned_input,
-                        &p,
-                        NULL,
-                        0};
+    kiwi_input input = kiwi_input_callback(poisoned_input, &p, NULL, 0);
     kiwi_error err = KIWI_ERROR_INIT;
     memset(y, 0, sizeof y);
     assert_int_equal(kiwi_lti_simulate(sys, NULL, &input, times, 5, NULL, y,
@@ -344,15 +328,7 @@ static void cvode_gives_up(void **state) {
   kiwi_sim_options_init(&o, KIWI_SIM_OPTIONS_VERSION);
   o.max_steps = 5;
   const double volts[3] = {12.0, -12.0, 6.0};
-  kiwi_input constant = {KIWI_INPUT_VERSION,
-                         KIWI_INPUT_CONSTANT,
-                         volts,
-                         NULL,
-                         0,
-                         NULL,
-                         NULL,
-                         NULL,
-                         0};
+  kiwi_input constant = kiwi_input_constant(volts);
   kiwi_error err = KIWI_ERROR_INIT;
   assert_int_equal(kiwi_lti_simulate(sys, NULL, &constant, times, 2, &o, y,
                                      sizeof y / sizeof *y, NULL, 0, &err),
@@ -360,15 +336,7 @@ static void cvode_gives_up(void **state) {
   assert_message_has(err.message, "CV_TOO_MUCH_WORK");
 
   /* noise: the steps shrink without end, until the step budget is spent */
-  kiwi_input noise = {KIWI_INPUT_VERSION,
-                      KIWI_INPUT_CALLBACK,
-                      NULL,
-                      NULL,
-                      0,
-                      noise_input,
-                      NULL,
-                      NULL,
-                      0};
+  kiwi_input noise = kiwi_input_callback(noise_input, NULL, NULL, 0);
   err = (kiwi_error)KIWI_ERROR_INIT;
   int status = kiwi_lti_simulate(sys, NULL, &noise, times, 2, NULL, y,
                                  sizeof y / sizeof *y, NULL, 0, &err);
@@ -390,15 +358,7 @@ static void overflowing_solution(void **state) {
                    KIWI_OK);
   const double times[3] = {0.0, 0.5, 10.0}, x0[1] = {1.0};
   double y[3] = {0.0, 0.0, -1.0};
-  kiwi_input input = {KIWI_INPUT_VERSION,
-                      KIWI_INPUT_CONSTANT,
-                      zero,
-                      NULL,
-                      0,
-                      NULL,
-                      NULL,
-                      NULL,
-                      0};
+  kiwi_input input = kiwi_input_constant(zero);
   assert_int_equal(kiwi_lti_simulate(sys, x0, &input, times, 3, NULL, y,
                                      sizeof y / sizeof *y, NULL, 0, &err),
                    KIWI_ENUMERIC);
@@ -419,15 +379,7 @@ static void stalled_integrator(void **state) {
   const double huge[3] = {1e300, -1e300, 1e300};
   const double times[2] = {0.0, 10.0};
   double y[2 * 12];
-  kiwi_input input = {KIWI_INPUT_VERSION,
-                      KIWI_INPUT_CONSTANT,
-                      huge,
-                      NULL,
-                      0,
-                      NULL,
-                      NULL,
-                      NULL,
-                      0};
+  kiwi_input input = kiwi_input_constant(huge);
   kiwi_error err = KIWI_ERROR_INIT;
   assert_int_equal(kiwi_lti_simulate(sys, NULL, &input, times, 2, NULL, y,
                                      sizeof y / sizeof *y, NULL, 0, &err),

@@ -32,15 +32,8 @@ static void off_is_linear(void **state) {
   kiwi_params *p = ethon();
   kiwi_lti *sys = NULL;
   assert_int_equal(kiwi_model_create(&sys, p, NULL), KIWI_OK);
-  kiwi_input in = {KIWI_INPUT_VERSION,
-                   KIWI_INPUT_HOLD,
-                   drive_values,
-                   drive_times,
-                   4,
-                   NULL,
-                   NULL,
-                   NULL,
-                   0};
+  kiwi_input in =
+      kiwi_input_table(KIWI_INPUT_HOLD, drive_times, drive_values, 4);
   static double t[STEPS], y[STEPS * 15], linear[STEPS * 12], ext[STEPS * 12],
       x[STEPS * 12];
   grid(t, 0.5);
@@ -86,15 +79,7 @@ static void straight_line_and_rotation(void **state) {
   grid(t, 1.0);
   const double straight[3] = {12, 0, -12}, spin[3] = {12, 12, 12};
   for (int c = 0; c < 2; ++c) {
-    kiwi_input in = {KIWI_INPUT_VERSION,
-                     KIWI_INPUT_CONSTANT,
-                     c == 0 ? straight : spin,
-                     NULL,
-                     0,
-                     NULL,
-                     NULL,
-                     NULL,
-                     0};
+    kiwi_input in = kiwi_input_constant(c == 0 ? straight : spin);
     assert_int_equal(kiwi_extended_simulate(p, NULL, NULL, &in, t, STEPS, NULL,
                                             y, sizeof y / sizeof *y, x,
                                             sizeof x / sizeof *x, NULL),
@@ -124,15 +109,7 @@ static void pose_rotates_with_heading(void **state) {
   x0[9] = 1.0;              /* start at (1, 0) */
   grid(t, 1.0);
   const double straight[3] = {12, 0, -12};
-  kiwi_input in = {KIWI_INPUT_VERSION,
-                   KIWI_INPUT_CONSTANT,
-                   straight,
-                   NULL,
-                   0,
-                   NULL,
-                   NULL,
-                   NULL,
-                   0};
+  kiwi_input in = kiwi_input_constant(straight);
   assert_int_equal(kiwi_extended_simulate(p, NULL, x0, &in, t, STEPS, NULL, y,
                                           sizeof y / sizeof *y, NULL, 0, NULL),
                    KIWI_OK);
@@ -152,15 +129,7 @@ static void saturation_clips(void **state) {
   const double high[3] = {24, -3, -100}, low[3] = {6, -3, -6};
   kiwi_extended_options ext = KIWI_EXTENDED_OPTIONS_INIT;
   ext.saturation = 1;
-  kiwi_input in = {KIWI_INPUT_VERSION,
-                   KIWI_INPUT_CONSTANT,
-                   high,
-                   NULL,
-                   0,
-                   NULL,
-                   NULL,
-                   NULL,
-                   0};
+  kiwi_input in = kiwi_input_constant(high);
   assert_int_equal(kiwi_extended_simulate(p, &ext, NULL, &in, t, STEPS, NULL, y,
                                           sizeof y / sizeof *y, NULL, 0, NULL),
                    KIWI_OK);
@@ -220,8 +189,7 @@ static void friction_steady_state(void **state) {
   const double V[3] = {12, 12, 12};
   kiwi_extended_options ext = KIWI_EXTENDED_OPTIONS_INIT;
   ext.friction = 1;
-  kiwi_input in = {
-      KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, V, NULL, 0, NULL, NULL, NULL, 0};
+  kiwi_input in = kiwi_input_constant(V);
   for (int stribeck = 0; stribeck < 2; ++stribeck) {
     for (int i = 1; stribeck && i <= 3; ++i) {
       char name[8];
@@ -247,8 +215,7 @@ static void bad_arguments(void **state) {
   (void)state;
   kiwi_params *p = ethon();
   double t[2] = {0, 1}, y[30], u[3] = {1, 2, 3};
-  kiwi_input in = {
-      KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, u, NULL, 0, NULL, NULL, NULL, 0};
+  kiwi_input in = kiwi_input_constant(u);
   kiwi_error err = KIWI_ERROR_INIT;
   assert_int_equal(kiwi_extended_simulate(NULL, NULL, NULL, &in, t, 2, NULL, y,
                                           sizeof y / sizeof *y, NULL, 0, &err),

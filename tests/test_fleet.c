@@ -46,15 +46,7 @@ static void fleet_equals_robots_alone(void **state) {
     t[k] = 0.005 * (double)k;
   }
   for (int solver = 0; solver < 2; ++solver) {
-    kiwi_input in = {KIWI_INPUT_VERSION,
-                     KIWI_INPUT_HOLD,
-                     values,
-                     times,
-                     2,
-                     NULL,
-                     NULL,
-                     NULL,
-                     0};
+    kiwi_input in = kiwi_input_table(KIWI_INPUT_HOLD, times, values, 2);
     assert_int_equal(
         kiwi_fleet_simulate(fleet,
                             &(kiwi_fleet_options){KIWI_FLEET_OPTIONS_VERSION,
@@ -74,15 +66,7 @@ static void fleet_equals_robots_alone(void **state) {
       double u[6];
       memcpy(u, values + 3 * r, 3 * sizeof(double));
       memcpy(u + 3, values + 3 * ROBOTS + 3 * r, 3 * sizeof(double));
-      kiwi_input own = {KIWI_INPUT_VERSION,
-                        KIWI_INPUT_HOLD,
-                        u,
-                        times,
-                        2,
-                        NULL,
-                        NULL,
-                        NULL,
-                        0};
+      kiwi_input own = kiwi_input_table(KIWI_INPUT_HOLD, times, u, 2);
       assert_int_equal(kiwi_lti_simulate(sys, NULL, &own, t, STEPS, NULL, alone,
                                          sizeof alone / sizeof *alone, NULL, 0,
                                          &err),
@@ -124,8 +108,7 @@ static void bad_arguments(void **state) {
   assert_int_equal(kiwi_fleet_create(&fleet, many, MANY, &err), KIWI_OK);
   free(many);
   double t[2] = {0, 1}, u[3 * MANY] = {0}, y[2 * 12];
-  kiwi_input in = {
-      KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, u, NULL, 0, NULL, NULL, NULL, 0};
+  kiwi_input in = kiwi_input_constant(u);
   assert_int_equal(
       kiwi_fleet_simulate(
           fleet,

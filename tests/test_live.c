@@ -46,15 +46,7 @@ static void chunks_equal_batch(void **state) {
     t[k] = 0.01 * (double)k; /* the batch wants the exact grid */
   }
   memset(live_y, 0, 12 * sizeof(double));
-  kiwi_input in = {KIWI_INPUT_VERSION,
-                   KIWI_INPUT_HOLD,
-                   values,
-                   times,
-                   3,
-                   NULL,
-                   NULL,
-                   NULL,
-                   0};
+  kiwi_input in = kiwi_input_table(KIWI_INPUT_HOLD, times, values, 3);
   assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, t, CHUNKS + 1, NULL,
                                      batch_y, sizeof batch_y / sizeof *batch_y,
                                      NULL, 0, &err),

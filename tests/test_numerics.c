@@ -450,8 +450,7 @@ static void static_gains(void **state) {
   assert_int_equal(steps, 3);
   assert_true(y[0] == 1.0 && y[2] == 1.0 && y[3] == 3.0 && y[6] == 2.0);
   const double u[2] = {1.0, -1.0};
-  kiwi_input in = {
-      KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, u, NULL, 0, NULL, NULL, NULL, 0};
+  kiwi_input in = kiwi_input_constant(u);
   const double times[2] = {0.0, 1.0};
   double out[4];
   assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, times, 2, NULL, out,

@@ -102,15 +102,7 @@ static void random_decimal_tables(void **state) {
     for (int k = 0; k <= SPAN; ++k) {
       t[k] = kiwi_grid_time(0.0, 0.06, 0.001, (size_t)k);
     }
-    kiwi_input in = {KIWI_INPUT_VERSION,
-                     KIWI_INPUT_HOLD,
-                     values,
-                     times,
-                     rows,
-                     NULL,
-                     NULL,
-                     NULL,
-                     0};
+    kiwi_input in = kiwi_input_table(KIWI_INPUT_HOLD, times, values, rows);
     kiwi_error err = KIWI_ERROR_INIT;
     int status = kiwi_lti_simulate(sys, NULL, &in, t, SPAN + 1, NULL, y,
                                    sizeof y / sizeof *y, NULL, 0, &err);
@@ -155,15 +147,8 @@ static void every_millisecond(void **state) {
     const double times[3] = {0.0, (double)k / 1000.0, 1.0};
     const double values[9] = {0, 0, 0, 12, 0, -12, 0, 0, 0};
     for (int linear = 0; linear < 2; ++linear) {
-      kiwi_input in = {KIWI_INPUT_VERSION,
-                       linear ? KIWI_INPUT_LINEAR : KIWI_INPUT_HOLD,
-                       values,
-                       times,
-                       3,
-                       NULL,
-                       NULL,
-                       NULL,
-                       0};
+      kiwi_input in = kiwi_input_table(
+          linear ? KIWI_INPUT_LINEAR : KIWI_INPUT_HOLD, times, values, 3);
       kiwi_error err = KIWI_ERROR_INIT;
       int status = kiwi_lti_simulate(sys, NULL, &in, t, 1001, NULL, y,
                                      sizeof y / sizeof *y, NULL, 0, &err);
@@ -176,15 +161,7 @@ static void every_millisecond(void **state) {
   /* output times one ulp apart, around a break */
   const double close[3] = {1.0, nextafter(1.0, 2.0), 2.0};
   const double times[2] = {0.0, 1.0}, values[6] = {0, 0, 0, 1, 1, 1};
-  kiwi_input in = {KIWI_INPUT_VERSION,
-                   KIWI_INPUT_HOLD,
-                   values,
-                   times,
-                   2,
-                   NULL,
-                   NULL,
-                   NULL,
-                   0};
+  kiwi_input in = kiwi_input_table(KIWI_INPUT_HOLD, times, values, 2);
   assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, close, 3, NULL, y,
                                      sizeof y / sizeof *y, NULL, 0, NULL),
                    KIWI_OK);

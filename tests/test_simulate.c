@@ -129,8 +129,7 @@ static void tables_are_exact(void **state) {
   const kiwi_input_kind kinds[2] = {KIWI_INPUT_HOLD, KIWI_INPUT_LINEAR};
   const kiwi_c2d_method methods[2] = {KIWI_C2D_ZOH, KIWI_C2D_FOH};
   for (int c = 0; c < 2; ++c) {
-    kiwi_input in = {
-        KIWI_INPUT_VERSION, kinds[c], values, times, ROWS, NULL, NULL, NULL, 0};
+    kiwi_input in = kiwi_input_table(kinds[c], times, values, ROWS);
     kiwi_error err = KIWI_ERROR_INIT;
     assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, times, ROWS, NULL, y,
                                        sizeof y / sizeof *y, NULL, 0, &err),
@@ -175,15 +174,7 @@ static void callback_with_breaks(void **state) {
   for (int k = 0; k < 81; ++k) {
     t[k] = 0.005 * k;
   }
-  kiwi_input cb = {KIWI_INPUT_VERSION,
-                   KIWI_INPUT_CALLBACK,
-                   NULL,
-                   NULL,
-                   0,
-                   square,
-                   NULL,
-                   breaks,
-                   8};
+  kiwi_input cb = kiwi_input_callback(square, NULL, breaks, 8);
   assert_int_equal(kiwi_lti_simulate(sys, NULL, &cb, t, 81, NULL, y,
                                      sizeof y / sizeof *y, NULL, 0, NULL),
                    KIWI_OK);
@@ -194,15 +185,7 @@ static void callback_with_breaks(void **state) {
      * below 0.05, so the jump times themselves are not safe samples */
     square(times[k] + 0.025, values + 3 * k, NULL);
   }
-  kiwi_input table = {KIWI_INPUT_VERSION,
-                      KIWI_INPUT_HOLD,
-                      values,
-                      times,
-                      9,
-                      NULL,
-                      NULL,
-                      NULL,
-                      0};
+  kiwi_input table = kiwi_input_table(KIWI_INPUT_HOLD, times, values, 9);
   assert_int_equal(kiwi_lti_simulate(sys, NULL, &table, t, 81, NULL, y2,
                                      sizeof y2 / sizeof *y2, NULL, 0, NULL),
                    KIWI_OK);
@@ -235,8 +218,7 @@ static void failures(void **state) {
   kiwi_lti *sys = kiwi_test_model(NULL), *d = NULL;
   double t[3] = {0.0, 0.1, 0.2}, y[36], u[3] = {1, 1, 1};
   kiwi_error err = KIWI_ERROR_INIT;
-  kiwi_input in = {
-      KIWI_INPUT_VERSION, KIWI_INPUT_CONSTANT, u, NULL, 0, NULL, NULL, NULL, 0};
+  kiwi_input in = kiwi_input_constant(u);
   kiwi_sim_options o = KIWI_SIM_OPTIONS_INIT;
   o.max_steps = 3;
   assert_int_equal(kiwi_lti_simulate(sys, NULL, &in, t, 3, &o, y,
@@ -244,30 +226,14 @@ static void failures(void **state) {
                    KIWI_ENUMERIC);
   assert_message_has(err.message,
                      "kiwi_lti_simulate: CVODE CV_TOO_MUCH_WORK at t");
-  kiwi_input bad = {KIWI_INPUT_VERSION,
-                    KIWI_INPUT_CALLBACK,
-                    NULL,
-                    NULL,
-                    0,
-                    broken,
-                    NULL,
-                    NULL,
-                    0};
+  kiwi_input bad = kiwi_input_callback(broken, NULL, NULL, 0);
   assert_int_equal(kiwi_lti_simulate(sys, NULL, &bad, t, 3, NULL, y,
                                      sizeof y / sizeof *y, NULL, 0, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "the input callback failed at t = ");
   assert_message_has(err.message, "a value is not finite");
   /* a callback that asks to stop is not a bad argument */
-  kiwi_input stop = {KIWI_INPUT_VERSION,
-                     KIWI_INPUT_CALLBACK,
-                     NULL,
-                     NULL,
-                     0,
-                     stopping,
-                     NULL,
-                     NULL,
-                     0};
+  kiwi_input stop = kiwi_input_callback(stopping, NULL, NULL, 0);
   assert_int_equal(kiwi_lti_simulate(sys, NULL, &stop, t, 3, NULL, y,
                                      sizeof y / sizeof *y, NULL, 0, &err),
                    KIWI_ESTOPPED);
@@ -279,15 +245,7 @@ static void failures(void **state) {
                    KIWI_EARG);
   assert_message_has(err.message, "t[2] = 0.1: output times must be");
   double times[2] = {0.0, 0.0}, values[6] = {0};
-  kiwi_input table = {KIWI_INPUT_VERSION,
-                      KIWI_INPUT_HOLD,
-                      values,
-                      times,
-                      2,
-                      NULL,
-                      NULL,
-                      NULL,
-                      0};
+  kiwi_input table = kiwi_input_table(KIWI_INPUT_HOLD, times, values, 2);
   assert_int_equal(kiwi_lti_simulate(sys, NULL, &table, t, 3, NULL, y,
                                      sizeof y / sizeof *y, NULL, 0, &err),
                    KIWI_EARG);

@@ -80,15 +80,7 @@ static int work(int robot, results *r) {
     }
     const double volts[3] = {12.0, 0.0, -12.0};
     const double t[SAMPLES] = {0.0, 0.05, 0.1, 0.2, 0.3, 0.5};
-    kiwi_input input = {KIWI_INPUT_VERSION,
-                        KIWI_INPUT_CONSTANT,
-                        volts,
-                        NULL,
-                        0,
-                        NULL,
-                        NULL,
-                        NULL,
-                        0};
+    kiwi_input input = kiwi_input_constant(volts);
     status = kiwi_lti_simulate(
         sys, NULL, &input, t, SAMPLES, NULL, r->simulated,
         sizeof r->simulated / sizeof *r->simulated, NULL, 0, &err);

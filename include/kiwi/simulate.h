@@ -62,6 +62,43 @@ typedef struct kiwi_input {
         0                                                                      \
   }
 
+/*
+ * The three kinds of input, filled in one expression (static inline, so
+ * that they build the struct of the caller's header version):
+ *   kiwi_input_constant(u)                  u for all t (m values)
+ *   kiwi_input_table(KIWI_INPUT_HOLD, times, values, count)  a table
+ *   kiwi_input_callback(fn, user_data, breaks, break_count)
+ */
+static inline kiwi_input kiwi_input_constant(const double *values) {
+  kiwi_input input = KIWI_INPUT_INIT;
+  input.values = values;
+  return input;
+}
+
+static inline kiwi_input kiwi_input_table(kiwi_input_kind kind,
+                                          const double *times,
+                                          const double *values, size_t count) {
+  kiwi_input input = KIWI_INPUT_INIT;
+  input.kind = kind;
+  input.times = times;
+  input.values = values;
+  input.count = count;
+  return input;
+}
+
+static inline kiwi_input kiwi_input_callback(kiwi_input_fn callback,
+                                             void *user_data,
+                                             const double *breaks,
+                                             size_t break_count) {
+  kiwi_input input = KIWI_INPUT_INIT;
+  input.kind = KIWI_INPUT_CALLBACK;
+  input.callback = callback;
+  input.user_data = user_data;
+  input.breaks = breaks;
+  input.break_count = break_count;
+  return input;
+}
+
 /* Fills *input with KIWI_INPUT_INIT for that version of the struct (1 to
  * KIWI_INPUT_VERSION). KIWI_EARG for NULL or an unknown version. */
 KIWI_EXPORT int kiwi_input_init(kiwi_input *input, unsigned version);

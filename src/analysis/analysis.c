@@ -47,18 +47,11 @@ int kiwi__resolve_options(const kiwi_analysis_options *given,
 
 int kiwi_analysis_options_init(kiwi_analysis_options *options,
                                unsigned version) {
-  const char *who = "kiwi_analysis_options_init";
-  if (options == NULL) {
-    return kiwi__fail(NULL, KIWI_EARG, "%s: options is NULL", who);
-  }
-  int status = kiwi__check_version(version, KIWI_ANALYSIS_OPTIONS_VERSION,
-                                   "kiwi_analysis_options", who, NULL);
-  if (status == KIWI_OK) { /* the fields of version 1 */
-    kiwi_analysis_options defaults = KIWI_ANALYSIS_OPTIONS_INIT;
-    *options = defaults;
-    options->version = version;
-  }
-  return status;
+  static const kiwi_analysis_options defaults = KIWI_ANALYSIS_OPTIONS_INIT;
+  return kiwi__init_versioned(options, &defaults, sizeof defaults, version,
+                              KIWI_ANALYSIS_OPTIONS_VERSION,
+                              "kiwi_analysis_options",
+                              "kiwi_analysis_options_init");
 }
 
 int kiwi__analysis_begin(const kiwi_lti *sys, const void *out, const char *what,

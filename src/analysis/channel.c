@@ -285,6 +285,17 @@ static void kiwi__snap_roots(double *roots, size_t n, size_t count, double at) {
   kiwi__sort_complex(roots, n);
 }
 
+/* A copy of the channel's minimal A (LAPACK overwrites its input), or NULL
+ * without memory. */
+static double *kiwi__copy_of_a(const kiwi__channel *ch) {
+  size_t n = ch->order;
+  double *copy = malloc(n * n * sizeof(double));
+  if (copy != NULL) {
+    memcpy(copy, ch->a, n * n * sizeof(double));
+  }
+  return copy;
+}
+
 /* Keeps the `keep` zeros of smallest magnitude (a structural bound on
  * their number rules the others out as noise of a vanishing Markov
  * parameter). */
@@ -319,11 +330,10 @@ int kiwi__channel_zpk(const kiwi__channel *ch, double *zeros, size_t *nz,
   if (n == 0) {
     return KIWI_OK;
   }
-  double *copy = malloc(n * n * sizeof(double));
+  double *copy = kiwi__copy_of_a(ch);
   if (copy == NULL) {
     return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
   }
-  memcpy(copy, ch->a, n * n * sizeof(double));
   int status = kiwi__eigenvalues(copy, n, n, poles, who, err);
   size_t at_pole = 0, at_zero = 0;
   if (status == KIWI_OK) {
@@ -403,11 +413,10 @@ int kiwi__channel_dc_gain(const kiwi__channel *ch, double *value, int *infinite,
   if (n == 0) {
     return KIWI_OK;
   }
-  double *copy = malloc(n * n * sizeof(double));
+  double *copy = kiwi__copy_of_a(ch);
   if (copy == NULL) {
     return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
   }
-  memcpy(copy, ch->a, n * n * sizeof(double));
   size_t at_pole = 0;
   int status = kiwi__eigen_multiplicity(
       copy, n, s0, ch->tol * kiwi__frobenius(ch->a, n, n, n), &at_pole, who,

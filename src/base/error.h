@@ -58,6 +58,16 @@ int kiwi__check_version(unsigned given, unsigned current, const char *what,
     }                                                                          \
   } while (0)
 
+/*
+ * The body of every _init(struct, version): KIWI_EARG for a NULL struct
+ * or a version outside 1..current (kiwi__check_version), else the
+ * `size` bytes of `defaults` copied in and the version field, which every
+ * such struct has first, set to `version`.
+ */
+int kiwi__init_versioned(void *out, const void *defaults, size_t size,
+                         unsigned version, unsigned current, const char *what,
+                         const char *who);
+
 /* Room for a file name in messages, bytes: a message (1023 bytes) keeps
  * "NAME:LINE: PARAMETER: reason" whatever the name. */
 #define KIWI__NAME_ROOM 257

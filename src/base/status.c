@@ -93,3 +93,17 @@ int kiwi__check_version(unsigned given, unsigned current, const char *what,
                     "(start from the _INIT macro or the _init function)",
                     who, what, given, current);
 }
+
+int kiwi__init_versioned(void *out, const void *defaults, size_t size,
+                         unsigned version, unsigned current, const char *what,
+                         const char *who) {
+  if (out == NULL) {
+    return kiwi__fail(NULL, KIWI_EARG, "%s: the %s is NULL", who, what);
+  }
+  int status = kiwi__check_version(version, current, what, who, NULL);
+  if (status == KIWI_OK) { /* the fields of every version so far */
+    memcpy(out, defaults, size);
+    memcpy(out, &version, sizeof version); /* the first member */
+  }
+  return status;
+}

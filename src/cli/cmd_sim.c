@@ -135,15 +135,9 @@ int kiwi_cli_simulate_table(const kiwi_cli_options *options,
     }
   }
   if (status == KIWI_OK) {
-    kiwi_input input = {KIWI_INPUT_VERSION,
-                        options->linear ? KIWI_INPUT_LINEAR : KIWI_INPUT_HOLD,
-                        values,
-                        times,
-                        rows,
-                        NULL,
-                        NULL,
-                        NULL,
-                        0};
+    kiwi_input input =
+        kiwi_input_table(options->linear ? KIWI_INPUT_LINEAR : KIWI_INPUT_HOLD,
+                         times, values, rows);
     kiwi_sim_options sim = KIWI_SIM_OPTIONS_INIT;
     sim.rtol = options->has_rtol ? options->rtol : sim.rtol;
     sim.atol = options->has_atol ? options->atol : sim.atol;

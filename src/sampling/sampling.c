@@ -41,18 +41,10 @@ int kiwi_c2d_method_parse(const char *name, kiwi_c2d_method *method,
 }
 
 int kiwi_c2d_options_init(kiwi_c2d_options *options, unsigned version) {
-  const char *who = "kiwi_c2d_options_init";
-  if (options == NULL) {
-    return kiwi__fail(NULL, KIWI_EARG, "%s: options is NULL", who);
-  }
-  int status = kiwi__check_version(version, KIWI_C2D_OPTIONS_VERSION,
-                                   "kiwi_c2d_options", who, NULL);
-  if (status == KIWI_OK) { /* the fields of version 1 */
-    kiwi_c2d_options defaults = KIWI_C2D_OPTIONS_INIT;
-    *options = defaults;
-    options->version = version;
-  }
-  return status;
+  static const kiwi_c2d_options defaults = KIWI_C2D_OPTIONS_INIT;
+  return kiwi__init_versioned(options, &defaults, sizeof defaults, version,
+                              KIWI_C2D_OPTIONS_VERSION, "kiwi_c2d_options",
+                              "kiwi_c2d_options_init");
 }
 
 int kiwi_matrix_expm(const double *A, size_t n, double t, double *E,

@@ -32,18 +32,11 @@ typedef struct kiwi__extended {
 
 int kiwi_extended_options_init(kiwi_extended_options *options,
                                unsigned version) {
-  const char *who = "kiwi_extended_options_init";
-  if (options == NULL) {
-    return kiwi__fail(NULL, KIWI_EARG, "%s: options is NULL", who);
-  }
-  int status = kiwi__check_version(version, KIWI_EXTENDED_OPTIONS_VERSION,
-                                   "kiwi_extended_options", who, NULL);
-  if (status == KIWI_OK) { /* the fields of version 1 */
-    kiwi_extended_options defaults = KIWI_EXTENDED_OPTIONS_INIT;
-    *options = defaults;
-    options->version = version;
-  }
-  return status;
+  static const kiwi_extended_options defaults = KIWI_EXTENDED_OPTIONS_INIT;
+  return kiwi__init_versioned(options, &defaults, sizeof defaults, version,
+                              KIWI_EXTENDED_OPTIONS_VERSION,
+                              "kiwi_extended_options",
+                              "kiwi_extended_options_init");
 }
 
 /* The friction torque of wheel i at speed w (rad/s) and its derivative. */

@@ -209,18 +209,10 @@ static void kiwi__fleet_output(const void *model, const double *x,
 }
 
 int kiwi_fleet_options_init(kiwi_fleet_options *options, unsigned version) {
-  const char *who = "kiwi_fleet_options_init";
-  if (options == NULL) {
-    return kiwi__fail(NULL, KIWI_EARG, "%s: options is NULL", who);
-  }
-  int status = kiwi__check_version(version, KIWI_FLEET_OPTIONS_VERSION,
-                                   "kiwi_fleet_options", who, NULL);
-  if (status == KIWI_OK) { /* the fields of version 1 */
-    kiwi_fleet_options defaults = KIWI_FLEET_OPTIONS_INIT;
-    *options = defaults;
-    options->version = version;
-  }
-  return status;
+  static const kiwi_fleet_options defaults = KIWI_FLEET_OPTIONS_INIT;
+  return kiwi__init_versioned(options, &defaults, sizeof defaults, version,
+                              KIWI_FLEET_OPTIONS_VERSION, "kiwi_fleet_options",
+                              "kiwi_fleet_options_init");
 }
 
 int kiwi_fleet_simulate(const kiwi_fleet *fleet,

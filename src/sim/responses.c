@@ -56,15 +56,7 @@ static int kiwi__responses(const kiwi_lti *sys, double t_end, double dt,
     for (size_t i = 0; i < n; ++i) {
       x0[i] = impulse ? B[i * m + j] : 0.0;
     }
-    kiwi_input in = {KIWI_INPUT_VERSION,
-                     KIWI_INPUT_CONSTANT,
-                     u,
-                     NULL,
-                     0,
-                     NULL,
-                     NULL,
-                     NULL,
-                     0};
+    kiwi_input in = kiwi_input_constant(u);
     status = kiwi_lti_simulate(sys, x0, &in, t, count, options, out, count * p,
                                NULL, 0, err);
     for (size_t k = 0; status == KIWI_OK && k < count; ++k) {

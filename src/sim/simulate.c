@@ -8,33 +8,17 @@
 #include "sim/plant.h"
 
 int kiwi_sim_options_init(kiwi_sim_options *options, unsigned version) {
-  const char *who = "kiwi_sim_options_init";
-  if (options == NULL) {
-    return kiwi__fail(NULL, KIWI_EARG, "%s: options is NULL", who);
-  }
-  int status = kiwi__check_version(version, KIWI_SIM_OPTIONS_VERSION,
-                                   "kiwi_sim_options", who, NULL);
-  if (status == KIWI_OK) { /* the fields of version 1 */
-    kiwi_sim_options defaults = KIWI_SIM_OPTIONS_INIT;
-    *options = defaults;
-    options->version = version;
-  }
-  return status;
+  static const kiwi_sim_options defaults = KIWI_SIM_OPTIONS_INIT;
+  return kiwi__init_versioned(options, &defaults, sizeof defaults, version,
+                              KIWI_SIM_OPTIONS_VERSION, "kiwi_sim_options",
+                              "kiwi_sim_options_init");
 }
 
 int kiwi_input_init(kiwi_input *input, unsigned version) {
-  const char *who = "kiwi_input_init";
-  if (input == NULL) {
-    return kiwi__fail(NULL, KIWI_EARG, "%s: input is NULL", who);
-  }
-  int status =
-      kiwi__check_version(version, KIWI_INPUT_VERSION, "kiwi_input", who, NULL);
-  if (status == KIWI_OK) {
-    kiwi_input empty = KIWI_INPUT_INIT;
-    *input = empty;
-    input->version = version;
-  }
-  return status;
+  static const kiwi_input defaults = KIWI_INPUT_INIT;
+  return kiwi__init_versioned(input, &defaults, sizeof defaults, version,
+                              KIWI_INPUT_VERSION, "kiwi_input",
+                              "kiwi_input_init");
 }
 
 /* y = M1 a + M2 b for row-major M1 (rows x na) and M2 (rows x nb) */
