@@ -6,7 +6,10 @@
 set -eu
 lib=$1
 include=$2
-exported=$(nm -D --defined-only "$lib" | awk 'NF == 3 { print $3 }' | sort)
+# the linker's bounds of SanitizerCoverage's sections (__start___sancov_*,
+# __stop___sancov_*) appear in a -DKIWI_FUZZ=ON build only: not API
+exported=$(nm -D --defined-only "$lib" | awk 'NF == 3 { print $3 }' |
+  grep -v '^__st\(art\|op\)___sancov_' | sort)
 stray=$(printf '%s\n' "$exported" | grep -v '^kiwi_' || true)
 if [ -n "$stray" ]; then
   echo "symbols outside the kiwi_ API exported from $lib:" >&2
