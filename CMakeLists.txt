@@ -92,6 +92,7 @@ set(KIWI_SOURCES
   src/numeric/expm.c
   src/numeric/logm.c
   src/numeric/staircase.c
+  src/lti/connect.c
   src/lti/lti.c
   src/lti/lti_json.c
   src/lti/lti_json_write.c
@@ -111,6 +112,13 @@ set(KIWI_SOURCES
   src/analysis/structure.c
   src/analysis/transfer.c
   src/analysis/zeros.c
+  src/design/design.c
+  src/design/kalman.c
+  src/design/lqg.c
+  src/design/lqi.c
+  src/design/lqr.c
+  src/design/place.c
+  src/design/riccati.c
   src/sampling/assemble.c
   src/sampling/c2d_matched.c
   src/sampling/c2d_methods.c

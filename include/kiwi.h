@@ -20,6 +20,8 @@
 #define KIWI_H
 
 #include "kiwi/analysis.h"
+#include "kiwi/connect.h"
+#include "kiwi/design.h"
 #include "kiwi/export.h"
 #include "kiwi/frequency.h"
 #include "kiwi/kinematics.h"

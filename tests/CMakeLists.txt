@@ -28,7 +28,8 @@ set(KIWI_UNIT_TESTS
   test_fleet
   test_edge_cases
   test_numerics
-  test_threads)
+  test_threads
+  test_design)
 
 foreach(name ${KIWI_UNIT_TESTS})
   add_executable(${name} ${name}.c)

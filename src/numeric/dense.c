@@ -92,3 +92,11 @@ void kiwi__matmul(const double *X, const double *Z, double *Y, size_t r,
     }
   }
 }
+
+void kiwi__transpose(const double *X, size_t rows, size_t cols, double *Y) {
+  for (size_t i = 0; i < rows; ++i) {
+    for (size_t j = 0; j < cols; ++j) {
+      Y[j * rows + i] = X[i * cols + j];
+    }
+  }
+}

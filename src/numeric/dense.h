@@ -32,6 +32,10 @@ int kiwi__eigenvalues(double *a, size_t order, size_t ld, double *pairs,
 void kiwi__poly_from_roots(const double *roots, size_t count, double scale,
                            double *coefficients, double *work);
 
+/* Y = X' for a row-major X (rows x cols) into Y (cols x rows, row-major;
+ * Y distinct from X). */
+void kiwi__transpose(const double *X, size_t rows, size_t cols, double *Y);
+
 /* Y = X Z for row-major X (r x k) and Z (k x c); Y distinct from both. */
 void kiwi__matmul(const double *X, const double *Z, double *Y, size_t r,
                   size_t k, size_t c);

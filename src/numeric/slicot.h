@@ -39,17 +39,67 @@ void ab08nd_(const char *equil, const kiwi__fint *n, const kiwi__fint *m,
              const double *tol, kiwi__fint *iwork, double *dwork,
              const kiwi__fint *ldwork, kiwi__fint *info, size_t equil_len);
 
-/* Minimal zero-pole-gain form of every channel. */
-void tb04cd_(const char *jobd, const char *equil, const kiwi__fint *n,
-             const kiwi__fint *m, const kiwi__fint *p, const kiwi__fint *npz,
-             double *a, const kiwi__fint *lda, double *b, const kiwi__fint *ldb,
-             double *c, const kiwi__fint *ldc, const double *d,
-             const kiwi__fint *ldd, kiwi__fint *nz, const kiwi__fint *ldnz,
-             kiwi__fint *np, const kiwi__fint *ldnp, double *zerosr,
-             double *zerosi, double *polesr, double *polesi, double *gains,
-             const kiwi__fint *ldgain, const double *tol, kiwi__fint *iwork,
-             double *dwork, const kiwi__fint *ldwork, kiwi__fint *info,
-             size_t jobd_len, size_t equil_len);
+/* The stabilising solution X of the continuous or discrete algebraic
+ * Riccati equation of (A, B, Q, R, L), by the deflating subspaces of the
+ * extended pencil. */
+void sb02od_(const char *dico, const char *jobb, const char *fact,
+             const char *uplo, const char *jobl, const char *sort,
+             const kiwi__fint *n, const kiwi__fint *m, const kiwi__fint *p,
+             const double *a, const kiwi__fint *lda, const double *b,
+             const kiwi__fint *ldb, const double *q, const kiwi__fint *ldq,
+             const double *r, const kiwi__fint *ldr, const double *l,
+             const kiwi__fint *ldl, double *rcond, double *x,
+             const kiwi__fint *ldx, double *alfar, double *alfai, double *beta,
+             double *s, const kiwi__fint *lds, double *t, const kiwi__fint *ldt,
+             double *u, const kiwi__fint *ldu, const double *tol,
+             kiwi__fint *iwork, double *dwork, const kiwi__fint *ldwork,
+             kiwi__fint *bwork, kiwi__fint *info, size_t dico_len,
+             size_t jobb_len, size_t fact_len, size_t uplo_len, size_t jobl_len,
+             size_t sort_len);
+
+/* The continuous op(A)'X + X op(A) = scale C or discrete op(A)'X op(A) - X
+ * = scale C Lyapunov equation by Bartels-Stewart / Barraud on the real
+ * Schur form; C is overwritten by X, A by its Schur form. */
+void sb03md_(const char *dico, const char *job, const char *fact,
+             const char *trana, const kiwi__fint *n, double *a,
+             const kiwi__fint *lda, double *u, const kiwi__fint *ldu, double *c,
+             const kiwi__fint *ldc, double *scale, double *sep, double *ferr,
+             double *wr, double *wi, kiwi__fint *iwork, double *dwork,
+             const kiwi__fint *ldwork, kiwi__fint *info, size_t dico_len,
+             size_t job_len, size_t fact_len, size_t trana_len);
+
+/* State feedback F with the eigenvalues of A + B F assigned (Varga's Schur
+ * method); A is overwritten. */
+void sb01bd_(const char *dico, const kiwi__fint *n, const kiwi__fint *m,
+             const kiwi__fint *np, const double *alpha, double *a,
+             const kiwi__fint *lda, const double *b, const kiwi__fint *ldb,
+             double *wr, double *wi, kiwi__fint *nfp, kiwi__fint *nap,
+             kiwi__fint *nup, double *f, const kiwi__fint *ldf, double *z,
+             const kiwi__fint *ldz, const double *tol, double *dwork,
+             const kiwi__fint *ldwork, kiwi__fint *iwarn, kiwi__fint *info,
+             size_t dico_len);
+
+/* The H2 (JOBN = 'H') or L2 norm of a state-space system (a FUNCTION);
+ * A, B, C, D are overwritten. */
+double ab13bd_(const char *dico, const char *jobn, const kiwi__fint *n,
+               const kiwi__fint *m, const kiwi__fint *p, double *a,
+               const kiwi__fint *lda, double *b, const kiwi__fint *ldb,
+               double *c, const kiwi__fint *ldc, double *d,
+               const kiwi__fint *ldd, kiwi__fint *nq, const double *tol,
+               double *dwork, const kiwi__fint *ldwork, kiwi__fint *iwarn,
+               kiwi__fint *info, size_t dico_len, size_t jobn_len);
+
+/* The L-infinity norm and its peak frequency (Bruinsma-Steinbuch). */
+void ab13dd_(const char *dico, const char *jobe, const char *equil,
+             const char *jobd, const kiwi__fint *n, const kiwi__fint *m,
+             const kiwi__fint *p, double *fpeak, const double *a,
+             const kiwi__fint *lda, const double *e, const kiwi__fint *lde,
+             const double *b, const kiwi__fint *ldb, const double *c,
+             const kiwi__fint *ldc, const double *d, const kiwi__fint *ldd,
+             double *gpeak, const double *tol, kiwi__fint *iwork, double *dwork,
+             const kiwi__fint *ldwork, double *cwork, const kiwi__fint *lcwork,
+             kiwi__fint *info, size_t dico_len, size_t jobe_len,
+             size_t equil_len, size_t jobd_len);
 
 /* BLAS routines (not in LAPACKE); complex arguments as (re, im) pairs. */
 

@@ -121,8 +121,8 @@ int kiwi__staircase(size_t n, size_t m, size_t p, double *a, size_t lda,
 
 /* dst (cols x rows, leading dimension ldd) = src^T for the column-major
  * rows x cols block src (leading dimension lds). */
-static void kiwi__transpose(const double *src, size_t lds, size_t rows,
-                            size_t cols, double *dst, size_t ldd) {
+static void kiwi__transpose_block(const double *src, size_t lds, size_t rows,
+                                  size_t cols, double *dst, size_t ldd) {
   for (size_t j = 0; j < cols; ++j) {
     for (size_t i = 0; i < rows; ++i) {
       dst[i * ldd + j] = src[j * lds + i];
@@ -148,15 +148,15 @@ int kiwi__minimal_realisation(size_t n, size_t m, size_t p, double *a,
     return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
   }
   double *at = dual, *ct = at + nc * nc, *bt = ct + nc * p;
-  kiwi__transpose(a, n, nc, nc, at, nc);
-  kiwi__transpose(c, p, p, nc, ct, nc);
-  kiwi__transpose(b, n, nc, m, bt, m);
+  kiwi__transpose_block(a, n, nc, nc, at, nc);
+  kiwi__transpose_block(c, p, p, nc, ct, nc);
+  kiwi__transpose_block(b, n, nc, m, bt, m);
   status =
       kiwi__staircase(nc, p, m, at, nc, ct, nc, bt, m, &obsv, &no, who, err);
   if (status == KIWI_OK) { /* back from the dual, its leading part */
-    kiwi__transpose(at, nc, no, no, a, n);
-    kiwi__transpose(bt, m, m, no, b, n);
-    kiwi__transpose(ct, nc, no, p, c, p);
+    kiwi__transpose_block(at, nc, no, no, a, n);
+    kiwi__transpose_block(bt, m, m, no, b, n);
+    kiwi__transpose_block(ct, nc, no, p, c, p);
     *order = no;
   }
   free(dual);

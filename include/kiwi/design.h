@@ -1,0 +1,148 @@
+/*
+ * libkiwidrive: controllers and estimators designed on any LTI system
+ * (kiwi/lti.h), continuous or discrete (its sampling time decides which
+ * equation is solved): linear-quadratic regulators (LQR, LQI), the Kalman
+ * estimator gain, pole placement, and the LQG controller assembled as a
+ * system. docs/control.md states the conventions and tolerances.
+ *
+ * Conventions: u = -K x (state feedback, K m x n); the estimator is
+ * x_hat' = A x_hat + B u + L (y - C x_hat - D u) (L n x p). Matrices are
+ * row-major; weights and covariances are symmetric, given in full.
+ * Riccati equations are solved by SLICOT SB02OD (deflating subspaces of
+ * the extended pencil, or of the Hamiltonian one where that fails), then
+ * refined by Newton steps in correction form (each a Lyapunov solve, SLICOT
+ * SB03MD) while the residual falls; pole placement by SLICOT SB01BD
+ * (Varga's Schur method). A design that has no stabilising solution ((A, B) not
+ * stabilisable, the weighted states not detectable) is refused, naming
+ * the condition.
+ *
+ * Buffers: K, L, S, P count doubles, poles complex values ((re, im)
+ * pairs); a required output NULL with capacity 0 returns the capacity it
+ * needs (kiwi/status.h).
+ *
+ * Thread safety: pure functions of const arguments.
+ */
+#ifndef KIWI_DESIGN_H
+#define KIWI_DESIGN_H
+
+#include <stddef.h>
+
+#include "kiwi/export.h"
+#include "kiwi/lti.h"
+#include "kiwi/status.h"
+
+KIWI_BEGIN_DECLS
+
+/* What a Riccati-based design reports about its solution. */
+typedef struct kiwi_riccati_report {
+  unsigned version; /* KIWI_RICCATI_REPORT_VERSION, set by the caller */
+  double residual;  /* ||Res||_F over the sum of the Frobenius norms of the
+                       equation's terms: a relative residual (5e-15 for
+                       the Ethon's LQR, 2e-18 sampled at 1 ms) */
+  double rcond;     /* SB02OD's estimate of the reciprocal condition number
+                       of the equations X is taken from */
+} kiwi_riccati_report;
+
+#define KIWI_RICCATI_REPORT_VERSION 1u
+#define KIWI_RICCATI_REPORT_INIT                                               \
+  { KIWI_RICCATI_REPORT_VERSION, 0.0, 0.0 }
+
+/*
+ * Linear-quadratic regulator: the K of u = -K x minimising
+ *   integral (x'Qx + u'Ru + 2x'Nu) dt     (continuous sys), or
+ *   sum (x'Qx + u'Ru + 2x'Nu)             (discrete sys: the dlqr of MATLAB),
+ * with Q n x n, R m x m, N n x m (NULL: zero). K (m x n, k_capacity
+ * doubles) is required; S (n x n, the Riccati solution), poles (n complex
+ * values: the eigenvalues of A - B K) and report may be NULL.
+ * KIWI_EARG for weights that are not symmetric, Q or [Q N; N' R] not
+ * positive semidefinite, R not positive definite, or no stabilising
+ * solution: (A, B) not stabilisable, or (Q - N R^-1 N', A - B R^-1 N')
+ * with an undetectable mode.
+ */
+KIWI_EXPORT int kiwi_lti_lqr(const kiwi_lti *sys, const double *Q,
+                             const double *R, const double *N, double *K,
+                             size_t k_capacity, double *S, size_t s_capacity,
+                             double *poles, size_t poles_capacity,
+                             kiwi_riccati_report *report, kiwi_error *err);
+
+typedef enum kiwi_kalman_form {
+  /* x_hat[k+1] = A x_hat[k] + B u[k] + L (y[k] - C x_hat[k] - D u[k]):
+   * L = (A P C' + G Nn)(C P C' + Rn)^-1 (python-control's dlqe) */
+  KIWI_KALMAN_PREDICTOR = 0,
+  /* the measurement update x_hat[k|k] = x_hat[k|k-1] + L (y[k] - C
+   * x_hat[k|k-1] - D u[k]): L = P C' (C P C' + Rn)^-1 (the M of MATLAB's
+   * kalman and dlqe) */
+  KIWI_KALMAN_FILTER = 1
+} kiwi_kalman_form;
+
+/* "predictor", "filter" or "unknown" (static strings). */
+KIWI_EXPORT const char *kiwi_kalman_form_name(kiwi_kalman_form form);
+
+/*
+ * Kalman estimator gain L (n x p) for x' = A x + B u + G w, y = C x + D u
+ * + v (or the discrete x[k+1] = ...), with E{ww'} = Qn (g x g), E{vv'} =
+ * Rn (p x p), E{wv'} = Nn (g x p, NULL: zero); G is n x g (NULL: B, g = m;
+ * `g` is then ignored). Continuous: L = (P C' + G Nn) Rn^-1 in either
+ * form. Discrete: as `form` says. P (n x n, may be NULL) is the Riccati
+ * solution: the steady error covariance of x_hat[k|k-1] (discrete), of
+ * x_hat (continuous); poles (n, may be NULL) the eigenvalues of the error
+ * dynamics A - L C (predictor gain). The conditions mirror the LQR's:
+ * (C, A) detectable, (A, G Qn^1/2) without an unreachable mode on the
+ * boundary.
+ */
+KIWI_EXPORT int kiwi_lti_kalman(const kiwi_lti *sys, const double *G, size_t g,
+                                const double *Qn, const double *Rn,
+                                const double *Nn, kiwi_kalman_form form,
+                                double *L, size_t l_capacity, double *P,
+                                size_t p_capacity, double *poles,
+                                size_t poles_capacity,
+                                kiwi_riccati_report *report, kiwi_error *err);
+
+/*
+ * Pole placement: K (m x n) such that A - B K has the n eigenvalues
+ * `poles` ((re, im) pairs, complex ones in conjugate pairs, each pair
+ * consecutive), by SLICOT SB01BD, which chooses among the feedbacks of a
+ * multi-input system one of small norm. A value repeated more often than
+ * rank(B) cannot be placed (KIWI_EARG); KIWI_ENUMERIC when SB01BD leaves
+ * poles unassigned (an uncontrollable mode) or the closed loop misses a
+ * requested pole by more than 1e-6 of its size (an ill-conditioned
+ * placement). placed (n complex values, may be NULL) receives the
+ * eigenvalues of A - B K.
+ */
+KIWI_EXPORT int kiwi_lti_place(const kiwi_lti *sys, const double *poles,
+                               size_t count, double *K, size_t k_capacity,
+                               double *placed, size_t placed_capacity,
+                               kiwi_error *err);
+
+/*
+ * LQR with integral action on the outputs `outputs` (q indices, 0-based):
+ * the states are extended by x_i' = r - y_sel (continuous) or x_i[k+1] =
+ * x_i[k] + T (r[k] - y_sel[k]) (discrete, MATLAB's lqi), and K = [Kx Ki]
+ * (m x (n + q)) minimises the cost of kiwi_lti_lqr with Q (n + q square),
+ * R (m x m), N ((n + q) x m, NULL: zero) on the extended system. u = -Kx x
+ * - Ki x_i tracks a constant r on the chosen outputs without error.
+ */
+KIWI_EXPORT int kiwi_lti_lqi(const kiwi_lti *sys, const size_t *outputs,
+                             size_t q, const double *Q, const double *R,
+                             const double *N, double *K, size_t k_capacity,
+                             double *poles, size_t poles_capacity,
+                             kiwi_riccati_report *report, kiwi_error *err);
+
+/*
+ * The LQG controller of state feedback K (m x n) and estimator gain L
+ * (n x p, of kiwi_lti_kalman in `form`) as a new system from the plant's
+ * outputs y (p inputs) to its inputs u (m outputs), with the plant's
+ * sampling time: closing u = controller(y) (kiwi_lti_feedback with sign
+ * +1) gives the LQG loop. Continuous or predictor form:
+ *   x_hat' = (A - B K - L C + L D K) x_hat + L y,  u = -K x_hat;
+ * filter form (discrete only; u[k] uses y[k]): the current estimator,
+ * whose D is nonzero. The names: states x_hat of the plant's states
+ * ("phi_1_hat"), inputs the plant's outputs, outputs its inputs.
+ */
+KIWI_EXPORT int kiwi_lti_lqg(kiwi_lti **out, const kiwi_lti *sys,
+                             const double *K, const double *L,
+                             kiwi_kalman_form form, kiwi_error *err);
+
+KIWI_END_DECLS
+
+#endif /* KIWI_DESIGN_H */
