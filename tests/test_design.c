@@ -226,9 +226,9 @@ static void kalman_gains(void **state) {
 /* The sorted eigenvalues of A - B K equal the sorted requests to tol. */
 static void assert_placed(const kiwi_lti *sys, const double *want, size_t n,
                           double tol) {
-  double K[16], got[16], sorted[16];
+  double K[32], got[18], sorted[18];
   kiwi_error err = KIWI_ERROR_INIT;
-  int status = kiwi_lti_place(sys, want, n, K, 16, got, 8, &err);
+  int status = kiwi_lti_place(sys, want, n, K, 32, got, 9, &err);
   if (status != KIWI_OK) {
     print_error("%s\n", err.message);
   }
@@ -309,9 +309,24 @@ static void pole_placement(void **state) {
                    KIWI_OK);
   const double wild[18] = {-5, 0,   -6, 0,    -7, 0,     -20, 5,     -20,
                            -5, -25, 0,  -900, 0,  -1000, 0,   -1100, 0};
-  assert_int_equal(kiwi_lti_place(ethon, wild, 9, Ke, 27, NULL, 0, &err),
+  /* whether SB01BD lands it depends on the BLAS's rounding; what must not
+   * depend on it: an answer is right, or refused as ill-conditioned */
+  double got[18];
+  int status = kiwi_lti_place(ethon, wild, 9, Ke, 27, got, 9, &err);
+  if (status == KIWI_OK) {
+    assert_placed(ethon, wild, 9, 1e-6);
+  } else {
+    assert_int_equal(status, KIWI_ENUMERIC);
+    assert_message_has(err.message, "the placement is ill-conditioned");
+  }
+  /* an uncontrollable mode is reported, whatever the rounding */
+  const double Au[4] = {-1, 0, 0, 2}, Bu[2] = {1, 0};
+  kiwi_lti *stuck = system_of(2, 1, 1, 0.0, Au, Bu, C);
+  const double two[4] = {-3, 0, -4, 0};
+  assert_int_equal(kiwi_lti_place(stuck, two, 2, K, 2, NULL, 0, &err),
                    KIWI_ENUMERIC);
-  assert_message_has(err.message, "the placement is ill-conditioned");
+  assert_message_has(err.message, "uncontrollable");
+  kiwi_lti_free(stuck);
   kiwi_lti_free(ethon);
 }
 

@@ -295,56 +295,69 @@ int kiwi__riccati(int discrete, size_t n, size_t m, const double *A,
   if (N != NULL) {
     kiwi__to_colmajor(N, n, m, l, n);
   }
-  double rcond = 0.0;
-  /* the extended pencil of B and R first (no inverse of R is formed); if
-   * its compression fails, the Hamiltonian (symplectic) pencil of G = B
-   * R^-1 B', which does not compress: each succeeds where the other may not
-   * on badly scaled systems (the Ethon's Kalman equation, 12 outputs on 9
-   * states, needs the second) */
-  kiwi__fint info = kiwi__sb02od(discrete, n, m, a, b, NULL, q, r,
-                                 N != NULL ? l : NULL, x, &rcond);
+  /* the extended pencil of B and R first (no inverse of R is formed),
+   * then, if that fails or gives no stabilising X, the Hamiltonian
+   * (symplectic) pencil of G = B R^-1 B', which does not compress: on badly
+   * scaled systems each succeeds where the other may not (the Ethon's
+   * Kalman equation, 12 outputs on 9 states, needs the second with the
+   * reference BLAS, and the first returns a destabilising X with OpenBLAS) */
+  /* failures go to a record of their own: a call that succeeds on the
+   * second form leaves the caller's *err untouched */
+  kiwi_error attempt = KIWI_ERROR_INIT;
   int status = KIWI_OK;
-  if (info != 0 && info != -1000) {
-    status = kiwi__g_form(n, m, A, B, Q, R, N, a, q, g, who, err);
-    if (status == KIWI_OK) {
-      kiwi__fint second =
-          kiwi__sb02od(discrete, n, m, a, NULL, g, q, r, NULL, x, &rcond);
-      info = second == 0 ? 0 : info;
+  kiwi__fint info = 0;
+  double residual = 0.0, rcond = 0.0;
+  for (int form = 0; form < 2; ++form) {
+    if (form == 1) {
+      int made = kiwi__g_form(n, m, A, B, Q, R, N, a, q, g, who, &attempt);
+      if (made != KIWI_OK) {
+        status = made;
+        break;
+      }
     }
-  }
-  if (status == KIWI_OK && info == -1000) {
-    status = kiwi__fail(err, KIWI_ENOMEM,
-                        "%s: cannot allocate the Riccati workspace", who);
-  } else if (status == KIWI_OK && info != 0) {
-    status = kiwi__fail(err, KIWI_ENUMERIC,
-                        "%s: no stabilising Riccati solution: %s (SLICOT "
-                        "SB02OD info = %d)",
-                        who, kiwi__sb02od_reason(info), (int)info);
-  }
-  double residual = 0.0;
-  if (status == KIWI_OK) { /* row-major and exactly symmetric */
-    for (size_t i = 0; i < n; ++i) {
+    kiwi__fint got = form == 0 ? kiwi__sb02od(discrete, n, m, a, b, NULL, q, r,
+                                              N != NULL ? l : NULL, x, &rcond)
+                               : kiwi__sb02od(discrete, n, m, a, NULL, g, q, r,
+                                              NULL, x, &rcond);
+    if (got == -1000) {
+      status = kiwi__fail(&attempt, KIWI_ENOMEM,
+                          "%s: cannot allocate the Riccati workspace", who);
+      break;
+    }
+    if (got != 0) {
+      info = info != 0 ? info : got; /* the first failure explains best */
+      status = kiwi__fail(&attempt, KIWI_ENUMERIC,
+                          "%s: no stabilising Riccati solution: %s (SLICOT "
+                          "SB02OD info = %d)",
+                          who, kiwi__sb02od_reason(info), (int)info);
+      continue;
+    }
+    for (size_t i = 0; i < n; ++i) { /* row-major and exactly symmetric */
       for (size_t j = 0; j < n; ++j) {
         X[i * n + j] = 0.5 * (x[j * n + i] + x[i * n + j]);
       }
     }
     status = kiwi__gain(discrete, n, m, A, B, Q, R, N, X, K, &residual, NULL,
-                        gain, who, err);
-  }
-  if (status == KIWI_OK) {
-    kiwi__refine(discrete, n, m, A, B, Q, R, N, X, K, &residual, gain);
-  }
-  if (status == KIWI_OK) {
-    status = kiwi__closed_loop_poles(n, m, A, B, K, poles, who, err);
-  }
-  for (size_t k = 0; status == KIWI_OK && k < n; ++k) {
-    double re = poles[2 * k], im = poles[2 * k + 1];
-    if (discrete ? !(hypot(re, im) < 1.0) : !(re < 0.0)) {
-      status = kiwi__fail(err, KIWI_ENUMERIC,
-                          "%s: no stabilising Riccati solution: the closed "
-                          "loop keeps the pole %.6g%+.6gi",
-                          who, re, im);
+                        gain, who, &attempt);
+    if (status == KIWI_OK) {
+      kiwi__refine(discrete, n, m, A, B, Q, R, N, X, K, &residual, gain);
+      status = kiwi__closed_loop_poles(n, m, A, B, K, poles, who, &attempt);
     }
+    for (size_t k = 0; status == KIWI_OK && k < n; ++k) {
+      double re = poles[2 * k], im = poles[2 * k + 1];
+      if (discrete ? !(hypot(re, im) < 1.0) : !(re < 0.0)) {
+        status = kiwi__fail(&attempt, KIWI_ENUMERIC,
+                            "%s: no stabilising Riccati solution: the closed "
+                            "loop keeps the pole %.6g%+.6gi",
+                            who, re, im);
+      }
+    }
+    if (status == KIWI_OK || status == KIWI_ENOMEM) {
+      break;
+    }
+  }
+  if (status != KIWI_OK && err != NULL) {
+    *err = attempt;
   }
   if (status == KIWI_OK && report != NULL) {
     report->residual = residual;
