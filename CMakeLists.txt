@@ -109,6 +109,7 @@ set(KIWI_SOURCES
   src/analysis/frequency.c
   src/analysis/frequency_range.c
   src/analysis/poles.c
+  src/analysis/response.c
   src/analysis/structure.c
   src/analysis/transfer.c
   src/analysis/zeros.c

@@ -1,13 +1,7 @@
 /*
- * Frequency response. After TB01ID scaling, A is brought once to complex
- * Schur form A = Z T Z^H (LAPACK zgees, backward stable): T is upper
- * triangular, a Hessenberg matrix with nothing below the diagonal, so for
- * every frequency (sI - T) differs from -T only on its diagonal and
- *     H(s) = (C Z) (sI - T)^-1 (Z^H B) + D
- * costs one triangular solve with m right-hand sides (BLAS ztrsm) and one
- * product (BLAS zgemm): O(n^2 m + p n m), with no factorisation at all.
- * This is Laub's Hessenberg method (1986) with the triangular special case
- * of the Hessenberg form; it keeps the per-frequency work to two BLAS calls.
+ * Frequency response (kiwi/frequency.h): the grid checks, the layout, and
+ * the exact D of structurally empty pairs; each frequency is evaluated on
+ * the Schur form of analysis/response.c, and the Bode form derived.
  */
 #include <float.h>
 #include <lapacke.h>
@@ -16,6 +10,7 @@
 #include <string.h>
 
 #include "analysis/channel.h"
+#include "analysis/response.h"
 #include "analysis/analysis_common.h"
 #include "numeric/dense.h"
 #include "base/buffer.h"
@@ -67,130 +62,6 @@ static int kiwi__check_grid(const double *w, size_t count, const char *who,
   return KIWI_OK;
 }
 
-/* The complex Schur form of the scaled system: A = Z T Z^H with T upper
- * triangular, Bt = Z^H B, Ct = C Z. Complex values as (re, im) pairs,
- * column-major, except Ct and G: a plane of real parts, then one of
- * imaginary parts (G column by column). */
-typedef struct kiwi__schur {
-  size_t n, m, p;
-  double *t, *bt, *ct, *x, *g; /* n x n, n x m, p x n, n x m, p x m */
-  double *diagonal;            /* the n eigenvalues t_ii */
-  double *block;
-} kiwi__schur;
-
-static int kiwi__schur_init(kiwi__schur *s, const kiwi_lti *sys,
-                            const char *who, kiwi_error *err) {
-  kiwi__colsys cs;
-  int status = kiwi__system_colmajor(sys, 1, &cs, who, err);
-  if (status != KIWI_OK) {
-    return status;
-  }
-  size_t n = cs.n, m = cs.m, p = cs.p;
-  lapack_int fn = (lapack_int)n, lwork = (lapack_int)(66 * n), sdim = 0,
-             info = 0;
-  lapack_logical bwork = 0;
-  s->n = n;
-  s->m = m;
-  s->p = p;
-  s->block = malloc(2 * (2 * n * n + 2 * n * m + p * n + p * m + n + 66 * n) *
-                        sizeof(double) +
-                    n * sizeof(double));
-  if (s->block == NULL) {
-    kiwi__system_free(&cs);
-    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
-  }
-  s->t = s->block;
-  double *z = s->t + 2 * n * n;
-  s->bt = z + 2 * n * n;
-  s->x = s->bt + 2 * n * m;
-  s->ct = s->x + 2 * n * m;
-  s->g = s->ct + 2 * p * n;
-  s->diagonal = s->g + 2 * p * m;
-  double *work = s->diagonal + 2 * n, *rwork = work + 2 * 66 * n;
-  for (size_t k = 0; k < n * n; ++k) {
-    s->t[2 * k] = cs.a[k];
-    s->t[2 * k + 1] = 0.0;
-  }
-  /* (re, im) pairs of doubles have the layout of LAPACK's complex type */
-  info = LAPACKE_zgees_work(
-      LAPACK_COL_MAJOR, 'V', 'N', NULL, fn, (lapack_complex_double *)s->t, fn,
-      &sdim, (lapack_complex_double *)s->diagonal, (lapack_complex_double *)z,
-      fn, (lapack_complex_double *)work, lwork, rwork, &bwork);
-  if (info != 0) {
-    kiwi__system_free(&cs);
-    free(s->block);
-    return kiwi__fail(err, KIWI_ENUMERIC,
-                      "%s: the Schur form (LAPACK zgees) failed (info = %d)",
-                      who, info);
-  }
-  for (size_t i = 0; i < n; ++i) { /* Bt = Z^H B */
-    for (size_t j = 0; j < m; ++j) {
-      double re = 0.0, im = 0.0;
-      for (size_t k = 0; k < n; ++k) {
-        re += z[2 * (i * n + k)] * cs.b[j * n + k];
-        im -= z[2 * (i * n + k) + 1] * cs.b[j * n + k];
-      }
-      s->bt[2 * (j * n + i)] = re;
-      s->bt[2 * (j * n + i) + 1] = im;
-    }
-  }
-  for (size_t i = 0; i < p; ++i) { /* Ct = C Z */
-    for (size_t j = 0; j < n; ++j) {
-      double re = 0.0, im = 0.0;
-      for (size_t k = 0; k < n; ++k) {
-        re += cs.c[k * p + i] * z[2 * (j * n + k)];
-        im += cs.c[k * p + i] * z[2 * (j * n + k) + 1];
-      }
-      s->ct[j * p + i] = re; /* real plane, then imaginary plane */
-      s->ct[p * n + j * p + i] = im;
-    }
-  }
-  for (size_t k = 0; k < 2 * n * n; ++k) { /* keep -T; the diagonal varies */
-    s->t[k] = -s->t[k];
-  }
-  kiwi__system_free(&cs);
-  return KIWI_OK;
-}
-
-/* G = Ct (sI - T)^-1 Bt at the complex point (sr, si); KIWI_ESINGULAR when
- * it is (numerically) an eigenvalue. */
-static int kiwi__schur_eval(kiwi__schur *s, double sr, double si, double tiny) {
-  size_t n = s->n;
-  for (size_t i = 0; i < n; ++i) {
-    double dr = sr - s->diagonal[2 * i], di = si - s->diagonal[2 * i + 1];
-    if (dr * dr + di * di <= tiny * tiny) {
-      return KIWI_ESINGULAR;
-    }
-    s->t[2 * (i * n + i)] = dr;
-    s->t[2 * (i * n + i) + 1] = di;
-  }
-  memcpy(s->x, s->bt, 2 * n * s->m * sizeof(double));
-  kiwi__fint fn = (kiwi__fint)n, fm = (kiwi__fint)s->m;
-  const double one[2] = {1.0, 0.0};
-  ztrsm_("L", "U", "N", "N", &fn, &fm, one, s->t, &fn, s->x, &fn, 1, 1, 1, 1);
-  /* G = Ct X: p x n by n x m, too small for a BLAS call to pay its way.
-   * Ct is kept as separate real and imaginary planes so that this loop
-   * vectorises. */
-  size_t p = s->p;
-  const double *ct_re = s->ct, *ct_im = s->ct + p * n;
-  for (size_t j = 0; j < s->m; ++j) {
-    double *g_re = s->g + 2 * j * p, *g_im = g_re + p;
-    for (size_t i = 0; i < p; ++i) {
-      g_re[i] = 0.0;
-      g_im[i] = 0.0;
-    }
-    for (size_t k = 0; k < n; ++k) {
-      double xr = s->x[2 * (j * n + k)], xi = s->x[2 * (j * n + k) + 1];
-      const double *cr = ct_re + k * p, *ci = ct_im + k * p;
-      for (size_t i = 0; i < p; ++i) {
-        g_re[i] += cr[i] * xr - ci[i] * xi;
-        g_im[i] += cr[i] * xi + ci[i] * xr;
-      }
-    }
-  }
-  return KIWI_OK;
-}
-
 /* kiwi_lti_freqresp, with the function and buffers named as the caller's
  * caller knows them (kiwi_lti_bode's mag_db and phase_deg) */
 static int kiwi__freqresp(const kiwi_lti *sys, const double *w, size_t count,
@@ -226,39 +97,22 @@ static int kiwi__freqresp(const kiwi_lti *sys, const double *w, size_t count,
     }
     return KIWI_OK;
   }
-  kiwi__schur s = {0, 0, 0, NULL, NULL, NULL, NULL, NULL, NULL, NULL};
-  int status = kiwi__schur_init(&s, sys, who, err);
-  if (status != KIWI_OK) {
-    return status;
-  }
-  double largest = 1.0;
-  for (size_t i = 0; i < s.n; ++i) {
-    largest = fmax(largest, hypot(s.diagonal[2 * i], s.diagonal[2 * i + 1]));
-  }
-  /* (jw - lambda) this small is rounding noise of a pole: the response
-   * there is unbounded, and not a number worth passing on */
-  double tiny = 100.0 * (double)s.n * DBL_EPSILON * largest;
-  double ts = kiwi_lti_ts(sys);
+  kiwi__response r;
+  int status = kiwi__response_open(&r, sys, who, err);
   for (size_t k = 0; status == KIWI_OK && k < count; ++k) {
-    /* s = jw, or z = e^(jwT) */
-    double sr = ts > 0.0 ? cos(w[k] * ts) : 0.0;
-    double si = ts > 0.0 ? sin(w[k] * ts) : w[k];
-    if (kiwi__schur_eval(&s, sr, si, tiny) != KIWI_OK) {
+    if (kiwi__response_at(&r, w[k]) != KIWI_OK) {
       status = kiwi__fail(err, KIWI_ESINGULAR,
                           "%s: w = %.17g rad/s is (numerically) a pole of the "
                           "system: the response is unbounded there",
                           who, w[k]);
       break;
     }
-    for (size_t i = 0; i < p; ++i) {
-      for (size_t j = 0; j < m; ++j) {
-        const double *g = s.g + 2 * j * p; /* column j: real, imaginary */
-        re[(i * m + j) * count + k] = g[i] + D[i * m + j];
-        im[(i * m + j) * count + k] = g[p + i];
-      }
+    for (size_t c = 0; c < p * m; ++c) {
+      re[c * count + k] = r.re[c];
+      im[c * count + k] = r.im[c];
     }
   }
-  free(s.block);
+  kiwi__response_close(&r);
   /* a channel with no path from its input to its output is D exactly */
   kiwi__paths paths = {0, 0, 0, NULL, NULL};
   if (status == KIWI_OK) {
