@@ -108,6 +108,8 @@ set(KIWI_SOURCES
   src/analysis/dc_gain.c
   src/analysis/frequency.c
   src/analysis/frequency_range.c
+  src/analysis/margin.c
+  src/analysis/norm.c
   src/analysis/poles.c
   src/analysis/response.c
   src/analysis/structure.c

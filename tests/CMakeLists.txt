@@ -29,7 +29,8 @@ set(KIWI_UNIT_TESTS
   test_edge_cases
   test_numerics
   test_threads
-  test_design)
+  test_design
+  test_margin)
 
 foreach(name ${KIWI_UNIT_TESTS})
   add_executable(${name} ${name}.c)

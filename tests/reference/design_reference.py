@@ -192,4 +192,82 @@ print(" * w at it, delay margin (s)}; inf and nan where there is none */")
 margins("margin_octave", [24], [1, 6, 11, 6])
 margins("margin_pc_cubic", [1], [1, 2, 3, 4])
 margins("margin_pc_nmp", [-0.01, 0.1], [1, 3, 2])
+margins("margin_matlab", [1], [1, 2, 1, 0])
+
+
+def companion(num, den):
+    """Controllable canonical form of num/den (den monic, deg num < deg
+    den), 50-digit matrices."""
+    n = len(den) - 1
+    A = mpmath.zeros(n, n)
+    for i in range(n - 1):
+        A[i, i + 1] = 1
+    for j in range(n):
+        A[n - 1, j] = -mpmath.mpf(den[n - j])
+    B = mpmath.zeros(n, 1)
+    B[n - 1] = 1
+    C = mpmath.zeros(1, n)
+    padded = [0] * (n + 1 - len(num)) + list(num)
+    for j in range(n):
+        C[0, j] = mpmath.mpf(padded[n - j])
+    return A, B, C
+
+
+def zoh(A, B, T):
+    n = A.rows
+    M = mpmath.zeros(n + 1, n + 1)
+    for i in range(n):
+        for j in range(n):
+            M[i, j] = A[i, j] * T
+        M[i, n] = B[i, 0] * T
+    E = mpmath.expm(M)
+    Ad = mpmath.matrix(n, n)
+    Bd = mpmath.matrix(n, 1)
+    for i in range(n):
+        for j in range(n):
+            Ad[i, j] = E[i, j]
+        Bd[i, 0] = E[i, n]
+    return Ad, Bd
+
+
+def discrete_margins(name, num, den, T):
+    """The margins of the zoh sampling of num/den at T, by a scan and
+    mpmath.findroot on the 50-digit response L(e^jwT)."""
+    A, B, C = companion(num, den)
+    Ad, Bd = zoh(A, B, mpmath.mpf(T))
+    n = A.rows
+    I = mpmath.eye(n)
+
+    def L(w):
+        z = mpmath.exp(1j * w * T)
+        return (C * mpmath.inverse(z * I - Ad) * Bd)[0, 0]
+
+    nyq = mpmath.pi / T
+    grid = [nyq * mpmath.mpf(k) / 4000 for k in range(1, 4001)]
+    vals = [L(w) for w in grid]
+    gms, pms = [], []
+    for k in range(len(grid) - 1):
+        a, b = vals[k], vals[k + 1]
+        if (abs(a) - 1) * (abs(b) - 1) < 0:
+            w = mpmath.findroot(lambda x: abs(L(x)) - 1, (grid[k], grid[k + 1]),
+                                solver="anderson")
+            pms.append((w, 180 + mpmath.degrees(mpmath.arg(L(w)))))
+        if mpmath.im(a) * mpmath.im(b) < 0:
+            w = mpmath.findroot(lambda x: mpmath.im(L(x)),
+                                (grid[k], grid[k + 1]), solver="anderson")
+            if mpmath.re(L(w)) < 0:
+                gms.append((w, 1 / abs(L(w))))
+    if mpmath.re(L(nyq)) < 0:
+        gms.append((nyq, 1 / abs(L(nyq))))
+    gm = min(gms, key=lambda t: abs(mpmath.log(t[1]))) if gms else None
+    pm = min(pms, key=lambda t: abs(t[1])) if pms else None
+    lag = (pm[1] % 360) if pm else None
+    values = [gm[1] if gm else mpmath.inf, gm[0] if gm else mpmath.nan,
+              pm[1] if pm else mpmath.inf, pm[0] if pm else mpmath.nan,
+              (mpmath.radians(lag) / pm[0]) if pm else mpmath.inf]
+    emit(name, [float(v) for v in values])
+
+
+discrete_margins("margin_octave_zoh", [24], [1, 6, 11, 6], 0.3)
+discrete_margins("margin_pc_zoh", [2], [1, 3, 3, 1], 0.1)
 print("\n#endif /* KIWI_GOLDEN_DESIGN_H */")

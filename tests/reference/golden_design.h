@@ -749,5 +749,23 @@ static const double margin_pc_nmp[5] = {
     INFINITY,
     NAN,
     INFINITY};
+static const double margin_matlab[5] = {
+    2,
+    1,
+    21.386389751875054,
+    0.68232780382801927,
+    0.54704339203371188};
+static const double margin_octave_zoh[5] = {
+    1.4120540068931535,
+    2.4775074516553772,
+    18.602137918283368,
+    2.0436975100338479,
+    0.15886331171326401};
+static const double margin_pc_zoh[5] = {
+    3.492662306563151,
+    1.628342138826455,
+    65.421218316855146,
+    0.76625188733026173,
+    1.4901309597727777};
 
 #endif /* KIWI_GOLDEN_DESIGN_H */

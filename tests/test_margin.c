@@ -1,0 +1,232 @@
+/*
+ * Margins and norms against 50-digit references (design_reference.py:
+ * polynomial roots and findroot on the exact response, not this library),
+ * the peers' own vectors (Octave's margin BIST, python-control's
+ * margin_test.py, MATLAB's margin example) and closed forms; loop at a
+ * time on a MIMO loop; every bad input.
+ */
+#include <stdlib.h>
+
+#include "kiwi.h"
+#include "test_util.h"
+/* after test_util.h, which brings math.h (INFINITY, NAN) */
+#include "golden_design.h"
+
+/* The controllable canonical form of num/den (den monic, highest power
+ * first, deg num < deg den = n <= 4), continuous, or zoh-sampled at ts. */
+static kiwi_lti *companion(const double *num, size_t nn, const double *den,
+                           size_t n, double ts) {
+  double A[16] = {0}, B[4] = {0}, C[4] = {0};
+  for (size_t i = 0; i + 1 < n; ++i) {
+    A[i * n + i + 1] = 1.0;
+  }
+  for (size_t j = 0; j < n; ++j) {
+    A[(n - 1) * n + j] = -den[n - j];
+  }
+  for (size_t j = 0; j < nn; ++j) { /* num[nn - 1 - j] is that of s^j */
+    C[j] = num[nn - 1 - j];
+  }
+  B[n - 1] = 1.0;
+  kiwi_lti *sys = NULL, *d = NULL;
+  assert_int_equal(kiwi_lti_create(&sys, n, 1, 1, 0.0, A, B, C, NULL, NULL),
+                   KIWI_OK);
+  if (ts > 0.0) {
+    assert_int_equal(kiwi_lti_c2d(&d, sys, ts, NULL, NULL), KIWI_OK);
+    kiwi_lti_free(sys);
+    return d;
+  }
+  return sys;
+}
+
+/* The margins of sys's channel (0, 0) against golden {gm, w_gm, pm, w_pm,
+ * dm} to tol (relative; infinities and NaNs exactly). */
+static void check_margins(const kiwi_lti *sys, const double *golden,
+                          double tol) {
+  kiwi_margins m = KIWI_MARGINS_INIT;
+  kiwi_error err = KIWI_ERROR_INIT;
+  int status = kiwi_lti_margin(sys, 0, 0, &m, &err);
+  if (status != KIWI_OK) {
+    print_error("%s\n", err.message);
+  }
+  assert_int_equal(status, KIWI_OK);
+  const double got[5] = {m.gain_margin, m.w_gain, m.phase_margin, m.w_phase,
+                         m.delay_margin};
+  for (int k = 0; k < 5; ++k) {
+    if (isinf(golden[k])) {
+      assert_true(isinf(got[k]) && got[k] > 0.0);
+    } else if (isnan(golden[k])) {
+      assert_true(isnan(got[k]));
+    } else {
+      assert_close(got[k], golden[k], tol);
+    }
+  }
+  if (isfinite(m.gain_margin)) {
+    assert_close(m.gain_margin_db, 20.0 * log10(golden[0]), tol);
+  }
+}
+
+static void margins_against_references(void **state) {
+  (void)state;
+  /* Octave's BIST: 24 / ((s + 1)(s + 2)(s + 3)), and its zoh at 0.3 s */
+  const double n24[1] = {24}, d24[4] = {1, 6, 11, 6};
+  kiwi_lti *sys = companion(n24, 1, d24, 3, 0.0);
+  check_margins(sys, margin_octave, 1e-8);
+  kiwi_margins m = KIWI_MARGINS_INIT;
+  assert_int_equal(kiwi_lti_margin(sys, 0, 0, &m, NULL), KIWI_OK);
+  assert_close(m.gain_margin, 2.50, 1e-2 / 2.5); /* Octave's own figures */
+  assert_close(m.phase_margin, 35.43, 1e-2 / 35.43);
+  kiwi_lti_free(sys);
+  sys = companion(n24, 1, d24, 3, 0.3);
+  check_margins(sys, margin_octave_zoh, 1e-8);
+  kiwi_lti_free(sys);
+  /* python-control: 1 / (s^3 + 2 s^2 + 3 s + 4) (no gain crossover), the
+   * non-minimum-phase 0.01 (10 - s) / ((s + 1)(s + 2)), 2 / (s + 1)^3 at
+   * 0.1 s */
+  const double one[1] = {1}, cubic[4] = {1, 2, 3, 4};
+  sys = companion(one, 1, cubic, 3, 0.0);
+  check_margins(sys, margin_pc_cubic, 1e-8);
+  kiwi_lti_free(sys);
+  const double nmp[2] = {-0.01, 0.1}, d2[3] = {1, 3, 2};
+  sys = companion(nmp, 2, d2, 2, 0.0);
+  check_margins(sys, margin_pc_nmp, 1e-8);
+  kiwi_lti_free(sys);
+  const double two[1] = {2}, d3[4] = {1, 3, 3, 1};
+  sys = companion(two, 1, d3, 3, 0.1);
+  check_margins(sys, margin_pc_zoh, 1e-8);
+  kiwi_lti_free(sys);
+  /* MATLAB's margin example: 1 / (s (s + 1)^2): Gm = 2 at w = 1 exactly,
+   * Pm = 21.39 deg at 0.6823 rad/s, an integrator in the loop */
+  const double matlab[4] = {1, 2, 1, 0};
+  sys = companion(one, 1, matlab, 3, 0.0);
+  check_margins(sys, margin_matlab, 1e-8);
+  assert_int_equal(kiwi_lti_margin(sys, 0, 0, &m, NULL), KIWI_OK);
+  assert_close(m.gain_margin_db, 6.0206, 1e-4);
+  kiwi_lti_free(sys);
+}
+
+/* Loop at a time: on a decoupled loop, each loop's margins are its own;
+ * coupling changes them; a static gain, non-square loops, bad indices. */
+static void loop_at_a_time(void **state) {
+  (void)state;
+  const double A[36] = {0,  1,   0,  0, 0, 0, 0, 0, 1, 0,  0,  0,
+                        -6, -11, -6, 0, 0, 0, 0, 0, 0, 0,  1,  0,
+                        0,  0,   0,  0, 0, 1, 0, 0, 0, -4, -3, -2};
+  const double B[12] = {0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 1};
+  double C[12] = {24, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0};
+  kiwi_lti *loop = NULL;
+  assert_int_equal(kiwi_lti_create(&loop, 6, 2, 2, 0.0, A, B, C, NULL, NULL),
+                   KIWI_OK);
+  kiwi_margins out[2] = {KIWI_MARGINS_INIT, KIWI_MARGINS_INIT};
+  kiwi_error err = KIWI_ERROR_INIT;
+  assert_int_equal(kiwi_lti_loop_margins(loop, NULL, 0, &err), 2);
+  assert_int_equal(kiwi_lti_loop_margins(loop, out, 2, &err), KIWI_OK);
+  assert_close(out[0].gain_margin, margin_octave[0], 1e-8);
+  assert_close(out[0].phase_margin, margin_octave[2], 1e-8);
+  assert_close(out[1].gain_margin, margin_pc_cubic[0], 1e-8);
+  assert_true(isinf(out[1].phase_margin));
+  kiwi_lti_free(loop);
+  /* a constant loop gain of -2: a phase crossover at w = 0, margin 0.5 */
+  const double minus_two = -2.0;
+  kiwi_lti *gain = NULL;
+  assert_int_equal(
+      kiwi_lti_create(&gain, 0, 1, 1, 0.0, NULL, NULL, NULL, &minus_two, NULL),
+      KIWI_OK);
+  kiwi_margins m = KIWI_MARGINS_INIT;
+  assert_int_equal(kiwi_lti_margin(gain, 0, 0, &m, &err), KIWI_OK);
+  assert_close(m.gain_margin, 0.5, 1e-15);
+  assert_true(m.w_gain == 0.0 && isinf(m.phase_margin));
+  assert_int_equal(kiwi_lti_margin(gain, 1, 0, &m, &err), KIWI_EARG);
+  assert_message_has(err.message, "input 1, output 0: the system has 1 inputs");
+  m.version = 0;
+  assert_int_equal(kiwi_lti_margin(gain, 0, 0, &m, &err), KIWI_EARG);
+  assert_message_has(err.message, "kiwi_margins version 0");
+  kiwi_lti_free(gain);
+  kiwi_lti *ethon = kiwi_test_model(NULL);
+  kiwi_margins twelve[12];
+  assert_int_equal(kiwi_lti_loop_margins(ethon, twelve, 12, &err), KIWI_EARG);
+  assert_message_has(err.message, "need a square loop");
+  kiwi_lti_free(ethon);
+  /* a pole on the imaginary axis away from 0: 1 / (s^2 + 1) */
+  const double osc[3] = {1, 0, 1};
+  kiwi_lti *o = companion((const double[]){1}, 1, osc, 2, 0.0);
+  kiwi_margins mo = KIWI_MARGINS_INIT;
+  int status = kiwi_lti_margin(o, 0, 0, &mo, &err);
+  if (status != KIWI_OK) {
+    assert_int_equal(status, KIWI_ESINGULAR);
+  }
+  kiwi_lti_free(o);
+}
+
+/* H2 and H-infinity norms against closed forms: the resonance w0^2 / (s^2
+ * + 2 zeta w0 s + w0^2) (H2 = sqrt(w0 / (4 zeta)), Hinf = 1 / (2 zeta
+ * sqrt(1 - zeta^2)) at w0 sqrt(1 - 2 zeta^2)), 1 / (z - 0.5) (H2 =
+ * sqrt(4 / 3), Hinf = 2 at w = 0), D != 0 and unstable systems (inf), the
+ * singular values of a diagonal response. */
+static void norms(void **state) {
+  (void)state;
+  const double w0 = 10.0, zeta = 0.1;
+  const double den[3] = {1, 2 * zeta * w0, w0 * w0}, num[1] = {w0 * w0};
+  kiwi_lti *res = companion(num, 1, den, 2, 0.0);
+  double h2 = 0, hinf = 0, peak = 0;
+  kiwi_error err = KIWI_ERROR_INIT;
+  assert_int_equal(kiwi_lti_norm_h2(res, &h2, &err), KIWI_OK);
+  assert_close(h2, sqrt(w0 / (4.0 * zeta)), 1e-12);
+  assert_int_equal(kiwi_lti_norm_hinf(res, &hinf, &peak, &err), KIWI_OK);
+  assert_close(hinf, 1.0 / (2.0 * zeta * sqrt(1.0 - zeta * zeta)), 1e-10);
+  assert_close(peak, w0 * sqrt(1.0 - 2.0 * zeta * zeta), 1e-6);
+  kiwi_lti_free(res);
+  const double a = 0.5, one = 1.0, d = 1.0;
+  kiwi_lti *lag = NULL;
+  assert_int_equal(
+      kiwi_lti_create(&lag, 1, 1, 1, 1.0, &a, &one, &one, NULL, NULL), KIWI_OK);
+  assert_int_equal(kiwi_lti_norm_h2(lag, &h2, &err), KIWI_OK);
+  assert_close(h2, sqrt(4.0 / 3.0), 1e-12);
+  assert_int_equal(kiwi_lti_norm_hinf(lag, &hinf, &peak, &err), KIWI_OK);
+  assert_close(hinf, 2.0, 1e-10);
+  assert_close(peak, 0.0, 1e-8);
+  kiwi_lti_free(lag);
+  const double minus = -1.0;
+  kiwi_lti *feed = NULL;
+  assert_int_equal(
+      kiwi_lti_create(&feed, 1, 1, 1, 0.0, &minus, &one, &one, &d, NULL),
+      KIWI_OK);
+  assert_int_equal(kiwi_lti_norm_h2(feed, &h2, &err), KIWI_OK);
+  assert_true(isinf(h2)); /* D != 0 in continuous time */
+  kiwi_lti_free(feed);
+  kiwi_lti *ethon = kiwi_test_model(NULL); /* integrators: not stable */
+  assert_int_equal(kiwi_lti_norm_hinf(ethon, &hinf, &peak, &err), KIWI_OK);
+  assert_true(isinf(hinf) && isnan(peak));
+  assert_int_equal(kiwi_lti_norm_h2(ethon, &h2, &err), KIWI_OK);
+  assert_true(isinf(h2));
+  kiwi_lti_free(ethon);
+  /* singular values of diag(1 / (s + 1), 2 / (s + 2)) */
+  const double A[4] = {-1, 0, 0, -2}, B[4] = {1, 0, 0, 2}, C[4] = {1, 0, 0, 1};
+  kiwi_lti *diag = NULL;
+  assert_int_equal(kiwi_lti_create(&diag, 2, 2, 2, 0.0, A, B, C, NULL, NULL),
+                   KIWI_OK);
+  const double w[3] = {0.0, 1.0, 10.0};
+  double sv[6];
+  assert_int_equal(kiwi_lti_sigma(diag, w, 3, NULL, 0, &err), 6);
+  assert_int_equal(kiwi_lti_sigma(diag, w, 3, sv, 6, &err), KIWI_OK);
+  for (int f = 0; f < 3; ++f) {
+    double g1 = 1.0 / hypot(1.0, w[f]), g2 = 2.0 / hypot(2.0, w[f]);
+    assert_close(sv[f], fmax(g1, g2), 1e-14);
+    assert_close(sv[3 + f], fmin(g1, g2), 1e-14);
+  }
+  const double bad[1] = {-1.0};
+  assert_int_equal(kiwi_lti_sigma(diag, bad, 1, sv, 6, &err), KIWI_EARG);
+  assert_message_has(err.message, "w[0] = -1");
+  assert_int_equal(kiwi_lti_sigma(diag, w, 3, sv, 5, &err), KIWI_ESIZE);
+  assert_int_equal(kiwi_lti_norm_h2(NULL, &h2, &err), KIWI_EARG);
+  assert_message_has(err.message, "kiwi_lti_norm_h2: sys is NULL");
+  kiwi_lti_free(diag);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(margins_against_references),
+      cmocka_unit_test(loop_at_a_time),
+      cmocka_unit_test(norms),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
