@@ -127,6 +127,8 @@ set(KIWI_SOURCES
   src/sampling/c2d_methods.c
   src/sampling/d2c.c
   src/sampling/sampling.c
+  src/discrete/control_laws.c
+  src/discrete/controller.c
   src/discrete/responses.c
   src/discrete/step_plan.c
   src/discrete/stepper.c
@@ -135,6 +137,7 @@ set(KIWI_SOURCES
   src/sim/extended.c
   src/sim/fleet.c
   src/sim/live.c
+  src/sim/loop.c
   src/sim/plant_cvode.c
   src/sim/responses.c
   src/sim/simulate.c

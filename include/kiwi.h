@@ -21,6 +21,7 @@
 
 #include "kiwi/analysis.h"
 #include "kiwi/connect.h"
+#include "kiwi/controller.h"
 #include "kiwi/design.h"
 #include "kiwi/export.h"
 #include "kiwi/frequency.h"
@@ -34,6 +35,7 @@
 #include "kiwi/simulate.h"
 #include "kiwi/extended.h"
 #include "kiwi/live.h"
+#include "kiwi/loop.h"
 #include "kiwi/fleet.h"
 #include "kiwi/status.h"
 #include "kiwi/stepper.h"

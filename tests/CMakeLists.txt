@@ -30,7 +30,8 @@ set(KIWI_UNIT_TESTS
   test_numerics
   test_threads
   test_design
-  test_margin)
+  test_margin
+  test_control)
 
 foreach(name ${KIWI_UNIT_TESTS})
   add_executable(${name} ${name}.c)

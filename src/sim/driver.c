@@ -117,31 +117,15 @@ int kiwi__check_sim_options(const kiwi_sim_options *opt, const char *who,
   return KIWI_OK;
 }
 
-static int kiwi__check(size_t m, const kiwi_input *in, const double *t,
-                       size_t count, const kiwi_sim_options *opt,
-                       const char *who, kiwi_error *err) {
-  if (in == NULL || t == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "%s: %s is NULL", who,
-                      in == NULL ? "input" : "t");
+int kiwi__check_input(size_t m, const kiwi_input *in, const char *who,
+                      kiwi_error *err) {
+  if (in == NULL) {
+    return kiwi__fail(err, KIWI_EARG, "%s: input is NULL", who);
   }
   int status = kiwi__check_version(in->version, KIWI_INPUT_VERSION,
                                    "kiwi_input", who, err);
-  if (status == KIWI_OK) {
-    status = kiwi__check_sim_options(opt, who, err);
-  }
   if (status != KIWI_OK) {
     return status;
-  }
-  if (count == 0) {
-    return kiwi__fail(err, KIWI_EARG, "%s: no output times", who);
-  }
-  for (size_t k = 0; k < count; ++k) {
-    if (!isfinite(t[k]) || (k > 0 && !(t[k] > t[k - 1]))) {
-      return kiwi__fail(err, KIWI_EARG,
-                        "%s: t[%zu] = %g: output times must be finite and "
-                        "strictly increasing",
-                        who, k, t[k]);
-    }
   }
   switch (in->kind) {
   case KIWI_INPUT_CONSTANT:
@@ -197,6 +181,42 @@ static int kiwi__check(size_t m, const kiwi_input *in, const double *t,
   }
   return kiwi__fail(err, KIWI_EARG, "%s: input->kind = %d is not a kind", who,
                     (int)in->kind);
+}
+
+int kiwi__input_at(const kiwi_input *in, size_t m, double t, double *u) {
+  kiwi__sim s;
+  memset(&s, 0, sizeof s);
+  s.input = in;
+  s.m = m;
+  return kiwi__input(&s, t, 0, u);
+}
+
+static int kiwi__check(size_t m, const kiwi_input *in, const double *t,
+                       size_t count, const kiwi_sim_options *opt,
+                       const char *who, kiwi_error *err) {
+  if (in == NULL || t == NULL) {
+    return kiwi__fail(err, KIWI_EARG, "%s: %s is NULL", who,
+                      in == NULL ? "input" : "t");
+  }
+  int status = kiwi__check_input(m, in, who, err);
+  if (status == KIWI_OK) {
+    status = kiwi__check_sim_options(opt, who, err);
+  }
+  if (status != KIWI_OK) {
+    return status;
+  }
+  if (count == 0) {
+    return kiwi__fail(err, KIWI_EARG, "%s: no output times", who);
+  }
+  for (size_t k = 0; k < count; ++k) {
+    if (!isfinite(t[k]) || (k > 0 && !(t[k] > t[k - 1]))) {
+      return kiwi__fail(err, KIWI_EARG,
+                        "%s: t[%zu] = %g: output times must be finite and "
+                        "strictly increasing",
+                        who, k, t[k]);
+    }
+  }
+  return KIWI_OK;
 }
 
 /*

@@ -63,6 +63,16 @@ int kiwi__simulate_plant(const kiwi__plant *plant, const double *x0,
                          size_t y_capacity, double *x, size_t x_capacity,
                          const char *who, kiwi_error *err);
 
+/* KIWI_OK, or KIWI_EARG naming what is wrong with the input: its version,
+ * kind, values (m per row, finite), table times or breaks. */
+int kiwi__check_input(size_t m, const kiwi_input *in, const char *who,
+                      kiwi_error *err);
+
+/* The checked input's value at t (right-continuous: a held table takes a
+ * row's value from its time on) into u (m values): 0, or the callback's
+ * non-zero status. */
+int kiwi__input_at(const kiwi_input *in, size_t m, double t, double *u);
+
 /* KIWI_OK, or KIWI_EARG naming what is wrong with the tolerances, the
  * step limit or the version. */
 int kiwi__check_sim_options(const kiwi_sim_options *opt, const char *who,

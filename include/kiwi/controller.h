@@ -1,0 +1,123 @@
+/*
+ * libkiwidrive: discrete controllers as real-time objects. A controller is
+ * a discrete LTI law (kiwi/lti.h) whose first `references` inputs are
+ * references r and the rest measurements y, and whose outputs are the
+ * plant's inputs u:
+ *     x[k+1] = A x[k] + B [r[k]; y[k]],   u[k] = C x[k] + D [r[k]; y[k]].
+ * kiwi_controller_create does the work once (kiwi/stepper.h); then
+ * kiwi_controller_step, one per sample, allocates nothing, locks nothing
+ * and checks nothing: a 1 kHz control thread may call it.
+ *
+ * Laws ready made: a PI per channel, and the body-velocity controller of a
+ * Kiwi robot (references xi', eta', omega in the robot frame, m/s and
+ * rad/s; measurements the model's 12 outputs; outputs the three motor
+ * voltages), by inverse kinematics and a PI per wheel, or by LQI on the
+ * coupled model.
+ *
+ * Ownership: create/free pairs. Thread safety: a controller belongs to one
+ * thread at a time; distinct controllers may run concurrently.
+ */
+#ifndef KIWI_CONTROLLER_H
+#define KIWI_CONTROLLER_H
+
+#include <stddef.h>
+
+#include "kiwi/export.h"
+#include "kiwi/lti.h"
+#include "kiwi/params.h"
+#include "kiwi/status.h"
+
+KIWI_BEGIN_DECLS
+
+typedef struct kiwi_controller kiwi_controller;
+
+/* The controller of the discrete `law` (ts > 0) with `references` <=
+ * inputs reference inputs first, at rest (x = 0). The law is copied. */
+KIWI_EXPORT int kiwi_controller_create(kiwi_controller **out,
+                                       const kiwi_lti *law, size_t references,
+                                       kiwi_error *err);
+
+KIWI_EXPORT void kiwi_controller_free(kiwi_controller *controller);
+
+/* Sizes and the sampling time (s); 0 for NULL. */
+KIWI_EXPORT size_t kiwi_controller_reference_count(const kiwi_controller *c);
+KIWI_EXPORT size_t kiwi_controller_measurement_count(const kiwi_controller *c);
+KIWI_EXPORT size_t kiwi_controller_output_count(const kiwi_controller *c);
+KIWI_EXPORT size_t kiwi_controller_state_count(const kiwi_controller *c);
+KIWI_EXPORT double kiwi_controller_ts(const kiwi_controller *c);
+
+/* The state to x0 (n values; NULL: zero). NULL controller: no-op. */
+KIWI_EXPORT void kiwi_controller_reset(kiwi_controller *controller,
+                                       const double *x0);
+
+/* One sample: u (outputs) from the references r (may be NULL: zero) and
+ * measurements y. No allocation, no checks. */
+KIWI_EXPORT void kiwi_controller_step(kiwi_controller *controller,
+                                      const double *r, const double *y,
+                                      double *u);
+
+/*
+ * A PI law per channel: for channel k, e = r_k - y[measured[k]] and
+ *   u_k[j] = kp[k] e[j] + ki[k] T sum_{i<j} e[i]   (forward Euler),
+ * with `channels` references, `measurements` inputs after them (measured[k]
+ * < measurements), sampling time ts (s). Gains in output units per
+ * measurement unit (V / (rad/s) for wheel speeds) and per unit second.
+ */
+KIWI_EXPORT int kiwi_controller_pi_law(kiwi_lti **out, size_t channels,
+                                       const double *kp, const double *ki,
+                                       const size_t *measured,
+                                       size_t measurements, double ts,
+                                       kiwi_error *err);
+
+typedef enum kiwi_body_design {
+  /* inverse kinematics to wheel-speed references, a PI per wheel on its
+   * speed (kp, ki of the options, or tuned from the model) */
+  KIWI_BODY_PI = 0,
+  /* LQI on the coupled model's speeds and currents, integral action on
+   * the three body velocities (weights of the options), designed on the
+   * zero-order-hold model at ts */
+  KIWI_BODY_LQI = 1
+} kiwi_body_design;
+
+typedef struct kiwi_body_options {
+  unsigned version;        /* KIWI_BODY_OPTIONS_VERSION */
+  kiwi_body_design design; /* default KIWI_BODY_LQI */
+  double kp, ki;           /* PI: V / (rad/s), V / rad; 0 (the default):
+                              tuned from the model: ki / kp cancels the
+                              slowest mechanical pole p, kp puts the loop's
+                              crossover at `bandwidth` */
+  double bandwidth;        /* PI: rad/s; 0 (default): 5 p */
+  /* LQI weights, by Bryson's rule 1 / (the largest acceptable value)^2 */
+  double q_speed;    /* each wheel speed, 1/(rad/s)^2; default 1 */
+  double q_current;  /* each current, 1/A^2; default 1/25 */
+  double q_integral; /* each velocity integral (m, m, rad), default
+                        1e8 (0.1 mm of accumulated error) */
+  double r_voltage;  /* each voltage, 1/V^2; default 1/576 (24 V) */
+} kiwi_body_options;
+
+#define KIWI_BODY_OPTIONS_VERSION 1u
+#define KIWI_BODY_OPTIONS_INIT                                                 \
+  {                                                                            \
+    KIWI_BODY_OPTIONS_VERSION, KIWI_BODY_LQI, 0.0, 0.0, 0.0, 1.0, 0.04, 1e8,   \
+        1.0 / 576.0                                                            \
+  }
+
+/* Fills *options with the defaults of that version (1 to
+ * KIWI_BODY_OPTIONS_VERSION). KIWI_EARG for NULL or an unknown version. */
+KIWI_EXPORT int kiwi_body_options_init(kiwi_body_options *options,
+                                       unsigned version);
+
+/*
+ * The body-velocity law of the robot of `params` at sampling time ts (s):
+ * 3 references (xi', eta' in m/s, omega in rad/s), 12 measurements (the
+ * model's outputs, kiwi/model.h), 3 outputs (V). options NULL: the
+ * defaults. A kiwi_lti for kiwi_controller_create(..., 3, ...) or for
+ * analysis.
+ */
+KIWI_EXPORT int kiwi_body_law(kiwi_lti **out, const kiwi_params *params,
+                              double ts, const kiwi_body_options *options,
+                              kiwi_error *err);
+
+KIWI_END_DECLS
+
+#endif /* KIWI_CONTROLLER_H */
