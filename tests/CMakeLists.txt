@@ -47,7 +47,8 @@ target_link_libraries(test_threads PRIVATE Threads::Threads)
 if(KIWI_BUILD_CLI)
   # the CLI tests start kiwi through a shell: the launcher as shell words
   list(JOIN KIWI_TEST_LAUNCHER " " KIWI_CLI_LAUNCHER)
-  foreach(name test_cli test_cli_sim test_cli_live test_cli_plot test_cli_numerics)
+  foreach(name test_cli test_cli_sim test_cli_live test_cli_plot test_cli_numerics
+               test_cli_control)
     add_executable(${name} ${name}.c cli_run.c)
     target_link_libraries(${name} PRIVATE kiwi PkgConfig::CMOCKA kiwi_warnings ${KIWI_LIBM})
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/reference)

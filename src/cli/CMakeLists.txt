@@ -4,6 +4,11 @@ add_executable(kiwi_cli
   output.c
   cmd_analyze.c
   cmd_c2d.c
+  cmd_design.c
+  cmd_feedback.c
+  cmd_loop.c
+  cmd_robust.c
+  control_args.c
   cmd_d2c.c
   cmd_frequency.c
   cmd_live.c

@@ -24,16 +24,24 @@ typedef enum kiwi_cli_format {
 
 /* Groups of options a command accepts. */
 enum {
-  KIWI_OPT_PARAMS = 1,    /* --params */
-  KIWI_OPT_SYSTEM = 2,    /* --system */
-  KIWI_OPT_FREQ = 4,      /* --w, --w-min, --w-max, --points */
-  KIWI_OPT_C2D = 8,       /* --ts, --method, --prewarp */
-  KIWI_OPT_SIM = 16,      /* --t-end, --dt, --rtol, --atol */
-  KIWI_OPT_TABLE = 32,    /* --input, --hold */
-  KIWI_OPT_EXTENDED = 64, /* --extended, --saturation, --friction */
-  KIWI_OPT_LIVE = 128,    /* --speed, --rate */
-  KIWI_OPT_PLOT = 256,    /* --kind, --output, --inputs, --outputs */
-  KIWI_OPT_D2C = 512      /* --method, --prewarp (no --ts) */
+  KIWI_OPT_PARAMS = 1,       /* --params */
+  KIWI_OPT_SYSTEM = 2,       /* --system */
+  KIWI_OPT_FREQ = 4,         /* --w, --w-min, --w-max, --points */
+  KIWI_OPT_C2D = 8,          /* --ts, --method, --prewarp */
+  KIWI_OPT_SIM = 16,         /* --t-end, --dt, --rtol, --atol */
+  KIWI_OPT_TABLE = 32,       /* --input, --hold */
+  KIWI_OPT_EXTENDED = 64,    /* --extended, --saturation, --friction */
+  KIWI_OPT_LIVE = 128,       /* --speed, --rate */
+  KIWI_OPT_PLOT = 256,       /* --kind, --output, --inputs, --outputs */
+  KIWI_OPT_D2C = 512,        /* --method, --prewarp (no --ts) */
+  KIWI_OPT_LQR = 1024,       /* --q-diag, --r-diag, --weights */
+  KIWI_OPT_KALMAN = 2048,    /* --qn-diag, --rn-diag, --weights, --form */
+  KIWI_OPT_PLACE = 4096,     /* --poles */
+  KIWI_OPT_MARGIN = 8192,    /* --input J, --output I (signals, not files) */
+  KIWI_OPT_NORM = 16384,     /* --kind h2|hinf */
+  KIWI_OPT_FEEDBACK = 32768, /* --controller, --sign, --inputs, --outputs */
+  KIWI_OPT_LOOP = 65536      /* --controller, --ts, --delay, --quantum,
+                                --reference, --t-end, --rtol, --atol */
 };
 
 typedef struct kiwi_cli_options {
@@ -56,6 +64,14 @@ typedef struct kiwi_cli_options {
   const char *kind, *output_path; /* --kind, --output */
   const char *inputs, *outputs;   /* --inputs, --outputs: name lists */
   int has_speed, has_rate;
+  /* control design and loops */
+  const char *q_diag, *r_diag, *weights, *form, *poles; /* lists, a file */
+  const char *signal_input, *signal_output; /* kiwi margin: name or index */
+  const char *norm_kind;                    /* h2, hinf */
+  const char *controller, *reference;       /* files */
+  const char *fb_inputs, *fb_outputs;       /* kiwi feedback: lists */
+  double sign, delay, quantum;              /* valid when has_* */
+  int has_sign, has_delay, has_quantum;
   int help;
   /* the model's and the input table's names as shown (kiwi_cli_escape) */
   char source_text[600], input_text[600];
@@ -96,6 +112,13 @@ extern const kiwi_cli_command kiwi_cli_impulse;
 extern const kiwi_cli_command kiwi_cli_sim;
 extern const kiwi_cli_command kiwi_cli_live;
 extern const kiwi_cli_command kiwi_cli_plot;
+extern const kiwi_cli_command kiwi_cli_lqr;
+extern const kiwi_cli_command kiwi_cli_kalman;
+extern const kiwi_cli_command kiwi_cli_place;
+extern const kiwi_cli_command kiwi_cli_margin;
+extern const kiwi_cli_command kiwi_cli_norm;
+extern const kiwi_cli_command kiwi_cli_feedback;
+extern const kiwi_cli_command kiwi_cli_loop;
 
 /*
  * Reads argv[1..argc-1] of a command into *options. Returns -1 to go on, or
@@ -285,5 +308,27 @@ int kiwi_cli_read_table(const char *path, size_t columns, double **times,
  * messages. The fuzzer reads tables this way from memory. */
 int kiwi_cli_read_table_stream(FILE *file, const char *path, size_t columns,
                                double **times, double **values, size_t *count);
+
+/* ---- arguments of the control commands (control_args.c) ---- */
+
+/* The comma-separated numbers of an option, malloc'd into *out. */
+int kiwi_cli_number_list(const char *list, const char *option, double **out,
+                         size_t *count, kiwi_error *err);
+
+/* Poles RE or RE:IM, comma-separated, as (re, im) pairs into *out. */
+int kiwi_cli_pole_list(const char *list, double **out, size_t *count,
+                       kiwi_error *err);
+
+/* A signal of sys by name or 1-based index into *index (0-based). */
+int kiwi_cli_signal(const kiwi_lti *sys, kiwi_lti_signal kind, const char *text,
+                    const char *option, size_t *index, kiwi_error *err);
+
+/* A design's weights (Q n x n, R m x m, N n x m with *has_n): from the
+ * JSON file of --weights under keys[0..2] ("Q", "R", "N"), or the
+ * diagonals of the options named (identity when not given). */
+int kiwi_cli_weights(const kiwi_cli_options *options, const char *keys[3],
+                     const char *options_named[2], size_t n, size_t m,
+                     double *Q, double *R, double *N, int *has_n,
+                     kiwi_error *err);
 
 #endif /* KIWI_CLI_H */

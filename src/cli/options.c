@@ -77,6 +77,26 @@ static int kiwi_cli_choose_hold(const kiwi_cli_command *command,
   return 0;
 }
 
+static int kiwi_cli_choose_form(const kiwi_cli_command *command,
+                                const char *value, kiwi_cli_options *options) {
+  (void)command;
+  if (strcmp(value, "filter") != 0 && strcmp(value, "predictor") != 0) {
+    return -1;
+  }
+  options->form = value;
+  return 0;
+}
+
+static int kiwi_cli_choose_norm(const kiwi_cli_command *command,
+                                const char *value, kiwi_cli_options *options) {
+  (void)command;
+  if (strcmp(value, "h2") != 0 && strcmp(value, "hinf") != 0) {
+    return -1;
+  }
+  options->norm_kind = value;
+  return 0;
+}
+
 static int kiwi_cli_choose_method(const kiwi_cli_command *command,
                                   const char *value,
                                   kiwi_cli_options *options) {
@@ -147,6 +167,39 @@ static const kiwi_cli_entry kiwi_cli_table[] = {
     KIWI_TEXT("--output", KIWI_OPT_PLOT, output_path, "empty value for"),
     KIWI_TEXT("--inputs", KIWI_OPT_PLOT, inputs, "empty value for"),
     KIWI_TEXT("--outputs", KIWI_OPT_PLOT, outputs, "empty value for"),
+    KIWI_TEXT("--q-diag", KIWI_OPT_LQR, q_diag, "empty value for"),
+    KIWI_TEXT("--r-diag", KIWI_OPT_LQR, r_diag, "empty value for"),
+    KIWI_TEXT("--weights", KIWI_OPT_LQR | KIWI_OPT_KALMAN, weights,
+              "empty file name for"),
+    KIWI_TEXT("--qn-diag", KIWI_OPT_KALMAN, q_diag, "empty value for"),
+    KIWI_TEXT("--rn-diag", KIWI_OPT_KALMAN, r_diag, "empty value for"),
+    KIWI_CHOICE("--form", KIWI_OPT_KALMAN, kiwi_cli_choose_form,
+                "--form is filter or predictor, not"),
+    KIWI_TEXT("--poles", KIWI_OPT_PLACE, poles, "empty value for"),
+    KIWI_TEXT("--input", KIWI_OPT_MARGIN, signal_input, "empty value for"),
+    KIWI_TEXT("--output", KIWI_OPT_MARGIN, signal_output, "empty value for"),
+    KIWI_CHOICE("--kind", KIWI_OPT_NORM, kiwi_cli_choose_norm,
+                "--kind is h2 or hinf, not"),
+    KIWI_TEXT("--controller", KIWI_OPT_FEEDBACK | KIWI_OPT_LOOP, controller,
+              "empty file name for"),
+    KIWI_NUMBER("--sign", KIWI_OPT_FEEDBACK, sign, -1.0, 1.0, 0,
+                "--sign is -1 or +1, not"),
+    KIWI_TEXT("--inputs", KIWI_OPT_FEEDBACK, fb_inputs, "empty value for"),
+    KIWI_TEXT("--outputs", KIWI_OPT_FEEDBACK, fb_outputs, "empty value for"),
+    KIWI_NUMBER("--ts", KIWI_OPT_LOOP, ts, 0.0, DBL_MAX, 1,
+                "--ts needs a sampling time > 0 in s, not"),
+    KIWI_NUMBER("--delay", KIWI_OPT_LOOP, delay, 0.0, 1000.0, 0,
+                "--delay needs a whole number of samples from 0 to 1000, "
+                "not"),
+    KIWI_NUMBER("--quantum", KIWI_OPT_LOOP, quantum, 0.0, DBL_MAX, 0,
+                "--quantum needs a step >= 0, not"),
+    KIWI_TEXT("--reference", KIWI_OPT_LOOP, reference, "empty file name for"),
+    KIWI_NUMBER("--t-end", KIWI_OPT_LOOP, t_end, 0.0, DBL_MAX, 1,
+                "--t-end needs a time > 0 in s, not"),
+    KIWI_NUMBER("--rtol", KIWI_OPT_LOOP, rtol, 0.0, DBL_MAX, 1,
+                "--rtol needs a tolerance > 0, not"),
+    KIWI_NUMBER("--atol", KIWI_OPT_LOOP, atol, 0.0, DBL_MAX, 1,
+                "--atol needs a tolerance > 0, not"),
     KIWI_FLAG("--extended", extended),
     KIWI_FLAG("--saturation", saturation),
     KIWI_FLAG("--friction", friction),

@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/buffer.h"
 #include "base/error.h"
 #include "base/file_read.h"
 #include "base/json.h"
@@ -307,4 +308,68 @@ int kiwi_lti_load_json(kiwi_lti **out, const char *path, kiwi_error *err) {
   }
   return kiwi__load_file(out, path, KIWI_LTI_MAX_JSON_SIZE, "system file",
                          kiwi__lti_read_into, "kiwi_lti_load_json", err);
+}
+
+/* kiwi_matrix_load_json's parser, for kiwi__load_file. */
+typedef struct kiwi__matrix_request {
+  const char *key;
+  size_t rows, cols, capacity;
+  double *out;
+  int *found;
+} kiwi__matrix_request;
+
+static int kiwi__matrix_read_into(void *out, const char *text, size_t length,
+                                  const char *source, kiwi_error *err) {
+  kiwi__matrix_request *q = out;
+  char name[KIWI__NAME_ROOM];
+  source = kiwi__display_name(name, sizeof name, source);
+  kiwi__json *root = NULL;
+  int status =
+      kiwi__json_parse(text, length, source, KIWI_LTI_MAX_DIM, &root, err);
+  if (status == KIWI_OK && root->type != KIWI__JSON_OBJECT) {
+    status = kiwi__fail(err, KIWI_EPARSE, "%s:%zu: expected an object (got %s)",
+                        source, root->line, kiwi__json_type_name(root->type));
+  }
+  const kiwi__json *value =
+      status == KIWI_OK ? kiwi__json_member(root, q->key) : NULL;
+  if (status == KIWI_OK && value == NULL) {
+    if (q->found != NULL) {
+      *q->found = 0;
+    } else {
+      status =
+          kiwi__fail(err, KIWI_EPARSE, "%s: no member \"%s\"", source, q->key);
+    }
+  } else if (status == KIWI_OK) {
+    kiwi__matrix m;
+    status = kiwi__read_matrix(value, q->key, 0, source, &m, err);
+    if (status == KIWI_OK && (m.rows != q->rows || m.cols != q->cols)) {
+      status = kiwi__fail(
+          err, KIWI_EPARSE, "%s:%zu: \"%s\" is %zu x %zu; %zu x %zu expected",
+          source, value->line, q->key, m.rows, m.cols, q->rows, q->cols);
+    }
+    if (status == KIWI_OK) {
+      memcpy(q->out, m.data, q->rows * q->cols * sizeof(double));
+      if (q->found != NULL) {
+        *q->found = 1;
+      }
+    }
+    free(m.data);
+  }
+  kiwi__json_free(root);
+  return status;
+}
+
+int kiwi_matrix_load_json(const char *path, const char *key, size_t rows,
+                          size_t cols, double *out, size_t capacity, int *found,
+                          kiwi_error *err) {
+  const char *who = "kiwi_matrix_load_json";
+  KIWI__REQUIRE(key, who, err);
+  int status = kiwi__check_buffer(out, capacity, rows * cols, "out", "doubles",
+                                  who, err);
+  if (status != KIWI_OK) {
+    return status;
+  }
+  kiwi__matrix_request q = {key, rows, cols, capacity, out, found};
+  return kiwi__load_file(&q, path, KIWI_LTI_MAX_JSON_SIZE, "JSON file",
+                         kiwi__matrix_read_into, who, err);
 }

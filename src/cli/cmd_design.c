@@ -1,0 +1,273 @@
+/*
+ * `kiwi lqr`, `kiwi kalman`, `kiwi place`: state feedback and estimator
+ * gains of a system (kiwi/design.h), as text or JSON.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+
+static const char kiwi_cli_lqr_usage[] =
+    "Usage: kiwi lqr [--q-diag Q1,..] [--r-diag R1,..] [--weights W.json]\n"
+    "                [--params FILE | --system FILE.json] "
+    "[--format text|json]\n"
+    "\n"
+    "The linear-quadratic regulator u = -K x of the system: the continuous\n"
+    "LQR, or the discrete one (dlqr) for a sampled --system. Weights: Q = "
+    "I\n"
+    "and R = I unless given, as diagonals or as the \"Q\", \"R\" and "
+    "optional\n"
+    "\"N\" (cross term) matrices of W.json.\n"
+    "\n"
+    "JSON: {\"K\": [[..]], \"S\": [[..]] (the Riccati solution), \"poles\":\n"
+    "[[re, im], ..] (of A - B K), \"residual\": r (relative)}.\n"
+    "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
+
+static const char kiwi_cli_kalman_usage[] =
+    "Usage: kiwi kalman [--qn-diag Q1,..] [--rn-diag R1,..] [--weights "
+    "W.json]\n"
+    "                   [--form filter|predictor]\n"
+    "                   [--params FILE | --system FILE.json] "
+    "[--format text|json]\n"
+    "\n"
+    "The Kalman estimator gain L: process noise enters through the system's "
+    "B\n"
+    "(one noise channel per input, intensity Qn), measurement noise is on\n"
+    "every output (Rn), as python-control's lqe(A, B, C, QN, RN); Qn = I, Rn "
+    "=\n"
+    "I unless given, or the \"Qn\", \"Rn\" and optional \"Nn\" of W.json.\n"
+    "  --form F   for a sampled system: predictor (default; x[k+1] = A x +\n"
+    "             B u + L (y - C x - D u)) or filter (the measurement update\n"
+    "             x[k|k] = x[k|k-1] + L (y - ...), MATLAB's M)\n"
+    "\n"
+    "JSON: {\"L\": [[..]], \"P\": [[..]], \"poles\": [..] (of A - L C, the\n"
+    "predictor's), \"form\": \"predictor\" or \"filter\"}.\n"
+    "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
+
+static const char kiwi_cli_place_usage[] =
+    "Usage: kiwi place --poles RE[:IM],.. [--params FILE | --system "
+    "FILE.json]\n"
+    "                  [--format text|json]\n"
+    "\n"
+    "Pole placement (SLICOT SB01BD): K such that A - B K has the n poles\n"
+    "given; a complex pole is RE:IM and its conjugate must follow it.\n"
+    "JSON: {\"K\": [[..]], \"poles\": [[re, im], ..] (those of A - B K)}.\n"
+    "Exit status: 0 success, 1 numerical failure (an ill-conditioned or\n"
+    "uncontrollable placement), 2 bad input or usage.\n";
+
+/* A matrix as JSON rows, or as a text block headed `label`. */
+static void kiwi_cli_design_matrix(kiwi_cli_format format, const char *label,
+                                   const double *M, size_t rows, size_t cols) {
+  if (format == KIWI_FORMAT_JSON) {
+    printf("  \"%s\": [", label);
+    for (size_t i = 0; i < rows; ++i) {
+      fputs(i == 0 ? "\n    [" : ",\n    [", stdout);
+      for (size_t j = 0; j < cols; ++j) {
+        fputs(j == 0 ? "" : ", ", stdout);
+        kiwi_cli_json_number(stdout, M[i * cols + j]);
+      }
+      fputc(']', stdout);
+    }
+    fputs("\n  ]", stdout);
+    return;
+  }
+  printf("%s (%zu x %zu):\n", label, rows, cols);
+  for (size_t i = 0; i < rows; ++i) {
+    for (size_t j = 0; j < cols; ++j) {
+      printf(" %14.6g", M[i * cols + j]);
+    }
+    fputc('\n', stdout);
+  }
+  fputc('\n', stdout);
+}
+
+static void kiwi_cli_design_poles(kiwi_cli_format format, const double *poles,
+                                  size_t n) {
+  if (format == KIWI_FORMAT_JSON) {
+    fputs("  \"poles\": ", stdout);
+    kiwi_cli_json_complex(stdout, poles, n);
+    return;
+  }
+  puts("Closed-loop poles:");
+  for (size_t k = 0; k < n; ++k) {
+    char text[64];
+    printf("  %s\n", kiwi_cli_text_complex(text, sizeof text, poles[2 * k],
+                                           poles[2 * k + 1]));
+  }
+}
+
+static int kiwi_cli_lqr_run(const kiwi_cli_options *options) {
+  kiwi_error err = KIWI_ERROR_INIT;
+  kiwi_lti *sys = NULL;
+  int status = kiwi_cli_load_system(options, &sys, &err);
+  if (status != KIWI_OK) {
+    return kiwi_cli_fail(&err, status);
+  }
+  size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys);
+  double *Q =
+      malloc((2 * n * n + m * m + 2 * n * m + 2 * n + 1) * sizeof(double));
+  if (Q == NULL) {
+    kiwi_lti_free(sys);
+    return kiwi_cli_fail(&err, KIWI_ENOMEM);
+  }
+  double *R = Q + n * n, *N = R + m * m, *K = N + n * m, *S = K + m * n;
+  double *poles = S + n * n;
+  const char *keys[3] = {"Q", "R", "N"}, *named[2] = {"--q-diag", "--r-diag"};
+  int has_n = 0;
+  status = kiwi_cli_weights(options, keys, named, n, m, Q, R, N, &has_n, &err);
+  kiwi_riccati_report report = KIWI_RICCATI_REPORT_INIT;
+  if (status == KIWI_OK) {
+    status = kiwi_lti_lqr(sys, Q, R, has_n ? N : NULL, K, m * n, S, n * n,
+                          poles, n, &report, &err);
+  }
+  if (status == KIWI_OK) {
+    kiwi_cli_format f = options->format;
+    if (f == KIWI_FORMAT_JSON) {
+      fputs("{\n", stdout);
+    } else {
+      printf("LQR of %s (%s): residual %.3g\n\n", kiwi_cli_source(options),
+             kiwi_lti_ts(sys) > 0.0 ? "discrete" : "continuous",
+             report.residual);
+    }
+    kiwi_cli_design_matrix(f, "K", K, m, n);
+    fputs(f == KIWI_FORMAT_JSON ? ",\n" : "", stdout);
+    kiwi_cli_design_matrix(f, "S", S, n, n);
+    fputs(f == KIWI_FORMAT_JSON ? ",\n" : "", stdout);
+    kiwi_cli_design_poles(f, poles, n);
+    if (f == KIWI_FORMAT_JSON) {
+      fputs(",\n  \"residual\": ", stdout);
+      kiwi_cli_json_number(stdout, report.residual);
+      fputs("\n}\n", stdout);
+    }
+  }
+  free(Q);
+  kiwi_lti_free(sys);
+  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+}
+
+static int kiwi_cli_kalman_run(const kiwi_cli_options *options) {
+  kiwi_error err = KIWI_ERROR_INIT;
+  kiwi_lti *sys = NULL;
+  int status = kiwi_cli_load_system(options, &sys, &err);
+  if (status != KIWI_OK) {
+    return kiwi_cli_fail(&err, status);
+  }
+  size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys),
+         p = kiwi_lti_output_count(sys);
+  double *Qn = malloc((m * m + p * p + m * p + n * p + n * n + 2 * n + 1) *
+                      sizeof(double));
+  if (Qn == NULL) {
+    kiwi_lti_free(sys);
+    return kiwi_cli_fail(&err, KIWI_ENOMEM);
+  }
+  double *Rn = Qn + m * m, *Nn = Rn + p * p, *L = Nn + m * p, *P = L + n * p;
+  double *poles = P + n * n;
+  const char *keys[3] = {"Qn", "Rn", "Nn"};
+  const char *named[2] = {"--qn-diag", "--rn-diag"};
+  int has_n = 0;
+  status =
+      kiwi_cli_weights(options, keys, named, m, p, Qn, Rn, Nn, &has_n, &err);
+  kiwi_kalman_form form =
+      options->form != NULL && strcmp(options->form, "filter") == 0
+          ? KIWI_KALMAN_FILTER
+          : KIWI_KALMAN_PREDICTOR;
+  if (status == KIWI_OK) {
+    status = kiwi_lti_kalman(sys, NULL, 0, Qn, Rn, has_n ? Nn : NULL, form, L,
+                             n * p, P, n * n, poles, n, NULL, &err);
+  }
+  if (status == KIWI_OK) {
+    kiwi_cli_format f = options->format;
+    if (f == KIWI_FORMAT_JSON) {
+      fputs("{\n", stdout);
+    } else {
+      printf("Kalman gain of %s (%s, %s form)\n\n", kiwi_cli_source(options),
+             kiwi_lti_ts(sys) > 0.0 ? "discrete" : "continuous",
+             kiwi_kalman_form_name(form));
+    }
+    kiwi_cli_design_matrix(f, "L", L, n, p);
+    fputs(f == KIWI_FORMAT_JSON ? ",\n" : "", stdout);
+    kiwi_cli_design_matrix(f, "P", P, n, n);
+    fputs(f == KIWI_FORMAT_JSON ? ",\n" : "", stdout);
+    kiwi_cli_design_poles(f, poles, n);
+    if (f == KIWI_FORMAT_JSON) {
+      printf(",\n  \"form\": \"%s\"\n}\n", kiwi_kalman_form_name(form));
+    }
+  }
+  free(Qn);
+  kiwi_lti_free(sys);
+  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+}
+
+static int kiwi_cli_place_run(const kiwi_cli_options *options) {
+  if (options->poles == NULL) {
+    fputs("kiwi place: --poles RE[:IM],.. is required\nTry 'kiwi place "
+          "--help'.\n",
+          stderr);
+    return KIWI_EXIT_USAGE;
+  }
+  kiwi_error err = KIWI_ERROR_INIT;
+  kiwi_lti *sys = NULL;
+  double *want = NULL;
+  size_t count = 0;
+  int status = kiwi_cli_pole_list(options->poles, &want, &count, &err);
+  if (status == KIWI_OK) {
+    status = kiwi_cli_load_system(options, &sys, &err);
+  }
+  size_t n = sys != NULL ? kiwi_lti_state_count(sys) : 0,
+         m = sys != NULL ? kiwi_lti_input_count(sys) : 0;
+  double *K =
+      status == KIWI_OK ? malloc((m * n + 2 * n + 1) * sizeof(double)) : NULL;
+  if (status == KIWI_OK && K == NULL) {
+    status = kiwi_cli_error(&err, KIWI_ENOMEM, "out of memory");
+  }
+  if (status == KIWI_OK) {
+    status = kiwi_lti_place(sys, want, count, K, m * n, K + m * n, n, &err);
+  }
+  if (status == KIWI_OK) {
+    kiwi_cli_format f = options->format;
+    if (f == KIWI_FORMAT_JSON) {
+      fputs("{\n", stdout);
+    } else {
+      printf("Pole placement on %s\n\n", kiwi_cli_source(options));
+    }
+    kiwi_cli_design_matrix(f, "K", K, m, n);
+    fputs(f == KIWI_FORMAT_JSON ? ",\n" : "", stdout);
+    kiwi_cli_design_poles(f, K + m * n, n);
+    fputs(f == KIWI_FORMAT_JSON ? "\n}\n" : "", stdout);
+  }
+  free(K);
+  free(want);
+  kiwi_lti_free(sys);
+  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+}
+
+const kiwi_cli_command kiwi_cli_lqr = {
+    "lqr",
+    "linear-quadratic regulator K, S and the closed-loop poles",
+    kiwi_cli_lqr_usage,
+    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
+    KIWI_FORMAT_TEXT,
+    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_LQR,
+    kiwi_cli_lqr_run,
+    KIWI_CLI_MAX_STATES};
+
+const kiwi_cli_command kiwi_cli_kalman = {
+    "kalman",
+    "Kalman estimator gain L, P and the estimator poles",
+    kiwi_cli_kalman_usage,
+    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
+    KIWI_FORMAT_TEXT,
+    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_KALMAN,
+    kiwi_cli_kalman_run,
+    KIWI_CLI_MAX_STATES};
+
+const kiwi_cli_command kiwi_cli_place = {
+    "place",
+    "state feedback K placing the closed-loop poles",
+    kiwi_cli_place_usage,
+    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
+    KIWI_FORMAT_TEXT,
+    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_PLACE,
+    kiwi_cli_place_run,
+    KIWI_CLI_MAX_STATES};
