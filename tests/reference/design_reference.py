@@ -7,7 +7,8 @@ Run from the repository root after a build:
   ./build/src/cli/kiwi model --format json > /tmp/ethon.json
   ./build/src/cli/kiwi c2d --ts 0.001 --format json > /tmp/ethon_zoh1ms.json
   /usr/bin/python3 tests/reference/design_reference.py /tmp/ethon.json \
-      /tmp/ethon_zoh1ms.json > tests/reference/golden_design.h
+      /tmp/ethon_zoh1ms.json | clang-format --assume-filename=x.h \
+      > tests/reference/golden_design.h
 (Debian: python3-scipy, python3-mpmath.) The model files only carry A, B, C
 into the references; the model itself is checked in test_model.c.
 """
