@@ -144,7 +144,8 @@ static void saturation_clips(void **state) {
 }
 
 /* Steady rotation with equal voltages V on identical wheels: every wheel at
- * the speed w with kt (V - ke w / n) / R = B w + tau(w). */
+ * the speed w with kt (V - ke w / n) / R = B w + n tau(w), the motor
+ * side's balance (tau at the wheel, n = n_1 n_2 the gear). */
 static double friction_torque(double w, double tc, double ts, double ws,
                               double wc) {
   double g = tc + (ts > 0.0 ? (ts - tc) * exp(-(w / ws) * (w / ws)) : 0.0);
@@ -153,19 +154,20 @@ static double friction_torque(double w, double tc, double ts, double ws,
 
 static double steady_speed(const kiwi_params *p, double V, double tc,
                            double ts) {
-  double kt, ke, R, B, n1, ws, wc;
+  double kt, ke, R, B, n1, n2, ws, wc;
   kiwi_params_get(p, "kt_1", &kt, NULL);
   kiwi_params_get(p, "ke_1", &ke, NULL);
   kiwi_params_get(p, "R_1", &R, NULL);
   kiwi_params_get(p, "B_1", &B, NULL);
   kiwi_params_get(p, "n_1", &n1, NULL);
+  kiwi_params_get(p, "n_2", &n2, NULL);
   kiwi_params_get(p, "w_stribeck", &ws, NULL);
   kiwi_params_get(p, "w_coulomb", &wc, NULL);
   double lo = 0.0, hi = kt * V / (R * B); /* the speed without back EMF */
   for (int k = 0; k < 200; ++k) {
     double w = 0.5 * (lo + hi);
-    double excess =
-        kt * (V - ke * w / n1) / R - B * w - friction_torque(w, tc, ts, ws, wc);
+    double excess = kt * (V - ke * w / (n1 * n2)) / R - B * w -
+                    n1 * n2 * friction_torque(w, tc, ts, ws, wc);
     if (excess > 0.0) {
       lo = w;
     } else {
@@ -175,10 +177,8 @@ static double steady_speed(const kiwi_params *p, double V, double tc,
   return 0.5 * (lo + hi);
 }
 
-static void friction_steady_state(void **state) {
-  (void)state;
-  kiwi_params *p = ethon();
-  const double tc = 0.02, ts = 0.05; /* N*m */
+/* Tc (and with the Stribeck peak Ts) N*m at every wheel, 12 V on each. */
+static void friction_case(kiwi_params *p, double tc, double ts) {
   for (int i = 1; i <= 3; ++i) {
     char name[8];
     snprintf(name, sizeof name, "Tc_%d", i);
@@ -205,10 +205,25 @@ static void friction_steady_state(void **state) {
     for (int i = 0; i < 3; ++i) {
       assert_close(xe[3 + i], w, 1e-6);
     }
-    /* slower than without friction: 12 V give 0.156 rad/s unloaded */
+    /* slower than without friction */
     assert_true(w < steady_speed(p, 12.0, 0.0, 0.0));
   }
-  kiwi_params_free(p);
+}
+
+static void friction_steady_state(void **state) {
+  (void)state;
+  for (int robot = 0; robot < 2; ++robot) {
+    kiwi_params *p = ethon();
+    if (robot == 1) { /* n_2 = 1/16: the gear's factor is n_1 n_2 */
+      kiwi_params_free(p);
+      p = NULL;
+      assert_int_equal(
+          kiwi_params_load(&p, KIWI_SOURCE_DIR "/params/robotino.csv", NULL),
+          KIWI_OK);
+    }
+    friction_case(p, robot == 0 ? 0.02 : 0.08, robot == 0 ? 0.05 : 0.12);
+    kiwi_params_free(p);
+  }
 }
 
 static void bad_arguments(void **state) {

@@ -1,9 +1,12 @@
 /*
  * The extended simulator (kiwi/extended.h): the linear driving blocks plus
  * input saturation, smoothed Coulomb/Stribeck friction and the global pose,
- * as a plant for the CVODE driver. The friction torque enters where the
- * viscous one does, Mt phi'' = Kt i - B phi' - tau(phi'), so its effect on
- * the accelerations is Mt^-1 tau, from the model layer
+ * as a plant for the CVODE driver. The model's mechanical equation is the
+ * motor side's, Mt phi'' = Kt i - B phi' (MODEL.md section 4: its load
+ * term n M phi'' is the wheel's torque seen through the gear), so a
+ * friction torque tau at the wheel enters as n tau:
+ * Mt phi'' = Kt i - B phi' - n tau(phi'), its effect on the accelerations
+ * Mt^-1 n tau, with Mt^-1 from the model layer
  * (kiwi__model_inverse_inertia).
  */
 #include <math.h>
@@ -26,7 +29,8 @@ typedef struct kiwi__extended {
   double Minv[9]; /* Mt^-1: wheel acceleration per wheel torque, 1/(kg m^2) */
   double v_limit; /* V; INFINITY: no saturation */
   int friction;
-  double tc[3], ts[3];          /* N*m */
+  double tc[3], ts[3];          /* N*m at the wheel */
+  double n;                     /* n_1 n_2: wheel speed / motor speed */
   double w_stribeck, w_coulomb; /* rad/s */
 } kiwi__extended;
 
@@ -76,7 +80,7 @@ static void kiwi__ext_rhs(const void *model, const double *x, const double *u,
   }
   for (size_t i = 0; i < 3; ++i) {
     for (size_t j = 0; j < 3; ++j) {
-      dx[3 + i] -= e->Minv[3 * i + j] * tau[j];
+      dx[3 + i] -= e->Minv[3 * i + j] * e->n * tau[j];
     }
   }
   double b[3], c = cos(x[11]), s = sin(x[11]);
@@ -104,7 +108,7 @@ static void kiwi__ext_jacobian(const void *model, const double *x, double *J,
     double slope;
     (void)kiwi__friction(e, j, x[3 + j], &slope);
     for (size_t i = 0; i < 3; ++i) {
-      J[(3 + j) * ld + 3 + i] -= e->Minv[3 * i + j] * slope;
+      J[(3 + j) * ld + 3 + i] -= e->Minv[3 * i + j] * e->n * slope;
     }
   }
   double b[2], c = cos(x[11]), s = sin(x[11]);
@@ -172,6 +176,7 @@ static int kiwi__extended_setup(kiwi__extended *e, const kiwi_params *params,
     e->tc[i] = v[KIWI__P_TC1 + i];
     e->ts[i] = v[KIWI__P_TS1 + i];
   }
+  e->n = v[KIWI__P_N1] * v[KIWI__P_N2];
   e->v_limit = ext->saturation ? v[KIWI__P_V_SUPPLY] : (double)INFINITY;
   e->friction = ext->friction != 0;
   e->w_stribeck = v[KIWI__P_W_STRIBECK];
