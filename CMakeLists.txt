@@ -128,6 +128,7 @@ set(KIWI_SOURCES
   src/sampling/d2c.c
   src/sampling/sampling.c
   src/discrete/control_laws.c
+  src/discrete/body_law.c
   src/discrete/controller.c
   src/discrete/responses.c
   src/discrete/step_plan.c

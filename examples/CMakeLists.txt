@@ -28,3 +28,5 @@ kiwi_example(example_speed_control speed_control.c
   "A\\. PI per wheel: +RMS error [0-9.e+-]+ rad/s.*B\\. full-model design: +RMS error [0-9.e+-]+ rad/s.*tracks better: yes")
 kiwi_example(example_models models.c
   "params/ethon\\.csv: 9 states, 3 inputs, 12 outputs.*-8458.*params/robotino\\.csv: 9 states")
+kiwi_example(example_body_tracking body_tracking.c
+  "PI +RMS error [0-9.]+ m/s.*LQI +RMS error [0-9.]+ m/s.*LQG +RMS error [0-9.]+ m/s.*track better than the PI: yes")

@@ -27,3 +27,33 @@ out=docs/figures
 # the path in the plane of the extended model, driven by docs/figures/drive.csv
 "$kiwi" plot --kind path --input $out/drive.csv --t-end 8 --dt 0.01 \
   --output $out/path.png
+# examples/body_tracking.c: the Robotino's body velocities under the PI, LQI
+# and LQG laws at 1 kHz (24 V, friction, quantised wheel speeds)
+examples=$(dirname "$kiwi")/../../examples
+"$examples/example_body_tracking" $out/body_tracking.csv > /dev/null
+gnuplot <<GP
+set terminal pngcairo size 960,900 noenhanced font 'DejaVu Sans,11'
+set output '$out/body_tracking.png'
+set datafile separator ','
+set grid
+set key outside right top
+set multiplot layout 4,1 title 'Robotino 2 body-velocity tracking at 1 kHz (examples/body_tracking.c)'
+set ylabel 'v_xi (m/s)'
+plot '$out/body_tracking.csv' using 1:2 with lines lw 3 lc rgb '#bbbbbb' title 'reference', \
+  '' using 1:5 with lines lw 2 title 'PI', '' using 1:9 with lines lw 2 title 'LQI', \
+  '' using 1:13 with lines lw 2 dt 2 title 'LQG'
+set ylabel 'v_eta (m/s)'
+plot '$out/body_tracking.csv' using 1:3 with lines lw 3 lc rgb '#bbbbbb' title 'reference', \
+  '' using 1:6 with lines lw 2 title 'PI', '' using 1:10 with lines lw 2 title 'LQI', \
+  '' using 1:14 with lines lw 2 dt 2 title 'LQG'
+set ylabel 'omega (rad/s)'
+plot '$out/body_tracking.csv' using 1:4 with lines lw 3 lc rgb '#bbbbbb' title 'reference', \
+  '' using 1:7 with lines lw 2 title 'PI', '' using 1:11 with lines lw 2 title 'LQI', \
+  '' using 1:15 with lines lw 2 dt 2 title 'LQG'
+set ylabel 'u_1 (V)'
+set xlabel 't (s)'
+plot '$out/body_tracking.csv' using 1:8 with lines lw 1 title 'PI', \
+  '' using 1:12 with lines lw 1 title 'LQI', '' using 1:16 with lines lw 1 title 'LQG'
+unset multiplot
+GP
+rm -f $out/body_tracking.csv

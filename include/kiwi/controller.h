@@ -76,7 +76,11 @@ typedef enum kiwi_body_design {
   /* LQI on the coupled model's speeds and currents, integral action on
    * the three body velocities (weights of the options), designed on the
    * zero-order-hold model at ts */
-  KIWI_BODY_LQI = 1
+  KIWI_BODY_LQI = 1,
+  /* the LQI gains on a Kalman estimate (current-estimator, filter form) of
+   * the speeds and currents from the three wheel speeds alone, for a robot
+   * whose only sensors are its encoders (noise levels of the options) */
+  KIWI_BODY_LQG = 2
 } kiwi_body_design;
 
 typedef struct kiwi_body_options {
@@ -93,13 +97,18 @@ typedef struct kiwi_body_options {
   double q_integral; /* each velocity integral (m, m, rad), default
                         1e8 (0.1 mm of accumulated error) */
   double r_voltage;  /* each voltage, 1/V^2; default 1/576 (24 V) */
+  /* LQG noise, as standard deviations per sample: the process noise enters
+   * with the voltages, the measurement noise on each wheel speed (for an
+   * encoder differenced every ts: its quantum / sqrt(12)) */
+  double voltage_noise; /* V; default 0.5 */
+  double speed_noise;   /* rad/s; default 0.05 */
 } kiwi_body_options;
 
 #define KIWI_BODY_OPTIONS_VERSION 1u
 #define KIWI_BODY_OPTIONS_INIT                                                 \
   {                                                                            \
     KIWI_BODY_OPTIONS_VERSION, KIWI_BODY_LQI, 0.0, 0.0, 0.0, 1.0, 0.04, 1e8,   \
-        1.0 / 576.0                                                            \
+        1.0 / 576.0, 0.5, 0.05                                                 \
   }
 
 /* Fills *options with the defaults of that version (1 to
@@ -109,10 +118,11 @@ KIWI_EXPORT int kiwi_body_options_init(kiwi_body_options *options,
 
 /*
  * The body-velocity law of the robot of `params` at sampling time ts (s):
- * 3 references (xi', eta' in m/s, omega in rad/s), 12 measurements (the
- * model's outputs, kiwi/model.h), 3 outputs (V). options NULL: the
- * defaults. A kiwi_lti for kiwi_controller_create(..., 3, ...) or for
- * analysis.
+ * 3 references (xi', eta' in m/s, omega in rad/s; named r_v_xi, r_v_eta,
+ * r_omega), 12 measurements (the model's outputs, kiwi/model.h, named as
+ * there; KIWI_BODY_PI and _LQG read only the wheel speeds), 3 outputs
+ * (u_1..u_3, V). options NULL: the defaults. A kiwi_lti for
+ * kiwi_controller_create(..., 3, ...) or for analysis.
  */
 KIWI_EXPORT int kiwi_body_law(kiwi_lti **out, const kiwi_params *params,
                               double ts, const kiwi_body_options *options,
