@@ -29,7 +29,6 @@ static const double TS = 0.001; /* s */
  * every 1 ms: 2 pi / (2048 * 16) rad / 1 ms (rad/s) */
 static const double QUANTUM =
     2.0 * 3.14159265358979323846 / (2048.0 * 16.0) / 0.001;
-static const double SUPPLY = 24.0;   /* V */
 static const double FRICTION = 0.08; /* N m at the wheel: the motor's
                                         no-load current 0.1 A x kt x 16 */
 
@@ -67,7 +66,8 @@ typedef struct {
 /* RMS of the velocity error over the run (l omega in m/s for the turn),
  * the largest voltage the controller asked for, and the energy the motors
  * drew (sum of u i dt, u as the supply limits it). */
-static score score_run(const double *y, const double *u, double l) {
+static score score_run(const double *y, const double *u, double l,
+                       double supply) {
   score s = {0.0, 0.0, 0.0};
   for (size_t k = 0; k < SAMPLES; ++k) {
     double r[3];
@@ -78,7 +78,7 @@ static score score_run(const double *y, const double *u, double l) {
     double ew = l * (yk[KIWI_MODEL_OUTPUT_OMEGA] - r[2]);
     s.rms += ex * ex + ey * ey + ew * ew;
     for (int i = 0; i < M; ++i) {
-      double applied = fmax(-SUPPLY, fmin(SUPPLY, u[k * M + i]));
+      double applied = fmax(-supply, fmin(supply, u[k * M + i]));
       s.peak = fmax(s.peak, fabs(u[k * M + i]));
       s.energy += applied * yk[KIWI_MODEL_OUTPUT_I_1 + i] * TS;
     }
@@ -90,8 +90,9 @@ static score score_run(const double *y, const double *u, double l) {
 int main(int argc, char **argv) {
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_params *robot = NULL;
+  double supply = 0.0; /* V: the file's V_supply, its batteries */
   if (kiwi_params_load(&robot, "params/robotino.csv", &err) != KIWI_OK ||
-      kiwi_params_set(robot, "V_supply", SUPPLY, &err) != KIWI_OK) {
+      kiwi_params_get(robot, "V_supply", &supply, &err) != KIWI_OK) {
     return fail(&err);
   }
   for (int i = 1; i <= 3; ++i) {
@@ -126,7 +127,7 @@ int main(int argc, char **argv) {
          "wheel,\nwheel speeds quantised to %.3f rad/s; reference: 0.5 m/s "
          "along xi, then\n0.3 m/s along eta turning at 1 rad/s, then stop "
          "(ramps of 0.3 s, 3 s)\n\n",
-         SUPPLY, FRICTION, QUANTUM);
+         supply, FRICTION, QUANTUM);
   for (int d = 0; d < DESIGNS; ++d) {
     kiwi_body_options options = KIWI_BODY_OPTIONS_INIT;
     options.design = designs[d];
@@ -141,7 +142,7 @@ int main(int argc, char **argv) {
       return fail(&err);
     }
     kiwi_lti_free(law);
-    scores[d] = score_run(y[d], u[d], l);
+    scores[d] = score_run(y[d], u[d], l, supply);
     printf("%-3s  RMS error %.5f m/s   peak command %5.1f V   energy %6.1f "
            "J\n",
            names[d], scores[d].rms, scores[d].peak, scores[d].energy);

@@ -172,6 +172,46 @@ static void feedback_and_loop(void **state) {
   assert_int_equal(r.status, 0);
   assert_message_has(r.out, ",x,y,phi_z,u_1,");
   run_free(&r);
+  /* quantised wheel speeds; --quantised without --quantum is refused */
+  snprintf(args, sizeof args,
+           "loop --controller %s --reference %s --quantum 0.01 --quantised "
+           "dphi_1,dphi_2,6",
+           law_copy, ref);
+  r = kiwi(args);
+  assert_int_equal(r.status, 0);
+  run_free(&r);
+  snprintf(args, sizeof args,
+           "loop --controller %s --reference %s --quantised dphi_1", law_copy,
+           ref);
+  r = kiwi(args);
+  assert_int_equal(r.status, 2);
+  assert_message_has(r.err, "--quantised dphi_1: give the step with --quantum");
+  run_free(&r);
+  snprintf(args, sizeof args,
+           "loop --controller %s --reference %s --quantum 1 --quantised "
+           "dphi_9",
+           law_copy, ref);
+  r = kiwi(args);
+  assert_int_equal(r.status, 2);
+  assert_message_has(r.err, "--quantised 'dphi_9': no output");
+  run_free(&r);
+  /* kiwi body-law writes the library's law */
+  r = kiwi("body-law --format json");
+  assert_int_equal(r.status, 0);
+  assert_json(r.out);
+  kiwi_lti *read = NULL;
+  assert_int_equal(
+      kiwi_lti_read_json(&read, r.out, strlen(r.out), "stdout", NULL), KIWI_OK);
+  assert_int_equal(kiwi_lti_input_count(read), 15);
+  assert_string_equal(kiwi_lti_name(read, KIWI_LTI_INPUT, 0), "r_v_xi");
+  assert_true(kiwi_lti_ts(read) == 0.001);
+  const double *Dr = kiwi_lti_data(read, KIWI_LTI_D),
+               *Dl = kiwi_lti_data(law, KIWI_LTI_D);
+  for (size_t k = 0; k < 45; ++k) {
+    assert_close(Dr[k], Dl[k], 1e-15);
+  }
+  kiwi_lti_free(read);
+  run_free(&r);
   kiwi_lti_free(law);
   kiwi_params_free(p);
 }
@@ -195,6 +235,10 @@ static void usage_errors(void **state) {
       {"feedback", "--controller C.json is required"},
       {"loop", "--controller C.json is required"},
       {"loop --delay 1.5 --controller x", "x"},
+      {"body-law --design pid", "--design is pi, lqi or lqg, not 'pid'"},
+      {"body-law --ts 0", "--ts needs a sampling time > 0 in s"},
+      {"body-law --design lqg --speed-noise -1", "--speed-noise needs"},
+      {"body-law --system x.json", "unknown option '--system'"},
       {"lqr --poles -1", "unknown option '--poles'"},
   };
   assert_cases_exit_2(cases, sizeof cases / sizeof cases[0]);

@@ -54,6 +54,49 @@ static void each_kind_writes_a_png(void **state) {
   }
 }
 
+/* --kind sigma (of a block) and --kind loop (a body law from kiwi body-law
+ * against the Robotino's extended model) write pictures too, and show
+ * what they draw. */
+static void control_kinds(void **state) {
+  (void)state;
+  run law = kiwi("body-law --design lqg --params params/robotino.csv "
+                 "--format json");
+  assert_int_equal(law.status, 0);
+  static char law_path[1024], args[4096];
+  snprintf(law_path, sizeof law_path, "%s", scratch("law.json", law.out));
+  run_free(&law);
+  const char *ref =
+      scratch("ref.csv", "t,r_v_xi,r_v_eta,r_omega\n0,0.2,0,0\n0.3,0,0,1\n");
+  snprintf(args, sizeof args,
+           "plot --kind loop --controller %s --reference %s --t-end 0.6 "
+           "--params params/robotino.csv --extended --saturation --friction "
+           "--quantum 0.19 --quantised dphi_1,dphi_2,dphi_3 --output "
+           "'%s/loop.svg'",
+           law_path, ref, KIWI_TEST_TMP);
+  remove(KIWI_TEST_TMP "/loop.svg");
+  run r = kiwi(args);
+  if (r.status != 0) {
+    print_error("kiwi %s: %d: %s\n", args, r.status, r.err);
+    fail();
+  }
+  run_free(&r);
+  char *text = slurp(KIWI_TEST_TMP "/loop.svg");
+  assert_non_null(strstr(text, "r_v_xi"));
+  assert_non_null(strstr(text, "omega"));
+  assert_non_null(strstr(text, "u_3"));
+  assert_null(strstr(text, "dphi_1")); /* only outputs with a reference */
+  free(text);
+  r = kiwi("plot --kind sigma --outputs dphi_1,dphi_2,dphi_3 --output "
+           "'" KIWI_TEST_TMP "/sigma.svg'");
+  assert_int_equal(r.status, 0);
+  run_free(&r);
+  text = slurp(KIWI_TEST_TMP "/sigma.svg");
+  assert_non_null(strstr(text, "sigma_1 (largest)"));
+  assert_non_null(strstr(text, "sigma_3 (smallest)"));
+  assert_null(strstr(text, "sigma_4"));
+  free(text);
+}
+
 static void svg_too(void **state) {
   (void)state;
   run r = kiwi(
@@ -74,9 +117,12 @@ static void bad_requests_exit_2(void **state) {
       {"plot --output x.png", "--kind and --output FILE.png|FILE.svg are "
                               "required"},
       {"plot --kind spectrum --output x.png",
-       "--kind spectrum: the kinds are step, impulse, pzmap, bode, nyquist "
-       "and path"},
+       "--kind spectrum: the kinds are step, impulse, pzmap, bode, nyquist, "
+       "sigma, path and loop"},
       {"plot --kind path --output x.png", "--input FILE.csv is required"},
+      {"plot --kind loop --output x.png", "--controller C.json is required"},
+      {"plot --kind sigma --inputs u_7 --output x.png",
+       "--inputs 'u_7': no input"},
       {"plot --kind path --system x.json --output x.png",
        "give --params, not --system"},
       {"plot --kind bode --w 1,x --output x.png", "--w: entry 2 is not a "
@@ -173,6 +219,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(each_kind_writes_a_png),
       cmocka_unit_test(svg_too),
+      cmocka_unit_test(control_kinds),
       cmocka_unit_test(bad_requests_exit_2),
       cmocka_unit_test(gnuplot_missing),
       cmocka_unit_test(full_disk_writes_nothing),

@@ -146,9 +146,10 @@ static void loop_equals_discrete_closed_loop(void **state) {
 
 /* The Ethon's body-velocity laws at 1 kHz: a step of xi' = 0.01 m/s (its
  * viscous loss B = 1 N m s/rad allows 0.016 m/s at 24 V) is
- * tracked (eta' and omega stay near 0) by the PI per wheel and by the LQI,
- * on the nominal model; the extended model with every effect off gives the
- * nominal loop; saturation at 24 V and friction still track. */
+ * tracked (eta' and omega stay near 0) by the PI per wheel, the LQI and the
+ * LQG (which reads the wheel speeds alone), on the nominal model; the extended
+ * model with every effect off gives the nominal loop; saturation at 24 V and
+ * friction still track. */
 static void body_velocity_tracking(void **state) {
   (void)state;
   kiwi_params *p = NULL;
@@ -160,11 +161,29 @@ static void body_velocity_tracking(void **state) {
   kiwi_input ref = kiwi_input_constant(body);
   enum { SAMPLES = 2001 };
   static double y[SAMPLES * 12], ye[SAMPLES * 15], u[SAMPLES * 3];
-  for (int design = 0; design < 2; ++design) {
+  for (int design = 0; design < 3; ++design) {
     kiwi_body_options o = KIWI_BODY_OPTIONS_INIT;
-    o.design = design == 0 ? KIWI_BODY_PI : KIWI_BODY_LQI;
+    o.design = (kiwi_body_design)design; /* PI, LQI, LQG */
     kiwi_lti *law = NULL;
     assert_int_equal(kiwi_body_law(&law, p, 0.001, &o, &err), KIWI_OK);
+    assert_string_equal(kiwi_lti_name(law, KIWI_LTI_INPUT, 0), "r_v_xi");
+    assert_string_equal(kiwi_lti_name(law, KIWI_LTI_INPUT, 2), "r_omega");
+    assert_string_equal(kiwi_lti_name(law, KIWI_LTI_INPUT, 3), "phi_1");
+    assert_string_equal(kiwi_lti_name(law, KIWI_LTI_INPUT, 14), "omega");
+    /* the PI and the LQG read nothing but the wheel speeds */
+    const double *B = kiwi_lti_data(law, KIWI_LTI_B);
+    const double *D = kiwi_lti_data(law, KIWI_LTI_D);
+    size_t n = kiwi_lti_state_count(law);
+    for (size_t j = 3; design != KIWI_BODY_LQI && j < 15; ++j) {
+      int wheel = j - 3 >= KIWI_MODEL_OUTPUT_DPHI_1 &&
+                  j - 3 <= KIWI_MODEL_OUTPUT_DPHI_3;
+      for (size_t i = 0; !wheel && i < n; ++i) {
+        assert_true(B[i * 15 + j] == 0.0);
+      }
+      for (size_t i = 0; !wheel && i < 3; ++i) {
+        assert_true(D[i * 15 + j] == 0.0);
+      }
+    }
     assert_int_equal(kiwi_loop_simulate(model, NULL, NULL, law, 3, &ref,
                                         SAMPLES, NULL, y, SAMPLES * 12, u,
                                         SAMPLES * 3, &err),
@@ -268,7 +287,15 @@ static void bad_inputs(void **state) {
   bo.design = (kiwi_body_design)5;
   kiwi_lti *body = NULL;
   assert_int_equal(kiwi_body_law(&body, p, 0.001, &bo, &err), KIWI_EARG);
-  assert_message_has(err.message, "design = 5");
+  assert_message_has(err.message, "design = 5: KIWI_BODY_PI, KIWI_BODY_LQI or "
+                                  "KIWI_BODY_LQG");
+  assert_null(body);
+  bo.design = KIWI_BODY_LQG;
+  bo.speed_noise = 0.0;
+  assert_int_equal(kiwi_body_law(&body, p, 0.001, &bo, &err), KIWI_EARG);
+  assert_message_has(err.message,
+                     "kiwi_body_law: voltage_noise = 0.5 V, speed_noise = 0 "
+                     "rad/s: the LQG's noise levels must be finite and > 0");
   assert_int_equal(kiwi_body_law(&body, p, 0.0, NULL, &err), KIWI_EARG);
   assert_message_has(err.message, "ts = 0 s");
   kiwi_params_free(p);

@@ -40,20 +40,24 @@ set key outside right top
 set multiplot layout 4,1 title 'Robotino 2 body-velocity tracking at 1 kHz (examples/body_tracking.c)'
 set ylabel 'v_xi (m/s)'
 plot '$out/body_tracking.csv' using 1:2 with lines lw 3 lc rgb '#bbbbbb' title 'reference', \
-  '' using 1:5 with lines lw 2 title 'PI', '' using 1:9 with lines lw 2 title 'LQI', \
-  '' using 1:13 with lines lw 2 dt 2 title 'LQG'
+  '' using 1:5 with lines lw 2 lc rgb '#009e73' title 'PI', \
+  '' using 1:9 with lines lw 2 lc rgb '#56b4e9' title 'LQI', \
+  '' using 1:13 with lines lw 2 dt 2 lc rgb '#e69f00' title 'LQG'
 set ylabel 'v_eta (m/s)'
 plot '$out/body_tracking.csv' using 1:3 with lines lw 3 lc rgb '#bbbbbb' title 'reference', \
-  '' using 1:6 with lines lw 2 title 'PI', '' using 1:10 with lines lw 2 title 'LQI', \
-  '' using 1:14 with lines lw 2 dt 2 title 'LQG'
+  '' using 1:6 with lines lw 2 lc rgb '#009e73' title 'PI', \
+  '' using 1:10 with lines lw 2 lc rgb '#56b4e9' title 'LQI', \
+  '' using 1:14 with lines lw 2 dt 2 lc rgb '#e69f00' title 'LQG'
 set ylabel 'omega (rad/s)'
 plot '$out/body_tracking.csv' using 1:4 with lines lw 3 lc rgb '#bbbbbb' title 'reference', \
-  '' using 1:7 with lines lw 2 title 'PI', '' using 1:11 with lines lw 2 title 'LQI', \
-  '' using 1:15 with lines lw 2 dt 2 title 'LQG'
+  '' using 1:7 with lines lw 2 lc rgb '#009e73' title 'PI', \
+  '' using 1:11 with lines lw 2 lc rgb '#56b4e9' title 'LQI', \
+  '' using 1:15 with lines lw 2 dt 2 lc rgb '#e69f00' title 'LQG'
 set ylabel 'u_1 (V)'
 set xlabel 't (s)'
-plot '$out/body_tracking.csv' using 1:8 with lines lw 1 title 'PI', \
-  '' using 1:12 with lines lw 1 title 'LQI', '' using 1:16 with lines lw 1 title 'LQG'
+plot '$out/body_tracking.csv' using 1:12 with lines lw 1 lc rgb '#56b4e9' title 'LQI', \
+  '' using 1:8 with lines lw 2 lc rgb '#009e73' title 'PI', \
+  '' using 1:16 with lines lw 2 lc rgb '#e69f00' title 'LQG'
 unset multiplot
 GP
 rm -f $out/body_tracking.csv

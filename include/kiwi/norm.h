@@ -38,7 +38,8 @@ KIWI_EXPORT int kiwi_lti_norm_hinf(const kiwi_lti *sys, double *value,
  * The singular values of the frequency response at `count` frequencies w
  * (rad/s, finite, >= 0), largest first (LAPACK zgesvd): sv[k * count +
  * f] is singular value k at w[f], k < min(p, m); capacity in doubles, sv
- * NULL with capacity 0 returns min(p, m) count. KIWI_ESINGULAR at a pole.
+ * NULL with capacity 0 returns min(p, m) x count (the doubles needed).
+ * KIWI_ESINGULAR at a pole.
  */
 KIWI_EXPORT int kiwi_lti_sigma(const kiwi_lti *sys, const double *w,
                                size_t count, double *sv, size_t capacity,

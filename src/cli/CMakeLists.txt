@@ -3,10 +3,12 @@ add_executable(kiwi_cli
   options.c
   output.c
   cmd_analyze.c
+  cmd_body_law.c
   cmd_c2d.c
   cmd_design.c
   cmd_feedback.c
   cmd_loop.c
+  loop_run.c
   cmd_robust.c
   control_args.c
   cmd_d2c.c
@@ -20,6 +22,7 @@ add_executable(kiwi_cli
   cmd_transfer.c
   input_table.c
   number.c
+  plot_control.c
   plot_gnuplot.c
   print_system.c
   quote.c

@@ -40,8 +40,11 @@ enum {
   KIWI_OPT_MARGIN = 8192,    /* --input J, --output I (signals, not files) */
   KIWI_OPT_NORM = 16384,     /* --kind h2|hinf */
   KIWI_OPT_FEEDBACK = 32768, /* --controller, --sign, --inputs, --outputs */
-  KIWI_OPT_LOOP = 65536      /* --controller, --ts, --delay, --quantum,
-                                --reference, --t-end, --rtol, --atol */
+  KIWI_OPT_LOOP = 65536,     /* --controller, --ts, --delay, --quantum,
+                                --quantised, --reference, --t-end, --rtol,
+                                --atol */
+  KIWI_OPT_BODY = 131072     /* --design, --ts, --bandwidth, --speed-noise,
+                                --voltage-noise */
 };
 
 typedef struct kiwi_cli_options {
@@ -70,7 +73,11 @@ typedef struct kiwi_cli_options {
   const char *norm_kind;                    /* h2, hinf */
   const char *controller, *reference;       /* files */
   const char *fb_inputs, *fb_outputs;       /* kiwi feedback: lists */
-  double sign, delay, quantum;              /* valid when has_* */
+  const char *quantised;                    /* kiwi loop: outputs list */
+  const char *design;                       /* kiwi body-law: pi, lqi, lqg */
+  double bandwidth, speed_noise, voltage_noise; /* rad/s, rad/s, V */
+  int has_bandwidth, has_speed_noise, has_voltage_noise;
+  double sign, delay, quantum; /* valid when has_* */
   int has_sign, has_delay, has_quantum;
   int help;
   /* the model's and the input table's names as shown (kiwi_cli_escape) */
@@ -112,6 +119,7 @@ extern const kiwi_cli_command kiwi_cli_impulse;
 extern const kiwi_cli_command kiwi_cli_sim;
 extern const kiwi_cli_command kiwi_cli_live;
 extern const kiwi_cli_command kiwi_cli_plot;
+extern const kiwi_cli_command kiwi_cli_body_law;
 extern const kiwi_cli_command kiwi_cli_lqr;
 extern const kiwi_cli_command kiwi_cli_kalman;
 extern const kiwi_cli_command kiwi_cli_place;
@@ -209,6 +217,12 @@ typedef struct kiwi_cli_response {
 } kiwi_cli_response;
 int kiwi_cli_respond(const kiwi_lti *sys, const kiwi_cli_options *options,
                      kiwi_cli_response *r, kiwi_error *err);
+
+/* The frequencies of --w, or of --w-min, --w-max, --points (default: the
+ * system's range, kiwi_lti_frequency_range), malloc'd into *w (rad/s).
+ * KIWI_EARG with err untouched when a --w entry was bad (reported). */
+int kiwi_cli_w_grid(const kiwi_lti *sys, const kiwi_cli_options *options,
+                    double **w, size_t *count, kiwi_error *err);
 
 /* A simulation driven by the --input table, as kiwi sim runs it (with
  * --extended the pose is in the last 3 of the p outputs). */
@@ -323,6 +337,12 @@ int kiwi_cli_pole_list(const char *list, double **out, size_t *count,
 int kiwi_cli_signal(const kiwi_lti *sys, kiwi_lti_signal kind, const char *text,
                     const char *option, size_t *index, kiwi_error *err);
 
+/* The indices (0-based, malloc'd into *out) of a comma list of signals of
+ * sys, by name or 1-based index. */
+int kiwi_cli_signal_list(const kiwi_lti *sys, kiwi_lti_signal kind,
+                         const char *list, const char *option, size_t **out,
+                         size_t *count, kiwi_error *err);
+
 /* A design's weights (Q n x n, R m x m, N n x m with *has_n): from the
  * JSON file of --weights under keys[0..2] ("Q", "R", "N"), or the
  * diagonals of the options named (identity when not given). */
@@ -330,5 +350,37 @@ int kiwi_cli_weights(const kiwi_cli_options *options, const char *keys[3],
                      const char *options_named[2], size_t n, size_t m,
                      double *Q, double *R, double *N, int *has_n,
                      kiwi_error *err);
+
+/* ---- the sampled-data loop of kiwi loop and kiwi plot --kind loop ---- */
+
+/* A run: the plant (sys; with --extended its robot too), the law at ts,
+ * nr references read from --reference (rows at times), and the samples:
+ * y (samples x p: the plant's outputs, and the pose with --extended), u
+ * (samples x m: the law's outputs). */
+typedef struct kiwi_cli_closed_loop {
+  kiwi_lti *sys, *law;
+  kiwi_params *params;
+  double ts, t_end; /* s */
+  size_t nr, q, p, m, samples, rows;
+  double *times, *values, *y, *u;
+  kiwi_error err;
+} kiwi_cli_closed_loop;
+
+/* Runs the loop the options describe into *run (which the caller frees
+ * with kiwi_cli_loop_free, whatever the outcome). Returns an exit status,
+ * every error already printed (usage errors under `who`, "kiwi loop"). */
+int kiwi_cli_loop_simulate(const kiwi_cli_options *options, const char *who,
+                           kiwi_cli_closed_loop *run);
+void kiwi_cli_loop_free(kiwi_cli_closed_loop *run);
+
+/* kiwi plot --kind sigma on sys, and --kind loop (plot_control.c). */
+int kiwi_cli_plot_sigma(const kiwi_cli_options *options, const kiwi_lti *sys,
+                        kiwi_error *err);
+int kiwi_cli_plot_loop(const kiwi_cli_options *options);
+
+/* The references at t (s) as the loop reads them: the table held between
+ * its times, its first row before its first time. */
+void kiwi_cli_loop_reference(const kiwi_cli_closed_loop *run, double t,
+                             double *r);
 
 #endif /* KIWI_CLI_H */

@@ -25,41 +25,6 @@ static const char kiwi_cli_feedback_usage[] =
     "the plant's inputs and outputs; the JSON reads back with --system.\n"
     "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
 
-/* The indices of a list of signals (names or 1-based indices). */
-static int kiwi_cli_signal_list(const kiwi_lti *sys, kiwi_lti_signal kind,
-                                const char *list, const char *option,
-                                size_t **out, size_t *count, kiwi_error *err) {
-  size_t n = 1;
-  for (const char *c = list; *c != '\0'; ++c) {
-    n += *c == ',';
-  }
-  size_t *index = malloc(n * sizeof(size_t));
-  char *copy = malloc(strlen(list) + 1);
-  if (index == NULL || copy == NULL) {
-    free(index);
-    free(copy);
-    return kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
-  }
-  strcpy(copy, list);
-  int status = KIWI_OK;
-  char *at = copy;
-  for (size_t k = 0; status == KIWI_OK && k < n; ++k) {
-    size_t length = strcspn(at, ",");
-    char *next = at + length + (at[length] == ',');
-    at[length] = '\0';
-    status = kiwi_cli_signal(sys, kind, at, option, &index[k], err);
-    at = next;
-  }
-  free(copy);
-  if (status != KIWI_OK) {
-    free(index);
-    return status;
-  }
-  *out = index;
-  *count = n;
-  return KIWI_OK;
-}
-
 static int kiwi_cli_feedback_run(const kiwi_cli_options *options) {
   if (options->controller == NULL) {
     fputs("kiwi feedback: --controller C.json is required\nTry 'kiwi "

@@ -71,34 +71,45 @@ static double *kiwi_cli_w_list(const char *list, size_t *count) {
   return w;
 }
 
+int kiwi_cli_w_grid(const kiwi_lti *sys, const kiwi_cli_options *options,
+                    double **w, size_t *count, kiwi_error *err) {
+  *w = NULL;
+  *count = 0;
+  if (options->w_list != NULL) {
+    *w = kiwi_cli_w_list(options->w_list, count);
+    return *w == NULL ? KIWI_EARG : KIWI_OK; /* reported already */
+  }
+  double w_min = options->w_min, w_max = options->w_max;
+  int status = KIWI_OK;
+  if (!options->has_range) {
+    status = kiwi_lti_frequency_range(sys, &w_min, &w_max, err);
+  }
+  size_t points =
+      options->has_points ? options->points : KIWI_CLI_DEFAULT_POINTS;
+  double *grid = status == KIWI_OK ? malloc(points * sizeof(double)) : NULL;
+  if (status == KIWI_OK && grid == NULL) {
+    status = kiwi_cli_error(err, KIWI_ENOMEM, "cannot allocate %zu frequencies",
+                            points);
+  }
+  if (status == KIWI_OK) {
+    status = kiwi_grid_logspace(grid, points, w_min, w_max, err);
+  }
+  if (status != KIWI_OK) {
+    free(grid);
+    return status;
+  }
+  *w = grid;
+  *count = points;
+  return KIWI_OK;
+}
+
 int kiwi_cli_respond(const kiwi_lti *sys, const kiwi_cli_options *options,
                      kiwi_cli_response *r, kiwi_error *err) {
   memset(r, 0, sizeof *r);
   r->pairs = kiwi_lti_output_count(sys) * kiwi_lti_input_count(sys);
-  if (options->w_list != NULL) {
-    r->w = kiwi_cli_w_list(options->w_list, &r->count);
-    if (r->w == NULL) {
-      return KIWI_EARG; /* already reported */
-    }
-  } else {
-    double w_min = options->w_min, w_max = options->w_max;
-    int status = KIWI_OK;
-    if (!options->has_range) {
-      status = kiwi_lti_frequency_range(sys, &w_min, &w_max, err);
-    }
-    r->count = options->has_points ? options->points : KIWI_CLI_DEFAULT_POINTS;
-    r->w = status == KIWI_OK ? malloc(r->count * sizeof(double)) : NULL;
-    if (status == KIWI_OK && r->w == NULL) {
-      status = KIWI_ENOMEM;
-    }
-    if (status == KIWI_OK) {
-      status = kiwi_grid_logspace(r->w, r->count, w_min, w_max, err);
-    }
-    if (status != KIWI_OK) {
-      free(r->w);
-      r->w = NULL;
-      return status;
-    }
+  int status = kiwi_cli_w_grid(sys, options, &r->w, &r->count, err);
+  if (status != KIWI_OK) {
+    return status;
   }
   size_t size = r->pairs * r->count;
   r->re = malloc(4 * size * sizeof(double));
@@ -112,7 +123,7 @@ int kiwi_cli_respond(const kiwi_lti *sys, const kiwi_cli_options *options,
   r->im = r->re + size;
   r->mag = r->im + size;
   r->phase = r->mag + size;
-  int status = kiwi_lti_freqresp(sys, r->w, r->count, r->re, r->im, size, err);
+  status = kiwi_lti_freqresp(sys, r->w, r->count, r->re, r->im, size, err);
   if (status == KIWI_OK) {
     status = kiwi_freqresp_bode(r->re, r->im, r->pairs, r->count, r->mag,
                                 r->phase, size, err);

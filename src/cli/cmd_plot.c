@@ -13,6 +13,7 @@
 
 static const char kiwi_cli_plot_usage[] =
     "Usage: kiwi plot --kind K --output FILE.png|FILE.svg\n"
+    "                 [--controller C.json --reference R.csv ..]\n"
     "                 [--inputs u_1,..] [--outputs NAME,..] [--t-end T] "
     "[--dt DT]\n"
     "                 [--params FILE | --system FILE.json]\n"
@@ -29,12 +30,22 @@ static const char kiwi_cli_plot_usage[] =
     "  --kind path     the robot's path in the plane: the extended model\n"
     "                  driven by --input FILE.csv (as kiwi sim --extended;\n"
     "                  --hold, --saturation and --friction too)\n"
+    "  --kind sigma    the singular values of the frequency response (dB)\n"
+    "                  over log w: of a loop's sensitivity or complementary\n"
+    "                  sensitivity given as --system, or of any system\n"
+    "  --kind loop     a closed-loop run (kiwi loop: --controller, --ts,\n"
+    "                  --reference, --delay, --quantum, --quantised, --t-end\n"
+    "                  and the --extended effects): the plant's outputs\n"
+    "                  that have a reference (a controller input named\n"
+    "                  r_NAME, as kiwi_body_law's; or --outputs) against it,\n"
+    "                  and the controller's outputs\n"
     "\n"
     "  --output F      the picture: PNG or SVG by the name's ending\n"
     "  --inputs L      the inputs to draw, by name (default: all)\n"
     "  --outputs L     the outputs to draw, by name (default: all)\n"
     "  --t-end, --dt, --rtol, --atol   as for kiwi step\n"
-    "  --w, --w-min, --w-max, --points as for kiwi bode\n"
+    "  --w, --w-min, --w-max, --points as for kiwi bode (bode, nyquist,\n"
+    "                  sigma)\n"
     "\n"
     "Exit status: 0 success, 1 numerical failure, 2 bad input or usage, or\n"
     "gnuplot missing or failing.\n";
@@ -365,26 +376,30 @@ static int kiwi_cli_plot_run(const kiwi_cli_options *options) {
   if (strcmp(options->kind, "path") == 0) {
     return kiwi_cli_plot_path(options);
   }
+  if (strcmp(options->kind, "loop") == 0) {
+    return kiwi_cli_plot_loop(options);
+  }
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_lti *sys = NULL;
-  static const char *const kinds[5] = {"step", "impulse", "pzmap", "bode",
-                                       "nyquist"};
+  static const char *const kinds[6] = {"step", "impulse", "pzmap",
+                                       "bode", "nyquist", "sigma"};
   int kind = 0;
-  while (kind < 5 && strcmp(options->kind, kinds[kind]) != 0) {
+  while (kind < 6 && strcmp(options->kind, kinds[kind]) != 0) {
     ++kind;
   }
   int status = KIWI_OK;
-  if (kind == 5) {
+  if (kind == 6) {
     status = kiwi_cli_error(&err, KIWI_EARG,
                             "--kind %s: the kinds are step, impulse, pzmap, "
-                            "bode, nyquist and path",
+                            "bode, nyquist, sigma, path and loop",
                             options->kind);
   }
   if (status == KIWI_OK) {
     status = kiwi_cli_load_system(options, &sys, &err);
   }
   if (status == KIWI_OK) {
-    status = kind == 2 ? kiwi_cli_plot_pzmap(options, sys, &err)
+    status = kind == 5   ? kiwi_cli_plot_sigma(options, sys, &err)
+             : kind == 2 ? kiwi_cli_plot_pzmap(options, sys, &err)
              : kind >= 3
                  ? kiwi_cli_plot_frequency(options, sys, kind == 4, &err)
                  : kiwi_cli_plot_responses(options, sys, kind == 1, &err);
@@ -398,11 +413,12 @@ static int kiwi_cli_plot_run(const kiwi_cli_options *options) {
 
 const kiwi_cli_command kiwi_cli_plot = {
     "plot",
-    "pictures with gnuplot: step, impulse, bode, nyquist, poles, path",
+    "pictures with gnuplot: step, impulse, bode, nyquist, poles, sigma, "
+    "path, loop",
     kiwi_cli_plot_usage,
     KIWI_FORMAT_TEXT,
     KIWI_FORMAT_TEXT,
     KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_SIM | KIWI_OPT_FREQ |
-        KIWI_OPT_PLOT | KIWI_OPT_TABLE | KIWI_OPT_EXTENDED,
+        KIWI_OPT_PLOT | KIWI_OPT_TABLE | KIWI_OPT_EXTENDED | KIWI_OPT_LOOP,
     kiwi_cli_plot_run,
     KIWI_CLI_MAX_STATES};

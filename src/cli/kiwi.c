@@ -8,12 +8,12 @@
 #include "kiwi.h"
 
 static const kiwi_cli_command *const kiwi_cli_commands[] = {
-    &kiwi_cli_model, &kiwi_cli_params, &kiwi_cli_analyze, &kiwi_cli_tf,
-    &kiwi_cli_zpk,   &kiwi_cli_bode,   &kiwi_cli_nyquist, &kiwi_cli_c2d,
-    &kiwi_cli_d2c,   &kiwi_cli_step,   &kiwi_cli_impulse, &kiwi_cli_sim,
-    &kiwi_cli_live,  &kiwi_cli_plot,   &kiwi_cli_lqr,     &kiwi_cli_kalman,
-    &kiwi_cli_place, &kiwi_cli_margin, &kiwi_cli_norm,    &kiwi_cli_feedback,
-    &kiwi_cli_loop};
+    &kiwi_cli_model, &kiwi_cli_params,  &kiwi_cli_analyze, &kiwi_cli_tf,
+    &kiwi_cli_zpk,   &kiwi_cli_bode,    &kiwi_cli_nyquist, &kiwi_cli_c2d,
+    &kiwi_cli_d2c,   &kiwi_cli_step,    &kiwi_cli_impulse, &kiwi_cli_sim,
+    &kiwi_cli_live,  &kiwi_cli_plot,    &kiwi_cli_lqr,     &kiwi_cli_kalman,
+    &kiwi_cli_place, &kiwi_cli_margin,  &kiwi_cli_norm,    &kiwi_cli_feedback,
+    &kiwi_cli_loop,  &kiwi_cli_body_law};
 #define KIWI_CLI_COMMAND_COUNT                                                 \
   (sizeof kiwi_cli_commands / sizeof kiwi_cli_commands[0])
 
@@ -33,9 +33,10 @@ static void kiwi_cli_help(FILE *out) {
   fputs(
       "\n"
       "Every command takes --params FILE (default: the built-in MOGI Ethon);\n"
-      "all but params take --system FILE.json (any state-space system) in\n"
-      "its place; '-' reads either from standard input. 'kiwi COMMAND\n"
-      "--help' explains a command; 'kiwi --version' prints the version.\n"
+      "all but params and body-law take --system FILE.json (any state-space\n"
+      "system) in its place; '-' reads either from standard input.\n"
+      "'kiwi COMMAND --help' explains a command; 'kiwi --version' prints\n"
+      "the version.\n"
       "\n"
       "Limits: systems of up to 4096 states, inputs and outputs; the commands\n"
       "that reduce A densely (all but model and params) up to 1000 states\n"

@@ -97,6 +97,18 @@ static int kiwi_cli_choose_norm(const kiwi_cli_command *command,
   return 0;
 }
 
+static int kiwi_cli_choose_design(const kiwi_cli_command *command,
+                                  const char *value,
+                                  kiwi_cli_options *options) {
+  (void)command;
+  if (strcmp(value, "pi") != 0 && strcmp(value, "lqi") != 0 &&
+      strcmp(value, "lqg") != 0) {
+    return -1;
+  }
+  options->design = value;
+  return 0;
+}
+
 static int kiwi_cli_choose_method(const kiwi_cli_command *command,
                                   const char *value,
                                   kiwi_cli_options *options) {
@@ -193,6 +205,7 @@ static const kiwi_cli_entry kiwi_cli_table[] = {
                 "not"),
     KIWI_NUMBER("--quantum", KIWI_OPT_LOOP, quantum, 0.0, DBL_MAX, 0,
                 "--quantum needs a step >= 0, not"),
+    KIWI_TEXT("--quantised", KIWI_OPT_LOOP, quantised, "empty value for"),
     KIWI_TEXT("--reference", KIWI_OPT_LOOP, reference, "empty file name for"),
     KIWI_NUMBER("--t-end", KIWI_OPT_LOOP, t_end, 0.0, DBL_MAX, 1,
                 "--t-end needs a time > 0 in s, not"),
@@ -200,6 +213,16 @@ static const kiwi_cli_entry kiwi_cli_table[] = {
                 "--rtol needs a tolerance > 0, not"),
     KIWI_NUMBER("--atol", KIWI_OPT_LOOP, atol, 0.0, DBL_MAX, 1,
                 "--atol needs a tolerance > 0, not"),
+    KIWI_CHOICE("--design", KIWI_OPT_BODY, kiwi_cli_choose_design,
+                "--design is pi, lqi or lqg, not"),
+    KIWI_NUMBER("--ts", KIWI_OPT_BODY, ts, 0.0, DBL_MAX, 1,
+                "--ts needs a sampling time > 0 in s, not"),
+    KIWI_NUMBER("--bandwidth", KIWI_OPT_BODY, bandwidth, 0.0, DBL_MAX, 1,
+                "--bandwidth needs a frequency > 0 in rad/s, not"),
+    KIWI_NUMBER("--speed-noise", KIWI_OPT_BODY, speed_noise, 0.0, DBL_MAX, 1,
+                "--speed-noise needs a deviation > 0 in rad/s, not"),
+    KIWI_NUMBER("--voltage-noise", KIWI_OPT_BODY, voltage_noise, 0.0, DBL_MAX,
+                1, "--voltage-noise needs a deviation > 0 in V, not"),
     KIWI_FLAG("--extended", extended),
     KIWI_FLAG("--saturation", saturation),
     KIWI_FLAG("--friction", friction),
