@@ -38,13 +38,14 @@ static kiwi_lti *companion(const double *num, size_t nn, const double *den,
   return sys;
 }
 
-/* The margins of sys's channel (0, 0) against golden {gm, w_gm, pm, w_pm,
- * dm} to tol (relative; infinities and NaNs exactly). */
-static void check_margins(const kiwi_lti *sys, const double *golden,
-                          double tol) {
+/* The margins of sys's channel (output, input) against golden {gm, w_gm,
+ * pm, w_pm, dm} to tol (relative; infinities and NaNs exactly). */
+static void check_channel_margins(const kiwi_lti *sys, size_t input,
+                                  size_t output, const double *golden,
+                                  double tol) {
   kiwi_margins m = KIWI_MARGINS_INIT;
   kiwi_error err = KIWI_ERROR_INIT;
-  int status = kiwi_lti_margin(sys, 0, 0, &m, &err);
+  int status = kiwi_lti_margin(sys, input, output, &m, &err);
   if (status != KIWI_OK) {
     print_error("%s\n", err.message);
   }
@@ -63,6 +64,51 @@ static void check_margins(const kiwi_lti *sys, const double *golden,
   if (isfinite(m.gain_margin)) {
     assert_close(m.gain_margin_db, 20.0 * log10(golden[0]), tol);
   }
+}
+
+static void check_margins(const kiwi_lti *sys, const double *golden,
+                          double tol) {
+  check_channel_margins(sys, 0, 0, golden, tol);
+}
+
+/* The Ethon's wheel 1 under a PI per wheel (kp, ki = 10 kp), sampled by
+ * zoh at 1 ms, channel u_1 -> dphi_1: the sampled PI's integrator lands at
+ * z = 1 + O(eps), and the wheel angles (unseen by the speed) sit at z = 1
+ * beside it. Golden values from Octave's freqresp
+ * (tests/reference/margin_sampled_pi.m), whose margin() itself reports no
+ * crossover here. */
+static void sampled_pi_loop(void **state) {
+  (void)state;
+  static const double golden[3][5] = {
+      {60.224650142466906, 3141.5926535897929, 118.1228604499148,
+       30.746511907215787, 0.067052576336015746},
+      {6.0224650142412335, 3141.5926535897929, 77.888081993569216,
+       431.6853184841143, 0.0031490611810119193},
+      {2.0074883380804023, 3141.5926535897929, 47.038769587734123,
+       1286.8970794288089, 0.00063795420668553374}};
+  static const double gains[3] = {100, 1000, 3000};
+  kiwi_params *p = NULL;
+  kiwi_lti *model = NULL;
+  assert_int_equal(kiwi_params_create_ethon(&p, NULL), KIWI_OK);
+  assert_int_equal(kiwi_model_create(&model, p, NULL), KIWI_OK);
+  for (int k = 0; k < 3; ++k) {
+    double kp = gains[k], ki = 10.0 * kp;
+    const double A[9] = {0}, B[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    const double C[9] = {ki, 0, 0, 0, ki, 0, 0, 0, ki};
+    const double D[9] = {kp, 0, 0, 0, kp, 0, 0, 0, kp};
+    kiwi_lti *pi = NULL, *loop = NULL, *sampled = NULL;
+    assert_int_equal(kiwi_lti_create(&pi, 3, 3, 3, 0.0, A, B, C, D, NULL),
+                     KIWI_OK);
+    assert_int_equal(kiwi_lti_series(&loop, pi, model, NULL), KIWI_OK);
+    assert_int_equal(kiwi_lti_c2d(&sampled, loop, 1e-3, NULL, NULL), KIWI_OK);
+    check_channel_margins(sampled, 0, KIWI_MODEL_OUTPUT_DPHI_1, golden[k],
+                          1e-8);
+    kiwi_lti_free(sampled);
+    kiwi_lti_free(loop);
+    kiwi_lti_free(pi);
+  }
+  kiwi_lti_free(model);
+  kiwi_params_free(p);
 }
 
 static void margins_against_references(void **state) {
@@ -225,6 +271,7 @@ static void norms(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(margins_against_references),
+      cmocka_unit_test(sampled_pi_loop),
       cmocka_unit_test(loop_at_a_time),
       cmocka_unit_test(norms),
   };

@@ -31,13 +31,18 @@ int kiwi_lti_frequency_range(const kiwi_lti *sys, double *w_min, double *w_max,
     status =
         kiwi_lti_zeros(sys, NULL, roots + 2 * n, n, &zero_count, NULL, err);
   }
-  /* the natural frequency of each root, rad/s: |s|, or |ln z| / T */
+  /* the natural frequency of each root, rad/s: |s|, or |ln z| / T. A
+   * root within rounding of s = 0 (z = 1) is an integrator or a
+   * differentiator, not a corner to centre on: for a discrete system
+   * |ln z| <= 1e-9 (a sampled integrator lands at 1 + O(eps), whose
+   * |ln z| / T would put the range at 1e-12 / T), for a continuous one
+   * |s| <= 1e-12 rad/s. */
   double ts = kiwi_lti_ts(sys), low = (double)INFINITY, high = 0.0;
   for (size_t k = 0; status == KIWI_OK && k < n + zero_count; ++k) {
     double re = roots[2 * k], im = roots[2 * k + 1];
-    double magnitude = ts > 0.0 ? hypot(log(hypot(re, im)), atan2(im, re)) / ts
-                                : hypot(re, im);
-    if (isfinite(magnitude) && magnitude > 1e-12) {
+    double turn = hypot(log(hypot(re, im)), atan2(im, re)); /* |ln z| */
+    double magnitude = ts > 0.0 ? turn / ts : hypot(re, im);
+    if (isfinite(magnitude) && (ts > 0.0 ? turn > 1e-9 : magnitude > 1e-12)) {
       low = fmin(low, magnitude);
       high = fmax(high, magnitude);
     }

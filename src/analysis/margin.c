@@ -206,25 +206,39 @@ static int kiwi__siso_margins(const kiwi_lti *loop, kiwi__best *b,
   return status;
 }
 
-/* The SISO system of channel (output, input) of sys. */
+/* The SISO system of channel (output, input) of sys on its minimal
+ * realisation (channel.h): modes the channel cannot see (the Kiwi model's
+ * wheel angles behind a speed output) would otherwise leak, through the
+ * rounding of the Schur basis, as spurious poles on the boundary (z = 1)
+ * into the response near w = 0. */
 static int kiwi__channel_system(kiwi_lti **out, const kiwi_lti *sys,
-                                size_t input, size_t output, kiwi_error *err) {
-  size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys);
-  const double *B = kiwi_lti_data(sys, KIWI_LTI_B);
-  const double *C = kiwi_lti_data(sys, KIWI_LTI_C);
-  const double *D = kiwi_lti_data(sys, KIWI_LTI_D);
-  double *b = malloc((2 * n + 1) * sizeof(double));
-  if (b == NULL) {
-    return kiwi__fail(err, KIWI_ENOMEM, "kiwi_lti_margin: no memory");
+                                const kiwi__paths *paths, size_t input,
+                                size_t output, const char *who,
+                                kiwi_error *err) {
+  kiwi_analysis_options opt;
+  int status = kiwi__resolve_options(NULL, &opt, who, err);
+  kiwi__channel ch;
+  if (status == KIWI_OK) {
+    status = kiwi__channel_create(&ch, sys, paths, output, input, opt.rank_tol,
+                                  who, err);
   }
-  for (size_t k = 0; k < n; ++k) {
-    b[k] = B[k * m + input];
-    b[n + k] = C[output * n + k];
+  if (status != KIWI_OK) {
+    return status;
   }
-  int status = kiwi_lti_create(out, n, 1, 1, kiwi_lti_ts(sys),
-                               kiwi_lti_data(sys, KIWI_LTI_A), b, b + n,
-                               D + output * m + input, err);
-  free(b);
+  size_t n = ch.order;
+  double *a = malloc((n * n + 1) * sizeof(double));
+  if (a == NULL) {
+    kiwi__channel_free(&ch);
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: no memory", who);
+  }
+  for (size_t i = 0; i < n; ++i) { /* column-major to row-major */
+    for (size_t j = 0; j < n; ++j) {
+      a[i * n + j] = ch.a[j * n + i];
+    }
+  }
+  status = kiwi_lti_create(out, n, 1, 1, ch.ts, a, ch.b, ch.c, &ch.d, err);
+  free(a);
+  kiwi__channel_free(&ch);
   return status;
 }
 
@@ -247,8 +261,8 @@ static int kiwi__margin(const kiwi_lti *sys, size_t input, size_t output,
   status = kiwi__paths_create(&paths, sys, who, err);
   int connected =
       status == KIWI_OK && kiwi__paths_connect(&paths, output, input);
-  kiwi__paths_free(&paths);
   if (status != KIWI_OK) {
+    kiwi__paths_free(&paths);
     return status;
   }
   if (!connected) { /* L = D, a constant: a crossing only at w = 0 */
@@ -260,12 +274,13 @@ static int kiwi__margin(const kiwi_lti *sys, size_t input, size_t output,
     b.delay_margin = (double)INFINITY;
   } else {
     kiwi_lti *loop = NULL;
-    status = kiwi__channel_system(&loop, sys, input, output, err);
+    status = kiwi__channel_system(&loop, sys, &paths, input, output, who, err);
     if (status == KIWI_OK) {
       status = kiwi__siso_margins(loop, &b, who, err);
     }
     kiwi_lti_free(loop);
   }
+  kiwi__paths_free(&paths);
   if (status == KIWI_OK) {
     out->gain_margin = b.gain_margin;
     out->gain_margin_db = 20.0 * log10(b.gain_margin);
