@@ -13,3 +13,6 @@ target_link_libraries(bench_compare PRIVATE kiwi::kiwi kiwi_warnings ${KIWI_LIBM
 # the hot paths alone, for callgrind's instruction counts (bench/callgrind)
 add_executable(bench_hotpaths bench_hotpaths.c)
 target_link_libraries(bench_hotpaths PRIVATE kiwi::kiwi kiwi_warnings ${KIWI_LIBM})
+# controller design and the real-time controller step (steps/s)
+add_executable(bench_control bench_control.c)
+target_link_libraries(bench_control PRIVATE kiwi::kiwi kiwi_warnings)

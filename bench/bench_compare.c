@@ -11,6 +11,11 @@
  * rad/s, all 36 pairs step      10 s step responses on a 0.1 ms grid, each
  * input (CVODE) dsteps    10^6 steps of the zoh model with u_j = 12 sin(2 pi
  * f_j k T) ctrb_obsv controllability and observability of Ethon and Robotino
+ *   lqr       continuous LQR of the model, Q = I (9), R = I (3): K, then S
+ *   dlqr      the same on the zoh model at 1 ms
+ *   margin    gain and phase margins (and their frequencies) of wheel 1's
+ *             loop under a PI per wheel (kp = 3000 V s/rad, ki = 10 kp),
+ *             sampled by zoh at 1 ms: u_1 -> dphi_1
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -96,6 +101,9 @@ typedef struct work {
   double w[FREQS], *re, *im, *step, *u, *y;
   kiwi_structure structure[2];
   kiwi_lti *robots[2];
+  double K[27], S[81], dK[27], dS[81]; /* lqr, dlqr */
+  kiwi_lti *pi_loop;                   /* the margin task's sampled loop */
+  kiwi_margins margins;
 } work;
 
 static void task_model(void *context) {
@@ -172,6 +180,58 @@ static void task_ctrb_obsv(void *context) {
   }
 }
 
+static void regulator(const kiwi_lti *sys, double *K, double *S) {
+  double Q[81] = {0}, R[9] = {0};
+  for (int k = 0; k < 9; ++k) {
+    Q[10 * k] = 1.0;
+  }
+  for (int k = 0; k < 3; ++k) {
+    R[4 * k] = 1.0;
+  }
+  kiwi_error err = KIWI_ERROR_INIT;
+  if (kiwi_lti_lqr(sys, Q, R, NULL, K, 27, S, 81, NULL, 0, NULL, &err) !=
+      KIWI_OK) {
+    die("lqr", &err);
+  }
+}
+static void task_lqr(void *context) {
+  work *wk = context;
+  regulator(wk->model, wk->K, wk->S);
+}
+static void task_dlqr(void *context) {
+  work *wk = context;
+  regulator(wk->zoh, wk->dK, wk->dS);
+}
+
+/* The PI per wheel (kp, ki = 10 kp) before the model, sampled at 1 ms. */
+static kiwi_lti *pi_loop(const kiwi_lti *model, double kp) {
+  const double A[9] = {0}, B[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  double C[9] = {0}, D[9] = {0};
+  for (int k = 0; k < 3; ++k) {
+    C[4 * k] = 10.0 * kp;
+    D[4 * k] = kp;
+  }
+  kiwi_lti *pi = NULL, *loop = NULL, *sampled = NULL;
+  kiwi_error err = KIWI_ERROR_INIT;
+  if (kiwi_lti_create(&pi, 3, 3, 3, 0.0, A, B, C, D, &err) != KIWI_OK ||
+      kiwi_lti_series(&loop, pi, model, &err) != KIWI_OK ||
+      kiwi_lti_c2d(&sampled, loop, kTs, NULL, &err) != KIWI_OK) {
+    die("the PI loop", &err);
+  }
+  kiwi_lti_free(pi);
+  kiwi_lti_free(loop);
+  return sampled;
+}
+static void task_margin(void *context) {
+  work *wk = context;
+  kiwi_error err = KIWI_ERROR_INIT;
+  wk->margins.version = KIWI_MARGINS_VERSION;
+  if (kiwi_lti_margin(wk->pi_loop, 0, KIWI_MODEL_OUTPUT_DPHI_1, &wk->margins,
+                      &err) != KIWI_OK) {
+    die("margin", &err);
+  }
+}
+
 /* Ad, then Dd, Cd Bd, Cd Ad Bd (12 x 3 each): the Markov parameters, which
  * do not depend on the realisation the tool chose. */
 static void write_sampled(const char *dir, const char *task,
@@ -243,6 +303,24 @@ static void write_results(const char *dir, work *wk) {
     series(f, wk->y + i, DSTEPS / KEEP_EVERY, 12 * KEEP_EVERY);
   }
   fclose(f);
+  /* K rows, then S rows */
+  const char *regulators[2] = {"lqr", "dlqr"};
+  for (int r = 0; r < 2; ++r) {
+    f = result_file(dir, regulators[r]);
+    const double *K = r == 0 ? wk->K : wk->dK, *S = r == 0 ? wk->S : wk->dS;
+    for (size_t i = 0; i < 3; ++i) {
+      series(f, K + 9 * i, 9, 1);
+    }
+    for (size_t i = 0; i < 9; ++i) {
+      series(f, S + 9 * i, 9, 1);
+    }
+    fclose(f);
+  }
+  /* each on its own line: gain margin, phase margin, w_gain, w_phase */
+  f = result_file(dir, "margin");
+  fprintf(f, "%.17g\n%.17g\n%.17g\n%.17g\n", wk->margins.gain_margin,
+          wk->margins.phase_margin, wk->margins.w_gain, wk->margins.w_phase);
+  fclose(f);
   /* controllable, observable: Ethon, then Robotino */
   f = result_file(dir, "ctrb_obsv");
   for (int k = 0; k < 2; ++k) {
@@ -311,6 +389,10 @@ int main(int argc, char **argv) {
   timed(&tm, "step", task_step, &wk);
   timed(&tm, "dsteps", task_dsteps, &wk);
   timed(&tm, "ctrb_obsv", task_ctrb_obsv, &wk);
+  timed(&tm, "lqr", task_lqr, &wk);
+  timed(&tm, "dlqr", task_dlqr, &wk);
+  wk.pi_loop = pi_loop(wk.model, 3000.0);
+  timed(&tm, "margin", task_margin, &wk);
   fclose(tm.times);
   write_results(dir, &wk);
 
@@ -319,6 +401,7 @@ int main(int argc, char **argv) {
   kiwi_lti_free(wk.model);
   kiwi_lti_free(wk.zoh);
   kiwi_lti_free(wk.tustin);
+  kiwi_lti_free(wk.pi_loop);
   free(wk.re);
   free(wk.im);
   free(wk.step);

@@ -51,7 +51,8 @@ w = 10 .^ (-1 + 6 * (0:999) / 999);
 t = (0:100000) * 1e-4;
 k = (0:999999)';
 u = 12 * sin(2 * pi * k * ts * f);
-tasks = {'model', 'zoh', 'tustin', 'freqresp', 'step', 'dsteps', 'ctrb_obsv'};
+tasks = {'model', 'zoh', 'tustin', 'freqresp', 'step', 'dsteps', 'ctrb_obsv', ...
+         'lqr', 'dlqr', 'margin'};
 results = struct();
 for n = 1:numel(tasks)
   name = tasks{n};
@@ -79,6 +80,21 @@ for n = 1:numel(tasks)
         for q = 1:2
           r(q, :) = [isctrb(robots{q}), isobsv(robots{q})];
         end
+      case 'lqr'
+        [K, S] = lqr(results.model, eye(9), eye(3));
+        r = {K, S};
+      case 'dlqr'
+        [K, S] = lqr(results.zoh, eye(9), eye(3));   % discrete: dlqr's
+        r = {K, S};
+      case 'margin'
+        if numel(seconds) == 0                        % made before the clock
+          kp = 3000;
+          PI = ss(zeros(3), eye(3), 10 * kp * eye(3), kp * eye(3));
+          loop = c2d(results.model * PI, ts, 'zoh')(4, 1);
+          start = tic;
+        end
+        [gm, pm, wcg, wcp] = margin(loop);
+        r = [gm; pm; wcg; wcp];
     end
     seconds(end + 1) = toc(start);
   end
@@ -113,3 +129,6 @@ write_rows(out, 'step', rows);
 Y = results.dsteps;
 write_rows(out, 'dsteps', Y(1:1000:end, :)');
 write_rows(out, 'ctrb_obsv', results.ctrb_obsv);
+write_cells(out, 'lqr', results.lqr);
+write_cells(out, 'dlqr', results.dlqr);
+write_rows(out, 'margin', results.margin);

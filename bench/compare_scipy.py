@@ -148,6 +148,18 @@ def main():
     timed("dsteps", lambda: scipy.signal.dlsim((Ad, Bd, Cd, Dd, TS), u)[1])
     models = [results["model"], kiwi_model("params/robotino.csv")]
     timed("ctrb_obsv", lambda: [ctrb_obsv_numpy(m[0], m[1], m[2]) for m in models])
+    Q, R = np.eye(9), np.eye(3)
+
+    def lqr():  # K = R^-1 B' S
+        S = scipy.linalg.solve_continuous_are(A, B, Q, R)
+        return np.linalg.solve(R, B.T @ S), S
+
+    def dlqr():  # K = (R + B' S B)^-1 B' S A
+        S = scipy.linalg.solve_discrete_are(Ad, Bd, Q, R)
+        return np.linalg.solve(R + Bd.T @ S @ Bd, Bd.T @ S @ Ad), S
+    timed("lqr", lqr)
+    timed("dlqr", dlqr)
+    # SciPy has no margin function: the margin task is Octave's alone
     times.close()
 
     write(out, "model", list(A) + list(B) + list(C) + list(D))
@@ -163,6 +175,9 @@ def main():
     y = results["dsteps"]
     write(out, "dsteps", [y[::KEEP_EVERY, i] for i in range(12)])
     write(out, "ctrb_obsv", results["ctrb_obsv"])
+    for name in ("lqr", "dlqr"):
+        K, S = results[name]
+        write(out, name, list(K) + list(S))
 
 
 if __name__ == "__main__":
