@@ -85,15 +85,12 @@ static kiwi_lti *pi_loop(const kiwi_lti *model, double ts) {
 }
 
 int main(int argc, char **argv) {
-  const char *path = argc > 1 ? argv[1] : "params/ethon.csv";
-  double ts = argc > 2 ? atof(argv[2]) : 1e-3;
   kiwi_params *p = NULL;
   kiwi_lti *sys = NULL, *d = NULL;
+  double ts = 0.0;
   kiwi_error err = KIWI_ERROR_INIT;
-  if (kiwi_params_load(&p, path, &err) != KIWI_OK ||
-      kiwi_model_create(&sys, p, &err) != KIWI_OK ||
-      kiwi_lti_c2d(&d, sys, ts, NULL, &err) != KIWI_OK) {
-    fprintf(stderr, "bench_control: %s\n", err.message);
+  if (kiwi_bench_sampled_model(argc, argv, "bench_control", &p, &sys, &d,
+                               &ts) != 0) {
     return 2;
   }
   kiwi_lti *loop = pi_loop(sys, ts);
@@ -101,7 +98,6 @@ int main(int argc, char **argv) {
     fprintf(stderr, "bench_control: cannot build the PI loop\n");
     return 2;
   }
-  printf("libkiwidrive %s, %s, ts = %g s\n", kiwi_version_string(), path, ts);
   design_case c = {sys, d, loop, p, ts, {0}, {0}, KIWI_BODY_PI};
   printf("%-44s %10.1f us\n", "LQR of the 9-state model (SB02OD + Newton)",
          1e6 * kiwi_bench_seconds(lqr, &c, 50));

@@ -13,18 +13,14 @@
 #include "bench_util.h"
 
 int main(int argc, char **argv) {
-  const char *path = argc > 1 ? argv[1] : "params/ethon.csv";
-  double ts = argc > 2 ? atof(argv[2]) : 1e-3;
   kiwi_params *p = NULL;
   kiwi_lti *sys = NULL, *d = NULL;
+  double ts = 0.0;
   kiwi_error err = KIWI_ERROR_INIT;
-  if (kiwi_params_load(&p, path, &err) != KIWI_OK ||
-      kiwi_model_create(&sys, p, &err) != KIWI_OK ||
-      kiwi_lti_c2d(&d, sys, ts, NULL, &err) != KIWI_OK) {
-    fprintf(stderr, "bench_sampling: %s\n", err.message);
+  if (kiwi_bench_sampled_model(argc, argv, "bench_sampling", &p, &sys, &d,
+                               &ts) != 0) {
     return 2;
   }
-  printf("libkiwidrive %s, %s, ts = %g s\n", kiwi_version_string(), path, ts);
   double t[KIWI_BENCH_BATCHES];
   for (int b = 0; b < KIWI_BENCH_BATCHES; ++b) {
     double start = kiwi_bench_now();

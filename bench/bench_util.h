@@ -5,6 +5,7 @@
 #ifndef KIWI_BENCH_UTIL_H
 #define KIWI_BENCH_UTIL_H
 
+#include <kiwi.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
@@ -44,6 +45,26 @@ static inline double kiwi_bench_seconds(int (*run)(void *), void *context,
     per_call[b] = (kiwi_bench_now() - start) / calls;
   }
   return kiwi_bench_median(per_call);
+}
+
+/* The robot of argv[1] (default params/ethon.csv), its model, and the
+ * model sampled by zoh at argv[2] s (default 1 ms), with the header line;
+ * 0, or 2 after printing why (`who` names the program). */
+static inline int kiwi_bench_sampled_model(int argc, char **argv,
+                                           const char *who, kiwi_params **p,
+                                           kiwi_lti **sys, kiwi_lti **d,
+                                           double *ts) {
+  const char *path = argc > 1 ? argv[1] : "params/ethon.csv";
+  *ts = argc > 2 ? atof(argv[2]) : 1e-3;
+  kiwi_error err = KIWI_ERROR_INIT;
+  if (kiwi_params_load(p, path, &err) != KIWI_OK ||
+      kiwi_model_create(sys, *p, &err) != KIWI_OK ||
+      kiwi_lti_c2d(d, *sys, *ts, NULL, &err) != KIWI_OK) {
+    fprintf(stderr, "%s: %s\n", who, err.message);
+    return 2;
+  }
+  printf("libkiwidrive %s, %s, ts = %g s\n", kiwi_version_string(), path, *ts);
+  return 0;
 }
 
 #endif /* KIWI_BENCH_UTIL_H */

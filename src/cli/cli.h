@@ -204,6 +204,12 @@ int kiwi_cli_gnuplot_open(kiwi_cli_gnuplot *gp, const char *path,
  * otherwise, with nothing left behind. */
 int kiwi_cli_gnuplot_close(kiwi_cli_gnuplot *gp, kiwi_error *err);
 
+/* gnuplot for --output once everything before went well (*status OK);
+ * NULL with *status set when it cannot start, or when *status was not OK
+ * (plot is then zeroed, so kiwi_cli_gnuplot_close is a no-op). */
+FILE *kiwi_cli_plot_open(const kiwi_cli_options *options, int *status,
+                         kiwi_cli_gnuplot *plot, kiwi_error *err);
+
 /* Ends gnuplot after a failure of the caller's: nothing is written. */
 void kiwi_cli_gnuplot_abandon(kiwi_cli_gnuplot *gp);
 

@@ -102,18 +102,6 @@ static const char *kiwi_cli_units(const kiwi_lti *sys, const int *chosen,
   return length > 0 ? dst : "SI units";
 }
 
-/* gnuplot for --output once everything before went well (*status OK);
- * NULL with *status set when it cannot start. */
-static FILE *kiwi_cli_plot_open(const kiwi_cli_options *options, int *status,
-                                kiwi_cli_gnuplot *plot, kiwi_error *err) {
-  memset(plot, 0, sizeof *plot);
-  if (*status != KIWI_OK) {
-    return NULL;
-  }
-  *status = kiwi_cli_gnuplot_open(plot, options->output_path, err);
-  return plot->pipe;
-}
-
 /* The chosen inputs (chosen[0..m)) and outputs (chosen[m..m+p)), malloc'd,
  * and how many input-output pairs they make (at least one). */
 static int kiwi_cli_plot_pairs(const kiwi_cli_options *options,

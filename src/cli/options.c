@@ -28,6 +28,7 @@ typedef enum kiwi_cli_value {
   KIWI_VALUE_NUMBER, /* a finite decimal in [lo, hi] (lo excluded: open) */
   KIWI_VALUE_COUNT,  /* a whole number in [lo, hi], into a size_t */
   KIWI_VALUE_FLAG,   /* no value: the int is set to 1 */
+  KIWI_VALUE_WORD,   /* one of the entry's `words`, into a const char * */
   KIWI_VALUE_CHOICE  /* checked by the entry's `choose` */
 } kiwi_cli_value;
 
@@ -46,6 +47,7 @@ typedef struct kiwi_cli_entry {
   /* CHOICE: 0 with options set, or -1 for the usage error */
   int (*choose)(const kiwi_cli_command *command, const char *value,
                 kiwi_cli_options *options);
+  const char *const *words; /* WORD: the values allowed, NULL-terminated */
 } kiwi_cli_entry;
 
 static int kiwi_cli_choose_format(const kiwi_cli_command *command,
@@ -77,38 +79,6 @@ static int kiwi_cli_choose_hold(const kiwi_cli_command *command,
   return 0;
 }
 
-static int kiwi_cli_choose_form(const kiwi_cli_command *command,
-                                const char *value, kiwi_cli_options *options) {
-  (void)command;
-  if (strcmp(value, "filter") != 0 && strcmp(value, "predictor") != 0) {
-    return -1;
-  }
-  options->form = value;
-  return 0;
-}
-
-static int kiwi_cli_choose_norm(const kiwi_cli_command *command,
-                                const char *value, kiwi_cli_options *options) {
-  (void)command;
-  if (strcmp(value, "h2") != 0 && strcmp(value, "hinf") != 0) {
-    return -1;
-  }
-  options->norm_kind = value;
-  return 0;
-}
-
-static int kiwi_cli_choose_design(const kiwi_cli_command *command,
-                                  const char *value,
-                                  kiwi_cli_options *options) {
-  (void)command;
-  if (strcmp(value, "pi") != 0 && strcmp(value, "lqi") != 0 &&
-      strcmp(value, "lqg") != 0) {
-    return -1;
-  }
-  options->design = value;
-  return 0;
-}
-
 static int kiwi_cli_choose_method(const kiwi_cli_command *command,
                                   const char *value,
                                   kiwi_cli_options *options) {
@@ -124,20 +94,32 @@ static int kiwi_cli_choose_method(const kiwi_cli_command *command,
 #define KIWI_TEXT(name, group, field, need)                                    \
   {                                                                            \
     name, group, KIWI_VALUE_TEXT, KIWI_AT(field), KIWI_NO_FLAG, 0, 0, 0, need, \
-        NULL                                                                   \
+        NULL, NULL                                                             \
   }
 #define KIWI_NUMBER(name, group, field, lo, hi, open, need)                    \
   {                                                                            \
     name, group, KIWI_VALUE_NUMBER, KIWI_AT(field), KIWI_AT(has_##field), lo,  \
-        hi, open, need, NULL                                                   \
+        hi, open, need, NULL, NULL                                             \
   }
 #define KIWI_FLAG(name, field)                                                 \
   {                                                                            \
     name, KIWI_OPT_EXTENDED, KIWI_VALUE_FLAG, KIWI_AT(field), KIWI_NO_FLAG, 0, \
-        0, 0, NULL, NULL                                                       \
+        0, 0, NULL, NULL, NULL                                                 \
   }
 #define KIWI_CHOICE(name, group, choose, need)                                 \
-  { name, group, KIWI_VALUE_CHOICE, 0, KIWI_NO_FLAG, 0, 0, 0, need, choose }
+  {                                                                            \
+    name, group, KIWI_VALUE_CHOICE, 0, KIWI_NO_FLAG, 0, 0, 0, need, choose,    \
+        NULL                                                                   \
+  }
+#define KIWI_WORD(name, group, field, words, need)                             \
+  {                                                                            \
+    name, group, KIWI_VALUE_WORD, KIWI_AT(field), KIWI_NO_FLAG, 0, 0, 0, need, \
+        NULL, words                                                            \
+  }
+
+static const char *const kiwi_cli_forms[] = {"filter", "predictor", NULL};
+static const char *const kiwi_cli_norms[] = {"h2", "hinf", NULL};
+static const char *const kiwi_cli_designs[] = {"pi", "lqi", "lqg", NULL};
 
 static const kiwi_cli_entry kiwi_cli_table[] = {
     KIWI_TEXT("--params", KIWI_OPT_PARAMS, params_path, "empty file name for"),
@@ -150,7 +132,7 @@ static const kiwi_cli_entry kiwi_cli_table[] = {
                 "--w-max needs a frequency > 0 in rad/s, not"),
     {"--points", KIWI_OPT_FREQ, KIWI_VALUE_COUNT, KIWI_AT(points),
      KIWI_AT(has_points), 1.0, KIWI_CLI_MAX_POINTS, 0,
-     "--points needs a whole number from 1 to 1000000, not", NULL},
+     "--points needs a whole number from 1 to 1000000, not", NULL, NULL},
     KIWI_NUMBER("--ts", KIWI_OPT_C2D, ts, 0.0, DBL_MAX, 1,
                 "--ts needs a sampling time > 0 in s, not"),
     KIWI_CHOICE("--method", KIWI_OPT_C2D | KIWI_OPT_D2C, kiwi_cli_choose_method,
@@ -185,13 +167,13 @@ static const kiwi_cli_entry kiwi_cli_table[] = {
               "empty file name for"),
     KIWI_TEXT("--qn-diag", KIWI_OPT_KALMAN, q_diag, "empty value for"),
     KIWI_TEXT("--rn-diag", KIWI_OPT_KALMAN, r_diag, "empty value for"),
-    KIWI_CHOICE("--form", KIWI_OPT_KALMAN, kiwi_cli_choose_form,
-                "--form is filter or predictor, not"),
+    KIWI_WORD("--form", KIWI_OPT_KALMAN, form, kiwi_cli_forms,
+              "--form is filter or predictor, not"),
     KIWI_TEXT("--poles", KIWI_OPT_PLACE, poles, "empty value for"),
     KIWI_TEXT("--input", KIWI_OPT_MARGIN, signal_input, "empty value for"),
     KIWI_TEXT("--output", KIWI_OPT_MARGIN, signal_output, "empty value for"),
-    KIWI_CHOICE("--kind", KIWI_OPT_NORM, kiwi_cli_choose_norm,
-                "--kind is h2 or hinf, not"),
+    KIWI_WORD("--kind", KIWI_OPT_NORM, norm_kind, kiwi_cli_norms,
+              "--kind is h2 or hinf, not"),
     KIWI_TEXT("--controller", KIWI_OPT_FEEDBACK | KIWI_OPT_LOOP, controller,
               "empty file name for"),
     KIWI_NUMBER("--sign", KIWI_OPT_FEEDBACK, sign, -1.0, 1.0, 0,
@@ -213,8 +195,8 @@ static const kiwi_cli_entry kiwi_cli_table[] = {
                 "--rtol needs a tolerance > 0, not"),
     KIWI_NUMBER("--atol", KIWI_OPT_LOOP, atol, 0.0, DBL_MAX, 1,
                 "--atol needs a tolerance > 0, not"),
-    KIWI_CHOICE("--design", KIWI_OPT_BODY, kiwi_cli_choose_design,
-                "--design is pi, lqi or lqg, not"),
+    KIWI_WORD("--design", KIWI_OPT_BODY, design, kiwi_cli_designs,
+              "--design is pi, lqi or lqg, not"),
     KIWI_NUMBER("--ts", KIWI_OPT_BODY, ts, 0.0, DBL_MAX, 1,
                 "--ts needs a sampling time > 0 in s, not"),
     KIWI_NUMBER("--bandwidth", KIWI_OPT_BODY, bandwidth, 0.0, DBL_MAX, 1,
@@ -261,6 +243,17 @@ static int kiwi_cli_set(const kiwi_cli_command *command,
     const int one = 1;
     memcpy(base + e->field, &one, sizeof one);
     options->extended = 1; /* every flag is an effect of the extended model */
+    break;
+  }
+  case KIWI_VALUE_WORD: {
+    size_t k = 0;
+    while (e->words[k] != NULL && strcmp(e->words[k], value) != 0) {
+      ++k;
+    }
+    if (e->words[k] == NULL) {
+      return kiwi_cli_usage_error(command, e->need, value);
+    }
+    memcpy(base + e->field, &value, sizeof value);
     break;
   }
   case KIWI_VALUE_CHOICE:

@@ -85,12 +85,8 @@ int kiwi_cli_plot_sigma(const kiwi_cli_options *options, const kiwi_lti *whole,
                         : kiwi_cli_error(err, KIWI_ENOMEM, "cannot allocate");
   }
   kiwi_cli_gnuplot plot;
-  memset(&plot, 0, sizeof plot);
+  FILE *gp = kiwi_cli_plot_open(options, &status, &plot, err);
   if (status == KIWI_OK) {
-    status = kiwi_cli_gnuplot_open(&plot, options->output_path, err);
-  }
-  if (status == KIWI_OK) {
-    FILE *gp = plot.pipe;
     fprintf(gp,
             "set title 'Singular values of %s'\nset logscale x\n"
             "set format x '%%g'\nset xlabel 'w (rad/s)'\n"
@@ -198,12 +194,8 @@ int kiwi_cli_plot_loop(const kiwi_cli_options *options) {
                    ? kiwi_cli_loop_outputs(options, &run, drawn, err)
                    : kiwi_cli_error(err, KIWI_ENOMEM, "cannot allocate");
   kiwi_cli_gnuplot plot;
-  memset(&plot, 0, sizeof plot);
+  FILE *gp = kiwi_cli_plot_open(options, &status, &plot, err);
   if (status == KIWI_OK) {
-    status = kiwi_cli_gnuplot_open(&plot, options->output_path, err);
-  }
-  if (status == KIWI_OK) {
-    FILE *gp = plot.pipe;
     kiwi_cli_loop_data(gp, &run, drawn, r);
     fprintf(gp,
             "set multiplot layout 2,1 title 'Closed loop of %s, sampled every "

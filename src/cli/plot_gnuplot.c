@@ -218,6 +218,16 @@ int kiwi_cli_gnuplot_close(kiwi_cli_gnuplot *gp, kiwi_error *err) {
   return status;
 }
 
+FILE *kiwi_cli_plot_open(const kiwi_cli_options *options, int *status,
+                         kiwi_cli_gnuplot *plot, kiwi_error *err) {
+  memset(plot, 0, sizeof *plot);
+  if (*status != KIWI_OK) {
+    return NULL;
+  }
+  *status = kiwi_cli_gnuplot_open(plot, options->output_path, err);
+  return plot->pipe;
+}
+
 void kiwi_cli_gnuplot_abandon(kiwi_cli_gnuplot *gp) {
   if (gp->pipe != NULL) {
     pclose(gp->pipe);
