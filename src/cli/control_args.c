@@ -74,7 +74,7 @@ int kiwi_cli_signal(const kiwi_lti *sys, kiwi_lti_signal kind, const char *text,
                                         : kiwi_lti_output_count(sys);
   double number = 0.0;
   if (kiwi_cli_number(text, &number) == 0) {
-    if (number >= 1.0 && number <= (double)count && number == (size_t)number) {
+    if (number >= 1.0 && number <= (double)count && number == floor(number)) {
       *index = (size_t)number - 1;
       return KIWI_OK;
     }
