@@ -4,6 +4,7 @@
  * (--input u_1), and the weight matrices of a design (diagonals on the
  * command line, or a JSON file).
  */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>

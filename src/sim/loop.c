@@ -147,8 +147,10 @@ int kiwi_loop_simulate(const kiwi_lti *plant, const kiwi_params *robot,
       status = kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate", who);
     }
   }
-  double *queue = applied + m, *measured = queue + rows * m;
-  double *r = measured + p;
+  /* no arithmetic on NULL when the allocation was not made */
+  double *queue = applied != NULL ? applied + m : NULL;
+  double *measured = queue != NULL ? queue + rows * m : NULL;
+  double *r = measured != NULL ? measured + p : NULL;
   kiwi__cvode cvode;
   memset(&cvode, 0, sizeof cvode);
   kiwi__plant_binding binding = {&pl, applied, NULL, NULL};

@@ -25,8 +25,10 @@ mpmath.mp.dps = 50
 def emit(name, values):
     flat = np.asarray(values, dtype=float).ravel()
     def c(v):
-        return ("INFINITY" if v > 0 else "-INFINITY") if np.isinf(v) else \
-            "NAN" if np.isnan(v) else f"{v:.17g}"
+        # (double): INFINITY and NAN are floats, and Clang's
+        # -Wdouble-promotion refuses them in a double array
+        return ("(double)INFINITY" if v > 0 else "-(double)INFINITY") \
+            if np.isinf(v) else "(double)NAN" if np.isnan(v) else f"{v:.17g}"
     body = ",\n    ".join(c(v) for v in flat)
     print(f"static const double {name}[{flat.size}] = {{\n    {body}}};")
 

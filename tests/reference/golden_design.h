@@ -294,10 +294,10 @@ static const double ethon_dlqe_p[81] = {
 static const double margin_octave[5] = {2.5, 3.3166247903553998,
                                         35.425419988754065, 2.0638514580082461,
                                         0.29958077423956775};
-static const double margin_pc_cubic[5] = {2, 1.7320508075688772, INFINITY, NAN,
-                                          INFINITY};
-static const double margin_pc_nmp[5] = {300, 5.6568542494923806, INFINITY, NAN,
-                                        INFINITY};
+static const double margin_pc_cubic[5] = {
+    2, 1.7320508075688772, (double)INFINITY, (double)NAN, (double)INFINITY};
+static const double margin_pc_nmp[5] = {
+    300, 5.6568542494923806, (double)INFINITY, (double)NAN, (double)INFINITY};
 static const double margin_matlab[5] = {
     2, 1, 21.386389751875054, 0.68232780382801927, 0.54704339203371188};
 static const double margin_octave_zoh[5] = {
