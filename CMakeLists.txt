@@ -34,6 +34,8 @@ find_package(Threads REQUIRED)
 pkg_check_modules(LAPACK REQUIRED IMPORTED_TARGET lapack)
 # BLAS itself (dgemm, ztrsm): lapack.pc lists it only for static links
 pkg_check_modules(BLAS REQUIRED IMPORTED_TARGET blas)
+# cminpack (Debian libcminpack-dev): Levenberg-Marquardt for kiwi_fit
+pkg_check_modules(CMINPACK REQUIRED IMPORTED_TARGET cminpack)
 
 
 # Sanitized builds of everything (library, CLI, tests, examples):
@@ -142,7 +144,10 @@ set(KIWI_SOURCES
   src/sim/plant_cvode.c
   src/sim/responses.c
   src/sim/simulate.c
-  src/sim/time_grid.c)
+  src/sim/time_grid.c
+  src/ident/measurement.c
+  src/ident/run_model.c
+  src/ident/fit.c)
 
 set(KIWI_GENERATED_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/include)
 configure_file(include/kiwi/version.h.in ${KIWI_GENERATED_INCLUDE}/kiwi/version.h @ONLY)
@@ -201,7 +206,8 @@ foreach(target kiwi kiwi_static)
   target_link_libraries(${target} PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial
     SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixsparse
     SUNDIALS::sunlinsolklu ${KIWI_SLICOT} PkgConfig::LAPACKE
-    PkgConfig::LAPACK PkgConfig::BLAS Threads::Threads $<BUILD_INTERFACE:kiwi_warnings>)
+    PkgConfig::LAPACK PkgConfig::BLAS PkgConfig::CMINPACK Threads::Threads
+    $<BUILD_INTERFACE:kiwi_warnings>)
   if(KIWI_LIBM)
     target_link_libraries(${target} PRIVATE ${KIWI_LIBM})
   endif()

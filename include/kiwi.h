@@ -37,6 +37,8 @@
 #include "kiwi/live.h"
 #include "kiwi/loop.h"
 #include "kiwi/fleet.h"
+#include "kiwi/ident.h"
+#include "kiwi/measurement.h"
 #include "kiwi/status.h"
 #include "kiwi/stepper.h"
 #include "kiwi/transfer.h"

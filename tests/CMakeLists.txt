@@ -7,6 +7,8 @@ file(MAKE_DIRECTORY ${KIWI_TEST_TMP})
 # consumer would (the static one is exercised by the consumer test).
 set(KIWI_UNIT_TESTS
   test_status
+  test_measurement
+  test_ident
   test_params
   test_params_errors
   test_kinematics
@@ -48,7 +50,7 @@ if(KIWI_BUILD_CLI)
   # the CLI tests start kiwi through a shell: the launcher as shell words
   list(JOIN KIWI_TEST_LAUNCHER " " KIWI_CLI_LAUNCHER)
   foreach(name test_cli test_cli_sim test_cli_live test_cli_plot test_cli_numerics
-               test_cli_control)
+               test_cli_control test_cli_fit)
     add_executable(${name} ${name}.c cli_run.c)
     target_link_libraries(${name} PRIVATE kiwi PkgConfig::CMOCKA kiwi_warnings ${KIWI_LIBM})
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/reference)

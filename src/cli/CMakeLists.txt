@@ -7,6 +7,8 @@ add_executable(kiwi_cli
   cmd_c2d.c
   cmd_design.c
   cmd_feedback.c
+  cmd_fit.c
+  run_args.c
   cmd_loop.c
   loop_run.c
   cmd_robust.c

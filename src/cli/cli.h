@@ -24,27 +24,33 @@ typedef enum kiwi_cli_format {
 
 /* Groups of options a command accepts. */
 enum {
-  KIWI_OPT_PARAMS = 1,       /* --params */
-  KIWI_OPT_SYSTEM = 2,       /* --system */
-  KIWI_OPT_FREQ = 4,         /* --w, --w-min, --w-max, --points */
-  KIWI_OPT_C2D = 8,          /* --ts, --method, --prewarp */
-  KIWI_OPT_SIM = 16,         /* --t-end, --dt, --rtol, --atol */
-  KIWI_OPT_TABLE = 32,       /* --input, --hold */
-  KIWI_OPT_EXTENDED = 64,    /* --extended, --saturation, --friction */
-  KIWI_OPT_LIVE = 128,       /* --speed, --rate */
-  KIWI_OPT_PLOT = 256,       /* --kind, --output, --inputs, --outputs */
-  KIWI_OPT_D2C = 512,        /* --method, --prewarp (no --ts) */
-  KIWI_OPT_LQR = 1024,       /* --q-diag, --r-diag, --weights */
-  KIWI_OPT_KALMAN = 2048,    /* --qn-diag, --rn-diag, --weights, --form */
-  KIWI_OPT_PLACE = 4096,     /* --poles */
-  KIWI_OPT_MARGIN = 8192,    /* --input J, --output I (signals, not files) */
-  KIWI_OPT_NORM = 16384,     /* --kind h2|hinf */
-  KIWI_OPT_FEEDBACK = 32768, /* --controller, --sign, --inputs, --outputs */
-  KIWI_OPT_LOOP = 65536,     /* --controller, --ts, --delay, --quantum,
-                                --quantised, --reference, --t-end, --rtol,
-                                --atol */
-  KIWI_OPT_BODY = 131072     /* --design, --ts, --bandwidth, --speed-noise,
-                                --voltage-noise */
+  KIWI_OPT_PARAMS = 1,        /* --params */
+  KIWI_OPT_SYSTEM = 2,        /* --system */
+  KIWI_OPT_FREQ = 4,          /* --w, --w-min, --w-max, --points */
+  KIWI_OPT_C2D = 8,           /* --ts, --method, --prewarp */
+  KIWI_OPT_SIM = 16,          /* --t-end, --dt, --rtol, --atol */
+  KIWI_OPT_TABLE = 32,        /* --input, --hold */
+  KIWI_OPT_EXTENDED = 64,     /* --extended, --saturation, --friction */
+  KIWI_OPT_LIVE = 128,        /* --speed, --rate */
+  KIWI_OPT_PLOT = 256,        /* --kind, --output, --inputs, --outputs */
+  KIWI_OPT_D2C = 512,         /* --method, --prewarp (no --ts) */
+  KIWI_OPT_LQR = 1024,        /* --q-diag, --r-diag, --weights */
+  KIWI_OPT_KALMAN = 2048,     /* --qn-diag, --rn-diag, --weights, --form */
+  KIWI_OPT_PLACE = 4096,      /* --poles */
+  KIWI_OPT_MARGIN = 8192,     /* --input J, --output I (signals, not files) */
+  KIWI_OPT_NORM = 16384,      /* --kind h2|hinf */
+  KIWI_OPT_FEEDBACK = 32768,  /* --controller, --sign, --inputs, --outputs */
+  KIWI_OPT_LOOP = 65536,      /* --controller, --ts, --delay, --quantum,
+                                 --quantised, --reference, --t-end, --rtol,
+                                 --atol */
+  KIWI_OPT_BODY = 131072,     /* --design, --ts, --bandwidth, --speed-noise,
+                                 --voltage-noise */
+  KIWI_OPT_RUN = 262144,      /* --data and its layout: --setpoints,
+                                 --speeds, --currents, --time-column,
+                                 --time-unit, --delimiter, --header-rows,
+                                 --unit-row */
+  KIWI_OPT_FIT = 524288,      /* --free, --out, --starts, --current-weight */
+  KIWI_OPT_VALIDATE = 1048576 /* --output-csv */
 };
 
 typedef struct kiwi_cli_options {
@@ -77,6 +83,14 @@ typedef struct kiwi_cli_options {
   const char *design;                       /* kiwi body-law: pi, lqi, lqg */
   double bandwidth, speed_noise, voltage_noise; /* rad/s, rad/s, V */
   int has_bandwidth, has_speed_noise, has_voltage_noise;
+  /* measured runs: kiwi fit, kiwi validate */
+  const char *data, *free_list, *out_path, *output_csv;
+  const char *setpoints, *speeds, *currents, *time_column, *time_unit;
+  const char *delimiter;
+  size_t starts, header_rows, unit_row;
+  int has_starts, has_header_rows, has_unit_row;
+  double current_weight;
+  int has_current_weight;
   double sign, delay, quantum; /* valid when has_* */
   int has_sign, has_delay, has_quantum;
   int help;
@@ -120,6 +134,8 @@ extern const kiwi_cli_command kiwi_cli_sim;
 extern const kiwi_cli_command kiwi_cli_live;
 extern const kiwi_cli_command kiwi_cli_plot;
 extern const kiwi_cli_command kiwi_cli_body_law;
+extern const kiwi_cli_command kiwi_cli_fit;
+extern const kiwi_cli_command kiwi_cli_validate;
 extern const kiwi_cli_command kiwi_cli_lqr;
 extern const kiwi_cli_command kiwi_cli_kalman;
 extern const kiwi_cli_command kiwi_cli_place;
@@ -356,6 +372,36 @@ int kiwi_cli_weights(const kiwi_cli_options *options, const char *keys[3],
                      const char *options_named[2], size_t n, size_t m,
                      double *Q, double *R, double *N, int *has_n,
                      kiwi_error *err);
+
+/* A parameter set as kiwi params prints it (text, JSON, or the CSV that
+ * --params reads back), notes[i] (may be NULL, as notes) added to
+ * parameter i's description in the CSV. */
+void kiwi_cli_params_write(FILE *out, const kiwi_params *params,
+                           kiwi_cli_format format, const char *source,
+                           const char *const *notes);
+
+/* ---- measured runs (run_args.c) ---- */
+
+/* The runs of --data FILE[@NAME=VALUE..][,FILE..]: each file read with the
+ * layout of the options (default: the Robotino 2 logs when the first line
+ * holds a ';', else a CSV with a header row of names and t in s), each
+ * run's own parameter values, and the columns to use. */
+#define KIWI_CLI_MAX_RUNS 64
+#define KIWI_CLI_MAX_FIXED 8
+typedef struct kiwi_cli_runs {
+  size_t count;
+  kiwi_measurement *data[KIWI_CLI_MAX_RUNS];
+  char *files[KIWI_CLI_MAX_RUNS];
+  kiwi_fit_run runs[KIWI_CLI_MAX_RUNS];
+  char *fixed_names[KIWI_CLI_MAX_RUNS][KIWI_CLI_MAX_FIXED];
+  double fixed_values[KIWI_CLI_MAX_RUNS][KIWI_CLI_MAX_FIXED];
+  kiwi_run_columns columns;
+  char *column_text; /* the names' storage */
+} kiwi_cli_runs;
+
+/* Exit status; the runs to free with kiwi_cli_runs_free whatever it is. */
+int kiwi_cli_load_runs(const kiwi_cli_options *options, kiwi_cli_runs *runs);
+void kiwi_cli_runs_free(kiwi_cli_runs *runs);
 
 /* ---- the sampled-data loop of kiwi loop and kiwi plot --kind loop ---- */
 

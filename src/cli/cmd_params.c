@@ -19,9 +19,9 @@ static const char kiwi_cli_params_usage[] =
     "\n"
     "Exit status: 0 success, 2 bad input or usage.\n";
 
-static void kiwi_cli_params_print(const kiwi_params *params,
-                                  kiwi_cli_format format, const char *source) {
-  FILE *out = stdout;
+void kiwi_cli_params_write(FILE *out, const kiwi_params *params,
+                           kiwi_cli_format format, const char *source,
+                           const char *const *notes) {
   size_t count = kiwi_params_count();
   if (format == KIWI_FORMAT_JSON) {
     fputs("{\n", out);
@@ -41,8 +41,10 @@ static void kiwi_cli_params_print(const kiwi_params *params,
       fprintf(out, "}%s\n", i + 1 < count ? "," : "");
       break;
     case KIWI_FORMAT_CSV:
-      fprintf(out, "%s,%.17g,%s,%s\n", name, value, kiwi_params_unit(i),
-              kiwi_params_description(i));
+      fprintf(out, "%s,%.17g,%s,%s%s%s\n", name, value, kiwi_params_unit(i),
+              kiwi_params_description(i),
+              notes != NULL && notes[i] != NULL ? "; " : "",
+              notes != NULL && notes[i] != NULL ? notes[i] : "");
       break;
     case KIWI_FORMAT_TEXT:
       fprintf(out, "  %-8s %22.15g %-10s %s%s\n", name, value,
@@ -63,7 +65,8 @@ static int kiwi_cli_params_run(const kiwi_cli_options *options) {
   if (status != KIWI_OK) {
     return kiwi_cli_fail(&err, status);
   }
-  kiwi_cli_params_print(params, options->format, kiwi_cli_source(options));
+  kiwi_cli_params_write(stdout, params, options->format,
+                        kiwi_cli_source(options), NULL);
   kiwi_params_free(params);
   return kiwi_cli_finish();
 }

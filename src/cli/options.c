@@ -120,6 +120,9 @@ static int kiwi_cli_choose_method(const kiwi_cli_command *command,
 static const char *const kiwi_cli_forms[] = {"filter", "predictor", NULL};
 static const char *const kiwi_cli_norms[] = {"h2", "hinf", NULL};
 static const char *const kiwi_cli_designs[] = {"pi", "lqi", "lqg", NULL};
+static const char *const kiwi_cli_time_units[] = {"s", "ms", "us", NULL};
+static const char *const kiwi_cli_delimiters[] = {"comma", "semicolon", "tab",
+                                                  NULL};
 
 static const kiwi_cli_entry kiwi_cli_table[] = {
     KIWI_TEXT("--params", KIWI_OPT_PARAMS, params_path, "empty file name for"),
@@ -205,6 +208,30 @@ static const kiwi_cli_entry kiwi_cli_table[] = {
                 "--speed-noise needs a deviation > 0 in rad/s, not"),
     KIWI_NUMBER("--voltage-noise", KIWI_OPT_BODY, voltage_noise, 0.0, DBL_MAX,
                 1, "--voltage-noise needs a deviation > 0 in V, not"),
+    KIWI_TEXT("--data", KIWI_OPT_RUN, data, "empty value for"),
+    KIWI_TEXT("--setpoints", KIWI_OPT_RUN, setpoints, "empty value for"),
+    KIWI_TEXT("--speeds", KIWI_OPT_RUN, speeds, "empty value for"),
+    KIWI_TEXT("--currents", KIWI_OPT_RUN, currents, "empty value for"),
+    KIWI_TEXT("--time-column", KIWI_OPT_RUN, time_column, "empty value for"),
+    KIWI_WORD("--time-unit", KIWI_OPT_RUN, time_unit, kiwi_cli_time_units,
+              "--time-unit is s, ms or us, not"),
+    KIWI_WORD("--delimiter", KIWI_OPT_RUN, delimiter, kiwi_cli_delimiters,
+              "--delimiter is comma, semicolon or tab, not"),
+    {"--header-rows", KIWI_OPT_RUN, KIWI_VALUE_COUNT, KIWI_AT(header_rows),
+     KIWI_AT(has_header_rows), 1.0, 64.0, 0,
+     "--header-rows needs a whole number from 1 to 64, not", NULL, NULL},
+    {"--unit-row", KIWI_OPT_RUN, KIWI_VALUE_COUNT, KIWI_AT(unit_row),
+     KIWI_AT(has_unit_row), 0.0, 64.0, 0,
+     "--unit-row needs a row number from 0 (none) to 64, not", NULL, NULL},
+    KIWI_TEXT("--free", KIWI_OPT_FIT, free_list, "empty value for"),
+    KIWI_TEXT("--out", KIWI_OPT_FIT, out_path, "empty file name for"),
+    {"--starts", KIWI_OPT_FIT, KIWI_VALUE_COUNT, KIWI_AT(starts),
+     KIWI_AT(has_starts), 1.0, 9.0, 0,
+     "--starts needs a whole number from 1 to 9, not", NULL, NULL},
+    KIWI_NUMBER("--current-weight", KIWI_OPT_FIT, current_weight, 0.0, 1e6, 0,
+                "--current-weight needs a weight >= 0, not"),
+    KIWI_TEXT("--output-csv", KIWI_OPT_VALIDATE, output_csv,
+              "empty file name for"),
     KIWI_FLAG("--extended", extended),
     KIWI_FLAG("--saturation", saturation),
     KIWI_FLAG("--friction", friction),

@@ -94,6 +94,21 @@ const kiwi__param_def kiwi__param_table[KIWI__P_COUNT] = {
      "wheel speed over which the Coulomb torque changes sign, "
      "tanh(w / w_coulomb) (extended model)",
      0, KIWI__BOUND_POSITIVE, 0.01, 0.01, KIWI__ONLY("rad/s")},
+    /* the robot's own speed loop around the drivetrain, for measured runs
+     * (kiwi/ident.h): not part of the model; 0 = not given */
+    {"kp_speed",
+     "speed loop: proportional gain, motor volts per motor-shaft rad/s "
+     "(measured runs)",
+     0, KIWI__BOUND_NONNEGATIVE, 0.0, 0.0, KIWI__ONLY("V*s/rad")},
+    {"ki_speed",
+     "speed loop: integral gain, motor volts per motor-shaft rad of "
+     "accumulated speed error (measured runs)",
+     0, KIWI__BOUND_NONNEGATIVE, 0.0, 0.0, KIWI__ONLY("V/rad")},
+    {"T_speed", "speed loop: sampling period (measured runs)", 0,
+     KIWI__BOUND_POSITIVE, 0.01, 0.01, KIWI__ONLY("s")},
+    {"t_dead",
+     "dead time from a logged set-point to the speed loop (measured runs)", 0,
+     KIWI__BOUND_NONNEGATIVE, 0.0, 0.0, KIWI__ONLY("s")},
 };
 
 static int kiwi__same(const char *a, const char *b, size_t length) {

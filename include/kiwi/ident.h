@@ -1,0 +1,175 @@
+/*
+ * libkiwidrive: the model of a measured run, and its identification from
+ * measured data (kiwi/measurement.h).
+ *
+ * A measured run of a Kiwi robot (the Robotino 2 logs of data/robotino2)
+ * is the drivetrain inside the robot's own speed loop: each motor has a PI
+ * on its shaft speed (forward Euler), sampled every T_speed and holding
+ * its voltage between samples, clipped to V_supply with the integral held
+ * while clipped, and switched off (0 V, integral cleared) while its
+ * set-point is 0; it is fed the logged set-point t_dead late (linear
+ * between the logged rows: a logged change happened since the previous
+ * row; 0 before the first). The drivetrain is the extended model
+ * (kiwi/extended.h) with the supply limit V_supply and Coulomb friction
+ * Tc_i when the parameters give them. The loop's parameters are the
+ * optional kp_speed, ki_speed, T_speed and t_dead of kiwi/params.h
+ * (docs/model.md, docs/validation.md).
+ *
+ * Speeds are at the motor shaft (the wheel speed / n_1 n_2, rad/s), as the
+ * logs give them; currents are compared without sign (the logs have none):
+ * the model's |i|.
+ *
+ * Thread safety: every call creates and frees its own CVODE context.
+ */
+#ifndef KIWI_IDENT_H
+#define KIWI_IDENT_H
+
+#include <stddef.h>
+
+#include "kiwi/export.h"
+#include "kiwi/measurement.h"
+#include "kiwi/params.h"
+#include "kiwi/status.h"
+
+KIWI_BEGIN_DECLS
+
+/* The columns of a run: three set-points, speeds and currents. */
+typedef struct kiwi_run_columns {
+  unsigned version;        /* KIWI_RUN_COLUMNS_VERSION */
+  const char *setpoint[3]; /* motor-shaft rad/s */
+  const char *speed[3];    /* motor-shaft rad/s */
+  const char *current[3];  /* A, without sign */
+  double speed_quantum;    /* rad/s of the logged speeds (0: none) */
+  double current_quantum;  /* A of the logged currents (0: none) */
+} kiwi_run_columns;
+
+#define KIWI_RUN_COLUMNS_VERSION 1u
+/* the Robotino 2 logs: 2.83 rad/s and 1/39 A steps (data/robotino2) */
+#define KIWI_RUN_COLUMNS_INIT                                                  \
+  {                                                                            \
+    KIWI_RUN_COLUMNS_VERSION, {"m1setvel", "m2setvel", "m3setvel"},            \
+        {"m1vel", "m2vel", "m3vel"}, {"m1cur", "m2cur", "m3cur"},              \
+        2.8274333882308138, 1.0 / 39.0                                         \
+  }
+
+KIWI_EXPORT int kiwi_run_columns_init(kiwi_run_columns *columns,
+                                      unsigned version);
+
+/*
+ * Simulates the measured run `run` (its set-points) with the robot of
+ * `params`: speeds and currents at the run's times into speed and current
+ * (rows x 3 each, row-major: [row * 3 + motor]; capacities in doubles;
+ * speed NULL with capacity 0 returns rows x 3). columns NULL: the
+ * Robotino 2 names. KIWI_EARG when kp_speed is 0 (no loop given) or a
+ * column is missing; KIWI_ENUMERIC when CVODE fails.
+ */
+KIWI_EXPORT int kiwi_run_simulate(const kiwi_params *params,
+                                  const kiwi_measurement *run,
+                                  const kiwi_run_columns *columns,
+                                  double *speed, size_t speed_capacity,
+                                  double *current, size_t current_capacity,
+                                  kiwi_error *err);
+
+/* How well a simulation matches a run, per motor (speeds, then currents). */
+typedef struct kiwi_run_fit {
+  unsigned version;        /* KIWI_RUN_FIT_VERSION */
+  double rms[6];           /* RMS error, rad/s or A */
+  double relative[6];      /* rms / RMS of the measurement */
+  double floor_removed[6]; /* sqrt(max(0, rms^2 - q^2)) / RMS of the
+                              measurement, q = quantum / sqrt(12): the
+                              error beyond the logs' own rounding */
+  double fit[6];           /* MATLAB compare's 100 (1 - ||y - y_hat|| /
+                              ||y - mean(y)||), % */
+  /* the three motors pooled, beyond the rounding: sqrt(sum_k max(0,
+   * rms_k^2 - q^2)) / sqrt(sum_k RMS_k^2), speeds then currents (a motor
+   * that stands still counts with its small share, not as a ratio of two
+   * small numbers) */
+  double pooled[2];
+} kiwi_run_fit;
+
+#define KIWI_RUN_FIT_VERSION 1u
+#define KIWI_RUN_FIT_INIT                                                      \
+  {                                                                            \
+    KIWI_RUN_FIT_VERSION, {0}, {0}, {0}, {0}, { 0 }                            \
+  }
+
+/* The measures of the simulated speed and current (as kiwi_run_simulate
+ * gives them) against the run. */
+KIWI_EXPORT int kiwi_run_compare(const kiwi_measurement *run,
+                                 const kiwi_run_columns *columns,
+                                 const double *speed, const double *current,
+                                 kiwi_run_fit *fit, kiwi_error *err);
+
+/* One measured run of a fit, with the parameters it alone sets (the
+ * identification run "without integral" has ki_speed = 0). */
+typedef struct kiwi_fit_run {
+  const kiwi_measurement *data;
+  size_t fixed_count;
+  const char *const *fixed_names;
+  const double *fixed_values; /* SI */
+} kiwi_fit_run;
+
+typedef struct kiwi_fit_options {
+  unsigned version;       /* KIWI_FIT_OPTIONS_VERSION */
+  size_t starts;          /* 1 to 9 starts: the given values, then all of
+                             them x 0.5, x 2, x 0.25, x 4, ...; default 3 */
+  size_t max_evaluations; /* per start; 0 (default): 60 (free + 1) */
+  double tolerance;       /* relative, on the cost and the parameters;
+                             default 1e-6 */
+  double current_weight;  /* weight of the currents' residuals beside the
+                             speeds' (each relative to its channel's RMS);
+                             default 1 */
+  const kiwi_run_columns *columns; /* NULL: the Robotino 2 names */
+} kiwi_fit_options;
+
+#define KIWI_FIT_OPTIONS_VERSION 1u
+#define KIWI_FIT_OPTIONS_INIT                                                  \
+  { KIWI_FIT_OPTIONS_VERSION, 3, 0, 1e-6, 1.0, NULL }
+
+KIWI_EXPORT int kiwi_fit_options_init(kiwi_fit_options *options,
+                                      unsigned version);
+
+/* What a fit found, per free parameter k < free_count (KIWI_FIT_MAX_FREE). */
+#define KIWI_FIT_MAX_FREE 16u
+typedef struct kiwi_fit_report {
+  unsigned version;  /* KIWI_FIT_REPORT_VERSION */
+  double cost;       /* sum of the squared weighted residuals, each run's
+                        channels relative to their RMS over the run */
+  double start_cost; /* the same at the given values */
+  size_t iterations, evaluations;    /* of the best start; all starts' sims */
+  size_t best_start;                 /* 0-based */
+  int info;                          /* MINPACK's lmdif info of that start */
+  double value[KIWI_FIT_MAX_FREE];   /* SI */
+  double stderr_[KIWI_FIT_MAX_FREE]; /* SI, from the Jacobian at the optimum
+                                        (sigma^2 (J'J)^-1, the residuals
+                                        taken as independent: optimistic
+                                        for correlated errors) */
+  double correlation[KIWI_FIT_MAX_FREE * KIWI_FIT_MAX_FREE]; /* row-major */
+  int identifiable[KIWI_FIT_MAX_FREE]; /* 0: J is rank deficient in it, its
+                                          |correlation| with another
+                                          exceeds 0.99, or its stderr
+                                          exceeds its value */
+  size_t rank;                         /* of J at the optimum */
+} kiwi_fit_report;
+
+#define KIWI_FIT_REPORT_VERSION 1u
+
+/*
+ * Grey-box identification: the parameters named in free_names (free_count
+ * of them, at most KIWI_FIT_MAX_FREE; "Tc_*" ties Tc_1..Tc_3 to one
+ * value, likewise any per-wheel name) fitted to the runs by nonlinear
+ * least squares (MINPACK's Levenberg-Marquardt, lmdif, through cminpack),
+ * each as log(value) so that it stays positive (its start must be > 0).
+ * *fitted (may be NULL) receives `start` with the best values. report is
+ * required. KIWI_EARG for an unknown or duplicated name, a start <= 0 or
+ * a run without the columns; KIWI_ENUMERIC when no start gets anywhere.
+ */
+KIWI_EXPORT int kiwi_fit(const kiwi_params *start, const kiwi_fit_run *runs,
+                         size_t run_count, const char *const *free_names,
+                         size_t free_count, const kiwi_fit_options *options,
+                         kiwi_params **fitted, kiwi_fit_report *report,
+                         kiwi_error *err);
+
+KIWI_END_DECLS
+
+#endif /* KIWI_IDENT_H */

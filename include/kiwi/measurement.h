@@ -1,0 +1,113 @@
+/*
+ * libkiwidrive: measured data. A measurement is a table of samples: the
+ * time of each row (s, strictly increasing) and named columns, each with
+ * its unit as the file states it (values are kept in those units; only
+ * the time is converted to seconds). It is read from a delimited text
+ * file whose layout a kiwi_measurement_format describes: the measured
+ * Robotino 2 logs (semicolons, three header rows: long name, unit, short
+ * name; times in ms) with KIWI_MEASUREMENT_FORMAT_ROBOTINO2, a plain CSV
+ * (one header row of names, times in s) with the defaults, or a user's own
+ * log; or made in memory (kiwi_measurement_create), as a simulated run.
+ *
+ * Thread safety: a measurement is immutable after it is made; any number
+ * of threads may read one.
+ */
+#ifndef KIWI_MEASUREMENT_H
+#define KIWI_MEASUREMENT_H
+
+#include <stddef.h>
+
+#include "kiwi/export.h"
+#include "kiwi/status.h"
+
+KIWI_BEGIN_DECLS
+
+typedef struct kiwi_measurement kiwi_measurement;
+
+/* The limits of a measurement file. */
+#define KIWI_MEASUREMENT_MAX_BYTES (256u << 20) /* 256 MiB */
+#define KIWI_MEASUREMENT_MAX_COLUMNS 4096u
+
+typedef struct kiwi_measurement_format {
+  unsigned version;        /* KIWI_MEASUREMENT_FORMAT_VERSION */
+  char delimiter;          /* ',' or ';' (or '\t'); 0: the first of ';',
+                              '\t', ',' that the name row holds */
+  size_t header_rows;      /* rows before the data (>= 1) */
+  size_t name_row;         /* 1-based row of the column names; 0: the last
+                              header row */
+  size_t unit_row;         /* 1-based row of the units; 0: none */
+  const char *time_column; /* the time's column name (default "t") */
+  double time_scale;       /* seconds per unit of the time column; 0: from
+                              the unit row ("s", "ms", "us"), else 1 */
+} kiwi_measurement_format;
+
+#define KIWI_MEASUREMENT_FORMAT_VERSION 1u
+#define KIWI_MEASUREMENT_FORMAT_INIT                                           \
+  { KIWI_MEASUREMENT_FORMAT_VERSION, 0, 1, 0, 0, "t", 0.0 }
+/* the logs of ../shared/data/robotino2 (data/robotino2/README.md) */
+#define KIWI_MEASUREMENT_FORMAT_ROBOTINO2                                      \
+  { KIWI_MEASUREMENT_FORMAT_VERSION, ';', 3, 3, 2, "t", 0.0 }
+
+/* Fills *format with the defaults of that version. */
+KIWI_EXPORT int kiwi_measurement_format_init(kiwi_measurement_format *format,
+                                             unsigned version);
+
+/*
+ * Reads `length` bytes of `text` laid out as `format` says (NULL: the
+ * defaults). `source` names the text in messages ("FILE:LINE: what is
+ * wrong"). Every data row must have a number (a strict decimal; an empty
+ * field is refused) in every named column; a delimiter at the end of
+ * every row is allowed. Times must increase strictly. KIWI_EPARSE for a
+ * malformed text, naming the line and column.
+ */
+KIWI_EXPORT int kiwi_measurement_parse(kiwi_measurement **out, const char *text,
+                                       size_t length, const char *source,
+                                       const kiwi_measurement_format *format,
+                                       kiwi_error *err);
+
+/* The same from the regular file at `path` (at most
+ * KIWI_MEASUREMENT_MAX_BYTES). */
+KIWI_EXPORT int kiwi_measurement_load(kiwi_measurement **out, const char *path,
+                                      const kiwi_measurement_format *format,
+                                      kiwi_error *err);
+
+/*
+ * A measurement of `rows` rows from memory: times t (s, strictly
+ * increasing), `columns` columns of values (column-major: values[k * rows
+ * + i] is column k at row i), their names and units (units may be NULL:
+ * none). Names must be distinct and non-empty.
+ */
+KIWI_EXPORT int kiwi_measurement_create(kiwi_measurement **out, size_t rows,
+                                        size_t columns, const double *t,
+                                        const double *values,
+                                        const char *const *names,
+                                        const char *const *units,
+                                        kiwi_error *err);
+
+KIWI_EXPORT void kiwi_measurement_free(kiwi_measurement *m);
+
+/* Rows and columns (the time not counted); 0 for NULL. */
+KIWI_EXPORT size_t kiwi_measurement_rows(const kiwi_measurement *m);
+KIWI_EXPORT size_t kiwi_measurement_columns(const kiwi_measurement *m);
+
+/* The times (s), rows of them; NULL for NULL. */
+KIWI_EXPORT const double *kiwi_measurement_time(const kiwi_measurement *m);
+
+/* Column k's values (rows of them), name and unit ("" when none); NULL
+ * for NULL or k out of range. */
+KIWI_EXPORT const double *kiwi_measurement_values(const kiwi_measurement *m,
+                                                  size_t k);
+KIWI_EXPORT const char *kiwi_measurement_name(const kiwi_measurement *m,
+                                              size_t k);
+KIWI_EXPORT const char *kiwi_measurement_unit(const kiwi_measurement *m,
+                                              size_t k);
+
+/* The column named `name` into *index; KIWI_EARG naming the columns there
+ * are when there is none. */
+KIWI_EXPORT int kiwi_measurement_find(const kiwi_measurement *m,
+                                      const char *name, size_t *index,
+                                      kiwi_error *err);
+
+KIWI_END_DECLS
+
+#endif /* KIWI_MEASUREMENT_H */

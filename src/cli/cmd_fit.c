@@ -1,0 +1,432 @@
+/*
+ * `kiwi fit` (grey-box identification of a robot from measured runs,
+ * kiwi_fit) and `kiwi validate` (a measured run against the model).
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+
+#define KIWI_CLI_RUN_LAYOUT                                                    \
+  "Runs (--data FILE[@NAME=VALUE..][,FILE..]): the Robotino 2 logs\n"          \
+  "(data/robotino2: ';', three header rows, t in ms; detected by a ';'\n"      \
+  "in the first line) or a CSV with one header row of names and t in s;\n"     \
+  "@NAME=VALUE sets a parameter for that run alone (SI units), e.g.\n"         \
+  "@ki_speed=0 for a run without the integral action. Another layout:\n"       \
+  "  --setpoints A,B,C --speeds A,B,C --currents A,B,C  the columns\n"         \
+  "                 (default m1setvel.., m1vel.., m1cur..; motor-shaft\n"      \
+  "                 rad/s and A)\n"                                            \
+  "  --time-column NAME (default t), --time-unit s|ms|us\n"                    \
+  "  --delimiter comma|semicolon|tab, --header-rows N, --unit-row N\n"
+
+static const char kiwi_cli_fit_usage[] =
+    "Usage: kiwi fit --data FILE[,FILE..] --free NAME,.. [--params FILE]\n"
+    "                [--out FITTED.csv] [--starts N] [--current-weight W]\n"
+    "                [--format text|json]\n"
+    "\n"
+    "Fits the parameters --free (names of kiwi params; NAME_* ties the\n"
+    "three wheels' NAME_1..NAME_3 to one value) of the robot of FILE\n"
+    "(default the built-in Ethon) inside its measured speed loop\n"
+    "(kp_speed, ki_speed, T_speed, t_dead; docs/validation.md) to the\n"
+    "runs' motor speeds and currents, by MINPACK's Levenberg-Marquardt\n"
+    "from --starts starts (default 3), each value kept > 0. Prints the\n"
+    "values with standard errors and correlations, flags what the data do\n"
+    "not identify, and --out writes the parameter file (each fitted\n"
+    "value's standard error in its description).\n"
+    "\n" KIWI_CLI_RUN_LAYOUT "\n"
+    "JSON: {\"params\": {NAME: {\"value\", \"stderr\", \"identifiable\"}},\n"
+    "\"cost\", \"start_cost\", \"iterations\", \"evaluations\", \"fit\": [per\n"
+    "run: {\"file\", \"speed_relative\", \"speed_beyond_quantisation\",\n"
+    "\"current_relative\", \"fit_percent\"}], \"correlation\": [[..]]}.\n"
+    "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
+
+static const char kiwi_cli_validate_usage[] =
+    "Usage: kiwi validate --data FILE [--params FITTED.csv] [--output-csv "
+    "SIM.csv]\n"
+    "                     [--format text|json]\n"
+    "\n"
+    "Simulates the measured run with the robot of FITTED.csv (its speed\n"
+    "loop included) and prints, per motor speed and current, the RMS\n"
+    "error, the error relative to the RMS of the measurement, the same\n"
+    "with the logs' quantisation taken out (sqrt(e^2 - q^2), q = step /\n"
+    "sqrt(12)) and MATLAB compare's fit 100 (1 - ||y - y_hat|| / ||y -\n"
+    "mean(y)||). --output-csv writes the simulated series at the measured\n"
+    "times: t, then m1vel,m2vel,m3vel,m1cur,m2cur,m3cur in the data's units.\n"
+    "\n" KIWI_CLI_RUN_LAYOUT "\n"
+    "JSON: {\"file\", \"channels\": [{\"name\", \"rms\", \"relative\",\n"
+    "\"beyond_quantisation\", \"fit_percent\"}, ..], \"speed_pooled\",\n"
+    "\"current_pooled\"} (pooled: the three motors' errors beyond\n"
+    "quantisation over their RMS together).\n"
+    "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
+
+static const char *const kiwi_cli_channel_names[6] = {
+    "m1vel", "m2vel", "m3vel", "m1cur", "m2cur", "m3cur"};
+
+/* The simulation and its measures for run r of runs. */
+static int kiwi_cli_compare_run(const kiwi_params *p, const kiwi_cli_runs *runs,
+                                size_t r, kiwi_run_fit *fit, double **series,
+                                kiwi_error *err) {
+  size_t rows = kiwi_measurement_rows(runs->data[r]);
+  double *speed = malloc((6 * rows + 1) * sizeof(double));
+  if (speed == NULL) {
+    return kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+  }
+  kiwi_params *own = NULL;
+  int status = kiwi_params_copy(&own, p, err);
+  const kiwi_fit_run *run = &runs->runs[r];
+  for (size_t k = 0; status == KIWI_OK && k < run->fixed_count; ++k) {
+    status =
+        kiwi_params_set(own, run->fixed_names[k], run->fixed_values[k], err);
+  }
+  if (status == KIWI_OK) {
+    status = kiwi_run_simulate(own, runs->data[r], &runs->columns, speed,
+                               3 * rows, speed + 3 * rows, 3 * rows, err);
+  }
+  kiwi_params_free(own);
+  if (status == KIWI_OK) {
+    *fit = (kiwi_run_fit)KIWI_RUN_FIT_INIT;
+    status = kiwi_run_compare(runs->data[r], &runs->columns, speed,
+                              speed + 3 * rows, fit, err);
+  }
+  if (status != KIWI_OK || series == NULL) {
+    free(speed);
+  } else {
+    *series = speed;
+  }
+  return status;
+}
+
+static void kiwi_cli_print_fit_runs(const kiwi_cli_options *options,
+                                    const kiwi_cli_runs *runs,
+                                    const kiwi_run_fit *fits) {
+  int json = options->format == KIWI_FORMAT_JSON;
+  fputs(json ? ",\n  \"fit\": ["
+             : "\nRun            speed error (% of RMS, beyond "
+               "quantisation)   current error   fit (%)\n",
+        stdout);
+  for (size_t r = 0; r < runs->count; ++r) {
+    const kiwi_run_fit *f = &fits[r];
+    if (json) {
+      fputs(r ? ",\n    {\"file\": " : "\n    {\"file\": ", stdout);
+      kiwi_cli_json_string(stdout, runs->files[r]);
+      fputs(", \"speed_relative\": [", stdout);
+      for (int k = 0; k < 3; ++k) {
+        printf(k ? ", " : "");
+        kiwi_cli_json_number(stdout, f->relative[k]);
+      }
+      fputs("], \"speed_beyond_quantisation\": [", stdout);
+      for (int k = 0; k < 3; ++k) {
+        printf(k ? ", " : "");
+        kiwi_cli_json_number(stdout, f->floor_removed[k]);
+      }
+      fputs("], \"current_relative\": [", stdout);
+      for (int k = 3; k < 6; ++k) {
+        printf(k > 3 ? ", " : "");
+        kiwi_cli_json_number(stdout, f->relative[k]);
+      }
+      fputs("], \"fit_percent\": [", stdout);
+      for (int k = 0; k < 6; ++k) {
+        printf(k ? ", " : "");
+        kiwi_cli_json_number(stdout, f->fit[k]);
+      }
+      fputs("], \"speed_pooled\": ", stdout);
+      kiwi_cli_json_number(stdout, f->pooled[0]);
+      fputs(", \"current_pooled\": ", stdout);
+      kiwi_cli_json_number(stdout, f->pooled[1]);
+      fputs("}", stdout);
+    } else {
+      printf("  %s\n    pooled beyond quantisation: speeds %.2f %%, currents "
+             "%.1f %%\n    speeds %.1f %.1f %.1f %% (%.1f %.1f %.1f %%), "
+             "currents %.0f %.0f %.0f %%, fit %.1f %.1f %.1f / %.1f %.1f "
+             "%.1f\n",
+             runs->files[r], 100 * f->pooled[0], 100 * f->pooled[1],
+             100 * f->relative[0], 100 * f->relative[1], 100 * f->relative[2],
+             100 * f->floor_removed[0], 100 * f->floor_removed[1],
+             100 * f->floor_removed[2], 100 * f->relative[3],
+             100 * f->relative[4], 100 * f->relative[5], f->fit[0], f->fit[1],
+             f->fit[2], f->fit[3], f->fit[4], f->fit[5]);
+    }
+  }
+  if (json) {
+    fputs("\n  ]", stdout);
+  }
+}
+
+/* The free list into names (pointers into *copy). */
+static int kiwi_cli_free_list(const char *list, const char **names,
+                              size_t *count, char **copy, kiwi_error *err) {
+  *copy = malloc(strlen(list) + 1);
+  if (*copy == NULL) {
+    return kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+  }
+  strcpy(*copy, list);
+  *count = 0;
+  for (char *at = *copy; at != NULL;) {
+    char *comma = strchr(at, ',');
+    if (comma != NULL) {
+      *comma = '\0';
+    }
+    if (*count == KIWI_FIT_MAX_FREE || at[0] == '\0') {
+      return kiwi_cli_error(err, KIWI_EARG,
+                            "--free: 1 to %u non-empty names, comma-separated",
+                            KIWI_FIT_MAX_FREE);
+    }
+    names[(*count)++] = at;
+    at = comma != NULL ? comma + 1 : NULL;
+  }
+  return KIWI_OK;
+}
+
+/* --out: the fitted file, each fitted value's standard error noted. */
+static int kiwi_cli_write_fitted(const kiwi_cli_options *options,
+                                 const kiwi_params *fitted,
+                                 const kiwi_fit_report *report,
+                                 const char *const *names, size_t count,
+                                 kiwi_error *err) {
+  static char notes_text[KIWI_FIT_MAX_FREE * 3][160];
+  const char *notes[64] = {NULL};
+  size_t used = 0;
+  for (size_t i = 0; i < kiwi_params_count() && i < 64; ++i) {
+    const char *name = kiwi_params_name(i);
+    for (size_t k = 0; k < count; ++k) {
+      size_t length = strlen(names[k]);
+      int tied = length > 2 && strcmp(names[k] + length - 2, "_*") == 0;
+      int match = tied ? strncmp(name, names[k], length - 1) == 0 &&
+                             strlen(name) == length
+                       : strcmp(name, names[k]) == 0;
+      if (match && used < KIWI_FIT_MAX_FREE * 3) {
+        (void)snprintf(notes_text[used], sizeof notes_text[used],
+                       "fitted by kiwi fit: %.6g +- %.2g (standard error)%s",
+                       report->value[k], report->stderr_[k],
+                       report->identifiable[k] ? "" : ", not identifiable");
+        notes[i] = notes_text[used++];
+      }
+    }
+  }
+  FILE *out = fopen(options->out_path, "w");
+  if (out == NULL) {
+    return kiwi_cli_error(err, KIWI_CLI_EWRITE, "--out %s: cannot write it",
+                          options->out_path);
+  }
+  kiwi_cli_params_write(out, fitted, KIWI_FORMAT_CSV, kiwi_cli_source(options),
+                        notes);
+  int bad = ferror(out);
+  bad |= fclose(out) != 0;
+  return bad ? kiwi_cli_error(err, KIWI_CLI_EWRITE, "--out %s: write failed",
+                              options->out_path)
+             : KIWI_OK;
+}
+
+static void kiwi_cli_print_report(const kiwi_cli_options *options,
+                                  const kiwi_fit_report *report,
+                                  const char *const *names, size_t n) {
+  if (options->format == KIWI_FORMAT_JSON) {
+    fputs("{\n  \"params\": {", stdout);
+    for (size_t k = 0; k < n; ++k) {
+      fputs(k ? ",\n    " : "\n    ", stdout);
+      kiwi_cli_json_string(stdout, names[k]);
+      fputs(": {\"value\": ", stdout);
+      kiwi_cli_json_number(stdout, report->value[k]);
+      fputs(", \"stderr\": ", stdout);
+      kiwi_cli_json_number(stdout, report->stderr_[k]);
+      printf(", \"identifiable\": %s}",
+             report->identifiable[k] ? "true" : "false");
+    }
+    printf("\n  },\n  \"cost\": %.17g,\n  \"start_cost\": %.17g,\n"
+           "  \"iterations\": %zu,\n  \"evaluations\": %zu,\n"
+           "  \"correlation\": [",
+           report->cost, report->start_cost, report->iterations,
+           report->evaluations);
+    for (size_t i = 0; i < n; ++i) {
+      fputs(i ? ", [" : "[", stdout);
+      for (size_t j = 0; j < n; ++j) {
+        printf(j ? ", " : "");
+        kiwi_cli_json_number(stdout, report->correlation[i * n + j]);
+      }
+      fputs("]", stdout);
+    }
+    fputs("]", stdout);
+    return;
+  }
+  printf("Fitted (cost %.6g from %.6g; %zu iterations, %zu simulations; "
+         "rank %zu of %zu):\n",
+         report->cost, report->start_cost, report->iterations,
+         report->evaluations, report->rank, n);
+  for (size_t k = 0; k < n; ++k) {
+    printf("  %-10s %14.6g +- %-10.3g%s\n", names[k], report->value[k],
+           report->stderr_[k],
+           report->identifiable[k] ? "" : "  NOT IDENTIFIABLE from these data");
+  }
+  fputs("Correlation:\n", stdout);
+  for (size_t i = 0; i < n; ++i) {
+    printf("  %-10s", names[i]);
+    for (size_t j = 0; j < n; ++j) {
+      printf(" %6.3f", report->correlation[i * n + j]);
+    }
+    fputc('\n', stdout);
+  }
+}
+
+static int kiwi_cli_fit_run(const kiwi_cli_options *options) {
+  if (options->free_list == NULL) {
+    fputs("kiwi fit: --free NAME,.. is required\nTry 'kiwi fit --help'.\n",
+          stderr);
+    return KIWI_EXIT_USAGE;
+  }
+  kiwi_cli_runs runs;
+  int exit_status = kiwi_cli_load_runs(options, &runs);
+  if (exit_status != KIWI_EXIT_OK) {
+    kiwi_cli_runs_free(&runs);
+    return exit_status;
+  }
+  kiwi_error err = KIWI_ERROR_INIT;
+  kiwi_params *start = NULL, *fitted = NULL;
+  const char *names[KIWI_FIT_MAX_FREE];
+  size_t n = 0;
+  char *copy = NULL;
+  int status = kiwi_cli_free_list(options->free_list, names, &n, &copy, &err);
+  if (status == KIWI_OK) {
+    status = kiwi_cli_load_params(options, &start, &err);
+  }
+  kiwi_fit_report report;
+  memset(&report, 0, sizeof report);
+  report.version = KIWI_FIT_REPORT_VERSION;
+  if (status == KIWI_OK) {
+    kiwi_fit_options o = KIWI_FIT_OPTIONS_INIT;
+    o.starts = options->has_starts ? options->starts : o.starts;
+    o.current_weight = options->has_current_weight ? options->current_weight
+                                                   : o.current_weight;
+    o.columns = &runs.columns;
+    status = kiwi_fit(start, runs.runs, runs.count, names, n, &o, &fitted,
+                      &report, &err);
+  }
+  kiwi_run_fit fits[KIWI_CLI_MAX_RUNS];
+  for (size_t r = 0; status == KIWI_OK && r < runs.count; ++r) {
+    status = kiwi_cli_compare_run(fitted, &runs, r, &fits[r], NULL, &err);
+  }
+  if (status == KIWI_OK && options->out_path != NULL) {
+    status = kiwi_cli_write_fitted(options, fitted, &report, names, n, &err);
+  }
+  if (status == KIWI_OK) {
+    kiwi_cli_print_report(options, &report, names, n);
+    kiwi_cli_print_fit_runs(options, &runs, fits);
+    fputs(options->format == KIWI_FORMAT_JSON ? "\n}\n" : "", stdout);
+  }
+  free(copy);
+  kiwi_params_free(start);
+  kiwi_params_free(fitted);
+  kiwi_cli_runs_free(&runs);
+  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+}
+
+/* --output-csv: t, then the simulated speeds and currents. */
+static int kiwi_cli_write_series(const char *path, const kiwi_measurement *m,
+                                 const double *series, kiwi_error *err) {
+  FILE *out = fopen(path, "w");
+  if (out == NULL) {
+    return kiwi_cli_error(err, KIWI_CLI_EWRITE,
+                          "--output-csv %s: cannot "
+                          "write it",
+                          path);
+  }
+  size_t rows = kiwi_measurement_rows(m);
+  const double *t = kiwi_measurement_time(m);
+  fputs("t,m1vel,m2vel,m3vel,m1cur,m2cur,m3cur\n", out);
+  for (size_t i = 0; i < rows; ++i) {
+    fprintf(out, "%.17g", t[i]);
+    for (size_t k = 0; k < 6; ++k) {
+      fprintf(out, ",%.10g", series[(k < 3 ? 0 : 3 * rows) + 3 * i + k % 3]);
+    }
+    fputc('\n', out);
+  }
+  int bad = ferror(out);
+  bad |= fclose(out) != 0;
+  return bad ? kiwi_cli_error(err, KIWI_CLI_EWRITE,
+                              "--output-csv %s: write failed", path)
+             : KIWI_OK;
+}
+
+static int kiwi_cli_validate_run(const kiwi_cli_options *options) {
+  kiwi_cli_runs runs;
+  int exit_status = kiwi_cli_load_runs(options, &runs);
+  if (exit_status == KIWI_EXIT_OK && runs.count != 1) {
+    fputs("kiwi validate: one --data FILE at a time\n", stderr);
+    exit_status = KIWI_EXIT_USAGE;
+  }
+  if (exit_status != KIWI_EXIT_OK) {
+    kiwi_cli_runs_free(&runs);
+    return exit_status;
+  }
+  kiwi_error err = KIWI_ERROR_INIT;
+  kiwi_params *p = NULL;
+  double *series = NULL;
+  kiwi_run_fit fit;
+  int status = kiwi_cli_load_params(options, &p, &err);
+  if (status == KIWI_OK) {
+    status = kiwi_cli_compare_run(p, &runs, 0, &fit, &series, &err);
+  }
+  if (status == KIWI_OK && options->output_csv != NULL) {
+    status =
+        kiwi_cli_write_series(options->output_csv, runs.data[0], series, &err);
+  }
+  if (status == KIWI_OK && options->format == KIWI_FORMAT_JSON) {
+    fputs("{\n  \"file\": ", stdout);
+    kiwi_cli_json_string(stdout, runs.files[0]);
+    fputs(",\n  \"channels\": [", stdout);
+    for (int k = 0; k < 6; ++k) {
+      printf("%s\n    {\"name\": \"%s\", \"rms\": ", k ? "," : "",
+             kiwi_cli_channel_names[k]);
+      kiwi_cli_json_number(stdout, fit.rms[k]);
+      fputs(", \"relative\": ", stdout);
+      kiwi_cli_json_number(stdout, fit.relative[k]);
+      fputs(", \"beyond_quantisation\": ", stdout);
+      kiwi_cli_json_number(stdout, fit.floor_removed[k]);
+      fputs(", \"fit_percent\": ", stdout);
+      kiwi_cli_json_number(stdout, fit.fit[k]);
+      fputc('}', stdout);
+    }
+    fputs("\n  ],\n  \"speed_pooled\": ", stdout);
+    kiwi_cli_json_number(stdout, fit.pooled[0]);
+    fputs(",\n  \"current_pooled\": ", stdout);
+    kiwi_cli_json_number(stdout, fit.pooled[1]);
+    fputs("\n}\n", stdout);
+  } else if (status == KIWI_OK) {
+    printf("Validation of %s on %s\n  channel       RMS error   of RMS   "
+           "beyond quantisation   fit (%%)\n",
+           kiwi_cli_source(options), runs.files[0]);
+    for (int k = 0; k < 6; ++k) {
+      printf("  %-8s %12.4g %s %7.2f %%   %7.2f %%            %7.2f\n",
+             kiwi_cli_channel_names[k], fit.rms[k], k < 3 ? "rad/s" : "A    ",
+             100 * fit.relative[k], 100 * fit.floor_removed[k], fit.fit[k]);
+    }
+    printf("  the three motors pooled, beyond quantisation: speeds %.2f %%, "
+           "currents %.1f %%\n",
+           100 * fit.pooled[0], 100 * fit.pooled[1]);
+  }
+  free(series);
+  kiwi_params_free(p);
+  kiwi_cli_runs_free(&runs);
+  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+}
+
+const kiwi_cli_command kiwi_cli_fit = {
+    "fit",
+    "grey-box identification from measured runs (Levenberg-Marquardt)",
+    kiwi_cli_fit_usage,
+    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
+    KIWI_FORMAT_TEXT,
+    KIWI_OPT_PARAMS | KIWI_OPT_RUN | KIWI_OPT_FIT,
+    kiwi_cli_fit_run,
+    0};
+
+const kiwi_cli_command kiwi_cli_validate = {
+    "validate",
+    "a measured run against the model: errors and fit per channel",
+    kiwi_cli_validate_usage,
+    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
+    KIWI_FORMAT_TEXT,
+    KIWI_OPT_PARAMS | KIWI_OPT_RUN | KIWI_OPT_VALIDATE,
+    kiwi_cli_validate_run,
+    0};

@@ -1,0 +1,215 @@
+/*
+ * The measured runs of `kiwi fit` and `kiwi validate`: --data
+ * FILE[@NAME=VALUE..][,FILE..] read with the layout the options give (or
+ * the Robotino 2 logs' when the first line holds a ';').
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+
+void kiwi_cli_runs_free(kiwi_cli_runs *runs) {
+  for (size_t r = 0; r < runs->count; ++r) {
+    kiwi_measurement_free(runs->data[r]);
+    free(runs->files[r]);
+    for (size_t k = 0; k < runs->runs[r].fixed_count; ++k) {
+      free(runs->fixed_names[r][k]);
+    }
+  }
+  free(runs->column_text);
+  memset(runs, 0, sizeof *runs);
+}
+
+/* The three names of a list option into names (pointers into *store). */
+static int kiwi_cli_three(const char *list, const char *option,
+                          const char *names[3], char **store) {
+  size_t length = strlen(list);
+  char *copy = malloc(length + 1);
+  if (copy == NULL) {
+    return -1;
+  }
+  memcpy(copy, list, length + 1);
+  size_t count = 0;
+  for (char *at = copy; count < 4;) {
+    names[count < 3 ? count : 2] = at;
+    ++count;
+    char *comma = strchr(at, ',');
+    if (comma == NULL) {
+      break;
+    }
+    *comma = '\0';
+    at = comma + 1;
+  }
+  if (count != 3 || names[0][0] == '\0' || names[1][0] == '\0' ||
+      names[2][0] == '\0') {
+    free(copy);
+    fprintf(stderr, "kiwi: %s needs three column names, one per motor\n",
+            option);
+    return 1;
+  }
+  *store = copy;
+  return 0;
+}
+
+/* The columns of the options (default: the Robotino 2 names). */
+static int kiwi_cli_run_columns(const kiwi_cli_options *o,
+                                kiwi_cli_runs *runs) {
+  kiwi_run_columns defaults = KIWI_RUN_COLUMNS_INIT;
+  runs->columns = defaults;
+  const char *lists[3] = {o->setpoints, o->speeds, o->currents};
+  static const char *const options[3] = {"--setpoints", "--speeds",
+                                         "--currents"};
+  const char **into[3] = {runs->columns.setpoint, runs->columns.speed,
+                          runs->columns.current};
+  /* one store for all three lists: the names point into it */
+  size_t total = 0;
+  for (int k = 0; k < 3; ++k) {
+    total += lists[k] != NULL ? strlen(lists[k]) + 1 : 0;
+  }
+  runs->column_text = malloc(total + 1);
+  if (runs->column_text == NULL) {
+    fputs("kiwi: out of memory\n", stderr);
+    return KIWI_EXIT_NUMERIC;
+  }
+  char *at = runs->column_text;
+  for (int k = 0; k < 3; ++k) {
+    if (lists[k] == NULL) {
+      continue;
+    }
+    char *store = NULL;
+    int bad = kiwi_cli_three(lists[k], options[k], into[k], &store);
+    if (bad != 0) {
+      return bad < 0 ? KIWI_EXIT_NUMERIC : KIWI_EXIT_USAGE;
+    }
+    size_t length = strlen(lists[k]) + 1;
+    memcpy(at, store, length); /* the same bytes, the NULs included */
+    for (int j = 0; j < 3; ++j) {
+      into[k][j] = at + (into[k][j] - store);
+    }
+    free(store);
+    at += length;
+  }
+  return KIWI_EXIT_OK;
+}
+
+/* The layout of a file: the options', or detected from its first line. */
+static void kiwi_cli_run_format(const kiwi_cli_options *o, const char *path,
+                                kiwi_measurement_format *f) {
+  kiwi_measurement_format plain = KIWI_MEASUREMENT_FORMAT_INIT;
+  kiwi_measurement_format robotino = KIWI_MEASUREMENT_FORMAT_ROBOTINO2;
+  *f = plain;
+  FILE *file = fopen(path, "rb");
+  char line[4096];
+  if (file != NULL && fgets(line, sizeof line, file) != NULL &&
+      strchr(line, ';') != NULL) {
+    *f = robotino;
+  }
+  if (file != NULL) {
+    fclose(file);
+  }
+  if (o->delimiter != NULL) {
+    f->delimiter = o->delimiter[0] == 'c'   ? ','
+                   : o->delimiter[0] == 's' ? ';'
+                                            : '\t';
+  }
+  if (o->has_header_rows) {
+    f->header_rows = o->header_rows;
+    f->name_row = 0;
+    f->unit_row = f->unit_row <= o->header_rows && f->unit_row < o->header_rows
+                      ? f->unit_row
+                      : 0;
+  }
+  if (o->has_unit_row) {
+    f->unit_row = o->unit_row;
+  }
+  if (o->time_column != NULL) {
+    f->time_column = o->time_column;
+  }
+  if (o->time_unit != NULL) {
+    f->time_scale = strcmp(o->time_unit, "ms") == 0   ? 1e-3
+                    : strcmp(o->time_unit, "us") == 0 ? 1e-6
+                                                      : 1.0;
+  }
+}
+
+/* FILE@NAME=VALUE@..: the file, and the run's own values. */
+static int kiwi_cli_one_run(const kiwi_cli_options *o, const char *item,
+                            size_t length, kiwi_cli_runs *runs,
+                            kiwi_error *err) {
+  size_t r = runs->count;
+  char *text = malloc(length + 1);
+  if (text == NULL) {
+    return kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+  }
+  memcpy(text, item, length);
+  text[length] = '\0';
+  char *at = strchr(text, '@');
+  if (at != NULL) {
+    *at++ = '\0';
+  }
+  runs->files[r] = text;
+  runs->count = r + 1;
+  kiwi_fit_run *run = &runs->runs[r];
+  while (at != NULL) {
+    char *next = strchr(at, '@');
+    if (next != NULL) {
+      *next++ = '\0';
+    }
+    char *equals = strchr(at, '=');
+    double value = 0.0;
+    if (equals == NULL || equals == at ||
+        kiwi_cli_number(equals + 1, &value) != 0) {
+      return kiwi_cli_error(err, KIWI_EARG,
+                            "--data %s: '@%s' is not NAME=VALUE (a number in "
+                            "SI units)",
+                            text, at);
+    }
+    if (run->fixed_count == KIWI_CLI_MAX_FIXED) {
+      return kiwi_cli_error(err, KIWI_EARG, "--data %s: at most %d @NAME=VALUE",
+                            text, KIWI_CLI_MAX_FIXED);
+    }
+    *equals = '\0';
+    size_t k = run->fixed_count++;
+    runs->fixed_names[r][k] = malloc(strlen(at) + 1);
+    if (runs->fixed_names[r][k] == NULL) {
+      return kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+    }
+    strcpy(runs->fixed_names[r][k], at);
+    runs->fixed_values[r][k] = value;
+    at = next;
+  }
+  run->fixed_names = (const char *const *)runs->fixed_names[r];
+  run->fixed_values = runs->fixed_values[r];
+  kiwi_measurement_format f;
+  kiwi_cli_run_format(o, text, &f);
+  int status = kiwi_measurement_load(&runs->data[r], text, &f, err);
+  run->data = runs->data[r];
+  return status;
+}
+
+int kiwi_cli_load_runs(const kiwi_cli_options *o, kiwi_cli_runs *runs) {
+  memset(runs, 0, sizeof *runs);
+  if (o->data == NULL) {
+    fputs("kiwi: --data FILE[,FILE..] is required\n", stderr);
+    return KIWI_EXIT_USAGE;
+  }
+  int exit_status = kiwi_cli_run_columns(o, runs);
+  if (exit_status != KIWI_EXIT_OK) {
+    return exit_status;
+  }
+  kiwi_error err = KIWI_ERROR_INIT;
+  int status = KIWI_OK;
+  for (const char *at = o->data; status == KIWI_OK && *at != '\0';) {
+    size_t length = strcspn(at, ",");
+    if (runs->count == KIWI_CLI_MAX_RUNS) {
+      status = kiwi_cli_error(&err, KIWI_EARG, "--data: at most %d files",
+                              KIWI_CLI_MAX_RUNS);
+    } else if (length == 0) {
+      status = kiwi_cli_error(&err, KIWI_EARG, "--data: an empty file name");
+    } else {
+      status = kiwi_cli_one_run(o, at, length, runs, &err);
+    }
+    at += length + (at[length] == ',');
+  }
+  return status == KIWI_OK ? KIWI_EXIT_OK : kiwi_cli_fail(&err, status);
+}

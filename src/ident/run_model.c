@@ -1,0 +1,291 @@
+/*
+ * The model of a measured run (kiwi/ident.h): the robot's PI speed loop per
+ * motor around the extended drivetrain, stepped through a live simulation
+ * (kiwi/live.h: CVODE carried from sample to sample), read at the run's
+ * own time stamps.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "base/buffer.h"
+#include "base/error.h"
+#include "kiwi/extended.h"
+#include "kiwi/ident.h"
+#include "kiwi/live.h"
+#include "kiwi/model.h"
+#include "kiwi/simulate.h"
+
+int kiwi_run_columns_init(kiwi_run_columns *columns, unsigned version) {
+  static const kiwi_run_columns defaults = KIWI_RUN_COLUMNS_INIT;
+  return kiwi__init_versioned(columns, &defaults, sizeof defaults, version,
+                              KIWI_RUN_COLUMNS_VERSION, "kiwi_run_columns",
+                              "kiwi_run_columns_init");
+}
+
+/* The nine columns' values: set-points, speeds, currents. */
+static int kiwi__run_columns(const kiwi_measurement *run,
+                             const kiwi_run_columns *c, const double *col[9],
+                             const char *who, kiwi_error *err) {
+  int status = kiwi__check_version(c->version, KIWI_RUN_COLUMNS_VERSION,
+                                   "kiwi_run_columns", who, err);
+  const char *const *names[3] = {c->setpoint, c->speed, c->current};
+  for (int k = 0; status == KIWI_OK && k < 9; ++k) {
+    size_t index = 0;
+    const char *name = names[k / 3][k % 3];
+    if (name == NULL) {
+      return kiwi__fail(err, KIWI_EARG, "%s: column %d of the run is NULL", who,
+                        k + 1);
+    }
+    status = kiwi_measurement_find(run, name, &index, err);
+    if (status == KIWI_OK) {
+      col[k] = kiwi_measurement_values(run, index);
+    }
+  }
+  return status;
+}
+
+typedef struct kiwi__loop_params {
+  double kp, ki, period, dead, n, supply; /* V s/rad, V/rad, s, s, -, V */
+  int saturation, friction;
+} kiwi__loop_params;
+
+static int kiwi__loop_params_of(const kiwi_params *p, kiwi__loop_params *lp,
+                                const char *who, kiwi_error *err) {
+  double n1 = 0, n2 = 0, supply = 0, tc[3] = {0}, ts[3] = {0};
+  int status = kiwi_params_get(p, "kp_speed", &lp->kp, err);
+  static const char *const names[4] = {"ki_speed", "T_speed", "t_dead", "n_1"};
+  double *into[4] = {&lp->ki, &lp->period, &lp->dead, &n1};
+  for (int k = 0; status == KIWI_OK && k < 4; ++k) {
+    status = kiwi_params_get(p, names[k], into[k], err);
+  }
+  if (status == KIWI_OK) {
+    status = kiwi_params_get(p, "n_2", &n2, err);
+  }
+  if (status == KIWI_OK) {
+    status = kiwi_params_get(p, "V_supply", &supply, err);
+  }
+  for (int i = 0; status == KIWI_OK && i < 3; ++i) {
+    static const char *const tcs[3] = {"Tc_1", "Tc_2", "Tc_3"};
+    static const char *const tss[3] = {"Ts_1", "Ts_2", "Ts_3"};
+    status = kiwi_params_get(p, tcs[i], &tc[i], err);
+    if (status == KIWI_OK) {
+      status = kiwi_params_get(p, tss[i], &ts[i], err);
+    }
+  }
+  if (status != KIWI_OK) {
+    return status;
+  }
+  if (!(lp->kp > 0.0)) {
+    return kiwi__fail(err, KIWI_EARG,
+                      "%s: kp_speed is 0: a measured run needs the robot's "
+                      "speed loop (kp_speed, ki_speed, T_speed, t_dead; "
+                      "docs/validation.md)",
+                      who);
+  }
+  lp->n = n1 * n2;
+  lp->saturation = supply > 0.0;
+  lp->supply = supply;
+  lp->friction = tc[0] + tc[1] + tc[2] + ts[0] + ts[1] + ts[2] > 0.0;
+  return KIWI_OK;
+}
+
+/* The logged set-point of motor j at time t (s), t_dead late: linear
+ * between the logged rows (a logged change happened since the previous
+ * row, and the ramp makes the run a continuous function of t_dead), 0
+ * before the first row (nothing was commanded yet), the last row after. */
+static double kiwi__setpoint_at(const double *t, const double *const sp[3],
+                                size_t rows, size_t j, double at, size_t *row) {
+  if (at < t[0]) {
+    return 0.0;
+  }
+  while (*row + 1 < rows && t[*row + 1] <= at) {
+    ++*row;
+  }
+  size_t k = *row;
+  if (k + 1 >= rows) {
+    return sp[j][k];
+  }
+  double f = (at - t[k]) / (t[k + 1] - t[k]);
+  return sp[j][k] + f * (sp[j][k + 1] - sp[j][k]);
+}
+
+/* The loop's samples: y (samples x 15) of the extended model from rest,
+ * under the robot's speed controller: per motor, every T, e = r - w (motor
+ * shaft), u = kp e + ki I (I the forward-Euler integral of e, T e a
+ * sample), clipped to +-V_supply with the integral held while clipped; a
+ * set-point of 0 switches the motor off (u = 0, I = 0), as the Robotino's
+ * controller does (its current reads 0 at rest). */
+static int kiwi__run_loop(const kiwi_params *p, const kiwi__loop_params *lp,
+                          const double *t, const double *const setpoint[3],
+                          size_t rows, double **y_out, size_t *samples_out,
+                          const char *who, kiwi_error *err) {
+  kiwi_extended_options ext = KIWI_EXTENDED_OPTIONS_INIT;
+  ext.saturation = lp->saturation;
+  ext.friction = lp->friction;
+  kiwi_live *live = NULL;
+  int status = kiwi_live_create_extended(&live, p, &ext, NULL, err);
+  size_t samples = (size_t)floor(t[rows - 1] / lp->period) + 2;
+  double *y =
+      status == KIWI_OK
+          ? malloc((samples * KIWI_EXTENDED_OUTPUTS + 1) * sizeof(double))
+          : NULL;
+  if (status == KIWI_OK && y == NULL) {
+    status = kiwi__fail(err, KIWI_ENOMEM, "%s: no memory for %zu samples", who,
+                        samples);
+  }
+  double integral[3] = {0.0, 0.0, 0.0};
+  size_t row = 0;
+  for (size_t k = 0; status == KIWI_OK && k < samples; ++k) {
+    double *yk = y + k * KIWI_EXTENDED_OUTPUTS, u[3];
+    status =
+        kiwi_live_read(live, NULL, NULL, 0, yk, KIWI_EXTENDED_OUTPUTS, err);
+    double at = (double)k * lp->period - lp->dead;
+    size_t first = row;
+    for (size_t j = 0; status == KIWI_OK && j < 3; ++j) {
+      row = first;
+      double r = kiwi__setpoint_at(t, setpoint, rows, j, at, &row);
+      double e = r - yk[KIWI_MODEL_OUTPUT_DPHI_1 + j] / lp->n;
+      u[j] = lp->kp * e + lp->ki * integral[j];
+      if (r == 0.0) {
+        u[j] = 0.0;
+        integral[j] = 0.0;
+      } else if (lp->saturation && fabs(u[j]) > lp->supply) {
+        u[j] = copysign(lp->supply, u[j]);
+      } else {
+        integral[j] += lp->period * e;
+      }
+    }
+    if (status == KIWI_OK) {
+      status = kiwi_live_set_input(live, u, 3, err);
+    }
+    if (status == KIWI_OK && k + 1 < samples) {
+      status = kiwi_live_advance(live, lp->period, err);
+    }
+  }
+  kiwi_live_free(live);
+  if (status != KIWI_OK) {
+    free(y);
+    return status;
+  }
+  *y_out = y;
+  *samples_out = samples;
+  return KIWI_OK;
+}
+
+int kiwi_run_simulate(const kiwi_params *params, const kiwi_measurement *run,
+                      const kiwi_run_columns *columns, double *speed,
+                      size_t speed_capacity, double *current,
+                      size_t current_capacity, kiwi_error *err) {
+  const char *who = "kiwi_run_simulate";
+  KIWI__REQUIRE(params, who, err);
+  KIWI__REQUIRE(run, who, err);
+  kiwi_run_columns defaults = KIWI_RUN_COLUMNS_INIT;
+  const kiwi_run_columns *c = columns != NULL ? columns : &defaults;
+  size_t rows = kiwi_measurement_rows(run);
+  if (KIWI__IS_SIZE_QUERY(speed, speed_capacity)) {
+    return kiwi__size_answer(rows * 3, 0, who, err);
+  }
+  int status = kiwi__check_buffer(speed, speed_capacity, rows * 3, "speed",
+                                  "doubles", who, err);
+  if (status == KIWI_OK) {
+    status = kiwi__check_buffer(current, current_capacity, rows * 3, "current",
+                                "doubles", who, err);
+  }
+  const double *col[9] = {NULL};
+  if (status == KIWI_OK) {
+    status = kiwi__run_columns(run, c, col, who, err);
+  }
+  kiwi__loop_params lp;
+  if (status == KIWI_OK) {
+    status = kiwi__loop_params_of(params, &lp, who, err);
+  }
+  const double *t = kiwi_measurement_time(run);
+  if (status == KIWI_OK && t[0] < 0.0) {
+    status = kiwi__fail(err, KIWI_EARG,
+                        "%s: the run starts at t = %g s: its times must be "
+                        ">= 0 (the loop starts at rest at 0)",
+                        who, t[0]);
+  }
+  double *y = NULL;
+  size_t samples = 0;
+  if (status == KIWI_OK) {
+    status = kiwi__run_loop(params, &lp, t, col, rows, &y, &samples, who, err);
+  }
+  if (status != KIWI_OK) {
+    return status;
+  }
+  /* linear between the loop's samples, at the run's times */
+  for (size_t i = 0; i < rows; ++i) {
+    double at = t[i] / lp.period;
+    size_t k = (size_t)floor(at);
+    if (k + 1 >= samples) {
+      k = samples - 2;
+    }
+    double f = at - (double)k;
+    const double *a = y + k * KIWI_EXTENDED_OUTPUTS;
+    const double *b = a + KIWI_EXTENDED_OUTPUTS;
+    for (int j = 0; j < 3; ++j) {
+      size_t w = KIWI_MODEL_OUTPUT_DPHI_1 + (size_t)j;
+      size_t cur = KIWI_MODEL_OUTPUT_I_1 + (size_t)j;
+      speed[3 * i + (size_t)j] = (a[w] + f * (b[w] - a[w])) / lp.n;
+      current[3 * i + (size_t)j] = fabs(a[cur] + f * (b[cur] - a[cur]));
+    }
+  }
+  free(y);
+  return KIWI_OK;
+}
+
+int kiwi_run_compare(const kiwi_measurement *run,
+                     const kiwi_run_columns *columns, const double *speed,
+                     const double *current, kiwi_run_fit *fit,
+                     kiwi_error *err) {
+  const char *who = "kiwi_run_compare";
+  KIWI__REQUIRE(run, who, err);
+  KIWI__REQUIRE(speed, who, err);
+  KIWI__REQUIRE(current, who, err);
+  KIWI__REQUIRE(fit, who, err);
+  int status = kiwi__check_version(fit->version, KIWI_RUN_FIT_VERSION,
+                                   "kiwi_run_fit", who, err);
+  kiwi_run_columns defaults = KIWI_RUN_COLUMNS_INIT;
+  const kiwi_run_columns *c = columns != NULL ? columns : &defaults;
+  const double *col[9] = {NULL};
+  if (status == KIWI_OK) {
+    status = kiwi__run_columns(run, c, col, who, err);
+  }
+  if (status != KIWI_OK) {
+    return status;
+  }
+  size_t rows = kiwi_measurement_rows(run);
+  double beyond[2] = {0.0, 0.0}, size2[2] = {0.0, 0.0};
+  for (int k = 0; k < 6; ++k) {
+    const double *measured = col[3 + k];
+    const double *model = k < 3 ? speed : current;
+    double e2 = 0.0, y2 = 0.0, mean = 0.0;
+    for (size_t i = 0; i < rows; ++i) {
+      mean += measured[i] / (double)rows;
+    }
+    double dev2 = 0.0;
+    for (size_t i = 0; i < rows; ++i) {
+      double e = model[3 * i + (size_t)(k % 3)] - measured[i];
+      e2 += e * e;
+      y2 += measured[i] * measured[i];
+      dev2 += (measured[i] - mean) * (measured[i] - mean);
+    }
+    double q = (k < 3 ? c->speed_quantum : c->current_quantum) / sqrt(12.0);
+    double rms = sqrt(e2 / (double)rows), size = sqrt(y2 / (double)rows);
+    fit->rms[k] = rms;
+    fit->relative[k] = size > 0.0 ? rms / size : (double)INFINITY;
+    fit->floor_removed[k] = size > 0.0
+                                ? sqrt(fmax(0.0, rms * rms - q * q)) / size
+                                : (double)INFINITY;
+    fit->fit[k] = dev2 > 0.0 ? 100.0 * (1.0 - sqrt(e2 / dev2)) : (double)NAN;
+    beyond[k / 3] += fmax(0.0, rms * rms - q * q);
+    size2[k / 3] += size * size;
+  }
+  for (int g = 0; g < 2; ++g) {
+    fit->pooled[g] =
+        size2[g] > 0.0 ? sqrt(beyond[g] / size2[g]) : (double)INFINITY;
+  }
+  return KIWI_OK;
+}

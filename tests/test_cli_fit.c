@@ -1,0 +1,116 @@
+/*
+ * `kiwi fit` and `kiwi validate` on the shipped Robotino 2 runs: the JSON
+ * keys the issue names, a fitted file that --params reads back, the
+ * simulated series of --output-csv, and every bad request with its
+ * message and exit status 2.
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli_run.h"
+#include "test_util.h"
+
+#define RUN "data/robotino2/green_gray_validation_data.csv"
+
+/* The Robotino with a speed loop to start from. */
+static const char *loop_params(void) {
+  static char path[1024];
+  char *base = slurp(KIWI_SOURCE_DIR "/params/robotino.csv");
+  assert_non_null(base);
+  size_t length = strlen(base);
+  char *text = malloc(length + 256);
+  memcpy(text, base, length);
+  strcpy(text + length, "kp_speed,0.5,V*s/rad,start\nki_speed,0.4,V/rad,"
+                        "start\nt_dead,0.11,s,start\nTc_1,0.1,N*m,start\n"
+                        "Tc_2,0.1,N*m,start\nTc_3,0.1,N*m,start\n");
+  snprintf(path, sizeof path, "%s", scratch("loop.csv", text));
+  free(text);
+  free(base);
+  return path;
+}
+
+static void validate_run(void **state) {
+  (void)state;
+  const char *params = loop_params();
+  static char args[2048];
+  snprintf(args, sizeof args,
+           "validate --data " RUN " --params %s --format json --output-csv "
+           "%s/sim.csv",
+           params, KIWI_TEST_TMP);
+  run r = kiwi(args);
+  assert_int_equal(r.status, 0);
+  assert_json(r.out);
+  assert_message_has(r.out, "\"name\": \"m1vel\", \"rms\": ");
+  assert_message_has(r.out, "\"beyond_quantisation\": ");
+  assert_message_has(r.out, "\"fit_percent\": ");
+  run_free(&r);
+  char *csv = slurp(KIWI_TEST_TMP "/sim.csv");
+  assert_non_null(csv);
+  assert_true(strncmp(csv, "t,m1vel,m2vel,m3vel,m1cur,m2cur,m3cur\n", 38) == 0);
+  size_t lines = 0;
+  for (const char *c = csv; *c != '\0'; ++c) {
+    lines += *c == '\n';
+  }
+  assert_int_equal(lines, 662); /* the header and the run's 661 rows */
+  free(csv);
+}
+
+static void fit_run(void **state) {
+  (void)state;
+  const char *params = loop_params();
+  static char args[2048];
+  snprintf(args, sizeof args,
+           "fit --data " RUN " --params %s --free Tc_* --starts 1 --format "
+           "json --out %s/fitted.csv",
+           params, KIWI_TEST_TMP);
+  run r = kiwi(args);
+  if (r.status != 0) {
+    print_error("%s\n", r.err);
+  }
+  assert_int_equal(r.status, 0);
+  assert_json(r.out);
+  assert_message_has(r.out, "\"params\": {\n    \"Tc_*\": {\"value\": ");
+  assert_message_has(r.out, "\"stderr\": ");
+  assert_message_has(r.out, "\"cost\": ");
+  assert_message_has(r.out, "\"iterations\": ");
+  assert_message_has(r.out, "\"fit\": [");
+  run_free(&r);
+  r = kiwi("params --params " KIWI_TEST_TMP "/fitted.csv");
+  assert_int_equal(r.status, 0); /* reads back */
+  run_free(&r);
+  char *fitted = slurp(KIWI_TEST_TMP "/fitted.csv");
+  assert_message_has(fitted, "(wheel 3); fitted by kiwi fit: ");
+  free(fitted);
+}
+
+static void bad_requests(void **state) {
+  (void)state;
+  const cli_case cases[] = {
+      {"fit --data " RUN, "--free NAME,.. is required"},
+      {"fit --free kp_speed", "--data FILE[,FILE..] is required"},
+      {"fit --free kp_speed --data " RUN "@ki_speed",
+       "'@ki_speed' is not NAME=VALUE"},
+      {"fit --free kp_speed --data /nonexistent.csv", "/nonexistent.csv"},
+      {"fit --free kp_speed --starts 10 --data " RUN,
+       "--starts needs a whole number from 1 to 9"},
+      {"fit --free kp_speed --data " RUN " --time-unit min",
+       "--time-unit is s, ms or us"},
+      {"fit --free kp_speed --data " RUN " --speeds a,b",
+       "--speeds needs three column names"},
+      {"fit --free kp_speed --data " RUN " --params params/robotino.csv",
+       "free parameter 'kp_speed' starts at 0"},
+      {"validate --data " RUN "," RUN, "one --data FILE at a time"},
+      {"validate --data " RUN " --params params/robotino.csv",
+       "kp_speed is 0: a measured run needs the robot's speed loop"},
+  };
+  assert_cases_exit_2(cases, sizeof cases / sizeof cases[0]);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(validate_run),
+      cmocka_unit_test(fit_run),
+      cmocka_unit_test(bad_requests),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
