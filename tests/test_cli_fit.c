@@ -83,6 +83,34 @@ static void fit_run(void **state) {
   free(fitted);
 }
 
+/* The number after "key": in text. */
+static double json_scalar(const char *text, const char *key) {
+  char quoted[64];
+  snprintf(quoted, sizeof quoted, "\"%s\": ", key);
+  const char *at = strstr(text, quoted);
+  assert_non_null(at);
+  return strtod(at + strlen(quoted), NULL);
+}
+
+/* kiwi slip against tests/reference/slip_reference.py (NumPy, its own
+ * kinematics): the no-slip and the camera's displacement of a driving
+ * run, and the slip between them. */
+static void slip_run(void **state) {
+  (void)state;
+  run r = kiwi("slip --params params/robotino.csv --data "
+               "data/robotino2/driving/gray_exp18.csv --format json");
+  assert_int_equal(r.status, 0);
+  assert_json(r.out);
+  assert_close(json_scalar(r.out, "wheel_distance"), 1.4018271501085338, 1e-12);
+  assert_close(json_scalar(r.out, "camera_distance"), 1.0985269933175528,
+               1e-12);
+  assert_close(json_scalar(r.out, "slip"), 0.21636059536120311, 1e-12);
+  assert_close(json_scalar(r.out, "heading_wheels_deg"), -4.6070930225184918,
+               1e-10);
+  assert_close(json_scalar(r.out, "direction_deg"), 90.0, 1e-6);
+  run_free(&r);
+}
+
 static void bad_requests(void **state) {
   (void)state;
   const cli_case cases[] = {
@@ -100,6 +128,9 @@ static void bad_requests(void **state) {
       {"fit --free kp_speed --data " RUN " --params params/robotino.csv",
        "free parameter 'kp_speed' starts at 0"},
       {"validate --data " RUN "," RUN, "one --data FILE at a time"},
+      {"slip --data data/robotino2/data_for_identification_with_integral.csv",
+       "no column named 'xpos'"},
+      {"slip --pixel 0 --data " RUN, "--pixel needs a length > 0"},
       {"validate --data " RUN " --params params/robotino.csv",
        "kp_speed is 0: a measured run needs the robot's speed loop"},
   };
@@ -110,6 +141,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(validate_run),
       cmocka_unit_test(fit_run),
+      cmocka_unit_test(slip_run),
       cmocka_unit_test(bad_requests),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -97,6 +97,23 @@ static void control_kinds(void **state) {
   free(text);
 }
 
+/* --kind validate: a measured run against the fitted model. */
+static void validate_kind(void **state) {
+  (void)state;
+  remove(KIWI_TEST_TMP "/validate.svg");
+  run r = kiwi("plot --kind validate --data "
+               "data/robotino2/green_gray_validation_data.csv --params "
+               "params/robotino2-fitted.csv --output '" KIWI_TEST_TMP
+               "/validate.svg'");
+  assert_int_equal(r.status, 0);
+  run_free(&r);
+  char *text = slurp(KIWI_TEST_TMP "/validate.svg");
+  assert_non_null(strstr(text, "m1vel measured"));
+  assert_non_null(strstr(text, "m3cur model"));
+  assert_non_null(strstr(text, "green_gray_validation_data.csv against"));
+  free(text);
+}
+
 static void svg_too(void **state) {
   (void)state;
   run r = kiwi(
@@ -118,7 +135,7 @@ static void bad_requests_exit_2(void **state) {
                               "required"},
       {"plot --kind spectrum --output x.png",
        "--kind spectrum: the kinds are step, impulse, pzmap, bode, nyquist, "
-       "sigma, path and loop"},
+       "sigma, path, loop and validate"},
       {"plot --kind path --output x.png", "--input FILE.csv is required"},
       {"plot --kind loop --output x.png", "--controller C.json is required"},
       {"plot --kind sigma --inputs u_7 --output x.png",
@@ -220,6 +237,7 @@ int main(void) {
       cmocka_unit_test(each_kind_writes_a_png),
       cmocka_unit_test(svg_too),
       cmocka_unit_test(control_kinds),
+      cmocka_unit_test(validate_kind),
       cmocka_unit_test(bad_requests_exit_2),
       cmocka_unit_test(gnuplot_missing),
       cmocka_unit_test(full_disk_writes_nothing),

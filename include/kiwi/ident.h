@@ -41,6 +41,9 @@ typedef struct kiwi_run_columns {
   const char *current[3];  /* A, without sign */
   double speed_quantum;    /* rad/s of the logged speeds (0: none) */
   double current_quantum;  /* A of the logged currents (0: none) */
+  double speed_sign;       /* a logged motor speed per model wheel speed /
+                              (n_1 n_2): +1 or -1 (the Robotino 2 logs
+                              turn the other way: -1) */
 } kiwi_run_columns;
 
 #define KIWI_RUN_COLUMNS_VERSION 1u
@@ -49,7 +52,7 @@ typedef struct kiwi_run_columns {
   {                                                                            \
     KIWI_RUN_COLUMNS_VERSION, {"m1setvel", "m2setvel", "m3setvel"},            \
         {"m1vel", "m2vel", "m3vel"}, {"m1cur", "m2cur", "m3cur"},              \
-        2.8274333882308138, 1.0 / 39.0                                         \
+        2.8274333882308138, 1.0 / 39.0, -1.0                                   \
   }
 
 KIWI_EXPORT int kiwi_run_columns_init(kiwi_run_columns *columns,
@@ -69,6 +72,19 @@ KIWI_EXPORT int kiwi_run_simulate(const kiwi_params *params,
                                   double *speed, size_t speed_capacity,
                                   double *current, size_t current_capacity,
                                   kiwi_error *err);
+
+/*
+ * The path the robot would drive without slip: the body velocity from the
+ * run's measured motor speeds (kinematics T4, kiwi/kinematics.h), turned
+ * into the global frame and integrated by the trapezoidal rule from pose0
+ * (x, y in m, phi_z in rad; NULL: 0). pose receives rows x 3 (row-major);
+ * capacity in doubles.
+ */
+KIWI_EXPORT int kiwi_run_odometry(const kiwi_params *params,
+                                  const kiwi_measurement *run,
+                                  const kiwi_run_columns *columns,
+                                  const double pose0[3], double *pose,
+                                  size_t capacity, kiwi_error *err);
 
 /* How well a simulation matches a run, per motor (speeds, then currents). */
 typedef struct kiwi_run_fit {

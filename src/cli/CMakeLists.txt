@@ -8,6 +8,7 @@ add_executable(kiwi_cli
   cmd_design.c
   cmd_feedback.c
   cmd_fit.c
+  cmd_slip.c
   run_args.c
   cmd_loop.c
   loop_run.c
@@ -25,6 +26,7 @@ add_executable(kiwi_cli
   input_table.c
   number.c
   plot_control.c
+  plot_validate.c
   plot_gnuplot.c
   print_system.c
   quote.c

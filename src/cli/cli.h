@@ -24,33 +24,34 @@ typedef enum kiwi_cli_format {
 
 /* Groups of options a command accepts. */
 enum {
-  KIWI_OPT_PARAMS = 1,        /* --params */
-  KIWI_OPT_SYSTEM = 2,        /* --system */
-  KIWI_OPT_FREQ = 4,          /* --w, --w-min, --w-max, --points */
-  KIWI_OPT_C2D = 8,           /* --ts, --method, --prewarp */
-  KIWI_OPT_SIM = 16,          /* --t-end, --dt, --rtol, --atol */
-  KIWI_OPT_TABLE = 32,        /* --input, --hold */
-  KIWI_OPT_EXTENDED = 64,     /* --extended, --saturation, --friction */
-  KIWI_OPT_LIVE = 128,        /* --speed, --rate */
-  KIWI_OPT_PLOT = 256,        /* --kind, --output, --inputs, --outputs */
-  KIWI_OPT_D2C = 512,         /* --method, --prewarp (no --ts) */
-  KIWI_OPT_LQR = 1024,        /* --q-diag, --r-diag, --weights */
-  KIWI_OPT_KALMAN = 2048,     /* --qn-diag, --rn-diag, --weights, --form */
-  KIWI_OPT_PLACE = 4096,      /* --poles */
-  KIWI_OPT_MARGIN = 8192,     /* --input J, --output I (signals, not files) */
-  KIWI_OPT_NORM = 16384,      /* --kind h2|hinf */
-  KIWI_OPT_FEEDBACK = 32768,  /* --controller, --sign, --inputs, --outputs */
-  KIWI_OPT_LOOP = 65536,      /* --controller, --ts, --delay, --quantum,
-                                 --quantised, --reference, --t-end, --rtol,
-                                 --atol */
-  KIWI_OPT_BODY = 131072,     /* --design, --ts, --bandwidth, --speed-noise,
-                                 --voltage-noise */
-  KIWI_OPT_RUN = 262144,      /* --data and its layout: --setpoints,
-                                 --speeds, --currents, --time-column,
-                                 --time-unit, --delimiter, --header-rows,
-                                 --unit-row */
-  KIWI_OPT_FIT = 524288,      /* --free, --out, --starts, --current-weight */
-  KIWI_OPT_VALIDATE = 1048576 /* --output-csv */
+  KIWI_OPT_PARAMS = 1,         /* --params */
+  KIWI_OPT_SYSTEM = 2,         /* --system */
+  KIWI_OPT_FREQ = 4,           /* --w, --w-min, --w-max, --points */
+  KIWI_OPT_C2D = 8,            /* --ts, --method, --prewarp */
+  KIWI_OPT_SIM = 16,           /* --t-end, --dt, --rtol, --atol */
+  KIWI_OPT_TABLE = 32,         /* --input, --hold */
+  KIWI_OPT_EXTENDED = 64,      /* --extended, --saturation, --friction */
+  KIWI_OPT_LIVE = 128,         /* --speed, --rate */
+  KIWI_OPT_PLOT = 256,         /* --kind, --output, --inputs, --outputs */
+  KIWI_OPT_D2C = 512,          /* --method, --prewarp (no --ts) */
+  KIWI_OPT_LQR = 1024,         /* --q-diag, --r-diag, --weights */
+  KIWI_OPT_KALMAN = 2048,      /* --qn-diag, --rn-diag, --weights, --form */
+  KIWI_OPT_PLACE = 4096,       /* --poles */
+  KIWI_OPT_MARGIN = 8192,      /* --input J, --output I (signals, not files) */
+  KIWI_OPT_NORM = 16384,       /* --kind h2|hinf */
+  KIWI_OPT_FEEDBACK = 32768,   /* --controller, --sign, --inputs, --outputs */
+  KIWI_OPT_LOOP = 65536,       /* --controller, --ts, --delay, --quantum,
+                                  --quantised, --reference, --t-end, --rtol,
+                                  --atol */
+  KIWI_OPT_BODY = 131072,      /* --design, --ts, --bandwidth, --speed-noise,
+                                  --voltage-noise */
+  KIWI_OPT_RUN = 262144,       /* --data and its layout: --setpoints,
+                                  --speeds, --currents, --time-column,
+                                  --time-unit, --delimiter, --header-rows,
+                                  --unit-row */
+  KIWI_OPT_FIT = 524288,       /* --free, --out, --starts, --current-weight */
+  KIWI_OPT_VALIDATE = 1048576, /* --output-csv */
+  KIWI_OPT_SLIP = 2097152      /* --pixel */
 };
 
 typedef struct kiwi_cli_options {
@@ -91,6 +92,8 @@ typedef struct kiwi_cli_options {
   int has_starts, has_header_rows, has_unit_row;
   double current_weight;
   int has_current_weight;
+  double pixel; /* m per camera pixel (kiwi slip) */
+  int has_pixel;
   double sign, delay, quantum; /* valid when has_* */
   int has_sign, has_delay, has_quantum;
   int help;
@@ -136,6 +139,7 @@ extern const kiwi_cli_command kiwi_cli_plot;
 extern const kiwi_cli_command kiwi_cli_body_law;
 extern const kiwi_cli_command kiwi_cli_fit;
 extern const kiwi_cli_command kiwi_cli_validate;
+extern const kiwi_cli_command kiwi_cli_slip;
 extern const kiwi_cli_command kiwi_cli_lqr;
 extern const kiwi_cli_command kiwi_cli_kalman;
 extern const kiwi_cli_command kiwi_cli_place;
@@ -402,6 +406,16 @@ typedef struct kiwi_cli_runs {
 /* Exit status; the runs to free with kiwi_cli_runs_free whatever it is. */
 int kiwi_cli_load_runs(const kiwi_cli_options *options, kiwi_cli_runs *runs);
 void kiwi_cli_runs_free(kiwi_cli_runs *runs);
+
+/* Run r of runs simulated with p (its own @NAME=VALUE applied) and
+ * measured (cmd_fit.c); with series not NULL the simulation (rows x 3
+ * speeds, then rows x 3 currents) is handed over, malloc'd. */
+int kiwi_cli_compare_run(const kiwi_params *p, const kiwi_cli_runs *runs,
+                         size_t r, kiwi_run_fit *fit, double **series,
+                         kiwi_error *err);
+
+/* kiwi plot --kind validate (plot_validate.c). */
+int kiwi_cli_plot_validate(const kiwi_cli_options *options);
 
 /* ---- the sampled-data loop of kiwi loop and kiwi plot --kind loop ---- */
 

@@ -64,10 +64,9 @@ static const char kiwi_cli_validate_usage[] =
 static const char *const kiwi_cli_channel_names[6] = {
     "m1vel", "m2vel", "m3vel", "m1cur", "m2cur", "m3cur"};
 
-/* The simulation and its measures for run r of runs. */
-static int kiwi_cli_compare_run(const kiwi_params *p, const kiwi_cli_runs *runs,
-                                size_t r, kiwi_run_fit *fit, double **series,
-                                kiwi_error *err) {
+int kiwi_cli_compare_run(const kiwi_params *p, const kiwi_cli_runs *runs,
+                         size_t r, kiwi_run_fit *fit, double **series,
+                         kiwi_error *err) {
   size_t rows = kiwi_measurement_rows(runs->data[r]);
   double *speed = malloc((6 * rows + 1) * sizeof(double));
   if (speed == NULL) {

@@ -39,6 +39,8 @@ static const char kiwi_cli_plot_usage[] =
     "                  that have a reference (a controller input named\n"
     "                  r_NAME, as kiwi_body_law's; or --outputs) against it,\n"
     "                  and the controller's outputs\n"
+    "  --kind validate a measured run (--data FILE, as kiwi validate) against\n"
+    "                  the model of --params: speeds and currents\n"
     "\n"
     "  --output F      the picture: PNG or SVG by the name's ending\n"
     "  --inputs L      the inputs to draw, by name (default: all)\n"
@@ -367,6 +369,9 @@ static int kiwi_cli_plot_run(const kiwi_cli_options *options) {
   if (strcmp(options->kind, "loop") == 0) {
     return kiwi_cli_plot_loop(options);
   }
+  if (strcmp(options->kind, "validate") == 0) {
+    return kiwi_cli_plot_validate(options);
+  }
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_lti *sys = NULL;
   static const char *const kinds[6] = {"step", "impulse", "pzmap",
@@ -379,7 +384,7 @@ static int kiwi_cli_plot_run(const kiwi_cli_options *options) {
   if (kind == 6) {
     status = kiwi_cli_error(&err, KIWI_EARG,
                             "--kind %s: the kinds are step, impulse, pzmap, "
-                            "bode, nyquist, sigma, path and loop",
+                            "bode, nyquist, sigma, path, loop and validate",
                             options->kind);
   }
   if (status == KIWI_OK) {
@@ -402,11 +407,12 @@ static int kiwi_cli_plot_run(const kiwi_cli_options *options) {
 const kiwi_cli_command kiwi_cli_plot = {
     "plot",
     "pictures with gnuplot: step, impulse, bode, nyquist, poles, sigma, "
-    "path, loop",
+    "path, loop, validate",
     kiwi_cli_plot_usage,
     KIWI_FORMAT_TEXT,
     KIWI_FORMAT_TEXT,
     KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_SIM | KIWI_OPT_FREQ |
-        KIWI_OPT_PLOT | KIWI_OPT_TABLE | KIWI_OPT_EXTENDED | KIWI_OPT_LOOP,
+        KIWI_OPT_PLOT | KIWI_OPT_TABLE | KIWI_OPT_EXTENDED | KIWI_OPT_LOOP |
+        KIWI_OPT_RUN,
     kiwi_cli_plot_run,
     KIWI_CLI_MAX_STATES};

@@ -232,6 +232,8 @@ static const kiwi_cli_entry kiwi_cli_table[] = {
                 "--current-weight needs a weight >= 0, not"),
     KIWI_TEXT("--output-csv", KIWI_OPT_VALIDATE, output_csv,
               "empty file name for"),
+    KIWI_NUMBER("--pixel", KIWI_OPT_SLIP, pixel, 0.0, 1e3, 1,
+                "--pixel needs a length > 0 in m per pixel, not"),
     KIWI_FLAG("--extended", extended),
     KIWI_FLAG("--saturation", saturation),
     KIWI_FLAG("--friction", friction),

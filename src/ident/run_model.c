@@ -12,6 +12,7 @@
 #include "base/error.h"
 #include "kiwi/extended.h"
 #include "kiwi/ident.h"
+#include "kiwi/kinematics.h"
 #include "kiwi/live.h"
 #include "kiwi/model.h"
 #include "kiwi/simulate.h"
@@ -29,6 +30,12 @@ static int kiwi__run_columns(const kiwi_measurement *run,
                              const char *who, kiwi_error *err) {
   int status = kiwi__check_version(c->version, KIWI_RUN_COLUMNS_VERSION,
                                    "kiwi_run_columns", who, err);
+  if (status == KIWI_OK && c->speed_sign != 1.0 && c->speed_sign != -1.0) {
+    return kiwi__fail(err, KIWI_EARG,
+                      "%s: speed_sign = %g: +1 or -1 (the logged speed's "
+                      "sense against the model's wheel speed)",
+                      who, c->speed_sign);
+  }
   const char *const *names[3] = {c->setpoint, c->speed, c->current};
   for (int k = 0; status == KIWI_OK && k < 9; ++k) {
     size_t index = 0;
@@ -47,6 +54,7 @@ static int kiwi__run_columns(const kiwi_measurement *run,
 
 typedef struct kiwi__loop_params {
   double kp, ki, period, dead, n, supply; /* V s/rad, V/rad, s, s, -, V */
+  double sign; /* logged motor speed per model wheel speed / n */
   int saturation, friction;
 } kiwi__loop_params;
 
@@ -145,8 +153,8 @@ static int kiwi__run_loop(const kiwi_params *p, const kiwi__loop_params *lp,
     for (size_t j = 0; status == KIWI_OK && j < 3; ++j) {
       row = first;
       double r = kiwi__setpoint_at(t, setpoint, rows, j, at, &row);
-      double e = r - yk[KIWI_MODEL_OUTPUT_DPHI_1 + j] / lp->n;
-      u[j] = lp->kp * e + lp->ki * integral[j];
+      double e = r - lp->sign * yk[KIWI_MODEL_OUTPUT_DPHI_1 + j] / lp->n;
+      u[j] = lp->sign * (lp->kp * e + lp->ki * integral[j]);
       if (r == 0.0) {
         u[j] = 0.0;
         integral[j] = 0.0;
@@ -199,6 +207,7 @@ int kiwi_run_simulate(const kiwi_params *params, const kiwi_measurement *run,
   kiwi__loop_params lp;
   if (status == KIWI_OK) {
     status = kiwi__loop_params_of(params, &lp, who, err);
+    lp.sign = c->speed_sign;
   }
   const double *t = kiwi_measurement_time(run);
   if (status == KIWI_OK && t[0] < 0.0) {
@@ -228,7 +237,7 @@ int kiwi_run_simulate(const kiwi_params *params, const kiwi_measurement *run,
     for (int j = 0; j < 3; ++j) {
       size_t w = KIWI_MODEL_OUTPUT_DPHI_1 + (size_t)j;
       size_t cur = KIWI_MODEL_OUTPUT_I_1 + (size_t)j;
-      speed[3 * i + (size_t)j] = (a[w] + f * (b[w] - a[w])) / lp.n;
+      speed[3 * i + (size_t)j] = lp.sign * (a[w] + f * (b[w] - a[w])) / lp.n;
       current[3 * i + (size_t)j] = fabs(a[cur] + f * (b[cur] - a[cur]));
     }
   }
@@ -288,4 +297,59 @@ int kiwi_run_compare(const kiwi_measurement *run,
         size2[g] > 0.0 ? sqrt(beyond[g] / size2[g]) : (double)INFINITY;
   }
   return KIWI_OK;
+}
+
+int kiwi_run_odometry(const kiwi_params *params, const kiwi_measurement *run,
+                      const kiwi_run_columns *columns, const double pose0[3],
+                      double *pose, size_t capacity, kiwi_error *err) {
+  const char *who = "kiwi_run_odometry";
+  KIWI__REQUIRE(params, who, err);
+  KIWI__REQUIRE(run, who, err);
+  kiwi_run_columns defaults = KIWI_RUN_COLUMNS_INIT;
+  const kiwi_run_columns *c = columns != NULL ? columns : &defaults;
+  size_t rows = kiwi_measurement_rows(run);
+  if (KIWI__IS_SIZE_QUERY(pose, capacity)) {
+    return kiwi__size_answer(rows * 3, 0, who, err);
+  }
+  int status =
+      kiwi__check_buffer(pose, capacity, rows * 3, "pose", "doubles", who, err);
+  const double *col[9] = {NULL};
+  if (status == KIWI_OK) {
+    status = kiwi__run_columns(run, c, col, who, err);
+  }
+  double n1 = 0.0, n2 = 0.0;
+  if (status == KIWI_OK) {
+    status = kiwi_params_get(params, "n_1", &n1, err);
+  }
+  if (status == KIWI_OK) {
+    status = kiwi_params_get(params, "n_2", &n2, err);
+  }
+  if (status != KIWI_OK) {
+    return status;
+  }
+  const double *t = kiwi_measurement_time(run);
+  double prev[3] = {0.0, 0.0, 0.0}, at[3] = {0.0, 0.0, 0.0};
+  for (int k = 0; k < 3; ++k) {
+    at[k] = pose0 != NULL ? pose0[k] : 0.0;
+  }
+  for (size_t i = 0; status == KIWI_OK && i < rows; ++i) {
+    double wheels[3], body[3];
+    for (size_t j = 0; j < 3; ++j) {
+      wheels[j] = c->speed_sign * col[3 + j][i] * n1 * n2;
+    }
+    status = kiwi_kinematics_wheels_to_body(params, wheels, body, err);
+    if (status == KIWI_OK && i > 0) {
+      /* the heading first (trapezoid), then the body velocity turned at
+       * the mean heading of the step */
+      double dt = t[i] - t[i - 1], heading = at[2];
+      at[2] += 0.5 * dt * (body[2] + prev[2]);
+      double mid = 0.5 * (heading + at[2]), vx = 0.5 * (body[0] + prev[0]),
+             vy = 0.5 * (body[1] + prev[1]);
+      at[0] += dt * (cos(mid) * vx - sin(mid) * vy);
+      at[1] += dt * (sin(mid) * vx + cos(mid) * vy);
+    }
+    memcpy(prev, body, sizeof prev);
+    memcpy(pose + 3 * i, at, sizeof at);
+  }
+  return status;
 }

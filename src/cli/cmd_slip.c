@@ -1,0 +1,146 @@
+/*
+ * `kiwi slip`: the path the wheels' measured speeds give (rolling without
+ * slip, kiwi_run_odometry) beside the camera's pose of a driving run: how
+ * far the no-slip assumption of the model holds, per run and against the
+ * direction of travel.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+
+#define KIWI_CLI_PI 3.14159265358979323846
+
+static const char kiwi_cli_slip_usage[] =
+    "Usage: kiwi slip --data FILE[,FILE..] [--params FILE] [--pixel M]\n"
+    "                 [--format text|json]\n"
+    "\n"
+    "For each driving run (data/robotino2/driving: the camera's pose in\n"
+    "columns xpos, ypos (pixels) and ang (deg)), the displacement the\n"
+    "measured wheel speeds give by the kinematics of FILE (default the\n"
+    "built-in Ethon; give params/robotino.csv) without slip, the camera's\n"
+    "displacement (--pixel m per pixel, default 0.00184, the source's\n"
+    "calibration), the slip 1 - camera / wheels, and the heading change\n"
+    "by each. The direction of travel is that of the set-point (xsetspeed,\n"
+    "ysetspeed) in the robot frame.\n"
+    "\n"
+    "JSON: {\"runs\": [{\"file\", \"direction_deg\", \"speed\", "
+    "\"wheel_distance\",\n"
+    "\"camera_distance\", \"slip\", \"heading_wheels_deg\", "
+    "\"heading_camera_deg\"}, ..]}.\n"
+    "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
+
+typedef struct kiwi_cli_slip_row {
+  double direction, speed, wheels, camera, heading_wheels, heading_camera;
+} kiwi_cli_slip_row;
+
+/* A named column's values, or NULL (with the error set). */
+static const double *kiwi_cli_column(const kiwi_measurement *m,
+                                     const char *name, kiwi_error *err) {
+  size_t index = 0;
+  return kiwi_measurement_find(m, name, &index, err) == KIWI_OK
+             ? kiwi_measurement_values(m, index)
+             : NULL;
+}
+
+static int kiwi_cli_slip_of(const kiwi_params *p, const kiwi_cli_runs *runs,
+                            size_t r, double pixel, kiwi_cli_slip_row *row,
+                            kiwi_error *err) {
+  const kiwi_measurement *m = runs->data[r];
+  size_t rows = kiwi_measurement_rows(m);
+  const double *x = kiwi_cli_column(m, "xpos", err);
+  const double *y = x != NULL ? kiwi_cli_column(m, "ypos", err) : NULL;
+  const double *a = y != NULL ? kiwi_cli_column(m, "ang", err) : NULL;
+  const double *sx = a != NULL ? kiwi_cli_column(m, "xsetspeed", err) : NULL;
+  const double *sy = sx != NULL ? kiwi_cli_column(m, "ysetspeed", err) : NULL;
+  if (sy == NULL) {
+    return KIWI_EARG;
+  }
+  double *pose = malloc((3 * rows + 1) * sizeof(double));
+  if (pose == NULL) {
+    return kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+  }
+  int status =
+      kiwi_run_odometry(p, m, &runs->columns, NULL, pose, 3 * rows, err);
+  if (status == KIWI_OK) {
+    size_t last = rows - 1;
+    row->direction =
+        fmod(atan2(sy[last], sx[last]) * 180.0 / KIWI_CLI_PI + 360.0, 360.0);
+    row->speed = hypot(sx[last], sy[last]);
+    row->wheels = hypot(pose[3 * last], pose[3 * last + 1]);
+    row->camera = pixel * hypot(x[last] - x[0], y[last] - y[0]);
+    row->heading_wheels = pose[3 * last + 2] * 180.0 / KIWI_CLI_PI;
+    /* the camera's angle unwrapped: no step of more than 180 deg */
+    double turn = 0.0;
+    for (size_t i = 1; i < rows; ++i) {
+      double d = a[i] - a[i - 1];
+      turn += d - 360.0 * round(d / 360.0);
+    }
+    row->heading_camera = turn;
+  }
+  free(pose);
+  return status;
+}
+
+static int kiwi_cli_slip_run(const kiwi_cli_options *options) {
+  kiwi_cli_runs runs;
+  int exit_status = kiwi_cli_load_runs(options, &runs);
+  if (exit_status != KIWI_EXIT_OK) {
+    kiwi_cli_runs_free(&runs);
+    return exit_status;
+  }
+  kiwi_error err = KIWI_ERROR_INIT;
+  kiwi_params *p = NULL;
+  int status = kiwi_cli_load_params(options, &p, &err);
+  double pixel = options->has_pixel ? options->pixel : 0.00184;
+  kiwi_cli_slip_row rows[KIWI_CLI_MAX_RUNS];
+  for (size_t r = 0; status == KIWI_OK && r < runs.count; ++r) {
+    status = kiwi_cli_slip_of(p, &runs, r, pixel, &rows[r], &err);
+  }
+  int json = options->format == KIWI_FORMAT_JSON;
+  if (status == KIWI_OK) {
+    fputs(json ? "{\n  \"runs\": ["
+               : "run                        dir (deg)  m/s   wheels (m)  "
+                 "camera (m)  slip   heading: wheels  camera (deg)\n",
+          stdout);
+    for (size_t r = 0; r < runs.count; ++r) {
+      const kiwi_cli_slip_row *w = &rows[r];
+      double slip = w->wheels > 0.0 ? 1.0 - w->camera / w->wheels : (double)NAN;
+      if (json) {
+        fputs(r ? ",\n    {\"file\": " : "\n    {\"file\": ", stdout);
+        kiwi_cli_json_string(stdout, runs.files[r]);
+        printf(", \"direction_deg\": %.17g, \"speed\": %.17g, "
+               "\"wheel_distance\": %.17g, \"camera_distance\": %.17g, "
+               "\"slip\": ",
+               w->direction, w->speed, w->wheels, w->camera);
+        kiwi_cli_json_number(stdout, slip);
+        printf(", \"heading_wheels_deg\": %.17g, \"heading_camera_deg\": "
+               "%.17g}",
+               w->heading_wheels, w->heading_camera);
+      } else {
+        const char *name = strrchr(runs.files[r], '/');
+        printf("%-26s %7.1f  %5.2f  %9.3f  %10.3f  %5.1f %%  %8.1f  %8.1f\n",
+               name != NULL ? name + 1 : runs.files[r], w->direction, w->speed,
+               w->wheels, w->camera, 100.0 * slip, w->heading_wheels,
+               w->heading_camera);
+      }
+    }
+    fputs(json ? "\n  ]\n}\n" : "", stdout);
+  }
+  kiwi_params_free(p);
+  kiwi_cli_runs_free(&runs);
+  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+}
+
+const kiwi_cli_command kiwi_cli_slip = {
+    "slip",
+    "wheel odometry against the camera's pose: where rolling without slip "
+    "holds",
+    kiwi_cli_slip_usage,
+    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
+    KIWI_FORMAT_TEXT,
+    KIWI_OPT_PARAMS | KIWI_OPT_RUN | KIWI_OPT_SLIP,
+    kiwi_cli_slip_run,
+    0};

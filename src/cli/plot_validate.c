@@ -1,0 +1,81 @@
+/*
+ * `kiwi plot --kind validate`: a measured run against the model, as kiwi
+ * validate measures it: each motor's measured and simulated speed over
+ * time, and the currents below.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+
+int kiwi_cli_plot_validate(const kiwi_cli_options *options) {
+  kiwi_cli_runs runs;
+  int exit_status = kiwi_cli_load_runs(options, &runs);
+  if (exit_status == KIWI_EXIT_OK && runs.count != 1) {
+    fputs("kiwi plot: --kind validate draws one --data FILE\n", stderr);
+    exit_status = KIWI_EXIT_USAGE;
+  }
+  if (exit_status != KIWI_EXIT_OK) {
+    kiwi_cli_runs_free(&runs);
+    return exit_status;
+  }
+  kiwi_error err = KIWI_ERROR_INIT;
+  kiwi_params *p = NULL;
+  double *series = NULL;
+  kiwi_run_fit fit;
+  int status = kiwi_cli_load_params(options, &p, &err);
+  if (status == KIWI_OK) {
+    status = kiwi_cli_compare_run(p, &runs, 0, &fit, &series, &err);
+  }
+  kiwi_cli_gnuplot plot;
+  FILE *gp = kiwi_cli_plot_open(options, &status, &plot, &err);
+  if (status == KIWI_OK) {
+    const kiwi_measurement *m = runs.data[0];
+    size_t rows = kiwi_measurement_rows(m);
+    const double *t = kiwi_measurement_time(m), *col[6];
+    const char *const *names[2] = {runs.columns.speed, runs.columns.current};
+    for (size_t k = 0; k < 6; ++k) {
+      size_t index = 0;
+      (void)kiwi_measurement_find(m, names[k / 3][k % 3], &index, NULL);
+      col[k] = kiwi_measurement_values(m, index);
+    }
+    fputs("$data << EOD\n", gp);
+    for (size_t i = 0; i < rows; ++i) {
+      fprintf(gp, "%.10g", t[i]);
+      for (size_t k = 0; k < 6; ++k) {
+        fprintf(gp, " %.10g %.10g", col[k][i],
+                series[(k < 3 ? 0 : 3 * rows) + 3 * i + k % 3]);
+      }
+      fputc('\n', gp);
+    }
+    const char *file = strrchr(runs.files[0], '/');
+    fprintf(gp,
+            "EOD\nset multiplot layout 2,1 title '%s against the model: "
+            "errors beyond quantisation %.1f %% (speeds), %.0f %% "
+            "(currents)'\nset ylabel 'motor speed (rad/s)'\nplot ",
+            file != NULL ? file + 1 : runs.files[0], 100.0 * fit.pooled[0],
+            100.0 * fit.pooled[1]);
+    for (size_t k = 0; k < 6; ++k) {
+      if (k == 3) {
+        fputs("\nset ylabel 'motor current (A)'\nset xlabel 't (s)'\nplot ",
+              gp);
+      }
+      fprintf(gp,
+              "%s$data using 1:%zu with points pt 7 ps 0.3 lc %zu title '%s "
+              "measured', $data using 1:%zu with lines lw 2 lc %zu title "
+              "'%s model'",
+              k % 3 ? ", " : "", 2 + 2 * k, k % 3 + 1, names[k / 3][k % 3],
+              3 + 2 * k, k % 3 + 1, names[k / 3][k % 3]);
+    }
+    fputs("\nunset multiplot\n", gp);
+    status = kiwi_cli_gnuplot_close(&plot, &err);
+  }
+  free(series);
+  kiwi_params_free(p);
+  kiwi_cli_runs_free(&runs);
+  if (status == KIWI_OK) {
+    fprintf(stderr, "kiwi plot: wrote %s\n", options->output_path);
+  }
+  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+}
