@@ -146,7 +146,7 @@ set(KIWI_SOURCES
   src/sim/simulate.c
   src/sim/time_grid.c
   src/ident/measurement.c
-  src/ident/run_model.c
+  src/ident/run.c
   src/ident/fit.c)
 
 set(KIWI_GENERATED_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/include)

@@ -1,10 +1,9 @@
 /*
- * Identification (kiwi/ident.h): a run the library simulates itself, on
- * jittered time stamps with the logs' quantisation (2.83 rad/s, 1/39 A),
- * is fitted back from a start 30 % off: the known loop gains, dead time
- * and Coulomb torque come back within three standard errors; the
- * comparison measures hold their closed forms; bad requests say what is
- * wrong.
+ * Identification (kiwi/run.h, kiwi/fit.h): a run the library simulates itself,
+ * on jittered time stamps with the logs' quantisation (2.83 rad/s, 1/39 A), is
+ * fitted back from a start 30 % off: the known loop gains, dead time and
+ * Coulomb torque come back within three standard errors; the comparison
+ * measures hold their closed forms; bad requests say what is wrong.
  */
 #include <stdlib.h>
 #include <string.h>

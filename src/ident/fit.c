@@ -1,5 +1,5 @@
 /*
- * Grey-box identification (kiwi_fit, kiwi/ident.h): parameters of the
+ * Grey-box identification (kiwi_fit, kiwi/fit.h): parameters of the
  * measured-run model fitted by MINPACK's Levenberg-Marquardt (lmdif, a
  * forward-difference Jacobian) through cminpack, with standard errors and
  * correlations from the Jacobian at the optimum (covar1).
@@ -16,7 +16,7 @@
 #include <string.h>
 
 #include "base/error.h"
-#include "kiwi/ident.h"
+#include "kiwi/fit.h"
 
 #define KIWI__X0 10.0
 #define KIWI__EPSFCN 1e-8 /* a step of 1e-4 x0 = 0.1 % of each value */

@@ -62,7 +62,7 @@ static kiwi_measurement *kiwi__measurement_new(size_t rows, size_t columns) {
   return m;
 }
 
-static char *kiwi__copy(const char *text, size_t length) {
+static char *kiwi__copy_text(const char *text, size_t length) {
   char *copy = malloc(length + 1);
   if (copy != NULL) {
     memcpy(copy, text, length);
@@ -141,9 +141,9 @@ typedef struct kiwi__layout {
 } kiwi__layout;
 
 /* The time's seconds per unit from the format or the unit row. */
-static int kiwi__time_scale(const kiwi_measurement_format *f,
-                            const kiwi__layout *l, const char *source,
-                            kiwi_error *err) {
+static int kiwi__check_time_unit(const kiwi_measurement_format *f,
+                                 const kiwi__layout *l, const char *source,
+                                 kiwi_error *err) {
   if (f->time_scale > 0.0 || l->units == NULL) {
     return 0;
   }
@@ -258,7 +258,7 @@ static int kiwi__header(const kiwi_measurement_format *f, const char **at,
     return kiwi__fail(err, KIWI_EPARSE, "%s:%zu: no time column named '%s'",
                       source, name_row, f->time_column);
   }
-  int status = kiwi__time_scale(f, l, source, err);
+  int status = kiwi__check_time_unit(f, l, source, err);
   l->scale = kiwi__scale_of(f, l);
   return status;
 }
@@ -269,10 +269,10 @@ static int kiwi__name_columns(kiwi_measurement *m, const kiwi__layout *l) {
     if (k == l->time) {
       continue;
     }
-    m->names[c] = kiwi__copy(l->names[k].at, l->names[k].length);
+    m->names[c] = kiwi__copy_text(l->names[k].at, l->names[k].length);
     m->units[c] = l->units != NULL
-                      ? kiwi__copy(l->units[k].at, l->units[k].length)
-                      : kiwi__copy("", 0);
+                      ? kiwi__copy_text(l->units[k].at, l->units[k].length)
+                      : kiwi__copy_text("", 0);
     if (m->names[c] == NULL || m->units[c] == NULL) {
       return -1;
     }
@@ -454,8 +454,8 @@ int kiwi_measurement_create(kiwi_measurement **out, size_t rows, size_t columns,
   int ok = m != NULL;
   for (size_t k = 0; ok && k < columns; ++k) {
     const char *unit = units != NULL && units[k] != NULL ? units[k] : "";
-    m->names[k] = kiwi__copy(names[k], strlen(names[k]));
-    m->units[k] = kiwi__copy(unit, strlen(unit));
+    m->names[k] = kiwi__copy_text(names[k], strlen(names[k]));
+    m->units[k] = kiwi__copy_text(unit, strlen(unit));
     ok = m->names[k] != NULL && m->units[k] != NULL;
   }
   if (!ok) {

@@ -32,7 +32,7 @@ enum kiwi__param_index {
   KIWI__P_TS1 = KIWI__P_TC1 + 3,        /* Ts_1..Ts_3, N*m (0: no Stribeck) */
   KIWI__P_W_STRIBECK = KIWI__P_TS1 + 3, /* w_stribeck, rad/s */
   KIWI__P_W_COULOMB,                    /* w_coulomb, rad/s */
-  /* optional: the robot's own speed loop, for measured runs (kiwi/ident.h) */
+  /* optional: the robot's own speed loop, for measured runs (kiwi/run.h) */
   KIWI__P_KP_SPEED, /* kp_speed, V*s/rad (per motor-shaft rad/s) */
   KIWI__P_KI_SPEED, /* ki_speed, V/rad */
   KIWI__P_T_SPEED,  /* T_speed, s: its sampling period */

@@ -95,7 +95,7 @@ const kiwi__param_def kiwi__param_table[KIWI__P_COUNT] = {
      "tanh(w / w_coulomb) (extended model)",
      0, KIWI__BOUND_POSITIVE, 0.01, 0.01, KIWI__ONLY("rad/s")},
     /* the robot's own speed loop around the drivetrain, for measured runs
-     * (kiwi/ident.h): not part of the model; 0 = not given */
+     * (kiwi/run.h): not part of the model; 0 = not given */
     {"kp_speed",
      "speed loop: proportional gain, motor volts per motor-shaft rad/s "
      "(measured runs)",

@@ -1,5 +1,5 @@
 /*
- * The model of a measured run (kiwi/ident.h): the robot's PI speed loop per
+ * The model of a measured run (kiwi/run.h): the robot's PI speed loop per
  * motor around the extended drivetrain, stepped through a live simulation
  * (kiwi/live.h: CVODE carried from sample to sample), read at the run's
  * own time stamps.
@@ -11,7 +11,7 @@
 #include "base/buffer.h"
 #include "base/error.h"
 #include "kiwi/extended.h"
-#include "kiwi/ident.h"
+#include "kiwi/run.h"
 #include "kiwi/kinematics.h"
 #include "kiwi/live.h"
 #include "kiwi/model.h"
