@@ -147,7 +147,8 @@ set(KIWI_SOURCES
   src/sim/time_grid.c
   src/ident/measurement.c
   src/ident/run.c
-  src/ident/fit.c)
+  src/ident/fit.c
+  src/ident/subspace.c)
 
 set(KIWI_GENERATED_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/include)
 configure_file(include/kiwi/version.h.in ${KIWI_GENERATED_INCLUDE}/kiwi/version.h @ONLY)

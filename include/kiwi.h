@@ -39,6 +39,7 @@
 #include "kiwi/loop.h"
 #include "kiwi/fleet.h"
 #include "kiwi/fit.h"
+#include "kiwi/subspace.h"
 #include "kiwi/measurement.h"
 #include "kiwi/status.h"
 #include "kiwi/stepper.h"

@@ -9,6 +9,7 @@ set(KIWI_UNIT_TESTS
   test_status
   test_measurement
   test_ident
+  test_subspace
   test_params
   test_params_errors
   test_kinematics
@@ -45,6 +46,7 @@ foreach(name ${KIWI_UNIT_TESTS})
 endforeach()
 target_link_libraries(test_live PRIVATE Threads::Threads)
 target_link_libraries(test_threads PRIVATE Threads::Threads)
+target_link_libraries(test_subspace PRIVATE Threads::Threads)
 
 if(KIWI_BUILD_CLI)
   # the CLI tests start kiwi through a shell: the launcher as shell words

@@ -101,6 +101,35 @@ void ab13dd_(const char *dico, const char *jobe, const char *equil,
              kiwi__fint *info, size_t dico_len, size_t jobe_len,
              size_t equil_len, size_t jobd_len);
 
+/* Subspace identification, step 1: the data compressed into the
+ * triangular factor R of the block Hankel matrices and the singular values
+ * that reveal the order (MOESP or N4SID). Keeps counters between calls
+ * (SAVE): callers serialise it. */
+void ib01ad_(const char *meth, const char *alg, const char *jobd,
+             const char *batch, const char *conct, const char *ctrl,
+             const kiwi__fint *nobr, const kiwi__fint *m, const kiwi__fint *l,
+             const kiwi__fint *nsmp, const double *u, const kiwi__fint *ldu,
+             const double *y, const kiwi__fint *ldy, kiwi__fint *n, double *r,
+             const kiwi__fint *ldr, double *sv, const double *rcond,
+             const double *tol, kiwi__fint *iwork, double *dwork,
+             const kiwi__fint *ldwork, kiwi__fint *iwarn, kiwi__fint *info,
+             size_t meth_len, size_t alg_len, size_t jobd_len, size_t batch_len,
+             size_t conct_len, size_t ctrl_len);
+
+/* Subspace identification, step 2: A, C, B, D of order n from R. */
+void ib01bd_(const char *meth, const char *job, const char *jobck,
+             const kiwi__fint *nobr, const kiwi__fint *n, const kiwi__fint *m,
+             const kiwi__fint *l, const kiwi__fint *nsmpl, double *r,
+             const kiwi__fint *ldr, double *a, const kiwi__fint *lda, double *c,
+             const kiwi__fint *ldc, double *b, const kiwi__fint *ldb, double *d,
+             const kiwi__fint *ldd, double *q, const kiwi__fint *ldq,
+             double *ry, const kiwi__fint *ldry, double *s,
+             const kiwi__fint *lds, double *k, const kiwi__fint *ldk,
+             const double *tol, kiwi__fint *iwork, double *dwork,
+             const kiwi__fint *ldwork, kiwi__fint *bwork, kiwi__fint *iwarn,
+             kiwi__fint *info, size_t meth_len, size_t job_len,
+             size_t jobck_len);
+
 /* BLAS routines (not in LAPACKE); complex arguments as (re, im) pairs. */
 
 /* C <- alpha op(A) op(B) + beta C. */
