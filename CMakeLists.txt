@@ -148,7 +148,8 @@ set(KIWI_SOURCES
   src/ident/measurement.c
   src/ident/run.c
   src/ident/fit.c
-  src/ident/subspace.c)
+  src/ident/subspace.c
+  src/ident/run_system.c)
 
 set(KIWI_GENERATED_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/include)
 configure_file(include/kiwi/version.h.in ${KIWI_GENERATED_INCLUDE}/kiwi/version.h @ONLY)

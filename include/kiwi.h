@@ -40,6 +40,7 @@
 #include "kiwi/fleet.h"
 #include "kiwi/fit.h"
 #include "kiwi/subspace.h"
+#include "kiwi/run_system.h"
 #include "kiwi/measurement.h"
 #include "kiwi/status.h"
 #include "kiwi/stepper.h"

@@ -1,5 +1,6 @@
 /*
- * `kiwi fit` and `kiwi validate` on the shipped Robotino 2 runs: the JSON
+ * `kiwi fit`, `kiwi validate` and `kiwi ident` on the shipped Robotino 2
+ * runs: the JSON
  * keys the issue names, a fitted file that --params reads back, the
  * simulated series of --output-csv, and every bad request with its
  * message and exit status 2.
@@ -111,6 +112,40 @@ static void slip_run(void **state) {
   run_free(&r);
 }
 
+/* kiwi ident on the two identification runs: one model per motor, its
+ * order where the singular values drop most; the system it writes reads
+ * back into kiwi validate --system (speeds measured, currents not). */
+static void ident_run(void **state) {
+  (void)state;
+  static char args[2048];
+  snprintf(args, sizeof args,
+           "ident --data data/robotino2/data_for_identification_with_integral"
+           ".csv,data/robotino2/data_for_identification_without_integral.csv"
+           " --out %s/black_box.json --format json",
+           KIWI_TEST_TMP);
+  run r = kiwi(args);
+  assert_int_equal(r.status, 0);
+  assert_json(r.out);
+  size_t first_order = 0;
+  for (const char *c = r.out; (c = strstr(c, "{\"order\": 1, ")) != NULL; ++c) {
+    ++first_order; /* every motor */
+  }
+  assert_int_equal(first_order, 3);
+  double pooled = json_scalar(r.out, "speed_pooled");
+  assert_true(pooled > 0.1 && pooled < 0.25);
+  run_free(&r);
+  snprintf(args, sizeof args,
+           "validate --system %s/black_box.json --data " RUN " --format json",
+           KIWI_TEST_TMP);
+  r = kiwi(args);
+  assert_int_equal(r.status, 0);
+  assert_json(r.out);
+  double speed = json_scalar(r.out, "speed_pooled");
+  assert_true(speed > 0.0 && speed < 0.2);
+  assert_message_has(r.out, "\"current_pooled\": null");
+  run_free(&r);
+}
+
 static void bad_requests(void **state) {
   (void)state;
   const cli_case cases[] = {
@@ -133,15 +168,25 @@ static void bad_requests(void **state) {
       {"slip --pixel 0 --data " RUN, "--pixel needs a length > 0"},
       {"validate --data " RUN " --params params/robotino.csv",
        "kp_speed is 0: a measured run needs the robot's speed loop"},
+      {"ident --data " RUN " --order 0", "--order needs a whole number from 1"},
+      {"ident --data " RUN " --method arx", "--method is n4sid or moesp"},
+      {"ident --data " RUN " --block-rows 1",
+       "--block-rows needs a whole number from 2"},
+      {"ident --data data/robotino2/data_for_identification_with_integral.csv"
+       " --order 20 --block-rows 10",
+       "order 20: must be below block_rows 10"},
+      {"ident --data " RUN, "motor 2: its set-point is zero in every run"},
+      {"ident --data " RUN " --ts 0", "--ts needs a sampling time > 0"},
+      {"validate --data " RUN " --system /nonexistent.json",
+       "/nonexistent.json"},
   };
   assert_cases_exit_2(cases, sizeof cases / sizeof cases[0]);
 }
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(validate_run),
-      cmocka_unit_test(fit_run),
-      cmocka_unit_test(slip_run),
+      cmocka_unit_test(validate_run), cmocka_unit_test(fit_run),
+      cmocka_unit_test(slip_run),     cmocka_unit_test(ident_run),
       cmocka_unit_test(bad_requests),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -3,8 +3,9 @@
  * systems give back their order and their Markov parameters D, C A^k B
  * (which do not depend on the state basis) to rounding, by N4SID and
  * MOESP, from one experiment or from several unconnected ones; two
- * threads identifying at once get the same answers; bad data and requests
- * say what is wrong.
+ * threads identifying at once get the same answers; a measured run's
+ * motors are identified and played back (kiwi/run_system.h); bad data and
+ * requests say what is wrong.
  */
 #include <math.h>
 #include <pthread.h>
@@ -349,6 +350,111 @@ static void test_bad_input(void **state) {
   assert_int_equal(init.method, KIWI_SUBSPACE_N4SID);
 }
 
+/* A measured run of the kind kiwi ident reads: three motors, each the
+ * second-order system above from its own set-point steps, logged every
+ * 30 ms (motor 2 standing still in the second run). */
+static kiwi_measurement *synthetic_run(int second, double *truth) {
+  enum { ROWS = 600 };
+  static const char *const names[9] = {"m1setvel", "m2setvel", "m3setvel",
+                                       "m1vel",    "m2vel",    "m3vel",
+                                       "m1cur",    "m2cur",    "m3cur"};
+  double *t = malloc(ROWS * sizeof(double));
+  double *values = calloc(9 * ROWS, sizeof(double));
+  double u[ROWS], y[ROWS];
+  for (size_t j = 0; j < 3; ++j) {
+    random_input(u, ROWS, 1, 21u + (unsigned)j + 3u * (unsigned)second);
+    for (size_t i = 0; i < ROWS; ++i) {
+      u[i] *= (second && j == 1) ? 0.0 : 50.0 * (double)(j + 1);
+    }
+    simulate(kA2, kB2, kC2, kD2, 2, 1, 1, u, y, ROWS);
+    for (size_t i = 0; i < ROWS; ++i) {
+      values[j * ROWS + i] = u[i];
+      values[(3 + j) * ROWS + i] = y[i];
+      if (truth != NULL) {
+        truth[3 * i + j] = y[i];
+      }
+    }
+  }
+  for (size_t i = 0; i < ROWS; ++i) {
+    t[i] = 0.03 * (double)i;
+  }
+  kiwi_measurement *m = NULL;
+  assert_int_equal(
+      kiwi_measurement_create(&m, ROWS, 9, t, values, names, NULL, NULL),
+      KIWI_OK);
+  free(t);
+  free(values);
+  return m;
+}
+
+/* kiwi_run_identify finds each motor's system from two runs;
+ * kiwi_run_simulate_system plays it back on the run's stamps, and
+ * kiwi_run_compare measures no error and no currents. */
+static void test_run_identify(void **state) {
+  (void)state;
+  double truth[600 * 3];
+  kiwi_measurement *runs[2] = {synthetic_run(0, truth), synthetic_run(1, NULL)};
+  kiwi_subspace_report reports[3] = {KIWI_SUBSPACE_REPORT_INIT,
+                                     KIWI_SUBSPACE_REPORT_INIT,
+                                     KIWI_SUBSPACE_REPORT_INIT};
+  kiwi_lti *sys = NULL;
+  kiwi_error err = KIWI_ERROR_INIT;
+  assert_int_equal(kiwi_run_identify((const kiwi_measurement *const *)runs, 2,
+                                     NULL, 0.03, NULL, &sys, reports, &err),
+                   KIWI_OK);
+  assert_int_equal(kiwi_lti_state_count(sys), 6);
+  assert_string_equal(kiwi_lti_name(sys, KIWI_LTI_INPUT, 2), "m3setvel");
+  assert_string_equal(kiwi_lti_name(sys, KIWI_LTI_OUTPUT, 0), "m1vel");
+  assert_int_equal(reports[0].samples, 1200);
+  assert_int_equal(reports[1].samples, 600); /* its still run left out */
+  for (int j = 0; j < 3; ++j) {
+    assert_int_equal(reports[j].order, 2);
+  }
+  double speed[600 * 3];
+  assert_int_equal(kiwi_run_simulate_system(sys, runs[0], NULL, NULL, 0, NULL),
+                   1800);
+  assert_int_equal(
+      kiwi_run_simulate_system(sys, runs[0], NULL, speed, 1800, &err), KIWI_OK);
+  assert_markov_close(speed, truth, 1800, 1e-8);
+  kiwi_run_fit fit = KIWI_RUN_FIT_INIT;
+  assert_int_equal(kiwi_run_compare(runs[0], NULL, speed, NULL, &fit, &err),
+                   KIWI_OK);
+  assert_true(fit.pooled[0] < 1e-8);
+  assert_true(isnan(fit.pooled[1]) && isnan(fit.rms[3]));
+  /* the resampled run on its own grid is the run */
+  double sp[1800], sv[1800];
+  size_t samples = 0;
+  assert_int_equal(
+      kiwi_run_resample(runs[0], NULL, 0.03, sp, sv, 1800, &samples, &err),
+      KIWI_OK);
+  assert_int_equal(samples, 600);
+  assert_markov_close(sv, truth, 1800, 1e-12);
+  /* refusals */
+  assert_int_equal(
+      kiwi_run_resample(runs[0], NULL, 0.03, sp, sv, 10, NULL, &err),
+      KIWI_ESIZE);
+  assert_int_equal(
+      kiwi_run_resample(runs[0], NULL, 0.0, sp, sv, 1800, NULL, &err),
+      KIWI_EARG);
+  assert_message_has(err.message, "ts 0: a sampling time > 0 s");
+  kiwi_lti *other = NULL;
+  assert_int_equal(kiwi_run_identify((const kiwi_measurement *const *)&runs[1],
+                                     1, NULL, 0.03, NULL, &other, NULL, &err),
+                   KIWI_EARG);
+  assert_null(other);
+  assert_message_has(err.message,
+                     "motor 2: its set-point is zero in every run");
+  kiwi_lti *model = kiwi_test_model(NULL);
+  assert_int_equal(
+      kiwi_run_simulate_system(model, runs[0], NULL, speed, 1800, &err),
+      KIWI_EARG);
+  assert_message_has(err.message, "a discrete system with 3 inputs");
+  kiwi_lti_free(model);
+  kiwi_lti_free(sys);
+  kiwi_measurement_free(runs[0]);
+  kiwi_measurement_free(runs[1]);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_siso_n4sid),
@@ -357,6 +463,7 @@ int main(void) {
       cmocka_unit_test(test_given_order),
       cmocka_unit_test(test_threads),
       cmocka_unit_test(test_bad_input),
+      cmocka_unit_test(test_run_identify),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

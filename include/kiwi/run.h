@@ -110,7 +110,8 @@ typedef struct kiwi_run_fit {
   }
 
 /* The measures of the simulated speed and current (as kiwi_run_simulate
- * gives them) against the run. */
+ * gives them) against the run. current may be NULL (a model without
+ * currents, kiwi/run_system.h): the current measures are then NaN. */
 KIWI_EXPORT int kiwi_run_compare(const kiwi_measurement *run,
                                  const kiwi_run_columns *columns,
                                  const double *speed, const double *current,

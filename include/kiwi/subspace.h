@@ -60,11 +60,18 @@ typedef struct kiwi_subspace_report {
   size_t singular_value_count; /* p s */
   int qr_fallback;             /* 1: the Cholesky compression failed and the
                                   QR algorithm was used */
+  /* the largest min(singular_value_count, KIWI_SUBSPACE_REPORT_SV) of the
+   * singular values, largest first (all of them: the buffer of
+   * kiwi_subspace_identify) */
+  double leading_singular_values[16];
 } kiwi_subspace_report;
 
+#define KIWI_SUBSPACE_REPORT_SV 16u
 #define KIWI_SUBSPACE_REPORT_VERSION 1u
 #define KIWI_SUBSPACE_REPORT_INIT                                              \
-  { KIWI_SUBSPACE_REPORT_VERSION, 0, 0, 0, 0, 0, 0 }
+  {                                                                            \
+    KIWI_SUBSPACE_REPORT_VERSION, 0, 0, 0, 0, 0, 0, { 0 }                      \
+  }
 
 /*
  * A discrete model x[k+1] = A x[k] + B u[k], y[k] = C x[k] + D u[k] with

@@ -51,7 +51,8 @@ enum {
                                   --unit-row */
   KIWI_OPT_FIT = 524288,       /* --free, --out, --starts, --current-weight */
   KIWI_OPT_VALIDATE = 1048576, /* --output-csv */
-  KIWI_OPT_SLIP = 2097152      /* --pixel */
+  KIWI_OPT_SLIP = 2097152,     /* --pixel */
+  KIWI_OPT_IDENT = 4194304 /* --ts, --order, --block-rows, --method, --out */
 };
 
 typedef struct kiwi_cli_options {
@@ -94,6 +95,9 @@ typedef struct kiwi_cli_options {
   int has_current_weight;
   double pixel; /* m per camera pixel (kiwi slip) */
   int has_pixel;
+  size_t order, block_rows; /* kiwi ident; valid when has_* */
+  int has_order, has_block_rows;
+  const char *subspace_method; /* kiwi ident: n4sid, moesp */
   double sign, delay, quantum; /* valid when has_* */
   int has_sign, has_delay, has_quantum;
   int help;
@@ -140,6 +144,7 @@ extern const kiwi_cli_command kiwi_cli_body_law;
 extern const kiwi_cli_command kiwi_cli_fit;
 extern const kiwi_cli_command kiwi_cli_validate;
 extern const kiwi_cli_command kiwi_cli_slip;
+extern const kiwi_cli_command kiwi_cli_ident;
 extern const kiwi_cli_command kiwi_cli_lqr;
 extern const kiwi_cli_command kiwi_cli_kalman;
 extern const kiwi_cli_command kiwi_cli_place;
@@ -413,6 +418,25 @@ void kiwi_cli_runs_free(kiwi_cli_runs *runs);
 int kiwi_cli_compare_run(const kiwi_params *p, const kiwi_cli_runs *runs,
                          size_t r, kiwi_run_fit *fit, double **series,
                          kiwi_error *err);
+
+/* Run r simulated with the discrete black box sys (kiwi ident;
+ * cmd_ident.c): speeds measured, currents NaN; series as above. */
+int kiwi_cli_compare_system(const kiwi_lti *sys, const kiwi_cli_runs *runs,
+                            size_t r, kiwi_run_fit *fit, double **series,
+                            kiwi_error *err);
+
+/* The layout options of the measured runs, for the usage texts. */
+#define KIWI_CLI_RUN_LAYOUT                                                    \
+  "Runs (--data FILE[@NAME=VALUE..][,FILE..]): the Robotino 2 logs\n"          \
+  "(data/robotino2: ';', three header rows, t in ms; detected by a ';'\n"      \
+  "in the first line) or a CSV with one header row of names and t in s;\n"     \
+  "@NAME=VALUE sets a parameter for that run alone (SI units), e.g.\n"         \
+  "@ki_speed=0 for a run without the integral action. Another layout:\n"       \
+  "  --setpoints A,B,C --speeds A,B,C --currents A,B,C  the columns\n"         \
+  "                 (default m1setvel.., m1vel.., m1cur..; motor-shaft\n"      \
+  "                 rad/s and A)\n"                                            \
+  "  --time-column NAME (default t), --time-unit s|ms|us\n"                    \
+  "  --delimiter comma|semicolon|tab, --header-rows N, --unit-row N\n"
 
 /* kiwi plot --kind validate (plot_validate.c). */
 int kiwi_cli_plot_validate(const kiwi_cli_options *options);

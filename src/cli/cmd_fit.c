@@ -9,18 +9,6 @@
 
 #include "cli.h"
 
-#define KIWI_CLI_RUN_LAYOUT                                                    \
-  "Runs (--data FILE[@NAME=VALUE..][,FILE..]): the Robotino 2 logs\n"          \
-  "(data/robotino2: ';', three header rows, t in ms; detected by a ';'\n"      \
-  "in the first line) or a CSV with one header row of names and t in s;\n"     \
-  "@NAME=VALUE sets a parameter for that run alone (SI units), e.g.\n"         \
-  "@ki_speed=0 for a run without the integral action. Another layout:\n"       \
-  "  --setpoints A,B,C --speeds A,B,C --currents A,B,C  the columns\n"         \
-  "                 (default m1setvel.., m1vel.., m1cur..; motor-shaft\n"      \
-  "                 rad/s and A)\n"                                            \
-  "  --time-column NAME (default t), --time-unit s|ms|us\n"                    \
-  "  --delimiter comma|semicolon|tab, --header-rows N, --unit-row N\n"
-
 static const char kiwi_cli_fit_usage[] =
     "Usage: kiwi fit --data FILE[,FILE..] --free NAME,.. [--params FILE]\n"
     "                [--out FITTED.csv] [--starts N] [--current-weight W]\n"
@@ -43,9 +31,9 @@ static const char kiwi_cli_fit_usage[] =
     "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
 
 static const char kiwi_cli_validate_usage[] =
-    "Usage: kiwi validate --data FILE [--params FITTED.csv] [--output-csv "
-    "SIM.csv]\n"
-    "                     [--format text|json]\n"
+    "Usage: kiwi validate --data FILE [--params FITTED.csv | --system "
+    "SYS.json]\n"
+    "                     [--output-csv SIM.csv] [--format text|json]\n"
     "\n"
     "Simulates the measured run with the robot of FITTED.csv (its speed\n"
     "loop included) and prints, per motor speed and current, the RMS\n"
@@ -54,6 +42,8 @@ static const char kiwi_cli_validate_usage[] =
     "sqrt(12)) and MATLAB compare's fit 100 (1 - ||y - y_hat|| / ||y -\n"
     "mean(y)||). --output-csv writes the simulated series at the measured\n"
     "times: t, then m1vel,m2vel,m3vel,m1cur,m2cur,m3cur in the data's units.\n"
+    "--system SYS.json (of kiwi ident) validates the black box instead:\n"
+    "speeds only (its currents are NaN).\n"
     "\n" KIWI_CLI_RUN_LAYOUT "\n"
     "JSON: {\"file\", \"channels\": [{\"name\", \"rms\", \"relative\",\n"
     "\"beyond_quantisation\", \"fit_percent\"}, ..], \"speed_pooled\",\n"
@@ -360,11 +350,20 @@ static int kiwi_cli_validate_run(const kiwi_cli_options *options) {
   }
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_params *p = NULL;
+  kiwi_lti *sys = NULL;
   double *series = NULL;
   kiwi_run_fit fit;
-  int status = kiwi_cli_load_params(options, &p, &err);
-  if (status == KIWI_OK) {
-    status = kiwi_cli_compare_run(p, &runs, 0, &fit, &series, &err);
+  int status = KIWI_OK;
+  if (options->system_path != NULL) { /* a black box of kiwi ident */
+    status = kiwi_lti_load_json(&sys, options->system_path, &err);
+    if (status == KIWI_OK) {
+      status = kiwi_cli_compare_system(sys, &runs, 0, &fit, &series, &err);
+    }
+  } else {
+    status = kiwi_cli_load_params(options, &p, &err);
+    if (status == KIWI_OK) {
+      status = kiwi_cli_compare_run(p, &runs, 0, &fit, &series, &err);
+    }
   }
   if (status == KIWI_OK && options->output_csv != NULL) {
     status =
@@ -406,6 +405,7 @@ static int kiwi_cli_validate_run(const kiwi_cli_options *options) {
   }
   free(series);
   kiwi_params_free(p);
+  kiwi_lti_free(sys);
   kiwi_cli_runs_free(&runs);
   return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
 }
@@ -426,6 +426,6 @@ const kiwi_cli_command kiwi_cli_validate = {
     kiwi_cli_validate_usage,
     KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
     KIWI_FORMAT_TEXT,
-    KIWI_OPT_PARAMS | KIWI_OPT_RUN | KIWI_OPT_VALIDATE,
+    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_RUN | KIWI_OPT_VALIDATE,
     kiwi_cli_validate_run,
     0};

@@ -121,6 +121,7 @@ static const char *const kiwi_cli_forms[] = {"filter", "predictor", NULL};
 static const char *const kiwi_cli_norms[] = {"h2", "hinf", NULL};
 static const char *const kiwi_cli_designs[] = {"pi", "lqi", "lqg", NULL};
 static const char *const kiwi_cli_time_units[] = {"s", "ms", "us", NULL};
+static const char *const kiwi_cli_subspace_methods[] = {"n4sid", "moesp", NULL};
 static const char *const kiwi_cli_delimiters[] = {"comma", "semicolon", "tab",
                                                   NULL};
 
@@ -234,6 +235,17 @@ static const kiwi_cli_entry kiwi_cli_table[] = {
               "empty file name for"),
     KIWI_NUMBER("--pixel", KIWI_OPT_SLIP, pixel, 0.0, 1e3, 1,
                 "--pixel needs a length > 0 in m per pixel, not"),
+    KIWI_NUMBER("--ts", KIWI_OPT_IDENT, ts, 0.0, 60.0, 1,
+                "--ts needs a sampling time > 0 and <= 60 in s, not"),
+    {"--order", KIWI_OPT_IDENT, KIWI_VALUE_COUNT, KIWI_AT(order),
+     KIWI_AT(has_order), 1.0, 199.0, 0,
+     "--order needs a whole number from 1 to 199, not", NULL, NULL},
+    {"--block-rows", KIWI_OPT_IDENT, KIWI_VALUE_COUNT, KIWI_AT(block_rows),
+     KIWI_AT(has_block_rows), 2.0, 200.0, 0,
+     "--block-rows needs a whole number from 2 to 200, not", NULL, NULL},
+    KIWI_WORD("--method", KIWI_OPT_IDENT, subspace_method,
+              kiwi_cli_subspace_methods, "--method is n4sid or moesp, not"),
+    KIWI_TEXT("--out", KIWI_OPT_IDENT, out_path, "empty file name for"),
     KIWI_FLAG("--extended", extended),
     KIWI_FLAG("--saturation", saturation),
     KIWI_FLAG("--friction", friction),

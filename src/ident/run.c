@@ -10,6 +10,7 @@
 
 #include "base/buffer.h"
 #include "base/error.h"
+#include "ident/run_internal.h"
 #include "kiwi/extended.h"
 #include "kiwi/run.h"
 #include "kiwi/kinematics.h"
@@ -24,10 +25,8 @@ int kiwi_run_columns_init(kiwi_run_columns *columns, unsigned version) {
                               "kiwi_run_columns_init");
 }
 
-/* The nine columns' values: set-points, speeds, currents. */
-static int kiwi__run_columns(const kiwi_measurement *run,
-                             const kiwi_run_columns *c, const double *col[9],
-                             const char *who, kiwi_error *err) {
+int kiwi__run_columns(const kiwi_measurement *run, const kiwi_run_columns *c,
+                      const double *col[9], const char *who, kiwi_error *err) {
   int status = kiwi__check_version(c->version, KIWI_RUN_COLUMNS_VERSION,
                                    "kiwi_run_columns", who, err);
   if (status == KIWI_OK && c->speed_sign != 1.0 && c->speed_sign != -1.0) {
@@ -252,7 +251,6 @@ int kiwi_run_compare(const kiwi_measurement *run,
   const char *who = "kiwi_run_compare";
   KIWI__REQUIRE(run, who, err);
   KIWI__REQUIRE(speed, who, err);
-  KIWI__REQUIRE(current, who, err);
   KIWI__REQUIRE(fit, who, err);
   int status = kiwi__check_version(fit->version, KIWI_RUN_FIT_VERSION,
                                    "kiwi_run_fit", who, err);
@@ -270,6 +268,12 @@ int kiwi_run_compare(const kiwi_measurement *run,
   for (int k = 0; k < 6; ++k) {
     const double *measured = col[3 + k];
     const double *model = k < 3 ? speed : current;
+    if (model == NULL) { /* a model without currents: nothing to measure */
+      fit->rms[k] = fit->relative[k] = fit->floor_removed[k] = (double)NAN;
+      fit->fit[k] = (double)NAN;
+      beyond[1] = size2[1] = (double)NAN;
+      continue;
+    }
     double e2 = 0.0, y2 = 0.0, mean = 0.0;
     for (size_t i = 0; i < rows; ++i) {
       mean += measured[i] / (double)rows;
@@ -293,8 +297,9 @@ int kiwi_run_compare(const kiwi_measurement *run,
     size2[k / 3] += size * size;
   }
   for (int g = 0; g < 2; ++g) {
-    fit->pooled[g] =
-        size2[g] > 0.0 ? sqrt(beyond[g] / size2[g]) : (double)INFINITY;
+    fit->pooled[g] = isnan(size2[g])  ? (double)NAN
+                     : size2[g] > 0.0 ? sqrt(beyond[g] / size2[g])
+                                      : (double)INFINITY;
   }
   return KIWI_OK;
 }

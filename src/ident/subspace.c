@@ -356,6 +356,9 @@ int kiwi_subspace_identify(const kiwi_subspace_experiment *experiments,
     report->samples = total;
     report->singular_value_count = p * s;
     report->qr_fallback = fallback;
+    for (size_t k = 0; k < KIWI_SUBSPACE_REPORT_SV; ++k) {
+      report->leading_singular_values[k] = k < p * s ? sv[k] : 0.0;
+    }
     if (singular_values != NULL) {
       memcpy(singular_values, sv, p * s * sizeof(double));
     }

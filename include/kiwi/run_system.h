@@ -1,0 +1,73 @@
+/*
+ * libkiwidrive: a measured run (kiwi/measurement.h, its columns as
+ * kiwi/run.h names them) and a black-box discrete system: the run on a
+ * uniform time grid, a model of each motor's set-point to its speed by
+ * subspace identification (kiwi/subspace.h), and such a system simulated
+ * on a run's own time stamps, for kiwi_run_compare.
+ *
+ * Thread safety: every call works on its own data.
+ */
+#ifndef KIWI_RUN_SYSTEM_H
+#define KIWI_RUN_SYSTEM_H
+
+#include <stddef.h>
+
+#include "kiwi/export.h"
+#include "kiwi/lti.h"
+#include "kiwi/measurement.h"
+#include "kiwi/run.h"
+#include "kiwi/status.h"
+#include "kiwi/subspace.h"
+
+KIWI_BEGIN_DECLS
+
+/*
+ * The run on the grid t0 + k ts (s; k = 0 .. samples - 1, t0 the first
+ * time stamp, the last grid time at or before the last stamp): each
+ * motor's set-point held from its row on (a logged value applies from its
+ * time stamp), each measured speed linear between rows, in the log's
+ * units (motor-shaft rad/s). setpoint and speed receive samples x 3
+ * (row-major; capacity in doubles each); setpoint NULL with capacity 0
+ * returns samples x 3 (a size query). *samples (may be NULL) gets the
+ * count. columns NULL: the Robotino 2 names.
+ */
+KIWI_EXPORT int kiwi_run_resample(const kiwi_measurement *run,
+                                  const kiwi_run_columns *columns, double ts,
+                                  double *setpoint, double *speed,
+                                  size_t capacity, size_t *samples,
+                                  kiwi_error *err);
+
+/*
+ * A discrete model (sampling time ts, s) of the runs' drive, motor by
+ * motor: each motor's set-point to its measured speed identified from all
+ * runs (resampled as kiwi_run_resample does, each run one experiment)
+ * by kiwi_subspace_identify with `options` (NULL: its defaults), the
+ * three joined side by side (kiwi_lti_append): inputs the set-point
+ * columns, outputs the speed columns, motor-shaft rad/s. reports (3, may
+ * be NULL) receive each motor's report. A motor whose set-point is zero
+ * in every run cannot be identified (KIWI_EARG naming it).
+ */
+KIWI_EXPORT int
+kiwi_run_identify(const kiwi_measurement *const *runs, size_t count,
+                  const kiwi_run_columns *columns, double ts,
+                  const kiwi_subspace_options *options, kiwi_lti **model,
+                  kiwi_subspace_report reports[3], kiwi_error *err);
+
+/*
+ * The discrete `sys` (3 inputs: the motors' set-points; its first 3
+ * outputs: their speeds, motor-shaft rad/s; as kiwi_run_identify makes
+ * it) driven from rest by the run's set-points on the grid t0 + k ts of
+ * its sampling time, its speeds linear between grid times at the run's
+ * time stamps into speed (rows x 3, row-major; capacity in doubles; NULL
+ * with 0: a size query). The black box has no currents: pass NULL
+ * currents to kiwi_run_compare.
+ */
+KIWI_EXPORT int kiwi_run_simulate_system(const kiwi_lti *sys,
+                                         const kiwi_measurement *run,
+                                         const kiwi_run_columns *columns,
+                                         double *speed, size_t capacity,
+                                         kiwi_error *err);
+
+KIWI_END_DECLS
+
+#endif /* KIWI_RUN_SYSTEM_H */

@@ -1,0 +1,283 @@
+/*
+ * A measured run and a black-box discrete system (kiwi/run_system.h): the
+ * run resampled on a uniform grid, one subspace model per motor, and a
+ * discrete system simulated on the run's time stamps.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "base/buffer.h"
+#include "base/error.h"
+#include "ident/run_internal.h"
+#include "kiwi/connect.h"
+#include "kiwi/run_system.h"
+#include "kiwi/stepper.h"
+
+#define KIWI__MAX_GRID 100000000u /* samples of one resampled run */
+
+/* Grid samples of a run at ts: t0 + k ts <= t_end. */
+static int kiwi__grid_samples(const kiwi_measurement *run, double ts,
+                              size_t *samples, const char *who,
+                              kiwi_error *err) {
+  size_t rows = kiwi_measurement_rows(run);
+  const double *t = kiwi_measurement_time(run);
+  if (!(ts > 0.0) || !isfinite(ts)) {
+    return kiwi__fail(err, KIWI_EARG, "%s: ts %g: a sampling time > 0 s", who,
+                      ts);
+  }
+  double span = rows > 0 ? t[rows - 1] - t[0] : 0.0;
+  double count = floor(span / ts * (1.0 + 1e-12)) + 1.0;
+  if (!(count <= (double)KIWI__MAX_GRID)) {
+    return kiwi__fail(err, KIWI_ESIZE,
+                      "%s: ts %g s over %g s of run: more than %u samples", who,
+                      ts, span, KIWI__MAX_GRID);
+  }
+  *samples = (size_t)count;
+  return KIWI_OK;
+}
+
+int kiwi_run_resample(const kiwi_measurement *run,
+                      const kiwi_run_columns *columns, double ts,
+                      double *setpoint, double *speed, size_t capacity,
+                      size_t *samples, kiwi_error *err) {
+  const char *who = "kiwi_run_resample";
+  KIWI__REQUIRE(run, who, err);
+  size_t count = 0;
+  int status = kiwi__grid_samples(run, ts, &count, who, err);
+  if (status != KIWI_OK) {
+    return status;
+  }
+  if (samples != NULL) {
+    *samples = count;
+  }
+  if (KIWI__IS_SIZE_QUERY(setpoint, capacity)) {
+    return kiwi__size_answer(count * 3, 0, who, err);
+  }
+  status = kiwi__check_buffer(setpoint, capacity, count * 3, "setpoint",
+                              "doubles", who, err);
+  if (status == KIWI_OK) {
+    status = kiwi__check_buffer(speed, capacity, count * 3, "speed", "doubles",
+                                who, err);
+  }
+  kiwi_run_columns defaults = KIWI_RUN_COLUMNS_INIT;
+  const double *col[9] = {NULL};
+  if (status == KIWI_OK) {
+    status =
+        kiwi__run_columns(run, columns ? columns : &defaults, col, who, err);
+  }
+  if (status != KIWI_OK) {
+    return status;
+  }
+  const double *t = kiwi_measurement_time(run);
+  size_t rows = kiwi_measurement_rows(run), row = 0;
+  for (size_t k = 0; k < count; ++k) {
+    double tk = t[0] + (double)k * ts;
+    while (row + 1 < rows && t[row + 1] <= tk) {
+      ++row;
+    }
+    size_t next = row + 1 < rows ? row + 1 : row;
+    double span = t[next] - t[row];
+    double w = span > 0.0 ? fmin(1.0, (tk - t[row]) / span) : 0.0;
+    for (size_t j = 0; j < 3; ++j) {
+      setpoint[3 * k + j] = col[j][row];
+      speed[3 * k + j] =
+          col[3 + j][row] + w * (col[3 + j][next] - col[3 + j][row]);
+    }
+  }
+  return KIWI_OK;
+}
+
+/* Motor j's experiments: the runs' resampled set-point j and speed j. */
+typedef struct kiwi__motor_data {
+  double *u, *y; /* all runs, run after run */
+  kiwi_subspace_experiment *ex;
+} kiwi__motor_data;
+
+static int kiwi__motor_models(const kiwi_measurement *const *runs, size_t count,
+                              const kiwi_run_columns *columns, double ts,
+                              const kiwi_subspace_options *options,
+                              kiwi_lti *motor[3],
+                              kiwi_subspace_report reports[3], const char *who,
+                              kiwi_error *err) {
+  size_t *samples = calloc(count, sizeof(size_t)), total = 0;
+  int status = samples ? KIWI_OK
+                       : kiwi__fail(err, KIWI_ENOMEM, "%s: out of memory", who);
+  for (size_t r = 0; status == KIWI_OK && r < count; ++r) {
+    status = runs[r] != NULL
+                 ? kiwi__grid_samples(runs[r], ts, &samples[r], who, err)
+                 : kiwi__fail(err, KIWI_EARG, "%s: runs[%zu] is NULL", who, r);
+    total += samples[r];
+  }
+  double *setpoint = NULL, *speed = NULL, *u = NULL, *y = NULL;
+  kiwi_subspace_experiment *ex = NULL;
+  if (status == KIWI_OK) {
+    setpoint = malloc(total * 3 * sizeof(double));
+    speed = malloc(total * 3 * sizeof(double));
+    u = malloc(total * sizeof(double));
+    y = malloc(total * sizeof(double));
+    ex = calloc(count, sizeof *ex);
+    if (!setpoint || !speed || !u || !y || !ex) {
+      status = kiwi__fail(err, KIWI_ENOMEM, "%s: out of memory", who);
+    }
+  }
+  for (size_t r = 0, at = 0; status == KIWI_OK && r < count; ++r) {
+    status = kiwi_run_resample(runs[r], columns, ts, setpoint + 3 * at,
+                               speed + 3 * at, 3 * samples[r], NULL, err);
+    at += samples[r];
+  }
+  for (size_t j = 0; status == KIWI_OK && j < 3; ++j) {
+    size_t used = 0, at = 0;
+    for (size_t r = 0; r < count; ++r) {
+      int moves = 0;
+      for (size_t k = 0; k < samples[r]; ++k) {
+        moves |= setpoint[3 * (at + k) + j] != 0.0;
+      }
+      if (moves) { /* a run where motor j stands still says nothing of it */
+        for (size_t k = 0; k < samples[r]; ++k) {
+          u[at + k] = setpoint[3 * (at + k) + j];
+          y[at + k] = speed[3 * (at + k) + j];
+        }
+        ex[used++] = (kiwi_subspace_experiment){samples[r], u + at, y + at};
+      }
+      at += samples[r];
+    }
+    if (used == 0) {
+      status = kiwi__fail(err, KIWI_EARG,
+                          "%s: motor %zu: its set-point is zero in every run, "
+                          "nothing to identify it from",
+                          who, j + 1);
+      break;
+    }
+    kiwi_subspace_report report = KIWI_SUBSPACE_REPORT_INIT;
+    status = kiwi_subspace_identify(ex, used, 1, 1, ts, options, &motor[j],
+                                    NULL, 0, &report, err);
+    if (status == KIWI_OK && reports != NULL) {
+      reports[j] = report;
+    }
+  }
+  free(samples);
+  free(setpoint);
+  free(speed);
+  free(u);
+  free(y);
+  free(ex);
+  return status;
+}
+
+int kiwi_run_identify(const kiwi_measurement *const *runs, size_t count,
+                      const kiwi_run_columns *columns, double ts,
+                      const kiwi_subspace_options *options, kiwi_lti **model,
+                      kiwi_subspace_report reports[3], kiwi_error *err) {
+  const char *who = "kiwi_run_identify";
+  KIWI__BEGIN_CREATE(model, who, err);
+  KIWI__REQUIRE(runs, who, err);
+  if (count == 0 || count > 100) {
+    return kiwi__fail(err, KIWI_EARG, "%s: count %zu: 1 to 100 runs", who,
+                      count);
+  }
+  for (int j = 0; reports != NULL && j < 3; ++j) {
+    int status =
+        kiwi__check_version(reports[j].version, KIWI_SUBSPACE_REPORT_VERSION,
+                            "kiwi_subspace_report", who, err);
+    if (status != KIWI_OK) {
+      return status;
+    }
+  }
+  kiwi_lti *motor[3] = {NULL, NULL, NULL}, *pair = NULL;
+  int status = kiwi__motor_models(runs, count, columns, ts, options, motor,
+                                  reports, who, err);
+  if (status == KIWI_OK) {
+    status = kiwi_lti_append(&pair, motor[0], motor[1], err);
+  }
+  if (status == KIWI_OK) {
+    status = kiwi_lti_append(model, pair, motor[2], err);
+  }
+  kiwi_run_columns defaults = KIWI_RUN_COLUMNS_INIT;
+  const kiwi_run_columns *c = columns ? columns : &defaults;
+  for (size_t j = 0; status == KIWI_OK && j < 3; ++j) {
+    status = kiwi_lti_set_name(*model, KIWI_LTI_INPUT, j, c->setpoint[j],
+                               "rad/s", err);
+    if (status == KIWI_OK) {
+      status = kiwi_lti_set_name(*model, KIWI_LTI_OUTPUT, j, c->speed[j],
+                                 "rad/s", err);
+    }
+  }
+  if (status != KIWI_OK) {
+    kiwi_lti_free(*model);
+    *model = NULL;
+  }
+  kiwi_lti_free(pair);
+  for (int j = 0; j < 3; ++j) {
+    kiwi_lti_free(motor[j]);
+  }
+  return status;
+}
+
+int kiwi_run_simulate_system(const kiwi_lti *sys, const kiwi_measurement *run,
+                             const kiwi_run_columns *columns, double *speed,
+                             size_t capacity, kiwi_error *err) {
+  const char *who = "kiwi_run_simulate_system";
+  KIWI__REQUIRE(sys, who, err);
+  KIWI__REQUIRE(run, who, err);
+  size_t rows = kiwi_measurement_rows(run);
+  if (KIWI__IS_SIZE_QUERY(speed, capacity)) {
+    return kiwi__size_answer(rows * 3, 0, who, err);
+  }
+  int status = kiwi__check_buffer(speed, capacity, rows * 3, "speed", "doubles",
+                                  who, err);
+  double ts = kiwi_lti_ts(sys);
+  size_t p = kiwi_lti_output_count(sys);
+  if (status == KIWI_OK &&
+      (ts == 0.0 || kiwi_lti_input_count(sys) != 3 || p < 3)) {
+    return kiwi__fail(err, KIWI_EARG,
+                      "%s: sys: a discrete system with 3 inputs (the "
+                      "set-points) and 3 or more outputs (the speeds first), "
+                      "not %s with %zu inputs and %zu outputs",
+                      who, ts == 0.0 ? "a continuous one" : "one",
+                      kiwi_lti_input_count(sys), p);
+  }
+  size_t samples = 0;
+  if (status == KIWI_OK) {
+    status = kiwi__grid_samples(run, ts, &samples, who, err);
+  }
+  if (status != KIWI_OK) {
+    return status;
+  }
+  double *setpoint = malloc(samples * 3 * sizeof(double));
+  double *grid = malloc(samples * 3 * sizeof(double));
+  double *y = malloc(p * sizeof(double));
+  kiwi_stepper *stepper = NULL;
+  if (!setpoint || !grid || !y) {
+    status = kiwi__fail(err, KIWI_ENOMEM, "%s: out of memory", who);
+  } else {
+    status = kiwi_run_resample(run, columns, ts, setpoint, grid, samples * 3,
+                               NULL, err);
+  }
+  if (status == KIWI_OK) {
+    status = kiwi_stepper_create(&stepper, sys, err);
+  }
+  if (status == KIWI_OK) {
+    for (size_t k = 0; k < samples; ++k) {
+      kiwi_stepper_step(stepper, setpoint + 3 * k, y);
+      memcpy(grid + 3 * k, y, 3 * sizeof(double));
+    }
+    const double *t = kiwi_measurement_time(run);
+    for (size_t i = 0; i < rows; ++i) {
+      double at = fmax(0.0, (t[i] - t[0]) / ts);
+      size_t k = (size_t)fmin(floor(at), (double)(samples - 1));
+      size_t next = k + 1 < samples ? k + 1 : k;
+      double w = fmin(1.0, at - (double)k);
+      for (size_t j = 0; j < 3; ++j) {
+        speed[3 * i + j] =
+            grid[3 * k + j] + w * (grid[3 * next + j] - grid[3 * k + j]);
+      }
+    }
+  }
+  kiwi_stepper_free(stepper);
+  free(setpoint);
+  free(grid);
+  free(y);
+  return status;
+}
