@@ -114,6 +114,37 @@ static void validate_kind(void **state) {
   free(text);
 }
 
+/* The slip over the directions: a series per speed, and the black box of
+ * kiwi ident drawn as kiwi validate --system measures it. */
+static void slip_and_black_box_kinds(void **state) {
+  (void)state;
+  remove(KIWI_TEST_TMP "/slip.svg");
+  run r = kiwi("plot --kind slip --params params/robotino.csv --data "
+               "data/robotino2/driving/gray_exp00.csv,data/robotino2/driving/"
+               "gray_exp18.csv,data/robotino2/driving/gray_exp72.csv "
+               "--output '" KIWI_TEST_TMP "/slip.svg'");
+  assert_int_equal(r.status, 0);
+  run_free(&r);
+  char *text = slurp(KIWI_TEST_TMP "/slip.svg");
+  assert_non_null(strstr(text, "0.10 m/s"));
+  assert_non_null(strstr(text, "0.20 m/s"));
+  assert_non_null(strstr(text, "against the direction of travel (3 runs)"));
+  free(text);
+  r = kiwi("ident --data data/robotino2/data_for_identification_with_integral"
+           ".csv --out '" KIWI_TEST_TMP "/box.json'");
+  assert_int_equal(r.status, 0);
+  run_free(&r);
+  r = kiwi(
+      "plot --kind validate --data "
+      "data/robotino2/green_gray_validation_data.csv --system '" KIWI_TEST_TMP
+      "/box.json' --output '" KIWI_TEST_TMP "/box.svg'");
+  assert_int_equal(r.status, 0);
+  run_free(&r);
+  text = slurp(KIWI_TEST_TMP "/box.svg");
+  assert_non_null(strstr(text, "m1vel model"));
+  free(text);
+}
+
 static void svg_too(void **state) {
   (void)state;
   run r = kiwi(
@@ -135,7 +166,7 @@ static void bad_requests_exit_2(void **state) {
                               "required"},
       {"plot --kind spectrum --output x.png",
        "--kind spectrum: the kinds are step, impulse, pzmap, bode, nyquist, "
-       "sigma, path, loop and validate"},
+       "sigma, path, loop, validate and slip"},
       {"plot --kind path --output x.png", "--input FILE.csv is required"},
       {"plot --kind loop --output x.png", "--controller C.json is required"},
       {"plot --kind sigma --inputs u_7 --output x.png",
@@ -238,6 +269,7 @@ int main(void) {
       cmocka_unit_test(svg_too),
       cmocka_unit_test(control_kinds),
       cmocka_unit_test(validate_kind),
+      cmocka_unit_test(slip_and_black_box_kinds),
       cmocka_unit_test(bad_requests_exit_2),
       cmocka_unit_test(gnuplot_missing),
       cmocka_unit_test(full_disk_writes_nothing),

@@ -96,6 +96,38 @@ static kiwi_measurement *synthetic_run(const kiwi_params *truth) {
   return run;
 }
 
+/* A parameter the run cannot see (an integral limit far above anything
+ * the loop reaches) is reported not identifiable, and it alone: kp beside
+ * it stays identifiable. */
+static void flags_what_the_data_do_not_see(void **state) {
+  (void)state;
+  kiwi_params *truth = robotino();
+  set_loop(truth, 0.35, 1.5, 0.09, 0.12);
+  kiwi_measurement *run = synthetic_run(truth);
+  kiwi_params *start = robotino();
+  set_loop(start, 0.4, 1.5, 0.09, 0.12);
+  assert_int_equal(kiwi_params_set(start, "imax_speed", 1000.0, NULL), KIWI_OK);
+  const char *const free_names[2] = {"kp_speed", "imax_speed"};
+  kiwi_fit_run runs[1] = {{run, 0, NULL, NULL}};
+  kiwi_fit_options o = KIWI_FIT_OPTIONS_INIT;
+  o.starts = 1;
+  o.max_evaluations = 12;
+  kiwi_fit_report report;
+  memset(&report, 0, sizeof report);
+  report.version = KIWI_FIT_REPORT_VERSION;
+  kiwi_error err = KIWI_ERROR_INIT;
+  assert_int_equal(
+      kiwi_fit(start, runs, 1, free_names, 2, &o, NULL, &report, &err),
+      KIWI_OK);
+  assert_int_equal(report.rank, 1);
+  assert_true(report.identifiable[0]);
+  assert_false(report.identifiable[1]);
+  assert_close(report.value[1], 1000.0, 1e-12); /* never moved */
+  kiwi_measurement_free(run);
+  kiwi_params_free(start);
+  kiwi_params_free(truth);
+}
+
 static void recovers_known_parameters(void **state) {
   (void)state;
   const double truth_values[4] = {0.35, 1.5, 0.09, 0.12};
@@ -235,6 +267,7 @@ static void bad_requests(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(recovers_known_parameters),
+      cmocka_unit_test(flags_what_the_data_do_not_see),
       cmocka_unit_test(compare_closed_forms),
       cmocka_unit_test(bad_requests),
   };

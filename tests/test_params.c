@@ -247,13 +247,14 @@ static void copy_is_independent(void **state) {
 
 static void name_table(void **state) {
   (void)state;
-  assert_int_equal(kiwi_params_count(), 41);
+  assert_int_equal(kiwi_params_count(), 43);
   assert_string_equal(kiwi_params_name(0), "l");
   assert_string_equal(kiwi_params_unit(1), "rad");
-  assert_null(kiwi_params_name(41));
-  assert_null(kiwi_params_unit(41));
-  assert_null(kiwi_params_description(41));
-  assert_int_equal(kiwi_params_required(41), 0);
+  assert_string_equal(kiwi_params_name(42), "imax_speed");
+  assert_null(kiwi_params_name(43));
+  assert_null(kiwi_params_unit(43));
+  assert_null(kiwi_params_description(43));
+  assert_int_equal(kiwi_params_required(43), 0);
   int required = 0;
   for (size_t i = 0; i < kiwi_params_count(); ++i) {
     required += kiwi_params_required(i);

@@ -28,6 +28,7 @@ add_executable(kiwi_cli
   number.c
   plot_control.c
   plot_validate.c
+  plot_slip.c
   plot_gnuplot.c
   print_system.c
   quote.c

@@ -425,6 +425,18 @@ int kiwi_cli_compare_system(const kiwi_lti *sys, const kiwi_cli_runs *runs,
                             size_t r, kiwi_run_fit *fit, double **series,
                             kiwi_error *err);
 
+/* The one --data run of kiwi validate and kiwi plot --kind validate (what:
+ * the command, for the usage message): an exit status; on failure the
+ * runs are freed. */
+int kiwi_cli_load_one_run(const kiwi_cli_options *options, const char *what,
+                          kiwi_cli_runs *runs);
+
+/* That run simulated by the black box of --system or the robot of
+ * --params, and measured; series as kiwi_cli_compare_run hands it over. */
+int kiwi_cli_validate_model(const kiwi_cli_options *options,
+                            const kiwi_cli_runs *runs, kiwi_run_fit *fit,
+                            double **series, kiwi_error *err);
+
 /* The layout options of the measured runs, for the usage texts. */
 #define KIWI_CLI_RUN_LAYOUT                                                    \
   "Runs (--data FILE[@NAME=VALUE..][,FILE..]): the Robotino 2 logs\n"          \
@@ -437,6 +449,25 @@ int kiwi_cli_compare_system(const kiwi_lti *sys, const kiwi_cli_runs *runs,
   "                 rad/s and A)\n"                                            \
   "  --time-column NAME (default t), --time-unit s|ms|us\n"                    \
   "  --delimiter comma|semicolon|tab, --header-rows N, --unit-row N\n"
+
+/* A driving run's wheel odometry against its camera (cmd_slip.c): the
+ * direction (deg, robot frame) and speed (m/s) of its set-point, the
+ * distances by the wheels and by the camera (m), the headings (deg). */
+typedef struct kiwi_cli_slip_row {
+  double direction, speed, wheels, camera, heading_wheels, heading_camera;
+} kiwi_cli_slip_row;
+
+#define KIWI_CLI_PIXEL 0.00184 /* m per camera pixel: the source's value */
+
+/* Run r of runs measured so (pixel: m per camera pixel). */
+int kiwi_cli_slip_of(const kiwi_params *p, const kiwi_cli_runs *runs, size_t r,
+                     double pixel, kiwi_cli_slip_row *row, kiwi_error *err);
+
+/* 1 - camera / wheels, NaN when the wheels did not move. */
+double kiwi_cli_slip_ratio(const kiwi_cli_slip_row *row);
+
+/* kiwi plot --kind slip (plot_slip.c). */
+int kiwi_cli_plot_slip(const kiwi_cli_options *options);
 
 /* kiwi plot --kind validate (plot_validate.c). */
 int kiwi_cli_plot_validate(const kiwi_cli_options *options);

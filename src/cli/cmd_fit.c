@@ -174,10 +174,15 @@ static int kiwi_cli_write_fitted(const kiwi_cli_options *options,
                                  const kiwi_fit_report *report,
                                  const char *const *names, size_t count,
                                  kiwi_error *err) {
-  static char notes_text[KIWI_FIT_MAX_FREE * 3][160];
-  const char *notes[64] = {NULL};
-  size_t used = 0;
-  for (size_t i = 0; i < kiwi_params_count() && i < 64; ++i) {
+  size_t total = kiwi_params_count();
+  char(*notes_text)[160] = malloc(total * sizeof *notes_text);
+  const char **notes = calloc(total, sizeof *notes);
+  if (notes_text == NULL || notes == NULL) {
+    free(notes_text);
+    free(notes);
+    return kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+  }
+  for (size_t i = 0; i < total; ++i) {
     const char *name = kiwi_params_name(i);
     for (size_t k = 0; k < count; ++k) {
       size_t length = strlen(names[k]);
@@ -185,27 +190,33 @@ static int kiwi_cli_write_fitted(const kiwi_cli_options *options,
       int match = tied ? strncmp(name, names[k], length - 1) == 0 &&
                              strlen(name) == length
                        : strcmp(name, names[k]) == 0;
-      if (match && used < KIWI_FIT_MAX_FREE * 3) {
-        (void)snprintf(notes_text[used], sizeof notes_text[used],
+      if (match) {
+        (void)snprintf(notes_text[i], sizeof notes_text[i],
                        "fitted by kiwi fit: %.6g +- %.2g (standard error)%s",
                        report->value[k], report->stderr_[k],
                        report->identifiable[k] ? "" : ", not identifiable");
-        notes[i] = notes_text[used++];
+        notes[i] = notes_text[i];
       }
     }
   }
   FILE *out = fopen(options->out_path, "w");
+  int status = KIWI_OK;
   if (out == NULL) {
-    return kiwi_cli_error(err, KIWI_CLI_EWRITE, "--out %s: cannot write it",
-                          options->out_path);
+    status = kiwi_cli_error(err, KIWI_CLI_EWRITE, "--out %s: cannot write it",
+                            options->out_path);
+  } else {
+    kiwi_cli_params_write(out, fitted, KIWI_FORMAT_CSV,
+                          kiwi_cli_source(options), notes);
+    int bad = ferror(out);
+    bad |= fclose(out) != 0;
+    if (bad) {
+      status = kiwi_cli_error(err, KIWI_CLI_EWRITE, "--out %s: write failed",
+                              options->out_path);
+    }
   }
-  kiwi_cli_params_write(out, fitted, KIWI_FORMAT_CSV, kiwi_cli_source(options),
-                        notes);
-  int bad = ferror(out);
-  bad |= fclose(out) != 0;
-  return bad ? kiwi_cli_error(err, KIWI_CLI_EWRITE, "--out %s: write failed",
-                              options->out_path)
-             : KIWI_OK;
+  free(notes_text);
+  free(notes);
+  return status;
 }
 
 static void kiwi_cli_print_report(const kiwi_cli_options *options,
@@ -337,34 +348,51 @@ static int kiwi_cli_write_series(const char *path, const kiwi_measurement *m,
              : KIWI_OK;
 }
 
-static int kiwi_cli_validate_run(const kiwi_cli_options *options) {
-  kiwi_cli_runs runs;
-  int exit_status = kiwi_cli_load_runs(options, &runs);
-  if (exit_status == KIWI_EXIT_OK && runs.count != 1) {
-    fputs("kiwi validate: one --data FILE at a time\n", stderr);
+int kiwi_cli_load_one_run(const kiwi_cli_options *options, const char *what,
+                          kiwi_cli_runs *runs) {
+  int exit_status = kiwi_cli_load_runs(options, runs);
+  if (exit_status == KIWI_EXIT_OK && runs->count != 1) {
+    fprintf(stderr, "%s: one --data FILE at a time\n", what);
     exit_status = KIWI_EXIT_USAGE;
   }
   if (exit_status != KIWI_EXIT_OK) {
-    kiwi_cli_runs_free(&runs);
+    kiwi_cli_runs_free(runs);
+  }
+  return exit_status;
+}
+
+int kiwi_cli_validate_model(const kiwi_cli_options *options,
+                            const kiwi_cli_runs *runs, kiwi_run_fit *fit,
+                            double **series, kiwi_error *err) {
+  kiwi_params *p = NULL;
+  kiwi_lti *sys = NULL;
+  int status = KIWI_OK;
+  if (options->system_path != NULL) { /* a black box of kiwi ident */
+    status = kiwi_lti_load_json(&sys, options->system_path, err);
+    if (status == KIWI_OK) {
+      status = kiwi_cli_compare_system(sys, runs, 0, fit, series, err);
+    }
+  } else {
+    status = kiwi_cli_load_params(options, &p, err);
+    if (status == KIWI_OK) {
+      status = kiwi_cli_compare_run(p, runs, 0, fit, series, err);
+    }
+  }
+  kiwi_params_free(p);
+  kiwi_lti_free(sys);
+  return status;
+}
+
+static int kiwi_cli_validate_run(const kiwi_cli_options *options) {
+  kiwi_cli_runs runs;
+  int exit_status = kiwi_cli_load_one_run(options, "kiwi validate", &runs);
+  if (exit_status != KIWI_EXIT_OK) {
     return exit_status;
   }
   kiwi_error err = KIWI_ERROR_INIT;
-  kiwi_params *p = NULL;
-  kiwi_lti *sys = NULL;
   double *series = NULL;
   kiwi_run_fit fit;
-  int status = KIWI_OK;
-  if (options->system_path != NULL) { /* a black box of kiwi ident */
-    status = kiwi_lti_load_json(&sys, options->system_path, &err);
-    if (status == KIWI_OK) {
-      status = kiwi_cli_compare_system(sys, &runs, 0, &fit, &series, &err);
-    }
-  } else {
-    status = kiwi_cli_load_params(options, &p, &err);
-    if (status == KIWI_OK) {
-      status = kiwi_cli_compare_run(p, &runs, 0, &fit, &series, &err);
-    }
-  }
+  int status = kiwi_cli_validate_model(options, &runs, &fit, &series, &err);
   if (status == KIWI_OK && options->output_csv != NULL) {
     status =
         kiwi_cli_write_series(options->output_csv, runs.data[0], series, &err);
@@ -404,8 +432,6 @@ static int kiwi_cli_validate_run(const kiwi_cli_options *options) {
            100 * fit.pooled[0], 100 * fit.pooled[1]);
   }
   free(series);
-  kiwi_params_free(p);
-  kiwi_lti_free(sys);
   kiwi_cli_runs_free(&runs);
   return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
 }

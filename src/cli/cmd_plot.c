@@ -40,7 +40,11 @@ static const char kiwi_cli_plot_usage[] =
     "                  r_NAME, as kiwi_body_law's; or --outputs) against it,\n"
     "                  and the controller's outputs\n"
     "  --kind validate a measured run (--data FILE, as kiwi validate) against\n"
-    "                  the model of --params: speeds and currents\n"
+    "                  the model of --params (or the black box of --system,\n"
+    "                  kiwi ident): speeds and currents\n"
+    "  --kind slip     the slip of driving runs (--data FILE,..; --pixel, as\n"
+    "                  kiwi slip) against their direction of travel, a\n"
+    "                  series per speed\n"
     "\n"
     "  --output F      the picture: PNG or SVG by the name's ending\n"
     "  --inputs L      the inputs to draw, by name (default: all)\n"
@@ -372,6 +376,9 @@ static int kiwi_cli_plot_run(const kiwi_cli_options *options) {
   if (strcmp(options->kind, "validate") == 0) {
     return kiwi_cli_plot_validate(options);
   }
+  if (strcmp(options->kind, "slip") == 0) {
+    return kiwi_cli_plot_slip(options);
+  }
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_lti *sys = NULL;
   static const char *const kinds[6] = {"step", "impulse", "pzmap",
@@ -382,10 +389,11 @@ static int kiwi_cli_plot_run(const kiwi_cli_options *options) {
   }
   int status = KIWI_OK;
   if (kind == 6) {
-    status = kiwi_cli_error(&err, KIWI_EARG,
-                            "--kind %s: the kinds are step, impulse, pzmap, "
-                            "bode, nyquist, sigma, path, loop and validate",
-                            options->kind);
+    status =
+        kiwi_cli_error(&err, KIWI_EARG,
+                       "--kind %s: the kinds are step, impulse, pzmap, "
+                       "bode, nyquist, sigma, path, loop, validate and slip",
+                       options->kind);
   }
   if (status == KIWI_OK) {
     status = kiwi_cli_load_system(options, &sys, &err);
@@ -407,12 +415,12 @@ static int kiwi_cli_plot_run(const kiwi_cli_options *options) {
 const kiwi_cli_command kiwi_cli_plot = {
     "plot",
     "pictures with gnuplot: step, impulse, bode, nyquist, poles, sigma, "
-    "path, loop, validate",
+    "path, loop, validate, slip",
     kiwi_cli_plot_usage,
     KIWI_FORMAT_TEXT,
     KIWI_FORMAT_TEXT,
     KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_SIM | KIWI_OPT_FREQ |
         KIWI_OPT_PLOT | KIWI_OPT_TABLE | KIWI_OPT_EXTENDED | KIWI_OPT_LOOP |
-        KIWI_OPT_RUN,
+        KIWI_OPT_RUN | KIWI_OPT_SLIP,
     kiwi_cli_plot_run,
     KIWI_CLI_MAX_STATES};

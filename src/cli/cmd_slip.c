@@ -32,10 +32,6 @@ static const char kiwi_cli_slip_usage[] =
     "\"heading_camera_deg\"}, ..]}.\n"
     "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
 
-typedef struct kiwi_cli_slip_row {
-  double direction, speed, wheels, camera, heading_wheels, heading_camera;
-} kiwi_cli_slip_row;
-
 /* A named column's values, or NULL (with the error set). */
 static const double *kiwi_cli_column(const kiwi_measurement *m,
                                      const char *name, kiwi_error *err) {
@@ -45,9 +41,12 @@ static const double *kiwi_cli_column(const kiwi_measurement *m,
              : NULL;
 }
 
-static int kiwi_cli_slip_of(const kiwi_params *p, const kiwi_cli_runs *runs,
-                            size_t r, double pixel, kiwi_cli_slip_row *row,
-                            kiwi_error *err) {
+double kiwi_cli_slip_ratio(const kiwi_cli_slip_row *row) {
+  return row->wheels > 0.0 ? 1.0 - row->camera / row->wheels : (double)NAN;
+}
+
+int kiwi_cli_slip_of(const kiwi_params *p, const kiwi_cli_runs *runs, size_t r,
+                     double pixel, kiwi_cli_slip_row *row, kiwi_error *err) {
   const kiwi_measurement *m = runs->data[r];
   size_t rows = kiwi_measurement_rows(m);
   const double *x = kiwi_cli_column(m, "xpos", err);
@@ -94,7 +93,7 @@ static int kiwi_cli_slip_run(const kiwi_cli_options *options) {
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_params *p = NULL;
   int status = kiwi_cli_load_params(options, &p, &err);
-  double pixel = options->has_pixel ? options->pixel : 0.00184;
+  double pixel = options->has_pixel ? options->pixel : KIWI_CLI_PIXEL;
   kiwi_cli_slip_row rows[KIWI_CLI_MAX_RUNS];
   for (size_t r = 0; status == KIWI_OK && r < runs.count; ++r) {
     status = kiwi_cli_slip_of(p, &runs, r, pixel, &rows[r], &err);
@@ -107,7 +106,7 @@ static int kiwi_cli_slip_run(const kiwi_cli_options *options) {
           stdout);
     for (size_t r = 0; r < runs.count; ++r) {
       const kiwi_cli_slip_row *w = &rows[r];
-      double slip = w->wheels > 0.0 ? 1.0 - w->camera / w->wheels : (double)NAN;
+      double slip = kiwi_cli_slip_ratio(w);
       if (json) {
         fputs(r ? ",\n    {\"file\": " : "\n    {\"file\": ", stdout);
         kiwi_cli_json_string(stdout, runs.files[r]);

@@ -11,23 +11,15 @@
 
 int kiwi_cli_plot_validate(const kiwi_cli_options *options) {
   kiwi_cli_runs runs;
-  int exit_status = kiwi_cli_load_runs(options, &runs);
-  if (exit_status == KIWI_EXIT_OK && runs.count != 1) {
-    fputs("kiwi plot: --kind validate draws one --data FILE\n", stderr);
-    exit_status = KIWI_EXIT_USAGE;
-  }
+  int exit_status =
+      kiwi_cli_load_one_run(options, "kiwi plot --kind validate", &runs);
   if (exit_status != KIWI_EXIT_OK) {
-    kiwi_cli_runs_free(&runs);
     return exit_status;
   }
   kiwi_error err = KIWI_ERROR_INIT;
-  kiwi_params *p = NULL;
   double *series = NULL;
   kiwi_run_fit fit;
-  int status = kiwi_cli_load_params(options, &p, &err);
-  if (status == KIWI_OK) {
-    status = kiwi_cli_compare_run(p, &runs, 0, &fit, &series, &err);
-  }
+  int status = kiwi_cli_validate_model(options, &runs, &fit, &series, &err);
   kiwi_cli_gnuplot plot;
   FILE *gp = kiwi_cli_plot_open(options, &status, &plot, &err);
   if (status == KIWI_OK) {
@@ -72,7 +64,6 @@ int kiwi_cli_plot_validate(const kiwi_cli_options *options) {
     status = kiwi_cli_gnuplot_close(&plot, &err);
   }
   free(series);
-  kiwi_params_free(p);
   kiwi_cli_runs_free(&runs);
   if (status == KIWI_OK) {
     fprintf(stderr, "kiwi plot: wrote %s\n", options->output_path);

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "base/error.h"
+#include "numeric/dense.h"
 #include "discrete/control_laws.h"
 #include "kiwi/analysis.h"
 #include "kiwi/controller.h"
@@ -161,63 +162,51 @@ static int kiwi__body_lqg(kiwi_lti **out, const kiwi_params *params, double ts,
   const double *Ad = kiwi_lti_data(wheels, KIWI_LTI_A);
   const double *Bd = kiwi_lti_data(wheels, KIWI_LTI_B);
   const double *Cv = kiwi_lti_data(body, KIWI_LTI_C);
-  double E[36], F[36], A[81] = {0}, B[135] = {0}, C[27], D[45] = {0};
+  double Kx[18], Ki[9]; /* K = [Kx Ki], 3 x 6 and 3 x 3 */
+  for (int i = 0; i < 3; ++i) {
+    memcpy(Kx + i * 6, K + i * 9, 6 * sizeof(double));
+    memcpy(Ki + i * 3, K + i * 9 + 6, 3 * sizeof(double));
+  }
+  double E[36], F[36], FE[36], BKi[18], FM[18], KE[18], KM[9];
   for (int i = 0; i < 6; ++i) { /* E = I - M Cw, Cw = [I 0] */
     for (int j = 0; j < 6; ++j) {
       E[i * 6 + j] = (i == j) - (j < 3 ? M[i * 3 + j] : 0.0);
     }
   }
-  for (int i = 0; i < 6; ++i) { /* F = Ad - Bd Kx */
-    for (int j = 0; j < 6; ++j) {
-      double bk = 0.0;
-      for (int k = 0; k < 3; ++k) {
-        bk += Bd[i * 3 + k] * K[k * 9 + j];
-      }
-      F[i * 6 + j] = Ad[i * 6 + j] - bk;
-    }
+  kiwi__matmul(Bd, Kx, F, 6, 3, 6); /* F = Ad - Bd Kx */
+  for (int k = 0; k < 36; ++k) {
+    F[k] = Ad[k] - F[k];
   }
+  kiwi__matmul(F, E, FE, 6, 6, 6);    /* x_hat+ from x_hat */
+  kiwi__matmul(Bd, Ki, BKi, 6, 3, 3); /* x_hat+ from x_i: -Bd Ki */
+  kiwi__matmul(F, M, FM, 6, 6, 3);    /* x_hat+ from y_w */
+  kiwi__matmul(Kx, E, KE, 3, 6, 6);   /* u from x_hat: -Kx E */
+  kiwi__matmul(Kx, M, KM, 3, 6, 3);   /* u from y_w: -Kx M */
+  double A[81] = {0}, B[135] = {0}, C[27], D[45] = {0};
+  const int w = 3 + KIWI_MODEL_OUTPUT_DPHI_1; /* y_w's first column of B, D */
   for (int i = 0; i < 6; ++i) {
-    for (int j = 0; j < 6; ++j) { /* x_hat+ from x_hat: F E */
-      double fe = 0.0;
-      for (int k = 0; k < 6; ++k) {
-        fe += F[i * 6 + k] * E[k * 6 + j];
-      }
-      A[i * 9 + j] = fe;
+    for (int j = 0; j < 6; ++j) {
+      A[i * 9 + j] = FE[i * 6 + j];
     }
     for (int j = 0; j < 3; ++j) {
-      double bki = 0.0, fm = 0.0; /* from x_i: -Bd Ki; from y_w: F M */
-      for (int k = 0; k < 3; ++k) {
-        bki += Bd[i * 3 + k] * K[k * 9 + 6 + j];
-      }
-      for (int k = 0; k < 6; ++k) {
-        fm += F[i * 6 + k] * M[k * 3 + j];
-      }
-      A[i * 9 + 6 + j] = -bki;
-      B[i * 15 + 3 + KIWI_MODEL_OUTPUT_DPHI_1 + j] = fm;
+      A[i * 9 + 6 + j] = -BKi[i * 3 + j];
+      B[i * 15 + w + j] = FM[i * 3 + j];
     }
   }
   for (int i = 0; i < 3; ++i) { /* x_i+ = x_i + T (r - Cw_v y_w) */
     A[(6 + i) * 9 + 6 + i] = 1.0;
     B[(6 + i) * 15 + i] = ts;
     for (int j = 0; j < 3; ++j) {
-      B[(6 + i) * 15 + 3 + KIWI_MODEL_OUTPUT_DPHI_1 + j] = -ts * Cv[i * 6 + j];
+      B[(6 + i) * 15 + w + j] = -ts * Cv[i * 6 + j];
     }
   }
   for (int i = 0; i < 3; ++i) { /* u = -Kx E x_hat - Ki x_i - Kx M y_w */
     for (int j = 0; j < 6; ++j) {
-      double ke = 0.0;
-      for (int k = 0; k < 6; ++k) {
-        ke += K[i * 9 + k] * E[k * 6 + j];
-      }
-      C[i * 9 + j] = -ke;
+      C[i * 9 + j] = -KE[i * 6 + j];
     }
     for (int j = 0; j < 3; ++j) {
-      double km = 0.0;
-      for (int k = 0; k < 6; ++k) {
-        km += K[i * 9 + k] * M[k * 3 + j];
-      }
-      C[i * 9 + 6 + j] = -K[i * 9 + 6 + j];
-      D[i * 15 + 3 + KIWI_MODEL_OUTPUT_DPHI_1 + j] = -km;
+      C[i * 9 + 6 + j] = -Ki[i * 3 + j];
+      D[i * 15 + w + j] = -KM[i * 3 + j];
     }
   }
   kiwi_lti_free(wheels);

@@ -35,6 +35,7 @@ typedef struct kiwi__fit_data {
   const double *measured[6]; /* speeds, currents */
   double scale[6];           /* 1 / (RMS of the channel x sqrt(rows)) */
   double *speed, *current;   /* the simulation, rows x 3 each */
+  kiwi_params *work;         /* the run's parameters, set anew each time */
 } kiwi__fit_data;
 
 typedef struct kiwi__fit_problem {
@@ -52,23 +53,21 @@ typedef struct kiwi__fit_problem {
   kiwi_error first_error;
 } kiwi__fit_problem;
 
-/* The parameters at x: start, the free values, then the run's own. */
-static int kiwi__params_at(kiwi__fit_problem *pb, const double *x, size_t run,
-                           kiwi_params **out, kiwi_error *err) {
-  int status = kiwi_params_copy(out, pb->start, err);
+/* The free values at x into p (a copy of start), then the run's own
+ * (run: an index into the runs, or run_count for none). */
+static int kiwi__params_into(const kiwi__fit_problem *pb, const double *x,
+                             size_t run, kiwi_params *p, kiwi_error *err) {
+  int status = KIWI_OK;
   for (size_t k = 0; status == KIWI_OK && k < pb->n; ++k) {
     double value = pb->start_value[k] * exp(x[k] - KIWI__X0);
     for (size_t c = 0; status == KIWI_OK && c < pb->copies[k]; ++c) {
-      status = kiwi_params_set(*out, pb->names[k][c], value, err);
+      status = kiwi_params_set(p, pb->names[k][c], value, err);
     }
   }
-  const kiwi_fit_run *r = &pb->runs[run];
-  for (size_t k = 0; status == KIWI_OK && k < r->fixed_count; ++k) {
-    status = kiwi_params_set(*out, r->fixed_names[k], r->fixed_values[k], err);
-  }
-  if (status != KIWI_OK) {
-    kiwi_params_free(*out);
-    *out = NULL;
+  const kiwi_fit_run *r = run < pb->run_count ? &pb->runs[run] : NULL;
+  for (size_t k = 0; status == KIWI_OK && r != NULL && k < r->fixed_count;
+       ++k) {
+    status = kiwi_params_set(p, r->fixed_names[k], r->fixed_values[k], err);
   }
   return status;
 }
@@ -85,14 +84,13 @@ static int kiwi__residuals(void *context, int m, int n, const double *x,
   size_t at = 0;
   for (size_t r = 0; r < pb->run_count; ++r) {
     kiwi__fit_data *d = &pb->data[r];
-    kiwi_params *p = NULL;
     kiwi_error err = KIWI_ERROR_INIT;
-    int status = kiwi__params_at(pb, x, r, &p, &err);
+    int status = kiwi__params_into(pb, x, r, d->work, &err);
     if (status == KIWI_OK) {
-      status = kiwi_run_simulate(p, pb->runs[r].data, pb->columns, d->speed,
-                                 3 * d->rows, d->current, 3 * d->rows, &err);
+      status =
+          kiwi_run_simulate(d->work, pb->runs[r].data, pb->columns, d->speed,
+                            3 * d->rows, d->current, 3 * d->rows, &err);
     }
-    kiwi_params_free(p);
     ++pb->evaluations;
     for (size_t i = 0; i < d->rows; ++i) {
       for (size_t k = 0; k < 6; ++k) {
@@ -210,6 +208,10 @@ static int kiwi__fit_data_setup(kiwi__fit_problem *pb, size_t *m,
     }
     d->current = d->speed + 3 * d->rows;
     *m += 6 * d->rows;
+    int status = kiwi_params_copy(&d->work, pb->start, err);
+    if (status != KIWI_OK) {
+      return status;
+    }
   }
   return KIWI_OK;
 }
@@ -227,8 +229,10 @@ static void kiwi__uncertainty(kiwi__fit_problem *pb, int m, double *fjac,
     report->value[k] = pb->start_value[k] * exp(x[k] - KIWI__X0);
     double var = fjac[k * (size_t)m + k];
     report->stderr_[k] = report->value[k] * sqrt(fmax(var, 0.0));
+    /* covar1 gives a parameter J is rank deficient in a zero variance; the
+     * others keep theirs */
     report->identifiable[k] =
-        rank == 0 && var > 0.0 && report->stderr_[k] < report->value[k];
+        var > 0.0 && report->stderr_[k] < report->value[k];
   }
   for (size_t i = 0; i < pb->n; ++i) {
     for (size_t j = 0; j < pb->n; ++j) {
@@ -236,7 +240,7 @@ static void kiwi__uncertainty(kiwi__fit_problem *pb, int m, double *fjac,
       double c = vi > 0.0 && vj > 0.0 ? fjac[j * (size_t)m + i] / sqrt(vi * vj)
                                       : (double)NAN;
       report->correlation[i * pb->n + j] = i == j ? 1.0 : c;
-      if (i != j && !(fabs(c) <= 0.99)) {
+      if (i != j && isfinite(c) && fabs(c) > 0.99) {
         report->identifiable[i] = 0;
       }
     }
@@ -362,16 +366,20 @@ int kiwi_fit(const kiwi_params *start, const kiwi_fit_run *runs,
                            "%s",
                            who, pb->first_error.message)
               : kiwi__fail(err, KIWI_ENUMERIC, "%s: no start converged", who);
-    } else if (fitted != NULL) {
-      kiwi_fit_run none = {NULL, 0, NULL, NULL};
-      const kiwi_fit_run *saved = pb->runs;
-      pb->runs = &none; /* the fitted values alone, no run's own */
-      status = kiwi__params_at(pb, best, 0, fitted, err);
-      pb->runs = saved;
+    } else if (fitted != NULL) { /* the fitted values, no run's own */
+      status = kiwi_params_copy(fitted, start, err);
+      if (status == KIWI_OK) {
+        status = kiwi__params_into(pb, best, run_count, *fitted, err);
+      }
+      if (status != KIWI_OK) {
+        kiwi_params_free(*fitted);
+        *fitted = NULL;
+      }
     }
   }
   for (size_t r = 0; pb->data != NULL && r < run_count; ++r) {
     free(pb->data[r].speed);
+    kiwi_params_free(pb->data[r].work);
   }
   free(pb->data);
   free(pb);

@@ -53,6 +53,7 @@ int kiwi__run_columns(const kiwi_measurement *run, const kiwi_run_columns *c,
 
 typedef struct kiwi__loop_params {
   double kp, ki, period, dead, n, supply; /* V s/rad, V/rad, s, s, -, V */
+  double kff, imax;                       /* V s/rad, V (0: no limit) */
   double sign; /* logged motor speed per model wheel speed / n */
   int saturation, friction;
 } kiwi__loop_params;
@@ -60,25 +61,16 @@ typedef struct kiwi__loop_params {
 static int kiwi__loop_params_of(const kiwi_params *p, kiwi__loop_params *lp,
                                 const char *who, kiwi_error *err) {
   double n1 = 0, n2 = 0, supply = 0, tc[3] = {0}, ts[3] = {0};
-  int status = kiwi_params_get(p, "kp_speed", &lp->kp, err);
-  static const char *const names[4] = {"ki_speed", "T_speed", "t_dead", "n_1"};
-  double *into[4] = {&lp->ki, &lp->period, &lp->dead, &n1};
-  for (int k = 0; status == KIWI_OK && k < 4; ++k) {
+  static const char *const names[15] = {
+      "kp_speed",   "ki_speed", "T_speed", "t_dead",   "kff_speed",
+      "imax_speed", "n_1",      "n_2",     "V_supply", "Tc_1",
+      "Tc_2",       "Tc_3",     "Ts_1",    "Ts_2",     "Ts_3"};
+  double *into[15] = {&lp->kp,   &lp->ki, &lp->period, &lp->dead, &lp->kff,
+                      &lp->imax, &n1,     &n2,         &supply,   &tc[0],
+                      &tc[1],    &tc[2],  &ts[0],      &ts[1],    &ts[2]};
+  int status = KIWI_OK;
+  for (int k = 0; status == KIWI_OK && k < 15; ++k) {
     status = kiwi_params_get(p, names[k], into[k], err);
-  }
-  if (status == KIWI_OK) {
-    status = kiwi_params_get(p, "n_2", &n2, err);
-  }
-  if (status == KIWI_OK) {
-    status = kiwi_params_get(p, "V_supply", &supply, err);
-  }
-  for (int i = 0; status == KIWI_OK && i < 3; ++i) {
-    static const char *const tcs[3] = {"Tc_1", "Tc_2", "Tc_3"};
-    static const char *const tss[3] = {"Ts_1", "Ts_2", "Ts_3"};
-    status = kiwi_params_get(p, tcs[i], &tc[i], err);
-    if (status == KIWI_OK) {
-      status = kiwi_params_get(p, tss[i], &ts[i], err);
-    }
   }
   if (status != KIWI_OK) {
     return status;
@@ -119,10 +111,11 @@ static double kiwi__setpoint_at(const double *t, const double *const sp[3],
 
 /* The loop's samples: y (samples x 15) of the extended model from rest,
  * under the robot's speed controller: per motor, every T, e = r - w (motor
- * shaft), u = kp e + ki I (I the forward-Euler integral of e, T e a
- * sample), clipped to +-V_supply with the integral held while clipped; a
- * set-point of 0 switches the motor off (u = 0, I = 0), as the Robotino's
- * controller does (its current reads 0 at rest). */
+ * shaft), u = kff r + kp e + ki I (I the forward-Euler integral of e, T e
+ * a sample, with ki I held within +-imax when imax > 0), clipped to
+ * +-V_supply with the integral held while clipped; a set-point of 0
+ * switches the motor off (u = 0, I = 0), as the Robotino's controller does
+ * (its current reads 0 at rest). */
 static int kiwi__run_loop(const kiwi_params *p, const kiwi__loop_params *lp,
                           const double *t, const double *const setpoint[3],
                           size_t rows, double **y_out, size_t *samples_out,
@@ -153,7 +146,7 @@ static int kiwi__run_loop(const kiwi_params *p, const kiwi__loop_params *lp,
       row = first;
       double r = kiwi__setpoint_at(t, setpoint, rows, j, at, &row);
       double e = r - lp->sign * yk[KIWI_MODEL_OUTPUT_DPHI_1 + j] / lp->n;
-      u[j] = lp->sign * (lp->kp * e + lp->ki * integral[j]);
+      u[j] = lp->sign * (lp->kff * r + lp->kp * e + lp->ki * integral[j]);
       if (r == 0.0) {
         u[j] = 0.0;
         integral[j] = 0.0;
@@ -161,6 +154,10 @@ static int kiwi__run_loop(const kiwi_params *p, const kiwi__loop_params *lp,
         u[j] = copysign(lp->supply, u[j]);
       } else {
         integral[j] += lp->period * e;
+        if (lp->imax > 0.0 && lp->ki > 0.0 &&
+            fabs(lp->ki * integral[j]) > lp->imax) {
+          integral[j] = copysign(lp->imax / lp->ki, integral[j]);
+        }
       }
     }
     if (status == KIWI_OK) {

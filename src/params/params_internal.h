@@ -33,10 +33,12 @@ enum kiwi__param_index {
   KIWI__P_W_STRIBECK = KIWI__P_TS1 + 3, /* w_stribeck, rad/s */
   KIWI__P_W_COULOMB,                    /* w_coulomb, rad/s */
   /* optional: the robot's own speed loop, for measured runs (kiwi/run.h) */
-  KIWI__P_KP_SPEED, /* kp_speed, V*s/rad (per motor-shaft rad/s) */
-  KIWI__P_KI_SPEED, /* ki_speed, V/rad */
-  KIWI__P_T_SPEED,  /* T_speed, s: its sampling period */
-  KIWI__P_T_DEAD,   /* t_dead, s: set-point to motor controller */
+  KIWI__P_KP_SPEED,   /* kp_speed, V*s/rad (per motor-shaft rad/s) */
+  KIWI__P_KI_SPEED,   /* ki_speed, V/rad */
+  KIWI__P_T_SPEED,    /* T_speed, s: its sampling period */
+  KIWI__P_T_DEAD,     /* t_dead, s: set-point to motor controller */
+  KIWI__P_KFF_SPEED,  /* kff_speed, V*s/rad: set-point feedforward */
+  KIWI__P_IMAX_SPEED, /* imax_speed, V: integral action's limit (0: none) */
   KIWI__P_COUNT
 };
 

@@ -109,6 +109,14 @@ const kiwi__param_def kiwi__param_table[KIWI__P_COUNT] = {
     {"t_dead",
      "dead time from a logged set-point to the speed loop (measured runs)", 0,
      KIWI__BOUND_NONNEGATIVE, 0.0, 0.0, KIWI__ONLY("s")},
+    {"kff_speed",
+     "speed loop: set-point feedforward, motor volts per motor-shaft rad/s "
+     "of set-point (measured runs)",
+     0, KIWI__BOUND_NONNEGATIVE, 0.0, 0.0, KIWI__ONLY("V*s/rad")},
+    {"imax_speed",
+     "speed loop: limit of the integral action's voltage (measured runs; "
+     "0 = no limit)",
+     0, KIWI__BOUND_NONNEGATIVE, 0.0, 0.0, KIWI__ONLY("V")},
 };
 
 static int kiwi__same(const char *a, const char *b, size_t length) {

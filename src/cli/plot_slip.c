@@ -1,0 +1,79 @@
+/*
+ * `kiwi plot --kind slip`: the slip of each driving run (kiwi slip)
+ * against its direction of travel, a series per speed: where on the
+ * circle of directions rolling without slip holds.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "cli.h"
+
+int kiwi_cli_plot_slip(const kiwi_cli_options *options) {
+  kiwi_cli_runs runs;
+  int exit_status = kiwi_cli_load_runs(options, &runs);
+  if (exit_status != KIWI_EXIT_OK) {
+    kiwi_cli_runs_free(&runs);
+    return exit_status;
+  }
+  kiwi_error err = KIWI_ERROR_INIT;
+  kiwi_params *p = NULL;
+  int status = kiwi_cli_load_params(options, &p, &err);
+  double pixel = options->has_pixel ? options->pixel : KIWI_CLI_PIXEL;
+  kiwi_cli_slip_row rows[KIWI_CLI_MAX_RUNS];
+  for (size_t r = 0; status == KIWI_OK && r < runs.count; ++r) {
+    status = kiwi_cli_slip_of(p, &runs, r, pixel, &rows[r], &err);
+  }
+  /* the speeds, each to the cm/s, slowest first */
+  double speeds[KIWI_CLI_MAX_RUNS];
+  size_t speed_count = 0;
+  for (size_t r = 0; status == KIWI_OK && r < runs.count; ++r) {
+    double v = round(100.0 * rows[r].speed) / 100.0;
+    size_t k = 0;
+    while (k < speed_count && speeds[k] != v) {
+      ++k;
+    }
+    if (k == speed_count) {
+      for (k = speed_count++; k > 0 && speeds[k - 1] > v; --k) {
+        speeds[k] = speeds[k - 1];
+      }
+      speeds[k] = v;
+    }
+  }
+  kiwi_cli_gnuplot plot;
+  FILE *gp = kiwi_cli_plot_open(options, &status, &plot, &err);
+  if (status == KIWI_OK) {
+    for (size_t k = 0; k < speed_count; ++k) {
+      fprintf(gp, "$speed%zu << EOD\n", k);
+      for (size_t r = 0; r < runs.count; ++r) {
+        if (round(100.0 * rows[r].speed) / 100.0 == speeds[k]) {
+          fprintf(gp, "%.10g %.10g\n", rows[r].direction,
+                  100.0 * kiwi_cli_slip_ratio(&rows[r]));
+        }
+      }
+      fputs("EOD\n", gp);
+    }
+    fprintf(gp,
+            "set title 'Slip of the driving runs against the direction "
+            "of travel (%zu runs)'\nset xlabel 'direction of travel in "
+            "the robot frame (deg)'\nset ylabel 'slip 1 - camera / "
+            "wheels (%%)'\nset xrange [-10:370]\nset yrange [0:*]\n"
+            "set offsets 0, 0, 5, 0\nset xtics 45\nset grid\n"
+            "set key outside right\nplot ",
+            runs.count);
+    for (size_t k = 0; k < speed_count; ++k) {
+      fprintf(gp,
+              "%s$speed%zu using 1:2 with points pt 7 ps 1.2 lc %zu title "
+              "'%.2f m/s'",
+              k ? ", " : "", k, k + 1, speeds[k]);
+    }
+    fputc('\n', gp);
+    status = kiwi_cli_gnuplot_close(&plot, &err);
+  }
+  kiwi_params_free(p);
+  kiwi_cli_runs_free(&runs);
+  if (status == KIWI_OK) {
+    fprintf(stderr, "kiwi plot: wrote %s\n", options->output_path);
+  }
+  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+}
