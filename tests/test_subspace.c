@@ -304,7 +304,7 @@ static void test_bad_input(void **state) {
   expect_error(&silent, 1, 1, 1, 0.1, NULL, KIWI_EARG, "linearly dependent");
   double bad[300];
   memcpy(bad, y, sizeof bad);
-  bad[4] = NAN;
+  bad[4] = (double)NAN;
   kiwi_subspace_experiment nan = {300, u, bad};
   expect_error(&nan, 1, 2, 1, 0.1, NULL, KIWI_EARG,
                "experiment 1, sample 5: y1 is not finite");

@@ -408,7 +408,8 @@ typedef struct kiwi_cli_runs {
   char *column_text; /* the names' storage */
 } kiwi_cli_runs;
 
-/* Exit status; the runs to free with kiwi_cli_runs_free whatever it is. */
+/* Exit status; on success the runs to free with kiwi_cli_runs_free, on
+ * failure already freed (freeing them again is harmless). */
 int kiwi_cli_load_runs(const kiwi_cli_options *options, kiwi_cli_runs *runs);
 void kiwi_cli_runs_free(kiwi_cli_runs *runs);
 
@@ -459,9 +460,11 @@ typedef struct kiwi_cli_slip_row {
 
 #define KIWI_CLI_PIXEL 0.00184 /* m per camera pixel: the source's value */
 
-/* Run r of runs measured so (pixel: m per camera pixel). */
-int kiwi_cli_slip_of(const kiwi_params *p, const kiwi_cli_runs *runs, size_t r,
-                     double pixel, kiwi_cli_slip_row *row, kiwi_error *err);
+/* Every run of runs measured so, with the robot of --params and --pixel
+ * (m per camera pixel, default KIWI_CLI_PIXEL); rows holds runs->count. */
+int kiwi_cli_slip_rows(const kiwi_cli_options *options,
+                       const kiwi_cli_runs *runs, kiwi_cli_slip_row *rows,
+                       kiwi_error *err);
 
 /* 1 - camera / wheels, NaN when the wheels did not move. */
 double kiwi_cli_slip_ratio(const kiwi_cli_slip_row *row);

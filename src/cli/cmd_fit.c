@@ -278,7 +278,6 @@ static int kiwi_cli_fit_run(const kiwi_cli_options *options) {
   kiwi_cli_runs runs;
   int exit_status = kiwi_cli_load_runs(options, &runs);
   if (exit_status != KIWI_EXIT_OK) {
-    kiwi_cli_runs_free(&runs);
     return exit_status;
   }
   kiwi_error err = KIWI_ERROR_INIT;
@@ -353,10 +352,8 @@ int kiwi_cli_load_one_run(const kiwi_cli_options *options, const char *what,
   int exit_status = kiwi_cli_load_runs(options, runs);
   if (exit_status == KIWI_EXIT_OK && runs->count != 1) {
     fprintf(stderr, "%s: one --data FILE at a time\n", what);
-    exit_status = KIWI_EXIT_USAGE;
-  }
-  if (exit_status != KIWI_EXIT_OK) {
     kiwi_cli_runs_free(runs);
+    exit_status = KIWI_EXIT_USAGE;
   }
   return exit_status;
 }

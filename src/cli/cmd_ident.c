@@ -135,7 +135,6 @@ static int kiwi_cli_ident_run(const kiwi_cli_options *options) {
   kiwi_cli_runs runs;
   int exit_status = kiwi_cli_load_runs(options, &runs);
   if (exit_status != KIWI_EXIT_OK) {
-    kiwi_cli_runs_free(&runs);
     return exit_status;
   }
   kiwi_error err = KIWI_ERROR_INIT;

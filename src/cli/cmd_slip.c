@@ -45,8 +45,9 @@ double kiwi_cli_slip_ratio(const kiwi_cli_slip_row *row) {
   return row->wheels > 0.0 ? 1.0 - row->camera / row->wheels : (double)NAN;
 }
 
-int kiwi_cli_slip_of(const kiwi_params *p, const kiwi_cli_runs *runs, size_t r,
-                     double pixel, kiwi_cli_slip_row *row, kiwi_error *err) {
+static int kiwi_cli_slip_of(const kiwi_params *p, const kiwi_cli_runs *runs,
+                            size_t r, double pixel, kiwi_cli_slip_row *row,
+                            kiwi_error *err) {
   const kiwi_measurement *m = runs->data[r];
   size_t rows = kiwi_measurement_rows(m);
   const double *x = kiwi_cli_column(m, "xpos", err);
@@ -83,21 +84,28 @@ int kiwi_cli_slip_of(const kiwi_params *p, const kiwi_cli_runs *runs, size_t r,
   return status;
 }
 
+int kiwi_cli_slip_rows(const kiwi_cli_options *options,
+                       const kiwi_cli_runs *runs, kiwi_cli_slip_row *rows,
+                       kiwi_error *err) {
+  kiwi_params *p = NULL;
+  int status = kiwi_cli_load_params(options, &p, err);
+  double pixel = options->has_pixel ? options->pixel : KIWI_CLI_PIXEL;
+  for (size_t r = 0; status == KIWI_OK && r < runs->count; ++r) {
+    status = kiwi_cli_slip_of(p, runs, r, pixel, &rows[r], err);
+  }
+  kiwi_params_free(p);
+  return status;
+}
+
 static int kiwi_cli_slip_run(const kiwi_cli_options *options) {
   kiwi_cli_runs runs;
   int exit_status = kiwi_cli_load_runs(options, &runs);
   if (exit_status != KIWI_EXIT_OK) {
-    kiwi_cli_runs_free(&runs);
     return exit_status;
   }
   kiwi_error err = KIWI_ERROR_INIT;
-  kiwi_params *p = NULL;
-  int status = kiwi_cli_load_params(options, &p, &err);
-  double pixel = options->has_pixel ? options->pixel : KIWI_CLI_PIXEL;
   kiwi_cli_slip_row rows[KIWI_CLI_MAX_RUNS];
-  for (size_t r = 0; status == KIWI_OK && r < runs.count; ++r) {
-    status = kiwi_cli_slip_of(p, &runs, r, pixel, &rows[r], &err);
-  }
+  int status = kiwi_cli_slip_rows(options, &runs, rows, &err);
   int json = options->format == KIWI_FORMAT_JSON;
   if (status == KIWI_OK) {
     fputs(json ? "{\n  \"runs\": ["
@@ -128,7 +136,6 @@ static int kiwi_cli_slip_run(const kiwi_cli_options *options) {
     }
     fputs(json ? "\n  ]\n}\n" : "", stdout);
   }
-  kiwi_params_free(p);
   kiwi_cli_runs_free(&runs);
   return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
 }

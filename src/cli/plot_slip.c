@@ -13,17 +13,11 @@ int kiwi_cli_plot_slip(const kiwi_cli_options *options) {
   kiwi_cli_runs runs;
   int exit_status = kiwi_cli_load_runs(options, &runs);
   if (exit_status != KIWI_EXIT_OK) {
-    kiwi_cli_runs_free(&runs);
     return exit_status;
   }
   kiwi_error err = KIWI_ERROR_INIT;
-  kiwi_params *p = NULL;
-  int status = kiwi_cli_load_params(options, &p, &err);
-  double pixel = options->has_pixel ? options->pixel : KIWI_CLI_PIXEL;
   kiwi_cli_slip_row rows[KIWI_CLI_MAX_RUNS];
-  for (size_t r = 0; status == KIWI_OK && r < runs.count; ++r) {
-    status = kiwi_cli_slip_of(p, &runs, r, pixel, &rows[r], &err);
-  }
+  int status = kiwi_cli_slip_rows(options, &runs, rows, &err);
   /* the speeds, each to the cm/s, slowest first */
   double speeds[KIWI_CLI_MAX_RUNS];
   size_t speed_count = 0;
@@ -70,7 +64,6 @@ int kiwi_cli_plot_slip(const kiwi_cli_options *options) {
     fputc('\n', gp);
     status = kiwi_cli_gnuplot_close(&plot, &err);
   }
-  kiwi_params_free(p);
   kiwi_cli_runs_free(&runs);
   if (status == KIWI_OK) {
     fprintf(stderr, "kiwi plot: wrote %s\n", options->output_path);

@@ -195,6 +195,7 @@ int kiwi_cli_load_runs(const kiwi_cli_options *o, kiwi_cli_runs *runs) {
   }
   int exit_status = kiwi_cli_run_columns(o, runs);
   if (exit_status != KIWI_EXIT_OK) {
+    kiwi_cli_runs_free(runs);
     return exit_status;
   }
   kiwi_error err = KIWI_ERROR_INIT;
@@ -211,5 +212,9 @@ int kiwi_cli_load_runs(const kiwi_cli_options *o, kiwi_cli_runs *runs) {
     }
     at += length + (at[length] == ',');
   }
-  return status == KIWI_OK ? KIWI_EXIT_OK : kiwi_cli_fail(&err, status);
+  if (status != KIWI_OK) {
+    kiwi_cli_runs_free(runs);
+    return kiwi_cli_fail(&err, status);
+  }
+  return KIWI_EXIT_OK;
 }
