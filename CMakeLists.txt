@@ -149,7 +149,11 @@ set(KIWI_SOURCES
   src/ident/run.c
   src/ident/fit.c
   src/ident/subspace.c
-  src/ident/run_system.c)
+  src/ident/run_system.c
+  src/sweep/counter_rng.c
+  src/sweep/metrics.c
+  src/sweep/spec.c
+  src/sweep/sweep.c)
 
 set(KIWI_GENERATED_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/include)
 configure_file(include/kiwi/version.h.in ${KIWI_GENERATED_INCLUDE}/kiwi/version.h @ONLY)

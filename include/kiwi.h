@@ -41,6 +41,7 @@
 #include "kiwi/fit.h"
 #include "kiwi/subspace.h"
 #include "kiwi/run_system.h"
+#include "kiwi/sweep.h"
 #include "kiwi/measurement.h"
 #include "kiwi/status.h"
 #include "kiwi/stepper.h"

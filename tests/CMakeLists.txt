@@ -10,6 +10,7 @@ set(KIWI_UNIT_TESTS
   test_measurement
   test_ident
   test_subspace
+  test_sweep
   test_params
   test_params_errors
   test_kinematics
@@ -47,12 +48,15 @@ endforeach()
 target_link_libraries(test_live PRIVATE Threads::Threads)
 target_link_libraries(test_threads PRIVATE Threads::Threads)
 target_link_libraries(test_subspace PRIVATE Threads::Threads)
+# the generator's known answers are checked on its private source
+target_sources(test_sweep PRIVATE ${PROJECT_SOURCE_DIR}/src/sweep/counter_rng.c)
+target_include_directories(test_sweep PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
 if(KIWI_BUILD_CLI)
   # the CLI tests start kiwi through a shell: the launcher as shell words
   list(JOIN KIWI_TEST_LAUNCHER " " KIWI_CLI_LAUNCHER)
   foreach(name test_cli test_cli_sim test_cli_live test_cli_plot test_cli_numerics
-               test_cli_control test_cli_fit)
+               test_cli_control test_cli_fit test_cli_sweep)
     add_executable(${name} ${name}.c cli_run.c)
     target_link_libraries(${name} PRIVATE kiwi PkgConfig::CMOCKA kiwi_warnings ${KIWI_LIBM})
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/reference)

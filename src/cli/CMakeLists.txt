@@ -9,6 +9,7 @@ add_executable(kiwi_cli
   cmd_feedback.c
   cmd_fit.c
   cmd_ident.c
+  cmd_sweep.c
   cmd_slip.c
   run_args.c
   cmd_loop.c

@@ -52,7 +52,8 @@ enum {
   KIWI_OPT_FIT = 524288,       /* --free, --out, --starts, --current-weight */
   KIWI_OPT_VALIDATE = 1048576, /* --output-csv */
   KIWI_OPT_SLIP = 2097152,     /* --pixel */
-  KIWI_OPT_IDENT = 4194304 /* --ts, --order, --block-rows, --method, --out */
+  KIWI_OPT_IDENT = 4194304, /* --ts, --order, --block-rows, --method, --out */
+  KIWI_OPT_SWEEP = 8388608  /* SPEC.json, --out, --threads, --resume */
 };
 
 typedef struct kiwi_cli_options {
@@ -98,6 +99,9 @@ typedef struct kiwi_cli_options {
   size_t order, block_rows; /* kiwi ident; valid when has_* */
   int has_order, has_block_rows;
   const char *subspace_method; /* kiwi ident: n4sid, moesp */
+  const char *spec_path;       /* kiwi sweep SPEC.json */
+  size_t threads;              /* kiwi sweep --threads; valid when has_ */
+  int has_threads, resume;
   double sign, delay, quantum; /* valid when has_* */
   int has_sign, has_delay, has_quantum;
   int help;
@@ -145,6 +149,7 @@ extern const kiwi_cli_command kiwi_cli_fit;
 extern const kiwi_cli_command kiwi_cli_validate;
 extern const kiwi_cli_command kiwi_cli_slip;
 extern const kiwi_cli_command kiwi_cli_ident;
+extern const kiwi_cli_command kiwi_cli_sweep;
 extern const kiwi_cli_command kiwi_cli_lqr;
 extern const kiwi_cli_command kiwi_cli_kalman;
 extern const kiwi_cli_command kiwi_cli_place;

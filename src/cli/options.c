@@ -246,6 +246,12 @@ static const kiwi_cli_entry kiwi_cli_table[] = {
     KIWI_WORD("--method", KIWI_OPT_IDENT, subspace_method,
               kiwi_cli_subspace_methods, "--method is n4sid or moesp, not"),
     KIWI_TEXT("--out", KIWI_OPT_IDENT, out_path, "empty file name for"),
+    KIWI_TEXT("--out", KIWI_OPT_SWEEP, out_path, "empty file name for"),
+    {"--threads", KIWI_OPT_SWEEP, KIWI_VALUE_COUNT, KIWI_AT(threads),
+     KIWI_AT(has_threads), 1.0, 1024.0, 0,
+     "--threads needs a whole number from 1 to 1024, not", NULL, NULL},
+    {"--resume", KIWI_OPT_SWEEP, KIWI_VALUE_FLAG, KIWI_AT(resume), KIWI_NO_FLAG,
+     0, 0, 0, NULL, NULL, NULL},
     KIWI_FLAG("--extended", extended),
     KIWI_FLAG("--saturation", saturation),
     KIWI_FLAG("--friction", friction),
@@ -283,7 +289,9 @@ static int kiwi_cli_set(const kiwi_cli_command *command,
   case KIWI_VALUE_FLAG: {
     const int one = 1;
     memcpy(base + e->field, &one, sizeof one);
-    options->extended = 1; /* every flag is an effect of the extended model */
+    if (e->group == KIWI_OPT_EXTENDED) { /* an effect of the extended model */
+      options->extended = 1;
+    }
     break;
   }
   case KIWI_VALUE_WORD: {
@@ -409,6 +417,11 @@ int kiwi_cli_parse(const kiwi_cli_command *command, int argc, char **argv,
       return KIWI_EXIT_OK;
     }
     if (strncmp(arg, "--", 2) != 0) {
+      if ((command->options & KIWI_OPT_SWEEP) && options->spec_path == NULL &&
+          arg[0] != '\0') {
+        options->spec_path = arg; /* kiwi sweep SPEC.json */
+        continue;
+      }
       return kiwi_cli_usage_error(command, "unexpected argument", arg);
     }
     /* --name=value or --name value */

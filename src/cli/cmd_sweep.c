@@ -1,0 +1,244 @@
+/*
+ * `kiwi sweep SPEC.json`: a parameter sweep or Monte Carlo study
+ * (kiwi/sweep.h) on all cores, one CSV row per sample in sample order,
+ * checkpointed so that --resume finishes a killed run with the same file.
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include <errno.h>
+#include <fcntl.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "cli.h"
+
+static const char kiwi_cli_sweep_usage[] =
+    "Usage: kiwi sweep SPEC.json [--out FILE.csv] [--threads N] [--resume]\n"
+    "\n"
+    "Runs the sweep of SPEC.json (docs/sweeps.md): its samples' parameters\n"
+    "drawn around a parameter file (uniform, normal, normal_rel, grid) and\n"
+    "their metrics (poles, dc_gain, step), on --threads threads (default\n"
+    "every core). Writes one CSV row per sample, in sample order, to\n"
+    "FILE.csv (default standard output): sample,status, the varied\n"
+    "parameters (SI), then the metric columns; status is ok or the name of\n"
+    "what failed (KIWI_EPARAM: a draw outside a parameter's bounds), and an\n"
+    "empty field has no value. Every sample's random numbers come from\n"
+    "(seed, sample) alone: the file is the same for any number of threads.\n"
+    "The file is flushed to disk after every chunk of samples; --resume\n"
+    "keeps the complete rows of FILE.csv and computes the rest, so that a\n"
+    "run killed at any moment ends with the file an uninterrupted run\n"
+    "writes. A progress line goes to standard error when it is a terminal.\n"
+    "Exit status: 0 success, 1 numerical or write failure, 2 bad input or\n"
+    "usage.\n";
+
+typedef struct kiwi_cli_sweep_out {
+  FILE *file;
+  int fd; /* for fsync; -1 for standard output */
+  uint64_t total, first, chunk;
+  double started; /* s, monotonic */
+  int progress;   /* stderr is a terminal */
+  int write_failed;
+} kiwi_cli_sweep_out;
+
+static double kiwi_cli_now(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static void kiwi_cli_sweep_header(FILE *out, const kiwi_sweep *s) {
+  fputs("sample,status", out);
+  for (size_t k = 0; k < kiwi_sweep_column_count(s); ++k) {
+    fprintf(out, ",%s", kiwi_sweep_column_name(s, k));
+  }
+  fputc('\n', out);
+}
+
+static int kiwi_cli_sweep_row(uint64_t sample, int status, const double *values,
+                              size_t count, void *user) {
+  kiwi_cli_sweep_out *o = user;
+  fprintf(o->file, "%llu,%s", (unsigned long long)sample,
+          status == KIWI_OK ? "ok" : kiwi_status_name(status));
+  for (size_t k = 0; k < count; ++k) {
+    if (isnan(values[k])) {
+      fputc(',', o->file);
+    } else {
+      fprintf(o->file, ",%.17g", values[k]);
+    }
+  }
+  fputc('\n', o->file);
+  uint64_t done = sample + 1;
+  if ((done - o->first) % o->chunk == 0 || done == o->total) {
+    /* a checkpoint: what is written survives a kill from here on */
+    if (fflush(o->file) != 0 || (o->fd >= 0 && fsync(o->fd) != 0)) {
+      o->write_failed = 1;
+      return 1;
+    }
+    if (o->progress) {
+      double rate = (double)(done - o->first) / (kiwi_cli_now() - o->started);
+      fprintf(stderr,
+              "\rkiwi sweep: %llu of %llu samples, %.0f/s, %.0f s left ",
+              (unsigned long long)done, (unsigned long long)o->total, rate,
+              (double)(o->total - done) / rate);
+    }
+  }
+  return ferror(o->file) ? (o->write_failed = 1) : 0;
+}
+
+/* --resume: the complete rows of path kept (a partial last line cut),
+ * their count into *first; 0 rows when the file is not there. */
+static int kiwi_cli_sweep_resume(const char *path, const kiwi_sweep *s,
+                                 uint64_t *first, kiwi_error *err) {
+  *first = 0;
+  FILE *in = fopen(path, "rb");
+  if (in == NULL) {
+    return errno == ENOENT ? KIWI_OK
+                           : kiwi_cli_error(err, KIWI_EIO, "--resume: %s: %s",
+                                            path, strerror(errno));
+  }
+  char *header = NULL;
+  size_t room = 0;
+  FILE *expect = open_memstream(&header, &room);
+  int status = expect != NULL
+                   ? KIWI_OK
+                   : kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+  if (status == KIWI_OK) {
+    kiwi_cli_sweep_header(expect, s);
+    fclose(expect);
+  }
+  size_t at = 0, hl = header != NULL ? strlen(header) : 0;
+  long keep = 0; /* bytes up to the last complete row */
+  uint64_t rows = 0;
+  int c = 0, fresh_line = 1;
+  unsigned long long number = 0;
+  int digits = 0;
+  while (status == KIWI_OK && (c = fgetc(in)) != EOF) {
+    if (at < hl) { /* the header, byte for byte */
+      if ((char)c != header[at++]) {
+        status = kiwi_cli_error(err, KIWI_EARG,
+                                "--resume: %s: its header is not this "
+                                "sweep's; not resuming into it",
+                                path);
+      }
+      keep = (long)at;
+      continue;
+    }
+    if (fresh_line && c >= '0' && c <= '9' && digits < 19) {
+      number = 10 * number + (unsigned long long)(c - '0');
+      ++digits;
+      continue;
+    }
+    if (fresh_line) {
+      if (c != ',' || digits == 0 || number != rows) {
+        status = kiwi_cli_error(err, KIWI_EARG,
+                                "--resume: %s: row %llu is not sample %llu: "
+                                "not this sweep's file",
+                                path, (unsigned long long)rows + 1,
+                                (unsigned long long)rows);
+      }
+      fresh_line = 0;
+    }
+    if (c == '\n') {
+      ++rows;
+      keep = ftell(in);
+      fresh_line = 1;
+      number = 0;
+      digits = 0;
+    }
+  }
+  fclose(in);
+  free(header);
+  if (status == KIWI_OK && at < hl) {
+    keep = 0; /* not even the header: start again */
+  }
+  if (status == KIWI_OK && truncate(path, keep) != 0) {
+    status = kiwi_cli_error(err, KIWI_CLI_EWRITE, "--resume: %s: %s", path,
+                            strerror(errno));
+  }
+  if (rows > kiwi_sweep_sample_count(s)) {
+    status = kiwi_cli_error(err, KIWI_EARG,
+                            "--resume: %s: more rows than the sweep has", path);
+  }
+  *first = status == KIWI_OK && keep > 0 ? rows : 0;
+  return status;
+}
+
+static int kiwi_cli_sweep_run(const kiwi_cli_options *options) {
+  if (options->spec_path == NULL) {
+    fputs("kiwi sweep: SPEC.json is required\n", stderr);
+    return KIWI_EXIT_USAGE;
+  }
+  if (options->resume && options->out_path == NULL) {
+    fputs("kiwi sweep: --resume needs --out FILE.csv\n", stderr);
+    return KIWI_EXIT_USAGE;
+  }
+  kiwi_error err = KIWI_ERROR_INIT;
+  kiwi_sweep *s = NULL;
+  int status = kiwi_sweep_load(&s, options->spec_path, &err);
+  kiwi_cli_sweep_out o = {stdout, -1, 0, 0, 0, kiwi_cli_now(), 0, 0};
+  uint64_t first = 0;
+  if (status == KIWI_OK && options->resume) {
+    status = kiwi_cli_sweep_resume(options->out_path, s, &first, &err);
+  }
+  if (status == KIWI_OK && options->out_path != NULL) {
+    o.file = fopen(options->out_path, first > 0 ? "ab" : "wb");
+    if (o.file == NULL) {
+      status = kiwi_cli_error(&err, KIWI_CLI_EWRITE, "--out %s: %s",
+                              options->out_path, strerror(errno));
+    } else {
+      o.fd = fileno(o.file);
+    }
+  }
+  kiwi_sweep_options so = KIWI_SWEEP_OPTIONS_INIT;
+  so.threads = options->has_threads ? options->threads : 0;
+  so.first = first;
+  if (status == KIWI_OK) {
+    long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    size_t threads = so.threads > 0 ? so.threads
+                     : cores > 0    ? (size_t)cores
+                                    : 1;
+    so.chunk = 256 * threads;
+    o.total = kiwi_sweep_sample_count(s);
+    o.first = first;
+    o.chunk = so.chunk;
+    o.progress = isatty(STDERR_FILENO);
+    if (first == 0) {
+      kiwi_cli_sweep_header(o.file, s);
+    }
+    if (first < o.total) {
+      status = kiwi_sweep_run(s, &so, kiwi_cli_sweep_row, &o, &err);
+    } else if (fflush(o.file) != 0) {
+      o.write_failed = 1;
+    }
+    if (o.progress) {
+      fputc('\n', stderr);
+    }
+  }
+  if (o.write_failed || (status == KIWI_OK && ferror(o.file))) {
+    status = kiwi_cli_error(&err, KIWI_CLI_EWRITE, "%s: write failed",
+                            options->out_path ? options->out_path
+                                              : "standard output");
+  }
+  if (o.file != NULL && o.file != stdout && fclose(o.file) != 0 &&
+      status == KIWI_OK) {
+    status = kiwi_cli_error(&err, KIWI_CLI_EWRITE, "%s: write failed",
+                            options->out_path);
+  }
+  kiwi_sweep_free(s);
+  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+}
+
+const kiwi_cli_command kiwi_cli_sweep = {
+    "sweep",
+    "parameter sweeps and Monte Carlo studies on all cores (SPEC.json)",
+    kiwi_cli_sweep_usage,
+    KIWI_FORMAT_TEXT,
+    KIWI_FORMAT_TEXT,
+    KIWI_OPT_SWEEP,
+    kiwi_cli_sweep_run,
+    0};

@@ -1,0 +1,196 @@
+/*
+ * The sweep's built-in metrics (src/sweep/metrics.h), of the Kiwi model:
+ *   poles:   the slowest and the fastest pole's real part (1/s) and the
+ *            smallest damping ratio, of the poles away from s = 0 (the
+ *            wheel angles' integrators are left out);
+ *   dc_gain: wheel 1's speed per volt of u_1 at steady state (rad/s/V);
+ *   step:    a 1 V step on u_1: wheel 1's speed's 10-90 % rise time and
+ *            2 % settling time (s) and overshoot (%), the peak of |i_1|
+ *            (A), and the steady wheel speeds (rad/s) and body velocities
+ *            (m/s, rad/s). The response is the exact one at 2000 samples
+ *            of a zero-order-hold recursion (a step is constant between
+ *            samples) over 10 time constants of the slowest pole; the
+ *            crossings are interpolated between samples.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "base/error.h"
+#include "kiwi/analysis.h"
+#include "kiwi/model.h"
+#include "kiwi/sampling.h"
+#include "kiwi/stepper.h"
+#include "sweep/metrics.h"
+
+#define KIWI__STEP_SAMPLES 2000u
+#define KIWI__ZERO_POLE 1e-9 /* of the largest |pole|: an integrator */
+
+static const char *const kiwi__poles_columns[3] = {
+    "pole_slowest", "pole_fastest", "damping_min"};
+static const char *const kiwi__dc_columns[1] = {"dc_gain"};
+static const char *const kiwi__step_columns[10] = {
+    "step_rise",   "step_settling", "step_overshoot", "step_peak_current",
+    "step_dphi_1", "step_dphi_2",   "step_dphi_3",    "step_v_xi",
+    "step_v_eta",  "step_omega"};
+
+unsigned kiwi__metric_bit(const char *name, size_t length) {
+  static const char *const names[KIWI__METRIC_COUNT] = {"poles", "dc_gain",
+                                                        "step"};
+  for (unsigned k = 0; k < KIWI__METRIC_COUNT; ++k) {
+    if (strlen(names[k]) == length && memcmp(names[k], name, length) == 0) {
+      return 1u << k;
+    }
+  }
+  return 0;
+}
+
+size_t kiwi__metric_columns(unsigned bit, const char *const **names) {
+  switch (bit) {
+  case KIWI__METRIC_POLES:
+    *names = kiwi__poles_columns;
+    return 3;
+  case KIWI__METRIC_DC_GAIN:
+    *names = kiwi__dc_columns;
+    return 1;
+  default:
+    *names = kiwi__step_columns;
+    return 10;
+  }
+}
+
+/* The poles' measures; *slowest gets the slowest pole's real part. */
+static int kiwi__poles_metric(const kiwi_lti *sys, double out[3],
+                              double *slowest, kiwi_error *err) {
+  size_t n = kiwi_lti_state_count(sys);
+  double *p = malloc((4 * n + 1) * sizeof(double));
+  if (p == NULL) {
+    return kiwi__fail(err, KIWI_ENOMEM, "poles: out of memory");
+  }
+  double *wn = p + 2 * n, *zeta = wn + n;
+  int status = kiwi_lti_poles(sys, p, n, err);
+  if (status == KIWI_OK) {
+    status = kiwi_lti_damping(sys, wn, zeta, n, err);
+  }
+  double largest = 0.0;
+  for (size_t k = 0; status == KIWI_OK && k < n; ++k) {
+    largest = fmax(largest, hypot(p[2 * k], p[2 * k + 1]));
+  }
+  out[0] = -(double)INFINITY;
+  out[1] = (double)INFINITY;
+  out[2] = (double)INFINITY;
+  for (size_t k = 0; status == KIWI_OK && k < n; ++k) {
+    if (!(hypot(p[2 * k], p[2 * k + 1]) > KIWI__ZERO_POLE * largest)) {
+      continue;
+    }
+    out[0] = fmax(out[0], p[2 * k]);
+    out[1] = fmin(out[1], p[2 * k]);
+    out[2] = fmin(out[2], zeta[k]);
+  }
+  *slowest = out[0];
+  free(p);
+  return status;
+}
+
+/* Time (s) where the samples y[k-1], y[k] (dt apart) cross level. */
+static double kiwi__crossing(const double *y, size_t k, double dt,
+                             double level) {
+  double f = y[k] != y[k - 1] ? (level - y[k - 1]) / (y[k] - y[k - 1]) : 1.0;
+  return dt * ((double)(k - 1) + fmin(1.0, fmax(0.0, f)));
+}
+
+/* Rise, settling, overshoot and peak current of the 1 V step on u_1. */
+static int kiwi__step_metric(const kiwi_lti *sys, double slowest, double y_ss,
+                             double out[4], kiwi_error *err) {
+  for (int k = 0; k < 4; ++k) {
+    out[k] = (double)NAN;
+  }
+  if (!(slowest < 0.0) || !isfinite(y_ss) || y_ss == 0.0) {
+    return KIWI_OK; /* it never settles: nothing to time */
+  }
+  double dt = 10.0 / -slowest / KIWI__STEP_SAMPLES;
+  kiwi_lti *d = NULL;
+  kiwi_stepper *stepper = NULL;
+  double *w = malloc((KIWI__STEP_SAMPLES + 1 + kiwi_lti_output_count(sys)) *
+                     sizeof(double));
+  int status = w != NULL ? kiwi_lti_c2d(&d, sys, dt, NULL, err)
+                         : kiwi__fail(err, KIWI_ENOMEM, "step: out of memory");
+  if (status == KIWI_OK) {
+    status = kiwi_stepper_create(&stepper, d, err);
+  }
+  if (status == KIWI_OK) {
+    double *y = w + KIWI__STEP_SAMPLES + 1, peak = 0.0, top = -INFINITY;
+    const double u[3] = {1.0, 0.0, 0.0};
+    for (size_t k = 0; k <= KIWI__STEP_SAMPLES; ++k) {
+      kiwi_stepper_step(stepper, u, y);
+      w[k] = y[KIWI_MODEL_OUTPUT_DPHI_1] / y_ss; /* normalised: 1 at rest */
+      peak = fmax(peak, fabs(y[KIWI_MODEL_OUTPUT_I_1]));
+      top = fmax(top, w[k]);
+    }
+    size_t k10 = 1, k90 = 1, last = 0;
+    while (k10 <= KIWI__STEP_SAMPLES && w[k10] < 0.1) {
+      ++k10;
+    }
+    while (k90 <= KIWI__STEP_SAMPLES && w[k90] < 0.9) {
+      ++k90;
+    }
+    for (size_t k = 0; k <= KIWI__STEP_SAMPLES; ++k) {
+      if (fabs(w[k] - 1.0) > 0.02) {
+        last = k;
+      }
+    }
+    if (k90 <= KIWI__STEP_SAMPLES) {
+      out[0] =
+          kiwi__crossing(w, k90, dt, 0.9) - kiwi__crossing(w, k10, dt, 0.1);
+    }
+    if (last < KIWI__STEP_SAMPLES) {
+      double level = w[last] > 1.0 ? 1.02 : 0.98;
+      out[1] = kiwi__crossing(w, last + 1, dt, level);
+    }
+    out[2] = 100.0 * fmax(0.0, top - 1.0);
+    out[3] = peak;
+  }
+  kiwi_stepper_free(stepper);
+  kiwi_lti_free(d);
+  free(w);
+  return status;
+}
+
+int kiwi__metrics_compute(unsigned mask, const kiwi_lti *sys, double *out,
+                          kiwi_error *err) {
+  double poles[3], slowest = (double)NAN;
+  int status = KIWI_OK;
+  if (mask & (KIWI__METRIC_POLES | KIWI__METRIC_STEP)) {
+    status = kiwi__poles_metric(sys, poles, &slowest, err);
+  }
+  size_t p = kiwi_lti_output_count(sys), m = kiwi_lti_input_count(sys);
+  double *gain = NULL;
+  if (status == KIWI_OK &&
+      (mask & (KIWI__METRIC_DC_GAIN | KIWI__METRIC_STEP))) {
+    gain = malloc(p * m * sizeof(double));
+    status = gain != NULL
+                 ? kiwi_lti_dc_gain(sys, NULL, gain, p * m, NULL, err)
+                 : kiwi__fail(err, KIWI_ENOMEM, "dc_gain: out of memory");
+  }
+  size_t at = 0;
+  if (status == KIWI_OK && (mask & KIWI__METRIC_POLES)) {
+    memcpy(out + at, poles, sizeof poles);
+    at += 3;
+  }
+  if (status == KIWI_OK && (mask & KIWI__METRIC_DC_GAIN)) {
+    out[at++] = gain[KIWI_MODEL_OUTPUT_DPHI_1 * m];
+  }
+  if (status == KIWI_OK && (mask & KIWI__METRIC_STEP)) {
+    status = kiwi__step_metric(sys, slowest, gain[KIWI_MODEL_OUTPUT_DPHI_1 * m],
+                               out + at, err);
+    static const int steady[6] = {
+        KIWI_MODEL_OUTPUT_DPHI_1, KIWI_MODEL_OUTPUT_DPHI_2,
+        KIWI_MODEL_OUTPUT_DPHI_3, KIWI_MODEL_OUTPUT_V_XI,
+        KIWI_MODEL_OUTPUT_V_ETA,  KIWI_MODEL_OUTPUT_OMEGA};
+    for (int k = 0; k < 6; ++k) {
+      out[at + 4 + (size_t)k] = gain[(size_t)steady[k] * m];
+    }
+  }
+  free(gain);
+  return status;
+}

@@ -1,0 +1,31 @@
+/*
+ * Private: the sweep's built-in metrics of a sample's model (docs/sweeps.md
+ * names their columns and units).
+ */
+#ifndef KIWI_SRC_METRICS_H
+#define KIWI_SRC_METRICS_H
+
+#include <stddef.h>
+
+#include "kiwi/lti.h"
+#include "kiwi/status.h"
+
+enum {
+  KIWI__METRIC_POLES = 1,   /* pole_slowest, pole_fastest, damping_min */
+  KIWI__METRIC_DC_GAIN = 2, /* dc_gain */
+  KIWI__METRIC_STEP = 4,    /* step_rise .. step_omega */
+  KIWI__METRIC_COUNT = 3
+};
+
+/* The bit of metric `name` (length bytes), or 0 for none. */
+unsigned kiwi__metric_bit(const char *name, size_t length);
+
+/* The names of bit's columns into *names; their number. */
+size_t kiwi__metric_columns(unsigned bit, const char *const **names);
+
+/* The columns of the metrics in mask, in bit order, of the Kiwi model
+ * sys into out; KIWI_OK or the status of what failed. */
+int kiwi__metrics_compute(unsigned mask, const kiwi_lti *sys, double *out,
+                          kiwi_error *err);
+
+#endif /* KIWI_SRC_METRICS_H */
