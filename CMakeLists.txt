@@ -11,6 +11,7 @@ include(CMakePackageConfigHelpers)
 option(KIWI_DEVELOPER "Developer build: a wide warning set, warnings as errors" OFF)
 option(KIWI_BUILD_TESTS "Build the cmocka test suite" ON)
 option(KIWI_BUILD_CLI "Build the kiwi command-line program" ON)
+option(KIWI_MPI "kiwi sweep across MPI ranks (Debian: libopenmpi-dev)" OFF)
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
@@ -83,6 +84,7 @@ endif()
 set(KIWI_SOURCES
   # one folder a layer, each including only from the layers below it
   # (.ci/layers checks it): base < numeric < lti < params < model < analysis < sampling < discrete < sim < cli
+  src/base/blas.c
   src/base/buffer.c
   src/base/decimal.c
   src/base/file_read.c

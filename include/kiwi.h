@@ -42,6 +42,7 @@
 #include "kiwi/subspace.h"
 #include "kiwi/run_system.h"
 #include "kiwi/sweep.h"
+#include "kiwi/blas.h"
 #include "kiwi/measurement.h"
 #include "kiwi/status.h"
 #include "kiwi/stepper.h"

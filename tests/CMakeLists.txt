@@ -72,6 +72,11 @@ if(KIWI_BUILD_CLI)
   endforeach()
 endif()
 
+if(KIWI_MPI AND KIWI_BUILD_CLI)
+  add_test(NAME mpi_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_sweep.sh
+    $<TARGET_FILE:kiwi_cli> ${PROJECT_SOURCE_DIR} ${KIWI_TEST_TMP}/mpi_sweep)
+endif()
+
 add_subdirectory(fuzz)
 
 # Every public header compiles on its own as C99 with -pedantic -Werror.

@@ -145,6 +145,31 @@ static void slip_and_black_box_kinds(void **state) {
   free(text);
 }
 
+/* A sweep's metric as a heat map over its grid. */
+static void sweep_kind(void **state) {
+  (void)state;
+  run r = kiwi("sweep examples/sweeps/gear_radius.json --out '" KIWI_TEST_TMP
+               "/grid.csv'");
+  assert_int_equal(r.status, 0);
+  run_free(&r);
+  r = kiwi("plot --kind sweep --input '" KIWI_TEST_TMP
+           "/grid.csv' --outputs n_2,r,step_settling --output '" KIWI_TEST_TMP
+           "/grid.svg'");
+  assert_int_equal(r.status, 0);
+  run_free(&r);
+  char *text = slurp(KIWI_TEST_TMP "/grid.svg");
+  assert_non_null(strstr(text, "step_settling over n_2 and r"));
+  free(text);
+  assert_exit_2("plot --kind sweep --output x.png --input '" KIWI_TEST_TMP
+                "/grid.csv' --outputs n_2,r,nothing",
+                "the sweep file has no column 'nothing'");
+  assert_exit_2("plot --kind sweep --output x.png --input '" KIWI_TEST_TMP
+                "/grid.csv' --outputs n_2,r",
+                "--outputs X,Y,Z: three column names");
+  assert_exit_2("plot --kind sweep --output x.png",
+                "--kind sweep needs --input SWEEP.csv and --outputs X,Y,Z");
+}
+
 static void svg_too(void **state) {
   (void)state;
   run r = kiwi(
@@ -166,7 +191,7 @@ static void bad_requests_exit_2(void **state) {
                               "required"},
       {"plot --kind spectrum --output x.png",
        "--kind spectrum: the kinds are step, impulse, pzmap, bode, nyquist, "
-       "sigma, path, loop, validate and slip"},
+       "sigma, path, loop, validate, slip and sweep"},
       {"plot --kind path --output x.png", "--input FILE.csv is required"},
       {"plot --kind loop --output x.png", "--controller C.json is required"},
       {"plot --kind sigma --inputs u_7 --output x.png",
@@ -270,6 +295,7 @@ int main(void) {
       cmocka_unit_test(control_kinds),
       cmocka_unit_test(validate_kind),
       cmocka_unit_test(slip_and_black_box_kinds),
+      cmocka_unit_test(sweep_kind),
       cmocka_unit_test(bad_requests_exit_2),
       cmocka_unit_test(gnuplot_missing),
       cmocka_unit_test(full_disk_writes_nothing),

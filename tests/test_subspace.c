@@ -252,6 +252,11 @@ static void *identify_job(void *arg) {
  * two threads from mixing them. */
 static void test_threads(void **state) {
   (void)state;
+  if (!kiwi_blas_thread_safe()) { /* kiwi/blas.h */
+    print_message("skipped: the loaded BLAS (%s) is not thread-safe\n",
+                  kiwi_blas_name());
+    skip();
+  }
   double u[SAMPLES], y[SAMPLES];
   random_input(u, SAMPLES, 1, 5u);
   simulate(kA2, kB2, kC2, kD2, 2, 1, 1, u, y, SAMPLES);

@@ -205,7 +205,8 @@ static void draws_follow_their_laws(void **state) {
   assert_int_equal(kiwi_params_create_ethon(&ethon, NULL), KIWI_OK);
   assert_int_equal(kiwi_params_get(ethon, "R_2", &r2, NULL), KIWI_OK);
   kiwi_params_free(ethon);
-  double sum[2] = {0, 0}, sq[2] = {0, 0}, lo = INFINITY, hi = -INFINITY;
+  double sum[2] = {0, 0}, sq[2] = {0, 0}, lo = (double)INFINITY,
+         hi = -(double)INFINITY;
   for (uint64_t i = 0; i < 3000; ++i) {
     double row[2];
     int st = 0;
@@ -330,6 +331,7 @@ static void bad_specifications(void **state) {
   assert_message_has(err.message, "first 3: the sweep has 2");
   o.version = 9;
   assert_int_equal(kiwi_sweep_run(s, &o, collect, NULL, &err), KIWI_EARG);
+  kiwi_sweep_free(s);
   assert_int_equal(kiwi_sweep_load(&s, "/nonexistent.json", &err), KIWI_EIO);
   assert_null(s);
   assert_int_equal(kiwi_sweep_options_init(&o, 99), KIWI_EARG);

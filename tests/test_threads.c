@@ -4,7 +4,9 @@
  * The library keeps no global mutable state, so every thread must get,
  * bit for bit, what the same work gives on one thread. Run under
  * ThreadSanitizer in CI (-DKIWI_SANITIZE=thread -DKIWI_CLONES=OFF), which
- * also checks the data-race freedom of the live-mode test.
+ * also checks the data-race freedom of the live-mode test. With a BLAS
+ * that is not thread-safe (a single-threaded OpenBLAS, kiwi/blas.h) the
+ * tests say so and skip; kiwi_blas_thread_safe is checked beside them.
  */
 #include <pthread.h>
 #include <string.h>
@@ -117,8 +119,22 @@ static void *run_worker(void *arg) {
   return NULL;
 }
 
+/* A single-threaded OpenBLAS corrupts concurrent calls (kiwi/blas.h):
+ * nothing of the library's to test there. */
+static int blas_allows_threads(void) {
+  if (!kiwi_blas_thread_safe()) {
+    print_message("skipped: the loaded BLAS (%s) is not thread-safe\n",
+                  kiwi_blas_name());
+    return 0;
+  }
+  return 1;
+}
+
 static void threads_agree_with_one_thread(void **state) {
   (void)state;
+  if (!blas_allows_threads()) {
+    skip();
+  }
   static results expected[THREADS];
   for (int k = 0; k < THREADS; ++k) {
     assert_int_equal(work(k, &expected[k]), KIWI_OK);
@@ -170,6 +186,9 @@ static void *shared_reader(void *arg) {
 
 static void one_model_read_by_many(void **state) {
   (void)state;
+  if (!blas_allows_threads()) {
+    skip();
+  }
   kiwi_lti *sys = kiwi_test_model(NULL);
   pthread_t threads[THREADS];
   for (int k = 0; k < THREADS; ++k) {
@@ -183,8 +202,22 @@ static void one_model_read_by_many(void **state) {
   kiwi_lti_free(sys);
 }
 
+/* The reference BLAS is thread-safe; a single-threaded OpenBLAS says it is
+ * not (CI runs the suite with both). */
+static void blas_is_asked(void **state) {
+  (void)state;
+  const char *name = kiwi_blas_name();
+  assert_non_null(name);
+  if (strstr(name, "SINGLE_THREADED") != NULL) {
+    assert_false(kiwi_blas_thread_safe());
+  } else if (strncmp(name, "OpenBLAS", 8) != 0) {
+    assert_true(kiwi_blas_thread_safe());
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
+      cmocka_unit_test(blas_is_asked),
       cmocka_unit_test(threads_agree_with_one_thread),
       cmocka_unit_test(one_model_read_by_many),
   };

@@ -110,7 +110,8 @@ typedef int (*kiwi_sweep_row_fn)(uint64_t sample, int sample_status,
 
 typedef struct kiwi_sweep_options {
   unsigned version; /* KIWI_SWEEP_OPTIONS_VERSION */
-  size_t threads;   /* 0 (default): every core */
+  size_t threads;   /* 0 (default): every core; always 1 when the loaded
+                       BLAS is not thread-safe (kiwi/blas.h) */
   uint64_t first;   /* the first sample (resuming); default 0 */
   uint64_t count;   /* samples from first; 0 (default): all the rest */
   size_t chunk;     /* samples between row deliveries; 0: 256 x threads */

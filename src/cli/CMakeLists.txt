@@ -10,6 +10,8 @@ add_executable(kiwi_cli
   cmd_fit.c
   cmd_ident.c
   cmd_sweep.c
+  sweep_rows.c
+  clock.c
   cmd_slip.c
   run_args.c
   cmd_loop.c
@@ -30,6 +32,7 @@ add_executable(kiwi_cli
   plot_control.c
   plot_validate.c
   plot_slip.c
+  plot_sweep.c
   plot_gnuplot.c
   print_system.c
   quote.c
@@ -43,4 +46,11 @@ set_target_properties(kiwi_cli PROPERTIES
   OUTPUT_NAME kiwi
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 target_link_libraries(kiwi_cli PRIVATE kiwi kiwi_warnings Threads::Threads ${KIWI_LIBM})
+if(KIWI_MPI)
+  # kiwi sweep over MPI ranks; the library itself stays free of MPI
+  find_package(MPI REQUIRED COMPONENTS C)
+  target_sources(kiwi_cli PRIVATE sweep_mpi.c)
+  target_compile_definitions(kiwi_cli PRIVATE KIWI_MPI=1)
+  target_link_libraries(kiwi_cli PRIVATE MPI::MPI_C)
+endif()
 install(TARGETS kiwi_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

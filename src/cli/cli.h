@@ -431,6 +431,31 @@ int kiwi_cli_compare_system(const kiwi_lti *sys, const kiwi_cli_runs *runs,
                             size_t r, kiwi_run_fit *fit, double **series,
                             kiwi_error *err);
 
+/* ---- kiwi sweep (cmd_sweep.c; sweep_mpi.c with KIWI_MPI) ---- */
+
+/* Monotonic seconds. */
+double kiwi_cli_now(void);
+
+/* One CSV row: sample,status then the values (empty for NaN), %.17g. */
+void kiwi_cli_sweep_format(FILE *out, uint64_t sample, int status,
+                           const double *values, size_t count);
+
+/* The progress line on stderr. */
+void kiwi_cli_sweep_progress(uint64_t done, uint64_t first, uint64_t total,
+                             double started);
+
+/* MPI_Init and this process's rank and the number of ranks (0 and 1
+ * without KIWI_MPI); the end MPI_Finalize (nothing without). */
+void kiwi_cli_sweep_mpi_begin(int *rank, int *ranks);
+void kiwi_cli_sweep_mpi_end(void);
+
+/* The sweep over the ranks: rank 0 (status its setup's, *first from its
+ * resume, out and fd its file) hands out blocks of samples and writes the
+ * rows in order, checkpointing each block; the others compute them. */
+int kiwi_cli_sweep_mpi(const kiwi_sweep *s, const kiwi_sweep_options *so,
+                       int status, uint64_t *first, FILE *out, int fd,
+                       int progress, kiwi_error *err);
+
 /* The one --data run of kiwi validate and kiwi plot --kind validate (what:
  * the command, for the usage message): an exit status; on failure the
  * runs are freed. */
@@ -473,6 +498,9 @@ int kiwi_cli_slip_rows(const kiwi_cli_options *options,
 
 /* 1 - camera / wheels, NaN when the wheels did not move. */
 double kiwi_cli_slip_ratio(const kiwi_cli_slip_row *row);
+
+/* kiwi plot --kind sweep (plot_sweep.c). */
+int kiwi_cli_plot_sweep(const kiwi_cli_options *options);
 
 /* kiwi plot --kind slip (plot_slip.c). */
 int kiwi_cli_plot_slip(const kiwi_cli_options *options);

@@ -174,12 +174,6 @@ static void *kiwi_cli_live_reader(void *arg) {
   return NULL;
 }
 
-static double kiwi_cli_now(void) {
-  struct timespec now;
-  clock_gettime(CLOCK_MONOTONIC, &now);
-  return (double)now.tv_sec + 1e-9 * (double)now.tv_nsec;
-}
-
 static void kiwi_cli_sleep_until(double when) {
   struct timespec at;
   at.tv_sec = (time_t)floor(when);

@@ -45,6 +45,9 @@ static const char kiwi_cli_plot_usage[] =
     "  --kind slip     the slip of driving runs (--data FILE,..; --pixel, as\n"
     "                  kiwi slip) against their direction of travel, a\n"
     "                  series per speed\n"
+    "  --kind sweep    a heat map of a kiwi sweep file (--input SWEEP.csv):\n"
+    "                  --outputs X,Y,Z, the mean of column Z over the grid\n"
+    "                  of columns X and Y (the rows that are ok)\n"
     "\n"
     "  --output F      the picture: PNG or SVG by the name's ending\n"
     "  --inputs L      the inputs to draw, by name (default: all)\n"
@@ -379,6 +382,9 @@ static int kiwi_cli_plot_run(const kiwi_cli_options *options) {
   if (strcmp(options->kind, "slip") == 0) {
     return kiwi_cli_plot_slip(options);
   }
+  if (strcmp(options->kind, "sweep") == 0) {
+    return kiwi_cli_plot_sweep(options);
+  }
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_lti *sys = NULL;
   static const char *const kinds[6] = {"step", "impulse", "pzmap",
@@ -392,7 +398,8 @@ static int kiwi_cli_plot_run(const kiwi_cli_options *options) {
     status =
         kiwi_cli_error(&err, KIWI_EARG,
                        "--kind %s: the kinds are step, impulse, pzmap, "
-                       "bode, nyquist, sigma, path, loop, validate and slip",
+                       "bode, nyquist, sigma, path, loop, validate, slip and "
+                       "sweep",
                        options->kind);
   }
   if (status == KIWI_OK) {
@@ -415,7 +422,7 @@ static int kiwi_cli_plot_run(const kiwi_cli_options *options) {
 const kiwi_cli_command kiwi_cli_plot = {
     "plot",
     "pictures with gnuplot: step, impulse, bode, nyquist, poles, sigma, "
-    "path, loop, validate, slip",
+    "path, loop, validate, slip, sweep",
     kiwi_cli_plot_usage,
     KIWI_FORMAT_TEXT,
     KIWI_FORMAT_TEXT,

@@ -12,7 +12,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <time.h>
 #include <unistd.h>
 
 #include "cli.h"
@@ -45,12 +44,6 @@ typedef struct kiwi_cli_sweep_out {
   int write_failed;
 } kiwi_cli_sweep_out;
 
-static double kiwi_cli_now(void) {
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
 static void kiwi_cli_sweep_header(FILE *out, const kiwi_sweep *s) {
   fputs("sample,status", out);
   for (size_t k = 0; k < kiwi_sweep_column_count(s); ++k) {
@@ -62,16 +55,7 @@ static void kiwi_cli_sweep_header(FILE *out, const kiwi_sweep *s) {
 static int kiwi_cli_sweep_row(uint64_t sample, int status, const double *values,
                               size_t count, void *user) {
   kiwi_cli_sweep_out *o = user;
-  fprintf(o->file, "%llu,%s", (unsigned long long)sample,
-          status == KIWI_OK ? "ok" : kiwi_status_name(status));
-  for (size_t k = 0; k < count; ++k) {
-    if (isnan(values[k])) {
-      fputc(',', o->file);
-    } else {
-      fprintf(o->file, ",%.17g", values[k]);
-    }
-  }
-  fputc('\n', o->file);
+  kiwi_cli_sweep_format(o->file, sample, status, values, count);
   uint64_t done = sample + 1;
   if ((done - o->first) % o->chunk == 0 || done == o->total) {
     /* a checkpoint: what is written survives a kill from here on */
@@ -80,11 +64,7 @@ static int kiwi_cli_sweep_row(uint64_t sample, int status, const double *values,
       return 1;
     }
     if (o->progress) {
-      double rate = (double)(done - o->first) / (kiwi_cli_now() - o->started);
-      fprintf(stderr,
-              "\rkiwi sweep: %llu of %llu samples, %.0f/s, %.0f s left ",
-              (unsigned long long)done, (unsigned long long)o->total, rate,
-              (double)(o->total - done) / rate);
+      kiwi_cli_sweep_progress(done, o->first, o->total, o->started);
     }
   }
   return ferror(o->file) ? (o->write_failed = 1) : 0;
@@ -168,6 +148,38 @@ static int kiwi_cli_sweep_resume(const char *path, const kiwi_sweep *s,
   return status;
 }
 
+#ifndef KIWI_MPI /* one process: rank 0 of 1 */
+void kiwi_cli_sweep_mpi_begin(int *rank, int *ranks) {
+  *rank = 0;
+  *ranks = 1;
+}
+
+void kiwi_cli_sweep_mpi_end(void) {}
+#endif
+
+/* The writer's part (the only process, or MPI rank 0): resume, open,
+ * header; *first the first sample to compute. */
+static int kiwi_cli_sweep_open(const kiwi_cli_options *options,
+                               const kiwi_sweep *s, kiwi_cli_sweep_out *o,
+                               uint64_t *first, kiwi_error *err) {
+  int status = KIWI_OK;
+  if (options->resume) {
+    status = kiwi_cli_sweep_resume(options->out_path, s, first, err);
+  }
+  if (status == KIWI_OK && options->out_path != NULL) {
+    o->file = fopen(options->out_path, *first > 0 ? "ab" : "wb");
+    if (o->file == NULL) {
+      return kiwi_cli_error(err, KIWI_CLI_EWRITE, "--out %s: %s",
+                            options->out_path, strerror(errno));
+    }
+    o->fd = fileno(o->file);
+  }
+  if (status == KIWI_OK && *first == 0) {
+    kiwi_cli_sweep_header(o->file, s);
+  }
+  return status;
+}
+
 static int kiwi_cli_sweep_run(const kiwi_cli_options *options) {
   if (options->spec_path == NULL) {
     fputs("kiwi sweep: SPEC.json is required\n", stderr);
@@ -177,49 +189,52 @@ static int kiwi_cli_sweep_run(const kiwi_cli_options *options) {
     fputs("kiwi sweep: --resume needs --out FILE.csv\n", stderr);
     return KIWI_EXIT_USAGE;
   }
+  int rank = 0, ranks = 1;
+  kiwi_cli_sweep_mpi_begin(&rank, &ranks);
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_sweep *s = NULL;
   int status = kiwi_sweep_load(&s, options->spec_path, &err);
   kiwi_cli_sweep_out o = {stdout, -1, 0, 0, 0, kiwi_cli_now(), 0, 0};
   uint64_t first = 0;
-  if (status == KIWI_OK && options->resume) {
-    status = kiwi_cli_sweep_resume(options->out_path, s, &first, &err);
-  }
-  if (status == KIWI_OK && options->out_path != NULL) {
-    o.file = fopen(options->out_path, first > 0 ? "ab" : "wb");
-    if (o.file == NULL) {
-      status = kiwi_cli_error(&err, KIWI_CLI_EWRITE, "--out %s: %s",
-                              options->out_path, strerror(errno));
-    } else {
-      o.fd = fileno(o.file);
-    }
+  if (status == KIWI_OK && rank == 0) {
+    status = kiwi_cli_sweep_open(options, s, &o, &first, &err);
   }
   kiwi_sweep_options so = KIWI_SWEEP_OPTIONS_INIT;
-  so.threads = options->has_threads ? options->threads : 0;
-  so.first = first;
-  if (status == KIWI_OK) {
-    long cores = sysconf(_SC_NPROCESSORS_ONLN);
-    size_t threads = so.threads > 0 ? so.threads
-                     : cores > 0    ? (size_t)cores
-                                    : 1;
-    so.chunk = 256 * threads;
-    o.total = kiwi_sweep_sample_count(s);
-    o.first = first;
-    o.chunk = so.chunk;
-    o.progress = isatty(STDERR_FILENO);
-    if (first == 0) {
-      kiwi_cli_sweep_header(o.file, s);
+  /* under MPI a rank is a worker of one thread unless --threads */
+  so.threads = options->has_threads ? options->threads : ranks > 1 ? 1 : 0;
+  long cores = sysconf(_SC_NPROCESSORS_ONLN);
+  size_t threads = so.threads > 0 ? so.threads : cores > 0 ? (size_t)cores : 1;
+  if (threads > 1 && !kiwi_blas_thread_safe()) {
+    if (rank == 0) {
+      fprintf(stderr,
+              "kiwi sweep: the BLAS loaded (%s) is not safe to call from "
+              "several threads: computing on one (a threaded OpenBLAS or the "
+              "reference BLAS run on all cores; MPI ranks are processes)\n",
+              kiwi_blas_name());
     }
-    if (first < o.total) {
-      status = kiwi_sweep_run(s, &so, kiwi_cli_sweep_row, &o, &err);
-    } else if (fflush(o.file) != 0) {
-      o.write_failed = 1;
-    }
-    if (o.progress) {
-      fputc('\n', stderr);
-    }
+    threads = 1;
   }
-  if (o.write_failed || (status == KIWI_OK && ferror(o.file))) {
+  so.chunk = 256 * threads;
+  o.total = s != NULL ? kiwi_sweep_sample_count(s) : 0;
+  o.chunk = so.chunk;
+  o.progress = rank == 0 && isatty(STDERR_FILENO);
+#ifdef KIWI_MPI
+  if (ranks > 1) {
+    status = kiwi_cli_sweep_mpi(s, &so, status, &first, o.file, o.fd,
+                                o.progress, &err);
+  } else
+#endif
+      if (status == KIWI_OK && first < o.total) {
+    so.first = first;
+    o.first = first;
+    status = kiwi_sweep_run(s, &so, kiwi_cli_sweep_row, &o, &err);
+  } else if (status == KIWI_OK && fflush(o.file) != 0) {
+    o.write_failed = 1;
+  }
+  if (o.progress) {
+    fputc('\n', stderr);
+  }
+  if (rank == 0 && (o.write_failed || (status == KIWI_OK && ferror(o.file)))) {
     status = kiwi_cli_error(&err, KIWI_CLI_EWRITE, "%s: write failed",
                             options->out_path ? options->out_path
                                               : "standard output");
@@ -230,6 +245,10 @@ static int kiwi_cli_sweep_run(const kiwi_cli_options *options) {
                             options->out_path);
   }
   kiwi_sweep_free(s);
+  kiwi_cli_sweep_mpi_end();
+  if (rank != 0) { /* rank 0 says what went wrong */
+    return status == KIWI_OK ? KIWI_EXIT_OK : KIWI_EXIT_NUMERIC;
+  }
   return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
 }
 

@@ -23,6 +23,11 @@
 #include "kiwi/stepper.h"
 #include "sweep/metrics.h"
 
+/* The outputs the metrics read, of u_1 alone: wheel speeds, i_1, body
+ * velocities (a 1-input, 7-output system: 7 channels' DC gains instead of
+ * the 36 of the whole model). */
+enum { KIWI__SUB_DPHI_1 = 0, KIWI__SUB_I_1 = 3, KIWI__SUB_OUTPUTS = 7 };
+
 #define KIWI__STEP_SAMPLES 2000u
 #define KIWI__ZERO_POLE 1e-9 /* of the largest |pole|: an integrator */
 
@@ -119,12 +124,12 @@ static int kiwi__step_metric(const kiwi_lti *sys, double slowest, double y_ss,
     status = kiwi_stepper_create(&stepper, d, err);
   }
   if (status == KIWI_OK) {
-    double *y = w + KIWI__STEP_SAMPLES + 1, peak = 0.0, top = -INFINITY;
-    const double u[3] = {1.0, 0.0, 0.0};
+    double *y = w + KIWI__STEP_SAMPLES + 1, peak = 0.0, top = -(double)INFINITY;
+    const double u[1] = {1.0};
     for (size_t k = 0; k <= KIWI__STEP_SAMPLES; ++k) {
       kiwi_stepper_step(stepper, u, y);
-      w[k] = y[KIWI_MODEL_OUTPUT_DPHI_1] / y_ss; /* normalised: 1 at rest */
-      peak = fmax(peak, fabs(y[KIWI_MODEL_OUTPUT_I_1]));
+      w[k] = y[KIWI__SUB_DPHI_1] / y_ss; /* normalised: 1 at rest */
+      peak = fmax(peak, fabs(y[KIWI__SUB_I_1]));
       top = fmax(top, w[k]);
     }
     size_t k10 = 1, k90 = 1, last = 0;
@@ -156,21 +161,49 @@ static int kiwi__step_metric(const kiwi_lti *sys, double slowest, double y_ss,
   return status;
 }
 
+static int kiwi__u1_system(const kiwi_lti *sys, kiwi_lti **sub,
+                           kiwi_error *err) {
+  static const int rows[KIWI__SUB_OUTPUTS] = {
+      KIWI_MODEL_OUTPUT_DPHI_1, KIWI_MODEL_OUTPUT_DPHI_2,
+      KIWI_MODEL_OUTPUT_DPHI_3, KIWI_MODEL_OUTPUT_I_1,
+      KIWI_MODEL_OUTPUT_V_XI,   KIWI_MODEL_OUTPUT_V_ETA,
+      KIWI_MODEL_OUTPUT_OMEGA};
+  size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys);
+  const double *B = kiwi_lti_data(sys, KIWI_LTI_B);
+  const double *C = kiwi_lti_data(sys, KIWI_LTI_C);
+  const double *D = kiwi_lti_data(sys, KIWI_LTI_D);
+  double *b = malloc((n + KIWI__SUB_OUTPUTS * (n + 1)) * sizeof(double));
+  if (b == NULL) {
+    return kiwi__fail(err, KIWI_ENOMEM, "metrics: out of memory");
+  }
+  double *c = b + n, *d = c + KIWI__SUB_OUTPUTS * n;
+  for (size_t i = 0; i < n; ++i) {
+    b[i] = B[i * m];
+  }
+  for (size_t k = 0; k < KIWI__SUB_OUTPUTS; ++k) {
+    memcpy(c + k * n, C + (size_t)rows[k] * n, n * sizeof(double));
+    d[k] = D[(size_t)rows[k] * m];
+  }
+  int status = kiwi_lti_create(sub, n, 1, KIWI__SUB_OUTPUTS, 0.0,
+                               kiwi_lti_data(sys, KIWI_LTI_A), b, c, d, err);
+  free(b);
+  return status;
+}
+
 int kiwi__metrics_compute(unsigned mask, const kiwi_lti *sys, double *out,
                           kiwi_error *err) {
-  double poles[3], slowest = (double)NAN;
+  double poles[3], slowest = (double)NAN, gain[KIWI__SUB_OUTPUTS];
   int status = KIWI_OK;
   if (mask & (KIWI__METRIC_POLES | KIWI__METRIC_STEP)) {
     status = kiwi__poles_metric(sys, poles, &slowest, err);
   }
-  size_t p = kiwi_lti_output_count(sys), m = kiwi_lti_input_count(sys);
-  double *gain = NULL;
+  kiwi_lti *sub = NULL;
   if (status == KIWI_OK &&
       (mask & (KIWI__METRIC_DC_GAIN | KIWI__METRIC_STEP))) {
-    gain = malloc(p * m * sizeof(double));
-    status = gain != NULL
-                 ? kiwi_lti_dc_gain(sys, NULL, gain, p * m, NULL, err)
-                 : kiwi__fail(err, KIWI_ENOMEM, "dc_gain: out of memory");
+    status = kiwi__u1_system(sys, &sub, err);
+    if (status == KIWI_OK) {
+      status = kiwi_lti_dc_gain(sub, NULL, gain, KIWI__SUB_OUTPUTS, NULL, err);
+    }
   }
   size_t at = 0;
   if (status == KIWI_OK && (mask & KIWI__METRIC_POLES)) {
@@ -178,19 +211,16 @@ int kiwi__metrics_compute(unsigned mask, const kiwi_lti *sys, double *out,
     at += 3;
   }
   if (status == KIWI_OK && (mask & KIWI__METRIC_DC_GAIN)) {
-    out[at++] = gain[KIWI_MODEL_OUTPUT_DPHI_1 * m];
+    out[at++] = gain[KIWI__SUB_DPHI_1];
   }
   if (status == KIWI_OK && (mask & KIWI__METRIC_STEP)) {
-    status = kiwi__step_metric(sys, slowest, gain[KIWI_MODEL_OUTPUT_DPHI_1 * m],
-                               out + at, err);
-    static const int steady[6] = {
-        KIWI_MODEL_OUTPUT_DPHI_1, KIWI_MODEL_OUTPUT_DPHI_2,
-        KIWI_MODEL_OUTPUT_DPHI_3, KIWI_MODEL_OUTPUT_V_XI,
-        KIWI_MODEL_OUTPUT_V_ETA,  KIWI_MODEL_OUTPUT_OMEGA};
+    status =
+        kiwi__step_metric(sub, slowest, gain[KIWI__SUB_DPHI_1], out + at, err);
+    static const int steady[6] = {0, 1, 2, 4, 5, 6}; /* of the 7 outputs */
     for (int k = 0; k < 6; ++k) {
-      out[at + 4 + (size_t)k] = gain[(size_t)steady[k] * m];
+      out[at + 4 + (size_t)k] = gain[steady[k]];
     }
   }
-  free(gain);
+  kiwi_lti_free(sub);
   return status;
 }

@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "base/error.h"
+#include "kiwi/blas.h"
 #include "kiwi/model.h"
 #include "sweep/counter_rng.h"
 #include "sweep/metrics.h"
@@ -136,6 +137,9 @@ static void *kiwi__chunk_work(void *arg) {
 }
 
 static size_t kiwi__threads(size_t asked) {
+  if (!kiwi_blas_thread_safe()) {
+    return 1; /* a single-threaded OpenBLAS: one call at a time */
+  }
   if (asked > 0) {
     return asked < KIWI__SWEEP_MAX_THREADS ? asked : KIWI__SWEEP_MAX_THREADS;
   }

@@ -4,13 +4,15 @@
 #   input_table  kiwi sim --input tables (the CLI's reader, from memory)
 #   cli_options  the kiwi program's option parser
 #   measurement  measured runs (kiwi_measurement_parse), both layouts
+#   sweep        sweep specifications (kiwi_sweep_parse) and a first sample
 #
 # Every build replays the saved inputs of corpus/<name>/ (the seeds and
 # every crash ever found) through its harness as a test. With
 # -DKIWI_FUZZ=ON (Clang) the harnesses are also linked to libFuzzer as
 # fuzz_<name>; tests/fuzz/run.sh runs them for a bounded time.
 set(KIWI_FUZZ_CLI ${PROJECT_SOURCE_DIR}/src/cli)
-set(KIWI_FUZZ_HARNESSES params lti_json input_table cli_options measurement)
+set(KIWI_FUZZ_HARNESSES params lti_json input_table cli_options measurement
+  sweep)
 
 function(kiwi_fuzz_sources target name)
   target_sources(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${name}.c)
