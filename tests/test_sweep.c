@@ -270,6 +270,54 @@ static void caller_metric(void **state) {
   kiwi_sweep_free(s);
 }
 
+/* validate: a measured run with each sample's parameters, as kiwi
+ * validate measures it (the fitted Robotino 2 on the straight run). */
+static void validate_metric(void **state) {
+  (void)state;
+  kiwi_sweep *s = parse(
+      "{\"params\": \"" KIWI_SOURCE_DIR "/params/robotino2-fitted.csv\",\n"
+      " \"samples\": 2, \"vary\": {\"t_dead\": {\"grid\": [0.11121]}},\n"
+      " \"data\": \"" KIWI_SOURCE_DIR
+      "/data/robotino2/green_gray_validation_data.csv\",\n"
+      " \"metrics\": [\"validate\"]}");
+  assert_int_equal(kiwi_sweep_column_count(s), 3);
+  assert_string_equal(kiwi_sweep_column_name(s, 1), "validate_speed");
+  double row[3];
+  int st = 0;
+  assert_int_equal(kiwi_sweep_sample(s, 1, row, 3, &st, NULL), KIWI_OK);
+  assert_int_equal(st, KIWI_OK);
+  /* the same run and parameters through kiwi/run.h directly */
+  kiwi_params *p = NULL;
+  kiwi_measurement *m = NULL;
+  kiwi_measurement_format robotino = KIWI_MEASUREMENT_FORMAT_ROBOTINO2;
+  assert_int_equal(
+      kiwi_params_load(&p, KIWI_SOURCE_DIR "/params/robotino2-fitted.csv",
+                       NULL),
+      KIWI_OK);
+  assert_int_equal(kiwi_params_set(p, "t_dead", 0.11121, NULL), KIWI_OK);
+  assert_int_equal(
+      kiwi_measurement_load(
+          &m, KIWI_SOURCE_DIR "/data/robotino2/green_gray_validation_data.csv",
+          &robotino, NULL),
+      KIWI_OK);
+  size_t rows = kiwi_measurement_rows(m);
+  double *series = malloc(6 * rows * sizeof(double));
+  assert_int_equal(kiwi_run_simulate(p, m, NULL, series, 3 * rows,
+                                     series + 3 * rows, 3 * rows, NULL),
+                   KIWI_OK);
+  kiwi_run_fit fit = KIWI_RUN_FIT_INIT;
+  assert_int_equal(
+      kiwi_run_compare(m, NULL, series, series + 3 * rows, &fit, NULL),
+      KIWI_OK);
+  assert_close(row[1], fit.pooled[0], 1e-12);
+  assert_close(row[2], fit.pooled[1], 1e-12);
+  assert_true(row[1] > 0.1 && row[1] < 0.25); /* docs/validation.md: 16 % */
+  free(series);
+  kiwi_measurement_free(m);
+  kiwi_params_free(p);
+  kiwi_sweep_free(s);
+}
+
 static void bad_specifications(void **state) {
   (void)state;
   static const struct {
@@ -305,6 +353,12 @@ static void bad_specifications(void **state) {
       {"{\"samples\": 1000000000, \"vary\": {\"R_1\": {\"grid\": [1, 2]}}}",
        "samples: more than 10^9 samples"},
       {"{\"samples\": 1,", "spec:1:"},
+      {"{\"metrics\": [\"validate\"]}",
+       "metrics: validate needs \"data\": a measured run"},
+      {"{\"data\": \"x.csv\", \"metrics\": [\"step\"]}",
+       "data: only the validate metric reads a measured run"},
+      {"{\"data\": \"/nonexistent.csv\", \"metrics\": [\"validate\"]}",
+       "/nonexistent.csv"},
   };
   for (size_t k = 0; k < sizeof cases / sizeof cases[0]; ++k) {
     static int marker;
@@ -344,6 +398,7 @@ int main(void) {
       cmocka_unit_test(runs_equal_samples),
       cmocka_unit_test(draws_follow_their_laws),
       cmocka_unit_test(caller_metric),
+      cmocka_unit_test(validate_metric),
       cmocka_unit_test(bad_specifications),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

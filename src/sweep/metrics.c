@@ -10,7 +10,11 @@
  *            (m/s, rad/s). The response is the exact one at 2000 samples
  *            of a zero-order-hold recursion (a step is constant between
  *            samples) over 10 time constants of the slowest pole; the
- *            crossings are interpolated between samples.
+ *            crossings are interpolated between samples;
+ *   validate: a measured run (the specification's "data") simulated with
+ *            the sample's parameters, speed loop included (kiwi/run.h):
+ *            the pooled speed and current errors beyond the logs'
+ *            quantisation, as kiwi validate reports them (fractions).
  */
 #include <math.h>
 #include <stdlib.h>
@@ -19,6 +23,7 @@
 #include "base/error.h"
 #include "kiwi/analysis.h"
 #include "kiwi/model.h"
+#include "kiwi/run.h"
 #include "kiwi/sampling.h"
 #include "kiwi/stepper.h"
 #include "sweep/metrics.h"
@@ -34,6 +39,8 @@ enum { KIWI__SUB_DPHI_1 = 0, KIWI__SUB_I_1 = 3, KIWI__SUB_OUTPUTS = 7 };
 static const char *const kiwi__poles_columns[3] = {
     "pole_slowest", "pole_fastest", "damping_min"};
 static const char *const kiwi__dc_columns[1] = {"dc_gain"};
+static const char *const kiwi__validate_columns[2] = {"validate_speed",
+                                                      "validate_current"};
 static const char *const kiwi__step_columns[10] = {
     "step_rise",   "step_settling", "step_overshoot", "step_peak_current",
     "step_dphi_1", "step_dphi_2",   "step_dphi_3",    "step_v_xi",
@@ -41,7 +48,7 @@ static const char *const kiwi__step_columns[10] = {
 
 unsigned kiwi__metric_bit(const char *name, size_t length) {
   static const char *const names[KIWI__METRIC_COUNT] = {"poles", "dc_gain",
-                                                        "step"};
+                                                        "step", "validate"};
   for (unsigned k = 0; k < KIWI__METRIC_COUNT; ++k) {
     if (strlen(names[k]) == length && memcmp(names[k], name, length) == 0) {
       return 1u << k;
@@ -58,6 +65,9 @@ size_t kiwi__metric_columns(unsigned bit, const char *const **names) {
   case KIWI__METRIC_DC_GAIN:
     *names = kiwi__dc_columns;
     return 1;
+  case KIWI__METRIC_VALIDATE:
+    *names = kiwi__validate_columns;
+    return 2;
   default:
     *names = kiwi__step_columns;
     return 10;
@@ -222,5 +232,25 @@ int kiwi__metrics_compute(unsigned mask, const kiwi_lti *sys, double *out,
     }
   }
   kiwi_lti_free(sub);
+  return status;
+}
+
+int kiwi__validate_metric(const kiwi_params *params,
+                          const kiwi_measurement *run, double out[2],
+                          kiwi_error *err) {
+  size_t rows = kiwi_measurement_rows(run);
+  double *series = malloc((6 * rows + 1) * sizeof(double));
+  if (series == NULL) {
+    return kiwi__fail(err, KIWI_ENOMEM, "validate: out of memory");
+  }
+  int status = kiwi_run_simulate(params, run, NULL, series, 3 * rows,
+                                 series + 3 * rows, 3 * rows, err);
+  kiwi_run_fit fit = KIWI_RUN_FIT_INIT;
+  if (status == KIWI_OK) {
+    status = kiwi_run_compare(run, NULL, series, series + 3 * rows, &fit, err);
+  }
+  out[0] = fit.pooled[0];
+  out[1] = fit.pooled[1];
+  free(series);
   return status;
 }

@@ -207,6 +207,44 @@ static int kiwi__spec_finish(const kiwi__spec_reader *r, kiwi_sweep *s,
   return KIWI_OK;
 }
 
+/* "data": the measured run of the validate metric, in the Robotino 2 logs'
+ * layout when its first line holds a ';', else a CSV with a header row. */
+static int kiwi__spec_data(const kiwi__spec_reader *r, kiwi_sweep *s,
+                           const kiwi__json *root) {
+  const kiwi__json *data = kiwi__json_member(root, "data");
+  int wanted = (s->metrics & KIWI__METRIC_VALIDATE) != 0;
+  if (data == NULL) {
+    return wanted ? kiwi__spec_fail(r, root, "metrics",
+                                    "validate needs \"data\": a measured run")
+                  : KIWI_OK;
+  }
+  if (!wanted) {
+    return kiwi__spec_fail(r, data, "data",
+                           "only the validate metric reads a measured run");
+  }
+  if (data->type != KIWI__JSON_STRING || data->escaped || data->length == 0 ||
+      data->length > 4095) {
+    return kiwi__spec_fail(r, data, "data", "a file name, without escapes");
+  }
+  char path[4096];
+  memcpy(path, data->text, data->length);
+  path[data->length] = '\0';
+  char *text = NULL;
+  size_t length = 0;
+  int status = kiwi__read_file(path, KIWI_MEASUREMENT_MAX_BYTES, "measured run",
+                               &text, &length, r->err);
+  if (status == KIWI_OK) {
+    const char *end = memchr(text, '\n', length); /* not NUL-terminated */
+    size_t line = end != NULL ? (size_t)(end - text) : length;
+    kiwi_measurement_format robotino = KIWI_MEASUREMENT_FORMAT_ROBOTINO2;
+    int semicolon = memchr(text, ';', line) != NULL;
+    status = kiwi_measurement_parse(&s->data, text, length, path,
+                                    semicolon ? &robotino : NULL, r->err);
+  }
+  free(text);
+  return status;
+}
+
 static int kiwi__spec_read(kiwi_sweep *s, const kiwi__json *root,
                            const kiwi__spec_reader *r) {
   if (root->type != KIWI__JSON_OBJECT) {
@@ -229,7 +267,7 @@ static int kiwi__spec_read(kiwi_sweep *s, const kiwi__json *root,
   for (size_t k = 0; status == KIWI_OK && k < root->count; ++k) {
     const kiwi__json *key = &root->keys[k], *v = &root->items[k];
     double number = 0.0;
-    if (kiwi__is_key(key, "params")) {
+    if (kiwi__is_key(key, "params") || kiwi__is_key(key, "data")) {
       continue;
     } else if (kiwi__is_key(key, "samples")) {
       status =
@@ -250,8 +288,11 @@ static int kiwi__spec_read(kiwi_sweep *s, const kiwi__json *root,
     } else {
       return kiwi__spec_fail(r, key, "sweep",
                              "unknown key (the keys are params, samples, "
-                             "seed, vary, metrics)");
+                             "seed, vary, metrics, data)");
     }
+  }
+  if (status == KIWI_OK) {
+    status = kiwi__spec_data(r, s, root);
   }
   return status == KIWI_OK ? kiwi__spec_finish(r, s, root) : status;
 }
@@ -299,6 +340,7 @@ void kiwi_sweep_free(kiwi_sweep *sweep) {
     free(sweep->vary[k].values);
   }
   kiwi_params_free(sweep->base);
+  kiwi_measurement_free(sweep->data);
   free(sweep->columns);
   free(sweep);
 }

@@ -56,6 +56,10 @@ static int kiwi__sample_metrics(const kiwi_sweep *s, const kiwi_params *p,
   if (status == KIWI_OK && s->metrics != 0) {
     status = kiwi__metrics_compute(s->metrics, model, out, err);
   }
+  if (status == KIWI_OK && (s->metrics & KIWI__METRIC_VALIDATE)) {
+    status = kiwi__validate_metric(p, s->data, out + s->builtin_columns - 2,
+                                   err); /* the last built-in columns */
+  }
   size_t at = s->builtin_columns;
   for (size_t u = 0; status == KIWI_OK && u < s->user_count; ++u) {
     status = s->user[u].fn(p, model, sample, out + at, s->user[u].count,

@@ -8,6 +8,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "kiwi/measurement.h"
 #include "kiwi/sweep.h"
 
 typedef enum kiwi__draw {
@@ -37,6 +38,7 @@ typedef struct kiwi__user_metric {
 
 struct kiwi_sweep {
   kiwi_params *base;
+  kiwi_measurement *data;              /* the validate metric's run, or NULL */
   uint64_t draws, seed, points, total; /* total = points x draws */
   size_t vary_count;
   kiwi__vary vary[KIWI_SWEEP_MAX_VARY];
