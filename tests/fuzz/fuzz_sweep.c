@@ -1,9 +1,9 @@
 /*
  * libFuzzer harness: the sweep specification reader (kiwi_sweep_parse) on
- * the built-in Ethon (a "params" key is refused here: the harness reads no
- * files), then its first sample. Every input must give either a sweep
- * whose columns are named and whose first row computes with a sample
- * status, or a status with a message.
+ * the built-in Ethon (an input with a "params" or "data" key is passed
+ * over: the harness reads no files), then its first sample. Every input must
+ * give either a sweep whose columns are named and whose first row computes with
+ * a sample status, or a status with a message.
  */
 #include <math.h>
 #include <stdint.h>
@@ -15,8 +15,9 @@
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
-  for (size_t k = 0; k + 8 <= size; ++k) {
-    if (memcmp(data + k, "\"params\"", 8) == 0) {
+  for (size_t k = 0; k + 6 <= size; ++k) {
+    if (memcmp(data + k, "\"data\"", 6) == 0 ||
+        (k + 8 <= size && memcmp(data + k, "\"params\"", 8) == 0)) {
       return 0; /* no file reading from fuzzed names */
     }
   }
