@@ -318,6 +318,34 @@ static void validate_metric(void **state) {
   kiwi_sweep_free(s);
 }
 
+/* margin: the robot's speed loop around the model, loop 1 with the other
+ * two closed, against Octave's feedback and margin
+ * (tests/reference/sweep_margin.m). */
+static void margin_metric(void **state) {
+  (void)state;
+  kiwi_sweep *s =
+      parse("{\"params\": \"" KIWI_SOURCE_DIR "/params/robotino.csv\",\n"
+            " \"vary\": {\"kp_speed\": {\"grid\": [0.5]}, \"ki_speed\": "
+            "{\"grid\": [0.4]}},\n \"metrics\": [\"margin\"]}");
+  assert_string_equal(kiwi_sweep_column_name(s, 2), "margin_gain_db");
+  assert_string_equal(kiwi_sweep_column_name(s, 5), "margin_delay");
+  double row[6];
+  int st = 0;
+  assert_int_equal(kiwi_sweep_sample(s, 0, row, 6, &st, NULL), KIWI_OK);
+  assert_int_equal(st, KIWI_OK);
+  assert_true(isinf(row[2]) && row[2] > 0.0); /* no phase crossover */
+  assert_close(row[3], 89.753893416717872, 1e-6);
+  assert_close(row[4], 97.454330090556127, 1e-6);
+  assert_close(row[5], 0.016074205785932466, 1e-6);
+  kiwi_sweep_free(s);
+  /* without a speed loop the sample says so */
+  s = parse("{\"metrics\": [\"margin\"]}");
+  assert_int_equal(kiwi_sweep_sample(s, 0, row, 6, &st, NULL), KIWI_OK);
+  assert_int_equal(st, KIWI_EARG);
+  assert_true(isnan(row[0]));
+  kiwi_sweep_free(s);
+}
+
 static void bad_specifications(void **state) {
   (void)state;
   static const struct {
@@ -345,7 +373,7 @@ static void bad_specifications(void **state) {
       {"{\"vary\": {\"R_1\": {\"grid\": [1]}, \"R_1\": {\"grid\": [2]}}}",
        "vary.R_1: varied twice"},
       {"{\"metrics\": [\"poles\", \"bode\"]}",
-       "metrics: the metrics are poles, dc_gain and step"},
+       "metrics: the metrics are poles, dc_gain, step, validate and margin"},
       {"{\"metrics\": [\"step\", \"step\"]}", "metrics: a metric named twice"},
       {"{\"metrics\": \"step\"}", "metrics: a list of names"},
       {"{\"params\": 3}", "params: a file name"},
@@ -399,6 +427,7 @@ int main(void) {
       cmocka_unit_test(draws_follow_their_laws),
       cmocka_unit_test(caller_metric),
       cmocka_unit_test(validate_metric),
+      cmocka_unit_test(margin_metric),
       cmocka_unit_test(bad_specifications),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

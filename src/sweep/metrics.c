@@ -14,7 +14,13 @@
  *   validate: a measured run (the specification's "data") simulated with
  *            the sample's parameters, speed loop included (kiwi/run.h):
  *            the pooled speed and current errors beyond the logs'
- *            quantisation, as kiwi validate reports them (fractions).
+ *            quantisation, as kiwi validate reports them (fractions);
+ *   margin:  the robot's own speed loop (kp_speed, ki_speed: a PI per
+ *            motor on its shaft speed, continuous, without its dead
+ *            time) around the model: motor 1's gain (dB) and phase (deg)
+ *            margins, the phase crossover (rad/s) and the delay margin
+ *            (s), the other loops closed; compare the delay margin with
+ *            t_dead.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -22,6 +28,8 @@
 
 #include "base/error.h"
 #include "kiwi/analysis.h"
+#include "kiwi/connect.h"
+#include "kiwi/margin.h"
 #include "kiwi/model.h"
 #include "kiwi/run.h"
 #include "kiwi/sampling.h"
@@ -41,14 +49,16 @@ static const char *const kiwi__poles_columns[3] = {
 static const char *const kiwi__dc_columns[1] = {"dc_gain"};
 static const char *const kiwi__validate_columns[2] = {"validate_speed",
                                                       "validate_current"};
+static const char *const kiwi__margin_columns[4] = {
+    "margin_gain_db", "margin_phase_deg", "margin_w_phase", "margin_delay"};
 static const char *const kiwi__step_columns[10] = {
     "step_rise",   "step_settling", "step_overshoot", "step_peak_current",
     "step_dphi_1", "step_dphi_2",   "step_dphi_3",    "step_v_xi",
     "step_v_eta",  "step_omega"};
 
 unsigned kiwi__metric_bit(const char *name, size_t length) {
-  static const char *const names[KIWI__METRIC_COUNT] = {"poles", "dc_gain",
-                                                        "step", "validate"};
+  static const char *const names[KIWI__METRIC_COUNT] = {
+      "poles", "dc_gain", "step", "validate", "margin"};
   for (unsigned k = 0; k < KIWI__METRIC_COUNT; ++k) {
     if (strlen(names[k]) == length && memcmp(names[k], name, length) == 0) {
       return 1u << k;
@@ -68,6 +78,9 @@ size_t kiwi__metric_columns(unsigned bit, const char *const **names) {
   case KIWI__METRIC_VALIDATE:
     *names = kiwi__validate_columns;
     return 2;
+  case KIWI__METRIC_MARGIN:
+    *names = kiwi__margin_columns;
+    return 4;
   default:
     *names = kiwi__step_columns;
     return 10;
@@ -252,5 +265,71 @@ int kiwi__validate_metric(const kiwi_params *params,
   out[0] = fit.pooled[0];
   out[1] = fit.pooled[1];
   free(series);
+  return status;
+}
+
+int kiwi__margin_metric(const kiwi_params *params, const kiwi_lti *sys,
+                        double out[4], kiwi_error *err) {
+  double kp = 0.0, ki = 0.0, n1 = 0.0, n2 = 0.0;
+  int status = kiwi_params_get(params, "kp_speed", &kp, err);
+  if (status == KIWI_OK) {
+    status = kiwi_params_get(params, "ki_speed", &ki, err);
+  }
+  if (status == KIWI_OK) {
+    status = kiwi_params_get(params, "n_1", &n1, err);
+  }
+  if (status == KIWI_OK) {
+    status = kiwi_params_get(params, "n_2", &n2, err);
+  }
+  if (status == KIWI_OK && !(kp > 0.0)) {
+    return kiwi__fail(err, KIWI_EARG,
+                      "margin: kp_speed is 0: no speed loop to measure");
+  }
+  if (status != KIWI_OK) {
+    return status;
+  }
+  /* the PIs: x' = e, u = ki x + kp e, three of them side by side */
+  double pa[9] = {0}, pb[9] = {0}, pc[9] = {0}, pd[9] = {0};
+  for (int k = 0; k < 3; ++k) {
+    pb[4 * k] = 1.0;
+    pc[4 * k] = ki;
+    pd[4 * k] = kp;
+  }
+  /* the plant: voltages to the motor-shaft speeds dphi_i / n */
+  size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys);
+  const double *C = kiwi_lti_data(sys, KIWI_LTI_C);
+  double *c = malloc((3 * n + 1) * sizeof(double)), d[9] = {0};
+  kiwi_lti *pi = NULL, *plant = NULL, *loop = NULL;
+  if (c == NULL) {
+    return kiwi__fail(err, KIWI_ENOMEM, "margin: out of memory");
+  }
+  for (size_t i = 0; i < 3; ++i) {
+    for (size_t j = 0; j < n; ++j) {
+      c[i * n + j] =
+          C[((size_t)KIWI_MODEL_OUTPUT_DPHI_1 + i) * n + j] / (n1 * n2);
+    }
+  }
+  status = kiwi_lti_create(&pi, 3, 3, 3, 0.0, pa, pb, pc, pd, err);
+  if (status == KIWI_OK) {
+    status =
+        kiwi_lti_create(&plant, n, m, 3, 0.0, kiwi_lti_data(sys, KIWI_LTI_A),
+                        kiwi_lti_data(sys, KIWI_LTI_B), c, d, err);
+  }
+  if (status == KIWI_OK) {
+    status = kiwi_lti_series(&loop, pi, plant, err);
+  }
+  kiwi_margins margins[3] = {KIWI_MARGINS_INIT, KIWI_MARGINS_INIT,
+                             KIWI_MARGINS_INIT};
+  if (status == KIWI_OK) {
+    status = kiwi_lti_loop_margins(loop, margins, 3, err);
+  }
+  out[0] = margins[0].gain_margin_db;
+  out[1] = margins[0].phase_margin;
+  out[2] = margins[0].w_phase;
+  out[3] = margins[0].delay_margin;
+  free(c);
+  kiwi_lti_free(pi);
+  kiwi_lti_free(plant);
+  kiwi_lti_free(loop);
   return status;
 }

@@ -17,7 +17,8 @@ enum {
   KIWI__METRIC_DC_GAIN = 2,  /* dc_gain */
   KIWI__METRIC_STEP = 4,     /* step_rise .. step_omega */
   KIWI__METRIC_VALIDATE = 8, /* validate_speed, validate_current */
-  KIWI__METRIC_COUNT = 4
+  KIWI__METRIC_MARGIN = 16,  /* margin_gain_db .. margin_delay */
+  KIWI__METRIC_COUNT = 5
 };
 
 /* The bit of metric `name` (length bytes), or 0 for none. */
@@ -38,5 +39,13 @@ int kiwi__metrics_compute(unsigned mask, const kiwi_lti *sys, double *out,
 int kiwi__validate_metric(const kiwi_params *params,
                           const kiwi_measurement *run, double out[2],
                           kiwi_error *err);
+
+/* margin: the robot's speed loop (a PI per motor, kp_speed + ki_speed / s
+ * on the motor-shaft speed, kiwi/run.h) around the model sys of params,
+ * motor 1's margins with the other two loops closed (kiwi_lti_loop_margins):
+ * gain margin (dB), phase margin (deg), its crossover (rad/s), delay
+ * margin (s) into out[0..3]; KIWI_EARG when kp_speed is 0. */
+int kiwi__margin_metric(const kiwi_params *params, const kiwi_lti *sys,
+                        double out[4], kiwi_error *err);
 
 #endif /* KIWI_SRC_METRICS_H */

@@ -152,7 +152,8 @@ static int kiwi__spec_metrics(const kiwi__spec_reader *r, kiwi_sweep *s,
                               const kiwi__json *v) {
   if (v->type != KIWI__JSON_ARRAY || (v->count > 0 && v->items == NULL)) {
     return kiwi__spec_fail(r, v, "metrics",
-                           "a list of names: poles, dc_gain, step");
+                           "a list of names: poles, dc_gain, step, "
+                           "validate, margin");
   }
   for (size_t k = 0; k < v->count; ++k) {
     const kiwi__json *m = &v->items[k];
@@ -161,7 +162,8 @@ static int kiwi__spec_metrics(const kiwi__spec_reader *r, kiwi_sweep *s,
                        : 0u;
     if (bit == 0) {
       return kiwi__spec_fail(r, m, "metrics",
-                             "the metrics are poles, dc_gain and step");
+                             "the metrics are poles, dc_gain, step, "
+                             "validate and margin");
     }
     if (s->metrics & bit) {
       return kiwi__spec_fail(r, m, "metrics", "a metric named twice");

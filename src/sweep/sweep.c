@@ -56,11 +56,20 @@ static int kiwi__sample_metrics(const kiwi_sweep *s, const kiwi_params *p,
   if (status == KIWI_OK && s->metrics != 0) {
     status = kiwi__metrics_compute(s->metrics, model, out, err);
   }
-  if (status == KIWI_OK && (s->metrics & KIWI__METRIC_VALIDATE)) {
-    status = kiwi__validate_metric(p, s->data, out + s->builtin_columns - 2,
-                                   err); /* the last built-in columns */
+  /* the metrics of the parameters, after the model's own (bit order) */
+  size_t at = 0;
+  for (unsigned bit = 1; bit <= KIWI__METRIC_STEP; bit <<= 1) {
+    const char *const *names = NULL;
+    at += (s->metrics & bit) ? kiwi__metric_columns(bit, &names) : 0;
   }
-  size_t at = s->builtin_columns;
+  if (status == KIWI_OK && (s->metrics & KIWI__METRIC_VALIDATE)) {
+    status = kiwi__validate_metric(p, s->data, out + at, err);
+    at += 2;
+  }
+  if (status == KIWI_OK && (s->metrics & KIWI__METRIC_MARGIN)) {
+    status = kiwi__margin_metric(p, model, out + at, err);
+  }
+  at = s->builtin_columns; /* the caller's metrics after them */
   for (size_t u = 0; status == KIWI_OK && u < s->user_count; ++u) {
     status = s->user[u].fn(p, model, sample, out + at, s->user[u].count,
                            s->user[u].user);
