@@ -46,7 +46,7 @@ static int kiwi__subspace_check_data(const kiwi_subspace_experiment *ex,
                                      kiwi_error *err) {
   *total = 0;
   for (size_t e = 0; e < count; ++e) {
-    if (ex[e].samples == 0 || ex[e].y == NULL || (m > 0 && ex[e].u == NULL)) {
+    if (ex[e].samples == 0 || ex[e].y == NULL || ex[e].u == NULL) {
       return kiwi__fail(err, KIWI_EARG,
                         "%s: experiment %zu has no samples or a NULL u or y",
                         who, e + 1);
@@ -64,9 +64,6 @@ static int kiwi__subspace_check_data(const kiwi_subspace_experiment *ex,
       }
     }
     *total += ex[e].samples;
-  }
-  if (m == 0) {
-    return KIWI_OK;
   }
   double *stack = malloc(*total * m * sizeof(double));
   double *sv = malloc(m * sizeof(double)), *superb = malloc(m * sizeof(double));
@@ -167,7 +164,7 @@ static int kiwi__ib01_work_alloc(kiwi__ib01_work *w, size_t s, size_t m,
   w->r = calloc(ldr * nr, sizeof(double));
   w->dwork = calloc(ldwork, sizeof(double));
   w->iwork = calloc((size_t)w->liwork, sizeof(kiwi__fint));
-  w->u = calloc(longest * (m > 0 ? m : 1), sizeof(double));
+  w->u = calloc(longest * m, sizeof(double)); /* m >= 1 */
   w->y = calloc(longest * p, sizeof(double));
   return w->r && w->dwork && w->iwork && w->u && w->y && ldwork < INT32_MAX
              ? KIWI_OK
@@ -195,11 +192,9 @@ static void kiwi__ib01ad_all(kiwi__ib01_work *w, char meth, char alg,
     kiwi__fint nsmp = (kiwi__fint)ex[e].samples;
     kiwi__to_colmajor(ex[e].y, ex[e].samples, (size_t)w->l, w->y,
                       ex[e].samples);
-    if (w->m > 0) {
-      kiwi__to_colmajor(ex[e].u, ex[e].samples, (size_t)w->m, w->u,
-                        ex[e].samples);
-    }
-    kiwi__fint ldu = w->m > 0 ? nsmp : 1;
+    kiwi__to_colmajor(ex[e].u, ex[e].samples, (size_t)w->m, w->u,
+                      ex[e].samples);
+    kiwi__fint ldu = nsmp;
     ib01ad_(&meth, &alg, &jobd, &batch, &conct, &ctrl, &w->nobr, &w->m, &w->l,
             &nsmp, w->u, &ldu, w->y, &nsmp, n, w->r, &w->ldr, sv, &rcond, &tol,
             w->iwork, w->dwork, &w->ldwork, iwarn, info, 1, 1, 1, 1, 1, 1);

@@ -91,15 +91,11 @@ size_t kiwi__metric_columns(unsigned bit, const char *const **names) {
 static int kiwi__poles_metric(const kiwi_lti *sys, double out[3],
                               double *slowest, kiwi_error *err) {
   size_t n = kiwi_lti_state_count(sys);
-  double *p = malloc((4 * n + 1) * sizeof(double));
+  double *p = malloc((2 * n + 1) * sizeof(double));
   if (p == NULL) {
     return kiwi__fail(err, KIWI_ENOMEM, "poles: out of memory");
   }
-  double *wn = p + 2 * n, *zeta = wn + n;
   int status = kiwi_lti_poles(sys, p, n, err);
-  if (status == KIWI_OK) {
-    status = kiwi_lti_damping(sys, wn, zeta, n, err);
-  }
   double largest = 0.0;
   for (size_t k = 0; status == KIWI_OK && k < n; ++k) {
     largest = fmax(largest, hypot(p[2 * k], p[2 * k + 1]));
@@ -108,12 +104,13 @@ static int kiwi__poles_metric(const kiwi_lti *sys, double out[3],
   out[1] = (double)INFINITY;
   out[2] = (double)INFINITY;
   for (size_t k = 0; status == KIWI_OK && k < n; ++k) {
-    if (!(hypot(p[2 * k], p[2 * k + 1]) > KIWI__ZERO_POLE * largest)) {
+    double size = hypot(p[2 * k], p[2 * k + 1]);
+    if (!(size > KIWI__ZERO_POLE * largest)) {
       continue;
     }
     out[0] = fmax(out[0], p[2 * k]);
     out[1] = fmin(out[1], p[2 * k]);
-    out[2] = fmin(out[2], zeta[k]);
+    out[2] = fmin(out[2], -p[2 * k] / size); /* the damping ratio */
   }
   *slowest = out[0];
   free(p);
