@@ -45,7 +45,18 @@ static void step_json_matches_exact(void **state) {
   assert_int_equal(
       kiwi_lti_dstep(zoh, STEPS, exact, sizeof exact / sizeof *exact, &err),
       KIWI_OK);
-  assert_true(kiwi_test_response_error(y, exact, KIWI_M, KIWI_P, STEPS) < 1e-6);
+  /* the default path is exact; a tolerance selects CVODE, and says so */
+  assert_message_has(r.out, "\"solver\": \"exact\"");
+  assert_true(kiwi_test_response_error(y, exact, KIWI_M, KIWI_P, STEPS) <
+              1e-13);
+  run_free(&r);
+  r = kiwi("step --t-end 0.1 --dt 0.001 --rtol 1e-6 --format json");
+  assert_int_equal(r.status, 0);
+  assert_message_has(r.out, "\"solver\": \"cvode\"");
+  assert_int_equal(json_numbers(r.out, "y", y, KIWI_M * KIWI_P * STEPS + 1),
+                   KIWI_M * KIWI_P * STEPS);
+  double cvode = kiwi_test_response_error(y, exact, KIWI_M, KIWI_P, STEPS);
+  assert_true(cvode > 1e-13 && cvode < 1e-4);
   kiwi_lti_free(zoh);
   run_free(&r);
 }

@@ -46,8 +46,9 @@ static void step_is_exact(void **state) {
       kiwi_lti_step_response(sys, 0.5, 1e-3, NULL, y, size, &steps, NULL),
       KIWI_OK);
   assert_int_equal(steps, count);
+  /* the default (no options) is the exact recursion of the zoh model */
   double default_error = kiwi_test_response_error(y, exact, 3, 12, count);
-  assert_true(default_error < 1e-6);
+  assert_true(default_error < 1e-13);
   double errors[3];
   const double rtols[3] = {1e-5, 1e-7, 1e-10};
   for (int k = 0; k < 3; ++k) {
@@ -59,7 +60,9 @@ static void step_is_exact(void **state) {
         KIWI_OK);
     errors[k] = kiwi_test_response_error(y, exact, 3, 12, count);
   }
-  assert_true(errors[1] < errors[0] && errors[2] < errors[1]); /* converges */
+  /* options select CVODE, which converges to the exact samples */
+  assert_true(errors[0] > 1e-9);
+  assert_true(errors[1] < errors[0] && errors[2] < errors[1]);
   assert_true(errors[2] < 1e-8);
   /* the steady wheel speed, 0.013029 rad/s per V */
   assert_close(exact[(0 * 12 + 3) * count + count - 1], 0.0130293, 1e-5);
@@ -103,9 +106,80 @@ static void impulse_is_exact(void **state) {
       }
     }
   }
-  assert_true(kiwi_test_response_error(y, exact, 3, 12, count) < 1e-6);
+  /* the default: the exact recursion, to rounding of e^(At) */
+  assert_true(kiwi_test_response_error(y, exact, 3, 12, count) < 1e-12);
+  kiwi_sim_options o = KIWI_SIM_OPTIONS_INIT; /* CVODE at its defaults */
+  assert_int_equal(
+      kiwi_lti_impulse_response(sys, 0.4, 2e-3, &o, y, size, NULL, NULL),
+      KIWI_OK);
+  double cvode_error = kiwi_test_response_error(y, exact, 3, 12, count);
+  assert_true(cvode_error > 1e-12 && cvode_error < 1e-6);
   free(y);
   kiwi_lti_free(sys);
+}
+
+/* The exact path on systems that are not laid out like the Kiwi model
+ * (the general loop: outputs that are not states, two inputs, a skipped
+ * column): two lags, y = [x1 + x2; 2 x1] (x3 read by nothing),
+ * against closed forms, and an unstable system's overflow, named by step. */
+static void exact_responses_general(void **state) {
+  (void)state;
+  /* x1' = -x1 + u1 (lag), x2' = -2 x2 + u2, x3 unused by anything */
+  const double A[9] = {-1, 0, 0, 0, -2, 0, 0, 0, 0};
+  const double B[6] = {1, 0, 0, 1, 0, 0};
+  const double C[6] = {1, 1, 0, 2, 0, 0};
+  kiwi_lti *sys = NULL;
+  assert_int_equal(kiwi_lti_create(&sys, 3, 2, 2, 0.0, A, B, C, NULL, NULL),
+                   KIWI_OK);
+  enum { COUNT = 301 };
+  static double y[2 * 2 * COUNT];
+  size_t steps = 0;
+  assert_int_equal(kiwi_lti_step_response(sys, 3.0, 0.01, NULL, y,
+                                          sizeof y / sizeof *y, &steps, NULL),
+                   KIWI_OK);
+  assert_int_equal(steps, COUNT);
+  for (size_t k = 0; k < COUNT; ++k) {
+    double t = 0.01 * (double)k, x1 = 1.0 - exp(-t),
+           x2 = (1.0 - exp(-2.0 * t)) / 2.0;
+    assert_close(y[(0 * 2 + 0) * COUNT + k], x1, 1e-13);       /* u1 -> y1 */
+    assert_close(y[(0 * 2 + 1) * COUNT + k], 2.0 * x1, 1e-13); /* u1 -> y2 */
+    assert_close(y[(1 * 2 + 0) * COUNT + k], x2, 1e-13);       /* u2 -> y1 */
+    assert_true(y[(1 * 2 + 1) * COUNT + k] == 0.0);            /* u2 -> y2 */
+  }
+  assert_int_equal(kiwi_lti_impulse_response(sys, 3.0, 0.01, NULL, y,
+                                             sizeof y / sizeof *y, NULL, NULL),
+                   KIWI_OK);
+  for (size_t k = 0; k < COUNT; ++k) {
+    double t = 0.01 * (double)k;
+    assert_close(y[(0 * 2 + 0) * COUNT + k], exp(-t), 1e-13);
+    assert_close(y[(1 * 2 + 0) * COUNT + k], exp(-2.0 * t), 1e-13);
+  }
+  kiwi_lti_free(sys);
+
+  /* x' = 700 x + u overflows a double after about 1.01 s (e^709) */
+  const double a = 700.0, b = 1.0, c = 1.0;
+  kiwi_lti *unstable = NULL;
+  assert_int_equal(
+      kiwi_lti_create(&unstable, 1, 1, 1, 0.0, &a, &b, &c, NULL, NULL),
+      KIWI_OK);
+  static double big[2001];
+  for (size_t k = 0; k < 2001; ++k) {
+    big[k] = -1.0; /* left as it was after the failure */
+  }
+  kiwi_error err = KIWI_ERROR_INIT;
+  assert_int_equal(
+      kiwi_lti_step_response(unstable, 2.0, 1e-3, NULL, big, 2001, NULL, &err),
+      KIWI_ENUMERIC);
+  assert_message_has(err.message,
+                     "kiwi_lti_step_response: the response overflows at step");
+  size_t first = 0;
+  while (first < 2001 && isfinite(big[first]) && big[first] != -1.0) {
+    ++first;
+  }
+  /* e^(700 t) / 700 passes DBL_MAX at t = ln(700 DBL_MAX) / 700 = 1.0233 s */
+  assert_true(first >= 1020 && first <= 1025);
+  assert_true(big[first] == -1.0);
+  kiwi_lti_free(unstable);
 }
 
 /* Tables: held values against the zoh model, linear ones against the foh
@@ -275,6 +349,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(step_is_exact),
       cmocka_unit_test(impulse_is_exact),
+      cmocka_unit_test(exact_responses_general),
       cmocka_unit_test(tables_are_exact),
       cmocka_unit_test(callback_with_breaks),
       cmocka_unit_test(failures),

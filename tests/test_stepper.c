@@ -4,6 +4,7 @@
  * (counted: this test links the static library with malloc wrapped).
  */
 #include <stdlib.h>
+#include <string.h>
 
 #include "kiwi.h"
 #include "test_util.h"
@@ -289,6 +290,79 @@ static void batch_equals_steppers(void **state) {
   kiwi_lti_free(d);
 }
 
+/* A copy's result does not depend on where it sits: 31 copies run in a
+ * tile of 16, one of 8, one of 4 and three alone; all driven alike, they
+ * agree bit for bit, and with the same copy in a batch of one. */
+static void batch_tiles_agree(void **state) {
+  (void)state;
+  kiwi_lti *d = ethon_zoh(1e-3);
+  enum { COPIES = 31, STEPS = 200 };
+  kiwi_batch *b = NULL, *one = NULL;
+  assert_int_equal(kiwi_batch_create(&b, d, COPIES, NULL), KIWI_OK);
+  assert_int_equal(kiwi_batch_create(&one, d, 1, NULL), KIWI_OK);
+  static double u[3 * COPIES], y[12 * COPIES];
+  double u1[3], y1[12];
+  for (int k = 0; k < STEPS; ++k) {
+    for (int j = 0; j < 3; ++j) {
+      u1[j] = 12.0 * sin(0.05 * k + j);
+      for (int c = 0; c < COPIES; ++c) {
+        u[j * COPIES + c] = u1[j];
+      }
+    }
+    kiwi_batch_step(b, u, y);
+    kiwi_batch_step(one, u1, y1);
+    for (int c = 0; c < COPIES; ++c) {
+      for (int i = 0; i < 12; ++i) {
+        assert_true(y[i * COPIES + c] == y1[i]);
+      }
+    }
+  }
+  kiwi_batch_free(one);
+  kiwi_batch_free(b);
+  kiwi_lti_free(d);
+}
+
+/* The responses run side by side (three inputs at once) equal the
+ * one-input sequence responses of kiwi_lti_dlsim to rounding. */
+static void responses_equal_dlsim(void **state) {
+  (void)state;
+  kiwi_lti *d = ethon_zoh(1e-3);
+  enum { STEPS = 700 };
+  static double y[3 * 12 * STEPS], u[3 * STEPS], one[12 * STEPS];
+  for (int pulse = 0; pulse < 2; ++pulse) {
+    assert_int_equal(pulse ? kiwi_lti_dimpulse(d, STEPS, y, sizeof y / 8, NULL)
+                           : kiwi_lti_dstep(d, STEPS, y, sizeof y / 8, NULL),
+                     KIWI_OK);
+    static double all[3 * 12 * STEPS]; /* dlsim's, [input][step][output] */
+    for (int j = 0; j < 3; ++j) {
+      for (int k = 0; k < STEPS; ++k) {
+        for (int q = 0; q < 3; ++q) {
+          u[3 * k + q] = q == j && (!pulse || k == 0) ? 1.0 : 0.0;
+        }
+      }
+      assert_int_equal(
+          kiwi_lti_dlsim(d, NULL, u, STEPS, one, 12 * STEPS, NULL, 0, NULL),
+          KIWI_OK);
+      memcpy(all + j * 12 * STEPS, one, sizeof one);
+    }
+    /* each output against its largest value over every input: v_xi from
+     * u_2 is zero by symmetry, 1e-20 of rounding noise in one of them */
+    for (int i = 0; i < 12; ++i) {
+      double scale = 0.0;
+      for (int q = 0; q < 3 * STEPS; ++q) {
+        scale = fmax(scale, fabs(all[12 * q + i]));
+      }
+      for (int j = 0; j < 3; ++j) {
+        for (int k = 0; k < STEPS; ++k) {
+          assert_true(fabs(y[(j * 12 + i) * STEPS + k] -
+                           all[(j * STEPS + k) * 12 + i]) <= 1e-14 * scale);
+        }
+      }
+    }
+  }
+  kiwi_lti_free(d);
+}
+
 /* A saved kiwi_batch_state pointer shows every step's state, and writes
  * through it count (it used to go stale: two buffers swapped); one copy's
  * state in and out; NULL handles are harmless. */
@@ -396,6 +470,8 @@ int main(void) {
       cmocka_unit_test(dlsim_matches_stepper),
       cmocka_unit_test(output_without_a_step),
       cmocka_unit_test(batch_equals_steppers),
+      cmocka_unit_test(batch_tiles_agree),
+      cmocka_unit_test(responses_equal_dlsim),
       cmocka_unit_test(batch_state_is_stable),
       cmocka_unit_test(steps_do_not_allocate),
       cmocka_unit_test(bad_arguments),

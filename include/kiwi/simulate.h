@@ -158,6 +158,14 @@ KIWI_EXPORT double kiwi_grid_time(double t0, double t_end, double dt, size_t k);
  * is its size in doubles; *steps (may be NULL) the number of times, also
  * when y is too small. y NULL with capacity 0 returns m p steps (a size
  * query).
+ *
+ * Which solver runs: options NULL gives the exact samples, from the
+ * zero-order-hold model at dt (kiwi_lti_c2d) run as a recursion: the
+ * input is constant over every interval of the grid, so that model is
+ * exact there, to rounding (1e-13 relative over 1e5 steps of the Kiwi
+ * model). Options given select CVODE (kiwi_lti_simulate) with their
+ * tolerances, for a cross-check of the integrator. A response that leaves
+ * double precision gives KIWI_ENUMERIC naming the step.
  */
 KIWI_EXPORT int kiwi_lti_step_response(const kiwi_lti *sys, double t_end,
                                        double dt,
@@ -169,7 +177,8 @@ KIWI_EXPORT int kiwi_lti_step_response(const kiwi_lti *sys, double t_end,
  * Impulse responses, the same way: for input j, the free response from
  * x(0) = B e_j with u = 0, which is the response to u_j = delta(t) exactly
  * when D = 0 (a D term would add D e_j delta(t) at t = 0, which no sample
- * can hold: it is left out).
+ * can hold: it is left out). Options NULL: exact, x(t_k) = e^(A k dt) B
+ * e_j by the same recursion; given: CVODE.
  */
 KIWI_EXPORT int kiwi_lti_impulse_response(const kiwi_lti *sys, double t_end,
                                           double dt,

@@ -12,8 +12,11 @@
 #if defined(__GNUC__) && defined(__x86_64__) && defined(__linux__) &&          \
     !defined(__clang__) && !defined(KIWI_NO_CLONES)
 #define KIWI__CLONES __attribute__((target_clones("avx2", "default")))
+#define KIWI__CLONES_WIDE                                                      \
+  __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
 #define KIWI__CLONES
+#define KIWI__CLONES_WIDE
 #endif
 
 #endif /* KIWI_SRC_CLONES_H */

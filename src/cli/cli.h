@@ -210,6 +210,9 @@ void kiwi_cli_signal_row(FILE *out, double t, const double *y, size_t p);
  * m x p x *steps values indexed [input][output][time], followed by the
  * *steps times, at which *times points (the one grid rule of kiwi/simulate.h).
  */
+/* Which solver a continuous response runs: "exact" (the zoh recursion,
+ * the default) or "cvode" (when --rtol or --atol is given). */
+const char *kiwi_cli_response_solver(const kiwi_cli_options *options);
 int kiwi_cli_responses(const kiwi_cli_options *options, const kiwi_lti *sys,
                        int impulse, double **y, size_t *steps,
                        const double **times, kiwi_error *err);

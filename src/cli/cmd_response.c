@@ -80,7 +80,8 @@ static int kiwi_cli_default_t_end(const kiwi_lti *sys, double *t_end,
 
 static void kiwi_cli_print_responses(const kiwi_lti *sys,
                                      kiwi_cli_format format, const double *y,
-                                     size_t steps, const double *t) {
+                                     size_t steps, const double *t,
+                                     const char *solver) {
   size_t m = kiwi_lti_input_count(sys), p = kiwi_lti_output_count(sys);
   if (format == KIWI_FORMAT_JSON) {
     fputs("{\n  \"t\": [", stdout);
@@ -106,7 +107,7 @@ static void kiwi_cli_print_responses(const kiwi_lti *sys,
     kiwi_cli_json_names(stdout, sys, KIWI_LTI_INPUT, 0);
     fputs(",\n  \"outputs\": ", stdout);
     kiwi_cli_json_names(stdout, sys, KIWI_LTI_OUTPUT, 0);
-    fputs("\n}\n", stdout);
+    fprintf(stdout, ",\n  \"solver\": \"%s\"\n}\n", solver);
     return;
   }
   fputs("input,t", stdout);
@@ -159,6 +160,10 @@ static int kiwi_cli_response_grid(const kiwi_cli_options *options,
   return KIWI_OK;
 }
 
+const char *kiwi_cli_response_solver(const kiwi_cli_options *options) {
+  return options->has_rtol || options->has_atol ? "cvode" : "exact";
+}
+
 int kiwi_cli_responses(const kiwi_cli_options *options, const kiwi_lti *sys,
                        int impulse, double **out, size_t *steps,
                        const double **times, kiwi_error *err) {
@@ -182,12 +187,15 @@ int kiwi_cli_responses(const kiwi_cli_options *options, const kiwi_lti *sys,
       status = impulse ? kiwi_lti_dimpulse(sys, *steps, y, capacity, err)
                        : kiwi_lti_dstep(sys, *steps, y, capacity, err);
     } else {
+      /* exact (the zoh recursion) unless a tolerance asks for CVODE */
       kiwi_sim_options sim = KIWI_SIM_OPTIONS_INIT;
       sim.rtol = options->has_rtol ? options->rtol : sim.rtol;
       sim.atol = options->has_atol ? options->atol : sim.atol;
-      status = impulse ? kiwi_lti_impulse_response(sys, t_end, dt, &sim, y,
+      const kiwi_sim_options *use =
+          kiwi_cli_response_solver(options)[0] == 'c' ? &sim : NULL;
+      status = impulse ? kiwi_lti_impulse_response(sys, t_end, dt, use, y,
                                                    capacity, NULL, err)
-                       : kiwi_lti_step_response(sys, t_end, dt, &sim, y,
+                       : kiwi_lti_step_response(sys, t_end, dt, use, y,
                                                 capacity, NULL, err);
     }
   }
@@ -211,7 +219,9 @@ static int kiwi_cli_response_run(const kiwi_cli_options *options, int impulse) {
     status = kiwi_cli_responses(options, sys, impulse, &y, &steps, &t, &err);
   }
   if (status == KIWI_OK) {
-    kiwi_cli_print_responses(sys, options->format, y, steps, t);
+    kiwi_cli_print_responses(
+        sys, options->format, y, steps, t,
+        kiwi_lti_ts(sys) > 0.0 ? "exact" : kiwi_cli_response_solver(options));
   }
   free(y);
   kiwi_lti_free(sys);

@@ -63,6 +63,11 @@ void kiwi_stepper_reset(kiwi_stepper *st, const double *x0) {
 #if defined(__GNUC__)
 typedef double kiwi__v4 __attribute__((vector_size(32)));
 #define KIWI__VECTOR 1
+/* the kernels below must be inlined into the cloned steps, or they run
+ * without their AVX2 target and behind a call */
+#define KIWI__KERNEL static inline __attribute__((always_inline))
+#else
+#define KIWI__KERNEL static inline
 #endif
 
 /* the step gets an AVX2 clone (clones.h) */
@@ -73,9 +78,9 @@ typedef double kiwi__v4 __attribute__((vector_size(32)));
  * model) the block count is a constant of the inlined kernel, so all the
  * sums stay in vector registers.
  */
-static inline void kiwi__columns(const double *restrict dense, size_t ld,
-                                 const double *restrict w, size_t count,
-                                 double *restrict z, size_t blocks) {
+KIWI__KERNEL void kiwi__columns(const double *restrict dense, size_t ld,
+                                const double *restrict w, size_t count,
+                                double *restrict z, size_t blocks) {
 #if KIWI__VECTOR
   /* even and odd columns into separate sums: two dependency chains of
    * half the length, which is what bounds a step this small */
@@ -201,6 +206,89 @@ void kiwi_stepper_step(kiwi_stepper *st, const double *u, double *y) {
   }
 }
 
+KIWI__CLONES
+void kiwi__plan_apply(const kiwi__plan *pl, const double *w, double *z) {
+  size_t ld = pl->ld, count = pl->dense_count;
+  switch (ld / 4) {
+  case 1:
+    kiwi__columns(pl->dense, ld, w, count, z, 1);
+    break;
+  case 2:
+    kiwi__columns(pl->dense, ld, w, count, z, 2);
+    break;
+  case 3:
+    kiwi__columns(pl->dense, ld, w, count, z, 3);
+    break;
+  case 4:
+    kiwi__columns(pl->dense, ld, w, count, z, 4);
+    break;
+  default:
+    for (size_t r = 0; r < ld; r += 16) {
+      size_t blocks = (ld - r) / 4 < 4 ? (ld - r) / 4 : 4;
+      kiwi__columns(pl->dense + r, ld, w, count, z + r, blocks);
+    }
+    break;
+  }
+}
+
+/*
+ * z_g = R w_g for three vectors w_g at once, with twelve rows (three row
+ * blocks: the Kiwi model's nine states and three body velocities): each
+ * column of R is loaded once for all three, and the nine sums stay in
+ * registers, named one by one (an array of them, indexed in loops, is
+ * kept on the stack). One sum per row block, column after column: not the
+ * step's even and odd sums, so results agree with it to rounding.
+ */
+#if KIWI__VECTOR
+KIWI__KERNEL void kiwi__columns_three(const double *restrict dense,
+                                      size_t count, const double *w0,
+                                      const double *w1, const double *w2,
+                                      double *z0, double *z1, double *z2) {
+  kiwi__v4 a0 = {0.0, 0.0, 0.0, 0.0}, a1 = a0, a2 = a0;
+  kiwi__v4 b0 = a0, b1 = a0, b2 = a0, c0 = a0, c1 = a0, c2 = a0;
+  for (size_t c = 0; c < count; ++c) {
+    kiwi__v4 p0, p1, p2;
+    memcpy(&p0, dense + 12 * c, sizeof p0);
+    memcpy(&p1, dense + 12 * c + 4, sizeof p1);
+    memcpy(&p2, dense + 12 * c + 8, sizeof p2);
+    double x0 = w0[c], x1 = w1[c], x2 = w2[c];
+    a0 += p0 * x0;
+    a1 += p1 * x0;
+    a2 += p2 * x0;
+    b0 += p0 * x1;
+    b1 += p1 * x1;
+    b2 += p2 * x1;
+    c0 += p0 * x2;
+    c1 += p1 * x2;
+    c2 += p2 * x2;
+  }
+  memcpy(z0, &a0, sizeof a0);
+  memcpy(z0 + 4, &a1, sizeof a1);
+  memcpy(z0 + 8, &a2, sizeof a2);
+  memcpy(z1, &b0, sizeof b0);
+  memcpy(z1 + 4, &b1, sizeof b1);
+  memcpy(z1 + 8, &b2, sizeof b2);
+  memcpy(z2, &c0, sizeof c0);
+  memcpy(z2 + 4, &c1, sizeof c1);
+  memcpy(z2 + 8, &c2, sizeof c2);
+}
+#endif
+
+KIWI__CLONES
+void kiwi__plan_apply_multi(const kiwi__plan *pl, const double *const *w,
+                            double *const *z, size_t ins) {
+#if KIWI__VECTOR
+  if (pl->ld == 12 && ins == 3) {
+    kiwi__columns_three(pl->dense, pl->dense_count, w[0], w[1], w[2], z[0],
+                        z[1], z[2]);
+    return;
+  }
+#endif
+  for (size_t g = 0; g < ins; ++g) {
+    kiwi__plan_apply(pl, w[g], z[g]);
+  }
+}
+
 void kiwi_stepper_output(const kiwi_stepper *st, const double *u, double *y) {
   const kiwi__plan *pl = &st->plan;
   const double *x = st->x;
@@ -241,12 +329,21 @@ size_t kiwi_stepper_output_count(const kiwi_stepper *st) {
   return st != NULL ? st->plan.p : 0;
 }
 
+/*
+ * The batch steps its copies in tiles of 16 (then of 8 and 4, then one
+ * by one): a tile's inputs w = [x; u] are copied once into `tile`, so the
+ * new state can be written over the old one in place, and every row of R
+ * is summed in registers over its nonzero entries, in compressed-row
+ * order. Each copy's sums run in that same order whatever the tile, so a
+ * copy's result does not depend on where it sits in the batch.
+ */
+enum { KIWI__TILE = 16 }; /* copies in the widest tile */
+
 struct kiwi_batch {
   kiwi__plan plan;
   size_t copies;
   double *x;    /* n x copies: the state, at a fixed place */
-  double *next; /* n x copies: the new state, copied into x */
-  double *z;    /* (rows - n) x copies: the computed outputs */
+  double *tile; /* (n + m) x KIWI__TILE: the tile's w, copy by copy */
 };
 
 int kiwi_batch_create(kiwi_batch **out, const kiwi_lti *sys, size_t copies,
@@ -263,15 +360,14 @@ int kiwi_batch_create(kiwi_batch **out, const kiwi_lti *sys, size_t copies,
   }
   int status = kiwi__plan_create(&b->plan, sys, who, err);
   if (status == KIWI_OK) {
-    size_t n = b->plan.n, rows = b->plan.rows;
-    b->x = calloc((2 * n + rows - n) * copies, sizeof(double));
+    size_t n = b->plan.n, m = b->plan.m;
+    b->x = calloc(n * copies + KIWI__TILE * (n + m) + 1, sizeof(double));
     if (b->x == NULL) {
       status = kiwi__fail(err, KIWI_ENOMEM,
                           "%s: cannot allocate the states of %zu copies", who,
                           copies);
     } else {
-      b->next = b->x + n * copies;
-      b->z = b->next + n * copies;
+      b->tile = b->x + n * copies;
       b->copies = copies;
     }
   }
@@ -297,37 +393,113 @@ void kiwi_batch_reset(kiwi_batch *b) {
   }
 }
 
-void kiwi_batch_step(kiwi_batch *b, const double *u, double *y) {
+/* The output row of R's row r (r >= n), or NULL when y is NULL. */
+static inline double *kiwi__batch_row(const kiwi__plan *pl, double *y,
+                                      size_t copies, size_t r) {
+  return y != NULL ? y + pl->row_out[r - pl->n] * copies : NULL;
+}
+
+#if KIWI__VECTOR
+/* Copies c0 .. c0 + lanes, lanes = 16, 8 or 4: a constant of each inlined
+ * copy, so the lanes / 4 sums of a row live in registers. */
+KIWI__KERNEL void kiwi__batch_tile(kiwi_batch *b, const double *u, double *y,
+                                   size_t c0, size_t lanes) {
   const kiwi__plan *pl = &b->plan;
-  size_t n = pl->n, copies = b->copies;
-  for (size_t r = 0; r < pl->rows; ++r) {
-    double *restrict out =
-        r < n ? b->next + r * copies : b->z + (r - n) * copies;
-    for (size_t c = 0; c < copies; ++c) {
-      out[c] = 0.0;
-    }
-    for (size_t e = pl->csr_start[r]; e < pl->csr_start[r + 1]; ++e) {
-      size_t j = pl->csr_col[e];
-      double v = pl->csr_value[e];
-      const double *restrict w =
-          j < n ? b->x + j * copies : u + (j - n) * copies;
-      for (size_t c = 0; c < copies; ++c) {
-        out[c] += v * w[c];
-      }
-    }
+  size_t n = pl->n, copies = b->copies, w = n + pl->m;
+  double *restrict tile = b->tile;
+  for (size_t j = 0; j < w; ++j) {
+    const double *from = j < n ? b->x + j * copies : u + (j - n) * copies;
+    memcpy(tile + KIWI__TILE * j, from + c0, lanes * sizeof(double));
   }
   if (y != NULL) {
     for (size_t k = 0; k < pl->copy_count; ++k) {
-      memcpy(y + pl->copy_out[k] * copies, b->x + pl->copy_state[k] * copies,
-             copies * sizeof(double));
-    }
-    for (size_t r = n; r < pl->rows; ++r) {
-      memcpy(y + pl->row_out[r - n] * copies, b->z + (r - n) * copies,
-             copies * sizeof(double));
+      memcpy(y + pl->copy_out[k] * copies + c0,
+             tile + KIWI__TILE * pl->copy_state[k], lanes * sizeof(double));
     }
   }
-  /* the state stays where kiwi_batch_state said it is */
-  memcpy(b->x, b->next, n * copies * sizeof(double));
+  const size_t *restrict start = pl->csr_start, *restrict col = pl->csr_col;
+  const double *restrict value = pl->csr_value;
+  for (size_t r = 0; r < pl->rows; ++r) {
+    double *to = r < n ? b->x + r * copies : kiwi__batch_row(pl, y, copies, r);
+    if (to == NULL) {
+      break; /* the rows after the states are outputs */
+    }
+    /* four named sums, not an array: an array indexed in a loop is kept
+     * on the stack, and every store of it would be a store forward */
+    kiwi__v4 s0 = {0.0, 0.0, 0.0, 0.0}, s1 = s0, s2 = s0, s3 = s0;
+    for (size_t e = start[r]; e < start[r + 1]; ++e) {
+      const double *in = tile + KIWI__TILE * col[e];
+      double v = value[e];
+      kiwi__v4 a;
+      memcpy(&a, in, sizeof a);
+      s0 += v * a;
+      if (lanes >= 8) {
+        memcpy(&a, in + 4, sizeof a);
+        s1 += v * a;
+      }
+      if (lanes == 16) {
+        memcpy(&a, in + 8, sizeof a);
+        s2 += v * a;
+        memcpy(&a, in + 12, sizeof a);
+        s3 += v * a;
+      }
+    }
+    memcpy(to + c0, &s0, sizeof s0);
+    if (lanes >= 8) {
+      memcpy(to + c0 + 4, &s1, sizeof s1);
+    }
+    if (lanes == 16) {
+      memcpy(to + c0 + 8, &s2, sizeof s2);
+      memcpy(to + c0 + 12, &s3, sizeof s3);
+    }
+  }
+}
+#endif
+
+/* Copy c alone, with the sums in the order of the tiles. */
+static void kiwi__batch_one(kiwi_batch *b, const double *u, double *y,
+                            size_t c) {
+  const kiwi__plan *pl = &b->plan;
+  size_t n = pl->n, copies = b->copies, w = n + pl->m;
+  double *tile = b->tile;
+  for (size_t j = 0; j < w; ++j) {
+    tile[j] = j < n ? b->x[j * copies + c] : u[(j - n) * copies + c];
+  }
+  for (size_t k = 0; y != NULL && k < pl->copy_count; ++k) {
+    y[pl->copy_out[k] * copies + c] = tile[pl->copy_state[k]];
+  }
+  for (size_t r = 0; r < pl->rows; ++r) {
+    double *to = r < n ? b->x + r * copies : kiwi__batch_row(pl, y, copies, r);
+    if (to == NULL) {
+      break;
+    }
+    double sum = 0.0;
+    for (size_t e = pl->csr_start[r]; e < pl->csr_start[r + 1]; ++e) {
+      sum += pl->csr_value[e] * tile[pl->csr_col[e]];
+    }
+    to[c] = sum;
+  }
+}
+
+KIWI__CLONES_WIDE
+void kiwi_batch_step(kiwi_batch *b, const double *u, double *y) {
+  size_t copies = b->copies, c = 0;
+#if KIWI__VECTOR
+  for (; c + 16 <= copies; c += 16) {
+    kiwi__batch_tile(b, u, y, c, 16);
+  }
+  if (c + 8 <= copies) {
+    kiwi__batch_tile(b, u, y, c, 8);
+    c += 8;
+  }
+  if (c + 4 <= copies) {
+    kiwi__batch_tile(b, u, y, c, 4);
+    c += 4;
+  }
+#endif
+  for (; c < copies; ++c) {
+    kiwi__batch_one(b, u, y, c);
+  }
 }
 
 double *kiwi_batch_state(kiwi_batch *b) { return b != NULL ? b->x : NULL; }

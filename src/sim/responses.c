@@ -1,6 +1,9 @@
 /*
- * Step and impulse responses of continuous systems, one input at a time,
- * on kiwi_lti_simulate.
+ * Step and impulse responses of continuous systems, one input at a time.
+ * With the default options (NULL) they are exact: the inputs are constant
+ * over every interval of the grid, so the samples are those of the
+ * zero-order-hold model at dt (kiwi_lti_c2d), run as a recursion. Given
+ * options (tolerances) select CVODE, through kiwi_lti_simulate.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -8,7 +11,33 @@
 
 #include "base/buffer.h"
 #include "base/error.h"
+#include "discrete/unit_responses.h"
+#include "kiwi/sampling.h"
 #include "kiwi/simulate.h"
+
+/* The exact samples: the zoh model at dt from x(0) = 0 under u = e_j, or
+ * free from x(0) = B e_j. The grid's last time may be t_end instead of
+ * (count - 1) dt, within 8 ulps (kiwi_grid_time): that sample is taken at
+ * (count - 1) dt, a difference below the rounding of the time itself. */
+static int kiwi__exact_responses(const kiwi_lti *sys, size_t count, double dt,
+                                 double *y, int impulse, const char *who,
+                                 kiwi_error *err) {
+  if (kiwi_lti_ts(sys) != 0.0) {
+    return kiwi__fail(err, KIWI_EARG,
+                      "%s: the system is discrete (ts = %g s): use "
+                      "kiwi_lti_dstep or kiwi_lti_dimpulse",
+                      who, kiwi_lti_ts(sys));
+  }
+  kiwi_lti *sampled = NULL;
+  int status = kiwi_lti_c2d(&sampled, sys, dt, NULL, err);
+  if (status == KIWI_OK) {
+    status = kiwi__unit_responses(sampled, count, y,
+                                  impulse ? KIWI__UNIT_FREE : KIWI__UNIT_STEP,
+                                  kiwi_lti_data(sys, KIWI_LTI_B), who, err);
+  }
+  kiwi_lti_free(sampled);
+  return status;
+}
 
 static int kiwi__responses(const kiwi_lti *sys, double t_end, double dt,
                            const kiwi_sim_options *options, double *y,
@@ -37,6 +66,9 @@ static int kiwi__responses(const kiwi_lti *sys, double t_end, double dt,
       kiwi__check_buffer(y, capacity, m * p * count, "y", "doubles", who, err);
   if (checked != KIWI_OK) {
     return checked;
+  }
+  if (options == NULL) {
+    return kiwi__exact_responses(sys, count, dt, y, impulse, who, err);
   }
   double *t = malloc((count + count * p + n + m) * sizeof(double));
   if (t == NULL) {
