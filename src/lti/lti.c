@@ -3,6 +3,7 @@
  * four matrices, another the names and units, so copying and freeing are
  * simple and a system never has half its parts.
  */
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -144,7 +145,13 @@ int kiwi_lti_create(kiwi_lti **out, size_t n, size_t m, size_t p, double ts,
       }
       return kiwi__fail(err, KIWI_EARG, "%s: %c is NULL", who, names[k]);
     }
+    /* one pass that vectorises (an OR of comparisons, no early exit),
+     * then the entry named only when there is one */
+    int bad = 0;
     for (size_t i = 0; i < rows * cols; ++i) {
+      bad |= !(fabs(given[k][i]) <= DBL_MAX);
+    }
+    for (size_t i = 0; bad && i < rows * cols; ++i) {
       if (!isfinite(given[k][i])) {
         return kiwi__fail(err, KIWI_EARG, "%s: %c(%zu,%zu) is not finite (%g)",
                           who, names[k], i / cols + 1, i % cols + 1,

@@ -86,6 +86,9 @@ void kiwi__matmul(const double *X, const double *Z, double *Y, size_t r,
     }
     for (size_t l = 0; l < k; ++l) {
       double x = X[i * k + l];
+      if (x == 0.0) { /* the identity rows of the Kiwi C, for one */
+        continue;
+      }
       for (size_t j = 0; j < c; ++j) {
         Y[i * c + j] += x * Z[l * c + j];
       }

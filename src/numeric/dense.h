@@ -36,7 +36,8 @@ void kiwi__poly_from_roots(const double *roots, size_t count, double scale,
  * Y distinct from X). */
 void kiwi__transpose(const double *X, size_t rows, size_t cols, double *Y);
 
-/* Y = X Z for row-major X (r x k) and Z (k x c); Y distinct from both. */
+/* Y = X Z for row-major X (r x k) and Z (k x c); Y distinct from both.
+ * Zero entries of X are skipped (for finite Z the same result). */
 void kiwi__matmul(const double *X, const double *Z, double *Y, size_t r,
                   size_t k, size_t c);
 

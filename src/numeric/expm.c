@@ -5,6 +5,7 @@
  *     [A1 E1; 0 N1] [A2 E2; 0 N2] = [A1 A2, A1 E2 + E1 N2; 0, N1 N2].
  * The Pade denominator is solved with LAPACK dgesv (see kiwi__pade_solve).
  */
+#include <float.h>
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
@@ -13,6 +14,7 @@
 #include "base/error.h"
 #include "numeric/expm.h"
 #include "base/clones.h"
+#include "numeric/slicot.h"
 
 /* the products below get AVX2 clones (clones.h) */
 
@@ -38,33 +40,109 @@ static void kiwi__tri_bind(kiwi__tri *t, double *at, size_t n, size_t r) {
   t->c = at + n * (n + r);
 }
 
+#if defined(__GNUC__)
+typedef double kiwi__v4 __attribute__((vector_size(32)));
+#define KIWI__ROWS_IN_REGISTERS 1
+#else
+#define KIWI__ROWS_IN_REGISTERS 0
+#endif
+
+#if KIWI__ROWS_IN_REGISTERS
+/* Row i of z_top's first 4 * blocks entries (w = 4 * blocks, so the whole
+ * row) summed in registers, in the order of the loop below: the k of the
+ * A part one after another, skipping zeros. */
+static inline __attribute__((always_inline)) void
+kiwi__row_in_registers(const double *restrict xi, const double *restrict ya,
+                       double *restrict zi, size_t n, size_t blocks) {
+  size_t w = 4 * blocks;
+  kiwi__v4 a0 = {0.0, 0.0, 0.0, 0.0}, a1 = a0, a2 = a0, a3 = a0;
+  for (size_t k = 0; k < n; ++k) {
+    double xik = xi[k];
+    if (xik == 0.0) {
+      continue;
+    }
+    const double *yk = ya + k * w;
+    kiwi__v4 c;
+    memcpy(&c, yk, sizeof c);
+    a0 += xik * c;
+    if (blocks > 1) {
+      memcpy(&c, yk + 4, sizeof c);
+      a1 += xik * c;
+    }
+    if (blocks > 2) {
+      memcpy(&c, yk + 8, sizeof c);
+      a2 += xik * c;
+    }
+    if (blocks > 3) {
+      memcpy(&c, yk + 12, sizeof c);
+      a3 += xik * c;
+    }
+  }
+  memcpy(zi, &a0, sizeof a0);
+  if (blocks > 1) {
+    memcpy(zi + 4, &a1, sizeof a1);
+  }
+  if (blocks > 2) {
+    memcpy(zi + 8, &a2, sizeof a2);
+  }
+  if (blocks > 3) {
+    memcpy(zi + 12, &a3, sizeof a3);
+  }
+}
+#endif
+
 /*
  * z = x y (z distinct from x and y). The top block row [A E] of each
  * operand is one n x (n + r) row-major array (see kiwi__tri_bind), so
  * z_top(i, :) = sum_k x_a(i, k) y_top(k, :) + sum_k x_e(i, k) [0 y_c](k, :)
- * runs along contiguous rows of n + r entries, which vectorise.
+ * runs along contiguous rows of n + r entries, which vectorise. A row of
+ * at most 16 entries, a multiple of 4 (the zero-order hold of the Kiwi
+ * model: 12), is summed in registers, in the same order.
  */
 KIWI__CLONES
 static void kiwi__tri_mul(const kiwi__tri *x, const kiwi__tri *y, kiwi__tri *z,
                           size_t n, size_t r) {
   size_t w = n + r; /* the top block row's width */
+  /* a zero y_c (the powers of [A B; 0 0]) adds nothing through x_e */
+  int c_zero = 1;
+  for (size_t k = 0; k < r * r; ++k) {
+    c_zero &= y->c[k] == 0.0;
+  }
   for (size_t i = 0; i < n; ++i) {
     double *restrict zi = z->a + i * w;
     const double *xi = x->a + i * w;
-    for (size_t j = 0; j < w; ++j) {
-      zi[j] = 0.0;
-    }
-    for (size_t k = 0; k < n; ++k) { /* x_a(i, k) times row k of y_top */
-      double xik = xi[k];
-      if (xik == 0.0) {
-        continue;
-      }
-      const double *restrict yk = y->a + k * w;
+    switch (KIWI__ROWS_IN_REGISTERS && w % 4 == 0 && w <= 16 ? w / 4 : 0) {
+#if KIWI__ROWS_IN_REGISTERS
+    case 1:
+      kiwi__row_in_registers(xi, y->a, zi, n, 1);
+      break;
+    case 2:
+      kiwi__row_in_registers(xi, y->a, zi, n, 2);
+      break;
+    case 3:
+      kiwi__row_in_registers(xi, y->a, zi, n, 3);
+      break;
+    case 4:
+      kiwi__row_in_registers(xi, y->a, zi, n, 4);
+      break;
+#endif
+    default:
       for (size_t j = 0; j < w; ++j) {
-        zi[j] += xik * yk[j];
+        zi[j] = 0.0;
       }
+      for (size_t k = 0; k < n; ++k) { /* x_a(i, k) times row k of y_top */
+        double xik = xi[k];
+        if (xik == 0.0) {
+          continue;
+        }
+        const double *restrict yk = y->a + k * w;
+        for (size_t j = 0; j < w; ++j) {
+          zi[j] += xik * yk[j];
+        }
+      }
+      break;
     }
-    for (size_t k = 0; k < r; ++k) { /* + x_e(i, k) times row k of y_c */
+    for (size_t k = 0; !c_zero && k < r; ++k) { /* + x_e(i, k) row k of y_c */
       double xik = xi[n + k];
       if (xik == 0.0) {
         continue;
@@ -255,6 +333,104 @@ static int kiwi__pade_solve(kiwi__expm_work *w, const char *who,
   return KIWI_OK;
 }
 
+/*
+ * The same solve when N = 0 (every sampled model but the first-order
+ * hold), from the structure the Pade polynomials inherit. Then U has a
+ * zero bottom block and V the bottom block b0 I; and a state whose column
+ * of A is zero (a pure integrator, such as the Kiwi wheel angles: the set
+ * Z, the rest D) has M e_z = 0, so U e_z = 0 and V e_z = b0 e_z exactly.
+ * In the order (D, Z, inputs C), P = V - U is
+ *     [P_DD 0 P_DC; P_ZD b0 I P_ZC; 0 0 b0 I]
+ * and, as in kiwi__pade_solve, R = Q P^-1 (P and Q commute), i.e. R P = Q
+ * column block by column block:
+ *     R(:, Z) = e_Z,   R(:, D) = (Q(:, D) - e_Z P_ZD) P_DD^-1,
+ *     R(:, C) = (Q(:, C) - R(:, D) P_DC - R(:, Z) P_ZC) / b0,
+ * with the bottom rows [0 0 I]: one LU of P_DD alone (LAPACK dgetf2 and
+ * dgetrs; for the Kiwi model 6 x 6 instead of 12 x 12). The transposed
+ * system P_DD^T R(:, D)^T = Q(:, D)^T is what dgetrs solves.
+ */
+static int kiwi__pade_solve_hold(kiwi__expm_work *w, const double *A,
+                                 const char *who, kiwi_error *err) {
+  size_t n = w->n, r = w->r, full = n + r;
+  double b0 = w->v.c[0];
+  size_t *order = malloc(n * sizeof(size_t) + 1);
+  int *in_d = calloc(n + 1, sizeof(int));
+  size_t nd = 0;
+  for (size_t j = 0; order != NULL && in_d != NULL && j < n; ++j) {
+    int zero = 1;
+    for (size_t i = 0; zero && i < n; ++i) {
+      zero = A[i * n + j] == 0.0;
+    }
+    if (!zero) {
+      in_d[j] = 1;
+      order[nd++] = j; /* the dynamic states D, in order */
+    }
+  }
+  double *lu = malloc((nd * nd + nd * n + 1) * sizeof(double));
+  kiwi__fint *piv = malloc((nd + 1) * sizeof(kiwi__fint));
+  if (order == NULL || in_d == NULL || lu == NULL || piv == NULL) {
+    free(order);
+    free(in_d);
+    free(lu);
+    free(piv);
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
+  }
+  double *x = lu + nd * nd; /* Q(:, D)^T: nd x n, column-major */
+  const double *u = w->u.a, *v = w->v.a;
+  for (size_t a = 0; a < nd; ++a) {
+    for (size_t b = 0; b < nd; ++b) { /* P_DD^T, column-major */
+      size_t at = order[b] * full + order[a];
+      lu[b * nd + a] = v[at] - u[at];
+    }
+    for (size_t i = 0; i < n; ++i) { /* Q(:, D) - e_Z P_ZD */
+      size_t at = i * full + order[a];
+      x[i * nd + a] = in_d[i] ? v[at] + u[at] : 2.0 * u[at];
+    }
+  }
+  kiwi__fint fnd = (kiwi__fint)nd, fn = (kiwi__fint)n, info = 0;
+  if (nd > 0) {
+    dgetf2_(&fnd, &fnd, lu, &fnd, piv, &info);
+    if (info == 0) {
+      dgetrs_("N", &fnd, &fn, lu, &fnd, piv, x, &fnd, &info, 1);
+    }
+  }
+  if (info == 0) {
+    double *R = w->m.a;
+    for (size_t i = 0; i < n; ++i) {
+      for (size_t j = 0; j < n; ++j) { /* R(:, Z) = e_Z */
+        R[i * full + j] = !in_d[j] && i == j ? 1.0 : 0.0;
+      }
+      for (size_t a = 0; a < nd; ++a) { /* R(:, D) */
+        R[i * full + order[a]] = x[i * nd + a];
+      }
+      for (size_t c = n; c < full; ++c) { /* R(:, C) */
+        double sum = v[i * full + c] + u[i * full + c];
+        for (size_t k = 0; k < n; ++k) {
+          double pkc = v[k * full + c] - u[k * full + c];
+          sum -= R[i * full + k] * pkc;
+        }
+        R[i * full + c] = sum / b0;
+      }
+    }
+    for (size_t i = 0; i < r; ++i) {
+      for (size_t j = 0; j < r; ++j) {
+        w->m.c[i * r + j] = i == j ? 1.0 : 0.0;
+      }
+    }
+  }
+  free(order);
+  free(in_d);
+  free(lu);
+  free(piv);
+  if (info != 0) {
+    return kiwi__fail(err, KIWI_ENUMERIC,
+                      "%s: the Pade denominator of the matrix exponential is "
+                      "singular (LAPACK dgetf2/dgetrs info = %d)",
+                      who, (int)info);
+  }
+  return KIWI_OK;
+}
+
 int kiwi__expm_block(const double *A, const double *E, const double *N,
                      size_t n, size_t r, double t, double *F, double *G,
                      double *H, const char *who, kiwi_error *err) {
@@ -331,20 +507,24 @@ int kiwi__expm_block(const double *A, const double *E, const double *N,
       } else {
         kiwi__pade_low(&w, degree);
       }
-      status = kiwi__pade_solve(&w, who, err);
+      /* with r = 0 there is no bottom block to hold b0: the full solve */
+      status = N == NULL && r > 0 ? kiwi__pade_solve_hold(&w, A, who, err)
+                                  : kiwi__pade_solve(&w, who, err);
     }
   }
   for (int k = 0; status == KIWI_OK && k < squarings; ++k) {
     kiwi__tri_mul(&w.m, &w.m, &w.tmp, n, r);
     memcpy(w.m.a, w.tmp.a, size * sizeof(double));
   }
-  for (size_t k = 0; status == KIWI_OK && k < size; ++k) {
-    if (!isfinite(w.block[k])) {
-      status = kiwi__fail(err, KIWI_ENUMERIC,
-                          "%s: the matrix exponential overflows a double "
-                          "(|M t| = %g)",
-                          who, norm);
-    }
+  int overflow = 0; /* an OR of comparisons: the loop vectorises */
+  for (size_t k = 0; k < size; ++k) {
+    overflow |= !(fabs(w.block[k]) <= DBL_MAX);
+  }
+  if (status == KIWI_OK && overflow) {
+    status = kiwi__fail(err, KIWI_ENUMERIC,
+                        "%s: the matrix exponential overflows a double "
+                        "(|M t| = %g)",
+                        who, norm);
   }
   /* M e_j = 0 gives exp(M t) e_j = e_j exactly: keep such columns (the
    * Kiwi model's integrators) free of the Pade approximant's rounding */

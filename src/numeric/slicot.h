@@ -11,6 +11,16 @@
 
 typedef int kiwi__fint; /* Fortran INTEGER */
 
+/* LU factorisation with partial pivoting, unblocked (for the small
+ * matrices of the matrix exponential, where dgetrf's recursion costs more
+ * than the arithmetic), and the solve with its factors. */
+void dgetf2_(const kiwi__fint *m, const kiwi__fint *n, double *a,
+             const kiwi__fint *lda, kiwi__fint *ipiv, kiwi__fint *info);
+void dgetrs_(const char *trans, const kiwi__fint *n, const kiwi__fint *nrhs,
+             const double *a, const kiwi__fint *lda, const kiwi__fint *ipiv,
+             double *b, const kiwi__fint *ldb, kiwi__fint *info,
+             size_t trans_len);
+
 /* Balancing of (A, B, C) by diagonal similarity: A <- S^-1 A S, B <- S^-1 B,
  * C <- C S. */
 void tb01id_(const char *job, const kiwi__fint *n, const kiwi__fint *m,

@@ -3,9 +3,9 @@
  * the table kiwi__c2d_method_table (the matched method works on zeros and
  * poles instead: c2d_matched.c). Each fills Ad, Bd and adjusts Cd, Dd (which
  * start as C and D); none inverts A. Every method is a few products and at
- * most one exponential (numeric/expm.c) or one solve (LAPACK dgesv).
+ * most one exponential (numeric/expm.c) or one factorisation (LAPACK
+ * dgetf2).
  */
-#include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,6 +13,7 @@
 #include "base/error.h"
 #include "numeric/dense.h"
 #include "numeric/expm.h"
+#include "numeric/slicot.h"
 #include "sampling/sampling_internal.h"
 
 /* Zero-order hold: [Ad Bd] from exp([A B; 0 0] T). */
@@ -83,44 +84,42 @@ static int kiwi__foh(kiwi__c2d_job *j) {
   return status;
 }
 
-/* F = (I - k A)^-1 applied to the right-hand sides [I | B] (LAPACK dgesv):
- * F (n x n) and F B (n x m). KIWI_ESINGULAR when I - k A is singular. */
+/* F = (I - k A)^-1 (n x n) and F B (n x m), LAPACK dgetf2 and dgetrs.
+ * The row-major I - k A is the column-major (I - k A)^T, whose inverse,
+ * column-major, is F row-major: one factorisation, the identity as the
+ * right-hand side, and no transposed copies. KIWI_ESINGULAR when I - k A
+ * is singular. */
 static int kiwi__resolvent(const kiwi__c2d_job *j, double k, double *F,
                            double *FB) {
   size_t n = j->n, m = j->m;
-  double *lhs = malloc((n * n + n * (n + m)) * sizeof(double));
-  lapack_int *piv = malloc(n * sizeof(lapack_int));
+  double *lhs = malloc(n * n * sizeof(double));
+  kiwi__fint *piv = malloc(n * sizeof(kiwi__fint));
   if (lhs == NULL || piv == NULL) {
     free(lhs);
     free(piv);
     return kiwi__fail(j->err, KIWI_ENOMEM, "%s: cannot allocate workspace",
                       j->who);
   }
-  double *rhs = lhs + n * n;
   for (size_t r = 0; r < n; ++r) {
     for (size_t c = 0; c < n; ++c) {
       lhs[r * n + c] = (r == c ? 1.0 : 0.0) - k * j->A[r * n + c];
-      rhs[r * (n + m) + c] = r == c ? 1.0 : 0.0;
-    }
-    for (size_t c = 0; c < m; ++c) {
-      rhs[r * (n + m) + n + c] = j->B[r * m + c];
+      F[r * n + c] = r == c ? 1.0 : 0.0;
     }
   }
-  lapack_int info =
-      LAPACKE_dgesv(LAPACK_ROW_MAJOR, (lapack_int)n, (lapack_int)(n + m), lhs,
-                    (lapack_int)n, piv, rhs, (lapack_int)(n + m));
-  for (size_t r = 0; info == 0 && r < n; ++r) {
-    memcpy(F + r * n, rhs + r * (n + m), n * sizeof(double));
-    memcpy(FB + r * m, rhs + r * (n + m) + n, m * sizeof(double));
+  kiwi__fint fn = (kiwi__fint)n, info = 0;
+  dgetf2_(&fn, &fn, lhs, &fn, piv, &info);
+  if (info == 0) {
+    dgetrs_("N", &fn, &fn, lhs, &fn, piv, F, &fn, &info, 1);
   }
   free(lhs);
   free(piv);
   if (info != 0) {
     return kiwi__fail(j->err, KIWI_ESINGULAR,
                       "%s: I - %g A is singular: A has an eigenvalue at %g "
-                      "(LAPACK dgesv info = %d)",
+                      "(LAPACK dgetf2 info = %d)",
                       j->who, k, 1.0 / k, (int)info);
   }
+  kiwi__matmul(F, j->B, FB, n, n, m);
   return KIWI_OK;
 }
 
