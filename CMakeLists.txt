@@ -115,6 +115,7 @@ set(KIWI_SOURCES
   src/analysis/margin.c
   src/analysis/norm.c
   src/analysis/poles.c
+  src/analysis/modal_response.c
   src/analysis/response.c
   src/analysis/structure.c
   src/analysis/transfer.c

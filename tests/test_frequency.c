@@ -2,6 +2,8 @@
  * Frequency response against Octave's freqresp and closed forms; Bode
  * magnitude, unwrapped phase, and frequencies at poles.
  */
+#include <complex.h>
+#include <lapacke.h>
 #include <stdlib.h>
 
 #include "golden_analysis.h"
@@ -55,6 +57,55 @@ static void kiwi_matches_octave(void **state) {
       assert_true(hypot(re[at], im[at]) <
                   1e-12 * hypot(re[at - count], im[at - count]));
     }
+    kiwi_lti_free(sys);
+  }
+}
+
+/* The three Kiwi models from 0.1 to 1e6 rad/s against a direct complex
+ * solve of (jw I - A) X = B (LAPACK zgesv), to 1e-11 of each output's
+ * largest channel at each w: the modal sum below the poles and the Schur
+ * form above them, where the modal terms of the angle outputs (relative
+ * degree 3) would cancel to 1e-9. */
+static void kiwi_matches_direct_solve(void **state) {
+  (void)state;
+  const char *files[3] = {"params/ethon.csv", "params/robotino.csv",
+                          "tests/data/asymmetric.csv"};
+  enum { N = 121 };
+  double w[N];
+  static double re[36 * N], im[36 * N], dre[36 * N], dim[36 * N];
+  assert_int_equal(kiwi_grid_logspace(w, N, 0.1, 1e6, NULL), KIWI_OK);
+  for (int f = 0; f < 3; ++f) {
+    kiwi_lti *sys = kiwi_test_model(files[f]);
+    assert_int_equal(kiwi_lti_freqresp(sys, w, N, re, im, 36 * N, NULL),
+                     KIWI_OK);
+    const double *A = kiwi_lti_data(sys, KIWI_LTI_A),
+                 *B = kiwi_lti_data(sys, KIWI_LTI_B),
+                 *C = kiwi_lti_data(sys, KIWI_LTI_C);
+    for (int k = 0; k < N; ++k) {
+      double complex M[81], X[27];
+      lapack_int piv[9];
+      for (int i = 0; i < 9; ++i) {
+        for (int j = 0; j < 9; ++j) {
+          M[i * 9 + j] = (i == j ? CMPLX(0.0, w[k]) : 0.0) - A[i * 9 + j];
+        }
+        for (int j = 0; j < 3; ++j) {
+          X[i * 3 + j] = B[i * 3 + j];
+        }
+      }
+      assert_int_equal(LAPACKE_zgesv(LAPACK_ROW_MAJOR, 9, 3, M, 9, piv, X, 3),
+                       0);
+      for (int i = 0; i < 12; ++i) {
+        for (int j = 0; j < 3; ++j) {
+          double complex g = 0.0;
+          for (int l = 0; l < 9; ++l) {
+            g += C[i * 9 + l] * X[l * 3 + j];
+          }
+          dre[(i * 3 + j) * N + k] = creal(g);
+          dim[(i * 3 + j) * N + k] = cimag(g);
+        }
+      }
+    }
+    compare(re, im, dre, dim, 12, 3, N, 1e-11, files[f]);
     kiwi_lti_free(sys);
   }
 }
@@ -208,6 +259,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(automatic_range),
       cmocka_unit_test(kiwi_matches_octave),
+      cmocka_unit_test(kiwi_matches_direct_solve),
       cmocka_unit_test(small_systems_match_octave),
       cmocka_unit_test(bode_closed_form),
       cmocka_unit_test(poles_and_bad_grids),

@@ -1,7 +1,8 @@
 /*
  * Frequency response (kiwi/frequency.h): the grid checks, the layout, and
- * the exact D of structurally empty pairs; each frequency is evaluated on
- * the Schur form of analysis/response.c, and the Bode form derived.
+ * the exact D of structurally empty pairs; each frequency is evaluated in
+ * the modal form of analysis/modal_response.c where it is accurate, else
+ * on the Schur form of analysis/response.c; and the Bode form derived.
  */
 #include <float.h>
 #include <lapacke.h>
@@ -10,6 +11,7 @@
 #include <string.h>
 
 #include "analysis/channel.h"
+#include "analysis/modal_response.h"
 #include "analysis/response.h"
 #include "analysis/analysis_common.h"
 #include "numeric/dense.h"
@@ -97,9 +99,36 @@ static int kiwi__freqresp(const kiwi_lti *sys, const double *w, size_t count,
     }
     return KIWI_OK;
   }
+  /* the modal sum where it is accurate (the Kiwi models), else the Schur
+   * form; the Schur form also takes any point the modal sum finds on a
+   * pole, to decide */
+  kiwi__modal md;
   kiwi__response r;
-  int status = kiwi__response_open(&r, sys, who, err);
+  int have_schur = 0, status = kiwi__modal_open(&md, sys, who, err);
+  int modal = status == KIWI_OK;
+  double *h = modal ? malloc((2 * p * m + 1) * sizeof(double)) : NULL;
+  if (status == KIWI__MODAL_UNFIT || (modal && h == NULL)) {
+    modal = 0;
+    status = KIWI_OK;
+  }
+  double ts = kiwi_lti_ts(sys);
   for (size_t k = 0; status == KIWI_OK && k < count; ++k) {
+    double sr = ts > 0.0 ? cos(w[k] * ts) : 0.0; /* s = jw, or z = e^(jwT) */
+    double si = ts > 0.0 ? sin(w[k] * ts) : w[k];
+    if (modal && kiwi__modal_at(&md, sr, si, h, h + p * m) == KIWI_OK) {
+      for (size_t c = 0; c < p * m; ++c) {
+        re[c * count + k] = h[c] + D[c];
+        im[c * count + k] = h[p * m + c];
+      }
+      continue;
+    }
+    if (!have_schur) {
+      status = kiwi__response_open(&r, sys, who, err);
+      have_schur = status == KIWI_OK;
+      if (status != KIWI_OK) {
+        break;
+      }
+    }
     if (kiwi__response_at(&r, w[k]) != KIWI_OK) {
       status = kiwi__fail(err, KIWI_ESINGULAR,
                           "%s: w = %.17g rad/s is (numerically) a pole of the "
@@ -112,7 +141,13 @@ static int kiwi__freqresp(const kiwi_lti *sys, const double *w, size_t count,
       im[c * count + k] = r.im[c];
     }
   }
-  kiwi__response_close(&r);
+  if (have_schur) {
+    kiwi__response_close(&r);
+  }
+  if (modal) {
+    kiwi__modal_close(&md);
+  }
+  free(h);
   /* a channel with no path from its input to its output is D exactly */
   kiwi__paths paths = {0, 0, 0, NULL, NULL};
   if (status == KIWI_OK) {
@@ -177,7 +212,9 @@ int kiwi_freqresp_bode(const double *re, const double *im, size_t pairs,
         phase_deg[at] = raw == -180.0 ? 180.0 : raw;
       } else {
         double step = raw - previous_raw;
-        step -= 360.0 * round(step / 360.0);
+        if (step >= 180.0 || step <= -180.0) { /* rare: a wrap to undo */
+          step -= 360.0 * round(step / 360.0);
+        }
         phase_deg[at] = phase_deg[at - 1] + step;
       }
       previous_raw = raw;
