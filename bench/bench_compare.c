@@ -16,6 +16,9 @@
  *   margin    gain and phase margins (and their frequencies) of wheel 1's
  *             loop under a PI per wheel (kp = 3000 V s/rad, ki = 10 kp),
  *             sampled by zoh at 1 ms: u_1 -> dphi_1
+ *   bode      the freqresp grid as magnitude (dB) and unwrapped phase (deg)
+ *   batch     1024 robots' zoh models, 1000 steps side by side, robot c
+ *             driven by u_j = 12 sin(2 pi f_j k T) (1 + c / 1024)
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -31,7 +34,9 @@ enum {
   FREQS = 1000,
   STEP_POINTS = 100001,
   DSTEPS = 1000000,
-  KEEP_EVERY = 1000
+  KEEP_EVERY = 1000,
+  ROBOTS = 1024,    /* the batch task: robots ... */
+  BATCH_STEPS = 1000 /* ... and steps */
 };
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -104,6 +109,8 @@ typedef struct work {
   double K[27], S[81], dK[27], dS[81]; /* lqr, dlqr */
   kiwi_lti *pi_loop;                   /* the margin task's sampled loop */
   kiwi_margins margins;
+  double *mag, *phase;     /* bode: 36 x FREQS each */
+  double *bu, *by;         /* batch: BATCH_STEPS x 3 x ROBOTS, 12 x ROBOTS */
 } work;
 
 static void task_model(void *context) {
@@ -232,6 +239,28 @@ static void task_margin(void *context) {
   }
 }
 
+static void task_bode(void *context) {
+  work *wk = context;
+  kiwi_error err = KIWI_ERROR_INIT;
+  if (kiwi_lti_bode(wk->model, wk->w, FREQS, wk->mag, wk->phase, 36 * FREQS,
+                    &err) != KIWI_OK) {
+    die("bode", &err);
+  }
+}
+
+static void task_batch(void *context) {
+  work *wk = context;
+  kiwi_batch *b = NULL;
+  kiwi_error err = KIWI_ERROR_INIT;
+  if (kiwi_batch_create(&b, wk->zoh, ROBOTS, &err) != KIWI_OK) {
+    die("batch", &err);
+  }
+  for (size_t k = 0; k < BATCH_STEPS; ++k) {
+    kiwi_batch_step(b, wk->bu + k * 3 * ROBOTS, wk->by);
+  }
+  kiwi_batch_free(b);
+}
+
 /* Ad, then Dd, Cd Bd, Cd Ad Bd (12 x 3 each): the Markov parameters, which
  * do not depend on the realisation the tool chose. */
 static void write_sampled(const char *dir, const char *task,
@@ -316,6 +345,19 @@ static void write_results(const char *dir, work *wk) {
     }
     fclose(f);
   }
+  /* per pair: the magnitudes (dB), then the phases (degrees) */
+  f = result_file(dir, "bode");
+  for (size_t pair = 0; pair < 36; ++pair) {
+    series(f, wk->mag + pair * FREQS, FREQS, 1);
+    series(f, wk->phase + pair * FREQS, FREQS, 1);
+  }
+  fclose(f);
+  /* per output: the last step's value of every robot */
+  f = result_file(dir, "batch");
+  for (size_t i = 0; i < 12; ++i) {
+    series(f, wk->by + i * ROBOTS, ROBOTS, 1);
+  }
+  fclose(f);
   /* each on its own line: gain margin, phase margin, w_gain, w_phase */
   f = result_file(dir, "margin");
   fprintf(f, "%.17g\n%.17g\n%.17g\n%.17g\n", wk->margins.gain_margin,
@@ -359,7 +401,12 @@ int main(int argc, char **argv) {
   wk.step = malloc((size_t)36 * STEP_POINTS * sizeof(double));
   wk.u = malloc((size_t)3 * DSTEPS * sizeof(double));
   wk.y = malloc((size_t)12 * DSTEPS * sizeof(double));
-  if (!wk.re || !wk.im || !wk.step || !wk.u || !wk.y) {
+  wk.mag = malloc(36 * FREQS * sizeof(double));
+  wk.phase = malloc(36 * FREQS * sizeof(double));
+  wk.bu = malloc((size_t)BATCH_STEPS * 3 * ROBOTS * sizeof(double));
+  wk.by = malloc((size_t)12 * ROBOTS * sizeof(double));
+  if (!wk.re || !wk.im || !wk.step || !wk.u || !wk.y || !wk.mag ||
+      !wk.phase || !wk.bu || !wk.by) {
     die("out of memory", NULL);
   }
   kiwi_error err = KIWI_ERROR_INIT;
@@ -370,6 +417,15 @@ int main(int argc, char **argv) {
     for (size_t j = 0; j < 3; ++j) {
       wk.u[3 * k + j] =
           12.0 * sin(2.0 * M_PI * kFrequency[j] * (double)k * kTs);
+    }
+  }
+  for (size_t k = 0; k < BATCH_STEPS; ++k) {
+    for (size_t j = 0; j < 3; ++j) {
+      for (size_t c = 0; c < ROBOTS; ++c) {
+        wk.bu[(k * 3 + j) * ROBOTS + c] =
+            12.0 * sin(2.0 * M_PI * kFrequency[j] * (double)k * kTs) *
+            (1.0 + (double)c / ROBOTS);
+      }
     }
   }
   const char *robots[2] = {"params/ethon.csv", "params/robotino.csv"};
@@ -393,6 +449,8 @@ int main(int argc, char **argv) {
   timed(&tm, "dlqr", task_dlqr, &wk);
   wk.pi_loop = pi_loop(wk.model, 3000.0);
   timed(&tm, "margin", task_margin, &wk);
+  timed(&tm, "bode", task_bode, &wk);
+  timed(&tm, "batch", task_batch, &wk);
   fclose(tm.times);
   write_results(dir, &wk);
 
@@ -407,5 +465,9 @@ int main(int argc, char **argv) {
   free(wk.step);
   free(wk.u);
   free(wk.y);
+  free(wk.mag);
+  free(wk.phase);
+  free(wk.bu);
+  free(wk.by);
   return 0;
 }

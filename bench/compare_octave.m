@@ -51,8 +51,10 @@ w = 10 .^ (-1 + 6 * (0:999) / 999);
 t = (0:100000) * 1e-4;
 k = (0:999999)';
 u = 12 * sin(2 * pi * k * ts * f);
+n_robots = 1024; batch_steps = 1000;
+scale = 1 + (0:n_robots - 1)' / n_robots;          % robots x 1
 tasks = {'model', 'zoh', 'tustin', 'freqresp', 'step', 'dsteps', 'ctrb_obsv', ...
-         'lqr', 'dlqr', 'margin'};
+         'lqr', 'dlqr', 'margin', 'bode', 'batch'};
 results = struct();
 for n = 1:numel(tasks)
   name = tasks{n};
@@ -95,6 +97,18 @@ for n = 1:numel(tasks)
         end
         [gm, pm, wcg, wcp] = margin(loop);
         r = [gm; pm; wcg; wcp];
+      case 'bode'                                % bode takes SISO only
+        H = freqresp(results.model, w);          % 12 x 3 x 1000
+        r = {20 * log10(abs(H)), unwrap(arg(H), [], 3) * 180 / pi};
+      case 'batch'                               % every robot at once
+        [Ad, Bd, Cd, Dd] = ssdata(results.zoh);
+        X = zeros(n_robots, 9);
+        for q = 0:batch_steps - 1
+          U = scale * (12 * sin(2 * pi * f * q * ts));   % robots x 3
+          Y = X * Cd' + U * Dd';
+          X = X * Ad' + U * Bd';
+        end
+        r = Y;
     end
     seconds(end + 1) = toc(start);
   end
@@ -132,3 +146,13 @@ write_rows(out, 'ctrb_obsv', results.ctrb_obsv);
 write_cells(out, 'lqr', results.lqr);
 write_cells(out, 'dlqr', results.dlqr);
 write_rows(out, 'margin', results.margin);
+rows = zeros(72, 1000);
+for i = 1:12
+  for j = 1:3
+    pair = (i - 1) * 3 + j;
+    rows(2 * pair - 1, :) = squeeze(results.bode{1}(i, j, :))';
+    rows(2 * pair, :) = squeeze(results.bode{2}(i, j, :))';
+  end
+end
+write_rows(out, 'bode', rows);
+write_rows(out, 'batch', results.batch');

@@ -21,6 +21,7 @@ import scipy.signal
 TS = 1e-3                      # s
 FREQUENCY = (0.5, 0.8, 1.3)    # Hz
 DSTEPS, KEEP_EVERY = 1000000, 1000
+ROBOTS, BATCH_STEPS = 1024, 1000
 
 
 def read_params(path):
@@ -160,6 +161,23 @@ def main():
     timed("lqr", lqr)
     timed("dlqr", dlqr)
     # SciPy has no margin function: the margin task is Octave's alone
+
+    def bode():  # the freqresp solve, then dB and the unwrapped phase
+        H = freqresp()
+        return 20.0 * np.log10(np.abs(H)), np.degrees(np.unwrap(np.angle(H), axis=0))
+    timed("bode", bode)
+    ks = np.arange(BATCH_STEPS)[:, None, None]
+    scale = 1.0 + np.arange(ROBOTS)[None, None, :] / ROBOTS
+    ub = 12.0 * np.sin(2 * np.pi * np.array(FREQUENCY)[None, :, None] * ks * TS) * scale
+
+    def batch():  # every robot at once: X (robots x 9) per step
+        X = np.zeros((ROBOTS, 9))
+        for k in range(BATCH_STEPS):
+            U = ub[k].T
+            Y = X @ Cd.T + U @ Dd.T
+            X = X @ Ad.T + U @ Bd.T
+        return Y
+    timed("batch", batch)
     times.close()
 
     write(out, "model", list(A) + list(B) + list(C) + list(D))
@@ -175,6 +193,13 @@ def main():
     y = results["dsteps"]
     write(out, "dsteps", [y[::KEEP_EVERY, i] for i in range(12)])
     write(out, "ctrb_obsv", results["ctrb_obsv"])
+    mag, phase = results["bode"]
+    rows = []
+    for i in range(12):
+        for j in range(3):
+            rows += [mag[:, i, j], phase[:, i, j]]
+    write(out, "bode", rows)
+    write(out, "batch", [results["batch"][:, i] for i in range(12)])
     for name in ("lqr", "dlqr"):
         K, S = results[name]
         write(out, name, list(K) + list(S))
