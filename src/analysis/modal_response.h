@@ -21,9 +21,16 @@ typedef struct kiwi__modal {
   size_t n, pairs, inputs; /* states; channels p m; inputs m */
   double ts;               /* the system's sampling time, s */
   double tiny;             /* |s - lambda| at or below: s is a pole */
+  double radius;           /* max(1, |lambda|): above it the deflated form */
   double *wr, *wi; /* the eigenvalues (dgeev's order: pairs a + jb, a - jb) */
-  double *first, *second; /* per eigenvalue, p m channels each */
-  double *bound;          /* p m: the sizes of a point's terms, summed */
+  double *first, *second;   /* per eigenvalue, p m channels each */
+  double *bound;            /* p: the sizes of a point's terms, per output */
+  double *size, *high_size; /* n x 2p: the terms' largest coefficients */
+  double *markov_size;      /* q x p: the same of the Markov parameters */
+  double *merged;           /* n: 1 where a real eigenvalue's term is in an
+                               equal one's */
+  double *high_first, *high_second; /* the same, of the deflated form */
+  double *markov;                   /* q x p m: C A^i B */
   double *block;
 } kiwi__modal;
 
