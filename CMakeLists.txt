@@ -92,6 +92,7 @@ set(KIWI_SOURCES
   src/base/open_regular.c
   src/base/status.c
   src/base/version.c
+  src/numeric/bode_points.c
   src/numeric/dense.c
   src/numeric/expm.c
   src/numeric/logm.c

@@ -110,6 +110,54 @@ static void kiwi_matches_direct_solve(void **state) {
   }
 }
 
+/* kiwi_freqresp_bode's own logarithm and arctangent (four points at a
+ * time, no libm) against libm's log10 and atan2 on 40000 points spread
+ * over 300 decades and every octant, with zeros, infinities and tiny or
+ * huge powers among them (which take libm itself). */
+static void bode_points_match_libm(void **state) {
+  (void)state;
+  enum { N = 40000 };
+  static double re[N], im[N], mag[N], raw[N];
+  unsigned seed = 12345u;
+  for (int k = 0; k < N; ++k) {
+    seed = seed * 1103515245u + 12345u;
+    double u = (double)(seed >> 8) / 16777216.0;
+    seed = seed * 1103515245u + 12345u;
+    double v = (double)(seed >> 8) / 16777216.0;
+    double size = pow(10.0, -150.0 + 300.0 * u);
+    double angle = 2.0 * M_PI * v - M_PI;
+    re[k] = size * cos(angle);
+    im[k] = size * sin(angle);
+  }
+  const double special[][2] = {
+      {0.0, 0.0},   {0.0, 1.0},      {-1.0, 0.0},
+      {1e-200, 0},  {1e200, 1},      {(double)INFINITY, 1.0},
+      {-1.0, -0.0}, {1.0, 1.0},      {-1.0, 1.0},
+      {3.0, -4.0},  {1e-160, 1e-160}};
+  for (size_t q = 0; q < sizeof special / sizeof special[0]; ++q) {
+    re[100 + 7 * q] = special[q][0];
+    im[100 + 7 * q] = special[q][1];
+  }
+  assert_int_equal(kiwi_freqresp_bode(re, im, N, 1, mag, raw, N, NULL),
+                   KIWI_OK);
+  for (int k = 0; k < N; ++k) { /* one "pair": phases unwrapped, so wrap */
+    double power = re[k] * re[k] + im[k] * im[k];
+    double want =
+        power > 1e-300 && power < 1e300
+            ? 10.0 * log10(power)
+            : (hypot(re[k], im[k]) > 0.0 ? 20.0 * log10(hypot(re[k], im[k]))
+                                         : -(double)INFINITY);
+    if (isinf(want)) {
+      assert_true(mag[k] == want);
+    } else {
+      assert_true(fabs(mag[k] - want) <= 1e-14 * fmax(1.0, fabs(want)));
+    }
+    double phase = atan2(im[k], re[k]) * 180.0 / M_PI;
+    double wrapped = raw[k] - 360.0 * round((raw[k] - phase) / 360.0);
+    assert_true(fabs(wrapped - phase) <= 1e-12 * fmax(1.0, fabs(phase)));
+  }
+}
+
 static void small_systems_match_octave(void **state) {
   (void)state;
   const golden_small *cases[2] = {&golden_tb04cd_continuous,
@@ -260,6 +308,7 @@ int main(void) {
       cmocka_unit_test(automatic_range),
       cmocka_unit_test(kiwi_matches_octave),
       cmocka_unit_test(kiwi_matches_direct_solve),
+      cmocka_unit_test(bode_points_match_libm),
       cmocka_unit_test(small_systems_match_octave),
       cmocka_unit_test(bode_closed_form),
       cmocka_unit_test(poles_and_bad_grids),

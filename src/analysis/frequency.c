@@ -14,6 +14,7 @@
 #include "analysis/modal_response.h"
 #include "analysis/response.h"
 #include "analysis/analysis_common.h"
+#include "numeric/bode_points.h"
 #include "numeric/dense.h"
 #include "base/buffer.h"
 #include "base/constants.h"
@@ -195,28 +196,18 @@ int kiwi_freqresp_bode(const double *re, const double *im, size_t pairs,
     return checked;
   }
   for (size_t c = 0; c < pairs; ++c) {
-    double previous_raw = 0.0;
-    for (size_t k = 0; k < count; ++k) {
-      size_t at = c * count + k;
-      double x = re[at], y = im[at]; /* read first: the output may alias */
-      double power = x * x + y * y;
-      double raw = atan2(y, x) * (180.0 / KIWI__PI);
-      if (power > 1e-300 && power < 1e300) { /* no overflow or underflow */
-        mag_db[at] = 10.0 * log10(power);
-      } else {
-        double magnitude = hypot(x, y);
-        mag_db[at] =
-            magnitude > 0.0 ? 20.0 * log10(magnitude) : -(double)INFINITY;
+    /* the magnitudes and the raw phases, then the phases unwrapped */
+    double *phase = phase_deg + c * count;
+    kiwi__bode_points(re + c * count, im + c * count, count, mag_db + c * count,
+                      phase);
+    double previous_raw = phase[0];
+    phase[0] = phase[0] == -180.0 ? 180.0 : phase[0];
+    for (size_t k = 1; k < count; ++k) {
+      double raw = phase[k], step = raw - previous_raw;
+      if (step >= 180.0 || step <= -180.0) { /* rare: a wrap to undo */
+        step -= 360.0 * round(step / 360.0);
       }
-      if (k == 0) {
-        phase_deg[at] = raw == -180.0 ? 180.0 : raw;
-      } else {
-        double step = raw - previous_raw;
-        if (step >= 180.0 || step <= -180.0) { /* rare: a wrap to undo */
-          step -= 360.0 * round(step / 360.0);
-        }
-        phase_deg[at] = phase_deg[at - 1] + step;
-      }
+      phase[k] = phase[k - 1] + step;
       previous_raw = raw;
     }
   }
