@@ -146,8 +146,9 @@ static inline void kiwi__copy(double *restrict dst, const double *restrict src,
   }
 }
 
-KIWI__CLONES
-void kiwi_stepper_step(kiwi_stepper *st, const double *u, double *y) {
+/* One step: the body of kiwi_stepper_step, inlined into it and into
+ * kiwi_stepper_run's loop (which then keeps the plan in registers). */
+KIWI__KERNEL void kiwi__step(kiwi_stepper *st, const double *u, double *y) {
   const kiwi__plan *pl = &st->plan;
   size_t n = pl->n, count = pl->dense_count, ld = pl->ld;
   double *restrict x = st->x;
@@ -308,11 +309,17 @@ void kiwi_stepper_output(const kiwi_stepper *st, const double *u, double *y) {
   }
 }
 
+KIWI__CLONES
+void kiwi_stepper_step(kiwi_stepper *st, const double *u, double *y) {
+  kiwi__step(st, u, y);
+}
+
+KIWI__CLONES
 void kiwi_stepper_run(kiwi_stepper *st, const double *u, double *y,
                       size_t steps) {
+  size_t m = st->plan.m, p = st->plan.p;
   for (size_t k = 0; k < steps; ++k) {
-    kiwi_stepper_step(st, u + k * st->plan.m,
-                      y != NULL ? y + k * st->plan.p : NULL);
+    kiwi__step(st, u + k * m, y != NULL ? y + k * p : NULL);
   }
 }
 

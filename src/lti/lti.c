@@ -52,9 +52,9 @@ static char *kiwi__label(const kiwi_lti *sys, kiwi_lti_signal kind,
 
 /* "x1", "u12", ...: written by hand, since snprintf costs more than the
  * rest of a small discretisation */
-static void kiwi__default_names(kiwi_lti *sys) {
+static void kiwi__default_names(kiwi_lti *sys, int kinds) {
   static const char prefix[3] = {'x', 'u', 'y'};
-  for (int kind = 0; kind < 3; ++kind) {
+  for (int kind = 0; kind < kinds; ++kind) { /* states, inputs, outputs */
     size_t count = kiwi__signal_count(sys, (kiwi_lti_signal)kind);
     for (size_t i = 0; i < count; ++i) {
       char *name = kiwi__label(sys, (kiwi_lti_signal)kind, i, 0);
@@ -85,9 +85,11 @@ void kiwi__lti_copy_names(kiwi_lti *dst, const kiwi_lti *src,
   }
 }
 
-/* The empty system of the given sizes, names defaulted, matrices unset. */
+/* The empty system of the given sizes, matrices unset; names defaulted
+ * when `default_names` (else the caller writes every label). */
 static int kiwi__lti_alloc(kiwi_lti **out, size_t n, size_t m, size_t p,
-                           double ts, const char *who, kiwi_error *err) {
+                           double ts, int default_names, const char *who,
+                           kiwi_error *err) {
   kiwi_lti *sys = calloc(1, sizeof *sys);
   size_t count = n * n + n * m + p * n + p * m;
   size_t labels = 2 * (n + m + p) * KIWI__LABEL;
@@ -110,15 +112,20 @@ static int kiwi__lti_alloc(kiwi_lti **out, size_t n, size_t m, size_t p,
     sys->matrix[k] = next;
     next += kiwi__rows(n, p, k) * kiwi__cols(n, m, k);
   }
-  kiwi__default_names(sys);
+  if (default_names) {
+    kiwi__default_names(sys, 3);
+  }
   *out = sys;
   return KIWI_OK;
 }
 
-int kiwi_lti_create(kiwi_lti **out, size_t n, size_t m, size_t p, double ts,
-                    const double *A, const double *B, const double *C,
-                    const double *D, kiwi_error *err) {
-  const char *who = "kiwi_lti_create";
+/* kiwi_lti_create, with the names of `from` (inputs, outputs, and the
+ * states when keep_states) when it is not NULL. */
+static int kiwi__lti_make(kiwi_lti **out, size_t n, size_t m, size_t p,
+                          double ts, const double *A, const double *B,
+                          const double *C, const double *D,
+                          const kiwi_lti *from, int keep_states,
+                          const char *who, kiwi_error *err) {
   KIWI__BEGIN_CREATE(out, who, err);
   const size_t dims[3] = {n, m, p};
   const char *dim_names[3] = {"n (states)", "m (inputs)", "p (outputs)"};
@@ -160,9 +167,15 @@ int kiwi_lti_create(kiwi_lti **out, size_t n, size_t m, size_t p, double ts,
     }
   }
   kiwi_lti *sys = NULL;
-  int status = kiwi__lti_alloc(&sys, n, m, p, ts, who, err);
+  int status = kiwi__lti_alloc(&sys, n, m, p, ts, from == NULL, who, err);
   if (status != KIWI_OK) {
     return status;
+  }
+  if (from != NULL) { /* states defaulted unless kept, the rest copied */
+    kiwi__default_names(sys, keep_states ? 0 : 1);
+    for (int kind = keep_states ? 0 : 1; kind < 3; ++kind) {
+      kiwi__lti_copy_names(sys, from, (kiwi_lti_signal)kind);
+    }
   }
   for (int k = 0; k < 4; ++k) {
     size_t count = kiwi__rows(n, p, k) * kiwi__cols(n, m, k);
@@ -178,11 +191,26 @@ int kiwi_lti_create(kiwi_lti **out, size_t n, size_t m, size_t p, double ts,
   return KIWI_OK;
 }
 
+int kiwi_lti_create(kiwi_lti **out, size_t n, size_t m, size_t p, double ts,
+                    const double *A, const double *B, const double *C,
+                    const double *D, kiwi_error *err) {
+  return kiwi__lti_make(out, n, m, p, ts, A, B, C, D, NULL, 0,
+                        "kiwi_lti_create", err);
+}
+
+int kiwi__lti_create_like(kiwi_lti **out, const kiwi_lti *from, size_t n,
+                          double ts, const double *A, const double *B,
+                          const double *C, const double *D, int keep_states,
+                          const char *who, kiwi_error *err) {
+  return kiwi__lti_make(out, n, from->m, from->p, ts, A, B, C, D, from,
+                        keep_states, who, err);
+}
+
 int kiwi_lti_copy(kiwi_lti **out, const kiwi_lti *src, kiwi_error *err) {
   KIWI__BEGIN_CREATE(out, "kiwi_lti_copy", err);
   KIWI__REQUIRE(src, "kiwi_lti_copy", err);
   kiwi_lti *sys = NULL;
-  int status = kiwi__lti_alloc(&sys, src->n, src->m, src->p, src->ts,
+  int status = kiwi__lti_alloc(&sys, src->n, src->m, src->p, src->ts, 0,
                                "kiwi_lti_copy", err);
   if (status != KIWI_OK) {
     return status;

@@ -23,8 +23,12 @@ void kiwi__add_product(double *D, double s, const double *X, const double *Z,
     for (size_t j = 0; j < c; ++j) {
       double sum = 0.0, bound = 0.0;
       for (size_t l = 0; l < k; ++l) {
-        sum += X[i * k + l] * Z[l * c + j];
-        bound += fabs(X[i * k + l] * Z[l * c + j]);
+        double x = X[i * k + l];
+        if (x == 0.0) { /* the identity rows of the Kiwi C, for one */
+          continue;
+        }
+        sum += x * Z[l * c + j];
+        bound += fabs(x * Z[l * c + j]);
       }
       double value = D[i * c + j] + s * sum;
       bound = fabs(D[i * c + j]) + fabs(s) * bound;
@@ -43,15 +47,11 @@ int kiwi__c2d_finish(kiwi_lti **out, const kiwi_lti *from, size_t n, double ts,
                      kiwi_error *err) {
   kiwi_error inner = KIWI_ERROR_INIT;
   kiwi_lti *sys = NULL;
-  int status =
-      kiwi_lti_create(&sys, n, kiwi_lti_input_count(from),
-                      kiwi_lti_output_count(from), ts, Ad, Bd, Cd, Dd, &inner);
+  int status = kiwi__lti_create_like(&sys, from, n, ts, Ad, Bd, Cd, Dd,
+                                     keep_states, "kiwi_lti_create", &inner);
   if (status != KIWI_OK) { /* only non-finite results can get here */
     return kiwi__fail(err, status == KIWI_EARG ? KIWI_ENUMERIC : status,
                       "%s: %s", who, inner.message);
-  }
-  for (int kind = keep_states ? 0 : 1; kind < 3; ++kind) {
-    kiwi__lti_copy_names(sys, from, (kiwi_lti_signal)kind);
   }
   *out = sys;
   return KIWI_OK;
