@@ -200,14 +200,17 @@ int kiwi_freqresp_bode(const double *re, const double *im, size_t pairs,
     double *phase = phase_deg + c * count;
     kiwi__bode_points(re + c * count, im + c * count, count, mag_db + c * count,
                       phase);
-    double previous_raw = phase[0];
-    phase[0] = phase[0] == -180.0 ? 180.0 : phase[0];
+    /* unwrapped = raw + offset, the offset moving by 360 degrees at each
+     * wrap: no chain of additions from point to point, and no rounding
+     * carried along it */
+    double previous_raw = phase[0], offset = phase[0] == -180.0 ? 360.0 : 0.0;
+    phase[0] += offset;
     for (size_t k = 1; k < count; ++k) {
       double raw = phase[k], step = raw - previous_raw;
       if (step >= 180.0 || step <= -180.0) { /* rare: a wrap to undo */
-        step -= 360.0 * round(step / 360.0);
+        offset -= 360.0 * round(step / 360.0);
       }
-      phase[k] = phase[k - 1] + step;
+      phase[k] = raw + offset;
       previous_raw = raw;
     }
   }

@@ -75,13 +75,18 @@ kiwi__pick(kiwi__i4 mask, kiwi__v4 yes, kiwi__v4 no) {
 static inline __attribute__((always_inline)) kiwi__v4 kiwi__ln4(kiwi__v4 v) {
   kiwi__i4 bits;
   memcpy(&bits, &v, sizeof bits);
-  kiwi__i4 e = ((bits >> 52) & 0x7ff) - 1023;
+  /* the biased exponent as a double, exactly, by 2^52 + k - 2^52: AVX2
+   * has no conversion between 64-bit integers and doubles */
+  kiwi__i4 kbits = ((bits >> 52) & 0x7ff) | 0x4330000000000000LL;
+  kiwi__v4 e;
+  memcpy(&e, &kbits, sizeof e);
+  e = e - (4503599627370496.0 + 1023.0);
   kiwi__i4 mbits = (bits & 0x000fffffffffffffLL) | 0x3ff0000000000000LL;
   kiwi__v4 m;
   memcpy(&m, &mbits, sizeof m);
   kiwi__i4 high = m > 1.4142135623730950488;
   m = kiwi__pick(high, m * 0.5, m);
-  e = e - high; /* a true comparison is -1 */
+  e = kiwi__pick(high, e + 1.0, e);
   kiwi__v4 t = (m - 1.0) / (m + 1.0), t2 = t * t;
   kiwi__v4 poly = t2 * (1.0 / 23.0) + 1.0 / 21.0;
   poly = poly * t2 + 1.0 / 19.0;
@@ -93,10 +98,9 @@ static inline __attribute__((always_inline)) kiwi__v4 kiwi__ln4(kiwi__v4 v) {
   poly = poly * t2 + 1.0 / 7.0;
   poly = poly * t2 + 1.0 / 5.0;
   poly = poly * t2 + 1.0 / 3.0;
-  kiwi__v4 ef = __builtin_convertvector(e, kiwi__v4);
   kiwi__v4 ln_m = 2.0 * t + 2.0 * t * (t2 * poly);
-  return ef * 6.93147180369123816490e-01 +
-         (ef * 1.90821492927058770002e-10 + ln_m);
+  return e * 6.93147180369123816490e-01 +
+         (e * 1.90821492927058770002e-10 + ln_m);
 }
 
 /* atan2(y, x) in radians, for x and y finite and not both zero */
@@ -113,8 +117,13 @@ kiwi__atan2_4(kiwi__v4 y, kiwi__v4 x) {
   kiwi__i4 swap = ay > ax;
   kiwi__v4 num = kiwi__pick(swap, ax, ay), den = kiwi__pick(swap, ay, ax);
   kiwi__v4 t = num / den; /* in [0, 1] */
-  kiwi__i4 index = __builtin_convertvector(t * 8.0 + 0.5, kiwi__i4);
-  kiwi__v4 c = __builtin_convertvector(index, kiwi__v4) * 0.125;
+  /* round(8 t) by adding 2^52: the integer lands in the low bits (a tie
+   * may go either way; both neighbours keep |u| <= 1/16) */
+  kiwi__v4 shifted = t * 8.0 + 4503599627370496.0;
+  kiwi__i4 index;
+  memcpy(&index, &shifted, sizeof index);
+  index &= 0xf;
+  kiwi__v4 c = (shifted - 4503599627370496.0) * 0.125;
   kiwi__v4 u = (t - c) / (1.0 + t * c), u2 = u * u;
   kiwi__v4 poly = u2 * (-1.0 / 15.0) + 1.0 / 13.0;
   poly = poly * u2 - 1.0 / 11.0;
