@@ -41,6 +41,49 @@ static size_t kiwi__first_overflow(const double *buf, size_t rows,
   return count;
 }
 
+/* One block of `len` steps of the responses in the Kiwi layout (every
+ * column dense, the copied outputs leading, the computed ones
+ * contiguous): inlined with the sizes as constants where they are the
+ * Kiwi model's. */
+#if defined(__GNUC__)
+#define KIWI__ALWAYS_INLINE static inline __attribute__((always_inline))
+#else
+#define KIWI__ALWAYS_INLINE static inline
+#endif
+
+KIWI__ALWAYS_INLINE void
+kiwi__unit_block(const kiwi__plan *pl, double *work, double *buf, size_t each,
+                 size_t width, size_t k0, size_t len, kiwi__unit_kind kind,
+                 size_t flip, size_t first, size_t n, size_t m, size_t p,
+                 size_t extra, size_t copies) {
+  for (size_t k = 0; k < len; ++k, flip ^= 1) {
+    int on =
+        kind == KIWI__UNIT_STEP || (kind == KIWI__UNIT_PULSE && k0 + k == 0);
+    for (size_t j0 = 0; j0 < m; j0 += 3) {
+      double *w[3], *z[3];
+      for (size_t g = 0; g < 3; ++g) {
+        size_t j = j0 + g;
+        w[g] = work + j * each + flip * width;
+        z[g] = work + j * each + (flip ^ 1) * width;
+        double *out = buf + j * p * KIWI__UNIT_BLOCK + k;
+        for (size_t q = 0; q < m; ++q) { /* z took this place */
+          w[g][n + q] = on && q == j ? 1.0 : 0.0;
+        }
+        for (size_t q = 0; q < copies; ++q) {
+          out[q * KIWI__UNIT_BLOCK] = w[g][q];
+        }
+      }
+      kiwi__plan_apply_multi(pl, (const double *const *)w, z, 3);
+      for (size_t g = 0; g < 3; ++g) {
+        double *out = buf + ((j0 + g) * p + first) * KIWI__UNIT_BLOCK + k;
+        for (size_t r = 0; r < extra; ++r) {
+          out[r * KIWI__UNIT_BLOCK] = z[g][n + r];
+        }
+      }
+    }
+  }
+}
+
 /*
  * The m responses run side by side, input by input within each step: the
  * m recursions are independent, so the processor overlaps them. Each
@@ -80,34 +123,17 @@ int kiwi__unit_responses(const kiwi_lti *sys, size_t steps, double *y,
     size_t len = steps - k0 < KIWI__UNIT_BLOCK ? steps - k0 : KIWI__UNIT_BLOCK;
     if (pl.columns_all && pl.copies_leading && pl.rows_contiguous &&
         m % 3 == 0) {
-      /* the Kiwi layout: w = [x; u] in place, y = [x; computed rows] */
+      /* the Kiwi layout: w = [x; u] in place, y = [x; computed rows]; the
+       * Kiwi model's own sizes as constants, so the copies unroll */
       size_t first = pl.rows > n ? pl.row_out[0] : 0, extra = pl.rows - n;
-      for (size_t k = 0; k < len; ++k, flip ^= 1) {
-        int on = kind == KIWI__UNIT_STEP ||
-                 (kind == KIWI__UNIT_PULSE && k0 + k == 0);
-        for (size_t j0 = 0; j0 < m; j0 += 3) {
-          double *w[3], *z[3];
-          for (size_t g = 0; g < 3; ++g) {
-            size_t j = j0 + g;
-            w[g] = work + j * each + flip * width;
-            z[g] = work + j * each + (flip ^ 1) * width;
-            double *out = buf + j * p * KIWI__UNIT_BLOCK + k;
-            for (size_t q = 0; q < m; ++q) { /* z took this place */
-              w[g][n + q] = on && q == j ? 1.0 : 0.0;
-            }
-            for (size_t q = 0; q < pl.copy_count; ++q) {
-              out[q * KIWI__UNIT_BLOCK] = w[g][q];
-            }
-          }
-          kiwi__plan_apply_multi(&pl, (const double *const *)w, z, 3);
-          for (size_t g = 0; g < 3; ++g) {
-            double *out = buf + ((j0 + g) * p + first) * KIWI__UNIT_BLOCK + k;
-            for (size_t r = 0; r < extra; ++r) {
-              out[r * KIWI__UNIT_BLOCK] = z[g][n + r];
-            }
-          }
-        }
+      if (n == 9 && m == 3 && extra == 3 && pl.copy_count == 9) {
+        kiwi__unit_block(&pl, work, buf, each, width, k0, len, kind, flip,
+                         first, 9, 3, 12, 3, 9);
+      } else {
+        kiwi__unit_block(&pl, work, buf, each, width, k0, len, kind, flip,
+                         first, n, m, p, extra, pl.copy_count);
       }
+      flip ^= len & 1;
     } else {
       for (size_t k = 0; k < len; ++k, flip ^= 1) {
         int on = kind == KIWI__UNIT_STEP ||
