@@ -290,6 +290,45 @@ static void batch_equals_steppers(void **state) {
   kiwi_lti_free(d);
 }
 
+/* kiwi_stepper_run (which steps the Kiwi model in its own loop) gives
+ * kiwi_stepper_step's outputs and final state bit for bit, and leaves
+ * kiwi_stepper_output where a step would. */
+static void run_equals_steps(void **state) {
+  (void)state;
+  kiwi_lti *d = ethon_zoh(1e-3);
+  enum { STEPS = 500 };
+  static double u[3 * STEPS], y_run[12 * STEPS], y_step[12 * STEPS];
+  for (int k = 0; k < 3 * STEPS; ++k) {
+    u[k] = 12.0 * sin(0.01 * k);
+  }
+  kiwi_stepper *a = NULL, *b = NULL;
+  assert_int_equal(kiwi_stepper_create(&a, d, NULL), KIWI_OK);
+  assert_int_equal(kiwi_stepper_create(&b, d, NULL), KIWI_OK);
+  const double x0[9] = {0.1, -0.2, 0.3, 1.0, -2.0, 0.5, 0.01, 0.02, -0.03};
+  kiwi_stepper_reset(a, x0);
+  kiwi_stepper_reset(b, x0);
+  kiwi_stepper_run(a, u, y_run, STEPS / 2);
+  kiwi_stepper_run(a, u + 3 * (STEPS / 2), y_run + 12 * (STEPS / 2),
+                   STEPS - STEPS / 2);
+  for (int k = 0; k < STEPS; ++k) {
+    kiwi_stepper_step(b, u + 3 * k, y_step + 12 * k);
+  }
+  assert_memory_equal(y_run, y_step, sizeof y_run);
+  assert_memory_equal(kiwi_stepper_state(a), kiwi_stepper_state(b),
+                      9 * sizeof(double));
+  double ya[12], yb[12];
+  kiwi_stepper_output(a, u, ya);
+  kiwi_stepper_output(b, u, yb);
+  assert_memory_equal(ya, yb, sizeof ya);
+  kiwi_stepper_run(a, u, NULL, 3); /* no outputs wanted */
+  kiwi_stepper_run(b, u, NULL, 3);
+  assert_memory_equal(kiwi_stepper_state(a), kiwi_stepper_state(b),
+                      9 * sizeof(double));
+  kiwi_stepper_free(a);
+  kiwi_stepper_free(b);
+  kiwi_lti_free(d);
+}
+
 /* A copy's result does not depend on where it sits: 31 copies run in a
  * tile of 16, one of 8, one of 4 and three alone; all driven alike, they
  * agree bit for bit, and with the same copy in a batch of one. */
@@ -471,6 +510,7 @@ int main(void) {
       cmocka_unit_test(output_without_a_step),
       cmocka_unit_test(batch_equals_steppers),
       cmocka_unit_test(batch_tiles_agree),
+      cmocka_unit_test(run_equals_steps),
       cmocka_unit_test(responses_equal_dlsim),
       cmocka_unit_test(batch_state_is_stable),
       cmocka_unit_test(steps_do_not_allocate),

@@ -30,7 +30,9 @@ int kiwi_stepper_create(kiwi_stepper **out, const kiwi_lti *sys,
   }
   int status = kiwi__plan_create(&st->plan, sys, who, err);
   if (status == KIWI_OK) {
-    st->x = calloc(st->plan.ld + st->plan.dense_count + 1, sizeof(double));
+    /* x (ld), w (dense_count), then the two buffers of kiwi_stepper_run's
+     * Kiwi loop (16 each) */
+    st->x = calloc(st->plan.ld + st->plan.dense_count + 32 + 1, sizeof(double));
     if (st->x == NULL) {
       status = kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate a state", who);
     }
@@ -147,17 +149,20 @@ static inline void kiwi__copy(double *restrict dst, const double *restrict src,
 }
 
 /* One step: the body of kiwi_stepper_step, inlined into it and into
- * kiwi_stepper_run's loop (which then keeps the plan in registers). */
-KIWI__KERNEL void kiwi__step(kiwi_stepper *st, const double *u, double *y) {
+ * kiwi_stepper_run's loop (which then keeps the plan in registers). The
+ * sizes come as arguments: kiwi__step passes the plan's, kiwi__step_kiwi
+ * the Kiwi model's as constants, so that its copies and columns unroll. */
+KIWI__KERNEL void kiwi__step_sized(kiwi_stepper *st, const double *u, double *y,
+                                   size_t n, size_t m, size_t count, size_t ld,
+                                   size_t copies, size_t rows) {
   const kiwi__plan *pl = &st->plan;
-  size_t n = pl->n, count = pl->dense_count, ld = pl->ld;
   double *restrict x = st->x;
   double *restrict gathered = st->w;
   const size_t *restrict col = pl->dense_col;
   /* everything the step reads of the old state, first */
   if (pl->columns_all) { /* w = [x; u] as it stands (the Kiwi model) */
     kiwi__copy(gathered, x, n);
-    kiwi__copy(gathered + n, u, pl->m);
+    kiwi__copy(gathered + n, u, m);
   } else {
     for (size_t c = 0; c < pl->dense_states; ++c) { /* columns are sorted */
       gathered[c] = x[col[c]];
@@ -168,9 +173,9 @@ KIWI__KERNEL void kiwi__step(kiwi_stepper *st, const double *u, double *y) {
   }
   if (y != NULL) {
     if (pl->copies_leading) { /* the Kiwi model: y starts with x */
-      kiwi__copy(y, x, pl->copy_count);
+      kiwi__copy(y, x, copies);
     } else {
-      for (size_t k = 0; k < pl->copy_count; ++k) {
+      for (size_t k = 0; k < copies; ++k) {
         y[pl->copy_out[k]] = x[pl->copy_state[k]];
       }
     }
@@ -197,13 +202,31 @@ KIWI__KERNEL void kiwi__step(kiwi_stepper *st, const double *u, double *y) {
     break;
   }
   if (y != NULL) {
-    if (pl->rows_contiguous && pl->rows > n) {
-      kiwi__copy(y + pl->row_out[0], x + n, pl->rows - n);
+    if (pl->rows_contiguous && rows > n) {
+      kiwi__copy(y + pl->row_out[0], x + n, rows - n);
     } else {
-      for (size_t k = n; k < pl->rows; ++k) {
+      for (size_t k = n; k < rows; ++k) {
         y[pl->row_out[k - n]] = x[k];
       }
     }
+  }
+}
+
+/* Whether the plan is the Kiwi model's: 9 states, 3 inputs, every column
+ * dense, the 9 copied outputs first, 3 computed ones after. */
+static inline int kiwi__plan_is_kiwi(const kiwi__plan *pl) {
+  return pl->n == 9 && pl->m == 3 && pl->dense_count == 12 && pl->ld == 12 &&
+         pl->copy_count == 9 && pl->rows == 12 && pl->columns_all &&
+         pl->copies_leading && pl->rows_contiguous;
+}
+
+KIWI__KERNEL void kiwi__step(kiwi_stepper *st, const double *u, double *y) {
+  const kiwi__plan *pl = &st->plan;
+  if (kiwi__plan_is_kiwi(pl)) {
+    kiwi__step_sized(st, u, y, 9, 3, 12, 12, 9, 12);
+  } else {
+    kiwi__step_sized(st, u, y, pl->n, pl->m, pl->dense_count, pl->ld,
+                     pl->copy_count, pl->rows);
   }
 }
 
@@ -317,7 +340,37 @@ void kiwi_stepper_step(kiwi_stepper *st, const double *u, double *y) {
 KIWI__CLONES
 void kiwi_stepper_run(kiwi_stepper *st, const double *u, double *y,
                       size_t steps) {
-  size_t m = st->plan.m, p = st->plan.p;
+  const kiwi__plan *pl = &st->plan;
+  size_t m = pl->m, p = pl->p;
+  if (kiwi__plan_is_kiwi(pl) && steps > 0) { /* the test once, not per step */
+    /* Two buffers take turns as w = [x; u] and z = [x'; the 3 computed
+     * outputs]: the kernel reads the state where the last step wrote it,
+     * with no copy between (a store and a load fewer on the chain that
+     * bounds the step), and u goes where z's outputs were. The same sums
+     * as kiwi_stepper_step, so the same bits; the state is copied to its
+     * fixed place at the end. */
+    double *a = st->w + pl->dense_count, *b = a + 16;
+    kiwi__copy(a, st->x, 9);
+    for (size_t k = 0; k < steps; ++k) {
+      const double *uk = u + k * 3;
+      a[9] = uk[0];
+      a[10] = uk[1];
+      a[11] = uk[2];
+      kiwi__columns(pl->dense, 12, a, 12, b, 3);
+      if (y != NULL) {
+        double *yk = y + k * 12;
+        kiwi__copy(yk, a, 9);
+        yk[9] = b[9];
+        yk[10] = b[10];
+        yk[11] = b[11];
+      }
+      double *t = a;
+      a = b;
+      b = t;
+    }
+    kiwi__copy(st->x, a, 12); /* the state, then the last computed outputs */
+    return;
+  }
   for (size_t k = 0; k < steps; ++k) {
     kiwi__step(st, u + k * m, y != NULL ? y + k * p : NULL);
   }
