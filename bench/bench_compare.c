@@ -35,7 +35,7 @@ enum {
   STEP_POINTS = 100001,
   DSTEPS = 1000000,
   KEEP_EVERY = 1000,
-  ROBOTS = 1024,    /* the batch task: robots ... */
+  ROBOTS = 1024,     /* the batch task: robots ... */
   BATCH_STEPS = 1000 /* ... and steps */
 };
 #ifndef M_PI
@@ -109,8 +109,8 @@ typedef struct work {
   double K[27], S[81], dK[27], dS[81]; /* lqr, dlqr */
   kiwi_lti *pi_loop;                   /* the margin task's sampled loop */
   kiwi_margins margins;
-  double *mag, *phase;     /* bode: 36 x FREQS each */
-  double *bu, *by;         /* batch: BATCH_STEPS x 3 x ROBOTS, 12 x ROBOTS */
+  double *mag, *phase; /* bode: 36 x FREQS each */
+  double *bu, *by;     /* batch: BATCH_STEPS x 3 x ROBOTS, 12 x ROBOTS */
 } work;
 
 static void task_model(void *context) {
@@ -405,8 +405,8 @@ int main(int argc, char **argv) {
   wk.phase = malloc(36 * FREQS * sizeof(double));
   wk.bu = malloc((size_t)BATCH_STEPS * 3 * ROBOTS * sizeof(double));
   wk.by = malloc((size_t)12 * ROBOTS * sizeof(double));
-  if (!wk.re || !wk.im || !wk.step || !wk.u || !wk.y || !wk.mag ||
-      !wk.phase || !wk.bu || !wk.by) {
+  if (!wk.re || !wk.im || !wk.step || !wk.u || !wk.y || !wk.mag || !wk.phase ||
+      !wk.bu || !wk.by) {
     die("out of memory", NULL);
   }
   kiwi_error err = KIWI_ERROR_INIT;

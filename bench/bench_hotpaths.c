@@ -26,8 +26,8 @@ static int fail(const kiwi_error *err) {
   return 1;
 }
 
-static const char *const kModes[7] = {"step",  "c2d",   "tustin",  "freqresp",
-                                      "bode",  "batch", "response"};
+static const char *const kModes[7] = {"step", "c2d",   "tustin",  "freqresp",
+                                      "bode", "batch", "response"};
 
 static int mode_of(const char *name) {
   for (int k = 0; k < 7; ++k) {
@@ -70,10 +70,9 @@ int main(int argc, char **argv) {
     check = kiwi_lti_data(d, KIWI_LTI_A)[30];
   } else if (mode == 3 || mode == 4) { /* freqresp, bode */
     for (long k = 0; k < count; ++k) {
-      int status = mode == 3 ? kiwi_lti_freqresp(sys, w, FREQS, re, im,
-                                                 36 * FREQS, &err)
-                             : kiwi_lti_bode(sys, w, FREQS, re, im,
-                                             36 * FREQS, &err);
+      int status =
+          mode == 3 ? kiwi_lti_freqresp(sys, w, FREQS, re, im, 36 * FREQS, &err)
+                    : kiwi_lti_bode(sys, w, FREQS, re, im, 36 * FREQS, &err);
       if (status != KIWI_OK) {
         return fail(&err);
       }
@@ -95,8 +94,7 @@ int main(int argc, char **argv) {
   } else if (mode == 6) { /* response */
     for (long k = 0; k < count; ++k) {
       if (kiwi_lti_step_response(sys, 1.0, 1e-4, NULL, response,
-                                 36 * RESPONSE_POINTS, NULL,
-                                 &err) != KIWI_OK) {
+                                 36 * RESPONSE_POINTS, NULL, &err) != KIWI_OK) {
         return fail(&err);
       }
     }
@@ -108,7 +106,8 @@ int main(int argc, char **argv) {
     }
     double us[3], ys[12];
     for (long k = 0; k < count; ++k) {
-      us[0] = (double)(k % 24) - 12.0; /* a varying input, no libm in the loop */
+      us[0] =
+          (double)(k % 24) - 12.0; /* a varying input, no libm in the loop */
       us[1] = 6.0;
       us[2] = -us[0];
       kiwi_stepper_step(st, us, ys);

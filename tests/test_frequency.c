@@ -86,7 +86,8 @@ static void kiwi_matches_direct_solve(void **state) {
       lapack_int piv[9];
       for (int i = 0; i < 9; ++i) {
         for (int j = 0; j < 9; ++j) {
-          M[i * 9 + j] = (i == j ? CMPLX(0.0, w[k]) : 0.0) - A[i * 9 + j];
+          M[i * 9 + j] =
+              (i == j ? w[k] * (double complex)I : 0.0) - A[i * 9 + j];
         }
         for (int j = 0; j < 3; ++j) {
           X[i * 3 + j] = B[i * 3 + j];

@@ -286,8 +286,8 @@ int kiwi__modal_open(kiwi__modal *md, const kiwi_lti *sys, const char *who,
 }
 
 KIWI__CLONES
-int kiwi__modal_at(kiwi__modal *md, double sr, double si, double *re,
-                   double *im) {
+static int kiwi__modal_at_cloned(kiwi__modal *md, double sr, double si,
+                                 double *re, double *im) {
   size_t n = md->n, pm = md->pairs;
   size_t m = md->inputs, p = pm / m;
   double *bound = md->bound; /* sum of the terms' sizes, per output */
@@ -397,6 +397,13 @@ int kiwi__modal_at(kiwi__modal *md, double sr, double si, double *re,
     }
   }
   return KIWI_OK;
+}
+
+/* The clones' dispatcher stays local: GCC exports the resolver of a
+ * non-static cloned function whatever its visibility. */
+int kiwi__modal_at(kiwi__modal *md, double sr, double si, double *re,
+                   double *im) {
+  return kiwi__modal_at_cloned(md, sr, si, re, im);
 }
 
 void kiwi__modal_close(kiwi__modal *md) {

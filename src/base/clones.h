@@ -4,7 +4,9 @@
  * ISO C mode keeps multiplies and adds unfused, so every clone gives the
  * same bits. -DKIWI_CLONES=OFF (which defines KIWI_NO_CLONES) leaves them
  * out: ThreadSanitizer cannot load a library whose ifunc resolvers run
- * before it has started.
+ * before it has started. GCC exports the resolver of a non-static cloned
+ * function whatever -fvisibility says, so new ones are static behind a
+ * plain wrapper (kiwi_stepper_step's resolver predates that).
  */
 #ifndef KIWI_SRC_CLONES_H
 #define KIWI_SRC_CLONES_H

@@ -231,7 +231,8 @@ KIWI__KERNEL void kiwi__step(kiwi_stepper *st, const double *u, double *y) {
 }
 
 KIWI__CLONES
-void kiwi__plan_apply(const kiwi__plan *pl, const double *w, double *z) {
+static void kiwi__plan_apply_cloned(const kiwi__plan *pl, const double *w,
+                                    double *z) {
   size_t ld = pl->ld, count = pl->dense_count;
   switch (ld / 4) {
   case 1:
@@ -253,6 +254,12 @@ void kiwi__plan_apply(const kiwi__plan *pl, const double *w, double *z) {
     }
     break;
   }
+}
+
+/* The clones' dispatcher stays local: GCC exports the resolver of a
+ * non-static cloned function whatever its visibility. */
+void kiwi__plan_apply(const kiwi__plan *pl, const double *w, double *z) {
+  kiwi__plan_apply_cloned(pl, w, z);
 }
 
 /*
@@ -299,8 +306,9 @@ KIWI__KERNEL void kiwi__columns_three(const double *restrict dense,
 #endif
 
 KIWI__CLONES
-void kiwi__plan_apply_multi(const kiwi__plan *pl, const double *const *w,
-                            double *const *z, size_t ins) {
+static void kiwi__plan_apply_multi_cloned(const kiwi__plan *pl,
+                                          const double *const *w,
+                                          double *const *z, size_t ins) {
 #if KIWI__VECTOR
   if (pl->ld == 12 && ins == 3) {
     kiwi__columns_three(pl->dense, pl->dense_count, w[0], w[1], w[2], z[0],
@@ -311,6 +319,13 @@ void kiwi__plan_apply_multi(const kiwi__plan *pl, const double *const *w,
   for (size_t g = 0; g < ins; ++g) {
     kiwi__plan_apply(pl, w[g], z[g]);
   }
+}
+
+/* The clones' dispatcher stays local: GCC exports the resolver of a
+ * non-static cloned function whatever its visibility. */
+void kiwi__plan_apply_multi(const kiwi__plan *pl, const double *const *w,
+                            double *const *z, size_t ins) {
+  kiwi__plan_apply_multi_cloned(pl, w, z, ins);
 }
 
 void kiwi_stepper_output(const kiwi_stepper *st, const double *u, double *y) {
@@ -338,8 +353,8 @@ void kiwi_stepper_step(kiwi_stepper *st, const double *u, double *y) {
 }
 
 KIWI__CLONES
-void kiwi_stepper_run(kiwi_stepper *st, const double *u, double *y,
-                      size_t steps) {
+static void kiwi_stepper_run_cloned(kiwi_stepper *st, const double *u,
+                                    double *y, size_t steps) {
   const kiwi__plan *pl = &st->plan;
   size_t m = pl->m, p = pl->p;
   if (kiwi__plan_is_kiwi(pl) && steps > 0) { /* the test once, not per step */
@@ -374,6 +389,13 @@ void kiwi_stepper_run(kiwi_stepper *st, const double *u, double *y,
   for (size_t k = 0; k < steps; ++k) {
     kiwi__step(st, u + k * m, y != NULL ? y + k * p : NULL);
   }
+}
+
+/* The clones' dispatcher stays local: GCC exports the resolver of a
+ * non-static cloned function whatever its visibility. */
+void kiwi_stepper_run(kiwi_stepper *st, const double *u, double *y,
+                      size_t steps) {
+  kiwi_stepper_run_cloned(st, u, y, steps);
 }
 
 const double *kiwi_stepper_state(const kiwi_stepper *st) {
@@ -542,7 +564,7 @@ static void kiwi__batch_one(kiwi_batch *b, const double *u, double *y,
 }
 
 KIWI__CLONES_WIDE
-void kiwi_batch_step(kiwi_batch *b, const double *u, double *y) {
+static void kiwi_batch_step_cloned(kiwi_batch *b, const double *u, double *y) {
   size_t copies = b->copies, c = 0;
 #if KIWI__VECTOR
   for (; c + 16 <= copies; c += 16) {
@@ -560,6 +582,12 @@ void kiwi_batch_step(kiwi_batch *b, const double *u, double *y) {
   for (; c < copies; ++c) {
     kiwi__batch_one(b, u, y, c);
   }
+}
+
+/* The clones' dispatcher stays local: GCC exports the resolver of a
+ * non-static cloned function whatever its visibility. */
+void kiwi_batch_step(kiwi_batch *b, const double *u, double *y) {
+  kiwi_batch_step_cloned(b, u, y);
 }
 
 double *kiwi_batch_state(kiwi_batch *b) { return b != NULL ? b->x : NULL; }

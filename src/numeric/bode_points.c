@@ -52,9 +52,11 @@ static void kiwi__bode_point(double x, double y, double *mag, double *deg) {
 }
 
 #if defined(__GNUC__)
-#if !defined(__clang__)
 /* the helpers below are always inlined: no vector crosses a call, so the
  * ABI note about passing AVX vectors without AVX does not apply */
+#if defined(__clang__)
+#pragma clang diagnostic ignored "-Wpsabi"
+#else
 #pragma GCC diagnostic ignored "-Wpsabi"
 #endif
 typedef double kiwi__v4 __attribute__((vector_size(32)));
@@ -145,8 +147,9 @@ kiwi__atan2_4(kiwi__v4 y, kiwi__v4 x) {
 #endif
 
 KIWI__CLONES
-void kiwi__bode_points(const double *re, const double *im, size_t count,
-                       double *mag_db, double *phase_deg) {
+static void kiwi__bode_points_cloned(const double *re, const double *im,
+                                     size_t count, double *mag_db,
+                                     double *phase_deg) {
   size_t k = 0;
 #if defined(__GNUC__)
   for (; k + 4 <= count; k += 4) {
@@ -173,4 +176,11 @@ void kiwi__bode_points(const double *re, const double *im, size_t count,
     double x = re[k], y = im[k];
     kiwi__bode_point(x, y, mag_db + k, phase_deg + k);
   }
+}
+
+/* The clones' dispatcher stays local: GCC exports the resolver of a
+ * non-static cloned function whatever its visibility. */
+void kiwi__bode_points(const double *re, const double *im, size_t count,
+                       double *mag_db, double *phase_deg) {
+  kiwi__bode_points_cloned(re, im, count, mag_db, phase_deg);
 }
