@@ -139,6 +139,8 @@ set(KIWI_SOURCES
   src/discrete/responses.c
   src/discrete/step_plan.c
   src/discrete/stepper.c
+  src/discrete/plan_apply.c
+  src/discrete/batch.c
   src/sim/cvode_session.c
   src/sim/driver.c
   src/sim/extended.c
