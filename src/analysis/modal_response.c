@@ -92,6 +92,21 @@ static int kiwi__modal_decompose(kiwi__modal *md, const kiwi__colsys *cs,
   return info == 0 ? KIWI_OK : KIWI__MODAL_UNFIT;
 }
 
+/* out = C X, row-major p x k, for C column-major p x n and X column-major
+ * n x k */
+static void kiwi__c_times(const double *c, size_t p, size_t n, const double *x,
+                          size_t k, double *out) {
+  for (size_t i = 0; i < p; ++i) {
+    for (size_t j = 0; j < k; ++j) {
+      double sum = 0.0;
+      for (size_t l = 0; l < n; ++l) {
+        sum += c[l * p + i] * x[j * n + l];
+      }
+      out[i * k + j] = sum;
+    }
+  }
+}
+
 /* The per-eigenvalue coefficients of the modal sum from Ct (p x n) and Bt
  * (n x m): R = ct bt for a real eigenvalue, P and Q for a pair. */
 static void kiwi__modal_terms(const kiwi__modal *md, const double *ct,
@@ -173,16 +188,8 @@ int kiwi__modal_open(kiwi__modal *md, const kiwi_lti *sys, const char *who,
   md->merged = md->high_size + 2 * n * p;
   status = kiwi__modal_decompose(md, &cs, vr, winv, who, err);
   if (status == KIWI_OK) {
-    for (size_t i = 0; i < p; ++i) { /* Ct = C V */
-      for (size_t k = 0; k < n; ++k) {
-        double sum = 0.0;
-        for (size_t l = 0; l < n; ++l) {
-          sum += cs.c[l * p + i] * vr[k * n + l];
-        }
-        ct[i * n + k] = sum;
-      }
-    }
-    for (size_t k = 0; k < n; ++k) { /* Bt = V^-1 B */
+    kiwi__c_times(cs.c, p, n, vr, n, ct); /* Ct = C V */
+    for (size_t k = 0; k < n; ++k) {      /* Bt = V^-1 B */
       for (size_t j = 0; j < m; ++j) {
         double sum = 0.0;
         for (size_t l = 0; l < n; ++l) {
@@ -222,15 +229,7 @@ int kiwi__modal_open(kiwi__modal *md, const kiwi_lti *sys, const char *who,
       if (q == 0) {
         memcpy(now, cs.b, n * m * sizeof(double)); /* column-major B */
       }
-      for (size_t i = 0; i < p; ++i) {
-        for (size_t j = 0; j < m; ++j) {
-          double sum = 0.0;
-          for (size_t l = 0; l < n; ++l) {
-            sum += cs.c[l * p + i] * now[j * n + l];
-          }
-          md->markov[q * pm + i * m + j] = sum;
-        }
-      }
+      kiwi__c_times(cs.c, p, n, now, m, md->markov + q * pm);
       for (size_t j = 0; j < m; ++j) { /* next = A now */
         for (size_t i = 0; i < n; ++i) {
           double sum = 0.0;

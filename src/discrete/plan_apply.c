@@ -14,26 +14,7 @@ KIWI__CLONES
 static void kiwi__plan_apply_cloned(const kiwi__plan *pl, const double *w,
                                     double *z) {
   size_t ld = pl->ld, count = pl->dense_count;
-  switch (ld / 4) {
-  case 1:
-    kiwi__columns(pl->dense, ld, w, count, z, 1);
-    break;
-  case 2:
-    kiwi__columns(pl->dense, ld, w, count, z, 2);
-    break;
-  case 3:
-    kiwi__columns(pl->dense, ld, w, count, z, 3);
-    break;
-  case 4:
-    kiwi__columns(pl->dense, ld, w, count, z, 4);
-    break;
-  default:
-    for (size_t r = 0; r < ld; r += 16) {
-      size_t blocks = (ld - r) / 4 < 4 ? (ld - r) / 4 : 4;
-      kiwi__columns(pl->dense + r, ld, w, count, z + r, blocks);
-    }
-    break;
-  }
+  kiwi__columns_all(pl->dense, ld, w, count, z);
 }
 
 /* The clones' dispatcher stays local: GCC exports the resolver of a

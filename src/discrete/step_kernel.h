@@ -95,4 +95,32 @@ KIWI__KERNEL void kiwi__copy(double *restrict dst, const double *restrict src,
   }
 }
 
+/* z = R w for a plan's dense part (ld rows, count columns): up to 16
+ * rows in one inlined kernel, more in blocks of 16. z must not overlap
+ * w. */
+KIWI__KERNEL void kiwi__columns_all(const double *restrict dense, size_t ld,
+                                    const double *restrict w, size_t count,
+                                    double *restrict z) {
+  switch (ld / 4) {
+  case 1:
+    kiwi__columns(dense, ld, w, count, z, 1);
+    break;
+  case 2:
+    kiwi__columns(dense, ld, w, count, z, 2);
+    break;
+  case 3:
+    kiwi__columns(dense, ld, w, count, z, 3);
+    break;
+  case 4:
+    kiwi__columns(dense, ld, w, count, z, 4);
+    break;
+  default: /* larger systems: four blocks of rows at a time */
+    for (size_t r = 0; r < ld; r += 16) {
+      size_t blocks = (ld - r) / 4 < 4 ? (ld - r) / 4 : 4;
+      kiwi__columns(dense + r, ld, w, count, z + r, blocks);
+    }
+    break;
+  }
+}
+
 #endif /* KIWI_SRC_STEP_KERNEL_H */

@@ -94,26 +94,7 @@ KIWI__KERNEL void kiwi__step_sized(kiwi_stepper *st, const double *u, double *y,
     }
   }
   /* then R w, straight into the state (and the outputs after it) */
-  switch (ld / 4) {
-  case 1:
-    kiwi__columns(pl->dense, ld, gathered, count, x, 1);
-    break;
-  case 2:
-    kiwi__columns(pl->dense, ld, gathered, count, x, 2);
-    break;
-  case 3:
-    kiwi__columns(pl->dense, ld, gathered, count, x, 3);
-    break;
-  case 4:
-    kiwi__columns(pl->dense, ld, gathered, count, x, 4);
-    break;
-  default: /* larger systems: four blocks of rows at a time */
-    for (size_t r = 0; r < ld; r += 16) {
-      size_t blocks = (ld - r) / 4 < 4 ? (ld - r) / 4 : 4;
-      kiwi__columns(pl->dense + r, ld, gathered, count, x + r, blocks);
-    }
-    break;
-  }
+  kiwi__columns_all(pl->dense, ld, gathered, count, x);
   if (y != NULL) {
     if (pl->rows_contiguous && rows > n) {
       kiwi__copy(y + pl->row_out[0], x + n, rows - n);
