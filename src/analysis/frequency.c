@@ -108,8 +108,11 @@ static int kiwi__freqresp(const kiwi_lti *sys, const double *w, size_t count,
   int have_schur = 0, status = kiwi__modal_open(&md, sys, who, err);
   int modal = status == KIWI_OK;
   double *h = modal ? malloc((2 * p * m + 1) * sizeof(double)) : NULL;
-  if (status == KIWI__MODAL_UNFIT || (modal && h == NULL)) {
+  if (modal && h == NULL) { /* no room for the modal sum: the Schur form */
+    kiwi__modal_close(&md);
     modal = 0;
+  }
+  if (status == KIWI__MODAL_UNFIT) { /* not accurate here: the Schur form */
     status = KIWI_OK;
   }
   double ts = kiwi_lti_ts(sys);

@@ -241,6 +241,8 @@ int kiwi__modal_open(kiwi__modal *md, const kiwi_lti *sys, const char *who,
       }
     }
     free(x);
+  }
+  if (status == KIWI_OK) {
     /* equal real eigenvalues (the Kiwi wheel angles' three zeros) are one
      * term: their coefficients summed into the first of them */
     for (size_t k = 0; k < n; ++k) {

@@ -1,6 +1,8 @@
 /*
- * Step, impulse and sequence responses of discrete systems, on the
- * real-time stepper.
+ * Step, impulse and sequence responses of discrete systems: the sequence
+ * on the real-time stepper, the unit responses on the step plan's kernels
+ * with all inputs side by side (also the exact path of the continuous
+ * responses, sim/responses.c).
  */
 #include <float.h>
 #include <math.h>
@@ -41,16 +43,16 @@ static size_t kiwi__first_overflow(const double *buf, size_t rows,
   return count;
 }
 
-/* One block of `len` steps of the responses in the Kiwi layout (every
- * column dense, the copied outputs leading, the computed ones
- * contiguous): inlined with the sizes as constants where they are the
- * Kiwi model's. */
 #if defined(__GNUC__)
 #define KIWI__ALWAYS_INLINE static inline __attribute__((always_inline))
 #else
 #define KIWI__ALWAYS_INLINE static inline
 #endif
 
+/* One block of `len` steps of the responses in the Kiwi layout (every
+ * column dense, the copied outputs leading, the computed ones
+ * contiguous): inlined with the sizes as constants where they are the
+ * Kiwi model's. */
 KIWI__ALWAYS_INLINE void
 kiwi__unit_block(const kiwi__plan *pl, double *work, double *buf, size_t each,
                  size_t width, size_t k0, size_t len, kiwi__unit_kind kind,
