@@ -165,8 +165,9 @@ int kiwi__modal_open(kiwi__modal *md, const kiwi_lti *sys, const char *who,
   md->pairs = pm;
   md->ts = kiwi_lti_ts(sys);
   md->inputs = m;
-  md->block = malloc((2 * n + 4 * n * pm + 2 * n * n + n * (m + p) + p +
-                      KIWI__MODAL_DEFLATE * (pm + p) + 4 * n * p + n + 1) *
+  /* zeroed: a pair's second row of coefficients is never written */
+  md->block = calloc((2 * n + 4 * n * pm + 2 * n * n + n * (m + p) + p +
+                      KIWI__MODAL_DEFLATE * (pm + p) + 4 * n * p + n + 1),
                      sizeof(double));
   if (md->block == NULL) {
     kiwi__system_free(&cs);
