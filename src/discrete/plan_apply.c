@@ -1,7 +1,7 @@
 /*
- * z = R w for the step plans (discrete/step_plan.h): kiwi__plan_apply,
- * the real-time step's kernel for one w, and kiwi__plan_apply_multi, three
- * of them side by side for the responses of discrete/responses.c.
+ * z = R w for the step plans (discrete/step_plan.h), several w at once:
+ * kiwi__plan_apply_multi, three of them side by side for the responses of
+ * discrete/responses.c, one by one otherwise.
  */
 #include <stddef.h>
 #include <string.h>
@@ -9,19 +9,6 @@
 #include "base/clones.h"
 #include "discrete/step_kernel.h"
 #include "discrete/step_plan.h"
-
-KIWI__CLONES
-static void kiwi__plan_apply_cloned(const kiwi__plan *pl, const double *w,
-                                    double *z) {
-  size_t ld = pl->ld, count = pl->dense_count;
-  kiwi__columns_all(pl->dense, ld, w, count, z);
-}
-
-/* The clones' dispatcher stays local: GCC exports the resolver of a
- * non-static cloned function whatever its visibility. */
-void kiwi__plan_apply(const kiwi__plan *pl, const double *w, double *z) {
-  kiwi__plan_apply_cloned(pl, w, z);
-}
 
 /*
  * z_g = R w_g for three vectors w_g at once, with twelve rows (three row
@@ -78,7 +65,7 @@ static void kiwi__plan_apply_multi_cloned(const kiwi__plan *pl,
   }
 #endif
   for (size_t g = 0; g < ins; ++g) {
-    kiwi__plan_apply(pl, w[g], z[g]);
+    kiwi__columns_all(pl->dense, pl->ld, w[g], pl->dense_count, z[g]);
   }
 }
 

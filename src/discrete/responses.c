@@ -90,8 +90,9 @@ kiwi__unit_block(const kiwi__plan *pl, double *work, double *buf, size_t each,
  * The m responses run side by side, input by input within each step: the
  * m recursions are independent, so the processor overlaps them. Each
  * response keeps w = [x; u] (the dense columns of the step plan) and steps
- * it with kiwi__plan_apply, the real-time step's kernel, so a response is
- * the one kiwi_stepper_step gives, bit for bit.
+ * it with kiwi__plan_apply_multi, three inputs per load of a column: its
+ * sums run in another order than kiwi_stepper_step's, so the responses
+ * agree with kiwi_lti_dlsim to rounding (1e-14), not bit for bit.
  */
 int kiwi__unit_responses(const kiwi_lti *sys, size_t steps, double *y,
                          kiwi__unit_kind kind, const double *x0,

@@ -43,15 +43,11 @@ int kiwi__plan_create(kiwi__plan *plan, const kiwi_lti *sys, const char *who,
                       kiwi_error *err);
 void kiwi__plan_free(kiwi__plan *plan);
 
-/* z = R w: w holds the plan's dense_count entries of [x; u] (dense_col),
- * z receives ld values (the n new states, then the computed outputs, then
- * padding); z must not overlap w. The kernel of kiwi_stepper_step, with
- * the same sums in the same order (stepper.c). */
-void kiwi__plan_apply(const kiwi__plan *pl, const double *w, double *z);
-
-/* z[g] = R w[g] for g < ins: three at once, side by side, when ld is 12
- * (the Kiwi model), else one by one. The sums of the three at once are
- * not those of kiwi__plan_apply: the results agree with it to rounding. */
+/* z[g] = R w[g] for g < ins (z[g] not overlapping w[g]; ld values each:
+ * the new states, then the computed outputs): three at once, side by side,
+ * when ld is 12 (the Kiwi model), else one by one with the real-time
+ * step's kernel. The sums of the three at once run in another order than
+ * the step's: the results agree with it to rounding. */
 void kiwi__plan_apply_multi(const kiwi__plan *pl, const double *const *w,
                             double *const *z, size_t ins);
 
