@@ -128,6 +128,79 @@ static void lqr_against_peers(void **state) {
   kiwi_lti_free(sys);
 }
 
+/* Hard benchmarks with closed forms (issue 23, items 2 and 4): CAREX 2.4
+ * at eps = 1e-7, where a Newton step on a residual of rounding noise had
+ * moved S11 2.4e-9 off (SciPy and Octave: 6e-11); a weight of 1e-14 on
+ * an unstable mode, which was dropped as zero before the detectability
+ * test; CAREX 2.6 at eps = 1e7, whose unstable mode is weighted by 1e-7
+ * of ||Q||. Exact solutions from Benner, Laub and Mehrmann's carex.m. */
+static void riccati_benchmarks(void **state) {
+  (void)state;
+  kiwi_error err = KIWI_ERROR_INIT;
+  const double e = 1e-7, I2[4] = {1, 0, 0, 1};
+  const double A24[4] = {1 + e, 1, 1, 1 + e}, Q24[4] = {e * e, 0, 0, e * e};
+  kiwi_lti *sys = system_of(2, 2, 2, 0.0, A24, I2, I2);
+  double K[9], S[9], poles[6];
+  assert_int_equal(
+      kiwi_lti_lqr(sys, Q24, I2, NULL, K, 4, S, 4, poles, 2, NULL, &err),
+      KIWI_OK);
+  double d1 = e + 1.0;
+  double x1 = (2.0 * d1 + sqrt(2.0 * d1 * d1 + 2.0) + sqrt(2.0) * e) / 2.0;
+  double x2 = x1 / (x1 - d1);
+  assert_close(S[0], x1, 2e-10); /* 2.4e-9 before */
+  assert_close(S[1], x2, 2e-10);
+  assert_close(S[3], x1, 2e-10);
+  /* the slow closed-loop pole, -sqrt(2) e to first order: 7 % off before */
+  double slow = fabs(poles[0]) < fabs(poles[2]) ? poles[0] : poles[2];
+  assert_true(fabs(slow + sqrt(2.0) * e) < 0.01 * sqrt(2.0) * e);
+  kiwi_lti_free(sys);
+  const double A4[4] = {1, 0, 0, -1}, Q4[4] = {1e-14, 0, 0, 1};
+  sys = system_of(2, 2, 2, 0.0, A4, I2, I2);
+  assert_int_equal(
+      kiwi_lti_lqr(sys, Q4, I2, NULL, K, 4, S, 4, NULL, 0, NULL, &err),
+      KIWI_OK);
+  assert_close(S[0], 1.0 + sqrt(1.0 + 1e-14), 1e-15);
+  assert_close(S[3], sqrt(2.0) - 1.0, 1e-15);
+  assert_close(S[1], 0.0, 1e-15);
+  kiwi_lti_free(sys);
+  /* CAREX 2.6: C = I - 2/3 ones (orthogonal), A = d C diag(1, 2, 3) C,
+   * B = I, R = d I, Q = C diag(1/d, 1, d) C */
+  const double d = 1e7, I3[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  double Cm[9], A26[9], Q26[9], R26[9], X26[9];
+  const double x[3] = {d * d + sqrt(1.0 + d * d * d * d),
+                       2.0 * d * d + sqrt(d + 4.0 * d * d * d * d),
+                       3.0 * d * d + d * sqrt(1.0 + 9.0 * d * d)};
+  const double a[3] = {1.0, 2.0, 3.0}, q[3] = {1.0 / d, 1.0, d};
+  for (int k = 0; k < 9; ++k) {
+    Cm[k] = I3[k] - 2.0 / 3.0;
+    R26[k] = d * I3[k];
+  }
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      double sa = 0.0, sq = 0.0, sx = 0.0;
+      for (int k = 0; k < 3; ++k) {
+        sa += Cm[i * 3 + k] * a[k] * Cm[k * 3 + j];
+        sq += Cm[i * 3 + k] * q[k] * Cm[k * 3 + j];
+        sx += Cm[i * 3 + k] * x[k] * Cm[k * 3 + j];
+      }
+      A26[i * 3 + j] = d * sa;
+      Q26[i * 3 + j] = sq;
+      X26[i * 3 + j] = sx;
+    }
+  }
+  for (int i = 0; i < 3; ++i) { /* exactly symmetric */
+    for (int j = 0; j < i; ++j) {
+      Q26[i * 3 + j] = Q26[j * 3 + i];
+    }
+  }
+  sys = system_of(3, 3, 3, 0.0, A26, I3, I3);
+  assert_int_equal(
+      kiwi_lti_lqr(sys, Q26, R26, NULL, K, 9, S, 9, NULL, 0, NULL, &err),
+      KIWI_OK);
+  assert_normwise(S, X26, 9, 1e-12, "CAREX 2.6 X");
+  kiwi_lti_free(sys);
+}
+
 /* The Ethon: LQR and discrete LQR with Q = I, R = I against SciPy, to
  * 1e-10, with a small residual and a stable closed loop. */
 static void ethon_lqr(void **state) {
@@ -527,10 +600,10 @@ static void bad_inputs(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(lqr_closed_forms), cmocka_unit_test(lqr_against_peers),
-      cmocka_unit_test(ethon_lqr),        cmocka_unit_test(kalman_gains),
-      cmocka_unit_test(pole_placement),   cmocka_unit_test(lqi_and_lqg),
-      cmocka_unit_test(bad_inputs),
+      cmocka_unit_test(lqr_closed_forms),   cmocka_unit_test(lqr_against_peers),
+      cmocka_unit_test(riccati_benchmarks), cmocka_unit_test(ethon_lqr),
+      cmocka_unit_test(kalman_gains),       cmocka_unit_test(pole_placement),
+      cmocka_unit_test(lqi_and_lqg),        cmocka_unit_test(bad_inputs),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -206,9 +206,13 @@ int kiwi__check_stabilisable(size_t n, size_t m, double ts, const double *A,
                           "%s: LAPACK dsyev did not converge (info = %d)", who,
                           (int)info);
     }
+    /* an eigenvalue is dropped only when it is within dsyev's error bound
+     * (n eps ||Q~||) of zero: a tiny positive weight is a weight
+     * (diag(1e-14, 1) on an unstable mode makes it detectable; CAREX 2.6
+     * with eps = 1e7 weights its unstable mode by 1e-7 of ||Q|| = 1e7) */
     double largest = n > 0 ? fmax(fabs(w[0]), fabs(w[n - 1])) : 0.0;
     for (size_t k = 0; status == KIWI_OK && k < n; ++k) {
-      if (w[k] > 64.0 * (double)n * DBL_EPSILON * largest && w[k] > 0.0) {
+      if (w[k] > (double)n * DBL_EPSILON * largest && w[k] > 0.0) {
         for (size_t j = 0; j < n; ++j) { /* column k of V, scaled */
           Ct[rows * n + j] = sqrt(w[k]) * V[j * n + k];
         }

@@ -4,6 +4,7 @@
  * inverse of R), then the gain by a Cholesky solve, the residual of the
  * equation and the stability of the closed loop as checks.
  */
+#include <float.h>
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
@@ -23,14 +24,70 @@ static double kiwi__norm(const double *M, size_t rows, size_t cols) {
   return sqrt(sum);
 }
 
+/* |Res| against the rounding noise of computing it: the largest
+ * |Res_ij| / (eps T_ij), T the same sum as Res with every term and factor
+ * in absolute value (|A'||X| + |X||A| + |Q| + |F'||K|, or |A'||X||A| +
+ * |X| + |Q| + |F'||K|). Near 1 the residual is rounding and says nothing
+ * about X's error; infinity where T_ij is 0 and Res_ij is not, or when
+ * the workspace cannot be allocated (then the caller refines as if the
+ * residual were real). F is m x n (row-major), K m x n. */
+static double kiwi__residual_noise(int discrete, size_t n, size_t m,
+                                   const double *A, const double *Q,
+                                   const double *X, const double *F,
+                                   const double *K, const double *Res) {
+  double *absA = malloc((3 * n * n + 1) * sizeof(double));
+  if (absA == NULL) {
+    return (double)INFINITY;
+  }
+  double *absX = absA + n * n, *T = absX + n * n;
+  for (size_t k = 0; k < n * n; ++k) {
+    absA[k] = fabs(A[k]);
+    absX[k] = fabs(X[k]);
+  }
+  for (size_t i = 0; i < n; ++i) {
+    for (size_t j = 0; j < n; ++j) {
+      double t = fabs(Q[i * n + j]);
+      for (size_t l = 0; l < m; ++l) { /* |F'| |K| */
+        t += fabs(F[l * n + i]) * fabs(K[l * n + j]);
+      }
+      if (discrete) { /* |A'| |X| |A| */
+        for (size_t l = 0; l < n; ++l) {
+          double xa = 0.0;
+          for (size_t r = 0; r < n; ++r) {
+            xa += absX[l * n + r] * absA[r * n + j];
+          }
+          t += absA[l * n + i] * xa;
+        }
+        t += absX[i * n + j];
+      } else { /* |A'| |X| + |X| |A| */
+        for (size_t l = 0; l < n; ++l) {
+          t += absA[l * n + i] * absX[l * n + j] +
+               absX[i * n + l] * absA[l * n + j];
+        }
+      }
+      T[i * n + j] = t;
+    }
+  }
+  double worst = 0.0;
+  for (size_t k = 0; k < n * n; ++k) {
+    double r = fabs(Res[k]);
+    if (r > 0.0) {
+      double ratio = T[k] > 0.0 ? r / (DBL_EPSILON * T[k]) : (double)INFINITY;
+      worst = ratio > worst ? ratio : worst;
+    }
+  }
+  free(absA);
+  return worst;
+}
+
 /* K from X: solves H K = F with H = R (+ B'XB) and F = B'X (A) + N',
  * H symmetric positive definite (LAPACK dposv), and the relative residual
  * of the equation into *residual. work holds 4 n n + 3 n m + 2 m m. */
 static int kiwi__gain(int discrete, size_t n, size_t m, const double *A,
                       const double *B, const double *Q, const double *R,
                       const double *N, const double *X, double *K,
-                      double *residual, double *res_out, double *work,
-                      const char *who, kiwi_error *err) {
+                      double *residual, double *res_out, double *noise,
+                      double *work, const char *who, kiwi_error *err) {
   double *Bt = work, *BtX = Bt + m * n, *H = BtX + m * n, *F = H + m * m;
   double *XA = F + m * n, *AtXA = XA + n * n, *At = AtXA + n * n;
   double *Res = At + n * n, *T = Res + n * n; /* T: m x m, then n x n */
@@ -97,6 +154,9 @@ static int kiwi__gain(int discrete, size_t n, size_t m, const double *A,
   if (res_out != NULL) {
     memcpy(res_out, Res, n * n * sizeof(double));
   }
+  if (noise != NULL) {
+    *noise = kiwi__residual_noise(discrete, n, m, A, Q, X, F, K, Res);
+  }
   return KIWI_OK;
 }
 
@@ -104,10 +164,19 @@ static int kiwi__gain(int discrete, size_t n, size_t m, const double *A,
  * Newton's method in correction form: with the closed loop Acl = A - B K
  * of the current X, the correction dX of the Riccati residual Res solves
  *   Acl' dX + dX Acl = -Res  or  Acl' dX Acl - dX = -Res  (SLICOT SB03MD),
- * and X + dX is kept when its residual is smaller. SB02OD's X can carry
+ * and X + dX is kept when its residual is smaller (below). SB02OD's X can carry
  * a residual of 1e-12 that an ill-conditioned equation turns into an
  * error of 1e-7 (the Ethon sampled at 1 ms); one or two corrections bring
  * it to rounding. At most three steps; X, K and *residual are updated.
+ *
+ * A step is taken only while some entry of the residual is above its
+ * own rounding noise (kiwi__residual_noise), and kept only when it halves
+ * that ratio: a residual of rounding says nothing about X's error, and
+ * the Lyapunov solve would amplify it by 1/sep (CAREX 2.4 with eps =
+ * 1e-7: SB02OD's X11 is 6e-11 off; a step on its residual of 4e-16, noise
+ * in every entry, moved it 2.4e-9 off). Entrywise, not normwise: the
+ * Ethon's Kalman P spans seven decades, and its small entries' residual
+ * is real when the norm's is 4e-16.
  */
 static void kiwi__refine(int discrete, size_t n, size_t m, const double *A,
                          const double *B, const double *Q, const double *R,
@@ -123,12 +192,16 @@ static void kiwi__refine(int discrete, size_t n, size_t m, const double *A,
   double *k2 = x2 + n * n, *res2 = k2 + m * n, *wr = res2 + n * n;
   double *wi = wr + n, *dwork = wi + n;
   kiwi_error ignore = KIWI_ERROR_INIT;
-  if (kiwi__gain(discrete, n, m, A, B, Q, R, N, X, K, residual, res, work, "",
-                 &ignore) != KIWI_OK) {
+  double noise = 0.0;
+  if (kiwi__gain(discrete, n, m, A, B, Q, R, N, X, K, residual, res, &noise,
+                 work, "", &ignore) != KIWI_OK) {
     free(res);
     return;
   }
-  for (int step = 0; step < 3 && *residual > 0.0; ++step) {
+  /* a sum of about n + m + 2 products per entry rounds to within that
+   * many eps of its absolute terms */
+  double floor = 2.0 * (double)(n + m + 2);
+  for (int step = 0; step < 3 && noise > floor; ++step) {
     for (size_t i = 0; i < n; ++i) { /* column-major Acl and -Res */
       for (size_t j = 0; j < n; ++j) {
         double sum = A[i * n + j];
@@ -153,12 +226,13 @@ static void kiwi__refine(int discrete, size_t n, size_t m, const double *A,
             X[i * n + j] + 0.5 * (x2[j * n + i] + x2[i * n + j]) / scale;
       }
     }
-    double candidate = 0.0;
+    double candidate = 0.0, candidate_noise = 0.0;
     if (kiwi__gain(discrete, n, m, A, B, Q, R, N, acl, k2, &candidate, res2,
-                   work, "", &ignore) != KIWI_OK ||
-        !(candidate < 0.5 * *residual)) {
+                   &candidate_noise, work, "", &ignore) != KIWI_OK ||
+        !(candidate_noise < 0.5 * noise)) {
       break;
     }
+    noise = candidate_noise;
     memcpy(X, acl, n * n * sizeof(double));
     memcpy(K, k2, m * n * sizeof(double));
     memcpy(res, res2, n * n * sizeof(double));
@@ -338,7 +412,7 @@ int kiwi__riccati(int discrete, size_t n, size_t m, const double *A,
       }
     }
     status = kiwi__gain(discrete, n, m, A, B, Q, R, N, X, K, &residual, NULL,
-                        gain, who, &attempt);
+                        NULL, gain, who, &attempt);
     if (status == KIWI_OK) {
       kiwi__refine(discrete, n, m, A, B, Q, R, N, X, K, &residual, gain);
       status = kiwi__closed_loop_poles(n, m, A, B, K, poles, who, &attempt);
