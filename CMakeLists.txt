@@ -113,6 +113,7 @@ set(KIWI_SOURCES
   src/analysis/dc_gain.c
   src/analysis/frequency.c
   src/analysis/frequency_range.c
+  src/analysis/crossings.c
   src/analysis/margin.c
   src/analysis/norm.c
   src/analysis/poles.c

@@ -150,6 +150,55 @@ static void margins_against_references(void **state) {
   kiwi_lti_free(sys);
 }
 
+/* Crossings between the points of a 100-a-decade grid (issue 23): a
+ * resonance at 0.1 % and 0.5 % damping peaking at +6.02 dB (Octave:
+ * phase margin 30.06 deg at 10.133 rad/s; the old scan reported every
+ * margin infinite), its zoh sampling at 10 ms, and a narrow phase dip
+ * through -180 deg with a real 41 dB gain margin; 1 / (1 + s), whose
+ * |L| tends to 1 at w = 0, has no gain crossover (python-control), where
+ * the old scan found one at 1e-8 rad/s in the rounding of |L|^2 - 1.
+ * Golden values: design_reference.py (50-digit roots and findroot). */
+static void crossings_between_grid_points(void **state) {
+  (void)state;
+  const double w0 = 10.1158, w2 = w0 * w0;
+  const double n01[1] = {0.004 * w2}, d01[3] = {1, 0.002 * w0, w2};
+  kiwi_lti *sys = companion(n01, 1, d01, 2, 0.0);
+  check_margins(sys, margin_resonance_01, 1e-9);
+  kiwi_lti_free(sys);
+  sys = companion(n01, 1, d01, 2, 0.01);
+  check_margins(sys, margin_resonance_01_zoh, 1e-9);
+  kiwi_lti_free(sys);
+  const double n05[1] = {0.02 * w2}, d05[3] = {1, 0.01 * w0, w2};
+  sys = companion(n05, 1, d05, 2, 0.0);
+  check_margins(sys, margin_resonance_05, 1e-9);
+  kiwi_lti_free(sys);
+  const double wz = 20.12, scale = (20.0 / wz) * (20.0 / wz);
+  const double ndip[3] = {scale, scale * 2 * 0.0005 * wz, scale * wz * wz};
+  const double ddip[5] = {1, 3 + 2 * 0.0005 * 20, 400 + 3 * 2 * 0.0005 * 20,
+                          1200, 0};
+  sys = companion(ndip, 3, ddip, 4, 0.0);
+  check_margins(sys, margin_phase_dip, 1e-9);
+  kiwi_lti_free(sys);
+  const double one[1] = {1}, lag[2] = {1, 1};
+  const double none[5] = {INFINITY, NAN, INFINITY, NAN, INFINITY};
+  sys = companion(one, 1, lag, 1, 0.0);
+  check_margins(sys, none, 0.0);
+  kiwi_lti_free(sys);
+  /* the same resonance as loop 2 of a decoupled 2 x 2 loop, at a time */
+  const double A[9] = {-1, 0, 0, 0, 0, 1, 0, -w2, -0.002 * w0};
+  const double B[6] = {1, 0, 0, 0, 0, 1};
+  const double C[6] = {2, 0, 0, 0, 0.004 * w2, 0};
+  kiwi_lti *mimo = NULL;
+  assert_int_equal(kiwi_lti_create(&mimo, 3, 2, 2, 0.0, A, B, C, NULL, NULL),
+                   KIWI_OK);
+  kiwi_margins m[2] = {KIWI_MARGINS_INIT, KIWI_MARGINS_INIT};
+  assert_int_equal(kiwi_lti_loop_margins(mimo, m, 2, NULL), KIWI_OK);
+  assert_close(m[1].phase_margin, margin_resonance_01[2], 1e-9);
+  assert_close(m[1].w_phase, margin_resonance_01[3], 1e-9);
+  assert_close(m[1].delay_margin, margin_resonance_01[4], 1e-9);
+  kiwi_lti_free(mimo);
+}
+
 /* Loop at a time: on a decoupled loop, each loop's margins are its own;
  * coupling changes them; a static gain, non-square loops, bad indices. */
 static void loop_at_a_time(void **state) {
@@ -272,6 +321,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(margins_against_references),
       cmocka_unit_test(sampled_pi_loop),
+      cmocka_unit_test(crossings_between_grid_points),
       cmocka_unit_test(loop_at_a_time),
       cmocka_unit_test(norms),
   };

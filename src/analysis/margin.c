@@ -1,15 +1,19 @@
 /*
  * Gain, phase and delay margins (kiwi/margin.h): crossings found on a
- * logarithmic grid that reaches the loop's asymptotes, refined by
- * bisection on the exact response.
+ * logarithmic grid that reaches the loop's asymptotes, merged with the
+ * frequencies where crossings were computed as zeros and fine grids over
+ * the resonances (crossings.h), each sign change refined by bisection on
+ * the exact response.
  */
 #include <float.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "analysis/analysis_common.h"
 #include "analysis/channel.h"
+#include "analysis/crossings.h"
 #include "analysis/response.h"
 #include "base/buffer.h"
 #include "base/constants.h"
@@ -110,6 +114,152 @@ static void kiwi__gain_crossing(kiwi__best *b, double re, double im, double w) {
   }
 }
 
+/* Rounding noise of |L|^2 - 1 and of Im L, relative to |L|^2 + 1 and
+ * |L|: a value within it has no sign. 1/(1 + s) has |L|^2 - 1 = -w^2,
+ * rounding to 0 or to +-eps below w = 1e-8, and the scan must not see a
+ * gain crossover there (python-control reports none). */
+#define KIWI__SIGN_NOISE (64.0 * DBL_EPSILON)
+
+/* The sign of a value with that noise: -1, 0 (no sign) or +1. */
+static int kiwi__sign(double value, double scale) {
+  if (fabs(value) <= KIWI__SIGN_NOISE * scale) {
+    return 0;
+  }
+  return value < 0.0 ? -1 : 1;
+}
+
+static int kiwi__compare_doubles(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+/* Offsets (relative) at which a computed crossing is bracketed: a root
+ * a few ulps or, for a poorly conditioned zero, a few per mille away. */
+static const double kiwi__around[4] = {1e-9, 1e-6, 1e-4, 1e-2};
+/* Points per damping width around a resonance, and the widths covered. */
+#define KIWI__PER_WIDTH 4
+#define KIWI__WIDTHS 4
+
+/* The frequencies to scan, ascending and distinct, in (0, hi] (and w >=
+ * lo except for hints): the logarithmic grid from lo to hi, every hint
+ * with its brackets, and a fine grid across every resonance. *out is
+ * malloc'd. */
+static int kiwi__scan_points(const kiwi__hint *hints, size_t hint_count,
+                             double lo, double hi, double **out,
+                             size_t *count) {
+  size_t grid = (size_t)ceil(log10(hi / lo) * KIWI__PER_DECADE) + 1;
+  size_t per_hint = 2 * KIWI__PER_WIDTH * KIWI__WIDTHS + 1;
+  if (hint_count > (SIZE_MAX / sizeof(double) - grid) / per_hint) {
+    return KIWI_ENOMEM;
+  }
+  double *w = malloc((grid + hint_count * per_hint) * sizeof(double));
+  if (w == NULL) {
+    return KIWI_ENOMEM;
+  }
+  size_t at = 0;
+  for (size_t k = 0; k < grid; ++k) {
+    w[at++] = k + 1 == grid ? hi : lo * pow(10.0, (double)k / KIWI__PER_DECADE);
+  }
+  for (size_t h = 0; h < hint_count; ++h) {
+    double c = hints[h].w, width = hints[h].width;
+    w[at++] = c;
+    if (width == 0.0) {
+      for (size_t k = 0; k < 4; ++k) {
+        w[at++] = c * (1.0 - kiwi__around[k]);
+        w[at++] = c * (1.0 + kiwi__around[k]);
+      }
+    } else {
+      double step = fmax(width, 1e-12) / KIWI__PER_WIDTH;
+      for (int k = 1; k <= KIWI__PER_WIDTH * KIWI__WIDTHS; ++k) {
+        w[at++] = c * (1.0 - k * step);
+        w[at++] = c * (1.0 + k * step);
+      }
+    }
+  }
+  qsort(w, at, sizeof(double), kiwi__compare_doubles);
+  size_t kept = 0;
+  for (size_t k = 0; k < at; ++k) {
+    if (w[k] > 0.0 && w[k] <= hi && (kept == 0 || w[k] > w[kept - 1])) {
+      w[kept++] = w[k];
+    }
+  }
+  *out = w;
+  *count = kept;
+  return KIWI_OK;
+}
+
+/* The scan of the points w: every sign change of |L|^2 - 1 and of Im L
+ * between two points where it has a sign (kiwi__sign) is bisected, and
+ * the crossings are recorded in *b. */
+static int kiwi__scan(kiwi__response *r, const double *w, size_t count,
+                      kiwi__best *b) {
+  double gain_w = 0.0, phase_w = 0.0;
+  int gain_sign = 0, phase_sign = 0;
+  for (size_t k = 0; k < count; ++k) {
+    double re = 0.0, im = 0.0, root = 0.0, cr = 0.0, ci = 0.0;
+    if (kiwi__at(r, w[k], &re, &im) != KIWI_OK) {
+      return KIWI_ESINGULAR;
+    }
+    double size2 = re * re + im * im;
+    int g = kiwi__sign(size2 - 1.0, size2 + 1.0);
+    int ph = kiwi__sign(im, sqrt(size2));
+    if (g != 0 && gain_sign != 0 && g != gain_sign) {
+      if (kiwi__refine(r, 1, gain_w, w[k], &root) != KIWI_OK ||
+          kiwi__at(r, root, &cr, &ci) != KIWI_OK) {
+        return KIWI_ESINGULAR;
+      }
+      kiwi__gain_crossing(b, cr, ci, root);
+    }
+    if (ph != 0 && phase_sign != 0 && ph != phase_sign) {
+      if (kiwi__refine(r, 0, phase_w, w[k], &root) != KIWI_OK ||
+          kiwi__at(r, root, &cr, &ci) != KIWI_OK) {
+        return KIWI_ESINGULAR;
+      }
+      if (cr < 0.0) {
+        kiwi__phase_crossing(b, cr, ci, root);
+      }
+    }
+    if (g != 0) {
+      gain_sign = g;
+      gain_w = w[k];
+    }
+    if (ph != 0) {
+      phase_sign = ph;
+      phase_w = w[k];
+    }
+  }
+  return KIWI_OK;
+}
+
+/* The scan's range [lo, hi]: the loop's frequency range grown a decade at
+ * a time until the loop is on its asymptotes (kiwi__settled) at both
+ * ends; hi is the Nyquist frequency of a discrete loop. */
+static int kiwi__scan_range(kiwi__response *r, double ts, double *lo,
+                            double *hi) {
+  double re = 0.0, im = 0.0, re2 = 0.0, im2 = 0.0;
+  for (int k = 0; k < KIWI__MAX_EXTENSION; ++k) {
+    if (kiwi__at(r, *lo, &re, &im) != KIWI_OK ||
+        kiwi__at(r, *lo / 10.0, &re2, &im2) != KIWI_OK) {
+      return KIWI_ESINGULAR;
+    }
+    if (kiwi__settled(re, im, re2, im2) || *lo < 1e-280) {
+      break;
+    }
+    *lo /= 10.0;
+  }
+  for (int k = 0; ts == 0.0 && k < KIWI__MAX_EXTENSION; ++k) {
+    if (kiwi__at(r, *hi, &re, &im) != KIWI_OK ||
+        kiwi__at(r, *hi * 10.0, &re2, &im2) != KIWI_OK) {
+      return KIWI_ESINGULAR;
+    }
+    if (kiwi__settled(re, im, re2, im2) || *hi > 1e280) {
+      break;
+    }
+    *hi *= 10.0;
+  }
+  return KIWI_OK;
+}
+
 /* The margins of the SISO system `loop`. */
 static int kiwi__siso_margins(const kiwi_lti *loop, kiwi__best *b,
                               const char *who, kiwi_error *err) {
@@ -127,67 +277,31 @@ static int kiwi__siso_margins(const kiwi_lti *loop, kiwi__best *b,
   double nyquist = ts > 0.0 ? KIWI__PI / ts : (double)INFINITY;
   lo /= 100.0;
   hi = ts > 0.0 ? nyquist : hi * 100.0;
-  kiwi__response r;
-  status = kiwi__response_open(&r, loop, who, err);
+  kiwi__hint *hints = NULL;
+  size_t hint_count = 0;
+  status = kiwi__crossing_hints(loop, &hints, &hint_count, who, err);
   if (status != KIWI_OK) {
     return status;
   }
-  double re = 0.0, im = 0.0, re2 = 0.0, im2 = 0.0;
-  /* grow the grid to the asymptotes */
-  for (int k = 0; status == KIWI_OK && k < KIWI__MAX_EXTENSION; ++k) {
-    if (kiwi__at(&r, lo, &re, &im) != KIWI_OK ||
-        kiwi__at(&r, lo / 10.0, &re2, &im2) != KIWI_OK) {
-      status = KIWI_ESINGULAR;
-    } else if (kiwi__settled(re, im, re2, im2) || lo < 1e-280) {
-      break;
-    } else {
-      lo /= 10.0;
-    }
+  kiwi__response r;
+  status = kiwi__response_open(&r, loop, who, err);
+  if (status != KIWI_OK) {
+    free(hints);
+    return status;
   }
-  for (int k = 0; status == KIWI_OK && ts == 0.0 && k < KIWI__MAX_EXTENSION;
-       ++k) {
-    if (kiwi__at(&r, hi, &re, &im) != KIWI_OK ||
-        kiwi__at(&r, hi * 10.0, &re2, &im2) != KIWI_OK) {
-      status = KIWI_ESINGULAR;
-    } else if (kiwi__settled(re, im, re2, im2) || hi > 1e280) {
-      break;
-    } else {
-      hi *= 10.0;
-    }
+  status = kiwi__scan_range(&r, ts, &lo, &hi);
+  double *w = NULL;
+  size_t count = 0;
+  if (status == KIWI_OK &&
+      kiwi__scan_points(hints, hint_count, lo, hi, &w, &count) != KIWI_OK) {
+    status = KIWI_ENOMEM;
   }
-  /* the scan */
-  size_t points = (size_t)ceil(log10(hi / lo) * KIWI__PER_DECADE) + 1;
-  double prev_w = 0.0, prev_re = 0.0, prev_im = 0.0;
-  for (size_t k = 0; status == KIWI_OK && k < points; ++k) {
-    double w =
-        k + 1 == points ? hi : lo * pow(10.0, (double)k / KIWI__PER_DECADE);
-    if (kiwi__at(&r, w, &re, &im) != KIWI_OK) {
-      status = KIWI_ESINGULAR;
-      break;
-    }
-    if (k > 0) {
-      double g0 = prev_re * prev_re + prev_im * prev_im - 1.0;
-      double g1 = re * re + im * im - 1.0;
-      double root = 0.0, cr = 0.0, ci = 0.0;
-      if ((g0 < 0.0) != (g1 < 0.0)) {
-        status = kiwi__refine(&r, 1, prev_w, w, &root);
-        if (status == KIWI_OK && kiwi__at(&r, root, &cr, &ci) == KIWI_OK) {
-          kiwi__gain_crossing(b, cr, ci, root);
-        }
-      }
-      if (status == KIWI_OK && (prev_im < 0.0) != (im < 0.0) &&
-          prev_im != 0.0 && im != 0.0) {
-        status = kiwi__refine(&r, 0, prev_w, w, &root);
-        if (status == KIWI_OK && kiwi__at(&r, root, &cr, &ci) == KIWI_OK &&
-            cr < 0.0) {
-          kiwi__phase_crossing(b, cr, ci, root);
-        }
-      }
-    }
-    prev_w = w;
-    prev_re = re;
-    prev_im = im;
+  if (status == KIWI_OK) {
+    status = kiwi__scan(&r, w, count, b);
   }
+  free(w);
+  free(hints);
+  double re = 0.0, im = 0.0;
   /* w = 0 and the Nyquist frequency, where L is real */
   if (status == KIWI_OK && kiwi__at(&r, 0.0, &re, &im) == KIWI_OK && re < 0.0) {
     kiwi__phase_crossing(b, re, 0.0, 0.0);
@@ -197,6 +311,9 @@ static int kiwi__siso_margins(const kiwi_lti *loop, kiwi__best *b,
     kiwi__phase_crossing(b, re, 0.0, nyquist);
   }
   kiwi__response_close(&r);
+  if (status == KIWI_ENOMEM) {
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: no memory for the scan", who);
+  }
   if (status == KIWI_ESINGULAR) {
     return kiwi__fail(err, KIWI_ESINGULAR,
                       "%s: the loop has a pole on the stability boundary "

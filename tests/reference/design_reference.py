@@ -196,6 +196,16 @@ margins("margin_octave", [24], [1, 6, 11, 6])
 margins("margin_pc_cubic", [1], [1, 2, 3, 4])
 margins("margin_pc_nmp", [-0.01, 0.1], [1, 3, 2])
 margins("margin_matlab", [1], [1, 2, 1, 0])
+# issue 23: crossings between the points of a 100-a-decade grid. A
+# resonance at 0.1 % and 0.5 % damping peaking at +6.02 dB, and a narrow
+# phase dip through -180 deg (a lightly damped pole pair at 20 rad/s just
+# below a zero pair at 20.12 rad/s) on 1 / (s (s + 3))
+W0 = 10.1158
+margins("margin_resonance_01", [0.004 * W0 ** 2], [1, 0.002 * W0, W0 ** 2])
+margins("margin_resonance_05", [0.02 * W0 ** 2], [1, 0.01 * W0, W0 ** 2])
+DIP_Z = [(20 / 20.12) ** 2 * c for c in [1, 2 * 0.0005 * 20.12, 20.12 ** 2]]
+DIP_P = list(np.polymul([1, 3, 0], [1, 2 * 0.0005 * 20, 400]))
+margins("margin_phase_dip", DIP_Z, DIP_P)
 
 
 def companion(num, den):
@@ -233,9 +243,10 @@ def zoh(A, B, T):
     return Ad, Bd
 
 
-def discrete_margins(name, num, den, T):
+def discrete_margins(name, num, den, T, fine=()):
     """The margins of the zoh sampling of num/den at T, by a scan and
-    mpmath.findroot on the 50-digit response L(e^jwT)."""
+    mpmath.findroot on the 50-digit response L(e^jwT); `fine` adds a
+    grid of 2000 points across each (w_lo, w_hi) given."""
     A, B, C = companion(num, den)
     Ad, Bd = zoh(A, B, mpmath.mpf(T))
     n = A.rows
@@ -247,6 +258,10 @@ def discrete_margins(name, num, den, T):
 
     nyq = mpmath.pi / T
     grid = [nyq * mpmath.mpf(k) / 4000 for k in range(1, 4001)]
+    for lo, hi in fine:
+        grid += [mpmath.mpf(lo) + (mpmath.mpf(hi) - lo) * k / 2000
+                 for k in range(2001)]
+    grid = sorted(set(grid))
     vals = [L(w) for w in grid]
     gms, pms = [], []
     for k in range(len(grid) - 1):
@@ -273,4 +288,6 @@ def discrete_margins(name, num, den, T):
 
 discrete_margins("margin_octave_zoh", [24], [1, 6, 11, 6], 0.3)
 discrete_margins("margin_pc_zoh", [2], [1, 3, 3, 1], 0.1)
+discrete_margins("margin_resonance_01_zoh", [0.004 * W0 ** 2],
+                 [1, 0.002 * W0, W0 ** 2], 0.01, fine=[(10.0, 10.3)])
 print("\n#endif /* KIWI_GOLDEN_DESIGN_H */")

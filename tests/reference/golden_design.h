@@ -300,11 +300,23 @@ static const double margin_pc_nmp[5] = {
     300, 5.6568542494923806, (double)INFINITY, (double)NAN, (double)INFINITY};
 static const double margin_matlab[5] = {
     2, 1, 21.386389751875054, 0.68232780382801927, 0.54704339203371188};
+static const double margin_resonance_01[5] = {
+    (double)INFINITY, (double)NAN, 30.057229743878608, 10.133295836669857,
+    0.051769693840444921};
+static const double margin_resonance_05[5] = {
+    (double)INFINITY, (double)NAN, 30.284840238180344, 10.202778931278562,
+    0.051806491070415933};
+static const double margin_phase_dip[5] = {
+    116.77363691299303, 19.952937537697139, 83.697788448166563,
+    0.33131999163326642, 4.409036647191285};
 static const double margin_octave_zoh[5] = {
     1.4120540068931535, 2.4775074516553772, 18.602137918283368,
     2.0436975100338479, 0.15886331171326401};
 static const double margin_pc_zoh[5] = {3.492662306563151, 1.628342138826455,
                                         65.421218316855146, 0.76625188733026173,
                                         1.4901309597727777};
+static const double margin_resonance_01_zoh[5] = {
+    9.8942935043981635, 10.313687133119201, 27.168415644259625,
+    10.133285859316004, 0.046794130958689242};
 
 #endif /* KIWI_GOLDEN_DESIGN_H */
