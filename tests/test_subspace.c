@@ -307,6 +307,26 @@ static void test_bad_input(void **state) {
   double zero[300] = {0};
   kiwi_subspace_experiment silent = {300, zero, zero};
   expect_error(&silent, 1, 1, 1, 0.1, NULL, KIWI_EARG, "linearly dependent");
+  /* issue 23: a constant set-point of 10 and a constant speed of 5
+   * excite nothing (IB01AD took order 1 from singular values of 1e-167
+   * and IB01BD returned A = 0, C = 0, D = 0.30); inputs that are
+   * constant in each of two experiments but differ between them vary */
+  double ten[300], five[300];
+  for (size_t k = 0; k < 300; ++k) {
+    ten[k] = 10.0;
+    five[k] = 5.0;
+  }
+  kiwi_subspace_experiment flat = {300, ten, five};
+  expect_error(&flat, 1, 1, 1, 0.1, NULL, KIWI_EARG,
+               "the data do not excite the system: the input is constant");
+  double two_inputs[600];
+  for (size_t k = 0; k < 300; ++k) {
+    two_inputs[2 * k] = u[2 * k];
+    two_inputs[2 * k + 1] = 3.0;
+  }
+  kiwi_subspace_experiment half = {300, two_inputs, y};
+  expect_error(&half, 1, 2, 1, 0.1, NULL, KIWI_EARG,
+               "an input is constant, or changes only as others do");
   double bad[300];
   memcpy(bad, y, sizeof bad);
   bad[4] = (double)NAN;

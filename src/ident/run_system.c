@@ -151,8 +151,13 @@ static int kiwi__motor_models(const kiwi_measurement *const *runs, size_t count,
       break;
     }
     kiwi_subspace_report report = KIWI_SUBSPACE_REPORT_INIT;
+    kiwi_error why = KIWI_ERROR_INIT;
     status = kiwi_subspace_identify(ex, used, 1, 1, ts, options, &motor[j],
-                                    NULL, 0, &report, err);
+                                    NULL, 0, &report, &why);
+    if (status != KIWI_OK) { /* which motor */
+      status =
+          kiwi__fail(err, status, "%s: motor %zu: %s", who, j + 1, why.message);
+    }
     if (status == KIWI_OK && reports != NULL) {
       reports[j] = report;
     }

@@ -38,12 +38,68 @@ int kiwi_subspace_options_init(kiwi_subspace_options *options,
                               "kiwi_subspace_options_init");
 }
 
+/* The inputs vary: their deviations from their means over all the data
+ * (total samples) have full column rank relative to the
+ * inputs' own size `scale` (their largest singular value). A constant
+ * input, or one that varies only as another does, excites nothing that
+ * tells a dynamic system from a gain and an initial state: IB01AD would
+ * take an order from singular values of rounding (1e-167 for a constant
+ * set-point of 10 and speed of 5) and IB01BD return A = 0, C = 0. */
+static int kiwi__subspace_check_excitation(const kiwi_subspace_experiment *ex,
+                                           size_t count, size_t m, size_t total,
+                                           double scale, const char *who,
+                                           kiwi_error *err) {
+  double mean[KIWI__MAX_SIGNALS] = {0}, sv[KIWI__MAX_SIGNALS];
+  double superb[KIWI__MAX_SIGNALS];
+  double *work = malloc(total * m * sizeof(double));
+  if (work == NULL) {
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: out of memory", who);
+  }
+  for (size_t e = 0; e < count; ++e) {
+    for (size_t k = 0; k < ex[e].samples; ++k) {
+      for (size_t j = 0; j < m; ++j) {
+        mean[j] += ex[e].u[k * m + j] / (double)total;
+      }
+    }
+  }
+  size_t row = 0;
+  for (size_t e = 0; e < count; ++e) {
+    for (size_t k = 0; k < ex[e].samples; ++k, ++row) {
+      for (size_t j = 0; j < m; ++j) {
+        work[row * m + j] = ex[e].u[k * m + j] - mean[j];
+      }
+    }
+  }
+  lapack_int info = LAPACKE_dgesvd(LAPACK_ROW_MAJOR, 'N', 'N',
+                                   (lapack_int)total, (lapack_int)m, work,
+                                   (lapack_int)m, sv, NULL, 1, NULL, 1, superb);
+  free(work);
+  if (info != 0) {
+    return kiwi__fail(err, KIWI_ENUMERIC,
+                      "%s: the SVD of the inputs failed (LAPACK %d)", who,
+                      (int)info);
+  }
+  if (!(sv[m - 1] > KIWI__INPUT_RANK_TOL * scale)) {
+    return kiwi__fail(
+        err, KIWI_EARG,
+        "%s: the data do not excite the system: %s (the inputs' "
+        "deviations from their means have singular value %.3g, %.3g of the "
+        "inputs' size %.3g); identify on runs where every input changes",
+        who,
+        m == 1 ? "the input is constant over all the samples"
+               : "an input is constant, or changes only as others do",
+        sv[m - 1], scale > 0.0 ? sv[m - 1] / scale : 0.0, scale);
+  }
+  return KIWI_OK;
+}
+
 /* The data checked: finite, and the inputs independent (the singular
- * values of all experiments' inputs stacked, by LAPACK). */
+ * values of all experiments' inputs stacked, by LAPACK); their largest
+ * singular value into *scale. */
 static int kiwi__subspace_check_data(const kiwi_subspace_experiment *ex,
                                      size_t count, size_t m, size_t p,
-                                     size_t *total, const char *who,
-                                     kiwi_error *err) {
+                                     size_t *total, double *scale,
+                                     const char *who, kiwi_error *err) {
   *total = 0;
   for (size_t e = 0; e < count; ++e) {
     if (ex[e].samples == 0 || ex[e].y == NULL || ex[e].u == NULL) {
@@ -92,6 +148,9 @@ static int kiwi__subspace_check_data(const kiwi_subspace_experiment *ex,
           "with fewer inputs",
           who, sv[m - 1], sv[0]);
     }
+  }
+  if (status == KIWI_OK) {
+    *scale = sv[0];
   }
   free(stack);
   free(sv);
@@ -285,11 +344,16 @@ int kiwi_subspace_identify(const kiwi_subspace_experiment *experiments,
                       who, o.method);
   }
   size_t total = 0, s = 0;
-  status =
-      kiwi__subspace_check_data(experiments, count, m, p, &total, who, err);
+  double scale = 0.0;
+  status = kiwi__subspace_check_data(experiments, count, m, p, &total, &scale,
+                                     who, err);
   if (status == KIWI_OK) {
     status = kiwi__subspace_block_rows(&o, experiments, count, m, p, total, &s,
                                        who, err);
+  }
+  if (status == KIWI_OK) {
+    status = kiwi__subspace_check_excitation(experiments, count, m, total,
+                                             scale, who, err);
   }
   if (status != KIWI_OK) {
     return status;
