@@ -296,30 +296,39 @@ static void kalman_gains(void **state) {
   kiwi_lti_free(ethon);
 }
 
-/* The sorted eigenvalues of A - B K equal the sorted requests to tol. */
+/* Each request met by its own eigenvalue of A - B K (the nearest not yet
+ * taken) to tol, relative to max(1, |request|); sorting both and pairing
+ * by position would mismatch poles that share a real part. */
 static void assert_placed(const kiwi_lti *sys, const double *want, size_t n,
                           double tol) {
-  double K[32], got[18], sorted[18];
+  double K[32], got[18];
+  int taken[9] = {0};
   kiwi_error err = KIWI_ERROR_INIT;
   int status = kiwi_lti_place(sys, want, n, K, 32, got, 9, &err);
   if (status != KIWI_OK) {
     print_error("%s\n", err.message);
   }
   assert_int_equal(status, KIWI_OK);
-  memcpy(sorted, want, 2 * n * sizeof(double));
-  for (size_t i = 0; i < n; ++i) { /* insertion sort: real, then imaginary */
-    for (size_t j = i; j > 0 && (sorted[2 * j] < sorted[2 * j - 2] ||
-                                 (sorted[2 * j] == sorted[2 * j - 2] &&
-                                  sorted[2 * j + 1] < sorted[2 * j - 1]));
-         --j) {
-      double re = sorted[2 * j], im = sorted[2 * j + 1];
-      sorted[2 * j] = sorted[2 * j - 2];
-      sorted[2 * j + 1] = sorted[2 * j - 1];
-      sorted[2 * j - 2] = re;
-      sorted[2 * j - 1] = im;
+  for (size_t k = 0; k < n; ++k) {
+    size_t best = 0;
+    double distance = INFINITY;
+    for (size_t l = 0; l < n; ++l) {
+      double d =
+          hypot(got[2 * l] - want[2 * k], got[2 * l + 1] - want[2 * k + 1]);
+      if (!taken[l] && d < distance) {
+        distance = d;
+        best = l;
+      }
+    }
+    taken[best] = 1;
+    double scale = fmax(1.0, hypot(want[2 * k], want[2 * k + 1]));
+    if (!(distance <= tol * scale)) {
+      print_error("pole %zu (%g%+gi): nearest %g%+gi, off by %g > %g\n", k,
+                  want[2 * k], want[2 * k + 1], got[2 * best],
+                  got[2 * best + 1], distance, tol * scale);
+      fail();
     }
   }
-  assert_array_close(got, sorted, 2 * n, tol);
 }
 
 /* Octave's place BIST (K = [3.5, 3.5] exactly), python-control's
@@ -392,6 +401,49 @@ static void pole_placement(void **state) {
     assert_int_equal(status, KIWI_ENUMERIC);
     assert_message_has(err.message, "the placement is ill-conditioned");
   }
+  /* issue 23: poles that share a real part (the triple integrator with
+   * -1+-1i and -1: K = [2, 4, 3], the coefficients of (s + 1)(s^2 + 2 s +
+   * 2)), SciPy's test_tricky_B (B square, then one column of it), a
+   * deadbeat design (Octave's acker: K = [100, 15]), and poles so far out
+   * of range that SB01BD loses them, said as such */
+  const double A3[9] = {0, 1, 0, 0, 0, 1, 0, 0, 0}, B3[3] = {0, 0, 1};
+  kiwi_lti *triple = system_of(3, 1, 1, 0.0, A3, B3, B3);
+  const double shared[6] = {-1, 1, -1, -1, -1, 0};
+  double K3[3];
+  assert_int_equal(kiwi_lti_place(triple, shared, 3, K3, 3, NULL, 0, &err),
+                   KIWI_OK);
+  const double K3e[3] = {2, 4, 3};
+  assert_array_close(K3, K3e, 3, 1e-14);
+  assert_placed(triple, shared, 3, 1e-14);
+  kiwi_lti_free(triple);
+  const double Bsq[16] = {0, 5.679, 1, 2, 1.136,  1.136, 3, 4,
+                          0, 0,     5, 6, -3.146, 0,     7, 8};
+  kiwi_lti *square = system_of(4, 4, 1, 0.0, As, Bsq, Cs);
+  const double real4[8] = {-0.2, 0, -0.5, 0, -5.0566, 0, -8.6659, 0};
+  assert_placed(square, real4, 4, 1e-12);
+  const double mixed[8] = {-2, 1, -2, -1, -3, 0, -2, 0};
+  assert_placed(square, mixed, 4, 1e-12);
+  kiwi_lti_free(square);
+  const double Bcol[4] = {0, 1.136, 0, -3.146};
+  kiwi_lti *column = system_of(4, 1, 1, 0.0, As, Bcol, Cs);
+  assert_placed(column, mixed, 4, 1e-10);
+  kiwi_lti_free(column);
+  const double Adb[4] = {1, 0.1, 0, 1}, Bdb[2] = {0.005, 0.1};
+  kiwi_lti *deadbeat = system_of(2, 1, 1, 0.1, Adb, Bdb, C);
+  const double origin[4] = {0, 0, 0, 0};
+  double Kdb[2];
+  assert_int_equal(kiwi_lti_place(deadbeat, origin, 2, Kdb, 2, NULL, 0, &err),
+                   KIWI_OK);
+  assert_close(Kdb[0], 100.0, 1e-12);
+  assert_close(Kdb[1], 15.0, 1e-12);
+  kiwi_lti_free(deadbeat);
+  const double Ai[4] = {0, 1, 0, 0}, Bi[2] = {0, 1};
+  kiwi_lti *integrators = system_of(2, 1, 1, 0.0, Ai, Bi, C);
+  const double far[4] = {-1e20, 0, -2e20, 0};
+  assert_int_equal(kiwi_lti_place(integrators, far, 2, K, 2, NULL, 0, &err),
+                   KIWI_ENUMERIC);
+  assert_message_has(err.message, "the requested poles are out of range");
+  kiwi_lti_free(integrators);
   /* an uncontrollable mode is reported, whatever the rounding */
   const double Au[4] = {-1, 0, 0, 2}, Bu[2] = {1, 0};
   kiwi_lti *stuck = system_of(2, 1, 1, 0.0, Au, Bu, C);

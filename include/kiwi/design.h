@@ -102,12 +102,14 @@ KIWI_EXPORT int kiwi_lti_kalman(const kiwi_lti *sys, const double *G, size_t g,
  * Pole placement: K (m x n) such that A - B K has the n eigenvalues
  * `poles` ((re, im) pairs, complex ones in conjugate pairs, each pair
  * consecutive), by SLICOT SB01BD, which chooses among the feedbacks of a
- * multi-input system one of small norm. A value repeated more often than
- * rank(B) cannot be placed (KIWI_EARG); KIWI_ENUMERIC when SB01BD leaves
- * poles unassigned (an uncontrollable mode) or the closed loop misses a
- * requested pole by more than 1e-6 of its size (an ill-conditioned
- * placement). placed (n complex values, may be NULL) receives the
- * eigenvalues of A - B K.
+ * multi-input system one of small norm. On a system of two or more
+ * inputs, a value repeated more often than rank(B) cannot be placed
+ * (KIWI_EARG). KIWI_ENUMERIC when SB01BD leaves poles unassigned (an
+ * uncontrollable mode, or a request out of range) or the closed loop
+ * misses a requested pole, matched to its nearest computed one, by more
+ * than max(1e-6, 4 eps^(1/r)) of the poles' and A's size, r the pole's
+ * multiplicity (an ill-conditioned placement; docs/control.md). placed
+ * (n complex values, may be NULL) receives the eigenvalues of A - B K.
  */
 KIWI_EXPORT int kiwi_lti_place(const kiwi_lti *sys, const double *poles,
                                size_t count, double *K, size_t k_capacity,

@@ -16,6 +16,7 @@
  * each with the exact response, so a hint too many costs a few
  * evaluations, a hint too few a margin.
  */
+#include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -23,7 +24,6 @@
 #include "analysis/crossings.h"
 #include "base/error.h"
 #include "kiwi/analysis.h"
-#include "kiwi/sampling.h"
 
 /* A zero s counts as on the imaginary axis when |Re s| <= this * |s|. */
 #define KIWI__AXIS_BAND 1e-3
@@ -174,6 +174,62 @@ static int kiwi__pole_zero_hints(kiwi__hints *h, const kiwi_lti *loop) {
   return status;
 }
 
+/*
+ * The continuous system whose response at s = j (2/T) tan(wT/2) is the
+ * discrete SISO loop's at z = e^(jwT): z = (1 + sk)/(1 - sk), k = T/2,
+ * with F = I + A gives
+ *   Ac = F^-1 (A - I) / k,  Bc = F^-1 B,  Cc = (2/k) C F^-1,
+ *   Dc = D - C F^-1 B.
+ * KIWI_ESINGULAR when A has an eigenvalue at z = -1 (F singular).
+ */
+static int kiwi__bilinear(kiwi_lti **out, const kiwi_lti *loop) {
+  size_t n = kiwi_lti_state_count(loop);
+  double k = kiwi_lti_ts(loop) / 2.0;
+  const double *A = kiwi_lti_data(loop, KIWI_LTI_A);
+  const double *B = kiwi_lti_data(loop, KIWI_LTI_B);
+  const double *C = kiwi_lti_data(loop, KIWI_LTI_C);
+  double d = kiwi_lti_data(loop, KIWI_LTI_D)[0];
+  size_t cols = n + 1; /* [A - I, B] */
+  double *f = malloc((2 * n * n + n * cols + 2 * n + 1) * sizeof(double));
+  lapack_int *pivots = malloc((n + 1) * sizeof(lapack_int));
+  int status = f != NULL && pivots != NULL ? KIWI_OK : KIWI_ENOMEM;
+  if (status == KIWI_OK) {
+    double *ft = f + n * n, *rhs = ft + n * n, *c = rhs + n * cols;
+    for (size_t i = 0; i < n; ++i) {
+      for (size_t j = 0; j < n; ++j) {
+        double eye = i == j ? 1.0 : 0.0;
+        f[i * n + j] = A[i * n + j] + eye;
+        ft[j * n + i] = A[i * n + j] + eye;
+        rhs[i * cols + j] = A[i * n + j] - eye;
+      }
+      rhs[i * cols + n] = B[i];
+      c[i] = C[i];
+    }
+    lapack_int fn = (lapack_int)n;
+    if (LAPACKE_dgesv(LAPACK_ROW_MAJOR, fn, (lapack_int)cols, f, fn, pivots,
+                      rhs, (lapack_int)cols) != 0 ||
+        LAPACKE_dgesv(LAPACK_ROW_MAJOR, fn, 1, ft, fn, pivots, c, 1) != 0) {
+      status = KIWI_ESINGULAR;
+    }
+    /* rhs = F^-1 [A - I, B]; c = F^-T C' */
+    double *ac = f, *bc = ft, dc = d;
+    for (size_t i = 0; status == KIWI_OK && i < n; ++i) {
+      for (size_t j = 0; j < n; ++j) {
+        ac[i * n + j] = rhs[i * cols + j] / k;
+      }
+      bc[i] = rhs[i * cols + n];
+      dc -= C[i] * bc[i];
+      c[i] *= 2.0 / k;
+    }
+    if (status == KIWI_OK) {
+      status = kiwi_lti_create(out, n, 1, 1, 0.0, ac, bc, c, &dc, NULL);
+    }
+  }
+  free(f);
+  free(pivots);
+  return status;
+}
+
 int kiwi__crossing_hints(const kiwi_lti *loop, kiwi__hint **out, size_t *count,
                          const char *who, kiwi_error *err) {
   kiwi__hints h = {NULL, 0, 0};
@@ -185,11 +241,12 @@ int kiwi__crossing_hints(const kiwi_lti *loop, kiwi__hint **out, size_t *count,
     status = kiwi__zero_hints(&h, loop, 0.0);
   } else if (status == KIWI_OK) {
     /* the Tustin equivalent; none for a pole at z = -1 */
-    kiwi_c2d_options tustin = KIWI_C2D_OPTIONS_INIT;
-    tustin.method = KIWI_C2D_TUSTIN;
     kiwi_lti *equivalent = NULL;
-    if (kiwi_lti_d2c(&equivalent, loop, &tustin, NULL) == KIWI_OK) {
+    int made = kiwi__bilinear(&equivalent, loop);
+    if (made == KIWI_OK) {
       status = kiwi__zero_hints(&h, equivalent, ts);
+    } else if (made == KIWI_ENOMEM) {
+      status = made;
     }
     kiwi_lti_free(equivalent);
   }

@@ -12,6 +12,7 @@
 #include "base/buffer.h"
 #include "base/error.h"
 #include "design/design_internal.h"
+#include "kiwi/analysis.h"
 #include "numeric/dense.h"
 #include "numeric/slicot.h"
 
@@ -61,6 +62,109 @@ static int kiwi__check_multiplicity(const double *poles, size_t count,
     }
   }
   return KIWI_OK;
+}
+
+/* The scale against which a placed pole's error is judged: the larger of
+ * the requested poles' size and ||A||_F (a deadbeat design's poles are
+ * all 0, the system's are not). Not ||A - B K||: a placement that needs
+ * gains of 1e19 would then excuse any error. */
+static double kiwi__placement_scale(size_t n, const double *A, double size) {
+  double sum = 0.0;
+  for (size_t k = 0; k < n * n; ++k) {
+    sum += A[k] * A[k];
+  }
+  return fmax(fmax(size, sqrt(sum)), DBL_MIN);
+}
+
+/*
+ * Every requested pole met by its own computed one: each requested pole,
+ * in turn, takes the nearest computed pole not yet taken (sorting both
+ * and pairing by position mismatches poles that share a real part, as
+ * -1+-1i and -1), within
+ *   max(1e-6, 4 eps^(1/r)) scale,
+ * r the number of requested poles within 1e-6 scale of it: a pole
+ * requested r times is an r x r Jordan block of A - B K, whose
+ * eigenvalues rounding moves by eps^(1/r) (a deadbeat double integrator's
+ * two poles at 0 come out 8e-9 apart). A larger error means the
+ * placement is ill-conditioned. `got` holds n computed poles.
+ */
+static int kiwi__check_placed(const double *want, const double *got, size_t n,
+                              const double *A, double size, const char *who,
+                              kiwi_error *err) {
+  unsigned char *taken = calloc(n + 1, 1);
+  if (taken == NULL) {
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: no memory", who);
+  }
+  double scale = kiwi__placement_scale(n, A, size);
+  double worst = 0.0, worst_tol = 1.0; /* the failure furthest off */
+  for (size_t k = 0; k < n; ++k) {
+    double re = want[2 * k], im = want[2 * k + 1];
+    size_t best = n, r = 0;
+    double distance = (double)INFINITY;
+    for (size_t l = 0; l < n; ++l) {
+      double d = hypot(got[2 * l] - re, got[2 * l + 1] - im);
+      if (!taken[l] && d < distance) {
+        distance = d;
+        best = l;
+      }
+      r += hypot(want[2 * l] - re, want[2 * l + 1] - im) <= 1e-6 * scale;
+    }
+    if (best < n) {
+      taken[best] = 1;
+    }
+    double tol = fmax(1e-6, 4.0 * pow(DBL_EPSILON, 1.0 / (double)r)) * scale;
+    int fails = !(distance <= tol);
+    if (fails && (worst == 0.0 || distance / tol > worst / worst_tol)) {
+      worst = distance;
+      worst_tol = tol;
+    }
+  }
+  free(taken);
+  if (worst > 0.0) {
+    return kiwi__fail(err, KIWI_ENUMERIC,
+                      "%s: the placement is ill-conditioned: a pole is off "
+                      "by %g (%g of the poles' and A's size %g, where %g "
+                      "is expected)",
+                      who, worst, worst / scale, scale, worst_tol / scale);
+  }
+  return KIWI_OK;
+}
+
+/* Why SB01BD placed only `placed` of the n poles, `unplaced` of the
+ * modes found uncontrollable: the system's own controllable subspace
+ * (kiwi_lti_structure) tells an uncontrollable mode from a request so
+ * far from the system's scale (poles of 1e20 for a double integrator:
+ * gains of 1e40) that rounding of the first placed poles hid the rest. */
+static int kiwi__placement_failure(const kiwi_lti *sys, size_t placed,
+                                   size_t unplaced, double size, int info,
+                                   const char *who, kiwi_error *err) {
+  size_t n = kiwi_lti_state_count(sys);
+  kiwi_structure structure = KIWI_STRUCTURE_INIT;
+  int known = kiwi_lti_structure(sys, NULL, &structure, NULL) == KIWI_OK;
+  if (known && !structure.controllable) {
+    return kiwi__fail(err, KIWI_ENUMERIC,
+                      "%s: %zu of %zu poles placed: (A, B) has %zu "
+                      "uncontrollable modes, which no feedback moves "
+                      "(SLICOT SB01BD info = %d)",
+                      who, placed, n, n - structure.ctrb_rank, info);
+  }
+  if (known && unplaced > 0) {
+    const double *A = kiwi_lti_data(sys, KIWI_LTI_A);
+    double norm = 0.0;
+    for (size_t k = 0; k < n * n; ++k) {
+      norm = fmax(norm, fabs(A[k]));
+    }
+    return kiwi__fail(err, KIWI_ENUMERIC,
+                      "%s: the requested poles are out of range: (A, B) is "
+                      "controllable, but poles of size %g against A's "
+                      "largest entry %g need gains that rounding cannot "
+                      "carry (SLICOT SB01BD placed %zu of %zu and lost the "
+                      "rest); request poles nearer the system's own scale",
+                      who, size, norm, placed, n);
+  }
+  return kiwi__fail(err, KIWI_ENUMERIC,
+                    "%s: %zu of %zu poles placed (SLICOT SB01BD info = %d)",
+                    who, placed, n, info);
 }
 
 int kiwi_lti_place(const kiwi_lti *sys, const double *poles, size_t count,
@@ -137,10 +241,8 @@ int kiwi_lti_place(const kiwi_lti *sys, const double *poles, size_t count,
             &nfp, &nap, &nup, f, &ldf, z, &ld, &tol, dwork, &ldw, &iwarn, &info,
             1);
     if (info != 0 || nup > 0 || nap != fn) {
-      status = kiwi__fail(err, KIWI_ENUMERIC,
-                          "%s: %d of %zu poles placed (%d uncontrollable "
-                          "modes; SLICOT SB01BD info = %d)",
-                          who, (int)nap, n, (int)nup, (int)info);
+      status = kiwi__placement_failure(sys, (size_t)nap, (size_t)nup, size,
+                                       (int)info, who, err);
     }
   }
   if (status == KIWI_OK) { /* K = -F, row-major */
@@ -151,28 +253,8 @@ int kiwi_lti_place(const kiwi_lti *sys, const double *poles, size_t count,
     }
     status = kiwi__closed_loop_poles(n, m, A, B, K, got, who, err);
   }
-  /* every requested pole met by one of the closed loop's, to 1e-6 of the
-   * poles' size (a looser match means an ill-conditioned placement) */
   if (status == KIWI_OK) {
-    double *want = malloc((2 * n + 1) * sizeof(double));
-    if (want == NULL) {
-      status = kiwi__fail(err, KIWI_ENOMEM, "%s: no memory", who);
-    } else {
-      memcpy(want, poles, 2 * n * sizeof(double));
-      kiwi__sort_complex(want, n);
-      double worst = 0.0;
-      for (size_t k = 0; k < n; ++k) {
-        worst = fmax(worst, hypot(want[2 * k] - got[2 * k],
-                                  want[2 * k + 1] - got[2 * k + 1]));
-      }
-      free(want);
-      if (worst > 1e-6 * fmax(size, 1e-300)) {
-        status = kiwi__fail(err, KIWI_ENUMERIC,
-                            "%s: the placement is ill-conditioned: a pole is "
-                            "off by %g (%g of the poles' size)",
-                            who, worst, worst / fmax(size, 1e-300));
-      }
-    }
+    status = kiwi__check_placed(poles, got, n, A, size, who, err);
   }
   if (status == KIWI_OK && placed != NULL) {
     memcpy(placed, got, 2 * n * sizeof(double));
