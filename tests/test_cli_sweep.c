@@ -4,10 +4,14 @@
  * a run killed with SIGKILL while it writes and resumed, the same; and the
  * bad requests with their messages and exit status 2.
  */
+#define _POSIX_C_SOURCE 200809L
+
+#include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "cli_run.h"
 #include "test_util.h"
@@ -134,6 +138,91 @@ static void killed_and_resumed(void **state) {
   free(whole);
 }
 
+/* Issue 23, items 8 to 10: a second run on a file another run holds is
+ * refused (the lock held here, as the first run would); --resume refuses
+ * a file from another sweep with the same columns (another seed, another
+ * parameter file with the same absolute draws) and a row of the wrong
+ * shape; /dev/null is written, not synced (fsync's EINVAL had stopped the
+ * run after its first checkpoint), and not resumed. */
+static void foreign_and_shared_files(void **state) {
+  (void)state;
+  char spec[1024], seeded[1024], ethon[1024];
+  snprintf(spec, sizeof spec, "%s", scratch("spec.json", kSpec));
+  char *mine = sweep_file(spec, "mine.csv", "");
+  char path[1024];
+  snprintf(path, sizeof path, "%s/mine.csv", KIWI_TEST_TMP);
+  /* another seed: the same header, other draws */
+  char text[1024];
+  snprintf(text, sizeof text, "%s", kSpec);
+  char *seed = strstr(text, "\"seed\": 11");
+  assert_non_null(seed);
+  seed[9] = '2';
+  snprintf(seeded, sizeof seeded, "%s", scratch("seeded.json", text));
+  static char args[3000];
+  FILE *f = fopen(path, "wb");
+  assert_non_null(f);
+  fwrite(mine, 1, strlen(mine) / 2, f);
+  fclose(f);
+  snprintf(args, sizeof args, "sweep %s --out %s --resume", seeded, path);
+  assert_exit_2(args, "the file comes from another specification or seed");
+  /* another parameter file, the uniform draws alone: the same draws */
+  snprintf(ethon, sizeof ethon, "%s",
+           scratch("ethon.json",
+                   "{\"params\": \"params/ethon.csv\", \"samples\": 5,"
+                   " \"vary\": {\"kt_1\": {\"uniform\": [0.045, 0.055]}},"
+                   " \"metrics\": [\"dc_gain\"]}"));
+  char *ethon_rows = sweep_file(ethon, "ethon.csv", "");
+  const char *robotino = scratch(
+      "robotino.json", "{\"params\": \"params/robotino.csv\", \"samples\": 5,"
+                       " \"vary\": {\"kt_1\": {\"uniform\": [0.045, 0.055]}},"
+                       " \"metrics\": [\"dc_gain\"]}");
+  char robotino_path[1024];
+  snprintf(robotino_path, sizeof robotino_path, "%s", robotino);
+  snprintf(path, sizeof path, "%s/ethon.csv", KIWI_TEST_TMP);
+  f = fopen(path, "wb");
+  assert_non_null(f);
+  fwrite(ethon_rows, 1, strlen(ethon_rows) - 10, f);
+  fclose(f);
+  snprintf(args, sizeof args, "sweep %s --out %s --resume", robotino_path,
+           path);
+  assert_exit_2(args, "the file comes from another parameter file");
+  /* a row of the wrong shape */
+  char header[512];
+  const char *newline = strchr(mine, '\n');
+  snprintf(header, sizeof header, "%.*s", (int)(newline - mine + 1), mine);
+  snprintf(text, sizeof text, "%s0,ok,short row\n", header);
+  snprintf(args, sizeof args, "sweep %s --out %s --resume", spec,
+           scratch("short.csv", text));
+  assert_exit_2(args, "is not what this sweep writes there");
+  /* the lock */
+  snprintf(path, sizeof path, "%s/mine.csv", KIWI_TEST_TMP);
+  int fd = open(path, O_RDWR);
+  assert_true(fd >= 0);
+  struct flock lock;
+  memset(&lock, 0, sizeof lock);
+  lock.l_type = F_WRLCK;
+  lock.l_whence = SEEK_SET;
+  assert_int_equal(fcntl(fd, F_SETLK, &lock), 0);
+  snprintf(args, sizeof args, "sweep %s --out %s", spec, path);
+  assert_exit_2(args, "another kiwi sweep is writing this file");
+  snprintf(args, sizeof args, "sweep %s --out %s --resume", spec, path);
+  assert_exit_2(args, "another kiwi sweep is writing this file");
+  close(fd);
+  char *after = slurp(path); /* the refused runs left it alone */
+  assert_non_null(after);
+  assert_int_equal(strlen(after), strlen(mine) / 2);
+  free(after);
+  /* /dev/null: written to the end; nothing to resume from it */
+  snprintf(args, sizeof args, "sweep %s --out /dev/null", spec);
+  run r = kiwi(args);
+  assert_int_equal(r.status, 0);
+  run_free(&r);
+  snprintf(args, sizeof args, "sweep %s --out /dev/null --resume", spec);
+  assert_exit_2(args, "/dev/null is not a regular file");
+  free(ethon_rows);
+  free(mine);
+}
+
 static void bad_requests(void **state) {
   (void)state;
   static char bad[1100], other_args[2300], wrong[1100];
@@ -160,6 +249,7 @@ int main(void) {
       cmocka_unit_test(threads_give_one_file),
       cmocka_unit_test(resume_from_any_cut),
       cmocka_unit_test(killed_and_resumed),
+      cmocka_unit_test(foreign_and_shared_files),
       cmocka_unit_test(bad_requests),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

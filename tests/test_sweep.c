@@ -227,6 +227,42 @@ static void draws_follow_their_laws(void **state) {
   kiwi_sweep_free(s);
 }
 
+/* Issue 23, items 11 and 18: a uniform draw over [-1e308, 1e308] is
+ * finite (a + (b - a) u overflowed to inf in every row); a chunk of 2^62
+ * samples is no larger than the run (its buffer's size overflowed, and
+ * the run wrote past it); kiwi_sweep_draw gives a row's varied columns. */
+static void extreme_draws_and_chunks(void **state) {
+  (void)state;
+  kiwi_sweep *s = parse("{\"samples\": 50, \"vary\": {\"R_1\": "
+                        "{\"uniform\": [-1e308, 1e308]}, \"R_2\": "
+                        "{\"uniform\": [1, 3]}}}");
+  double row[2], drawn[2], mean = 0.0;
+  for (uint64_t i = 0; i < 50; ++i) {
+    int st = 0;
+    assert_int_equal(kiwi_sweep_sample(s, i, row, 2, &st, NULL), KIWI_OK);
+    assert_true(isfinite(row[0]) && fabs(row[0]) <= 1e308);
+    assert_true(row[1] >= 1.0 && row[1] < 3.0);
+    mean += row[0] / 50.0;
+    assert_int_equal(kiwi_sweep_draw(s, i, drawn, 2, NULL), KIWI_OK);
+    assert_memory_equal(drawn, row, sizeof row);
+  }
+  assert_true(fabs(mean) < 0.5e308); /* spread over the range, not at one end */
+  kiwi_error err = KIWI_ERROR_INIT;
+  assert_int_equal(kiwi_sweep_draw(s, 50, drawn, 2, &err), KIWI_EARG);
+  assert_message_has(err.message, "sample 50: the sweep has 50");
+  assert_int_equal(kiwi_sweep_draw(s, 0, drawn, 1, &err), KIWI_ESIZE);
+  kiwi_sweep_options o = KIWI_SWEEP_OPTIONS_INIT;
+  o.chunk = (size_t)1 << 62;
+  o.threads = 2;
+  collected c = {0, 2, 0, malloc(50 * 2 * sizeof(double)),
+                 malloc(50 * sizeof(int))};
+  assert_int_equal(kiwi_sweep_run(s, &o, collect, &c, NULL), KIWI_OK);
+  assert_int_equal(c.count, 50);
+  free(c.rows);
+  free(c.status);
+  kiwi_sweep_free(s);
+}
+
 static int user_metric(const kiwi_params *params, const kiwi_lti *model,
                        uint64_t sample, double *values, size_t count,
                        void *user) {
@@ -425,6 +461,7 @@ int main(void) {
       cmocka_unit_test(metrics_against_octave),
       cmocka_unit_test(runs_equal_samples),
       cmocka_unit_test(draws_follow_their_laws),
+      cmocka_unit_test(extreme_draws_and_chunks),
       cmocka_unit_test(caller_metric),
       cmocka_unit_test(validate_metric),
       cmocka_unit_test(margin_metric),

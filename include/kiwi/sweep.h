@@ -91,6 +91,16 @@ KIWI_EXPORT const char *kiwi_sweep_column_name(const kiwi_sweep *sweep,
 KIWI_EXPORT size_t kiwi_sweep_varied_count(const kiwi_sweep *sweep);
 
 /*
+ * The varied parameters alone of sample `sample` (< kiwi_sweep_sample_count)
+ * into values (capacity doubles, >= kiwi_sweep_varied_count), SI: the
+ * first columns of its row, drawn from (seed, sample) with no model and no
+ * metric computed (for checking a file against its sweep).
+ */
+KIWI_EXPORT int kiwi_sweep_draw(const kiwi_sweep *sweep, uint64_t sample,
+                                double *values, size_t capacity,
+                                kiwi_error *err);
+
+/*
  * Sample `sample` (< kiwi_sweep_sample_count) computed alone: its row
  * into values (capacity doubles, >= kiwi_sweep_column_count), and the
  * sample's own status into *sample_status: KIWI_OK, KIWI_EPARAM when a

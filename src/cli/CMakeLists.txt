@@ -10,6 +10,7 @@ add_executable(kiwi_cli
   cmd_fit.c
   cmd_ident.c
   cmd_sweep.c
+  sweep_file.c
   sweep_rows.c
   clock.c
   cmd_slip.c

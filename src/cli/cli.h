@@ -443,6 +443,18 @@ double kiwi_cli_now(void);
 void kiwi_cli_sweep_format(FILE *out, uint64_t sample, int status,
                            const double *values, size_t count);
 
+/* The header row: sample,status then the sweep's columns (sweep_file.c). */
+void kiwi_cli_sweep_header(FILE *out, const kiwi_sweep *s);
+
+/* --out path opened for the run (sweep_file.c): a regular file locked for
+ * as long as *file is open (a second run refused), with `resume` its
+ * rows checked against the sweep and the complete ones kept (their count
+ * into *first), else emptied; the header written when no row is kept.
+ * *sync_fd is the descriptor to fsync, -1 for a pipe or device. */
+int kiwi_cli_sweep_open_out(const char *path, int resume, const kiwi_sweep *s,
+                            FILE **file, int *sync_fd, uint64_t *first,
+                            kiwi_error *err);
+
 /* The progress line on stderr. */
 void kiwi_cli_sweep_progress(uint64_t done, uint64_t first, uint64_t total,
                              double started);

@@ -5,12 +5,9 @@
  */
 #define _POSIX_C_SOURCE 200809L
 
-#include <errno.h>
-#include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include "cli.h"
@@ -30,7 +27,12 @@ static const char kiwi_cli_sweep_usage[] =
     "The file is flushed to disk after every chunk of samples; --resume\n"
     "keeps the complete rows of FILE.csv and computes the rest, so that a\n"
     "run killed at any moment ends with the file an uninterrupted run\n"
-    "writes. A progress line goes to standard error when it is a terminal.\n"
+    "writes. It resumes only this sweep's file: every kept row must have\n"
+    "its shape and the parameters this sweep draws for that sample, and\n"
+    "the last complete one is computed again. A run holds a lock on\n"
+    "FILE.csv: a second run on it is refused. A pipe or /dev/null is\n"
+    "written but not synced or resumed. A progress line goes to standard\n"
+    "error when it is a terminal.\n"
     "Exit status: 0 success, 1 numerical or write failure, 2 bad input or\n"
     "usage.\n";
 
@@ -42,14 +44,6 @@ typedef struct kiwi_cli_sweep_out {
   int progress;   /* stderr is a terminal */
   int write_failed;
 } kiwi_cli_sweep_out;
-
-static void kiwi_cli_sweep_header(FILE *out, const kiwi_sweep *s) {
-  fputs("sample,status", out);
-  for (size_t k = 0; k < kiwi_sweep_column_count(s); ++k) {
-    fprintf(out, ",%s", kiwi_sweep_column_name(s, k));
-  }
-  fputc('\n', out);
-}
 
 static int kiwi_cli_sweep_row(uint64_t sample, int status, const double *values,
                               size_t count, void *user) {
@@ -69,84 +63,6 @@ static int kiwi_cli_sweep_row(uint64_t sample, int status, const double *values,
   return ferror(o->file) ? (o->write_failed = 1) : 0;
 }
 
-/* --resume: the complete rows of path kept (a partial last line cut),
- * their count into *first; 0 rows when the file is not there. */
-static int kiwi_cli_sweep_resume(const char *path, const kiwi_sweep *s,
-                                 uint64_t *first, kiwi_error *err) {
-  *first = 0;
-  FILE *in = fopen(path, "rb");
-  if (in == NULL) {
-    return errno == ENOENT ? KIWI_OK
-                           : kiwi_cli_error(err, KIWI_EIO, "--resume: %s: %s",
-                                            path, strerror(errno));
-  }
-  char *header = NULL;
-  size_t room = 0;
-  FILE *expect = open_memstream(&header, &room);
-  int status = expect != NULL
-                   ? KIWI_OK
-                   : kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
-  if (status == KIWI_OK) {
-    kiwi_cli_sweep_header(expect, s);
-    fclose(expect);
-  }
-  size_t at = 0, hl = header != NULL ? strlen(header) : 0;
-  long keep = 0; /* bytes up to the last complete row */
-  uint64_t rows = 0;
-  int c = 0, fresh_line = 1;
-  unsigned long long number = 0;
-  int digits = 0;
-  while (status == KIWI_OK && (c = fgetc(in)) != EOF) {
-    if (at < hl) { /* the header, byte for byte */
-      if ((char)c != header[at++]) {
-        status = kiwi_cli_error(err, KIWI_EARG,
-                                "--resume: %s: its header is not this "
-                                "sweep's; not resuming into it",
-                                path);
-      }
-      keep = (long)at;
-      continue;
-    }
-    if (fresh_line && c >= '0' && c <= '9' && digits < 19) {
-      number = 10 * number + (unsigned long long)(c - '0');
-      ++digits;
-      continue;
-    }
-    if (fresh_line) {
-      if (c != ',' || digits == 0 || number != rows) {
-        status = kiwi_cli_error(err, KIWI_EARG,
-                                "--resume: %s: row %llu is not sample %llu: "
-                                "not this sweep's file",
-                                path, (unsigned long long)rows + 1,
-                                (unsigned long long)rows);
-      }
-      fresh_line = 0;
-    }
-    if (c == '\n') {
-      ++rows;
-      keep = ftell(in);
-      fresh_line = 1;
-      number = 0;
-      digits = 0;
-    }
-  }
-  fclose(in);
-  free(header);
-  if (status == KIWI_OK && at < hl) {
-    keep = 0; /* not even the header: start again */
-  }
-  if (status == KIWI_OK && truncate(path, keep) != 0) {
-    status = kiwi_cli_error(err, KIWI_CLI_EWRITE, "--resume: %s: %s", path,
-                            strerror(errno));
-  }
-  if (rows > kiwi_sweep_sample_count(s)) {
-    status = kiwi_cli_error(err, KIWI_EARG,
-                            "--resume: %s: more rows than the sweep has", path);
-  }
-  *first = status == KIWI_OK && keep > 0 ? rows : 0;
-  return status;
-}
-
 #ifndef KIWI_MPI /* one process: rank 0 of 1 */
 void kiwi_cli_sweep_mpi_begin(int *rank, int *ranks) {
   *rank = 0;
@@ -156,27 +72,19 @@ void kiwi_cli_sweep_mpi_begin(int *rank, int *ranks) {
 void kiwi_cli_sweep_mpi_end(void) {}
 #endif
 
-/* The writer's part (the only process, or MPI rank 0): resume, open,
- * header; *first the first sample to compute. */
+/* The writer's part (the only process, or MPI rank 0): the file opened,
+ * locked and, with --resume, checked (sweep_file.c), the header written;
+ * *first the first sample to compute. Standard output without --out. */
 static int kiwi_cli_sweep_open(const kiwi_cli_options *options,
                                const kiwi_sweep *s, kiwi_cli_sweep_out *o,
                                uint64_t *first, kiwi_error *err) {
-  int status = KIWI_OK;
-  if (options->resume) {
-    status = kiwi_cli_sweep_resume(options->out_path, s, first, err);
-  }
-  if (status == KIWI_OK && options->out_path != NULL) {
-    o->file = fopen(options->out_path, *first > 0 ? "ab" : "wb");
-    if (o->file == NULL) {
-      return kiwi_cli_error(err, KIWI_CLI_EWRITE, "--out %s: %s",
-                            options->out_path, strerror(errno));
-    }
-    o->fd = fileno(o->file);
-  }
-  if (status == KIWI_OK && *first == 0) {
+  if (options->out_path == NULL) {
+    *first = 0;
     kiwi_cli_sweep_header(o->file, s);
+    return KIWI_OK;
   }
-  return status;
+  return kiwi_cli_sweep_open_out(options->out_path, options->resume, s,
+                                 &o->file, &o->fd, first, err);
 }
 
 static int kiwi_cli_sweep_run(const kiwi_cli_options *options) {

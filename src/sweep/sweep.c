@@ -8,6 +8,7 @@
 
 #include <math.h>
 #include <pthread.h>
+#include <stdint.h>
 #include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
@@ -39,7 +40,12 @@ static double kiwi__draw_value(const kiwi_sweep *s, size_t k, uint64_t i) {
   case KIWI__DRAW_UNIFORM: {
     double u[2];
     kiwi__uniform2(s->seed, i, (uint32_t)k, u);
-    return d->a + (d->b - d->a) * u[0];
+    /* b - a overflows for [-1e308, 1e308]: then a (1 - u) + b u (not
+     * always, so that the draws of every other range stay what they
+     * were, bit for bit) */
+    double width = d->b - d->a;
+    return isfinite(width) ? d->a + width * u[0]
+                           : d->a * (1.0 - u[0]) + d->b * u[0];
   }
   case KIWI__DRAW_NORMAL:
     return d->a + d->b * kiwi__normal(s->seed, i, (uint32_t)k);
@@ -77,6 +83,27 @@ static int kiwi__sample_metrics(const kiwi_sweep *s, const kiwi_params *p,
   }
   kiwi_lti_free(model);
   return status;
+}
+
+int kiwi_sweep_draw(const kiwi_sweep *sweep, uint64_t sample, double *values,
+                    size_t capacity, kiwi_error *err) {
+  const char *who = "kiwi_sweep_draw";
+  KIWI__REQUIRE(sweep, who, err);
+  KIWI__REQUIRE(values, who, err);
+  if (sample >= sweep->total) {
+    return kiwi__fail(err, KIWI_EARG, "%s: sample %llu: the sweep has %llu",
+                      who, (unsigned long long)sample,
+                      (unsigned long long)sweep->total);
+  }
+  if (capacity < sweep->vary_count) {
+    return kiwi__fail(err, KIWI_ESIZE,
+                      "%s: capacity %zu: the sweep varies %zu parameters", who,
+                      capacity, sweep->vary_count);
+  }
+  for (size_t k = 0; k < sweep->vary_count; ++k) {
+    values[k] = kiwi__draw_value(sweep, k, sample);
+  }
+  return KIWI_OK;
 }
 
 int kiwi_sweep_sample(const kiwi_sweep *sweep, uint64_t sample, double *values,
@@ -210,6 +237,15 @@ int kiwi_sweep_run(const kiwi_sweep *sweep, const kiwi_sweep_options *options,
   size_t threads = kiwi__threads(o.threads);
   size_t chunk = o.chunk > 0 ? o.chunk : KIWI__SWEEP_CHUNK_PER_THREAD * threads;
   size_t cols = sweep->column_count;
+  if (chunk > end - o.first) { /* no larger than the run */
+    chunk = end - o.first > 0 ? (size_t)(end - o.first) : 1;
+  }
+  if (chunk > (SIZE_MAX / sizeof(double) - 1) / (cols > 0 ? cols : 1)) {
+    return kiwi__fail(err, KIWI_ENOMEM,
+                      "%s: chunk %zu of %zu columns: more than memory can "
+                      "address",
+                      who, chunk, cols);
+  }
   double *rows = malloc((chunk * cols + 1) * sizeof(double));
   int *statuses = malloc(chunk * sizeof(int));
   int status =
