@@ -146,6 +146,31 @@ static void ident_run(void **state) {
   run_free(&r);
 }
 
+/* Issue 23, item 12: a FIFO given as a run or a sweep file is refused at
+ * once by the eight commands that hung on it (the run layout's sniffing
+ * and the sweep plot's reader opened it before the library's check). */
+static void fifos_refused(void **state) {
+  (void)state;
+  (void)system("rm -f '" KIWI_TEST_TMP "/runfifo' && mkfifo '" KIWI_TEST_TMP
+               "/runfifo'");
+#define FIFO "'" KIWI_TEST_TMP "/runfifo'"
+  const cli_case cases[] = {
+      {"validate --data " FIFO, "runfifo: not a regular file"},
+      {"fit --data " FIFO " --free kp_speed", "runfifo: not a regular file"},
+      {"ident --data " FIFO, "runfifo: not a regular file"},
+      {"slip --data " FIFO, "runfifo: not a regular file"},
+      {"plot --kind validate --data " FIFO " --output " KIWI_TEST_TMP "/v.png",
+       "runfifo: not a regular file"},
+      {"plot --kind slip --data " FIFO " --output " KIWI_TEST_TMP "/s.png",
+       "runfifo: not a regular file"},
+      {"plot --kind sweep --input " FIFO
+       " --outputs a,b,c --output " KIWI_TEST_TMP "/w.png",
+       "runfifo: not a regular file"},
+  };
+#undef FIFO
+  assert_cases_exit_2(cases, sizeof cases / sizeof cases[0]);
+}
+
 static void bad_requests(void **state) {
   (void)state;
   const cli_case cases[] = {
@@ -186,9 +211,9 @@ static void bad_requests(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(validate_run), cmocka_unit_test(fit_run),
-      cmocka_unit_test(slip_run),     cmocka_unit_test(ident_run),
-      cmocka_unit_test(bad_requests),
+      cmocka_unit_test(validate_run),  cmocka_unit_test(fit_run),
+      cmocka_unit_test(slip_run),      cmocka_unit_test(ident_run),
+      cmocka_unit_test(fifos_refused), cmocka_unit_test(bad_requests),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

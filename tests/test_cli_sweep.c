@@ -219,6 +219,11 @@ static void foreign_and_shared_files(void **state) {
   run_free(&r);
   snprintf(args, sizeof args, "sweep %s --out /dev/null --resume", spec);
   assert_exit_2(args, "/dev/null is not a regular file");
+  (void)system("rm -f '" KIWI_TEST_TMP "/outfifo' && mkfifo '" KIWI_TEST_TMP
+               "/outfifo'");
+  snprintf(args, sizeof args, "sweep %s --out '%s/outfifo' --resume", spec,
+           KIWI_TEST_TMP);
+  assert_exit_2(args, "outfifo is not a regular file");
   free(ethon_rows);
   free(mine);
 }

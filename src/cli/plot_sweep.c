@@ -3,11 +3,13 @@
  * over two of its columns (a grid of two varied parameters), the mean of
  * the samples at each grid point, the failed ones left out.
  */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/open_regular.h"
 #include "cli.h"
 
 #define KIWI_CLI_SWEEP_AXIS 1000 /* distinct values along an axis */
@@ -152,11 +154,14 @@ int kiwi_cli_plot_sweep(const kiwi_cli_options *options) {
           stderr);
     return KIWI_EXIT_USAGE;
   }
-  FILE *in = fopen(options->input_path, "r");
-  int status = in != NULL
-                   ? KIWI_OK
+  int not_regular = 0; /* a FIFO must not hang the plot */
+  FILE *in = kiwi__open_regular(options->input_path, &not_regular);
+  int status = in != NULL ? KIWI_OK
+               : not_regular
+                   ? kiwi_cli_error(&err, KIWI_EARG, "--input %s: %s",
+                                    options->input_path, KIWI__NOT_REGULAR)
                    : kiwi_cli_error(&err, KIWI_EIO, "--input %s: %s",
-                                    options->input_path, "cannot read it");
+                                    options->input_path, strerror(errno));
   char header[65536];
   size_t column[3] = {0, 0, 0};
   if (status == KIWI_OK && fgets(header, sizeof header, in) == NULL) {

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/open_regular.h"
 #include "cli.h"
 
 void kiwi_cli_runs_free(kiwi_cli_runs *runs) {
@@ -98,7 +99,10 @@ static void kiwi_cli_run_format(const kiwi_cli_options *o, const char *path,
   kiwi_measurement_format plain = KIWI_MEASUREMENT_FORMAT_INIT;
   kiwi_measurement_format robotino = KIWI_MEASUREMENT_FORMAT_ROBOTINO2;
   *f = plain;
-  FILE *file = fopen(path, "rb");
+  /* not fopen: a FIFO without a writer would hang here, before the
+   * library's reader refuses it as not a regular file */
+  int not_regular = 0;
+  FILE *file = kiwi__open_regular(path, &not_regular);
   char line[4096];
   if (file != NULL && fgets(line, sizeof line, file) != NULL &&
       strchr(line, ';') != NULL) {
