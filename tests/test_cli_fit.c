@@ -12,6 +12,7 @@
 #include "test_util.h"
 
 #define RUN "data/robotino2/green_gray_validation_data.csv"
+#define START "params/robotino2-start.csv"
 
 /* The Robotino with a speed loop to start from. */
 static const char *loop_params(void) {
@@ -203,6 +204,10 @@ static void bad_requests(void **state) {
       {"ident --data " RUN,
        "motor 1: kiwi_subspace_identify: the data do not excite the system"},
       {"ident --data " RUN " --ts 0", "--ts needs a sampling time > 0"},
+      {"fit --data " RUN "@nope=1 --free kp_speed --params " START,
+       "fixed_names[0] 'nope' is not a parameter"},
+      {"fit --data " RUN "@kp_speed=1 --free kp_speed --params " START,
+       "run 1 fixes kp_speed, which is free"},
       {"validate --data " RUN " --system /nonexistent.json",
        "/nonexistent.json"},
   };

@@ -260,6 +260,42 @@ static void bad_requests(void **state) {
   assert_int_equal(kiwi_fit(p, runs, 1, kp, 1, &o, NULL, &report, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "1 to 9 starts");
+  /* issue 23, items 19 and 20: a run's fixed values without names (a
+   * crash), an unknown name, and a fixed value of the parameter fitted */
+  kiwi_fit_run unnamed[1] = {{run, 1, NULL, NULL}};
+  assert_int_equal(kiwi_fit(p, unnamed, 1, kp, 1, NULL, NULL, &report, &err),
+                   KIWI_EARG);
+  assert_message_has(err.message, "run 1: fixed_count is 1 but fixed_names "
+                                  "is NULL");
+  const double one[1] = {1.0};
+  const char *nope[1] = {"nope"};
+  kiwi_fit_run unknown[1] = {{run, 1, nope, one}};
+  assert_int_equal(kiwi_fit(p, unknown, 1, kp, 1, NULL, NULL, &report, &err),
+                   KIWI_EARG);
+  assert_message_has(err.message, "fixed_names[0] 'nope' is not a parameter");
+  kiwi_fit_run contradiction[1] = {{run, 1, kp, one}};
+  assert_int_equal(
+      kiwi_fit(p, contradiction, 1, kp, 1, NULL, NULL, &report, &err),
+      KIWI_EARG);
+  assert_message_has(err.message, "run 1 fixes kp_speed, which is free");
+  /* items 13 and 17: a span beyond KIWI_RUN_MAX_SPAN is refused at once
+   * (two rows 10^5 s apart took 1.2 GB and 80 s), and a model run with a
+   * NaN in it is no comparison */
+  const double far[2] = {0, 1e5};
+  kiwi_measurement *long_run = NULL;
+  assert_int_equal(
+      kiwi_measurement_create(&long_run, 2, 9, far, values, kNames, NULL, NULL),
+      KIWI_OK);
+  assert_int_equal(kiwi_run_simulate(p, long_run, NULL, s, 6, c, 6, &err),
+                   KIWI_EARG);
+  assert_message_has(err.message, "the run ends at t = 100000 s: a run may "
+                                  "span at most 3600 s");
+  kiwi_measurement_free(long_run);
+  double nan_speed[6] = {0, 0, 0, NAN, 0, 0}, zeros[6] = {0};
+  kiwi_run_fit fit = KIWI_RUN_FIT_INIT;
+  assert_int_equal(kiwi_run_compare(run, NULL, nan_speed, zeros, &fit, &err),
+                   KIWI_EARG);
+  assert_message_has(err.message, "speed[3] (row 2, motor 1) is not finite");
   kiwi_params_free(p);
   kiwi_measurement_free(run);
 }

@@ -151,12 +151,59 @@ static void bad_texts(void **state) {
   assert_null(kiwi_measurement_values(NULL, 0));
 }
 
+/* Issue 23, items 14 and 17: room for the data rows, not the lines (one
+ * row of 4,095 columns under 2 M blank lines asked for 65 GB and failed
+ * as "no memory for 2000003 lines"); a time scale that makes t infinite,
+ * and NaN values through kiwi_measurement_create (parse refuses them). */
+static void blank_lines_and_non_finite(void **state) {
+  (void)state;
+  size_t columns = 4095, blanks = 2000000;
+  size_t room = 8 * columns + 2 * columns + blanks + 64;
+  char *text = malloc(room), *at = text;
+  at += sprintf(at, "t");
+  for (size_t k = 1; k < columns; ++k) {
+    at += sprintf(at, ",c%zu", k);
+  }
+  at += sprintf(at, "\n0");
+  for (size_t k = 1; k < columns; ++k) {
+    at += sprintf(at, ",1");
+  }
+  *at++ = '\n';
+  memset(at, '\n', blanks);
+  at += blanks;
+  kiwi_measurement *m = NULL;
+  kiwi_error err = KIWI_ERROR_INIT;
+  assert_int_equal(kiwi_measurement_parse(&m, text, (size_t)(at - text),
+                                          "blank", NULL, &err),
+                   KIWI_OK);
+  assert_int_equal(kiwi_measurement_rows(m), 1);
+  assert_int_equal(kiwi_measurement_columns(m), columns - 1);
+  kiwi_measurement_free(m);
+  free(text);
+  kiwi_measurement_format f = KIWI_MEASUREMENT_FORMAT_INIT;
+  f.time_scale = 1e308;
+  const char scaled[] = "t,a\n0,1\n10,2\n";
+  assert_int_equal(
+      kiwi_measurement_parse(&m, scaled, strlen(scaled), "mem", &f, &err),
+      KIWI_EPARSE);
+  assert_message_has(err.message, "mem:3: time 10 times the time_scale 1e+308 "
+                                  "is not a finite number of seconds");
+  const double t[2] = {0, 1}, v[2] = {1, NAN};
+  const char *names[1] = {"a"};
+  assert_int_equal(kiwi_measurement_create(&m, 2, 1, t, v, names, NULL, &err),
+                   KIWI_EARG);
+  assert_message_has(err.message, "values[1] (column 1, row 2) = nan: every "
+                                  "value must be finite");
+  assert_null(m);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(robotino_layout),
       cmocka_unit_test(plain_and_own_layouts),
       cmocka_unit_test(shipped_runs),
       cmocka_unit_test(bad_texts),
+      cmocka_unit_test(blank_lines_and_non_finite),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

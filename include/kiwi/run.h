@@ -58,13 +58,19 @@ typedef struct kiwi_run_columns {
 KIWI_EXPORT int kiwi_run_columns_init(kiwi_run_columns *columns,
                                       unsigned version);
 
+/* The longest run simulated, s from t = 0 to its last row: an hour of
+ * the robot's loop (360,000 periods at 10 ms, minutes of CVODE). */
+#define KIWI_RUN_MAX_SPAN 3600.0
+
 /*
  * Simulates the measured run `run` (its set-points) with the robot of
  * `params`: speeds and currents at the run's times into speed and current
  * (rows x 3 each, row-major: [row * 3 + motor]; capacities in doubles;
  * speed NULL with capacity 0 returns rows x 3). columns NULL: the
- * Robotino 2 names. KIWI_EARG when kp_speed is 0 (no loop given) or a
- * column is missing; KIWI_ENUMERIC when CVODE fails.
+ * Robotino 2 names. KIWI_EARG when kp_speed is 0 (no loop given), a
+ * column is missing or the run ends after KIWI_RUN_MAX_SPAN; KIWI_ENUMERIC
+ * when CVODE fails. Memory does not grow with the run's span: each row is
+ * read off as the loop passes it.
  */
 KIWI_EXPORT int kiwi_run_simulate(const kiwi_params *params,
                                   const kiwi_measurement *run,

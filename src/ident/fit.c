@@ -174,6 +174,47 @@ static int kiwi__free_names(kiwi__fit_problem *pb,
   return KIWI_OK;
 }
 
+/* Run r's own values (kiwi_fit_run.fixed_*): present when counted, each
+ * a parameter of the start with a finite value, and none of them a free
+ * parameter (fixing what is being fitted leaves it unidentifiable). */
+static int kiwi__check_fixed(const kiwi__fit_problem *pb, size_t r,
+                             const char *who, kiwi_error *err) {
+  const kiwi_fit_run *run = &pb->runs[r];
+  if (run->fixed_count > 0 &&
+      (run->fixed_names == NULL || run->fixed_values == NULL)) {
+    return kiwi__fail(err, KIWI_EARG,
+                      "%s: run %zu: fixed_count is %zu but fixed_%s is NULL",
+                      who, r + 1, run->fixed_count,
+                      run->fixed_names == NULL ? "names" : "values");
+  }
+  for (size_t k = 0; k < run->fixed_count; ++k) {
+    const char *name = run->fixed_names[k];
+    double value = 0.0;
+    if (name == NULL ||
+        kiwi_params_get(pb->start, name, &value, NULL) != KIWI_OK) {
+      return kiwi__fail(err, KIWI_EARG,
+                        "%s: run %zu: fixed_names[%zu] '%.64s' is not a "
+                        "parameter",
+                        who, r + 1, k, name != NULL ? name : "(null)");
+    }
+    if (!isfinite(run->fixed_values[k])) {
+      return kiwi__fail(err, KIWI_EARG, "%s: run %zu: %s = %g is not finite",
+                        who, r + 1, name, run->fixed_values[k]);
+    }
+    for (size_t f = 0; f < pb->n; ++f) {
+      for (size_t c = 0; c < pb->copies[f]; ++c) {
+        if (strcmp(pb->names[f][c], name) == 0) {
+          return kiwi__fail(err, KIWI_EARG,
+                            "%s: run %zu fixes %s, which is free: a "
+                            "parameter is either fitted or fixed",
+                            who, r + 1, name);
+        }
+      }
+    }
+  }
+  return KIWI_OK;
+}
+
 /* Each run's columns and the RMS scales; the simulation buffers. */
 static int kiwi__fit_data_setup(kiwi__fit_problem *pb, size_t *m,
                                 const char *who, kiwi_error *err) {
@@ -185,6 +226,10 @@ static int kiwi__fit_data_setup(kiwi__fit_problem *pb, size_t *m,
     const kiwi_measurement *run = pb->runs[r].data;
     if (run == NULL) {
       return kiwi__fail(err, KIWI_EARG, "%s: run %zu has no data", who, r + 1);
+    }
+    int fixed = kiwi__check_fixed(pb, r, who, err);
+    if (fixed != KIWI_OK) {
+      return fixed;
     }
     d->rows = kiwi_measurement_rows(run);
     const char *const *names[2] = {c->speed, c->current};

@@ -3,6 +3,7 @@
  * rows of numbers into times (s) and named columns.
  */
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -316,7 +317,12 @@ static int kiwi__data(kiwi_measurement *m, const kiwi__layout *l,
             (int)(fields[k].length % 64), fields[k].at);
       } else if (k == l->time) {
         m->t[rows] = v * l->scale;
-        if (rows > 0 && !(m->t[rows] > m->t[rows - 1])) {
+        if (!isfinite(m->t[rows])) {
+          status = kiwi__fail(err, KIWI_EPARSE,
+                              "%s:%zu: time %.17g times the time_scale %g is "
+                              "not a finite number of seconds",
+                              source, line_number, v, l->scale);
+        } else if (rows > 0 && !(m->t[rows] > m->t[rows - 1])) {
           status =
               kiwi__fail(err, KIWI_EPARSE,
                          "%s:%zu: time %.17g is not after the previous "
@@ -369,21 +375,25 @@ int kiwi_measurement_parse(kiwi_measurement **out, const char *text,
                       "time_scale >= 0",
                       who);
   }
-  size_t lines = 1;
-  for (const char *c = text; (c = memchr(c, '\n', length - (size_t)(c - text)));
-       ++c) {
-    ++lines;
-  }
   kiwi__layout layout;
   memset(&layout, 0, sizeof layout);
   const char *at = text, *end = text + length;
   status = kiwi__header(f, &at, end, &layout, name, err);
+  /* room for the data rows, not the lines: 2 M blank lines under one row
+   * of 4,095 columns asked for 65 GB */
+  size_t rows = 0;
+  for (const char *c = at; status == KIWI_OK && c < end;) {
+    size_t line_length = 0;
+    (void)kiwi__next_line(&c, end, &line_length);
+    rows += line_length > 0;
+  }
   kiwi_measurement *m = NULL;
   if (status == KIWI_OK) {
-    m = kiwi__measurement_new(lines, layout.columns - 1);
+    m = kiwi__measurement_new(rows > 0 ? rows : 1, layout.columns - 1);
     if (m == NULL || kiwi__name_columns(m, &layout) != 0) {
-      status = kiwi__fail(err, KIWI_ENOMEM, "%s: no memory for %zu lines", name,
-                          lines);
+      status = kiwi__fail(err, KIWI_ENOMEM,
+                          "%s: no memory for %zu rows of %zu columns", name,
+                          rows, layout.columns);
     }
   }
   if (status == KIWI_OK) {
@@ -437,6 +447,23 @@ int kiwi_measurement_create(kiwi_measurement **out, size_t rows, size_t columns,
                         "%s: t[%zu] = %g: times must be finite and increase "
                         "strictly",
                         who, i, t[i]);
+    }
+  }
+  if (rows > (SIZE_MAX / sizeof(double) - 1) / columns) {
+    return kiwi__fail(err, KIWI_ENOMEM,
+                      "%s: %zu rows of %zu columns: more "
+                      "than memory can address",
+                      who, rows, columns);
+  }
+  for (size_t k = 0; k < columns; ++k) { /* as kiwi_measurement_parse */
+    for (size_t i = 0; i < rows; ++i) {
+      if (!isfinite(values[k * rows + i])) {
+        return kiwi__fail(err, KIWI_EARG,
+                          "%s: values[%zu] (column %zu, row %zu) = %g: every "
+                          "value must be finite",
+                          who, k * rows + i, k + 1, i + 1,
+                          values[k * rows + i]);
+      }
     }
   }
   for (size_t k = 0; k < columns; ++k) {

@@ -109,37 +109,53 @@ static double kiwi__setpoint_at(const double *t, const double *const sp[3],
   return sp[j][k] + f * (sp[j][k + 1] - sp[j][k]);
 }
 
-/* The loop's samples: y (samples x 15) of the extended model from rest,
- * under the robot's speed controller: per motor, every T, e = r - w (motor
- * shaft), u = kff r + kp e + ki I (I the forward-Euler integral of e, T e
- * a sample, with ki I held within +-imax when imax > 0), clipped to
- * +-V_supply with the integral held while clipped; a set-point of 0
- * switches the motor off (u = 0, I = 0), as the Robotino's controller does
- * (its current reads 0 at rest). */
+/* The run's rows that lie in [t0, t0 + period] (from *next on) read off
+ * linearly between the loop's samples ya at t0 and yb: speeds (logged
+ * motor-shaft rad/s) and currents (A, unsigned) into their rows. */
+static void kiwi__rows_between(const kiwi__loop_params *lp, const double *t,
+                               size_t rows, size_t *next, double t0, int last,
+                               const double *ya, const double *yb,
+                               double *speed, double *current) {
+  for (; *next < rows && (last || t[*next] <= t0 + lp->period); ++*next) {
+    double f = (t[*next] - t0) / lp->period;
+    for (size_t j = 0; j < 3; ++j) {
+      size_t w = KIWI_MODEL_OUTPUT_DPHI_1 + j, cur = KIWI_MODEL_OUTPUT_I_1 + j;
+      speed[3 * *next + j] = lp->sign * (ya[w] + f * (yb[w] - ya[w])) / lp->n;
+      current[3 * *next + j] = fabs(ya[cur] + f * (yb[cur] - ya[cur]));
+    }
+  }
+}
+
+/* The loop from rest, under the robot's speed controller: per motor,
+ * every T, e = r - w (motor shaft), u = kff r + kp e + ki I (I the
+ * forward-Euler integral of e, T e a sample, with ki I held within +-imax
+ * when imax > 0), clipped to +-V_supply with the integral held while
+ * clipped; a set-point of 0 switches the motor off (u = 0, I = 0), as the
+ * Robotino's controller does (its current reads 0 at rest). Each row of
+ * the run is read off as the loop passes it (kiwi__rows_between): two
+ * samples are kept, not the run's whole span (a run of two rows 10^5 s
+ * apart took 1.2 GB when every sample was stored). */
 static int kiwi__run_loop(const kiwi_params *p, const kiwi__loop_params *lp,
                           const double *t, const double *const setpoint[3],
-                          size_t rows, double **y_out, size_t *samples_out,
-                          const char *who, kiwi_error *err) {
+                          size_t rows, double *speed, double *current,
+                          kiwi_error *err) {
   kiwi_extended_options ext = KIWI_EXTENDED_OPTIONS_INIT;
   ext.saturation = lp->saturation;
   ext.friction = lp->friction;
   kiwi_live *live = NULL;
   int status = kiwi_live_create_extended(&live, p, &ext, NULL, err);
   size_t samples = (size_t)floor(t[rows - 1] / lp->period) + 2;
-  double *y =
-      status == KIWI_OK
-          ? malloc((samples * KIWI_EXTENDED_OUTPUTS + 1) * sizeof(double))
-          : NULL;
-  if (status == KIWI_OK && y == NULL) {
-    status = kiwi__fail(err, KIWI_ENOMEM, "%s: no memory for %zu samples", who,
-                        samples);
-  }
+  double y[2][KIWI_EXTENDED_OUTPUTS];
   double integral[3] = {0.0, 0.0, 0.0};
-  size_t row = 0;
+  size_t row = 0, next = 0;
   for (size_t k = 0; status == KIWI_OK && k < samples; ++k) {
-    double *yk = y + k * KIWI_EXTENDED_OUTPUTS, u[3];
+    double *yk = y[k % 2], u[3];
     status =
         kiwi_live_read(live, NULL, NULL, 0, yk, KIWI_EXTENDED_OUTPUTS, err);
+    if (status == KIWI_OK && k > 0) {
+      kiwi__rows_between(lp, t, rows, &next, (double)(k - 1) * lp->period,
+                         k + 1 == samples, y[(k - 1) % 2], yk, speed, current);
+    }
     double at = (double)k * lp->period - lp->dead;
     size_t first = row;
     for (size_t j = 0; status == KIWI_OK && j < 3; ++j) {
@@ -168,13 +184,7 @@ static int kiwi__run_loop(const kiwi_params *p, const kiwi__loop_params *lp,
     }
   }
   kiwi_live_free(live);
-  if (status != KIWI_OK) {
-    free(y);
-    return status;
-  }
-  *y_out = y;
-  *samples_out = samples;
-  return KIWI_OK;
+  return status;
 }
 
 int kiwi_run_simulate(const kiwi_params *params, const kiwi_measurement *run,
@@ -212,33 +222,16 @@ int kiwi_run_simulate(const kiwi_params *params, const kiwi_measurement *run,
                         ">= 0 (the loop starts at rest at 0)",
                         who, t[0]);
   }
-  double *y = NULL;
-  size_t samples = 0;
+  if (status == KIWI_OK && !(t[rows - 1] <= KIWI_RUN_MAX_SPAN)) {
+    status = kiwi__fail(err, KIWI_EARG,
+                        "%s: the run ends at t = %g s: a run may span at most "
+                        "%g s (KIWI_RUN_MAX_SPAN); cut it into runs",
+                        who, t[rows - 1], KIWI_RUN_MAX_SPAN);
+  }
   if (status == KIWI_OK) {
-    status = kiwi__run_loop(params, &lp, t, col, rows, &y, &samples, who, err);
+    status = kiwi__run_loop(params, &lp, t, col, rows, speed, current, err);
   }
-  if (status != KIWI_OK) {
-    return status;
-  }
-  /* linear between the loop's samples, at the run's times */
-  for (size_t i = 0; i < rows; ++i) {
-    double at = t[i] / lp.period;
-    size_t k = (size_t)floor(at);
-    if (k + 1 >= samples) {
-      k = samples - 2;
-    }
-    double f = at - (double)k;
-    const double *a = y + k * KIWI_EXTENDED_OUTPUTS;
-    const double *b = a + KIWI_EXTENDED_OUTPUTS;
-    for (int j = 0; j < 3; ++j) {
-      size_t w = KIWI_MODEL_OUTPUT_DPHI_1 + (size_t)j;
-      size_t cur = KIWI_MODEL_OUTPUT_I_1 + (size_t)j;
-      speed[3 * i + (size_t)j] = lp.sign * (a[w] + f * (b[w] - a[w])) / lp.n;
-      current[3 * i + (size_t)j] = fabs(a[cur] + f * (b[cur] - a[cur]));
-    }
-  }
-  free(y);
-  return KIWI_OK;
+  return status;
 }
 
 int kiwi_run_compare(const kiwi_measurement *run,
@@ -261,6 +254,15 @@ int kiwi_run_compare(const kiwi_measurement *run,
     return status;
   }
   size_t rows = kiwi_measurement_rows(run);
+  for (size_t i = 0; i < 3 * rows; ++i) { /* NaN errors are no comparison */
+    if (!isfinite(speed[i]) || (current != NULL && !isfinite(current[i]))) {
+      return kiwi__fail(err, KIWI_EARG,
+                        "%s: %s[%zu] (row %zu, motor %zu) is not finite: "
+                        "the model's run must be",
+                        who, isfinite(speed[i]) ? "current" : "speed", i,
+                        i / 3 + 1, i % 3 + 1);
+    }
+  }
   double beyond[2] = {0.0, 0.0}, size2[2] = {0.0, 0.0};
   for (int k = 0; k < 6; ++k) {
     const double *measured = col[3 + k];

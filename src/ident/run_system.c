@@ -12,6 +12,7 @@
 #include "base/error.h"
 #include "ident/run_internal.h"
 #include "kiwi/connect.h"
+#include "kiwi/run.h"
 #include "kiwi/run_system.h"
 #include "kiwi/stepper.h"
 
@@ -28,6 +29,13 @@ static int kiwi__grid_samples(const kiwi_measurement *run, double ts,
                       ts);
   }
   double span = rows > 0 ? t[rows - 1] - t[0] : 0.0;
+  if (!(span <= KIWI_RUN_MAX_SPAN)) {
+    return kiwi__fail(
+        err, KIWI_EARG,
+        "%s: the run spans %g s: at most %g s (KIWI_RUN_MAX_SPAN); "
+        "cut it into runs",
+        who, span, KIWI_RUN_MAX_SPAN);
+  }
   double count = floor(span / ts * (1.0 + 1e-12)) + 1.0;
   if (!(count <= (double)KIWI__MAX_GRID)) {
     return kiwi__fail(err, KIWI_ESIZE,
