@@ -111,6 +111,28 @@ static void slip_run(void **state) {
                1e-10);
   assert_close(json_scalar(r.out, "direction_deg"), 90.0, 1e-6);
   run_free(&r);
+  /* issue 23, item 15: distances that overflow are the strings "inf",
+   * not a bare inf that no JSON reader takes */
+  static char args[1200];
+  snprintf(args, sizeof args, "slip --format json --data %s",
+           scratch("huge.csv",
+                   "a;b;c;d;e;f;g;h;i;j;k;l;m;n;o;p;q;r;s;t;u;v;w;x;y;\n"
+                   "ms;m/s;m/s;rad/s;rad/s;rad/s;rad/s;ticks;ticks;ticks;"
+                   "rad/s;rad/s;rad/s;A;A;A;A;A;A;pix;pix;deg;mm;mm;deg;\n"
+                   "t;xsetspeed;ysetspeed;setvel;m1setvel;m2setvel;m3setvel;"
+                   "m1pos;m2pos;m3pos;m1vel;m2vel;m3vel;m1cur;m2cur;m3cur;"
+                   "xcur;ycur;rotcur;xpos;ypos;ang;dx;dy;dang;\n"
+                   "0;0.1;0;0;-34;0;34;0;0;0;1e308;1e308;-1e308;0;0;0;0;0;0;"
+                   "0;0;359;0;0;0;\n"
+                   "100;0.1;0;0;-34;0;34;0;0;0;1e308;1e308;-1e308;0;0;0;0;0;"
+                   "0;4e307;-4e307;359;0;0;0;\n"
+                   "200;0.1;0;0;-34;0;34;0;0;0;1e308;1e308;-1e308;0;0;0;0;0;"
+                   "0;1.5e308;-1.5e308;359;0;0;0;\n"));
+  r = kiwi(args);
+  assert_int_equal(r.status, 0);
+  assert_json(r.out);
+  assert_non_null(strstr(r.out, "\"camera_distance\": \"inf\""));
+  run_free(&r);
 }
 
 /* kiwi ident on the two identification runs: one model per motor, its

@@ -118,14 +118,20 @@ static int kiwi_cli_slip_run(const kiwi_cli_options *options) {
       if (json) {
         fputs(r ? ",\n    {\"file\": " : "\n    {\"file\": ", stdout);
         kiwi_cli_json_string(stdout, runs.files[r]);
-        printf(", \"direction_deg\": %.17g, \"speed\": %.17g, "
-               "\"wheel_distance\": %.17g, \"camera_distance\": %.17g, "
-               "\"slip\": ",
-               w->direction, w->speed, w->wheels, w->camera);
-        kiwi_cli_json_number(stdout, slip);
-        printf(", \"heading_wheels_deg\": %.17g, \"heading_camera_deg\": "
-               "%.17g}",
-               w->heading_wheels, w->heading_camera);
+        /* every value through the one writer of numbers: a run without
+         * motion has NaN and infinite ones, which bare %g spelt -nan */
+        static const char *const keys[7] = {
+            "direction_deg",     "speed", "wheel_distance",
+            "camera_distance",   "slip",  "heading_wheels_deg",
+            "heading_camera_deg"};
+        const double values[7] = {w->direction,     w->speed, w->wheels,
+                                  w->camera,        slip,     w->heading_wheels,
+                                  w->heading_camera};
+        for (int k = 0; k < 7; ++k) {
+          printf(", \"%s\": ", keys[k]);
+          kiwi_cli_json_number(stdout, values[k]);
+        }
+        fputc('}', stdout);
       } else {
         const char *name = strrchr(runs.files[r], '/');
         printf("%-26s %7.1f  %5.2f  %9.3f  %10.3f  %5.1f %%  %8.1f  %8.1f\n",
