@@ -218,7 +218,12 @@ static void feedback_and_loop(void **state) {
 
 static void usage_errors(void **state) {
   (void)state;
+  static char twice[1200];
+  snprintf(twice, sizeof twice, "lqr --weights %s",
+           scratch("twice.json", "{\"Q\": [[1]], \"R\": [[1, 0, 0], [0, 1, "
+                                 "0], [0, 0, 1]],\n \"R\": [[2]]}"));
   const cli_case cases[] = {
+      {twice, "twice.json:2: member \"R\" given twice (first on line 1)"},
       {"lqr --q-diag 1,2", "--q-diag: 2 values for a 9 x 9 matrix"},
       {"lqr --q-diag 1,x,3", "--q-diag: entry 2 is not a finite number"},
       {"lqr --r-diag -1,1,1", "R is not positive definite"},

@@ -158,9 +158,18 @@ static void wrong_shapes(void **state) {
   expect_str(
       "{\"A\": [[1]], \"B\": [[1]], \"C\": [[1]], \"inputs\": [\"a b\"]}",
       "\"inputs\"[1]: kiwi_lti_set_name: name must be");
+  /* an escape is decoded, then judged as a name: a newline is none */
   expect_str(
       "{\"A\": [[1]], \"B\": [[1]], \"C\": [[1]], \"inputs\": [\"a\\n\"]}",
-      "\"inputs\"[1]: expected a string of at most 63 plain characters");
+      "\"inputs\"[1]: kiwi_lti_set_name: name must be");
+  /* issue 23, item 16: a key twice is refused in any object, decoded
+   * ("D" and "\u0044" are one key) */
+  expect_str("{\"A\": [[1]], \"B\": [[1]], \"C\": [[1]], \"D\": [[1]],\n"
+             " \"\\u0044\": [[2]]}",
+             "s.json:2: member \"D\" given twice (first on line 1)");
+  expect_str("{\"A\": [[1]], \"B\": [[1]], \"C\": [[1]], \"inputs\": "
+             "[\"a\\u0000\"]}",
+             "\\u0000 (a NUL) in a string");
 }
 
 /* Valid numbers of any length: 1 and 200 zeros is 1e200. */

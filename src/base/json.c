@@ -55,6 +55,96 @@ static int kiwi__json_literal(kiwi__cursor *c, const char *word,
   return KIWI_OK;
 }
 
+/* The four hex digits at p (checked) as a number. */
+static unsigned kiwi__hex4(const char *p) {
+  unsigned value = 0;
+  for (int k = 0; k < 4; ++k) {
+    char h = p[k];
+    value = 16 * value + (unsigned)(h <= '9'   ? h - '0'
+                                    : h <= 'F' ? h - 'A' + 10
+                                               : h - 'a' + 10);
+  }
+  return value;
+}
+
+/* Code point cp as UTF-8 at out; the bytes written. */
+static size_t kiwi__utf8(unsigned long cp, char *out) {
+  if (cp < 0x80) {
+    out[0] = (char)cp;
+    return 1;
+  }
+  if (cp < 0x800) {
+    out[0] = (char)(0xC0 | (cp >> 6));
+    out[1] = (char)(0x80 | (cp & 0x3F));
+    return 2;
+  }
+  if (cp < 0x10000) {
+    out[0] = (char)(0xE0 | (cp >> 12));
+    out[1] = (char)(0x80 | ((cp >> 6) & 0x3F));
+    out[2] = (char)(0x80 | (cp & 0x3F));
+    return 3;
+  }
+  out[0] = (char)(0xF0 | (cp >> 18));
+  out[1] = (char)(0x80 | ((cp >> 12) & 0x3F));
+  out[2] = (char)(0x80 | ((cp >> 6) & 0x3F));
+  out[3] = (char)(0x80 | (cp & 0x3F));
+  return 4;
+}
+
+/* The escapes of a checked string (raw, length bytes) decoded into
+ * out->owned (UTF-8; no longer than the raw text), which out->text then
+ * points to: "R\u005f1" is the key R_1. A NUL (\u0000) or a lone
+ * surrogate is refused, so that every string is a C string of text. */
+static int kiwi__json_unescape(kiwi__cursor *c, const char *raw, size_t length,
+                               kiwi__json *out) {
+  if (length + 1 > c->budget) {
+    return kiwi__json_error(c, "the strings take more than the text allows");
+  }
+  char *text = malloc(length + 1);
+  if (text == NULL) {
+    return kiwi__fail(c->err, KIWI_ENOMEM, "%s: out of memory", c->source);
+  }
+  c->budget -= length + 1;
+  size_t n = 0;
+  for (size_t k = 0; k < length; ++k) {
+    if (raw[k] != '\\') {
+      text[n++] = raw[k];
+      continue;
+    }
+    char e = raw[++k];
+    if (e != 'u') { /* one of " \ / b f n r t (checked) */
+      text[n++] = e == 'b'   ? '\b'
+                  : e == 'f' ? '\f'
+                  : e == 'n' ? '\n'
+                  : e == 'r' ? '\r'
+                  : e == 't' ? '\t'
+                             : e;
+      continue;
+    }
+    unsigned long cp = kiwi__hex4(raw + k + 1);
+    k += 4;
+    if (cp >= 0xD800 && cp <= 0xDBFF && k + 6 < length && raw[k + 1] == '\\' &&
+        raw[k + 2] == 'u') {
+      unsigned low = kiwi__hex4(raw + k + 3);
+      if (low >= 0xDC00 && low <= 0xDFFF) {
+        cp = 0x10000 + ((cp - 0xD800) << 10) + (low - 0xDC00);
+        k += 6;
+      }
+    }
+    if (cp == 0 || (cp >= 0xD800 && cp <= 0xDFFF)) {
+      free(text);
+      return kiwi__json_error(c, cp == 0 ? "\\u0000 (a NUL) in a string"
+                                         : "a lone surrogate in a string");
+    }
+    n += kiwi__utf8(cp, text + n);
+  }
+  text[n] = '\0';
+  out->owned = text;
+  out->text = text;
+  out->length = n;
+  return KIWI_OK;
+}
+
 static int kiwi__json_string(kiwi__cursor *c, kiwi__json *out) {
   ++c->at; /* the opening quote */
   out->type = KIWI__JSON_STRING;
@@ -89,7 +179,8 @@ static int kiwi__json_string(kiwi__cursor *c, kiwi__json *out) {
   }
   out->length = (size_t)(c->at - out->text);
   ++c->at;
-  return KIWI_OK;
+  return out->escaped ? kiwi__json_unescape(c, out->text, out->length, out)
+                      : KIWI_OK;
 }
 
 static int kiwi__json_number(kiwi__cursor *c, kiwi__json *out) {
@@ -194,6 +285,65 @@ static int kiwi__json_unpack(kiwi__cursor *c, kiwi__json *array,
   return status;
 }
 
+static int kiwi__json_key_order(const void *a, const void *b) {
+  const kiwi__json *x = *(const kiwi__json *const *)a;
+  const kiwi__json *y = *(const kiwi__json *const *)b;
+  if (x->length != y->length) {
+    return x->length < y->length ? -1 : 1;
+  }
+  int order = memcmp(x->text, y->text, x->length);
+  return order != 0 ? order : (x->line > y->line) - (x->line < y->line);
+}
+
+/* No key twice in one object (compared decoded): a second "samples" or
+ * "R" would otherwise win or lose silently, depending on the reader. By
+ * pairs for small objects, sorted for large ones. */
+static int kiwi__json_unique_keys(kiwi__cursor *c, const kiwi__json *object) {
+  size_t n = object->count;
+  const kiwi__json *first = NULL, *again = NULL;
+  if (n <= 32) {
+    for (size_t k = 0; again == NULL && k < n; ++k) {
+      for (size_t l = 0; l < k; ++l) {
+        if (object->keys[k].length == object->keys[l].length &&
+            memcmp(object->keys[k].text, object->keys[l].text,
+                   object->keys[k].length) == 0) {
+          first = &object->keys[l];
+          again = &object->keys[k];
+          break;
+        }
+      }
+    }
+  } else {
+    const kiwi__json **sorted = malloc(n * sizeof *sorted);
+    if (sorted == NULL) {
+      return kiwi__fail(c->err, KIWI_ENOMEM, "%s: out of memory", c->source);
+    }
+    for (size_t k = 0; k < n; ++k) {
+      sorted[k] = &object->keys[k];
+    }
+    qsort(sorted, n, sizeof *sorted, kiwi__json_key_order);
+    for (size_t k = 1; again == NULL && k < n; ++k) {
+      if (sorted[k]->length == sorted[k - 1]->length &&
+          memcmp(sorted[k]->text, sorted[k - 1]->text, sorted[k]->length) ==
+              0) {
+        first = sorted[k - 1];
+        again = sorted[k];
+      }
+    }
+    free(sorted);
+  }
+  if (again == NULL) {
+    return KIWI_OK;
+  }
+  char quoted[40];
+  return kiwi__fail(
+      c->err, KIWI_EPARSE,
+      "%s:%zu: member \"%s\" given twice (first on line %zu)", c->source,
+      again->line,
+      kiwi__quote(quoted, sizeof quoted, again->text, again->length),
+      first->line);
+}
+
 static int kiwi__json_container(kiwi__cursor *c, kiwi__json *out, int object) {
   char close = object ? '}' : ']';
   out->type = object ? KIWI__JSON_OBJECT : KIWI__JSON_ARRAY;
@@ -275,7 +425,7 @@ static int kiwi__json_container(kiwi__cursor *c, kiwi__json *out, int object) {
     if (c->at < c->end && *c->at == close) {
       ++c->at;
       --c->depth;
-      return KIWI_OK;
+      return object ? kiwi__json_unique_keys(c, out) : KIWI_OK;
     }
     return kiwi__json_error(c, object ? "',' or '}' expected"
                                       : "',' or ']' expected");
@@ -311,9 +461,13 @@ static void kiwi__json_clear(kiwi__json *value) {
   for (size_t k = 0; value->items != NULL && k < value->count; ++k) {
     kiwi__json_clear(&value->items[k]);
   }
+  for (size_t k = 0; value->keys != NULL && k < value->count; ++k) {
+    free(value->keys[k].owned);
+  }
   free(value->items);
   free(value->numbers);
   free(value->keys);
+  free(value->owned);
 }
 
 int kiwi__json_element(const kiwi__json *array, size_t k, double *number,

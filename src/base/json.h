@@ -1,7 +1,8 @@
 /*
  * Private: a small strict JSON reader (RFC 8259) for --system files. It
- * builds a tree whose strings point into the caller's text (escapes left as
- * written), records the line of every value for messages, and bounds what
+ * builds a tree whose strings point into the caller's text (or, where a
+ * string has escapes, to its decoded copy), refuses a key given twice in
+ * one object, records the line of every value for messages, and bounds what
  * hostile input can take: the nesting depth (the stack), the length of
  * every array or object (checked while parsing, so that 2 million rows
  * stop at the first one too many), and the memory of the whole tree, at
@@ -35,9 +36,11 @@ struct kiwi__json {
   kiwi__json_type type;
   size_t line;       /* 1-based line where the value starts */
   double number;     /* KIWI__JSON_NUMBER, finite */
-  const char *text;  /* KIWI__JSON_STRING: between the quotes, raw */
+  const char *text;  /* KIWI__JSON_STRING: between the quotes, with its
+                        escapes decoded (UTF-8, no NUL in it) */
   size_t length;     /* its length in bytes */
-  int escaped;       /* the string contains a backslash escape */
+  int escaped;       /* the string was written with a backslash escape */
+  char *owned;       /* the decoded text when escaped (text points here) */
   size_t count;      /* elements of an array, members of an object */
   kiwi__json *items; /* the elements, or the members' values; NULL for
                         an array of numbers only */

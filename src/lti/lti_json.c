@@ -124,11 +124,10 @@ static int kiwi__read_names(kiwi_lti *sys, const kiwi__json *root,
   for (size_t k = 0; k < count; ++k) {
     const kiwi__json *item = &list->items[k];
     char text[KIWI_LTI_MAX_NAME + 1];
-    if (item->type != KIWI__JSON_STRING || item->escaped ||
-        item->length > KIWI_LTI_MAX_NAME) {
+    if (item->type != KIWI__JSON_STRING || item->length > KIWI_LTI_MAX_NAME) {
       return kiwi__fail(err, KIWI_EPARSE,
                         "%s:%zu: \"%s\"[%zu]: expected a string of at most %u "
-                        "plain characters",
+                        "bytes",
                         source, item->line, key, k + 1, KIWI_LTI_MAX_NAME);
     }
     memcpy(text, item->text, item->length);
@@ -155,22 +154,7 @@ static int kiwi__lti_from_tree(kiwi_lti **out, const kiwi__json *root,
                       "\"C\": .., \"D\": .., \"ts\": ..} (got %s)",
                       source, root->line, kiwi__json_type_name(root->type));
   }
-  for (size_t k = 0; k < root->count; ++k) {
-    for (size_t l = 0; l < k; ++l) {
-      if (root->keys[k].length == root->keys[l].length &&
-          memcmp(root->keys[k].text, root->keys[l].text,
-                 root->keys[k].length) == 0) {
-        char quoted[40];
-        return kiwi__fail(err, KIWI_EPARSE,
-                          "%s:%zu: member \"%s\" given twice (first on line "
-                          "%zu)",
-                          source, root->keys[k].line,
-                          kiwi__quote(quoted, sizeof quoted, root->keys[k].text,
-                                      root->keys[k].length),
-                          root->keys[l].line);
-      }
-    }
-  }
+  /* a member given twice is refused by the reader itself */
   /* A, B and C, or only D for a static gain (no states): then A and B may
    * be [] and C [] or rows of [] */
   static const char *const names[4] = {"A", "B", "C", "D"};

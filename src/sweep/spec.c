@@ -71,7 +71,7 @@ int kiwi__sweep_add_column(kiwi_sweep *s, const char *name, size_t length,
 static int kiwi__spec_vary(const kiwi__spec_reader *r, kiwi_sweep *s,
                            const kiwi__json *key, const kiwi__json *v) {
   char name[32];
-  if (key->escaped || key->length == 0 || key->length >= sizeof name) {
+  if (key->length == 0 || key->length >= sizeof name) {
     return kiwi__spec_fail(r, key, "vary", "a parameter name of 1 to 31 bytes");
   }
   memcpy(name, key->text, key->length);
@@ -83,11 +83,7 @@ static int kiwi__spec_vary(const kiwi__spec_reader *r, kiwi_sweep *s,
     return kiwi__spec_fail(r, key, where,
                            "not a parameter (kiwi params lists them)");
   }
-  for (size_t k = 0; k < s->vary_count; ++k) {
-    if (strcmp(s->vary[k].name, name) == 0) {
-      return kiwi__spec_fail(r, key, where, "varied twice");
-    }
-  }
+  /* a name varied twice is a key twice: the JSON reader refuses it */
   if (s->vary_count == KIWI_SWEEP_MAX_VARY) {
     return kiwi__spec_fail(r, key, where, "more than 64 parameters varied");
   }
@@ -157,7 +153,7 @@ static int kiwi__spec_metrics(const kiwi__spec_reader *r, kiwi_sweep *s,
   }
   for (size_t k = 0; k < v->count; ++k) {
     const kiwi__json *m = &v->items[k];
-    unsigned bit = m->type == KIWI__JSON_STRING && !m->escaped
+    unsigned bit = m->type == KIWI__JSON_STRING
                        ? kiwi__metric_bit(m->text, m->length)
                        : 0u;
     if (bit == 0) {
@@ -224,9 +220,9 @@ static int kiwi__spec_data(const kiwi__spec_reader *r, kiwi_sweep *s,
     return kiwi__spec_fail(r, data, "data",
                            "only the validate metric reads a measured run");
   }
-  if (data->type != KIWI__JSON_STRING || data->escaped || data->length == 0 ||
+  if (data->type != KIWI__JSON_STRING || data->length == 0 ||
       data->length > 4095) {
-    return kiwi__spec_fail(r, data, "data", "a file name, without escapes");
+    return kiwi__spec_fail(r, data, "data", "a file name of 1 to 4095 bytes");
   }
   char path[4096];
   memcpy(path, data->text, data->length);
@@ -256,9 +252,10 @@ static int kiwi__spec_read(kiwi_sweep *s, const kiwi__json *root,
   int status = KIWI_OK;
   if (params == NULL) {
     status = kiwi_params_create_ethon(&s->base, r->err);
-  } else if (params->type != KIWI__JSON_STRING || params->escaped ||
-             params->length == 0 || params->length > 4095) {
-    return kiwi__spec_fail(r, params, "params", "a file name, without escapes");
+  } else if (params->type != KIWI__JSON_STRING || params->length == 0 ||
+             params->length > 4095) {
+    return kiwi__spec_fail(r, params, "params",
+                           "a file name of 1 to 4095 bytes");
   } else {
     char path[4096];
     memcpy(path, params->text, params->length);
