@@ -77,6 +77,17 @@ static void kalman_place_margin_norm(void **state) {
   assert_int_equal(json_numbers(r.out, "poles", poles, 18), 18);
   assert_close(poles[0], -9000.0, 1e-6);
   run_free(&r);
+  /* issue 23: a margin without a crossing says so in the text, not "inf
+   * dB at nan rad/s"; 1 / (1 + s) has none (python-control) */
+  static char lag[1200];
+  snprintf(lag, sizeof lag, "margin --system %s",
+           scratch("lag.json", "{\"A\": [[-1]], \"B\": [[1]], \"C\": [[1]]}"));
+  r = kiwi(lag);
+  assert_int_equal(r.status, 0);
+  assert_message_has(r.out, "gain margin   infinite (no phase crossover)");
+  assert_message_has(r.out, "phase margin  infinite (no gain crossover)");
+  assert_true(strstr(r.out, "nan") == NULL);
+  run_free(&r);
   /* Octave's BIST loop 24 / ((s + 1)(s + 2)(s + 3)) */
   static char octave[1024];
   snprintf(octave, sizeof octave, "%s",
@@ -163,6 +174,18 @@ static void feedback_and_loop(void **state) {
   }
   assert_close(row[0], 1.0, 1e-12);
   assert_true(fabs(row[1 + KIWI_MODEL_OUTPUT_V_XI] - 0.01) < 1e-4);
+  /* issue 23: a quantum finer than a double's digits rounds nothing away
+   * (y / 1e-308 overflowed and CVODE was blamed) */
+  char *plain = r.out;
+  r.out = NULL;
+  run_free(&r);
+  snprintf(args, sizeof args,
+           "loop --controller %s --reference %s --quantum 1e-308", law_copy,
+           ref);
+  r = kiwi(args);
+  assert_int_equal(r.status, 0);
+  assert_string_equal(r.out, plain);
+  free(plain);
   run_free(&r);
   snprintf(args, sizeof args,
            "loop --controller %s --reference %s --extended --friction "
@@ -229,6 +252,7 @@ static void usage_errors(void **state) {
       {"lqr --r-diag -1,1,1", "R is not positive definite"},
       {"lqr --weights /nonexistent.json", "/nonexistent.json"},
       {"kalman --form smoother", "--form is filter or predictor"},
+      {"kalman --form filter", "--form filter: the system is continuous"},
       {"place", "--poles RE[:IM],.. is required"},
       {"place --poles -1:2,-3,-4,-5,-6,-7,-8,-9,-10",
        "its conjugate must follow it"},
@@ -243,6 +267,9 @@ static void usage_errors(void **state) {
       {"body-law --design pid", "--design is pi, lqi or lqg, not 'pid'"},
       {"body-law --ts 0", "--ts needs a sampling time > 0 in s"},
       {"body-law --design lqg --speed-noise -1", "--speed-noise needs"},
+      {"body-law --design lqg --voltage-noise 1e300",
+       "voltage_noise = 1e+300 V, speed_noise = 0.05 rad/s: the LQG's noise "
+       "levels must lie in [1e-150, 1e150]"},
       {"body-law --system x.json", "unknown option '--system'"},
       {"lqr --poles -1", "unknown option '--poles'"},
   };

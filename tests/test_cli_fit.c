@@ -226,6 +226,9 @@ static void bad_requests(void **state) {
       {"ident --data " RUN,
        "motor 1: kiwi_subspace_identify: the data do not excite the system"},
       {"ident --data " RUN " --ts 0", "--ts needs a sampling time > 0"},
+      {"ident --data tests/data/one_row.csv",
+       "1 samples in all, the shortest experiment 1: too few for even 2 "
+       "block rows"},
       {"fit --data " RUN "@nope=1 --free kp_speed --params " START,
        "fixed_names[0] 'nope' is not a parameter"},
       {"fit --data " RUN "@kp_speed=1 --free kp_speed --params " START,

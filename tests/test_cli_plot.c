@@ -7,6 +7,7 @@
 #define _POSIX_C_SOURCE 200809L
 
 #include <stdlib.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -182,6 +183,13 @@ static void svg_too(void **state) {
   assert_non_null(strstr(text, "u_3 -> omega"));
   assert_non_null(strstr(text, "t (s)"));
   free(text);
+  /* issue 23: a plot gets the mode the umask gives a new file (0644 under
+   * 022), as the CSV and JSON outputs do, not mkstemp's 0600 */
+  struct stat info;
+  assert_int_equal(stat(KIWI_TEST_TMP "/plot.svg", &info), 0);
+  mode_t mask = umask(0);
+  umask(mask);
+  assert_int_equal(info.st_mode & 0777, 0666 & ~mask);
 }
 
 static void bad_requests_exit_2(void **state) {
@@ -280,6 +288,14 @@ static void unwritable_targets_exit_2(void **state) {
        "the name must end in .png or .svg"},
   };
   assert_cases_exit_2(cases, sizeof cases / sizeof cases[0]);
+  /* issue 23: a zero system has no singular value in dB (gnuplot failed
+   * on a plot of NaN alone); said before gnuplot starts */
+  static char zero[1200];
+  snprintf(zero, sizeof zero,
+           "plot --kind sigma --system %s --output '" KIWI_TEST_TMP
+           "/zero.png'",
+           scratch("zero.json", "{\"A\": [[-1]], \"B\": [[0]], \"C\": [[0]]}"));
+  assert_exit_2(zero, "is 0 at every frequency (a zero system)");
   if (geteuid() != 0) { /* root writes anywhere */
     (void)system("mkdir -p '" KIWI_TEST_TMP
                  "/locked' && chmod 555 '" KIWI_TEST_TMP "/locked'");

@@ -293,9 +293,9 @@ static void bad_inputs(void **state) {
   bo.design = KIWI_BODY_LQG;
   bo.speed_noise = 0.0;
   assert_int_equal(kiwi_body_law(&body, p, 0.001, &bo, &err), KIWI_EARG);
-  assert_message_has(err.message,
-                     "kiwi_body_law: voltage_noise = 0.5 V, speed_noise = 0 "
-                     "rad/s: the LQG's noise levels must be finite and > 0");
+  assert_message_has(
+      err.message, "kiwi_body_law: voltage_noise = 0.5 V, speed_noise = 0 "
+                   "rad/s: the LQG's noise levels must lie in [1e-150, 1e150]");
   assert_int_equal(kiwi_body_law(&body, p, 0.0, NULL, &err), KIWI_EARG);
   assert_message_has(err.message, "ts = 0 s");
   kiwi_params_free(p);

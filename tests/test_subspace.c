@@ -334,7 +334,10 @@ static void test_bad_input(void **state) {
   expect_error(&nan, 1, 2, 1, 0.1, NULL, KIWI_EARG,
                "experiment 1, sample 5: y1 is not finite");
   kiwi_subspace_experiment few = {8, u, y};
-  expect_error(&few, 1, 1, 1, 0.1, NULL, KIWI_ESIZE, "block_rows");
+  /* too few samples: said of the data, not of a block_rows never given */
+  expect_error(&few, 1, 1, 1, 0.1, NULL, KIWI_ESIZE,
+               "8 samples in all, the shortest experiment 8: too few for even "
+               "2 block rows");
   kiwi_subspace_options o = KIWI_SUBSPACE_OPTIONS_INIT;
   o.order = 15;
   o.block_rows = 15;

@@ -303,6 +303,17 @@ static void caller_metric(void **state) {
                    KIWI_EARG);
   assert_message_has(err.message, "names[0]: 1 to 63 characters");
   assert_int_equal(kiwi_sweep_column_count(s), 3);
+  /* issue 23: a name a column has already (a varied parameter's, or one
+   * of this metric's own) would repeat a header field */
+  static const char *const clash[2] = {"fine", "R_1"};
+  assert_int_equal(kiwi_sweep_add_metric(s, clash, 2, user_metric, NULL, &err),
+                   KIWI_EARG);
+  assert_message_has(err.message, "a column named 'R_1' exists already");
+  static const char *const repeat[2] = {"same", "same"};
+  assert_int_equal(kiwi_sweep_add_metric(s, repeat, 2, user_metric, NULL, &err),
+                   KIWI_EARG);
+  assert_message_has(err.message, "a column named 'same' exists already");
+  assert_int_equal(kiwi_sweep_column_count(s), 3);
   kiwi_sweep_free(s);
 }
 

@@ -39,7 +39,8 @@ static const char kiwi_cli_kalman_usage[] =
     "I unless given, or the \"Qn\", \"Rn\" and optional \"Nn\" of W.json.\n"
     "  --form F   for a sampled system: predictor (default; x[k+1] = A x +\n"
     "             B u + L (y - C x - D u)) or filter (the measurement update\n"
-    "             x[k|k] = x[k|k-1] + L (y - ...), MATLAB's M)\n"
+    "             x[k|k] = x[k|k-1] + L (y - ...), MATLAB's M); a\n"
+    "             continuous system has one form, reported as predictor\n"
     "\n"
     "JSON: {\"L\": [[..]], \"P\": [[..]], \"poles\": [..] (of A - L C, the\n"
     "predictor's), \"form\": \"predictor\" or \"filter\"}.\n"
@@ -172,6 +173,16 @@ static int kiwi_cli_kalman_run(const kiwi_cli_options *options) {
       options->form != NULL && strcmp(options->form, "filter") == 0
           ? KIWI_KALMAN_FILTER
           : KIWI_KALMAN_PREDICTOR;
+  if (status == KIWI_OK && form == KIWI_KALMAN_FILTER &&
+      !(kiwi_lti_ts(sys) > 0.0)) {
+    /* a continuous estimator x_hat' = A x_hat + B u + L (y - C x_hat - D u)
+     * has one gain, the predictor's form; "filter" was reported for it */
+    status = kiwi_cli_error(&err, KIWI_EARG,
+                            "--form filter: the system is continuous, whose "
+                            "Kalman gain has one form (x_hat' = A x_hat + B u "
+                            "+ L (y - C x_hat - D u), reported as predictor); "
+                            "sample it (kiwi c2d) for a filter form");
+  }
   if (status == KIWI_OK) {
     status = kiwi_lti_kalman(sys, NULL, 0, Qn, Rn, has_n ? Nn : NULL, form, L,
                              n * p, P, n * n, poles, n, NULL, &err);

@@ -17,6 +17,12 @@ static const char kiwi_cli_margin_usage[] =
     "name such as u_1 / dphi_1, or a 1-based index; both may be left out "
     "for\n"
     "a SISO system) taken as a loop closed with unity negative feedback.\n"
+    "The gain margin is read at w_gain, the phase crossover where the phase\n"
+    "is -180 deg (MATLAB's Wcg); the phase margin at w_phase, the gain\n"
+    "crossover where |L| = 1 (MATLAB's Wcp); the delay margin is the least\n"
+    "phase margin over all gain crossovers divided by their frequency.\n"
+    "Crossings are computed as zeros, not only searched on a grid\n"
+    "(docs/control.md).\n"
     "JSON: {\"gain_margin_db\": g, \"phase_margin_deg\": p, \"w_gain\": wg,\n"
     "\"w_phase\": wp, \"delay_margin\": d} (rad/s, s); null where a margin "
     "is\n"
@@ -87,11 +93,24 @@ static int kiwi_cli_margin_run(const kiwi_cli_options *options) {
     printf(
         "Margins of %s -> %s (%s)\n", kiwi_lti_name(sys, KIWI_LTI_INPUT, input),
         kiwi_lti_name(sys, KIWI_LTI_OUTPUT, output), kiwi_cli_source(options));
-    printf("  gain margin   %.6g dB at %.6g rad/s\n", m.gain_margin_db,
-           m.w_gain);
-    printf("  phase margin  %.6g deg at %.6g rad/s\n", m.phase_margin,
-           m.w_phase);
-    printf("  delay margin  %.6g s\n", m.delay_margin);
+    /* a margin without its crossing says so, not "inf dB at nan rad/s" */
+    if (isfinite(m.gain_margin_db)) {
+      printf("  gain margin   %.6g dB at %.6g rad/s (phase crossover)\n",
+             m.gain_margin_db, m.w_gain);
+    } else {
+      printf("  gain margin   infinite (no phase crossover)\n");
+    }
+    if (isfinite(m.phase_margin)) {
+      printf("  phase margin  %.6g deg at %.6g rad/s (gain crossover)\n",
+             m.phase_margin, m.w_phase);
+    } else {
+      printf("  phase margin  infinite (no gain crossover)\n");
+    }
+    if (isfinite(m.delay_margin)) {
+      printf("  delay margin  %.6g s\n", m.delay_margin);
+    } else {
+      printf("  delay margin  infinite\n");
+    }
   }
   kiwi_lti_free(sys);
   return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);

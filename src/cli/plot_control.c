@@ -84,6 +84,16 @@ int kiwi_cli_plot_sigma(const kiwi_cli_options *options, const kiwi_lti *whole,
     status = sv != NULL ? kiwi_lti_sigma(sys, w, count, sv, values * count, err)
                         : kiwi_cli_error(err, KIWI_ENOMEM, "cannot allocate");
   }
+  int any = 0; /* a zero singular value has no decibels */
+  for (size_t at = 0; status == KIWI_OK && at < values * count; ++at) {
+    any |= sv[at] > 0.0;
+  }
+  if (status == KIWI_OK && !any) { /* gnuplot would fail on NaN alone */
+    status = kiwi_cli_error(err, KIWI_EARG,
+                            "every singular value of %s is 0 at every "
+                            "frequency (a zero system): no decibels to plot",
+                            kiwi_cli_source(options));
+  }
   kiwi_cli_gnuplot plot;
   FILE *gp = kiwi_cli_plot_open(options, &status, &plot, err);
   if (status == KIWI_OK) {

@@ -84,6 +84,17 @@ static int kiwi_cli_check_target(const char *path, kiwi_error *err) {
   return status;
 }
 
+/* The mode a new file gets (0666 less the umask), for the finished plot:
+ * mkstemp made its temporary 0600, and CSV and JSON outputs get 0644 where
+ * a plot got 0600 (a colleague or a web server could not read it). The
+ * program is single-threaded here, so reading the umask by setting it back
+ * at once races with nothing. */
+static int kiwi_cli_plot_mode(const char *path) {
+  mode_t mask = umask(0);
+  umask(mask);
+  return chmod(path, (mode_t)0666 & ~mask);
+}
+
 static void kiwi_cli_gnuplot_discard(kiwi_cli_gnuplot *gp) {
   if (gp->temp != NULL) {
     remove(gp->temp);
@@ -207,7 +218,8 @@ int kiwi_cli_gnuplot_close(kiwi_cli_gnuplot *gp, kiwi_error *err) {
                             "gnuplot could not write %s whole (is the disk "
                             "full?); nothing written",
                             gp->target);
-  } else if (rename(gp->temp, gp->target) != 0) {
+  } else if (kiwi_cli_plot_mode(gp->temp) != 0 ||
+             rename(gp->temp, gp->target) != 0) {
     status = kiwi_cli_error(err, KIWI_CLI_EWRITE, "cannot write %s: %s",
                             gp->target, strerror(errno));
   } else {

@@ -314,12 +314,16 @@ int kiwi_body_law(kiwi_lti **out, const kiwi_params *params, double ts,
     return kiwi__fail(err, KIWI_EARG, "%s: ts = %g s: need ts > 0", who, ts);
   }
   if (o->design == KIWI_BODY_LQI || o->design == KIWI_BODY_LQG) {
+    /* their squares are the covariances: both must be finite and > 0
+     * (1e300 V squared overflowed, and Kalman's "Qn" took the blame) */
+    const double largest = 1e150, smallest = 1e-150;
     if (o->design == KIWI_BODY_LQG &&
-        !(o->voltage_noise > 0.0 && o->speed_noise > 0.0 &&
-          isfinite(o->voltage_noise) && isfinite(o->speed_noise))) {
+        !(o->voltage_noise >= smallest && o->speed_noise >= smallest &&
+          o->voltage_noise <= largest && o->speed_noise <= largest)) {
       return kiwi__fail(err, KIWI_EARG,
                         "%s: voltage_noise = %g V, speed_noise = %g rad/s: "
-                        "the LQG's noise levels must be finite and > 0",
+                        "the LQG's noise levels must lie in [1e-150, 1e150] "
+                        "(their squares are the noise covariances)",
                         who, o->voltage_noise, o->speed_noise);
     }
     status = o->design == KIWI_BODY_LQI

@@ -178,6 +178,13 @@ static int kiwi__subspace_block_rows(const kiwi_subspace_options *o,
                                                    : o->order + 1;
     want = want < most ? want : most;
   }
+  if (o->block_rows == 0 && most < 2) { /* the data, not a given option */
+    return kiwi__fail(err, KIWI_ESIZE,
+                      "%s: %zu samples in all, the shortest experiment %zu: "
+                      "too few for even 2 block rows (%zu samples per "
+                      "experiment and %zu in all at least)",
+                      who, total, shortest, (size_t)4, 4 * (m + p + 1) - 1);
+  }
   if (want < 2 || want > most) {
     return kiwi__fail(err,
                       want < 2 && o->block_rows != 0 ? KIWI_EARG : KIWI_ESIZE,

@@ -2,7 +2,7 @@
  * The extended simulator (kiwi/extended.h): the linear driving blocks plus
  * input saturation, smoothed Coulomb/Stribeck friction and the global pose,
  * as a plant for the CVODE driver. The model's mechanical equation is the
- * motor side's, Mt phi'' = Kt i - B phi' (MODEL.md section 4: its load
+ * motor side's, Mt phi'' = Kt i - B phi' (docs/model.md section 4: its load
  * term n M phi'' is the wheel's torque seen through the gear), so a
  * friction torque tau at the wheel enters as n tau:
  * Mt phi'' = Kt i - B phi' - n tau(phi'), its effect on the accelerations

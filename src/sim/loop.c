@@ -77,7 +77,10 @@ static void kiwi__measure(const kiwi_loop_options *o, size_t p, const double *y,
     size_t count = o->quantised != NULL ? o->quantised_count : p;
     for (size_t k = 0; k < count; ++k) {
       size_t i = o->quantised != NULL ? o->quantised[k] : k;
-      measured[i] = o->quantum * round(y[i] / o->quantum);
+      /* beyond 2^52 steps of the quantum a double has no finer digit to
+       * round away: y is its own multiple (and y / 1e-308 overflowed) */
+      double steps = y[i] / o->quantum;
+      measured[i] = fabs(steps) < 0x1p52 ? o->quantum * round(steps) : y[i];
     }
   }
 }

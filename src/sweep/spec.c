@@ -53,6 +53,15 @@ int kiwi__sweep_add_column(kiwi_sweep *s, const char *name, size_t length,
     return kiwi__fail(err, KIWI_EARG, "sweep: a column name of 1 to %d bytes",
                       KIWI__SWEEP_NAME - 1);
   }
+  for (size_t k = 0; k < s->column_count; ++k) { /* one name, one column */
+    if (strlen(s->columns[k]) == length &&
+        memcmp(s->columns[k], name, length) == 0) {
+      return kiwi__fail(err, KIWI_EARG,
+                        "sweep: a column named '%.*s' exists already (column "
+                        "%zu): every column of the file needs its own name",
+                        (int)length, name, k + 3);
+    }
+  }
   if (s->column_count == s->column_room) {
     size_t room = s->column_room ? 2 * s->column_room : 32;
     void *grown = realloc(s->columns, room * sizeof *s->columns);
