@@ -1,10 +1,11 @@
-# Fuzz harnesses of the four parsers that read what users write:
+# Fuzz harnesses of the parsers that read what users write:
 #   params       parameter files (kiwi_params_parse), then the model
 #   lti_json     --system JSON (kiwi_lti_read_json)
 #   input_table  kiwi sim --input tables (the CLI's reader, from memory)
 #   cli_options  the kiwi program's option parser
 #   measurement  measured runs (kiwi_measurement_parse), both layouts
 #   sweep        sweep specifications (kiwi_sweep_parse) and a first sample
+#   weights      --weights files (kiwi_matrix_load_json): Q, R, N, Qn
 #
 # Every build replays the saved inputs of corpus/<name>/ (the seeds and
 # every crash ever found) through its harness as a test. With
@@ -12,7 +13,7 @@
 # fuzz_<name>; tests/fuzz/run.sh runs them for a bounded time.
 set(KIWI_FUZZ_CLI ${PROJECT_SOURCE_DIR}/src/cli)
 set(KIWI_FUZZ_HARNESSES params lti_json input_table cli_options measurement
-  sweep)
+  sweep weights)
 
 function(kiwi_fuzz_sources target name)
   target_sources(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${name}.c)

@@ -1,8 +1,12 @@
 /*
- * libFuzzer harness: the measured-data reader (kiwi_measurement_parse),
- * in both layouts (the first byte chooses: the Robotino 2 logs' or a plain
- * CSV). Every input must give either a measurement whose times increase
- * strictly and whose values are finite, or a status with a message.
+ * libFuzzer harness: the measured-data reader (kiwi_measurement_parse) in
+ * any layout the format can describe: the first two bytes choose the
+ * Robotino 2 logs' layout, a plain CSV, or one of their own (delimiter
+ * sniffed or ',' ';' '\t'; 1 to 4 header rows; the name and unit rows
+ * among them; the time column's name; a time scale from the unit row,
+ * microseconds, or 1e300, whose products overflow). Every input must give
+ * either a measurement whose times increase strictly and whose values are
+ * finite, or a status with a message.
  */
 #include <math.h>
 #include <stdint.h>
@@ -14,14 +18,27 @@
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
-  if (size == 0) {
+  if (size < 2) {
     return 0;
   }
   kiwi_measurement_format robotino = KIWI_MEASUREMENT_FORMAT_ROBOTINO2;
-  const kiwi_measurement_format *format = (data[0] & 1u) ? &robotino : NULL;
+  kiwi_measurement_format own = KIWI_MEASUREMENT_FORMAT_INIT;
+  static const char delimiters[4] = {0, ',', ';', '\t'};
+  static const char *const times[4] = {"t", "time", "Time", "t_ms"};
+  static const double scales[4] = {0.0, 1.0, 1e-6, 1e300};
+  unsigned a = data[0], b = data[1];
+  own.delimiter = delimiters[a & 3u];
+  own.header_rows = 1 + ((a >> 2) & 3u);
+  own.name_row = (b & 3u) % (own.header_rows + 1); /* 0: the last */
+  own.unit_row = ((b >> 2) & 3u) % (own.header_rows + 1);
+  own.time_column = times[(b >> 4) & 3u];
+  own.time_scale = scales[(b >> 6) & 3u];
+  const kiwi_measurement_format *format = (a >> 4) == 0   ? NULL
+                                          : (a >> 4) == 1 ? &robotino
+                                                          : &own;
   kiwi_measurement *m = NULL;
   kiwi_error err = KIWI_ERROR_INIT;
-  int status = kiwi_measurement_parse(&m, (const char *)data + 1, size - 1,
+  int status = kiwi_measurement_parse(&m, (const char *)data + 2, size - 2,
                                       "fuzz", format, &err);
   if (status != KIWI_OK) {
     if (m != NULL || err.status != status || err.message[0] == '\0') {

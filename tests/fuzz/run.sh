@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs each libFuzzer harness (params, lti_json, input_table, cli_options,
-# measurement, sweep)
+# measurement, sweep, weights)
 # for a bounded time, with ASan and UBSan.
 #   tests/fuzz/run.sh BUILD_DIR [SECONDS_EACH]      (default 60 s each)
 # BUILD_DIR is a Clang build configured with
@@ -14,7 +14,7 @@ build=${1:?usage: run.sh BUILD_DIR [SECONDS_EACH]}
 seconds=${2:-60}
 here=$(cd "$(dirname "$0")" && pwd)
 status=0
-for name in params lti_json input_table cli_options measurement sweep; do
+for name in params lti_json input_table cli_options measurement sweep weights; do
   fuzzer="$build/tests/fuzz/fuzz_$name"
   [ -x "$fuzzer" ] || { echo "run.sh: $fuzzer missing (configure with -DKIWI_FUZZ=ON)" >&2; exit 2; }
   work="$build/fuzz-corpus/$name"
