@@ -311,7 +311,7 @@ static void assert_placed(const kiwi_lti *sys, const double *want, size_t n,
   assert_int_equal(status, KIWI_OK);
   for (size_t k = 0; k < n; ++k) {
     size_t best = 0;
-    double distance = INFINITY;
+    double distance = (double)INFINITY;
     for (size_t l = 0; l < n; ++l) {
       double d =
           hypot(got[2 * l] - want[2 * k], got[2 * l + 1] - want[2 * k + 1]);

@@ -291,7 +291,7 @@ static void bad_requests(void **state) {
   assert_message_has(err.message, "the run ends at t = 100000 s: a run may "
                                   "span at most 3600 s");
   kiwi_measurement_free(long_run);
-  double nan_speed[6] = {0, 0, 0, NAN, 0, 0}, zeros[6] = {0};
+  double nan_speed[6] = {0, 0, 0, (double)NAN, 0, 0}, zeros[6] = {0};
   kiwi_run_fit fit = KIWI_RUN_FIT_INIT;
   assert_int_equal(kiwi_run_compare(run, NULL, nan_speed, zeros, &fit, &err),
                    KIWI_EARG);

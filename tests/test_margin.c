@@ -180,7 +180,8 @@ static void crossings_between_grid_points(void **state) {
   check_margins(sys, margin_phase_dip, 1e-9);
   kiwi_lti_free(sys);
   const double one[1] = {1}, lag[2] = {1, 1};
-  const double none[5] = {INFINITY, NAN, INFINITY, NAN, INFINITY};
+  const double none[5] = {(double)INFINITY, (double)NAN, (double)INFINITY,
+                          (double)NAN, (double)INFINITY};
   sys = companion(one, 1, lag, 1, 0.0);
   check_margins(sys, none, 0.0);
   kiwi_lti_free(sys);

@@ -188,7 +188,7 @@ static void blank_lines_and_non_finite(void **state) {
       KIWI_EPARSE);
   assert_message_has(err.message, "mem:3: time 10 times the time_scale 1e+308 "
                                   "is not a finite number of seconds");
-  const double t[2] = {0, 1}, v[2] = {1, NAN};
+  const double t[2] = {0, 1}, v[2] = {1, (double)NAN};
   const char *names[1] = {"a"};
   assert_int_equal(kiwi_measurement_create(&m, 2, 1, t, v, names, NULL, &err),
                    KIWI_EARG);

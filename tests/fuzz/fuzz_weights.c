@@ -47,12 +47,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   static const char *const keys[4] = {"Q", "R", "N", "Qn"};
   static const size_t rows[4] = {2, 1, 2, 1}, cols[4] = {2, 1, 1, 1};
   for (int k = 0; k < 4; ++k) {
-    double out[4] = {NAN, NAN, NAN, NAN};
+    double out[4] = {(double)NAN, (double)NAN, (double)NAN, (double)NAN};
     int found = -1;
     kiwi_error err = KIWI_ERROR_INIT;
-    int status = kiwi_matrix_load_json(kiwi_fuzz_path, keys[k], rows[k],
-                                       cols[k], out, 4, k < 3 ? &found : NULL,
-                                       &err);
+    int status =
+        kiwi_matrix_load_json(kiwi_fuzz_path, keys[k], rows[k], cols[k], out, 4,
+                              k < 3 ? &found : NULL, &err);
     if (status != KIWI_OK) {
       if (err.status != status || err.message[0] == '\0') {
         abort();
