@@ -3,10 +3,13 @@
  * small by nature; the limit keeps a wrong path (a disk image, /dev/zero)
  * from exhausting memory.
  */
+#define _POSIX_C_SOURCE 200809L
+
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "base/error.h"
 #include "base/file_read.h"
@@ -26,18 +29,39 @@ int kiwi__read_file(const char *path, size_t limit, const char *what,
                : kiwi__fail(err, KIWI_EIO, "%s: cannot open: %s", shown,
                             strerror(errno));
   }
-  /* One byte more than the limit tells an over-long file from a full one. */
-  size_t capacity = limit + 1;
+  /* Room for what the file says it holds, grown as reading finds more, up
+   * to one byte more than the limit (which tells an over-long file from a
+   * full one): not the limit itself, 64 MiB for every small JSON file. */
+  struct stat info;
+  size_t hint = fstat(fileno(file), &info) == 0 && info.st_size > 0
+                    ? (size_t)info.st_size
+                    : 0;
+  size_t capacity = hint < limit ? hint + 1 : limit + 1;
+  capacity = capacity < 4096 ? (limit + 1 < 4096 ? limit + 1 : 4096) : capacity;
   char *buffer = malloc(capacity);
-  if (buffer == NULL) {
-    fclose(file);
-    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate %zu bytes", shown,
-                      capacity);
+  size_t got = 0;
+  int failed = buffer == NULL;
+  while (!failed) {
+    got += fread(buffer + got, 1, capacity - got, file);
+    if (ferror(file) || got < capacity || capacity == limit + 1) {
+      failed = ferror(file);
+      break;
+    }
+    size_t grown = capacity > (limit + 1) / 2 ? limit + 1 : 2 * capacity;
+    char *bigger = realloc(buffer, grown);
+    if (bigger == NULL) {
+      break; /* what fits is read; an allocation failure is said below */
+    }
+    buffer = bigger;
+    capacity = grown;
   }
-  size_t got = fread(buffer, 1, capacity, file);
-  int failed = ferror(file);
   int saved = errno;
   fclose(file);
+  if (buffer == NULL || (got == capacity && capacity < limit + 1)) {
+    free(buffer);
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate %zu bytes", shown,
+                      2 * capacity);
+  }
   if (failed) {
     free(buffer);
     return kiwi__fail(err, KIWI_EIO, "%s: cannot read: %s", shown,

@@ -376,6 +376,8 @@ static int kiwi__json_container(kiwi__cursor *c, kiwi__json *out, int object) {
       if (status != KIWI_OK) {
         return status;
       }
+      out->keys_made = key_count; /* freed by kiwi__json_clear whatever
+                                     follows */
       key->line = c->line;
       status = kiwi__json_string(c, key);
       if (status != KIWI_OK) {
@@ -461,7 +463,7 @@ static void kiwi__json_clear(kiwi__json *value) {
   for (size_t k = 0; value->items != NULL && k < value->count; ++k) {
     kiwi__json_clear(&value->items[k]);
   }
-  for (size_t k = 0; value->keys != NULL && k < value->count; ++k) {
+  for (size_t k = 0; value->keys != NULL && k < value->keys_made; ++k) {
     free(value->keys[k].owned);
   }
   free(value->items);

@@ -46,6 +46,8 @@ struct kiwi__json {
                         an array of numbers only */
   double *numbers;   /* an array of numbers only: its count values */
   kiwi__json *keys;  /* the members' keys (strings), objects only */
+  size_t keys_made;  /* keys parsed (count, or count + 1 when the parse
+                        stopped at a member's value) */
 };
 
 /* Parses `length` bytes as one JSON value; messages start "SOURCE:LINE:".
