@@ -90,6 +90,7 @@ set(KIWI_SOURCES
   src/base/file_read.c
   src/base/json.c
   src/base/open_regular.c
+  src/base/parallel.c
   src/base/status.c
   src/base/version.c
   src/numeric/bode_points.c
@@ -145,6 +146,7 @@ set(KIWI_SOURCES
   src/sim/cvode_session.c
   src/sim/driver.c
   src/sim/extended.c
+  src/sim/floor.c
   src/sim/fleet.c
   src/sim/live.c
   src/sim/loop.c
@@ -154,7 +156,9 @@ set(KIWI_SOURCES
   src/sim/time_grid.c
   src/ident/measurement.c
   src/ident/run.c
+  src/ident/run_loop.c
   src/ident/fit.c
+  src/ident/fit_residuals.c
   src/ident/subspace.c
   src/ident/run_system.c
   src/sweep/counter_rng.c

@@ -223,7 +223,8 @@ static void bad_requests(void **state) {
       {"ident --data data/robotino2/data_for_identification_with_integral.csv"
        " --order 20 --block-rows 10",
        "order 20: must be below block_rows 10"},
-      {"ident --data " RUN,
+      {"ident --data " RUN, "motor 2: its set-point is zero in every run"},
+      {"ident --data tests/data/flat.csv",
        "motor 1: kiwi_subspace_identify: the data do not excite the system"},
       {"ident --data " RUN " --ts 0", "--ts needs a sampling time > 0"},
       {"ident --data tests/data/one_row.csv",

@@ -108,7 +108,7 @@ static void flags_what_the_data_do_not_see(void **state) {
   set_loop(start, 0.4, 1.5, 0.09, 0.12);
   assert_int_equal(kiwi_params_set(start, "imax_speed", 1000.0, NULL), KIWI_OK);
   const char *const free_names[2] = {"kp_speed", "imax_speed"};
-  kiwi_fit_run runs[1] = {{run, 0, NULL, NULL}};
+  kiwi_fit_run runs[1] = {{run, 0, NULL, NULL, NULL}};
   kiwi_fit_options o = KIWI_FIT_OPTIONS_INIT;
   o.starts = 1;
   o.max_evaluations = 12;
@@ -139,7 +139,7 @@ static void recovers_known_parameters(void **state) {
   set_loop(start, 1.3 * truth_values[0], 0.7 * truth_values[1],
            1.3 * truth_values[2], 0.7 * truth_values[3]);
   const char *const free_names[4] = {"kp_speed", "ki_speed", "t_dead", "Tc_*"};
-  kiwi_fit_run runs[1] = {{run, 0, NULL, NULL}};
+  kiwi_fit_run runs[1] = {{run, 0, NULL, NULL, NULL}};
   kiwi_fit_options o = KIWI_FIT_OPTIONS_INIT;
   o.starts = 1;
   kiwi_fit_report report;
@@ -238,7 +238,7 @@ static void bad_requests(void **state) {
   assert_int_equal(kiwi_run_simulate(p, run, &columns, s, 6, c, 6, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "no column named 'm2speed'");
-  kiwi_fit_run runs[1] = {{run, 0, NULL, NULL}};
+  kiwi_fit_run runs[1] = {{run, 0, NULL, NULL, NULL}};
   kiwi_fit_report report;
   memset(&report, 0, sizeof report);
   report.version = KIWI_FIT_REPORT_VERSION;
@@ -262,18 +262,18 @@ static void bad_requests(void **state) {
   assert_message_has(err.message, "1 to 9 starts");
   /* issue 23, items 19 and 20: a run's fixed values without names (a
    * crash), an unknown name, and a fixed value of the parameter fitted */
-  kiwi_fit_run unnamed[1] = {{run, 1, NULL, NULL}};
+  kiwi_fit_run unnamed[1] = {{run, 1, NULL, NULL, NULL}};
   assert_int_equal(kiwi_fit(p, unnamed, 1, kp, 1, NULL, NULL, &report, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "run 1: fixed_count is 1 but fixed_names "
                                   "is NULL");
   const double one[1] = {1.0};
   const char *nope[1] = {"nope"};
-  kiwi_fit_run unknown[1] = {{run, 1, nope, one}};
+  kiwi_fit_run unknown[1] = {{run, 1, nope, one, NULL}};
   assert_int_equal(kiwi_fit(p, unknown, 1, kp, 1, NULL, NULL, &report, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "fixed_names[0] 'nope' is not a parameter");
-  kiwi_fit_run contradiction[1] = {{run, 1, kp, one}};
+  kiwi_fit_run contradiction[1] = {{run, 1, kp, one, NULL}};
   assert_int_equal(
       kiwi_fit(p, contradiction, 1, kp, 1, NULL, NULL, &report, &err),
       KIWI_EARG);

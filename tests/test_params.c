@@ -247,14 +247,16 @@ static void copy_is_independent(void **state) {
 
 static void name_table(void **state) {
   (void)state;
-  assert_int_equal(kiwi_params_count(), 43);
+  assert_int_equal(kiwi_params_count(), 54);
   assert_string_equal(kiwi_params_name(0), "l");
   assert_string_equal(kiwi_params_unit(1), "rad");
   assert_string_equal(kiwi_params_name(42), "imax_speed");
-  assert_null(kiwi_params_name(43));
-  assert_null(kiwi_params_unit(43));
-  assert_null(kiwi_params_description(43));
-  assert_int_equal(kiwi_params_required(43), 0);
+  assert_string_equal(kiwi_params_name(45), "crr");
+  assert_string_equal(kiwi_params_name(53), "slip_omega");
+  assert_null(kiwi_params_name(54));
+  assert_null(kiwi_params_unit(54));
+  assert_null(kiwi_params_description(54));
+  assert_int_equal(kiwi_params_required(54), 0);
   int required = 0;
   for (size_t i = 0; i < kiwi_params_count(); ++i) {
     required += kiwi_params_required(i);

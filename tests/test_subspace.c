@@ -433,6 +433,8 @@ static void test_run_identify(void **state) {
   assert_int_equal(kiwi_lti_state_count(sys), 6);
   assert_string_equal(kiwi_lti_name(sys, KIWI_LTI_INPUT, 2), "m3setvel");
   assert_string_equal(kiwi_lti_name(sys, KIWI_LTI_OUTPUT, 0), "m1vel");
+  /* no run's first row is at rest (the system has feed-through): no rest
+   * before them */
   assert_int_equal(reports[0].samples, 1200);
   assert_int_equal(reports[1].samples, 600); /* its still run left out */
   for (int j = 0; j < 3; ++j) {

@@ -11,12 +11,20 @@
  *         tau_i(w) = (Tc_i + (Ts_i - Tc_i) exp(-(w / w_stribeck)^2))
  *                    tanh(w / w_coulomb),
  *     opposing the wheel speed w = phi_i' beside the viscous B_i phi_i'
- *     (Ts_i = 0: no Stribeck term, tau_i = Tc_i tanh(w / w_coulomb)).
+ *     (Ts_i = 0: no Stribeck term, tau_i = Tc_i tanh(w / w_coulomb));
+ *   - the floor (options version 2): rolling resistance crr N_i r
+ *     tanh(w_i / w_coulomb) at each wheel, and the passive rollers'
+ *     friction as the wheel is dragged along its shaft at s_i = n_i . v,
+ *     mu_roller N_i tanh(s_i / v_roller) + b_roller s_i along -n_i, N_i
+ *     the normal loads from the mass and the centre of mass (x_com,
+ *     y_com); the pose then moves (1 - slip_xi, 1 - slip_eta, 1 -
+ *     slip_omega) of the kinematic body velocity (docs/model.md section 8).
  *
  * The values come from the optional parameters V_supply, Tc_i, Ts_i,
- * w_stribeck and w_coulomb (kiwi/params.h); each effect is switched on by
- * the caller. With every effect off the states and outputs are those of
- * kiwi_lti_simulate on kiwi_model_create's model.
+ * w_stribeck, w_coulomb and the floor's crr, mu_roller, v_roller,
+ * b_roller, x_com, y_com and slip_* (kiwi/params.h); each effect is
+ * switched on by the caller. With every effect off the states and outputs
+ * are those of kiwi_lti_simulate on kiwi_model_create's model.
  *
  * States: the 9 of the linear model, then x (m), y (m), phi_z (rad).
  * Outputs: the 12 of the linear model, then x, y, phi_z.
@@ -53,11 +61,12 @@ typedef struct kiwi_extended_options {
   unsigned version; /* KIWI_EXTENDED_OPTIONS_VERSION */
   int saturation;   /* nonzero: clip |u_i| to V_supply (which must be > 0) */
   int friction;     /* nonzero: Coulomb (and Stribeck) friction */
+  int floor;        /* version 2: nonzero: the floor's loads and slip */
 } kiwi_extended_options;
 
-#define KIWI_EXTENDED_OPTIONS_VERSION 1u
+#define KIWI_EXTENDED_OPTIONS_VERSION 2u
 #define KIWI_EXTENDED_OPTIONS_INIT                                             \
-  { KIWI_EXTENDED_OPTIONS_VERSION, 0, 0 }
+  { KIWI_EXTENDED_OPTIONS_VERSION, 0, 0, 0 }
 
 /* Fills *options with the defaults, every effect off, of that version of
  * the struct (1 to KIWI_EXTENDED_OPTIONS_VERSION). KIWI_EARG for NULL or

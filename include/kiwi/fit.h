@@ -21,13 +21,28 @@
 KIWI_BEGIN_DECLS
 
 /* One measured run of a fit, with the parameters it alone sets (the
- * identification run "without integral" has ki_speed = 0). */
+ * identification run "without integral" has ki_speed = 0) and the group
+ * it belongs to (a floor surface, say: "gray"), for free values of one
+ * group alone ("mu_roller@gray"). */
 typedef struct kiwi_fit_run {
   const kiwi_measurement *data;
   size_t fixed_count;
   const char *const *fixed_names;
   const double *fixed_values; /* SI */
+  const char *group;          /* NULL or "": none; at most 31 bytes */
 } kiwi_fit_run;
+
+/* What kiwi_fit has done so far, for a progress display. */
+typedef struct kiwi_fit_progress {
+  size_t start, starts; /* the start running (0-based) of how many */
+  size_t evaluations;   /* simulations of all runs so far (all starts) */
+  double cost;          /* of the last evaluation */
+  double best_cost;     /* the least so far (INFINITY before one) */
+} kiwi_fit_progress;
+
+/* Called after every evaluation of all runs, from the calling thread. */
+typedef void (*kiwi_fit_progress_fn)(const kiwi_fit_progress *progress,
+                                     void *user);
 
 typedef struct kiwi_fit_options {
   unsigned version;       /* KIWI_FIT_OPTIONS_VERSION */
@@ -37,14 +52,20 @@ typedef struct kiwi_fit_options {
   double tolerance;       /* relative, on the cost and the parameters;
                              default 1e-6 */
   double current_weight;  /* weight of the currents' residuals beside the
-                             speeds' (each relative to its channel's RMS);
-                             default 1 */
+                             speeds' (each run's speeds and currents
+                             relative to their pooled RMS); default 1 */
   const kiwi_run_columns *columns; /* NULL: the Robotino 2 names */
+  /* version 2 */
+  size_t threads;                /* runs simulated at once; 0 (default):
+                                    one per core. The result does not
+                                    depend on it. */
+  kiwi_fit_progress_fn progress; /* NULL: none */
+  void *progress_user;
 } kiwi_fit_options;
 
-#define KIWI_FIT_OPTIONS_VERSION 1u
+#define KIWI_FIT_OPTIONS_VERSION 2u
 #define KIWI_FIT_OPTIONS_INIT                                                  \
-  { KIWI_FIT_OPTIONS_VERSION, 3, 0, 1e-6, 1.0, NULL }
+  { KIWI_FIT_OPTIONS_VERSION, 3, 0, 1e-6, 1.0, NULL, 0, NULL, NULL }
 
 KIWI_EXPORT int kiwi_fit_options_init(kiwi_fit_options *options,
                                       unsigned version);
@@ -79,7 +100,15 @@ typedef struct kiwi_fit_report {
  * of them, at most KIWI_FIT_MAX_FREE; "Tc_*" ties Tc_1..Tc_3 to one
  * value, likewise any per-wheel name) fitted to the runs by nonlinear
  * least squares (MINPACK's Levenberg-Marquardt, lmdif, through cminpack),
- * each as log(value) so that it stays positive (its start must be > 0).
+ * each as log(value) so that it stays positive (its start must be > 0),
+ * but for a parameter that may take either sign (x_com, y_com), which is
+ * fitted as itself. Each run's residuals are its speeds' errors relative
+ * to their pooled RMS over the three motors and the run, and the same for
+ * the currents times current_weight, as kiwi_run_compare pools them. The
+ * runs of one evaluation are simulated on options->threads threads. A free
+ * name "NAME@GROUP" is a value of the runs of that group alone (one value
+ * per floor surface, the robot's own values shared): report->value[k]
+ * gives it, and *fitted carries only the values free for every run.
  * *fitted (may be NULL) receives `start` with the best values. report is
  * required. KIWI_EARG for an unknown or duplicated name, a start <= 0 or
  * a run without the columns; KIWI_ENUMERIC when no start gets anywhere.

@@ -8,6 +8,9 @@ add_executable(kiwi_cli
   cmd_design.c
   cmd_feedback.c
   cmd_fit.c
+  fit_groups.c
+  cmd_crossval.c
+  crossval_print.c
   cmd_ident.c
   cmd_sweep.c
   sweep_file.c

@@ -53,7 +53,8 @@ enum {
   KIWI_OPT_VALIDATE = 1048576, /* --output-csv */
   KIWI_OPT_SLIP = 2097152,     /* --pixel */
   KIWI_OPT_IDENT = 4194304, /* --ts, --order, --block-rows, --method, --out */
-  KIWI_OPT_SWEEP = 8388608  /* SPEC.json, --out, --threads, --resume */
+  KIWI_OPT_SWEEP = 8388608, /* SPEC.json, --out, --threads, --resume */
+  KIWI_OPT_CROSSVAL = 16777216 /* --folds, --black-box */
 };
 
 typedef struct kiwi_cli_options {
@@ -102,6 +103,8 @@ typedef struct kiwi_cli_options {
   const char *spec_path;       /* kiwi sweep SPEC.json */
   size_t threads;              /* kiwi sweep --threads; valid when has_ */
   int has_threads, resume;
+  size_t folds, black_box; /* kiwi crossval; valid when has_* */
+  int has_folds, has_black_box;
   double sign, delay, quantum; /* valid when has_* */
   int has_sign, has_delay, has_quantum;
   int help;
@@ -147,6 +150,7 @@ extern const kiwi_cli_command kiwi_cli_plot;
 extern const kiwi_cli_command kiwi_cli_body_law;
 extern const kiwi_cli_command kiwi_cli_fit;
 extern const kiwi_cli_command kiwi_cli_validate;
+extern const kiwi_cli_command kiwi_cli_crossval;
 extern const kiwi_cli_command kiwi_cli_slip;
 extern const kiwi_cli_command kiwi_cli_ident;
 extern const kiwi_cli_command kiwi_cli_sweep;
@@ -399,19 +403,24 @@ void kiwi_cli_params_write(FILE *out, const kiwi_params *params,
 
 /* ---- measured runs (run_args.c) ---- */
 
-/* The runs of --data FILE[@NAME=VALUE..][,FILE..]: each file read with the
- * layout of the options (default: the Robotino 2 logs when the first line
- * holds a ';', else a CSV with a header row of names and t in s), each
- * run's own parameter values, and the columns to use. */
-#define KIWI_CLI_MAX_RUNS 64
+/* The runs of --data FILE[@NAME=VALUE..][,FILE..] (a FILE may be a glob
+ * pattern such as 'driving/gray_*.csv', its matches in order): each file
+ * read with the layout of the options (default: the Robotino 2 logs when
+ * the first line holds a ';', else a CSV with a header row of names and t
+ * in s), each run's own parameter values, and the columns to use. */
+#define KIWI_CLI_MAX_RUNS 4096
 #define KIWI_CLI_MAX_FIXED 8
+typedef struct kiwi_cli_fixed {
+  char *names[KIWI_CLI_MAX_FIXED];
+  double values[KIWI_CLI_MAX_FIXED];
+  char *group; /* @group=NAME, or NULL */
+} kiwi_cli_fixed;
 typedef struct kiwi_cli_runs {
-  size_t count;
-  kiwi_measurement *data[KIWI_CLI_MAX_RUNS];
-  char *files[KIWI_CLI_MAX_RUNS];
-  kiwi_fit_run runs[KIWI_CLI_MAX_RUNS];
-  char *fixed_names[KIWI_CLI_MAX_RUNS][KIWI_CLI_MAX_FIXED];
-  double fixed_values[KIWI_CLI_MAX_RUNS][KIWI_CLI_MAX_FIXED];
+  size_t count, capacity;
+  kiwi_measurement **data;
+  char **files;
+  kiwi_fit_run *runs;
+  kiwi_cli_fixed *fixed;
   kiwi_run_columns columns;
   char *column_text; /* the names' storage */
 } kiwi_cli_runs;
@@ -427,6 +436,31 @@ void kiwi_cli_runs_free(kiwi_cli_runs *runs);
 int kiwi_cli_compare_run(const kiwi_params *p, const kiwi_cli_runs *runs,
                          size_t r, kiwi_run_fit *fit, double **series,
                          kiwi_error *err);
+
+/* ---- the values of a fit's groups (fit_groups.c) ---- */
+
+/* --free's comma-separated names into names (pointers into *copy, which
+ * the caller frees), at most KIWI_FIT_MAX_FREE. */
+int kiwi_cli_free_list(const char *list, const char **names, size_t *count,
+                       char **copy, kiwi_error *err);
+
+/* Whether a free name has "@GROUP". */
+int kiwi_cli_fit_has_groups(const char *const *names, size_t n);
+
+/* fitted (the shared values) with the values of free names NAME@group
+ * from report into a new *out; group NULL: fitted alone. */
+int kiwi_cli_fitted_for(const kiwi_params *fitted,
+                        const kiwi_fit_report *report, const char *const *names,
+                        size_t n, const char *group, kiwi_params **out,
+                        kiwi_error *err);
+
+/* --out: the fitted parameter file, each fitted value's standard error in
+ * its description; with groups, one file per group, "{group}" in the
+ * path replaced by its name. */
+int kiwi_cli_write_fitted(const kiwi_cli_options *options,
+                          const kiwi_params *fitted,
+                          const kiwi_fit_report *report,
+                          const char *const *names, size_t n, kiwi_error *err);
 
 /* Run r simulated with the discrete black box sys (kiwi ident;
  * cmd_ident.c): speeds measured, currents NaN; series as above. */

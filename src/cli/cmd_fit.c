@@ -2,27 +2,33 @@
  * `kiwi fit` (grey-box identification of a robot from measured runs,
  * kiwi_fit) and `kiwi validate` (a measured run against the model).
  */
+#define _POSIX_C_SOURCE 200809L
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cli.h"
 
 static const char kiwi_cli_fit_usage[] =
     "Usage: kiwi fit --data FILE[,FILE..] --free NAME,.. [--params FILE]\n"
     "                [--out FITTED.csv] [--starts N] [--current-weight W]\n"
-    "                [--format text|json]\n"
+    "                [--threads N] [--format text|json]\n"
     "\n"
     "Fits the parameters --free (names of kiwi params; NAME_* ties the\n"
     "three wheels' NAME_1..NAME_3 to one value) of the robot of FILE\n"
     "(default the built-in Ethon) inside its measured speed loop\n"
     "(kp_speed, ki_speed, T_speed, t_dead; docs/validation.md) to the\n"
     "runs' motor speeds and currents, by MINPACK's Levenberg-Marquardt\n"
-    "from --starts starts (default 3), each value kept > 0. Prints the\n"
-    "values with standard errors and correlations, flags what the data do\n"
-    "not identify, and --out writes the parameter file (each fitted\n"
-    "value's standard error in its description).\n"
+    "from --starts starts (default 3), each value kept > 0 (x_com and\n"
+    "y_com may take either sign), the runs simulated on --threads threads\n"
+    "(default every core; the result is the same for any number), with a\n"
+    "progress line on a terminal. Prints the values with standard errors\n"
+    "and correlations, flags what the data do not identify, and --out\n"
+    "writes the parameter file (each fitted value's standard error in its\n"
+    "description).\n"
     "\n" KIWI_CLI_RUN_LAYOUT "\n"
     "JSON: {\"params\": {NAME: {\"value\", \"stderr\", \"identifiable\"}},\n"
     "\"cost\", \"start_cost\", \"iterations\", \"evaluations\", \"fit\": [per\n"
@@ -143,82 +149,6 @@ static void kiwi_cli_print_fit_runs(const kiwi_cli_options *options,
   }
 }
 
-/* The free list into names (pointers into *copy). */
-static int kiwi_cli_free_list(const char *list, const char **names,
-                              size_t *count, char **copy, kiwi_error *err) {
-  *copy = malloc(strlen(list) + 1);
-  if (*copy == NULL) {
-    return kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
-  }
-  strcpy(*copy, list);
-  *count = 0;
-  for (char *at = *copy; at != NULL;) {
-    char *comma = strchr(at, ',');
-    if (comma != NULL) {
-      *comma = '\0';
-    }
-    if (*count == KIWI_FIT_MAX_FREE || at[0] == '\0') {
-      return kiwi_cli_error(err, KIWI_EARG,
-                            "--free: 1 to %u non-empty names, comma-separated",
-                            KIWI_FIT_MAX_FREE);
-    }
-    names[(*count)++] = at;
-    at = comma != NULL ? comma + 1 : NULL;
-  }
-  return KIWI_OK;
-}
-
-/* --out: the fitted file, each fitted value's standard error noted. */
-static int kiwi_cli_write_fitted(const kiwi_cli_options *options,
-                                 const kiwi_params *fitted,
-                                 const kiwi_fit_report *report,
-                                 const char *const *names, size_t count,
-                                 kiwi_error *err) {
-  size_t total = kiwi_params_count();
-  char(*notes_text)[160] = malloc(total * sizeof *notes_text);
-  const char **notes = calloc(total, sizeof *notes);
-  if (notes_text == NULL || notes == NULL) {
-    free(notes_text);
-    free(notes);
-    return kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
-  }
-  for (size_t i = 0; i < total; ++i) {
-    const char *name = kiwi_params_name(i);
-    for (size_t k = 0; k < count; ++k) {
-      size_t length = strlen(names[k]);
-      int tied = length > 2 && strcmp(names[k] + length - 2, "_*") == 0;
-      int match = tied ? strncmp(name, names[k], length - 1) == 0 &&
-                             strlen(name) == length
-                       : strcmp(name, names[k]) == 0;
-      if (match) {
-        (void)snprintf(notes_text[i], sizeof notes_text[i],
-                       "fitted by kiwi fit: %.6g +- %.2g (standard error)%s",
-                       report->value[k], report->stderr_[k],
-                       report->identifiable[k] ? "" : ", not identifiable");
-        notes[i] = notes_text[i];
-      }
-    }
-  }
-  FILE *out = fopen(options->out_path, "w");
-  int status = KIWI_OK;
-  if (out == NULL) {
-    status = kiwi_cli_error(err, KIWI_CLI_EWRITE, "--out %s: cannot write it",
-                            options->out_path);
-  } else {
-    kiwi_cli_params_write(out, fitted, KIWI_FORMAT_CSV,
-                          kiwi_cli_source(options), notes);
-    int bad = ferror(out);
-    bad |= fclose(out) != 0;
-    if (bad) {
-      status = kiwi_cli_error(err, KIWI_CLI_EWRITE, "--out %s: write failed",
-                              options->out_path);
-    }
-  }
-  free(notes_text);
-  free(notes);
-  return status;
-}
-
 static void kiwi_cli_print_report(const kiwi_cli_options *options,
                                   const kiwi_fit_report *report,
                                   const char *const *names, size_t n) {
@@ -269,6 +199,15 @@ static void kiwi_cli_print_report(const kiwi_cli_options *options,
   }
 }
 
+/* The progress line of a fit on a terminal. */
+static void kiwi_cli_fit_progress(const kiwi_fit_progress *p, void *user) {
+  (void)user;
+  fprintf(stderr,
+          "\rkiwi fit: start %zu of %zu, %zu simulations, cost %.6g (best "
+          "%.6g) ",
+          p->start + 1, p->starts, p->evaluations, p->cost, p->best_cost);
+}
+
 static int kiwi_cli_fit_run(const kiwi_cli_options *options) {
   if (options->free_list == NULL) {
     fputs("kiwi fit: --free NAME,.. is required\nTry 'kiwi fit --help'.\n",
@@ -298,12 +237,27 @@ static int kiwi_cli_fit_run(const kiwi_cli_options *options) {
     o.current_weight = options->has_current_weight ? options->current_weight
                                                    : o.current_weight;
     o.columns = &runs.columns;
+    o.threads = options->has_threads ? options->threads : 0;
+    int terminal = isatty(STDERR_FILENO);
+    o.progress = terminal ? kiwi_cli_fit_progress : NULL;
     status = kiwi_fit(start, runs.runs, runs.count, names, n, &o, &fitted,
                       &report, &err);
+    if (terminal) {
+      fputc('\n', stderr);
+    }
   }
-  kiwi_run_fit fits[KIWI_CLI_MAX_RUNS];
+  kiwi_run_fit *fits = malloc((runs.count + 1) * sizeof *fits);
+  if (status == KIWI_OK && fits == NULL) {
+    status = kiwi_cli_error(&err, KIWI_ENOMEM, "out of memory");
+  }
   for (size_t r = 0; status == KIWI_OK && r < runs.count; ++r) {
-    status = kiwi_cli_compare_run(fitted, &runs, r, &fits[r], NULL, &err);
+    kiwi_params *own = NULL; /* the shared values and the run's group's */
+    status = kiwi_cli_fitted_for(fitted, &report, names, n, runs.runs[r].group,
+                                 &own, &err);
+    if (status == KIWI_OK) {
+      status = kiwi_cli_compare_run(own, &runs, r, &fits[r], NULL, &err);
+    }
+    kiwi_params_free(own);
   }
   if (status == KIWI_OK && options->out_path != NULL) {
     status = kiwi_cli_write_fitted(options, fitted, &report, names, n, &err);
@@ -313,6 +267,7 @@ static int kiwi_cli_fit_run(const kiwi_cli_options *options) {
     kiwi_cli_print_fit_runs(options, &runs, fits);
     fputs(options->format == KIWI_FORMAT_JSON ? "\n}\n" : "", stdout);
   }
+  free(fits);
   free(copy);
   kiwi_params_free(start);
   kiwi_params_free(fitted);

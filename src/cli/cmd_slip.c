@@ -104,8 +104,10 @@ static int kiwi_cli_slip_run(const kiwi_cli_options *options) {
     return exit_status;
   }
   kiwi_error err = KIWI_ERROR_INIT;
-  kiwi_cli_slip_row rows[KIWI_CLI_MAX_RUNS];
-  int status = kiwi_cli_slip_rows(options, &runs, rows, &err);
+  kiwi_cli_slip_row *rows = malloc((runs.count + 1) * sizeof *rows);
+  int status = rows != NULL
+                   ? kiwi_cli_slip_rows(options, &runs, rows, &err)
+                   : kiwi_cli_error(&err, KIWI_ENOMEM, "out of memory");
   int json = options->format == KIWI_FORMAT_JSON;
   if (status == KIWI_OK) {
     fputs(json ? "{\n  \"runs\": ["
@@ -142,6 +144,7 @@ static int kiwi_cli_slip_run(const kiwi_cli_options *options) {
     }
     fputs(json ? "\n  ]\n}\n" : "", stdout);
   }
+  free(rows);
   kiwi_cli_runs_free(&runs);
   return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
 }

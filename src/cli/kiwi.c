@@ -8,13 +8,16 @@
 #include "kiwi.h"
 
 static const kiwi_cli_command *const kiwi_cli_commands[] = {
-    &kiwi_cli_model, &kiwi_cli_params,   &kiwi_cli_analyze, &kiwi_cli_tf,
-    &kiwi_cli_zpk,   &kiwi_cli_bode,     &kiwi_cli_nyquist, &kiwi_cli_c2d,
-    &kiwi_cli_d2c,   &kiwi_cli_step,     &kiwi_cli_impulse, &kiwi_cli_sim,
-    &kiwi_cli_live,  &kiwi_cli_plot,     &kiwi_cli_lqr,     &kiwi_cli_kalman,
-    &kiwi_cli_place, &kiwi_cli_margin,   &kiwi_cli_norm,    &kiwi_cli_feedback,
-    &kiwi_cli_loop,  &kiwi_cli_body_law, &kiwi_cli_fit,     &kiwi_cli_validate,
-    &kiwi_cli_slip,  &kiwi_cli_ident,    &kiwi_cli_sweep};
+    &kiwi_cli_model,    &kiwi_cli_params,   &kiwi_cli_analyze,
+    &kiwi_cli_tf,       &kiwi_cli_zpk,      &kiwi_cli_bode,
+    &kiwi_cli_nyquist,  &kiwi_cli_c2d,      &kiwi_cli_d2c,
+    &kiwi_cli_step,     &kiwi_cli_impulse,  &kiwi_cli_sim,
+    &kiwi_cli_live,     &kiwi_cli_plot,     &kiwi_cli_lqr,
+    &kiwi_cli_kalman,   &kiwi_cli_place,    &kiwi_cli_margin,
+    &kiwi_cli_norm,     &kiwi_cli_feedback, &kiwi_cli_loop,
+    &kiwi_cli_body_law, &kiwi_cli_fit,      &kiwi_cli_validate,
+    &kiwi_cli_crossval, &kiwi_cli_slip,     &kiwi_cli_ident,
+    &kiwi_cli_sweep};
 #define KIWI_CLI_COMMAND_COUNT                                                 \
   (sizeof kiwi_cli_commands / sizeof kiwi_cli_commands[0])
 

@@ -16,10 +16,12 @@ int kiwi_cli_plot_slip(const kiwi_cli_options *options) {
     return exit_status;
   }
   kiwi_error err = KIWI_ERROR_INIT;
-  kiwi_cli_slip_row rows[KIWI_CLI_MAX_RUNS];
-  int status = kiwi_cli_slip_rows(options, &runs, rows, &err);
+  kiwi_cli_slip_row *rows = malloc((runs.count + 1) * sizeof *rows);
+  double *speeds = malloc((runs.count + 1) * sizeof *speeds);
+  int status = rows != NULL && speeds != NULL
+                   ? kiwi_cli_slip_rows(options, &runs, rows, &err)
+                   : kiwi_cli_error(&err, KIWI_ENOMEM, "out of memory");
   /* the speeds, each to the cm/s, slowest first */
-  double speeds[KIWI_CLI_MAX_RUNS];
   size_t speed_count = 0;
   for (size_t r = 0; status == KIWI_OK && r < runs.count; ++r) {
     double v = round(100.0 * rows[r].speed) / 100.0;
@@ -64,6 +66,8 @@ int kiwi_cli_plot_slip(const kiwi_cli_options *options) {
     fputc('\n', gp);
     status = kiwi_cli_gnuplot_close(&plot, &err);
   }
+  free(rows);
+  free(speeds);
   kiwi_cli_runs_free(&runs);
   if (status == KIWI_OK) {
     fprintf(stderr, "kiwi plot: wrote %s\n", options->output_path);

@@ -3,6 +3,9 @@
  * FILE[@NAME=VALUE..][,FILE..] read with the layout the options give (or
  * the Robotino 2 logs' when the first line holds a ';').
  */
+#define _POSIX_C_SOURCE 200809L
+
+#include <glob.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -14,11 +17,48 @@ void kiwi_cli_runs_free(kiwi_cli_runs *runs) {
     kiwi_measurement_free(runs->data[r]);
     free(runs->files[r]);
     for (size_t k = 0; k < runs->runs[r].fixed_count; ++k) {
-      free(runs->fixed_names[r][k]);
+      free(runs->fixed[r].names[k]);
     }
+    free(runs->fixed[r].group);
   }
+  free(runs->data);
+  free(runs->files);
+  free(runs->runs);
+  free(runs->fixed);
   free(runs->column_text);
   memset(runs, 0, sizeof *runs);
+}
+
+/* Room for one run more (zeroed). */
+static int kiwi_cli_runs_grow(kiwi_cli_runs *runs, kiwi_error *err) {
+  if (runs->count < runs->capacity) {
+    return KIWI_OK;
+  }
+  if (runs->count == KIWI_CLI_MAX_RUNS) {
+    return kiwi_cli_error(err, KIWI_EARG, "--data: at most %d files",
+                          KIWI_CLI_MAX_RUNS);
+  }
+  size_t room = runs->capacity ? 2 * runs->capacity : 16;
+  room = room < KIWI_CLI_MAX_RUNS ? room : KIWI_CLI_MAX_RUNS;
+  kiwi_measurement **data = realloc(runs->data, room * sizeof *data);
+  runs->data = data != NULL ? data : runs->data;
+  char **files = realloc(runs->files, room * sizeof *files);
+  runs->files = files != NULL ? files : runs->files;
+  kiwi_fit_run *fit = realloc(runs->runs, room * sizeof *fit);
+  runs->runs = fit != NULL ? fit : runs->runs;
+  kiwi_cli_fixed *fixed = realloc(runs->fixed, room * sizeof *fixed);
+  runs->fixed = fixed != NULL ? fixed : runs->fixed;
+  if (data == NULL || files == NULL || fit == NULL || fixed == NULL) {
+    return kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+  }
+  for (size_t r = runs->capacity; r < room; ++r) {
+    data[r] = NULL;
+    files[r] = NULL;
+    memset(&fit[r], 0, sizeof fit[r]);
+    memset(&fixed[r], 0, sizeof fixed[r]);
+  }
+  runs->capacity = room;
+  return KIWI_OK;
 }
 
 /* The three names of a list option into names (pointers into *store). */
@@ -140,6 +180,10 @@ static void kiwi_cli_run_format(const kiwi_cli_options *o, const char *path,
 static int kiwi_cli_one_run(const kiwi_cli_options *o, const char *item,
                             size_t length, kiwi_cli_runs *runs,
                             kiwi_error *err) {
+  int grown = kiwi_cli_runs_grow(runs, err);
+  if (grown != KIWI_OK) {
+    return grown;
+  }
   size_t r = runs->count;
   char *text = malloc(length + 1);
   if (text == NULL) {
@@ -161,6 +205,24 @@ static int kiwi_cli_one_run(const kiwi_cli_options *o, const char *item,
     }
     char *equals = strchr(at, '=');
     double value = 0.0;
+    if (equals != NULL && equals - at == 5 && strncmp(at, "group", 5) == 0) {
+      /* @group=NAME: the run's group, for free values NAME@GROUP */
+      size_t glen = strlen(equals + 1);
+      if (glen == 0 || glen > 31 || runs->fixed[r].group != NULL) {
+        return kiwi_cli_error(err, KIWI_EARG,
+                              "--data %s: '@%s': one @group=NAME of 1 to 31 "
+                              "bytes",
+                              text, at);
+      }
+      runs->fixed[r].group = malloc(glen + 1);
+      if (runs->fixed[r].group == NULL) {
+        return kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+      }
+      memcpy(runs->fixed[r].group, equals + 1, glen + 1);
+      run->group = runs->fixed[r].group;
+      at = next;
+      continue;
+    }
     if (equals == NULL || equals == at ||
         kiwi_cli_number(equals + 1, &value) != 0) {
       return kiwi_cli_error(err, KIWI_EARG,
@@ -174,20 +236,65 @@ static int kiwi_cli_one_run(const kiwi_cli_options *o, const char *item,
     }
     *equals = '\0';
     size_t k = run->fixed_count++;
-    runs->fixed_names[r][k] = malloc(strlen(at) + 1);
-    if (runs->fixed_names[r][k] == NULL) {
+    runs->fixed[r].names[k] = malloc(strlen(at) + 1);
+    if (runs->fixed[r].names[k] == NULL) {
       return kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
     }
-    strcpy(runs->fixed_names[r][k], at);
-    runs->fixed_values[r][k] = value;
+    strcpy(runs->fixed[r].names[k], at);
+    runs->fixed[r].values[k] = value;
     at = next;
   }
-  run->fixed_names = (const char *const *)runs->fixed_names[r];
-  run->fixed_values = runs->fixed_values[r];
+  run->fixed_names = (const char *const *)runs->fixed[r].names;
+  run->fixed_values = runs->fixed[r].values;
   kiwi_measurement_format f;
   kiwi_cli_run_format(o, text, &f);
   int status = kiwi_measurement_load(&runs->data[r], text, &f, err);
   run->data = runs->data[r];
+  return status;
+}
+
+/* One --data item: a file, or a glob pattern (with * ? or [) whose
+ * matches, in order, are each a run with the item's @NAME=VALUE. */
+static int kiwi_cli_item_runs(const kiwi_cli_options *o, const char *item,
+                              size_t length, kiwi_cli_runs *runs,
+                              kiwi_error *err) {
+  size_t name = strcspn(item, "@");
+  name = name < length ? name : length;
+  if (strcspn(item, "*?[") >= name) {
+    return kiwi_cli_one_run(o, item, length, runs, err);
+  }
+  char *pattern = malloc(name + 1);
+  if (pattern == NULL) {
+    return kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+  }
+  memcpy(pattern, item, name);
+  pattern[name] = '\0';
+  glob_t found;
+  int got = glob(pattern, GLOB_ERR, NULL, &found);
+  int status =
+      got == 0
+          ? KIWI_OK
+          : kiwi_cli_error(err, KIWI_EARG, "--data %s: %s", pattern,
+                           got == GLOB_NOMATCH ? "no file matches it"
+                                               : "cannot read its folders");
+  for (size_t k = 0; status == KIWI_OK && k < found.gl_pathc; ++k) {
+    const char *path = found.gl_pathv[k];
+    size_t plen = strlen(path), rest = length - name;
+    char *with = malloc(plen + rest + 1); /* the match and the @values */
+    if (with == NULL) {
+      status = kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+      break;
+    }
+    memcpy(with, path, plen);
+    memcpy(with + plen, item + name, rest);
+    with[plen + rest] = '\0';
+    status = kiwi_cli_one_run(o, with, plen + rest, runs, err);
+    free(with);
+  }
+  if (got == 0) {
+    globfree(&found);
+  }
+  free(pattern);
   return status;
 }
 
@@ -206,13 +313,10 @@ int kiwi_cli_load_runs(const kiwi_cli_options *o, kiwi_cli_runs *runs) {
   int status = KIWI_OK;
   for (const char *at = o->data; status == KIWI_OK && *at != '\0';) {
     size_t length = strcspn(at, ",");
-    if (runs->count == KIWI_CLI_MAX_RUNS) {
-      status = kiwi_cli_error(&err, KIWI_EARG, "--data: at most %d files",
-                              KIWI_CLI_MAX_RUNS);
-    } else if (length == 0) {
+    if (length == 0) {
       status = kiwi_cli_error(&err, KIWI_EARG, "--data: an empty file name");
     } else {
-      status = kiwi_cli_one_run(o, at, length, runs, &err);
+      status = kiwi_cli_item_runs(o, at, length, runs, &err);
     }
     at += length + (at[length] == ',');
   }

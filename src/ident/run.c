@@ -1,8 +1,7 @@
 /*
- * The model of a measured run (kiwi/run.h): the robot's PI speed loop per
- * motor around the extended drivetrain, stepped through a live simulation
- * (kiwi/live.h: CVODE carried from sample to sample), read at the run's
- * own time stamps.
+ * The model of a measured run (kiwi/run.h): the robot's speed loop per
+ * motor around the extended drivetrain (run_loop.c), read at the run's own
+ * time stamps; the comparison with the logs, and the wheel odometry.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -11,10 +10,10 @@
 #include "base/buffer.h"
 #include "base/error.h"
 #include "ident/run_internal.h"
+#include "ident/run_loop.h"
 #include "kiwi/extended.h"
 #include "kiwi/run.h"
 #include "kiwi/kinematics.h"
-#include "kiwi/live.h"
 #include "kiwi/model.h"
 #include "kiwi/simulate.h"
 
@@ -51,25 +50,22 @@ int kiwi__run_columns(const kiwi_measurement *run, const kiwi_run_columns *c,
   return status;
 }
 
-typedef struct kiwi__loop_params {
-  double kp, ki, period, dead, n, supply; /* V s/rad, V/rad, s, s, -, V */
-  double kff, imax;                       /* V s/rad, V (0: no limit) */
-  double sign; /* logged motor speed per model wheel speed / n */
-  int saturation, friction;
-} kiwi__loop_params;
-
 static int kiwi__loop_params_of(const kiwi_params *p, kiwi__loop_params *lp,
                                 const char *who, kiwi_error *err) {
   double n1 = 0, n2 = 0, supply = 0, tc[3] = {0}, ts[3] = {0};
-  static const char *const names[15] = {
-      "kp_speed",   "ki_speed", "T_speed", "t_dead",   "kff_speed",
-      "imax_speed", "n_1",      "n_2",     "V_supply", "Tc_1",
-      "Tc_2",       "Tc_3",     "Ts_1",    "Ts_2",     "Ts_3"};
-  double *into[15] = {&lp->kp,   &lp->ki, &lp->period, &lp->dead, &lp->kff,
-                      &lp->imax, &n1,     &n2,         &supply,   &tc[0],
-                      &tc[1],    &tc[2],  &ts[0],      &ts[1],    &ts[2]};
+  double crr = 0, mu = 0, b_roller = 0;
+  static const char *const names[20] = {
+      "kp_speed",   "ki_speed",   "T_speed",    "t_dead",    "kff_speed",
+      "imax_speed", "leak_speed", "v_deadband", "n_1",       "n_2",
+      "V_supply",   "Tc_1",       "Tc_2",       "Tc_3",      "Ts_1",
+      "Ts_2",       "Ts_3",       "crr",        "mu_roller", "b_roller"};
+  double *into[20] = {&lp->kp,  &lp->ki,   &lp->period, &lp->dead,
+                      &lp->kff, &lp->imax, &lp->leak,   &lp->deadband,
+                      &n1,      &n2,       &supply,     &tc[0],
+                      &tc[1],   &tc[2],    &ts[0],      &ts[1],
+                      &ts[2],   &crr,      &mu,         &b_roller};
   int status = KIWI_OK;
-  for (int k = 0; status == KIWI_OK && k < 15; ++k) {
+  for (int k = 0; status == KIWI_OK && k < 20; ++k) {
     status = kiwi_params_get(p, names[k], into[k], err);
   }
   if (status != KIWI_OK) {
@@ -86,105 +82,8 @@ static int kiwi__loop_params_of(const kiwi_params *p, kiwi__loop_params *lp,
   lp->saturation = supply > 0.0;
   lp->supply = supply;
   lp->friction = tc[0] + tc[1] + tc[2] + ts[0] + ts[1] + ts[2] > 0.0;
+  lp->floor = crr + mu + b_roller > 0.0;
   return KIWI_OK;
-}
-
-/* The logged set-point of motor j at time t (s), t_dead late: linear
- * between the logged rows (a logged change happened since the previous
- * row, and the ramp makes the run a continuous function of t_dead), 0
- * before the first row (nothing was commanded yet), the last row after. */
-static double kiwi__setpoint_at(const double *t, const double *const sp[3],
-                                size_t rows, size_t j, double at, size_t *row) {
-  if (at < t[0]) {
-    return 0.0;
-  }
-  while (*row + 1 < rows && t[*row + 1] <= at) {
-    ++*row;
-  }
-  size_t k = *row;
-  if (k + 1 >= rows) {
-    return sp[j][k];
-  }
-  double f = (at - t[k]) / (t[k + 1] - t[k]);
-  return sp[j][k] + f * (sp[j][k + 1] - sp[j][k]);
-}
-
-/* The run's rows that lie in [t0, t0 + period] (from *next on) read off
- * linearly between the loop's samples ya at t0 and yb: speeds (logged
- * motor-shaft rad/s) and currents (A, unsigned) into their rows. */
-static void kiwi__rows_between(const kiwi__loop_params *lp, const double *t,
-                               size_t rows, size_t *next, double t0, int last,
-                               const double *ya, const double *yb,
-                               double *speed, double *current) {
-  for (; *next < rows && (last || t[*next] <= t0 + lp->period); ++*next) {
-    double f = (t[*next] - t0) / lp->period;
-    for (size_t j = 0; j < 3; ++j) {
-      size_t w = KIWI_MODEL_OUTPUT_DPHI_1 + j, cur = KIWI_MODEL_OUTPUT_I_1 + j;
-      speed[3 * *next + j] = lp->sign * (ya[w] + f * (yb[w] - ya[w])) / lp->n;
-      current[3 * *next + j] = fabs(ya[cur] + f * (yb[cur] - ya[cur]));
-    }
-  }
-}
-
-/* The loop from rest, under the robot's speed controller: per motor,
- * every T, e = r - w (motor shaft), u = kff r + kp e + ki I (I the
- * forward-Euler integral of e, T e a sample, with ki I held within +-imax
- * when imax > 0), clipped to +-V_supply with the integral held while
- * clipped; a set-point of 0 switches the motor off (u = 0, I = 0), as the
- * Robotino's controller does (its current reads 0 at rest). Each row of
- * the run is read off as the loop passes it (kiwi__rows_between): two
- * samples are kept, not the run's whole span (a run of two rows 10^5 s
- * apart took 1.2 GB when every sample was stored). */
-static int kiwi__run_loop(const kiwi_params *p, const kiwi__loop_params *lp,
-                          const double *t, const double *const setpoint[3],
-                          size_t rows, double *speed, double *current,
-                          kiwi_error *err) {
-  kiwi_extended_options ext = KIWI_EXTENDED_OPTIONS_INIT;
-  ext.saturation = lp->saturation;
-  ext.friction = lp->friction;
-  kiwi_live *live = NULL;
-  int status = kiwi_live_create_extended(&live, p, &ext, NULL, err);
-  size_t samples = (size_t)floor(t[rows - 1] / lp->period) + 2;
-  double y[2][KIWI_EXTENDED_OUTPUTS];
-  double integral[3] = {0.0, 0.0, 0.0};
-  size_t row = 0, next = 0;
-  for (size_t k = 0; status == KIWI_OK && k < samples; ++k) {
-    double *yk = y[k % 2], u[3];
-    status =
-        kiwi_live_read(live, NULL, NULL, 0, yk, KIWI_EXTENDED_OUTPUTS, err);
-    if (status == KIWI_OK && k > 0) {
-      kiwi__rows_between(lp, t, rows, &next, (double)(k - 1) * lp->period,
-                         k + 1 == samples, y[(k - 1) % 2], yk, speed, current);
-    }
-    double at = (double)k * lp->period - lp->dead;
-    size_t first = row;
-    for (size_t j = 0; status == KIWI_OK && j < 3; ++j) {
-      row = first;
-      double r = kiwi__setpoint_at(t, setpoint, rows, j, at, &row);
-      double e = r - lp->sign * yk[KIWI_MODEL_OUTPUT_DPHI_1 + j] / lp->n;
-      u[j] = lp->sign * (lp->kff * r + lp->kp * e + lp->ki * integral[j]);
-      if (r == 0.0) {
-        u[j] = 0.0;
-        integral[j] = 0.0;
-      } else if (lp->saturation && fabs(u[j]) > lp->supply) {
-        u[j] = copysign(lp->supply, u[j]);
-      } else {
-        integral[j] += lp->period * e;
-        if (lp->imax > 0.0 && lp->ki > 0.0 &&
-            fabs(lp->ki * integral[j]) > lp->imax) {
-          integral[j] = copysign(lp->imax / lp->ki, integral[j]);
-        }
-      }
-    }
-    if (status == KIWI_OK) {
-      status = kiwi_live_set_input(live, u, 3, err);
-    }
-    if (status == KIWI_OK && k + 1 < samples) {
-      status = kiwi_live_advance(live, lp->period, err);
-    }
-  }
-  kiwi_live_free(live);
-  return status;
 }
 
 int kiwi_run_simulate(const kiwi_params *params, const kiwi_measurement *run,
@@ -229,7 +128,8 @@ int kiwi_run_simulate(const kiwi_params *params, const kiwi_measurement *run,
                         who, t[rows - 1], KIWI_RUN_MAX_SPAN);
   }
   if (status == KIWI_OK) {
-    status = kiwi__run_loop(params, &lp, t, col, rows, speed, current, err);
+    status =
+        kiwi__run_loop(params, &lp, t, col, rows, speed, current, who, err);
   }
   return status;
 }

@@ -118,13 +118,19 @@ static int kiwi__motor_models(const kiwi_measurement *const *runs, size_t count,
                  : kiwi__fail(err, KIWI_EARG, "%s: runs[%zu] is NULL", who, r);
     total += samples[r];
   }
+  /* a run whose first row shows the motor at rest (speed 0) rested before
+   * its log began, its set-point 0 (as kiwi_run_simulate takes every run):
+   * a second of that rest before it shows the black box the step of a run
+   * that logs moving set-points from its first row (a driving run). A run
+   * that starts moving gets none: its data alone must excite it. */
+  size_t rest = (size_t)ceil(1.0 / ts);
   double *setpoint = NULL, *speed = NULL, *u = NULL, *y = NULL;
   kiwi_subspace_experiment *ex = NULL;
   if (status == KIWI_OK) {
     setpoint = malloc(total * 3 * sizeof(double));
     speed = malloc(total * 3 * sizeof(double));
-    u = malloc(total * sizeof(double));
-    y = malloc(total * sizeof(double));
+    u = calloc(total + count * rest, sizeof(double));
+    y = calloc(total + count * rest, sizeof(double));
     ex = calloc(count, sizeof *ex);
     if (!setpoint || !speed || !u || !y || !ex) {
       status = kiwi__fail(err, KIWI_ENOMEM, "%s: out of memory", who);
@@ -136,18 +142,23 @@ static int kiwi__motor_models(const kiwi_measurement *const *runs, size_t count,
     at += samples[r];
   }
   for (size_t j = 0; status == KIWI_OK && j < 3; ++j) {
-    size_t used = 0, at = 0;
+    size_t used = 0, at = 0, into = 0;
     for (size_t r = 0; r < count; ++r) {
       int moves = 0;
       for (size_t k = 0; k < samples[r]; ++k) {
         moves |= setpoint[3 * (at + k) + j] != 0.0;
       }
       if (moves) { /* a run where motor j stands still says nothing of it */
+        size_t lead = speed[3 * at + j] == 0.0 ? rest : 0;
+        double *ur = u + into, *yr = y + into;
+        memset(ur, 0, lead * sizeof(double));
+        memset(yr, 0, lead * sizeof(double));
         for (size_t k = 0; k < samples[r]; ++k) {
-          u[at + k] = setpoint[3 * (at + k) + j];
-          y[at + k] = speed[3 * (at + k) + j];
+          ur[lead + k] = setpoint[3 * (at + k) + j];
+          yr[lead + k] = speed[3 * (at + k) + j];
         }
-        ex[used++] = (kiwi_subspace_experiment){samples[r], u + at, y + at};
+        ex[used++] = (kiwi_subspace_experiment){lead + samples[r], ur, yr};
+        into += lead + samples[r];
       }
       at += samples[r];
     }
@@ -186,8 +197,8 @@ int kiwi_run_identify(const kiwi_measurement *const *runs, size_t count,
   const char *who = "kiwi_run_identify";
   KIWI__BEGIN_CREATE(model, who, err);
   KIWI__REQUIRE(runs, who, err);
-  if (count == 0 || count > 100) {
-    return kiwi__fail(err, KIWI_EARG, "%s: count %zu: 1 to 100 runs", who,
+  if (count == 0 || count > 4096) {
+    return kiwi__fail(err, KIWI_EARG, "%s: count %zu: 1 to 4096 runs", who,
                       count);
   }
   for (int j = 0; reports != NULL && j < 3; ++j) {

@@ -23,6 +23,7 @@
 #define KIWI__DEFAULT_BLOCK_ROWS 15u
 #define KIWI__MAX_BLOCK_ROWS 200u
 #define KIWI__MAX_SIGNALS 32u
+#define KIWI__MAX_EXPERIMENTS 4096u
 #define KIWI__INPUT_RANK_TOL 1e-10 /* relative singular value of the inputs */
 
 /* IB01AD's SAVEd counters are process-wide: one identification at a time
@@ -331,9 +332,9 @@ int kiwi_subspace_identify(const kiwi_subspace_experiment *experiments,
   if (status != KIWI_OK) {
     return status;
   }
-  if (count == 0 || count > 100) {
-    return kiwi__fail(err, KIWI_EARG, "%s: count %zu: 1 to 100 experiments",
-                      who, count);
+  if (count == 0 || count > KIWI__MAX_EXPERIMENTS) {
+    return kiwi__fail(err, KIWI_EARG, "%s: count %zu: 1 to %u experiments", who,
+                      count, KIWI__MAX_EXPERIMENTS);
   }
   if (m == 0 || p == 0 || m > KIWI__MAX_SIGNALS || p > KIWI__MAX_SIGNALS) {
     return kiwi__fail(err, KIWI_EARG,

@@ -39,6 +39,18 @@ enum kiwi__param_index {
   KIWI__P_T_DEAD,     /* t_dead, s: set-point to motor controller */
   KIWI__P_KFF_SPEED,  /* kff_speed, V*s/rad: set-point feedforward */
   KIWI__P_IMAX_SPEED, /* imax_speed, V: integral action's limit (0: none) */
+  KIWI__P_LEAK_SPEED, /* leak_speed, 1/s: the integral's leak (0: none) */
+  KIWI__P_V_DEADBAND, /* v_deadband, V: voltage the motor drive loses */
+  /* the floor's loads (extended model, floor effect; docs/model.md) */
+  KIWI__P_CRR,      /* crr: rolling resistance coefficient */
+  KIWI__P_MU_ROLL,  /* mu_roller: roller friction coefficient */
+  KIWI__P_V_ROLL,   /* v_roller, m/s: its slide speed scale */
+  KIWI__P_B_ROLL,   /* b_roller, N*s/m: viscous roller friction */
+  KIWI__P_X_COM,    /* x_com, m: centre of mass ahead of S along xi */
+  KIWI__P_Y_COM,    /* y_com, m: along eta */
+  KIWI__P_SLIP_XI,  /* slip_xi: body velocity lost to slip along xi */
+  KIWI__P_SLIP_ETA, /* slip_eta: along eta */
+  KIWI__P_SLIP_OM,  /* slip_omega: of the turning rate */
   KIWI__P_COUNT
 };
 
@@ -49,7 +61,9 @@ struct kiwi_params {
 typedef enum kiwi__bound {
   KIWI__BOUND_POSITIVE,    /* > 0 */
   KIWI__BOUND_NONNEGATIVE, /* >= 0 */
-  KIWI__BOUND_HALF_RIGHT   /* strictly between 0 and a right angle */
+  KIWI__BOUND_HALF_RIGHT,  /* strictly between 0 and a right angle */
+  KIWI__BOUND_ANY,         /* finite, of either sign */
+  KIWI__BOUND_FRACTION     /* 0 <= value < 1 */
 } kiwi__bound;
 
 /* A unit a file may give a parameter in. */

@@ -117,6 +117,46 @@ const kiwi__param_def kiwi__param_table[KIWI__P_COUNT] = {
      "speed loop: limit of the integral action's voltage (measured runs; "
      "0 = no limit)",
      0, KIWI__BOUND_NONNEGATIVE, 0.0, 0.0, KIWI__ONLY("V")},
+    {"leak_speed",
+     "speed loop: leak of the integral, I' = e - leak_speed I (measured "
+     "runs; 0 = a pure integral)",
+     0, KIWI__BOUND_NONNEGATIVE, 0.0, 0.0, KIWI__ONLY("1/s")},
+    {"v_deadband",
+     "speed loop: voltage the motor drive loses, u - v_deadband sign(u) "
+     "(measured runs; 0 = none)",
+     0, KIWI__BOUND_NONNEGATIVE, 0.0, 0.0, KIWI__ONLY("V")},
+    /* the floor's loads and slip (extended model, its floor effect) */
+    {"crr",
+     "rolling resistance: wheel torque crr N_i r per normal load N_i "
+     "(extended model, floor; 0 = none)",
+     0, KIWI__BOUND_NONNEGATIVE, 0.0, 0.0, KIWI__ONLY("1")},
+    {"mu_roller",
+     "roller friction along each wheel's shaft, mu_roller N_i "
+     "tanh(s_i / v_roller) (extended model, floor; 0 = none)",
+     0, KIWI__BOUND_NONNEGATIVE, 0.0, 0.0, KIWI__ONLY("1")},
+    {"v_roller",
+     "slide speed along the shaft over which the roller friction reaches "
+     "mu_roller N_i (extended model, floor)",
+     0, KIWI__BOUND_POSITIVE, 0.03, 0.03, KIWI__ONLY("m/s")},
+    {"b_roller",
+     "viscous roller friction along each wheel's shaft (extended model, "
+     "floor; 0 = none)",
+     0, KIWI__BOUND_NONNEGATIVE, 0.0, 0.0, KIWI__ONLY("N*s/m")},
+    {"x_com",
+     "centre of mass ahead of S along xi, which sets the normal loads N_i "
+     "(extended model, floor)",
+     0, KIWI__BOUND_ANY, 0.0, 0.0, KIWI__ONLY("m")},
+    {"y_com", "centre of mass along eta (extended model, floor)", 0,
+     KIWI__BOUND_ANY, 0.0, 0.0, KIWI__ONLY("m")},
+    {"slip_xi",
+     "fraction of the body velocity along xi lost to slip: the pose moves "
+     "(1 - slip_xi) of it (extended model, floor; 0 = none)",
+     0, KIWI__BOUND_FRACTION, 0.0, 0.0, KIWI__ONLY("1")},
+    {"slip_eta", "fraction lost to slip along eta (extended model, floor)", 0,
+     KIWI__BOUND_FRACTION, 0.0, 0.0, KIWI__ONLY("1")},
+    {"slip_omega",
+     "fraction of the turning rate lost to slip (extended model, floor)", 0,
+     KIWI__BOUND_FRACTION, 0.0, 0.0, KIWI__ONLY("1")},
 };
 
 static int kiwi__same(const char *a, const char *b, size_t length) {
@@ -170,6 +210,12 @@ int kiwi__param_convert(size_t index, int unit, double value, double *si,
     case KIWI__BOUND_HALF_RIGHT:
       ok = value > 0.0 && value < u->right;
       rule = NULL;
+      break;
+    case KIWI__BOUND_ANY:
+      break;
+    case KIWI__BOUND_FRACTION:
+      ok = value >= 0.0 && value < 1.0;
+      rule = "must be >= 0 and < 1";
       break;
     }
   }

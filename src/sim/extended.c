@@ -20,6 +20,7 @@
 #include "model/model_internal.h"
 #include "params/params_internal.h"
 #include "sim/extended_plant.h"
+#include "sim/floor.h"
 
 enum { NX = 9, NU = 3, NY = 12, NE = 12, NP = 15 };
 
@@ -32,6 +33,8 @@ typedef struct kiwi__extended {
   double tc[3], ts[3];          /* N*m at the wheel */
   double n;                     /* n_1 n_2: wheel speed / motor speed */
   double w_stribeck, w_coulomb; /* rad/s */
+  int floor_on;                 /* the floor's loads and slip */
+  kiwi__floor floor;
 } kiwi__extended;
 
 int kiwi_extended_options_init(kiwi_extended_options *options,
@@ -58,6 +61,12 @@ static double kiwi__friction(const kiwi__extended *e, size_t i, double w,
   return g * h;
 }
 
+/* The part of body velocity i (xi', eta', omega) that moves the pose:
+ * 1 - its slip with the floor on, else 1. */
+static double kiwi__pose_gain(const kiwi__extended *e, size_t i) {
+  return e->floor_on ? 1.0 - e->floor.slip[i] : 1.0;
+}
+
 static void kiwi__ext_rhs(const void *model, const double *x, const double *u,
                           double *dx) {
   const kiwi__extended *e = model;
@@ -67,6 +76,13 @@ static void kiwi__ext_rhs(const void *model, const double *x, const double *u,
   }
   for (size_t i = 0; e->friction && i < 3; ++i) {
     tau[i] = kiwi__friction(e, i, x[3 + i], &slope);
+  }
+  if (e->floor_on) {
+    double load[3];
+    kiwi__floor_torques(&e->floor, x + 3, load, NULL);
+    for (size_t i = 0; i < 3; ++i) {
+      tau[i] += load[i];
+    }
   }
   for (size_t i = 0; i < NX; ++i) {
     double sum = 0.0;
@@ -86,7 +102,8 @@ static void kiwi__ext_rhs(const void *model, const double *x, const double *u,
   double b[3], c = cos(x[11]), s = sin(x[11]);
   for (size_t i = 0; i < 3; ++i) {
     b[i] =
-        e->T4[3 * i] * x[3] + e->T4[3 * i + 1] * x[4] + e->T4[3 * i + 2] * x[5];
+        kiwi__pose_gain(e, i) * (e->T4[3 * i] * x[3] + e->T4[3 * i + 1] * x[4] +
+                                 e->T4[3 * i + 2] * x[5]);
   }
   dx[9] = c * b[0] - s * b[1];
   dx[10] = s * b[0] + c * b[1];
@@ -111,15 +128,30 @@ static void kiwi__ext_jacobian(const void *model, const double *x, double *J,
       J[(3 + j) * ld + 3 + i] -= e->Minv[3 * i + j] * e->n * slope;
     }
   }
+  if (e->floor_on) { /* d/dw_j of -Minv n tau_floor(w) */
+    double load[3], dload[9];
+    kiwi__floor_torques(&e->floor, x + 3, load, dload);
+    for (size_t j = 0; j < 3; ++j) {
+      for (size_t i = 0; i < 3; ++i) {
+        double sum = 0.0;
+        for (size_t k = 0; k < 3; ++k) {
+          sum += e->Minv[3 * i + k] * dload[3 * k + j];
+        }
+        J[(3 + j) * ld + 3 + i] -= e->n * sum;
+      }
+    }
+  }
+  double g[3] = {kiwi__pose_gain(e, 0), kiwi__pose_gain(e, 1),
+                 kiwi__pose_gain(e, 2)};
   double b[2], c = cos(x[11]), s = sin(x[11]);
   for (size_t i = 0; i < 2; ++i) {
-    b[i] =
-        e->T4[3 * i] * x[3] + e->T4[3 * i + 1] * x[4] + e->T4[3 * i + 2] * x[5];
+    b[i] = g[i] * (e->T4[3 * i] * x[3] + e->T4[3 * i + 1] * x[4] +
+                   e->T4[3 * i + 2] * x[5]);
   }
   for (size_t j = 0; j < 3; ++j) {
-    J[(3 + j) * ld + 9] = c * e->T4[j] - s * e->T4[3 + j];
-    J[(3 + j) * ld + 10] = s * e->T4[j] + c * e->T4[3 + j];
-    J[(3 + j) * ld + 11] = e->T4[6 + j];
+    J[(3 + j) * ld + 9] = c * g[0] * e->T4[j] - s * g[1] * e->T4[3 + j];
+    J[(3 + j) * ld + 10] = s * g[0] * e->T4[j] + c * g[1] * e->T4[3 + j];
+    J[(3 + j) * ld + 11] = g[2] * e->T4[6 + j];
   }
   J[11 * ld + 9] = -s * b[0] - c * b[1];
   J[11 * ld + 10] = c * b[0] - s * b[1];
@@ -181,7 +213,9 @@ static int kiwi__extended_setup(kiwi__extended *e, const kiwi_params *params,
   e->friction = ext->friction != 0;
   e->w_stribeck = v[KIWI__P_W_STRIBECK];
   e->w_coulomb = v[KIWI__P_W_COULOMB];
-  return KIWI_OK;
+  /* the floor field came with version 2 of the options */
+  e->floor_on = ext->version >= 2u && ext->floor != 0;
+  return e->floor_on ? kiwi__floor_setup(&e->floor, params, who, err) : KIWI_OK;
 }
 
 int kiwi__extended_plant(kiwi__plant *plant, void **storage,
@@ -208,6 +242,59 @@ int kiwi__extended_plant(kiwi__plant *plant, void **storage,
   *plant = extended;
   *storage = e;
   return KIWI_OK;
+}
+
+/* The drive plant: the extended model's wheel speeds and currents
+ * (states 3..8), whose equations use neither the wheel angles nor the
+ * pose, as states, inputs and outputs. Its Jacobian is 6 x 6, not
+ * 12 x 12: an eighth of the LU that CVODE factors after every restart of
+ * a sampled loop (kiwi_run_simulate's 10 ms). */
+enum { ND = 6, DRIVE_AT = 3 };
+
+static void kiwi__drive_rhs(const void *model, const double *x, const double *u,
+                            double *dx) {
+  double full[NE] = {0}, dfull[NE];
+  memcpy(full + DRIVE_AT, x, ND * sizeof(double));
+  kiwi__ext_rhs(model, full, u, dfull);
+  memcpy(dx, dfull + DRIVE_AT, ND * sizeof(double));
+}
+
+static void kiwi__drive_jacobian(const void *model, const double *x, double *J,
+                                 size_t ld) {
+  double full[NE] = {0}, Jfull[NE * NE];
+  memcpy(full + DRIVE_AT, x, ND * sizeof(double));
+  kiwi__ext_jacobian(model, full, Jfull, NE);
+  for (size_t j = 0; j < ND; ++j) { /* column-major blocks */
+    memcpy(J + j * ld, Jfull + (DRIVE_AT + j) * NE + DRIVE_AT,
+           ND * sizeof(double));
+  }
+}
+
+static void kiwi__drive_output(const void *model, const double *x,
+                               const double *u, double *y) {
+  (void)model;
+  (void)u;
+  memcpy(y, x, ND * sizeof(double));
+}
+
+int kiwi__drive_plant(kiwi__plant *plant, void **storage,
+                      const kiwi_params *params,
+                      const kiwi_extended_options *ext, const char *who,
+                      kiwi_error *err) {
+  int status = kiwi__extended_plant(plant, storage, params, ext, who, err);
+  if (status == KIWI_OK) {
+    kiwi__plant drive = {ND,
+                         NU,
+                         ND,
+                         *storage,
+                         kiwi__drive_rhs,
+                         kiwi__drive_jacobian,
+                         kiwi__drive_output,
+                         0,
+                         NULL};
+    *plant = drive;
+  }
+  return status;
 }
 
 int kiwi_extended_simulate(const kiwi_params *params,

@@ -15,4 +15,13 @@ int kiwi__extended_plant(kiwi__plant *plant, void **storage,
                          const kiwi_extended_options *ext, const char *who,
                          kiwi_error *err);
 
+/* The drive plant of the same model: 6 states, the wheel speeds (rad/s)
+ * and currents (A) of states 3..8 (kiwi/model.h), 3 inputs (V), the 6
+ * states as outputs; for loops that need neither the wheel angles nor the
+ * pose (kiwi_run_simulate). */
+int kiwi__drive_plant(kiwi__plant *plant, void **storage,
+                      const kiwi_params *params,
+                      const kiwi_extended_options *ext, const char *who,
+                      kiwi_error *err);
+
 #endif /* KIWI_SRC_SIM_EXTENDED_PLANT_H */

@@ -1,0 +1,253 @@
+/*
+ * `kiwi crossval`: how well a fit predicts runs it has never seen. The
+ * runs' directions of travel are split into K folds; each fold's runs are
+ * predicted by a fit on the others (kiwi_fit), and, with --black-box N,
+ * by an order-N black box identified on the same runs (kiwi_run_identify),
+ * so that both are judged on the same unseen runs.
+ *
+ * A fold holds whole directions: every run in a direction (on every
+ * surface, at every speed) is in the same fold, so that nothing the fit
+ * learns about a direction reaches the runs that judge it. The runs are
+ * grouped for the table by their @group=NAME, or else by the start of
+ * their file name up to the first '_' ("gray" of gray_exp00.csv), and by
+ * the speed of their set-points to the cm/s.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "cli_crossval.h"
+
+static const char kiwi_cli_crossval_usage[] =
+    "Usage: kiwi crossval --data FILE[,FILE..] --free NAME,.. [--params FILE]\n"
+    "                     [--folds K] [--black-box N] [--starts N]\n"
+    "                     [--current-weight W] [--threads N]\n"
+    "                     [--format text|json]\n"
+    "\n"
+    "Cross-validates kiwi fit: the runs' directions of travel (of their\n"
+    "set-points, in the robot frame) split into K folds (default 5; every\n"
+    "run of a direction in the same fold, whatever its surface or speed),\n"
+    "and each fold's runs validated against a fit --free (as kiwi fit\n"
+    "takes it, NAME@GROUP included) on the other folds, from FILE (default\n"
+    "the built-in Ethon). --black-box N also identifies an order-N black\n"
+    "box (kiwi ident) on the same training runs and validates it on the\n"
+    "same held-out ones. Prints each fold's errors and the pooled table per\n"
+    "group (a run's @group=NAME, else its file name up to the first '_')\n"
+    "and speed (of its set-points, m/s): the median and the largest speed\n"
+    "error beyond quantisation, the median current error, and against the\n"
+    "black box. A file may be a glob pattern ('driving/gray_*.csv').\n"
+    "\n" KIWI_CLI_RUN_LAYOUT "\n"
+    "JSON: {\"folds\": [{\"fold\", \"train\", \"test\", \"params\": {NAME: "
+    "value},\n"
+    "\"runs\": [{\"file\", \"group\", \"speed\", \"direction_deg\",\n"
+    "\"speed_pooled\", \"current_pooled\", \"black_box_speed_pooled\"}]}],\n"
+    "\"pooled\": [{\"group\", \"speed\", \"runs\", \"speed_median\",\n"
+    "\"speed_max\", \"current_median\", \"black_box_speed_median\",\n"
+    "\"better_than_black_box\"}]} (errors as fractions).\n"
+    "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
+
+/* A run's group, speed and direction from its set-points (their median
+ * over the rows where they are not all zero, through the kinematics). */
+static int kiwi_cli_cv_describe(const kiwi_params *p, const kiwi_cli_runs *runs,
+                                size_t r, kiwi_cli_cv_run *out,
+                                kiwi_error *err) {
+  const char *file = strrchr(runs->files[r], '/');
+  file = file != NULL ? file + 1 : runs->files[r];
+  const char *group = runs->runs[r].group;
+  if (group != NULL) {
+    (void)snprintf(out->group, sizeof out->group, "%s", group);
+  } else {
+    size_t length = strcspn(file, "_.");
+    (void)snprintf(out->group, sizeof out->group, "%.*s", (int)length, file);
+  }
+  double n1 = 0.0, n2 = 0.0, wheels[3] = {0, 0, 0}, body[3] = {0, 0, 0};
+  int status = kiwi_params_get(p, "n_1", &n1, err);
+  if (status == KIWI_OK) {
+    status = kiwi_params_get(p, "n_2", &n2, err);
+  }
+  const kiwi_measurement *m = runs->data[r];
+  size_t rows = kiwi_measurement_rows(m), moving = 0;
+  for (size_t j = 0; status == KIWI_OK && j < 3; ++j) {
+    size_t index = 0;
+    status = kiwi_measurement_find(m, runs->columns.setpoint[j], &index, err);
+    const double *sp =
+        status == KIWI_OK ? kiwi_measurement_values(m, index) : NULL;
+    double sum = 0.0;
+    for (size_t i = 0; sp != NULL && i < rows; ++i) {
+      sum += sp[i]; /* a driving run's set-points are constant */
+    }
+    wheels[j] = runs->columns.speed_sign * sum / (double)rows * n1 * n2;
+    moving += sum != 0.0;
+  }
+  if (status == KIWI_OK) {
+    status = kiwi_kinematics_wheels_to_body(p, wheels, body, err);
+  }
+  out->speed = round(100.0 * hypot(body[0], body[1])) / 100.0;
+  double angle = atan2(body[1], body[0]) * 180.0 / 3.14159265358979323846;
+  out->direction = moving > 0 ? fmod(angle + 360.0, 360.0) : 0.0;
+  out->direction = round(2.0 * out->direction) / 2.0; /* to 0.5 deg */
+  return status;
+}
+
+/* Folds by direction: the distinct directions in order, fold = their rank
+ * modulo K, so that each fold spans the whole circle. */
+static void kiwi_cli_cv_folds(kiwi_cli_cv_run *cv, size_t count, size_t k) {
+  for (size_t r = 0; r < count; ++r) {
+    size_t rank = 0;
+    for (size_t s = 0; s < count; ++s) { /* the distinct smaller ones */
+      int smaller = cv[s].direction < cv[r].direction;
+      for (size_t t = 0; smaller && t < s; ++t) {
+        smaller = cv[t].direction != cv[s].direction;
+      }
+      rank += smaller ? 1u : 0u;
+    }
+    cv[r].fold = rank % k;
+  }
+}
+
+/* The runs of fold `fold` (or not), as a list for a fit or an ident. */
+static size_t kiwi_cli_cv_select(const kiwi_cli_runs *runs,
+                                 const kiwi_cli_cv_run *cv, size_t fold, int in,
+                                 kiwi_fit_run *fit,
+                                 const kiwi_measurement **data) {
+  size_t count = 0;
+  for (size_t r = 0; r < runs->count; ++r) {
+    if ((cv[r].fold == fold) == (in != 0)) {
+      fit[count] = runs->runs[r];
+      data[count++] = runs->data[r];
+    }
+  }
+  return count;
+}
+
+/* One fold: the fit (and the black box) on the others, its runs validated
+ * into cv[].error; the fold's JSON or text record printed. */
+static int kiwi_cli_cv_fold(const kiwi_cli_options *options,
+                            const kiwi_params *start, const kiwi_cli_runs *runs,
+                            kiwi_cli_cv_run *cv, size_t fold,
+                            const char *const *names, size_t n,
+                            kiwi_fit_run *fit, const kiwi_measurement **data,
+                            kiwi_error *err) {
+  size_t train = kiwi_cli_cv_select(runs, cv, fold, 0, fit, data);
+  kiwi_fit_options o = KIWI_FIT_OPTIONS_INIT;
+  o.starts = options->has_starts ? options->starts : 1;
+  o.current_weight =
+      options->has_current_weight ? options->current_weight : o.current_weight;
+  o.columns = &runs->columns;
+  o.threads = options->has_threads ? options->threads : 0;
+  kiwi_fit_report report;
+  memset(&report, 0, sizeof report);
+  report.version = KIWI_FIT_REPORT_VERSION;
+  kiwi_params *fitted = NULL;
+  kiwi_lti *box = NULL;
+  int status =
+      train == 0
+          ? kiwi_cli_error(err, KIWI_EARG, "fold %zu: no runs to fit on", fold)
+          : kiwi_fit(start, fit, train, names, n, &o, &fitted, &report, err);
+  if (status == KIWI_OK && options->has_black_box) {
+    kiwi_subspace_options so = KIWI_SUBSPACE_OPTIONS_INIT;
+    so.order = options->black_box;
+    status = kiwi_run_identify((const kiwi_measurement *const *)data, train,
+                               &runs->columns, 0.03, &so, &box, NULL, err);
+  }
+  for (size_t r = 0; status == KIWI_OK && r < runs->count; ++r) {
+    if (cv[r].fold != fold) {
+      continue;
+    }
+    kiwi_params *own = NULL;
+    kiwi_run_fit grey = KIWI_RUN_FIT_INIT, black = KIWI_RUN_FIT_INIT;
+    status = kiwi_cli_fitted_for(fitted, &report, names, n, runs->runs[r].group,
+                                 &own, err);
+    if (status == KIWI_OK) {
+      status = kiwi_cli_compare_run(own, runs, r, &grey, NULL, err);
+    }
+    if (status == KIWI_OK && box != NULL) {
+      status = kiwi_cli_compare_system(box, runs, r, &black, NULL, err);
+    }
+    kiwi_params_free(own);
+    cv[r].error[0] = grey.pooled[0];
+    cv[r].error[1] = grey.pooled[1];
+    cv[r].error[2] = box != NULL ? black.pooled[0] : (double)NAN;
+  }
+  if (status == KIWI_OK) {
+    kiwi_cli_cv_print_fold(options, runs, cv, fold, train, names, n, &report);
+  }
+  kiwi_params_free(fitted);
+  kiwi_lti_free(box);
+  return status;
+}
+
+static int kiwi_cli_crossval_run(const kiwi_cli_options *options) {
+  if (options->free_list == NULL) {
+    fputs("kiwi crossval: --free NAME,.. is required\nTry 'kiwi crossval "
+          "--help'.\n",
+          stderr);
+    return KIWI_EXIT_USAGE;
+  }
+  if (options->out_path != NULL) {
+    fputs("kiwi crossval: --out: crossval writes no parameter file (kiwi fit "
+          "does)\nTry 'kiwi crossval --help'.\n",
+          stderr);
+    return KIWI_EXIT_USAGE;
+  }
+  kiwi_cli_runs runs;
+  int exit_status = kiwi_cli_load_runs(options, &runs);
+  if (exit_status != KIWI_EXIT_OK) {
+    return exit_status;
+  }
+  kiwi_error err = KIWI_ERROR_INIT;
+  kiwi_params *start = NULL;
+  const char *names[KIWI_FIT_MAX_FREE];
+  size_t n = 0, k = options->has_folds ? options->folds : 5;
+  char *copy = NULL;
+  kiwi_cli_cv_run *cv = calloc(runs.count + 1, sizeof *cv);
+  kiwi_fit_run *fit = malloc((runs.count + 1) * sizeof *fit);
+  const kiwi_measurement **data = malloc((runs.count + 1) * sizeof *data);
+  int status =
+      cv != NULL && fit != NULL && data != NULL
+          ? kiwi_cli_free_list(options->free_list, names, &n, &copy, &err)
+          : kiwi_cli_error(&err, KIWI_ENOMEM, "out of memory");
+  if (status == KIWI_OK) {
+    status = kiwi_cli_load_params(options, &start, &err);
+  }
+  for (size_t r = 0; status == KIWI_OK && r < runs.count; ++r) {
+    status = kiwi_cli_cv_describe(start, &runs, r, &cv[r], &err);
+  }
+  if (status == KIWI_OK && runs.count < k) {
+    status = kiwi_cli_error(&err, KIWI_EARG,
+                            "--folds %zu: more folds than the %zu runs", k,
+                            runs.count);
+  }
+  if (status == KIWI_OK) {
+    kiwi_cli_cv_folds(cv, runs.count, k);
+    fputs(options->format == KIWI_FORMAT_JSON ? "{\n  \"folds\": [" : "",
+          stdout);
+  }
+  for (size_t f = 0; status == KIWI_OK && f < k; ++f) {
+    status = kiwi_cli_cv_fold(options, start, &runs, cv, f, names, n, fit, data,
+                              &err);
+  }
+  if (status == KIWI_OK) {
+    kiwi_cli_cv_print_pooled(options, cv, runs.count);
+  }
+  free(cv);
+  free(fit);
+  free(data);
+  free(copy);
+  kiwi_params_free(start);
+  kiwi_cli_runs_free(&runs);
+  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+}
+
+const kiwi_cli_command kiwi_cli_crossval = {
+    "crossval",
+    "cross-validated fit: each fold of directions predicted by a fit on "
+    "the others",
+    kiwi_cli_crossval_usage,
+    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
+    KIWI_FORMAT_TEXT,
+    KIWI_OPT_PARAMS | KIWI_OPT_RUN | KIWI_OPT_FIT | KIWI_OPT_CROSSVAL,
+    kiwi_cli_crossval_run,
+    0};

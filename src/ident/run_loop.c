@@ -1,0 +1,143 @@
+/*
+ * The robot inside its own speed loop, on a measured run's set-points
+ * (run_loop.h): the controller every T_speed, the drivetrain between its
+ * samples by CVODE (the extended model's drive plant: wheel speeds and
+ * currents), and the run's rows read off as the loop passes them.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "base/error.h"
+#include "ident/run_loop.h"
+#include "kiwi/extended.h"
+#include "sim/cvode_session.h"
+#include "sim/extended_plant.h"
+#include "sim/plant.h"
+
+double kiwi__loop_voltage(const kiwi__loop_params *lp, double r, double e,
+                          double *I) {
+  if (r == 0.0) { /* the motor switched off */
+    *I = 0.0;
+    return 0.0;
+  }
+  double u = lp->kff * r + lp->kp * e + lp->ki * *I;
+  if (lp->saturation && fabs(u) > lp->supply) {
+    u = copysign(lp->supply, u); /* the integral held while clipped */
+  } else if (lp->leak > 0.0) {   /* the zoh of I' = e - leak I */
+    double a = exp(-lp->leak * lp->period);
+    *I = a * *I + (1.0 - a) / lp->leak * e;
+  } else {
+    *I += lp->period * e;
+  }
+  if (lp->imax > 0.0 && lp->ki > 0.0 && fabs(lp->ki * *I) > lp->imax) {
+    *I = copysign(lp->imax / lp->ki, *I);
+  }
+  /* the drive loses v_deadband: nothing below it, u less it above */
+  return fabs(u) > lp->deadband ? u - copysign(lp->deadband, u) : 0.0;
+}
+
+/* The logged set-point of motor j at time t (s), t_dead late: linear
+ * between the logged rows (a logged change happened since the previous
+ * row, and the ramp makes the run a continuous function of t_dead), 0
+ * before the first row (nothing was commanded yet), the last row after. */
+static double kiwi__setpoint_at(const double *t, const double *const sp[3],
+                                size_t rows, size_t j, double at, size_t *row) {
+  if (at < t[0]) {
+    return 0.0;
+  }
+  while (*row + 1 < rows && t[*row + 1] <= at) {
+    ++*row;
+  }
+  size_t k = *row;
+  if (k + 1 >= rows) {
+    return sp[j][k];
+  }
+  double f = (at - t[k]) / (t[k + 1] - t[k]);
+  return sp[j][k] + f * (sp[j][k + 1] - sp[j][k]);
+}
+
+/* The run's rows that lie in [t0, t0 + period] (from *next on; all the rest
+ * when `last`) read off linearly between the loop's samples ya at t0 and
+ * yb (the drive plant's outputs: wheel speeds, then currents): speeds in
+ * the logs' sense at the motor shaft (rad/s), currents unsigned (A). */
+static void kiwi__rows_between(const kiwi__loop_params *lp, const double *t,
+                               size_t rows, size_t *next, double t0, int last,
+                               const double *ya, const double *yb,
+                               double *speed, double *current) {
+  for (; *next < rows && (last || t[*next] <= t0 + lp->period); ++*next) {
+    double f = (t[*next] - t0) / lp->period;
+    for (size_t j = 0; j < 3; ++j) {
+      double w = ya[j] + f * (yb[j] - ya[j]);
+      double i = ya[3 + j] + f * (yb[3 + j] - ya[3 + j]);
+      speed[3 * *next + j] = lp->sign * w / lp->n;
+      current[3 * *next + j] = fabs(i);
+    }
+  }
+}
+
+int kiwi__run_loop(const kiwi_params *p, const kiwi__loop_params *lp,
+                   const double *t, const double *const setpoint[3],
+                   size_t rows, double *speed, double *current, const char *who,
+                   kiwi_error *err) {
+  kiwi_extended_options ext = KIWI_EXTENDED_OPTIONS_INIT;
+  ext.saturation = lp->saturation;
+  ext.friction = lp->friction;
+  ext.floor = lp->floor;
+  kiwi__plant plant;
+  void *storage = NULL;
+  int status = kiwi__drive_plant(&plant, &storage, p, &ext, who, err);
+  if (status != KIWI_OK) {
+    return status;
+  }
+  /* tolerances far below the logs' resolution (speeds in 2.8 rad/s
+   * steps) and below the changes of a fit's finite differences (1e-4 of a
+   * value), not the library's default 1e-9 */
+  kiwi_sim_options tol = KIWI_SIM_OPTIONS_INIT;
+  tol.rtol = 1e-7;
+  tol.atol = 1e-9;
+  double u[3] = {0.0, 0.0, 0.0};
+  kiwi__plant_binding binding = {&plant, u, NULL, NULL};
+  kiwi__cvode cvode;
+  memset(&cvode, 0, sizeof cvode);
+  status = kiwi__cvode_open(&cvode, plant.n, 0, kiwi__plant_rhs,
+                            kiwi__plant_jacobian, &binding, &tol, 0.0, NULL,
+                            who, err);
+  const double *x = status == KIWI_OK ? N_VGetArrayPointer(cvode.state) : NULL;
+  size_t samples = (size_t)floor(t[rows - 1] / lp->period) + 2;
+  double y[2][6], integral[3] = {0.0, 0.0, 0.0};
+  size_t row = 0, next = 0;
+  for (size_t k = 0; status == KIWI_OK && k < samples; ++k) {
+    double *yk = y[k % 2], now = (double)k * lp->period;
+    memcpy(yk, x, 6 * sizeof(double));
+    if (k > 0) {
+      kiwi__rows_between(lp, t, rows, &next, now - lp->period, k + 1 == samples,
+                         y[(k - 1) % 2], yk, speed, current);
+    }
+    size_t first = row;
+    for (size_t j = 0; j < 3; ++j) {
+      row = first;
+      double r = kiwi__setpoint_at(t, setpoint, rows, j, now - lp->dead, &row);
+      double e = r - lp->sign * yk[j] / lp->n;
+      u[j] = lp->sign * kiwi__loop_voltage(lp, r, e, &integral[j]);
+    }
+    if (k + 1 == samples) {
+      break;
+    }
+    /* the voltages jump at every sample: CVODE starts again there */
+    double end = now + lp->period, reached = now;
+    if (CVodeReInit(cvode.mem, now, cvode.state) != CV_SUCCESS) {
+      status = kiwi__fail(err, KIWI_ENUMERIC,
+                          "%s: CVodeReInit failed at t = %g s", who, now);
+      break;
+    }
+    (void)CVodeSetStopTime(cvode.mem, end);
+    int flag = kiwi__cvode_advance(&cvode, end, &reached);
+    if (flag < 0) {
+      status = kiwi__cvode_error(&cvode, flag, reached, who, err);
+    }
+  }
+  kiwi__cvode_close(&cvode);
+  free(storage);
+  return status;
+}
