@@ -157,6 +157,7 @@ set(KIWI_SOURCES
   src/ident/measurement.c
   src/ident/run.c
   src/ident/run_loop.c
+  src/ident/run_pose.c
   src/ident/fit.c
   src/ident/fit_residuals.c
   src/ident/subspace.c

@@ -61,11 +61,17 @@ typedef struct kiwi_fit_options {
                                     depend on it. */
   kiwi_fit_progress_fn progress; /* NULL: none */
   void *progress_user;
+  double pose_weight; /* > 0: the path from the set-points (kiwi_run_path)
+                         against the camera's (kiwi_run_camera) of every run
+                         that has one, relative to the camera's distance from
+                         its start, weighs this beside the speeds; 0
+                         (default): no pose */
+  double pixel;       /* the camera's m per pixel; 0 (default): 0.00184 */
 } kiwi_fit_options;
 
 #define KIWI_FIT_OPTIONS_VERSION 2u
 #define KIWI_FIT_OPTIONS_INIT                                                  \
-  { KIWI_FIT_OPTIONS_VERSION, 3, 0, 1e-6, 1.0, NULL, 0, NULL, NULL }
+  { KIWI_FIT_OPTIONS_VERSION, 3, 0, 1e-6, 1.0, NULL, 0, NULL, NULL, 0.0, 0.0 }
 
 KIWI_EXPORT int kiwi_fit_options_init(kiwi_fit_options *options,
                                       unsigned version);
@@ -102,9 +108,10 @@ typedef struct kiwi_fit_report {
  * least squares (MINPACK's Levenberg-Marquardt, lmdif, through cminpack),
  * each as log(value) so that it stays positive (its start must be > 0),
  * but for a parameter that may take either sign (x_com, y_com), which is
- * fitted as itself. Each run's residuals are its speeds' errors relative
- * to their pooled RMS over the three motors and the run, and the same for
- * the currents times current_weight, as kiwi_run_compare pools them. The
+ * fitted as itself, and a fraction (slip_*: 0 < start < 1), fitted as its
+ * logit so that it stays in (0, 1). Each run's residuals are its speeds' errors
+ * relative to their pooled RMS over the three motors and the run, and the same
+ * for the currents times current_weight, as kiwi_run_compare pools them. The
  * runs of one evaluation are simulated on options->threads threads. A free
  * name "NAME@GROUP" is a value of the runs of that group alone (one value
  * per floor surface, the robot's own values shared): report->value[k]

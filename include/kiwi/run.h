@@ -92,6 +92,32 @@ KIWI_EXPORT int kiwi_run_odometry(const kiwi_params *params,
                                   const double pose0[3], double *pose,
                                   size_t capacity, kiwi_error *err);
 
+/*
+ * The path the robot of `params` drives from the run's set-points alone:
+ * its loop and drivetrain simulated (kiwi_run_simulate), the simulated
+ * wheel speeds through the kinematics T4, the floor's slip taken off (the
+ * body velocity times 1 - slip_xi, 1 - slip_eta, 1 - slip_omega), turned
+ * into the global frame and integrated as kiwi_run_odometry does, from
+ * pose0 (x, y in m, phi_z in rad; NULL: 0) into pose (rows x 3).
+ */
+KIWI_EXPORT int kiwi_run_path(const kiwi_params *params,
+                              const kiwi_measurement *run,
+                              const kiwi_run_columns *columns,
+                              const double pose0[3], double *pose,
+                              size_t capacity, kiwi_error *err);
+
+/*
+ * The overhead camera's pose of a run, in SI and the model's frame
+ * conventions: the columns names[0..2] (NULL: "xpos", "ypos" in pixels and
+ * "ang" in deg, the Robotino 2 driving runs') with `pixel` m per pixel
+ * (the source's calibration: 0.00184), the image's downward y turned up,
+ * and the heading phi_z = ang + 90 deg unwrapped (the image's angle is of
+ * the robot's eta), into pose (rows x 3: x, y in m, phi_z in rad).
+ */
+KIWI_EXPORT int kiwi_run_camera(const kiwi_measurement *run,
+                                const char *const names[3], double pixel,
+                                double *pose, size_t capacity, kiwi_error *err);
+
 /* How well a simulation matches a run, per motor (speeds, then currents). */
 typedef struct kiwi_run_fit {
   unsigned version;        /* KIWI_RUN_FIT_VERSION */

@@ -9,7 +9,9 @@ add_executable(kiwi_cli
   cmd_feedback.c
   cmd_fit.c
   fit_groups.c
+  pose_errors.c
   cmd_crossval.c
+  cmd_validate.c
   crossval_print.c
   cmd_ident.c
   cmd_sweep.c

@@ -93,8 +93,8 @@ typedef struct kiwi_cli_options {
   const char *delimiter;
   size_t starts, header_rows, unit_row;
   int has_starts, has_header_rows, has_unit_row;
-  double current_weight;
-  int has_current_weight;
+  double current_weight, pose_weight;
+  int has_current_weight, has_pose_weight;
   double pixel; /* m per camera pixel (kiwi slip) */
   int has_pixel;
   size_t order, block_rows; /* kiwi ident; valid when has_* */
@@ -436,6 +436,14 @@ void kiwi_cli_runs_free(kiwi_cli_runs *runs);
 int kiwi_cli_compare_run(const kiwi_params *p, const kiwi_cli_runs *runs,
                          size_t r, kiwi_run_fit *fit, double **series,
                          kiwi_error *err);
+
+/* Run r's path from its set-points (kiwi_run_path, p with the run's own
+ * values) against its camera's (kiwi_run_camera, pixel m per pixel): the
+ * distance between their end points and their RMS distance over the rows,
+ * mm; NAN for a run without the camera's columns (pose_errors.c). */
+int kiwi_cli_pose_errors(const kiwi_params *p, const kiwi_cli_runs *runs,
+                         size_t r, double pixel, double *final_mm,
+                         double *rms_mm, kiwi_error *err);
 
 /* ---- the values of a fit's groups (fit_groups.c) ---- */
 

@@ -1,5 +1,6 @@
 /*
- * kiwi crossval's own parts (cmd_crossval.c, crossval_print.c).
+ * The tables of runs of kiwi crossval and kiwi validate (cmd_crossval.c,
+ * crossval_print.c, cmd_validate.c).
  */
 #ifndef KIWI_SRC_CLI_CROSSVAL_H
 #define KIWI_SRC_CLI_CROSSVAL_H
@@ -17,6 +18,19 @@ typedef struct kiwi_cli_cv_run {
                       the black box (NAN without one), as fractions */
 } kiwi_cli_cv_run;
 
+/* A run's group (its @group=NAME, else its file name up to the first '_'
+ * or '.'), speed (m/s, to the cm/s) and direction of travel (deg, to half
+ * a degree) from its set-points through the kinematics of p. */
+int kiwi_cli_run_describe(const kiwi_params *p, const kiwi_cli_runs *runs,
+                          size_t r, kiwi_cli_cv_run *out, kiwi_error *err);
+
+/* Run r's line (kiwi validate of several runs): its group, speed,
+ * direction, errors and pose errors (NAN: none); first: the first one. */
+void kiwi_cli_run_line(const kiwi_cli_options *options,
+                       const kiwi_cli_runs *runs, size_t r,
+                       const kiwi_cli_cv_run *c, double final_mm, double rms_mm,
+                       int first);
+
 /* Fold `fold`'s record: its fit and its held-out runs. */
 void kiwi_cli_cv_print_fold(const kiwi_cli_options *options,
                             const kiwi_cli_runs *runs,
@@ -24,8 +38,10 @@ void kiwi_cli_cv_print_fold(const kiwi_cli_options *options,
                             size_t train, const char *const *names, size_t n,
                             const kiwi_fit_report *report);
 
-/* The pooled table per group and speed (and the JSON document's end). */
+/* The pooled table per group and speed under `title` (and the JSON
+ * document's end). */
 void kiwi_cli_cv_print_pooled(const kiwi_cli_options *options,
-                              const kiwi_cli_cv_run *cv, size_t count);
+                              const kiwi_cli_cv_run *cv, size_t count,
+                              const char *title);
 
 #endif /* KIWI_SRC_CLI_CROSSVAL_H */

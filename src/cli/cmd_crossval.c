@@ -48,49 +48,6 @@ static const char kiwi_cli_crossval_usage[] =
     "\"better_than_black_box\"}]} (errors as fractions).\n"
     "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
 
-/* A run's group, speed and direction from its set-points (their median
- * over the rows where they are not all zero, through the kinematics). */
-static int kiwi_cli_cv_describe(const kiwi_params *p, const kiwi_cli_runs *runs,
-                                size_t r, kiwi_cli_cv_run *out,
-                                kiwi_error *err) {
-  const char *file = strrchr(runs->files[r], '/');
-  file = file != NULL ? file + 1 : runs->files[r];
-  const char *group = runs->runs[r].group;
-  if (group != NULL) {
-    (void)snprintf(out->group, sizeof out->group, "%s", group);
-  } else {
-    size_t length = strcspn(file, "_.");
-    (void)snprintf(out->group, sizeof out->group, "%.*s", (int)length, file);
-  }
-  double n1 = 0.0, n2 = 0.0, wheels[3] = {0, 0, 0}, body[3] = {0, 0, 0};
-  int status = kiwi_params_get(p, "n_1", &n1, err);
-  if (status == KIWI_OK) {
-    status = kiwi_params_get(p, "n_2", &n2, err);
-  }
-  const kiwi_measurement *m = runs->data[r];
-  size_t rows = kiwi_measurement_rows(m), moving = 0;
-  for (size_t j = 0; status == KIWI_OK && j < 3; ++j) {
-    size_t index = 0;
-    status = kiwi_measurement_find(m, runs->columns.setpoint[j], &index, err);
-    const double *sp =
-        status == KIWI_OK ? kiwi_measurement_values(m, index) : NULL;
-    double sum = 0.0;
-    for (size_t i = 0; sp != NULL && i < rows; ++i) {
-      sum += sp[i]; /* a driving run's set-points are constant */
-    }
-    wheels[j] = runs->columns.speed_sign * sum / (double)rows * n1 * n2;
-    moving += sum != 0.0;
-  }
-  if (status == KIWI_OK) {
-    status = kiwi_kinematics_wheels_to_body(p, wheels, body, err);
-  }
-  out->speed = round(100.0 * hypot(body[0], body[1])) / 100.0;
-  double angle = atan2(body[1], body[0]) * 180.0 / 3.14159265358979323846;
-  out->direction = moving > 0 ? fmod(angle + 360.0, 360.0) : 0.0;
-  out->direction = round(2.0 * out->direction) / 2.0; /* to 0.5 deg */
-  return status;
-}
-
 /* Folds by direction: the distinct directions in order, fold = their rank
  * modulo K, so that each fold spans the whole circle. */
 static void kiwi_cli_cv_folds(kiwi_cli_cv_run *cv, size_t count, size_t k) {
@@ -137,6 +94,8 @@ static int kiwi_cli_cv_fold(const kiwi_cli_options *options,
       options->has_current_weight ? options->current_weight : o.current_weight;
   o.columns = &runs->columns;
   o.threads = options->has_threads ? options->threads : 0;
+  o.pose_weight = options->has_pose_weight ? options->pose_weight : 0.0;
+  o.pixel = options->has_pixel ? options->pixel : 0.0;
   kiwi_fit_report report;
   memset(&report, 0, sizeof report);
   report.version = KIWI_FIT_REPORT_VERSION;
@@ -213,7 +172,7 @@ static int kiwi_cli_crossval_run(const kiwi_cli_options *options) {
     status = kiwi_cli_load_params(options, &start, &err);
   }
   for (size_t r = 0; status == KIWI_OK && r < runs.count; ++r) {
-    status = kiwi_cli_cv_describe(start, &runs, r, &cv[r], &err);
+    status = kiwi_cli_run_describe(start, &runs, r, &cv[r], &err);
   }
   if (status == KIWI_OK && runs.count < k) {
     status = kiwi_cli_error(&err, KIWI_EARG,
@@ -230,7 +189,8 @@ static int kiwi_cli_crossval_run(const kiwi_cli_options *options) {
                               &err);
   }
   if (status == KIWI_OK) {
-    kiwi_cli_cv_print_pooled(options, cv, runs.count);
+    kiwi_cli_cv_print_pooled(options, cv, runs.count,
+                             "Pooled over the folds (runs never fitted on)");
   }
   free(cv);
   free(fit);

@@ -36,30 +36,6 @@ static const char kiwi_cli_fit_usage[] =
     "\"current_relative\", \"fit_percent\"}], \"correlation\": [[..]]}.\n"
     "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
 
-static const char kiwi_cli_validate_usage[] =
-    "Usage: kiwi validate --data FILE [--params FITTED.csv | --system "
-    "SYS.json]\n"
-    "                     [--output-csv SIM.csv] [--format text|json]\n"
-    "\n"
-    "Simulates the measured run with the robot of FITTED.csv (its speed\n"
-    "loop included) and prints, per motor speed and current, the RMS\n"
-    "error, the error relative to the RMS of the measurement, the same\n"
-    "with the logs' quantisation taken out (sqrt(e^2 - q^2), q = step /\n"
-    "sqrt(12)) and MATLAB compare's fit 100 (1 - ||y - y_hat|| / ||y -\n"
-    "mean(y)||). --output-csv writes the simulated series at the measured\n"
-    "times: t, then m1vel,m2vel,m3vel,m1cur,m2cur,m3cur in the data's units.\n"
-    "--system SYS.json (of kiwi ident) validates the black box instead:\n"
-    "speeds only (its currents are NaN).\n"
-    "\n" KIWI_CLI_RUN_LAYOUT "\n"
-    "JSON: {\"file\", \"channels\": [{\"name\", \"rms\", \"relative\",\n"
-    "\"beyond_quantisation\", \"fit_percent\"}, ..], \"speed_pooled\",\n"
-    "\"current_pooled\"} (pooled: the three motors' errors beyond\n"
-    "quantisation over their RMS together).\n"
-    "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
-
-static const char *const kiwi_cli_channel_names[6] = {
-    "m1vel", "m2vel", "m3vel", "m1cur", "m2cur", "m3cur"};
-
 int kiwi_cli_compare_run(const kiwi_params *p, const kiwi_cli_runs *runs,
                          size_t r, kiwi_run_fit *fit, double **series,
                          kiwi_error *err) {
@@ -238,6 +214,8 @@ static int kiwi_cli_fit_run(const kiwi_cli_options *options) {
                                                    : o.current_weight;
     o.columns = &runs.columns;
     o.threads = options->has_threads ? options->threads : 0;
+    o.pose_weight = options->has_pose_weight ? options->pose_weight : 0.0;
+    o.pixel = options->has_pixel ? options->pixel : 0.0;
     int terminal = isatty(STDERR_FILENO);
     o.progress = terminal ? kiwi_cli_fit_progress : NULL;
     status = kiwi_fit(start, runs.runs, runs.count, names, n, &o, &fitted,
@@ -275,119 +253,6 @@ static int kiwi_cli_fit_run(const kiwi_cli_options *options) {
   return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
 }
 
-/* --output-csv: t, then the simulated speeds and currents. */
-static int kiwi_cli_write_series(const char *path, const kiwi_measurement *m,
-                                 const double *series, kiwi_error *err) {
-  FILE *out = fopen(path, "w");
-  if (out == NULL) {
-    return kiwi_cli_error(err, KIWI_CLI_EWRITE,
-                          "--output-csv %s: cannot "
-                          "write it",
-                          path);
-  }
-  size_t rows = kiwi_measurement_rows(m);
-  const double *t = kiwi_measurement_time(m);
-  fputs("t,m1vel,m2vel,m3vel,m1cur,m2cur,m3cur\n", out);
-  for (size_t i = 0; i < rows; ++i) {
-    fprintf(out, "%.17g", t[i]);
-    for (size_t k = 0; k < 6; ++k) {
-      fprintf(out, ",%.10g", series[(k < 3 ? 0 : 3 * rows) + 3 * i + k % 3]);
-    }
-    fputc('\n', out);
-  }
-  int bad = ferror(out);
-  bad |= fclose(out) != 0;
-  return bad ? kiwi_cli_error(err, KIWI_CLI_EWRITE,
-                              "--output-csv %s: write failed", path)
-             : KIWI_OK;
-}
-
-int kiwi_cli_load_one_run(const kiwi_cli_options *options, const char *what,
-                          kiwi_cli_runs *runs) {
-  int exit_status = kiwi_cli_load_runs(options, runs);
-  if (exit_status == KIWI_EXIT_OK && runs->count != 1) {
-    fprintf(stderr, "%s: one --data FILE at a time\n", what);
-    kiwi_cli_runs_free(runs);
-    exit_status = KIWI_EXIT_USAGE;
-  }
-  return exit_status;
-}
-
-int kiwi_cli_validate_model(const kiwi_cli_options *options,
-                            const kiwi_cli_runs *runs, kiwi_run_fit *fit,
-                            double **series, kiwi_error *err) {
-  kiwi_params *p = NULL;
-  kiwi_lti *sys = NULL;
-  int status = KIWI_OK;
-  if (options->system_path != NULL) { /* a black box of kiwi ident */
-    status = kiwi_lti_load_json(&sys, options->system_path, err);
-    if (status == KIWI_OK) {
-      status = kiwi_cli_compare_system(sys, runs, 0, fit, series, err);
-    }
-  } else {
-    status = kiwi_cli_load_params(options, &p, err);
-    if (status == KIWI_OK) {
-      status = kiwi_cli_compare_run(p, runs, 0, fit, series, err);
-    }
-  }
-  kiwi_params_free(p);
-  kiwi_lti_free(sys);
-  return status;
-}
-
-static int kiwi_cli_validate_run(const kiwi_cli_options *options) {
-  kiwi_cli_runs runs;
-  int exit_status = kiwi_cli_load_one_run(options, "kiwi validate", &runs);
-  if (exit_status != KIWI_EXIT_OK) {
-    return exit_status;
-  }
-  kiwi_error err = KIWI_ERROR_INIT;
-  double *series = NULL;
-  kiwi_run_fit fit;
-  int status = kiwi_cli_validate_model(options, &runs, &fit, &series, &err);
-  if (status == KIWI_OK && options->output_csv != NULL) {
-    status =
-        kiwi_cli_write_series(options->output_csv, runs.data[0], series, &err);
-  }
-  if (status == KIWI_OK && options->format == KIWI_FORMAT_JSON) {
-    fputs("{\n  \"file\": ", stdout);
-    kiwi_cli_json_string(stdout, runs.files[0]);
-    fputs(",\n  \"channels\": [", stdout);
-    for (int k = 0; k < 6; ++k) {
-      printf("%s\n    {\"name\": \"%s\", \"rms\": ", k ? "," : "",
-             kiwi_cli_channel_names[k]);
-      kiwi_cli_json_number(stdout, fit.rms[k]);
-      fputs(", \"relative\": ", stdout);
-      kiwi_cli_json_number(stdout, fit.relative[k]);
-      fputs(", \"beyond_quantisation\": ", stdout);
-      kiwi_cli_json_number(stdout, fit.floor_removed[k]);
-      fputs(", \"fit_percent\": ", stdout);
-      kiwi_cli_json_number(stdout, fit.fit[k]);
-      fputc('}', stdout);
-    }
-    fputs("\n  ],\n  \"speed_pooled\": ", stdout);
-    kiwi_cli_json_number(stdout, fit.pooled[0]);
-    fputs(",\n  \"current_pooled\": ", stdout);
-    kiwi_cli_json_number(stdout, fit.pooled[1]);
-    fputs("\n}\n", stdout);
-  } else if (status == KIWI_OK) {
-    printf("Validation of %s on %s\n  channel       RMS error   of RMS   "
-           "beyond quantisation   fit (%%)\n",
-           kiwi_cli_source(options), runs.files[0]);
-    for (int k = 0; k < 6; ++k) {
-      printf("  %-8s %12.4g %s %7.2f %%   %7.2f %%            %7.2f\n",
-             kiwi_cli_channel_names[k], fit.rms[k], k < 3 ? "rad/s" : "A    ",
-             100 * fit.relative[k], 100 * fit.floor_removed[k], fit.fit[k]);
-    }
-    printf("  the three motors pooled, beyond quantisation: speeds %.2f %%, "
-           "currents %.1f %%\n",
-           100 * fit.pooled[0], 100 * fit.pooled[1]);
-  }
-  free(series);
-  kiwi_cli_runs_free(&runs);
-  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
-}
-
 const kiwi_cli_command kiwi_cli_fit = {
     "fit",
     "grey-box identification from measured runs (Levenberg-Marquardt)",
@@ -396,14 +261,4 @@ const kiwi_cli_command kiwi_cli_fit = {
     KIWI_FORMAT_TEXT,
     KIWI_OPT_PARAMS | KIWI_OPT_RUN | KIWI_OPT_FIT,
     kiwi_cli_fit_run,
-    0};
-
-const kiwi_cli_command kiwi_cli_validate = {
-    "validate",
-    "a measured run against the model: errors and fit per channel",
-    kiwi_cli_validate_usage,
-    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
-    KIWI_FORMAT_TEXT,
-    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_RUN | KIWI_OPT_VALIDATE,
-    kiwi_cli_validate_run,
     0};

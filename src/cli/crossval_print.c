@@ -10,6 +10,79 @@
 #include "cli.h"
 #include "cli_crossval.h"
 
+/* A run's group, speed and direction from its set-points (their median
+ * over the rows where they are not all zero, through the kinematics). */
+int kiwi_cli_run_describe(const kiwi_params *p, const kiwi_cli_runs *runs,
+                          size_t r, kiwi_cli_cv_run *out, kiwi_error *err) {
+  const char *file = strrchr(runs->files[r], '/');
+  file = file != NULL ? file + 1 : runs->files[r];
+  const char *group = runs->runs[r].group;
+  if (group != NULL) {
+    (void)snprintf(out->group, sizeof out->group, "%s", group);
+  } else {
+    size_t length = strcspn(file, "_.");
+    (void)snprintf(out->group, sizeof out->group, "%.*s", (int)length, file);
+  }
+  double n1 = 0.0, n2 = 0.0, wheels[3] = {0, 0, 0}, body[3] = {0, 0, 0};
+  int status = kiwi_params_get(p, "n_1", &n1, err);
+  if (status == KIWI_OK) {
+    status = kiwi_params_get(p, "n_2", &n2, err);
+  }
+  const kiwi_measurement *m = runs->data[r];
+  size_t rows = kiwi_measurement_rows(m), moving = 0;
+  for (size_t j = 0; status == KIWI_OK && j < 3; ++j) {
+    size_t index = 0;
+    status = kiwi_measurement_find(m, runs->columns.setpoint[j], &index, err);
+    const double *sp =
+        status == KIWI_OK ? kiwi_measurement_values(m, index) : NULL;
+    double sum = 0.0;
+    for (size_t i = 0; sp != NULL && i < rows; ++i) {
+      sum += sp[i]; /* a driving run's set-points are constant */
+    }
+    wheels[j] = runs->columns.speed_sign * sum / (double)rows * n1 * n2;
+    moving += sum != 0.0;
+  }
+  if (status == KIWI_OK) {
+    status = kiwi_kinematics_wheels_to_body(p, wheels, body, err);
+  }
+  out->speed = round(100.0 * hypot(body[0], body[1])) / 100.0;
+  double angle = atan2(body[1], body[0]) * 180.0 / 3.14159265358979323846;
+  out->direction = moving > 0 ? fmod(angle + 360.0, 360.0) : 0.0;
+  out->direction = round(2.0 * out->direction) / 2.0; /* to 0.5 deg */
+  return status;
+}
+
+void kiwi_cli_run_line(const kiwi_cli_options *options,
+                       const kiwi_cli_runs *runs, size_t r,
+                       const kiwi_cli_cv_run *c, double final_mm, double rms_mm,
+                       int first) {
+  if (options->format == KIWI_FORMAT_JSON) {
+    fputs(first ? "\n    {\"file\": " : ",\n    {\"file\": ", stdout);
+    kiwi_cli_json_string(stdout, runs->files[r]);
+    fputs(", \"group\": ", stdout);
+    kiwi_cli_json_string(stdout, c->group);
+    static const char *const keys[6] = {"speed",         "direction_deg",
+                                        "speed_pooled",  "current_pooled",
+                                        "pose_final_mm", "pose_rms_mm"};
+    const double values[6] = {c->speed,    c->direction, c->error[0],
+                              c->error[1], final_mm,     rms_mm};
+    for (int k = 0; k < 6; ++k) {
+      printf(", \"%s\": ", keys[k]);
+      kiwi_cli_json_number(stdout, values[k]);
+    }
+    fputc('}', stdout);
+    return;
+  }
+  const char *file = strrchr(runs->files[r], '/');
+  printf("  %-24s %-6s %.2f m/s %5.1f deg: speeds %5.2f %%, currents %5.1f %%",
+         file != NULL ? file + 1 : runs->files[r], c->group, c->speed,
+         c->direction, 100.0 * c->error[0], 100.0 * c->error[1]);
+  if (!isnan(final_mm)) {
+    printf(", path %4.0f mm at the end, %4.0f mm RMS", final_mm, rms_mm);
+  }
+  fputc('\n', stdout);
+}
+
 void kiwi_cli_cv_print_fold(const kiwi_cli_options *options,
                             const kiwi_cli_runs *runs,
                             const kiwi_cli_cv_run *cv, size_t fold,
@@ -136,13 +209,16 @@ static void kiwi_cli_cv_row(const kiwi_cli_options *options,
 }
 
 void kiwi_cli_cv_print_pooled(const kiwi_cli_options *options,
-                              const kiwi_cli_cv_run *cv, size_t count) {
+                              const kiwi_cli_cv_run *cv, size_t count,
+                              const char *title) {
   int json = options->format == KIWI_FORMAT_JSON;
-  fputs(json ? "\n  ],\n  \"pooled\": ["
-             : "\nPooled over the folds (runs never fitted on): speed error "
-               "beyond quantisation\n  group    m/s  runs   median    "
-               "largest   current     black box  grey better\n",
-        stdout);
+  if (json) {
+    fputs("\n  ],\n  \"pooled\": [", stdout);
+  } else {
+    printf("\n%s: speed error beyond quantisation\n  group    m/s  runs   "
+           "median    largest   current     black box  grey better\n",
+           title);
+  }
   double *scratch = malloc((3 * count + 1) * sizeof *scratch);
   int first = 1;
   for (size_t r = 0; scratch != NULL && r < count; ++r) {

@@ -16,6 +16,7 @@
 #include "base/parallel.h"
 #include "ident/fit_problem.h"
 #include "kiwi/fit.h"
+#include "kiwi/run.h"
 #include "params/params_internal.h"
 
 #define KIWI__EPSFCN 1e-8 /* a step of 1e-4 x0 = 0.1 % of each value */
@@ -70,12 +71,21 @@ static int kiwi__free_name(kiwi__fit_problem *pb, size_t k, const char *name,
                         name, e.message);
     }
     int index = kiwi__param_find(pb->names[k][c], strlen(pb->names[k][c]));
-    int linear =
-        index >= 0 && kiwi__param_table[index].bound == KIWI__BOUND_ANY;
+    kiwi__bound bound =
+        index >= 0 ? kiwi__param_table[index].bound : KIWI__BOUND_POSITIVE;
+    int linear = bound == KIWI__BOUND_ANY;
+    int fraction = bound == KIWI__BOUND_FRACTION;
     if (c == 0) {
       pb->start_value[k] = value;
       pb->linear[k] = linear;
+      pb->fraction[k] = fraction;
       pb->span[k] = fabs(value) > 0.0 ? fabs(value) : 0.01;
+    }
+    if (fraction && !(value > 0.0 && value < 1.0)) {
+      return kiwi__fail(err, KIWI_EARG,
+                        "%s: free parameter '%s' starts at %g: a fraction is "
+                        "fitted from a start in (0, 1)",
+                        who, pb->names[k][c], value);
     }
     if (!linear && !(value > 0.0)) {
       return kiwi__fail(err, KIWI_EARG,
@@ -162,6 +172,35 @@ static int kiwi__check_fixed(const kiwi__fit_problem *pb, size_t r,
   return KIWI_OK;
 }
 
+/* A run's camera pose for the pose residuals, when it has the camera's
+ * columns (a run without them has none): the pose at its rows, the path's
+ * buffer, and the scale: pose_weight over the camera's RMS distance from
+ * its start point, over sqrt(2 rows). */
+static int kiwi__fit_camera(kiwi__fit_problem *pb, kiwi__fit_data *d,
+                            const kiwi_measurement *run, const char *who,
+                            kiwi_error *err) {
+  size_t index = 0;
+  if (kiwi_measurement_find(run, "xpos", &index, NULL) != KIWI_OK) {
+    return KIWI_OK;
+  }
+  d->camera = malloc((6 * d->rows + 1) * sizeof(double));
+  if (d->camera == NULL) {
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: no memory", who);
+  }
+  d->path = d->camera + 3 * d->rows;
+  int status =
+      kiwi_run_camera(run, NULL, pb->pixel, d->camera, 3 * d->rows, err);
+  double s2 = 0.0;
+  for (size_t i = 0; status == KIWI_OK && i < d->rows; ++i) {
+    double dx = d->camera[3 * i] - d->camera[0];
+    double dy = d->camera[3 * i + 1] - d->camera[1];
+    s2 += dx * dx + dy * dy;
+  }
+  d->pose_scale = s2 > 0.0 ? pb->pose_weight / sqrt(s2) : 0.0;
+  pb->m += 2 * d->rows;
+  return status;
+}
+
 /* Each run's columns, its pooled scales (as kiwi_run_compare pools its
  * errors: the three motors' squared speeds summed, and the currents'),
  * its place in fvec and its simulation buffers. */
@@ -204,6 +243,11 @@ static int kiwi__fit_data_setup(kiwi__fit_problem *pb, const char *who,
     }
     d->current = d->speed + 3 * d->rows;
     pb->m += 6 * d->rows;
+    int camera = pb->pose_weight > 0.0 ? kiwi__fit_camera(pb, d, run, who, err)
+                                       : KIWI_OK;
+    if (camera != KIWI_OK) {
+      return camera;
+    }
     int status = kiwi_params_copy(&d->work, pb->start, err);
     if (status != KIWI_OK) {
       return status;
@@ -224,14 +268,18 @@ static void kiwi__uncertainty(kiwi__fit_problem *pb, int m, double *fjac,
   for (size_t k = 0; k < pb->n; ++k) {
     report->value[k] = kiwi__fit_value(pb, k, x[k]);
     double var = fjac[k * (size_t)m + k];
-    /* d value / d x: value itself (log), or span (linear) */
-    double slope = pb->linear[k] ? pb->span[k] : report->value[k];
+    /* d value / d x: value itself (log), span (linear), v (1 - v) (logit) */
+    double v = report->value[k];
+    double slope = pb->linear[k]     ? pb->span[k]
+                   : pb->fraction[k] ? v * (1.0 - v)
+                                     : v;
     report->stderr_[k] = slope * sqrt(fmax(var, 0.0));
     /* covar1 gives a parameter J is rank deficient in a zero variance; the
      * others keep theirs; a signed value is judged against its span */
     report->identifiable[k] =
-        var > 0.0 &&
-        report->stderr_[k] < (pb->linear[k] ? pb->span[k] : report->value[k]);
+        var > 0.0 && report->stderr_[k] < (pb->linear[k]     ? pb->span[k]
+                                           : pb->fraction[k] ? fmin(v, 1.0 - v)
+                                                             : v);
   }
   for (size_t i = 0; i < pb->n; ++i) {
     for (size_t j = 0; j < pb->n; ++j) {
@@ -284,10 +332,13 @@ static int kiwi__fit_check(const kiwi_fit_options *given, size_t run_count,
   if (status == KIWI_OK &&
       (run_count == 0 || o->starts == 0 || o->starts > 9 ||
        !(o->tolerance > 0.0 && o->tolerance < 1.0) ||
-       !(o->current_weight >= 0.0) || !isfinite(o->current_weight))) {
+       !(o->current_weight >= 0.0) || !isfinite(o->current_weight) ||
+       !(o->pose_weight >= 0.0) || !isfinite(o->pose_weight) ||
+       !(o->pixel >= 0.0) || !isfinite(o->pixel))) {
     status = kiwi__fail(err, KIWI_EARG,
-                        "%s: need a run, 1 to 9 starts, a tolerance in (0, 1) "
-                        "and a current_weight >= 0",
+                        "%s: need a run, 1 to 9 starts, a tolerance in (0, 1), "
+                        "a current_weight and a pose_weight >= 0 and a pixel "
+                        ">= 0",
                         who);
   }
   return status;
@@ -304,6 +355,8 @@ static int kiwi__fit_setup(kiwi__fit_problem *pb, const kiwi_params *start,
   pb->run_count = run_count;
   pb->columns = o->columns;
   pb->current_weight = o->current_weight;
+  pb->pose_weight = o->pose_weight;
+  pb->pixel = o->pixel > 0.0 ? o->pixel : 0.00184;
   pb->threads = kiwi__thread_count(o->threads, KIWI__FIT_MAX_THREADS);
   pb->on_progress = o->progress;
   pb->progress_user = o->progress_user;
@@ -369,6 +422,7 @@ static double kiwi__fit_starts(kiwi__fit_problem *pb, const kiwi_fit_options *o,
 static void kiwi__fit_problem_free(kiwi__fit_problem *pb) {
   for (size_t r = 0; pb->data != NULL && r < pb->run_count; ++r) {
     free(pb->data[r].speed);
+    free(pb->data[r].camera);
     kiwi_params_free(pb->data[r].work);
   }
   free(pb->data);

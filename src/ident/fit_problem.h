@@ -10,7 +10,8 @@
  * (MINPACK scales the step by |x|, which near x = 0 would be no step). A
  * parameter that may take either sign is x = X0 + (value - start) / span
  * instead, span its start's size (or 1 cm, the scale of the only such
- * parameters, x_com and y_com, when it starts at 0).
+ * parameters, x_com and y_com, when it starts at 0), and a fraction
+ * (slip_*) x = X0 + logit(value) - logit(start).
  */
 #ifndef KIWI_SRC_IDENT_FIT_PROBLEM_H
 #define KIWI_SRC_IDENT_FIT_PROBLEM_H
@@ -29,6 +30,9 @@ typedef struct kiwi__fit_data {
   double scale[2];           /* 1 / (pooled RMS x sqrt(3 rows)): speeds,
                                 currents */
   double *speed, *current;   /* the simulation, rows x 3 each */
+  double *camera, *path;     /* the camera's pose and the model's, rows x 3
+                                (NULL: no pose residuals for this run) */
+  double pose_scale;         /* weight / (camera distance x sqrt(2 rows)) */
   kiwi_params *work;         /* the run's parameters, set anew each time */
   int status;                /* of its last simulation */
   kiwi_error error;
@@ -43,9 +47,10 @@ typedef struct kiwi__fit_problem {
   double start_value[KIWI_FIT_MAX_FREE];
   char group[KIWI_FIT_MAX_FREE][32]; /* "": every run's; else one group's */
   int linear[KIWI_FIT_MAX_FREE];     /* either sign: x maps linearly */
+  int fraction[KIWI_FIT_MAX_FREE];   /* in (0, 1): x maps by its logit */
   double span[KIWI_FIT_MAX_FREE];
   const kiwi_run_columns *columns;
-  double current_weight;
+  double current_weight, pose_weight, pixel;
   kiwi__fit_data *data;
   size_t threads;
   size_t iterations, evaluations;

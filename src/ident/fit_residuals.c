@@ -10,15 +10,21 @@
 #include "base/error.h"
 #include "base/parallel.h"
 #include "ident/fit_problem.h"
+#include "ident/run_internal.h"
 #include "kiwi/run.h"
 
 double kiwi__fit_value(const kiwi__fit_problem *pb, size_t k, double x) {
+  if (pb->fraction[k]) {
+    double s = pb->start_value[k], z = log(s / (1.0 - s)) + x - KIWI__X0;
+    return 1.0 / (1.0 + exp(-z));
+  }
   return pb->linear[k] ? pb->start_value[k] + pb->span[k] * (x - KIWI__X0)
                        : pb->start_value[k] * exp(x - KIWI__X0);
 }
 
 double kiwi__fit_start_x(const kiwi__fit_problem *pb, size_t k, double f) {
-  return pb->linear[k] ? KIWI__X0 + (f - 1.0) : KIWI__X0 + log(f);
+  return pb->linear[k] || pb->fraction[k] ? KIWI__X0 + (f - 1.0)
+                                          : KIWI__X0 + log(f);
 }
 
 int kiwi__fit_applies(const kiwi__fit_problem *pb, size_t k, size_t r) {
@@ -60,14 +66,27 @@ static void kiwi__fit_one_run(size_t r, void *context) {
         kiwi_run_simulate(d->work, pb->runs[r].data, pb->columns, d->speed,
                           3 * d->rows, d->current, 3 * d->rows, &d->error);
   }
-  double *f = pb->fvec + d->offset;
+  if (d->status == KIWI_OK && d->camera != NULL) { /* from the camera's
+                                                      start */
+    d->status = kiwi__run_path_of(d->work, pb->runs[r].data, pb->columns,
+                                  d->speed, d->camera, d->path, &d->error);
+  }
+  double *f = pb->fvec + d->offset, failed = KIWI__FAILED_RESIDUAL;
+  failed /= sqrt((double)pb->m);
   for (size_t i = 0; i < d->rows; ++i) {
     for (size_t k = 0; k < 6; ++k) {
       const double *model = k < 3 ? d->speed : d->current;
       double weight = k < 3 ? d->scale[0] : pb->current_weight * d->scale[1];
       *f++ = d->status == KIWI_OK
                  ? weight * (model[3 * i + k % 3] - d->measured[k][i])
-                 : KIWI__FAILED_RESIDUAL / sqrt((double)pb->m);
+                 : failed;
+    }
+  }
+  for (size_t i = 0; d->camera != NULL && i < d->rows; ++i) {
+    for (size_t k = 0; k < 2; ++k) {
+      *f++ = d->status == KIWI_OK
+                 ? d->pose_scale * (d->path[3 * i + k] - d->camera[3 * i + k])
+                 : failed;
     }
   }
 }

@@ -14,4 +14,10 @@
 int kiwi__run_columns(const kiwi_measurement *run, const kiwi_run_columns *c,
                       const double *col[9], const char *who, kiwi_error *err);
 
+/* kiwi_run_path from the run's simulated motor speeds (rows x 3, the logs'
+ * sense, as kiwi_run_simulate gives them), without simulating again. */
+int kiwi__run_path_of(const kiwi_params *params, const kiwi_measurement *run,
+                      const kiwi_run_columns *c, const double *speed,
+                      const double pose0[3], double *pose, kiwi_error *err);
+
 #endif /* KIWI_SRC_RUN_INTERNAL_H */

@@ -1,0 +1,260 @@
+/*
+ * `kiwi validate`: measured runs against the model: per channel of one
+ * run, or a line per run and the table per group and speed for several;
+ * and, for a run with the camera's pose, where the model's path from the
+ * set-points ends against the camera's.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "cli_crossval.h"
+
+static const char kiwi_cli_validate_usage[] =
+    "Usage: kiwi validate --data FILE[,FILE..] [--params FITTED.csv | "
+    "--system SYS.json]\n"
+    "                     [--output-csv SIM.csv] [--pixel M]\n"
+    "                     [--format text|json]\n"
+    "\n"
+    "Simulates the measured run with the robot of FITTED.csv (its speed\n"
+    "loop included) and prints, per motor speed and current, the RMS\n"
+    "error, the error relative to the RMS of the measurement, the same\n"
+    "with the logs' quantisation taken out (sqrt(e^2 - q^2), q = step /\n"
+    "sqrt(12)) and MATLAB compare's fit 100 (1 - ||y - y_hat|| / ||y -\n"
+    "mean(y)||). For a run with the camera's pose (columns xpos, ypos, ang:\n"
+    "the driving runs), the path the model drives from the set-points alone\n"
+    "(kiwi_run_path: its loop, its wheels, the floor's slip) started where\n"
+    "and as the camera saw the robot start, against the camera's path\n"
+    "(--pixel m per pixel, default 0.00184): the distance between their end\n"
+    "points and their RMS distance, mm. --output-csv writes the simulated\n"
+    "series at the measured times: t, then m1vel,m2vel,m3vel,m1cur,m2cur,\n"
+    "m3cur in the data's units (one run only). --system SYS.json (of kiwi\n"
+    "ident) validates the black box instead: speeds only (its currents are\n"
+    "NaN). Several runs (or a glob pattern) give a line per run and the\n"
+    "median and largest errors per group (the file name up to its first\n"
+    "'_', or @group=NAME) and speed, as kiwi crossval prints them.\n"
+    "\n" KIWI_CLI_RUN_LAYOUT "\n"
+    "JSON, one run: {\"file\", \"channels\": [{\"name\", \"rms\", "
+    "\"relative\",\n"
+    "\"beyond_quantisation\", \"fit_percent\"}, ..], \"speed_pooled\",\n"
+    "\"current_pooled\", \"pose_final_mm\", \"pose_rms_mm\"} (pooled: the\n"
+    "three motors' errors beyond quantisation over their RMS together; the\n"
+    "pose null without a camera); several: {\"runs\": [{\"file\", \"group\",\n"
+    "\"speed\", \"direction_deg\", \"speed_pooled\", \"current_pooled\",\n"
+    "\"pose_final_mm\", \"pose_rms_mm\"}], \"pooled\": [as kiwi crossval]}.\n"
+    "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
+
+static const char *const kiwi_cli_channel_names[6] = {
+    "m1vel", "m2vel", "m3vel", "m1cur", "m2cur", "m3cur"};
+
+/* --output-csv: t, then the simulated speeds and currents. */
+static int kiwi_cli_write_series(const char *path, const kiwi_measurement *m,
+                                 const double *series, kiwi_error *err) {
+  FILE *out = fopen(path, "w");
+  if (out == NULL) {
+    return kiwi_cli_error(err, KIWI_CLI_EWRITE,
+                          "--output-csv %s: cannot write it", path);
+  }
+  size_t rows = kiwi_measurement_rows(m);
+  const double *t = kiwi_measurement_time(m);
+  fputs("t,m1vel,m2vel,m3vel,m1cur,m2cur,m3cur\n", out);
+  for (size_t i = 0; i < rows; ++i) {
+    fprintf(out, "%.17g", t[i]);
+    for (size_t k = 0; k < 6; ++k) {
+      fprintf(out, ",%.10g", series[(k < 3 ? 0 : 3 * rows) + 3 * i + k % 3]);
+    }
+    fputc('\n', out);
+  }
+  int bad = ferror(out);
+  bad |= fclose(out) != 0;
+  return bad ? kiwi_cli_error(err, KIWI_CLI_EWRITE,
+                              "--output-csv %s: write failed", path)
+             : KIWI_OK;
+}
+
+int kiwi_cli_load_one_run(const kiwi_cli_options *options, const char *what,
+                          kiwi_cli_runs *runs) {
+  int exit_status = kiwi_cli_load_runs(options, runs);
+  if (exit_status == KIWI_EXIT_OK && runs->count != 1) {
+    fprintf(stderr, "%s: one --data FILE at a time\n", what);
+    kiwi_cli_runs_free(runs);
+    exit_status = KIWI_EXIT_USAGE;
+  }
+  return exit_status;
+}
+
+/* The model of the options: the parameters of --params, or the black box
+ * of --system (*sys). */
+static int kiwi_cli_validate_load(const kiwi_cli_options *options,
+                                  kiwi_params **p, kiwi_lti **sys,
+                                  kiwi_error *err) {
+  *p = NULL;
+  *sys = NULL;
+  return options->system_path != NULL
+             ? kiwi_lti_load_json(sys, options->system_path, err)
+             : kiwi_cli_load_params(options, p, err);
+}
+
+/* Run r against the model: fit, and the series when asked (one run). */
+static int kiwi_cli_validate_one(const kiwi_params *p, const kiwi_lti *sys,
+                                 const kiwi_cli_runs *runs, size_t r,
+                                 kiwi_run_fit *fit, double **series,
+                                 kiwi_error *err) {
+  return sys != NULL ? kiwi_cli_compare_system(sys, runs, r, fit, series, err)
+                     : kiwi_cli_compare_run(p, runs, r, fit, series, err);
+}
+
+int kiwi_cli_validate_model(const kiwi_cli_options *options,
+                            const kiwi_cli_runs *runs, kiwi_run_fit *fit,
+                            double **series, kiwi_error *err) {
+  kiwi_params *p = NULL;
+  kiwi_lti *sys = NULL;
+  int status = kiwi_cli_validate_load(options, &p, &sys, err);
+  if (status == KIWI_OK) {
+    status = kiwi_cli_validate_one(p, sys, runs, 0, fit, series, err);
+  }
+  kiwi_params_free(p);
+  kiwi_lti_free(sys);
+  return status;
+}
+
+/* One run's channels, pooled errors and pose, as JSON or text. */
+static void kiwi_cli_validate_print(const kiwi_cli_options *options,
+                                    const char *file, const kiwi_run_fit *fit,
+                                    double final_mm, double rms_mm) {
+  if (options->format == KIWI_FORMAT_JSON) {
+    fputs("{\n  \"file\": ", stdout);
+    kiwi_cli_json_string(stdout, file);
+    fputs(",\n  \"channels\": [", stdout);
+    for (int k = 0; k < 6; ++k) {
+      printf("%s\n    {\"name\": \"%s\"", k ? "," : "",
+             kiwi_cli_channel_names[k]);
+      const char *keys[4] = {"rms", "relative", "beyond_quantisation",
+                             "fit_percent"};
+      const double values[4] = {fit->rms[k], fit->relative[k],
+                                fit->floor_removed[k], fit->fit[k]};
+      for (int v = 0; v < 4; ++v) {
+        printf(", \"%s\": ", keys[v]);
+        kiwi_cli_json_number(stdout, values[v]);
+      }
+      fputc('}', stdout);
+    }
+    const char *keys[4] = {"speed_pooled", "current_pooled", "pose_final_mm",
+                           "pose_rms_mm"};
+    const double values[4] = {fit->pooled[0], fit->pooled[1], final_mm, rms_mm};
+    fputs("\n  ]", stdout);
+    for (int v = 0; v < 4; ++v) {
+      printf(",\n  \"%s\": ", keys[v]);
+      kiwi_cli_json_number(stdout, values[v]);
+    }
+    fputs("\n}\n", stdout);
+    return;
+  }
+  printf("Validation of %s on %s\n  channel       RMS error   of RMS   "
+         "beyond quantisation   fit (%%)\n",
+         kiwi_cli_source(options), file);
+  for (int k = 0; k < 6; ++k) {
+    printf("  %-8s %12.4g %s %7.2f %%   %7.2f %%            %7.2f\n",
+           kiwi_cli_channel_names[k], fit->rms[k], k < 3 ? "rad/s" : "A    ",
+           100 * fit->relative[k], 100 * fit->floor_removed[k], fit->fit[k]);
+  }
+  printf("  the three motors pooled, beyond quantisation: speeds %.2f %%, "
+         "currents %.1f %%\n",
+         100 * fit->pooled[0], 100 * fit->pooled[1]);
+  if (!isnan(final_mm)) {
+    printf("  path from the set-points against the camera's: %.0f mm apart "
+           "at the end, %.0f mm RMS\n",
+           final_mm, rms_mm);
+  }
+}
+
+/* Several runs: a line each, then the table per group and speed. */
+static int kiwi_cli_validate_many(const kiwi_cli_options *options,
+                                  const kiwi_params *p, const kiwi_lti *sys,
+                                  const kiwi_cli_runs *runs, double pixel,
+                                  kiwi_error *err) {
+  kiwi_params *kinematics = NULL; /* the direction: the params, or Ethon's */
+  int status = p != NULL ? kiwi_params_copy(&kinematics, p, err)
+                         : kiwi_params_create_ethon(&kinematics, err);
+  kiwi_cli_cv_run *cv = calloc(runs->count + 1, sizeof *cv);
+  if (status == KIWI_OK && cv == NULL) {
+    status = kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+  }
+  int json = options->format == KIWI_FORMAT_JSON;
+  fputs(json && status == KIWI_OK ? "{\n  \"runs\": [" : "", stdout);
+  for (size_t r = 0; status == KIWI_OK && r < runs->count; ++r) {
+    kiwi_run_fit fit = KIWI_RUN_FIT_INIT;
+    double final_mm = (double)NAN, rms_mm = (double)NAN;
+    status = kiwi_cli_run_describe(kinematics, runs, r, &cv[r], err);
+    if (status == KIWI_OK) {
+      status = kiwi_cli_validate_one(p, sys, runs, r, &fit, NULL, err);
+    }
+    if (status == KIWI_OK && p != NULL) {
+      status = kiwi_cli_pose_errors(p, runs, r, pixel, &final_mm, &rms_mm, err);
+    }
+    cv[r].error[0] = fit.pooled[0];
+    cv[r].error[1] = fit.pooled[1];
+    cv[r].error[2] = (double)NAN;
+    if (status == KIWI_OK) {
+      kiwi_cli_run_line(options, runs, r, &cv[r], final_mm, rms_mm, r == 0);
+    }
+  }
+  if (status == KIWI_OK) {
+    kiwi_cli_cv_print_pooled(options, cv, runs->count, "Pooled over the runs");
+  }
+  free(cv);
+  kiwi_params_free(kinematics);
+  return status;
+}
+
+static int kiwi_cli_validate_run(const kiwi_cli_options *options) {
+  kiwi_cli_runs runs;
+  int exit_status = kiwi_cli_load_runs(options, &runs);
+  if (exit_status != KIWI_EXIT_OK) {
+    return exit_status;
+  }
+  kiwi_error err = KIWI_ERROR_INIT;
+  double pixel = options->has_pixel ? options->pixel : KIWI_CLI_PIXEL;
+  kiwi_params *p = NULL;
+  kiwi_lti *sys = NULL;
+  int status = runs.count > 1 && options->output_csv != NULL
+                   ? kiwi_cli_error(&err, KIWI_EARG,
+                                    "--output-csv: one --data FILE at a time")
+                   : kiwi_cli_validate_load(options, &p, &sys, &err);
+  if (status == KIWI_OK && runs.count > 1) {
+    status = kiwi_cli_validate_many(options, p, sys, &runs, pixel, &err);
+  } else if (status == KIWI_OK) {
+    double *series = NULL, final_mm = (double)NAN, rms_mm = (double)NAN;
+    kiwi_run_fit fit;
+    status = kiwi_cli_validate_one(p, sys, &runs, 0, &fit, &series, &err);
+    if (status == KIWI_OK && p != NULL) {
+      status =
+          kiwi_cli_pose_errors(p, &runs, 0, pixel, &final_mm, &rms_mm, &err);
+    }
+    if (status == KIWI_OK && options->output_csv != NULL) {
+      status = kiwi_cli_write_series(options->output_csv, runs.data[0], series,
+                                     &err);
+    }
+    if (status == KIWI_OK) {
+      kiwi_cli_validate_print(options, runs.files[0], &fit, final_mm, rms_mm);
+    }
+    free(series);
+  }
+  kiwi_params_free(p);
+  kiwi_lti_free(sys);
+  kiwi_cli_runs_free(&runs);
+  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+}
+
+const kiwi_cli_command kiwi_cli_validate = {
+    "validate",
+    "measured runs against the model: errors per channel, path against the "
+    "camera",
+    kiwi_cli_validate_usage,
+    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
+    KIWI_FORMAT_TEXT,
+    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_RUN | KIWI_OPT_VALIDATE,
+    kiwi_cli_validate_run,
+    0};

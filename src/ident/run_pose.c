@@ -1,0 +1,187 @@
+/*
+ * Paths of a measured run (kiwi/run.h): the one the measured wheel speeds
+ * give without slip (kiwi_run_odometry), the one the model drives from the
+ * set-points alone with the floor's slip (kiwi_run_path), and the
+ * overhead camera's (kiwi_run_camera).
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "base/buffer.h"
+#include "base/error.h"
+#include "ident/run_internal.h"
+#include "kiwi/kinematics.h"
+#include "kiwi/run.h"
+
+#define KIWI__PI 3.14159265358979323846
+
+/* The path of motor speeds `speed` (rows x 3, the logs' sense at the motor
+ * shaft, rad/s) at the run's times t: the body velocity through T4 times
+ * keep (1 - slip of xi', eta', omega), turned into the global frame at the
+ * mean heading of each step and integrated by the trapezoidal rule from
+ * pose0 (NULL: 0) into pose (rows x 3). */
+static int kiwi__path(const kiwi_params *params, const double *t, size_t rows,
+                      const double *speed, double sign, const double keep[3],
+                      const double pose0[3], double *pose, kiwi_error *err) {
+  if (rows == 0) {
+    return KIWI_OK;
+  }
+  double n1 = 0.0, n2 = 0.0;
+  int status = kiwi_params_get(params, "n_1", &n1, err);
+  if (status == KIWI_OK) {
+    status = kiwi_params_get(params, "n_2", &n2, err);
+  }
+  double prev[3] = {0.0, 0.0, 0.0}, at[3] = {0.0, 0.0, 0.0};
+  for (int k = 0; k < 3; ++k) {
+    at[k] = pose0 != NULL ? pose0[k] : 0.0;
+  }
+  for (size_t i = 0; status == KIWI_OK && i < rows; ++i) {
+    double wheels[3], body[3];
+    for (size_t j = 0; j < 3; ++j) {
+      wheels[j] = sign * speed[3 * i + j] * n1 * n2;
+    }
+    status = kiwi_kinematics_wheels_to_body(params, wheels, body, err);
+    for (int k = 0; k < 3; ++k) {
+      body[k] *= keep[k];
+    }
+    if (status == KIWI_OK && i > 0) {
+      /* the heading first (trapezoid), then the body velocity turned at
+       * the mean heading of the step */
+      double dt = t[i] - t[i - 1], heading = at[2];
+      at[2] += 0.5 * dt * (body[2] + prev[2]);
+      double mid = 0.5 * (heading + at[2]), vx = 0.5 * (body[0] + prev[0]),
+             vy = 0.5 * (body[1] + prev[1]);
+      at[0] += dt * (cos(mid) * vx - sin(mid) * vy);
+      at[1] += dt * (sin(mid) * vx + cos(mid) * vy);
+    }
+    memcpy(prev, body, sizeof prev);
+    memcpy(pose + 3 * i, at, sizeof at);
+  }
+  return status;
+}
+
+int kiwi_run_odometry(const kiwi_params *params, const kiwi_measurement *run,
+                      const kiwi_run_columns *columns, const double pose0[3],
+                      double *pose, size_t capacity, kiwi_error *err) {
+  const char *who = "kiwi_run_odometry";
+  KIWI__REQUIRE(params, who, err);
+  KIWI__REQUIRE(run, who, err);
+  kiwi_run_columns defaults = KIWI_RUN_COLUMNS_INIT;
+  const kiwi_run_columns *c = columns != NULL ? columns : &defaults;
+  size_t rows = kiwi_measurement_rows(run);
+  if (KIWI__IS_SIZE_QUERY(pose, capacity)) {
+    return kiwi__size_answer(rows * 3, 0, who, err);
+  }
+  int status =
+      kiwi__check_buffer(pose, capacity, rows * 3, "pose", "doubles", who, err);
+  const double *col[9] = {NULL};
+  if (status == KIWI_OK) {
+    status = kiwi__run_columns(run, c, col, who, err);
+  }
+  double *speed =
+      status == KIWI_OK ? malloc((3 * rows + 1) * sizeof(double)) : NULL;
+  if (status == KIWI_OK && speed == NULL) {
+    status = kiwi__fail(err, KIWI_ENOMEM, "%s: no memory", who);
+  }
+  for (size_t i = 0; status == KIWI_OK && i < rows; ++i) {
+    for (size_t j = 0; j < 3; ++j) {
+      speed[3 * i + j] = col[3 + j][i];
+    }
+  }
+  const double none[3] = {1.0, 1.0, 1.0};
+  if (status == KIWI_OK) {
+    status = kiwi__path(params, kiwi_measurement_time(run), rows, speed,
+                        c->speed_sign, none, pose0, pose, err);
+  }
+  free(speed);
+  return status;
+}
+
+int kiwi__run_path_of(const kiwi_params *params, const kiwi_measurement *run,
+                      const kiwi_run_columns *c, const double *speed,
+                      const double pose0[3], double *pose, kiwi_error *err) {
+  static const char *const slips[3] = {"slip_xi", "slip_eta", "slip_omega"};
+  double keep[3] = {1.0, 1.0, 1.0};
+  int status = KIWI_OK;
+  for (int k = 0; status == KIWI_OK && k < 3; ++k) {
+    double slip = 0.0;
+    status = kiwi_params_get(params, slips[k], &slip, err);
+    keep[k] = 1.0 - slip;
+  }
+  if (status == KIWI_OK) {
+    status = kiwi__path(params, kiwi_measurement_time(run),
+                        kiwi_measurement_rows(run), speed, c->speed_sign, keep,
+                        pose0, pose, err);
+  }
+  return status;
+}
+
+int kiwi_run_path(const kiwi_params *params, const kiwi_measurement *run,
+                  const kiwi_run_columns *columns, const double pose0[3],
+                  double *pose, size_t capacity, kiwi_error *err) {
+  const char *who = "kiwi_run_path";
+  KIWI__REQUIRE(params, who, err);
+  KIWI__REQUIRE(run, who, err);
+  kiwi_run_columns defaults = KIWI_RUN_COLUMNS_INIT;
+  const kiwi_run_columns *c = columns != NULL ? columns : &defaults;
+  size_t rows = kiwi_measurement_rows(run);
+  if (KIWI__IS_SIZE_QUERY(pose, capacity)) {
+    return kiwi__size_answer(rows * 3, 0, who, err);
+  }
+  int status =
+      kiwi__check_buffer(pose, capacity, rows * 3, "pose", "doubles", who, err);
+  double *speed =
+      status == KIWI_OK ? malloc((6 * rows + 1) * sizeof(double)) : NULL;
+  if (status == KIWI_OK && speed == NULL) {
+    status = kiwi__fail(err, KIWI_ENOMEM, "%s: no memory", who);
+  }
+  if (status == KIWI_OK) {
+    status = kiwi_run_simulate(params, run, c, speed, 3 * rows,
+                               speed + 3 * rows, 3 * rows, err);
+  }
+  if (status == KIWI_OK) {
+    status = kiwi__run_path_of(params, run, c, speed, pose0, pose, err);
+  }
+  free(speed);
+  return status;
+}
+
+int kiwi_run_camera(const kiwi_measurement *run, const char *const names[3],
+                    double pixel, double *pose, size_t capacity,
+                    kiwi_error *err) {
+  const char *who = "kiwi_run_camera";
+  KIWI__REQUIRE(run, who, err);
+  static const char *const defaults[3] = {"xpos", "ypos", "ang"};
+  const char *const *n = names != NULL ? names : defaults;
+  size_t rows = kiwi_measurement_rows(run);
+  if (KIWI__IS_SIZE_QUERY(pose, capacity)) {
+    return kiwi__size_answer(rows * 3, 0, who, err);
+  }
+  if (!(pixel > 0.0) || !isfinite(pixel)) {
+    return kiwi__fail(err, KIWI_EARG, "%s: pixel = %g m: a size > 0", who,
+                      pixel);
+  }
+  int status =
+      kiwi__check_buffer(pose, capacity, rows * 3, "pose", "doubles", who, err);
+  const double *col[3] = {NULL, NULL, NULL};
+  for (int k = 0; status == KIWI_OK && k < 3; ++k) {
+    size_t index = 0;
+    status = kiwi_measurement_find(run, n[k], &index, err);
+    col[k] = status == KIWI_OK ? kiwi_measurement_values(run, index) : NULL;
+  }
+  /* the image's y points down and its angle turns with it: y up, and the
+   * robot's xi at ang + 90 deg (the runs' travel, which their set-points
+   * give in the robot frame, fits ang + direction + 90 to 15 deg rms) */
+  double turn = 0.0;
+  for (size_t i = 0; status == KIWI_OK && i < rows; ++i) {
+    if (i > 0) { /* unwrapped: no step of more than 180 deg */
+      double d = col[2][i] - col[2][i - 1];
+      turn += d - 360.0 * round(d / 360.0);
+    }
+    pose[3 * i] = pixel * col[0][i];
+    pose[3 * i + 1] = -pixel * col[1][i];
+    pose[3 * i + 2] = (col[2][0] + turn + 90.0) * (KIWI__PI / 180.0);
+  }
+  return status;
+}
