@@ -9,6 +9,7 @@ set(KIWI_UNIT_TESTS
   test_status
   test_measurement
   test_ident
+  test_run_loop
   test_subspace
   test_sweep
   test_params
@@ -56,6 +57,7 @@ if(KIWI_BUILD_CLI)
   # the CLI tests start kiwi through a shell: the launcher as shell words
   list(JOIN KIWI_TEST_LAUNCHER " " KIWI_CLI_LAUNCHER)
   foreach(name test_cli test_cli_sim test_cli_live test_cli_plot test_cli_numerics
+               test_cli_crossval
                test_cli_control test_cli_fit test_cli_sweep)
     add_executable(${name} ${name}.c cli_run.c)
     target_link_libraries(${name} PRIVATE kiwi PkgConfig::CMOCKA kiwi_warnings ${KIWI_LIBM})
@@ -118,6 +120,15 @@ target_link_libraries(test_stepper PRIVATE kiwi_static PkgConfig::CMOCKA
   PkgConfig::LAPACKE PkgConfig::LAPACK ${KIWI_SLICOT} kiwi_warnings ${KIWI_LIBM}
   "-Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free")
 add_test(NAME test_stepper COMMAND ${KIWI_TEST_LAUNCHER} $<TARGET_FILE:test_stepper>)
+
+# The floor test checks the private floor code (src/sim/floor.c) against
+# its closed forms: it links the static library, which holds it.
+add_executable(test_floor test_floor.c)
+target_compile_definitions(test_floor PRIVATE KIWI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(test_floor PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(test_floor PRIVATE kiwi_static PkgConfig::CMOCKA
+  PkgConfig::LAPACKE PkgConfig::LAPACK ${KIWI_SLICOT} kiwi_warnings ${KIWI_LIBM})
+add_test(NAME test_floor COMMAND ${KIWI_TEST_LAUNCHER} $<TARGET_FILE:test_floor>)
 
 # Only the kiwi_ API leaves the shared library, and all of it does.
 add_test(NAME test_exports

@@ -216,7 +216,7 @@ static void bad_requests(void **state) {
        "no column named 'xpos'"},
       {"slip --pixel 0 --data " RUN, "--pixel needs a length > 0"},
       {"validate --data " RUN " --params params/robotino.csv",
-       "kp_speed is 0: a measured run needs the robot's speed loop"},
+       "kp_speed and kff_speed are 0: a measured run needs the robot"},
       {"ident --data " RUN " --order 0", "--order needs a whole number from 1"},
       {"ident --data " RUN " --method arx", "--method is n4sid or moesp"},
       {"ident --data " RUN " --block-rows 1",

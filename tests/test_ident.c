@@ -228,7 +228,8 @@ static void bad_requests(void **state) {
   kiwi_error err = KIWI_ERROR_INIT;
   assert_int_equal(kiwi_run_simulate(p, run, NULL, s, 6, c, 6, &err),
                    KIWI_EARG);
-  assert_message_has(err.message, "kp_speed is 0: a measured run needs");
+  assert_message_has(err.message,
+                     "kp_speed and kff_speed are 0: a measured run needs");
   assert_int_equal(kiwi_run_simulate(p, run, NULL, NULL, 0, NULL, 0, &err), 6);
   assert_int_equal(kiwi_run_simulate(p, run, NULL, s, 5, c, 6, &err),
                    KIWI_ESIZE);

@@ -67,10 +67,10 @@ KIWI_EXPORT int kiwi_run_columns_init(kiwi_run_columns *columns,
  * `params`: speeds and currents at the run's times into speed and current
  * (rows x 3 each, row-major: [row * 3 + motor]; capacities in doubles;
  * speed NULL with capacity 0 returns rows x 3). columns NULL: the
- * Robotino 2 names. KIWI_EARG when kp_speed is 0 (no loop given), a
- * column is missing or the run ends after KIWI_RUN_MAX_SPAN; KIWI_ENUMERIC
- * when CVODE fails. Memory does not grow with the run's span: each row is
- * read off as the loop passes it.
+ * Robotino 2 names. KIWI_EARG when kp_speed and kff_speed are 0 (no loop
+ * given), a column is missing or the run ends after KIWI_RUN_MAX_SPAN;
+ * KIWI_ENUMERIC when CVODE fails. Memory does not grow with the run's span:
+ * each row is read off as the loop passes it.
  */
 KIWI_EXPORT int kiwi_run_simulate(const kiwi_params *params,
                                   const kiwi_measurement *run,

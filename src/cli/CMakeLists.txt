@@ -11,6 +11,7 @@ add_executable(kiwi_cli
   fit_groups.c
   pose_errors.c
   cmd_crossval.c
+  cmd_timing.c
   cmd_validate.c
   crossval_print.c
   cmd_ident.c

@@ -151,6 +151,7 @@ extern const kiwi_cli_command kiwi_cli_body_law;
 extern const kiwi_cli_command kiwi_cli_fit;
 extern const kiwi_cli_command kiwi_cli_validate;
 extern const kiwi_cli_command kiwi_cli_crossval;
+extern const kiwi_cli_command kiwi_cli_timing;
 extern const kiwi_cli_command kiwi_cli_slip;
 extern const kiwi_cli_command kiwi_cli_ident;
 extern const kiwi_cli_command kiwi_cli_sweep;

@@ -50,7 +50,8 @@ static const char kiwi_cli_crossval_usage[] =
 
 /* Folds by direction: the distinct directions in order, fold = their rank
  * modulo K, so that each fold spans the whole circle. */
-static void kiwi_cli_cv_folds(kiwi_cli_cv_run *cv, size_t count, size_t k) {
+static size_t kiwi_cli_cv_folds(kiwi_cli_cv_run *cv, size_t count, size_t k) {
+  size_t distinct = 0;
   for (size_t r = 0; r < count; ++r) {
     size_t rank = 0;
     for (size_t s = 0; s < count; ++s) { /* the distinct smaller ones */
@@ -61,7 +62,9 @@ static void kiwi_cli_cv_folds(kiwi_cli_cv_run *cv, size_t count, size_t k) {
       rank += smaller ? 1u : 0u;
     }
     cv[r].fold = rank % k;
+    distinct = rank + 1 > distinct ? rank + 1 : distinct;
   }
+  return distinct; /* how many directions */
 }
 
 /* The runs of fold `fold` (or not), as a list for a fit or an ident. */
@@ -174,13 +177,17 @@ static int kiwi_cli_crossval_run(const kiwi_cli_options *options) {
   for (size_t r = 0; status == KIWI_OK && r < runs.count; ++r) {
     status = kiwi_cli_run_describe(start, &runs, r, &cv[r], &err);
   }
-  if (status == KIWI_OK && runs.count < k) {
-    status = kiwi_cli_error(&err, KIWI_EARG,
-                            "--folds %zu: more folds than the %zu runs", k,
-                            runs.count);
+  size_t directions =
+      status == KIWI_OK ? kiwi_cli_cv_folds(cv, runs.count, k) : 0;
+  if (status == KIWI_OK && directions < k) {
+    status =
+        kiwi_cli_error(&err, KIWI_EARG,
+                       "--folds %zu: more folds than the %zu directions of "
+                       "travel of the runs (a fold holds whole "
+                       "directions)",
+                       k, directions);
   }
   if (status == KIWI_OK) {
-    kiwi_cli_cv_folds(cv, runs.count, k);
     fputs(options->format == KIWI_FORMAT_JSON ? "{\n  \"folds\": [" : "",
           stdout);
   }

@@ -12,6 +12,27 @@
 
 /* A run's group, speed and direction from its set-points (their median
  * over the rows where they are not all zero, through the kinematics). */
+/* The mean body set-point (xsetspeed, ysetspeed: m/s in the robot frame,
+ * as the Robotino 2 driving runs log it) into body[0..1]; 0 when the run
+ * has no such columns. */
+static int kiwi_cli_logged_body(const kiwi_measurement *m, double body[3]) {
+  static const char *const names[2] = {"xsetspeed", "ysetspeed"};
+  size_t rows = kiwi_measurement_rows(m);
+  for (int k = 0; k < 2; ++k) {
+    size_t index = 0;
+    if (kiwi_measurement_find(m, names[k], &index, NULL) != KIWI_OK) {
+      return 0;
+    }
+    const double *v = kiwi_measurement_values(m, index);
+    double sum = 0.0;
+    for (size_t i = 0; i < rows; ++i) {
+      sum += v[i];
+    }
+    body[k] = sum / (double)rows;
+  }
+  return 1;
+}
+
 int kiwi_cli_run_describe(const kiwi_params *p, const kiwi_cli_runs *runs,
                           size_t r, kiwi_cli_cv_run *out, kiwi_error *err) {
   const char *file = strrchr(runs->files[r], '/');
@@ -24,6 +45,15 @@ int kiwi_cli_run_describe(const kiwi_params *p, const kiwi_cli_runs *runs,
     (void)snprintf(out->group, sizeof out->group, "%.*s", (int)length, file);
   }
   double n1 = 0.0, n2 = 0.0, wheels[3] = {0, 0, 0}, body[3] = {0, 0, 0};
+  if (kiwi_cli_logged_body(runs->data[r], body)) {
+    /* the run's own body set-points: the table does not depend on the
+     * model's geometry (a black box has none) */
+    out->speed = round(100.0 * hypot(body[0], body[1])) / 100.0;
+    double angle = atan2(body[1], body[0]) * 180.0 / 3.14159265358979323846;
+    out->direction = out->speed > 0.0 ? fmod(angle + 360.0, 360.0) : 0.0;
+    out->direction = round(2.0 * out->direction) / 2.0; /* to 0.5 deg */
+    return KIWI_OK;
+  }
   int status = kiwi_params_get(p, "n_1", &n1, err);
   if (status == KIWI_OK) {
     status = kiwi_params_get(p, "n_2", &n2, err);
@@ -200,8 +230,13 @@ static void kiwi_cli_cv_row(const kiwi_cli_options *options,
     fputc('}', stdout);
     return;
   }
-  printf("  %-8s %4.2f %4zu   %6.2f %%  %6.2f %%  %6.1f %%", group, speed, runs,
-         100.0 * values[0], 100.0 * values[1], 100.0 * values[2]);
+  printf("  %-8s %4.2f %4zu   %6.2f %%  %6.2f %%", group, speed, runs,
+         100.0 * values[0], 100.0 * values[1]);
+  if (isnan(values[2])) { /* a black box has no currents */
+    fputs("        -", stdout);
+  } else {
+    printf("  %6.1f %%", 100.0 * values[2]);
+  }
   if (boxed) {
     printf("   %6.2f %%   %5.1f %%", 100.0 * values[3], 100.0 * values[4]);
   }

@@ -16,8 +16,8 @@ static const kiwi_cli_command *const kiwi_cli_commands[] = {
     &kiwi_cli_kalman,   &kiwi_cli_place,    &kiwi_cli_margin,
     &kiwi_cli_norm,     &kiwi_cli_feedback, &kiwi_cli_loop,
     &kiwi_cli_body_law, &kiwi_cli_fit,      &kiwi_cli_validate,
-    &kiwi_cli_crossval, &kiwi_cli_slip,     &kiwi_cli_ident,
-    &kiwi_cli_sweep};
+    &kiwi_cli_crossval, &kiwi_cli_timing,   &kiwi_cli_slip,
+    &kiwi_cli_ident,    &kiwi_cli_sweep};
 #define KIWI_CLI_COMMAND_COUNT                                                 \
   (sizeof kiwi_cli_commands / sizeof kiwi_cli_commands[0])
 

@@ -71,11 +71,11 @@ static int kiwi__loop_params_of(const kiwi_params *p, kiwi__loop_params *lp,
   if (status != KIWI_OK) {
     return status;
   }
-  if (!(lp->kp > 0.0)) {
+  if (!(lp->kp > 0.0) && !(lp->kff > 0.0)) {
     return kiwi__fail(err, KIWI_EARG,
-                      "%s: kp_speed is 0: a measured run needs the robot's "
-                      "speed loop (kp_speed, ki_speed, T_speed, t_dead; "
-                      "docs/validation.md)",
+                      "%s: kp_speed and kff_speed are 0: a measured run needs "
+                      "the robot's speed loop (kp_speed, ki_speed, kff_speed, "
+                      "T_speed, t_dead; docs/validation.md)",
                       who);
   }
   lp->n = n1 * n2;

@@ -43,7 +43,7 @@ double kiwi__loop_voltage(const kiwi__loop_params *lp, double r, double e,
  * before the first row (nothing was commanded yet), the last row after. */
 static double kiwi__setpoint_at(const double *t, const double *const sp[3],
                                 size_t rows, size_t j, double at, size_t *row) {
-  if (at < t[0]) {
+  if (at < t[0] - 1e-9) { /* 1 ns: the clock's rounding is not a delay */
     return 0.0;
   }
   while (*row + 1 < rows && t[*row + 1] <= at) {
@@ -57,16 +57,16 @@ static double kiwi__setpoint_at(const double *t, const double *const sp[3],
   return sp[j][k] + f * (sp[j][k + 1] - sp[j][k]);
 }
 
-/* The run's rows that lie in [t0, t0 + period] (from *next on; all the rest
- * when `last`) read off linearly between the loop's samples ya at t0 and
- * yb (the drive plant's outputs: wheel speeds, then currents): speeds in
+/* The run's rows that lie in [t0, t1] (from *next on; all the rest when
+ * `last`) read off linearly between the loop's samples ya at t0 and yb at
+ * t1 (the drive plant's outputs: wheel speeds, then currents): speeds in
  * the logs' sense at the motor shaft (rad/s), currents unsigned (A). */
 static void kiwi__rows_between(const kiwi__loop_params *lp, const double *t,
-                               size_t rows, size_t *next, double t0, int last,
-                               const double *ya, const double *yb,
+                               size_t rows, size_t *next, double t0, double t1,
+                               int last, const double *ya, const double *yb,
                                double *speed, double *current) {
-  for (; *next < rows && (last || t[*next] <= t0 + lp->period); ++*next) {
-    double f = (t[*next] - t0) / lp->period;
+  for (; *next < rows && (last || t[*next] <= t1); ++*next) {
+    double f = (t[*next] - t0) / (t1 - t0);
     for (size_t j = 0; j < 3; ++j) {
       double w = ya[j] + f * (yb[j] - ya[j]);
       double i = ya[3 + j] + f * (yb[3 + j] - ya[3 + j]);
@@ -74,6 +74,12 @@ static void kiwi__rows_between(const kiwi__loop_params *lp, const double *t,
       current[3 * *next + j] = fabs(i);
     }
   }
+}
+
+/* The loop's k-th sample time, s: 0, then `phase` + (k - 1) period. */
+static double kiwi__sample_time(const kiwi__loop_params *lp, double phase,
+                                size_t k) {
+  return k == 0 ? 0.0 : phase + (double)(k - 1) * lp->period;
 }
 
 int kiwi__run_loop(const kiwi_params *p, const kiwi__loop_params *lp,
@@ -104,15 +110,26 @@ int kiwi__run_loop(const kiwi_params *p, const kiwi__loop_params *lp,
                             kiwi__plant_jacobian, &binding, &tol, 0.0, NULL,
                             who, err);
   const double *x = status == KIWI_OK ? N_VGetArrayPointer(cvode.state) : NULL;
-  size_t samples = (size_t)floor(t[rows - 1] / lp->period) + 2;
+  /* The controller's clock runs on its own: its phase against the log is
+   * not logged. It is taken to sample as the first set-point arrives (at
+   * t[0] + t_dead), so that the run is a continuous function of t_dead,
+   * which a fit can then find; any phase lag is part of the fitted t_dead.
+   * phase in (0, period]. */
+  double phase = fmod(t[0] + lp->dead, lp->period);
+  if (!(phase > 0.0)) {
+    phase = lp->period;
+  }
+  size_t samples =
+      (size_t)floor(fmax(t[rows - 1] - phase, 0.0) / lp->period) + 3;
   double y[2][6], integral[3] = {0.0, 0.0, 0.0};
   size_t row = 0, next = 0;
   for (size_t k = 0; status == KIWI_OK && k < samples; ++k) {
-    double *yk = y[k % 2], now = (double)k * lp->period;
+    double *yk = y[k % 2], now = kiwi__sample_time(lp, phase, k);
     memcpy(yk, x, 6 * sizeof(double));
     if (k > 0) {
-      kiwi__rows_between(lp, t, rows, &next, now - lp->period, k + 1 == samples,
-                         y[(k - 1) % 2], yk, speed, current);
+      kiwi__rows_between(lp, t, rows, &next,
+                         kiwi__sample_time(lp, phase, k - 1), now,
+                         k + 1 == samples, y[(k - 1) % 2], yk, speed, current);
     }
     size_t first = row;
     for (size_t j = 0; j < 3; ++j) {
@@ -125,7 +142,7 @@ int kiwi__run_loop(const kiwi_params *p, const kiwi__loop_params *lp,
       break;
     }
     /* the voltages jump at every sample: CVODE starts again there */
-    double end = now + lp->period, reached = now;
+    double end = kiwi__sample_time(lp, phase, k + 1), reached = now;
     if (CVodeReInit(cvode.mem, now, cvode.state) != CV_SUCCESS) {
       status = kiwi__fail(err, KIWI_ENUMERIC,
                           "%s: CVodeReInit failed at t = %g s", who, now);

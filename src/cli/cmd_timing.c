@@ -1,0 +1,202 @@
+/*
+ * `kiwi timing`: when the logged speeds answer the logged set-points. For
+ * every set-point change of every run (a row whose set-points differ from
+ * the row before; the first row when the run starts moving from rest),
+ * the rows until a changed motor's logged speed moves by more than a
+ * quantum, and the interval of dead times that the answer allows: after
+ * the last row that had not moved, at or before the first that has. The
+ * one dead time that most intervals hold is what a model with a constant
+ * delay should take; the rest shows how far the log's own timing strays.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+
+static const char kiwi_cli_timing_usage[] =
+    "Usage: kiwi timing --data FILE[,FILE..] [--format text|json]\n"
+    "\n"
+    "For every set-point change of the runs (a row whose set-points differ\n"
+    "from the row before, or the first row of a run that starts moving from\n"
+    "rest), counts the rows until a changed motor's logged speed moves by\n"
+    "more than its quantum, and the dead times that answer allows (after\n"
+    "the last row that had not moved, at or before the first that has).\n"
+    "Prints the histogram of the rows, the dead time that the most answers\n"
+    "allow (to the ms) and the share of them it explains. No model is\n"
+    "involved: this is the logs' own timing (docs/validation.md).\n"
+    "\n" KIWI_CLI_RUN_LAYOUT "\n"
+    "JSON: {\"changes\", \"rows_histogram\": [count of 1, 2, .. 10 rows],\n"
+    "\"delay\" (s), \"explained\" (fraction), \"runs\": [{\"file\", \"rows\":\n"
+    "[..]}]}.\n"
+    "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
+
+#define KIWI_CLI_TIMING_ROWS 10 /* answers later than this are not counted */
+
+/* One answer: the dead times in (lo, hi], s, and the rows it took. */
+typedef struct kiwi_cli_answer {
+  double lo, hi;
+  size_t rows;
+} kiwi_cli_answer;
+
+typedef struct kiwi_cli_answers {
+  kiwi_cli_answer *at;
+  size_t count, capacity;
+} kiwi_cli_answers;
+
+static int kiwi_cli_answer_add(kiwi_cli_answers *a, kiwi_cli_answer one) {
+  if (a->count == a->capacity) {
+    size_t room = a->capacity ? 2 * a->capacity : 256;
+    kiwi_cli_answer *grown = realloc(a->at, room * sizeof *grown);
+    if (grown == NULL) {
+      return KIWI_ENOMEM;
+    }
+    a->at = grown;
+    a->capacity = room;
+  }
+  a->at[a->count++] = one;
+  return KIWI_OK;
+}
+
+/* The answers of run r into *a; their rows printed as the run's record. */
+static int kiwi_cli_timing_run(const kiwi_cli_options *options,
+                               const kiwi_cli_runs *runs, size_t r,
+                               kiwi_cli_answers *a, kiwi_error *err) {
+  const kiwi_measurement *m = runs->data[r];
+  size_t rows = kiwi_measurement_rows(m), index = 0;
+  const double *t = kiwi_measurement_time(m), *sp[3], *w[3];
+  int status = KIWI_OK;
+  for (int j = 0; status == KIWI_OK && j < 3; ++j) {
+    status = kiwi_measurement_find(m, runs->columns.setpoint[j], &index, err);
+    sp[j] = status == KIWI_OK ? kiwi_measurement_values(m, index) : NULL;
+    if (status == KIWI_OK) {
+      status = kiwi_measurement_find(m, runs->columns.speed[j], &index, err);
+      w[j] = status == KIWI_OK ? kiwi_measurement_values(m, index) : NULL;
+    }
+  }
+  double quantum = runs->columns.speed_quantum;
+  int json = options->format == KIWI_FORMAT_JSON;
+  if (json && status == KIWI_OK) {
+    fputs(r ? ",\n    {\"file\": " : "\n    {\"file\": ", stdout);
+    kiwi_cli_json_string(stdout, runs->files[r]);
+    fputs(", \"rows\": [", stdout);
+  }
+  size_t shown = 0;
+  for (size_t k = 0; status == KIWI_OK && k < rows; ++k) {
+    /* step[j]: the change of motor j's set-point at row k, rad/s (a run
+     * that starts moving steps from rest) */
+    double step[3] = {0.0, 0.0, 0.0};
+    int any = 0;
+    for (int j = 0; j < 3; ++j) {
+      step[j] =
+          k > 0 ? sp[j][k] - sp[j][k - 1] : (w[j][0] == 0.0 ? sp[j][0] : 0.0);
+      any |= step[j] != 0.0;
+    }
+    size_t answer = 0;
+    for (size_t i = k + 1;
+         any && answer == 0 && i < rows && i <= k + KIWI_CLI_TIMING_ROWS; ++i) {
+      for (int j = 0; j < 3; ++j) {
+        /* moved by more than a quantum the way the set-point went: noise
+         * on a moving wheel goes either way */
+        double moved = step[j] > 0.0 ? w[j][i] - w[j][k] : w[j][k] - w[j][i];
+        if (step[j] != 0.0 && moved > quantum) {
+          answer = i;
+        }
+      }
+    }
+    if (answer == 0) {
+      continue;
+    }
+    kiwi_cli_answer one = {t[answer - 1] - t[k], t[answer] - t[k], answer - k};
+    if (kiwi_cli_answer_add(a, one) != KIWI_OK) {
+      status = kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+    }
+    if (json && status == KIWI_OK) {
+      printf("%s%zu", shown++ > 0 ? ", " : "", one.rows);
+    }
+  }
+  if (json && status == KIWI_OK) {
+    fputs("]}", stdout);
+  }
+  return status;
+}
+
+static int kiwi_cli_timing_run_all(const kiwi_cli_options *options) {
+  kiwi_cli_runs runs;
+  int exit_status = kiwi_cli_load_runs(options, &runs);
+  if (exit_status != KIWI_EXIT_OK) {
+    return exit_status;
+  }
+  kiwi_error err = KIWI_ERROR_INIT;
+  kiwi_cli_answers a = {NULL, 0, 0};
+  int json = options->format == KIWI_FORMAT_JSON;
+  fputs(json ? "{\n  \"runs\": [" : "", stdout);
+  int status = KIWI_OK;
+  for (size_t r = 0; status == KIWI_OK && r < runs.count; ++r) {
+    status = kiwi_cli_timing_run(options, &runs, r, &a, &err);
+  }
+  size_t histogram[KIWI_CLI_TIMING_ROWS + 1] = {0}, best = 0;
+  double delay = (double)NAN;
+  for (size_t k = 0; k < a.count; ++k) {
+    ++histogram[a.at[k].rows];
+  }
+  /* the dead time most answers allow, to the ms: the middle of the first
+   * stretch of dead times that allow the most (an answer only bounds its
+   * dead time: after the last row that had not moved, by the first that
+   * has) */
+  int first_ms = 0, last_ms = 0;
+  for (int ms = 1; ms <= 1000; ++ms) {
+    double d = 1e-3 * ms;
+    size_t held = 0;
+    for (size_t k = 0; k < a.count; ++k) {
+      held += a.at[k].lo < d && d <= a.at[k].hi;
+    }
+    if (held > best) {
+      best = held;
+      first_ms = last_ms = ms;
+    } else if (held == best && best > 0 && last_ms == ms - 1) {
+      last_ms = ms;
+    }
+  }
+  if (best > 0) {
+    delay = 1e-3 * (0.5 * (double)(first_ms + last_ms));
+  }
+  double explained = a.count > 0 ? (double)best / (double)a.count : (double)NAN;
+  if (status == KIWI_OK && json) {
+    printf("\n  ],\n  \"changes\": %zu,\n  \"rows_histogram\": [", a.count);
+    for (size_t k = 1; k <= KIWI_CLI_TIMING_ROWS; ++k) {
+      printf("%s%zu", k > 1 ? ", " : "", histogram[k]);
+    }
+    fputs("],\n  \"delay\": ", stdout);
+    kiwi_cli_json_number(stdout, delay);
+    fputs(",\n  \"explained\": ", stdout);
+    kiwi_cli_json_number(stdout, explained);
+    fputs("\n}\n", stdout);
+  } else if (status == KIWI_OK) {
+    printf("%zu set-point changes in %zu runs; rows until the speed "
+           "answers:\n",
+           a.count, runs.count);
+    for (size_t k = 1; k <= KIWI_CLI_TIMING_ROWS; ++k) {
+      if (histogram[k] > 0) {
+        printf("  %2zu rows: %5zu (%5.1f %%)\n", k, histogram[k],
+               100.0 * (double)histogram[k] / (double)a.count);
+      }
+    }
+    printf("A constant dead time of %.3f s explains %zu of them (%.1f %%)\n",
+           delay, best, 100.0 * explained);
+  }
+  free(a.at);
+  kiwi_cli_runs_free(&runs);
+  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+}
+
+const kiwi_cli_command kiwi_cli_timing = {
+    "timing",
+    "when the logged speeds answer the set-points: the logs' dead time",
+    kiwi_cli_timing_usage,
+    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
+    KIWI_FORMAT_TEXT,
+    KIWI_OPT_RUN,
+    kiwi_cli_timing_run_all,
+    0};
