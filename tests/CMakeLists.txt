@@ -10,6 +10,7 @@ set(KIWI_UNIT_TESTS
   test_measurement
   test_ident
   test_run_loop
+  test_run_pose
   test_subspace
   test_sweep
   test_params

@@ -241,11 +241,50 @@ static void bad_requests(void **state) {
   assert_cases_exit_2(cases, sizeof cases / sizeof cases[0]);
 }
 
+/* kiwi validate of driving runs with the camera's pose: the path errors of
+ * each run, a pixel twice as large moving them, the table of many runs;
+ * a run without a camera has none (null). */
+static void validate_pose(void **state) {
+  (void)state;
+  run r = kiwi("validate --data data/robotino2/driving/gray_exp18.csv "
+               "--params " START " --format json");
+  assert_int_equal(r.status, 0);
+  assert_json(r.out);
+  double final_mm = json_scalar(r.out, "pose_final_mm");
+  double rms_mm = json_scalar(r.out, "pose_rms_mm");
+  assert_true(final_mm > 0.0 && final_mm < 2000.0);
+  assert_true(rms_mm > 0.0 && rms_mm <= final_mm);
+  run_free(&r);
+  r = kiwi("validate --data data/robotino2/driving/gray_exp18.csv "
+           "--params " START " --pixel 0.00368 --format json");
+  assert_int_equal(r.status, 0);
+  assert_true(json_scalar(r.out, "pose_final_mm") != final_mm);
+  run_free(&r);
+  r = kiwi("validate --data data/robotino2/driving/gray_exp18.csv "
+           "--params " START);
+  assert_int_equal(r.status, 0);
+  assert_message_has(r.out, "path from the set-points against the camera's: ");
+  assert_message_has(r.out, " mm apart at the end, ");
+  run_free(&r);
+  r = kiwi("validate --data " RUN " --params " START " --format json");
+  assert_int_equal(r.status, 0);
+  assert_message_has(r.out, "\"pose_final_mm\": null");
+  run_free(&r);
+  r = kiwi("validate --data 'data/robotino2/driving/gray_exp1[0-2].csv' "
+           "--params " START " --format json");
+  assert_int_equal(r.status, 0);
+  assert_json(r.out);
+  assert_message_has(r.out, "\"pooled\": [\n    {\"group\": \"gray\", "
+                            "\"speed\": 0.10000000000000001, \"runs\": 3");
+  run_free(&r);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(validate_run),  cmocka_unit_test(fit_run),
-      cmocka_unit_test(slip_run),      cmocka_unit_test(ident_run),
-      cmocka_unit_test(fifos_refused), cmocka_unit_test(bad_requests),
+      cmocka_unit_test(validate_run), cmocka_unit_test(validate_pose),
+      cmocka_unit_test(fit_run),      cmocka_unit_test(slip_run),
+      cmocka_unit_test(ident_run),    cmocka_unit_test(fifos_refused),
+      cmocka_unit_test(bad_requests),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -61,6 +61,16 @@ static int kiwi__path(const kiwi_params *params, const double *t, size_t rows,
   return status;
 }
 
+/* A pose output of `rows` rows (x 3 doubles): a size query's answer
+ * (*query set, the return value the size) or the buffer's check. */
+static int kiwi__pose_output(size_t rows, double *pose, size_t capacity,
+                             const char *who, kiwi_error *err, int *query) {
+  *query = KIWI__IS_SIZE_QUERY(pose, capacity);
+  return *query ? kiwi__size_answer(rows * 3, 0, who, err)
+                : kiwi__check_buffer(pose, capacity, rows * 3, "pose",
+                                     "doubles", who, err);
+}
+
 int kiwi_run_odometry(const kiwi_params *params, const kiwi_measurement *run,
                       const kiwi_run_columns *columns, const double pose0[3],
                       double *pose, size_t capacity, kiwi_error *err) {
@@ -70,11 +80,11 @@ int kiwi_run_odometry(const kiwi_params *params, const kiwi_measurement *run,
   kiwi_run_columns defaults = KIWI_RUN_COLUMNS_INIT;
   const kiwi_run_columns *c = columns != NULL ? columns : &defaults;
   size_t rows = kiwi_measurement_rows(run);
-  if (KIWI__IS_SIZE_QUERY(pose, capacity)) {
-    return kiwi__size_answer(rows * 3, 0, who, err);
+  int query = 0,
+      status = kiwi__pose_output(rows, pose, capacity, who, err, &query);
+  if (query) {
+    return status;
   }
-  int status =
-      kiwi__check_buffer(pose, capacity, rows * 3, "pose", "doubles", who, err);
   const double *col[9] = {NULL};
   if (status == KIWI_OK) {
     status = kiwi__run_columns(run, c, col, who, err);
@@ -126,11 +136,11 @@ int kiwi_run_path(const kiwi_params *params, const kiwi_measurement *run,
   kiwi_run_columns defaults = KIWI_RUN_COLUMNS_INIT;
   const kiwi_run_columns *c = columns != NULL ? columns : &defaults;
   size_t rows = kiwi_measurement_rows(run);
-  if (KIWI__IS_SIZE_QUERY(pose, capacity)) {
-    return kiwi__size_answer(rows * 3, 0, who, err);
+  int query = 0,
+      status = kiwi__pose_output(rows, pose, capacity, who, err, &query);
+  if (query) {
+    return status;
   }
-  int status =
-      kiwi__check_buffer(pose, capacity, rows * 3, "pose", "doubles", who, err);
   double *speed =
       status == KIWI_OK ? malloc((6 * rows + 1) * sizeof(double)) : NULL;
   if (status == KIWI_OK && speed == NULL) {
@@ -155,15 +165,15 @@ int kiwi_run_camera(const kiwi_measurement *run, const char *const names[3],
   static const char *const defaults[3] = {"xpos", "ypos", "ang"};
   const char *const *n = names != NULL ? names : defaults;
   size_t rows = kiwi_measurement_rows(run);
-  if (KIWI__IS_SIZE_QUERY(pose, capacity)) {
-    return kiwi__size_answer(rows * 3, 0, who, err);
+  int query = 0,
+      status = kiwi__pose_output(rows, pose, capacity, who, err, &query);
+  if (query) {
+    return status;
   }
-  if (!(pixel > 0.0) || !isfinite(pixel)) {
-    return kiwi__fail(err, KIWI_EARG, "%s: pixel = %g m: a size > 0", who,
-                      pixel);
+  if (status == KIWI_OK && (!(pixel > 0.0) || !isfinite(pixel))) {
+    status =
+        kiwi__fail(err, KIWI_EARG, "%s: pixel = %g m: a size > 0", who, pixel);
   }
-  int status =
-      kiwi__check_buffer(pose, capacity, rows * 3, "pose", "doubles", who, err);
   const double *col[3] = {NULL, NULL, NULL};
   for (int k = 0; status == KIWI_OK && k < 3; ++k) {
     size_t index = 0;
