@@ -67,7 +67,7 @@ static void write_run(const kiwi_params *truth, double speed, int deg,
       kiwi_run_simulate(truth, setpoints, NULL, s, 3 * ROWS, c, 3 * ROWS, NULL),
       KIWI_OK);
   kiwi_measurement_free(setpoints);
-  char name[64];
+  char name[1024];
   snprintf(name, sizeof name, "%s/syn_%03d.csv", KIWI_TEST_TMP, deg);
   FILE *file = fopen(name, "wb");
   assert_non_null(file);
@@ -201,6 +201,23 @@ static void few_shot_fit_of_a_floor(void **state) {
   run_free(&r);
 }
 
+/* The result of a many-run fit does not depend on how many threads run
+ * its simulations: the printed fit is the same to the last digit. */
+static void threads_do_not_change_the_fit(void **state) {
+  (void)state;
+  run one = kiwi("fit --data '" SYN "' --params " KIWI_TEST_TMP
+                 "/start.csv --free t_dead,mu_roller,crr --starts 1 "
+                 "--threads 1 --format json");
+  run three = kiwi("fit --data '" SYN "' --params " KIWI_TEST_TMP
+                   "/start.csv --free t_dead,mu_roller,crr --starts 1 "
+                   "--threads 3 --format json");
+  assert_int_equal(one.status, 0);
+  assert_int_equal(three.status, 0);
+  assert_string_equal(one.out, three.out);
+  run_free(&one);
+  run_free(&three);
+}
+
 /* The runs start moving at t = 0 with a dead time of 0.1 s: the answer
  * shows up after it, within the rows the rise to a quantum takes. */
 static void timing_of_the_synthetic_starts(void **state) {
@@ -275,6 +292,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(crossval_recovers_known_parameters),
       cmocka_unit_test(few_shot_fit_of_a_floor),
+      cmocka_unit_test(threads_do_not_change_the_fit),
       cmocka_unit_test(timing_of_the_synthetic_starts),
       cmocka_unit_test(short_real_case),
       cmocka_unit_test(bad_requests),
