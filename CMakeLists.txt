@@ -1,6 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
 project(kiwidrive
-  VERSION 0.1.0
+  VERSION 0.2.0
   DESCRIPTION "Model and simulation of the three-omni-wheel (Kiwi) drivetrain"
   LANGUAGES C)
 
@@ -82,8 +82,8 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 
 set(KIWI_SOURCES
-  # one folder a layer, each including only from the layers below it
-  # (.ci/layers checks it): base < numeric < lti < params < model < analysis < sampling < discrete < sim < cli
+  # one folder a layer; which layer may include from which is stated once,
+  # in .ci/layers (USES), and checked there
   src/base/blas.c
   src/base/buffer.c
   src/base/decimal.c
@@ -101,6 +101,7 @@ set(KIWI_SOURCES
   src/lti/connect.c
   src/lti/lti.c
   src/lti/lti_json.c
+  src/lti/matrix_expm.c
   src/lti/lti_json_write.c
   src/params/params.c
   src/params/params_load.c
@@ -135,8 +136,8 @@ set(KIWI_SOURCES
   src/sampling/c2d_methods.c
   src/sampling/d2c.c
   src/sampling/sampling.c
-  src/discrete/control_laws.c
-  src/discrete/body_law.c
+  src/design/control_laws.c
+  src/design/body_law.c
   src/discrete/controller.c
   src/discrete/responses.c
   src/discrete/step_plan.c
@@ -153,7 +154,7 @@ set(KIWI_SOURCES
   src/sim/plant_cvode.c
   src/sim/responses.c
   src/sim/simulate.c
-  src/sim/time_grid.c
+  src/base/grid.c
   src/ident/measurement.c
   src/ident/run.c
   src/ident/run_loop.c
@@ -190,10 +191,17 @@ generate_export_header(kiwi
   STATIC_DEFINE KIWI_STATIC_DEFINE
   CUSTOM_CONTENT_FROM_VARIABLE KIWI_DECLS_MACROS
   EXPORT_FILE_NAME ${KIWI_GENERATED_INCLUDE}/kiwi/export.h)
+# the soname moves with every ABI break: the major version, or for 0.x the
+# minor one (as .ci/abi-check and abi/VERSION count them)
+if(PROJECT_VERSION_MAJOR EQUAL 0)
+  set(KIWI_SOVERSION 0.${PROJECT_VERSION_MINOR})
+else()
+  set(KIWI_SOVERSION ${PROJECT_VERSION_MAJOR})
+endif()
 set_target_properties(kiwi PROPERTIES
   OUTPUT_NAME kiwidrive
   VERSION ${PROJECT_VERSION}
-  SOVERSION ${PROJECT_VERSION_MAJOR}
+  SOVERSION ${KIWI_SOVERSION}
   C_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON
   EXPORT_NAME kiwi)
@@ -277,8 +285,15 @@ install(EXPORT kiwiStaticTargets NAMESPACE kiwi:: DESTINATION ${KIWI_CMAKE_DIR})
 configure_package_config_file(cmake/kiwiConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/kiwiConfig.cmake
   INSTALL_DESTINATION ${KIWI_CMAKE_DIR})
+# a 0.x minor may break the API (as the soname says), so 0.x asks for the
+# same minor; from 1.0 on, the same major
+if(PROJECT_VERSION_MAJOR EQUAL 0)
+  set(KIWI_PACKAGE_COMPATIBILITY SameMinorVersion)
+else()
+  set(KIWI_PACKAGE_COMPATIBILITY SameMajorVersion)
+endif()
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/kiwiConfigVersion.cmake
-  COMPATIBILITY SameMajorVersion)
+  COMPATIBILITY ${KIWI_PACKAGE_COMPATIBILITY})
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/kiwiConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/kiwiConfigVersion.cmake
   DESTINATION ${KIWI_CMAKE_DIR})

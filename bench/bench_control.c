@@ -49,8 +49,10 @@ static int kalman(void *context) {
     Rn[13 * k] = 1e-4;
   }
   static double L[108];
-  return kiwi_lti_kalman(c->sampled, NULL, 0, Qn, Rn, NULL, KIWI_KALMAN_FILTER,
-                         L, 108, NULL, 0, NULL, 0, NULL, NULL);
+  kiwi_kalman_options kalman = KIWI_KALMAN_OPTIONS_INIT;
+  kalman.form = KIWI_KALMAN_FILTER;
+  return kiwi_lti_kalman(c->sampled, Qn, Rn, NULL, &kalman, L, 108, NULL, 0,
+                         NULL, 0, NULL, NULL);
 }
 
 static int margin(void *context) {

@@ -4,7 +4,7 @@
  * 1 ms against the continuous extended model, integrated by CVODE, with
  * the 24 V supply limit and Coulomb friction at every wheel; the wheel
  * speeds it measures are quantised as an encoder differenced every 1 ms
- * sees them. Three designs of kiwi_body_law (kiwi/controller.h):
+ * sees them. Three designs of kiwi_body_law (kiwi/control_laws.h):
  *
  *   PI   inverse kinematics and one PI per wheel, tuned on wheel 1 alone;
  *   LQI  LQR with integral action on the coupled speed model, measuring

@@ -46,7 +46,7 @@ static int show(const char *path) {
     }
   }
   printf("\n\n");
-  kiwi_lti_free(model);
+  kiwi_model_free(model);
   kiwi_params_free(robot);
   return 0;
 }

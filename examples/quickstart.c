@@ -43,7 +43,7 @@ int main(int argc, char **argv) {
          "omega = %.6f rad/s\n",
          body[0], body[1], body[2]);
 
-  kiwi_lti_free(model);
+  kiwi_model_free(model);
   kiwi_params_free(robot);
   return 0;
 }

@@ -16,7 +16,7 @@ int main(void) {
   }
   const double *A = kiwi_lti_data(model, KIWI_LTI_A); /* 9 x 9, row-major */
   printf("A(4,4) = %g 1/s\n", A[3 * 9 + 3]);
-  kiwi_lti_free(model);
+  kiwi_model_free(model);
   kiwi_params_free(robot);
   return 0;
 }

@@ -175,7 +175,7 @@ int main(void) {
          rms_b < rms_a ? "yes" : "no");
   kiwi_stepper_free(stepper);
   kiwi_lti_free(sampled);
-  kiwi_lti_free(model);
+  kiwi_model_free(model);
   kiwi_params_free(robot);
   return 0;
 }

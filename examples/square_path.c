@@ -86,7 +86,7 @@ int main(void) {
   const double *end = y + 5 * KIWI_EXTENDED_OUTPUTS + 12;
   printf("side %.5f m; back at the start: %s\n", speed * leg,
          fabs(end[0]) < 1e-6 && fabs(end[1]) < 1e-6 ? "yes" : "no");
-  kiwi_lti_free(model);
+  kiwi_model_free(model);
   kiwi_params_free(robot);
   return 0;
 }

@@ -92,7 +92,7 @@ int main(int argc, char **argv) {
          1e3 / fastest, 1e3 / slowest, fastest / slowest,
          fastest / slowest > 10.0 ? "separated, ok" : "FAILED");
   free(y);
-  kiwi_lti_free(model);
+  kiwi_model_free(model);
   kiwi_params_free(robot);
   return 0;
 }

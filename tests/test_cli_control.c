@@ -224,7 +224,8 @@ static void feedback_and_loop(void **state) {
   assert_json(r.out);
   kiwi_lti *read = NULL;
   assert_int_equal(
-      kiwi_lti_read_json(&read, r.out, strlen(r.out), "stdout", NULL), KIWI_OK);
+      kiwi_lti_parse_json(&read, r.out, strlen(r.out), "stdout", NULL),
+      KIWI_OK);
   assert_int_equal(kiwi_lti_input_count(read), 15);
   assert_string_equal(kiwi_lti_name(read, KIWI_LTI_INPUT, 0), "r_v_xi");
   assert_true(kiwi_lti_ts(read) == 0.001);

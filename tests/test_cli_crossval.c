@@ -98,7 +98,7 @@ static void write_params(const char *path, const double *values) {
   FILE *file = fopen(path, "wb");
   assert_non_null(file);
   fputs("name,value,unit,description\n", file);
-  for (size_t k = 0; k < kiwi_params_count(); ++k) {
+  for (size_t k = 0; k < kiwi_params_name_count(); ++k) {
     double v = 0.0;
     assert_int_equal(kiwi_params_get(p, kiwi_params_name(k), &v, NULL),
                      KIWI_OK);

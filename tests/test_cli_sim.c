@@ -12,6 +12,7 @@
 
 #include "cli_run.h"
 #include "test_util.h"
+#include "kiwi/discrete_response.h"
 
 enum { KIWI_N = 9, KIWI_M = 3, KIWI_P = 12 };
 

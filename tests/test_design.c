@@ -247,10 +247,12 @@ static void kalman_gains(void **state) {
   kiwi_lti *sys = system_of(1, 1, 1, 0.0, &zero, &one, &one);
   double L = 0, P = 0, pole[2];
   kiwi_error err = KIWI_ERROR_INIT;
-  assert_int_equal(kiwi_lti_kalman(sys, &G, 1, &Qn, &Rn, NULL,
-                                   KIWI_KALMAN_PREDICTOR, &L, 1, &P, 1, pole, 1,
-                                   NULL, &err),
-                   KIWI_OK);
+  assert_int_equal(
+      kiwi_lti_kalman(sys, &Qn, &Rn, NULL,
+                      &(kiwi_kalman_options){KIWI_KALMAN_OPTIONS_VERSION, &G, 1,
+                                             KIWI_KALMAN_PREDICTOR},
+                      &L, 1, &P, 1, pole, 1, NULL, &err),
+      KIWI_OK);
   assert_close(P, sqrt(0.1 * 10.0 * 0.1 * 2.0), 1e-14);
   assert_close(L, sqrt(0.2) / 2.0, 1e-14);
   assert_close(pole[0], -sqrt(0.2) / 2.0, 1e-14);
@@ -260,9 +262,8 @@ static void kalman_gains(void **state) {
   assert_int_equal(
       kiwi_lti_create(&octave, 1, 1, 1, 0.0, &a, &one, &one, &d, NULL),
       KIWI_OK);
-  assert_int_equal(kiwi_lti_kalman(octave, NULL, 0, &one, &one, NULL,
-                                   KIWI_KALMAN_PREDICTOR, &L, 1, NULL, 0, NULL,
-                                   0, NULL, &err),
+  assert_int_equal(kiwi_lti_kalman(octave, &one, &one, NULL, NULL, &L, 1, NULL,
+                                   0, NULL, 0, NULL, &err),
                    KIWI_OK);
   assert_close(L, sqrt(5.0) - 2.0, 1e-14); /* Octave says 0.25 to 1e-2 */
   kiwi_lti_free(octave);
@@ -273,22 +274,22 @@ static void kalman_gains(void **state) {
     R12[k * 13] = 1e-4;
   }
   double Lk[108], Pk[81];
-  assert_int_equal(kiwi_lti_kalman(ethon, NULL, 0, I3, R12, NULL,
-                                   KIWI_KALMAN_PREDICTOR, Lk, 108, Pk, 81, NULL,
-                                   0, NULL, &err),
+  assert_int_equal(kiwi_lti_kalman(ethon, I3, R12, NULL, NULL, Lk, 108, Pk, 81,
+                                   NULL, 0, NULL, &err),
                    KIWI_OK);
   assert_normwise(Lk, ethon_lqe_l, 108, 1e-10, "Ethon L");
   assert_normwise(Pk, ethon_lqe_p, 81, 1e-10, "Ethon P");
-  assert_int_equal(kiwi_lti_kalman(dz, NULL, 0, I3, R12, NULL,
-                                   KIWI_KALMAN_PREDICTOR, Lk, 108, Pk, 81, NULL,
-                                   0, NULL, &err),
+  assert_int_equal(kiwi_lti_kalman(dz, I3, R12, NULL, NULL, Lk, 108, Pk, 81,
+                                   NULL, 0, NULL, &err),
                    KIWI_OK);
   assert_normwise(Lk, ethon_dlqe_predictor, 108, 1e-10, "Ethon predictor");
   assert_normwise(Pk, ethon_dlqe_p, 81, 1e-10, "Ethon discrete P");
-  assert_int_equal(kiwi_lti_kalman(dz, NULL, 0, I3, R12, NULL,
-                                   KIWI_KALMAN_FILTER, Lk, 108, NULL, 0, NULL,
-                                   0, NULL, &err),
-                   KIWI_OK);
+  assert_int_equal(
+      kiwi_lti_kalman(dz, I3, R12, NULL,
+                      &(kiwi_kalman_options){KIWI_KALMAN_OPTIONS_VERSION, NULL,
+                                             0, KIWI_KALMAN_FILTER},
+                      Lk, 108, NULL, 0, NULL, 0, NULL, &err),
+      KIWI_OK);
   assert_normwise(Lk, ethon_dlqe_filter, 108, 1e-10, "Ethon filter");
   assert_string_equal(kiwi_kalman_form_name(KIWI_KALMAN_FILTER), "filter");
   assert_string_equal(kiwi_kalman_form_name((kiwi_kalman_form)7), "unknown");
@@ -529,8 +530,7 @@ static void lqi_and_lqg(void **state) {
   assert_int_equal(kiwi_lti_lqr(plant, I2, &one, NULL, Kp, 2, NULL, 0,
                                 regulator, 2, NULL, &err),
                    KIWI_OK);
-  assert_int_equal(kiwi_lti_kalman(plant, NULL, 0, &one, &rn, NULL,
-                                   KIWI_KALMAN_PREDICTOR, Lp, 2, NULL, 0,
+  assert_int_equal(kiwi_lti_kalman(plant, &one, &rn, NULL, NULL, Lp, 2, NULL, 0,
                                    estimator, 2, NULL, &err),
                    KIWI_OK);
   kiwi_lti *controller = NULL, *loop = NULL;
@@ -630,16 +630,30 @@ static void bad_inputs(void **state) {
   double L[2];
   const double zero_out[2] = {0, 0};
   kiwi_lti *blind = system_of(2, 1, 1, 0.0, Au, Bi, zero_out);
-  assert_int_equal(kiwi_lti_kalman(blind, NULL, 0, &one, &one, NULL,
-                                   KIWI_KALMAN_PREDICTOR, L, 2, NULL, 0, NULL,
-                                   0, NULL, &err),
+  assert_int_equal(kiwi_lti_kalman(blind, &one, &one, NULL, NULL, L, 2, NULL, 0,
+                                   NULL, 0, NULL, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "(C, A) is not detectable");
-  assert_int_equal(kiwi_lti_kalman(sys, NULL, 0, &one, &one, NULL,
-                                   (kiwi_kalman_form)3, L, 2, NULL, 0, NULL, 0,
-                                   NULL, &err),
-                   KIWI_EARG);
+  assert_int_equal(
+      kiwi_lti_kalman(sys, &one, &one, NULL,
+                      &(kiwi_kalman_options){KIWI_KALMAN_OPTIONS_VERSION, NULL,
+                                             0, (kiwi_kalman_form)3},
+                      L, 2, NULL, 0, NULL, 0, NULL, &err),
+      KIWI_EARG);
   assert_message_has(err.message, "form = 3");
+  /* an options struct from a newer or uninitialised caller */
+  kiwi_kalman_options future = KIWI_KALMAN_OPTIONS_INIT;
+  future.version = 99;
+  assert_int_equal(kiwi_lti_kalman(sys, &one, &one, NULL, &future, L, 2, NULL,
+                                   0, NULL, 0, NULL, &err),
+                   KIWI_EARG);
+  assert_message_has(err.message, "kiwi_kalman_options version 99");
+  kiwi_kalman_options no_noise = KIWI_KALMAN_OPTIONS_INIT;
+  no_noise.G = &one;
+  assert_int_equal(kiwi_lti_kalman(sys, &one, &one, NULL, &no_noise, L, 2, NULL,
+                                   0, NULL, 0, NULL, &err),
+                   KIWI_EARG);
+  assert_message_has(err.message, "options->g = 0: no process noise");
   kiwi_lti *lqg = NULL;
   assert_int_equal(
       kiwi_lti_lqg(&lqg, sys, NULL, L, KIWI_KALMAN_PREDICTOR, &err), KIWI_EARG);

@@ -112,12 +112,10 @@ static void flags_what_the_data_do_not_see(void **state) {
   kiwi_fit_options o = KIWI_FIT_OPTIONS_INIT;
   o.starts = 1;
   o.max_evaluations = 12;
-  kiwi_fit_report report;
-  memset(&report, 0, sizeof report);
-  report.version = KIWI_FIT_REPORT_VERSION;
+  kiwi_fit_report report = KIWI_FIT_REPORT_INIT;
   kiwi_error err = KIWI_ERROR_INIT;
   assert_int_equal(
-      kiwi_fit(start, runs, 1, free_names, 2, &o, NULL, &report, &err),
+      kiwi_fit(NULL, start, runs, 1, free_names, 2, &o, &report, &err),
       KIWI_OK);
   assert_int_equal(report.rank, 1);
   assert_true(report.identifiable[0]);
@@ -142,13 +140,11 @@ static void recovers_known_parameters(void **state) {
   kiwi_fit_run runs[1] = {{run, 0, NULL, NULL, NULL}};
   kiwi_fit_options o = KIWI_FIT_OPTIONS_INIT;
   o.starts = 1;
-  kiwi_fit_report report;
-  memset(&report, 0, sizeof report);
-  report.version = KIWI_FIT_REPORT_VERSION;
+  kiwi_fit_report report = KIWI_FIT_REPORT_INIT;
   kiwi_params *fitted = NULL;
   kiwi_error err = KIWI_ERROR_INIT;
   int status =
-      kiwi_fit(start, runs, 1, free_names, 4, &o, &fitted, &report, &err);
+      kiwi_fit(&fitted, start, runs, 1, free_names, 4, &o, &report, &err);
   if (status != KIWI_OK) {
     print_error("%s\n", err.message);
   }
@@ -240,43 +236,41 @@ static void bad_requests(void **state) {
                    KIWI_EARG);
   assert_message_has(err.message, "no column named 'm2speed'");
   kiwi_fit_run runs[1] = {{run, 0, NULL, NULL, NULL}};
-  kiwi_fit_report report;
-  memset(&report, 0, sizeof report);
-  report.version = KIWI_FIT_REPORT_VERSION;
+  kiwi_fit_report report = KIWI_FIT_REPORT_INIT;
   const char *bad_name[1] = {"kp_sped"};
-  assert_int_equal(kiwi_fit(p, runs, 1, bad_name, 1, NULL, NULL, &report, &err),
+  assert_int_equal(kiwi_fit(NULL, p, runs, 1, bad_name, 1, NULL, &report, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "free parameter 'kp_sped'");
   const char *twice[2] = {"Tc_*", "Tc_2"};
-  assert_int_equal(kiwi_fit(p, runs, 1, twice, 2, NULL, NULL, &report, &err),
+  assert_int_equal(kiwi_fit(NULL, p, runs, 1, twice, 2, NULL, &report, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "'Tc_2' is free twice");
   const char *zero[1] = {"Ts_1"};
-  assert_int_equal(kiwi_fit(p, runs, 1, zero, 1, NULL, NULL, &report, &err),
+  assert_int_equal(kiwi_fit(NULL, p, runs, 1, zero, 1, NULL, &report, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "free parameter 'Ts_1' starts at 0");
   kiwi_fit_options o = KIWI_FIT_OPTIONS_INIT;
   o.starts = 10;
   const char *kp[1] = {"kp_speed"};
-  assert_int_equal(kiwi_fit(p, runs, 1, kp, 1, &o, NULL, &report, &err),
+  assert_int_equal(kiwi_fit(NULL, p, runs, 1, kp, 1, &o, &report, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "1 to 9 starts");
   /* issue 23, items 19 and 20: a run's fixed values without names (a
    * crash), an unknown name, and a fixed value of the parameter fitted */
   kiwi_fit_run unnamed[1] = {{run, 1, NULL, NULL, NULL}};
-  assert_int_equal(kiwi_fit(p, unnamed, 1, kp, 1, NULL, NULL, &report, &err),
+  assert_int_equal(kiwi_fit(NULL, p, unnamed, 1, kp, 1, NULL, &report, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "run 1: fixed_count is 1 but fixed_names "
                                   "is NULL");
   const double one[1] = {1.0};
   const char *nope[1] = {"nope"};
   kiwi_fit_run unknown[1] = {{run, 1, nope, one, NULL}};
-  assert_int_equal(kiwi_fit(p, unknown, 1, kp, 1, NULL, NULL, &report, &err),
+  assert_int_equal(kiwi_fit(NULL, p, unknown, 1, kp, 1, NULL, &report, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "fixed_names[0] 'nope' is not a parameter");
   kiwi_fit_run contradiction[1] = {{run, 1, kp, one, NULL}};
   assert_int_equal(
-      kiwi_fit(p, contradiction, 1, kp, 1, NULL, NULL, &report, &err),
+      kiwi_fit(NULL, p, contradiction, 1, kp, 1, NULL, &report, &err),
       KIWI_EARG);
   assert_message_has(err.message, "run 1 fixes kp_speed, which is free");
   /* items 13 and 17: a span beyond KIWI_RUN_MAX_SPAN is refused at once

@@ -10,7 +10,7 @@
 static kiwi_lti *read_ok(const char *text) {
   kiwi_lti *sys = NULL;
   kiwi_error err = KIWI_ERROR_INIT;
-  int status = kiwi_lti_read_json(&sys, text, strlen(text), "s.json", &err);
+  int status = kiwi_lti_parse_json(&sys, text, strlen(text), "s.json", &err);
   if (status != KIWI_OK) {
     print_error("%s\n", err.message);
   }
@@ -21,7 +21,7 @@ static kiwi_lti *read_ok(const char *text) {
 static void expect(const char *text, size_t length, const char *needle) {
   kiwi_lti *sys = (kiwi_lti *)&sys;
   kiwi_error err = KIWI_ERROR_INIT;
-  assert_int_equal(kiwi_lti_read_json(&sys, text, length, "s.json", &err),
+  assert_int_equal(kiwi_lti_parse_json(&sys, text, length, "s.json", &err),
                    KIWI_EPARSE);
   assert_null(sys);
   assert_message_has(err.message, needle);
@@ -199,7 +199,7 @@ static void static_gains(void **state) {
     kiwi_lti *sys = NULL;
     kiwi_error err = KIWI_ERROR_INIT;
     int status =
-        kiwi_lti_read_json(&sys, texts[k], strlen(texts[k]), "s.json", &err);
+        kiwi_lti_parse_json(&sys, texts[k], strlen(texts[k]), "s.json", &err);
     if (status != KIWI_OK) {
       print_error("%s: %s\n", texts[k], err.message);
     }
@@ -264,7 +264,7 @@ static void memory_is_bounded(void **state) {
   kiwi_lti *sys = NULL;
   kiwi_error err = KIWI_ERROR_INIT;
   assert_int_equal(
-      kiwi_lti_read_json(&sys, deep, (size_t)(at - deep), "d.json", &err),
+      kiwi_lti_parse_json(&sys, deep, (size_t)(at - deep), "d.json", &err),
       KIWI_EPARSE);
   assert_message_has(err.message, "times the text's size");
   free(deep);
@@ -280,8 +280,8 @@ static void files(void **state) {
   assert_message_has(err.message, "/nonexistent/sys.json: cannot open");
   assert_int_equal(kiwi_lti_load_json(NULL, "x", &err), KIWI_EARG);
   assert_int_equal(kiwi_lti_load_json(&sys, NULL, &err), KIWI_EARG);
-  assert_int_equal(kiwi_lti_read_json(&sys, NULL, 3, NULL, &err), KIWI_EARG);
-  assert_int_equal(kiwi_lti_read_json(&sys, "[", 1, NULL, &err), KIWI_EPARSE);
+  assert_int_equal(kiwi_lti_parse_json(&sys, NULL, 3, NULL, &err), KIWI_EARG);
+  assert_int_equal(kiwi_lti_parse_json(&sys, "[", 1, NULL, &err), KIWI_EPARSE);
   assert_message_has(err.message, "<memory>:1:");
 }
 
@@ -307,7 +307,7 @@ static void write_json_round_trip(void **state) {
     assert_int_equal(length + 1, (size_t)needed);
     assert_int_equal(strlen(text), length);
     kiwi_lti *back = NULL;
-    assert_int_equal(kiwi_lti_read_json(&back, text, length, "w.json", &err),
+    assert_int_equal(kiwi_lti_parse_json(&back, text, length, "w.json", &err),
                      KIWI_OK);
     for (int k = 0; k < 4; ++k) {
       kiwi_lti_matrix m = (kiwi_lti_matrix)k;

@@ -32,8 +32,8 @@ static void robotino_layout(void **state) {
                       "61.286;-25;-2.82743;\r\n";
   kiwi_measurement_format f = KIWI_MEASUREMENT_FORMAT_ROBOTINO2;
   kiwi_measurement *m = parse(text, &f);
-  assert_int_equal(kiwi_measurement_rows(m), 3);
-  assert_int_equal(kiwi_measurement_columns(m), 2);
+  assert_int_equal(kiwi_measurement_row_count(m), 3);
+  assert_int_equal(kiwi_measurement_column_count(m), 2);
   assert_close(kiwi_measurement_time(m)[1], 0.0305114, 1e-15);
   assert_string_equal(kiwi_measurement_name(m, 1), "m1vel");
   assert_string_equal(kiwi_measurement_unit(m, 1), "rad/s");
@@ -47,7 +47,7 @@ static void robotino_layout(void **state) {
 static void plain_and_own_layouts(void **state) {
   (void)state;
   kiwi_measurement *m = parse("t,a,b\n0,1,2\n0.5,3,4\n\n", NULL);
-  assert_int_equal(kiwi_measurement_rows(m), 2);
+  assert_int_equal(kiwi_measurement_row_count(m), 2);
   assert_true(kiwi_measurement_time(m)[1] == 0.5);
   assert_string_equal(kiwi_measurement_unit(m, 0), "");
   kiwi_measurement_free(m);
@@ -81,8 +81,8 @@ static void shipped_runs(void **state) {
     kiwi_measurement *m = NULL;
     kiwi_error err = KIWI_ERROR_INIT;
     assert_int_equal(kiwi_measurement_load(&m, path, &f, &err), KIWI_OK);
-    assert_int_equal(kiwi_measurement_rows(m), runs[k].rows);
-    assert_int_equal(kiwi_measurement_columns(m), runs[k].columns);
+    assert_int_equal(kiwi_measurement_row_count(m), runs[k].rows);
+    assert_int_equal(kiwi_measurement_column_count(m), runs[k].columns);
     size_t index = 0;
     assert_int_equal(kiwi_measurement_find(m, "m3cur", &index, &err), KIWI_OK);
     kiwi_measurement_free(m);
@@ -147,7 +147,7 @@ static void bad_texts(void **state) {
   assert_int_equal(kiwi_measurement_find(m, "b", &index, &err), KIWI_EARG);
   assert_message_has(err.message, "no column named 'b' (the first are a)");
   kiwi_measurement_free(m);
-  assert_int_equal(kiwi_measurement_rows(NULL), 0);
+  assert_int_equal(kiwi_measurement_row_count(NULL), 0);
   assert_null(kiwi_measurement_values(NULL, 0));
 }
 
@@ -176,8 +176,8 @@ static void blank_lines_and_non_finite(void **state) {
   assert_int_equal(kiwi_measurement_parse(&m, text, (size_t)(at - text),
                                           "blank", NULL, &err),
                    KIWI_OK);
-  assert_int_equal(kiwi_measurement_rows(m), 1);
-  assert_int_equal(kiwi_measurement_columns(m), columns - 1);
+  assert_int_equal(kiwi_measurement_row_count(m), 1);
+  assert_int_equal(kiwi_measurement_column_count(m), columns - 1);
   kiwi_measurement_free(m);
   free(text);
   kiwi_measurement_format f = KIWI_MEASUREMENT_FORMAT_INIT;

@@ -234,6 +234,7 @@ static void overflow_is_numeric_failure(void **state) {
   assert_message_has(err.message, "kiwi_model_create: A(8,5) overflows");
   assert_int_equal(kiwi_model_create(&sys, NULL, &err), KIWI_EARG);
   assert_int_equal(kiwi_model_create(NULL, p, &err), KIWI_EARG);
+  kiwi_model_free(NULL); /* the pair of create accepts NULL, as every free */
   kiwi_params_free(p);
 }
 

@@ -92,7 +92,7 @@ static void ethon_file_equals_builtin(void **state) {
   kiwi_params *file = load("params/ethon.csv");
   kiwi_params *builtin = NULL;
   assert_int_equal(kiwi_params_create_ethon(&builtin, NULL), KIWI_OK);
-  for (size_t i = 0; i < kiwi_params_count(); ++i) {
+  for (size_t i = 0; i < kiwi_params_name_count(); ++i) {
     const char *name = kiwi_params_name(i);
     if (get(file, name) != get(builtin, name)) {
       print_error("%s differs: %.17g vs %.17g\n", name, get(file, name),
@@ -247,7 +247,7 @@ static void copy_is_independent(void **state) {
 
 static void name_table(void **state) {
   (void)state;
-  assert_int_equal(kiwi_params_count(), 54);
+  assert_int_equal(kiwi_params_name_count(), 54);
   assert_string_equal(kiwi_params_name(0), "l");
   assert_string_equal(kiwi_params_unit(1), "rad");
   assert_string_equal(kiwi_params_name(42), "imax_speed");
@@ -258,7 +258,7 @@ static void name_table(void **state) {
   assert_null(kiwi_params_description(54));
   assert_int_equal(kiwi_params_required(54), 0);
   int required = 0;
-  for (size_t i = 0; i < kiwi_params_count(); ++i) {
+  for (size_t i = 0; i < kiwi_params_name_count(); ++i) {
     required += kiwi_params_required(i);
     assert_non_null(kiwi_params_description(i));
   }

@@ -367,7 +367,8 @@ static void long_names_keep_the_reason(void **state) {
       KIWI_EPARAM);
   assert_message_has(err.message, "two?lines.csv:7: L_1");
   kiwi_lti *sys = NULL;
-  assert_int_equal(kiwi_lti_read_json(&sys, "[1]", 3, name, &err), KIWI_EPARSE);
+  assert_int_equal(kiwi_lti_parse_json(&sys, "[1]", 3, name, &err),
+                   KIWI_EPARSE);
   assert_message_has(err.message, "/robot.csv:1: expected an object");
 }
 

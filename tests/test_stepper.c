@@ -282,7 +282,7 @@ static void batch_equals_steppers(void **state) {
     }
   }
   kiwi_batch_reset(b);
-  assert_true(kiwi_batch_state(b)[5 * COPIES + 3] == 0.0);
+  assert_true(kiwi_batch_states(b)[5 * COPIES + 3] == 0.0);
   for (int c = 0; c < COPIES; ++c) {
     kiwi_stepper_free(st[c]);
   }
@@ -402,7 +402,7 @@ static void responses_equal_dlsim(void **state) {
   kiwi_lti_free(d);
 }
 
-/* A saved kiwi_batch_state pointer shows every step's state, and writes
+/* A saved kiwi_batch_states pointer shows every step's state, and writes
  * through it count (it used to go stale: two buffers swapped); one copy's
  * state in and out; NULL handles are harmless. */
 static void batch_state_is_stable(void **state) {
@@ -413,7 +413,7 @@ static void batch_state_is_stable(void **state) {
   kiwi_stepper *st = NULL;
   assert_int_equal(kiwi_batch_create(&b, d, COPIES, NULL), KIWI_OK);
   assert_int_equal(kiwi_stepper_create(&st, d, NULL), KIWI_OK);
-  double *x = kiwi_batch_state(b);
+  double *x = kiwi_batch_states(b);
   const double x0[9] = {0.1, 0, 0, 1, 2, 3, 0.5, 0, -0.5};
   for (int i = 0; i < 9; ++i) {
     x[i * COPIES + 1] = x0[i]; /* copy 1, through the saved pointer */
@@ -423,7 +423,7 @@ static void batch_state_is_stable(void **state) {
   for (int k = 0; k < 5; ++k) {
     kiwi_batch_step(b, u, NULL);
     kiwi_stepper_step(st, u1, NULL);
-    assert_true(kiwi_batch_state(b) == x);
+    assert_true(kiwi_batch_states(b) == x);
     for (int i = 0; i < 9; ++i) {
       assert_close(x[i * COPIES + 1], kiwi_stepper_state(st)[i], 1e-14);
     }
@@ -442,7 +442,7 @@ static void batch_state_is_stable(void **state) {
   /* NULL handles: accessors and resets return quietly */
   kiwi_stepper_reset(NULL, NULL);
   kiwi_batch_reset(NULL);
-  assert_null(kiwi_batch_state(NULL));
+  assert_null(kiwi_batch_states(NULL));
   assert_int_equal(kiwi_batch_copy_count(NULL), 0);
   assert_null(kiwi_stepper_state(NULL));
   assert_int_equal(kiwi_stepper_state_count(NULL), 0);

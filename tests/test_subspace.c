@@ -135,7 +135,7 @@ static void identify_siso(int method) {
   double sv[64];
   kiwi_lti *sys = NULL;
   kiwi_error err = KIWI_ERROR_INIT;
-  assert_int_equal(kiwi_subspace_identify(&ex, 1, 1, 1, 0.01, &o, &sys, sv, 64,
+  assert_int_equal(kiwi_subspace_identify(&sys, &ex, 1, 1, 1, 0.01, &o, sv, 64,
                                           &report, &err),
                    KIWI_OK);
   assert_int_equal(report.order, 2);
@@ -191,7 +191,7 @@ static void test_mimo_experiments(void **state) {
     o.block_rows = 8;
     kiwi_subspace_report report = KIWI_SUBSPACE_REPORT_INIT;
     kiwi_lti *sys = NULL;
-    assert_int_equal(kiwi_subspace_identify(ex, 3, 2, 2, 0.5, &o, &sys, NULL, 0,
+    assert_int_equal(kiwi_subspace_identify(&sys, ex, 3, 2, 2, 0.5, &o, NULL, 0,
                                             &report, NULL),
                      KIWI_OK);
     assert_int_equal(report.order, 3);
@@ -218,7 +218,7 @@ static void test_given_order(void **state) {
   o.order = 1;
   kiwi_subspace_report report = KIWI_SUBSPACE_REPORT_INIT;
   kiwi_lti *sys = NULL;
-  assert_int_equal(kiwi_subspace_identify(&ex, 1, 1, 1, 1.0, &o, &sys, NULL, 0,
+  assert_int_equal(kiwi_subspace_identify(&sys, &ex, 1, 1, 1, 1.0, &o, NULL, 0,
                                           &report, NULL),
                    KIWI_OK);
   assert_int_equal(report.order, 1);
@@ -238,7 +238,7 @@ static void *identify_job(void *arg) {
   for (int round = 0; round < 20 && j->status == KIWI_OK; ++round) {
     kiwi_subspace_report report = KIWI_SUBSPACE_REPORT_INIT;
     kiwi_lti *sys = NULL;
-    j->status = kiwi_subspace_identify(j->ex, 1, 1, 1, 0.01, NULL, &sys, NULL,
+    j->status = kiwi_subspace_identify(&sys, j->ex, 1, 1, 1, 0.01, NULL, NULL,
                                        0, &report, NULL);
     if (j->status == KIWI_OK) {
       markov_of(sys, j->h);
@@ -283,7 +283,7 @@ static void expect_error(const kiwi_subspace_experiment *ex, size_t count,
   kiwi_subspace_report report = KIWI_SUBSPACE_REPORT_INIT;
   kiwi_lti *sys = (kiwi_lti *)&report; /* must come back NULL */
   kiwi_error err = KIWI_ERROR_INIT;
-  int got = kiwi_subspace_identify(ex, count, m, p, ts, o, &sys, NULL, 0,
+  int got = kiwi_subspace_identify(&sys, ex, count, m, p, ts, o, NULL, 0,
                                    &report, &err);
   if (got != status) {
     print_error("expected status %d for \"%s\", got %d (%s)\n", status, needle,
@@ -362,11 +362,11 @@ static void test_bad_input(void **state) {
   kiwi_lti *sys = NULL;
   double sv[3];
   kiwi_error err = KIWI_ERROR_INIT;
-  assert_int_equal(kiwi_subspace_identify(&good, 1, 1, 1, 0.1, NULL, &sys, sv,
+  assert_int_equal(kiwi_subspace_identify(&sys, &good, 1, 1, 1, 0.1, NULL, sv,
                                           3, &report, &err),
                    KIWI_ESIZE);
   assert_message_has(err.message, "capacity 3: the singular values need 15");
-  assert_int_equal(kiwi_subspace_identify(&good, 1, 1, 1, 0.1, NULL, NULL, sv,
+  assert_int_equal(kiwi_subspace_identify(NULL, &good, 1, 1, 1, 0.1, NULL, sv,
                                           3, &report, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "out is NULL");
@@ -427,8 +427,9 @@ static void test_run_identify(void **state) {
                                      KIWI_SUBSPACE_REPORT_INIT};
   kiwi_lti *sys = NULL;
   kiwi_error err = KIWI_ERROR_INIT;
-  assert_int_equal(kiwi_run_identify((const kiwi_measurement *const *)runs, 2,
-                                     NULL, 0.03, NULL, &sys, reports, &err),
+  assert_int_equal(kiwi_run_identify(&sys,
+                                     (const kiwi_measurement *const *)runs, 2,
+                                     NULL, 0.03, NULL, reports, &err),
                    KIWI_OK);
   assert_int_equal(kiwi_lti_state_count(sys), 6);
   assert_string_equal(kiwi_lti_name(sys, KIWI_LTI_INPUT, 2), "m3setvel");
@@ -468,8 +469,9 @@ static void test_run_identify(void **state) {
       KIWI_EARG);
   assert_message_has(err.message, "ts 0: a sampling time > 0 s");
   kiwi_lti *other = NULL;
-  assert_int_equal(kiwi_run_identify((const kiwi_measurement *const *)&runs[1],
-                                     1, NULL, 0.03, NULL, &other, NULL, &err),
+  assert_int_equal(kiwi_run_identify(&other,
+                                     (const kiwi_measurement *const *)&runs[1],
+                                     1, NULL, 0.03, NULL, NULL, &err),
                    KIWI_EARG);
   assert_null(other);
   assert_message_has(err.message,

@@ -347,7 +347,7 @@ static void validate_metric(void **state) {
           &m, KIWI_SOURCE_DIR "/data/robotino2/green_gray_validation_data.csv",
           &robotino, NULL),
       KIWI_OK);
-  size_t rows = kiwi_measurement_rows(m);
+  size_t rows = kiwi_measurement_row_count(m);
   double *series = malloc(6 * rows * sizeof(double));
   assert_int_equal(kiwi_run_simulate(p, m, NULL, series, 3 * rows,
                                      series + 3 * rows, 3 * rows, NULL),

@@ -78,24 +78,37 @@ typedef enum kiwi_kalman_form {
 /* "predictor", "filter" or "unknown" (static strings). */
 KIWI_EXPORT const char *kiwi_kalman_form_name(kiwi_kalman_form form);
 
+/* The optional arguments of kiwi_lti_kalman (NULL: these defaults). */
+typedef struct kiwi_kalman_options {
+  unsigned version;      /* KIWI_KALMAN_OPTIONS_VERSION */
+  const double *G;       /* n x g process-noise input, row-major (NULL: B,
+                            with g = m) */
+  size_t g;              /* columns of G (ignored when G is NULL) */
+  kiwi_kalman_form form; /* discrete systems: which gain (continuous ones
+                            have one: the predictor's) */
+} kiwi_kalman_options;
+
+#define KIWI_KALMAN_OPTIONS_VERSION 1u
+#define KIWI_KALMAN_OPTIONS_INIT                                               \
+  { KIWI_KALMAN_OPTIONS_VERSION, NULL, 0, KIWI_KALMAN_PREDICTOR }
+
 /*
  * Kalman estimator gain L (n x p) for x' = A x + B u + G w, y = C x + D u
  * + v (or the discrete x[k+1] = ...), with E{ww'} = Qn (g x g), E{vv'} =
- * Rn (p x p), E{wv'} = Nn (g x p, NULL: zero); G is n x g (NULL: B, g = m;
- * `g` is then ignored). Continuous: L = (P C' + G Nn) Rn^-1 in either
- * form. Discrete: as `form` says. P (n x n, may be NULL) is the Riccati
- * solution: the steady error covariance of x_hat[k|k-1] (discrete), of
- * x_hat (continuous); poles (n, may be NULL) the eigenvalues of the error
- * dynamics A - L C (predictor gain). The conditions mirror the LQR's:
- * (C, A) detectable, (A, G Qn^1/2) without an unreachable mode on the
- * boundary.
+ * Rn (p x p), E{wv'} = Nn (g x p, NULL: zero); G and g come from options
+ * (G NULL: B, g = m). Continuous: L = (P C' + G Nn) Rn^-1 in either
+ * form. Discrete: as options->form says. P (n x n, may be NULL) is the
+ * Riccati solution: the steady error covariance of x_hat[k|k-1]
+ * (discrete), of x_hat (continuous); poles (n, may be NULL) the
+ * eigenvalues of the error dynamics A - L C (predictor gain). The
+ * conditions mirror the LQR's: (C, A) detectable, (A, G Qn^1/2) without
+ * an unreachable mode on the boundary.
  */
-KIWI_EXPORT int kiwi_lti_kalman(const kiwi_lti *sys, const double *G, size_t g,
-                                const double *Qn, const double *Rn,
-                                const double *Nn, kiwi_kalman_form form,
-                                double *L, size_t l_capacity, double *P,
-                                size_t p_capacity, double *poles,
-                                size_t poles_capacity,
+KIWI_EXPORT int kiwi_lti_kalman(const kiwi_lti *sys, const double *Qn,
+                                const double *Rn, const double *Nn,
+                                const kiwi_kalman_options *options, double *L,
+                                size_t l_capacity, double *P, size_t p_capacity,
+                                double *poles, size_t poles_capacity,
                                 kiwi_riccati_report *report, kiwi_error *err);
 
 /*

@@ -100,6 +100,9 @@ typedef struct kiwi_fit_report {
 } kiwi_fit_report;
 
 #define KIWI_FIT_REPORT_VERSION 1u
+/* A report ready to pass: its version set, every result zero. */
+#define KIWI_FIT_REPORT_INIT                                                   \
+  { .version = KIWI_FIT_REPORT_VERSION }
 
 /*
  * Grey-box identification: the parameters named in free_names (free_count
@@ -120,11 +123,11 @@ typedef struct kiwi_fit_report {
  * required. KIWI_EARG for an unknown or duplicated name, a start <= 0 or
  * a run without the columns; KIWI_ENUMERIC when no start gets anywhere.
  */
-KIWI_EXPORT int kiwi_fit(const kiwi_params *start, const kiwi_fit_run *runs,
-                         size_t run_count, const char *const *free_names,
-                         size_t free_count, const kiwi_fit_options *options,
-                         kiwi_params **fitted, kiwi_fit_report *report,
-                         kiwi_error *err);
+KIWI_EXPORT int kiwi_fit(kiwi_params **fitted, const kiwi_params *start,
+                         const kiwi_fit_run *runs, size_t run_count,
+                         const char *const *free_names, size_t free_count,
+                         const kiwi_fit_options *options,
+                         kiwi_fit_report *report, kiwi_error *err);
 
 KIWI_END_DECLS
 

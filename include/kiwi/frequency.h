@@ -25,11 +25,6 @@
 
 KIWI_BEGIN_DECLS
 
-/* count frequencies from w_min to w_max (rad/s, 0 < w_min <= w_max),
- * equally spaced on a log scale; count >= 1 (count 1 gives w_min). */
-KIWI_EXPORT int kiwi_grid_logspace(double *w, size_t count, double w_min,
-                                   double w_max, kiwi_error *err);
-
 /*
  * The frequency range Bode and Nyquist plots use when none is given
  * (rad/s): from the decade below the slowest pole or zero to the decade

@@ -148,28 +148,16 @@ KIWI_EXPORT int kiwi_lti_set_name(kiwi_lti *sys, kiwi_lti_signal kind,
  * rows, mismatched sizes, non-numbers and duplicate members give
  * KIWI_EPARSE.
  */
-KIWI_EXPORT int kiwi_lti_read_json(kiwi_lti **out, const char *text,
-                                   size_t length, const char *source,
-                                   kiwi_error *err);
+KIWI_EXPORT int kiwi_lti_parse_json(kiwi_lti **out, const char *text,
+                                    size_t length, const char *source,
+                                    kiwi_error *err);
 
 /* The same from the file at `path` (at most KIWI_LTI_MAX_JSON_SIZE bytes). */
 KIWI_EXPORT int kiwi_lti_load_json(kiwi_lti **out, const char *path,
                                    kiwi_error *err);
 
 /*
- * One matrix from a JSON file: the member `key` of the file's object, an
- * array of `rows` rows of `cols` numbers (a weights file's "Q", say), into
- * out (capacity doubles, row-major). *found (may be NULL) says whether the
- * member is there; without `found` a missing member is KIWI_EPARSE. A
- * wrong shape is KIWI_EPARSE naming the file, line and sizes.
- */
-KIWI_EXPORT int kiwi_matrix_load_json(const char *path, const char *key,
-                                      size_t rows, size_t cols, double *out,
-                                      size_t capacity, int *found,
-                                      kiwi_error *err);
-
-/*
- * The system as JSON text, the document kiwi_lti_read_json reads back (the
+ * The system as JSON text, the document kiwi_lti_parse_json reads back (the
  * same as `kiwi model --format json` prints): "A", "B", "C", "D" as arrays
  * of rows, "ts", the names and the units; numbers as %.17g, which read back
  * to the same doubles. text receives the document and a terminating NUL;

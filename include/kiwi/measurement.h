@@ -44,7 +44,7 @@ typedef struct kiwi_measurement_format {
 #define KIWI_MEASUREMENT_FORMAT_VERSION 1u
 #define KIWI_MEASUREMENT_FORMAT_INIT                                           \
   { KIWI_MEASUREMENT_FORMAT_VERSION, 0, 1, 0, 0, "t", 0.0 }
-/* the logs of ../shared/data/robotino2 (data/robotino2/README.md) */
+/* the Robotino 2 logs of data/robotino2/ (its README.md) */
 #define KIWI_MEASUREMENT_FORMAT_ROBOTINO2                                      \
   { KIWI_MEASUREMENT_FORMAT_VERSION, ';', 3, 3, 2, "t", 0.0 }
 
@@ -87,8 +87,8 @@ KIWI_EXPORT int kiwi_measurement_create(kiwi_measurement **out, size_t rows,
 KIWI_EXPORT void kiwi_measurement_free(kiwi_measurement *m);
 
 /* Rows and columns (the time not counted); 0 for NULL. */
-KIWI_EXPORT size_t kiwi_measurement_rows(const kiwi_measurement *m);
-KIWI_EXPORT size_t kiwi_measurement_columns(const kiwi_measurement *m);
+KIWI_EXPORT size_t kiwi_measurement_row_count(const kiwi_measurement *m);
+KIWI_EXPORT size_t kiwi_measurement_column_count(const kiwi_measurement *m);
 
 /* The times (s), rows of them; NULL for NULL. */
 KIWI_EXPORT const double *kiwi_measurement_time(const kiwi_measurement *m);

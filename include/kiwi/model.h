@@ -71,7 +71,8 @@ KIWI_EXPORT int kiwi_model_mass_matrix(const kiwi_params *params, double M[9],
 
 /*
  * The continuous state-space model (ts = 0) with named states, inputs and
- * outputs (and their units). The caller frees *out with kiwi_lti_free().
+ * outputs (and their units). The caller frees *out with kiwi_model_free()
+ * (or kiwi_lti_free(): the model is a kiwi_lti like any other).
  * Fails with KIWI_ENOMEM; KIWI_ESINGULAR for a nearly singular layout:
  * the driving-block inertia Theta + n M grows like 1/beta^2 as beta -> 0,
  * and once its reciprocal condition number is below 1e-10 (beta below
@@ -81,6 +82,9 @@ KIWI_EXPORT int kiwi_model_mass_matrix(const kiwi_params *params, double M[9],
  */
 KIWI_EXPORT int kiwi_model_create(kiwi_lti **out, const kiwi_params *params,
                                   kiwi_error *err);
+
+/* Frees a model from kiwi_model_create; NULL is a no-op. */
+KIWI_EXPORT void kiwi_model_free(kiwi_lti *model);
 
 KIWI_END_DECLS
 

@@ -92,9 +92,10 @@ KIWI_EXPORT int kiwi_params_set_with_unit(kiwi_params *params, const char *name,
                                           kiwi_error *err);
 
 /* Number of parameters a handle holds (the rows of the table). */
-KIWI_EXPORT size_t kiwi_params_count(void);
+KIWI_EXPORT size_t kiwi_params_name_count(void);
 
-/* Name of parameter `index` (0 <= index < kiwi_params_count()), or NULL. */
+/* Name of parameter `index` (0 <= index < kiwi_params_name_count()), or NULL.
+ */
 KIWI_EXPORT const char *kiwi_params_name(size_t index);
 
 /* SI unit of parameter `index`, as written in files ("ohm"), or NULL. */

@@ -48,9 +48,9 @@ KIWI_EXPORT int kiwi_run_resample(const kiwi_measurement *run,
  * in every run cannot be identified (KIWI_EARG naming it).
  */
 KIWI_EXPORT int
-kiwi_run_identify(const kiwi_measurement *const *runs, size_t count,
-                  const kiwi_run_columns *columns, double ts,
-                  const kiwi_subspace_options *options, kiwi_lti **model,
+kiwi_run_identify(kiwi_lti **model, const kiwi_measurement *const *runs,
+                  size_t count, const kiwi_run_columns *columns, double ts,
+                  const kiwi_subspace_options *options,
                   kiwi_subspace_report reports[3], kiwi_error *err);
 
 /*

@@ -108,14 +108,6 @@ KIWI_EXPORT int kiwi_lti_c2d(kiwi_lti **out, const kiwi_lti *sys, double ts,
 KIWI_EXPORT int kiwi_lti_d2c(kiwi_lti **out, const kiwi_lti *sys,
                              const kiwi_c2d_options *options, kiwi_error *err);
 
-/*
- * exp(A t) for a row-major n x n matrix A (1 <= n <= KIWI_LTI_MAX_DIM),
- * into E (n x n, may be A itself). Scaling and squaring with Pade
- * approximants of degree 3 to 13 (Higham 2005).
- */
-KIWI_EXPORT int kiwi_matrix_expm(const double *A, size_t n, double t, double *E,
-                                 kiwi_error *err);
-
 KIWI_END_DECLS
 
 #endif /* KIWI_SAMPLING_H */

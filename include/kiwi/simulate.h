@@ -16,6 +16,7 @@
 #include <stddef.h>
 
 #include "kiwi/export.h"
+#include "kiwi/grid.h"
 #include "kiwi/lti.h"
 #include "kiwi/status.h"
 
@@ -137,19 +138,6 @@ KIWI_EXPORT int kiwi_lti_simulate(const kiwi_lti *sys, const double *x0,
                                   size_t count, const kiwi_sim_options *options,
                                   double *y, size_t y_capacity, double *x,
                                   size_t x_capacity, kiwi_error *err);
-
-/*
- * The grid rule of every response and simulation command: the samples
- * t_k = t0 + k dt (k = 0, 1, ...) up to the last one not after t_end, and
- * t_end itself when (t_end - t0) / dt is a whole number within rounding (8
- * ulps): --t-end 0.0025 --dt 0.001 ends at 0.002, --t-end 0.3 --dt 0.1 at
- * 0.3. kiwi_grid_count gives the number of samples (0 for t_end < t0, a dt
- * <= 0, a non-finite argument or more than 1e15 samples); kiwi_grid_time
- * sample k (t0 + k dt; the last one t_end exactly when it is t_end to
- * rounding).
- */
-KIWI_EXPORT size_t kiwi_grid_count(double t0, double t_end, double dt);
-KIWI_EXPORT double kiwi_grid_time(double t0, double t_end, double dt, size_t k);
 
 /*
  * Step responses, one input at a time: u_j = 1 from t = 0, the other

@@ -11,12 +11,11 @@
  * check: it is safe in a real-time loop, and garbage in (NaN, inf) gives
  * garbage out.
  *
- * kiwi_batch advances many independent copies of one system (a fleet of
- * identical robots) in lock step, the copies side by side in memory
- * ([signal][copy]), so that each step vectorises across them.
+ * Many copies of one system in lock step: kiwi/batch.h. Whole responses
+ * of a discrete system in one call: kiwi/discrete_response.h.
  *
- * Ownership: create/free pairs. Thread safety: a stepper or batch belongs to
- * one thread at a time; distinct ones may run concurrently.
+ * Ownership: create/free pairs. Thread safety: a stepper belongs to one
+ * thread at a time; distinct ones may run concurrently.
  */
 #ifndef KIWI_STEPPER_H
 #define KIWI_STEPPER_H
@@ -74,77 +73,6 @@ KIWI_EXPORT const double *kiwi_stepper_state(const kiwi_stepper *stepper);
 KIWI_EXPORT size_t kiwi_stepper_state_count(const kiwi_stepper *stepper);
 KIWI_EXPORT size_t kiwi_stepper_input_count(const kiwi_stepper *stepper);
 KIWI_EXPORT size_t kiwi_stepper_output_count(const kiwi_stepper *stepper);
-
-typedef struct kiwi_batch kiwi_batch;
-
-/* `copies` (>= 1) independent copies of the discrete `sys`, all at x = 0. */
-KIWI_EXPORT int kiwi_batch_create(kiwi_batch **out, const kiwi_lti *sys,
-                                  size_t copies, kiwi_error *err);
-
-/* Releases a batch. NULL is a no-op. */
-KIWI_EXPORT void kiwi_batch_free(kiwi_batch *batch);
-
-/* Sets every state to zero. NULL: no-op. */
-KIWI_EXPORT void kiwi_batch_reset(kiwi_batch *batch);
-
-/*
- * One step of every copy. u holds m x copies values, u[j * copies + c]
- * the input j of copy c; y (may be NULL) receives p x copies values laid
- * out the same way. No allocation, no checks.
- */
-KIWI_EXPORT void kiwi_batch_step(kiwi_batch *batch, const double *u, double *y);
-
-/* The states, n x copies values: x[i * copies + c] is state i of copy c.
- * The pointer stays valid, and shows the states after each step, until
- * the batch is freed; writes through it set the states. NULL for NULL. */
-KIWI_EXPORT double *kiwi_batch_state(kiwi_batch *batch);
-
-/* Number of copies; 0 for NULL. */
-KIWI_EXPORT size_t kiwi_batch_copy_count(const kiwi_batch *batch);
-
-/* The state of one copy (n values into x, capacity doubles; x NULL with
- * capacity 0 returns n). */
-KIWI_EXPORT int kiwi_batch_get_state(const kiwi_batch *batch, size_t copy,
-                                     double *x, size_t capacity,
-                                     kiwi_error *err);
-
-/* Sets the state of one copy to x (count >= n values, finite). */
-KIWI_EXPORT int kiwi_batch_set_state(kiwi_batch *batch, size_t copy,
-                                     const double *x, size_t count,
-                                     kiwi_error *err);
-
-/* ---- responses of a discrete system ------------------------------------ */
-
-/*
- * Step responses of the discrete `sys`, one input at a time: for input j,
- * u_j[k] = 1 for k >= 0, the others 0, from x[0] = 0. y receives
- * m x p x steps values indexed [input][output][step]: y[(j * p + i) *
- * steps + k]; capacity is the number of doubles y holds (y NULL with
- * capacity 0 returns m p steps, a size query). An unstable
- * system whose response leaves double precision gives KIWI_ENUMERIC naming
- * the step; the steps before it are written, the rest of y is left.
- */
-KIWI_EXPORT int kiwi_lti_dstep(const kiwi_lti *sys, size_t steps, double *y,
-                               size_t capacity, kiwi_error *err);
-
-/* Impulse responses, the same way, to the unit pulse u_j[0] = 1, u_j[k] = 0
- * for k > 0 (a Kronecker delta: no 1/T scaling). */
-KIWI_EXPORT int kiwi_lti_dimpulse(const kiwi_lti *sys, size_t steps, double *y,
-                                  size_t capacity, kiwi_error *err);
-
-/*
- * Response to an input sequence: u holds steps x m values (row k is u[k]),
- * x0 the initial state (NULL: zero); y receives steps x p values (row k is
- * y[k]; y_capacity doubles, y NULL with y_capacity 0 returns steps p, a
- * size query) and x_final (may be NULL; x_capacity >= n doubles) the state
- * x[steps]. Non-finite inputs are refused with KIWI_EARG naming the entry;
- * a response that overflows gives KIWI_ENUMERIC naming the step, with the
- * rows before it written.
- */
-KIWI_EXPORT int kiwi_lti_dlsim(const kiwi_lti *sys, const double *x0,
-                               const double *u, size_t steps, double *y,
-                               size_t y_capacity, double *x_final,
-                               size_t x_capacity, kiwi_error *err);
 
 KIWI_END_DECLS
 

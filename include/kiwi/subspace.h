@@ -87,12 +87,11 @@ typedef struct kiwi_subspace_report {
  * (non-finite data by experiment, sample and column); KIWI_ESIZE when
  * there are too few samples for s; KIWI_ENUMERIC when SLICOT fails.
  */
-KIWI_EXPORT int
-kiwi_subspace_identify(const kiwi_subspace_experiment *experiments,
-                       size_t count, size_t m, size_t p, double ts,
-                       const kiwi_subspace_options *options, kiwi_lti **model,
-                       double *singular_values, size_t capacity,
-                       kiwi_subspace_report *report, kiwi_error *err);
+KIWI_EXPORT int kiwi_subspace_identify(
+    kiwi_lti **model, const kiwi_subspace_experiment *experiments, size_t count,
+    size_t m, size_t p, double ts, const kiwi_subspace_options *options,
+    double *singular_values, size_t capacity, kiwi_subspace_report *report,
+    kiwi_error *err);
 
 KIWI_END_DECLS
 

@@ -22,32 +22,6 @@
 #include "kiwi/frequency.h"
 #include "numeric/slicot.h"
 
-int kiwi_grid_logspace(double *w, size_t count, double w_min, double w_max,
-                       kiwi_error *err) {
-  if (w == NULL || count == 0) {
-    return kiwi__fail(err, KIWI_EARG, "kiwi_grid_logspace: %s",
-                      w == NULL ? "w is NULL" : "count is 0");
-  }
-  if (!(isfinite(w_min) && isfinite(w_max) && w_min > 0.0 && w_max >= w_min)) {
-    return kiwi__fail(
-        err, KIWI_EARG,
-        "kiwi_grid_logspace: need 0 < w_min <= w_max, finite (got "
-        "%g and %g rad/s)",
-        w_min, w_max);
-  }
-  double a = log10(w_min), b = log10(w_max);
-  for (size_t k = 0; k < count; ++k) {
-    w[k] = count == 1
-               ? w_min
-               : pow(10.0, a + (b - a) * (double)k / (double)(count - 1));
-  }
-  w[0] = w_min;
-  if (count > 1) {
-    w[count - 1] = w_max;
-  }
-  return KIWI_OK;
-}
-
 static int kiwi__check_grid(const double *w, size_t count, const char *who,
                             kiwi_error *err) {
   if (w == NULL || count == 0) {

@@ -1,12 +1,13 @@
 /*
  * `kiwi body-law`: the Kiwi robot's ready body-velocity controller
- * (kiwi_body_law, kiwi/controller.h) as a system, for kiwi loop, kiwi plot
+ * (kiwi_body_law, kiwi/control_laws.h) as a system, for kiwi loop, kiwi plot
  * --kind loop, kiwi feedback or robot software that reads JSON.
  */
 #include <stdio.h>
 #include <string.h>
 
 #include "cli.h"
+#include "kiwi/control_laws.h"
 
 static const char kiwi_cli_body_law_usage[] =
     "Usage: kiwi body-law [--design pi|lqi|lqg] [--ts T] [--bandwidth W]\n"

@@ -99,20 +99,18 @@ static int kiwi_cli_cv_fold(const kiwi_cli_options *options,
   o.threads = options->has_threads ? options->threads : 0;
   o.pose_weight = options->has_pose_weight ? options->pose_weight : 0.0;
   o.pixel = options->has_pixel ? options->pixel : 0.0;
-  kiwi_fit_report report;
-  memset(&report, 0, sizeof report);
-  report.version = KIWI_FIT_REPORT_VERSION;
+  kiwi_fit_report report = KIWI_FIT_REPORT_INIT;
   kiwi_params *fitted = NULL;
   kiwi_lti *box = NULL;
   int status =
       train == 0
           ? kiwi_cli_error(err, KIWI_EARG, "fold %zu: no runs to fit on", fold)
-          : kiwi_fit(start, fit, train, names, n, &o, &fitted, &report, err);
+          : kiwi_fit(&fitted, start, fit, train, names, n, &o, &report, err);
   if (status == KIWI_OK && options->has_black_box) {
     kiwi_subspace_options so = KIWI_SUBSPACE_OPTIONS_INIT;
     so.order = options->black_box;
-    status = kiwi_run_identify((const kiwi_measurement *const *)data, train,
-                               &runs->columns, 0.03, &so, &box, NULL, err);
+    status = kiwi_run_identify(&box, (const kiwi_measurement *const *)data,
+                               train, &runs->columns, 0.03, &so, NULL, err);
   }
   for (size_t r = 0; status == KIWI_OK && r < runs->count; ++r) {
     if (cv[r].fold != fold) {

@@ -184,8 +184,10 @@ static int kiwi_cli_kalman_run(const kiwi_cli_options *options) {
                             "sample it (kiwi c2d) for a filter form");
   }
   if (status == KIWI_OK) {
-    status = kiwi_lti_kalman(sys, NULL, 0, Qn, Rn, has_n ? Nn : NULL, form, L,
-                             n * p, P, n * n, poles, n, NULL, &err);
+    kiwi_kalman_options kalman = KIWI_KALMAN_OPTIONS_INIT;
+    kalman.form = form;
+    status = kiwi_lti_kalman(sys, Qn, Rn, has_n ? Nn : NULL, &kalman, L, n * p,
+                             P, n * n, poles, n, NULL, &err);
   }
   if (status == KIWI_OK) {
     kiwi_cli_format f = options->format;

@@ -39,7 +39,7 @@ static const char kiwi_cli_fit_usage[] =
 int kiwi_cli_compare_run(const kiwi_params *p, const kiwi_cli_runs *runs,
                          size_t r, kiwi_run_fit *fit, double **series,
                          kiwi_error *err) {
-  size_t rows = kiwi_measurement_rows(runs->data[r]);
+  size_t rows = kiwi_measurement_row_count(runs->data[r]);
   double *speed = malloc((6 * rows + 1) * sizeof(double));
   if (speed == NULL) {
     return kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
@@ -204,9 +204,7 @@ static int kiwi_cli_fit_run(const kiwi_cli_options *options) {
   if (status == KIWI_OK) {
     status = kiwi_cli_load_params(options, &start, &err);
   }
-  kiwi_fit_report report;
-  memset(&report, 0, sizeof report);
-  report.version = KIWI_FIT_REPORT_VERSION;
+  kiwi_fit_report report = KIWI_FIT_REPORT_INIT;
   if (status == KIWI_OK) {
     kiwi_fit_options o = KIWI_FIT_OPTIONS_INIT;
     o.starts = options->has_starts ? options->starts : o.starts;
@@ -218,7 +216,7 @@ static int kiwi_cli_fit_run(const kiwi_cli_options *options) {
     o.pixel = options->has_pixel ? options->pixel : 0.0;
     int terminal = isatty(STDERR_FILENO);
     o.progress = terminal ? kiwi_cli_fit_progress : NULL;
-    status = kiwi_fit(start, runs.runs, runs.count, names, n, &o, &fitted,
+    status = kiwi_fit(&fitted, start, runs.runs, runs.count, names, n, &o,
                       &report, &err);
     if (terminal) {
       fputc('\n', stderr);

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "kiwi/grid.h"
 
 #define KIWI_CLI_FREQUENCY_USAGE(name, what)                                   \
   "Usage: kiwi " name " [--params FILE | --system FILE.json]\n"                \

@@ -65,7 +65,7 @@ static int kiwi_cli_write_system(const char *path, const kiwi_lti *sys,
 int kiwi_cli_compare_system(const kiwi_lti *sys, const kiwi_cli_runs *runs,
                             size_t r, kiwi_run_fit *fit, double **series,
                             kiwi_error *err) {
-  size_t rows = kiwi_measurement_rows(runs->data[r]);
+  size_t rows = kiwi_measurement_row_count(runs->data[r]);
   double *speed = malloc((6 * rows + 1) * sizeof(double));
   if (speed == NULL) {
     return kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
@@ -150,8 +150,8 @@ static int kiwi_cli_ident_run(const kiwi_cli_options *options) {
                                      KIWI_SUBSPACE_REPORT_INIT};
   kiwi_lti *sys = NULL;
   int status =
-      kiwi_run_identify((const kiwi_measurement *const *)runs.data, runs.count,
-                        &runs.columns, ts, &so, &sys, reports, &err);
+      kiwi_run_identify(&sys, (const kiwi_measurement *const *)runs.data,
+                        runs.count, &runs.columns, ts, &so, reports, &err);
   if (status == KIWI_OK && options->out_path != NULL) {
     status = kiwi_cli_write_system(options->out_path, sys, &err);
   }

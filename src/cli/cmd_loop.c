@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "kiwi/grid.h"
 
 static const char kiwi_cli_loop_usage[] =
     "Usage: kiwi loop --controller C.json [--ts T] [--delay D]\n"

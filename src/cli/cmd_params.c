@@ -22,7 +22,7 @@ static const char kiwi_cli_params_usage[] =
 void kiwi_cli_params_write(FILE *out, const kiwi_params *params,
                            kiwi_cli_format format, const char *source,
                            const char *const *notes) {
-  size_t count = kiwi_params_count();
+  size_t count = kiwi_params_name_count();
   if (format == KIWI_FORMAT_JSON) {
     fputs("{\n", out);
   } else if (format == KIWI_FORMAT_CSV) {

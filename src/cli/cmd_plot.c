@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "kiwi/control_laws.h"
 
 static const char kiwi_cli_plot_usage[] =
     "Usage: kiwi plot --kind K --output FILE.png|FILE.svg\n"

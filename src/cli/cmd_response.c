@@ -9,6 +9,8 @@
 #include <stdlib.h>
 
 #include "cli.h"
+#include "kiwi/discrete_response.h"
+#include "kiwi/grid.h"
 
 #define KIWI_CLI_RESPONSE_USAGE(NAME, WHAT)                                    \
   "Usage: kiwi " NAME " [--t-end T] [--dt DT] [--rtol R] [--atol A]\n"         \

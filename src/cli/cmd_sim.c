@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "kiwi/grid.h"
 
 static const char kiwi_cli_sim_usage[] =
     "Usage: kiwi sim --input FILE.csv [--hold zoh|linear] [--t-end T]\n"

@@ -49,7 +49,7 @@ static int kiwi_cli_slip_of(const kiwi_params *p, const kiwi_cli_runs *runs,
                             size_t r, double pixel, kiwi_cli_slip_row *row,
                             kiwi_error *err) {
   const kiwi_measurement *m = runs->data[r];
-  size_t rows = kiwi_measurement_rows(m);
+  size_t rows = kiwi_measurement_row_count(m);
   const double *x = kiwi_cli_column(m, "xpos", err);
   const double *y = x != NULL ? kiwi_cli_column(m, "ypos", err) : NULL;
   const double *a = y != NULL ? kiwi_cli_column(m, "ang", err) : NULL;

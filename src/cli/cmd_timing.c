@@ -64,7 +64,7 @@ static int kiwi_cli_timing_run(const kiwi_cli_options *options,
                                const kiwi_cli_runs *runs, size_t r,
                                kiwi_cli_answers *a, kiwi_error *err) {
   const kiwi_measurement *m = runs->data[r];
-  size_t rows = kiwi_measurement_rows(m), index = 0;
+  size_t rows = kiwi_measurement_row_count(m), index = 0;
   const double *t = kiwi_measurement_time(m), *sp[3], *w[3];
   int status = KIWI_OK;
   for (int j = 0; status == KIWI_OK && j < 3; ++j) {

@@ -57,7 +57,7 @@ static int kiwi_cli_write_series(const char *path, const kiwi_measurement *m,
     return kiwi_cli_error(err, KIWI_CLI_EWRITE,
                           "--output-csv %s: cannot write it", path);
   }
-  size_t rows = kiwi_measurement_rows(m);
+  size_t rows = kiwi_measurement_row_count(m);
   const double *t = kiwi_measurement_time(m);
   fputs("t,m1vel,m2vel,m3vel,m1cur,m2cur,m3cur\n", out);
   for (size_t i = 0; i < rows; ++i) {

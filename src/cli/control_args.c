@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "kiwi/matrix.h"
 
 int kiwi_cli_number_list(const char *list, const char *option, double **out,
                          size_t *count, kiwi_error *err) {

@@ -17,7 +17,7 @@
  * has no such columns. */
 static int kiwi_cli_logged_body(const kiwi_measurement *m, double body[3]) {
   static const char *const names[2] = {"xsetspeed", "ysetspeed"};
-  size_t rows = kiwi_measurement_rows(m);
+  size_t rows = kiwi_measurement_row_count(m);
   for (int k = 0; k < 2; ++k) {
     size_t index = 0;
     if (kiwi_measurement_find(m, names[k], &index, NULL) != KIWI_OK) {
@@ -59,7 +59,7 @@ int kiwi_cli_run_describe(const kiwi_params *p, const kiwi_cli_runs *runs,
     status = kiwi_params_get(p, "n_2", &n2, err);
   }
   const kiwi_measurement *m = runs->data[r];
-  size_t rows = kiwi_measurement_rows(m), moving = 0;
+  size_t rows = kiwi_measurement_row_count(m), moving = 0;
   for (size_t j = 0; status == KIWI_OK && j < 3; ++j) {
     size_t index = 0;
     status = kiwi_measurement_find(m, runs->columns.setpoint[j], &index, err);

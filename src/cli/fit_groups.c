@@ -87,7 +87,7 @@ static int kiwi_cli_write_one(const kiwi_cli_options *options, const char *path,
                               const kiwi_fit_report *report,
                               const char *const *names, size_t n,
                               const char *group, kiwi_error *err) {
-  size_t total = kiwi_params_count();
+  size_t total = kiwi_params_name_count();
   char(*notes_text)[160] = malloc(total * sizeof *notes_text);
   const char **notes = calloc(total, sizeof *notes);
   if (notes_text == NULL || notes == NULL) {

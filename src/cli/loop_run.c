@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "kiwi/grid.h"
 
 /* The law at T: discrete with that sampling time, or continuous and
  * sampled by Tustin. */

@@ -567,7 +567,7 @@ static int kiwi_cli_load_unchecked(const kiwi_cli_options *options,
     int status = kiwi_cli_read_stdin(KIWI_LTI_MAX_JSON_SIZE, "system file",
                                      &text, &length, err);
     if (status == KIWI_OK) {
-      status = kiwi_lti_read_json(out, text, length, "standard input", err);
+      status = kiwi_lti_parse_json(out, text, length, "standard input", err);
       free(text);
     }
     return status;

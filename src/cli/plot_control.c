@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "kiwi/grid.h"
 
 /* The block of sys from --inputs to --outputs (all when not given). */
 static int kiwi_cli_block(const kiwi_cli_options *options, const kiwi_lti *sys,

@@ -24,7 +24,7 @@ int kiwi_cli_plot_validate(const kiwi_cli_options *options) {
   FILE *gp = kiwi_cli_plot_open(options, &status, &plot, &err);
   if (status == KIWI_OK) {
     const kiwi_measurement *m = runs.data[0];
-    size_t rows = kiwi_measurement_rows(m);
+    size_t rows = kiwi_measurement_row_count(m);
     const double *t = kiwi_measurement_time(m), *col[6];
     const char *const *names[2] = {runs.columns.speed, runs.columns.current};
     for (size_t k = 0; k < 6; ++k) {

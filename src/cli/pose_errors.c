@@ -13,7 +13,7 @@ int kiwi_cli_pose_errors(const kiwi_params *p, const kiwi_cli_runs *runs,
                          double *rms_mm, kiwi_error *err) {
   *final_mm = *rms_mm = (double)NAN;
   const kiwi_measurement *m = runs->data[r];
-  size_t index = 0, rows = kiwi_measurement_rows(m);
+  size_t index = 0, rows = kiwi_measurement_row_count(m);
   if (kiwi_measurement_find(m, "xpos", &index, NULL) != KIWI_OK) {
     return KIWI_OK; /* no camera: no pose errors */
   }

@@ -44,14 +44,27 @@ static int kiwi__filter_gain(size_t n, size_t p, const double *C,
   return KIWI_OK;
 }
 
-int kiwi_lti_kalman(const kiwi_lti *sys, const double *G, size_t g,
-                    const double *Qn, const double *Rn, const double *Nn,
-                    kiwi_kalman_form form, double *L, size_t l_capacity,
-                    double *P, size_t p_capacity, double *poles,
-                    size_t poles_capacity, kiwi_riccati_report *report,
-                    kiwi_error *err) {
+int kiwi_lti_kalman(const kiwi_lti *sys, const double *Qn, const double *Rn,
+                    const double *Nn, const kiwi_kalman_options *options,
+                    double *L, size_t l_capacity, double *P, size_t p_capacity,
+                    double *poles, size_t poles_capacity,
+                    kiwi_riccati_report *report, kiwi_error *err) {
   const char *who = "kiwi_lti_kalman";
   KIWI__REQUIRE(sys, who, err);
+  static const kiwi_kalman_options defaults = KIWI_KALMAN_OPTIONS_INIT;
+  if (options == NULL) {
+    options = &defaults;
+  } else {
+    int checked =
+        kiwi__check_version(options->version, KIWI_KALMAN_OPTIONS_VERSION,
+                            "kiwi_kalman_options", who, err);
+    if (checked != KIWI_OK) {
+      return checked;
+    }
+  }
+  const double *G = options->G;
+  size_t g = options->g;
+  kiwi_kalman_form form = options->form;
   size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys),
          p = kiwi_lti_output_count(sys);
   if (KIWI__IS_SIZE_QUERY(L, l_capacity)) {
@@ -63,7 +76,7 @@ int kiwi_lti_kalman(const kiwi_lti *sys, const double *G, size_t g,
   }
   if (form != KIWI_KALMAN_PREDICTOR && form != KIWI_KALMAN_FILTER) {
     return kiwi__fail(err, KIWI_EARG,
-                      "%s: form = %d: KIWI_KALMAN_PREDICTOR or "
+                      "%s: options->form = %d: KIWI_KALMAN_PREDICTOR or "
                       "KIWI_KALMAN_FILTER",
                       who, (int)form);
   }
@@ -72,7 +85,8 @@ int kiwi_lti_kalman(const kiwi_lti *sys, const double *G, size_t g,
     g = m;
   }
   if (g == 0) {
-    return kiwi__fail(err, KIWI_EARG, "%s: g = 0: no process noise", who);
+    return kiwi__fail(err, KIWI_EARG, "%s: options->g = 0: no process noise",
+                      who);
   }
   if (report != NULL) {
     int status =

@@ -11,6 +11,7 @@
 #include "base/error.h"
 #include "discrete/step_kernel.h"
 #include "discrete/step_plan.h"
+#include "kiwi/batch.h"
 #include "kiwi/stepper.h"
 
 /*
@@ -192,7 +193,7 @@ void kiwi_batch_step(kiwi_batch *b, const double *u, double *y) {
   kiwi_batch_step_cloned(b, u, y);
 }
 
-double *kiwi_batch_state(kiwi_batch *b) { return b != NULL ? b->x : NULL; }
+double *kiwi_batch_states(kiwi_batch *b) { return b != NULL ? b->x : NULL; }
 size_t kiwi_batch_copy_count(const kiwi_batch *b) {
   return b != NULL ? b->copies : 0;
 }

@@ -11,6 +11,7 @@
 
 #include "base/buffer.h"
 #include "base/error.h"
+#include "kiwi/discrete_response.h"
 #include "kiwi/stepper.h"
 #include "discrete/step_plan.h"
 #include "discrete/unit_responses.h"

@@ -63,8 +63,9 @@ void kiwi_stepper_reset(kiwi_stepper *st, const double *x0) {
 
 /* One step: the body of kiwi_stepper_step, inlined into it and into
  * kiwi_stepper_run's loop (which then keeps the plan in registers). The
- * sizes come as arguments: kiwi__step passes the plan's, kiwi__step_kiwi
- * the Kiwi model's as constants, so that its copies and columns unroll. */
+ * sizes come as arguments: kiwi__step passes the plan's, or for the Kiwi
+ * model's plan its sizes as constants, so that its copies and columns
+ * unroll. */
 KIWI__KERNEL void kiwi__step_sized(kiwi_stepper *st, const double *u, double *y,
                                    size_t n, size_t m, size_t count, size_t ld,
                                    size_t copies, size_t rows) {

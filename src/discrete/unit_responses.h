@@ -10,6 +10,7 @@
 
 #include <stddef.h>
 
+#include "kiwi/discrete_response.h"
 #include "kiwi/lti.h"
 #include "kiwi/status.h"
 

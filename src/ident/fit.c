@@ -219,7 +219,7 @@ static int kiwi__fit_data_setup(kiwi__fit_problem *pb, const char *who,
     if (fixed != KIWI_OK) {
       return fixed;
     }
-    d->rows = kiwi_measurement_rows(run);
+    d->rows = kiwi_measurement_row_count(run);
     d->offset = pb->m;
     const char *const *names[2] = {c->speed, c->current};
     double s2[2] = {0.0, 0.0};
@@ -429,10 +429,11 @@ static void kiwi__fit_problem_free(kiwi__fit_problem *pb) {
   free(pb);
 }
 
-int kiwi_fit(const kiwi_params *start, const kiwi_fit_run *runs,
-             size_t run_count, const char *const *free_names, size_t free_count,
-             const kiwi_fit_options *options, kiwi_params **fitted,
-             kiwi_fit_report *report, kiwi_error *err) {
+int kiwi_fit(kiwi_params **fitted, const kiwi_params *start,
+             const kiwi_fit_run *runs, size_t run_count,
+             const char *const *free_names, size_t free_count,
+             const kiwi_fit_options *options, kiwi_fit_report *report,
+             kiwi_error *err) {
   const char *who = "kiwi_fit";
   if (fitted != NULL) {
     *fitted = NULL;

@@ -495,11 +495,11 @@ int kiwi_measurement_create(kiwi_measurement **out, size_t rows, size_t columns,
   return KIWI_OK;
 }
 
-size_t kiwi_measurement_rows(const kiwi_measurement *m) {
+size_t kiwi_measurement_row_count(const kiwi_measurement *m) {
   return m != NULL ? m->rows : 0;
 }
 
-size_t kiwi_measurement_columns(const kiwi_measurement *m) {
+size_t kiwi_measurement_column_count(const kiwi_measurement *m) {
   return m != NULL ? m->columns : 0;
 }
 

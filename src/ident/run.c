@@ -95,7 +95,7 @@ int kiwi_run_simulate(const kiwi_params *params, const kiwi_measurement *run,
   KIWI__REQUIRE(run, who, err);
   kiwi_run_columns defaults = KIWI_RUN_COLUMNS_INIT;
   const kiwi_run_columns *c = columns != NULL ? columns : &defaults;
-  size_t rows = kiwi_measurement_rows(run);
+  size_t rows = kiwi_measurement_row_count(run);
   if (KIWI__IS_SIZE_QUERY(speed, speed_capacity)) {
     return kiwi__size_answer(rows * 3, 0, who, err);
   }
@@ -153,7 +153,7 @@ int kiwi_run_compare(const kiwi_measurement *run,
   if (status != KIWI_OK) {
     return status;
   }
-  size_t rows = kiwi_measurement_rows(run);
+  size_t rows = kiwi_measurement_row_count(run);
   for (size_t i = 0; i < 3 * rows; ++i) { /* NaN errors are no comparison */
     if (!isfinite(speed[i]) || (current != NULL && !isfinite(current[i]))) {
       return kiwi__fail(err, KIWI_EARG,

@@ -79,7 +79,7 @@ int kiwi_run_odometry(const kiwi_params *params, const kiwi_measurement *run,
   KIWI__REQUIRE(run, who, err);
   kiwi_run_columns defaults = KIWI_RUN_COLUMNS_INIT;
   const kiwi_run_columns *c = columns != NULL ? columns : &defaults;
-  size_t rows = kiwi_measurement_rows(run);
+  size_t rows = kiwi_measurement_row_count(run);
   int query = 0,
       status = kiwi__pose_output(rows, pose, capacity, who, err, &query);
   if (query) {
@@ -121,8 +121,8 @@ int kiwi__run_path_of(const kiwi_params *params, const kiwi_measurement *run,
   }
   if (status == KIWI_OK) {
     status = kiwi__path(params, kiwi_measurement_time(run),
-                        kiwi_measurement_rows(run), speed, c->speed_sign, keep,
-                        pose0, pose, err);
+                        kiwi_measurement_row_count(run), speed, c->speed_sign,
+                        keep, pose0, pose, err);
   }
   return status;
 }
@@ -135,7 +135,7 @@ int kiwi_run_path(const kiwi_params *params, const kiwi_measurement *run,
   KIWI__REQUIRE(run, who, err);
   kiwi_run_columns defaults = KIWI_RUN_COLUMNS_INIT;
   const kiwi_run_columns *c = columns != NULL ? columns : &defaults;
-  size_t rows = kiwi_measurement_rows(run);
+  size_t rows = kiwi_measurement_row_count(run);
   int query = 0,
       status = kiwi__pose_output(rows, pose, capacity, who, err, &query);
   if (query) {
@@ -164,7 +164,7 @@ int kiwi_run_camera(const kiwi_measurement *run, const char *const names[3],
   KIWI__REQUIRE(run, who, err);
   static const char *const defaults[3] = {"xpos", "ypos", "ang"};
   const char *const *n = names != NULL ? names : defaults;
-  size_t rows = kiwi_measurement_rows(run);
+  size_t rows = kiwi_measurement_row_count(run);
   int query = 0,
       status = kiwi__pose_output(rows, pose, capacity, who, err, &query);
   if (query) {

@@ -22,7 +22,7 @@
 static int kiwi__grid_samples(const kiwi_measurement *run, double ts,
                               size_t *samples, const char *who,
                               kiwi_error *err) {
-  size_t rows = kiwi_measurement_rows(run);
+  size_t rows = kiwi_measurement_row_count(run);
   const double *t = kiwi_measurement_time(run);
   if (!(ts > 0.0) || !isfinite(ts)) {
     return kiwi__fail(err, KIWI_EARG, "%s: ts %g: a sampling time > 0 s", who,
@@ -79,7 +79,7 @@ int kiwi_run_resample(const kiwi_measurement *run,
     return status;
   }
   const double *t = kiwi_measurement_time(run);
-  size_t rows = kiwi_measurement_rows(run), row = 0;
+  size_t rows = kiwi_measurement_row_count(run), row = 0;
   for (size_t k = 0; k < count; ++k) {
     double tk = t[0] + (double)k * ts;
     while (row + 1 < rows && t[row + 1] <= tk) {
@@ -171,7 +171,7 @@ static int kiwi__motor_models(const kiwi_measurement *const *runs, size_t count,
     }
     kiwi_subspace_report report = KIWI_SUBSPACE_REPORT_INIT;
     kiwi_error why = KIWI_ERROR_INIT;
-    status = kiwi_subspace_identify(ex, used, 1, 1, ts, options, &motor[j],
+    status = kiwi_subspace_identify(&motor[j], ex, used, 1, 1, ts, options,
                                     NULL, 0, &report, &why);
     if (status != KIWI_OK) { /* which motor */
       status =
@@ -190,9 +190,9 @@ static int kiwi__motor_models(const kiwi_measurement *const *runs, size_t count,
   return status;
 }
 
-int kiwi_run_identify(const kiwi_measurement *const *runs, size_t count,
-                      const kiwi_run_columns *columns, double ts,
-                      const kiwi_subspace_options *options, kiwi_lti **model,
+int kiwi_run_identify(kiwi_lti **model, const kiwi_measurement *const *runs,
+                      size_t count, const kiwi_run_columns *columns, double ts,
+                      const kiwi_subspace_options *options,
                       kiwi_subspace_report reports[3], kiwi_error *err) {
   const char *who = "kiwi_run_identify";
   KIWI__BEGIN_CREATE(model, who, err);
@@ -245,7 +245,7 @@ int kiwi_run_simulate_system(const kiwi_lti *sys, const kiwi_measurement *run,
   const char *who = "kiwi_run_simulate_system";
   KIWI__REQUIRE(sys, who, err);
   KIWI__REQUIRE(run, who, err);
-  size_t rows = kiwi_measurement_rows(run);
+  size_t rows = kiwi_measurement_row_count(run);
   if (KIWI__IS_SIZE_QUERY(speed, capacity)) {
     return kiwi__size_answer(rows * 3, 0, who, err);
   }

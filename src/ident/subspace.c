@@ -309,12 +309,12 @@ static int kiwi__subspace_model(const kiwi__ib01_work *w, char meth, size_t n,
   return status;
 }
 
-int kiwi_subspace_identify(const kiwi_subspace_experiment *experiments,
+int kiwi_subspace_identify(kiwi_lti **model,
+                           const kiwi_subspace_experiment *experiments,
                            size_t count, size_t m, size_t p, double ts,
                            const kiwi_subspace_options *options,
-                           kiwi_lti **model, double *singular_values,
-                           size_t capacity, kiwi_subspace_report *report,
-                           kiwi_error *err) {
+                           double *singular_values, size_t capacity,
+                           kiwi_subspace_report *report, kiwi_error *err) {
   const char *who = "kiwi_subspace_identify";
   KIWI__BEGIN_CREATE(model, who, err);
   KIWI__REQUIRE(experiments, who, err);

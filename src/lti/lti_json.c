@@ -14,6 +14,7 @@
 #include "base/file_read.h"
 #include "base/json.h"
 #include "kiwi/lti.h"
+#include "kiwi/matrix.h"
 
 typedef struct kiwi__matrix {
   size_t rows, cols;
@@ -262,11 +263,11 @@ static int kiwi__lti_from_tree(kiwi_lti **out, const kiwi__json *root,
   return KIWI_OK;
 }
 
-int kiwi_lti_read_json(kiwi_lti **out, const char *text, size_t length,
-                       const char *source, kiwi_error *err) {
-  KIWI__BEGIN_CREATE(out, "kiwi_lti_read_json", err);
+int kiwi_lti_parse_json(kiwi_lti **out, const char *text, size_t length,
+                        const char *source, kiwi_error *err) {
+  KIWI__BEGIN_CREATE(out, "kiwi_lti_parse_json", err);
   if (text == NULL && length > 0) {
-    return kiwi__fail(err, KIWI_EARG, "kiwi_lti_read_json: text is NULL");
+    return kiwi__fail(err, KIWI_EARG, "kiwi_lti_parse_json: text is NULL");
   }
   char name[KIWI__NAME_ROOM];
   source = kiwi__display_name(name, sizeof name,
@@ -283,7 +284,7 @@ int kiwi_lti_read_json(kiwi_lti **out, const char *text, size_t length,
 
 static int kiwi__lti_read_into(void *out, const char *text, size_t length,
                                const char *source, kiwi_error *err) {
-  return kiwi_lti_read_json((kiwi_lti **)out, text, length, source, err);
+  return kiwi_lti_parse_json((kiwi_lti **)out, text, length, source, err);
 }
 
 int kiwi_lti_load_json(kiwi_lti **out, const char *path, kiwi_error *err) {

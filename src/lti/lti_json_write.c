@@ -1,6 +1,6 @@
 /*
  * Writing a system as JSON (kiwi_lti_write_json): the document
- * kiwi_lti_read_json reads back and `kiwi model --format json` prints.
+ * kiwi_lti_parse_json reads back and `kiwi model --format json` prints.
  * Numbers are %.17g, which reads back to the same double.
  */
 #include <stdarg.h>

@@ -203,3 +203,5 @@ int kiwi_model_create(kiwi_lti **out, const kiwi_params *params,
   *out = sys;
   return KIWI_OK;
 }
+
+void kiwi_model_free(kiwi_lti *model) { kiwi_lti_free(model); }

@@ -247,7 +247,7 @@ void kiwi__params_set_fallbacks(kiwi_params *params) {
   }
 }
 
-size_t kiwi_params_count(void) { return KIWI__P_COUNT; }
+size_t kiwi_params_name_count(void) { return KIWI__P_COUNT; }
 
 const char *kiwi_params_name(size_t index) {
   return index < KIWI__P_COUNT ? kiwi__param_table[index].name : NULL;

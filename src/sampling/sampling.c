@@ -1,7 +1,7 @@
 /*
- * The API of kiwi/sampling.h: the method names, the options, the checks,
- * kiwi_lti_c2d (which hands the matrices to the method's function
- * in c2d_methods.c, or to c2d_matched.c) and kiwi_matrix_expm.
+ * The API of kiwi/sampling.h: the method names, the options, the checks
+ * and kiwi_lti_c2d (which hands the matrices to the method's function
+ * in c2d_methods.c, or to c2d_matched.c).
  */
 #include <float.h>
 #include <lapacke.h>
@@ -13,7 +13,6 @@
 #include "sampling/sampling_internal.h"
 #include "base/constants.h"
 #include "base/error.h"
-#include "numeric/expm.h"
 #include "kiwi/sampling.h"
 #include "lti/lti_internal.h"
 
@@ -45,30 +44,6 @@ int kiwi_c2d_options_init(kiwi_c2d_options *options, unsigned version) {
   return kiwi__init_versioned(options, &defaults, sizeof defaults, version,
                               KIWI_C2D_OPTIONS_VERSION, "kiwi_c2d_options",
                               "kiwi_c2d_options_init");
-}
-
-int kiwi_matrix_expm(const double *A, size_t n, double t, double *E,
-                     kiwi_error *err) {
-  if (A == NULL || E == NULL) {
-    return kiwi__fail(err, KIWI_EARG, "kiwi_matrix_expm: %s is NULL",
-                      A == NULL ? "A" : "E");
-  }
-  if (n < 1 || n > KIWI_LTI_MAX_DIM || !isfinite(t)) {
-    return kiwi__fail(
-        err, KIWI_EARG,
-        "kiwi_matrix_expm: need 1 <= n <= %u and a finite t (got n = "
-        "%zu, t = %g)",
-        KIWI_LTI_MAX_DIM, n, t);
-  }
-  for (size_t k = 0; k < n * n; ++k) {
-    if (!isfinite(A[k])) {
-      return kiwi__fail(err, KIWI_EARG,
-                        "kiwi_matrix_expm: A(%zu,%zu) is not finite", k / n + 1,
-                        k % n + 1);
-    }
-  }
-  return kiwi__expm_block(A, NULL, NULL, n, 0, t, E, NULL, NULL,
-                          "kiwi_matrix_expm", err);
 }
 
 int kiwi__check_c2d_options(const kiwi_c2d_options *opt, double ts,

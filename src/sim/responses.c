@@ -12,6 +12,8 @@
 #include "base/buffer.h"
 #include "base/error.h"
 #include "discrete/unit_responses.h"
+#include "kiwi/discrete_response.h"
+#include "kiwi/grid.h"
 #include "kiwi/sampling.h"
 #include "kiwi/simulate.h"
 

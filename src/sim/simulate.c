@@ -4,6 +4,7 @@
  */
 
 #include "base/error.h"
+#include "kiwi/discrete_response.h"
 #include "kiwi/simulate.h"
 #include "sim/plant.h"
 

@@ -248,7 +248,7 @@ int kiwi__metrics_compute(unsigned mask, const kiwi_lti *sys, double *out,
 int kiwi__validate_metric(const kiwi_params *params,
                           const kiwi_measurement *run, double out[2],
                           kiwi_error *err) {
-  size_t rows = kiwi_measurement_rows(run);
+  size_t rows = kiwi_measurement_row_count(run);
   double *series = malloc((6 * rows + 1) * sizeof(double));
   if (series == NULL) {
     return kiwi__fail(err, KIWI_ENOMEM, "validate: out of memory");

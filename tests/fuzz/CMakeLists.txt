@@ -1,6 +1,6 @@
 # Fuzz harnesses of the parsers that read what users write:
 #   params       parameter files (kiwi_params_parse), then the model
-#   lti_json     --system JSON (kiwi_lti_read_json)
+#   lti_json     --system JSON (kiwi_lti_parse_json)
 #   input_table  kiwi sim --input tables (the CLI's reader, from memory)
 #   cli_options  the kiwi program's option parser
 #   measurement  measured runs (kiwi_measurement_parse), both layouts

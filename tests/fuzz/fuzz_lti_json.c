@@ -1,5 +1,5 @@
 /*
- * libFuzzer harness: the JSON reader behind `--system` (kiwi_lti_read_json).
+ * libFuzzer harness: the JSON reader behind `--system` (kiwi_lti_parse_json).
  * Accepted systems must have consistent, finite matrices and survive a
  * copy; refusals must carry a message.
  */
@@ -13,7 +13,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   kiwi_lti *sys = NULL;
   kiwi_error err = KIWI_ERROR_INIT;
-  int status = kiwi_lti_read_json(&sys, (const char *)data, size, "fuzz", &err);
+  int status =
+      kiwi_lti_parse_json(&sys, (const char *)data, size, "fuzz", &err);
   if (status != KIWI_OK) {
     if (sys != NULL || err.status != status || err.message[0] == '\0') {
       abort();

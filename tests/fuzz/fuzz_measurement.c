@@ -46,7 +46,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     }
     return 0;
   }
-  size_t rows = kiwi_measurement_rows(m), columns = kiwi_measurement_columns(m);
+  size_t rows = kiwi_measurement_row_count(m),
+         columns = kiwi_measurement_column_count(m);
   const double *t = kiwi_measurement_time(m);
   if (rows == 0 || columns == 0) {
     abort();

@@ -8,8 +8,8 @@
 #include <string.h>
 
 #include "base/error.h"
-#include "discrete/control_laws.h"
-#include "kiwi/controller.h"
+#include "design/control_laws.h"
+#include "kiwi/control_laws.h"
 
 int kiwi__law_names(kiwi_lti *law, size_t references, kiwi_error *err) {
   int status = KIWI_OK;

@@ -11,9 +11,9 @@
 
 #include "base/error.h"
 #include "numeric/dense.h"
-#include "discrete/control_laws.h"
+#include "design/control_laws.h"
 #include "kiwi/analysis.h"
-#include "kiwi/controller.h"
+#include "kiwi/control_laws.h"
 #include "kiwi/design.h"
 #include "kiwi/kinematics.h"
 #include "kiwi/model.h"
@@ -151,8 +151,10 @@ static int kiwi__body_lqg(kiwi_lti **out, const kiwi_params *params, double ts,
       Qn[k * 4] = o->voltage_noise * o->voltage_noise;
       Rn[k * 4] = o->speed_noise * o->speed_noise;
     }
-    status = kiwi_lti_kalman(wheels, NULL, 0, Qn, Rn, NULL, KIWI_KALMAN_FILTER,
-                             M, 18, NULL, 0, NULL, 0, NULL, err);
+    kiwi_kalman_options kalman = KIWI_KALMAN_OPTIONS_INIT;
+    kalman.form = KIWI_KALMAN_FILTER;
+    status = kiwi_lti_kalman(wheels, Qn, Rn, NULL, &kalman, M, 18, NULL, 0,
+                             NULL, 0, NULL, err);
   }
   if (status != KIWI_OK) {
     kiwi_lti_free(wheels);

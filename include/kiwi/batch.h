@@ -1,0 +1,62 @@
+/*
+ * libkiwidrive: many independent copies of one discrete LTI system (a
+ * fleet of identical robots) stepped in lock step, the copies side by
+ * side in memory ([signal][copy]) so that each step vectorises across
+ * them. As with kiwi/stepper.h, the work is done once at creation and
+ * kiwi_batch_step allocates, locks and checks nothing.
+ *
+ * Ownership: create/free pairs. Thread safety: a batch belongs to one
+ * thread at a time; distinct ones may run concurrently.
+ */
+#ifndef KIWI_BATCH_H
+#define KIWI_BATCH_H
+
+#include <stddef.h>
+
+#include "kiwi/export.h"
+#include "kiwi/lti.h"
+#include "kiwi/status.h"
+
+KIWI_BEGIN_DECLS
+
+typedef struct kiwi_batch kiwi_batch;
+
+/* `copies` (>= 1) independent copies of the discrete `sys`, all at x = 0. */
+KIWI_EXPORT int kiwi_batch_create(kiwi_batch **out, const kiwi_lti *sys,
+                                  size_t copies, kiwi_error *err);
+
+/* Releases a batch. NULL is a no-op. */
+KIWI_EXPORT void kiwi_batch_free(kiwi_batch *batch);
+
+/* Sets every state to zero. NULL: no-op. */
+KIWI_EXPORT void kiwi_batch_reset(kiwi_batch *batch);
+
+/*
+ * One step of every copy. u holds m x copies values, u[j * copies + c]
+ * the input j of copy c; y (may be NULL) receives p x copies values laid
+ * out the same way. No allocation, no checks.
+ */
+KIWI_EXPORT void kiwi_batch_step(kiwi_batch *batch, const double *u, double *y);
+
+/* The states, n x copies values: x[i * copies + c] is state i of copy c.
+ * The pointer stays valid, and shows the states after each step, until
+ * the batch is freed; writes through it set the states. NULL for NULL. */
+KIWI_EXPORT double *kiwi_batch_states(kiwi_batch *batch);
+
+/* Number of copies; 0 for NULL. */
+KIWI_EXPORT size_t kiwi_batch_copy_count(const kiwi_batch *batch);
+
+/* The state of one copy (n values into x, capacity doubles; x NULL with
+ * capacity 0 returns n). */
+KIWI_EXPORT int kiwi_batch_get_state(const kiwi_batch *batch, size_t copy,
+                                     double *x, size_t capacity,
+                                     kiwi_error *err);
+
+/* Sets the state of one copy to x (count >= n values, finite). */
+KIWI_EXPORT int kiwi_batch_set_state(kiwi_batch *batch, size_t copy,
+                                     const double *x, size_t count,
+                                     kiwi_error *err);
+
+KIWI_END_DECLS
+
+#endif /* KIWI_BATCH_H */
