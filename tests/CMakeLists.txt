@@ -56,7 +56,7 @@ target_include_directories(test_sweep PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
 if(KIWI_BUILD_CLI)
   # the CLI tests start kiwi through a shell: the launcher as shell words
-  list(JOIN KIWI_TEST_LAUNCHER " " KIWI_CLI_LAUNCHER)
+  list(JOIN KIWI_TEST_LAUNCHER " " CLI_LAUNCHER)
   foreach(name test_cli test_cli_sim test_cli_live test_cli_plot test_cli_numerics
                test_cli_crossval
                test_cli_control test_cli_fit test_cli_sweep)
@@ -69,7 +69,7 @@ if(KIWI_BUILD_CLI)
       KIWI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       KIWI_CLI="$<TARGET_FILE:kiwi_cli>"
       KIWI_TEST_TMP="${KIWI_TEST_TMP}/${name}"
-      KIWI_CLI_LAUNCHER="${KIWI_CLI_LAUNCHER}")
+      CLI_LAUNCHER="${CLI_LAUNCHER}")
     add_dependencies(${name} kiwi_cli)
     add_test(NAME ${name} COMMAND ${KIWI_TEST_LAUNCHER} $<TARGET_FILE:${name}>)
   endforeach()

@@ -13,8 +13,8 @@
 #if !defined(KIWI_SOURCE_DIR) || !defined(KIWI_CLI) || !defined(KIWI_TEST_TMP)
 #error "KIWI_SOURCE_DIR, KIWI_CLI and KIWI_TEST_TMP must be defined"
 #endif
-#ifndef KIWI_CLI_LAUNCHER
-#define KIWI_CLI_LAUNCHER "" /* e.g. "valgrind --error-exitcode=1" */
+#ifndef CLI_LAUNCHER
+#define CLI_LAUNCHER "" /* e.g. "valgrind --error-exitcode=1" */
 #endif
 
 char *slurp(const char *path) {
@@ -44,7 +44,7 @@ run kiwi_fed(const char *producer, const char *args) {
   char command[8192];
   snprintf(command, sizeof command,
            "cd '%s' && (%s) | %s '%s' %s >'%s/out' 2>'%s/err'", KIWI_SOURCE_DIR,
-           producer, KIWI_CLI_LAUNCHER, KIWI_CLI, args, KIWI_TEST_TMP,
+           producer, CLI_LAUNCHER, KIWI_CLI, args, KIWI_TEST_TMP,
            KIWI_TEST_TMP);
   int raw = system(command);
   assert_true(raw != -1 && WIFEXITED(raw));
@@ -55,7 +55,7 @@ run kiwi_fed(const char *producer, const char *args) {
   return r;
 }
 
-double kiwi_slowdown(void) { return KIWI_CLI_LAUNCHER[0] == '\0' ? 1.0 : 10.0; }
+double kiwi_slowdown(void) { return CLI_LAUNCHER[0] == '\0' ? 1.0 : 10.0; }
 
 void run_free(run *r) {
   free(r->out);

@@ -122,7 +122,7 @@ static void killed_and_resumed(void **state) {
            "while [ \"$(stat -c %%s '%s' 2>/dev/null || echo 0)\" -lt %zu ] "
            "&& kill -0 $pid 2>/dev/null; do sleep 0.005; done; "
            "kill -9 $pid 2>/dev/null; wait $pid; } >/dev/null 2>&1",
-           KIWI_SOURCE_DIR, KIWI_CLI_LAUNCHER, KIWI_CLI, spec, path, path,
+           KIWI_SOURCE_DIR, CLI_LAUNCHER, KIWI_CLI, spec, path, path,
            length / 3);
   (void)system(command);
   struct stat st;

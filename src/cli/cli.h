@@ -3,8 +3,8 @@
  * helpers and the exit-status contract
  *   0 success, 1 numerical failure, 2 bad input or usage.
  */
-#ifndef KIWI_CLI_H
-#define KIWI_CLI_H
+#ifndef CLI_H
+#define CLI_H
 
 #include <stdio.h>
 
@@ -14,13 +14,13 @@ enum { KIWI_EXIT_OK = 0, KIWI_EXIT_NUMERIC = 1, KIWI_EXIT_USAGE = 2 };
 
 /* A status of the program, not the library: an output file could not be
  * written (exit 1, like a failed write to stdout). */
-#define KIWI_CLI_EWRITE (-100)
+#define CLI_EWRITE (-100)
 
-typedef enum kiwi_cli_format {
+typedef enum cli_format {
   KIWI_FORMAT_TEXT = 1,
   KIWI_FORMAT_JSON = 2,
   KIWI_FORMAT_CSV = 4
-} kiwi_cli_format;
+} cli_format;
 
 /* Groups of options a command accepts. */
 enum {
@@ -57,10 +57,10 @@ enum {
   KIWI_OPT_CROSSVAL = 16777216 /* --folds, --black-box */
 };
 
-typedef struct kiwi_cli_options {
+typedef struct cli_options {
   const char *params_path; /* NULL: the built-in Ethon */
   const char *system_path; /* NULL: the Kiwi model of params_path */
-  kiwi_cli_format format;
+  cli_format format;
   const char *w_list;  /* --w W1,W2,... */
   double w_min, w_max; /* rad/s; valid when has_range */
   size_t points;
@@ -108,107 +108,107 @@ typedef struct kiwi_cli_options {
   double sign, delay, quantum; /* valid when has_* */
   int has_sign, has_delay, has_quantum;
   int help;
-  /* the model's and the input table's names as shown (kiwi_cli_escape) */
+  /* the model's and the input table's names as shown (cli_escape) */
   char source_text[600], input_text[600];
-  size_t max_states; /* the command's (kiwi_cli_command.max_states) */
-} kiwi_cli_options;
+  size_t max_states; /* the command's (cli_command.max_states) */
+} cli_options;
 
 /* One command: its name, a line of summary, its help text and its body. */
-typedef struct kiwi_cli_command {
+typedef struct cli_command {
   const char *name;
   const char *summary;
   const char *usage; /* printed by `kiwi NAME --help` */
-  unsigned formats;  /* the kiwi_cli_format values it accepts */
-  kiwi_cli_format default_format;
+  unsigned formats;  /* the cli_format values it accepts */
+  cli_format default_format;
   unsigned options; /* the KIWI_OPT_* groups it accepts */
-  int (*run)(const kiwi_cli_options *options);
-  /* 0, or KIWI_CLI_MAX_STATES for a command whose work is a dense O(n^3)
+  int (*run)(const cli_options *options);
+  /* 0, or CLI_MAX_STATES for a command whose work is a dense O(n^3)
    * reduction (Schur, Hessenberg, staircases, a dense Jacobian) */
   size_t max_states;
-} kiwi_cli_command;
+} cli_command;
 
 /* The most states the O(n^3) commands take: 1000 states cost about 10 s
  * on one core of a 2024 server with the reference BLAS (analyze, bode),
  * 3000 about five minutes. Larger systems are refused up front (exit 2);
  * the library itself takes up to KIWI_LTI_MAX_DIM. */
-#define KIWI_CLI_MAX_STATES 1000u
+#define CLI_MAX_STATES 1000u
 
-extern const kiwi_cli_command kiwi_cli_model;
-extern const kiwi_cli_command kiwi_cli_params;
-extern const kiwi_cli_command kiwi_cli_analyze;
-extern const kiwi_cli_command kiwi_cli_tf;
-extern const kiwi_cli_command kiwi_cli_zpk;
-extern const kiwi_cli_command kiwi_cli_bode;
-extern const kiwi_cli_command kiwi_cli_nyquist;
-extern const kiwi_cli_command kiwi_cli_c2d;
-extern const kiwi_cli_command kiwi_cli_d2c;
-extern const kiwi_cli_command kiwi_cli_step;
-extern const kiwi_cli_command kiwi_cli_impulse;
-extern const kiwi_cli_command kiwi_cli_sim;
-extern const kiwi_cli_command kiwi_cli_live;
-extern const kiwi_cli_command kiwi_cli_plot;
-extern const kiwi_cli_command kiwi_cli_body_law;
-extern const kiwi_cli_command kiwi_cli_fit;
-extern const kiwi_cli_command kiwi_cli_validate;
-extern const kiwi_cli_command kiwi_cli_crossval;
-extern const kiwi_cli_command kiwi_cli_timing;
-extern const kiwi_cli_command kiwi_cli_slip;
-extern const kiwi_cli_command kiwi_cli_ident;
-extern const kiwi_cli_command kiwi_cli_sweep;
-extern const kiwi_cli_command kiwi_cli_lqr;
-extern const kiwi_cli_command kiwi_cli_kalman;
-extern const kiwi_cli_command kiwi_cli_place;
-extern const kiwi_cli_command kiwi_cli_margin;
-extern const kiwi_cli_command kiwi_cli_norm;
-extern const kiwi_cli_command kiwi_cli_feedback;
-extern const kiwi_cli_command kiwi_cli_loop;
+extern const cli_command cli_model;
+extern const cli_command cli_params;
+extern const cli_command cli_analyze;
+extern const cli_command cli_tf;
+extern const cli_command cli_zpk;
+extern const cli_command cli_bode;
+extern const cli_command cli_nyquist;
+extern const cli_command cli_c2d;
+extern const cli_command cli_d2c;
+extern const cli_command cli_step;
+extern const cli_command cli_impulse;
+extern const cli_command cli_sim;
+extern const cli_command cli_live;
+extern const cli_command cli_plot;
+extern const cli_command cli_body_law;
+extern const cli_command cli_fit;
+extern const cli_command cli_validate;
+extern const cli_command cli_crossval;
+extern const cli_command cli_timing;
+extern const cli_command cli_slip;
+extern const cli_command cli_ident;
+extern const cli_command cli_sweep;
+extern const cli_command cli_lqr;
+extern const cli_command cli_kalman;
+extern const cli_command cli_place;
+extern const cli_command cli_margin;
+extern const cli_command cli_norm;
+extern const cli_command cli_feedback;
+extern const cli_command cli_loop;
 
 /*
  * Reads argv[1..argc-1] of a command into *options. Returns -1 to go on, or
  * the exit status (after printing help or a usage error to the right
  * stream).
  */
-int kiwi_cli_parse(const kiwi_cli_command *command, int argc, char **argv,
-                   kiwi_cli_options *options);
+int cli_parse(const cli_command *command, int argc, char **argv,
+              cli_options *options);
 
 /* A finite number that fills the whole of text into *value: 0, or -1. */
-int kiwi_cli_number(const char *text, double *value);
+int cli_number(const char *text, double *value);
 /* The same for the `length` bytes at text (a field of a list). */
-int kiwi_cli_decimal(const char *text, size_t length, double *value);
+int cli_decimal(const char *text, size_t length, double *value);
 
 #if defined(__GNUC__)
-#define KIWI_CLI_PRINTF(fmt, args) __attribute__((format(printf, fmt, args)))
+#define CLI_PRINTF(fmt, args) __attribute__((format(printf, fmt, args)))
 #else
-#define KIWI_CLI_PRINTF(fmt, args)
+#define CLI_PRINTF(fmt, args)
 #endif
 
 /* Records status and the formatted message in *err; returns status. */
-int kiwi_cli_error(kiwi_error *err, int status, const char *format, ...)
-    KIWI_CLI_PRINTF(3, 4);
+int cli_error(kiwi_error *err, int status, const char *format, ...)
+    CLI_PRINTF(3, 4);
 
 /* Prints "kiwi: MESSAGE" on stderr and returns the exit status for `status`. */
-int kiwi_cli_fail(const kiwi_error *err, int status);
+int cli_fail(const kiwi_error *err, int status);
 
 /* The parameters named by the options: the file, or the built-in Ethon. */
-int kiwi_cli_load_params(const kiwi_cli_options *options, kiwi_params **out,
-                         kiwi_error *err);
+int cli_load_params(const cli_options *options, kiwi_params **out,
+                    kiwi_error *err);
 
 /* The system named by the options: --system FILE.json, or the Kiwi model
  * of --params FILE (or of the built-in Ethon). */
-int kiwi_cli_load_system(const kiwi_cli_options *options, kiwi_lti **out,
-                         kiwi_error *err);
+int cli_load_system(const cli_options *options, kiwi_lti **out,
+                    kiwi_error *err);
 
 /* For the simulating commands: the system (for sizes and names), and with
  * --extended the robot's parameters too (*params stays NULL otherwise). */
-int kiwi_cli_load_simulated(const kiwi_cli_options *options, kiwi_lti **sys,
-                            kiwi_params **params, kiwi_error *err);
+int cli_load_simulated(const cli_options *options, kiwi_lti **sys,
+                       kiwi_params **params, kiwi_error *err);
 
 /* The CSV header "t,<output names>" (and ",x,y,phi_z" when extended);
  * returns the number of output columns. */
-size_t kiwi_cli_signal_header(FILE *out, const kiwi_lti *sys, int extended);
+size_t cli_signal_header(FILE *out, const kiwi_lti *sys, int extended);
 
 /* One CSV row: t, then p values, %.17g. */
-void kiwi_cli_signal_row(FILE *out, double t, const double *y, size_t p);
+void cli_signal_row(FILE *out, double t, const double *y, size_t p);
 
 /* Step (impulse = 0) or impulse responses of sys on the grid of the
  * options (--t-end, --dt; sampled systems on their own): *y is malloc'd,
@@ -217,125 +217,122 @@ void kiwi_cli_signal_row(FILE *out, double t, const double *y, size_t p);
  */
 /* Which solver a continuous response runs: "exact" (the zoh recursion,
  * the default) or "cvode" (when --rtol or --atol is given). */
-const char *kiwi_cli_response_solver(const kiwi_cli_options *options);
-int kiwi_cli_responses(const kiwi_cli_options *options, const kiwi_lti *sys,
-                       int impulse, double **y, size_t *steps,
-                       const double **times, kiwi_error *err);
+const char *cli_response_solver(const cli_options *options);
+int cli_responses(const cli_options *options, const kiwi_lti *sys, int impulse,
+                  double **y, size_t *steps, const double **times,
+                  kiwi_error *err);
 
 /* gnuplot writing one picture: a pipe to it, the target, and the
  * temporary file and log beside the target. */
-typedef struct kiwi_cli_gnuplot {
+typedef struct cli_gnuplot {
   FILE *pipe;
   const char *target;
   char *temp, *log;
   int png;
-} kiwi_cli_gnuplot;
+} cli_gnuplot;
 
 /* Starts gnuplot for `path` (.png or .svg) after checking that the target
  * can be written (its folder exists and is writable, it is not a folder);
  * *err set otherwise (bad name, gnuplot missing). */
-int kiwi_cli_gnuplot_open(kiwi_cli_gnuplot *gp, const char *path,
-                          kiwi_error *err);
+int cli_gnuplot_open(cli_gnuplot *gp, const char *path, kiwi_error *err);
 
 /* Ends gnuplot; renames its file onto the target only when gnuplot
- * succeeded, logged no error and the file is whole; KIWI_CLI_EWRITE
+ * succeeded, logged no error and the file is whole; CLI_EWRITE
  * otherwise, with nothing left behind. */
-int kiwi_cli_gnuplot_close(kiwi_cli_gnuplot *gp, kiwi_error *err);
+int cli_gnuplot_close(cli_gnuplot *gp, kiwi_error *err);
 
 /* gnuplot for --output once everything before went well (*status OK);
  * NULL with *status set when it cannot start, or when *status was not OK
- * (plot is then zeroed, so kiwi_cli_gnuplot_close is a no-op). */
-FILE *kiwi_cli_plot_open(const kiwi_cli_options *options, int *status,
-                         kiwi_cli_gnuplot *plot, kiwi_error *err);
+ * (plot is then zeroed, so cli_gnuplot_close is a no-op). */
+FILE *cli_plot_open(const cli_options *options, int *status, cli_gnuplot *plot,
+                    kiwi_error *err);
 
 /* Ends gnuplot after a failure of the caller's: nothing is written. */
-void kiwi_cli_gnuplot_abandon(kiwi_cli_gnuplot *gp);
+void cli_gnuplot_abandon(cli_gnuplot *gp);
 
 /* A frequency response on the grid of the options (--w, or --w-min,
  * --w-max, --points, or a range around the poles): each array holds
  * pairs x count values, [output][input][frequency]; w and re are malloc'd
  * (im, mag and phase live in re's block). */
-typedef struct kiwi_cli_response {
+typedef struct cli_response {
   size_t count, pairs;
   double *w, *re, *im, *mag, *phase; /* rad/s, -, -, dB, deg */
-} kiwi_cli_response;
-int kiwi_cli_respond(const kiwi_lti *sys, const kiwi_cli_options *options,
-                     kiwi_cli_response *r, kiwi_error *err);
+} cli_response;
+int cli_respond(const kiwi_lti *sys, const cli_options *options,
+                cli_response *r, kiwi_error *err);
 
 /* The frequencies of --w, or of --w-min, --w-max, --points (default: the
  * system's range, kiwi_lti_frequency_range), malloc'd into *w (rad/s).
  * KIWI_EARG with err untouched when a --w entry was bad (reported). */
-int kiwi_cli_w_grid(const kiwi_lti *sys, const kiwi_cli_options *options,
-                    double **w, size_t *count, kiwi_error *err);
+int cli_w_grid(const kiwi_lti *sys, const cli_options *options, double **w,
+               size_t *count, kiwi_error *err);
 
 /* A simulation driven by the --input table, as kiwi sim runs it (with
  * --extended the pose is in the last 3 of the p outputs). */
-typedef struct kiwi_cli_run {
+typedef struct cli_run {
   kiwi_lti *sys;       /* for sizes and names */
   kiwi_params *params; /* with --extended, else NULL */
   double *t, *y;       /* count times (s); count x p outputs */
   size_t count, p;
   kiwi_error err;
-} kiwi_cli_run;
+} cli_run;
 
 /* Runs it; returns the exit status (messages printed already). Free *run
- * with kiwi_cli_run_free whatever the status. */
-int kiwi_cli_simulate_table(const kiwi_cli_options *options, kiwi_cli_run *run);
-void kiwi_cli_run_free(kiwi_cli_run *run);
+ * with cli_run_free whatever the status. */
+int cli_simulate_table(const cli_options *options, cli_run *run);
+void cli_run_free(cli_run *run);
 
 /* What the options name, for headings: the file, or the built-in Ethon. */
-const char *kiwi_cli_source(const kiwi_cli_options *options);
+const char *cli_source(const cli_options *options);
 
 /* Ends a command's output: flushes stdout, reporting a write failure. */
-int kiwi_cli_finish(void);
+int cli_finish(void);
 
 /* JSON string (with quotes) for plain text; escapes what JSON needs. */
-void kiwi_cli_json_string(FILE *out, const char *text);
+void cli_json_string(FILE *out, const char *text);
 
 /* Untrusted bytes for a message, in single quotes: printable ASCII as it
  * is, anything else (control bytes, escape sequences, a CR, a quote or a
  * backslash) as \xNN, cut with "..." to fit capacity bytes (>= 8). */
-char *kiwi_cli_quote(char *dst, size_t capacity, const char *text,
-                     size_t length);
+char *cli_quote(char *dst, size_t capacity, const char *text, size_t length);
 
 /* The same without the quotes, for a file name shown in a header, a plot
  * title or a comment line: nothing in it can end the line, the quoted
  * gnuplot string or the terminal's state. */
-char *kiwi_cli_escape(char *dst, size_t capacity, const char *text);
+char *cli_escape(char *dst, size_t capacity, const char *text);
 
 /* A number in JSON: %.17g; an infinity as the string "inf" or "-inf"
  * (JSON has none), a NaN as null. */
-void kiwi_cli_json_number(FILE *out, double value);
+void cli_json_number(FILE *out, double value);
 
 /* A JSON array of `count` complex values given as (re, im) pairs:
  * [[re, im], ...]. */
-void kiwi_cli_json_complex(FILE *out, const double *pairs, size_t count);
+void cli_json_complex(FILE *out, const double *pairs, size_t count);
 
 /* A JSON array of names of one signal kind. */
-void kiwi_cli_json_names(FILE *out, const kiwi_lti *sys, kiwi_lti_signal kind,
-                         int units);
+void cli_json_names(FILE *out, const kiwi_lti *sys, kiwi_lti_signal kind,
+                    int units);
 
 /* A complex number for people, "-30.5488" or "-1.5 + 2.25i", written into
  * dst (capacity bytes); returns dst. */
-char *kiwi_cli_text_complex(char *dst, size_t capacity, double re, double im);
+char *cli_text_complex(char *dst, size_t capacity, double re, double im);
 
 /* A whole system: A, B, C, D and the names, in each format; `method`
  * (may be NULL) names how a discrete system was sampled. */
-int kiwi_cli_print_system(const kiwi_lti *sys, kiwi_cli_format format,
-                          const char *source, const char *method,
-                          kiwi_error *err);
+int cli_print_system(const kiwi_lti *sys, cli_format format, const char *source,
+                     const char *method, kiwi_error *err);
 
 /* The text table of a row-major matrix: a header of the column signals'
  * names, then a row per row signal (%12.5g; 0 as "0", infinities "inf"). */
-void kiwi_cli_matrix_table(FILE *out, const double *data, size_t rows,
-                           size_t cols, const kiwi_lti *sys,
-                           kiwi_lti_signal row_kind, kiwi_lti_signal col_kind);
+void cli_matrix_table(FILE *out, const double *data, size_t rows, size_t cols,
+                      const kiwi_lti *sys, kiwi_lti_signal row_kind,
+                      kiwi_lti_signal col_kind);
 
 /* A row-major matrix in each format; rows/cols label it in text and CSV. */
-void kiwi_cli_print_matrix(FILE *out, kiwi_cli_format format, char label,
-                           const double *data, size_t rows, size_t cols,
-                           const kiwi_lti *sys, kiwi_lti_signal row_kind,
-                           kiwi_lti_signal col_kind);
+void cli_print_matrix(FILE *out, cli_format format, char label,
+                      const double *data, size_t rows, size_t cols,
+                      const kiwi_lti *sys, kiwi_lti_signal row_kind,
+                      kiwi_lti_signal col_kind);
 
 /*
  * The next line of `file` into *line (grown as needed, *capacity bytes; the
@@ -344,12 +341,12 @@ void kiwi_cli_print_matrix(FILE *out, kiwi_cli_format format, char label,
  * -2 when out of memory, -4 when it is longer than `limit` bytes; *has_nul
  * says whether it held a NUL byte (which would cut it short in C).
  */
-long kiwi_cli_read_line(FILE *file, char **line, size_t *capacity, size_t limit,
-                        int *has_nul);
+long cli_read_line(FILE *file, char **line, size_t *capacity, size_t limit,
+                   int *has_nul);
 
 /* Limits of an input table: rows, and bytes a line. */
-#define KIWI_CLI_TABLE_MAX_ROWS 10000000u
-#define KIWI_CLI_TABLE_MAX_LINE (1u << 20)
+#define CLI_TABLE_MAX_ROWS 10000000u
+#define CLI_TABLE_MAX_LINE (1u << 20)
 
 /*
  * An input table: a CSV file with a header row (t and one name per input)
@@ -359,48 +356,46 @@ long kiwi_cli_read_line(FILE *file, char **line, size_t *capacity, size_t limit,
  * are malloc'd for the caller to free. On failure prints
  * "kiwi: FILE:LINE: what was wrong" and returns the exit status.
  */
-int kiwi_cli_read_table(const char *path, size_t columns, double **times,
-                        double **values, size_t *count);
+int cli_read_table(const char *path, size_t columns, double **times,
+                   double **values, size_t *count);
 
 /* The same from an open stream (not closed here); `path` names it in
  * messages. The fuzzer reads tables this way from memory. */
-int kiwi_cli_read_table_stream(FILE *file, const char *path, size_t columns,
-                               double **times, double **values, size_t *count);
+int cli_read_table_stream(FILE *file, const char *path, size_t columns,
+                          double **times, double **values, size_t *count);
 
 /* ---- arguments of the control commands (control_args.c) ---- */
 
 /* The comma-separated numbers of an option, malloc'd into *out. */
-int kiwi_cli_number_list(const char *list, const char *option, double **out,
-                         size_t *count, kiwi_error *err);
+int cli_number_list(const char *list, const char *option, double **out,
+                    size_t *count, kiwi_error *err);
 
 /* Poles RE or RE:IM, comma-separated, as (re, im) pairs into *out. */
-int kiwi_cli_pole_list(const char *list, double **out, size_t *count,
-                       kiwi_error *err);
+int cli_pole_list(const char *list, double **out, size_t *count,
+                  kiwi_error *err);
 
 /* A signal of sys by name or 1-based index into *index (0-based). */
-int kiwi_cli_signal(const kiwi_lti *sys, kiwi_lti_signal kind, const char *text,
-                    const char *option, size_t *index, kiwi_error *err);
+int cli_signal(const kiwi_lti *sys, kiwi_lti_signal kind, const char *text,
+               const char *option, size_t *index, kiwi_error *err);
 
 /* The indices (0-based, malloc'd into *out) of a comma list of signals of
  * sys, by name or 1-based index. */
-int kiwi_cli_signal_list(const kiwi_lti *sys, kiwi_lti_signal kind,
-                         const char *list, const char *option, size_t **out,
-                         size_t *count, kiwi_error *err);
+int cli_signal_list(const kiwi_lti *sys, kiwi_lti_signal kind, const char *list,
+                    const char *option, size_t **out, size_t *count,
+                    kiwi_error *err);
 
 /* A design's weights (Q n x n, R m x m, N n x m with *has_n): from the
  * JSON file of --weights under keys[0..2] ("Q", "R", "N"), or the
  * diagonals of the options named (identity when not given). */
-int kiwi_cli_weights(const kiwi_cli_options *options, const char *keys[3],
-                     const char *options_named[2], size_t n, size_t m,
-                     double *Q, double *R, double *N, int *has_n,
-                     kiwi_error *err);
+int cli_weights(const cli_options *options, const char *keys[3],
+                const char *options_named[2], size_t n, size_t m, double *Q,
+                double *R, double *N, int *has_n, kiwi_error *err);
 
 /* A parameter set as kiwi params prints it (text, JSON, or the CSV that
  * --params reads back), notes[i] (may be NULL, as notes) added to
  * parameter i's description in the CSV. */
-void kiwi_cli_params_write(FILE *out, const kiwi_params *params,
-                           kiwi_cli_format format, const char *source,
-                           const char *const *notes);
+void cli_params_write(FILE *out, const kiwi_params *params, cli_format format,
+                      const char *source, const char *const *notes);
 
 /* ---- measured runs (run_args.c) ---- */
 
@@ -409,125 +404,120 @@ void kiwi_cli_params_write(FILE *out, const kiwi_params *params,
  * read with the layout of the options (default: the Robotino 2 logs when
  * the first line holds a ';', else a CSV with a header row of names and t
  * in s), each run's own parameter values, and the columns to use. */
-#define KIWI_CLI_MAX_RUNS 4096
-#define KIWI_CLI_MAX_FIXED 8
-typedef struct kiwi_cli_fixed {
-  char *names[KIWI_CLI_MAX_FIXED];
-  double values[KIWI_CLI_MAX_FIXED];
+#define CLI_MAX_RUNS 4096
+#define CLI_MAX_FIXED 8
+typedef struct cli_fixed {
+  char *names[CLI_MAX_FIXED];
+  double values[CLI_MAX_FIXED];
   char *group; /* @group=NAME, or NULL */
-} kiwi_cli_fixed;
-typedef struct kiwi_cli_runs {
+} cli_fixed;
+typedef struct cli_runs {
   size_t count, capacity;
   kiwi_measurement **data;
   char **files;
   kiwi_fit_run *runs;
-  kiwi_cli_fixed *fixed;
+  cli_fixed *fixed;
   kiwi_run_columns columns;
   char *column_text; /* the names' storage */
-} kiwi_cli_runs;
+} cli_runs;
 
-/* Exit status; on success the runs to free with kiwi_cli_runs_free, on
+/* Exit status; on success the runs to free with cli_runs_free, on
  * failure already freed (freeing them again is harmless). */
-int kiwi_cli_load_runs(const kiwi_cli_options *options, kiwi_cli_runs *runs);
-void kiwi_cli_runs_free(kiwi_cli_runs *runs);
+int cli_load_runs(const cli_options *options, cli_runs *runs);
+void cli_runs_free(cli_runs *runs);
 
 /* Run r of runs simulated with p (its own @NAME=VALUE applied) and
  * measured (cmd_fit.c); with series not NULL the simulation (rows x 3
  * speeds, then rows x 3 currents) is handed over, malloc'd. */
-int kiwi_cli_compare_run(const kiwi_params *p, const kiwi_cli_runs *runs,
-                         size_t r, kiwi_run_fit *fit, double **series,
-                         kiwi_error *err);
+int cli_compare_run(const kiwi_params *p, const cli_runs *runs, size_t r,
+                    kiwi_run_fit *fit, double **series, kiwi_error *err);
 
 /* Run r's path from its set-points (kiwi_run_path, p with the run's own
  * values) against its camera's (kiwi_run_camera, pixel m per pixel): the
  * distance between their end points and their RMS distance over the rows,
  * mm; NAN for a run without the camera's columns (pose_errors.c). */
-int kiwi_cli_pose_errors(const kiwi_params *p, const kiwi_cli_runs *runs,
-                         size_t r, double pixel, double *final_mm,
-                         double *rms_mm, kiwi_error *err);
+int cli_pose_errors(const kiwi_params *p, const cli_runs *runs, size_t r,
+                    double pixel, double *final_mm, double *rms_mm,
+                    kiwi_error *err);
 
 /* ---- the values of a fit's groups (fit_groups.c) ---- */
 
 /* --free's comma-separated names into names (pointers into *copy, which
  * the caller frees), at most KIWI_FIT_MAX_FREE. */
-int kiwi_cli_free_list(const char *list, const char **names, size_t *count,
-                       char **copy, kiwi_error *err);
+int cli_free_list(const char *list, const char **names, size_t *count,
+                  char **copy, kiwi_error *err);
 
 /* Whether a free name has "@GROUP". */
-int kiwi_cli_fit_has_groups(const char *const *names, size_t n);
+int cli_fit_has_groups(const char *const *names, size_t n);
 
 /* fitted (the shared values) with the values of free names NAME@group
  * from report into a new *out; group NULL: fitted alone. */
-int kiwi_cli_fitted_for(const kiwi_params *fitted,
-                        const kiwi_fit_report *report, const char *const *names,
-                        size_t n, const char *group, kiwi_params **out,
-                        kiwi_error *err);
+int cli_fitted_for(const kiwi_params *fitted, const kiwi_fit_report *report,
+                   const char *const *names, size_t n, const char *group,
+                   kiwi_params **out, kiwi_error *err);
 
 /* --out: the fitted parameter file, each fitted value's standard error in
  * its description; with groups, one file per group, "{group}" in the
  * path replaced by its name. */
-int kiwi_cli_write_fitted(const kiwi_cli_options *options,
-                          const kiwi_params *fitted,
-                          const kiwi_fit_report *report,
-                          const char *const *names, size_t n, kiwi_error *err);
+int cli_write_fitted(const cli_options *options, const kiwi_params *fitted,
+                     const kiwi_fit_report *report, const char *const *names,
+                     size_t n, kiwi_error *err);
 
 /* Run r simulated with the discrete black box sys (kiwi ident;
  * cmd_ident.c): speeds measured, currents NaN; series as above. */
-int kiwi_cli_compare_system(const kiwi_lti *sys, const kiwi_cli_runs *runs,
-                            size_t r, kiwi_run_fit *fit, double **series,
-                            kiwi_error *err);
+int cli_compare_system(const kiwi_lti *sys, const cli_runs *runs, size_t r,
+                       kiwi_run_fit *fit, double **series, kiwi_error *err);
 
 /* ---- kiwi sweep (cmd_sweep.c; sweep_mpi.c with KIWI_MPI) ---- */
 
 /* Monotonic seconds. */
-double kiwi_cli_now(void);
+double cli_now(void);
 
 /* One CSV row: sample,status then the values (empty for NaN), %.17g. */
-void kiwi_cli_sweep_format(FILE *out, uint64_t sample, int status,
-                           const double *values, size_t count);
+void cli_sweep_format(FILE *out, uint64_t sample, int status,
+                      const double *values, size_t count);
 
 /* The header row: sample,status then the sweep's columns (sweep_file.c). */
-void kiwi_cli_sweep_header(FILE *out, const kiwi_sweep *s);
+void cli_sweep_header(FILE *out, const kiwi_sweep *s);
 
 /* --out path opened for the run (sweep_file.c): a regular file locked for
  * as long as *file is open (a second run refused), with `resume` its
  * rows checked against the sweep and the complete ones kept (their count
  * into *first), else emptied; the header written when no row is kept.
  * *sync_fd is the descriptor to fsync, -1 for a pipe or device. */
-int kiwi_cli_sweep_open_out(const char *path, int resume, const kiwi_sweep *s,
-                            FILE **file, int *sync_fd, uint64_t *first,
-                            kiwi_error *err);
+int cli_sweep_open_out(const char *path, int resume, const kiwi_sweep *s,
+                       FILE **file, int *sync_fd, uint64_t *first,
+                       kiwi_error *err);
 
 /* The progress line on stderr. */
-void kiwi_cli_sweep_progress(uint64_t done, uint64_t first, uint64_t total,
-                             double started);
+void cli_sweep_progress(uint64_t done, uint64_t first, uint64_t total,
+                        double started);
 
 /* MPI_Init and this process's rank and the number of ranks (0 and 1
  * without KIWI_MPI); the end MPI_Finalize (nothing without). */
-void kiwi_cli_sweep_mpi_begin(int *rank, int *ranks);
-void kiwi_cli_sweep_mpi_end(void);
+void cli_sweep_mpi_begin(int *rank, int *ranks);
+void cli_sweep_mpi_end(void);
 
 /* The sweep over the ranks: rank 0 (status its setup's, *first from its
  * resume, out and fd its file) hands out blocks of samples and writes the
  * rows in order, checkpointing each block; the others compute them. */
-int kiwi_cli_sweep_mpi(const kiwi_sweep *s, const kiwi_sweep_options *so,
-                       int status, uint64_t *first, FILE *out, int fd,
-                       int progress, kiwi_error *err);
+int cli_sweep_mpi(const kiwi_sweep *s, const kiwi_sweep_options *so, int status,
+                  uint64_t *first, FILE *out, int fd, int progress,
+                  kiwi_error *err);
 
 /* The one --data run of kiwi validate and kiwi plot --kind validate (what:
  * the command, for the usage message): an exit status; on failure the
  * runs are freed. */
-int kiwi_cli_load_one_run(const kiwi_cli_options *options, const char *what,
-                          kiwi_cli_runs *runs);
+int cli_load_one_run(const cli_options *options, const char *what,
+                     cli_runs *runs);
 
 /* That run simulated by the black box of --system or the robot of
- * --params, and measured; series as kiwi_cli_compare_run hands it over. */
-int kiwi_cli_validate_model(const kiwi_cli_options *options,
-                            const kiwi_cli_runs *runs, kiwi_run_fit *fit,
-                            double **series, kiwi_error *err);
+ * --params, and measured; series as cli_compare_run hands it over. */
+int cli_validate_model(const cli_options *options, const cli_runs *runs,
+                       kiwi_run_fit *fit, double **series, kiwi_error *err);
 
 /* The layout options of the measured runs, for the usage texts. */
-#define KIWI_CLI_RUN_LAYOUT                                                    \
+#define CLI_RUN_LAYOUT                                                         \
   "Runs (--data FILE[@NAME=VALUE..][,FILE..]): the Robotino 2 logs\n"          \
   "(data/robotino2: ';', three header rows, t in ms; detected by a ';'\n"      \
   "in the first line) or a CSV with one header row of names and t in s;\n"     \
@@ -542,29 +532,28 @@ int kiwi_cli_validate_model(const kiwi_cli_options *options,
 /* A driving run's wheel odometry against its camera (cmd_slip.c): the
  * direction (deg, robot frame) and speed (m/s) of its set-point, the
  * distances by the wheels and by the camera (m), the headings (deg). */
-typedef struct kiwi_cli_slip_row {
+typedef struct cli_slip_row {
   double direction, speed, wheels, camera, heading_wheels, heading_camera;
-} kiwi_cli_slip_row;
+} cli_slip_row;
 
-#define KIWI_CLI_PIXEL 0.00184 /* m per camera pixel: the source's value */
+#define CLI_PIXEL 0.00184 /* m per camera pixel: the source's value */
 
 /* Every run of runs measured so, with the robot of --params and --pixel
- * (m per camera pixel, default KIWI_CLI_PIXEL); rows holds runs->count. */
-int kiwi_cli_slip_rows(const kiwi_cli_options *options,
-                       const kiwi_cli_runs *runs, kiwi_cli_slip_row *rows,
-                       kiwi_error *err);
+ * (m per camera pixel, default CLI_PIXEL); rows holds runs->count. */
+int cli_slip_rows(const cli_options *options, const cli_runs *runs,
+                  cli_slip_row *rows, kiwi_error *err);
 
 /* 1 - camera / wheels, NaN when the wheels did not move. */
-double kiwi_cli_slip_ratio(const kiwi_cli_slip_row *row);
+double cli_slip_ratio(const cli_slip_row *row);
 
 /* kiwi plot --kind sweep (plot_sweep.c). */
-int kiwi_cli_plot_sweep(const kiwi_cli_options *options);
+int cli_plot_sweep(const cli_options *options);
 
 /* kiwi plot --kind slip (plot_slip.c). */
-int kiwi_cli_plot_slip(const kiwi_cli_options *options);
+int cli_plot_slip(const cli_options *options);
 
 /* kiwi plot --kind validate (plot_validate.c). */
-int kiwi_cli_plot_validate(const kiwi_cli_options *options);
+int cli_plot_validate(const cli_options *options);
 
 /* ---- the sampled-data loop of kiwi loop and kiwi plot --kind loop ---- */
 
@@ -572,30 +561,29 @@ int kiwi_cli_plot_validate(const kiwi_cli_options *options);
  * nr references read from --reference (rows at times), and the samples:
  * y (samples x p: the plant's outputs, and the pose with --extended), u
  * (samples x m: the law's outputs). */
-typedef struct kiwi_cli_closed_loop {
+typedef struct cli_closed_loop {
   kiwi_lti *sys, *law;
   kiwi_params *params;
   double ts, t_end; /* s */
   size_t nr, q, p, m, samples, rows;
   double *times, *values, *y, *u;
   kiwi_error err;
-} kiwi_cli_closed_loop;
+} cli_closed_loop;
 
 /* Runs the loop the options describe into *run (which the caller frees
- * with kiwi_cli_loop_free, whatever the outcome). Returns an exit status,
+ * with cli_loop_free, whatever the outcome). Returns an exit status,
  * every error already printed (usage errors under `who`, "kiwi loop"). */
-int kiwi_cli_loop_simulate(const kiwi_cli_options *options, const char *who,
-                           kiwi_cli_closed_loop *run);
-void kiwi_cli_loop_free(kiwi_cli_closed_loop *run);
+int cli_loop_simulate(const cli_options *options, const char *who,
+                      cli_closed_loop *run);
+void cli_loop_free(cli_closed_loop *run);
 
 /* kiwi plot --kind sigma on sys, and --kind loop (plot_control.c). */
-int kiwi_cli_plot_sigma(const kiwi_cli_options *options, const kiwi_lti *sys,
-                        kiwi_error *err);
-int kiwi_cli_plot_loop(const kiwi_cli_options *options);
+int cli_plot_sigma(const cli_options *options, const kiwi_lti *sys,
+                   kiwi_error *err);
+int cli_plot_loop(const cli_options *options);
 
 /* The references at t (s) as the loop reads them: the table held between
  * its times, its first row before its first time. */
-void kiwi_cli_loop_reference(const kiwi_cli_closed_loop *run, double t,
-                             double *r);
+void cli_loop_reference(const cli_closed_loop *run, double t, double *r);
 
-#endif /* KIWI_CLI_H */
+#endif /* CLI_H */

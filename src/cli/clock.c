@@ -8,7 +8,7 @@
 
 #include "cli.h"
 
-double kiwi_cli_now(void) {
+double cli_now(void) {
   struct timespec t;
   clock_gettime(CLOCK_MONOTONIC, &t);
   return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;

@@ -7,7 +7,7 @@
 
 #include "cli.h"
 
-static const char kiwi_cli_analyze_usage[] =
+static const char cli_analyze_usage[] =
     "Usage: kiwi analyze [--params FILE | --system FILE.json]\n"
     "                    [--format text|json]\n"
     "\n"
@@ -38,15 +38,14 @@ static const char kiwi_cli_analyze_usage[] =
     "\n"
     "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
 
-typedef struct kiwi_cli_analysis {
+typedef struct cli_analysis {
   kiwi_structure structure;
   kiwi_stability stability;
   size_t on_boundary, zero_count, normal_rank, infinite;
   double *poles, *zeros, *wn, *zeta, *dc_gain;
-} kiwi_cli_analysis;
+} cli_analysis;
 
-static int kiwi_cli_analyse(const kiwi_lti *sys, kiwi_cli_analysis *a,
-                            kiwi_error *err) {
+static int cli_analyse(const kiwi_lti *sys, cli_analysis *a, kiwi_error *err) {
   size_t n = kiwi_lti_state_count(sys),
          pm = kiwi_lti_output_count(sys) * kiwi_lti_input_count(sys);
   a->poles = malloc((6 * n + pm) * sizeof(double));
@@ -80,26 +79,25 @@ static int kiwi_cli_analyse(const kiwi_lti *sys, kiwi_cli_analysis *a,
   return status;
 }
 
-static const char *kiwi_cli_yes(int value) { return value ? "yes" : "no"; }
-static const char *kiwi_cli_bool(int value) { return value ? "true" : "false"; }
+static const char *cli_yes(int value) { return value ? "yes" : "no"; }
+static const char *cli_bool(int value) { return value ? "true" : "false"; }
 
-static void kiwi_cli_analyze_json(const kiwi_lti *sys,
-                                  const kiwi_cli_analysis *a) {
+static void cli_analyze_json(const kiwi_lti *sys, const cli_analysis *a) {
   FILE *out = stdout;
   size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys),
          p = kiwi_lti_output_count(sys);
   const kiwi_structure *s = &a->structure;
   fprintf(out, "{\n  \"order\": %zu,\n  \"ts\": %.17g,\n", n, kiwi_lti_ts(sys));
   fprintf(out, "  \"controllable\": %s,\n  \"observable\": %s,\n",
-          kiwi_cli_bool(s->controllable), kiwi_cli_bool(s->observable));
+          cli_bool(s->controllable), cli_bool(s->observable));
   fprintf(out, "  \"stabilizable\": %s,\n  \"detectable\": %s,\n",
-          kiwi_cli_bool(s->stabilizable), kiwi_cli_bool(s->detectable));
+          cli_bool(s->stabilizable), cli_bool(s->detectable));
   fprintf(out, "  \"ctrb_rank\": %zu,\n  \"obsv_rank\": %zu,\n", s->ctrb_rank,
           s->obsv_rank);
   fputs("  \"poles\": ", out);
-  kiwi_cli_json_complex(out, a->poles, n);
+  cli_json_complex(out, a->poles, n);
   fputs(",\n  \"zeros\": ", out);
-  kiwi_cli_json_complex(out, a->zeros, a->zero_count);
+  cli_json_complex(out, a->zeros, a->zero_count);
   fprintf(out, ",\n  \"stability\": \"%s\",\n  \"normal_rank\": %zu,\n",
           kiwi_stability_name(a->stability), a->normal_rank);
   const char *keys[2] = {"wn", "zeta"};
@@ -108,18 +106,18 @@ static void kiwi_cli_analyze_json(const kiwi_lti *sys,
     fprintf(out, "  \"%s\": [", keys[k]);
     for (size_t i = 0; i < n; ++i) {
       fputs(i == 0 ? "" : ", ", out);
-      kiwi_cli_json_number(out, values[k][i]);
+      cli_json_number(out, values[k][i]);
     }
     fputs("],\n", out);
   }
   fputs("  \"dc_gain\": ", out);
-  kiwi_cli_print_matrix(out, KIWI_FORMAT_JSON, 'G', a->dc_gain, p, m, sys,
-                        KIWI_LTI_OUTPUT, KIWI_LTI_INPUT);
+  cli_print_matrix(out, KIWI_FORMAT_JSON, 'G', a->dc_gain, p, m, sys,
+                   KIWI_LTI_OUTPUT, KIWI_LTI_INPUT);
   fputs("\n}\n", out);
 }
 
-static void kiwi_cli_analyze_text(const kiwi_lti *sys, const char *source,
-                                  const kiwi_cli_analysis *a) {
+static void cli_analyze_text(const kiwi_lti *sys, const char *source,
+                             const cli_analysis *a) {
   FILE *out = stdout;
   size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys),
          p = kiwi_lti_output_count(sys);
@@ -133,11 +131,11 @@ static void kiwi_cli_analyze_text(const kiwi_lti *sys, const char *source,
   }
   fprintf(out, ", %zu states, %zu inputs, %zu outputs\n\n", n, m, p);
   fprintf(out, "Controllable   %-4s (rank %zu of %zu, staircase form)\n",
-          kiwi_cli_yes(s->controllable), s->ctrb_rank, n);
+          cli_yes(s->controllable), s->ctrb_rank, n);
   fprintf(out, "Observable     %-4s (rank %zu of %zu)\n",
-          kiwi_cli_yes(s->observable), s->obsv_rank, n);
+          cli_yes(s->observable), s->obsv_rank, n);
   fprintf(out, "Stabilizable   %s\nDetectable     %s\n",
-          kiwi_cli_yes(s->stabilizable), kiwi_cli_yes(s->detectable));
+          cli_yes(s->stabilizable), cli_yes(s->detectable));
   fprintf(out, "Stability      %s", kiwi_stability_name(a->stability));
   if (a->on_boundary > 0) {
     fprintf(out, " (%zu pole%s on the %s)", a->on_boundary,
@@ -149,8 +147,8 @@ static void kiwi_cli_analyze_text(const kiwi_lti *sys, const char *source,
   for (size_t k = 0; k < n; ++k) {
     char text[64];
     fprintf(out, "  %-36s %14.6g %10.4g\n",
-            kiwi_cli_text_complex(text, sizeof text, a->poles[2 * k],
-                                  a->poles[2 * k + 1]),
+            cli_text_complex(text, sizeof text, a->poles[2 * k],
+                             a->poles[2 * k + 1]),
             a->wn[k], a->zeta[k]);
   }
   fprintf(out, "\nZeros (%zu)%s\n", a->zero_count,
@@ -158,44 +156,43 @@ static void kiwi_cli_analyze_text(const kiwi_lti *sys, const char *source,
   for (size_t k = 0; k < a->zero_count; ++k) {
     char text[64];
     fprintf(out, "  %s\n",
-            kiwi_cli_text_complex(text, sizeof text, a->zeros[2 * k],
-                                  a->zeros[2 * k + 1]));
+            cli_text_complex(text, sizeof text, a->zeros[2 * k],
+                             a->zeros[2 * k + 1]));
   }
   fprintf(out, "Normal rank of the transfer matrix: %zu\n", a->normal_rank);
   fprintf(out, "\nDC gain%s\n", a->infinite ? " (inf: an integrator)" : "");
-  kiwi_cli_matrix_table(out, a->dc_gain, p, m, sys, KIWI_LTI_OUTPUT,
-                        KIWI_LTI_INPUT);
+  cli_matrix_table(out, a->dc_gain, p, m, sys, KIWI_LTI_OUTPUT, KIWI_LTI_INPUT);
 }
 
-static int kiwi_cli_analyze_run(const kiwi_cli_options *options) {
+static int cli_analyze_run(const cli_options *options) {
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_lti *sys = NULL;
-  int status = kiwi_cli_load_system(options, &sys, &err);
+  int status = cli_load_system(options, &sys, &err);
   if (status != KIWI_OK) {
-    return kiwi_cli_fail(&err, status);
+    return cli_fail(&err, status);
   }
-  kiwi_cli_analysis a;
-  status = kiwi_cli_analyse(sys, &a, &err);
+  cli_analysis a;
+  status = cli_analyse(sys, &a, &err);
   if (status == KIWI_OK) {
     if (options->format == KIWI_FORMAT_JSON) {
-      kiwi_cli_analyze_json(sys, &a);
+      cli_analyze_json(sys, &a);
     } else {
-      kiwi_cli_analyze_text(sys, kiwi_cli_source(options), &a);
+      cli_analyze_text(sys, cli_source(options), &a);
     }
   }
   if (status != KIWI_ENOMEM) {
     free(a.poles);
   }
   kiwi_lti_free(sys);
-  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+  return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
-const kiwi_cli_command kiwi_cli_analyze = {
+const cli_command cli_analyze = {
     "analyze",
     "controllability, observability, poles, zeros, stability, DC gain",
-    kiwi_cli_analyze_usage,
+    cli_analyze_usage,
     KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
     KIWI_FORMAT_TEXT,
     KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM,
-    kiwi_cli_analyze_run,
-    KIWI_CLI_MAX_STATES};
+    cli_analyze_run,
+    CLI_MAX_STATES};

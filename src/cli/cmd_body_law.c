@@ -9,7 +9,7 @@
 #include "cli.h"
 #include "kiwi/control_laws.h"
 
-static const char kiwi_cli_body_law_usage[] =
+static const char cli_body_law_usage[] =
     "Usage: kiwi body-law [--design pi|lqi|lqg] [--ts T] [--bandwidth W]\n"
     "                     [--speed-noise S] [--voltage-noise V] [--params "
     "FILE]\n"
@@ -33,7 +33,7 @@ static const char kiwi_cli_body_law_usage[] =
     "\n"
     "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
 
-static int kiwi_cli_body_law_run(const kiwi_cli_options *options) {
+static int cli_body_law_run(const cli_options *options) {
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_params *params = NULL;
   kiwi_lti *law = NULL;
@@ -48,26 +48,26 @@ static int kiwi_cli_body_law_run(const kiwi_cli_options *options) {
       options->has_speed_noise ? options->speed_noise : o.speed_noise;
   o.voltage_noise =
       options->has_voltage_noise ? options->voltage_noise : o.voltage_noise;
-  int status = kiwi_cli_load_params(options, &params, &err);
+  int status = cli_load_params(options, &params, &err);
   if (status == KIWI_OK) {
     status = kiwi_body_law(&law, params, options->has_ts ? options->ts : 0.001,
                            &o, &err);
   }
   if (status == KIWI_OK) {
-    status = kiwi_cli_print_system(law, options->format,
-                                   kiwi_cli_source(options), NULL, &err);
+    status =
+        cli_print_system(law, options->format, cli_source(options), NULL, &err);
   }
   kiwi_lti_free(law);
   kiwi_params_free(params);
-  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+  return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
-const kiwi_cli_command kiwi_cli_body_law = {
+const cli_command cli_body_law = {
     "body-law",
     "the robot's body-velocity controller (PI, LQI, LQG) as a system",
-    kiwi_cli_body_law_usage,
+    cli_body_law_usage,
     KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON | KIWI_FORMAT_CSV,
     KIWI_FORMAT_TEXT,
     KIWI_OPT_PARAMS | KIWI_OPT_BODY,
-    kiwi_cli_body_law_run,
+    cli_body_law_run,
     0};

@@ -5,7 +5,7 @@
 
 #include "cli.h"
 
-static const char kiwi_cli_c2d_usage[] =
+static const char cli_c2d_usage[] =
     "Usage: kiwi c2d --ts T [--method M] [--prewarp W0]\n"
     "                [--params FILE | --system FILE.json]\n"
     "                [--format text|json]\n"
@@ -26,7 +26,7 @@ static const char kiwi_cli_c2d_usage[] =
     "\n"
     "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
 
-static int kiwi_cli_c2d_run(const kiwi_cli_options *options) {
+static int cli_c2d_run(const cli_options *options) {
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_lti *sys = NULL, *sampled = NULL;
   kiwi_c2d_options c2d = KIWI_C2D_OPTIONS_INIT;
@@ -36,27 +36,26 @@ static int kiwi_cli_c2d_run(const kiwi_cli_options *options) {
   }
   c2d.prewarp = options->prewarp;
   if (status == KIWI_OK) {
-    status = kiwi_cli_load_system(options, &sys, &err);
+    status = cli_load_system(options, &sys, &err);
   }
   if (status == KIWI_OK) {
     status = kiwi_lti_c2d(&sampled, sys, options->ts, &c2d, &err);
   }
   if (status == KIWI_OK) {
-    status = kiwi_cli_print_system(sampled, options->format,
-                                   kiwi_cli_source(options),
-                                   kiwi_c2d_method_name(c2d.method), &err);
+    status = cli_print_system(sampled, options->format, cli_source(options),
+                              kiwi_c2d_method_name(c2d.method), &err);
   }
   kiwi_lti_free(sampled);
   kiwi_lti_free(sys);
-  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+  return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
-const kiwi_cli_command kiwi_cli_c2d = {
+const cli_command cli_c2d = {
     "c2d",
     "sampled (discrete) model: zoh, foh, tustin, prewarp, matched, ...",
-    kiwi_cli_c2d_usage,
+    cli_c2d_usage,
     KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON | KIWI_FORMAT_CSV,
     KIWI_FORMAT_TEXT,
     KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_C2D,
-    kiwi_cli_c2d_run,
-    KIWI_CLI_MAX_STATES};
+    cli_c2d_run,
+    CLI_MAX_STATES};

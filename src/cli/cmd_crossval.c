@@ -20,7 +20,7 @@
 #include "cli.h"
 #include "cli_crossval.h"
 
-static const char kiwi_cli_crossval_usage[] =
+static const char cli_crossval_usage[] =
     "Usage: kiwi crossval --data FILE[,FILE..] --free NAME,.. [--params FILE]\n"
     "                     [--folds K] [--black-box N] [--starts N]\n"
     "                     [--current-weight W] [--threads N]\n"
@@ -38,7 +38,7 @@ static const char kiwi_cli_crossval_usage[] =
     "and speed (of its set-points, m/s): the median and the largest speed\n"
     "error beyond quantisation, the median current error, and against the\n"
     "black box. A file may be a glob pattern ('driving/gray_*.csv').\n"
-    "\n" KIWI_CLI_RUN_LAYOUT "\n"
+    "\n" CLI_RUN_LAYOUT "\n"
     "JSON: {\"folds\": [{\"fold\", \"train\", \"test\", \"params\": {NAME: "
     "value},\n"
     "\"runs\": [{\"file\", \"group\", \"speed\", \"direction_deg\",\n"
@@ -50,7 +50,7 @@ static const char kiwi_cli_crossval_usage[] =
 
 /* Folds by direction: the distinct directions in order, fold = their rank
  * modulo K, so that each fold spans the whole circle. */
-static size_t kiwi_cli_cv_folds(kiwi_cli_cv_run *cv, size_t count, size_t k) {
+static size_t cli_cv_folds(cli_cv_run *cv, size_t count, size_t k) {
   size_t distinct = 0;
   for (size_t r = 0; r < count; ++r) {
     size_t rank = 0;
@@ -68,10 +68,9 @@ static size_t kiwi_cli_cv_folds(kiwi_cli_cv_run *cv, size_t count, size_t k) {
 }
 
 /* The runs of fold `fold` (or not), as a list for a fit or an ident. */
-static size_t kiwi_cli_cv_select(const kiwi_cli_runs *runs,
-                                 const kiwi_cli_cv_run *cv, size_t fold, int in,
-                                 kiwi_fit_run *fit,
-                                 const kiwi_measurement **data) {
+static size_t cli_cv_select(const cli_runs *runs, const cli_cv_run *cv,
+                            size_t fold, int in, kiwi_fit_run *fit,
+                            const kiwi_measurement **data) {
   size_t count = 0;
   for (size_t r = 0; r < runs->count; ++r) {
     if ((cv[r].fold == fold) == (in != 0)) {
@@ -84,13 +83,11 @@ static size_t kiwi_cli_cv_select(const kiwi_cli_runs *runs,
 
 /* One fold: the fit (and the black box) on the others, its runs validated
  * into cv[].error; the fold's JSON or text record printed. */
-static int kiwi_cli_cv_fold(const kiwi_cli_options *options,
-                            const kiwi_params *start, const kiwi_cli_runs *runs,
-                            kiwi_cli_cv_run *cv, size_t fold,
-                            const char *const *names, size_t n,
-                            kiwi_fit_run *fit, const kiwi_measurement **data,
-                            kiwi_error *err) {
-  size_t train = kiwi_cli_cv_select(runs, cv, fold, 0, fit, data);
+static int cli_cv_fold(const cli_options *options, const kiwi_params *start,
+                       const cli_runs *runs, cli_cv_run *cv, size_t fold,
+                       const char *const *names, size_t n, kiwi_fit_run *fit,
+                       const kiwi_measurement **data, kiwi_error *err) {
+  size_t train = cli_cv_select(runs, cv, fold, 0, fit, data);
   kiwi_fit_options o = KIWI_FIT_OPTIONS_INIT;
   o.starts = options->has_starts ? options->starts : 1;
   o.current_weight =
@@ -104,7 +101,7 @@ static int kiwi_cli_cv_fold(const kiwi_cli_options *options,
   kiwi_lti *box = NULL;
   int status =
       train == 0
-          ? kiwi_cli_error(err, KIWI_EARG, "fold %zu: no runs to fit on", fold)
+          ? cli_error(err, KIWI_EARG, "fold %zu: no runs to fit on", fold)
           : kiwi_fit(&fitted, start, fit, train, names, n, &o, &report, err);
   if (status == KIWI_OK && options->has_black_box) {
     kiwi_subspace_options so = KIWI_SUBSPACE_OPTIONS_INIT;
@@ -118,13 +115,13 @@ static int kiwi_cli_cv_fold(const kiwi_cli_options *options,
     }
     kiwi_params *own = NULL;
     kiwi_run_fit grey = KIWI_RUN_FIT_INIT, black = KIWI_RUN_FIT_INIT;
-    status = kiwi_cli_fitted_for(fitted, &report, names, n, runs->runs[r].group,
-                                 &own, err);
+    status = cli_fitted_for(fitted, &report, names, n, runs->runs[r].group,
+                            &own, err);
     if (status == KIWI_OK) {
-      status = kiwi_cli_compare_run(own, runs, r, &grey, NULL, err);
+      status = cli_compare_run(own, runs, r, &grey, NULL, err);
     }
     if (status == KIWI_OK && box != NULL) {
-      status = kiwi_cli_compare_system(box, runs, r, &black, NULL, err);
+      status = cli_compare_system(box, runs, r, &black, NULL, err);
     }
     kiwi_params_free(own);
     cv[r].error[0] = grey.pooled[0];
@@ -132,14 +129,14 @@ static int kiwi_cli_cv_fold(const kiwi_cli_options *options,
     cv[r].error[2] = box != NULL ? black.pooled[0] : (double)NAN;
   }
   if (status == KIWI_OK) {
-    kiwi_cli_cv_print_fold(options, runs, cv, fold, train, names, n, &report);
+    cli_cv_print_fold(options, runs, cv, fold, train, names, n, &report);
   }
   kiwi_params_free(fitted);
   kiwi_lti_free(box);
   return status;
 }
 
-static int kiwi_cli_crossval_run(const kiwi_cli_options *options) {
+static int cli_crossval_run(const cli_options *options) {
   if (options->free_list == NULL) {
     fputs("kiwi crossval: --free NAME,.. is required\nTry 'kiwi crossval "
           "--help'.\n",
@@ -152,8 +149,8 @@ static int kiwi_cli_crossval_run(const kiwi_cli_options *options) {
           stderr);
     return KIWI_EXIT_USAGE;
   }
-  kiwi_cli_runs runs;
-  int exit_status = kiwi_cli_load_runs(options, &runs);
+  cli_runs runs;
+  int exit_status = cli_load_runs(options, &runs);
   if (exit_status != KIWI_EXIT_OK) {
     return exit_status;
   }
@@ -162,24 +159,21 @@ static int kiwi_cli_crossval_run(const kiwi_cli_options *options) {
   const char *names[KIWI_FIT_MAX_FREE];
   size_t n = 0, k = options->has_folds ? options->folds : 5;
   char *copy = NULL;
-  kiwi_cli_cv_run *cv = calloc(runs.count + 1, sizeof *cv);
+  cli_cv_run *cv = calloc(runs.count + 1, sizeof *cv);
   kiwi_fit_run *fit = malloc((runs.count + 1) * sizeof *fit);
   const kiwi_measurement **data = malloc((runs.count + 1) * sizeof *data);
-  int status =
-      cv != NULL && fit != NULL && data != NULL
-          ? kiwi_cli_free_list(options->free_list, names, &n, &copy, &err)
-          : kiwi_cli_error(&err, KIWI_ENOMEM, "out of memory");
+  int status = cv != NULL && fit != NULL && data != NULL
+                   ? cli_free_list(options->free_list, names, &n, &copy, &err)
+                   : cli_error(&err, KIWI_ENOMEM, "out of memory");
   if (status == KIWI_OK) {
-    status = kiwi_cli_load_params(options, &start, &err);
+    status = cli_load_params(options, &start, &err);
   }
   for (size_t r = 0; status == KIWI_OK && r < runs.count; ++r) {
-    status = kiwi_cli_run_describe(start, &runs, r, &cv[r], &err);
+    status = cli_run_describe(start, &runs, r, &cv[r], &err);
   }
-  size_t directions =
-      status == KIWI_OK ? kiwi_cli_cv_folds(cv, runs.count, k) : 0;
+  size_t directions = status == KIWI_OK ? cli_cv_folds(cv, runs.count, k) : 0;
   if (status == KIWI_OK && directions < k) {
-    status =
-        kiwi_cli_error(&err, KIWI_EARG,
+    status = cli_error(&err, KIWI_EARG,
                        "--folds %zu: more folds than the %zu directions of "
                        "travel of the runs (a fold holds whole "
                        "directions)",
@@ -190,29 +184,29 @@ static int kiwi_cli_crossval_run(const kiwi_cli_options *options) {
           stdout);
   }
   for (size_t f = 0; status == KIWI_OK && f < k; ++f) {
-    status = kiwi_cli_cv_fold(options, start, &runs, cv, f, names, n, fit, data,
-                              &err);
+    status =
+        cli_cv_fold(options, start, &runs, cv, f, names, n, fit, data, &err);
   }
   if (status == KIWI_OK) {
-    kiwi_cli_cv_print_pooled(options, cv, runs.count,
-                             "Pooled over the folds (runs never fitted on)");
+    cli_cv_print_pooled(options, cv, runs.count,
+                        "Pooled over the folds (runs never fitted on)");
   }
   free(cv);
   free(fit);
   free(data);
   free(copy);
   kiwi_params_free(start);
-  kiwi_cli_runs_free(&runs);
-  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+  cli_runs_free(&runs);
+  return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
-const kiwi_cli_command kiwi_cli_crossval = {
+const cli_command cli_crossval = {
     "crossval",
     "cross-validated fit: each fold of directions predicted by a fit on "
     "the others",
-    kiwi_cli_crossval_usage,
+    cli_crossval_usage,
     KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
     KIWI_FORMAT_TEXT,
     KIWI_OPT_PARAMS | KIWI_OPT_RUN | KIWI_OPT_FIT | KIWI_OPT_CROSSVAL,
-    kiwi_cli_crossval_run,
+    cli_crossval_run,
     0};

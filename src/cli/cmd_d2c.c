@@ -6,7 +6,7 @@
 
 #include "cli.h"
 
-static const char kiwi_cli_d2c_usage[] =
+static const char cli_d2c_usage[] =
     "Usage: kiwi d2c --system FILE.json [--method zoh|tustin|prewarp]\n"
     "                [--prewarp W0] [--format text|json|csv]\n"
     "\n"
@@ -25,7 +25,7 @@ static const char kiwi_cli_d2c_usage[] =
     "(zoh) or at -1 (tustin, prewarp) has no continuous original: exit 2.\n"
     "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
 
-static int kiwi_cli_d2c_run(const kiwi_cli_options *options) {
+static int cli_d2c_run(const cli_options *options) {
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_lti *sys = NULL, *continuous = NULL;
   kiwi_c2d_options d2c = KIWI_C2D_OPTIONS_INIT;
@@ -35,26 +35,26 @@ static int kiwi_cli_d2c_run(const kiwi_cli_options *options) {
   }
   d2c.prewarp = options->prewarp;
   if (status == KIWI_OK) {
-    status = kiwi_cli_load_system(options, &sys, &err);
+    status = cli_load_system(options, &sys, &err);
   }
   if (status == KIWI_OK) {
     status = kiwi_lti_d2c(&continuous, sys, &d2c, &err);
   }
   if (status == KIWI_OK) {
-    status = kiwi_cli_print_system(continuous, options->format,
-                                   kiwi_cli_source(options), NULL, &err);
+    status = cli_print_system(continuous, options->format, cli_source(options),
+                              NULL, &err);
   }
   kiwi_lti_free(continuous);
   kiwi_lti_free(sys);
-  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+  return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
-const kiwi_cli_command kiwi_cli_d2c = {
+const cli_command cli_d2c = {
     "d2c",
     "continuous model of a sampled one: zoh, tustin, prewarp",
-    kiwi_cli_d2c_usage,
+    cli_d2c_usage,
     KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON | KIWI_FORMAT_CSV,
     KIWI_FORMAT_TEXT,
     KIWI_OPT_SYSTEM | KIWI_OPT_D2C,
-    kiwi_cli_d2c_run,
-    KIWI_CLI_MAX_STATES};
+    cli_d2c_run,
+    CLI_MAX_STATES};

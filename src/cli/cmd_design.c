@@ -8,7 +8,7 @@
 
 #include "cli.h"
 
-static const char kiwi_cli_lqr_usage[] =
+static const char cli_lqr_usage[] =
     "Usage: kiwi lqr [--q-diag Q1,..] [--r-diag R1,..] [--weights W.json]\n"
     "                [--params FILE | --system FILE.json] "
     "[--format text|json]\n"
@@ -24,7 +24,7 @@ static const char kiwi_cli_lqr_usage[] =
     "[[re, im], ..] (of A - B K), \"residual\": r (relative)}.\n"
     "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
 
-static const char kiwi_cli_kalman_usage[] =
+static const char cli_kalman_usage[] =
     "Usage: kiwi kalman [--qn-diag Q1,..] [--rn-diag R1,..] [--weights "
     "W.json]\n"
     "                   [--form filter|predictor]\n"
@@ -46,7 +46,7 @@ static const char kiwi_cli_kalman_usage[] =
     "predictor's), \"form\": \"predictor\" or \"filter\"}.\n"
     "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
 
-static const char kiwi_cli_place_usage[] =
+static const char cli_place_usage[] =
     "Usage: kiwi place --poles RE[:IM],.. [--params FILE | --system "
     "FILE.json]\n"
     "                  [--format text|json]\n"
@@ -58,15 +58,15 @@ static const char kiwi_cli_place_usage[] =
     "uncontrollable placement), 2 bad input or usage.\n";
 
 /* A matrix as JSON rows, or as a text block headed `label`. */
-static void kiwi_cli_design_matrix(kiwi_cli_format format, const char *label,
-                                   const double *M, size_t rows, size_t cols) {
+static void cli_design_matrix(cli_format format, const char *label,
+                              const double *M, size_t rows, size_t cols) {
   if (format == KIWI_FORMAT_JSON) {
     printf("  \"%s\": [", label);
     for (size_t i = 0; i < rows; ++i) {
       fputs(i == 0 ? "\n    [" : ",\n    [", stdout);
       for (size_t j = 0; j < cols; ++j) {
         fputs(j == 0 ? "" : ", ", stdout);
-        kiwi_cli_json_number(stdout, M[i * cols + j]);
+        cli_json_number(stdout, M[i * cols + j]);
       }
       fputc(']', stdout);
     }
@@ -83,76 +83,75 @@ static void kiwi_cli_design_matrix(kiwi_cli_format format, const char *label,
   fputc('\n', stdout);
 }
 
-static void kiwi_cli_design_poles(kiwi_cli_format format, const double *poles,
-                                  size_t n) {
+static void cli_design_poles(cli_format format, const double *poles, size_t n) {
   if (format == KIWI_FORMAT_JSON) {
     fputs("  \"poles\": ", stdout);
-    kiwi_cli_json_complex(stdout, poles, n);
+    cli_json_complex(stdout, poles, n);
     return;
   }
   puts("Closed-loop poles:");
   for (size_t k = 0; k < n; ++k) {
     char text[64];
-    printf("  %s\n", kiwi_cli_text_complex(text, sizeof text, poles[2 * k],
-                                           poles[2 * k + 1]));
+    printf("  %s\n",
+           cli_text_complex(text, sizeof text, poles[2 * k], poles[2 * k + 1]));
   }
 }
 
-static int kiwi_cli_lqr_run(const kiwi_cli_options *options) {
+static int cli_lqr_run(const cli_options *options) {
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_lti *sys = NULL;
-  int status = kiwi_cli_load_system(options, &sys, &err);
+  int status = cli_load_system(options, &sys, &err);
   if (status != KIWI_OK) {
-    return kiwi_cli_fail(&err, status);
+    return cli_fail(&err, status);
   }
   size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys);
   double *Q =
       malloc((2 * n * n + m * m + 2 * n * m + 2 * n + 1) * sizeof(double));
   if (Q == NULL) {
     kiwi_lti_free(sys);
-    return kiwi_cli_fail(&err, KIWI_ENOMEM);
+    return cli_fail(&err, KIWI_ENOMEM);
   }
   double *R = Q + n * n, *N = R + m * m, *K = N + n * m, *S = K + m * n;
   double *poles = S + n * n;
   const char *keys[3] = {"Q", "R", "N"}, *named[2] = {"--q-diag", "--r-diag"};
   int has_n = 0;
-  status = kiwi_cli_weights(options, keys, named, n, m, Q, R, N, &has_n, &err);
+  status = cli_weights(options, keys, named, n, m, Q, R, N, &has_n, &err);
   kiwi_riccati_report report = KIWI_RICCATI_REPORT_INIT;
   if (status == KIWI_OK) {
     status = kiwi_lti_lqr(sys, Q, R, has_n ? N : NULL, K, m * n, S, n * n,
                           poles, n, &report, &err);
   }
   if (status == KIWI_OK) {
-    kiwi_cli_format f = options->format;
+    cli_format f = options->format;
     if (f == KIWI_FORMAT_JSON) {
       fputs("{\n", stdout);
     } else {
-      printf("LQR of %s (%s): residual %.3g\n\n", kiwi_cli_source(options),
+      printf("LQR of %s (%s): residual %.3g\n\n", cli_source(options),
              kiwi_lti_ts(sys) > 0.0 ? "discrete" : "continuous",
              report.residual);
     }
-    kiwi_cli_design_matrix(f, "K", K, m, n);
+    cli_design_matrix(f, "K", K, m, n);
     fputs(f == KIWI_FORMAT_JSON ? ",\n" : "", stdout);
-    kiwi_cli_design_matrix(f, "S", S, n, n);
+    cli_design_matrix(f, "S", S, n, n);
     fputs(f == KIWI_FORMAT_JSON ? ",\n" : "", stdout);
-    kiwi_cli_design_poles(f, poles, n);
+    cli_design_poles(f, poles, n);
     if (f == KIWI_FORMAT_JSON) {
       fputs(",\n  \"residual\": ", stdout);
-      kiwi_cli_json_number(stdout, report.residual);
+      cli_json_number(stdout, report.residual);
       fputs("\n}\n", stdout);
     }
   }
   free(Q);
   kiwi_lti_free(sys);
-  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+  return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
-static int kiwi_cli_kalman_run(const kiwi_cli_options *options) {
+static int cli_kalman_run(const cli_options *options) {
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_lti *sys = NULL;
-  int status = kiwi_cli_load_system(options, &sys, &err);
+  int status = cli_load_system(options, &sys, &err);
   if (status != KIWI_OK) {
-    return kiwi_cli_fail(&err, status);
+    return cli_fail(&err, status);
   }
   size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys),
          p = kiwi_lti_output_count(sys);
@@ -160,15 +159,14 @@ static int kiwi_cli_kalman_run(const kiwi_cli_options *options) {
                       sizeof(double));
   if (Qn == NULL) {
     kiwi_lti_free(sys);
-    return kiwi_cli_fail(&err, KIWI_ENOMEM);
+    return cli_fail(&err, KIWI_ENOMEM);
   }
   double *Rn = Qn + m * m, *Nn = Rn + p * p, *L = Nn + m * p, *P = L + n * p;
   double *poles = P + n * n;
   const char *keys[3] = {"Qn", "Rn", "Nn"};
   const char *named[2] = {"--qn-diag", "--rn-diag"};
   int has_n = 0;
-  status =
-      kiwi_cli_weights(options, keys, named, m, p, Qn, Rn, Nn, &has_n, &err);
+  status = cli_weights(options, keys, named, m, p, Qn, Rn, Nn, &has_n, &err);
   kiwi_kalman_form form =
       options->form != NULL && strcmp(options->form, "filter") == 0
           ? KIWI_KALMAN_FILTER
@@ -177,11 +175,11 @@ static int kiwi_cli_kalman_run(const kiwi_cli_options *options) {
       !(kiwi_lti_ts(sys) > 0.0)) {
     /* a continuous estimator x_hat' = A x_hat + B u + L (y - C x_hat - D u)
      * has one gain, the predictor's form; "filter" was reported for it */
-    status = kiwi_cli_error(&err, KIWI_EARG,
-                            "--form filter: the system is continuous, whose "
-                            "Kalman gain has one form (x_hat' = A x_hat + B u "
-                            "+ L (y - C x_hat - D u), reported as predictor); "
-                            "sample it (kiwi c2d) for a filter form");
+    status = cli_error(&err, KIWI_EARG,
+                       "--form filter: the system is continuous, whose "
+                       "Kalman gain has one form (x_hat' = A x_hat + B u "
+                       "+ L (y - C x_hat - D u), reported as predictor); "
+                       "sample it (kiwi c2d) for a filter form");
   }
   if (status == KIWI_OK) {
     kiwi_kalman_options kalman = KIWI_KALMAN_OPTIONS_INIT;
@@ -190,29 +188,29 @@ static int kiwi_cli_kalman_run(const kiwi_cli_options *options) {
                              P, n * n, poles, n, NULL, &err);
   }
   if (status == KIWI_OK) {
-    kiwi_cli_format f = options->format;
+    cli_format f = options->format;
     if (f == KIWI_FORMAT_JSON) {
       fputs("{\n", stdout);
     } else {
-      printf("Kalman gain of %s (%s, %s form)\n\n", kiwi_cli_source(options),
+      printf("Kalman gain of %s (%s, %s form)\n\n", cli_source(options),
              kiwi_lti_ts(sys) > 0.0 ? "discrete" : "continuous",
              kiwi_kalman_form_name(form));
     }
-    kiwi_cli_design_matrix(f, "L", L, n, p);
+    cli_design_matrix(f, "L", L, n, p);
     fputs(f == KIWI_FORMAT_JSON ? ",\n" : "", stdout);
-    kiwi_cli_design_matrix(f, "P", P, n, n);
+    cli_design_matrix(f, "P", P, n, n);
     fputs(f == KIWI_FORMAT_JSON ? ",\n" : "", stdout);
-    kiwi_cli_design_poles(f, poles, n);
+    cli_design_poles(f, poles, n);
     if (f == KIWI_FORMAT_JSON) {
       printf(",\n  \"form\": \"%s\"\n}\n", kiwi_kalman_form_name(form));
     }
   }
   free(Qn);
   kiwi_lti_free(sys);
-  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+  return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
-static int kiwi_cli_place_run(const kiwi_cli_options *options) {
+static int cli_place_run(const cli_options *options) {
   if (options->poles == NULL) {
     fputs("kiwi place: --poles RE[:IM],.. is required\nTry 'kiwi place "
           "--help'.\n",
@@ -223,64 +221,56 @@ static int kiwi_cli_place_run(const kiwi_cli_options *options) {
   kiwi_lti *sys = NULL;
   double *want = NULL;
   size_t count = 0;
-  int status = kiwi_cli_pole_list(options->poles, &want, &count, &err);
+  int status = cli_pole_list(options->poles, &want, &count, &err);
   if (status == KIWI_OK) {
-    status = kiwi_cli_load_system(options, &sys, &err);
+    status = cli_load_system(options, &sys, &err);
   }
   size_t n = sys != NULL ? kiwi_lti_state_count(sys) : 0,
          m = sys != NULL ? kiwi_lti_input_count(sys) : 0;
   double *K =
       status == KIWI_OK ? malloc((m * n + 2 * n + 1) * sizeof(double)) : NULL;
   if (status == KIWI_OK && K == NULL) {
-    status = kiwi_cli_error(&err, KIWI_ENOMEM, "out of memory");
+    status = cli_error(&err, KIWI_ENOMEM, "out of memory");
   }
   if (status == KIWI_OK) {
     status = kiwi_lti_place(sys, want, count, K, m * n, K + m * n, n, &err);
   }
   if (status == KIWI_OK) {
-    kiwi_cli_format f = options->format;
+    cli_format f = options->format;
     if (f == KIWI_FORMAT_JSON) {
       fputs("{\n", stdout);
     } else {
-      printf("Pole placement on %s\n\n", kiwi_cli_source(options));
+      printf("Pole placement on %s\n\n", cli_source(options));
     }
-    kiwi_cli_design_matrix(f, "K", K, m, n);
+    cli_design_matrix(f, "K", K, m, n);
     fputs(f == KIWI_FORMAT_JSON ? ",\n" : "", stdout);
-    kiwi_cli_design_poles(f, K + m * n, n);
+    cli_design_poles(f, K + m * n, n);
     fputs(f == KIWI_FORMAT_JSON ? "\n}\n" : "", stdout);
   }
   free(K);
   free(want);
   kiwi_lti_free(sys);
-  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+  return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
-const kiwi_cli_command kiwi_cli_lqr = {
+const cli_command cli_lqr = {
     "lqr",
     "linear-quadratic regulator K, S and the closed-loop poles",
-    kiwi_cli_lqr_usage,
+    cli_lqr_usage,
     KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
     KIWI_FORMAT_TEXT,
     KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_LQR,
-    kiwi_cli_lqr_run,
-    KIWI_CLI_MAX_STATES};
+    cli_lqr_run,
+    CLI_MAX_STATES};
 
-const kiwi_cli_command kiwi_cli_kalman = {
-    "kalman",
-    "Kalman estimator gain L, P and the estimator poles",
-    kiwi_cli_kalman_usage,
-    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
-    KIWI_FORMAT_TEXT,
-    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_KALMAN,
-    kiwi_cli_kalman_run,
-    KIWI_CLI_MAX_STATES};
+const cli_command cli_kalman = {
+    "kalman",         "Kalman estimator gain L, P and the estimator poles",
+    cli_kalman_usage, KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
+    KIWI_FORMAT_TEXT, KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_KALMAN,
+    cli_kalman_run,   CLI_MAX_STATES};
 
-const kiwi_cli_command kiwi_cli_place = {
-    "place",
-    "state feedback K placing the closed-loop poles",
-    kiwi_cli_place_usage,
-    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
-    KIWI_FORMAT_TEXT,
-    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_PLACE,
-    kiwi_cli_place_run,
-    KIWI_CLI_MAX_STATES};
+const cli_command cli_place = {
+    "place",          "state feedback K placing the closed-loop poles",
+    cli_place_usage,  KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
+    KIWI_FORMAT_TEXT, KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_PLACE,
+    cli_place_run,    CLI_MAX_STATES};

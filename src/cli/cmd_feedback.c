@@ -8,7 +8,7 @@
 
 #include "cli.h"
 
-static const char kiwi_cli_feedback_usage[] =
+static const char cli_feedback_usage[] =
     "Usage: kiwi feedback --controller C.json [--sign -1|+1] [--inputs "
     "J,..]\n"
     "                     [--outputs I,..] [--params FILE | --system "
@@ -25,7 +25,7 @@ static const char kiwi_cli_feedback_usage[] =
     "the plant's inputs and outputs; the JSON reads back with --system.\n"
     "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
 
-static int kiwi_cli_feedback_run(const kiwi_cli_options *options) {
+static int cli_feedback_run(const cli_options *options) {
   if (options->controller == NULL) {
     fputs("kiwi feedback: --controller C.json is required\nTry 'kiwi "
           "feedback --help'.\n",
@@ -39,47 +39,42 @@ static int kiwi_cli_feedback_run(const kiwi_cli_options *options) {
   int status = KIWI_OK;
   if (options->has_sign) {
     if (options->sign != -1.0 && options->sign != 1.0) {
-      status =
-          kiwi_cli_error(&err, KIWI_EARG, "--sign %g: -1 or +1", options->sign);
+      status = cli_error(&err, KIWI_EARG, "--sign %g: -1 or +1", options->sign);
     }
     sign = options->sign > 0.0 ? 1 : -1;
   }
   if (status == KIWI_OK) {
-    status = kiwi_cli_load_system(options, &plant, &err);
+    status = cli_load_system(options, &plant, &err);
   }
   if (status == KIWI_OK) {
     status = kiwi_lti_load_json(&ctrl, options->controller, &err);
   }
   if (status == KIWI_OK && options->fb_inputs != NULL) {
-    status = kiwi_cli_signal_list(plant, KIWI_LTI_INPUT, options->fb_inputs,
-                                  "--inputs", &inputs, &r, &err);
+    status = cli_signal_list(plant, KIWI_LTI_INPUT, options->fb_inputs,
+                             "--inputs", &inputs, &r, &err);
   }
   if (status == KIWI_OK && options->fb_outputs != NULL) {
-    status = kiwi_cli_signal_list(plant, KIWI_LTI_OUTPUT, options->fb_outputs,
-                                  "--outputs", &outputs, &q, &err);
+    status = cli_signal_list(plant, KIWI_LTI_OUTPUT, options->fb_outputs,
+                             "--outputs", &outputs, &q, &err);
   }
   if (status == KIWI_OK) {
     status = kiwi_lti_feedback(&loop, plant, ctrl, sign, inputs, r, outputs, q,
                                &err);
   }
   if (status == KIWI_OK) {
-    status = kiwi_cli_print_system(loop, options->format,
-                                   kiwi_cli_source(options), NULL, &err);
+    status = cli_print_system(loop, options->format, cli_source(options), NULL,
+                              &err);
   }
   free(inputs);
   free(outputs);
   kiwi_lti_free(loop);
   kiwi_lti_free(ctrl);
   kiwi_lti_free(plant);
-  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+  return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
-const kiwi_cli_command kiwi_cli_feedback = {
-    "feedback",
-    "the system closed by a controller, as a system",
-    kiwi_cli_feedback_usage,
-    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON | KIWI_FORMAT_CSV,
-    KIWI_FORMAT_TEXT,
-    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_FEEDBACK,
-    kiwi_cli_feedback_run,
-    0};
+const cli_command cli_feedback = {
+    "feedback",         "the system closed by a controller, as a system",
+    cli_feedback_usage, KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON | KIWI_FORMAT_CSV,
+    KIWI_FORMAT_TEXT,   KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_FEEDBACK,
+    cli_feedback_run,   0};

@@ -12,7 +12,7 @@
 
 #include "cli.h"
 
-static const char kiwi_cli_fit_usage[] =
+static const char cli_fit_usage[] =
     "Usage: kiwi fit --data FILE[,FILE..] --free NAME,.. [--params FILE]\n"
     "                [--out FITTED.csv] [--starts N] [--current-weight W]\n"
     "                [--threads N] [--format text|json]\n"
@@ -29,20 +29,19 @@ static const char kiwi_cli_fit_usage[] =
     "and correlations, flags what the data do not identify, and --out\n"
     "writes the parameter file (each fitted value's standard error in its\n"
     "description).\n"
-    "\n" KIWI_CLI_RUN_LAYOUT "\n"
+    "\n" CLI_RUN_LAYOUT "\n"
     "JSON: {\"params\": {NAME: {\"value\", \"stderr\", \"identifiable\"}},\n"
     "\"cost\", \"start_cost\", \"iterations\", \"evaluations\", \"fit\": [per\n"
     "run: {\"file\", \"speed_relative\", \"speed_beyond_quantisation\",\n"
     "\"current_relative\", \"fit_percent\"}], \"correlation\": [[..]]}.\n"
     "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
 
-int kiwi_cli_compare_run(const kiwi_params *p, const kiwi_cli_runs *runs,
-                         size_t r, kiwi_run_fit *fit, double **series,
-                         kiwi_error *err) {
+int cli_compare_run(const kiwi_params *p, const cli_runs *runs, size_t r,
+                    kiwi_run_fit *fit, double **series, kiwi_error *err) {
   size_t rows = kiwi_measurement_row_count(runs->data[r]);
   double *speed = malloc((6 * rows + 1) * sizeof(double));
   if (speed == NULL) {
-    return kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+    return cli_error(err, KIWI_ENOMEM, "out of memory");
   }
   kiwi_params *own = NULL;
   int status = kiwi_params_copy(&own, p, err);
@@ -69,9 +68,8 @@ int kiwi_cli_compare_run(const kiwi_params *p, const kiwi_cli_runs *runs,
   return status;
 }
 
-static void kiwi_cli_print_fit_runs(const kiwi_cli_options *options,
-                                    const kiwi_cli_runs *runs,
-                                    const kiwi_run_fit *fits) {
+static void cli_print_fit_runs(const cli_options *options, const cli_runs *runs,
+                               const kiwi_run_fit *fits) {
   int json = options->format == KIWI_FORMAT_JSON;
   fputs(json ? ",\n  \"fit\": ["
              : "\nRun            speed error (% of RMS, beyond "
@@ -81,31 +79,31 @@ static void kiwi_cli_print_fit_runs(const kiwi_cli_options *options,
     const kiwi_run_fit *f = &fits[r];
     if (json) {
       fputs(r ? ",\n    {\"file\": " : "\n    {\"file\": ", stdout);
-      kiwi_cli_json_string(stdout, runs->files[r]);
+      cli_json_string(stdout, runs->files[r]);
       fputs(", \"speed_relative\": [", stdout);
       for (int k = 0; k < 3; ++k) {
         printf(k ? ", " : "");
-        kiwi_cli_json_number(stdout, f->relative[k]);
+        cli_json_number(stdout, f->relative[k]);
       }
       fputs("], \"speed_beyond_quantisation\": [", stdout);
       for (int k = 0; k < 3; ++k) {
         printf(k ? ", " : "");
-        kiwi_cli_json_number(stdout, f->floor_removed[k]);
+        cli_json_number(stdout, f->floor_removed[k]);
       }
       fputs("], \"current_relative\": [", stdout);
       for (int k = 3; k < 6; ++k) {
         printf(k > 3 ? ", " : "");
-        kiwi_cli_json_number(stdout, f->relative[k]);
+        cli_json_number(stdout, f->relative[k]);
       }
       fputs("], \"fit_percent\": [", stdout);
       for (int k = 0; k < 6; ++k) {
         printf(k ? ", " : "");
-        kiwi_cli_json_number(stdout, f->fit[k]);
+        cli_json_number(stdout, f->fit[k]);
       }
       fputs("], \"speed_pooled\": ", stdout);
-      kiwi_cli_json_number(stdout, f->pooled[0]);
+      cli_json_number(stdout, f->pooled[0]);
       fputs(", \"current_pooled\": ", stdout);
-      kiwi_cli_json_number(stdout, f->pooled[1]);
+      cli_json_number(stdout, f->pooled[1]);
       fputs("}", stdout);
     } else {
       printf("  %s\n    pooled beyond quantisation: speeds %.2f %%, currents "
@@ -125,18 +123,18 @@ static void kiwi_cli_print_fit_runs(const kiwi_cli_options *options,
   }
 }
 
-static void kiwi_cli_print_report(const kiwi_cli_options *options,
-                                  const kiwi_fit_report *report,
-                                  const char *const *names, size_t n) {
+static void cli_print_report(const cli_options *options,
+                             const kiwi_fit_report *report,
+                             const char *const *names, size_t n) {
   if (options->format == KIWI_FORMAT_JSON) {
     fputs("{\n  \"params\": {", stdout);
     for (size_t k = 0; k < n; ++k) {
       fputs(k ? ",\n    " : "\n    ", stdout);
-      kiwi_cli_json_string(stdout, names[k]);
+      cli_json_string(stdout, names[k]);
       fputs(": {\"value\": ", stdout);
-      kiwi_cli_json_number(stdout, report->value[k]);
+      cli_json_number(stdout, report->value[k]);
       fputs(", \"stderr\": ", stdout);
-      kiwi_cli_json_number(stdout, report->stderr_[k]);
+      cli_json_number(stdout, report->stderr_[k]);
       printf(", \"identifiable\": %s}",
              report->identifiable[k] ? "true" : "false");
     }
@@ -149,7 +147,7 @@ static void kiwi_cli_print_report(const kiwi_cli_options *options,
       fputs(i ? ", [" : "[", stdout);
       for (size_t j = 0; j < n; ++j) {
         printf(j ? ", " : "");
-        kiwi_cli_json_number(stdout, report->correlation[i * n + j]);
+        cli_json_number(stdout, report->correlation[i * n + j]);
       }
       fputs("]", stdout);
     }
@@ -176,7 +174,7 @@ static void kiwi_cli_print_report(const kiwi_cli_options *options,
 }
 
 /* The progress line of a fit on a terminal. */
-static void kiwi_cli_fit_progress(const kiwi_fit_progress *p, void *user) {
+static void cli_fit_progress(const kiwi_fit_progress *p, void *user) {
   (void)user;
   fprintf(stderr,
           "\rkiwi fit: start %zu of %zu, %zu simulations, cost %.6g (best "
@@ -184,14 +182,14 @@ static void kiwi_cli_fit_progress(const kiwi_fit_progress *p, void *user) {
           p->start + 1, p->starts, p->evaluations, p->cost, p->best_cost);
 }
 
-static int kiwi_cli_fit_run(const kiwi_cli_options *options) {
+static int cli_fit_run(const cli_options *options) {
   if (options->free_list == NULL) {
     fputs("kiwi fit: --free NAME,.. is required\nTry 'kiwi fit --help'.\n",
           stderr);
     return KIWI_EXIT_USAGE;
   }
-  kiwi_cli_runs runs;
-  int exit_status = kiwi_cli_load_runs(options, &runs);
+  cli_runs runs;
+  int exit_status = cli_load_runs(options, &runs);
   if (exit_status != KIWI_EXIT_OK) {
     return exit_status;
   }
@@ -200,9 +198,9 @@ static int kiwi_cli_fit_run(const kiwi_cli_options *options) {
   const char *names[KIWI_FIT_MAX_FREE];
   size_t n = 0;
   char *copy = NULL;
-  int status = kiwi_cli_free_list(options->free_list, names, &n, &copy, &err);
+  int status = cli_free_list(options->free_list, names, &n, &copy, &err);
   if (status == KIWI_OK) {
-    status = kiwi_cli_load_params(options, &start, &err);
+    status = cli_load_params(options, &start, &err);
   }
   kiwi_fit_report report = KIWI_FIT_REPORT_INIT;
   if (status == KIWI_OK) {
@@ -215,7 +213,7 @@ static int kiwi_cli_fit_run(const kiwi_cli_options *options) {
     o.pose_weight = options->has_pose_weight ? options->pose_weight : 0.0;
     o.pixel = options->has_pixel ? options->pixel : 0.0;
     int terminal = isatty(STDERR_FILENO);
-    o.progress = terminal ? kiwi_cli_fit_progress : NULL;
+    o.progress = terminal ? cli_fit_progress : NULL;
     status = kiwi_fit(&fitted, start, runs.runs, runs.count, names, n, &o,
                       &report, &err);
     if (terminal) {
@@ -224,39 +222,39 @@ static int kiwi_cli_fit_run(const kiwi_cli_options *options) {
   }
   kiwi_run_fit *fits = malloc((runs.count + 1) * sizeof *fits);
   if (status == KIWI_OK && fits == NULL) {
-    status = kiwi_cli_error(&err, KIWI_ENOMEM, "out of memory");
+    status = cli_error(&err, KIWI_ENOMEM, "out of memory");
   }
   for (size_t r = 0; status == KIWI_OK && r < runs.count; ++r) {
     kiwi_params *own = NULL; /* the shared values and the run's group's */
-    status = kiwi_cli_fitted_for(fitted, &report, names, n, runs.runs[r].group,
-                                 &own, &err);
+    status = cli_fitted_for(fitted, &report, names, n, runs.runs[r].group, &own,
+                            &err);
     if (status == KIWI_OK) {
-      status = kiwi_cli_compare_run(own, &runs, r, &fits[r], NULL, &err);
+      status = cli_compare_run(own, &runs, r, &fits[r], NULL, &err);
     }
     kiwi_params_free(own);
   }
   if (status == KIWI_OK && options->out_path != NULL) {
-    status = kiwi_cli_write_fitted(options, fitted, &report, names, n, &err);
+    status = cli_write_fitted(options, fitted, &report, names, n, &err);
   }
   if (status == KIWI_OK) {
-    kiwi_cli_print_report(options, &report, names, n);
-    kiwi_cli_print_fit_runs(options, &runs, fits);
+    cli_print_report(options, &report, names, n);
+    cli_print_fit_runs(options, &runs, fits);
     fputs(options->format == KIWI_FORMAT_JSON ? "\n}\n" : "", stdout);
   }
   free(fits);
   free(copy);
   kiwi_params_free(start);
   kiwi_params_free(fitted);
-  kiwi_cli_runs_free(&runs);
-  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+  cli_runs_free(&runs);
+  return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
-const kiwi_cli_command kiwi_cli_fit = {
+const cli_command cli_fit = {
     "fit",
     "grey-box identification from measured runs (Levenberg-Marquardt)",
-    kiwi_cli_fit_usage,
+    cli_fit_usage,
     KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
     KIWI_FORMAT_TEXT,
     KIWI_OPT_PARAMS | KIWI_OPT_RUN | KIWI_OPT_FIT,
-    kiwi_cli_fit_run,
+    cli_fit_run,
     0};

@@ -10,7 +10,7 @@
 #include "cli.h"
 #include "kiwi/grid.h"
 
-#define KIWI_CLI_FREQUENCY_USAGE(name, what)                                   \
+#define CLI_FREQUENCY_USAGE(name, what)                                        \
   "Usage: kiwi " name " [--params FILE | --system FILE.json]\n"                \
   "                  [--w W1,W2,... | --w-min A --w-max B] [--points N]\n"     \
   "                  [--format csv|json]\n"                                    \
@@ -36,15 +36,15 @@
   "Exit status: 0 success, 1 numerical failure, 2 bad input or usage (a\n"     \
   "frequency at a pole of the system is bad input).\n"
 
-static const char kiwi_cli_bode_usage[] =
-    KIWI_CLI_FREQUENCY_USAGE("bode", "as magnitude and phase (Bode plot)");
-static const char kiwi_cli_nyquist_usage[] = KIWI_CLI_FREQUENCY_USAGE(
+static const char cli_bode_usage[] =
+    CLI_FREQUENCY_USAGE("bode", "as magnitude and phase (Bode plot)");
+static const char cli_nyquist_usage[] = CLI_FREQUENCY_USAGE(
     "nyquist", "as real and imaginary parts (Nyquist plot)");
 
-#define KIWI_CLI_DEFAULT_POINTS 400u
+#define CLI_DEFAULT_POINTS 400u
 
 /* The frequencies of --w, or NULL after printing the usage error. */
-static double *kiwi_cli_w_list(const char *list, size_t *count) {
+static double *cli_w_list(const char *list, size_t *count) {
   size_t n = 1;
   for (const char *c = list; *c; ++c) {
     n += *c == ',';
@@ -58,8 +58,7 @@ static double *kiwi_cli_w_list(const char *list, size_t *count) {
   for (size_t k = 0; k < n; ++k) {
     size_t length = strcspn(at, ",");
     const char *end = at + length;
-    if (kiwi_cli_decimal(at, length, &w[k]) != 0 || !isfinite(w[k]) ||
-        w[k] < 0.0) {
+    if (cli_decimal(at, length, &w[k]) != 0 || !isfinite(w[k]) || w[k] < 0.0) {
       fprintf(stderr,
               "kiwi: --w: entry %zu is not a frequency >= 0 in rad/s: '%.*s'\n",
               k + 1, (int)strcspn(at, ","), at);
@@ -72,12 +71,12 @@ static double *kiwi_cli_w_list(const char *list, size_t *count) {
   return w;
 }
 
-int kiwi_cli_w_grid(const kiwi_lti *sys, const kiwi_cli_options *options,
-                    double **w, size_t *count, kiwi_error *err) {
+int cli_w_grid(const kiwi_lti *sys, const cli_options *options, double **w,
+               size_t *count, kiwi_error *err) {
   *w = NULL;
   *count = 0;
   if (options->w_list != NULL) {
-    *w = kiwi_cli_w_list(options->w_list, count);
+    *w = cli_w_list(options->w_list, count);
     return *w == NULL ? KIWI_EARG : KIWI_OK; /* reported already */
   }
   double w_min = options->w_min, w_max = options->w_max;
@@ -85,12 +84,11 @@ int kiwi_cli_w_grid(const kiwi_lti *sys, const kiwi_cli_options *options,
   if (!options->has_range) {
     status = kiwi_lti_frequency_range(sys, &w_min, &w_max, err);
   }
-  size_t points =
-      options->has_points ? options->points : KIWI_CLI_DEFAULT_POINTS;
+  size_t points = options->has_points ? options->points : CLI_DEFAULT_POINTS;
   double *grid = status == KIWI_OK ? malloc(points * sizeof(double)) : NULL;
   if (status == KIWI_OK && grid == NULL) {
-    status = kiwi_cli_error(err, KIWI_ENOMEM, "cannot allocate %zu frequencies",
-                            points);
+    status =
+        cli_error(err, KIWI_ENOMEM, "cannot allocate %zu frequencies", points);
   }
   if (status == KIWI_OK) {
     status = kiwi_grid_logspace(grid, points, w_min, w_max, err);
@@ -104,11 +102,11 @@ int kiwi_cli_w_grid(const kiwi_lti *sys, const kiwi_cli_options *options,
   return KIWI_OK;
 }
 
-int kiwi_cli_respond(const kiwi_lti *sys, const kiwi_cli_options *options,
-                     kiwi_cli_response *r, kiwi_error *err) {
+int cli_respond(const kiwi_lti *sys, const cli_options *options,
+                cli_response *r, kiwi_error *err) {
   memset(r, 0, sizeof *r);
   r->pairs = kiwi_lti_output_count(sys) * kiwi_lti_input_count(sys);
-  int status = kiwi_cli_w_grid(sys, options, &r->w, &r->count, err);
+  int status = cli_w_grid(sys, options, &r->w, &r->count, err);
   if (status != KIWI_OK) {
     return status;
   }
@@ -132,8 +130,8 @@ int kiwi_cli_respond(const kiwi_lti *sys, const kiwi_cli_options *options,
   return status;
 }
 
-static void kiwi_cli_json_cube(FILE *out, const char *key, const double *data,
-                               size_t p, size_t m, size_t count) {
+static void cli_json_cube(FILE *out, const char *key, const double *data,
+                          size_t p, size_t m, size_t count) {
   fprintf(out, ",\n  \"%s\": [", key);
   for (size_t i = 0; i < p; ++i) {
     fputs(i ? ",\n    [" : "\n    [", out);
@@ -141,7 +139,7 @@ static void kiwi_cli_json_cube(FILE *out, const char *key, const double *data,
       fputs(j ? ",\n      [" : "\n      [", out);
       for (size_t k = 0; k < count; ++k) {
         fputs(k ? ", " : "", out);
-        kiwi_cli_json_number(out, data[(i * m + j) * count + k]);
+        cli_json_number(out, data[(i * m + j) * count + k]);
       }
       fputc(']', out);
     }
@@ -150,9 +148,8 @@ static void kiwi_cli_json_cube(FILE *out, const char *key, const double *data,
   fputs("\n  ]", out);
 }
 
-static void kiwi_cli_response_print(const kiwi_lti *sys,
-                                    const kiwi_cli_response *r,
-                                    kiwi_cli_format format) {
+static void cli_response_print(const kiwi_lti *sys, const cli_response *r,
+                               cli_format format) {
   FILE *out = stdout;
   size_t p = kiwi_lti_output_count(sys), m = kiwi_lti_input_count(sys);
   if (format == KIWI_FORMAT_JSON) {
@@ -161,13 +158,13 @@ static void kiwi_cli_response_print(const kiwi_lti *sys,
       fprintf(out, "%s%.17g", k ? ", " : "", r->w[k]);
     }
     fputs("],\n  \"outputs\": ", out);
-    kiwi_cli_json_names(out, sys, KIWI_LTI_OUTPUT, 0);
+    cli_json_names(out, sys, KIWI_LTI_OUTPUT, 0);
     fputs(",\n  \"inputs\": ", out);
-    kiwi_cli_json_names(out, sys, KIWI_LTI_INPUT, 0);
-    kiwi_cli_json_cube(out, "re", r->re, p, m, r->count);
-    kiwi_cli_json_cube(out, "im", r->im, p, m, r->count);
-    kiwi_cli_json_cube(out, "mag_db", r->mag, p, m, r->count);
-    kiwi_cli_json_cube(out, "phase_deg", r->phase, p, m, r->count);
+    cli_json_names(out, sys, KIWI_LTI_INPUT, 0);
+    cli_json_cube(out, "re", r->re, p, m, r->count);
+    cli_json_cube(out, "im", r->im, p, m, r->count);
+    cli_json_cube(out, "mag_db", r->mag, p, m, r->count);
+    cli_json_cube(out, "phase_deg", r->phase, p, m, r->count);
     fputs("\n}\n", out);
     return;
   }
@@ -185,17 +182,17 @@ static void kiwi_cli_response_print(const kiwi_lti *sys,
   }
 }
 
-static int kiwi_cli_frequency_run(const kiwi_cli_options *options) {
+static int cli_frequency_run(const cli_options *options) {
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_lti *sys = NULL;
-  kiwi_cli_response r;
+  cli_response r;
   memset(&r, 0, sizeof r);
-  int status = kiwi_cli_load_system(options, &sys, &err);
+  int status = cli_load_system(options, &sys, &err);
   if (status == KIWI_OK) {
-    status = kiwi_cli_respond(sys, options, &r, &err);
+    status = cli_respond(sys, options, &r, &err);
   }
   if (status == KIWI_OK) {
-    kiwi_cli_response_print(sys, &r, options->format);
+    cli_response_print(sys, &r, options->format);
   }
   free(r.w);
   free(r.re);
@@ -203,25 +200,21 @@ static int kiwi_cli_frequency_run(const kiwi_cli_options *options) {
   if (status == KIWI_EARG && err.message[0] == '\0') {
     return KIWI_EXIT_USAGE; /* a --w entry, reported already */
   }
-  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+  return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
-const kiwi_cli_command kiwi_cli_bode = {
+const cli_command cli_bode = {
     "bode",
     "frequency response as magnitude (dB) and phase (deg)",
-    kiwi_cli_bode_usage,
+    cli_bode_usage,
     KIWI_FORMAT_CSV | KIWI_FORMAT_JSON,
     KIWI_FORMAT_CSV,
     KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_FREQ,
-    kiwi_cli_frequency_run,
-    KIWI_CLI_MAX_STATES};
+    cli_frequency_run,
+    CLI_MAX_STATES};
 
-const kiwi_cli_command kiwi_cli_nyquist = {
-    "nyquist",
-    "frequency response as real and imaginary parts",
-    kiwi_cli_nyquist_usage,
-    KIWI_FORMAT_CSV | KIWI_FORMAT_JSON,
-    KIWI_FORMAT_CSV,
-    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_FREQ,
-    kiwi_cli_frequency_run,
-    KIWI_CLI_MAX_STATES};
+const cli_command cli_nyquist = {
+    "nyquist",         "frequency response as real and imaginary parts",
+    cli_nyquist_usage, KIWI_FORMAT_CSV | KIWI_FORMAT_JSON,
+    KIWI_FORMAT_CSV,   KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_FREQ,
+    cli_frequency_run, CLI_MAX_STATES};

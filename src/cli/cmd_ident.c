@@ -9,9 +9,9 @@
 
 #include "cli.h"
 
-#define KIWI_CLI_IDENT_TS 0.03 /* s: the Robotino 2 logs' mean row spacing */
+#define CLI_IDENT_TS 0.03 /* s: the Robotino 2 logs' mean row spacing */
 
-static const char kiwi_cli_ident_usage[] =
+static const char cli_ident_usage[] =
     "Usage: kiwi ident --data FILE[,FILE..] [--ts T] [--order N]\n"
     "                  [--block-rows S] [--method n4sid|moesp]\n"
     "                  [--out SYSTEM.json] [--format text|json]\n"
@@ -28,33 +28,31 @@ static const char kiwi_cli_ident_usage[] =
     "kiwi validate --system SYSTEM.json --data RUN.csv. The black box has\n"
     "no currents and no physics: it is the reference the grey-box fit\n"
     "should beat.\n"
-    "\n" KIWI_CLI_RUN_LAYOUT "\n"
+    "\n" CLI_RUN_LAYOUT "\n"
     "JSON: {\"ts\", \"motors\": [{\"order\", \"suggested_order\",\n"
     "\"block_rows\", \"samples\", \"singular_values\": [..]}, ..], \"fit\":\n"
     "[per run: {\"file\", \"speed_beyond_quantisation\": [3],\n"
     "\"speed_pooled\"}]}.\n"
     "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
 
-static int kiwi_cli_write_system(const char *path, const kiwi_lti *sys,
-                                 kiwi_error *err) {
+static int cli_write_system(const char *path, const kiwi_lti *sys,
+                            kiwi_error *err) {
   int size = kiwi_lti_write_json(sys, NULL, 0, NULL, err);
   if (size < 0) {
     return size;
   }
   char *text = malloc((size_t)size);
   if (text == NULL) {
-    return kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+    return cli_error(err, KIWI_ENOMEM, "out of memory");
   }
   int status = kiwi_lti_write_json(sys, text, (size_t)size, NULL, err);
   FILE *out = status >= 0 ? fopen(path, "w") : NULL;
   if (status >= 0 && out == NULL) {
-    status =
-        kiwi_cli_error(err, KIWI_CLI_EWRITE, "--out %s: cannot write it", path);
+    status = cli_error(err, CLI_EWRITE, "--out %s: cannot write it", path);
   } else if (out != NULL) {
     int bad = fputs(text, out) < 0;
     bad |= fclose(out) != 0;
-    status = bad ? kiwi_cli_error(err, KIWI_CLI_EWRITE,
-                                  "--out %s: write failed", path)
+    status = bad ? cli_error(err, CLI_EWRITE, "--out %s: write failed", path)
                  : KIWI_OK;
   }
   free(text);
@@ -62,13 +60,12 @@ static int kiwi_cli_write_system(const char *path, const kiwi_lti *sys,
 }
 
 /* Run r against the black box: the speeds' measures. */
-int kiwi_cli_compare_system(const kiwi_lti *sys, const kiwi_cli_runs *runs,
-                            size_t r, kiwi_run_fit *fit, double **series,
-                            kiwi_error *err) {
+int cli_compare_system(const kiwi_lti *sys, const cli_runs *runs, size_t r,
+                       kiwi_run_fit *fit, double **series, kiwi_error *err) {
   size_t rows = kiwi_measurement_row_count(runs->data[r]);
   double *speed = malloc((6 * rows + 1) * sizeof(double));
   if (speed == NULL) {
-    return kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+    return cli_error(err, KIWI_ENOMEM, "out of memory");
   }
   int status = kiwi_run_simulate_system(sys, runs->data[r], &runs->columns,
                                         speed, 3 * rows, err);
@@ -88,13 +85,12 @@ int kiwi_cli_compare_system(const kiwi_lti *sys, const kiwi_cli_runs *runs,
   return status;
 }
 
-static void kiwi_cli_print_motors(const kiwi_cli_options *options,
-                                  const kiwi_subspace_report reports[3],
-                                  double ts) {
+static void cli_print_motors(const cli_options *options,
+                             const kiwi_subspace_report reports[3], double ts) {
   int json = options->format == KIWI_FORMAT_JSON;
   if (json) {
     fputs("{\n  \"ts\": ", stdout);
-    kiwi_cli_json_number(stdout, ts);
+    cli_json_number(stdout, ts);
     fputs(",\n  \"motors\": [", stdout);
   } else {
     printf("Black-box model, motor by motor, sampled every %g s\n", ts);
@@ -118,7 +114,7 @@ static void kiwi_cli_print_motors(const kiwi_cli_options *options,
     for (size_t k = 0; k < shown; ++k) {
       if (json) {
         fputs(k ? ", " : "", stdout);
-        kiwi_cli_json_number(stdout, r->leading_singular_values[k]);
+        cli_json_number(stdout, r->leading_singular_values[k]);
       } else {
         printf(" %.3g", r->leading_singular_values[k]);
       }
@@ -131,9 +127,9 @@ static void kiwi_cli_print_motors(const kiwi_cli_options *options,
         stdout);
 }
 
-static int kiwi_cli_ident_run(const kiwi_cli_options *options) {
-  kiwi_cli_runs runs;
-  int exit_status = kiwi_cli_load_runs(options, &runs);
+static int cli_ident_run(const cli_options *options) {
+  cli_runs runs;
+  int exit_status = cli_load_runs(options, &runs);
   if (exit_status != KIWI_EXIT_OK) {
     return exit_status;
   }
@@ -144,7 +140,7 @@ static int kiwi_cli_ident_run(const kiwi_cli_options *options) {
   if (options->subspace_method != NULL && options->subspace_method[0] == 'm') {
     so.method = KIWI_SUBSPACE_MOESP;
   }
-  double ts = options->has_ts ? options->ts : KIWI_CLI_IDENT_TS;
+  double ts = options->has_ts ? options->ts : CLI_IDENT_TS;
   kiwi_subspace_report reports[3] = {KIWI_SUBSPACE_REPORT_INIT,
                                      KIWI_SUBSPACE_REPORT_INIT,
                                      KIWI_SUBSPACE_REPORT_INIT};
@@ -153,25 +149,25 @@ static int kiwi_cli_ident_run(const kiwi_cli_options *options) {
       kiwi_run_identify(&sys, (const kiwi_measurement *const *)runs.data,
                         runs.count, &runs.columns, ts, &so, reports, &err);
   if (status == KIWI_OK && options->out_path != NULL) {
-    status = kiwi_cli_write_system(options->out_path, sys, &err);
+    status = cli_write_system(options->out_path, sys, &err);
   }
   if (status == KIWI_OK) {
-    kiwi_cli_print_motors(options, reports, ts);
+    cli_print_motors(options, reports, ts);
   }
   int json = options->format == KIWI_FORMAT_JSON;
   for (size_t r = 0; status == KIWI_OK && r < runs.count; ++r) {
     kiwi_run_fit fit;
-    status = kiwi_cli_compare_system(sys, &runs, r, &fit, NULL, &err);
+    status = cli_compare_system(sys, &runs, r, &fit, NULL, &err);
     if (status == KIWI_OK && json) {
       fputs(r ? ",\n    {\"file\": " : "\n    {\"file\": ", stdout);
-      kiwi_cli_json_string(stdout, runs.files[r]);
+      cli_json_string(stdout, runs.files[r]);
       fputs(", \"speed_beyond_quantisation\": [", stdout);
       for (int k = 0; k < 3; ++k) {
         fputs(k ? ", " : "", stdout);
-        kiwi_cli_json_number(stdout, fit.floor_removed[k]);
+        cli_json_number(stdout, fit.floor_removed[k]);
       }
       fputs("], \"speed_pooled\": ", stdout);
-      kiwi_cli_json_number(stdout, fit.pooled[0]);
+      cli_json_number(stdout, fit.pooled[0]);
       fputc('}', stdout);
     } else if (status == KIWI_OK) {
       printf("  %s\n    %.2f %%: %.1f %.1f %.1f %%\n", runs.files[r],
@@ -183,16 +179,16 @@ static int kiwi_cli_ident_run(const kiwi_cli_options *options) {
     fputs("\n  ]\n}\n", stdout);
   }
   kiwi_lti_free(sys);
-  kiwi_cli_runs_free(&runs);
-  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+  cli_runs_free(&runs);
+  return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
-const kiwi_cli_command kiwi_cli_ident = {
+const cli_command cli_ident = {
     "ident",
     "black-box identification from measured runs (subspace, N4SID/MOESP)",
-    kiwi_cli_ident_usage,
+    cli_ident_usage,
     KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
     KIWI_FORMAT_TEXT,
     KIWI_OPT_RUN | KIWI_OPT_IDENT,
-    kiwi_cli_ident_run,
+    cli_ident_run,
     0};

@@ -17,7 +17,7 @@
 
 #include "cli.h"
 
-static const char kiwi_cli_live_usage[] =
+static const char cli_live_usage[] =
     "Usage: kiwi live [--speed S] [--rate HZ] [--t-end T] [--rtol R] "
     "[--atol A]\n"
     "                 [--extended] [--saturation] [--friction]\n"
@@ -56,9 +56,9 @@ static const char kiwi_cli_live_usage[] =
     "Exit status: 0 success, 1 numerical failure, 2 bad usage.\n";
 
 /* Longest command line read, bytes (a u line of 4096 inputs fits). */
-#define KIWI_CLI_LIVE_MAX_LINE (1u << 20)
+#define CLI_LIVE_MAX_LINE (1u << 20)
 
-typedef struct kiwi_cli_live_run {
+typedef struct cli_live_run {
   kiwi_live *live;
   size_t m, n;
   double *u;              /* m values: the reader's */
@@ -66,21 +66,19 @@ typedef struct kiwi_cli_live_run {
   atomic_int quit;        /* set by the reader: end the run */
   atomic_int reader_done; /* the reader has returned */
   atomic_long input_line; /* the line of the last input set */
-} kiwi_cli_live_run;
+} cli_live_run;
 
 /* Reports a bad line, its bytes quoted. */
-static void kiwi_cli_live_bad(long number, const char *what, const char *text,
-                              size_t length) {
+static void cli_live_bad(long number, const char *what, const char *text,
+                         size_t length) {
   char quoted[80];
   fprintf(stderr, "kiwi live: stdin line %ld: %s%s%s\n", number, what,
           text != NULL ? " " : "",
-          text != NULL ? kiwi_cli_quote(quoted, sizeof quoted, text, length)
-                       : "");
+          text != NULL ? cli_quote(quoted, sizeof quoted, text, length) : "");
 }
 
 /* One command line (NUL-terminated, no NUL inside); messages name it. */
-static void kiwi_cli_live_command(kiwi_cli_live_run *run, char *line,
-                                  long number) {
+static void cli_live_command(cli_live_run *run, char *line, long number) {
   char *save = NULL;
   char *word = strtok_r(line, " \t\r\n", &save);
   if (word == NULL || word[0] == '#') {
@@ -99,8 +97,8 @@ static void kiwi_cli_live_command(kiwi_cli_live_run *run, char *line,
                 number, word, want);
         return;
       }
-      if (kiwi_cli_number(value, &values[count]) != 0) {
-        kiwi_cli_live_bad(number, "not a finite number:", value, strlen(value));
+      if (cli_number(value, &values[count]) != 0) {
+        cli_live_bad(number, "not a finite number:", value, strlen(value));
         return;
       }
       ++count;
@@ -137,31 +135,29 @@ static void kiwi_cli_live_command(kiwi_cli_live_run *run, char *line,
   fprintf(stderr,
           "kiwi live: stdin line %ld: unknown command %s (want u U1 .. U%zu, "
           "pause, resume, reset or quit)\n",
-          number, kiwi_cli_quote(quoted, sizeof quoted, word, strlen(word)),
-          run->m);
+          number, cli_quote(quoted, sizeof quoted, word, strlen(word)), run->m);
 }
 
-static void *kiwi_cli_live_reader(void *arg) {
-  kiwi_cli_live_run *run = arg;
+static void *cli_live_reader(void *arg) {
+  cli_live_run *run = arg;
   char *line = NULL;
   size_t capacity = 0;
   long number = 0, length = 0;
   int has_nul = 0;
   while (!atomic_load(&run->quit) &&
-         (length = kiwi_cli_read_line(stdin, &line, &capacity,
-                                      KIWI_CLI_LIVE_MAX_LINE, &has_nul)) !=
-             -1) {
+         (length = cli_read_line(stdin, &line, &capacity, CLI_LIVE_MAX_LINE,
+                                 &has_nul)) != -1) {
     ++number;
     if (length == -4) {
       fprintf(stderr, "kiwi live: stdin line %ld: longer than %u bytes\n",
-              number, KIWI_CLI_LIVE_MAX_LINE);
+              number, CLI_LIVE_MAX_LINE);
     } else if (has_nul) {
       fprintf(stderr, "kiwi live: stdin line %ld: a NUL byte (ignored)\n",
               number);
     } else if (length == -2) {
       fprintf(stderr, "kiwi live: stdin line %ld: out of memory\n", number);
     } else {
-      kiwi_cli_live_command(run, line, number);
+      cli_live_command(run, line, number);
     }
   }
   free(line);
@@ -174,7 +170,7 @@ static void *kiwi_cli_live_reader(void *arg) {
   return NULL;
 }
 
-static void kiwi_cli_sleep_until(double when) {
+static void cli_sleep_until(double when) {
   struct timespec at;
   at.tv_sec = (time_t)floor(when);
   at.tv_nsec = (long)((when - floor(when)) * 1e9);
@@ -183,22 +179,21 @@ static void kiwi_cli_sleep_until(double when) {
 }
 
 /* Advances with the wall clock and prints until quit or --t-end. */
-static int kiwi_cli_live_loop(const kiwi_cli_options *options,
-                              kiwi_cli_live_run *run, double *y, size_t p,
-                              kiwi_error *err) {
+static int cli_live_loop(const cli_options *options, cli_live_run *run,
+                         double *y, size_t p, kiwi_error *err) {
   double speed = options->has_speed ? options->speed : 1.0;
   double period = 1.0 / (options->has_rate ? options->rate : 10.0);
-  double t = 0.0, last = kiwi_cli_now(), tick = last;
+  double t = 0.0, last = cli_now(), tick = last;
   int status = kiwi_live_read(run->live, &t, NULL, 0, y, p, err);
   if (status == KIWI_OK) {
-    kiwi_cli_signal_row(stdout, t, y, p);
+    cli_signal_row(stdout, t, y, p);
     fflush(stdout);
   }
   while (status == KIWI_OK && !atomic_load(&run->quit) &&
          !(options->has_t_end && t >= options->t_end)) {
     tick += period;
-    kiwi_cli_sleep_until(tick);
-    double now = kiwi_cli_now(), dt = speed * (now - last);
+    cli_sleep_until(tick);
+    double now = cli_now(), dt = speed * (now - last);
     last = now;
     if (options->has_t_end && !kiwi_live_paused(run->live)) {
       dt = fmin(dt, options->t_end - t); /* land on --t-end exactly */
@@ -217,7 +212,7 @@ static int kiwi_cli_live_loop(const kiwi_cli_options *options,
       status = kiwi_live_read(run->live, &t, NULL, 0, y, p, err);
     }
     if (status == KIWI_OK) {
-      kiwi_cli_signal_row(stdout, t, y, p);
+      cli_signal_row(stdout, t, y, p);
       if (fflush(stdout) != 0) {
         break; /* the reader of our output has gone */
       }
@@ -226,16 +221,16 @@ static int kiwi_cli_live_loop(const kiwi_cli_options *options,
   return status;
 }
 
-static int kiwi_cli_live_create(const kiwi_cli_options *options,
-                                const kiwi_lti *sys, const kiwi_params *params,
-                                kiwi_live **live, kiwi_error *err) {
+static int cli_live_create(const cli_options *options, const kiwi_lti *sys,
+                           const kiwi_params *params, kiwi_live **live,
+                           kiwi_error *err) {
   kiwi_sim_options sim = KIWI_SIM_OPTIONS_INIT;
   sim.rtol = options->has_rtol ? options->rtol : sim.rtol;
   sim.atol = options->has_atol ? options->atol : sim.atol;
   if (options->has_dt) {
-    return kiwi_cli_error(err, KIWI_EARG,
-                          "kiwi live has no --dt: the output comes --rate "
-                          "times a second");
+    return cli_error(err, KIWI_EARG,
+                     "kiwi live has no --dt: the output comes --rate "
+                     "times a second");
   }
   if (!options->extended) {
     return kiwi_live_create(live, sys, &sim, err);
@@ -246,18 +241,18 @@ static int kiwi_cli_live_create(const kiwi_cli_options *options,
   return kiwi_live_create_extended(live, params, &ext, &sim, err);
 }
 
-static int kiwi_cli_live_run_command(const kiwi_cli_options *options) {
+static int cli_live_run_command(const cli_options *options) {
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_lti *sys = NULL;
   kiwi_params *params = NULL;
-  kiwi_cli_live_run run;
+  cli_live_run run;
   memset(&run, 0, sizeof run);
   atomic_init(&run.quit, 0);
   atomic_init(&run.reader_done, 0);
   atomic_init(&run.input_line, 0);
-  int status = kiwi_cli_load_simulated(options, &sys, &params, &err);
+  int status = cli_load_simulated(options, &sys, &params, &err);
   if (status == KIWI_OK) {
-    status = kiwi_cli_live_create(options, sys, params, &run.live, &err);
+    status = cli_live_create(options, sys, params, &run.live, &err);
   }
   double *y = NULL;
   size_t p = 0;
@@ -269,25 +264,24 @@ static int kiwi_cli_live_run_command(const kiwi_cli_options *options) {
     run.u = y + p;
     run.x = run.u + run.m;
     if (y == NULL) {
-      status = kiwi_cli_error(&err, KIWI_ENOMEM, "cannot allocate outputs");
+      status = cli_error(&err, KIWI_ENOMEM, "cannot allocate outputs");
     }
   }
   pthread_t reader;
   int reading = 0;
   if (status == KIWI_OK) {
-    (void)kiwi_cli_signal_header(stdout, sys, options->extended);
-    if (pthread_create(&reader, NULL, kiwi_cli_live_reader, &run) != 0) {
-      status = kiwi_cli_error(&err, KIWI_ENOMEM,
-                              "cannot start the stdin reader thread");
+    (void)cli_signal_header(stdout, sys, options->extended);
+    if (pthread_create(&reader, NULL, cli_live_reader, &run) != 0) {
+      status =
+          cli_error(&err, KIWI_ENOMEM, "cannot start the stdin reader thread");
     } else {
       reading = 1;
     }
   }
   if (status == KIWI_OK) {
-    status = kiwi_cli_live_loop(options, &run, y, p, &err);
+    status = cli_live_loop(options, &run, y, p, &err);
   }
-  int exit_status =
-      status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+  int exit_status = status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
   if (reading && atomic_load(&run.reader_done)) {
     pthread_join(reader, NULL);
     reading = 0;
@@ -305,13 +299,13 @@ static int kiwi_cli_live_run_command(const kiwi_cli_options *options) {
   return exit_status;
 }
 
-const kiwi_cli_command kiwi_cli_live = {
+const cli_command cli_live = {
     "live",
     "live simulation driven from stdin, in step with the wall clock",
-    kiwi_cli_live_usage,
+    cli_live_usage,
     KIWI_FORMAT_CSV,
     KIWI_FORMAT_CSV,
     KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_SIM | KIWI_OPT_EXTENDED |
         KIWI_OPT_LIVE,
-    kiwi_cli_live_run_command,
-    KIWI_CLI_MAX_STATES};
+    cli_live_run_command,
+    CLI_MAX_STATES};

@@ -10,7 +10,7 @@
 #include "cli.h"
 #include "kiwi/grid.h"
 
-static const char kiwi_cli_loop_usage[] =
+static const char cli_loop_usage[] =
     "Usage: kiwi loop --controller C.json [--ts T] [--delay D]\n"
     "                 [--quantum Q [--quantised NAME,..]]\n"
     "                 [--reference R.csv] [--t-end T_END] [--rtol R] "
@@ -44,15 +44,15 @@ static const char kiwi_cli_loop_usage[] =
     "outputs (the voltages applied from t on), a row per sample.\n"
     "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
 
-static int kiwi_cli_loop_run(const kiwi_cli_options *options) {
+static int cli_loop_run(const cli_options *options) {
   if (options->controller == NULL) {
     fputs("kiwi loop: --controller C.json is required\nTry 'kiwi loop "
           "--help'.\n",
           stderr);
     return KIWI_EXIT_USAGE;
   }
-  kiwi_cli_closed_loop run;
-  int exit_status = kiwi_cli_loop_simulate(options, "kiwi loop", &run);
+  cli_closed_loop run;
+  int exit_status = cli_loop_simulate(options, "kiwi loop", &run);
   if (exit_status == KIWI_EXIT_OK) { /* t, the plant's outputs, the law's */
     static const char *const pose[3] = {"x", "y", "phi_z"};
     fputc('t', stdout);
@@ -74,18 +74,18 @@ static int kiwi_cli_loop_run(const kiwi_cli_options *options) {
       }
       fputc('\n', stdout);
     }
-    exit_status = kiwi_cli_finish();
+    exit_status = cli_finish();
   }
-  kiwi_cli_loop_free(&run);
+  cli_loop_free(&run);
   return exit_status;
 }
 
-const kiwi_cli_command kiwi_cli_loop = {
+const cli_command cli_loop = {
     "loop",
     "a discrete controller run against the continuous drivetrain",
-    kiwi_cli_loop_usage,
+    cli_loop_usage,
     KIWI_FORMAT_CSV,
     KIWI_FORMAT_CSV,
     KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_LOOP | KIWI_OPT_EXTENDED,
-    kiwi_cli_loop_run,
+    cli_loop_run,
     0};

@@ -5,7 +5,7 @@
 
 #include "cli.h"
 
-static const char kiwi_cli_model_usage[] =
+static const char cli_model_usage[] =
     "Usage: kiwi model [--params FILE | --system FILE.json]\n"
     "                  [--format text|json|csv]\n"
     "\n"
@@ -29,25 +29,21 @@ static const char kiwi_cli_model_usage[] =
     "\n"
     "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
 
-static int kiwi_cli_model_run(const kiwi_cli_options *options) {
+static int cli_model_run(const cli_options *options) {
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_lti *sys = NULL;
-  int status = kiwi_cli_load_system(options, &sys, &err);
+  int status = cli_load_system(options, &sys, &err);
   if (status != KIWI_OK) {
-    return kiwi_cli_fail(&err, status);
+    return cli_fail(&err, status);
   }
-  status = kiwi_cli_print_system(sys, options->format, kiwi_cli_source(options),
-                                 NULL, &err);
+  status =
+      cli_print_system(sys, options->format, cli_source(options), NULL, &err);
   kiwi_lti_free(sys);
-  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+  return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
-const kiwi_cli_command kiwi_cli_model = {
-    "model",
-    "print the state-space matrices A, B, C, D",
-    kiwi_cli_model_usage,
-    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON | KIWI_FORMAT_CSV,
-    KIWI_FORMAT_TEXT,
-    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM,
-    kiwi_cli_model_run,
-    0};
+const cli_command cli_model = {
+    "model",          "print the state-space matrices A, B, C, D",
+    cli_model_usage,  KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON | KIWI_FORMAT_CSV,
+    KIWI_FORMAT_TEXT, KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM,
+    cli_model_run,    0};

@@ -5,7 +5,7 @@
 
 #include "cli.h"
 
-static const char kiwi_cli_params_usage[] =
+static const char cli_params_usage[] =
     "Usage: kiwi params [--params FILE] [--format text|json|csv]\n"
     "\n"
     "Validates the parameter file FILE (default: the built-in MOGI Ethon)\n"
@@ -19,9 +19,8 @@ static const char kiwi_cli_params_usage[] =
     "\n"
     "Exit status: 0 success, 2 bad input or usage.\n";
 
-void kiwi_cli_params_write(FILE *out, const kiwi_params *params,
-                           kiwi_cli_format format, const char *source,
-                           const char *const *notes) {
+void cli_params_write(FILE *out, const kiwi_params *params, cli_format format,
+                      const char *source, const char *const *notes) {
   size_t count = kiwi_params_name_count();
   if (format == KIWI_FORMAT_JSON) {
     fputs("{\n", out);
@@ -37,7 +36,7 @@ void kiwi_cli_params_write(FILE *out, const kiwi_params *params,
     switch (format) {
     case KIWI_FORMAT_JSON:
       fprintf(out, "  \"%s\": {\"value\": %.17g, \"unit\": ", name, value);
-      kiwi_cli_json_string(out, kiwi_params_unit(i));
+      cli_json_string(out, kiwi_params_unit(i));
       fprintf(out, "}%s\n", i + 1 < count ? "," : "");
       break;
     case KIWI_FORMAT_CSV:
@@ -58,25 +57,20 @@ void kiwi_cli_params_write(FILE *out, const kiwi_params *params,
   }
 }
 
-static int kiwi_cli_params_run(const kiwi_cli_options *options) {
+static int cli_params_run(const cli_options *options) {
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_params *params = NULL;
-  int status = kiwi_cli_load_params(options, &params, &err);
+  int status = cli_load_params(options, &params, &err);
   if (status != KIWI_OK) {
-    return kiwi_cli_fail(&err, status);
+    return cli_fail(&err, status);
   }
-  kiwi_cli_params_write(stdout, params, options->format,
-                        kiwi_cli_source(options), NULL);
+  cli_params_write(stdout, params, options->format, cli_source(options), NULL);
   kiwi_params_free(params);
-  return kiwi_cli_finish();
+  return cli_finish();
 }
 
-const kiwi_cli_command kiwi_cli_params = {
-    "params",
-    "validate a parameter file and print it in SI units",
-    kiwi_cli_params_usage,
-    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON | KIWI_FORMAT_CSV,
-    KIWI_FORMAT_TEXT,
-    KIWI_OPT_PARAMS,
-    kiwi_cli_params_run,
-    0};
+const cli_command cli_params = {
+    "params",         "validate a parameter file and print it in SI units",
+    cli_params_usage, KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON | KIWI_FORMAT_CSV,
+    KIWI_FORMAT_TEXT, KIWI_OPT_PARAMS,
+    cli_params_run,   0};

@@ -12,7 +12,7 @@
 #include "cli.h"
 #include "kiwi/control_laws.h"
 
-static const char kiwi_cli_plot_usage[] =
+static const char cli_plot_usage[] =
     "Usage: kiwi plot --kind K --output FILE.png|FILE.svg\n"
     "                 [--controller C.json --reference R.csv ..]\n"
     "                 [--inputs u_1,..] [--outputs NAME,..] [--t-end T] "
@@ -62,9 +62,9 @@ static const char kiwi_cli_plot_usage[] =
 
 /* Marks in chosen[0..count) the signals of `kind` named in the comma list
  * (NULL: all). Returns KIWI_OK or a usage error naming the bad entry. */
-static int kiwi_cli_choose(const kiwi_lti *sys, kiwi_lti_signal kind,
-                           const char *list, const char *option, int *chosen,
-                           size_t count, kiwi_error *err) {
+static int cli_choose(const kiwi_lti *sys, kiwi_lti_signal kind,
+                      const char *list, const char *option, int *chosen,
+                      size_t count, kiwi_error *err) {
   for (size_t i = 0; i < count; ++i) {
     chosen[i] = list == NULL;
   }
@@ -78,10 +78,10 @@ static int kiwi_cli_choose(const kiwi_lti *sys, kiwi_lti_signal kind,
       ++i;
     }
     if (i == count) {
-      return kiwi_cli_error(err, KIWI_EARG,
-                            "%s: no signal named '%.*s' (the names are "
-                            "those of kiwi model)",
-                            option, (int)length, at);
+      return cli_error(err, KIWI_EARG,
+                       "%s: no signal named '%.*s' (the names are "
+                       "those of kiwi model)",
+                       option, (int)length, at);
     }
     chosen[i] = 1;
     at = comma != NULL ? comma + 1 : at + length;
@@ -90,8 +90,8 @@ static int kiwi_cli_choose(const kiwi_lti *sys, kiwi_lti_signal kind,
 }
 
 /* The distinct units of the chosen outputs, "m/s, rad/s", into dst. */
-static const char *kiwi_cli_units(const kiwi_lti *sys, const int *chosen,
-                                  size_t p, char *dst, size_t capacity) {
+static const char *cli_units(const kiwi_lti *sys, const int *chosen, size_t p,
+                             char *dst, size_t capacity) {
   size_t length = 0;
   dst[0] = '\0';
   for (size_t i = 0; i < p; ++i) {
@@ -114,20 +114,19 @@ static const char *kiwi_cli_units(const kiwi_lti *sys, const int *chosen,
 
 /* The chosen inputs (chosen[0..m)) and outputs (chosen[m..m+p)), malloc'd,
  * and how many input-output pairs they make (at least one). */
-static int kiwi_cli_plot_pairs(const kiwi_cli_options *options,
-                               const kiwi_lti *sys, int **out,
-                               kiwi_error *err) {
+static int cli_plot_pairs(const cli_options *options, const kiwi_lti *sys,
+                          int **out, kiwi_error *err) {
   size_t m = kiwi_lti_input_count(sys), p = kiwi_lti_output_count(sys),
          pairs = 0;
   int *chosen = calloc(m + p + 1, sizeof(int));
   if (chosen == NULL) {
-    return kiwi_cli_error(err, KIWI_ENOMEM, "cannot allocate");
+    return cli_error(err, KIWI_ENOMEM, "cannot allocate");
   }
-  int status = kiwi_cli_choose(sys, KIWI_LTI_INPUT, options->inputs, "--inputs",
-                               chosen, m, err);
+  int status = cli_choose(sys, KIWI_LTI_INPUT, options->inputs, "--inputs",
+                          chosen, m, err);
   if (status == KIWI_OK) {
-    status = kiwi_cli_choose(sys, KIWI_LTI_OUTPUT, options->outputs,
-                             "--outputs", chosen + m, p, err);
+    status = cli_choose(sys, KIWI_LTI_OUTPUT, options->outputs, "--outputs",
+                        chosen + m, p, err);
   }
   for (size_t j = 0; status == KIWI_OK && j < m; ++j) {
     for (size_t i = 0; i < p; ++i) {
@@ -135,7 +134,7 @@ static int kiwi_cli_plot_pairs(const kiwi_cli_options *options,
     }
   }
   if (status == KIWI_OK && pairs == 0) {
-    status = kiwi_cli_error(err, KIWI_EARG, "no input-output pair to draw");
+    status = cli_error(err, KIWI_EARG, "no input-output pair to draw");
   }
   if (status != KIWI_OK) {
     free(chosen);
@@ -148,8 +147,8 @@ static int kiwi_cli_plot_pairs(const kiwi_cli_options *options,
 /* "plot $data index 0 using U title 'u_1 -> y_1', ..." over the chosen
  * pairs, in the order their data blocks were written (input, then
  * output). */
-static void kiwi_cli_plot_lines(FILE *gp, const kiwi_lti *sys,
-                                const int *chosen, const char *columns) {
+static void cli_plot_lines(FILE *gp, const kiwi_lti *sys, const int *chosen,
+                           const char *columns) {
   size_t m = kiwi_lti_input_count(sys), p = kiwi_lti_output_count(sys),
          block = 0;
   fputs("plot ", gp);
@@ -170,27 +169,26 @@ static void kiwi_cli_plot_lines(FILE *gp, const kiwi_lti *sys,
   fputc('\n', gp);
 }
 
-static int kiwi_cli_plot_responses(const kiwi_cli_options *options,
-                                   const kiwi_lti *sys, int impulse,
-                                   kiwi_error *err) {
+static int cli_plot_responses(const cli_options *options, const kiwi_lti *sys,
+                              int impulse, kiwi_error *err) {
   size_t m = kiwi_lti_input_count(sys), p = kiwi_lti_output_count(sys),
          steps = 0;
   int *chosen = NULL;
   double *y = NULL;
   const double *t = NULL;
-  int status = kiwi_cli_plot_pairs(options, sys, &chosen, err);
+  int status = cli_plot_pairs(options, sys, &chosen, err);
   if (status == KIWI_OK) {
-    status = kiwi_cli_responses(options, sys, impulse, &y, &steps, &t, err);
+    status = cli_responses(options, sys, impulse, &y, &steps, &t, err);
   }
-  kiwi_cli_gnuplot plot;
-  FILE *gp = kiwi_cli_plot_open(options, &status, &plot, err);
+  cli_gnuplot plot;
+  FILE *gp = cli_plot_open(options, &status, &plot, err);
   if (status == KIWI_OK) {
     char units[256];
     fprintf(gp,
             "set title '%s responses of %s'\nset xlabel 't (s)'\n"
             "set ylabel 'output (%s)'\n$data << EOD\n",
-            impulse ? "Impulse" : "Step", kiwi_cli_source(options),
-            kiwi_cli_units(sys, chosen + m, p, units, sizeof units));
+            impulse ? "Impulse" : "Step", cli_source(options),
+            cli_units(sys, chosen + m, p, units, sizeof units));
     for (size_t j = 0; j < m; ++j) {
       for (size_t i = 0; i < p; ++i) {
         if (!chosen[j] || !chosen[m + i]) {
@@ -203,8 +201,8 @@ static int kiwi_cli_plot_responses(const kiwi_cli_options *options,
       }
     }
     fputs("EOD\n", gp);
-    kiwi_cli_plot_lines(gp, sys, chosen, "1:2");
-    status = kiwi_cli_gnuplot_close(&plot, err);
+    cli_plot_lines(gp, sys, chosen, "1:2");
+    status = cli_gnuplot_close(&plot, err);
   }
   free(y);
   free(chosen);
@@ -212,22 +210,21 @@ static int kiwi_cli_plot_responses(const kiwi_cli_options *options,
 }
 
 /* Bode (magnitude and phase over log w) or Nyquist (Im against Re). */
-static int kiwi_cli_plot_frequency(const kiwi_cli_options *options,
-                                   const kiwi_lti *sys, int nyquist,
-                                   kiwi_error *err) {
+static int cli_plot_frequency(const cli_options *options, const kiwi_lti *sys,
+                              int nyquist, kiwi_error *err) {
   size_t m = kiwi_lti_input_count(sys), p = kiwi_lti_output_count(sys);
   int *chosen = NULL;
-  kiwi_cli_response r;
+  cli_response r;
   memset(&r, 0, sizeof r);
-  int status = kiwi_cli_plot_pairs(options, sys, &chosen, err);
+  int status = cli_plot_pairs(options, sys, &chosen, err);
   if (status == KIWI_OK) {
-    status = kiwi_cli_respond(sys, options, &r, err);
+    status = cli_respond(sys, options, &r, err);
     if (status == KIWI_EARG && err->message[0] == '\0') {
-      status = kiwi_cli_error(err, KIWI_EARG, "bad --w list");
+      status = cli_error(err, KIWI_EARG, "bad --w list");
     }
   }
-  kiwi_cli_gnuplot plot;
-  FILE *gp = kiwi_cli_plot_open(options, &status, &plot, err);
+  cli_gnuplot plot;
+  FILE *gp = cli_plot_open(options, &status, &plot, err);
   if (status == KIWI_OK) {
     fputs("$data << EOD\n", gp);
     for (size_t j = 0; j < m; ++j) {
@@ -248,20 +245,20 @@ static int kiwi_cli_plot_frequency(const kiwi_cli_options *options,
       fprintf(gp,
               "set title 'Nyquist diagram of %s'\nset xlabel 'Re H'\n"
               "set ylabel 'Im H'\n",
-              kiwi_cli_source(options));
-      kiwi_cli_plot_lines(gp, sys, chosen, "4:5");
+              cli_source(options));
+      cli_plot_lines(gp, sys, chosen, "4:5");
     } else {
       fprintf(gp,
               "set multiplot layout 2,1 title 'Bode diagram of %s'\n"
               "set logscale x\nset format x '%%g'\n"
               "set ylabel 'magnitude (dB)'\n",
-              kiwi_cli_source(options));
-      kiwi_cli_plot_lines(gp, sys, chosen, "1:2");
+              cli_source(options));
+      cli_plot_lines(gp, sys, chosen, "1:2");
       fputs("set ylabel 'phase (deg)'\nset xlabel 'w (rad/s)'\n", gp);
-      kiwi_cli_plot_lines(gp, sys, chosen, "1:3");
+      cli_plot_lines(gp, sys, chosen, "1:3");
       fputs("unset multiplot\n", gp);
     }
-    status = kiwi_cli_gnuplot_close(&plot, err);
+    status = cli_gnuplot_close(&plot, err);
   }
   free(r.w);
   free(r.re);
@@ -269,19 +266,19 @@ static int kiwi_cli_plot_frequency(const kiwi_cli_options *options,
   return status;
 }
 
-static int kiwi_cli_plot_pzmap(const kiwi_cli_options *options,
-                               const kiwi_lti *sys, kiwi_error *err) {
+static int cli_plot_pzmap(const cli_options *options, const kiwi_lti *sys,
+                          kiwi_error *err) {
   size_t n = kiwi_lti_state_count(sys), count = 0;
   double *poles = malloc((4 * n + 2) * sizeof(double)), *zeros = poles + 2 * n;
   if (poles == NULL) {
-    return kiwi_cli_error(err, KIWI_ENOMEM, "cannot allocate");
+    return cli_error(err, KIWI_ENOMEM, "cannot allocate");
   }
   int status = kiwi_lti_poles(sys, poles, 2 * n, err);
   if (status == KIWI_OK) {
     status = kiwi_lti_zeros(sys, NULL, zeros, n, &count, NULL, err);
   }
-  kiwi_cli_gnuplot plot;
-  FILE *gp = kiwi_cli_plot_open(options, &status, &plot, err);
+  cli_gnuplot plot;
+  FILE *gp = cli_plot_open(options, &status, &plot, err);
   if (status == KIWI_OK) {
     int discrete = kiwi_lti_ts(sys) > 0.0;
     /* a square-ish frame even when every root is real: gnuplot cannot
@@ -298,7 +295,7 @@ static int kiwi_cli_plot_pzmap(const kiwi_cli_options *options,
     fprintf(gp,
             "set title 'Poles and zeros of %s'\n"
             "set xlabel 'Re %s'\nset ylabel 'Im %s'\n$poles << EOD\n",
-            kiwi_cli_source(options), discrete ? "z" : "s (1/s)",
+            cli_source(options), discrete ? "z" : "s (1/s)",
             discrete ? "z" : "s (1/s)");
     for (size_t k = 0; k < n; ++k) {
       fprintf(gp, "%.10g %.10g\n", poles[2 * k], poles[2 * k + 1]);
@@ -320,37 +317,37 @@ static int kiwi_cli_plot_pzmap(const kiwi_cli_options *options,
             gp);
     }
     fputc('\n', gp);
-    status = kiwi_cli_gnuplot_close(&plot, err);
+    status = cli_gnuplot_close(&plot, err);
   }
   free(poles);
   return status;
 }
 
 /* The robot's path in the plane: the extended model driven by --input. */
-static int kiwi_cli_plot_path(const kiwi_cli_options *given) {
+static int cli_plot_path(const cli_options *given) {
   if (given->system_path != NULL) {
     fputs("kiwi plot: --kind path draws the Kiwi robot's extended model: "
           "give --params, not --system\n",
           stderr);
     return KIWI_EXIT_USAGE;
   }
-  kiwi_cli_options options = *given;
+  cli_options options = *given;
   options.extended = 1;
-  kiwi_cli_run run;
-  int exit_status = kiwi_cli_simulate_table(&options, &run);
+  cli_run run;
+  int exit_status = cli_simulate_table(&options, &run);
   if (exit_status != KIWI_EXIT_OK) {
-    kiwi_cli_run_free(&run);
+    cli_run_free(&run);
     return exit_status;
   }
   kiwi_error *err = &run.err;
-  kiwi_cli_gnuplot plot;
-  int status = kiwi_cli_gnuplot_open(&plot, options.output_path, err);
+  cli_gnuplot plot;
+  int status = cli_gnuplot_open(&plot, options.output_path, err);
   FILE *gp = plot.pipe;
   if (status == KIWI_OK) {
     fprintf(gp,
             "set title 'Path of %s, driven by %s'\nset size ratio -1\n"
             "set xlabel 'x (m)'\nset ylabel 'y (m)'\n$data << EOD\n",
-            kiwi_cli_source(&options), options.input_text);
+            cli_source(&options), options.input_text);
     for (size_t k = 0; k < run.count; ++k) {
       const double *pose = run.y + k * run.p + run.p - 3;
       fprintf(gp, "%.10g %.10g %.10g\n", pose[0], pose[1], run.t[k]);
@@ -360,31 +357,31 @@ static int kiwi_cli_plot_path(const kiwi_cli_options *given) {
           "title 'start', $data using 1:2 every ::(|$data|-1) with points "
           "pt 5 ps 1.5 title 'end'\n",
           gp);
-    status = kiwi_cli_gnuplot_close(&plot, err);
+    status = cli_gnuplot_close(&plot, err);
   }
-  exit_status = status == KIWI_OK ? KIWI_EXIT_OK : kiwi_cli_fail(err, status);
+  exit_status = status == KIWI_OK ? KIWI_EXIT_OK : cli_fail(err, status);
   if (status == KIWI_OK) {
     fprintf(stderr, "kiwi plot: wrote %s\n", options.output_path);
   }
-  kiwi_cli_run_free(&run);
-  return exit_status == KIWI_EXIT_OK ? kiwi_cli_finish() : exit_status;
+  cli_run_free(&run);
+  return exit_status == KIWI_EXIT_OK ? cli_finish() : exit_status;
 }
 
-static int kiwi_cli_plot_run(const kiwi_cli_options *options) {
+static int cli_plot_run(const cli_options *options) {
   if (strcmp(options->kind, "path") == 0) {
-    return kiwi_cli_plot_path(options);
+    return cli_plot_path(options);
   }
   if (strcmp(options->kind, "loop") == 0) {
-    return kiwi_cli_plot_loop(options);
+    return cli_plot_loop(options);
   }
   if (strcmp(options->kind, "validate") == 0) {
-    return kiwi_cli_plot_validate(options);
+    return cli_plot_validate(options);
   }
   if (strcmp(options->kind, "slip") == 0) {
-    return kiwi_cli_plot_slip(options);
+    return cli_plot_slip(options);
   }
   if (strcmp(options->kind, "sweep") == 0) {
-    return kiwi_cli_plot_sweep(options);
+    return cli_plot_sweep(options);
   }
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_lti *sys = NULL;
@@ -396,39 +393,37 @@ static int kiwi_cli_plot_run(const kiwi_cli_options *options) {
   }
   int status = KIWI_OK;
   if (kind == 6) {
-    status =
-        kiwi_cli_error(&err, KIWI_EARG,
+    status = cli_error(&err, KIWI_EARG,
                        "--kind %s: the kinds are step, impulse, pzmap, "
                        "bode, nyquist, sigma, path, loop, validate, slip and "
                        "sweep",
                        options->kind);
   }
   if (status == KIWI_OK) {
-    status = kiwi_cli_load_system(options, &sys, &err);
+    status = cli_load_system(options, &sys, &err);
   }
   if (status == KIWI_OK) {
-    status = kind == 5   ? kiwi_cli_plot_sigma(options, sys, &err)
-             : kind == 2 ? kiwi_cli_plot_pzmap(options, sys, &err)
-             : kind >= 3
-                 ? kiwi_cli_plot_frequency(options, sys, kind == 4, &err)
-                 : kiwi_cli_plot_responses(options, sys, kind == 1, &err);
+    status = kind == 5   ? cli_plot_sigma(options, sys, &err)
+             : kind == 2 ? cli_plot_pzmap(options, sys, &err)
+             : kind >= 3 ? cli_plot_frequency(options, sys, kind == 4, &err)
+                         : cli_plot_responses(options, sys, kind == 1, &err);
   }
   kiwi_lti_free(sys);
   if (status == KIWI_OK) {
     fprintf(stderr, "kiwi plot: wrote %s\n", options->output_path);
   }
-  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+  return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
-const kiwi_cli_command kiwi_cli_plot = {
+const cli_command cli_plot = {
     "plot",
     "pictures with gnuplot: step, impulse, bode, nyquist, poles, sigma, "
     "path, loop, validate, slip, sweep",
-    kiwi_cli_plot_usage,
+    cli_plot_usage,
     KIWI_FORMAT_TEXT,
     KIWI_FORMAT_TEXT,
     KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_SIM | KIWI_OPT_FREQ |
         KIWI_OPT_PLOT | KIWI_OPT_TABLE | KIWI_OPT_EXTENDED | KIWI_OPT_LOOP |
         KIWI_OPT_RUN | KIWI_OPT_SLIP,
-    kiwi_cli_plot_run,
-    KIWI_CLI_MAX_STATES};
+    cli_plot_run,
+    CLI_MAX_STATES};

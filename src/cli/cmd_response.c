@@ -12,7 +12,7 @@
 #include "kiwi/discrete_response.h"
 #include "kiwi/grid.h"
 
-#define KIWI_CLI_RESPONSE_USAGE(NAME, WHAT)                                    \
+#define CLI_RESPONSE_USAGE(NAME, WHAT)                                         \
   "Usage: kiwi " NAME " [--t-end T] [--dt DT] [--rtol R] [--atol A]\n"         \
   "                [--params FILE | --system FILE.json] [--format csv|json]\n" \
   "\n" WHAT "\n"                                                               \
@@ -30,13 +30,13 @@
   "\n"                                                                         \
   "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n"
 
-static const char kiwi_cli_step_usage[] = KIWI_CLI_RESPONSE_USAGE(
+static const char cli_step_usage[] = CLI_RESPONSE_USAGE(
     "step",
     "Step responses of the Kiwi model of FILE (default: the built-in MOGI\n"
     "Ethon) or of any system given as JSON: for each input j, u_j = 1 from\n"
     "t = 0 and the other inputs 0, from x(0) = 0.\n");
 
-static const char kiwi_cli_impulse_usage[] = KIWI_CLI_RESPONSE_USAGE(
+static const char cli_impulse_usage[] = CLI_RESPONSE_USAGE(
     "impulse",
     "Impulse responses of the Kiwi model of FILE (default: the built-in MOGI\n"
     "Ethon) or of any system given as JSON: for each input j, the free\n"
@@ -46,8 +46,8 @@ static const char kiwi_cli_impulse_usage[] = KIWI_CLI_RESPONSE_USAGE(
 
 /* 5 time constants of the slowest decaying mode, in s; 10 s when no mode
  * decays or grows. */
-static int kiwi_cli_default_t_end(const kiwi_lti *sys, double *t_end,
-                                  kiwi_error *err) {
+static int cli_default_t_end(const kiwi_lti *sys, double *t_end,
+                             kiwi_error *err) {
   size_t n = kiwi_lti_state_count(sys);
   double ts = kiwi_lti_ts(sys);
   *t_end = ts > 0.0 ? 100.0 * ts : 10.0;
@@ -56,7 +56,7 @@ static int kiwi_cli_default_t_end(const kiwi_lti *sys, double *t_end,
   }
   double *poles = malloc(2 * n * sizeof(double));
   if (poles == NULL) {
-    return kiwi_cli_error(err, KIWI_ENOMEM, "cannot allocate %zu poles", n);
+    return cli_error(err, KIWI_ENOMEM, "cannot allocate %zu poles", n);
   }
   int status = kiwi_lti_poles(sys, poles, 2 * n, err);
   double fastest = 0.0, slowest = (double)INFINITY;
@@ -80,10 +80,9 @@ static int kiwi_cli_default_t_end(const kiwi_lti *sys, double *t_end,
   return status;
 }
 
-static void kiwi_cli_print_responses(const kiwi_lti *sys,
-                                     kiwi_cli_format format, const double *y,
-                                     size_t steps, const double *t,
-                                     const char *solver) {
+static void cli_print_responses(const kiwi_lti *sys, cli_format format,
+                                const double *y, size_t steps, const double *t,
+                                const char *solver) {
   size_t m = kiwi_lti_input_count(sys), p = kiwi_lti_output_count(sys);
   if (format == KIWI_FORMAT_JSON) {
     fputs("{\n  \"t\": [", stdout);
@@ -99,16 +98,16 @@ static void kiwi_cli_print_responses(const kiwi_lti *sys,
           if (k > 0) {
             fputs(", ", stdout);
           }
-          kiwi_cli_json_number(stdout, y[(j * p + i) * steps + k]);
+          cli_json_number(stdout, y[(j * p + i) * steps + k]);
         }
         fputc(']', stdout);
       }
       fputs("\n    ]", stdout);
     }
     fputs("\n  ],\n  \"inputs\": ", stdout);
-    kiwi_cli_json_names(stdout, sys, KIWI_LTI_INPUT, 0);
+    cli_json_names(stdout, sys, KIWI_LTI_INPUT, 0);
     fputs(",\n  \"outputs\": ", stdout);
-    kiwi_cli_json_names(stdout, sys, KIWI_LTI_OUTPUT, 0);
+    cli_json_names(stdout, sys, KIWI_LTI_OUTPUT, 0);
     fprintf(stdout, ",\n  \"solver\": \"%s\"\n}\n", solver);
     return;
   }
@@ -129,56 +128,55 @@ static void kiwi_cli_print_responses(const kiwi_lti *sys,
 }
 
 /* The sizes of a run: t_end, dt and the number of samples. */
-static int kiwi_cli_response_grid(const kiwi_cli_options *options,
-                                  const kiwi_lti *sys, double *t_end,
-                                  double *dt, size_t *steps, kiwi_error *err) {
+static int cli_response_grid(const cli_options *options, const kiwi_lti *sys,
+                             double *t_end, double *dt, size_t *steps,
+                             kiwi_error *err) {
   double ts = kiwi_lti_ts(sys);
   if (ts > 0.0 && (options->has_dt || options->has_rtol || options->has_atol)) {
-    return kiwi_cli_error(err, KIWI_EARG,
-                          "--dt, --rtol and --atol are for continuous "
-                          "systems; this one is sampled every %g s",
-                          ts);
+    return cli_error(err, KIWI_EARG,
+                     "--dt, --rtol and --atol are for continuous "
+                     "systems; this one is sampled every %g s",
+                     ts);
   }
   int status = KIWI_OK;
   if (options->has_t_end) {
     *t_end = options->t_end;
   } else {
-    status = kiwi_cli_default_t_end(sys, t_end, err);
+    status = cli_default_t_end(sys, t_end, err);
   }
   if (status != KIWI_OK) {
     return status;
   }
   *dt = ts > 0.0 ? ts : (options->has_dt ? options->dt : *t_end / 1000.0);
   if (*dt > *t_end) {
-    return kiwi_cli_error(err, KIWI_EARG,
-                          "--dt %g s is longer than --t-end %g s", *dt, *t_end);
+    return cli_error(err, KIWI_EARG, "--dt %g s is longer than --t-end %g s",
+                     *dt, *t_end);
   }
   if (*t_end / *dt > 1e7) {
-    return kiwi_cli_error(err, KIWI_EARG,
-                          "%g s every %g s is more than 1e7 samples", *t_end,
-                          *dt);
+    return cli_error(err, KIWI_EARG, "%g s every %g s is more than 1e7 samples",
+                     *t_end, *dt);
   }
   *steps = kiwi_grid_count(0.0, *t_end, *dt); /* the one grid rule */
   return KIWI_OK;
 }
 
-const char *kiwi_cli_response_solver(const kiwi_cli_options *options) {
+const char *cli_response_solver(const cli_options *options) {
   return options->has_rtol || options->has_atol ? "cvode" : "exact";
 }
 
-int kiwi_cli_responses(const kiwi_cli_options *options, const kiwi_lti *sys,
-                       int impulse, double **out, size_t *steps,
-                       const double **times, kiwi_error *err) {
+int cli_responses(const cli_options *options, const kiwi_lti *sys, int impulse,
+                  double **out, size_t *steps, const double **times,
+                  kiwi_error *err) {
   double t_end = 0.0, dt = 0.0, *y = NULL;
   *out = NULL;
-  int status = kiwi_cli_response_grid(options, sys, &t_end, &dt, steps, err);
+  int status = cli_response_grid(options, sys, &t_end, &dt, steps, err);
   size_t capacity =
       kiwi_lti_input_count(sys) * kiwi_lti_output_count(sys) * *steps;
   if (status == KIWI_OK) { /* the responses, then the times */
     y = malloc((capacity + *steps + 1) * sizeof(double));
     if (y == NULL) {
-      status = kiwi_cli_error(err, KIWI_ENOMEM, "cannot allocate %zu samples",
-                              capacity);
+      status =
+          cli_error(err, KIWI_ENOMEM, "cannot allocate %zu samples", capacity);
     }
   }
   for (size_t k = 0; status == KIWI_OK && k < *steps; ++k) {
@@ -194,7 +192,7 @@ int kiwi_cli_responses(const kiwi_cli_options *options, const kiwi_lti *sys,
       sim.rtol = options->has_rtol ? options->rtol : sim.rtol;
       sim.atol = options->has_atol ? options->atol : sim.atol;
       const kiwi_sim_options *use =
-          kiwi_cli_response_solver(options)[0] == 'c' ? &sim : NULL;
+          cli_response_solver(options)[0] == 'c' ? &sim : NULL;
       status = impulse ? kiwi_lti_impulse_response(sys, t_end, dt, use, y,
                                                    capacity, NULL, err)
                        : kiwi_lti_step_response(sys, t_end, dt, use, y,
@@ -210,50 +208,42 @@ int kiwi_cli_responses(const kiwi_cli_options *options, const kiwi_lti *sys,
   return KIWI_OK;
 }
 
-static int kiwi_cli_response_run(const kiwi_cli_options *options, int impulse) {
+static int cli_response_run(const cli_options *options, int impulse) {
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_lti *sys = NULL;
   double *y = NULL;
   const double *t = NULL;
   size_t steps = 0;
-  int status = kiwi_cli_load_system(options, &sys, &err);
+  int status = cli_load_system(options, &sys, &err);
   if (status == KIWI_OK) {
-    status = kiwi_cli_responses(options, sys, impulse, &y, &steps, &t, &err);
+    status = cli_responses(options, sys, impulse, &y, &steps, &t, &err);
   }
   if (status == KIWI_OK) {
-    kiwi_cli_print_responses(
-        sys, options->format, y, steps, t,
-        kiwi_lti_ts(sys) > 0.0 ? "exact" : kiwi_cli_response_solver(options));
+    cli_print_responses(sys, options->format, y, steps, t,
+                        kiwi_lti_ts(sys) > 0.0 ? "exact"
+                                               : cli_response_solver(options));
   }
   free(y);
   kiwi_lti_free(sys);
-  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+  return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
-static int kiwi_cli_step_run(const kiwi_cli_options *options) {
-  return kiwi_cli_response_run(options, 0);
+static int cli_step_run(const cli_options *options) {
+  return cli_response_run(options, 0);
 }
 
-static int kiwi_cli_impulse_run(const kiwi_cli_options *options) {
-  return kiwi_cli_response_run(options, 1);
+static int cli_impulse_run(const cli_options *options) {
+  return cli_response_run(options, 1);
 }
 
-const kiwi_cli_command kiwi_cli_step = {
-    "step",
-    "step responses, one input at a time (CVODE)",
-    kiwi_cli_step_usage,
-    KIWI_FORMAT_CSV | KIWI_FORMAT_JSON,
-    KIWI_FORMAT_CSV,
-    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_SIM,
-    kiwi_cli_step_run,
-    KIWI_CLI_MAX_STATES};
+const cli_command cli_step = {
+    "step",          "step responses, one input at a time (CVODE)",
+    cli_step_usage,  KIWI_FORMAT_CSV | KIWI_FORMAT_JSON,
+    KIWI_FORMAT_CSV, KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_SIM,
+    cli_step_run,    CLI_MAX_STATES};
 
-const kiwi_cli_command kiwi_cli_impulse = {
-    "impulse",
-    "impulse responses, one input at a time (CVODE)",
-    kiwi_cli_impulse_usage,
-    KIWI_FORMAT_CSV | KIWI_FORMAT_JSON,
-    KIWI_FORMAT_CSV,
-    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_SIM,
-    kiwi_cli_impulse_run,
-    KIWI_CLI_MAX_STATES};
+const cli_command cli_impulse = {
+    "impulse",         "impulse responses, one input at a time (CVODE)",
+    cli_impulse_usage, KIWI_FORMAT_CSV | KIWI_FORMAT_JSON,
+    KIWI_FORMAT_CSV,   KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_SIM,
+    cli_impulse_run,   CLI_MAX_STATES};

@@ -8,7 +8,7 @@
 
 #include "cli.h"
 
-static const char kiwi_cli_margin_usage[] =
+static const char cli_margin_usage[] =
     "Usage: kiwi margin --input J --output I [--params FILE | --system "
     "FILE.json]\n"
     "                   [--format text|json]\n"
@@ -29,7 +29,7 @@ static const char kiwi_cli_margin_usage[] =
     "infinite (no crossing) and at its frequency.\n"
     "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
 
-static const char kiwi_cli_norm_usage[] =
+static const char cli_norm_usage[] =
     "Usage: kiwi norm [--kind h2|hinf] [--params FILE | --system FILE.json]\n"
     "                 [--format text|json]\n"
     "\n"
@@ -41,7 +41,7 @@ static const char kiwi_cli_norm_usage[] =
     "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
 
 /* A value for JSON: null where it is not finite (no crossing). */
-static void kiwi_cli_margin_number(double value) {
+static void cli_margin_number(double value) {
   if (isfinite(value)) {
     printf("%.17g", value);
   } else {
@@ -49,10 +49,10 @@ static void kiwi_cli_margin_number(double value) {
   }
 }
 
-static int kiwi_cli_margin_run(const kiwi_cli_options *options) {
+static int cli_margin_run(const cli_options *options) {
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_lti *sys = NULL;
-  int status = kiwi_cli_load_system(options, &sys, &err);
+  int status = cli_load_system(options, &sys, &err);
   size_t input = 0, output = 0;
   if (status == KIWI_OK) {
     int siso =
@@ -66,12 +66,12 @@ static int kiwi_cli_margin_run(const kiwi_cli_options *options) {
       return KIWI_EXIT_USAGE;
     }
     if (options->signal_input != NULL) {
-      status = kiwi_cli_signal(sys, KIWI_LTI_INPUT, options->signal_input,
-                               "--input", &input, &err);
+      status = cli_signal(sys, KIWI_LTI_INPUT, options->signal_input, "--input",
+                          &input, &err);
     }
     if (status == KIWI_OK && options->signal_output != NULL) {
-      status = kiwi_cli_signal(sys, KIWI_LTI_OUTPUT, options->signal_output,
-                               "--output", &output, &err);
+      status = cli_signal(sys, KIWI_LTI_OUTPUT, options->signal_output,
+                          "--output", &output, &err);
     }
   }
   kiwi_margins m = KIWI_MARGINS_INIT;
@@ -86,13 +86,13 @@ static int kiwi_cli_margin_run(const kiwi_cli_options *options) {
     fputs("{", stdout);
     for (int k = 0; k < 5; ++k) {
       printf("%s\n  \"%s\": ", k == 0 ? "" : ",", keys[k]);
-      kiwi_cli_margin_number(values[k]);
+      cli_margin_number(values[k]);
     }
     fputs("\n}\n", stdout);
   } else if (status == KIWI_OK) {
-    printf(
-        "Margins of %s -> %s (%s)\n", kiwi_lti_name(sys, KIWI_LTI_INPUT, input),
-        kiwi_lti_name(sys, KIWI_LTI_OUTPUT, output), kiwi_cli_source(options));
+    printf("Margins of %s -> %s (%s)\n",
+           kiwi_lti_name(sys, KIWI_LTI_INPUT, input),
+           kiwi_lti_name(sys, KIWI_LTI_OUTPUT, output), cli_source(options));
     /* a margin without its crossing says so, not "inf dB at nan rad/s" */
     if (isfinite(m.gain_margin_db)) {
       printf("  gain margin   %.6g dB at %.6g rad/s (phase crossover)\n",
@@ -113,13 +113,13 @@ static int kiwi_cli_margin_run(const kiwi_cli_options *options) {
     }
   }
   kiwi_lti_free(sys);
-  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+  return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
-static int kiwi_cli_norm_run(const kiwi_cli_options *options) {
+static int cli_norm_run(const cli_options *options) {
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_lti *sys = NULL;
-  int status = kiwi_cli_load_system(options, &sys, &err);
+  int status = cli_load_system(options, &sys, &err);
   int h2 = options->norm_kind != NULL && strcmp(options->norm_kind, "h2") == 0;
   double value = 0.0, peak = 0.0;
   if (status == KIWI_OK) {
@@ -128,40 +128,32 @@ static int kiwi_cli_norm_run(const kiwi_cli_options *options) {
   }
   if (status == KIWI_OK && options->format == KIWI_FORMAT_JSON) {
     printf("{\n  \"%s\": ", h2 ? "h2" : "hinf");
-    kiwi_cli_json_number(stdout, value);
+    cli_json_number(stdout, value);
     if (!h2) {
       fputs(",\n  \"w_peak\": ", stdout);
-      kiwi_cli_json_number(stdout, peak);
+      cli_json_number(stdout, peak);
     }
     fputs("\n}\n", stdout);
   } else if (status == KIWI_OK) {
     if (h2) {
-      printf("H2 norm of %s: %.10g\n", kiwi_cli_source(options), value);
+      printf("H2 norm of %s: %.10g\n", cli_source(options), value);
     } else {
       printf("H-infinity norm of %s: %.10g at %.6g rad/s\n",
-             kiwi_cli_source(options), value, peak);
+             cli_source(options), value, peak);
     }
   }
   kiwi_lti_free(sys);
-  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+  return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
-const kiwi_cli_command kiwi_cli_margin = {
-    "margin",
-    "gain, phase and delay margins of one loop",
-    kiwi_cli_margin_usage,
-    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
-    KIWI_FORMAT_TEXT,
-    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_MARGIN,
-    kiwi_cli_margin_run,
-    KIWI_CLI_MAX_STATES};
+const cli_command cli_margin = {
+    "margin",         "gain, phase and delay margins of one loop",
+    cli_margin_usage, KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
+    KIWI_FORMAT_TEXT, KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_MARGIN,
+    cli_margin_run,   CLI_MAX_STATES};
 
-const kiwi_cli_command kiwi_cli_norm = {"norm",
-                                        "H2 or H-infinity norm",
-                                        kiwi_cli_norm_usage,
-                                        KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
-                                        KIWI_FORMAT_TEXT,
-                                        KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM |
-                                            KIWI_OPT_NORM,
-                                        kiwi_cli_norm_run,
-                                        KIWI_CLI_MAX_STATES};
+const cli_command cli_norm = {
+    "norm",           "H2 or H-infinity norm",
+    cli_norm_usage,   KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
+    KIWI_FORMAT_TEXT, KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_NORM,
+    cli_norm_run,     CLI_MAX_STATES};

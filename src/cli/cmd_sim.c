@@ -11,7 +11,7 @@
 #include "cli.h"
 #include "kiwi/grid.h"
 
-static const char kiwi_cli_sim_usage[] =
+static const char cli_sim_usage[] =
     "Usage: kiwi sim --input FILE.csv [--hold zoh|linear] [--t-end T]\n"
     "                [--dt DT] [--rtol R] [--atol A]\n"
     "                [--extended] [--saturation] [--friction]\n"
@@ -45,18 +45,18 @@ static const char kiwi_cli_sim_usage[] =
     "table names its line).\n";
 
 /* The output grid: *grid (malloc'd, *count times) from t0 to t_end. */
-static int kiwi_cli_sim_grid(const kiwi_cli_options *options,
-                             const double *times, size_t rows, double t_end,
-                             double **grid, size_t *count, kiwi_error *err) {
+static int cli_sim_grid(const cli_options *options, const double *times,
+                        size_t rows, double t_end, double **grid, size_t *count,
+                        kiwi_error *err) {
   double t0 = times[0];
   size_t size = 0;
   if (options->has_dt) {
     size = kiwi_grid_count(t0, t_end, options->dt);
     if (size == 0 || size > 10000001u) {
-      return kiwi_cli_error(err, KIWI_EARG,
-                            "--dt %g s from %g s to %g s is more than 1e7 "
-                            "samples",
-                            options->dt, t0, t_end);
+      return cli_error(err, KIWI_EARG,
+                       "--dt %g s from %g s to %g s is more than 1e7 "
+                       "samples",
+                       options->dt, t0, t_end);
     }
   } else {
     while (size < rows && times[size] <= t_end) {
@@ -66,7 +66,7 @@ static int kiwi_cli_sim_grid(const kiwi_cli_options *options,
   }
   double *out = malloc(size * sizeof(double));
   if (out == NULL) {
-    return kiwi_cli_error(err, KIWI_ENOMEM, "cannot allocate %zu times", size);
+    return cli_error(err, KIWI_ENOMEM, "cannot allocate %zu times", size);
   }
   for (size_t k = 0; k < size; ++k) {
     out[k] = options->has_dt ? kiwi_grid_time(t0, t_end, options->dt, k)
@@ -81,16 +81,15 @@ static int kiwi_cli_sim_grid(const kiwi_cli_options *options,
   return KIWI_OK;
 }
 
-static void kiwi_cli_sim_print(const kiwi_lti *sys, int extended,
-                               const double *t, const double *y, size_t count) {
-  size_t p = kiwi_cli_signal_header(stdout, sys, extended);
+static void cli_sim_print(const kiwi_lti *sys, int extended, const double *t,
+                          const double *y, size_t count) {
+  size_t p = cli_signal_header(stdout, sys, extended);
   for (size_t k = 0; k < count; ++k) {
-    kiwi_cli_signal_row(stdout, t[k], y + k * p, p);
+    cli_signal_row(stdout, t[k], y + k * p, p);
   }
 }
 
-int kiwi_cli_simulate_table(const kiwi_cli_options *options,
-                            kiwi_cli_run *run) {
+int cli_simulate_table(const cli_options *options, cli_run *run) {
   kiwi_error *err = &run->err;
   double *times = NULL, *values = NULL;
   size_t rows = 0;
@@ -99,40 +98,39 @@ int kiwi_cli_simulate_table(const kiwi_cli_options *options,
     fprintf(stderr, "kiwi: --input FILE.csv is required\n");
     return KIWI_EXIT_USAGE;
   }
-  int status = kiwi_cli_load_simulated(options, &run->sys, &run->params, err);
+  int status = cli_load_simulated(options, &run->sys, &run->params, err);
   if (status == KIWI_OK && kiwi_lti_ts(run->sys) != 0.0) {
-    status = kiwi_cli_error(err, KIWI_EARG,
-                            "the system is sampled every %g s: kiwi sim "
-                            "integrates continuous systems",
-                            kiwi_lti_ts(run->sys));
+    status = cli_error(err, KIWI_EARG,
+                       "the system is sampled every %g s: kiwi sim "
+                       "integrates continuous systems",
+                       kiwi_lti_ts(run->sys));
   }
   if (status != KIWI_OK) {
-    return kiwi_cli_fail(err, status);
+    return cli_fail(err, status);
   }
   size_t m = kiwi_lti_input_count(run->sys);
   run->p = kiwi_lti_output_count(run->sys) + (options->extended ? 3 : 0);
   int exit_status =
-      kiwi_cli_read_table(options->input_path, m + 1, &times, &values, &rows);
+      cli_read_table(options->input_path, m + 1, &times, &values, &rows);
   if (exit_status != KIWI_EXIT_OK) {
     return exit_status;
   }
   double t_end = options->has_t_end ? options->t_end : times[rows - 1];
   if (t_end < times[0]) {
-    status = kiwi_cli_error(err, KIWI_EARG,
-                            "--t-end %g s is before the table's first time "
-                            "%g s",
-                            t_end, times[0]);
+    status = cli_error(err, KIWI_EARG,
+                       "--t-end %g s is before the table's first time "
+                       "%g s",
+                       t_end, times[0]);
   }
   if (status == KIWI_OK) {
-    status = kiwi_cli_sim_grid(options, times, rows, t_end, &run->t,
-                               &run->count, err);
+    status =
+        cli_sim_grid(options, times, rows, t_end, &run->t, &run->count, err);
   }
   if (status == KIWI_OK) {
     size_t size = run->count * run->p;
     run->y = malloc((size > 0 ? size : 1) * sizeof(double));
     if (run->y == NULL) {
-      status =
-          kiwi_cli_error(err, KIWI_ENOMEM, "cannot allocate %zu outputs", size);
+      status = cli_error(err, KIWI_ENOMEM, "cannot allocate %zu outputs", size);
     }
   }
   if (status == KIWI_OK) {
@@ -155,10 +153,10 @@ int kiwi_cli_simulate_table(const kiwi_cli_options *options,
   }
   free(times);
   free(values);
-  return status == KIWI_OK ? KIWI_EXIT_OK : kiwi_cli_fail(err, status);
+  return status == KIWI_OK ? KIWI_EXIT_OK : cli_fail(err, status);
 }
 
-void kiwi_cli_run_free(kiwi_cli_run *run) {
+void cli_run_free(cli_run *run) {
   free(run->t);
   free(run->y);
   kiwi_lti_free(run->sys);
@@ -166,29 +164,28 @@ void kiwi_cli_run_free(kiwi_cli_run *run) {
   memset(run, 0, sizeof *run);
 }
 
-static int kiwi_cli_sim_run(const kiwi_cli_options *options) {
-  kiwi_cli_run run;
+static int cli_sim_run(const cli_options *options) {
+  cli_run run;
   if (options->input_path == NULL) {
     fputs("kiwi sim: --input FILE.csv is required\nTry 'kiwi sim --help'.\n",
           stderr);
     return KIWI_EXIT_USAGE;
   }
-  int exit_status = kiwi_cli_simulate_table(options, &run);
+  int exit_status = cli_simulate_table(options, &run);
   if (exit_status == KIWI_EXIT_OK) {
-    kiwi_cli_sim_print(run.sys, options->extended, run.t, run.y, run.count);
-    exit_status = kiwi_cli_finish();
+    cli_sim_print(run.sys, options->extended, run.t, run.y, run.count);
+    exit_status = cli_finish();
   }
-  kiwi_cli_run_free(&run);
+  cli_run_free(&run);
   return exit_status;
 }
 
-const kiwi_cli_command kiwi_cli_sim = {
-    "sim",
-    "simulation driven by a table of inputs (CVODE)",
-    kiwi_cli_sim_usage,
-    KIWI_FORMAT_CSV,
-    KIWI_FORMAT_CSV,
-    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_SIM | KIWI_OPT_TABLE |
-        KIWI_OPT_EXTENDED,
-    kiwi_cli_sim_run,
-    KIWI_CLI_MAX_STATES};
+const cli_command cli_sim = {"sim",
+                             "simulation driven by a table of inputs (CVODE)",
+                             cli_sim_usage,
+                             KIWI_FORMAT_CSV,
+                             KIWI_FORMAT_CSV,
+                             KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_SIM |
+                                 KIWI_OPT_TABLE | KIWI_OPT_EXTENDED,
+                             cli_sim_run,
+                             CLI_MAX_STATES};

@@ -12,7 +12,7 @@
 
 #include "cli.h"
 
-static const char kiwi_cli_sweep_usage[] =
+static const char cli_sweep_usage[] =
     "Usage: kiwi sweep SPEC.json [--out FILE.csv] [--threads N] [--resume]\n"
     "\n"
     "Runs the sweep of SPEC.json (docs/sweeps.md): its samples' parameters\n"
@@ -36,19 +36,19 @@ static const char kiwi_cli_sweep_usage[] =
     "Exit status: 0 success, 1 numerical or write failure, 2 bad input or\n"
     "usage.\n";
 
-typedef struct kiwi_cli_sweep_out {
+typedef struct cli_sweep_out {
   FILE *file;
   int fd; /* for fsync; -1 for standard output */
   uint64_t total, first, chunk;
   double started; /* s, monotonic */
   int progress;   /* stderr is a terminal */
   int write_failed;
-} kiwi_cli_sweep_out;
+} cli_sweep_out;
 
-static int kiwi_cli_sweep_row(uint64_t sample, int status, const double *values,
-                              size_t count, void *user) {
-  kiwi_cli_sweep_out *o = user;
-  kiwi_cli_sweep_format(o->file, sample, status, values, count);
+static int cli_sweep_row(uint64_t sample, int status, const double *values,
+                         size_t count, void *user) {
+  cli_sweep_out *o = user;
+  cli_sweep_format(o->file, sample, status, values, count);
   uint64_t done = sample + 1;
   if ((done - o->first) % o->chunk == 0 || done == o->total) {
     /* a checkpoint: what is written survives a kill from here on */
@@ -57,37 +57,36 @@ static int kiwi_cli_sweep_row(uint64_t sample, int status, const double *values,
       return 1;
     }
     if (o->progress) {
-      kiwi_cli_sweep_progress(done, o->first, o->total, o->started);
+      cli_sweep_progress(done, o->first, o->total, o->started);
     }
   }
   return ferror(o->file) ? (o->write_failed = 1) : 0;
 }
 
 #ifndef KIWI_MPI /* one process: rank 0 of 1 */
-void kiwi_cli_sweep_mpi_begin(int *rank, int *ranks) {
+void cli_sweep_mpi_begin(int *rank, int *ranks) {
   *rank = 0;
   *ranks = 1;
 }
 
-void kiwi_cli_sweep_mpi_end(void) {}
+void cli_sweep_mpi_end(void) {}
 #endif
 
 /* The writer's part (the only process, or MPI rank 0): the file opened,
  * locked and, with --resume, checked (sweep_file.c), the header written;
  * *first the first sample to compute. Standard output without --out. */
-static int kiwi_cli_sweep_open(const kiwi_cli_options *options,
-                               const kiwi_sweep *s, kiwi_cli_sweep_out *o,
-                               uint64_t *first, kiwi_error *err) {
+static int cli_sweep_open(const cli_options *options, const kiwi_sweep *s,
+                          cli_sweep_out *o, uint64_t *first, kiwi_error *err) {
   if (options->out_path == NULL) {
     *first = 0;
-    kiwi_cli_sweep_header(o->file, s);
+    cli_sweep_header(o->file, s);
     return KIWI_OK;
   }
-  return kiwi_cli_sweep_open_out(options->out_path, options->resume, s,
-                                 &o->file, &o->fd, first, err);
+  return cli_sweep_open_out(options->out_path, options->resume, s, &o->file,
+                            &o->fd, first, err);
 }
 
-static int kiwi_cli_sweep_run(const kiwi_cli_options *options) {
+static int cli_sweep_run(const cli_options *options) {
   if (options->spec_path == NULL) {
     fputs("kiwi sweep: SPEC.json is required\n", stderr);
     return KIWI_EXIT_USAGE;
@@ -97,14 +96,14 @@ static int kiwi_cli_sweep_run(const kiwi_cli_options *options) {
     return KIWI_EXIT_USAGE;
   }
   int rank = 0, ranks = 1;
-  kiwi_cli_sweep_mpi_begin(&rank, &ranks);
+  cli_sweep_mpi_begin(&rank, &ranks);
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_sweep *s = NULL;
   int status = kiwi_sweep_load(&s, options->spec_path, &err);
-  kiwi_cli_sweep_out o = {stdout, -1, 0, 0, 0, kiwi_cli_now(), 0, 0};
+  cli_sweep_out o = {stdout, -1, 0, 0, 0, cli_now(), 0, 0};
   uint64_t first = 0;
   if (status == KIWI_OK && rank == 0) {
-    status = kiwi_cli_sweep_open(options, s, &o, &first, &err);
+    status = cli_sweep_open(options, s, &o, &first, &err);
   }
   kiwi_sweep_options so = KIWI_SWEEP_OPTIONS_INIT;
   /* under MPI a rank is a worker of one thread unless --threads */
@@ -127,14 +126,14 @@ static int kiwi_cli_sweep_run(const kiwi_cli_options *options) {
   o.progress = rank == 0 && isatty(STDERR_FILENO);
 #ifdef KIWI_MPI
   if (ranks > 1) {
-    status = kiwi_cli_sweep_mpi(s, &so, status, &first, o.file, o.fd,
-                                o.progress, &err);
+    status =
+        cli_sweep_mpi(s, &so, status, &first, o.file, o.fd, o.progress, &err);
   } else
 #endif
       if (status == KIWI_OK && first < o.total) {
     so.first = first;
     o.first = first;
-    status = kiwi_sweep_run(s, &so, kiwi_cli_sweep_row, &o, &err);
+    status = kiwi_sweep_run(s, &so, cli_sweep_row, &o, &err);
   } else if (status == KIWI_OK && fflush(o.file) != 0) {
     o.write_failed = 1;
   }
@@ -142,29 +141,28 @@ static int kiwi_cli_sweep_run(const kiwi_cli_options *options) {
     fputc('\n', stderr);
   }
   if (rank == 0 && (o.write_failed || (status == KIWI_OK && ferror(o.file)))) {
-    status = kiwi_cli_error(&err, KIWI_CLI_EWRITE, "%s: write failed",
-                            options->out_path ? options->out_path
-                                              : "standard output");
+    status =
+        cli_error(&err, CLI_EWRITE, "%s: write failed",
+                  options->out_path ? options->out_path : "standard output");
   }
   if (o.file != NULL && o.file != stdout && fclose(o.file) != 0 &&
       status == KIWI_OK) {
-    status = kiwi_cli_error(&err, KIWI_CLI_EWRITE, "%s: write failed",
-                            options->out_path);
+    status = cli_error(&err, CLI_EWRITE, "%s: write failed", options->out_path);
   }
   kiwi_sweep_free(s);
-  kiwi_cli_sweep_mpi_end();
+  cli_sweep_mpi_end();
   if (rank != 0) { /* rank 0 says what went wrong */
     return status == KIWI_OK ? KIWI_EXIT_OK : KIWI_EXIT_NUMERIC;
   }
-  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+  return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
-const kiwi_cli_command kiwi_cli_sweep = {
+const cli_command cli_sweep = {
     "sweep",
     "parameter sweeps and Monte Carlo studies on all cores (SPEC.json)",
-    kiwi_cli_sweep_usage,
+    cli_sweep_usage,
     KIWI_FORMAT_TEXT,
     KIWI_FORMAT_TEXT,
     KIWI_OPT_SWEEP,
-    kiwi_cli_sweep_run,
+    cli_sweep_run,
     0};

@@ -15,7 +15,7 @@
 
 #include "cli.h"
 
-static const char kiwi_cli_timing_usage[] =
+static const char cli_timing_usage[] =
     "Usage: kiwi timing --data FILE[,FILE..] [--format text|json]\n"
     "\n"
     "For every set-point change of the runs (a row whose set-points differ\n"
@@ -26,29 +26,29 @@ static const char kiwi_cli_timing_usage[] =
     "Prints the histogram of the rows, the dead time that the most answers\n"
     "allow (to the ms) and the share of them it explains. No model is\n"
     "involved: this is the logs' own timing (docs/validation.md).\n"
-    "\n" KIWI_CLI_RUN_LAYOUT "\n"
+    "\n" CLI_RUN_LAYOUT "\n"
     "JSON: {\"changes\", \"rows_histogram\": [count of 1, 2, .. 10 rows],\n"
     "\"delay\" (s), \"explained\" (fraction), \"runs\": [{\"file\", \"rows\":\n"
     "[..]}]}.\n"
     "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
 
-#define KIWI_CLI_TIMING_ROWS 10 /* answers later than this are not counted */
+#define CLI_TIMING_ROWS 10 /* answers later than this are not counted */
 
 /* One answer: the dead times in (lo, hi], s, and the rows it took. */
-typedef struct kiwi_cli_answer {
+typedef struct cli_answer {
   double lo, hi;
   size_t rows;
-} kiwi_cli_answer;
+} cli_answer;
 
-typedef struct kiwi_cli_answers {
-  kiwi_cli_answer *at;
+typedef struct cli_answers {
+  cli_answer *at;
   size_t count, capacity;
-} kiwi_cli_answers;
+} cli_answers;
 
-static int kiwi_cli_answer_add(kiwi_cli_answers *a, kiwi_cli_answer one) {
+static int cli_answer_add(cli_answers *a, cli_answer one) {
   if (a->count == a->capacity) {
     size_t room = a->capacity ? 2 * a->capacity : 256;
-    kiwi_cli_answer *grown = realloc(a->at, room * sizeof *grown);
+    cli_answer *grown = realloc(a->at, room * sizeof *grown);
     if (grown == NULL) {
       return KIWI_ENOMEM;
     }
@@ -60,9 +60,8 @@ static int kiwi_cli_answer_add(kiwi_cli_answers *a, kiwi_cli_answer one) {
 }
 
 /* The answers of run r into *a; their rows printed as the run's record. */
-static int kiwi_cli_timing_run(const kiwi_cli_options *options,
-                               const kiwi_cli_runs *runs, size_t r,
-                               kiwi_cli_answers *a, kiwi_error *err) {
+static int cli_timing_run(const cli_options *options, const cli_runs *runs,
+                          size_t r, cli_answers *a, kiwi_error *err) {
   const kiwi_measurement *m = runs->data[r];
   size_t rows = kiwi_measurement_row_count(m), index = 0;
   const double *t = kiwi_measurement_time(m), *sp[3], *w[3];
@@ -79,7 +78,7 @@ static int kiwi_cli_timing_run(const kiwi_cli_options *options,
   int json = options->format == KIWI_FORMAT_JSON;
   if (json && status == KIWI_OK) {
     fputs(r ? ",\n    {\"file\": " : "\n    {\"file\": ", stdout);
-    kiwi_cli_json_string(stdout, runs->files[r]);
+    cli_json_string(stdout, runs->files[r]);
     fputs(", \"rows\": [", stdout);
   }
   size_t shown = 0;
@@ -95,7 +94,7 @@ static int kiwi_cli_timing_run(const kiwi_cli_options *options,
     }
     size_t answer = 0;
     for (size_t i = k + 1;
-         any && answer == 0 && i < rows && i <= k + KIWI_CLI_TIMING_ROWS; ++i) {
+         any && answer == 0 && i < rows && i <= k + CLI_TIMING_ROWS; ++i) {
       for (int j = 0; j < 3; ++j) {
         /* moved by more than a quantum the way the set-point went: noise
          * on a moving wheel goes either way */
@@ -108,9 +107,9 @@ static int kiwi_cli_timing_run(const kiwi_cli_options *options,
     if (answer == 0) {
       continue;
     }
-    kiwi_cli_answer one = {t[answer - 1] - t[k], t[answer] - t[k], answer - k};
-    if (kiwi_cli_answer_add(a, one) != KIWI_OK) {
-      status = kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+    cli_answer one = {t[answer - 1] - t[k], t[answer] - t[k], answer - k};
+    if (cli_answer_add(a, one) != KIWI_OK) {
+      status = cli_error(err, KIWI_ENOMEM, "out of memory");
     }
     if (json && status == KIWI_OK) {
       printf("%s%zu", shown++ > 0 ? ", " : "", one.rows);
@@ -122,21 +121,21 @@ static int kiwi_cli_timing_run(const kiwi_cli_options *options,
   return status;
 }
 
-static int kiwi_cli_timing_run_all(const kiwi_cli_options *options) {
-  kiwi_cli_runs runs;
-  int exit_status = kiwi_cli_load_runs(options, &runs);
+static int cli_timing_run_all(const cli_options *options) {
+  cli_runs runs;
+  int exit_status = cli_load_runs(options, &runs);
   if (exit_status != KIWI_EXIT_OK) {
     return exit_status;
   }
   kiwi_error err = KIWI_ERROR_INIT;
-  kiwi_cli_answers a = {NULL, 0, 0};
+  cli_answers a = {NULL, 0, 0};
   int json = options->format == KIWI_FORMAT_JSON;
   fputs(json ? "{\n  \"runs\": [" : "", stdout);
   int status = KIWI_OK;
   for (size_t r = 0; status == KIWI_OK && r < runs.count; ++r) {
-    status = kiwi_cli_timing_run(options, &runs, r, &a, &err);
+    status = cli_timing_run(options, &runs, r, &a, &err);
   }
-  size_t histogram[KIWI_CLI_TIMING_ROWS + 1] = {0}, best = 0;
+  size_t histogram[CLI_TIMING_ROWS + 1] = {0}, best = 0;
   double delay = (double)NAN;
   for (size_t k = 0; k < a.count; ++k) {
     ++histogram[a.at[k].rows];
@@ -165,19 +164,19 @@ static int kiwi_cli_timing_run_all(const kiwi_cli_options *options) {
   double explained = a.count > 0 ? (double)best / (double)a.count : (double)NAN;
   if (status == KIWI_OK && json) {
     printf("\n  ],\n  \"changes\": %zu,\n  \"rows_histogram\": [", a.count);
-    for (size_t k = 1; k <= KIWI_CLI_TIMING_ROWS; ++k) {
+    for (size_t k = 1; k <= CLI_TIMING_ROWS; ++k) {
       printf("%s%zu", k > 1 ? ", " : "", histogram[k]);
     }
     fputs("],\n  \"delay\": ", stdout);
-    kiwi_cli_json_number(stdout, delay);
+    cli_json_number(stdout, delay);
     fputs(",\n  \"explained\": ", stdout);
-    kiwi_cli_json_number(stdout, explained);
+    cli_json_number(stdout, explained);
     fputs("\n}\n", stdout);
   } else if (status == KIWI_OK) {
     printf("%zu set-point changes in %zu runs; rows until the speed "
            "answers:\n",
            a.count, runs.count);
-    for (size_t k = 1; k <= KIWI_CLI_TIMING_ROWS; ++k) {
+    for (size_t k = 1; k <= CLI_TIMING_ROWS; ++k) {
       if (histogram[k] > 0) {
         printf("  %2zu rows: %5zu (%5.1f %%)\n", k, histogram[k],
                100.0 * (double)histogram[k] / (double)a.count);
@@ -187,16 +186,16 @@ static int kiwi_cli_timing_run_all(const kiwi_cli_options *options) {
            delay, best, 100.0 * explained);
   }
   free(a.at);
-  kiwi_cli_runs_free(&runs);
-  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+  cli_runs_free(&runs);
+  return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
-const kiwi_cli_command kiwi_cli_timing = {
+const cli_command cli_timing = {
     "timing",
     "when the logged speeds answer the set-points: the logs' dead time",
-    kiwi_cli_timing_usage,
+    cli_timing_usage,
     KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
     KIWI_FORMAT_TEXT,
     KIWI_OPT_RUN,
-    kiwi_cli_timing_run_all,
+    cli_timing_run_all,
     0};

@@ -8,7 +8,7 @@
 
 #include "cli.h"
 
-#define KIWI_CLI_TRANSFER_USAGE(name, what, json)                              \
+#define CLI_TRANSFER_USAGE(name, what, json)                                   \
   "Usage: kiwi " name " [--params FILE | --system FILE.json]\n"                \
   "                [--format text|json]\n"                                     \
   "\n"                                                                         \
@@ -25,25 +25,25 @@
   "\n"                                                                         \
   "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n"
 
-static const char kiwi_cli_tf_usage[] = KIWI_CLI_TRANSFER_USAGE(
+static const char cli_tf_usage[] = CLI_TRANSFER_USAGE(
     "tf", "as num(s) / den(s), den monic, highest power first",
     "{\"tf\": [[{\"num\": [..], \"den\": [..]}, ..], ..]}");
-static const char kiwi_cli_zpk_usage[] = KIWI_CLI_TRANSFER_USAGE(
+static const char cli_zpk_usage[] = CLI_TRANSFER_USAGE(
     "zpk", "as k prod(s - z) / prod(s - p)",
     "{\"zpk\": [[{\"zeros\": [[re, im], ..],\n"
     "               \"poles\": [[re, im], ..], \"gain\": k}, ..], ..]}");
 
-static void kiwi_cli_json_array(FILE *out, const double *values, size_t count) {
+static void cli_json_array(FILE *out, const double *values, size_t count) {
   fputc('[', out);
   for (size_t k = 0; k < count; ++k) {
     fputs(k == 0 ? "" : ", ", out);
-    kiwi_cli_json_number(out, values[k]);
+    cli_json_number(out, values[k]);
   }
   fputc(']', out);
 }
 
-static void kiwi_cli_polynomial(FILE *out, const double *c, size_t degree,
-                                char var) {
+static void cli_polynomial(FILE *out, const double *c, size_t degree,
+                           char var) {
   int first = 1;
   for (size_t k = 0; k <= degree; ++k) {
     size_t power = degree - k;
@@ -67,37 +67,36 @@ static void kiwi_cli_polynomial(FILE *out, const double *c, size_t degree,
   }
 }
 
-static void kiwi_cli_roots(FILE *out, const double *pairs, size_t count) {
+static void cli_roots(FILE *out, const double *pairs, size_t count) {
   if (count == 0) {
     fputs("none", out);
   }
   for (size_t k = 0; k < count; ++k) {
     char text[64];
-    fprintf(out, "%s%s", k ? ", " : "",
-            kiwi_cli_text_complex(text, sizeof text, pairs[2 * k],
-                                  pairs[2 * k + 1]));
+    fprintf(
+        out, "%s%s", k ? ", " : "",
+        cli_text_complex(text, sizeof text, pairs[2 * k], pairs[2 * k + 1]));
   }
 }
 
-static void kiwi_cli_channel(FILE *out, const kiwi_transfer *t, size_t i,
-                             size_t j, int zpk, kiwi_cli_format format,
-                             char var) {
+static void cli_channel(FILE *out, const kiwi_transfer *t, size_t i, size_t j,
+                        int zpk, cli_format format, char var) {
   if (zpk) {
     kiwi_zpk_view v;
     (void)kiwi_transfer_zpk(t, i, j, &v, NULL);
     if (format == KIWI_FORMAT_JSON) {
       fputs("{\"zeros\": ", out);
-      kiwi_cli_json_complex(out, v.zeros, v.zero_count);
+      cli_json_complex(out, v.zeros, v.zero_count);
       fputs(", \"poles\": ", out);
-      kiwi_cli_json_complex(out, v.poles, v.pole_count);
+      cli_json_complex(out, v.poles, v.pole_count);
       fputs(", \"gain\": ", out);
-      kiwi_cli_json_number(out, v.gain);
+      cli_json_number(out, v.gain);
       fputc('}', out);
     } else {
       fprintf(out, "  gain  %.10g\n  zeros ", v.gain);
-      kiwi_cli_roots(out, v.zeros, v.zero_count);
+      cli_roots(out, v.zeros, v.zero_count);
       fputs("\n  poles ", out);
-      kiwi_cli_roots(out, v.poles, v.pole_count);
+      cli_roots(out, v.poles, v.pole_count);
       fputc('\n', out);
     }
   } else {
@@ -105,38 +104,37 @@ static void kiwi_cli_channel(FILE *out, const kiwi_transfer *t, size_t i,
     (void)kiwi_transfer_tf(t, i, j, &v, NULL);
     if (format == KIWI_FORMAT_JSON) {
       fputs("{\"num\": ", out);
-      kiwi_cli_json_array(out, v.num, v.num_degree + 1);
+      cli_json_array(out, v.num, v.num_degree + 1);
       fputs(", \"den\": ", out);
-      kiwi_cli_json_array(out, v.den, v.den_degree + 1);
+      cli_json_array(out, v.den, v.den_degree + 1);
       fputc('}', out);
     } else {
       fputs("  num  ", out);
-      kiwi_cli_polynomial(out, v.num, v.num_degree, var);
+      cli_polynomial(out, v.num, v.num_degree, var);
       fputs("\n  den  ", out);
-      kiwi_cli_polynomial(out, v.den, v.den_degree, var);
+      cli_polynomial(out, v.den, v.den_degree, var);
       fputc('\n', out);
     }
   }
 }
 
-static void kiwi_cli_transfer_print(const kiwi_lti *sys, const kiwi_transfer *t,
-                                    int zpk, kiwi_cli_format format,
-                                    const char *source) {
+static void cli_transfer_print(const kiwi_lti *sys, const kiwi_transfer *t,
+                               int zpk, cli_format format, const char *source) {
   FILE *out = stdout;
   size_t p = kiwi_transfer_output_count(t), m = kiwi_transfer_input_count(t);
   double ts = kiwi_transfer_ts(t);
   char var = ts > 0.0 ? 'z' : 's';
   if (format == KIWI_FORMAT_JSON) {
     fprintf(out, "{\n  \"ts\": %.17g,\n  \"outputs\": ", ts);
-    kiwi_cli_json_names(out, sys, KIWI_LTI_OUTPUT, 0);
+    cli_json_names(out, sys, KIWI_LTI_OUTPUT, 0);
     fputs(",\n  \"inputs\": ", out);
-    kiwi_cli_json_names(out, sys, KIWI_LTI_INPUT, 0);
+    cli_json_names(out, sys, KIWI_LTI_INPUT, 0);
     fprintf(out, ",\n  \"%s\": [", zpk ? "zpk" : "tf");
     for (size_t i = 0; i < p; ++i) {
       fputs(i ? ",\n    [" : "\n    [", out);
       for (size_t j = 0; j < m; ++j) {
         fputs(j ? ",\n      " : "\n      ", out);
-        kiwi_cli_channel(out, t, i, j, zpk, format, var);
+        cli_channel(out, t, i, j, zpk, format, var);
       }
       fputs("\n    ]", out);
     }
@@ -150,52 +148,50 @@ static void kiwi_cli_transfer_print(const kiwi_lti *sys, const kiwi_transfer *t,
     for (size_t j = 0; j < m; ++j) {
       fprintf(out, "\n%s / %s:\n", kiwi_lti_name(sys, KIWI_LTI_OUTPUT, i),
               kiwi_lti_name(sys, KIWI_LTI_INPUT, j));
-      kiwi_cli_channel(out, t, i, j, zpk, format, var);
+      cli_channel(out, t, i, j, zpk, format, var);
     }
   }
 }
 
-static int kiwi_cli_transfer_run(const kiwi_cli_options *options, int zpk) {
+static int cli_transfer_run(const cli_options *options, int zpk) {
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_lti *sys = NULL;
   kiwi_transfer *t = NULL;
-  int status = kiwi_cli_load_system(options, &sys, &err);
+  int status = cli_load_system(options, &sys, &err);
   if (status == KIWI_OK) {
     status = kiwi_transfer_create(&t, sys, NULL, &err);
   }
   if (status == KIWI_OK) {
-    kiwi_cli_transfer_print(sys, t, zpk, options->format,
-                            kiwi_cli_source(options));
+    cli_transfer_print(sys, t, zpk, options->format, cli_source(options));
   }
   kiwi_transfer_free(t);
   kiwi_lti_free(sys);
-  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+  return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
-static int kiwi_cli_tf_run(const kiwi_cli_options *options) {
-  return kiwi_cli_transfer_run(options, 0);
+static int cli_tf_run(const cli_options *options) {
+  return cli_transfer_run(options, 0);
 }
 
-static int kiwi_cli_zpk_run(const kiwi_cli_options *options) {
-  return kiwi_cli_transfer_run(options, 1);
+static int cli_zpk_run(const cli_options *options) {
+  return cli_transfer_run(options, 1);
 }
 
-const kiwi_cli_command kiwi_cli_tf = {
+const cli_command cli_tf = {
     "tf",
     "transfer function num(s) / den(s) of every input-output pair",
-    kiwi_cli_tf_usage,
+    cli_tf_usage,
     KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
     KIWI_FORMAT_TEXT,
     KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM,
-    kiwi_cli_tf_run,
-    KIWI_CLI_MAX_STATES};
+    cli_tf_run,
+    CLI_MAX_STATES};
 
-const kiwi_cli_command kiwi_cli_zpk = {
-    "zpk",
-    "zeros, poles and gain of every input-output pair",
-    kiwi_cli_zpk_usage,
-    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
-    KIWI_FORMAT_TEXT,
-    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM,
-    kiwi_cli_zpk_run,
-    KIWI_CLI_MAX_STATES};
+const cli_command cli_zpk = {"zpk",
+                             "zeros, poles and gain of every input-output pair",
+                             cli_zpk_usage,
+                             KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
+                             KIWI_FORMAT_TEXT,
+                             KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM,
+                             cli_zpk_run,
+                             CLI_MAX_STATES};

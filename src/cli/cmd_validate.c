@@ -12,7 +12,7 @@
 #include "cli.h"
 #include "cli_crossval.h"
 
-static const char kiwi_cli_validate_usage[] =
+static const char cli_validate_usage[] =
     "Usage: kiwi validate --data FILE[,FILE..] [--params FITTED.csv | "
     "--system SYS.json]\n"
     "                     [--output-csv SIM.csv] [--pixel M]\n"
@@ -35,7 +35,7 @@ static const char kiwi_cli_validate_usage[] =
     "NaN). Several runs (or a glob pattern) give a line per run and the\n"
     "median and largest errors per group (the file name up to its first\n"
     "'_', or @group=NAME) and speed, as kiwi crossval prints them.\n"
-    "\n" KIWI_CLI_RUN_LAYOUT "\n"
+    "\n" CLI_RUN_LAYOUT "\n"
     "JSON, one run: {\"file\", \"channels\": [{\"name\", \"rms\", "
     "\"relative\",\n"
     "\"beyond_quantisation\", \"fit_percent\"}, ..], \"speed_pooled\",\n"
@@ -46,16 +46,15 @@ static const char kiwi_cli_validate_usage[] =
     "\"pose_final_mm\", \"pose_rms_mm\"}], \"pooled\": [as kiwi crossval]}.\n"
     "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
 
-static const char *const kiwi_cli_channel_names[6] = {
-    "m1vel", "m2vel", "m3vel", "m1cur", "m2cur", "m3cur"};
+static const char *const cli_channel_names[6] = {"m1vel", "m2vel", "m3vel",
+                                                 "m1cur", "m2cur", "m3cur"};
 
 /* --output-csv: t, then the simulated speeds and currents. */
-static int kiwi_cli_write_series(const char *path, const kiwi_measurement *m,
-                                 const double *series, kiwi_error *err) {
+static int cli_write_series(const char *path, const kiwi_measurement *m,
+                            const double *series, kiwi_error *err) {
   FILE *out = fopen(path, "w");
   if (out == NULL) {
-    return kiwi_cli_error(err, KIWI_CLI_EWRITE,
-                          "--output-csv %s: cannot write it", path);
+    return cli_error(err, CLI_EWRITE, "--output-csv %s: cannot write it", path);
   }
   size_t rows = kiwi_measurement_row_count(m);
   const double *t = kiwi_measurement_time(m);
@@ -69,17 +68,16 @@ static int kiwi_cli_write_series(const char *path, const kiwi_measurement *m,
   }
   int bad = ferror(out);
   bad |= fclose(out) != 0;
-  return bad ? kiwi_cli_error(err, KIWI_CLI_EWRITE,
-                              "--output-csv %s: write failed", path)
+  return bad ? cli_error(err, CLI_EWRITE, "--output-csv %s: write failed", path)
              : KIWI_OK;
 }
 
-int kiwi_cli_load_one_run(const kiwi_cli_options *options, const char *what,
-                          kiwi_cli_runs *runs) {
-  int exit_status = kiwi_cli_load_runs(options, runs);
+int cli_load_one_run(const cli_options *options, const char *what,
+                     cli_runs *runs) {
+  int exit_status = cli_load_runs(options, runs);
   if (exit_status == KIWI_EXIT_OK && runs->count != 1) {
     fprintf(stderr, "%s: one --data FILE at a time\n", what);
-    kiwi_cli_runs_free(runs);
+    cli_runs_free(runs);
     exit_status = KIWI_EXIT_USAGE;
   }
   return exit_status;
@@ -87,33 +85,30 @@ int kiwi_cli_load_one_run(const kiwi_cli_options *options, const char *what,
 
 /* The model of the options: the parameters of --params, or the black box
  * of --system (*sys). */
-static int kiwi_cli_validate_load(const kiwi_cli_options *options,
-                                  kiwi_params **p, kiwi_lti **sys,
-                                  kiwi_error *err) {
+static int cli_validate_load(const cli_options *options, kiwi_params **p,
+                             kiwi_lti **sys, kiwi_error *err) {
   *p = NULL;
   *sys = NULL;
   return options->system_path != NULL
              ? kiwi_lti_load_json(sys, options->system_path, err)
-             : kiwi_cli_load_params(options, p, err);
+             : cli_load_params(options, p, err);
 }
 
 /* Run r against the model: fit, and the series when asked (one run). */
-static int kiwi_cli_validate_one(const kiwi_params *p, const kiwi_lti *sys,
-                                 const kiwi_cli_runs *runs, size_t r,
-                                 kiwi_run_fit *fit, double **series,
-                                 kiwi_error *err) {
-  return sys != NULL ? kiwi_cli_compare_system(sys, runs, r, fit, series, err)
-                     : kiwi_cli_compare_run(p, runs, r, fit, series, err);
+static int cli_validate_one(const kiwi_params *p, const kiwi_lti *sys,
+                            const cli_runs *runs, size_t r, kiwi_run_fit *fit,
+                            double **series, kiwi_error *err) {
+  return sys != NULL ? cli_compare_system(sys, runs, r, fit, series, err)
+                     : cli_compare_run(p, runs, r, fit, series, err);
 }
 
-int kiwi_cli_validate_model(const kiwi_cli_options *options,
-                            const kiwi_cli_runs *runs, kiwi_run_fit *fit,
-                            double **series, kiwi_error *err) {
+int cli_validate_model(const cli_options *options, const cli_runs *runs,
+                       kiwi_run_fit *fit, double **series, kiwi_error *err) {
   kiwi_params *p = NULL;
   kiwi_lti *sys = NULL;
-  int status = kiwi_cli_validate_load(options, &p, &sys, err);
+  int status = cli_validate_load(options, &p, &sys, err);
   if (status == KIWI_OK) {
-    status = kiwi_cli_validate_one(p, sys, runs, 0, fit, series, err);
+    status = cli_validate_one(p, sys, runs, 0, fit, series, err);
   }
   kiwi_params_free(p);
   kiwi_lti_free(sys);
@@ -121,23 +116,22 @@ int kiwi_cli_validate_model(const kiwi_cli_options *options,
 }
 
 /* One run's channels, pooled errors and pose, as JSON or text. */
-static void kiwi_cli_validate_print(const kiwi_cli_options *options,
-                                    const char *file, const kiwi_run_fit *fit,
-                                    double final_mm, double rms_mm) {
+static void cli_validate_print(const cli_options *options, const char *file,
+                               const kiwi_run_fit *fit, double final_mm,
+                               double rms_mm) {
   if (options->format == KIWI_FORMAT_JSON) {
     fputs("{\n  \"file\": ", stdout);
-    kiwi_cli_json_string(stdout, file);
+    cli_json_string(stdout, file);
     fputs(",\n  \"channels\": [", stdout);
     for (int k = 0; k < 6; ++k) {
-      printf("%s\n    {\"name\": \"%s\"", k ? "," : "",
-             kiwi_cli_channel_names[k]);
+      printf("%s\n    {\"name\": \"%s\"", k ? "," : "", cli_channel_names[k]);
       const char *keys[4] = {"rms", "relative", "beyond_quantisation",
                              "fit_percent"};
       const double values[4] = {fit->rms[k], fit->relative[k],
                                 fit->floor_removed[k], fit->fit[k]};
       for (int v = 0; v < 4; ++v) {
         printf(", \"%s\": ", keys[v]);
-        kiwi_cli_json_number(stdout, values[v]);
+        cli_json_number(stdout, values[v]);
       }
       fputc('}', stdout);
     }
@@ -147,17 +141,17 @@ static void kiwi_cli_validate_print(const kiwi_cli_options *options,
     fputs("\n  ]", stdout);
     for (int v = 0; v < 4; ++v) {
       printf(",\n  \"%s\": ", keys[v]);
-      kiwi_cli_json_number(stdout, values[v]);
+      cli_json_number(stdout, values[v]);
     }
     fputs("\n}\n", stdout);
     return;
   }
   printf("Validation of %s on %s\n  channel       RMS error   of RMS   "
          "beyond quantisation   fit (%%)\n",
-         kiwi_cli_source(options), file);
+         cli_source(options), file);
   for (int k = 0; k < 6; ++k) {
     printf("  %-8s %12.4g %s %7.2f %%   %7.2f %%            %7.2f\n",
-           kiwi_cli_channel_names[k], fit->rms[k], k < 3 ? "rad/s" : "A    ",
+           cli_channel_names[k], fit->rms[k], k < 3 ? "rad/s" : "A    ",
            100 * fit->relative[k], 100 * fit->floor_removed[k], fit->fit[k]);
   }
   printf("  the three motors pooled, beyond quantisation: speeds %.2f %%, "
@@ -171,90 +165,88 @@ static void kiwi_cli_validate_print(const kiwi_cli_options *options,
 }
 
 /* Several runs: a line each, then the table per group and speed. */
-static int kiwi_cli_validate_many(const kiwi_cli_options *options,
-                                  const kiwi_params *p, const kiwi_lti *sys,
-                                  const kiwi_cli_runs *runs, double pixel,
-                                  kiwi_error *err) {
+static int cli_validate_many(const cli_options *options, const kiwi_params *p,
+                             const kiwi_lti *sys, const cli_runs *runs,
+                             double pixel, kiwi_error *err) {
   kiwi_params *kinematics = NULL; /* the direction: the params, or Ethon's */
   int status = p != NULL ? kiwi_params_copy(&kinematics, p, err)
                          : kiwi_params_create_ethon(&kinematics, err);
-  kiwi_cli_cv_run *cv = calloc(runs->count + 1, sizeof *cv);
+  cli_cv_run *cv = calloc(runs->count + 1, sizeof *cv);
   if (status == KIWI_OK && cv == NULL) {
-    status = kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+    status = cli_error(err, KIWI_ENOMEM, "out of memory");
   }
   int json = options->format == KIWI_FORMAT_JSON;
   fputs(json && status == KIWI_OK ? "{\n  \"runs\": [" : "", stdout);
   for (size_t r = 0; status == KIWI_OK && r < runs->count; ++r) {
     kiwi_run_fit fit = KIWI_RUN_FIT_INIT;
     double final_mm = (double)NAN, rms_mm = (double)NAN;
-    status = kiwi_cli_run_describe(kinematics, runs, r, &cv[r], err);
+    status = cli_run_describe(kinematics, runs, r, &cv[r], err);
     if (status == KIWI_OK) {
-      status = kiwi_cli_validate_one(p, sys, runs, r, &fit, NULL, err);
+      status = cli_validate_one(p, sys, runs, r, &fit, NULL, err);
     }
     if (status == KIWI_OK && p != NULL) {
-      status = kiwi_cli_pose_errors(p, runs, r, pixel, &final_mm, &rms_mm, err);
+      status = cli_pose_errors(p, runs, r, pixel, &final_mm, &rms_mm, err);
     }
     cv[r].error[0] = fit.pooled[0];
     cv[r].error[1] = fit.pooled[1];
     cv[r].error[2] = (double)NAN;
     if (status == KIWI_OK) {
-      kiwi_cli_run_line(options, runs, r, &cv[r], final_mm, rms_mm, r == 0);
+      cli_run_line(options, runs, r, &cv[r], final_mm, rms_mm, r == 0);
     }
   }
   if (status == KIWI_OK) {
-    kiwi_cli_cv_print_pooled(options, cv, runs->count, "Pooled over the runs");
+    cli_cv_print_pooled(options, cv, runs->count, "Pooled over the runs");
   }
   free(cv);
   kiwi_params_free(kinematics);
   return status;
 }
 
-static int kiwi_cli_validate_run(const kiwi_cli_options *options) {
-  kiwi_cli_runs runs;
-  int exit_status = kiwi_cli_load_runs(options, &runs);
+static int cli_validate_run(const cli_options *options) {
+  cli_runs runs;
+  int exit_status = cli_load_runs(options, &runs);
   if (exit_status != KIWI_EXIT_OK) {
     return exit_status;
   }
   kiwi_error err = KIWI_ERROR_INIT;
-  double pixel = options->has_pixel ? options->pixel : KIWI_CLI_PIXEL;
+  double pixel = options->has_pixel ? options->pixel : CLI_PIXEL;
   kiwi_params *p = NULL;
   kiwi_lti *sys = NULL;
   int status = runs.count > 1 && options->output_csv != NULL
-                   ? kiwi_cli_error(&err, KIWI_EARG,
-                                    "--output-csv: one --data FILE at a time")
-                   : kiwi_cli_validate_load(options, &p, &sys, &err);
+                   ? cli_error(&err, KIWI_EARG,
+                               "--output-csv: one --data FILE at a time")
+                   : cli_validate_load(options, &p, &sys, &err);
   if (status == KIWI_OK && runs.count > 1) {
-    status = kiwi_cli_validate_many(options, p, sys, &runs, pixel, &err);
+    status = cli_validate_many(options, p, sys, &runs, pixel, &err);
   } else if (status == KIWI_OK) {
     double *series = NULL, final_mm = (double)NAN, rms_mm = (double)NAN;
     kiwi_run_fit fit;
-    status = kiwi_cli_validate_one(p, sys, &runs, 0, &fit, &series, &err);
+    status = cli_validate_one(p, sys, &runs, 0, &fit, &series, &err);
     if (status == KIWI_OK && p != NULL) {
-      status =
-          kiwi_cli_pose_errors(p, &runs, 0, pixel, &final_mm, &rms_mm, &err);
+      status = cli_pose_errors(p, &runs, 0, pixel, &final_mm, &rms_mm, &err);
     }
     if (status == KIWI_OK && options->output_csv != NULL) {
-      status = kiwi_cli_write_series(options->output_csv, runs.data[0], series,
-                                     &err);
+      status =
+          cli_write_series(options->output_csv, runs.data[0], series, &err);
     }
     if (status == KIWI_OK) {
-      kiwi_cli_validate_print(options, runs.files[0], &fit, final_mm, rms_mm);
+      cli_validate_print(options, runs.files[0], &fit, final_mm, rms_mm);
     }
     free(series);
   }
   kiwi_params_free(p);
   kiwi_lti_free(sys);
-  kiwi_cli_runs_free(&runs);
-  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+  cli_runs_free(&runs);
+  return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
-const kiwi_cli_command kiwi_cli_validate = {
+const cli_command cli_validate = {
     "validate",
     "measured runs against the model: errors per channel, path against the "
     "camera",
-    kiwi_cli_validate_usage,
+    cli_validate_usage,
     KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
     KIWI_FORMAT_TEXT,
     KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_RUN | KIWI_OPT_VALIDATE,
-    kiwi_cli_validate_run,
+    cli_validate_run,
     0};

@@ -12,24 +12,24 @@
 #include "cli.h"
 #include "kiwi/matrix.h"
 
-int kiwi_cli_number_list(const char *list, const char *option, double **out,
-                         size_t *count, kiwi_error *err) {
+int cli_number_list(const char *list, const char *option, double **out,
+                    size_t *count, kiwi_error *err) {
   size_t n = 1;
   for (const char *c = list; *c != '\0'; ++c) {
     n += *c == ',';
   }
   double *v = malloc(n * sizeof(double));
   if (v == NULL) {
-    return kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+    return cli_error(err, KIWI_ENOMEM, "out of memory");
   }
   const char *at = list;
   for (size_t k = 0; k < n; ++k) {
     size_t length = strcspn(at, ",");
-    if (kiwi_cli_decimal(at, length, &v[k]) != 0) {
+    if (cli_decimal(at, length, &v[k]) != 0) {
       free(v);
-      return kiwi_cli_error(err, KIWI_EARG,
-                            "%s: entry %zu is not a finite number: '%.*s'",
-                            option, k + 1, (int)length, at);
+      return cli_error(err, KIWI_EARG,
+                       "%s: entry %zu is not a finite number: '%.*s'", option,
+                       k + 1, (int)length, at);
     }
     at += length + (at[length] == ',');
   }
@@ -38,30 +38,30 @@ int kiwi_cli_number_list(const char *list, const char *option, double **out,
   return KIWI_OK;
 }
 
-int kiwi_cli_pole_list(const char *list, double **out, size_t *count,
-                       kiwi_error *err) {
+int cli_pole_list(const char *list, double **out, size_t *count,
+                  kiwi_error *err) {
   size_t n = 1;
   for (const char *c = list; *c != '\0'; ++c) {
     n += *c == ',';
   }
   double *v = malloc(2 * n * sizeof(double));
   if (v == NULL) {
-    return kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+    return cli_error(err, KIWI_ENOMEM, "out of memory");
   }
   const char *at = list;
   for (size_t k = 0; k < n; ++k) {
     size_t length = strcspn(at, ","), re_length = strcspn(at, ":,");
-    int bad = kiwi_cli_decimal(at, re_length, &v[2 * k]) != 0;
+    int bad = cli_decimal(at, re_length, &v[2 * k]) != 0;
     v[2 * k + 1] = 0.0;
     if (!bad && re_length < length) {
-      bad = kiwi_cli_decimal(at + re_length + 1, length - re_length - 1,
-                             &v[2 * k + 1]) != 0;
+      bad = cli_decimal(at + re_length + 1, length - re_length - 1,
+                        &v[2 * k + 1]) != 0;
     }
     if (bad) {
       free(v);
-      return kiwi_cli_error(err, KIWI_EARG,
-                            "--poles: entry %zu is not RE or RE:IM: '%.*s'",
-                            k + 1, (int)length, at);
+      return cli_error(err, KIWI_EARG,
+                       "--poles: entry %zu is not RE or RE:IM: '%.*s'", k + 1,
+                       (int)length, at);
     }
     at += length + (at[length] == ',');
   }
@@ -70,34 +70,33 @@ int kiwi_cli_pole_list(const char *list, double **out, size_t *count,
   return KIWI_OK;
 }
 
-int kiwi_cli_signal(const kiwi_lti *sys, kiwi_lti_signal kind, const char *text,
-                    const char *option, size_t *index, kiwi_error *err) {
+int cli_signal(const kiwi_lti *sys, kiwi_lti_signal kind, const char *text,
+               const char *option, size_t *index, kiwi_error *err) {
   size_t count = kind == KIWI_LTI_INPUT ? kiwi_lti_input_count(sys)
                                         : kiwi_lti_output_count(sys);
   double number = 0.0;
-  if (kiwi_cli_number(text, &number) == 0) {
+  if (cli_number(text, &number) == 0) {
     if (number >= 1.0 && number <= (double)count && number == floor(number)) {
       *index = (size_t)number - 1;
       return KIWI_OK;
     }
-    return kiwi_cli_error(err, KIWI_EARG, "%s %s: an index from 1 to %zu",
-                          option, text, count);
+    return cli_error(err, KIWI_EARG, "%s %s: an index from 1 to %zu", option,
+                     text, count);
   }
   if (kiwi_lti_index(sys, kind, text, index, NULL) == KIWI_OK) {
     return KIWI_OK;
   }
   char quoted[96];
-  return kiwi_cli_error(
-      err, KIWI_EARG,
-      "%s %s: no %s of the system has that name (or give "
-      "its 1-based index)",
-      option, kiwi_cli_quote(quoted, sizeof quoted, text, strlen(text)),
-      kind == KIWI_LTI_INPUT ? "input" : "output");
+  return cli_error(err, KIWI_EARG,
+                   "%s %s: no %s of the system has that name (or give "
+                   "its 1-based index)",
+                   option, cli_quote(quoted, sizeof quoted, text, strlen(text)),
+                   kind == KIWI_LTI_INPUT ? "input" : "output");
 }
 
-int kiwi_cli_signal_list(const kiwi_lti *sys, kiwi_lti_signal kind,
-                         const char *list, const char *option, size_t **out,
-                         size_t *count, kiwi_error *err) {
+int cli_signal_list(const kiwi_lti *sys, kiwi_lti_signal kind, const char *list,
+                    const char *option, size_t **out, size_t *count,
+                    kiwi_error *err) {
   size_t n = 1;
   for (const char *c = list; *c != '\0'; ++c) {
     n += *c == ',';
@@ -107,7 +106,7 @@ int kiwi_cli_signal_list(const kiwi_lti *sys, kiwi_lti_signal kind,
   if (index == NULL || copy == NULL) {
     free(index);
     free(copy);
-    return kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+    return cli_error(err, KIWI_ENOMEM, "out of memory");
   }
   strcpy(copy, list);
   int status = KIWI_OK;
@@ -116,7 +115,7 @@ int kiwi_cli_signal_list(const kiwi_lti *sys, kiwi_lti_signal kind,
     size_t length = strcspn(at, ",");
     char *next = at + length + (at[length] == ',');
     at[length] = '\0';
-    status = kiwi_cli_signal(sys, kind, at, option, &index[k], err);
+    status = cli_signal(sys, kind, at, option, &index[k], err);
     at = next;
   }
   free(copy);
@@ -130,8 +129,8 @@ int kiwi_cli_signal_list(const kiwi_lti *sys, kiwi_lti_signal kind,
 }
 
 /* dst (n x n) the identity, or diag(list) from the option's text. */
-static int kiwi_cli_diagonal(const char *list, const char *option, size_t n,
-                             double *dst, kiwi_error *err) {
+static int cli_diagonal(const char *list, const char *option, size_t n,
+                        double *dst, kiwi_error *err) {
   memset(dst, 0, n * n * sizeof(double));
   if (list == NULL) {
     for (size_t k = 0; k < n; ++k) {
@@ -141,12 +140,12 @@ static int kiwi_cli_diagonal(const char *list, const char *option, size_t n,
   }
   double *values = NULL;
   size_t count = 0;
-  int status = kiwi_cli_number_list(list, option, &values, &count, err);
+  int status = cli_number_list(list, option, &values, &count, err);
   if (status == KIWI_OK && count != n) {
-    status = kiwi_cli_error(err, KIWI_EARG,
-                            "%s: %zu values for a %zu x %zu "
-                            "matrix",
-                            option, count, n, n);
+    status = cli_error(err, KIWI_EARG,
+                       "%s: %zu values for a %zu x %zu "
+                       "matrix",
+                       option, count, n, n);
   }
   for (size_t k = 0; status == KIWI_OK && k < n; ++k) {
     dst[k * n + k] = values[k];
@@ -155,17 +154,16 @@ static int kiwi_cli_diagonal(const char *list, const char *option, size_t n,
   return status;
 }
 
-int kiwi_cli_weights(const kiwi_cli_options *options, const char *keys[3],
-                     const char *options_named[2], size_t n, size_t m,
-                     double *Q, double *R, double *N, int *has_n,
-                     kiwi_error *err) {
+int cli_weights(const cli_options *options, const char *keys[3],
+                const char *options_named[2], size_t n, size_t m, double *Q,
+                double *R, double *N, int *has_n, kiwi_error *err) {
   *has_n = 0;
   if (options->weights != NULL) {
     if (options->q_diag != NULL || options->r_diag != NULL) {
-      return kiwi_cli_error(err, KIWI_EARG,
-                            "give the weights as %s/%s or as --weights, not "
-                            "both",
-                            options_named[0], options_named[1]);
+      return cli_error(err, KIWI_EARG,
+                       "give the weights as %s/%s or as --weights, not "
+                       "both",
+                       options_named[0], options_named[1]);
     }
     int status = kiwi_matrix_load_json(options->weights, keys[0], n, n, Q,
                                        n * n, NULL, err);
@@ -179,9 +177,9 @@ int kiwi_cli_weights(const kiwi_cli_options *options, const char *keys[3],
     }
     return status;
   }
-  int status = kiwi_cli_diagonal(options->q_diag, options_named[0], n, Q, err);
+  int status = cli_diagonal(options->q_diag, options_named[0], n, Q, err);
   if (status == KIWI_OK) {
-    status = kiwi_cli_diagonal(options->r_diag, options_named[1], m, R, err);
+    status = cli_diagonal(options->r_diag, options_named[1], m, R, err);
   }
   return status;
 }

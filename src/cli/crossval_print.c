@@ -15,7 +15,7 @@
 /* The mean body set-point (xsetspeed, ysetspeed: m/s in the robot frame,
  * as the Robotino 2 driving runs log it) into body[0..1]; 0 when the run
  * has no such columns. */
-static int kiwi_cli_logged_body(const kiwi_measurement *m, double body[3]) {
+static int cli_logged_body(const kiwi_measurement *m, double body[3]) {
   static const char *const names[2] = {"xsetspeed", "ysetspeed"};
   size_t rows = kiwi_measurement_row_count(m);
   for (int k = 0; k < 2; ++k) {
@@ -33,8 +33,8 @@ static int kiwi_cli_logged_body(const kiwi_measurement *m, double body[3]) {
   return 1;
 }
 
-int kiwi_cli_run_describe(const kiwi_params *p, const kiwi_cli_runs *runs,
-                          size_t r, kiwi_cli_cv_run *out, kiwi_error *err) {
+int cli_run_describe(const kiwi_params *p, const cli_runs *runs, size_t r,
+                     cli_cv_run *out, kiwi_error *err) {
   const char *file = strrchr(runs->files[r], '/');
   file = file != NULL ? file + 1 : runs->files[r];
   const char *group = runs->runs[r].group;
@@ -45,7 +45,7 @@ int kiwi_cli_run_describe(const kiwi_params *p, const kiwi_cli_runs *runs,
     (void)snprintf(out->group, sizeof out->group, "%.*s", (int)length, file);
   }
   double n1 = 0.0, n2 = 0.0, wheels[3] = {0, 0, 0}, body[3] = {0, 0, 0};
-  if (kiwi_cli_logged_body(runs->data[r], body)) {
+  if (cli_logged_body(runs->data[r], body)) {
     /* the run's own body set-points: the table does not depend on the
      * model's geometry (a black box has none) */
     out->speed = round(100.0 * hypot(body[0], body[1])) / 100.0;
@@ -82,15 +82,14 @@ int kiwi_cli_run_describe(const kiwi_params *p, const kiwi_cli_runs *runs,
   return status;
 }
 
-void kiwi_cli_run_line(const kiwi_cli_options *options,
-                       const kiwi_cli_runs *runs, size_t r,
-                       const kiwi_cli_cv_run *c, double final_mm, double rms_mm,
-                       int first) {
+void cli_run_line(const cli_options *options, const cli_runs *runs, size_t r,
+                  const cli_cv_run *c, double final_mm, double rms_mm,
+                  int first) {
   if (options->format == KIWI_FORMAT_JSON) {
     fputs(first ? "\n    {\"file\": " : ",\n    {\"file\": ", stdout);
-    kiwi_cli_json_string(stdout, runs->files[r]);
+    cli_json_string(stdout, runs->files[r]);
     fputs(", \"group\": ", stdout);
-    kiwi_cli_json_string(stdout, c->group);
+    cli_json_string(stdout, c->group);
     static const char *const keys[6] = {"speed",         "direction_deg",
                                         "speed_pooled",  "current_pooled",
                                         "pose_final_mm", "pose_rms_mm"};
@@ -98,7 +97,7 @@ void kiwi_cli_run_line(const kiwi_cli_options *options,
                               c->error[1], final_mm,     rms_mm};
     for (int k = 0; k < 6; ++k) {
       printf(", \"%s\": ", keys[k]);
-      kiwi_cli_json_number(stdout, values[k]);
+      cli_json_number(stdout, values[k]);
     }
     fputc('}', stdout);
     return;
@@ -113,11 +112,10 @@ void kiwi_cli_run_line(const kiwi_cli_options *options,
   fputc('\n', stdout);
 }
 
-void kiwi_cli_cv_print_fold(const kiwi_cli_options *options,
-                            const kiwi_cli_runs *runs,
-                            const kiwi_cli_cv_run *cv, size_t fold,
-                            size_t train, const char *const *names, size_t n,
-                            const kiwi_fit_report *report) {
+void cli_cv_print_fold(const cli_options *options, const cli_runs *runs,
+                       const cli_cv_run *cv, size_t fold, size_t train,
+                       const char *const *names, size_t n,
+                       const kiwi_fit_report *report) {
   int json = options->format == KIWI_FORMAT_JSON;
   size_t test = 0;
   for (size_t r = 0; r < runs->count; ++r) {
@@ -129,9 +127,9 @@ void kiwi_cli_cv_print_fold(const kiwi_cli_options *options,
            fold ? "," : "", fold + 1, train, test);
     for (size_t k = 0; k < n; ++k) {
       fputs(k ? ", " : "", stdout);
-      kiwi_cli_json_string(stdout, names[k]);
+      cli_json_string(stdout, names[k]);
       fputs(": ", stdout);
-      kiwi_cli_json_number(stdout, report->value[k]);
+      cli_json_number(stdout, report->value[k]);
     }
     fputs("},\n     \"runs\": [", stdout);
   } else {
@@ -144,15 +142,15 @@ void kiwi_cli_cv_print_fold(const kiwi_cli_options *options,
   }
   size_t shown = 0;
   for (size_t r = 0; r < runs->count; ++r) {
-    const kiwi_cli_cv_run *c = &cv[r];
+    const cli_cv_run *c = &cv[r];
     if (c->fold != fold) {
       continue;
     }
     if (json) {
       fputs(shown++ ? ",\n       {\"file\": " : "\n       {\"file\": ", stdout);
-      kiwi_cli_json_string(stdout, runs->files[r]);
+      cli_json_string(stdout, runs->files[r]);
       fputs(", \"group\": ", stdout);
-      kiwi_cli_json_string(stdout, c->group);
+      cli_json_string(stdout, c->group);
       const char *keys[6] = {
           "speed",          "direction_deg",          "speed_pooled",
           "current_pooled", "black_box_speed_pooled", NULL};
@@ -160,7 +158,7 @@ void kiwi_cli_cv_print_fold(const kiwi_cli_options *options,
                                 c->error[1], c->error[2]};
       for (int k = 0; keys[k] != NULL; ++k) {
         printf(", \"%s\": ", keys[k]);
-        kiwi_cli_json_number(stdout, values[k]);
+        cli_json_number(stdout, values[k]);
       }
       fputc('}', stdout);
     } else {
@@ -178,25 +176,24 @@ void kiwi_cli_cv_print_fold(const kiwi_cli_options *options,
   fputs(json ? "]}" : "", stdout);
 }
 
-static int kiwi_cli_cv_compare(const void *a, const void *b) {
+static int cli_cv_compare(const void *a, const void *b) {
   double x = *(const double *)a, y = *(const double *)b;
   return (x > y) - (x < y);
 }
 
 /* The median of count values (sorted in place); NAN for none. */
-static double kiwi_cli_cv_median(double *v, size_t count) {
+static double cli_cv_median(double *v, size_t count) {
   if (count == 0) {
     return (double)NAN;
   }
-  qsort(v, count, sizeof *v, kiwi_cli_cv_compare);
+  qsort(v, count, sizeof *v, cli_cv_compare);
   return count % 2 ? v[count / 2] : 0.5 * (v[count / 2 - 1] + v[count / 2]);
 }
 
 /* The pooled row of the runs in (group, speed). */
-static void kiwi_cli_cv_row(const kiwi_cli_options *options,
-                            const kiwi_cli_cv_run *cv, size_t count,
-                            const char *group, double speed, int first,
-                            double *scratch) {
+static void cli_cv_row(const cli_options *options, const cli_cv_run *cv,
+                       size_t count, const char *group, double speed, int first,
+                       double *scratch) {
   double *grey = scratch, *current = grey + count, *black = current + count;
   size_t runs = 0, better = 0;
   double worst = 0.0;
@@ -212,20 +209,20 @@ static void kiwi_cli_cv_row(const kiwi_cli_options *options,
     ++runs;
   }
   int boxed = runs > 0 && !isnan(black[0]);
-  double values[5] = {kiwi_cli_cv_median(grey, runs), worst,
-                      kiwi_cli_cv_median(current, runs),
-                      boxed ? kiwi_cli_cv_median(black, runs) : (double)NAN,
+  double values[5] = {cli_cv_median(grey, runs), worst,
+                      cli_cv_median(current, runs),
+                      boxed ? cli_cv_median(black, runs) : (double)NAN,
                       boxed ? (double)better / (double)runs : (double)NAN};
   if (options->format == KIWI_FORMAT_JSON) {
     fputs(first ? "\n    {\"group\": " : ",\n    {\"group\": ", stdout);
-    kiwi_cli_json_string(stdout, group);
+    cli_json_string(stdout, group);
     printf(", \"speed\": %.17g, \"runs\": %zu", speed, runs);
     static const char *const keys[5] = {
         "speed_median", "speed_max", "current_median", "black_box_speed_median",
         "better_than_black_box"};
     for (int k = 0; k < 5; ++k) {
       printf(", \"%s\": ", keys[k]);
-      kiwi_cli_json_number(stdout, values[k]);
+      cli_json_number(stdout, values[k]);
     }
     fputc('}', stdout);
     return;
@@ -243,9 +240,8 @@ static void kiwi_cli_cv_row(const kiwi_cli_options *options,
   fputc('\n', stdout);
 }
 
-void kiwi_cli_cv_print_pooled(const kiwi_cli_options *options,
-                              const kiwi_cli_cv_run *cv, size_t count,
-                              const char *title) {
+void cli_cv_print_pooled(const cli_options *options, const cli_cv_run *cv,
+                         size_t count, const char *title) {
   int json = options->format == KIWI_FORMAT_JSON;
   if (json) {
     fputs("\n  ],\n  \"pooled\": [", stdout);
@@ -263,8 +259,7 @@ void kiwi_cli_cv_print_pooled(const kiwi_cli_options *options,
           strcmp(cv[s].group, cv[r].group) == 0 && cv[s].speed == cv[r].speed;
     }
     if (!seen) {
-      kiwi_cli_cv_row(options, cv, count, cv[r].group, cv[r].speed, first,
-                      scratch);
+      cli_cv_row(options, cv, count, cv[r].group, cv[r].speed, first, scratch);
       first = 0;
     }
   }

@@ -11,19 +11,18 @@
 
 /* Free name k's parameter name (its "@GROUP" cut) into base; its group
  * (NULL: every run's) returned. */
-static const char *kiwi_cli_free_split(const char *name, char *base,
-                                       size_t cap) {
+static const char *cli_free_split(const char *name, char *base, size_t cap) {
   const char *at = strchr(name, '@');
   size_t length = at != NULL ? (size_t)(at - name) : strlen(name);
   (void)snprintf(base, cap, "%.*s", (int)length, name);
   return at != NULL ? at + 1 : NULL;
 }
 
-int kiwi_cli_free_list(const char *list, const char **names, size_t *count,
-                       char **copy, kiwi_error *err) {
+int cli_free_list(const char *list, const char **names, size_t *count,
+                  char **copy, kiwi_error *err) {
   *copy = malloc(strlen(list) + 1);
   if (*copy == NULL) {
-    return kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+    return cli_error(err, KIWI_ENOMEM, "out of memory");
   }
   strcpy(*copy, list);
   *count = 0;
@@ -33,9 +32,9 @@ int kiwi_cli_free_list(const char *list, const char **names, size_t *count,
       *comma = '\0';
     }
     if (*count == KIWI_FIT_MAX_FREE || at[0] == '\0') {
-      return kiwi_cli_error(err, KIWI_EARG,
-                            "--free: 1 to %u non-empty names, comma-separated",
-                            KIWI_FIT_MAX_FREE);
+      return cli_error(err, KIWI_EARG,
+                       "--free: 1 to %u non-empty names, comma-separated",
+                       KIWI_FIT_MAX_FREE);
     }
     names[(*count)++] = at;
     at = comma != NULL ? comma + 1 : NULL;
@@ -43,7 +42,7 @@ int kiwi_cli_free_list(const char *list, const char **names, size_t *count,
   return KIWI_OK;
 }
 
-int kiwi_cli_fit_has_groups(const char *const *names, size_t n) {
+int cli_fit_has_groups(const char *const *names, size_t n) {
   for (size_t k = 0; k < n; ++k) {
     if (strchr(names[k], '@') != NULL) {
       return 1;
@@ -52,14 +51,13 @@ int kiwi_cli_fit_has_groups(const char *const *names, size_t n) {
   return 0;
 }
 
-int kiwi_cli_fitted_for(const kiwi_params *fitted,
-                        const kiwi_fit_report *report, const char *const *names,
-                        size_t n, const char *group, kiwi_params **out,
-                        kiwi_error *err) {
+int cli_fitted_for(const kiwi_params *fitted, const kiwi_fit_report *report,
+                   const char *const *names, size_t n, const char *group,
+                   kiwi_params **out, kiwi_error *err) {
   int status = kiwi_params_copy(out, fitted, err);
   for (size_t k = 0; status == KIWI_OK && k < n; ++k) {
     char base[64];
-    const char *own = kiwi_cli_free_split(names[k], base, sizeof base);
+    const char *own = cli_free_split(names[k], base, sizeof base);
     if (own == NULL || group == NULL || strcmp(own, group) != 0) {
       continue; /* the shared values are in fitted already */
     }
@@ -82,24 +80,24 @@ int kiwi_cli_fitted_for(const kiwi_params *fitted,
 
 /* The parameter file of `params` at path, each value of a free name that
  * applies to `group` noted with its standard error. */
-static int kiwi_cli_write_one(const kiwi_cli_options *options, const char *path,
-                              const kiwi_params *params,
-                              const kiwi_fit_report *report,
-                              const char *const *names, size_t n,
-                              const char *group, kiwi_error *err) {
+static int cli_write_one(const cli_options *options, const char *path,
+                         const kiwi_params *params,
+                         const kiwi_fit_report *report,
+                         const char *const *names, size_t n, const char *group,
+                         kiwi_error *err) {
   size_t total = kiwi_params_name_count();
   char(*notes_text)[160] = malloc(total * sizeof *notes_text);
   const char **notes = calloc(total, sizeof *notes);
   if (notes_text == NULL || notes == NULL) {
     free(notes_text);
     free(notes);
-    return kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+    return cli_error(err, KIWI_ENOMEM, "out of memory");
   }
   for (size_t i = 0; i < total; ++i) {
     const char *name = kiwi_params_name(i);
     for (size_t k = 0; k < n; ++k) {
       char base[64];
-      const char *own = kiwi_cli_free_split(names[k], base, sizeof base);
+      const char *own = cli_free_split(names[k], base, sizeof base);
       if (own != NULL && (group == NULL || strcmp(own, group) != 0)) {
         continue;
       }
@@ -120,16 +118,13 @@ static int kiwi_cli_write_one(const kiwi_cli_options *options, const char *path,
   FILE *out = fopen(path, "w");
   int status = KIWI_OK;
   if (out == NULL) {
-    status =
-        kiwi_cli_error(err, KIWI_CLI_EWRITE, "--out %s: cannot write it", path);
+    status = cli_error(err, CLI_EWRITE, "--out %s: cannot write it", path);
   } else {
-    kiwi_cli_params_write(out, params, KIWI_FORMAT_CSV,
-                          kiwi_cli_source(options), notes);
+    cli_params_write(out, params, KIWI_FORMAT_CSV, cli_source(options), notes);
     int bad = ferror(out);
     bad |= fclose(out) != 0;
     if (bad) {
-      status =
-          kiwi_cli_error(err, KIWI_CLI_EWRITE, "--out %s: write failed", path);
+      status = cli_error(err, CLI_EWRITE, "--out %s: write failed", path);
     }
   }
   free(notes_text);
@@ -137,28 +132,25 @@ static int kiwi_cli_write_one(const kiwi_cli_options *options, const char *path,
   return status;
 }
 
-int kiwi_cli_write_fitted(const kiwi_cli_options *options,
-                          const kiwi_params *fitted,
-                          const kiwi_fit_report *report,
-                          const char *const *names, size_t n, kiwi_error *err) {
+int cli_write_fitted(const cli_options *options, const kiwi_params *fitted,
+                     const kiwi_fit_report *report, const char *const *names,
+                     size_t n, kiwi_error *err) {
   const char *path = options->out_path;
   const char *slot = strstr(path, "{group}");
-  if (!kiwi_cli_fit_has_groups(names, n)) {
-    return kiwi_cli_write_one(options, path, fitted, report, names, n, NULL,
-                              err);
+  if (!cli_fit_has_groups(names, n)) {
+    return cli_write_one(options, path, fitted, report, names, n, NULL, err);
   }
   if (slot == NULL) {
-    return kiwi_cli_error(
-        err, KIWI_EARG,
-        "--out %s: the fit has values of groups (NAME@GROUP): "
-        "put {group} in the file name, for one file per "
-        "group",
-        path);
+    return cli_error(err, KIWI_EARG,
+                     "--out %s: the fit has values of groups (NAME@GROUP): "
+                     "put {group} in the file name, for one file per "
+                     "group",
+                     path);
   }
   int status = KIWI_OK;
   for (size_t k = 0; status == KIWI_OK && k < n; ++k) {
     char base[64];
-    const char *group = kiwi_cli_free_split(names[k], base, sizeof base);
+    const char *group = cli_free_split(names[k], base, sizeof base);
     int seen = group == NULL;
     for (size_t j = 0; !seen && j < k; ++j) { /* each group once */
       const char *other = strchr(names[j], '@');
@@ -171,10 +163,9 @@ int kiwi_cli_write_fitted(const kiwi_cli_options *options,
     (void)snprintf(file, sizeof file, "%.*s%s%s", (int)(slot - path), path,
                    group, slot + strlen("{group}"));
     kiwi_params *own = NULL;
-    status = kiwi_cli_fitted_for(fitted, report, names, n, group, &own, err);
+    status = cli_fitted_for(fitted, report, names, n, group, &own, err);
     if (status == KIWI_OK) {
-      status =
-          kiwi_cli_write_one(options, file, own, report, names, n, group, err);
+      status = cli_write_one(options, file, own, report, names, n, group, err);
     }
     kiwi_params_free(own);
   }

@@ -5,8 +5,8 @@
  * are skipped; CR-LF line ends are accepted. Every refusal names the file
  * and the line, so that a user can go straight to it, and quotes what it
  * refuses with its control bytes escaped. A table is a regular file or
- * standard input ("-"), of at most KIWI_CLI_TABLE_MAX_ROWS rows of at most
- * KIWI_CLI_TABLE_MAX_LINE bytes; reading is linear in its size.
+ * standard input ("-"), of at most CLI_TABLE_MAX_ROWS rows of at most
+ * CLI_TABLE_MAX_LINE bytes; reading is linear in its size.
  */
 #include <errno.h>
 #include <stdio.h>
@@ -17,12 +17,12 @@
 #include "base/open_regular.h"
 
 /* A growing buffer of doubles. */
-typedef struct kiwi_cli_doubles {
+typedef struct cli_doubles {
   double *data;
   size_t size, capacity;
-} kiwi_cli_doubles;
+} cli_doubles;
 
-static int kiwi_cli_push(kiwi_cli_doubles *v, double value) {
+static int cli_push(cli_doubles *v, double value) {
   if (v->size == v->capacity) {
     size_t capacity = v->capacity == 0 ? 64 : 2 * v->capacity;
     double *data = realloc(v->data, capacity * sizeof(double));
@@ -36,7 +36,7 @@ static int kiwi_cli_push(kiwi_cli_doubles *v, double value) {
   return 0;
 }
 
-static size_t kiwi_cli_count_fields(const char *line) {
+static size_t cli_count_fields(const char *line) {
   size_t fields = 1;
   for (; *line != '\0'; ++line) {
     fields += *line == ',';
@@ -44,13 +44,13 @@ static size_t kiwi_cli_count_fields(const char *line) {
   return fields;
 }
 
-static int kiwi_cli_blank(const char *line) {
+static int cli_blank(const char *line) {
   line += strspn(line, " \t");
   return *line == '\0' || *line == '#';
 }
 
 /* Strips blanks around a field in place; returns its start. */
-static char *kiwi_cli_trim(char *field) {
+static char *cli_trim(char *field) {
   field += strspn(field, " \t");
   size_t length = strlen(field);
   while (length > 0 &&
@@ -61,10 +61,10 @@ static char *kiwi_cli_trim(char *field) {
 }
 
 /* Parses one data row into times/values; returns 0 or prints why not. */
-static int kiwi_cli_table_row(const char *path, long number, char *line,
-                              size_t columns, kiwi_cli_doubles *times,
-                              kiwi_cli_doubles *values, long *previous_line) {
-  size_t fields = kiwi_cli_count_fields(line);
+static int cli_table_row(const char *path, long number, char *line,
+                         size_t columns, cli_doubles *times,
+                         cli_doubles *values, long *previous_line) {
+  size_t fields = cli_count_fields(line);
   if (fields != columns) {
     fprintf(stderr,
             "kiwi: %s:%ld: expected %zu columns (t and %zu inputs), got %zu\n",
@@ -77,13 +77,13 @@ static int kiwi_cli_table_row(const char *path, long number, char *line,
     if (comma != NULL) {
       *comma = '\0';
     }
-    char *text = kiwi_cli_trim(field);
+    char *text = cli_trim(field);
     double value = 0.0;
-    if (kiwi_cli_number(text, &value) != 0) {
+    if (cli_number(text, &value) != 0) {
       char quoted[64];
       fprintf(stderr, "kiwi: %s:%ld: column %zu: not a finite number: %s\n",
               path, number, column + 1,
-              kiwi_cli_quote(quoted, sizeof quoted, text, strlen(text)));
+              cli_quote(quoted, sizeof quoted, text, strlen(text)));
       return KIWI_EXIT_USAGE;
     }
     if (column == 0 && times->size > 0 &&
@@ -95,7 +95,7 @@ static int kiwi_cli_table_row(const char *path, long number, char *line,
               *previous_line);
       return KIWI_EXIT_USAGE;
     }
-    if (kiwi_cli_push(column == 0 ? times : values, value) != 0) {
+    if (cli_push(column == 0 ? times : values, value) != 0) {
       fprintf(stderr, "kiwi: %s:%ld: out of memory\n", path, number);
       return KIWI_EXIT_NUMERIC;
     }
@@ -105,21 +105,21 @@ static int kiwi_cli_table_row(const char *path, long number, char *line,
   return KIWI_EXIT_OK;
 }
 
-static int kiwi_cli_table_header(const char *path, long number, char *line,
-                                 size_t columns) {
-  size_t fields = kiwi_cli_count_fields(line);
+static int cli_table_header(const char *path, long number, char *line,
+                            size_t columns) {
+  size_t fields = cli_count_fields(line);
   char *comma = strchr(line, ',');
   if (comma != NULL) {
     *comma = '\0';
   }
-  const char *first = kiwi_cli_trim(line);
+  const char *first = cli_trim(line);
   if (strcmp(first, "t") != 0) {
     char quoted[64];
     fprintf(stderr,
             "kiwi: %s:%ld: the header row starts with t (the time in s), "
             "not %s\n",
             path, number,
-            kiwi_cli_quote(quoted, sizeof quoted, first, strlen(first)));
+            cli_quote(quoted, sizeof quoted, first, strlen(first)));
     return KIWI_EXIT_USAGE;
   }
   if (fields != columns) {
@@ -132,8 +132,8 @@ static int kiwi_cli_table_header(const char *path, long number, char *line,
   return KIWI_EXIT_OK;
 }
 
-int kiwi_cli_read_table(const char *path, size_t columns, double **times,
-                        double **values, size_t *count) {
+int cli_read_table(const char *path, size_t columns, double **times,
+                   double **values, size_t *count) {
   int stdin_table = strcmp(path, "-") == 0, not_regular = 0;
   FILE *file = stdin_table ? stdin : kiwi__open_regular(path, &not_regular);
   if (file == NULL) {
@@ -143,41 +143,40 @@ int kiwi_cli_read_table(const char *path, size_t columns, double **times,
     return KIWI_EXIT_USAGE;
   }
   int status =
-      kiwi_cli_read_table_stream(file, stdin_table ? "standard input" : path,
-                                 columns, times, values, count);
+      cli_read_table_stream(file, stdin_table ? "standard input" : path,
+                            columns, times, values, count);
   if (!stdin_table) {
     fclose(file);
   }
   return status;
 }
 
-int kiwi_cli_read_table_stream(FILE *file, const char *path, size_t columns,
-                               double **times, double **values, size_t *count) {
-  kiwi_cli_doubles t = {NULL, 0, 0}, u = {NULL, 0, 0};
+int cli_read_table_stream(FILE *file, const char *path, size_t columns,
+                          double **times, double **values, size_t *count) {
+  cli_doubles t = {NULL, 0, 0}, u = {NULL, 0, 0};
   char *line = NULL;
   size_t capacity = 0;
   long number = 0, previous_line = 0, length = 0;
   int header_seen = 0, status = KIWI_EXIT_OK;
   int has_nul = 0;
   while (status == KIWI_EXIT_OK &&
-         (length = kiwi_cli_read_line(file, &line, &capacity,
-                                      KIWI_CLI_TABLE_MAX_LINE, &has_nul)) >=
-             0 &&
+         (length = cli_read_line(file, &line, &capacity, CLI_TABLE_MAX_LINE,
+                                 &has_nul)) >= 0 &&
          !has_nul) {
     ++number;
-    if (kiwi_cli_blank(line)) {
+    if (cli_blank(line)) {
       continue;
     }
     if (!header_seen) {
-      status = kiwi_cli_table_header(path, number, line, columns);
+      status = cli_table_header(path, number, line, columns);
       header_seen = 1;
-    } else if (t.size == KIWI_CLI_TABLE_MAX_ROWS) {
+    } else if (t.size == CLI_TABLE_MAX_ROWS) {
       fprintf(stderr, "kiwi: %s:%ld: more than %u rows\n", path, number,
-              KIWI_CLI_TABLE_MAX_ROWS);
+              CLI_TABLE_MAX_ROWS);
       status = KIWI_EXIT_USAGE;
     } else {
-      status = kiwi_cli_table_row(path, number, line, columns, &t, &u,
-                                  &previous_line);
+      status =
+          cli_table_row(path, number, line, columns, &t, &u, &previous_line);
     }
   }
   if (status == KIWI_EXIT_OK && has_nul) {
@@ -187,7 +186,7 @@ int kiwi_cli_read_table_stream(FILE *file, const char *path, size_t columns,
   }
   if (status == KIWI_EXIT_OK && length == -4) {
     fprintf(stderr, "kiwi: %s:%ld: longer than %u bytes\n", path, number + 1,
-            KIWI_CLI_TABLE_MAX_LINE);
+            CLI_TABLE_MAX_LINE);
     status = KIWI_EXIT_USAGE;
   }
   if (status == KIWI_EXIT_OK && length == -2) {

@@ -7,21 +7,16 @@
 #include "cli.h"
 #include "kiwi.h"
 
-static const kiwi_cli_command *const kiwi_cli_commands[] = {
-    &kiwi_cli_model,    &kiwi_cli_params,   &kiwi_cli_analyze,
-    &kiwi_cli_tf,       &kiwi_cli_zpk,      &kiwi_cli_bode,
-    &kiwi_cli_nyquist,  &kiwi_cli_c2d,      &kiwi_cli_d2c,
-    &kiwi_cli_step,     &kiwi_cli_impulse,  &kiwi_cli_sim,
-    &kiwi_cli_live,     &kiwi_cli_plot,     &kiwi_cli_lqr,
-    &kiwi_cli_kalman,   &kiwi_cli_place,    &kiwi_cli_margin,
-    &kiwi_cli_norm,     &kiwi_cli_feedback, &kiwi_cli_loop,
-    &kiwi_cli_body_law, &kiwi_cli_fit,      &kiwi_cli_validate,
-    &kiwi_cli_crossval, &kiwi_cli_timing,   &kiwi_cli_slip,
-    &kiwi_cli_ident,    &kiwi_cli_sweep};
-#define KIWI_CLI_COMMAND_COUNT                                                 \
-  (sizeof kiwi_cli_commands / sizeof kiwi_cli_commands[0])
+static const cli_command *const cli_commands[] = {
+    &cli_model,   &cli_params,   &cli_analyze, &cli_tf,       &cli_zpk,
+    &cli_bode,    &cli_nyquist,  &cli_c2d,     &cli_d2c,      &cli_step,
+    &cli_impulse, &cli_sim,      &cli_live,    &cli_plot,     &cli_lqr,
+    &cli_kalman,  &cli_place,    &cli_margin,  &cli_norm,     &cli_feedback,
+    &cli_loop,    &cli_body_law, &cli_fit,     &cli_validate, &cli_crossval,
+    &cli_timing,  &cli_slip,     &cli_ident,   &cli_sweep};
+#define CLI_COMMAND_COUNT (sizeof cli_commands / sizeof cli_commands[0])
 
-static void kiwi_cli_help(FILE *out) {
+static void cli_help(FILE *out) {
   fprintf(out,
           "Usage: kiwi COMMAND [OPTIONS]\n"
           "\n"
@@ -30,9 +25,9 @@ static void kiwi_cli_help(FILE *out) {
           "\n"
           "Commands:\n",
           kiwi_version_string());
-  for (size_t k = 0; k < KIWI_CLI_COMMAND_COUNT; ++k) {
-    fprintf(out, "  %-8s %s\n", kiwi_cli_commands[k]->name,
-            kiwi_cli_commands[k]->summary);
+  for (size_t k = 0; k < CLI_COMMAND_COUNT; ++k) {
+    fprintf(out, "  %-8s %s\n", cli_commands[k]->name,
+            cli_commands[k]->summary);
   }
   fputs(
       "\n"
@@ -54,26 +49,26 @@ static void kiwi_cli_help(FILE *out) {
 
 int main(int argc, char **argv) {
   if (argc < 2) {
-    kiwi_cli_help(stderr);
+    cli_help(stderr);
     return KIWI_EXIT_USAGE;
   }
   const char *name = argv[1];
   if (strcmp(name, "--help") == 0 || strcmp(name, "-h") == 0 ||
       strcmp(name, "help") == 0) {
-    kiwi_cli_help(stdout);
-    return kiwi_cli_finish();
+    cli_help(stdout);
+    return cli_finish();
   }
   if (strcmp(name, "--version") == 0) {
     printf("kiwi (libkiwidrive) %s\n", kiwi_version_string());
-    return kiwi_cli_finish();
+    return cli_finish();
   }
-  for (size_t k = 0; k < KIWI_CLI_COMMAND_COUNT; ++k) {
-    const kiwi_cli_command *command = kiwi_cli_commands[k];
+  for (size_t k = 0; k < CLI_COMMAND_COUNT; ++k) {
+    const cli_command *command = cli_commands[k];
     if (strcmp(name, command->name) == 0) {
-      kiwi_cli_options options;
-      int status = kiwi_cli_parse(command, argc - 1, argv + 1, &options);
+      cli_options options;
+      int status = cli_parse(command, argc - 1, argv + 1, &options);
       if (status >= 0) {
-        return options.help ? kiwi_cli_finish() : status;
+        return options.help ? cli_finish() : status;
       }
       return command->run(&options);
     }

@@ -13,8 +13,8 @@
 
 /* The law at T: discrete with that sampling time, or continuous and
  * sampled by Tustin. */
-static int kiwi_cli_loop_law(const kiwi_cli_options *options, kiwi_lti **law,
-                             double *ts, kiwi_error *err) {
+static int cli_loop_law(const cli_options *options, kiwi_lti **law, double *ts,
+                        kiwi_error *err) {
   kiwi_lti *read = NULL;
   int status = kiwi_lti_load_json(&read, options->controller, err);
   if (status != KIWI_OK) {
@@ -24,9 +24,9 @@ static int kiwi_cli_loop_law(const kiwi_cli_options *options, kiwi_lti **law,
   if (own > 0.0) {
     if (options->has_ts && fabs(options->ts - own) > 1e-12 * own) {
       kiwi_lti_free(read);
-      return kiwi_cli_error(err, KIWI_EARG,
-                            "--ts %g s: the controller is sampled every %g s",
-                            options->ts, own);
+      return cli_error(err, KIWI_EARG,
+                       "--ts %g s: the controller is sampled every %g s",
+                       options->ts, own);
     }
     *ts = own;
     *law = read;
@@ -34,9 +34,9 @@ static int kiwi_cli_loop_law(const kiwi_cli_options *options, kiwi_lti **law,
   }
   if (!options->has_ts) {
     kiwi_lti_free(read);
-    return kiwi_cli_error(err, KIWI_EARG,
-                          "the controller is continuous: give --ts to "
-                          "sample it");
+    return cli_error(err, KIWI_EARG,
+                     "the controller is continuous: give --ts to "
+                     "sample it");
   }
   kiwi_c2d_options tustin = KIWI_C2D_OPTIONS_INIT;
   tustin.method = KIWI_C2D_TUSTIN;
@@ -47,17 +47,16 @@ static int kiwi_cli_loop_law(const kiwi_cli_options *options, kiwi_lti **law,
 }
 
 /* The plant, the law and their sizes; KIWI_OK or a library status. */
-static int kiwi_cli_loop_setup(const kiwi_cli_options *options,
-                               kiwi_cli_closed_loop *run) {
+static int cli_loop_setup(const cli_options *options, cli_closed_loop *run) {
   kiwi_error *err = &run->err;
-  int status = kiwi_cli_load_simulated(options, &run->sys, &run->params, err);
+  int status = cli_load_simulated(options, &run->sys, &run->params, err);
   if (status == KIWI_OK && kiwi_lti_ts(run->sys) != 0.0) {
-    status = kiwi_cli_error(err, KIWI_EARG,
-                            "the plant is sampled: kiwi loop runs a "
-                            "continuous one");
+    status = cli_error(err, KIWI_EARG,
+                       "the plant is sampled: kiwi loop runs a "
+                       "continuous one");
   }
   if (status == KIWI_OK) {
-    status = kiwi_cli_loop_law(options, &run->law, &run->ts, err);
+    status = cli_loop_law(options, &run->law, &run->ts, err);
   }
   if (status != KIWI_OK) {
     return status;
@@ -65,10 +64,10 @@ static int kiwi_cli_loop_setup(const kiwi_cli_options *options,
   run->q = kiwi_lti_output_count(run->sys);
   size_t inputs = kiwi_lti_input_count(run->law);
   if (inputs < run->q) {
-    return kiwi_cli_error(err, KIWI_EARG,
-                          "the controller has %zu inputs, fewer than the "
-                          "plant's %zu outputs it measures",
-                          inputs, run->q);
+    return cli_error(err, KIWI_EARG,
+                     "the controller has %zu inputs, fewer than the "
+                     "plant's %zu outputs it measures",
+                     inputs, run->q);
   }
   run->nr = inputs - run->q;
   run->p = run->q + (options->extended ? 3 : 0);
@@ -78,31 +77,29 @@ static int kiwi_cli_loop_setup(const kiwi_cli_options *options,
 
 /* The run's loop options from the command line's; *quantised is malloc'd
  * (or NULL) for the caller to free. */
-static int kiwi_cli_loop_options(const kiwi_cli_options *options,
-                                 const kiwi_cli_closed_loop *run,
-                                 kiwi_loop_options *o, size_t **quantised,
-                                 kiwi_error *err) {
+static int cli_loop_options(const cli_options *options,
+                            const cli_closed_loop *run, kiwi_loop_options *o,
+                            size_t **quantised, kiwi_error *err) {
   kiwi_loop_options defaults = KIWI_LOOP_OPTIONS_INIT;
   *o = defaults;
   *quantised = NULL;
   if (options->has_delay) {
     o->delay = (size_t)options->delay;
     if ((double)o->delay != options->delay) {
-      return kiwi_cli_error(err, KIWI_EARG,
-                            "--delay %g: a whole number of samples",
-                            options->delay);
+      return cli_error(err, KIWI_EARG, "--delay %g: a whole number of samples",
+                       options->delay);
     }
   }
   o->quantum = options->has_quantum ? options->quantum : 0.0;
   if (options->quantised != NULL) {
     if (!(o->quantum > 0.0)) {
-      return kiwi_cli_error(err, KIWI_EARG,
-                            "--quantised %s: give the step with --quantum",
-                            options->quantised);
+      return cli_error(err, KIWI_EARG,
+                       "--quantised %s: give the step with --quantum",
+                       options->quantised);
     }
-    int status = kiwi_cli_signal_list(run->sys, KIWI_LTI_OUTPUT,
-                                      options->quantised, "--quantised",
-                                      quantised, &o->quantised_count, err);
+    int status =
+        cli_signal_list(run->sys, KIWI_LTI_OUTPUT, options->quantised,
+                        "--quantised", quantised, &o->quantised_count, err);
     if (status != KIWI_OK) {
       return status;
     }
@@ -113,8 +110,8 @@ static int kiwi_cli_loop_options(const kiwi_cli_options *options,
   return KIWI_OK;
 }
 
-int kiwi_cli_loop_simulate(const kiwi_cli_options *options, const char *who,
-                           kiwi_cli_closed_loop *run) {
+int cli_loop_simulate(const cli_options *options, const char *who,
+                      cli_closed_loop *run) {
   memset(run, 0, sizeof *run);
   run->err = (kiwi_error)KIWI_ERROR_INIT;
   if (options->controller == NULL) {
@@ -122,9 +119,9 @@ int kiwi_cli_loop_simulate(const kiwi_cli_options *options, const char *who,
     return KIWI_EXIT_USAGE;
   }
   kiwi_error *err = &run->err;
-  int status = kiwi_cli_loop_setup(options, run);
+  int status = cli_loop_setup(options, run);
   if (status != KIWI_OK) {
-    return kiwi_cli_fail(err, status);
+    return cli_fail(err, status);
   }
   if (run->nr > 0 && options->reference == NULL) {
     fprintf(stderr,
@@ -134,8 +131,8 @@ int kiwi_cli_loop_simulate(const kiwi_cli_options *options, const char *who,
     return KIWI_EXIT_USAGE;
   }
   if (options->reference != NULL) {
-    int exit_status = kiwi_cli_read_table(
-        options->reference, run->nr + 1, &run->times, &run->values, &run->rows);
+    int exit_status = cli_read_table(options->reference, run->nr + 1,
+                                     &run->times, &run->values, &run->rows);
     if (exit_status != KIWI_EXIT_OK) {
       return exit_status;
     }
@@ -145,21 +142,21 @@ int kiwi_cli_loop_simulate(const kiwi_cli_options *options, const char *who,
                                   : 0.0;
   run->samples = kiwi_grid_count(0.0, run->t_end, run->ts);
   if (!(run->t_end > 0.0) || run->samples == 0 || run->samples > 10000001u) {
-    status = kiwi_cli_error(err, KIWI_EARG,
-                            "a run of %g s at %g s a sample: give --t-end > 0 "
-                            "(at most 1e7 samples)",
-                            run->t_end, run->ts);
+    status = cli_error(err, KIWI_EARG,
+                       "a run of %g s at %g s a sample: give --t-end > 0 "
+                       "(at most 1e7 samples)",
+                       run->t_end, run->ts);
   }
   kiwi_loop_options o;
   size_t *quantised = NULL;
   if (status == KIWI_OK) {
-    status = kiwi_cli_loop_options(options, run, &o, &quantised, err);
+    status = cli_loop_options(options, run, &o, &quantised, err);
   }
   if (status == KIWI_OK) {
     run->y = malloc((run->samples * (run->p + run->m) + 1) * sizeof(double));
     if (run->y == NULL) {
-      status = kiwi_cli_error(err, KIWI_ENOMEM, "cannot allocate %zu samples",
-                              run->samples);
+      status = cli_error(err, KIWI_ENOMEM, "cannot allocate %zu samples",
+                         run->samples);
     }
     run->u = run->y + run->samples * run->p;
   }
@@ -176,11 +173,10 @@ int kiwi_cli_loop_simulate(const kiwi_cli_options *options, const char *who,
                                 run->u, run->samples * run->m, err);
   }
   free(quantised);
-  return status == KIWI_OK ? KIWI_EXIT_OK : kiwi_cli_fail(err, status);
+  return status == KIWI_OK ? KIWI_EXIT_OK : cli_fail(err, status);
 }
 
-void kiwi_cli_loop_reference(const kiwi_cli_closed_loop *run, double t,
-                             double *r) {
+void cli_loop_reference(const cli_closed_loop *run, double t, double *r) {
   size_t row = 0;
   while (row + 1 < run->rows && run->times[row + 1] <= t) {
     ++row;
@@ -190,7 +186,7 @@ void kiwi_cli_loop_reference(const kiwi_cli_closed_loop *run, double t,
   }
 }
 
-void kiwi_cli_loop_free(kiwi_cli_closed_loop *run) {
+void cli_loop_free(cli_closed_loop *run) {
   free(run->y);
   free(run->times);
   free(run->values);

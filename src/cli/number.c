@@ -9,10 +9,10 @@
 #include "cli.h"
 #include "base/decimal.h"
 
-int kiwi_cli_number(const char *text, double *value) {
+int cli_number(const char *text, double *value) {
   return kiwi__parse_decimal(text, strlen(text), value);
 }
 
-int kiwi_cli_decimal(const char *text, size_t length, double *value) {
+int cli_decimal(const char *text, size_t length, double *value) {
   return kiwi__parse_decimal(text, length, value);
 }

@@ -13,49 +13,48 @@
 #include "cli.h"
 
 /* Largest --points and --w count accepted. */
-#define KIWI_CLI_MAX_POINTS 1000000u
+#define CLI_MAX_POINTS 1000000u
 
-static int kiwi_cli_usage_error(const kiwi_cli_command *command,
-                                const char *what, const char *arg) {
+static int cli_usage_error(const cli_command *command, const char *what,
+                           const char *arg) {
   fprintf(stderr, "kiwi %s: %s '%s'\nTry 'kiwi %s --help'.\n", command->name,
           what, arg, command->name);
   return KIWI_EXIT_USAGE;
 }
 
 /* How an option's value is read and where it goes. */
-typedef enum kiwi_cli_value {
+typedef enum cli_value {
   KIWI_VALUE_TEXT,   /* a non-empty string (a file name, a list) */
   KIWI_VALUE_NUMBER, /* a finite decimal in [lo, hi] (lo excluded: open) */
   KIWI_VALUE_COUNT,  /* a whole number in [lo, hi], into a size_t */
   KIWI_VALUE_FLAG,   /* no value: the int is set to 1 */
   KIWI_VALUE_WORD,   /* one of the entry's `words`, into a const char * */
   KIWI_VALUE_CHOICE  /* checked by the entry's `choose` */
-} kiwi_cli_value;
+} cli_value;
 
 #define KIWI_NO_FLAG ((size_t)-1)
-#define KIWI_AT(field) offsetof(kiwi_cli_options, field)
+#define KIWI_AT(field) offsetof(cli_options, field)
 
-typedef struct kiwi_cli_entry {
+typedef struct cli_entry {
   const char *name;
   unsigned group; /* KIWI_OPT_*; 0: every command */
-  kiwi_cli_value value;
+  cli_value value;
   size_t field;     /* where the value goes */
   size_t has;       /* its has_ flag, or KIWI_NO_FLAG */
   double lo, hi;    /* NUMBER and COUNT bounds */
   int open;         /* NUMBER: lo itself is refused */
   const char *need; /* the usage error, before the value */
   /* CHOICE: 0 with options set, or -1 for the usage error */
-  int (*choose)(const kiwi_cli_command *command, const char *value,
-                kiwi_cli_options *options);
+  int (*choose)(const cli_command *command, const char *value,
+                cli_options *options);
   const char *const *words; /* WORD: the values allowed, NULL-terminated */
-} kiwi_cli_entry;
+} cli_entry;
 
-static int kiwi_cli_choose_format(const kiwi_cli_command *command,
-                                  const char *value,
-                                  kiwi_cli_options *options) {
+static int cli_choose_format(const cli_command *command, const char *value,
+                             cli_options *options) {
   static const struct {
     const char *name;
-    kiwi_cli_format format;
+    cli_format format;
   } formats[] = {{"text", KIWI_FORMAT_TEXT},
                  {"json", KIWI_FORMAT_JSON},
                  {"csv", KIWI_FORMAT_CSV}};
@@ -69,8 +68,8 @@ static int kiwi_cli_choose_format(const kiwi_cli_command *command,
   return -1;
 }
 
-static int kiwi_cli_choose_hold(const kiwi_cli_command *command,
-                                const char *value, kiwi_cli_options *options) {
+static int cli_choose_hold(const cli_command *command, const char *value,
+                           cli_options *options) {
   (void)command;
   if (strcmp(value, "zoh") != 0 && strcmp(value, "linear") != 0) {
     return -1;
@@ -79,9 +78,8 @@ static int kiwi_cli_choose_hold(const kiwi_cli_command *command,
   return 0;
 }
 
-static int kiwi_cli_choose_method(const kiwi_cli_command *command,
-                                  const char *value,
-                                  kiwi_cli_options *options) {
+static int cli_choose_method(const cli_command *command, const char *value,
+                             cli_options *options) {
   (void)command;
   kiwi_c2d_method method;
   if (kiwi_c2d_method_parse(value, &method, NULL) != KIWI_OK) {
@@ -117,29 +115,28 @@ static int kiwi_cli_choose_method(const kiwi_cli_command *command,
         NULL, words                                                            \
   }
 
-static const char *const kiwi_cli_forms[] = {"filter", "predictor", NULL};
-static const char *const kiwi_cli_norms[] = {"h2", "hinf", NULL};
-static const char *const kiwi_cli_designs[] = {"pi", "lqi", "lqg", NULL};
-static const char *const kiwi_cli_time_units[] = {"s", "ms", "us", NULL};
-static const char *const kiwi_cli_subspace_methods[] = {"n4sid", "moesp", NULL};
-static const char *const kiwi_cli_delimiters[] = {"comma", "semicolon", "tab",
-                                                  NULL};
+static const char *const cli_forms[] = {"filter", "predictor", NULL};
+static const char *const cli_norms[] = {"h2", "hinf", NULL};
+static const char *const cli_designs[] = {"pi", "lqi", "lqg", NULL};
+static const char *const cli_time_units[] = {"s", "ms", "us", NULL};
+static const char *const cli_subspace_methods[] = {"n4sid", "moesp", NULL};
+static const char *const cli_delimiters[] = {"comma", "semicolon", "tab", NULL};
 
-static const kiwi_cli_entry kiwi_cli_table[] = {
+static const cli_entry cli_table[] = {
     KIWI_TEXT("--params", KIWI_OPT_PARAMS, params_path, "empty file name for"),
     KIWI_TEXT("--system", KIWI_OPT_SYSTEM, system_path, "empty file name for"),
-    KIWI_CHOICE("--format", 0, kiwi_cli_choose_format, "unsupported --format"),
+    KIWI_CHOICE("--format", 0, cli_choose_format, "unsupported --format"),
     KIWI_TEXT("--w", KIWI_OPT_FREQ, w_list, "empty value for"),
     KIWI_NUMBER("--w-min", KIWI_OPT_FREQ, w_min, 0.0, DBL_MAX, 1,
                 "--w-min needs a frequency > 0 in rad/s, not"),
     KIWI_NUMBER("--w-max", KIWI_OPT_FREQ, w_max, 0.0, DBL_MAX, 1,
                 "--w-max needs a frequency > 0 in rad/s, not"),
     {"--points", KIWI_OPT_FREQ, KIWI_VALUE_COUNT, KIWI_AT(points),
-     KIWI_AT(has_points), 1.0, KIWI_CLI_MAX_POINTS, 0,
+     KIWI_AT(has_points), 1.0, CLI_MAX_POINTS, 0,
      "--points needs a whole number from 1 to 1000000, not", NULL, NULL},
     KIWI_NUMBER("--ts", KIWI_OPT_C2D, ts, 0.0, DBL_MAX, 1,
                 "--ts needs a sampling time > 0 in s, not"),
-    KIWI_CHOICE("--method", KIWI_OPT_C2D | KIWI_OPT_D2C, kiwi_cli_choose_method,
+    KIWI_CHOICE("--method", KIWI_OPT_C2D | KIWI_OPT_D2C, cli_choose_method,
                 "--method is one of zoh, foh, tustin, prewarp, matched, "
                 "impulse, euler, backward, not"),
     KIWI_NUMBER("--prewarp", KIWI_OPT_C2D | KIWI_OPT_D2C, prewarp, 0.0, DBL_MAX,
@@ -153,7 +150,7 @@ static const kiwi_cli_entry kiwi_cli_table[] = {
     KIWI_NUMBER("--atol", KIWI_OPT_SIM, atol, 0.0, DBL_MAX, 1,
                 "--atol needs a tolerance > 0, not"),
     KIWI_TEXT("--input", KIWI_OPT_TABLE, input_path, "empty file name for"),
-    KIWI_CHOICE("--hold", KIWI_OPT_TABLE, kiwi_cli_choose_hold,
+    KIWI_CHOICE("--hold", KIWI_OPT_TABLE, cli_choose_hold,
                 "--hold is zoh or linear, not"),
     /* beyond these the simulated step per output line is below the clock's
      * resolution or far above any sampling of the model */
@@ -171,12 +168,12 @@ static const kiwi_cli_entry kiwi_cli_table[] = {
               "empty file name for"),
     KIWI_TEXT("--qn-diag", KIWI_OPT_KALMAN, q_diag, "empty value for"),
     KIWI_TEXT("--rn-diag", KIWI_OPT_KALMAN, r_diag, "empty value for"),
-    KIWI_WORD("--form", KIWI_OPT_KALMAN, form, kiwi_cli_forms,
+    KIWI_WORD("--form", KIWI_OPT_KALMAN, form, cli_forms,
               "--form is filter or predictor, not"),
     KIWI_TEXT("--poles", KIWI_OPT_PLACE, poles, "empty value for"),
     KIWI_TEXT("--input", KIWI_OPT_MARGIN, signal_input, "empty value for"),
     KIWI_TEXT("--output", KIWI_OPT_MARGIN, signal_output, "empty value for"),
-    KIWI_WORD("--kind", KIWI_OPT_NORM, norm_kind, kiwi_cli_norms,
+    KIWI_WORD("--kind", KIWI_OPT_NORM, norm_kind, cli_norms,
               "--kind is h2 or hinf, not"),
     KIWI_TEXT("--controller", KIWI_OPT_FEEDBACK | KIWI_OPT_LOOP, controller,
               "empty file name for"),
@@ -199,7 +196,7 @@ static const kiwi_cli_entry kiwi_cli_table[] = {
                 "--rtol needs a tolerance > 0, not"),
     KIWI_NUMBER("--atol", KIWI_OPT_LOOP, atol, 0.0, DBL_MAX, 1,
                 "--atol needs a tolerance > 0, not"),
-    KIWI_WORD("--design", KIWI_OPT_BODY, design, kiwi_cli_designs,
+    KIWI_WORD("--design", KIWI_OPT_BODY, design, cli_designs,
               "--design is pi, lqi or lqg, not"),
     KIWI_NUMBER("--ts", KIWI_OPT_BODY, ts, 0.0, DBL_MAX, 1,
                 "--ts needs a sampling time > 0 in s, not"),
@@ -214,9 +211,9 @@ static const kiwi_cli_entry kiwi_cli_table[] = {
     KIWI_TEXT("--speeds", KIWI_OPT_RUN, speeds, "empty value for"),
     KIWI_TEXT("--currents", KIWI_OPT_RUN, currents, "empty value for"),
     KIWI_TEXT("--time-column", KIWI_OPT_RUN, time_column, "empty value for"),
-    KIWI_WORD("--time-unit", KIWI_OPT_RUN, time_unit, kiwi_cli_time_units,
+    KIWI_WORD("--time-unit", KIWI_OPT_RUN, time_unit, cli_time_units,
               "--time-unit is s, ms or us, not"),
-    KIWI_WORD("--delimiter", KIWI_OPT_RUN, delimiter, kiwi_cli_delimiters,
+    KIWI_WORD("--delimiter", KIWI_OPT_RUN, delimiter, cli_delimiters,
               "--delimiter is comma, semicolon or tab, not"),
     {"--header-rows", KIWI_OPT_RUN, KIWI_VALUE_COUNT, KIWI_AT(header_rows),
      KIWI_AT(has_header_rows), 1.0, 64.0, 0,
@@ -246,8 +243,8 @@ static const kiwi_cli_entry kiwi_cli_table[] = {
     {"--block-rows", KIWI_OPT_IDENT, KIWI_VALUE_COUNT, KIWI_AT(block_rows),
      KIWI_AT(has_block_rows), 2.0, 200.0, 0,
      "--block-rows needs a whole number from 2 to 200, not", NULL, NULL},
-    KIWI_WORD("--method", KIWI_OPT_IDENT, subspace_method,
-              kiwi_cli_subspace_methods, "--method is n4sid or moesp, not"),
+    KIWI_WORD("--method", KIWI_OPT_IDENT, subspace_method, cli_subspace_methods,
+              "--method is n4sid or moesp, not"),
     KIWI_TEXT("--out", KIWI_OPT_IDENT, out_path, "empty file name for"),
     KIWI_TEXT("--out", KIWI_OPT_SWEEP, out_path, "empty file name for"),
     {"--threads", KIWI_OPT_SWEEP | KIWI_OPT_FIT, KIWI_VALUE_COUNT,
@@ -265,28 +262,27 @@ static const kiwi_cli_entry kiwi_cli_table[] = {
     KIWI_FLAG("--saturation", saturation),
     KIWI_FLAG("--friction", friction),
 };
-#define KIWI_CLI_TABLE_SIZE (sizeof kiwi_cli_table / sizeof kiwi_cli_table[0])
+#define CLI_TABLE_SIZE (sizeof cli_table / sizeof cli_table[0])
 
 /* Reads the value of option `e` into *options: -1 to go on, or the exit
  * status of a usage error. */
-static int kiwi_cli_set(const kiwi_cli_command *command,
-                        const kiwi_cli_entry *e, const char *value,
-                        kiwi_cli_options *options) {
+static int cli_set(const cli_command *command, const cli_entry *e,
+                   const char *value, cli_options *options) {
   char *base = (char *)options;
   double number = 0.0;
   switch (e->value) {
   case KIWI_VALUE_TEXT:
     if (value[0] == '\0') {
-      return kiwi_cli_usage_error(command, e->need, e->name);
+      return cli_usage_error(command, e->need, e->name);
     }
     memcpy(base + e->field, &value, sizeof value);
     break;
   case KIWI_VALUE_NUMBER:
   case KIWI_VALUE_COUNT:
-    if (kiwi_cli_number(value, &number) != 0 || number < e->lo ||
+    if (cli_number(value, &number) != 0 || number < e->lo ||
         (e->open && number == e->lo) || number > e->hi ||
         (e->value == KIWI_VALUE_COUNT && number != floor(number))) {
-      return kiwi_cli_usage_error(command, e->need, value);
+      return cli_usage_error(command, e->need, value);
     }
     if (e->value == KIWI_VALUE_COUNT) {
       size_t count = (size_t)number;
@@ -309,14 +305,14 @@ static int kiwi_cli_set(const kiwi_cli_command *command,
       ++k;
     }
     if (e->words[k] == NULL) {
-      return kiwi_cli_usage_error(command, e->need, value);
+      return cli_usage_error(command, e->need, value);
     }
     memcpy(base + e->field, &value, sizeof value);
     break;
   }
   case KIWI_VALUE_CHOICE:
     if (e->choose(command, value, options) != 0) {
-      return kiwi_cli_usage_error(command, e->need, value);
+      return cli_usage_error(command, e->need, value);
     }
     break;
   }
@@ -328,46 +324,45 @@ static int kiwi_cli_set(const kiwi_cli_command *command,
 }
 
 /* Combinations the table cannot express. */
-static int kiwi_cli_check(const kiwi_cli_command *command,
-                          const kiwi_cli_options *options) {
+static int cli_check(const cli_command *command, const cli_options *options) {
   if (options->params_path != NULL && options->system_path != NULL) {
-    return kiwi_cli_usage_error(command,
-                                "give one of --params and --system, "
-                                "not both:",
-                                "--system");
+    return cli_usage_error(command,
+                           "give one of --params and --system, "
+                           "not both:",
+                           "--system");
   }
   const char *model = options->system_path != NULL ? options->system_path
                                                    : options->params_path;
   int model_stdin = model != NULL && strcmp(model, "-") == 0;
   if (model_stdin && options->input_path != NULL &&
       strcmp(options->input_path, "-") == 0) {
-    return kiwi_cli_usage_error(command,
-                                "standard input can be one file only, not "
-                                "both the model and",
-                                "--input -");
+    return cli_usage_error(command,
+                           "standard input can be one file only, not "
+                           "both the model and",
+                           "--input -");
   }
   if (model_stdin && (command->options & KIWI_OPT_LIVE)) {
-    return kiwi_cli_usage_error(command,
-                                "kiwi live reads its commands from standard "
-                                "input; give the model as a file, not",
-                                "-");
+    return cli_usage_error(command,
+                           "kiwi live reads its commands from standard "
+                           "input; give the model as a file, not",
+                           "-");
   }
   int range = options->has_w_min || options->has_w_max;
   if (options->w_list != NULL && (range || options->has_points)) {
-    return kiwi_cli_usage_error(command,
-                                "--w lists the frequencies; it does not go "
-                                "with",
-                                range ? "--w-min/--w-max" : "--points");
+    return cli_usage_error(command,
+                           "--w lists the frequencies; it does not go "
+                           "with",
+                           range ? "--w-min/--w-max" : "--points");
   }
   if (options->has_w_min != options->has_w_max) {
-    return kiwi_cli_usage_error(command, "give both ends of the range:",
-                                options->has_w_min ? "--w-max" : "--w-min");
+    return cli_usage_error(command, "give both ends of the range:",
+                           options->has_w_min ? "--w-max" : "--w-min");
   }
   if (options->extended && options->system_path != NULL) {
-    return kiwi_cli_usage_error(command,
-                                "the extended model is the Kiwi robot's: "
-                                "give --params, not",
-                                "--system");
+    return cli_usage_error(command,
+                           "the extended model is the Kiwi robot's: "
+                           "give --params, not",
+                           "--system");
   }
   if ((command->options & KIWI_OPT_PLOT) &&
       (options->kind == NULL || options->output_path == NULL)) {
@@ -385,39 +380,38 @@ static int kiwi_cli_check(const kiwi_cli_command *command,
   int prewarp =
       options->method != NULL && strcmp(options->method, "prewarp") == 0;
   if (prewarp != options->has_prewarp) {
-    return kiwi_cli_usage_error(command,
-                                prewarp ? "--method prewarp needs"
-                                        : "--prewarp "
-                                          "goes with --method prewarp only:",
-                                prewarp ? "--prewarp W0" : "--prewarp");
+    return cli_usage_error(command,
+                           prewarp ? "--method prewarp needs"
+                                   : "--prewarp "
+                                     "goes with --method prewarp only:",
+                           prewarp ? "--prewarp W0" : "--prewarp");
   }
   if (range && options->w_min > options->w_max) {
-    return kiwi_cli_usage_error(command,
-                                "--w-min is above --w-max:", "--w-min");
+    return cli_usage_error(command, "--w-min is above --w-max:", "--w-min");
   }
   return -1;
 }
 
-/* The names the options show, escaped once (see kiwi_cli_escape). */
-static void kiwi_cli_name_sources(kiwi_cli_options *options) {
+/* The names the options show, escaped once (see cli_escape). */
+static void cli_name_sources(cli_options *options) {
   const char *path = options->system_path != NULL ? options->system_path
                                                   : options->params_path;
   const char *shown = path == NULL             ? "the built-in MOGI Ethon"
                       : strcmp(path, "-") == 0 ? "standard input"
                                                : path;
-  kiwi_cli_escape(options->source_text, sizeof options->source_text, shown);
+  cli_escape(options->source_text, sizeof options->source_text, shown);
   const char *input = options->input_path;
-  kiwi_cli_escape(options->input_text, sizeof options->input_text,
-                  input == NULL             ? ""
-                  : strcmp(input, "-") == 0 ? "standard input"
-                                            : input);
+  cli_escape(options->input_text, sizeof options->input_text,
+             input == NULL             ? ""
+             : strcmp(input, "-") == 0 ? "standard input"
+                                       : input);
 }
 
-int kiwi_cli_parse(const kiwi_cli_command *command, int argc, char **argv,
-                   kiwi_cli_options *options) {
+int cli_parse(const cli_command *command, int argc, char **argv,
+              cli_options *options) {
   memset(options, 0, sizeof *options);
   options->format = command->default_format;
-  int seen[KIWI_CLI_TABLE_SIZE] = {0};
+  int seen[CLI_TABLE_SIZE] = {0};
   for (int i = 1; i < argc; ++i) {
     const char *arg = argv[i];
     if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
@@ -431,51 +425,51 @@ int kiwi_cli_parse(const kiwi_cli_command *command, int argc, char **argv,
         options->spec_path = arg; /* kiwi sweep SPEC.json */
         continue;
       }
-      return kiwi_cli_usage_error(command, "unexpected argument", arg);
+      return cli_usage_error(command, "unexpected argument", arg);
     }
     /* --name=value or --name value */
     const char *equals = strchr(arg, '=');
     size_t length = equals != NULL ? (size_t)(equals - arg) : strlen(arg);
     size_t k = 0;
-    while (k < KIWI_CLI_TABLE_SIZE &&
-           !(strlen(kiwi_cli_table[k].name) == length &&
-             strncmp(arg, kiwi_cli_table[k].name, length) == 0 &&
-             (kiwi_cli_table[k].group == 0 ||
-              (command->options & kiwi_cli_table[k].group) != 0))) {
+    while (k < CLI_TABLE_SIZE &&
+           !(strlen(cli_table[k].name) == length &&
+             strncmp(arg, cli_table[k].name, length) == 0 &&
+             (cli_table[k].group == 0 ||
+              (command->options & cli_table[k].group) != 0))) {
       ++k;
     }
-    if (k == KIWI_CLI_TABLE_SIZE) {
-      return kiwi_cli_usage_error(command, "unknown option", arg);
+    if (k == CLI_TABLE_SIZE) {
+      return cli_usage_error(command, "unknown option", arg);
     }
-    const char *name = kiwi_cli_table[k].name;
+    const char *name = cli_table[k].name;
     const char *value = equals != NULL ? equals + 1 : NULL;
-    int flag = kiwi_cli_table[k].value == KIWI_VALUE_FLAG;
+    int flag = cli_table[k].value == KIWI_VALUE_FLAG;
     if (flag && value != NULL) {
-      return kiwi_cli_usage_error(command, "takes no value:", arg);
+      return cli_usage_error(command, "takes no value:", arg);
     }
     if (flag) {
       value = "";
     } else if (value == NULL) {
       if (i + 1 >= argc) {
-        return kiwi_cli_usage_error(command, "missing value after", arg);
+        return cli_usage_error(command, "missing value after", arg);
       }
       value = argv[++i];
     }
     if (seen[k]++) {
-      return kiwi_cli_usage_error(command, "option given twice:", name);
+      return cli_usage_error(command, "option given twice:", name);
     }
-    int status = kiwi_cli_set(command, &kiwi_cli_table[k], value, options);
+    int status = cli_set(command, &cli_table[k], value, options);
     if (status >= 0) {
       return status;
     }
   }
   options->has_range = options->has_w_min;
   options->max_states = command->max_states;
-  kiwi_cli_name_sources(options);
-  return kiwi_cli_check(command, options);
+  cli_name_sources(options);
+  return cli_check(command, options);
 }
 
-int kiwi_cli_error(kiwi_error *err, int status, const char *format, ...) {
+int cli_error(kiwi_error *err, int status, const char *format, ...) {
   va_list args;
   va_start(args, format);
   vsnprintf(err->message, sizeof err->message, format, args);
@@ -484,47 +478,46 @@ int kiwi_cli_error(kiwi_error *err, int status, const char *format, ...) {
   return status;
 }
 
-int kiwi_cli_fail(const kiwi_error *err, int status) {
+int cli_fail(const kiwi_error *err, int status) {
   fprintf(stderr, "kiwi: %s\n",
           err->message[0] != '\0' ? err->message : kiwi_status_text(status));
   return status == KIWI_ENUMERIC || status == KIWI_ENOMEM ||
-                 status == KIWI_CLI_EWRITE
+                 status == CLI_EWRITE
              ? KIWI_EXIT_NUMERIC
              : KIWI_EXIT_USAGE;
 }
 
 /* All of standard input, at most `limit` bytes, malloc'd into *text. */
-static int kiwi_cli_read_stdin(size_t limit, const char *what, char **text,
-                               size_t *length, kiwi_error *err) {
+static int cli_read_stdin(size_t limit, const char *what, char **text,
+                          size_t *length, kiwi_error *err) {
   *text = malloc(limit + 1);
   if (*text == NULL) {
-    return kiwi_cli_error(err, KIWI_ENOMEM, "cannot allocate %zu bytes",
-                          limit + 1);
+    return cli_error(err, KIWI_ENOMEM, "cannot allocate %zu bytes", limit + 1);
   }
   *length = fread(*text, 1, limit + 1, stdin);
   if (ferror(stdin)) {
     free(*text);
-    return kiwi_cli_error(err, KIWI_EIO, "standard input: cannot read");
+    return cli_error(err, KIWI_EIO, "standard input: cannot read");
   }
   if (*length > limit) {
     free(*text);
-    return kiwi_cli_error(err, KIWI_EPARSE,
-                          "standard input: larger than %zu bytes: not a %s",
-                          limit, what);
+    return cli_error(err, KIWI_EPARSE,
+                     "standard input: larger than %zu bytes: not a %s", limit,
+                     what);
   }
   return KIWI_OK;
 }
 
-int kiwi_cli_load_params(const kiwi_cli_options *options, kiwi_params **out,
-                         kiwi_error *err) {
+int cli_load_params(const cli_options *options, kiwi_params **out,
+                    kiwi_error *err) {
   if (options->params_path == NULL) {
     return kiwi_params_create_ethon(out, err);
   }
   if (strcmp(options->params_path, "-") == 0) {
     char *text = NULL;
     size_t length = 0;
-    int status = kiwi_cli_read_stdin(KIWI_PARAMS_MAX_FILE_SIZE,
-                                     "parameter file", &text, &length, err);
+    int status = cli_read_stdin(KIWI_PARAMS_MAX_FILE_SIZE, "parameter file",
+                                &text, &length, err);
     if (status == KIWI_OK) {
       status = kiwi_params_parse(out, text, length, "standard input", err);
       free(text);
@@ -534,38 +527,38 @@ int kiwi_cli_load_params(const kiwi_cli_options *options, kiwi_params **out,
   return kiwi_params_load(out, options->params_path, err);
 }
 
-static int kiwi_cli_load_unchecked(const kiwi_cli_options *options,
-                                   kiwi_lti **out, kiwi_error *err);
+static int cli_load_unchecked(const cli_options *options, kiwi_lti **out,
+                              kiwi_error *err);
 
 /* Refuses, for a command with a size limit, a system above it. */
-static int kiwi_cli_check_size(const kiwi_cli_options *options, kiwi_lti **sys,
-                               kiwi_error *err) {
+static int cli_check_size(const cli_options *options, kiwi_lti **sys,
+                          kiwi_error *err) {
   size_t n = kiwi_lti_state_count(*sys);
   if (options->max_states == 0 || n <= options->max_states) {
     return KIWI_OK;
   }
   kiwi_lti_free(*sys);
   *sys = NULL;
-  return kiwi_cli_error(err, KIWI_EARG,
-                        "%s: %zu states: this command does a dense O(n^3) "
-                        "reduction and takes up to %zu states (1000 take "
-                        "about 10 s); use the library for larger systems",
-                        options->source_text, n, options->max_states);
+  return cli_error(err, KIWI_EARG,
+                   "%s: %zu states: this command does a dense O(n^3) "
+                   "reduction and takes up to %zu states (1000 take "
+                   "about 10 s); use the library for larger systems",
+                   options->source_text, n, options->max_states);
 }
 
-int kiwi_cli_load_system(const kiwi_cli_options *options, kiwi_lti **out,
-                         kiwi_error *err) {
-  int status = kiwi_cli_load_unchecked(options, out, err);
-  return status == KIWI_OK ? kiwi_cli_check_size(options, out, err) : status;
+int cli_load_system(const cli_options *options, kiwi_lti **out,
+                    kiwi_error *err) {
+  int status = cli_load_unchecked(options, out, err);
+  return status == KIWI_OK ? cli_check_size(options, out, err) : status;
 }
 
-static int kiwi_cli_load_unchecked(const kiwi_cli_options *options,
-                                   kiwi_lti **out, kiwi_error *err) {
+static int cli_load_unchecked(const cli_options *options, kiwi_lti **out,
+                              kiwi_error *err) {
   if (options->system_path != NULL && strcmp(options->system_path, "-") == 0) {
     char *text = NULL;
     size_t length = 0;
-    int status = kiwi_cli_read_stdin(KIWI_LTI_MAX_JSON_SIZE, "system file",
-                                     &text, &length, err);
+    int status = cli_read_stdin(KIWI_LTI_MAX_JSON_SIZE, "system file", &text,
+                                &length, err);
     if (status == KIWI_OK) {
       status = kiwi_lti_parse_json(out, text, length, "standard input", err);
       free(text);
@@ -576,7 +569,7 @@ static int kiwi_cli_load_unchecked(const kiwi_cli_options *options,
     return kiwi_lti_load_json(out, options->system_path, err);
   }
   kiwi_params *params = NULL;
-  int status = kiwi_cli_load_params(options, &params, err);
+  int status = cli_load_params(options, &params, err);
   if (status == KIWI_OK) {
     status = kiwi_model_create(out, params, err);
   }
@@ -584,11 +577,11 @@ static int kiwi_cli_load_unchecked(const kiwi_cli_options *options,
   return status;
 }
 
-const char *kiwi_cli_source(const kiwi_cli_options *options) {
+const char *cli_source(const cli_options *options) {
   return options->source_text;
 }
 
-int kiwi_cli_finish(void) {
+int cli_finish(void) {
   if (fflush(stdout) != 0 || ferror(stdout)) {
     fputs("kiwi: cannot write the output\n", stderr);
     return KIWI_EXIT_NUMERIC;
@@ -597,11 +590,11 @@ int kiwi_cli_finish(void) {
 }
 
 /* The system (for its sizes and names) and, for --extended, the robot. */
-int kiwi_cli_load_simulated(const kiwi_cli_options *options, kiwi_lti **sys,
-                            kiwi_params **params, kiwi_error *err) {
+int cli_load_simulated(const cli_options *options, kiwi_lti **sys,
+                       kiwi_params **params, kiwi_error *err) {
   if (!options->extended) {
-    return kiwi_cli_load_system(options, sys, err);
+    return cli_load_system(options, sys, err);
   }
-  int status = kiwi_cli_load_params(options, params, err);
+  int status = cli_load_params(options, params, err);
   return status == KIWI_OK ? kiwi_model_create(sys, *params, err) : status;
 }

@@ -7,7 +7,7 @@
 
 #include "cli.h"
 
-void kiwi_cli_json_string(FILE *out, const char *text) {
+void cli_json_string(FILE *out, const char *text) {
   fputc('"', out);
   for (const unsigned char *c = (const unsigned char *)text; *c != '\0'; ++c) {
     if (*c == '"' || *c == '\\') {
@@ -21,24 +21,23 @@ void kiwi_cli_json_string(FILE *out, const char *text) {
   fputc('"', out);
 }
 
-static void kiwi_cli_matrix_json(FILE *out, const double *data, size_t rows,
-                                 size_t cols) {
+static void cli_matrix_json(FILE *out, const double *data, size_t rows,
+                            size_t cols) {
   fputc('[', out);
   for (size_t i = 0; i < rows; ++i) {
     fputs(i == 0 ? "\n    [" : ",\n    [", out);
     for (size_t j = 0; j < cols; ++j) {
       fputs(j == 0 ? "" : ", ", out);
-      kiwi_cli_json_number(out, data[i * cols + j]);
+      cli_json_number(out, data[i * cols + j]);
     }
     fputc(']', out);
   }
   fputs("\n  ]", out);
 }
 
-static void kiwi_cli_matrix_csv(FILE *out, char label, const double *data,
-                                size_t rows, size_t cols, const kiwi_lti *sys,
-                                kiwi_lti_signal row_kind,
-                                kiwi_lti_signal col_kind) {
+static void cli_matrix_csv(FILE *out, char label, const double *data,
+                           size_t rows, size_t cols, const kiwi_lti *sys,
+                           kiwi_lti_signal row_kind, kiwi_lti_signal col_kind) {
   for (size_t i = 0; i < rows; ++i) {
     for (size_t j = 0; j < cols; ++j) {
       fprintf(out, "%c,%zu,%zu,%s,%s,%.17g\n", label, i + 1, j + 1,
@@ -48,9 +47,9 @@ static void kiwi_cli_matrix_csv(FILE *out, char label, const double *data,
   }
 }
 
-void kiwi_cli_matrix_table(FILE *out, const double *data, size_t rows,
-                           size_t cols, const kiwi_lti *sys,
-                           kiwi_lti_signal row_kind, kiwi_lti_signal col_kind) {
+void cli_matrix_table(FILE *out, const double *data, size_t rows, size_t cols,
+                      const kiwi_lti *sys, kiwi_lti_signal row_kind,
+                      kiwi_lti_signal col_kind) {
   fprintf(out, "%-9s", "");
   for (size_t j = 0; j < cols; ++j) {
     fprintf(out, " %12.12s", kiwi_lti_name(sys, col_kind, j));
@@ -70,33 +69,33 @@ void kiwi_cli_matrix_table(FILE *out, const double *data, size_t rows,
   }
 }
 
-static void kiwi_cli_matrix_text(FILE *out, char label, const double *data,
-                                 size_t rows, size_t cols, const kiwi_lti *sys,
-                                 kiwi_lti_signal row_kind,
-                                 kiwi_lti_signal col_kind) {
+static void cli_matrix_text(FILE *out, char label, const double *data,
+                            size_t rows, size_t cols, const kiwi_lti *sys,
+                            kiwi_lti_signal row_kind,
+                            kiwi_lti_signal col_kind) {
   fprintf(out, "%c (%zu x %zu):\n", label, rows, cols);
-  kiwi_cli_matrix_table(out, data, rows, cols, sys, row_kind, col_kind);
+  cli_matrix_table(out, data, rows, cols, sys, row_kind, col_kind);
   fputc('\n', out);
 }
 
-void kiwi_cli_print_matrix(FILE *out, kiwi_cli_format format, char label,
-                           const double *data, size_t rows, size_t cols,
-                           const kiwi_lti *sys, kiwi_lti_signal row_kind,
-                           kiwi_lti_signal col_kind) {
+void cli_print_matrix(FILE *out, cli_format format, char label,
+                      const double *data, size_t rows, size_t cols,
+                      const kiwi_lti *sys, kiwi_lti_signal row_kind,
+                      kiwi_lti_signal col_kind) {
   switch (format) {
   case KIWI_FORMAT_JSON:
-    kiwi_cli_matrix_json(out, data, rows, cols);
+    cli_matrix_json(out, data, rows, cols);
     break;
   case KIWI_FORMAT_CSV:
-    kiwi_cli_matrix_csv(out, label, data, rows, cols, sys, row_kind, col_kind);
+    cli_matrix_csv(out, label, data, rows, cols, sys, row_kind, col_kind);
     break;
   case KIWI_FORMAT_TEXT:
-    kiwi_cli_matrix_text(out, label, data, rows, cols, sys, row_kind, col_kind);
+    cli_matrix_text(out, label, data, rows, cols, sys, row_kind, col_kind);
     break;
   }
 }
 
-void kiwi_cli_json_number(FILE *out, double value) {
+void cli_json_number(FILE *out, double value) {
   if (isfinite(value)) {
     fprintf(out, "%.17g", value);
   } else if (isinf(value)) { /* JSON has no infinity: a string keeps the sign */
@@ -106,20 +105,20 @@ void kiwi_cli_json_number(FILE *out, double value) {
   }
 }
 
-void kiwi_cli_json_complex(FILE *out, const double *pairs, size_t count) {
+void cli_json_complex(FILE *out, const double *pairs, size_t count) {
   fputc('[', out);
   for (size_t k = 0; k < count; ++k) {
     fputs(k == 0 ? "[" : ", [", out);
-    kiwi_cli_json_number(out, pairs[2 * k]);
+    cli_json_number(out, pairs[2 * k]);
     fputs(", ", out);
-    kiwi_cli_json_number(out, pairs[2 * k + 1]);
+    cli_json_number(out, pairs[2 * k + 1]);
     fputc(']', out);
   }
   fputc(']', out);
 }
 
-void kiwi_cli_json_names(FILE *out, const kiwi_lti *sys, kiwi_lti_signal kind,
-                         int units) {
+void cli_json_names(FILE *out, const kiwi_lti *sys, kiwi_lti_signal kind,
+                    int units) {
   size_t count = kind == KIWI_LTI_STATE
                      ? kiwi_lti_state_count(sys)
                      : (kind == KIWI_LTI_INPUT ? kiwi_lti_input_count(sys)
@@ -127,13 +126,13 @@ void kiwi_cli_json_names(FILE *out, const kiwi_lti *sys, kiwi_lti_signal kind,
   fputc('[', out);
   for (size_t i = 0; i < count; ++i) {
     fputs(i == 0 ? "" : ", ", out);
-    kiwi_cli_json_string(out, units ? kiwi_lti_unit(sys, kind, i)
-                                    : kiwi_lti_name(sys, kind, i));
+    cli_json_string(out, units ? kiwi_lti_unit(sys, kind, i)
+                               : kiwi_lti_name(sys, kind, i));
   }
   fputc(']', out);
 }
 
-char *kiwi_cli_text_complex(char *dst, size_t capacity, double re, double im) {
+char *cli_text_complex(char *dst, size_t capacity, double re, double im) {
   if (im == 0.0) {
     snprintf(dst, capacity, "%.6g", re);
   } else {
@@ -143,7 +142,7 @@ char *kiwi_cli_text_complex(char *dst, size_t capacity, double re, double im) {
   return dst;
 }
 
-size_t kiwi_cli_signal_header(FILE *out, const kiwi_lti *sys, int extended) {
+size_t cli_signal_header(FILE *out, const kiwi_lti *sys, int extended) {
   static const char *const pose[3] = {"x", "y", "phi_z"};
   size_t linear = kiwi_lti_output_count(sys), p = linear + (extended ? 3 : 0);
   fputc('t', out);
@@ -156,7 +155,7 @@ size_t kiwi_cli_signal_header(FILE *out, const kiwi_lti *sys, int extended) {
   return p;
 }
 
-void kiwi_cli_signal_row(FILE *out, double t, const double *y, size_t p) {
+void cli_signal_row(FILE *out, double t, const double *y, size_t p) {
   fprintf(out, "%.17g", t);
   for (size_t i = 0; i < p; ++i) {
     fprintf(out, ",%.17g", y[i]);

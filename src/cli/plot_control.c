@@ -13,25 +13,25 @@
 #include "kiwi/grid.h"
 
 /* The block of sys from --inputs to --outputs (all when not given). */
-static int kiwi_cli_block(const kiwi_cli_options *options, const kiwi_lti *sys,
-                          kiwi_lti **out, kiwi_error *err) {
+static int cli_block(const cli_options *options, const kiwi_lti *sys,
+                     kiwi_lti **out, kiwi_error *err) {
   size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys),
          p = kiwi_lti_output_count(sys), mi = m, po = p;
   size_t *in = NULL, *outs = NULL;
   int status = KIWI_OK;
   if (options->inputs != NULL) {
-    status = kiwi_cli_signal_list(sys, KIWI_LTI_INPUT, options->inputs,
-                                  "--inputs", &in, &mi, err);
+    status = cli_signal_list(sys, KIWI_LTI_INPUT, options->inputs, "--inputs",
+                             &in, &mi, err);
   }
   if (status == KIWI_OK && options->outputs != NULL) {
-    status = kiwi_cli_signal_list(sys, KIWI_LTI_OUTPUT, options->outputs,
-                                  "--outputs", &outs, &po, err);
+    status = cli_signal_list(sys, KIWI_LTI_OUTPUT, options->outputs,
+                             "--outputs", &outs, &po, err);
   }
   double *B = status == KIWI_OK
                   ? malloc((n * mi + po * n + po * mi + 1) * sizeof(double))
                   : NULL;
   if (status == KIWI_OK && B == NULL) {
-    status = kiwi_cli_error(err, KIWI_ENOMEM, "cannot allocate");
+    status = cli_error(err, KIWI_ENOMEM, "cannot allocate");
   }
   if (status == KIWI_OK) {
     double *C = B + n * mi, *D = C + po * n;
@@ -59,50 +59,50 @@ static int kiwi_cli_block(const kiwi_cli_options *options, const kiwi_lti *sys,
   return status;
 }
 
-int kiwi_cli_plot_sigma(const kiwi_cli_options *options, const kiwi_lti *whole,
-                        kiwi_error *err) {
+int cli_plot_sigma(const cli_options *options, const kiwi_lti *whole,
+                   kiwi_error *err) {
   double *w = NULL, *sv = NULL;
   size_t count = 0;
   kiwi_lti *sys = NULL;
-  int status = kiwi_cli_block(options, whole, &sys, err);
+  int status = cli_block(options, whole, &sys, err);
   if (status == KIWI_OK) {
-    status = kiwi_cli_w_grid(sys, options, &w, &count, err);
+    status = cli_w_grid(sys, options, &w, &count, err);
   }
   if (status == KIWI_EARG && err->message[0] == '\0') {
-    status = kiwi_cli_error(err, KIWI_EARG, "bad --w list");
+    status = cli_error(err, KIWI_EARG, "bad --w list");
   }
   /* the size query gives min(p, m) x count doubles */
   int k = status == KIWI_OK ? kiwi_lti_sigma(sys, w, count, NULL, 0, err) : 0;
   size_t values = k > 0 ? (size_t)k / count : 0;
   if (status == KIWI_OK && values == 0) {
     status = k < 0 ? k
-                   : kiwi_cli_error(err, KIWI_EARG,
-                                    "the system has no inputs or no outputs: "
-                                    "no singular values");
+                   : cli_error(err, KIWI_EARG,
+                               "the system has no inputs or no outputs: "
+                               "no singular values");
   }
   if (status == KIWI_OK) {
     sv = malloc(values * count * sizeof(double));
     status = sv != NULL ? kiwi_lti_sigma(sys, w, count, sv, values * count, err)
-                        : kiwi_cli_error(err, KIWI_ENOMEM, "cannot allocate");
+                        : cli_error(err, KIWI_ENOMEM, "cannot allocate");
   }
   int any = 0; /* a zero singular value has no decibels */
   for (size_t at = 0; status == KIWI_OK && at < values * count; ++at) {
     any |= sv[at] > 0.0;
   }
   if (status == KIWI_OK && !any) { /* gnuplot would fail on NaN alone */
-    status = kiwi_cli_error(err, KIWI_EARG,
-                            "every singular value of %s is 0 at every "
-                            "frequency (a zero system): no decibels to plot",
-                            kiwi_cli_source(options));
+    status = cli_error(err, KIWI_EARG,
+                       "every singular value of %s is 0 at every "
+                       "frequency (a zero system): no decibels to plot",
+                       cli_source(options));
   }
-  kiwi_cli_gnuplot plot;
-  FILE *gp = kiwi_cli_plot_open(options, &status, &plot, err);
+  cli_gnuplot plot;
+  FILE *gp = cli_plot_open(options, &status, &plot, err);
   if (status == KIWI_OK) {
     fprintf(gp,
             "set title 'Singular values of %s'\nset logscale x\n"
             "set format x '%%g'\nset xlabel 'w (rad/s)'\n"
             "set ylabel 'singular value (dB)'\n$data << EOD\n",
-            kiwi_cli_source(options));
+            cli_source(options));
     for (size_t f = 0; f < count; ++f) {
       fprintf(gp, "%.10g", w[f]);
       for (size_t i = 0; i < values; ++i) {
@@ -119,7 +119,7 @@ int kiwi_cli_plot_sigma(const kiwi_cli_options *options, const kiwi_lti *whole,
               i == 0 ? " (largest)" : (i + 1 == values ? " (smallest)" : ""));
     }
     fputc('\n', gp);
-    status = kiwi_cli_gnuplot_close(&plot, err);
+    status = cli_gnuplot_close(&plot, err);
   }
   free(sv);
   free(w);
@@ -129,7 +129,7 @@ int kiwi_cli_plot_sigma(const kiwi_cli_options *options, const kiwi_lti *whole,
 
 /* The reference input of output i: the law's input named "r_" + the
  * output's name, or -1. */
-static long kiwi_cli_reference_of(const kiwi_cli_closed_loop *run, size_t i) {
+static long cli_reference_of(const cli_closed_loop *run, size_t i) {
   const char *name = kiwi_lti_name(run->sys, KIWI_LTI_OUTPUT, i);
   for (size_t j = 0; j < run->nr; ++j) {
     const char *r = kiwi_lti_name(run->law, KIWI_LTI_INPUT, j);
@@ -142,15 +142,14 @@ static long kiwi_cli_reference_of(const kiwi_cli_closed_loop *run, size_t i) {
 
 /* Which of the plant's outputs to draw: --outputs, else those with a
  * reference of their name, else all of them. */
-static int kiwi_cli_loop_outputs(const kiwi_cli_options *options,
-                                 const kiwi_cli_closed_loop *run, int *drawn,
-                                 kiwi_error *err) {
+static int cli_loop_outputs(const cli_options *options,
+                            const cli_closed_loop *run, int *drawn,
+                            kiwi_error *err) {
   size_t count = 0;
   if (options->outputs != NULL) {
     size_t *chosen = NULL;
-    int status =
-        kiwi_cli_signal_list(run->sys, KIWI_LTI_OUTPUT, options->outputs,
-                             "--outputs", &chosen, &count, err);
+    int status = cli_signal_list(run->sys, KIWI_LTI_OUTPUT, options->outputs,
+                                 "--outputs", &chosen, &count, err);
     for (size_t k = 0; status == KIWI_OK && k < count; ++k) {
       drawn[chosen[k]] = 1;
     }
@@ -158,7 +157,7 @@ static int kiwi_cli_loop_outputs(const kiwi_cli_options *options,
     return status;
   }
   for (size_t i = 0; i < run->q; ++i) {
-    drawn[i] = kiwi_cli_reference_of(run, i) >= 0;
+    drawn[i] = cli_reference_of(run, i) >= 0;
     count += (size_t)drawn[i];
   }
   for (size_t i = 0; count == 0 && i < run->q; ++i) {
@@ -169,15 +168,15 @@ static int kiwi_cli_loop_outputs(const kiwi_cli_options *options,
 
 /* The run's data block: t, the drawn outputs with their references (NaN
  * where an output has none), the law's outputs. */
-static void kiwi_cli_loop_data(FILE *gp, const kiwi_cli_closed_loop *run,
-                               const int *drawn, double *r) {
+static void cli_loop_data(FILE *gp, const cli_closed_loop *run,
+                          const int *drawn, double *r) {
   fputs("$data << EOD\n", gp);
   for (size_t k = 0; k < run->samples; ++k) {
     double t = kiwi_grid_time(0.0, run->t_end, run->ts, k);
-    kiwi_cli_loop_reference(run, t, r);
+    cli_loop_reference(run, t, r);
     fprintf(gp, "%.10g", t);
     for (size_t i = 0; i < run->q; ++i) {
-      long j = kiwi_cli_reference_of(run, i);
+      long j = cli_reference_of(run, i);
       if (drawn[i]) {
         fprintf(gp, " %.10g %.10g", run->y[k * run->p + i],
                 j >= 0 ? r[j] : (double)NAN);
@@ -191,27 +190,27 @@ static void kiwi_cli_loop_data(FILE *gp, const kiwi_cli_closed_loop *run,
   fputs("EOD\n", gp);
 }
 
-int kiwi_cli_plot_loop(const kiwi_cli_options *options) {
-  kiwi_cli_closed_loop run;
-  int exit_status = kiwi_cli_loop_simulate(options, "kiwi plot", &run);
+int cli_plot_loop(const cli_options *options) {
+  cli_closed_loop run;
+  int exit_status = cli_loop_simulate(options, "kiwi plot", &run);
   if (exit_status != KIWI_EXIT_OK) {
-    kiwi_cli_loop_free(&run);
+    cli_loop_free(&run);
     return exit_status;
   }
   kiwi_error *err = &run.err;
   int *drawn = calloc(run.q + 1, sizeof(int));
   double *r = malloc((run.nr + 1) * sizeof(double));
   int status = drawn != NULL && r != NULL
-                   ? kiwi_cli_loop_outputs(options, &run, drawn, err)
-                   : kiwi_cli_error(err, KIWI_ENOMEM, "cannot allocate");
-  kiwi_cli_gnuplot plot;
-  FILE *gp = kiwi_cli_plot_open(options, &status, &plot, err);
+                   ? cli_loop_outputs(options, &run, drawn, err)
+                   : cli_error(err, KIWI_ENOMEM, "cannot allocate");
+  cli_gnuplot plot;
+  FILE *gp = cli_plot_open(options, &status, &plot, err);
   if (status == KIWI_OK) {
-    kiwi_cli_loop_data(gp, &run, drawn, r);
+    cli_loop_data(gp, &run, drawn, r);
     fprintf(gp,
             "set multiplot layout 2,1 title 'Closed loop of %s, sampled every "
             "%g s'\nset ylabel 'output'\nplot ",
-            kiwi_cli_source(options), run.ts);
+            cli_source(options), run.ts);
     size_t column = 2, lines = 0;
     for (size_t i = 0; i < run.q; ++i) {
       if (!drawn[i]) {
@@ -220,7 +219,7 @@ int kiwi_cli_plot_loop(const kiwi_cli_options *options) {
       const char *name = kiwi_lti_name(run.sys, KIWI_LTI_OUTPUT, i);
       fprintf(gp, "%s$data using 1:%zu with lines lw 2 lc %zu title '%s'",
               lines++ == 0 ? "" : ", ", column, i % 8 + 1, name);
-      if (kiwi_cli_reference_of(&run, i) >= 0) {
+      if (cli_reference_of(&run, i) >= 0) {
         fprintf(gp,
                 ", $data using 1:%zu with lines lw 1 dt 2 lc %zu title "
                 "'r_%s'",
@@ -236,14 +235,14 @@ int kiwi_cli_plot_loop(const kiwi_cli_options *options) {
               kiwi_lti_name(run.law, KIWI_LTI_OUTPUT, i));
     }
     fputs("\nunset multiplot\n", gp);
-    status = kiwi_cli_gnuplot_close(&plot, err);
+    status = cli_gnuplot_close(&plot, err);
   }
   free(drawn);
   free(r);
-  exit_status = status == KIWI_OK ? KIWI_EXIT_OK : kiwi_cli_fail(err, status);
+  exit_status = status == KIWI_OK ? KIWI_EXIT_OK : cli_fail(err, status);
   if (status == KIWI_OK) {
     fprintf(stderr, "kiwi plot: wrote %s\n", options->output_path);
   }
-  kiwi_cli_loop_free(&run);
-  return exit_status == KIWI_EXIT_OK ? kiwi_cli_finish() : exit_status;
+  cli_loop_free(&run);
+  return exit_status == KIWI_EXIT_OK ? cli_finish() : exit_status;
 }

@@ -21,14 +21,14 @@
 
 #include "cli.h"
 
-static int kiwi_cli_ends_with(const char *text, const char *end) {
+static int cli_ends_with(const char *text, const char *end) {
   size_t a = strlen(text), b = strlen(end);
   return a > b && strcmp(text + a - b, end) == 0;
 }
 
 /* "DIR/.BASE.kiwi-TAG-XXXXXX" beside `path`, created empty (mkstemp);
  * malloc'd, NULL when it cannot be made. */
-static char *kiwi_cli_beside(const char *path, const char *tag) {
+static char *cli_beside(const char *path, const char *tag) {
   const char *slash = strrchr(path, '/');
   size_t dir = slash != NULL ? (size_t)(slash - path) + 1 : 0;
   size_t size = strlen(path) + strlen(tag) + 16;
@@ -49,19 +49,19 @@ static char *kiwi_cli_beside(const char *path, const char *tag) {
 
 /* The folder of `path` exists and takes a new file; `path` is not a
  * folder. */
-static int kiwi_cli_check_target(const char *path, kiwi_error *err) {
+static int cli_check_target(const char *path, kiwi_error *err) {
   struct stat info;
   if (path[strlen(path) - 1] == '/' ||
       (stat(path, &info) == 0 && S_ISDIR(info.st_mode))) {
-    return kiwi_cli_error(err, KIWI_EARG,
-                          "--output %s: is a folder, not a "
-                          "file",
-                          path);
+    return cli_error(err, KIWI_EARG,
+                     "--output %s: is a folder, not a "
+                     "file",
+                     path);
   }
   const char *slash = strrchr(path, '/');
   char *dir = slash == NULL ? NULL : malloc((size_t)(slash - path) + 2);
   if (slash != NULL && dir == NULL) {
-    return kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+    return cli_error(err, KIWI_ENOMEM, "out of memory");
   }
   if (dir != NULL) {
     size_t length = slash == path ? 1 : (size_t)(slash - path);
@@ -71,14 +71,14 @@ static int kiwi_cli_check_target(const char *path, kiwi_error *err) {
   const char *folder = dir != NULL ? dir : ".";
   int status = KIWI_OK;
   if (stat(folder, &info) != 0 || !S_ISDIR(info.st_mode)) {
-    status = kiwi_cli_error(err, KIWI_EARG,
-                            "--output %s: the folder %s does not exist (or is "
-                            "not a folder)",
-                            path, folder);
+    status = cli_error(err, KIWI_EARG,
+                       "--output %s: the folder %s does not exist (or is "
+                       "not a folder)",
+                       path, folder);
   } else if (access(folder, W_OK) != 0) {
-    status = kiwi_cli_error(err, KIWI_EARG,
-                            "--output %s: cannot write in the folder %s (%s)",
-                            path, folder, strerror(errno));
+    status = cli_error(err, KIWI_EARG,
+                       "--output %s: cannot write in the folder %s (%s)", path,
+                       folder, strerror(errno));
   }
   free(dir);
   return status;
@@ -89,13 +89,13 @@ static int kiwi_cli_check_target(const char *path, kiwi_error *err) {
  * a plot got 0600 (a colleague or a web server could not read it). The
  * program is single-threaded here, so reading the umask by setting it back
  * at once races with nothing. */
-static int kiwi_cli_plot_mode(const char *path) {
+static int cli_plot_mode(const char *path) {
   mode_t mask = umask(0);
   umask(mask);
   return chmod(path, (mode_t)0666 & ~mask);
 }
 
-static void kiwi_cli_gnuplot_discard(kiwi_cli_gnuplot *gp) {
+static void cli_gnuplot_discard(cli_gnuplot *gp) {
   if (gp->temp != NULL) {
     remove(gp->temp);
   }
@@ -107,46 +107,45 @@ static void kiwi_cli_gnuplot_discard(kiwi_cli_gnuplot *gp) {
   gp->temp = gp->log = NULL;
 }
 
-int kiwi_cli_gnuplot_open(kiwi_cli_gnuplot *gp, const char *path,
-                          kiwi_error *err) {
+int cli_gnuplot_open(cli_gnuplot *gp, const char *path, kiwi_error *err) {
   memset(gp, 0, sizeof *gp);
   gp->target = path;
-  gp->png = kiwi_cli_ends_with(path, ".png");
-  if (!gp->png && !kiwi_cli_ends_with(path, ".svg")) {
-    return kiwi_cli_error(
-        err, KIWI_EARG, "--output %s: the name must end in .png or .svg", path);
+  gp->png = cli_ends_with(path, ".png");
+  if (!gp->png && !cli_ends_with(path, ".svg")) {
+    return cli_error(err, KIWI_EARG,
+                     "--output %s: the name must end in .png or .svg", path);
   }
   if (strpbrk(path, "'\"\\\n\r") != NULL) {
-    return kiwi_cli_error(err, KIWI_EARG,
-                          "--output: quotes, backslashes and line breaks are "
-                          "not allowed in the file name");
+    return cli_error(err, KIWI_EARG,
+                     "--output: quotes, backslashes and line breaks are "
+                     "not allowed in the file name");
   }
-  int status = kiwi_cli_check_target(path, err);
+  int status = cli_check_target(path, err);
   if (status != KIWI_OK) {
     return status;
   }
   if (system("command -v gnuplot >/dev/null 2>&1") != 0) {
-    return kiwi_cli_error(err, KIWI_EIO,
-                          "gnuplot is not installed (or not on PATH): kiwi "
-                          "plot needs it; on Debian: apt-get install "
-                          "gnuplot-nox");
+    return cli_error(err, KIWI_EIO,
+                     "gnuplot is not installed (or not on PATH): kiwi "
+                     "plot needs it; on Debian: apt-get install "
+                     "gnuplot-nox");
   }
-  gp->temp = kiwi_cli_beside(path, "part");
-  gp->log = gp->temp != NULL ? kiwi_cli_beside(path, "log") : NULL;
+  gp->temp = cli_beside(path, "part");
+  gp->log = gp->temp != NULL ? cli_beside(path, "log") : NULL;
   char *command = gp->log != NULL ? malloc(strlen(gp->log) + 64) : NULL;
   if (command == NULL) {
-    kiwi_cli_gnuplot_discard(gp);
-    return kiwi_cli_error(err, KIWI_EIO,
-                          "--output %s: cannot create a file "
-                          "beside it",
-                          path);
+    cli_gnuplot_discard(gp);
+    return cli_error(err, KIWI_EIO,
+                     "--output %s: cannot create a file "
+                     "beside it",
+                     path);
   }
   sprintf(command, "gnuplot >/dev/null 2>'%s'", gp->log);
   gp->pipe = popen(command, "w");
   free(command);
   if (gp->pipe == NULL) {
-    kiwi_cli_gnuplot_discard(gp);
-    return kiwi_cli_error(err, KIWI_EIO, "cannot start gnuplot");
+    cli_gnuplot_discard(gp);
+    return cli_error(err, KIWI_EIO, "cannot start gnuplot");
   }
   fprintf(gp->pipe,
           "set terminal %s size 960,640 noenhanced font 'DejaVu Sans,11'\n"
@@ -157,7 +156,7 @@ int kiwi_cli_gnuplot_open(kiwi_cli_gnuplot *gp, const char *path,
 
 /* The first line of gnuplot's log that reports an error (not a warning),
  * into line (capacity bytes); 0 when there is none. */
-static int kiwi_cli_log_error(const char *log, char *line, size_t capacity) {
+static int cli_log_error(const char *log, char *line, size_t capacity) {
   FILE *file = fopen(log, "r");
   int found = 0;
   while (file != NULL && !found && fgets(line, (int)capacity, file) != NULL) {
@@ -172,7 +171,7 @@ static int kiwi_cli_log_error(const char *log, char *line, size_t capacity) {
 
 /* 1 when the file is a whole PNG (ends with its IEND chunk) or SVG (ends
  * with </svg> and white space). */
-static int kiwi_cli_whole(const char *path, int png) {
+static int cli_whole(const char *path, int png) {
   static const unsigned char iend[12] = {0,   0,   0,    0,    'I',  'E',
                                          'N', 'D', 0xAE, 0x42, 0x60, 0x82};
   FILE *file = fopen(path, "rb");
@@ -195,7 +194,7 @@ static int kiwi_cli_whole(const char *path, int png) {
   return got >= 6 && memcmp(tail + got - 6, "</svg>", 6) == 0;
 }
 
-int kiwi_cli_gnuplot_close(kiwi_cli_gnuplot *gp, kiwi_error *err) {
+int cli_gnuplot_close(cli_gnuplot *gp, kiwi_error *err) {
   if (gp->pipe == NULL) {
     return KIWI_OK;
   }
@@ -205,45 +204,44 @@ int kiwi_cli_gnuplot_close(kiwi_cli_gnuplot *gp, kiwi_error *err) {
   char line[256];
   int status = KIWI_OK;
   if (raw == -1 || !WIFEXITED(raw) || WEXITSTATUS(raw) != 0) {
-    int logged = kiwi_cli_log_error(gp->log, line, sizeof line);
-    status = kiwi_cli_error(
-        err, KIWI_CLI_EWRITE, "gnuplot failed on %s (exit status %d)%s%s",
-        gp->target, raw != -1 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1,
-        logged ? ": " : "", logged ? line : "");
-  } else if (kiwi_cli_log_error(gp->log, line, sizeof line)) {
-    status = kiwi_cli_error(err, KIWI_CLI_EWRITE, "gnuplot on %s: %s",
-                            gp->target, line);
-  } else if (!kiwi_cli_whole(gp->temp, gp->png)) {
-    status = kiwi_cli_error(err, KIWI_CLI_EWRITE,
-                            "gnuplot could not write %s whole (is the disk "
-                            "full?); nothing written",
-                            gp->target);
-  } else if (kiwi_cli_plot_mode(gp->temp) != 0 ||
+    int logged = cli_log_error(gp->log, line, sizeof line);
+    status = cli_error(err, CLI_EWRITE,
+                       "gnuplot failed on %s (exit status %d)%s%s", gp->target,
+                       raw != -1 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1,
+                       logged ? ": " : "", logged ? line : "");
+  } else if (cli_log_error(gp->log, line, sizeof line)) {
+    status = cli_error(err, CLI_EWRITE, "gnuplot on %s: %s", gp->target, line);
+  } else if (!cli_whole(gp->temp, gp->png)) {
+    status = cli_error(err, CLI_EWRITE,
+                       "gnuplot could not write %s whole (is the disk "
+                       "full?); nothing written",
+                       gp->target);
+  } else if (cli_plot_mode(gp->temp) != 0 ||
              rename(gp->temp, gp->target) != 0) {
-    status = kiwi_cli_error(err, KIWI_CLI_EWRITE, "cannot write %s: %s",
-                            gp->target, strerror(errno));
+    status = cli_error(err, CLI_EWRITE, "cannot write %s: %s", gp->target,
+                       strerror(errno));
   } else {
     free(gp->temp);
     gp->temp = NULL; /* it is the target now */
   }
-  kiwi_cli_gnuplot_discard(gp);
+  cli_gnuplot_discard(gp);
   return status;
 }
 
-FILE *kiwi_cli_plot_open(const kiwi_cli_options *options, int *status,
-                         kiwi_cli_gnuplot *plot, kiwi_error *err) {
+FILE *cli_plot_open(const cli_options *options, int *status, cli_gnuplot *plot,
+                    kiwi_error *err) {
   memset(plot, 0, sizeof *plot);
   if (*status != KIWI_OK) {
     return NULL;
   }
-  *status = kiwi_cli_gnuplot_open(plot, options->output_path, err);
+  *status = cli_gnuplot_open(plot, options->output_path, err);
   return plot->pipe;
 }
 
-void kiwi_cli_gnuplot_abandon(kiwi_cli_gnuplot *gp) {
+void cli_gnuplot_abandon(cli_gnuplot *gp) {
   if (gp->pipe != NULL) {
     pclose(gp->pipe);
     gp->pipe = NULL;
   }
-  kiwi_cli_gnuplot_discard(gp);
+  cli_gnuplot_discard(gp);
 }

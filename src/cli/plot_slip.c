@@ -9,18 +9,18 @@
 
 #include "cli.h"
 
-int kiwi_cli_plot_slip(const kiwi_cli_options *options) {
-  kiwi_cli_runs runs;
-  int exit_status = kiwi_cli_load_runs(options, &runs);
+int cli_plot_slip(const cli_options *options) {
+  cli_runs runs;
+  int exit_status = cli_load_runs(options, &runs);
   if (exit_status != KIWI_EXIT_OK) {
     return exit_status;
   }
   kiwi_error err = KIWI_ERROR_INIT;
-  kiwi_cli_slip_row *rows = malloc((runs.count + 1) * sizeof *rows);
+  cli_slip_row *rows = malloc((runs.count + 1) * sizeof *rows);
   double *speeds = malloc((runs.count + 1) * sizeof *speeds);
   int status = rows != NULL && speeds != NULL
-                   ? kiwi_cli_slip_rows(options, &runs, rows, &err)
-                   : kiwi_cli_error(&err, KIWI_ENOMEM, "out of memory");
+                   ? cli_slip_rows(options, &runs, rows, &err)
+                   : cli_error(&err, KIWI_ENOMEM, "out of memory");
   /* the speeds, each to the cm/s, slowest first */
   size_t speed_count = 0;
   for (size_t r = 0; status == KIWI_OK && r < runs.count; ++r) {
@@ -36,15 +36,15 @@ int kiwi_cli_plot_slip(const kiwi_cli_options *options) {
       speeds[k] = v;
     }
   }
-  kiwi_cli_gnuplot plot;
-  FILE *gp = kiwi_cli_plot_open(options, &status, &plot, &err);
+  cli_gnuplot plot;
+  FILE *gp = cli_plot_open(options, &status, &plot, &err);
   if (status == KIWI_OK) {
     for (size_t k = 0; k < speed_count; ++k) {
       fprintf(gp, "$speed%zu << EOD\n", k);
       for (size_t r = 0; r < runs.count; ++r) {
         if (round(100.0 * rows[r].speed) / 100.0 == speeds[k]) {
           fprintf(gp, "%.10g %.10g\n", rows[r].direction,
-                  100.0 * kiwi_cli_slip_ratio(&rows[r]));
+                  100.0 * cli_slip_ratio(&rows[r]));
         }
       }
       fputs("EOD\n", gp);
@@ -64,13 +64,13 @@ int kiwi_cli_plot_slip(const kiwi_cli_options *options) {
               k ? ", " : "", k, k + 1, speeds[k]);
     }
     fputc('\n', gp);
-    status = kiwi_cli_gnuplot_close(&plot, &err);
+    status = cli_gnuplot_close(&plot, &err);
   }
   free(rows);
   free(speeds);
-  kiwi_cli_runs_free(&runs);
+  cli_runs_free(&runs);
   if (status == KIWI_OK) {
     fprintf(stderr, "kiwi plot: wrote %s\n", options->output_path);
   }
-  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+  return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }

@@ -12,15 +12,15 @@
 #include "base/open_regular.h"
 #include "cli.h"
 
-#define KIWI_CLI_SWEEP_AXIS 1000 /* distinct values along an axis */
+#define CLI_SWEEP_AXIS 1000 /* distinct values along an axis */
 
-typedef struct kiwi_cli_axis {
-  double value[KIWI_CLI_SWEEP_AXIS];
+typedef struct cli_axis {
+  double value[CLI_SWEEP_AXIS];
   size_t count;
-} kiwi_cli_axis;
+} cli_axis;
 
 /* The index of v on the axis, added (kept sorted) when new; -1 when full. */
-static long kiwi_cli_axis_index(kiwi_cli_axis *a, double v, int add) {
+static long cli_axis_index(cli_axis *a, double v, int add) {
   size_t k = 0;
   while (k < a->count && a->value[k] < v) {
     ++k;
@@ -28,7 +28,7 @@ static long kiwi_cli_axis_index(kiwi_cli_axis *a, double v, int add) {
   if (k < a->count && a->value[k] == v) {
     return (long)k;
   }
-  if (!add || a->count == KIWI_CLI_SWEEP_AXIS) {
+  if (!add || a->count == CLI_SWEEP_AXIS) {
     return -1;
   }
   memmove(a->value + k + 1, a->value + k, (a->count - k) * sizeof(double));
@@ -38,8 +38,8 @@ static long kiwi_cli_axis_index(kiwi_cli_axis *a, double v, int add) {
 }
 
 /* Field `want` (0-based) of a CSV line, NUL-terminated into field. */
-static int kiwi_cli_csv_field(const char *line, size_t want, char *field,
-                              size_t room) {
+static int cli_csv_field(const char *line, size_t want, char *field,
+                         size_t room) {
   for (size_t k = 0; k < want; ++k) {
     line = strchr(line, ',');
     if (line == NULL) {
@@ -57,17 +57,17 @@ static int kiwi_cli_csv_field(const char *line, size_t want, char *field,
 }
 
 /* The columns named in "X,Y,Z" found in the header line. */
-static int kiwi_cli_sweep_columns(const char *header, const char *names,
-                                  size_t column[3], kiwi_error *err) {
+static int cli_sweep_columns(const char *header, const char *names,
+                             size_t column[3], kiwi_error *err) {
   char want[3][64];
   const char *at = names;
   for (int k = 0; k < 3; ++k) {
     size_t length = strcspn(at, ",");
     if (length == 0 || length >= sizeof want[k] ||
         (k < 2 && at[length] != ',') || (k == 2 && at[length] != '\0')) {
-      return kiwi_cli_error(err, KIWI_EARG,
-                            "--outputs X,Y,Z: three column names of the sweep "
-                            "file (two axes and the value)");
+      return cli_error(err, KIWI_EARG,
+                       "--outputs X,Y,Z: three column names of the sweep "
+                       "file (two axes and the value)");
     }
     memcpy(want[k], at, length);
     want[k][length] = '\0';
@@ -76,14 +76,13 @@ static int kiwi_cli_sweep_columns(const char *header, const char *names,
   for (int k = 0; k < 3; ++k) {
     char field[256];
     size_t c = 0;
-    while (kiwi_cli_csv_field(header, c, field, sizeof field) &&
+    while (cli_csv_field(header, c, field, sizeof field) &&
            strcmp(field, want[k]) != 0) {
       ++c;
     }
-    if (!kiwi_cli_csv_field(header, c, field, sizeof field)) {
-      return kiwi_cli_error(err, KIWI_EARG,
-                            "--outputs: the sweep file has no column '%s'",
-                            want[k]);
+    if (!cli_csv_field(header, c, field, sizeof field)) {
+      return cli_error(err, KIWI_EARG,
+                       "--outputs: the sweep file has no column '%s'", want[k]);
     }
     column[k] = c;
   }
@@ -91,9 +90,9 @@ static int kiwi_cli_sweep_columns(const char *header, const char *names,
 }
 
 /* The mean of column z at each (x, y) of the file's rows that are ok. */
-static int kiwi_cli_sweep_grid(FILE *in, const size_t column[3],
-                               kiwi_cli_axis *x, kiwi_cli_axis *y, double **sum,
-                               size_t **count, kiwi_error *err) {
+static int cli_sweep_grid(FILE *in, const size_t column[3], cli_axis *x,
+                          cli_axis *y, double **sum, size_t **count,
+                          kiwi_error *err) {
   char line[65536];
   long where = ftell(in);
   for (int pass = 0; pass < 2; ++pass) { /* the axes, then the values */
@@ -101,13 +100,13 @@ static int kiwi_cli_sweep_grid(FILE *in, const size_t column[3],
       *sum = calloc(x->count * y->count + 1, sizeof(double));
       *count = calloc(x->count * y->count + 1, sizeof(size_t));
       if (*sum == NULL || *count == NULL) {
-        return kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+        return cli_error(err, KIWI_ENOMEM, "out of memory");
       }
       fseek(in, where, SEEK_SET);
     }
     while (fgets(line, sizeof line, in) != NULL) {
       char status[64], f[3][64];
-      if (!kiwi_cli_csv_field(line, 1, status, sizeof status) ||
+      if (!cli_csv_field(line, 1, status, sizeof status) ||
           strcmp(status, "ok") != 0) {
         continue;
       }
@@ -115,7 +114,7 @@ static int kiwi_cli_sweep_grid(FILE *in, const size_t column[3],
       int ok = 1;
       for (int k = 0; ok && k < 3; ++k) {
         char *end = NULL;
-        ok = kiwi_cli_csv_field(line, column[k], f[k], sizeof f[k]) &&
+        ok = cli_csv_field(line, column[k], f[k], sizeof f[k]) &&
              f[k][0] != '\0';
         v[k] = ok ? strtod(f[k], &end) : 0.0;
         ok = ok && *end == '\0' && isfinite(v[k]);
@@ -123,13 +122,13 @@ static int kiwi_cli_sweep_grid(FILE *in, const size_t column[3],
       if (!ok) {
         continue; /* no value here */
       }
-      long i = kiwi_cli_axis_index(x, v[0], pass == 0);
-      long j = kiwi_cli_axis_index(y, v[1], pass == 0);
+      long i = cli_axis_index(x, v[0], pass == 0);
+      long j = cli_axis_index(y, v[1], pass == 0);
       if (i < 0 || j < 0) {
-        return kiwi_cli_error(err, KIWI_EARG,
-                              "--kind sweep: more than %d values along an "
-                              "axis: not a grid",
-                              KIWI_CLI_SWEEP_AXIS);
+        return cli_error(err, KIWI_EARG,
+                         "--kind sweep: more than %d values along an "
+                         "axis: not a grid",
+                         CLI_SWEEP_AXIS);
       }
       if (pass == 1) {
         (*sum)[(size_t)i * y->count + (size_t)j] += v[2];
@@ -138,15 +137,15 @@ static int kiwi_cli_sweep_grid(FILE *in, const size_t column[3],
     }
   }
   if (x->count < 2 || y->count < 2) {
-    return kiwi_cli_error(err, KIWI_EARG,
-                          "--kind sweep: the axes need two values each "
-                          "among the ok rows (found %zu and %zu)",
-                          x->count, y->count);
+    return cli_error(err, KIWI_EARG,
+                     "--kind sweep: the axes need two values each "
+                     "among the ok rows (found %zu and %zu)",
+                     x->count, y->count);
   }
   return KIWI_OK;
 }
 
-int kiwi_cli_plot_sweep(const kiwi_cli_options *options) {
+int cli_plot_sweep(const cli_options *options) {
   kiwi_error err = KIWI_ERROR_INIT;
   if (options->input_path == NULL || options->outputs == NULL) {
     fputs("kiwi plot: --kind sweep needs --input SWEEP.csv and --outputs "
@@ -156,37 +155,35 @@ int kiwi_cli_plot_sweep(const kiwi_cli_options *options) {
   }
   int not_regular = 0; /* a FIFO must not hang the plot */
   FILE *in = kiwi__open_regular(options->input_path, &not_regular);
-  int status = in != NULL ? KIWI_OK
-               : not_regular
-                   ? kiwi_cli_error(&err, KIWI_EARG, "--input %s: %s",
-                                    options->input_path, KIWI__NOT_REGULAR)
-                   : kiwi_cli_error(&err, KIWI_EIO, "--input %s: %s",
-                                    options->input_path, strerror(errno));
+  int status = in != NULL    ? KIWI_OK
+               : not_regular ? cli_error(&err, KIWI_EARG, "--input %s: %s",
+                                         options->input_path, KIWI__NOT_REGULAR)
+                             : cli_error(&err, KIWI_EIO, "--input %s: %s",
+                                         options->input_path, strerror(errno));
   char header[65536];
   size_t column[3] = {0, 0, 0};
   if (status == KIWI_OK && fgets(header, sizeof header, in) == NULL) {
-    status = kiwi_cli_error(&err, KIWI_EARG, "--input %s: empty",
-                            options->input_path);
+    status =
+        cli_error(&err, KIWI_EARG, "--input %s: empty", options->input_path);
   }
   if (status == KIWI_OK) {
-    status = kiwi_cli_sweep_columns(header, options->outputs, column, &err);
+    status = cli_sweep_columns(header, options->outputs, column, &err);
   }
-  kiwi_cli_axis *axes = calloc(2, sizeof *axes);
+  cli_axis *axes = calloc(2, sizeof *axes);
   double *sum = NULL;
   size_t *count = NULL;
   if (status == KIWI_OK && axes == NULL) {
-    status = kiwi_cli_error(&err, KIWI_ENOMEM, "out of memory");
+    status = cli_error(&err, KIWI_ENOMEM, "out of memory");
   }
   if (status == KIWI_OK) {
-    status =
-        kiwi_cli_sweep_grid(in, column, &axes[0], &axes[1], &sum, &count, &err);
+    status = cli_sweep_grid(in, column, &axes[0], &axes[1], &sum, &count, &err);
   }
-  kiwi_cli_gnuplot plot;
-  FILE *gp = kiwi_cli_plot_open(options, &status, &plot, &err);
+  cli_gnuplot plot;
+  FILE *gp = cli_plot_open(options, &status, &plot, &err);
   if (status == KIWI_OK) {
     char names[3][256];
     for (int k = 0; k < 3; ++k) {
-      kiwi_cli_csv_field(header, column[k], names[k], sizeof names[k]);
+      cli_csv_field(header, column[k], names[k], sizeof names[k]);
     }
     fputs("$grid << EOD\n", gp);
     for (size_t i = 0; i < axes[0].count; ++i) {
@@ -209,7 +206,7 @@ int kiwi_cli_plot_sweep(const kiwi_cli_options *options) {
         "xlabel '%s'\nset ylabel '%s'\nset cblabel '%s'\nset palette "
         "rgbformulae 33,13,10\nsplot $grid using 1:2:3 with pm3d notitle\n",
         names[2], names[0], names[1], names[0], names[1], names[2]);
-    status = kiwi_cli_gnuplot_close(&plot, &err);
+    status = cli_gnuplot_close(&plot, &err);
   }
   if (in != NULL) {
     fclose(in);
@@ -220,5 +217,5 @@ int kiwi_cli_plot_sweep(const kiwi_cli_options *options) {
   if (status == KIWI_OK) {
     fprintf(stderr, "kiwi plot: wrote %s\n", options->output_path);
   }
-  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+  return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }

@@ -9,19 +9,19 @@
 
 #include "cli.h"
 
-int kiwi_cli_plot_validate(const kiwi_cli_options *options) {
-  kiwi_cli_runs runs;
+int cli_plot_validate(const cli_options *options) {
+  cli_runs runs;
   int exit_status =
-      kiwi_cli_load_one_run(options, "kiwi plot --kind validate", &runs);
+      cli_load_one_run(options, "kiwi plot --kind validate", &runs);
   if (exit_status != KIWI_EXIT_OK) {
     return exit_status;
   }
   kiwi_error err = KIWI_ERROR_INIT;
   double *series = NULL;
   kiwi_run_fit fit;
-  int status = kiwi_cli_validate_model(options, &runs, &fit, &series, &err);
-  kiwi_cli_gnuplot plot;
-  FILE *gp = kiwi_cli_plot_open(options, &status, &plot, &err);
+  int status = cli_validate_model(options, &runs, &fit, &series, &err);
+  cli_gnuplot plot;
+  FILE *gp = cli_plot_open(options, &status, &plot, &err);
   if (status == KIWI_OK) {
     const kiwi_measurement *m = runs.data[0];
     size_t rows = kiwi_measurement_row_count(m);
@@ -61,12 +61,12 @@ int kiwi_cli_plot_validate(const kiwi_cli_options *options) {
               3 + 2 * k, k % 3 + 1, names[k / 3][k % 3]);
     }
     fputs("\nunset multiplot\n", gp);
-    status = kiwi_cli_gnuplot_close(&plot, &err);
+    status = cli_gnuplot_close(&plot, &err);
   }
   free(series);
-  kiwi_cli_runs_free(&runs);
+  cli_runs_free(&runs);
   if (status == KIWI_OK) {
     fprintf(stderr, "kiwi plot: wrote %s\n", options->output_path);
   }
-  return status == KIWI_OK ? kiwi_cli_finish() : kiwi_cli_fail(&err, status);
+  return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }

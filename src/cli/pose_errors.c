@@ -8,9 +8,9 @@
 
 #include "cli.h"
 
-int kiwi_cli_pose_errors(const kiwi_params *p, const kiwi_cli_runs *runs,
-                         size_t r, double pixel, double *final_mm,
-                         double *rms_mm, kiwi_error *err) {
+int cli_pose_errors(const kiwi_params *p, const cli_runs *runs, size_t r,
+                    double pixel, double *final_mm, double *rms_mm,
+                    kiwi_error *err) {
   *final_mm = *rms_mm = (double)NAN;
   const kiwi_measurement *m = runs->data[r];
   size_t index = 0, rows = kiwi_measurement_row_count(m);
@@ -19,7 +19,7 @@ int kiwi_cli_pose_errors(const kiwi_params *p, const kiwi_cli_runs *runs,
   }
   double *camera = malloc((6 * rows + 1) * sizeof(double));
   if (camera == NULL) {
-    return kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+    return cli_error(err, KIWI_ENOMEM, "out of memory");
   }
   double *path = camera + 3 * rows;
   int status = kiwi_run_camera(m, NULL, pixel, camera, 3 * rows, err);

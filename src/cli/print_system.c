@@ -10,16 +10,16 @@
 
 /* The library's JSON document, with the sampling method added as one more
  * member when there is one. KIWI_ENOMEM when no buffer could be had. */
-static int kiwi_cli_print_json(FILE *out, const kiwi_lti *sys,
-                               const char *method, kiwi_error *err) {
+static int cli_print_json(FILE *out, const kiwi_lti *sys, const char *method,
+                          kiwi_error *err) {
   int needed = kiwi_lti_write_json(sys, NULL, 0, NULL, err);
   if (needed < 0) {
     return needed;
   }
   char *text = malloc((size_t)needed);
   if (text == NULL) {
-    return kiwi_cli_error(err, KIWI_ENOMEM, "cannot allocate %d bytes of JSON",
-                          needed);
+    return cli_error(err, KIWI_ENOMEM, "cannot allocate %d bytes of JSON",
+                     needed);
   }
   size_t length = 0;
   int status = kiwi_lti_write_json(sys, text, (size_t)needed, &length, err);
@@ -32,18 +32,17 @@ static int kiwi_cli_print_json(FILE *out, const kiwi_lti *sys,
   fwrite(text, 1, body, out);
   if (method != NULL) {
     fputs(",\n  \"method\": ", out);
-    kiwi_cli_json_string(out, method);
+    cli_json_string(out, method);
   }
   fputs(text + body, out);
   free(text);
   return KIWI_OK;
 }
 
-int kiwi_cli_print_system(const kiwi_lti *sys, kiwi_cli_format format,
-                          const char *source, const char *method,
-                          kiwi_error *err) {
+int cli_print_system(const kiwi_lti *sys, cli_format format, const char *source,
+                     const char *method, kiwi_error *err) {
   if (format == KIWI_FORMAT_JSON) {
-    return kiwi_cli_print_json(stdout, sys, method, err);
+    return cli_print_json(stdout, sys, method, err);
   }
   double ts = kiwi_lti_ts(sys);
   static const kiwi_lti_signal rows[4] = {KIWI_LTI_STATE, KIWI_LTI_STATE,
@@ -68,9 +67,9 @@ int kiwi_cli_print_system(const kiwi_lti *sys, kiwi_cli_format format,
   }
   for (int k = 0; k < 4; ++k) {
     kiwi_lti_matrix which = (kiwi_lti_matrix)k;
-    kiwi_cli_print_matrix(out, format, "ABCD"[k], kiwi_lti_data(sys, which),
-                          kiwi_lti_rows(sys, which), kiwi_lti_cols(sys, which),
-                          sys, rows[k], cols[k]);
+    cli_print_matrix(out, format, "ABCD"[k], kiwi_lti_data(sys, which),
+                     kiwi_lti_rows(sys, which), kiwi_lti_cols(sys, which), sys,
+                     rows[k], cols[k]);
   }
   if (format == KIWI_FORMAT_TEXT) {
     static const char *const kinds[3] = {"States", "Inputs", "Outputs"};

@@ -10,8 +10,8 @@
 
 /* The escaped bytes into dst from `at`, leaving room for "..." and two
  * more bytes; returns where it ended. */
-static size_t kiwi_cli_escape_into(char *dst, size_t capacity, size_t at,
-                                   const char *text, size_t length) {
+static size_t cli_escape_into(char *dst, size_t capacity, size_t at,
+                              const char *text, size_t length) {
   static const char hex[] = "0123456789abcdef";
   size_t k = 0;
   for (; k < length && at + 8 < capacity; ++k) { /* room for \xNN, ..', NUL */
@@ -32,8 +32,7 @@ static size_t kiwi_cli_escape_into(char *dst, size_t capacity, size_t at,
   return at;
 }
 
-char *kiwi_cli_quote(char *dst, size_t capacity, const char *text,
-                     size_t length) {
+char *cli_quote(char *dst, size_t capacity, const char *text, size_t length) {
   if (capacity < 8) {
     if (capacity > 0) {
       dst[0] = '\0';
@@ -41,20 +40,20 @@ char *kiwi_cli_quote(char *dst, size_t capacity, const char *text,
     return dst;
   }
   dst[0] = '\'';
-  size_t at = kiwi_cli_escape_into(dst, capacity, 1, text, length);
+  size_t at = cli_escape_into(dst, capacity, 1, text, length);
   dst[at++] = '\'';
   dst[at] = '\0';
   return dst;
 }
 
-char *kiwi_cli_escape(char *dst, size_t capacity, const char *text) {
+char *cli_escape(char *dst, size_t capacity, const char *text) {
   if (capacity < 8) {
     if (capacity > 0) {
       dst[0] = '\0';
     }
     return dst;
   }
-  size_t at = kiwi_cli_escape_into(dst, capacity, 0, text, strlen(text));
+  size_t at = cli_escape_into(dst, capacity, 0, text, strlen(text));
   dst[at] = '\0';
   return dst;
 }

@@ -7,8 +7,8 @@
 
 #include "cli.h"
 
-long kiwi_cli_read_line(FILE *file, char **line, size_t *capacity, size_t limit,
-                        int *has_nul) {
+long cli_read_line(FILE *file, char **line, size_t *capacity, size_t limit,
+                   int *has_nul) {
   size_t length = 0;
   int too_long = 0;
   *has_nul = 0;

@@ -12,7 +12,7 @@
 #include "base/open_regular.h"
 #include "cli.h"
 
-void kiwi_cli_runs_free(kiwi_cli_runs *runs) {
+void cli_runs_free(cli_runs *runs) {
   for (size_t r = 0; r < runs->count; ++r) {
     kiwi_measurement_free(runs->data[r]);
     free(runs->files[r]);
@@ -30,26 +30,25 @@ void kiwi_cli_runs_free(kiwi_cli_runs *runs) {
 }
 
 /* Room for one run more (zeroed). */
-static int kiwi_cli_runs_grow(kiwi_cli_runs *runs, kiwi_error *err) {
+static int cli_runs_grow(cli_runs *runs, kiwi_error *err) {
   if (runs->count < runs->capacity) {
     return KIWI_OK;
   }
-  if (runs->count == KIWI_CLI_MAX_RUNS) {
-    return kiwi_cli_error(err, KIWI_EARG, "--data: at most %d files",
-                          KIWI_CLI_MAX_RUNS);
+  if (runs->count == CLI_MAX_RUNS) {
+    return cli_error(err, KIWI_EARG, "--data: at most %d files", CLI_MAX_RUNS);
   }
   size_t room = runs->capacity ? 2 * runs->capacity : 16;
-  room = room < KIWI_CLI_MAX_RUNS ? room : KIWI_CLI_MAX_RUNS;
+  room = room < CLI_MAX_RUNS ? room : CLI_MAX_RUNS;
   kiwi_measurement **data = realloc(runs->data, room * sizeof *data);
   runs->data = data != NULL ? data : runs->data;
   char **files = realloc(runs->files, room * sizeof *files);
   runs->files = files != NULL ? files : runs->files;
   kiwi_fit_run *fit = realloc(runs->runs, room * sizeof *fit);
   runs->runs = fit != NULL ? fit : runs->runs;
-  kiwi_cli_fixed *fixed = realloc(runs->fixed, room * sizeof *fixed);
+  cli_fixed *fixed = realloc(runs->fixed, room * sizeof *fixed);
   runs->fixed = fixed != NULL ? fixed : runs->fixed;
   if (data == NULL || files == NULL || fit == NULL || fixed == NULL) {
-    return kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+    return cli_error(err, KIWI_ENOMEM, "out of memory");
   }
   for (size_t r = runs->capacity; r < room; ++r) {
     data[r] = NULL;
@@ -62,8 +61,8 @@ static int kiwi_cli_runs_grow(kiwi_cli_runs *runs, kiwi_error *err) {
 }
 
 /* The three names of a list option into names (pointers into *store). */
-static int kiwi_cli_three(const char *list, const char *option,
-                          const char *names[3], char **store) {
+static int cli_three(const char *list, const char *option, const char *names[3],
+                     char **store) {
   size_t length = strlen(list);
   char *copy = malloc(length + 1);
   if (copy == NULL) {
@@ -93,8 +92,7 @@ static int kiwi_cli_three(const char *list, const char *option,
 }
 
 /* The columns of the options (default: the Robotino 2 names). */
-static int kiwi_cli_run_columns(const kiwi_cli_options *o,
-                                kiwi_cli_runs *runs) {
+static int cli_run_columns(const cli_options *o, cli_runs *runs) {
   kiwi_run_columns defaults = KIWI_RUN_COLUMNS_INIT;
   runs->columns = defaults;
   const char *lists[3] = {o->setpoints, o->speeds, o->currents};
@@ -118,7 +116,7 @@ static int kiwi_cli_run_columns(const kiwi_cli_options *o,
       continue;
     }
     char *store = NULL;
-    int bad = kiwi_cli_three(lists[k], options[k], into[k], &store);
+    int bad = cli_three(lists[k], options[k], into[k], &store);
     if (bad != 0) {
       return bad < 0 ? KIWI_EXIT_NUMERIC : KIWI_EXIT_USAGE;
     }
@@ -134,8 +132,8 @@ static int kiwi_cli_run_columns(const kiwi_cli_options *o,
 }
 
 /* The layout of a file: the options', or detected from its first line. */
-static void kiwi_cli_run_format(const kiwi_cli_options *o, const char *path,
-                                kiwi_measurement_format *f) {
+static void cli_run_format(const cli_options *o, const char *path,
+                           kiwi_measurement_format *f) {
   kiwi_measurement_format plain = KIWI_MEASUREMENT_FORMAT_INIT;
   kiwi_measurement_format robotino = KIWI_MEASUREMENT_FORMAT_ROBOTINO2;
   *f = plain;
@@ -177,17 +175,16 @@ static void kiwi_cli_run_format(const kiwi_cli_options *o, const char *path,
 }
 
 /* FILE@NAME=VALUE@..: the file, and the run's own values. */
-static int kiwi_cli_one_run(const kiwi_cli_options *o, const char *item,
-                            size_t length, kiwi_cli_runs *runs,
-                            kiwi_error *err) {
-  int grown = kiwi_cli_runs_grow(runs, err);
+static int cli_one_run(const cli_options *o, const char *item, size_t length,
+                       cli_runs *runs, kiwi_error *err) {
+  int grown = cli_runs_grow(runs, err);
   if (grown != KIWI_OK) {
     return grown;
   }
   size_t r = runs->count;
   char *text = malloc(length + 1);
   if (text == NULL) {
-    return kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+    return cli_error(err, KIWI_ENOMEM, "out of memory");
   }
   memcpy(text, item, length);
   text[length] = '\0';
@@ -209,36 +206,35 @@ static int kiwi_cli_one_run(const kiwi_cli_options *o, const char *item,
       /* @group=NAME: the run's group, for free values NAME@GROUP */
       size_t glen = strlen(equals + 1);
       if (glen == 0 || glen > 31 || runs->fixed[r].group != NULL) {
-        return kiwi_cli_error(err, KIWI_EARG,
-                              "--data %s: '@%s': one @group=NAME of 1 to 31 "
-                              "bytes",
-                              text, at);
+        return cli_error(err, KIWI_EARG,
+                         "--data %s: '@%s': one @group=NAME of 1 to 31 "
+                         "bytes",
+                         text, at);
       }
       runs->fixed[r].group = malloc(glen + 1);
       if (runs->fixed[r].group == NULL) {
-        return kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+        return cli_error(err, KIWI_ENOMEM, "out of memory");
       }
       memcpy(runs->fixed[r].group, equals + 1, glen + 1);
       run->group = runs->fixed[r].group;
       at = next;
       continue;
     }
-    if (equals == NULL || equals == at ||
-        kiwi_cli_number(equals + 1, &value) != 0) {
-      return kiwi_cli_error(err, KIWI_EARG,
-                            "--data %s: '@%s' is not NAME=VALUE (a number in "
-                            "SI units)",
-                            text, at);
+    if (equals == NULL || equals == at || cli_number(equals + 1, &value) != 0) {
+      return cli_error(err, KIWI_EARG,
+                       "--data %s: '@%s' is not NAME=VALUE (a number in "
+                       "SI units)",
+                       text, at);
     }
-    if (run->fixed_count == KIWI_CLI_MAX_FIXED) {
-      return kiwi_cli_error(err, KIWI_EARG, "--data %s: at most %d @NAME=VALUE",
-                            text, KIWI_CLI_MAX_FIXED);
+    if (run->fixed_count == CLI_MAX_FIXED) {
+      return cli_error(err, KIWI_EARG, "--data %s: at most %d @NAME=VALUE",
+                       text, CLI_MAX_FIXED);
     }
     *equals = '\0';
     size_t k = run->fixed_count++;
     runs->fixed[r].names[k] = malloc(strlen(at) + 1);
     if (runs->fixed[r].names[k] == NULL) {
-      return kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+      return cli_error(err, KIWI_ENOMEM, "out of memory");
     }
     strcpy(runs->fixed[r].names[k], at);
     runs->fixed[r].values[k] = value;
@@ -247,7 +243,7 @@ static int kiwi_cli_one_run(const kiwi_cli_options *o, const char *item,
   run->fixed_names = (const char *const *)runs->fixed[r].names;
   run->fixed_values = runs->fixed[r].values;
   kiwi_measurement_format f;
-  kiwi_cli_run_format(o, text, &f);
+  cli_run_format(o, text, &f);
   int status = kiwi_measurement_load(&runs->data[r], text, &f, err);
   run->data = runs->data[r];
   return status;
@@ -255,40 +251,38 @@ static int kiwi_cli_one_run(const kiwi_cli_options *o, const char *item,
 
 /* One --data item: a file, or a glob pattern (with * ? or [) whose
  * matches, in order, are each a run with the item's @NAME=VALUE. */
-static int kiwi_cli_item_runs(const kiwi_cli_options *o, const char *item,
-                              size_t length, kiwi_cli_runs *runs,
-                              kiwi_error *err) {
+static int cli_item_runs(const cli_options *o, const char *item, size_t length,
+                         cli_runs *runs, kiwi_error *err) {
   size_t name = strcspn(item, "@");
   name = name < length ? name : length;
   if (strcspn(item, "*?[") >= name) {
-    return kiwi_cli_one_run(o, item, length, runs, err);
+    return cli_one_run(o, item, length, runs, err);
   }
   char *pattern = malloc(name + 1);
   if (pattern == NULL) {
-    return kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+    return cli_error(err, KIWI_ENOMEM, "out of memory");
   }
   memcpy(pattern, item, name);
   pattern[name] = '\0';
   glob_t found;
   int got = glob(pattern, GLOB_ERR, NULL, &found);
-  int status =
-      got == 0
-          ? KIWI_OK
-          : kiwi_cli_error(err, KIWI_EARG, "--data %s: %s", pattern,
-                           got == GLOB_NOMATCH ? "no file matches it"
-                                               : "cannot read its folders");
+  int status = got == 0
+                   ? KIWI_OK
+                   : cli_error(err, KIWI_EARG, "--data %s: %s", pattern,
+                               got == GLOB_NOMATCH ? "no file matches it"
+                                                   : "cannot read its folders");
   for (size_t k = 0; status == KIWI_OK && k < found.gl_pathc; ++k) {
     const char *path = found.gl_pathv[k];
     size_t plen = strlen(path), rest = length - name;
     char *with = malloc(plen + rest + 1); /* the match and the @values */
     if (with == NULL) {
-      status = kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+      status = cli_error(err, KIWI_ENOMEM, "out of memory");
       break;
     }
     memcpy(with, path, plen);
     memcpy(with + plen, item + name, rest);
     with[plen + rest] = '\0';
-    status = kiwi_cli_one_run(o, with, plen + rest, runs, err);
+    status = cli_one_run(o, with, plen + rest, runs, err);
     free(with);
   }
   if (got == 0) {
@@ -298,15 +292,15 @@ static int kiwi_cli_item_runs(const kiwi_cli_options *o, const char *item,
   return status;
 }
 
-int kiwi_cli_load_runs(const kiwi_cli_options *o, kiwi_cli_runs *runs) {
+int cli_load_runs(const cli_options *o, cli_runs *runs) {
   memset(runs, 0, sizeof *runs);
   if (o->data == NULL) {
     fputs("kiwi: --data FILE[,FILE..] is required\n", stderr);
     return KIWI_EXIT_USAGE;
   }
-  int exit_status = kiwi_cli_run_columns(o, runs);
+  int exit_status = cli_run_columns(o, runs);
   if (exit_status != KIWI_EXIT_OK) {
-    kiwi_cli_runs_free(runs);
+    cli_runs_free(runs);
     return exit_status;
   }
   kiwi_error err = KIWI_ERROR_INIT;
@@ -314,15 +308,15 @@ int kiwi_cli_load_runs(const kiwi_cli_options *o, kiwi_cli_runs *runs) {
   for (const char *at = o->data; status == KIWI_OK && *at != '\0';) {
     size_t length = strcspn(at, ",");
     if (length == 0) {
-      status = kiwi_cli_error(&err, KIWI_EARG, "--data: an empty file name");
+      status = cli_error(&err, KIWI_EARG, "--data: an empty file name");
     } else {
-      status = kiwi_cli_item_runs(o, at, length, runs, &err);
+      status = cli_item_runs(o, at, length, runs, &err);
     }
     at += length + (at[length] == ',');
   }
   if (status != KIWI_OK) {
-    kiwi_cli_runs_free(runs);
-    return kiwi_cli_fail(&err, status);
+    cli_runs_free(runs);
+    return cli_fail(&err, status);
   }
   return KIWI_EXIT_OK;
 }

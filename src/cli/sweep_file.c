@@ -31,12 +31,12 @@
 #include "cli.h"
 
 /* The longest row the check reads, bytes: 25 per value is %.17g's most. */
-#define KIWI_CLI_SWEEP_LINE_ROOM(columns) (64 + 32 * (columns))
+#define CLI_SWEEP_LINE_ROOM(columns) (64 + 32 * (columns))
 
 /* Relative agreement of a recomputed metric with the file's. */
-#define KIWI_CLI_SWEEP_RECOMPUTE_TOL 1e-9
+#define CLI_SWEEP_RECOMPUTE_TOL 1e-9
 
-void kiwi_cli_sweep_header(FILE *out, const kiwi_sweep *s) {
+void cli_sweep_header(FILE *out, const kiwi_sweep *s) {
   fputs("sample,status", out);
   for (size_t k = 0; k < kiwi_sweep_column_count(s); ++k) {
     fprintf(out, ",%s", kiwi_sweep_column_name(s, k));
@@ -44,8 +44,8 @@ void kiwi_cli_sweep_header(FILE *out, const kiwi_sweep *s) {
   fputc('\n', out);
 }
 
-/* Whether `name` is what kiwi_cli_sweep_format writes as a status. */
-static int kiwi_cli_sweep_status_name(const char *name, int *status) {
+/* Whether `name` is what cli_sweep_format writes as a status. */
+static int cli_sweep_status_name(const char *name, int *status) {
   if (strcmp(name, "ok") == 0) {
     *status = KIWI_OK;
     return 1;
@@ -62,7 +62,7 @@ static int kiwi_cli_sweep_status_name(const char *name, int *status) {
 
 /* A field as a number: empty is NaN (no value), else the whole field must
  * be a finite %.17g number. */
-static int kiwi_cli_sweep_number(const char *field, double *value) {
+static int cli_sweep_number(const char *field, double *value) {
   if (*field == '\0') {
     *value = (double)NAN;
     return 1;
@@ -75,10 +75,9 @@ static int kiwi_cli_sweep_number(const char *field, double *value) {
 
 /* Row `row` of the file (its text `line`, newline cut) against the sweep:
  * its values into values (column_count), its status into *status. */
-static int kiwi_cli_sweep_check_row(char *line, uint64_t row,
-                                    const kiwi_sweep *s, double *values,
-                                    double *drawn, int *status,
-                                    const char *path, kiwi_error *err) {
+static int cli_sweep_check_row(char *line, uint64_t row, const kiwi_sweep *s,
+                               double *values, double *drawn, int *status,
+                               const char *path, kiwi_error *err) {
   size_t columns = kiwi_sweep_column_count(s);
   size_t varied = kiwi_sweep_varied_count(s);
   char *fields[2] = {line, NULL};
@@ -94,17 +93,17 @@ static int kiwi_cli_sweep_check_row(char *line, uint64_t row,
   char expect[32];
   snprintf(expect, sizeof expect, "%llu", (unsigned long long)row);
   if (fields[1] == NULL || strcmp(fields[0], expect) != 0) {
-    return kiwi_cli_error(err, KIWI_EARG,
-                          "--resume: %s: line %llu is not sample %llu: not "
-                          "this sweep's file",
-                          path, (unsigned long long)row + 2,
-                          (unsigned long long)row);
+    return cli_error(err, KIWI_EARG,
+                     "--resume: %s: line %llu is not sample %llu: not "
+                     "this sweep's file",
+                     path, (unsigned long long)row + 2,
+                     (unsigned long long)row);
   }
-  if (!kiwi_cli_sweep_status_name(fields[1], status)) {
-    return kiwi_cli_error(err, KIWI_EARG,
-                          "--resume: %s: line %llu: status '%.40s' is "
-                          "neither ok nor a status name",
-                          path, (unsigned long long)row + 2, fields[1]);
+  if (!cli_sweep_status_name(fields[1], status)) {
+    return cli_error(err, KIWI_EARG,
+                     "--resume: %s: line %llu: status '%.40s' is "
+                     "neither ok nor a status name",
+                     path, (unsigned long long)row + 2, fields[1]);
   }
   size_t k = 0;
   for (; cursor != NULL && k < columns; ++k) {
@@ -112,45 +111,45 @@ static int kiwi_cli_sweep_check_row(char *line, uint64_t row,
     if (next != NULL) {
       *next++ = '\0';
     }
-    if (!kiwi_cli_sweep_number(cursor, &values[k]) ||
+    if (!cli_sweep_number(cursor, &values[k]) ||
         (k < varied && isnan(values[k])) ||
         (k >= varied && *status != KIWI_OK && !isnan(values[k]))) {
-      return kiwi_cli_error(err, KIWI_EARG,
-                            "--resume: %s: line %llu, column %s: '%.40s' is "
-                            "not what this sweep writes there",
-                            path, (unsigned long long)row + 2,
-                            kiwi_sweep_column_name(s, k), cursor);
+      return cli_error(err, KIWI_EARG,
+                       "--resume: %s: line %llu, column %s: '%.40s' is "
+                       "not what this sweep writes there",
+                       path, (unsigned long long)row + 2,
+                       kiwi_sweep_column_name(s, k), cursor);
     }
     cursor = next;
   }
   if (k != columns || cursor != NULL) {
-    return kiwi_cli_error(err, KIWI_EARG,
-                          "--resume: %s: line %llu has %s than the %zu "
-                          "values of this sweep's rows",
-                          path, (unsigned long long)row + 2,
-                          k != columns ? "fewer" : "more", columns);
+    return cli_error(err, KIWI_EARG,
+                     "--resume: %s: line %llu has %s than the %zu "
+                     "values of this sweep's rows",
+                     path, (unsigned long long)row + 2,
+                     k != columns ? "fewer" : "more", columns);
   }
   int got = kiwi_sweep_draw(s, row, drawn, varied, err);
   for (size_t j = 0; got == KIWI_OK && j < varied; ++j) {
     if (values[j] != drawn[j]) {
-      return kiwi_cli_error(err, KIWI_EARG,
-                            "--resume: %s: line %llu: %s is %.17g where this "
-                            "sweep draws %.17g for sample %llu: the file comes "
-                            "from another specification or seed; not "
-                            "resuming into it",
-                            path, (unsigned long long)row + 2,
-                            kiwi_sweep_column_name(s, j), values[j], drawn[j],
-                            (unsigned long long)row);
+      return cli_error(err, KIWI_EARG,
+                       "--resume: %s: line %llu: %s is %.17g where this "
+                       "sweep draws %.17g for sample %llu: the file comes "
+                       "from another specification or seed; not "
+                       "resuming into it",
+                       path, (unsigned long long)row + 2,
+                       kiwi_sweep_column_name(s, j), values[j], drawn[j],
+                       (unsigned long long)row);
     }
   }
   return got;
 }
 
 /* Sample `row`, whose values the file gives, computed again: its metrics
- * must agree to KIWI_CLI_SWEEP_RECOMPUTE_TOL. */
-static int kiwi_cli_sweep_recompute(const kiwi_sweep *s, uint64_t row,
-                                    const double *values, double *again,
-                                    const char *path, kiwi_error *err) {
+ * must agree to CLI_SWEEP_RECOMPUTE_TOL. */
+static int cli_sweep_recompute(const kiwi_sweep *s, uint64_t row,
+                               const double *values, double *again,
+                               const char *path, kiwi_error *err) {
   size_t columns = kiwi_sweep_column_count(s);
   int own = KIWI_OK;
   int status = kiwi_sweep_sample(s, row, again, columns, &own, err);
@@ -158,16 +157,16 @@ static int kiwi_cli_sweep_recompute(const kiwi_sweep *s, uint64_t row,
        ++k) {
     double a = values[k], b = again[k];
     int same = (isnan(a) && isnan(b)) ||
-               fabs(a - b) <= KIWI_CLI_SWEEP_RECOMPUTE_TOL *
+               fabs(a - b) <= CLI_SWEEP_RECOMPUTE_TOL *
                                   fmax(fmax(fabs(a), fabs(b)), 1e-300);
     if (own != KIWI_OK || !same) {
-      return kiwi_cli_error(err, KIWI_EARG,
-                            "--resume: %s: sample %llu computed again gives "
-                            "%s = %.17g where the file has %.17g: the file "
-                            "comes from another parameter file, data or "
-                            "library; not resuming into it",
-                            path, (unsigned long long)row,
-                            kiwi_sweep_column_name(s, k), b, a);
+      return cli_error(err, KIWI_EARG,
+                       "--resume: %s: sample %llu computed again gives "
+                       "%s = %.17g where the file has %.17g: the file "
+                       "comes from another parameter file, data or "
+                       "library; not resuming into it",
+                       path, (unsigned long long)row,
+                       kiwi_sweep_column_name(s, k), b, a);
     }
   }
   return status;
@@ -176,22 +175,22 @@ static int kiwi_cli_sweep_recompute(const kiwi_sweep *s, uint64_t row,
 /* The rows of `in` checked; the complete ones counted into *rows and the
  * bytes they take (with the header) into *keep, a partial last line left
  * out; 0 rows and bytes when not even the header is whole. */
-static int kiwi_cli_sweep_scan(FILE *in, const char *path, const kiwi_sweep *s,
-                               uint64_t *rows, off_t *keep, kiwi_error *err) {
+static int cli_sweep_scan(FILE *in, const char *path, const kiwi_sweep *s,
+                          uint64_t *rows, off_t *keep, kiwi_error *err) {
   *rows = 0;
   *keep = 0;
   char *header = NULL, *line = NULL;
   size_t header_room = 0, line_room = 0, columns = kiwi_sweep_column_count(s);
   FILE *expect = open_memstream(&header, &header_room);
   if (expect == NULL) {
-    return kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+    return cli_error(err, KIWI_ENOMEM, "out of memory");
   }
-  kiwi_cli_sweep_header(expect, s);
+  cli_sweep_header(expect, s);
   fclose(expect);
   double *values = malloc((3 * columns + 1) * sizeof(double));
   int status = header != NULL && values != NULL
                    ? KIWI_OK
-                   : kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+                   : cli_error(err, KIWI_ENOMEM, "out of memory");
   double *drawn = values + columns, *again = drawn + columns;
   uint64_t last_ok = UINT64_MAX;
   double *last = NULL; /* the last ok row's values, in `again` first */
@@ -204,10 +203,10 @@ static int kiwi_cli_sweep_scan(FILE *in, const char *path, const kiwi_sweep *s,
       first = 0;
       if (strncmp(line, header, (size_t)length) != 0 ||
           (whole && (size_t)length != strlen(header))) {
-        status = kiwi_cli_error(err, KIWI_EARG,
-                                "--resume: %s: its header is not this "
-                                "sweep's; not resuming into it",
-                                path);
+        status = cli_error(err, KIWI_EARG,
+                           "--resume: %s: its header is not this "
+                           "sweep's; not resuming into it",
+                           path);
       } else if (whole) {
         *keep = at += length;
       }
@@ -216,22 +215,22 @@ static int kiwi_cli_sweep_scan(FILE *in, const char *path, const kiwi_sweep *s,
     if (!whole) {
       break; /* a row cut by a kill: written again */
     }
-    if ((size_t)length > KIWI_CLI_SWEEP_LINE_ROOM(columns)) {
-      status = kiwi_cli_error(err, KIWI_EARG,
-                              "--resume: %s: line %llu is longer than any "
-                              "row of this sweep",
-                              path, (unsigned long long)*rows + 2);
+    if ((size_t)length > CLI_SWEEP_LINE_ROOM(columns)) {
+      status = cli_error(err, KIWI_EARG,
+                         "--resume: %s: line %llu is longer than any "
+                         "row of this sweep",
+                         path, (unsigned long long)*rows + 2);
       break;
     }
     if (*rows >= kiwi_sweep_sample_count(s)) {
-      status = kiwi_cli_error(
-          err, KIWI_EARG, "--resume: %s: more rows than the sweep has", path);
+      status = cli_error(err, KIWI_EARG,
+                         "--resume: %s: more rows than the sweep has", path);
       break;
     }
     line[length - 1] = '\0';
     int own = KIWI_OK;
-    status = kiwi_cli_sweep_check_row(line, *rows, s, values, drawn, &own, path,
-                                      err);
+    status =
+        cli_sweep_check_row(line, *rows, s, values, drawn, &own, path, err);
     if (status == KIWI_OK && own == KIWI_OK) {
       last_ok = *rows;
       memcpy(again, values, columns * sizeof(double));
@@ -241,12 +240,12 @@ static int kiwi_cli_sweep_scan(FILE *in, const char *path, const kiwi_sweep *s,
     *keep = at += length;
   }
   if (status == KIWI_OK && ferror(in)) {
-    status = kiwi_cli_error(err, KIWI_EIO, "--resume: %s: %s", path,
-                            strerror(errno));
+    status =
+        cli_error(err, KIWI_EIO, "--resume: %s: %s", path, strerror(errno));
   }
   if (status == KIWI_OK && last != NULL) {
     memcpy(values, last, columns * sizeof(double));
-    status = kiwi_cli_sweep_recompute(s, last_ok, values, again, path, err);
+    status = cli_sweep_recompute(s, last_ok, values, again, path, err);
   }
   free(line);
   free(header);
@@ -256,7 +255,7 @@ static int kiwi_cli_sweep_scan(FILE *in, const char *path, const kiwi_sweep *s,
 
 /* Holds an exclusive lock on the whole of fd's file for this process, or
  * says that another run holds it. */
-static int kiwi_cli_sweep_lock(int fd, const char *path, kiwi_error *err) {
+static int cli_sweep_lock(int fd, const char *path, kiwi_error *err) {
   struct flock lock;
   memset(&lock, 0, sizeof lock);
   lock.l_type = F_WRLCK;
@@ -265,19 +264,19 @@ static int kiwi_cli_sweep_lock(int fd, const char *path, kiwi_error *err) {
     return KIWI_OK;
   }
   if (errno == EACCES || errno == EAGAIN) {
-    return kiwi_cli_error(err, KIWI_EARG,
-                          "--out %s: another kiwi sweep is writing this file "
-                          "(it holds its lock); wait for it, or write "
-                          "elsewhere",
-                          path);
+    return cli_error(err, KIWI_EARG,
+                     "--out %s: another kiwi sweep is writing this file "
+                     "(it holds its lock); wait for it, or write "
+                     "elsewhere",
+                     path);
   }
-  return kiwi_cli_error(err, KIWI_CLI_EWRITE, "--out %s: cannot lock it: %s",
-                        path, strerror(errno));
+  return cli_error(err, CLI_EWRITE, "--out %s: cannot lock it: %s", path,
+                   strerror(errno));
 }
 
-int kiwi_cli_sweep_open_out(const char *path, int resume, const kiwi_sweep *s,
-                            FILE **file, int *sync_fd, uint64_t *first,
-                            kiwi_error *err) {
+int cli_sweep_open_out(const char *path, int resume, const kiwi_sweep *s,
+                       FILE **file, int *sync_fd, uint64_t *first,
+                       kiwi_error *err) {
   *file = NULL;
   *sync_fd = -1;
   *first = 0;
@@ -285,39 +284,37 @@ int kiwi_cli_sweep_open_out(const char *path, int resume, const kiwi_sweep *s,
   int exists = stat(path, &info) == 0;
   int regular = !exists || S_ISREG(info.st_mode);
   if (resume && !regular) {
-    return kiwi_cli_error(err, KIWI_EARG,
-                          "--resume: %s is not a regular file: there is "
-                          "nothing to resume from a pipe or a device",
-                          path);
+    return cli_error(err, KIWI_EARG,
+                     "--resume: %s is not a regular file: there is "
+                     "nothing to resume from a pipe or a device",
+                     path);
   }
   /* never O_TRUNC: another run's file is cut only after its lock is ours */
   int fd = open(path, regular ? O_RDWR | O_CREAT : O_WRONLY, 0666);
   if (fd < 0) {
-    return kiwi_cli_error(err, KIWI_CLI_EWRITE, "--out %s: %s", path,
-                          strerror(errno));
+    return cli_error(err, CLI_EWRITE, "--out %s: %s", path, strerror(errno));
   }
-  int status = regular && (fstat(fd, &info) != 0 || !S_ISREG(info.st_mode))
-                   ? kiwi_cli_error(err, KIWI_EARG,
-                                    "--out %s changed under the run", path)
-                   : KIWI_OK;
+  int status =
+      regular && (fstat(fd, &info) != 0 || !S_ISREG(info.st_mode))
+          ? cli_error(err, KIWI_EARG, "--out %s changed under the run", path)
+          : KIWI_OK;
   if (status == KIWI_OK && regular) {
-    status = kiwi_cli_sweep_lock(fd, path, err);
+    status = cli_sweep_lock(fd, path, err);
   }
   FILE *out = NULL;
   if (status == KIWI_OK) {
     out = fdopen(fd, regular ? "r+b" : "wb");
-    status = out != NULL ? KIWI_OK
-                         : kiwi_cli_error(err, KIWI_ENOMEM, "out of memory");
+    status =
+        out != NULL ? KIWI_OK : cli_error(err, KIWI_ENOMEM, "out of memory");
   }
   off_t keep = 0;
   if (status == KIWI_OK && resume) {
-    status = kiwi_cli_sweep_scan(out, path, s, first, &keep, err);
+    status = cli_sweep_scan(out, path, s, first, &keep, err);
   }
   if (status == KIWI_OK && regular &&
       (fflush(out) != 0 || ftruncate(fd, keep) != 0 ||
        fseeko(out, keep, SEEK_SET) != 0)) {
-    status = kiwi_cli_error(err, KIWI_CLI_EWRITE, "--out %s: %s", path,
-                            strerror(errno));
+    status = cli_error(err, CLI_EWRITE, "--out %s: %s", path, strerror(errno));
   }
   if (status != KIWI_OK) {
     if (out != NULL) {
@@ -329,7 +326,7 @@ int kiwi_cli_sweep_open_out(const char *path, int resume, const kiwi_sweep *s,
   }
   if (keep == 0) {
     *first = 0;
-    kiwi_cli_sweep_header(out, s);
+    cli_sweep_header(out, s);
   }
   *file = out;
   *sync_fd = regular ? fd : -1;

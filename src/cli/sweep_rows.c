@@ -7,8 +7,8 @@
 
 #include "cli.h"
 
-void kiwi_cli_sweep_format(FILE *out, uint64_t sample, int status,
-                           const double *values, size_t count) {
+void cli_sweep_format(FILE *out, uint64_t sample, int status,
+                      const double *values, size_t count) {
   fprintf(out, "%llu,%s", (unsigned long long)sample,
           status == KIWI_OK ? "ok" : kiwi_status_name(status));
   for (size_t k = 0; k < count; ++k) {
@@ -21,9 +21,9 @@ void kiwi_cli_sweep_format(FILE *out, uint64_t sample, int status,
   fputc('\n', out);
 }
 
-void kiwi_cli_sweep_progress(uint64_t done, uint64_t first, uint64_t total,
-                             double started) {
-  double rate = (double)(done - first) / (kiwi_cli_now() - started);
+void cli_sweep_progress(uint64_t done, uint64_t first, uint64_t total,
+                        double started) {
+  double rate = (double)(done - first) / (cli_now() - started);
   fprintf(stderr, "\rkiwi sweep: %llu of %llu samples, %.0f/s, %.0f s left ",
           (unsigned long long)done, (unsigned long long)total, rate,
           (double)(total - done) / rate);

@@ -1,5 +1,5 @@
 /*
- * libFuzzer harness: the kiwi program's option parser (kiwi_cli_parse),
+ * libFuzzer harness: the kiwi program's option parser (cli_parse),
  * for a command whose option groups and formats the first three bytes
  * choose; the rest is the argument vector, NUL-separated. Every input
  * must give -1 (parsed: run the command), 0 (help) or the usage status 2,
@@ -16,7 +16,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 enum { MAX_ARGS = 64 };
 
-static int no_run(const kiwi_cli_options *options) {
+static int no_run(const cli_options *options) {
   (void)options;
   return KIWI_EXIT_OK;
 }
@@ -25,15 +25,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   if (size < 3) {
     return 0;
   }
-  kiwi_cli_command command = {"fuzz",
-                              "a command for the fuzzer",
-                              "usage: kiwi fuzz [options]\n",
-                              (unsigned)(data[2] & 7) | KIWI_FORMAT_TEXT,
-                              KIWI_FORMAT_TEXT,
-                              (unsigned)data[0] |
-                                  ((unsigned)(data[1] & 3) << 8),
-                              no_run,
-                              0};
+  cli_command command = {"fuzz",
+                         "a command for the fuzzer",
+                         "usage: kiwi fuzz [options]\n",
+                         (unsigned)(data[2] & 7) | KIWI_FORMAT_TEXT,
+                         KIWI_FORMAT_TEXT,
+                         (unsigned)data[0] | ((unsigned)(data[1] & 3) << 8),
+                         no_run,
+                         0};
   /* a private, NUL-terminated copy, cut into arguments at each NUL */
   char *text = malloc(size - 3 + 1);
   if (text == NULL) {
@@ -49,8 +48,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     argv[argc++] = text + at;
   }
   argv[argc] = NULL;
-  kiwi_cli_options options;
-  int status = kiwi_cli_parse(&command, argc, argv, &options);
+  cli_options options;
+  int status = cli_parse(&command, argc, argv, &options);
   if (status != -1 && status != KIWI_EXIT_OK && status != KIWI_EXIT_USAGE) {
     abort();
   }

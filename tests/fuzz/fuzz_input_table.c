@@ -25,8 +25,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   }
   double *times = NULL, *values = NULL;
   size_t count = 0;
-  int status = kiwi_cli_read_table_stream(stream, "fuzz.csv", columns, &times,
-                                          &values, &count);
+  int status = cli_read_table_stream(stream, "fuzz.csv", columns, &times,
+                                     &values, &count);
   fclose(stream);
   if (status == KIWI_EXIT_OK) {
     if (count == 0 || times == NULL || values == NULL) {
