@@ -84,15 +84,6 @@ endif()
 set(KIWI_SOURCES
   # one folder a layer; which layer may include from which is stated once,
   # in .ci/layers (USES), and checked there
-  src/base/blas.c
-  src/base/buffer.c
-  src/base/decimal.c
-  src/base/file_read.c
-  src/base/json.c
-  src/base/open_regular.c
-  src/base/parallel.c
-  src/base/status.c
-  src/base/version.c
   src/numeric/bode_points.c
   src/numeric/dense.c
   src/numeric/expm.c
@@ -154,7 +145,6 @@ set(KIWI_SOURCES
   src/sim/plant_cvode.c
   src/sim/responses.c
   src/sim/simulate.c
-  src/base/grid.c
   src/ident/measurement.c
   src/ident/run.c
   src/ident/run_loop.c
@@ -171,8 +161,32 @@ set(KIWI_SOURCES
 set(KIWI_GENERATED_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/include)
 configure_file(include/kiwi/version.h.in ${KIWI_GENERATED_INCLUDE}/kiwi/version.h @ONLY)
 
+# src/base, compiled once (position independent, hidden but for its
+# KIWI_EXPORT functions) and shared by both libraries, the kiwi program
+# and the tests and fuzzers that use its private helpers.
+add_library(kiwi_base OBJECT
+  src/base/blas.c
+  src/base/buffer.c
+  src/base/decimal.c
+  src/base/file_read.c
+  src/base/grid.c
+  src/base/json.c
+  src/base/open_regular.c
+  src/base/parallel.c
+  src/base/quote.c
+  src/base/status.c
+  src/base/version.c)
+target_include_directories(kiwi_base
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/include
+         ${CMAKE_CURRENT_SOURCE_DIR}/src)
+set_target_properties(kiwi_base PROPERTIES
+  POSITION_INDEPENDENT_CODE ON
+  C_VISIBILITY_PRESET hidden)
+target_link_libraries(kiwi_base PRIVATE kiwi_warnings)
+target_link_libraries(kiwi_base INTERFACE Threads::Threads ${CMAKE_DL_LIBS})
+
 # The shared library: only KIWI_EXPORT symbols are visible.
-add_library(kiwi SHARED ${KIWI_SOURCES})
+add_library(kiwi SHARED ${KIWI_SOURCES} $<TARGET_OBJECTS:kiwi_base>)
 add_library(kiwi::kiwi ALIAS kiwi)
 # KIWI_BEGIN_DECLS / KIWI_END_DECLS: C linkage for C++ callers, one macro
 # pair instead of an extern "C" block in every header
@@ -207,7 +221,7 @@ set_target_properties(kiwi PROPERTIES
   EXPORT_NAME kiwi)
 
 # The static library: the same sources, the export macro empty.
-add_library(kiwi_static STATIC ${KIWI_SOURCES})
+add_library(kiwi_static STATIC ${KIWI_SOURCES} $<TARGET_OBJECTS:kiwi_base>)
 add_library(kiwi::kiwi_static ALIAS kiwi_static)
 target_compile_definitions(kiwi_static PUBLIC KIWI_STATIC_DEFINE)
 set_target_properties(kiwi_static PROPERTIES

@@ -262,12 +262,13 @@ static void binary_garbage(void **state) {
   expect(text, strlen(text) + 1 + strlen(nul + 1), KIWI_EPARSE,
          "x.csv:11: NUL byte in the line (not a text file?)");
   free(text);
-  /* no NUL: control bytes and high bytes are quoted printably */
+  /* no NUL: control bytes and high bytes are quoted printably, as \xNN
+   * (base/quote.h, the one policy of the library and the program) */
   expect_str("\x01\x02\xff\xfe garbage,\x7f\n", KIWI_EPARSE,
-             "expected the header row 'name,value,unit,description' (got '???? "
-             "garbage,?')");
+             "expected the header row 'name,value,unit,description' (got "
+             "'\\x01\\x02\\xff\\xfe garbage,\\x7f')");
   expect_row(9, "\x80\x81\x82,1,ohm,", NULL, KIWI_EPARAM,
-             "x.csv:11: ???: unknown parameter");
+             "x.csv:11: \\x80\\x81\\x82: unknown parameter");
 }
 
 static void overlong_line(void **state) {
@@ -365,7 +366,7 @@ static void long_names_keep_the_reason(void **state) {
   assert_int_equal(
       kiwi_params_parse(&p, text, strlen(text), "two\nlines.csv", &err),
       KIWI_EPARAM);
-  assert_message_has(err.message, "two?lines.csv:7: L_1");
+  assert_message_has(err.message, "two\\x0alines.csv:7: L_1");
   kiwi_lti *sys = NULL;
   assert_int_equal(kiwi_lti_parse_json(&sys, "[1]", 3, name, &err),
                    KIWI_EPARSE);

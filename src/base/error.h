@@ -6,6 +6,7 @@
 
 #include <stddef.h>
 
+#include "base/quote.h" /* kiwi__quote, kiwi__display_name */
 #include "kiwi/status.h"
 
 #if defined(__GNUC__)
@@ -21,11 +22,6 @@
  */
 int kiwi__fail(kiwi_error *err, int status, const char *format, ...)
     KIWI__PRINTF(3, 4);
-
-/* Copies at most `max` bytes of `text` into dst (capacity `cap`), replacing
- * bytes that are not printable ASCII by '?', and marks a cut with "...".
- * For quoting untrusted input in messages. Returns dst. */
-char *kiwi__quote(char *dst, size_t cap, const char *text, size_t length);
 
 /*
  * The one version check of every struct a caller fills (options, inputs,
@@ -67,15 +63,5 @@ int kiwi__check_version(unsigned given, unsigned current, const char *what,
 int kiwi__init_versioned(void *out, const void *defaults, size_t size,
                          unsigned version, unsigned current, const char *what,
                          const char *who);
-
-/* Room for a file name in messages, bytes: a message (1023 bytes) keeps
- * "NAME:LINE: PARAMETER: reason" whatever the name. */
-#define KIWI__NAME_ROOM 257
-
-/* A file name for messages into dst (cap >= 8 bytes, KIWI__NAME_ROOM
- * usually): control bytes (a newline in a path) as '?', and a name longer
- * than cap - 1 shortened in the middle with "...", so that its ends, the
- * folder and the file, stay. Returns dst. */
-char *kiwi__display_name(char *dst, size_t cap, const char *name);
 
 #endif /* KIWI_SRC_ERROR_H */

@@ -43,46 +43,6 @@ int kiwi__fail(kiwi_error *err, int status, const char *format, ...) {
   return status;
 }
 
-char *kiwi__quote(char *dst, size_t cap, const char *text, size_t length) {
-  if (cap == 0) {
-    return dst;
-  }
-  size_t room = cap - 1;
-  int cut = length > room;
-  size_t keep = (cut && room >= 3) ? room - 3 : (cut ? room : length);
-  for (size_t i = 0; i < keep; ++i) {
-    unsigned char c = (unsigned char)text[i];
-    dst[i] = (c >= 0x20 && c < 0x7f) ? (char)c : '?';
-  }
-  if (cut && room >= 3) {
-    memcpy(dst + keep, "...", 3);
-    keep += 3;
-  }
-  dst[keep] = '\0';
-  return dst;
-}
-
-char *kiwi__display_name(char *dst, size_t cap, const char *name) {
-  size_t length = strlen(name), room = cap - 1;
-  size_t head = length <= room ? length : (room - 3) / 2;
-  size_t tail = length <= room ? 0 : room - 3 - head;
-  size_t at = 0;
-  for (size_t k = 0; k < head; ++k) {
-    unsigned char c = (unsigned char)name[k];
-    dst[at++] = (c < 0x20 || c == 0x7f) ? '?' : (char)c;
-  }
-  if (length > room) {
-    memcpy(dst + at, "...", 3);
-    at += 3;
-    for (size_t k = length - tail; k < length; ++k) {
-      unsigned char c = (unsigned char)name[k];
-      dst[at++] = (c < 0x20 || c == 0x7f) ? '?' : (char)c;
-    }
-  }
-  dst[at] = '\0';
-  return dst;
-}
-
 int kiwi__check_version(unsigned given, unsigned current, const char *what,
                         const char *who, kiwi_error *err) {
   if (given >= 1 && given <= current) {

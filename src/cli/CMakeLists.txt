@@ -44,10 +44,9 @@ add_executable(kiwi_cli
   print_system.c
   quote.c
   read_line.c
-  # the library's strict decimal reader and regular-file opening, compiled
-  # in (their symbols are private to the library)
-  ${PROJECT_SOURCE_DIR}/src/base/decimal.c
-  ${PROJECT_SOURCE_DIR}/src/base/open_regular.c)
+  # the library's base (its strict decimal reader, regular-file opening,
+  # quoting), whose symbols are private to the shared library
+  $<TARGET_OBJECTS:kiwi_base>)
 target_include_directories(kiwi_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
 set_target_properties(kiwi_cli PROPERTIES
   OUTPUT_NAME kiwi

@@ -20,14 +20,13 @@ function(kiwi_fuzz_sources target name)
   if(name STREQUAL "input_table")
     target_sources(${target} PRIVATE ${KIWI_FUZZ_CLI}/input_table.c
       ${KIWI_FUZZ_CLI}/number.c ${KIWI_FUZZ_CLI}/quote.c
-      ${KIWI_FUZZ_CLI}/read_line.c ${PROJECT_SOURCE_DIR}/src/base/decimal.c
-      ${PROJECT_SOURCE_DIR}/src/base/open_regular.c)
+      ${KIWI_FUZZ_CLI}/read_line.c $<TARGET_OBJECTS:kiwi_base>)
     target_include_directories(${target} PRIVATE ${KIWI_FUZZ_CLI}
       ${PROJECT_SOURCE_DIR}/src)
   elseif(name STREQUAL "cli_options")
     target_sources(${target} PRIVATE ${KIWI_FUZZ_CLI}/options.c
       ${KIWI_FUZZ_CLI}/number.c ${KIWI_FUZZ_CLI}/quote.c
-      ${PROJECT_SOURCE_DIR}/src/base/decimal.c)
+      $<TARGET_OBJECTS:kiwi_base>)
     target_include_directories(${target} PRIVATE ${KIWI_FUZZ_CLI}
       ${PROJECT_SOURCE_DIR}/src)
   endif()
