@@ -330,3 +330,23 @@ endif()
 configure_file(kiwi.pc.in ${CMAKE_CURRENT_BINARY_DIR}/kiwi.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/kiwi.pc
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# ---- the API reference (Doxygen): cmake --build build --target docs -----
+# Fails on any warning: an undocumented public symbol, field, enum value,
+# macro or parameter (docs/api/Doxyfile.in).
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  set(KIWI_DOCS_OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/docs/api)
+  configure_file(docs/api/Doxyfile.in ${KIWI_DOCS_OUTPUT}/Doxyfile @ONLY)
+  add_custom_target(docs
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${KIWI_DOCS_OUTPUT}
+    COMMAND ${DOXYGEN_EXECUTABLE} ${KIWI_DOCS_OUTPUT}/Doxyfile
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+    COMMENT "API reference into ${KIWI_DOCS_OUTPUT}/html"
+    VERBATIM)
+  option(KIWI_INSTALL_DOCS "Install the API reference (needs the docs target built)" OFF)
+  if(KIWI_INSTALL_DOCS)
+    install(DIRECTORY ${KIWI_DOCS_OUTPUT}/html/
+      DESTINATION ${CMAKE_INSTALL_DOCDIR}/api)
+  endif()
+endif()

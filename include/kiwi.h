@@ -1,4 +1,5 @@
-/*
+/**
+ * @file
  * libkiwidrive: models and simulates the drivetrain of a three-omni-wheel
  * ("Kiwi drive") mobile robot, after Raj & Czmerk.
  *

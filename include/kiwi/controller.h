@@ -1,4 +1,5 @@
-/*
+/**
+ * @file
  * libkiwidrive: discrete controllers as real-time objects. A controller is
  * a discrete LTI law (kiwi/lti.h) whose first `references` inputs are
  * references r and the rest measurements y, and whose outputs are the
@@ -24,29 +25,74 @@
 
 KIWI_BEGIN_DECLS
 
+/** A discrete control law ready to step in real time (opaque;
+ * kiwi_controller_create / kiwi_controller_free). */
 typedef struct kiwi_controller kiwi_controller;
 
-/* The controller of the discrete `law` (ts > 0) with `references` <=
- * inputs reference inputs first, at rest (x = 0). The law is copied. */
+/** The controller of the discrete `law` (ts > 0) with `references` <=
+ * inputs reference inputs first, at rest (x = 0). The law is copied.
+ * @param[out] out receives the new handle, or NULL on failure
+ * @param law the discrete law (ts > 0; copied)
+ * @param references how many of its inputs are references (the first ones)
+ * @param err receives the status and a message on failure (may be NULL)
+ * @return KIWI_OK, or a negative KIWI_E* status (err says what and where)
+ */
 KIWI_EXPORT int kiwi_controller_create(kiwi_controller **out,
                                        const kiwi_lti *law, size_t references,
                                        kiwi_error *err);
 
+/**
+ * Releases a controller. NULL is a no-op.
+ * @param controller the controller (NULL: nothing)
+ */
 KIWI_EXPORT void kiwi_controller_free(kiwi_controller *controller);
 
-/* Sizes and the sampling time (s); 0 for NULL. */
+/**
+ * Sizes and the sampling time (s); 0 for NULL.
+ * @param c the controller
+ * @return the count; 0 for NULL
+ */
 KIWI_EXPORT size_t kiwi_controller_reference_count(const kiwi_controller *c);
+/**
+ * Number of measurements of the controller.
+ * @param c the controller
+ * @return the count; 0 for NULL
+ */
 KIWI_EXPORT size_t kiwi_controller_measurement_count(const kiwi_controller *c);
+/**
+ * Number of outputs of the controller.
+ * @param c the controller
+ * @return the count; 0 for NULL
+ */
 KIWI_EXPORT size_t kiwi_controller_output_count(const kiwi_controller *c);
+/**
+ * Number of states of the controller.
+ * @param c the controller
+ * @return the count; 0 for NULL
+ */
 KIWI_EXPORT size_t kiwi_controller_state_count(const kiwi_controller *c);
+/**
+ * The controller's sampling time.
+ * @param c the controller
+ * @return the sampling time, s; 0 for NULL
+ */
 KIWI_EXPORT double kiwi_controller_ts(const kiwi_controller *c);
 
-/* The state to x0 (n values; NULL: zero). NULL controller: no-op. */
+/**
+ * The state to x0 (n values; NULL: zero). NULL controller: no-op.
+ * @param controller the controller
+ * @param x0 the law's state to start from (NULL: zero)
+ */
 KIWI_EXPORT void kiwi_controller_reset(kiwi_controller *controller,
                                        const double *x0);
 
-/* One sample: u (outputs) from the references r (may be NULL: zero) and
- * measurements y. No allocation, no checks. */
+/** One sample: u (outputs) from the references r (may be NULL: zero) and
+ * measurements y. No allocation, no checks.
+ * @param controller the controller
+ * @param r the references
+ * @param y the measurements
+ * @param[out] u receives the law's outputs (the plant's inputs)
+ */
 KIWI_EXPORT void kiwi_controller_step(kiwi_controller *controller,
                                       const double *r, const double *y,
                                       double *u);

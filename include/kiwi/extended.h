@@ -1,4 +1,5 @@
-/*
+/**
+ * @file
  * libkiwidrive: the extended (nonlinear) simulation of a Kiwi robot, with
  * what the paper leaves for later work:
  *
@@ -43,38 +44,51 @@
 
 KIWI_BEGIN_DECLS
 
+/** States of the extended model: the 9 linear ones, then x, y (m) and phi_z
+ * (rad). */
 #define KIWI_EXTENDED_STATES 12u
+/** Outputs of the extended model: the 12 of the linear one, then x, y (m) and
+ * phi_z (rad). */
 #define KIWI_EXTENDED_OUTPUTS 15u
 
-/* The pose after the model's states and outputs (kiwi/model.h names the
+/** The pose after the model's states and outputs (kiwi/model.h names the
  * first 9 and 12). */
 typedef enum kiwi_extended_index {
-  KIWI_EXTENDED_STATE_X = 9,      /* global x, m */
-  KIWI_EXTENDED_STATE_Y = 10,     /* global y, m */
-  KIWI_EXTENDED_STATE_PHI_Z = 11, /* heading, rad */
+  KIWI_EXTENDED_STATE_X = 9,      /**< global x, m */
+  KIWI_EXTENDED_STATE_Y = 10,     /**< global y, m */
+  KIWI_EXTENDED_STATE_PHI_Z = 11, /**< heading, rad */
   KIWI_EXTENDED_OUTPUT_X = 12,
   KIWI_EXTENDED_OUTPUT_Y = 13,
   KIWI_EXTENDED_OUTPUT_PHI_Z = 14
 } kiwi_extended_index;
 
+/** The effects of the extended (nonlinear) model, each off by default
+ * (KIWI_EXTENDED_OPTIONS_INIT). */
 typedef struct kiwi_extended_options {
-  unsigned version; /* KIWI_EXTENDED_OPTIONS_VERSION */
-  int saturation;   /* nonzero: clip |u_i| to V_supply (which must be > 0) */
-  int friction;     /* nonzero: Coulomb (and Stribeck) friction */
-  int floor;        /* version 2: nonzero: the floor's loads and slip */
+  unsigned version; /**< KIWI_EXTENDED_OPTIONS_VERSION */
+  int saturation;   /**< nonzero: clip |u_i| to V_supply (which must be > 0) */
+  int friction;     /**< nonzero: Coulomb (and Stribeck) friction */
+  int floor;        /**< version 2: nonzero: the floor's loads and slip */
 } kiwi_extended_options;
 
+/** The current version of kiwi_extended_options (its `version` field). */
 #define KIWI_EXTENDED_OPTIONS_VERSION 2u
+/** Initialiser of kiwi_extended_options: the current version and its defaults.
+ */
 #define KIWI_EXTENDED_OPTIONS_INIT                                             \
   { KIWI_EXTENDED_OPTIONS_VERSION, 0, 0, 0 }
 
-/* Fills *options with the defaults, every effect off, of that version of
+/** Fills *options with the defaults, every effect off, of that version of
  * the struct (1 to KIWI_EXTENDED_OPTIONS_VERSION). KIWI_EARG for NULL or
- * an unknown version. */
+ * an unknown version.
+ * @param[out] options filled with the defaults (every effect off)
+ * @param version the struct version wanted, 1 to the header's current one
+ * @return KIWI_OK, or KIWI_EARG for NULL or an unknown version
+ */
 KIWI_EXPORT int kiwi_extended_options_init(kiwi_extended_options *options,
                                            unsigned version);
 
-/*
+/**
  * Simulates the robot of `params` from x(t[0]) = x0 (12 values: the 9
  * linear states, then the pose x, y in m and phi_z in rad; NULL: at rest
  * at the origin) with the input of kiwi/simulate.h, and writes y(t[k])
@@ -83,6 +97,20 @@ KIWI_EXPORT int kiwi_extended_options_init(kiwi_extended_options *options,
  * NULL with y_capacity 0 returns count x 15 (a size query). ext NULL: every
  * effect off; sim NULL: the default tolerances. Saturation asked for with
  * V_supply = 0 is KIWI_EARG.
+ * @param params the robot's parameters (not modified)
+ * @param ext the extended model's effects (NULL: every one off)
+ * @param x0 initial state, 12 values (NULL: rest at the origin)
+ * @param input the input signal (NULL: zero)
+ * @param t the output times, s, count of them, non-decreasing
+ * @param count number of output times
+ * @param sim integrator options (NULL: the defaults)
+ * @param[out] y receives the outputs at each time, count x 15 row-major
+ * @param y_capacity doubles y holds (y NULL with 0: a size query)
+ * @param[out] x receives the states at each time, count x 12 (may be NULL)
+ * @param x_capacity doubles x holds (0 with x NULL: no states wanted)
+ * @param err receives the status and a message on failure (may be NULL)
+ * @return KIWI_OK; for a size query (the buffer NULL, its capacity 0) the
+ * capacity needed; or a negative KIWI_E* status (err says what and where)
  */
 KIWI_EXPORT int kiwi_extended_simulate(
     const kiwi_params *params, const kiwi_extended_options *ext,

@@ -1,4 +1,5 @@
-/*
+/**
+ * @file
  * libkiwidrive: grey-box identification: parameters of the model of a
  * measured run (kiwi/run.h) fitted to one or more runs by nonlinear least
  * squares, with standard errors, correlations and an identifiability
@@ -20,91 +21,106 @@
 
 KIWI_BEGIN_DECLS
 
-/* One measured run of a fit, with the parameters it alone sets (the
+/** One measured run of a fit, with the parameters it alone sets (the
  * identification run "without integral" has ki_speed = 0) and the group
  * it belongs to (a floor surface, say: "gray"), for free values of one
  * group alone ("mu_roller@gray"). */
 typedef struct kiwi_fit_run {
-  const kiwi_measurement *data;
-  size_t fixed_count;
-  const char *const *fixed_names;
-  const double *fixed_values; /* SI */
-  const char *group;          /* NULL or "": none; at most 31 bytes */
+  const kiwi_measurement *data;   /**< the run (not owned) */
+  size_t fixed_count;             /**< parameters this run alone sets */
+  const char *const *fixed_names; /**< their names, fixed_count of them */
+  const double *fixed_values;     /**< their values, SI */
+  const char *group;              /**< NULL or "": none; at most 31 bytes */
 } kiwi_fit_run;
 
-/* What kiwi_fit has done so far, for a progress display. */
+/** What kiwi_fit has done so far, for a progress display. */
 typedef struct kiwi_fit_progress {
-  size_t start, starts; /* the start running (0-based) of how many */
-  size_t evaluations;   /* simulations of all runs so far (all starts) */
-  double cost;          /* of the last evaluation */
-  double best_cost;     /* the least so far (INFINITY before one) */
+  size_t start;       /**< the start running (0-based) */
+  size_t starts;      /**< how many starts there are */
+  size_t evaluations; /**< simulations of all runs so far (all starts) */
+  double cost;        /**< of the last evaluation */
+  double best_cost;   /**< the least so far (INFINITY before one) */
 } kiwi_fit_progress;
 
-/* Called after every evaluation of all runs, from the calling thread. */
+/** Called after every evaluation of all runs, from the calling thread. */
 typedef void (*kiwi_fit_progress_fn)(const kiwi_fit_progress *progress,
                                      void *user);
 
+/** How kiwi_fit runs (KIWI_FIT_OPTIONS_INIT). */
 typedef struct kiwi_fit_options {
-  unsigned version;       /* KIWI_FIT_OPTIONS_VERSION */
-  size_t starts;          /* 1 to 9 starts: the given values, then all of
+  unsigned version;       /**< KIWI_FIT_OPTIONS_VERSION */
+  size_t starts;          /**< 1 to 9 starts: the given values, then all of
                              them x 0.5, x 2, x 0.25, x 4, ...; default 3 */
-  size_t max_evaluations; /* per start; 0 (default): 60 (free + 1) */
-  double tolerance;       /* relative, on the cost and the parameters;
+  size_t max_evaluations; /**< per start; 0 (default): 60 (free + 1) */
+  double tolerance;       /**< relative, on the cost and the parameters;
                              default 1e-6 */
-  double current_weight;  /* weight of the currents' residuals beside the
+  double current_weight;  /**< weight of the currents' residuals beside the
                              speeds' (each run's speeds and currents
                              relative to their pooled RMS); default 1 */
-  const kiwi_run_columns *columns; /* NULL: the Robotino 2 names */
-  /* version 2 */
-  size_t threads;                /* runs simulated at once; 0 (default):
+  const kiwi_run_columns *columns; /**< NULL: the Robotino 2 names */
+  /** version 2 */
+  size_t threads;                /**< runs simulated at once; 0 (default):
                                     one per core. The result does not
                                     depend on it. */
-  kiwi_fit_progress_fn progress; /* NULL: none */
-  void *progress_user;
-  double pose_weight; /* > 0: the path from the set-points (kiwi_run_path)
+  kiwi_fit_progress_fn progress; /**< NULL: none */
+  void *progress_user;           /**< passed to progress unchanged */
+  double pose_weight; /**< > 0: the path from the set-points (kiwi_run_path)
                          against the camera's (kiwi_run_camera) of every run
                          that has one, relative to the camera's distance from
                          its start, weighs this beside the speeds; 0
                          (default): no pose */
-  double pixel;       /* the camera's m per pixel; 0 (default): 0.00184 */
+  double pixel;       /**< the camera's m per pixel; 0 (default): 0.00184 */
 } kiwi_fit_options;
 
+/** The current version of kiwi_fit_options (its `version` field). */
 #define KIWI_FIT_OPTIONS_VERSION 2u
+/** Initialiser of kiwi_fit_options: the current version and its defaults. */
 #define KIWI_FIT_OPTIONS_INIT                                                  \
   { KIWI_FIT_OPTIONS_VERSION, 3, 0, 1e-6, 1.0, NULL, 0, NULL, NULL, 0.0, 0.0 }
 
+/**
+ * Fills *options with the defaults of that version (1 to
+ * KIWI_FIT_OPTIONS_VERSION).
+ * @param[out] options filled with the defaults
+ * @param version the struct version wanted, 1 to the header's current one
+ * @return KIWI_OK, or KIWI_EARG for NULL or an unknown version
+ */
 KIWI_EXPORT int kiwi_fit_options_init(kiwi_fit_options *options,
                                       unsigned version);
 
-/* What a fit found, per free parameter k < free_count (KIWI_FIT_MAX_FREE). */
+/** What a fit found, per free parameter k < free_count (KIWI_FIT_MAX_FREE). */
 #define KIWI_FIT_MAX_FREE 16u
+/** What kiwi_fit found, per free parameter k < free_count (KIWI_FIT_MAX_FREE).
+ */
 typedef struct kiwi_fit_report {
-  unsigned version;  /* KIWI_FIT_REPORT_VERSION */
-  double cost;       /* sum of the squared weighted residuals, each run's
-                        channels relative to their RMS over the run */
-  double start_cost; /* the same at the given values */
-  size_t iterations, evaluations;    /* of the best start; all starts' sims */
-  size_t best_start;                 /* 0-based */
-  int info;                          /* MINPACK's lmdif info of that start */
-  double value[KIWI_FIT_MAX_FREE];   /* SI */
-  double stderr_[KIWI_FIT_MAX_FREE]; /* SI, from the Jacobian at the optimum
+  unsigned version;   /**< KIWI_FIT_REPORT_VERSION */
+  double cost;        /**< sum of the squared weighted residuals, each run's
+                         channels relative to their RMS over the run */
+  double start_cost;  /**< the same at the given values */
+  size_t iterations;  /**< Levenberg-Marquardt iterations of the best start */
+  size_t evaluations; /**< simulations of all runs, all starts */
+  size_t best_start;  /**< 0-based */
+  int info;           /**< MINPACK's lmdif info of that start */
+  double value[KIWI_FIT_MAX_FREE];   /**< SI */
+  double stderr_[KIWI_FIT_MAX_FREE]; /**< SI, from the Jacobian at the optimum
                                         (sigma^2 (J'J)^-1, the residuals
                                         taken as independent: optimistic
                                         for correlated errors) */
-  double correlation[KIWI_FIT_MAX_FREE * KIWI_FIT_MAX_FREE]; /* row-major */
-  int identifiable[KIWI_FIT_MAX_FREE]; /* 0: J is rank deficient in it, its
+  double correlation[KIWI_FIT_MAX_FREE * KIWI_FIT_MAX_FREE]; /**< row-major */
+  int identifiable[KIWI_FIT_MAX_FREE]; /**< 0: J is rank deficient in it, its
                                           |correlation| with another
                                           exceeds 0.99, or its stderr
                                           exceeds its value */
-  size_t rank;                         /* of J at the optimum */
+  size_t rank;                         /**< of J at the optimum */
 } kiwi_fit_report;
 
+/** The current version of kiwi_fit_report (its `version` field). */
 #define KIWI_FIT_REPORT_VERSION 1u
-/* A report ready to pass: its version set, every result zero. */
+/** A report ready to pass: its version set, every result zero. */
 #define KIWI_FIT_REPORT_INIT                                                   \
   { .version = KIWI_FIT_REPORT_VERSION }
 
-/*
+/**
  * Grey-box identification: the parameters named in free_names (free_count
  * of them, at most KIWI_FIT_MAX_FREE; "Tc_*" ties Tc_1..Tc_3 to one
  * value, likewise any per-wheel name) fitted to the runs by nonlinear
@@ -122,6 +138,20 @@ typedef struct kiwi_fit_report {
  * *fitted (may be NULL) receives `start` with the best values. report is
  * required. KIWI_EARG for an unknown or duplicated name, a start <= 0 or
  * a run without the columns; KIWI_ENUMERIC when no start gets anywhere.
+ * @param[out] fitted receives a copy of start with the fitted values (may be
+ * NULL: the report alone)
+ * @param start the parameters to start from (free ones > 0 but signed or
+ * fractional ones)
+ * @param runs the measured runs, with their fixed values and groups
+ * @param run_count number of runs
+ * @param free_names names of the parameters to fit ("Tc_*" ties per-wheel ones,
+ * "NAME@GROUP" one group's)
+ * @param free_count number of free names (<= KIWI_FIT_MAX_FREE)
+ * @param options options (NULL: the defaults of the current version)
+ * @param[out] report receives values, errors, correlations and identifiability
+ * (may be NULL; version set)
+ * @param err receives the status and a message on failure (may be NULL)
+ * @return KIWI_OK, or a negative KIWI_E* status (err says what and where)
  */
 KIWI_EXPORT int kiwi_fit(kiwi_params **fitted, const kiwi_params *start,
                          const kiwi_fit_run *runs, size_t run_count,

@@ -1,4 +1,5 @@
-/*
+/**
+ * @file
  * libkiwidrive: many independent robots, each with its own parameters, in
  * one CVODE system of 9 N states. Its Jacobian is block diagonal, so it is
  * given to CVODE as a sparse (CSR) matrix and factored by SuiteSparse KLU:
@@ -23,42 +24,70 @@
 
 KIWI_BEGIN_DECLS
 
+/** Many robots in one CVODE system (opaque; kiwi_fleet_create /
+ * kiwi_fleet_free). */
 typedef struct kiwi_fleet kiwi_fleet;
 
+/** The linear solver of the fleet's Newton iterations. */
 typedef enum kiwi_fleet_solver {
-  KIWI_FLEET_KLU = 0,  /* sparse CSR Jacobian, SuiteSparse KLU (default) */
-  KIWI_FLEET_DENSE = 1 /* dense Jacobian and LU: for comparison, small N */
+  KIWI_FLEET_KLU = 0,  /**< sparse CSR Jacobian, SuiteSparse KLU (default) */
+  KIWI_FLEET_DENSE = 1 /**< dense Jacobian and LU: for comparison, small N */
 } kiwi_fleet_solver;
 
+/** The fleet's effects and solver (KIWI_FLEET_OPTIONS_INIT). */
 typedef struct kiwi_fleet_options {
-  unsigned version;         /* KIWI_FLEET_OPTIONS_VERSION */
-  kiwi_fleet_solver solver; /* default KIWI_FLEET_KLU */
+  unsigned version;         /**< KIWI_FLEET_OPTIONS_VERSION */
+  kiwi_fleet_solver solver; /**< default KIWI_FLEET_KLU */
 } kiwi_fleet_options;
 
+/** The current version of kiwi_fleet_options (its `version` field). */
 #define KIWI_FLEET_OPTIONS_VERSION 1u
+/** Initialiser of kiwi_fleet_options: the current version and its defaults. */
 #define KIWI_FLEET_OPTIONS_INIT                                                \
   { KIWI_FLEET_OPTIONS_VERSION, KIWI_FLEET_KLU }
 
-/* Fills *options with the defaults of that version of the struct (1 to
- * KIWI_FLEET_OPTIONS_VERSION). KIWI_EARG for NULL or an unknown version. */
+/** Fills *options with the defaults of that version of the struct (1 to
+ * KIWI_FLEET_OPTIONS_VERSION). KIWI_EARG for NULL or an unknown version.
+ * @param[out] options filled with the defaults
+ * @param version the struct version wanted, 1 to the header's current one
+ * @return KIWI_OK, or KIWI_EARG for NULL or an unknown version
+ */
 KIWI_EXPORT int kiwi_fleet_options_init(kiwi_fleet_options *options,
                                         unsigned version);
 
-/* A fleet of `robots` >= 1 robots; params[r] (none NULL) is robot r's. The
- * parameters are read now and not kept. */
+/** A fleet of `robots` >= 1 robots; params[r] (none NULL) is robot r's. The
+ * parameters are read now and not kept.
+ * @param[out] out receives the new handle, or NULL on failure
+ * @param params one parameter set a robot (copied)
+ * @param robots number of robots, >= 1
+ * @param err receives the status and a message on failure (may be NULL)
+ * @return KIWI_OK, or a negative KIWI_E* status (err says what and where)
+ */
 KIWI_EXPORT int kiwi_fleet_create(kiwi_fleet **out,
                                   const kiwi_params *const *params,
                                   size_t robots, kiwi_error *err);
 
+/**
+ * Releases a fleet. NULL is a no-op.
+ * @param fleet the fleet (NULL: nothing)
+ */
 KIWI_EXPORT void kiwi_fleet_free(kiwi_fleet *fleet);
 
+/**
+ * Number of robots of the fleet.
+ * @param fleet the fleet
+ * @return the count; 0 for NULL
+ */
 KIWI_EXPORT size_t kiwi_fleet_robot_count(const kiwi_fleet *fleet);
 
-/* Entries of the fleet's sparse Jacobian: the nonzeros of every robot's A
- * and the whole diagonal. */
+/** Entries of the fleet's sparse Jacobian: the nonzeros of every robot's A
+ * and the whole diagonal.
+ * @param fleet the fleet
+ * @return the count; 0 for NULL
+ */
 KIWI_EXPORT size_t kiwi_fleet_nonzero_count(const kiwi_fleet *fleet);
 
-/*
+/**
  * Simulates the fleet as kiwi_lti_simulate does one system: from x(t[0]) = x0
  * (9 N values; NULL: all at rest), input of 3 N values (kiwi/simulate.h),
  * outputs y (count x 12 N) and states x (count x 9 N, may be NULL) at the
@@ -66,6 +95,20 @@ KIWI_EXPORT size_t kiwi_fleet_nonzero_count(const kiwi_fleet *fleet);
  * y_capacity 0 returns count x 12 N (a size query). options NULL: KLU;
  * sim NULL: the default tolerances. KIWI_FLEET_DENSE refuses more than
  * 2000 robots (a 18000 x 18000 matrix is 2.6 GB).
+ * @param fleet the fleet
+ * @param options the fleet's effects (NULL: the defaults)
+ * @param x0 initial states, 12 a robot (NULL: all at rest)
+ * @param input the voltages, 3 a robot (NULL: zero)
+ * @param t the output times, s, count of them, non-decreasing
+ * @param count number of output times
+ * @param sim integrator options (NULL: the defaults)
+ * @param[out] y receives the outputs, count x robots x 15
+ * @param y_capacity doubles y holds (y NULL with 0: a size query)
+ * @param[out] x receives the states, count x robots x 12 (may be NULL)
+ * @param x_capacity doubles x holds (0 with x NULL: no states wanted)
+ * @param err receives the status and a message on failure (may be NULL)
+ * @return KIWI_OK; for a size query (the buffer NULL, its capacity 0) the
+ * capacity needed; or a negative KIWI_E* status (err says what and where)
  */
 KIWI_EXPORT int kiwi_fleet_simulate(const kiwi_fleet *fleet,
                                     const kiwi_fleet_options *options,

@@ -1,4 +1,5 @@
-/*
+/**
+ * @file
  * libkiwidrive: a discrete controller run against the continuous
  * drivetrain, as the robot runs it: the plant (any continuous LTI system,
  * or a robot's extended model with supply saturation and friction) is
@@ -25,29 +26,37 @@
 
 KIWI_BEGIN_DECLS
 
+/** The sampled-data loop's delay, quantisation and tolerances
+ * (KIWI_LOOP_OPTIONS_INIT). */
 typedef struct kiwi_loop_options {
-  unsigned version;        /* KIWI_LOOP_OPTIONS_VERSION */
-  size_t delay;            /* samples between a measurement and the voltage
+  unsigned version;        /**< KIWI_LOOP_OPTIONS_VERSION */
+  size_t delay;            /**< samples between a measurement and the voltage
                               computed from it taking effect (0: at once);
                               until then the voltages are 0; at most 1000 */
-  double quantum;          /* measurement step: each quantised output is
+  double quantum;          /**< measurement step: each quantised output is
                               rounded to a multiple of it (its own units:
                               2 pi / counts rad for an encoder); 0: none */
-  const size_t *quantised; /* those outputs (0-based; NULL: all) */
-  size_t quantised_count;
-  kiwi_sim_options sim; /* CVODE's tolerances and step limit */
+  const size_t *quantised; /**< those outputs (0-based; NULL: all) */
+  size_t quantised_count;  /**< entries of quantised */
+  kiwi_sim_options sim;    /**< CVODE's tolerances and step limit */
 } kiwi_loop_options;
 
+/** The current version of kiwi_loop_options (its `version` field). */
 #define KIWI_LOOP_OPTIONS_VERSION 1u
+/** Initialiser of kiwi_loop_options: the current version and its defaults. */
 #define KIWI_LOOP_OPTIONS_INIT                                                 \
   { KIWI_LOOP_OPTIONS_VERSION, 0, 0.0, NULL, 0, KIWI_SIM_OPTIONS_INIT }
 
-/* Fills *options with the defaults of that version (1 to
- * KIWI_LOOP_OPTIONS_VERSION). KIWI_EARG for NULL or an unknown version. */
+/** Fills *options with the defaults of that version (1 to
+ * KIWI_LOOP_OPTIONS_VERSION). KIWI_EARG for NULL or an unknown version.
+ * @param[out] options filled with the defaults
+ * @param version the struct version wanted, 1 to the header's current one
+ * @return KIWI_OK, or KIWI_EARG for NULL or an unknown version
+ */
 KIWI_EXPORT int kiwi_loop_options_init(kiwi_loop_options *options,
                                        unsigned version);
 
-/*
+/**
  * The sampled-data closed loop over `samples` sample instants t_k = k T
  * (T the law's sampling time), from rest. The plant is `plant` (a
  * continuous system; robot NULL) or the extended model of `robot` with ext
@@ -63,6 +72,24 @@ KIWI_EXPORT int kiwi_loop_options_init(kiwi_loop_options *options,
  * m); capacities in doubles, y NULL with capacity 0 returns samples x p.
  * options NULL: no delay, no quantisation, the default tolerances. CVODE
  * failures: KIWI_ENUMERIC naming the sample.
+ * @param plant the continuous plant (NULL: the extended model of robot)
+ * @param robot the robot of the extended model (NULL: plant is used)
+ * @param ext the extended model's effects (NULL: every one off)
+ * @param law the discrete law (T > 0): references, then measurements in; plant
+ * inputs out
+ * @param references how many of the law's inputs are references (the first
+ * ones)
+ * @param reference the references' values (NULL: zero)
+ * @param samples number of control samples
+ * @param options delay, quantisation, tolerances (NULL: none and the defaults)
+ * @param[out] y receives the plant's outputs at each sample, samples x p
+ * @param y_capacity doubles y holds (y NULL with 0: a size query)
+ * @param[out] u receives the inputs applied on each interval, samples x m (may
+ * be NULL)
+ * @param u_capacity doubles u holds
+ * @param err receives the status and a message on failure (may be NULL)
+ * @return KIWI_OK; for a size query (the buffer NULL, its capacity 0) the
+ * capacity needed; or a negative KIWI_E* status (err says what and where)
  */
 KIWI_EXPORT int kiwi_loop_simulate(const kiwi_lti *plant,
                                    const kiwi_params *robot,

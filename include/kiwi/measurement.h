@@ -1,4 +1,5 @@
-/*
+/**
+ * @file
  * libkiwidrive: measured data. A measurement is a table of samples: the
  * time of each row (s, strictly increasing) and named columns, each with
  * its unit as the file states it (values are kept in those units; only
@@ -22,60 +23,94 @@
 
 KIWI_BEGIN_DECLS
 
+/** A measured run: a table of samples (opaque; kiwi_measurement_load /
+ * kiwi_measurement_free). */
 typedef struct kiwi_measurement kiwi_measurement;
 
-/* The limits of a measurement file. */
-#define KIWI_MEASUREMENT_MAX_BYTES (256u << 20) /* 256 MiB */
+/** The largest measurement file read, bytes (256 MiB). */
+#define KIWI_MEASUREMENT_MAX_BYTES (256u << 20)
+/** Most value columns a measurement may have. */
 #define KIWI_MEASUREMENT_MAX_COLUMNS 4096u
 
+/** The layout of a measured table (KIWI_MEASUREMENT_FORMAT_INIT). */
 typedef struct kiwi_measurement_format {
-  unsigned version;        /* KIWI_MEASUREMENT_FORMAT_VERSION */
-  char delimiter;          /* ',' or ';' (or '\t'); 0: the first of ';',
-                              '\t', ',' that the name row holds */
-  size_t header_rows;      /* rows before the data (>= 1) */
-  size_t name_row;         /* 1-based row of the column names; 0: the last
+  unsigned version;        /**< KIWI_MEASUREMENT_FORMAT_VERSION */
+  char delimiter;          /**< ',' or ';' (or a tab); 0: the first of ';',
+                              tab, ',' that the name row holds */
+  size_t header_rows;      /**< rows before the data (>= 1) */
+  size_t name_row;         /**< 1-based row of the column names; 0: the last
                               header row */
-  size_t unit_row;         /* 1-based row of the units; 0: none */
-  const char *time_column; /* the time's column name (default "t") */
-  double time_scale;       /* seconds per unit of the time column; 0: from
+  size_t unit_row;         /**< 1-based row of the units; 0: none */
+  const char *time_column; /**< the time's column name (default "t") */
+  double time_scale;       /**< seconds per unit of the time column; 0: from
                               the unit row ("s", "ms", "us"), else 1 */
 } kiwi_measurement_format;
 
+/** The current version of kiwi_measurement_format (its `version` field). */
 #define KIWI_MEASUREMENT_FORMAT_VERSION 1u
+/** Initialiser of kiwi_measurement_format: the current version and its
+ * defaults. */
 #define KIWI_MEASUREMENT_FORMAT_INIT                                           \
   { KIWI_MEASUREMENT_FORMAT_VERSION, 0, 1, 0, 0, "t", 0.0 }
-/* the Robotino 2 logs of data/robotino2/ (its README.md) */
+/** the Robotino 2 logs of data/robotino2/ (its README.md) */
 #define KIWI_MEASUREMENT_FORMAT_ROBOTINO2                                      \
   { KIWI_MEASUREMENT_FORMAT_VERSION, ';', 3, 3, 2, "t", 0.0 }
 
-/* Fills *format with the defaults of that version. */
+/**
+ * Fills *format with the defaults of that version.
+ * @param[out] format filled with the defaults
+ * @param version the struct version wanted, 1 to the header's current one
+ * @return KIWI_OK, or KIWI_EARG for NULL or an unknown version
+ */
 KIWI_EXPORT int kiwi_measurement_format_init(kiwi_measurement_format *format,
                                              unsigned version);
 
-/*
+/**
  * Reads `length` bytes of `text` laid out as `format` says (NULL: the
  * defaults). `source` names the text in messages ("FILE:LINE: what is
  * wrong"). Every data row must have a number (a strict decimal; an empty
  * field is refused) in every named column; a delimiter at the end of
  * every row is allowed. Times must increase strictly. KIWI_EPARSE for a
  * malformed text, naming the line and column.
+ * @param[out] out receives the new handle, or NULL on failure
+ * @param text the text (need not be NUL-terminated)
+ * @param length bytes of text
+ * @param source the name shown in messages (a file name; NULL: "<text>")
+ * @param format the table's layout (NULL: the Robotino 2 logs')
+ * @param err receives the status and a message on failure (may be NULL)
+ * @return KIWI_OK, or a negative KIWI_E* status (err says what and where)
  */
 KIWI_EXPORT int kiwi_measurement_parse(kiwi_measurement **out, const char *text,
                                        size_t length, const char *source,
                                        const kiwi_measurement_format *format,
                                        kiwi_error *err);
 
-/* The same from the regular file at `path` (at most
- * KIWI_MEASUREMENT_MAX_BYTES). */
+/** The same from the regular file at `path` (at most
+ * KIWI_MEASUREMENT_MAX_BYTES).
+ * @param[out] out receives the new handle, or NULL on failure
+ * @param path the file to read
+ * @param format the table's layout (NULL: the Robotino 2 logs')
+ * @param err receives the status and a message on failure (may be NULL)
+ * @return KIWI_OK, or a negative KIWI_E* status (err says what and where)
+ */
 KIWI_EXPORT int kiwi_measurement_load(kiwi_measurement **out, const char *path,
                                       const kiwi_measurement_format *format,
                                       kiwi_error *err);
 
-/*
+/**
  * A measurement of `rows` rows from memory: times t (s, strictly
  * increasing), `columns` columns of values (column-major: values[k * rows
  * + i] is column k at row i), their names and units (units may be NULL:
  * none). Names must be distinct and non-empty.
+ * @param[out] out receives the new handle, or NULL on failure
+ * @param rows number of samples
+ * @param columns number of value columns
+ * @param t the times, s, rows of them, increasing
+ * @param values the values, rows x columns row-major, finite
+ * @param names one name a column
+ * @param units one unit a column (NULL: none)
+ * @param err receives the status and a message on failure (may be NULL)
+ * @return KIWI_OK, or a negative KIWI_E* status (err says what and where)
  */
 KIWI_EXPORT int kiwi_measurement_create(kiwi_measurement **out, size_t rows,
                                         size_t columns, const double *t,
@@ -84,26 +119,66 @@ KIWI_EXPORT int kiwi_measurement_create(kiwi_measurement **out, size_t rows,
                                         const char *const *units,
                                         kiwi_error *err);
 
+/**
+ * Releases a measurement. NULL is a no-op.
+ * @param m the measurement (NULL: nothing)
+ */
 KIWI_EXPORT void kiwi_measurement_free(kiwi_measurement *m);
 
-/* Rows and columns (the time not counted); 0 for NULL. */
+/**
+ * Rows and columns (the time not counted); 0 for NULL.
+ * @param m the measurement
+ * @return the count; 0 for NULL
+ */
 KIWI_EXPORT size_t kiwi_measurement_row_count(const kiwi_measurement *m);
+/**
+ * Number of columns of the measurement.
+ * @param m the measurement
+ * @return the count; 0 for NULL
+ */
 KIWI_EXPORT size_t kiwi_measurement_column_count(const kiwi_measurement *m);
 
-/* The times (s), rows of them; NULL for NULL. */
+/**
+ * The times (s), rows of them; NULL for NULL.
+ * @param m the measurement
+ * @return the times, s, owned by the measurement; NULL for NULL
+ */
 KIWI_EXPORT const double *kiwi_measurement_time(const kiwi_measurement *m);
 
-/* Column k's values (rows of them), name and unit ("" when none); NULL
- * for NULL or k out of range. */
+/** Column k's values (rows of them), name and unit ("" when none); NULL
+ * for NULL or k out of range.
+ * @param m the measurement
+ * @param k the column (0-based)
+ * @return column k's values, owned by the measurement; NULL for NULL or k out
+ * of range
+ */
 KIWI_EXPORT const double *kiwi_measurement_values(const kiwi_measurement *m,
                                                   size_t k);
+/**
+ * Column k's name.
+ * @param m the measurement
+ * @param k the column (0-based)
+ * @return the name, owned by the measurement; NULL for NULL or k out of range
+ */
 KIWI_EXPORT const char *kiwi_measurement_name(const kiwi_measurement *m,
                                               size_t k);
+/**
+ * Column k's unit.
+ * @param m the measurement
+ * @param k the column (0-based)
+ * @return the unit ("" when none); NULL for NULL or k out of range
+ */
 KIWI_EXPORT const char *kiwi_measurement_unit(const kiwi_measurement *m,
                                               size_t k);
 
-/* The column named `name` into *index; KIWI_EARG naming the columns there
- * are when there is none. */
+/** The column named `name` into *index; KIWI_EARG naming the columns there
+ * are when there is none.
+ * @param m the measurement
+ * @param name the column's name
+ * @param[out] index receives its index (0-based)
+ * @param err receives the status and a message on failure (may be NULL)
+ * @return KIWI_OK, or a negative KIWI_E* status (err says what and where)
+ */
 KIWI_EXPORT int kiwi_measurement_find(const kiwi_measurement *m,
                                       const char *name, size_t *index,
                                       kiwi_error *err);

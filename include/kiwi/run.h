@@ -1,4 +1,5 @@
-/*
+/**
+ * @file
  * libkiwidrive: the model of a measured run (kiwi/measurement.h) and the
  * measures of how well it matches; kiwi/fit.h fits its parameters.
  *
@@ -33,21 +34,22 @@
 
 KIWI_BEGIN_DECLS
 
-/* The columns of a run: three set-points, speeds and currents. */
+/** The columns of a run: three set-points, speeds and currents. */
 typedef struct kiwi_run_columns {
-  unsigned version;        /* KIWI_RUN_COLUMNS_VERSION */
-  const char *setpoint[3]; /* motor-shaft rad/s */
-  const char *speed[3];    /* motor-shaft rad/s */
-  const char *current[3];  /* A, without sign */
-  double speed_quantum;    /* rad/s of the logged speeds (0: none) */
-  double current_quantum;  /* A of the logged currents (0: none) */
-  double speed_sign;       /* a logged motor speed per model wheel speed /
+  unsigned version;        /**< KIWI_RUN_COLUMNS_VERSION */
+  const char *setpoint[3]; /**< motor-shaft rad/s */
+  const char *speed[3];    /**< motor-shaft rad/s */
+  const char *current[3];  /**< A, without sign */
+  double speed_quantum;    /**< rad/s of the logged speeds (0: none) */
+  double current_quantum;  /**< A of the logged currents (0: none) */
+  double speed_sign;       /**< a logged motor speed per model wheel speed /
                               (n_1 n_2): +1 or -1 (the Robotino 2 logs
                               turn the other way: -1) */
 } kiwi_run_columns;
 
+/** The current version of kiwi_run_columns (its `version` field). */
 #define KIWI_RUN_COLUMNS_VERSION 1u
-/* the Robotino 2 logs: 2.83 rad/s and 1/39 A steps (data/robotino2) */
+/** the Robotino 2 logs: 2.83 rad/s and 1/39 A steps (data/robotino2) */
 #define KIWI_RUN_COLUMNS_INIT                                                  \
   {                                                                            \
     KIWI_RUN_COLUMNS_VERSION, {"m1setvel", "m2setvel", "m3setvel"},            \
@@ -55,14 +57,22 @@ typedef struct kiwi_run_columns {
         2.8274333882308138, 1.0 / 39.0, -1.0                                   \
   }
 
+/**
+ * Fills *columns with the defaults of that version (1 to
+ * KIWI_RUN_COLUMNS_VERSION).
+ * @param[out] columns filled with the defaults (the Robotino 2 logs' column
+ * names)
+ * @param version the struct version wanted, 1 to the header's current one
+ * @return KIWI_OK, or KIWI_EARG for NULL or an unknown version
+ */
 KIWI_EXPORT int kiwi_run_columns_init(kiwi_run_columns *columns,
                                       unsigned version);
 
-/* The longest run simulated, s from t = 0 to its last row: an hour of
+/** The longest run simulated, s from t = 0 to its last row: an hour of
  * the robot's loop (360,000 periods at 10 ms, minutes of CVODE). */
 #define KIWI_RUN_MAX_SPAN 3600.0
 
-/*
+/**
  * Simulates the measured run `run` (its set-points) with the robot of
  * `params`: speeds and currents at the run's times into speed and current
  * (rows x 3 each, row-major: [row * 3 + motor]; capacities in doubles;
@@ -71,6 +81,17 @@ KIWI_EXPORT int kiwi_run_columns_init(kiwi_run_columns *columns,
  * given), a column is missing or the run ends after KIWI_RUN_MAX_SPAN;
  * KIWI_ENUMERIC when CVODE fails. Memory does not grow with the run's span:
  * each row is read off as the loop passes it.
+ * @param params the robot's parameters (not modified)
+ * @param run the measured run
+ * @param columns which columns of the run hold what (NULL: the Robotino 2 logs'
+ * layout)
+ * @param[out] speed receives the motor speeds at each row, rad/s, rows x 3
+ * @param speed_capacity doubles speed holds (speed NULL with 0: a size query)
+ * @param[out] current receives the motor currents, A, rows x 3 (may be NULL)
+ * @param current_capacity doubles current holds
+ * @param err receives the status and a message on failure (may be NULL)
+ * @return KIWI_OK; for a size query (the buffer NULL, its capacity 0) the
+ * capacity needed; or a negative KIWI_E* status (err says what and where)
  */
 KIWI_EXPORT int kiwi_run_simulate(const kiwi_params *params,
                                   const kiwi_measurement *run,
@@ -79,12 +100,22 @@ KIWI_EXPORT int kiwi_run_simulate(const kiwi_params *params,
                                   double *current, size_t current_capacity,
                                   kiwi_error *err);
 
-/*
+/**
  * The path the robot would drive without slip: the body velocity from the
  * run's measured motor speeds (kinematics T4, kiwi/kinematics.h), turned
  * into the global frame and integrated by the trapezoidal rule from pose0
  * (x, y in m, phi_z in rad; NULL: 0). pose receives rows x 3 (row-major);
  * capacity in doubles.
+ * @param params the robot's parameters (not modified)
+ * @param run the measured run
+ * @param columns which columns of the run hold what (NULL: the Robotino 2 logs'
+ * layout)
+ * @param pose0 the starting pose (x m, y m, phi rad; NULL: zero)
+ * @param[out] pose receives the pose at each row: x, y (m), phi (rad), rows x 3
+ * @param capacity doubles pose holds (rows x 3)
+ * @param err receives the status and a message on failure (may be NULL)
+ * @return KIWI_OK; for a size query (the buffer NULL, its capacity 0) the
+ * capacity needed; or a negative KIWI_E* status (err says what and where)
  */
 KIWI_EXPORT int kiwi_run_odometry(const kiwi_params *params,
                                   const kiwi_measurement *run,
@@ -92,13 +123,23 @@ KIWI_EXPORT int kiwi_run_odometry(const kiwi_params *params,
                                   const double pose0[3], double *pose,
                                   size_t capacity, kiwi_error *err);
 
-/*
+/**
  * The path the robot of `params` drives from the run's set-points alone:
  * its loop and drivetrain simulated (kiwi_run_simulate), the simulated
  * wheel speeds through the kinematics T4, the floor's slip taken off (the
  * body velocity times 1 - slip_xi, 1 - slip_eta, 1 - slip_omega), turned
  * into the global frame and integrated as kiwi_run_odometry does, from
  * pose0 (x, y in m, phi_z in rad; NULL: 0) into pose (rows x 3).
+ * @param params the robot's parameters (not modified)
+ * @param run the measured run
+ * @param columns which columns of the run hold what (NULL: the Robotino 2 logs'
+ * layout)
+ * @param pose0 the starting pose (x m, y m, phi rad; NULL: zero)
+ * @param[out] pose receives the pose at each row: x, y (m), phi (rad), rows x 3
+ * @param capacity doubles pose holds (rows x 3)
+ * @param err receives the status and a message on failure (may be NULL)
+ * @return KIWI_OK; for a size query (the buffer NULL, its capacity 0) the
+ * capacity needed; or a negative KIWI_E* status (err says what and where)
  */
 KIWI_EXPORT int kiwi_run_path(const kiwi_params *params,
                               const kiwi_measurement *run,
@@ -106,44 +147,63 @@ KIWI_EXPORT int kiwi_run_path(const kiwi_params *params,
                               const double pose0[3], double *pose,
                               size_t capacity, kiwi_error *err);
 
-/*
+/**
  * The overhead camera's pose of a run, in SI and the model's frame
  * conventions: the columns names[0..2] (NULL: "xpos", "ypos" in pixels and
  * "ang" in deg, the Robotino 2 driving runs') with `pixel` m per pixel
  * (the source's calibration: 0.00184), the image's downward y turned up,
  * and the heading phi_z = ang + 90 deg unwrapped (the image's angle is of
  * the robot's eta), into pose (rows x 3: x, y in m, phi_z in rad).
+ * @param run the measured run
+ * @param names the columns of the camera's x, y (pixels) and heading
+ * @param pixel metres a pixel
+ * @param[out] pose receives the pose at each row: x, y (m), phi (rad), rows x 3
+ * @param capacity doubles pose holds (rows x 3)
+ * @param err receives the status and a message on failure (may be NULL)
+ * @return KIWI_OK; for a size query (the buffer NULL, its capacity 0) the
+ * capacity needed; or a negative KIWI_E* status (err says what and where)
  */
 KIWI_EXPORT int kiwi_run_camera(const kiwi_measurement *run,
                                 const char *const names[3], double pixel,
                                 double *pose, size_t capacity, kiwi_error *err);
 
-/* How well a simulation matches a run, per motor (speeds, then currents). */
+/** How well a simulation matches a run, per motor (speeds, then currents). */
 typedef struct kiwi_run_fit {
-  unsigned version;        /* KIWI_RUN_FIT_VERSION */
-  double rms[6];           /* RMS error, rad/s or A */
-  double relative[6];      /* rms / RMS of the measurement */
-  double floor_removed[6]; /* sqrt(max(0, rms^2 - q^2)) / RMS of the
+  unsigned version;        /**< KIWI_RUN_FIT_VERSION */
+  double rms[6];           /**< RMS error, rad/s or A */
+  double relative[6];      /**< rms / RMS of the measurement */
+  double floor_removed[6]; /**< sqrt(max(0, rms^2 - q^2)) / RMS of the
                               measurement, q = quantum / sqrt(12): the
                               error beyond the logs' own rounding */
-  double fit[6];           /* MATLAB compare's 100 (1 - ||y - y_hat|| /
+  double fit[6];           /**< MATLAB compare's 100 (1 - ||y - y_hat|| /
                               ||y - mean(y)||), % */
-  /* the three motors pooled, beyond the rounding: sqrt(sum_k max(0,
+  /** the three motors pooled, beyond the rounding: sqrt(sum_k max(0,
    * rms_k^2 - q^2)) / sqrt(sum_k RMS_k^2), speeds then currents (a motor
    * that stands still counts with its small share, not as a ratio of two
    * small numbers) */
   double pooled[2];
 } kiwi_run_fit;
 
+/** The current version of kiwi_run_fit (its `version` field). */
 #define KIWI_RUN_FIT_VERSION 1u
+/** Initialiser of kiwi_run_fit: the current version and its defaults. */
 #define KIWI_RUN_FIT_INIT                                                      \
   {                                                                            \
     KIWI_RUN_FIT_VERSION, {0}, {0}, {0}, {0}, { 0 }                            \
   }
 
-/* The measures of the simulated speed and current (as kiwi_run_simulate
+/** The measures of the simulated speed and current (as kiwi_run_simulate
  * gives them) against the run. current may be NULL (a model without
- * currents, kiwi/run_system.h): the current measures are then NaN. */
+ * currents, kiwi/run_system.h): the current measures are then NaN.
+ * @param run the measured run
+ * @param columns which columns of the run hold what (NULL: the Robotino 2 logs'
+ * layout)
+ * @param speed the model's motor speeds, rad/s, rows x 3
+ * @param current the model's currents, A, rows x 3 (NULL: speeds alone)
+ * @param[out] fit receives the fit measures
+ * @param err receives the status and a message on failure (may be NULL)
+ * @return KIWI_OK, or a negative KIWI_E* status (err says what and where)
+ */
 KIWI_EXPORT int kiwi_run_compare(const kiwi_measurement *run,
                                  const kiwi_run_columns *columns,
                                  const double *speed, const double *current,

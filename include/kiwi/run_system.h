@@ -1,4 +1,5 @@
-/*
+/**
+ * @file
  * libkiwidrive: a measured run (kiwi/measurement.h, its columns as
  * kiwi/run.h names them) and a black-box discrete system: the run on a
  * uniform time grid, a model of each motor's set-point to its speed by
@@ -21,7 +22,7 @@
 
 KIWI_BEGIN_DECLS
 
-/*
+/**
  * The run on the grid t0 + k ts (s; k = 0 .. samples - 1, t0 the first
  * time stamp, the last grid time at or before the last stamp): each
  * motor's set-point held from its row on (a logged value applies from its
@@ -30,6 +31,17 @@ KIWI_BEGIN_DECLS
  * (row-major; capacity in doubles each); setpoint NULL with capacity 0
  * returns samples x 3 (a size query). *samples (may be NULL) gets the
  * count. columns NULL: the Robotino 2 names.
+ * @param run the measured run
+ * @param columns which columns of the run hold what (NULL: the Robotino 2 logs'
+ * layout)
+ * @param ts the grid's step, s
+ * @param[out] setpoint receives the set-points on the grid, samples x 3, rad/s
+ * @param[out] speed receives the speeds on the grid, samples x 3, rad/s
+ * @param capacity doubles setpoint and speed each hold
+ * @param[out] samples receives the number of grid samples
+ * @param err receives the status and a message on failure (may be NULL)
+ * @return KIWI_OK; for a size query (the buffer NULL, its capacity 0) the
+ * capacity needed; or a negative KIWI_E* status (err says what and where)
  */
 KIWI_EXPORT int kiwi_run_resample(const kiwi_measurement *run,
                                   const kiwi_run_columns *columns, double ts,
@@ -37,7 +49,7 @@ KIWI_EXPORT int kiwi_run_resample(const kiwi_measurement *run,
                                   size_t capacity, size_t *samples,
                                   kiwi_error *err);
 
-/*
+/**
  * A discrete model (sampling time ts, s) of the runs' drive, motor by
  * motor: each motor's set-point to its measured speed identified from all
  * runs (resampled as kiwi_run_resample does, each run one experiment)
@@ -46,6 +58,17 @@ KIWI_EXPORT int kiwi_run_resample(const kiwi_measurement *run,
  * columns, outputs the speed columns, motor-shaft rad/s. reports (3, may
  * be NULL) receive each motor's report. A motor whose set-point is zero
  * in every run cannot be identified (KIWI_EARG naming it).
+ * @param[out] model receives the identified discrete system (NULL on failure;
+ * free with kiwi_lti_free)
+ * @param runs the measured runs
+ * @param count number of runs
+ * @param columns which columns of the run hold what (NULL: the Robotino 2 logs'
+ * layout)
+ * @param ts the model's sampling time, s
+ * @param options order, method, horizon (NULL: the defaults)
+ * @param[out] reports receives one report a motor (may be NULL)
+ * @param err receives the status and a message on failure (may be NULL)
+ * @return KIWI_OK, or a negative KIWI_E* status (err says what and where)
  */
 KIWI_EXPORT int
 kiwi_run_identify(kiwi_lti **model, const kiwi_measurement *const *runs,
@@ -53,7 +76,7 @@ kiwi_run_identify(kiwi_lti **model, const kiwi_measurement *const *runs,
                   const kiwi_subspace_options *options,
                   kiwi_subspace_report reports[3], kiwi_error *err);
 
-/*
+/**
  * The discrete `sys` (3 inputs: the motors' set-points; its first 3
  * outputs: their speeds, motor-shaft rad/s; as kiwi_run_identify makes
  * it) driven from rest by the run's set-points on the grid t0 + k ts of
@@ -61,6 +84,15 @@ kiwi_run_identify(kiwi_lti **model, const kiwi_measurement *const *runs,
  * time stamps into speed (rows x 3, row-major; capacity in doubles; NULL
  * with 0: a size query). The black box has no currents: pass NULL
  * currents to kiwi_run_compare.
+ * @param sys the discrete black box (3 inputs, speeds its first 3 outputs)
+ * @param run the measured run
+ * @param columns which columns of the run hold what (NULL: the Robotino 2 logs'
+ * layout)
+ * @param[out] speed receives the speeds at each row, rad/s, rows x 3
+ * @param capacity doubles speed holds (speed NULL with 0: a size query)
+ * @param err receives the status and a message on failure (may be NULL)
+ * @return KIWI_OK; for a size query (the buffer NULL, its capacity 0) the
+ * capacity needed; or a negative KIWI_E* status (err says what and where)
  */
 KIWI_EXPORT int kiwi_run_simulate_system(const kiwi_lti *sys,
                                          const kiwi_measurement *run,

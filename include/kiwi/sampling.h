@@ -1,4 +1,5 @@
-/*
+/**
+ * @file
  * libkiwidrive: sampled models. Continuous LTI systems to discrete ones
  * (c2d) by the usual methods, and back (d2c) for the zero-order hold and
  * Tustin, at any sampling time T > 0 (s). Also the matrix exponential.
@@ -48,6 +49,7 @@
 
 KIWI_BEGIN_DECLS
 
+/** A discretisation method. */
 typedef enum kiwi_c2d_method {
   KIWI_C2D_ZOH = 0,
   KIWI_C2D_FOH = 1,
@@ -59,31 +61,47 @@ typedef enum kiwi_c2d_method {
   KIWI_C2D_BACKWARD = 7
 } kiwi_c2d_method;
 
-/* Name of a method ("zoh", "foh", "tustin", "prewarp", "matched",
+/** Name of a method ("zoh", "foh", "tustin", "prewarp", "matched",
  * "impulse", "euler", "backward"), or "unknown" (as kiwi_stability_name
- * and kiwi_status_name). Static string, never NULL. */
+ * and kiwi_status_name). Static string, never NULL.
+ * @param method the discretisation method
+ * @return a static string ("unknown" for a value out of range)
+ */
 KIWI_EXPORT const char *kiwi_c2d_method_name(kiwi_c2d_method method);
 
-/* The method of that name; KIWI_EARG for an unknown name. */
+/**
+ * The method of that name; KIWI_EARG for an unknown name.
+ * @param name the method's name ("zoh", "tustin", ...)
+ * @param[out] method receives the method
+ * @param err receives the status and a message on failure (may be NULL)
+ * @return KIWI_OK, or a negative KIWI_E* status (err says what and where)
+ */
 KIWI_EXPORT int kiwi_c2d_method_parse(const char *name, kiwi_c2d_method *method,
                                       kiwi_error *err);
 
+/** How kiwi_lti_c2d and kiwi_lti_d2c discretise (KIWI_C2D_OPTIONS_INIT). */
 typedef struct kiwi_c2d_options {
-  unsigned version;       /* KIWI_C2D_OPTIONS_VERSION */
-  kiwi_c2d_method method; /* default zoh */
-  double prewarp;         /* w0 in rad/s, for KIWI_C2D_PREWARP only */
+  unsigned version;       /**< KIWI_C2D_OPTIONS_VERSION */
+  kiwi_c2d_method method; /**< default zoh */
+  double prewarp;         /**< w0 in rad/s, for KIWI_C2D_PREWARP only */
 } kiwi_c2d_options;
 
+/** The current version of kiwi_c2d_options (its `version` field). */
 #define KIWI_C2D_OPTIONS_VERSION 1u
+/** Initialiser of kiwi_c2d_options: the current version and its defaults. */
 #define KIWI_C2D_OPTIONS_INIT                                                  \
   { KIWI_C2D_OPTIONS_VERSION, KIWI_C2D_ZOH, 0.0 }
 
-/* Fills *options with the defaults (zoh) of that version of the struct (1
- * to KIWI_C2D_OPTIONS_VERSION). KIWI_EARG for NULL or an unknown version. */
+/** Fills *options with the defaults (zoh) of that version of the struct (1
+ * to KIWI_C2D_OPTIONS_VERSION). KIWI_EARG for NULL or an unknown version.
+ * @param[out] options filled with the defaults
+ * @param version the struct version wanted, 1 to the header's current one
+ * @return KIWI_OK, or KIWI_EARG for NULL or an unknown version
+ */
 KIWI_EXPORT int kiwi_c2d_options_init(kiwi_c2d_options *options,
                                       unsigned version);
 
-/*
+/**
  * The discrete system sampling the continuous `sys` every `ts` seconds
  * (finite, > 0) by options->method (NULL: zoh). Inputs and outputs keep
  * their names; states keep theirs for zoh, impulse and euler, where the
@@ -91,11 +109,17 @@ KIWI_EXPORT int kiwi_c2d_options_init(kiwi_c2d_options *options,
  * KIWI_EARG for a discrete `sys`, a bad ts or w0; KIWI_ESINGULAR when
  * I - A T/2 (tustin, prewarp) or I - A T (backward) is singular, i.e. A
  * has an eigenvalue at 2/T (1/T); KIWI_ENUMERIC when exp(A T) overflows.
+ * @param[out] out receives the discrete system (NULL on failure)
+ * @param sys the continuous system
+ * @param ts sampling time, s (>= KIWI_LTI_MIN_TS)
+ * @param options method and its settings (NULL: zoh)
+ * @param err receives the status and a message on failure (may be NULL)
+ * @return KIWI_OK, or a negative KIWI_E* status (err says what and where)
  */
 KIWI_EXPORT int kiwi_lti_c2d(kiwi_lti **out, const kiwi_lti *sys, double ts,
                              const kiwi_c2d_options *options, kiwi_error *err);
 
-/*
+/**
  * The continuous system whose sampling by options->method (NULL: zoh) is
  * the discrete `sys`, at its sampling time: the inverse of kiwi_lti_c2d for
  * zoh, tustin and prewarp (with the same options->prewarp, so that a
@@ -104,6 +128,11 @@ KIWI_EXPORT int kiwi_lti_c2d(kiwi_lti **out, const kiwi_lti *sys, double ts,
  * KIWI_ESINGULAR when Ad has an eigenvalue on the closed negative real
  * axis (no real logarithm), and Tustin when Ad has one at z = -1. Other
  * methods give KIWI_EARG.
+ * @param[out] out receives the continuous system (NULL on failure)
+ * @param sys the discrete system
+ * @param options method and its settings (NULL: zoh)
+ * @param err receives the status and a message on failure (may be NULL)
+ * @return KIWI_OK, or a negative KIWI_E* status (err says what and where)
  */
 KIWI_EXPORT int kiwi_lti_d2c(kiwi_lti **out, const kiwi_lti *sys,
                              const kiwi_c2d_options *options, kiwi_error *err);

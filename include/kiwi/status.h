@@ -1,4 +1,5 @@
-/*
+/**
+ * @file
  * libkiwidrive: status codes and the caller-supplied error record.
  *
  * Every fallible function returns an int status: KIWI_OK (0) on success, a
@@ -31,7 +32,7 @@
 
 KIWI_BEGIN_DECLS
 
-/*
+/**
  * The status list, once: X(name, value, description). It yields the enum
  * below and the text of kiwi_status_text().
  */
@@ -48,37 +49,45 @@ KIWI_BEGIN_DECLS
   X(KIWI_ECOUNT, -9, "wrong number of values")                                 \
   X(KIWI_ESTOPPED, -10, "stopped by a callback")
 
+/** The status codes (KIWI_STATUS_LIST): KIWI_OK = 0, errors negative; the
+ * values are pinned. */
 typedef enum kiwi_status {
+/** @cond KIWI_INTERNAL */
 #define KIWI_STATUS_ENUM_(name, value, text) name = value,
+  /** @endcond */
   KIWI_STATUS_LIST(KIWI_STATUS_ENUM_)
 #undef KIWI_STATUS_ENUM_
-      KIWI_STATUS_LAST_ = -10 /* the most negative code in use */
+      KIWI_STATUS_LAST_ = -10 /**< the most negative code in use */
 } kiwi_status;
 
-/* Capacity of kiwi_error.message in bytes, terminating NUL included. */
+/** Capacity of kiwi_error.message in bytes, terminating NUL included. */
 #define KIWI_ERROR_MESSAGE_SIZE 1024
 
-/* Details of a failed call. Owned by the caller; usually on the stack. */
+/** Details of a failed call. Owned by the caller; usually on the stack. */
 typedef struct kiwi_error {
-  int status;                            /* a kiwi_status value */
-  char message[KIWI_ERROR_MESSAGE_SIZE]; /* NUL-terminated, UTF-8 */
+  int status;                            /**< a kiwi_status value */
+  char message[KIWI_ERROR_MESSAGE_SIZE]; /**< NUL-terminated, UTF-8 */
 } kiwi_error;
 
-/* A zero-initialised error: status KIWI_OK, empty message. */
+/** A zero-initialised error: status KIWI_OK, empty message. */
 #define KIWI_ERROR_INIT                                                        \
   {                                                                            \
     0, { 0 }                                                                   \
   }
 
-/*
+/**
  * Short English text for a status code ("invalid parameter"). Never NULL:
  * an unknown code gives "unknown status". The string is static.
+ * @param status a status code (KIWI_OK or a KIWI_E* value)
+ * @return a static string
  */
 KIWI_EXPORT const char *kiwi_status_text(int status);
 
-/*
+/**
  * Symbolic name of a status code ("KIWI_EPARAM"), or "KIWI_UNKNOWN".
  * The string is static.
+ * @param status a status code (KIWI_OK or a KIWI_E* value)
+ * @return a static string ("KIWI_UNKNOWN" for other values)
  */
 KIWI_EXPORT const char *kiwi_status_name(int status);
 
