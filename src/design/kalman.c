@@ -44,13 +44,13 @@ static int kiwi__filter_gain(size_t n, size_t p, const double *C,
   return KIWI_OK;
 }
 
-int kiwi_lti_kalman(const kiwi_lti *sys, const double *Qn, const double *Rn,
-                    const double *Nn, const kiwi_kalman_options *options,
-                    double *L, size_t l_capacity, double *P, size_t p_capacity,
-                    double *poles, size_t poles_capacity,
-                    kiwi_riccati_report *report, kiwi_error *err) {
-  const char *who = "kiwi_lti_kalman";
-  KIWI__REQUIRE(sys, who, err);
+/* The options of kiwi_lti_kalman (NULL: the defaults), checked: G and g
+ * (G NULL: B with g = m) and the form. */
+static int kiwi__kalman_options(const kiwi_lti *sys,
+                                const kiwi_kalman_options *options,
+                                const double **G, size_t *g,
+                                kiwi_kalman_form *form, const char *who,
+                                kiwi_error *err) {
   static const kiwi_kalman_options defaults = KIWI_KALMAN_OPTIONS_INIT;
   if (options == NULL) {
     options = &defaults;
@@ -62,32 +62,37 @@ int kiwi_lti_kalman(const kiwi_lti *sys, const double *Qn, const double *Rn,
       return checked;
     }
   }
-  const double *G = options->G;
-  size_t g = options->g;
-  kiwi_kalman_form form = options->form;
-  size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys),
-         p = kiwi_lti_output_count(sys);
-  if (KIWI__IS_SIZE_QUERY(L, l_capacity)) {
-    return kiwi__size_answer(n * p, 0, who, err);
-  }
-  if (n == 0) {
-    return kiwi__fail(err, KIWI_EARG,
-                      "%s: the system has no states: nothing to estimate", who);
-  }
-  if (form != KIWI_KALMAN_PREDICTOR && form != KIWI_KALMAN_FILTER) {
+  *G = options->G;
+  *g = options->g;
+  *form = options->form;
+  if (*form != KIWI_KALMAN_PREDICTOR && *form != KIWI_KALMAN_FILTER) {
     return kiwi__fail(err, KIWI_EARG,
                       "%s: options->form = %d: KIWI_KALMAN_PREDICTOR or "
                       "KIWI_KALMAN_FILTER",
-                      who, (int)form);
+                      who, (int)*form);
   }
-  if (G == NULL) {
-    G = kiwi_lti_data(sys, KIWI_LTI_B);
-    g = m;
+  if (*G == NULL) {
+    *G = kiwi_lti_data(sys, KIWI_LTI_B);
+    *g = kiwi_lti_input_count(sys);
   }
-  if (g == 0) {
+  if (*g == 0) {
     return kiwi__fail(err, KIWI_EARG, "%s: options->g = 0: no process noise",
                       who);
   }
+  return KIWI_OK;
+}
+
+/* The rest of kiwi_lti_kalman's arguments: the report's version, the
+ * output buffers, G and the covariances. */
+static int kiwi__kalman_check(const kiwi_lti *sys, const double *G, size_t g,
+                              const double *Qn, const double *Rn,
+                              const double *Nn, const double *L,
+                              size_t l_capacity, const double *P,
+                              size_t p_capacity, const double *poles,
+                              size_t poles_capacity,
+                              const kiwi_riccati_report *report,
+                              const char *who, kiwi_error *err) {
+  size_t n = kiwi_lti_state_count(sys), p = kiwi_lti_output_count(sys);
   if (report != NULL) {
     int status =
         kiwi__check_version(report->version, KIWI_RICCATI_REPORT_VERSION,
@@ -106,6 +111,54 @@ int kiwi_lti_kalman(const kiwi_lti *sys, const double *Qn, const double *Rn,
   if (status == KIWI_OK) {
     status = kiwi__check_weights(g, p, Qn, Rn, Nn, covariances, who, err);
   }
+  return status;
+}
+
+/* The dual regulator problem's weights: G Qn G' (n x n) into GQG, and G Nn
+ * (n x p) into GN when Nn is given; GQ (n x g) is workspace. */
+static void kiwi__kalman_weights(const double *G, size_t n, size_t g, size_t p,
+                                 const double *Qn, const double *Nn, double *GQ,
+                                 double *GQG, double *GN) {
+  kiwi__matmul(G, Qn, GQ, n, g, g);
+  for (size_t i = 0; i < n; ++i) {
+    for (size_t j = 0; j < n; ++j) {
+      double sum = 0.0;
+      for (size_t l = 0; l < g; ++l) {
+        sum += GQ[i * g + l] * G[j * g + l];
+      }
+      GQG[i * n + j] = sum;
+    }
+  }
+  if (Nn != NULL) {
+    kiwi__matmul(G, Nn, GN, n, g, p);
+  }
+}
+
+int kiwi_lti_kalman(const kiwi_lti *sys, const double *Qn, const double *Rn,
+                    const double *Nn, const kiwi_kalman_options *options,
+                    double *L, size_t l_capacity, double *P, size_t p_capacity,
+                    double *poles, size_t poles_capacity,
+                    kiwi_riccati_report *report, kiwi_error *err) {
+  const char *who = "kiwi_lti_kalman";
+  KIWI__REQUIRE(sys, who, err);
+  const double *G = NULL;
+  size_t g = 0;
+  kiwi_kalman_form form = KIWI_KALMAN_PREDICTOR;
+  int status = kiwi__kalman_options(sys, options, &G, &g, &form, who, err);
+  if (status != KIWI_OK) {
+    return status;
+  }
+  size_t n = kiwi_lti_state_count(sys), p = kiwi_lti_output_count(sys);
+  if (KIWI__IS_SIZE_QUERY(L, l_capacity)) {
+    return kiwi__size_answer(n * p, 0, who, err);
+  }
+  if (n == 0) {
+    return kiwi__fail(err, KIWI_EARG,
+                      "%s: the system has no states: nothing to estimate", who);
+  }
+  status =
+      kiwi__kalman_check(sys, G, g, Qn, Rn, Nn, L, l_capacity, P, p_capacity,
+                         poles, poles_capacity, report, who, err);
   if (status != KIWI_OK) {
     return status;
   }
@@ -120,19 +173,7 @@ int kiwi_lti_kalman(const kiwi_lti *sys, const double *Qn, const double *Rn,
   kiwi__transpose(kiwi_lti_data(sys, KIWI_LTI_A), n, n, At);
   const double *C = kiwi_lti_data(sys, KIWI_LTI_C);
   kiwi__transpose(C, p, n, Ct);
-  kiwi__matmul(G, Qn, GQ, n, g, g);
-  for (size_t i = 0; i < n; ++i) { /* G Qn G' */
-    for (size_t j = 0; j < n; ++j) {
-      double sum = 0.0;
-      for (size_t l = 0; l < g; ++l) {
-        sum += GQ[i * g + l] * G[j * g + l];
-      }
-      GQG[i * n + j] = sum;
-    }
-  }
-  if (Nn != NULL) {
-    kiwi__matmul(G, Nn, GN, n, g, p);
-  }
+  kiwi__kalman_weights(G, n, g, p, Qn, Nn, GQ, GQG, GN);
   static const char *conditions[2] = {
       "(C, A) is not detectable: a mode no output sees is unstable",
       "a mode the process noise does not excite (A, G Qn^1/2) is unstable "

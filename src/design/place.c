@@ -167,6 +167,54 @@ static int kiwi__placement_failure(const kiwi_lti *sys, size_t placed,
                     who, placed, n, info);
 }
 
+/* The numerical rank of B (n x m, column-major), from its singular values
+ * (LAPACK dgesdd): those above 1e-10 of the largest. */
+static int kiwi__input_rank(const double *b, size_t n, size_t m, size_t *rank,
+                            const char *who, kiwi_error *err) {
+  double *bs = malloc((n * m + n + m + 1) * sizeof(double));
+  if (bs == NULL) {
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
+  }
+  double *sv = bs + n * m;
+  memcpy(bs, b, n * m * sizeof(double));
+  size_t k = n < m ? n : m;
+  *rank = 0;
+  if (LAPACKE_dgesdd(LAPACK_COL_MAJOR, 'N', (lapack_int)n, (lapack_int)m, bs,
+                     (lapack_int)(n > 1 ? n : 1), sv, NULL, 1, NULL, 1) == 0) {
+    double largest = k > 0 ? sv[0] : 0.0;
+    for (size_t l = 0; l < k; ++l) {
+      *rank += sv[l] > 1e-10 * largest;
+    }
+  }
+  free(bs);
+  return KIWI_OK;
+}
+
+/* SLICOT SB01BD on the column-major a (n x n) and b (n x m), the wanted
+ * poles in wr, wi: the feedback F (m x n, column-major) into f; z, dwork
+ * (ldwork doubles) workspace. Every eigenvalue of A is moved (alpha below
+ * all of them); a pole SB01BD could not place is a failure explained by
+ * kiwi__placement_failure. */
+static int kiwi__place_sb01bd(const kiwi_lti *sys, int discrete, double size,
+                              double *a, double *b, double *wr, double *wi,
+                              double *f, double *z, double *dwork,
+                              size_t ldwork, const char *who, kiwi_error *err) {
+  size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys);
+  kiwi__fint fn = (kiwi__fint)n, fm = (kiwi__fint)m, np = fn;
+  kiwi__fint ld = fn > 1 ? fn : 1, ldf = fm > 1 ? fm : 1;
+  kiwi__fint nfp = 0, nap = 0, nup = 0, iwarn = 0, info = 0;
+  kiwi__fint ldw = (kiwi__fint)ldwork;
+  double alpha = discrete ? 0.0 : -DBL_MAX, tol = 0.0;
+  sb01bd_(discrete ? "D" : "C", &fn, &fm, &np, &alpha, a, &ld, b, &ld, wr, wi,
+          &nfp, &nap, &nup, f, &ldf, z, &ld, &tol, dwork, &ldw, &iwarn, &info,
+          1);
+  if (info != 0 || nup > 0 || nap != fn) {
+    return kiwi__placement_failure(sys, (size_t)nap, (size_t)nup, size,
+                                   (int)info, who, err);
+  }
+  return KIWI_OK;
+}
+
 int kiwi_lti_place(const kiwi_lti *sys, const double *poles, size_t count,
                    double *K, size_t k_capacity, double *placed,
                    size_t placed_capacity, kiwi_error *err) {
@@ -206,44 +254,19 @@ int kiwi_lti_place(const kiwi_lti *sys, const double *poles, size_t count,
   double *z = f + m * n, *dwork = z + n * n, *got = dwork + ldwork;
   kiwi__to_colmajor(A, n, n, a, n);
   kiwi__to_colmajor(B, n, m, b, n);
-  /* rank B, for the multiplicity rule: the singular values of B */
+  /* rank B, for the multiplicity rule */
   size_t rank = 0;
-  {
-    double *bs = malloc((n * m + n + m + 1) * sizeof(double));
-    if (bs != NULL) {
-      double *sv = bs + n * m, largest = 0.0;
-      memcpy(bs, b, n * m * sizeof(double));
-      size_t k = n < m ? n : m;
-      if (LAPACKE_dgesdd(LAPACK_COL_MAJOR, 'N', (lapack_int)n, (lapack_int)m,
-                         bs, (lapack_int)(n > 1 ? n : 1), sv, NULL, 1, NULL,
-                         1) == 0) {
-        largest = k > 0 ? sv[0] : 0.0;
-        for (size_t l = 0; l < k; ++l) {
-          rank += sv[l] > 1e-10 * largest;
-        }
-      }
-      free(bs);
-    }
+  status = kiwi__input_rank(b, n, m, &rank, who, err);
+  if (status == KIWI_OK) {
+    status = kiwi__check_multiplicity(poles, count, rank, who, err);
   }
-  status = kiwi__check_multiplicity(poles, count, rank, who, err);
   for (size_t k = 0; k < n; ++k) {
     wr[k] = poles[2 * k];
     wi[k] = poles[2 * k + 1];
   }
-  kiwi__fint fn = (kiwi__fint)n, fm = (kiwi__fint)m, np = fn;
-  kiwi__fint ld = fn > 1 ? fn : 1, ldf = fm > 1 ? fm : 1;
-  kiwi__fint nfp = 0, nap = 0, nup = 0, iwarn = 0, info = 0;
-  kiwi__fint ldw = (kiwi__fint)ldwork;
-  /* alpha: no eigenvalue of A is kept as it is */
-  double alpha = discrete ? 0.0 : -DBL_MAX, tol = 0.0;
   if (status == KIWI_OK) {
-    sb01bd_(discrete ? "D" : "C", &fn, &fm, &np, &alpha, a, &ld, b, &ld, wr, wi,
-            &nfp, &nap, &nup, f, &ldf, z, &ld, &tol, dwork, &ldw, &iwarn, &info,
-            1);
-    if (info != 0 || nup > 0 || nap != fn) {
-      status = kiwi__placement_failure(sys, (size_t)nap, (size_t)nup, size,
-                                       (int)info, who, err);
-    }
+    status = kiwi__place_sb01bd(sys, discrete, size, a, b, wr, wi, f, z, dwork,
+                                ldwork, who, err);
   }
   if (status == KIWI_OK) { /* K = -F, row-major */
     for (size_t i = 0; i < m; ++i) {

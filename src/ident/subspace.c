@@ -309,25 +309,21 @@ static int kiwi__subspace_model(const kiwi__ib01_work *w, char meth, size_t n,
   return status;
 }
 
-int kiwi_subspace_identify(kiwi_lti **model,
-                           const kiwi_subspace_experiment *experiments,
-                           size_t count, size_t m, size_t p, double ts,
-                           const kiwi_subspace_options *options,
-                           double *singular_values, size_t capacity,
-                           kiwi_subspace_report *report, kiwi_error *err) {
-  const char *who = "kiwi_subspace_identify";
-  KIWI__BEGIN_CREATE(model, who, err);
-  KIWI__REQUIRE(experiments, who, err);
-  KIWI__REQUIRE(report, who, err);
+/* The scalar arguments of kiwi_subspace_identify: the report's and the
+ * options' versions (the options into *o), the sizes, ts and the method. */
+static int kiwi__subspace_check_args(const kiwi_subspace_options *options,
+                                     const kiwi_subspace_report *report,
+                                     size_t count, size_t m, size_t p,
+                                     double ts, kiwi_subspace_options *o,
+                                     const char *who, kiwi_error *err) {
   int status =
       kiwi__check_version(report->version, KIWI_SUBSPACE_REPORT_VERSION,
                           "kiwi_subspace_report", who, err);
-  kiwi_subspace_options o = KIWI_SUBSPACE_OPTIONS_INIT;
   if (status == KIWI_OK && options != NULL) {
     status =
         kiwi__check_version(options->version, KIWI_SUBSPACE_OPTIONS_VERSION,
                             "kiwi_subspace_options", who, err);
-    o = *options;
+    *o = *options;
   }
   if (status != KIWI_OK) {
     return status;
@@ -345,16 +341,83 @@ int kiwi_subspace_identify(kiwi_lti **model,
     return kiwi__fail(err, KIWI_EARG, "%s: ts %g: a sampling time > 0 s", who,
                       ts);
   }
-  if (o.method != KIWI_SUBSPACE_N4SID && o.method != KIWI_SUBSPACE_MOESP) {
+  if (o->method != KIWI_SUBSPACE_N4SID && o->method != KIWI_SUBSPACE_MOESP) {
     return kiwi__fail(err, KIWI_EARG,
                       "%s: method %d: KIWI_SUBSPACE_N4SID or "
                       "KIWI_SUBSPACE_MOESP",
-                      who, o.method);
+                      who, o->method);
   }
+  return KIWI_OK;
+}
+
+/* IB01AD on every experiment (the Cholesky route, QR when the correlation
+ * is not definite), then the model of the order asked for or suggested,
+ * under the lock that SLICOT's IB01 routines need. The singular values go
+ * to sv (p s), the suggested order to *suggested, whether QR was used to
+ * *fallback, the order used to *order. */
+static int kiwi__subspace_solve(kiwi__ib01_work *w,
+                                const kiwi_subspace_options *o,
+                                const kiwi_subspace_experiment *experiments,
+                                size_t count, size_t s, double ts, double *sv,
+                                size_t *suggested, int *fallback, size_t *order,
+                                kiwi_lti **model, const char *who,
+                                kiwi_error *err) {
+  char meth = o->method == KIWI_SUBSPACE_MOESP ? 'M' : 'N';
+  kiwi__fint n = 0, iwarn = 0, info = 0;
+  int status = KIWI_OK;
+  pthread_mutex_lock(&kiwi__ib01_lock);
+  kiwi__ib01ad_all(w, meth, 'C', experiments, count, sv, &n, &iwarn, &info);
+  *fallback = iwarn == 2; /* one block: IB01AD went on by QR itself */
+  if (info == 1) {        /* blocks: the correlation was not definite */
+    *fallback = 1;
+    memset(w->r, 0,
+           (size_t)w->ldr * 2 * (size_t)(w->m + w->l) * (size_t)w->nobr *
+               sizeof(double));
+    kiwi__ib01ad_all(w, meth, 'Q', experiments, count, sv, &n, &iwarn, &info);
+  }
+  if (info != 0) {
+    status = kiwi__fail(err, KIWI_ENUMERIC,
+                        "%s: SLICOT IB01AD failed (info %d)", who, (int)info);
+  } else if (iwarn == 3 || n <= 0) {
+    status = kiwi__fail(err, KIWI_EARG,
+                        "%s: every singular value is zero: the data are "
+                        "identically zero",
+                        who);
+  }
+  *suggested = n > 0 ? (size_t)n : 0;
+  *order = o->order != 0 ? o->order : *suggested;
+  if (status == KIWI_OK && *order >= s) {
+    status = kiwi__fail(err, KIWI_ESIZE,
+                        "%s: the singular values suggest order %zu, which "
+                        "needs block_rows above it (now %zu)",
+                        who, *order, s);
+  }
+  if (status == KIWI_OK) {
+    status = kiwi__subspace_model(w, meth, *order, ts, model, who, err);
+  }
+  pthread_mutex_unlock(&kiwi__ib01_lock);
+  return status;
+}
+
+int kiwi_subspace_identify(kiwi_lti **model,
+                           const kiwi_subspace_experiment *experiments,
+                           size_t count, size_t m, size_t p, double ts,
+                           const kiwi_subspace_options *options,
+                           double *singular_values, size_t capacity,
+                           kiwi_subspace_report *report, kiwi_error *err) {
+  const char *who = "kiwi_subspace_identify";
+  KIWI__BEGIN_CREATE(model, who, err);
+  KIWI__REQUIRE(experiments, who, err);
+  KIWI__REQUIRE(report, who, err);
+  kiwi_subspace_options o = KIWI_SUBSPACE_OPTIONS_INIT;
+  int status =
+      kiwi__subspace_check_args(options, report, count, m, p, ts, &o, who, err);
   size_t total = 0, s = 0;
   double scale = 0.0;
-  status = kiwi__subspace_check_data(experiments, count, m, p, &total, &scale,
-                                     who, err);
+  if (status == KIWI_OK) {
+    status = kiwi__subspace_check_data(experiments, count, m, p, &total, &scale,
+                                       who, err);
+  }
   if (status == KIWI_OK) {
     status = kiwi__subspace_block_rows(&o, experiments, count, m, p, total, &s,
                                        who, err);
@@ -363,13 +426,13 @@ int kiwi_subspace_identify(kiwi_lti **model,
     status = kiwi__subspace_check_excitation(experiments, count, m, total,
                                              scale, who, err);
   }
+  if (status == KIWI_OK && singular_values != NULL && capacity < p * s) {
+    status = kiwi__fail(err, KIWI_ESIZE,
+                        "%s: capacity %zu: the singular values need %zu", who,
+                        capacity, p * s);
+  }
   if (status != KIWI_OK) {
     return status;
-  }
-  if (singular_values != NULL && capacity < p * s) {
-    return kiwi__fail(err, KIWI_ESIZE,
-                      "%s: capacity %zu: the singular values need %zu", who,
-                      capacity, p * s);
   }
   size_t longest = 0;
   for (size_t e = 0; e < count; ++e) {
@@ -385,40 +448,13 @@ int kiwi_subspace_identify(kiwi_lti **model,
     return kiwi__fail(err, KIWI_ENOMEM, "%s: out of memory (block_rows %zu)",
                       who, s);
   }
-  char meth = o.method == KIWI_SUBSPACE_MOESP ? 'M' : 'N';
-  kiwi__fint n = 0, iwarn = 0, info = 0;
+  size_t order = 0, suggested = 0;
   int fallback = 0;
-  pthread_mutex_lock(&kiwi__ib01_lock);
-  kiwi__ib01ad_all(&w, meth, 'C', experiments, count, sv, &n, &iwarn, &info);
-  fallback = iwarn == 2; /* one block: IB01AD went on by QR itself */
-  if (info == 1) {       /* blocks: the correlation was not definite */
-    fallback = 1;
-    memset(w.r, 0, (size_t)w.ldr * 2 * (m + p) * s * sizeof(double));
-    kiwi__ib01ad_all(&w, meth, 'Q', experiments, count, sv, &n, &iwarn, &info);
-  }
-  if (info != 0) {
-    status = kiwi__fail(err, KIWI_ENUMERIC,
-                        "%s: SLICOT IB01AD failed (info %d)", who, (int)info);
-  } else if (iwarn == 3 || n <= 0) {
-    status = kiwi__fail(err, KIWI_EARG,
-                        "%s: every singular value is zero: the data are "
-                        "identically zero",
-                        who);
-  }
-  size_t order = o.order != 0 ? o.order : (size_t)n;
-  if (status == KIWI_OK && order >= s) {
-    status = kiwi__fail(err, KIWI_ESIZE,
-                        "%s: the singular values suggest order %zu, which "
-                        "needs block_rows above it (now %zu)",
-                        who, order, s);
-  }
-  if (status == KIWI_OK) {
-    status = kiwi__subspace_model(&w, meth, order, ts, model, who, err);
-  }
-  pthread_mutex_unlock(&kiwi__ib01_lock);
+  status = kiwi__subspace_solve(&w, &o, experiments, count, s, ts, sv,
+                                &suggested, &fallback, &order, model, who, err);
   if (status == KIWI_OK) {
     report->order = order;
-    report->suggested_order = (size_t)n;
+    report->suggested_order = suggested;
     report->block_rows = s;
     report->samples = total;
     report->singular_value_count = p * s;

@@ -260,20 +260,16 @@ static int kiwi__check_indices(const size_t *index, size_t count, size_t limit,
   return KIWI_OK;
 }
 
-int kiwi_lti_feedback(kiwi_lti **out, const kiwi_lti *plant,
-                      const kiwi_lti *feedback, int sign, const size_t *inputs,
-                      size_t r, const size_t *outputs, size_t q,
-                      kiwi_error *err) {
-  const char *who = "kiwi_lti_feedback";
-  KIWI__BEGIN_CREATE(out, who, err);
-  KIWI__REQUIRE(plant, who, err);
-  KIWI__REQUIRE(feedback, who, err);
+/* The arguments of kiwi_lti_feedback: the sign, the index lists, the
+ * feedback system's shape and the common sampling time (into *ts). */
+static int kiwi__feedback_check(const kiwi_lti *plant, const kiwi_lti *feedback,
+                                int sign, const size_t *inputs, size_t r,
+                                const size_t *outputs, size_t q, double *ts,
+                                const char *who, kiwi_error *err) {
   if (sign != -1 && sign != 1) {
     return kiwi__fail(err, KIWI_EARG, "%s: sign = %d: -1 or +1", who, sign);
   }
-  size_t n1 = kiwi_lti_state_count(plant), m = kiwi_lti_input_count(plant),
-         p = kiwi_lti_output_count(plant);
-  size_t n2 = kiwi_lti_state_count(feedback);
+  size_t m = kiwi_lti_input_count(plant), p = kiwi_lti_output_count(plant);
   if ((inputs == NULL) != (r == 0) || (outputs == NULL) != (q == 0)) {
     return kiwi__fail(err, KIWI_EARG,
                       "%s: an index list and its length disagree (NULL with "
@@ -293,35 +289,27 @@ int kiwi_lti_feedback(kiwi_lti **out, const kiwi_lti *plant,
                         who, kiwi_lti_output_count(feedback),
                         kiwi_lti_input_count(feedback), nq, nr, nr, nq);
   }
-  double ts = 0.0;
   if (status == KIWI_OK) {
-    status = kiwi__pair_ts(plant, feedback, &ts, who, err);
+    status = kiwi__pair_ts(plant, feedback, ts, who, err);
   }
-  if (status != KIWI_OK) {
-    return status;
-  }
-  const double *A1 = KIWI__DATA(plant, A), *B1 = KIWI__DATA(plant, B),
-               *C1 = KIWI__DATA(plant, C), *D1 = KIWI__DATA(plant, D);
-  const double *A2 = KIWI__DATA(feedback, A), *B2 = KIWI__DATA(feedback, B),
-               *C2 = KIWI__DATA(feedback, C), *D2 = KIWI__DATA(feedback, D);
-  size_t n = n1 + n2, wide = n + m; /* the columns [x1 x2 | v] */
-  /* F = s Su' D2 Sy (m x p), E = I - F D1 (m x m); G = E^-1 [F C1 | s Su'
-   * C2 | I] (m x wide) gives u = G [x1; x2; v]; Y = [C1 0 | 0] + D1 G
-   * (p x wide) gives y; then x1' = A1 x1 + B1 G [.] and x2' = A2 x2 + B2 Sy
-   * Y [.] */
-  size_t doubles = m * p + m * m + m * wide + p * wide + n1 * wide + nq * wide +
-                   n2 * wide + 1;
-  double *F = calloc(doubles, sizeof(double));
-  lapack_int *piv = malloc((m + 1) * sizeof(lapack_int));
-  kiwi__blocks k = {0, 0, 0, NULL, NULL, NULL, NULL};
-  if (F == NULL || piv == NULL ||
-      kiwi__blocks_new(&k, n, m, p, who, err) != KIWI_OK) {
-    free(F);
-    free(piv);
-    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
-  }
-  double *E = F + m * p, *G = E + m * m, *Y = G + m * wide;
-  double *B1G = Y + p * wide, *SyY = B1G + n1 * wide, *B2Y = SyY + nq * wide;
+  return status;
+}
+
+/* The loop's signals as the plant's inputs: with F = s Su' D2 Sy (m x p)
+ * and E = I - F D1 (m x m), G = E^-1 [F C1 | s Su' C2 | I] (m x wide,
+ * wide = n1 + n2 + m) gives u = G [x1; x2; v]. F (m x p), E (m x m) and G
+ * are caller workspace, zeroed. KIWI_ESINGULAR for a singular E. */
+static int kiwi__feedback_inputs(const kiwi_lti *plant,
+                                 const kiwi_lti *feedback, int sign,
+                                 const size_t *inputs, size_t nr, size_t r,
+                                 const size_t *outputs, size_t nq, size_t q,
+                                 double *F, double *E, double *G,
+                                 const char *who, kiwi_error *err) {
+  size_t n1 = kiwi_lti_state_count(plant), m = kiwi_lti_input_count(plant),
+         p = kiwi_lti_output_count(plant);
+  size_t n2 = kiwi_lti_state_count(feedback), n = n1 + n2, wide = n + m;
+  const double *C1 = KIWI__DATA(plant, C), *D1 = KIWI__DATA(plant, D);
+  const double *C2 = KIWI__DATA(feedback, C), *D2 = KIWI__DATA(feedback, D);
   for (size_t a = 0; a < nr; ++a) {
     size_t row = r > 0 ? inputs[a] : a;
     for (size_t b = 0; b < nq; ++b) {
@@ -346,39 +334,97 @@ int kiwi_lti_feedback(kiwi_lti **out, const kiwi_lti *plant,
       G[row * wide + n1 + j] += sign * C2[a * n2 + j];
     }
   }
+  lapack_int *piv = malloc((m + 1) * sizeof(lapack_int));
+  if (piv == NULL) {
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
+  }
   lapack_int info =
       LAPACKE_dgesv(LAPACK_ROW_MAJOR, (lapack_int)m, (lapack_int)wide, E,
                     (lapack_int)m, piv, G, (lapack_int)wide);
   free(piv);
   if (info != 0) {
-    free(F);
-    free(k.A);
     return kiwi__fail(err, KIWI_ESINGULAR,
                       "%s: the algebraic loop I - sign D_plant D_feedback is "
                       "singular",
                       who);
   }
-  kiwi__put(Y, wide, 0, 0, C1, p, n1);
-  kiwi__put_product(Y, wide, 0, 0, D1, G, p, m, wide);
-  kiwi__put_product(B1G, wide, 0, 0, B1, G, n1, m, wide);
+  return KIWI_OK;
+}
+
+/* The closed loop's matrices into k from G (kiwi__feedback_inputs): Y =
+ * [C1 0 | 0] + D1 G (p x wide) gives y; x1' = A1 x1 + B1 G [.] and x2' =
+ * A2 x2 + B2 Sy Y [.]. Y, B1G (n1 x wide), SyY (nq x wide) and B2Y (n2 x
+ * wide) are caller workspace. */
+static void kiwi__feedback_assemble(const kiwi_lti *plant,
+                                    const kiwi_lti *feedback,
+                                    const size_t *outputs, size_t nq, size_t q,
+                                    const double *G, double *Y, double *B1G,
+                                    double *SyY, double *B2Y, kiwi__blocks *k) {
+  size_t n1 = kiwi_lti_state_count(plant), m = kiwi_lti_input_count(plant),
+         p = kiwi_lti_output_count(plant);
+  size_t n2 = kiwi_lti_state_count(feedback), n = n1 + n2, wide = n + m;
+  kiwi__put(Y, wide, 0, 0, KIWI__DATA(plant, C), p, n1);
+  kiwi__put_product(Y, wide, 0, 0, KIWI__DATA(plant, D), G, p, m, wide);
+  kiwi__put_product(B1G, wide, 0, 0, KIWI__DATA(plant, B), G, n1, m, wide);
   for (size_t b = 0; b < nq; ++b) {
     size_t row = q > 0 ? outputs[b] : b;
     memcpy(SyY + b * wide, Y + row * wide, wide * sizeof(double));
   }
-  kiwi__put_product(B2Y, wide, 0, 0, B2, SyY, n2, nq, wide);
-  kiwi__put(k.A, n, 0, 0, A1, n1, n1);
-  kiwi__put(k.A, n, n1, n1, A2, n2, n2);
+  kiwi__put_product(B2Y, wide, 0, 0, KIWI__DATA(feedback, B), SyY, n2, nq,
+                    wide);
+  kiwi__put(k->A, n, 0, 0, KIWI__DATA(plant, A), n1, n1);
+  kiwi__put(k->A, n, n1, n1, KIWI__DATA(feedback, A), n2, n2);
   for (size_t i = 0; i < n; ++i) {
     const double *row = i < n1 ? B1G + i * wide : B2Y + (i - n1) * wide;
     for (size_t j = 0; j < n; ++j) {
-      k.A[i * n + j] += row[j];
+      k->A[i * n + j] += row[j];
     }
-    memcpy(k.B + i * m, row + n, m * sizeof(double));
+    memcpy(k->B + i * m, row + n, m * sizeof(double));
   }
   for (size_t i = 0; i < p; ++i) {
-    memcpy(k.C + i * n, Y + i * wide, n * sizeof(double));
-    memcpy(k.D + i * m, Y + i * wide + n, m * sizeof(double));
+    memcpy(k->C + i * n, Y + i * wide, n * sizeof(double));
+    memcpy(k->D + i * m, Y + i * wide + n, m * sizeof(double));
   }
+}
+
+int kiwi_lti_feedback(kiwi_lti **out, const kiwi_lti *plant,
+                      const kiwi_lti *feedback, int sign, const size_t *inputs,
+                      size_t r, const size_t *outputs, size_t q,
+                      kiwi_error *err) {
+  const char *who = "kiwi_lti_feedback";
+  KIWI__BEGIN_CREATE(out, who, err);
+  KIWI__REQUIRE(plant, who, err);
+  KIWI__REQUIRE(feedback, who, err);
+  double ts = 0.0;
+  int status = kiwi__feedback_check(plant, feedback, sign, inputs, r, outputs,
+                                    q, &ts, who, err);
+  if (status != KIWI_OK) {
+    return status;
+  }
+  size_t n1 = kiwi_lti_state_count(plant), m = kiwi_lti_input_count(plant),
+         p = kiwi_lti_output_count(plant);
+  size_t n2 = kiwi_lti_state_count(feedback);
+  size_t nr = r > 0 ? r : m, nq = q > 0 ? q : p;
+  size_t n = n1 + n2, wide = n + m; /* the columns [x1 x2 | v] */
+  size_t doubles = m * p + m * m + m * wide + p * wide + n1 * wide + nq * wide +
+                   n2 * wide + 1;
+  double *F = calloc(doubles, sizeof(double));
+  kiwi__blocks k = {0, 0, 0, NULL, NULL, NULL, NULL};
+  if (F == NULL || kiwi__blocks_new(&k, n, m, p, who, err) != KIWI_OK) {
+    free(F);
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
+  }
+  double *E = F + m * p, *G = E + m * m, *Y = G + m * wide;
+  double *B1G = Y + p * wide, *SyY = B1G + n1 * wide, *B2Y = SyY + nq * wide;
+  status = kiwi__feedback_inputs(plant, feedback, sign, inputs, nr, r, outputs,
+                                 nq, q, F, E, G, who, err);
+  if (status != KIWI_OK) {
+    free(F);
+    free(k.A);
+    return status;
+  }
+  kiwi__feedback_assemble(plant, feedback, outputs, nq, q, G, Y, B1G, SyY, B2Y,
+                          &k);
   free(F);
   kiwi_lti *made = NULL;
   status = kiwi__blocks_finish(&k, ts, &made, err);
