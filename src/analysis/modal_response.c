@@ -152,6 +152,125 @@ static void kiwi__modal_sizes(const kiwi__modal *md, const double *first,
   }
 }
 
+/* The workspace of a modal form: one block, carved into md's arrays and
+ * the two scratch matrices vr and winv (n x n), ct (p x n) and bt (n x m)
+ * returned through the pointers. Zeroed: a pair's second row of
+ * coefficients is never written. */
+static int kiwi__modal_alloc(kiwi__modal *md, size_t n, size_t m, size_t p,
+                             double **vr, double **winv, double **ct,
+                             double **bt, const char *who, kiwi_error *err) {
+  size_t pm = p * m;
+  md->block = calloc((2 * n + 4 * n * pm + 2 * n * n + n * (m + p) + p +
+                      KIWI__MODAL_DEFLATE * (pm + p) + 4 * n * p + n + 1),
+                     sizeof(double));
+  if (md->block == NULL) {
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
+  }
+  md->wr = md->block;
+  md->wi = md->wr + n;
+  md->first = md->wi + n;          /* n x pm: R, or P of a pair's first row */
+  md->second = md->first + n * pm; /* n x pm: Q of a pair's first row */
+  *vr = md->second + n * pm;
+  *winv = *vr + n * n;
+  *ct = *winv + n * n;
+  *bt = *ct + p * n; /* p x n, n x m row-major */
+  md->bound = *bt + n * m;
+  md->high_first = md->bound + p;
+  md->high_second = md->high_first + n * pm;
+  md->markov = md->high_second + n * pm;
+  md->markov_size = md->markov + KIWI__MODAL_DEFLATE * pm;
+  md->size = md->markov_size + KIWI__MODAL_DEFLATE * p;
+  md->high_size = md->size + 2 * n * p;
+  md->merged = md->high_size + 2 * n * p;
+  return KIWI_OK;
+}
+
+/* The deflated form's output terms: each block of Ct (p x n, the modal
+ * output matrix) times L^KIWI__MODAL_DEFLATE, L the block's eigenvalue as
+ * a 1 x 1 or 2 x 2 real matrix, in place. */
+static void kiwi__modal_deflate_outputs(const kiwi__modal *md, double *ct,
+                                        size_t n, size_t p) {
+  for (size_t k = 0; k < n; ++k) {
+    int pair = md->wi[k] > 0.0 && k + 1 < n;
+    for (size_t i = 0; i < p; ++i) {
+      double c1 = ct[i * n + k], c2 = pair ? ct[i * n + k + 1] : 0.0;
+      for (int q = 0; q < KIWI__MODAL_DEFLATE; ++q) { /* [c1 c2] L */
+        double a = md->wr[k], b = pair ? md->wi[k] : 0.0;
+        double next1 = c1 * a - c2 * b, next2 = c1 * b + c2 * a;
+        c1 = next1;
+        c2 = pair ? next2 : 0.0;
+      }
+      ct[i * n + k] = c1;
+      if (pair) {
+        ct[i * n + k + 1] = c2;
+      }
+    }
+    k += (size_t)pair;
+  }
+}
+
+/* The Markov parameters C A^i B, i < KIWI__MODAL_DEFLATE, into md->markov
+ * (pm each), from the column-major system. */
+static int kiwi__modal_markov(kiwi__modal *md, const kiwi__colsys *cs,
+                              const char *who, kiwi_error *err) {
+  size_t n = cs->n, m = cs->m, p = cs->p, pm = p * m;
+  double *x = malloc(2 * n * m * sizeof(double) + 1);
+  if (x == NULL) {
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
+  }
+  for (size_t q = 0; q < KIWI__MODAL_DEFLATE; ++q) {
+    double *now = x + (q % 2) * n * m, *next = x + ((q + 1) % 2) * n * m;
+    if (q == 0) {
+      memcpy(now, cs->b, n * m * sizeof(double)); /* column-major B */
+    }
+    kiwi__c_times(cs->c, p, n, now, m, md->markov + q * pm);
+    for (size_t j = 0; j < m; ++j) { /* next = A now */
+      for (size_t i = 0; i < n; ++i) {
+        double sum = 0.0;
+        for (size_t l = 0; l < n; ++l) {
+          sum += cs->a[l * n + i] * now[j * n + l];
+        }
+        next[j * n + i] = sum;
+      }
+    }
+  }
+  free(x);
+  return KIWI_OK;
+}
+
+/* Equal real eigenvalues (the Kiwi wheel angles' three zeros) as one term,
+ * their coefficients summed into the first of them; then the terms' and
+ * the Markov parameters' sizes. */
+static void kiwi__modal_merge_and_size(kiwi__modal *md, size_t n, size_t m,
+                                       size_t p) {
+  size_t pm = p * m;
+  for (size_t k = 0; k < n; ++k) {
+    md->merged[k] = 0.0;
+    for (size_t k0 = 0; md->wi[k] == 0.0 && k0 < k; ++k0) {
+      if (md->wi[k0] == 0.0 && md->wr[k0] == md->wr[k] &&
+          md->merged[k0] == 0.0 && (k0 == 0 || md->wi[k0 - 1] <= 0.0)) {
+        for (size_t c = 0; c < pm; ++c) {
+          md->first[k0 * pm + c] += md->first[k * pm + c];
+          md->high_first[k0 * pm + c] += md->high_first[k * pm + c];
+        }
+        md->merged[k] = 1.0;
+        break;
+      }
+    }
+  }
+  kiwi__modal_sizes(md, md->first, md->second, md->size, p, m);
+  kiwi__modal_sizes(md, md->high_first, md->high_second, md->high_size, p, m);
+  for (size_t q = 0; q < KIWI__MODAL_DEFLATE; ++q) {
+    for (size_t i = 0; i < p; ++i) {
+      double most = 0.0;
+      for (size_t j = 0; j < m; ++j) {
+        most = fmax(most, fabs(md->markov[q * pm + i * m + j]));
+      }
+      md->markov_size[q * p + i] = most;
+    }
+  }
+}
+
 int kiwi__modal_open(kiwi__modal *md, const kiwi_lti *sys, const char *who,
                      kiwi_error *err) {
   memset(md, 0, sizeof *md);
@@ -160,34 +279,16 @@ int kiwi__modal_open(kiwi__modal *md, const kiwi_lti *sys, const char *who,
   if (status != KIWI_OK) {
     return status;
   }
-  size_t n = cs.n, m = cs.m, p = cs.p, pm = p * m;
+  size_t n = cs.n, m = cs.m, p = cs.p;
   md->n = n;
-  md->pairs = pm;
+  md->pairs = p * m;
   md->ts = kiwi_lti_ts(sys);
   md->inputs = m;
-  /* zeroed: a pair's second row of coefficients is never written */
-  md->block = calloc((2 * n + 4 * n * pm + 2 * n * n + n * (m + p) + p +
-                      KIWI__MODAL_DEFLATE * (pm + p) + 4 * n * p + n + 1),
-                     sizeof(double));
-  if (md->block == NULL) {
-    kiwi__system_free(&cs);
-    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
+  double *vr = NULL, *winv = NULL, *ct = NULL, *bt = NULL;
+  status = kiwi__modal_alloc(md, n, m, p, &vr, &winv, &ct, &bt, who, err);
+  if (status == KIWI_OK) {
+    status = kiwi__modal_decompose(md, &cs, vr, winv, who, err);
   }
-  md->wr = md->block;
-  md->wi = md->wr + n;
-  md->first = md->wi + n;          /* n x pm: R, or P of a pair's first row */
-  md->second = md->first + n * pm; /* n x pm: Q of a pair's first row */
-  double *vr = md->second + n * pm, *winv = vr + n * n;
-  double *ct = winv + n * n, *bt = ct + p * n; /* p x n, n x m row-major */
-  md->bound = bt + n * m;
-  md->high_first = md->bound + p;
-  md->high_second = md->high_first + n * pm;
-  md->markov = md->high_second + n * pm;
-  md->markov_size = md->markov + KIWI__MODAL_DEFLATE * pm;
-  md->size = md->markov_size + KIWI__MODAL_DEFLATE * p;
-  md->high_size = md->size + 2 * n * p;
-  md->merged = md->high_size + 2 * n * p;
-  status = kiwi__modal_decompose(md, &cs, vr, winv, who, err);
   if (status == KIWI_OK) {
     kiwi__c_times(cs.c, p, n, vr, n, ct); /* Ct = C V */
     for (size_t k = 0; k < n; ++k) {      /* Bt = V^-1 B */
@@ -200,77 +301,12 @@ int kiwi__modal_open(kiwi__modal *md, const kiwi_lti *sys, const char *who,
       }
     }
     kiwi__modal_terms(md, ct, bt, md->first, md->second, p, m);
-    /* the deflated form's terms: Ct L^q, block by block */
-    for (size_t k = 0; k < n; ++k) {
-      int pair = md->wi[k] > 0.0 && k + 1 < n;
-      for (size_t i = 0; i < p; ++i) {
-        double c1 = ct[i * n + k], c2 = pair ? ct[i * n + k + 1] : 0.0;
-        for (int q = 0; q < KIWI__MODAL_DEFLATE; ++q) { /* [c1 c2] L */
-          double a = md->wr[k], b = pair ? md->wi[k] : 0.0;
-          double next1 = c1 * a - c2 * b, next2 = c1 * b + c2 * a;
-          c1 = next1;
-          c2 = pair ? next2 : 0.0;
-        }
-        ct[i * n + k] = c1;
-        if (pair) {
-          ct[i * n + k + 1] = c2;
-        }
-      }
-      k += (size_t)pair;
-    }
+    kiwi__modal_deflate_outputs(md, ct, n, p);
     kiwi__modal_terms(md, ct, bt, md->high_first, md->high_second, p, m);
-    /* the Markov parameters C A^i B, i < KIWI__MODAL_DEFLATE */
-    double *x = malloc(2 * n * m * sizeof(double) + 1);
-    if (x == NULL) {
-      status =
-          kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
-    }
-    for (size_t q = 0; x != NULL && q < KIWI__MODAL_DEFLATE; ++q) {
-      double *now = x + (q % 2) * n * m, *next = x + ((q + 1) % 2) * n * m;
-      if (q == 0) {
-        memcpy(now, cs.b, n * m * sizeof(double)); /* column-major B */
-      }
-      kiwi__c_times(cs.c, p, n, now, m, md->markov + q * pm);
-      for (size_t j = 0; j < m; ++j) { /* next = A now */
-        for (size_t i = 0; i < n; ++i) {
-          double sum = 0.0;
-          for (size_t l = 0; l < n; ++l) {
-            sum += cs.a[l * n + i] * now[j * n + l];
-          }
-          next[j * n + i] = sum;
-        }
-      }
-    }
-    free(x);
+    status = kiwi__modal_markov(md, &cs, who, err);
   }
   if (status == KIWI_OK) {
-    /* equal real eigenvalues (the Kiwi wheel angles' three zeros) are one
-     * term: their coefficients summed into the first of them */
-    for (size_t k = 0; k < n; ++k) {
-      md->merged[k] = 0.0;
-      for (size_t k0 = 0; md->wi[k] == 0.0 && k0 < k; ++k0) {
-        if (md->wi[k0] == 0.0 && md->wr[k0] == md->wr[k] &&
-            md->merged[k0] == 0.0 && (k0 == 0 || md->wi[k0 - 1] <= 0.0)) {
-          for (size_t c = 0; c < pm; ++c) {
-            md->first[k0 * pm + c] += md->first[k * pm + c];
-            md->high_first[k0 * pm + c] += md->high_first[k * pm + c];
-          }
-          md->merged[k] = 1.0;
-          break;
-        }
-      }
-    }
-    kiwi__modal_sizes(md, md->first, md->second, md->size, p, m);
-    kiwi__modal_sizes(md, md->high_first, md->high_second, md->high_size, p, m);
-    for (size_t q = 0; q < KIWI__MODAL_DEFLATE; ++q) {
-      for (size_t i = 0; i < p; ++i) {
-        double most = 0.0;
-        for (size_t j = 0; j < m; ++j) {
-          most = fmax(most, fabs(md->markov[q * pm + i * m + j]));
-        }
-        md->markov_size[q * p + i] = most;
-      }
-    }
+    kiwi__modal_merge_and_size(md, n, m, p);
   }
   kiwi__system_free(&cs);
   if (status != KIWI_OK) {

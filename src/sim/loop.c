@@ -85,14 +85,13 @@ static void kiwi__measure(const kiwi_loop_options *o, size_t p, const double *y,
   }
 }
 
-int kiwi_loop_simulate(const kiwi_lti *plant, const kiwi_params *robot,
-                       const kiwi_extended_options *ext, const kiwi_lti *law,
-                       size_t references, const kiwi_input *reference,
-                       size_t samples, const kiwi_loop_options *options,
-                       double *y, size_t y_capacity, double *u,
-                       size_t u_capacity, kiwi_error *err) {
-  const char *who = "kiwi_loop_simulate";
-  KIWI__REQUIRE(law, who, err);
+/* The plant of kiwi_loop_simulate: the continuous `plant`, or the
+ * extended model of `robot` (its storage into *storage, freed by the
+ * caller); exactly one of them. */
+static int kiwi__loop_plant(kiwi__plant *pl, void **storage,
+                            const kiwi_lti *plant, const kiwi_params *robot,
+                            const kiwi_extended_options *ext, const char *who,
+                            kiwi_error *err) {
   if ((plant == NULL) == (robot == NULL)) {
     return kiwi__fail(err, KIWI_EARG,
                       "%s: give the plant or the robot, one of them", who);
@@ -103,16 +102,84 @@ int kiwi_loop_simulate(const kiwi_lti *plant, const kiwi_params *robot,
                       "one",
                       who);
   }
+  if (plant != NULL) {
+    kiwi__lti_plant(pl, plant);
+    return KIWI_OK;
+  }
+  return kiwi__extended_plant(pl, storage, robot, ext, who, err);
+}
+
+/* The loop's working arrays, one block: the voltages applied (m), the
+ * queue of computed ones (delay + 1 rows of m), the measurement (p) and
+ * the references. */
+typedef struct kiwi__loop_work {
+  double *applied, *queue, *measured, *r;
+  size_t rows; /* of the queue */
+} kiwi__loop_work;
+
+/* The samples of the loop: at each t_k the outputs under the voltages held
+ * from before, the measurement, the law's step, the delayed voltage, and
+ * CVODE to t_k+1. */
+static int kiwi__loop_samples(kiwi__plant *pl, kiwi_controller *c,
+                              const kiwi_loop_options *o,
+                              const kiwi_input *reference, size_t references,
+                              size_t samples, double ts, kiwi__loop_work *w,
+                              kiwi__cvode *cvode, double *y, double *u,
+                              const char *who, kiwi_error *err) {
+  size_t n = pl->n, m = pl->m, p = pl->p;
+  double *x = n > 0 ? N_VGetArrayPointer(cvode->state) : NULL;
+  for (size_t k = 0; k < samples; ++k) {
+    double t = (double)k * ts;
+    /* the outputs at t_k under the voltages held from before (a sample
+     * before the new voltages take effect, as on the robot) */
+    pl->output(pl->model, x, w->applied, y + k * p);
+    kiwi__measure(o, p, y + k * p, w->measured);
+    if (reference != NULL &&
+        kiwi__input_at(reference, references, t, w->r) != 0) {
+      return kiwi__fail(err, KIWI_ESTOPPED,
+                        "%s: the reference callback failed at t = %g s", who,
+                        t);
+    }
+    double *fresh = w->queue + (k % w->rows) * m;
+    kiwi_controller_step(c, references > 0 ? w->r : NULL, w->measured, fresh);
+    /* the voltage computed `delay` samples ago takes effect now */
+    if (k >= o->delay) {
+      memcpy(w->applied, w->queue + ((k - o->delay) % w->rows) * m,
+             m * sizeof(double));
+    }
+    if (u != NULL) {
+      memcpy(u + k * m, w->applied, m * sizeof(double));
+    }
+    if (n == 0 || k + 1 == samples) {
+      continue;
+    }
+    double end = (double)(k + 1) * ts, reached = t;
+    if (CVodeReInit(cvode->mem, t, cvode->state) != CV_SUCCESS) {
+      return kiwi__fail(err, KIWI_ENUMERIC,
+                        "%s: CVodeReInit failed at sample %zu", who, k);
+    }
+    (void)CVodeSetStopTime(cvode->mem, end);
+    int flag = kiwi__cvode_advance(cvode, end, &reached);
+    if (flag < 0) {
+      return kiwi__cvode_error(cvode, flag, reached, who, err);
+    }
+  }
+  return KIWI_OK;
+}
+
+int kiwi_loop_simulate(const kiwi_lti *plant, const kiwi_params *robot,
+                       const kiwi_extended_options *ext, const kiwi_lti *law,
+                       size_t references, const kiwi_input *reference,
+                       size_t samples, const kiwi_loop_options *options,
+                       double *y, size_t y_capacity, double *u,
+                       size_t u_capacity, kiwi_error *err) {
+  const char *who = "kiwi_loop_simulate";
+  KIWI__REQUIRE(law, who, err);
   kiwi__plant pl;
   void *storage = NULL;
-  int status = KIWI_OK;
-  if (plant != NULL) {
-    kiwi__lti_plant(&pl, plant);
-  } else {
-    status = kiwi__extended_plant(&pl, &storage, robot, ext, who, err);
-    if (status != KIWI_OK) {
-      return status;
-    }
+  int status = kiwi__loop_plant(&pl, &storage, plant, robot, ext, who, err);
+  if (status != KIWI_OK) {
+    return status;
   }
   kiwi_loop_options defaults = KIWI_LOOP_OPTIONS_INIT;
   const kiwi_loop_options *o = options != NULL ? options : &defaults;
@@ -140,72 +207,32 @@ int kiwi_loop_simulate(const kiwi_lti *plant, const kiwi_params *robot,
   if (status == KIWI_OK) {
     status = kiwi_controller_create(&c, law, references, err);
   }
-  /* applied (m), the queue of computed voltages (delay + 1 rows), the
-   * measurement (p), the references (references) */
-  size_t rows = o->delay + 1;
-  double *applied = NULL;
+  kiwi__loop_work w = {NULL, NULL, NULL, NULL, o->delay + 1};
   if (status == KIWI_OK) {
-    applied = calloc(m + rows * m + p + references + 1, sizeof(double));
-    if (applied == NULL) {
+    w.applied = calloc(m + w.rows * m + p + references + 1, sizeof(double));
+    if (w.applied == NULL) {
       status = kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate", who);
+    } else {
+      w.queue = w.applied + m;
+      w.measured = w.queue + w.rows * m;
+      w.r = w.measured + p;
     }
   }
-  /* no arithmetic on NULL when the allocation was not made */
-  double *queue = applied != NULL ? applied + m : NULL;
-  double *measured = queue != NULL ? queue + rows * m : NULL;
-  double *r = measured != NULL ? measured + p : NULL;
   kiwi__cvode cvode;
   memset(&cvode, 0, sizeof cvode);
-  kiwi__plant_binding binding = {&pl, applied, NULL, NULL};
-  double ts = kiwi_lti_ts(law);
+  kiwi__plant_binding binding = {&pl, w.applied, NULL, NULL};
   if (status == KIWI_OK && n > 0) {
     status =
         kiwi__cvode_open(&cvode, n, 0, kiwi__plant_rhs, kiwi__plant_jacobian,
                          &binding, &o->sim, 0.0, NULL, who, err);
   }
-  double *x =
-      n > 0 && status == KIWI_OK ? N_VGetArrayPointer(cvode.state) : NULL;
-  for (size_t k = 0; status == KIWI_OK && k < samples; ++k) {
-    double t = (double)k * ts;
-    /* the outputs at t_k under the voltages held from before (a sample
-     * before the new voltages take effect, as on the robot) */
-    pl.output(pl.model, x, applied, y + k * p);
-    kiwi__measure(o, p, y + k * p, measured);
-    if (reference != NULL && kiwi__input_at(reference, references, t, r) != 0) {
-      status =
-          kiwi__fail(err, KIWI_ESTOPPED,
-                     "%s: the reference callback failed at t = %g s", who, t);
-      break;
-    }
-    double *fresh = queue + (k % rows) * m;
-    kiwi_controller_step(c, references > 0 ? r : NULL, measured, fresh);
-    /* the voltage computed `delay` samples ago takes effect now */
-    if (k >= o->delay) {
-      memcpy(applied, queue + ((k - o->delay) % rows) * m, m * sizeof(double));
-    }
-    if (u != NULL) {
-      memcpy(u + k * m, applied, m * sizeof(double));
-    }
-    if (n == 0 || k + 1 == samples) {
-      continue;
-    }
-    double end = (double)(k + 1) * ts, reached = t;
-    if (CVodeReInit(cvode.mem, t, cvode.state) != CV_SUCCESS) {
-      status = kiwi__fail(err, KIWI_ENUMERIC,
-                          "%s: CVodeReInit failed at "
-                          "sample %zu",
-                          who, k);
-      break;
-    }
-    (void)CVodeSetStopTime(cvode.mem, end);
-    int flag = kiwi__cvode_advance(&cvode, end, &reached);
-    if (flag < 0) {
-      status = kiwi__cvode_error(&cvode, flag, reached, who, err);
-    }
+  if (status == KIWI_OK) {
+    status = kiwi__loop_samples(&pl, c, o, reference, references, samples,
+                                kiwi_lti_ts(law), &w, &cvode, y, u, who, err);
   }
   kiwi__cvode_close(&cvode);
   kiwi_controller_free(c);
-  free(applied);
+  free(w.applied);
   free(storage);
   return status;
 }
