@@ -312,22 +312,25 @@ static int kiwi__static_outputs(const kiwi__plant *plant,
   return status;
 }
 
-int kiwi__simulate_plant(const kiwi__plant *plant, const double *x0,
-                         const kiwi_input *input, const double *t, size_t count,
-                         const kiwi_sim_options *options, double *y,
-                         size_t y_capacity, double *x, size_t x_capacity,
-                         const char *who, kiwi_error *err) {
-  kiwi_sim_options defaults = KIWI_SIM_OPTIONS_INIT;
-  const kiwi_sim_options *opt = options != NULL ? options : &defaults;
+/* The arguments of kiwi__simulate_plant and its buffers' sizes (a size
+ * query answered through *answered, its answer the return value). */
+static int kiwi__simulate_check(const kiwi__plant *plant,
+                                const kiwi_input *input, const double *t,
+                                size_t count, const kiwi_sim_options *opt,
+                                const double *y, size_t y_capacity,
+                                const double *x, size_t x_capacity,
+                                int *answered, const char *who,
+                                kiwi_error *err) {
+  *answered = 0;
   int status = kiwi__check(plant->m, input, t, count, opt, who, err);
   if (status != KIWI_OK) {
     return status;
   }
-  size_t n = plant->n, m = plant->m, p = plant->p;
   int overflow = 0;
-  size_t y_needed = kiwi__size_mul(count, p, &overflow);
-  size_t x_needed = kiwi__size_mul(count, n, &overflow);
+  size_t y_needed = kiwi__size_mul(count, plant->p, &overflow);
+  size_t x_needed = kiwi__size_mul(count, plant->n, &overflow);
   if (KIWI__IS_SIZE_QUERY(y, y_capacity)) {
+    *answered = 1;
     return kiwi__size_answer(y_needed, overflow, who, err);
   }
   status =
@@ -336,14 +339,63 @@ int kiwi__simulate_plant(const kiwi__plant *plant, const double *x0,
     status =
         kiwi__check_buffer(x, x_capacity, x_needed, "x", "doubles", who, err);
   }
-  if (status != KIWI_OK) {
+  return status;
+}
+
+/* The outputs of one piece of the input, up to its end: every t[*next]
+ * not after end (one within rounding of the end is that instant), the
+ * state advanced to each; *now follows the integration. */
+static int kiwi__simulate_piece(kiwi__sim *s, const double *t, size_t count,
+                                double end, size_t *next, double *now,
+                                double *xv, double *y, double *x,
+                                const char *who, kiwi_error *err) {
+  const kiwi__plant *plant = s->plant;
+  size_t n = plant->n, m = plant->m, p = plant->p;
+  while (*next < count && t[*next] <= end + kiwi__resolution(end, t[*next])) {
+    int at_end = fabs(t[*next] - end) <= kiwi__resolution(end, t[*next]);
+    double target = at_end ? end : t[*next];
+    if (target - *now > kiwi__resolution(*now, target)) {
+      double reached = *now;
+      int flag = kiwi__cvode_advance(&s->cvode, target, &reached);
+      if (flag < 0) {
+        return kiwi__cvode_fail(s, flag, reached, who, err);
+      }
+      *now = target;
+    }
+    double *u_out = s->u + m;
+    /* u is right-continuous: an output at a jump sees the new value */
+    if (kiwi__input(s, at_end ? fmax(end, t[*next]) : t[*next], 0, u_out) !=
+        0) {
+      return kiwi__cvode_fail(s, CV_RHSFUNC_FAIL, t[*next], who, err);
+    }
+    plant->output(plant->model, xv, u_out, y + *next * p);
+    if (x != NULL) {
+      memcpy(x + *next * n, xv, n * sizeof(double));
+    }
+    ++*next;
+  }
+  return KIWI_OK;
+}
+
+int kiwi__simulate_plant(const kiwi__plant *plant, const double *x0,
+                         const kiwi_input *input, const double *t, size_t count,
+                         const kiwi_sim_options *options, double *y,
+                         size_t y_capacity, double *x, size_t x_capacity,
+                         const char *who, kiwi_error *err) {
+  kiwi_sim_options defaults = KIWI_SIM_OPTIONS_INIT;
+  const kiwi_sim_options *opt = options != NULL ? options : &defaults;
+  int answered = 0;
+  int status = kiwi__simulate_check(plant, input, t, count, opt, y, y_capacity,
+                                    x, x_capacity, &answered, who, err);
+  if (status != KIWI_OK || answered) {
     return status;
   }
-  kiwi__sim s;
-  memset(&s, 0, sizeof s);
+  size_t n = plant->n, m = plant->m;
   if (n == 0) { /* a static gain: nothing to integrate */
     return kiwi__static_outputs(plant, input, t, count, y, who, err);
   }
+  kiwi__sim s;
+  memset(&s, 0, sizeof s);
   s.plant = plant;
   s.input = input;
   s.n = n;
@@ -388,34 +440,8 @@ int kiwi__simulate_plant(const kiwi__plant *plant, const double *x0,
       break;
     }
     (void)CVodeSetStopTime(cvode, end);
-    /* the outputs up to the piece's end; one within rounding of the end
-     * (or of now) is that instant */
-    while (status == KIWI_OK && next < count &&
-           t[next] <= end + kiwi__resolution(end, t[next])) {
-      int at_end = fabs(t[next] - end) <= kiwi__resolution(end, t[next]);
-      double target = at_end ? end : t[next];
-      if (target - now > kiwi__resolution(now, target)) {
-        double reached = now;
-        int flag = kiwi__cvode_advance(&s.cvode, target, &reached);
-        if (flag < 0) {
-          status = kiwi__cvode_fail(&s, flag, reached, who, err);
-          break;
-        }
-        now = target;
-      }
-      double *u_out = s.u + m;
-      /* u is right-continuous: an output at a jump sees the new value */
-      if (kiwi__input(&s, at_end ? fmax(end, t[next]) : t[next], 0, u_out) !=
-          0) {
-        status = kiwi__cvode_fail(&s, CV_RHSFUNC_FAIL, t[next], who, err);
-        break;
-      }
-      plant->output(plant->model, xv, u_out, y + next * p);
-      if (x != NULL) {
-        memcpy(x + next * n, xv, n * sizeof(double));
-      }
-      ++next;
-    }
+    status = kiwi__simulate_piece(&s, t, count, end, &next, &now, xv, y, x, who,
+                                  err);
     if (status == KIWI_OK && end - now > kiwi__resolution(now, end)) {
       /* on to the discontinuity */
       double reached = now;
