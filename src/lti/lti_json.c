@@ -147,6 +147,66 @@ static int kiwi__read_names(kiwi_lti *sys, const kiwi__json *root,
   return KIWI_OK;
 }
 
+/* The shapes of the matrices read: A square, B one row per state, C one
+ * column per state, D outputs by inputs; without states, B and C empty. */
+static int kiwi__check_shapes(const kiwi__matrix m[4],
+                              const kiwi__json *const values[4], int stateless,
+                              size_t n, size_t nu, size_t ny,
+                              const char *source, kiwi_error *err) {
+  int status = KIWI_OK;
+  if (status == KIWI_OK && stateless) {
+    /* B: no rows; C: no rows, or ny rows of nothing */
+    if (m[1].rows != 0) {
+      status = kiwi__fail(err, KIWI_EPARSE,
+                          "%s:%zu: \"B\" has %zu rows, expected none (A is "
+                          "empty: no states)",
+                          source, values[1]->line, m[1].rows);
+    } else if (m[2].cols != 0 || (m[2].rows != 0 && m[2].rows != ny)) {
+      status = kiwi__fail(err, KIWI_EPARSE,
+                          "%s:%zu: \"C\" is %zu x %zu, expected %zu x 0 or [] "
+                          "(no states)",
+                          source, values[2]->line, m[2].rows, m[2].cols, ny);
+    }
+  }
+  if (status == KIWI_OK && !stateless) {
+    status = kiwi__check_shape(&m[0], "A", n, n, "A must be square", values[0],
+                               source, err);
+  }
+  if (status == KIWI_OK && !stateless) {
+    status = kiwi__check_shape(&m[1], "B", n, nu, "one row per state",
+                               values[1], source, err);
+  }
+  if (status == KIWI_OK && !stateless) {
+    status = kiwi__check_shape(&m[2], "C", ny, n, "one column per state",
+                               values[2], source, err);
+  }
+  if (status == KIWI_OK && values[3] != NULL) {
+    status =
+        kiwi__check_shape(&m[3], "D", ny, nu, "outputs of C by inputs of B",
+                          values[3], source, err);
+  }
+  return status;
+}
+
+/* The sampling time "ts" (s; 0 when absent: continuous) into *ts. */
+static int kiwi__read_ts(const kiwi__json *root, double *ts, const char *source,
+                         kiwi_error *err) {
+  *ts = 0.0;
+  const kiwi__json *ts_value = kiwi__json_member(root, "ts");
+  if (ts_value == NULL) {
+    return KIWI_OK;
+  }
+  if (ts_value->type != KIWI__JSON_NUMBER || ts_value->number < 0.0 ||
+      (ts_value->number > 0.0 && ts_value->number < KIWI_LTI_MIN_TS)) {
+    return kiwi__fail(err, KIWI_EPARSE,
+                      "%s:%zu: \"ts\": expected the sampling time in s, "
+                      "0 (continuous) or >= %g",
+                      source, ts_value->line, KIWI_LTI_MIN_TS);
+  }
+  *ts = ts_value->number;
+  return KIWI_OK;
+}
+
 static int kiwi__lti_from_tree(kiwi_lti **out, const kiwi__json *root,
                                const char *source, kiwi_error *err) {
   if (root->type != KIWI__JSON_OBJECT) {
@@ -186,49 +246,12 @@ static int kiwi__lti_from_tree(kiwi_lti **out, const kiwi__json *root,
   }
   size_t n = m[0].rows, nu = stateless ? m[3].cols : m[1].cols,
          ny = stateless ? m[3].rows : m[2].rows;
-  if (status == KIWI_OK && stateless) {
-    /* B: no rows; C: no rows, or ny rows of nothing */
-    if (m[1].rows != 0) {
-      status = kiwi__fail(err, KIWI_EPARSE,
-                          "%s:%zu: \"B\" has %zu rows, expected none (A is "
-                          "empty: no states)",
-                          source, values[1]->line, m[1].rows);
-    } else if (m[2].cols != 0 || (m[2].rows != 0 && m[2].rows != ny)) {
-      status = kiwi__fail(err, KIWI_EPARSE,
-                          "%s:%zu: \"C\" is %zu x %zu, expected %zu x 0 or [] "
-                          "(no states)",
-                          source, values[2]->line, m[2].rows, m[2].cols, ny);
-    }
-  }
-  if (status == KIWI_OK && !stateless) {
-    status = kiwi__check_shape(&m[0], "A", n, n, "A must be square", values[0],
-                               source, err);
-  }
-  if (status == KIWI_OK && !stateless) {
-    status = kiwi__check_shape(&m[1], "B", n, nu, "one row per state",
-                               values[1], source, err);
-  }
-  if (status == KIWI_OK && !stateless) {
-    status = kiwi__check_shape(&m[2], "C", ny, n, "one column per state",
-                               values[2], source, err);
-  }
-  if (status == KIWI_OK && values[3] != NULL) {
-    status =
-        kiwi__check_shape(&m[3], "D", ny, nu, "outputs of C by inputs of B",
-                          values[3], source, err);
+  if (status == KIWI_OK) {
+    status = kiwi__check_shapes(m, values, stateless, n, nu, ny, source, err);
   }
   double ts = 0.0;
-  const kiwi__json *ts_value = kiwi__json_member(root, "ts");
-  if (status == KIWI_OK && ts_value != NULL) {
-    if (ts_value->type != KIWI__JSON_NUMBER || ts_value->number < 0.0 ||
-        (ts_value->number > 0.0 && ts_value->number < KIWI_LTI_MIN_TS)) {
-      status = kiwi__fail(err, KIWI_EPARSE,
-                          "%s:%zu: \"ts\": expected the sampling time in s, "
-                          "0 (continuous) or >= %g",
-                          source, ts_value->line, KIWI_LTI_MIN_TS);
-    } else {
-      ts = ts_value->number;
-    }
+  if (status == KIWI_OK) {
+    status = kiwi__read_ts(root, &ts, source, err);
   }
   kiwi_lti *sys = NULL;
   if (status == KIWI_OK) {
