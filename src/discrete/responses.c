@@ -95,6 +95,78 @@ kiwi__unit_block(const kiwi__plan *pl, double *work, double *buf, size_t each,
  * sums run in another order than kiwi_stepper_step's, so the responses
  * agree with kiwi_lti_dlsim to rounding (1e-14), not bit for bit.
  */
+/* One block of len steps from step k0 in the general layout: three inputs
+ * at a time through kiwi__plan_apply_multi, w = [x; u] gathered per input
+ * and the outputs scattered into buf; *flip says which of each input's two
+ * buffers holds the current w. */
+static void kiwi__unit_block_general(const kiwi__plan *pl, double *work,
+                                     double *buf, size_t each, size_t width,
+                                     size_t k0, size_t len,
+                                     kiwi__unit_kind kind, size_t *flip) {
+  size_t n = pl->n, m = pl->m, p = pl->p, count = pl->dense_count;
+  for (size_t k = 0; k < len; ++k, *flip ^= 1) {
+    int on =
+        kind == KIWI__UNIT_STEP || (kind == KIWI__UNIT_PULSE && k0 + k == 0);
+    for (size_t j0 = 0; j0 < m; j0 += 3) { /* three inputs at a time */
+      size_t ins = m - j0 < 3 ? m - j0 : 3;
+      double *w[3], *z[3];
+      for (size_t g = 0; g < ins; ++g) {
+        size_t j = j0 + g;
+        w[g] = work + j * each + *flip * width;
+        z[g] = work + j * each + (*flip ^ 1) * width;
+        double *x = work + j * each + 2 * width;
+        double *out = buf + j * p * KIWI__UNIT_BLOCK + k;
+        if (pl->columns_all) { /* w = [x; u] in place (the Kiwi model) */
+          for (size_t q = 0; q < m; ++q) {
+            w[g][n + q] = on && q == j ? 1.0 : 0.0;
+          }
+          x = w[g];
+        } else {
+          for (size_t c = 0; c < count; ++c) {
+            size_t at = pl->dense_col[c];
+            w[g][c] = at < n ? x[at] : (on && at - n == j ? 1.0 : 0.0);
+          }
+        }
+        for (size_t q = 0; q < pl->copy_count; ++q) {
+          out[pl->copy_out[q] * KIWI__UNIT_BLOCK] = x[pl->copy_state[q]];
+        }
+      }
+      kiwi__plan_apply_multi(pl, (const double *const *)w, z, ins);
+      for (size_t g = 0; g < ins; ++g) {
+        size_t j = j0 + g;
+        double *out = buf + j * p * KIWI__UNIT_BLOCK + k;
+        for (size_t r = n; r < pl->rows; ++r) {
+          out[pl->row_out[r - n] * KIWI__UNIT_BLOCK] = z[g][r];
+        }
+        if (!pl->columns_all) {
+          memcpy(work + j * each + 2 * width, z[g], n * sizeof(double));
+        }
+      }
+    }
+  }
+}
+
+/* Whether a block left double precision: the first bad step (an output,
+ * or a state that overflowed) into *good (len when none); 1 if any. */
+static int kiwi__unit_overflow(const double *work, const double *buf,
+                               size_t each, size_t width, size_t flip, size_t n,
+                               size_t m, size_t p, size_t len, size_t *good) {
+  int bad = 0;
+  for (size_t j = 0; j < m; ++j) {
+    bad |= kiwi__any_overflow(work + j * each + flip * width, n);
+    bad |= kiwi__any_overflow(work + j * each + 2 * width, n);
+    for (size_t i = 0; i < p; ++i) {
+      bad |= kiwi__any_overflow(buf + (j * p + i) * KIWI__UNIT_BLOCK, len);
+    }
+  }
+  *good = len;
+  if (bad) {
+    *good = kiwi__first_overflow(buf, m * p, len);
+    *good = *good < len ? *good : len - 1;
+  }
+  return bad;
+}
+
 int kiwi__unit_responses(const kiwi_lti *sys, size_t steps, double *y,
                          kiwi__unit_kind kind, const double *x0,
                          const char *who, kiwi_error *err) {
@@ -139,60 +211,12 @@ int kiwi__unit_responses(const kiwi_lti *sys, size_t steps, double *y,
       }
       flip ^= len & 1;
     } else {
-      for (size_t k = 0; k < len; ++k, flip ^= 1) {
-        int on = kind == KIWI__UNIT_STEP ||
-                 (kind == KIWI__UNIT_PULSE && k0 + k == 0);
-        for (size_t j0 = 0; j0 < m; j0 += 3) { /* three inputs at a time */
-          size_t ins = m - j0 < 3 ? m - j0 : 3;
-          double *w[3], *z[3];
-          for (size_t g = 0; g < ins; ++g) {
-            size_t j = j0 + g;
-            w[g] = work + j * each + flip * width;
-            z[g] = work + j * each + (flip ^ 1) * width;
-            double *x = work + j * each + 2 * width;
-            double *out = buf + j * p * KIWI__UNIT_BLOCK + k;
-            if (pl.columns_all) { /* w = [x; u] in place (the Kiwi model) */
-              for (size_t q = 0; q < m; ++q) {
-                w[g][n + q] = on && q == j ? 1.0 : 0.0;
-              }
-              x = w[g];
-            } else {
-              for (size_t c = 0; c < count; ++c) {
-                size_t at = pl.dense_col[c];
-                w[g][c] = at < n ? x[at] : (on && at - n == j ? 1.0 : 0.0);
-              }
-            }
-            for (size_t q = 0; q < pl.copy_count; ++q) {
-              out[pl.copy_out[q] * KIWI__UNIT_BLOCK] = x[pl.copy_state[q]];
-            }
-          }
-          kiwi__plan_apply_multi(&pl, (const double *const *)w, z, ins);
-          for (size_t g = 0; g < ins; ++g) {
-            size_t j = j0 + g;
-            double *out = buf + j * p * KIWI__UNIT_BLOCK + k;
-            for (size_t r = n; r < pl.rows; ++r) {
-              out[pl.row_out[r - n] * KIWI__UNIT_BLOCK] = z[g][r];
-            }
-            if (!pl.columns_all) {
-              memcpy(work + j * each + 2 * width, z[g], n * sizeof(double));
-            }
-          }
-        }
-      }
+      kiwi__unit_block_general(&pl, work, buf, each, width, k0, len, kind,
+                               &flip);
     }
     size_t good = len;
-    int bad = 0;
-    for (size_t j = 0; j < m; ++j) {
-      bad |= kiwi__any_overflow(work + j * each + flip * width, n);
-      bad |= kiwi__any_overflow(work + j * each + 2 * width, n);
-      for (size_t i = 0; i < p; ++i) {
-        bad |= kiwi__any_overflow(buf + (j * p + i) * KIWI__UNIT_BLOCK, len);
-      }
-    }
-    if (bad) { /* find the step: an output, or a state that left the range */
-      good = kiwi__first_overflow(buf, m * p, len);
-      good = good < len ? good : len - 1;
-    }
+    int bad =
+        kiwi__unit_overflow(work, buf, each, width, flip, n, m, p, len, &good);
     for (size_t r = 0; r < m * p; ++r) {
       memcpy(y + r * steps + k0, buf + r * KIWI__UNIT_BLOCK,
              good * sizeof(double));
