@@ -41,42 +41,14 @@ static int kiwi__check_grid(const double *w, size_t count, const char *who,
 
 /* kiwi_lti_freqresp, with the function and buffers named as the caller's
  * caller knows them (kiwi_lti_bode's mag_db and phase_deg) */
-static int kiwi__freqresp(const kiwi_lti *sys, const double *w, size_t count,
-                          double *re, double *im, size_t capacity,
-                          const char *re_name, const char *im_name,
-                          const char *who, kiwi_error *err) {
-  if (kiwi__need_system(sys, who, err) != KIWI_OK ||
-      kiwi__check_grid(w, count, who, err) != KIWI_OK) {
-    return KIWI_EARG;
-  }
+/* The response at every frequency into re and im (p x m x count): by the
+ * modal sum where it is accurate (the Kiwi models), else on the Schur form,
+ * which also takes any point the modal sum finds on a pole, to decide. */
+static int kiwi__freqresp_points(const kiwi_lti *sys, const double *w,
+                                 size_t count, double *re, double *im,
+                                 const char *who, kiwi_error *err) {
   size_t m = kiwi_lti_input_count(sys), p = kiwi_lti_output_count(sys);
-  int overflow = 0;
-  size_t needed = kiwi__size_mul(p * m, count, &overflow);
-  if (re == NULL && KIWI__IS_SIZE_QUERY(im, capacity)) {
-    return kiwi__size_answer(needed, overflow, who, err);
-  }
-  int checked =
-      kiwi__check_buffer(re, capacity, needed, re_name, "doubles", who, err);
-  if (checked == KIWI_OK) {
-    checked =
-        kiwi__check_buffer(im, capacity, needed, im_name, "doubles", who, err);
-  }
-  if (checked != KIWI_OK) {
-    return checked;
-  }
   const double *D = kiwi_lti_data(sys, KIWI_LTI_D);
-  if (kiwi_lti_state_count(sys) == 0) { /* a static gain */
-    for (size_t c = 0; c < p * m; ++c) {
-      for (size_t k = 0; k < count; ++k) {
-        re[c * count + k] = D[c];
-        im[c * count + k] = 0.0;
-      }
-    }
-    return KIWI_OK;
-  }
-  /* the modal sum where it is accurate (the Kiwi models), else the Schur
-   * form; the Schur form also takes any point the modal sum finds on a
-   * pole, to decide */
   kiwi__modal md;
   kiwi__response r;
   int have_schur = 0, status = kiwi__modal_open(&md, sys, who, err);
@@ -126,6 +98,43 @@ static int kiwi__freqresp(const kiwi_lti *sys, const double *w, size_t count,
     kiwi__modal_close(&md);
   }
   free(h);
+  return status;
+}
+
+static int kiwi__freqresp(const kiwi_lti *sys, const double *w, size_t count,
+                          double *re, double *im, size_t capacity,
+                          const char *re_name, const char *im_name,
+                          const char *who, kiwi_error *err) {
+  if (kiwi__need_system(sys, who, err) != KIWI_OK ||
+      kiwi__check_grid(w, count, who, err) != KIWI_OK) {
+    return KIWI_EARG;
+  }
+  size_t m = kiwi_lti_input_count(sys), p = kiwi_lti_output_count(sys);
+  int overflow = 0;
+  size_t needed = kiwi__size_mul(p * m, count, &overflow);
+  if (re == NULL && KIWI__IS_SIZE_QUERY(im, capacity)) {
+    return kiwi__size_answer(needed, overflow, who, err);
+  }
+  int checked =
+      kiwi__check_buffer(re, capacity, needed, re_name, "doubles", who, err);
+  if (checked == KIWI_OK) {
+    checked =
+        kiwi__check_buffer(im, capacity, needed, im_name, "doubles", who, err);
+  }
+  if (checked != KIWI_OK) {
+    return checked;
+  }
+  const double *D = kiwi_lti_data(sys, KIWI_LTI_D);
+  if (kiwi_lti_state_count(sys) == 0) { /* a static gain */
+    for (size_t c = 0; c < p * m; ++c) {
+      for (size_t k = 0; k < count; ++k) {
+        re[c * count + k] = D[c];
+        im[c * count + k] = 0.0;
+      }
+    }
+    return KIWI_OK;
+  }
+  int status = kiwi__freqresp_points(sys, w, count, re, im, who, err);
   /* a channel with no path from its input to its output is D exactly */
   kiwi__paths paths = {0, 0, 0, NULL, NULL};
   if (status == KIWI_OK) {
