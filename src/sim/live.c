@@ -207,18 +207,13 @@ static void kiwi__live_publish(kiwi_live *live) {
   pthread_mutex_unlock(&live->shared);
 }
 
-int kiwi_live_advance(kiwi_live *live, double dt, kiwi_error *err) {
-  const char *who = "kiwi_live_advance";
-  KIWI__REQUIRE(live, who, err);
-  if (!(dt >= 0.0) || !isfinite(dt)) {
-    return kiwi__fail(err, KIWI_EARG, "%s: dt = %g s: need a finite dt >= 0",
-                      who, dt);
-  }
-  pthread_mutex_lock(&live->advancing);
-  double *x =
-      live->n > 0 ? N_VGetArrayPointer(live->cvode.state) : live->x_published;
+/* Takes what other threads asked for since the last advance (a reset, a
+ * state, a new input) into the integration state x; *paused says whether
+ * time stands still; returns 1 when CVODE must restart. Under `shared`. */
+static int kiwi__live_take_requests(kiwi_live *live, double *x, int *paused) {
   pthread_mutex_lock(&live->shared);
-  int paused = live->paused, restart = live->input_changed;
+  *paused = live->paused;
+  int restart = live->input_changed;
   if (live->reset_requested) {
     live->t_now = 0.0;
     memset(x, 0, live->n * sizeof(double));
@@ -235,6 +230,21 @@ int kiwi_live_advance(kiwi_live *live, double dt, kiwi_error *err) {
     live->input_changed = 0;
   }
   pthread_mutex_unlock(&live->shared);
+  return restart;
+}
+
+int kiwi_live_advance(kiwi_live *live, double dt, kiwi_error *err) {
+  const char *who = "kiwi_live_advance";
+  KIWI__REQUIRE(live, who, err);
+  if (!(dt >= 0.0) || !isfinite(dt)) {
+    return kiwi__fail(err, KIWI_EARG, "%s: dt = %g s: need a finite dt >= 0",
+                      who, dt);
+  }
+  pthread_mutex_lock(&live->advancing);
+  double *x =
+      live->n > 0 ? N_VGetArrayPointer(live->cvode.state) : live->x_published;
+  int paused = 0;
+  int restart = kiwi__live_take_requests(live, x, &paused);
   int status = KIWI_OK;
   if (live->n == 0) { /* a static gain */
     if (!paused) {
