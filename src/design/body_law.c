@@ -133,6 +133,64 @@ static int kiwi__body_lqi(kiwi_lti **out, const kiwi_params *params, double ts,
  * columns of Cv; the body velocity depends on nothing else), not of the
  * estimate: friction the model does not know biases the estimate, and an
  * integral of it would hold that bias as a tracking error. */
+/* The LQG law's matrices (9 states: the estimate and the integrals; 15
+ * inputs: the references and the model's outputs; 3 voltages) from the
+ * LQI gain K (3 x 9), the filter gain M (6 x 3) and the speed models. */
+static void kiwi__body_lqg_matrices(const kiwi_lti *wheels,
+                                    const kiwi_lti *body, const double K[27],
+                                    const double M[18], double ts, double A[81],
+                                    double B[135], double C[27], double D[45]) {
+  const double *Ad = kiwi_lti_data(wheels, KIWI_LTI_A);
+  const double *Bd = kiwi_lti_data(wheels, KIWI_LTI_B);
+  const double *Cv = kiwi_lti_data(body, KIWI_LTI_C);
+  double Kx[18], Ki[9]; /* K = [Kx Ki], 3 x 6 and 3 x 3 */
+  for (int i = 0; i < 3; ++i) {
+    memcpy(Kx + i * 6, K + i * 9, 6 * sizeof(double));
+    memcpy(Ki + i * 3, K + i * 9 + 6, 3 * sizeof(double));
+  }
+  double E[36], F[36], FE[36], BKi[18], FM[18], KE[18], KM[9];
+  for (int i = 0; i < 6; ++i) { /* E = I - M Cw, Cw = [I 0] */
+    for (int j = 0; j < 6; ++j) {
+      E[i * 6 + j] = (i == j) - (j < 3 ? M[i * 3 + j] : 0.0);
+    }
+  }
+  kiwi__matmul(Bd, Kx, F, 6, 3, 6); /* F = Ad - Bd Kx */
+  for (int k = 0; k < 36; ++k) {
+    F[k] = Ad[k] - F[k];
+  }
+  kiwi__matmul(F, E, FE, 6, 6, 6);            /* x_hat+ from x_hat */
+  kiwi__matmul(Bd, Ki, BKi, 6, 3, 3);         /* x_hat+ from x_i: -Bd Ki */
+  kiwi__matmul(F, M, FM, 6, 6, 3);            /* x_hat+ from y_w */
+  kiwi__matmul(Kx, E, KE, 3, 6, 6);           /* u from x_hat: -Kx E */
+  kiwi__matmul(Kx, M, KM, 3, 6, 3);           /* u from y_w: -Kx M */
+  const int w = 3 + KIWI_MODEL_OUTPUT_DPHI_1; /* y_w's first column of B, D */
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < 6; ++j) {
+      A[i * 9 + j] = FE[i * 6 + j];
+    }
+    for (int j = 0; j < 3; ++j) {
+      A[i * 9 + 6 + j] = -BKi[i * 3 + j];
+      B[i * 15 + w + j] = FM[i * 3 + j];
+    }
+  }
+  for (int i = 0; i < 3; ++i) { /* x_i+ = x_i + T (r - Cw_v y_w) */
+    A[(6 + i) * 9 + 6 + i] = 1.0;
+    B[(6 + i) * 15 + i] = ts;
+    for (int j = 0; j < 3; ++j) {
+      B[(6 + i) * 15 + w + j] = -ts * Cv[i * 6 + j];
+    }
+  }
+  for (int i = 0; i < 3; ++i) { /* u = -Kx E x_hat - Ki x_i - Kx M y_w */
+    for (int j = 0; j < 6; ++j) {
+      C[i * 9 + j] = -KE[i * 6 + j];
+    }
+    for (int j = 0; j < 3; ++j) {
+      C[i * 9 + 6 + j] = -Ki[i * 3 + j];
+      D[i * 15 + w + j] = -KM[i * 3 + j];
+    }
+  }
+}
+
 static int kiwi__body_lqg(kiwi_lti **out, const kiwi_params *params, double ts,
                           const kiwi_body_options *o, kiwi_error *err) {
   double K[27], M[18];
@@ -161,56 +219,8 @@ static int kiwi__body_lqg(kiwi_lti **out, const kiwi_params *params, double ts,
     kiwi_lti_free(body);
     return status;
   }
-  const double *Ad = kiwi_lti_data(wheels, KIWI_LTI_A);
-  const double *Bd = kiwi_lti_data(wheels, KIWI_LTI_B);
-  const double *Cv = kiwi_lti_data(body, KIWI_LTI_C);
-  double Kx[18], Ki[9]; /* K = [Kx Ki], 3 x 6 and 3 x 3 */
-  for (int i = 0; i < 3; ++i) {
-    memcpy(Kx + i * 6, K + i * 9, 6 * sizeof(double));
-    memcpy(Ki + i * 3, K + i * 9 + 6, 3 * sizeof(double));
-  }
-  double E[36], F[36], FE[36], BKi[18], FM[18], KE[18], KM[9];
-  for (int i = 0; i < 6; ++i) { /* E = I - M Cw, Cw = [I 0] */
-    for (int j = 0; j < 6; ++j) {
-      E[i * 6 + j] = (i == j) - (j < 3 ? M[i * 3 + j] : 0.0);
-    }
-  }
-  kiwi__matmul(Bd, Kx, F, 6, 3, 6); /* F = Ad - Bd Kx */
-  for (int k = 0; k < 36; ++k) {
-    F[k] = Ad[k] - F[k];
-  }
-  kiwi__matmul(F, E, FE, 6, 6, 6);    /* x_hat+ from x_hat */
-  kiwi__matmul(Bd, Ki, BKi, 6, 3, 3); /* x_hat+ from x_i: -Bd Ki */
-  kiwi__matmul(F, M, FM, 6, 6, 3);    /* x_hat+ from y_w */
-  kiwi__matmul(Kx, E, KE, 3, 6, 6);   /* u from x_hat: -Kx E */
-  kiwi__matmul(Kx, M, KM, 3, 6, 3);   /* u from y_w: -Kx M */
   double A[81] = {0}, B[135] = {0}, C[27], D[45] = {0};
-  const int w = 3 + KIWI_MODEL_OUTPUT_DPHI_1; /* y_w's first column of B, D */
-  for (int i = 0; i < 6; ++i) {
-    for (int j = 0; j < 6; ++j) {
-      A[i * 9 + j] = FE[i * 6 + j];
-    }
-    for (int j = 0; j < 3; ++j) {
-      A[i * 9 + 6 + j] = -BKi[i * 3 + j];
-      B[i * 15 + w + j] = FM[i * 3 + j];
-    }
-  }
-  for (int i = 0; i < 3; ++i) { /* x_i+ = x_i + T (r - Cw_v y_w) */
-    A[(6 + i) * 9 + 6 + i] = 1.0;
-    B[(6 + i) * 15 + i] = ts;
-    for (int j = 0; j < 3; ++j) {
-      B[(6 + i) * 15 + w + j] = -ts * Cv[i * 6 + j];
-    }
-  }
-  for (int i = 0; i < 3; ++i) { /* u = -Kx E x_hat - Ki x_i - Kx M y_w */
-    for (int j = 0; j < 6; ++j) {
-      C[i * 9 + j] = -KE[i * 6 + j];
-    }
-    for (int j = 0; j < 3; ++j) {
-      C[i * 9 + 6 + j] = -Ki[i * 3 + j];
-      D[i * 15 + w + j] = -KM[i * 3 + j];
-    }
-  }
+  kiwi__body_lqg_matrices(wheels, body, K, M, ts, A, B, C, D);
   kiwi_lti_free(wheels);
   kiwi_lti_free(body);
   return kiwi_lti_create(out, 9, 15, 3, ts, A, B, C, D, err);

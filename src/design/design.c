@@ -154,6 +154,40 @@ int kiwi__check_weights(size_t n, size_t m, const double *Q, const double *R,
   return status;
 }
 
+/* With a cross weight N: A~ = A - B R^-1 N' into At and Q~ = Q - N R^-1
+ * N' into Qt (both holding A and Q on entry); X (m x n) and r (m x m)
+ * workspace. */
+static int kiwi__remove_cross_weight(size_t n, size_t m, const double *B,
+                                     const double *R, const double *N,
+                                     double *At, double *Qt, double *X,
+                                     double *r, const char *who,
+                                     kiwi_error *err) {
+  memcpy(r, R, m * m * sizeof(double));
+  for (size_t i = 0; i < m; ++i) {
+    for (size_t j = 0; j < n; ++j) {
+      X[i * n + j] = N[j * m + i];
+    }
+  }
+  lapack_int info =
+      LAPACKE_dposv(LAPACK_ROW_MAJOR, 'U', (lapack_int)m, (lapack_int)n, r,
+                    (lapack_int)m, X, (lapack_int)n);
+  if (info != 0) {
+    return kiwi__fail(err, KIWI_EARG, "%s: R is not positive definite", who);
+  }
+  for (size_t i = 0; i < n; ++i) {
+    for (size_t j = 0; j < n; ++j) {
+      double bx = 0.0, nx = 0.0;
+      for (size_t l = 0; l < m; ++l) {
+        bx += B[i * m + l] * X[l * n + j];
+        nx += N[i * m + l] * X[l * n + j];
+      }
+      At[i * n + j] -= bx;
+      Qt[i * n + j] -= nx;
+    }
+  }
+  return KIWI_OK;
+}
+
 int kiwi__check_stabilisable(size_t n, size_t m, double ts, const double *A,
                              const double *B, const double *Q, const double *R,
                              const double *N, const char *names[2],
@@ -169,33 +203,9 @@ int kiwi__check_stabilisable(size_t n, size_t m, double ts, const double *A,
   double *r = X + m * n, *w = r + m * m, *V = w + n;
   memcpy(At, A, n * n * sizeof(double));
   memcpy(Qt, Q, n * n * sizeof(double));
-  int status = KIWI_OK;
-  if (N != NULL) {
-    memcpy(r, R, m * m * sizeof(double));
-    for (size_t i = 0; i < m; ++i) {
-      for (size_t j = 0; j < n; ++j) {
-        X[i * n + j] = N[j * m + i];
-      }
-    }
-    lapack_int info =
-        LAPACKE_dposv(LAPACK_ROW_MAJOR, 'U', (lapack_int)m, (lapack_int)n, r,
-                      (lapack_int)m, X, (lapack_int)n);
-    if (info != 0) {
-      status =
-          kiwi__fail(err, KIWI_EARG, "%s: R is not positive definite", who);
-    }
-    for (size_t i = 0; status == KIWI_OK && i < n; ++i) {
-      for (size_t j = 0; j < n; ++j) {
-        double bx = 0.0, nx = 0.0;
-        for (size_t l = 0; l < m; ++l) {
-          bx += B[i * m + l] * X[l * n + j];
-          nx += N[i * m + l] * X[l * n + j];
-        }
-        At[i * n + j] -= bx;
-        Qt[i * n + j] -= nx;
-      }
-    }
-  }
+  int status = N != NULL ? kiwi__remove_cross_weight(n, m, B, R, N, At, Qt, X,
+                                                     r, who, err)
+                         : KIWI_OK;
   size_t rows = 0;
   if (status == KIWI_OK) {
     memcpy(V, Qt, n * n * sizeof(double));
