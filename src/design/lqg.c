@@ -42,6 +42,35 @@ static int kiwi__lqg_names(kiwi_lti *ctrl, const kiwi_lti *sys,
 /* The current estimator (filter form) of a discrete plant, into Ac, Bc,
  * Cc, Dc (see kiwi/design.h). work holds 3 n n + 2 n p + 2 m m + m n +
  * m p + n m doubles. */
+/* Cc and Dc (m x n, m x p, holding the right-hand sides) times W^-1
+ * (m x m, overwritten by its LU): one factorisation for both. */
+static int kiwi__solve_two(size_t m, size_t n, size_t p, double *W, double *Cc,
+                           double *Dc, const char *who, kiwi_error *err) {
+  lapack_int *piv = malloc((m + 1) * sizeof(lapack_int));
+  if (piv == NULL) {
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: no memory", who);
+  }
+  /* one LU of W for both right-hand sides */
+  lapack_int info = LAPACKE_dgetrf(LAPACK_ROW_MAJOR, (lapack_int)m,
+                                   (lapack_int)m, W, (lapack_int)m, piv);
+  if (info == 0) {
+    info = LAPACKE_dgetrs(LAPACK_ROW_MAJOR, 'N', (lapack_int)m, (lapack_int)n,
+                          W, (lapack_int)m, piv, Cc, (lapack_int)n);
+  }
+  if (info == 0) {
+    info = LAPACKE_dgetrs(LAPACK_ROW_MAJOR, 'N', (lapack_int)m, (lapack_int)p,
+                          W, (lapack_int)m, piv, Dc, (lapack_int)p);
+  }
+  free(piv);
+  if (info != 0) {
+    return kiwi__fail(err, KIWI_ESINGULAR,
+                      "%s: I - K L D is singular: the current estimator has "
+                      "an algebraic loop with no solution",
+                      who);
+  }
+  return KIWI_OK;
+}
+
 static int kiwi__current_estimator(size_t n, size_t m, size_t p,
                                    const double *A, const double *B,
                                    const double *C, const double *D,
@@ -75,27 +104,9 @@ static int kiwi__current_estimator(size_t n, size_t m, size_t p,
   for (size_t k = 0; k < m * p; ++k) {
     Dc[k] = -KM[k];
   }
-  lapack_int *piv = malloc((m + 1) * sizeof(lapack_int));
-  if (piv == NULL) {
-    return kiwi__fail(err, KIWI_ENOMEM, "%s: no memory", who);
-  }
-  /* one LU of W for both right-hand sides */
-  lapack_int info = LAPACKE_dgetrf(LAPACK_ROW_MAJOR, (lapack_int)m,
-                                   (lapack_int)m, W, (lapack_int)m, piv);
-  if (info == 0) {
-    info = LAPACKE_dgetrs(LAPACK_ROW_MAJOR, 'N', (lapack_int)m, (lapack_int)n,
-                          W, (lapack_int)m, piv, Cc, (lapack_int)n);
-  }
-  if (info == 0) {
-    info = LAPACKE_dgetrs(LAPACK_ROW_MAJOR, 'N', (lapack_int)m, (lapack_int)p,
-                          W, (lapack_int)m, piv, Dc, (lapack_int)p);
-  }
-  free(piv);
-  if (info != 0) {
-    return kiwi__fail(err, KIWI_ESINGULAR,
-                      "%s: I - K L D is singular: the current estimator has "
-                      "an algebraic loop with no solution",
-                      who);
+  int status = kiwi__solve_two(m, n, p, W, Cc, Dc, who, err);
+  if (status != KIWI_OK) {
+    return status;
   }
   /* x_hat = X x_bar + Y y with X = (I - M C) - M D Cc, Y = M - M D Dc */
   kiwi__matmul(M, D, MD, n, p, m);
