@@ -181,6 +181,40 @@ static double kiwi__scale_of(const kiwi_measurement_format *f,
 
 /* The header rows into l: the names (distinct, the time's among them) and
  * the units. */
+/* The name row's columns: each named, no name twice, and one of them the
+ * time column (its index into l->time). */
+static int kiwi__check_names(const kiwi_measurement_format *f, kiwi__layout *l,
+                             size_t name_row, const char *source,
+                             kiwi_error *err) {
+  l->time = l->columns;
+  for (size_t k = 0; k < l->columns; ++k) {
+    if (l->names[k].length == 0) {
+      return kiwi__fail(err, KIWI_EPARSE, "%s:%zu: column %zu has no name",
+                        source, name_row, k + 1);
+    }
+    for (size_t j = 0; j < k; ++j) {
+      if (l->names[j].length == l->names[k].length &&
+          memcmp(l->names[j].at, l->names[k].at, l->names[k].length) == 0) {
+        char shown[72];
+        kiwi__quote(shown, sizeof shown, l->names[k].at, l->names[k].length);
+        return kiwi__fail(err, KIWI_EPARSE,
+                          "%s:%zu: two columns are named '%s'", source,
+                          name_row, shown);
+      }
+    }
+    if (kiwi__field_is(&l->names[k], f->time_column)) {
+      l->time = k;
+    }
+  }
+  if (l->time == l->columns) {
+    char shown[72];
+    kiwi__quote(shown, sizeof shown, f->time_column, strlen(f->time_column));
+    return kiwi__fail(err, KIWI_EPARSE, "%s:%zu: no time column named '%s'",
+                      source, name_row, shown);
+  }
+  return KIWI_OK;
+}
+
 static int kiwi__header(const kiwi_measurement_format *f, const char **at,
                         const char *end, kiwi__layout *l, const char *source,
                         kiwi_error *err) {
@@ -237,29 +271,11 @@ static int kiwi__header(const kiwi_measurement_format *f, const char **at,
     return kiwi__fail(err, KIWI_EPARSE, "%s:%zu: %zu units for %zu columns",
                       source, f->unit_row, units, l->columns);
   }
-  l->time = l->columns;
-  for (size_t k = 0; k < l->columns; ++k) {
-    if (l->names[k].length == 0) {
-      return kiwi__fail(err, KIWI_EPARSE, "%s:%zu: column %zu has no name",
-                        source, name_row, k + 1);
-    }
-    for (size_t j = 0; j < k; ++j) {
-      if (l->names[j].length == l->names[k].length &&
-          memcmp(l->names[j].at, l->names[k].at, l->names[k].length) == 0) {
-        return kiwi__fail(
-            err, KIWI_EPARSE, "%s:%zu: two columns are named '%.*s'", source,
-            name_row, (int)(l->names[k].length % 64), l->names[k].at);
-      }
-    }
-    if (kiwi__field_is(&l->names[k], f->time_column)) {
-      l->time = k;
-    }
+  int status = kiwi__check_names(f, l, name_row, source, err);
+  if (status != KIWI_OK) {
+    return status;
   }
-  if (l->time == l->columns) {
-    return kiwi__fail(err, KIWI_EPARSE, "%s:%zu: no time column named '%s'",
-                      source, name_row, f->time_column);
-  }
-  int status = kiwi__check_time_unit(f, l, source, err);
+  status = kiwi__check_time_unit(f, l, source, err);
   l->scale = kiwi__scale_of(f, l);
   return status;
 }
