@@ -103,6 +103,39 @@ typedef struct kiwi__motor_data {
   kiwi_subspace_experiment *ex;
 } kiwi__motor_data;
 
+/* Motor j's experiments from the resampled runs (samples[r] rows of 3 each
+ * in setpoint and speed): every run whose set-point for it moves, with
+ * `rest` samples of rest before it when the run starts at rest, its
+ * signals into u and y. Returns how many experiments ex holds. */
+static size_t kiwi__motor_experiments(size_t j, size_t count,
+                                      const size_t *samples,
+                                      const double *setpoint,
+                                      const double *speed, size_t rest,
+                                      double *u, double *y,
+                                      kiwi_subspace_experiment *ex) {
+  size_t used = 0, at = 0, into = 0;
+  for (size_t r = 0; r < count; ++r) {
+    int moves = 0;
+    for (size_t k = 0; k < samples[r]; ++k) {
+      moves |= setpoint[3 * (at + k) + j] != 0.0;
+    }
+    if (moves) { /* a run where motor j stands still says nothing of it */
+      size_t lead = speed[3 * at + j] == 0.0 ? rest : 0;
+      double *ur = u + into, *yr = y + into;
+      memset(ur, 0, lead * sizeof(double));
+      memset(yr, 0, lead * sizeof(double));
+      for (size_t k = 0; k < samples[r]; ++k) {
+        ur[lead + k] = setpoint[3 * (at + k) + j];
+        yr[lead + k] = speed[3 * (at + k) + j];
+      }
+      ex[used++] = (kiwi_subspace_experiment){lead + samples[r], ur, yr};
+      into += lead + samples[r];
+    }
+    at += samples[r];
+  }
+  return used;
+}
+
 static int kiwi__motor_models(const kiwi_measurement *const *runs, size_t count,
                               const kiwi_run_columns *columns, double ts,
                               const kiwi_subspace_options *options,
@@ -142,26 +175,8 @@ static int kiwi__motor_models(const kiwi_measurement *const *runs, size_t count,
     at += samples[r];
   }
   for (size_t j = 0; status == KIWI_OK && j < 3; ++j) {
-    size_t used = 0, at = 0, into = 0;
-    for (size_t r = 0; r < count; ++r) {
-      int moves = 0;
-      for (size_t k = 0; k < samples[r]; ++k) {
-        moves |= setpoint[3 * (at + k) + j] != 0.0;
-      }
-      if (moves) { /* a run where motor j stands still says nothing of it */
-        size_t lead = speed[3 * at + j] == 0.0 ? rest : 0;
-        double *ur = u + into, *yr = y + into;
-        memset(ur, 0, lead * sizeof(double));
-        memset(yr, 0, lead * sizeof(double));
-        for (size_t k = 0; k < samples[r]; ++k) {
-          ur[lead + k] = setpoint[3 * (at + k) + j];
-          yr[lead + k] = speed[3 * (at + k) + j];
-        }
-        ex[used++] = (kiwi_subspace_experiment){lead + samples[r], ur, yr};
-        into += lead + samples[r];
-      }
-      at += samples[r];
-    }
+    size_t used = kiwi__motor_experiments(j, count, samples, setpoint, speed,
+                                          rest, u, y, ex);
     if (used == 0) {
       status = kiwi__fail(err, KIWI_EARG,
                           "%s: motor %zu: its set-point is zero in every run, "
