@@ -344,6 +344,34 @@ static int kiwi__json_unique_keys(kiwi__cursor *c, const kiwi__json *object) {
       first->line);
 }
 
+/* One member name of an object and the ':' after it, the name pushed to
+ * out->keys (key_count and key_capacity its bookkeeping). */
+static int kiwi__json_member_name(kiwi__cursor *c, kiwi__json *out,
+                                  size_t *key_count, size_t *key_capacity) {
+  if (c->at >= c->end || *c->at != '"') {
+    return kiwi__json_error(c, "a member name (a string) expected");
+  }
+  kiwi__json *key = NULL;
+  int status = kiwi__json_push(c, &out->keys, key_count, key_capacity, &key);
+  if (status != KIWI_OK) {
+    return status;
+  }
+  out->keys_made = *key_count; /* freed by kiwi__json_clear whatever
+                                 follows */
+  key->line = c->line;
+  status = kiwi__json_string(c, key);
+  if (status != KIWI_OK) {
+    return status;
+  }
+  kiwi__json_space(c);
+  if (c->at >= c->end || *c->at != ':') {
+    return kiwi__json_error(c, "':' expected after a member name");
+  }
+  ++c->at;
+  kiwi__json_space(c);
+  return KIWI_OK;
+}
+
 static int kiwi__json_container(kiwi__cursor *c, kiwi__json *out, int object) {
   char close = object ? '}' : ']';
   out->type = object ? KIWI__JSON_OBJECT : KIWI__JSON_ARRAY;
@@ -367,28 +395,10 @@ static int kiwi__json_container(kiwi__cursor *c, kiwi__json *out, int object) {
                         c->line, object ? "object" : "array", c->max_items);
     }
     if (object) {
-      if (c->at >= c->end || *c->at != '"') {
-        return kiwi__json_error(c, "a member name (a string) expected");
+      int named = kiwi__json_member_name(c, out, &key_count, &key_capacity);
+      if (named != KIWI_OK) {
+        return named;
       }
-      kiwi__json *key = NULL;
-      int status =
-          kiwi__json_push(c, &out->keys, &key_count, &key_capacity, &key);
-      if (status != KIWI_OK) {
-        return status;
-      }
-      out->keys_made = key_count; /* freed by kiwi__json_clear whatever
-                                     follows */
-      key->line = c->line;
-      status = kiwi__json_string(c, key);
-      if (status != KIWI_OK) {
-        return status;
-      }
-      kiwi__json_space(c);
-      if (c->at >= c->end || *c->at != ':') {
-        return kiwi__json_error(c, "':' expected after a member name");
-      }
-      ++c->at;
-      kiwi__json_space(c);
     }
     int status = KIWI_OK;
     if (numeric && c->at < c->end &&
