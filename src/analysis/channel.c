@@ -314,6 +314,57 @@ static void kiwi__keep_smallest(double *zeros, size_t *nz, size_t keep) {
   }
 }
 
+/* The channel's gain into *gain from its poles (n pairs) and zeros (nz
+ * pairs), evaluated where every factor has one size (see inside);
+ * KIWI_ENUMERIC for a gain beyond double precision. */
+static int kiwi__channel_gain(const kiwi__channel *ch, const double *zeros,
+                              size_t nz, const double *poles, double *gain,
+                              const char *who, kiwi_error *err) {
+  size_t n = ch->order;
+  /* gain = G(s1) prod(s1 - p) / prod(s1 - z) at s1 = alpha sigma1, with
+   * the unit response r at sigma1 = 2 i rho / alpha (rho the largest root,
+   * so every factor has modulus between rho and 3 rho):
+   *   gain = (|b| |c| / alpha) r R alpha^(np - nz) + d R alpha^(np - nz),
+   * R = prod(sigma1 - p / alpha) / prod(sigma1 - z / alpha); the powers of
+   * alpha and the norms are combined in logarithms, so that only a gain
+   * that is itself beyond double precision overflows */
+  double rho = 0.0;
+  for (size_t k = 0; k < n; ++k) {
+    rho = fmax(rho, hypot(poles[2 * k], poles[2 * k + 1]));
+  }
+  for (size_t k = 0; k < nz; ++k) {
+    rho = fmax(rho, hypot(zeros[2 * k], zeros[2 * k + 1]));
+  }
+  double alpha = rho > 0.0 ? rho : kiwi__time_scale(ch);
+  double complex r = 0.0, ratio = 1.0, sigma1 = kiwi__complex(0.0, 2.0);
+  int status = kiwi__unit_response(ch, alpha, 0.0, 2.0, &r, who, err);
+  if (status != KIWI_OK) {
+    return status;
+  }
+  for (size_t q = 0; q < n; ++q) {
+    ratio *=
+        sigma1 - kiwi__complex(poles[2 * q] / alpha, poles[2 * q + 1] / alpha);
+    if (q < nz) {
+      ratio /= sigma1 -
+               kiwi__complex(zeros[2 * q] / alpha, zeros[2 * q + 1] / alpha);
+    }
+  }
+  double excess = (double)n - (double)nz; /* the relative degree */
+  double bn = kiwi__frobenius(ch->b, n, 1, n),
+         cn = kiwi__frobenius(ch->c, 1, n, 1);
+  double scale = exp(log(bn) + log(cn) + (excess - 1.0) * log(alpha));
+  *gain =
+      creal(r * ratio) * scale +
+      (ch->d != 0.0 ? ch->d * creal(ratio) * exp(excess * log(alpha)) : 0.0);
+  if (!isfinite(*gain) || (*gain == 0.0 && creal(r * ratio) != 0.0)) {
+    return kiwi__fail(err, KIWI_ENUMERIC,
+                      "%s: the gain of a channel is not representable in "
+                      "double precision (roots up to %g, |b| %g, |c| %g)",
+                      who, rho, bn, cn);
+  }
+  return KIWI_OK;
+}
+
 int kiwi__channel_zpk(const kiwi__channel *ch, double *zeros, size_t *nz,
                       double *poles, double *gain, size_t *zeros_at,
                       size_t *poles_at, const char *who, kiwi_error *err) {
@@ -354,46 +405,9 @@ int kiwi__channel_zpk(const kiwi__channel *ch, double *zeros, size_t *nz,
   kiwi__keep_smallest(zeros, nz, bound);
   kiwi__snap_roots(poles, n, at_pole, s0);
   kiwi__snap_roots(zeros, *nz, at_zero < *nz ? at_zero : *nz, s0);
-  /* gain = G(s1) prod(s1 - p) / prod(s1 - z) at s1 = alpha sigma1, with
-   * the unit response r at sigma1 = 2 i rho / alpha (rho the largest root,
-   * so every factor has modulus between rho and 3 rho):
-   *   gain = (|b| |c| / alpha) r R alpha^(np - nz) + d R alpha^(np - nz),
-   * R = prod(sigma1 - p / alpha) / prod(sigma1 - z / alpha); the powers of
-   * alpha and the norms are combined in logarithms, so that only a gain
-   * that is itself beyond double precision overflows */
-  double rho = 0.0;
-  for (size_t k = 0; k < n; ++k) {
-    rho = fmax(rho, hypot(poles[2 * k], poles[2 * k + 1]));
-  }
-  for (size_t k = 0; k < *nz; ++k) {
-    rho = fmax(rho, hypot(zeros[2 * k], zeros[2 * k + 1]));
-  }
-  double alpha = rho > 0.0 ? rho : kiwi__time_scale(ch);
-  double complex r = 0.0, ratio = 1.0, sigma1 = kiwi__complex(0.0, 2.0);
-  status = kiwi__unit_response(ch, alpha, 0.0, 2.0, &r, who, err);
+  status = kiwi__channel_gain(ch, zeros, *nz, poles, gain, who, err);
   if (status != KIWI_OK) {
     return status;
-  }
-  for (size_t q = 0; q < n; ++q) {
-    ratio *=
-        sigma1 - kiwi__complex(poles[2 * q] / alpha, poles[2 * q + 1] / alpha);
-    if (q < *nz) {
-      ratio /= sigma1 -
-               kiwi__complex(zeros[2 * q] / alpha, zeros[2 * q + 1] / alpha);
-    }
-  }
-  double excess = (double)n - (double)*nz; /* the relative degree */
-  double bn = kiwi__frobenius(ch->b, n, 1, n),
-         cn = kiwi__frobenius(ch->c, 1, n, 1);
-  double scale = exp(log(bn) + log(cn) + (excess - 1.0) * log(alpha));
-  *gain =
-      creal(r * ratio) * scale +
-      (ch->d != 0.0 ? ch->d * creal(ratio) * exp(excess * log(alpha)) : 0.0);
-  if (!isfinite(*gain) || (*gain == 0.0 && creal(r * ratio) != 0.0)) {
-    return kiwi__fail(err, KIWI_ENUMERIC,
-                      "%s: the gain of a channel is not representable in "
-                      "double precision (roots up to %g, |b| %g, |c| %g)",
-                      who, rho, bn, cn);
   }
   if (zeros_at != NULL) {
     *zeros_at = at_zero;
