@@ -40,6 +40,70 @@ static size_t kiwi__copied_state(const kiwi_lti *sys, size_t o) {
   return nonzero == 1 ? found : n;
 }
 
+/* What the step needs of [A B; C D]: which outputs merely copy a state,
+ * which columns are not all zero, and the layout flags the kernels test. */
+static void kiwi__plan_shape(kiwi__plan *plan, const kiwi_lti *sys) {
+  size_t n = plan->n, p = plan->p, w = plan->n + plan->m;
+  size_t kept = 0;
+  for (size_t o = 0; o < p; ++o) {
+    size_t state = kiwi__copied_state(sys, o);
+    if (state < n) {
+      plan->copy_out[plan->copy_count] = o;
+      plan->copy_state[plan->copy_count++] = state;
+    } else {
+      plan->row_out[kept++] = o;
+    }
+  }
+  plan->rows = n + kept;
+  plan->ld = (plan->rows + 3) / 4 * 4;
+  for (size_t j = 0; j < w; ++j) {
+    int nonzero = 0;
+    for (size_t r = 0; r < plan->rows && !nonzero; ++r) {
+      nonzero = kiwi__r_entry(sys, plan->row_out, r, j) != 0.0;
+    }
+    if (!nonzero) {
+      continue;
+    }
+    plan->dense_col[plan->dense_count++] = j;
+    plan->dense_states += j < n;
+  }
+  plan->columns_all = plan->dense_count == w;
+  plan->rows_contiguous = 1;
+  for (size_t k = 0; k + n < plan->rows; ++k) {
+    plan->rows_contiguous &= plan->row_out[k] == plan->row_out[0] + k;
+  }
+  plan->copies_leading = 1;
+  for (size_t k = 0; k < plan->copy_count; ++k) {
+    plan->copies_leading &= plan->copy_out[k] == k && plan->copy_state[k] == k;
+  }
+}
+
+/* The kept rows' entries, as a dense column-major block (ld rows, the
+ * padding zero) and as CSR. */
+static void kiwi__plan_fill(kiwi__plan *plan, const kiwi_lti *sys) {
+  size_t w = plan->n + plan->m;
+  for (size_t c = 0; c < plan->dense_count; ++c) {
+    for (size_t r = 0; r < plan->ld; ++r) {
+      plan->dense[c * plan->ld + r] =
+          r < plan->rows
+              ? kiwi__r_entry(sys, plan->row_out, r, plan->dense_col[c])
+              : 0.0;
+    }
+  }
+  size_t at = 0;
+  for (size_t r = 0; r < plan->rows; ++r) {
+    plan->csr_start[r] = at;
+    for (size_t j = 0; j < w; ++j) {
+      double v = kiwi__r_entry(sys, plan->row_out, r, j);
+      if (v != 0.0) {
+        plan->csr_col[at] = j;
+        plan->csr_value[at++] = v;
+      }
+    }
+  }
+  plan->csr_start[plan->rows] = at;
+}
+
 int kiwi__plan_create(kiwi__plan *plan, const kiwi_lti *sys, const char *who,
                       kiwi_error *err) {
   memset(plan, 0, sizeof *plan);
@@ -75,58 +139,8 @@ int kiwi__plan_create(kiwi__plan *plan, const kiwi_lti *sys, const char *who,
   plan->n = n;
   plan->m = m;
   plan->p = p;
-  size_t kept = 0;
-  for (size_t o = 0; o < p; ++o) {
-    size_t state = kiwi__copied_state(sys, o);
-    if (state < n) {
-      plan->copy_out[plan->copy_count] = o;
-      plan->copy_state[plan->copy_count++] = state;
-    } else {
-      plan->row_out[kept++] = o;
-    }
-  }
-  plan->rows = n + kept;
-  plan->ld = (plan->rows + 3) / 4 * 4;
-  for (size_t j = 0; j < w; ++j) {
-    int nonzero = 0;
-    for (size_t r = 0; r < plan->rows && !nonzero; ++r) {
-      nonzero = kiwi__r_entry(sys, plan->row_out, r, j) != 0.0;
-    }
-    if (!nonzero) {
-      continue;
-    }
-    plan->dense_col[plan->dense_count++] = j;
-    plan->dense_states += j < n;
-  }
-  plan->columns_all = plan->dense_count == w;
-  plan->rows_contiguous = 1;
-  for (size_t k = 0; k + n < plan->rows; ++k) {
-    plan->rows_contiguous &= plan->row_out[k] == plan->row_out[0] + k;
-  }
-  plan->copies_leading = 1;
-  for (size_t k = 0; k < plan->copy_count; ++k) {
-    plan->copies_leading &= plan->copy_out[k] == k && plan->copy_state[k] == k;
-  }
-  for (size_t c = 0; c < plan->dense_count; ++c) {
-    for (size_t r = 0; r < plan->ld; ++r) {
-      plan->dense[c * plan->ld + r] =
-          r < plan->rows
-              ? kiwi__r_entry(sys, plan->row_out, r, plan->dense_col[c])
-              : 0.0;
-    }
-  }
-  size_t at = 0;
-  for (size_t r = 0; r < plan->rows; ++r) {
-    plan->csr_start[r] = at;
-    for (size_t j = 0; j < w; ++j) {
-      double v = kiwi__r_entry(sys, plan->row_out, r, j);
-      if (v != 0.0) {
-        plan->csr_col[at] = j;
-        plan->csr_value[at++] = v;
-      }
-    }
-  }
-  plan->csr_start[plan->rows] = at;
+  kiwi__plan_shape(plan, sys);
+  kiwi__plan_fill(plan, sys);
   return KIWI_OK;
 }
 
