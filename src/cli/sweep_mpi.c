@@ -80,6 +80,36 @@ typedef struct cli_pending {
 } cli_pending;
 
 /* Rank 0: hand out the blocks and write the rows in order. */
+/* Writes every held block whose turn has come (it begins at *written),
+ * in order, checkpointing each (fsync of fd when given); a written block
+ * leaves pending, the last one taking its place. */
+static int cli_sweep_write_ready(cli_pending *pending, size_t *held,
+                                 uint64_t *written, uint64_t first,
+                                 uint64_t total, double started, FILE *out,
+                                 int fd, int progress, int status,
+                                 kiwi_error *err) {
+  for (int found = 1; found && status == KIWI_OK;) {
+    found = 0;
+    for (size_t r = 0; r < *held; ++r) {
+      cli_pending *p = &pending[r];
+      if (p->begin == *written) {
+        if (fwrite(p->text, 1, p->length, out) != p->length ||
+            fflush(out) != 0 || (fd >= 0 && fsync(fd) != 0)) {
+          status = cli_error(err, CLI_EWRITE, "the sweep's file: write failed");
+        }
+        *written += p->count;
+        free(p->text);
+        *p = pending[--*held]; /* the last one takes its place */
+        found = 1;
+        if (progress) {
+          cli_sweep_progress(*written, first, total, started);
+        }
+      }
+    }
+  }
+  return status;
+}
+
 static int cli_sweep_coordinator(uint64_t first, uint64_t total, int ranks,
                                  size_t chunk, FILE *out, int fd, int progress,
                                  kiwi_error *err) {
@@ -133,26 +163,8 @@ static int cli_sweep_coordinator(uint64_t first, uint64_t total, int ranks,
     }
     free(text);
     /* write every block whose turn has come, then checkpoint */
-    for (int found = 1; found && status == KIWI_OK;) {
-      found = 0;
-      for (size_t r = 0; r < held; ++r) {
-        cli_pending *p = &pending[r];
-        if (p->begin == written) {
-          if (fwrite(p->text, 1, p->length, out) != p->length ||
-              fflush(out) != 0 || (fd >= 0 && fsync(fd) != 0)) {
-            status =
-                cli_error(err, CLI_EWRITE, "the sweep's file: write failed");
-          }
-          written += p->count;
-          free(p->text);
-          *p = pending[--held]; /* the last one takes its place */
-          found = 1;
-          if (progress) {
-            cli_sweep_progress(written, first, total, started);
-          }
-        }
-      }
-    }
+    status = cli_sweep_write_ready(pending, &held, &written, first, total,
+                                   started, out, fd, progress, status, err);
     uint64_t give[2] = {next, 0};
     if (next < total && status == KIWI_OK) {
       give[1] = total - next < block ? total - next : block;
