@@ -397,6 +397,13 @@ static void bad_arguments(void **state) {
   assert_message_has(err.message, "unknown discretisation method 'zero-order'");
   assert_string_equal(kiwi_c2d_method_name((kiwi_c2d_method)9), "unknown");
   assert_string_equal(kiwi_c2d_method_name(KIWI_C2D_BACKWARD), "backward");
+  /* the list messages and help texts print is the names, in order */
+  char joined[128] = "";
+  for (int k = 0; k <= (int)KIWI_C2D_BACKWARD; ++k) {
+    strcat(joined, k > 0 ? ", " : "");
+    strcat(joined, kiwi_c2d_method_name((kiwi_c2d_method)k));
+  }
+  assert_string_equal(joined, KIWI_C2D_METHOD_LIST);
   kiwi_lti_free(bad);
   kiwi_lti_free(disc);
   kiwi_lti_free(sys);

@@ -88,8 +88,12 @@ typedef struct kiwi_fit_options {
 KIWI_EXPORT int kiwi_fit_options_init(kiwi_fit_options *options,
                                       unsigned version);
 
-/** What a fit found, per free parameter k < free_count (KIWI_FIT_MAX_FREE). */
+/** Most free parameters of one fit (its report holds this many). */
 #define KIWI_FIT_MAX_FREE 16u
+/** Most starts of one fit (kiwi_fit_options.starts). */
+#define KIWI_FIT_MAX_STARTS 9
+/** Most threads a fit runs on; more asked are this many. */
+#define KIWI_FIT_MAX_THREADS 256
 /** What kiwi_fit found, per free parameter k < free_count (KIWI_FIT_MAX_FREE).
  */
 typedef struct kiwi_fit_report {

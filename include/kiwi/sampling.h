@@ -61,6 +61,11 @@ typedef enum kiwi_c2d_method {
   KIWI_C2D_BACKWARD = 7
 } kiwi_c2d_method;
 
+/** Every method's name, in the order of kiwi_c2d_method, for messages
+ * and help texts (the names kiwi_c2d_method_name gives). */
+#define KIWI_C2D_METHOD_LIST                                                   \
+  "zoh, foh, tustin, prewarp, matched, impulse, euler, backward"
+
 /** Name of a method ("zoh", "foh", "tustin", "prewarp", "matched",
  * "impulse", "euler", "backward"), or "unknown" (as kiwi_stability_name
  * and kiwi_status_name). Static string, never NULL.

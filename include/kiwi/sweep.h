@@ -38,6 +38,8 @@ typedef struct kiwi_sweep kiwi_sweep;
 #define KIWI_SWEEP_MAX_GRID 1000000u
 /** Most samples a sweep may have. */
 #define KIWI_SWEEP_MAX_SAMPLES 1000000000u
+/** Most threads a sweep runs on; more asked are this many. */
+#define KIWI_SWEEP_MAX_THREADS 1024
 
 /**
  * A sweep from the JSON text of a specification (length bytes; origin

@@ -16,6 +16,11 @@ enum { KIWI_EXIT_OK = 0, KIWI_EXIT_NUMERIC = 1, KIWI_EXIT_USAGE = 2 };
  * written (exit 1, like a failed write to stdout). */
 #define CLI_EWRITE (-100)
 
+/* A library limit (a plain integer macro) as text, for the option table's
+ * messages: CLI_STR(KIWI_FIT_MAX_STARTS) is "9". */
+#define CLI_STR_(x) #x
+#define CLI_STR(x) CLI_STR_(x)
+
 typedef enum cli_format {
   KIWI_FORMAT_TEXT = 1,
   KIWI_FORMAT_JSON = 2,

@@ -50,12 +50,12 @@ static int cli_c2d_run(const cli_options *options) {
   return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
-const cli_command cli_c2d = {
-    "c2d",
-    "sampled (discrete) model: zoh, foh, tustin, prewarp, matched, ...",
-    cli_c2d_usage,
-    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON | KIWI_FORMAT_CSV,
-    KIWI_FORMAT_TEXT,
-    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_C2D,
-    cli_c2d_run,
-    CLI_MAX_STATES};
+const cli_command cli_c2d = {"c2d",
+                             "sampled (discrete) model: " KIWI_C2D_METHOD_LIST,
+                             cli_c2d_usage,
+                             KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON |
+                                 KIWI_FORMAT_CSV,
+                             KIWI_FORMAT_TEXT,
+                             KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_C2D,
+                             cli_c2d_run,
+                             CLI_MAX_STATES};

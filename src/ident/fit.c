@@ -20,7 +20,6 @@
 #include "params/params_internal.h"
 
 #define KIWI__EPSFCN 1e-8 /* a step of 1e-4 x0 = 0.1 % of each value */
-#define KIWI__FIT_MAX_THREADS 256u
 
 int kiwi_fit_options_init(kiwi_fit_options *options, unsigned version) {
   static const kiwi_fit_options defaults = KIWI_FIT_OPTIONS_INIT;
@@ -330,16 +329,17 @@ static int kiwi__fit_check(const kiwi_fit_options *given, size_t run_count,
                                  "kiwi_fit_report", who, err);
   }
   if (status == KIWI_OK &&
-      (run_count == 0 || o->starts == 0 || o->starts > 9 ||
+      (run_count == 0 || o->starts == 0 || o->starts > KIWI_FIT_MAX_STARTS ||
        !(o->tolerance > 0.0 && o->tolerance < 1.0) ||
        !(o->current_weight >= 0.0) || !isfinite(o->current_weight) ||
        !(o->pose_weight >= 0.0) || !isfinite(o->pose_weight) ||
        !(o->pixel >= 0.0) || !isfinite(o->pixel))) {
-    status = kiwi__fail(err, KIWI_EARG,
-                        "%s: need a run, 1 to 9 starts, a tolerance in (0, 1), "
-                        "a current_weight and a pose_weight >= 0 and a pixel "
-                        ">= 0",
-                        who);
+    status =
+        kiwi__fail(err, KIWI_EARG,
+                   "%s: need a run, 1 to %d starts, a tolerance in (0, 1), "
+                   "a current_weight and a pose_weight >= 0 and a pixel "
+                   ">= 0",
+                   who, KIWI_FIT_MAX_STARTS);
   }
   return status;
 }
@@ -357,7 +357,7 @@ static int kiwi__fit_setup(kiwi__fit_problem *pb, const kiwi_params *start,
   pb->current_weight = o->current_weight;
   pb->pose_weight = o->pose_weight;
   pb->pixel = o->pixel > 0.0 ? o->pixel : 0.00184;
-  pb->threads = kiwi__thread_count(o->threads, KIWI__FIT_MAX_THREADS);
+  pb->threads = kiwi__thread_count(o->threads, KIWI_FIT_MAX_THREADS);
   pb->on_progress = o->progress;
   pb->progress_user = o->progress_user;
   pb->progress.starts = o->starts;

@@ -21,7 +21,6 @@
 #include "sweep/metrics.h"
 #include "sweep/sweep_internal.h"
 
-#define KIWI__SWEEP_MAX_THREADS 1024u
 #define KIWI__SWEEP_CHUNK_PER_THREAD 256u
 
 int kiwi_sweep_options_init(kiwi_sweep_options *options, unsigned version) {
@@ -181,7 +180,7 @@ static size_t kiwi__threads(size_t asked) {
     return 1; /* a single-threaded OpenBLAS: one call at a time */
   }
   if (asked > 0) {
-    return asked < KIWI__SWEEP_MAX_THREADS ? asked : KIWI__SWEEP_MAX_THREADS;
+    return asked < KIWI_SWEEP_MAX_THREADS ? asked : KIWI_SWEEP_MAX_THREADS;
   }
   long cores = sysconf(_SC_NPROCESSORS_ONLN);
   return cores > 0 ? (size_t)cores : 1;
