@@ -3,12 +3,15 @@ pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 set(KIWI_TEST_TMP ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 file(MAKE_DIRECTORY ${KIWI_TEST_TMP})
 
-# One cmocka program per module, each linked to the shared library as a
-# consumer would (the static one is exercised by the consumer test).
+# One cmocka program per public header, named after it (test_lti.c for
+# kiwi/lti.h), and the concern tests that cut across headers in concern/
+# (threads, edge cases, energy, numerics); each linked to the shared
+# library as a consumer would (the static one is exercised by the
+# consumer test).
 set(KIWI_UNIT_TESTS
   test_status
   test_measurement
-  test_ident
+  test_fit
   test_run_loop
   test_run_pose
   test_subspace
@@ -18,8 +21,8 @@ set(KIWI_UNIT_TESTS
   test_kinematics
   test_mass_matrix
   test_model
-  test_energy
   test_lti
+  test_connect
   test_structure
   test_poles
   test_zeros
@@ -32,18 +35,26 @@ set(KIWI_UNIT_TESTS
   test_extended
   test_live
   test_fleet
-  test_edge_cases
-  test_numerics
-  test_threads
   test_design
   test_margin
-  test_control)
+  test_norm
+  test_loop)
+set(KIWI_CONCERN_TESTS
+  test_energy
+  test_edge_cases
+  test_numerics
+  test_threads)
 
-foreach(name ${KIWI_UNIT_TESTS})
-  add_executable(${name} ${name}.c)
+foreach(name ${KIWI_UNIT_TESTS} ${KIWI_CONCERN_TESTS})
+  if(name IN_LIST KIWI_CONCERN_TESTS)
+    add_executable(${name} concern/${name}.c)
+  else()
+    add_executable(${name} ${name}.c)
+  endif()
   target_link_libraries(${name} PRIVATE kiwi PkgConfig::CMOCKA PkgConfig::LAPACKE
     kiwi_warnings ${KIWI_LIBM})
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/reference)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+    ${CMAKE_CURRENT_SOURCE_DIR}/reference)
   target_compile_definitions(${name} PRIVATE KIWI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME ${name} COMMAND ${KIWI_TEST_LAUNCHER} $<TARGET_FILE:${name}>)
 endforeach()

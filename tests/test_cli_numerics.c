@@ -1,7 +1,7 @@
 /*
- * The numerical cases of tests/test_numerics.c through the kiwi program:
- * what a user of `kiwi analyze`, `tf`, `zpk`, `c2d` and `d2c` sees, with
- * the JSON spelling of infinite DC gains and the exit statuses.
+ * The numerical cases of tests/concern/test_numerics.c through the kiwi
+ * program: what a user of `kiwi analyze`, `tf`, `zpk`, `c2d` and `d2c` sees,
+ * with the JSON spelling of infinite DC gains and the exit statuses.
  */
 #include <stdio.h>
 #include <stdlib.h>

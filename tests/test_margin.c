@@ -1,5 +1,5 @@
 /*
- * Margins and norms against 50-digit references (design_reference.py:
+ * Margins against 50-digit references (design_reference.py:
  * polynomial roots and findroot on the exact response, not this library),
  * the peers' own vectors (Octave's margin BIST, python-control's
  * margin_test.py, MATLAB's margin example) and closed forms; loop at a
@@ -11,32 +11,6 @@
 #include "test_util.h"
 /* after test_util.h, which brings math.h (INFINITY, NAN) */
 #include "golden_design.h"
-
-/* The controllable canonical form of num/den (den monic, highest power
- * first, deg num < deg den = n <= 4), continuous, or zoh-sampled at ts. */
-static kiwi_lti *companion(const double *num, size_t nn, const double *den,
-                           size_t n, double ts) {
-  double A[16] = {0}, B[4] = {0}, C[4] = {0};
-  for (size_t i = 0; i + 1 < n; ++i) {
-    A[i * n + i + 1] = 1.0;
-  }
-  for (size_t j = 0; j < n; ++j) {
-    A[(n - 1) * n + j] = -den[n - j];
-  }
-  for (size_t j = 0; j < nn; ++j) { /* num[nn - 1 - j] is that of s^j */
-    C[j] = num[nn - 1 - j];
-  }
-  B[n - 1] = 1.0;
-  kiwi_lti *sys = NULL, *d = NULL;
-  assert_int_equal(kiwi_lti_create(&sys, n, 1, 1, 0.0, A, B, C, NULL, NULL),
-                   KIWI_OK);
-  if (ts > 0.0) {
-    assert_int_equal(kiwi_lti_c2d(&d, sys, ts, NULL, NULL), KIWI_OK);
-    kiwi_lti_free(sys);
-    return d;
-  }
-  return sys;
-}
 
 /* The margins of sys's channel (output, input) against golden {gm, w_gm,
  * pm, w_pm, dm} to tol (relative; infinities and NaNs exactly). */
@@ -115,35 +89,35 @@ static void margins_against_references(void **state) {
   (void)state;
   /* Octave's BIST: 24 / ((s + 1)(s + 2)(s + 3)), and its zoh at 0.3 s */
   const double n24[1] = {24}, d24[4] = {1, 6, 11, 6};
-  kiwi_lti *sys = companion(n24, 1, d24, 3, 0.0);
+  kiwi_lti *sys = kiwi_test_companion(n24, 1, d24, 3, 0.0);
   check_margins(sys, margin_octave, 1e-8);
   kiwi_margins m = KIWI_MARGINS_INIT;
   assert_int_equal(kiwi_lti_margin(sys, 0, 0, &m, NULL), KIWI_OK);
   assert_close(m.gain_margin, 2.50, 1e-2 / 2.5); /* Octave's own figures */
   assert_close(m.phase_margin, 35.43, 1e-2 / 35.43);
   kiwi_lti_free(sys);
-  sys = companion(n24, 1, d24, 3, 0.3);
+  sys = kiwi_test_companion(n24, 1, d24, 3, 0.3);
   check_margins(sys, margin_octave_zoh, 1e-8);
   kiwi_lti_free(sys);
   /* python-control: 1 / (s^3 + 2 s^2 + 3 s + 4) (no gain crossover), the
    * non-minimum-phase 0.01 (10 - s) / ((s + 1)(s + 2)), 2 / (s + 1)^3 at
    * 0.1 s */
   const double one[1] = {1}, cubic[4] = {1, 2, 3, 4};
-  sys = companion(one, 1, cubic, 3, 0.0);
+  sys = kiwi_test_companion(one, 1, cubic, 3, 0.0);
   check_margins(sys, margin_pc_cubic, 1e-8);
   kiwi_lti_free(sys);
   const double nmp[2] = {-0.01, 0.1}, d2[3] = {1, 3, 2};
-  sys = companion(nmp, 2, d2, 2, 0.0);
+  sys = kiwi_test_companion(nmp, 2, d2, 2, 0.0);
   check_margins(sys, margin_pc_nmp, 1e-8);
   kiwi_lti_free(sys);
   const double two[1] = {2}, d3[4] = {1, 3, 3, 1};
-  sys = companion(two, 1, d3, 3, 0.1);
+  sys = kiwi_test_companion(two, 1, d3, 3, 0.1);
   check_margins(sys, margin_pc_zoh, 1e-8);
   kiwi_lti_free(sys);
   /* MATLAB's margin example: 1 / (s (s + 1)^2): Gm = 2 at w = 1 exactly,
    * Pm = 21.39 deg at 0.6823 rad/s, an integrator in the loop */
   const double matlab[4] = {1, 2, 1, 0};
-  sys = companion(one, 1, matlab, 3, 0.0);
+  sys = kiwi_test_companion(one, 1, matlab, 3, 0.0);
   check_margins(sys, margin_matlab, 1e-8);
   assert_int_equal(kiwi_lti_margin(sys, 0, 0, &m, NULL), KIWI_OK);
   assert_close(m.gain_margin_db, 6.0206, 1e-4);
@@ -162,27 +136,27 @@ static void crossings_between_grid_points(void **state) {
   (void)state;
   const double w0 = 10.1158, w2 = w0 * w0;
   const double n01[1] = {0.004 * w2}, d01[3] = {1, 0.002 * w0, w2};
-  kiwi_lti *sys = companion(n01, 1, d01, 2, 0.0);
+  kiwi_lti *sys = kiwi_test_companion(n01, 1, d01, 2, 0.0);
   check_margins(sys, margin_resonance_01, 1e-9);
   kiwi_lti_free(sys);
-  sys = companion(n01, 1, d01, 2, 0.01);
+  sys = kiwi_test_companion(n01, 1, d01, 2, 0.01);
   check_margins(sys, margin_resonance_01_zoh, 1e-9);
   kiwi_lti_free(sys);
   const double n05[1] = {0.02 * w2}, d05[3] = {1, 0.01 * w0, w2};
-  sys = companion(n05, 1, d05, 2, 0.0);
+  sys = kiwi_test_companion(n05, 1, d05, 2, 0.0);
   check_margins(sys, margin_resonance_05, 1e-9);
   kiwi_lti_free(sys);
   const double wz = 20.12, scale = (20.0 / wz) * (20.0 / wz);
   const double ndip[3] = {scale, scale * 2 * 0.0005 * wz, scale * wz * wz};
   const double ddip[5] = {1, 3 + 2 * 0.0005 * 20, 400 + 3 * 2 * 0.0005 * 20,
                           1200, 0};
-  sys = companion(ndip, 3, ddip, 4, 0.0);
+  sys = kiwi_test_companion(ndip, 3, ddip, 4, 0.0);
   check_margins(sys, margin_phase_dip, 1e-9);
   kiwi_lti_free(sys);
   const double one[1] = {1}, lag[2] = {1, 1};
   const double none[5] = {(double)INFINITY, (double)NAN, (double)INFINITY,
                           (double)NAN, (double)INFINITY};
-  sys = companion(one, 1, lag, 1, 0.0);
+  sys = kiwi_test_companion(one, 1, lag, 1, 0.0);
   check_margins(sys, none, 0.0);
   kiwi_lti_free(sys);
   /* the same resonance as loop 2 of a decoupled 2 x 2 loop, at a time */
@@ -244,7 +218,7 @@ static void loop_at_a_time(void **state) {
   kiwi_lti_free(ethon);
   /* a pole on the imaginary axis away from 0: 1 / (s^2 + 1) */
   const double osc[3] = {1, 0, 1};
-  kiwi_lti *o = companion((const double[]){1}, 1, osc, 2, 0.0);
+  kiwi_lti *o = kiwi_test_companion((const double[]){1}, 1, osc, 2, 0.0);
   kiwi_margins mo = KIWI_MARGINS_INIT;
   int status = kiwi_lti_margin(o, 0, 0, &mo, &err);
   if (status != KIWI_OK) {
@@ -253,78 +227,12 @@ static void loop_at_a_time(void **state) {
   kiwi_lti_free(o);
 }
 
-/* H2 and H-infinity norms against closed forms: the resonance w0^2 / (s^2
- * + 2 zeta w0 s + w0^2) (H2 = sqrt(w0 / (4 zeta)), Hinf = 1 / (2 zeta
- * sqrt(1 - zeta^2)) at w0 sqrt(1 - 2 zeta^2)), 1 / (z - 0.5) (H2 =
- * sqrt(4 / 3), Hinf = 2 at w = 0), D != 0 and unstable systems (inf), the
- * singular values of a diagonal response. */
-static void norms(void **state) {
-  (void)state;
-  const double w0 = 10.0, zeta = 0.1;
-  const double den[3] = {1, 2 * zeta * w0, w0 * w0}, num[1] = {w0 * w0};
-  kiwi_lti *res = companion(num, 1, den, 2, 0.0);
-  double h2 = 0, hinf = 0, peak = 0;
-  kiwi_error err = KIWI_ERROR_INIT;
-  assert_int_equal(kiwi_lti_norm_h2(res, &h2, &err), KIWI_OK);
-  assert_close(h2, sqrt(w0 / (4.0 * zeta)), 1e-12);
-  assert_int_equal(kiwi_lti_norm_hinf(res, &hinf, &peak, &err), KIWI_OK);
-  assert_close(hinf, 1.0 / (2.0 * zeta * sqrt(1.0 - zeta * zeta)), 1e-10);
-  assert_close(peak, w0 * sqrt(1.0 - 2.0 * zeta * zeta), 1e-6);
-  kiwi_lti_free(res);
-  const double a = 0.5, one = 1.0, d = 1.0;
-  kiwi_lti *lag = NULL;
-  assert_int_equal(
-      kiwi_lti_create(&lag, 1, 1, 1, 1.0, &a, &one, &one, NULL, NULL), KIWI_OK);
-  assert_int_equal(kiwi_lti_norm_h2(lag, &h2, &err), KIWI_OK);
-  assert_close(h2, sqrt(4.0 / 3.0), 1e-12);
-  assert_int_equal(kiwi_lti_norm_hinf(lag, &hinf, &peak, &err), KIWI_OK);
-  assert_close(hinf, 2.0, 1e-10);
-  assert_close(peak, 0.0, 1e-8);
-  kiwi_lti_free(lag);
-  const double minus = -1.0;
-  kiwi_lti *feed = NULL;
-  assert_int_equal(
-      kiwi_lti_create(&feed, 1, 1, 1, 0.0, &minus, &one, &one, &d, NULL),
-      KIWI_OK);
-  assert_int_equal(kiwi_lti_norm_h2(feed, &h2, &err), KIWI_OK);
-  assert_true(isinf(h2)); /* D != 0 in continuous time */
-  kiwi_lti_free(feed);
-  kiwi_lti *ethon = kiwi_test_model(NULL); /* integrators: not stable */
-  assert_int_equal(kiwi_lti_norm_hinf(ethon, &hinf, &peak, &err), KIWI_OK);
-  assert_true(isinf(hinf) && isnan(peak));
-  assert_int_equal(kiwi_lti_norm_h2(ethon, &h2, &err), KIWI_OK);
-  assert_true(isinf(h2));
-  kiwi_lti_free(ethon);
-  /* singular values of diag(1 / (s + 1), 2 / (s + 2)) */
-  const double A[4] = {-1, 0, 0, -2}, B[4] = {1, 0, 0, 2}, C[4] = {1, 0, 0, 1};
-  kiwi_lti *diag = NULL;
-  assert_int_equal(kiwi_lti_create(&diag, 2, 2, 2, 0.0, A, B, C, NULL, NULL),
-                   KIWI_OK);
-  const double w[3] = {0.0, 1.0, 10.0};
-  double sv[6];
-  assert_int_equal(kiwi_lti_sigma(diag, w, 3, NULL, 0, &err), 6);
-  assert_int_equal(kiwi_lti_sigma(diag, w, 3, sv, 6, &err), KIWI_OK);
-  for (int f = 0; f < 3; ++f) {
-    double g1 = 1.0 / hypot(1.0, w[f]), g2 = 2.0 / hypot(2.0, w[f]);
-    assert_close(sv[f], fmax(g1, g2), 1e-14);
-    assert_close(sv[3 + f], fmin(g1, g2), 1e-14);
-  }
-  const double bad[1] = {-1.0};
-  assert_int_equal(kiwi_lti_sigma(diag, bad, 1, sv, 6, &err), KIWI_EARG);
-  assert_message_has(err.message, "w[0] = -1");
-  assert_int_equal(kiwi_lti_sigma(diag, w, 3, sv, 5, &err), KIWI_ESIZE);
-  assert_int_equal(kiwi_lti_norm_h2(NULL, &h2, &err), KIWI_EARG);
-  assert_message_has(err.message, "kiwi_lti_norm_h2: sys is NULL");
-  kiwi_lti_free(diag);
-}
-
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(margins_against_references),
       cmocka_unit_test(sampled_pi_loop),
       cmocka_unit_test(crossings_between_grid_points),
       cmocka_unit_test(loop_at_a_time),
-      cmocka_unit_test(norms),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -141,4 +141,31 @@ static inline double kiwi_test_response_error(const double *a, const double *b,
   return worst;
 }
 
+/* The controllable canonical form of num/den (den monic, highest power
+ * first, deg num < deg den = n <= 4), continuous, or zoh-sampled at ts. */
+static inline kiwi_lti *kiwi_test_companion(const double *num, size_t nn,
+                                            const double *den, size_t n,
+                                            double ts) {
+  double A[16] = {0}, B[4] = {0}, C[4] = {0};
+  for (size_t i = 0; i + 1 < n; ++i) {
+    A[i * n + i + 1] = 1.0;
+  }
+  for (size_t j = 0; j < n; ++j) {
+    A[(n - 1) * n + j] = -den[n - j];
+  }
+  for (size_t j = 0; j < nn; ++j) { /* num[nn - 1 - j] is that of s^j */
+    C[j] = num[nn - 1 - j];
+  }
+  B[n - 1] = 1.0;
+  kiwi_lti *sys = NULL, *d = NULL;
+  assert_int_equal(kiwi_lti_create(&sys, n, 1, 1, 0.0, A, B, C, NULL, NULL),
+                   KIWI_OK);
+  if (ts > 0.0) {
+    assert_int_equal(kiwi_lti_c2d(&d, sys, ts, NULL, NULL), KIWI_OK);
+    kiwi_lti_free(sys);
+    return d;
+  }
+  return sys;
+}
+
 #endif /* KIWI_TEST_UTIL_H */
