@@ -367,46 +367,69 @@ static int cli_plot_path(const cli_options *given) {
   return exit_status == KIWI_EXIT_OK ? cli_finish() : exit_status;
 }
 
+/* The plots of one system: each kind's drawing, with its variant. */
+static int cli_plot_step(const cli_options *o, const kiwi_lti *sys,
+                         kiwi_error *err) {
+  return cli_plot_responses(o, sys, 0, err);
+}
+static int cli_plot_impulse(const cli_options *o, const kiwi_lti *sys,
+                            kiwi_error *err) {
+  return cli_plot_responses(o, sys, 1, err);
+}
+static int cli_plot_bode(const cli_options *o, const kiwi_lti *sys,
+                         kiwi_error *err) {
+  return cli_plot_frequency(o, sys, 0, err);
+}
+static int cli_plot_nyquist(const cli_options *o, const kiwi_lti *sys,
+                            kiwi_error *err) {
+  return cli_plot_frequency(o, sys, 1, err);
+}
+
+/* Every --kind: a plot of the system of --params or --system (`of_system`),
+ * or a plot that reads its own inputs (`whole`: a run, a loop, a file). */
+typedef struct cli_plot_kind {
+  const char *name;
+  int (*of_system)(const cli_options *, const kiwi_lti *, kiwi_error *);
+  int (*whole)(const cli_options *);
+} cli_plot_kind;
+
+static const cli_plot_kind cli_plot_kinds[] = {
+    {"step", cli_plot_step, NULL},         {"impulse", cli_plot_impulse, NULL},
+    {"pzmap", cli_plot_pzmap, NULL},       {"bode", cli_plot_bode, NULL},
+    {"nyquist", cli_plot_nyquist, NULL},   {"sigma", cli_plot_sigma, NULL},
+    {"path", NULL, cli_plot_path},         {"loop", NULL, cli_plot_loop},
+    {"validate", NULL, cli_plot_validate}, {"slip", NULL, cli_plot_slip},
+    {"sweep", NULL, cli_plot_sweep}};
+
+#define CLI_PLOT_KINDS (sizeof cli_plot_kinds / sizeof cli_plot_kinds[0])
+
 static int cli_plot_run(const cli_options *options) {
-  if (strcmp(options->kind, "path") == 0) {
-    return cli_plot_path(options);
+  const cli_plot_kind *kind = NULL;
+  for (size_t k = 0; k < CLI_PLOT_KINDS && kind == NULL; ++k) {
+    if (strcmp(options->kind, cli_plot_kinds[k].name) == 0) {
+      kind = &cli_plot_kinds[k];
+    }
   }
-  if (strcmp(options->kind, "loop") == 0) {
-    return cli_plot_loop(options);
-  }
-  if (strcmp(options->kind, "validate") == 0) {
-    return cli_plot_validate(options);
-  }
-  if (strcmp(options->kind, "slip") == 0) {
-    return cli_plot_slip(options);
-  }
-  if (strcmp(options->kind, "sweep") == 0) {
-    return cli_plot_sweep(options);
+  if (kind != NULL && kind->whole != NULL) {
+    return kind->whole(options);
   }
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_lti *sys = NULL;
-  static const char *const kinds[6] = {"step", "impulse", "pzmap",
-                                       "bode", "nyquist", "sigma"};
-  int kind = 0;
-  while (kind < 6 && strcmp(options->kind, kinds[kind]) != 0) {
-    ++kind;
-  }
   int status = KIWI_OK;
-  if (kind == 6) {
-    status = cli_error(&err, KIWI_EARG,
-                       "--kind %s: the kinds are step, impulse, pzmap, "
-                       "bode, nyquist, sigma, path, loop, validate, slip and "
-                       "sweep",
-                       options->kind);
+  if (kind == NULL) {
+    char names[256] = "";
+    for (size_t k = 0; k < CLI_PLOT_KINDS; ++k) {
+      strcat(names, k == 0 ? "" : k + 1 == CLI_PLOT_KINDS ? " and " : ", ");
+      strcat(names, cli_plot_kinds[k].name);
+    }
+    status = cli_error(&err, KIWI_EARG, "--kind %s: the kinds are %s",
+                       options->kind, names);
   }
   if (status == KIWI_OK) {
     status = cli_load_system(options, &sys, &err);
   }
   if (status == KIWI_OK) {
-    status = kind == 5   ? cli_plot_sigma(options, sys, &err)
-             : kind == 2 ? cli_plot_pzmap(options, sys, &err)
-             : kind >= 3 ? cli_plot_frequency(options, sys, kind == 4, &err)
-                         : cli_plot_responses(options, sys, kind == 1, &err);
+    status = kind->of_system(options, sys, &err);
   }
   kiwi_lti_free(sys);
   if (status == KIWI_OK) {
