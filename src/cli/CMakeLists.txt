@@ -13,6 +13,7 @@ add_executable(kiwi_cli
   cmd_crossval.c
   cmd_timing.c
   cmd_validate.c
+  compare.c
   crossval_print.c
   cmd_ident.c
   cmd_sweep.c
@@ -20,6 +21,7 @@ add_executable(kiwi_cli
   sweep_rows.c
   clock.c
   cmd_slip.c
+  slip_rows.c
   run_args.c
   cmd_loop.c
   loop_run.c
@@ -27,12 +29,16 @@ add_executable(kiwi_cli
   control_args.c
   cmd_d2c.c
   cmd_frequency.c
+  frequency_grid.c
   cmd_live.c
   cmd_model.c
   cmd_params.c
+  params_write.c
   cmd_plot.c
   cmd_response.c
+  response_grid.c
   cmd_sim.c
+  simulate_table.c
   cmd_transfer.c
   input_table.c
   number.c

@@ -516,6 +516,17 @@ int cli_sweep_mpi(const kiwi_sweep *s, const kiwi_sweep_options *so, int status,
 int cli_load_one_run(const cli_options *options, const char *what,
                      cli_runs *runs);
 
+/* The model of the options: the parameters of --params (*p), or the black
+ * box of --system (*sys); the other NULL. */
+int cli_validate_load(const cli_options *options, kiwi_params **p,
+                      kiwi_lti **sys, kiwi_error *err);
+
+/* Run r of runs against the model (the grey box p or the black box sys):
+ * its fit, and its model series when `series` is given (one run). */
+int cli_validate_one(const kiwi_params *p, const kiwi_lti *sys,
+                     const cli_runs *runs, size_t r, kiwi_run_fit *fit,
+                     double **series, kiwi_error *err);
+
 /* That run simulated by the black box of --system or the robot of
  * --params, and measured; series as cli_compare_run hands it over. */
 int cli_validate_model(const cli_options *options, const cli_runs *runs,

@@ -36,38 +36,6 @@ static const char cli_fit_usage[] =
     "\"current_relative\", \"fit_percent\"}], \"correlation\": [[..]]}.\n"
     "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
 
-int cli_compare_run(const kiwi_params *p, const cli_runs *runs, size_t r,
-                    kiwi_run_fit *fit, double **series, kiwi_error *err) {
-  size_t rows = kiwi_measurement_row_count(runs->data[r]);
-  double *speed = malloc((6 * rows + 1) * sizeof(double));
-  if (speed == NULL) {
-    return cli_error(err, KIWI_ENOMEM, "out of memory");
-  }
-  kiwi_params *own = NULL;
-  int status = kiwi_params_copy(&own, p, err);
-  const kiwi_fit_run *run = &runs->runs[r];
-  for (size_t k = 0; status == KIWI_OK && k < run->fixed_count; ++k) {
-    status =
-        kiwi_params_set(own, run->fixed_names[k], run->fixed_values[k], err);
-  }
-  if (status == KIWI_OK) {
-    status = kiwi_run_simulate(own, runs->data[r], &runs->columns, speed,
-                               3 * rows, speed + 3 * rows, 3 * rows, err);
-  }
-  kiwi_params_free(own);
-  if (status == KIWI_OK) {
-    *fit = (kiwi_run_fit)KIWI_RUN_FIT_INIT;
-    status = kiwi_run_compare(runs->data[r], &runs->columns, speed,
-                              speed + 3 * rows, fit, err);
-  }
-  if (status != KIWI_OK || series == NULL) {
-    free(speed);
-  } else {
-    *series = speed;
-  }
-  return status;
-}
-
 static void cli_print_fit_runs(const cli_options *options, const cli_runs *runs,
                                const kiwi_run_fit *fits) {
   int json = options->format == KIWI_FORMAT_JSON;

@@ -59,32 +59,6 @@ static int cli_write_system(const char *path, const kiwi_lti *sys,
   return status;
 }
 
-/* Run r against the black box: the speeds' measures. */
-int cli_compare_system(const kiwi_lti *sys, const cli_runs *runs, size_t r,
-                       kiwi_run_fit *fit, double **series, kiwi_error *err) {
-  size_t rows = kiwi_measurement_row_count(runs->data[r]);
-  double *speed = malloc((6 * rows + 1) * sizeof(double));
-  if (speed == NULL) {
-    return cli_error(err, KIWI_ENOMEM, "out of memory");
-  }
-  int status = kiwi_run_simulate_system(sys, runs->data[r], &runs->columns,
-                                        speed, 3 * rows, err);
-  if (status == KIWI_OK) {
-    for (size_t k = 3 * rows; k < 6 * rows; ++k) {
-      speed[k] = (double)NAN; /* no currents */
-    }
-    *fit = (kiwi_run_fit)KIWI_RUN_FIT_INIT;
-    status =
-        kiwi_run_compare(runs->data[r], &runs->columns, speed, NULL, fit, err);
-  }
-  if (status != KIWI_OK || series == NULL) {
-    free(speed);
-  } else {
-    *series = speed;
-  }
-  return status;
-}
-
 static void cli_print_motors(const cli_options *options,
                              const kiwi_subspace_report reports[3], double ts) {
   int json = options->format == KIWI_FORMAT_JSON;

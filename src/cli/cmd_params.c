@@ -19,44 +19,6 @@ static const char cli_params_usage[] =
     "\n"
     "Exit status: 0 success, 2 bad input or usage.\n";
 
-void cli_params_write(FILE *out, const kiwi_params *params, cli_format format,
-                      const char *source, const char *const *notes) {
-  size_t count = kiwi_params_name_count();
-  if (format == KIWI_FORMAT_JSON) {
-    fputs("{\n", out);
-  } else if (format == KIWI_FORMAT_CSV) {
-    fprintf(out, "name,value,unit,description\n# %s, in SI units\n", source);
-  } else {
-    fprintf(out, "Parameters of %s (SI units):\n", source);
-  }
-  for (size_t i = 0; i < count; ++i) {
-    const char *name = kiwi_params_name(i);
-    double value = 0.0;
-    (void)kiwi_params_get(params, name, &value, NULL);
-    switch (format) {
-    case KIWI_FORMAT_JSON:
-      fprintf(out, "  \"%s\": {\"value\": %.17g, \"unit\": ", name, value);
-      cli_json_string(out, kiwi_params_unit(i));
-      fprintf(out, "}%s\n", i + 1 < count ? "," : "");
-      break;
-    case KIWI_FORMAT_CSV:
-      fprintf(out, "%s,%.17g,%s,%s%s%s\n", name, value, kiwi_params_unit(i),
-              kiwi_params_description(i),
-              notes != NULL && notes[i] != NULL ? "; " : "",
-              notes != NULL && notes[i] != NULL ? notes[i] : "");
-      break;
-    case KIWI_FORMAT_TEXT:
-      fprintf(out, "  %-8s %22.15g %-10s %s%s\n", name, value,
-              kiwi_params_unit(i), kiwi_params_description(i),
-              kiwi_params_required(i) ? "" : " [optional]");
-      break;
-    }
-  }
-  if (format == KIWI_FORMAT_JSON) {
-    fputs("}\n", out);
-  }
-}
-
 static int cli_params_run(const cli_options *options) {
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_params *params = NULL;

@@ -72,49 +72,6 @@ static int cli_write_series(const char *path, const kiwi_measurement *m,
              : KIWI_OK;
 }
 
-int cli_load_one_run(const cli_options *options, const char *what,
-                     cli_runs *runs) {
-  int exit_status = cli_load_runs(options, runs);
-  if (exit_status == KIWI_EXIT_OK && runs->count != 1) {
-    fprintf(stderr, "%s: one --data FILE at a time\n", what);
-    cli_runs_free(runs);
-    exit_status = KIWI_EXIT_USAGE;
-  }
-  return exit_status;
-}
-
-/* The model of the options: the parameters of --params, or the black box
- * of --system (*sys). */
-static int cli_validate_load(const cli_options *options, kiwi_params **p,
-                             kiwi_lti **sys, kiwi_error *err) {
-  *p = NULL;
-  *sys = NULL;
-  return options->system_path != NULL
-             ? kiwi_lti_load_json(sys, options->system_path, err)
-             : cli_load_params(options, p, err);
-}
-
-/* Run r against the model: fit, and the series when asked (one run). */
-static int cli_validate_one(const kiwi_params *p, const kiwi_lti *sys,
-                            const cli_runs *runs, size_t r, kiwi_run_fit *fit,
-                            double **series, kiwi_error *err) {
-  return sys != NULL ? cli_compare_system(sys, runs, r, fit, series, err)
-                     : cli_compare_run(p, runs, r, fit, series, err);
-}
-
-int cli_validate_model(const cli_options *options, const cli_runs *runs,
-                       kiwi_run_fit *fit, double **series, kiwi_error *err) {
-  kiwi_params *p = NULL;
-  kiwi_lti *sys = NULL;
-  int status = cli_validate_load(options, &p, &sys, err);
-  if (status == KIWI_OK) {
-    status = cli_validate_one(p, sys, runs, 0, fit, series, err);
-  }
-  kiwi_params_free(p);
-  kiwi_lti_free(sys);
-  return status;
-}
-
 /* One run's channels, pooled errors and pose, as JSON or text. */
 static void cli_validate_print(const cli_options *options, const char *file,
                                const kiwi_run_fit *fit, double final_mm,

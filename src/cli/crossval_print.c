@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/constants.h"
 #include "cli.h"
 #include "cli_crossval.h"
 
@@ -49,7 +50,7 @@ int cli_run_describe(const kiwi_params *p, const cli_runs *runs, size_t r,
     /* the run's own body set-points: the table does not depend on the
      * model's geometry (a black box has none) */
     out->speed = round(100.0 * hypot(body[0], body[1])) / 100.0;
-    double angle = atan2(body[1], body[0]) * 180.0 / 3.14159265358979323846;
+    double angle = atan2(body[1], body[0]) * 180.0 / KIWI__PI;
     out->direction = out->speed > 0.0 ? fmod(angle + 360.0, 360.0) : 0.0;
     out->direction = round(2.0 * out->direction) / 2.0; /* to 0.5 deg */
     return KIWI_OK;
@@ -76,7 +77,7 @@ int cli_run_describe(const kiwi_params *p, const cli_runs *runs, size_t r,
     status = kiwi_kinematics_wheels_to_body(p, wheels, body, err);
   }
   out->speed = round(100.0 * hypot(body[0], body[1])) / 100.0;
-  double angle = atan2(body[1], body[0]) * 180.0 / 3.14159265358979323846;
+  double angle = atan2(body[1], body[0]) * 180.0 / KIWI__PI;
   out->direction = moving > 0 ? fmod(angle + 360.0, 360.0) : 0.0;
   out->direction = round(2.0 * out->direction) / 2.0; /* to 0.5 deg */
   return status;
