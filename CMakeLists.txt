@@ -171,6 +171,7 @@ add_library(kiwi_base OBJECT
   src/base/file_read.c
   src/base/grid.c
   src/base/json.c
+  src/base/json_write.c
   src/base/open_regular.c
   src/base/parallel.c
   src/base/quote.c

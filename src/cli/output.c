@@ -5,20 +5,12 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "base/json_write.h"
 #include "cli.h"
 
 void cli_json_string(FILE *out, const char *text) {
-  fputc('"', out);
-  for (const unsigned char *c = (const unsigned char *)text; *c != '\0'; ++c) {
-    if (*c == '"' || *c == '\\') {
-      fprintf(out, "\\%c", *c);
-    } else if (*c < 0x20) {
-      fprintf(out, "\\u%04x", *c);
-    } else {
-      fputc(*c, out);
-    }
-  }
-  fputc('"', out);
+  kiwi__sink sink = kiwi__sink_file(out);
+  kiwi__json_write_string(&sink, text);
 }
 
 static void cli_matrix_json(FILE *out, const double *data, size_t rows,
@@ -96,13 +88,8 @@ void cli_print_matrix(FILE *out, cli_format format, char label,
 }
 
 void cli_json_number(FILE *out, double value) {
-  if (isfinite(value)) {
-    fprintf(out, "%.17g", value);
-  } else if (isinf(value)) { /* JSON has no infinity: a string keeps the sign */
-    fputs(value > 0.0 ? "\"inf\"" : "\"-inf\"", out);
-  } else {
-    fputs("null", out);
-  }
+  kiwi__sink sink = kiwi__sink_file(out);
+  kiwi__json_write_number(&sink, value);
 }
 
 void cli_json_complex(FILE *out, const double *pairs, size_t count) {
