@@ -20,9 +20,11 @@ static kiwi_params *robot(double crr, double mu, double b, double xc,
   assert_int_equal(
       kiwi_params_load(&p, KIWI_SOURCE_DIR "/params/robotino2-start.csv", NULL),
       KIWI_OK);
-  const char *names[5] = {"crr", "mu_roller", "b_roller", "x_com", "y_com"};
-  const double values[5] = {crr, mu, b, xc, yc};
-  for (int k = 0; k < 5; ++k) {
+  /* no slip (the start file's is a fit's start, 0.3) */
+  const char *names[8] = {"crr",   "mu_roller", "b_roller", "x_com",
+                          "y_com", "slip_xi",   "slip_eta", "slip_omega"};
+  const double values[8] = {crr, mu, b, xc, yc, 0.0, 0.0, 0.0};
+  for (int k = 0; k < 8; ++k) {
     assert_int_equal(kiwi_params_set(p, names[k], values[k], NULL), KIWI_OK);
   }
   return p;

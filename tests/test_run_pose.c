@@ -20,6 +20,11 @@ static kiwi_params *robot(void) {
   assert_int_equal(
       kiwi_params_load(&p, KIWI_SOURCE_DIR "/params/robotino2-start.csv", NULL),
       KIWI_OK);
+  /* no slip (the start file's is a fit's start, 0.3) */
+  static const char *const slips[3] = {"slip_xi", "slip_eta", "slip_omega"};
+  for (int k = 0; k < 3; ++k) {
+    assert_int_equal(kiwi_params_set(p, slips[k], 0.0, NULL), KIWI_OK);
+  }
   return p;
 }
 
@@ -137,8 +142,8 @@ static void size_queries_and_bad_requests(void **state) {
   assert_int_equal(kiwi_run_camera(run, NULL, 0.0, pose, 3 * ROWS, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "kiwi_run_camera: pixel = 0 m");
-  assert_int_equal(kiwi_run_camera(run, NULL, NAN, pose, 3 * ROWS, &err),
-                   KIWI_EARG);
+  assert_int_equal(
+      kiwi_run_camera(run, NULL, (double)NAN, pose, 3 * ROWS, &err), KIWI_EARG);
   const char *const missing[3] = {"xpos", "no_such", "ang"};
   assert_int_equal(kiwi_run_camera(run, missing, 0.002, pose, 3 * ROWS, &err),
                    KIWI_EARG);

@@ -358,7 +358,8 @@ static void validate_metric(void **state) {
       KIWI_OK);
   assert_close(row[1], fit.pooled[0], 1e-12);
   assert_close(row[2], fit.pooled[1], 1e-12);
-  assert_true(row[1] > 0.1 && row[1] < 0.25); /* docs/validation.md: 16 % */
+  /* docs/sweeps.md: the straight run 5.4 % off at the fitted values */
+  assert_true(row[1] > 0.03 && row[1] < 0.08);
   free(series);
   kiwi_measurement_free(m);
   kiwi_params_free(p);
