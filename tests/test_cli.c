@@ -3,6 +3,7 @@
  * agrees with Octave, exit statuses 0 / 1 / 2, messages on stderr and
  * nothing on stdout when the input is bad.
  */
+#include <ctype.h>
 #include <stdlib.h>
 
 #include "golden_analysis.h"
@@ -224,6 +225,85 @@ static void help_and_version(void **state) {
   assert_int_equal(r.status, 0);
   assert_message_has(r.out, "kiwi (libkiwidrive) ");
   run_free(&r);
+}
+
+/* Every option a help text names (a "--" word) is one the command takes:
+ * the help is generated from the table the parser reads. */
+static void help_names_accepted_options(const char *command, const char *help) {
+  for (const char *at = strstr(help, "--"); at != NULL;
+       at = strstr(at + 2, "--")) {
+    char name[48];
+    size_t length = 2;
+    while (length < sizeof name - 1 &&
+           (isalnum((unsigned char)at[length]) || at[length] == '-')) {
+      ++length;
+    }
+    memcpy(name, at, length);
+    name[length] = '\0';
+    if (length <= 2 || (at > help && at[-1] != ' ' && at[-1] != '[' &&
+                        at[-1] != '(' && at[-1] != '\n')) {
+      continue;
+    }
+    /* a reference to another command's option ("kiwi model --format") is
+     * named after that command; only the usage and option lines count */
+    const char *line = at;
+    while (line > help && line[-1] != '\n') {
+      --line;
+    }
+    if (strncmp(line, "  --", 4) != 0 || line + 2 != at) {
+      continue;
+    }
+    char args[160];
+    snprintf(args, sizeof args, "%s %s --help", command, name);
+    run r = kiwi(args);
+    if (r.status != 0) {
+      print_error("kiwi %s --help lists %s, which it refuses\n", command,
+                  name);
+      fail();
+    }
+    run_free(&r);
+  }
+}
+
+/* The generated help of every command: its usage line first, every line
+ * within 79 columns, the exit status last, and only options it takes. */
+static void every_help_is_generated(void **state) {
+  (void)state;
+  run list = kiwi("--help");
+  assert_int_equal(list.status, 0);
+  const char *at = strstr(list.out, "Commands:\n");
+  assert_non_null(at);
+  at += strlen("Commands:\n");
+  size_t commands = 0;
+  while (at[0] == ' ' && at[1] == ' ' && at[2] != ' ') {
+    char command[32];
+    size_t length = strcspn(at + 2, " \n");
+    assert_true(length < sizeof command);
+    memcpy(command, at + 2, length);
+    command[length] = '\0';
+    char args[64], usage[64];
+    snprintf(args, sizeof args, "%s --help", command);
+    run r = kiwi(args);
+    assert_int_equal(r.status, 0);
+    snprintf(usage, sizeof usage, "Usage: kiwi %s ", command);
+    assert_memory_equal(r.out, usage, strlen(usage));
+    assert_non_null(strstr(r.out, "\nExit status: 0 success"));
+    for (const char *line = r.out; *line != '\0';) {
+      size_t width = strcspn(line, "\n");
+      if (width > 79) {
+        print_error("kiwi %s --help: a line of %zu columns: %.*s\n", command,
+                    width, (int)width, line);
+        fail();
+      }
+      line += width + (line[width] == '\n');
+    }
+    help_names_accepted_options(command, r.out);
+    run_free(&r);
+    ++commands;
+    at = strchr(at, '\n') + 1;
+  }
+  assert_int_equal(commands, 29);
+  run_free(&list);
 }
 
 /* A numerical failure (valid parameters whose model overflows): exit 1. */
@@ -507,7 +587,7 @@ static void c2d_round_trips(void **state) {
   assert_message_has(r.out, "discrete (ts = 0.001 s, prewarp)");
   run_free(&r);
   const cli_case bad[] = {
-      {"c2d", "kiwi c2d: --ts is required"},
+      {"c2d", "kiwi c2d: --ts T is required"},
       {"c2d --ts 0", "--ts needs a sampling time > 0 in s, not '0'"},
       {"c2d --ts 1e-3 --method zero", "--method is one of zoh, foh"},
       {"c2d --ts 1e-3 --method prewarp", "--method prewarp needs"},
@@ -533,6 +613,7 @@ int main(void) {
       cmocka_unit_test(bad_files_exit_2),
       cmocka_unit_test(usage_errors_exit_2),
       cmocka_unit_test(help_and_version),
+      cmocka_unit_test(every_help_is_generated),
       cmocka_unit_test(numeric_failure_exit_1),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

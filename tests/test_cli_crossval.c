@@ -279,7 +279,7 @@ static void bad_requests(void **state) {
       {"crossval --data '" SYN "' --free kp_speed --black-box 0",
        "--black-box needs an order from 1 to 20"},
       {"crossval --data '" SYN "' --free kp_speed --out x.csv",
-       "crossval writes no parameter file"},
+       "unknown option '--out'"},
       {"crossval --data '" SYN "' --free no_such --params " START, "no_such"},
       {"timing --data tests/data/no_setpoints.csv",
        "no column named 'm1setvel'"},

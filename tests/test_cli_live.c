@@ -195,7 +195,7 @@ static void usage_errors(void **state) {
       {"live --speed -1", "--speed needs a factor from 1e-6 to 1e6, not '-1'"},
       {"live --speed 1e-300", "--speed needs a factor from 1e-6 to 1e6"},
       {"live --speed 1e7", "--speed needs a factor from 1e-6 to 1e6"},
-      {"live --dt 0.1", "kiwi live has no --dt"},
+      {"live --dt 0.1", "unknown option '--dt'"},
       {"live --input x.csv", "kiwi live: unknown option '--input'"},
       {"live --saturation", "saturation needs the parameter V_supply > 0"},
   };

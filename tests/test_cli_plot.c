@@ -195,10 +195,10 @@ static void svg_too(void **state) {
 static void bad_requests_exit_2(void **state) {
   (void)state;
   static const cli_case cases[] = {
-      {"plot --output x.png", "--kind and --output FILE.png|FILE.svg are "
-                              "required"},
+      {"plot --output x.png", "kiwi plot: --kind K is required"},
+      {"plot --kind step", "--output FILE.png|FILE.svg is required"},
       {"plot --kind spectrum --output x.png",
-       "--kind spectrum: the kinds are step, impulse, pzmap, bode, nyquist, "
+       "--kind 'spectrum': the kinds are step, impulse, pzmap, bode, nyquist, "
        "sigma, path, loop, validate, slip and sweep"},
       {"plot --kind path --output x.png", "--input FILE.csv is required"},
       {"plot --kind loop --output x.png", "--controller C.json is required"},

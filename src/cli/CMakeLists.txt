@@ -1,6 +1,7 @@
 add_executable(kiwi_cli
   kiwi.c
   options.c
+  usage.c
   output.c
   cmd_analyze.c
   cmd_body_law.c

@@ -9,6 +9,7 @@
 #include <stdio.h>
 
 #include "kiwi.h"
+#include "option.h"
 
 enum { KIWI_EXIT_OK = 0, KIWI_EXIT_NUMERIC = 1, KIWI_EXIT_USAGE = 2 };
 
@@ -26,41 +27,6 @@ typedef enum cli_format {
   KIWI_FORMAT_JSON = 2,
   KIWI_FORMAT_CSV = 4
 } cli_format;
-
-/* Groups of options a command accepts. */
-enum {
-  KIWI_OPT_PARAMS = 1,         /* --params */
-  KIWI_OPT_SYSTEM = 2,         /* --system */
-  KIWI_OPT_FREQ = 4,           /* --w, --w-min, --w-max, --points */
-  KIWI_OPT_C2D = 8,            /* --ts, --method, --prewarp */
-  KIWI_OPT_SIM = 16,           /* --t-end, --dt, --rtol, --atol */
-  KIWI_OPT_TABLE = 32,         /* --input, --hold */
-  KIWI_OPT_EXTENDED = 64,      /* --extended, --saturation, --friction */
-  KIWI_OPT_LIVE = 128,         /* --speed, --rate */
-  KIWI_OPT_PLOT = 256,         /* --kind, --output, --inputs, --outputs */
-  KIWI_OPT_D2C = 512,          /* --method, --prewarp (no --ts) */
-  KIWI_OPT_LQR = 1024,         /* --q-diag, --r-diag, --weights */
-  KIWI_OPT_KALMAN = 2048,      /* --qn-diag, --rn-diag, --weights, --form */
-  KIWI_OPT_PLACE = 4096,       /* --poles */
-  KIWI_OPT_MARGIN = 8192,      /* --input J, --output I (signals, not files) */
-  KIWI_OPT_NORM = 16384,       /* --kind h2|hinf */
-  KIWI_OPT_FEEDBACK = 32768,   /* --controller, --sign, --inputs, --outputs */
-  KIWI_OPT_LOOP = 65536,       /* --controller, --ts, --delay, --quantum,
-                                  --quantised, --reference, --t-end, --rtol,
-                                  --atol */
-  KIWI_OPT_BODY = 131072,      /* --design, --ts, --bandwidth, --speed-noise,
-                                  --voltage-noise */
-  KIWI_OPT_RUN = 262144,       /* --data and its layout: --setpoints,
-                                  --speeds, --currents, --time-column,
-                                  --time-unit, --delimiter, --header-rows,
-                                  --unit-row */
-  KIWI_OPT_FIT = 524288,       /* --free, --out, --starts, --current-weight */
-  KIWI_OPT_VALIDATE = 1048576, /* --output-csv */
-  KIWI_OPT_SLIP = 2097152,     /* --pixel */
-  KIWI_OPT_IDENT = 4194304, /* --ts, --order, --block-rows, --method, --out */
-  KIWI_OPT_SWEEP = 8388608, /* SPEC.json, --out, --threads, --resume */
-  KIWI_OPT_CROSSVAL = 16777216 /* --folds, --black-box */
-};
 
 typedef struct cli_options {
   const char *params_path; /* NULL: the built-in Ethon */
@@ -118,19 +84,57 @@ typedef struct cli_options {
   size_t max_states; /* the command's (cli_command.max_states) */
 } cli_options;
 
-/* One command: its name, a line of summary, its help text and its body. */
+/* cli_command.flags */
+enum {
+  CLI_STDIN_COMMANDS = 1 /* standard input carries commands (kiwi live) */
+};
+
+/* The most options one command takes (the parser's bound). */
+#define CLI_MAX_OPTIONS 64
+
+/*
+ * One command: its name, its option table (option.h) and the text around
+ * it, and its body. `kiwi NAME --help` is generated from these (usage.c):
+ * the usage line from the table, `intro`, the options with their help,
+ * `outro`, and the exit status with `exit_note`. In intro and outro a
+ * blank line separates paragraphs, which are filled to the width; a
+ * paragraph that starts with a space is printed as written.
+ */
 typedef struct cli_command {
   const char *name;
-  const char *summary;
-  const char *usage; /* printed by `kiwi NAME --help` */
-  unsigned formats;  /* the cli_format values it accepts */
+  const char *summary;    /* one line for `kiwi --help` */
+  const char *positional; /* "SPEC.json" (into spec_path), or NULL */
+  const char *intro, *outro, *exit_note; /* may be NULL */
+  const struct cli_option *options;
+  size_t option_count;
+  /* more help after the options (plot's kinds), or NULL */
+  void (*more_help)(FILE *out);
+  unsigned formats; /* the cli_format values it accepts */
   cli_format default_format;
-  unsigned options; /* the KIWI_OPT_* groups it accepts */
+  unsigned flags; /* CLI_STDIN_COMMANDS */
   int (*run)(const cli_options *options);
   /* 0, or CLI_MAX_STATES for a command whose work is a dense O(n^3)
    * reduction (Schur, Hessenberg, staircases, a dense Jacobian) */
   size_t max_states;
 } cli_command;
+
+/* The entries of an option table (for cli_command.option_count). */
+#define CLI_LENGTH(table) (sizeof table / sizeof table[0])
+
+/* The --help of a command, generated from its table. */
+void cli_usage(const cli_command *command, FILE *out);
+
+/* One item of a help list: `left` in column 2, then `help` filled from
+ * column `column` to the width (on the next line when left is longer). */
+void cli_usage_item(FILE *out, const char *left, const char *help,
+                    size_t column);
+
+/* "text", "json" or "csv". */
+const char *cli_format_name(cli_format format);
+
+/* Every command, in the order `kiwi --help` lists them. */
+extern const cli_command *const cli_commands[];
+extern const size_t cli_command_count;
 
 /* The most states the O(n^3) commands take: 1000 states cost about 10 s
  * on one core of a 2024 server with the reference BLAS (analyze, bode),

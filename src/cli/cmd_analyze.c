@@ -7,37 +7,6 @@
 
 #include "cli.h"
 
-static const char cli_analyze_usage[] =
-    "Usage: kiwi analyze [--params FILE | --system FILE.json]\n"
-    "                    [--format text|json]\n"
-    "\n"
-    "Analyses the Kiwi model of FILE (default: the built-in MOGI Ethon) or "
-    "any\n"
-    "state-space system given as JSON ({\"A\", \"B\", \"C\", \"D\", \"ts\"}, "
-    "as\n"
-    "'kiwi model --format json' prints it):\n"
-    "  controllability and observability (orthogonal staircase forms),\n"
-    "  stabilizability and detectability, poles, invariant zeros (SLICOT\n"
-    "  AB08ND), stability (stable, marginal or unstable), natural frequency\n"
-    "  and damping of each pole, and the DC gain of every pair (from each\n"
-    "  pair's minimal realisation). A system without states (only \"D\") is a\n"
-    "  static gain.\n"
-    "\n"
-    "  --format F   text (default), or json with the keys \"controllable\",\n"
-    "               \"observable\", \"stabilizable\", \"detectable\" "
-    "(booleans),\n"
-    "               \"ctrb_rank\", \"obsv_rank\", \"poles\" and \"zeros\" "
-    "(arrays\n"
-    "               of [re, im]), \"stability\", and also \"order\", \"ts\",\n"
-    "               \"normal_rank\", \"wn\" and \"zeta\" (per pole) and "
-    "\"dc_gain\"\n"
-    "               ([output][input]). An infinite value (the DC gain through\n"
-    "               an integrator, wn of a discrete pole at z = 0) is the\n"
-    "               string \"inf\" or \"-inf\": JSON has no infinity, and the\n"
-    "               sign is the one G takes as s -> 0+ (z -> 1+)\n"
-    "\n"
-    "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
-
 typedef struct cli_analysis {
   kiwi_structure structure;
   kiwi_stability stability;
@@ -187,12 +156,39 @@ static int cli_analyze_run(const cli_options *options) {
   return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
+/* `kiwi analyze`: the options. */
+static const cli_option cli_analyze_options[] = {
+    CLI_OPT_MODEL,
+    CLI_OPT_FORMAT("text (default), or json with the keys \"controllable\", "
+                   "\"observable\", \"stabilizable\", \"detectable\" "
+                   "(booleans), \"ctrb_rank\", \"obsv_rank\", \"poles\" and "
+                   "\"zeros\" (arrays of [re, im]), \"stability\", and also "
+                   "\"order\", \"ts\", \"normal_rank\", \"wn\" and "
+                   "\"zeta\" (per pole) and \"dc_gain\" ([output][input]). An "
+                   "infinite value (the DC gain through an integrator, wn of a "
+                   "discrete pole at z = 0) is the string \"inf\" or \"-inf\": "
+                   "JSON has no infinity, and the sign is the one G takes as "
+                   "s -> 0+ (z -> 1+)"),
+};
+
 const cli_command cli_analyze = {
-    "analyze",
-    "controllability, observability, poles, zeros, stability, DC gain",
-    cli_analyze_usage,
-    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
-    KIWI_FORMAT_TEXT,
-    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM,
-    cli_analyze_run,
-    CLI_MAX_STATES};
+    .name = "analyze",
+    .summary =
+        "controllability, observability, poles, zeros, stability, DC gain",
+    .intro =
+        "Analyses the Kiwi model of FILE (default: the built-in MOGI "
+        "Ethon) or any state-space system given as JSON ({\"A\", \"B\", "
+        "\"C\", \"D\", \"ts\"}, as 'kiwi model --format json' prints it): "
+        "controllability and observability (orthogonal staircase forms), "
+        "stabilizability and detectability, poles, invariant zeros (SLICOT "
+        "AB08ND), stability (stable, marginal or unstable), natural "
+        "frequency and damping of each pole, and the DC gain of every pair "
+        "(from each pair's minimal realisation). A system without states "
+        "(only \"D\") is a static gain.",
+    .options = cli_analyze_options,
+    .option_count = CLI_LENGTH(cli_analyze_options),
+    .formats = KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
+    .default_format = KIWI_FORMAT_TEXT,
+    .run = cli_analyze_run,
+    .max_states = CLI_MAX_STATES,
+};

@@ -9,30 +9,6 @@
 #include "cli.h"
 #include "kiwi/control_laws.h"
 
-static const char cli_body_law_usage[] =
-    "Usage: kiwi body-law [--design pi|lqi|lqg] [--ts T] [--bandwidth W]\n"
-    "                     [--speed-noise S] [--voltage-noise V] [--params "
-    "FILE]\n"
-    "                     [--format text|json|csv]\n"
-    "\n"
-    "The body-velocity controller of the robot of FILE (default: the\n"
-    "built-in Ethon) sampled every T s (default 0.001): inputs the\n"
-    "references r_v_xi, r_v_eta (m/s) and r_omega (rad/s), then the model's\n"
-    "12 outputs; outputs the voltages u_1..u_3. The JSON reads back with\n"
-    "--controller (kiwi loop, kiwi plot --kind loop) and --system.\n"
-    "\n"
-    "  --design pi    inverse kinematics and a PI per wheel on its speed,\n"
-    "                 tuned from the model (crossover --bandwidth, rad/s;\n"
-    "                 default 5 x the slowest mechanical pole)\n"
-    "  --design lqi   LQR with integral action on the coupled speed model,\n"
-    "                 measuring wheel speeds and currents (the default)\n"
-    "  --design lqg   the LQI gains on a Kalman estimate from the wheel\n"
-    "                 speeds alone: --speed-noise (rad/s, default 0.05) and\n"
-    "                 --voltage-noise (V, default 0.5) are the standard\n"
-    "                 deviations of the measurement and process noise\n"
-    "\n"
-    "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
-
 static int cli_body_law_run(const cli_options *options) {
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_params *params = NULL;
@@ -62,12 +38,46 @@ static int cli_body_law_run(const cli_options *options) {
   return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
+/* `kiwi body-law`: the options. */
+static const cli_option cli_body_law_options[] = {
+    CLI_WORD("--design", "pi|lqi|lqg", design, cli_designs,
+             "--design is pi, lqi or lqg, not", 0,
+             "pi: inverse kinematics and a PI per wheel on its speed, tuned "
+             "from the model (crossover --bandwidth); lqi (the default): "
+             "LQR with integral action on the coupled speed model, "
+             "measuring wheel speeds and currents; lqg: the LQI gains on a "
+             "Kalman estimate from the wheel speeds alone"),
+    CLI_OPT_TS(0, "the sampling time in s (default 0.001)"),
+    CLI_NUMBER("--bandwidth", "W", bandwidth, 0.0, DBL_MAX, 1,
+               "--bandwidth needs a frequency > 0 in rad/s, not", 0,
+               "pi: the crossover in rad/s (default 5 x the slowest "
+               "mechanical pole)"),
+    CLI_NUMBER("--speed-noise", "S", speed_noise, 0.0, DBL_MAX, 1,
+               "--speed-noise needs a deviation > 0 in rad/s, not", 0,
+               "lqg: the measurement noise's standard deviation in rad/s "
+               "(default 0.05)"),
+    CLI_NUMBER("--voltage-noise", "V", voltage_noise, 0.0, DBL_MAX, 1,
+               "--voltage-noise needs a deviation > 0 in V, not", 0,
+               "lqg: the process noise's standard deviation in V (default "
+               "0.5)"),
+    CLI_OPT_PARAMS(0, "the robot's parameter file (default: the built-in "
+                      "MOGI Ethon)"),
+    CLI_OPT_FORMAT("text (default), json (reads back with --controller and "
+                   "--system) or csv"),
+};
+
 const cli_command cli_body_law = {
-    "body-law",
-    "the robot's body-velocity controller (PI, LQI, LQG) as a system",
-    cli_body_law_usage,
-    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON | KIWI_FORMAT_CSV,
-    KIWI_FORMAT_TEXT,
-    KIWI_OPT_PARAMS | KIWI_OPT_BODY,
-    cli_body_law_run,
-    0};
+    .name = "body-law",
+    .summary =
+        "the robot's body-velocity controller (PI, LQI, LQG) as a system",
+    .intro = "The body-velocity controller of the robot of FILE (default: the "
+             "built-in Ethon) sampled every T s: inputs the references r_v_xi, "
+             "r_v_eta (m/s) and r_omega (rad/s), then the model's 12 outputs; "
+             "outputs the voltages u_1..u_3. The JSON reads back with "
+             "--controller (kiwi loop, kiwi plot --kind loop) and --system.",
+    .options = cli_body_law_options,
+    .option_count = CLI_LENGTH(cli_body_law_options),
+    .formats = KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON | KIWI_FORMAT_CSV,
+    .default_format = KIWI_FORMAT_TEXT,
+    .run = cli_body_law_run,
+};

@@ -5,27 +5,6 @@
 
 #include "cli.h"
 
-static const char cli_c2d_usage[] =
-    "Usage: kiwi c2d --ts T [--method M] [--prewarp W0]\n"
-    "                [--params FILE | --system FILE.json]\n"
-    "                [--format text|json]\n"
-    "\n"
-    "Samples the continuous Kiwi model of FILE (default: the built-in MOGI\n"
-    "Ethon), or any continuous system given as JSON, every T seconds.\n"
-    "\n"
-    "  --ts T        sampling time in s (> 0), required\n"
-    "  --method M    zoh (default), foh, tustin, prewarp, matched, impulse,\n"
-    "                euler or backward (see docs/sampling.md)\n"
-    "  --prewarp W0  the frequency in rad/s (0 < W0 < pi/T) that prewarp "
-    "keeps\n"
-    "                exact; required with --method prewarp, refused otherwise\n"
-    "  --format F    text (default), or json: the keys of kiwi model --format\n"
-    "                json (\"A\", \"B\", \"C\", \"D\", \"ts\", \"states\", "
-    "...) and\n"
-    "                \"method\", so that the output reads back with --system\n"
-    "\n"
-    "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
-
 static int cli_c2d_run(const cli_options *options) {
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_lti *sys = NULL, *sampled = NULL;
@@ -50,12 +29,31 @@ static int cli_c2d_run(const cli_options *options) {
   return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
-const cli_command cli_c2d = {"c2d",
-                             "sampled (discrete) model: " KIWI_C2D_METHOD_LIST,
-                             cli_c2d_usage,
-                             KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON |
-                                 KIWI_FORMAT_CSV,
-                             KIWI_FORMAT_TEXT,
-                             KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_C2D,
-                             cli_c2d_run,
-                             CLI_MAX_STATES};
+/* `kiwi c2d`: the options. */
+static const cli_option cli_c2d_options[] = {
+    CLI_OPT_TS(CLI_REQUIRED, "sampling time in s (> 0)"),
+    CLI_OPT_METHOD("M", "zoh (default), foh, tustin, prewarp, matched, "
+                        "impulse, euler or backward (docs/sampling.md)"),
+    CLI_OPT_PREWARP("the frequency in rad/s (0 < W0 < pi/T) that prewarp "
+                    "keeps exact; required with --method prewarp, refused "
+                    "otherwise"),
+    CLI_OPT_MODEL,
+    CLI_OPT_FORMAT("text (default); json: the keys of kiwi model --format "
+                   "json (\"A\", \"B\", \"C\", \"D\", \"ts\", "
+                   "\"states\", ..) and \"method\", so that the output "
+                   "reads back with --system; csv: as kiwi model's"),
+};
+
+const cli_command cli_c2d = {
+    .name = "c2d",
+    .summary = "sampled (discrete) model: " KIWI_C2D_METHOD_LIST,
+    .intro = "Samples the continuous Kiwi model of FILE (default: the built-in "
+             "MOGI Ethon), or any continuous system given as JSON, every T "
+             "seconds.",
+    .options = cli_c2d_options,
+    .option_count = CLI_LENGTH(cli_c2d_options),
+    .formats = KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON | KIWI_FORMAT_CSV,
+    .default_format = KIWI_FORMAT_TEXT,
+    .run = cli_c2d_run,
+    .max_states = CLI_MAX_STATES,
+};

@@ -20,34 +20,6 @@
 #include "cli.h"
 #include "cli_crossval.h"
 
-static const char cli_crossval_usage[] =
-    "Usage: kiwi crossval --data FILE[,FILE..] --free NAME,.. [--params FILE]\n"
-    "                     [--folds K] [--black-box N] [--starts N]\n"
-    "                     [--current-weight W] [--threads N]\n"
-    "                     [--format text|json]\n"
-    "\n"
-    "Cross-validates kiwi fit: the runs' directions of travel (of their\n"
-    "set-points, in the robot frame) split into K folds (default 5; every\n"
-    "run of a direction in the same fold, whatever its surface or speed),\n"
-    "and each fold's runs validated against a fit --free (as kiwi fit\n"
-    "takes it, NAME@GROUP included) on the other folds, from FILE (default\n"
-    "the built-in Ethon). --black-box N also identifies an order-N black\n"
-    "box (kiwi ident) on the same training runs and validates it on the\n"
-    "same held-out ones. Prints each fold's errors and the pooled table per\n"
-    "group (a run's @group=NAME, else its file name up to the first '_')\n"
-    "and speed (of its set-points, m/s): the median and the largest speed\n"
-    "error beyond quantisation, the median current error, and against the\n"
-    "black box. A file may be a glob pattern ('driving/gray_*.csv').\n"
-    "\n" CLI_RUN_LAYOUT "\n"
-    "JSON: {\"folds\": [{\"fold\", \"train\", \"test\", \"params\": {NAME: "
-    "value},\n"
-    "\"runs\": [{\"file\", \"group\", \"speed\", \"direction_deg\",\n"
-    "\"speed_pooled\", \"current_pooled\", \"black_box_speed_pooled\"}]}],\n"
-    "\"pooled\": [{\"group\", \"speed\", \"runs\", \"speed_median\",\n"
-    "\"speed_max\", \"current_median\", \"black_box_speed_median\",\n"
-    "\"better_than_black_box\"}]} (errors as fractions).\n"
-    "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
-
 /* Folds by direction: the distinct directions in order, fold = their rank
  * modulo K, so that each fold spans the whole circle. */
 static size_t cli_cv_folds(cli_cv_run *cv, size_t count, size_t k) {
@@ -137,18 +109,6 @@ static int cli_cv_fold(const cli_options *options, const kiwi_params *start,
 }
 
 static int cli_crossval_run(const cli_options *options) {
-  if (options->free_list == NULL) {
-    fputs("kiwi crossval: --free NAME,.. is required\nTry 'kiwi crossval "
-          "--help'.\n",
-          stderr);
-    return KIWI_EXIT_USAGE;
-  }
-  if (options->out_path != NULL) {
-    fputs("kiwi crossval: --out: crossval writes no parameter file (kiwi fit "
-          "does)\nTry 'kiwi crossval --help'.\n",
-          stderr);
-    return KIWI_EXIT_USAGE;
-  }
   cli_runs runs;
   int exit_status = cli_load_runs(options, &runs);
   if (exit_status != KIWI_EXIT_OK) {
@@ -200,13 +160,57 @@ static int cli_crossval_run(const cli_options *options) {
   return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
+/* `kiwi crossval`: the options. */
+static const cli_option cli_crossval_options[] = {
+    CLI_OPT_DATA(CLI_REQUIRED),
+    CLI_OPT_FREE("the parameters fitted, as kiwi fit takes them"),
+    CLI_OPT_PARAMS(0, "the robot's parameter file, the start (default: the "
+                      "built-in MOGI Ethon)"),
+    CLI_COUNT("--folds", "K", folds, 2.0, 50.0,
+              "--folds needs a whole number from 2 to 50, not", 0,
+              "folds of directions (default 5)"),
+    CLI_COUNT("--black-box", "N", black_box, 1.0, 20.0,
+              "--black-box needs an order from 1 to 20, not", 0,
+              "also an order-N black box (kiwi ident) per fold"),
+    CLI_OPT_STARTS("Levenberg-Marquardt starts per fold (default 1)"),
+    CLI_OPT_CURRENT_WEIGHT,
+    CLI_OPT_POSE_WEIGHT,
+    CLI_OPT_PIXEL("the camera's m per pixel for --pose-weight (default "
+                  "0.00184)"),
+    CLI_OPT_THREADS("runs simulated at once (default: every core)"),
+    CLI_OPT_RUN_LAYOUT,
+    CLI_OPT_FORMAT("text (default) or json (below)"),
+};
+
 const cli_command cli_crossval = {
-    "crossval",
-    "cross-validated fit: each fold of directions predicted by a fit on "
-    "the others",
-    cli_crossval_usage,
-    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
-    KIWI_FORMAT_TEXT,
-    KIWI_OPT_PARAMS | KIWI_OPT_RUN | KIWI_OPT_FIT | KIWI_OPT_CROSSVAL,
-    cli_crossval_run,
-    0};
+    .name = "crossval",
+    .summary =
+        "cross-validated fit: each fold of directions predicted by a fit on "
+        "the others",
+    .intro =
+        "Cross-validates kiwi fit: the runs' directions of travel (of "
+        "their set-points, in the robot frame) split into K folds (every "
+        "run of a direction in the same fold, whatever its surface or "
+        "speed), and each fold's runs validated against a fit --free (as "
+        "kiwi fit takes it, NAME@GROUP included) on the other folds, from "
+        "FILE (default the built-in Ethon). --black-box N also identifies "
+        "an order-N black box (kiwi ident) on the same training runs and "
+        "validates it on the same held-out ones. Prints each fold's errors "
+        "and the pooled table per group (a run's @group=NAME, else its "
+        "file name up to the first '_') and speed (of its set-points, "
+        "m/s): the median and the largest speed error beyond quantisation, "
+        "the median current error, and against the black box. A file may "
+        "be a glob pattern ('driving/gray_*.csv').",
+    .outro = "JSON: {\"folds\": [{\"fold\", \"train\", \"test\", \"params\": "
+             "{NAME: value}, \"runs\": [{\"file\", \"group\", \"speed\", "
+             "\"direction_deg\", \"speed_pooled\", \"current_pooled\", "
+             "\"black_box_speed_pooled\"}]}], \"pooled\": [{\"group\", "
+             "\"speed\", \"runs\", \"speed_median\", \"speed_max\", "
+             "\"current_median\", \"black_box_speed_median\", "
+             "\"better_than_black_box\"}]} (errors as fractions).",
+    .options = cli_crossval_options,
+    .option_count = CLI_LENGTH(cli_crossval_options),
+    .formats = KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
+    .default_format = KIWI_FORMAT_TEXT,
+    .run = cli_crossval_run,
+};

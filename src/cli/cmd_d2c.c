@@ -6,25 +6,6 @@
 
 #include "cli.h"
 
-static const char cli_d2c_usage[] =
-    "Usage: kiwi d2c --system FILE.json [--method zoh|tustin|prewarp]\n"
-    "                [--prewarp W0] [--format text|json|csv]\n"
-    "\n"
-    "The continuous system whose sampling, by the method given, is the\n"
-    "discrete system of FILE.json (\"ts\" > 0, as 'kiwi c2d --format json'\n"
-    "writes it): the inverse of kiwi c2d for these methods.\n"
-    "\n"
-    "  --method M    zoh (default: the matrix logarithm), tustin, or prewarp\n"
-    "                (Tustin prewarped at W0)\n"
-    "  --prewarp W0  the frequency in rad/s (0 < W0 < pi/T) the sampling was\n"
-    "                prewarped at; required with --method prewarp\n"
-    "  --format F    text (default), json (the keys of kiwi model --format\n"
-    "                json, ts 0) or csv\n"
-    "\n"
-    "A sampled system with an eigenvalue on the closed negative real axis\n"
-    "(zoh) or at -1 (tustin, prewarp) has no continuous original: exit 2.\n"
-    "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
-
 static int cli_d2c_run(const cli_options *options) {
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_lti *sys = NULL, *continuous = NULL;
@@ -49,12 +30,34 @@ static int cli_d2c_run(const cli_options *options) {
   return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
+/* `kiwi d2c`: the options. */
+static const cli_option cli_d2c_options[] = {
+    CLI_OPT_SYSTEM(0, "the sampled system (\"ts\" > 0), as "
+                                 "kiwi c2d --format json writes it"),
+    CLI_OPT_METHOD("zoh|tustin|prewarp",
+                   "zoh (default: the matrix logarithm), tustin, or prewarp "
+                   "(Tustin prewarped at W0)"),
+    CLI_OPT_PREWARP("the frequency in rad/s (0 < W0 < pi/T) the sampling "
+                    "was prewarped at; required with --method prewarp"),
+    CLI_OPT_FORMAT("text (default), json (the keys of kiwi model --format "
+                   "json, ts 0) or csv"),
+};
+
 const cli_command cli_d2c = {
-    "d2c",
-    "continuous model of a sampled one: zoh, tustin, prewarp",
-    cli_d2c_usage,
-    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON | KIWI_FORMAT_CSV,
-    KIWI_FORMAT_TEXT,
-    KIWI_OPT_SYSTEM | KIWI_OPT_D2C,
-    cli_d2c_run,
-    CLI_MAX_STATES};
+    .name = "d2c",
+    .summary = "continuous model of a sampled one: zoh, tustin, prewarp",
+    .intro =
+        "The continuous system whose sampling, by the method given, is the "
+        "discrete system of FILE.json: the inverse of kiwi c2d for these "
+        "methods.",
+    .outro =
+        "A sampled system with an eigenvalue on the closed negative real "
+        "axis (zoh) or at -1 (tustin, prewarp) has no continuous original: "
+        "exit 2.",
+    .options = cli_d2c_options,
+    .option_count = CLI_LENGTH(cli_d2c_options),
+    .formats = KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON | KIWI_FORMAT_CSV,
+    .default_format = KIWI_FORMAT_TEXT,
+    .run = cli_d2c_run,
+    .max_states = CLI_MAX_STATES,
+};

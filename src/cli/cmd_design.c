@@ -8,55 +8,6 @@
 
 #include "cli.h"
 
-static const char cli_lqr_usage[] =
-    "Usage: kiwi lqr [--q-diag Q1,..] [--r-diag R1,..] [--weights W.json]\n"
-    "                [--params FILE | --system FILE.json] "
-    "[--format text|json]\n"
-    "\n"
-    "The linear-quadratic regulator u = -K x of the system: the continuous\n"
-    "LQR, or the discrete one (dlqr) for a sampled --system. Weights: Q = "
-    "I\n"
-    "and R = I unless given, as diagonals or as the \"Q\", \"R\" and "
-    "optional\n"
-    "\"N\" (cross term) matrices of W.json.\n"
-    "\n"
-    "JSON: {\"K\": [[..]], \"S\": [[..]] (the Riccati solution), \"poles\":\n"
-    "[[re, im], ..] (of A - B K), \"residual\": r (relative)}.\n"
-    "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
-
-static const char cli_kalman_usage[] =
-    "Usage: kiwi kalman [--qn-diag Q1,..] [--rn-diag R1,..] [--weights "
-    "W.json]\n"
-    "                   [--form filter|predictor]\n"
-    "                   [--params FILE | --system FILE.json] "
-    "[--format text|json]\n"
-    "\n"
-    "The Kalman estimator gain L: process noise enters through the system's "
-    "B\n"
-    "(one noise channel per input, intensity Qn), measurement noise is on\n"
-    "every output (Rn), as python-control's lqe(A, B, C, QN, RN); Qn = I, Rn "
-    "=\n"
-    "I unless given, or the \"Qn\", \"Rn\" and optional \"Nn\" of W.json.\n"
-    "  --form F   for a sampled system: predictor (default; x[k+1] = A x +\n"
-    "             B u + L (y - C x - D u)) or filter (the measurement update\n"
-    "             x[k|k] = x[k|k-1] + L (y - ...), MATLAB's M); a\n"
-    "             continuous system has one form, reported as predictor\n"
-    "\n"
-    "JSON: {\"L\": [[..]], \"P\": [[..]], \"poles\": [..] (of A - L C, the\n"
-    "predictor's), \"form\": \"predictor\" or \"filter\"}.\n"
-    "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
-
-static const char cli_place_usage[] =
-    "Usage: kiwi place --poles RE[:IM],.. [--params FILE | --system "
-    "FILE.json]\n"
-    "                  [--format text|json]\n"
-    "\n"
-    "Pole placement (SLICOT SB01BD): K such that A - B K has the n poles\n"
-    "given; a complex pole is RE:IM and its conjugate must follow it.\n"
-    "JSON: {\"K\": [[..]], \"poles\": [[re, im], ..] (those of A - B K)}.\n"
-    "Exit status: 0 success, 1 numerical failure (an ill-conditioned or\n"
-    "uncontrollable placement), 2 bad input or usage.\n";
-
 /* A matrix as JSON rows, or as a text block headed `label`. */
 static void cli_design_matrix(cli_format format, const char *label,
                               const double *M, size_t rows, size_t cols) {
@@ -211,12 +162,6 @@ static int cli_kalman_run(const cli_options *options) {
 }
 
 static int cli_place_run(const cli_options *options) {
-  if (options->poles == NULL) {
-    fputs("kiwi place: --poles RE[:IM],.. is required\nTry 'kiwi place "
-          "--help'.\n",
-          stderr);
-    return KIWI_EXIT_USAGE;
-  }
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_lti *sys = NULL;
   double *want = NULL;
@@ -253,24 +198,91 @@ static int cli_place_run(const cli_options *options) {
   return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
+/* `kiwi lqr`: the options. */
+static const cli_option cli_lqr_options[] = {
+    CLI_TEXT("--q-diag", "Q1,..", q_diag, "empty value for", 0,
+             "the diagonal of Q, one value per state (default: Q = I)"),
+    CLI_TEXT("--r-diag", "R1,..", r_diag, "empty value for", 0,
+             "the diagonal of R, one value per input (default: R = I)"),
+    CLI_OPT_WEIGHTS("the \"Q\", \"R\" and optional \"N\" (cross term) "
+                    "matrices as JSON, in place of the diagonals"),
+    CLI_OPT_MODEL,
+    CLI_OPT_FORMAT("text (default), or json: {\"K\": [[..]], \"S\": [[..]] "
+                   "(the Riccati solution), \"poles\": [[re, im], ..] (of "
+                   "A - B K), \"residual\": r (relative)}"),
+};
+
 const cli_command cli_lqr = {
-    "lqr",
-    "linear-quadratic regulator K, S and the closed-loop poles",
-    cli_lqr_usage,
-    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
-    KIWI_FORMAT_TEXT,
-    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_LQR,
-    cli_lqr_run,
-    CLI_MAX_STATES};
+    .name = "lqr",
+    .summary = "linear-quadratic regulator K, S and the closed-loop poles",
+    .intro =
+        "The linear-quadratic regulator u = -K x of the system: the "
+        "continuous LQR, or the discrete one (dlqr) for a sampled --system.",
+    .options = cli_lqr_options,
+    .option_count = CLI_LENGTH(cli_lqr_options),
+    .formats = KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
+    .default_format = KIWI_FORMAT_TEXT,
+    .run = cli_lqr_run,
+    .max_states = CLI_MAX_STATES,
+};
+
+/* `kiwi kalman`: the options. */
+static const cli_option cli_kalman_options[] = {
+    CLI_TEXT("--qn-diag", "Q1,..", q_diag, "empty value for", 0,
+             "the process noise intensities, one per input (default: "
+             "Qn = I)"),
+    CLI_TEXT("--rn-diag", "R1,..", r_diag, "empty value for", 0,
+             "the measurement noise intensities, one per output (default: "
+             "Rn = I)"),
+    CLI_OPT_WEIGHTS("the \"Qn\", \"Rn\" and optional \"Nn\" matrices as "
+                    "JSON, in place of the diagonals"),
+    CLI_WORD("--form", "filter|predictor", form, cli_forms,
+             "--form is filter or predictor, not", 0,
+             "for a sampled system: predictor (default; x[k+1] = A x + B u "
+             "+ L (y - C x - D u)) or filter (the measurement update "
+             "x[k|k] = x[k|k-1] + L (y - ..), MATLAB's M); a continuous "
+             "system has one form, reported as predictor"),
+    CLI_OPT_MODEL,
+    CLI_OPT_FORMAT("text (default), or json: {\"L\": [[..]], \"P\": "
+                   "[[..]], \"poles\": [..] (of A - L C, the predictor's), "
+                   "\"form\": \"predictor\" or \"filter\"}"),
+};
 
 const cli_command cli_kalman = {
-    "kalman",         "Kalman estimator gain L, P and the estimator poles",
-    cli_kalman_usage, KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
-    KIWI_FORMAT_TEXT, KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_KALMAN,
-    cli_kalman_run,   CLI_MAX_STATES};
+    .name = "kalman",
+    .summary = "Kalman estimator gain L, P and the estimator poles",
+    .intro = "The Kalman estimator gain L: process noise enters through the "
+             "system's B (one noise channel per input, intensity Qn), "
+             "measurement noise is on every output (Rn), as python-control's "
+             "lqe(A, B, C, QN, RN).",
+    .options = cli_kalman_options,
+    .option_count = CLI_LENGTH(cli_kalman_options),
+    .formats = KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
+    .default_format = KIWI_FORMAT_TEXT,
+    .run = cli_kalman_run,
+    .max_states = CLI_MAX_STATES,
+};
+
+/* `kiwi place`: the options. */
+static const cli_option cli_place_options[] = {
+    CLI_TEXT("--poles", "RE[:IM],..", poles, "empty value for", CLI_REQUIRED,
+             "the n poles wanted; a complex pole is RE:IM and its conjugate "
+             "must follow it"),
+    CLI_OPT_MODEL,
+    CLI_OPT_FORMAT("text (default), or json: {\"K\": [[..]], \"poles\": "
+                   "[[re, im], ..] (those of A - B K)}"),
+};
 
 const cli_command cli_place = {
-    "place",          "state feedback K placing the closed-loop poles",
-    cli_place_usage,  KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
-    KIWI_FORMAT_TEXT, KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_PLACE,
-    cli_place_run,    CLI_MAX_STATES};
+    .name = "place",
+    .summary = "state feedback K placing the closed-loop poles",
+    .intro = "Pole placement (SLICOT SB01BD): K such that A - B K has the n "
+             "poles given.",
+    .exit_note = "(1 also for an ill-conditioned or uncontrollable placement)",
+    .options = cli_place_options,
+    .option_count = CLI_LENGTH(cli_place_options),
+    .formats = KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
+    .default_format = KIWI_FORMAT_TEXT,
+    .run = cli_place_run,
+    .max_states = CLI_MAX_STATES,
+};

@@ -8,30 +8,7 @@
 
 #include "cli.h"
 
-static const char cli_feedback_usage[] =
-    "Usage: kiwi feedback --controller C.json [--sign -1|+1] [--inputs "
-    "J,..]\n"
-    "                     [--outputs I,..] [--params FILE | --system "
-    "FILE.json]\n"
-    "                     [--format text|json|csv]\n"
-    "\n"
-    "The plant (the Kiwi model of FILE, default the built-in Ethon, or any\n"
-    "--system) with the controller C.json around it: the plant's outputs\n"
-    "--outputs (names or 1-based indices; default all) drive the "
-    "controller,\n"
-    "whose outputs enter the plant's inputs --inputs (default all) as u = "
-    "v\n"
-    "+ sign z (sign -1, negative feedback, by default). The closed loop has\n"
-    "the plant's inputs and outputs; the JSON reads back with --system.\n"
-    "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
-
 static int cli_feedback_run(const cli_options *options) {
-  if (options->controller == NULL) {
-    fputs("kiwi feedback: --controller C.json is required\nTry 'kiwi "
-          "feedback --help'.\n",
-          stderr);
-    return KIWI_EXIT_USAGE;
-  }
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_lti *plant = NULL, *ctrl = NULL, *loop = NULL;
   size_t *inputs = NULL, *outputs = NULL, r = 0, q = 0;
@@ -73,8 +50,33 @@ static int cli_feedback_run(const cli_options *options) {
   return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
+/* `kiwi feedback`: the options. */
+static const cli_option cli_feedback_options[] = {
+    CLI_OPT_CONTROLLER(CLI_REQUIRED, "the controller, a system as JSON"),
+    CLI_NUMBER("--sign", "-1|+1", sign, -1.0, 1.0, 0, "--sign is -1 or +1, not",
+               0, "u = v + sign z (default -1: negative feedback)"),
+    CLI_TEXT("--inputs", "J,..", fb_inputs, "empty value for", 0,
+             "the plant's inputs the controller's outputs enter (names or "
+             "1-based indices; default all)"),
+    CLI_TEXT("--outputs", "I,..", fb_outputs, "empty value for", 0,
+             "the plant's outputs that drive the controller (default all)"),
+    CLI_OPT_MODEL,
+    CLI_OPT_FORMAT("text (default), json (reads back with --system) or "
+                   "csv"),
+};
+
 const cli_command cli_feedback = {
-    "feedback",         "the system closed by a controller, as a system",
-    cli_feedback_usage, KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON | KIWI_FORMAT_CSV,
-    KIWI_FORMAT_TEXT,   KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_FEEDBACK,
-    cli_feedback_run,   0};
+    .name = "feedback",
+    .summary = "the system closed by a controller, as a system",
+    .intro =
+        "The plant (the Kiwi model of FILE, default the built-in Ethon, or "
+        "any --system) with the controller C.json around it: the plant's "
+        "outputs --outputs drive the controller, whose outputs enter the "
+        "plant's inputs --inputs as u = v + sign z. The closed loop has "
+        "the plant's inputs and outputs.",
+    .options = cli_feedback_options,
+    .option_count = CLI_LENGTH(cli_feedback_options),
+    .formats = KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON | KIWI_FORMAT_CSV,
+    .default_format = KIWI_FORMAT_TEXT,
+    .run = cli_feedback_run,
+};

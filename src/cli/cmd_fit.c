@@ -12,30 +12,6 @@
 
 #include "cli.h"
 
-static const char cli_fit_usage[] =
-    "Usage: kiwi fit --data FILE[,FILE..] --free NAME,.. [--params FILE]\n"
-    "                [--out FITTED.csv] [--starts N] [--current-weight W]\n"
-    "                [--threads N] [--format text|json]\n"
-    "\n"
-    "Fits the parameters --free (names of kiwi params; NAME_* ties the\n"
-    "three wheels' NAME_1..NAME_3 to one value) of the robot of FILE\n"
-    "(default the built-in Ethon) inside its measured speed loop\n"
-    "(kp_speed, ki_speed, T_speed, t_dead; docs/validation.md) to the\n"
-    "runs' motor speeds and currents, by MINPACK's Levenberg-Marquardt\n"
-    "from --starts starts (default 3), each value kept > 0 (x_com and\n"
-    "y_com may take either sign), the runs simulated on --threads threads\n"
-    "(default every core; the result is the same for any number), with a\n"
-    "progress line on a terminal. Prints the values with standard errors\n"
-    "and correlations, flags what the data do not identify, and --out\n"
-    "writes the parameter file (each fitted value's standard error in its\n"
-    "description).\n"
-    "\n" CLI_RUN_LAYOUT "\n"
-    "JSON: {\"params\": {NAME: {\"value\", \"stderr\", \"identifiable\"}},\n"
-    "\"cost\", \"start_cost\", \"iterations\", \"evaluations\", \"fit\": [per\n"
-    "run: {\"file\", \"speed_relative\", \"speed_beyond_quantisation\",\n"
-    "\"current_relative\", \"fit_percent\"}], \"correlation\": [[..]]}.\n"
-    "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
-
 static void cli_print_fit_runs(const cli_options *options, const cli_runs *runs,
                                const kiwi_run_fit *fits) {
   int json = options->format == KIWI_FORMAT_JSON;
@@ -151,11 +127,6 @@ static void cli_fit_progress(const kiwi_fit_progress *p, void *user) {
 }
 
 static int cli_fit_run(const cli_options *options) {
-  if (options->free_list == NULL) {
-    fputs("kiwi fit: --free NAME,.. is required\nTry 'kiwi fit --help'.\n",
-          stderr);
-    return KIWI_EXIT_USAGE;
-  }
   cli_runs runs;
   int exit_status = cli_load_runs(options, &runs);
   if (exit_status != KIWI_EXIT_OK) {
@@ -217,12 +188,51 @@ static int cli_fit_run(const cli_options *options) {
   return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
+/* `kiwi fit`: the options. */
+static const cli_option cli_fit_options[] = {
+    CLI_OPT_DATA(CLI_REQUIRED),
+    CLI_OPT_FREE("the parameters fitted, by name (kiwi params)"),
+    CLI_OPT_PARAMS(0, "the robot's parameter file, the start (default: the "
+                      "built-in MOGI Ethon)"),
+    CLI_TEXT("--out", "FITTED.csv", out_path, "empty file name for", 0,
+             "write the fitted parameter file"),
+    CLI_OPT_STARTS("Levenberg-Marquardt starts (default 3): the given "
+                   "values, then x 0.5, x 2, .."),
+    CLI_OPT_CURRENT_WEIGHT,
+    CLI_OPT_POSE_WEIGHT,
+    CLI_OPT_PIXEL("the camera's m per pixel for --pose-weight (default "
+                  "0.00184)"),
+    CLI_OPT_THREADS("runs simulated at once (default: every core)"),
+    CLI_OPT_RUN_LAYOUT,
+    CLI_OPT_FORMAT("text (default) or json (below)"),
+};
+
 const cli_command cli_fit = {
-    "fit",
-    "grey-box identification from measured runs (Levenberg-Marquardt)",
-    cli_fit_usage,
-    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
-    KIWI_FORMAT_TEXT,
-    KIWI_OPT_PARAMS | KIWI_OPT_RUN | KIWI_OPT_FIT,
-    cli_fit_run,
-    0};
+    .name = "fit",
+    .summary =
+        "grey-box identification from measured runs (Levenberg-Marquardt)",
+    .intro =
+        "Fits the parameters --free (names of kiwi params; NAME_* ties the "
+        "three wheels' NAME_1..NAME_3 to one value; NAME@GROUP one value "
+        "per group of runs) of the robot of FILE (default the built-in "
+        "Ethon) inside its measured speed loop (kp_speed, ki_speed, "
+        "T_speed, t_dead; docs/validation.md) to the runs' motor speeds "
+        "and currents, by MINPACK's Levenberg-Marquardt, each value kept > "
+        "0 (x_com and y_com may take either sign), the runs simulated on "
+        "--threads threads (the result is the same for any number), with a "
+        "progress line on a terminal. Prints the values with standard "
+        "errors and correlations, flags what the data do not identify, and "
+        "--out writes the parameter file (each fitted value's standard "
+        "error in its description).",
+    .outro =
+        "JSON: {\"params\": {NAME: {\"value\", \"stderr\", "
+        "\"identifiable\"}}, \"cost\", \"start_cost\", \"iterations\", "
+        "\"evaluations\", \"fit\": [per run: {\"file\", "
+        "\"speed_relative\", \"speed_beyond_quantisation\", "
+        "\"current_relative\", \"fit_percent\"}], \"correlation\": [[..]]}.",
+    .options = cli_fit_options,
+    .option_count = CLI_LENGTH(cli_fit_options),
+    .formats = KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
+    .default_format = KIWI_FORMAT_TEXT,
+    .run = cli_fit_run,
+};

@@ -10,37 +10,6 @@
 #include "cli.h"
 #include "kiwi/grid.h"
 
-#define CLI_FREQUENCY_USAGE(name, what)                                        \
-  "Usage: kiwi " name " [--params FILE | --system FILE.json]\n"                \
-  "                  [--w W1,W2,... | --w-min A --w-max B] [--points N]\n"     \
-  "                  [--format csv|json]\n"                                    \
-  "\n"                                                                         \
-  "The frequency response H(jw) (H(e^(jwT)) for a discrete system) of every\n" \
-  "input-output pair of the Kiwi model of FILE (default: the built-in MOGI\n"  \
-  "Ethon) or of any system given as JSON, " what ".\n"                         \
-  "\n"                                                                         \
-  "  --w LIST         the frequencies, rad/s, separated by commas\n"           \
-  "  --w-min, --w-max a range in rad/s, log-spaced (default: two decades\n"    \
-  "                   around the poles' and zeros' magnitudes, and up to "     \
-  "the\n"                                                                      \
-  "                   Nyquist frequency pi/T for a discrete system)\n"         \
-  "  --points N       points of the range (default 400)\n"                     \
-  "  --format F       csv (default): output,input,w,re,im,mag_db,phase_deg\n"  \
-  "                   one row per pair and frequency; or json:\n"              \
-  "                   {\"w\": [..], \"re\": R, \"im\": I, \"mag_db\": M,\n"    \
-  "                   \"phase_deg\": P}, each indexed [output][input][w],\n"   \
-  "                   with \"outputs\" and \"inputs\" (names)\n"               \
-  "\n"                                                                         \
-  "Magnitudes are in dB, phases in degrees, unwrapped along w. A response\n"   \
-  "that is exactly 0 has mag_db -inf (null in JSON).\n"                        \
-  "Exit status: 0 success, 1 numerical failure, 2 bad input or usage (a\n"     \
-  "frequency at a pole of the system is bad input).\n"
-
-static const char cli_bode_usage[] =
-    CLI_FREQUENCY_USAGE("bode", "as magnitude and phase (Bode plot)");
-static const char cli_nyquist_usage[] = CLI_FREQUENCY_USAGE(
-    "nyquist", "as real and imaginary parts (Nyquist plot)");
-
 static void cli_json_cube(FILE *out, const char *key, const double *data,
                           size_t p, size_t m, size_t count) {
   fprintf(out, ",\n  \"%s\": [", key);
@@ -114,18 +83,49 @@ static int cli_frequency_run(const cli_options *options) {
   return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
+/* `kiwi bode` and `kiwi nyquist`: the options. */
+static const cli_option cli_frequency_options[] = {
+    CLI_OPT_MODEL,
+    CLI_OPT_FREQUENCIES,
+    CLI_OPT_FORMAT("csv (default): output,input,w,re,im,mag_db,phase_deg, one "
+                   "row per pair and frequency; json: {\"w\": [..], \"re\": R, "
+                   "\"im\": I, \"mag_db\": M, \"phase_deg\": P}, each indexed "
+                   "[output][input][w], with \"outputs\" and \"inputs\" "
+                   "(names)"),
+};
+
 const cli_command cli_bode = {
-    "bode",
-    "frequency response as magnitude (dB) and phase (deg)",
-    cli_bode_usage,
-    KIWI_FORMAT_CSV | KIWI_FORMAT_JSON,
-    KIWI_FORMAT_CSV,
-    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_FREQ,
-    cli_frequency_run,
-    CLI_MAX_STATES};
+    .name = "bode",
+    .summary = "frequency response as magnitude (dB) and phase (deg)",
+    .intro = "The frequency response H(jw) (H(e^(jwT)) for a discrete system) "
+             "of every input-output pair of the Kiwi model of FILE (default: "
+             "the built-in MOGI Ethon) or of any system given as JSON, as "
+             "magnitude and phase (Bode plot).",
+    .outro = "Magnitudes are in dB, phases in degrees, unwrapped along w. A "
+             "response that is exactly 0 has mag_db -inf (null in JSON).",
+    .exit_note = "(a frequency at a pole of the system is bad input)",
+    .options = cli_frequency_options,
+    .option_count = CLI_LENGTH(cli_frequency_options),
+    .formats = KIWI_FORMAT_CSV | KIWI_FORMAT_JSON,
+    .default_format = KIWI_FORMAT_CSV,
+    .run = cli_frequency_run,
+    .max_states = CLI_MAX_STATES,
+};
 
 const cli_command cli_nyquist = {
-    "nyquist",         "frequency response as real and imaginary parts",
-    cli_nyquist_usage, KIWI_FORMAT_CSV | KIWI_FORMAT_JSON,
-    KIWI_FORMAT_CSV,   KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_FREQ,
-    cli_frequency_run, CLI_MAX_STATES};
+    .name = "nyquist",
+    .summary = "frequency response as real and imaginary parts",
+    .intro = "The frequency response H(jw) (H(e^(jwT)) for a discrete system) "
+             "of every input-output pair of the Kiwi model of FILE (default: "
+             "the built-in MOGI Ethon) or of any system given as JSON, as real "
+             "and imaginary parts (Nyquist plot).",
+    .outro = "Magnitudes are in dB, phases in degrees, unwrapped along w. A "
+             "response that is exactly 0 has mag_db -inf (null in JSON).",
+    .exit_note = "(a frequency at a pole of the system is bad input)",
+    .options = cli_frequency_options,
+    .option_count = CLI_LENGTH(cli_frequency_options),
+    .formats = KIWI_FORMAT_CSV | KIWI_FORMAT_JSON,
+    .default_format = KIWI_FORMAT_CSV,
+    .run = cli_frequency_run,
+    .max_states = CLI_MAX_STATES,
+};

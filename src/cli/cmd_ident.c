@@ -11,30 +11,6 @@
 
 #define CLI_IDENT_TS 0.03 /* s: the Robotino 2 logs' mean row spacing */
 
-static const char cli_ident_usage[] =
-    "Usage: kiwi ident --data FILE[,FILE..] [--ts T] [--order N]\n"
-    "                  [--block-rows S] [--method n4sid|moesp]\n"
-    "                  [--out SYSTEM.json] [--format text|json]\n"
-    "\n"
-    "Identifies, motor by motor, a discrete model of each motor's speed\n"
-    "set-point to its measured speed (motor-shaft rad/s) from the runs,\n"
-    "resampled every --ts s (default 0.03: set-points held, speeds linear\n"
-    "between rows), by a subspace method (SLICOT IB01AD/IB01BD; default\n"
-    "n4sid), the order from the singular values (where they drop most)\n"
-    "unless --order, with --block-rows S (default 15) block rows. Prints\n"
-    "each motor's order and leading singular values and the speed errors\n"
-    "on each run as kiwi validate measures them; --out writes the three\n"
-    "motors as one system (3 inputs, 3 outputs) that --system reads, e.g.\n"
-    "kiwi validate --system SYSTEM.json --data RUN.csv. The black box has\n"
-    "no currents and no physics: it is the reference the grey-box fit\n"
-    "should beat.\n"
-    "\n" CLI_RUN_LAYOUT "\n"
-    "JSON: {\"ts\", \"motors\": [{\"order\", \"suggested_order\",\n"
-    "\"block_rows\", \"samples\", \"singular_values\": [..]}, ..], \"fit\":\n"
-    "[per run: {\"file\", \"speed_beyond_quantisation\": [3],\n"
-    "\"speed_pooled\"}]}.\n"
-    "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
-
 static int cli_write_system(const char *path, const kiwi_lti *sys,
                             kiwi_error *err) {
   int size = kiwi_lti_write_json(sys, NULL, 0, NULL, err);
@@ -157,12 +133,50 @@ static int cli_ident_run(const cli_options *options) {
   return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
+/* `kiwi ident`: the options. */
+static const cli_option cli_ident_options[] = {
+    CLI_OPT_DATA(CLI_REQUIRED),
+    CLI_NUMBER("--ts", "T", ts, 0.0, 60.0, 1,
+               "--ts needs a sampling time > 0 and <= 60 in s, not", 0,
+               "the resampling time in s (default 0.03: set-points held, "
+               "speeds linear between rows)"),
+    CLI_COUNT("--order", "N", order, 1.0, 199.0,
+              "--order needs a whole number from 1 to 199, not", 0,
+              "each motor's model order (default: from the singular values, "
+              "where they drop most)"),
+    CLI_COUNT("--block-rows", "S", block_rows, 2.0, 200.0,
+              "--block-rows needs a whole number from 2 to 200, not", 0,
+              "block rows of the subspace method (default 15)"),
+    CLI_WORD("--method", "n4sid|moesp", subspace_method, cli_subspace_methods,
+             "--method is n4sid or moesp, not", 0,
+             "the subspace method (SLICOT IB01AD/IB01BD; default n4sid)"),
+    CLI_TEXT("--out", "SYSTEM.json", out_path, "empty file name for", 0,
+             "write the three motors as one system (3 inputs, 3 outputs) "
+             "that --system reads"),
+    CLI_OPT_RUN_LAYOUT,
+    CLI_OPT_FORMAT("text (default) or json (below)"),
+};
+
 const cli_command cli_ident = {
-    "ident",
-    "black-box identification from measured runs (subspace, N4SID/MOESP)",
-    cli_ident_usage,
-    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
-    KIWI_FORMAT_TEXT,
-    KIWI_OPT_RUN | KIWI_OPT_IDENT,
-    cli_ident_run,
-    0};
+    .name = "ident",
+    .summary =
+        "black-box identification from measured runs (subspace, N4SID/MOESP)",
+    .intro = "Identifies, motor by motor, a discrete model of each motor's "
+             "speed set-point to its measured speed (motor-shaft rad/s) from "
+             "the runs, resampled every --ts s, by a subspace method. Prints "
+             "each motor's order and leading singular values and the speed "
+             "errors on each run as kiwi validate measures them, e.g. for kiwi "
+             "validate --system SYSTEM.json --data RUN.csv. The black box has "
+             "no currents and no physics: it is the reference the grey-box fit "
+             "should beat.",
+    .outro =
+        "JSON: {\"ts\", \"motors\": [{\"order\", \"suggested_order\", "
+        "\"block_rows\", \"samples\", \"singular_values\": [..]}, ..], "
+        "\"fit\": [per run: {\"file\", \"speed_beyond_quantisation\": [3], "
+        "\"speed_pooled\"}]}.",
+    .options = cli_ident_options,
+    .option_count = CLI_LENGTH(cli_ident_options),
+    .formats = KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
+    .default_format = KIWI_FORMAT_TEXT,
+    .run = cli_ident_run,
+};

@@ -17,44 +17,6 @@
 
 #include "cli.h"
 
-static const char cli_live_usage[] =
-    "Usage: kiwi live [--speed S] [--rate HZ] [--t-end T] [--rtol R] "
-    "[--atol A]\n"
-    "                 [--extended] [--saturation] [--friction]\n"
-    "                 [--params FILE | --system FILE.json]\n"
-    "\n"
-    "Runs the Kiwi model of FILE (default: the built-in MOGI Ethon), or any\n"
-    "continuous system given as JSON, from rest with zero inputs, in step\n"
-    "with the wall clock, and prints the outputs as CSV (a header row t,\n"
-    "then the output names) HZ times a second. Commands on standard input,\n"
-    "one a line:\n"
-    "\n"
-    "  u U1 U2 U3   the inputs from now on (one number per input, V)\n"
-    "  x X1 ... Xn  the state from now on, at the current time (one number\n"
-    "               per state; with --extended the last three are the pose\n"
-    "               x, y in m and phi_z in rad)\n"
-    "  pause        stop the simulated clock\n"
-    "  resume       start it again\n"
-    "  reset        back to rest at t = 0 with zero inputs\n"
-    "  quit         end the run\n"
-    "\n"
-    "A bad line (not a command, a wrong count or a number that is not\n"
-    "finite, a NUL byte, more than 1 MiB) gets a message on stderr naming\n"
-    "its line and the run goes on; so does an input the model cannot\n"
-    "integrate (the run goes back to the state and input before it), and a\n"
-    "closed standard input.\n"
-    "\n"
-    "  --speed S   simulated seconds per wall-clock second, 1e-6 to 1e6\n"
-    "              (default 1)\n"
-    "  --rate HZ   output lines per wall-clock second (default 10, <= 1000)\n"
-    "  --t-end T   end when the simulated time reaches T s (default: at quit)\n"
-    "  --rtol R    CVODE's relative tolerance (default 1e-9)\n"
-    "  --atol A    CVODE's absolute tolerance (default 1e-12)\n"
-    "  --extended, --saturation, --friction\n"
-    "              the extended model, as in kiwi sim (adds x,y,phi_z)\n"
-    "\n"
-    "Exit status: 0 success, 1 numerical failure, 2 bad usage.\n";
-
 /* Longest command line read, bytes (a u line of 4096 inputs fits). */
 #define CLI_LIVE_MAX_LINE (1u << 20)
 
@@ -227,11 +189,6 @@ static int cli_live_create(const cli_options *options, const kiwi_lti *sys,
   kiwi_sim_options sim = KIWI_SIM_OPTIONS_INIT;
   sim.rtol = options->has_rtol ? options->rtol : sim.rtol;
   sim.atol = options->has_atol ? options->atol : sim.atol;
-  if (options->has_dt) {
-    return cli_error(err, KIWI_EARG,
-                     "kiwi live has no --dt: the output comes --rate "
-                     "times a second");
-  }
   if (!options->extended) {
     return kiwi_live_create(live, sys, &sim, err);
   }
@@ -299,13 +256,54 @@ static int cli_live_run_command(const cli_options *options) {
   return exit_status;
 }
 
+/* `kiwi live`: the options. */
+static const cli_option cli_live_options[] = {
+    CLI_NUMBER("--speed", "S", speed, 1e-6, 1e6, 0,
+               "--speed needs a factor from 1e-6 to 1e6, not", 0,
+               "simulated seconds per wall-clock second, 1e-6 to 1e6 "
+               "(default 1)"),
+    /* beyond these the simulated step per output line is below the
+     * clock's resolution or far above any sampling of the model */
+    CLI_NUMBER("--rate", "HZ", rate, 0.0, 1000.0, 1,
+               "--rate needs a rate in Hz, > 0 and <= 1000, not", 0,
+               "output lines per wall-clock second (default 10, <= 1000)"),
+    CLI_OPT_T_END("T", "end when the simulated time reaches T s (default: "
+                       "at quit)"),
+    CLI_OPT_RTOL,
+    CLI_OPT_ATOL,
+    CLI_OPT_EXTENDED,
+    CLI_OPT_PARAMS(CLI_OR_NEXT, "the robot's parameter file (default: the "
+                                "built-in MOGI Ethon; not '-': standard "
+                                "input carries the commands)"),
+    CLI_OPT_SYSTEM(0, "any continuous state-space system as JSON"),
+    CLI_OPT_FORMAT("csv, the only one"),
+};
+
 const cli_command cli_live = {
-    "live",
-    "live simulation driven from stdin, in step with the wall clock",
-    cli_live_usage,
-    KIWI_FORMAT_CSV,
-    KIWI_FORMAT_CSV,
-    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_SIM | KIWI_OPT_EXTENDED |
-        KIWI_OPT_LIVE,
-    cli_live_run_command,
-    CLI_MAX_STATES};
+    .name = "live",
+    .summary = "live simulation driven from stdin, in step with the wall clock",
+    .intro =
+        "Runs the Kiwi model of FILE (default: the built-in MOGI Ethon), "
+        "or any continuous system given as JSON, from rest with zero "
+        "inputs, in step with the wall clock, and prints the outputs as "
+        "CSV (a header row t, then the output names) HZ times a second. "
+        "Commands on standard input, one a line:\n\n  u U1 U2 U3   the "
+        "inputs from now on (one number per input, V)\n  x X1 ... Xn  the "
+        "state from now on, at the current time (one number\n              "
+        " per state; with --extended the last three are the pose\n         "
+        "      x, y in m and phi_z in rad)\n  pause        stop the "
+        "simulated clock\n  resume       start it again\n  reset        "
+        "back to rest at t = 0 with zero inputs\n  quit         end the "
+        "run\n\nA bad line (not a command, a wrong count or a number that "
+        "is not finite, a NUL byte, more than 1 MiB) gets a message on "
+        "stderr naming its line and the run goes on; so does an input the "
+        "model cannot integrate (the run goes back to the state and input "
+        "before it), and a closed standard input.",
+    .options = cli_live_options,
+    .option_count = CLI_LENGTH(cli_live_options),
+    .formats = KIWI_FORMAT_CSV,
+    .default_format = KIWI_FORMAT_CSV,
+    .flags = CLI_STDIN_COMMANDS,
+    .run = cli_live_run_command,
+    .max_states = CLI_MAX_STATES,
+};

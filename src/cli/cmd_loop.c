@@ -10,47 +10,7 @@
 #include "cli.h"
 #include "kiwi/grid.h"
 
-static const char cli_loop_usage[] =
-    "Usage: kiwi loop --controller C.json [--ts T] [--delay D]\n"
-    "                 [--quantum Q [--quantised NAME,..]]\n"
-    "                 [--reference R.csv] [--t-end T_END] [--rtol R] "
-    "[--atol A]\n"
-    "                 [--extended] [--saturation] [--friction]\n"
-    "                 [--params FILE | --system FILE.json]\n"
-    "\n"
-    "Runs the controller C.json (a system whose first inputs are "
-    "references\n"
-    "and the rest the plant's outputs, whose outputs are the plant's "
-    "inputs;\n"
-    "discrete at T, or continuous and sampled at --ts by Tustin) every T\n"
-    "seconds against the continuous plant: the Kiwi model of FILE (default\n"
-    "the built-in Ethon; with --extended its extended model, saturation\n"
-    "and friction as in kiwi sim) or a --system, integrated by CVODE.\n"
-    "\n"
-    "  --reference R  the references: a header t,r_1,.. and rows, held\n"
-    "                 between their times (required when the controller has\n"
-    "                 reference inputs)\n"
-    "  --delay D      samples between a measurement and its voltage taking\n"
-    "                 effect (default 0)\n"
-    "  --quantum Q    measurements rounded to a multiple of Q (default 0:\n"
-    "                 none)\n"
-    "  --quantised L  the outputs --quantum rounds (names or 1-based\n"
-    "                 indices; default all), e.g. dphi_1,dphi_2,dphi_3\n"
-    "  --t-end T_END  the run's length in s (default: the reference's last\n"
-    "                 time)\n"
-    "\n"
-    "Prints CSV: t, the plant's outputs (true values), then the "
-    "controller's\n"
-    "outputs (the voltages applied from t on), a row per sample.\n"
-    "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
-
 static int cli_loop_run(const cli_options *options) {
-  if (options->controller == NULL) {
-    fputs("kiwi loop: --controller C.json is required\nTry 'kiwi loop "
-          "--help'.\n",
-          stderr);
-    return KIWI_EXIT_USAGE;
-  }
   cli_closed_loop run;
   int exit_status = cli_loop_simulate(options, "kiwi loop", &run);
   if (exit_status == KIWI_EXIT_OK) { /* t, the plant's outputs, the law's */
@@ -80,12 +40,47 @@ static int cli_loop_run(const cli_options *options) {
   return exit_status;
 }
 
+/* `kiwi loop`: the options. */
+static const cli_option cli_loop_options[] = {
+    CLI_OPT_CONTROLLER(CLI_REQUIRED,
+                       "the controller: a system whose first inputs are "
+                       "references and the rest the plant's outputs, whose "
+                       "outputs are the plant's inputs"),
+    CLI_OPT_TS(0, "the sampling time in s of a continuous controller "
+                  "(sampled by Tustin)"),
+    CLI_OPT_DELAY("samples between a measurement and its voltage taking "
+                  "effect (default 0)"),
+    CLI_OPT_QUANTUM("measurements rounded to a multiple of Q (default 0: "
+                    "none)"),
+    CLI_OPT_QUANTISED("the outputs --quantum rounds (names or 1-based "
+                      "indices; default all), e.g. dphi_1,dphi_2,dphi_3"),
+    CLI_OPT_REFERENCE("the references: a header t,r_1,.. and rows, held "
+                      "between their times (required when the controller has "
+                      "reference inputs)"),
+    CLI_OPT_T_END("T_END", "the run's length in s (default: the "
+                           "reference's last time)"),
+    CLI_OPT_RTOL,
+    CLI_OPT_ATOL,
+    CLI_OPT_EXTENDED,
+    CLI_OPT_MODEL,
+    CLI_OPT_FORMAT("csv, the only one"),
+};
+
 const cli_command cli_loop = {
-    "loop",
-    "a discrete controller run against the continuous drivetrain",
-    cli_loop_usage,
-    KIWI_FORMAT_CSV,
-    KIWI_FORMAT_CSV,
-    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_LOOP | KIWI_OPT_EXTENDED,
-    cli_loop_run,
-    0};
+    .name = "loop",
+    .summary = "a discrete controller run against the continuous drivetrain",
+    .intro =
+        "Runs the controller C.json (discrete at T, or continuous and "
+        "sampled at --ts by Tustin) every T seconds against the continuous "
+        "plant: the Kiwi model of FILE (default the built-in Ethon; with "
+        "--extended its extended model, saturation and friction as in kiwi "
+        "sim) or a --system, integrated by CVODE.",
+    .outro = "Prints CSV: t, the plant's outputs (true values), then the "
+             "controller's outputs (the voltages applied from t on), a row per "
+             "sample.",
+    .options = cli_loop_options,
+    .option_count = CLI_LENGTH(cli_loop_options),
+    .formats = KIWI_FORMAT_CSV,
+    .default_format = KIWI_FORMAT_CSV,
+    .run = cli_loop_run,
+};

@@ -5,20 +5,6 @@
 
 #include "cli.h"
 
-static const char cli_params_usage[] =
-    "Usage: kiwi params [--params FILE] [--format text|json|csv]\n"
-    "\n"
-    "Validates the parameter file FILE (default: the built-in MOGI Ethon)\n"
-    "and prints every parameter in SI units.\n"
-    "\n"
-    "  --params FILE   parameter file (CSV: name,value,unit,description)\n"
-    "  --format F      text (default): an aligned table;\n"
-    "                  json: {\"NAME\": {\"value\": V, \"unit\": U}, ...};\n"
-    "                  csv: a parameter file in SI units, readable by "
-    "--params\n"
-    "\n"
-    "Exit status: 0 success, 2 bad input or usage.\n";
-
 static int cli_params_run(const cli_options *options) {
   kiwi_error err = KIWI_ERROR_INIT;
   kiwi_params *params = NULL;
@@ -31,8 +17,23 @@ static int cli_params_run(const cli_options *options) {
   return cli_finish();
 }
 
+/* `kiwi params`: the options. */
+static const cli_option cli_params_options[] = {
+    CLI_OPT_PARAMS(0, "the parameter file (CSV: name,value,unit,description; "
+                      "'-' reads standard input)"),
+    CLI_OPT_FORMAT("text (default): an aligned table; json: {\"NAME\": "
+                   "{\"value\": V, \"unit\": U}, ..}; csv: a parameter file "
+                   "in SI units, readable by --params"),
+};
+
 const cli_command cli_params = {
-    "params",         "validate a parameter file and print it in SI units",
-    cli_params_usage, KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON | KIWI_FORMAT_CSV,
-    KIWI_FORMAT_TEXT, KIWI_OPT_PARAMS,
-    cli_params_run,   0};
+    .name = "params",
+    .summary = "validate a parameter file and print it in SI units",
+    .intro = "Validates the parameter file FILE (default: the built-in MOGI "
+             "Ethon) and prints every parameter in SI units.",
+    .options = cli_params_options,
+    .option_count = CLI_LENGTH(cli_params_options),
+    .formats = KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON | KIWI_FORMAT_CSV,
+    .default_format = KIWI_FORMAT_TEXT,
+    .run = cli_params_run,
+};

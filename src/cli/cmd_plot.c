@@ -12,54 +12,6 @@
 #include "cli.h"
 #include "kiwi/control_laws.h"
 
-static const char cli_plot_usage[] =
-    "Usage: kiwi plot --kind K --output FILE.png|FILE.svg\n"
-    "                 [--controller C.json --reference R.csv ..]\n"
-    "                 [--inputs u_1,..] [--outputs NAME,..] [--t-end T] "
-    "[--dt DT]\n"
-    "                 [--params FILE | --system FILE.json]\n"
-    "\n"
-    "Draws, with gnuplot (Debian: gnuplot-nox), for the Kiwi model of FILE\n"
-    "(default: the built-in MOGI Ethon) or any system given as JSON:\n"
-    "\n"
-    "  --kind step     step responses (kiwi step), a line per input-output\n"
-    "                  pair\n"
-    "  --kind impulse  impulse responses (kiwi impulse), the same way\n"
-    "  --kind pzmap    poles (x) and invariant zeros (o) in the complex plane\n"
-    "  --kind bode     magnitude (dB) and phase (deg) over log w (kiwi bode)\n"
-    "  --kind nyquist  Im H against Re H (kiwi nyquist)\n"
-    "  --kind path     the robot's path in the plane: the extended model\n"
-    "                  driven by --input FILE.csv (as kiwi sim --extended;\n"
-    "                  --hold, --saturation and --friction too)\n"
-    "  --kind sigma    the singular values of the frequency response (dB)\n"
-    "                  over log w: of a loop's sensitivity or complementary\n"
-    "                  sensitivity given as --system, or of any system\n"
-    "  --kind loop     a closed-loop run (kiwi loop: --controller, --ts,\n"
-    "                  --reference, --delay, --quantum, --quantised, --t-end\n"
-    "                  and the --extended effects): the plant's outputs\n"
-    "                  that have a reference (a controller input named\n"
-    "                  r_NAME, as kiwi_body_law's; or --outputs) against it,\n"
-    "                  and the controller's outputs\n"
-    "  --kind validate a measured run (--data FILE, as kiwi validate) against\n"
-    "                  the model of --params (or the black box of --system,\n"
-    "                  kiwi ident): speeds and currents\n"
-    "  --kind slip     the slip of driving runs (--data FILE,..; --pixel, as\n"
-    "                  kiwi slip) against their direction of travel, a\n"
-    "                  series per speed\n"
-    "  --kind sweep    a heat map of a kiwi sweep file (--input SWEEP.csv):\n"
-    "                  --outputs X,Y,Z, the mean of column Z over the grid\n"
-    "                  of columns X and Y (the rows that are ok)\n"
-    "\n"
-    "  --output F      the picture: PNG or SVG by the name's ending\n"
-    "  --inputs L      the inputs to draw, by name (default: all)\n"
-    "  --outputs L     the outputs to draw, by name (default: all)\n"
-    "  --t-end, --dt, --rtol, --atol   as for kiwi step\n"
-    "  --w, --w-min, --w-max, --points as for kiwi bode (bode, nyquist,\n"
-    "                  sigma)\n"
-    "\n"
-    "Exit status: 0 success, 1 numerical failure, 2 bad input or usage, or\n"
-    "gnuplot missing or failing.\n";
-
 /* Marks in chosen[0..count) the signals of `kind` named in the comma list
  * (NULL: all). Returns KIWI_OK or a usage error naming the bad entry. */
 static int cli_choose(const kiwi_lti *sys, kiwi_lti_signal kind,
@@ -391,17 +343,54 @@ typedef struct cli_plot_kind {
   const char *name;
   int (*of_system)(const cli_options *, const kiwi_lti *, kiwi_error *);
   int (*whole)(const cli_options *);
+  const char *help; /* for --help */
 } cli_plot_kind;
 
 static const cli_plot_kind cli_plot_kinds[] = {
-    {"step", cli_plot_step, NULL},         {"impulse", cli_plot_impulse, NULL},
-    {"pzmap", cli_plot_pzmap, NULL},       {"bode", cli_plot_bode, NULL},
-    {"nyquist", cli_plot_nyquist, NULL},   {"sigma", cli_plot_sigma, NULL},
-    {"path", NULL, cli_plot_path},         {"loop", NULL, cli_plot_loop},
-    {"validate", NULL, cli_plot_validate}, {"slip", NULL, cli_plot_slip},
-    {"sweep", NULL, cli_plot_sweep}};
+    {"step", cli_plot_step, NULL,
+     "step responses (kiwi step), a line per input-output pair"},
+    {"impulse", cli_plot_impulse, NULL,
+     "impulse responses (kiwi impulse), the same way"},
+    {"pzmap", cli_plot_pzmap, NULL,
+     "poles (x) and invariant zeros (o) in the complex plane"},
+    {"bode", cli_plot_bode, NULL,
+     "magnitude (dB) and phase (deg) over log w (kiwi bode)"},
+    {"nyquist", cli_plot_nyquist, NULL, "Im H against Re H (kiwi nyquist)"},
+    {"sigma", cli_plot_sigma, NULL,
+     "the singular values of the frequency response (dB) over log w: of a "
+     "loop's sensitivity or complementary sensitivity given as --system, or "
+     "of any system"},
+    {"path", NULL, cli_plot_path,
+     "the robot's path in the plane: the extended model driven by --input "
+     "FILE.csv (as kiwi sim --extended; --hold, --saturation and --friction "
+     "too)"},
+    {"loop", NULL, cli_plot_loop,
+     "a closed-loop run (kiwi loop: --controller, --ts, --reference, "
+     "--delay, --quantum, --quantised, --t-end and the --extended effects): "
+     "the plant's outputs that have a reference (a controller input named "
+     "r_NAME, as kiwi_body_law's; or --outputs) against it, and the "
+     "controller's outputs"},
+    {"validate", NULL, cli_plot_validate,
+     "a measured run (--data FILE, as kiwi validate) against the model of "
+     "--params (or the black box of --system, kiwi ident): speeds and "
+     "currents"},
+    {"slip", NULL, cli_plot_slip,
+     "the slip of driving runs (--data FILE,..; --pixel, as kiwi slip) "
+     "against their direction of travel, a series per speed"},
+    {"sweep", NULL, cli_plot_sweep,
+     "a heat map of a kiwi sweep file (--input SWEEP.csv): --outputs X,Y,Z, "
+     "the mean of column Z over the grid of columns X and Y (the rows that "
+     "are ok)"}};
 
 #define CLI_PLOT_KINDS (sizeof cli_plot_kinds / sizeof cli_plot_kinds[0])
+
+/* The kinds, after the options in --help. */
+static void cli_plot_kinds_help(FILE *out) {
+  fputs("Kinds:\n", out);
+  for (size_t k = 0; k < CLI_PLOT_KINDS; ++k) {
+    cli_usage_item(out, cli_plot_kinds[k].name, cli_plot_kinds[k].help, 12);
+  }
+}
 
 static int cli_plot_run(const cli_options *options) {
   const cli_plot_kind *kind = NULL;
@@ -422,8 +411,11 @@ static int cli_plot_run(const cli_options *options) {
       strcat(names, k == 0 ? "" : k + 1 == CLI_PLOT_KINDS ? " and " : ", ");
       strcat(names, cli_plot_kinds[k].name);
     }
-    status = cli_error(&err, KIWI_EARG, "--kind %s: the kinds are %s",
-                       options->kind, names);
+    char shown[64];
+    status = cli_error(
+        &err, KIWI_EARG, "--kind %s: the kinds are %s",
+        cli_quote(shown, sizeof shown, options->kind, strlen(options->kind)),
+        names);
   }
   if (status == KIWI_OK) {
     status = cli_load_system(options, &sys, &err);
@@ -438,15 +430,59 @@ static int cli_plot_run(const cli_options *options) {
   return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
+/* `kiwi plot`: the options. */
+static const cli_option cli_plot_options[] = {
+    CLI_TEXT("--kind", "K", kind, "empty value for", CLI_REQUIRED,
+             "what to draw: one of the kinds below"),
+    CLI_TEXT("--output", "FILE.png|FILE.svg", output_path, "empty value for",
+             CLI_REQUIRED, "the picture: PNG or SVG by the name's ending"),
+    CLI_TEXT("--inputs", "u_1,..", inputs, "empty value for", 0,
+             "the inputs to draw, by name (default: all)"),
+    CLI_TEXT("--outputs", "NAME,..", outputs, "empty value for", 0,
+             "the outputs to draw, by name (default: all); sweep: the "
+             "columns X,Y,Z"),
+    CLI_OPT_T_END("T", "the last time in s, as for kiwi step, kiwi sim and "
+                       "kiwi loop"),
+    CLI_OPT_DT("the output grid in s, as for kiwi step and kiwi sim"),
+    CLI_OPT_RTOL,
+    CLI_OPT_ATOL,
+    CLI_OPT_W("bode, nyquist, sigma: the frequencies in rad/s, as for kiwi "
+              "bode"),
+    CLI_OPT_W_MIN("the lower end of a log-spaced range in rad/s"),
+    CLI_OPT_W_MAX("the upper end of the range in rad/s"),
+    CLI_OPT_POINTS("points of the range (default 400)"),
+    CLI_OPT_INPUT_TABLE(0, "path: the input table, as for kiwi sim; sweep: "
+                           "the sweep's CSV"),
+    CLI_OPT_HOLD,
+    CLI_OPT_EXTENDED,
+    CLI_OPT_CONTROLLER(0, "loop: the controller, as for kiwi loop"),
+    CLI_OPT_TS(0, "loop: the sampling time of a continuous controller"),
+    CLI_OPT_DELAY("loop: samples of delay, as for kiwi loop"),
+    CLI_OPT_QUANTUM("loop: the measurements' quantum"),
+    CLI_OPT_QUANTISED("loop: the outputs --quantum rounds"),
+    CLI_OPT_REFERENCE("loop: the references, as for kiwi loop"),
+    CLI_OPT_DATA(0),
+    CLI_OPT_RUN_LAYOUT,
+    CLI_OPT_PIXEL("slip, validate: the camera's m per pixel (default "
+                  "0.00184)"),
+    CLI_OPT_MODEL,
+    CLI_OPT_FORMAT("text, the only one (the picture is the output)"),
+};
+
 const cli_command cli_plot = {
-    "plot",
-    "pictures with gnuplot: step, impulse, bode, nyquist, poles, sigma, "
-    "path, loop, validate, slip, sweep",
-    cli_plot_usage,
-    KIWI_FORMAT_TEXT,
-    KIWI_FORMAT_TEXT,
-    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_SIM | KIWI_OPT_FREQ |
-        KIWI_OPT_PLOT | KIWI_OPT_TABLE | KIWI_OPT_EXTENDED | KIWI_OPT_LOOP |
-        KIWI_OPT_RUN | KIWI_OPT_SLIP,
-    cli_plot_run,
-    CLI_MAX_STATES};
+    .name = "plot",
+    .summary =
+        "pictures with gnuplot: step, impulse, bode, nyquist, poles, sigma, "
+        "path, loop, validate, slip, sweep",
+    .intro = "Draws, with gnuplot (Debian: gnuplot-nox), for the Kiwi model of "
+             "FILE (default: the built-in MOGI Ethon) or any system given as "
+             "JSON, the picture of one kind (below).",
+    .exit_note = "(or gnuplot missing or failing)",
+    .options = cli_plot_options,
+    .option_count = CLI_LENGTH(cli_plot_options),
+    .more_help = cli_plot_kinds_help,
+    .formats = KIWI_FORMAT_TEXT,
+    .default_format = KIWI_FORMAT_TEXT,
+    .run = cli_plot_run,
+    .max_states = CLI_MAX_STATES,
+};

@@ -30,20 +30,6 @@
   "\n"                                                                         \
   "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n"
 
-static const char cli_step_usage[] = CLI_RESPONSE_USAGE(
-    "step",
-    "Step responses of the Kiwi model of FILE (default: the built-in MOGI\n"
-    "Ethon) or of any system given as JSON: for each input j, u_j = 1 from\n"
-    "t = 0 and the other inputs 0, from x(0) = 0.\n");
-
-static const char cli_impulse_usage[] = CLI_RESPONSE_USAGE(
-    "impulse",
-    "Impulse responses of the Kiwi model of FILE (default: the built-in MOGI\n"
-    "Ethon) or of any system given as JSON: for each input j, the free\n"
-    "response from x(0) = B e_j, which is the response to u_j = delta(t)\n"
-    "when D = 0 (a D term adds D e_j delta(t) at t = 0, which no sample\n"
-    "holds). A sampled system gets the unit pulse u_j[0] = 1.\n");
-
 static void cli_print_responses(const kiwi_lti *sys, cli_format format,
                                 const double *y, size_t steps, const double *t,
                                 const char *solver) {
@@ -123,14 +109,43 @@ static int cli_impulse_run(const cli_options *options) {
   return cli_response_run(options, 1);
 }
 
+/* `kiwi step` and `kiwi impulse`: the options. */
+static const cli_option cli_response_options[] = {
+    CLI_OPT_RESPONSE_GRID,
+    CLI_OPT_MODEL,
+    CLI_OPT_FORMAT("csv (default): columns input,t, then the output names; "
+                   "json: {\"t\": [..], \"y\": Y, \"inputs\": [..], "
+                   "\"outputs\": [..]} with Y indexed [input][output][time]"),
+};
+
 const cli_command cli_step = {
-    "step",          "step responses, one input at a time (CVODE)",
-    cli_step_usage,  KIWI_FORMAT_CSV | KIWI_FORMAT_JSON,
-    KIWI_FORMAT_CSV, KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_SIM,
-    cli_step_run,    CLI_MAX_STATES};
+    .name = "step",
+    .summary = "step responses, one input at a time (CVODE)",
+    .intro =
+        "Step responses of the Kiwi model of FILE (default: the built-in "
+        "MOGI Ethon) or of any system given as JSON: for each input j, u_j "
+        "= 1 from t = 0 and the other inputs 0, from x(0) = 0.",
+    .options = cli_response_options,
+    .option_count = CLI_LENGTH(cli_response_options),
+    .formats = KIWI_FORMAT_CSV | KIWI_FORMAT_JSON,
+    .default_format = KIWI_FORMAT_CSV,
+    .run = cli_step_run,
+    .max_states = CLI_MAX_STATES,
+};
 
 const cli_command cli_impulse = {
-    "impulse",         "impulse responses, one input at a time (CVODE)",
-    cli_impulse_usage, KIWI_FORMAT_CSV | KIWI_FORMAT_JSON,
-    KIWI_FORMAT_CSV,   KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_SIM,
-    cli_impulse_run,   CLI_MAX_STATES};
+    .name = "impulse",
+    .summary = "impulse responses, one input at a time (CVODE)",
+    .intro = "Impulse responses of the Kiwi model of FILE (default: the "
+             "built-in MOGI Ethon) or of any system given as JSON: for each "
+             "input j, the free response from x(0) = B e_j, which is the "
+             "response to u_j = delta(t) when D = 0 (a D term adds D e_j "
+             "delta(t) at t = 0, which no sample holds). A sampled system gets "
+             "the unit pulse u_j[0] = 1.",
+    .options = cli_response_options,
+    .option_count = CLI_LENGTH(cli_response_options),
+    .formats = KIWI_FORMAT_CSV | KIWI_FORMAT_JSON,
+    .default_format = KIWI_FORMAT_CSV,
+    .run = cli_impulse_run,
+    .max_states = CLI_MAX_STATES,
+};

@@ -8,38 +8,6 @@
 
 #include "cli.h"
 
-static const char cli_margin_usage[] =
-    "Usage: kiwi margin --input J --output I [--params FILE | --system "
-    "FILE.json]\n"
-    "                   [--format text|json]\n"
-    "\n"
-    "Gain, phase and delay margins of the pair from input J to output I (a\n"
-    "name such as u_1 / dphi_1, or a 1-based index; both may be left out "
-    "for\n"
-    "a SISO system) taken as a loop closed with unity negative feedback.\n"
-    "The gain margin is read at w_gain, the phase crossover where the phase\n"
-    "is -180 deg (MATLAB's Wcg); the phase margin at w_phase, the gain\n"
-    "crossover where |L| = 1 (MATLAB's Wcp); the delay margin is the least\n"
-    "phase margin over all gain crossovers divided by their frequency.\n"
-    "Crossings are computed as zeros, not only searched on a grid\n"
-    "(docs/control.md).\n"
-    "JSON: {\"gain_margin_db\": g, \"phase_margin_deg\": p, \"w_gain\": wg,\n"
-    "\"w_phase\": wp, \"delay_margin\": d} (rad/s, s); null where a margin "
-    "is\n"
-    "infinite (no crossing) and at its frequency.\n"
-    "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
-
-static const char cli_norm_usage[] =
-    "Usage: kiwi norm [--kind h2|hinf] [--params FILE | --system FILE.json]\n"
-    "                 [--format text|json]\n"
-    "\n"
-    "The H2 norm (SLICOT AB13BD) or the H-infinity norm and the frequency "
-    "of\n"
-    "its peak (SLICOT AB13DD; the default). An unstable system, and a\n"
-    "continuous one with D != 0 for H2, has an infinite norm (\"inf\").\n"
-    "JSON: {\"h2\": x} or {\"hinf\": x, \"w_peak\": w}.\n"
-    "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
-
 /* A value for JSON: null where it is not finite (no crossing). */
 static void cli_margin_number(double value) {
   if (isfinite(value)) {
@@ -146,14 +114,60 @@ static int cli_norm_run(const cli_options *options) {
   return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
+/* `kiwi margin`: the options. */
+static const cli_option cli_margin_options[] = {
+    CLI_TEXT("--input", "J", signal_input, "empty value for", 0,
+             "the loop's input: a name such as u_1, or a 1-based index "
+             "(may be left out for a SISO system)"),
+    CLI_TEXT("--output", "I", signal_output, "empty value for", 0,
+             "the loop's output: a name such as dphi_1, or a 1-based index"),
+    CLI_OPT_MODEL,
+    CLI_OPT_FORMAT("text (default), or json: {\"gain_margin_db\": g, "
+                   "\"phase_margin_deg\": p, \"w_gain\": wg, \"w_phase\": "
+                   "wp, \"delay_margin\": d} (rad/s, s); null where a "
+                   "margin is infinite (no crossing) and at its frequency"),
+};
+
 const cli_command cli_margin = {
-    "margin",         "gain, phase and delay margins of one loop",
-    cli_margin_usage, KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
-    KIWI_FORMAT_TEXT, KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_MARGIN,
-    cli_margin_run,   CLI_MAX_STATES};
+    .name = "margin",
+    .summary = "gain, phase and delay margins of one loop",
+    .intro = "Gain, phase and delay margins of the pair from input J to output "
+             "I taken as a loop closed with unity negative feedback. The gain "
+             "margin is read at w_gain, the phase crossover where the phase is "
+             "-180 deg (MATLAB's Wcg); the phase margin at w_phase, the gain "
+             "crossover where |L| = 1 (MATLAB's Wcp); the delay margin is the "
+             "least phase margin over all gain crossovers divided by their "
+             "frequency. Crossings are computed as zeros, not only searched on "
+             "a grid (docs/control.md).",
+    .options = cli_margin_options,
+    .option_count = CLI_LENGTH(cli_margin_options),
+    .formats = KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
+    .default_format = KIWI_FORMAT_TEXT,
+    .run = cli_margin_run,
+    .max_states = CLI_MAX_STATES,
+};
+
+/* `kiwi norm`: the options. */
+static const cli_option cli_norm_options[] = {
+    CLI_WORD("--kind", "h2|hinf", norm_kind, cli_norms,
+             "--kind is h2 or hinf, not", 0,
+             "the H2 norm (SLICOT AB13BD) or the H-infinity norm and the "
+             "frequency of its peak (SLICOT AB13DD; the default)"),
+    CLI_OPT_MODEL,
+    CLI_OPT_FORMAT("text (default), or json: {\"h2\": x} or {\"hinf\": x, "
+                   "\"w_peak\": w}"),
+};
 
 const cli_command cli_norm = {
-    "norm",           "H2 or H-infinity norm",
-    cli_norm_usage,   KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
-    KIWI_FORMAT_TEXT, KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_NORM,
-    cli_norm_run,     CLI_MAX_STATES};
+    .name = "norm",
+    .summary = "H2 or H-infinity norm",
+    .intro = "The H2 or H-infinity norm of the system. An unstable system, and "
+             "a continuous one with D != 0 for H2, has an infinite norm "
+             "(\"inf\").",
+    .options = cli_norm_options,
+    .option_count = CLI_LENGTH(cli_norm_options),
+    .formats = KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
+    .default_format = KIWI_FORMAT_TEXT,
+    .run = cli_norm_run,
+    .max_states = CLI_MAX_STATES,
+};

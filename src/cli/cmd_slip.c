@@ -11,25 +11,6 @@
 
 #include "cli.h"
 
-static const char cli_slip_usage[] =
-    "Usage: kiwi slip --data FILE[,FILE..] [--params FILE] [--pixel M]\n"
-    "                 [--format text|json]\n"
-    "\n"
-    "For each driving run (data/robotino2/driving: the camera's pose in\n"
-    "columns xpos, ypos (pixels) and ang (deg)), the displacement the\n"
-    "measured wheel speeds give by the kinematics of FILE (default the\n"
-    "built-in Ethon; give params/robotino.csv) without slip, the camera's\n"
-    "displacement (--pixel m per pixel, default 0.00184, the source's\n"
-    "calibration), the slip 1 - camera / wheels, and the heading change\n"
-    "by each. The direction of travel is that of the set-point (xsetspeed,\n"
-    "ysetspeed) in the robot frame.\n"
-    "\n"
-    "JSON: {\"runs\": [{\"file\", \"direction_deg\", \"speed\", "
-    "\"wheel_distance\",\n"
-    "\"camera_distance\", \"slip\", \"heading_wheels_deg\", "
-    "\"heading_camera_deg\"}, ..]}.\n"
-    "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
-
 static int cli_slip_run(const cli_options *options) {
   cli_runs runs;
   int exit_status = cli_load_runs(options, &runs);
@@ -81,13 +62,36 @@ static int cli_slip_run(const cli_options *options) {
   return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
+/* `kiwi slip`: the options. */
+static const cli_option cli_slip_options[] = {
+    CLI_OPT_DATA(CLI_REQUIRED),
+    CLI_OPT_PARAMS(0, "the robot's parameter file for its kinematics "
+                      "(default: the built-in MOGI Ethon; give "
+                      "params/robotino.csv)"),
+    CLI_OPT_PIXEL("the camera's m per pixel (default 0.00184, the source's "
+                  "calibration)"),
+    CLI_OPT_RUN_LAYOUT,
+    CLI_OPT_FORMAT("text (default), or json: {\"runs\": [{\"file\", "
+                   "\"direction_deg\", \"speed\", \"wheel_distance\", "
+                   "\"camera_distance\", \"slip\", "
+                   "\"heading_wheels_deg\", \"heading_camera_deg\"}, "
+                   "..]}"),
+};
+
 const cli_command cli_slip = {
-    "slip",
-    "wheel odometry against the camera's pose: where rolling without slip "
-    "holds",
-    cli_slip_usage,
-    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
-    KIWI_FORMAT_TEXT,
-    KIWI_OPT_PARAMS | KIWI_OPT_RUN | KIWI_OPT_SLIP,
-    cli_slip_run,
-    0};
+    .name = "slip",
+    .summary =
+        "wheel odometry against the camera's pose: where rolling without slip "
+        "holds",
+    .intro = "For each driving run (data/robotino2/driving: the camera's pose "
+             "in columns xpos, ypos (pixels) and ang (deg)), the displacement "
+             "the measured wheel speeds give by the kinematics of FILE without "
+             "slip, the camera's displacement, the slip 1 - camera / wheels, "
+             "and the heading change by each. The direction of travel is that "
+             "of the set-point (xsetspeed, ysetspeed) in the robot frame.",
+    .options = cli_slip_options,
+    .option_count = CLI_LENGTH(cli_slip_options),
+    .formats = KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
+    .default_format = KIWI_FORMAT_TEXT,
+    .run = cli_slip_run,
+};

@@ -12,30 +12,6 @@
 
 #include "cli.h"
 
-static const char cli_sweep_usage[] =
-    "Usage: kiwi sweep SPEC.json [--out FILE.csv] [--threads N] [--resume]\n"
-    "\n"
-    "Runs the sweep of SPEC.json (docs/sweeps.md): its samples' parameters\n"
-    "drawn around a parameter file (uniform, normal, normal_rel, grid) and\n"
-    "their metrics (poles, dc_gain, step), on --threads threads (default\n"
-    "every core). Writes one CSV row per sample, in sample order, to\n"
-    "FILE.csv (default standard output): sample,status, the varied\n"
-    "parameters (SI), then the metric columns; status is ok or the name of\n"
-    "what failed (KIWI_EPARAM: a draw outside a parameter's bounds), and an\n"
-    "empty field has no value. Every sample's random numbers come from\n"
-    "(seed, sample) alone: the file is the same for any number of threads.\n"
-    "The file is flushed to disk after every chunk of samples; --resume\n"
-    "keeps the complete rows of FILE.csv and computes the rest, so that a\n"
-    "run killed at any moment ends with the file an uninterrupted run\n"
-    "writes. It resumes only this sweep's file: every kept row must have\n"
-    "its shape and the parameters this sweep draws for that sample, and\n"
-    "the last complete one is computed again. A run holds a lock on\n"
-    "FILE.csv: a second run on it is refused. A pipe or /dev/null is\n"
-    "written but not synced or resumed. A progress line goes to standard\n"
-    "error when it is a terminal.\n"
-    "Exit status: 0 success, 1 numerical or write failure, 2 bad input or\n"
-    "usage.\n";
-
 typedef struct cli_sweep_out {
   FILE *file;
   int fd; /* for fsync; -1 for standard output */
@@ -87,10 +63,6 @@ static int cli_sweep_open(const cli_options *options, const kiwi_sweep *s,
 }
 
 static int cli_sweep_run(const cli_options *options) {
-  if (options->spec_path == NULL) {
-    fputs("kiwi sweep: SPEC.json is required\n", stderr);
-    return KIWI_EXIT_USAGE;
-  }
   if (options->resume && options->out_path == NULL) {
     fputs("kiwi sweep: --resume needs --out FILE.csv\n", stderr);
     return KIWI_EXIT_USAGE;
@@ -157,12 +129,45 @@ static int cli_sweep_run(const cli_options *options) {
   return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
+/* `kiwi sweep`: the options. */
+static const cli_option cli_sweep_options[] = {
+    CLI_TEXT("--out", "FILE.csv", out_path, "empty file name for", 0,
+             "the CSV written (default: standard output)"),
+    CLI_OPT_THREADS("threads (default: every core; the file is the same "
+                    "for any number)"),
+    CLI_FLAG("--resume", resume, 0,
+             "keep the complete rows of FILE.csv and compute the rest"),
+    CLI_OPT_FORMAT("text, the only one (the CSV file)"),
+};
+
 const cli_command cli_sweep = {
-    "sweep",
-    "parameter sweeps and Monte Carlo studies on all cores (SPEC.json)",
-    cli_sweep_usage,
-    KIWI_FORMAT_TEXT,
-    KIWI_FORMAT_TEXT,
-    KIWI_OPT_SWEEP,
-    cli_sweep_run,
-    0};
+    .name = "sweep",
+    .summary =
+        "parameter sweeps and Monte Carlo studies on all cores (SPEC.json)",
+    .positional = "SPEC.json",
+    .intro =
+        "Runs the sweep of SPEC.json (docs/sweeps.md): its samples' "
+        "parameters drawn around a parameter file (uniform, normal, "
+        "normal_rel, grid) and their metrics (poles, dc_gain, step). "
+        "Writes one CSV row per sample, in sample order: sample,status, "
+        "the varied parameters (SI), then the metric columns; status is ok "
+        "or the name of what failed (KIWI_EPARAM: a draw outside a "
+        "parameter's bounds), and an empty field has no value. Every "
+        "sample's random numbers come from (seed, sample) alone.\n\nThe "
+        "file is flushed to disk after every chunk of samples; --resume "
+        "keeps the complete rows of FILE.csv and computes the rest, so "
+        "that a run killed at any moment ends with the file an "
+        "uninterrupted run writes. It resumes only this sweep's file: "
+        "every kept row must have its shape and the parameters this sweep "
+        "draws for that sample, and the last complete one is computed "
+        "again. A run holds a lock on FILE.csv: a second run on it is "
+        "refused. A pipe or /dev/null is written but not synced or "
+        "resumed. A progress line goes to standard error when it is a "
+        "terminal.",
+    .exit_note = "(1 also for a write failure)",
+    .options = cli_sweep_options,
+    .option_count = CLI_LENGTH(cli_sweep_options),
+    .formats = KIWI_FORMAT_TEXT,
+    .default_format = KIWI_FORMAT_TEXT,
+    .run = cli_sweep_run,
+};

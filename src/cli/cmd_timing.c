@@ -15,23 +15,6 @@
 
 #include "cli.h"
 
-static const char cli_timing_usage[] =
-    "Usage: kiwi timing --data FILE[,FILE..] [--format text|json]\n"
-    "\n"
-    "For every set-point change of the runs (a row whose set-points differ\n"
-    "from the row before, or the first row of a run that starts moving from\n"
-    "rest), counts the rows until a changed motor's logged speed moves by\n"
-    "more than its quantum, and the dead times that answer allows (after\n"
-    "the last row that had not moved, at or before the first that has).\n"
-    "Prints the histogram of the rows, the dead time that the most answers\n"
-    "allow (to the ms) and the share of them it explains. No model is\n"
-    "involved: this is the logs' own timing (docs/validation.md).\n"
-    "\n" CLI_RUN_LAYOUT "\n"
-    "JSON: {\"changes\", \"rows_histogram\": [count of 1, 2, .. 10 rows],\n"
-    "\"delay\" (s), \"explained\" (fraction), \"runs\": [{\"file\", \"rows\":\n"
-    "[..]}]}.\n"
-    "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
-
 #define CLI_TIMING_ROWS 10 /* answers later than this are not counted */
 
 /* One answer: the dead times in (lo, hi], s, and the rows it took. */
@@ -190,12 +173,33 @@ static int cli_timing_run_all(const cli_options *options) {
   return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
+/* `kiwi timing`: the options. */
+static const cli_option cli_timing_options[] = {
+    CLI_OPT_DATA(CLI_REQUIRED),
+    CLI_OPT_RUN_LAYOUT,
+    CLI_OPT_FORMAT("text (default), or json: {\"changes\", "
+                   "\"rows_histogram\": [count of 1, 2, .. 10 rows], "
+                   "\"delay\" (s), \"explained\" (fraction), \"runs\": "
+                   "[{\"file\", \"rows\": [..]}]}"),
+};
+
 const cli_command cli_timing = {
-    "timing",
-    "when the logged speeds answer the set-points: the logs' dead time",
-    cli_timing_usage,
-    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
-    KIWI_FORMAT_TEXT,
-    KIWI_OPT_RUN,
-    cli_timing_run_all,
-    0};
+    .name = "timing",
+    .summary =
+        "when the logged speeds answer the set-points: the logs' dead time",
+    .intro =
+        "For every set-point change of the runs (a row whose set-points "
+        "differ from the row before, or the first row of a run that starts "
+        "moving from rest), counts the rows until a changed motor's logged "
+        "speed moves by more than its quantum, and the dead times that "
+        "answer allows (after the last row that had not moved, at or "
+        "before the first that has). Prints the histogram of the rows, the "
+        "dead time that the most answers allow (to the ms) and the share "
+        "of them it explains. No model is involved: this is the logs' own "
+        "timing (docs/validation.md).",
+    .options = cli_timing_options,
+    .option_count = CLI_LENGTH(cli_timing_options),
+    .formats = KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
+    .default_format = KIWI_FORMAT_TEXT,
+    .run = cli_timing_run_all,
+};

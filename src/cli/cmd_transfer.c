@@ -25,14 +25,6 @@
   "\n"                                                                         \
   "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n"
 
-static const char cli_tf_usage[] = CLI_TRANSFER_USAGE(
-    "tf", "as num(s) / den(s), den monic, highest power first",
-    "{\"tf\": [[{\"num\": [..], \"den\": [..]}, ..], ..]}");
-static const char cli_zpk_usage[] = CLI_TRANSFER_USAGE(
-    "zpk", "as k prod(s - z) / prod(s - p)",
-    "{\"zpk\": [[{\"zeros\": [[re, im], ..],\n"
-    "               \"poles\": [[re, im], ..], \"gain\": k}, ..], ..]}");
-
 static void cli_json_array(FILE *out, const double *values, size_t count) {
   fputc('[', out);
   for (size_t k = 0; k < count; ++k) {
@@ -177,21 +169,57 @@ static int cli_zpk_run(const cli_options *options) {
   return cli_transfer_run(options, 1);
 }
 
-const cli_command cli_tf = {
-    "tf",
-    "transfer function num(s) / den(s) of every input-output pair",
-    cli_tf_usage,
-    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
-    KIWI_FORMAT_TEXT,
-    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM,
-    cli_tf_run,
-    CLI_MAX_STATES};
+/* `kiwi tf`: the options. */
+static const cli_option cli_tf_options[] = {
+    CLI_OPT_MODEL,
+    CLI_OPT_FORMAT("text (default), or json: {\"tf\": [[{\"num\": [..], "
+                   "\"den\": [..]}, ..], ..]} indexed [output][input], with "
+                   "\"outputs\", \"inputs\" and \"ts\""),
+};
 
-const cli_command cli_zpk = {"zpk",
-                             "zeros, poles and gain of every input-output pair",
-                             cli_zpk_usage,
-                             KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
-                             KIWI_FORMAT_TEXT,
-                             KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM,
-                             cli_zpk_run,
-                             CLI_MAX_STATES};
+const cli_command cli_tf = {
+    .name = "tf",
+    .summary = "transfer function num(s) / den(s) of every input-output pair",
+    .intro =
+        "Prints every input-output pair of the Kiwi model of FILE "
+        "(default: the built-in MOGI Ethon) or of any system given as JSON "
+        "as num(s) / den(s), den monic, highest power first. Each pair is "
+        "computed on its own minimal realisation: the states on a path "
+        "from its input to its output, reduced by orthogonal staircases "
+        "(see docs/analysis.md); a pair with no path is exactly its D "
+        "entry. A coefficient beyond double precision is refused (exit 1).",
+    .options = cli_tf_options,
+    .option_count = CLI_LENGTH(cli_tf_options),
+    .formats = KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
+    .default_format = KIWI_FORMAT_TEXT,
+    .run = cli_tf_run,
+    .max_states = CLI_MAX_STATES,
+};
+
+/* `kiwi zpk`: the options. */
+static const cli_option cli_zpk_options[] = {
+    CLI_OPT_MODEL,
+    CLI_OPT_FORMAT("text (default), or json: {\"zpk\": [[{\"zeros\": [[re, "
+                   "im], ..], \"poles\": [[re, im], ..], \"gain\": k}, ..], "
+                   "..]} indexed [output][input], with \"outputs\", "
+                   "\"inputs\" and \"ts\""),
+};
+
+const cli_command cli_zpk = {
+    .name = "zpk",
+    .summary = "zeros, poles and gain of every input-output pair",
+    .intro =
+        "Prints every input-output pair of the Kiwi model of FILE "
+        "(default: the built-in MOGI Ethon) or of any system given as JSON "
+        "as k prod(s - z) / prod(s - p). Each pair is computed on its own "
+        "minimal realisation: the states on a path from its input to its "
+        "output, reduced by orthogonal staircases (see docs/analysis.md); "
+        "a pair with no path is exactly its D entry. A coefficient beyond "
+        "double precision is refused (exit 1).",
+    .options = cli_zpk_options,
+    .option_count = CLI_LENGTH(cli_zpk_options),
+    .formats = KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
+    .default_format = KIWI_FORMAT_TEXT,
+    .run = cli_zpk_run,
+    .max_states = CLI_MAX_STATES,
+};

@@ -12,40 +12,6 @@
 #include "cli.h"
 #include "cli_crossval.h"
 
-static const char cli_validate_usage[] =
-    "Usage: kiwi validate --data FILE[,FILE..] [--params FITTED.csv | "
-    "--system SYS.json]\n"
-    "                     [--output-csv SIM.csv] [--pixel M]\n"
-    "                     [--format text|json]\n"
-    "\n"
-    "Simulates the measured run with the robot of FITTED.csv (its speed\n"
-    "loop included) and prints, per motor speed and current, the RMS\n"
-    "error, the error relative to the RMS of the measurement, the same\n"
-    "with the logs' quantisation taken out (sqrt(e^2 - q^2), q = step /\n"
-    "sqrt(12)) and MATLAB compare's fit 100 (1 - ||y - y_hat|| / ||y -\n"
-    "mean(y)||). For a run with the camera's pose (columns xpos, ypos, ang:\n"
-    "the driving runs), the path the model drives from the set-points alone\n"
-    "(kiwi_run_path: its loop, its wheels, the floor's slip) started where\n"
-    "and as the camera saw the robot start, against the camera's path\n"
-    "(--pixel m per pixel, default 0.00184): the distance between their end\n"
-    "points and their RMS distance, mm. --output-csv writes the simulated\n"
-    "series at the measured times: t, then m1vel,m2vel,m3vel,m1cur,m2cur,\n"
-    "m3cur in the data's units (one run only). --system SYS.json (of kiwi\n"
-    "ident) validates the black box instead: speeds only (its currents are\n"
-    "NaN). Several runs (or a glob pattern) give a line per run and the\n"
-    "median and largest errors per group (the file name up to its first\n"
-    "'_', or @group=NAME) and speed, as kiwi crossval prints them.\n"
-    "\n" CLI_RUN_LAYOUT "\n"
-    "JSON, one run: {\"file\", \"channels\": [{\"name\", \"rms\", "
-    "\"relative\",\n"
-    "\"beyond_quantisation\", \"fit_percent\"}, ..], \"speed_pooled\",\n"
-    "\"current_pooled\", \"pose_final_mm\", \"pose_rms_mm\"} (pooled: the\n"
-    "three motors' errors beyond quantisation over their RMS together; the\n"
-    "pose null without a camera); several: {\"runs\": [{\"file\", \"group\",\n"
-    "\"speed\", \"direction_deg\", \"speed_pooled\", \"current_pooled\",\n"
-    "\"pose_final_mm\", \"pose_rms_mm\"}], \"pooled\": [as kiwi crossval]}.\n"
-    "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n";
-
 static const char *const cli_channel_names[6] = {"m1vel", "m2vel", "m3vel",
                                                  "m1cur", "m2cur", "m3cur"};
 
@@ -197,13 +163,56 @@ static int cli_validate_run(const cli_options *options) {
   return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }
 
+/* `kiwi validate`: the options. */
+static const cli_option cli_validate_options[] = {
+    CLI_OPT_DATA(CLI_REQUIRED),
+    CLI_OPT_PARAMS(CLI_OR_NEXT, "the robot's parameter file, e.g. "
+                                "params/robotino2-fitted.csv (default: the "
+                                "built-in MOGI Ethon)"),
+    CLI_OPT_SYSTEM(0, "a black box of kiwi ident, in place of the robot"),
+    CLI_TEXT("--output-csv", "SIM.csv", output_csv, "empty file name for", 0,
+             "write the simulated series at the measured times: t, then "
+             "m1vel,m2vel,m3vel,m1cur,m2cur,m3cur in the data's units (one "
+             "run only)"),
+    CLI_OPT_PIXEL("the camera's m per pixel (default 0.00184)"),
+    CLI_OPT_RUN_LAYOUT,
+    CLI_OPT_FORMAT("text (default) or json (below)"),
+};
+
 const cli_command cli_validate = {
-    "validate",
-    "measured runs against the model: errors per channel, path against the "
-    "camera",
-    cli_validate_usage,
-    KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
-    KIWI_FORMAT_TEXT,
-    KIWI_OPT_PARAMS | KIWI_OPT_SYSTEM | KIWI_OPT_RUN | KIWI_OPT_VALIDATE,
-    cli_validate_run,
-    0};
+    .name = "validate",
+    .summary =
+        "measured runs against the model: errors per channel, path against the "
+        "camera",
+    .intro =
+        "Simulates the measured runs with the robot of FITTED.csv (its "
+        "speed loop included) and prints, per motor speed and current, the "
+        "RMS error, the error relative to the RMS of the measurement, the "
+        "same with the logs' quantisation taken out (sqrt(e^2 - q^2), q = "
+        "step / sqrt(12)) and MATLAB compare's fit 100 (1 - ||y - y_hat|| "
+        "/ ||y - mean(y)||). For a run with the camera's pose (columns "
+        "xpos, ypos, ang: the driving runs), the path the model drives "
+        "from the set-points alone (kiwi_run_path: its loop, its wheels, "
+        "the floor's slip) started where and as the camera saw the robot "
+        "start, against the camera's path: the distance between their end "
+        "points and their RMS distance, mm. --system SYS.json (of kiwi "
+        "ident) validates the black box instead: speeds only (its currents "
+        "are NaN). Several runs (or a glob pattern) give a line per run "
+        "and the median and largest errors per group (the file name up to "
+        "its first '_', or @group=NAME) and speed, as kiwi crossval prints "
+        "them.",
+    .outro = "JSON, one run: {\"file\", \"channels\": [{\"name\", \"rms\", "
+             "\"relative\", \"beyond_quantisation\", \"fit_percent\"}, ..], "
+             "\"speed_pooled\", \"current_pooled\", \"pose_final_mm\", "
+             "\"pose_rms_mm\"} (pooled: the three motors' errors beyond "
+             "quantisation over their RMS together; the pose null without a "
+             "camera); several: {\"runs\": [{\"file\", \"group\", \"speed\", "
+             "\"direction_deg\", \"speed_pooled\", \"current_pooled\", "
+             "\"pose_final_mm\", \"pose_rms_mm\"}], \"pooled\": [as kiwi "
+             "crossval]}.",
+    .options = cli_validate_options,
+    .option_count = CLI_LENGTH(cli_validate_options),
+    .formats = KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON,
+    .default_format = KIWI_FORMAT_TEXT,
+    .run = cli_validate_run,
+};

@@ -7,14 +7,14 @@
 #include "cli.h"
 #include "kiwi.h"
 
-static const cli_command *const cli_commands[] = {
+const cli_command *const cli_commands[] = {
     &cli_model,   &cli_params,   &cli_analyze, &cli_tf,       &cli_zpk,
     &cli_bode,    &cli_nyquist,  &cli_c2d,     &cli_d2c,      &cli_step,
     &cli_impulse, &cli_sim,      &cli_live,    &cli_plot,     &cli_lqr,
     &cli_kalman,  &cli_place,    &cli_margin,  &cli_norm,     &cli_feedback,
     &cli_loop,    &cli_body_law, &cli_fit,     &cli_validate, &cli_crossval,
     &cli_timing,  &cli_slip,     &cli_ident,   &cli_sweep};
-#define CLI_COMMAND_COUNT (sizeof cli_commands / sizeof cli_commands[0])
+const size_t cli_command_count = sizeof cli_commands / sizeof cli_commands[0];
 
 static void cli_help(FILE *out) {
   fprintf(out,
@@ -25,7 +25,7 @@ static void cli_help(FILE *out) {
           "\n"
           "Commands:\n",
           kiwi_version_string());
-  for (size_t k = 0; k < CLI_COMMAND_COUNT; ++k) {
+  for (size_t k = 0; k < cli_command_count; ++k) {
     fprintf(out, "  %-8s %s\n", cli_commands[k]->name,
             cli_commands[k]->summary);
   }
@@ -62,7 +62,7 @@ int main(int argc, char **argv) {
     printf("kiwi (libkiwidrive) %s\n", kiwi_version_string());
     return cli_finish();
   }
-  for (size_t k = 0; k < CLI_COMMAND_COUNT; ++k) {
+  for (size_t k = 0; k < cli_command_count; ++k) {
     const cli_command *command = cli_commands[k];
     if (strcmp(name, command->name) == 0) {
       cli_options options;

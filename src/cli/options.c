@@ -1,6 +1,6 @@
 /*
- * Options shared by the kiwi commands, read from one table, and the mapping
- * from library status to exit status.
+ * The kiwi program's option parser, over each command's own table
+ * (option.h), and the loading and exit-status helpers every command uses.
  */
 #include <float.h>
 #include <math.h>
@@ -12,9 +12,6 @@
 
 #include "cli.h"
 
-/* Largest --points and --w count accepted. */
-#define CLI_MAX_POINTS 1000000u
-
 static int cli_usage_error(const cli_command *command, const char *what,
                            const char *arg) {
   fprintf(stderr, "kiwi %s: %s '%s'\nTry 'kiwi %s --help'.\n", command->name,
@@ -22,55 +19,33 @@ static int cli_usage_error(const cli_command *command, const char *what,
   return KIWI_EXIT_USAGE;
 }
 
-/* How an option's value is read and where it goes. */
-typedef enum cli_value {
-  KIWI_VALUE_TEXT,   /* a non-empty string (a file name, a list) */
-  KIWI_VALUE_NUMBER, /* a finite decimal in [lo, hi] (lo excluded: open) */
-  KIWI_VALUE_COUNT,  /* a whole number in [lo, hi], into a size_t */
-  KIWI_VALUE_FLAG,   /* no value: the int is set to 1 */
-  KIWI_VALUE_WORD,   /* one of the entry's `words`, into a const char * */
-  KIWI_VALUE_CHOICE  /* checked by the entry's `choose` */
-} cli_value;
+const char *const cli_forms[] = {"filter", "predictor", NULL};
+const char *const cli_norms[] = {"h2", "hinf", NULL};
+const char *const cli_designs[] = {"pi", "lqi", "lqg", NULL};
+const char *const cli_time_units[] = {"s", "ms", "us", NULL};
+const char *const cli_subspace_methods[] = {"n4sid", "moesp", NULL};
+const char *const cli_delimiters[] = {"comma", "semicolon", "tab", NULL};
 
-#define KIWI_NO_FLAG ((size_t)-1)
-#define KIWI_AT(field) offsetof(cli_options, field)
-
-typedef struct cli_entry {
-  const char *name;
-  unsigned group; /* KIWI_OPT_*; 0: every command */
-  cli_value value;
-  size_t field;     /* where the value goes */
-  size_t has;       /* its has_ flag, or KIWI_NO_FLAG */
-  double lo, hi;    /* NUMBER and COUNT bounds */
-  int open;         /* NUMBER: lo itself is refused */
-  const char *need; /* the usage error, before the value */
-  /* CHOICE: 0 with options set, or -1 for the usage error */
-  int (*choose)(const cli_command *command, const char *value,
-                cli_options *options);
-  const char *const *words; /* WORD: the values allowed, NULL-terminated */
-} cli_entry;
-
+/* One of the command's formats into options->format: 0, or -1. */
 static int cli_choose_format(const cli_command *command, const char *value,
                              cli_options *options) {
-  static const struct {
-    const char *name;
-    cli_format format;
-  } formats[] = {{"text", KIWI_FORMAT_TEXT},
-                 {"json", KIWI_FORMAT_JSON},
-                 {"csv", KIWI_FORMAT_CSV}};
-  for (size_t k = 0; k < 3; ++k) {
-    if (strcmp(value, formats[k].name) == 0 &&
-        (command->formats & (unsigned)formats[k].format) != 0) {
-      options->format = formats[k].format;
+  for (unsigned bit = 1; bit <= KIWI_FORMAT_CSV; bit <<= 1) {
+    if ((command->formats & bit) != 0 &&
+        strcmp(value, cli_format_name((cli_format)bit)) == 0) {
+      options->format = (cli_format)bit;
       return 0;
     }
   }
   return -1;
 }
 
-static int cli_choose_hold(const cli_command *command, const char *value,
-                           cli_options *options) {
-  (void)command;
+const char *cli_format_name(cli_format format) {
+  return format == KIWI_FORMAT_JSON  ? "json"
+         : format == KIWI_FORMAT_CSV ? "csv"
+                                     : "text";
+}
+
+int cli_choose_hold(const char *value, cli_options *options) {
   if (strcmp(value, "zoh") != 0 && strcmp(value, "linear") != 0) {
     return -1;
   }
@@ -78,9 +53,7 @@ static int cli_choose_hold(const cli_command *command, const char *value,
   return 0;
 }
 
-static int cli_choose_method(const cli_command *command, const char *value,
-                             cli_options *options) {
-  (void)command;
+int cli_choose_method(const char *value, cli_options *options) {
   kiwi_c2d_method method;
   if (kiwi_c2d_method_parse(value, &method, NULL) != KIWI_OK) {
     return -1;
@@ -89,241 +62,75 @@ static int cli_choose_method(const cli_command *command, const char *value,
   return 0;
 }
 
-#define KIWI_TEXT(name, group, field, need)                                    \
-  {                                                                            \
-    name, group, KIWI_VALUE_TEXT, KIWI_AT(field), KIWI_NO_FLAG, 0, 0, 0, need, \
-        NULL, NULL                                                             \
-  }
-#define KIWI_NUMBER(name, group, field, lo, hi, open, need)                    \
-  {                                                                            \
-    name, group, KIWI_VALUE_NUMBER, KIWI_AT(field), KIWI_AT(has_##field), lo,  \
-        hi, open, need, NULL, NULL                                             \
-  }
-#define KIWI_FLAG(name, field)                                                 \
-  {                                                                            \
-    name, KIWI_OPT_EXTENDED, KIWI_VALUE_FLAG, KIWI_AT(field), KIWI_NO_FLAG, 0, \
-        0, 0, NULL, NULL, NULL                                                 \
-  }
-#define KIWI_CHOICE(name, group, choose, need)                                 \
-  {                                                                            \
-    name, group, KIWI_VALUE_CHOICE, 0, KIWI_NO_FLAG, 0, 0, 0, need, choose,    \
-        NULL                                                                   \
-  }
-#define KIWI_WORD(name, group, field, words, need)                             \
-  {                                                                            \
-    name, group, KIWI_VALUE_WORD, KIWI_AT(field), KIWI_NO_FLAG, 0, 0, 0, need, \
-        NULL, words                                                            \
-  }
-
-static const char *const cli_forms[] = {"filter", "predictor", NULL};
-static const char *const cli_norms[] = {"h2", "hinf", NULL};
-static const char *const cli_designs[] = {"pi", "lqi", "lqg", NULL};
-static const char *const cli_time_units[] = {"s", "ms", "us", NULL};
-static const char *const cli_subspace_methods[] = {"n4sid", "moesp", NULL};
-static const char *const cli_delimiters[] = {"comma", "semicolon", "tab", NULL};
-
-static const cli_entry cli_table[] = {
-    KIWI_TEXT("--params", KIWI_OPT_PARAMS, params_path, "empty file name for"),
-    KIWI_TEXT("--system", KIWI_OPT_SYSTEM, system_path, "empty file name for"),
-    KIWI_CHOICE("--format", 0, cli_choose_format, "unsupported --format"),
-    KIWI_TEXT("--w", KIWI_OPT_FREQ, w_list, "empty value for"),
-    KIWI_NUMBER("--w-min", KIWI_OPT_FREQ, w_min, 0.0, DBL_MAX, 1,
-                "--w-min needs a frequency > 0 in rad/s, not"),
-    KIWI_NUMBER("--w-max", KIWI_OPT_FREQ, w_max, 0.0, DBL_MAX, 1,
-                "--w-max needs a frequency > 0 in rad/s, not"),
-    {"--points", KIWI_OPT_FREQ, KIWI_VALUE_COUNT, KIWI_AT(points),
-     KIWI_AT(has_points), 1.0, CLI_MAX_POINTS, 0,
-     "--points needs a whole number from 1 to 1000000, not", NULL, NULL},
-    KIWI_NUMBER("--ts", KIWI_OPT_C2D, ts, 0.0, DBL_MAX, 1,
-                "--ts needs a sampling time > 0 in s, not"),
-    KIWI_CHOICE("--method", KIWI_OPT_C2D | KIWI_OPT_D2C, cli_choose_method,
-                "--method is one of " KIWI_C2D_METHOD_LIST ", not"),
-    KIWI_NUMBER("--prewarp", KIWI_OPT_C2D | KIWI_OPT_D2C, prewarp, 0.0, DBL_MAX,
-                1, "--prewarp needs a frequency > 0 in rad/s, not"),
-    KIWI_NUMBER("--t-end", KIWI_OPT_SIM, t_end, 0.0, DBL_MAX, 1,
-                "--t-end needs a time > 0 in s, not"),
-    KIWI_NUMBER("--dt", KIWI_OPT_SIM, dt, 0.0, DBL_MAX, 1,
-                "--dt needs a time > 0 in s, not"),
-    KIWI_NUMBER("--rtol", KIWI_OPT_SIM, rtol, 0.0, DBL_MAX, 1,
-                "--rtol needs a tolerance > 0, not"),
-    KIWI_NUMBER("--atol", KIWI_OPT_SIM, atol, 0.0, DBL_MAX, 1,
-                "--atol needs a tolerance > 0, not"),
-    KIWI_TEXT("--input", KIWI_OPT_TABLE, input_path, "empty file name for"),
-    KIWI_CHOICE("--hold", KIWI_OPT_TABLE, cli_choose_hold,
-                "--hold is zoh or linear, not"),
-    /* beyond these the simulated step per output line is below the clock's
-     * resolution or far above any sampling of the model */
-    KIWI_NUMBER("--speed", KIWI_OPT_LIVE, speed, 1e-6, 1e6, 0,
-                "--speed needs a factor from 1e-6 to 1e6, not"),
-    KIWI_NUMBER("--rate", KIWI_OPT_LIVE, rate, 0.0, 1000.0, 1,
-                "--rate needs a rate in Hz, > 0 and <= 1000, not"),
-    KIWI_TEXT("--kind", KIWI_OPT_PLOT, kind, "empty value for"),
-    KIWI_TEXT("--output", KIWI_OPT_PLOT, output_path, "empty value for"),
-    KIWI_TEXT("--inputs", KIWI_OPT_PLOT, inputs, "empty value for"),
-    KIWI_TEXT("--outputs", KIWI_OPT_PLOT, outputs, "empty value for"),
-    KIWI_TEXT("--q-diag", KIWI_OPT_LQR, q_diag, "empty value for"),
-    KIWI_TEXT("--r-diag", KIWI_OPT_LQR, r_diag, "empty value for"),
-    KIWI_TEXT("--weights", KIWI_OPT_LQR | KIWI_OPT_KALMAN, weights,
-              "empty file name for"),
-    KIWI_TEXT("--qn-diag", KIWI_OPT_KALMAN, q_diag, "empty value for"),
-    KIWI_TEXT("--rn-diag", KIWI_OPT_KALMAN, r_diag, "empty value for"),
-    KIWI_WORD("--form", KIWI_OPT_KALMAN, form, cli_forms,
-              "--form is filter or predictor, not"),
-    KIWI_TEXT("--poles", KIWI_OPT_PLACE, poles, "empty value for"),
-    KIWI_TEXT("--input", KIWI_OPT_MARGIN, signal_input, "empty value for"),
-    KIWI_TEXT("--output", KIWI_OPT_MARGIN, signal_output, "empty value for"),
-    KIWI_WORD("--kind", KIWI_OPT_NORM, norm_kind, cli_norms,
-              "--kind is h2 or hinf, not"),
-    KIWI_TEXT("--controller", KIWI_OPT_FEEDBACK | KIWI_OPT_LOOP, controller,
-              "empty file name for"),
-    KIWI_NUMBER("--sign", KIWI_OPT_FEEDBACK, sign, -1.0, 1.0, 0,
-                "--sign is -1 or +1, not"),
-    KIWI_TEXT("--inputs", KIWI_OPT_FEEDBACK, fb_inputs, "empty value for"),
-    KIWI_TEXT("--outputs", KIWI_OPT_FEEDBACK, fb_outputs, "empty value for"),
-    KIWI_NUMBER("--ts", KIWI_OPT_LOOP, ts, 0.0, DBL_MAX, 1,
-                "--ts needs a sampling time > 0 in s, not"),
-    KIWI_NUMBER("--delay", KIWI_OPT_LOOP, delay, 0.0, 1000.0, 0,
-                "--delay needs a whole number of samples from 0 to 1000, "
-                "not"),
-    KIWI_NUMBER("--quantum", KIWI_OPT_LOOP, quantum, 0.0, DBL_MAX, 0,
-                "--quantum needs a step >= 0, not"),
-    KIWI_TEXT("--quantised", KIWI_OPT_LOOP, quantised, "empty value for"),
-    KIWI_TEXT("--reference", KIWI_OPT_LOOP, reference, "empty file name for"),
-    KIWI_NUMBER("--t-end", KIWI_OPT_LOOP, t_end, 0.0, DBL_MAX, 1,
-                "--t-end needs a time > 0 in s, not"),
-    KIWI_NUMBER("--rtol", KIWI_OPT_LOOP, rtol, 0.0, DBL_MAX, 1,
-                "--rtol needs a tolerance > 0, not"),
-    KIWI_NUMBER("--atol", KIWI_OPT_LOOP, atol, 0.0, DBL_MAX, 1,
-                "--atol needs a tolerance > 0, not"),
-    KIWI_WORD("--design", KIWI_OPT_BODY, design, cli_designs,
-              "--design is pi, lqi or lqg, not"),
-    KIWI_NUMBER("--ts", KIWI_OPT_BODY, ts, 0.0, DBL_MAX, 1,
-                "--ts needs a sampling time > 0 in s, not"),
-    KIWI_NUMBER("--bandwidth", KIWI_OPT_BODY, bandwidth, 0.0, DBL_MAX, 1,
-                "--bandwidth needs a frequency > 0 in rad/s, not"),
-    KIWI_NUMBER("--speed-noise", KIWI_OPT_BODY, speed_noise, 0.0, DBL_MAX, 1,
-                "--speed-noise needs a deviation > 0 in rad/s, not"),
-    KIWI_NUMBER("--voltage-noise", KIWI_OPT_BODY, voltage_noise, 0.0, DBL_MAX,
-                1, "--voltage-noise needs a deviation > 0 in V, not"),
-    KIWI_TEXT("--data", KIWI_OPT_RUN, data, "empty value for"),
-    KIWI_TEXT("--setpoints", KIWI_OPT_RUN, setpoints, "empty value for"),
-    KIWI_TEXT("--speeds", KIWI_OPT_RUN, speeds, "empty value for"),
-    KIWI_TEXT("--currents", KIWI_OPT_RUN, currents, "empty value for"),
-    KIWI_TEXT("--time-column", KIWI_OPT_RUN, time_column, "empty value for"),
-    KIWI_WORD("--time-unit", KIWI_OPT_RUN, time_unit, cli_time_units,
-              "--time-unit is s, ms or us, not"),
-    KIWI_WORD("--delimiter", KIWI_OPT_RUN, delimiter, cli_delimiters,
-              "--delimiter is comma, semicolon or tab, not"),
-    {"--header-rows", KIWI_OPT_RUN, KIWI_VALUE_COUNT, KIWI_AT(header_rows),
-     KIWI_AT(has_header_rows), 1.0, 64.0, 0,
-     "--header-rows needs a whole number from 1 to 64, not", NULL, NULL},
-    {"--unit-row", KIWI_OPT_RUN, KIWI_VALUE_COUNT, KIWI_AT(unit_row),
-     KIWI_AT(has_unit_row), 0.0, 64.0, 0,
-     "--unit-row needs a row number from 0 (none) to 64, not", NULL, NULL},
-    KIWI_TEXT("--free", KIWI_OPT_FIT, free_list, "empty value for"),
-    KIWI_TEXT("--out", KIWI_OPT_FIT, out_path, "empty file name for"),
-    {"--starts", KIWI_OPT_FIT, KIWI_VALUE_COUNT, KIWI_AT(starts),
-     KIWI_AT(has_starts), 1.0, KIWI_FIT_MAX_STARTS, 0,
-     "--starts needs a whole number from 1 to " CLI_STR(
-         KIWI_FIT_MAX_STARTS) ", not",
-     NULL, NULL},
-    KIWI_NUMBER("--current-weight", KIWI_OPT_FIT, current_weight, 0.0, 1e6, 0,
-                "--current-weight needs a weight >= 0, not"),
-    KIWI_NUMBER("--pose-weight", KIWI_OPT_FIT, pose_weight, 0.0, 1e6, 0,
-                "--pose-weight needs a weight >= 0, not"),
-    KIWI_TEXT("--output-csv", KIWI_OPT_VALIDATE, output_csv,
-              "empty file name for"),
-    KIWI_NUMBER("--pixel", KIWI_OPT_SLIP | KIWI_OPT_FIT | KIWI_OPT_VALIDATE,
-                pixel, 0.0, 1e3, 1,
-                "--pixel needs a length > 0 in m per pixel, not"),
-    KIWI_NUMBER("--ts", KIWI_OPT_IDENT, ts, 0.0, 60.0, 1,
-                "--ts needs a sampling time > 0 and <= 60 in s, not"),
-    {"--order", KIWI_OPT_IDENT, KIWI_VALUE_COUNT, KIWI_AT(order),
-     KIWI_AT(has_order), 1.0, 199.0, 0,
-     "--order needs a whole number from 1 to 199, not", NULL, NULL},
-    {"--block-rows", KIWI_OPT_IDENT, KIWI_VALUE_COUNT, KIWI_AT(block_rows),
-     KIWI_AT(has_block_rows), 2.0, 200.0, 0,
-     "--block-rows needs a whole number from 2 to 200, not", NULL, NULL},
-    KIWI_WORD("--method", KIWI_OPT_IDENT, subspace_method, cli_subspace_methods,
-              "--method is n4sid or moesp, not"),
-    KIWI_TEXT("--out", KIWI_OPT_IDENT, out_path, "empty file name for"),
-    KIWI_TEXT("--out", KIWI_OPT_SWEEP, out_path, "empty file name for"),
-    {"--threads", KIWI_OPT_SWEEP | KIWI_OPT_FIT, KIWI_VALUE_COUNT,
-     KIWI_AT(threads), KIWI_AT(has_threads), 1.0, KIWI_SWEEP_MAX_THREADS, 0,
-     "--threads needs a whole number from 1 to " CLI_STR(
-         KIWI_SWEEP_MAX_THREADS) ", not",
-     NULL, NULL},
-    {"--folds", KIWI_OPT_CROSSVAL, KIWI_VALUE_COUNT, KIWI_AT(folds),
-     KIWI_AT(has_folds), 2.0, 50.0, 0,
-     "--folds needs a whole number from 2 to 50, not", NULL, NULL},
-    {"--black-box", KIWI_OPT_CROSSVAL, KIWI_VALUE_COUNT, KIWI_AT(black_box),
-     KIWI_AT(has_black_box), 1.0, 20.0, 0,
-     "--black-box needs an order from 1 to 20, not", NULL, NULL},
-    {"--resume", KIWI_OPT_SWEEP, KIWI_VALUE_FLAG, KIWI_AT(resume), KIWI_NO_FLAG,
-     0, 0, 0, NULL, NULL, NULL},
-    KIWI_FLAG("--extended", extended),
-    KIWI_FLAG("--saturation", saturation),
-    KIWI_FLAG("--friction", friction),
-};
-#define CLI_TABLE_SIZE (sizeof cli_table / sizeof cli_table[0])
-
 /* Reads the value of option `e` into *options: -1 to go on, or the exit
  * status of a usage error. */
-static int cli_set(const cli_command *command, const cli_entry *e,
+static int cli_set(const cli_command *command, const cli_option *e,
                    const char *value, cli_options *options) {
   char *base = (char *)options;
   double number = 0.0;
+  int bad = 0;
   switch (e->value) {
-  case KIWI_VALUE_TEXT:
+  case CLI_VALUE_TEXT:
     if (value[0] == '\0') {
       return cli_usage_error(command, e->need, e->name);
     }
     memcpy(base + e->field, &value, sizeof value);
     break;
-  case KIWI_VALUE_NUMBER:
-  case KIWI_VALUE_COUNT:
-    if (cli_number(value, &number) != 0 || number < e->lo ||
-        (e->open && number == e->lo) || number > e->hi ||
-        (e->value == KIWI_VALUE_COUNT && number != floor(number))) {
-      return cli_usage_error(command, e->need, value);
-    }
-    if (e->value == KIWI_VALUE_COUNT) {
+  case CLI_VALUE_NUMBER:
+  case CLI_VALUE_COUNT:
+    bad = cli_number(value, &number) != 0 || number < e->lo ||
+          (e->open && number == e->lo) || number > e->hi ||
+          (e->value == CLI_VALUE_COUNT && number != floor(number));
+    if (!bad && e->value == CLI_VALUE_COUNT) {
       size_t count = (size_t)number;
       memcpy(base + e->field, &count, sizeof count);
-    } else {
+    } else if (!bad) {
       memcpy(base + e->field, &number, sizeof number);
     }
     break;
-  case KIWI_VALUE_FLAG: {
+  case CLI_VALUE_FLAG: {
     const int one = 1;
     memcpy(base + e->field, &one, sizeof one);
-    if (e->group == KIWI_OPT_EXTENDED) { /* an effect of the extended model */
+    if (e->flags & CLI_EXTENDED) { /* an effect of the extended model */
       options->extended = 1;
     }
     break;
   }
-  case KIWI_VALUE_WORD: {
+  case CLI_VALUE_WORD: {
     size_t k = 0;
     while (e->words[k] != NULL && strcmp(e->words[k], value) != 0) {
       ++k;
     }
-    if (e->words[k] == NULL) {
-      return cli_usage_error(command, e->need, value);
-    }
-    memcpy(base + e->field, &value, sizeof value);
-    break;
-  }
-  case KIWI_VALUE_CHOICE:
-    if (e->choose(command, value, options) != 0) {
-      return cli_usage_error(command, e->need, value);
+    bad = e->words[k] == NULL;
+    if (!bad) {
+      memcpy(base + e->field, &value, sizeof value);
     }
     break;
   }
-  if (e->has != KIWI_NO_FLAG) {
+  case CLI_VALUE_CHOICE:
+    bad = e->choose(value, options) != 0;
+    break;
+  case CLI_VALUE_FORMAT:
+    bad = cli_choose_format(command, value, options) != 0;
+    break;
+  }
+  if (bad) {
+    return cli_usage_error(command, e->need, value);
+  }
+  if (e->has != CLI_NO_FLAG) {
     const int one = 1;
     memcpy(base + e->has, &one, sizeof one);
   }
   return -1;
+}
+
+/* "kiwi NAME: --opt ARG is required", for a required option not given. */
+static int cli_missing(const cli_command *command, const char *name,
+                       const char *arg) {
+  fprintf(stderr, "kiwi %s: %s%s%s is required\nTry 'kiwi %s --help'.\n",
+          command->name, name, arg != NULL ? " " : "", arg != NULL ? arg : "",
+          command->name);
+  return KIWI_EXIT_USAGE;
 }
 
 /* Combinations the table cannot express. */
@@ -344,7 +151,7 @@ static int cli_check(const cli_command *command, const cli_options *options) {
                            "both the model and",
                            "--input -");
   }
-  if (model_stdin && (command->options & KIWI_OPT_LIVE)) {
+  if (model_stdin && (command->flags & CLI_STDIN_COMMANDS)) {
     return cli_usage_error(command,
                            "kiwi live reads its commands from standard "
                            "input; give the model as a file, not",
@@ -366,19 +173,6 @@ static int cli_check(const cli_command *command, const cli_options *options) {
                            "the extended model is the Kiwi robot's: "
                            "give --params, not",
                            "--system");
-  }
-  if ((command->options & KIWI_OPT_PLOT) &&
-      (options->kind == NULL || options->output_path == NULL)) {
-    fprintf(stderr,
-            "kiwi %s: --kind and --output FILE.png|FILE.svg are "
-            "required\nTry 'kiwi %s --help'.\n",
-            command->name, command->name);
-    return KIWI_EXIT_USAGE;
-  }
-  if ((command->options & KIWI_OPT_C2D) && !options->has_ts) {
-    fprintf(stderr, "kiwi %s: --ts is required\nTry 'kiwi %s --help'.\n",
-            command->name, command->name);
-    return KIWI_EXIT_USAGE;
   }
   int prewarp =
       options->method != NULL && strcmp(options->method, "prewarp") == 0;
@@ -410,61 +204,93 @@ static void cli_name_sources(cli_options *options) {
                                        : input);
 }
 
+/* The command's entry named by the `length` bytes at arg, or NULL. */
+static const cli_option *cli_find(const cli_command *command, const char *arg,
+                                  size_t length) {
+  for (size_t k = 0; k < command->option_count; ++k) {
+    const char *name = command->options[k].name;
+    if (strlen(name) == length && strncmp(arg, name, length) == 0) {
+      return &command->options[k];
+    }
+  }
+  return NULL;
+}
+
+/* The positional argument (kiwi sweep SPEC.json): -1, or a usage error. */
+static int cli_positional(const cli_command *command, const char *arg,
+                          cli_options *options) {
+  if (command->positional == NULL || options->spec_path != NULL ||
+      arg[0] == '\0') {
+    return cli_usage_error(command, "unexpected argument", arg);
+  }
+  options->spec_path = arg;
+  return -1;
+}
+
+/* Reads argv[*i] (and its value): -1 to go on, or the exit status. */
+static int cli_parse_one(const cli_command *command, int argc, char **argv,
+                         int *i, unsigned char *seen, cli_options *options) {
+  const char *arg = argv[*i];
+  if (strncmp(arg, "--", 2) != 0) {
+    return cli_positional(command, arg, options);
+  }
+  /* --name=value or --name value */
+  const char *equals = strchr(arg, '=');
+  size_t length = equals != NULL ? (size_t)(equals - arg) : strlen(arg);
+  const cli_option *e = cli_find(command, arg, length);
+  if (e == NULL) {
+    return cli_usage_error(command, "unknown option", arg);
+  }
+  const char *value = equals != NULL ? equals + 1 : NULL;
+  int flag = e->value == CLI_VALUE_FLAG;
+  if (flag && value != NULL) {
+    return cli_usage_error(command, "takes no value:", arg);
+  }
+  if (flag) {
+    value = "";
+  } else if (value == NULL) {
+    if (*i + 1 >= argc) {
+      return cli_usage_error(command, "missing value after", arg);
+    }
+    value = argv[++*i];
+  }
+  if (seen[e - command->options]++) {
+    return cli_usage_error(command, "option given twice:", e->name);
+  }
+  return cli_set(command, e, value, options);
+}
+
 int cli_parse(const cli_command *command, int argc, char **argv,
               cli_options *options) {
   memset(options, 0, sizeof *options);
   options->format = command->default_format;
-  int seen[CLI_TABLE_SIZE] = {0};
+  unsigned char seen[CLI_MAX_OPTIONS] = {0};
+  if (command->option_count > CLI_MAX_OPTIONS) {
+    fprintf(stderr, "kiwi %s: %zu options, more than the parser's %d\n",
+            command->name, command->option_count, CLI_MAX_OPTIONS);
+    return KIWI_EXIT_USAGE;
+  }
   for (int i = 1; i < argc; ++i) {
-    const char *arg = argv[i];
-    if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
-      fputs(command->usage, stdout);
+    if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
+      cli_usage(command, stdout);
       options->help = 1;
       return KIWI_EXIT_OK;
     }
-    if (strncmp(arg, "--", 2) != 0) {
-      if ((command->options & KIWI_OPT_SWEEP) && options->spec_path == NULL &&
-          arg[0] != '\0') {
-        options->spec_path = arg; /* kiwi sweep SPEC.json */
-        continue;
-      }
-      return cli_usage_error(command, "unexpected argument", arg);
-    }
-    /* --name=value or --name value */
-    const char *equals = strchr(arg, '=');
-    size_t length = equals != NULL ? (size_t)(equals - arg) : strlen(arg);
-    size_t k = 0;
-    while (k < CLI_TABLE_SIZE &&
-           !(strlen(cli_table[k].name) == length &&
-             strncmp(arg, cli_table[k].name, length) == 0 &&
-             (cli_table[k].group == 0 ||
-              (command->options & cli_table[k].group) != 0))) {
-      ++k;
-    }
-    if (k == CLI_TABLE_SIZE) {
-      return cli_usage_error(command, "unknown option", arg);
-    }
-    const char *name = cli_table[k].name;
-    const char *value = equals != NULL ? equals + 1 : NULL;
-    int flag = cli_table[k].value == KIWI_VALUE_FLAG;
-    if (flag && value != NULL) {
-      return cli_usage_error(command, "takes no value:", arg);
-    }
-    if (flag) {
-      value = "";
-    } else if (value == NULL) {
-      if (i + 1 >= argc) {
-        return cli_usage_error(command, "missing value after", arg);
-      }
-      value = argv[++i];
-    }
-    if (seen[k]++) {
-      return cli_usage_error(command, "option given twice:", name);
-    }
-    int status = cli_set(command, &cli_table[k], value, options);
+  }
+  for (int i = 1; i < argc; ++i) {
+    int status = cli_parse_one(command, argc, argv, &i, seen, options);
     if (status >= 0) {
       return status;
     }
+  }
+  for (size_t k = 0; k < command->option_count; ++k) {
+    const cli_option *e = &command->options[k];
+    if ((e->flags & CLI_REQUIRED) && !seen[k]) {
+      return cli_missing(command, e->name, e->arg);
+    }
+  }
+  if (command->positional != NULL && options->spec_path == NULL) {
+    return cli_missing(command, command->positional, NULL);
   }
   options->has_range = options->has_w_min;
   options->max_states = command->max_states;

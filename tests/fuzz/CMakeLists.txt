@@ -25,6 +25,7 @@ function(kiwi_fuzz_sources target name)
       ${PROJECT_SOURCE_DIR}/src)
   elseif(name STREQUAL "cli_options")
     target_sources(${target} PRIVATE ${KIWI_FUZZ_CLI}/options.c
+      ${KIWI_FUZZ_CLI}/usage.c
       ${KIWI_FUZZ_CLI}/number.c ${KIWI_FUZZ_CLI}/quote.c
       $<TARGET_OBJECTS:kiwi_base>)
     target_include_directories(${target} PRIVATE ${KIWI_FUZZ_CLI}
