@@ -98,6 +98,7 @@ set(KIWI_SOURCES
   src/params/params_load.c
   src/params/params_parse.c
   src/params/params_table.c
+  src/params/params_layout.c
   src/model/kinematics.c
   src/model/mass_matrix.c
   src/model/model.c

@@ -99,6 +99,9 @@ static void write_params(const char *path, const double *values) {
   assert_non_null(file);
   fputs("name,value,unit,description\n", file);
   for (size_t k = 0; k < kiwi_params_name_count(); ++k) {
+    if (!kiwi_params_applies(p, k)) {
+      continue; /* the general layouts' */
+    }
     double v = 0.0;
     assert_int_equal(kiwi_params_get(p, kiwi_params_name(k), &v, NULL),
                      KIWI_OK);

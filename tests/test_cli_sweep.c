@@ -240,7 +240,7 @@ static void bad_requests(void **state) {
   const cli_case cases[] = {
       {"sweep", "SPEC.json is required"},
       {"sweep /nonexistent.json", "/nonexistent.json"},
-      {bad, ":2: vary.R_7: not a parameter"},
+      {bad, ":2: vary.R_7: not a parameter of this robot"},
       {"sweep x.json --threads 0", "--threads needs a whole number from 1"},
       {"sweep x.json --resume", "--resume needs --out FILE.csv"},
       {"sweep x.json y.json", "unexpected argument"},

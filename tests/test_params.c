@@ -216,7 +216,7 @@ static void set_and_get(void **state) {
                    KIWI_EARG);
 
   assert_int_equal(kiwi_params_set(p, "R_4", 1.0, &err), KIWI_EPARAM);
-  assert_message_has(err.message, "R_4: unknown parameter");
+  assert_message_has(err.message, "R_4: not a parameter of this robot");
   double value = 0.0;
   assert_int_equal(kiwi_params_get(p, "r ", &value, &err), KIWI_EPARAM);
   assert_int_equal(kiwi_params_get(p, NULL, &value, &err), KIWI_EARG);
@@ -247,16 +247,21 @@ static void copy_is_independent(void **state) {
 
 static void name_table(void **state) {
   (void)state;
-  assert_int_equal(kiwi_params_name_count(), 54);
+  /* the Kiwi's 54, the motors of wheels 4 to 8 (30), wheels, the six
+   * per-wheel layout blocks (48) and the six unindexed motor values */
+  assert_int_equal(kiwi_params_name_count(), 139);
   assert_string_equal(kiwi_params_name(0), "l");
   assert_string_equal(kiwi_params_unit(1), "rad");
-  assert_string_equal(kiwi_params_name(42), "imax_speed");
-  assert_string_equal(kiwi_params_name(45), "crr");
-  assert_string_equal(kiwi_params_name(53), "slip_omega");
-  assert_null(kiwi_params_name(54));
-  assert_null(kiwi_params_unit(54));
-  assert_null(kiwi_params_description(54));
-  assert_int_equal(kiwi_params_required(54), 0);
+  assert_string_equal(kiwi_params_name(8 + 7), "L_8");
+  assert_string_equal(kiwi_params_name(72), "imax_speed");
+  assert_string_equal(kiwi_params_name(75), "crr");
+  assert_string_equal(kiwi_params_name(83), "slip_omega");
+  assert_string_equal(kiwi_params_name(84), "wheels");
+  assert_string_equal(kiwi_params_name(138), "B");
+  assert_null(kiwi_params_name(139));
+  assert_null(kiwi_params_unit(139));
+  assert_null(kiwi_params_description(139));
+  assert_int_equal(kiwi_params_required(139), 0);
   int required = 0;
   for (size_t i = 0; i < kiwi_params_name_count(); ++i) {
     required += kiwi_params_required(i);

@@ -166,6 +166,19 @@ KIWI_EXPORT const char *kiwi_params_description(size_t index);
  */
 KIWI_EXPORT int kiwi_params_required(size_t index);
 
+/**
+ * Whether parameter `index` is one that this set uses: for the paper's
+ * Kiwi (no `wheels`) every parameter but those of the general layouts;
+ * for a layout of N wheels, the wheels' own up to N (x_i, y_i, drive_i,
+ * gamma_i, r_i, gear_i and the motors') and the robot's, not l, beta, r or
+ * the unindexed motor values (docs/model.md section 7). `kiwi params`
+ * prints these.
+ * @param params the parameter set
+ * @param index the parameter (0-based, < kiwi_params_name_count())
+ * @return 1 when it applies, 0 when not (or params is NULL, index too large)
+ */
+KIWI_EXPORT int kiwi_params_applies(const kiwi_params *params, size_t index);
+
 KIWI_END_DECLS
 
 #endif /* KIWI_PARAMS_H */

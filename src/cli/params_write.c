@@ -16,7 +16,14 @@ void cli_params_write(FILE *out, const kiwi_params *params, cli_format format,
   } else {
     fprintf(out, "Parameters of %s (SI units):\n", source);
   }
+  size_t last = 0; /* the last one printed, for the JSON commas */
   for (size_t i = 0; i < count; ++i) {
+    last = kiwi_params_applies(params, i) ? i : last;
+  }
+  for (size_t i = 0; i < count; ++i) {
+    if (!kiwi_params_applies(params, i)) {
+      continue;
+    }
     const char *name = kiwi_params_name(i);
     double value = 0.0;
     (void)kiwi_params_get(params, name, &value, NULL);
@@ -24,7 +31,7 @@ void cli_params_write(FILE *out, const kiwi_params *params, cli_format format,
     case KIWI_FORMAT_JSON:
       fprintf(out, "  \"%s\": {\"value\": %.17g, \"unit\": ", name, value);
       cli_json_string(out, kiwi_params_unit(i));
-      fprintf(out, "}%s\n", i + 1 < count ? "," : "");
+      fprintf(out, "}%s\n", i < last ? "," : "");
       break;
     case KIWI_FORMAT_CSV:
       fprintf(out, "%s,%.17g,%s,%s%s%s\n", name, value, kiwi_params_unit(i),

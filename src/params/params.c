@@ -74,6 +74,15 @@ static int kiwi__params_set(kiwi_params *params, const char *name, double value,
   if (index < 0) {
     return index;
   }
+  if (index != KIWI__P_WHEELS && !kiwi_params_applies(params, (size_t)index)) {
+    return kiwi__fail(err, KIWI_EPARAM,
+                      "%s: %s: not a parameter of this robot (%s)", who, name,
+                      kiwi__params_wheels(params) == 0
+                          ? "the Kiwi of l and beta; set wheels first for a "
+                            "general layout"
+                          : "a general layout: its wheels' own values, not "
+                            "l, beta, r or the unindexed ones");
+  }
   int u = 0;
   if (unit != NULL) {
     u = kiwi__param_unit_find((size_t)index, unit, strlen(unit));

@@ -8,6 +8,10 @@
 
 #include "kiwi/params.h"
 
+/* The most wheels a general layout has; the motor blocks have this many
+ * entries (the Kiwi's are the first 3). */
+#define KIWI__WHEELS_MAX 8
+
 /* Index of every parameter in kiwi_params.value and in the table. */
 enum kiwi__param_index {
   KIWI__P_L = 0,                      /* l, m */
@@ -19,15 +23,15 @@ enum kiwi__param_index {
   KIWI__P_M_WHEEL,                    /* m_wheel, kg */
   KIWI__P_G,                          /* g, m/s^2 */
   KIWI__P_IND1,                       /* L_1..L_3, H */
-  KIWI__P_RES1 = KIWI__P_IND1 + 3,    /* R_1..R_3, ohm */
-  KIWI__P_KT1 = KIWI__P_RES1 + 3,     /* kt_1..kt_3, N*m/A */
-  KIWI__P_KE1 = KIWI__P_KT1 + 3,      /* ke_1..ke_3, V*s/rad */
-  KIWI__P_N1 = KIWI__P_KE1 + 3,       /* n_1 */
+  KIWI__P_RES1 = KIWI__P_IND1 + KIWI__WHEELS_MAX,    /* R_1..R_3, ohm */
+  KIWI__P_KT1 = KIWI__P_RES1 + KIWI__WHEELS_MAX,     /* kt_1..kt_3, N*m/A */
+  KIWI__P_KE1 = KIWI__P_KT1 + KIWI__WHEELS_MAX,      /* ke_1..ke_3, V*s/rad */
+  KIWI__P_N1 = KIWI__P_KE1 + KIWI__WHEELS_MAX,       /* n_1 */
   KIWI__P_N2,                         /* n_2 */
   KIWI__P_THETA1,                     /* Theta_1..Theta_3, kg*m^2 */
-  KIWI__P_DAMP1 = KIWI__P_THETA1 + 3, /* B_1..B_3, N*m*s/rad */
+  KIWI__P_DAMP1 = KIWI__P_THETA1 + KIWI__WHEELS_MAX, /* B_1..B_3, N*m*s/rad */
   /* optional, used only by the extended simulator (kiwi/extended.h) */
-  KIWI__P_V_SUPPLY = KIWI__P_DAMP1 + 3, /* V_supply, V (0: no limit) */
+  KIWI__P_V_SUPPLY = KIWI__P_DAMP1 + KIWI__WHEELS_MAX, /* V_supply, V (0: no limit) */
   KIWI__P_TC1,                          /* Tc_1..Tc_3, N*m */
   KIWI__P_TS1 = KIWI__P_TC1 + 3,        /* Ts_1..Ts_3, N*m (0: no Stribeck) */
   KIWI__P_W_STRIBECK = KIWI__P_TS1 + 3, /* w_stribeck, rad/s */
@@ -51,6 +55,20 @@ enum kiwi__param_index {
   KIWI__P_SLIP_XI,  /* slip_xi: body velocity lost to slip along xi */
   KIWI__P_SLIP_ETA, /* slip_eta: along eta */
   KIWI__P_SLIP_OM,  /* slip_omega: of the turning rate */
+  /* a general layout (docs/model.md section 7); wheels = 0: the Kiwi */
+  KIWI__P_WHEELS,                              /* wheels, 3..8 */
+  KIWI__P_X1,                                  /* x_1..x_8, m */
+  KIWI__P_Y1 = KIWI__P_X1 + KIWI__WHEELS_MAX,  /* y_1..y_8, m */
+  KIWI__P_DRIVE1 = KIWI__P_Y1 + KIWI__WHEELS_MAX,  /* drive_1..8, rad */
+  KIWI__P_GAMMA1 = KIWI__P_DRIVE1 + KIWI__WHEELS_MAX, /* gamma_1..8, rad */
+  KIWI__P_R1 = KIWI__P_GAMMA1 + KIWI__WHEELS_MAX,     /* r_1..r_8, m */
+  KIWI__P_GEAR1 = KIWI__P_R1 + KIWI__WHEELS_MAX,      /* gear_1..8 */
+  KIWI__P_L_ALL = KIWI__P_GEAR1 + KIWI__WHEELS_MAX,   /* L, H */
+  KIWI__P_R_ALL,     /* R, ohm */
+  KIWI__P_KT_ALL,    /* kt, N*m/A */
+  KIWI__P_KE_ALL,    /* ke, V*s/rad */
+  KIWI__P_THETA_ALL, /* Theta, kg*m^2 */
+  KIWI__P_B_ALL,     /* B, N*m*s/rad */
   KIWI__P_COUNT
 };
 
@@ -63,7 +81,9 @@ typedef enum kiwi__bound {
   KIWI__BOUND_NONNEGATIVE, /* >= 0 */
   KIWI__BOUND_HALF_RIGHT,  /* strictly between 0 and a right angle */
   KIWI__BOUND_ANY,         /* finite, of either sign */
-  KIWI__BOUND_FRACTION     /* 0 <= value < 1 */
+  KIWI__BOUND_FRACTION,    /* 0 <= value < 1 */
+  KIWI__BOUND_ABS_RIGHT,   /* strictly between -90 and 90 deg */
+  KIWI__BOUND_WHEELS       /* a whole number from 3 to KIWI__WHEELS_MAX */
 } kiwi__bound;
 
 /* A unit a file may give a parameter in. */
@@ -102,6 +122,22 @@ void kiwi__param_unit_list(size_t index, char *dst, size_t cap);
  */
 int kiwi__param_convert(size_t index, int unit, double value, double *si,
                         char *why, size_t cap);
+
+/* The wheels of a general layout, or 0 for the paper's Kiwi. */
+int kiwi__params_wheels(const kiwi_params *params);
+
+/* After a file is read: a Kiwi file must give no layout parameter; a
+ * layout file gets its unindexed motor values copied to the wheels without
+ * their own, and must describe every wheel (params_layout.c). `line` is the
+ * file's last, for the messages. */
+int kiwi__params_layout_finish(kiwi_params *params, const size_t *given_on,
+                               const char *source, size_t line,
+                               kiwi_error *err);
+
+/* A layout set (one made by kiwi_params_set, say) whose every wheel has a
+ * radius and motor values > 0; KIWI_EPARAM naming the first that has not. */
+int kiwi__params_layout_check(const kiwi_params *params, const char *who,
+                              kiwi_error *err);
 
 /* Fills a handle with the defaults of optional parameters, zero elsewhere. */
 void kiwi__params_set_fallbacks(kiwi_params *params);

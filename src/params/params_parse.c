@@ -196,6 +196,9 @@ static int kiwi__check_complete(const kiwi__reader *r) {
                       "'name,value,unit,description'",
                       r->source, r->line);
   }
+  if (kiwi__params_wheels(r->params) != 0) { /* a general layout */
+    return KIWI_OK; /* kiwi__params_layout_finish checks it */
+  }
   char missing[KIWI_ERROR_MESSAGE_SIZE / 2];
   size_t used = 0;
   int count = 0;
@@ -247,6 +250,10 @@ int kiwi_params_parse(kiwi_params **out, const char *text, size_t length,
     ++r.line;
     status = kiwi__read_line(&r, line);
     at = end + 1;
+  }
+  if (status == KIWI_OK && r.header_seen) { /* a layout's rules first */
+    status = kiwi__params_layout_finish(r.params, r.given_on, r.source, r.line,
+                                        err);
   }
   if (status == KIWI_OK) {
     status = kiwi__check_complete(&r);

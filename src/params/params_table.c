@@ -20,10 +20,30 @@
     KIWI__SI(u), {NULL, 0.0, 0.0}, { NULL, 0.0, 0.0 }                          \
   }
 
-#define KIWI__WHEEL(prefix, text, bound, ethon, units)                         \
+/* A per-wheel motor parameter: wheels 1-3 required in a Kiwi file (the
+ * paper's robot), 4-8 for the general layouts (docs/model.md section 7),
+ * where a wheel without its own value takes the unindexed one. */
+#define KIWI__MOTOR(prefix, text, bound, ethon, units)                         \
   {prefix "1", text " (wheel 1)", 1, bound, ethon, 0.0, units},                \
-      {prefix "2", text " (wheel 2)", 1, bound, ethon, 0.0, units}, {          \
-    prefix "3", text " (wheel 3)", 1, bound, ethon, 0.0, units                 \
+      {prefix "2", text " (wheel 2)", 1, bound, ethon, 0.0, units},            \
+      {prefix "3", text " (wheel 3)", 1, bound, ethon, 0.0, units},            \
+      {prefix "4", text " (wheel 4)", 0, bound, 0.0, 0.0, units},            \
+      {prefix "5", text " (wheel 5)", 0, bound, 0.0, 0.0, units},            \
+      {prefix "6", text " (wheel 6)", 0, bound, 0.0, 0.0, units},            \
+      {prefix "7", text " (wheel 7)", 0, bound, 0.0, 0.0, units}, {          \
+    prefix "8", text " (wheel 8)", 0, bound, 0.0, 0.0, units                 \
+  }
+
+/* A per-wheel layout parameter, optional (0 when left out). */
+#define KIWI__LAYOUT(prefix, text, bound, units)                               \
+  {prefix "1", text " (wheel 1)", 0, bound, 0.0, 0.0, units},                  \
+      {prefix "2", text " (wheel 2)", 0, bound, 0.0, 0.0, units},              \
+      {prefix "3", text " (wheel 3)", 0, bound, 0.0, 0.0, units},              \
+      {prefix "4", text " (wheel 4)", 0, bound, 0.0, 0.0, units},              \
+      {prefix "5", text " (wheel 5)", 0, bound, 0.0, 0.0, units},              \
+      {prefix "6", text " (wheel 6)", 0, bound, 0.0, 0.0, units},              \
+      {prefix "7", text " (wheel 7)", 0, bound, 0.0, 0.0, units}, {            \
+    prefix "8", text " (wheel 8)", 0, bound, 0.0, 0.0, units                   \
   }
 
 /* An optional per-wheel parameter: `value` built in and when left out. */
@@ -31,6 +51,11 @@
   {prefix "1", text " (wheel 1)", 0, bound, value, value, units},              \
       {prefix "2", text " (wheel 2)", 0, bound, value, value, units}, {        \
     prefix "3", text " (wheel 3)", 0, bound, value, value, units               \
+  }
+
+#define KIWI__ANGLE_UNITS                                                       \
+  {                                                                            \
+    {"rad", 1.0, KIWI__PI / 2.0}, {"deg", KIWI__DEG, 90.0}, { NULL, 0, 0 }     \
   }
 
 #define KIWI__SPEED_UNITS                                                      \
@@ -58,21 +83,21 @@ const kiwi__param_def kiwi__param_table[KIWI__P_COUNT] = {
      KIWI__BOUND_NONNEGATIVE, 0.238, 0.0, KIWI__ONLY("kg")},
     {"g", "gravitational acceleration (informational)", 0, KIWI__BOUND_POSITIVE,
      9.81, 9.81, KIWI__ONLY("m/s^2")},
-    KIWI__WHEEL("L_", "motor inductance", KIWI__BOUND_POSITIVE, 0.000201,
+    KIWI__MOTOR("L_", "motor inductance", KIWI__BOUND_POSITIVE, 0.000201,
                 KIWI__ONLY("H")),
-    KIWI__WHEEL("R_", "motor resistance", KIWI__BOUND_POSITIVE, 1.7,
+    KIWI__MOTOR("R_", "motor resistance", KIWI__BOUND_POSITIVE, 1.7,
                 KIWI__ONLY("ohm")),
-    KIWI__WHEEL("kt_", "motor torque constant", KIWI__BOUND_POSITIVE, 0.0222,
+    KIWI__MOTOR("kt_", "motor torque constant", KIWI__BOUND_POSITIVE, 0.0222,
                 KIWI__ONLY("N*m/A")),
-    KIWI__WHEEL("ke_", "motor speed constant", KIWI__BOUND_POSITIVE,
+    KIWI__MOTOR("ke_", "motor speed constant", KIWI__BOUND_POSITIVE,
                 0.0023 * KIWI__RPM, KIWI__SPEED_UNITS),
     {"n_1", "gear ratio of the toothed belt (wheel speed / motor speed)", 1,
      KIWI__BOUND_POSITIVE, 0.127, 0.0, KIWI__ONLY("1")},
     {"n_2", "planetary gear ratio (wheel speed / motor speed)", 0,
      KIWI__BOUND_POSITIVE, 1.0, 1.0, KIWI__ONLY("1")},
-    KIWI__WHEEL("Theta_", "resultant inertia of the driving block (eq. 29)",
+    KIWI__MOTOR("Theta_", "resultant inertia of the driving block (eq. 29)",
                 KIWI__BOUND_POSITIVE, 0.024, KIWI__ONLY("kg*m^2")),
-    KIWI__WHEEL("B_", "resultant viscous loss of the driving block (eq. 29)",
+    KIWI__MOTOR("B_", "resultant viscous loss of the driving block (eq. 29)",
                 KIWI__BOUND_NONNEGATIVE, 1.0, KIWI__ONLY("N*m*s/rad")),
     /* the extended model's nonlinear effects: off unless given */
     {"V_supply",
@@ -157,6 +182,41 @@ const kiwi__param_def kiwi__param_table[KIWI__P_COUNT] = {
     {"slip_omega",
      "fraction of the turning rate lost to slip (extended model, floor)", 0,
      KIWI__BOUND_FRACTION, 0.0, 0.0, KIWI__ONLY("1")},
+    /* the general layouts (docs/model.md section 7): a file that gives
+     * `wheels` describes each wheel; one that does not is the Kiwi */
+    {"wheels",
+     "number of wheels of a general layout, 3 to 8 (0 = the paper's Kiwi "
+     "layout of l and beta)",
+     0, KIWI__BOUND_WHEELS, 0.0, 0.0, KIWI__ONLY("1")},
+    KIWI__LAYOUT("x_", "contact point along the body's x axis",
+                 KIWI__BOUND_ANY, KIWI__ONLY("m")),
+    KIWI__LAYOUT("y_", "contact point along the body's y axis",
+                 KIWI__BOUND_ANY, KIWI__ONLY("m")),
+    KIWI__LAYOUT("drive_",
+                 "direction the wheel pushes the body when its motor turns "
+                 "forward, counter-clockwise from x",
+                 KIWI__BOUND_ANY, KIWI__ANGLE_UNITS),
+    KIWI__LAYOUT("gamma_",
+                 "roller angle: 0 for an omni wheel, +-45 deg for mecanum "
+                 "(Lynch and Park, section 13.2)",
+                 KIWI__BOUND_ABS_RIGHT, KIWI__ANGLE_UNITS),
+    KIWI__LAYOUT("r_", "wheel radius (0 = the value of r)",
+                 KIWI__BOUND_POSITIVE, KIWI__ONLY("m")),
+    KIWI__LAYOUT("gear_",
+                 "gear ratio, wheel speed / motor speed (0 = n_1 n_2)",
+                 KIWI__BOUND_POSITIVE, KIWI__ONLY("1")),
+    {"L", "motor inductance of every wheel without L_i", 0,
+     KIWI__BOUND_POSITIVE, 0.0, 0.0, KIWI__ONLY("H")},
+    {"R", "motor resistance of every wheel without R_i", 0,
+     KIWI__BOUND_POSITIVE, 0.0, 0.0, KIWI__ONLY("ohm")},
+    {"kt", "motor torque constant of every wheel without kt_i", 0,
+     KIWI__BOUND_POSITIVE, 0.0, 0.0, KIWI__ONLY("N*m/A")},
+    {"ke", "motor speed constant of every wheel without ke_i", 0,
+     KIWI__BOUND_POSITIVE, 0.0, 0.0, KIWI__SPEED_UNITS},
+    {"Theta", "driving-block inertia of every wheel without Theta_i", 0,
+     KIWI__BOUND_POSITIVE, 0.0, 0.0, KIWI__ONLY("kg*m^2")},
+    {"B", "driving-block viscous loss of every wheel without B_i", 0,
+     KIWI__BOUND_NONNEGATIVE, 0.0, 0.0, KIWI__ONLY("N*m*s/rad")},
 };
 
 static int kiwi__same(const char *a, const char *b, size_t length) {
@@ -212,6 +272,14 @@ int kiwi__param_convert(size_t index, int unit, double value, double *si,
       rule = NULL;
       break;
     case KIWI__BOUND_ANY:
+      break;
+    case KIWI__BOUND_ABS_RIGHT:
+      ok = fabs(value) < u->right;
+      rule = "must be strictly between minus and plus a right angle";
+      break;
+    case KIWI__BOUND_WHEELS:
+      ok = value >= 3.0 && value <= KIWI__WHEELS_MAX && value == floor(value);
+      rule = "must be a whole number from 3 to 8";
       break;
     case KIWI__BOUND_FRACTION:
       ok = value >= 0.0 && value < 1.0;

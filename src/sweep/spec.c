@@ -88,9 +88,16 @@ static int kiwi__spec_vary(const kiwi__spec_reader *r, kiwi_sweep *s,
   char where[48];
   snprintf(where, sizeof where, "vary.%s", name);
   double base = 0.0;
-  if (kiwi_params_get(s->base, name, &base, NULL) != KIWI_OK) {
+  size_t index = 0;
+  while (index < kiwi_params_name_count() &&
+         strcmp(kiwi_params_name(index), name) != 0) {
+    ++index;
+  }
+  if (kiwi_params_get(s->base, name, &base, NULL) != KIWI_OK ||
+      !kiwi_params_applies(s->base, index)) {
     return kiwi__spec_fail(r, key, where,
-                           "not a parameter (kiwi params lists them)");
+                           "not a parameter of this robot (kiwi params "
+                           "lists them)");
   }
   /* a name varied twice is a key twice: the JSON reader refuses it */
   if (s->vary_count == KIWI_SWEEP_MAX_VARY) {
