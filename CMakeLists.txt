@@ -102,6 +102,8 @@ set(KIWI_SOURCES
   src/model/kinematics.c
   src/model/mass_matrix.c
   src/model/model.c
+  src/model/layout.c
+  src/model/layout_model.c
   src/analysis/analysis.c
   src/analysis/channel.c
   src/analysis/dc_gain.c

@@ -31,6 +31,7 @@
 #include "kiwi/frequency.h"
 #include "kiwi/grid.h"
 #include "kiwi/kinematics.h"
+#include "kiwi/layout.h"
 #include "kiwi/lti.h"
 #include "kiwi/margin.h"
 #include "kiwi/matrix.h"

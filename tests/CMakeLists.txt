@@ -19,6 +19,7 @@ set(KIWI_UNIT_TESTS
   test_params
   test_params_errors
   test_kinematics
+  test_layout
   test_mass_matrix
   test_model
   test_lti

@@ -149,7 +149,8 @@ static void bad_files_exit_2(void **state) {
   } edits[] = {
       {"R_2,1.7,ohm,", "#", "R_2: required parameter is missing"},
       {"R_2,1.7,ohm,", "R_1,1.7,ohm,", "R_1: given twice (first on line"},
-      {"R_2,1.7,ohm,", "R_4,1.7,ohm,", ":17: R_4: a parameter of the general layouts"},
+      {"R_2,1.7,ohm,", "R_4,1.7,ohm,",
+       ":17: R_4: a parameter of the general layouts"},
       {"R_2,1.7,ohm,", "R_2,1.7,Ohm,", ":17: R_2: unit 'Ohm' not accepted"},
       {"R_2,1.7,ohm,", "R_2,,ohm,", ":17: R_2: empty value"},
       {"R_2,1.7,ohm,", "R_2,NaN,ohm,", ":17: R_2: value 'NaN' is not a"},
@@ -257,8 +258,7 @@ static void help_names_accepted_options(const char *command, const char *help) {
     snprintf(args, sizeof args, "%s %s --help", command, name);
     run r = kiwi(args);
     if (r.status != 0) {
-      print_error("kiwi %s --help lists %s, which it refuses\n", command,
-                  name);
+      print_error("kiwi %s --help lists %s, which it refuses\n", command, name);
       fail();
     }
     run_free(&r);

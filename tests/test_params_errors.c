@@ -124,8 +124,9 @@ static void unknown_name(void **state) {
   (void)state;
   expect_row(-1, NULL, "R_4,1.7,ohm,\n", KIWI_EPARAM,
              "x.csv:26: R_4: a parameter of the general layouts");
-  expect_row(-1, NULL, "kT_2,1.7,N*m/A,\n", KIWI_EPARAM,
-             "x.csv:26: kT_2: unknown parameter"); /* names are case-sensitive */
+  expect_row(
+      -1, NULL, "kT_2,1.7,N*m/A,\n", KIWI_EPARAM,
+      "x.csv:26: kT_2: unknown parameter"); /* names are case-sensitive */
   expect_row(9, ",1.7,ohm,", NULL, KIWI_EPARSE,
              "x.csv:11: empty parameter name");
 }

@@ -88,8 +88,10 @@ KIWI_EXPORT int kiwi_model_mass_matrix(const kiwi_params *params, double M[9],
  * about 1.6e-5 rad for the Ethon) A could not keep 6 digits, so no model
  * is made; KIWI_ENUMERIC when an entry overflows (L_i near the smallest
  * double, say). beta near 90 deg is well conditioned and accepted.
- * @param[out] out receives the 9-state model (NULL on failure); free it with
- * kiwi_model_free
+ * For a general layout (a parameter set with `wheels`) this is
+ * kiwi_layout_model's (6 + N)-state model (kiwi/layout.h).
+ * @param[out] out receives the 9-state model, or a layout's (NULL on
+ * failure); free it with kiwi_model_free
  * @param params the robot's parameters (not modified)
  * @param err receives the status and a message on failure (may be NULL)
  * @return KIWI_OK, or a negative KIWI_E* status (err says what and where)

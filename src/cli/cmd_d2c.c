@@ -33,7 +33,7 @@ static int cli_d2c_run(const cli_options *options) {
 /* `kiwi d2c`: the options. */
 static const cli_option cli_d2c_options[] = {
     CLI_OPT_SYSTEM(0, "the sampled system (\"ts\" > 0), as "
-                                 "kiwi c2d --format json writes it"),
+                      "kiwi c2d --format json writes it"),
     CLI_OPT_METHOD("zoh|tustin|prewarp",
                    "zoh (default: the matrix logarithm), tustin, or prewarp "
                    "(Tustin prewarped at W0)"),

@@ -16,6 +16,8 @@ void cli_params_write(FILE *out, const kiwi_params *params, cli_format format,
   } else {
     fprintf(out, "Parameters of %s (SI units):\n", source);
   }
+  double wheels = 0.0; /* a layout's wheels: no "[optional]" marks */
+  (void)kiwi_params_get(params, "wheels", &wheels, NULL);
   size_t last = 0; /* the last one printed, for the JSON commas */
   for (size_t i = 0; i < count; ++i) {
     last = kiwi_params_applies(params, i) ? i : last;
@@ -42,7 +44,7 @@ void cli_params_write(FILE *out, const kiwi_params *params, cli_format format,
     case KIWI_FORMAT_TEXT:
       fprintf(out, "  %-8s %22.15g %-10s %s%s\n", name, value,
               kiwi_params_unit(i), kiwi_params_description(i),
-              kiwi_params_required(i) ? "" : " [optional]");
+              kiwi_params_required(i) || wheels > 0.0 ? "" : " [optional]");
       break;
     }
   }

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "base/error.h"
+#include "params/params_internal.h"
 #include "numeric/dense.h"
 #include "design/control_laws.h"
 #include "kiwi/analysis.h"
@@ -315,6 +316,9 @@ int kiwi_body_law(kiwi_lti **out, const kiwi_params *params, double ts,
   const char *who = "kiwi_body_law";
   KIWI__BEGIN_CREATE(out, who, err);
   KIWI__REQUIRE(params, who, err);
+  if (kiwi__params_need_kiwi(params, who, err) != KIWI_OK) {
+    return KIWI_EPARAM;
+  }
   kiwi_body_options defaults = KIWI_BODY_OPTIONS_INIT;
   const kiwi_body_options *o = options != NULL ? options : &defaults;
   int status = kiwi__check_version(o->version, KIWI_BODY_OPTIONS_VERSION,

@@ -9,6 +9,7 @@
 
 #include "base/buffer.h"
 #include "base/error.h"
+#include "params/params_internal.h"
 #include "ident/run_internal.h"
 #include "ident/run_loop.h"
 #include "kiwi/extended.h"
@@ -93,6 +94,9 @@ int kiwi_run_simulate(const kiwi_params *params, const kiwi_measurement *run,
   const char *who = "kiwi_run_simulate";
   KIWI__REQUIRE(params, who, err);
   KIWI__REQUIRE(run, who, err);
+  if (kiwi__params_need_kiwi(params, who, err) != KIWI_OK) {
+    return KIWI_EPARAM;
+  }
   kiwi_run_columns defaults = KIWI_RUN_COLUMNS_INIT;
   const kiwi_run_columns *c = columns != NULL ? columns : &defaults;
   size_t rows = kiwi_measurement_row_count(run);

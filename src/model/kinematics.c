@@ -29,6 +29,9 @@ int kiwi_kinematics_jacobian(const kiwi_params *params, double J[9],
   if (kiwi__need(params, who, "params", err) || kiwi__need(J, who, "J", err)) {
     return KIWI_EARG;
   }
+  if (kiwi__params_need_kiwi(params, who, err)) {
+    return KIWI_EPARAM;
+  }
   double l = params->value[KIWI__P_L];
   double r = params->value[KIWI__P_RADIUS];
   double s = sin(params->value[KIWI__P_BETA]);
@@ -47,6 +50,9 @@ int kiwi_kinematics_body(const kiwi_params *params, double T4[9],
   if (kiwi__need(params, who, "params", err) ||
       kiwi__need(T4, who, "T4", err)) {
     return KIWI_EARG;
+  }
+  if (kiwi__params_need_kiwi(params, who, err)) {
+    return KIWI_EPARAM;
   }
   double l = params->value[KIWI__P_L];
   double r = params->value[KIWI__P_RADIUS];

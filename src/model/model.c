@@ -14,6 +14,7 @@
 
 #include "base/error.h"
 #include "kiwi/kinematics.h"
+#include "kiwi/layout.h"
 #include "kiwi/model.h"
 #include "model/model_internal.h"
 #include "params/params_internal.h"
@@ -159,6 +160,9 @@ int kiwi_model_create(kiwi_lti **out, const kiwi_params *params,
                       kiwi_error *err) {
   KIWI__BEGIN_CREATE(out, "kiwi_model_create", err);
   KIWI__REQUIRE(params, "kiwi_model_create", err);
+  if (kiwi__params_wheels(params) != 0) {
+    return kiwi_layout_model(out, params, err); /* a general layout */
+  }
   double A56[18], T4[9];
   int status = kiwi__mechanics(params, A56, err);
   if (status == KIWI_OK) {

@@ -16,4 +16,12 @@
 int kiwi__model_inverse_inertia(const kiwi_params *params, double Minv[9],
                                 kiwi_error *err);
 
+/*
+ * The wheel-speed matrix H of any layout (N x 3 into H, room for
+ * KIWI_LAYOUT_MAX_WHEELS rows): the Kiwi's closed form, or a layout's rows
+ * after its wheels and rank are checked (KIWI_EPARAM, `who` in messages).
+ */
+int kiwi__layout_jacobian(const kiwi_params *params, double *H, const char *who,
+                          kiwi_error *err);
+
 #endif /* KIWI_SRC_MODEL_INTERNAL_H */

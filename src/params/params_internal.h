@@ -14,24 +14,25 @@
 
 /* Index of every parameter in kiwi_params.value and in the table. */
 enum kiwi__param_index {
-  KIWI__P_L = 0,                      /* l, m */
-  KIWI__P_BETA,                       /* beta, rad */
-  KIWI__P_RADIUS,                     /* r, m */
-  KIWI__P_MASS,                       /* m_r, kg */
-  KIWI__P_BODY_R,                     /* R_r, m */
-  KIWI__P_HEIGHT,                     /* h_r, m */
-  KIWI__P_M_WHEEL,                    /* m_wheel, kg */
-  KIWI__P_G,                          /* g, m/s^2 */
-  KIWI__P_IND1,                       /* L_1..L_3, H */
-  KIWI__P_RES1 = KIWI__P_IND1 + KIWI__WHEELS_MAX,    /* R_1..R_3, ohm */
-  KIWI__P_KT1 = KIWI__P_RES1 + KIWI__WHEELS_MAX,     /* kt_1..kt_3, N*m/A */
-  KIWI__P_KE1 = KIWI__P_KT1 + KIWI__WHEELS_MAX,      /* ke_1..ke_3, V*s/rad */
-  KIWI__P_N1 = KIWI__P_KE1 + KIWI__WHEELS_MAX,       /* n_1 */
-  KIWI__P_N2,                         /* n_2 */
-  KIWI__P_THETA1,                     /* Theta_1..Theta_3, kg*m^2 */
+  KIWI__P_L = 0,                                  /* l, m */
+  KIWI__P_BETA,                                   /* beta, rad */
+  KIWI__P_RADIUS,                                 /* r, m */
+  KIWI__P_MASS,                                   /* m_r, kg */
+  KIWI__P_BODY_R,                                 /* R_r, m */
+  KIWI__P_HEIGHT,                                 /* h_r, m */
+  KIWI__P_M_WHEEL,                                /* m_wheel, kg */
+  KIWI__P_G,                                      /* g, m/s^2 */
+  KIWI__P_IND1,                                   /* L_1..L_3, H */
+  KIWI__P_RES1 = KIWI__P_IND1 + KIWI__WHEELS_MAX, /* R_1..R_3, ohm */
+  KIWI__P_KT1 = KIWI__P_RES1 + KIWI__WHEELS_MAX,  /* kt_1..kt_3, N*m/A */
+  KIWI__P_KE1 = KIWI__P_KT1 + KIWI__WHEELS_MAX,   /* ke_1..ke_3, V*s/rad */
+  KIWI__P_N1 = KIWI__P_KE1 + KIWI__WHEELS_MAX,    /* n_1 */
+  KIWI__P_N2,                                     /* n_2 */
+  KIWI__P_THETA1,                                 /* Theta_1..Theta_3, kg*m^2 */
   KIWI__P_DAMP1 = KIWI__P_THETA1 + KIWI__WHEELS_MAX, /* B_1..B_3, N*m*s/rad */
   /* optional, used only by the extended simulator (kiwi/extended.h) */
-  KIWI__P_V_SUPPLY = KIWI__P_DAMP1 + KIWI__WHEELS_MAX, /* V_supply, V (0: no limit) */
+  KIWI__P_V_SUPPLY =
+      KIWI__P_DAMP1 + KIWI__WHEELS_MAX, /* V_supply, V (0: no limit) */
   KIWI__P_TC1,                          /* Tc_1..Tc_3, N*m */
   KIWI__P_TS1 = KIWI__P_TC1 + 3,        /* Ts_1..Ts_3, N*m (0: no Stribeck) */
   KIWI__P_W_STRIBECK = KIWI__P_TS1 + 3, /* w_stribeck, rad/s */
@@ -56,19 +57,19 @@ enum kiwi__param_index {
   KIWI__P_SLIP_ETA, /* slip_eta: along eta */
   KIWI__P_SLIP_OM,  /* slip_omega: of the turning rate */
   /* a general layout (docs/model.md section 7); wheels = 0: the Kiwi */
-  KIWI__P_WHEELS,                              /* wheels, 3..8 */
-  KIWI__P_X1,                                  /* x_1..x_8, m */
-  KIWI__P_Y1 = KIWI__P_X1 + KIWI__WHEELS_MAX,  /* y_1..y_8, m */
-  KIWI__P_DRIVE1 = KIWI__P_Y1 + KIWI__WHEELS_MAX,  /* drive_1..8, rad */
+  KIWI__P_WHEELS,                                     /* wheels, 3..8 */
+  KIWI__P_X1,                                         /* x_1..x_8, m */
+  KIWI__P_Y1 = KIWI__P_X1 + KIWI__WHEELS_MAX,         /* y_1..y_8, m */
+  KIWI__P_DRIVE1 = KIWI__P_Y1 + KIWI__WHEELS_MAX,     /* drive_1..8, rad */
   KIWI__P_GAMMA1 = KIWI__P_DRIVE1 + KIWI__WHEELS_MAX, /* gamma_1..8, rad */
   KIWI__P_R1 = KIWI__P_GAMMA1 + KIWI__WHEELS_MAX,     /* r_1..r_8, m */
   KIWI__P_GEAR1 = KIWI__P_R1 + KIWI__WHEELS_MAX,      /* gear_1..8 */
   KIWI__P_L_ALL = KIWI__P_GEAR1 + KIWI__WHEELS_MAX,   /* L, H */
-  KIWI__P_R_ALL,     /* R, ohm */
-  KIWI__P_KT_ALL,    /* kt, N*m/A */
-  KIWI__P_KE_ALL,    /* ke, V*s/rad */
-  KIWI__P_THETA_ALL, /* Theta, kg*m^2 */
-  KIWI__P_B_ALL,     /* B, N*m*s/rad */
+  KIWI__P_R_ALL,                                      /* R, ohm */
+  KIWI__P_KT_ALL,                                     /* kt, N*m/A */
+  KIWI__P_KE_ALL,                                     /* ke, V*s/rad */
+  KIWI__P_THETA_ALL,                                  /* Theta, kg*m^2 */
+  KIWI__P_B_ALL,                                      /* B, N*m*s/rad */
   KIWI__P_COUNT
 };
 
@@ -138,6 +139,12 @@ int kiwi__params_layout_finish(kiwi_params *params, const size_t *given_on,
  * radius and motor values > 0; KIWI_EPARAM naming the first that has not. */
 int kiwi__params_layout_check(const kiwi_params *params, const char *who,
                               kiwi_error *err);
+
+/* KIWI_OK for the paper's Kiwi; KIWI_EPARAM naming `who` for a general
+ * layout, in the functions that take the Kiwi alone (its closed-form
+ * kinematics, the extended model, the measured runs, the body laws). */
+int kiwi__params_need_kiwi(const kiwi_params *params, const char *who,
+                           kiwi_error *err);
 
 /* Fills a handle with the defaults of optional parameters, zero elsewhere. */
 void kiwi__params_set_fallbacks(kiwi_params *params);

@@ -112,8 +112,8 @@ static int kiwi__spread_defaults(kiwi_params *params, const size_t *given_on,
   for (int i = 0; i < KIWI__P_COUNT; ++i) {
     const kiwi__block *block = NULL;
     int wheel = kiwi__wheel_of(i, &block);
-    if (given_on[i] != 0 && (wheel > wheels || i == KIWI__P_L ||
-                             i == KIWI__P_BETA)) {
+    if (given_on[i] != 0 &&
+        (wheel > wheels || i == KIWI__P_L || i == KIWI__P_BETA)) {
       return kiwi__fail(err, KIWI_EPARAM,
                         "%s:%zu: %s: not a parameter of this layout "
                         "(wheels = %d%s)",
@@ -130,17 +130,16 @@ static int kiwi__spread_defaults(kiwi_params *params, const size_t *given_on,
 int kiwi__params_layout_check(const kiwi_params *params, const char *who,
                               kiwi_error *err) {
   int wheels = kiwi__params_wheels(params);
-  static const int positive[] = {KIWI__P_R1,   KIWI__P_IND1, KIWI__P_RES1,
-                                 KIWI__P_KT1,  KIWI__P_KE1,  KIWI__P_THETA1};
+  static const int positive[] = {KIWI__P_R1,  KIWI__P_IND1, KIWI__P_RES1,
+                                 KIWI__P_KT1, KIWI__P_KE1,  KIWI__P_THETA1};
   static const char *const fallback[] = {"r", "L", "R", "kt", "ke", "Theta"};
   for (int w = 0; w < wheels; ++w) {
     for (size_t k = 0; k < sizeof positive / sizeof positive[0]; ++k) {
       if (!(params->value[positive[k] + w] > 0.0)) {
         return kiwi__fail(err, KIWI_EPARAM,
-                          "%s: wheel %d has no %s: give %s or %s",
-                          who, w + 1, kiwi__param_table[positive[k] + w].name,
+                          "%s: wheel %d has no %s: give %s or %s", who, w + 1,
                           kiwi__param_table[positive[k] + w].name,
-                          fallback[k]);
+                          kiwi__param_table[positive[k] + w].name, fallback[k]);
       }
     }
   }
@@ -195,4 +194,18 @@ int kiwi__params_layout_finish(kiwi_params *params, const size_t *given_on,
     status = kiwi__params_layout_check(params, who, err);
   }
   return status;
+}
+
+int kiwi__params_need_kiwi(const kiwi_params *params, const char *who,
+                           kiwi_error *err) {
+  int wheels = kiwi__params_wheels(params);
+  if (wheels == 0) {
+    return KIWI_OK;
+  }
+  return kiwi__fail(err, KIWI_EPARAM,
+                    "%s: the parameters describe a general layout of %d "
+                    "wheels, not the Kiwi of l and beta; this takes the Kiwi "
+                    "alone so far (kiwi/layout.h has the kinematics and the "
+                    "linear model of any layout)",
+                    who, wheels);
 }

@@ -252,8 +252,8 @@ int kiwi_params_parse(kiwi_params **out, const char *text, size_t length,
     at = end + 1;
   }
   if (status == KIWI_OK && r.header_seen) { /* a layout's rules first */
-    status = kiwi__params_layout_finish(r.params, r.given_on, r.source, r.line,
-                                        err);
+    status =
+        kiwi__params_layout_finish(r.params, r.given_on, r.source, r.line, err);
   }
   if (status == KIWI_OK) {
     status = kiwi__check_complete(&r);

@@ -27,11 +27,11 @@
   {prefix "1", text " (wheel 1)", 1, bound, ethon, 0.0, units},                \
       {prefix "2", text " (wheel 2)", 1, bound, ethon, 0.0, units},            \
       {prefix "3", text " (wheel 3)", 1, bound, ethon, 0.0, units},            \
-      {prefix "4", text " (wheel 4)", 0, bound, 0.0, 0.0, units},            \
-      {prefix "5", text " (wheel 5)", 0, bound, 0.0, 0.0, units},            \
-      {prefix "6", text " (wheel 6)", 0, bound, 0.0, 0.0, units},            \
-      {prefix "7", text " (wheel 7)", 0, bound, 0.0, 0.0, units}, {          \
-    prefix "8", text " (wheel 8)", 0, bound, 0.0, 0.0, units                 \
+      {prefix "4", text " (wheel 4)", 0, bound, 0.0, 0.0, units},              \
+      {prefix "5", text " (wheel 5)", 0, bound, 0.0, 0.0, units},              \
+      {prefix "6", text " (wheel 6)", 0, bound, 0.0, 0.0, units},              \
+      {prefix "7", text " (wheel 7)", 0, bound, 0.0, 0.0, units}, {            \
+    prefix "8", text " (wheel 8)", 0, bound, 0.0, 0.0, units                   \
   }
 
 /* A per-wheel layout parameter, optional (0 when left out). */
@@ -53,7 +53,7 @@
     prefix "3", text " (wheel 3)", 0, bound, value, value, units               \
   }
 
-#define KIWI__ANGLE_UNITS                                                       \
+#define KIWI__ANGLE_UNITS                                                      \
   {                                                                            \
     {"rad", 1.0, KIWI__PI / 2.0}, {"deg", KIWI__DEG, 90.0}, { NULL, 0, 0 }     \
   }
@@ -188,10 +188,10 @@ const kiwi__param_def kiwi__param_table[KIWI__P_COUNT] = {
      "number of wheels of a general layout, 3 to 8 (0 = the paper's Kiwi "
      "layout of l and beta)",
      0, KIWI__BOUND_WHEELS, 0.0, 0.0, KIWI__ONLY("1")},
-    KIWI__LAYOUT("x_", "contact point along the body's x axis",
-                 KIWI__BOUND_ANY, KIWI__ONLY("m")),
-    KIWI__LAYOUT("y_", "contact point along the body's y axis",
-                 KIWI__BOUND_ANY, KIWI__ONLY("m")),
+    KIWI__LAYOUT("x_", "contact point along the body's x axis", KIWI__BOUND_ANY,
+                 KIWI__ONLY("m")),
+    KIWI__LAYOUT("y_", "contact point along the body's y axis", KIWI__BOUND_ANY,
+                 KIWI__ONLY("m")),
     KIWI__LAYOUT("drive_",
                  "direction the wheel pushes the body when its motor turns "
                  "forward, counter-clockwise from x",
@@ -202,8 +202,7 @@ const kiwi__param_def kiwi__param_table[KIWI__P_COUNT] = {
                  KIWI__BOUND_ABS_RIGHT, KIWI__ANGLE_UNITS),
     KIWI__LAYOUT("r_", "wheel radius (0 = the value of r)",
                  KIWI__BOUND_POSITIVE, KIWI__ONLY("m")),
-    KIWI__LAYOUT("gear_",
-                 "gear ratio, wheel speed / motor speed (0 = n_1 n_2)",
+    KIWI__LAYOUT("gear_", "gear ratio, wheel speed / motor speed (0 = n_1 n_2)",
                  KIWI__BOUND_POSITIVE, KIWI__ONLY("1")),
     {"L", "motor inductance of every wheel without L_i", 0,
      KIWI__BOUND_POSITIVE, 0.0, 0.0, KIWI__ONLY("H")},

@@ -176,6 +176,9 @@ static int kiwi__extended_setup(kiwi__extended *e, const kiwi_params *params,
                                 const kiwi_extended_options *ext,
                                 const char *who, kiwi_error *err) {
   const double *v = params->value;
+  if (kiwi__params_need_kiwi(params, who, err) != KIWI_OK) {
+    return KIWI_EPARAM;
+  }
   int checked = kiwi__check_version(ext->version, KIWI_EXTENDED_OPTIONS_VERSION,
                                     "kiwi_extended_options", who, err);
   if (checked != KIWI_OK) {

@@ -1,0 +1,554 @@
+/*
+ * kiwi/layout.h: general layouts of N omni or mecanum wheels. The Kiwi
+ * described as a layout reproduces the paper's 9-state model (similarity
+ * and transfer functions to 1e-12); the wheel-speed matrix against the
+ * ros2 mecanum_drive_controller's formulas and against closed forms of
+ * pure translation and rotation; the energy balance of random layouts;
+ * exact zeros of symmetric layouts; least squares; refusals.
+ */
+#include <float.h>
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "kiwi.h"
+#include "test_util.h"
+
+static double get(const kiwi_params *p, const char *name) {
+  double value = 0.0;
+  assert_int_equal(kiwi_params_get(p, name, &value, NULL), KIWI_OK);
+  return value;
+}
+
+static void set(kiwi_params *p, const char *name, double value) {
+  kiwi_error err = KIWI_ERROR_INIT;
+  int status = kiwi_params_set(p, name, value, &err);
+  if (status != KIWI_OK) {
+    print_error("%s\n", err.message);
+  }
+  assert_int_equal(status, KIWI_OK);
+}
+
+static void set_i(kiwi_params *p, const char *prefix, size_t i, double v) {
+  char name[32];
+  snprintf(name, sizeof name, "%s%zu", prefix, i + 1);
+  set(p, name, v);
+}
+
+/* The Kiwi of `kiwi` written as a three-wheel layout. */
+static kiwi_params *as_layout(const kiwi_params *kiwi) {
+  kiwi_params *p = NULL;
+  assert_int_equal(kiwi_params_copy(&p, kiwi, NULL), KIWI_OK);
+  kiwi_wheel w[3];
+  for (size_t i = 0; i < 3; ++i) {
+    assert_int_equal(kiwi_layout_wheel(kiwi, i, &w[i], NULL), KIWI_OK);
+  }
+  set(p, "wheels", 3);
+  for (size_t i = 0; i < 3; ++i) {
+    set_i(p, "x_", i, w[i].x);
+    set_i(p, "y_", i, w[i].y);
+    set_i(p, "drive_", i, w[i].drive);
+    set_i(p, "r_", i, w[i].r);
+  }
+  return p;
+}
+
+static kiwi_params *load(const char *relative) {
+  char path[1024];
+  snprintf(path, sizeof path, "%s/%s", KIWI_SOURCE_DIR, relative);
+  kiwi_params *p = NULL;
+  kiwi_error err = KIWI_ERROR_INIT;
+  int status = kiwi_params_load(&p, path, &err);
+  if (status != KIWI_OK) {
+    print_error("%s\n", err.message);
+  }
+  assert_int_equal(status, KIWI_OK);
+  return p;
+}
+
+static kiwi_lti *model(const kiwi_params *p) {
+  kiwi_lti *sys = NULL;
+  kiwi_error err = KIWI_ERROR_INIT;
+  int status = kiwi_model_create(&sys, p, &err);
+  if (status != KIWI_OK) {
+    print_error("%s\n", err.message);
+  }
+  assert_int_equal(status, KIWI_OK);
+  return sys;
+}
+
+/* Row-major product C = A B (n x k times k x m). */
+static void mul(const double *A, const double *B, double *C, size_t n, size_t k,
+                size_t m) {
+  for (size_t i = 0; i < n; ++i) {
+    for (size_t j = 0; j < m; ++j) {
+      double sum = 0.0;
+      for (size_t l = 0; l < k; ++l) {
+        sum += A[k * i + l] * B[m * l + j];
+      }
+      C[m * i + j] = sum;
+    }
+  }
+}
+
+/* The old state is T x_new with T = blkdiag(H, H, I): A_old T = T A_new,
+ * B_old = T B_new, C_old T = C_new, to 1e-12 of each matrix. */
+static void check_similarity(const kiwi_lti *old, const kiwi_lti *new_,
+                             const double H[9]) {
+  enum { N = 9 };
+  double T[N * N] = {0};
+  for (size_t i = 0; i < 3; ++i) {
+    for (size_t j = 0; j < 3; ++j) {
+      T[N * i + j] = H[3 * i + j];
+      T[N * (3 + i) + 3 + j] = H[3 * i + j];
+    }
+    T[N * (6 + i) + 6 + i] = 1.0;
+  }
+  double left[N * N], right[N * N], tb[N * 3], ct[12 * N];
+  mul(kiwi_lti_data(old, KIWI_LTI_A), T, left, N, N, N);
+  mul(T, kiwi_lti_data(new_, KIWI_LTI_A), right, N, N, N);
+  assert_array_close(left, right, N * N, 1e-12);
+  mul(T, kiwi_lti_data(new_, KIWI_LTI_B), tb, N, N, 3);
+  assert_array_close(tb, kiwi_lti_data(old, KIWI_LTI_B), N * 3, 1e-12);
+  mul(kiwi_lti_data(old, KIWI_LTI_C), T, ct, 12, N, N);
+  assert_array_close(ct, kiwi_lti_data(new_, KIWI_LTI_C), 12 * N, 1e-12);
+}
+
+/* Every channel's frequency response to 1e-12 of its output's largest
+ * magnitude, on 40 frequencies from 0.01 to 1e4 rad/s; and its num and den
+ * to 1e-10 (the polynomial coefficients of a minimal realisation carry the
+ * rounding of its reduction, which differs between two bases of the state
+ * space by some 1e-11 here). */
+static void check_transfer_functions(const kiwi_lti *a, const kiwi_lti *b) {
+  enum { W = 40 };
+  size_t p = kiwi_lti_output_count(a), m = kiwi_lti_input_count(a);
+  double w[W];
+  for (size_t k = 0; k < W; ++k) {
+    w[k] = pow(10.0, -2.0 + 6.0 * (double)k / (W - 1));
+  }
+  size_t size = p * m * W;
+  double *re = malloc(4 * size * sizeof(double));
+  assert_non_null(re);
+  double *im = re + size, *re2 = im + size, *im2 = re2 + size;
+  assert_int_equal(kiwi_lti_freqresp(a, w, W, re, im, size, NULL), KIWI_OK);
+  assert_int_equal(kiwi_lti_freqresp(b, w, W, re2, im2, size, NULL), KIWI_OK);
+  for (size_t i = 0; i < p; ++i) { /* per output, over its inputs */
+    double largest = 0.0, error = 0.0;
+    for (size_t at = i * m * W; at < (i + 1) * m * W; ++at) {
+      largest = fmax(largest, hypot(re[at], im[at]));
+      error = fmax(error, hypot(re[at] - re2[at], im[at] - im2[at]));
+    }
+    if (!(error <= 1e-12 * largest)) {
+      print_error("output %zu: error %.3g of %.3g\n", i, error, largest);
+      fail();
+    }
+  }
+  free(re);
+  kiwi_transfer *ta = kiwi_test_transfer(a), *tb = kiwi_test_transfer(b);
+  size_t cancelled = 0;
+  for (size_t i = 0; i < p; ++i) {
+    for (size_t j = 0; j < m; ++j) {
+      kiwi_tf_view va, vb;
+      assert_int_equal(kiwi_transfer_tf(ta, i, j, &va, NULL), KIWI_OK);
+      assert_int_equal(kiwi_transfer_tf(tb, i, j, &vb, NULL), KIWI_OK);
+      if (va.num_degree != vb.num_degree || va.den_degree != vb.den_degree) {
+        /* one basis's staircase cancels a pole at 0 against a zero at 0
+         * (phi_1 / u_2 of the Kiwi: dphi_1 has no DC gain from u_2) that
+         * the other keeps at 1e-13; the responses agree (above) */
+        assert_int_equal(va.num_degree + 1, vb.num_degree);
+        assert_int_equal(va.den_degree + 1, vb.den_degree);
+        assert_true(fabs(vb.den[vb.den_degree]) <= 1e-12 * fabs(vb.den[0]) ||
+                    vb.den[vb.den_degree] == 0.0);
+        ++cancelled;
+        continue;
+      }
+      assert_array_close(vb.num, va.num, va.num_degree + 1, 1e-10);
+      assert_array_close(vb.den, va.den, va.den_degree + 1, 1e-10);
+    }
+  }
+  assert_true(cancelled <= 6); /* the wheel angles from the other motors */
+  kiwi_transfer_free(ta);
+  kiwi_transfer_free(tb);
+}
+
+/* The paper's Kiwi and the same robot described as a layout. */
+static void kiwi_as_layout_is_the_paper_model(void **state) {
+  (void)state;
+  const char *files[] = {NULL, "params/robotino.csv"};
+  for (size_t f = 0; f < 2; ++f) {
+    kiwi_params *kiwi = NULL;
+    if (files[f] == NULL) {
+      assert_int_equal(kiwi_params_create_ethon(&kiwi, NULL), KIWI_OK);
+    } else {
+      kiwi = load(files[f]);
+    }
+    kiwi_params *layout = as_layout(kiwi);
+    double J[9], H[9];
+    assert_int_equal(kiwi_kinematics_jacobian(kiwi, J, NULL), KIWI_OK);
+    assert_int_equal(kiwi_layout_jacobian(layout, H, 9, NULL), KIWI_OK);
+    assert_array_close(H, J, 9, 1e-14);
+    kiwi_lti *old = model(kiwi), *general = model(layout);
+    assert_int_equal(kiwi_lti_state_count(general), 9);
+    assert_int_equal(kiwi_lti_output_count(general), 12);
+    check_similarity(old, general, J);
+    check_transfer_functions(old, general);
+    for (size_t i = 0; i < 12; ++i) {
+      assert_string_equal(kiwi_lti_name(old, KIWI_LTI_OUTPUT, i),
+                          kiwi_lti_name(general, KIWI_LTI_OUTPUT, i));
+    }
+    kiwi_lti_free(old);
+    kiwi_lti_free(general);
+    kiwi_params_free(layout);
+    kiwi_params_free(kiwi);
+  }
+}
+
+/* ros2_controllers' mecanum_drive_controller (its inverse kinematics):
+ *   fl = (vx - vy - k w) / r, fr = (vx + vy + k w) / r,
+ *   rl = (vx + vy - k w) / r, rr = (vx - vy + k w) / r, k = lx + ly,
+ * for wheels at (lx, ly), (lx, -ly), (-lx, ly), (-lx, -ly) driving along
+ * x with rollers at -45, +45, +45, -45 deg. */
+static void mecanum_matches_ros2_formula(void **state) {
+  (void)state;
+  kiwi_params *p = load("params/youbot-base.csv");
+  assert_int_equal(kiwi_layout_wheel_count(p), 4);
+  kiwi_wheel fl;
+  assert_int_equal(kiwi_layout_wheel(p, 0, &fl, NULL), KIWI_OK);
+  double lx = fl.x, ly = fl.y, r = fl.r, k = lx + ly;
+  const double bodies[3][3] = {{0.3, 0, 0}, {0, -0.2, 0}, {0.1, 0.25, 0.7}};
+  for (size_t b = 0; b < 3; ++b) {
+    double vx = bodies[b][0], vy = bodies[b][1], w = bodies[b][2];
+    const double want[4] = {(vx - vy - k * w) / r, (vx + vy + k * w) / r,
+                            (vx + vy - k * w) / r, (vx - vy + k * w) / r};
+    double got[4];
+    assert_int_equal(kiwi_layout_body_to_wheels(p, bodies[b], got, 4, NULL),
+                     KIWI_OK);
+    assert_array_close(got, want, 4, 1e-14);
+    double back[3];
+    assert_int_equal(kiwi_layout_wheels_to_body(p, got, 4, back, NULL),
+                     KIWI_OK);
+    assert_array_close(back, bodies[b], 3, 1e-13);
+  }
+  kiwi_params_free(p);
+}
+
+/* A symmetric mecanum base driven by equal voltages goes straight ahead
+ * at the closed-form speed, with exactly no sideways or turning part:
+ *   v = kt U r / (R B + kt ke / n)     (steady state of one wheel). */
+static void mecanum_straight_closed_form(void **state) {
+  (void)state;
+  kiwi_params *p = load("params/youbot-base.csv");
+  kiwi_lti *sys = model(p);
+  size_t n = 4, ny = 3 * n + 3;
+  double G[15 * 4];
+  assert_int_equal(
+      kiwi_lti_dc_gain(sys, NULL, G, sizeof G / sizeof G[0], NULL, NULL),
+      KIWI_OK);
+  double v[3] = {0, 0, 0};
+  for (size_t j = 0; j < n; ++j) {
+    for (size_t k = 0; k < 3; ++k) {
+      v[k] += G[n * (ny - 3 + k) + j]; /* U = 1 V on every motor */
+    }
+  }
+  kiwi_wheel w;
+  assert_int_equal(kiwi_layout_wheel(p, 0, &w, NULL), KIWI_OK);
+  double kt = get(p, "kt_1"), ke = get(p, "ke_1"), R = get(p, "R_1");
+  double B = get(p, "B_1");
+  assert_close(v[0], kt * w.r / (R * B + kt * ke / w.gear), 1e-12);
+  assert_true(fabs(v[1]) <= 1e-12 * fabs(v[0]));
+  assert_true(fabs(v[2]) <= 1e-12 * fabs(v[0]));
+  kiwi_lti_free(sys);
+  kiwi_params_free(p);
+}
+
+/* A four-wheel omni base in X: pure rotation gives every wheel
+ * omega rho / r; the channel from a wheel to the velocity it cannot
+ * produce is exactly zero in the + layout. */
+static void omni_rotation_and_exact_zeros(void **state) {
+  (void)state;
+  kiwi_params *p = load("params/omni4-x.csv");
+  kiwi_wheel w;
+  assert_int_equal(kiwi_layout_wheel(p, 0, &w, NULL), KIWI_OK);
+  double rho = hypot(w.x, w.y), wheels[4];
+  const double spin[3] = {0, 0, 1.5};
+  assert_int_equal(kiwi_layout_body_to_wheels(p, spin, wheels, 4, NULL),
+                   KIWI_OK);
+  for (size_t i = 0; i < 4; ++i) {
+    assert_close(wheels[i], 1.5 * rho / w.r, 1e-14);
+  }
+  kiwi_params_free(p);
+  /* the + layout: wheel 1 at (d, 0) drives along y only */
+  p = load("params/omni4-x.csv");
+  const double plus[4][3] = {
+      {0.2, 0, 90}, {0, 0.2, 180}, {-0.2, 0, 270}, {0, -0.2, 0}};
+  for (size_t i = 0; i < 4; ++i) {
+    set_i(p, "x_", i, plus[i][0]);
+    set_i(p, "y_", i, plus[i][1]);
+    char name[16];
+    snprintf(name, sizeof name, "drive_%zu", i + 1);
+    assert_int_equal(
+        kiwi_params_set_with_unit(p, name, plus[i][2], "deg", NULL), KIWI_OK);
+  }
+  double H[12];
+  assert_int_equal(kiwi_layout_jacobian(p, H, 12, NULL), KIWI_OK);
+  assert_true(H[0] == 0.0 && H[3 * 1 + 1] == 0.0); /* exact, not 6e-17 */
+  kiwi_lti *sys = model(p);
+  const double *A = kiwi_lti_data(sys, KIWI_LTI_A);
+  size_t nx = 10;
+  /* v_xi' (row 3) does not depend on i_1 (column 6), nor v_eta' on i_2 */
+  assert_true(A[nx * 3 + 6] == 0.0);
+  assert_true(A[nx * 4 + 7] == 0.0);
+  kiwi_lti_free(sys);
+  kiwi_params_free(p);
+}
+
+/* A uniform number in [0, 1) from a 32-bit LCG (Numerical Recipes'). */
+static double uniform(unsigned *seed) {
+  *seed = *seed * 1664525u + 1013904223u;
+  return (double)(*seed >> 8) / 16777216.0;
+}
+
+/* A random layout of n wheels (kt = ke, so that the motors convert power
+ * without loss). */
+static kiwi_params *random_layout(size_t n, unsigned *seed) {
+  kiwi_params *p = load("params/omni4-x.csv");
+  set(p, "wheels", (double)n);
+  for (size_t i = 0; i < n; ++i) {
+    double angle = 2.0 * M_PI * ((double)i + 0.3 * uniform(seed)) / (double)n;
+    double dist = 0.1 + 0.2 * uniform(seed);
+    set_i(p, "x_", i, dist * cos(angle));
+    set_i(p, "y_", i, dist * sin(angle));
+    set_i(p, "drive_", i, angle + M_PI / 2 + 0.4 * uniform(seed));
+    set_i(p, "gamma_", i, 0.6 * uniform(seed) - 0.3);
+    set_i(p, "r_", i, 0.03 + 0.03 * uniform(seed));
+    set_i(p, "gear_", i, 0.05 + 0.1 * uniform(seed));
+    double k = 0.01 + 0.03 * uniform(seed);
+    set_i(p, "kt_", i, k);
+    set_i(p, "ke_", i, k);
+    set_i(p, "L_", i, 1e-4 + 1e-3 * uniform(seed));
+    set_i(p, "R_", i, 0.5 + 2.0 * uniform(seed));
+    set_i(p, "Theta_", i, 0.001 + 0.02 * uniform(seed));
+    set_i(p, "B_", i, 0.01 + 0.5 * uniform(seed));
+  }
+  return p;
+}
+
+/* Power in = copper and viscous losses + the rate of change of the
+ * kinetic and magnetic energy, at random states and inputs:
+ *   sum u_i i_i = sum R_i i_i^2 + sum (B_i / n_i) w_i^2
+ *                 + b . Mt b' + sum L_i i_i i_i',
+ * Mt = M_b + H^T diag(Theta_i / n_i) H computed here from H. */
+static void energy_balance_of_random_layouts(void **state) {
+  (void)state;
+  unsigned seed = 7;
+  for (size_t n = 3; n <= 8; ++n) {
+    kiwi_params *p = random_layout(n, &seed);
+    kiwi_lti *sys = model(p);
+    size_t nx = 6 + n;
+    double H[24], Mt[9] = {0};
+    assert_int_equal(kiwi_layout_jacobian(p, H, 24, NULL), KIWI_OK);
+    double m = get(p, "m_r"), rr = get(p, "R_r");
+    Mt[0] = Mt[4] = m;
+    Mt[8] = 0.5 * m * rr * rr;
+    for (size_t i = 0; i < n; ++i) {
+      kiwi_wheel w;
+      assert_int_equal(kiwi_layout_wheel(p, i, &w, NULL), KIWI_OK);
+      char name[16];
+      snprintf(name, sizeof name, "Theta_%zu", i + 1);
+      double t = get(p, name) / w.gear;
+      for (size_t a = 0; a < 3; ++a) {
+        for (size_t b = 0; b < 3; ++b) {
+          Mt[3 * a + b] += H[3 * i + a] * t * H[3 * i + b];
+        }
+      }
+    }
+    double x[14], u[8], dx[14];
+    for (size_t k = 0; k < nx; ++k) {
+      x[k] = 2.0 * uniform(&seed) - 1.0;
+    }
+    for (size_t k = 0; k < n; ++k) {
+      u[k] = 24.0 * uniform(&seed) - 12.0;
+    }
+    const double *A = kiwi_lti_data(sys, KIWI_LTI_A);
+    const double *B = kiwi_lti_data(sys, KIWI_LTI_B);
+    for (size_t r = 0; r < nx; ++r) {
+      dx[r] = 0.0;
+      for (size_t c = 0; c < nx; ++c) {
+        dx[r] += A[nx * r + c] * x[c];
+      }
+      for (size_t c = 0; c < n; ++c) {
+        dx[r] += B[n * r + c] * u[c];
+      }
+    }
+    double in = 0.0, loss = 0.0, stored = 0.0, scale = 0.0;
+    for (size_t a = 0; a < 3; ++a) {
+      for (size_t b = 0; b < 3; ++b) {
+        stored += x[3 + a] * Mt[3 * a + b] * dx[3 + b];
+      }
+    }
+    for (size_t i = 0; i < n; ++i) {
+      kiwi_wheel w;
+      assert_int_equal(kiwi_layout_wheel(p, i, &w, NULL), KIWI_OK);
+      char name[16];
+      double wheel =
+          H[3 * i] * x[3] + H[3 * i + 1] * x[4] + H[3 * i + 2] * x[5];
+      double cur = x[6 + i];
+      snprintf(name, sizeof name, "R_%zu", i + 1);
+      double copper = get(p, name) * cur * cur;
+      snprintf(name, sizeof name, "B_%zu", i + 1);
+      double viscous = get(p, name) / w.gear * wheel * wheel;
+      snprintf(name, sizeof name, "L_%zu", i + 1);
+      double magnetic = get(p, name) * cur * dx[6 + i];
+      in += u[i] * cur;
+      loss += copper + viscous;
+      stored += magnetic;
+      scale += fabs(u[i] * cur) + copper + viscous;
+    }
+    assert_true(fabs(in - loss - stored) <= 1e-9 * scale);
+    kiwi_lti_free(sys);
+    kiwi_params_free(p);
+  }
+}
+
+/* Four omni wheels that all drive along x cannot move the body sideways:
+ * refused, naming v_eta. */
+static void rank_deficient_layout_refused(void **state) {
+  (void)state;
+  kiwi_params *p = load("params/omni4-x.csv");
+  for (size_t i = 0; i < 4; ++i) {
+    set_i(p, "drive_", i, 0.0);
+  }
+  kiwi_error err = KIWI_ERROR_INIT;
+  double H[12];
+  assert_int_equal(kiwi_layout_jacobian(p, H, 12, &err), KIWI_EPARAM);
+  assert_message_has(err.message, "cannot drive the body velocity");
+  assert_message_has(err.message, "(v_xi, v_eta, omega) = (0 m/s, ");
+  assert_message_has(err.message, "1 m/s, 0 rad/s)");
+  kiwi_lti *sys = (kiwi_lti *)&sys;
+  assert_int_equal(kiwi_model_create(&sys, p, &err), KIWI_EPARAM);
+  assert_null(sys);
+  kiwi_params_free(p);
+}
+
+/* Least squares: speeds a rigid body cannot give are fitted as
+ * (H^T H)^-1 H^T w, solved here by Cramer's rule. */
+static void least_squares_body_velocity(void **state) {
+  (void)state;
+  kiwi_params *p = load("params/omni4-x.csv");
+  double H[12], w[4] = {3.0, -1.0, 2.5, 0.5}, b[3];
+  assert_int_equal(kiwi_layout_jacobian(p, H, 12, NULL), KIWI_OK);
+  assert_int_equal(kiwi_layout_wheels_to_body(p, w, 4, b, NULL), KIWI_OK);
+  double N[9] = {0}, y[3] = {0};
+  for (size_t i = 0; i < 4; ++i) {
+    for (size_t a = 0; a < 3; ++a) {
+      y[a] += H[3 * i + a] * w[i];
+      for (size_t c = 0; c < 3; ++c) {
+        N[3 * a + c] += H[3 * i + a] * H[3 * i + c];
+      }
+    }
+  }
+  double det = N[0] * (N[4] * N[8] - N[5] * N[7]) -
+               N[1] * (N[3] * N[8] - N[5] * N[6]) +
+               N[2] * (N[3] * N[7] - N[4] * N[6]);
+  for (size_t c = 0; c < 3; ++c) {
+    double M[9];
+    memcpy(M, N, sizeof M);
+    for (size_t a = 0; a < 3; ++a) {
+      M[3 * a + c] = y[a];
+    }
+    double dc = M[0] * (M[4] * M[8] - M[5] * M[7]) -
+                M[1] * (M[3] * M[8] - M[5] * M[6]) +
+                M[2] * (M[3] * M[7] - M[4] * M[6]);
+    assert_close(b[c], dc / det, 1e-12);
+  }
+  kiwi_params_free(p);
+}
+
+/* The shipped layout files and the CLI's model of one. */
+static void shipped_layouts(void **state) {
+  (void)state;
+  const char *files[] = {"params/youbot-base.csv", "params/omni4-x.csv",
+                         "params/kiwi-unequal.csv", "params/robotino4.csv"};
+  const size_t wheels[] = {4, 4, 3, 3};
+  for (size_t f = 0; f < 4; ++f) {
+    kiwi_params *p = load(files[f]);
+    assert_int_equal(kiwi_layout_wheel_count(p), wheels[f]);
+    kiwi_lti *sys = model(p);
+    assert_int_equal(kiwi_lti_state_count(sys), 6 + wheels[f]);
+    assert_int_equal(kiwi_lti_input_count(sys), wheels[f]);
+    assert_int_equal(kiwi_lti_output_count(sys), 3 * wheels[f] + 3);
+    kiwi_lti_free(sys);
+    kiwi_params_free(p);
+  }
+}
+
+/* What a layout file may not say, and the Kiwi-only functions refusing a
+ * layout. */
+static void bad_layouts(void **state) {
+  (void)state;
+  static const struct {
+    const char *text, *needle;
+  } cases[] = {
+      {"wheels,4,1,\nm_r,1,kg,\nR_r,0.1,m,\nn_1,0.1,1,\nx_1,0.1,m,\n",
+       "y_1: required parameter is missing for "
+       "wheel 1 of 4"},
+      {"wheels,2,1,\n", "wheels: must be a whole number from 3 to 8"},
+      {"wheels,3.5,1,\n", "wheels: must be a whole number from 3 to 8"},
+      {"x_1,0.1,m,\n", "x_1: a parameter of the general layouts"},
+      {"L,0.001,H,\n", "L: a parameter of the general layouts"},
+      {"gamma_1,90,deg,\n", "gamma_1: must be strictly between"},
+  };
+  for (size_t k = 0; k < sizeof cases / sizeof cases[0]; ++k) {
+    char text[512];
+    snprintf(text, sizeof text, "name,value,unit,description\n%s",
+             cases[k].text);
+    kiwi_params *p = NULL;
+    kiwi_error err = KIWI_ERROR_INIT;
+    assert_int_equal(kiwi_params_parse(&p, text, strlen(text), "x.csv", &err),
+                     KIWI_EPARAM);
+    assert_null(p);
+    assert_message_has(err.message, cases[k].needle);
+  }
+  kiwi_params *p = load("params/youbot-base.csv");
+  kiwi_error err = KIWI_ERROR_INIT;
+  double J[9];
+  assert_int_equal(kiwi_kinematics_jacobian(p, J, &err), KIWI_EPARAM);
+  assert_message_has(err.message, "a general layout of 4 wheels");
+  kiwi_lti *law = NULL;
+  assert_int_equal(kiwi_body_law(&law, p, 0.001, NULL, &err), KIWI_EPARAM);
+  assert_message_has(err.message, "kiwi_body_law: the parameters describe a "
+                                  "general layout of 4 wheels");
+  assert_null(law);
+  kiwi_live *live = NULL;
+  assert_int_equal(kiwi_live_create_extended(&live, p, NULL, NULL, &err),
+                   KIWI_EPARAM);
+  assert_message_has(err.message, "this takes the Kiwi alone so far");
+  assert_int_equal(kiwi_params_set(p, "l", 0.3, &err), KIWI_EPARAM);
+  assert_message_has(err.message, "l: not a parameter of this robot");
+  assert_int_equal(kiwi_layout_wheel(p, 4, &(kiwi_wheel){0}, &err), KIWI_EARG);
+  double w[3] = {0};
+  assert_int_equal(kiwi_layout_wheels_to_body(p, w, 3, w, &err), KIWI_EARG);
+  assert_message_has(err.message, "count 3: the layout has 4 wheels");
+  kiwi_params_free(p);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(kiwi_as_layout_is_the_paper_model),
+      cmocka_unit_test(mecanum_matches_ros2_formula),
+      cmocka_unit_test(mecanum_straight_closed_form),
+      cmocka_unit_test(omni_rotation_and_exact_zeros),
+      cmocka_unit_test(energy_balance_of_random_layouts),
+      cmocka_unit_test(rank_deficient_layout_refused),
+      cmocka_unit_test(least_squares_body_velocity),
+      cmocka_unit_test(shipped_layouts),
+      cmocka_unit_test(bad_layouts),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
