@@ -302,7 +302,7 @@ static void every_help_is_generated(void **state) {
     ++commands;
     at = strchr(at, '\n') + 1;
   }
-  assert_int_equal(commands, 29);
+  assert_int_equal(commands, 30);
   run_free(&list);
 }
 

@@ -268,8 +268,8 @@ static void mecanum_straight_closed_form(void **state) {
 }
 
 /* A four-wheel omni base in X: pure rotation gives every wheel
- * omega rho / r; the channel from a wheel to the velocity it cannot
- * produce is exactly zero in the + layout. */
+ * -omega rho / r (each drives clockwise); the channel from a wheel to the
+ * velocity it cannot produce is exactly zero in the + layout. */
 static void omni_rotation_and_exact_zeros(void **state) {
   (void)state;
   kiwi_params *p = load("params/omni4-x.csv");
@@ -280,7 +280,7 @@ static void omni_rotation_and_exact_zeros(void **state) {
   assert_int_equal(kiwi_layout_body_to_wheels(p, spin, wheels, 4, NULL),
                    KIWI_OK);
   for (size_t i = 0; i < 4; ++i) {
-    assert_close(wheels[i], 1.5 * rho / w.r, 1e-14);
+    assert_close(wheels[i], -1.5 * rho / w.r, 1e-14); /* clockwise drives */
   }
   kiwi_params_free(p);
   /* the + layout: wheel 1 at (d, 0) drives along y only */

@@ -33,6 +33,7 @@ add_executable(kiwi_cli
   frequency_grid.c
   cmd_live.c
   cmd_model.c
+  cmd_export.c
   cmd_params.c
   params_write.c
   cmd_plot.c

@@ -164,6 +164,7 @@ extern const cli_command cli_timing;
 extern const cli_command cli_slip;
 extern const cli_command cli_ident;
 extern const cli_command cli_sweep;
+extern const cli_command cli_export;
 extern const cli_command cli_lqr;
 extern const cli_command cli_kalman;
 extern const cli_command cli_place;
