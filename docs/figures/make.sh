@@ -27,6 +27,11 @@ out=docs/figures
 # the path in the plane of the extended model, driven by docs/figures/drive.csv
 "$kiwi" plot --kind path --input $out/drive.csv --t-end 8 --dt 0.01 \
   --output $out/path.png
+# the shipped layouts seen from above (docs/model.md section 9)
+for robot in youbot-base omni4-x kiwi-unequal robotino4; do
+  "$kiwi" plot --kind layout --params params/$robot.csv \
+    --output $out/layout_$robot.png
+done
 # examples/body_tracking.c: the Robotino's body velocities under the PI, LQI
 # and LQG laws at 1 kHz (24 V, friction, quantised wheel speeds)
 examples=$(dirname "$kiwi")/../../examples

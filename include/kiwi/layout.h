@@ -1,7 +1,7 @@
 /**
  * @file
  * libkiwidrive: general omnidirectional layouts: N = 3 to 8 omni or
- * mecanum wheels at any place and angle (docs/model.md section 7).
+ * mecanum wheels at any place and angle (docs/model.md section 9).
  *
  * A parameter set describes one of two things. The paper's Kiwi (a file
  * without `wheels`): three omni wheels at l from the centre, wheel 1 at
@@ -40,7 +40,8 @@ KIWI_BEGIN_DECLS
 
 /** One wheel of a layout, in the body frame. */
 typedef struct kiwi_wheel {
-  double x, y;  /**< contact point, m */
+  double x;     /**< contact point along the body's x axis, m */
+  double y;     /**< contact point along the body's y axis, m */
   double drive; /**< driving direction, rad, counter-clockwise from x */
   double gamma; /**< roller angle, rad (0: omni wheel) */
   double r;     /**< radius, m */
@@ -111,7 +112,7 @@ KIWI_EXPORT int kiwi_layout_wheels_to_body(const kiwi_params *params,
                                            double body[3], kiwi_error *err);
 
 /**
- * The linear model of any layout (docs/model.md section 7): 6 + N states
+ * The linear model of any layout (docs/model.md section 9): 6 + N states
  * (the body displacement q_xi, q_eta (m), q_phi (rad), its velocity v_xi,
  * v_eta (m/s), omega (rad/s), the motor currents i_1..i_N (A)), N inputs
  * (motor voltages u_i, V) and 3 N + 3 outputs (wheel angles phi_i, rad,

@@ -171,7 +171,7 @@ KIWI_EXPORT int kiwi_params_required(size_t index);
  * Kiwi (no `wheels`) every parameter but those of the general layouts;
  * for a layout of N wheels, the wheels' own up to N (x_i, y_i, drive_i,
  * gamma_i, r_i, gear_i and the motors') and the robot's, not l, beta, r or
- * the unindexed motor values (docs/model.md section 7). `kiwi params`
+ * the unindexed motor values (docs/model.md section 9). `kiwi params`
  * prints these.
  * @param params the parameter set
  * @param index the parameter (0-based, < kiwi_params_name_count())

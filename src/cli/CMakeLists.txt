@@ -47,6 +47,7 @@ add_executable(kiwi_cli
   plot_control.c
   plot_validate.c
   plot_slip.c
+  plot_layout.c
   plot_sweep.c
   plot_gnuplot.c
   print_system.c

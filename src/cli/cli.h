@@ -572,6 +572,8 @@ int cli_plot_sweep(const cli_options *options);
 
 /* kiwi plot --kind slip (plot_slip.c). */
 int cli_plot_slip(const cli_options *options);
+/* The layout seen from above (plot_layout.c). */
+int cli_plot_layout(const cli_options *options);
 
 /* kiwi plot --kind validate (plot_validate.c). */
 int cli_plot_validate(const cli_options *options);

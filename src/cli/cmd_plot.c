@@ -377,6 +377,10 @@ static const cli_plot_kind cli_plot_kinds[] = {
     {"slip", NULL, cli_plot_slip,
      "the slip of driving runs (--data FILE,..; --pixel, as kiwi slip) "
      "against their direction of travel, a series per speed"},
+    {"layout", NULL, cli_plot_layout,
+     "the robot seen from above (--params, a Kiwi or any layout): each "
+     "wheel's tread, the direction it drives and its rollers' free "
+     "direction, the body's outline (R_r) and axes"},
     {"sweep", NULL, cli_plot_sweep,
      "a heat map of a kiwi sweep file (--input SWEEP.csv): --outputs X,Y,Z, "
      "the mean of column Z over the grid of columns X and Y (the rows that "
@@ -473,7 +477,7 @@ const cli_command cli_plot = {
     .name = "plot",
     .summary =
         "pictures with gnuplot: step, impulse, bode, nyquist, poles, sigma, "
-        "path, loop, validate, slip, sweep",
+        "path, loop, validate, slip, layout, sweep",
     .intro = "Draws, with gnuplot (Debian: gnuplot-nox), for the Kiwi model of "
              "FILE (default: the built-in MOGI Ethon) or any system given as "
              "JSON, the picture of one kind (below).",

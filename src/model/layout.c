@@ -1,5 +1,5 @@
 /*
- * Kinematics of a general layout (docs/model.md section 7): each wheel's
+ * Kinematics of a general layout (docs/model.md section 9): each wheel's
  * geometry, the wheel-speed matrix H (w = H b), its rank, and the
  * least-squares body velocity of measured wheel speeds. The Kiwi's H is
  * kinematics.c's closed-form J, so that the two models agree exactly.

@@ -1,5 +1,5 @@
 /*
- * The linear model of a general layout (docs/model.md section 7): states
+ * The linear model of a general layout (docs/model.md section 9): states
  * x = (q, b, i) with q the body displacement, b = q' its velocity and i
  * the N motor currents. With H the wheel-speed matrix (w = H b), n_i each
  * wheel's gear (wheel speed / motor speed) and M_b = diag(m_r, m_r,
@@ -74,7 +74,7 @@ static void kiwi__weighted(const kiwi__drive *d, const double *s, int square,
 /* [A_bb A_bi] = Mt^-1 [-H^T diag(B/n) H, H^T diag(kt/n)] (3 x (3 + n)). */
 static int kiwi__body_rows(const kiwi_params *params, const kiwi__drive *d,
                            double *rows, kiwi_error *err) {
-  double s[KIWI__NMAX], Mt[9];
+  double s[KIWI__NMAX] = {0}, Mt[9];
   size_t stride = 3 + d->n;
   for (size_t i = 0; i < d->n; ++i) {
     s[i] = d->theta[i] / d->gear[i];

@@ -56,7 +56,7 @@ enum kiwi__param_index {
   KIWI__P_SLIP_XI,  /* slip_xi: body velocity lost to slip along xi */
   KIWI__P_SLIP_ETA, /* slip_eta: along eta */
   KIWI__P_SLIP_OM,  /* slip_omega: of the turning rate */
-  /* a general layout (docs/model.md section 7); wheels = 0: the Kiwi */
+  /* a general layout (docs/model.md section 9); wheels = 0: the Kiwi */
   KIWI__P_WHEELS,                                     /* wheels, 3..8 */
   KIWI__P_X1,                                         /* x_1..x_8, m */
   KIWI__P_Y1 = KIWI__P_X1 + KIWI__WHEELS_MAX,         /* y_1..y_8, m */

@@ -2,7 +2,7 @@
  * Which parameters a set uses: the paper's Kiwi (no `wheels`: l, beta, r
  * and three motors) or a general layout (`wheels` = N: each wheel's
  * contact point, driving direction, roller angle, radius, gear and motor;
- * docs/model.md section 7). A layout file may give a motor value once,
+ * docs/model.md section 9). A layout file may give a motor value once,
  * unindexed (`L`), for every wheel that has none of its own (`L_i`); the
  * reader copies it to those wheels, so that the model reads one value per
  * wheel.

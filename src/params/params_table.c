@@ -21,7 +21,7 @@
   }
 
 /* A per-wheel motor parameter: wheels 1-3 required in a Kiwi file (the
- * paper's robot), 4-8 for the general layouts (docs/model.md section 7),
+ * paper's robot), 4-8 for the general layouts (docs/model.md section 9),
  * where a wheel without its own value takes the unindexed one. */
 #define KIWI__MOTOR(prefix, text, bound, ethon, units)                         \
   {prefix "1", text " (wheel 1)", 1, bound, ethon, 0.0, units},                \
@@ -182,7 +182,7 @@ const kiwi__param_def kiwi__param_table[KIWI__P_COUNT] = {
     {"slip_omega",
      "fraction of the turning rate lost to slip (extended model, floor)", 0,
      KIWI__BOUND_FRACTION, 0.0, 0.0, KIWI__ONLY("1")},
-    /* the general layouts (docs/model.md section 7): a file that gives
+    /* the general layouts (docs/model.md section 9): a file that gives
      * `wheels` describes each wheel; one that does not is the Kiwi */
     {"wheels",
      "number of wheels of a general layout, 3 to 8 (0 = the paper's Kiwi "

@@ -76,6 +76,21 @@ int kiwi__sweep_add_column(kiwi_sweep *s, const char *name, size_t length,
   return KIWI_OK;
 }
 
+/* The value of parameter `name` in the base, if the base uses it: 0, or -1
+ * for a name that is not one of its parameters. */
+static int kiwi__spec_base_value(const kiwi_params *base, const char *name,
+                                 double *value) {
+  size_t index = 0;
+  while (index < kiwi_params_name_count() &&
+         strcmp(kiwi_params_name(index), name) != 0) {
+    ++index;
+  }
+  return kiwi_params_get(base, name, value, NULL) == KIWI_OK &&
+                 kiwi_params_applies(base, index)
+             ? 0
+             : -1;
+}
+
 /* One member of "vary": NAME: {"uniform": [a, b]} and the like. */
 static int kiwi__spec_vary(const kiwi__spec_reader *r, kiwi_sweep *s,
                            const kiwi__json *key, const kiwi__json *v) {
@@ -88,13 +103,7 @@ static int kiwi__spec_vary(const kiwi__spec_reader *r, kiwi_sweep *s,
   char where[48];
   snprintf(where, sizeof where, "vary.%s", name);
   double base = 0.0;
-  size_t index = 0;
-  while (index < kiwi_params_name_count() &&
-         strcmp(kiwi_params_name(index), name) != 0) {
-    ++index;
-  }
-  if (kiwi_params_get(s->base, name, &base, NULL) != KIWI_OK ||
-      !kiwi_params_applies(s->base, index)) {
+  if (kiwi__spec_base_value(s->base, name, &base) != 0) {
     return kiwi__spec_fail(r, key, where,
                            "not a parameter of this robot (kiwi params "
                            "lists them)");
