@@ -27,16 +27,18 @@ static long file_head(const char *path, unsigned char *head, size_t count) {
 
 static void each_kind_writes_a_png(void **state) {
   (void)state;
-  static const char *const kinds[6] = {
+  static const char *const kinds[8] = {
       "--kind path --input docs/figures/drive.csv --t-end 8 --dt 0.05",
       "--kind step --inputs u_1 --outputs i_1,i_2,i_3",
       "--kind impulse --outputs dphi_1,dphi_2,dphi_3 --t-end 0.2",
       "--kind pzmap",
       "--kind bode --inputs u_1 --outputs dphi_1,dphi_2 --points 200",
-      "--kind nyquist --inputs u_2 --outputs v_eta,omega"};
+      "--kind nyquist --inputs u_2 --outputs v_eta,omega",
+      "--kind layout --params params/youbot-base.csv",
+      "--kind layout"};
   static const unsigned char png[8] = {0x89, 'P',  'N',  'G',
                                        '\r', '\n', 0x1a, '\n'};
-  for (int k = 0; k < 6; ++k) {
+  for (int k = 0; k < 8; ++k) {
     char args[512];
     snprintf(args, sizeof args, "plot %s --output '%s/plot.png'", kinds[k],
              KIWI_TEST_TMP);
@@ -199,7 +201,7 @@ static void bad_requests_exit_2(void **state) {
       {"plot --kind step", "--output FILE.png|FILE.svg is required"},
       {"plot --kind spectrum --output x.png",
        "--kind 'spectrum': the kinds are step, impulse, pzmap, bode, nyquist, "
-       "sigma, path, loop, validate, slip and sweep"},
+       "sigma, path, loop, validate, slip, layout and sweep"},
       {"plot --kind path --output x.png", "--input FILE.csv is required"},
       {"plot --kind loop --output x.png", "--controller C.json is required"},
       {"plot --kind sigma --inputs u_7 --output x.png",
