@@ -141,6 +141,7 @@ set(KIWI_SOURCES
   src/sim/cvode_session.c
   src/sim/driver.c
   src/sim/extended.c
+  src/sim/layout_plant.c
   src/sim/floor.c
   src/sim/fleet.c
   src/sim/live.c

@@ -525,8 +525,19 @@ static void bad_layouts(void **state) {
   assert_message_has(err.message, "kiwi_body_law: the parameters describe a "
                                   "general layout of 4 wheels");
   assert_null(law);
-  kiwi_live *live = NULL;
-  assert_int_equal(kiwi_live_create_extended(&live, p, NULL, NULL, &err),
+  kiwi_extended_options floor = KIWI_EXTENDED_OPTIONS_INIT;
+  floor.floor = 1;
+  double t[2] = {0.0, 0.1}, y[2 * 18];
+  double u[4] = {1, 1, 1, 1};
+  kiwi_input in = kiwi_input_constant(u);
+  assert_int_equal(kiwi_extended_simulate(p, &floor, NULL, &in, t, 2, NULL, y,
+                                          36, NULL, 0, &err),
+                   KIWI_EARG);
+  assert_message_has(err.message, "the floor's loads take the Kiwi's three");
+  kiwi_measurement *none = NULL;
+  double speed[3];
+  assert_int_equal(kiwi_run_simulate(p, (kiwi_measurement *)&none, NULL, speed,
+                                     3, NULL, 0, &err),
                    KIWI_EPARAM);
   assert_message_has(err.message, "this takes the Kiwi alone so far");
   assert_int_equal(kiwi_params_set(p, "l", 0.3, &err), KIWI_EPARAM);
@@ -535,6 +546,82 @@ static void bad_layouts(void **state) {
   double w[3] = {0};
   assert_int_equal(kiwi_layout_wheels_to_body(p, w, 3, w, &err), KIWI_EARG);
   assert_message_has(err.message, "count 3: the layout has 4 wheels");
+  kiwi_params_free(p);
+}
+
+/* The Kiwi with friction written as a layout: its extended model (wheel
+ * speeds, currents, pose) is the Kiwi's extended model, over 1 s of
+ * uneven voltages. */
+static void extended_kiwi_as_layout(void **state) {
+  (void)state;
+  kiwi_params *kiwi = load("params/robotino.csv");
+  const char *names[3] = {"Tc_1", "Tc_2", "Tc_3"};
+  for (size_t i = 0; i < 3; ++i) {
+    set(kiwi, names[i], 0.02 + 0.01 * (double)i);
+  }
+  set(kiwi, "Ts_2", 0.05);
+  kiwi_params *layout = as_layout(kiwi);
+  kiwi_extended_options ext = KIWI_EXTENDED_OPTIONS_INIT;
+  ext.friction = 1;
+  enum { STEPS = 21 };
+  double t[STEPS], a[STEPS * 15], b[STEPS * 15];
+  for (size_t k = 0; k < STEPS; ++k) {
+    t[k] = 0.05 * (double)k;
+  }
+  const double u[3] = {6.0, -3.0, 4.5};
+  kiwi_input in = kiwi_input_constant(u);
+  kiwi_sim_options sim = KIWI_SIM_OPTIONS_INIT;
+  sim.rtol = 1e-10;
+  sim.atol = 1e-12;
+  assert_int_equal(kiwi_extended_simulate(kiwi, &ext, NULL, &in, t, STEPS, &sim,
+                                          a, STEPS * 15, NULL, 0, NULL),
+                   KIWI_OK);
+  kiwi_error err = KIWI_ERROR_INIT;
+  int status = kiwi_extended_simulate(layout, &ext, NULL, &in, t, STEPS, &sim,
+                                      b, STEPS * 15, NULL, 0, &err);
+  if (status != KIWI_OK) {
+    print_error("%s\n", err.message);
+  }
+  assert_int_equal(status, KIWI_OK);
+  /* the same outputs: wheel angles, speeds, currents, body velocity, pose */
+  double worst = 0.0, scale = 0.0;
+  for (size_t k = 0; k < STEPS * 15; ++k) {
+    worst = fmax(worst, fabs(a[k] - b[k]));
+    scale = fmax(scale, fabs(a[k]));
+  }
+  assert_true(worst <= 1e-6 * scale);
+  kiwi_params_free(layout);
+  kiwi_params_free(kiwi);
+}
+
+/* A symmetric mecanum base on equal voltages with Coulomb friction Tc at
+ * every wheel reaches the closed-form speed of one wheel,
+ *   w = (kt U / (n R) - Tc) / (B / n + kt ke / (n^2 R)),
+ * straight ahead, the pose x = its integral and y = phi_z = 0. */
+static void extended_mecanum_closed_form(void **state) {
+  (void)state;
+  kiwi_params *p = load("params/youbot-base.csv");
+  for (size_t i = 0; i < 4; ++i) {
+    set_i(p, "Tc_", i, 0.05);
+  }
+  kiwi_extended_options ext = KIWI_EXTENDED_OPTIONS_INIT;
+  ext.friction = 1;
+  double t[2] = {0.0, 3.0}, y[2 * 18];
+  const double u[4] = {12, 12, 12, 12};
+  kiwi_input in = kiwi_input_constant(u);
+  assert_int_equal(kiwi_extended_simulate(p, &ext, NULL, &in, t, 2, NULL, y, 36,
+                                          NULL, 0, NULL),
+                   KIWI_OK);
+  kiwi_wheel w;
+  assert_int_equal(kiwi_layout_wheel(p, 0, &w, NULL), KIWI_OK);
+  double kt = get(p, "kt_1"), ke = get(p, "ke_1"), R = get(p, "R_1");
+  double B = get(p, "B_1"), n = w.gear;
+  double speed = (kt * 12.0 / (n * R) - 0.05) / (B / n + kt * ke / (n * n * R));
+  const double *end = y + 18;
+  assert_close(end[4], speed, 1e-6);        /* dphi_1 */
+  assert_close(end[12], speed * w.r, 1e-6); /* v_xi */
+  assert_true(fabs(end[13]) < 1e-12 && fabs(end[14]) < 1e-12);
+  assert_true(end[15] > 0.0 && fabs(end[16]) < 1e-12 && fabs(end[17]) < 1e-12);
   kiwi_params_free(p);
 }
 
@@ -549,6 +636,8 @@ int main(void) {
       cmocka_unit_test(least_squares_body_velocity),
       cmocka_unit_test(shipped_layouts),
       cmocka_unit_test(bad_layouts),
+      cmocka_unit_test(extended_kiwi_as_layout),
+      cmocka_unit_test(extended_mecanum_closed_form),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -30,6 +30,13 @@
  * States: the 9 of the linear model, then x (m), y (m), phi_z (rad).
  * Outputs: the 12 of the linear model, then x, y, phi_z.
  *
+ * A general layout of N wheels (kiwi/layout.h) has the same effects but
+ * the floor's (whose normal loads are the Kiwi's three): states the 6 + N
+ * of kiwi_layout_model, then x, y, phi_z (9 + N in all); outputs its 3 N +
+ * 3, then x, y, phi_z (3 N + 6); a wheel's friction torque enters as
+ * -Mt^-1 H^T tau (docs/model.md section 9). The constants below and the
+ * index enum are the Kiwi's.
+ *
  * Thread safety: every call creates and frees its own CVODE context.
  */
 #ifndef KIWI_EXTENDED_H

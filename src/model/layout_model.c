@@ -71,11 +71,11 @@ static void kiwi__weighted(const kiwi__drive *d, const double *s, int square,
   }
 }
 
-/* [A_bb A_bi] = Mt^-1 [-H^T diag(B/n) H, H^T diag(kt/n)] (3 x (3 + n)). */
-static int kiwi__body_rows(const kiwi_params *params, const kiwi__drive *d,
-                           double *rows, kiwi_error *err) {
-  double s[KIWI__NMAX] = {0}, Mt[9];
-  size_t stride = 3 + d->n;
+/* The Cholesky factor of Mt = M_b + H^T diag(Theta_i / n_i) H (row-major,
+ * upper); KIWI_ESINGULAR when too ill-conditioned for accurate solves. */
+static int kiwi__body_inertia(const kiwi_params *params, const kiwi__drive *d,
+                              double Mt[9], kiwi_error *err) {
+  double s[KIWI__NMAX] = {0};
   for (size_t i = 0; i < d->n; ++i) {
     s[i] = d->theta[i] / d->gear[i];
   }
@@ -84,14 +84,6 @@ static int kiwi__body_rows(const kiwi_params *params, const kiwi__drive *d,
   Mt[0] += m;
   Mt[4] += m;
   Mt[8] += 0.5 * m * rr * rr;
-  for (size_t i = 0; i < d->n; ++i) {
-    s[i] = -d->damp[i] / d->gear[i];
-  }
-  kiwi__weighted(d, s, 1, rows, stride);
-  for (size_t i = 0; i < d->n; ++i) {
-    s[i] = d->kt[i] / d->gear[i];
-  }
-  kiwi__weighted(d, s, 0, rows + 3, stride);
   double norm = 0.0;
   for (int j = 0; j < 3; ++j) {
     norm = fmax(norm, fabs(Mt[j]) + fabs(Mt[3 + j]) + fabs(Mt[6 + j]));
@@ -108,12 +100,56 @@ static int kiwi__body_rows(const kiwi_params *params, const kiwi__drive *d,
                       "%.3g (< %g): A would lose more than 6 digits",
                       info == 0 ? rcond : 0.0, KIWI__MIN_RCOND);
   }
-  info = LAPACKE_dpotrs(LAPACK_ROW_MAJOR, 'U', 3, (lapack_int)stride, Mt, 3,
-                        rows, (lapack_int)stride);
+  return KIWI_OK;
+}
+
+/* X = Mt^-1 X for `columns` right-hand sides (3 x columns, row-major). */
+static int kiwi__body_solve(const kiwi_params *params, const kiwi__drive *d,
+                            double *X, size_t columns, kiwi_error *err) {
+  double Mt[9];
+  int status = kiwi__body_inertia(params, d, Mt, err);
+  if (status != KIWI_OK) {
+    return status;
+  }
+  lapack_int info =
+      LAPACKE_dpotrs(LAPACK_ROW_MAJOR, 'U', 3, (lapack_int)columns, Mt, 3, X,
+                     (lapack_int)columns);
   return info == 0 ? KIWI_OK
                    : kiwi__fail(err, KIWI_ENUMERIC,
                                 "kiwi_layout_model: LAPACK dpotrs info = %d",
                                 (int)info);
+}
+
+/* [A_bb A_bi] = Mt^-1 [-H^T diag(B/n) H, H^T diag(kt/n)] (3 x (3 + n)). */
+static int kiwi__body_rows(const kiwi_params *params, const kiwi__drive *d,
+                           double *rows, kiwi_error *err) {
+  double s[KIWI__NMAX] = {0};
+  size_t stride = 3 + d->n;
+  for (size_t i = 0; i < d->n; ++i) {
+    s[i] = -d->damp[i] / d->gear[i];
+  }
+  kiwi__weighted(d, s, 1, rows, stride);
+  for (size_t i = 0; i < d->n; ++i) {
+    s[i] = d->kt[i] / d->gear[i];
+  }
+  kiwi__weighted(d, s, 0, rows + 3, stride);
+  return kiwi__body_solve(params, d, rows, stride, err);
+}
+
+int kiwi__layout_body_gain(const kiwi_params *params, double *G, double *H,
+                           kiwi_error *err) {
+  kiwi__drive d;
+  int status = kiwi__drive_read(params, &d, err);
+  if (status != KIWI_OK) {
+    return status;
+  }
+  double ones[KIWI__NMAX];
+  for (size_t i = 0; i < d.n; ++i) {
+    ones[i] = 1.0;
+  }
+  kiwi__weighted(&d, ones, 0, G, d.n); /* H^T */
+  memcpy(H, d.H, 3 * d.n * sizeof(double));
+  return kiwi__body_solve(params, &d, G, d.n, err);
 }
 
 /* The signals' names and units. */

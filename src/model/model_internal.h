@@ -24,4 +24,13 @@ int kiwi__model_inverse_inertia(const kiwi_params *params, double Minv[9],
 int kiwi__layout_jacobian(const kiwi_params *params, double *H, const char *who,
                           kiwi_error *err);
 
+/*
+ * For a layout's extended model: G = Mt^-1 H^T (3 x N, row-major), the body
+ * accelerations per wheel torque (a torque tau_i that wheel i loses to
+ * friction gives b' -= G tau), and H (N x 3) beside it; Mt as in
+ * kiwi_layout_model (the same refusals).
+ */
+int kiwi__layout_body_gain(const kiwi_params *params, double *G, double *H,
+                           kiwi_error *err);
+
 #endif /* KIWI_SRC_MODEL_INTERNAL_H */

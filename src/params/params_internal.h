@@ -33,9 +33,10 @@ enum kiwi__param_index {
   /* optional, used only by the extended simulator (kiwi/extended.h) */
   KIWI__P_V_SUPPLY =
       KIWI__P_DAMP1 + KIWI__WHEELS_MAX, /* V_supply, V (0: no limit) */
-  KIWI__P_TC1,                          /* Tc_1..Tc_3, N*m */
-  KIWI__P_TS1 = KIWI__P_TC1 + 3,        /* Ts_1..Ts_3, N*m (0: no Stribeck) */
-  KIWI__P_W_STRIBECK = KIWI__P_TS1 + 3, /* w_stribeck, rad/s */
+  KIWI__P_TC1,                          /* Tc_1..Tc_8, N*m */
+  KIWI__P_TS1 = KIWI__P_TC1 + KIWI__WHEELS_MAX, /* Ts_1..Ts_8, N*m (0: no
+                                                   Stribeck) */
+  KIWI__P_W_STRIBECK = KIWI__P_TS1 + KIWI__WHEELS_MAX, /* w_stribeck, rad/s */
   KIWI__P_W_COULOMB,                    /* w_coulomb, rad/s */
   /* optional: the robot's own speed loop, for measured runs (kiwi/run.h) */
   KIWI__P_KP_SPEED,   /* kp_speed, V*s/rad (per motor-shaft rad/s) */

@@ -33,8 +33,8 @@ static const kiwi__block kiwi__blocks[] = {
     {KIWI__P_GAMMA1, KIWI__WHEELS_MAX, -1},
     {KIWI__P_R1, KIWI__WHEELS_MAX, KIWI__P_RADIUS},
     {KIWI__P_GEAR1, KIWI__WHEELS_MAX, -1},
-    {KIWI__P_TC1, 3, -1},
-    {KIWI__P_TS1, 3, -1}};
+    {KIWI__P_TC1, KIWI__WHEELS_MAX, -1},
+    {KIWI__P_TS1, KIWI__WHEELS_MAX, -1}};
 #define KIWI__BLOCKS (sizeof kiwi__blocks / sizeof kiwi__blocks[0])
 
 /* The wheel (1-based) of a per-wheel parameter, its block in *block; 0 for
@@ -81,9 +81,7 @@ int kiwi_params_applies(const kiwi_params *params, size_t index) {
   const kiwi__block *block = NULL;
   int wheel = kiwi__wheel_of(i, &block);
   if (wheel > 0) {
-    /* the extended model's friction is the Kiwi's alone, so far */
-    return wheel <= wheels && block->first != KIWI__P_TC1 &&
-           block->first != KIWI__P_TS1;
+    return wheel <= wheels;
   }
   return i != KIWI__P_L && i != KIWI__P_BETA && i != KIWI__P_RADIUS &&
          !(i >= KIWI__P_L_ALL && i <= KIWI__P_B_ALL);

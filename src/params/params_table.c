@@ -46,11 +46,17 @@
     prefix "8", text " (wheel 8)", 0, bound, 0.0, 0.0, units                   \
   }
 
-/* An optional per-wheel parameter: `value` built in and when left out. */
+/* An optional per-wheel parameter: `value` built in and when left out
+ * (wheels 4-8: the general layouts'). */
 #define KIWI__WHEEL_OPTIONAL(prefix, text, bound, value, units)                \
   {prefix "1", text " (wheel 1)", 0, bound, value, value, units},              \
-      {prefix "2", text " (wheel 2)", 0, bound, value, value, units}, {        \
-    prefix "3", text " (wheel 3)", 0, bound, value, value, units               \
+      {prefix "2", text " (wheel 2)", 0, bound, value, value, units},          \
+      {prefix "3", text " (wheel 3)", 0, bound, value, value, units},          \
+      {prefix "4", text " (wheel 4)", 0, bound, value, value, units},          \
+      {prefix "5", text " (wheel 5)", 0, bound, value, value, units},          \
+      {prefix "6", text " (wheel 6)", 0, bound, value, value, units},          \
+      {prefix "7", text " (wheel 7)", 0, bound, value, value, units}, {        \
+    prefix "8", text " (wheel 8)", 0, bound, value, value, units               \
   }
 
 #define KIWI__ANGLE_UNITS                                                      \

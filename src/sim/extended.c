@@ -172,26 +172,35 @@ static void kiwi__ext_output(const void *model, const double *x,
   memcpy(y + NY, x + NX, 3 * sizeof(double));
 }
 
-static int kiwi__extended_setup(kiwi__extended *e, const kiwi_params *params,
+/* What every extended model checks first: the options' version, and
+ * V_supply for saturation. */
+static int kiwi__extended_check(const kiwi_params *params,
                                 const kiwi_extended_options *ext,
                                 const char *who, kiwi_error *err) {
-  const double *v = params->value;
-  if (kiwi__params_need_kiwi(params, who, err) != KIWI_OK) {
-    return KIWI_EPARAM;
-  }
   int checked = kiwi__check_version(ext->version, KIWI_EXTENDED_OPTIONS_VERSION,
                                     "kiwi_extended_options", who, err);
   if (checked != KIWI_OK) {
     return checked;
   }
-  if (ext->saturation && !(v[KIWI__P_V_SUPPLY] > 0.0)) {
+  if (ext->saturation && !(params->value[KIWI__P_V_SUPPLY] > 0.0)) {
     return kiwi__fail(err, KIWI_EARG,
                       "%s: saturation needs the parameter V_supply > 0 "
                       "(it is 0: not given)",
                       who);
   }
+  return KIWI_OK;
+}
+
+static int kiwi__extended_setup(kiwi__extended *e, const kiwi_params *params,
+                                const kiwi_extended_options *ext,
+                                const char *who, kiwi_error *err) {
+  const double *v = params->value;
+  int status = kiwi__extended_check(params, ext, who, err);
+  if (status != KIWI_OK) {
+    return status;
+  }
   kiwi_lti *sys = NULL;
-  int status = kiwi_model_create(&sys, params, err);
+  status = kiwi_model_create(&sys, params, err);
   if (status == KIWI_OK) {
     status = kiwi_kinematics_body(params, e->T4, err);
   }
@@ -227,6 +236,14 @@ int kiwi__extended_plant(kiwi__plant *plant, void **storage,
                          kiwi_error *err) {
   if (params == NULL) {
     return kiwi__fail(err, KIWI_EARG, "%s: params is NULL", who);
+  }
+  if (kiwi__params_wheels(params) != 0) { /* a general layout */
+    kiwi_extended_options off = KIWI_EXTENDED_OPTIONS_INIT;
+    const kiwi_extended_options *o = ext != NULL ? ext : &off;
+    int status = kiwi__extended_check(params, o, who, err);
+    return status == KIWI_OK
+               ? kiwi__layout_plant(plant, storage, params, o, who, err)
+               : status;
   }
   kiwi__extended *e = malloc(sizeof *e);
   if (e == NULL) {
@@ -284,6 +301,9 @@ int kiwi__drive_plant(kiwi__plant *plant, void **storage,
                       const kiwi_params *params,
                       const kiwi_extended_options *ext, const char *who,
                       kiwi_error *err) {
+  if (params != NULL && kiwi__params_need_kiwi(params, who, err) != KIWI_OK) {
+    return KIWI_EPARAM;
+  }
   int status = kiwi__extended_plant(plant, storage, params, ext, who, err);
   if (status == KIWI_OK) {
     kiwi__plant drive = {ND,

@@ -15,6 +15,14 @@ int kiwi__extended_plant(kiwi__plant *plant, void **storage,
                          const kiwi_extended_options *ext, const char *who,
                          kiwi_error *err);
 
+/* The extended model of a general layout (layout_plant.c): the linear
+ * model's 6 + N states, then the pose x, y, phi_z; its 3 N + 3 outputs,
+ * then the pose. kiwi__extended_plant gives it for a layout. */
+int kiwi__layout_plant(kiwi__plant *plant, void **storage,
+                       const kiwi_params *params,
+                       const kiwi_extended_options *ext, const char *who,
+                       kiwi_error *err);
+
 /* The drive plant of the same model: 6 states, the wheel speeds (rad/s)
  * and currents (A) of states 3..8 (kiwi/model.h), 3 inputs (V), the 6
  * states as outputs; for loops that need neither the wheel angles nor the

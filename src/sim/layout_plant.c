@@ -1,0 +1,185 @@
+/*
+ * The extended model of a general layout (docs/model.md section 9): the
+ * (6 + N)-state linear model of kiwi_layout_model plus the voltage limit,
+ * each wheel's smoothed Coulomb/Stribeck friction and the global pose, as
+ * a plant of the CVODE driver. A torque tau_i that wheel i loses to
+ * friction enters the body equation as Mt b' = ... - H^T tau, so
+ * b' -= G tau with G = Mt^-1 H^T (kiwi__layout_body_gain). States: the
+ * linear model's, then the pose x, y (m) and phi_z (rad); outputs: the
+ * linear model's 3 N + 3, then the pose. The floor's loads (crr,
+ * mu_roller, slip) take the Kiwi's three statically determinate normal
+ * loads and are refused here.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "base/error.h"
+#include "kiwi/layout.h"
+#include "model/model_internal.h"
+#include "params/params_internal.h"
+#include "sim/extended_plant.h"
+
+enum { NMAX = KIWI_LAYOUT_MAX_WHEELS, LMAX = 6 + NMAX };
+
+typedef struct kiwi__layout_ext {
+  size_t n, nl; /* wheels; linear states 6 + n */
+  double A[LMAX * LMAX], B[LMAX * NMAX], C[(3 * NMAX + 3) * LMAX];
+  double G[3 * NMAX], H[3 * NMAX]; /* Mt^-1 H^T (3 x n), H (n x 3) */
+  double v_limit;                  /* V; INFINITY: none */
+  int friction;
+  double tc[NMAX], ts[NMAX];    /* N*m at the wheel */
+  double w_stribeck, w_coulomb; /* rad/s */
+} kiwi__layout_ext;
+
+/* Friction torque of wheel i at speed w (rad/s) and its slope, as the
+ * Kiwi's (extended.c). */
+static double kiwi__lx_friction(const kiwi__layout_ext *e, size_t i, double w,
+                                double *slope) {
+  double h = tanh(w / e->w_coulomb), dh = (1.0 - h * h) / e->w_coulomb;
+  double g = e->tc[i], dg = 0.0;
+  if (e->ts[i] > 0.0) {
+    double r = w / e->w_stribeck, bump = exp(-r * r);
+    g += (e->ts[i] - e->tc[i]) * bump;
+    dg = (e->ts[i] - e->tc[i]) * bump * (-2.0 * r / e->w_stribeck);
+  }
+  *slope = dg * h + g * dh;
+  return g * h;
+}
+
+static double kiwi__lx_wheel(const kiwi__layout_ext *e, size_t i,
+                             const double *b) {
+  return e->H[3 * i] * b[0] + e->H[3 * i + 1] * b[1] + e->H[3 * i + 2] * b[2];
+}
+
+static void kiwi__lx_rhs(const void *model, const double *x, const double *u,
+                         double *dx) {
+  const kiwi__layout_ext *e = model;
+  size_t n = e->n, nl = e->nl;
+  for (size_t r = 0; r < nl; ++r) {
+    double sum = 0.0;
+    for (size_t c = 0; c < nl; ++c) {
+      sum += e->A[r * nl + c] * x[c];
+    }
+    for (size_t c = 0; c < n; ++c) {
+      sum += e->B[r * n + c] * fmin(fmax(u[c], -e->v_limit), e->v_limit);
+    }
+    dx[r] = sum;
+  }
+  for (size_t i = 0; e->friction && i < n; ++i) {
+    double slope,
+        tau = kiwi__lx_friction(e, i, kiwi__lx_wheel(e, i, x + 3), &slope);
+    for (size_t k = 0; k < 3; ++k) {
+      dx[3 + k] -= e->G[n * k + i] * tau;
+    }
+  }
+  double c = cos(x[nl + 2]), s = sin(x[nl + 2]);
+  dx[nl] = c * x[3] - s * x[4];
+  dx[nl + 1] = s * x[3] + c * x[4];
+  dx[nl + 2] = x[5];
+}
+
+/* Column-major into J (leading dimension ld), as the driver wants. */
+static void kiwi__lx_jacobian(const void *model, const double *x, double *J,
+                              size_t ld) {
+  const kiwi__layout_ext *e = model;
+  size_t n = e->n, nl = e->nl, ne = nl + 3;
+  for (size_t j = 0; j < ne; ++j) {
+    memset(J + j * ld, 0, ne * sizeof(double));
+  }
+  for (size_t r = 0; r < nl; ++r) {
+    for (size_t c = 0; c < nl; ++c) {
+      J[c * ld + r] = e->A[r * nl + c];
+    }
+  }
+  for (size_t i = 0; e->friction && i < n; ++i) {
+    double slope;
+    (void)kiwi__lx_friction(e, i, kiwi__lx_wheel(e, i, x + 3), &slope);
+    for (size_t k = 0; k < 3; ++k) {   /* d(b'_k) / d(b_j) */
+      for (size_t j = 0; j < 3; ++j) { /* -G_ki tau_i' H_ij */
+        J[(3 + j) * ld + 3 + k] -= e->G[n * k + i] * slope * e->H[3 * i + j];
+      }
+    }
+  }
+  double c = cos(x[nl + 2]), s = sin(x[nl + 2]);
+  J[3 * ld + nl] = c;
+  J[4 * ld + nl] = -s;
+  J[3 * ld + nl + 1] = s;
+  J[4 * ld + nl + 1] = c;
+  J[5 * ld + nl + 2] = 1.0;
+  J[(nl + 2) * ld + nl] = -s * x[3] - c * x[4];
+  J[(nl + 2) * ld + nl + 1] = c * x[3] - s * x[4];
+}
+
+static void kiwi__lx_output(const void *model, const double *x, const double *u,
+                            double *y) {
+  (void)u;
+  const kiwi__layout_ext *e = model;
+  size_t nl = e->nl, ny = 3 * e->n + 3;
+  for (size_t r = 0; r < ny; ++r) {
+    double sum = 0.0;
+    for (size_t c = 0; c < nl; ++c) {
+      sum += e->C[r * nl + c] * x[c];
+    }
+    y[r] = sum;
+  }
+  memcpy(y + ny, x + nl, 3 * sizeof(double));
+}
+
+static int kiwi__lx_setup(kiwi__layout_ext *e, const kiwi_params *params,
+                          const kiwi_extended_options *ext, const char *who,
+                          kiwi_error *err) {
+  const double *v = params->value;
+  if (ext->version >= 2u && ext->floor != 0) {
+    return kiwi__fail(err, KIWI_EARG,
+                      "%s: the floor's loads take the Kiwi's three wheels "
+                      "(statically determinate normal loads), not a layout "
+                      "of %zu",
+                      who, kiwi_layout_wheel_count(params));
+  }
+  kiwi_lti *sys = NULL;
+  int status = kiwi_layout_model(&sys, params, err);
+  if (status == KIWI_OK) {
+    status = kiwi__layout_body_gain(params, e->G, e->H, err);
+  }
+  if (status == KIWI_OK) {
+    e->n = kiwi_layout_wheel_count(params);
+    e->nl = 6 + e->n;
+    size_t ny = 3 * e->n + 3;
+    memcpy(e->A, kiwi_lti_data(sys, KIWI_LTI_A),
+           e->nl * e->nl * sizeof(double));
+    memcpy(e->B, kiwi_lti_data(sys, KIWI_LTI_B), e->nl * e->n * sizeof(double));
+    memcpy(e->C, kiwi_lti_data(sys, KIWI_LTI_C), ny * e->nl * sizeof(double));
+  }
+  kiwi_lti_free(sys);
+  for (size_t i = 0; status == KIWI_OK && i < e->n; ++i) {
+    e->tc[i] = v[KIWI__P_TC1 + i];
+    e->ts[i] = v[KIWI__P_TS1 + i];
+  }
+  e->v_limit = ext->saturation ? v[KIWI__P_V_SUPPLY] : (double)INFINITY;
+  e->friction = ext->friction != 0;
+  e->w_stribeck = v[KIWI__P_W_STRIBECK];
+  e->w_coulomb = v[KIWI__P_W_COULOMB];
+  return status;
+}
+
+int kiwi__layout_plant(kiwi__plant *plant, void **storage,
+                       const kiwi_params *params,
+                       const kiwi_extended_options *ext, const char *who,
+                       kiwi_error *err) {
+  kiwi__layout_ext *e = malloc(sizeof *e);
+  if (e == NULL) {
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate the model", who);
+  }
+  int status = kiwi__lx_setup(e, params, ext, who, err);
+  if (status != KIWI_OK) {
+    free(e);
+    return status;
+  }
+  kiwi__plant layout = {
+      e->nl + 3,       e->n, 3 * e->n + 6, e, kiwi__lx_rhs, kiwi__lx_jacobian,
+      kiwi__lx_output, 0,    NULL};
+  *plant = layout;
+  *storage = e;
+  return KIWI_OK;
+}
