@@ -503,6 +503,7 @@ static void bad_layouts(void **state) {
       {"x_1,0.1,m,\n", "x_1: a parameter of the general layouts"},
       {"L,0.001,H,\n", "L: a parameter of the general layouts"},
       {"gamma_1,90,deg,\n", "gamma_1: must be strictly between"},
+
   };
   for (size_t k = 0; k < sizeof cases / sizeof cases[0]; ++k) {
     char text[512];
@@ -515,8 +516,23 @@ static void bad_layouts(void **state) {
     assert_null(p);
     assert_message_has(err.message, cases[k].needle);
   }
-  kiwi_params *p = load("params/youbot-base.csv");
+  /* a wheel so far out that its row of H overflows: refused, not NaN */
+  kiwi_params *far = load("params/kiwi-unequal.csv");
+  set(far, "x_1", 1e308);
+  set(far, "r_1", 1e-10);
   kiwi_error err = KIWI_ERROR_INIT;
+  double H[9], body[3] = {0, 0, NAN}, speeds[3];
+  assert_int_equal(kiwi_layout_jacobian(far, H, 9, &err), KIWI_EPARAM);
+  assert_message_has(err.message, "wheel 1: its row of H overflows");
+  kiwi_lti *nothing = NULL;
+  assert_int_equal(kiwi_model_create(&nothing, far, &err), KIWI_EPARAM);
+  kiwi_params_free(far);
+  far = load("params/kiwi-unequal.csv");
+  assert_int_equal(kiwi_layout_body_to_wheels(far, body, speeds, 3, &err),
+                   KIWI_EARG);
+  assert_message_has(err.message, "body[2] is not finite");
+  kiwi_params_free(far);
+  kiwi_params *p = load("params/youbot-base.csv");
   double J[9];
   assert_int_equal(kiwi_kinematics_jacobian(p, J, &err), KIWI_EPARAM);
   assert_message_has(err.message, "a general layout of 4 wheels");
