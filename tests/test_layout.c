@@ -72,7 +72,7 @@ static kiwi_params *load(const char *relative) {
   return p;
 }
 
-static kiwi_lti *model(const kiwi_params *p) {
+static kiwi_lti *model_of(const kiwi_params *p) {
   kiwi_lti *sys = NULL;
   kiwi_error err = KIWI_ERROR_INIT;
   int status = kiwi_model_create(&sys, p, &err);
@@ -193,7 +193,7 @@ static void kiwi_as_layout_is_the_paper_model(void **state) {
     assert_int_equal(kiwi_kinematics_jacobian(kiwi, J, NULL), KIWI_OK);
     assert_int_equal(kiwi_layout_jacobian(layout, H, 9, NULL), KIWI_OK);
     assert_array_close(H, J, 9, 1e-14);
-    kiwi_lti *old = model(kiwi), *general = model(layout);
+    kiwi_lti *old = model_of(kiwi), *general = model_of(layout);
     assert_int_equal(kiwi_lti_state_count(general), 9);
     assert_int_equal(kiwi_lti_output_count(general), 12);
     check_similarity(old, general, J);
@@ -244,7 +244,7 @@ static void mecanum_matches_ros2_formula(void **state) {
 static void mecanum_straight_closed_form(void **state) {
   (void)state;
   kiwi_params *p = load("params/youbot-base.csv");
-  kiwi_lti *sys = model(p);
+  kiwi_lti *sys = model_of(p);
   size_t n = 4, ny = 3 * n + 3;
   double G[15 * 4];
   assert_int_equal(
@@ -298,7 +298,7 @@ static void omni_rotation_and_exact_zeros(void **state) {
   double H[12];
   assert_int_equal(kiwi_layout_jacobian(p, H, 12, NULL), KIWI_OK);
   assert_true(H[0] == 0.0 && H[3 * 1 + 1] == 0.0); /* exact, not 6e-17 */
-  kiwi_lti *sys = model(p);
+  kiwi_lti *sys = model_of(p);
   const double *A = kiwi_lti_data(sys, KIWI_LTI_A);
   size_t nx = 10;
   /* v_xi' (row 3) does not depend on i_1 (column 6), nor v_eta' on i_2 */
@@ -349,7 +349,7 @@ static void energy_balance_of_random_layouts(void **state) {
   unsigned seed = 7;
   for (size_t n = 3; n <= 8; ++n) {
     kiwi_params *p = random_layout(n, &seed);
-    kiwi_lti *sys = model(p);
+    kiwi_lti *sys = model_of(p);
     size_t nx = 6 + n;
     double H[24], Mt[9] = {0};
     assert_int_equal(kiwi_layout_jacobian(p, H, 24, NULL), KIWI_OK);
@@ -479,7 +479,7 @@ static void shipped_layouts(void **state) {
   for (size_t f = 0; f < 4; ++f) {
     kiwi_params *p = load(files[f]);
     assert_int_equal(kiwi_layout_wheel_count(p), wheels[f]);
-    kiwi_lti *sys = model(p);
+    kiwi_lti *sys = model_of(p);
     assert_int_equal(kiwi_lti_state_count(sys), 6 + wheels[f]);
     assert_int_equal(kiwi_lti_input_count(sys), wheels[f]);
     assert_int_equal(kiwi_lti_output_count(sys), 3 * wheels[f] + 3);
@@ -536,11 +536,6 @@ static void bad_layouts(void **state) {
   double J[9];
   assert_int_equal(kiwi_kinematics_jacobian(p, J, &err), KIWI_EPARAM);
   assert_message_has(err.message, "a general layout of 4 wheels");
-  kiwi_lti *law = NULL;
-  assert_int_equal(kiwi_body_law(&law, p, 0.001, NULL, &err), KIWI_EPARAM);
-  assert_message_has(err.message, "kiwi_body_law: the parameters describe a "
-                                  "general layout of 4 wheels");
-  assert_null(law);
   kiwi_extended_options floor = KIWI_EXTENDED_OPTIONS_INIT;
   floor.floor = 1;
   double t[2] = {0.0, 0.1}, y[2 * 18];
@@ -641,6 +636,68 @@ static void extended_mecanum_closed_form(void **state) {
   kiwi_params_free(p);
 }
 
+/* The body-velocity laws of layouts of 3 and 4 wheels at 1 kHz (PI per
+ * wheel after the inverse kinematics H, LQI, LQG from the wheel speeds
+ * alone with the least-squares body velocity): a step of the body
+ * velocity is tracked within 0.1 % after 2 s, on the linear model and on
+ * the extended one with Coulomb friction. */
+static void body_laws_of_layouts(void **state) {
+  (void)state;
+  const char *files[] = {"params/youbot-base.csv", "params/kiwi-unequal.csv"};
+  const double body[3] = {0.02, -0.01, 0.05};
+  kiwi_input ref = kiwi_input_constant(body);
+  enum { SAMPLES = 2001 };
+  static double y[SAMPLES * 18], u[SAMPLES * 4];
+  for (size_t f = 0; f < 2; ++f) {
+    kiwi_params *p = load(files[f]);
+    kiwi_lti *model = model_of(p);
+    size_t n = kiwi_layout_wheel_count(p), ny = 3 * n + 3;
+    for (int design = 0; design < 3; ++design) {
+      kiwi_body_options o = KIWI_BODY_OPTIONS_INIT;
+      o.design = (kiwi_body_design)design;
+      kiwi_lti *law = NULL;
+      kiwi_error err = KIWI_ERROR_INIT;
+      int status = kiwi_body_law(&law, p, 0.001, &o, &err);
+      if (status != KIWI_OK) {
+        print_error("%s %d: %s\n", files[f], design, err.message);
+      }
+      assert_int_equal(status, KIWI_OK);
+      assert_int_equal(kiwi_lti_input_count(law), 3 + ny);
+      assert_int_equal(kiwi_lti_output_count(law), n);
+      assert_string_equal(kiwi_lti_name(law, KIWI_LTI_INPUT, 3 + ny - 1),
+                          "omega");
+      assert_int_equal(kiwi_loop_simulate(model, NULL, NULL, law, 3, &ref,
+                                          SAMPLES, NULL, y, SAMPLES * ny, u,
+                                          SAMPLES * n, &err),
+                       KIWI_OK);
+      const double *last = y + (SAMPLES - 1) * ny + 3 * n;
+      for (size_t k = 0; k < 3; ++k) {
+        assert_true(fabs(last[k] - body[k]) < 1e-3 * fabs(body[k]));
+      }
+      /* the extended model with 0.01 N m of Coulomb friction per wheel */
+      kiwi_params *rough = NULL;
+      assert_int_equal(kiwi_params_copy(&rough, p, NULL), KIWI_OK);
+      for (size_t i = 0; i < n; ++i) {
+        set_i(rough, "Tc_", i, 0.01);
+      }
+      kiwi_extended_options ext = KIWI_EXTENDED_OPTIONS_INIT;
+      ext.friction = 1;
+      assert_int_equal(kiwi_loop_simulate(NULL, rough, &ext, law, 3, &ref,
+                                          SAMPLES, NULL, y, SAMPLES * (ny + 3),
+                                          NULL, 0, &err),
+                       KIWI_OK);
+      last = y + (SAMPLES - 1) * (ny + 3) + 3 * n;
+      for (size_t k = 0; k < 3; ++k) {
+        assert_true(fabs(last[k] - body[k]) < 1e-2 * fabs(body[k]));
+      }
+      kiwi_params_free(rough);
+      kiwi_lti_free(law);
+    }
+    kiwi_lti_free(model);
+    kiwi_params_free(p);
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(kiwi_as_layout_is_the_paper_model),
@@ -654,6 +711,7 @@ int main(void) {
       cmocka_unit_test(bad_layouts),
       cmocka_unit_test(extended_kiwi_as_layout),
       cmocka_unit_test(extended_mecanum_closed_form),
+      cmocka_unit_test(body_laws_of_layouts),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -72,8 +72,9 @@ const cli_command cli_body_law = {
         "the robot's body-velocity controller (PI, LQI, LQG) as a system",
     .intro = "The body-velocity controller of the robot of FILE (default: the "
              "built-in Ethon) sampled every T s: inputs the references r_v_xi, "
-             "r_v_eta (m/s) and r_omega (rad/s), then the model's 12 outputs; "
-             "outputs the voltages u_1..u_3. The JSON reads back with "
+             "r_v_eta (m/s) and r_omega (rad/s), then the model's outputs "
+             "(12 for a Kiwi, 3 N + 3 for a layout of N wheels); outputs the "
+             "voltages u_1..u_N. The JSON reads back with "
              "--controller (kiwi loop, kiwi plot --kind loop) and --system.",
     .options = cli_body_law_options,
     .option_count = CLI_LENGTH(cli_body_law_options),

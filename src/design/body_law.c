@@ -1,8 +1,10 @@
 /*
- * The Kiwi robot's body-velocity laws (kiwi/controller.h) as discrete
- * systems: inverse kinematics and a PI per wheel; LQI on the coupled speed
- * model (wheel speeds and currents measured); LQG, the same LQI gains on a
- * Kalman current estimate from the wheel speeds alone.
+ * The body-velocity laws (kiwi/control_laws.h) of the Kiwi or of any
+ * layout (kiwi/layout.h) as discrete systems: inverse kinematics and a PI
+ * per wheel; LQI on the coupled speed model (the speed states and currents
+ * measured); LQG, the same LQI gains on a Kalman estimate from the wheel
+ * speeds alone, the integral of the body velocity the wheel speeds give by
+ * least squares.
  */
 #include <math.h>
 #include <stdio.h>
@@ -17,6 +19,7 @@
 #include "kiwi/control_laws.h"
 #include "kiwi/design.h"
 #include "kiwi/kinematics.h"
+#include "kiwi/layout.h"
 #include "kiwi/model.h"
 #include "kiwi/sampling.h"
 
@@ -27,48 +30,75 @@ int kiwi_body_options_init(kiwi_body_options *options, unsigned version) {
                               "kiwi_body_options_init");
 }
 
-/* J (3 x 3, row-major): wheel speeds (rad/s) of body velocities. */
-static int kiwi__inverse_kinematics(const kiwi_params *params, double J[9],
-                                    kiwi_error *err) {
-  for (int k = 0; k < 3; ++k) {
-    double body[3] = {0, 0, 0}, wheels[3];
-    body[k] = 1.0;
-    int status = kiwi_kinematics_body_to_wheels(params, body, wheels, err);
-    if (status != KIWI_OK) {
-      return status;
-    }
-    for (int i = 0; i < 3; ++i) {
-      J[i * 3 + k] = wheels[i];
+enum { NW = KIWI_LAYOUT_MAX_WHEELS, NS = 3 + NW, NYM = 3 * NW + 3 };
+
+/* What the laws need of the plant, the Kiwi's or any layout's model: its
+ * n wheels (and voltages), ny outputs, and the ns = 3 + n "speed" states
+ * that follow the three positions (the Kiwi's wheel speeds and currents, a
+ * layout's body velocity and currents), each equal to one model output. */
+typedef struct kiwi__body_plant {
+  size_t n, ny, ns;
+  size_t dphi, body; /* the first wheel-speed and body-velocity outputs */
+  size_t state_output[NS];
+  double H[NW * 3];   /* wheel speeds of a body velocity (n x 3) */
+  double Hls[3 * NW]; /* body velocity of wheel speeds, least squares */
+  int layout;
+} kiwi__body_plant;
+
+static int kiwi__body_plant_read(const kiwi_params *params,
+                                 kiwi__body_plant *pl, kiwi_error *err) {
+  pl->n = kiwi_layout_wheel_count(params);
+  pl->layout = kiwi__params_wheels(params) != 0; /* no l: a layout */
+  size_t n = pl->n;
+  pl->ny = 3 * n + 3;
+  pl->ns = 3 + n;
+  pl->dphi = pl->layout ? n : KIWI_MODEL_OUTPUT_DPHI_1;
+  pl->body = pl->layout ? 3 * n : KIWI_MODEL_OUTPUT_V_XI;
+  for (size_t k = 0; k < pl->ns; ++k) { /* Kiwi: outputs 3..8 */
+    pl->state_output[k] = !pl->layout ? 3 + k
+                          : k < 3     ? 3 * n + k
+                                      : 2 * n + (k - 3);
+  }
+  int status = kiwi_layout_jacobian(params, pl->H, NW * 3, err);
+  for (size_t j = 0; status == KIWI_OK && j < n; ++j) {
+    double w[NW] = {0}, b[3];
+    w[j] = 1.0;
+    status = kiwi_layout_wheels_to_body(params, w, n, b, err);
+    for (size_t k = 0; k < 3; ++k) {
+      pl->Hls[k * n + j] = b[k];
     }
   }
-  return KIWI_OK;
+  return status;
 }
 
-/* The model without its wheel angles: the speeds and currents (states
- * 3..8), the voltages, and three of the model's outputs from `first` on
- * (KIWI_MODEL_OUTPUT_V_XI: the body velocities; _DPHI_1: the wheel
- * speeds), sampled by zoh at ts. */
+/* The model without its positions: the ns speed states, the n voltages,
+ * and three or n of the model's outputs from `first` on (the body
+ * velocities or the wheel speeds), sampled by zoh at ts. */
 static int kiwi__speed_model(kiwi_lti **out, const kiwi_params *params,
-                             double ts, int first, kiwi_error *err) {
+                             const kiwi__body_plant *pl, double ts,
+                             size_t first, size_t count, kiwi_error *err) {
   kiwi_lti *full = NULL, *speeds = NULL;
   int status = kiwi_model_create(&full, params, err);
   if (status != KIWI_OK) {
     return status;
   }
+  size_t nx = 3 + pl->ns, n = pl->n, ns = pl->ns;
   const double *A = kiwi_lti_data(full, KIWI_LTI_A);
   const double *B = kiwi_lti_data(full, KIWI_LTI_B);
   const double *C = kiwi_lti_data(full, KIWI_LTI_C);
-  double a[36], b[18], c[18];
-  for (int i = 0; i < 6; ++i) {
-    for (int j = 0; j < 6; ++j) {
-      a[i * 6 + j] = A[(i + 3) * 9 + j + 3];
+  double a[NS * NS], b[NS * NW], c[NW * NS];
+  for (size_t i = 0; i < ns; ++i) {
+    for (size_t j = 0; j < ns; ++j) {
+      a[i * ns + j] = A[(i + 3) * nx + j + 3];
     }
-    for (int j = 0; j < 3; ++j) {
-      b[i * 3 + j] = B[(i + 3) * 3 + j];
-      c[j * 6 + i] = C[(j + first) * 9 + i + 3];
+    for (size_t j = 0; j < n; ++j) {
+      b[i * n + j] = B[(i + 3) * n + j];
+    }
+    for (size_t j = 0; j < count; ++j) {
+      c[j * ns + i] = C[(j + first) * nx + i + 3];
     }
   }
-  status = kiwi_lti_create(&speeds, 6, 3, 3, 0.0, a, b, c, NULL, err);
+  status = kiwi_lti_create(&speeds, ns, n, count, 0.0, a, b, c, NULL, err);
   kiwi_lti_free(full);
   if (status == KIWI_OK) {
     status = kiwi_lti_c2d(out, speeds, ts, NULL, err);
@@ -77,158 +107,179 @@ static int kiwi__speed_model(kiwi_lti **out, const kiwi_params *params,
   return status;
 }
 
-/* K = [Kx Ki] (3 x 9, row-major) of the LQI on the sampled speed model:
- * u = -Kx [speeds; currents] - Ki x_i, x_i[k+1] = x_i + T (r - v). */
-static int kiwi__body_lqi_gain(const kiwi_params *params, double ts,
-                               const kiwi_body_options *o, double K[27],
+/* K = [Kx Ki] (n x (ns + 3), row-major) of the LQI on the sampled speed
+ * model: u = -Kx s - Ki x_i, x_i[k+1] = x_i + T (r - v). The speeds weigh
+ * q_speed per wheel speed: a layout's body velocity b by q_speed H^T H. */
+static int kiwi__body_lqi_gain(const kiwi_params *params,
+                               const kiwi__body_plant *pl, double ts,
+                               const kiwi_body_options *o, double *K,
                                kiwi_error *err) {
   kiwi_lti *model = NULL;
-  int status =
-      kiwi__speed_model(&model, params, ts, KIWI_MODEL_OUTPUT_V_XI, err);
+  int status = kiwi__speed_model(&model, params, pl, ts, pl->body, 3, err);
   if (status != KIWI_OK) {
     return status;
   }
-  double Q[81] = {0}, R[9] = {0};
-  for (int k = 0; k < 9; ++k) {
-    Q[k * 10] = k < 3 ? o->q_speed : (k < 6 ? o->q_current : o->q_integral);
+  size_t nq = pl->ns + 3, n = pl->n;
+  double Q[(NS + 3) * (NS + 3)] = {0}, R[NW * NW] = {0};
+  for (size_t k = 0; k < nq; ++k) {
+    Q[k * nq + k] =
+        k < 3 ? o->q_speed : (k < pl->ns ? o->q_current : o->q_integral);
   }
-  for (int k = 0; k < 3; ++k) {
-    R[k * 4] = o->r_voltage;
+  for (size_t a = 0; pl->layout && a < 3; ++a) {
+    for (size_t b = 0; b < 3; ++b) {
+      double sum = 0.0;
+      for (size_t i = 0; i < n; ++i) {
+        sum += pl->H[3 * i + a] * pl->H[3 * i + b];
+      }
+      Q[a * nq + b] = o->q_speed * sum;
+    }
+  }
+  for (size_t k = 0; k < n; ++k) {
+    R[k * n + k] = o->r_voltage;
   }
   const size_t body[3] = {0, 1, 2};
-  status = kiwi_lti_lqi(model, body, 3, Q, R, NULL, K, 27, NULL, 0, NULL, err);
+  status =
+      kiwi_lti_lqi(model, body, 3, Q, R, NULL, K, n * nq, NULL, 0, NULL, err);
   kiwi_lti_free(model);
   return status;
 }
 
-/* The LQI law: x_i[k+1] = x_i + T (r - v), u = -Ki x_i - Kx [speeds;
- * currents], from the measurements' outputs 3..8 and 9..11. */
-static int kiwi__body_lqi(kiwi_lti **out, const kiwi_params *params, double ts,
+/* The LQI law: x_i[k+1] = x_i + T (r - v), u = -Ki x_i - Kx s, with the
+ * speed states s read from the model's outputs that equal them. */
+static int kiwi__body_lqi(kiwi_lti **out, const kiwi_params *params,
+                          const kiwi__body_plant *pl, double ts,
                           const kiwi_body_options *o, kiwi_error *err) {
-  double K[27];
-  int status = kiwi__body_lqi_gain(params, ts, o, K, err);
+  double K[NW * (NS + 3)];
+  int status = kiwi__body_lqi_gain(params, pl, ts, o, K, err);
   if (status != KIWI_OK) {
     return status;
   }
-  double A[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, B[45] = {0}, C[9], D[45] = {0};
-  for (int i = 0; i < 3; ++i) {
-    B[i * 15 + i] = ts;                               /* + T r */
-    B[i * 15 + 3 + KIWI_MODEL_OUTPUT_V_XI + i] = -ts; /* - T v */
-    for (int j = 0; j < 3; ++j) {
-      C[i * 3 + j] = -K[i * 9 + 6 + j];
+  size_t n = pl->n, nq = pl->ns + 3, m = 3 + pl->ny;
+  double A[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, B[3 * (3 + NYM)] = {0};
+  double C[NW * 3], D[NW * (3 + NYM)] = {0};
+  for (size_t i = 0; i < 3; ++i) {
+    B[i * m + i] = ts;                 /* + T r */
+    B[i * m + 3 + pl->body + i] = -ts; /* - T v */
+  }
+  for (size_t i = 0; i < n; ++i) {
+    for (size_t j = 0; j < 3; ++j) {
+      C[i * 3 + j] = -K[i * nq + pl->ns + j];
     }
-    for (int j = 0; j < 6; ++j) { /* - Kx on outputs 3..8 */
-      D[i * 15 + 3 + KIWI_MODEL_OUTPUT_DPHI_1 + j] = -K[i * 9 + j];
+    for (size_t j = 0; j < pl->ns; ++j) {
+      D[i * m + 3 + pl->state_output[j]] = -K[i * nq + j];
     }
   }
-  return kiwi_lti_create(out, 3, 15, 3, ts, A, B, C, D, err);
+  return kiwi_lti_create(out, 3, m, n, ts, A, B, C, D, err);
 }
 
 /* The LQG law: the LQI gains on x_f = x_hat + M (y_w - Cw x_hat), the
- * current (filter-form) Kalman estimate of the speeds and currents from
- * the wheel speeds y_w (outputs 3..5) alone, with the voltages' noise as
- * process noise. States [x_hat (6); x_i (3)]:
+ * current (filter-form) Kalman estimate of the speed states from the n
+ * wheel speeds y_w alone, with the voltages' noise as process noise.
+ * States [x_hat (ns); x_i (3)]:
  *   u = -Kx x_f - Ki x_i,  x_hat+ = Ad x_f + Bd u,  x_f = E x_hat + M y_w,
- *   E = I - M Cw,  x_i+ = x_i + T (r - Cw_v y_w).
- * The integral is of the measured body velocity (Cw_v: the wheel-speed
- * columns of Cv; the body velocity depends on nothing else), not of the
+ *   E = I - M Cw,  x_i+ = x_i + T (r - Hls y_w).
+ * The integral is of the measured body velocity (Hls: the body velocity of
+ * the wheel speeds, least squares for more than three), not of the
  * estimate: friction the model does not know biases the estimate, and an
  * integral of it would hold that bias as a tracking error. */
-/* The LQG law's matrices (9 states: the estimate and the integrals; 15
- * inputs: the references and the model's outputs; 3 voltages) from the
- * LQI gain K (3 x 9), the filter gain M (6 x 3) and the speed models. */
-static void kiwi__body_lqg_matrices(const kiwi_lti *wheels,
-                                    const kiwi_lti *body, const double K[27],
-                                    const double M[18], double ts, double A[81],
-                                    double B[135], double C[27], double D[45]) {
-  const double *Ad = kiwi_lti_data(wheels, KIWI_LTI_A);
-  const double *Bd = kiwi_lti_data(wheels, KIWI_LTI_B);
-  const double *Cv = kiwi_lti_data(body, KIWI_LTI_C);
-  double Kx[18], Ki[9]; /* K = [Kx Ki], 3 x 6 and 3 x 3 */
-  for (int i = 0; i < 3; ++i) {
-    memcpy(Kx + i * 6, K + i * 9, 6 * sizeof(double));
-    memcpy(Ki + i * 3, K + i * 9 + 6, 3 * sizeof(double));
+typedef struct kiwi__lqg_parts {
+  const double *Ad, *Bd, *Cw; /* the wheel-speed model, sampled */
+  const double *K, *M;        /* n x (ns + 3) and ns x n */
+} kiwi__lqg_parts;
+
+static void kiwi__body_lqg_matrices(const kiwi__body_plant *pl,
+                                    const kiwi__lqg_parts *p, double ts,
+                                    double *A, double *B, double *C,
+                                    double *D) {
+  size_t n = pl->n, ns = pl->ns, nq = ns + 3, m = 3 + pl->ny;
+  double Kx[NW * NS], Ki[NW * 3], E[NS * NS], F[NS * NS], FE[NS * NS];
+  double BKi[NS * 3], FM[NS * NW], KE[NW * NS], KM[NW * NW], MC[NS * NS];
+  for (size_t i = 0; i < n; ++i) {
+    memcpy(Kx + i * ns, p->K + i * nq, ns * sizeof(double));
+    memcpy(Ki + i * 3, p->K + i * nq + ns, 3 * sizeof(double));
   }
-  double E[36], F[36], FE[36], BKi[18], FM[18], KE[18], KM[9];
-  for (int i = 0; i < 6; ++i) { /* E = I - M Cw, Cw = [I 0] */
-    for (int j = 0; j < 6; ++j) {
-      E[i * 6 + j] = (i == j) - (j < 3 ? M[i * 3 + j] : 0.0);
+  kiwi__matmul(p->M, p->Cw, MC, ns, n, ns); /* E = I - M Cw */
+  for (size_t k = 0; k < ns * ns; ++k) {
+    E[k] = (k % (ns + 1) == 0) - MC[k];
+  }
+  kiwi__matmul(p->Bd, Kx, F, ns, n, ns); /* F = Ad - Bd Kx */
+  for (size_t k = 0; k < ns * ns; ++k) {
+    F[k] = p->Ad[k] - F[k];
+  }
+  kiwi__matmul(F, E, FE, ns, ns, ns);     /* x_hat+ from x_hat */
+  kiwi__matmul(p->Bd, Ki, BKi, ns, n, 3); /* x_hat+ from x_i: -Bd Ki */
+  kiwi__matmul(F, p->M, FM, ns, ns, n);   /* x_hat+ from y_w */
+  kiwi__matmul(Kx, E, KE, n, ns, ns);     /* u from x_hat: -Kx E */
+  kiwi__matmul(Kx, p->M, KM, n, ns, n);   /* u from y_w: -Kx M */
+  size_t w = 3 + pl->dphi;                /* y_w's first column of B, D */
+  for (size_t i = 0; i < ns; ++i) {
+    for (size_t j = 0; j < ns; ++j) {
+      A[i * nq + j] = FE[i * ns + j];
+    }
+    for (size_t j = 0; j < 3; ++j) {
+      A[i * nq + ns + j] = -BKi[i * 3 + j];
+    }
+    for (size_t j = 0; j < n; ++j) {
+      B[i * m + w + j] = FM[i * n + j];
     }
   }
-  kiwi__matmul(Bd, Kx, F, 6, 3, 6); /* F = Ad - Bd Kx */
-  for (int k = 0; k < 36; ++k) {
-    F[k] = Ad[k] - F[k];
-  }
-  kiwi__matmul(F, E, FE, 6, 6, 6);            /* x_hat+ from x_hat */
-  kiwi__matmul(Bd, Ki, BKi, 6, 3, 3);         /* x_hat+ from x_i: -Bd Ki */
-  kiwi__matmul(F, M, FM, 6, 6, 3);            /* x_hat+ from y_w */
-  kiwi__matmul(Kx, E, KE, 3, 6, 6);           /* u from x_hat: -Kx E */
-  kiwi__matmul(Kx, M, KM, 3, 6, 3);           /* u from y_w: -Kx M */
-  const int w = 3 + KIWI_MODEL_OUTPUT_DPHI_1; /* y_w's first column of B, D */
-  for (int i = 0; i < 6; ++i) {
-    for (int j = 0; j < 6; ++j) {
-      A[i * 9 + j] = FE[i * 6 + j];
-    }
-    for (int j = 0; j < 3; ++j) {
-      A[i * 9 + 6 + j] = -BKi[i * 3 + j];
-      B[i * 15 + w + j] = FM[i * 3 + j];
+  for (size_t i = 0; i < 3; ++i) { /* x_i+ = x_i + T (r - Hls y_w) */
+    A[(ns + i) * nq + ns + i] = 1.0;
+    B[(ns + i) * m + i] = ts;
+    for (size_t j = 0; j < n; ++j) {
+      B[(ns + i) * m + w + j] = -ts * pl->Hls[i * n + j];
     }
   }
-  for (int i = 0; i < 3; ++i) { /* x_i+ = x_i + T (r - Cw_v y_w) */
-    A[(6 + i) * 9 + 6 + i] = 1.0;
-    B[(6 + i) * 15 + i] = ts;
-    for (int j = 0; j < 3; ++j) {
-      B[(6 + i) * 15 + w + j] = -ts * Cv[i * 6 + j];
+  for (size_t i = 0; i < n; ++i) { /* u = -Kx E x_hat - Ki x_i - Kx M y_w */
+    for (size_t j = 0; j < ns; ++j) {
+      C[i * nq + j] = -KE[i * ns + j];
     }
-  }
-  for (int i = 0; i < 3; ++i) { /* u = -Kx E x_hat - Ki x_i - Kx M y_w */
-    for (int j = 0; j < 6; ++j) {
-      C[i * 9 + j] = -KE[i * 6 + j];
+    for (size_t j = 0; j < 3; ++j) {
+      C[i * nq + ns + j] = -Ki[i * 3 + j];
     }
-    for (int j = 0; j < 3; ++j) {
-      C[i * 9 + 6 + j] = -Ki[i * 3 + j];
-      D[i * 15 + w + j] = -KM[i * 3 + j];
+    for (size_t j = 0; j < n; ++j) {
+      D[i * m + w + j] = -KM[i * n + j];
     }
   }
 }
 
-static int kiwi__body_lqg(kiwi_lti **out, const kiwi_params *params, double ts,
+static int kiwi__body_lqg(kiwi_lti **out, const kiwi_params *params,
+                          const kiwi__body_plant *pl, double ts,
                           const kiwi_body_options *o, kiwi_error *err) {
-  double K[27], M[18];
-  int status = kiwi__body_lqi_gain(params, ts, o, K, err);
-  kiwi_lti *wheels = NULL, *body = NULL;
+  size_t n = pl->n, ns = pl->ns, nq = ns + 3, m = 3 + pl->ny;
+  double K[NW * (NS + 3)], M[NS * NW];
+  int status = kiwi__body_lqi_gain(params, pl, ts, o, K, err);
+  kiwi_lti *wheels = NULL;
   if (status == KIWI_OK) {
-    status =
-        kiwi__speed_model(&wheels, params, ts, KIWI_MODEL_OUTPUT_DPHI_1, err);
+    status = kiwi__speed_model(&wheels, params, pl, ts, pl->dphi, n, err);
   }
   if (status == KIWI_OK) {
-    status = kiwi__speed_model(&body, params, ts, KIWI_MODEL_OUTPUT_V_XI, err);
-  }
-  if (status == KIWI_OK) {
-    double Qn[9] = {0}, Rn[9] = {0};
-    for (int k = 0; k < 3; ++k) {
-      Qn[k * 4] = o->voltage_noise * o->voltage_noise;
-      Rn[k * 4] = o->speed_noise * o->speed_noise;
+    double Qn[NW * NW] = {0}, Rn[NW * NW] = {0};
+    for (size_t k = 0; k < n; ++k) {
+      Qn[k * n + k] = o->voltage_noise * o->voltage_noise;
+      Rn[k * n + k] = o->speed_noise * o->speed_noise;
     }
     kiwi_kalman_options kalman = KIWI_KALMAN_OPTIONS_INIT;
     kalman.form = KIWI_KALMAN_FILTER;
-    status = kiwi_lti_kalman(wheels, Qn, Rn, NULL, &kalman, M, 18, NULL, 0,
+    status = kiwi_lti_kalman(wheels, Qn, Rn, NULL, &kalman, M, ns * n, NULL, 0,
                              NULL, 0, NULL, err);
   }
   if (status != KIWI_OK) {
     kiwi_lti_free(wheels);
-    kiwi_lti_free(body);
     return status;
   }
-  double A[81] = {0}, B[135] = {0}, C[27], D[45] = {0};
-  kiwi__body_lqg_matrices(wheels, body, K, M, ts, A, B, C, D);
+  double A[(NS + 3) * (NS + 3)] = {0}, B[(NS + 3) * (3 + NYM)] = {0};
+  double C[NW * (NS + 3)], D[NW * (3 + NYM)] = {0};
+  kiwi__lqg_parts parts = {kiwi_lti_data(wheels, KIWI_LTI_A),
+                           kiwi_lti_data(wheels, KIWI_LTI_B),
+                           kiwi_lti_data(wheels, KIWI_LTI_C), K, M};
+  kiwi__body_lqg_matrices(pl, &parts, ts, A, B, C, D);
   kiwi_lti_free(wheels);
-  kiwi_lti_free(body);
-  return kiwi_lti_create(out, 9, 15, 3, ts, A, B, C, D, err);
+  return kiwi_lti_create(out, nq, m, n, ts, A, B, C, D, err);
 }
 
 /* The body laws' names: references r_v_xi, r_v_eta, r_omega (with their
- * units), then the model's outputs, then the voltages u_1..u_3. */
+ * units), then the model's outputs, then the voltages u_1..u_n. */
 static int kiwi__body_names(kiwi_lti *law, const kiwi_params *params,
                             kiwi_error *err) {
   static const char *const references[3][2] = {
@@ -242,7 +293,8 @@ static int kiwi__body_names(kiwi_lti *law, const kiwi_params *params,
     status = kiwi_lti_set_name(law, KIWI_LTI_INPUT, k, references[k][0],
                                references[k][1], err);
   }
-  for (size_t k = 0; status == KIWI_OK && k < KIWI_MODEL_OUTPUTS; ++k) {
+  size_t ny = status == KIWI_OK ? kiwi_lti_output_count(model) : 0;
+  for (size_t k = 0; status == KIWI_OK && k < ny; ++k) {
     status = kiwi_lti_set_name(law, KIWI_LTI_INPUT, 3 + k,
                                kiwi_lti_name(model, KIWI_LTI_OUTPUT, k),
                                kiwi_lti_unit(model, KIWI_LTI_OUTPUT, k), err);
@@ -255,29 +307,31 @@ static int kiwi__body_names(kiwi_lti *law, const kiwi_params *params,
  * dphi_1 / u_1) and the slowest mechanical pole p make G ~ g p / (s + p);
  * ki / kp = p cancels the pole and kp = w_c / (g p) crosses over at w_c
  * (0: 5 p). */
-static int kiwi__tune_pi(const kiwi_params *params, double bandwidth,
-                         double *kp, double *ki, kiwi_error *err) {
+static int kiwi__tune_pi(const kiwi_params *params, const kiwi__body_plant *pl,
+                         double bandwidth, double *kp, double *ki,
+                         kiwi_error *err) {
   kiwi_lti *model = NULL;
   int status = kiwi_model_create(&model, params, err);
-  double gain[36], poles[18];
+  size_t nx = 3 + pl->ns, n = pl->n;
+  double gain[NYM * NW], poles[2 * (3 + NS)];
   if (status == KIWI_OK) {
-    status = kiwi_lti_dc_gain(model, NULL, gain, 36, NULL, err);
+    status = kiwi_lti_dc_gain(model, NULL, gain, pl->ny * n, NULL, err);
   }
   if (status == KIWI_OK) {
-    status = kiwi_lti_poles(model, poles, 9, err);
+    status = kiwi_lti_poles(model, poles, nx, err);
   }
   kiwi_lti_free(model);
   if (status != KIWI_OK) {
     return status;
   }
   double p = (double)INFINITY;
-  for (int k = 0; k < 9; ++k) {
+  for (size_t k = 0; k < nx; ++k) {
     double size = hypot(poles[2 * k], poles[2 * k + 1]);
     if (size > 1e-9 && size < p) {
       p = size;
     }
   }
-  double g = gain[KIWI_MODEL_OUTPUT_DPHI_1 * 3 + 0];
+  double g = gain[pl->dphi * n + 0];
   if (!(g > 0.0) || !isfinite(p)) {
     return kiwi__fail(err, KIWI_EARG,
                       "kiwi_body_law: the model has no positive speed per "
@@ -290,25 +344,27 @@ static int kiwi__tune_pi(const kiwi_params *params, double bandwidth,
 }
 
 /* Inverse kinematics to wheel-speed references, a PI per wheel. */
-static int kiwi__body_pi(kiwi_lti **out, const kiwi_params *params, double ts,
+static int kiwi__body_pi(kiwi_lti **out, const kiwi_params *params,
+                         const kiwi__body_plant *pl, double ts,
                          const kiwi_body_options *o, kiwi_error *err) {
-  double J[9], S[36] = {0};
-  int status = kiwi__inverse_kinematics(params, J, err);
-  if (status != KIWI_OK) {
-    return status;
-  }
-  for (int k = 0; k < 3; ++k) {
-    S[k * 12 + KIWI_MODEL_OUTPUT_DPHI_1 + k] = 1.0;
+  size_t n = pl->n;
+  double S[NW * NYM] = {0};
+  for (size_t k = 0; k < n; ++k) {
+    S[k * pl->ny + pl->dphi + k] = 1.0;
   }
   double kp0 = o->kp, ki0 = o->ki;
   if (kp0 == 0.0 && ki0 == 0.0) {
-    status = kiwi__tune_pi(params, o->bandwidth, &kp0, &ki0, err);
+    int status = kiwi__tune_pi(params, pl, o->bandwidth, &kp0, &ki0, err);
     if (status != KIWI_OK) {
       return status;
     }
   }
-  const double kp[3] = {kp0, kp0, kp0}, ki[3] = {ki0, ki0, ki0};
-  return kiwi__pi_block(out, 3, 3, 12, J, S, kp, ki, ts, err);
+  double kp[NW], ki[NW];
+  for (size_t k = 0; k < n; ++k) {
+    kp[k] = kp0;
+    ki[k] = ki0;
+  }
+  return kiwi__pi_block(out, n, 3, pl->ny, pl->H, S, kp, ki, ts, err);
 }
 
 int kiwi_body_law(kiwi_lti **out, const kiwi_params *params, double ts,
@@ -316,9 +372,6 @@ int kiwi_body_law(kiwi_lti **out, const kiwi_params *params, double ts,
   const char *who = "kiwi_body_law";
   KIWI__BEGIN_CREATE(out, who, err);
   KIWI__REQUIRE(params, who, err);
-  if (kiwi__params_need_kiwi(params, who, err) != KIWI_OK) {
-    return KIWI_EPARAM;
-  }
   kiwi_body_options defaults = KIWI_BODY_OPTIONS_INIT;
   const kiwi_body_options *o = options != NULL ? options : &defaults;
   int status = kiwi__check_version(o->version, KIWI_BODY_OPTIONS_VERSION,
@@ -328,6 +381,11 @@ int kiwi_body_law(kiwi_lti **out, const kiwi_params *params, double ts,
   }
   if (!(ts > 0.0) || !isfinite(ts)) {
     return kiwi__fail(err, KIWI_EARG, "%s: ts = %g s: need ts > 0", who, ts);
+  }
+  kiwi__body_plant plant;
+  status = kiwi__body_plant_read(params, &plant, err);
+  if (status != KIWI_OK) {
+    return status;
   }
   if (o->design == KIWI_BODY_LQI || o->design == KIWI_BODY_LQG) {
     /* their squares are the covariances: both must be finite and > 0
@@ -343,10 +401,10 @@ int kiwi_body_law(kiwi_lti **out, const kiwi_params *params, double ts,
                         who, o->voltage_noise, o->speed_noise);
     }
     status = o->design == KIWI_BODY_LQI
-                 ? kiwi__body_lqi(out, params, ts, o, err)
-                 : kiwi__body_lqg(out, params, ts, o, err);
+                 ? kiwi__body_lqi(out, params, &plant, ts, o, err)
+                 : kiwi__body_lqg(out, params, &plant, ts, o, err);
   } else if (o->design == KIWI_BODY_PI) {
-    status = kiwi__body_pi(out, params, ts, o, err);
+    status = kiwi__body_pi(out, params, &plant, ts, o, err);
   } else {
     return kiwi__fail(err, KIWI_EARG,
                       "%s: design = %d: KIWI_BODY_PI, KIWI_BODY_LQI or "
