@@ -1,7 +1,8 @@
 /*
  * libFuzzer harness: the parameter-file parser (kiwi_params_parse), and
- * the model built from whatever it accepts. Every input must give either
- * a handle and a 9-state model, or a status with a message; nothing else.
+ * the model and kinematics built from whatever it accepts (a Kiwi or a
+ * general layout). Every input must give either a handle and a model of
+ * 6 + N states (9 for the Kiwi), or a status with a message; nothing else.
  */
 #include <stdint.h>
 #include <stdlib.h>
@@ -23,10 +24,20 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     }
     return 0;
   }
+  size_t wheels = kiwi_layout_wheel_count(params);
+  double H[3 * KIWI_LAYOUT_MAX_WHEELS], speeds[KIWI_LAYOUT_MAX_WHEELS];
+  const double body[3] = {0.1, -0.2, 0.3};
+  if (kiwi_layout_jacobian(params, H, sizeof H / sizeof H[0], &err) ==
+          KIWI_OK &&
+      kiwi_layout_body_to_wheels(params, body, speeds, wheels, &err) ==
+          KIWI_OK) {
+    double back[3];
+    (void)kiwi_layout_wheels_to_body(params, speeds, wheels, back, &err);
+  }
   kiwi_lti *model = NULL;
   status = kiwi_model_create(&model, params, &err);
   if (status == KIWI_OK) {
-    if (kiwi_lti_state_count(model) != 9) {
+    if (kiwi_lti_state_count(model) != 6 + wheels) {
       abort();
     }
     /* every entry of a model that was accepted is finite */
