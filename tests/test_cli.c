@@ -72,22 +72,34 @@ static void model_text_and_csv(void **state) {
 
 /* `kiwi params --format csv` writes a parameter file that reads back to the
  * same model, bit for bit. */
-static void params_round_trip(void **state) {
-  (void)state;
-  run r = kiwi("params --params tests/data/asymmetric.csv --format csv");
+/* kiwi params --format csv of `file` reads back as the same model. */
+static void params_csv_reads_back(const char *file) {
+  char args[256];
+  snprintf(args, sizeof args, "params --params %s --format csv", file);
+  run r = kiwi(args);
   assert_int_equal(r.status, 0);
-  FILE *file = fopen(KIWI_TEST_TMP "/round.csv", "w");
-  assert_non_null(file);
-  fputs(r.out, file);
-  fclose(file);
+  FILE *out = fopen(KIWI_TEST_TMP "/round.csv", "w");
+  assert_non_null(out);
+  fputs(r.out, out);
+  fclose(out);
   run_free(&r);
-  run a = kiwi("model --params tests/data/asymmetric.csv --format json");
+  snprintf(args, sizeof args, "model --params %s --format json", file);
+  run a = kiwi(args);
   run b = kiwi("model --params '" KIWI_TEST_TMP "/round.csv' --format json");
   assert_int_equal(b.status, 0);
   assert_string_equal(a.out, b.out);
   run_free(&a);
   run_free(&b);
-  r = kiwi("params --format json");
+}
+
+static void params_round_trip(void **state) {
+  (void)state;
+  /* a Kiwi with asymmetric motors, and general layouts (each wheel's
+   * geometry, the unindexed motor values spread to the wheels) */
+  params_csv_reads_back("tests/data/asymmetric.csv");
+  params_csv_reads_back("params/youbot-base.csv");
+  params_csv_reads_back("params/kiwi-unequal.csv");
+  run r = kiwi("params --format json");
   assert_int_equal(r.status, 0);
   assert_json(r.out);
   assert_message_has(r.out, "\"ke_2\": {\"value\": 0.021963382146681");
@@ -108,8 +120,8 @@ static void params_round_trip(void **state) {
   run_free(&r);
   char args[1200];
   snprintf(args, sizeof args, "model --params '%s' --format json", path);
-  a = kiwi(args);
-  b = kiwi("model --format json");
+  run a = kiwi(args);
+  run b = kiwi("model --format json");
   assert_int_equal(a.status, 0);
   assert_string_equal(a.out, b.out);
   run_free(&a);

@@ -209,7 +209,7 @@ const kiwi__param_def kiwi__param_table[KIWI__P_COUNT] = {
     KIWI__LAYOUT("r_", "wheel radius (0 = the value of r)",
                  KIWI__BOUND_POSITIVE, KIWI__ONLY("m")),
     KIWI__LAYOUT("gear_", "gear ratio, wheel speed / motor speed (0 = n_1 n_2)",
-                 KIWI__BOUND_POSITIVE, KIWI__ONLY("1")),
+                 KIWI__BOUND_NONNEGATIVE, KIWI__ONLY("1")),
     {"L", "motor inductance of every wheel without L_i", 0,
      KIWI__BOUND_POSITIVE, 0.0, 0.0, KIWI__ONLY("H")},
     {"R", "motor resistance of every wheel without R_i", 0,
