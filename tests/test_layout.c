@@ -521,7 +521,7 @@ static void bad_layouts(void **state) {
   set(far, "x_1", 1e308);
   set(far, "r_1", 1e-10);
   kiwi_error err = KIWI_ERROR_INIT;
-  double H[9], body[3] = {0, 0, NAN}, speeds[3];
+  double H[9], body[3] = {0, 0, (double)NAN}, speeds[3];
   assert_int_equal(kiwi_layout_jacobian(far, H, 9, &err), KIWI_EPARAM);
   assert_message_has(err.message, "wheel 1: its row of H overflows");
   kiwi_lti *nothing = NULL;
