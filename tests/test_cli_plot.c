@@ -198,6 +198,12 @@ static void bad_requests_exit_2(void **state) {
   (void)state;
   static const cli_case cases[] = {
       {"plot --output x.png", "kiwi plot: --kind K is required"},
+      {"plot --kind layout --system docs/validation/black_box.json --output "
+       "x.png",
+       "--kind layout draws a robot: give --params, not --system"},
+      {"plot --kind layout --params params/kiwi-unequal.csv --output x.png "
+       "--params x",
+       "option given twice"},
       {"plot --kind step", "--output FILE.png|FILE.svg is required"},
       {"plot --kind spectrum --output x.png",
        "--kind 'spectrum': the kinds are step, impulse, pzmap, bode, nyquist, "

@@ -40,6 +40,11 @@ static void cli_layout_wheel(FILE *gp, const kiwi_wheel *w, size_t i,
 
 int cli_plot_layout(const cli_options *options) {
   kiwi_error err = KIWI_ERROR_INIT;
+  if (options->system_path != NULL) {
+    return cli_fail(&err, cli_error(&err, KIWI_EARG,
+                                    "--kind layout draws a robot: give "
+                                    "--params, not --system"));
+  }
   kiwi_params *params = NULL;
   int status = cli_load_params(options, &params, &err);
   double H[3 * KIWI_LAYOUT_MAX_WHEELS];
