@@ -551,6 +551,22 @@ static void bad_layouts(void **state) {
                                      3, NULL, 0, &err),
                    KIWI_EPARAM);
   assert_message_has(err.message, "this takes the Kiwi alone so far");
+  kiwi_fleet *fleet = NULL;
+  const kiwi_params *robots[1] = {p};
+  assert_int_equal(kiwi_fleet_create(&fleet, robots, 1, &err), KIWI_EPARAM);
+  assert_message_has(err.message, "a fleet holds three-wheel robots");
+  assert_null(fleet);
+  char spec[1400];
+  snprintf(spec, sizeof spec,
+           "{\"params\": \"%s/params/youbot-base.csv\", \"samples\": 2,"
+           " \"vary\": {\"x_1\": {\"uniform\": [0.2, 0.3]}},"
+           " \"metrics\": [\"poles\", \"dc_gain\"]}",
+           KIWI_SOURCE_DIR);
+  kiwi_sweep *sweep = NULL;
+  assert_int_equal(
+      kiwi_sweep_parse(&sweep, spec, strlen(spec), "spec.json", &err),
+      KIWI_EPARSE);
+  assert_message_has(err.message, "the sweep of a general layout takes poles");
   assert_int_equal(kiwi_params_set(p, "l", 0.3, &err), KIWI_EPARAM);
   assert_message_has(err.message, "l: not a parameter of this robot");
   assert_int_equal(kiwi_layout_wheel(p, 4, &(kiwi_wheel){0}, &err), KIWI_EARG);
