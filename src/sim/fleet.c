@@ -52,13 +52,14 @@ static int kiwi__fleet_robot(kiwi_fleet *fleet, size_t r,
   if (status != KIWI_OK) {
     return status;
   }
-  if (kiwi_lti_state_count(sys) != NX || kiwi_lti_input_count(sys) != NU) {
+  size_t wheels = kiwi_lti_input_count(sys);
+  if (kiwi_lti_state_count(sys) != NX || wheels != NU) {
     kiwi_lti_free(sys);
     return kiwi__fail(err, KIWI_EPARAM,
                       "kiwi_fleet_create: params[%zu] is a layout of %zu "
                       "wheels: a fleet holds three-wheel robots (9 states, "
                       "3 inputs, 12 outputs each)",
-                      r, kiwi_lti_input_count(sys));
+                      r, wheels);
   }
   memcpy(fleet->A + r * NX * NX, kiwi_lti_data(sys, KIWI_LTI_A),
          NX * NX * sizeof(double));
