@@ -247,8 +247,8 @@ static void copy_is_independent(void **state) {
 
 static void name_table(void **state) {
   (void)state;
-  /* the Kiwi's 54, the motors and friction of wheels 4 to 8 (40), wheels, the six
-   * per-wheel layout blocks (48) and the six unindexed motor values */
+  /* the Kiwi's 54, the motors and friction of wheels 4 to 8 (40), wheels, the
+   * six per-wheel layout blocks (48) and the six unindexed motor values */
   assert_int_equal(kiwi_params_name_count(), 149);
   assert_string_equal(kiwi_params_name(0), "l");
   assert_string_equal(kiwi_params_unit(1), "rad");

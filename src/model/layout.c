@@ -143,9 +143,8 @@ int kiwi__layout_jacobian(const kiwi_params *params, double *H, const char *who,
     status = kiwi_layout_wheel(params, i, &w, err);
     kiwi__row(&w, H + 3 * i);
     size = fmax(size, hypot(w.x, w.y));
-    if (status == KIWI_OK &&
-        !(isfinite(H[3 * i]) && isfinite(H[3 * i + 1]) &&
-          isfinite(H[3 * i + 2]) && isfinite(size))) {
+    if (status == KIWI_OK && !(isfinite(H[3 * i]) && isfinite(H[3 * i + 1]) &&
+                               isfinite(H[3 * i + 2]) && isfinite(size))) {
       status = kiwi__fail(err, KIWI_EPARAM,
                           "%s: wheel %zu: its row of H overflows (x_%zu = "
                           "%.3g m, y_%zu = %.3g m, r_%zu = %.3g m)",
@@ -186,8 +185,7 @@ int kiwi_layout_body_to_wheels(const kiwi_params *params, const double body[3],
   }
   for (size_t k = 0; k < 3; ++k) {
     if (!isfinite(body[k])) {
-      return kiwi__fail(err, KIWI_EARG, "%s: body[%zu] is not finite", who,
-                        k);
+      return kiwi__fail(err, KIWI_EARG, "%s: body[%zu] is not finite", who, k);
     }
   }
   double H[3 * KIWI_LAYOUT_MAX_WHEELS];

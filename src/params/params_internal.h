@@ -32,12 +32,12 @@ enum kiwi__param_index {
   KIWI__P_DAMP1 = KIWI__P_THETA1 + KIWI__WHEELS_MAX, /* B_1..B_3, N*m*s/rad */
   /* optional, used only by the extended simulator (kiwi/extended.h) */
   KIWI__P_V_SUPPLY =
-      KIWI__P_DAMP1 + KIWI__WHEELS_MAX, /* V_supply, V (0: no limit) */
-  KIWI__P_TC1,                          /* Tc_1..Tc_8, N*m */
+      KIWI__P_DAMP1 + KIWI__WHEELS_MAX,         /* V_supply, V (0: no limit) */
+  KIWI__P_TC1,                                  /* Tc_1..Tc_8, N*m */
   KIWI__P_TS1 = KIWI__P_TC1 + KIWI__WHEELS_MAX, /* Ts_1..Ts_8, N*m (0: no
                                                    Stribeck) */
   KIWI__P_W_STRIBECK = KIWI__P_TS1 + KIWI__WHEELS_MAX, /* w_stribeck, rad/s */
-  KIWI__P_W_COULOMB,                    /* w_coulomb, rad/s */
+  KIWI__P_W_COULOMB,                                   /* w_coulomb, rad/s */
   /* optional: the robot's own speed loop, for measured runs (kiwi/run.h) */
   KIWI__P_KP_SPEED,   /* kp_speed, V*s/rad (per motor-shaft rad/s) */
   KIWI__P_KI_SPEED,   /* ki_speed, V/rad */
