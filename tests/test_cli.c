@@ -318,6 +318,56 @@ static void every_help_is_generated(void **state) {
   run_free(&list);
 }
 
+/* Every command of the linear model takes a layout file: exit 0 and the
+ * layout's sizes (the youBot base: 10 states, 4 inputs, 15 outputs). */
+static void layout_files_in_every_linear_command(void **state) {
+  (void)state;
+  static const char *const commands[] = {"analyze",
+                                         "tf",
+                                         "zpk",
+                                         "bode --points 5",
+                                         "nyquist --points 5",
+                                         "c2d --ts 0.01",
+                                         "step --t-end 0.05 --dt 0.01",
+                                         "impulse --t-end 0.05 --dt 0.01",
+                                         "lqr",
+                                         "norm --kind h2",
+                                         "margin --input u_1 --output dphi_1",
+                                         "body-law --design lqg",
+                                         "export ros2",
+                                         "params"};
+  for (size_t k = 0; k < sizeof commands / sizeof commands[0]; ++k) {
+    char args[256];
+    snprintf(args, sizeof args, "%s --params params/youbot-base.csv",
+             commands[k]);
+    run r = kiwi(args);
+    if (r.status != 0) {
+      print_error("kiwi %s: %d: %s\n", args, r.status, r.err);
+      fail();
+    }
+    run_free(&r);
+  }
+  run r = kiwi("model --params params/youbot-base.csv --format json");
+  assert_int_equal(r.status, 0);
+  assert_json(r.out);
+  assert_message_has(r.out, "\"u_4\"");
+  assert_message_has(r.out, "\"q_phi\"");
+  run_free(&r);
+  char sim[512];
+  snprintf(sim, sizeof sim,
+           "sim --params params/youbot-base.csv --extended --friction "
+           "--input '%s'",
+           scratch("u4.csv", "t,u_1,u_2,u_3,u_4\n0,1,1,1,1\n0.1,1,1,1,1\n"));
+  r = kiwi(sim);
+  assert_int_equal(r.status, 0);
+  assert_message_has(r.out, "t,phi_1,phi_2,phi_3,phi_4,");
+  assert_message_has(r.out, ",v_xi,v_eta,omega,x,y,phi_z\n");
+  run_free(&r);
+  assert_exit_2("validate --params params/youbot-base.csv --data "
+                "data/robotino2/driving/gray_exp00.csv",
+                "this takes the Kiwi alone so far");
+}
+
 /* A numerical failure (valid parameters whose model overflows): exit 1. */
 static void numeric_failure_exit_1(void **state) {
   (void)state;
@@ -626,6 +676,7 @@ int main(void) {
       cmocka_unit_test(usage_errors_exit_2),
       cmocka_unit_test(help_and_version),
       cmocka_unit_test(every_help_is_generated),
+      cmocka_unit_test(layout_files_in_every_linear_command),
       cmocka_unit_test(numeric_failure_exit_1),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
