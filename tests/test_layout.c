@@ -267,6 +267,56 @@ static void mecanum_straight_closed_form(void **state) {
   kiwi_params_free(p);
 }
 
+/* The steady body velocity of `file` under the voltages U * pattern, by
+ * the model's DC gain. */
+static void steady_body(const char *file, const double pattern[4],
+                        double body[3]) {
+  kiwi_params *p = load(file);
+  kiwi_lti *sys = model_of(p);
+  double G[15 * 4];
+  assert_int_equal(kiwi_lti_dc_gain(sys, NULL, G, 60, NULL, NULL), KIWI_OK);
+  for (size_t k = 0; k < 3; ++k) {
+    body[k] = 0.0;
+    for (size_t j = 0; j < 4; ++j) {
+      body[k] += G[4 * (12 + k) + j] * pattern[j];
+    }
+  }
+  kiwi_lti_free(sys);
+  kiwi_params_free(p);
+}
+
+/* One wheel's steady speed per volt when no wheel loads another (a
+ * symmetric pattern): kt / (R B + kt ke / n). */
+static double wheel_per_volt(const char *file) {
+  kiwi_params *p = load(file);
+  kiwi_wheel w;
+  assert_int_equal(kiwi_layout_wheel(p, 0, &w, NULL), KIWI_OK);
+  double kt = get(p, "kt_1"), ke = get(p, "ke_1"), R = get(p, "R_1");
+  double B = get(p, "B_1");
+  kiwi_params_free(p);
+  return kt / (R * B + kt * ke / w.gear);
+}
+
+/* Pure rotation of the mecanum base (FL, FR, RL, RR at -1, +1, -1, +1 V)
+ * turns at r w / (l_x + l_y); pure translation of the omni X (wheels at
+ * 45, 135, 225, 315 deg at +1, +1, -1, -1 V) moves along x at r w sqrt(2),
+ * each with exactly nothing in the other directions. */
+static void pure_rotation_and_translation(void **state) {
+  (void)state;
+  const double spin[4] = {-1, 1, -1, 1}, ahead[4] = {1, 1, -1, -1};
+  double body[3];
+  steady_body("params/youbot-base.csv", spin, body);
+  double w = wheel_per_volt("params/youbot-base.csv");
+  assert_close(body[2], 0.0475 * w / (0.235 + 0.15), 1e-12);
+  assert_true(fabs(body[0]) <= 1e-12 * fabs(body[2]));
+  assert_true(fabs(body[1]) <= 1e-12 * fabs(body[2]));
+  steady_body("params/omni4-x.csv", ahead, body);
+  w = wheel_per_volt("params/omni4-x.csv");
+  assert_close(body[0], 0.051 * w * sqrt(2.0), 1e-12);
+  assert_true(fabs(body[1]) <= 1e-12 * fabs(body[0]));
+  assert_true(fabs(body[2]) <= 1e-12 * fabs(body[0]));
+}
+
 /* A four-wheel omni base in X: pure rotation gives every wheel
  * -omega rho / r (each drives clockwise); the channel from a wheel to the
  * velocity it cannot produce is exactly zero in the + layout. */
@@ -720,6 +770,7 @@ int main(void) {
       cmocka_unit_test(mecanum_matches_ros2_formula),
       cmocka_unit_test(mecanum_straight_closed_form),
       cmocka_unit_test(omni_rotation_and_exact_zeros),
+      cmocka_unit_test(pure_rotation_and_translation),
       cmocka_unit_test(energy_balance_of_random_layouts),
       cmocka_unit_test(rank_deficient_layout_refused),
       cmocka_unit_test(least_squares_body_velocity),
