@@ -1,9 +1,11 @@
 /*
- * Benchmark of the core: reading a parameter file, building the 9-state
- * model, and one kinematic conversion. Prints the median time per call over
- * batches, and the peak resident memory of the process.
+ * Benchmark of the core: reading a parameter file, building its model (the
+ * Kiwi's 9 states or a layout's 6 + N), and the kinematic conversions of
+ * wheel speeds to body velocity (the Kiwi's closed form; any layout's
+ * least squares). Prints the median time per call over batches, and the
+ * peak resident memory of the process.
  *
- *   ./build/bench/bench_model [params/ethon.csv]
+ *   ./build/bench/bench_model [params/ethon.csv | params/youbot-base.csv]
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -58,6 +60,17 @@ static int wheels_to_body(void *c) {
   return status;
 }
 
+static int layout_wheels_to_body(void *c) {
+  context *ctx = c;
+  double wheels[KIWI_LAYOUT_MAX_WHEELS] = {ctx->sink, 1.0, -1.0, 0.5,
+                                           0.25,      2.0, 1.5,  -0.5};
+  double body[3];
+  int status = kiwi_layout_wheels_to_body(
+      ctx->params, wheels, kiwi_layout_wheel_count(ctx->params), body, NULL);
+  ctx->sink = 1e-9 * body[0];
+  return status;
+}
+
 int main(int argc, char **argv) {
   context ctx = {argc > 1 ? argv[1] : "params/ethon.csv", NULL, 0, NULL, 0.0};
   FILE *file = fopen(ctx.path, "rb");
@@ -83,10 +96,17 @@ int main(int argc, char **argv) {
          1e6 * kiwi_bench_seconds(parse_text, &ctx, 2000));
   printf("%-34s %9.3f us\n", "load parameter file (disk)",
          1e6 * kiwi_bench_seconds(load_file, &ctx, 500));
-  printf("%-34s %9.3f us\n", "build the 9-state model",
-         1e6 * kiwi_bench_seconds(build_model, &ctx, 20000));
-  printf("%-34s %9.3f ns\n", "wheel speeds -> body velocity",
-         1e9 * kiwi_bench_seconds(wheels_to_body, &ctx, 1000000));
+  size_t wheels = kiwi_layout_wheel_count(ctx.params);
+  double is_layout = 0.0;
+  (void)kiwi_params_get(ctx.params, "wheels", &is_layout, NULL);
+  printf("%-34s %9.3f us  (%zu states)\n", "build the model",
+         1e6 * kiwi_bench_seconds(build_model, &ctx, 20000), 6 + wheels);
+  if (is_layout == 0.0) {
+    printf("%-34s %9.3f ns\n", "wheel speeds -> body velocity",
+           1e9 * kiwi_bench_seconds(wheels_to_body, &ctx, 1000000));
+  }
+  printf("%-34s %9.3f ns\n", "the same by least squares (layout)",
+         1e9 * kiwi_bench_seconds(layout_wheels_to_body, &ctx, 200000));
   struct rusage usage;
   getrusage(RUSAGE_SELF, &usage);
   printf("%-34s %9ld KiB\n", "peak resident memory", usage.ru_maxrss);
