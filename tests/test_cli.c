@@ -365,7 +365,7 @@ static void layout_files_in_every_linear_command(void **state) {
   run_free(&r);
   assert_exit_2("validate --params params/youbot-base.csv --data "
                 "data/robotino2/driving/gray_exp00.csv",
-                "this takes the Kiwi alone so far");
+                "no column named 'm4setvel'");
 }
 
 /* A numerical failure (valid parameters whose model overflows): exit 1. */

@@ -207,7 +207,7 @@ static void bad_requests(void **state) {
       {"fit --free kp_speed --data " RUN " --time-unit min",
        "--time-unit is s, ms or us"},
       {"fit --free kp_speed --data " RUN " --speeds a,b",
-       "--speeds needs three column names"},
+       "--speeds needs one column name per motor"},
       {"fit --free kp_speed --data " RUN " --params params/robotino.csv",
        "free parameter 'kp_speed' starts at 0"},
       {"validate --data " RUN "," RUN " --output-csv /tmp/x.csv",

@@ -20,58 +20,6 @@
 #include "kiwi.h"
 #include "test_util.h"
 
-static double get(const kiwi_params *p, const char *name) {
-  double value = 0.0;
-  assert_int_equal(kiwi_params_get(p, name, &value, NULL), KIWI_OK);
-  return value;
-}
-
-static void set(kiwi_params *p, const char *name, double value) {
-  kiwi_error err = KIWI_ERROR_INIT;
-  int status = kiwi_params_set(p, name, value, &err);
-  if (status != KIWI_OK) {
-    print_error("%s\n", err.message);
-  }
-  assert_int_equal(status, KIWI_OK);
-}
-
-static void set_i(kiwi_params *p, const char *prefix, size_t i, double v) {
-  char name[32];
-  snprintf(name, sizeof name, "%s%zu", prefix, i + 1);
-  set(p, name, v);
-}
-
-/* The Kiwi of `kiwi` written as a three-wheel layout. */
-static kiwi_params *as_layout(const kiwi_params *kiwi) {
-  kiwi_params *p = NULL;
-  assert_int_equal(kiwi_params_copy(&p, kiwi, NULL), KIWI_OK);
-  kiwi_wheel w[3];
-  for (size_t i = 0; i < 3; ++i) {
-    assert_int_equal(kiwi_layout_wheel(kiwi, i, &w[i], NULL), KIWI_OK);
-  }
-  set(p, "wheels", 3);
-  for (size_t i = 0; i < 3; ++i) {
-    set_i(p, "x_", i, w[i].x);
-    set_i(p, "y_", i, w[i].y);
-    set_i(p, "drive_", i, w[i].drive);
-    set_i(p, "r_", i, w[i].r);
-  }
-  return p;
-}
-
-static kiwi_params *load(const char *relative) {
-  char path[1024];
-  snprintf(path, sizeof path, "%s/%s", KIWI_SOURCE_DIR, relative);
-  kiwi_params *p = NULL;
-  kiwi_error err = KIWI_ERROR_INIT;
-  int status = kiwi_params_load(&p, path, &err);
-  if (status != KIWI_OK) {
-    print_error("%s\n", err.message);
-  }
-  assert_int_equal(status, KIWI_OK);
-  return p;
-}
-
 static kiwi_lti *model_of(const kiwi_params *p) {
   kiwi_lti *sys = NULL;
   kiwi_error err = KIWI_ERROR_INIT;
@@ -186,9 +134,9 @@ static void kiwi_as_layout_is_the_paper_model(void **state) {
     if (files[f] == NULL) {
       assert_int_equal(kiwi_params_create_ethon(&kiwi, NULL), KIWI_OK);
     } else {
-      kiwi = load(files[f]);
+      kiwi = kiwi_test_load(files[f]);
     }
-    kiwi_params *layout = as_layout(kiwi);
+    kiwi_params *layout = kiwi_test_as_layout(kiwi);
     double J[9], H[9];
     assert_int_equal(kiwi_kinematics_jacobian(kiwi, J, NULL), KIWI_OK);
     assert_int_equal(kiwi_layout_jacobian(layout, H, 9, NULL), KIWI_OK);
@@ -216,7 +164,7 @@ static void kiwi_as_layout_is_the_paper_model(void **state) {
  * x with rollers at -45, +45, +45, -45 deg. */
 static void mecanum_matches_ros2_formula(void **state) {
   (void)state;
-  kiwi_params *p = load("params/youbot-base.csv");
+  kiwi_params *p = kiwi_test_load("params/youbot-base.csv");
   assert_int_equal(kiwi_layout_wheel_count(p), 4);
   kiwi_wheel fl;
   assert_int_equal(kiwi_layout_wheel(p, 0, &fl, NULL), KIWI_OK);
@@ -243,7 +191,7 @@ static void mecanum_matches_ros2_formula(void **state) {
  *   v = kt U r / (R B + kt ke / n)     (steady state of one wheel). */
 static void mecanum_straight_closed_form(void **state) {
   (void)state;
-  kiwi_params *p = load("params/youbot-base.csv");
+  kiwi_params *p = kiwi_test_load("params/youbot-base.csv");
   kiwi_lti *sys = model_of(p);
   size_t n = 4, ny = 3 * n + 3;
   double G[15 * 4];
@@ -258,8 +206,9 @@ static void mecanum_straight_closed_form(void **state) {
   }
   kiwi_wheel w;
   assert_int_equal(kiwi_layout_wheel(p, 0, &w, NULL), KIWI_OK);
-  double kt = get(p, "kt_1"), ke = get(p, "ke_1"), R = get(p, "R_1");
-  double B = get(p, "B_1");
+  double kt = kiwi_test_get(p, "kt_1"), ke = kiwi_test_get(p, "ke_1"),
+         R = kiwi_test_get(p, "R_1");
+  double B = kiwi_test_get(p, "B_1");
   assert_close(v[0], kt * w.r / (R * B + kt * ke / w.gear), 1e-12);
   assert_true(fabs(v[1]) <= 1e-12 * fabs(v[0]));
   assert_true(fabs(v[2]) <= 1e-12 * fabs(v[0]));
@@ -271,7 +220,7 @@ static void mecanum_straight_closed_form(void **state) {
  * the model's DC gain. */
 static void steady_body(const char *file, const double pattern[4],
                         double body[3]) {
-  kiwi_params *p = load(file);
+  kiwi_params *p = kiwi_test_load(file);
   kiwi_lti *sys = model_of(p);
   double G[15 * 4];
   assert_int_equal(kiwi_lti_dc_gain(sys, NULL, G, 60, NULL, NULL), KIWI_OK);
@@ -288,11 +237,12 @@ static void steady_body(const char *file, const double pattern[4],
 /* One wheel's steady speed per volt when no wheel loads another (a
  * symmetric pattern): kt / (R B + kt ke / n). */
 static double wheel_per_volt(const char *file) {
-  kiwi_params *p = load(file);
+  kiwi_params *p = kiwi_test_load(file);
   kiwi_wheel w;
   assert_int_equal(kiwi_layout_wheel(p, 0, &w, NULL), KIWI_OK);
-  double kt = get(p, "kt_1"), ke = get(p, "ke_1"), R = get(p, "R_1");
-  double B = get(p, "B_1");
+  double kt = kiwi_test_get(p, "kt_1"), ke = kiwi_test_get(p, "ke_1"),
+         R = kiwi_test_get(p, "R_1");
+  double B = kiwi_test_get(p, "B_1");
   kiwi_params_free(p);
   return kt / (R * B + kt * ke / w.gear);
 }
@@ -322,7 +272,7 @@ static void pure_rotation_and_translation(void **state) {
  * velocity it cannot produce is exactly zero in the + layout. */
 static void omni_rotation_and_exact_zeros(void **state) {
   (void)state;
-  kiwi_params *p = load("params/omni4-x.csv");
+  kiwi_params *p = kiwi_test_load("params/omni4-x.csv");
   kiwi_wheel w;
   assert_int_equal(kiwi_layout_wheel(p, 0, &w, NULL), KIWI_OK);
   double rho = hypot(w.x, w.y), wheels[4];
@@ -334,12 +284,12 @@ static void omni_rotation_and_exact_zeros(void **state) {
   }
   kiwi_params_free(p);
   /* the + layout: wheel 1 at (d, 0) drives along y only */
-  p = load("params/omni4-x.csv");
+  p = kiwi_test_load("params/omni4-x.csv");
   const double plus[4][3] = {
       {0.2, 0, 90}, {0, 0.2, 180}, {-0.2, 0, 270}, {0, -0.2, 0}};
   for (size_t i = 0; i < 4; ++i) {
-    set_i(p, "x_", i, plus[i][0]);
-    set_i(p, "y_", i, plus[i][1]);
+    kiwi_test_set_wheel(p, "x_", i, plus[i][0]);
+    kiwi_test_set_wheel(p, "y_", i, plus[i][1]);
     char name[16];
     snprintf(name, sizeof name, "drive_%zu", i + 1);
     assert_int_equal(
@@ -367,24 +317,24 @@ static double uniform(unsigned *seed) {
 /* A random layout of n wheels (kt = ke, so that the motors convert power
  * without loss). */
 static kiwi_params *random_layout(size_t n, unsigned *seed) {
-  kiwi_params *p = load("params/omni4-x.csv");
-  set(p, "wheels", (double)n);
+  kiwi_params *p = kiwi_test_load("params/omni4-x.csv");
+  kiwi_test_set(p, "wheels", (double)n);
   for (size_t i = 0; i < n; ++i) {
     double angle = 2.0 * M_PI * ((double)i + 0.3 * uniform(seed)) / (double)n;
     double dist = 0.1 + 0.2 * uniform(seed);
-    set_i(p, "x_", i, dist * cos(angle));
-    set_i(p, "y_", i, dist * sin(angle));
-    set_i(p, "drive_", i, angle + M_PI / 2 + 0.4 * uniform(seed));
-    set_i(p, "gamma_", i, 0.6 * uniform(seed) - 0.3);
-    set_i(p, "r_", i, 0.03 + 0.03 * uniform(seed));
-    set_i(p, "gear_", i, 0.05 + 0.1 * uniform(seed));
+    kiwi_test_set_wheel(p, "x_", i, dist * cos(angle));
+    kiwi_test_set_wheel(p, "y_", i, dist * sin(angle));
+    kiwi_test_set_wheel(p, "drive_", i, angle + M_PI / 2 + 0.4 * uniform(seed));
+    kiwi_test_set_wheel(p, "gamma_", i, 0.6 * uniform(seed) - 0.3);
+    kiwi_test_set_wheel(p, "r_", i, 0.03 + 0.03 * uniform(seed));
+    kiwi_test_set_wheel(p, "gear_", i, 0.05 + 0.1 * uniform(seed));
     double k = 0.01 + 0.03 * uniform(seed);
-    set_i(p, "kt_", i, k);
-    set_i(p, "ke_", i, k);
-    set_i(p, "L_", i, 1e-4 + 1e-3 * uniform(seed));
-    set_i(p, "R_", i, 0.5 + 2.0 * uniform(seed));
-    set_i(p, "Theta_", i, 0.001 + 0.02 * uniform(seed));
-    set_i(p, "B_", i, 0.01 + 0.5 * uniform(seed));
+    kiwi_test_set_wheel(p, "kt_", i, k);
+    kiwi_test_set_wheel(p, "ke_", i, k);
+    kiwi_test_set_wheel(p, "L_", i, 1e-4 + 1e-3 * uniform(seed));
+    kiwi_test_set_wheel(p, "R_", i, 0.5 + 2.0 * uniform(seed));
+    kiwi_test_set_wheel(p, "Theta_", i, 0.001 + 0.02 * uniform(seed));
+    kiwi_test_set_wheel(p, "B_", i, 0.01 + 0.5 * uniform(seed));
   }
   return p;
 }
@@ -403,7 +353,7 @@ static void energy_balance_of_random_layouts(void **state) {
     size_t nx = 6 + n;
     double H[24], Mt[9] = {0};
     assert_int_equal(kiwi_layout_jacobian(p, H, 24, NULL), KIWI_OK);
-    double m = get(p, "m_r"), rr = get(p, "R_r");
+    double m = kiwi_test_get(p, "m_r"), rr = kiwi_test_get(p, "R_r");
     Mt[0] = Mt[4] = m;
     Mt[8] = 0.5 * m * rr * rr;
     for (size_t i = 0; i < n; ++i) {
@@ -411,7 +361,7 @@ static void energy_balance_of_random_layouts(void **state) {
       assert_int_equal(kiwi_layout_wheel(p, i, &w, NULL), KIWI_OK);
       char name[16];
       snprintf(name, sizeof name, "Theta_%zu", i + 1);
-      double t = get(p, name) / w.gear;
+      double t = kiwi_test_get(p, name) / w.gear;
       for (size_t a = 0; a < 3; ++a) {
         for (size_t b = 0; b < 3; ++b) {
           Mt[3 * a + b] += H[3 * i + a] * t * H[3 * i + b];
@@ -450,11 +400,11 @@ static void energy_balance_of_random_layouts(void **state) {
           H[3 * i] * x[3] + H[3 * i + 1] * x[4] + H[3 * i + 2] * x[5];
       double cur = x[6 + i];
       snprintf(name, sizeof name, "R_%zu", i + 1);
-      double copper = get(p, name) * cur * cur;
+      double copper = kiwi_test_get(p, name) * cur * cur;
       snprintf(name, sizeof name, "B_%zu", i + 1);
-      double viscous = get(p, name) / w.gear * wheel * wheel;
+      double viscous = kiwi_test_get(p, name) / w.gear * wheel * wheel;
       snprintf(name, sizeof name, "L_%zu", i + 1);
-      double magnetic = get(p, name) * cur * dx[6 + i];
+      double magnetic = kiwi_test_get(p, name) * cur * dx[6 + i];
       in += u[i] * cur;
       loss += copper + viscous;
       stored += magnetic;
@@ -470,9 +420,9 @@ static void energy_balance_of_random_layouts(void **state) {
  * refused, naming v_eta. */
 static void rank_deficient_layout_refused(void **state) {
   (void)state;
-  kiwi_params *p = load("params/omni4-x.csv");
+  kiwi_params *p = kiwi_test_load("params/omni4-x.csv");
   for (size_t i = 0; i < 4; ++i) {
-    set_i(p, "drive_", i, 0.0);
+    kiwi_test_set_wheel(p, "drive_", i, 0.0);
   }
   kiwi_error err = KIWI_ERROR_INIT;
   double H[12];
@@ -490,7 +440,7 @@ static void rank_deficient_layout_refused(void **state) {
  * (H^T H)^-1 H^T w, solved here by Cramer's rule. */
 static void least_squares_body_velocity(void **state) {
   (void)state;
-  kiwi_params *p = load("params/omni4-x.csv");
+  kiwi_params *p = kiwi_test_load("params/omni4-x.csv");
   double H[12], w[4] = {3.0, -1.0, 2.5, 0.5}, b[3];
   assert_int_equal(kiwi_layout_jacobian(p, H, 12, NULL), KIWI_OK);
   assert_int_equal(kiwi_layout_wheels_to_body(p, w, 4, b, NULL), KIWI_OK);
@@ -527,7 +477,7 @@ static void shipped_layouts(void **state) {
                          "params/kiwi-unequal.csv", "params/robotino4.csv"};
   const size_t wheels[] = {4, 4, 3, 3};
   for (size_t f = 0; f < 4; ++f) {
-    kiwi_params *p = load(files[f]);
+    kiwi_params *p = kiwi_test_load(files[f]);
     assert_int_equal(kiwi_layout_wheel_count(p), wheels[f]);
     kiwi_lti *sys = model_of(p);
     assert_int_equal(kiwi_lti_state_count(sys), 6 + wheels[f]);
@@ -567,9 +517,9 @@ static void bad_layouts(void **state) {
     assert_message_has(err.message, cases[k].needle);
   }
   /* a wheel so far out that its row of H overflows: refused, not NaN */
-  kiwi_params *far = load("params/kiwi-unequal.csv");
-  set(far, "x_1", 1e308);
-  set(far, "r_1", 1e-10);
+  kiwi_params *far = kiwi_test_load("params/kiwi-unequal.csv");
+  kiwi_test_set(far, "x_1", 1e308);
+  kiwi_test_set(far, "r_1", 1e-10);
   kiwi_error err = KIWI_ERROR_INIT;
   double H[9], body[3] = {0, 0, (double)NAN}, speeds[3];
   assert_int_equal(kiwi_layout_jacobian(far, H, 9, &err), KIWI_EPARAM);
@@ -577,12 +527,12 @@ static void bad_layouts(void **state) {
   kiwi_lti *nothing = NULL;
   assert_int_equal(kiwi_model_create(&nothing, far, &err), KIWI_EPARAM);
   kiwi_params_free(far);
-  far = load("params/kiwi-unequal.csv");
+  far = kiwi_test_load("params/kiwi-unequal.csv");
   assert_int_equal(kiwi_layout_body_to_wheels(far, body, speeds, 3, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "body[2] is not finite");
   kiwi_params_free(far);
-  kiwi_params *p = load("params/youbot-base.csv");
+  kiwi_params *p = kiwi_test_load("params/youbot-base.csv");
   double J[9];
   assert_int_equal(kiwi_kinematics_jacobian(p, J, &err), KIWI_EPARAM);
   assert_message_has(err.message, "a general layout of 4 wheels");
@@ -595,28 +545,6 @@ static void bad_layouts(void **state) {
                                           36, NULL, 0, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "the floor's loads take the Kiwi's three");
-  kiwi_measurement *none = NULL;
-  double speed[3];
-  assert_int_equal(kiwi_run_simulate(p, (kiwi_measurement *)&none, NULL, speed,
-                                     3, NULL, 0, &err),
-                   KIWI_EPARAM);
-  assert_message_has(err.message, "this takes the Kiwi alone so far");
-  kiwi_fleet *fleet = NULL;
-  const kiwi_params *robots[1] = {p};
-  assert_int_equal(kiwi_fleet_create(&fleet, robots, 1, &err), KIWI_EPARAM);
-  assert_message_has(err.message, "a fleet holds three-wheel robots");
-  assert_null(fleet);
-  char spec[1400];
-  snprintf(spec, sizeof spec,
-           "{\"params\": \"%s/params/youbot-base.csv\", \"samples\": 2,"
-           " \"vary\": {\"x_1\": {\"uniform\": [0.2, 0.3]}},"
-           " \"metrics\": [\"poles\", \"dc_gain\"]}",
-           KIWI_SOURCE_DIR);
-  kiwi_sweep *sweep = NULL;
-  assert_int_equal(
-      kiwi_sweep_parse(&sweep, spec, strlen(spec), "spec.json", &err),
-      KIWI_EPARSE);
-  assert_message_has(err.message, "the sweep of a general layout takes poles");
   assert_int_equal(kiwi_params_set(p, "l", 0.3, &err), KIWI_EPARAM);
   assert_message_has(err.message, "l: not a parameter of this robot");
   assert_int_equal(kiwi_layout_wheel(p, 4, &(kiwi_wheel){0}, &err), KIWI_EARG);
@@ -631,13 +559,13 @@ static void bad_layouts(void **state) {
  * uneven voltages. */
 static void extended_kiwi_as_layout(void **state) {
   (void)state;
-  kiwi_params *kiwi = load("params/robotino.csv");
+  kiwi_params *kiwi = kiwi_test_load("params/robotino.csv");
   const char *names[3] = {"Tc_1", "Tc_2", "Tc_3"};
   for (size_t i = 0; i < 3; ++i) {
-    set(kiwi, names[i], 0.02 + 0.01 * (double)i);
+    kiwi_test_set(kiwi, names[i], 0.02 + 0.01 * (double)i);
   }
-  set(kiwi, "Ts_2", 0.05);
-  kiwi_params *layout = as_layout(kiwi);
+  kiwi_test_set(kiwi, "Ts_2", 0.05);
+  kiwi_params *layout = kiwi_test_as_layout(kiwi);
   kiwi_extended_options ext = KIWI_EXTENDED_OPTIONS_INIT;
   ext.friction = 1;
   enum { STEPS = 21 };
@@ -677,9 +605,9 @@ static void extended_kiwi_as_layout(void **state) {
  * straight ahead, the pose x = its integral and y = phi_z = 0. */
 static void extended_mecanum_closed_form(void **state) {
   (void)state;
-  kiwi_params *p = load("params/youbot-base.csv");
+  kiwi_params *p = kiwi_test_load("params/youbot-base.csv");
   for (size_t i = 0; i < 4; ++i) {
-    set_i(p, "Tc_", i, 0.05);
+    kiwi_test_set_wheel(p, "Tc_", i, 0.05);
   }
   kiwi_extended_options ext = KIWI_EXTENDED_OPTIONS_INIT;
   ext.friction = 1;
@@ -691,8 +619,9 @@ static void extended_mecanum_closed_form(void **state) {
                    KIWI_OK);
   kiwi_wheel w;
   assert_int_equal(kiwi_layout_wheel(p, 0, &w, NULL), KIWI_OK);
-  double kt = get(p, "kt_1"), ke = get(p, "ke_1"), R = get(p, "R_1");
-  double B = get(p, "B_1"), n = w.gear;
+  double kt = kiwi_test_get(p, "kt_1"), ke = kiwi_test_get(p, "ke_1"),
+         R = kiwi_test_get(p, "R_1");
+  double B = kiwi_test_get(p, "B_1"), n = w.gear;
   double speed = (kt * 12.0 / (n * R) - 0.05) / (B / n + kt * ke / (n * n * R));
   const double *end = y + 18;
   assert_close(end[4], speed, 1e-6);        /* dphi_1 */
@@ -715,7 +644,7 @@ static void body_laws_of_layouts(void **state) {
   enum { SAMPLES = 2001 };
   static double y[SAMPLES * 18], u[SAMPLES * 4];
   for (size_t f = 0; f < 2; ++f) {
-    kiwi_params *p = load(files[f]);
+    kiwi_params *p = kiwi_test_load(files[f]);
     kiwi_lti *model = model_of(p);
     size_t n = kiwi_layout_wheel_count(p), ny = 3 * n + 3;
     for (int design = 0; design < 3; ++design) {
@@ -744,7 +673,7 @@ static void body_laws_of_layouts(void **state) {
       kiwi_params *rough = NULL;
       assert_int_equal(kiwi_params_copy(&rough, p, NULL), KIWI_OK);
       for (size_t i = 0; i < n; ++i) {
-        set_i(rough, "Tc_", i, 0.01);
+        kiwi_test_set_wheel(rough, "Tc_", i, 0.01);
       }
       kiwi_extended_options ext = KIWI_EXTENDED_OPTIONS_INIT;
       ext.friction = 1;

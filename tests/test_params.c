@@ -11,31 +11,6 @@
 #error "KIWI_SOURCE_DIR must name the source tree"
 #endif
 
-static double get(const kiwi_params *p, const char *name) {
-  double value = -1.0;
-  kiwi_error err = KIWI_ERROR_INIT;
-  int status = kiwi_params_get(p, name, &value, &err);
-  if (status != KIWI_OK) {
-    print_error("%s: %s\n", name, err.message);
-  }
-  assert_int_equal(status, KIWI_OK);
-  return value;
-}
-
-static kiwi_params *load(const char *relative) {
-  char path[1024];
-  snprintf(path, sizeof path, "%s/%s", KIWI_SOURCE_DIR, relative);
-  kiwi_params *p = NULL;
-  kiwi_error err = KIWI_ERROR_INIT;
-  int status = kiwi_params_load(&p, path, &err);
-  if (status != KIWI_OK) {
-    print_error("%s\n", err.message);
-  }
-  assert_int_equal(status, KIWI_OK);
-  assert_non_null(p);
-  return p;
-}
-
 /* The whole of a file of the source tree, NUL-terminated; free it. */
 static char *slurp_source(const char *relative) {
   char path[1024];
@@ -55,33 +30,33 @@ static void ethon_is_table_a1(void **state) {
   (void)state;
   kiwi_params *p = NULL;
   assert_int_equal(kiwi_params_create_ethon(&p, NULL), KIWI_OK);
-  assert_close(get(p, "l"), 0.294, 0);
-  assert_close(get(p, "beta"), 60.0 * M_PI / 180.0, 1e-16);
-  assert_close(get(p, "r"), 0.051, 0);
-  assert_close(get(p, "m_r"), 40.0, 0);
-  assert_close(get(p, "R_r"), 0.270, 0);
-  assert_close(get(p, "h_r"), 0.800, 0);
-  assert_close(get(p, "m_wheel"), 0.238, 0);
-  assert_close(get(p, "g"), 9.81, 0);
-  assert_close(get(p, "n_1"), 0.127, 0);
-  assert_close(get(p, "n_2"), 1.0, 0);
+  assert_close(kiwi_test_get(p, "l"), 0.294, 0);
+  assert_close(kiwi_test_get(p, "beta"), 60.0 * M_PI / 180.0, 1e-16);
+  assert_close(kiwi_test_get(p, "r"), 0.051, 0);
+  assert_close(kiwi_test_get(p, "m_r"), 40.0, 0);
+  assert_close(kiwi_test_get(p, "R_r"), 0.270, 0);
+  assert_close(kiwi_test_get(p, "h_r"), 0.800, 0);
+  assert_close(kiwi_test_get(p, "m_wheel"), 0.238, 0);
+  assert_close(kiwi_test_get(p, "g"), 9.81, 0);
+  assert_close(kiwi_test_get(p, "n_1"), 0.127, 0);
+  assert_close(kiwi_test_get(p, "n_2"), 1.0, 0);
   const char *wheel[3] = {"1", "2", "3"};
   for (int i = 0; i < 3; ++i) {
     char name[16];
     snprintf(name, sizeof name, "L_%s", wheel[i]);
-    assert_close(get(p, name), 0.000201, 0);
+    assert_close(kiwi_test_get(p, name), 0.000201, 0);
     snprintf(name, sizeof name, "R_%s", wheel[i]);
-    assert_close(get(p, name), 1.7, 0);
+    assert_close(kiwi_test_get(p, name), 1.7, 0);
     snprintf(name, sizeof name, "kt_%s", wheel[i]);
-    assert_close(get(p, name), 0.0222, 0);
+    assert_close(kiwi_test_get(p, name), 0.0222, 0);
     snprintf(name, sizeof name, "ke_%s", wheel[i]);
     /* 0.0023 V/rpm = 0.0023 * 60 / (2 pi) V s/rad = 0.021963 V s/rad */
-    assert_close(get(p, name), 0.0023 * 60.0 / (2.0 * M_PI), 1e-15);
-    assert_close(get(p, name), 0.021963, 2e-5);
+    assert_close(kiwi_test_get(p, name), 0.0023 * 60.0 / (2.0 * M_PI), 1e-15);
+    assert_close(kiwi_test_get(p, name), 0.021963, 2e-5);
     snprintf(name, sizeof name, "Theta_%s", wheel[i]);
-    assert_close(get(p, name), 0.024, 0);
+    assert_close(kiwi_test_get(p, name), 0.024, 0);
     snprintf(name, sizeof name, "B_%s", wheel[i]);
-    assert_close(get(p, name), 1.0, 0);
+    assert_close(kiwi_test_get(p, name), 1.0, 0);
   }
   kiwi_params_free(p);
 }
@@ -89,14 +64,14 @@ static void ethon_is_table_a1(void **state) {
 /* params/ethon.csv holds exactly the built-in values. */
 static void ethon_file_equals_builtin(void **state) {
   (void)state;
-  kiwi_params *file = load("params/ethon.csv");
+  kiwi_params *file = kiwi_test_load("params/ethon.csv");
   kiwi_params *builtin = NULL;
   assert_int_equal(kiwi_params_create_ethon(&builtin, NULL), KIWI_OK);
   for (size_t i = 0; i < kiwi_params_name_count(); ++i) {
     const char *name = kiwi_params_name(i);
-    if (get(file, name) != get(builtin, name)) {
-      print_error("%s differs: %.17g vs %.17g\n", name, get(file, name),
-                  get(builtin, name));
+    if (kiwi_test_get(file, name) != kiwi_test_get(builtin, name)) {
+      print_error("%s differs: %.17g vs %.17g\n", name,
+                  kiwi_test_get(file, name), kiwi_test_get(builtin, name));
       fail();
     }
   }
@@ -107,14 +82,14 @@ static void ethon_file_equals_builtin(void **state) {
 /* The Robotino file converts motor-side data with Theta = J_m / n. */
 static void robotino_file(void **state) {
   (void)state;
-  kiwi_params *p = load("params/robotino.csv");
-  double n = get(p, "n_1") * get(p, "n_2");
+  kiwi_params *p = kiwi_test_load("params/robotino.csv");
+  double n = kiwi_test_get(p, "n_1") * kiwi_test_get(p, "n_2");
   assert_close(n, 1.0 / 16.0, 1e-15);
-  assert_close(get(p, "Theta_2"), 7.1e-6 / n, 1e-12);
-  assert_close(get(p, "B_3"), 2.2e-5 / n, 1e-12);
-  assert_close(get(p, "kt_1"), get(p, "ke_1"), 0);
-  assert_close(get(p, "h_r"), 0.0, 0); /* optional, not given */
-  assert_close(get(p, "m_wheel"), 0.0, 0);
+  assert_close(kiwi_test_get(p, "Theta_2"), 7.1e-6 / n, 1e-12);
+  assert_close(kiwi_test_get(p, "B_3"), 2.2e-5 / n, 1e-12);
+  assert_close(kiwi_test_get(p, "kt_1"), kiwi_test_get(p, "ke_1"), 0);
+  assert_close(kiwi_test_get(p, "h_r"), 0.0, 0); /* optional, not given */
+  assert_close(kiwi_test_get(p, "m_wheel"), 0.0, 0);
   kiwi_params_free(p);
 }
 
@@ -122,21 +97,21 @@ static void robotino_file(void **state) {
  * (BOM, CRLF, spaces, reordered rows, commas in descriptions). */
 static void other_units_and_layouts(void **state) {
   (void)state;
-  kiwi_params *p = load("tests/data/asymmetric.csv");
-  assert_close(get(p, "beta"), 0.9, 0);
-  assert_close(get(p, "ke_2"), 0.031, 0);
-  assert_close(get(p, "n_2"), 0.5, 0);
-  assert_close(get(p, "B_3"), 0.0, 0);
-  assert_close(get(p, "g"), 9.81, 0); /* optional: standard gravity */
+  kiwi_params *p = kiwi_test_load("tests/data/asymmetric.csv");
+  assert_close(kiwi_test_get(p, "beta"), 0.9, 0);
+  assert_close(kiwi_test_get(p, "ke_2"), 0.031, 0);
+  assert_close(kiwi_test_get(p, "n_2"), 0.5, 0);
+  assert_close(kiwi_test_get(p, "B_3"), 0.0, 0);
+  assert_close(kiwi_test_get(p, "g"), 9.81, 0); /* optional: standard gravity */
   kiwi_params_free(p);
-  p = load("tests/data/spreadsheet.csv");
-  assert_close(get(p, "beta"), 75.0 * M_PI / 180.0, 1e-15);
-  assert_close(get(p, "L_1"), 4e-4, 0);
-  assert_close(get(p, "L_2"), 4e-4, 0);
-  assert_close(get(p, "m_r"), 20.0, 0);
-  assert_close(get(p, "n_1"), 0.1, 0);
-  assert_close(get(p, "ke_3"), 0.003 * 60.0 / (2.0 * M_PI), 1e-15);
-  assert_close(get(p, "n_2"), 1.0, 0); /* optional: default 1 */
+  p = kiwi_test_load("tests/data/spreadsheet.csv");
+  assert_close(kiwi_test_get(p, "beta"), 75.0 * M_PI / 180.0, 1e-15);
+  assert_close(kiwi_test_get(p, "L_1"), 4e-4, 0);
+  assert_close(kiwi_test_get(p, "L_2"), 4e-4, 0);
+  assert_close(kiwi_test_get(p, "m_r"), 20.0, 0);
+  assert_close(kiwi_test_get(p, "n_1"), 0.1, 0);
+  assert_close(kiwi_test_get(p, "ke_3"), 0.003 * 60.0 / (2.0 * M_PI), 1e-15);
+  assert_close(kiwi_test_get(p, "n_2"), 1.0, 0); /* optional: default 1 */
   kiwi_params_free(p);
 }
 
@@ -163,7 +138,7 @@ static void long_values(void **state) {
     print_error("%s\n", err.message);
   }
   assert_int_equal(status, KIWI_OK);
-  assert_close(get(p, "kt_1"), 0.0222, 0);
+  assert_close(kiwi_test_get(p, "kt_1"), 0.0222, 0);
   kiwi_params_free(p);
   free(longer);
   free(text);
@@ -177,13 +152,13 @@ static void set_and_get(void **state) {
   kiwi_error err = KIWI_ERROR_INIT;
   assert_int_equal(kiwi_params_create_ethon(&p, NULL), KIWI_OK);
   assert_int_equal(kiwi_params_set(p, "R_2", 2.5, &err), KIWI_OK);
-  assert_close(get(p, "R_2"), 2.5, 0);
-  assert_close(get(p, "R_1"), 1.7, 0); /* wheels are independent */
+  assert_close(kiwi_test_get(p, "R_2"), 2.5, 0);
+  assert_close(kiwi_test_get(p, "R_1"), 1.7, 0); /* wheels are independent */
 
   assert_int_equal(kiwi_params_set(p, "R_2", -1.7, &err), KIWI_EPARAM);
   assert_int_equal(err.status, KIWI_EPARAM);
   assert_message_has(err.message, "R_2: must be > 0 (got -1.7 ohm)");
-  assert_close(get(p, "R_2"), 2.5, 0);
+  assert_close(kiwi_test_get(p, "R_2"), 2.5, 0);
 
   assert_int_equal(kiwi_params_set(p, "B_1", 0.0, &err), KIWI_OK);
   assert_int_equal(kiwi_params_set(p, "B_1", -0.1, &err), KIWI_EPARAM);
@@ -195,7 +170,7 @@ static void set_and_get(void **state) {
 
   assert_int_equal(kiwi_params_set_with_unit(p, "beta", 45.0, "deg", &err),
                    KIWI_OK);
-  assert_close(get(p, "beta"), M_PI / 4.0, 1e-16);
+  assert_close(kiwi_test_get(p, "beta"), M_PI / 4.0, 1e-16);
   assert_int_equal(kiwi_params_set_with_unit(p, "beta", 90.0, "deg", &err),
                    KIWI_EPARAM);
   assert_message_has(err.message, "beta: must be > 0 and < 90 deg");
@@ -203,11 +178,11 @@ static void set_and_get(void **state) {
   assert_message_has(err.message,
                      "beta: must be > 0 and < 1.5707963267949 rad");
   assert_int_equal(kiwi_params_set(p, "beta", 0.0, &err), KIWI_EPARAM);
-  assert_close(get(p, "beta"), M_PI / 4.0, 1e-16);
+  assert_close(kiwi_test_get(p, "beta"), M_PI / 4.0, 1e-16);
 
   assert_int_equal(kiwi_params_set_with_unit(p, "ke_1", 0.0023, "V/rpm", &err),
                    KIWI_OK);
-  assert_close(get(p, "ke_1"), 0.021963382146681610, 1e-15);
+  assert_close(kiwi_test_get(p, "ke_1"), 0.021963382146681610, 1e-15);
   assert_int_equal(kiwi_params_set_with_unit(p, "ke_1", 1.0, "V/s", &err),
                    KIWI_EPARAM);
   assert_message_has(err.message,
@@ -234,8 +209,8 @@ static void copy_is_independent(void **state) {
   assert_int_equal(kiwi_params_create_ethon(&p, NULL), KIWI_OK);
   assert_int_equal(kiwi_params_copy(&q, p, NULL), KIWI_OK);
   assert_int_equal(kiwi_params_set(q, "m_r", 12.0, NULL), KIWI_OK);
-  assert_close(get(p, "m_r"), 40.0, 0);
-  assert_close(get(q, "m_r"), 12.0, 0);
+  assert_close(kiwi_test_get(p, "m_r"), 40.0, 0);
+  assert_close(kiwi_test_get(q, "m_r"), 12.0, 0);
   kiwi_params_free(q);
   kiwi_params_free(p);
   assert_int_equal(kiwi_params_copy(&q, NULL, NULL), KIWI_EARG);

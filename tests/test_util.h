@@ -168,4 +168,68 @@ static inline kiwi_lti *kiwi_test_companion(const double *num, size_t nn,
   return sys;
 }
 
+/* A parameter's value; fails the test, printing why, when it has none. */
+static inline double kiwi_test_get(const kiwi_params *p, const char *name) {
+  double value = -1.0;
+  kiwi_error err = KIWI_ERROR_INIT;
+  int status = kiwi_params_get(p, name, &value, &err);
+  if (status != KIWI_OK) {
+    print_error("%s: %s\n", name, err.message);
+  }
+  assert_int_equal(status, KIWI_OK);
+  return value;
+}
+
+/* Sets a parameter; fails the test, printing why, when it is refused. */
+static inline void kiwi_test_set(kiwi_params *p, const char *name,
+                                 double value) {
+  kiwi_error err = KIWI_ERROR_INIT;
+  int status = kiwi_params_set(p, name, value, &err);
+  if (status != KIWI_OK) {
+    print_error("%s\n", err.message);
+  }
+  assert_int_equal(status, KIWI_OK);
+}
+
+/* Sets wheel i's (0-based) parameter PREFIX<i + 1>, e.g. "x_". */
+static inline void kiwi_test_set_wheel(kiwi_params *p, const char *prefix,
+                                       size_t i, double value) {
+  char name[32];
+  snprintf(name, sizeof name, "%s%zu", prefix, i + 1);
+  kiwi_test_set(p, name, value);
+}
+
+/* The parameter file at `relative` to the source tree. */
+static inline kiwi_params *kiwi_test_load(const char *relative) {
+  char path[1024];
+  snprintf(path, sizeof path, "%s/%s", KIWI_SOURCE_DIR, relative);
+  kiwi_params *p = NULL;
+  kiwi_error err = KIWI_ERROR_INIT;
+  int status = kiwi_params_load(&p, path, &err);
+  if (status != KIWI_OK) {
+    print_error("%s\n", err.message);
+  }
+  assert_int_equal(status, KIWI_OK);
+  assert_non_null(p);
+  return p;
+}
+
+/* The Kiwi of `kiwi` written as a three-wheel layout (kiwi/layout.h). */
+static inline kiwi_params *kiwi_test_as_layout(const kiwi_params *kiwi) {
+  kiwi_params *p = NULL;
+  assert_int_equal(kiwi_params_copy(&p, kiwi, NULL), KIWI_OK);
+  kiwi_wheel w[3];
+  for (size_t i = 0; i < 3; ++i) {
+    assert_int_equal(kiwi_layout_wheel(kiwi, i, &w[i], NULL), KIWI_OK);
+  }
+  kiwi_test_set(p, "wheels", 3);
+  for (size_t i = 0; i < 3; ++i) {
+    kiwi_test_set_wheel(p, "x_", i, w[i].x);
+    kiwi_test_set_wheel(p, "y_", i, w[i].y);
+    kiwi_test_set_wheel(p, "drive_", i, w[i].drive);
+    kiwi_test_set_wheel(p, "r_", i, w[i].r);
+  }
+  return p;
+}
+
 #endif /* KIWI_TEST_UTIL_H */

@@ -57,7 +57,8 @@ typedef struct kiwi_fit_options {
   double current_weight;  /**< weight of the currents' residuals beside the
                              speeds' (each run's speeds and currents
                              relative to their pooled RMS); default 1 */
-  const kiwi_run_columns *columns; /**< NULL: the Robotino 2 names */
+  const kiwi_run_columns *columns; /**< NULL: the Robotino 2 names of as
+                                      many motors as the robot's wheels */
   /** version 2 */
   size_t threads;                /**< runs simulated at once; 0 (default):
                                     one per core. The result does not
@@ -126,14 +127,16 @@ typedef struct kiwi_fit_report {
 
 /**
  * Grey-box identification: the parameters named in free_names (free_count
- * of them, at most KIWI_FIT_MAX_FREE; "Tc_*" ties Tc_1..Tc_3 to one
- * value, likewise any per-wheel name) fitted to the runs by nonlinear
+ * of them, at most KIWI_FIT_MAX_FREE; "Tc_*" ties Tc_1..Tc_M to one
+ * value, M the robot's wheels (3 for a Kiwi, N for a layout of
+ * kiwi/layout.h), likewise any per-wheel name) fitted to the runs by
+ * nonlinear
  * least squares (MINPACK's Levenberg-Marquardt, lmdif, through cminpack),
  * each as log(value) so that it stays positive (its start must be > 0),
  * but for a parameter that may take either sign (x_com, y_com), which is
  * fitted as itself, and a fraction (slip_*: 0 < start < 1), fitted as its
  * logit so that it stays in (0, 1). Each run's residuals are its speeds' errors
- * relative to their pooled RMS over the three motors and the run, and the same
+ * relative to their pooled RMS over the M motors and the run, and the same
  * for the currents times current_weight, as kiwi_run_compare pools them. The
  * runs of one evaluation are simulated on options->threads threads. A free
  * name "NAME@GROUP" is a value of the runs of that group alone (one value

@@ -34,27 +34,44 @@
 
 KIWI_BEGIN_DECLS
 
-/** The columns of a run: three set-points, speeds and currents. */
+/** Most motors of a measured run: a robot of up to this many wheels
+ * (KIWI_LAYOUT_MAX_WHEELS of kiwi/layout.h). */
+#define KIWI_RUN_MAX_MOTORS 8u
+
+/** The columns of a run: each motor's set-point, speed and current. Motors
+ * 1 to 3 are named in the first arrays (version 1), motors 4 to `motors`
+ * in the `more_*` ones (version 2). */
 typedef struct kiwi_run_columns {
   unsigned version;        /**< KIWI_RUN_COLUMNS_VERSION */
-  const char *setpoint[3]; /**< motor-shaft rad/s */
-  const char *speed[3];    /**< motor-shaft rad/s */
-  const char *current[3];  /**< A, without sign */
+  const char *setpoint[3]; /**< motors 1 to 3: motor-shaft rad/s */
+  const char *speed[3];    /**< motors 1 to 3: motor-shaft rad/s */
+  const char *current[3];  /**< motors 1 to 3: A, without sign */
   double speed_quantum;    /**< rad/s of the logged speeds (0: none) */
   double current_quantum;  /**< A of the logged currents (0: none) */
   double speed_sign;       /**< a logged motor speed per model wheel speed /
                               (n_1 n_2): +1 or -1 (the Robotino 2 logs
                               turn the other way: -1) */
+  /* version 2: robots of more than three wheels (kiwi/layout.h) */
+  size_t motors; /**< 3 to KIWI_RUN_MAX_MOTORS: the robot's wheel count, which
+                    a call with the robot's parameters checks; default 3 */
+  const char *more_setpoint[KIWI_RUN_MAX_MOTORS - 3]; /**< motors 4 to 8 */
+  const char *more_speed[KIWI_RUN_MAX_MOTORS - 3];    /**< motors 4 to 8 */
+  const char *more_current[KIWI_RUN_MAX_MOTORS - 3];  /**< motors 4 to 8 */
 } kiwi_run_columns;
 
 /** The current version of kiwi_run_columns (its `version` field). */
-#define KIWI_RUN_COLUMNS_VERSION 1u
-/** the Robotino 2 logs: 2.83 rad/s and 1/39 A steps (data/robotino2) */
+#define KIWI_RUN_COLUMNS_VERSION 2u
+/** the Robotino 2 logs: 2.83 rad/s and 1/39 A steps (data/robotino2), three
+ * motors; motors 4 to 8 named likewise ("m4setvel", "m4vel", "m4cur") */
 #define KIWI_RUN_COLUMNS_INIT                                                  \
   {                                                                            \
     KIWI_RUN_COLUMNS_VERSION, {"m1setvel", "m2setvel", "m3setvel"},            \
         {"m1vel", "m2vel", "m3vel"}, {"m1cur", "m2cur", "m3cur"},              \
-        2.8274333882308138, 1.0 / 39.0, -1.0                                   \
+        2.8274333882308138, 1.0 / 39.0, -1.0, 3,                               \
+        {"m4setvel", "m5setvel", "m6setvel", "m7setvel", "m8setvel"},          \
+        {"m4vel", "m5vel", "m6vel", "m7vel", "m8vel"}, {                       \
+      "m4cur", "m5cur", "m6cur", "m7cur", "m8cur"                              \
+    }                                                                          \
   }
 
 /**
@@ -74,20 +91,23 @@ KIWI_EXPORT int kiwi_run_columns_init(kiwi_run_columns *columns,
 
 /**
  * Simulates the measured run `run` (its set-points) with the robot of
- * `params`: speeds and currents at the run's times into speed and current
- * (rows x 3 each, row-major: [row * 3 + motor]; capacities in doubles;
- * speed NULL with capacity 0 returns rows x 3). columns NULL: the
- * Robotino 2 names. KIWI_EARG when kp_speed and kff_speed are 0 (no loop
- * given), a column is missing or the run ends after KIWI_RUN_MAX_SPAN;
+ * `params`, a Kiwi or any layout of M wheels (kiwi/layout.h; M = 3 for a
+ * Kiwi): speeds and currents at the run's times into speed and current
+ * (rows x M each, row-major: [row * M + motor]; capacities in doubles;
+ * speed NULL with capacity 0 returns rows x M). columns NULL: the
+ * Robotino 2 names of M motors. KIWI_EARG when kp_speed and kff_speed are
+ * 0 (no loop given), columns->motors is not M, a column is missing or the
+ * run ends after KIWI_RUN_MAX_SPAN; KIWI_EPARAM for floor loads (crr,
+ * mu_roller, b_roller) on a layout, which has none;
  * KIWI_ENUMERIC when CVODE fails. Memory does not grow with the run's span:
  * each row is read off as the loop passes it.
  * @param params the robot's parameters (not modified)
  * @param run the measured run
  * @param columns which columns of the run hold what (NULL: the Robotino 2 logs'
- * layout)
- * @param[out] speed receives the motor speeds at each row, rad/s, rows x 3
+ * names, as many motors as the robot has wheels)
+ * @param[out] speed receives the motor speeds at each row, rad/s, rows x M
  * @param speed_capacity doubles speed holds (speed NULL with 0: a size query)
- * @param[out] current receives the motor currents, A, rows x 3 (may be NULL)
+ * @param[out] current receives the motor currents, A, rows x M (may be NULL)
  * @param current_capacity doubles current holds
  * @param err receives the status and a message on failure (may be NULL)
  * @return KIWI_OK; for a size query (the buffer NULL, its capacity 0) the
@@ -102,7 +122,8 @@ KIWI_EXPORT int kiwi_run_simulate(const kiwi_params *params,
 
 /**
  * The path the robot would drive without slip: the body velocity from the
- * run's measured motor speeds (kinematics T4, kiwi/kinematics.h), turned
+ * run's measured motor speeds (kinematics T4, kiwi/kinematics.h; for a
+ * layout, by least squares: kiwi_layout_wheels_to_body), turned
  * into the global frame and integrated by the trapezoidal rule from pose0
  * (x, y in m, phi_z in rad; NULL: 0). pose receives rows x 3 (row-major);
  * capacity in doubles.
@@ -126,7 +147,8 @@ KIWI_EXPORT int kiwi_run_odometry(const kiwi_params *params,
 /**
  * The path the robot of `params` drives from the run's set-points alone:
  * its loop and drivetrain simulated (kiwi_run_simulate), the simulated
- * wheel speeds through the kinematics T4, the floor's slip taken off (the
+ * wheel speeds through the kinematics T4 (a layout's least squares), the
+ * floor's slip taken off (the
  * body velocity times 1 - slip_xi, 1 - slip_eta, 1 - slip_omega), turned
  * into the global frame and integrated as kiwi_run_odometry does, from
  * pose0 (x, y in m, phi_z in rad; NULL: 0) into pose (rows x 3).
@@ -170,36 +192,44 @@ KIWI_EXPORT int kiwi_run_camera(const kiwi_measurement *run,
 /** How well a simulation matches a run, per motor (speeds, then currents). */
 typedef struct kiwi_run_fit {
   unsigned version;        /**< KIWI_RUN_FIT_VERSION */
-  double rms[6];           /**< RMS error, rad/s or A */
+  double rms[6];           /**< motors 1 to 3: RMS error, rad/s or A */
   double relative[6];      /**< rms / RMS of the measurement */
   double floor_removed[6]; /**< sqrt(max(0, rms^2 - q^2)) / RMS of the
                               measurement, q = quantum / sqrt(12): the
                               error beyond the logs' own rounding */
   double fit[6];           /**< MATLAB compare's 100 (1 - ||y - y_hat|| /
                               ||y - mean(y)||), % */
-  /** the three motors pooled, beyond the rounding: sqrt(sum_k max(0,
+  /** every motor pooled, beyond the rounding: sqrt(sum_k max(0,
    * rms_k^2 - q^2)) / sqrt(sum_k RMS_k^2), speeds then currents (a motor
    * that stands still counts with its small share, not as a ratio of two
    * small numbers) */
   double pooled[2];
+  /* version 2: every motor of a robot of more than three wheels; motor j's
+   * speed at [j], its current at [KIWI_RUN_MAX_MOTORS + j] (0-based j) */
+  size_t motors; /**< how many were compared (kiwi_run_columns.motors) */
+  double motor_rms[2 * KIWI_RUN_MAX_MOTORS];           /**< as rms */
+  double motor_relative[2 * KIWI_RUN_MAX_MOTORS];      /**< as relative */
+  double motor_floor_removed[2 * KIWI_RUN_MAX_MOTORS]; /**< as floor_removed */
+  double motor_fit[2 * KIWI_RUN_MAX_MOTORS];           /**< as fit, % */
 } kiwi_run_fit;
 
 /** The current version of kiwi_run_fit (its `version` field). */
-#define KIWI_RUN_FIT_VERSION 1u
+#define KIWI_RUN_FIT_VERSION 2u
 /** Initialiser of kiwi_run_fit: the current version and its defaults. */
 #define KIWI_RUN_FIT_INIT                                                      \
-  {                                                                            \
-    KIWI_RUN_FIT_VERSION, {0}, {0}, {0}, {0}, { 0 }                            \
-  }
+  { .version = KIWI_RUN_FIT_VERSION }
 
 /** The measures of the simulated speed and current (as kiwi_run_simulate
- * gives them) against the run. current may be NULL (a model without
- * currents, kiwi/run_system.h): the current measures are then NaN.
+ * gives them) against the run, for the columns->motors motors M (columns
+ * NULL: the Robotino 2 names of three). current may be NULL (a model
+ * without currents, kiwi/run_system.h): the current measures are then NaN.
+ * The version 1 fields measure motors 1 to 3; a version 2 fit also gets
+ * every motor's. pooled pools all M.
  * @param run the measured run
  * @param columns which columns of the run hold what (NULL: the Robotino 2 logs'
  * layout)
- * @param speed the model's motor speeds, rad/s, rows x 3
- * @param current the model's currents, A, rows x 3 (NULL: speeds alone)
+ * @param speed the model's motor speeds, rad/s, rows x M
+ * @param current the model's currents, A, rows x M (NULL: speeds alone)
  * @param[out] fit receives the fit measures
  * @param err receives the status and a message on failure (may be NULL)
  * @return KIWI_OK, or a negative KIWI_E* status (err says what and where)

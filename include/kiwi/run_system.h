@@ -27,16 +27,17 @@ KIWI_BEGIN_DECLS
  * time stamp, the last grid time at or before the last stamp): each
  * motor's set-point held from its row on (a logged value applies from its
  * time stamp), each measured speed linear between rows, in the log's
- * units (motor-shaft rad/s). setpoint and speed receive samples x 3
- * (row-major; capacity in doubles each); setpoint NULL with capacity 0
- * returns samples x 3 (a size query). *samples (may be NULL) gets the
- * count. columns NULL: the Robotino 2 names.
+ * units (motor-shaft rad/s). setpoint and speed receive samples x M, M
+ * the columns' motors (kiwi_run_columns.motors; row-major; capacity in
+ * doubles each); setpoint NULL with capacity 0 returns samples x M (a size
+ * query). *samples (may be NULL) gets the count. columns NULL: the
+ * Robotino 2 names of three motors.
  * @param run the measured run
  * @param columns which columns of the run hold what (NULL: the Robotino 2 logs'
  * layout)
  * @param ts the grid's step, s
- * @param[out] setpoint receives the set-points on the grid, samples x 3, rad/s
- * @param[out] speed receives the speeds on the grid, samples x 3, rad/s
+ * @param[out] setpoint receives the set-points on the grid, samples x M, rad/s
+ * @param[out] speed receives the speeds on the grid, samples x M, rad/s
  * @param capacity doubles setpoint and speed each hold
  * @param[out] samples receives the number of grid samples
  * @param err receives the status and a message on failure (may be NULL)
@@ -54,9 +55,10 @@ KIWI_EXPORT int kiwi_run_resample(const kiwi_measurement *run,
  * motor: each motor's set-point to its measured speed identified from all
  * runs (resampled as kiwi_run_resample does, each run one experiment)
  * by kiwi_subspace_identify with `options` (NULL: its defaults), the
- * three joined side by side (kiwi_lti_append): inputs the set-point
- * columns, outputs the speed columns, motor-shaft rad/s. reports (3, may
- * be NULL) receive each motor's report. A motor whose set-point is zero
+ * columns->motors M models (columns NULL: three) joined side by side
+ * (kiwi_lti_append): inputs the set-point columns, outputs the speed
+ * columns, motor-shaft rad/s. reports (M of them, may be NULL) receive
+ * each motor's report. A motor whose set-point is zero
  * in every run cannot be identified (KIWI_EARG naming it).
  * @param[out] model receives the identified discrete system (NULL on failure;
  * free with kiwi_lti_free)
@@ -74,21 +76,22 @@ KIWI_EXPORT int
 kiwi_run_identify(kiwi_lti **model, const kiwi_measurement *const *runs,
                   size_t count, const kiwi_run_columns *columns, double ts,
                   const kiwi_subspace_options *options,
-                  kiwi_subspace_report reports[3], kiwi_error *err);
+                  kiwi_subspace_report *reports, kiwi_error *err);
 
 /**
- * The discrete `sys` (3 inputs: the motors' set-points; its first 3
+ * The discrete `sys` (M inputs, M the columns' motors (columns NULL:
+ * three): the motors' set-points; its first M
  * outputs: their speeds, motor-shaft rad/s; as kiwi_run_identify makes
  * it) driven from rest by the run's set-points on the grid t0 + k ts of
  * its sampling time, its speeds linear between grid times at the run's
- * time stamps into speed (rows x 3, row-major; capacity in doubles; NULL
+ * time stamps into speed (rows x M, row-major; capacity in doubles; NULL
  * with 0: a size query). The black box has no currents: pass NULL
  * currents to kiwi_run_compare.
- * @param sys the discrete black box (3 inputs, speeds its first 3 outputs)
+ * @param sys the discrete black box (M inputs, speeds its first M outputs)
  * @param run the measured run
  * @param columns which columns of the run hold what (NULL: the Robotino 2 logs'
  * layout)
- * @param[out] speed receives the speeds at each row, rad/s, rows x 3
+ * @param[out] speed receives the speeds at each row, rad/s, rows x M
  * @param capacity doubles speed holds (speed NULL with 0: a size query)
  * @param err receives the status and a message on failure (may be NULL)
  * @return KIWI_OK; for a size query (the buffer NULL, its capacity 0) the

@@ -429,7 +429,17 @@ typedef struct cli_runs {
   cli_fixed *fixed;
   kiwi_run_columns columns;
   char *column_text; /* the names' storage */
+  int motors_given;  /* --setpoints, --speeds or --currents named them */
 } cli_runs;
+
+/* Motor j's column name of kind k (0 set-point, 1 speed, 2 current). */
+const char *cli_run_column(const cli_runs *runs, int kind, size_t motor);
+
+/* The runs' columns for a robot of `motors` wheels (a black box of that
+ * many inputs; 0: as the options give them): that many motors of the
+ * default names, unless the column lists named them (the library then
+ * checks that they agree). */
+kiwi_run_columns cli_columns_for(const cli_runs *runs, size_t motors);
 
 /* Exit status; on success the runs to free with cli_runs_free, on
  * failure already freed (freeing them again is harmless). */
@@ -536,19 +546,6 @@ int cli_validate_one(const kiwi_params *p, const kiwi_lti *sys,
  * --params, and measured; series as cli_compare_run hands it over. */
 int cli_validate_model(const cli_options *options, const cli_runs *runs,
                        kiwi_run_fit *fit, double **series, kiwi_error *err);
-
-/* The layout options of the measured runs, for the usage texts. */
-#define CLI_RUN_LAYOUT                                                         \
-  "Runs (--data FILE[@NAME=VALUE..][,FILE..]): the Robotino 2 logs\n"          \
-  "(data/robotino2: ';', three header rows, t in ms; detected by a ';'\n"      \
-  "in the first line) or a CSV with one header row of names and t in s;\n"     \
-  "@NAME=VALUE sets a parameter for that run alone (SI units), e.g.\n"         \
-  "@ki_speed=0 for a run without the integral action. Another layout:\n"       \
-  "  --setpoints A,B,C --speeds A,B,C --currents A,B,C  the columns\n"         \
-  "                 (default m1setvel.., m1vel.., m1cur..; motor-shaft\n"      \
-  "                 rad/s and A)\n"                                            \
-  "  --time-column NAME (default t), --time-unit s|ms|us\n"                    \
-  "  --delimiter comma|semicolon|tab, --header-rows N, --unit-row N\n"
 
 /* A driving run's wheel odometry against its camera (cmd_slip.c): the
  * direction (deg, robot frame) and speed (m/s) of its set-point, the

@@ -64,7 +64,9 @@ static int cli_cv_fold(const cli_options *options, const kiwi_params *start,
   o.starts = options->has_starts ? options->starts : 1;
   o.current_weight =
       options->has_current_weight ? options->current_weight : o.current_weight;
-  o.columns = &runs->columns;
+  kiwi_run_columns columns =
+      cli_columns_for(runs, kiwi_layout_wheel_count(start));
+  o.columns = &columns;
   o.threads = options->has_threads ? options->threads : 0;
   o.pose_weight = options->has_pose_weight ? options->pose_weight : 0.0;
   o.pixel = options->has_pixel ? options->pixel : 0.0;
@@ -79,7 +81,7 @@ static int cli_cv_fold(const cli_options *options, const kiwi_params *start,
     kiwi_subspace_options so = KIWI_SUBSPACE_OPTIONS_INIT;
     so.order = options->black_box;
     status = kiwi_run_identify(&box, (const kiwi_measurement *const *)data,
-                               train, &runs->columns, 0.03, &so, NULL, err);
+                               train, &columns, 0.03, &so, NULL, err);
   }
   for (size_t r = 0; status == KIWI_OK && r < runs->count; ++r) {
     if (cv[r].fold != fold) {

@@ -12,6 +12,28 @@
 
 #include "cli.h"
 
+/* One JSON array of a run's measures: `values` of motors 0..m-1 at
+ * [offset + j] of the version 2 arrays. */
+static void cli_motor_array(const char *key, const double *values,
+                            size_t offset, size_t m) {
+  printf(", \"%s\": [", key);
+  for (size_t j = 0; j < m; ++j) {
+    printf(j ? ", " : "");
+    cli_json_number(stdout, values[offset + j]);
+  }
+  fputs("]", stdout);
+}
+
+/* The text of a run's measures of motors 0..m-1 after `label`, % (scale
+ * 100) or as they are (scale 1), with `digits` decimals. */
+static void cli_motor_text(const char *label, const double *values,
+                           size_t offset, size_t m, double scale, int digits) {
+  fputs(label, stdout);
+  for (size_t j = 0; j < m; ++j) {
+    printf("%s%.*f", j ? " " : "", digits, scale * values[offset + j]);
+  }
+}
+
 static void cli_print_fit_runs(const cli_options *options, const cli_runs *runs,
                                const kiwi_run_fit *fits) {
   int json = options->format == KIWI_FORMAT_JSON;
@@ -19,30 +41,21 @@ static void cli_print_fit_runs(const cli_options *options, const cli_runs *runs,
              : "\nRun            speed error (% of RMS, beyond "
                "quantisation)   current error   fit (%)\n",
         stdout);
+  size_t c = KIWI_RUN_MAX_MOTORS; /* where the currents start */
   for (size_t r = 0; r < runs->count; ++r) {
     const kiwi_run_fit *f = &fits[r];
+    size_t m = f->motors;
     if (json) {
       fputs(r ? ",\n    {\"file\": " : "\n    {\"file\": ", stdout);
       cli_json_string(stdout, runs->files[r]);
-      fputs(", \"speed_relative\": [", stdout);
-      for (int k = 0; k < 3; ++k) {
+      cli_motor_array("speed_relative", f->motor_relative, 0, m);
+      cli_motor_array("speed_beyond_quantisation", f->motor_floor_removed, 0,
+                      m);
+      cli_motor_array("current_relative", f->motor_relative, c, m);
+      fputs(", \"fit_percent\": [", stdout);
+      for (size_t k = 0; k < 2 * m; ++k) {
         printf(k ? ", " : "");
-        cli_json_number(stdout, f->relative[k]);
-      }
-      fputs("], \"speed_beyond_quantisation\": [", stdout);
-      for (int k = 0; k < 3; ++k) {
-        printf(k ? ", " : "");
-        cli_json_number(stdout, f->floor_removed[k]);
-      }
-      fputs("], \"current_relative\": [", stdout);
-      for (int k = 3; k < 6; ++k) {
-        printf(k > 3 ? ", " : "");
-        cli_json_number(stdout, f->relative[k]);
-      }
-      fputs("], \"fit_percent\": [", stdout);
-      for (int k = 0; k < 6; ++k) {
-        printf(k ? ", " : "");
-        cli_json_number(stdout, f->fit[k]);
+        cli_json_number(stdout, f->motor_fit[k < m ? k : c + k - m]);
       }
       fputs("], \"speed_pooled\": ", stdout);
       cli_json_number(stdout, f->pooled[0]);
@@ -51,15 +64,14 @@ static void cli_print_fit_runs(const cli_options *options, const cli_runs *runs,
       fputs("}", stdout);
     } else {
       printf("  %s\n    pooled beyond quantisation: speeds %.2f %%, currents "
-             "%.1f %%\n    speeds %.1f %.1f %.1f %% (%.1f %.1f %.1f %%), "
-             "currents %.0f %.0f %.0f %%, fit %.1f %.1f %.1f / %.1f %.1f "
-             "%.1f\n",
-             runs->files[r], 100 * f->pooled[0], 100 * f->pooled[1],
-             100 * f->relative[0], 100 * f->relative[1], 100 * f->relative[2],
-             100 * f->floor_removed[0], 100 * f->floor_removed[1],
-             100 * f->floor_removed[2], 100 * f->relative[3],
-             100 * f->relative[4], 100 * f->relative[5], f->fit[0], f->fit[1],
-             f->fit[2], f->fit[3], f->fit[4], f->fit[5]);
+             "%.1f %%\n",
+             runs->files[r], 100 * f->pooled[0], 100 * f->pooled[1]);
+      cli_motor_text("    speeds ", f->motor_relative, 0, m, 100, 1);
+      cli_motor_text(" % (", f->motor_floor_removed, 0, m, 100, 1);
+      cli_motor_text(" %), currents ", f->motor_relative, c, m, 100, 0);
+      cli_motor_text(" %, fit ", f->motor_fit, 0, m, 1, 1);
+      cli_motor_text(" / ", f->motor_fit, c, m, 1, 1);
+      fputc('\n', stdout);
     }
   }
   if (json) {
@@ -142,12 +154,14 @@ static int cli_fit_run(const cli_options *options) {
     status = cli_load_params(options, &start, &err);
   }
   kiwi_fit_report report = KIWI_FIT_REPORT_INIT;
+  kiwi_run_columns columns;
   if (status == KIWI_OK) {
     kiwi_fit_options o = KIWI_FIT_OPTIONS_INIT;
     o.starts = options->has_starts ? options->starts : o.starts;
     o.current_weight = options->has_current_weight ? options->current_weight
                                                    : o.current_weight;
-    o.columns = &runs.columns;
+    columns = cli_columns_for(&runs, kiwi_layout_wheel_count(start));
+    o.columns = &columns;
     o.threads = options->has_threads ? options->threads : 0;
     o.pose_weight = options->has_pose_weight ? options->pose_weight : 0.0;
     o.pixel = options->has_pixel ? options->pixel : 0.0;

@@ -36,7 +36,8 @@ static int cli_write_system(const char *path, const kiwi_lti *sys,
 }
 
 static void cli_print_motors(const cli_options *options,
-                             const kiwi_subspace_report reports[3], double ts) {
+                             const kiwi_subspace_report *reports, size_t m,
+                             double ts) {
   int json = options->format == KIWI_FORMAT_JSON;
   if (json) {
     fputs("{\n  \"ts\": ", stdout);
@@ -45,7 +46,7 @@ static void cli_print_motors(const cli_options *options,
   } else {
     printf("Black-box model, motor by motor, sampled every %g s\n", ts);
   }
-  for (int j = 0; j < 3; ++j) {
+  for (size_t j = 0; j < m; ++j) {
     const kiwi_subspace_report *r = &reports[j];
     size_t shown = r->singular_value_count < KIWI_SUBSPACE_REPORT_SV
                        ? r->singular_value_count
@@ -56,7 +57,7 @@ static void cli_print_motors(const cli_options *options,
              j ? "," : "", r->order, r->suggested_order, r->block_rows,
              r->samples);
     } else {
-      printf("  motor %d: order %zu (the singular values suggest %zu), %zu "
+      printf("  motor %zu: order %zu (the singular values suggest %zu), %zu "
              "block rows, %zu samples%s\n    singular values:",
              j + 1, r->order, r->suggested_order, r->block_rows, r->samples,
              r->qr_fallback ? ", QR compression" : "");
@@ -91,9 +92,11 @@ static int cli_ident_run(const cli_options *options) {
     so.method = KIWI_SUBSPACE_MOESP;
   }
   double ts = options->has_ts ? options->ts : CLI_IDENT_TS;
-  kiwi_subspace_report reports[3] = {KIWI_SUBSPACE_REPORT_INIT,
-                                     KIWI_SUBSPACE_REPORT_INIT,
-                                     KIWI_SUBSPACE_REPORT_INIT};
+  kiwi_subspace_report reports[KIWI_RUN_MAX_MOTORS];
+  for (size_t j = 0; j < KIWI_RUN_MAX_MOTORS; ++j) {
+    reports[j] = (kiwi_subspace_report)KIWI_SUBSPACE_REPORT_INIT;
+  }
+  size_t m = runs.columns.motors; /* the lists', else three */
   kiwi_lti *sys = NULL;
   int status =
       kiwi_run_identify(&sys, (const kiwi_measurement *const *)runs.data,
@@ -102,7 +105,7 @@ static int cli_ident_run(const cli_options *options) {
     status = cli_write_system(options->out_path, sys, &err);
   }
   if (status == KIWI_OK) {
-    cli_print_motors(options, reports, ts);
+    cli_print_motors(options, reports, m, ts);
   }
   int json = options->format == KIWI_FORMAT_JSON;
   for (size_t r = 0; status == KIWI_OK && r < runs.count; ++r) {
@@ -112,17 +115,19 @@ static int cli_ident_run(const cli_options *options) {
       fputs(r ? ",\n    {\"file\": " : "\n    {\"file\": ", stdout);
       cli_json_string(stdout, runs.files[r]);
       fputs(", \"speed_beyond_quantisation\": [", stdout);
-      for (int k = 0; k < 3; ++k) {
+      for (size_t k = 0; k < m; ++k) {
         fputs(k ? ", " : "", stdout);
-        cli_json_number(stdout, fit.floor_removed[k]);
+        cli_json_number(stdout, fit.motor_floor_removed[k]);
       }
       fputs("], \"speed_pooled\": ", stdout);
       cli_json_number(stdout, fit.pooled[0]);
       fputc('}', stdout);
     } else if (status == KIWI_OK) {
-      printf("  %s\n    %.2f %%: %.1f %.1f %.1f %%\n", runs.files[r],
-             100 * fit.pooled[0], 100 * fit.floor_removed[0],
-             100 * fit.floor_removed[1], 100 * fit.floor_removed[2]);
+      printf("  %s\n    %.2f %%:", runs.files[r], 100 * fit.pooled[0]);
+      for (size_t k = 0; k < m; ++k) {
+        printf(" %.1f", 100 * fit.motor_floor_removed[k]);
+      }
+      fputs(" %\n", stdout);
     }
   }
   if (status == KIWI_OK && json) {

@@ -47,13 +47,16 @@ static int cli_timing_run(const cli_options *options, const cli_runs *runs,
                           size_t r, cli_answers *a, kiwi_error *err) {
   const kiwi_measurement *m = runs->data[r];
   size_t rows = kiwi_measurement_row_count(m), index = 0;
-  const double *t = kiwi_measurement_time(m), *sp[3], *w[3];
+  const double *t = kiwi_measurement_time(m);
+  const double *sp[KIWI_RUN_MAX_MOTORS], *w[KIWI_RUN_MAX_MOTORS];
+  size_t motors = runs->columns.motors; /* the lists', else three */
   int status = KIWI_OK;
-  for (int j = 0; status == KIWI_OK && j < 3; ++j) {
-    status = kiwi_measurement_find(m, runs->columns.setpoint[j], &index, err);
+  for (size_t j = 0; status == KIWI_OK && j < motors; ++j) {
+    status = kiwi_measurement_find(m, cli_run_column(runs, 0, j), &index, err);
     sp[j] = status == KIWI_OK ? kiwi_measurement_values(m, index) : NULL;
     if (status == KIWI_OK) {
-      status = kiwi_measurement_find(m, runs->columns.speed[j], &index, err);
+      status =
+          kiwi_measurement_find(m, cli_run_column(runs, 1, j), &index, err);
       w[j] = status == KIWI_OK ? kiwi_measurement_values(m, index) : NULL;
     }
   }
@@ -68,9 +71,9 @@ static int cli_timing_run(const cli_options *options, const cli_runs *runs,
   for (size_t k = 0; status == KIWI_OK && k < rows; ++k) {
     /* step[j]: the change of motor j's set-point at row k, rad/s (a run
      * that starts moving steps from rest) */
-    double step[3] = {0.0, 0.0, 0.0};
+    double step[KIWI_RUN_MAX_MOTORS] = {0.0};
     int any = 0;
-    for (int j = 0; j < 3; ++j) {
+    for (size_t j = 0; j < motors; ++j) {
       step[j] =
           k > 0 ? sp[j][k] - sp[j][k - 1] : (w[j][0] == 0.0 ? sp[j][0] : 0.0);
       any |= step[j] != 0.0;
@@ -78,7 +81,7 @@ static int cli_timing_run(const cli_options *options, const cli_runs *runs,
     size_t answer = 0;
     for (size_t i = k + 1;
          any && answer == 0 && i < rows && i <= k + CLI_TIMING_ROWS; ++i) {
-      for (int j = 0; j < 3; ++j) {
+      for (size_t j = 0; j < motors; ++j) {
         /* moved by more than a quantum the way the set-point went: noise
          * on a moving wheel goes either way */
         double moved = step[j] > 0.0 ? w[j][i] - w[j][k] : w[j][k] - w[j][i];

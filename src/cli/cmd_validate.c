@@ -12,23 +12,47 @@
 #include "cli.h"
 #include "cli_crossval.h"
 
-static const char *const cli_channel_names[6] = {"m1vel", "m2vel", "m3vel",
-                                                 "m1cur", "m2cur", "m3cur"};
+/* Channel k of m motors: the speeds m1vel.., then the currents m1cur..
+ * (the model's names, whatever the run's columns are called). */
+static void cli_channel_name(char name[32], size_t k, size_t m) {
+  (void)snprintf(name, 32, "m%zu%s", k % m + 1, k < m ? "vel" : "cur");
+}
 
-/* --output-csv: t, then the simulated speeds and currents. */
+/* "three" .. "eight": the text that has always said "the three motors". */
+static const char *cli_motor_count_word(size_t m) {
+  static const char *const words[9] = {"",     "",    "",      "three", "four",
+                                       "five", "six", "seven", "eight"};
+  return m < 9 ? words[m] : "";
+}
+
+/* Channel k's slot in the version 2 arrays of kiwi_run_fit. */
+static size_t cli_channel_slot(size_t k, size_t m) {
+  return k < m ? k : KIWI_RUN_MAX_MOTORS + k - m;
+}
+
+/* --output-csv: t, then the simulated speeds and currents of m motors. */
 static int cli_write_series(const char *path, const kiwi_measurement *m,
-                            const double *series, kiwi_error *err) {
+                            size_t motors, const double *series,
+                            kiwi_error *err) {
   FILE *out = fopen(path, "w");
   if (out == NULL) {
     return cli_error(err, CLI_EWRITE, "--output-csv %s: cannot write it", path);
   }
   size_t rows = kiwi_measurement_row_count(m);
   const double *t = kiwi_measurement_time(m);
-  fputs("t,m1vel,m2vel,m3vel,m1cur,m2cur,m3cur\n", out);
+  fputc('t', out);
+  for (size_t k = 0; k < 2 * motors; ++k) {
+    char name[32];
+    cli_channel_name(name, k, motors);
+    fprintf(out, ",%s", name);
+  }
+  fputc('\n', out);
   for (size_t i = 0; i < rows; ++i) {
     fprintf(out, "%.17g", t[i]);
-    for (size_t k = 0; k < 6; ++k) {
-      fprintf(out, ",%.10g", series[(k < 3 ? 0 : 3 * rows) + 3 * i + k % 3]);
+    for (size_t k = 0; k < 2 * motors; ++k) {
+      fprintf(
+          out, ",%.10g",
+          series[(k < motors ? 0 : motors * rows) + motors * i + k % motors]);
     }
     fputc('\n', out);
   }
@@ -42,16 +66,21 @@ static int cli_write_series(const char *path, const kiwi_measurement *m,
 static void cli_validate_print(const cli_options *options, const char *file,
                                const kiwi_run_fit *fit, double final_mm,
                                double rms_mm) {
+  size_t m = fit->motors;
   if (options->format == KIWI_FORMAT_JSON) {
     fputs("{\n  \"file\": ", stdout);
     cli_json_string(stdout, file);
     fputs(",\n  \"channels\": [", stdout);
-    for (int k = 0; k < 6; ++k) {
-      printf("%s\n    {\"name\": \"%s\"", k ? "," : "", cli_channel_names[k]);
+    for (size_t k = 0; k < 2 * m; ++k) {
+      char name[32];
+      cli_channel_name(name, k, m);
+      size_t at = cli_channel_slot(k, m);
+      printf("%s\n    {\"name\": \"%s\"", k ? "," : "", name);
       const char *keys[4] = {"rms", "relative", "beyond_quantisation",
                              "fit_percent"};
-      const double values[4] = {fit->rms[k], fit->relative[k],
-                                fit->floor_removed[k], fit->fit[k]};
+      const double values[4] = {fit->motor_rms[at], fit->motor_relative[at],
+                                fit->motor_floor_removed[at],
+                                fit->motor_fit[at]};
       for (int v = 0; v < 4; ++v) {
         printf(", \"%s\": ", keys[v]);
         cli_json_number(stdout, values[v]);
@@ -72,14 +101,18 @@ static void cli_validate_print(const cli_options *options, const char *file,
   printf("Validation of %s on %s\n  channel       RMS error   of RMS   "
          "beyond quantisation   fit (%%)\n",
          cli_source(options), file);
-  for (int k = 0; k < 6; ++k) {
-    printf("  %-8s %12.4g %s %7.2f %%   %7.2f %%            %7.2f\n",
-           cli_channel_names[k], fit->rms[k], k < 3 ? "rad/s" : "A    ",
-           100 * fit->relative[k], 100 * fit->floor_removed[k], fit->fit[k]);
+  for (size_t k = 0; k < 2 * m; ++k) {
+    char name[32];
+    cli_channel_name(name, k, m);
+    size_t at = cli_channel_slot(k, m);
+    printf("  %-8s %12.4g %s %7.2f %%   %7.2f %%            %7.2f\n", name,
+           fit->motor_rms[at], k < m ? "rad/s" : "A    ",
+           100 * fit->motor_relative[at], 100 * fit->motor_floor_removed[at],
+           fit->motor_fit[at]);
   }
-  printf("  the three motors pooled, beyond quantisation: speeds %.2f %%, "
+  printf("  the %s motors pooled, beyond quantisation: speeds %.2f %%, "
          "currents %.1f %%\n",
-         100 * fit->pooled[0], 100 * fit->pooled[1]);
+         cli_motor_count_word(m), 100 * fit->pooled[0], 100 * fit->pooled[1]);
   if (!isnan(final_mm)) {
     printf("  path from the set-points against the camera's: %.0f mm apart "
            "at the end, %.0f mm RMS\n",
@@ -149,8 +182,8 @@ static int cli_validate_run(const cli_options *options) {
       status = cli_pose_errors(p, &runs, 0, pixel, &final_mm, &rms_mm, &err);
     }
     if (status == KIWI_OK && options->output_csv != NULL) {
-      status =
-          cli_write_series(options->output_csv, runs.data[0], series, &err);
+      status = cli_write_series(options->output_csv, runs.data[0], fit.motors,
+                                series, &err);
     }
     if (status == KIWI_OK) {
       cli_validate_print(options, runs.files[0], &fit, final_mm, rms_mm);

@@ -57,7 +57,9 @@ int cli_validate_model(const cli_options *options, const cli_runs *runs,
 int cli_compare_run(const kiwi_params *p, const cli_runs *runs, size_t r,
                     kiwi_run_fit *fit, double **series, kiwi_error *err) {
   size_t rows = kiwi_measurement_row_count(runs->data[r]);
-  double *speed = malloc((6 * rows + 1) * sizeof(double));
+  kiwi_run_columns c = cli_columns_for(runs, kiwi_layout_wheel_count(p));
+  size_t m = kiwi_layout_wheel_count(p);
+  double *speed = malloc((2 * m * rows + 1) * sizeof(double));
   if (speed == NULL) {
     return cli_error(err, KIWI_ENOMEM, "out of memory");
   }
@@ -69,14 +71,14 @@ int cli_compare_run(const kiwi_params *p, const cli_runs *runs, size_t r,
         kiwi_params_set(own, run->fixed_names[k], run->fixed_values[k], err);
   }
   if (status == KIWI_OK) {
-    status = kiwi_run_simulate(own, runs->data[r], &runs->columns, speed,
-                               3 * rows, speed + 3 * rows, 3 * rows, err);
+    status = kiwi_run_simulate(own, runs->data[r], &c, speed, m * rows,
+                               speed + m * rows, m * rows, err);
   }
   kiwi_params_free(own);
   if (status == KIWI_OK) {
     *fit = (kiwi_run_fit)KIWI_RUN_FIT_INIT;
-    status = kiwi_run_compare(runs->data[r], &runs->columns, speed,
-                              speed + 3 * rows, fit, err);
+    status =
+        kiwi_run_compare(runs->data[r], &c, speed, speed + m * rows, fit, err);
   }
   if (status != KIWI_OK || series == NULL) {
     free(speed);
@@ -90,19 +92,22 @@ int cli_compare_run(const kiwi_params *p, const cli_runs *runs, size_t r,
 int cli_compare_system(const kiwi_lti *sys, const cli_runs *runs, size_t r,
                        kiwi_run_fit *fit, double **series, kiwi_error *err) {
   size_t rows = kiwi_measurement_row_count(runs->data[r]);
-  double *speed = malloc((6 * rows + 1) * sizeof(double));
+  size_t inputs = kiwi_lti_input_count(sys);
+  kiwi_run_columns c =
+      cli_columns_for(runs, inputs <= KIWI_RUN_MAX_MOTORS ? inputs : 0);
+  size_t m = c.motors; /* 3 to 8: the lists', the inputs' or the default */
+  double *speed = malloc((2 * m * rows + 1) * sizeof(double));
   if (speed == NULL) {
     return cli_error(err, KIWI_ENOMEM, "out of memory");
   }
-  int status = kiwi_run_simulate_system(sys, runs->data[r], &runs->columns,
-                                        speed, 3 * rows, err);
+  int status =
+      kiwi_run_simulate_system(sys, runs->data[r], &c, speed, m * rows, err);
   if (status == KIWI_OK) {
-    for (size_t k = 3 * rows; k < 6 * rows; ++k) {
+    for (size_t k = m * rows; k < 2 * m * rows; ++k) {
       speed[k] = (double)NAN; /* no currents */
     }
     *fit = (kiwi_run_fit)KIWI_RUN_FIT_INIT;
-    status =
-        kiwi_run_compare(runs->data[r], &runs->columns, speed, NULL, fit, err);
+    status = kiwi_run_compare(runs->data[r], &c, speed, NULL, fit, err);
   }
   if (status != KIWI_OK || series == NULL) {
     free(speed);

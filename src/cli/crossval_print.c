@@ -45,7 +45,7 @@ int cli_run_describe(const kiwi_params *p, const cli_runs *runs, size_t r,
     size_t length = strcspn(file, "_.");
     (void)snprintf(out->group, sizeof out->group, "%.*s", (int)length, file);
   }
-  double n1 = 0.0, n2 = 0.0, wheels[3] = {0, 0, 0}, body[3] = {0, 0, 0};
+  double wheels[KIWI_RUN_MAX_MOTORS] = {0}, body[3] = {0, 0, 0};
   if (cli_logged_body(runs->data[r], body)) {
     /* the run's own body set-points: the table does not depend on the
      * model's geometry (a black box has none) */
@@ -55,26 +55,41 @@ int cli_run_describe(const kiwi_params *p, const cli_runs *runs, size_t r,
     out->direction = round(2.0 * out->direction) / 2.0; /* to 0.5 deg */
     return KIWI_OK;
   }
-  int status = kiwi_params_get(p, "n_1", &n1, err);
-  if (status == KIWI_OK) {
-    status = kiwi_params_get(p, "n_2", &n2, err);
-  }
   const kiwi_measurement *m = runs->data[r];
   size_t rows = kiwi_measurement_row_count(m), moving = 0;
-  for (size_t j = 0; status == KIWI_OK && j < 3; ++j) {
+  size_t motors = kiwi_layout_wheel_count(p);
+  kiwi_run_columns c = cli_columns_for(runs, motors);
+  int status = c.motors == motors
+                   ? KIWI_OK
+                   : cli_error(err, KIWI_EARG,
+                               "the run's columns name %zu motors, the "
+                               "robot has %zu wheels",
+                               c.motors, motors);
+  for (size_t j = 0; status == KIWI_OK && j < motors; ++j) {
     size_t index = 0;
-    status = kiwi_measurement_find(m, runs->columns.setpoint[j], &index, err);
+    kiwi_wheel wheel;
+    status = kiwi_layout_wheel(p, j, &wheel, err);
+    if (status == KIWI_OK) {
+      status =
+          kiwi_measurement_find(m, cli_run_column(runs, 0, j), &index, err);
+    }
     const double *sp =
         status == KIWI_OK ? kiwi_measurement_values(m, index) : NULL;
     double sum = 0.0;
     for (size_t i = 0; sp != NULL && i < rows; ++i) {
       sum += sp[i]; /* a driving run's set-points are constant */
     }
-    wheels[j] = runs->columns.speed_sign * sum / (double)rows * n1 * n2;
+    wheels[j] = c.speed_sign * sum / (double)rows * wheel.gear;
     moving += sum != 0.0;
   }
+  double layout = 0.0; /* a Kiwi file keeps its closed-form T4 */
   if (status == KIWI_OK) {
-    status = kiwi_kinematics_wheels_to_body(p, wheels, body, err);
+    status = kiwi_params_get(p, "wheels", &layout, err);
+  }
+  if (status == KIWI_OK) {
+    status = layout > 0.0
+                 ? kiwi_layout_wheels_to_body(p, wheels, motors, body, err)
+                 : kiwi_kinematics_wheels_to_body(p, wheels, body, err);
   }
   out->speed = round(100.0 * hypot(body[0], body[1])) / 100.0;
   double angle = atan2(body[1], body[0]) * 180.0 / KIWI__PI;

@@ -221,14 +221,16 @@ extern const char *const cli_forms[],
            "run without the integral action")
 /* the columns and layout of runs that are not the Robotino 2 logs */
 #define CLI_OPT_RUN_LAYOUT                                                     \
-  CLI_TEXT("--setpoints", "A,B,C", setpoints, "empty value for", CLI_DETAIL,   \
-           "the set-point columns (default m1setvel,m2setvel,m3setvel; "       \
-           "motor-shaft rad/s)"),                                              \
-      CLI_TEXT("--speeds", "A,B,C", speeds, "empty value for", CLI_DETAIL,     \
-               "the speed columns (default m1vel,m2vel,m3vel; rad/s)"),        \
-      CLI_TEXT("--currents", "A,B,C", currents, "empty value for", CLI_DETAIL, \
-               "the current columns (default m1cur,m2cur,m3cur; "              \
-               "A)"),                                                          \
+  CLI_TEXT("--setpoints", "A,B,C[,..]", setpoints, "empty value for",          \
+           CLI_DETAIL,                                                         \
+           "the set-point columns, one per motor (3 to 8; default "            \
+           "m1setvel,m2setvel,.. for as many motors as the robot has "         \
+           "wheels; motor-shaft rad/s)"),                                      \
+      CLI_TEXT("--speeds", "A,B,C[,..]", speeds, "empty value for",            \
+               CLI_DETAIL,                                                     \
+               "the speed columns (default m1vel,m2vel,..; rad/s)"),           \
+      CLI_TEXT("--currents", "A,B,C[,..]", currents, "empty value for",        \
+               CLI_DETAIL, "the current columns (default m1cur,m2cur,..; A)"), \
       CLI_TEXT("--time-column", "NAME", time_column, "empty value for",        \
                CLI_DETAIL, "the time column (default t)"),                     \
       CLI_WORD("--time-unit", "s|ms|us", time_unit, cli_time_units,            \

@@ -25,19 +25,23 @@ int cli_plot_validate(const cli_options *options) {
   if (status == KIWI_OK) {
     const kiwi_measurement *m = runs.data[0];
     size_t rows = kiwi_measurement_row_count(m);
-    const double *t = kiwi_measurement_time(m), *col[6];
-    const char *const *names[2] = {runs.columns.speed, runs.columns.current};
-    for (size_t k = 0; k < 6; ++k) {
+    size_t motors = fit.motors, channels = 2 * motors;
+    const double *t = kiwi_measurement_time(m);
+    const double *col[2 * KIWI_RUN_MAX_MOTORS];
+    const char *names[2 * KIWI_RUN_MAX_MOTORS];
+    for (size_t k = 0; k < channels; ++k) {
       size_t index = 0;
-      (void)kiwi_measurement_find(m, names[k / 3][k % 3], &index, NULL);
+      names[k] = cli_run_column(&runs, k < motors ? 1 : 2, k % motors);
+      (void)kiwi_measurement_find(m, names[k], &index, NULL);
       col[k] = kiwi_measurement_values(m, index);
     }
     fputs("$data << EOD\n", gp);
     for (size_t i = 0; i < rows; ++i) {
       fprintf(gp, "%.10g", t[i]);
-      for (size_t k = 0; k < 6; ++k) {
-        fprintf(gp, " %.10g %.10g", col[k][i],
-                series[(k < 3 ? 0 : 3 * rows) + 3 * i + k % 3]);
+      for (size_t k = 0; k < channels; ++k) {
+        fprintf(
+            gp, " %.10g %.10g", col[k][i],
+            series[(k < motors ? 0 : motors * rows) + motors * i + k % motors]);
       }
       fputc('\n', gp);
     }
@@ -48,8 +52,8 @@ int cli_plot_validate(const cli_options *options) {
             "(currents)'\nset ylabel 'motor speed (rad/s)'\nplot ",
             file != NULL ? file + 1 : runs.files[0], 100.0 * fit.pooled[0],
             100.0 * fit.pooled[1]);
-    for (size_t k = 0; k < 6; ++k) {
-      if (k == 3) {
+    for (size_t k = 0; k < channels; ++k) {
+      if (k == motors) {
         fputs("\nset ylabel 'motor current (A)'\nset xlabel 't (s)'\nplot ",
               gp);
       }
@@ -57,8 +61,8 @@ int cli_plot_validate(const cli_options *options) {
               "%s$data using 1:%zu with points pt 7 ps 0.3 lc %zu title '%s "
               "measured', $data using 1:%zu with lines lw 2 lc %zu title "
               "'%s model'",
-              k % 3 ? ", " : "", 2 + 2 * k, k % 3 + 1, names[k / 3][k % 3],
-              3 + 2 * k, k % 3 + 1, names[k / 3][k % 3]);
+              k % motors ? ", " : "", 2 + 2 * k, k % motors + 1, names[k],
+              3 + 2 * k, k % motors + 1, names[k]);
     }
     fputs("\nunset multiplot\n", gp);
     status = cli_gnuplot_close(&plot, &err);

@@ -33,7 +33,8 @@ int cli_pose_errors(const kiwi_params *p, const cli_runs *runs, size_t r,
         kiwi_params_set(own, run->fixed_names[k], run->fixed_values[k], err);
   }
   if (status == KIWI_OK) { /* from where and how the camera saw it start */
-    status = kiwi_run_path(own, m, &runs->columns, camera, path, 3 * rows, err);
+    kiwi_run_columns c = cli_columns_for(runs, kiwi_layout_wheel_count(p));
+    status = kiwi_run_path(own, m, &c, camera, path, 3 * rows, err);
   }
   if (status == KIWI_OK) {
     double s2 = 0.0;

@@ -60,35 +60,63 @@ static int cli_runs_grow(cli_runs *runs, kiwi_error *err) {
   return KIWI_OK;
 }
 
-/* The three names of a list option into names (pointers into *store). */
-static int cli_three(const char *list, const char *option, const char *names[3],
-                     char **store) {
+/* The names of a list option (3 to KIWI_RUN_MAX_MOTORS, one per motor)
+ * into names (pointers into *store), their count into *count. */
+static int cli_motor_names(const char *list, const char *option,
+                           const char *names[KIWI_RUN_MAX_MOTORS],
+                           size_t *count, char **store) {
   size_t length = strlen(list);
   char *copy = malloc(length + 1);
   if (copy == NULL) {
     return -1;
   }
   memcpy(copy, list, length + 1);
-  size_t count = 0;
-  for (char *at = copy; count < 4;) {
-    names[count < 3 ? count : 2] = at;
-    ++count;
+  size_t n = 0;
+  int empty = 0;
+  for (char *at = copy; n <= KIWI_RUN_MAX_MOTORS;) {
+    if (n < KIWI_RUN_MAX_MOTORS) {
+      names[n] = at;
+    }
+    ++n;
     char *comma = strchr(at, ',');
+    empty |= at[0] == '\0' || at == comma;
     if (comma == NULL) {
       break;
     }
     *comma = '\0';
     at = comma + 1;
   }
-  if (count != 3 || names[0][0] == '\0' || names[1][0] == '\0' ||
-      names[2][0] == '\0') {
+  if (n < 3 || n > KIWI_RUN_MAX_MOTORS || empty) {
     free(copy);
-    fprintf(stderr, "kiwi: %s needs three column names, one per motor\n",
-            option);
+    fprintf(stderr,
+            "kiwi: %s needs one column name per motor: 3 to %u names, "
+            "comma-separated, none empty\n",
+            option, KIWI_RUN_MAX_MOTORS);
     return 1;
   }
+  *count = n;
   *store = copy;
   return 0;
+}
+
+/* Motor j's slot for kind k (0 set-point, 1 speed, 2 current). */
+static const char **cli_column_slot(kiwi_run_columns *c, int k, size_t j) {
+  const char **first[3] = {c->setpoint, c->speed, c->current};
+  const char **more[3] = {c->more_setpoint, c->more_speed, c->more_current};
+  return j < 3 ? &first[k][j] : &more[k][j - 3];
+}
+
+const char *cli_run_column(const cli_runs *runs, int kind, size_t motor) {
+  kiwi_run_columns c = runs->columns; /* the names, not their storage */
+  return *cli_column_slot(&c, kind, motor);
+}
+
+kiwi_run_columns cli_columns_for(const cli_runs *runs, size_t motors) {
+  kiwi_run_columns c = runs->columns;
+  if (!runs->motors_given && motors > 0) {
+    c.motors = motors;
+  }
+  return c;
 }
 
 /* The columns of the options (default: the Robotino 2 names). */
@@ -98,8 +126,6 @@ static int cli_run_columns(const cli_options *o, cli_runs *runs) {
   const char *lists[3] = {o->setpoints, o->speeds, o->currents};
   static const char *const options[3] = {"--setpoints", "--speeds",
                                          "--currents"};
-  const char **into[3] = {runs->columns.setpoint, runs->columns.speed,
-                          runs->columns.current};
   /* one store for all three lists: the names point into it */
   size_t total = 0;
   for (int k = 0; k < 3; ++k) {
@@ -116,14 +142,26 @@ static int cli_run_columns(const cli_options *o, cli_runs *runs) {
       continue;
     }
     char *store = NULL;
-    int bad = cli_three(lists[k], options[k], into[k], &store);
+    const char *names[KIWI_RUN_MAX_MOTORS];
+    size_t count = 0;
+    int bad = cli_motor_names(lists[k], options[k], names, &count, &store);
     if (bad != 0) {
       return bad < 0 ? KIWI_EXIT_NUMERIC : KIWI_EXIT_USAGE;
     }
+    if (runs->motors_given && count != runs->columns.motors) {
+      free(store);
+      fprintf(stderr,
+              "kiwi: %s names %zu motors, an earlier list %zu: every list "
+              "names one column per motor\n",
+              options[k], count, runs->columns.motors);
+      return KIWI_EXIT_USAGE;
+    }
+    runs->motors_given = 1;
+    runs->columns.motors = count;
     size_t length = strlen(lists[k]) + 1;
     memcpy(at, store, length); /* the same bytes, the NULs included */
-    for (int j = 0; j < 3; ++j) {
-      into[k][j] = at + (into[k][j] - store);
+    for (size_t j = 0; j < count; ++j) {
+      *cli_column_slot(&runs->columns, k, j) = at + (names[j] - store);
     }
     free(store);
     at += length;

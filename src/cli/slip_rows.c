@@ -39,8 +39,8 @@ static int cli_slip_of(const kiwi_params *p, const cli_runs *runs, size_t r,
   if (pose == NULL) {
     return cli_error(err, KIWI_ENOMEM, "out of memory");
   }
-  int status =
-      kiwi_run_odometry(p, m, &runs->columns, NULL, pose, 3 * rows, err);
+  kiwi_run_columns c = cli_columns_for(runs, kiwi_layout_wheel_count(p));
+  int status = kiwi_run_odometry(p, m, &c, NULL, pose, 3 * rows, err);
   if (status == KIWI_OK) {
     size_t last = rows - 1;
     row->direction =

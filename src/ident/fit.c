@@ -15,7 +15,9 @@
 #include "base/error.h"
 #include "base/parallel.h"
 #include "ident/fit_problem.h"
+#include "ident/run_internal.h"
 #include "kiwi/fit.h"
+#include "kiwi/layout.h"
 #include "kiwi/run.h"
 #include "params/params_internal.h"
 
@@ -54,7 +56,7 @@ static int kiwi__free_name(kiwi__fit_problem *pb, size_t k, const char *name,
   (void)snprintf(pb->group[k], sizeof pb->group[k], "%s",
                  at != NULL ? at + 1 : "");
   int tied = length > 2 && name[length - 2] == '_' && name[length - 1] == '*';
-  pb->copies[k] = tied ? 3 : 1;
+  pb->copies[k] = tied ? pb->motors : 1;
   for (size_t c = 0; c < pb->copies[k]; ++c) {
     if (tied) {
       (void)snprintf(pb->names[k][c], sizeof pb->names[k][c], "%.*s_%c",
@@ -96,7 +98,8 @@ static int kiwi__free_name(kiwi__fit_problem *pb, size_t k, const char *name,
   return KIWI_OK;
 }
 
-/* The free names into the problem: "NAME_*" ties NAME_1..NAME_3, "@GROUP"
+/* The free names into the problem: "NAME_*" ties NAME_1..NAME_M (M the
+ * robot's wheels), "@GROUP"
  * makes a value of that group's runs. A parameter free twice for the same
  * runs (twice in one group, or shared and in a group) is refused. */
 static int kiwi__free_names(kiwi__fit_problem *pb,
@@ -201,12 +204,14 @@ static int kiwi__fit_camera(kiwi__fit_problem *pb, kiwi__fit_data *d,
 }
 
 /* Each run's columns, its pooled scales (as kiwi_run_compare pools its
- * errors: the three motors' squared speeds summed, and the currents'),
+ * errors: the M motors' squared speeds summed, and the currents'),
  * its place in fvec and its simulation buffers. */
 static int kiwi__fit_data_setup(kiwi__fit_problem *pb, const char *who,
                                 kiwi_error *err) {
-  kiwi_run_columns defaults = KIWI_RUN_COLUMNS_INIT;
-  const kiwi_run_columns *c = pb->columns != NULL ? pb->columns : &defaults;
+  kiwi_run_columns defaults;
+  const kiwi_run_columns *c =
+      kiwi__run_columns_or(pb->columns, pb->start, &defaults);
+  size_t motors = pb->motors;
   pb->m = 0;
   for (size_t r = 0; r < pb->run_count; ++r) {
     kiwi__fit_data *d = &pb->data[r];
@@ -220,34 +225,35 @@ static int kiwi__fit_data_setup(kiwi__fit_problem *pb, const char *who,
     }
     d->rows = kiwi_measurement_row_count(run);
     d->offset = pb->m;
-    const char *const *names[2] = {c->speed, c->current};
+    const double *col[3 * KIWI_RUN_MAX_MOTORS] = {NULL};
+    int status = kiwi__run_columns(run, c, pb->start, col, &motors, who, err);
+    if (status != KIWI_OK) {
+      return status;
+    }
     double s2[2] = {0.0, 0.0};
-    for (size_t k = 0; k < 6; ++k) {
-      size_t index = 0;
-      int status = kiwi_measurement_find(run, names[k / 3][k % 3], &index, err);
-      if (status != KIWI_OK) {
-        return status;
-      }
-      d->measured[k] = kiwi_measurement_values(run, index);
+    for (size_t k = 0; k < 2 * motors; ++k) {
+      size_t j = k % motors;
+      d->measured[k] =
+          col[k < motors ? KIWI__COL_SPEED(j) : KIWI__COL_CURRENT(j)];
       for (size_t i = 0; i < d->rows; ++i) {
-        s2[k / 3] += d->measured[k][i] * d->measured[k][i];
+        s2[k / motors] += d->measured[k][i] * d->measured[k][i];
       }
     }
-    for (int g = 0; g < 2; ++g) { /* sqrt(s2) = RMS x sqrt(3 rows) */
+    for (int g = 0; g < 2; ++g) { /* sqrt(s2) = RMS x sqrt(M rows) */
       d->scale[g] = s2[g] > 0.0 ? 1.0 / sqrt(s2[g]) : 0.0;
     }
-    d->speed = malloc((6 * d->rows + 1) * sizeof(double));
+    d->speed = malloc((2 * motors * d->rows + 1) * sizeof(double));
     if (d->speed == NULL) {
       return kiwi__fail(err, KIWI_ENOMEM, "%s: no memory", who);
     }
-    d->current = d->speed + 3 * d->rows;
-    pb->m += 6 * d->rows;
+    d->current = d->speed + motors * d->rows;
+    pb->m += 2 * motors * d->rows;
     int camera = pb->pose_weight > 0.0 ? kiwi__fit_camera(pb, d, run, who, err)
                                        : KIWI_OK;
     if (camera != KIWI_OK) {
       return camera;
     }
-    int status = kiwi_params_copy(&d->work, pb->start, err);
+    status = kiwi_params_copy(&d->work, pb->start, err);
     if (status != KIWI_OK) {
       return status;
     }
@@ -351,6 +357,7 @@ static int kiwi__fit_setup(kiwi__fit_problem *pb, const kiwi_params *start,
                            const kiwi_fit_options *o, const char *who,
                            kiwi_error *err) {
   pb->start = start;
+  pb->motors = kiwi_layout_wheel_count(start);
   pb->runs = runs;
   pb->run_count = run_count;
   pb->columns = o->columns;

@@ -25,16 +25,16 @@
 
 /* One run's data, scales and buffers. */
 typedef struct kiwi__fit_data {
-  size_t rows, offset;       /* its residuals start at fvec[offset] */
-  const double *measured[6]; /* speeds, currents */
-  double scale[2];           /* 1 / (pooled RMS x sqrt(3 rows)): speeds,
-                                currents */
-  double *speed, *current;   /* the simulation, rows x 3 each */
-  double *camera, *path;     /* the camera's pose and the model's, rows x 3
-                                (NULL: no pose residuals for this run) */
-  double pose_scale;         /* weight / (camera distance x sqrt(2 rows)) */
-  kiwi_params *work;         /* the run's parameters, set anew each time */
-  int status;                /* of its last simulation */
+  size_t rows, offset; /* its residuals start at fvec[offset] */
+  const double *measured[2 * KIWI_RUN_MAX_MOTORS]; /* speeds, currents */
+  double scale[2];         /* 1 / (pooled RMS x sqrt(M rows)): speeds,
+                              currents */
+  double *speed, *current; /* the simulation, rows x M each */
+  double *camera, *path;   /* the camera's pose and the model's, rows x 3
+                              (NULL: no pose residuals for this run) */
+  double pose_scale;       /* weight / (camera distance x sqrt(2 rows)) */
+  kiwi_params *work;       /* the run's parameters, set anew each time */
+  int status;              /* of its last simulation */
   kiwi_error error;
 } kiwi__fit_data;
 
@@ -42,8 +42,10 @@ typedef struct kiwi__fit_problem {
   const kiwi_params *start;
   const kiwi_fit_run *runs;
   size_t run_count, n, m;
-  char names[KIWI_FIT_MAX_FREE][3][16]; /* each free value's parameters */
-  size_t copies[KIWI_FIT_MAX_FREE];     /* 1, or 3 for a tied "NAME_*" */
+  size_t motors; /* M: the robot's wheels */
+  /* each free value's parameters */
+  char names[KIWI_FIT_MAX_FREE][KIWI_RUN_MAX_MOTORS][16];
+  size_t copies[KIWI_FIT_MAX_FREE]; /* 1, or M for a tied "NAME_*" */
   double start_value[KIWI_FIT_MAX_FREE];
   char group[KIWI_FIT_MAX_FREE][32]; /* "": every run's; else one group's */
   int linear[KIWI_FIT_MAX_FREE];     /* either sign: x maps linearly */

@@ -62,9 +62,10 @@ static void kiwi__fit_one_run(size_t r, void *context) {
   d->error = (kiwi_error)KIWI_ERROR_INIT;
   d->status = kiwi__fit_params_into(pb, pb->x, r, d->work, &d->error);
   if (d->status == KIWI_OK) {
+    size_t cells = pb->motors * d->rows;
     d->status =
         kiwi_run_simulate(d->work, pb->runs[r].data, pb->columns, d->speed,
-                          3 * d->rows, d->current, 3 * d->rows, &d->error);
+                          cells, d->current, cells, &d->error);
   }
   if (d->status == KIWI_OK && d->camera != NULL) { /* from the camera's
                                                       start */
@@ -73,12 +74,13 @@ static void kiwi__fit_one_run(size_t r, void *context) {
   }
   double *f = pb->fvec + d->offset, failed = KIWI__FAILED_RESIDUAL;
   failed /= sqrt((double)pb->m);
+  size_t m = pb->motors;
   for (size_t i = 0; i < d->rows; ++i) {
-    for (size_t k = 0; k < 6; ++k) {
-      const double *model = k < 3 ? d->speed : d->current;
-      double weight = k < 3 ? d->scale[0] : pb->current_weight * d->scale[1];
+    for (size_t k = 0; k < 2 * m; ++k) {
+      const double *model = k < m ? d->speed : d->current;
+      double weight = k < m ? d->scale[0] : pb->current_weight * d->scale[1];
       *f++ = d->status == KIWI_OK
-                 ? weight * (model[3 * i + k % 3] - d->measured[k][i])
+                 ? weight * (model[m * i + k % m] - d->measured[k][i])
                  : failed;
     }
   }

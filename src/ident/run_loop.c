@@ -11,6 +11,7 @@
 #include "base/error.h"
 #include "ident/run_loop.h"
 #include "kiwi/extended.h"
+#include "kiwi/run.h"
 #include "sim/cvode_session.h"
 #include "sim/extended_plant.h"
 #include "sim/plant.h"
@@ -41,7 +42,7 @@ double kiwi__loop_voltage(const kiwi__loop_params *lp, double r, double e,
  * between the logged rows (a logged change happened since the previous
  * row, and the ramp makes the run a continuous function of t_dead), 0
  * before the first row (nothing was commanded yet), the last row after. */
-static double kiwi__setpoint_at(const double *t, const double *const sp[3],
+static double kiwi__setpoint_at(const double *t, const double *const *sp,
                                 size_t rows, size_t j, double at, size_t *row) {
   if (at < t[0] - 1e-9) { /* 1 ns: the clock's rounding is not a delay */
     return 0.0;
@@ -65,13 +66,16 @@ static void kiwi__rows_between(const kiwi__loop_params *lp, const double *t,
                                size_t rows, size_t *next, double t0, double t1,
                                int last, const double *ya, const double *yb,
                                double *speed, double *current) {
+  size_t m = lp->motors;
   for (; *next < rows && (last || t[*next] <= t1); ++*next) {
     double f = (t[*next] - t0) / (t1 - t0);
-    for (size_t j = 0; j < 3; ++j) {
+    for (size_t j = 0; j < m; ++j) {
       double w = ya[j] + f * (yb[j] - ya[j]);
-      double i = ya[3 + j] + f * (yb[3 + j] - ya[3 + j]);
-      speed[3 * *next + j] = lp->sign * w / lp->n;
-      current[3 * *next + j] = fabs(i);
+      double i = ya[m + j] + f * (yb[m + j] - ya[m + j]);
+      speed[m * *next + j] = lp->sign * w / lp->gear[j];
+      if (current != NULL) {
+        current[m * *next + j] = fabs(i);
+      }
     }
   }
 }
@@ -83,8 +87,8 @@ static double kiwi__sample_time(const kiwi__loop_params *lp, double phase,
 }
 
 int kiwi__run_loop(const kiwi_params *p, const kiwi__loop_params *lp,
-                   const double *t, const double *const setpoint[3],
-                   size_t rows, double *speed, double *current, const char *who,
+                   const double *t, const double *const *setpoint, size_t rows,
+                   double *speed, double *current, const char *who,
                    kiwi_error *err) {
   kiwi_extended_options ext = KIWI_EXTENDED_OPTIONS_INIT;
   ext.saturation = lp->saturation;
@@ -102,7 +106,7 @@ int kiwi__run_loop(const kiwi_params *p, const kiwi__loop_params *lp,
   kiwi_sim_options tol = KIWI_SIM_OPTIONS_INIT;
   tol.rtol = 1e-7;
   tol.atol = 1e-9;
-  double u[3] = {0.0, 0.0, 0.0};
+  double u[KIWI_RUN_MAX_MOTORS] = {0.0};
   kiwi__plant_binding binding = {&plant, u, NULL, NULL};
   kiwi__cvode cvode;
   memset(&cvode, 0, sizeof cvode);
@@ -121,21 +125,22 @@ int kiwi__run_loop(const kiwi_params *p, const kiwi__loop_params *lp,
   }
   size_t samples =
       (size_t)floor(fmax(t[rows - 1] - phase, 0.0) / lp->period) + 3;
-  double y[2][6], integral[3] = {0.0, 0.0, 0.0};
+  double y[2][2 * KIWI_RUN_MAX_MOTORS], integral[KIWI_RUN_MAX_MOTORS] = {0.0};
+  size_t m = lp->motors;
   size_t row = 0, next = 0;
   for (size_t k = 0; status == KIWI_OK && k < samples; ++k) {
     double *yk = y[k % 2], now = kiwi__sample_time(lp, phase, k);
-    memcpy(yk, x, 6 * sizeof(double));
+    plant.output(plant.model, x, u, yk); /* wheel speeds, then currents */
     if (k > 0) {
       kiwi__rows_between(lp, t, rows, &next,
                          kiwi__sample_time(lp, phase, k - 1), now,
                          k + 1 == samples, y[(k - 1) % 2], yk, speed, current);
     }
     size_t first = row;
-    for (size_t j = 0; j < 3; ++j) {
+    for (size_t j = 0; j < m; ++j) {
       row = first;
       double r = kiwi__setpoint_at(t, setpoint, rows, j, now - lp->dead, &row);
-      double e = r - lp->sign * yk[j] / lp->n;
+      double e = r - lp->sign * yk[j] / lp->gear[j];
       u[j] = lp->sign * kiwi__loop_voltage(lp, r, e, &integral[j]);
     }
     if (k + 1 == samples) {

@@ -22,10 +22,12 @@
 #include "kiwi/status.h"
 
 typedef struct kiwi__loop_params {
-  double kp, ki, period, dead, n, supply; /* V s/rad, V/rad, s, s, -, V */
-  double kff, imax;                       /* V s/rad, V (0: no limit) */
-  double leak, deadband;                  /* 1/s, V (0: none) */
-  double sign; /* logged motor speed per model wheel speed / n */
+  double kp, ki, period, dead, supply; /* V s/rad, V/rad, s, s, V */
+  double kff, imax;                    /* V s/rad, V (0: no limit) */
+  double leak, deadband;               /* 1/s, V (0: none) */
+  double sign;    /* logged motor speed per model wheel speed / n */
+  size_t motors;  /* the robot's wheels, 3 to KIWI_RUN_MAX_MOTORS */
+  double gear[8]; /* each wheel's speed per motor speed (n_1 n_2, gear_i) */
   int saturation, friction, floor;
 } kiwi__loop_params;
 
@@ -35,13 +37,14 @@ double kiwi__loop_voltage(const kiwi__loop_params *lp, double r, double e,
                           double *I);
 
 /* The loop from rest on the run's times t (rows, s, t >= 0) and
- * set-points (three columns, motor-shaft rad/s): each row's speeds (the
- * logs' sense, rad/s) and unsigned currents (A) into speed and current
- * (rows x 3), read off as the loop passes the row, so that memory does not
- * grow with the run's span. KIWI_ENUMERIC when CVODE fails. */
+ * set-points (lp->motors columns, motor-shaft rad/s): each row's speeds
+ * (the logs' sense, rad/s) and unsigned currents (A) into speed and
+ * current (rows x motors; current may be NULL), read off as the loop
+ * passes the row, so that memory does not grow with the run's span.
+ * KIWI_ENUMERIC when CVODE fails. */
 int kiwi__run_loop(const kiwi_params *p, const kiwi__loop_params *lp,
-                   const double *t, const double *const setpoint[3],
-                   size_t rows, double *speed, double *current, const char *who,
+                   const double *t, const double *const *setpoint, size_t rows,
+                   double *speed, double *current, const char *who,
                    kiwi_error *err);
 
 #endif /* KIWI_SRC_IDENT_RUN_LOOP_H */

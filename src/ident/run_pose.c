@@ -12,12 +12,15 @@
 #include "base/error.h"
 #include "ident/run_internal.h"
 #include "kiwi/kinematics.h"
+#include "kiwi/layout.h"
+#include "params/params_internal.h"
 #include "kiwi/run.h"
 
 #define KIWI__PI 3.14159265358979323846
 
-/* The path of motor speeds `speed` (rows x 3, the logs' sense at the motor
- * shaft, rad/s) at the run's times t: the body velocity through T4 times
+/* The path of motor speeds `speed` (rows x M, M the robot's wheels; the
+ * logs' sense at the motor shaft, rad/s) at the run's times t: the body
+ * velocity through T4 (a layout's least squares) times
  * keep (1 - slip of xi', eta', omega), turned into the global frame at the
  * mean heading of each step and integrated by the trapezoidal rule from
  * pose0 (NULL: 0) into pose (rows x 3). */
@@ -27,21 +30,26 @@ static int kiwi__path(const kiwi_params *params, const double *t, size_t rows,
   if (rows == 0) {
     return KIWI_OK;
   }
-  double n1 = 0.0, n2 = 0.0;
-  int status = kiwi_params_get(params, "n_1", &n1, err);
-  if (status == KIWI_OK) {
-    status = kiwi_params_get(params, "n_2", &n2, err);
+  size_t m = kiwi_layout_wheel_count(params);
+  double gear[KIWI_RUN_MAX_MOTORS]; /* wheel speed per motor speed */
+  int status = KIWI_OK;
+  for (size_t j = 0; status == KIWI_OK && j < m; ++j) {
+    kiwi_wheel wheel;
+    status = kiwi_layout_wheel(params, j, &wheel, err);
+    gear[j] = wheel.gear;
   }
   double prev[3] = {0.0, 0.0, 0.0}, at[3] = {0.0, 0.0, 0.0};
   for (int k = 0; k < 3; ++k) {
     at[k] = pose0 != NULL ? pose0[k] : 0.0;
   }
+  int layout = kiwi__params_wheels(params) != 0;
   for (size_t i = 0; status == KIWI_OK && i < rows; ++i) {
-    double wheels[3], body[3];
-    for (size_t j = 0; j < 3; ++j) {
-      wheels[j] = sign * speed[3 * i + j] * n1 * n2;
+    double wheels[KIWI_RUN_MAX_MOTORS], body[3];
+    for (size_t j = 0; j < m; ++j) {
+      wheels[j] = sign * speed[m * i + j] * gear[j];
     }
-    status = kiwi_kinematics_wheels_to_body(params, wheels, body, err);
+    status = layout ? kiwi_layout_wheels_to_body(params, wheels, m, body, err)
+                    : kiwi_kinematics_wheels_to_body(params, wheels, body, err);
     for (int k = 0; k < 3; ++k) {
       body[k] *= keep[k];
     }
@@ -77,26 +85,27 @@ int kiwi_run_odometry(const kiwi_params *params, const kiwi_measurement *run,
   const char *who = "kiwi_run_odometry";
   KIWI__REQUIRE(params, who, err);
   KIWI__REQUIRE(run, who, err);
-  kiwi_run_columns defaults = KIWI_RUN_COLUMNS_INIT;
-  const kiwi_run_columns *c = columns != NULL ? columns : &defaults;
+  kiwi_run_columns defaults;
+  const kiwi_run_columns *c = kiwi__run_columns_or(columns, params, &defaults);
   size_t rows = kiwi_measurement_row_count(run);
   int query = 0,
       status = kiwi__pose_output(rows, pose, capacity, who, err, &query);
   if (query) {
     return status;
   }
-  const double *col[9] = {NULL};
+  const double *col[3 * KIWI_RUN_MAX_MOTORS] = {NULL};
+  size_t m = 0;
   if (status == KIWI_OK) {
-    status = kiwi__run_columns(run, c, col, who, err);
+    status = kiwi__run_columns(run, c, params, col, &m, who, err);
   }
   double *speed =
-      status == KIWI_OK ? malloc((3 * rows + 1) * sizeof(double)) : NULL;
+      status == KIWI_OK ? malloc((m * rows + 1) * sizeof(double)) : NULL;
   if (status == KIWI_OK && speed == NULL) {
     status = kiwi__fail(err, KIWI_ENOMEM, "%s: no memory", who);
   }
   for (size_t i = 0; status == KIWI_OK && i < rows; ++i) {
-    for (size_t j = 0; j < 3; ++j) {
-      speed[3 * i + j] = col[3 + j][i];
+    for (size_t j = 0; j < m; ++j) {
+      speed[m * i + j] = col[KIWI__COL_SPEED(j)][i];
     }
   }
   const double none[3] = {1.0, 1.0, 1.0};
@@ -133,22 +142,22 @@ int kiwi_run_path(const kiwi_params *params, const kiwi_measurement *run,
   const char *who = "kiwi_run_path";
   KIWI__REQUIRE(params, who, err);
   KIWI__REQUIRE(run, who, err);
-  kiwi_run_columns defaults = KIWI_RUN_COLUMNS_INIT;
-  const kiwi_run_columns *c = columns != NULL ? columns : &defaults;
+  kiwi_run_columns defaults;
+  const kiwi_run_columns *c = kiwi__run_columns_or(columns, params, &defaults);
   size_t rows = kiwi_measurement_row_count(run);
   int query = 0,
       status = kiwi__pose_output(rows, pose, capacity, who, err, &query);
   if (query) {
     return status;
   }
+  size_t m = kiwi_layout_wheel_count(params);
   double *speed =
-      status == KIWI_OK ? malloc((6 * rows + 1) * sizeof(double)) : NULL;
+      status == KIWI_OK ? malloc((m * rows + 1) * sizeof(double)) : NULL;
   if (status == KIWI_OK && speed == NULL) {
     status = kiwi__fail(err, KIWI_ENOMEM, "%s: no memory", who);
   }
   if (status == KIWI_OK) {
-    status = kiwi_run_simulate(params, run, c, speed, 3 * rows,
-                               speed + 3 * rows, 3 * rows, err);
+    status = kiwi_run_simulate(params, run, c, speed, m * rows, NULL, 0, err);
   }
   if (status == KIWI_OK) {
     status = kiwi__run_path_of(params, run, c, speed, pose0, pose, err);

@@ -60,20 +60,24 @@ int kiwi_run_resample(const kiwi_measurement *run,
   if (samples != NULL) {
     *samples = count;
   }
-  if (KIWI__IS_SIZE_QUERY(setpoint, capacity)) {
-    return kiwi__size_answer(count * 3, 0, who, err);
+  kiwi_run_columns defaults;
+  const kiwi_run_columns *c = kiwi__run_columns_or(columns, NULL, &defaults);
+  size_t m = kiwi__run_motors(c);
+  if (kiwi__run_check_motors(NULL, m, who, err) != KIWI_OK) {
+    return KIWI_EARG;
   }
-  status = kiwi__check_buffer(setpoint, capacity, count * 3, "setpoint",
+  if (KIWI__IS_SIZE_QUERY(setpoint, capacity)) {
+    return kiwi__size_answer(count * m, 0, who, err);
+  }
+  status = kiwi__check_buffer(setpoint, capacity, count * m, "setpoint",
                               "doubles", who, err);
   if (status == KIWI_OK) {
-    status = kiwi__check_buffer(speed, capacity, count * 3, "speed", "doubles",
+    status = kiwi__check_buffer(speed, capacity, count * m, "speed", "doubles",
                                 who, err);
   }
-  kiwi_run_columns defaults = KIWI_RUN_COLUMNS_INIT;
-  const double *col[9] = {NULL};
+  const double *col[3 * KIWI_RUN_MAX_MOTORS] = {NULL};
   if (status == KIWI_OK) {
-    status =
-        kiwi__run_columns(run, columns ? columns : &defaults, col, who, err);
+    status = kiwi__run_columns(run, c, NULL, col, &m, who, err);
   }
   if (status != KIWI_OK) {
     return status;
@@ -88,10 +92,10 @@ int kiwi_run_resample(const kiwi_measurement *run,
     size_t next = row + 1 < rows ? row + 1 : row;
     double span = t[next] - t[row];
     double w = span > 0.0 ? fmin(1.0, (tk - t[row]) / span) : 0.0;
-    for (size_t j = 0; j < 3; ++j) {
-      setpoint[3 * k + j] = col[j][row];
-      speed[3 * k + j] =
-          col[3 + j][row] + w * (col[3 + j][next] - col[3 + j][row]);
+    for (size_t j = 0; j < m; ++j) {
+      const double *v = col[KIWI__COL_SPEED(j)];
+      setpoint[m * k + j] = col[KIWI__COL_SETPOINT(j)][row];
+      speed[m * k + j] = v[row] + w * (v[next] - v[row]);
     }
   }
   return KIWI_OK;
@@ -103,11 +107,11 @@ typedef struct kiwi__motor_data {
   kiwi_subspace_experiment *ex;
 } kiwi__motor_data;
 
-/* Motor j's experiments from the resampled runs (samples[r] rows of 3 each
+/* Motor j's experiments from the resampled runs (samples[r] rows of m each
  * in setpoint and speed): every run whose set-point for it moves, with
  * `rest` samples of rest before it when the run starts at rest, its
  * signals into u and y. Returns how many experiments ex holds. */
-static size_t kiwi__motor_experiments(size_t j, size_t count,
+static size_t kiwi__motor_experiments(size_t j, size_t m, size_t count,
                                       const size_t *samples,
                                       const double *setpoint,
                                       const double *speed, size_t rest,
@@ -117,16 +121,16 @@ static size_t kiwi__motor_experiments(size_t j, size_t count,
   for (size_t r = 0; r < count; ++r) {
     int moves = 0;
     for (size_t k = 0; k < samples[r]; ++k) {
-      moves |= setpoint[3 * (at + k) + j] != 0.0;
+      moves |= setpoint[m * (at + k) + j] != 0.0;
     }
     if (moves) { /* a run where motor j stands still says nothing of it */
-      size_t lead = speed[3 * at + j] == 0.0 ? rest : 0;
+      size_t lead = speed[m * at + j] == 0.0 ? rest : 0;
       double *ur = u + into, *yr = y + into;
       memset(ur, 0, lead * sizeof(double));
       memset(yr, 0, lead * sizeof(double));
       for (size_t k = 0; k < samples[r]; ++k) {
-        ur[lead + k] = setpoint[3 * (at + k) + j];
-        yr[lead + k] = speed[3 * (at + k) + j];
+        ur[lead + k] = setpoint[m * (at + k) + j];
+        yr[lead + k] = speed[m * (at + k) + j];
       }
       ex[used++] = (kiwi_subspace_experiment){lead + samples[r], ur, yr};
       into += lead + samples[r];
@@ -138,10 +142,9 @@ static size_t kiwi__motor_experiments(size_t j, size_t count,
 
 static int kiwi__motor_models(const kiwi_measurement *const *runs, size_t count,
                               const kiwi_run_columns *columns, double ts,
-                              const kiwi_subspace_options *options,
-                              kiwi_lti *motor[3],
-                              kiwi_subspace_report reports[3], const char *who,
-                              kiwi_error *err) {
+                              const kiwi_subspace_options *options, size_t m,
+                              kiwi_lti **motor, kiwi_subspace_report *reports,
+                              const char *who, kiwi_error *err) {
   size_t *samples = calloc(count, sizeof(size_t)), total = 0;
   int status = samples ? KIWI_OK
                        : kiwi__fail(err, KIWI_ENOMEM, "%s: out of memory", who);
@@ -160,8 +163,8 @@ static int kiwi__motor_models(const kiwi_measurement *const *runs, size_t count,
   double *setpoint = NULL, *speed = NULL, *u = NULL, *y = NULL;
   kiwi_subspace_experiment *ex = NULL;
   if (status == KIWI_OK) {
-    setpoint = malloc(total * 3 * sizeof(double));
-    speed = malloc(total * 3 * sizeof(double));
+    setpoint = malloc((total * m + 1) * sizeof(double));
+    speed = malloc((total * m + 1) * sizeof(double));
     u = calloc(total + count * rest, sizeof(double));
     y = calloc(total + count * rest, sizeof(double));
     ex = calloc(count, sizeof *ex);
@@ -170,12 +173,12 @@ static int kiwi__motor_models(const kiwi_measurement *const *runs, size_t count,
     }
   }
   for (size_t r = 0, at = 0; status == KIWI_OK && r < count; ++r) {
-    status = kiwi_run_resample(runs[r], columns, ts, setpoint + 3 * at,
-                               speed + 3 * at, 3 * samples[r], NULL, err);
+    status = kiwi_run_resample(runs[r], columns, ts, setpoint + m * at,
+                               speed + m * at, m * samples[r], NULL, err);
     at += samples[r];
   }
-  for (size_t j = 0; status == KIWI_OK && j < 3; ++j) {
-    size_t used = kiwi__motor_experiments(j, count, samples, setpoint, speed,
+  for (size_t j = 0; status == KIWI_OK && j < m; ++j) {
+    size_t used = kiwi__motor_experiments(j, m, count, samples, setpoint, speed,
                                           rest, u, y, ex);
     if (used == 0) {
       status = kiwi__fail(err, KIWI_EARG,
@@ -205,10 +208,39 @@ static int kiwi__motor_models(const kiwi_measurement *const *runs, size_t count,
   return status;
 }
 
+/* The motors' models side by side (kiwi_lti_append), named by the run's
+ * columns. */
+static int kiwi__motors_joined(kiwi_lti **model, kiwi_lti *const *motor,
+                               const kiwi_run_columns *c, size_t m,
+                               kiwi_error *err) {
+  kiwi_lti *joined = NULL;
+  int status = kiwi_lti_copy(&joined, motor[0], err);
+  for (size_t j = 1; status == KIWI_OK && j < m; ++j) {
+    kiwi_lti *more = NULL;
+    status = kiwi_lti_append(&more, joined, motor[j], err);
+    kiwi_lti_free(joined);
+    joined = more;
+  }
+  for (size_t j = 0; status == KIWI_OK && j < m; ++j) {
+    status = kiwi_lti_set_name(joined, KIWI_LTI_INPUT, j,
+                               kiwi__run_column_name(c, 0, j), "rad/s", err);
+    if (status == KIWI_OK) {
+      status = kiwi_lti_set_name(joined, KIWI_LTI_OUTPUT, j,
+                                 kiwi__run_column_name(c, 1, j), "rad/s", err);
+    }
+  }
+  if (status != KIWI_OK) {
+    kiwi_lti_free(joined);
+    joined = NULL;
+  }
+  *model = joined;
+  return status;
+}
+
 int kiwi_run_identify(kiwi_lti **model, const kiwi_measurement *const *runs,
                       size_t count, const kiwi_run_columns *columns, double ts,
                       const kiwi_subspace_options *options,
-                      kiwi_subspace_report reports[3], kiwi_error *err) {
+                      kiwi_subspace_report *reports, kiwi_error *err) {
   const char *who = "kiwi_run_identify";
   KIWI__BEGIN_CREATE(model, who, err);
   KIWI__REQUIRE(runs, who, err);
@@ -216,7 +248,13 @@ int kiwi_run_identify(kiwi_lti **model, const kiwi_measurement *const *runs,
     return kiwi__fail(err, KIWI_EARG, "%s: count %zu: 1 to 4096 runs", who,
                       count);
   }
-  for (int j = 0; reports != NULL && j < 3; ++j) {
+  kiwi_run_columns defaults;
+  const kiwi_run_columns *c = kiwi__run_columns_or(columns, NULL, &defaults);
+  size_t m = kiwi__run_motors(c);
+  if (kiwi__run_check_motors(NULL, m, who, err) != KIWI_OK) {
+    return KIWI_EARG;
+  }
+  for (size_t j = 0; reports != NULL && j < m; ++j) {
     int status =
         kiwi__check_version(reports[j].version, KIWI_SUBSPACE_REPORT_VERSION,
                             "kiwi_subspace_report", who, err);
@@ -224,31 +262,13 @@ int kiwi_run_identify(kiwi_lti **model, const kiwi_measurement *const *runs,
       return status;
     }
   }
-  kiwi_lti *motor[3] = {NULL, NULL, NULL}, *pair = NULL;
-  int status = kiwi__motor_models(runs, count, columns, ts, options, motor,
+  kiwi_lti *motor[KIWI_RUN_MAX_MOTORS] = {NULL};
+  int status = kiwi__motor_models(runs, count, c, ts, options, m, motor,
                                   reports, who, err);
   if (status == KIWI_OK) {
-    status = kiwi_lti_append(&pair, motor[0], motor[1], err);
+    status = kiwi__motors_joined(model, motor, c, m, err);
   }
-  if (status == KIWI_OK) {
-    status = kiwi_lti_append(model, pair, motor[2], err);
-  }
-  kiwi_run_columns defaults = KIWI_RUN_COLUMNS_INIT;
-  const kiwi_run_columns *c = columns ? columns : &defaults;
-  for (size_t j = 0; status == KIWI_OK && j < 3; ++j) {
-    status = kiwi_lti_set_name(*model, KIWI_LTI_INPUT, j, c->setpoint[j],
-                               "rad/s", err);
-    if (status == KIWI_OK) {
-      status = kiwi_lti_set_name(*model, KIWI_LTI_OUTPUT, j, c->speed[j],
-                                 "rad/s", err);
-    }
-  }
-  if (status != KIWI_OK) {
-    kiwi_lti_free(*model);
-    *model = NULL;
-  }
-  kiwi_lti_free(pair);
-  for (int j = 0; j < 3; ++j) {
+  for (size_t j = 0; j < m; ++j) {
     kiwi_lti_free(motor[j]);
   }
   return status;
@@ -261,20 +281,26 @@ int kiwi_run_simulate_system(const kiwi_lti *sys, const kiwi_measurement *run,
   KIWI__REQUIRE(sys, who, err);
   KIWI__REQUIRE(run, who, err);
   size_t rows = kiwi_measurement_row_count(run);
-  if (KIWI__IS_SIZE_QUERY(speed, capacity)) {
-    return kiwi__size_answer(rows * 3, 0, who, err);
+  kiwi_run_columns defaults;
+  const kiwi_run_columns *c = kiwi__run_columns_or(columns, NULL, &defaults);
+  size_t m = kiwi__run_motors(c);
+  if (kiwi__run_check_motors(NULL, m, who, err) != KIWI_OK) {
+    return KIWI_EARG;
   }
-  int status = kiwi__check_buffer(speed, capacity, rows * 3, "speed", "doubles",
+  if (KIWI__IS_SIZE_QUERY(speed, capacity)) {
+    return kiwi__size_answer(rows * m, 0, who, err);
+  }
+  int status = kiwi__check_buffer(speed, capacity, rows * m, "speed", "doubles",
                                   who, err);
   double ts = kiwi_lti_ts(sys);
   size_t p = kiwi_lti_output_count(sys);
   if (status == KIWI_OK &&
-      (ts == 0.0 || kiwi_lti_input_count(sys) != 3 || p < 3)) {
+      (ts == 0.0 || kiwi_lti_input_count(sys) != m || p < m)) {
     return kiwi__fail(err, KIWI_EARG,
-                      "%s: sys: a discrete system with 3 inputs (the "
-                      "set-points) and 3 or more outputs (the speeds first), "
-                      "not %s with %zu inputs and %zu outputs",
-                      who, ts == 0.0 ? "a continuous one" : "one",
+                      "%s: sys: a discrete system with %zu inputs (the "
+                      "set-points) and %zu or more outputs (the speeds "
+                      "first), not %s with %zu inputs and %zu outputs",
+                      who, m, m, ts == 0.0 ? "a continuous one" : "one",
                       kiwi_lti_input_count(sys), p);
   }
   size_t samples = 0;
@@ -284,23 +310,23 @@ int kiwi_run_simulate_system(const kiwi_lti *sys, const kiwi_measurement *run,
   if (status != KIWI_OK) {
     return status;
   }
-  double *setpoint = malloc(samples * 3 * sizeof(double));
-  double *grid = malloc(samples * 3 * sizeof(double));
+  double *setpoint = malloc(samples * m * sizeof(double));
+  double *grid = malloc(samples * m * sizeof(double));
   double *y = malloc(p * sizeof(double));
   kiwi_stepper *stepper = NULL;
   if (!setpoint || !grid || !y) {
     status = kiwi__fail(err, KIWI_ENOMEM, "%s: out of memory", who);
   } else {
-    status = kiwi_run_resample(run, columns, ts, setpoint, grid, samples * 3,
-                               NULL, err);
+    status =
+        kiwi_run_resample(run, c, ts, setpoint, grid, samples * m, NULL, err);
   }
   if (status == KIWI_OK) {
     status = kiwi_stepper_create(&stepper, sys, err);
   }
   if (status == KIWI_OK) {
     for (size_t k = 0; k < samples; ++k) {
-      kiwi_stepper_step(stepper, setpoint + 3 * k, y);
-      memcpy(grid + 3 * k, y, 3 * sizeof(double));
+      kiwi_stepper_step(stepper, setpoint + m * k, y);
+      memcpy(grid + m * k, y, m * sizeof(double));
     }
     const double *t = kiwi_measurement_time(run);
     for (size_t i = 0; i < rows; ++i) {
@@ -308,9 +334,9 @@ int kiwi_run_simulate_system(const kiwi_lti *sys, const kiwi_measurement *run,
       size_t k = (size_t)fmin(floor(at), (double)(samples - 1));
       size_t next = k + 1 < samples ? k + 1 : k;
       double w = fmin(1.0, at - (double)k);
-      for (size_t j = 0; j < 3; ++j) {
-        speed[3 * i + j] =
-            grid[3 * k + j] + w * (grid[3 * next + j] - grid[3 * k + j]);
+      for (size_t j = 0; j < m; ++j) {
+        speed[m * i + j] =
+            grid[m * k + j] + w * (grid[m * next + j] - grid[m * k + j]);
       }
     }
   }

@@ -301,11 +301,10 @@ int kiwi__drive_plant(kiwi__plant *plant, void **storage,
                       const kiwi_params *params,
                       const kiwi_extended_options *ext, const char *who,
                       kiwi_error *err) {
-  if (params != NULL && kiwi__params_need_kiwi(params, who, err) != KIWI_OK) {
-    return KIWI_EPARAM;
-  }
   int status = kiwi__extended_plant(plant, storage, params, ext, who, err);
-  if (status == KIWI_OK) {
+  if (status == KIWI_OK && kiwi__params_wheels(params) != 0) {
+    kiwi__layout_drive(plant, *storage); /* a general layout */
+  } else if (status == KIWI_OK) {
     kiwi__plant drive = {ND,
                          NU,
                          ND,

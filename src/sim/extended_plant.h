@@ -23,13 +23,21 @@ int kiwi__layout_plant(kiwi__plant *plant, void **storage,
                        const kiwi_extended_options *ext, const char *who,
                        kiwi_error *err);
 
-/* The drive plant of the same model: 6 states, the wheel speeds (rad/s)
- * and currents (A) of states 3..8 (kiwi/model.h), 3 inputs (V), the 6
- * states as outputs; for loops that need neither the wheel angles nor the
- * pose (kiwi_run_simulate). */
+/* The drive plant of the same model: for a Kiwi 6 states, the wheel
+ * speeds (rad/s) and currents (A) of states 3..8 (kiwi/model.h), 3 inputs
+ * (V), the 6 states as outputs; for a layout of N wheels
+ * kiwi__layout_drive_plant's. Its outputs are always the N wheel speeds,
+ * then the N currents; for loops that need neither the wheel angles nor
+ * the pose (kiwi_run_simulate). */
 int kiwi__drive_plant(kiwi__plant *plant, void **storage,
                       const kiwi_params *params,
                       const kiwi_extended_options *ext, const char *who,
                       kiwi_error *err);
+
+/* The drive plant of a layout's extended model `model` (the storage
+ * kiwi__layout_plant made) into *plant: N + 3 states, the body velocity
+ * and the currents; N inputs (V); outputs the N wheel speeds (rad/s),
+ * then the N currents (A). */
+void kiwi__layout_drive(kiwi__plant *plant, const void *model);
 
 #endif /* KIWI_SRC_SIM_EXTENDED_PLANT_H */

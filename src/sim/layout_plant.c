@@ -183,3 +183,51 @@ int kiwi__layout_plant(kiwi__plant *plant, void **storage,
   *storage = e;
   return KIWI_OK;
 }
+
+/* The drive plant of a layout: the body velocity and the N currents
+ * (states 3 .. 6 + N of the linear model), whose equations use neither
+ * the displacement, the wheel angles nor the pose; outputs the N wheel
+ * speeds (rad/s), then the N currents (A). */
+static void kiwi__lx_drive_rhs(const void *model, const double *x,
+                               const double *u, double *dx) {
+  const kiwi__layout_ext *e = model;
+  double full[LMAX + 3] = {0}, dfull[LMAX + 3];
+  memcpy(full + 3, x, (e->nl - 3) * sizeof(double));
+  kiwi__lx_rhs(model, full, u, dfull);
+  memcpy(dx, dfull + 3, (e->nl - 3) * sizeof(double));
+}
+
+static void kiwi__lx_drive_jacobian(const void *model, const double *x,
+                                    double *J, size_t ld) {
+  const kiwi__layout_ext *e = model;
+  size_t ne = e->nl + 3, nd = e->nl - 3;
+  double full[LMAX + 3] = {0}, Jfull[(LMAX + 3) * (LMAX + 3)];
+  memcpy(full + 3, x, nd * sizeof(double));
+  kiwi__lx_jacobian(model, full, Jfull, ne);
+  for (size_t j = 0; j < nd; ++j) { /* column-major blocks */
+    memcpy(J + j * ld, Jfull + (3 + j) * ne + 3, nd * sizeof(double));
+  }
+}
+
+static void kiwi__lx_drive_output(const void *model, const double *x,
+                                  const double *u, double *y) {
+  const kiwi__layout_ext *e = model;
+  double full[LMAX + 3] = {0}, yfull[3 * NMAX + 6];
+  memcpy(full + 3, x, (e->nl - 3) * sizeof(double));
+  kiwi__lx_output(model, full, u, yfull);
+  memcpy(y, yfull + e->n, 2 * e->n * sizeof(double));
+}
+
+void kiwi__layout_drive(kiwi__plant *plant, const void *model) {
+  const kiwi__layout_ext *e = model;
+  kiwi__plant drive = {e->n + 3,
+                       e->n,
+                       2 * e->n,
+                       e,
+                       kiwi__lx_drive_rhs,
+                       kiwi__lx_drive_jacobian,
+                       kiwi__lx_drive_output,
+                       0,
+                       NULL};
+  *plant = drive;
+}
