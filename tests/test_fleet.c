@@ -1,7 +1,8 @@
 /*
  * Fleets: N robots with their own parameters and inputs in one CVODE
  * system give, robot by robot, what kiwi_lti_simulate gives each alone, with
- * KLU and with the dense solver alike.
+ * KLU and with the dense solver alike; Kiwis and layouts of any wheel count
+ * mixed.
  */
 #include <stdlib.h>
 
@@ -85,6 +86,81 @@ static void fleet_equals_robots_alone(void **state) {
   }
 }
 
+/* A fleet of a Kiwi, a four-wheel mecanum base, a three-wheel base at
+ * unequal angles and a four-wheel omni base: each robot's outputs where
+ * kiwi_fleet_offsets says, equal to its own simulation, with both
+ * solvers; the totals are the sums of 6 + N states, N inputs and 3 N + 3
+ * outputs. */
+static void mixed_layouts_equal_robots_alone(void **state) {
+  (void)state;
+  enum { MIXED = 4 };
+  kiwi_params *params[MIXED] = {
+      load("params/robotino.csv"), load("params/youbot-base.csv"),
+      load("params/kiwi-unequal.csv"), load("params/omni4-x.csv")};
+  kiwi_fleet *fleet = NULL;
+  kiwi_error err = KIWI_ERROR_INIT;
+  assert_int_equal(kiwi_fleet_create(&fleet, (const kiwi_params *const *)params,
+                                     MIXED, &err),
+                   KIWI_OK);
+  size_t totals[3], at[MIXED][3];
+  assert_int_equal(kiwi_fleet_offsets(fleet, MIXED, totals, &err), KIWI_OK);
+  assert_int_equal(totals[0], 9 + 10 + 9 + 10);
+  assert_int_equal(totals[1], 3 + 4 + 3 + 4);
+  assert_int_equal(totals[2], 12 + 15 + 12 + 15);
+  for (size_t r = 0; r < MIXED; ++r) {
+    assert_int_equal(kiwi_fleet_offsets(fleet, r, at[r], &err), KIWI_OK);
+  }
+  assert_int_equal(at[2][0], 19);
+  assert_int_equal(at[2][1], 7);
+  assert_int_equal(at[3][2], 39);
+  const double times[2] = {0.0, 0.2};
+  double values[2 * 14];
+  for (size_t k = 0; k < 2 * 14; ++k) {
+    values[k] = 12.0 * sin(1.0 + (double)k);
+  }
+  static double t[STEPS], y[STEPS * 54], alone[STEPS * 15], mine[STEPS * 15];
+  for (size_t k = 0; k < STEPS; ++k) {
+    t[k] = 0.005 * (double)k;
+  }
+  for (int solver = 0; solver < 2; ++solver) {
+    kiwi_input in = kiwi_input_table(KIWI_INPUT_HOLD, times, values, 2);
+    assert_int_equal(
+        kiwi_fleet_simulate(fleet,
+                            &(kiwi_fleet_options){KIWI_FLEET_OPTIONS_VERSION,
+                                                  (kiwi_fleet_solver)solver},
+                            NULL, &in, t, STEPS, NULL, y, sizeof y / sizeof *y,
+                            NULL, 0, &err),
+        KIWI_OK);
+    for (size_t r = 0; r < MIXED; ++r) {
+      kiwi_lti *sys = NULL;
+      assert_int_equal(kiwi_model_create(&sys, params[r], NULL), KIWI_OK);
+      size_t m = kiwi_lti_input_count(sys), p = kiwi_lti_output_count(sys);
+      double u[8];
+      memcpy(u, values + at[r][1], m * sizeof(double));
+      memcpy(u + m, values + 14 + at[r][1], m * sizeof(double));
+      kiwi_input own = kiwi_input_table(KIWI_INPUT_HOLD, times, u, 2);
+      assert_int_equal(kiwi_lti_simulate(sys, NULL, &own, t, STEPS, NULL, alone,
+                                         sizeof alone / sizeof *alone, NULL, 0,
+                                         &err),
+                       KIWI_OK);
+      for (size_t k = 0; k < STEPS; ++k) {
+        memcpy(mine + p * k, y + k * 54 + at[r][2], p * sizeof(double));
+      }
+      assert_true(kiwi_test_response_error(mine, alone, 1, p, STEPS) < 1e-7);
+      kiwi_lti_free(sys);
+    }
+  }
+  assert_int_equal(kiwi_fleet_offsets(fleet, MIXED + 1, totals, &err),
+                   KIWI_EARG);
+  assert_message_has(err.message, "robot 5: the fleet has 4");
+  assert_int_equal(kiwi_fleet_offsets(NULL, 0, totals, &err), KIWI_EARG);
+  assert_message_has(err.message, "fleet is NULL");
+  kiwi_fleet_free(fleet);
+  for (size_t r = 0; r < MIXED; ++r) {
+    kiwi_params_free(params[r]);
+  }
+}
+
 static void bad_arguments(void **state) {
   (void)state;
   kiwi_params *p = NULL;
@@ -115,7 +191,7 @@ static void bad_arguments(void **state) {
           &(kiwi_fleet_options){KIWI_FLEET_OPTIONS_VERSION, KIWI_FLEET_DENSE},
           NULL, &in, t, 2, NULL, y, sizeof y / sizeof *y, NULL, 0, &err),
       KIWI_EARG);
-  assert_message_has(err.message, "2001 robots are too many for the dense");
+  assert_message_has(err.message, "18009 states are too many for the dense");
   assert_int_equal(
       kiwi_fleet_simulate(fleet,
                           &(kiwi_fleet_options){KIWI_FLEET_OPTIONS_VERSION,
@@ -136,6 +212,7 @@ static void bad_arguments(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(fleet_equals_robots_alone),
+      cmocka_unit_test(mixed_layouts_equal_robots_alone),
       cmocka_unit_test(bad_arguments),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -1,13 +1,17 @@
 /**
  * @file
  * libkiwidrive: many independent robots, each with its own parameters, in
- * one CVODE system of 9 N states. Its Jacobian is block diagonal, so it is
- * given to CVODE as a sparse (CSR) matrix and factored by SuiteSparse KLU:
- * the cost grows linearly with N, where a dense solver grows as N^3.
+ * one CVODE system. Each robot is a Kiwi (kiwi_model_create's 9 states, 3
+ * inputs, 12 outputs) or any layout of N_r wheels (kiwi/layout.h: 6 + N_r
+ * states, N_r inputs, 3 N_r + 3 outputs), in any mix. The Jacobian is block
+ * diagonal, so it is given to CVODE as a sparse (CSR) matrix and factored
+ * by SuiteSparse KLU: the cost grows linearly with the robots, where a
+ * dense solver grows as their cube.
  *
- * State layout: robot r's 9 states at [9 r, 9 r + 9), its 3 inputs at
- * [3 r, 3 r + 3) of the input, its 12 outputs at [12 r, 12 r + 12) of each
- * output row.
+ * Layout: robot r's states, inputs and outputs follow those of robots 0 to
+ * r - 1 in the fleet's vectors (kiwi_fleet_offsets gives where they
+ * start). A fleet of Kiwis has robot r's 9 states at [9 r, 9 r + 9), its 3
+ * inputs at [3 r, 3 r + 3), its 12 outputs at [12 r, 12 r + 12).
  *
  * Thread safety: a fleet is read-only after creation; simulations of one
  * fleet may run on several threads at once.
@@ -55,8 +59,9 @@ typedef struct kiwi_fleet_options {
 KIWI_EXPORT int kiwi_fleet_options_init(kiwi_fleet_options *options,
                                         unsigned version);
 
-/** A fleet of `robots` >= 1 robots; params[r] (none NULL) is robot r's. The
- * parameters are read now and not kept.
+/** A fleet of `robots` >= 1 robots; params[r] (none NULL) is robot r's: a
+ * Kiwi file or any layout (kiwi/layout.h), in any mix. The parameters are
+ * read now and not kept.
  * @param[out] out receives the new handle, or NULL on failure
  * @param params one parameter set a robot (copied)
  * @param robots number of robots, >= 1
@@ -88,23 +93,39 @@ KIWI_EXPORT size_t kiwi_fleet_robot_count(const kiwi_fleet *fleet);
 KIWI_EXPORT size_t kiwi_fleet_nonzero_count(const kiwi_fleet *fleet);
 
 /**
+ * Where robot `robot`'s signals start in the fleet's vectors: offsets[0]
+ * its first state, offsets[1] its first input, offsets[2] its first
+ * output. robot = kiwi_fleet_robot_count(fleet) gives the fleet's totals
+ * (states, inputs, outputs).
+ * @param fleet the fleet
+ * @param robot 0-based, or the robot count for the totals
+ * @param[out] offsets receives the state, input and output offsets
+ * @param err receives the status and a message on failure (may be NULL)
+ * @return KIWI_OK, or KIWI_EARG (NULL, robot beyond the count)
+ */
+KIWI_EXPORT int kiwi_fleet_offsets(const kiwi_fleet *fleet, size_t robot,
+                                   size_t offsets[3], kiwi_error *err);
+
+/**
  * Simulates the fleet as kiwi_lti_simulate does one system: from x(t[0]) = x0
- * (9 N values; NULL: all at rest), input of 3 N values (kiwi/simulate.h),
- * outputs y (count x 12 N) and states x (count x 9 N, may be NULL) at the
- * `count` times t; y_capacity and x_capacity count doubles, y NULL with
- * y_capacity 0 returns count x 12 N (a size query). options NULL: KLU;
- * sim NULL: the default tolerances. KIWI_FLEET_DENSE refuses more than
- * 2000 robots (a 18000 x 18000 matrix is 2.6 GB).
+ * (the fleet's S states; NULL: all at rest), input of its I values
+ * (kiwi/simulate.h), outputs y (count x P) and states x (count x S, may be
+ * NULL) at the `count` times t, S, I and P the totals of
+ * kiwi_fleet_offsets (9 N, 3 N and 12 N for N Kiwis); y_capacity and
+ * x_capacity count doubles, y NULL with y_capacity 0 returns count x P (a
+ * size query). options NULL: KLU; sim NULL: the default tolerances.
+ * KIWI_FLEET_DENSE refuses more than 18000 states (2000 Kiwis: an 18000 x
+ * 18000 matrix is 2.6 GB).
  * @param fleet the fleet
  * @param options the fleet's effects (NULL: the defaults)
- * @param x0 initial states, 12 a robot (NULL: all at rest)
- * @param input the voltages, 3 a robot (NULL: zero)
+ * @param x0 initial states, S of them (NULL: all at rest)
+ * @param input the voltages, I of them (NULL: zero)
  * @param t the output times, s, count of them, non-decreasing
  * @param count number of output times
  * @param sim integrator options (NULL: the defaults)
- * @param[out] y receives the outputs, count x robots x 15
+ * @param[out] y receives the outputs, count x P
  * @param y_capacity doubles y holds (y NULL with 0: a size query)
- * @param[out] x receives the states, count x robots x 12 (may be NULL)
+ * @param[out] x receives the states, count x S (may be NULL)
  * @param x_capacity doubles x holds (0 with x NULL: no states wanted)
  * @param err receives the status and a message on failure (may be NULL)
  * @return KIWI_OK; for a size query (the buffer NULL, its capacity 0) the

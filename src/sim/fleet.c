@@ -1,30 +1,42 @@
 /*
- * Fleets (kiwi/fleet.h): N Kiwi models side by side as one plant for the
- * CVODE driver. The CSR pattern of the block-diagonal Jacobian is built
- * once from the nonzeros of each robot's A; since the system is linear the
- * Jacobian callback only copies it.
+ * Fleets (kiwi/fleet.h): robots side by side as one plant for the CVODE
+ * driver, each a Kiwi (9 states, 3 inputs, 12 outputs) or a layout of N
+ * wheels (6 + N, N, 3 N + 3; kiwi/layout.h), in any mix. The CSR pattern
+ * of the block-diagonal Jacobian is built once from the nonzeros of each
+ * robot's A; since the system is linear the Jacobian callback only copies
+ * it.
  */
 #include <stdlib.h>
 #include <string.h>
 
 #include "base/error.h"
 #include "kiwi/fleet.h"
+#include "kiwi/layout.h"
 #include "kiwi/model.h"
 #include "sim/plant.h"
 
-enum { NX = 9, NU = 3, NY = 12 };
+/* Robot r's sizes, where its signals start in the fleet's vectors, and
+ * its matrices (row-major, in the fleet's one block store). */
+typedef struct kiwi__fleet_robot {
+  size_t n, m, p;    /* states, inputs, outputs */
+  size_t x, u, y;    /* first state, input, output in the fleet's */
+  double *A, *B, *C; /* n x n, n x m, p x n */
+} kiwi__fleet_robot;
 
 struct kiwi_fleet {
   size_t robots, nnz;
-  double *A, *B, *C;     /* robots x (81, 27, 108), row-major blocks */
-  sunindextype *rows;    /* 9 N + 1 row pointers */
-  sunindextype *columns; /* nnz column indices */
-  double *values;        /* nnz */
+  size_t states, inputs, outputs; /* the fleet's totals */
+  kiwi__fleet_robot *robot;       /* robots of them */
+  double *blocks;                 /* every robot's A, B, C */
+  sunindextype *rows;             /* states + 1 row pointers */
+  sunindextype *columns;          /* nnz column indices */
+  double *values;                 /* nnz */
 };
 
 void kiwi_fleet_free(kiwi_fleet *fleet) {
   if (fleet != NULL) {
-    free(fleet->A);
+    free(fleet->robot);
+    free(fleet->blocks);
     free(fleet->rows);
     free(fleet->columns);
     free(fleet->values);
@@ -40,33 +52,81 @@ size_t kiwi_fleet_nonzero_count(const kiwi_fleet *fleet) {
   return fleet != NULL ? fleet->nnz : 0;
 }
 
-/* Copies robot r's model into the fleet. */
-static int kiwi__fleet_robot(kiwi_fleet *fleet, size_t r,
-                             const kiwi_params *params, kiwi_error *err) {
+int kiwi_fleet_offsets(const kiwi_fleet *fleet, size_t robot, size_t offsets[3],
+                       kiwi_error *err) {
+  const char *who = "kiwi_fleet_offsets";
+  if (fleet == NULL || offsets == NULL) {
+    return kiwi__fail(err, KIWI_EARG, "%s: %s is NULL", who,
+                      fleet == NULL ? "fleet" : "offsets");
+  }
+  if (robot > fleet->robots) {
+    return kiwi__fail(err, KIWI_EARG,
+                      "%s: robot %zu: the fleet has %zu (0 to %zu; %zu: the "
+                      "totals)",
+                      who, robot, fleet->robots, fleet->robots - 1,
+                      fleet->robots);
+  }
+  if (robot == fleet->robots) {
+    offsets[0] = fleet->states;
+    offsets[1] = fleet->inputs;
+    offsets[2] = fleet->outputs;
+  } else {
+    offsets[0] = fleet->robot[robot].x;
+    offsets[1] = fleet->robot[robot].u;
+    offsets[2] = fleet->robot[robot].y;
+  }
+  return KIWI_OK;
+}
+
+/* Robot r's sizes from its wheels (checked again against its model) and
+ * its place after the robots before it. */
+static int kiwi__fleet_size(kiwi_fleet *fleet, size_t r,
+                            const kiwi_params *params, size_t *doubles,
+                            kiwi_error *err) {
   if (params == NULL) {
     return kiwi__fail(err, KIWI_EARG, "kiwi_fleet_create: params[%zu] is NULL",
                       r);
   }
+  size_t wheels = kiwi_layout_wheel_count(params);
+  kiwi__fleet_robot *robot = &fleet->robot[r];
+  robot->n = 6 + wheels;
+  robot->m = wheels;
+  robot->p = 3 * wheels + 3;
+  robot->x = fleet->states;
+  robot->u = fleet->inputs;
+  robot->y = fleet->outputs;
+  fleet->states += robot->n;
+  fleet->inputs += robot->m;
+  fleet->outputs += robot->p;
+  *doubles += robot->n * (robot->n + robot->m) + robot->p * robot->n;
+  return KIWI_OK;
+}
+
+/* Copies robot r's model into its blocks. */
+static int kiwi__fleet_robot_model(kiwi_fleet *fleet, size_t r,
+                                   const kiwi_params *params, kiwi_error *err) {
   kiwi_lti *sys = NULL;
   int status = kiwi_model_create(&sys, params, err);
   if (status != KIWI_OK) {
     return status;
   }
-  size_t wheels = kiwi_lti_input_count(sys);
-  if (kiwi_lti_state_count(sys) != NX || wheels != NU) {
+  kiwi__fleet_robot *robot = &fleet->robot[r];
+  if (kiwi_lti_state_count(sys) != robot->n ||
+      kiwi_lti_input_count(sys) != robot->m ||
+      kiwi_lti_output_count(sys) != robot->p) { /* a model of another form */
     kiwi_lti_free(sys);
     return kiwi__fail(err, KIWI_EPARAM,
-                      "kiwi_fleet_create: params[%zu] is a layout of %zu "
-                      "wheels: a fleet holds three-wheel robots (9 states, "
-                      "3 inputs, 12 outputs each)",
-                      r, wheels);
+                      "kiwi_fleet_create: params[%zu]: a model of %zu states "
+                      "and %zu inputs, not the %zu and %zu of its wheels",
+                      r, kiwi_lti_state_count(sys), kiwi_lti_input_count(sys),
+                      robot->n, robot->m);
   }
-  memcpy(fleet->A + r * NX * NX, kiwi_lti_data(sys, KIWI_LTI_A),
-         NX * NX * sizeof(double));
-  memcpy(fleet->B + r * NX * NU, kiwi_lti_data(sys, KIWI_LTI_B),
-         NX * NU * sizeof(double));
-  memcpy(fleet->C + r * NY * NX, kiwi_lti_data(sys, KIWI_LTI_C),
-         NY * NX * sizeof(double));
+  memcpy(robot->A, kiwi_lti_data(sys, KIWI_LTI_A),
+         robot->n * robot->n * sizeof(double));
+  memcpy(robot->B, kiwi_lti_data(sys, KIWI_LTI_B),
+         robot->n * robot->m * sizeof(double));
+  memcpy(robot->C, kiwi_lti_data(sys, KIWI_LTI_C),
+         robot->p * robot->n * sizeof(double));
   kiwi_lti_free(sys);
   return KIWI_OK;
 }
@@ -75,17 +135,19 @@ static int kiwi__fleet_robot(kiwi_fleet *fleet, size_t r,
  * I - gamma J in place when every diagonal entry is in the pattern;
  * without them SUNMatScaleAddI_Sparse rebuilds the matrix each time at a
  * cost that grows faster than nnz (78% of the run time at N = 300). */
-static int kiwi__fleet_entry(const double *A, size_t row, size_t column) {
-  return A[row * NX + column] != 0.0 || row == column;
+static int kiwi__fleet_entry(const kiwi__fleet_robot *robot, size_t row,
+                             size_t column) {
+  return robot->A[row * robot->n + column] != 0.0 || row == column;
 }
 
 /* The CSR form of blkdiag(A_0, ..., A_N-1): nonzeros and the diagonal. */
 static int kiwi__fleet_pattern(kiwi_fleet *fleet, kiwi_error *err) {
-  size_t n = NX * fleet->robots, nnz = 0;
+  size_t n = fleet->states, nnz = 0;
   for (size_t r = 0; r < fleet->robots; ++r) {
-    for (size_t i = 0; i < NX; ++i) {
-      for (size_t j = 0; j < NX; ++j) {
-        nnz += (size_t)kiwi__fleet_entry(fleet->A + r * NX * NX, i, j);
+    const kiwi__fleet_robot *robot = &fleet->robot[r];
+    for (size_t i = 0; i < robot->n; ++i) {
+      for (size_t j = 0; j < robot->n; ++j) {
+        nnz += (size_t)kiwi__fleet_entry(robot, i, j);
       }
     }
   }
@@ -99,20 +161,47 @@ static int kiwi__fleet_pattern(kiwi_fleet *fleet, kiwi_error *err) {
                       nnz);
   }
   size_t at = 0;
-  for (size_t i = 0; i < n; ++i) {
-    size_t r = i / NX, row = i % NX;
-    const double *a = fleet->A + r * NX * NX + row * NX;
-    fleet->rows[i] = (sunindextype)at;
-    for (size_t j = 0; j < NX; ++j) {
-      if (kiwi__fleet_entry(fleet->A + r * NX * NX, row, j)) {
-        fleet->columns[at] = (sunindextype)(r * NX + j);
-        fleet->values[at++] = a[j];
+  for (size_t r = 0; r < fleet->robots; ++r) {
+    const kiwi__fleet_robot *robot = &fleet->robot[r];
+    for (size_t row = 0; row < robot->n; ++row) {
+      fleet->rows[robot->x + row] = (sunindextype)at;
+      for (size_t j = 0; j < robot->n; ++j) {
+        if (kiwi__fleet_entry(robot, row, j)) {
+          fleet->columns[at] = (sunindextype)(robot->x + j);
+          fleet->values[at++] = robot->A[row * robot->n + j];
+        }
       }
     }
   }
   fleet->rows[n] = (sunindextype)at;
   fleet->nnz = nnz;
   return KIWI_OK;
+}
+
+/* The robots' sizes, one block store for their matrices, the models. */
+static int kiwi__fleet_fill(kiwi_fleet *fleet, const kiwi_params *const *params,
+                            kiwi_error *err) {
+  size_t doubles = 0;
+  int status = KIWI_OK;
+  for (size_t r = 0; status == KIWI_OK && r < fleet->robots; ++r) {
+    status = kiwi__fleet_size(fleet, r, params[r], &doubles, err);
+  }
+  fleet->blocks = status == KIWI_OK ? malloc(doubles * sizeof(double)) : NULL;
+  if (status == KIWI_OK && fleet->blocks == NULL) {
+    return kiwi__fail(err, KIWI_ENOMEM,
+                      "kiwi_fleet_create: cannot allocate %zu robots",
+                      fleet->robots);
+  }
+  double *at = fleet->blocks;
+  for (size_t r = 0; status == KIWI_OK && r < fleet->robots; ++r) {
+    kiwi__fleet_robot *robot = &fleet->robot[r];
+    robot->A = at;
+    robot->B = robot->A + robot->n * robot->n;
+    robot->C = robot->B + robot->n * robot->m;
+    at = robot->C + robot->p * robot->n;
+    status = kiwi__fleet_robot_model(fleet, r, params[r], err);
+  }
+  return status;
 }
 
 int kiwi_fleet_create(kiwi_fleet **out, const kiwi_params *const *params,
@@ -128,22 +217,16 @@ int kiwi_fleet_create(kiwi_fleet **out, const kiwi_params *const *params,
                       robots);
   }
   kiwi_fleet *fleet = calloc(1, sizeof *fleet);
-  double *blocks =
-      malloc(robots * (NX * NX + NX * NU + NY * NX) * sizeof(double));
-  if (fleet == NULL || blocks == NULL) {
+  kiwi__fleet_robot *robot = calloc(robots, sizeof *robot);
+  if (fleet == NULL || robot == NULL) {
     free(fleet);
-    free(blocks);
+    free(robot);
     return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate %zu robots", who,
                       robots);
   }
   fleet->robots = robots;
-  fleet->A = blocks;
-  fleet->B = blocks + robots * NX * NX;
-  fleet->C = fleet->B + robots * NX * NU;
-  int status = KIWI_OK;
-  for (size_t r = 0; status == KIWI_OK && r < robots; ++r) {
-    status = kiwi__fleet_robot(fleet, r, params[r], err);
-  }
+  fleet->robot = robot;
+  int status = kiwi__fleet_fill(fleet, params, err);
   if (status == KIWI_OK) {
     status = kiwi__fleet_pattern(fleet, err);
   }
@@ -159,15 +242,18 @@ static void kiwi__fleet_rhs(const void *model, const double *x, const double *u,
                             double *dx) {
   const kiwi_fleet *f = model;
   for (size_t r = 0; r < f->robots; ++r) {
-    const double *A = f->A + r * NX * NX, *B = f->B + r * NX * NU;
-    const double *xr = x + r * NX, *ur = u + r * NU;
-    for (size_t i = 0; i < NX; ++i) {
-      double sum =
-          B[i * NU] * ur[0] + B[i * NU + 1] * ur[1] + B[i * NU + 2] * ur[2];
-      for (size_t j = 0; j < NX; ++j) {
-        sum += A[i * NX + j] * xr[j];
+    const kiwi__fleet_robot *robot = &f->robot[r];
+    size_t n = robot->n, m = robot->m;
+    const double *xr = x + robot->x, *ur = u + robot->u;
+    for (size_t i = 0; i < n; ++i) {
+      double sum = 0.0;
+      for (size_t j = 0; j < m; ++j) {
+        sum += robot->B[i * m + j] * ur[j];
       }
-      dx[r * NX + i] = sum;
+      for (size_t j = 0; j < n; ++j) {
+        sum += robot->A[i * n + j] * xr[j];
+      }
+      dx[robot->x + i] = sum;
     }
   }
 }
@@ -176,15 +262,15 @@ static void kiwi__fleet_dense_jacobian(const void *model, const double *x,
                                        double *J, size_t ld) {
   (void)x;
   const kiwi_fleet *f = model;
-  size_t n = NX * f->robots;
-  for (size_t j = 0; j < n; ++j) {
-    memset(J + j * ld, 0, n * sizeof(double));
+  for (size_t j = 0; j < f->states; ++j) {
+    memset(J + j * ld, 0, f->states * sizeof(double));
   }
   for (size_t r = 0; r < f->robots; ++r) {
-    const double *A = f->A + r * NX * NX;
-    for (size_t i = 0; i < NX; ++i) {
-      for (size_t j = 0; j < NX; ++j) {
-        J[(r * NX + j) * ld + r * NX + i] = A[i * NX + j];
+    const kiwi__fleet_robot *robot = &f->robot[r];
+    size_t n = robot->n, at = robot->x;
+    for (size_t i = 0; i < n; ++i) {
+      for (size_t j = 0; j < n; ++j) {
+        J[(at + j) * ld + at + i] = robot->A[i * n + j];
       }
     }
   }
@@ -195,24 +281,25 @@ static void kiwi__fleet_sparse_jacobian(const void *model, const double *x,
                                         sunindextype *columns, double *values) {
   (void)x;
   const kiwi_fleet *f = model;
-  memcpy(rows, f->rows, (NX * f->robots + 1) * sizeof(sunindextype));
+  memcpy(rows, f->rows, (f->states + 1) * sizeof(sunindextype));
   memcpy(columns, f->columns, f->nnz * sizeof(sunindextype));
   memcpy(values, f->values, f->nnz * sizeof(double));
 }
 
-/* The Kiwi model has D = 0: y_r = C_r x_r. */
+/* Every model has D = 0: y_r = C_r x_r. */
 static void kiwi__fleet_output(const void *model, const double *x,
                                const double *u, double *y) {
   (void)u;
   const kiwi_fleet *f = model;
   for (size_t r = 0; r < f->robots; ++r) {
-    const double *C = f->C + r * NY * NX, *xr = x + r * NX;
-    for (size_t i = 0; i < NY; ++i) {
+    const kiwi__fleet_robot *robot = &f->robot[r];
+    const double *xr = x + robot->x;
+    for (size_t i = 0; i < robot->p; ++i) {
       double sum = 0.0;
-      for (size_t j = 0; j < NX; ++j) {
-        sum += C[i * NX + j] * xr[j];
+      for (size_t j = 0; j < robot->n; ++j) {
+        sum += robot->C[i * robot->n + j] * xr[j];
       }
-      y[r * NY + i] = sum;
+      y[robot->y + i] = sum;
     }
   }
 }
@@ -247,16 +334,16 @@ int kiwi_fleet_simulate(const kiwi_fleet *fleet,
                       "%s: solver = %d: KIWI_FLEET_KLU or KIWI_FLEET_DENSE",
                       who, (int)solver);
   }
-  if (solver == KIWI_FLEET_DENSE && fleet->robots > 2000) {
+  if (solver == KIWI_FLEET_DENSE && fleet->states > 18000) {
     return kiwi__fail(err, KIWI_EARG,
-                      "%s: %zu robots are too many for the dense solver "
-                      "(at most 2000): use KIWI_FLEET_KLU",
-                      who, fleet->robots);
+                      "%s: %zu states are too many for the dense solver "
+                      "(at most 18000, 2000 Kiwis): use KIWI_FLEET_KLU",
+                      who, fleet->states);
   }
   int sparse = solver == KIWI_FLEET_KLU;
-  kiwi__plant plant = {NX * fleet->robots,
-                       NU * fleet->robots,
-                       NY * fleet->robots,
+  kiwi__plant plant = {fleet->states,
+                       fleet->inputs,
+                       fleet->outputs,
                        fleet,
                        kiwi__fleet_rhs,
                        kiwi__fleet_dense_jacobian,
