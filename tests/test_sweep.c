@@ -394,6 +394,77 @@ static void margin_metric(void **state) {
   kiwi_sweep_free(s);
 }
 
+/* Every built-in metric of a layout: the Robotino written as a three-wheel
+ * layout (tests/data/robotino-layout.csv, its wheels those of the Kiwi
+ * file) gives the Kiwi file's rows; a four-wheel mecanum base swept over
+ * a wheel's place gives finite rows of every metric. */
+static void layout_sweeps(void **state) {
+  (void)state;
+  kiwi_params *kiwi = NULL, *layout = NULL;
+  assert_int_equal(
+      kiwi_params_load(&kiwi, KIWI_SOURCE_DIR "/params/robotino.csv", NULL),
+      KIWI_OK);
+  assert_int_equal(
+      kiwi_params_load(&layout,
+                       KIWI_SOURCE_DIR "/tests/data/robotino-layout.csv", NULL),
+      KIWI_OK);
+  for (size_t i = 0; i < 3; ++i) { /* the fixture is the Kiwi's layout */
+    kiwi_wheel a, b;
+    assert_int_equal(kiwi_layout_wheel(kiwi, i, &a, NULL), KIWI_OK);
+    assert_int_equal(kiwi_layout_wheel(layout, i, &b, NULL), KIWI_OK);
+    assert_close(b.x, a.x, 1e-15);
+    assert_close(b.y, a.y, 1e-15);
+    assert_close(b.drive, a.drive, 1e-15);
+    assert_close(b.gear, a.gear, 0);
+  }
+  kiwi_params_free(layout);
+  kiwi_params_free(kiwi);
+  static const char *const files[2] = {"params/robotino.csv",
+                                       "tests/data/robotino-layout.csv"};
+  double rows[2][20];
+  for (int f = 0; f < 2; ++f) {
+    char spec[1024];
+    snprintf(spec, sizeof spec,
+             "{\"params\": \"%s/%s\",\n \"vary\": {\"kp_speed\": "
+             "{\"grid\": [0.5]}, \"ki_speed\": {\"grid\": [0.4]}},\n"
+             " \"metrics\": [\"poles\", \"dc_gain\", \"step\", "
+             "\"margin\"]}",
+             KIWI_SOURCE_DIR, files[f]);
+    kiwi_sweep *s = parse(spec);
+    assert_int_equal(kiwi_sweep_column_count(s), 20);
+    int st = 0;
+    assert_int_equal(kiwi_sweep_sample(s, 0, rows[f], 20, &st, NULL), KIWI_OK);
+    assert_int_equal(st, KIWI_OK);
+    kiwi_sweep_free(s);
+  }
+  for (size_t k = 2; k < 20; ++k) {
+    if (isinf(rows[0][k])) { /* the gain margin of a loop that never
+                                crosses -180 deg */
+      assert_true(isinf(rows[1][k]) && rows[1][k] == rows[0][k]);
+    } else {
+      assert_close(rows[1][k], rows[0][k], 1e-8);
+    }
+  }
+  kiwi_sweep *s = parse(
+      "{\"params\": \"" KIWI_SOURCE_DIR "/params/youbot-base.csv\",\n"
+      " \"samples\": 3, \"vary\": {\"x_1\": {\"uniform\": [0.2, 0.3]},"
+      " \"kp_speed\": {\"grid\": [0.5]}, \"ki_speed\": {\"grid\": [0.4]}},\n"
+      " \"metrics\": [\"poles\", \"dc_gain\", \"step\", \"margin\"]}");
+  assert_int_equal(kiwi_sweep_column_count(s), 21);
+  double row[21];
+  for (uint64_t k = 0; k < kiwi_sweep_sample_count(s); ++k) {
+    int st = 0;
+    assert_int_equal(kiwi_sweep_sample(s, k, row, 21, &st, NULL), KIWI_OK);
+    assert_int_equal(st, KIWI_OK);
+    for (size_t c = 3; c < 21; ++c) {
+      assert_true(row[c] == row[c]); /* not NaN */
+    }
+    assert_true(row[6] > 0.0);  /* wheel 1 turns forward for +1 V */
+    assert_true(row[19] > 0.0); /* a crossover, and its phase margin */
+  }
+  kiwi_sweep_free(s);
+}
+
 static void bad_specifications(void **state) {
   (void)state;
   static const struct {
@@ -486,6 +557,7 @@ int main(void) {
       cmocka_unit_test(caller_metric),
       cmocka_unit_test(validate_metric),
       cmocka_unit_test(margin_metric),
+      cmocka_unit_test(layout_sweeps),
       cmocka_unit_test(bad_specifications),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

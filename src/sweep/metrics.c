@@ -1,5 +1,7 @@
 /*
- * The sweep's built-in metrics (src/sweep/metrics.h), of the Kiwi model:
+ * The sweep's built-in metrics (src/sweep/metrics.h), of the Kiwi model or
+ * any layout's (kiwi/layout.h: its first three wheels where a metric names
+ * wheels 1 to 3, its every motor in validate and margin):
  *   poles:   the slowest and the fastest pole's real part (1/s) and the
  *            smallest damping ratio, of the poles away from s = 0 (the
  *            wheel angles' integrators are left out);
@@ -29,6 +31,7 @@
 #include "base/error.h"
 #include "kiwi/analysis.h"
 #include "kiwi/connect.h"
+#include "kiwi/layout.h"
 #include "kiwi/margin.h"
 #include "kiwi/model.h"
 #include "kiwi/run.h"
@@ -181,14 +184,21 @@ static int kiwi__step_metric(const kiwi_lti *sys, double slowest, double y_ss,
   return status;
 }
 
+/* The outputs of a model of N wheels (3 N + 3: angles, speeds, currents,
+ * then the body velocity; the Kiwi's KIWI_MODEL_OUTPUT_* for N = 3) that
+ * the metrics read: wheels 1 to 3's speeds, i_1, the body velocity. */
+static void kiwi__sub_rows(size_t wheels, size_t rows[KIWI__SUB_OUTPUTS]) {
+  size_t at[KIWI__SUB_OUTPUTS] = {wheels,        wheels + 1, wheels + 2,
+                                  2 * wheels,    3 * wheels, 3 * wheels + 1,
+                                  3 * wheels + 2};
+  memcpy(rows, at, sizeof at);
+}
+
 static int kiwi__u1_system(const kiwi_lti *sys, kiwi_lti **sub,
                            kiwi_error *err) {
-  static const int rows[KIWI__SUB_OUTPUTS] = {
-      KIWI_MODEL_OUTPUT_DPHI_1, KIWI_MODEL_OUTPUT_DPHI_2,
-      KIWI_MODEL_OUTPUT_DPHI_3, KIWI_MODEL_OUTPUT_I_1,
-      KIWI_MODEL_OUTPUT_V_XI,   KIWI_MODEL_OUTPUT_V_ETA,
-      KIWI_MODEL_OUTPUT_OMEGA};
   size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys);
+  size_t rows[KIWI__SUB_OUTPUTS];
+  kiwi__sub_rows(m, rows);
   const double *B = kiwi_lti_data(sys, KIWI_LTI_B);
   const double *C = kiwi_lti_data(sys, KIWI_LTI_C);
   const double *D = kiwi_lti_data(sys, KIWI_LTI_D);
@@ -201,8 +211,8 @@ static int kiwi__u1_system(const kiwi_lti *sys, kiwi_lti **sub,
     b[i] = B[i * m];
   }
   for (size_t k = 0; k < KIWI__SUB_OUTPUTS; ++k) {
-    memcpy(c + k * n, C + (size_t)rows[k] * n, n * sizeof(double));
-    d[k] = D[(size_t)rows[k] * m];
+    memcpy(c + k * n, C + rows[k] * n, n * sizeof(double));
+    d[k] = D[rows[k] * m];
   }
   int status = kiwi_lti_create(sub, n, 1, KIWI__SUB_OUTPUTS, 0.0,
                                kiwi_lti_data(sys, KIWI_LTI_A), b, c, d, err);
@@ -249,15 +259,18 @@ int kiwi__validate_metric(const kiwi_params *params,
                           const kiwi_measurement *run, double out[2],
                           kiwi_error *err) {
   size_t rows = kiwi_measurement_row_count(run);
-  double *series = malloc((6 * rows + 1) * sizeof(double));
+  size_t cells = kiwi_layout_wheel_count(params) * rows;
+  double *series = malloc((2 * cells + 1) * sizeof(double));
   if (series == NULL) {
     return kiwi__fail(err, KIWI_ENOMEM, "validate: out of memory");
   }
-  int status = kiwi_run_simulate(params, run, NULL, series, 3 * rows,
-                                 series + 3 * rows, 3 * rows, err);
+  kiwi_run_columns columns = KIWI_RUN_COLUMNS_INIT; /* the robot's motors */
+  columns.motors = kiwi_layout_wheel_count(params);
+  int status = kiwi_run_simulate(params, run, &columns, series, cells,
+                                 series + cells, cells, err);
   kiwi_run_fit fit = KIWI_RUN_FIT_INIT;
   if (status == KIWI_OK) {
-    status = kiwi_run_compare(run, NULL, series, series + 3 * rows, &fit, err);
+    status = kiwi_run_compare(run, &columns, series, series + cells, &fit, err);
   }
   out[0] = fit.pooled[0];
   out[1] = fit.pooled[1];
@@ -265,18 +278,40 @@ int kiwi__validate_metric(const kiwi_params *params,
   return status;
 }
 
+/* The plant of the speed loops: the model's voltages to each wheel's
+ * motor-shaft speed dphi_i / gear_i (rad/s), its wheels' outputs alone. */
+static int kiwi__shaft_plant(const kiwi_params *params, const kiwi_lti *sys,
+                             kiwi_lti **plant, kiwi_error *err) {
+  size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys);
+  const double *C = kiwi_lti_data(sys, KIWI_LTI_C);
+  double *c = malloc((m * n + m * m + 1) * sizeof(double)), *d = c + m * n;
+  if (c == NULL) {
+    return kiwi__fail(err, KIWI_ENOMEM, "margin: out of memory");
+  }
+  memset(d, 0, m * m * sizeof(double));
+  int status = KIWI_OK;
+  for (size_t i = 0; status == KIWI_OK && i < m; ++i) {
+    kiwi_wheel wheel;
+    status = kiwi_layout_wheel(params, i, &wheel, err);
+    for (size_t j = 0; status == KIWI_OK && j < n; ++j) {
+      c[i * n + j] = C[(m + i) * n + j] / wheel.gear; /* speeds: rows m.. */
+    }
+  }
+  if (status == KIWI_OK) {
+    status =
+        kiwi_lti_create(plant, n, m, m, 0.0, kiwi_lti_data(sys, KIWI_LTI_A),
+                        kiwi_lti_data(sys, KIWI_LTI_B), c, d, err);
+  }
+  free(c);
+  return status;
+}
+
 int kiwi__margin_metric(const kiwi_params *params, const kiwi_lti *sys,
                         double out[4], kiwi_error *err) {
-  double kp = 0.0, ki = 0.0, n1 = 0.0, n2 = 0.0;
+  double kp = 0.0, ki = 0.0;
   int status = kiwi_params_get(params, "kp_speed", &kp, err);
   if (status == KIWI_OK) {
     status = kiwi_params_get(params, "ki_speed", &ki, err);
-  }
-  if (status == KIWI_OK) {
-    status = kiwi_params_get(params, "n_1", &n1, err);
-  }
-  if (status == KIWI_OK) {
-    status = kiwi_params_get(params, "n_2", &n2, err);
   }
   if (status == KIWI_OK && !(kp > 0.0)) {
     return kiwi__fail(err, KIWI_EARG,
@@ -285,46 +320,35 @@ int kiwi__margin_metric(const kiwi_params *params, const kiwi_lti *sys,
   if (status != KIWI_OK) {
     return status;
   }
-  /* the PIs: x' = e, u = ki x + kp e, three of them side by side */
-  double pa[9] = {0}, pb[9] = {0}, pc[9] = {0}, pd[9] = {0};
-  for (int k = 0; k < 3; ++k) {
-    pb[4 * k] = 1.0;
-    pc[4 * k] = ki;
-    pd[4 * k] = kp;
+  /* the PIs: x' = e, u = ki x + kp e, one a motor side by side */
+  enum { MAX = KIWI_LAYOUT_MAX_WHEELS };
+  size_t m = kiwi_lti_input_count(sys);
+  double pa[MAX * MAX] = {0}, pb[MAX * MAX] = {0}, pc[MAX * MAX] = {0},
+                  pd[MAX * MAX] = {0};
+  for (size_t k = 0; k < m; ++k) {
+    pb[(m + 1) * k] = 1.0;
+    pc[(m + 1) * k] = ki;
+    pd[(m + 1) * k] = kp;
   }
-  /* the plant: voltages to the motor-shaft speeds dphi_i / n */
-  size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys);
-  const double *C = kiwi_lti_data(sys, KIWI_LTI_C);
-  double *c = malloc((3 * n + 1) * sizeof(double)), d[9] = {0};
   kiwi_lti *pi = NULL, *plant = NULL, *loop = NULL;
-  if (c == NULL) {
-    return kiwi__fail(err, KIWI_ENOMEM, "margin: out of memory");
-  }
-  for (size_t i = 0; i < 3; ++i) {
-    for (size_t j = 0; j < n; ++j) {
-      c[i * n + j] =
-          C[((size_t)KIWI_MODEL_OUTPUT_DPHI_1 + i) * n + j] / (n1 * n2);
-    }
-  }
-  status = kiwi_lti_create(&pi, 3, 3, 3, 0.0, pa, pb, pc, pd, err);
+  status = kiwi_lti_create(&pi, m, m, m, 0.0, pa, pb, pc, pd, err);
   if (status == KIWI_OK) {
-    status =
-        kiwi_lti_create(&plant, n, m, 3, 0.0, kiwi_lti_data(sys, KIWI_LTI_A),
-                        kiwi_lti_data(sys, KIWI_LTI_B), c, d, err);
+    status = kiwi__shaft_plant(params, sys, &plant, err);
   }
   if (status == KIWI_OK) {
     status = kiwi_lti_series(&loop, pi, plant, err);
   }
-  kiwi_margins margins[3] = {KIWI_MARGINS_INIT, KIWI_MARGINS_INIT,
-                             KIWI_MARGINS_INIT};
+  kiwi_margins margins[MAX];
+  for (size_t k = 0; k < MAX; ++k) {
+    margins[k] = (kiwi_margins)KIWI_MARGINS_INIT;
+  }
   if (status == KIWI_OK) {
-    status = kiwi_lti_loop_margins(loop, margins, 3, err);
+    status = kiwi_lti_loop_margins(loop, margins, m, err);
   }
   out[0] = margins[0].gain_margin_db;
   out[1] = margins[0].phase_margin;
   out[2] = margins[0].w_phase;
   out[3] = margins[0].delay_margin;
-  free(c);
   kiwi_lti_free(pi);
   kiwi_lti_free(plant);
   kiwi_lti_free(loop);

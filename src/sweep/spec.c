@@ -189,15 +189,6 @@ static int kiwi__spec_metrics(const kiwi__spec_reader *r, kiwi_sweep *s,
     if (s->metrics & bit) {
       return kiwi__spec_fail(r, m, "metrics", "a metric named twice");
     }
-    double wheels = 0.0;
-    (void)kiwi_params_get(s->base, "wheels", &wheels, NULL);
-    if (wheels > 0.0 && bit != KIWI__METRIC_POLES) {
-      return kiwi__spec_fail(r, m, "metrics",
-                             "dc_gain, step, validate and margin read the "
-                             "Kiwi's outputs and speed loop; the sweep of a "
-                             "general layout takes poles (and a library "
-                             "caller's own metrics)");
-    }
     s->metrics |= bit;
   }
   return KIWI_OK;
