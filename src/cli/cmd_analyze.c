@@ -176,7 +176,8 @@ const cli_command cli_analyze = {
     .summary =
         "controllability, observability, poles, zeros, stability, DC gain",
     .intro =
-        "Analyses the Kiwi model of FILE (default: the built-in MOGI "
+        "Analyses the model of FILE (a Kiwi or any layout) (default: the "
+        "built-in MOGI "
         "Ethon) or any state-space system given as JSON ({\"A\", \"B\", "
         "\"C\", \"D\", \"ts\"}, as 'kiwi model --format json' prints it): "
         "controllability and observability (orthogonal staircase forms), "

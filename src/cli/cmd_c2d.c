@@ -47,7 +47,8 @@ static const cli_option cli_c2d_options[] = {
 const cli_command cli_c2d = {
     .name = "c2d",
     .summary = "sampled (discrete) model: " KIWI_C2D_METHOD_LIST,
-    .intro = "Samples the continuous Kiwi model of FILE (default: the built-in "
+    .intro = "Samples the continuous model of FILE (a Kiwi or any layout) "
+             "(default: the built-in "
              "MOGI Ethon), or any continuous system given as JSON, every T "
              "seconds.",
     .options = cli_c2d_options,

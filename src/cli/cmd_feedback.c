@@ -68,12 +68,12 @@ static const cli_option cli_feedback_options[] = {
 const cli_command cli_feedback = {
     .name = "feedback",
     .summary = "the system closed by a controller, as a system",
-    .intro =
-        "The plant (the Kiwi model of FILE, default the built-in Ethon, or "
-        "any --system) with the controller C.json around it: the plant's "
-        "outputs --outputs drive the controller, whose outputs enter the "
-        "plant's inputs --inputs as u = v + sign z. The closed loop has "
-        "the plant's inputs and outputs.",
+    .intro = "The plant (the model of FILE (a Kiwi or any layout), default the "
+             "built-in Ethon, or "
+             "any --system) with the controller C.json around it: the plant's "
+             "outputs --outputs drive the controller, whose outputs enter the "
+             "plant's inputs --inputs as u = v + sign z. The closed loop has "
+             "the plant's inputs and outputs.",
     .options = cli_feedback_options,
     .option_count = CLI_LENGTH(cli_feedback_options),
     .formats = KIWI_FORMAT_TEXT | KIWI_FORMAT_JSON | KIWI_FORMAT_CSV,

@@ -98,7 +98,8 @@ const cli_command cli_bode = {
     .name = "bode",
     .summary = "frequency response as magnitude (dB) and phase (deg)",
     .intro = "The frequency response H(jw) (H(e^(jwT)) for a discrete system) "
-             "of every input-output pair of the Kiwi model of FILE (default: "
+             "of every input-output pair of the model of FILE (a Kiwi or any "
+             "layout) (default: "
              "the built-in MOGI Ethon) or of any system given as JSON, as "
              "magnitude and phase (Bode plot).",
     .outro = "Magnitudes are in dB, phases in degrees, unwrapped along w. A "
@@ -116,7 +117,8 @@ const cli_command cli_nyquist = {
     .name = "nyquist",
     .summary = "frequency response as real and imaginary parts",
     .intro = "The frequency response H(jw) (H(e^(jwT)) for a discrete system) "
-             "of every input-output pair of the Kiwi model of FILE (default: "
+             "of every input-output pair of the model of FILE (a Kiwi or any "
+             "layout) (default: "
              "the built-in MOGI Ethon) or of any system given as JSON, as real "
              "and imaginary parts (Nyquist plot).",
     .outro = "Magnitudes are in dB, phases in degrees, unwrapped along w. A "

@@ -283,7 +283,8 @@ const cli_command cli_live = {
     .name = "live",
     .summary = "live simulation driven from stdin, in step with the wall clock",
     .intro =
-        "Runs the Kiwi model of FILE (default: the built-in MOGI Ethon), "
+        "Runs the model of FILE (a Kiwi or any layout) (default: the built-in "
+        "MOGI Ethon), "
         "or any continuous system given as JSON, from rest with zero "
         "inputs, in step with the wall clock, and prints the outputs as "
         "CSV (a header row t, then the output names) HZ times a second. "

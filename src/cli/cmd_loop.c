@@ -72,7 +72,8 @@ const cli_command cli_loop = {
     .intro =
         "Runs the controller C.json (discrete at T, or continuous and "
         "sampled at --ts by Tustin) every T seconds against the continuous "
-        "plant: the Kiwi model of FILE (default the built-in Ethon; with "
+        "plant: the model of FILE (a Kiwi or any layout) (default the built-in "
+        "Ethon; with "
         "--extended its extended model, saturation and friction as in kiwi "
         "sim) or a --system, integrated by CVODE.",
     .outro = "Prints CSV: t, the plant's outputs (true values), then the "

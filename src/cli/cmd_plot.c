@@ -478,7 +478,8 @@ const cli_command cli_plot = {
     .summary =
         "pictures with gnuplot: step, impulse, bode, nyquist, poles, sigma, "
         "path, loop, validate, slip, layout, sweep",
-    .intro = "Draws, with gnuplot (Debian: gnuplot-nox), for the Kiwi model of "
+    .intro = "Draws, with gnuplot (Debian: gnuplot-nox), for the model (a Kiwi "
+             "or any layout) of "
              "FILE (default: the built-in MOGI Ethon) or any system given as "
              "JSON, the picture of one kind (below).",
     .exit_note = "(or gnuplot missing or failing)",

@@ -122,7 +122,8 @@ const cli_command cli_step = {
     .name = "step",
     .summary = "step responses, one input at a time (CVODE)",
     .intro =
-        "Step responses of the Kiwi model of FILE (default: the built-in "
+        "Step responses of the model of FILE (a Kiwi or any layout) (default: "
+        "the built-in "
         "MOGI Ethon) or of any system given as JSON: for each input j, u_j "
         "= 1 from t = 0 and the other inputs 0, from x(0) = 0.",
     .options = cli_response_options,
@@ -136,7 +137,8 @@ const cli_command cli_step = {
 const cli_command cli_impulse = {
     .name = "impulse",
     .summary = "impulse responses, one input at a time (CVODE)",
-    .intro = "Impulse responses of the Kiwi model of FILE (default: the "
+    .intro = "Impulse responses of the model of FILE (a Kiwi or any layout) "
+             "(default: the "
              "built-in MOGI Ethon) or of any system given as JSON: for each "
              "input j, the free response from x(0) = B e_j, which is the "
              "response to u_j = delta(t) when D = 0 (a D term adds D e_j "

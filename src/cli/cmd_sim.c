@@ -49,7 +49,8 @@ const cli_command cli_sim = {
     .name = "sim",
     .summary = "simulation driven by a table of inputs (CVODE)",
     .intro =
-        "Simulates the Kiwi model of FILE (default: the built-in MOGI "
+        "Simulates the model of FILE (a Kiwi or any layout) (default: the "
+        "built-in MOGI "
         "Ethon), or any continuous system given as JSON, from x = 0 at the "
         "table's first time, driven by the inputs in FILE.csv: a header "
         "row t,u_1,u_2,u_3 (t and one column per input; the names are "

@@ -8,23 +8,6 @@
 
 #include "cli.h"
 
-#define CLI_TRANSFER_USAGE(name, what, json)                                   \
-  "Usage: kiwi " name " [--params FILE | --system FILE.json]\n"                \
-  "                [--format text|json]\n"                                     \
-  "\n"                                                                         \
-  "Prints every input-output pair of the Kiwi model of FILE (default: the\n"   \
-  "built-in MOGI Ethon) or of any system given as JSON " what ".\n"            \
-  "Each pair is computed on its own minimal realisation: the states on a\n"    \
-  "path from its input to its output, reduced by orthogonal staircases\n"      \
-  "(see docs/analysis.md); a pair with no path is exactly its D entry.\n"      \
-  "A coefficient beyond double precision is refused (exit 1).\n"               \
-  "\n"                                                                         \
-  "  --format F   text (default), or json: " json "\n"                         \
-  "               indexed [output][input], with \"outputs\", \"inputs\" and "  \
-  "\"ts\"\n"                                                                   \
-  "\n"                                                                         \
-  "Exit status: 0 success, 1 numerical failure, 2 bad input or usage.\n"
-
 static void cli_json_array(FILE *out, const double *values, size_t count) {
   fputc('[', out);
   for (size_t k = 0; k < count; ++k) {
@@ -181,7 +164,8 @@ const cli_command cli_tf = {
     .name = "tf",
     .summary = "transfer function num(s) / den(s) of every input-output pair",
     .intro =
-        "Prints every input-output pair of the Kiwi model of FILE "
+        "Prints every input-output pair of the model of FILE (a Kiwi or any "
+        "layout) "
         "(default: the built-in MOGI Ethon) or of any system given as JSON "
         "as num(s) / den(s), den monic, highest power first. Each pair is "
         "computed on its own minimal realisation: the states on a path "
@@ -209,7 +193,8 @@ const cli_command cli_zpk = {
     .name = "zpk",
     .summary = "zeros, poles and gain of every input-output pair",
     .intro =
-        "Prints every input-output pair of the Kiwi model of FILE "
+        "Prints every input-output pair of the model of FILE (a Kiwi or any "
+        "layout) "
         "(default: the built-in MOGI Ethon) or of any system given as JSON "
         "as k prod(s - z) / prod(s - p). Each pair is computed on its own "
         "minimal realisation: the states on a path from its input to its "

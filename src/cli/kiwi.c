@@ -20,8 +20,9 @@ static void cli_help(FILE *out) {
   fprintf(out,
           "Usage: kiwi COMMAND [OPTIONS]\n"
           "\n"
-          "Models the drivetrain of a three-omni-wheel (Kiwi drive) robot\n"
-          "(libkiwidrive %s, after Raj & Czmerk).\n"
+          "Models the drivetrain of omnidirectional robots: the three-omni-"
+          "wheel\nKiwi drive of Raj & Czmerk, and any layout of 3 to 8 omni "
+          "or mecanum\nwheels (libkiwidrive %s).\n"
           "\n"
           "Commands:\n",
           kiwi_version_string());
