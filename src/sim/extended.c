@@ -46,19 +46,25 @@ int kiwi_extended_options_init(kiwi_extended_options *options,
                               "kiwi_extended_options_init");
 }
 
-/* The friction torque of wheel i at speed w (rad/s) and its derivative. */
-static double kiwi__friction(const kiwi__extended *e, size_t i, double w,
-                             double *slope) {
-  double h = tanh(w / e->w_coulomb);
-  double dh = (1.0 - h * h) / e->w_coulomb;
-  double g = e->tc[i], dg = 0.0;
-  if (e->ts[i] > 0.0) {
-    double r = w / e->w_stribeck, bump = exp(-r * r);
-    g += (e->ts[i] - e->tc[i]) * bump;
-    dg = (e->ts[i] - e->tc[i]) * bump * (-2.0 * r / e->w_stribeck);
+double kiwi__friction_torque(double w, double tc, double ts, double w_coulomb,
+                             double w_stribeck, double *slope) {
+  double h = tanh(w / w_coulomb);
+  double dh = (1.0 - h * h) / w_coulomb;
+  double g = tc, dg = 0.0;
+  if (ts > 0.0) {
+    double r = w / w_stribeck, bump = exp(-r * r);
+    g += (ts - tc) * bump;
+    dg = (ts - tc) * bump * (-2.0 * r / w_stribeck);
   }
   *slope = dg * h + g * dh;
   return g * h;
+}
+
+/* The friction torque of wheel i at speed w (rad/s) and its derivative. */
+static double kiwi__friction(const kiwi__extended *e, size_t i, double w,
+                             double *slope) {
+  return kiwi__friction_torque(w, e->tc[i], e->ts[i], e->w_coulomb,
+                               e->w_stribeck, slope);
 }
 
 /* The part of body velocity i (xi', eta', omega) that moves the pose:

@@ -8,6 +8,13 @@
 #include "kiwi/extended.h"
 #include "sim/plant.h"
 
+/* A wheel's smoothed Coulomb friction with its Stribeck peak at speed w
+ * (rad/s): tc, ts (N*m at the wheel; ts 0: no peak), w_coulomb and
+ * w_stribeck (rad/s); its derivative d tau / d w into *slope. The Kiwi's
+ * and every layout's extended model share it. */
+double kiwi__friction_torque(double w, double tc, double ts, double w_coulomb,
+                             double w_stribeck, double *slope);
+
 /* The plant of the extended model of `params`; its model is malloc'd into
  * *storage, for the caller to free(). */
 int kiwi__extended_plant(kiwi__plant *plant, void **storage,

@@ -33,18 +33,11 @@ typedef struct kiwi__layout_ext {
 } kiwi__layout_ext;
 
 /* Friction torque of wheel i at speed w (rad/s) and its slope, as the
- * Kiwi's (extended.c). */
+ * Kiwi's (kiwi__friction_torque). */
 static double kiwi__lx_friction(const kiwi__layout_ext *e, size_t i, double w,
                                 double *slope) {
-  double h = tanh(w / e->w_coulomb), dh = (1.0 - h * h) / e->w_coulomb;
-  double g = e->tc[i], dg = 0.0;
-  if (e->ts[i] > 0.0) {
-    double r = w / e->w_stribeck, bump = exp(-r * r);
-    g += (e->ts[i] - e->tc[i]) * bump;
-    dg = (e->ts[i] - e->tc[i]) * bump * (-2.0 * r / e->w_stribeck);
-  }
-  *slope = dg * h + g * dh;
-  return g * h;
+  return kiwi__friction_torque(w, e->tc[i], e->ts[i], e->w_coulomb,
+                               e->w_stribeck, slope);
 }
 
 static double kiwi__lx_wheel(const kiwi__layout_ext *e, size_t i,
