@@ -22,9 +22,6 @@
 #include "model/model_internal.h"
 #include "params/params_internal.h"
 
-/* As model.c: eps / rcond bounds the relative error of the solves. */
-#define KIWI__MIN_RCOND 1e-10
-
 enum { KIWI__NMAX = KIWI_LAYOUT_MAX_WHEELS };
 
 /* Each wheel's values the model needs, SI. */
@@ -84,21 +81,13 @@ static int kiwi__body_inertia(const kiwi_params *params, const kiwi__drive *d,
   Mt[0] += m;
   Mt[4] += m;
   Mt[8] += 0.5 * m * rr * rr;
-  double norm = 0.0;
-  for (int j = 0; j < 3; ++j) {
-    norm = fmax(norm, fabs(Mt[j]) + fabs(Mt[3 + j]) + fabs(Mt[6 + j]));
-  }
-  double rcond = 0.0;
-  lapack_int info = LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'U', 3, Mt, 3);
-  if (info == 0) {
-    info = LAPACKE_dpocon(LAPACK_ROW_MAJOR, 'U', 3, Mt, 3, norm, &rcond);
-  }
-  if (info != 0 || !(rcond >= KIWI__MIN_RCOND)) {
+  double rcond = kiwi__inertia_factor(Mt);
+  if (!(rcond >= KIWI__MIN_RCOND)) {
     return kiwi__fail(err, KIWI_ESINGULAR,
                       "kiwi_layout_model: the body inertia M_b + H^T "
                       "diag(Theta_i / n_i) H has reciprocal condition number "
                       "%.3g (< %g): A would lose more than 6 digits",
-                      info == 0 ? rcond : 0.0, KIWI__MIN_RCOND);
+                      rcond, KIWI__MIN_RCOND);
   }
   return KIWI_OK;
 }

@@ -25,9 +25,19 @@ enum {
   NY = KIWI_MODEL_OUTPUTS
 };
 
-/* The smallest reciprocal condition number of Mt accepted: eps / rcond
- * bounds the relative error of A5 and A6, so 1e-10 keeps 6 digits. */
-#define KIWI__MIN_RCOND 1e-10
+double kiwi__inertia_factor(double Mt[9]) {
+  /* 1-norm of the symmetric Mt, for its condition number */
+  double norm = 0.0;
+  for (int j = 0; j < 3; ++j) {
+    norm = fmax(norm, fabs(Mt[j]) + fabs(Mt[3 + j]) + fabs(Mt[6 + j]));
+  }
+  double rcond = 0.0;
+  lapack_int info = LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'U', 3, Mt, 3);
+  if (info == 0) {
+    info = LAPACKE_dpocon(LAPACK_ROW_MAJOR, 'U', 3, Mt, 3, norm, &rcond);
+  }
+  return info == 0 ? rcond : 0.0;
+}
 
 /* The Cholesky factor of Mt = diag(Theta_i) + n M (row-major, upper);
  * KIWI_ESINGULAR when Mt is too ill-conditioned for its solves to be
@@ -47,17 +57,8 @@ static int kiwi__factor_inertia(const kiwi_params *params, double Mt[9],
   for (int i = 0; i < 3; ++i) {
     Mt[4 * i] += v[KIWI__P_THETA1 + i];
   }
-  /* 1-norm of the symmetric Mt, for its condition number */
-  double norm = 0.0;
-  for (int j = 0; j < 3; ++j) {
-    norm = fmax(norm, fabs(Mt[j]) + fabs(Mt[3 + j]) + fabs(Mt[6 + j]));
-  }
-  double rcond = 0.0;
-  lapack_int info = LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'U', 3, Mt, 3);
-  if (info == 0) {
-    info = LAPACKE_dpocon(LAPACK_ROW_MAJOR, 'U', 3, Mt, 3, norm, &rcond);
-  }
-  if (info != 0 || !(rcond >= KIWI__MIN_RCOND)) {
+  double rcond = kiwi__inertia_factor(Mt);
+  if (!(rcond >= KIWI__MIN_RCOND)) {
     /* Mt grows like 1/beta^2 as beta -> 0 (wheels 1 and 3 on one axis):
      * the usual cause. A factorisation that fails is the extreme case. */
     return kiwi__fail(err, KIWI_ESINGULAR,
@@ -66,8 +67,7 @@ static int kiwi__factor_inertia(const kiwi_params *params, double Mt[9],
                       "condition number %.3g (< %g), so A would lose more "
                       "than 6 digits (beta = %.17g rad; beta -> 0 is "
                       "singular)",
-                      info == 0 ? rcond : 0.0, KIWI__MIN_RCOND,
-                      v[KIWI__P_BETA]);
+                      rcond, KIWI__MIN_RCOND, v[KIWI__P_BETA]);
   }
   return KIWI_OK;
 }
