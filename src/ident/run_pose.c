@@ -18,6 +18,25 @@
 
 #define KIWI__PI 3.14159265358979323846
 
+/* A layout's least-squares map from its m wheel speeds to the body
+ * velocity, P (3 x m, row-major): the problem is linear, so its column j is
+ * the least squares of the unit speed of wheel j (one dgels a wheel, not
+ * one a row of the run). */
+static int kiwi__layout_body_map(const kiwi_params *params, size_t m,
+                                 double P[3 * KIWI_RUN_MAX_MOTORS],
+                                 kiwi_error *err) {
+  int status = KIWI_OK;
+  for (size_t j = 0; status == KIWI_OK && j < m; ++j) {
+    double unit[KIWI_RUN_MAX_MOTORS] = {0.0}, body[3];
+    unit[j] = 1.0;
+    status = kiwi_layout_wheels_to_body(params, unit, m, body, err);
+    for (size_t k = 0; k < 3; ++k) {
+      P[k * m + j] = body[k];
+    }
+  }
+  return status;
+}
+
 /* The path of motor speeds `speed` (rows x M, M the robot's wheels; the
  * logs' sense at the motor shaft, rad/s) at the run's times t: the body
  * velocity through T4 (a layout's least squares) times
@@ -43,13 +62,24 @@ static int kiwi__path(const kiwi_params *params, const double *t, size_t rows,
     at[k] = pose0 != NULL ? pose0[k] : 0.0;
   }
   int layout = kiwi__params_wheels(params) != 0;
+  double P[3 * KIWI_RUN_MAX_MOTORS];
+  if (status == KIWI_OK && layout) {
+    status = kiwi__layout_body_map(params, m, P, err);
+  }
   for (size_t i = 0; status == KIWI_OK && i < rows; ++i) {
-    double wheels[KIWI_RUN_MAX_MOTORS], body[3];
+    double wheels[KIWI_RUN_MAX_MOTORS], body[3] = {0.0, 0.0, 0.0};
     for (size_t j = 0; j < m; ++j) {
       wheels[j] = sign * speed[m * i + j] * gear[j];
     }
-    status = layout ? kiwi_layout_wheels_to_body(params, wheels, m, body, err)
-                    : kiwi_kinematics_wheels_to_body(params, wheels, body, err);
+    if (layout) {
+      for (size_t k = 0; k < 3; ++k) {
+        for (size_t j = 0; j < m; ++j) {
+          body[k] += P[k * m + j] * wheels[j];
+        }
+      }
+    } else {
+      status = kiwi_kinematics_wheels_to_body(params, wheels, body, err);
+    }
     for (int k = 0; k < 3; ++k) {
       body[k] *= keep[k];
     }
@@ -79,6 +109,23 @@ static int kiwi__pose_output(size_t rows, double *pose, size_t capacity,
                                      "doubles", who, err);
 }
 
+/* The start both paths share: the pose output (kiwi__pose_output), then
+ * room for rows x M motor speeds (M the robot's wheels) malloc'd into
+ * *speed, for the caller to free. */
+static int kiwi__path_begin(const kiwi_params *params, size_t rows,
+                            double *pose, size_t capacity, double **speed,
+                            const char *who, kiwi_error *err, int *query) {
+  *speed = NULL;
+  int status = kiwi__pose_output(rows, pose, capacity, who, err, query);
+  if (*query || status != KIWI_OK) {
+    return status;
+  }
+  size_t m = kiwi_layout_wheel_count(params);
+  *speed = malloc((m * rows + 1) * sizeof(double));
+  return *speed != NULL ? KIWI_OK
+                        : kiwi__fail(err, KIWI_ENOMEM, "%s: no memory", who);
+}
+
 int kiwi_run_odometry(const kiwi_params *params, const kiwi_measurement *run,
                       const kiwi_run_columns *columns, const double pose0[3],
                       double *pose, size_t capacity, kiwi_error *err) {
@@ -88,8 +135,9 @@ int kiwi_run_odometry(const kiwi_params *params, const kiwi_measurement *run,
   kiwi_run_columns defaults;
   const kiwi_run_columns *c = kiwi__run_columns_or(columns, params, &defaults);
   size_t rows = kiwi_measurement_row_count(run);
-  int query = 0,
-      status = kiwi__pose_output(rows, pose, capacity, who, err, &query);
+  double *speed = NULL;
+  int query = 0, status = kiwi__path_begin(params, rows, pose, capacity, &speed,
+                                           who, err, &query);
   if (query) {
     return status;
   }
@@ -97,11 +145,6 @@ int kiwi_run_odometry(const kiwi_params *params, const kiwi_measurement *run,
   size_t m = 0;
   if (status == KIWI_OK) {
     status = kiwi__run_columns(run, c, params, col, &m, who, err);
-  }
-  double *speed =
-      status == KIWI_OK ? malloc((m * rows + 1) * sizeof(double)) : NULL;
-  if (status == KIWI_OK && speed == NULL) {
-    status = kiwi__fail(err, KIWI_ENOMEM, "%s: no memory", who);
   }
   for (size_t i = 0; status == KIWI_OK && i < rows; ++i) {
     for (size_t j = 0; j < m; ++j) {
@@ -145,19 +188,15 @@ int kiwi_run_path(const kiwi_params *params, const kiwi_measurement *run,
   kiwi_run_columns defaults;
   const kiwi_run_columns *c = kiwi__run_columns_or(columns, params, &defaults);
   size_t rows = kiwi_measurement_row_count(run);
-  int query = 0,
-      status = kiwi__pose_output(rows, pose, capacity, who, err, &query);
+  double *speed = NULL;
+  int query = 0, status = kiwi__path_begin(params, rows, pose, capacity, &speed,
+                                           who, err, &query);
   if (query) {
     return status;
   }
-  size_t m = kiwi_layout_wheel_count(params);
-  double *speed =
-      status == KIWI_OK ? malloc((m * rows + 1) * sizeof(double)) : NULL;
-  if (status == KIWI_OK && speed == NULL) {
-    status = kiwi__fail(err, KIWI_ENOMEM, "%s: no memory", who);
-  }
   if (status == KIWI_OK) {
-    status = kiwi_run_simulate(params, run, c, speed, m * rows, NULL, 0, err);
+    size_t cells = kiwi_layout_wheel_count(params) * rows;
+    status = kiwi_run_simulate(params, run, c, speed, cells, NULL, 0, err);
   }
   if (status == KIWI_OK) {
     status = kiwi__run_path_of(params, run, c, speed, pose0, pose, err);
