@@ -39,9 +39,12 @@ static const char *base_file(const char *name, double kp) {
   return into;
 }
 
-/* A run of the base: forward, sideways, turning, in the logs' sense
- * (speed_sign -1, the default), as a CSV of t and 12 columns. */
-static const char *four_motor_run(const kiwi_params *p) {
+/* A run of the base of the file `truth`: forward, sideways, turning, in
+ * the logs' sense (speed_sign -1, the default), as a CSV of t and 12
+ * columns. */
+static const char *four_motor_run(const char *truth) {
+  kiwi_params *p = NULL;
+  assert_int_equal(kiwi_params_load(&p, truth, NULL), KIWI_OK);
   static const char *names[12] = {
       "m1setvel", "m2setvel", "m3setvel", "m4setvel", "m1vel", "m2vel",
       "m3vel",    "m4vel",    "m1cur",    "m2cur",    "m3cur", "m4cur"};
@@ -68,6 +71,7 @@ static const char *four_motor_run(const kiwi_params *p) {
       kiwi_run_simulate(p, m, NULL, speed, 4 * ROWS, current, 4 * ROWS, &err),
       KIWI_OK);
   kiwi_measurement_free(m);
+  kiwi_params_free(p);
   size_t size = 64 + ROWS * 13 * 26;
   char *text = malloc(size), *at = text;
   assert_non_null(text);
@@ -105,9 +109,7 @@ static double number_after(const char *text, const char *key) {
 static void validate_four_motors(void **state) {
   (void)state;
   const char *truth = base_file("truth.csv", 0.0);
-  kiwi_params *p = NULL;
-  assert_int_equal(kiwi_params_load(&p, truth, NULL), KIWI_OK);
-  const char *data = four_motor_run(p);
+  const char *data = four_motor_run(truth);
   const char *other = base_file("other.csv", 0.03);
   kiwi_params *q = NULL;
   assert_int_equal(kiwi_params_load(&q, other, NULL), KIWI_OK);
@@ -150,7 +152,6 @@ static void validate_four_motors(void **state) {
   free(series);
   kiwi_measurement_free(m);
   kiwi_params_free(q);
-  kiwi_params_free(p);
 }
 
 /* kiwi fit of kp_speed from the other file's 0.03 comes back to 0.02;
@@ -158,9 +159,7 @@ static void validate_four_motors(void **state) {
 static void fit_four_motors(void **state) {
   (void)state;
   const char *truth = base_file("truth.csv", 0.0);
-  kiwi_params *p = NULL;
-  assert_int_equal(kiwi_params_load(&p, truth, NULL), KIWI_OK);
-  const char *data = four_motor_run(p);
+  const char *data = four_motor_run(truth);
   const char *other = base_file("other.csv", 0.03);
   char args[4096];
   snprintf(args, sizeof args,
@@ -180,7 +179,6 @@ static void fit_four_motors(void **state) {
   }
   assert_int_equal(commas, 3); /* four motors */
   run_free(&r);
-  kiwi_params_free(p);
 }
 
 /* kiwi ident takes four motors from the column lists; timing reads them
@@ -188,9 +186,7 @@ static void fit_four_motors(void **state) {
 static void ident_timing_and_bad_lists(void **state) {
   (void)state;
   const char *truth = base_file("truth.csv", 0.0);
-  kiwi_params *p = NULL;
-  assert_int_equal(kiwi_params_load(&p, truth, NULL), KIWI_OK);
-  const char *data = four_motor_run(p);
+  const char *data = four_motor_run(truth);
   const char *lists = "--setpoints m1setvel,m2setvel,m3setvel,m4setvel "
                       "--speeds m1vel,m2vel,m3vel,m4vel";
   char args[4096];
@@ -222,7 +218,6 @@ static void ident_timing_and_bad_lists(void **state) {
            "--data %s",
            data);
   assert_exit_2(args, "kp_speed and kff_speed are 0"); /* no loop given */
-  kiwi_params_free(p);
 }
 
 int main(void) {

@@ -75,28 +75,38 @@ static inline void kiwi_test_has(const char *message, const char *needle,
   }
 }
 
+/* The parameter file at `relative` to the source tree. */
+static inline kiwi_params *kiwi_test_load(const char *relative) {
+  char path[1024];
+#ifdef KIWI_SOURCE_DIR
+  snprintf(path, sizeof path, "%s/%s", KIWI_SOURCE_DIR, relative);
+#else
+  snprintf(path, sizeof path, "%s", relative);
+#endif
+  kiwi_params *p = NULL;
+  kiwi_error err = KIWI_ERROR_INIT;
+  int status = kiwi_params_load(&p, path, &err);
+  if (status != KIWI_OK) {
+    print_error("%s\n", err.message);
+  }
+  assert_int_equal(status, KIWI_OK);
+  assert_non_null(p);
+  return p;
+}
+
 /* The Kiwi model of the parameter file at `relative` (a path under the
  * source tree), or of the built-in Ethon for NULL. Fails the test on any
  * error. */
 static inline kiwi_lti *kiwi_test_model(const char *relative) {
   kiwi_params *p = NULL;
+  if (relative == NULL) {
+    assert_int_equal(kiwi_params_create_ethon(&p, NULL), KIWI_OK);
+  } else {
+    p = kiwi_test_load(relative);
+  }
   kiwi_lti *sys = NULL;
   kiwi_error err = KIWI_ERROR_INIT;
-  int status;
-  if (relative == NULL) {
-    status = kiwi_params_create_ethon(&p, &err);
-  } else {
-    char path[1024];
-#ifdef KIWI_SOURCE_DIR
-    snprintf(path, sizeof path, "%s/%s", KIWI_SOURCE_DIR, relative);
-#else
-    snprintf(path, sizeof path, "%s", relative);
-#endif
-    status = kiwi_params_load(&p, path, &err);
-  }
-  if (status == KIWI_OK) {
-    status = kiwi_model_create(&sys, p, &err);
-  }
+  int status = kiwi_model_create(&sys, p, &err);
   if (status != KIWI_OK) {
     print_error("%s\n", err.message);
   }
@@ -197,21 +207,6 @@ static inline void kiwi_test_set_wheel(kiwi_params *p, const char *prefix,
   char name[32];
   snprintf(name, sizeof name, "%s%zu", prefix, i + 1);
   kiwi_test_set(p, name, value);
-}
-
-/* The parameter file at `relative` to the source tree. */
-static inline kiwi_params *kiwi_test_load(const char *relative) {
-  char path[1024];
-  snprintf(path, sizeof path, "%s/%s", KIWI_SOURCE_DIR, relative);
-  kiwi_params *p = NULL;
-  kiwi_error err = KIWI_ERROR_INIT;
-  int status = kiwi_params_load(&p, path, &err);
-  if (status != KIWI_OK) {
-    print_error("%s\n", err.message);
-  }
-  assert_int_equal(status, KIWI_OK);
-  assert_non_null(p);
-  return p;
 }
 
 /* The Kiwi of `kiwi` written as a three-wheel layout (kiwi/layout.h). */
