@@ -368,6 +368,55 @@ static void layout_files_in_every_linear_command(void **state) {
                 "no column named 'm4setvel'");
 }
 
+/* Five to eight omni wheels, equally spaced and driving clockwise like
+ * params/omni4-x.csv (the Ethon's drivetrain): the model's sizes 6 + N,
+ * N, 3 N + 3, and the commands of a linear model, a body-velocity law and
+ * the ROS 2 export (omni_wheel_drive_controller) run. */
+static void five_to_eight_wheels(void **state) {
+  (void)state;
+  for (int n = 5; n <= 8; ++n) {
+    char text[4096];
+    int at = snprintf(text, sizeof text,
+                      "name,value,unit,description\nwheels,%d,1,\n", n);
+    for (int i = 0; i < n; ++i) {
+      double angle = 45.0 + 360.0 * i / n, rad = angle * M_PI / 180.0;
+      at += snprintf(text + at, sizeof text - (size_t)at,
+                     "x_%d,%.17g,m,\ny_%d,%.17g,m,\ndrive_%d,%.17g,deg,\n",
+                     i + 1, 0.294 * cos(rad), i + 1, 0.294 * sin(rad), i + 1,
+                     angle - 90.0);
+    }
+    snprintf(text + at, sizeof text - (size_t)at,
+             "r,0.051,m,\nm_r,40,kg,\nR_r,0.270,m,\nn_1,0.127,1,\n"
+             "L,0.000201,H,\nR,1.7,ohm,\nkt,0.0222,N*m/A,\n"
+             "ke,0.0023,V/rpm,\nTheta,0.024,kg*m^2,\nB,1,N*m*s/rad,\n");
+    char name[32], path[1024];
+    snprintf(name, sizeof name, "omni%d.csv", n);
+    snprintf(path, sizeof path, "%s", scratch(name, text));
+    char args[1200];
+    snprintf(args, sizeof args, "model --params %s --format json", path);
+    run r = kiwi(args);
+    assert_int_equal(r.status, 0);
+    char needle[32];
+    snprintf(needle, sizeof needle, "\"u_%d\"", n);
+    assert_message_has(r.out, needle);
+    snprintf(needle, sizeof needle, "\"dphi_%d\"", n);
+    assert_message_has(r.out, needle);
+    run_free(&r);
+    static const char *const commands[] = {
+        "analyze", "c2d --ts 0.01", "step --t-end 0.02 --dt 0.01",
+        "lqr",     "export ros2",   "body-law --design lqi"};
+    for (size_t k = 0; k < sizeof commands / sizeof commands[0]; ++k) {
+      snprintf(args, sizeof args, "%s --params %s", commands[k], path);
+      r = kiwi(args);
+      if (r.status != 0) {
+        print_error("kiwi %s: %d: %s\n", args, r.status, r.err);
+        fail();
+      }
+      run_free(&r);
+    }
+  }
+}
+
 /* A numerical failure (valid parameters whose model overflows): exit 1. */
 static void numeric_failure_exit_1(void **state) {
   (void)state;
@@ -677,6 +726,7 @@ int main(void) {
       cmocka_unit_test(help_and_version),
       cmocka_unit_test(every_help_is_generated),
       cmocka_unit_test(layout_files_in_every_linear_command),
+      cmocka_unit_test(five_to_eight_wheels),
       cmocka_unit_test(numeric_failure_exit_1),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
