@@ -174,6 +174,37 @@ static void crossings_between_grid_points(void **state) {
   kiwi_lti_free(mimo);
 }
 
+/* A pole and a zero that rounding left near the origin (+2.5e-13 and
+ * 6.4e-14, the size of what LAPACK leaves of the speed loops' integrals
+ * of a four-wheel base) change no margin: the loop without them has the
+ * same ones. (Which points a scan hits near such a pair depends on the
+ * BLAS; test_sweep's layout_sweeps, run with OpenBLAS in CI, has the loop
+ * whose scan hit one before frequencies below the loop's resolution at
+ * s = 0 were left out.) */
+static void integrator_off_the_origin_by_rounding(void **state) {
+  (void)state;
+  const double p = 2.5e-13, z = 6.4e-14;
+  const double clean_num[1] = {1000}, clean_den[2] = {1, 100};
+  const double num[2] = {1000, -1000 * z};
+  const double den[3] = {1, 100 - p, -100 * p};
+  kiwi_lti *a = kiwi_test_companion(clean_num, 1, clean_den, 1, 0.0);
+  kiwi_lti *b = kiwi_test_companion(num, 2, den, 2, 0.0);
+  kiwi_margins ma = KIWI_MARGINS_INIT, mb = KIWI_MARGINS_INIT;
+  kiwi_error err = KIWI_ERROR_INIT;
+  assert_int_equal(kiwi_lti_margin(a, 0, 0, &ma, &err), KIWI_OK);
+  int status = kiwi_lti_margin(b, 0, 0, &mb, &err);
+  if (status != KIWI_OK) {
+    print_error("%s\n", err.message);
+  }
+  assert_int_equal(status, KIWI_OK);
+  assert_true(ma.phase_margin > 0.0 && isfinite(ma.w_phase));
+  assert_close(mb.phase_margin, ma.phase_margin, 1e-9);
+  assert_close(mb.w_phase, ma.w_phase, 1e-9);
+  assert_close(mb.delay_margin, ma.delay_margin, 1e-9);
+  kiwi_lti_free(a);
+  kiwi_lti_free(b);
+}
+
 /* Loop at a time: on a decoupled loop, each loop's margins are its own;
  * coupling changes them; a static gain, non-square loops, bad indices. */
 static void loop_at_a_time(void **state) {
@@ -233,6 +264,7 @@ int main(void) {
       cmocka_unit_test(sampled_pi_loop),
       cmocka_unit_test(crossings_between_grid_points),
       cmocka_unit_test(loop_at_a_time),
+      cmocka_unit_test(integrator_off_the_origin_by_rounding),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -140,12 +140,16 @@ static const double kiwi__around[4] = {1e-9, 1e-6, 1e-4, 1e-2};
 #define KIWI__PER_WIDTH 4
 #define KIWI__WIDTHS 4
 
-/* The frequencies to scan, ascending and distinct, in (0, hi] (and w >=
- * lo except for hints): the logarithmic grid from lo to hi, every hint
- * with its brackets, and a fine grid across every resonance. *out is
+/* The frequencies to scan, ascending and distinct, in (floor, hi] (and
+ * w >= lo except for hints): the logarithmic grid from lo to hi, every
+ * hint with its brackets, and a fine grid across every resonance. floor
+ * is the loop's resolution at s = 0 (kiwi__response's `tiny`): below it
+ * a frequency is w = 0 to rounding, and a hint there is the noise of a
+ * pole or zero at the origin (an integrator the loop's rounding moved a
+ * little off it; which way differs from one BLAS to another). *out is
  * malloc'd. */
 static int kiwi__scan_points(const kiwi__hint *hints, size_t hint_count,
-                             double lo, double hi, double **out,
+                             double lo, double hi, double floor, double **out,
                              size_t *count) {
   size_t grid = (size_t)ceil(log10(hi / lo) * KIWI__PER_DECADE) + 1;
   size_t per_hint = 2 * KIWI__PER_WIDTH * KIWI__WIDTHS + 1;
@@ -179,7 +183,7 @@ static int kiwi__scan_points(const kiwi__hint *hints, size_t hint_count,
   qsort(w, at, sizeof(double), kiwi__compare_doubles);
   size_t kept = 0;
   for (size_t k = 0; k < at; ++k) {
-    if (w[k] > 0.0 && w[k] <= hi && (kept == 0 || w[k] > w[kept - 1])) {
+    if (w[k] > floor && w[k] <= hi && (kept == 0 || w[k] > w[kept - 1])) {
       w[kept++] = w[k];
     }
   }
@@ -292,8 +296,8 @@ static int kiwi__siso_margins(const kiwi_lti *loop, kiwi__best *b,
   status = kiwi__scan_range(&r, ts, &lo, &hi);
   double *w = NULL;
   size_t count = 0;
-  if (status == KIWI_OK &&
-      kiwi__scan_points(hints, hint_count, lo, hi, &w, &count) != KIWI_OK) {
+  if (status == KIWI_OK && kiwi__scan_points(hints, hint_count, lo, hi, r.tiny,
+                                             &w, &count) != KIWI_OK) {
     status = KIWI_ENOMEM;
   }
   if (status == KIWI_OK) {
