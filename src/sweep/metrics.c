@@ -279,30 +279,43 @@ int kiwi__validate_metric(const kiwi_params *params,
 }
 
 /* The plant of the speed loops: the model's voltages to each wheel's
- * motor-shaft speed dphi_i / gear_i (rad/s), its wheels' outputs alone. */
+ * motor-shaft speed dphi_i / gear_i (rad/s), on the states that drive
+ * (3 .. n - 1: the wheel speeds or body velocity, and the currents). The
+ * first three states (the Kiwi's wheel angles, a layout's displacement)
+ * integrate the others and nothing reads them: leaving them out is exact,
+ * and keeps three poles at s = 0 that the speeds cannot see out of the
+ * loop, where rounding (it differs between BLAS) could move them off
+ * w = 0. */
 static int kiwi__shaft_plant(const kiwi_params *params, const kiwi_lti *sys,
                              kiwi_lti **plant, kiwi_error *err) {
+  enum { DROP = 3 };
   size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys);
+  size_t k = n - DROP;
+  const double *A = kiwi_lti_data(sys, KIWI_LTI_A);
+  const double *B = kiwi_lti_data(sys, KIWI_LTI_B);
   const double *C = kiwi_lti_data(sys, KIWI_LTI_C);
-  double *c = malloc((m * n + m * m + 1) * sizeof(double)), *d = c + m * n;
-  if (c == NULL) {
+  double *a = malloc((k * k + k * m + m * k + m * m + 1) * sizeof(double));
+  if (a == NULL) {
     return kiwi__fail(err, KIWI_ENOMEM, "margin: out of memory");
   }
+  double *b = a + k * k, *c = b + k * m, *d = c + m * k;
   memset(d, 0, m * m * sizeof(double));
+  for (size_t i = 0; i < k; ++i) {
+    memcpy(a + i * k, A + (DROP + i) * n + DROP, k * sizeof(double));
+    memcpy(b + i * m, B + (DROP + i) * m, m * sizeof(double));
+  }
   int status = KIWI_OK;
   for (size_t i = 0; status == KIWI_OK && i < m; ++i) {
     kiwi_wheel wheel;
     status = kiwi_layout_wheel(params, i, &wheel, err);
-    for (size_t j = 0; status == KIWI_OK && j < n; ++j) {
-      c[i * n + j] = C[(m + i) * n + j] / wheel.gear; /* speeds: rows m.. */
+    for (size_t j = 0; status == KIWI_OK && j < k; ++j) {
+      c[i * k + j] = C[(m + i) * n + DROP + j] / wheel.gear; /* speeds */
     }
   }
   if (status == KIWI_OK) {
-    status =
-        kiwi_lti_create(plant, n, m, m, 0.0, kiwi_lti_data(sys, KIWI_LTI_A),
-                        kiwi_lti_data(sys, KIWI_LTI_B), c, d, err);
+    status = kiwi_lti_create(plant, k, m, m, 0.0, a, b, c, d, err);
   }
-  free(c);
+  free(a);
   return status;
 }
 
