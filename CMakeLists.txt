@@ -279,6 +279,29 @@ if(KIWI_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
+# The Python package (python/, docs/python.md), when Python 3 with cffi and
+# NumPy is there (Debian: python3-cffi python3-numpy python3-dev; pytest
+# and SciPy for its tests).
+option(KIWI_BUILD_PYTHON "Build the Python package kiwidrive in the build tree" ON)
+if(KIWI_BUILD_PYTHON AND NOT KIWI_SANITIZE AND NOT KIWI_TEST_LAUNCHER)
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  set(KIWI_PYTHON_READY OFF)
+  if(Python3_FOUND)
+    execute_process(COMMAND ${Python3_EXECUTABLE} -c "import cffi, numpy"
+      RESULT_VARIABLE KIWI_PYTHON_IMPORTS OUTPUT_QUIET ERROR_QUIET)
+    if(KIWI_PYTHON_IMPORTS EQUAL 0)
+      set(KIWI_PYTHON_READY ON)
+    endif()
+  endif()
+  if(KIWI_PYTHON_READY)
+    add_subdirectory(python)
+  else()
+    message(STATUS "kiwidrive (Python): not built; it needs Python 3 with "
+                   "cffi and NumPy (Debian: python3-cffi python3-numpy "
+                   "python3-dev)")
+  endif()
+endif()
+
 # ---- installation: library, headers, CMake package, pkg-config file ------
 # Two export sets: the shared library's, whose headers and link interface
 # expose no dependency (a consumer needs no SUNDIALS or LAPACK development

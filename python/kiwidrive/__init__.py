@@ -1,0 +1,25 @@
+"""kiwidrive: Python bindings of libkiwidrive, the drivetrain model of
+omnidirectional robots (the Kiwi drive of Raj & Czmerk and any layout of 3
+to 8 omni or mecanum wheels), through cffi in API mode. Arrays are NumPy
+float64 in row-major order; units are SI. See docs/python.md."""
+from ._errors import (ArgumentError, CountError, KiwiError, KiwiIOError,
+                      KiwiMemoryError, NumericError, ParameterError,
+                      ParseError, SingularError, SizeError, StoppedError)
+from ._kiwi import ffi as _ffi
+from ._kiwi import lib as _lib
+from .design import (append, feedback, kalman, lqr, margin, norm, parallel,
+                     place, series, stability_margins)
+from .lti import LTI, model
+from .params import Params
+from .realtime import Controller, Live, Stepper
+from .simulate import ExtendedModel, extended_model, simulate
+
+__version__ = _ffi.string(_lib.kiwi_version_string()).decode()
+
+__all__ = ["KiwiError", "ArgumentError", "KiwiMemoryError", "KiwiIOError",
+           "ParseError", "ParameterError", "SingularError", "NumericError",
+           "SizeError", "CountError", "StoppedError", "Params", "LTI",
+           "model", "extended_model", "ExtendedModel", "simulate", "lqr",
+           "kalman", "place", "margin", "stability_margins", "norm",
+           "feedback", "series", "parallel", "append", "Stepper",
+           "Controller", "Live"]

@@ -1,0 +1,110 @@
+"""Robot parameters (kiwi/params.h): a parameter file, the built-in MOGI
+Ethon, item access by name in SI units."""
+import os
+
+from ._arrays import text
+from ._errors import check, new_error
+from ._kiwi import ffi, lib
+
+__all__ = ["Params", "names"]
+
+
+def names():
+    """Every parameter name the library knows, with its SI unit and
+    description: a list of (name, unit, description)."""
+    out = []
+    for k in range(lib.kiwi_params_name_count()):
+        out.append(tuple(ffi.string(f(k)).decode() for f in (
+            lib.kiwi_params_name, lib.kiwi_params_unit,
+            lib.kiwi_params_description)))
+    return out
+
+
+def _index_of(name):
+    for k in range(lib.kiwi_params_name_count()):
+        if ffi.string(lib.kiwi_params_name(k)).decode() == name:
+            return k
+    return -1
+
+
+class Params:
+    """A robot's parameters. Values are SI (m, kg, rad, V, A, s); a file may
+    give other units (deg, mm, rpm...), which loading converts. `p["R_1"]`
+    reads a value, `p["R_1"] = 1.6` sets one (checked against its bounds),
+    `"wheels" in p` says whether the robot has that parameter,
+    `kiwidrive.params.names()` lists them all with units."""
+
+    def __init__(self, handle):
+        if handle == ffi.NULL:
+            raise ValueError("Params: a NULL handle")
+        self._handle = ffi.gc(handle, lib.kiwi_params_free)
+
+    @classmethod
+    def load(cls, path):
+        """Reads a parameter file (CSV: name,value,unit,description)."""
+        out = ffi.new("kiwi_params **")
+        err = new_error()
+        check(lib.kiwi_params_load(out, text(os.fspath(path), "path"), err),
+              err)
+        return cls(out[0])
+
+    @classmethod
+    def parse(cls, contents, source="text"):
+        """Reads the text of a parameter file; `source` names it in
+        messages."""
+        data = text(contents, "contents")
+        out = ffi.new("kiwi_params **")
+        err = new_error()
+        check(lib.kiwi_params_parse(out, data, len(data),
+                                    text(source, "source"), err), err)
+        return cls(out[0])
+
+    @classmethod
+    def builtin(cls, name="ethon"):
+        """The built-in robot: "ethon", the MOGI Ethon of the paper."""
+        if name != "ethon":
+            raise ValueError(f"Params.builtin: '{name}': the built-in robot "
+                             "is 'ethon'")
+        out = ffi.new("kiwi_params **")
+        err = new_error()
+        check(lib.kiwi_params_create_ethon(out, err), err)
+        return cls(out[0])
+
+    def copy(self):
+        """An independent copy."""
+        out = ffi.new("kiwi_params **")
+        err = new_error()
+        check(lib.kiwi_params_copy(out, self._handle, err), err)
+        return Params(out[0])
+
+    def __getitem__(self, name):
+        value = ffi.new("double *")
+        err = new_error()
+        check(lib.kiwi_params_get(self._handle, text(name, "name"), value,
+                                  err), err)
+        return value[0]
+
+    def __setitem__(self, name, value):
+        if not isinstance(value, (int, float)) or isinstance(value, bool):
+            raise TypeError(f"{name}: a number in SI units, not "
+                            f"{type(value).__name__}")
+        err = new_error()
+        check(lib.kiwi_params_set(self._handle, text(name, "name"),
+                                  float(value), err), err)
+
+    def __contains__(self, name):
+        k = _index_of(name) if isinstance(name, str) else -1
+        return k >= 0 and lib.kiwi_params_applies(self._handle, k) == 1
+
+    def keys(self):
+        """The names that apply to this robot (a Kiwi's or a layout's)."""
+        return [n for k, (n, _, _) in enumerate(names())
+                if lib.kiwi_params_applies(self._handle, k) == 1]
+
+    @property
+    def wheels(self):
+        """The number of wheels: 3 for a Kiwi, N for a layout."""
+        return int(lib.kiwi_layout_wheel_count(self._handle))
+
+    def __repr__(self):
+        return f"<kiwidrive.Params of {self.wheels} wheels>"

@@ -1,0 +1,140 @@
+"""Real-time pieces (kiwi/stepper.h, kiwi/controller.h, kiwi/live.h): the
+allocation-free discrete step of a sampled model, a discrete controller,
+and a live simulation whose inputs change while it runs. Stepper.run and
+Controller.run step a whole NumPy array in one C call."""
+import numpy as np
+
+from ._arrays import as_matrix, as_vector, empty, ptr
+from ._errors import check, new_error
+from ._kiwi import ffi, lib
+from .lti import LTI, _sim_options
+from .simulate import ExtendedModel
+
+__all__ = ["Stepper", "Controller", "Live"]
+
+
+class Stepper:
+    """x[k+1] = A x[k] + B u[k], y[k] = C x[k] + D u[k] of a discrete LTI,
+    from x = 0 (or reset(x0))."""
+
+    def __init__(self, sys):
+        if not isinstance(sys, LTI):
+            raise TypeError("Stepper: a discrete LTI")
+        out = ffi.new("kiwi_stepper **")
+        err = new_error()
+        check(lib.kiwi_stepper_create(out, sys._handle, err), err)
+        self._handle = ffi.gc(out[0], lib.kiwi_stepper_free)
+        self.states = int(lib.kiwi_stepper_state_count(self._handle))
+        self.inputs = int(lib.kiwi_stepper_input_count(self._handle))
+        self.outputs = int(lib.kiwi_stepper_output_count(self._handle))
+        self._y = empty(self.outputs)
+
+    def reset(self, x0=None):
+        """The state x0 (None: zero)."""
+        x = None if x0 is None else as_vector(x0, self.states, "x0")
+        lib.kiwi_stepper_reset(self._handle, ptr(x))
+
+    def step(self, u):
+        """One step with input u (inputs values): y[k] (a new array)."""
+        u = as_vector(u, self.inputs, "u")
+        lib.kiwi_stepper_step(self._handle, ptr(u), ptr(self._y))
+        return self._y.copy()
+
+    def run(self, u):
+        """len(u) steps with the rows of u (steps, inputs) in one C call:
+        y (steps, outputs)."""
+        u = np.asarray(u, dtype=np.float64)
+        steps = u.shape[0] if u.ndim >= 1 else 0
+        u = as_matrix(u, (steps, self.inputs), "u")
+        y = empty(steps, self.outputs)
+        if steps:
+            lib.kiwi_stepper_run(self._handle, ptr(u), ptr(y), steps)
+        return y
+
+    @property
+    def state(self):
+        """x[k], a copy."""
+        data = lib.kiwi_stepper_state(self._handle)
+        return np.frombuffer(ffi.buffer(data, 8 * self.states),
+                             np.float64).copy() if self.states else empty(0)
+
+
+class Controller:
+    """A discrete control law whose first `references` inputs are
+    references r and the rest the plant's measurements y, its outputs the
+    plant's inputs u (kiwi_controller)."""
+
+    def __init__(self, law, references=0):
+        out = ffi.new("kiwi_controller **")
+        err = new_error()
+        if not isinstance(references, int) or references < 0:
+            raise ValueError("Controller: references, a count >= 0")
+        check(lib.kiwi_controller_create(out, law._handle, references, err),
+              err)
+        self._handle = ffi.gc(out[0], lib.kiwi_controller_free)
+        h = self._handle
+        self.references = int(lib.kiwi_controller_reference_count(h))
+        self.measurements = int(lib.kiwi_controller_measurement_count(h))
+        self.outputs = int(lib.kiwi_controller_output_count(h))
+        self.states = int(lib.kiwi_controller_state_count(h))
+        self.ts = lib.kiwi_controller_ts(h)
+        self._u = empty(self.outputs)
+
+    def reset(self, x0=None):
+        x = None if x0 is None else as_vector(x0, self.states, "x0")
+        lib.kiwi_controller_reset(self._handle, ptr(x))
+
+    def step(self, r, y):
+        """One sample: the voltages u for references r and measurements y."""
+        r = as_vector(r, self.references, "r") if self.references else None
+        y = as_vector(y, self.measurements, "y")
+        lib.kiwi_controller_step(self._handle, ptr(r), ptr(y), ptr(self._u))
+        return self._u.copy()
+
+
+class Live:
+    """A simulation that runs while its inputs change (kiwi_live): of a
+    continuous LTI or an ExtendedModel. set_input(u), advance(dt), read()
+    -> (t, x, y); safe to feed from one thread while another advances."""
+
+    def __init__(self, sys, rtol=None, atol=None):
+        out = ffi.new("kiwi_live **")
+        err = new_error()
+        options = _sim_options(rtol, atol)
+        if isinstance(sys, ExtendedModel):
+            status = lib.kiwi_live_create_extended(
+                out, sys.params._handle, sys._options(), options, err)
+        elif isinstance(sys, LTI):
+            status = lib.kiwi_live_create(out, sys._handle, options, err)
+        else:
+            raise TypeError("Live: an LTI or an ExtendedModel")
+        check(status, err)
+        self._handle = ffi.gc(out[0], lib.kiwi_live_free)
+        self.states = int(lib.kiwi_live_state_count(self._handle))
+        self.inputs = int(lib.kiwi_live_input_count(self._handle))
+        self.outputs = int(lib.kiwi_live_output_count(self._handle))
+
+    def set_input(self, u):
+        """The inputs from now on (held)."""
+        u = as_vector(u, self.inputs, "u")
+        err = new_error()
+        check(lib.kiwi_live_set_input(self._handle, ptr(u), self.inputs, err),
+              err)
+
+    def advance(self, dt):
+        """Integrates dt more seconds (the GIL released)."""
+        err = new_error()
+        check(lib.kiwi_live_advance(self._handle, float(dt), err), err)
+
+    def read(self):
+        """(t, x, y): the time (s), the state and the outputs now."""
+        t = ffi.new("double *")
+        x, y = empty(self.states), empty(self.outputs)
+        err = new_error()
+        check(lib.kiwi_live_read(self._handle, t, ptr(x), self.states, ptr(y),
+                                 self.outputs, err), err)
+        return t[0], x, y
+
+    def reset(self):
+        """Back to rest at t = 0."""
+        lib.kiwi_live_reset(self._handle)
