@@ -6,7 +6,8 @@
 # interpreter cannot load a sanitized library, and valgrind would run the
 # interpreter.
 set(KIWI_PYTHON_OUT ${CMAKE_BINARY_DIR}/python)
-file(GLOB KIWI_PYTHON_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/kiwidrive/*.py)
+file(GLOB KIWI_PYTHON_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/kiwidrive/*.py)
 set(KIWI_PYTHON_STAMP ${KIWI_PYTHON_OUT}/kiwidrive/.built)
 add_custom_command(OUTPUT ${KIWI_PYTHON_STAMP}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${KIWI_PYTHON_OUT}/kiwidrive
@@ -25,8 +26,8 @@ add_custom_target(kiwi_python ALL DEPENDS ${KIWI_PYTHON_STAMP})
 
 if(KIWI_BUILD_TESTS)
   add_test(NAME python_tests
-    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider
             ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python_tests PROPERTIES ENVIRONMENT
-    "PYTHONPATH=${KIWI_PYTHON_OUT};KIWI_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+    "PYTHONPATH=${KIWI_PYTHON_OUT};KIWI_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1;KIWI_CLI=$<$<TARGET_EXISTS:kiwi_cli>:$<TARGET_FILE:kiwi_cli>>")
 endif()

@@ -9,10 +9,12 @@ from ._kiwi import ffi as _ffi
 from ._kiwi import lib as _lib
 from .design import (append, feedback, kalman, lqr, margin, norm, parallel,
                      place, series, stability_margins)
+from .ident import Measurement, fit, ident, validate
 from .lti import LTI, model
 from .params import Params
 from .realtime import Controller, Live, Stepper
 from .simulate import ExtendedModel, extended_model, simulate
+from .sweep import Sweep
 
 __version__ = _ffi.string(_lib.kiwi_version_string()).decode()
 
@@ -22,4 +24,5 @@ __all__ = ["KiwiError", "ArgumentError", "KiwiMemoryError", "KiwiIOError",
            "model", "extended_model", "ExtendedModel", "simulate", "lqr",
            "kalman", "place", "margin", "stability_margins", "norm",
            "feedback", "series", "parallel", "append", "Stepper",
-           "Controller", "Live"]
+           "Controller", "Live", "Measurement", "validate", "fit", "ident",
+           "Sweep"]

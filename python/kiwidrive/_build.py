@@ -263,6 +263,119 @@ int kiwi_live_advance(kiwi_live *live, double dt, kiwi_error *err);
 int kiwi_live_read(kiwi_live *live, double *t, double *x, size_t x_capacity,
                    double *y, size_t y_capacity, kiwi_error *err);
 void kiwi_live_reset(kiwi_live *live);
+typedef struct {
+  unsigned version; char delimiter; size_t header_rows; size_t name_row;
+  size_t unit_row; const char *time_column; double time_scale; ...;
+} kiwi_measurement_format;
+#define KIWI_MEASUREMENT_FORMAT_VERSION ...
+int kiwi_measurement_format_init(kiwi_measurement_format *format,
+                                 unsigned version);
+int kiwi_measurement_load(kiwi_measurement **out, const char *path,
+                          const kiwi_measurement_format *format,
+                          kiwi_error *err);
+int kiwi_measurement_create(kiwi_measurement **out, size_t rows,
+                            size_t columns, const double *t,
+                            const double *values, const char *const *names,
+                            const char *const *units, kiwi_error *err);
+void kiwi_measurement_free(kiwi_measurement *m);
+size_t kiwi_measurement_row_count(const kiwi_measurement *m);
+size_t kiwi_measurement_column_count(const kiwi_measurement *m);
+const double *kiwi_measurement_time(const kiwi_measurement *m);
+const double *kiwi_measurement_values(const kiwi_measurement *m, size_t k);
+const char *kiwi_measurement_name(const kiwi_measurement *m, size_t k);
+const char *kiwi_measurement_unit(const kiwi_measurement *m, size_t k);
+
+#define KIWI_RUN_MAX_MOTORS ...
+typedef struct {
+  unsigned version; double speed_quantum; double current_quantum;
+  double speed_sign; size_t motors; ...;
+} kiwi_run_columns;
+#define KIWI_RUN_COLUMNS_VERSION ...
+int kiwi_run_columns_init(kiwi_run_columns *columns, unsigned version);
+typedef struct {
+  unsigned version; double pooled[2]; size_t motors; double motor_rms[16];
+  double motor_relative[16]; double motor_floor_removed[16];
+  double motor_fit[16]; ...;
+} kiwi_run_fit;
+#define KIWI_RUN_FIT_VERSION ...
+int kiwi_run_simulate(const kiwi_params *params, const kiwi_measurement *run,
+                      const kiwi_run_columns *columns, double *speed,
+                      size_t speed_capacity, double *current,
+                      size_t current_capacity, kiwi_error *err);
+int kiwi_run_compare(const kiwi_measurement *run,
+                     const kiwi_run_columns *columns, const double *speed,
+                     const double *current, kiwi_run_fit *fit,
+                     kiwi_error *err);
+
+typedef struct {
+  const kiwi_measurement *data; size_t fixed_count;
+  const char *const *fixed_names; const double *fixed_values;
+  const char *group; ...;
+} kiwi_fit_run;
+typedef struct {
+  unsigned version; size_t starts; size_t max_evaluations; double tolerance;
+  double current_weight; const kiwi_run_columns *columns; size_t threads;
+  double pose_weight; double pixel; ...;
+} kiwi_fit_options;
+#define KIWI_FIT_OPTIONS_VERSION ...
+int kiwi_fit_options_init(kiwi_fit_options *options, unsigned version);
+#define KIWI_FIT_MAX_FREE ...
+typedef struct {
+  unsigned version; double cost; double start_cost; size_t iterations;
+  size_t evaluations; size_t best_start; int info; double value[16];
+  double stderr_[16]; double correlation[256]; int identifiable[16];
+  size_t rank; ...;
+} kiwi_fit_report;
+#define KIWI_FIT_REPORT_VERSION ...
+int kiwi_fit(kiwi_params **fitted, const kiwi_params *start,
+             const kiwi_fit_run *runs, size_t run_count,
+             const char *const *free_names, size_t free_count,
+             const kiwi_fit_options *options, kiwi_fit_report *report,
+             kiwi_error *err);
+
+typedef struct {
+  unsigned version; int method; size_t block_rows; size_t order; ...;
+} kiwi_subspace_options;
+#define KIWI_SUBSPACE_OPTIONS_VERSION ...
+int kiwi_subspace_options_init(kiwi_subspace_options *options,
+                               unsigned version);
+typedef struct {
+  unsigned version; size_t order; size_t suggested_order; size_t block_rows;
+  size_t samples; ...;
+} kiwi_subspace_report;
+#define KIWI_SUBSPACE_REPORT_VERSION ...
+int kiwi_run_identify(kiwi_lti **model, const kiwi_measurement *const *runs,
+                      size_t count, const kiwi_run_columns *columns,
+                      double ts, const kiwi_subspace_options *options,
+                      kiwi_subspace_report *reports, kiwi_error *err);
+int kiwi_run_simulate_system(const kiwi_lti *sys, const kiwi_measurement *run,
+                             const kiwi_run_columns *columns, double *speed,
+                             size_t capacity, kiwi_error *err);
+
+int kiwi_sweep_parse(kiwi_sweep **out, const char *text, size_t length,
+                     const char *origin, kiwi_error *err);
+int kiwi_sweep_load(kiwi_sweep **out, const char *path, kiwi_error *err);
+void kiwi_sweep_free(kiwi_sweep *sweep);
+uint64_t kiwi_sweep_sample_count(const kiwi_sweep *sweep);
+size_t kiwi_sweep_column_count(const kiwi_sweep *sweep);
+const char *kiwi_sweep_column_name(const kiwi_sweep *sweep, size_t k);
+size_t kiwi_sweep_varied_count(const kiwi_sweep *sweep);
+int kiwi_sweep_sample(const kiwi_sweep *sweep, uint64_t sample,
+                      double *values, size_t capacity, int *sample_status,
+                      kiwi_error *err);
+typedef struct {
+  unsigned version; size_t threads; uint64_t first; uint64_t count;
+  size_t chunk; ...;
+} kiwi_sweep_options;
+#define KIWI_SWEEP_OPTIONS_VERSION ...
+int kiwi_sweep_options_init(kiwi_sweep_options *options, unsigned version);
+typedef int (*kiwi_sweep_row_fn)(uint64_t sample, int sample_status,
+                                 const double *values, size_t count,
+                                 void *user);
+int kiwi_sweep_run(const kiwi_sweep *sweep, const kiwi_sweep_options *options,
+                   kiwi_sweep_row_fn on_row, void *user, kiwi_error *err);
+extern "Python" int kiwidrive_sweep_row(uint64_t, int, const double *, size_t,
+                                        void *);
 """
 
 
