@@ -8,6 +8,8 @@ from ._kiwi import ffi
 
 def floats(value, name):
     """value as a float64 array (any shape), or TypeError naming `name`."""
+    if value is None:
+        raise TypeError(f"{name}: an array of numbers, not None")
     try:
         return np.asarray(value, dtype=np.float64)
     except (TypeError, ValueError) as why:

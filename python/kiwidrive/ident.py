@@ -116,6 +116,8 @@ def validate(model, run):
     black box (speeds only). Returns (measures, speed, current): a dict of
     the errors per motor and pooled, and the model's series (rows, motors;
     current None for a black box)."""
+    if not isinstance(run, Measurement):
+        raise TypeError("validate: run, a Measurement")
     rows = len(run)
     fit = ffi.new("kiwi_run_fit *")
     fit.version = lib.KIWI_RUN_FIT_VERSION
@@ -152,6 +154,9 @@ def fit(start, runs, free, starts=3, current_weight=1.0, threads=0,
     free = list(free)
     if not runs or not free:
         raise ValueError("fit: at least one run and one free name")
+    if not isinstance(start, Params) or not all(
+            isinstance(r, Measurement) for r in runs):
+        raise TypeError("fit: start, a Params; runs, Measurements")
     fixed = fixed or [{}] * len(runs)
     if len(fixed) != len(runs):
         raise ValueError("fit: one fixed dict a run")
@@ -200,6 +205,8 @@ def ident(runs, ts=0.03, order=0, motors=3):
     runs = list(runs)
     if not runs:
         raise ValueError("ident: at least one run")
+    if not all(isinstance(r, Measurement) for r in runs):
+        raise TypeError("ident: runs, Measurements")
     handles = ffi.new("const kiwi_measurement *[]", [r._handle for r in runs])
     options = ffi.new("kiwi_subspace_options *")
     lib.kiwi_subspace_options_init(options, lib.KIWI_SUBSPACE_OPTIONS_VERSION)

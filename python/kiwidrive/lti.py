@@ -392,6 +392,8 @@ class LTI:
 def model(params):
     """The linear model of a robot (kiwi_model_create): the Kiwi's 9 states
     or a layout's 6 + N, with the library's names and units."""
+    if not hasattr(params, "wheels"):
+        raise TypeError("model: a Params")
     out = ffi.new("kiwi_lti **")
     err = new_error()
     check(lib.kiwi_model_create(out, params._handle, err), err)

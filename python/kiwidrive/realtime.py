@@ -65,6 +65,8 @@ class Controller:
     plant's inputs u (kiwi_controller)."""
 
     def __init__(self, law, references=0):
+        if not isinstance(law, LTI):
+            raise TypeError("Controller: a discrete LTI law")
         out = ffi.new("kiwi_controller **")
         err = new_error()
         if not isinstance(references, int) or references < 0:

@@ -53,6 +53,9 @@ def simulate(sys, t, u=None, x0=None, hold="zoh", rtol=None, atol=None,
     (len(t), inputs), held from each time to the next ("zoh") or linear
     between them ("linear"); None: zero). Returns y (len(t), outputs), and
     with return_x also x (len(t), states)."""
+    if not isinstance(sys, (LTI, ExtendedModel)):
+        raise TypeError("simulate: an LTI or an ExtendedModel, not "
+                        f"{type(sys).__name__}")
     t = as_vector(t, None, "t")
     count = t.size
     if count == 0:
@@ -80,13 +83,10 @@ def simulate(sys, t, u=None, x0=None, hold="zoh", rtol=None, atol=None,
             sys.params._handle, sys._options(), ptr(x0v), source, ptr(t),
             count, options, ptr(y), count * p, ptr(x),
             count * n if return_x else 0, err)
-    elif isinstance(sys, LTI):
+    else:
         status = lib.kiwi_lti_simulate(sys._handle, ptr(x0v), source, ptr(t),
                                        count, options, ptr(y), count * p,
                                        ptr(x), count * n if return_x else 0,
                                        err)
-    else:
-        raise TypeError("simulate: an LTI or an ExtendedModel, not "
-                        f"{type(sys).__name__}")
     check(status, err)
     return (y, x) if return_x else y
