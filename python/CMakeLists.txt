@@ -31,3 +31,17 @@ if(KIWI_BUILD_TESTS)
   set_tests_properties(python_tests PROPERTIES ENVIRONMENT
     "PYTHONPATH=${KIWI_PYTHON_OUT};KIWI_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1;KIWI_CLI=$<$<TARGET_EXISTS:kiwi_cli>:$<TARGET_FILE:kiwi_cli>>")
 endif()
+
+# The examples of examples/python, each a test (their own asserts decide),
+# drawing into build/python/figures with matplotlib's Agg when it is there.
+if(KIWI_BUILD_TESTS)
+  foreach(example paper_figures lqr_sampled_loop fit_robotino2 sweep_heatmap)
+    add_test(NAME python_example_${example}
+      COMMAND ${Python3_EXECUTABLE}
+              ${PROJECT_SOURCE_DIR}/examples/python/${example}.py
+              ${KIWI_PYTHON_OUT}/figures
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(python_example_${example} PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${KIWI_PYTHON_OUT}:${PROJECT_SOURCE_DIR}/examples/python;MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
+endif()

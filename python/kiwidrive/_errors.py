@@ -79,3 +79,12 @@ def check(status, err):
         return status
     message = ffi.string(err.message).decode("utf-8", "replace")
     raise _BY_STATUS.get(status, KiwiError)(status, message)
+
+
+def create(function, kind, *args):
+    """Calls the C constructor function(out, *args, err) and returns the
+    new handle (a `kind *`), or raises its KiwiError."""
+    out = ffi.new(kind + " **")
+    err = new_error()
+    check(function(out, *args, err), err)
+    return out[0]

@@ -5,7 +5,7 @@ LTI. Weights are row-major float64 matrices."""
 import numpy as np
 
 from ._arrays import as_matrix, complex_to_pairs, empty, pairs_to_complex, ptr
-from ._errors import check, new_error
+from ._errors import check, create, new_error
 from ._kiwi import ffi, lib
 from .lti import LTI
 
@@ -149,18 +149,13 @@ def feedback(sys1, sys2=1, sign=-1, inputs=None, outputs=None):
         raise ValueError(f"feedback: sign {sign!r}: -1 or +1")
     i = ffi.new("size_t[]", ins or [0])
     o = ffi.new("size_t[]", outs or [0])
-    out = ffi.new("kiwi_lti **")
-    err = new_error()
-    check(lib.kiwi_lti_feedback(out, sys1._handle, back._handle, sign, i,
-                                len(ins), o, len(outs), err), err)
-    return LTI._wrap(out[0])
+    return LTI._wrap(create(lib.kiwi_lti_feedback, "kiwi_lti", sys1._handle,
+                            back._handle, sign, i, len(ins), o, len(outs)))
 
 
 def _join(function, first, second):
-    out = ffi.new("kiwi_lti **")
-    err = new_error()
-    check(function(out, first._handle, second._handle, err), err)
-    return LTI._wrap(out[0])
+    return LTI._wrap(create(function, "kiwi_lti", first._handle,
+                            second._handle))
 
 
 def series(first, second):

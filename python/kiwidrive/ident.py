@@ -8,8 +8,8 @@ import os
 
 import numpy as np
 
-from ._arrays import as_matrix, as_vector, ptr, text
-from ._errors import check, new_error
+from ._arrays import as_vector, ptr, text
+from ._errors import check, create, new_error
 from ._kiwi import ffi, lib
 from .lti import LTI
 from .params import Params
@@ -41,11 +41,8 @@ class Measurement:
         elif format != "csv":
             raise ValueError(f"Measurement.load: format '{format}': auto, "
                              "robotino2 or csv")
-        out = ffi.new("kiwi_measurement **")
-        err = new_error()
-        check(lib.kiwi_measurement_load(out, text(path, "path"), fmt, err),
-              err)
-        return cls(out[0])
+        return cls(create(lib.kiwi_measurement_load, "kiwi_measurement",
+                          text(path, "path"), fmt))
 
     @classmethod
     def from_arrays(cls, t, columns):
@@ -57,12 +54,9 @@ class Measurement:
             [as_vector(columns[n], t.size, n) for n in names]))
         keep = [ffi.new("char[]", text(n, "column name")) for n in names]
         array = ffi.new("const char *[]", keep)
-        out = ffi.new("kiwi_measurement **")
-        err = new_error()
-        check(lib.kiwi_measurement_create(out, t.size, len(names), ptr(t),
-                                          ptr(values), array, ffi.NULL, err),
-              err)
-        return cls(out[0])
+        return cls(create(lib.kiwi_measurement_create, "kiwi_measurement",
+                          t.size, len(names), ptr(t), ptr(values), array,
+                          ffi.NULL))
 
     def __len__(self):
         return int(lib.kiwi_measurement_row_count(self._handle))
@@ -189,8 +183,8 @@ def fit(start, runs, free, starts=3, current_weight=1.0, threads=0,
               "stderr": dict(zip(free, report.stderr_[0:n])),
               "identifiable": dict(zip(free, map(bool,
                                                  report.identifiable[0:n]))),
-              "correlation": np.array(report.correlation[0:n * n]).reshape(
-                  n, n) if n else np.zeros((0, 0)),
+              "correlation": np.array(
+                  list(report.correlation[0:n * n])).reshape(n, n),
               "cost": report.cost, "start_cost": report.start_cost,
               "iterations": report.iterations,
               "evaluations": report.evaluations, "rank": report.rank}
@@ -211,8 +205,6 @@ def ident(runs, ts=0.03, order=0, motors=3):
     options = ffi.new("kiwi_subspace_options *")
     lib.kiwi_subspace_options_init(options, lib.KIWI_SUBSPACE_OPTIONS_VERSION)
     options.order = int(order)
-    out = ffi.new("kiwi_lti **")
-    err = new_error()
-    check(lib.kiwi_run_identify(out, handles, len(runs), _columns(motors),
-                                float(ts), options, ffi.NULL, err), err)
-    return LTI._wrap(out[0])
+    return LTI._wrap(create(lib.kiwi_run_identify, "kiwi_lti", handles,
+                            len(runs), _columns(motors), float(ts), options,
+                            ffi.NULL))

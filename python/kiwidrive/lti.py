@@ -6,7 +6,7 @@ import numpy as np
 
 from ._arrays import (as_matrix, as_vector, empty, floats, pairs_to_complex,
                       ptr, text)
-from ._errors import check, new_error
+from ._errors import check, create, new_error
 from ._kiwi import ffi, lib
 
 __all__ = ["LTI", "model"]
@@ -104,11 +104,8 @@ class LTI:
         """The system of a JSON text as `kiwi model --format json` writes
         it."""
         data = text(contents, "contents")
-        out = ffi.new("kiwi_lti **")
-        err = new_error()
-        check(lib.kiwi_lti_parse_json(out, data, len(data),
-                                      text(source, "source"), err), err)
-        return cls._wrap(out[0])
+        return cls._wrap(create(lib.kiwi_lti_parse_json, "kiwi_lti", data,
+                                len(data), text(source, "source")))
 
     def to_json(self):
         """The JSON text of the system (matrices, names, units, ts)."""
@@ -129,10 +126,8 @@ class LTI:
         return signal.StateSpace(self.A, self.B, self.C, self.D, dt=self.ts)
 
     def copy(self):
-        out = ffi.new("kiwi_lti **")
-        err = new_error()
-        check(lib.kiwi_lti_copy(out, self._handle, err), err)
-        return LTI._wrap(out[0])
+        """An independent copy."""
+        return LTI._wrap(create(lib.kiwi_lti_copy, "kiwi_lti", self._handle))
 
     # sizes and matrices
     @property
@@ -374,19 +369,13 @@ class LTI:
     def c2d(self, ts, method="zoh", prewarp=None):
         """The system sampled at ts (s): method zoh, foh, tustin, prewarp
         (at prewarp rad/s), matched, impulse, euler or backward."""
-        out = ffi.new("kiwi_lti **")
-        err = new_error()
-        check(lib.kiwi_lti_c2d(out, self._handle, float(ts),
-                               _c2d_options(method, prewarp), err), err)
-        return LTI._wrap(out[0])
+        return LTI._wrap(create(lib.kiwi_lti_c2d, "kiwi_lti", self._handle,
+                                float(ts), _c2d_options(method, prewarp)))
 
     def d2c(self, method="zoh", prewarp=None):
         """The continuous system of a sampled one: zoh, tustin or prewarp."""
-        out = ffi.new("kiwi_lti **")
-        err = new_error()
-        check(lib.kiwi_lti_d2c(out, self._handle,
-                               _c2d_options(method, prewarp), err), err)
-        return LTI._wrap(out[0])
+        return LTI._wrap(create(lib.kiwi_lti_d2c, "kiwi_lti", self._handle,
+                                _c2d_options(method, prewarp)))
 
 
 def model(params):
@@ -394,7 +383,5 @@ def model(params):
     or a layout's 6 + N, with the library's names and units."""
     if not hasattr(params, "wheels"):
         raise TypeError("model: a Params")
-    out = ffi.new("kiwi_lti **")
-    err = new_error()
-    check(lib.kiwi_model_create(out, params._handle, err), err)
-    return LTI._wrap(out[0])
+    return LTI._wrap(create(lib.kiwi_model_create, "kiwi_lti",
+                            params._handle))

@@ -3,7 +3,7 @@ Ethon, item access by name in SI units."""
 import os
 
 from ._arrays import text
-from ._errors import check, new_error
+from ._errors import check, create, new_error
 from ._kiwi import ffi, lib
 
 __all__ = ["Params", "names"]
@@ -42,22 +42,16 @@ class Params:
     @classmethod
     def load(cls, path):
         """Reads a parameter file (CSV: name,value,unit,description)."""
-        out = ffi.new("kiwi_params **")
-        err = new_error()
-        check(lib.kiwi_params_load(out, text(os.fspath(path), "path"), err),
-              err)
-        return cls(out[0])
+        return cls(create(lib.kiwi_params_load, "kiwi_params",
+                          text(os.fspath(path), "path")))
 
     @classmethod
     def parse(cls, contents, source="text"):
         """Reads the text of a parameter file; `source` names it in
         messages."""
         data = text(contents, "contents")
-        out = ffi.new("kiwi_params **")
-        err = new_error()
-        check(lib.kiwi_params_parse(out, data, len(data),
-                                    text(source, "source"), err), err)
-        return cls(out[0])
+        return cls(create(lib.kiwi_params_parse, "kiwi_params", data,
+                          len(data), text(source, "source")))
 
     @classmethod
     def builtin(cls, name="ethon"):
@@ -65,17 +59,12 @@ class Params:
         if name != "ethon":
             raise ValueError(f"Params.builtin: '{name}': the built-in robot "
                              "is 'ethon'")
-        out = ffi.new("kiwi_params **")
-        err = new_error()
-        check(lib.kiwi_params_create_ethon(out, err), err)
-        return cls(out[0])
+        return cls(create(lib.kiwi_params_create_ethon, "kiwi_params"))
 
     def copy(self):
         """An independent copy."""
-        out = ffi.new("kiwi_params **")
-        err = new_error()
-        check(lib.kiwi_params_copy(out, self._handle, err), err)
-        return Params(out[0])
+        return Params(create(lib.kiwi_params_copy, "kiwi_params",
+                             self._handle))
 
     def __getitem__(self, name):
         value = ffi.new("double *")

@@ -5,7 +5,7 @@ Controller.run step a whole NumPy array in one C call."""
 import numpy as np
 
 from ._arrays import as_matrix, as_vector, empty, ptr
-from ._errors import check, new_error
+from ._errors import check, create, new_error
 from ._kiwi import ffi, lib
 from .lti import LTI, _sim_options
 from .simulate import ExtendedModel
@@ -20,25 +20,41 @@ class Stepper:
     def __init__(self, sys):
         if not isinstance(sys, LTI):
             raise TypeError("Stepper: a discrete LTI")
-        out = ffi.new("kiwi_stepper **")
-        err = new_error()
-        check(lib.kiwi_stepper_create(out, sys._handle, err), err)
-        self._handle = ffi.gc(out[0], lib.kiwi_stepper_free)
+        self._handle = ffi.gc(create(lib.kiwi_stepper_create, "kiwi_stepper",
+                                     sys._handle), lib.kiwi_stepper_free)
         self.states = int(lib.kiwi_stepper_state_count(self._handle))
         self.inputs = int(lib.kiwi_stepper_input_count(self._handle))
         self.outputs = int(lib.kiwi_stepper_output_count(self._handle))
         self._y = empty(self.outputs)
+        self._y_ptr = ffi.from_buffer("double[]", self._y)
 
     def reset(self, x0=None):
         """The state x0 (None: zero)."""
         x = None if x0 is None else as_vector(x0, self.states, "x0")
         lib.kiwi_stepper_reset(self._handle, ptr(x))
 
-    def step(self, u):
-        """One step with input u (inputs values): y[k] (a new array)."""
-        u = as_vector(u, self.inputs, "u")
-        lib.kiwi_stepper_step(self._handle, ptr(u), ptr(self._y))
-        return self._y.copy()
+    def step(self, u, out=None):
+        """One step with input u (inputs values): y[k], a new array, or
+        written into `out` (a float64 array of `outputs` values) and
+        returned, without allocating. A C-contiguous float64 u of the
+        right size goes to C as it is (the real-time path: 2.5 us a call
+        on the development machine, docs/python.md); anything else is
+        converted and checked first."""
+        if not (type(u) is np.ndarray and u.dtype == np.float64
+                and u.size == self.inputs and u.flags.c_contiguous):
+            u = as_vector(u, self.inputs, "u", finite=False)
+        if out is None:
+            lib.kiwi_stepper_step(self._handle, ffi.from_buffer("double[]", u),
+                                  self._y_ptr)
+            return self._y.copy()
+        if not (type(out) is np.ndarray and out.dtype == np.float64
+                and out.size == self.outputs and out.flags.c_contiguous
+                and out.flags.writeable):
+            raise ValueError(f"out: a writeable C-contiguous float64 array "
+                             f"of {self.outputs} values")
+        lib.kiwi_stepper_step(self._handle, ffi.from_buffer("double[]", u),
+                              ffi.from_buffer("double[]", out))
+        return out
 
     def run(self, u):
         """len(u) steps with the rows of u (steps, inputs) in one C call:
@@ -67,13 +83,11 @@ class Controller:
     def __init__(self, law, references=0):
         if not isinstance(law, LTI):
             raise TypeError("Controller: a discrete LTI law")
-        out = ffi.new("kiwi_controller **")
-        err = new_error()
         if not isinstance(references, int) or references < 0:
             raise ValueError("Controller: references, a count >= 0")
-        check(lib.kiwi_controller_create(out, law._handle, references, err),
-              err)
-        self._handle = ffi.gc(out[0], lib.kiwi_controller_free)
+        self._handle = ffi.gc(create(lib.kiwi_controller_create,
+                                     "kiwi_controller", law._handle,
+                                     references), lib.kiwi_controller_free)
         h = self._handle
         self.references = int(lib.kiwi_controller_reference_count(h))
         self.measurements = int(lib.kiwi_controller_measurement_count(h))

@@ -6,7 +6,7 @@ import os
 import numpy as np
 
 from ._arrays import text
-from ._errors import check, new_error
+from ._errors import check, create, new_error
 from ._kiwi import ffi, lib
 
 __all__ = ["Sweep"]
@@ -33,11 +33,9 @@ class Sweep:
 
     def __init__(self, contents, origin="spec"):
         data = text(contents, "contents")
-        out = ffi.new("kiwi_sweep **")
-        err = new_error()
-        check(lib.kiwi_sweep_parse(out, data, len(data),
-                                   text(origin, "origin"), err), err)
-        self._handle = ffi.gc(out[0], lib.kiwi_sweep_free)
+        self._handle = ffi.gc(create(lib.kiwi_sweep_parse, "kiwi_sweep", data,
+                                     len(data), text(origin, "origin")),
+                              lib.kiwi_sweep_free)
 
     @classmethod
     def load(cls, path):
