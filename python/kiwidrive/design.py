@@ -2,7 +2,12 @@
 connect.h), after python-control's conventions: lqr returns (K, S, E),
 kalman (L, P, E), margin (gm, pm, wcg, wcp), norm a number, feedback an
 LTI. Weights are row-major float64 matrices."""
+from __future__ import annotations
+
+from collections.abc import Sequence
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ._arrays import as_matrix, complex_to_pairs, empty, pairs_to_complex, ptr
 from ._errors import check, create, new_error
@@ -19,7 +24,8 @@ def _report():
     return report
 
 
-def lqr(sys, Q, R, N=None):
+def lqr(sys: LTI, Q: ArrayLike, R: ArrayLike, N: ArrayLike | None = None
+        ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The LQR gain of u = -K x minimising the integral (continuous sys) or
     sum (discrete sys) of x'Qx + u'Ru + 2x'Nu: (K, S, E) with K (m, n), the
     Riccati solution S (n, n) and the closed-loop poles E (complex, n)."""
@@ -35,7 +41,9 @@ def lqr(sys, Q, R, N=None):
     return K, S, pairs_to_complex(E[:n])
 
 
-def kalman(sys, Qn, Rn, Nn=None, G=None, form="predictor"):
+def kalman(sys: LTI, Qn: ArrayLike, Rn: ArrayLike, Nn: ArrayLike | None = None,
+           G: ArrayLike | None = None, form: str = "predictor"
+           ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The Kalman estimator gain for process noise G w (G None: B, w of
     covariance Qn) and measurement noise v (Rn), cross covariance Nn:
     (L, P, E) with L (n, p), the error covariance P (n, n) and the
@@ -63,7 +71,7 @@ def kalman(sys, Qn, Rn, Nn=None, G=None, form="predictor"):
     return L, P, pairs_to_complex(E[:n])
 
 
-def place(sys, poles):
+def place(sys: LTI, poles: ArrayLike) -> np.ndarray:
     """The state feedback K (m, n) of u = -K x that puts the closed-loop
     poles at `poles` (n complex values, conjugates in pairs; SLICOT SB01BD,
     robust)."""
@@ -78,7 +86,8 @@ def place(sys, poles):
     return K
 
 
-def stability_margins(sys, input=0, output=0):
+def stability_margins(sys: LTI, input: int = 0, output: int = 0
+                      ) -> dict[str, float]:
     """The margins of the loop from `input` to `output` (0-based) closed by
     unit negative feedback: a dict of gain_margin (ratio), gain_margin_db,
     w_gain (rad/s, the phase crossover), phase_margin (deg), w_phase (rad/s,
@@ -95,7 +104,8 @@ def stability_margins(sys, input=0, output=0):
             "delay_margin": out.delay_margin}
 
 
-def margin(sys, input=0, output=0):
+def margin(sys: LTI, input: int = 0, output: int = 0
+           ) -> tuple[float, float, float, float]:
     """(gm, pm, wcg, wcp), as python-control's margin: the gain margin (a
     ratio), the phase margin (deg), the phase-crossover frequency and the
     gain-crossover frequency (rad/s)."""
@@ -103,7 +113,7 @@ def margin(sys, input=0, output=0):
     return m["gain_margin"], m["phase_margin"], m["w_gain"], m["w_phase"]
 
 
-def norm(sys, p=2):
+def norm(sys: LTI, p: float | str = 2) -> float:
     """The H2 norm (p=2) or the H-infinity norm (p=inf or "inf")."""
     value = ffi.new("double *")
     err = new_error()
@@ -136,7 +146,9 @@ def _as_system(value, rows, cols, name):
     return LTI(None, None, None, gain)
 
 
-def feedback(sys1, sys2=1, sign=-1, inputs=None, outputs=None):
+def feedback(sys1: LTI, sys2: LTI | ArrayLike = 1, sign: int = -1,
+             inputs: Sequence[int] | None = None,
+             outputs: Sequence[int] | None = None) -> LTI:
     """sys1 with sys2 in its feedback path (u = v + sign sys2 y), over the
     inputs and outputs given (0-based lists; None: all): an LTI from v to
     y. sys2 may be an LTI or a gain (a number or a matrix)."""
@@ -158,16 +170,16 @@ def _join(function, first, second):
                             second._handle))
 
 
-def series(first, second):
+def series(first: LTI, second: LTI) -> LTI:
     """second after first: y = second(first(u))."""
     return _join(lib.kiwi_lti_series, first, second)
 
 
-def parallel(first, second):
+def parallel(first: LTI, second: LTI) -> LTI:
     """first + second on the same inputs."""
     return _join(lib.kiwi_lti_parallel, first, second)
 
 
-def append(first, second):
+def append(first: LTI, second: LTI) -> LTI:
     """first and second side by side (block diagonal)."""
     return _join(lib.kiwi_lti_append, first, second)

@@ -4,9 +4,13 @@ speed loop against its logs (validate), the grey-box fit of parameters
 (fit) and the black box of every motor (ident). The runs' columns are the
 Robotino 2 logs' names by default, for as many motors as the robot has
 wheels (m1setvel.., m1vel.., m1cur..)."""
+from __future__ import annotations
+
 import os
+from collections.abc import Iterable, Mapping, Sequence
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ._arrays import as_vector, ptr, text
 from ._errors import check, create, new_error
@@ -27,7 +31,8 @@ class Measurement:
         self._handle = ffi.gc(handle, lib.kiwi_measurement_free)
 
     @classmethod
-    def load(cls, path, format="auto"):
+    def load(cls, path: str | os.PathLike, format: str = "auto"
+             ) -> "Measurement":
         path = os.fspath(path)
         if format == "auto":
             with open(path, "rb") as f:
@@ -45,7 +50,8 @@ class Measurement:
                           text(path, "path"), fmt))
 
     @classmethod
-    def from_arrays(cls, t, columns):
+    def from_arrays(cls, t: ArrayLike, columns: Mapping[str, ArrayLike]
+                    ) -> "Measurement":
         """A measurement of times t (s) and columns, a dict name -> values
         (len(t) each)."""
         t = as_vector(t, None, "t")
@@ -58,23 +64,23 @@ class Measurement:
                           t.size, len(names), ptr(t), ptr(values), array,
                           ffi.NULL))
 
-    def __len__(self):
+    def __len__(self) -> int:
         return int(lib.kiwi_measurement_row_count(self._handle))
 
     @property
-    def t(self):
+    def t(self) -> np.ndarray:
         """The times, s."""
         return np.frombuffer(ffi.buffer(lib.kiwi_measurement_time(
             self._handle), 8 * len(self)), np.float64).copy()
 
     @property
-    def names(self):
+    def names(self) -> list[str]:
         """The columns' names (the time's not among them)."""
         return [ffi.string(lib.kiwi_measurement_name(self._handle, k))
                 .decode() for k in
                 range(lib.kiwi_measurement_column_count(self._handle))]
 
-    def __getitem__(self, name):
+    def __getitem__(self, name: str) -> np.ndarray:
         try:
             k = self.names.index(name)
         except ValueError:
@@ -104,7 +110,8 @@ def _measures(fit):
             "speed_pooled": fit.pooled[0], "current_pooled": fit.pooled[1]}
 
 
-def validate(model, run):
+def validate(model: Params | LTI, run: Measurement
+             ) -> tuple[dict, np.ndarray, np.ndarray | None]:
     """A run against a model, as `kiwi validate` measures it: model a Params
     (the robot inside its speed loop, kiwi_run_simulate) or a discrete LTI
     black box (speeds only). Returns (measures, speed, current): a dict of
@@ -136,8 +143,10 @@ def validate(model, run):
     return _measures(fit), speed, current
 
 
-def fit(start, runs, free, starts=3, current_weight=1.0, threads=0,
-        fixed=None):
+def fit(start: Params, runs: Iterable[Measurement], free: Iterable[str],
+        starts: int = 3, current_weight: float = 1.0, threads: int = 0,
+        fixed: Sequence[Mapping[str, float]] | None = None
+        ) -> tuple[Params, dict]:
     """Grey-box identification (kiwi_fit, Levenberg-Marquardt): the
     parameters named in `free` (NAME, NAME_* tied over the wheels, or
     NAME@GROUP) fitted to the runs (Measurements) from `start` (Params).
@@ -191,7 +200,8 @@ def fit(start, runs, free, starts=3, current_weight=1.0, threads=0,
     return Params(out[0]), result
 
 
-def ident(runs, ts=0.03, order=0, motors=3):
+def ident(runs: Iterable[Measurement], ts: float = 0.03, order: int = 0,
+          motors: int = 3) -> LTI:
     """The black box of every motor (kiwi_run_identify, subspace N4SID):
     each motor's set-point to its speed identified from all runs at the
     sampling time ts (s), order 0 choosing it from the singular values; a

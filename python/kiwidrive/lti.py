@@ -2,12 +2,18 @@
 structure, DC gain, transfer functions, frequency responses, step and
 impulse responses, sampled models. Matrices are NumPy float64 arrays in
 row-major order: A (n, n), B (n, m), C (p, n), D (p, m)."""
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ._arrays import (as_matrix, as_vector, empty, floats, pairs_to_complex,
                       ptr, text)
 from ._errors import check, create, new_error
 from ._kiwi import ffi, lib
+from .params import Params
 
 __all__ = ["LTI", "model"]
 
@@ -52,7 +58,10 @@ class LTI:
     (name, unit) pairs. A system with no states (a static gain) takes
     A = B = C = None and D of shape (p, m)."""
 
-    def __init__(self, A, B, C, D=None, ts=None, names=None, _handle=None):
+    def __init__(self, A: ArrayLike | None, B: ArrayLike | None,
+                 C: ArrayLike | None, D: ArrayLike | None = None,
+                 ts: float | None = None, names: Mapping | None = None,
+                 _handle=None) -> None:
         if _handle is not None:
             self._handle = ffi.gc(_handle, lib.kiwi_lti_free)
             return
@@ -92,7 +101,7 @@ class LTI:
         return cls(None, None, None, _handle=handle)
 
     @classmethod
-    def from_scipy(cls, system):
+    def from_scipy(cls, system) -> "LTI":
         """The LTI of a scipy.signal StateSpace (or anything with A, B, C,
         D and dt: None for continuous)."""
         ss = system.to_ss() if hasattr(system, "to_ss") else system
@@ -100,14 +109,14 @@ class LTI:
         return cls(ss.A, ss.B, ss.C, ss.D, ts=None if not dt else float(dt))
 
     @classmethod
-    def from_json(cls, contents, source="json"):
+    def from_json(cls, contents: str, source: str = "json") -> "LTI":
         """The system of a JSON text as `kiwi model --format json` writes
         it."""
         data = text(contents, "contents")
         return cls._wrap(create(lib.kiwi_lti_parse_json, "kiwi_lti", data,
                                 len(data), text(source, "source")))
 
-    def to_json(self):
+    def to_json(self) -> str:
         """The JSON text of the system (matrices, names, units, ts)."""
         length = ffi.new("size_t *")
         err = new_error()
@@ -125,28 +134,28 @@ class LTI:
             return signal.StateSpace(self.A, self.B, self.C, self.D)
         return signal.StateSpace(self.A, self.B, self.C, self.D, dt=self.ts)
 
-    def copy(self):
+    def copy(self) -> "LTI":
         """An independent copy."""
         return LTI._wrap(create(lib.kiwi_lti_copy, "kiwi_lti", self._handle))
 
     # sizes and matrices
     @property
-    def states(self):
+    def states(self) -> int:
         """n, the number of states."""
         return int(lib.kiwi_lti_state_count(self._handle))
 
     @property
-    def inputs(self):
+    def inputs(self) -> int:
         """m, the number of inputs."""
         return int(lib.kiwi_lti_input_count(self._handle))
 
     @property
-    def outputs(self):
+    def outputs(self) -> int:
         """p, the number of outputs."""
         return int(lib.kiwi_lti_output_count(self._handle))
 
     @property
-    def ts(self):
+    def ts(self) -> float | None:
         """The sampling time in s, or None for a continuous system."""
         ts = lib.kiwi_lti_ts(self._handle)
         return None if ts == 0.0 else ts
@@ -179,21 +188,21 @@ class LTI:
         """The feedthrough matrix, (p, m)."""
         return self._matrix(lib.KIWI_LTI_D, self.outputs, self.inputs)
 
-    def names(self, kind):
+    def names(self, kind: str) -> list[str]:
         """The names of "states", "inputs" or "outputs"."""
         count = {"states": self.states, "inputs": self.inputs,
                  "outputs": self.outputs}[kind]
         return [ffi.string(lib.kiwi_lti_name(self._handle, _KINDS[kind], k))
                 .decode() for k in range(count)]
 
-    def units(self, kind):
+    def units(self, kind: str) -> list[str]:
         """The units of "states", "inputs" or "outputs" ("" when none)."""
         count = {"states": self.states, "inputs": self.inputs,
                  "outputs": self.outputs}[kind]
         return [ffi.string(lib.kiwi_lti_unit(self._handle, _KINDS[kind], k))
                 .decode() for k in range(count)]
 
-    def set_names(self, kind, values):
+    def set_names(self, kind: str, values: Iterable) -> None:
         """Names (or (name, unit) pairs) of "states", "inputs" or
         "outputs", one each."""
         values = list(values)
@@ -214,7 +223,7 @@ class LTI:
                 f"{self.inputs} inputs, {self.outputs} outputs>")
 
     # analysis
-    def poles(self):
+    def poles(self) -> np.ndarray:
         """The eigenvalues of A (1/s, or z for a discrete system), sorted."""
         n = self.states
         out = empty(max(n, 1), 2)
@@ -222,7 +231,7 @@ class LTI:
         check(lib.kiwi_lti_poles(self._handle, ptr(out), 2 * n, err), err)
         return pairs_to_complex(out[:n])
 
-    def zeros(self):
+    def zeros(self) -> np.ndarray:
         """The invariant zeros (transmission zeros of a minimal system)."""
         n = self.states
         out = empty(max(n, 1), 2)
@@ -232,7 +241,7 @@ class LTI:
                                  n, count, ffi.NULL, err), err)
         return pairs_to_complex(out[:count[0]])
 
-    def structure(self):
+    def structure(self) -> dict:
         """Controllability and observability (staircase forms): a dict of
         ctrb_rank, obsv_rank, controllable, observable, stabilizable,
         detectable."""
@@ -247,15 +256,15 @@ class LTI:
                 "stabilizable": bool(out.stabilizable),
                 "detectable": bool(out.detectable)}
 
-    def is_controllable(self):
+    def is_controllable(self) -> bool:
         """Whether (A, B) is controllable."""
         return self.structure()["controllable"]
 
-    def is_observable(self):
+    def is_observable(self) -> bool:
         """Whether (A, C) is observable."""
         return self.structure()["observable"]
 
-    def stability(self):
+    def stability(self) -> str:
         """"stable", "marginal" or "unstable"."""
         out = ffi.new("kiwi_stability *")
         err = new_error()
@@ -263,7 +272,7 @@ class LTI:
                                      ffi.NULL, err), err)
         return ffi.string(lib.kiwi_stability_name(out[0])).decode()
 
-    def dc_gain(self):
+    def dc_gain(self) -> np.ndarray:
         """The steady-state gain, (p, m); +-inf where an integrator makes
         it infinite."""
         p, m = self.outputs, self.inputs
@@ -280,7 +289,7 @@ class LTI:
                                        err), err)
         return ffi.gc(out[0], lib.kiwi_transfer_free)
 
-    def tf(self):
+    def tf(self) -> list[list[tuple[np.ndarray, np.ndarray]]]:
         """Every channel's transfer function as (num, den) coefficient arrays,
         highest power first, den monic: a list of p lists of m pairs, each
         on its own minimal realisation."""
@@ -300,7 +309,7 @@ class LTI:
             rows.append(row)
         return rows
 
-    def zpk(self):
+    def zpk(self) -> list[list[tuple[np.ndarray, np.ndarray, float]]]:
         """Every channel's zeros, poles and gain: a list of p lists of m
         (zeros, poles, gain) triples (complex arrays, a float)."""
         t = self._transfer()
@@ -320,7 +329,7 @@ class LTI:
             rows.append(row)
         return rows
 
-    def freqresp(self, w):
+    def freqresp(self, w: ArrayLike) -> np.ndarray:
         """The frequency response at w (rad/s): a complex array of shape
         (outputs, inputs, len(w)), as python-control's."""
         w = as_vector(w, None, "w")
@@ -331,7 +340,7 @@ class LTI:
                                     ptr(im), p * m * count, err), err)
         return re + 1j * im
 
-    def bode(self, w):
+    def bode(self, w: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
         """Magnitude (dB) and phase (deg, unwrapped) at w (rad/s): two arrays
         of shape (outputs, inputs, len(w))."""
         w = as_vector(w, None, "w")
@@ -355,33 +364,37 @@ class LTI:
                        m * p * k, steps, err), err)
         return dt * np.arange(k), np.transpose(y, (2, 1, 0)).copy()
 
-    def step(self, t_end, dt, rtol=None, atol=None):
+    def step(self, t_end: float, dt: float, rtol: float | None = None,
+             atol: float | None = None) -> tuple[np.ndarray, np.ndarray]:
         """Unit step responses of every input from rest on 0, dt, ..,
         t_end (s): (t, y) with y of shape (len(t), outputs, inputs)."""
         return self._response(lib.kiwi_lti_step_response, t_end, dt, rtol,
                               atol)
 
-    def impulse(self, t_end, dt, rtol=None, atol=None):
+    def impulse(self, t_end: float, dt: float, rtol: float | None = None,
+                atol: float | None = None) -> tuple[np.ndarray, np.ndarray]:
         """Unit impulse responses, laid out as step()'s."""
         return self._response(lib.kiwi_lti_impulse_response, t_end, dt, rtol,
                               atol)
 
-    def c2d(self, ts, method="zoh", prewarp=None):
+    def c2d(self, ts: float, method: str = "zoh",
+            prewarp: float | None = None) -> "LTI":
         """The system sampled at ts (s): method zoh, foh, tustin, prewarp
         (at prewarp rad/s), matched, impulse, euler or backward."""
         return LTI._wrap(create(lib.kiwi_lti_c2d, "kiwi_lti", self._handle,
                                 float(ts), _c2d_options(method, prewarp)))
 
-    def d2c(self, method="zoh", prewarp=None):
+    def d2c(self, method: str = "zoh", prewarp: float | None = None
+            ) -> "LTI":
         """The continuous system of a sampled one: zoh, tustin or prewarp."""
         return LTI._wrap(create(lib.kiwi_lti_d2c, "kiwi_lti", self._handle,
                                 _c2d_options(method, prewarp)))
 
 
-def model(params):
+def model(params: Params) -> LTI:
     """The linear model of a robot (kiwi_model_create): the Kiwi's 9 states
     or a layout's 6 + N, with the library's names and units."""
-    if not hasattr(params, "wheels"):
+    if not isinstance(params, Params):
         raise TypeError("model: a Params")
     return LTI._wrap(create(lib.kiwi_model_create, "kiwi_lti",
                             params._handle))

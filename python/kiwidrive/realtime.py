@@ -2,7 +2,10 @@
 allocation-free discrete step of a sampled model, a discrete controller,
 and a live simulation whose inputs change while it runs. Stepper.run and
 Controller.run step a whole NumPy array in one C call."""
+from __future__ import annotations
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ._arrays import as_matrix, as_vector, empty, ptr
 from ._errors import check, create, new_error
@@ -17,7 +20,7 @@ class Stepper:
     """x[k+1] = A x[k] + B u[k], y[k] = C x[k] + D u[k] of a discrete LTI,
     from x = 0 (or reset(x0))."""
 
-    def __init__(self, sys):
+    def __init__(self, sys: LTI) -> None:
         if not isinstance(sys, LTI):
             raise TypeError("Stepper: a discrete LTI")
         self._handle = ffi.gc(create(lib.kiwi_stepper_create, "kiwi_stepper",
@@ -28,12 +31,13 @@ class Stepper:
         self._y = empty(self.outputs)
         self._y_ptr = ffi.from_buffer("double[]", self._y)
 
-    def reset(self, x0=None):
+    def reset(self, x0: ArrayLike | None = None) -> None:
         """The state x0 (None: zero)."""
         x = None if x0 is None else as_vector(x0, self.states, "x0")
         lib.kiwi_stepper_reset(self._handle, ptr(x))
 
-    def step(self, u, out=None):
+    def step(self, u: ArrayLike, out: np.ndarray | None = None
+             ) -> np.ndarray:
         """One step with input u (inputs values): y[k], a new array, or
         written into `out` (a float64 array of `outputs` values) and
         returned, without allocating. A C-contiguous float64 u of the
@@ -56,7 +60,7 @@ class Stepper:
                               ffi.from_buffer("double[]", out))
         return out
 
-    def run(self, u):
+    def run(self, u: ArrayLike) -> np.ndarray:
         """len(u) steps with the rows of u (steps, inputs) in one C call:
         y (steps, outputs)."""
         u = np.asarray(u, dtype=np.float64)
@@ -68,7 +72,7 @@ class Stepper:
         return y
 
     @property
-    def state(self):
+    def state(self) -> np.ndarray:
         """x[k], a copy."""
         data = lib.kiwi_stepper_state(self._handle)
         return np.frombuffer(ffi.buffer(data, 8 * self.states),
@@ -80,7 +84,7 @@ class Controller:
     references r and the rest the plant's measurements y, its outputs the
     plant's inputs u (kiwi_controller)."""
 
-    def __init__(self, law, references=0):
+    def __init__(self, law: LTI, references: int = 0) -> None:
         if not isinstance(law, LTI):
             raise TypeError("Controller: a discrete LTI law")
         if not isinstance(references, int) or references < 0:
@@ -96,11 +100,11 @@ class Controller:
         self.ts = lib.kiwi_controller_ts(h)
         self._u = empty(self.outputs)
 
-    def reset(self, x0=None):
+    def reset(self, x0: ArrayLike | None = None) -> None:
         x = None if x0 is None else as_vector(x0, self.states, "x0")
         lib.kiwi_controller_reset(self._handle, ptr(x))
 
-    def step(self, r, y):
+    def step(self, r: ArrayLike, y: ArrayLike) -> np.ndarray:
         """One sample: the voltages u for references r and measurements y."""
         r = as_vector(r, self.references, "r") if self.references else None
         y = as_vector(y, self.measurements, "y")
@@ -113,7 +117,8 @@ class Live:
     continuous LTI or an ExtendedModel. set_input(u), advance(dt), read()
     -> (t, x, y); safe to feed from one thread while another advances."""
 
-    def __init__(self, sys, rtol=None, atol=None):
+    def __init__(self, sys: LTI | ExtendedModel, rtol: float | None = None,
+                 atol: float | None = None) -> None:
         out = ffi.new("kiwi_live **")
         err = new_error()
         options = _sim_options(rtol, atol)
@@ -130,19 +135,19 @@ class Live:
         self.inputs = int(lib.kiwi_live_input_count(self._handle))
         self.outputs = int(lib.kiwi_live_output_count(self._handle))
 
-    def set_input(self, u):
+    def set_input(self, u: ArrayLike) -> None:
         """The inputs from now on (held)."""
         u = as_vector(u, self.inputs, "u")
         err = new_error()
         check(lib.kiwi_live_set_input(self._handle, ptr(u), self.inputs, err),
               err)
 
-    def advance(self, dt):
+    def advance(self, dt: float) -> None:
         """Integrates dt more seconds (the GIL released)."""
         err = new_error()
         check(lib.kiwi_live_advance(self._handle, float(dt), err), err)
 
-    def read(self):
+    def read(self) -> tuple[float, np.ndarray, np.ndarray]:
         """(t, x, y): the time (s), the state and the outputs now."""
         t = ffi.new("double *")
         x, y = empty(self.states), empty(self.outputs)
@@ -151,6 +156,6 @@ class Live:
                                  self.outputs, err), err)
         return t[0], x, y
 
-    def reset(self):
+    def reset(self) -> None:
         """Back to rest at t = 0."""
         lib.kiwi_live_reset(self._handle)

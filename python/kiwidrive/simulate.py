@@ -2,12 +2,16 @@
 kiwi/extended.h): a linear system, or a robot's extended model (voltage
 limit, Coulomb and Stribeck friction, the pose), driven by a table of
 inputs. The GIL is released while CVODE runs."""
+from __future__ import annotations
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ._arrays import as_matrix, as_vector, empty, ptr
 from ._errors import check, new_error
 from ._kiwi import ffi, lib
 from .lti import LTI, _sim_options
+from .params import Params
 
 __all__ = ["ExtendedModel", "extended_model", "simulate"]
 
@@ -18,7 +22,8 @@ class ExtendedModel:
     linear model's outputs, then the pose. saturation clips every voltage
     to V_supply, friction adds each wheel's Tc_i, Ts_i."""
 
-    def __init__(self, params, saturation=False, friction=False):
+    def __init__(self, params: Params, saturation: bool = False,
+                 friction: bool = False) -> None:
         self.params = params.copy()
         self.saturation = bool(saturation)
         self.friction = bool(friction)
@@ -40,14 +45,17 @@ def _model_of(params):
     return model(params)
 
 
-def extended_model(params, saturation=False, friction=False):
+def extended_model(params: Params, saturation: bool = False,
+                   friction: bool = False) -> ExtendedModel:
     """The robot's extended model (ExtendedModel): the pose always, the
     voltage limit (V_supply) and friction (Tc_i, Ts_i) when asked."""
     return ExtendedModel(params, saturation, friction)
 
 
-def simulate(sys, t, u=None, x0=None, hold="zoh", rtol=None, atol=None,
-             return_x=False):
+def simulate(sys: LTI | ExtendedModel, t: ArrayLike,
+             u: ArrayLike | None = None, x0: ArrayLike | None = None,
+             hold: str = "zoh", rtol: float | None = None,
+             atol: float | None = None, return_x: bool = False):
     """Simulates a continuous LTI or an ExtendedModel on the times t (s,
     increasing) from x0 (None: rest), u given at those times (shape
     (len(t), inputs), held from each time to the next ("zoh") or linear

@@ -1,6 +1,8 @@
 """Parameter sweeps and Monte Carlo studies (kiwi/sweep.h): a JSON
 specification, its samples computed on every core (the GIL released), the
 rows as a NumPy array in sample order."""
+from __future__ import annotations
+
 import os
 
 import numpy as np
@@ -31,28 +33,28 @@ class Sweep:
     (samples,), 0 for a sample that went well, a negative KIWI_E* status
     for one that did not; its row is NaN)."""
 
-    def __init__(self, contents, origin="spec"):
+    def __init__(self, contents: str, origin: str = "spec") -> None:
         data = text(contents, "contents")
         self._handle = ffi.gc(create(lib.kiwi_sweep_parse, "kiwi_sweep", data,
                                      len(data), text(origin, "origin")),
                               lib.kiwi_sweep_free)
 
     @classmethod
-    def load(cls, path):
+    def load(cls, path: str | os.PathLike) -> "Sweep":
         with open(os.fspath(path), encoding="utf-8") as f:
             return cls(f.read(), os.fspath(path))
 
     @property
-    def samples(self):
+    def samples(self) -> int:
         return int(lib.kiwi_sweep_sample_count(self._handle))
 
     @property
-    def columns(self):
+    def columns(self) -> list[str]:
         return [ffi.string(lib.kiwi_sweep_column_name(self._handle, k))
                 .decode() for k in
                 range(lib.kiwi_sweep_column_count(self._handle))]
 
-    def sample(self, k):
+    def sample(self, k: int) -> tuple[np.ndarray, int]:
         """Row k: (values, status)."""
         if not isinstance(k, int) or not 0 <= k < self.samples:
             raise ValueError(f"sample {k!r}: 0 to {self.samples - 1}")
@@ -64,7 +66,7 @@ class Sweep:
             "double *", ffi.from_buffer(values)), count, status, err), err)
         return values, status[0]
 
-    def run(self, threads=0):
+    def run(self, threads: int = 0) -> tuple[np.ndarray, np.ndarray]:
         """Every sample on `threads` threads (0: every core)."""
         count = lib.kiwi_sweep_column_count(self._handle)
         state = {"first": 0, "values": np.full((self.samples, count), np.nan),

@@ -124,3 +124,34 @@ def test_static_gain_and_bad_shapes():
         kd.LTI([[-1.0]], [[1.0]], [[1.0]]).c2d(0.1, method="nonsense")
     with pytest.raises(kd.KiwiError):
         kd.LTI([[-1.0]], [[1.0]], [[1.0]]).c2d(-0.1)
+
+
+def second_order():
+    """A lightly damped SISO system: 4 / (s^2 + 0.4 s + 4)."""
+    return kd.LTI([[0.0, 1.0], [-4.0, -0.4]], [[0.0], [4.0]], [[1.0, 0.0]])
+
+
+@pytest.mark.filterwarnings("ignore:Badly conditioned")  # SciPy's ss2tf
+def test_siso_against_scipy_bode_tf_zpk_impulse():
+    sys = second_order()
+    w = np.logspace(-1, 1.5, 200)
+    mag, phase = sys.bode(w)
+    _, smag, sphase = signal.bode(sys.to_scipy(), w)
+    np.testing.assert_allclose(mag[0, 0], smag, rtol=1e-9, atol=1e-9)
+    np.testing.assert_allclose(phase[0, 0], sphase, rtol=1e-9, atol=1e-9)
+    num, den = sys.tf()[0][0]
+    snum, sden = signal.ss2tf(sys.A, sys.B, sys.C, sys.D)
+    np.testing.assert_allclose(den, sden, rtol=1e-12)
+    # SciPy's numerator carries rounding (-3e-16 s) in its leading terms
+    lead = snum[0].size - num.size
+    np.testing.assert_allclose(num, snum[0][lead:], rtol=1e-12)
+    assert np.all(np.abs(snum[0][:lead]) < 1e-12)
+    zeros, poles, gain = sys.zpk()[0][0]
+    _, sp, sk = signal.ss2zpk(sys.A, sys.B, sys.C, sys.D)
+    assert zeros.size == 0
+    np.testing.assert_allclose(np.sort_complex(poles), np.sort_complex(sp),
+                               rtol=1e-12)
+    assert gain == pytest.approx(sk, rel=1e-12)
+    t, y = sys.impulse(5.0, 0.01)
+    _, sy = signal.impulse(sys.to_scipy(), T=t)
+    np.testing.assert_allclose(y[:, 0, 0], sy, rtol=1e-6, atol=1e-7)

@@ -77,3 +77,29 @@ def test_no_leak_over_a_million_calls(ethon_model):
         stepper.step(u)
     grown = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss - before
     assert grown < 2048  # KiB: a leak of 8 bytes a call would be 8 MB
+
+
+def test_controller_of_a_discrete_pi():
+    # u[k] = kp e[k] + ki T sum e: x[k+1] = x + T e, u = ki x + kp e
+    kp, ki, T = 0.5, 4.0, 0.01
+    law = kd.LTI([[1.0]], [[T, -T]], [[ki]], [[kp, -kp]], ts=T)
+    controller = kd.Controller(law, references=1)
+    assert (controller.references, controller.measurements) == (1, 1)
+    x, rng = 0.0, np.random.default_rng(3)
+    for _ in range(50):
+        r, y = rng.normal(), rng.normal()
+        e = r - y
+        assert controller.step([r], [y])[0] == pytest.approx(ki * x + kp * e,
+                                                              rel=1e-12)
+        x += T * e
+
+
+def test_live_extended(ethon):
+    live = kd.Live(kd.extended_model(ethon, friction=False))
+    assert (live.states, live.outputs) == (12, 15)
+    live.set_input([2.0, 0.0, -2.0])
+    live.advance(0.1)
+    t, x, y = live.read()
+    alone = kd.simulate(kd.extended_model(ethon), [0.0, 0.1],
+                        np.tile([2.0, 0.0, -2.0], (2, 1)))
+    np.testing.assert_allclose(y, alone[-1], rtol=1e-6, atol=1e-9)
