@@ -314,7 +314,7 @@ static void every_help_is_generated(void **state) {
     ++commands;
     at = strchr(at, '\n') + 1;
   }
-  assert_int_equal(commands, 30);
+  assert_int_equal(commands, 31);
   run_free(&list);
 }
 

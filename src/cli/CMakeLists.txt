@@ -34,6 +34,8 @@ add_executable(kiwi_cli
   cmd_live.c
   cmd_model.c
   cmd_export.c
+  cmd_codegen.c
+  codegen_write.c
   cmd_params.c
   params_write.c
   cmd_plot.c

@@ -56,6 +56,8 @@ typedef struct cli_options {
   const char *fb_inputs, *fb_outputs;       /* kiwi feedback: lists */
   const char *quantised;                    /* kiwi loop: outputs list */
   const char *design;                       /* kiwi body-law: pi, lqi, lqg */
+  const char *law, *prefix; /* kiwi codegen: plant, pi, lqi, lqg; NAME */
+  int single;               /* kiwi codegen --float */
   double bandwidth, speed_noise, voltage_noise; /* rad/s, rad/s, V */
   int has_bandwidth, has_speed_noise, has_voltage_noise;
   /* measured runs: kiwi fit, kiwi validate */
@@ -143,6 +145,7 @@ extern const size_t cli_command_count;
 #define CLI_MAX_STATES 1000u
 
 extern const cli_command cli_model;
+extern const cli_command cli_codegen;
 extern const cli_command cli_params;
 extern const cli_command cli_analyze;
 extern const cli_command cli_tf;
@@ -294,6 +297,12 @@ void cli_run_free(cli_run *run);
 
 /* What the options name, for headings: the file, or the built-in Ethon. */
 const char *cli_source(const cli_options *options);
+
+/* kiwi codegen (codegen_write.c): the discrete sys as DIR/PREFIX.h and
+ * DIR/PREFIX.c, in float when `single`; `what` says in their comments
+ * what made them. CLI_EWRITE naming a file that cannot be written. */
+int cli_codegen_write(const kiwi_lti *sys, const char *prefix, int single,
+                      const char *dir, const char *what, kiwi_error *err);
 
 /* Ends a command's output: flushes stdout, reporting a write failure. */
 int cli_finish(void);

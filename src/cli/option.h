@@ -92,7 +92,8 @@ int cli_choose_method(const char *value, struct cli_options *options);
 extern const char *const cli_forms[],
     *const cli_norms[], *const cli_designs[], *const cli_time_units[],
                                                   *const cli_subspace_methods[],
-                                                      *const cli_delimiters[];
+                                                      *const cli_delimiters[],
+                                                          *const cli_laws[];
 
 /*
  * The rules shared by several commands: each option's name, value and

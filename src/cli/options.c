@@ -22,6 +22,7 @@ static int cli_usage_error(const cli_command *command, const char *what,
 const char *const cli_forms[] = {"filter", "predictor", NULL};
 const char *const cli_norms[] = {"h2", "hinf", NULL};
 const char *const cli_designs[] = {"pi", "lqi", "lqg", NULL};
+const char *const cli_laws[] = {"plant", "pi", "lqi", "lqg", NULL};
 const char *const cli_time_units[] = {"s", "ms", "us", NULL};
 const char *const cli_subspace_methods[] = {"n4sid", "moesp", NULL};
 const char *const cli_delimiters[] = {"comma", "semicolon", "tab", NULL};
