@@ -298,6 +298,13 @@ void cli_run_free(cli_run *run);
 /* What the options name, for headings: the file, or the built-in Ethon. */
 const char *cli_source(const cli_options *options);
 
+/* The body-velocity law's options (kiwi/control_laws.h) of --bandwidth,
+ * --speed-noise, --voltage-noise and the design named (pi, lqi, lqg;
+ * NULL: the default), as kiwi body-law and kiwi codegen take them
+ * (cmd_body_law.c). */
+kiwi_body_options cli_body_options(const cli_options *options,
+                                   const char *design);
+
 /* kiwi codegen (codegen_write.c): the discrete sys as DIR/PREFIX.h and
  * DIR/PREFIX.c, in float when `single`; `what` says in their comments
  * what made them. CLI_EWRITE naming a file that cannot be written. */

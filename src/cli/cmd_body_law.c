@@ -9,21 +9,27 @@
 #include "cli.h"
 #include "kiwi/control_laws.h"
 
-static int cli_body_law_run(const cli_options *options) {
-  kiwi_error err = KIWI_ERROR_INIT;
-  kiwi_params *params = NULL;
-  kiwi_lti *law = NULL;
+kiwi_body_options cli_body_options(const cli_options *options,
+                                   const char *design) {
   kiwi_body_options o = KIWI_BODY_OPTIONS_INIT;
-  if (options->design != NULL) {
-    o.design = strcmp(options->design, "pi") == 0    ? KIWI_BODY_PI
-               : strcmp(options->design, "lqg") == 0 ? KIWI_BODY_LQG
-                                                     : KIWI_BODY_LQI;
+  if (design != NULL) {
+    o.design = strcmp(design, "pi") == 0    ? KIWI_BODY_PI
+               : strcmp(design, "lqg") == 0 ? KIWI_BODY_LQG
+                                            : KIWI_BODY_LQI;
   }
   o.bandwidth = options->has_bandwidth ? options->bandwidth : o.bandwidth;
   o.speed_noise =
       options->has_speed_noise ? options->speed_noise : o.speed_noise;
   o.voltage_noise =
       options->has_voltage_noise ? options->voltage_noise : o.voltage_noise;
+  return o;
+}
+
+static int cli_body_law_run(const cli_options *options) {
+  kiwi_error err = KIWI_ERROR_INIT;
+  kiwi_params *params = NULL;
+  kiwi_lti *law = NULL;
+  kiwi_body_options o = cli_body_options(options, options->design);
   int status = cli_load_params(options, &params, &err);
   if (status == KIWI_OK) {
     status = kiwi_body_law(&law, params, options->has_ts ? options->ts : 0.001,

@@ -67,15 +67,7 @@ static int cli_codegen_law(const cli_options *options, kiwi_lti **out,
                      "--system (--law plant writes any system)",
                      options->law);
   }
-  kiwi_body_options o = KIWI_BODY_OPTIONS_INIT;
-  o.design = strcmp(options->law, "pi") == 0    ? KIWI_BODY_PI
-             : strcmp(options->law, "lqg") == 0 ? KIWI_BODY_LQG
-                                                : KIWI_BODY_LQI;
-  o.bandwidth = options->has_bandwidth ? options->bandwidth : o.bandwidth;
-  o.speed_noise =
-      options->has_speed_noise ? options->speed_noise : o.speed_noise;
-  o.voltage_noise =
-      options->has_voltage_noise ? options->voltage_noise : o.voltage_noise;
+  kiwi_body_options o = cli_body_options(options, options->law);
   kiwi_params *params = NULL;
   int status = cli_load_params(options, &params, err);
   if (status == KIWI_OK) {
