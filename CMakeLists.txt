@@ -284,6 +284,23 @@ endif()
 # and SciPy for its tests).
 option(KIWI_BUILD_PYTHON "Build the Python package kiwidrive in the build tree" ON)
 if(KIWI_BUILD_PYTHON AND NOT KIWI_SANITIZE AND NOT KIWI_TEST_LAUNCHER)
+  # The first python3 on PATH may be one without Debian's packages (a
+  # pyenv or conda one): take the first candidate that imports cffi and
+  # NumPy, Debian's /usr/bin/python3 last, unless the caller chose one.
+  if(NOT Python3_EXECUTABLE)
+    find_program(KIWI_PATH_PYTHON3 NAMES python3 NO_CACHE)
+    foreach(candidate IN ITEMS ${KIWI_PATH_PYTHON3} /usr/bin/python3)
+      if(EXISTS "${candidate}")
+        execute_process(COMMAND "${candidate}" -c "import cffi, numpy"
+          RESULT_VARIABLE KIWI_CANDIDATE_IMPORTS OUTPUT_QUIET ERROR_QUIET)
+        if(KIWI_CANDIDATE_IMPORTS EQUAL 0)
+          set(Python3_EXECUTABLE "${candidate}" CACHE FILEPATH
+              "Python 3 interpreter for the kiwidrive package")
+          break()
+        endif()
+      endif()
+    endforeach()
+  endif()
   find_package(Python3 COMPONENTS Interpreter Development.Module)
   set(KIWI_PYTHON_READY OFF)
   if(Python3_FOUND)
