@@ -24,8 +24,20 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
 find_library(KIWI_LIBM m)
 # SLICOT (Fortran 77; Debian ships no pkg-config file for it). Its shared
-# library brings libgfortran along by itself.
-find_library(KIWI_SLICOT slicot REQUIRED)
+# library brings libgfortran along by itself. Debian's SLICOT is GPL-2+:
+# a binary that links it is covered by the GPL (README, "Licences").
+# -DKIWI_SLICOT=OFF builds the library without it: the functions that need
+# it return KIWI_EUNAVAILABLE (kiwi_build_has, docs/embedded.md).
+option(KIWI_SLICOT "Link SLICOT (GPL-2+): zeros, Riccati designs, placement, norms, subspace identification" ON)
+if(KIWI_SLICOT)
+  find_library(KIWI_SLICOT_LIBRARY slicot REQUIRED)
+  set(KIWI_SLICOT_LINK ${KIWI_SLICOT_LIBRARY})
+  set(KIWI_PC_SLICOT " -lslicot")
+else()
+  set(KIWI_SLICOT_LINK "")
+  set(KIWI_PC_SLICOT "")
+  message(STATUS "libkiwidrive: built without SLICOT (-DKIWI_SLICOT=OFF)")
+endif()
 # SUNDIALS (CVODE, serial vectors, dense matrix and solver) by its CMake
 # package, as Debian's libsundials-dev installs it.
 find_package(SUNDIALS REQUIRED)
@@ -84,7 +96,9 @@ endif()
 set(KIWI_SOURCES
   # one folder a layer; which layer may include from which is stated once,
   # in .ci/layers (USES), and checked there
+  src/numeric/balance.c
   src/numeric/bode_points.c
+  src/numeric/slicot_guard.c
   src/numeric/dense.c
   src/numeric/expm.c
   src/numeric/logm.c
@@ -161,6 +175,9 @@ set(KIWI_SOURCES
   src/sweep/metrics.c
   src/sweep/spec.c
   src/sweep/sweep.c)
+if(NOT KIWI_SLICOT)
+  list(APPEND KIWI_SOURCES src/numeric/slicot_absent.c)
+endif()
 
 set(KIWI_GENERATED_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/include)
 configure_file(include/kiwi/version.h.in ${KIWI_GENERATED_INCLUDE}/kiwi/version.h @ONLY)
@@ -188,6 +205,9 @@ set_target_properties(kiwi_base PROPERTIES
   POSITION_INDEPENDENT_CODE ON
   C_VISIBILITY_PRESET hidden)
 target_link_libraries(kiwi_base PRIVATE kiwi_warnings)
+if(KIWI_SLICOT)
+  target_compile_definitions(kiwi_base PRIVATE KIWI_HAVE_SLICOT)
+endif()
 target_link_libraries(kiwi_base INTERFACE Threads::Threads ${CMAKE_DL_LIBS})
 
 # The shared library: only KIWI_EXPORT symbols are visible.
@@ -250,7 +270,7 @@ foreach(target kiwi kiwi_static)
     PRIVATE src)
   target_link_libraries(${target} PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial
     SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixsparse
-    SUNDIALS::sunlinsolklu ${KIWI_SLICOT} PkgConfig::LAPACKE
+    SUNDIALS::sunlinsolklu ${KIWI_SLICOT_LINK} PkgConfig::LAPACKE
     PkgConfig::LAPACK PkgConfig::BLAS PkgConfig::CMINPACK Threads::Threads
     $<BUILD_INTERFACE:kiwi_warnings>)
   if(KIWI_LIBM)
@@ -258,6 +278,9 @@ foreach(target kiwi kiwi_static)
   endif()
   if(NOT KIWI_CLONES)
     target_compile_definitions(${target} PRIVATE KIWI_NO_CLONES)
+  endif()
+  if(KIWI_SLICOT)
+    target_compile_definitions(${target} PRIVATE KIWI_HAVE_SLICOT)
   endif()
 endforeach()
 

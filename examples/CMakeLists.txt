@@ -30,3 +30,10 @@ kiwi_example(example_models models.c
   "params/ethon\\.csv: 9 states, 3 inputs, 12 outputs.*-8458.*params/robotino\\.csv: 9 states")
 kiwi_example(example_body_tracking body_tracking.c
   "PI +RMS error [0-9.]+ m/s.*LQI +RMS error [0-9.]+ m/s.*LQG +RMS error [0-9.]+ m/s.*track better than the PI: yes")
+
+# These two design LQR and LQG laws (SLICOT): a build without it
+# (-DKIWI_SLICOT=OFF) builds them but does not run them.
+if(KIWI_BUILD_TESTS AND NOT KIWI_SLICOT)
+  set_tests_properties(example_square_path example_body_tracking
+    PROPERTIES DISABLED TRUE)
+endif()

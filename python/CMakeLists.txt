@@ -44,4 +44,8 @@ if(KIWI_BUILD_TESTS)
     set_tests_properties(python_example_${example} PROPERTIES ENVIRONMENT
       "PYTHONPATH=${KIWI_PYTHON_OUT}:${PROJECT_SOURCE_DIR}/examples/python;MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
   endforeach()
+  # it designs an LQR law (SLICOT)
+  if(NOT KIWI_SLICOT)
+    set_tests_properties(python_example_lqr_sampled_loop PROPERTIES DISABLED TRUE)
+  endif()
 endif()

@@ -42,6 +42,7 @@ set(KIWI_UNIT_TESTS
   test_norm
   test_loop)
 set(KIWI_CONCERN_TESTS
+  test_build_features
   test_energy
   test_edge_cases
   test_numerics
@@ -132,7 +133,7 @@ endif()
 add_executable(test_stepper test_stepper.c)
 target_compile_definitions(test_stepper PRIVATE KIWI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(test_stepper PRIVATE kiwi_static PkgConfig::CMOCKA
-  PkgConfig::LAPACKE PkgConfig::LAPACK ${KIWI_SLICOT} kiwi_warnings ${KIWI_LIBM}
+  PkgConfig::LAPACKE PkgConfig::LAPACK ${KIWI_SLICOT_LINK} kiwi_warnings ${KIWI_LIBM}
   "-Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free")
 add_test(NAME test_stepper COMMAND ${KIWI_TEST_LAUNCHER} $<TARGET_FILE:test_stepper>)
 
@@ -142,7 +143,7 @@ add_executable(test_floor test_floor.c)
 target_compile_definitions(test_floor PRIVATE KIWI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(test_floor PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(test_floor PRIVATE kiwi_static PkgConfig::CMOCKA
-  PkgConfig::LAPACKE PkgConfig::LAPACK ${KIWI_SLICOT} kiwi_warnings ${KIWI_LIBM})
+  PkgConfig::LAPACKE PkgConfig::LAPACK ${KIWI_SLICOT_LINK} kiwi_warnings ${KIWI_LIBM})
 add_test(NAME test_floor COMMAND ${KIWI_TEST_LAUNCHER} $<TARGET_FILE:test_floor>)
 
 # Only the kiwi_ API leaves the shared library, and all of it does.

@@ -10,6 +10,7 @@
 #include "golden_models.h"
 #include "cli_run.h"
 #include "test_util.h"
+#include "needs_slicot.h"
 
 /* ---- the tests ------------------------------------------------------- */
 
@@ -237,6 +238,15 @@ static void help_and_version(void **state) {
   r = kiwi("--version");
   assert_int_equal(r.status, 0);
   assert_message_has(r.out, "kiwi (libkiwidrive) ");
+  if (kiwi_build_has(KIWI_FEATURE_SLICOT)) {
+    assert_message_has(r.out, "with SLICOT (GPL-2+");
+  } else { /* the CLI says so, at --version and where it is asked */
+    assert_message_has(r.out, "without SLICOT (-DKIWI_SLICOT=OFF)");
+    run_free(&r);
+    r = kiwi("lqr");
+    assert_int_equal(r.status, 2);
+    assert_message_has(r.err, "kiwi_lti_lqr: not available in this build");
+  }
   run_free(&r);
 }
 
@@ -321,6 +331,7 @@ static void every_help_is_generated(void **state) {
 /* Every command of the linear model takes a layout file: exit 0 and the
  * layout's sizes (the youBot base: 10 states, 4 inputs, 15 outputs). */
 static void layout_files_in_every_linear_command(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   static const char *const commands[] = {"analyze",
                                          "tf",
@@ -373,6 +384,7 @@ static void layout_files_in_every_linear_command(void **state) {
  * N, 3 N + 3, and the commands of a linear model, a body-velocity law and
  * the ROS 2 export (omni_wheel_drive_controller) run. */
 static void five_to_eight_wheels(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   for (int n = 5; n <= 8; ++n) {
     char text[4096];
@@ -438,6 +450,7 @@ static void numeric_failure_exit_1(void **state) {
 }
 
 static void analyze_json(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   run r = kiwi("analyze --format json");
   assert_int_equal(r.status, 0);
@@ -477,6 +490,7 @@ static void analyze_json(void **state) {
 }
 
 static void analyze_discrete_system(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   const golden_small *g = &golden_tb04cd_zoh;
   char text[2048];
@@ -516,6 +530,7 @@ static void analyze_discrete_system(void **state) {
 }
 
 static void tf_and_zpk_json(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   run r = kiwi("tf --format json");
   assert_int_equal(r.status, 0);
@@ -549,6 +564,7 @@ static void tf_and_zpk_json(void **state) {
 
 /* bode on Octave's grid: every re, im of every pair as Octave's freqresp. */
 static void bode_matches_octave(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   char args[512] = "bode --format json --w ";
   for (size_t k = 0; k < sizeof kiwi_w / sizeof kiwi_w[0]; ++k) {
@@ -655,6 +671,7 @@ static void frequency_usage_errors(void **state) {
 }
 
 static void c2d_round_trips(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   run r = kiwi("c2d --ts 1e-3 --format json");
   assert_int_equal(r.status, 0);

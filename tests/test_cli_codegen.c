@@ -13,6 +13,7 @@
 #include "cli_run.h"
 #include "kiwi/control_laws.h"
 #include "test_util.h"
+#include "needs_slicot.h"
 
 enum { STEPS = 300 };
 
@@ -139,6 +140,7 @@ static kiwi_lti *library_system(const char *law) {
 /* double: the generated step is the library's system, bit for bit; float:
  * within 1e-4 of the largest output over 300 steps. */
 static void generated_steps_equal_the_library(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   static const char *const laws[4] = {"plant", "pi", "lqi", "lqg"};
   for (int k = 0; k < 4; ++k) {
@@ -178,6 +180,7 @@ static void generated_steps_equal_the_library(void **state) {
 /* The header's sizes, its provenance comment, and a Cortex-M4F compile
  * with Debian's arm-none-eabi-gcc when it is installed. */
 static void header_and_cross_compile(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   char dir[1024], args[2048];
   snprintf(dir, sizeof dir, "%s/gen", KIWI_TEST_TMP);

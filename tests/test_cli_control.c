@@ -9,10 +9,12 @@
 #include "cli_run.h"
 #include "kiwi.h"
 #include "test_util.h"
+#include "needs_slicot.h"
 
 /* kiwi lqr on the built-in Ethon equals kiwi_lti_lqr (Q = I, R = I); a
  * weights file with a cross term; the discrete LQR of a sampled system. */
 static void lqr_command(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   run r = kiwi("lqr --format json");
   assert_int_equal(r.status, 0);
@@ -62,6 +64,7 @@ static void lqr_command(void **state) {
 }
 
 static void kalman_place_margin_norm(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   run r = kiwi("kalman --format json");
   assert_int_equal(r.status, 0);
@@ -125,6 +128,7 @@ static void kalman_place_margin_norm(void **state) {
 /* kiwi feedback closes the loop the library closes; kiwi loop runs the
  * Ethon's LQI body law against the model and tracks the reference. */
 static void feedback_and_loop(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   static char args[4096], plant[1024], gain[1024];
   snprintf(plant, sizeof plant, "%s",
@@ -241,6 +245,7 @@ static void feedback_and_loop(void **state) {
 }
 
 static void usage_errors(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   static char twice[1200];
   snprintf(twice, sizeof twice, "lqr --weights %s",

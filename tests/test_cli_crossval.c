@@ -10,6 +10,7 @@
 
 #include "cli_run.h"
 #include "test_util.h"
+#include "needs_slicot.h"
 
 #define START KIWI_SOURCE_DIR "/params/robotino2-start.csv"
 enum { ROWS = 100, DIRECTIONS = 8 }; /* 3 s at 30 ms; 45 deg apart */
@@ -149,6 +150,7 @@ static size_t json_all(const char *text, const char *key, double *out,
  * held-out runs are predicted to the noise (half a quantum, about 2 % of
  * the RMS at 0.2 m/s, and the start's rows). */
 static void crossval_recovers_known_parameters(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   run r = kiwi("crossval --data '" SYN "' --params " KIWI_TEST_TMP
                "/start.csv --free t_dead,mu_roller --folds 2 --starts 1 "

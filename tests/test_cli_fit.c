@@ -10,6 +10,7 @@
 
 #include "cli_run.h"
 #include "test_util.h"
+#include "needs_slicot.h"
 
 #define RUN "data/robotino2/green_gray_validation_data.csv"
 #define START "params/robotino2-start.csv"
@@ -139,6 +140,7 @@ static void slip_run(void **state) {
  * order where the singular values drop most; the system it writes reads
  * back into kiwi validate --system (speeds measured, currents not). */
 static void ident_run(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   static char args[2048];
   snprintf(args, sizeof args,
@@ -195,6 +197,7 @@ static void fifos_refused(void **state) {
 }
 
 static void bad_requests(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   const cli_case cases[] = {
       {"fit --data " RUN, "--free NAME,.. is required"},

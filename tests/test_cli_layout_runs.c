@@ -10,6 +10,7 @@
 
 #include "cli_run.h"
 #include "test_util.h"
+#include "needs_slicot.h"
 
 enum { ROWS = 100 };
 
@@ -184,6 +185,7 @@ static void fit_four_motors(void **state) {
 /* kiwi ident takes four motors from the column lists; timing reads them
  * too; lists that do not fit are refused. */
 static void ident_timing_and_bad_lists(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   const char *truth = base_file("truth.csv", 0.0);
   const char *data = four_motor_run(truth);

@@ -9,6 +9,7 @@
 
 #include "cli_run.h"
 #include "test_util.h"
+#include "needs_slicot.h"
 
 /* `kiwi ARGS --system FILE` for a system given as JSON text. */
 static run on_system(const char *args, const char *json) {
@@ -19,6 +20,7 @@ static run on_system(const char *args, const char *json) {
 }
 
 static void integrators_are_infinite(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   /* (0.5 s + 1) / s^2: "inf", with its sign; and the negative */
   run r = on_system("analyze --format json",
@@ -49,6 +51,7 @@ static void integrators_are_infinite(void **state) {
 }
 
 static void duplicated_system_rank(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   run r = on_system("analyze --format json",
                     "{\"A\": [[1, -2, 0, 0], [3, -4, 0, 0], [0, 0, 1, -2], "
@@ -62,6 +65,7 @@ static void duplicated_system_rank(void **state) {
 }
 
 static void static_gain_everywhere(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   const char *gain = "{\"D\": [[3]]}";
   const char *commands[9] = {"model --format json",
@@ -109,6 +113,7 @@ static double first_dc_gain(const char *out) {
 }
 
 static void badly_scaled(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   run r = on_system("tf --format json",
                     "{\"A\": [[-1e16]], \"B\": [[1]], \"C\": [[1]]}");
@@ -151,6 +156,7 @@ static void badly_scaled(void **state) {
 }
 
 static void matched_gain_like_matlab(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   /* c2d(tf(11, [1 1 0]), 0.1, 'matched'): 0.052339 (z + 1) / ((z - 1)(z -
    * 0.9048)) in MATLAB's documentation */

@@ -13,6 +13,7 @@
 
 #include "cli_run.h"
 #include "test_util.h"
+#include "needs_slicot.h"
 
 /* The first bytes and the size of a file. */
 static long file_head(const char *path, unsigned char *head, size_t count) {
@@ -26,6 +27,7 @@ static long file_head(const char *path, unsigned char *head, size_t count) {
 }
 
 static void each_kind_writes_a_png(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   static const char *const kinds[8] = {
       "--kind path --input docs/figures/drive.csv --t-end 8 --dt 0.05",
@@ -61,6 +63,7 @@ static void each_kind_writes_a_png(void **state) {
  * against the Robotino's extended model) write pictures too, and show
  * what they draw. */
 static void control_kinds(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   run law = kiwi("body-law --design lqg --params params/robotino.csv "
                  "--format json");
@@ -120,6 +123,7 @@ static void validate_kind(void **state) {
 /* The slip over the directions: a series per speed, and the black box of
  * kiwi ident drawn as kiwi validate --system measures it. */
 static void slip_and_black_box_kinds(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   remove(KIWI_TEST_TMP "/slip.svg");
   run r = kiwi("plot --kind slip --params params/robotino.csv --data "
@@ -228,6 +232,7 @@ static void bad_requests_exit_2(void **state) {
 
 /* Without gnuplot on PATH: exit 2 and how to install it. */
 static void gnuplot_missing(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   char command[2048];
   snprintf(command, sizeof command,
@@ -258,6 +263,7 @@ static int left_in_scratch(const char *prefix) {
  * disk, and it exits 0). kiwi plot exits 1, says so, and leaves neither the
  * truncated picture nor a temporary file. */
 static void full_disk_writes_nothing(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   const char *targets[2] = {"full.png", "full.svg"};
   const char *limits[2] = {"20", "10"}; /* KiB, below either picture */
@@ -283,6 +289,7 @@ static void full_disk_writes_nothing(void **state) {
  * 2, stdout empty (gnuplot falls back to stdout when it cannot open a
  * file: 60 KB of PNG there before). */
 static void unwritable_targets_exit_2(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   (void)system("mkdir -p '" KIWI_TEST_TMP "/folder.png'");
   static const cli_case cases[] = {

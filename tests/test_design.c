@@ -9,6 +9,7 @@
 
 #include "kiwi.h"
 #include "test_util.h"
+#include "needs_slicot.h"
 /* after test_util.h, which brings math.h (INFINITY, NAN) */
 #include "golden_design.h"
 
@@ -41,6 +42,7 @@ static kiwi_lti *system_of(size_t n, size_t m, size_t p, double ts,
 /* python-control's test_LQR_integrator and test_DLQR_3args, and the double
  * integrator's closed form K = [1, sqrt 3], S = [[sqrt 3, 1], [1, sqrt 3]]. */
 static void lqr_closed_forms(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   const double zero = 0.0, one = 1.0, q = 10.0, r = 2.0;
   kiwi_lti *integrator = system_of(1, 1, 1, 0.0, &zero, &one, &one);
@@ -85,6 +87,7 @@ static void lqr_closed_forms(void **state) {
  * against SciPy), and a cross term N: the LQR of (A, B, Q, R, N) equals
  * that of (A - B R^-1 N', B, Q - N R^-1 N', R) with K + R^-1 N'. */
 static void lqr_against_peers(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   const double a[4] = {-3, 2, 1, 1}, b[2] = {0, 1}, c[2] = {1, -1};
   const double Q[4] = {1, -1, -1, 1}, R = 3;
@@ -135,6 +138,7 @@ static void lqr_against_peers(void **state) {
  * test; CAREX 2.6 at eps = 1e7, whose unstable mode is weighted by 1e-7
  * of ||Q||. Exact solutions from Benner, Laub and Mehrmann's carex.m. */
 static void riccati_benchmarks(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   kiwi_error err = KIWI_ERROR_INIT;
   const double e = 1e-7, I2[4] = {1, 0, 0, 1};
@@ -204,6 +208,7 @@ static void riccati_benchmarks(void **state) {
 /* The Ethon: LQR and discrete LQR with Q = I, R = I against SciPy, to
  * 1e-10, with a small residual and a stable closed loop. */
 static void ethon_lqr(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   kiwi_lti *sys = kiwi_test_model(NULL), *d = NULL;
   assert_int_equal(kiwi_lti_c2d(&d, sys, 0.001, NULL, NULL), KIWI_OK);
@@ -242,6 +247,7 @@ static void ethon_lqr(void **state) {
  * 1, 3 with unit noise: D enters nothing), and the Ethon against SciPy:
  * continuous, discrete predictor and filter. */
 static void kalman_gains(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   const double zero = 0.0, one = 1.0, G = 0.1, Qn = 10.0, Rn = 2.0;
   kiwi_lti *sys = system_of(1, 1, 1, 0.0, &zero, &one, &one);
@@ -336,6 +342,7 @@ static void assert_placed(const kiwi_lti *sys, const double *want, size_t n,
  * testPlace (SciPy's example, 2 inputs) and its place_varga cases,
  * continuous and discrete; a pole repeated beyond rank B is refused. */
 static void pole_placement(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   const double A[4] = {0, 1, 3, 2}, B[2] = {0, 1}, C[2] = {2, 1};
   kiwi_lti *sys = system_of(2, 1, 1, 0.0, A, B, C);
@@ -485,6 +492,7 @@ static kiwi_lti *ethon_speeds(void) {
  * gains: the closed loop's poles are the regulator's and the estimator's
  * (the separation principle). */
 static void lqi_and_lqg(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   kiwi_lti *speeds = ethon_speeds(), *ethon = kiwi_test_model(NULL);
   size_t out[3] = {0, 1, 2};
@@ -567,6 +575,7 @@ static void lqi_and_lqg(void **state) {
 
 /* Every bad input, with the message that names it. */
 static void bad_inputs(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   const double A[4] = {1, 0, 0, -1}, B[2] = {1, 0}, C[2] = {1, 1};
   kiwi_lti *sys = system_of(2, 1, 1, 0.0, A, B, C);

@@ -16,6 +16,7 @@
 #include <string.h>
 
 #include <cmocka.h>
+#include "needs_slicot.h"
 
 #include "kiwi.h"
 #include "test_util.h"
@@ -127,6 +128,7 @@ static void check_transfer_functions(const kiwi_lti *a, const kiwi_lti *b) {
 
 /* The paper's Kiwi and the same robot described as a layout. */
 static void kiwi_as_layout_is_the_paper_model(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   const char *files[] = {NULL, "params/robotino.csv"};
   for (size_t f = 0; f < 2; ++f) {
@@ -190,6 +192,7 @@ static void mecanum_matches_ros2_formula(void **state) {
  * at the closed-form speed, with exactly no sideways or turning part:
  *   v = kt U r / (R B + kt ke / n)     (steady state of one wheel). */
 static void mecanum_straight_closed_form(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   kiwi_params *p = kiwi_test_load("params/youbot-base.csv");
   kiwi_lti *sys = model_of(p);
@@ -252,6 +255,7 @@ static double wheel_per_volt(const char *file) {
  * 45, 135, 225, 315 deg at +1, +1, -1, -1 V) moves along x at r w sqrt(2),
  * each with exactly nothing in the other directions. */
 static void pure_rotation_and_translation(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   const double spin[4] = {-1, 1, -1, 1}, ahead[4] = {1, 1, -1, -1};
   double body[3];
@@ -637,6 +641,7 @@ static void extended_mecanum_closed_form(void **state) {
  * velocity is tracked within 0.1 % after 2 s, on the linear model and on
  * the extended one with Coulomb friction. */
 static void body_laws_of_layouts(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   const char *files[] = {"params/youbot-base.csv", "params/kiwi-unequal.csv"};
   const double body[3] = {0.02, -0.01, 0.05};

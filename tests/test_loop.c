@@ -10,6 +10,7 @@
 
 #include "kiwi.h"
 #include "test_util.h"
+#include "needs_slicot.h"
 
 /* The PI law: u[j] = kp e[j] + ki T sum_{i<j} e[i] for a constant error. */
 static void pi_law_closed_form(void **state) {
@@ -151,6 +152,7 @@ static void loop_equals_discrete_closed_loop(void **state) {
  * model with every effect off gives the nominal loop; saturation at 24 V and
  * friction still track. */
 static void body_velocity_tracking(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   kiwi_params *p = NULL;
   kiwi_error err = KIWI_ERROR_INIT;

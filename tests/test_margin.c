@@ -9,6 +9,7 @@
 
 #include "kiwi.h"
 #include "test_util.h"
+#include "needs_slicot.h"
 /* after test_util.h, which brings math.h (INFINITY, NAN) */
 #include "golden_design.h"
 
@@ -52,6 +53,7 @@ static void check_margins(const kiwi_lti *sys, const double *golden,
  * (tests/reference/margin_sampled_pi.m), whose margin() itself reports no
  * crossover here. */
 static void sampled_pi_loop(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   static const double golden[3][5] = {
       {60.224650142466906, 3141.5926535897929, 118.1228604499148,
@@ -86,6 +88,7 @@ static void sampled_pi_loop(void **state) {
 }
 
 static void margins_against_references(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   /* Octave's BIST: 24 / ((s + 1)(s + 2)(s + 3)), and its zoh at 0.3 s */
   const double n24[1] = {24}, d24[4] = {1, 6, 11, 6};
@@ -133,6 +136,7 @@ static void margins_against_references(void **state) {
  * the old scan found one at 1e-8 rad/s in the rounding of |L|^2 - 1.
  * Golden values: design_reference.py (50-digit roots and findroot). */
 static void crossings_between_grid_points(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   const double w0 = 10.1158, w2 = w0 * w0;
   const double n01[1] = {0.004 * w2}, d01[3] = {1, 0.002 * w0, w2};
@@ -182,6 +186,7 @@ static void crossings_between_grid_points(void **state) {
  * whose scan hit one before frequencies below the loop's resolution at
  * s = 0 were left out.) */
 static void integrator_off_the_origin_by_rounding(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   const double p = 2.5e-13, z = 6.4e-14;
   const double clean_num[1] = {1000}, clean_den[2] = {1, 100};
@@ -208,6 +213,7 @@ static void integrator_off_the_origin_by_rounding(void **state) {
 /* Loop at a time: on a decoupled loop, each loop's margins are its own;
  * coupling changes them; a static gain, non-square loops, bad indices. */
 static void loop_at_a_time(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   const double A[36] = {0,  1,   0,  0, 0, 0, 0, 0, 1, 0,  0,  0,
                         -6, -11, -6, 0, 0, 0, 0, 0, 0, 0,  1,  0,

@@ -6,6 +6,7 @@
 
 #include "kiwi.h"
 #include "test_util.h"
+#include "needs_slicot.h"
 
 /* H2 and H-infinity norms against closed forms: the resonance w0^2 / (s^2
  * + 2 zeta w0 s + w0^2) (H2 = sqrt(w0 / (4 zeta)), Hinf = 1 / (2 zeta
@@ -13,6 +14,7 @@
  * sqrt(4 / 3), Hinf = 2 at w = 0), D != 0 and unstable systems (inf), the
  * singular values of a diagonal response. */
 static void norms(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   const double w0 = 10.0, zeta = 0.1;
   const double den[3] = {1, 2 * zeta * w0, w0 * w0}, num[1] = {w0 * w0};

@@ -12,6 +12,7 @@
 
 #include "kiwi.h"
 #include "test_util.h"
+#include "needs_slicot.h"
 
 enum { ROWS = 120, MAXM = KIWI_RUN_MAX_MOTORS };
 
@@ -329,6 +330,7 @@ static void symmetric_bases_turn_with_equal_wheels(void **state) {
 /* The black box of a four-motor base: four motors identified, the model
  * four in, four out, named by the columns; its speeds on the run. */
 static void black_box_of_four_motors(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   kiwi_params *truth = youbot_in_its_loop();
   kiwi_measurement *run = run_of(truth, steps);

@@ -8,6 +8,7 @@
 #include "golden_sampling.h"
 #include "kiwi.h"
 #include "test_util.h"
+#include "needs_slicot.h"
 
 static kiwi_lti *sample(const kiwi_lti *sys, double ts, kiwi_c2d_method method,
                         double w0) {
@@ -143,6 +144,7 @@ static void response_at(const kiwi_lti *sys, double w, double *re, double *im,
  * bilinear map's frequency warping elsewhere. Backward Euler and foh keep
  * the DC gain too; on the Kiwi the speeds' DC gain is finite. */
 static void frequency_properties(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   kiwi_lti *sys = kiwi_test_model(NULL);
   double re_c[36], im_c[36], re_d[36], im_d[36];
@@ -209,6 +211,7 @@ static void frequency_properties(void **state) {
 
 /* Matched pole-zero, channel by channel, against Octave's SISO c2d. */
 static void matched_matches_octave(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   kiwi_lti *sys = kiwi_test_model(NULL);
   kiwi_lti *d = sample(sys, 1e-3, KIWI_C2D_MATCHED, 0);

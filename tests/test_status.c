@@ -22,6 +22,7 @@ static void status_texts(void **state) {
   assert_int_equal(KIWI_ESIZE, -8);
   assert_int_equal(KIWI_ECOUNT, -9);
   assert_int_equal(KIWI_ESTOPPED, -10);
+  assert_int_equal(KIWI_EUNAVAILABLE, -11);
   for (int s = KIWI_STATUS_LAST_; s <= 0; ++s) {
     assert_string_not_equal(kiwi_status_text(s), "unknown status");
   }

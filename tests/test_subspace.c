@@ -14,6 +14,7 @@
 
 #include "kiwi.h"
 #include "test_util.h"
+#include "needs_slicot.h"
 
 enum { SAMPLES = 1200, MARKOV = 25 };
 
@@ -156,11 +157,13 @@ static void identify_siso(int method) {
 }
 
 static void test_siso_n4sid(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   identify_siso(KIWI_SUBSPACE_N4SID);
 }
 
 static void test_siso_moesp(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   identify_siso(KIWI_SUBSPACE_MOESP);
 }
@@ -173,6 +176,7 @@ static const double kC3[6] = {1.0, 0.0, 1.0, 0.0, 1.0, -0.5};
 static const double kD3[4] = {0.0, 0.0, 0.0, 0.0};
 
 static void test_mimo_experiments(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   enum { PART = 700 };
   double *u = malloc(3 * PART * 2 * sizeof(double));
@@ -209,6 +213,7 @@ static void test_mimo_experiments(void **state) {
 /* The order given instead of found: a first-order model of the
  * second-order data is what was asked for. */
 static void test_given_order(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   double u[400], y[400];
   random_input(u, 400, 1, 3u);
@@ -251,6 +256,7 @@ static void *identify_job(void *arg) {
 /* SLICOT's IB01AD keeps counters between calls: the library's lock keeps
  * two threads from mixing them. */
 static void test_threads(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   if (!kiwi_blas_thread_safe()) { /* kiwi/blas.h */
     print_message("skipped: the loaded BLAS (%s) is not thread-safe\n",
@@ -295,6 +301,7 @@ static void expect_error(const kiwi_subspace_experiment *ex, size_t count,
 }
 
 static void test_bad_input(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   double u[2 * 300], y[300];
   random_input(u, 300, 2, 9u);
@@ -419,6 +426,7 @@ static kiwi_measurement *synthetic_run(int second, double *truth) {
  * kiwi_run_simulate_system plays it back on the run's stamps, and
  * kiwi_run_compare measures no error and no currents. */
 static void test_run_identify(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   double truth[600 * 3];
   kiwi_measurement *runs[2] = {synthetic_run(0, truth), synthetic_run(1, NULL)};

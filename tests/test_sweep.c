@@ -14,6 +14,7 @@
 #include "kiwi.h"
 #include "sweep/counter_rng.h"
 #include "test_util.h"
+#include "needs_slicot.h"
 
 /* Random123's known-answer vectors of Philox4x32-10 (kat_vectors). */
 static void philox_known_answers(void **state) {
@@ -370,6 +371,7 @@ static void validate_metric(void **state) {
  * two closed, against Octave's feedback and margin
  * (tests/reference/sweep_margin.m). */
 static void margin_metric(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   kiwi_sweep *s =
       parse("{\"params\": \"" KIWI_SOURCE_DIR "/params/robotino.csv\",\n"
@@ -399,6 +401,7 @@ static void margin_metric(void **state) {
  * file) gives the Kiwi file's rows; a four-wheel mecanum base swept over
  * a wheel's place gives finite rows of every metric. */
 static void layout_sweeps(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   kiwi_params *kiwi = NULL, *layout = NULL;
   assert_int_equal(

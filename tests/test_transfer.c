@@ -8,6 +8,7 @@
 #include "golden_analysis.h"
 #include "kiwi.h"
 #include "test_util.h"
+#include "needs_slicot.h"
 
 static kiwi_lti *small(const golden_small *g) {
   kiwi_lti *sys = NULL;
@@ -43,6 +44,7 @@ static void evaluate(const kiwi_tf_view *v, double sr, double si, double *re,
  *   G22 = (s^2 + 5s + 5) / ((s + 1)(s + 2))   zeros -3.618, -1.382
  * matching the routine's published results (TB04CD.res). */
 static void slicot_tb04cd_example(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   kiwi_lti *sys = small(&golden_tb04cd_continuous);
   kiwi_transfer *t = kiwi_test_transfer(sys);
@@ -99,6 +101,7 @@ static void slicot_tb04cd_example(void **state) {
  * unit, and a cross-coupling entry a million times smaller than its row
  * carries rounding errors of the row's size in either tool. */
 static void kiwi_tf_by_frequency_response(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   for (size_t f = 0; f < sizeof golden_kiwi / sizeof golden_kiwi[0]; ++f) {
     kiwi_lti *sys = kiwi_test_model(golden_kiwi[f].file);
@@ -139,6 +142,7 @@ static void kiwi_tf_by_frequency_response(void **state) {
  * (a zero channel: gain 0, no poles), and omega answers every motor the
  * same way. */
 static void kiwi_paper_checks(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   kiwi_lti *sys = kiwi_test_model(NULL);
   kiwi_transfer *t = kiwi_test_transfer(sys);
@@ -186,6 +190,7 @@ static void kiwi_paper_checks(void **state) {
 /* A discrete system (Octave's ZOH of the TB04CD example at 0.1 s): its
  * polynomials in z, at e^(jwT), equal Octave's freqresp. */
 static void discrete_transfer(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   const golden_small *g = &golden_tb04cd_zoh;
   kiwi_lti *sys = small(g);
@@ -215,6 +220,7 @@ static void discrete_transfer(void **state) {
 }
 
 static void bad_arguments(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   kiwi_lti *sys = small(&golden_tb04cd_continuous);
   kiwi_transfer *t = kiwi_test_transfer(sys);

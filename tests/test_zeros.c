@@ -7,6 +7,7 @@
 #include "golden_analysis.h"
 #include "kiwi.h"
 #include "test_util.h"
+#include "needs_slicot.h"
 
 static size_t zeros_of(const kiwi_lti *sys, double *zeros, size_t *rank) {
   size_t count = 99;
@@ -25,6 +26,7 @@ static size_t zeros_of(const kiwi_lti *sys, double *zeros, size_t *rank) {
  * section); Octave's zero() gives the same. Its dual (2 outputs, 3 inputs)
  * has the same zeros. */
 static void slicot_ab08nd_example(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   const double A[36] = {1, 0, 0, 0,  0, 0, 0, 1, 0, 0, 0,  0, 0, 0, 3, 0, 0, 0,
                         0, 0, 0, -4, 0, 0, 0, 0, 0, 0, -1, 0, 0, 0, 0, 0, 0, 3};
@@ -67,6 +69,7 @@ static void slicot_ab08nd_example(void **state) {
 /* With D square and invertible the zeros are the eigenvalues of
  * A - B D^-1 C; SLICOT's TB04CD example has D = I. */
 static void square_with_invertible_d(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   const golden_small *g = &golden_tb04cd_continuous;
   kiwi_lti *sys = NULL;
@@ -100,6 +103,7 @@ static void square_with_invertible_d(void **state) {
  * -1 and 2 (a non-minimum-phase zero); and (s^2 + 2s + 5) / (s + 1)^3:
  * zeros -1 +- 2i. */
 static void siso_companion_forms(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   const double A[9] = {0, 1, 0, 0, 0, 1, -60, -47, -12};
   const double B[3] = {0, 0, 1};
@@ -127,6 +131,7 @@ static void siso_companion_forms(void **state) {
 /* The Kiwi model has no finite invariant zeros; its transfer matrix has
  * normal rank 3 (three independent inputs). */
 static void kiwi_has_no_zeros(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   kiwi_lti *sys = kiwi_test_model(NULL);
   double z[18];
@@ -137,6 +142,7 @@ static void kiwi_has_no_zeros(void **state) {
 }
 
 static void bad_arguments(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   const double A[9] = {0, 1, 0, 0, 0, 1, -60, -47, -12};
   const double B[3] = {0, 0, 1}, C[3] = {-2, -1, 1};

@@ -47,7 +47,8 @@ KIWI_BEGIN_DECLS
   X(KIWI_ENUMERIC, -7, "numerical failure")                                    \
   X(KIWI_ESIZE, -8, "output buffer too small")                                 \
   X(KIWI_ECOUNT, -9, "wrong number of values")                                 \
-  X(KIWI_ESTOPPED, -10, "stopped by a callback")
+  X(KIWI_ESTOPPED, -10, "stopped by a callback")                               \
+  X(KIWI_EUNAVAILABLE, -11, "not available in this build")
 
 /** The status codes (KIWI_STATUS_LIST): KIWI_OK = 0, errors negative; the
  * values are pinned. */
@@ -57,7 +58,7 @@ typedef enum kiwi_status {
   /** @endcond */
   KIWI_STATUS_LIST(KIWI_STATUS_ENUM_)
 #undef KIWI_STATUS_ENUM_
-      KIWI_STATUS_LAST_ = -10 /**< the most negative code in use */
+      KIWI_STATUS_LAST_ = -11 /**< the most negative code in use */
 } kiwi_status;
 
 /** Capacity of kiwi_error.message in bytes, terminating NUL included. */

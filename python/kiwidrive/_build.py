@@ -20,6 +20,8 @@ typedef struct kiwi_error { int status; char message[...]; ...; } kiwi_error;
 const char *kiwi_status_name(int status);
 const char *kiwi_status_text(int status);
 const char *kiwi_version_string(void);
+typedef enum { KIWI_FEATURE_SLICOT = 1 } kiwi_feature;
+int kiwi_build_has(int feature);
 
 typedef struct kiwi_params kiwi_params;
 typedef struct kiwi_lti kiwi_lti;

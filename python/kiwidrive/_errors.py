@@ -61,10 +61,15 @@ class StoppedError(KiwiError):
     """KIWI_ESTOPPED: a callback stopped the call."""
 
 
+class UnavailableError(KiwiError, NotImplementedError):
+    """KIWI_EUNAVAILABLE: the linked library was built without the part
+    this call needs (-DKIWI_SLICOT=OFF leaves out SLICOT)."""
+
+
 _BY_STATUS = {-1: ArgumentError, -2: KiwiMemoryError, -3: KiwiIOError,
               -4: ParseError, -5: ParameterError, -6: SingularError,
               -7: NumericError, -8: SizeError, -9: CountError,
-              -10: StoppedError}
+              -10: StoppedError, -11: UnavailableError}
 
 
 def new_error():

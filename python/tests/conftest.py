@@ -26,3 +26,16 @@ def ethon():
 def ethon_model(ethon):
     """The Ethon's 9-state model."""
     return kd.model(ethon)
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_call(item):
+    """In a library built without SLICOT (-DKIWI_SLICOT=OFF), a test whose
+    call the library refuses as unavailable is skipped, not failed: the
+    refusal is that build's documented answer (test_errors.py checks it).
+    With SLICOT nothing is skipped."""
+    outcome = yield
+    if kd.HAS_SLICOT or outcome.excinfo is None:
+        return
+    if issubclass(outcome.excinfo[0], kd.UnavailableError):
+        pytest.skip("needs SLICOT (built with -DKIWI_SLICOT=OFF)")

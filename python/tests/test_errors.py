@@ -80,3 +80,13 @@ def test_names_and_indices(ethon_model):
                  lambda: kd.lqr(ethon_model, None, None)):
         with pytest.raises(TypeError):
             call()
+
+
+def test_slicot_feature_is_reported(ethon_model):
+    """kd.HAS_SLICOT says what the build has; without SLICOT the functions
+    that need it raise UnavailableError naming themselves."""
+    if kd.HAS_SLICOT:
+        assert kd.lqr(ethon_model, np.eye(9), np.eye(3))[0].shape == (3, 9)
+        return
+    with pytest.raises(kd.UnavailableError, match="kiwi_lti_lqr.*SLICOT"):
+        kd.lqr(ethon_model, np.eye(9), np.eye(3))

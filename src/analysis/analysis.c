@@ -10,6 +10,7 @@
 #include "analysis/analysis_common.h"
 #include "base/error.h"
 #include "numeric/dense.h"
+#include "numeric/balance.h"
 #include "numeric/slicot.h"
 #include "kiwi/analysis.h"
 
@@ -94,21 +95,18 @@ int kiwi__system_colmajor(const kiwi_lti *sys, int balance, kiwi__colsys *out,
   kiwi__to_colmajor(kiwi_lti_data(sys, KIWI_LTI_C), p, n, out->c, p);
   kiwi__to_colmajor(kiwi_lti_data(sys, KIWI_LTI_D), p, m, out->d, p);
   if (balance && n > 0) {
-    kiwi__fint fn = (kiwi__fint)n, fm = (kiwi__fint)m, fp = (kiwi__fint)p;
-    kiwi__fint info = 0;
-    double maxred = 0.0; /* TB01ID's default bound on the norm reduction */
     double *scale = malloc(n * sizeof(double));
     if (scale == NULL) {
       kiwi__system_free(out);
       return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate workspace", who);
     }
-    tb01id_("A", &fn, &fm, &fp, &maxred, out->a, &fn, out->b, &fn, out->c, &fp,
-            scale, &info, 1);
+    kiwi__fint info =
+        kiwi__balance('A', n, m, p, out->a, n, out->b, n, out->c, p, scale);
     free(scale);
     if (info != 0) {
       kiwi__system_free(out);
-      return kiwi__fail(err, KIWI_ENUMERIC, "%s: SLICOT TB01ID info = %d", who,
-                        info);
+      return kiwi__fail(err, KIWI_ENUMERIC, "%s: balancing failed (info = %d)",
+                        who, info);
     }
   }
   return KIWI_OK;

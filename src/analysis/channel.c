@@ -12,6 +12,7 @@
 #include "numeric/complex_value.h"
 #include "numeric/dense.h"
 #include "base/error.h"
+#include "numeric/balance.h"
 #include "numeric/slicot.h"
 #include "numeric/staircase.h"
 
@@ -167,13 +168,10 @@ int kiwi__channel_create(kiwi__channel *ch, const kiwi_lti *sys,
     b[r] = B[states[r] * m + j];
     c[r] = C[i * n + states[r]];
   }
-  kiwi__fint fn = (kiwi__fint)ns, one = 1, info = 0;
-  double maxred = 0.0; /* TB01ID's default */
-  tb01id_("A", &fn, &one, &one, &maxred, a, &fn, b, &fn, c, &one, scale, &info,
-          1);
+  kiwi__fint info = kiwi__balance('A', ns, 1, 1, a, ns, b, ns, c, 1, scale);
   if (info != 0) {
-    return kiwi__fail(err, KIWI_ENUMERIC, "%s: SLICOT TB01ID info = %d", who,
-                      info);
+    return kiwi__fail(err, KIWI_ENUMERIC, "%s: balancing failed (info = %d)",
+                      who, info);
   }
   ch->a_norm = kiwi__frobenius(a, ns, ns, ns);
   size_t order = 0;

@@ -10,6 +10,7 @@
 #include "base/constants.h"
 #include "base/error.h"
 #include "kiwi/frequency.h"
+#include "kiwi/version.h"
 
 int kiwi_lti_frequency_range(const kiwi_lti *sys, double *w_min, double *w_max,
                              kiwi_error *err) {
@@ -27,7 +28,9 @@ int kiwi_lti_frequency_range(const kiwi_lti *sys, double *w_min, double *w_max,
   }
   size_t zero_count = 0;
   int status = n > 0 ? kiwi_lti_poles(sys, roots, n, err) : KIWI_OK;
-  if (status == KIWI_OK && n > 0) {
+  /* the zeros' corners too where the build can find zeros (SLICOT): a
+   * build without centres the range on the poles alone */
+  if (status == KIWI_OK && n > 0 && kiwi_build_has(KIWI_FEATURE_SLICOT)) {
     status =
         kiwi_lti_zeros(sys, NULL, roots + 2 * n, n, &zero_count, NULL, err);
   }

@@ -30,6 +30,10 @@ int kiwi_lti_norm_h2(const kiwi_lti *sys, double *value, kiwi_error *err) {
   const char *who = "kiwi_lti_norm_h2";
   KIWI__REQUIRE(sys, who, err);
   KIWI__REQUIRE(value, who, err);
+  int slicot = kiwi__slicot_required("AB13BD", who, err);
+  if (slicot != KIWI_OK) {
+    return slicot;
+  }
   size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys),
          p = kiwi_lti_output_count(sys);
   double ts = kiwi_lti_ts(sys);
@@ -91,6 +95,10 @@ int kiwi_lti_norm_hinf(const kiwi_lti *sys, double *value, double *w_peak,
   const char *who = "kiwi_lti_norm_hinf";
   KIWI__REQUIRE(sys, who, err);
   KIWI__REQUIRE(value, who, err);
+  int slicot = kiwi__slicot_required("AB13DD", who, err);
+  if (slicot != KIWI_OK) {
+    return slicot;
+  }
   int stable = 0;
   int status = kiwi__stable(sys, &stable, who, err);
   if (status != KIWI_OK) {

@@ -19,6 +19,7 @@
 #include "base/buffer.h"
 #include "base/error.h"
 #include "kiwi/analysis.h"
+#include "numeric/balance.h"
 #include "numeric/slicot.h"
 #include "numeric/staircase.h"
 
@@ -189,14 +190,12 @@ static int kiwi__subspace(const kiwi_lti *sys, const kiwi__paths *paths,
         }
       }
       if (opt->balance) {
-        kiwi__fint fn = (kiwi__fint)nr, fk = (kiwi__fint)k_in, zero = 0,
-                   one = 1, info = 0;
-        double maxred = 0.0, dummy = 0.0;
-        tb01id_("B", &fn, &fk, &zero, &maxred, ar, &fn, br, &fn, &dummy, &one,
-                scale, &info, 1);
+        double dummy = 0.0;
+        kiwi__fint info =
+            kiwi__balance('B', nr, k_in, 0, ar, nr, br, nr, &dummy, 1, scale);
         if (info != 0) {
-          status = kiwi__fail(err, KIWI_ENUMERIC, "%s: SLICOT TB01ID info = %d",
-                              who, info);
+          status = kiwi__fail(err, KIWI_ENUMERIC,
+                              "%s: balancing failed (info = %d)", who, info);
         }
       }
       kiwi__rank_scale rs = {opt->rank_tol, kiwi__frobenius(br, nr, k_in, nr),

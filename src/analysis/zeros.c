@@ -69,6 +69,10 @@ int kiwi__zeros_scaled(size_t n, size_t m, size_t p, const double *a,
   if (at != NULL) {
     *at = 0;
   }
+  int slicot = kiwi__slicot_required("AB08ND", who, err);
+  if (slicot != KIWI_OK) {
+    return slicot;
+  }
   size_t s = m > p ? m : p;
   size_t ldaf = n + s, ldbf = n + p, wide = n + m + p;
   kiwi__fint ldwork = (kiwi__fint)((s + 1 > n ? s + 1 : n) +

@@ -62,6 +62,13 @@ int main(int argc, char **argv) {
   }
   if (strcmp(name, "--version") == 0) {
     printf("kiwi (libkiwidrive) %s\n", kiwi_version_string());
+    if (kiwi_build_has(KIWI_FEATURE_SLICOT)) {
+      puts("with SLICOT (GPL-2+: this build is covered by the GPL)");
+    } else {
+      puts("without SLICOT (-DKIWI_SLICOT=OFF): zeros, tf, zpk, matched c2d,\n"
+           "LQR, Kalman, LQI, LQG, place, norms, margins and black-box\n"
+           "identification say they are not available");
+    }
     return cli_finish();
   }
   for (size_t k = 0; k < cli_command_count; ++k) {

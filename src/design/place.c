@@ -220,6 +220,10 @@ int kiwi_lti_place(const kiwi_lti *sys, const double *poles, size_t count,
                    size_t placed_capacity, kiwi_error *err) {
   const char *who = "kiwi_lti_place";
   KIWI__REQUIRE(sys, who, err);
+  int slicot = kiwi__slicot_required("SB01BD", who, err);
+  if (slicot != KIWI_OK) {
+    return slicot;
+  }
   size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys);
   if (KIWI__IS_SIZE_QUERY(K, k_capacity)) {
     return kiwi__size_answer(m * n, 0, who, err);

@@ -351,6 +351,10 @@ int kiwi__riccati(int discrete, size_t n, size_t m, const double *A,
                   const double *N, double *X, double *K,
                   kiwi_riccati_report *report, const char *who,
                   kiwi_error *err) {
+  int slicot = kiwi__slicot_required("SB02OD", who, err);
+  if (slicot != KIWI_OK) {
+    return slicot;
+  }
   size_t gain_work = 5 * n * n + 3 * n * m + 2 * m * m;
   size_t doubles = 4 * n * n + 2 * n * m + m * m + gain_work + 2 * n + 1;
   double *a = malloc(doubles * sizeof(double));

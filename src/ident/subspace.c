@@ -409,6 +409,10 @@ int kiwi_subspace_identify(kiwi_lti **model,
   KIWI__BEGIN_CREATE(model, who, err);
   KIWI__REQUIRE(experiments, who, err);
   KIWI__REQUIRE(report, who, err);
+  int slicot = kiwi__slicot_required("IB01AD", who, err);
+  if (slicot != KIWI_OK) {
+    return slicot;
+  }
   kiwi_subspace_options o = KIWI_SUBSPACE_OPTIONS_INIT;
   int status =
       kiwi__subspace_check_args(options, report, count, m, p, ts, &o, who, err);

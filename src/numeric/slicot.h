@@ -29,13 +29,11 @@ void tb01id_(const char *job, const kiwi__fint *n, const kiwi__fint *m,
              const kiwi__fint *ldc, double *scale, kiwi__fint *info,
              size_t job_len);
 
-/* Controllability staircase form of (A, B). */
-void ab01nd_(const char *jobz, const kiwi__fint *n, const kiwi__fint *m,
-             double *a, const kiwi__fint *lda, double *b, const kiwi__fint *ldb,
-             kiwi__fint *ncont, kiwi__fint *indcon, kiwi__fint *nblk, double *z,
-             const kiwi__fint *ldz, double *tau, const double *tol,
-             kiwi__fint *iwork, double *dwork, const kiwi__fint *ldwork,
-             kiwi__fint *info, size_t jobz_len);
+/* Balancing of A alone by a diagonal similarity (JOB = 'S': scaling only),
+ * the fallback of kiwi__balance in a build without SLICOT. */
+void dgebal_(const char *job, const kiwi__fint *n, double *a,
+             const kiwi__fint *lda, kiwi__fint *ilo, kiwi__fint *ihi,
+             double *scale, kiwi__fint *info, size_t job_len);
 
 /* Regular pencil whose generalized eigenvalues are the invariant zeros. */
 void ab08nd_(const char *equil, const kiwi__fint *n, const kiwi__fint *m,
@@ -155,5 +153,16 @@ void ztrsm_(const char *side, const char *uplo, const char *transa,
             const double *alpha, const double *a, const kiwi__fint *lda,
             double *b, const kiwi__fint *ldb, size_t side_len, size_t uplo_len,
             size_t transa_len, size_t diag_len);
+
+/*
+ * The guard of every SLICOT call: KIWI_OK where the build has SLICOT;
+ * otherwise KIWI_EUNAVAILABLE with "who: not available in this build (it
+ * needs SLICOT's ROUTINE; libkiwidrive was built with -DKIWI_SLICOT=OFF)".
+ * Without SLICOT, slicot_absent.c defines the routines above as stubs that
+ * only satisfy the linker: no path reaches them past this guard.
+ */
+struct kiwi_error;
+int kiwi__slicot_required(const char *routine, const char *who,
+                          struct kiwi_error *err);
 
 #endif /* KIWI_SRC_SLICOT_H */

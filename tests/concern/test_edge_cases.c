@@ -16,6 +16,7 @@
 
 #include "kiwi.h"
 #include "test_util.h"
+#include "../needs_slicot.h"
 
 static kiwi_params *ethon_with(const char *name, double value) {
   kiwi_params *p = NULL;
@@ -212,6 +213,7 @@ static void nearly_discontinuous_friction(void **state) {
  * stepper runs, or (matched at the longest times) a clear status. At
  * ts = 1e-9 s the zoh sample is I + A ts + O(ts^2) to 1e-6. */
 static void sampling_times_across_twelve_decades(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   kiwi_lti *sys = kiwi_test_model(NULL);
   const double ts[] = {1e-9, 1e-6, 1e-3, 1.0, 1e3};

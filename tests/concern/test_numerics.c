@@ -11,6 +11,7 @@
 #include "golden_orders.h"
 #include "kiwi.h"
 #include "test_util.h"
+#include "../needs_slicot.h"
 
 static kiwi_lti *system_of(size_t n, size_t m, size_t p, double ts,
                            const double *A, const double *B, const double *C,
@@ -79,6 +80,7 @@ static kiwi_lti *variant(const char *file, int k) {
 }
 
 static void channel_orders_are_exact(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   const char *files[2] = {NULL, "params/robotino.csv"};
   const int *golden[2] = {golden_orders_ethon, golden_orders_robotino};
@@ -118,6 +120,7 @@ static void channel_orders_are_exact(void **state) {
  * that is zero (v_xi / u_2: up to 2e-13 of its row) or 5e-8 of its row
  * (i_2 / u_3 at 30000 rad/s) shows. */
 static void zpk_reproduces_the_response(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   const double w[6] = {0.5, 3, 30, 300, 3000, 30000};
   const char *files[2] = {NULL, "params/robotino.csv"};
@@ -165,6 +168,7 @@ static void zpk_reproduces_the_response(void **state) {
  * large and however rounded the rest: x1' = -x1 + u1, x2' = -1e8 x2 + 1e8
  * x1 + u2 ... y1 = x1 sees nothing of u2. */
 static void structural_zeros_are_exact(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   const double A[9] = {-1, 0, 0, 1e8, -1e8, 0, 0.3, 0.7, -3};
   const double B[6] = {1, 0, 0, 1, 0, 1};
@@ -305,6 +309,7 @@ static double dc_of(const kiwi_lti *sys) {
 /* Several integrators: infinite, with the sign of G(s) as s -> 0+, as
  * python-control, Octave and MATLAB give it (Inf). */
 static void dc_gain_of_integrators(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   /* (0.5 s + 1) / s^2 and its negative: A = [0 1; 0 0], b = e2 */
   const double A2[4] = {0, 1, 0, 0}, b2[2] = {0, 1}, c2[2] = {1, 0.5},
@@ -351,6 +356,7 @@ static kiwi_zpk_view zpk_of(kiwi_transfer **t, const kiwi_lti *sys) {
  * 0.9048)); by the rule, 11 T (1 - e^-T) / 2. And s / ((s + 1)(s + 2)) at
  * T = 0.1 has the gain (1 - e^-0.1)(1 - e^-0.2) / (2 T). */
 static void matched_gain_rule(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   const double T = 0.1;
   const double A1[4] = {0, 1, 0, -1}, b[2] = {0, 1}, c1[2] = {11, 0};
@@ -391,6 +397,7 @@ static void matched_gain_rule(void **state) {
 
 /* A static gain (no states) through every analysis and simulation. */
 static void static_gains(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   const double D[4] = {1, 2, 3, 6}; /* rank 1 */
   kiwi_lti *sys = system_of(0, 2, 2, 0.0, NULL, NULL, NULL, D);
@@ -463,6 +470,7 @@ static void static_gains(void **state) {
 /* Badly scaled systems: each answer computed at the scale of its own
  * channel, or refused; never a NaN, never answers that contradict. */
 static void badly_scaled_systems(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   size_t count = 9, rank = 9;
   double zeros[4];

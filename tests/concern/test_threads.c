@@ -13,6 +13,7 @@
 
 #include "kiwi.h"
 #include "test_util.h"
+#include "../needs_slicot.h"
 
 enum { THREADS = 4, ROUNDS = 3, STEPS = 2000, SAMPLES = 6 };
 
@@ -131,6 +132,7 @@ static int blas_allows_threads(void) {
 }
 
 static void threads_agree_with_one_thread(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
   (void)state;
   if (!blas_allows_threads()) {
     skip();
