@@ -96,6 +96,10 @@ endif()
 set(KIWI_SOURCES
   # one folder a layer; which layer may include from which is stated once,
   # in .ci/layers (USES), and checked there
+  src/core/core_kinematics.c
+  src/core/core_law.c
+  src/core/core_lti.c
+  src/core/core_odometry.c
   src/numeric/balance.c
   src/numeric/bode_points.c
   src/numeric/slicot_guard.c
@@ -132,6 +136,7 @@ set(KIWI_SOURCES
   src/analysis/structure.c
   src/analysis/transfer.c
   src/analysis/zeros.c
+  src/design/antiwindup.c
   src/design/design.c
   src/design/kalman.c
   src/design/lqg.c

@@ -25,6 +25,7 @@
 #include "kiwi/batch.h"
 #include "kiwi/control_laws.h"
 #include "kiwi/controller.h"
+#include "kiwi/core.h"
 #include "kiwi/design.h"
 #include "kiwi/discrete_response.h"
 #include "kiwi/export.h"

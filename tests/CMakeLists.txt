@@ -40,7 +40,8 @@ set(KIWI_UNIT_TESTS
   test_design
   test_margin
   test_norm
-  test_loop)
+  test_loop
+  test_core)
 set(KIWI_CONCERN_TESTS
   test_build_features
   test_energy

@@ -28,12 +28,12 @@ static double input_at(size_t k, size_t j) {
  * folder, compiles it with a driver that prints every output of STEPS
  * steps, and returns the printed numbers (malloc'd, count in *count). */
 static double *generated_run(const char *law, const char *prefix, int single,
-                             size_t inputs, size_t outputs) {
+                             const char *extra, size_t inputs, size_t outputs) {
   char dir[1024], args[2048];
   snprintf(dir, sizeof dir, "%s/gen", KIWI_TEST_TMP);
   snprintf(args, sizeof args,
-           "codegen --law %s --ts 0.01 --out %s --prefix %s%s", law, dir,
-           prefix, single ? " --float" : "");
+           "codegen --law %s --ts 0.01 --out %s --prefix %s%s %s", law, dir,
+           prefix, single ? " --float" : "", extra);
   run r = kiwi(args);
   if (r.status != 0) {
     print_error("kiwi %s: %s\n", args, r.err);
@@ -151,7 +151,7 @@ static void generated_steps_equal_the_library(void **state) {
     reference_run(sys, want);
     char prefix[32];
     snprintf(prefix, sizeof prefix, "ethon_%s", laws[k]);
-    double *got = generated_run(laws[k], prefix, 0, m, p);
+    double *got = generated_run(laws[k], prefix, 0, "", m, p);
     double largest = 0.0;
     for (size_t i = 0; i < STEPS * p; ++i) {
       if (got[i] != want[i]) {
@@ -163,7 +163,7 @@ static void generated_steps_equal_the_library(void **state) {
     }
     free(got);
     snprintf(prefix, sizeof prefix, "ethonf_%s", laws[k]);
-    got = generated_run(laws[k], prefix, 1, m, p);
+    got = generated_run(laws[k], prefix, 1, "", m, p);
     for (size_t i = 0; i < STEPS * p; ++i) {
       if (!(fabs(got[i] - want[i]) <= 1e-4 * largest)) {
         print_error("%s float: output %zu of step %zu: %.9g, double %.9g\n",
@@ -173,6 +173,53 @@ static void generated_steps_equal_the_library(void **state) {
     }
     free(got);
     free(want);
+    kiwi_lti_free(sys);
+  }
+}
+
+/* --limit 3: the generated step clips the voltages and pulls the state
+ * back exactly as kiwi_core_law_step does with W of kiwi_lti_antiwindup,
+ * bit for bit, for each law; and the clipping happens. */
+static void limited_laws_are_the_core_law(void **state) {
+  KIWI_TEST_NEEDS_SLICOT();
+  (void)state;
+  static const char *const laws[3] = {"pi", "lqi", "lqg"};
+  for (int k = 0; k < 3; ++k) {
+    kiwi_lti *sys = library_system(laws[k]);
+    size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys),
+           p = kiwi_lti_output_count(sys);
+    double W[64 * 3], lower[3] = {-3, -3, -3}, upper[3] = {3, 3, 3};
+    assert_int_equal(
+        kiwi_lti_antiwindup(sys, W, sizeof W / sizeof W[0], NULL, NULL),
+        KIWI_OK);
+    kiwi_core_law law;
+    double memory[256];
+    assert_int_equal(
+        kiwi_core_law_init(
+            &law, n, m, p, kiwi_lti_data(sys, KIWI_LTI_A),
+            kiwi_lti_data(sys, KIWI_LTI_B), kiwi_lti_data(sys, KIWI_LTI_C),
+            kiwi_lti_data(sys, KIWI_LTI_D), lower, upper, W, memory, 256, NULL),
+        KIWI_CORE_OK);
+    char prefix[32];
+    snprintf(prefix, sizeof prefix, "limited_%s", laws[k]);
+    double *got = generated_run(laws[k], prefix, 0, "--limit 3", m, p);
+    for (size_t step = 0; step < STEPS; ++step) {
+      double in[64], u[3];
+      for (size_t j = 0; j < m; ++j) {
+        in[j] = input_at(step, j);
+      }
+      kiwi_core_law_step(&law, in, u);
+      for (size_t i = 0; i < p; ++i) {
+        if (got[step * p + i] != u[i]) {
+          print_error("%s --limit 3: output %zu of step %zu: %.17g, the "
+                      "core %.17g\n",
+                      laws[k], i, step, got[step * p + i], u[i]);
+          fail();
+        }
+      }
+    }
+    assert_true(law.saturated > 0);
+    free(got);
     kiwi_lti_free(sys);
   }
 }
@@ -228,6 +275,10 @@ static void bad_requests(void **state) {
       {"codegen --law lqi --ts 0.01 --out /tmp", "--prefix"},
       {"codegen --law lqi --ts 0 --out /tmp --prefix p",
        "--ts needs a sampling time > 0"},
+      {"codegen --law lqi --ts 0.01 --out /tmp --prefix p --limit 0",
+       "--limit needs a voltage > 0 in V"},
+      {"codegen --law plant --ts 0.01 --out /tmp --prefix p --limit 12",
+       "--limit clips a law's voltages: it needs --law pi, lqi or lqg"},
   };
   assert_cases_exit_2(cases, sizeof cases / sizeof cases[0]);
   char args[2048];
@@ -253,6 +304,7 @@ static void bad_requests(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(generated_steps_equal_the_library),
+      cmocka_unit_test(limited_laws_are_the_core_law),
       cmocka_unit_test(header_and_cross_compile),
       cmocka_unit_test(bad_requests),
   };

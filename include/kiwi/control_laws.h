@@ -120,6 +120,29 @@ KIWI_EXPORT int kiwi_body_law(kiwi_lti **out, const kiwi_params *params,
                               double ts, const kiwi_body_options *options,
                               kiwi_error *err);
 
+/**
+ * An anti-windup gain W for a discrete law with limited outputs, for
+ * kiwi_controller_set_limits and kiwi_core_law_init: W = C^+ (n x p, the
+ * least-squares pseudo-inverse of the law's C, by LAPACK's DGELSD), which
+ * moves the state so that C x changes by what the limits took off the
+ * output (the conditioning of Hanus for the integrators of PI and LQI
+ * laws). While an output is limited the state follows A - W C, so
+ * *radius receives its spectral radius; a W whose radius is >= 1 would
+ * itself be unstable, and is refused.
+ * @param law the discrete law (ts > 0, n >= 1 states)
+ * @param[out] W receives W, n x p row-major (p the law's outputs)
+ * @param capacity doubles W holds (n p)
+ * @param[out] radius receives the spectral radius of A - W C (may be NULL)
+ * @param err receives the status and a message on failure (may be NULL)
+ * @return KIWI_OK; for a size query (W NULL, capacity 0) the capacity
+ * needed; KIWI_ENUMERIC when A - W C is not stable (the law's state cannot
+ * be pulled back through its outputs alone: give a W of your own); or
+ * another negative KIWI_E* status (err says what and where)
+ */
+KIWI_EXPORT int kiwi_lti_antiwindup(const kiwi_lti *law, double *W,
+                                    size_t capacity, double *radius,
+                                    kiwi_error *err);
+
 KIWI_END_DECLS
 
 #endif /* KIWI_CONTROL_LAWS_H */

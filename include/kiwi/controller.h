@@ -97,6 +97,34 @@ KIWI_EXPORT void kiwi_controller_step(kiwi_controller *controller,
                                       const double *r, const double *y,
                                       double *u);
 
+/**
+ * Limits on the controller's outputs, with anti-windup: from the next
+ * step on, v = C x + D w, u = clamp(v, lower, upper), and the state
+ * moves by A x + B w + W (u - v) (the observer form of Astrom and
+ * Rundqwist; the same arithmetic as kiwi_core_law_step). All three are
+ * copied; all NULL removes the limits.
+ * @param controller the controller
+ * @param lower the outputs' lower limits (plant input units), or NULL
+ * @param upper the outputs' upper limits, or NULL; each >= its lower limit
+ * @param W the anti-windup gain, states x outputs row-major (from
+ * kiwi_lti_antiwindup), or NULL: limits without anti-windup
+ * @param err receives the status and a message on failure (may be NULL)
+ * @return KIWI_OK, KIWI_EARG for a NaN or crossed limit or a W that is not
+ * finite, or KIWI_ENOMEM
+ */
+KIWI_EXPORT int kiwi_controller_set_limits(kiwi_controller *controller,
+                                           const double *lower,
+                                           const double *upper, const double *W,
+                                           kiwi_error *err);
+
+/**
+ * How many steps since the controller was made had an output limited.
+ * @param controller the controller (NULL: 0)
+ * @return the count
+ */
+KIWI_EXPORT unsigned long
+kiwi_controller_saturated_count(const kiwi_controller *controller);
+
 KIWI_END_DECLS
 
 #endif /* KIWI_CONTROLLER_H */

@@ -58,6 +58,8 @@ typedef struct cli_options {
   const char *design;                       /* kiwi body-law: pi, lqi, lqg */
   const char *law, *prefix; /* kiwi codegen: plant, pi, lqi, lqg; NAME */
   int single;               /* kiwi codegen --float */
+  double limit;             /* kiwi codegen --limit, V */
+  int has_limit;
   double bandwidth, speed_noise, voltage_noise; /* rad/s, rad/s, V */
   int has_bandwidth, has_speed_noise, has_voltage_noise;
   /* measured runs: kiwi fit, kiwi validate */
@@ -305,11 +307,24 @@ const char *cli_source(const cli_options *options);
 kiwi_body_options cli_body_options(const cli_options *options,
                                    const char *design);
 
-/* kiwi codegen (codegen_write.c): the discrete sys as DIR/PREFIX.h and
- * DIR/PREFIX.c, in float when `single`; `what` says in their comments
- * what made them. CLI_EWRITE naming a file that cannot be written. */
-int cli_codegen_write(const kiwi_lti *sys, const char *prefix, int single,
-                      const char *dir, const char *what, kiwi_error *err);
+/* What kiwi codegen writes (codegen_write.c): the discrete sys as
+ * DIR/PREFIX.h and DIR/PREFIX.c, in float when `single`; `what` says in
+ * their comments what made them. With limit > 0 each output is clipped
+ * to +-limit and w (states x outputs) is the anti-windup gain of
+ * kiwi_core_law_step. */
+typedef struct cli_codegen_spec {
+  const kiwi_lti *sys;
+  const char *prefix;
+  int single;
+  const char *what;
+  double limit;    /* V; 0: none */
+  const double *w; /* with a limit: states x outputs, row-major */
+} cli_codegen_spec;
+
+/* The files of spec into dir (made if missing); CLI_EWRITE naming a file
+ * that cannot be written. */
+int cli_codegen_write(const cli_codegen_spec *spec, const char *dir,
+                      kiwi_error *err);
 
 /* Ends a command's output: flushes stdout, reporting a write failure. */
 int cli_finish(void);

@@ -5,6 +5,7 @@
  */
 #include <ctype.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
@@ -85,6 +86,25 @@ static int cli_codegen_law(const cli_options *options, kiwi_lti **out,
   return status;
 }
 
+/* --limit's anti-windup gain W of the law (kiwi_lti_antiwindup), malloc'd
+ * into *w. */
+static int cli_codegen_antiwindup(const cli_options *options,
+                                  const kiwi_lti *law, double **w,
+                                  kiwi_error *err) {
+  if (strcmp(options->law, "plant") == 0) {
+    return cli_error(err, KIWI_EARG,
+                     "--limit clips a law's voltages: it needs --law pi, lqi "
+                     "or lqg, not plant");
+  }
+  size_t count = kiwi_lti_state_count(law) * kiwi_lti_output_count(law);
+  *w = malloc((count + 1) * sizeof(double));
+  if (*w == NULL) {
+    return cli_error(err, KIWI_ENOMEM, "cannot allocate the gain W");
+  }
+  double radius = 0.0;
+  return kiwi_lti_antiwindup(law, *w, count, &radius, err);
+}
+
 static int cli_codegen_run(const cli_options *options) {
   kiwi_error err = KIWI_ERROR_INIT;
   if (!cli_identifier(options->prefix)) {
@@ -99,10 +119,20 @@ static int cli_codegen_run(const cli_options *options) {
   int status = strcmp(options->law, "plant") == 0
                    ? cli_codegen_plant(options, &sys, what, sizeof what, &err)
                    : cli_codegen_law(options, &sys, what, sizeof what, &err);
-  if (status == KIWI_OK) {
-    status = cli_codegen_write(sys, options->prefix, options->single,
-                               options->out_path, what, &err);
+  double *w = NULL;
+  if (status == KIWI_OK && options->has_limit) {
+    status = cli_codegen_antiwindup(options, sys, &w, &err);
   }
+  cli_codegen_spec spec = {sys,
+                           options->prefix,
+                           options->single,
+                           what,
+                           options->has_limit ? options->limit : 0.0,
+                           w};
+  if (status == KIWI_OK) {
+    status = cli_codegen_write(&spec, options->out_path, &err);
+  }
+  free(w);
   if (status == KIWI_OK) {
     fprintf(stderr, "kiwi codegen: wrote %s/%s.h and %s/%s.c\n",
             options->out_path, options->prefix, options->out_path,
@@ -129,6 +159,11 @@ static const cli_option cli_codegen_options[] = {
     CLI_FLAG("--float", single, 0,
              "float constants and arithmetic (single-precision FPUs) "
              "instead of double"),
+    CLI_NUMBER("--limit", "V", limit, 0.0, DBL_MAX, 1,
+               "--limit needs a voltage > 0 in V, not", 0,
+               "a law: clip each voltage to +-V and pull the law's state "
+               "back while one is clipped (anti-windup W = C^+, "
+               "kiwi_lti_antiwindup; as kiwi_core_law_step)"),
     CLI_OPT_METHOD("M", "plant: the sampling method (default zoh; "
                         "docs/sampling.md)"),
     CLI_OPT_PREWARP("plant: the frequency in rad/s that --method prewarp "

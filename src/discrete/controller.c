@@ -2,10 +2,12 @@
  * The real-time controller object (kiwi/controller.h): a stepper of the
  * law and the input vector [r; y] it reads, assembled in place.
  */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "base/error.h"
+#include "core/core_internal.h"
 #include "kiwi/controller.h"
 #include "kiwi/stepper.h"
 
@@ -14,6 +16,11 @@ struct kiwi_controller {
   size_t nr, ny, m, n;
   double ts;
   double *w; /* nr + ny: the stepper's input */
+  /* the limits (kiwi_controller_set_limits), NULL when none: one block of
+   * lower (m), upper (m), W (n x m), the unlimited output v (m) and the
+   * state (n) */
+  double *limits, *lower, *upper, *gain, *raw, *x;
+  unsigned long saturated;
 };
 
 int kiwi_controller_create(kiwi_controller **out, const kiwi_lti *law,
@@ -58,6 +65,7 @@ void kiwi_controller_free(kiwi_controller *c) {
   if (c != NULL) {
     kiwi_stepper_free(c->stepper);
     free(c->w);
+    free(c->limits);
     free(c);
   }
 }
@@ -90,5 +98,82 @@ void kiwi_controller_step(kiwi_controller *c, const double *r, const double *y,
     c->w[k] = r != NULL ? r[k] : 0.0;
   }
   memcpy(c->w + c->nr, y, c->ny * sizeof(double));
-  kiwi_stepper_step(c->stepper, c->w, u);
+  if (c->limits == NULL) {
+    kiwi_stepper_step(c->stepper, c->w, u);
+    return;
+  }
+  kiwi_stepper_step(c->stepper, c->w, c->raw);
+  memcpy(c->x, kiwi_stepper_state(c->stepper), c->n * sizeof(double));
+  if (kiwi__core_limit(c->lower, c->upper, c->gain, c->n, c->m, c->raw, u,
+                       c->x)) {
+    c->saturated += 1;
+    kiwi_stepper_reset(c->stepper, c->x);
+  }
+}
+
+unsigned long kiwi_controller_saturated_count(const kiwi_controller *c) {
+  return c != NULL ? c->saturated : 0;
+}
+
+/* KIWI_EARG unless each of `count` values is finite (or, for a limit,
+ * not NaN: an infinite limit is none). */
+static int kiwi__check_values(const double *v, size_t count, int limit,
+                              const char *what, const char *who,
+                              kiwi_error *err) {
+  for (size_t k = 0; v != NULL && k < count; ++k) {
+    if (limit ? isnan(v[k]) : !isfinite(v[k])) {
+      return kiwi__fail(err, KIWI_EARG, "%s: %s[%zu] is %g", who, what, k,
+                        v[k]);
+    }
+  }
+  return KIWI_OK;
+}
+
+int kiwi_controller_set_limits(kiwi_controller *c, const double *lower,
+                               const double *upper, const double *W,
+                               kiwi_error *err) {
+  const char *who = "kiwi_controller_set_limits";
+  KIWI__REQUIRE(c, who, err);
+  size_t m = c->m, n = c->n;
+  int status = kiwi__check_values(lower, m, 1, "lower", who, err);
+  if (status == KIWI_OK) {
+    status = kiwi__check_values(upper, m, 1, "upper", who, err);
+  }
+  if (status == KIWI_OK) {
+    status = kiwi__check_values(W, n * m, 0, "W", who, err);
+  }
+  for (size_t k = 0; status == KIWI_OK && lower && upper && k < m; ++k) {
+    if (lower[k] > upper[k]) {
+      status = kiwi__fail(err, KIWI_EARG,
+                          "%s: lower[%zu] = %g is above upper[%zu] = %g", who,
+                          k, lower[k], k, upper[k]);
+    }
+  }
+  if (status != KIWI_OK) {
+    return status;
+  }
+  free(c->limits);
+  c->limits = NULL;
+  if (lower == NULL && upper == NULL && W == NULL) {
+    return KIWI_OK;
+  }
+  c->limits = malloc((4 * m + n * m + n + 1) * sizeof(double));
+  if (c->limits == NULL) {
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: cannot allocate the limits", who);
+  }
+  c->lower = lower != NULL ? c->limits : NULL;
+  c->upper = upper != NULL ? c->limits + m : NULL;
+  c->gain = W != NULL ? c->limits + 2 * m : NULL;
+  c->raw = c->limits + 2 * m + n * m;
+  c->x = c->raw + m;
+  if (lower != NULL) {
+    memcpy(c->limits, lower, m * sizeof(double));
+  }
+  if (upper != NULL) {
+    memcpy(c->limits + m, upper, m * sizeof(double));
+  }
+  if (W != NULL) {
+    memcpy(c->limits + 2 * m, W, n * m * sizeof(double));
+  }
+  return KIWI_OK;
 }

@@ -11,6 +11,7 @@
 #include "base/buffer.h"
 #include "base/error.h"
 #include "ident/run_internal.h"
+#include "kiwi/core.h"
 #include "kiwi/kinematics.h"
 #include "kiwi/layout.h"
 #include "params/params_internal.h"
@@ -42,7 +43,7 @@ static int kiwi__layout_body_map(const kiwi_params *params, size_t m,
  * velocity through T4 (a layout's least squares) times
  * keep (1 - slip of xi', eta', omega), turned into the global frame at the
  * mean heading of each step and integrated by the trapezoidal rule from
- * pose0 (NULL: 0) into pose (rows x 3). */
+ * pose0 (NULL: 0) into pose (rows x 3), by kiwi_core_odometry_step. */
 static int kiwi__path(const kiwi_params *params, const double *t, size_t rows,
                       const double *speed, double sign, const double keep[3],
                       const double pose0[3], double *pose, kiwi_error *err) {
@@ -57,10 +58,8 @@ static int kiwi__path(const kiwi_params *params, const double *t, size_t rows,
     status = kiwi_layout_wheel(params, j, &wheel, err);
     gear[j] = wheel.gear;
   }
-  double prev[3] = {0.0, 0.0, 0.0}, at[3] = {0.0, 0.0, 0.0};
-  for (int k = 0; k < 3; ++k) {
-    at[k] = pose0 != NULL ? pose0[k] : 0.0;
-  }
+  kiwi_core_odometry odometry;
+  kiwi_core_odometry_init(&odometry, pose0);
   int layout = kiwi__params_wheels(params) != 0;
   double P[3 * KIWI_RUN_MAX_MOTORS];
   if (status == KIWI_OK && layout) {
@@ -83,18 +82,9 @@ static int kiwi__path(const kiwi_params *params, const double *t, size_t rows,
     for (int k = 0; k < 3; ++k) {
       body[k] *= keep[k];
     }
-    if (status == KIWI_OK && i > 0) {
-      /* the heading first (trapezoid), then the body velocity turned at
-       * the mean heading of the step */
-      double dt = t[i] - t[i - 1], heading = at[2];
-      at[2] += 0.5 * dt * (body[2] + prev[2]);
-      double mid = 0.5 * (heading + at[2]), vx = 0.5 * (body[0] + prev[0]),
-             vy = 0.5 * (body[1] + prev[1]);
-      at[0] += dt * (cos(mid) * vx - sin(mid) * vy);
-      at[1] += dt * (sin(mid) * vx + cos(mid) * vy);
-    }
-    memcpy(prev, body, sizeof prev);
-    memcpy(pose + 3 * i, at, sizeof at);
+    /* the core's dead reckoning, as on the robot (kiwi/core.h) */
+    kiwi_core_odometry_step(&odometry, body, i > 0 ? t[i] - t[i - 1] : 0.0);
+    memcpy(pose + 3 * i, odometry.pose, sizeof odometry.pose);
   }
   return status;
 }

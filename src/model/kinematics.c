@@ -4,14 +4,16 @@
  * rollers along the shaft, and a positive wheel speed moving the wheel
  * centre along -t_i give
  *     phi_ni' = -(t_i . v + l omega) / r,
- * i.e. w = J b. T4 = J^-1 is written in closed form, so a layout that is
- * valid (0 < beta < 90 deg, l > 0, r > 0: guaranteed by kiwi_params) never
- * needs a numerical inverse.
+ * i.e. w = J b. T4 = J^-1 is written in closed form (in the core,
+ * src/core/core_kinematics.c), so a layout that is valid (0 < beta < 90
+ * deg, l > 0, r > 0: guaranteed by kiwi_params) never needs a numerical
+ * inverse.
  */
 #include <math.h>
 #include <stddef.h>
 
 #include "base/error.h"
+#include "kiwi/core.h"
 #include "kiwi/kinematics.h"
 #include "params/params_internal.h"
 
@@ -19,6 +21,29 @@ static int kiwi__need(const void *pointer, const char *who, const char *what,
                       kiwi_error *err) {
   if (pointer == NULL) {
     return kiwi__fail(err, KIWI_EARG, "%s: %s is NULL", who, what);
+  }
+  return KIWI_OK;
+}
+
+/* J and T4 (either may be NULL) from the core's closed form, which the
+ * robot's firmware uses too (kiwi/core.h). The geometry of a valid handle
+ * always passes its checks. */
+static int kiwi__kiwi_matrices(const kiwi_params *params, double *J, double *T4,
+                               const char *who, kiwi_error *err) {
+  kiwi_core_kinematics k;
+  const char *why = "";
+  if (kiwi_core_kinematics_kiwi(
+          &k, params->value[KIWI__P_RADIUS], params->value[KIWI__P_L],
+          params->value[KIWI__P_BETA], &why) != KIWI_CORE_OK) {
+    return kiwi__fail(err, KIWI_EPARAM, "%s: %s", who, why); /* not reached */
+  }
+  for (int i = 0; i < 9; ++i) {
+    if (J != NULL) {
+      J[i] = k.to_wheels[i];
+    }
+    if (T4 != NULL) {
+      T4[i] = k.to_body[i];
+    }
   }
   return KIWI_OK;
 }
@@ -32,16 +57,7 @@ int kiwi_kinematics_jacobian(const kiwi_params *params, double J[9],
   if (kiwi__params_need_kiwi(params, who, err)) {
     return KIWI_EPARAM;
   }
-  double l = params->value[KIWI__P_L];
-  double r = params->value[KIWI__P_RADIUS];
-  double s = sin(params->value[KIWI__P_BETA]);
-  double c = cos(params->value[KIWI__P_BETA]);
-  /* rows: wheels 1..3; columns: xi', eta', omega */
-  const double rows[9] = {-s, c, l, 0.0, -1.0, l, s, c, l};
-  for (int k = 0; k < 9; ++k) {
-    J[k] = -rows[k] / r;
-  }
-  return KIWI_OK;
+  return kiwi__kiwi_matrices(params, J, NULL, who, err);
 }
 
 int kiwi_kinematics_body(const kiwi_params *params, double T4[9],
@@ -54,24 +70,7 @@ int kiwi_kinematics_body(const kiwi_params *params, double T4[9],
   if (kiwi__params_need_kiwi(params, who, err)) {
     return KIWI_EPARAM;
   }
-  double l = params->value[KIWI__P_L];
-  double r = params->value[KIWI__P_RADIUS];
-  double s = sin(params->value[KIWI__P_BETA]);
-  double c = cos(params->value[KIWI__P_BETA]);
-  double q = r / (2.0 * (1.0 + c)); /* m */
-  /* xi' = r (w1 - w3) / (2 s): wheel 2 has no part in it */
-  T4[0] = r / (2.0 * s);
-  T4[1] = 0.0;
-  T4[2] = -r / (2.0 * s);
-  /* eta' = -r (w1 - 2 w2 + w3) / (2 (1 + c)) */
-  T4[3] = -q;
-  T4[4] = 2.0 * q;
-  T4[5] = -q;
-  /* omega = -r (w1 + 2 c w2 + w3) / (2 l (1 + c)) */
-  T4[6] = -q / l;
-  T4[7] = -2.0 * c * q / l;
-  T4[8] = -q / l;
-  return KIWI_OK;
+  return kiwi__kiwi_matrices(params, NULL, T4, who, err);
 }
 
 int kiwi_kinematics_global(const kiwi_params *params, double phi_z, double T[9],
