@@ -151,3 +151,20 @@ add_test(NAME test_floor COMMAND ${KIWI_TEST_LAUNCHER} $<TARGET_FILE:test_floor>
 add_test(NAME test_exports
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.sh $<TARGET_FILE:kiwi>
           ${PROJECT_SOURCE_DIR}/include)
+
+# The generated law, the plant and the freestanding core on an emulated
+# Cortex-M4F (QEMU's mps2-an386) against the host (tests/firmware/run.sh,
+# docs/embedded.md), when Debian's gcc-arm-none-eabi,
+# libnewlib-arm-none-eabi and qemu-system-arm are installed (CI installs
+# them and checks that the test is there). Its law is an LQI (SLICOT).
+find_program(KIWI_ARM_GCC arm-none-eabi-gcc)
+find_program(KIWI_QEMU_ARM qemu-system-arm)
+if(KIWI_ARM_GCC AND KIWI_QEMU_ARM AND KIWI_SLICOT AND NOT KIWI_SANITIZE
+   AND NOT KIWI_TEST_LAUNCHER AND TARGET kiwi_cli)
+  add_test(NAME firmware_qemu
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/firmware/run.sh
+            $<TARGET_FILE:kiwi_cli> ${PROJECT_SOURCE_DIR}
+            ${KIWI_TEST_TMP}/firmware ${CMAKE_C_COMPILER})
+  set_tests_properties(firmware_qemu PROPERTIES TIMEOUT 1200
+    PASS_REGULAR_EXPRESSION "single: the pose agrees within 1e-5")
+endif()
