@@ -12,6 +12,7 @@
 
 #include "kiwi.h"
 #include "test_util.h"
+#include "needs_slicot.h"
 
 /* The core's Kiwi kinematics are the library's, bit for bit, and J T = I. */
 static void kiwi_kinematics_are_the_library_s(void **state) {
@@ -202,6 +203,7 @@ static void antiwindup_of_a_pi(void **state) {
 /* Without limits the core law is the plain step, and kiwi_controller with
  * limits takes the core's arithmetic: both on the Ethon's LQI law. */
 static void controller_limits_are_the_core_s(void **state) {
+  KIWI_TEST_NEEDS_SLICOT(); /* the LQI law */
   (void)state;
   kiwi_params *p = NULL;
   assert_int_equal(kiwi_params_create_ethon(&p, NULL), KIWI_OK);
