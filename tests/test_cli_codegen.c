@@ -254,12 +254,35 @@ static void header_and_cross_compile(void **state) {
                   "compile\n");
     return;
   }
-  char command[4096];
-  snprintf(command, sizeof command,
-           "arm-none-eabi-gcc -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 "
-           "-mfloat-abi=hard -mthumb " FLAGS " -c %s/arm_lqi.c -o %s/arm.o",
-           dir, dir);
-  assert_int_equal(system(command), 0);
+  /* every law and the plant, in both precisions, with and without
+   * limits, for a Cortex-M4F */
+  static const char *const laws[4] = {"plant", "pi", "lqi", "lqg"};
+  for (int k = 0; k < 4; ++k) {
+    for (int variant = 0; variant < 4; ++variant) {
+      int single = variant & 1, limit = (variant & 2) && k > 0;
+      if ((variant & 2) && k == 0) {
+        continue; /* the plant takes no --limit */
+      }
+      snprintf(args, sizeof args,
+               "codegen --law %s --ts 0.01 --out %s --prefix arm_%d_%d%s%s",
+               laws[k], dir, k, variant, single ? " --float" : "",
+               limit ? " --limit 12" : "");
+      r = kiwi(args);
+      assert_int_equal(r.status, 0);
+      run_free(&r);
+      char command[4096];
+      snprintf(command, sizeof command,
+               "arm-none-eabi-gcc -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 "
+               "-mfloat-abi=hard -mthumb " FLAGS
+               " -c %s/arm_%d_%d.c -o %s/arm.o",
+               dir, k, variant, dir);
+      if (system(command) != 0) {
+        print_error("kiwi %s: the code does not compile for a Cortex-M4F\n",
+                    args);
+        fail();
+      }
+    }
+  }
 }
 
 static void bad_requests(void **state) {
