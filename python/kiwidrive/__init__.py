@@ -8,7 +8,7 @@ from ._errors import (ArgumentError, CountError, KiwiError, KiwiIOError,
                       UnavailableError)
 from ._kiwi import ffi as _ffi
 from ._kiwi import lib as _lib
-from .design import (append, feedback, kalman, lqr, margin, norm, parallel,
+from .design import (antiwindup, append, feedback, kalman, lqr, margin, norm, parallel,
                      place, series, stability_margins)
 from .ident import Measurement, fit, ident, validate
 from .lti import LTI, model
@@ -27,7 +27,7 @@ __all__ = ["KiwiError", "ArgumentError", "KiwiMemoryError", "KiwiIOError",
            "ParseError", "ParameterError", "SingularError", "NumericError",
            "SizeError", "CountError", "StoppedError", "UnavailableError",
            "HAS_SLICOT", "Params", "LTI",
-           "model", "extended_model", "ExtendedModel", "simulate", "lqr",
+           "model", "antiwindup", "extended_model", "ExtendedModel", "simulate", "lqr",
            "kalman", "place", "margin", "stability_margins", "norm",
            "feedback", "series", "parallel", "append", "Stepper",
            "Controller", "Live", "Measurement", "validate", "fit", "ident",

@@ -249,6 +249,12 @@ double kiwi_controller_ts(const kiwi_controller *c);
 void kiwi_controller_reset(kiwi_controller *controller, const double *x0);
 void kiwi_controller_step(kiwi_controller *controller, const double *r,
                           const double *y, double *u);
+int kiwi_controller_set_limits(kiwi_controller *controller,
+                               const double *lower, const double *upper,
+                               const double *W, kiwi_error *err);
+unsigned long kiwi_controller_saturated_count(const kiwi_controller *c);
+int kiwi_lti_antiwindup(const kiwi_lti *law, double *W, size_t capacity,
+                        double *radius, kiwi_error *err);
 
 int kiwi_live_create(kiwi_live **out, const kiwi_lti *sys,
                      const kiwi_sim_options *sim, kiwi_error *err);

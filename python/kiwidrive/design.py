@@ -86,6 +86,21 @@ def place(sys: LTI, poles: ArrayLike) -> np.ndarray:
     return K
 
 
+def antiwindup(law: LTI) -> tuple[np.ndarray, float]:
+    """The anti-windup gain W = C^+ (states x outputs) of a discrete law
+    with clipped outputs, and the spectral radius of A - W C, which the
+    law's state follows while an output is clipped (kiwi_lti_antiwindup;
+    NumericError when it is >= 1). For Controller.set_limits."""
+    if not isinstance(law, LTI):
+        raise TypeError("antiwindup: a discrete LTI law")
+    W = empty(law.states, law.outputs)
+    radius = ffi.new("double *")
+    err = new_error()
+    check(lib.kiwi_lti_antiwindup(law._handle, ptr(W), W.size, radius, err),
+          err)
+    return W, float(radius[0])
+
+
 def stability_margins(sys: LTI, input: int = 0, output: int = 0
                       ) -> dict[str, float]:
     """The margins of the loop from `input` to `output` (0-based) closed by

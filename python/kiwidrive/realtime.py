@@ -111,6 +111,28 @@ class Controller:
         lib.kiwi_controller_step(self._handle, ptr(r), ptr(y), ptr(self._u))
         return self._u.copy()
 
+    def set_limits(self, lower: ArrayLike | None = None,
+                   upper: ArrayLike | None = None,
+                   W: ArrayLike | None = None) -> None:
+        """Clip the outputs to [lower, upper] (each may be None: no limit)
+        and, with the anti-windup gain W (states x outputs; see
+        kiwidrive.antiwindup), pull the state back while one is clipped
+        (kiwi_controller_set_limits). All None removes the limits."""
+        lo = None if lower is None else as_vector(lower, self.outputs,
+                                                  "lower")
+        hi = None if upper is None else as_vector(upper, self.outputs,
+                                                  "upper")
+        gain = None if W is None else as_matrix(W, (self.states,
+                                                    self.outputs), "W")
+        err = new_error()
+        check(lib.kiwi_controller_set_limits(self._handle, ptr(lo), ptr(hi),
+                                             ptr(gain), err), err)
+
+    @property
+    def saturated(self) -> int:
+        """How many steps had an output clipped."""
+        return int(lib.kiwi_controller_saturated_count(self._handle))
+
 
 class Live:
     """A simulation that runs while its inputs change (kiwi_live): of a

@@ -96,3 +96,38 @@ def test_bad_weights(ethon_model):
     assert why.value.name == "KIWI_EARG"
     with pytest.raises(ValueError):
         kd.place(ethon_model, [-1.0, -2.0])
+
+
+def test_antiwindup_of_a_pi_and_limits():
+    """A PI (kp 2, ki 5, T = 0.1 s) as a law of [r, y]: W = 1 / C with
+    A - W C = 0 (the closed form); a controller with limits keeps its
+    outputs inside them, counts the clipped steps, and its anti-windup
+    cuts the overshoot of y+ = 0.9 y + 0.1 u that windup makes."""
+    kp, ki, ts = 2.0, 5.0, 0.1
+    law = kd.LTI([[1.0]], [[ts, -ts]], [[ki]], [[kp, -kp]], ts=ts)
+    W, radius = kd.antiwindup(law)
+    assert W.shape == (1, 1)
+    assert W[0, 0] == pytest.approx(1.0 / ki, rel=1e-15)
+    assert radius <= 1e-15
+
+    def overshoot(gain):
+        c = kd.Controller(law, references=1)
+        c.set_limits([-1.5], [1.5], gain)
+        y, peak = 0.0, 0.0
+        for _ in range(400):
+            u = c.step([1.0], [y])
+            assert -1.5 <= u[0] <= 1.5
+            y = 0.9 * y + 0.1 * u[0]
+            peak = max(peak, y)
+        assert y == pytest.approx(1.0, abs=1e-6)
+        assert c.saturated > 0
+        return peak - 1.0
+
+    plain, conditioned = overshoot(None), overshoot(W)
+    assert plain > 0.2 and conditioned < 0.5 * plain
+    with pytest.raises(ValueError):
+        kd.Controller(law, references=1).set_limits([0.0, 1.0])
+    with pytest.raises(kd.ArgumentError, match="is above upper"):
+        kd.Controller(law, references=1).set_limits([1.0], [-1.0])
+    with pytest.raises(kd.ArgumentError, match="must be discrete"):
+        kd.antiwindup(kd.LTI([[-1.0]], [[1.0]], [[1.0]]))
