@@ -171,6 +171,8 @@ set(KIWI_SOURCES
   src/ident/measurement.c
   src/ident/run.c
   src/ident/run_loop.c
+  src/ident/run_drive.c
+  src/ident/run_video.c
   src/ident/run_pose.c
   src/ident/fit.c
   src/ident/fit_residuals.c

@@ -223,8 +223,9 @@ static void copy_is_independent(void **state) {
 static void name_table(void **state) {
   (void)state;
   /* the Kiwi's 54, the motors and friction of wheels 4 to 8 (40), wheels, the
-   * six per-wheel layout blocks (48) and the six unindexed motor values */
-  assert_int_equal(kiwi_params_name_count(), 149);
+   * six per-wheel layout blocks (48), the six unindexed motor values and
+   * lifted (appended: every earlier index stays) */
+  assert_int_equal(kiwi_params_name_count(), 150);
   assert_string_equal(kiwi_params_name(0), "l");
   assert_string_equal(kiwi_params_unit(1), "rad");
   assert_string_equal(kiwi_params_name(8 + 7), "L_8");
@@ -233,10 +234,11 @@ static void name_table(void **state) {
   assert_string_equal(kiwi_params_name(93), "slip_omega");
   assert_string_equal(kiwi_params_name(94), "wheels");
   assert_string_equal(kiwi_params_name(148), "B");
-  assert_null(kiwi_params_name(149));
-  assert_null(kiwi_params_unit(149));
-  assert_null(kiwi_params_description(149));
-  assert_int_equal(kiwi_params_required(149), 0);
+  assert_string_equal(kiwi_params_name(149), "lifted");
+  assert_null(kiwi_params_name(150));
+  assert_null(kiwi_params_unit(150));
+  assert_null(kiwi_params_description(150));
+  assert_int_equal(kiwi_params_required(150), 0);
   int required = 0;
   for (size_t i = 0; i < kiwi_params_name_count(); ++i) {
     required += kiwi_params_required(i);

@@ -71,13 +71,23 @@ typedef struct kiwi_fit_options {
                          its start, weighs this beside the speeds; 0
                          (default): no pose */
   double pixel;       /**< the camera's m per pixel; 0 (default): 0.00184 */
+  /* version 3 */
+  double speed_weight; /**< weight of the speeds' residuals; default 1 */
+  double angle_weight; /**< > 0: the wheel angles (the speeds integrated over
+                          the run's times, as kiwi_run_fit's angle_*),
+                          relative to their pooled RMS, weigh this beside
+                          the speeds: for logs whose speeds are too noisy to
+                          fit (data/udea-kiwi); 0 (default): none */
 } kiwi_fit_options;
 
 /** The current version of kiwi_fit_options (its `version` field). */
-#define KIWI_FIT_OPTIONS_VERSION 2u
+#define KIWI_FIT_OPTIONS_VERSION 3u
 /** Initialiser of kiwi_fit_options: the current version and its defaults. */
 #define KIWI_FIT_OPTIONS_INIT                                                  \
-  { KIWI_FIT_OPTIONS_VERSION, 3, 0, 1e-6, 1.0, NULL, 0, NULL, NULL, 0.0, 0.0 }
+  {                                                                            \
+    KIWI_FIT_OPTIONS_VERSION, 3, 0, 1e-6, 1.0, NULL, 0, NULL, NULL, 0.0, 0.0,  \
+        1.0, 0.0                                                               \
+  }
 
 /**
  * Fills *options with the defaults of that version (1 to

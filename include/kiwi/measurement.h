@@ -44,17 +44,27 @@ typedef struct kiwi_measurement_format {
   const char *time_column; /**< the time's column name (default "t") */
   double time_scale;       /**< seconds per unit of the time column; 0: from
                               the unit row ("s", "ms", "us"), else 1 */
+  /* version 2 */
+  int drop_repeated_times; /**< 1: a row whose time equals the previous
+                              row's is dropped (the first kept; the
+                              udea-kiwi logs repeat a stamp now and then);
+                              0 (default): refused, as every time that does
+                              not increase */
 } kiwi_measurement_format;
 
 /** The current version of kiwi_measurement_format (its `version` field). */
-#define KIWI_MEASUREMENT_FORMAT_VERSION 1u
+#define KIWI_MEASUREMENT_FORMAT_VERSION 2u
 /** Initialiser of kiwi_measurement_format: the current version and its
  * defaults. */
 #define KIWI_MEASUREMENT_FORMAT_INIT                                           \
-  { KIWI_MEASUREMENT_FORMAT_VERSION, 0, 1, 0, 0, "t", 0.0 }
+  { KIWI_MEASUREMENT_FORMAT_VERSION, 0, 1, 0, 0, "t", 0.0, 0 }
 /** the Robotino 2 logs of data/robotino2/ (its README.md) */
 #define KIWI_MEASUREMENT_FORMAT_ROBOTINO2                                      \
-  { KIWI_MEASUREMENT_FORMAT_VERSION, ';', 3, 3, 2, "t", 0.0 }
+  { KIWI_MEASUREMENT_FORMAT_VERSION, ';', 3, 3, 2, "t", 0.0, 0 }
+/** the udea-kiwi logs of data/udea-kiwi/ (its README.md): comma and
+ * space, one header row, t in s, repeated stamps dropped */
+#define KIWI_MEASUREMENT_FORMAT_UDEA                                           \
+  { KIWI_MEASUREMENT_FORMAT_VERSION, ',', 1, 0, 0, "t", 1.0, 1 }
 
 /**
  * Fills *format with the defaults of that version.

@@ -16,9 +16,18 @@
  * optional kp_speed, ki_speed, T_speed and t_dead of kiwi/params.h
  * (docs/model.md, docs/validation.md).
  *
+ * A run can instead be driven by its logged voltages (kiwi_run_columns
+ * version 3, `voltage`: the udea-kiwi logs of data/udea-kiwi, whose PWM duty
+ * cycles are the motors' own input): each motor gets voltage_scale times
+ * its logged value (0: V_supply / 100, a duty cycle in % of the supply),
+ * held from its row's time plus t_dead to the next row's, clipped to
+ * V_supply when that is given; no speed loop, no set-points. A robot that
+ * stood off the floor for the run (its wheels spinning free) has
+ * lifted = 1 (kiwi/params.h): no body mass, inertia or floor.
+ *
  * Speeds are at the motor shaft (the wheel speed / n_1 n_2, rad/s), as the
  * logs give them; currents are compared without sign (the logs have none):
- * the model's |i|.
+ * the model's |i|. A NULL current column is a run that logged none.
  *
  * Thread safety: every call creates and frees its own CVODE context.
  */
@@ -57,10 +66,18 @@ typedef struct kiwi_run_columns {
   const char *more_setpoint[KIWI_RUN_MAX_MOTORS - 3]; /**< motors 4 to 8 */
   const char *more_speed[KIWI_RUN_MAX_MOTORS - 3];    /**< motors 4 to 8 */
   const char *more_current[KIWI_RUN_MAX_MOTORS - 3];  /**< motors 4 to 8 */
+  /* version 3: runs driven by their logged voltages */
+  /** each motor's logged drive (motors 1 to `motors`); voltage[0] NULL
+   * (default): the run goes through the speed loop from its set-points;
+   * otherwise the set-point columns are not read */
+  const char *voltage[KIWI_RUN_MAX_MOTORS];
+  double voltage_scale; /**< V per logged unit of `voltage`, logged sense
+                           (speed_sign turns it into the model's); 0
+                           (default): V_supply / 100, a duty cycle in % */
 } kiwi_run_columns;
 
 /** The current version of kiwi_run_columns (its `version` field). */
-#define KIWI_RUN_COLUMNS_VERSION 2u
+#define KIWI_RUN_COLUMNS_VERSION 3u
 /** the Robotino 2 logs: 2.83 rad/s and 1/39 A steps (data/robotino2), three
  * motors; motors 4 to 8 named likewise ("m4setvel", "m4vel", "m4cur") */
 #define KIWI_RUN_COLUMNS_INIT                                                  \
@@ -69,9 +86,8 @@ typedef struct kiwi_run_columns {
         {"m1vel", "m2vel", "m3vel"}, {"m1cur", "m2cur", "m3cur"},              \
         2.8274333882308138, 1.0 / 39.0, -1.0, 3,                               \
         {"m4setvel", "m5setvel", "m6setvel", "m7setvel", "m8setvel"},          \
-        {"m4vel", "m5vel", "m6vel", "m7vel", "m8vel"}, {                       \
-      "m4cur", "m5cur", "m6cur", "m7cur", "m8cur"                              \
-    }                                                                          \
+        {"m4vel", "m5vel", "m6vel", "m7vel", "m8vel"},                         \
+        {"m4cur", "m5cur", "m6cur", "m7cur", "m8cur"}, {NULL}, 0.0             \
   }
 
 /**
@@ -189,6 +205,73 @@ KIWI_EXPORT int kiwi_run_camera(const kiwi_measurement *run,
                                 const char *const names[3], double pixel,
                                 double *pose, size_t capacity, kiwi_error *err);
 
+/** The column names of a track on its own clock (a video's: the
+ * udea-kiwi traj_vid_N.csv of data/udea-kiwi): the position of the
+ * robot's centre, x and y in m. A heading column is not read: the
+ * udea-kiwi videos' phi_rad stays within [0, pi] and does not follow the
+ * turns the wheels show, so kiwi_run_clock_offset finds the heading too. */
+#define KIWI_TRACK_NAMES                                                       \
+  { "x_m", "y_m" }
+
+/**
+ * A track on its own clock resampled at the run's times: the position at
+ * t[i] + offset (s), linear between the track's rows, into xy (rows x 2);
+ * rows outside the track's span get NaN, and *inside (may be NULL) how
+ * many are within it.
+ * @param track the track (its time column in s, increasing)
+ * @param names its x and y columns, m (NULL: KIWI_TRACK_NAMES)
+ * @param offset the track's clock at the run's t = 0, s
+ * (kiwi_run_clock_offset)
+ * @param t the run's times, s (rows of them)
+ * @param rows how many
+ * @param[out] xy receives x, y (m) at each t + offset, rows x 2
+ * @param capacity doubles xy holds (rows x 2)
+ * @param[out] inside receives the rows within the track's span (may be NULL)
+ * @param err receives the status and a message on failure (may be NULL)
+ * @return KIWI_OK; for a size query (xy NULL, capacity 0) the capacity
+ * needed; or a negative KIWI_E* status (err says what and where)
+ */
+KIWI_EXPORT int kiwi_run_track_resample(const kiwi_measurement *track,
+                                        const char *const names[2],
+                                        double offset, const double *t,
+                                        size_t rows, double *xy,
+                                        size_t capacity, size_t *inside,
+                                        kiwi_error *err);
+
+/**
+ * The clock offset between a track of its own clock (a video's) and a
+ * run, and the robot's heading at the run's start in the track's frame,
+ * found without the model: the run's odometry (kiwi_run_odometry: its
+ * measured wheel speeds) started at the track's position at t[0] +
+ * offset, turned about that point by the heading that brings it closest
+ * (the least-squares rotation, in closed form), and the offset at which
+ * the RMS of their distance over the rows within the track is least,
+ * searched on a grid of 5 ms over guess +- max_offset with at least
+ * half the rows within the track, then refined by a parabola through the
+ * best point and its neighbours. A robot that moves is needed:
+ * KIWI_ENUMERIC when the run's odometry moves less than 1 cm.
+ * @param params the robot's parameters (its kinematics)
+ * @param run the measured run
+ * @param columns which columns of the run hold what (NULL: the Robotino 2
+ * names)
+ * @param track the track
+ * @param names its x and y columns (NULL: KIWI_TRACK_NAMES)
+ * @param guess the middle of the offsets tried, s (0: none known)
+ * @param max_offset how far from guess the offsets tried go, s (> 0)
+ * @param[out] offset receives the track's time at the run's t = 0, s
+ * @param[out] heading receives the heading of the body's x axis at the run's
+ * first row in the track's frame, rad (may be NULL)
+ * @param[out] rms receives the RMS distance at that offset, m (may be NULL)
+ * @param err receives the status and a message on failure (may be NULL)
+ * @return KIWI_OK, or a negative KIWI_E* status (err says what and where)
+ */
+KIWI_EXPORT int
+kiwi_run_clock_offset(const kiwi_params *params, const kiwi_measurement *run,
+                      const kiwi_run_columns *columns,
+                      const kiwi_measurement *track, const char *const names[2],
+                      double guess, double max_offset, double *offset,
+                      double *heading, double *rms, kiwi_error *err);
+
 /** How well a simulation matches a run, per motor (speeds, then currents). */
 typedef struct kiwi_run_fit {
   unsigned version;        /**< KIWI_RUN_FIT_VERSION */
@@ -211,10 +294,18 @@ typedef struct kiwi_run_fit {
   double motor_relative[2 * KIWI_RUN_MAX_MOTORS];      /**< as relative */
   double motor_floor_removed[2 * KIWI_RUN_MAX_MOTORS]; /**< as floor_removed */
   double motor_fit[2 * KIWI_RUN_MAX_MOTORS];           /**< as fit, % */
+  /* version 3: the wheel angles, the speeds integrated over the run's
+   * time stamps by the trapezoidal rule from 0 (model and measurement
+   * alike), which average the logged speeds' noise and spikes away */
+  double angle_rms[KIWI_RUN_MAX_MOTORS];      /**< RMS error, rad (motor) */
+  double angle_relative[KIWI_RUN_MAX_MOTORS]; /**< angle_rms / RMS of the
+                                                 measured angle */
+  double angle_pooled; /**< sqrt(sum_j angle_rms_j^2) / sqrt(sum_j RMS_j^2)
+                          of the measured angles, every motor pooled */
 } kiwi_run_fit;
 
 /** The current version of kiwi_run_fit (its `version` field). */
-#define KIWI_RUN_FIT_VERSION 2u
+#define KIWI_RUN_FIT_VERSION 3u
 /** Initialiser of kiwi_run_fit: the current version and its defaults. */
 #define KIWI_RUN_FIT_INIT                                                      \
   { .version = KIWI_RUN_FIT_VERSION }

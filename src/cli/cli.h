@@ -65,11 +65,18 @@ typedef struct cli_options {
   /* measured runs: kiwi fit, kiwi validate */
   const char *data, *free_list, *out_path, *output_csv;
   const char *setpoints, *speeds, *currents, *time_column, *time_unit;
+  const char *voltages; /* a voltage-driven run's columns */
+  double voltage_scale; /* V per logged unit (0: V_supply / 100) */
+  int has_voltage_scale;
+  const char *pose_path;          /* kiwi validate --pose: a video's log */
+  double pose_offset, max_offset; /* s: the video's clock at t = 0, the
+                                     search range */
+  int has_pose_offset, has_max_offset;
   const char *delimiter;
   size_t starts, header_rows, unit_row;
   int has_starts, has_header_rows, has_unit_row;
-  double current_weight, pose_weight;
-  int has_current_weight, has_pose_weight;
+  double current_weight, pose_weight, speed_weight, angle_weight;
+  int has_current_weight, has_pose_weight, has_speed_weight, has_angle_weight;
   double pixel; /* m per camera pixel (kiwi slip) */
   int has_pixel;
   size_t order, block_rows; /* kiwi ident; valid when has_* */
@@ -461,6 +468,7 @@ typedef struct cli_runs {
   kiwi_run_columns columns;
   char *column_text; /* the names' storage */
   int motors_given;  /* --setpoints, --speeds or --currents named them */
+  int udea;          /* the udea-kiwi logs, recognised (cli_load_runs) */
 } cli_runs;
 
 /* Motor j's column name of kind k (0 set-point, 1 speed, 2 current). */
@@ -490,6 +498,25 @@ int cli_compare_run(const kiwi_params *p, const cli_runs *runs, size_t r,
 int cli_pose_errors(const kiwi_params *p, const cli_runs *runs, size_t r,
                     double pixel, double *final_mm, double *rms_mm,
                     kiwi_error *err);
+
+/* p with run r's own @NAME=VALUE applied, into *own (to free). */
+int cli_run_params(const kiwi_params *p, const cli_runs *runs, size_t r,
+                   kiwi_params **own, kiwi_error *err);
+
+/* Run r's path from its voltages (kiwi_run_path) against a video's pose
+ * log on its own clock (video_path: time_s, x_m, y_m, phi_rad), the
+ * video's clock at the run's t = 0 given (--pose-offset) or found from
+ * the run's odometry (kiwi_run_clock_offset, within --max-offset, default
+ * 10 s); both started where and as the video saw the robot start. */
+typedef struct cli_video_result {
+  double offset;          /* s */
+  double heading;         /* rad: the body's x axis at the start */
+  double odometry_rms_mm; /* the odometry's distance at that offset */
+  double final_mm, rms_mm;
+} cli_video_result;
+int cli_video_errors(const kiwi_params *p, const cli_runs *runs, size_t r,
+                     const cli_options *o, const char *video_path,
+                     cli_video_result *result, kiwi_error *err);
 
 /* ---- the values of a fit's groups (fit_groups.c) ---- */
 

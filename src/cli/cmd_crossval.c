@@ -69,6 +69,8 @@ static int cli_cv_fold(const cli_options *options, const kiwi_params *start,
   o.columns = &columns;
   o.threads = options->has_threads ? options->threads : 0;
   o.pose_weight = options->has_pose_weight ? options->pose_weight : 0.0;
+  o.speed_weight = options->has_speed_weight ? options->speed_weight : 1.0;
+  o.angle_weight = options->has_angle_weight ? options->angle_weight : 0.0;
   o.pixel = options->has_pixel ? options->pixel : 0.0;
   kiwi_fit_report report = KIWI_FIT_REPORT_INIT;
   kiwi_params *fitted = NULL;
@@ -177,6 +179,7 @@ static const cli_option cli_crossval_options[] = {
     CLI_OPT_STARTS("Levenberg-Marquardt starts per fold (default 1)"),
     CLI_OPT_CURRENT_WEIGHT,
     CLI_OPT_POSE_WEIGHT,
+    CLI_OPT_ANGLE_WEIGHTS,
     CLI_OPT_PIXEL("the camera's m per pixel for --pose-weight (default "
                   "0.00184)"),
     CLI_OPT_THREADS("runs simulated at once (default: every core)"),

@@ -164,6 +164,10 @@ static int cli_fit_run(const cli_options *options) {
     o.columns = &columns;
     o.threads = options->has_threads ? options->threads : 0;
     o.pose_weight = options->has_pose_weight ? options->pose_weight : 0.0;
+    o.speed_weight = options->has_speed_weight ? options->speed_weight : 1.0;
+    o.angle_weight = options->has_angle_weight ? options->angle_weight : 0.0;
+    o.speed_weight = options->has_speed_weight ? options->speed_weight : 1.0;
+    o.angle_weight = options->has_angle_weight ? options->angle_weight : 0.0;
     o.pixel = options->has_pixel ? options->pixel : 0.0;
     int terminal = isatty(STDERR_FILENO);
     o.progress = terminal ? cli_fit_progress : NULL;
@@ -214,6 +218,7 @@ static const cli_option cli_fit_options[] = {
                    "values, then x 0.5, x 2, .."),
     CLI_OPT_CURRENT_WEIGHT,
     CLI_OPT_POSE_WEIGHT,
+    CLI_OPT_ANGLE_WEIGHTS,
     CLI_OPT_PIXEL("the camera's m per pixel for --pose-weight (default "
                   "0.00184)"),
     CLI_OPT_THREADS("runs simulated at once (default: every core)"),

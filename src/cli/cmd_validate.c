@@ -30,10 +30,30 @@ static size_t cli_channel_slot(size_t k, size_t m) {
   return k < m ? k : KIWI_RUN_MAX_MOTORS + k - m;
 }
 
-/* --output-csv: t, then the simulated speeds and currents of m motors. */
-static int cli_write_series(const char *path, const kiwi_measurement *m,
+/* Whether the runs logged currents (the udea-kiwi logs did not). */
+static int cli_runs_have_currents(const cli_runs *runs) {
+  return runs->columns.current[0] != NULL;
+}
+
+/* A run without currents: its speed channels under the run's own names
+ * (w1, w2, w3), speeds only. */
+static void cli_own_name(char name[32], const cli_runs *runs, size_t k,
+                         size_t m) {
+  if (cli_runs_have_currents(runs)) {
+    cli_channel_name(name, k, m);
+  } else {
+    (void)snprintf(name, 32, "%s", cli_run_column(runs, 1, k));
+  }
+}
+
+/* --output-csv: t, then the simulated speeds and currents of m motors (a
+ * run that logged no currents: t and the speeds, under the run's own
+ * names). */
+static int cli_write_series(const char *path, const cli_runs *runs,
                             size_t motors, const double *series,
                             kiwi_error *err) {
+  const kiwi_measurement *m = runs->data[0];
+  size_t channels = cli_runs_have_currents(runs) ? 2 * motors : motors;
   FILE *out = fopen(path, "w");
   if (out == NULL) {
     return cli_error(err, CLI_EWRITE, "--output-csv %s: cannot write it", path);
@@ -41,15 +61,15 @@ static int cli_write_series(const char *path, const kiwi_measurement *m,
   size_t rows = kiwi_measurement_row_count(m);
   const double *t = kiwi_measurement_time(m);
   fputc('t', out);
-  for (size_t k = 0; k < 2 * motors; ++k) {
+  for (size_t k = 0; k < channels; ++k) {
     char name[32];
-    cli_channel_name(name, k, motors);
+    cli_own_name(name, runs, k, motors);
     fprintf(out, ",%s", name);
   }
   fputc('\n', out);
   for (size_t i = 0; i < rows; ++i) {
     fprintf(out, "%.17g", t[i]);
-    for (size_t k = 0; k < 2 * motors; ++k) {
+    for (size_t k = 0; k < channels; ++k) {
       fprintf(
           out, ",%.10g",
           series[(k < motors ? 0 : motors * rows) + motors * i + k % motors]);
@@ -62,18 +82,21 @@ static int cli_write_series(const char *path, const kiwi_measurement *m,
              : KIWI_OK;
 }
 
-/* One run's channels, pooled errors and pose, as JSON or text. */
-static void cli_validate_print(const cli_options *options, const char *file,
+/* One run's channels, pooled errors and pose, as JSON or text; video
+ * NULL for a run without a video's pose log. */
+static void cli_validate_print(const cli_options *options, const cli_runs *runs,
                                const kiwi_run_fit *fit, double final_mm,
-                               double rms_mm) {
+                               double rms_mm, const cli_video_result *video) {
   size_t m = fit->motors;
+  const char *file = runs->files[0];
+  size_t channels = cli_runs_have_currents(runs) ? 2 * m : m;
   if (options->format == KIWI_FORMAT_JSON) {
     fputs("{\n  \"file\": ", stdout);
     cli_json_string(stdout, file);
     fputs(",\n  \"channels\": [", stdout);
-    for (size_t k = 0; k < 2 * m; ++k) {
+    for (size_t k = 0; k < channels; ++k) {
       char name[32];
-      cli_channel_name(name, k, m);
+      cli_own_name(name, runs, k, m);
       size_t at = cli_channel_slot(k, m);
       printf("%s\n    {\"name\": \"%s\"", k ? "," : "", name);
       const char *keys[4] = {"rms", "relative", "beyond_quantisation",
@@ -87,11 +110,19 @@ static void cli_validate_print(const cli_options *options, const char *file,
       }
       fputc('}', stdout);
     }
-    const char *keys[4] = {"speed_pooled", "current_pooled", "pose_final_mm",
-                           "pose_rms_mm"};
-    const double values[4] = {fit->pooled[0], fit->pooled[1], final_mm, rms_mm};
+    const char *keys[7] = {"speed_pooled",   "current_pooled", "pose_final_mm",
+                           "pose_rms_mm",    "angle_pooled",   "pose_offset_s",
+                           "odometry_rms_mm"};
+    const double values[7] = {fit->pooled[0],
+                              fit->pooled[1],
+                              final_mm,
+                              rms_mm,
+                              fit->angle_pooled,
+                              video != NULL ? video->offset : (double)NAN,
+                              video != NULL ? video->odometry_rms_mm
+                                            : (double)NAN};
     fputs("\n  ]", stdout);
-    for (int v = 0; v < 4; ++v) {
+    for (int v = 0; v < (video != NULL ? 7 : 5); ++v) {
       printf(",\n  \"%s\": ", keys[v]);
       cli_json_number(stdout, values[v]);
     }
@@ -101,9 +132,9 @@ static void cli_validate_print(const cli_options *options, const char *file,
   printf("Validation of %s on %s\n  channel       RMS error   of RMS   "
          "beyond quantisation   fit (%%)\n",
          cli_source(options), file);
-  for (size_t k = 0; k < 2 * m; ++k) {
+  for (size_t k = 0; k < channels; ++k) {
     char name[32];
-    cli_channel_name(name, k, m);
+    cli_own_name(name, runs, k, m);
     size_t at = cli_channel_slot(k, m);
     printf("  %-8s %12.4g %s %7.2f %%   %7.2f %%            %7.2f\n", name,
            fit->motor_rms[at], k < m ? "rad/s" : "A    ",
@@ -113,7 +144,16 @@ static void cli_validate_print(const cli_options *options, const char *file,
   printf("  the %s motors pooled, beyond quantisation: speeds %.2f %%, "
          "currents %.1f %%\n",
          cli_motor_count_word(m), 100 * fit->pooled[0], 100 * fit->pooled[1]);
-  if (!isnan(final_mm)) {
+  printf("  wheel angles (the speeds integrated), the %s motors pooled: "
+         "%.2f %% of their RMS\n",
+         cli_motor_count_word(m), 100 * fit->angle_pooled);
+  if (video != NULL) {
+    printf("  the video's clock at the run's t = 0: %.3f s (the odometry "
+           "then %.0f mm RMS from the video's path)\n"
+           "  path from the voltages against the video's: %.0f mm apart at "
+           "the end, %.0f mm RMS\n",
+           video->offset, video->odometry_rms_mm, final_mm, rms_mm);
+  } else if (!isnan(final_mm)) {
     printf("  path from the set-points against the camera's: %.0f mm apart "
            "at the end, %.0f mm RMS\n",
            final_mm, rms_mm);
@@ -168,25 +208,37 @@ static int cli_validate_run(const cli_options *options) {
   double pixel = options->has_pixel ? options->pixel : CLI_PIXEL;
   kiwi_params *p = NULL;
   kiwi_lti *sys = NULL;
-  int status = runs.count > 1 && options->output_csv != NULL
-                   ? cli_error(&err, KIWI_EARG,
-                               "--output-csv: one --data FILE at a time")
-                   : cli_validate_load(options, &p, &sys, &err);
+  int status =
+      runs.count > 1 &&
+              (options->output_csv != NULL || options->pose_path != NULL)
+          ? cli_error(&err, KIWI_EARG, "%s: one --data FILE at a time",
+                      options->output_csv != NULL ? "--output-csv" : "--pose")
+          : cli_validate_load(options, &p, &sys, &err);
   if (status == KIWI_OK && runs.count > 1) {
     status = cli_validate_many(options, p, sys, &runs, pixel, &err);
   } else if (status == KIWI_OK) {
     double *series = NULL, final_mm = (double)NAN, rms_mm = (double)NAN;
     kiwi_run_fit fit;
+    cli_video_result video;
     status = cli_validate_one(p, sys, &runs, 0, &fit, &series, &err);
-    if (status == KIWI_OK && p != NULL) {
+    if (status == KIWI_OK && options->pose_path != NULL) {
+      status = p != NULL ? cli_video_errors(p, &runs, 0, options,
+                                            options->pose_path, &video, &err)
+                         : cli_error(&err, KIWI_EARG,
+                                     "--pose needs the robot's --params (a "
+                                     "black box has no path)");
+      final_mm = video.final_mm;
+      rms_mm = video.rms_mm;
+    } else if (status == KIWI_OK && p != NULL) {
       status = cli_pose_errors(p, &runs, 0, pixel, &final_mm, &rms_mm, &err);
     }
     if (status == KIWI_OK && options->output_csv != NULL) {
-      status = cli_write_series(options->output_csv, runs.data[0], fit.motors,
-                                series, &err);
+      status = cli_write_series(options->output_csv, &runs, fit.motors, series,
+                                &err);
     }
     if (status == KIWI_OK) {
-      cli_validate_print(options, runs.files[0], &fit, final_mm, rms_mm);
+      cli_validate_print(options, &runs, &fit, final_mm, rms_mm,
+                         options->pose_path != NULL ? &video : NULL);
     }
     free(series);
   }
@@ -208,6 +260,19 @@ static const cli_option cli_validate_options[] = {
              "m1vel,m2vel,m3vel,m1cur,m2cur,m3cur in the data's units (one "
              "run only)"),
     CLI_OPT_PIXEL("the camera's m per pixel (default 0.00184)"),
+    CLI_TEXT("--pose", "VIDEO.csv", pose_path, "empty file name for", 0,
+             "a pose log on its own clock (time_s, x_m, y_m, phi_rad: the "
+             "udea-kiwi videos, traj_vid_N.csv): its clock offset found "
+             "from the run's odometry, then the path from the voltages "
+             "started where the video saw the robot start, against it "
+             "(one run only)"),
+    CLI_NUMBER("--pose-offset", "S", pose_offset, -3600.0, 3600.0, 0,
+               "--pose-offset needs seconds within +-3600, not", CLI_DETAIL,
+               "the video's clock at the run's t = 0, s, instead of "
+               "estimating it"),
+    CLI_NUMBER("--max-offset", "S", max_offset, 0.0, 3600.0, 1,
+               "--max-offset needs seconds in (0, 3600], not", CLI_DETAIL,
+               "the largest clock offset searched, s (default 10)"),
     CLI_OPT_RUN_LAYOUT,
     CLI_OPT_FORMAT("text (default) or json (below)"),
 };

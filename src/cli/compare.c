@@ -64,12 +64,7 @@ int cli_compare_run(const kiwi_params *p, const cli_runs *runs, size_t r,
     return cli_error(err, KIWI_ENOMEM, "out of memory");
   }
   kiwi_params *own = NULL;
-  int status = kiwi_params_copy(&own, p, err);
-  const kiwi_fit_run *run = &runs->runs[r];
-  for (size_t k = 0; status == KIWI_OK && k < run->fixed_count; ++k) {
-    status =
-        kiwi_params_set(own, run->fixed_names[k], run->fixed_values[k], err);
-  }
+  int status = cli_run_params(p, runs, r, &own, err);
   if (status == KIWI_OK) {
     status = kiwi_run_simulate(own, runs->data[r], &c, speed, m * rows,
                                speed + m * rows, m * rows, err);

@@ -232,6 +232,19 @@ extern const char *const cli_forms[],
                "the speed columns (default m1vel,m2vel,..; rad/s)"),           \
       CLI_TEXT("--currents", "A,B,C[,..]", currents, "empty value for",        \
                CLI_DETAIL, "the current columns (default m1cur,m2cur,..; A)"), \
+      CLI_TEXT("--voltages", "A,B,C[,..]", voltages, "empty value for",        \
+               CLI_DETAIL,                                                     \
+               "drive the model by these logged voltage columns, one per "     \
+               "motor, instead of its speed loop from the set-points (the "    \
+               "udea-kiwi logs of data/udea-kiwi, recognised by their u1,u2,"  \
+               "u3 and w1,w2,w3 columns, are driven by u1,u2,u3: PWM duty in " \
+               "% of V_supply, speeds w1,w2,w3 in the model's sense, no "      \
+               "currents)"),                                                   \
+      CLI_NUMBER(                                                              \
+          "--voltage-scale", "V", voltage_scale, 0.0, 1e6, 0,                  \
+          "--voltage-scale needs volts per logged unit >= 0, not", CLI_DETAIL, \
+          "V per logged unit of --voltages (default 0: V_supply / 100, "       \
+          "a duty cycle in %)"),                                               \
       CLI_TEXT("--time-column", "NAME", time_column, "empty value for",        \
                CLI_DETAIL, "the time column (default t)"),                     \
       CLI_WORD("--time-unit", "s|ms|us", time_unit, cli_time_units,            \
@@ -259,6 +272,15 @@ extern const char *const cli_forms[],
              "--current-weight needs a weight >= 0, not", 0,                   \
              "the currents' weight in the cost against the speeds' "           \
              "(default 1)")
+#define CLI_OPT_ANGLE_WEIGHTS                                                  \
+  CLI_NUMBER("--speed-weight", "W", speed_weight, 0.0, 1e6, 0,                 \
+             "--speed-weight needs a weight >= 0, not", 0,                     \
+             "the speeds' weight in the cost (default 1)"),                    \
+      CLI_NUMBER("--angle-weight", "W", angle_weight, 0.0, 1e6, 0,             \
+                 "--angle-weight needs a weight >= 0, not", 0,                 \
+                 "the wheel angles' weight in the cost (the speeds "           \
+                 "integrated over the run's times; default 0: none), for "     \
+                 "logs whose speeds are too noisy to fit")
 #define CLI_OPT_POSE_WEIGHT                                                    \
   CLI_NUMBER("--pose-weight", "W", pose_weight, 0.0, 1e6, 0,                   \
              "--pose-weight needs a weight >= 0, not", 0,                      \

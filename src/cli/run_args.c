@@ -99,8 +99,12 @@ static int cli_motor_names(const char *list, const char *option,
   return 0;
 }
 
-/* Motor j's slot for kind k (0 set-point, 1 speed, 2 current). */
+/* Motor j's slot for kind k (0 set-point, 1 speed, 2 current, 3
+ * voltage). */
 static const char **cli_column_slot(kiwi_run_columns *c, int k, size_t j) {
+  if (k == 3) {
+    return &c->voltage[j];
+  }
   const char **first[3] = {c->setpoint, c->speed, c->current};
   const char **more[3] = {c->more_setpoint, c->more_speed, c->more_current};
   return j < 3 ? &first[k][j] : &more[k][j - 3];
@@ -123,12 +127,13 @@ kiwi_run_columns cli_columns_for(const cli_runs *runs, size_t motors) {
 static int cli_run_columns(const cli_options *o, cli_runs *runs) {
   kiwi_run_columns defaults = KIWI_RUN_COLUMNS_INIT;
   runs->columns = defaults;
-  const char *lists[3] = {o->setpoints, o->speeds, o->currents};
-  static const char *const options[3] = {"--setpoints", "--speeds",
-                                         "--currents"};
-  /* one store for all three lists: the names point into it */
+  const char *lists[4] = {o->setpoints, o->speeds, o->currents, o->voltages};
+  static const char *const options[4] = {"--setpoints", "--speeds",
+                                         "--currents", "--voltages"};
+  runs->columns.voltage_scale = o->has_voltage_scale ? o->voltage_scale : 0.0;
+  /* one store for all four lists: the names point into it */
   size_t total = 0;
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < 4; ++k) {
     total += lists[k] != NULL ? strlen(lists[k]) + 1 : 0;
   }
   runs->column_text = malloc(total + 1);
@@ -137,7 +142,7 @@ static int cli_run_columns(const cli_options *o, cli_runs *runs) {
     return KIWI_EXIT_NUMERIC;
   }
   char *at = runs->column_text;
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < 4; ++k) {
     if (lists[k] == NULL) {
       continue;
     }
@@ -169,7 +174,31 @@ static int cli_run_columns(const cli_options *o, cli_runs *runs) {
   return KIWI_EXIT_OK;
 }
 
-/* The layout of a file: the options', or detected from its first line. */
+/* Whether a header line of comma-separated names holds `name` (spaces
+ * around a name ignored). */
+static int cli_header_has(const char *line, const char *name) {
+  size_t length = strlen(name);
+  const char *at = line;
+  for (;;) {
+    at += strspn(at, " \t");
+    size_t field = strcspn(at, ",\r\n");
+    size_t trimmed = field;
+    while (trimmed > 0 && (at[trimmed - 1] == ' ' || at[trimmed - 1] == '\t')) {
+      --trimmed;
+    }
+    if (trimmed == length && strncmp(at, name, length) == 0) {
+      return 1;
+    }
+    if (at[field] != ',') {
+      return 0;
+    }
+    at += field + 1;
+  }
+}
+
+/* The layout of a file: the options', or detected from its first line: a
+ * ';' is the Robotino 2 logs', the names u1 and w1 the udea-kiwi logs'
+ * (KIWI_MEASUREMENT_FORMAT_UDEA: a repeated time stamp dropped). */
 static void cli_run_format(const cli_options *o, const char *path,
                            kiwi_measurement_format *f) {
   kiwi_measurement_format plain = KIWI_MEASUREMENT_FORMAT_INIT;
@@ -180,9 +209,13 @@ static void cli_run_format(const cli_options *o, const char *path,
   int not_regular = 0;
   FILE *file = kiwi__open_regular(path, &not_regular);
   char line[4096];
-  if (file != NULL && fgets(line, sizeof line, file) != NULL &&
-      strchr(line, ';') != NULL) {
-    *f = robotino;
+  if (file != NULL && fgets(line, sizeof line, file) != NULL) {
+    if (strchr(line, ';') != NULL) {
+      *f = robotino;
+    } else if (cli_header_has(line, "u1") && cli_header_has(line, "w1")) {
+      kiwi_measurement_format udea = KIWI_MEASUREMENT_FORMAT_UDEA;
+      *f = udea;
+    }
   }
   if (file != NULL) {
     fclose(file);
@@ -330,6 +363,40 @@ static int cli_item_runs(const cli_options *o, const char *item, size_t length,
   return status;
 }
 
+/* The udea-kiwi logs (data/udea-kiwi): when no column list was given and
+ * the first run has u1..u3 and w1..w3 but not the Robotino's m1vel, the
+ * runs are driven by their duty cycles u1..u3 (% of V_supply), their
+ * speeds w1..w3 (rad/s, 2.38 rad/s steps) in the sense of the robot's own
+ * layout (params/udea-kiwi-fitted.csv), and no currents were logged. */
+static void cli_recognise_udea(cli_runs *runs) {
+  static const char *const u[3] = {"u1", "u2", "u3"};
+  static const char *const w[3] = {"w1", "w2", "w3"};
+  if (runs->motors_given || runs->count == 0) {
+    return;
+  }
+  size_t index = 0;
+  const kiwi_measurement *m = runs->data[0];
+  if (kiwi_measurement_find(m, "m1vel", &index, NULL) == KIWI_OK) {
+    return;
+  }
+  for (int j = 0; j < 3; ++j) {
+    if (kiwi_measurement_find(m, u[j], &index, NULL) != KIWI_OK ||
+        kiwi_measurement_find(m, w[j], &index, NULL) != KIWI_OK) {
+      return;
+    }
+  }
+  kiwi_run_columns *c = &runs->columns;
+  for (int j = 0; j < 3; ++j) {
+    c->voltage[j] = u[j];
+    c->speed[j] = w[j];
+    c->current[j] = NULL;
+  }
+  c->motors = 3;
+  c->speed_sign = 1.0;
+  c->speed_quantum = 2.38;
+  runs->udea = 1;
+}
+
 int cli_load_runs(const cli_options *o, cli_runs *runs) {
   memset(runs, 0, sizeof *runs);
   if (o->data == NULL) {
@@ -356,5 +423,6 @@ int cli_load_runs(const cli_options *o, cli_runs *runs) {
     cli_runs_free(runs);
     return cli_fail(&err, status);
   }
+  cli_recognise_udea(runs);
   return KIWI_EXIT_OK;
 }

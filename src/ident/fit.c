@@ -174,6 +174,35 @@ static int kiwi__check_fixed(const kiwi__fit_problem *pb, size_t r,
   return KIWI_OK;
 }
 
+/* A run's measured wheel angles for the angle residuals (rows x M, the
+ * speeds integrated by the trapezoidal rule from 0, as kiwi_run_compare's
+ * angle_*), and their scale: angle_weight over their pooled RMS, over
+ * sqrt(M rows). */
+static int kiwi__fit_angles(kiwi__fit_problem *pb, kiwi__fit_data *d,
+                            const kiwi_measurement *run, const char *who,
+                            kiwi_error *err) {
+  size_t m = pb->motors, rows = d->rows;
+  d->angle = malloc((2 * m * rows + 1) * sizeof(double));
+  if (d->angle == NULL) {
+    return kiwi__fail(err, KIWI_ENOMEM, "%s: no memory", who);
+  }
+  d->model_angle = d->angle + m * rows;
+  const double *t = kiwi_measurement_time(run);
+  double s2 = 0.0;
+  for (size_t j = 0; j < m; ++j) {
+    const double *w = d->measured[j];
+    double a = 0.0;
+    for (size_t i = 0; i < rows; ++i) {
+      a += i > 0 ? 0.5 * (t[i] - t[i - 1]) * (w[i] + w[i - 1]) : 0.0;
+      d->angle[m * i + j] = a;
+      s2 += a * a;
+    }
+  }
+  d->angle_scale = s2 > 0.0 ? pb->angle_weight / sqrt(s2) : 0.0;
+  pb->m += m * rows;
+  return KIWI_OK;
+}
+
 /* A run's camera pose for the pose residuals, when it has the camera's
  * columns (a run without them has none): the pose at its rows, the path's
  * buffer, and the scale: pose_weight over the camera's RMS distance from
@@ -233,9 +262,9 @@ static int kiwi__fit_data_setup(kiwi__fit_problem *pb, const char *who,
     double s2[2] = {0.0, 0.0};
     for (size_t k = 0; k < 2 * motors; ++k) {
       size_t j = k % motors;
-      d->measured[k] =
+      d->measured[k] = /* a current not logged: NULL, no residual */
           col[k < motors ? KIWI__COL_SPEED(j) : KIWI__COL_CURRENT(j)];
-      for (size_t i = 0; i < d->rows; ++i) {
+      for (size_t i = 0; d->measured[k] != NULL && i < d->rows; ++i) {
         s2[k / motors] += d->measured[k][i] * d->measured[k][i];
       }
     }
@@ -250,6 +279,9 @@ static int kiwi__fit_data_setup(kiwi__fit_problem *pb, const char *who,
     pb->m += 2 * motors * d->rows;
     int camera = pb->pose_weight > 0.0 ? kiwi__fit_camera(pb, d, run, who, err)
                                        : KIWI_OK;
+    if (camera == KIWI_OK && pb->angle_weight > 0.0) {
+      camera = kiwi__fit_angles(pb, d, run, who, err);
+    }
     if (camera != KIWI_OK) {
       return camera;
     }
@@ -326,8 +358,10 @@ static int kiwi__fit_check(const kiwi_fit_options *given, size_t run_count,
           : kiwi__check_version(given->version, KIWI_FIT_OPTIONS_VERSION,
                                 "kiwi_fit_options", who, err);
   if (status == KIWI_OK && given != NULL) { /* version 1 ends at columns */
-    size_t size =
-        given->version >= 2u ? sizeof *o : offsetof(kiwi_fit_options, threads);
+    size_t size = given->version >= 3u ? sizeof *o
+                  : given->version == 2u
+                      ? offsetof(kiwi_fit_options, speed_weight)
+                      : offsetof(kiwi_fit_options, threads);
     memcpy(o, given, size);
   }
   if (status == KIWI_OK) {
@@ -339,12 +373,14 @@ static int kiwi__fit_check(const kiwi_fit_options *given, size_t run_count,
        !(o->tolerance > 0.0 && o->tolerance < 1.0) ||
        !(o->current_weight >= 0.0) || !isfinite(o->current_weight) ||
        !(o->pose_weight >= 0.0) || !isfinite(o->pose_weight) ||
+       !(o->speed_weight >= 0.0) || !isfinite(o->speed_weight) ||
+       !(o->angle_weight >= 0.0) || !isfinite(o->angle_weight) ||
        !(o->pixel >= 0.0) || !isfinite(o->pixel))) {
     status =
         kiwi__fail(err, KIWI_EARG,
                    "%s: need a run, 1 to %d starts, a tolerance in (0, 1), "
-                   "a current_weight and a pose_weight >= 0 and a pixel "
-                   ">= 0",
+                   "finite weights (current, pose, speed, angle) >= 0 and "
+                   "a pixel >= 0",
                    who, KIWI_FIT_MAX_STARTS);
   }
   return status;
@@ -363,6 +399,8 @@ static int kiwi__fit_setup(kiwi__fit_problem *pb, const kiwi_params *start,
   pb->columns = o->columns;
   pb->current_weight = o->current_weight;
   pb->pose_weight = o->pose_weight;
+  pb->speed_weight = o->speed_weight;
+  pb->angle_weight = o->angle_weight;
   pb->pixel = o->pixel > 0.0 ? o->pixel : 0.00184;
   pb->threads = kiwi__thread_count(o->threads, KIWI_FIT_MAX_THREADS);
   pb->on_progress = o->progress;
@@ -430,6 +468,7 @@ static void kiwi__fit_problem_free(kiwi__fit_problem *pb) {
   for (size_t r = 0; pb->data != NULL && r < pb->run_count; ++r) {
     free(pb->data[r].speed);
     free(pb->data[r].camera);
+    free(pb->data[r].angle);
     kiwi_params_free(pb->data[r].work);
   }
   free(pb->data);

@@ -33,8 +33,12 @@ typedef struct kiwi__fit_data {
   double *camera, *path;   /* the camera's pose and the model's, rows x 3
                               (NULL: no pose residuals for this run) */
   double pose_scale;       /* weight / (camera distance x sqrt(2 rows)) */
-  kiwi_params *work;       /* the run's parameters, set anew each time */
-  int status;              /* of its last simulation */
+  double *angle;           /* the measured wheel angles, rows x M, then the
+                              model's (NULL: no angle residuals) */
+  double *model_angle;
+  double angle_scale; /* angle_weight / (pooled RMS x sqrt(M rows)) */
+  kiwi_params *work;  /* the run's parameters, set anew each time */
+  int status;         /* of its last simulation */
   kiwi_error error;
 } kiwi__fit_data;
 
@@ -52,7 +56,7 @@ typedef struct kiwi__fit_problem {
   int fraction[KIWI_FIT_MAX_FREE];   /* in (0, 1): x maps by its logit */
   double span[KIWI_FIT_MAX_FREE];
   const kiwi_run_columns *columns;
-  double current_weight, pose_weight, pixel;
+  double current_weight, pose_weight, pixel, speed_weight, angle_weight;
   kiwi__fit_data *data;
   size_t threads;
   size_t iterations, evaluations;

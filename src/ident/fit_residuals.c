@@ -78,11 +78,30 @@ static void kiwi__fit_one_run(size_t r, void *context) {
   for (size_t i = 0; i < d->rows; ++i) {
     for (size_t k = 0; k < 2 * m; ++k) {
       const double *model = k < m ? d->speed : d->current;
-      double weight = k < m ? d->scale[0] : pb->current_weight * d->scale[1];
-      *f++ = d->status == KIWI_OK
+      double weight = k < m ? pb->speed_weight * d->scale[0]
+                            : pb->current_weight * d->scale[1];
+      *f++ = d->measured[k] == NULL ? 0.0 /* a current not logged */
+             : d->status == KIWI_OK
                  ? weight * (model[m * i + k % m] - d->measured[k][i])
                  : failed;
     }
+  }
+  if (d->angle != NULL && d->status == KIWI_OK) { /* the model's angles */
+    const double *t = kiwi_measurement_time(pb->runs[r].data);
+    for (size_t j = 0; j < m; ++j) {
+      double a = 0.0;
+      for (size_t i = 0; i < d->rows; ++i) {
+        a += i > 0 ? 0.5 * (t[i] - t[i - 1]) *
+                         (d->speed[m * i + j] + d->speed[m * (i - 1) + j])
+                   : 0.0;
+        d->model_angle[m * i + j] = a;
+      }
+    }
+  }
+  for (size_t i = 0; d->angle != NULL && i < m * d->rows; ++i) {
+    *f++ = d->status == KIWI_OK
+               ? d->angle_scale * (d->model_angle[i] - d->angle[i])
+               : failed;
   }
   for (size_t i = 0; d->camera != NULL && i < d->rows; ++i) {
     for (size_t k = 0; k < 2; ++k) {

@@ -134,10 +134,11 @@ static int kiwi__field_is(const kiwi__field *f, const char *text) {
 
 typedef struct kiwi__layout {
   char delimiter;
-  int trailing;   /* the name row ends with a delimiter: every row may */
-  size_t columns; /* fields a row, the time's included */
-  size_t time;    /* the time's field */
-  double scale;   /* s per time unit */
+  int trailing;      /* the name row ends with a delimiter: every row may */
+  size_t columns;    /* fields a row, the time's included */
+  size_t time;       /* the time's field */
+  double scale;      /* s per time unit */
+  int drop_repeated; /* a row of the previous row's time is dropped */
   kiwi__field *names, *units;
 } kiwi__layout;
 
@@ -276,6 +277,7 @@ static int kiwi__header(const kiwi_measurement_format *f, const char **at,
     return status;
   }
   status = kiwi__check_time_unit(f, l, source, err);
+  l->drop_repeated = f->version >= 2u && f->drop_repeated_times;
   l->scale = kiwi__scale_of(f, l);
   return status;
 }
@@ -307,7 +309,7 @@ static int kiwi__data(kiwi_measurement *m, const kiwi__layout *l,
     return kiwi__fail(err, KIWI_ENOMEM, "%s: no memory", source);
   }
   size_t rows = 0, capacity = m->rows;
-  int status = KIWI_OK;
+  int status = KIWI_OK, repeated = 0;
   while (status == KIWI_OK && at < end) {
     size_t length = 0;
     const char *line = kiwi__next_line(&at, end, &length);
@@ -338,6 +340,9 @@ static int kiwi__data(kiwi_measurement *m, const kiwi__layout *l,
                               "%s:%zu: time %.17g times the time_scale %g is "
                               "not a finite number of seconds",
                               source, line_number, v, l->scale);
+        } else if (rows > 0 && l->drop_repeated &&
+                   m->t[rows] == m->t[rows - 1]) {
+          repeated = 1; /* the row is dropped: the next overwrites it */
         } else if (rows > 0 && !(m->t[rows] > m->t[rows - 1])) {
           status =
               kiwi__fail(err, KIWI_EPARSE,
@@ -349,7 +354,8 @@ static int kiwi__data(kiwi_measurement *m, const kiwi__layout *l,
         m->values[c++ * capacity + rows] = v;
       }
     }
-    ++rows;
+    rows += !repeated;
+    repeated = 0;
   }
   free(fields);
   if (status == KIWI_OK && rows == 0) {

@@ -4,6 +4,7 @@
  * time stamps; the comparison with the logs, and the wheel odometry.
  */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -44,7 +45,14 @@ const kiwi_run_columns *kiwi__run_columns_or(const kiwi_run_columns *given,
   return defaults;
 }
 
+int kiwi__run_voltage_driven(const kiwi_run_columns *c) {
+  return c->version >= 3u && c->voltage[0] != NULL;
+}
+
 const char *kiwi__run_column_name(const kiwi_run_columns *c, int k, size_t j) {
+  if (k == 0 && kiwi__run_voltage_driven(c)) {
+    return c->voltage[j];
+  }
   const char *const *first[3] = {c->setpoint, c->speed, c->current};
   const char *const *more[3] = {c->more_setpoint, c->more_speed,
                                 c->more_current};
@@ -82,15 +90,26 @@ int kiwi__run_columns(const kiwi_measurement *run, const kiwi_run_columns *c,
                       "sense against the model's wheel speed)",
                       who, c->speed_sign);
   }
+  if (status == KIWI_OK && c->version >= 3u &&
+      !(c->voltage_scale >= 0.0 && isfinite(c->voltage_scale))) {
+    return kiwi__fail(err, KIWI_EARG,
+                      "%s: voltage_scale = %g: a finite V per logged unit "
+                      ">= 0 (0: V_supply / 100)",
+                      who, c->voltage_scale);
+  }
   size_t m = status == KIWI_OK ? kiwi__run_motors(c) : 0;
   if (status == KIWI_OK) {
     status = kiwi__run_check_motors(params, m, who, err);
   }
-  static const char *const kinds[3] = {"set-point", "speed", "current"};
+  int driven = status == KIWI_OK && kiwi__run_voltage_driven(c);
+  const char *kinds[3] = {driven ? "voltage" : "set-point", "speed", "current"};
   for (int k = 0; status == KIWI_OK && k < 3; ++k) {
     for (size_t j = 0; status == KIWI_OK && j < m; ++j) {
       size_t index = 0;
       const char *name = kiwi__run_column_name(c, k, j);
+      if (name == NULL && k == 2) {
+        continue; /* no current logged: col[] keeps NULL */
+      }
       if (name == NULL) {
         return kiwi__fail(err, KIWI_EARG,
                           "%s: the %s column of motor %zu of the run is NULL",
@@ -108,7 +127,7 @@ int kiwi__run_columns(const kiwi_measurement *run, const kiwi_run_columns *c,
 }
 
 static int kiwi__loop_params_of(const kiwi_params *p, kiwi__loop_params *lp,
-                                const char *who, kiwi_error *err) {
+                                int driven, const char *who, kiwi_error *err) {
   double supply = 0, crr = 0, mu = 0, b_roller = 0;
   static const char *const names[12] = {
       "kp_speed",  "ki_speed",   "T_speed",    "t_dead",
@@ -137,7 +156,7 @@ static int kiwi__loop_params_of(const kiwi_params *p, kiwi__loop_params *lp,
   if (status != KIWI_OK) {
     return status;
   }
-  if (!(lp->kp > 0.0) && !(lp->kff > 0.0)) {
+  if (!driven && !(lp->kp > 0.0) && !(lp->kff > 0.0)) {
     return kiwi__fail(err, KIWI_EARG,
                       "%s: kp_speed and kff_speed are 0: a measured run needs "
                       "the robot's speed loop (kp_speed, ki_speed, kff_speed, "
@@ -177,9 +196,21 @@ int kiwi_run_simulate(const kiwi_params *params, const kiwi_measurement *run,
   }
   kiwi__loop_params lp;
   if (status == KIWI_OK) {
-    status = kiwi__loop_params_of(params, &lp, who, err);
+    status = kiwi__loop_params_of(params, &lp, kiwi__run_voltage_driven(c), who,
+                                  err);
     lp.sign = c->speed_sign;
     lp.motors = m;
+  }
+  double scale = 0.0; /* V per logged unit of a voltage-driven run */
+  if (status == KIWI_OK && kiwi__run_voltage_driven(c)) {
+    scale = c->voltage_scale > 0.0 ? c->voltage_scale : lp.supply / 100.0;
+    if (!(scale > 0.0)) {
+      status = kiwi__fail(err, KIWI_EARG,
+                          "%s: the run is driven by its logged duty cycles "
+                          "(voltage_scale 0: V_supply / 100), but V_supply is "
+                          "0: give the supply voltage",
+                          who);
+    }
   }
   const double *t = kiwi_measurement_time(run);
   if (status == KIWI_OK && t[0] < 0.0) {
@@ -194,7 +225,10 @@ int kiwi_run_simulate(const kiwi_params *params, const kiwi_measurement *run,
                         "%g s (KIWI_RUN_MAX_SPAN); cut it into runs",
                         who, t[rows - 1], KIWI_RUN_MAX_SPAN);
   }
-  if (status == KIWI_OK) {
+  if (status == KIWI_OK && scale > 0.0) {
+    status = kiwi__run_drive(params, &lp, scale, t, col, rows, speed, current,
+                             who, err);
+  } else if (status == KIWI_OK) {
     status =
         kiwi__run_loop(params, &lp, t, col, rows, speed, current, who, err);
   }
@@ -229,6 +263,29 @@ static void kiwi__compare_channel(const kiwi_run_columns *c,
       dev2 > 0.0 ? 100.0 * (1.0 - sqrt(e2 / dev2)) : (double)NAN;
   *beyond += fmax(0.0, rms * rms - q * q);
   *size2 += size * size;
+}
+
+/* Motor j's wheel-angle measures (version 3): the model's and the
+ * measured speeds integrated over the run's times by the trapezoidal rule
+ * from 0; the pooled sums into e2 and y2. */
+static void kiwi__compare_angle(const double *t, const double *measured,
+                                const double *model, size_t stride, size_t rows,
+                                size_t j, kiwi_run_fit *fit, double *e2_all,
+                                double *y2_all) {
+  double a_model = 0.0, a_measured = 0.0, e2 = 0.0, y2 = 0.0;
+  for (size_t i = 1; i < rows; ++i) {
+    double dt = t[i] - t[i - 1];
+    a_model += 0.5 * dt * (model[stride * i] + model[stride * (i - 1)]);
+    a_measured += 0.5 * dt * (measured[i] + measured[i - 1]);
+    double e = a_model - a_measured;
+    e2 += e * e;
+    y2 += a_measured * a_measured;
+  }
+  double n = (double)rows;
+  fit->angle_rms[j] = sqrt(e2 / n);
+  fit->angle_relative[j] = y2 > 0.0 ? sqrt(e2 / y2) : (double)INFINITY;
+  *e2_all += e2;
+  *y2_all += y2;
 }
 
 /* The version 1 fields (motors 1 to 3) from the version 2 arrays. */
@@ -277,7 +334,8 @@ int kiwi_run_compare(const kiwi_measurement *run,
   for (int k = 0; k < 2; ++k) {
     for (size_t j = 0; j < m; ++j) {
       size_t at = (size_t)k * KIWI_RUN_MAX_MOTORS + j;
-      if (k == 1 && current == NULL) { /* a model without currents */
+      if (k == 1 && (current == NULL || col[KIWI__COL_CURRENT(j)] == NULL)) {
+        /* a model without currents, or a run that logged none */
         all.motor_rms[at] = all.motor_relative[at] = (double)NAN;
         all.motor_floor_removed[at] = all.motor_fit[at] = (double)NAN;
         beyond[1] = size2[1] = (double)NAN;
@@ -296,8 +354,18 @@ int kiwi_run_compare(const kiwi_measurement *run,
   }
   all.motors = m;
   kiwi__compare_first_three(&all);
-  if (fit->version >= 2u) {
+  double angle_e2 = 0.0, angle_y2 = 0.0;
+  for (size_t j = 0; j < m; ++j) {
+    kiwi__compare_angle(kiwi_measurement_time(run), col[KIWI__COL_SPEED(j)],
+                        speed + j, m, rows, j, &all, &angle_e2, &angle_y2);
+  }
+  all.angle_pooled =
+      angle_y2 > 0.0 ? sqrt(angle_e2 / angle_y2) : (double)INFINITY;
+  if (fit->version >= 3u) {
     *fit = all;
+  } else if (fit->version == 2u) { /* the fields a version 2 caller has */
+    memcpy(fit, &all, offsetof(kiwi_run_fit, angle_rms));
+    fit->version = 2u;
   } else { /* the fields a version 1 caller has */
     memcpy(fit->rms, all.rms, sizeof all.rms);
     memcpy(fit->relative, all.relative, sizeof all.relative);

@@ -18,7 +18,12 @@
 /* How many motors c names: its `motors` (version 2), else 3. */
 size_t kiwi__run_motors(const kiwi_run_columns *c);
 
-/* Motor j's column of kind k (0 set-point, 1 speed, 2 current). */
+/* Whether the run is driven by its logged voltages (version 3, voltage[0]
+ * set) rather than through the speed loop from its set-points. */
+int kiwi__run_voltage_driven(const kiwi_run_columns *c);
+
+/* Motor j's column of kind k (0 set-point, or the voltage of a
+ * voltage-driven run; 1 speed; 2 current, NULL when none was logged). */
 const char *kiwi__run_column_name(const kiwi_run_columns *c, int k, size_t j);
 
 /* KIWI_EARG unless 3 <= motors <= KIWI_RUN_MAX_MOTORS and (params not
@@ -33,9 +38,11 @@ const kiwi_run_columns *kiwi__run_columns_or(const kiwi_run_columns *given,
                                              kiwi_run_columns *defaults);
 
 /* The values of the run's columns of each motor j < M (M its motors) at
- * col[KIWI__COL_*(j)], *motors = M; KIWI_EARG naming a column the run
- * lacks, a bad speed_sign, or M outside 3..KIWI_RUN_MAX_MOTORS or (params
- * not NULL) other than the robot's wheel count. */
+ * col[KIWI__COL_*(j)] (a voltage-driven run's voltages in the set-point
+ * slots; NULL currents where none were logged), *motors = M; KIWI_EARG
+ * naming a column the run lacks, a bad speed_sign or voltage_scale, or M
+ * outside 3..KIWI_RUN_MAX_MOTORS or (params not NULL) other than the
+ * robot's wheel count. */
 int kiwi__run_columns(const kiwi_measurement *run, const kiwi_run_columns *c,
                       const kiwi_params *params,
                       const double *col[3 * KIWI_RUN_MAX_MOTORS],

@@ -47,4 +47,15 @@ int kiwi__run_loop(const kiwi_params *p, const kiwi__loop_params *lp,
                    double *speed, double *current, const char *who,
                    kiwi_error *err);
 
+/* The drivetrain driven by the run's logged voltages (run_drive.c), from
+ * rest at 0 s: row k's voltages, lp->sign x scale x voltage[j][k] V
+ * (clipped to lp->supply when lp->saturation), held from t[k] + lp->dead
+ * to t[k + 1] + lp->dead; each row's speeds and currents as
+ * kiwi__run_loop gives them, at the row's own time. KIWI_ENUMERIC when
+ * CVODE fails. */
+int kiwi__run_drive(const kiwi_params *p, const kiwi__loop_params *lp,
+                    double scale, const double *t, const double *const *voltage,
+                    size_t rows, double *speed, double *current,
+                    const char *who, kiwi_error *err);
+
 #endif /* KIWI_SRC_IDENT_RUN_LOOP_H */

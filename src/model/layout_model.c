@@ -77,7 +77,7 @@ static int kiwi__body_inertia(const kiwi_params *params, const kiwi__drive *d,
     s[i] = d->theta[i] / d->gear[i];
   }
   kiwi__weighted(d, s, 1, Mt, 3);
-  double m = params->value[KIWI__P_MASS], rr = params->value[KIWI__P_BODY_R];
+  double m = kiwi__carried_mass(params), rr = params->value[KIWI__P_BODY_R];
   Mt[0] += m;
   Mt[4] += m;
   Mt[8] += 0.5 * m * rr * rr;

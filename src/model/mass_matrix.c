@@ -22,7 +22,7 @@ int kiwi_model_mass_matrix(const kiwi_params *params, double M[9],
   if (status != KIWI_OK) {
     return status;
   }
-  double m = params->value[KIWI__P_MASS];
+  double m = kiwi__carried_mass(params); /* 0 when lifted */
   double radius = params->value[KIWI__P_BODY_R];
   const double inertia[3] = {m, m, 0.5 * m * radius * radius};
   for (int i = 0; i < 3; ++i) {

@@ -71,12 +71,22 @@ enum kiwi__param_index {
   KIWI__P_KE_ALL,                                     /* ke, V*s/rad */
   KIWI__P_THETA_ALL,                                  /* Theta, kg*m^2 */
   KIWI__P_B_ALL,                                      /* B, N*m*s/rad */
+  /* appended after the layouts, so that every earlier index stays */
+  KIWI__P_LIFTED, /* lifted: 1 off the floor (wheels free), 0 on it */
   KIWI__P_COUNT
 };
 
 struct kiwi_params {
   double value[KIWI__P_COUNT]; /* SI units, always within bounds */
 };
+
+/* The mass the wheels carry, kg: m_r, or 0 for a robot that stands off the
+ * floor with its wheels spinning free (lifted = 1), whose body then takes
+ * part in nothing: no mass, no inertia, no normal loads. */
+static inline double kiwi__carried_mass(const kiwi_params *params) {
+  return params->value[KIWI__P_LIFTED] != 0.0 ? 0.0
+                                              : params->value[KIWI__P_MASS];
+}
 
 typedef enum kiwi__bound {
   KIWI__BOUND_POSITIVE,    /* > 0 */
@@ -85,7 +95,8 @@ typedef enum kiwi__bound {
   KIWI__BOUND_ANY,         /* finite, of either sign */
   KIWI__BOUND_FRACTION,    /* 0 <= value < 1 */
   KIWI__BOUND_ABS_RIGHT,   /* strictly between -90 and 90 deg */
-  KIWI__BOUND_WHEELS       /* a whole number from 3 to KIWI__WHEELS_MAX */
+  KIWI__BOUND_WHEELS,      /* a whole number from 3 to KIWI__WHEELS_MAX */
+  KIWI__BOUND_FLAG         /* 0 or 1 */
 } kiwi__bound;
 
 /* A unit a file may give a parameter in. */

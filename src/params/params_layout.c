@@ -60,8 +60,9 @@ static int kiwi__layout_only(int index) {
   if (wheel > 3) {
     return 1;
   }
-  if (index >= KIWI__P_WHEELS) {
-    return 1; /* wheels, x_i .. gear_i, L .. B */
+  if (index >= KIWI__P_WHEELS && index != KIWI__P_LIFTED) {
+    return 1; /* wheels, x_i .. gear_i, L .. B (lifted, after them, is
+                 every robot's) */
   }
   return 0;
 }

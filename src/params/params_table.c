@@ -222,6 +222,10 @@ const kiwi__param_def kiwi__param_table[KIWI__P_COUNT] = {
      KIWI__BOUND_POSITIVE, 0.0, 0.0, KIWI__ONLY("kg*m^2")},
     {"B", "driving-block viscous loss of every wheel without B_i", 0,
      KIWI__BOUND_NONNEGATIVE, 0.0, 0.0, KIWI__ONLY("N*m*s/rad")},
+    {"lifted",
+     "1: the robot stands off the floor, its wheels spinning free (no body "
+     "mass or inertia, no floor loads); 0: on the floor",
+     0, KIWI__BOUND_FLAG, 0.0, 0.0, KIWI__ONLY("1")},
 };
 
 static int kiwi__same(const char *a, const char *b, size_t length) {
@@ -289,6 +293,10 @@ int kiwi__param_convert(size_t index, int unit, double value, double *si,
     case KIWI__BOUND_FRACTION:
       ok = value >= 0.0 && value < 1.0;
       rule = "must be >= 0 and < 1";
+      break;
+    case KIWI__BOUND_FLAG:
+      ok = value == 0.0 || value == 1.0;
+      rule = "must be 0 or 1";
       break;
     }
   }

@@ -54,7 +54,7 @@ int kiwi__floor_setup(kiwi__floor *f, const kiwi_params *params,
   }
   f->axis[1][1] = 0.0; /* sin(pi) exactly */
   double normal[3];
-  double weight = v[KIWI__P_MASS] * v[KIWI__P_G];
+  double weight = kiwi__carried_mass(params) * v[KIWI__P_G]; /* 0: lifted */
   if (kiwi__normal_loads(f->axis, v[KIWI__P_L], weight, v[KIWI__P_X_COM],
                          v[KIWI__P_Y_COM], normal) != 0) {
     return kiwi__fail(err, KIWI_ESINGULAR,
