@@ -271,10 +271,11 @@ static void bad_arguments(void **state) {
                  "k is NULL");
   expect_refusal(kiwi_core_kinematics_kiwi(&k, 0.0, 0.2, 0.5, &why), why,
                  "radius");
-  expect_refusal(kiwi_core_kinematics_kiwi(&k, NAN, 0.2, 0.5, &why), why,
-                 "radius");
-  expect_refusal(kiwi_core_kinematics_kiwi(&k, 0.1, INFINITY, 0.5, &why), why,
-                 "l must");
+  expect_refusal(kiwi_core_kinematics_kiwi(&k, (double)NAN, 0.2, 0.5, &why),
+                 why, "radius");
+  expect_refusal(
+      kiwi_core_kinematics_kiwi(&k, 0.1, (double)INFINITY, 0.5, &why), why,
+      "l must");
   expect_refusal(kiwi_core_kinematics_kiwi(&k, 0.1, 0.2, 1.6, &why), why,
                  "beta");
   assert_int_equal(kiwi_core_kinematics_kiwi(&k, 0.1, 0.2, -1.0, NULL),
@@ -283,7 +284,7 @@ static void bad_arguments(void **state) {
   expect_refusal(kiwi_core_kinematics_set(&k, 9, J, T, &why), why,
                  "wheels must be 1 to");
   expect_refusal(kiwi_core_kinematics_set(&k, 3, NULL, T, &why), why, "NULL");
-  J[4] = NAN;
+  J[4] = (double)NAN;
   expect_refusal(kiwi_core_kinematics_set(&k, 3, J, T, &why), why,
                  "not finite");
   kiwi_core_lti s;
@@ -299,7 +300,7 @@ static void bad_arguments(void **state) {
       "a, b or c is NULL");
   expect_refusal(kiwi_core_lti_init(&s, 1, 1, 1, &a, &b, &c, &d, NULL, 4, &why),
                  why, "memory is NULL");
-  double inf = INFINITY;
+  double inf = (double)INFINITY;
   expect_refusal(
       kiwi_core_lti_init(&s, 1, 1, 1, &a, &b, &inf, &d, memory, 4, &why), why,
       "b or c is not finite");
@@ -308,7 +309,7 @@ static void bad_arguments(void **state) {
       kiwi_core_lti_init(&s, 0, 1, 1, NULL, NULL, NULL, &d, memory, 1, &why),
       KIWI_CORE_OK);
   kiwi_core_law law;
-  double lo = 1.0, hi = -1.0, nan = NAN;
+  double lo = 1.0, hi = -1.0, nan = (double)NAN;
   expect_refusal(kiwi_core_law_init(&law, 1, 1, 1, &a, &b, &c, &d, &lo, &hi,
                                     NULL, memory, 4, &why),
                  why, "lower limit is above");

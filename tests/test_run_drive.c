@@ -278,9 +278,9 @@ static void clock_offset_recovered(void **state) {
                                          &offset, NULL, NULL, &err),
                    KIWI_EARG);
   assert_message_has(err.message, "puts half the run's rows inside the track");
-  assert_int_equal(
-      kiwi_run_track_resample(track, NULL, NAN, tt, 1, at, 2, NULL, &err),
-      KIWI_EARG);
+  assert_int_equal(kiwi_run_track_resample(track, NULL, (double)NAN, tt, 1, at,
+                                           2, NULL, &err),
+                   KIWI_EARG);
   assert_int_equal(
       kiwi_run_track_resample(track, NULL, 0.0, tt, 2, NULL, 0, NULL, NULL),
       4); /* a size query */
