@@ -45,27 +45,12 @@ int kiwi__run_drive(const kiwi_params *p, const kiwi__loop_params *lp,
                     double scale, const double *t, const double *const *voltage,
                     size_t rows, double *speed, double *current,
                     const char *who, kiwi_error *err) {
-  kiwi_extended_options ext = KIWI_EXTENDED_OPTIONS_INIT;
-  ext.saturation = lp->saturation;
-  ext.friction = lp->friction;
-  ext.floor = lp->floor;
-  kiwi__plant plant;
-  void *storage = NULL;
-  int status = kiwi__drive_plant(&plant, &storage, p, &ext, who, err);
-  if (status != KIWI_OK) {
-    return status;
-  }
-  kiwi_sim_options tol = KIWI_SIM_OPTIONS_INIT; /* as kiwi__run_loop's */
-  tol.rtol = 1e-7;
-  tol.atol = 1e-9;
-  double u[KIWI_RUN_MAX_MOTORS] = {0.0}, y[2 * KIWI_RUN_MAX_MOTORS];
-  kiwi__plant_binding binding = {&plant, u, NULL, NULL};
-  kiwi__cvode cvode;
-  memset(&cvode, 0, sizeof cvode);
-  status = kiwi__cvode_open(&cvode, plant.n, 0, kiwi__plant_rhs,
-                            kiwi__plant_jacobian, &binding, &tol, 0.0, NULL,
-                            who, err);
-  const double *x = status == KIWI_OK ? N_VGetArrayPointer(cvode.state) : NULL;
+  kiwi__run_session session;
+  int status = kiwi__run_session_open(&session, p, lp, who, err);
+  kiwi__plant *plant = &session.plant;
+  kiwi__cvode *cvode = &session.cvode;
+  double *u = session.u, y[2 * KIWI_RUN_MAX_MOTORS];
+  const double *x = session.x;
   /* from rest at 0 s with 0 V; then, in time order, each row's output at
    * t[i] (before a switch at the same time: the speed was measured as the
    * row's voltage was set) and each switch at t[k] + t_dead */
@@ -77,27 +62,26 @@ int kiwi__run_drive(const kiwi_params *p, const kiwi__loop_params *lp,
     double target = fmin(at_row, at_switch);
     if (target > now) {
       double reached = now;
-      (void)CVodeSetStopTime(cvode.mem, target);
-      int flag = kiwi__cvode_advance(&cvode, target, &reached);
+      (void)CVodeSetStopTime(cvode->mem, target);
+      int flag = kiwi__cvode_advance(cvode, target, &reached);
       if (flag < 0) {
-        status = kiwi__cvode_error(&cvode, flag, reached, who, err);
+        status = kiwi__cvode_error(cvode, flag, reached, who, err);
         break;
       }
       now = target;
     }
     if (at_row <= at_switch) {
-      plant.output(plant.model, x, u, y); /* wheel speeds, then currents */
+      plant->output(plant->model, x, u, y); /* wheel speeds, then currents */
       kiwi__drive_row(lp, y, next++, speed, current);
       continue;
     }
     kiwi__drive_voltages(lp, scale, voltage, k++, u);
     /* the voltages jump: CVODE starts again there */
-    if (CVodeReInit(cvode.mem, now, cvode.state) != CV_SUCCESS) {
+    if (CVodeReInit(cvode->mem, now, cvode->state) != CV_SUCCESS) {
       status = kiwi__fail(err, KIWI_ENUMERIC,
                           "%s: CVodeReInit failed at t = %g s", who, now);
     }
   }
-  kiwi__cvode_close(&cvode);
-  free(storage);
+  kiwi__run_session_close(&session);
   return status;
 }

@@ -86,17 +86,15 @@ static double kiwi__sample_time(const kiwi__loop_params *lp, double phase,
   return k == 0 ? 0.0 : phase + (double)(k - 1) * lp->period;
 }
 
-int kiwi__run_loop(const kiwi_params *p, const kiwi__loop_params *lp,
-                   const double *t, const double *const *setpoint, size_t rows,
-                   double *speed, double *current, const char *who,
-                   kiwi_error *err) {
+int kiwi__run_session_open(kiwi__run_session *s, const kiwi_params *p,
+                           const kiwi__loop_params *lp, const char *who,
+                           kiwi_error *err) {
+  memset(s, 0, sizeof *s);
   kiwi_extended_options ext = KIWI_EXTENDED_OPTIONS_INIT;
   ext.saturation = lp->saturation;
   ext.friction = lp->friction;
   ext.floor = lp->floor;
-  kiwi__plant plant;
-  void *storage = NULL;
-  int status = kiwi__drive_plant(&plant, &storage, p, &ext, who, err);
+  int status = kiwi__drive_plant(&s->plant, &s->storage, p, &ext, who, err);
   if (status != KIWI_OK) {
     return status;
   }
@@ -106,14 +104,30 @@ int kiwi__run_loop(const kiwi_params *p, const kiwi__loop_params *lp,
   kiwi_sim_options tol = KIWI_SIM_OPTIONS_INIT;
   tol.rtol = 1e-7;
   tol.atol = 1e-9;
-  double u[KIWI_RUN_MAX_MOTORS] = {0.0};
-  kiwi__plant_binding binding = {&plant, u, NULL, NULL};
-  kiwi__cvode cvode;
-  memset(&cvode, 0, sizeof cvode);
-  status = kiwi__cvode_open(&cvode, plant.n, 0, kiwi__plant_rhs,
-                            kiwi__plant_jacobian, &binding, &tol, 0.0, NULL,
+  s->binding = (kiwi__plant_binding){&s->plant, s->u, NULL, NULL};
+  status = kiwi__cvode_open(&s->cvode, s->plant.n, 0, kiwi__plant_rhs,
+                            kiwi__plant_jacobian, &s->binding, &tol, 0.0, NULL,
                             who, err);
-  const double *x = status == KIWI_OK ? N_VGetArrayPointer(cvode.state) : NULL;
+  s->x = status == KIWI_OK ? N_VGetArrayPointer(s->cvode.state) : NULL;
+  return status;
+}
+
+void kiwi__run_session_close(kiwi__run_session *s) {
+  kiwi__cvode_close(&s->cvode);
+  free(s->storage);
+  s->storage = NULL;
+}
+
+int kiwi__run_loop(const kiwi_params *p, const kiwi__loop_params *lp,
+                   const double *t, const double *const *setpoint, size_t rows,
+                   double *speed, double *current, const char *who,
+                   kiwi_error *err) {
+  kiwi__run_session session;
+  int status = kiwi__run_session_open(&session, p, lp, who, err);
+  kiwi__plant *plant = &session.plant;
+  kiwi__cvode *cvode = &session.cvode;
+  double *u = session.u;
+  const double *x = session.x;
   /* The controller's clock runs on its own: its phase against the log is
    * not logged. It is taken to sample as the first set-point arrives (at
    * t[0] + t_dead), so that the run is a continuous function of t_dead,
@@ -130,7 +144,7 @@ int kiwi__run_loop(const kiwi_params *p, const kiwi__loop_params *lp,
   size_t row = 0, next = 0;
   for (size_t k = 0; status == KIWI_OK && k < samples; ++k) {
     double *yk = y[k % 2], now = kiwi__sample_time(lp, phase, k);
-    plant.output(plant.model, x, u, yk); /* wheel speeds, then currents */
+    plant->output(plant->model, x, u, yk); /* wheel speeds, then currents */
     if (k > 0) {
       kiwi__rows_between(lp, t, rows, &next,
                          kiwi__sample_time(lp, phase, k - 1), now,
@@ -148,18 +162,17 @@ int kiwi__run_loop(const kiwi_params *p, const kiwi__loop_params *lp,
     }
     /* the voltages jump at every sample: CVODE starts again there */
     double end = kiwi__sample_time(lp, phase, k + 1), reached = now;
-    if (CVodeReInit(cvode.mem, now, cvode.state) != CV_SUCCESS) {
+    if (CVodeReInit(cvode->mem, now, cvode->state) != CV_SUCCESS) {
       status = kiwi__fail(err, KIWI_ENUMERIC,
                           "%s: CVodeReInit failed at t = %g s", who, now);
       break;
     }
-    (void)CVodeSetStopTime(cvode.mem, end);
-    int flag = kiwi__cvode_advance(&cvode, end, &reached);
+    (void)CVodeSetStopTime(cvode->mem, end);
+    int flag = kiwi__cvode_advance(cvode, end, &reached);
     if (flag < 0) {
-      status = kiwi__cvode_error(&cvode, flag, reached, who, err);
+      status = kiwi__cvode_error(cvode, flag, reached, who, err);
     }
   }
-  kiwi__cvode_close(&cvode);
-  free(storage);
+  kiwi__run_session_close(&session);
   return status;
 }

@@ -19,7 +19,10 @@
 #include <stddef.h>
 
 #include "kiwi/params.h"
+#include "kiwi/run.h"
 #include "kiwi/status.h"
+#include "sim/cvode_session.h"
+#include "sim/plant.h"
 
 typedef struct kiwi__loop_params {
   double kp, ki, period, dead, supply; /* V s/rad, V/rad, s, s, V */
@@ -30,6 +33,25 @@ typedef struct kiwi__loop_params {
   double gear[8]; /* each wheel's speed per motor speed (n_1 n_2, gear_i) */
   int saturation, friction, floor;
 } kiwi__loop_params;
+
+/* The drivetrain of a measured run at rest at 0 s, both drives share it
+ * (kiwi__run_loop, kiwi__run_drive): the extended model's drive plant
+ * (wheel speeds, then currents) with lp's saturation, friction and floor,
+ * its voltages u (0 V), and CVODE open on it with the runs' tolerances. */
+typedef struct kiwi__run_session {
+  kiwi__plant plant;
+  void *storage;
+  double u[KIWI_RUN_MAX_MOTORS];
+  kiwi__plant_binding binding;
+  kiwi__cvode cvode;
+  const double *x; /* the state, CVODE's own */
+} kiwi__run_session;
+
+/* Opens *s (close it with kiwi__run_session_close, whatever the status). */
+int kiwi__run_session_open(kiwi__run_session *s, const kiwi_params *p,
+                           const kiwi__loop_params *lp, const char *who,
+                           kiwi_error *err);
+void kiwi__run_session_close(kiwi__run_session *s);
 
 /* One sample of motor j's controller: its voltage for set-point r and
  * error e (rad/s), the integral *I updated. */
