@@ -147,6 +147,12 @@ target_include_directories(test_floor PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(test_floor PRIVATE kiwi_static PkgConfig::CMOCKA
   PkgConfig::LAPACKE PkgConfig::LAPACK ${KIWI_SLICOT_LINK} kiwi_warnings ${KIWI_LIBM})
 add_test(NAME test_floor COMMAND ${KIWI_TEST_LAUNCHER} $<TARGET_FILE:test_floor>)
+add_executable(test_layout_floor test_layout_floor.c)
+target_compile_definitions(test_layout_floor PRIVATE KIWI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(test_layout_floor PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(test_layout_floor PRIVATE kiwi_static PkgConfig::CMOCKA
+  PkgConfig::LAPACKE PkgConfig::LAPACK ${KIWI_SLICOT_LINK} kiwi_warnings ${KIWI_LIBM})
+add_test(NAME test_layout_floor COMMAND ${KIWI_TEST_LAUNCHER} $<TARGET_FILE:test_layout_floor>)
 
 # Only the kiwi_ API leaves the shared library, and all of it does.
 add_test(NAME test_exports

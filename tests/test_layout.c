@@ -542,13 +542,15 @@ static void bad_layouts(void **state) {
   assert_message_has(err.message, "a general layout of 4 wheels");
   kiwi_extended_options floor = KIWI_EXTENDED_OPTIONS_INIT;
   floor.floor = 1;
+  kiwi_test_set(p, "b_roller", 2.0); /* the Kiwi's rollers alone */
   double t[2] = {0.0, 0.1}, y[2 * 18];
   double u[4] = {1, 1, 1, 1};
   kiwi_input in = kiwi_input_constant(u);
   assert_int_equal(kiwi_extended_simulate(p, &floor, NULL, &in, t, 2, NULL, y,
                                           36, NULL, 0, &err),
-                   KIWI_EARG);
-  assert_message_has(err.message, "the floor's loads take the Kiwi's three");
+                   KIWI_EPARAM);
+  assert_message_has(err.message, "b_roller = 2: the roller friction");
+  kiwi_test_set(p, "b_roller", 0.0);
   assert_int_equal(kiwi_params_set(p, "l", 0.3, &err), KIWI_EPARAM);
   assert_message_has(err.message, "l: not a parameter of this robot");
   assert_int_equal(kiwi_layout_wheel(p, 4, &(kiwi_wheel){0}, &err), KIWI_EARG);

@@ -407,11 +407,12 @@ static void bad_column_sets(void **state) {
   assert_int_equal(kiwi_run_columns_init(&c, 2), KIWI_OK);
   assert_int_equal(c.motors, 3);
   assert_string_equal(c.more_current[4], "m8cur");
-  kiwi_test_set(p, "crr", 0.1); /* floor loads: the Kiwi's alone */
+  kiwi_test_set(p, "mu_roller", 0.1); /* roller friction: the Kiwi's alone */
   c = columns_of(4);
   assert_int_equal(
-      kiwi_run_simulate(p, run, &c, speed, 4 * ROWS, NULL, 0, &err), KIWI_EARG);
-  assert_message_has(err.message, "the floor's loads take the Kiwi's three");
+      kiwi_run_simulate(p, run, &c, speed, 4 * ROWS, NULL, 0, &err),
+      KIWI_EPARAM);
+  assert_message_has(err.message, "mu_roller = 0.1: the roller friction");
   kiwi_measurement_free(run);
   kiwi_params_free(p);
 }

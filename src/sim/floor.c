@@ -7,6 +7,7 @@
 
 #include "base/error.h"
 #include "kiwi/kinematics.h"
+#include "kiwi/layout.h"
 #include "params/params_internal.h"
 #include "sim/floor.h"
 
@@ -80,6 +81,59 @@ int kiwi__floor_setup(kiwi__floor *f, const kiwi_params *params,
   f->slip[0] = v[KIWI__P_SLIP_XI];
   f->slip[1] = v[KIWI__P_SLIP_ETA];
   f->slip[2] = v[KIWI__P_SLIP_OM];
+  return KIWI_OK;
+}
+
+/* N_i = W / N + g . d_i, d_i = p_i - mean p, with S g = W (c - mean p),
+ * S = sum d_i d_i' (the Lagrange conditions of min sum N_i^2 under the
+ * three equilibrium equations). */
+int kiwi__layout_normal_loads(const kiwi_params *params, double *normal,
+                              const char *who, kiwi_error *err) {
+  const double *v = params->value;
+  size_t n = kiwi_layout_wheel_count(params);
+  double p[KIWI_LAYOUT_MAX_WHEELS][2], mean[2] = {0.0, 0.0};
+  for (size_t i = 0; i < n; ++i) {
+    kiwi_wheel wheel;
+    int status = kiwi_layout_wheel(params, i, &wheel, err);
+    if (status != KIWI_OK) {
+      return status;
+    }
+    p[i][0] = wheel.x;
+    p[i][1] = wheel.y;
+    mean[0] += wheel.x / (double)n;
+    mean[1] += wheel.y / (double)n;
+  }
+  double S[3] = {0.0, 0.0, 0.0}; /* Sxx, Sxy, Syy, m^2 */
+  for (size_t i = 0; i < n; ++i) {
+    double dx = p[i][0] - mean[0], dy = p[i][1] - mean[1];
+    S[0] += dx * dx;
+    S[1] += dx * dy;
+    S[2] += dy * dy;
+  }
+  double det = S[0] * S[2] - S[1] * S[1], scale = S[0] + S[2];
+  if (!(det > 1e-12 * scale * scale)) {
+    return kiwi__fail(err, KIWI_ESINGULAR,
+                      "%s: the wheels' contact points (x_i, y_i) are on one "
+                      "line: no normal loads",
+                      who);
+  }
+  double weight = kiwi__carried_mass(params) * v[KIWI__P_G]; /* 0: lifted */
+  double cx = v[KIWI__P_X_COM] - mean[0], cy = v[KIWI__P_Y_COM] - mean[1];
+  double gx = weight * (S[2] * cx - S[1] * cy) / det;
+  double gy = weight * (S[0] * cy - S[1] * cx) / det;
+  for (size_t i = 0; i < n; ++i) {
+    normal[i] = weight / (double)n + gx * (p[i][0] - mean[0]) +
+                gy * (p[i][1] - mean[1]);
+    if (!(normal[i] >= -1e-12 * weight)) {
+      return kiwi__fail(err, KIWI_EARG,
+                        "%s: x_com = %g m, y_com = %g m: the centre of mass "
+                        "lies outside the wheels' support (wheel %zu would "
+                        "carry %g N)",
+                        who, v[KIWI__P_X_COM], v[KIWI__P_Y_COM], i + 1,
+                        normal[i]);
+    }
+    normal[i] = fmax(normal[i], 0.0);
+  }
   return KIWI_OK;
 }
 

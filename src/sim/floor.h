@@ -41,6 +41,17 @@ typedef struct kiwi__floor {
 int kiwi__floor_setup(kiwi__floor *f, const kiwi_params *params,
                       const char *who, kiwi_error *err);
 
+/* The normal loads N_i (N) of a layout's wheels (kiwi/layout.h), the
+ * minimum-norm solution of sum N_i = W, sum N_i p_i = W c with
+ * W = m_r g, p_i = (x_i, y_i) and c = (x_com, y_com). For three wheels it
+ * is the unique (statically determinate) one; for more the rigid body
+ * leaves the loads undetermined and these are the most even ones, those
+ * of equally stiff suspensions. KIWI_ESINGULAR when the contact points
+ * lie on one line, KIWI_EARG when a load would be negative (the centre of
+ * mass outside the wheels' support). normal has room for N values. */
+int kiwi__layout_normal_loads(const kiwi_params *params, double *normal,
+                              const char *who, kiwi_error *err);
+
 /* The floor's load torques at the wheels (N*m, positive against a
  * positive wheel speed) at wheel speeds w (rad/s), and, when jac is not
  * NULL, d tau_i / d w_j into jac (3 x 3 row-major). */

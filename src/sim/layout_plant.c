@@ -6,9 +6,11 @@
  * friction enters the body equation as Mt b' = ... - H^T tau, so
  * b' -= G tau with G = Mt^-1 H^T (kiwi__layout_body_gain). States: the
  * linear model's, then the pose x, y (m) and phi_z (rad); outputs: the
- * linear model's 3 N + 3, then the pose. The floor's loads (crr,
- * mu_roller, slip) take the Kiwi's three statically determinate normal
- * loads and are refused here.
+ * linear model's 3 N + 3, then the pose. The floor's load of a layout
+ * is its rolling resistance, crr N_i r_i tanh(w_i / w_coulomb) at wheel
+ * i, with the normal loads N_i of kiwi__layout_normal_loads (zero when
+ * the robot is lifted); the roller friction and the slip (mu_roller,
+ * b_roller, slip_*) use the Kiwi's roller geometry and are refused.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -19,6 +21,7 @@
 #include "model/model_internal.h"
 #include "params/params_internal.h"
 #include "sim/extended_plant.h"
+#include "sim/floor.h"
 
 enum { NMAX = KIWI_LAYOUT_MAX_WHEELS, LMAX = 6 + NMAX };
 
@@ -27,17 +30,29 @@ typedef struct kiwi__layout_ext {
   double A[LMAX * LMAX], B[LMAX * NMAX], C[(3 * NMAX + 3) * LMAX];
   double G[3 * NMAX], H[3 * NMAX]; /* Mt^-1 H^T (3 x n), H (n x 3) */
   double v_limit;                  /* V; INFINITY: none */
-  int friction;
+  int friction, floor;
   double tc[NMAX], ts[NMAX];    /* N*m at the wheel */
+  double rolling[NMAX];         /* crr N_i r_i, N*m at the wheel */
   double w_stribeck, w_coulomb; /* rad/s */
 } kiwi__layout_ext;
 
-/* Friction torque of wheel i at speed w (rad/s) and its slope, as the
- * Kiwi's (kiwi__friction_torque). */
+/* The torque wheel i loses at speed w (rad/s), and its slope: its own
+ * friction, as the Kiwi's (kiwi__friction_torque), and the floor's
+ * rolling resistance. */
 static double kiwi__lx_friction(const kiwi__layout_ext *e, size_t i, double w,
                                 double *slope) {
-  return kiwi__friction_torque(w, e->tc[i], e->ts[i], e->w_coulomb,
-                               e->w_stribeck, slope);
+  double tau = 0.0;
+  *slope = 0.0;
+  if (e->friction) {
+    tau = kiwi__friction_torque(w, e->tc[i], e->ts[i], e->w_coulomb,
+                                e->w_stribeck, slope);
+  }
+  if (e->floor) {
+    double h = tanh(w / e->w_coulomb);
+    tau += e->rolling[i] * h;
+    *slope += e->rolling[i] * (1.0 - h * h) / e->w_coulomb;
+  }
+  return tau;
 }
 
 static double kiwi__lx_wheel(const kiwi__layout_ext *e, size_t i,
@@ -59,7 +74,7 @@ static void kiwi__lx_rhs(const void *model, const double *x, const double *u,
     }
     dx[r] = sum;
   }
-  for (size_t i = 0; e->friction && i < n; ++i) {
+  for (size_t i = 0; (e->friction || e->floor) && i < n; ++i) {
     double slope,
         tau = kiwi__lx_friction(e, i, kiwi__lx_wheel(e, i, x + 3), &slope);
     for (size_t k = 0; k < 3; ++k) {
@@ -85,7 +100,7 @@ static void kiwi__lx_jacobian(const void *model, const double *x, double *J,
       J[c * ld + r] = e->A[r * nl + c];
     }
   }
-  for (size_t i = 0; e->friction && i < n; ++i) {
+  for (size_t i = 0; (e->friction || e->floor) && i < n; ++i) {
     double slope;
     (void)kiwi__lx_friction(e, i, kiwi__lx_wheel(e, i, x + 3), &slope);
     for (size_t k = 0; k < 3; ++k) {   /* d(b'_k) / d(b_j) */
@@ -119,19 +134,50 @@ static void kiwi__lx_output(const void *model, const double *x, const double *u,
   memcpy(y + ny, x + nl, 3 * sizeof(double));
 }
 
+/* The floor's rolling resistance at each wheel; the Kiwi's roller and
+ * slip terms refused by name. */
+static int kiwi__lx_floor(kiwi__layout_ext *e, const kiwi_params *params,
+                          const char *who, kiwi_error *err) {
+  static const struct {
+    int index;
+    const char *name;
+  } kiwi_only[] = {{KIWI__P_MU_ROLL, "mu_roller"},
+                   {KIWI__P_B_ROLL, "b_roller"},
+                   {KIWI__P_SLIP_XI, "slip_xi"},
+                   {KIWI__P_SLIP_ETA, "slip_eta"},
+                   {KIWI__P_SLIP_OM, "slip_omega"}};
+  for (size_t k = 0; k < sizeof kiwi_only / sizeof kiwi_only[0]; ++k) {
+    double value = params->value[kiwi_only[k].index];
+    if (value != 0.0) {
+      return kiwi__fail(err, KIWI_EPARAM,
+                        "%s: %s = %g: the roller friction and the slip take "
+                        "the Kiwi's rollers (l, beta); a layout's floor is its "
+                        "rolling resistance, crr (set %s to 0)",
+                        who, kiwi_only[k].name, value, kiwi_only[k].name);
+    }
+  }
+  double normal[NMAX];
+  int status = kiwi__layout_normal_loads(params, normal, who, err);
+  for (size_t i = 0; status == KIWI_OK && i < kiwi_layout_wheel_count(params);
+       ++i) {
+    kiwi_wheel wheel;
+    status = kiwi_layout_wheel(params, i, &wheel, err);
+    e->rolling[i] = params->value[KIWI__P_CRR] * normal[i] * wheel.r;
+  }
+  return status;
+}
+
 static int kiwi__lx_setup(kiwi__layout_ext *e, const kiwi_params *params,
                           const kiwi_extended_options *ext, const char *who,
                           kiwi_error *err) {
   const double *v = params->value;
-  if (ext->version >= 2u && ext->floor != 0) {
-    return kiwi__fail(err, KIWI_EARG,
-                      "%s: the floor's loads take the Kiwi's three wheels "
-                      "(statically determinate normal loads), not a layout "
-                      "of %zu",
-                      who, kiwi_layout_wheel_count(params));
+  e->floor = ext->version >= 2u && ext->floor != 0;
+  int status = e->floor ? kiwi__lx_floor(e, params, who, err) : KIWI_OK;
+  if (status != KIWI_OK) {
+    return status;
   }
   kiwi_lti *sys = NULL;
-  int status = kiwi_layout_model(&sys, params, err);
+  status = kiwi_layout_model(&sys, params, err);
   if (status == KIWI_OK) {
     status = kiwi__layout_body_gain(params, e->G, e->H, err);
   }
