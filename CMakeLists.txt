@@ -169,6 +169,7 @@ set(KIWI_SOURCES
   src/sim/responses.c
   src/sim/simulate.c
   src/ident/measurement.c
+  src/ident/measurement_hampel.c
   src/ident/run.c
   src/ident/run_loop.c
   src/ident/run_drive.c

@@ -11,6 +11,7 @@ file(MAKE_DIRECTORY ${KIWI_TEST_TMP})
 set(KIWI_UNIT_TESTS
   test_status
   test_measurement
+  test_measurement_hampel
   test_fit
   test_run_loop
   test_run_pose

@@ -116,7 +116,7 @@ KIWI_EXPORT int kiwi_measurement_load(kiwi_measurement **out, const char *path,
  * @param rows number of samples
  * @param columns number of value columns
  * @param t the times, s, rows of them, increasing
- * @param values the values, rows x columns row-major, finite
+ * @param values the values, column-major (values[k * rows + i]), finite
  * @param names one name a column
  * @param units one unit a column (NULL: none)
  * @param err receives the status and a message on failure (may be NULL)
@@ -128,6 +128,65 @@ KIWI_EXPORT int kiwi_measurement_create(kiwi_measurement **out, size_t rows,
                                         const char *const *names,
                                         const char *const *units,
                                         kiwi_error *err);
+
+/** The version of kiwi_hampel_options this header describes. */
+#define KIWI_HAMPEL_OPTIONS_VERSION 1u
+
+/**
+ * How kiwi_measurement_hampel finds spikes: the Hampel identifier
+ * (Pearson, "Outliers in process modeling and identification", IEEE TCST
+ * 10(1), 2002). A value is a spike when it departs from the median of the
+ * window of half_width values on each side by more than
+ * max(k * 1.4826 * MAD, min_deviation), MAD being the window's median
+ * absolute deviation (1.4826 MAD estimates a normal scatter's standard
+ * deviation); a spike is replaced by that median.
+ */
+typedef struct kiwi_hampel_options {
+  unsigned version;     /**< KIWI_HAMPEL_OPTIONS_VERSION */
+  size_t half_width;    /**< values on each side, >= 1 (default 3: a window
+                             of 7) */
+  double k;             /**< threshold in robust standard deviations, > 0
+                             (default 3) */
+  double min_deviation; /**< never a spike below this departure, in the
+                             column's unit, >= 0 (default 0) */
+} kiwi_hampel_options;
+
+/** The defaults: a window of 7, k = 3, no least departure. */
+#define KIWI_HAMPEL_OPTIONS_INIT                                               \
+  { KIWI_HAMPEL_OPTIONS_VERSION, 3, 3.0, 0.0 }
+
+/**
+ * Fills options with the defaults of that version.
+ * @param[out] options receives the defaults
+ * @param version KIWI_HAMPEL_OPTIONS_VERSION (or an earlier one)
+ * @return KIWI_OK, or KIWI_EARG (NULL, unknown version)
+ */
+KIWI_EXPORT int kiwi_hampel_options_init(kiwi_hampel_options *options,
+                                         unsigned version);
+
+/**
+ * A copy of m with the spikes of the named columns replaced (the Hampel
+ * identifier of kiwi_hampel_options, each column on its own, the window
+ * shortened at the ends). Other columns, the times, names and units are
+ * copied as they are. Meant for measured signals whose single rows jump
+ * (an encoder's glitches); the model's own outputs are never filtered.
+ * @param[out] out receives the new handle, or NULL on failure
+ * @param m the measurement
+ * @param columns the names of the columns to clean, count of them
+ * @param count how many names, >= 1
+ * @param options NULL for the defaults
+ * @param[out] replaced receives how many values were replaced, over all
+ * the columns (may be NULL)
+ * @param err receives the status and a message on failure (may be NULL)
+ * @return KIWI_OK; KIWI_EARG (NULL, no such column, a bad option,
+ * unknown version); KIWI_ENOMEM
+ */
+KIWI_EXPORT int kiwi_measurement_hampel(kiwi_measurement **out,
+                                        const kiwi_measurement *m,
+                                        const char *const *columns,
+                                        size_t count,
+                                        const kiwi_hampel_options *options,
+                                        size_t *replaced, kiwi_error *err);
 
 /**
  * Releases a measurement. NULL is a no-op.

@@ -273,7 +273,8 @@ int kiwi_live_read(kiwi_live *live, double *t, double *x, size_t x_capacity,
 void kiwi_live_reset(kiwi_live *live);
 typedef struct {
   unsigned version; char delimiter; size_t header_rows; size_t name_row;
-  size_t unit_row; const char *time_column; double time_scale; ...;
+  size_t unit_row; const char *time_column; double time_scale;
+  int drop_repeated_times; ...;
 } kiwi_measurement_format;
 #define KIWI_MEASUREMENT_FORMAT_VERSION ...
 int kiwi_measurement_format_init(kiwi_measurement_format *format,
@@ -292,6 +293,15 @@ const double *kiwi_measurement_time(const kiwi_measurement *m);
 const double *kiwi_measurement_values(const kiwi_measurement *m, size_t k);
 const char *kiwi_measurement_name(const kiwi_measurement *m, size_t k);
 const char *kiwi_measurement_unit(const kiwi_measurement *m, size_t k);
+typedef struct {
+  unsigned version; size_t half_width; double k; double min_deviation; ...;
+} kiwi_hampel_options;
+#define KIWI_HAMPEL_OPTIONS_VERSION ...
+int kiwi_hampel_options_init(kiwi_hampel_options *options, unsigned version);
+int kiwi_measurement_hampel(kiwi_measurement **out, const kiwi_measurement *m,
+                            const char *const *columns, size_t count,
+                            const kiwi_hampel_options *options,
+                            size_t *replaced, kiwi_error *err);
 
 #define KIWI_RUN_MAX_MOTORS ...
 typedef struct {

@@ -23,9 +23,10 @@ __all__ = ["Measurement", "validate", "fit", "ident"]
 
 class Measurement:
     """A measured table: times t (s, increasing) and named columns.
-    Measurement.load(path, format="auto"|"robotino2"|"csv"); the Robotino 2
-    logs (';', three header rows, t in ms) are detected by a ';' in the
-    first line. m.t, m.names, m["m1vel"] (a copy), len(m) rows."""
+    Measurement.load(path, format="auto"|"robotino2"|"csv"|"udea"); the
+    Robotino 2 logs (';', three header rows, t in ms) are detected by a ';'
+    in the first line; "udea" is a CSV whose repeated time stamps are
+    dropped (the udea-kiwi logs of data/udea-kiwi). m.t, m.names, m["m1vel"] (a copy), len(m) rows."""
 
     def __init__(self, handle):
         self._handle = ffi.gc(handle, lib.kiwi_measurement_free)
@@ -43,9 +44,11 @@ class Measurement:
         if format == "robotino2":
             fmt.delimiter = b";"
             fmt.header_rows, fmt.name_row, fmt.unit_row = 3, 3, 2
+        elif format == "udea":
+            fmt.drop_repeated_times = 1
         elif format != "csv":
             raise ValueError(f"Measurement.load: format '{format}': auto, "
-                             "robotino2 or csv")
+                             "robotino2, csv or udea")
         return cls(create(lib.kiwi_measurement_load, "kiwi_measurement",
                           text(path, "path"), fmt))
 
@@ -79,6 +82,38 @@ class Measurement:
         return [ffi.string(lib.kiwi_measurement_name(self._handle, k))
                 .decode() for k in
                 range(lib.kiwi_measurement_column_count(self._handle))]
+
+    def hampel(self, columns: str | Sequence[str], k: float = 3.0,
+               half_width: int = 3, min_deviation: float = 0.0
+               ) -> tuple["Measurement", int]:
+        """A copy with the single-row spikes of the named columns replaced
+        by their window's median (the Hampel identifier,
+        kiwi_measurement_hampel): a value more than max(k * 1.4826 MAD,
+        min_deviation) from the median of the 2 half_width + 1 values
+        around it. Returns (the copy, how many values were replaced)."""
+        if isinstance(columns, str):
+            columns = [columns]
+        names = [ffi.new("char[]", text(c, "column name")) for c in columns]
+        if not names:
+            raise ValueError("Measurement.hampel: name a column")
+        if isinstance(half_width, bool) or not isinstance(half_width, int):
+            raise TypeError("Measurement.hampel: half_width is a whole "
+                            f"number, not {type(half_width).__name__}")
+        if half_width < 1:
+            raise ValueError(f"Measurement.hampel: half_width {half_width}: "
+                             "at least 1")
+        o = ffi.new("kiwi_hampel_options *")
+        lib.kiwi_hampel_options_init(o, lib.KIWI_HAMPEL_OPTIONS_VERSION)
+        o.half_width = half_width
+        o.k = float(k)
+        o.min_deviation = float(min_deviation)
+        out = ffi.new("kiwi_measurement **")
+        replaced = ffi.new("size_t *")
+        err = new_error()
+        array = ffi.new("const char *[]", names)
+        check(lib.kiwi_measurement_hampel(out, self._handle, array,
+                                          len(names), o, replaced, err), err)
+        return Measurement(out[0]), int(replaced[0])
 
     def __getitem__(self, name: str) -> np.ndarray:
         try:

@@ -31,6 +31,45 @@ def test_measurement(source):
         kd.Measurement.load(source / "nonexistent.csv", format="csv")
 
 
+def test_udea_format_drops_repeated_stamps(source):
+    run = source / "data/udea-kiwi/exp5.txt"  # one time stamp repeated
+    with pytest.raises(kd.ParseError, match="not after the previous"):
+        kd.Measurement.load(run, format="csv")
+    m = kd.Measurement.load(run, format="udea")
+    assert np.all(np.diff(m.t) > 0) and "w1" in m.names
+    with pytest.raises(ValueError, match="udea"):
+        kd.Measurement.load(run, format="nope")
+
+
+def test_hampel_takes_out_the_spikes():
+    """Spikes on a smooth signal replaced by their window's median, nothing
+    else touched; a column left alone; bad requests refused before C or
+    with the library's message."""
+    t = np.arange(300) * 0.01
+    smooth = 10.0 * np.sin(2 * np.pi * t)
+    w = smooth.copy()
+    w[[40, 41 + 60, 200]] += [90.0, -90.0, 120.0]
+    m = kd.Measurement.from_arrays(t, {"w": w, "u": w})
+    clean, replaced = m.hampel("w")
+    assert replaced == 3
+    assert np.max(np.abs(clean["w"] - smooth)) < 1.0
+    keep = np.ones(300, bool)
+    keep[[40, 101, 200]] = False
+    assert np.array_equal(clean["w"][keep], w[keep])
+    assert np.array_equal(clean["u"], w) and np.array_equal(clean.t, m.t)
+    assert m.hampel(["w"], min_deviation=200.0)[1] == 0
+    with pytest.raises(ValueError):
+        m.hampel([])
+    with pytest.raises(ValueError):
+        m.hampel("w", half_width=0)
+    with pytest.raises(TypeError):
+        m.hampel("w", half_width=2.5)
+    with pytest.raises(kd.ArgumentError, match="nope"):
+        m.hampel("nope")
+    with pytest.raises(kd.ArgumentError, match="options->k"):
+        m.hampel("w", k=-1.0)
+
+
 @pytest.mark.skipif(CLI is None, reason="KIWI_CLI (the kiwi program) not set")
 def test_validate_equals_the_library(source):
     p = kd.Params.load(source / "params" / "robotino2-fitted.csv")
