@@ -77,7 +77,7 @@ if(KIWI_BUILD_CLI)
   foreach(name test_cli test_cli_sim test_cli_live test_cli_plot test_cli_numerics
                test_cli_crossval
                test_cli_control test_cli_fit test_cli_sweep test_cli_export
-               test_cli_layout_runs test_cli_codegen test_cli_udea)
+               test_cli_layout_runs test_cli_codegen test_cli_udea test_cli_report)
     add_executable(${name} ${name}.c cli_run.c)
     target_link_libraries(${name} PRIVATE kiwi PkgConfig::CMOCKA kiwi_warnings ${KIWI_LIBM})
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/reference)

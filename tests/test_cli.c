@@ -324,7 +324,7 @@ static void every_help_is_generated(void **state) {
     ++commands;
     at = strchr(at, '\n') + 1;
   }
-  assert_int_equal(commands, 31);
+  assert_int_equal(commands, 32);
   run_free(&list);
 }
 

@@ -2,8 +2,9 @@
  * `kiwi validate` on the udea-kiwi logs (data/udea-kiwi), a short real
  * case: the logs recognised (voltage-driven, speeds w1..w3, no currents,
  * a repeated time stamp dropped), the JSON keys of the contract, the
- * video's clock found and the path compared, --output-csv's t,w1,w2,w3,
- * and the bad requests.
+ * video's clock found and the path compared, the speeds' spikes taken
+ * out by default (--despike), --output-csv's t,w1,w2,w3, and the bad
+ * requests.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -38,12 +39,24 @@ static void validate_with_the_video(void **state) {
   double final_mm = json_value(r.out, "pose_final_mm");
   double rms_mm = json_value(r.out, "pose_rms_mm");
   double offset = json_value(r.out, "pose_offset_s");
-  /* the numbers of docs/validation.md, part 2: what the run gives */
-  assert_true(angle > 0.0 && angle < 1.0);
+  /* the numbers of docs/validation.md, part 2 (the shipped file on a run
+   * it was fitted to: 15.27 %, 160 mm) */
+  assert_close(angle, 0.1527, 0.005);
+  assert_close(rms_mm, 160.0, 0.03);
   assert_true(speed > 0.5 && speed < 1.0); /* the speeds' noise */
   assert_true(final_mm > 0.0 && final_mm < 2000.0);
   assert_true(rms_mm > 0.0 && rms_mm < 2000.0);
   assert_true(fabs(offset) < 10.0);
+  /* the speeds cleaned of spikes first, by default for these logs */
+  assert_close(json_value(r.out, "speed_despike"), 3.0, 0.0);
+  double spikes = json_value(r.out, "speed_spikes");
+  assert_true(spikes > 10.0 && spikes < 0.1 * 3 * 1200);
+  run_free(&r);
+  r = kiwi("validate --data data/udea-kiwi/exp2.txt " FITTED
+           " --despike 0 --format json");
+  assert_int_equal(r.status, 0);
+  assert_close(json_value(r.out, "speed_spikes"), 0.0, 0.0);
+  assert_true(fabs(json_value(r.out, "angle_pooled") - angle) > 1e-3);
   run_free(&r);
   /* the offset given instead of found: the same path */
   char args[512];
@@ -115,6 +128,8 @@ static void bad_requests(void **state) {
        "--max-offset needs seconds in (0, 3600]"},
       {"validate --data data/udea-kiwi/exp2.txt --voltage-scale -1 " FITTED,
        "--voltage-scale needs volts per logged unit >= 0"},
+      {"validate --data data/udea-kiwi/exp2.txt --despike -1 " FITTED,
+       "--despike needs a threshold >= 0"},
       {"validate --data data/udea-kiwi/exp2.txt --voltages u1,u2,nope " FITTED
        " --speeds w1,w2,w3",
        "nope"},

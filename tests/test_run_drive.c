@@ -150,7 +150,8 @@ static void angles_closed_form(void **state) {
  * speeds are the simulation quantised to 2.38 rad/s with a spike of +-60
  * rad/s every 37th row, as the logs have them: fitted by the angles from
  * a start 30 % off, ke comes back within 5 % (measured: within 3.4 %; the
- * spikes that do not cancel in a wheel's angle bias it). */
+ * spikes that do not cancel in a wheel's angle bias it), and within 3 %
+ * (2.5 %) once kiwi_measurement_hampel has taken the spikes out. */
 static void fit_back_by_angles(void **state) {
   (void)state;
   kiwi_params *truth = udea(1.0);
@@ -190,6 +191,7 @@ static void fit_back_by_angles(void **state) {
   kiwi_fit_report report = KIWI_FIT_REPORT_INIT;
   kiwi_params *fitted = NULL;
   kiwi_error err = KIWI_ERROR_INIT;
+  double raw_worst = 0.0, worst = 0.0;
   int status =
       kiwi_fit(&fitted, start, &one, 1, free_names, 3, &o, &report, &err);
   if (status != KIWI_OK) {
@@ -198,8 +200,33 @@ static void fit_back_by_angles(void **state) {
   assert_int_equal(status, KIWI_OK);
   for (size_t i = 0; i < 3; ++i) {
     assert_close(report.value[i], ke[i], 0.05);
+    raw_worst = fmax(raw_worst, fabs(report.value[i] / ke[i] - 1.0));
   }
   kiwi_params_free(fitted);
+  /* the spikes out first (the Hampel identifier, one quantum least): ke
+   * comes back within 3 %, closer than from the raw speeds (measured:
+   * 2.5 % at worst against 3.4 %) */
+  const char *speeds[3] = {"w1", "w2", "w3"};
+  kiwi_hampel_options hampel = KIWI_HAMPEL_OPTIONS_INIT;
+  hampel.min_deviation = 2.38;
+  kiwi_measurement *despiked = NULL;
+  size_t replaced = 0;
+  assert_int_equal(kiwi_measurement_hampel(&despiked, run, speeds, 3, &hampel,
+                                           &replaced, NULL),
+                   KIWI_OK);
+  assert_true(replaced >= 3 * ROWS / 37 && replaced <= 3 * ROWS / 37 + 12);
+  one.data = despiked;
+  fitted = NULL;
+  assert_int_equal(
+      kiwi_fit(&fitted, start, &one, 1, free_names, 3, &o, &report, &err),
+      KIWI_OK);
+  for (size_t i = 0; i < 3; ++i) {
+    assert_close(report.value[i], ke[i], 0.03);
+    worst = fmax(worst, fabs(report.value[i] / ke[i] - 1.0));
+  }
+  assert_true(worst < raw_worst);
+  kiwi_params_free(fitted);
+  kiwi_measurement_free(despiked);
   kiwi_params_free(start);
   kiwi_measurement_free(run);
   kiwi_measurement_free(clean);

@@ -550,8 +550,38 @@ static void bad_specifications(void **state) {
   assert_int_equal(kiwi_sweep_options_init(&o, 99), KIWI_EARG);
 }
 
+/* Every built-in metric column of a sweep has its unit (docs/sweeps.md),
+ * a parameter column the parameter's; a caller's own column none. */
+static void column_units(void **state) {
+  (void)state;
+  kiwi_sweep *sweep = NULL;
+  const char *spec = "{\"vary\": {\"r\": {\"grid\": [0.04, 0.05]}}, "
+                     "\"metrics\": [\"poles\", \"dc_gain\", \"step\", "
+                     "\"margin\"]}";
+  kiwi_error err = KIWI_ERROR_INIT;
+  int status = kiwi_sweep_parse(&sweep, spec, strlen(spec), "test", &err);
+  if (status != KIWI_OK) {
+    print_error("%s\n", err.message);
+  }
+  assert_int_equal(status, KIWI_OK);
+  for (size_t k = 0; k < kiwi_sweep_column_count(sweep); ++k) {
+    const char *unit = kiwi_sweep_column_unit(kiwi_sweep_column_name(sweep, k));
+    if (unit == NULL) {
+      print_error("%s: no unit\n", kiwi_sweep_column_name(sweep, k));
+    }
+    assert_non_null(unit);
+  }
+  kiwi_sweep_free(sweep);
+  assert_string_equal(kiwi_sweep_column_unit("r"), "m");
+  assert_string_equal(kiwi_sweep_column_unit("step_settling"), "s");
+  assert_string_equal(kiwi_sweep_column_unit("dc_gain"), "rad/s/V");
+  assert_null(kiwi_sweep_column_unit("my_metric"));
+  assert_null(kiwi_sweep_column_unit(NULL));
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
+      cmocka_unit_test(column_units),
       cmocka_unit_test(philox_known_answers),
       cmocka_unit_test(metrics_against_octave),
       cmocka_unit_test(runs_equal_samples),

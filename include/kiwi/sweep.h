@@ -128,6 +128,16 @@ KIWI_EXPORT size_t kiwi_sweep_column_count(const kiwi_sweep *sweep);
 KIWI_EXPORT const char *kiwi_sweep_column_name(const kiwi_sweep *sweep,
                                                size_t k);
 
+/** The unit of a column of a sweep's table by its name: a parameter's
+ * (kiwi_params_unit, "m", "1", ...) or a built-in metric column's
+ * ("1/s" for pole_slowest, "rad/s/V" for dc_gain, "%" for
+ * step_overshoot, ...; docs/sweeps.md); NULL for a name it does not know
+ * (a caller's own metric).
+ * @param column the column's name, as in a sweep's CSV header
+ * @return a static string, or NULL
+ */
+KIWI_EXPORT const char *kiwi_sweep_column_unit(const char *column);
+
 /**
  * How many leading columns are varied parameters.
  * @param sweep the sweep

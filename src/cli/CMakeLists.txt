@@ -24,6 +24,7 @@ add_executable(kiwi_cli
   cmd_slip.c
   slip_rows.c
   run_args.c
+  run_despike.c
   cmd_loop.c
   loop_run.c
   cmd_robust.c
@@ -35,6 +36,10 @@ add_executable(kiwi_cli
   cmd_model.c
   cmd_export.c
   cmd_codegen.c
+  cmd_report.c
+  report_html.c
+  report_sections.c
+  report_analysis.c
   codegen_write.c
   cmd_params.c
   params_write.c

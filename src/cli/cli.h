@@ -68,6 +68,8 @@ typedef struct cli_options {
   const char *voltages; /* a voltage-driven run's columns */
   double voltage_scale; /* V per logged unit (0: V_supply / 100) */
   int has_voltage_scale;
+  double despike; /* the Hampel identifier's k on the speeds (0: off) */
+  int has_despike;
   const char *pose_path;          /* kiwi validate --pose: a video's log */
   double pose_offset, max_offset; /* s: the video's clock at t = 0, the
                                      search range */
@@ -155,6 +157,7 @@ extern const size_t cli_command_count;
 
 extern const cli_command cli_model;
 extern const cli_command cli_codegen;
+extern const cli_command cli_report;
 extern const cli_command cli_params;
 extern const cli_command cli_analyze;
 extern const cli_command cli_tf;
@@ -376,6 +379,25 @@ void cli_matrix_table(FILE *out, const double *data, size_t rows, size_t cols,
                       const kiwi_lti *sys, kiwi_lti_signal row_kind,
                       kiwi_lti_signal col_kind);
 
+/* A polynomial (degree + 1 coefficients, highest power first) in var,
+ * "3668.09 s^2 + 3.1e+07 s + 1.1e+09"; roots (count re, im pairs) as
+ * "-1, -2 + 3i" or "none" (kiwi tf, kiwi zpk, kiwi report). */
+void cli_text_polynomial(FILE *out, const double *c, size_t degree, char var);
+void cli_text_roots(FILE *out, const double *pairs, size_t count);
+
+/* gnuplot's palette for every colour map of kiwi plot: viridis
+ * (perceptually uniform, readable in grey and by the colour-blind), as
+ * matplotlib's 0, 0.25, .. 1 stops. */
+#define CLI_GNUPLOT_VIRIDIS                                                    \
+  "set palette defined (0 '#440154', 0.25 '#3b528b', 0.5 '#21918c', "          \
+  "0.75 '#5ec962', 1 '#fde725')"
+
+/* Draws `kind` (step, impulse, pzmap, bode, nyquist, sigma) of sys into
+ * path (.svg or .png) with the plot options of o (kiwi plot; kiwi report
+ * draws its figures so). */
+int cli_plot_system_to(const cli_options *o, const kiwi_lti *sys,
+                       const char *kind, const char *path, kiwi_error *err);
+
 /* A row-major matrix in each format; rows/cols label it in text and CSV. */
 void cli_print_matrix(FILE *out, cli_format format, char label,
                       const double *data, size_t rows, size_t cols,
@@ -469,7 +491,19 @@ typedef struct cli_runs {
   char *column_text; /* the names' storage */
   int motors_given;  /* --setpoints, --speeds or --currents named them */
   int udea;          /* the udea-kiwi logs, recognised (cli_load_runs) */
+  double despike;    /* the k the speeds were cleaned with (0: not) */
+  size_t spikes;     /* speed values replaced, over all the runs */
 } cli_runs;
+
+/* The default --despike: 3 for the udea-kiwi logs (their encoders'
+ * single-row glitches, data/udea-kiwi/README.md), 0 (off) for others. */
+#define CLI_DESPIKE_UDEA 3.0
+
+/* Replaces each run by a copy whose speed columns (every motor's that the
+ * run has) went through the Hampel identifier with this k, a window of 7
+ * and one speed quantum as the least departure (kiwi_measurement_hampel);
+ * counts the replaced values in runs->spikes. */
+int cli_despike_runs(cli_runs *runs, double k, kiwi_error *err);
 
 /* Motor j's column name of kind k (0 set-point, 1 speed, 2 current). */
 const char *cli_run_column(const cli_runs *runs, int kind, size_t motor);

@@ -195,8 +195,9 @@ static int cli_plot_frequency(const cli_options *options, const kiwi_lti *sys,
     fputs("EOD\n", gp);
     if (nyquist) {
       fprintf(gp,
-              "set title 'Nyquist diagram of %s'\nset xlabel 'Re H'\n"
-              "set ylabel 'Im H'\n",
+              "set title 'Nyquist diagram of %s'\nset xlabel 'Re H (output "
+              "unit per input "
+              "unit)'\nset ylabel 'Im H (output unit per input unit)'\n",
               cli_source(options));
       cli_plot_lines(gp, sys, chosen, "4:5");
     } else {
@@ -247,8 +248,8 @@ static int cli_plot_pzmap(const cli_options *options, const kiwi_lti *sys,
     fprintf(gp,
             "set title 'Poles and zeros of %s'\n"
             "set xlabel 'Re %s'\nset ylabel 'Im %s'\n$poles << EOD\n",
-            cli_source(options), discrete ? "z" : "s (1/s)",
-            discrete ? "z" : "s (1/s)");
+            cli_source(options), discrete ? "z (1)" : "s (1/s)",
+            discrete ? "z (1)" : "s (1/s)");
     for (size_t k = 0; k < n; ++k) {
       fprintf(gp, "%.10g %.10g\n", poles[2 * k], poles[2 * k + 1]);
     }
@@ -387,6 +388,20 @@ static const cli_plot_kind cli_plot_kinds[] = {
      "are ok)"}};
 
 #define CLI_PLOT_KINDS (sizeof cli_plot_kinds / sizeof cli_plot_kinds[0])
+
+int cli_plot_system_to(const cli_options *o, const kiwi_lti *sys,
+                       const char *kind, const char *path, kiwi_error *err) {
+  cli_options copy = *o;
+  copy.kind = kind;
+  copy.output_path = path;
+  for (size_t k = 0; k < CLI_PLOT_KINDS; ++k) {
+    if (strcmp(kind, cli_plot_kinds[k].name) == 0 &&
+        cli_plot_kinds[k].of_system != NULL) {
+      return cli_plot_kinds[k].of_system(&copy, sys, err);
+    }
+  }
+  return cli_error(err, KIWI_EARG, "no plot of a system named %s", kind);
+}
 
 /* The kinds, after the options in --help. */
 static void cli_plot_kinds_help(FILE *out) {

@@ -17,8 +17,7 @@ static void cli_json_array(FILE *out, const double *values, size_t count) {
   fputc(']', out);
 }
 
-static void cli_polynomial(FILE *out, const double *c, size_t degree,
-                           char var) {
+void cli_text_polynomial(FILE *out, const double *c, size_t degree, char var) {
   int first = 1;
   for (size_t k = 0; k <= degree; ++k) {
     size_t power = degree - k;
@@ -42,7 +41,7 @@ static void cli_polynomial(FILE *out, const double *c, size_t degree,
   }
 }
 
-static void cli_roots(FILE *out, const double *pairs, size_t count) {
+void cli_text_roots(FILE *out, const double *pairs, size_t count) {
   if (count == 0) {
     fputs("none", out);
   }
@@ -69,9 +68,9 @@ static void cli_channel(FILE *out, const kiwi_transfer *t, size_t i, size_t j,
       fputc('}', out);
     } else {
       fprintf(out, "  gain  %.10g\n  zeros ", v.gain);
-      cli_roots(out, v.zeros, v.zero_count);
+      cli_text_roots(out, v.zeros, v.zero_count);
       fputs("\n  poles ", out);
-      cli_roots(out, v.poles, v.pole_count);
+      cli_text_roots(out, v.poles, v.pole_count);
       fputc('\n', out);
     }
   } else {
@@ -85,9 +84,9 @@ static void cli_channel(FILE *out, const kiwi_transfer *t, size_t i, size_t j,
       fputc('}', out);
     } else {
       fputs("  num  ", out);
-      cli_polynomial(out, v.num, v.num_degree, var);
+      cli_text_polynomial(out, v.num, v.num_degree, var);
       fputs("\n  den  ", out);
-      cli_polynomial(out, v.den, v.den_degree, var);
+      cli_text_polynomial(out, v.den, v.den_degree, var);
       fputc('\n', out);
     }
   }

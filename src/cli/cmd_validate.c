@@ -82,6 +82,20 @@ static int cli_write_series(const char *path, const cli_runs *runs,
              : KIWI_OK;
 }
 
+/* How the speeds were cleaned: the JSON's last keys (and its closing
+ * brace), or a line of text when they were. */
+static void cli_print_despike(const cli_runs *runs, int json) {
+  if (json) {
+    fputs(",\n  \"speed_despike\": ", stdout);
+    cli_json_number(stdout, runs->despike);
+    printf(",\n  \"speed_spikes\": %zu\n}\n", runs->spikes);
+  } else if (runs->despike > 0.0) {
+    printf("  the measured speeds cleaned of %zu spikes first (--despike "
+           "%g)\n",
+           runs->spikes, runs->despike);
+  }
+}
+
 /* One run's channels, pooled errors and pose, as JSON or text; video
  * NULL for a run without a video's pose log. */
 static void cli_validate_print(const cli_options *options, const cli_runs *runs,
@@ -126,7 +140,7 @@ static void cli_validate_print(const cli_options *options, const cli_runs *runs,
       printf(",\n  \"%s\": ", keys[v]);
       cli_json_number(stdout, values[v]);
     }
-    fputs("\n}\n", stdout);
+    cli_print_despike(runs, 1);
     return;
   }
   printf("Validation of %s on %s\n  channel       RMS error   of RMS   "
@@ -147,6 +161,7 @@ static void cli_validate_print(const cli_options *options, const cli_runs *runs,
   printf("  wheel angles (the speeds integrated), the %s motors pooled: "
          "%.2f %% of their RMS\n",
          cli_motor_count_word(m), 100 * fit->angle_pooled);
+  cli_print_despike(runs, 0);
   if (video != NULL) {
     printf("  the video's clock at the run's t = 0: %.3f s (the odometry "
            "then %.0f mm RMS from the video's path)\n"
@@ -269,7 +284,8 @@ static const cli_option cli_validate_options[] = {
     CLI_NUMBER("--pose-offset", "S", pose_offset, -3600.0, 3600.0, 0,
                "--pose-offset needs seconds within +-3600, not", CLI_DETAIL,
                "the video's clock at the run's t = 0, s, instead of "
-               "estimating it"),
+               "searching +-max-offset for it (refined within +-5 ms; the "
+               "heading is always fitted)"),
     CLI_NUMBER("--max-offset", "S", max_offset, 0.0, 3600.0, 1,
                "--max-offset needs seconds in (0, 3600], not", CLI_DETAIL,
                "the largest clock offset searched, s (default 10)"),

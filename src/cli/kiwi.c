@@ -14,7 +14,7 @@ const cli_command *const cli_commands[] = {
     &cli_kalman,  &cli_place,    &cli_margin,  &cli_norm,     &cli_feedback,
     &cli_loop,    &cli_body_law, &cli_fit,     &cli_validate, &cli_crossval,
     &cli_timing,  &cli_slip,     &cli_ident,   &cli_sweep,    &cli_export,
-    &cli_codegen};
+    &cli_codegen, &cli_report};
 const size_t cli_command_count = sizeof cli_commands / sizeof cli_commands[0];
 
 static void cli_help(FILE *out) {

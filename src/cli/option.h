@@ -245,6 +245,14 @@ extern const char *const cli_forms[],
           "--voltage-scale needs volts per logged unit >= 0, not", CLI_DETAIL, \
           "V per logged unit of --voltages (default 0: V_supply / 100, "       \
           "a duty cycle in %)"),                                               \
+      CLI_NUMBER("--despike", "K", despike, 0.0, 1e6, 0,                       \
+                 "--despike needs a threshold >= 0, not", 0,                   \
+                 "replace the measured speeds' single-row spikes before "      \
+                 "anything uses them: a speed more than K robust standard "    \
+                 "deviations (1.4826 MAD) from the median of its 7-row "       \
+                 "window becomes that median (the Hampel identifier; the "     \
+                 "model's output is never filtered); 0: off (default 3 for "   \
+                 "the udea-kiwi logs, 0 for others)"),                         \
       CLI_TEXT("--time-column", "NAME", time_column, "empty value for",        \
                CLI_DETAIL, "the time column (default t)"),                     \
       CLI_WORD("--time-unit", "s|ms|us", time_unit, cli_time_units,            \

@@ -209,7 +209,7 @@ int cli_plot_loop(const cli_options *options) {
     cli_loop_data(gp, &run, drawn, r);
     fprintf(gp,
             "set multiplot layout 2,1 title 'Closed loop of %s, sampled every "
-            "%g s'\nset ylabel 'output'\nplot ",
+            "%g s'\nset ylabel 'output (its unit)'\nplot ",
             cli_source(options), run.ts);
     size_t column = 2, lines = 0;
     for (size_t i = 0; i < run.q; ++i) {
@@ -227,7 +227,8 @@ int cli_plot_loop(const cli_options *options) {
       }
       column += 2;
     }
-    fputs("\nset ylabel \"controller's outputs\"\nset xlabel 't (s)'\nplot ",
+    fputs("\nset ylabel \"controller's outputs (their units)\"\nset xlabel 't "
+          "(s)'\nplot ",
           gp);
     for (size_t i = 0; i < run.m; ++i) {
       fprintf(gp, "%s$data using 1:%zu with steps lw 1 title '%s'",

@@ -198,14 +198,20 @@ int cli_plot_sweep(const cli_options *options) {
       }
       fputc('\n', gp);
     }
-    fprintf(
-        gp,
-        "EOD\nset view map\nset pm3d map corners2color c1\nset autoscale xfix\n"
-        "set autoscale yfix\nset title "
-        "'%s over %s and %s (mean of the samples at each point)'\nset "
-        "xlabel '%s'\nset ylabel '%s'\nset cblabel '%s'\nset palette "
-        "rgbformulae 33,13,10\nsplot $grid using 1:2:3 with pm3d notitle\n",
-        names[2], names[0], names[1], names[0], names[1], names[2]);
+    char labels[3][1024];
+    for (int k = 0; k < 3; ++k) { /* every axis with its unit */
+      const char *unit = kiwi_sweep_column_unit(names[k]);
+      snprintf(labels[k], sizeof labels[k], "%s (%s)", names[k],
+               unit == NULL ? "unit not known" : unit);
+    }
+    fprintf(gp,
+            "EOD\nset view map\nset pm3d map corners2color c1\nset autoscale "
+            "xfix\nset autoscale yfix\nset title '%s over %s and %s (mean of "
+            "the samples at each point)'\nset xlabel '%s'\nset ylabel '%s'\n"
+            "set cblabel '%s'\n%s\nsplot $grid using 1:2:3 with pm3d "
+            "notitle\n",
+            names[2], names[0], names[1], labels[0], labels[1], labels[2],
+            CLI_GNUPLOT_VIRIDIS);
     status = cli_gnuplot_close(&plot, &err);
   }
   if (in != NULL) {

@@ -424,5 +424,11 @@ int cli_load_runs(const cli_options *o, cli_runs *runs) {
     return cli_fail(&err, status);
   }
   cli_recognise_udea(runs);
+  double k = o->has_despike ? o->despike : runs->udea ? CLI_DESPIKE_UDEA : 0.0;
+  status = k > 0.0 ? cli_despike_runs(runs, k, &err) : KIWI_OK;
+  if (status != KIWI_OK) {
+    cli_runs_free(runs);
+    return cli_fail(&err, status);
+  }
   return KIWI_EXIT_OK;
 }

@@ -35,6 +35,7 @@
 #include "kiwi/margin.h"
 #include "kiwi/model.h"
 #include "kiwi/run.h"
+#include "kiwi/sweep.h"
 #include "kiwi/sampling.h"
 #include "kiwi/stepper.h"
 #include "sweep/metrics.h"
@@ -58,6 +59,39 @@ static const char *const kiwi__step_columns[10] = {
     "step_rise",   "step_settling", "step_overshoot", "step_peak_current",
     "step_dphi_1", "step_dphi_2",   "step_dphi_3",    "step_v_xi",
     "step_v_eta",  "step_omega"};
+
+/* Each built-in column's unit (docs/sweeps.md's table). */
+static const struct {
+  const char *column, *unit;
+} kiwi__column_units[] = {
+    {"pole_slowest", "1/s"},     {"pole_fastest", "1/s"},
+    {"damping_min", "1"},        {"dc_gain", "rad/s/V"},
+    {"validate_speed", "1"},     {"validate_current", "1"},
+    {"margin_gain_db", "dB"},    {"margin_phase_deg", "deg"},
+    {"margin_w_phase", "rad/s"}, {"margin_delay", "s"},
+    {"step_rise", "s"},          {"step_settling", "s"},
+    {"step_overshoot", "%"},     {"step_peak_current", "A"},
+    {"step_dphi_1", "rad/s"},    {"step_dphi_2", "rad/s"},
+    {"step_dphi_3", "rad/s"},    {"step_v_xi", "m/s"},
+    {"step_v_eta", "m/s"},       {"step_omega", "rad/s"}};
+
+const char *kiwi_sweep_column_unit(const char *column) {
+  if (column == NULL) {
+    return NULL;
+  }
+  for (size_t k = 0; k < sizeof kiwi__column_units / sizeof *kiwi__column_units;
+       ++k) {
+    if (strcmp(column, kiwi__column_units[k].column) == 0) {
+      return kiwi__column_units[k].unit;
+    }
+  }
+  for (size_t k = 0; k < kiwi_params_name_count(); ++k) {
+    if (strcmp(column, kiwi_params_name(k)) == 0) {
+      return kiwi_params_unit(k);
+    }
+  }
+  return NULL;
+}
 
 unsigned kiwi__metric_bit(const char *name, size_t length) {
   static const char *const names[KIWI__METRIC_COUNT] = {

@@ -1,0 +1,34 @@
+/*
+ * `kiwi report`: the page being written and its sections (one function a
+ * section; cmd_report.c puts them in order with the figures).
+ */
+#ifndef KIWI_CLI_REPORT_H
+#define KIWI_CLI_REPORT_H
+
+#include <stdio.h>
+
+#include "cli.h"
+
+typedef struct cli_report_page {
+  const cli_options *options;
+  kiwi_lti *sys;       /* the system reported */
+  kiwi_params *params; /* its robot (NULL for --system) */
+  FILE *out;           /* the page */
+  const char *dir;     /* a private folder for the figures' files */
+} cli_report_page;
+
+/* The kind of system, its size and its source, and how to read the page. */
+void cli_report_summary(const cli_report_page *r);
+/* Every parameter the robot's file uses: value, unit, description. */
+void cli_report_parameters(const cli_report_page *r);
+/* The signals with their units, and A, B, C, D. */
+void cli_report_model(const cli_report_page *r);
+/* Opens the structure section: its properties, poles, zeros, DC gain (the
+ * caller adds the pole-zero figure and closes it). */
+int cli_report_structure(const cli_report_page *r, kiwi_error *err);
+/* Every channel's transfer function and zero-pole-gain form. */
+int cli_report_transfer(const cli_report_page *r, kiwi_error *err);
+/* The model sampled at --ts by every method (a continuous system only). */
+int cli_report_sampled(const cli_report_page *r, kiwi_error *err);
+
+#endif /* KIWI_CLI_REPORT_H */
