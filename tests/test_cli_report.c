@@ -1,9 +1,9 @@
 /*
  * `kiwi report`: the page of the built-in Ethon, of every shipped robot
- * file and of a user's JSON system, checked for its structure as text
- * (every section, a figure per kind with inline SVG, a caption and a text
- * alternative, tables with headers, nothing fetched from elsewhere), the
- * library's numbers on it, and the bad requests (tests/report/
+ * file, of a user's JSON system and of two robots side by side, checked for its
+ * structure as text (every section, a figure per kind with inline SVG, a
+ * caption and a text alternative, tables with headers, nothing fetched from
+ * elsewhere), the library's numbers on it, and the bad requests (tests/report/
  * browser_check.py opens the same pages in Chromium in its CI stage).
  */
 #include <stdlib.h>
@@ -41,7 +41,7 @@ static char *report(const char *args, const char *name) {
   return page;
 }
 
-static void structure_of(const char *page, int has_params) {
+static void structure_of(const char *page, int has_params, size_t figures) {
   static const char *const sections[] = {"model", "structure", "transfer",
                                          "time",  "frequency", "sampled"};
   assert_true(strncmp(page, "<!DOCTYPE html>", 15) == 0);
@@ -52,9 +52,9 @@ static void structure_of(const char *page, int has_params) {
   }
   assert_int_equal(count_of(page, "<section id=\"parameters\">"),
                    has_params ? 1 : 0);
-  assert_int_equal(count_of(page, "<figure id="), 6);
-  assert_int_equal(count_of(page, "<figcaption>"), 6);
-  assert_int_equal(count_of(page, "role=\"img\" aria-label="), 6);
+  assert_int_equal(count_of(page, "<figure id="), figures);
+  assert_int_equal(count_of(page, "<figcaption>"), figures);
+  assert_int_equal(count_of(page, "role=\"img\" aria-label="), figures);
   assert_int_equal(count_of(page, "<table>"), count_of(page, "<caption>"));
   assert_true(count_of(page, "<th") > count_of(page, "<table>"));
   /* nothing the page would fetch */
@@ -69,7 +69,7 @@ static void ethon_page(void **state) {
   (void)state;
   KIWI_TEST_NEEDS_SLICOT(); /* zeros and transfer functions */
   char *page = report("", "ethon.html");
-  structure_of(page, 1);
+  structure_of(page, 1, 6);
   assert_message_has(page, "<th scope=\"row\">m_r</th><td>40</td>");
   assert_message_has(page, "A continuous system of 9 states, 3 inputs and "
                            "12 outputs");
@@ -93,7 +93,7 @@ static void every_robot_file(void **state) {
     char args[256];
     snprintf(args, sizeof args, "--params params/%s", files[k]);
     char *page = report(args, "robot.html");
-    structure_of(page, 1);
+    structure_of(page, 1, 6);
     free(page);
   }
 }
@@ -107,9 +107,37 @@ static void json_system_page(void **state) {
   char args[512];
   snprintf(args, sizeof args, "--system %s --ts 0.1", json);
   char *page = report(args, "system.html");
-  structure_of(page, 0);
+  structure_of(page, 0, 6);
   assert_message_has(page, "A continuous system of 2 states, 1 inputs");
   assert_message_has(page, "Sampled at 0.1 s");
+  free(page);
+}
+
+/* Two robots side by side: one parameters table with both values and the
+ * rows that differ marked, each section for both, each figure twice. */
+static void two_robots_side_by_side(void **state) {
+  (void)state;
+  KIWI_TEST_NEEDS_SLICOT();
+  char *page = report("--compare params/robotino2-fitted.csv", "two.html");
+  structure_of(page, 1, 12);
+  assert_message_has(page, "<th scope=\"col\">value, A</th><th "
+                           "scope=\"col\">value, B</th>");
+  assert_message_has(page, "<tr class=\"differs\"><th scope=\"row\">m_r</th>"
+                           "<td>40</td><td>11</td>");
+  assert_message_has(page, "<h3>Robot B: params/robotino2-fitted.csv</h3>");
+  assert_int_equal(count_of(page, "<div class=\"pair\">"), 6);
+  assert_message_has(page, "<title>Bode diagram of robot B</title>");
+  free(page);
+  /* a system beside a robot: the parameters of the robot alone */
+  run r = kiwi("model --params params/youbot-base.csv --format json");
+  assert_int_equal(r.status, 0);
+  const char *json = scratch("youbot.json", r.out);
+  run_free(&r);
+  char args[512];
+  snprintf(args, sizeof args, "--compare %s", json);
+  page = report(args, "mixed.html");
+  structure_of(page, 1, 12);
+  assert_message_has(page, "of 10 states, 4 inputs and 15 outputs");
   free(page);
 }
 
@@ -120,6 +148,8 @@ static void bad_requests(void **state) {
       {"report --out", "--out"},
       {"report --out r.html --ts 0", "--ts needs a sampling time > 0"},
       {"report --out r.html --params nonesuch.csv", "nonesuch.csv"},
+      {"report --out r.html --compare nonesuch.csv", "nonesuch.csv"},
+      {"report --out r.html --compare", "--compare"},
   };
   assert_cases_exit_2(cases, sizeof cases / sizeof cases[0]);
   run r = kiwi("report --out /nonexistent-folder/r.html");
@@ -133,6 +163,7 @@ int main(void) {
       cmocka_unit_test(ethon_page),
       cmocka_unit_test(every_robot_file),
       cmocka_unit_test(json_system_page),
+      cmocka_unit_test(two_robots_side_by_side),
       cmocka_unit_test(bad_requests),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -29,8 +29,9 @@ typedef enum cli_format {
 } cli_format;
 
 typedef struct cli_options {
-  const char *params_path; /* NULL: the built-in Ethon */
-  const char *system_path; /* NULL: the Kiwi model of params_path */
+  const char *params_path;  /* NULL: the built-in Ethon */
+  const char *system_path;  /* NULL: the Kiwi model of params_path */
+  const char *compare_path; /* kiwi report --compare: a second robot */
   cli_format format;
   const char *w_list;  /* --w W1,W2,... */
   double w_min, w_max; /* rad/s; valid when has_range */
@@ -309,6 +310,9 @@ void cli_run_free(cli_run *run);
 
 /* What the options name, for headings: the file, or the built-in Ethon. */
 const char *cli_source(const cli_options *options);
+/* Sets the names cli_source and the input's messages show from the
+ * options' paths (the parser does it; kiwi report again for --compare). */
+void cli_name_sources(cli_options *options);
 
 /* The body-velocity law's options (kiwi/control_laws.h) of --bandwidth,
  * --speed-noise, --voltage-noise and the design named (pi, lqi, lqg;

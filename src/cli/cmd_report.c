@@ -54,7 +54,31 @@ static void cli_report_nav(FILE *out, int has_params) {
   fputs("</ol></nav>\n", out);
 }
 
-/* The figures of one section, drawn into dir and inlined. */
+/* Figure k of robot j, drawn into dir and inlined. */
+static int cli_report_figure(const cli_report_page *r, size_t k, size_t j,
+                             kiwi_error *err) {
+  char path[4096], id[64], title[512];
+  snprintf(path, sizeof path, "%s/%s-%zu.svg", r->dir,
+           cli_report_figures[k].kind, j);
+  snprintf(id, sizeof id, "figure-%s%s", cli_report_figures[k].kind,
+           j > 0 ? "-b" : "");
+  if (r->robots > 1) {
+    snprintf(title, sizeof title, "%s of robot %c", cli_report_figures[k].title,
+             j == 0 ? 'A' : 'B');
+  } else {
+    snprintf(title, sizeof title, "%s", cli_report_figures[k].title);
+  }
+  int status = cli_plot_system_to(&r->robot[j].options, r->robot[j].sys,
+                                  cli_report_figures[k].kind, path, err);
+  if (status == KIWI_OK) {
+    status = cli_html_figure(r->out, path, id, title, cli_report_figures[k].alt,
+                             err);
+  }
+  (void)unlink(path);
+  return status;
+}
+
+/* The figures of one section; with two robots each kind side by side. */
 static int cli_report_figures_of(const cli_report_page *r, const char *section,
                                  kiwi_error *err) {
   int status = KIWI_OK;
@@ -62,17 +86,11 @@ static int cli_report_figures_of(const cli_report_page *r, const char *section,
     if (strcmp(cli_report_figures[k].section, section) != 0) {
       continue;
     }
-    char path[4096], id[64];
-    snprintf(path, sizeof path, "%s/%s.svg", r->dir,
-             cli_report_figures[k].kind);
-    snprintf(id, sizeof id, "figure-%s", cli_report_figures[k].kind);
-    status = cli_plot_system_to(r->options, r->sys, cli_report_figures[k].kind,
-                                path, err);
-    if (status == KIWI_OK) {
-      status = cli_html_figure(r->out, path, id, cli_report_figures[k].title,
-                               cli_report_figures[k].alt, err);
+    fputs(r->robots > 1 ? "<div class=\"pair\">\n" : "", r->out);
+    for (size_t j = 0; status == KIWI_OK && j < r->robots; ++j) {
+      status = cli_report_figure(r, k, j, err);
     }
-    (void)unlink(path);
+    fputs(r->robots > 1 ? "</div>\n" : "", r->out);
   }
   return status;
 }
@@ -80,15 +98,18 @@ static int cli_report_figures_of(const cli_report_page *r, const char *section,
 static int cli_report_write(cli_report_page *r, kiwi_error *err) {
   FILE *out = r->out;
   char title[512];
-  snprintf(title, sizeof title, "libkiwidrive report: %s",
-           cli_source(r->options));
+  snprintf(title, sizeof title, "libkiwidrive report: %s%s%s",
+           cli_source(r->options), r->robots > 1 ? " beside " : "",
+           r->robots > 1 ? cli_source(&r->robot[1].options) : "");
   cli_html_begin(out, title);
   fputs("<h1>", out);
   cli_html_text(out, title);
   fputs("</h1>\n", out);
   cli_report_summary(r);
-  cli_report_nav(out, r->params != NULL);
-  if (r->params != NULL) {
+  int has_params = r->robot[0].params != NULL ||
+                   (r->robots > 1 && r->robot[1].params != NULL);
+  cli_report_nav(out, has_params);
+  if (has_params) {
     cli_report_parameters(r);
   }
   cli_report_model(r);
@@ -115,55 +136,81 @@ static int cli_report_write(cli_report_page *r, kiwi_error *err) {
   return status;
 }
 
+/* Robot k named by options (--compare's for k = 1: a .json file is a
+ * system, any other a parameter file). */
+static int cli_report_load(cli_report_page *r, size_t k,
+                           const cli_options *options, kiwi_error *err) {
+  cli_report_robot *robot = &r->robot[k];
+  robot->options = *options;
+  if (k == 1) {
+    size_t length = strlen(options->compare_path);
+    int json =
+        length > 5 && strcmp(options->compare_path + length - 5, ".json") == 0;
+    robot->options.params_path = json ? NULL : options->compare_path;
+    robot->options.system_path = json ? options->compare_path : NULL;
+    cli_name_sources(&robot->options);
+  }
+  int status = cli_load_system(&robot->options, &robot->sys, err);
+  if (status == KIWI_OK && robot->options.system_path == NULL) {
+    status = cli_load_params(&robot->options, &robot->params, err);
+  }
+  r->robots = k + 1;
+  return status;
+}
+
 /* The page into a temporary file beside --out, renamed onto it when whole:
  * a failed report leaves no half page. */
+static int cli_report_output(cli_report_page *r, kiwi_error *err) {
+  const char *target = r->options->out_path;
+  size_t length = strlen(target);
+  char *temp = malloc(length + 16);
+  if (temp == NULL) {
+    return cli_error(err, KIWI_ENOMEM, "out of memory");
+  }
+  snprintf(temp, length + 16, "%s.kiwi-partial", target);
+  r->out = fopen(temp, "w");
+  int status = r->out == NULL ? cli_error(err, KIWI_EIO,
+                                          "--out %s: cannot write it", target)
+                              : cli_report_write(r, err);
+  if (r->out != NULL && (fclose(r->out) != 0 || status != KIWI_OK)) {
+    status =
+        status != KIWI_OK
+            ? status
+            : cli_error(err, KIWI_EIO, "--out %s: the write failed", target);
+    (void)unlink(temp);
+  }
+  if (status == KIWI_OK && rename(temp, target) != 0) {
+    status = cli_error(err, KIWI_EIO, "--out %s: cannot write it", target);
+    (void)unlink(temp);
+  }
+  free(temp);
+  return status;
+}
+
 static int cli_report_run(const cli_options *options) {
   kiwi_error err = KIWI_ERROR_INIT;
   cli_report_page r = {0};
   r.options = options;
   char dir[] = "/tmp/kiwi-report-XXXXXX";
-  int status = cli_load_system(options, &r.sys, &err);
-  if (status == KIWI_OK && options->system_path == NULL) {
-    status = cli_load_params(options, &r.params, &err);
+  int status = cli_report_load(&r, 0, options, &err);
+  if (status == KIWI_OK && options->compare_path != NULL) {
+    status = cli_report_load(&r, 1, options, &err);
   }
-  if (status == KIWI_OK && mkdtemp(dir) == NULL) {
+  int made = status == KIWI_OK && mkdtemp(dir) != NULL;
+  if (status == KIWI_OK && !made) {
     status = cli_error(&err, KIWI_EIO, "kiwi report: cannot make %s", dir);
   }
   r.dir = dir;
-  size_t length = strlen(options->out_path);
-  char *temp = malloc(length + 16);
-  if (status == KIWI_OK && temp == NULL) {
-    status = cli_error(&err, KIWI_ENOMEM, "out of memory");
-  }
   if (status == KIWI_OK) {
-    snprintf(temp, length + 16, "%s.kiwi-partial", options->out_path);
-    r.out = fopen(temp, "w");
-    if (r.out == NULL) {
-      status = cli_error(&err, KIWI_EIO, "--out %s: cannot write it",
-                         options->out_path);
-    }
+    status = cli_report_output(&r, &err);
   }
-  if (status == KIWI_OK) {
-    status = cli_report_write(&r, &err);
-  }
-  if (r.out != NULL && (fclose(r.out) != 0 || status != KIWI_OK)) {
-    status = status != KIWI_OK
-                 ? status
-                 : cli_error(&err, KIWI_EIO, "--out %s: the write failed",
-                             options->out_path);
-    (void)unlink(temp);
-  }
-  if (status == KIWI_OK && rename(temp, options->out_path) != 0) {
-    status = cli_error(&err, KIWI_EIO, "--out %s: cannot write it",
-                       options->out_path);
-    (void)unlink(temp);
-  }
-  if (strcmp(dir, "/tmp/kiwi-report-XXXXXX") != 0) {
+  if (made) {
     (void)rmdir(dir);
   }
-  free(temp);
-  kiwi_params_free(r.params);
-  kiwi_lti_free(r.sys);
+  for (size_t k = 0; k < 2; ++k) {
+    kiwi_params_free(r.robot[k].params);
+    kiwi_lti_free(r.robot[k].sys);
+  }
   if (status == KIWI_OK) {
     fprintf(stderr, "kiwi report: wrote %s\n", options->out_path);
   }
@@ -172,6 +219,12 @@ static int cli_report_run(const cli_options *options) {
 
 static const cli_option cli_report_options[] = {
     CLI_OPT_MODEL,
+    CLI_TEXT("--compare", "B.csv|B.json", compare_path, "empty file name for",
+             0,
+             "a second robot's parameter file (or a system, by its .json "
+             "ending) beside the first in every table and figure: the "
+             "parameters in one table with the rows that differ marked, "
+             "each section's analyses and each figure for both"),
     CLI_TEXT("--out", "REPORT.html", out_path, "empty file name for",
              CLI_REQUIRED, "the page to write (one self-contained HTML file)"),
     CLI_OPT_TS(0, "the sampling time of the sampled models in s (default: "

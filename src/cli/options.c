@@ -191,7 +191,7 @@ static int cli_check(const cli_command *command, const cli_options *options) {
 }
 
 /* The names the options show, escaped once (see cli_escape). */
-static void cli_name_sources(cli_options *options) {
+void cli_name_sources(cli_options *options) {
   const char *path = options->system_path != NULL ? options->system_path
                                                   : options->params_path;
   const char *shown = path == NULL             ? "the built-in MOGI Ethon"

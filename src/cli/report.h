@@ -9,17 +9,27 @@
 
 #include "cli.h"
 
+/* One robot (or system) of the page: the options that name it. */
+typedef struct cli_report_robot {
+  cli_options options; /* --params or --system: this robot's */
+  kiwi_lti *sys;       /* its system */
+  kiwi_params *params; /* its parameters (NULL for a --system) */
+} cli_report_robot;
+
 typedef struct cli_report_page {
   const cli_options *options;
-  kiwi_lti *sys;       /* the system reported */
-  kiwi_params *params; /* its robot (NULL for --system) */
-  FILE *out;           /* the page */
-  const char *dir;     /* a private folder for the figures' files */
+  cli_report_robot robot[2]; /* the robot, and the one of --compare */
+  size_t robots;             /* 1, or 2 with --compare */
+  FILE *out;                 /* the page */
+  const char *dir;           /* a private folder for the figures' files */
 } cli_report_page;
+
+/* With two robots, an <h3> naming robot k (A or B) and its source. */
+void cli_report_robot_heading(const cli_report_page *r, size_t k);
 
 /* The kind of system, its size and its source, and how to read the page. */
 void cli_report_summary(const cli_report_page *r);
-/* Every parameter the robot's file uses: value, unit, description. */
+/* Every parameter the robots' files use: values, unit, description. */
 void cli_report_parameters(const cli_report_page *r);
 /* The signals with their units, and A, B, C, D. */
 void cli_report_model(const cli_report_page *r);

@@ -50,8 +50,8 @@ static void cli_report_properties(FILE *out, const kiwi_structure *s, size_t n,
   fputs("</td></tr>\n</tbody></table>\n", out);
 }
 
-int cli_report_structure(const cli_report_page *r, kiwi_error *err) {
-  const kiwi_lti *sys = r->sys;
+static int cli_report_structure_of(FILE *out, const kiwi_lti *sys,
+                                   kiwi_error *err) {
   size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys),
          p = kiwi_lti_output_count(sys);
   double *work = malloc((6 * n + p * m + 1) * sizeof(double));
@@ -80,15 +80,24 @@ int cli_report_structure(const cli_report_page *r, kiwi_error *err) {
     status = kiwi_lti_dc_gain(sys, NULL, gain, p * m, &infinite, err);
   }
   if (status == KIWI_OK) {
-    cli_html_section(r->out, "structure", "Structure, poles and zeros");
-    cli_report_properties(r->out, &s, n, stability, zero_count, zeros);
-    cli_report_poles(r->out, poles, wn, zeta, n);
-    cli_html_matrix(r->out,
+    cli_report_properties(out, &s, n, stability, zero_count, zeros);
+    cli_report_poles(out, poles, wn, zeta, n);
+    cli_html_matrix(out,
                     infinite ? "DC gain (inf: a channel with an integrator)"
                              : "DC gain",
                     gain, p, m, sys, KIWI_LTI_OUTPUT, KIWI_LTI_INPUT);
   }
   free(work);
+  return status;
+}
+
+int cli_report_structure(const cli_report_page *r, kiwi_error *err) {
+  cli_html_section(r->out, "structure", "Structure, poles and zeros");
+  int status = KIWI_OK;
+  for (size_t k = 0; status == KIWI_OK && k < r->robots; ++k) {
+    cli_report_robot_heading(r, k);
+    status = cli_report_structure_of(r->out, r->robot[k].sys, err);
+  }
   return status;
 }
 
@@ -122,17 +131,14 @@ static void cli_report_channel(FILE *out, const kiwi_lti *sys,
   fputs("</td></tr>\n", out);
 }
 
-int cli_report_transfer(const cli_report_page *r, kiwi_error *err) {
+static int cli_report_transfer_of(FILE *out, const kiwi_lti *sys,
+                                  kiwi_error *err) {
   kiwi_transfer *t = NULL;
-  int status = kiwi_transfer_create(&t, r->sys, NULL, err);
+  int status = kiwi_transfer_create(&t, sys, NULL, err);
   if (status != KIWI_OK) {
     return status;
   }
-  FILE *out = r->out;
-  cli_html_section(out, "transfer", "Transfer functions");
-  fputs("<p>Every channel from its own minimal realisation: numerator and "
-        "denominator (highest power first) and the zero-pole-gain form.</p>"
-        "\n<div class=\"scroll\"><table>\n<caption>Channels</caption>\n"
+  fputs("<div class=\"scroll\"><table>\n<caption>Channels</caption>\n"
         "<thead><tr><th scope=\"col\">output / input</th><th scope=\"col\">"
         "numerator</th><th scope=\"col\">denominator</th><th scope=\"col\">"
         "gain</th><th scope=\"col\">zeros</th><th scope=\"col\">poles</th>"
@@ -140,27 +146,42 @@ int cli_report_transfer(const cli_report_page *r, kiwi_error *err) {
         out);
   for (size_t i = 0; i < kiwi_transfer_output_count(t); ++i) {
     for (size_t j = 0; j < kiwi_transfer_input_count(t); ++j) {
-      cli_report_channel(out, r->sys, t, i, j);
+      cli_report_channel(out, sys, t, i, j);
     }
   }
   fputs("</tbody></table></div>\n", out);
-  cli_html_section_end(out);
   kiwi_transfer_free(t);
   return KIWI_OK;
 }
 
+int cli_report_transfer(const cli_report_page *r, kiwi_error *err) {
+  cli_html_section(r->out, "transfer", "Transfer functions");
+  fputs("<p>Every channel from its own minimal realisation: numerator and "
+        "denominator (highest power first) and the zero-pole-gain form.</p>"
+        "\n",
+        r->out);
+  int status = KIWI_OK;
+  for (size_t k = 0; status == KIWI_OK && k < r->robots; ++k) {
+    cli_report_robot_heading(r, k);
+    status = cli_report_transfer_of(r->out, r->robot[k].sys, err);
+  }
+  cli_html_section_end(r->out);
+  return status;
+}
+
 /* One method's row: the largest |z| and the stability of its model. */
-static int cli_report_method(const cli_report_page *r, kiwi_c2d_method method,
-                             double ts, kiwi_error *err) {
+static int cli_report_method(FILE *out, const kiwi_lti *sys,
+                             kiwi_c2d_method method, double ts,
+                             kiwi_error *err) {
   kiwi_c2d_options o = KIWI_C2D_OPTIONS_INIT;
   o.method = method;
   o.prewarp = 0.5 * 3.14159265358979323846 / ts; /* half Nyquist */
   kiwi_lti *d = NULL;
-  size_t n = kiwi_lti_state_count(r->sys), boundary = 0;
+  size_t n = kiwi_lti_state_count(sys), boundary = 0;
   double *poles = malloc((2 * n + 1) * sizeof(double)), radius = 0.0;
   kiwi_stability stability = KIWI_STABLE;
   int status = poles == NULL ? cli_error(err, KIWI_ENOMEM, "out of memory")
-                             : kiwi_lti_c2d(&d, r->sys, ts, &o, err);
+                             : kiwi_lti_c2d(&d, sys, ts, &o, err);
   if (status == KIWI_OK) {
     status = kiwi_lti_poles(d, poles, n, err);
   }
@@ -171,18 +192,18 @@ static int cli_report_method(const cli_report_page *r, kiwi_c2d_method method,
     radius = fmax(radius, hypot(poles[2 * k], poles[2 * k + 1]));
   }
   if (status == KIWI_OK) {
-    fprintf(r->out,
+    fprintf(out,
             "<tr><th scope=\"row\">%s</th><td>%.10g</td><td>%s</td>"
             "<td>%zu</td></tr>\n",
             kiwi_c2d_method_name(method), radius,
             kiwi_stability_name(stability), boundary);
   } else if (status != KIWI_ENOMEM) { /* the method's own refusal, shown */
-    fprintf(r->out,
+    fprintf(out,
             "<tr><th scope=\"row\">%s</th><td colspan=\"3\" "
             "style=\"text-align:left\">not applicable: ",
             kiwi_c2d_method_name(method));
-    cli_html_text(r->out, err->message);
-    fputs("</td></tr>\n", r->out);
+    cli_html_text(out, err->message);
+    fputs("</td></tr>\n", out);
     status = KIWI_OK;
   }
   free(poles);
@@ -190,42 +211,52 @@ static int cli_report_method(const cli_report_page *r, kiwi_c2d_method method,
   return status;
 }
 
-int cli_report_sampled(const cli_report_page *r, kiwi_error *err) {
-  FILE *out = r->out;
-  cli_html_section(out, "sampled", "Sampled models");
-  if (kiwi_lti_ts(r->sys) > 0.0 || kiwi_lti_state_count(r->sys) == 0) {
+static int cli_report_sampled_of(FILE *out, const kiwi_lti *sys, double ts,
+                                 kiwi_error *err) {
+  if (kiwi_lti_ts(sys) > 0.0 || kiwi_lti_state_count(sys) == 0) {
     fputs("<p>The system is already discrete, or a static gain: nothing to "
           "sample.</p>\n",
           out);
-    cli_html_section_end(out);
     return KIWI_OK;
   }
-  double ts = r->options->has_ts ? r->options->ts : 0.01;
   fprintf(out,
-          "<p>The model sampled at ts = %g s by every method (prewarp keeps "
-          "%.6g rad/s, half the Nyquist frequency, exact).</p>\n<table>\n"
-          "<caption>Sampled at %g s</caption>\n<thead><tr><th scope=\"col\">"
-          "method</th><th scope=\"col\">largest |z|</th><th scope=\"col\">"
-          "stability</th><th scope=\"col\">poles on the unit circle</th>"
-          "</tr></thead>\n<tbody>\n",
-          ts, 0.5 * 3.14159265358979323846 / ts, ts);
+          "<table>\n<caption>Sampled at %g s</caption>\n<thead><tr>"
+          "<th scope=\"col\">method</th><th scope=\"col\">largest |z|</th>"
+          "<th scope=\"col\">stability</th><th scope=\"col\">poles on the "
+          "unit circle</th></tr></thead>\n<tbody>\n",
+          ts);
   int status = KIWI_OK;
   for (int k = KIWI_C2D_ZOH; status == KIWI_OK && k <= KIWI_C2D_BACKWARD; ++k) {
-    status = cli_report_method(r, (kiwi_c2d_method)k, ts, err);
+    status = cli_report_method(out, sys, (kiwi_c2d_method)k, ts, err);
   }
   fputs("</tbody></table>\n", out);
+  kiwi_lti *d = NULL;
   if (status == KIWI_OK) {
-    kiwi_lti *d = NULL;
-    status = kiwi_lti_c2d(&d, r->sys, ts, NULL, err);
-    if (status == KIWI_OK) {
-      size_t n = kiwi_lti_state_count(d), m = kiwi_lti_input_count(d);
-      cli_html_matrix(out, "Ad (zoh)", kiwi_lti_data(d, KIWI_LTI_A), n, n, d,
-                      KIWI_LTI_STATE, KIWI_LTI_STATE);
-      cli_html_matrix(out, "Bd (zoh)", kiwi_lti_data(d, KIWI_LTI_B), n, m, d,
-                      KIWI_LTI_STATE, KIWI_LTI_INPUT);
-    }
-    kiwi_lti_free(d);
+    status = kiwi_lti_c2d(&d, sys, ts, NULL, err);
   }
-  cli_html_section_end(out);
+  if (status == KIWI_OK) {
+    size_t n = kiwi_lti_state_count(d), m = kiwi_lti_input_count(d);
+    cli_html_matrix(out, "Ad (zoh)", kiwi_lti_data(d, KIWI_LTI_A), n, n, d,
+                    KIWI_LTI_STATE, KIWI_LTI_STATE);
+    cli_html_matrix(out, "Bd (zoh)", kiwi_lti_data(d, KIWI_LTI_B), n, m, d,
+                    KIWI_LTI_STATE, KIWI_LTI_INPUT);
+  }
+  kiwi_lti_free(d);
+  return status;
+}
+
+int cli_report_sampled(const cli_report_page *r, kiwi_error *err) {
+  double ts = r->options->has_ts ? r->options->ts : 0.01;
+  cli_html_section(r->out, "sampled", "Sampled models");
+  fprintf(r->out,
+          "<p>The model sampled at ts = %g s by every method (prewarp keeps "
+          "%.6g rad/s, half the Nyquist frequency, exact).</p>\n",
+          ts, 0.5 * 3.14159265358979323846 / ts);
+  int status = KIWI_OK;
+  for (size_t k = 0; status == KIWI_OK && k < r->robots; ++k) {
+    cli_report_robot_heading(r, k);
+    status = cli_report_sampled_of(r->out, r->robot[k].sys, ts, err);
+  }
+  cli_html_section_end(r->out);
   return status;
 }

@@ -44,13 +44,15 @@ static const char cli_html_style[] =
     "th,td{border:1px solid #ccc;padding:.15rem .4rem;text-align:right}\n"
     "th{background:#eef;text-align:left}\n"
     "caption{text-align:left;font-weight:bold;padding:.3rem 0}\n"
-    "td.zero{color:#888}\n"
+    "td.zero{color:#888}tr.differs td{background:#fff4d6}\n"
+    ".pair{display:grid;grid-template-columns:1fr 1fr;gap:1rem}\n"
     "pre{background:#f6f6f6;padding:.5rem;overflow-x:auto;font-size:.8rem}\n"
     "figure{margin:1rem 0}figure svg{width:100%;height:auto;max-width:60rem}"
     "\nfigcaption{font-size:.9rem;color:#333}\n"
     "@media print{nav{display:none}body{max-width:none;margin:0}"
     "section{break-before:page}figure,table{break-inside:avoid}"
-    ".scroll{overflow:visible}pre{white-space:pre-wrap}}\n";
+    ".scroll{overflow:visible}pre{white-space:pre-wrap}"
+    ".pair{display:block}}\n";
 
 void cli_html_begin(FILE *out, const char *title) {
   fputs("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">"

@@ -11,23 +11,39 @@
 #include "report.h"
 #include "report_html.h"
 
-void cli_report_summary(const cli_report_page *r) {
-  const kiwi_lti *sys = r->sys;
-  double ts = kiwi_lti_ts(sys);
-  fputs("<p>", r->out);
-  if (ts > 0.0) {
-    fprintf(r->out, "A discrete system (ts = %g s)", ts);
-  } else {
-    fputs("A continuous system", r->out);
+void cli_report_robot_heading(const cli_report_page *r, size_t k) {
+  if (r->robots < 2) {
+    return;
   }
-  fprintf(r->out, " of %zu states, %zu inputs and %zu outputs, from <code>",
-          kiwi_lti_state_count(sys), kiwi_lti_input_count(sys),
-          kiwi_lti_output_count(sys));
-  cli_html_text(r->out, cli_source(r->options));
+  fprintf(r->out, "<h3>Robot %c: ", k == 0 ? 'A' : 'B');
+  cli_html_text(r->out, cli_source(&r->robot[k].options));
+  fputs("</h3>\n", r->out);
+}
+
+void cli_report_summary(const cli_report_page *r) {
+  for (size_t k = 0; k < r->robots; ++k) {
+    const kiwi_lti *sys = r->robot[k].sys;
+    double ts = kiwi_lti_ts(sys);
+    if (r->robots > 1) {
+      fprintf(r->out, "<p>Robot %c: ", k == 0 ? 'A' : 'B');
+    } else {
+      fputs("<p>", r->out);
+    }
+    if (ts > 0.0) {
+      fprintf(r->out, "A discrete system (ts = %g s)", ts);
+    } else {
+      fputs("A continuous system", r->out);
+    }
+    fprintf(r->out, " of %zu states, %zu inputs and %zu outputs, from <code>",
+            kiwi_lti_state_count(sys), kiwi_lti_input_count(sys),
+            kiwi_lti_output_count(sys));
+    cli_html_text(r->out, cli_source(&r->robot[k].options));
+    fputs("</code>.</p>\n", r->out);
+  }
   fprintf(r->out,
-          "</code>; written by <code>kiwi report</code> of libkiwidrive "
-          "%s. Every number is the library's; the figures are gnuplot's, "
-          "inline. Units are SI throughout (rad, rad/s, A, V, m, s).</p>\n",
+          "<p>Written by <code>kiwi report</code> of libkiwidrive %s. Every "
+          "number is the library's; the figures are gnuplot's, inline. Units "
+          "are SI throughout (rad, rad/s, A, V, m, s).</p>\n",
           kiwi_version_string());
 }
 
@@ -60,38 +76,70 @@ static void cli_file_description(const char *path, const char *name, char *text,
   }
 }
 
+/* Row k of the parameters table: each robot's value (blank where its
+ * file does not use the name), the unit and the first description. */
+static void cli_report_parameter_row(const cli_report_page *r, size_t k) {
+  FILE *out = r->out;
+  const char *name = kiwi_params_name(k);
+  double values[2] = {0.0, 0.0};
+  int has[2] = {0, 0}, any = 0;
+  char described[1024] = "";
+  for (size_t j = 0; j < r->robots; ++j) {
+    const kiwi_params *p = r->robot[j].params;
+    has[j] = p != NULL && kiwi_params_applies(p, k) &&
+             kiwi_params_get(p, name, &values[j], NULL) == KIWI_OK;
+    any |= has[j];
+    if (has[j] && described[0] == '\0') {
+      cli_file_description(r->robot[j].options.params_path, name, described,
+                           sizeof described);
+    }
+  }
+  if (!any) {
+    return;
+  }
+  int differs = r->robots > 1 && (has[0] != has[1] || values[0] != values[1]);
+  fprintf(out, "<tr%s><th scope=\"row\">", differs ? " class=\"differs\"" : "");
+  cli_html_text(out, name);
+  fputs("</th>", out);
+  for (size_t j = 0; j < r->robots; ++j) {
+    if (has[j]) {
+      fprintf(out, "<td>%.10g</td>", values[j]);
+    } else {
+      fputs("<td></td>", out);
+    }
+  }
+  fputs("<td>", out);
+  cli_html_text(out, kiwi_params_unit(k));
+  fputs("</td><td style=\"text-align:left\">", out);
+  cli_html_text(out,
+                described[0] != '\0' ? described : kiwi_params_description(k));
+  fputs("</td></tr>\n", out);
+}
+
 void cli_report_parameters(const cli_report_page *r) {
   FILE *out = r->out;
-  const char *path = r->options->params_path;
   cli_html_section(out, "parameters", "Parameters");
-  fputs("<div class=\"scroll\"><table>\n<caption>The robot's parameters (SI "
-        "units; the description is the file's own where it gives one, else "
-        "the library's)</caption>\n<thead><tr><th scope=\"col\">name</th>"
-        "<th scope=\"col\">value</th><th scope=\"col\">unit</th>"
-        "<th scope=\"col\">description and source</th></tr></thead>\n"
-        "<tbody>\n",
+  fputs("<div class=\"scroll\"><table>\n<caption>The parameters (SI units; "
+        "the description is the file's own where it gives one, else the "
+        "library's",
+        out);
+  fputs(r->robots > 1 ? "; rows that differ are marked)" : ")", out);
+  fputs("</caption>\n<thead><tr><th scope=\"col\">name</th>", out);
+  for (size_t j = 0; j < r->robots; ++j) {
+    fprintf(out, "<th scope=\"col\">value%s</th>",
+            r->robots > 1 ? (j == 0 ? ", A" : ", B") : "");
+  }
+  fputs("<th scope=\"col\">unit</th><th scope=\"col\">description and "
+        "source</th></tr></thead>\n<tbody>\n",
         out);
   for (size_t k = 0; k < kiwi_params_name_count(); ++k) {
-    const char *name = kiwi_params_name(k);
-    double value = 0.0;
-    if (!kiwi_params_applies(r->params, k) ||
-        kiwi_params_get(r->params, name, &value, NULL) != KIWI_OK) {
-      continue;
-    }
-    char described[1024];
-    cli_file_description(path, name, described, sizeof described);
-    fputs("<tr><th scope=\"row\">", out);
-    cli_html_text(out, name);
-    fprintf(out, "</th><td>%.10g</td><td>", value);
-    cli_html_text(out, kiwi_params_unit(k));
-    fputs("</td><td style=\"text-align:left\">", out);
-    cli_html_text(out, described[0] != '\0' ? described
-                                            : kiwi_params_description(k));
-    fputs("</td></tr>\n", out);
+    cli_report_parameter_row(r, k);
   }
   fputs("</tbody></table></div>\n", out);
-  if (path == NULL) {
-    fputs("<p>The built-in MOGI Ethon: Raj and Czmerk, Table A1.</p>\n", out);
+  for (size_t j = 0; j < r->robots; ++j) {
+    if (r->robot[j].params != NULL && r->robot[j].options.params_path == NULL) {
+      fputs("<p>The built-in MOGI Ethon: Raj and Czmerk, Table A1.</p>\n", out);
+    }
   }
   cli_html_section_end(out);
 }
@@ -114,15 +162,9 @@ static void cli_report_signals(FILE *out, const kiwi_lti *sys,
   fputs("</tbody></table>\n", out);
 }
 
-void cli_report_model(const cli_report_page *r) {
-  FILE *out = r->out;
-  const kiwi_lti *sys = r->sys;
+static void cli_report_model_of(FILE *out, const kiwi_lti *sys) {
   size_t n = kiwi_lti_state_count(sys), m = kiwi_lti_input_count(sys),
          p = kiwi_lti_output_count(sys);
-  cli_html_section(out, "model", "The model");
-  fputs("<p>x' = A x + B u, y = C x + D u (x[k+1] and y[k] for a discrete "
-        "system).</p>\n",
-        out);
   if (n > 0) {
     cli_report_signals(out, sys, KIWI_LTI_STATE, "States", n);
   }
@@ -138,5 +180,16 @@ void cli_report_model(const cli_report_page *r) {
   }
   cli_html_matrix(out, "D", kiwi_lti_data(sys, KIWI_LTI_D), p, m, sys,
                   KIWI_LTI_OUTPUT, KIWI_LTI_INPUT);
-  cli_html_section_end(out);
+}
+
+void cli_report_model(const cli_report_page *r) {
+  cli_html_section(r->out, "model", "The model");
+  fputs("<p>x' = A x + B u, y = C x + D u (x[k+1] and y[k] for a discrete "
+        "system).</p>\n",
+        r->out);
+  for (size_t k = 0; k < r->robots; ++k) {
+    cli_report_robot_heading(r, k);
+    cli_report_model_of(r->out, r->robot[k].sys);
+  }
+  cli_html_section_end(r->out);
 }
