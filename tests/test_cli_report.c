@@ -1,6 +1,7 @@
 /*
  * `kiwi report`: the page of the built-in Ethon, of every shipped robot
- * file, of a user's JSON system and of two robots side by side, checked for its
+ * file, of a user's JSON system, of two robots side by side and with
+ * measured runs, checked for its
  * structure as text (every section, a figure per kind with inline SVG, a
  * caption and a text alternative, tables with headers, nothing fetched from
  * elsewhere), the library's numbers on it, and the bad requests (tests/report/
@@ -141,6 +142,25 @@ static void two_robots_side_by_side(void **state) {
   free(page);
 }
 
+/* Measured runs: each one's errors as kiwi validate gives them, and its
+ * figure; the udea-kiwi logs recognised as there (no currents). */
+static void validation_against_runs(void **state) {
+  (void)state;
+  KIWI_TEST_NEEDS_SLICOT();
+  char *page = report("--params params/udea-kiwi-fitted.csv --data "
+                      "data/udea-kiwi/exp2.txt,data/udea-kiwi/exp4.txt",
+                      "runs.html");
+  structure_of(page, 1, 8);
+  assert_message_has(page, "<section id=\"validation\">");
+  assert_message_has(page, "<a href=\"#validation\">");
+  /* the shipped file on exp2 and exp4: docs/validation.md part 2 */
+  assert_message_has(page, "no currents logged; the wheel angles (the speeds "
+                           "integrated) 15.27 %");
+  assert_message_has(page, "integrated) 6.60 %");
+  assert_message_has(page, "<figure id=\"figure-validate-2\">");
+  free(page);
+}
+
 static void bad_requests(void **state) {
   (void)state;
   static const cli_case cases[] = {
@@ -150,6 +170,7 @@ static void bad_requests(void **state) {
       {"report --out r.html --params nonesuch.csv", "nonesuch.csv"},
       {"report --out r.html --compare nonesuch.csv", "nonesuch.csv"},
       {"report --out r.html --compare", "--compare"},
+      {"report --out r.html --data nonesuch.txt", "nonesuch.txt"},
   };
   assert_cases_exit_2(cases, sizeof cases / sizeof cases[0]);
   run r = kiwi("report --out /nonexistent-folder/r.html");
@@ -164,6 +185,7 @@ int main(void) {
       cmocka_unit_test(every_robot_file),
       cmocka_unit_test(json_system_page),
       cmocka_unit_test(two_robots_side_by_side),
+      cmocka_unit_test(validation_against_runs),
       cmocka_unit_test(bad_requests),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -40,6 +40,7 @@ add_executable(kiwi_cli
   report_html.c
   report_sections.c
   report_analysis.c
+  report_validation.c
   codegen_write.c
   cmd_params.c
   params_write.c

@@ -39,16 +39,20 @@ static const struct {
 #define CLI_REPORT_FIGURES                                                     \
   (sizeof cli_report_figures / sizeof cli_report_figures[0])
 
-static void cli_report_nav(FILE *out, int has_params) {
-  static const char *const ids[7] = {"parameters", "model", "structure",
-                                     "transfer",   "time",  "frequency",
-                                     "sampled"};
-  static const char *const names[7] = {
-      "Parameters",         "The model",      "Structure, poles and zeros",
-      "Transfer functions", "Time responses", "Frequency responses",
-      "Sampled models"};
+static void cli_report_nav(FILE *out, int has_params, int has_data) {
+  static const char *const ids[8] = {"parameters", "model",     "structure",
+                                     "transfer",   "time",      "frequency",
+                                     "sampled",    "validation"};
+  static const char *const names[8] = {"Parameters",
+                                       "The model",
+                                       "Structure, poles and zeros",
+                                       "Transfer functions",
+                                       "Time responses",
+                                       "Frequency responses",
+                                       "Sampled models",
+                                       "Validation against measured runs"};
   fputs("<nav aria-label=\"Contents\"><h2>Contents</h2><ol>\n", out);
-  for (int k = has_params ? 0 : 1; k < 7; ++k) {
+  for (int k = has_params ? 0 : 1; k < (has_data ? 8 : 7); ++k) {
     fprintf(out, "<li><a href=\"#%s\">%s</a></li>\n", ids[k], names[k]);
   }
   fputs("</ol></nav>\n", out);
@@ -108,7 +112,7 @@ static int cli_report_write(cli_report_page *r, kiwi_error *err) {
   cli_report_summary(r);
   int has_params = r->robot[0].params != NULL ||
                    (r->robots > 1 && r->robot[1].params != NULL);
-  cli_report_nav(out, has_params);
+  cli_report_nav(out, has_params, r->options->data != NULL);
   if (has_params) {
     cli_report_parameters(r);
   }
@@ -131,6 +135,9 @@ static int cli_report_write(cli_report_page *r, kiwi_error *err) {
   }
   if (status == KIWI_OK) {
     status = cli_report_sampled(r, err);
+  }
+  if (status == KIWI_OK && r->options->data != NULL) {
+    status = cli_report_validation(r, err);
   }
   cli_html_end(out);
   return status;
@@ -230,6 +237,11 @@ static const cli_option cli_report_options[] = {
     CLI_OPT_TS(0, "the sampling time of the sampled models in s (default: "
                   "a tenth of the fastest pole's time constant, rounded "
                   "down to 1, 2 or 5 times a power of ten)"),
+    CLI_TEXT("--data", "RUN[,RUN..]", data, "empty value for", 0,
+             "measured runs (as kiwi validate reads them, separated by "
+             "commas) to validate each robot against: errors per channel, "
+             "pooled and of the wheel angles, and a figure of each run"),
+    CLI_OPT_RUN_LAYOUT,
     CLI_OPT_RESPONSE_GRID,
     CLI_OPT_FREQUENCIES,
 };
@@ -238,16 +250,18 @@ const cli_command cli_report = {
     .name = "report",
     .summary = "one self-contained HTML page of the model, its analyses and "
                "figures",
-    .intro = "Writes REPORT.html: the robot's parameters with units and "
-             "descriptions (the file's own, which carry the sources), the "
-             "model's signals and matrices, controllability, observability, "
-             "stability, poles with their damping, zeros and DC gain, every "
-             "channel's transfer function and zero-pole-gain form (a "
-             "structurally zero channel shown as such), step and impulse "
-             "responses, Bode, Nyquist, singular-value and pole-zero "
-             "figures, and the model sampled at T by every method. The "
-             "figures are inline SVG (gnuplot's), so the page opens with "
-             "no network, no server and no script, and prints cleanly.",
+    .intro =
+        "Writes REPORT.html: the robot's parameters with units and "
+        "descriptions (the file's own, which carry the sources), the "
+        "model's signals and matrices, controllability, observability, "
+        "stability, poles with their damping, zeros and DC gain, every "
+        "channel's transfer function and zero-pole-gain form (a "
+        "structurally zero channel shown as such), step and impulse "
+        "responses, Bode, Nyquist, singular-value and pole-zero "
+        "figures, the model sampled at T by every method, and with --data the "
+        "validation against measured runs. The "
+        "figures are inline SVG (gnuplot's), so the page opens with "
+        "no network, no server and no script, and prints cleanly.",
     .options = cli_report_options,
     .option_count = CLI_LENGTH(cli_report_options),
     .formats = KIWI_FORMAT_TEXT,

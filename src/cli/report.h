@@ -41,4 +41,7 @@ int cli_report_transfer(const cli_report_page *r, kiwi_error *err);
 /* The model sampled at --ts by every method (a continuous system only). */
 int cli_report_sampled(const cli_report_page *r, kiwi_error *err);
 
+/* The model of each robot against the measured runs of --data. */
+int cli_report_validation(const cli_report_page *r, kiwi_error *err);
+
 #endif /* KIWI_CLI_REPORT_H */
