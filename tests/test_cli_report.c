@@ -161,6 +161,31 @@ static void validation_against_runs(void **state) {
   free(page);
 }
 
+/* The body-velocity law: its size, the loop-at-a-time margins at each of
+ * the plant's inputs (the Ethon's three loops alike by symmetry), and
+ * the closed-loop figure. */
+static void designed_law(void **state) {
+  (void)state;
+  KIWI_TEST_NEEDS_SLICOT();
+  char *page = report("--law lqi --ts 0.01", "law.html");
+  structure_of(page, 1, 7);
+  assert_message_has(page, "<section id=\"law\">");
+  assert_message_has(page, "The lqi law at ts = 0.01 s: 3 states, 15 inputs");
+  const char *row = strstr(page, "<tr><th scope=\"row\">u_1</th><td>");
+  assert_non_null(row);
+  double gm = 0, wg = 0, pm = 0;
+  assert_int_equal(sscanf(row,
+                          "<tr><th scope=\"row\">u_1</th><td>%lf</td>"
+                          "<td>%lf</td><td>%lf</td>",
+                          &gm, &wg, &pm),
+                   3);
+  assert_true(gm > 6.0 && pm > 45.0 && pm < 180.0);
+  assert_close(wg, M_PI / 0.01, 1e-3); /* the crossing at Nyquist */
+  assert_message_has(page, "<tr><th scope=\"row\">u_3</th><td>");
+  assert_message_has(page, "<figure id=\"figure-loop\">");
+  free(page);
+}
+
 static void bad_requests(void **state) {
   (void)state;
   static const cli_case cases[] = {
@@ -171,6 +196,7 @@ static void bad_requests(void **state) {
       {"report --out r.html --compare nonesuch.csv", "nonesuch.csv"},
       {"report --out r.html --compare", "--compare"},
       {"report --out r.html --data nonesuch.txt", "nonesuch.txt"},
+      {"report --out r.html --law pid", "--law is pi, lqi or lqg"},
   };
   assert_cases_exit_2(cases, sizeof cases / sizeof cases[0]);
   run r = kiwi("report --out /nonexistent-folder/r.html");
@@ -186,6 +212,7 @@ int main(void) {
       cmocka_unit_test(json_system_page),
       cmocka_unit_test(two_robots_side_by_side),
       cmocka_unit_test(validation_against_runs),
+      cmocka_unit_test(designed_law),
       cmocka_unit_test(bad_requests),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -41,6 +41,7 @@ add_executable(kiwi_cli
   report_sections.c
   report_analysis.c
   report_validation.c
+  report_law.c
   codegen_write.c
   cmd_params.c
   params_write.c

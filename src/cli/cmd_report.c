@@ -39,20 +39,25 @@ static const struct {
 #define CLI_REPORT_FIGURES                                                     \
   (sizeof cli_report_figures / sizeof cli_report_figures[0])
 
-static void cli_report_nav(FILE *out, int has_params, int has_data) {
-  static const char *const ids[8] = {"parameters", "model",     "structure",
-                                     "transfer",   "time",      "frequency",
-                                     "sampled",    "validation"};
-  static const char *const names[8] = {"Parameters",
+static void cli_report_nav(FILE *out, int has_params, int has_law,
+                           int has_data) {
+  static const char *const ids[9] = {"parameters", "model", "structure",
+                                     "transfer",   "time",  "frequency",
+                                     "sampled",    "law",   "validation"};
+  static const char *const names[9] = {"Parameters",
                                        "The model",
                                        "Structure, poles and zeros",
                                        "Transfer functions",
                                        "Time responses",
                                        "Frequency responses",
                                        "Sampled models",
+                                       "The body-velocity law",
                                        "Validation against measured runs"};
   fputs("<nav aria-label=\"Contents\"><h2>Contents</h2><ol>\n", out);
-  for (int k = has_params ? 0 : 1; k < (has_data ? 8 : 7); ++k) {
+  for (int k = has_params ? 0 : 1; k < 9; ++k) {
+    if ((k == 7 && !has_law) || (k == 8 && !has_data)) {
+      continue;
+    }
     fprintf(out, "<li><a href=\"#%s\">%s</a></li>\n", ids[k], names[k]);
   }
   fputs("</ol></nav>\n", out);
@@ -79,7 +84,7 @@ static int cli_report_figure(const cli_report_page *r, size_t k, size_t j,
                              err);
   }
   (void)unlink(path);
-  return status;
+  return cli_html_unavailable(r->out, status, err);
 }
 
 /* The figures of one section; with two robots each kind side by side. */
@@ -112,7 +117,8 @@ static int cli_report_write(cli_report_page *r, kiwi_error *err) {
   cli_report_summary(r);
   int has_params = r->robot[0].params != NULL ||
                    (r->robots > 1 && r->robot[1].params != NULL);
-  cli_report_nav(out, has_params, r->options->data != NULL);
+  cli_report_nav(out, has_params, r->options->law != NULL,
+                 r->options->data != NULL);
   if (has_params) {
     cli_report_parameters(r);
   }
@@ -135,6 +141,9 @@ static int cli_report_write(cli_report_page *r, kiwi_error *err) {
   }
   if (status == KIWI_OK) {
     status = cli_report_sampled(r, err);
+  }
+  if (status == KIWI_OK && r->options->law != NULL) {
+    status = cli_report_law(r, err);
   }
   if (status == KIWI_OK && r->options->data != NULL) {
     status = cli_report_validation(r, err);
@@ -237,6 +246,11 @@ static const cli_option cli_report_options[] = {
     CLI_OPT_TS(0, "the sampling time of the sampled models in s (default: "
                   "a tenth of the fastest pole's time constant, rounded "
                   "down to 1, 2 or 5 times a power of ten)"),
+    CLI_WORD("--law", "pi|lqi|lqg", law, cli_designs,
+             "--law is pi, lqi or lqg, not", 0,
+             "the robot's body-velocity law as kiwi body-law --design "
+             "designs it at --ts: its size, its margins loop at a time at "
+             "the plant's inputs, and its closed-loop step"),
     CLI_TEXT("--data", "RUN[,RUN..]", data, "empty value for", 0,
              "measured runs (as kiwi validate reads them, separated by "
              "commas) to validate each robot against: errors per channel, "

@@ -44,4 +44,8 @@ int cli_report_sampled(const cli_report_page *r, kiwi_error *err);
 /* The model of each robot against the measured runs of --data. */
 int cli_report_validation(const cli_report_page *r, kiwi_error *err);
 
+/* The body-velocity law of --law for each robot, its margins and its
+ * closed-loop step. */
+int cli_report_law(const cli_report_page *r, kiwi_error *err);
+
 #endif /* KIWI_CLI_REPORT_H */

@@ -67,8 +67,9 @@ static int cli_report_structure_of(FILE *out, const kiwi_lti *sys,
   if (status == KIWI_OK) {
     status = kiwi_lti_poles(sys, poles, n, err);
   }
-  if (status == KIWI_OK) {
-    status = kiwi_lti_zeros(sys, NULL, zeros, n, &zero_count, &rank, err);
+  if (status == KIWI_OK) { /* without SLICOT: noted, no zeros listed */
+    status = cli_html_unavailable(
+        out, kiwi_lti_zeros(sys, NULL, zeros, n, &zero_count, &rank, err), err);
   }
   if (status == KIWI_OK) {
     status = kiwi_lti_stability(sys, NULL, &stability, &boundary, err);
@@ -76,16 +77,20 @@ static int cli_report_structure_of(FILE *out, const kiwi_lti *sys,
   if (status == KIWI_OK) {
     status = kiwi_lti_damping(sys, wn, zeta, n, err);
   }
-  if (status == KIWI_OK) {
-    status = kiwi_lti_dc_gain(sys, NULL, gain, p * m, &infinite, err);
-  }
-  if (status == KIWI_OK) {
+  int dc = status == KIWI_OK
+               ? kiwi_lti_dc_gain(sys, NULL, gain, p * m, &infinite, err)
+               : status;
+  if (status == KIWI_OK && (dc == KIWI_OK || dc == KIWI_EUNAVAILABLE)) {
     cli_report_properties(out, &s, n, stability, zero_count, zeros);
     cli_report_poles(out, poles, wn, zeta, n);
+  }
+  if (status == KIWI_OK && dc == KIWI_OK) {
     cli_html_matrix(out,
                     infinite ? "DC gain (inf: a channel with an integrator)"
                              : "DC gain",
                     gain, p, m, sys, KIWI_LTI_OUTPUT, KIWI_LTI_INPUT);
+  } else if (status == KIWI_OK) {
+    status = cli_html_unavailable(out, dc, err);
   }
   free(work);
   return status;
@@ -136,7 +141,7 @@ static int cli_report_transfer_of(FILE *out, const kiwi_lti *sys,
   kiwi_transfer *t = NULL;
   int status = kiwi_transfer_create(&t, sys, NULL, err);
   if (status != KIWI_OK) {
-    return status;
+    return cli_html_unavailable(out, status, err);
   }
   fputs("<div class=\"scroll\"><table>\n<caption>Channels</caption>\n"
         "<thead><tr><th scope=\"col\">output / input</th><th scope=\"col\">"
@@ -177,13 +182,15 @@ static int cli_report_method(FILE *out, const kiwi_lti *sys,
   o.method = method;
   o.prewarp = 0.5 * 3.14159265358979323846 / ts; /* half Nyquist */
   kiwi_lti *d = NULL;
-  size_t n = kiwi_lti_state_count(sys), boundary = 0;
-  double *poles = malloc((2 * n + 1) * sizeof(double)), radius = 0.0;
+  size_t n = 0, boundary = 0;
+  double *poles = NULL, radius = 0.0;
   kiwi_stability stability = KIWI_STABLE;
-  int status = poles == NULL ? cli_error(err, KIWI_ENOMEM, "out of memory")
-                             : kiwi_lti_c2d(&d, sys, ts, &o, err);
-  if (status == KIWI_OK) {
-    status = kiwi_lti_poles(d, poles, n, err);
+  int status = kiwi_lti_c2d(&d, sys, ts, &o, err);
+  if (status == KIWI_OK) { /* matched: a state per channel's pole */
+    n = kiwi_lti_state_count(d);
+    poles = malloc((2 * n + 1) * sizeof(double));
+    status = poles == NULL ? cli_error(err, KIWI_ENOMEM, "out of memory")
+                           : kiwi_lti_poles(d, poles, n, err);
   }
   if (status == KIWI_OK) {
     status = kiwi_lti_stability(d, NULL, &stability, &boundary, err);
@@ -193,13 +200,13 @@ static int cli_report_method(FILE *out, const kiwi_lti *sys,
   }
   if (status == KIWI_OK) {
     fprintf(out,
-            "<tr><th scope=\"row\">%s</th><td>%.10g</td><td>%s</td>"
-            "<td>%zu</td></tr>\n",
-            kiwi_c2d_method_name(method), radius,
+            "<tr><th scope=\"row\">%s</th><td>%zu</td><td>%.10g</td>"
+            "<td>%s</td><td>%zu</td></tr>\n",
+            kiwi_c2d_method_name(method), n, radius,
             kiwi_stability_name(stability), boundary);
   } else if (status != KIWI_ENOMEM) { /* the method's own refusal, shown */
     fprintf(out,
-            "<tr><th scope=\"row\">%s</th><td colspan=\"3\" "
+            "<tr><th scope=\"row\">%s</th><td colspan=\"4\" "
             "style=\"text-align:left\">not applicable: ",
             kiwi_c2d_method_name(method));
     cli_html_text(out, err->message);
@@ -221,9 +228,10 @@ static int cli_report_sampled_of(FILE *out, const kiwi_lti *sys, double ts,
   }
   fprintf(out,
           "<table>\n<caption>Sampled at %g s</caption>\n<thead><tr>"
-          "<th scope=\"col\">method</th><th scope=\"col\">largest |z|</th>"
-          "<th scope=\"col\">stability</th><th scope=\"col\">poles on the "
-          "unit circle</th></tr></thead>\n<tbody>\n",
+          "<th scope=\"col\">method</th><th scope=\"col\">states</th>"
+          "<th scope=\"col\">largest |z|</th><th scope=\"col\">stability"
+          "</th><th scope=\"col\">poles on the unit circle</th></tr></thead>"
+          "\n<tbody>\n",
           ts);
   int status = KIWI_OK;
   for (int k = KIWI_C2D_ZOH; status == KIWI_OK && k <= KIWI_C2D_BACKWARD; ++k) {

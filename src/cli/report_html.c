@@ -171,3 +171,13 @@ int cli_html_figure(FILE *out, const char *path, const char *id,
   free(svg);
   return KIWI_OK;
 }
+
+int cli_html_unavailable(FILE *out, int status, const kiwi_error *err) {
+  if (status != KIWI_EUNAVAILABLE) {
+    return status;
+  }
+  fputs("<p class=\"unavailable\">Not in this build: ", out);
+  cli_html_text(out, err->message);
+  fputs(".</p>\n", out);
+  return KIWI_OK;
+}

@@ -35,4 +35,9 @@ void cli_html_matrix(FILE *out, const char *caption, const double *data,
 int cli_html_figure(FILE *out, const char *path, const char *id,
                     const char *title, const char *alt, kiwi_error *err);
 
+/* A part of the page this build cannot make (KIWI_EUNAVAILABLE: built
+ * without SLICOT) as a note with the library's message, and KIWI_OK;
+ * any other status returned as it is. */
+int cli_html_unavailable(FILE *out, int status, const kiwi_error *err);
+
 #endif /* KIWI_CLI_REPORT_HTML_H */
