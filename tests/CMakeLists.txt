@@ -140,20 +140,17 @@ target_link_libraries(test_stepper PRIVATE kiwi_static PkgConfig::CMOCKA
   "-Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free")
 add_test(NAME test_stepper COMMAND ${KIWI_TEST_LAUNCHER} $<TARGET_FILE:test_stepper>)
 
-# The floor test checks the private floor code (src/sim/floor.c) against
-# its closed forms: it links the static library, which holds it.
-add_executable(test_floor test_floor.c)
-target_compile_definitions(test_floor PRIVATE KIWI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_include_directories(test_floor PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(test_floor PRIVATE kiwi_static PkgConfig::CMOCKA
-  PkgConfig::LAPACKE PkgConfig::LAPACK ${KIWI_SLICOT_LINK} kiwi_warnings ${KIWI_LIBM})
-add_test(NAME test_floor COMMAND ${KIWI_TEST_LAUNCHER} $<TARGET_FILE:test_floor>)
-add_executable(test_layout_floor test_layout_floor.c)
-target_compile_definitions(test_layout_floor PRIVATE KIWI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_include_directories(test_layout_floor PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(test_layout_floor PRIVATE kiwi_static PkgConfig::CMOCKA
-  PkgConfig::LAPACKE PkgConfig::LAPACK ${KIWI_SLICOT_LINK} kiwi_warnings ${KIWI_LIBM})
-add_test(NAME test_layout_floor COMMAND ${KIWI_TEST_LAUNCHER} $<TARGET_FILE:test_layout_floor>)
+# The floor tests check the private floor code (src/sim/floor.c, the
+# Kiwi's and a layout's) against their closed forms: they link the static
+# library, which holds it.
+foreach(name test_floor test_layout_floor)
+  add_executable(${name} ${name}.c)
+  target_compile_definitions(${name} PRIVATE KIWI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(${name} PRIVATE kiwi_static PkgConfig::CMOCKA
+    PkgConfig::LAPACKE PkgConfig::LAPACK ${KIWI_SLICOT_LINK} kiwi_warnings ${KIWI_LIBM})
+  add_test(NAME ${name} COMMAND ${KIWI_TEST_LAUNCHER} $<TARGET_FILE:${name}>)
+endforeach()
 
 # Only the kiwi_ API leaves the shared library, and all of it does.
 add_test(NAME test_exports

@@ -32,6 +32,7 @@ typedef struct cli_options {
   const char *params_path;  /* NULL: the built-in Ethon */
   const char *system_path;  /* NULL: the Kiwi model of params_path */
   const char *compare_path; /* kiwi report --compare: a second robot */
+  int plot_quiet;           /* kiwi report's figures: no "wrote" line */
   cli_format format;
   const char *w_list;  /* --w W1,W2,... */
   double w_min, w_max; /* rad/s; valid when has_range */
@@ -395,6 +396,10 @@ void cli_text_roots(FILE *out, const double *pairs, size_t count);
 #define CLI_GNUPLOT_VIRIDIS                                                    \
   "set palette defined (0 '#440154', 0.25 '#3b528b', 0.5 '#21918c', "          \
   "0.75 '#5ec962', 1 '#fde725')"
+
+/* kiwi plot's "wrote FILE" line on stderr (not for kiwi report's own
+ * figures, options->plot_quiet). */
+void cli_plot_wrote(const cli_options *options);
 
 /* Draws `kind` (step, impulse, pzmap, bode, nyquist, sigma) of sys into
  * path (.svg or .png) with the plot options of o (kiwi plot; kiwi report

@@ -314,7 +314,7 @@ static int cli_plot_path(const cli_options *given) {
   }
   exit_status = status == KIWI_OK ? KIWI_EXIT_OK : cli_fail(err, status);
   if (status == KIWI_OK) {
-    fprintf(stderr, "kiwi plot: wrote %s\n", options.output_path);
+    cli_plot_wrote(&options);
   }
   cli_run_free(&run);
   return exit_status == KIWI_EXIT_OK ? cli_finish() : exit_status;
@@ -444,7 +444,7 @@ static int cli_plot_run(const cli_options *options) {
   }
   kiwi_lti_free(sys);
   if (status == KIWI_OK) {
-    fprintf(stderr, "kiwi plot: wrote %s\n", options->output_path);
+    cli_plot_wrote(options);
   }
   return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }

@@ -242,7 +242,7 @@ int cli_plot_loop(const cli_options *options) {
   free(r);
   exit_status = status == KIWI_OK ? KIWI_EXIT_OK : cli_fail(err, status);
   if (status == KIWI_OK) {
-    fprintf(stderr, "kiwi plot: wrote %s\n", options->output_path);
+    cli_plot_wrote(options);
   }
   cli_loop_free(&run);
   return exit_status == KIWI_EXIT_OK ? cli_finish() : exit_status;

@@ -245,3 +245,9 @@ void cli_gnuplot_abandon(cli_gnuplot *gp) {
   }
   cli_gnuplot_discard(gp);
 }
+
+void cli_plot_wrote(const cli_options *options) {
+  if (!options->plot_quiet) {
+    fprintf(stderr, "kiwi plot: wrote %s\n", options->output_path);
+  }
+}

@@ -84,7 +84,7 @@ int cli_plot_layout(const cli_options *options) {
     status = cli_gnuplot_close(&plot, &err);
   }
   if (status == KIWI_OK) {
-    fprintf(stderr, "kiwi plot: wrote %s\n", options->output_path);
+    cli_plot_wrote(options);
   }
   return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }

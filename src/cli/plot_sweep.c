@@ -221,7 +221,7 @@ int cli_plot_sweep(const cli_options *options) {
   free(sum);
   free(count);
   if (status == KIWI_OK) {
-    fprintf(stderr, "kiwi plot: wrote %s\n", options->output_path);
+    cli_plot_wrote(options);
   }
   return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }

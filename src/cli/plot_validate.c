@@ -70,7 +70,7 @@ int cli_plot_validate(const cli_options *options) {
   free(series);
   cli_runs_free(&runs);
   if (status == KIWI_OK) {
-    fprintf(stderr, "kiwi plot: wrote %s\n", options->output_path);
+    cli_plot_wrote(options);
   }
   return status == KIWI_OK ? cli_finish() : cli_fail(&err, status);
 }

@@ -146,6 +146,7 @@ static int cli_report_loop_figure(const cli_report_page *r, size_t k,
   o.t_end = 1.5;
   o.has_t_end = 1;
   o.kind = "loop";
+  o.plot_quiet = 1;
   o.output_path = svg;
   if (status == KIWI_OK && cli_plot_loop(&o) != KIWI_EXIT_OK) {
     status = cli_error(err, KIWI_EIO,

@@ -82,6 +82,7 @@ static int cli_report_run(const cli_report_page *r, cli_options *o,
   snprintf(id, sizeof id, "figure-validate-%zu%s", index + 1,
            robot > 0 ? "-b" : "");
   o->kind = "validate";
+  o->plot_quiet = 1;
   o->output_path = path;
   if (cli_plot_validate(o) != KIWI_EXIT_OK) {
     status = cli_error(err, KIWI_EIO, "--data %s: no figure (above)", o->data);
