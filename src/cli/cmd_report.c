@@ -243,9 +243,8 @@ static const cli_option cli_report_options[] = {
              "each section's analyses and each figure for both"),
     CLI_TEXT("--out", "REPORT.html", out_path, "empty file name for",
              CLI_REQUIRED, "the page to write (one self-contained HTML file)"),
-    CLI_OPT_TS(0, "the sampling time of the sampled models in s (default: "
-                  "a tenth of the fastest pole's time constant, rounded "
-                  "down to 1, 2 or 5 times a power of ten)"),
+    CLI_OPT_TS(0, "the sampling time of the sampled models and of --law's "
+                  "law in s (default 0.01)"),
     CLI_WORD("--law", "pi|lqi|lqg", law, cli_designs,
              "--law is pi, lqi or lqg, not", 0,
              "the robot's body-velocity law as kiwi body-law --design "

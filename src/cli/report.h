@@ -9,6 +9,14 @@
 
 #include "cli.h"
 
+/* The sampling time of the sampled models and the law without --ts, s. */
+#define CLI_REPORT_TS 0.01
+
+/* The sampling time the page uses: --ts, or CLI_REPORT_TS. */
+static inline double cli_report_ts(const cli_options *options) {
+  return options->has_ts ? options->ts : CLI_REPORT_TS;
+}
+
 /* One robot (or system) of the page: the options that name it. */
 typedef struct cli_report_robot {
   cli_options options; /* --params or --system: this robot's */

@@ -254,7 +254,7 @@ static int cli_report_sampled_of(FILE *out, const kiwi_lti *sys, double ts,
 }
 
 int cli_report_sampled(const cli_report_page *r, kiwi_error *err) {
-  double ts = r->options->has_ts ? r->options->ts : 0.01;
+  double ts = cli_report_ts(r->options);
   cli_html_section(r->out, "sampled", "Sampled models");
   fprintf(r->out,
           "<p>The model sampled at ts = %g s by every method (prewarp keeps "

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/file_read.h"
 #include "report_html.h"
 
 void cli_html_text(FILE *out, const char *text) {
@@ -104,43 +105,27 @@ void cli_html_matrix(FILE *out, const char *caption, const double *data,
   fputs("</tbody></table></div>\n", out);
 }
 
-/* The whole file at path, NUL-terminated; NULL when it cannot be read. */
-static char *cli_html_slurp(const char *path) {
-  FILE *in = fopen(path, "rb");
-  if (in == NULL) {
-    return NULL;
-  }
-  size_t size = 0, capacity = 65536;
-  char *text = malloc(capacity);
-  while (text != NULL) {
-    size += fread(text + size, 1, capacity - size - 1, in);
-    if (size + 1 < capacity) {
-      break;
-    }
-    char *grown = realloc(text, 2 * capacity);
-    if (grown == NULL) {
-      free(text);
-      text = NULL;
-    }
-    text = grown;
-    capacity *= 2;
-  }
-  int failed = ferror(in);
-  fclose(in);
-  if (text != NULL && failed) {
-    free(text);
-    return NULL;
-  }
-  if (text != NULL) {
-    text[size] = '\0';
-  }
-  return text;
-}
+/* The largest figure inlined, bytes (a Bode diagram of 36 channels is
+ * about 0.5 MB). */
+#define CLI_HTML_MAX_FIGURE (64u << 20)
 
 int cli_html_figure(FILE *out, const char *path, const char *id,
                     const char *title, const char *alt, kiwi_error *err) {
-  char *svg = cli_html_slurp(path);
-  const char *start = svg != NULL ? strstr(svg, "<svg") : NULL;
+  char *svg = NULL;
+  size_t length = 0;
+  int status =
+      kiwi__read_file(path, CLI_HTML_MAX_FIGURE, "figure", &svg, &length, err);
+  char *ended = status == KIWI_OK ? realloc(svg, length + 1) : NULL;
+  if (status == KIWI_OK && ended == NULL) {
+    free(svg);
+    status = cli_error(err, KIWI_ENOMEM, "out of memory");
+  }
+  if (status != KIWI_OK) {
+    return status;
+  }
+  svg = ended;
+  svg[length] = '\0'; /* the reader's text has no terminator */
+  const char *start = strstr(svg, "<svg");
   const char *open_end = start != NULL ? strchr(start, '>') : NULL;
   if (open_end == NULL) {
     free(svg);

@@ -92,11 +92,11 @@ static int cli_report_write_law(const kiwi_lti *law, const char *path,
     status = kiwi_lti_write_json(law, text, (size_t)need, &length, err);
   }
   FILE *file = status == KIWI_OK ? fopen(path, "w") : NULL;
-  if (status == KIWI_OK &&
-      (file == NULL || fputs(text, file) < 0 || fclose(file) != 0)) {
-    status = cli_error(err, KIWI_EIO, "kiwi report: cannot write %s", path);
-  } else if (file != NULL) {
-    file = NULL;
+  if (status == KIWI_OK) {
+    int written = file != NULL && fputs(text, file) >= 0;
+    if ((file != NULL && fclose(file) != 0) || !written) {
+      status = cli_error(err, KIWI_EIO, "kiwi report: cannot write %s", path);
+    }
   }
   free(text);
   return status;
@@ -211,7 +211,7 @@ static int cli_report_law_of(const cli_report_page *r, size_t k, double ts,
 }
 
 int cli_report_law(const cli_report_page *r, kiwi_error *err) {
-  double ts = r->options->has_ts ? r->options->ts : 0.01;
+  double ts = cli_report_ts(r->options);
   cli_html_section(r->out, "law", "The body-velocity law");
   fprintf(r->out,
           "<p>As <code>kiwi body-law --design %s --ts %g</code> designs it "
